@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(syncopt VERSION 0.1.0 DESCRIPTION "Synchroniser design optimisation for wet DCTs" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SYNCOPT_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(SYNCOPT_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+# Third-party packages, all from Debian 12 (scripts/install-deps installs them).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvodes nvecserial sunmatrixdense sunlinsoldense)
+find_package(tomlplusplus 3.3 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+
+# Project code is warning-clean; third-party headers come in as SYSTEM includes through
+# their imported targets, so -Werror only ever fires on our own code.
+add_library(syncopt_warnings INTERFACE)
+target_compile_options(syncopt_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+
+# Where the bundled cases live, so that `--case` has a default wherever the binary runs from.
+set(SYNCOPT_CASES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/cases")
+
+# Dependency rule (README "Architecture"): model <- cases <- apps; the model links no solver
+# library other than its integrator.
+add_subdirectory(model)
+add_subdirectory(cases)
+add_subdirectory(apps)
+
+if(SYNCOPT_BUILD_TESTS)
+  find_package(GTest 1.12 REQUIRED)
+  include(GoogleTest)
+  enable_testing()
+  set(CMAKE_GTEST_DISCOVER_TESTS_DISCOVERY_MODE PRE_TEST)
+  add_subdirectory(tests)
+endif()
+
+if(SYNCOPT_BUILD_BENCH)
+  find_package(benchmark 1.7 REQUIRED)
+  add_subdirectory(bench)
+endif()

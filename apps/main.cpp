@@ -1,0 +1,60 @@
+// The syncopt command line. CLI11 lives in this file alone (it is slow to compile); each
+// subcommand's work is a function in apps/commands.hpp.
+
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "apps/commands.hpp"
+
+namespace {
+
+using syncopt::apps::CommonOptions;
+
+void print_case_error(const syncopt::cases::CaseError& e) {
+  for (const auto& d : e.diagnostics()) std::cerr << "syncopt: error: " << d.str() << "\n";
+  std::cerr << "syncopt: " << e.diagnostics().size() << " problem(s); nothing was run or written\n";
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"syncopt: design optimisation of synchromesh synchronisers for wet dual clutch transmissions"};
+  app.set_version_flag("--version", std::string("syncopt ") + SYNCOPT_VERSION);
+  CommonOptions common;
+  app.add_option("--case", common.case_path, "case file (TOML); default: the bundled cases/paper_4th_gear.toml");
+  app.add_option("--set", common.sets, "override a case value, key.path=value (repeatable)")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->expected(1);
+  app.add_flag("--json", common.json, "print one JSON object on stdout");
+  app.add_option("--out", common.out_dir, "write result files into this directory");
+
+  CLI::App* case_cmd = app.add_subcommand("case", "work with case files")->fallthrough()->require_subcommand(1);
+  CLI::App* check_cmd = case_cmd->add_subcommand("check", "validate a case file and print it resolved, with units")->fallthrough();
+  std::string check_file;
+  check_cmd->add_option("FILE", check_file, "case file (default: --case, else the bundled default)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e); // prints help, version or the error
+    return rc == 0 ? syncopt::apps::kSuccess : syncopt::apps::kBadInput;
+  }
+
+  try {
+    if (*check_cmd) {
+      if (!check_file.empty()) common.case_path = check_file;
+      return syncopt::apps::run_case_check(common);
+    }
+    // No subcommand: still validate what was given, so a bad --set is named, then ask for one.
+    if (!common.sets.empty() || !common.case_path.empty()) (void)syncopt::apps::load_cases(common);
+    std::cerr << app.help() << "\nsyncopt: error: a subcommand is required\n";
+    return syncopt::apps::kBadInput;
+  } catch (const syncopt::cases::CaseError& e) {
+    print_case_error(e);
+    return syncopt::apps::kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "syncopt: internal error: " << e.what() << "\n";
+    return syncopt::apps::kInternalError;
+  }
+}

@@ -1,0 +1,10 @@
+add_library(syncopt_cases
+  case_schema.cpp
+  case_loader.cpp
+  case_writer.cpp
+)
+target_include_directories(syncopt_cases PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(syncopt_cases PRIVATE SYNCOPT_CASES_DIR="${SYNCOPT_CASES_DIR}")
+target_link_libraries(syncopt_cases
+  PUBLIC syncopt_model nlohmann_json::nlohmann_json
+  PRIVATE tomlplusplus::tomlplusplus syncopt_warnings)

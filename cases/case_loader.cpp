@@ -1,0 +1,441 @@
+#include "cases/case_loader.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+#include "cases/case_schema.hpp"
+
+namespace syncopt::cases {
+
+std::string Diagnostic::str() const {
+  std::string out = location;
+  if (!key.empty()) out += ": " + key;
+  return out + ": " + message;
+}
+
+namespace {
+
+std::string join_diagnostics(const std::vector<Diagnostic>& diags) {
+  std::string out;
+  for (const Diagnostic& d : diags) out += (out.empty() ? "" : "\n") + d.str();
+  return out;
+}
+
+// A value found in the file or on the command line, with where it came from.
+struct Leaf {
+  const toml::node* node = nullptr;
+  std::string location;
+  std::string display_path; // as the user wrote it, e.g. gears.4.cone.angle_deg
+};
+using Flat = std::map<std::string, Leaf, std::less<>>;
+
+// File-level keys that are not part of a gear's case.
+const KeySpec& default_gear_spec() {
+  static const KeySpec spec = [] {
+    KeySpec k;
+    k.path = "case.default_gear";
+    k.kind = ValueKind::Integer;
+    k.min = 1;
+    k.max = 10;
+    k.required = false;
+    k.meaning = "gear used when a command is given no --gear";
+    return k;
+  }();
+  return spec;
+}
+
+const KeySpec* find_any_key(std::string_view path) {
+  if (path == default_gear_spec().path) return &default_gear_spec();
+  return find_key(path);
+}
+
+bool is_section(std::string_view path) {
+  for (const KeySpec& k : case_schema())
+    if (k.path.size() > path.size() && k.path.substr(0, path.size()) == path && k.path[path.size()] == '.') return true;
+  return false;
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string did_you_mean(std::string_view path) {
+  std::string best;
+  std::size_t best_distance = std::string::npos;
+  std::vector<std::string> candidates;
+  for (const KeySpec& k : case_schema()) {
+    candidates.emplace_back(k.path);
+    candidates.emplace_back(k.path.substr(0, k.path.find('.')));
+  }
+  candidates.emplace_back(default_gear_spec().path);
+  for (const std::string& c : candidates) {
+    const std::size_t d = edit_distance(path, c);
+    if (d < best_distance) {
+      best_distance = d;
+      best = c;
+    }
+  }
+  if (best_distance <= std::max<std::size_t>(3, path.size() / 4)) return "; did you mean '" + best + "'?";
+  return "";
+}
+
+template <typename Located>
+std::string location_of(const std::string& file, const Located& item) {
+  const auto& begin = item.source().begin;
+  return file + ":" + std::to_string(begin.line) + ":" + std::to_string(begin.column);
+}
+
+std::string type_name(const toml::node& node) {
+  switch (node.type()) {
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a float";
+    case toml::node_type::boolean: return "a boolean";
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    default: return "a date/time";
+  }
+}
+
+std::string shown(const toml::node& node) {
+  if (const auto* s = node.as_string()) return "\"" + s->get() + "\"";
+  std::ostringstream os;
+  if (const auto* i = node.as_integer()) os << i->get();
+  else if (const auto* f = node.as_floating_point()) os << f->get();
+  else if (const auto* b = node.as_boolean()) os << (b->get() ? "true" : "false");
+  else os << "<" << type_name(node).substr(type_name(node).find(' ') + 1) << ">";
+  return os.str();
+}
+
+// Collects the leaves of one table into `out`, keyed by schema path.
+void flatten(const toml::table& table, const std::string& schema_prefix, const std::string& display_prefix,
+             const std::string& file, bool top_level, Flat& out, std::vector<Diagnostic>& diags) {
+  for (auto&& [key, node] : table) {
+    const std::string name(key.str());
+    const std::string path = schema_prefix.empty() ? name : schema_prefix + "." + name;
+    const std::string display = display_prefix + path;
+    if (top_level && schema_prefix.empty() && name == "gears") continue; // handled by the caller
+    if (const toml::table* sub = node.as_table()) {
+      if (is_section(path)) {
+        flatten(*sub, path, display_prefix, file, top_level, out, diags);
+      } else {
+        diags.push_back({location_of(file, key), display, "unknown section" + did_you_mean(path)});
+      }
+      continue;
+    }
+    if (const KeySpec* spec = find_any_key(path)) {
+      if (!top_level && path.rfind("case.", 0) == 0) {
+        diags.push_back({location_of(file, node), display, "belongs at the top level of the file, not in a gear table"});
+        continue;
+      }
+      (void)spec;
+      out[path] = Leaf{&node, location_of(file, node), display};
+    } else if (is_section(path)) {
+      diags.push_back({location_of(file, node), display, "expected a table [" + path + "], got " + type_name(node)});
+    } else {
+      diags.push_back({location_of(file, key), display, "unknown key" + did_you_mean(path)});
+    }
+  }
+}
+
+// Reads one leaf into the case field its spec names. Returns false (with a diagnostic) if bad.
+bool read_leaf(const KeySpec& spec, const Leaf& leaf, model::Case* target, double* number_out,
+               std::vector<Diagnostic>& diags) {
+  const toml::node& node = *leaf.node;
+  auto fail = [&](const std::string& why) {
+    diags.push_back({leaf.location, leaf.display_path, why});
+    return false;
+  };
+  const std::string range = accepted_range(spec);
+  if (spec.kind == ValueKind::Text) {
+    const auto* s = node.as_string();
+    if (!s) return fail("expected a string (" + range + "), got " + type_name(node) + " " + shown(node));
+    if (!spec.choices.empty() &&
+        std::find(spec.choices.begin(), spec.choices.end(), std::string_view(s->get())) == spec.choices.end())
+      return fail(shown(node) + " is not accepted; expected " + range);
+    if (target && spec.text) spec.text(*target) = s->get();
+    return true;
+  }
+  double v = 0;
+  if (spec.kind == ValueKind::Integer) {
+    const auto* i = node.as_integer();
+    if (!i) return fail("expected " + range + ", got " + type_name(node) + " " + shown(node));
+    v = static_cast<double>(i->get());
+  } else {
+    if (const auto* i = node.as_integer()) v = static_cast<double>(i->get());
+    else if (const auto* f = node.as_floating_point()) v = f->get();
+    else return fail("expected a number in " + range + ", got " + type_name(node) + " " + shown(node));
+    if (!std::isfinite(v)) return fail("value " + shown(node) + " is not a finite number; accepted " + range);
+  }
+  const bool below = spec.min_open ? v <= spec.min : v < spec.min;
+  const bool above = spec.max_open ? v >= spec.max : v > spec.max;
+  if (below || above)
+    return fail("value " + shown(node) + (spec.unit.empty() ? "" : " " + std::string(spec.unit)) +
+                " is outside the accepted range " + range + " (" + std::string(spec.meaning) + ")");
+  if (number_out) *number_out = v;
+  if (target) {
+    if (spec.kind == ValueKind::Integer && spec.integer) spec.integer(*target) = static_cast<int>(v);
+    if (spec.kind == ValueKind::Number && spec.number) spec.number(*target) = v * spec.scale + spec.offset;
+  }
+  return true;
+}
+
+// Parsed `--set` values are kept alive here for the leaves that point into them.
+struct OverrideStore {
+  std::vector<std::unique_ptr<toml::table>> tables;
+  Flat all_gears;
+  std::map<int, Flat> per_gear;
+};
+
+void parse_overrides(const std::vector<std::string>& args, OverrideStore& store, std::vector<Diagnostic>& diags) {
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    const std::string where = "--set #" + std::to_string(i + 1) + " '" + arg + "'";
+    const auto eq = arg.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      diags.push_back({where, "", "expected key.path=value"});
+      continue;
+    }
+    std::string path = arg.substr(0, eq);
+    const std::string value = arg.substr(eq + 1);
+    Flat* target = &store.all_gears;
+    std::string display_prefix;
+    if (path.rfind("gears.", 0) == 0) {
+      const auto dot = path.find('.', 6);
+      const std::string number = path.substr(6, dot == std::string::npos ? std::string::npos : dot - 6);
+      char* end = nullptr;
+      const long n = std::strtol(number.c_str(), &end, 10);
+      if (number.empty() || *end != '\0' || n < 1 || n > 10 || dot == std::string::npos) {
+        diags.push_back({where, path, "expected gears.N.section.key with N a gear number 1..10"});
+        continue;
+      }
+      target = &store.per_gear[static_cast<int>(n)];
+      display_prefix = path.substr(0, dot + 1);
+      path = path.substr(dot + 1);
+    }
+    const KeySpec* spec = find_any_key(path);
+    if (!spec) {
+      diags.push_back({where, display_prefix + path, "unknown key" + did_you_mean(path)});
+      continue;
+    }
+    // The value is TOML (a number, "text", true); anything that does not parse is text.
+    auto table = std::make_unique<toml::table>();
+    try {
+      toml::table parsed = toml::parse("v = " + value, std::string_view("--set"));
+      if (parsed.size() == 1 && parsed.contains("v")) *table = std::move(parsed);
+    } catch (const toml::parse_error&) {
+    }
+    if (!table->contains("v")) table->insert("v", value);
+    target->insert_or_assign(path, Leaf{table->get("v"), where, display_prefix + path});
+    store.tables.push_back(std::move(table));
+  }
+}
+
+const toml::node* leaf_node(const Flat& flat, std::string_view path) {
+  auto it = flat.find(path);
+  return it == flat.end() ? nullptr : it->second.node;
+}
+
+// Checks across keys, once each key is valid on its own.
+void cross_check(const model::Case& c, const Flat& merged, const std::string& context, std::vector<Diagnostic>& diags) {
+  auto where = [&](std::string_view path) {
+    auto it = merged.find(path);
+    return it == merged.end() ? context : it->second.location;
+  };
+  auto display = [&](std::string_view path) {
+    auto it = merged.find(path);
+    return it == merged.end() ? std::string(path) : it->second.display_path;
+  };
+  std::ostringstream os;
+  if (c.cone.friction_static < c.cone.friction_dynamic) {
+    os.str("");
+    os << "static friction " << c.cone.friction_static << " is below the dynamic friction " << c.cone.friction_dynamic
+       << "; accepted [cone.friction_dynamic, 1)";
+    diags.push_back({where("cone.friction_static"), display("cone.friction_static"), os.str()});
+  }
+  if (c.oil.kinematic_viscosity_100c_m2_s >= c.oil.kinematic_viscosity_40c_m2_s)
+    diags.push_back({where("oil.viscosity_100c_mm2_s"), display("oil.viscosity_100c_mm2_s"),
+                     "viscosity at 100 degC must be below the viscosity at 40 degC"});
+  if (c.operating.previous_gear == c.gear.number)
+    diags.push_back({where("operating.previous_gear"), display("operating.previous_gear"),
+                     "the previous gear must differ from the gear being engaged (" + std::to_string(c.gear.number) + ")"});
+  if (c.chamfer.tip_land_half_width_m >= c.chamfer.gear_overlap_m)
+    diags.push_back({where("chamfer.tip_land_half_width_mm"), display("chamfer.tip_land_half_width_mm"),
+                     "the tip land half-width must be below the gear chamfer overlap chamfer.gear_overlap_mm"});
+  const double half_pitch_m = model::kPi * c.chamfer.pitch_radius_m / c.chamfer.teeth;
+  if (c.chamfer.gear_overlap_m >= half_pitch_m) {
+    os.str("");
+    os << "gear chamfer overlap must be below half the tooth pitch, " << half_pitch_m * 1e3 << " mm";
+    diags.push_back({where("chamfer.gear_overlap_mm"), display("chamfer.gear_overlap_mm"), os.str()});
+  }
+  const double hydraulic_n = c.actuator.hydraulic_force_limit_n();
+  if (model::given(c.actuator.max_sleeve_force_n) &&
+      std::abs(c.actuator.max_sleeve_force_n - hydraulic_n) > 0.05 * hydraulic_n) {
+    os.str("");
+    os << "given " << c.actuator.max_sleeve_force_n << " N, but supply pressure x piston area is " << hydraulic_n
+       << " N; accepted within 5 % of it (or leave the key out to derive it)";
+    diags.push_back({where("actuator.max_sleeve_force_n"), display("actuator.max_sleeve_force_n"), os.str()});
+  }
+}
+
+// Resolves one gear from the merged leaves.
+model::Case resolve_gear(const Flat& merged, const std::string& context, std::vector<Diagnostic>& diags) {
+  model::Case c;
+  const std::size_t before = diags.size();
+  for (const KeySpec& spec : case_schema()) {
+    auto it = merged.find(spec.path);
+    if (it != merged.end()) {
+      read_leaf(spec, it->second, &c, nullptr, diags);
+    } else if (spec.required) {
+      diags.push_back({context, std::string(spec.path),
+                       "missing required key (" + std::string(spec.meaning) + "; " + accepted_range(spec) + ")"});
+    } else if (spec.kind == ValueKind::Number && spec.number) {
+      spec.number(c) = model::given(spec.default_value) ? spec.default_value * spec.scale + spec.offset : model::kNotGiven;
+    }
+  }
+  if (diags.size() == before) cross_check(c, merged, context, diags);
+  if (!model::given(c.actuator.max_sleeve_force_n)) c.actuator.max_sleeve_force_n = c.actuator.hydraulic_force_limit_n();
+  return c;
+}
+
+CaseSet resolve(const toml::table& root, const std::string& file, const std::vector<std::string>& set_overrides) {
+  std::vector<Diagnostic> diags;
+  Flat base;
+  flatten(root, "", "", file, true, base, diags);
+
+  std::map<int, Flat> gear_tables;
+  std::vector<std::unique_ptr<toml::value<int64_t>>> implied_numbers;
+  const toml::table empty_table;
+  if (const toml::node* gears = root.get("gears")) {
+    const toml::table* table = gears->as_table();
+    if (!table) diags.push_back({location_of(file, *gears), "gears", "expected a table of [gears.N] tables"});
+    for (auto&& [key, node] : table ? *table : empty_table) {
+      const std::string name(key.str());
+      char* end = nullptr;
+      const long n = std::strtol(name.c_str(), &end, 10);
+      const std::string display = "gears." + name;
+      if (name.empty() || *end != '\0' || n < 1 || n > 10) {
+        diags.push_back({location_of(file, node), display, "expected a gear number 1..10 as the table name"});
+        continue;
+      }
+      const toml::table* gear = node.as_table();
+      if (!gear) {
+        diags.push_back({location_of(file, node), display, "expected a table"});
+        continue;
+      }
+      Flat& flat = gear_tables[static_cast<int>(n)];
+      flatten(*gear, "", display + ".", file, false, flat, diags);
+      if (const toml::node* given_number = leaf_node(flat, "gear.number");
+          given_number && given_number->value<int64_t>() != n)
+        diags.push_back({flat["gear.number"].location, display + ".gear.number",
+                         "must equal the table's gear number " + name + " (or be left out)"});
+      auto implied = std::make_unique<toml::value<int64_t>>(n);
+      flat["gear.number"] = Leaf{implied.get(), location_of(file, node), display + ".gear.number"};
+      implied_numbers.push_back(std::move(implied));
+    }
+  }
+
+  OverrideStore overrides;
+  parse_overrides(set_overrides, overrides, diags);
+  CaseSet set;
+  set.source = file;
+  if (gear_tables.empty()) gear_tables[0] = {}; // a single-gear file: the top level is the gear
+  for (auto& [n, flat] : gear_tables) {
+    Flat merged = base;
+    for (auto& [path, leaf] : flat) merged[path] = leaf;
+    for (auto& [path, leaf] : overrides.all_gears) merged[path] = leaf;
+    const int number = n ? n : [&] {
+      const toml::node* node = leaf_node(merged, "gear.number");
+      return node ? static_cast<int>(node->value<int64_t>().value_or(0)) : 0;
+    }();
+    if (auto it = overrides.per_gear.find(number); it != overrides.per_gear.end())
+      for (auto& [path, leaf] : it->second) merged[path] = leaf;
+    const std::string context = n ? file + ": gear " + std::to_string(n) : file;
+    set.gears.push_back(resolve_gear(merged, context, diags));
+  }
+  if (const toml::node* name = leaf_node(base, "case.name"); name && name->as_string()) set.name = name->as_string()->get();
+  if (overrides.all_gears.count("case.name")) set.name = overrides.all_gears["case.name"].node->value_or(set.name);
+  set.default_gear = set.gears.empty() ? 0 : set.gears.front().gear.number;
+  Flat file_level = base;
+  for (auto& [path, leaf] : overrides.all_gears) file_level[path] = leaf;
+  if (auto it = file_level.find(default_gear_spec().path); it != file_level.end()) {
+    double value = 0;
+    if (read_leaf(default_gear_spec(), it->second, nullptr, &value, diags)) {
+      set.default_gear = static_cast<int>(value);
+      const bool known = std::any_of(set.gears.begin(), set.gears.end(),
+                                     [&](const model::Case& c) { return c.gear.number == set.default_gear; });
+      if (!known) diags.push_back({it->second.location, it->second.display_path, "the case has no such gear"});
+    }
+  }
+  for (model::Case& c : set.gears) c.name = set.name;
+  for (const auto& [n, flat] : overrides.per_gear) {
+    const bool known = std::any_of(set.gears.begin(), set.gears.end(), [&](const model::Case& c) { return c.gear.number == n; });
+    if (!known)
+      diags.push_back({flat.begin()->second.location, flat.begin()->second.display_path,
+                       "the case has no gear " + std::to_string(n)});
+  }
+  if (!diags.empty()) throw CaseError(std::move(diags));
+  return set;
+}
+
+} // namespace
+
+CaseError::CaseError(std::vector<Diagnostic> diagnostics)
+    : std::runtime_error(join_diagnostics(diagnostics)), diagnostics_(std::move(diagnostics)) {}
+
+const model::Case& CaseSet::gear(int number) const {
+  std::string known;
+  for (const model::Case& c : gears) {
+    if (c.gear.number == number) return c;
+    known += (known.empty() ? "" : ", ") + std::to_string(c.gear.number);
+  }
+  throw CaseError({{source, "--gear", "the case has no gear " + std::to_string(number) + "; it has " + known}});
+}
+
+CaseSet load_case_text(std::string_view text, const std::string& source_name, const std::vector<std::string>& set_overrides) {
+  toml::table root;
+  try {
+    root = toml::parse(text, std::string_view(source_name));
+  } catch (const toml::parse_error& e) {
+    const auto& begin = e.source().begin;
+    throw CaseError({{source_name + ":" + std::to_string(begin.line) + ":" + std::to_string(begin.column), "",
+                      "TOML syntax error: " + std::string(e.description())}});
+  }
+  return resolve(root, source_name, set_overrides);
+}
+
+CaseSet load_case_file(const std::filesystem::path& path, const std::vector<std::string>& set_overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CaseError({{path.string(), "", std::string("cannot read the case file: ") + std::strerror(errno)}});
+  std::ostringstream content;
+  content << in.rdbuf();
+  return load_case_text(content.str(), path.string(), set_overrides);
+}
+
+std::filesystem::path default_case_path() {
+  if (const char* dir = std::getenv("SYNCOPT_CASES_DIR"); dir && *dir)
+    return std::filesystem::path(dir) / "paper_4th_gear.toml";
+  return std::filesystem::path(SYNCOPT_CASES_DIR) / "paper_4th_gear.toml";
+}
+
+} // namespace syncopt::cases

@@ -1,0 +1,54 @@
+#pragma once
+// Reads a case file (TOML) into plain SI structs, validating every key. A file holds one
+// gear's synchroniser (top-level sections), or a transmission: top-level sections shared by
+// all gears plus one `[gears.N]` table per gear that overrides them (see README "Case files").
+// `--set key.path=value` overrides apply to every gear after the merge; `gears.N.key.path`
+// overrides one gear.
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "model/parameters.hpp"
+
+namespace syncopt::cases {
+
+/// One problem found in a case: where (`file:line:column`, or `--set #N`), which key, what.
+struct Diagnostic {
+  std::string location;
+  std::string key;
+  std::string message;
+  std::string str() const; ///< "location: key: message"
+};
+
+/// Invalid input: every problem of the file at once. The CLI maps this to exit code 2.
+class CaseError : public std::runtime_error {
+ public:
+  explicit CaseError(std::vector<Diagnostic> diagnostics);
+  const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
+
+ private:
+  std::vector<Diagnostic> diagnostics_;
+};
+
+/// The resolved content of one case file: one validated Case per gear, ordered by gear.
+struct CaseSet {
+  std::string source;
+  std::string name;
+  int default_gear = 0;
+  std::vector<model::Case> gears;
+
+  /// The case of gear `number`; throws CaseError naming the gears the file has.
+  const model::Case& gear(int number) const;
+};
+
+CaseSet load_case_file(const std::filesystem::path& path, const std::vector<std::string>& set_overrides = {});
+CaseSet load_case_text(std::string_view text, const std::string& source_name,
+                       const std::vector<std::string>& set_overrides = {});
+
+/// The bundled default case (`cases/paper_4th_gear.toml`), or $SYNCOPT_CASES_DIR's copy.
+std::filesystem::path default_case_path();
+
+} // namespace syncopt::cases

@@ -1,0 +1,166 @@
+#include "cases/case_schema.hpp"
+
+#include <sstream>
+
+namespace syncopt::cases {
+namespace {
+
+using model::Case;
+constexpr double kMm = 1e-3;
+constexpr double kDeg = model::kPi / 180.0;
+constexpr double kRpm = 2.0 * model::kPi / 60.0;
+
+// Helpers so each row of the table below reads as one line.
+KeySpec num(std::string_view path, std::string_view unit, double min, bool min_open, double max, bool max_open,
+            double scale, double& (*field)(Case&), std::string_view meaning) {
+  KeySpec k;
+  k.path = path;
+  k.unit = unit;
+  k.min = min;
+  k.min_open = min_open;
+  k.max = max;
+  k.max_open = max_open;
+  k.scale = scale;
+  k.number = field;
+  k.meaning = meaning;
+  return k;
+}
+KeySpec optional(KeySpec k, double default_value = model::kNotGiven) {
+  k.required = false;
+  k.default_value = default_value;
+  return k;
+}
+KeySpec integer(std::string_view path, int min, int max, int& (*field)(Case&), std::string_view meaning) {
+  KeySpec k;
+  k.path = path;
+  k.kind = ValueKind::Integer;
+  k.min = min;
+  k.max = max;
+  k.integer = field;
+  k.meaning = meaning;
+  return k;
+}
+KeySpec text(std::string_view path, std::vector<std::string_view> choices, std::string& (*field)(Case&),
+             std::string_view meaning) {
+  KeySpec k;
+  k.path = path;
+  k.kind = ValueKind::Text;
+  k.choices = std::move(choices);
+  k.text = field;
+  k.meaning = meaning;
+  return k;
+}
+
+constexpr bool kOpen = true;
+constexpr bool kClosed = false;
+
+std::vector<KeySpec> make_schema() {
+  std::vector<KeySpec> s;
+  // clang-format off
+  s.push_back(text("case.name", {}, [](Case& c) -> std::string& { return c.name; }, "name of the case"));
+  s.back().required = false;
+
+  s.push_back(num("actuator.supply_pressure_bar", "bar", 0, kOpen, 200, kClosed, 1e5, [](Case& c) -> double& { return c.actuator.supply_pressure_pa; }, "supply pressure P_IN (gauge)"));
+  s.push_back(num("actuator.piston_diameter_mm", "mm", 0, kOpen, 200, kClosed, kMm, [](Case& c) -> double& { return c.actuator.piston_diameter_m; }, "piston diameter D_S"));
+  s.push_back(num("actuator.solenoid_delay_ms", "ms", 0, kClosed, 1000, kClosed, 1e-3, [](Case& c) -> double& { return c.actuator.solenoid_delay_s; }, "solenoid time constant tau"));
+  s.push_back(num("actuator.apply_orifice_diameter_mm", "mm", 0, kOpen, 20, kClosed, kMm, [](Case& c) -> double& { return c.actuator.apply_orifice_diameter_m; }, "apply-chamber orifice D_CV1"));
+  s.push_back(num("actuator.vent_orifice_diameter_mm", "mm", 0, kOpen, 20, kClosed, kMm, [](Case& c) -> double& { return c.actuator.vent_orifice_diameter_m; }, "vented-chamber orifice D_CV2"));
+  s.push_back(num("actuator.discharge_coefficient", "", 0, kOpen, 1, kClosed, 1, [](Case& c) -> double& { return c.actuator.discharge_coefficient; }, "orifice discharge coefficient C_D"));
+  s.push_back(num("actuator.leakage_gap_um", "um", 0, kClosed, 100, kClosed, 1e-6, [](Case& c) -> double& { return c.actuator.leakage_gap_m; }, "piston leakage gap c_RS"));
+  s.push_back(num("actuator.bulk_modulus_gpa", "GPa", 0, kOpen, 3, kClosed, 1e9, [](Case& c) -> double& { return c.actuator.bulk_modulus_pa; }, "effective bulk modulus B"));
+  s.push_back(num("actuator.dead_volume_cm3", "cm3", 0, kOpen, 1000, kClosed, 1e-6, [](Case& c) -> double& { return c.actuator.dead_volume_m3; }, "dead volume V0 per chamber"));
+  s.push_back(optional(num("actuator.max_sleeve_force_n", "N", 0, kOpen, 1e5, kClosed, 1, [](Case& c) -> double& { return c.actuator.max_sleeve_force_n; }, "maximum sleeve force F_A; derived as P_IN A_S when absent")));
+
+  s.push_back(num("sleeve.mass_kg", "kg", 0, kOpen, 100, kClosed, 1, [](Case& c) -> double& { return c.sleeve.mass_kg; }, "sleeve + fork + rod + piston mass m_S"));
+  s.push_back(num("sleeve.cone_contact_travel_mm", "mm", 0, kOpen, 50, kClosed, kMm, [](Case& c) -> double& { return c.sleeve.cone_contact_travel_m; }, "travel to cone contact x_c"));
+  s.push_back(num("sleeve.second_free_travel_mm", "mm", 0, kClosed, 50, kClosed, kMm, [](Case& c) -> double& { return c.sleeve.second_free_travel_m; }, "travel over the ring teeth, unblocked to gear chamfer"));
+  s.push_back(num("sleeve.final_travel_mm", "mm", 0, kClosed, 50, kClosed, kMm, [](Case& c) -> double& { return c.sleeve.final_travel_m; }, "travel from chamfer cleared to end stop L_final"));
+
+  s.push_back(num("ring.mass_kg", "kg", 0, kOpen, 10, kClosed, 1, [](Case& c) -> double& { return c.ring.mass_kg; }, "blocker ring mass m_R"));
+  s.push_back(num("ring.inertia_kgm2", "kg m^2", 0, kOpen, 1, kClosed, 1, [](Case& c) -> double& { return c.ring.inertia_kgm2; }, "blocker ring inertia I_R"));
+  s.push_back(num("ring.spline_friction", "", 0, kClosed, 1, kOpen, 1, [](Case& c) -> double& { return c.ring.spline_friction; }, "sleeve-spline friction on the ring teeth mu_R"));
+
+  s.push_back(num("cone.angle_deg", "deg", 1, kClosed, 45, kClosed, kDeg, [](Case& c) -> double& { return c.cone.angle_rad; }, "cone half angle alpha"));
+  s.push_back(num("cone.mean_diameter_mm", "mm", 0, kOpen, 1000, kClosed, kMm / 2, [](Case& c) -> double& { return c.cone.mean_radius_m; }, "mean cone diameter 2 R_C"));
+  s.push_back(num("cone.land_semi_width_mm", "mm", 0, kOpen, 50, kClosed, kMm, [](Case& c) -> double& { return c.cone.land_semi_width_m; }, "semi-width b of one land of the grooved cone"));
+  s.push_back(integer("cone.land_count", 1, 100, [](Case& c) -> int& { return c.cone.land_count; }, "number of lands n_L"));
+  s.push_back(num("cone.residual_film_um", "um", 0, kOpen, 1000, kClosed, 1e-6, [](Case& c) -> double& { return c.cone.residual_film_m; }, "residual film h_0 at contact"));
+  s.push_back(num("cone.face_width_mm", "mm", 0, kOpen, 200, kClosed, kMm, [](Case& c) -> double& { return c.cone.face_width_m; }, "friction face width w_cone"));
+  s.push_back(num("cone.friction_dynamic", "", 0, kOpen, 1, kOpen, 1, [](Case& c) -> double& { return c.cone.friction_dynamic; }, "dynamic cone friction mu_C"));
+  s.push_back(num("cone.friction_static", "", 0, kOpen, 1, kOpen, 1, [](Case& c) -> double& { return c.cone.friction_static; }, "static cone friction mu_C,S (>= mu_C)"));
+  s.push_back(integer("cone.count", 1, 3, [](Case& c) -> int& { return c.cone.count; }, "friction surfaces n_c (single, double, triple cone)"));
+
+  s.push_back(num("chamfer.angle_deg", "deg", 10, kClosed, 85, kClosed, kDeg, [](Case& c) -> double& { return c.chamfer.angle_rad; }, "chamfer roof half-angle beta"));
+  s.push_back(num("chamfer.pitch_diameter_mm", "mm", 0, kOpen, 1000, kClosed, kMm / 2, [](Case& c) -> double& { return c.chamfer.pitch_radius_m; }, "chamfer pitch diameter 2 R_I"));
+  s.push_back(num("chamfer.friction", "", 0, kClosed, 1, kOpen, 1, [](Case& c) -> double& { return c.chamfer.friction; }, "chamfer friction mu_I"));
+  s.push_back(num("chamfer.blocking_overlap_mm", "mm", 0, kOpen, 50, kClosed, kMm, [](Case& c) -> double& { return c.chamfer.blocking_overlap_m; }, "ring chamfer overlap d_B at R_I"));
+  s.push_back(num("chamfer.gear_overlap_mm", "mm", 0, kOpen, 50, kClosed, kMm, [](Case& c) -> double& { return c.chamfer.gear_overlap_m; }, "largest circumferential gear-chamfer overlap w_gc"));
+  s.push_back(num("chamfer.tip_land_half_width_mm", "mm", 0, kClosed, 50, kClosed, kMm, [](Case& c) -> double& { return c.chamfer.tip_land_half_width_m; }, "half-width e_tip of the tooth tip land"));
+  s.push_back(integer("chamfer.teeth", 3, 500, [](Case& c) -> int& { return c.chamfer.teeth; }, "number of sleeve / gear dog teeth z"));
+
+  s.push_back(integer("gear.number", 1, 10, [](Case& c) -> int& { return c.gear.number; }, "gear being engaged"));
+  s.push_back(num("gear.reflected_inertia_kgm2", "kg m^2", 0, kOpen, 100, kClosed, 1, [](Case& c) -> double& { return c.gear.reflected_inertia_kgm2; }, "reflected inertia I_FW of the free gear"));
+
+  s.push_back(num("detent.force_n", "N", 0, kClosed, 1e4, kClosed, 1, [](Case& c) -> double& { return c.detent.force_n; }, "detent force F_d0 at neutral"));
+  s.push_back(num("detent.travel_mm", "mm", 0, kOpen, 50, kClosed, kMm, [](Case& c) -> double& { return c.detent.travel_m; }, "travel x_d over which the detent force falls to zero"));
+
+  s.push_back(num("losses.coulomb_force_n", "N", 0, kClosed, 1e4, kClosed, 1, [](Case& c) -> double& { return c.losses.coulomb_force_n; }, "Coulomb friction F_c of fork and seals"));
+  s.push_back(num("losses.viscous_ns_per_m", "N s/m", 0, kClosed, 1e5, kClosed, 1, [](Case& c) -> double& { return c.losses.viscous_coefficient_ns_m; }, "viscous loss coefficient c_v"));
+
+  s.push_back(num("oil.temperature_c", "degC", -50, kClosed, 150, kClosed, 1, [](Case& c) -> double& { return c.oil.temperature_k; }, "sump oil temperature"));
+  s.back().offset = 273.15; // degC to K
+  s.push_back(num("oil.viscosity_40c_mm2_s", "mm^2/s", 2, kClosed, 1e4, kClosed, 1e-6, [](Case& c) -> double& { return c.oil.kinematic_viscosity_40c_m2_s; }, "kinematic viscosity at 40 degC"));
+  s.push_back(num("oil.viscosity_100c_mm2_s", "mm^2/s", 2, kClosed, 1e4, kClosed, 1e-6, [](Case& c) -> double& { return c.oil.kinematic_viscosity_100c_m2_s; }, "kinematic viscosity at 100 degC"));
+  s.push_back(num("oil.density_15c_kg_m3", "kg/m^3", 500, kClosed, 1500, kClosed, 1, [](Case& c) -> double& { return c.oil.density_15c_kg_m3; }, "density at 15 degC"));
+  s.push_back(num("oil.density_coefficient_per_k", "1/K", 0, kClosed, 2e-3, kClosed, 1, [](Case& c) -> double& { return c.oil.density_coefficient_per_k; }, "thermal expansion a_rho of the density"));
+
+  s.push_back(integer("operating.previous_gear", 1, 10, [](Case& c) -> int& { return c.operating.previous_gear; }, "active gear during preselection (shift from)"));
+  s.push_back(num("operating.engine_speed_rpm", "rpm", 0, kOpen, 20000, kClosed, kRpm, [](Case& c) -> double& { return c.operating.engine_speed_rad_s; }, "engine speed w_e"));
+  s.push_back(optional(num("operating.initial_slip_rad_s", "rad/s", -5000, kClosed, 5000, kClosed, 1, [](Case& c) -> double& { return c.operating.initial_slip_rad_s; }, "gear slip w_G - w_o at t = 0; idle equilibrium when absent")));
+  s.push_back(optional(num("operating.alignment_rad", "rad", -6.3, kClosed, 6.3, kClosed, 1, [](Case& c) -> double& { return c.operating.alignment_rad; }, "tooth alignment psi_0 at the start of indexing; ideal gap when absent")));
+
+  s.push_back(text("drag.model", {"constant"}, [](Case& c) -> std::string& { return c.drag.model; }, "drag torque model"));
+  s.back().required = false;
+  s.push_back(optional(num("drag.constant_nm", "N m", 0, kClosed, 1e4, kClosed, 1, [](Case& c) -> double& { return c.drag.constant_torque_nm; }, "constant drag opposing synchronisation"), 2.0));
+
+  s.push_back(num("solver.relative_tolerance", "", 1e-12, kClosed, 1e-2, kClosed, 1, [](Case& c) -> double& { return c.solver.relative_tolerance; }, "integrator relative tolerance"));
+  s.push_back(num("solver.max_time_s", "s", 0, kOpen, 100, kClosed, 1, [](Case& c) -> double& { return c.solver.max_time_s; }, "t_max: later is a timeout"));
+  s.push_back(num("solver.max_step_ms", "ms", 0, kOpen, 1000, kClosed, 1e-3, [](Case& c) -> double& { return c.solver.max_step_s; }, "largest integrator step"));
+  s.push_back(num("solver.output_interval_ms", "ms", 0, kOpen, 1000, kClosed, 1e-3, [](Case& c) -> double& { return c.solver.output_interval_s; }, "trace sampling interval"));
+  // clang-format on
+  return s;
+}
+
+std::string format_number(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+} // namespace
+
+const std::vector<KeySpec>& case_schema() {
+  static const std::vector<KeySpec> schema = make_schema();
+  return schema;
+}
+
+const KeySpec* find_key(std::string_view path) {
+  for (const KeySpec& k : case_schema())
+    if (k.path == path) return &k;
+  return nullptr;
+}
+
+std::string accepted_range(const KeySpec& spec) {
+  if (spec.kind == ValueKind::Text) {
+    std::string out = "one of";
+    for (std::size_t i = 0; i < spec.choices.size(); ++i) out += (i ? ", \"" : " \"") + std::string(spec.choices[i]) + "\"";
+    return spec.choices.empty() ? "any text" : out;
+  }
+  std::string out = (spec.min_open ? "(" : "[") + format_number(spec.min) + ", " + format_number(spec.max) +
+                    (spec.max_open ? ")" : "]");
+  if (spec.kind == ValueKind::Integer) out = "an integer in " + out;
+  if (!spec.unit.empty()) out += " " + std::string(spec.unit);
+  return out;
+}
+
+} // namespace syncopt::cases

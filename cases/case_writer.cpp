@@ -1,0 +1,115 @@
+#include "cases/case_writer.hpp"
+
+#include <iomanip>
+#include <sstream>
+
+#include "cases/case_schema.hpp"
+#include "model/oil.hpp"
+
+namespace syncopt::cases {
+namespace {
+
+std::string section_of(const KeySpec& k) { return std::string(k.path.substr(0, k.path.find('.'))); }
+std::string key_of(const KeySpec& k) { return std::string(k.path.substr(k.path.find('.') + 1)); }
+
+// The value of one key in file units; null when an optional value is not given.
+nlohmann::json file_value(const KeySpec& k, model::Case& c) {
+  switch (k.kind) {
+    case ValueKind::Text: return k.text(c);
+    case ValueKind::Integer: return k.integer(c);
+    case ValueKind::Number: {
+      const double si = k.number(c);
+      if (!model::given(si)) return nullptr;
+      return (si - k.offset) / k.scale;
+    }
+  }
+  return nullptr;
+}
+
+std::string toml_number(double v) {
+  std::ostringstream os;
+  os << std::setprecision(17) << v;
+  std::string s = os.str();
+  if (s.find_first_of(".eE") == std::string::npos) s += ".0";
+  return s;
+}
+
+} // namespace
+
+nlohmann::json case_to_json(const model::Case& original) {
+  model::Case c = original; // the field accessors hand out references
+  nlohmann::json out = nlohmann::json::object();
+  for (const KeySpec& k : case_schema()) {
+    if (section_of(k) == "case") continue;
+    out[section_of(k)][key_of(k)] = file_value(k, c);
+  }
+  const model::OilState oil = model::oil_state(c.oil, c.oil.temperature_k);
+  out["derived"] = {
+      {"max_sleeve_force_n", c.actuator.max_sleeve_force_n},
+      {"hydraulic_force_limit_n", c.actuator.hydraulic_force_limit_n()},
+      {"piston_area_mm2", c.actuator.piston_area_m2() * 1e6},
+      {"oil_density_kg_m3", oil.density_kg_m3},
+      {"oil_kinematic_viscosity_mm2_s", oil.kinematic_viscosity_m2_s * 1e6},
+      {"oil_dynamic_viscosity_mpa_s", oil.dynamic_viscosity_pa_s * 1e3},
+      {"radius_ratio", c.chamfer.pitch_radius_m / c.cone.mean_radius_m},
+  };
+  return out;
+}
+
+nlohmann::json case_set_to_json(const CaseSet& set) {
+  nlohmann::json gears = nlohmann::json::array();
+  for (const model::Case& c : set.gears) gears.push_back(case_to_json(c));
+  return {{"source", set.source}, {"name", set.name}, {"default_gear", set.default_gear}, {"gears", gears}};
+}
+
+std::string case_to_toml(const model::Case& original) {
+  model::Case c = original;
+  std::ostringstream os;
+  std::string section;
+  for (const KeySpec& k : case_schema()) {
+    const nlohmann::json v = file_value(k, c);
+    if (v.is_null() || (v.is_string() && v.get<std::string>().empty())) continue;
+    if (section_of(k) != section) {
+      section = section_of(k);
+      os << (os.tellp() > 0 ? "\n" : "") << "[" << section << "]\n";
+    }
+    os << key_of(k) << " = ";
+    if (v.is_string()) os << std::quoted(v.get<std::string>());
+    else if (v.is_number_integer()) os << v.get<int>();
+    else os << toml_number(v.get<double>());
+    os << "\n";
+  }
+  return os.str();
+}
+
+std::string case_to_text(const model::Case& original) {
+  model::Case c = original;
+  std::ostringstream os;
+  std::string section;
+  for (const KeySpec& k : case_schema()) {
+    if (section_of(k) == "case") continue;
+    if (section_of(k) != section) {
+      section = section_of(k);
+      os << "[" << section << "]\n";
+    }
+    const nlohmann::json v = file_value(k, c);
+    std::string value = v.is_null() ? "(not given)" : v.is_string() ? v.get<std::string>() : v.dump();
+    if (v.is_number_float()) {
+      std::ostringstream num;
+      num << v.get<double>();
+      value = num.str();
+    }
+    if (!v.is_null() && !k.unit.empty()) value += " " + std::string(k.unit);
+    os << "  " << std::left << std::setw(28) << key_of(k) << " " << std::setw(16) << value << "  " << k.meaning << "\n";
+  }
+  const nlohmann::json derived = case_to_json(c)["derived"];
+  os << "[derived]\n";
+  for (auto& [key, value] : derived.items()) {
+    std::ostringstream num;
+    num << value.get<double>();
+    os << "  " << std::left << std::setw(28) << key << " " << num.str() << "\n";
+  }
+  return os.str();
+}
+
+} // namespace syncopt::cases

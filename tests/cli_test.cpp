@@ -1,0 +1,146 @@
+// The command line as scripts see it: exit codes, messages naming file:line:column, key,
+// value and accepted range, and nothing written on bad input.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/support/run_cli.hpp"
+
+namespace syncopt::test {
+namespace {
+
+std::string default_text() { return read_text(bundled_case("paper_4th_gear.toml")); }
+
+// Replaces the first occurrence of `from` in the default case; fails the test if absent.
+std::string edited(const std::string& from, const std::string& to) {
+  std::string text = default_text();
+  const auto pos = text.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  if (pos != std::string::npos) text.replace(pos, from.size(), to);
+  return text;
+}
+
+struct BadInput {
+  std::string name;
+  std::string file_text;   ///< written to bad.toml and passed as --case (empty: no --case)
+  std::string extra_args;  ///< after `case check`
+  std::vector<std::string> expected; ///< substrings of stderr, each required
+};
+
+void PrintTo(const BadInput& b, std::ostream* os) { *os << b.name; }
+
+class BadInputTest : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(BadInputTest, ExitsTwoNamingTheProblem) {
+  const BadInput& p = GetParam();
+  const auto dir = scratch_dir("bad_" + p.name);
+  std::string args = "case check";
+  if (!p.file_text.empty()) {
+    write_text(dir / "bad.toml", p.file_text);
+    args += " '" + (dir / "bad.toml").string() + "'";
+  }
+  args += " " + p.extra_args + " --out '" + (dir / "out").string() + "'";
+  const CliResult r = run_cli(args, dir);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  for (const std::string& e : p.expected) EXPECT_NE(r.err.find(e), std::string::npos) << "missing: " << e << "\nstderr:\n" << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out")) << "bad input must write nothing";
+  std::filesystem::remove_all(dir);
+}
+
+std::vector<BadInput> bad_inputs() {
+  const std::string text = default_text();
+  // Line numbers below are those of cases/paper_4th_gear.toml; `edited` keeps line counts.
+  return {
+      {"truncated", text.substr(0, text.find("angle_deg = 7.0") + 11), "", {"bad.toml:", "TOML syntax error"}},
+      {"non_utf8", edited("# paper Table 1", "# paper \xff Table 1"), "", {"bad.toml:", "TOML syntax error"}},
+      {"duplicate_key", edited("\ncount = 1 ", "\ncount = 1\nangle_deg = 8.0"), "", {"bad.toml:", "TOML syntax error", "angle_deg"}},
+      {"string_for_number", edited("angle_deg = 7.0", "angle_deg = \"seven\""), "",
+       {"bad.toml:32:13: cone.angle_deg: expected a number in [1, 45] deg, got a string \"seven\""}},
+      {"nan", edited("angle_deg = 7.0", "angle_deg = nan"), "", {"bad.toml:32:13: cone.angle_deg", "not a finite number"}},
+      {"infinite", edited("mass_kg = 0.8", "mass_kg = inf"), "", {"sleeve.mass_kg", "not a finite number"}},
+      {"angle_95_deg", edited("angle_deg = 7.0", "angle_deg = 95.0"), "",
+       {"bad.toml:32:13: cone.angle_deg: value 95 deg is outside the accepted range [1, 45] deg"}},
+      {"negative_inertia", edited("reflected_inertia_kgm2 = 0.0097", "reflected_inertia_kgm2 = -0.0097"), "",
+       {"gear.reflected_inertia_kgm2: value -0.0097 kg m^2 is outside the accepted range (0, 100] kg m^2"}},
+      {"near_miss_key", edited("angle_deg = 7.0", "angel_deg = 7.0"), "",
+       {"bad.toml:32:1: cone.angel_deg: unknown key; did you mean 'cone.angle_deg'?", "cone.angle_deg: missing required key"}},
+      {"unknown_section", edited("[detent]", "[detnet]"), "", {"detnet: unknown section; did you mean 'detent'?"}},
+      {"missing_key", edited("friction_static = 0.11", "# removed"), "", {"cone.friction_static: missing required key"}},
+      {"static_below_dynamic", edited("friction_static = 0.11", "friction_static = 0.05"), "",
+       {"cone.friction_static: static friction 0.05 is below the dynamic friction 0.1"}},
+      {"friction_one", edited("\nfriction = 0.1 ", "\nfriction = 1.0 "), "", {"chamfer.friction: value 1 is outside the accepted range [0, 1)"}},
+      {"float_for_integer", edited("\ncount = 1 ", "\ncount = 1.5 "), "", {"cone.count: expected an integer in [1, 3], got a float 1.5"}},
+      {"unknown_choice", edited("model = \"constant\"", "model = \"viscous\""), "", {"drag.model: \"viscous\" is not accepted; expected one of \"constant\""}},
+      {"max_force_inconsistent", edited("max_sleeve_force_n = 350.0", "max_sleeve_force_n = 500.0"), "",
+       {"actuator.max_sleeve_force_n: given 500 N, but supply pressure x piston area is 353"}},
+      {"every_problem_at_once", edited("mass_kg = 0.06", "mass_kg = -1.0").replace(text.find("teeth = 36"), 10, "teeth = 2 "), "",
+       {"ring.mass_kg: value -1 kg", "chamfer.teeth: value 2 is outside the accepted range an integer in [3, 500]", "2 problem(s)"}},
+      {"missing_file", "", "'/nonexistent/case.toml'", {"/nonexistent/case.toml: cannot read the case file"}},
+      {"set_bad_path", "", "--set cone.angel_deg=7", {"--set #1 'cone.angel_deg=7': cone.angel_deg: unknown key; did you mean 'cone.angle_deg'?"}},
+      {"set_bad_value", "", "--set cone.angle_deg=abc", {"--set #1 'cone.angle_deg=abc': cone.angle_deg: expected a number in [1, 45] deg, got a string \"abc\""}},
+      {"set_out_of_range", "", "--set chamfer.angle_deg=95", {"chamfer.angle_deg: value 95 deg is outside the accepted range [10, 85] deg"}},
+      {"set_without_equals", "", "--set cone.angle_deg", {"--set #1 'cone.angle_deg': expected key.path=value"}},
+      {"set_unknown_gear", "", "--set gears.3.cone.angle_deg=8", {"the case has no gear 3"}},
+  };
+}
+
+INSTANTIATE_TEST_SUITE_P(CaseCheck, BadInputTest, ::testing::ValuesIn(bad_inputs()),
+                         [](const auto& info) { return info.param.name; });
+
+TEST(Cli, BadSetWithoutSubcommandExitsTwo) {
+  const auto dir = scratch_dir("nosub");
+  const CliResult r = run_cli("--set cone.angle_deg=abc", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("cone.angle_deg: expected a number"), std::string::npos) << r.err;
+}
+
+TEST(Cli, UnknownOptionIsUsageErrorTwo) {
+  const auto dir = scratch_dir("usage");
+  const CliResult r = run_cli("case check --no-such-option", dir);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+}
+
+TEST(Cli, HelpAndVersionExitZero) {
+  const auto dir = scratch_dir("help");
+  EXPECT_EQ(run_cli("--help", dir).exit_code, 0);
+  const CliResult v = run_cli("--version", dir);
+  EXPECT_EQ(v.exit_code, 0);
+  EXPECT_NE(v.out.find("syncopt "), std::string::npos);
+}
+
+TEST(Cli, CaseCheckJsonPrintsTheResolvedCase) {
+  const auto dir = scratch_dir("json");
+  const CliResult r = run_cli("case check '" + bundled_case("paper_4th_gear.toml").string() + "' --json", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["gears"].size(), 1u);
+  EXPECT_DOUBLE_EQ(j["gears"][0]["cone"]["angle_deg"].get<double>(), 7.0);
+  EXPECT_EQ(j["gears"][0]["gear"]["number"].get<int>(), 4);
+  EXPECT_EQ(j["default_gear"].get<int>(), 4);
+}
+
+TEST(Cli, SetOverrideReachesTheResolvedCase) {
+  const auto dir = scratch_dir("set");
+  const CliResult r = run_cli("case check --json --set cone.angle_deg=8.5 --set cone.count=2", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_DOUBLE_EQ(j["gears"][0]["cone"]["angle_deg"].get<double>(), 8.5);
+  EXPECT_EQ(j["gears"][0]["cone"]["count"].get<int>(), 2);
+}
+
+TEST(Cli, OutWritesLoadableFilesAndNoTemporaries) {
+  const auto dir = scratch_dir("out");
+  const CliResult r = run_cli("case check --out '" + (dir / "o").string() + "'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "o" / "case.json"));
+  ASSERT_TRUE(std::filesystem::exists(dir / "o" / "gear4.toml"));
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "o"))
+    EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
+  const CliResult again = run_cli("case check '" + (dir / "o" / "gear4.toml").string() + "'", dir);
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+}
+
+} // namespace
+} // namespace syncopt::test
