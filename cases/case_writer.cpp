@@ -1,5 +1,7 @@
 #include "cases/case_writer.hpp"
 
+#include <cstdio>
+#include <cstdlib>
 #include <iomanip>
 #include <sstream>
 
@@ -20,7 +22,10 @@ nlohmann::json file_value(const KeySpec& k, model::Case& c) {
     case ValueKind::Number: {
       const double si = k.number(c);
       if (!model::given(si)) return nullptr;
-      return (si - k.offset) / k.scale;
+      // 12 significant digits undo the unit conversion's last-bit noise (60 deg, not 59.99999999999999).
+      char buffer[32];
+      std::snprintf(buffer, sizeof buffer, "%.12g", (si - k.offset) / k.scale);
+      return std::strtod(buffer, nullptr);
     }
   }
   return nullptr;
