@@ -2,6 +2,8 @@ add_executable(syncopt
   main.cpp
   cli_common.cpp
   case_check.cpp
+  simulate.cpp
+  engagement_report.cpp
 )
 target_include_directories(syncopt PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(syncopt PRIVATE SYNCOPT_VERSION="${PROJECT_VERSION}")

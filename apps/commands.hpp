@@ -8,4 +8,8 @@ namespace syncopt::apps {
 /// `syncopt case check [FILE]`: validate and print the resolved case with units.
 int run_case_check(const CommonOptions& options);
 
+/// `syncopt simulate`: one engagement of one gear. gear <= 0: the case's default gear;
+/// alignment not given: the case's, else the ideal gap.
+int run_simulate(const CommonOptions& options, int gear, double alignment_rad);
+
 } // namespace syncopt::apps

@@ -34,6 +34,13 @@ int main(int argc, char** argv) {
   std::string check_file;
   check_cmd->add_option("FILE", check_file, "case file (default: --case, else the bundled default)");
 
+  CLI::App* simulate_cmd = app.add_subcommand("simulate", "simulate one engagement of one gear")->fallthrough();
+  int gear = 0;
+  double alignment_rad = syncopt::model::kNotGiven;
+  simulate_cmd->add_option("--gear", gear, "gear to engage (default: the case's default gear)")->check(CLI::Range(1, 10));
+  simulate_cmd->add_option("--alignment", alignment_rad, "tooth alignment psi_0 at the start of phase 4 [rad]")
+      ->check(CLI::Range(-6.3, 6.3));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -46,6 +53,7 @@ int main(int argc, char** argv) {
       if (!check_file.empty()) common.case_path = check_file;
       return syncopt::apps::run_case_check(common);
     }
+    if (*simulate_cmd) return syncopt::apps::run_simulate(common, gear, alignment_rad);
     // No subcommand: still validate what was given, so a bad --set is named, then ask for one.
     if (!common.sets.empty() || !common.case_path.empty()) (void)syncopt::apps::load_cases(common);
     std::cerr << app.help() << "\nsyncopt: error: a subcommand is required\n";

@@ -288,6 +288,9 @@ void cross_check(const model::Case& c, const Flat& merged, const std::string& co
     os << "gear chamfer overlap must be below half the tooth pitch, " << half_pitch_m * 1e3 << " mm";
     diags.push_back({where("chamfer.gear_overlap_mm"), display("chamfer.gear_overlap_mm"), os.str()});
   }
+  if (c.drag.model == "constant" && !model::given(c.operating.initial_slip_rad_s))
+    diags.push_back({where("drag.model"), display("operating.initial_slip_rad_s"),
+                     "missing: required with drag.model = \"constant\" (no drag model to find the idle speed from)"});
   const double hydraulic_n = c.actuator.hydraulic_force_limit_n();
   if (model::given(c.actuator.max_sleeve_force_n) &&
       std::abs(c.actuator.max_sleeve_force_n - hydraulic_n) > 0.05 * hydraulic_n) {

@@ -1,7 +1,12 @@
 add_library(syncopt_model
   oil.cpp
+  synchroniser_laws.cpp
+  cvode_integrator.cpp
+  engagement.cpp
+  drag_torque.cpp
 )
 target_include_directories(syncopt_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(syncopt_model
   PUBLIC Eigen3::Eigen
-  PRIVATE syncopt_warnings)
+  PRIVATE SUNDIALS::cvodes SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
+          syncopt_warnings)

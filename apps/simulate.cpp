@@ -1,0 +1,39 @@
+#include <iostream>
+
+#include "apps/commands.hpp"
+#include "apps/engagement_report.hpp"
+#include "model/drag_torque.hpp"
+
+namespace syncopt::apps {
+
+int run_simulate(const CommonOptions& options, int gear, double alignment_rad) {
+  const cases::CaseSet set = load_cases(options);
+  const model::Case& c = set.gear(gear > 0 ? gear : set.default_gear);
+  const auto drag = model::make_shift_drag(c);
+  model::SimulationOptions sim;
+  sim.record_trace = !options.out_dir.empty();
+  model::EngagementSimulator simulator(c, *drag, sim);
+  const model::EngagementResult r = simulator.simulate(alignment_rad);
+
+  nlohmann::json json = engagement_to_json(r);
+  json["case"] = set.source;
+  json["gear"] = c.gear.number;
+  if (options.json) std::cout << json.dump(2) << "\n";
+  else std::cout << "gear " << c.gear.number << " (" << c.operating.previous_gear << "-" << c.gear.number << " shift), case "
+                 << set.source << "\n" << engagement_to_text(r);
+
+  if (!options.out_dir.empty()) {
+    OutputFiles files(options.out_dir);
+    const std::string csv = trace_to_csv(r);
+    files.add("trace.csv", csv);
+    files.add("summary.json", json.dump(2) + "\n");
+    std::cerr << "plotting with gnuplot...\n";
+    const auto figures = engagement_figures(r, csv);
+    if (figures.empty()) std::cerr << "syncopt: warning: gnuplot not available, no figures written\n";
+    for (const auto& f : figures) files.add(f.name, f.content);
+    for (const auto& path : files.commit()) std::cerr << "wrote " << path.string() << "\n";
+  }
+  return r.outcome == model::Outcome::Engaged ? kSuccess : kResultFailed;
+}
+
+} // namespace syncopt::apps

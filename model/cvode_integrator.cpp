@@ -1,0 +1,168 @@
+#include "model/cvode_integrator.hpp"
+
+#include <stdexcept>
+
+#include <cvodes/cvodes.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+namespace syncopt::model {
+
+struct CvodeIntegrator::Impl {
+  SUNContext context = nullptr;
+  void* cvode = nullptr;
+  N_Vector y = nullptr;
+  N_Vector abstol = nullptr;
+  SUNMatrix matrix = nullptr;
+  SUNLinearSolver solver = nullptr;
+  OdeSystem* system = nullptr;
+  int n = 0;
+  int root_count = 0;
+  bool initialised = false;
+  IntegratorStats finished; // legs before the current one
+  std::string* error = nullptr;
+
+  static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
+    auto* self = static_cast<Impl*>(data);
+    return self->system->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+  }
+  static int roots(sunrealtype t, N_Vector y, sunrealtype* g, void* data) {
+    auto* self = static_cast<Impl*>(data);
+    return self->system->roots(t, N_VGetArrayPointer(y), g);
+  }
+  static void on_error(int code, const char* module, const char* function, char* message, void* data) {
+    auto* self = static_cast<Impl*>(data);
+    if (self->error)
+      *self->error = std::string(module) + ":" + function + " (" + std::to_string(code) + "): " + message;
+  }
+
+  IntegratorStats leg() const {
+    IntegratorStats s;
+    if (!initialised) return s;
+    long v = 0;
+    CVodeGetNumSteps(cvode, &v), s.steps = v;
+    CVodeGetNumRhsEvals(cvode, &v), s.rhs_evaluations = v;
+    CVodeGetNumLinRhsEvals(cvode, &v), s.rhs_evaluations += v;
+    CVodeGetNumJacEvals(cvode, &v), s.jacobian_evaluations = v;
+    CVodeGetNumGEvals(cvode, &v), s.root_evaluations = v;
+    CVodeGetNumErrTestFails(cvode, &v), s.error_test_failures = v;
+    CVodeGetNumNonlinSolvConvFails(cvode, &v), s.nonlinear_failures = v;
+    return s;
+  }
+};
+
+namespace {
+void check(int flag, const char* what) {
+  if (flag < 0) throw std::runtime_error(std::string("CVODE setup failed in ") + what + ": " + std::to_string(flag));
+}
+} // namespace
+
+IntegratorStats& IntegratorStats::operator+=(const IntegratorStats& b) {
+  steps += b.steps;
+  rhs_evaluations += b.rhs_evaluations;
+  jacobian_evaluations += b.jacobian_evaluations;
+  root_evaluations += b.root_evaluations;
+  error_test_failures += b.error_test_failures;
+  nonlinear_failures += b.nonlinear_failures;
+  reinitialisations += b.reinitialisations;
+  return *this;
+}
+
+CvodeIntegrator::CvodeIntegrator(int n, int root_count, double relative_tolerance,
+                                 const std::vector<double>& absolute_tolerances, double max_step_s)
+    : impl_(std::make_unique<Impl>()), y_(n, 0.0), fired_(root_count, 0) {
+  Impl& m = *impl_;
+  m.n = n;
+  m.root_count = root_count;
+  m.error = &error_;
+  check(SUNContext_Create(nullptr, &m.context), "SUNContext_Create");
+  m.y = N_VNew_Serial(n, m.context);
+  m.abstol = N_VNew_Serial(n, m.context);
+  for (int i = 0; i < n; ++i) NV_Ith_S(m.abstol, i) = absolute_tolerances.at(i);
+  m.cvode = CVodeCreate(CV_BDF, m.context);
+  if (!m.cvode) throw std::runtime_error("CVodeCreate failed");
+  check(CVodeInit(m.cvode, &Impl::rhs, 0.0, m.y), "CVodeInit");
+  check(CVodeSetUserData(m.cvode, &m), "CVodeSetUserData");
+  check(CVodeSetErrHandlerFn(m.cvode, &Impl::on_error, &m), "CVodeSetErrHandlerFn");
+  check(CVodeSVtolerances(m.cvode, relative_tolerance, m.abstol), "CVodeSVtolerances");
+  m.matrix = SUNDenseMatrix(n, n, m.context);
+  m.solver = SUNLinSol_Dense(m.y, m.matrix, m.context);
+  check(CVodeSetLinearSolver(m.cvode, m.solver, m.matrix), "CVodeSetLinearSolver");
+  check(CVodeSetMaxNumSteps(m.cvode, 100000), "CVodeSetMaxNumSteps");
+  check(CVodeSetMaxStep(m.cvode, max_step_s), "CVodeSetMaxStep");
+  check(CVodeRootInit(m.cvode, root_count, &Impl::roots), "CVodeRootInit");
+  check(CVodeSetNoInactiveRootWarn(m.cvode), "CVodeSetNoInactiveRootWarn");
+}
+
+CvodeIntegrator::~CvodeIntegrator() {
+  Impl& m = *impl_;
+  CVodeFree(&m.cvode);
+  SUNLinSolFree(m.solver);
+  SUNMatDestroy(m.matrix);
+  N_VDestroy(m.abstol);
+  N_VDestroy(m.y);
+  SUNContext_Free(&m.context);
+}
+
+void CvodeIntegrator::restart(OdeSystem& system, double t0, const double* y0, const std::vector<int>& directions) {
+  Impl& m = *impl_;
+  m.finished += m.leg();
+  if (m.initialised) ++m.finished.reinitialisations;
+  m.system = &system;
+  double* y = N_VGetArrayPointer(m.y);
+  for (int i = 0; i < m.n; ++i) y[i] = y_[i] = y0[i];
+  t_ = t0;
+  check(CVodeReInit(m.cvode, t0, m.y), "CVodeReInit");
+  std::vector<int> dirs(directions);
+  dirs.resize(m.root_count, 0);
+  check(CVodeSetRootDirection(m.cvode, dirs.data()), "CVodeSetRootDirection");
+  m.initialised = true;
+}
+
+CvodeIntegrator::Status CvodeIntegrator::step(double t_stop) {
+  Impl& m = *impl_;
+  CVodeSetStopTime(m.cvode, t_stop); // re-set on every call: 6.4 does not clear it reliably
+  sunrealtype t_reached = t_;
+  const int flag = CVode(m.cvode, t_stop, m.y, &t_reached, CV_ONE_STEP);
+  t_ = t_reached;
+  const double* y = N_VGetArrayPointer(m.y);
+  for (int i = 0; i < m.n; ++i) y_[i] = y[i];
+  if (flag == CV_ROOT_RETURN) {
+    CVodeGetRootInfo(m.cvode, fired_.data());
+    return Status::Root;
+  }
+  if (flag == CV_TSTOP_RETURN) return Status::StopTime;
+  if (flag < 0) {
+    if (error_.empty()) error_ = std::string("CVode returned ") + CVodeGetReturnFlagName(flag);
+    return Status::Failure;
+  }
+  return Status::Step;
+}
+
+void CvodeIntegrator::interpolate(double t, double* y_out) const {
+  N_Vector out = N_VMake_Serial(impl_->n, y_out, impl_->context);
+  CVodeGetDky(impl_->cvode, t, 0, out);
+  N_VDestroy(out);
+}
+
+IntegratorStats CvodeIntegrator::stats() const {
+  IntegratorStats s = impl_->finished;
+  s += impl_->leg();
+  return s;
+}
+
+void CvodeIntegrator::reset_stats() {
+  // The current leg's counters cannot be zeroed in CVODE; restart() begins a new leg anyway.
+  impl_->finished = {};
+  IntegratorStats leg = impl_->leg();
+  impl_->finished.steps = -leg.steps;
+  impl_->finished.rhs_evaluations = -leg.rhs_evaluations;
+  impl_->finished.jacobian_evaluations = -leg.jacobian_evaluations;
+  impl_->finished.root_evaluations = -leg.root_evaluations;
+  impl_->finished.error_test_failures = -leg.error_test_failures;
+  impl_->finished.nonlinear_failures = -leg.nonlinear_failures;
+}
+
+} // namespace syncopt::model

@@ -1,0 +1,703 @@
+// The engagement phase machine. Pattern for every event (style.md habit 8): a mode has its own
+// laws and root slots; after a root the state is settled (clamped, impact applied), the mode
+// switched, the integrator re-initialised; statistics are accumulated across legs.
+
+#include "model/engagement.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+
+#include "model/oil.hpp"
+#include "model/synchroniser_laws.hpp"
+
+namespace syncopt::model {
+
+const char* phase_name(Phase p) {
+  static const char* names[] = {"pressure_build_up", "first_free_travel", "synchronisation", "ring_unblocking",
+                                "second_free_travel", "gear_indexing",    "final_travel"};
+  return names[static_cast<int>(p)];
+}
+
+const char* outcome_name(Outcome o) {
+  static const char* names[] = {"engaged", "no_breakaway", "no_synchronisation", "early_unblocking",
+                                "block_out", "tip_stall",   "timeout",            "solver_failure"};
+  return names[static_cast<int>(o)];
+}
+
+const char* indexing_case_name(IndexingCase c) {
+  static const char* names[] = {"not_reached", "ideal_gap", "positive_flank", "negative_flank", "tip_on_tip"};
+  return names[static_cast<int>(c)];
+}
+
+namespace {
+
+// State layout.
+enum : int { P1, P2, X, V, DW, PSI, PHI, PHID, WFRIC, IMPULSE, WDRAG, kStates };
+constexpr int kRootSlots = 3;
+constexpr double kUnused = 1.0;               // value of an unused root slot
+constexpr double kSpeedScaleMs = 1e-4;        // smooth sign of the sleeve speed (chamfer friction)
+constexpr double kSlipScaleRadS = 1e-2;       // smooth sign of the slip (kinetic cone torque)
+constexpr double kTorqueScaleNm = 1e-3;       // smooth |T_D| in the spline friction
+
+// Modes: each phase, and the holds the smooth signs cannot represent.
+enum class Mode { Hold0, Free1, Sync2, Hold3, Unblock3, Travel4, Flight5, Contact5, Tip5, Final6, Done };
+
+Phase phase_of(Mode m, bool resync) {
+  switch (m) {
+    case Mode::Hold0: return Phase::PressureBuildUp;
+    case Mode::Free1: return Phase::FirstFreeTravel;
+    case Mode::Sync2: return resync ? Phase::RingUnblocking : Phase::Synchronisation;
+    case Mode::Hold3:
+    case Mode::Unblock3: return Phase::RingUnblocking;
+    case Mode::Travel4: return Phase::SecondFreeTravel;
+    case Mode::Flight5:
+    case Mode::Contact5:
+    case Mode::Tip5: return Phase::GearIndexing;
+    default: return Phase::FinalTravel;
+  }
+}
+
+double sign_of(double x) { return x < 0 ? -1.0 : 1.0; }
+
+// Wraps an angle into [-pitch/2, pitch/2).
+double wrap(double angle, double pitch) { return angle - pitch * std::floor(angle / pitch + 0.5); }
+
+// Everything one evaluation of the laws produces, for the trace and the peaks.
+struct Evaluation {
+  double sleeve_force_n = 0;
+  double cone_torque_nm = 0;
+  double chamfer_torque_nm = 0;
+  double chamfer_force_n = 0;
+  double drag_torque_nm = 0;
+  double lock_margin_nm = 0;
+};
+
+} // namespace
+
+// The mutable state of one engagement: copied to make a Prefix.
+struct EngagementState {
+  Mode mode = Mode::Hold0;
+  bool resync = false;      // Sync2 entered again during ring unblocking (the cone slipped)
+  bool ring_at_lug = false;
+  double s = 1;             // sign of the slip at cone contact (of the initial slip before)
+  double sync_sign = 1;     // sign of the slip the current Sync2 leg removes
+  double flank = 1;         // d: direction the gear flank turns the gear
+  double tip_sign = 1;      // sign of the gear's motion on the tip land
+  double t = 0;
+  std::array<double, kStates> y{};
+  Phase phase = Phase::PressureBuildUp;
+  double phase_start = 0;
+  double next_sample = 0;
+  double sync_work_start = 0; // cone and drag work counters at cone contact
+  double sync_drag_start = 0;
+  EngagementResult result;
+};
+
+struct EngagementSimulator::Prefix {
+  EngagementState state;
+};
+
+struct EngagementSimulator::Impl final : OdeSystem {
+  const Case& c;
+  const ShiftDrag& drag;
+  SimulationOptions options;
+  CvodeIntegrator integrator;
+  EngagementState st;
+
+  // Derived once per case.
+  double area_m2, rho, eta, tan_b, r_i, lever_m, k_forward, lug_rad, pitch_rad;
+  double x_c, x_unblocked, x_h, x_clr, x_end, mass_free1, inertia_unblock;
+  double cone_area_mm2;
+
+  static std::vector<double> absolute_tolerances(double rtol) {
+    // rtol times a typical magnitude of each state, so rtol alone sets the accuracy.
+    const double scale[kStates] = {1e5, 1e5, 1e-3, 1e-2, 1.0, 1e-2, 1e-3, 1e-1, 1.0, 1.0, 1.0};
+    std::vector<double> atol(kStates);
+    for (int i = 0; i < kStates; ++i) atol[i] = rtol * scale[i];
+    return atol;
+  }
+
+  Impl(const Case& cs, const ShiftDrag& d, SimulationOptions o)
+      : c(cs), drag(d), options(o),
+        integrator(kStates, kRootSlots, cs.solver.relative_tolerance, absolute_tolerances(cs.solver.relative_tolerance),
+                   cs.solver.max_step_s) {
+    const OilState oil = oil_state(c.oil, c.oil.temperature_k);
+    area_m2 = c.actuator.piston_area_m2();
+    rho = oil.density_kg_m3;
+    eta = oil.dynamic_viscosity_pa_s;
+    tan_b = std::tan(c.chamfer.angle_rad);
+    r_i = c.chamfer.pitch_radius_m;
+    lever_m = laws::cone_lever_m(c.cone);
+    k_forward = laws::chamfer_factor(c.chamfer.angle_rad, c.chamfer.friction);
+    lug_rad = c.chamfer.blocking_overlap_m / r_i;
+    pitch_rad = 2.0 * kPi / c.chamfer.teeth;
+    x_c = c.sleeve.cone_contact_travel_m;
+    x_unblocked = x_c + c.chamfer.blocking_overlap_m / tan_b;
+    x_h = x_unblocked + c.sleeve.second_free_travel_m;
+    x_clr = x_h + (c.chamfer.gear_overlap_m - c.chamfer.tip_land_half_width_m) / tan_b;
+    x_end = x_clr + c.sleeve.final_travel_m;
+    mass_free1 = c.sleeve.mass_kg + c.ring.mass_kg;
+    inertia_unblock = c.gear.reflected_inertia_kgm2 + c.ring.inertia_kgm2;
+    cone_area_mm2 = 2.0 * kPi * c.cone.mean_radius_m * c.cone.face_width_m * 1e6;
+  }
+
+  // ---- laws ---------------------------------------------------------------------------------
+
+  double sleeve_force(const double* y) const { return (y[P1] - y[P2]) * area_m2; }
+
+  void pressure_rates(double t, const double* y, double* ydot) const {
+    if (options.hold_supply_force) {
+      ydot[P1] = ydot[P2] = 0;
+      return;
+    }
+    const Actuator& a = c.actuator;
+    const double v = y[V];
+    const double v1 = a.dead_volume_m3 + area_m2 * y[X];
+    const double v2 = a.dead_volume_m3 + area_m2 * (x_end - y[X]);
+    const double q1 = laws::orifice_flow_m3_s(a.discharge_coefficient, a.apply_orifice_diameter_m,
+                                              laws::solenoid_pressure_pa(a, t) - y[P1], rho) -
+                      area_m2 * v - laws::leakage_flow_m3_s(a, y[P1], rho);
+    const double q2 = laws::orifice_flow_m3_s(a.discharge_coefficient, a.vent_orifice_diameter_m, -y[P2], rho) +
+                      area_m2 * v - laws::leakage_flow_m3_s(a, y[P2], rho);
+    ydot[P1] = laws::effective_bulk_modulus_pa(a.bulk_modulus_pa, y[P1], q1) / v1 * q1;
+    ydot[P2] = laws::effective_bulk_modulus_pa(a.bulk_modulus_pa, y[P2], q2) / v2 * q2;
+  }
+
+  double spline_force(double drag_nm) const {
+    return c.ring.spline_friction * std::sqrt(drag_nm * drag_nm + kTorqueScaleNm * kTorqueScaleNm) / r_i;
+  }
+
+  // The laws of the current mode: ydot and the quantities the trace and roots need.
+  void evaluate(double t, const double* y, double* ydot, Evaluation& e) const {
+    std::fill(ydot, ydot + kStates, 0.0);
+    pressure_rates(t, y, ydot);
+    const double f_h = sleeve_force(y);
+    const double td = drag.torque_nm(y[DW]);
+    const double inertia = c.gear.reflected_inertia_kgm2;
+    e.sleeve_force_n = f_h;
+    e.drag_torque_nm = td;
+    ydot[IMPULSE] = f_h;
+    ydot[WDRAG] = td * y[DW];
+    switch (st.mode) {
+      case Mode::Hold0:
+      case Mode::Free1: {
+        const double x = st.mode == Mode::Hold0 ? 0.0 : y[X];
+        const double h = laws::film_height_m(c.cone, c.sleeve, x);
+        const double rel = y[DW] - y[PHID];
+        const double t_visc = laws::viscous_cone_torque_nm(c.cone, eta, rel, h);
+        e.cone_torque_nm = -t_visc;
+        ydot[DW] = (-t_visc + td) / inertia;
+        ydot[PHI] = y[PHID];
+        ydot[PHID] = st.ring_at_lug ? 0.0 : t_visc / c.ring.inertia_kgm2;
+        ydot[WFRIC] = t_visc * rel;
+        if (st.mode == Mode::Free1) {
+          const double v = y[V];
+          ydot[X] = v;
+          ydot[V] = (f_h - laws::detent_force_n(c.detent, x) - laws::squeeze_film_force_n(c.cone, eta, v, h) -
+                     laws::loss_force_n(c.losses, v)) / mass_free1;
+        }
+        break;
+      }
+      case Mode::Sync2: {
+        const double t_c = lever_m * c.cone.friction_dynamic * std::max(f_h, 0.0);
+        e.cone_torque_nm = -st.sync_sign * t_c;
+        ydot[DW] = (-st.sync_sign * t_c + td) / inertia;
+        ydot[WFRIC] = t_c * st.sync_sign * y[DW];
+        break;
+      }
+      case Mode::Hold3:
+        e.cone_torque_nm = -td; // the locked cone holds the drag
+        break;
+      case Mode::Unblock3:
+      case Mode::Contact5: {
+        // One degree of freedom along the chamfer (model.md 5.1 phase 3, 5.2 flank contact).
+        const bool ring = st.mode == Mode::Unblock3;
+        const double dir = ring ? -st.s : st.flank;       // rotation the chamfer imposes
+        const double moved = ring ? inertia_unblock : inertia;
+        const double t_theta = -dir * td;                 // drag opposing that rotation
+        const double v = y[V];
+        const double k = laws::chamfer_factor(c.chamfer.angle_rad, c.chamfer.friction * laws::smooth_sign(v, kSpeedScaleMs));
+        const double mass = c.sleeve.mass_kg + moved * tan_b / (k * r_i * r_i);
+        const double accel = (f_h - laws::loss_force_n(c.losses, v) - t_theta / (k * r_i)) / mass;
+        const double theta_dd = tan_b * accel / r_i;
+        ydot[X] = v;
+        ydot[V] = accel;
+        ydot[DW] = dir * theta_dd;
+        ydot[PSI] = y[DW];
+        e.chamfer_force_n = (moved * theta_dd + t_theta) / (k * r_i);
+        e.chamfer_torque_nm = dir * k * e.chamfer_force_n * r_i;
+        if (ring) {
+          const double demand = inertia * theta_dd + t_theta; // what the cone must give the gear
+          e.cone_torque_nm = dir * demand;
+          e.lock_margin_nm = lever_m * c.cone.friction_static * std::max(e.chamfer_force_n, 0.0) - std::abs(demand);
+        }
+        break;
+      }
+      case Mode::Travel4:
+      case Mode::Flight5:
+      case Mode::Tip5: {
+        const double f_sld = spline_force(td);
+        const double t_cone = -lever_m * c.cone.friction_dynamic * f_sld * laws::smooth_sign(y[DW], kSlipScaleRadS);
+        e.cone_torque_nm = t_cone;
+        double t_tip = 0;
+        if (st.mode == Mode::Tip5) {
+          t_tip = -c.chamfer.friction * std::max(f_h, 0.0) * r_i * st.tip_sign;
+          e.chamfer_torque_nm = t_tip;
+        } else {
+          const double v = y[V];
+          ydot[X] = v;
+          ydot[V] = (f_h - f_sld * laws::smooth_sign(v, kSpeedScaleMs) - laws::loss_force_n(c.losses, v)) / c.sleeve.mass_kg;
+        }
+        ydot[DW] = (td + t_cone + t_tip) / inertia;
+        ydot[PSI] = y[DW];
+        ydot[WFRIC] = -t_cone * y[DW];
+        break;
+      }
+      case Mode::Final6:
+      case Mode::Done: {
+        const double v = y[V];
+        ydot[X] = v;
+        ydot[V] = (f_h - laws::loss_force_n(c.losses, v)) / c.sleeve.mass_kg;
+        break;
+      }
+    }
+  }
+
+  int rhs(double t, const double* y, double* ydot) override {
+    Evaluation e;
+    evaluate(t, y, ydot, e);
+    for (int i = 0; i < kStates; ++i)
+      if (!std::isfinite(ydot[i])) return 1; // recoverable: CVODE retries with a smaller step
+    return 0;
+  }
+
+  double offset_m(const double* y) const { return r_i * wrap(y[PSI], pitch_rad); }
+
+  int roots(double t, const double* y, double* g) override {
+    std::fill(g, g + kRootSlots, kUnused);
+    const double f_h = sleeve_force(y);
+    switch (st.mode) {
+      case Mode::Hold0:
+        g[0] = f_h - (c.detent.force_n + c.losses.coulomb_force_n);
+        if (!st.ring_at_lug) g[1] = st.s * y[PHI] - lug_rad;
+        break;
+      case Mode::Free1:
+        g[0] = y[X] - x_c;
+        if (!st.ring_at_lug) g[1] = st.s * y[PHI] - lug_rad;
+        if (y[X] < c.detent.travel_m) g[2] = y[X] - c.detent.travel_m; // the detent's kink
+        break;
+      case Mode::Sync2: g[0] = y[DW]; break;
+      case Mode::Hold3: g[0] = f_h - st.s * drag.torque_nm(y[DW]) / (k_forward * r_i) - c.losses.coulomb_force_n; break;
+      case Mode::Unblock3: {
+        double ydot[kStates];
+        Evaluation e;
+        evaluate(t, y, ydot, e);
+        g[0] = y[X] - x_unblocked;
+        g[1] = e.lock_margin_nm;
+        g[2] = y[V];
+        break;
+      }
+      case Mode::Travel4: g[0] = y[X] - x_h; break;
+      case Mode::Flight5: {
+        const double e = std::abs(offset_m(y));
+        g[0] = y[X] - x_clr;
+        g[1] = x_h + (std::min(e, c.chamfer.gear_overlap_m) - c.chamfer.tip_land_half_width_m) / tan_b - y[X];
+        break;
+      }
+      case Mode::Contact5: {
+        double ydot[kStates];
+        Evaluation e;
+        evaluate(t, y, ydot, e);
+        g[0] = y[X] - x_clr;
+        g[1] = e.chamfer_force_n;
+        g[2] = y[V];
+        break;
+      }
+      case Mode::Tip5:
+        g[0] = y[DW];
+        g[1] = std::abs(offset_m(y)) - c.chamfer.tip_land_half_width_m;
+        break;
+      case Mode::Final6: g[0] = y[X] - x_end; break;
+      case Mode::Done: break;
+    }
+    return 0;
+  }
+
+  std::vector<int> directions() const {
+    switch (st.mode) {
+      case Mode::Hold0: return {+1, +1, 0};
+      case Mode::Free1: return {+1, +1, +1};
+      case Mode::Sync2: return {st.sync_sign > 0 ? -1 : +1, 0, 0};
+      case Mode::Hold3: return {+1, 0, 0};
+      case Mode::Unblock3: return {+1, -1, -1};
+      case Mode::Travel4: return {+1, 0, 0};
+      case Mode::Flight5: return {+1, -1, 0};
+      case Mode::Contact5: return {+1, -1, -1};
+      case Mode::Tip5: return {st.tip_sign > 0 ? -1 : +1, +1, 0};
+      default: return {+1, 0, 0};
+    }
+  }
+
+  // ---- bookkeeping --------------------------------------------------------------------------
+
+  EngagementResult& r() { return st.result; }
+
+  void observe(double t, const double* y, bool record) {
+    double ydot[kStates];
+    Evaluation e;
+    evaluate(t, y, ydot, e);
+    EngagementResult& res = r();
+    res.peak_p1_pa = std::max(res.peak_p1_pa, y[P1]);
+    res.peak_sleeve_force_n = std::max(res.peak_sleeve_force_n, e.sleeve_force_n);
+    if (st.phase == Phase::Synchronisation) {
+      res.sync_force_peak_n = std::max(res.sync_force_peak_n, e.sleeve_force_n);
+      res.max_cone_pressure_n_mm2 =
+          std::max(res.max_cone_pressure_n_mm2, e.sleeve_force_n / (cone_area_mm2 * std::sin(c.cone.angle_rad)));
+    }
+    if (st.phase == Phase::GearIndexing) res.second_bump_force_n = std::max(res.second_bump_force_n, e.sleeve_force_n);
+    if (record)
+      res.trace.push_back({t, y[X], y[V], y[P1], y[P2], y[DW], e.cone_torque_nm, e.chamfer_torque_nm, e.drag_torque_nm,
+                           e.sleeve_force_n, st.phase});
+  }
+
+  // Samples the trace on its grid up to the integrator's current time.
+  void sample_until(double t_now) {
+    if (!options.record_trace) return;
+    double y[kStates];
+    while (st.next_sample < t_now) {
+      integrator.interpolate(st.next_sample, y);
+      observe(st.next_sample, y, true);
+      st.next_sample += c.solver.output_interval_s;
+    }
+  }
+
+  void enter(Mode m) {
+    st.mode = m;
+    const Phase p = phase_of(m, st.resync);
+    if (p != st.phase) {
+      r().phases.push_back({st.phase, st.phase_start, st.t});
+      st.phase = p;
+      st.phase_start = st.t;
+    }
+    ++r().events;
+    integrator.restart(*this, st.t, st.y.data(), directions());
+  }
+
+  void impact(const std::string& what, double loss_j) { r().impacts.push_back({what, st.t, loss_j}); }
+
+  void fail(Outcome o, const std::string& cause) {
+    EngagementResult& res = r();
+    res.outcome = o;
+    res.final_phase = st.phase;
+    res.end_time_s = st.t;
+    res.cause = cause;
+    res.phases.push_back({st.phase, st.phase_start, st.t});
+    st.mode = Mode::Done;
+  }
+
+  // ---- events -------------------------------------------------------------------------------
+
+  double largest_opposing_drag(double from_slip) const {
+    double largest = -1e300;
+    constexpr int kSamples = 64;
+    for (int i = 0; i <= kSamples; ++i) {
+      const double slip = from_slip * (1.0 - static_cast<double>(i) / kSamples);
+      largest = std::max(largest, st.s * drag.torque_nm(slip));
+    }
+    return largest;
+  }
+
+  void on_cone_contact() {
+    double* y = st.y.data();
+    impact("cone contact", 0.5 * mass_free1 * y[V] * y[V]);
+    r().ring_angle_at_contact_rad = y[PHI];
+    y[X] = x_c;
+    y[V] = 0;
+    st.s = sign_of(y[DW]);
+    y[PHI] = st.s * lug_rad;
+    y[PHID] = 0;
+    r().contact_slip_rad_s = y[DW];
+    const double pi_c = laws::pi_cone(c.cone);
+    const double pi_i = laws::pi_index(c.chamfer, c.cone);
+    std::ostringstream why;
+    if (pi_i > pi_c) {
+      why << "blocking torque exceeds cone torque at contact: Pi_I = " << pi_i << " > Pi_C = " << pi_c;
+      return fail(Outcome::EarlyUnblocking, why.str());
+    }
+    const double t_c_max = lever_m * c.cone.friction_dynamic * c.actuator.hydraulic_force_limit_n();
+    const double opposing = largest_opposing_drag(y[DW]);
+    if (opposing >= t_c_max) {
+      why << "largest opposing drag " << opposing << " N m over the slip range reaches the cone capacity T_C,max = "
+          << t_c_max << " N m";
+      return fail(Outcome::NoSynchronisation, why.str());
+    }
+    st.sync_sign = st.s;
+    st.sync_work_start = y[WFRIC];
+    st.sync_drag_start = y[WDRAG];
+    enter(Mode::Sync2);
+  }
+
+  void on_synchronised() {
+    double* y = st.y.data();
+    y[DW] = 0; // clamp: the root lands a hair past zero
+    if (!st.resync) {
+      r().sync_time_s = st.t - st.phase_start;
+      r().sync_friction_work_j = y[WFRIC] - st.sync_work_start;
+      r().sync_drag_work_j = y[WDRAG] - st.sync_drag_start;
+      const double t_theta = st.s * drag.torque_nm(0.0);
+      const double capacity = k_forward * r_i * (c.actuator.hydraulic_force_limit_n() - c.losses.coulomb_force_n);
+      if (t_theta >= capacity) {
+        std::ostringstream why;
+        why << "drag opposing unblocking T_D,theta = " << t_theta << " N m reaches k R_I (P_IN A_S - F_c) = " << capacity
+            << " N m";
+        return fail(Outcome::BlockOut, why.str());
+      }
+    }
+    st.resync = true; // any further synchronisation happens inside ring unblocking
+    enter_hold3();
+  }
+
+  // The hold before unblocking lasts until the force can push the chamfer against the drag
+  // and the losses; zero length when it already can.
+  void enter_hold3() {
+    st.y[V] = 0;
+    const double release = sleeve_force(st.y.data()) - st.s * drag.torque_nm(st.y[DW]) / (k_forward * r_i) -
+                           c.losses.coulomb_force_n;
+    enter(release > 0 ? Mode::Unblock3 : Mode::Hold3);
+  }
+
+  void on_unblocked() {
+    double* y = st.y.data();
+    y[X] = x_unblocked;
+    y[PHI] = 0;
+    y[PHID] = 0;
+    y[PSI] = 0;
+    enter(Mode::Travel4);
+  }
+
+  void on_cone_slip() {
+    // The gear's inertia demand broke the static lock: the ring re-blocks and the cone
+    // synchronises the gear again before unblocking resumes (decision, docs/decisions.md).
+    double* y = st.y.data();
+    impact("cone slip during unblocking (sleeve re-blocked)", 0.5 * c.sleeve.mass_kg * y[V] * y[V]);
+    y[V] = 0;
+    st.sync_sign = sign_of(y[DW]);
+    enter(Mode::Sync2);
+  }
+
+  // Start of phase 5: the alignment decides the case (model.md 5.2).
+  void start_indexing(double alignment_rad) {
+    double* y = st.y.data();
+    const double travelled = y[PSI];
+    const double psi0 = given(alignment_rad) ? alignment_rad : pitch_rad / 2.0 - travelled;
+    r().alignment_rad = psi0;
+    y[PSI] = psi0 + travelled;
+    y[X] = x_h;
+    r().indexing_slip_rad_s = y[DW];
+    const double e = offset_m(y);
+    const double td = drag.torque_nm(y[DW]);
+    if (std::abs(e) <= c.chamfer.tip_land_half_width_m) {
+      r().indexing_case = IndexingCase::TipOnTip;
+      impact("tooth tip on tip", 0.5 * c.sleeve.mass_kg * y[V] * y[V]);
+      y[V] = 0;
+      return enter_tip(y[DW] != 0 ? sign_of(y[DW]) : sign_of(td));
+    }
+    if (std::abs(e) >= c.chamfer.gear_overlap_m) r().indexing_case = IndexingCase::IdealGap;
+    else r().indexing_case = sign_of(e) * td > 0 ? IndexingCase::PositiveFlank : IndexingCase::NegativeFlank;
+    enter(Mode::Flight5);
+  }
+
+  void enter_tip(double motion_sign) {
+    const double* y = st.y.data();
+    if (y[DW] == 0) {
+      const double td = drag.torque_nm(0.0);
+      const double hold = c.chamfer.friction * std::max(sleeve_force(y), 0.0) * r_i;
+      if (std::abs(td) <= hold) {
+        std::ostringstream why;
+        why << "gear at rest on the tip land: |T_D| = " << std::abs(td) << " N m <= mu_I F_H R_I = " << hold << " N m";
+        return fail(Outcome::TipStall, why.str());
+      }
+      motion_sign = sign_of(td);
+    }
+    st.tip_sign = motion_sign;
+    enter(Mode::Tip5);
+  }
+
+  void on_flank_contact() {
+    double* y = st.y.data();
+    st.flank = sign_of(offset_m(y));
+    const double inertia = c.gear.reflected_inertia_kgm2;
+    const double closing = y[V] - st.flank * r_i * y[DW] / tan_b;
+    const double j = closing / (1.0 / c.sleeve.mass_kg + r_i * r_i / (inertia * tan_b * tan_b));
+    const double ke_before = 0.5 * c.sleeve.mass_kg * y[V] * y[V] + 0.5 * inertia * y[DW] * y[DW];
+    y[V] -= j / c.sleeve.mass_kg;
+    y[DW] += st.flank * j * r_i / (inertia * tan_b);
+    const double ke_after = 0.5 * c.sleeve.mass_kg * y[V] * y[V] + 0.5 * inertia * y[DW] * y[DW];
+    impact("gear flank contact", ke_before - ke_after);
+    enter(Mode::Contact5);
+  }
+
+  void on_chamfer_cleared() {
+    double* y = st.y.data();
+    impact("chamfer cleared, dog teeth stop the slip", 0.5 * c.gear.reflected_inertia_kgm2 * y[DW] * y[DW]);
+    y[X] = x_clr;
+    y[DW] = 0;
+    enter(Mode::Final6);
+  }
+
+  void on_end_stop() {
+    st.y[X] = x_end;
+    EngagementResult& res = r();
+    res.phases.push_back({st.phase, st.phase_start, st.t});
+    res.outcome = Outcome::Engaged;
+    res.final_phase = st.phase;
+    res.end_time_s = res.total_time_s = st.t;
+    st.mode = Mode::Done;
+  }
+
+  // Dispatches the root that fired in the current mode.
+  void on_root(const std::vector<int>& fired) {
+    const double* y = st.y.data();
+    switch (st.mode) {
+      case Mode::Hold0:
+        if (fired[0]) return enter(Mode::Free1);
+        return on_ring_at_lug();
+      case Mode::Free1:
+        if (fired[0]) return on_cone_contact();
+        if (fired[1]) return on_ring_at_lug();
+        return enter(Mode::Free1); // past the detent's kink
+      case Mode::Sync2: return on_synchronised();
+      case Mode::Hold3: return enter(Mode::Unblock3);
+      case Mode::Unblock3:
+        if (fired[0]) return on_unblocked();
+        if (fired[1]) return on_cone_slip();
+        return enter_hold3();
+      case Mode::Travel4: return; // handled by the caller: the prefix ends here
+      case Mode::Flight5:
+        if (fired[0] && std::abs(offset_m(y)) >= c.chamfer.gear_overlap_m - 1e-12) return on_chamfer_cleared();
+        if (fired[1]) return on_flank_contact();
+        return on_chamfer_cleared();
+      case Mode::Contact5:
+        if (fired[0]) return on_chamfer_cleared();
+        if (fired[1]) return enter(Mode::Flight5); // the gear ran ahead: free flight
+        {
+          std::ostringstream why;
+          why << "sleeve stopped on the gear chamfer: drag " << drag.torque_nm(y[DW])
+              << " N m against the indexing torque";
+          return fail(Outcome::BlockOut, why.str());
+        }
+      case Mode::Tip5:
+        if (fired[0]) {
+          st.y[DW] = 0;
+          return enter_tip(0.0);
+        }
+        return enter(Mode::Flight5); // slid off the tip land onto a flank
+      case Mode::Final6: return on_end_stop();
+      case Mode::Done: return;
+    }
+  }
+
+  void on_ring_at_lug() {
+    st.ring_at_lug = true;
+    st.y[PHI] = st.s * lug_rad;
+    st.y[PHID] = 0;
+    enter(st.mode);
+  }
+
+  // Integrates until the outcome is decided or the sleeve reaches the gear chamfers (x = x_h).
+  void run() {
+    while (st.mode != Mode::Done) {
+      const auto status = integrator.step(c.solver.max_time_s);
+      sample_until(integrator.t());
+      st.t = integrator.t();
+      std::copy(integrator.y(), integrator.y() + kStates, st.y.begin());
+      observe(st.t, st.y.data(), false);
+      if (status == CvodeIntegrator::Status::Failure) return fail(Outcome::SolverFailure, integrator.last_error());
+      if (status == CvodeIntegrator::Status::Root) {
+        if (st.mode == Mode::Travel4) { // x = x_h: the alignment takes over from here
+          st.y[X] = x_h;
+          return;
+        }
+        on_root(integrator.root_slots());
+        continue;
+      }
+      if (status == CvodeIntegrator::Status::StopTime || st.t >= c.solver.max_time_s) {
+        std::ostringstream why;
+        why << "t_max = " << c.solver.max_time_s << " s passed in " << phase_name(st.phase);
+        return fail(Outcome::Timeout, why.str());
+      }
+    }
+  }
+
+  void begin() {
+    st = EngagementState{};
+    EngagementResult& res = r();
+    const double slip0 = c.operating.initial_slip_rad_s;
+    res.initial_slip_rad_s = slip0;
+    res.sleeve_travel_m = x_end;
+    st.s = sign_of(slip0);
+    st.y[DW] = slip0;
+    if (options.hold_supply_force) st.y[P1] = c.actuator.supply_pressure_pa;
+    if (c.actuator.hydraulic_force_limit_n() <= c.detent.force_n + c.losses.coulomb_force_n) {
+      std::ostringstream why;
+      why << "P_IN A_S = " << c.actuator.hydraulic_force_limit_n() << " N <= F_d0 + F_c = "
+          << c.detent.force_n + c.losses.coulomb_force_n << " N";
+      return fail(Outcome::NoBreakaway, why.str());
+    }
+    st.mode = Mode::Hold0;
+    integrator.restart(*this, 0.0, st.y.data(), directions());
+    // Zero-length phase 0 when the force already exceeds the detent at t = 0.
+    if (sleeve_force(st.y.data()) > c.detent.force_n + c.losses.coulomb_force_n) enter(Mode::Free1);
+  }
+
+  EngagementResult complete(const IntegratorStats& earlier) {
+    EngagementResult res = st.result;
+    res.solver = earlier;
+    res.solver += integrator.stats();
+    res.friction_work_j = st.y[WFRIC];
+    res.shift_impulse_ns = st.y[IMPULSE];
+    const double area_total = c.cone.count * cone_area_mm2;
+    res.specific_friction_work_j_mm2 = res.friction_work_j / area_total;
+    if (given(res.sync_time_s) && res.sync_time_s > 0)
+      res.mean_specific_friction_power_w_mm2 = res.sync_friction_work_j / area_total / res.sync_time_s;
+    if (res.sync_force_peak_n > 0 && res.second_bump_force_n > 0)
+      res.second_bump_ratio = res.second_bump_force_n / res.sync_force_peak_n;
+    return res;
+  }
+};
+
+EngagementSimulator::EngagementSimulator(const Case& c, const ShiftDrag& drag, SimulationOptions options)
+    : impl_(std::make_unique<Impl>(c, drag, options)) {}
+
+EngagementSimulator::~EngagementSimulator() = default;
+
+std::shared_ptr<const EngagementSimulator::Prefix> EngagementSimulator::run_to_indexing() {
+  Impl& m = *impl_;
+  m.integrator.reset_stats();
+  m.begin();
+  m.run();
+  auto prefix = std::make_shared<Prefix>();
+  prefix->state = m.st;
+  prefix->state.result.solver = m.integrator.stats();
+  return prefix;
+}
+
+EngagementResult EngagementSimulator::finish(const Prefix& prefix, double alignment_rad) {
+  Impl& m = *impl_;
+  m.st = prefix.state;
+  if (m.st.mode == Mode::Done) return m.complete(prefix.state.result.solver);
+  m.integrator.reset_stats();
+  if (!given(alignment_rad)) alignment_rad = m.c.operating.alignment_rad;
+  m.start_indexing(alignment_rad);
+  m.run();
+  return m.complete(prefix.state.result.solver); // the prefix's solver work plus this continuation's
+}
+
+EngagementResult EngagementSimulator::simulate(double alignment_rad) {
+  const auto prefix = run_to_indexing();
+  return finish(*prefix, alignment_rad);
+}
+
+} // namespace syncopt::model

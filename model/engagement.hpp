@@ -1,0 +1,129 @@
+#pragma once
+// One synchroniser engagement, from the solenoid command to the sleeve at its end stop
+// (model.md sections 1-5): a hybrid system of seven phases integrated by CVODE, each phase
+// a mode with its own laws and root functions. Failures are outcomes, never exceptions.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "model/cvode_integrator.hpp"
+#include "model/drag_torque.hpp"
+#include "model/parameters.hpp"
+
+namespace syncopt::model {
+
+enum class Phase {
+  PressureBuildUp,
+  FirstFreeTravel,
+  Synchronisation,
+  RingUnblocking,
+  SecondFreeTravel,
+  GearIndexing,
+  FinalTravel,
+};
+inline constexpr int kPhaseCount = 7;
+const char* phase_name(Phase p); ///< "pressure_build_up", ...
+
+enum class Outcome {
+  Engaged,
+  NoBreakaway,       ///< P_IN A_S <= F_d0 + F_c
+  NoSynchronisation, ///< the largest opposing drag over [dw_c, 0] reaches T_C,max
+  EarlyUnblocking,   ///< T_B > T_C at cone contact (Pi_I > Pi_C)
+  BlockOut,          ///< the chamfer cannot turn the gear against the drag (ring or gear chamfer)
+  TipStall,          ///< tooth tip on tip with the gear held by the tip-land friction
+  Timeout,           ///< t_max passed
+  SolverFailure,     ///< the integrator gave up; the message says why
+};
+const char* outcome_name(Outcome o); ///< "engaged", "no_breakaway", ...
+
+enum class IndexingCase { NotReached, IdealGap, PositiveFlank, NegativeFlank, TipOnTip };
+const char* indexing_case_name(IndexingCase c); ///< "ideal_gap", ...
+
+struct PhaseRecord {
+  Phase phase;
+  double start_s;
+  double end_s;
+};
+
+struct ImpactRecord {
+  std::string what;
+  double time_s;
+  double energy_loss_j;
+};
+
+/// One row of the engagement trace.
+struct TraceSample {
+  double t_s, x_m, v_m_s, p1_pa, p2_pa, slip_rad_s;
+  double cone_torque_nm;    ///< on the gear from the cone (viscous, kinetic or locked)
+  double chamfer_torque_nm; ///< on ring + gear (unblocking) or gear (indexing) from the chamfers
+  double drag_torque_nm;
+  double sleeve_force_n;    ///< F_H = (P1 - P2) A_S
+  Phase phase;
+};
+
+struct EngagementResult {
+  Outcome outcome = Outcome::Timeout;
+  Phase final_phase = Phase::PressureBuildUp; ///< the phase the run ended in
+  double end_time_s = 0;                      ///< time of the outcome
+  std::string cause;                          ///< for a failure: the quantities that caused it
+  std::vector<PhaseRecord> phases;            ///< in order; boundaries are event times
+  IndexingCase indexing_case = IndexingCase::NotReached;
+  double alignment_rad = kNotGiven; ///< psi_0 used at the start of phase 4
+
+  double total_time_s = kNotGiven; ///< sleeve at x_end (engaged only)
+  double sync_time_s = kNotGiven;  ///< length of phase 2
+  double initial_slip_rad_s = 0;
+  double contact_slip_rad_s = kNotGiven;     ///< dw_c
+  double ring_angle_at_contact_rad = kNotGiven; ///< the angle the viscous torque had turned the ring to
+  double indexing_slip_rad_s = kNotGiven;    ///< dw at x_h
+
+  double peak_p1_pa = 0;
+  double peak_sleeve_force_n = 0;
+  double sync_force_peak_n = 0;        ///< largest F_H in phase 2
+  double second_bump_force_n = 0;      ///< largest F_H in gear indexing
+  double second_bump_ratio = kNotGiven;///< second / sync peak
+  double friction_work_j = 0;          ///< cone friction work, all phases
+  double sync_friction_work_j = 0;     ///< of which in phase 2
+  double sync_drag_work_j = 0;         ///< drag work on the gear in phase 2
+  double specific_friction_work_j_mm2 = 0;        ///< W / (n_c A), A = 2 pi R_C w_cone
+  double mean_specific_friction_power_w_mm2 = 0;  ///< q / t_sync
+  double max_cone_pressure_n_mm2 = 0;             ///< F_N / (A sin alpha), largest in phase 2
+  double shift_impulse_ns = 0;                    ///< integral of F_H dt
+  double sleeve_travel_m = 0;
+  std::vector<ImpactRecord> impacts;
+
+  IntegratorStats solver;
+  long events = 0;
+  std::vector<TraceSample> trace; ///< only with SimulationOptions::record_trace
+};
+
+struct SimulationOptions {
+  bool record_trace = false;
+  /// Analytic reductions (model.md section 7): the chambers held at P1 = P_IN, P2 = 0 from t = 0.
+  bool hold_supply_force = false;
+};
+
+/// The simulator: reads an immutable case and drag, owns its integrator workspace.
+/// Not thread-safe; use one per thread (the Case and ShiftDrag may be shared).
+class EngagementSimulator {
+ public:
+  EngagementSimulator(const Case& c, const ShiftDrag& drag, SimulationOptions options = {});
+  ~EngagementSimulator();
+
+  /// The whole engagement. `alignment_rad` is psi_0 at the start of phase 4; not given: the
+  /// case's, else the one that puts the sleeve tooth mid-gap at x_h (ideal gap).
+  EngagementResult simulate(double alignment_rad = kNotGiven);
+
+  /// Phases 0-4 do not depend on the tooth alignment: run them once...
+  struct Prefix;
+  std::shared_ptr<const Prefix> run_to_indexing();
+  /// ...and finish from there for any alignment.
+  EngagementResult finish(const Prefix& prefix, double alignment_rad = kNotGiven);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+} // namespace syncopt::model
