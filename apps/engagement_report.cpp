@@ -146,12 +146,12 @@ std::vector<Figure> engagement_figures(const model::EngagementResult& r, const s
   std::string script;
   for (const std::string& term : {std::string("svg size 900,500 dynamic"), std::string("pngcairo size 900,500")}) {
     const std::string ext = term.rfind("svg", 0) == 0 ? "svg" : "png";
-    script += "set terminal " + term + "\nset datafile separator ','\nset key off\nset grid\n" + marks.str();
+    script += "set terminal " + term + " noenhanced\nset datafile separator ','\nset key off\nset grid\n" + marks.str();
     script += "set output 'sleeve_displacement." + ext +
               "'\nset title 'Sleeve displacement'\nset xlabel 'time [ms]'\nset ylabel 'sleeve position [mm]'\n"
               "plot 'trace.csv' using ($1*1e3):($2*1e3) every ::1 with lines lw 2 lc rgb '#1f77b4'\n";
     script += "set output 'chamber_pressures." + ext +
-              "'\nset title 'Chamber pressures'\nset key on top left\nset ylabel 'pressure [MPa]'\n"
+              "'\nset title 'Chamber pressures'\nset key on bottom right\nset ylabel 'pressure [MPa]'\n"
               "plot 'trace.csv' using ($1*1e3):($4*1e-6) every ::1 with lines lw 2 title 'P1 (apply)', "
               "'' using ($1*1e3):($5*1e-6) every ::1 with lines lw 2 title 'P2 (vented)'\nunset key\n";
   }

@@ -317,7 +317,6 @@ model::Case resolve_gear(const Flat& merged, const std::string& context, std::ve
     }
   }
   if (diags.size() == before) cross_check(c, merged, context, diags);
-  if (!model::given(c.actuator.max_sleeve_force_n)) c.actuator.max_sleeve_force_n = c.actuator.hydraulic_force_limit_n();
   return c;
 }
 

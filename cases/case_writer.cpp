@@ -50,7 +50,7 @@ nlohmann::json case_to_json(const model::Case& original) {
   }
   const model::OilState oil = model::oil_state(c.oil, c.oil.temperature_k);
   out["derived"] = {
-      {"max_sleeve_force_n", c.actuator.max_sleeve_force_n},
+      {"max_sleeve_force_n", c.actuator.design_force_n()},
       {"hydraulic_force_limit_n", c.actuator.hydraulic_force_limit_n()},
       {"piston_area_mm2", c.actuator.piston_area_m2() * 1e6},
       {"oil_density_kg_m3", oil.density_kg_m3},

@@ -373,14 +373,17 @@ struct EngagementSimulator::Impl final : OdeSystem {
     }
   }
 
+  // Closes the current phase's record at st.t and opens p's.
+  void begin_phase(Phase p) {
+    if (p == st.phase) return;
+    r().phases.push_back({st.phase, st.phase_start, st.t});
+    st.phase = p;
+    st.phase_start = st.t;
+  }
+
   void enter(Mode m) {
     st.mode = m;
-    const Phase p = phase_of(m, st.resync);
-    if (p != st.phase) {
-      r().phases.push_back({st.phase, st.phase_start, st.t});
-      st.phase = p;
-      st.phase_start = st.t;
-    }
+    begin_phase(phase_of(m, st.resync));
     ++r().events;
     integrator.restart(*this, st.t, st.y.data(), directions());
   }
@@ -419,6 +422,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
     y[PHI] = st.s * lug_rad;
     y[PHID] = 0;
     r().contact_slip_rad_s = y[DW];
+    begin_phase(Phase::Synchronisation); // failures found at contact belong to phase 2
     const double pi_c = laws::pi_cone(c.cone);
     const double pi_i = laws::pi_index(c.chamfer, c.cone);
     std::ostringstream why;
@@ -446,6 +450,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
       r().sync_time_s = st.t - st.phase_start;
       r().sync_friction_work_j = y[WFRIC] - st.sync_work_start;
       r().sync_drag_work_j = y[WDRAG] - st.sync_drag_start;
+      begin_phase(Phase::RingUnblocking); // a block-out belongs to phase 3
       const double t_theta = st.s * drag.torque_nm(0.0);
       const double capacity = k_forward * r_i * (c.actuator.hydraulic_force_limit_n() - c.losses.coulomb_force_n);
       if (t_theta >= capacity) {

@@ -24,10 +24,12 @@ struct Actuator {
   double leakage_gap_m = 0;              ///< c_RS
   double bulk_modulus_pa = 0;            ///< B (effective)
   double dead_volume_m3 = 0;             ///< V0 per chamber
-  double max_sleeve_force_n = kNotGiven; ///< F_A; derived as P_IN A_S when not given
+  double max_sleeve_force_n = kNotGiven; ///< F_A as the case states it; see design_force_n()
 
   double piston_area_m2() const { return kPi * piston_diameter_m * piston_diameter_m / 4.0; }
   double hydraulic_force_limit_n() const { return supply_pressure_pa * piston_area_m2(); }
+  /// F_A for the dimensionless torques: the case's value, else P_IN A_S.
+  double design_force_n() const { return given(max_sleeve_force_n) ? max_sleeve_force_n : hydraulic_force_limit_n(); }
 };
 
 /// Sleeve, fork, rod and piston, moving axially (travel measured from neutral).

@@ -2,6 +2,8 @@ add_executable(syncopt_tests
   case_loader_test.cpp
   cli_test.cpp
   oil_test.cpp
+  engagement_test.cpp
+  laws_test.cpp
 )
 target_include_directories(syncopt_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(syncopt_tests PRIVATE

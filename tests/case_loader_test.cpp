@@ -31,18 +31,16 @@ TEST(CaseLoader, BundledDefaultConvertsToSi) {
   EXPECT_NEAR(c.solver.max_step_s, 1e-3, 1e-18);
   EXPECT_EQ(c.gear.number, 4);
   EXPECT_EQ(c.operating.previous_gear, 5);
-  EXPECT_DOUBLE_EQ(c.actuator.max_sleeve_force_n, 350.0);
+  EXPECT_NEAR(c.actuator.design_force_n(), 2.0e6 * M_PI * 0.015 * 0.015 / 4, 1e-9); // derived P_IN A_S
   // Optional key left out takes its documented default.
   EXPECT_TRUE(model::given(c.operating.initial_slip_rad_s));
   EXPECT_FALSE(model::given(c.operating.alignment_rad));
   EXPECT_EQ(set.default_gear, 4);
 }
 
-TEST(CaseLoader, MaxSleeveForceIsDerivedWhenAbsent) {
-  const CaseSet set = cases::load_case_text(
-      read_text(kDefault).replace(read_text(kDefault).find("max_sleeve_force_n"), 18, "# max_sleeve_force"), "t.toml");
-  // P_IN A_S = 2 MPa x pi (15 mm)^2 / 4 = 353.43 N.
-  EXPECT_NEAR(set.gears.front().actuator.max_sleeve_force_n, 2.0e6 * M_PI * 0.015 * 0.015 / 4, 1e-9);
+TEST(CaseLoader, MaxSleeveForceWithinFivePercentIsKept) {
+  const CaseSet set = cases::load_case_file(kDefault, {"actuator.max_sleeve_force_n=350"});
+  EXPECT_DOUBLE_EQ(set.gears.front().actuator.design_force_n(), 350.0); // the paper's Table 1 F_A
 }
 
 TEST(CaseLoader, RoundTripFileStructsFileGivesTheSameCase) {

@@ -73,7 +73,7 @@ std::vector<BadInput> bad_inputs() {
       {"friction_one", edited("\nfriction = 0.1 ", "\nfriction = 1.0 "), "", {"chamfer.friction: value 1 is outside the accepted range [0, 1)"}},
       {"float_for_integer", edited("\ncount = 1 ", "\ncount = 1.5 "), "", {"cone.count: expected an integer in [1, 3], got a float 1.5"}},
       {"unknown_choice", edited("model = \"constant\"", "model = \"viscous\""), "", {"drag.model: \"viscous\" is not accepted; expected one of \"constant\""}},
-      {"max_force_inconsistent", edited("max_sleeve_force_n = 350.0", "max_sleeve_force_n = 500.0"), "",
+      {"max_force_inconsistent", edited("# max_sleeve_force_n is derived", "max_sleeve_force_n = 500.0 #"), "",
        {"actuator.max_sleeve_force_n: given 500 N, but supply pressure x piston area is 353"}},
       {"every_problem_at_once", edited("mass_kg = 0.06", "mass_kg = -1.0").replace(text.find("teeth = 36"), 10, "teeth = 2 "), "",
        {"ring.mass_kg: value -1 kg", "chamfer.teeth: value 2 is outside the accepted range an integer in [3, 500]", "2 problem(s)"}},
