@@ -113,7 +113,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
 
   static std::vector<double> absolute_tolerances(double rtol) {
     // rtol times a typical magnitude of each state, so rtol alone sets the accuracy.
-    const double scale[kStates] = {1e5, 1e5, 1e-3, 1e-2, 1.0, 1e-2, 1e-3, 1e-1, 1.0, 1.0, 1.0};
+    const double scale[kStates] = {1e6, 1e6, 1e-3, 1e-2, 1.0, 1e-2, 1e-3, 1e-1, 1.0, 1.0, 1.0};
     std::vector<double> atol(kStates);
     for (int i = 0; i < kStates; ++i) atol[i] = rtol * scale[i];
     return atol;

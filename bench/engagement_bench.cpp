@@ -1,0 +1,73 @@
+// Engagement speed: one default engagement, and a batch of 1000 over varied designs.
+// Report medians (--benchmark_repetitions) and steps / RHS evaluations per engagement.
+
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "cases/case_loader.hpp"
+#include "model/drag_torque.hpp"
+#include "model/engagement.hpp"
+
+namespace {
+
+using namespace syncopt;
+
+model::Case default_case() {
+  return cases::load_case_file(std::filesystem::path(SYNCOPT_CASES_DIR) / "paper_4th_gear.toml").gears.front();
+}
+
+void counters(benchmark::State& state, long steps, long rhs, long engagements) {
+  state.counters["steps_per_engagement"] = static_cast<double>(steps) / engagements;
+  state.counters["rhs_per_engagement"] = static_cast<double>(rhs) / engagements;
+  state.counters["engagements"] = benchmark::Counter(static_cast<double>(engagements), benchmark::Counter::kIsRate);
+}
+
+void BM_DefaultEngagement(benchmark::State& state) {
+  const model::Case c = default_case();
+  const auto drag = model::make_shift_drag(c);
+  model::EngagementSimulator sim(c, *drag);
+  long steps = 0, rhs = 0, n = 0;
+  for (auto _ : state) {
+    const model::EngagementResult r = sim.simulate();
+    benchmark::DoNotOptimize(r.total_time_s);
+    steps += r.solver.steps;
+    rhs += r.solver.rhs_evaluations;
+    ++n;
+  }
+  counters(state, steps, rhs, n);
+}
+BENCHMARK(BM_DefaultEngagement)->Unit(benchmark::kMillisecond);
+
+// 1000 designs drawn once (fixed seed) over the optimiser's box: cone angle 6-10 deg, cone
+// diameter 80-110 mm, chamfer angle 55-75 deg, chamfer pitch diameter 1.1-1.3 x cone.
+void BM_BatchOf1000Designs(benchmark::State& state) {
+  const model::Case base = default_case();
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<model::Case> designs(1000, base);
+  for (model::Case& c : designs) {
+    c.cone.angle_rad = (6 + 4 * u(rng)) * model::kPi / 180;
+    c.cone.mean_radius_m = (0.080 + 0.030 * u(rng)) / 2;
+    c.chamfer.angle_rad = (55 + 20 * u(rng)) * model::kPi / 180;
+    c.chamfer.pitch_radius_m = c.cone.mean_radius_m * (1.1 + 0.2 * u(rng));
+  }
+  const auto drag = model::make_shift_drag(base);
+  long steps = 0, rhs = 0, n = 0;
+  for (auto _ : state) {
+    for (const model::Case& c : designs) {
+      model::EngagementSimulator sim(c, *drag);
+      const model::EngagementResult r = sim.simulate();
+      benchmark::DoNotOptimize(r.total_time_s);
+      steps += r.solver.steps;
+      rhs += r.solver.rhs_evaluations;
+      ++n;
+    }
+  }
+  counters(state, steps, rhs, n);
+}
+BENCHMARK(BM_BatchOf1000Designs)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+} // namespace
+
+BENCHMARK_MAIN();
