@@ -53,8 +53,21 @@ const KeySpec& default_gear_spec() {
   return spec;
 }
 
+const KeySpec& base_spec() {
+  static const KeySpec spec = [] {
+    KeySpec k;
+    k.path = "case.base";
+    k.kind = ValueKind::Text;
+    k.required = false;
+    k.meaning = "case file (relative to this one) whose sections this file overrides";
+    return k;
+  }();
+  return spec;
+}
+
 const KeySpec* find_any_key(std::string_view path) {
   if (path == default_gear_spec().path) return &default_gear_spec();
+  if (path == base_spec().path) return &base_spec();
   return find_key(path);
 }
 
@@ -88,6 +101,7 @@ std::string did_you_mean(std::string_view path) {
     candidates.emplace_back(k.path.substr(0, k.path.find('.')));
   }
   candidates.emplace_back(default_gear_spec().path);
+  candidates.emplace_back(base_spec().path);
   for (const std::string& c : candidates) {
     const std::size_t d = edit_distance(path, c);
     if (d < best_distance) {
@@ -175,6 +189,39 @@ bool read_leaf(const KeySpec& spec, const Leaf& leaf, model::Case* target, doubl
       return fail(shown(node) + " is not accepted; expected " + range);
     if (target && spec.text) spec.text(*target) = s->get();
     return true;
+  }
+  if (spec.kind == ValueKind::Boolean) {
+    const auto* flag = node.as_boolean();
+    if (!flag) return fail("expected true or false, got " + type_name(node) + " " + shown(node));
+    if (target && spec.flag) spec.flag(*target) = flag->get();
+    return true;
+  }
+  if (spec.kind == ValueKind::NumberList) {
+    const auto* array = node.as_array();
+    if (!array || array->empty())
+      return fail("expected a non-empty array of numbers, each in " + range + ", got " + type_name(node) + " " + shown(node));
+    std::vector<double> values;
+    bool ok = true;
+    for (std::size_t i = 0; i < array->size(); ++i) {
+      const toml::node& element = *array->get(i);
+      const std::string item = "element " + std::to_string(i + 1) + " ";
+      double x = 0;
+      if (const auto* n = element.as_integer()) x = static_cast<double>(n->get());
+      else if (const auto* f = element.as_floating_point()) x = f->get();
+      else {
+        ok = fail(item + "expected a number, got " + type_name(element) + " " + shown(element));
+        continue;
+      }
+      const bool out_of_range = !std::isfinite(x) || (spec.min_open ? x <= spec.min : x < spec.min) || x > spec.max;
+      if (out_of_range || (spec.integral && x != std::floor(x))) {
+        ok = fail(item + shown(element) + " is outside the accepted range " + range +
+                  (spec.integral ? " (whole numbers)" : "") + " (" + std::string(spec.meaning) + ")");
+        continue;
+      }
+      values.push_back(x * spec.scale);
+    }
+    if (ok && target && spec.numbers) spec.numbers(*target) = values;
+    return ok;
   }
   double v = 0;
   if (spec.kind == ValueKind::Integer) {
@@ -288,6 +335,40 @@ void cross_check(const model::Case& c, const Flat& merged, const std::string& co
     os << "gear chamfer overlap must be below half the tooth pitch, " << half_pitch_m * 1e3 << " mm";
     diags.push_back({where("chamfer.gear_overlap_mm"), display("chamfer.gear_overlap_mm"), os.str()});
   }
+  const model::Transmission& tr = c.transmission;
+  const std::size_t gears = tr.gear_ratios.size();
+  for (const char* path : {"transmission.final_drives", "transmission.gear_shaft", "transmission.idler_inertia_kgm2",
+                           "transmission.idler_pitch_radius_mm", "transmission.idler_dipped"}) {
+    model::Case copy = c;
+    if (find_key(path)->numbers(copy).size() != gears)
+      diags.push_back({where(path), display(path),
+                       "must have one entry per gear, as transmission.gear_ratios (" + std::to_string(gears) + ")"});
+  }
+  for (const auto& [path, number] : {std::pair{"gear.number", c.gear.number}, std::pair{"operating.previous_gear", c.operating.previous_gear}}) {
+    if (number > static_cast<int>(gears))
+      diags.push_back({where(path), display(path), "the transmission has only " + std::to_string(gears) + " gears"});
+  }
+  if (c.gear.number <= static_cast<int>(tr.gear_shaft.size()) && c.operating.previous_gear <= static_cast<int>(tr.gear_shaft.size()) &&
+      c.operating.previous_gear != c.gear.number && tr.gear_shaft.size() == gears &&
+      tr.shaft_of(c.gear.number) == tr.shaft_of(c.operating.previous_gear))
+    diags.push_back({where("operating.previous_gear"), display("operating.previous_gear"),
+                     "gear " + std::to_string(c.operating.previous_gear) + " is on the same input shaft as gear " +
+                         std::to_string(c.gear.number) + ": a DCT preselects on the other half"});
+  if (tr.couette_outer_radius_m <= tr.couette_inner_radius_m)
+    diags.push_back({where("shafts.couette_outer_radius_mm"), display("shafts.couette_outer_radius_mm"),
+                     "must exceed shafts.couette_inner_radius_mm"});
+  for (const char* pack : {"clutch1", "clutch2"}) {
+    const model::ClutchPack& p = std::string(pack) == "clutch1" ? tr.clutch1 : tr.clutch2;
+    const std::string path = std::string(pack) + ".outer_radius_mm";
+    if (p.outer_radius_m <= p.inner_radius_m)
+      diags.push_back({where(path), display(path), "must exceed " + std::string(pack) + ".inner_radius_mm"});
+  }
+  if (tr.max_engine_speed_rad_s <= tr.idle_engine_speed_rad_s)
+    diags.push_back({where("transmission.max_engine_speed_rpm"), display("transmission.max_engine_speed_rpm"),
+                     "must exceed transmission.idle_engine_speed_rpm"});
+  if (model::given(c.oil.cold_point_k) != model::given(c.oil.kinematic_viscosity_cold_m2_s))
+    diags.push_back({where("oil.cold_point_c"), display("oil.cold_point_c"),
+                     "oil.cold_point_c and oil.viscosity_cold_mm2_s go together (a Vogel fit needs both)"});
   if (c.drag.model == "constant" && !model::given(c.operating.initial_slip_rad_s))
     diags.push_back({where("drag.model"), display("operating.initial_slip_rad_s"),
                      "missing: required with drag.model = \"constant\" (no drag model to find the idle speed from)"});
@@ -320,9 +401,48 @@ model::Case resolve_gear(const Flat& merged, const std::string& context, std::ve
   return c;
 }
 
+toml::table parse_or_throw(std::string_view text, const std::string& source_name) {
+  try {
+    return toml::parse(text, std::string_view(source_name));
+  } catch (const toml::parse_error& e) {
+    const auto& begin = e.source().begin;
+    throw CaseError({{source_name + ":" + std::to_string(begin.line) + ":" + std::to_string(begin.column), "",
+                      "TOML syntax error: " + std::string(e.description())}});
+  }
+}
+
+std::string read_file_or_throw(const std::filesystem::path& path, const std::string& referred_from) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw CaseError({{referred_from.empty() ? path.string() : referred_from, referred_from.empty() ? "" : "case.base",
+                      "cannot read the case file " + path.string() + ": " + std::strerror(errno)}});
+  std::ostringstream content;
+  content << in.rdbuf();
+  return content.str();
+}
+
 CaseSet resolve(const toml::table& root, const std::string& file, const std::vector<std::string>& set_overrides) {
   std::vector<Diagnostic> diags;
   Flat base;
+  // case.base: a file (often a transmission) whose top-level sections lie under this file's.
+  toml::table base_root;
+  std::string base_file;
+  if (const toml::node* base_name = root.at_path("case.base").node()) {
+    if (const auto* name = base_name->as_string()) {
+      const std::filesystem::path base_path = std::filesystem::path(file).parent_path() / name->get();
+      base_file = base_path.string();
+      base_root = parse_or_throw(read_file_or_throw(base_path, location_of(file, *base_name)), base_file);
+      if (base_root.at_path("case.base").node())
+        diags.push_back({location_of(base_file, *base_root.at_path("case.base").node()), "case.base",
+                         "a base file cannot have a base of its own"});
+      Flat inherited;
+      flatten(base_root, "", "", base_file, true, inherited, diags);
+      for (auto& [path, leaf] : inherited)
+        if (path.rfind("case.", 0) != 0) base[path] = leaf;
+    } else {
+      diags.push_back({location_of(file, *base_name), "case.base", "expected a file name (a string), got " + type_name(*base_name)});
+    }
+  }
   flatten(root, "", "", file, true, base, diags);
 
   std::map<int, Flat> gear_tables;
@@ -415,23 +535,12 @@ const model::Case& CaseSet::gear(int number) const {
 }
 
 CaseSet load_case_text(std::string_view text, const std::string& source_name, const std::vector<std::string>& set_overrides) {
-  toml::table root;
-  try {
-    root = toml::parse(text, std::string_view(source_name));
-  } catch (const toml::parse_error& e) {
-    const auto& begin = e.source().begin;
-    throw CaseError({{source_name + ":" + std::to_string(begin.line) + ":" + std::to_string(begin.column), "",
-                      "TOML syntax error: " + std::string(e.description())}});
-  }
+  const toml::table root = parse_or_throw(text, source_name);
   return resolve(root, source_name, set_overrides);
 }
 
 CaseSet load_case_file(const std::filesystem::path& path, const std::vector<std::string>& set_overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw CaseError({{path.string(), "", std::string("cannot read the case file: ") + std::strerror(errno)}});
-  std::ostringstream content;
-  content << in.rdbuf();
-  return load_case_text(content.str(), path.string(), set_overrides);
+  return load_case_text(read_file_or_throw(path, ""), path.string(), set_overrides);
 }
 
 std::filesystem::path default_case_path() {

@@ -51,6 +51,30 @@ KeySpec text(std::string_view path, std::vector<std::string_view> choices, std::
   return k;
 }
 
+KeySpec flag(std::string_view path, bool& (*field)(Case&), std::string_view meaning) {
+  KeySpec k;
+  k.path = path;
+  k.kind = ValueKind::Boolean;
+  k.flag = field;
+  k.required = false; // switches default to on
+  k.meaning = meaning;
+  return k;
+}
+KeySpec list(std::string_view path, std::string_view unit, double min, bool min_open, double max, double scale,
+             std::vector<double>& (*field)(Case&), std::string_view meaning) {
+  KeySpec k;
+  k.path = path;
+  k.kind = ValueKind::NumberList;
+  k.unit = unit;
+  k.min = min;
+  k.min_open = min_open;
+  k.max = max;
+  k.scale = scale;
+  k.numbers = field;
+  k.meaning = meaning;
+  return k;
+}
+
 constexpr bool kOpen = true;
 constexpr bool kClosed = false;
 
@@ -99,7 +123,7 @@ std::vector<KeySpec> make_schema() {
   s.push_back(integer("chamfer.teeth", 3, 500, [](Case& c) -> int& { return c.chamfer.teeth; }, "number of sleeve / gear dog teeth z"));
 
   s.push_back(integer("gear.number", 1, 10, [](Case& c) -> int& { return c.gear.number; }, "gear being engaged"));
-  s.push_back(num("gear.reflected_inertia_kgm2", "kg m^2", 0, kOpen, 100, kClosed, 1, [](Case& c) -> double& { return c.gear.reflected_inertia_kgm2; }, "reflected inertia I_FW of the free gear"));
+  s.push_back(optional(num("gear.reflected_inertia_kgm2", "kg m^2", 0, kOpen, 100, kClosed, 1, [](Case& c) -> double& { return c.gear.reflected_inertia_kgm2; }, "reflected inertia I_FW of the free gear; from the transmission when absent")));
 
   s.push_back(num("detent.force_n", "N", 0, kClosed, 1e4, kClosed, 1, [](Case& c) -> double& { return c.detent.force_n; }, "detent force F_d0 at neutral"));
   s.push_back(num("detent.travel_mm", "mm", 0, kOpen, 50, kClosed, kMm, [](Case& c) -> double& { return c.detent.travel_m; }, "travel x_d over which the detent force falls to zero"));
@@ -113,15 +137,85 @@ std::vector<KeySpec> make_schema() {
   s.push_back(num("oil.viscosity_100c_mm2_s", "mm^2/s", 2, kClosed, 1e4, kClosed, 1e-6, [](Case& c) -> double& { return c.oil.kinematic_viscosity_100c_m2_s; }, "kinematic viscosity at 100 degC"));
   s.push_back(num("oil.density_15c_kg_m3", "kg/m^3", 500, kClosed, 1500, kClosed, 1, [](Case& c) -> double& { return c.oil.density_15c_kg_m3; }, "density at 15 degC"));
   s.push_back(num("oil.density_coefficient_per_k", "1/K", 0, kClosed, 2e-3, kClosed, 1, [](Case& c) -> double& { return c.oil.density_coefficient_per_k; }, "thermal expansion a_rho of the density"));
+  s.push_back(optional(num("oil.cold_point_c", "degC", -60, kClosed, 30, kClosed, 1, [](Case& c) -> double& { return c.oil.cold_point_k; }, "third viscosity point for a Vogel fit (with oil.viscosity_cold_mm2_s)")));
+  s.back().offset = 273.15;
+  s.push_back(optional(num("oil.viscosity_cold_mm2_s", "mm^2/s", 2, kClosed, 1e6, kClosed, 1e-6, [](Case& c) -> double& { return c.oil.kinematic_viscosity_cold_m2_s; }, "kinematic viscosity at oil.cold_point_c")));
+  s.push_back(num("oil.heat_capacity_j_kgk", "J/(kg K)", 500, kClosed, 5000, kClosed, 1, [](Case& c) -> double& { return c.oil.heat_capacity_j_kgk; }, "specific heat c_p"));
+  s.push_back(num("oil.conductivity_w_mk", "W/(m K)", 0.01, kClosed, 1, kClosed, 1, [](Case& c) -> double& { return c.oil.conductivity_w_mk; }, "thermal conductivity k"));
+  s.push_back(num("oil.surface_tension_n_m", "N/m", 0, kClosed, 0.1, kClosed, 1, [](Case& c) -> double& { return c.oil.surface_tension_n_m; }, "surface tension sigma"));
+  s.push_back(num("oil.contact_angle_cos", "", -1, kClosed, 1, kClosed, 1, [](Case& c) -> double& { return c.oil.contact_angle_cos; }, "cosine of the meniscus contact angle"));
 
   s.push_back(integer("operating.previous_gear", 1, 10, [](Case& c) -> int& { return c.operating.previous_gear; }, "active gear during preselection (shift from)"));
   s.push_back(num("operating.engine_speed_rpm", "rpm", 0, kOpen, 20000, kClosed, kRpm, [](Case& c) -> double& { return c.operating.engine_speed_rad_s; }, "engine speed w_e"));
   s.push_back(optional(num("operating.initial_slip_rad_s", "rad/s", -5000, kClosed, 5000, kClosed, 1, [](Case& c) -> double& { return c.operating.initial_slip_rad_s; }, "gear slip w_G - w_o at t = 0; idle equilibrium when absent")));
   s.push_back(optional(num("operating.alignment_rad", "rad", -6.3, kClosed, 6.3, kClosed, 1, [](Case& c) -> double& { return c.operating.alignment_rad; }, "tooth alignment psi_0 at the start of indexing; ideal gap when absent")));
 
-  s.push_back(text("drag.model", {"constant"}, [](Case& c) -> std::string& { return c.drag.model; }, "drag torque model"));
+  s.push_back(text("drag.model", {"full", "constant"}, [](Case& c) -> std::string& { return c.drag.model; }, "drag torque model: drag.md's components, or a constant"));
   s.back().required = false;
   s.push_back(optional(num("drag.constant_nm", "N m", 0, kClosed, 1e4, kClosed, 1, [](Case& c) -> double& { return c.drag.constant_torque_nm; }, "constant drag opposing synchronisation"), 2.0));
+
+  s.push_back(flag("drag.clutch", [](Case& c) -> bool& { return c.drag.components.clutch; }, "open wet clutch drag on (default true)"));
+  s.push_back(flag("drag.couette", [](Case& c) -> bool& { return c.drag.components.couette; }, "Couette flow between the input shafts on"));
+  s.push_back(flag("drag.bearings", [](Case& c) -> bool& { return c.drag.components.bearings; }, "bearing drag on"));
+  s.push_back(flag("drag.churning", [](Case& c) -> bool& { return c.drag.components.churning; }, "gear churning on"));
+  s.push_back(flag("drag.windage", [](Case& c) -> bool& { return c.drag.components.windage; }, "gear windage on"));
+
+  s.push_back(list("transmission.gear_ratios", "", 0.2, kClosed, 10, 1, [](Case& c) -> std::vector<double>& { return c.transmission.gear_ratios; }, "gear-pair ratio of each gear, input / output speed"));
+  s.push_back(list("transmission.final_drives", "", 1, kClosed, 10, 1, [](Case& c) -> std::vector<double>& { return c.transmission.final_drives; }, "final drive of the output shaft carrying each gear"));
+  s.push_back(list("transmission.gear_shaft", "", 1, kClosed, 2, 1, [](Case& c) -> std::vector<double>& { return c.transmission.gear_shaft; }, "input shaft of each gear: 1 inner (clutch 1), 2 outer (clutch 2)"));
+  s.back().integral = true;
+  s.push_back(list("transmission.idler_inertia_kgm2", "kg m^2", 0, kOpen, 1, 1, [](Case& c) -> std::vector<double>& { return c.transmission.idler_inertia_kgm2; }, "inertia of each idler gear"));
+  s.push_back(list("transmission.idler_pitch_radius_mm", "mm", 0, kOpen, 500, kMm, [](Case& c) -> std::vector<double>& { return c.transmission.idler_pitch_radius_m; }, "pitch radius of each idler gear"));
+  s.push_back(list("transmission.idler_dipped", "", 0, kClosed, 1, 1, [](Case& c) -> std::vector<double>& { return c.transmission.idler_dipped; }, "1 where the idler dips into the sump"));
+  s.back().integral = true;
+  s.push_back(num("transmission.pinion_inertia_kgm2", "kg m^2", 0, kClosed, 1, kClosed, 1, [](Case& c) -> double& { return c.transmission.pinion_inertia_kgm2; }, "inertia of each fixed pinion"));
+  s.push_back(num("transmission.inner_shaft_inertia_kgm2", "kg m^2", 0, kClosed, 1, kClosed, 1, [](Case& c) -> double& { return c.transmission.inner_shaft_inertia_kgm2; }, "inner input shaft IS1"));
+  s.push_back(num("transmission.outer_shaft_inertia_kgm2", "kg m^2", 0, kClosed, 1, kClosed, 1, [](Case& c) -> double& { return c.transmission.outer_shaft_inertia_kgm2; }, "outer (hollow) input shaft IS2"));
+  s.push_back(num("transmission.idle_engine_speed_rpm", "rpm", 0, kOpen, 20000, kClosed, kRpm, [](Case& c) -> double& { return c.transmission.idle_engine_speed_rad_s; }, "lowest engine speed of the drag maps"));
+  s.push_back(num("transmission.max_engine_speed_rpm", "rpm", 0, kOpen, 20000, kClosed, kRpm, [](Case& c) -> double& { return c.transmission.max_engine_speed_rad_s; }, "highest engine speed of the drag maps"));
+
+  // clutch1: outer clutch K1 (drives the inner shaft)
+  s.push_back(num("clutch1.inner_radius_mm", "mm", 0, kOpen, 500, kClosed, kMm, [](Case& c) -> double& { return c.transmission.clutch1.inner_radius_m; }, "inner radius r_i of the lining"));
+  s.push_back(num("clutch1.outer_radius_mm", "mm", 0, kOpen, 500, kClosed, kMm, [](Case& c) -> double& { return c.transmission.clutch1.outer_radius_m; }, "outer radius r_o of the lining"));
+  s.push_back(integer("clutch1.interfaces", 1, 40, [](Case& c) -> int& { return c.transmission.clutch1.interfaces; }, "friction interfaces N_int"));
+  s.push_back(num("clutch1.clearance_mm", "mm", 0, kOpen, 5, kClosed, kMm, [](Case& c) -> double& { return c.transmission.clutch1.clearance_m; }, "clearance h per interface"));
+  s.push_back(num("clutch1.open_flow_l_min", "L/min", 0, kClosed, 100, kClosed, 1e-3 / 60, [](Case& c) -> double& { return c.transmission.clutch1.open_flow_m3_s; }, "cooling flow to the open pack"));
+  s.push_back(num("clutch1.groove_factor", "", 0, kOpen, 1, kClosed, 1, [](Case& c) -> double& { return c.transmission.clutch1.groove_factor; }, "land-area factor k_g of grooved plates"));
+  s.push_back(num("clutch1.mist_ratio", "", 0, kClosed, 1, kClosed, 1, [](Case& c) -> double& { return c.transmission.clutch1.mist_ratio; }, "mist viscosity ratio m of the aerated zone"));
+  s.push_back(text("clutch1.film_model", {"area", "yuan"}, [](Case& c) -> std::string& { return c.transmission.clutch1.film_model; }, "film closure: smooth area fraction, or Yuan's flow-limited radius"));
+  s.back().required = false;
+  s.push_back(flag("clutch1.film_heating", [](Case& c) -> bool& { return c.transmission.clutch1.film_heating; }, "lumped shear heating of the film"));
+  s.push_back(num("clutch1.hub_inertia_kgm2", "kg m^2", 0, kClosed, 1, kClosed, 1, [](Case& c) -> double& { return c.transmission.clutch1.hub_inertia_kgm2; }, "hub and plates turning with the input shaft"));
+  // clutch2: inner clutch K2 (drives the outer shaft)
+  s.push_back(num("clutch2.inner_radius_mm", "mm", 0, kOpen, 500, kClosed, kMm, [](Case& c) -> double& { return c.transmission.clutch2.inner_radius_m; }, "inner radius r_i of the lining"));
+  s.push_back(num("clutch2.outer_radius_mm", "mm", 0, kOpen, 500, kClosed, kMm, [](Case& c) -> double& { return c.transmission.clutch2.outer_radius_m; }, "outer radius r_o of the lining"));
+  s.push_back(integer("clutch2.interfaces", 1, 40, [](Case& c) -> int& { return c.transmission.clutch2.interfaces; }, "friction interfaces N_int"));
+  s.push_back(num("clutch2.clearance_mm", "mm", 0, kOpen, 5, kClosed, kMm, [](Case& c) -> double& { return c.transmission.clutch2.clearance_m; }, "clearance h per interface"));
+  s.push_back(num("clutch2.open_flow_l_min", "L/min", 0, kClosed, 100, kClosed, 1e-3 / 60, [](Case& c) -> double& { return c.transmission.clutch2.open_flow_m3_s; }, "cooling flow to the open pack"));
+  s.push_back(num("clutch2.groove_factor", "", 0, kOpen, 1, kClosed, 1, [](Case& c) -> double& { return c.transmission.clutch2.groove_factor; }, "land-area factor k_g of grooved plates"));
+  s.push_back(num("clutch2.mist_ratio", "", 0, kClosed, 1, kClosed, 1, [](Case& c) -> double& { return c.transmission.clutch2.mist_ratio; }, "mist viscosity ratio m of the aerated zone"));
+  s.push_back(text("clutch2.film_model", {"area", "yuan"}, [](Case& c) -> std::string& { return c.transmission.clutch2.film_model; }, "film closure: smooth area fraction, or Yuan's flow-limited radius"));
+  s.back().required = false;
+  s.push_back(flag("clutch2.film_heating", [](Case& c) -> bool& { return c.transmission.clutch2.film_heating; }, "lumped shear heating of the film"));
+  s.push_back(num("clutch2.hub_inertia_kgm2", "kg m^2", 0, kClosed, 1, kClosed, 1, [](Case& c) -> double& { return c.transmission.clutch2.hub_inertia_kgm2; }, "hub and plates turning with the input shaft"));
+  s.push_back(num("shafts.couette_inner_radius_mm", "mm", 0, kOpen, 200, kClosed, kMm, [](Case& c) -> double& { return c.transmission.couette_inner_radius_m; }, "R1, outside radius of the inner shaft"));
+  s.push_back(num("shafts.couette_outer_radius_mm", "mm", 0, kOpen, 200, kClosed, kMm, [](Case& c) -> double& { return c.transmission.couette_outer_radius_m; }, "R2, bore radius of the hollow shaft"));
+  s.push_back(num("shafts.couette_length_mm", "mm", 0, kClosed, 2000, kClosed, kMm, [](Case& c) -> double& { return c.transmission.couette_length_m; }, "oil-filled length between the shafts"));
+
+  s.push_back(num("bearings.support_f0", "", 0, kClosed, 50, kClosed, 1, [](Case& c) -> double& { return c.transmission.support_f0; }, "Palmgren f0 of the ball supports"));
+  s.push_back(list("bearings.inner_shaft_support_dm_mm", "mm", 0, kOpen, 500, kMm, [](Case& c) -> std::vector<double>& { return c.transmission.inner_shaft_support_dm_m; }, "pitch diameters of the inner shaft's supports"));
+  s.push_back(list("bearings.outer_shaft_support_dm_mm", "mm", 0, kOpen, 500, kMm, [](Case& c) -> std::vector<double>& { return c.transmission.outer_shaft_support_dm_m; }, "pitch diameters of the outer shaft's supports"));
+  s.push_back(num("bearings.needle_f0", "", 0, kClosed, 50, kClosed, 1, [](Case& c) -> double& { return c.transmission.needle_f0; }, "Palmgren f0 of the needle bearings"));
+  s.push_back(list("bearings.intershaft_needle_dm_mm", "mm", 0, kOpen, 500, kMm, [](Case& c) -> std::vector<double>& { return c.transmission.intershaft_needle_dm_m; }, "needle bearings between the input shafts"));
+  s.push_back(num("bearings.idler_needle_dm_mm", "mm", 0, kOpen, 500, kClosed, kMm, [](Case& c) -> double& { return c.transmission.idler_needle_dm_m; }, "each idler's needle bearing"));
+
+  s.push_back(num("churning.immersion_mm", "mm", 0, kClosed, 200, kClosed, kMm, [](Case& c) -> double& { return c.transmission.churning_immersion_m; }, "immersion depth h of a dipped idler"));
+  s.push_back(num("churning.face_width_mm", "mm", 0, kOpen, 200, kClosed, kMm, [](Case& c) -> double& { return c.transmission.churning_face_width_m; }, "face width b of the dipped idlers"));
+  s.push_back(num("churning.sump_volume_l", "L", 0, kOpen, 100, kClosed, 1e-3, [](Case& c) -> double& { return c.transmission.sump_volume_m3; }, "sump oil volume V0"));
+
+  s.push_back(num("windage.multiplier", "", 0, kClosed, 10, kClosed, 1, [](Case& c) -> double& { return c.transmission.windage_multiplier; }, "teeth and periphery over the free disk"));
+  s.push_back(num("windage.gas_density_kg_m3", "kg/m^3", 0, kClosed, 100, kClosed, 1, [](Case& c) -> double& { return c.transmission.windage_gas_density_kg_m3; }, "air or oil-mist density"));
+  s.push_back(num("windage.gas_viscosity_mm2_s", "mm^2/s", 0, kOpen, 1000, kClosed, 1e-6, [](Case& c) -> double& { return c.transmission.windage_gas_viscosity_m2_s; }, "air or oil-mist kinematic viscosity"));
 
   s.push_back(num("solver.relative_tolerance", "", 1e-12, kClosed, 1e-2, kClosed, 1, [](Case& c) -> double& { return c.solver.relative_tolerance; }, "integrator relative tolerance"));
   s.push_back(num("solver.max_time_s", "s", 0, kOpen, 100, kClosed, 1, [](Case& c) -> double& { return c.solver.max_time_s; }, "t_max: later is a timeout"));
@@ -156,9 +250,11 @@ std::string accepted_range(const KeySpec& spec) {
     for (std::size_t i = 0; i < spec.choices.size(); ++i) out += (i ? ", \"" : " \"") + std::string(spec.choices[i]) + "\"";
     return spec.choices.empty() ? "any text" : out;
   }
+  if (spec.kind == ValueKind::Boolean) return "true or false";
   std::string out = (spec.min_open ? "(" : "[") + format_number(spec.min) + ", " + format_number(spec.max) +
                     (spec.max_open ? ")" : "]");
   if (spec.kind == ValueKind::Integer) out = "an integer in " + out;
+  if (spec.kind == ValueKind::NumberList) out = "each in " + out;
   if (!spec.unit.empty()) out += " " + std::string(spec.unit);
   return out;
 }

@@ -3,6 +3,7 @@
 // conversion and the struct field it fills. The loader, the JSON and TOML writers and the
 // README all read this table, so a key exists in exactly one place.
 
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -10,7 +11,7 @@
 
 namespace syncopt::cases {
 
-enum class ValueKind { Number, Integer, Text };
+enum class ValueKind { Number, Integer, Text, Boolean, NumberList };
 
 struct KeySpec {
   std::string_view path;   ///< "cone.angle_deg": section, then key with its unit
@@ -25,6 +26,9 @@ struct KeySpec {
   double& (*number)(model::Case&) = nullptr;
   int& (*integer)(model::Case&) = nullptr;
   std::string& (*text)(model::Case&) = nullptr;
+  bool& (*flag)(model::Case&) = nullptr;
+  std::vector<double>& (*numbers)(model::Case&) = nullptr; ///< NumberList: each element in [min, max]
+  bool integral = false;                                   ///< NumberList elements must be whole numbers
   std::string_view meaning; ///< one line, for messages and `case check`
 };
 

@@ -14,18 +14,28 @@ namespace {
 std::string section_of(const KeySpec& k) { return std::string(k.path.substr(0, k.path.find('.'))); }
 std::string key_of(const KeySpec& k) { return std::string(k.path.substr(k.path.find('.') + 1)); }
 
+// 12 significant digits undo the unit conversion's last-bit noise (60 deg, not 59.99999999999999).
+double rounded(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.12g", v);
+  return std::strtod(buffer, nullptr);
+}
+
 // The value of one key in file units; null when an optional value is not given.
 nlohmann::json file_value(const KeySpec& k, model::Case& c) {
   switch (k.kind) {
     case ValueKind::Text: return k.text(c);
+    case ValueKind::Boolean: return k.flag(c);
+    case ValueKind::NumberList: {
+      nlohmann::json list = nlohmann::json::array();
+      for (double si : k.numbers(c)) list.push_back(rounded(si / k.scale));
+      return list;
+    }
     case ValueKind::Integer: return k.integer(c);
     case ValueKind::Number: {
       const double si = k.number(c);
       if (!model::given(si)) return nullptr;
-      // 12 significant digits undo the unit conversion's last-bit noise (60 deg, not 59.99999999999999).
-      char buffer[32];
-      std::snprintf(buffer, sizeof buffer, "%.12g", (si - k.offset) / k.scale);
-      return std::strtod(buffer, nullptr);
+      return rounded((si - k.offset) / k.scale);
     }
   }
   return nullptr;
@@ -80,7 +90,12 @@ std::string case_to_toml(const model::Case& original) {
     }
     os << key_of(k) << " = ";
     if (v.is_string()) os << std::quoted(v.get<std::string>());
-    else if (v.is_number_integer()) os << v.get<int>();
+    else if (v.is_boolean()) os << (v.get<bool>() ? "true" : "false");
+    else if (v.is_array()) {
+      os << "[";
+      for (std::size_t i = 0; i < v.size(); ++i) os << (i ? ", " : "") << toml_number(v[i].get<double>());
+      os << "]";
+    } else if (v.is_number_integer()) os << v.get<int>();
     else os << toml_number(v.get<double>());
     os << "\n";
   }

@@ -4,6 +4,8 @@ add_library(syncopt_model
   cvode_integrator.cpp
   engagement.cpp
   drag_torque.cpp
+  drag_components.cpp
+  dct_drag.cpp
 )
 target_include_directories(syncopt_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(syncopt_model

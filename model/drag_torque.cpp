@@ -1,13 +1,58 @@
 #include "model/drag_torque.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace syncopt::model {
 
+DctShiftDrag::DctShiftDrag(const Transmission& t, const Oil& oil, const DragComponents& on, int target, int previous,
+                           double engine_rad_s, double oil_temperature_k)
+    : transmission_(t), oil_(oil), on_(on), kinematics_(shift_kinematics(t, target, previous, engine_rad_s)),
+      temperature_k_(oil_temperature_k) {
+  const double idle = idle_shaft_speed_rad_s(t, oil, on, kinematics_, oil_temperature_k);
+  equilibrium_slip_ = given(idle) ? kinematics_.slip_of(t, idle) : kNotGiven;
+  // The table covers the synchronisation path and the slip the unblocking and indexing add.
+  const double start = given(equilibrium_slip_) ? equilibrium_slip_ : 0.0;
+  const double pad = 0.25 * std::abs(start) + 20.0;
+  const double lo = std::min(start, 0.0) - pad, hi = std::max(start, 0.0) + pad;
+  constexpr double kShaftSpacingRadS = 0.05; // resolves the 0.5 rad/s smoothed signs
+  constexpr int kMaxNodes = 40001;
+  spacing_ = std::max(kShaftSpacingRadS / t.gear_ratios.at(target - 1), (hi - lo) / (kMaxNodes - 1));
+  const int n = static_cast<int>(std::ceil((hi - lo) / spacing_)) + 1;
+  first_ = lo;
+  values_.resize(n);
+  for (int i = 0; i < n; ++i) values_[i] = breakdown(first_ + i * spacing_).total();
+}
+
+DragBreakdown DctShiftDrag::breakdown(double slip_rad_s) const {
+  return gear_drag(transmission_, oil_, on_, kinematics_, kinematics_.shaft_of(transmission_, slip_rad_s), temperature_k_);
+}
+
+double DctShiftDrag::torque_nm(double slip_rad_s) const {
+  const double u = (slip_rad_s - first_) / spacing_;
+  const int n = static_cast<int>(values_.size());
+  const int i = static_cast<int>(std::floor(u));
+  if (i < 1 || i >= n - 2) return breakdown(slip_rad_s).total();
+  // Cubic Hermite with central-difference slopes (Catmull-Rom): C1 and exact for cubics.
+  const double s = u - i;
+  const double p0 = values_[i], p1 = values_[i + 1];
+  const double m0 = 0.5 * (values_[i + 1] - values_[i - 1]), m1 = 0.5 * (values_[i + 2] - values_[i]);
+  const double s2 = s * s, s3 = s2 * s;
+  return (2 * s3 - 3 * s2 + 1) * p0 + (s3 - 2 * s2 + s) * m0 + (-2 * s3 + 3 * s2) * p1 + (s3 - s2) * m1;
+}
+
 std::unique_ptr<ShiftDrag> make_shift_drag(const Case& c) {
   if (c.drag.model == "constant")
     return std::make_unique<ConstantOpposingDrag>(c.drag.constant_torque_nm, c.operating.initial_slip_rad_s);
+  if (c.drag.model == "full")
+    return std::make_unique<DctShiftDrag>(c.transmission, c.oil, c.drag.components, c.gear.number,
+                                          c.operating.previous_gear, c.operating.engine_speed_rad_s, c.oil.temperature_k);
   throw std::invalid_argument("drag.model = \"" + c.drag.model + "\" is not implemented");
+}
+
+double initial_slip_rad_s(const Case& c, const ShiftDrag& drag) {
+  return given(c.operating.initial_slip_rad_s) ? c.operating.initial_slip_rad_s : drag.equilibrium_slip_rad_s();
 }
 
 } // namespace syncopt::model

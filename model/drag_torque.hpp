@@ -4,7 +4,9 @@
 // dw = w_G - w_o alone (model.md section 6). A drag model builds one ShiftDrag per shift.
 
 #include <memory>
+#include <vector>
 
+#include "model/dct_drag.hpp"
 #include "model/parameters.hpp"
 
 namespace syncopt::model {
@@ -16,6 +18,8 @@ class ShiftDrag {
  public:
   virtual ~ShiftDrag() = default;
   virtual double torque_nm(double slip_rad_s) const = 0;
+  /// The slip at which the free gear settles before the shift (NaN: the model cannot tell).
+  virtual double equilibrium_slip_rad_s() const { return kNotGiven; }
 };
 
 /// The design rule the paper cites (Lechner & Naunheimer: "of the order of 2 N m"): a torque
@@ -31,7 +35,36 @@ class ConstantOpposingDrag final : public ShiftDrag {
   double torque_nm_;
 };
 
-/// The drag of the case's shift, as its `drag.model` says.
+/// drag.md's model for one shift at one oil temperature. torque_nm() interpolates a table of
+/// the full model (cubic Hermite, 0.05 rad/s of idle-shaft speed between nodes) over the slips
+/// an engagement visits; outside the table it evaluates the full model.
+class DctShiftDrag final : public ShiftDrag {
+ public:
+  DctShiftDrag(const Transmission& t, const Oil& oil, const DragComponents& on, int target, int previous,
+               double engine_rad_s, double oil_temperature_k);
+  double torque_nm(double slip_rad_s) const override;
+  double equilibrium_slip_rad_s() const override { return equilibrium_slip_; }
+
+  /// The full model, component by component (no table).
+  DragBreakdown breakdown(double slip_rad_s) const;
+  const ShiftKinematics& kinematics() const { return kinematics_; }
+  double table_spacing_rad_s() const { return spacing_; }
+
+ private:
+  Transmission transmission_;
+  Oil oil_;
+  DragComponents on_;
+  ShiftKinematics kinematics_;
+  double temperature_k_;
+  double equilibrium_slip_ = kNotGiven;
+  double first_ = 0, spacing_ = 1;
+  std::vector<double> values_;
+};
+
+/// The drag of the case's shift at its oil temperature, as its `drag.model` says.
 std::unique_ptr<ShiftDrag> make_shift_drag(const Case& c);
+
+/// The case's initial slip: as given, else the drag model's idle equilibrium.
+double initial_slip_rad_s(const Case& c, const ShiftDrag& drag);
 
 } // namespace syncopt::model

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "model/dct_drag.hpp"
 #include "model/oil.hpp"
 #include "model/synchroniser_laws.hpp"
 
@@ -110,6 +111,8 @@ struct EngagementSimulator::Impl final : OdeSystem {
   double area_m2, rho, eta, tan_b, r_i, lever_m, k_forward, lug_rad, pitch_rad;
   double x_c, x_unblocked, x_h, x_clr, x_end, mass_free1, inertia_unblock;
   double cone_area_mm2;
+  double inertia_kgm2; // I_FW
+  double initial_slip;
 
   static std::vector<double> absolute_tolerances(double rtol) {
     // rtol times a typical magnitude of each state, so rtol alone sets the accuracy.
@@ -139,7 +142,9 @@ struct EngagementSimulator::Impl final : OdeSystem {
     x_clr = x_h + (c.chamfer.gear_overlap_m - c.chamfer.tip_land_half_width_m) / tan_b;
     x_end = x_clr + c.sleeve.final_travel_m;
     mass_free1 = c.sleeve.mass_kg + c.ring.mass_kg;
-    inertia_unblock = c.gear.reflected_inertia_kgm2 + c.ring.inertia_kgm2;
+    inertia_kgm2 = reflected_inertia_kgm2(c);
+    inertia_unblock = inertia_kgm2 + c.ring.inertia_kgm2;
+    initial_slip = initial_slip_rad_s(c, drag);
     cone_area_mm2 = 2.0 * kPi * c.cone.mean_radius_m * c.cone.face_width_m * 1e6;
   }
 
@@ -175,7 +180,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
     pressure_rates(t, y, ydot);
     const double f_h = sleeve_force(y);
     const double td = drag.torque_nm(y[DW]);
-    const double inertia = c.gear.reflected_inertia_kgm2;
+    const double inertia = inertia_kgm2;
     e.sleeve_force_n = f_h;
     e.drag_torque_nm = td;
     ydot[IMPULSE] = f_h;
@@ -533,7 +538,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
   void on_flank_contact() {
     double* y = st.y.data();
     st.flank = sign_of(offset_m(y));
-    const double inertia = c.gear.reflected_inertia_kgm2;
+    const double inertia = inertia_kgm2;
     const double closing = y[V] - st.flank * r_i * y[DW] / tan_b;
     const double j = closing / (1.0 / c.sleeve.mass_kg + r_i * r_i / (inertia * tan_b * tan_b));
     const double ke_before = 0.5 * c.sleeve.mass_kg * y[V] * y[V] + 0.5 * inertia * y[DW] * y[DW];
@@ -546,7 +551,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
 
   void on_chamfer_cleared() {
     double* y = st.y.data();
-    impact("chamfer cleared, dog teeth stop the slip", 0.5 * c.gear.reflected_inertia_kgm2 * y[DW] * y[DW]);
+    impact("chamfer cleared, dog teeth stop the slip", 0.5 * inertia_kgm2 * y[DW] * y[DW]);
     y[X] = x_clr;
     y[DW] = 0;
     enter(Mode::Final6);
@@ -639,8 +644,10 @@ struct EngagementSimulator::Impl final : OdeSystem {
   void begin() {
     st = EngagementState{};
     EngagementResult& res = r();
-    const double slip0 = c.operating.initial_slip_rad_s;
+    const double slip0 = initial_slip;
     res.initial_slip_rad_s = slip0;
+    if (!std::isfinite(slip0))
+      return fail(Outcome::SolverFailure, "no initial slip: the drag model has no idle equilibrium for this shift");
     res.sleeve_travel_m = x_end;
     st.s = sign_of(slip0);
     st.y[DW] = slip0;

@@ -1,5 +1,6 @@
 #include "model/oil.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace syncopt::model {
@@ -20,14 +21,47 @@ double walther_kinematic_viscosity_m2_s(const WaltherFit& fit, double temperatur
   return nu_cst * 1e-6;
 }
 
+VogelFit vogel_fit(const double t[3], const double nu[3]) {
+  // ln nu = ln a + b / (T - c): the ratio of differences fixes c, found by bisection below min T.
+  const double l0 = std::log(nu[0]), l1 = std::log(nu[1]), l2 = std::log(nu[2]);
+  const double target = (l0 - l1) / (l1 - l2);
+  auto ratio = [&](double c) {
+    return (1.0 / (t[0] - c) - 1.0 / (t[1] - c)) / (1.0 / (t[1] - c) - 1.0 / (t[2] - c));
+  };
+  const double t_min = std::min({t[0], t[1], t[2]});
+  double lo = 0.0, hi = t_min - 1e-6;
+  const double f_lo = ratio(lo) - target;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if ((ratio(mid) - target > 0) == (f_lo > 0)) lo = mid;
+    else hi = mid;
+  }
+  VogelFit fit;
+  fit.c_k = 0.5 * (lo + hi);
+  fit.b = (l0 - l1) / (1.0 / (t[0] - fit.c_k) - 1.0 / (t[1] - fit.c_k));
+  fit.ln_a = l0 - fit.b / (t[0] - fit.c_k);
+  return fit;
+}
+
+double vogel_kinematic_viscosity_m2_s(const VogelFit& fit, double temperature_k) {
+  return std::exp(fit.ln_a + fit.b / (temperature_k - fit.c_k));
+}
+
 OilState oil_state(const Oil& oil, double temperature_k) {
-  const WaltherFit fit = walther_fit(oil.kinematic_viscosity_40c_m2_s, 40.0 + kCelsiusToKelvin,
-                                     oil.kinematic_viscosity_100c_m2_s, 100.0 + kCelsiusToKelvin);
   OilState s;
+  if (given(oil.cold_point_k) && given(oil.kinematic_viscosity_cold_m2_s)) {
+    const double t[3] = {100.0 + kCelsiusToKelvin, 40.0 + kCelsiusToKelvin, oil.cold_point_k};
+    const double nu[3] = {oil.kinematic_viscosity_100c_m2_s, oil.kinematic_viscosity_40c_m2_s,
+                          oil.kinematic_viscosity_cold_m2_s};
+    s.kinematic_viscosity_m2_s = vogel_kinematic_viscosity_m2_s(vogel_fit(t, nu), temperature_k);
+  } else {
+    const WaltherFit fit = walther_fit(oil.kinematic_viscosity_40c_m2_s, 40.0 + kCelsiusToKelvin,
+                                       oil.kinematic_viscosity_100c_m2_s, 100.0 + kCelsiusToKelvin);
+    s.kinematic_viscosity_m2_s = walther_kinematic_viscosity_m2_s(fit, temperature_k);
+  }
   s.temperature_k = temperature_k;
   s.density_kg_m3 = oil.density_15c_kg_m3 *
                     (1.0 - oil.density_coefficient_per_k * (temperature_k - (15.0 + kCelsiusToKelvin)));
-  s.kinematic_viscosity_m2_s = walther_kinematic_viscosity_m2_s(fit, temperature_k);
   s.dynamic_viscosity_pa_s = s.density_kg_m3 * s.kinematic_viscosity_m2_s;
   return s;
 }

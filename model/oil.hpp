@@ -25,6 +25,17 @@ struct OilState {
   double dynamic_viscosity_pa_s = 0;
 };
 
+/// Vogel law nu = a exp(b / (T - c)) through three points (used when the case gives a cold point).
+struct VogelFit {
+  double ln_a = 0;
+  double b = 0;
+  double c_k = 0;
+};
+VogelFit vogel_fit(const double temperatures_k[3], const double nu_m2_s[3]);
+double vogel_kinematic_viscosity_m2_s(const VogelFit& fit, double temperature_k);
+
+/// The oil's state at a temperature: Walther through (40, 100 degC), or Vogel through those and
+/// the case's cold point.
 OilState oil_state(const Oil& oil, double temperature_k);
 
 } // namespace syncopt::model

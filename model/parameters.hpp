@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace syncopt::model {
 
@@ -74,7 +75,7 @@ struct Chamfer {
 /// The free (target) gear with everything geared to it.
 struct Gear {
   int number = 0;                ///< gear being engaged
-  double reflected_inertia_kgm2 = 0; ///< I_FW
+  double reflected_inertia_kgm2 = kNotGiven; ///< I_FW; from the transmission when not given (see reflected_inertia())
 };
 
 struct Detent {
@@ -87,13 +88,79 @@ struct Losses {
   double viscous_coefficient_ns_m = 0; ///< c_v
 };
 
-/// Transmission fluid: Walther (ASTM D341) viscosity from two points, linear density.
+/// Transmission fluid: Walther (ASTM D341) viscosity from two points, or a Vogel fit when a
+/// third, cold point is given; density linear in temperature.
 struct Oil {
   double temperature_k = 0;                   ///< sump temperature of this engagement
   double kinematic_viscosity_40c_m2_s = 0;    ///< nu_40
   double kinematic_viscosity_100c_m2_s = 0;   ///< nu_100
+  double cold_point_k = kNotGiven;            ///< optional third point for a Vogel fit
+  double kinematic_viscosity_cold_m2_s = kNotGiven;
   double density_15c_kg_m3 = 0;               ///< rho_15
   double density_coefficient_per_k = 0;       ///< a_rho in rho = rho_15 (1 - a_rho (T - 15 C))
+  double heat_capacity_j_kgk = 0;             ///< c_p (clutch film heating)
+  double conductivity_w_mk = 0;               ///< k (clutch film heating)
+  double surface_tension_n_m = 0;             ///< sigma (capillary term of the "yuan" clutch film)
+  double contact_angle_cos = 1;               ///< cos(theta) of the meniscus
+};
+
+/// One wet clutch pack, open during preselection: drum at engine speed, hub on its input shaft.
+struct ClutchPack {
+  double inner_radius_m = 0;   ///< r_i of the friction lining
+  double outer_radius_m = 0;   ///< r_o
+  int interfaces = 0;          ///< N_int friction interfaces (2 per lined plate)
+  double clearance_m = 0;      ///< h, per interface
+  double open_flow_m3_s = 0;   ///< cooling flow to the open pack, shared by its interfaces
+  double groove_factor = 1;    ///< k_g, land-area factor of grooved plates
+  double mist_ratio = 0;       ///< m, viscosity ratio of the aerated zone
+  std::string film_model = "area"; ///< "area" closure (smooth) or "yuan" flow-limited radius
+  bool film_heating = true;    ///< lumped shear heating of the film (cold start)
+  double hub_inertia_kgm2 = 0; ///< hub and plates turning with the input shaft
+};
+
+/// A generic 6-speed wet DCT (drag.md sections 1.2, 8): the layout, ratios, inertias and
+/// every drag source. Gear g (1-based) is element g-1 of each per-gear list.
+struct Transmission {
+  std::vector<double> gear_ratios;         ///< i_g = z_idler / z_pinion (input / output speed)
+  std::vector<double> final_drives;        ///< FD of the output shaft carrying gear g
+  std::vector<double> gear_shaft;          ///< 1: inner shaft IS1 (outer clutch K1); 2: outer shaft IS2 (K2)
+  std::vector<double> idler_inertia_kgm2;  ///< each idler (free gear) on its output shaft
+  std::vector<double> idler_pitch_radius_m;///< for churning and windage
+  std::vector<double> idler_dipped;        ///< 1: dips into the sump (churning), 0: not
+  double pinion_inertia_kgm2 = 0;          ///< each fixed pinion on an input shaft
+  double inner_shaft_inertia_kgm2 = 0;     ///< IS1 (solid)
+  double outer_shaft_inertia_kgm2 = 0;     ///< IS2 (hollow)
+  double idle_engine_speed_rad_s = 0;      ///< lower end of the drag maps
+  double max_engine_speed_rad_s = 0;       ///< upper end of the drag maps
+  ClutchPack clutch1;                      ///< K1, outer pack, drives IS1
+  ClutchPack clutch2;                      ///< K2, inner pack, drives IS2
+  double couette_inner_radius_m = 0;       ///< R1, outside of IS1
+  double couette_outer_radius_m = 0;       ///< R2, bore of IS2
+  double couette_length_m = 0;             ///< oil-filled length
+  double support_f0 = 0;                   ///< Palmgren f0 of the deep-groove ball supports
+  std::vector<double> inner_shaft_support_dm_m; ///< pitch diameters of IS1's supports
+  std::vector<double> outer_shaft_support_dm_m; ///< of IS2's supports
+  double needle_f0 = 0;                    ///< Palmgren f0 of the needle bearings
+  std::vector<double> intershaft_needle_dm_m;   ///< needles between IS1 and IS2
+  double idler_needle_dm_m = 0;            ///< each idler's needle bearing
+  double churning_immersion_m = 0;         ///< h, from the tooth tip
+  double churning_face_width_m = 0;        ///< b
+  double sump_volume_m3 = 0;               ///< V0
+  double windage_multiplier = 1;           ///< teeth / periphery over the free disk
+  double windage_gas_density_kg_m3 = 0;    ///< air or oil mist
+  double windage_gas_viscosity_m2_s = 0;
+
+  int gear_count() const { return static_cast<int>(gear_ratios.size()); }
+  int shaft_of(int gear) const { return static_cast<int>(gear_shaft.at(gear - 1)); }
+};
+
+/// Which drag sources are on (each switchable for studies).
+struct DragComponents {
+  bool clutch = true;
+  bool couette = true;
+  bool bearings = true;
+  bool churning = true;
+  bool windage = true;
 };
 
 /// The shift: where it comes from, how fast, and the initial state where the case fixes it.
@@ -106,8 +173,9 @@ struct OperatingPoint {
 
 /// How the drag torque on the target gear is modelled.
 struct DragSetting {
-  std::string model = "constant"; ///< "constant": |T_D| fixed, always opposing synchronisation
+  std::string model = "full";     ///< "full": drag.md's model; "constant": |T_D| fixed, always opposing synchronisation
   double constant_torque_nm = 0;  ///< the constant's magnitude
+  DragComponents components;
 };
 
 struct SolverSettings {
@@ -132,6 +200,7 @@ struct Case {
   OperatingPoint operating;
   DragSetting drag;
   SolverSettings solver;
+  Transmission transmission;
 };
 
 } // namespace syncopt::model

@@ -4,6 +4,7 @@ add_executable(syncopt_tests
   oil_test.cpp
   engagement_test.cpp
   laws_test.cpp
+  drag_test.cpp
 )
 target_include_directories(syncopt_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(syncopt_tests PRIVATE

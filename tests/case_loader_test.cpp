@@ -32,9 +32,15 @@ TEST(CaseLoader, BundledDefaultConvertsToSi) {
   EXPECT_EQ(c.gear.number, 4);
   EXPECT_EQ(c.operating.previous_gear, 5);
   EXPECT_NEAR(c.actuator.design_force_n(), 2.0e6 * M_PI * 0.015 * 0.015 / 4, 1e-9); // derived P_IN A_S
-  // Optional key left out takes its documented default.
-  EXPECT_TRUE(model::given(c.operating.initial_slip_rad_s));
+  // Optional keys left out stay "not given": the simulator derives them.
+  EXPECT_FALSE(model::given(c.operating.initial_slip_rad_s));
   EXPECT_FALSE(model::given(c.operating.alignment_rad));
+  EXPECT_FALSE(model::given(c.gear.reflected_inertia_kgm2));
+  // The transmission comes from the base file, cases/dct6.toml.
+  ASSERT_EQ(c.transmission.gear_ratios.size(), 6u);
+  EXPECT_DOUBLE_EQ(c.transmission.gear_ratios[3], 0.902);
+  EXPECT_NEAR(c.transmission.clutch2.open_flow_m3_s, 1e-3 / 60, 1e-15);
+  EXPECT_EQ(c.drag.model, "full");
   EXPECT_EQ(set.default_gear, 4);
 }
 
@@ -46,7 +52,7 @@ TEST(CaseLoader, MaxSleeveForceWithinFivePercentIsKept) {
 TEST(CaseLoader, RoundTripFileStructsFileGivesTheSameCase) {
   const CaseSet first = cases::load_case_file(kDefault);
   const std::string toml = cases::case_to_toml(first.gears.front());
-  const CaseSet second = cases::load_case_text(toml, "roundtrip.toml");
+  const CaseSet second = cases::load_case_text(toml, "roundtrip.toml"); // self-contained: no base
   EXPECT_EQ(cases::case_to_json(first.gears.front()), cases::case_to_json(second.gears.front()));
 }
 
@@ -64,8 +70,9 @@ TEST(CaseLoader, JsonCarriesTheFileValuesInFileUnits) {
 
 // A transmission file: shared sections plus [gears.N] overrides.
 std::string transmission_text() {
-  std::string text = read_text(kDefault);
+  std::string text = single_gear_case_text();
   text.replace(text.find("[gear]\nnumber = 4\n"), 18, "[gear]\n");
+  text.replace(text.find("previous_gear = 5\n"), 18, "");
   text += R"(
 [gears.3]
 cone.angle_deg = 6.5
@@ -75,7 +82,6 @@ operating.previous_gear = 4
 [gears.4]
 operating.previous_gear = 5
 )";
-  text.replace(text.find("[case]\n"), 7, "[case]\ndefault_gear = 4\n");
   return text;
 }
 

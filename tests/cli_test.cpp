@@ -10,7 +10,12 @@
 namespace syncopt::test {
 namespace {
 
-std::string default_text() { return read_text(bundled_case("paper_4th_gear.toml")); }
+std::string default_text() { return single_gear_case_text(); }
+
+// "bad.toml:LINE:COL" of the line holding `needle` in the default text.
+std::string at(const std::string& needle, int column) {
+  return "bad.toml:" + std::to_string(line_of(default_text(), needle)) + ":" + std::to_string(column);
+}
 
 // Replaces the first occurrence of `from` in the default case; fails the test if absent.
 std::string edited(const std::string& from, const std::string& to) {
@@ -51,29 +56,29 @@ TEST_P(BadInputTest, ExitsTwoNamingTheProblem) {
 
 std::vector<BadInput> bad_inputs() {
   const std::string text = default_text();
-  // Line numbers below are those of cases/paper_4th_gear.toml; `edited` keeps line counts.
+  // `edited` keeps line counts, so at() names the edited line.
   return {
       {"truncated", text.substr(0, text.find("angle_deg = 7.0") + 11), "", {"bad.toml:", "TOML syntax error"}},
       {"non_utf8", edited("# paper Table 1", "# paper \xff Table 1"), "", {"bad.toml:", "TOML syntax error"}},
-      {"duplicate_key", edited("\ncount = 1 ", "\ncount = 1\nangle_deg = 8.0"), "", {"bad.toml:", "TOML syntax error", "angle_deg"}},
+      {"duplicate_key", edited("\ncount = 1\n", "\ncount = 1\nangle_deg = 8.0\n"), "", {"bad.toml:", "TOML syntax error", "angle_deg"}},
       {"string_for_number", edited("angle_deg = 7.0", "angle_deg = \"seven\""), "",
-       {"bad.toml:32:13: cone.angle_deg: expected a number in [1, 45] deg, got a string \"seven\""}},
-      {"nan", edited("angle_deg = 7.0", "angle_deg = nan"), "", {"bad.toml:32:13: cone.angle_deg", "not a finite number"}},
+       {at("angle_deg = 7.0", 13) + ": cone.angle_deg: expected a number in [1, 45] deg, got a string \"seven\""}},
+      {"nan", edited("angle_deg = 7.0", "angle_deg = nan"), "", {at("angle_deg = 7.0", 13) + ": cone.angle_deg", "not a finite number"}},
       {"infinite", edited("mass_kg = 0.8", "mass_kg = inf"), "", {"sleeve.mass_kg", "not a finite number"}},
       {"angle_95_deg", edited("angle_deg = 7.0", "angle_deg = 95.0"), "",
-       {"bad.toml:32:13: cone.angle_deg: value 95 deg is outside the accepted range [1, 45] deg"}},
+       {at("angle_deg = 7.0", 13) + ": cone.angle_deg: value 95 deg is outside the accepted range [1, 45] deg"}},
       {"negative_inertia", edited("reflected_inertia_kgm2 = 0.0097", "reflected_inertia_kgm2 = -0.0097"), "",
        {"gear.reflected_inertia_kgm2: value -0.0097 kg m^2 is outside the accepted range (0, 100] kg m^2"}},
       {"near_miss_key", edited("angle_deg = 7.0", "angel_deg = 7.0"), "",
-       {"bad.toml:32:1: cone.angel_deg: unknown key; did you mean 'cone.angle_deg'?", "cone.angle_deg: missing required key"}},
+       {at("angle_deg = 7.0", 1) + ": cone.angel_deg: unknown key; did you mean 'cone.angle_deg'?", "cone.angle_deg: missing required key"}},
       {"unknown_section", edited("[detent]", "[detnet]"), "", {"detnet: unknown section; did you mean 'detent'?"}},
       {"missing_key", edited("friction_static = 0.11", "# removed"), "", {"cone.friction_static: missing required key"}},
       {"static_below_dynamic", edited("friction_static = 0.11", "friction_static = 0.05"), "",
        {"cone.friction_static: static friction 0.05 is below the dynamic friction 0.1"}},
-      {"friction_one", edited("\nfriction = 0.1 ", "\nfriction = 1.0 "), "", {"chamfer.friction: value 1 is outside the accepted range [0, 1)"}},
-      {"float_for_integer", edited("\ncount = 1 ", "\ncount = 1.5 "), "", {"cone.count: expected an integer in [1, 3], got a float 1.5"}},
-      {"unknown_choice", edited("model = \"constant\"", "model = \"viscous\""), "", {"drag.model: \"viscous\" is not accepted; expected one of \"constant\""}},
-      {"max_force_inconsistent", edited("# max_sleeve_force_n is derived", "max_sleeve_force_n = 500.0 #"), "",
+      {"friction_one", edited("\nfriction = 0.1\n", "\nfriction = 1.0\n"), "", {"chamfer.friction: value 1 is outside the accepted range [0, 1)"}},
+      {"float_for_integer", edited("\ncount = 1\n", "\ncount = 1.5\n"), "", {"cone.count: expected an integer in [1, 3], got a float 1.5"}},
+      {"unknown_choice", edited("model = \"full\"", "model = \"viscous\""), "", {"drag.model: \"viscous\" is not accepted; expected one of \"full\", \"constant\""}},
+      {"max_force_inconsistent", edited("dead_volume_cm3 = 5.0", "max_sleeve_force_n = 500.0\ndead_volume_cm3 = 5.0"), "",
        {"actuator.max_sleeve_force_n: given 500 N, but supply pressure x piston area is 353"}},
       {"every_problem_at_once", edited("mass_kg = 0.06", "mass_kg = -1.0").replace(text.find("teeth = 36"), 10, "teeth = 2 "), "",
        {"ring.mass_kg: value -1 kg", "chamfer.teeth: value 2 is outside the accepted range an integer in [3, 500]", "2 problem(s)"}},

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "cases/case_loader.hpp"
+#include "model/dct_drag.hpp"
 #include "model/drag_torque.hpp"
 #include "model/engagement.hpp"
 #include "model/synchroniser_laws.hpp"
@@ -14,8 +15,13 @@
 namespace syncopt::model {
 namespace {
 
+// The default case with the paper's constant 2 N m drag (model.md section 11's constant-drag
+// figures start from the full model's idle equilibrium, -82.1 rad/s): the drag of the analytic
+// reductions, with a sign that does not change along the engagement.
 Case default_case(const std::vector<std::string>& sets = {}) {
-  return cases::load_case_file(test::bundled_case("paper_4th_gear.toml"), sets).gears.front();
+  std::vector<std::string> all = {"drag.model=constant", "operating.initial_slip_rad_s=-82.1"};
+  all.insert(all.end(), sets.begin(), sets.end());
+  return cases::load_case_file(test::bundled_case("paper_4th_gear.toml"), all).gears.front();
 }
 
 EngagementResult run(const Case& c, double alignment = kNotGiven, SimulationOptions options = {}) {
@@ -55,7 +61,7 @@ TEST(Engagement, HeldForceSynchronisationMatchesCorrectedEq23) {
   ASSERT_EQ(r.outcome, Outcome::Engaged) << r.cause;
   const double t_c = laws::cone_lever_m(c.cone) * c.cone.friction_dynamic * c.actuator.hydraulic_force_limit_n();
   const double t_d = -c.drag.constant_torque_nm; // opposing a negative slip
-  const double expected = laws::analytic_sync_time_s(r.contact_slip_rad_s, c.gear.reflected_inertia_kgm2, t_c, t_d);
+  const double expected = laws::analytic_sync_time_s(r.contact_slip_rad_s, reflected_inertia_kgm2(c), t_c, t_d);
   // Held force and constant drag make phase 2 exactly eq 23: only solver error remains (0.1 %).
   EXPECT_NEAR(r.sync_time_s, expected, 1e-3 * expected);
 }
@@ -70,7 +76,7 @@ TEST(Engagement, HeldForceUnblockingMatchesCorrectedEq24) {
   const double t_b = laws::chamfer_factor(c.chamfer.angle_rad, c.chamfer.friction) * c.actuator.hydraulic_force_limit_n() *
                      c.chamfer.pitch_radius_m;
   const double delta = c.chamfer.blocking_overlap_m / c.chamfer.pitch_radius_m;
-  const double expected = laws::analytic_unblock_time_s(delta, c.gear.reflected_inertia_kgm2 + c.ring.inertia_kgm2, t_b,
+  const double expected = laws::analytic_unblock_time_s(delta, reflected_inertia_kgm2(c) + c.ring.inertia_kgm2, t_b,
                                                         c.drag.constant_torque_nm);
   // 0.5 %: the sleeve mass (1e-3 kg against an effective 10 kg) and the smooth sign of the
   // chamfer friction at start-up are the only departures from eq 24.
@@ -80,7 +86,7 @@ TEST(Engagement, HeldForceUnblockingMatchesCorrectedEq24) {
 TEST(Engagement, ConeFrictionWorkBalancesKineticEnergyAndDragWork) {
   const EngagementResult r = run(default_case());
   ASSERT_EQ(r.outcome, Outcome::Engaged);
-  const double kinetic = 0.5 * 0.0097 * r.contact_slip_rad_s * r.contact_slip_rad_s;
+  const double kinetic = 0.5 * reflected_inertia_kgm2(default_case()) * r.contact_slip_rad_s * r.contact_slip_rad_s;
   const double expected = kinetic + r.sync_drag_work_j;
   EXPECT_GT(r.sync_drag_work_j, 0.0); // the constant drag opposes: the cone absorbs its work too
   EXPECT_NEAR(r.sync_friction_work_j, expected, 5e-3 * expected);

@@ -1,6 +1,7 @@
 #pragma once
 // Runs the syncopt executable as a user would and captures what it prints.
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -51,6 +52,23 @@ inline CliResult run_cli(const std::string& args, const std::filesystem::path& d
 
 inline std::filesystem::path bundled_case(const std::string& name) {
   return std::filesystem::path(SYNCOPT_CASES_DIR) / name;
+}
+
+/// A self-contained single-gear case (4th gear, 5-4, reflected inertia given): the shared
+/// sections of cases/dct6.toml without its gear tables. Tests edit it line by line.
+inline std::string single_gear_case_text() {
+  std::string text = read_text(bundled_case("dct6.toml"));
+  text = text.substr(0, text.find("# ---- one synchroniser per gear"));
+  text.replace(text.find("[operating]\n"), 12, "[operating]\nprevious_gear = 5\n");
+  text += "[gear]\nnumber = 4\nreflected_inertia_kgm2 = 0.0097\n";
+  return text;
+}
+
+/// 1-based line of the first occurrence of `needle` in `text`.
+inline int line_of(const std::string& text, const std::string& needle) {
+  const auto pos = text.find(needle);
+  if (pos == std::string::npos) return -1;
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(pos), '\n'));
 }
 
 } // namespace syncopt::test
