@@ -3,6 +3,7 @@ add_executable(syncopt
   cli_common.cpp
   case_check.cpp
   simulate.cpp
+  dragmap.cpp
   engagement_report.cpp
 )
 target_include_directories(syncopt PRIVATE ${PROJECT_SOURCE_DIR})

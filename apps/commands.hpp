@@ -1,6 +1,9 @@
 #pragma once
 // One function per subcommand. Each returns an ExitCode and throws cases::CaseError for bad input.
 
+#include <string>
+#include <vector>
+
 #include "apps/cli_common.hpp"
 
 namespace syncopt::apps {
@@ -11,5 +14,10 @@ int run_case_check(const CommonOptions& options);
 /// `syncopt simulate`: one engagement of one gear. gear <= 0: the case's default gear;
 /// alignment not given: the case's, else the ideal gap.
 int run_simulate(const CommonOptions& options, int gear, double alignment_rad);
+
+/// `syncopt dragmap`: peak opposing drag per gear, shift direction, engine speed, oil temperature.
+/// gear_choice: "all" or a gear number; temperatures empty: the case's.
+int run_dragmap(const CommonOptions& options, const std::string& gear_choice, const std::vector<double>& oil_temps_c,
+                int speed_count);
 
 } // namespace syncopt::apps

@@ -41,6 +41,18 @@ int main(int argc, char** argv) {
   simulate_cmd->add_option("--alignment", alignment_rad, "tooth alignment psi_0 at the start of phase 4 [rad]")
       ->check(CLI::Range(-6.3, 6.3));
 
+  CLI::App* dragmap_cmd = app.add_subcommand("dragmap", "drag maps: peak opposing drag per gear, shift, speed, oil temperature")->fallthrough();
+  std::string dragmap_gear = "all";
+  std::vector<double> oil_temps_c;
+  int speed_count = 50;
+  dragmap_cmd->add_option("--gear", dragmap_gear, "gear to map, or all")
+      ->check(CLI::IsMember({"all", "1", "2", "3", "4", "5", "6", "7", "8", "9", "10"}))
+      ->capture_default_str();
+  dragmap_cmd->add_option("--oil-temp", oil_temps_c, "oil temperatures [degC], comma-separated (default: the case's)")
+      ->delimiter(',')
+      ->check(CLI::Range(-50.0, 150.0));
+  dragmap_cmd->add_option("--speeds", speed_count, "engine speeds from idle to maximum")->check(CLI::Range(2, 1000))->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -54,6 +66,7 @@ int main(int argc, char** argv) {
       return syncopt::apps::run_case_check(common);
     }
     if (*simulate_cmd) return syncopt::apps::run_simulate(common, gear, alignment_rad);
+    if (*dragmap_cmd) return syncopt::apps::run_dragmap(common, dragmap_gear, oil_temps_c, speed_count);
     // No subcommand: still validate what was given, so a bad --set is named, then ask for one.
     if (!common.sets.empty() || !common.case_path.empty()) (void)syncopt::apps::load_cases(common);
     std::cerr << app.help() << "\nsyncopt: error: a subcommand is required\n";

@@ -69,5 +69,3 @@ void BM_BatchOf1000Designs(benchmark::State& state) {
 BENCHMARK(BM_BatchOf1000Designs)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 } // namespace
-
-BENCHMARK_MAIN();

@@ -6,6 +6,7 @@ add_library(syncopt_model
   drag_torque.cpp
   drag_components.cpp
   dct_drag.cpp
+  drag_map.cpp
 )
 target_include_directories(syncopt_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(syncopt_model

@@ -85,7 +85,7 @@ double idle_shaft_speed_rad_s(const Transmission& t, const Oil& oil, const DragC
   double f_lo = shaft_drag(lo);
   const double f_hi = shaft_drag(hi);
   if ((f_lo > 0) == (f_hi > 0)) return kNotGiven;
-  for (int i = 0; i < 80 && hi - lo > 1e-9 * k.engine_rad_s; ++i) {
+  for (int i = 0; i < 80 && hi - lo > 1e-7 * k.engine_rad_s; ++i) {
     const double mid = 0.5 * (lo + hi);
     const double f = shaft_drag(mid);
     if ((f > 0) == (f_lo > 0)) lo = mid, f_lo = f;

@@ -184,7 +184,9 @@ TEST(Dct, IdleEquilibriumIsARootOfTheShaftDrag) {
   const ShiftKinematics k = shift_kinematics(c.transmission, 4, 5, 3000 * kRpm);
   const double w = idle_shaft_speed_rad_s(c.transmission, c.oil, c.drag.components, k, c.oil.temperature_k);
   auto drag_at = [&](double ws) { return gear_drag(c.transmission, c.oil, c.drag.components, k, ws, c.oil.temperature_k).total(); };
-  EXPECT_NEAR(drag_at(w), 0.0, 1e-9);
+  // Bisection to 1e-7 w_e: the residual torque is at most the slope times that.
+  const double slope = std::abs(drag_at(w + 0.5) - drag_at(w - 0.5));
+  EXPECT_LE(std::abs(drag_at(w)), slope * 1e-7 * k.engine_rad_s);
   EXPECT_GT(drag_at(w - 1.0), 0.0);
   EXPECT_LT(drag_at(w + 1.0), 0.0);
   EXPECT_NEAR(w / kRpm, 2937, 0.01 * 2937); // drag.md 8.5

@@ -1,0 +1,156 @@
+#include <algorithm>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "apps/commands.hpp"
+#include "apps/engagement_report.hpp"
+#include "model/drag_map.hpp"
+#include "model/oil.hpp"
+
+namespace syncopt::apps {
+namespace {
+
+nlohmann::json breakdown_json(const model::DragBreakdown& b) {
+  return {{"clutch", b.clutch},
+          {"couette", b.couette},
+          {"support_bearings", b.support_bearings},
+          {"intershaft_needles", b.intershaft_needles},
+          {"idler_needles", b.idler_needles},
+          {"churning", b.churning},
+          {"windage", b.windage}};
+}
+
+std::string temperature_label(double t_c) {
+  std::ostringstream os;
+  os << (t_c < 0 ? "m" : "") << std::abs(t_c) << "C";
+  return os.str();
+}
+
+// Figures of Pi_D against engine speed, every gear, one per direction and temperature
+// (the paper's Figures 8 and 9).
+std::vector<Figure> dragmap_figures(const std::string& csv, const std::vector<double>& temps_c, const std::vector<int>& gears) {
+  std::string script;
+  std::vector<std::string> outputs;
+  for (double t_c : temps_c)
+    for (const std::string dir : {"down", "up"}) {
+      for (const std::string ext : {"svg", "png"}) {
+        const std::string name = "pi_d_" + dir + "_" + temperature_label(t_c) + "." + ext;
+        outputs.push_back(name);
+        script += std::string("set terminal ") + (ext == "svg" ? "svg size 800,500 dynamic" : "pngcairo size 800,500") +
+                  " noenhanced\nset output '" + name + "'\nset datafile separator ','\nset grid\nset key outside right\n";
+        std::ostringstream title;
+        title << "Dimensionless drag Pi_D, " << (dir == "down" ? "downshifts" : "upshifts") << " into each gear, " << t_c << " degC";
+        script += "set title '" + title.str() + "'\nset xlabel 'engine speed [rpm]'\nset ylabel 'Pi_D = T_D / (F_A R_C)'\nplot ";
+        bool first = true;
+        for (int g : gears) {
+          std::ostringstream filter;
+          filter << "(stringcolumn(2) eq '" << dir << "' && abs($4 - " << t_c << ") < 1e-6 && $1 == " << g << " ? $6 : 1/0)";
+          script += std::string(first ? "" : ", ") + "'dragmap.csv' using 3:" + filter.str() + " every ::1 with linespoints pt 7 ps 0.4 title 'gear " + std::to_string(g) + "'";
+          first = false;
+        }
+        script += "\n";
+      }
+    }
+  return run_gnuplot(script, "dragmap.csv", csv, outputs);
+}
+
+} // namespace
+
+int run_dragmap(const CommonOptions& options, const std::string& gear_choice, const std::vector<double>& temps_c_in,
+                int speed_count) {
+  const cases::CaseSet set = load_cases(options);
+  std::vector<const model::Case*> gears;
+  if (gear_choice == "all") {
+    for (const model::Case& c : set.gears) gears.push_back(&c);
+  } else {
+    gears.push_back(&set.gear(std::stoi(gear_choice)));
+  }
+  std::vector<double> temps_c = temps_c_in;
+  if (temps_c.empty()) temps_c.push_back(gears.front()->oil.temperature_k - model::kCelsiusToKelvin);
+  std::vector<double> temps_k;
+  for (double t : temps_c) temps_k.push_back(t + model::kCelsiusToKelvin);
+
+  // A single-gear case still maps every gear's shift into that gear: its transmission is whole.
+  std::vector<model::DragMapPoint> points;
+  std::vector<int> numbers;
+  for (const model::Case* c : gears) {
+    std::cerr << "drag map: gear " << c->gear.number << "...\n";
+    const auto map = model::drag_map(*c, temps_k, speed_count);
+    points.insert(points.end(), map.begin(), map.end());
+    numbers.push_back(c->gear.number);
+  }
+
+  nlohmann::json list = nlohmann::json::array();
+  std::ostringstream csv;
+  csv << std::setprecision(9)
+      << "gear,shift,engine_speed_rpm,oil_temp_c,t_d_nm,pi_d,previous_gear,idle_speed_rpm,initial_slip_rad_s,"
+         "peak_slip_rad_s,end_t_d_nm,clutch,couette,support_bearings,intershaft_needles,idler_needles,churning,windage,film_temp_c\n";
+  const double rpm = 60.0 / (2 * model::kPi);
+  for (const auto& p : points) {
+    if (!p.valid) {
+      std::cerr << "syncopt: warning: gear " << p.gear << " from " << p.previous_gear << " at " << p.engine_rad_s * rpm
+                << " rpm has no idle equilibrium; left out\n";
+      continue;
+    }
+    const double t_c = p.oil_temperature_k - model::kCelsiusToKelvin;
+    list.push_back({{"gear", p.gear},
+                    {"shift", p.upshift ? "up" : "down"},
+                    {"previous_gear", p.previous_gear},
+                    {"engine_speed_rpm", p.engine_rad_s * rpm},
+                    {"oil_temp_c", t_c},
+                    {"t_d_nm", p.peak_opposing_nm},
+                    {"pi_d", p.pi_d},
+                    {"end_t_d_nm", p.end_opposing_nm},
+                    {"idle_speed_rpm", p.idle_shaft_rad_s * rpm},
+                    {"initial_slip_rad_s", p.initial_slip_rad_s},
+                    {"peak_slip_rad_s", p.peak_slip_rad_s},
+                    {"breakdown", breakdown_json(p.breakdown)}});
+    const auto& b = p.breakdown;
+    csv << p.gear << "," << (p.upshift ? "up" : "down") << "," << p.engine_rad_s * rpm << "," << t_c << ","
+        << p.peak_opposing_nm << "," << p.pi_d << "," << p.previous_gear << "," << p.idle_shaft_rad_s * rpm << ","
+        << p.initial_slip_rad_s << "," << p.peak_slip_rad_s << "," << p.end_opposing_nm << "," << b.clutch << ","
+        << b.couette << "," << b.support_bearings << "," << b.intershaft_needles << "," << b.idler_needles << ","
+        << b.churning << "," << b.windage << "," << b.film_temperature_k - model::kCelsiusToKelvin << "\n";
+  }
+
+  if (options.json) {
+    std::cout << nlohmann::json{{"case", set.source}, {"points", list}}.dump(2) << "\n";
+  } else {
+    std::cout << "drag map, case " << set.source << ": peak drag opposing synchronisation (T_D > 0 opposes), "
+              << speed_count << " engine speeds from idle to maximum\n\n";
+    std::cout << "gear  oil [C]   down: T_D [N m] at rpm    Pi_D     up: T_D [N m] at rpm    Pi_D\n";
+    for (int g : numbers)
+      for (double t_c : temps_c) {
+        std::cout << std::setw(4) << g << std::setw(9) << t_c;
+        for (bool up : {false, true}) {
+          const model::DragMapPoint* worst = nullptr;
+          for (const auto& p : points)
+            if (p.valid && p.gear == g && p.upshift == up && std::abs(p.oil_temperature_k - t_c - model::kCelsiusToKelvin) < 1e-9 &&
+                (!worst || p.peak_opposing_nm > worst->peak_opposing_nm))
+              worst = &p;
+          if (worst)
+            std::cout << std::fixed << std::setprecision(2) << std::setw(15) << worst->peak_opposing_nm << std::setprecision(0)
+                      << std::setw(8) << worst->engine_rad_s * rpm << std::setprecision(3) << std::setw(9) << worst->pi_d;
+          else
+            std::cout << std::setw(32) << "-";
+          std::cout << "   ";
+        }
+        std::cout << std::defaultfloat << std::setprecision(6) << "\n";
+      }
+  }
+  if (!options.out_dir.empty()) {
+    OutputFiles files(options.out_dir);
+    files.add("dragmap.csv", csv.str());
+    files.add("dragmap.json", nlohmann::json{{"case", set.source}, {"points", list}}.dump(2) + "\n");
+    std::cerr << "plotting with gnuplot...\n";
+    const auto figures = dragmap_figures(csv.str(), temps_c, numbers);
+    if (figures.empty()) std::cerr << "syncopt: warning: gnuplot not available, no figures written\n";
+    for (const auto& f : figures) files.add(f.name, f.content);
+    for (const auto& path : files.commit()) std::cerr << "wrote " << path.string() << "\n";
+  }
+  return kSuccess;
+}
+
+} // namespace syncopt::apps
