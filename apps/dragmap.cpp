@@ -30,7 +30,8 @@ std::string temperature_label(double t_c) {
 
 // Figures of Pi_D against engine speed, every gear, one per direction and temperature
 // (the paper's Figures 8 and 9).
-std::vector<Figure> dragmap_figures(const std::string& csv, const std::vector<double>& temps_c, const std::vector<int>& gears) {
+std::vector<Figure> dragmap_figures(const std::string& csv, const std::vector<double>& temps_c,
+                                    const std::vector<model::DragMapPoint>& points) {
   std::string script;
   std::vector<std::string> outputs;
   for (double t_c : temps_c)
@@ -44,6 +45,10 @@ std::vector<Figure> dragmap_figures(const std::string& csv, const std::vector<do
         title << "Dimensionless drag Pi_D, " << (dir == "down" ? "downshifts" : "upshifts") << " into each gear, " << t_c << " degC";
         script += "set title '" + title.str() + "'\nset xlabel 'engine speed [rpm]'\nset ylabel 'Pi_D = T_D / (F_A R_C)'\nplot ";
         bool first = true;
+        std::vector<int> gears; // those with a shift in this direction
+        for (const auto& p : points)
+          if (p.valid && p.upshift == (dir == "up") && std::find(gears.begin(), gears.end(), p.gear) == gears.end())
+            gears.push_back(p.gear);
         for (int g : gears) {
           std::ostringstream filter;
           filter << "(stringcolumn(2) eq '" << dir << "' && abs($4 - " << t_c << ") < 1e-6 && $1 == " << g << " ? $6 : 1/0)";
@@ -145,7 +150,7 @@ int run_dragmap(const CommonOptions& options, const std::string& gear_choice, co
     files.add("dragmap.csv", csv.str());
     files.add("dragmap.json", nlohmann::json{{"case", set.source}, {"points", list}}.dump(2) + "\n");
     std::cerr << "plotting with gnuplot...\n";
-    const auto figures = dragmap_figures(csv.str(), temps_c, numbers);
+    const auto figures = dragmap_figures(csv.str(), temps_c, points);
     if (figures.empty()) std::cerr << "syncopt: warning: gnuplot not available, no figures written\n";
     for (const auto& f : figures) files.add(f.name, f.content);
     for (const auto& path : files.commit()) std::cerr << "wrote " << path.string() << "\n";

@@ -135,6 +135,22 @@ TEST(Cli, SetOverrideReachesTheResolvedCase) {
   EXPECT_EQ(j["gears"][0]["cone"]["count"].get<int>(), 2);
 }
 
+TEST(Cli, DragmapJsonListsEveryPointWithItsBreakdown) {
+  const auto dir = scratch_dir("dragmap");
+  const CliResult r = run_cli("dragmap --case '" + bundled_case("dct6.toml").string() + "' --gear 1 --oil-temp 40,-20 --speeds 3 --json", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["points"].size(), 6u); // 2-1 only x 3 speeds x 2 temperatures
+  for (const auto& p : j["points"]) {
+    for (const char* key : {"gear", "shift", "engine_speed_rpm", "oil_temp_c", "t_d_nm", "pi_d", "breakdown"})
+      EXPECT_TRUE(p.contains(key)) << key;
+    EXPECT_EQ(p["shift"], "down");
+    EXPECT_TRUE(p["breakdown"].contains("clutch"));
+  }
+  // drag.md table 8.5: 2-1 at 6000 rpm, 40 degC, -11.2 N m at synchronism, where it peaks.
+  EXPECT_NEAR(j["points"][2]["t_d_nm"].get<double>(), 11.2, 1.12);
+}
+
 TEST(Cli, OutWritesLoadableFilesAndNoTemporaries) {
   const auto dir = scratch_dir("out");
   const CliResult r = run_cli("case check --out '" + (dir / "o").string() + "'", dir);

@@ -10,6 +10,7 @@
 #include "cases/case_loader.hpp"
 #include "model/dct_drag.hpp"
 #include "model/drag_components.hpp"
+#include "model/drag_map.hpp"
 #include "model/drag_torque.hpp"
 #include "model/engagement.hpp"
 #include "model/oil.hpp"
@@ -222,6 +223,39 @@ TEST(Dct, FortyDegreeRowsOfDragTable8p5WithinTenPercent) {
       EXPECT_NEAR(td, r.td[j], tol) << r.from << "-" << r.to << " at " << speeds[j] << " rpm";
     }
   }
+}
+
+// ---- drag maps --------------------------------------------------------------------------------
+
+TEST(DragMap, PeakIsTheLargestOpposingDragAlongThePath) {
+  // In cold oil film heating makes the peak come before synchronism (drag.md 1.2); the map must
+  // find it: compare with a brute-force scan of 2000 points along the path.
+  for (double t_c : {40.0, -20.0}) {
+    const Case c = dct_gear(4);
+    const DragMapPoint p = drag_map_point(c, 5, 3000 * kRpm, t_c + kCelsiusToKelvin);
+    ASSERT_TRUE(p.valid);
+    const ShiftKinematics k = shift_kinematics(c.transmission, 4, 5, 3000 * kRpm);
+    double brute = -1e300;
+    for (int i = 0; i <= 2000; ++i) {
+      const double w = p.idle_shaft_rad_s + (k.sync_shaft_rad_s - p.idle_shaft_rad_s) * i / 2000.0;
+      brute = std::max(brute, -gear_drag(c.transmission, c.oil, c.drag.components, k, w, t_c + kCelsiusToKelvin).total());
+    }
+    EXPECT_GE(p.peak_opposing_nm, brute - 1e-9) << t_c;
+    EXPECT_NEAR(p.peak_opposing_nm, brute, 1e-6 * brute + 1e-9) << t_c;
+    EXPECT_GE(p.peak_opposing_nm, p.end_opposing_nm);
+    EXPECT_NEAR(p.pi_d, p.peak_opposing_nm / (c.actuator.design_force_n() * c.cone.mean_radius_m), 1e-12);
+  }
+}
+
+TEST(DragMap, CoversEveryShiftIntoTheGear) {
+  const Transmission t = dct_gear(4).transmission;
+  EXPECT_EQ(previous_gears(t, 1), std::vector<int>{2});
+  EXPECT_EQ(previous_gears(t, 4), (std::vector<int>{3, 5}));
+  EXPECT_EQ(previous_gears(t, 6), std::vector<int>{5});
+  const auto map = drag_map(dct_gear(4), {313.15, 253.15}, 5);
+  EXPECT_EQ(map.size(), 2u * 2u * 5u);
+  EXPECT_NEAR(map.front().engine_rad_s, 1000 * kRpm, 1e-9);
+  EXPECT_NEAR(map[4].engine_rad_s, 6000 * kRpm, 1e-9);
 }
 
 // ---- the simulator's view --------------------------------------------------------------------
