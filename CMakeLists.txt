@@ -24,9 +24,10 @@ target_compile_options(syncopt_warnings INTERFACE -Wall -Wextra -Wpedantic -Werr
 # Where the bundled cases live, so that `--case` has a default wherever the binary runs from.
 set(SYNCOPT_CASES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/cases")
 
-# Dependency rule (README "Architecture"): model <- cases <- apps; the model links no solver
+# Dependency rule (README "Architecture"): model <- constraints, model <- cases, all <- apps; the model links no solver
 # library other than its integrator.
 add_subdirectory(model)
+add_subdirectory(constraints)
 add_subdirectory(cases)
 add_subdirectory(apps)
 

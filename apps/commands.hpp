@@ -20,4 +20,8 @@ int run_simulate(const CommonOptions& options, int gear, double alignment_rad);
 int run_dragmap(const CommonOptions& options, const std::string& gear_choice, const std::vector<double>& oil_temps_c,
                 int speed_count);
 
+/// `syncopt check`: every constraint of every selected gear, a verdict per gear and overall.
+/// strict: exit 1 when anything is infeasible.
+int run_check(const CommonOptions& options, const std::string& gear_choice, const std::vector<double>& oil_temps_c, bool strict);
+
 } // namespace syncopt::apps

@@ -53,6 +53,18 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(-50.0, 150.0));
   dragmap_cmd->add_option("--speeds", speed_count, "engine speeds from idle to maximum")->check(CLI::Range(2, 1000))->capture_default_str();
 
+  CLI::App* check_gears_cmd = app.add_subcommand("check", "check every constraint of every gear; feasibility report")->fallthrough();
+  std::string check_gear = "all";
+  std::vector<double> check_temps_c;
+  bool strict = false;
+  check_gears_cmd->add_option("--gear", check_gear, "gear to check, or all")
+      ->check(CLI::IsMember({"all", "1", "2", "3", "4", "5", "6", "7", "8", "9", "10"}))
+      ->capture_default_str();
+  check_gears_cmd->add_option("--oil-temp", check_temps_c, "drag-map oil temperatures [degC], comma-separated (default: the case's constraints.oil_temps_c)")
+      ->delimiter(',')
+      ->check(CLI::Range(-50.0, 150.0));
+  check_gears_cmd->add_flag("--strict", strict, "exit 1 when anything is infeasible");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -66,6 +78,7 @@ int main(int argc, char** argv) {
       return syncopt::apps::run_case_check(common);
     }
     if (*simulate_cmd) return syncopt::apps::run_simulate(common, gear, alignment_rad);
+    if (*check_gears_cmd) return syncopt::apps::run_check(common, check_gear, check_temps_c, strict);
     if (*dragmap_cmd) return syncopt::apps::run_dragmap(common, dragmap_gear, oil_temps_c, speed_count);
     // No subcommand: still validate what was given, so a bad --set is named, then ask for one.
     if (!common.sets.empty() || !common.case_path.empty()) (void)syncopt::apps::load_cases(common);

@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <sstream>
+#include <tuple>
 
 #include <toml++/toml.h>
 
@@ -218,7 +219,7 @@ bool read_leaf(const KeySpec& spec, const Leaf& leaf, model::Case* target, doubl
                   (spec.integral ? " (whole numbers)" : "") + " (" + std::string(spec.meaning) + ")");
         continue;
       }
-      values.push_back(x * spec.scale);
+      values.push_back(x * spec.scale + spec.offset);
     }
     if (ok && target && spec.numbers) spec.numbers(*target) = values;
     return ok;
@@ -369,6 +370,14 @@ void cross_check(const model::Case& c, const Flat& merged, const std::string& co
   if (model::given(c.oil.cold_point_k) != model::given(c.oil.kinematic_viscosity_cold_m2_s))
     diags.push_back({where("oil.cold_point_c"), display("oil.cold_point_c"),
                      "oil.cold_point_c and oil.viscosity_cold_mm2_s go together (a Vogel fit needs both)"});
+  const model::DesignBounds& bd = c.bounds;
+  for (auto [lo, hi, name] : {std::tuple{bd.cone_angle_min_rad, bd.cone_angle_max_rad, "bounds.cone_angle_max_deg"},
+                              std::tuple{bd.cone_radius_min_m, bd.cone_radius_max_m, "bounds.cone_diameter_max_mm"},
+                              std::tuple{bd.chamfer_angle_min_rad, bd.chamfer_angle_max_rad, "bounds.chamfer_angle_max_deg"},
+                              std::tuple{bd.chamfer_radius_min_m, bd.chamfer_radius_max_m, "bounds.chamfer_pitch_diameter_max_mm"},
+                              std::tuple{bd.radius_ratio_min, bd.radius_ratio_max, "bounds.radius_ratio_max"}}) {
+    if (hi < lo) diags.push_back({where(name), display(name), "the upper bound is below the lower bound"});
+  }
   if (c.drag.model == "constant" && !model::given(c.operating.initial_slip_rad_s))
     diags.push_back({where("drag.model"), display("operating.initial_slip_rad_s"),
                      "missing: required with drag.model = \"constant\" (no drag model to find the idle speed from)"});

@@ -217,6 +217,31 @@ std::vector<KeySpec> make_schema() {
   s.push_back(num("windage.gas_density_kg_m3", "kg/m^3", 0, kClosed, 100, kClosed, 1, [](Case& c) -> double& { return c.transmission.windage_gas_density_kg_m3; }, "air or oil-mist density"));
   s.push_back(num("windage.gas_viscosity_mm2_s", "mm^2/s", 0, kOpen, 1000, kClosed, 1e-6, [](Case& c) -> double& { return c.transmission.windage_gas_viscosity_m2_s; }, "air or oil-mist kinematic viscosity"));
 
+  s.push_back(num("constraints.lock_margin", "", 0, kClosed, 0.5, kClosed, 1, [](Case& c) -> double& { return c.requirements.lock_margin; }, "cone_lock design margin: mu_C,S / sin(alpha) <= 1 - margin"));
+  s.push_back(num("constraints.blocking_margin", "", 0, kClosed, 0.5, kClosed, 1, [](Case& c) -> double& { return c.requirements.blocking_margin; }, "blocking design margin: T_B / T_C <= 1 - margin"));
+  s.push_back(num("constraints.sync_margin", "", 0, kClosed, 0.9, kClosed, 1, [](Case& c) -> double& { return c.requirements.sync_margin; }, "sync_capacity design margin"));
+  s.push_back(num("constraints.block_out_margin", "", 0, kClosed, 0.9, kClosed, 1, [](Case& c) -> double& { return c.requirements.block_out_margin; }, "block_out design margin"));
+  s.push_back(num("constraints.indexing_margin", "", 0, kClosed, 0.9, kClosed, 1, [](Case& c) -> double& { return c.requirements.indexing_margin; }, "indexing design margin"));
+  s.push_back(num("constraints.friction_scatter", "", 0, kClosed, 0.5, kClosed, 1, [](Case& c) -> double& { return c.requirements.friction_scatter; }, "friction coefficients vary by +- this fraction"));
+  s.push_back(num("constraints.max_specific_work_j_mm2", "J/mm^2", 0, kOpen, 10, kClosed, 1e6, [](Case& c) -> double& { return c.requirements.max_specific_work_j_m2; }, "ring material: friction work per surface"));
+  s.push_back(num("constraints.max_specific_power_w_mm2", "W/mm^2", 0, kOpen, 100, kClosed, 1e6, [](Case& c) -> double& { return c.requirements.max_specific_power_w_m2; }, "ring material: mean friction power per surface"));
+  s.push_back(optional(num("constraints.severe_engine_speed_rpm", "rpm", 0, kOpen, 20000, kClosed, kRpm, [](Case& c) -> double& { return c.requirements.severe_engine_speed_rad_s; }, "a kick-down: the design shift at this engine speed, for the thermal check")));
+  s.push_back(list("constraints.oil_temps_c", "degC", -50, kClosed, 150, 1, [](Case& c) -> std::vector<double>& { return c.requirements.oil_temperatures_k; }, "oil temperatures of the drag map"));
+  s.back().offset = 273.15;
+  s.push_back(integer("constraints.map_speeds", 2, 1000, [](Case& c) -> int& { return c.requirements.map_speeds; }, "engine speeds of the drag map, idle to maximum"));
+
+  s.push_back(num("bounds.cone_angle_min_deg", "deg", 1, kClosed, 45, kClosed, kDeg, [](Case& c) -> double& { return c.bounds.cone_angle_min_rad; }, "lower bound of the cone angle"));
+  s.push_back(num("bounds.cone_angle_max_deg", "deg", 1, kClosed, 45, kClosed, kDeg, [](Case& c) -> double& { return c.bounds.cone_angle_max_rad; }, "upper bound of the cone angle"));
+  s.push_back(num("bounds.cone_diameter_min_mm", "mm", 0, kOpen, 1000, kClosed, kMm / 2, [](Case& c) -> double& { return c.bounds.cone_radius_min_m; }, "lower bound of the mean cone diameter"));
+  s.push_back(num("bounds.cone_diameter_max_mm", "mm", 0, kOpen, 1000, kClosed, kMm / 2, [](Case& c) -> double& { return c.bounds.cone_radius_max_m; }, "upper bound of the mean cone diameter"));
+  s.push_back(num("bounds.chamfer_angle_min_deg", "deg", 10, kClosed, 85, kClosed, kDeg, [](Case& c) -> double& { return c.bounds.chamfer_angle_min_rad; }, "lower bound of the chamfer angle"));
+  s.push_back(num("bounds.chamfer_angle_max_deg", "deg", 10, kClosed, 85, kClosed, kDeg, [](Case& c) -> double& { return c.bounds.chamfer_angle_max_rad; }, "upper bound of the chamfer angle"));
+  s.push_back(num("bounds.chamfer_pitch_diameter_min_mm", "mm", 0, kOpen, 1000, kClosed, kMm / 2, [](Case& c) -> double& { return c.bounds.chamfer_radius_min_m; }, "lower bound of the chamfer pitch diameter"));
+  s.push_back(num("bounds.chamfer_pitch_diameter_max_mm", "mm", 0, kOpen, 1000, kClosed, kMm / 2, [](Case& c) -> double& { return c.bounds.chamfer_radius_max_m; }, "upper bound of the chamfer pitch diameter"));
+  s.push_back(num("bounds.radius_ratio_min", "", 0.5, kClosed, 3, kClosed, 1, [](Case& c) -> double& { return c.bounds.radius_ratio_min; }, "lower bound of R_I / R_C (paper: 1.1)"));
+  s.push_back(num("bounds.radius_ratio_max", "", 0.5, kClosed, 3, kClosed, 1, [](Case& c) -> double& { return c.bounds.radius_ratio_max; }, "upper bound of R_I / R_C (paper: 1.3)"));
+  s.push_back(num("bounds.max_sleeve_travel_mm", "mm", 0, kOpen, 100, kClosed, kMm, [](Case& c) -> double& { return c.bounds.max_sleeve_travel_m; }, "sleeve travel the package allows"));
+
   s.push_back(num("solver.relative_tolerance", "", 1e-12, kClosed, 1e-2, kClosed, 1, [](Case& c) -> double& { return c.solver.relative_tolerance; }, "integrator relative tolerance"));
   s.push_back(num("solver.max_time_s", "s", 0, kOpen, 100, kClosed, 1, [](Case& c) -> double& { return c.solver.max_time_s; }, "t_max: later is a timeout"));
   s.push_back(num("solver.max_step_ms", "ms", 0, kOpen, 1000, kClosed, 1e-3, [](Case& c) -> double& { return c.solver.max_step_s; }, "largest integrator step"));

@@ -28,7 +28,7 @@ nlohmann::json file_value(const KeySpec& k, model::Case& c) {
     case ValueKind::Boolean: return k.flag(c);
     case ValueKind::NumberList: {
       nlohmann::json list = nlohmann::json::array();
-      for (double si : k.numbers(c)) list.push_back(rounded(si / k.scale));
+      for (double si : k.numbers(c)) list.push_back(rounded((si - k.offset) / k.scale));
       return list;
     }
     case ValueKind::Integer: return k.integer(c);

@@ -185,6 +185,33 @@ struct SolverSettings {
   double output_interval_s = 0; ///< trace sampling
 };
 
+/// What a design must satisfy (constraints/), per gear: margins as fractions of each limit,
+/// the friction scatter band, thermal limits of the ring material, and the operating range of
+/// the drag map.
+struct DesignRequirements {
+  double lock_margin = 0;      ///< cone_lock: mu_C,S / sin(alpha) <= 1 - margin
+  double blocking_margin = 0;  ///< blocking: T_B / T_C <= 1 - margin
+  double sync_margin = 0;      ///< sync_capacity: T_D,opp <= (1 - margin) T_C,max
+  double block_out_margin = 0; ///< block_out: T_D,theta <= (1 - margin) T_B,max
+  double indexing_margin = 0;  ///< indexing: |T_D| <= (1 - margin) T_I,max
+  double friction_scatter = 0; ///< friction coefficients vary by +- this fraction
+  double max_specific_work_j_m2 = 0;  ///< per friction surface
+  double max_specific_power_w_m2 = 0; ///< mean over synchronisation, per surface
+  double severe_engine_speed_rad_s = kNotGiven; ///< a kick-down: the design shift at this speed
+  std::vector<double> oil_temperatures_k;       ///< of the drag map
+  int map_speeds = 0;                           ///< engine speeds of the drag map
+};
+
+/// Bounds of the design variables and the package (constraints/geometry, optim/).
+struct DesignBounds {
+  double cone_angle_min_rad = 0, cone_angle_max_rad = 0;
+  double cone_radius_min_m = 0, cone_radius_max_m = 0;
+  double chamfer_angle_min_rad = 0, chamfer_angle_max_rad = 0;
+  double chamfer_radius_min_m = 0, chamfer_radius_max_m = 0;
+  double radius_ratio_min = 0, radius_ratio_max = 0; ///< R_I / R_C
+  double max_sleeve_travel_m = 0;                    ///< package
+};
+
 /// Everything one engagement of one gear needs.
 struct Case {
   std::string name;
@@ -201,6 +228,8 @@ struct Case {
   DragSetting drag;
   SolverSettings solver;
   Transmission transmission;
+  DesignRequirements requirements;
+  DesignBounds bounds;
 };
 
 } // namespace syncopt::model

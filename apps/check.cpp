@@ -1,0 +1,106 @@
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "apps/commands.hpp"
+#include "apps/gear_report.hpp"
+
+#include <nlohmann/json.hpp>
+#include "constraints/assessment.hpp"
+#include "model/oil.hpp"
+
+namespace syncopt::apps {
+
+std::vector<const model::Case*> selected_gears(const cases::CaseSet& set, const std::string& choice) {
+  std::vector<const model::Case*> gears;
+  if (choice == "all") {
+    for (const model::Case& c : set.gears) gears.push_back(&c);
+  } else {
+    gears.push_back(&set.gear(std::stoi(choice)));
+  }
+  return gears;
+}
+
+nlohmann::json constraint_to_json(const constraints::ConstraintResult& r) {
+  nlohmann::json j = {{"name", r.name}, {"satisfied", r.satisfied()}, {"margin", r.margin}, {"value", r.value},
+                      {"limit", r.limit}, {"unit", r.unit}, {"detail", r.detail}, {"worst_point", nullptr}};
+  if (r.worst)
+    j["worst_point"] = {{"what", r.worst->what},
+                        {"previous_gear", r.worst->previous_gear},
+                        {"shift", r.worst->upshift ? "up" : "down"},
+                        {"engine_speed_rpm", r.worst->engine_speed_rpm},
+                        {"oil_temp_c", r.worst->oil_temp_c}};
+  return j;
+}
+
+nlohmann::json assessment_to_json(const constraints::GearAssessment& a) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& r : a.constraints) list.push_back(constraint_to_json(r));
+  const model::EngagementResult& design = a.shifts.front().result;
+  return {{"gear", a.design.gear.number},
+          {"feasible", a.feasible},
+          {"engagement_time_s", model::given(a.engagement_time_s) ? nlohmann::json(a.engagement_time_s) : nlohmann::json(nullptr)},
+          {"sync_time_s", model::given(design.sync_time_s) ? nlohmann::json(design.sync_time_s) : nlohmann::json(nullptr)},
+          {"design_shift_outcome", model::outcome_name(design.outcome)},
+          {"constraints", list}};
+}
+
+std::string assessment_table(const std::vector<constraints::GearAssessment>& all) {
+  std::ostringstream os;
+  os << "gear  verdict     engaged [ms]";
+  for (const auto& r : all.front().constraints) os << std::setw(15) << r.name;
+  os << "\n";
+  for (const auto& a : all) {
+    os << std::setw(4) << a.design.gear.number << "  " << std::left << std::setw(10) << (a.feasible ? "feasible" : "INFEASIBLE")
+       << std::right << std::setw(14);
+    if (model::given(a.engagement_time_s)) os << std::fixed << std::setprecision(1) << a.engagement_time_s * 1e3;
+    else os << model::outcome_name(a.shifts.front().result.outcome);
+    for (const auto& r : a.constraints) {
+      std::ostringstream cell;
+      cell << std::fixed << std::setprecision(1) << r.margin * 100 << " %" << (r.satisfied() ? " " : "!");
+      os << std::setw(15) << cell.str();
+    }
+    os << "\n";
+  }
+  os << "\nmargins: (limit - value) / limit; '!' marks a violated constraint. Worst points:\n";
+  for (const auto& a : all)
+    for (const auto& r : a.constraints)
+      if (r.worst && (r.margin < 0.5 || !r.satisfied()))
+        os << "  gear " << a.design.gear.number << " " << r.name << ": " << r.worst->what << ", "
+           << std::fixed << std::setprecision(0) << r.worst->engine_speed_rpm << " rpm, " << r.worst->oil_temp_c << " degC\n";
+  return os.str();
+}
+
+int run_check(const CommonOptions& options, const std::string& gear_choice, const std::vector<double>& oil_temps_c, bool strict) {
+  const cases::CaseSet set = load_cases(options);
+  std::vector<double> temps_k;
+  for (double t : oil_temps_c) temps_k.push_back(t + model::kCelsiusToKelvin);
+  std::vector<constraints::GearAssessment> all;
+  for (const model::Case* c : selected_gears(set, gear_choice)) {
+    std::cerr << "check: gear " << c->gear.number << " (drag map, design shifts)...\n";
+    all.push_back(constraints::assess_gear(*c, temps_k));
+  }
+  bool feasible = true;
+  nlohmann::json gears = nlohmann::json::array();
+  for (const auto& a : all) {
+    feasible = feasible && a.feasible;
+    gears.push_back(assessment_to_json(a));
+  }
+  const nlohmann::json json = {{"case", set.source}, {"feasible", feasible}, {"gears", gears}};
+  if (options.json) std::cout << json.dump(2) << "\n";
+  else std::cout << "check, case " << set.source << ": " << (feasible ? "every gear feasible" : "INFEASIBLE") << "\n\n"
+                 << assessment_table(all);
+  if (!options.out_dir.empty()) {
+    OutputFiles files(options.out_dir);
+    std::cerr << "writing the report (gnuplot figures)...\n";
+    const GearReport report = gear_report(set, all);
+    files.add("report.md", report.markdown);
+    files.add("report.html", report.html);
+    files.add("check.json", json.dump(2) + "\n");
+    for (const auto& path : files.commit()) std::cerr << "wrote " << path.string() << "\n";
+  }
+  return strict && !feasible ? kResultFailed : kSuccess;
+}
+
+} // namespace syncopt::apps

@@ -1,0 +1,22 @@
+#pragma once
+// The feasibility report of `syncopt check --out`: report.md for reading and diffing, and a
+// self-contained report.html (inline SVG figures, no network): margin tables coloured by
+// margin, each gear's drag map with T_C,max, T_B,max and T_I,max across it, the dimensionless
+// maps with the design point, and each gear's engagement trace.
+
+#include <string>
+#include <vector>
+
+#include "cases/case_loader.hpp"
+#include "constraints/assessment.hpp"
+
+namespace syncopt::apps {
+
+struct GearReport {
+  std::string markdown;
+  std::string html;
+};
+
+GearReport gear_report(const cases::CaseSet& set, const std::vector<constraints::GearAssessment>& gears);
+
+} // namespace syncopt::apps

@@ -1,0 +1,52 @@
+#include "constraints/assessment.hpp"
+
+#include <sstream>
+
+#include "model/drag_torque.hpp"
+#include "model/oil.hpp"
+
+namespace syncopt::constraints {
+
+std::vector<ConstraintResult> evaluate_constraints(const model::Case& c, const std::vector<model::DragMapPoint>& map,
+                                                   const std::vector<ShiftEvidence>& shifts) {
+  return {cone_lock(c), blocking(c), sync_capacity(c, map), block_out(c, map), indexing(c, map), geometry(c), thermal(c, shifts)};
+}
+
+std::vector<ShiftEvidence> simulate_design_shifts(const model::Case& c, double oil_temperature_k) {
+  std::vector<ShiftEvidence> shifts;
+  const double rpm = 60.0 / (2.0 * model::kPi);
+  auto run = [&](double engine_rad_s, const std::string& what) {
+    model::Case shift = c;
+    shift.operating.engine_speed_rad_s = engine_rad_s;
+    shift.oil.temperature_k = oil_temperature_k;
+    if (engine_rad_s != c.operating.engine_speed_rad_s || oil_temperature_k != c.oil.temperature_k)
+      shift.operating.initial_slip_rad_s = model::kNotGiven; // the idle equilibrium of that shift
+    if (shift.drag.model == "constant" && !model::given(shift.operating.initial_slip_rad_s))
+      shift.operating.initial_slip_rad_s = c.operating.initial_slip_rad_s;
+    const auto drag = model::make_shift_drag(shift);
+    model::EngagementSimulator sim(shift, *drag);
+    std::ostringstream label;
+    label << what << " " << c.operating.previous_gear << "-" << c.gear.number << " at " << engine_rad_s * rpm << " rpm";
+    shifts.push_back({label.str(), c.operating.previous_gear, engine_rad_s * rpm,
+                      oil_temperature_k - model::kCelsiusToKelvin, sim.simulate()});
+  };
+  run(c.operating.engine_speed_rad_s, "design shift");
+  if (model::given(c.requirements.severe_engine_speed_rad_s)) run(c.requirements.severe_engine_speed_rad_s, "severe shift");
+  return shifts;
+}
+
+GearAssessment assess_gear(const model::Case& c, const std::vector<double>& oil_temperatures_k) {
+  GearAssessment a;
+  a.design = c;
+  a.map = model::drag_map(c, oil_temperatures_k.empty() ? c.requirements.oil_temperatures_k : oil_temperatures_k,
+                          c.requirements.map_speeds);
+  a.shifts = simulate_design_shifts(c, c.oil.temperature_k);
+  a.constraints = evaluate_constraints(c, a.map, a.shifts);
+  const model::EngagementResult& design = a.shifts.front().result;
+  a.engagement_time_s = design.total_time_s;
+  a.feasible = design.outcome == model::Outcome::Engaged;
+  for (const ConstraintResult& r : a.constraints) a.feasible = a.feasible && r.satisfied();
+  return a;
+}
+
+} // namespace syncopt::constraints

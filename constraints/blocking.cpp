@@ -1,0 +1,33 @@
+#include <cmath>
+
+#include "constraints/closed_form.hpp"
+#include "model/synchroniser_laws.hpp"
+
+namespace syncopt::constraints {
+
+double chamfer_factor_derivative(double angle_rad, double mu) {
+  const double t = std::tan(angle_rad);
+  const double sec2 = 1.0 + t * t;
+  return -(mu * mu + 1.0) / ((t + mu) * (t + mu)) * sec2;
+}
+
+ConstraintResult blocking(const model::Case& c) {
+  // Both torques scale with F_N: T_B / T_C = k R_I sin(alpha) / (n_c mu_C R_C).
+  const double low = 1.0 - c.requirements.friction_scatter;
+  const double mu_c = c.cone.friction_dynamic * low;
+  const double mu_i = c.chamfer.friction * low; // less chamfer friction, more blocking torque
+  const double k = model::laws::chamfer_factor(c.chamfer.angle_rad, mu_i);
+  const double a = c.cone.angle_rad, rc = c.cone.mean_radius_m, ri = c.chamfer.pitch_radius_m;
+  ConstraintResult r;
+  r.name = "blocking";
+  r.value = k * ri * std::sin(a) / (c.cone.count * mu_c * rc);
+  r.limit = 1.0 - c.requirements.blocking_margin;
+  r.margin = margin_of(r.value, r.limit);
+  r.detail = "T_B / T_C = Pi_I / Pi_C at the low end of cone and chamfer friction";
+  const double v = r.value;
+  const double dk = chamfer_factor_derivative(c.chamfer.angle_rad, mu_i);
+  r.gradient = Gradient{-v / std::tan(a) / r.limit, v / rc / r.limit, -v * dk / k / r.limit, -v / ri / r.limit};
+  return r;
+}
+
+} // namespace syncopt::constraints

@@ -1,0 +1,35 @@
+#pragma once
+// The closed-form constraints of model.md section 8, each with its analytic gradient:
+// cone_lock, blocking and geometry depend on the design alone; sync_capacity, block_out and
+// indexing weigh the design against a drag map (which does not depend on the design).
+
+#include <vector>
+
+#include "constraints/constraint.hpp"
+#include "model/drag_map.hpp"
+
+namespace syncopt::constraints {
+
+/// mu_C,S / sin(alpha) <= 1 - margin at the nominal static friction (the cone must release).
+ConstraintResult cone_lock(const model::Case& c);
+
+/// T_B / T_C <= 1 - margin at the low end of the scatter of both frictions (no early unblocking).
+ConstraintResult blocking(const model::Case& c);
+
+/// max over the map of the opposing drag <= (1 - margin) T_C,max, T_C,max at low cone friction.
+ConstraintResult sync_capacity(const model::Case& c, const std::vector<model::DragMapPoint>& map);
+
+/// max over the map of T_D,theta at synchronism <= (1 - margin) k R_I (P_IN A_S - F_c), high chamfer friction.
+ConstraintResult block_out(const model::Case& c, const std::vector<model::DragMapPoint>& map);
+
+/// max over the map of |T_D| at synchronism <= (1 - margin) T_I,max (either flank, either sign).
+ConstraintResult indexing(const model::Case& c, const std::vector<model::DragMapPoint>& map);
+
+/// R_I / R_C within its range, each variable within its bounds, sleeve travel within the package:
+/// the smallest of those margins (detail names it).
+ConstraintResult geometry(const model::Case& c);
+
+/// dk/dbeta of the chamfer factor k = (1 - mu tan b) / (tan b + mu).
+double chamfer_factor_derivative(double angle_rad, double friction);
+
+} // namespace syncopt::constraints

@@ -1,0 +1,23 @@
+#include <cmath>
+
+#include "constraints/closed_form.hpp"
+
+namespace syncopt::constraints {
+
+ConstraintResult cone_lock(const model::Case& c) {
+  // At the nominal static friction, as model.md section 8 states it; the design margin covers
+  // the scatter (docs/decisions.md).
+  const double mu = c.cone.friction_static;
+  const double sin_a = std::sin(c.cone.angle_rad);
+  ConstraintResult r;
+  r.name = "cone_lock";
+  r.value = mu / sin_a;
+  r.limit = 1.0 - c.requirements.lock_margin;
+  r.margin = margin_of(r.value, r.limit);
+  r.detail = "mu_C,S / sin(alpha) (the cone must release)";
+  const double dvalue_dalpha = -mu * std::cos(c.cone.angle_rad) / (sin_a * sin_a);
+  r.gradient = Gradient{-dvalue_dalpha / r.limit, 0, 0, 0};
+  return r;
+}
+
+} // namespace syncopt::constraints

@@ -1,0 +1,52 @@
+#pragma once
+// What every constraint module returns: a signed margin (positive = satisfied) as a fraction of
+// its limit, so margins compare across constraints; the value and the limit; for constraints
+// over the drag map the worst operating point; for closed-form constraints the gradient of the
+// margin with respect to the design variables.
+
+#include <array>
+#include <optional>
+#include <string>
+
+#include "model/parameters.hpp"
+
+namespace syncopt::constraints {
+
+/// The continuous design variables of one gear, SI (the optimiser's x).
+struct DesignVariables {
+  double cone_angle_rad = 0;    ///< alpha
+  double cone_radius_m = 0;     ///< R_C
+  double chamfer_angle_rad = 0; ///< beta
+  double chamfer_radius_m = 0;  ///< R_I
+};
+inline constexpr int kVariableCount = 4;
+using Gradient = std::array<double, kVariableCount>; ///< d margin / d (alpha, R_C, beta, R_I)
+
+DesignVariables design_of(const model::Case& c);
+model::Case with_design(model::Case c, const DesignVariables& x);
+
+/// An operating point of the drag map, or a named shift.
+struct WorstPoint {
+  int previous_gear = 0;
+  bool upshift = false;
+  double engine_speed_rpm = 0;
+  double oil_temp_c = 0;
+  std::string what; ///< e.g. "design shift", "kick-down at 5000 rpm"
+};
+
+struct ConstraintResult {
+  std::string name;
+  double margin = 0;  ///< (limit - value) / limit for "value <= limit"
+  double value = 0;
+  double limit = 0;
+  std::string unit;   ///< of value and limit
+  std::string detail; ///< which sub-condition, which friction end
+  std::optional<WorstPoint> worst;
+  std::optional<Gradient> gradient;
+  bool satisfied() const { return margin >= 0; }
+};
+
+/// (limit - value) / |limit|, the common margin of "value <= limit".
+inline double margin_of(double value, double limit) { return (limit - value) / std::abs(limit); }
+
+} // namespace syncopt::constraints
