@@ -1,0 +1,155 @@
+// Constraint modules (model.md section 8): hand-evaluated values, margins that change sign exactly
+// where the condition flips, analytic gradients against finite differences, and worst points
+// that are the true maxima of the map.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cases/case_loader.hpp"
+#include "constraints/assessment.hpp"
+#include "constraints/closed_form.hpp"
+#include "model/synchroniser_laws.hpp"
+#include "tests/support/run_cli.hpp"
+
+namespace syncopt::constraints {
+namespace {
+
+constexpr double kDeg = model::kPi / 180;
+
+model::Case gear_case(int gear, const std::vector<std::string>& sets = {}) {
+  return cases::load_case_file(test::bundled_case("dct6.toml"), sets).gear(gear);
+}
+
+TEST(ConeLock, HandValueOfTable1) {
+  const ConstraintResult r = cone_lock(gear_case(4));
+  EXPECT_NEAR(r.value, 0.11 / std::sin(7 * kDeg), 1e-12); // 0.9026
+  EXPECT_NEAR(r.limit, 0.95, 1e-12);
+  EXPECT_NEAR(r.margin, (0.95 - 0.9026) / 0.95, 1e-4);
+}
+
+TEST(ConeLock, FailsWhenStaticFrictionExceedsSinAlphaTimesTheMargin) {
+  // The margin is zero where mu_C,S = 0.95 sin(alpha): alpha = asin(0.11 / 0.95) = 6.650 deg.
+  const double flip = std::asin(0.11 / 0.95) / kDeg;
+  EXPECT_GT(cone_lock(gear_case(4, {"cone.angle_deg=" + std::to_string(flip + 0.01)})).margin, 0);
+  EXPECT_LT(cone_lock(gear_case(4, {"cone.angle_deg=" + std::to_string(flip - 0.01)})).margin, 0);
+  // With no margin it is the paper's mu_C < sin(alpha): at 7 deg mu_C,S = 0.125 breaches it.
+  EXPECT_LT(cone_lock(gear_case(4, {"constraints.lock_margin=0", "cone.friction_static=0.125"})).margin, 0);
+  EXPECT_GT(cone_lock(gear_case(4, {"constraints.lock_margin=0", "cone.friction_static=0.12"})).margin, 0);
+}
+
+TEST(Blocking, HandValueAndFlip) {
+  // Low end of a 10 % scatter: mu_C 0.09, mu_I 0.09; k(60, 0.09) = (1 - 0.09 tan60) / (tan60 + 0.09).
+  const model::Case c = gear_case(4);
+  const double k = (1 - 0.09 * std::tan(60 * kDeg)) / (std::tan(60 * kDeg) + 0.09);
+  const double expected = k * 0.060 * std::sin(7 * kDeg) / (0.09 * 0.0475);
+  const ConstraintResult r = blocking(c);
+  EXPECT_NEAR(r.value, expected, 1e-12);
+  EXPECT_GT(r.margin, 0);
+  // A blunt 45 deg frictionless chamfer blocks harder than the cone holds: early unblocking.
+  EXPECT_LT(blocking(gear_case(4, {"chamfer.angle_deg=45", "chamfer.friction=0"})).margin, 0);
+}
+
+TEST(Constraints, ClosedFormGradientsMatchFiniteDifferences) {
+  const model::Case c = gear_case(4);
+  const std::vector<model::DragMapPoint> map = model::drag_map(c, {313.15}, 5);
+  const DesignVariables x0 = design_of(c);
+  using Fn = std::function<ConstraintResult(const model::Case&)>;
+  const std::vector<std::pair<std::string, Fn>> modules = {
+      {"cone_lock", [](const model::Case& d) { return cone_lock(d); }},
+      {"blocking", [](const model::Case& d) { return blocking(d); }},
+      {"sync_capacity", [&](const model::Case& d) { return sync_capacity(d, map); }},
+      {"block_out", [&](const model::Case& d) { return block_out(d, map); }},
+      {"indexing", [&](const model::Case& d) { return indexing(d, map); }},
+      {"geometry", [](const model::Case& d) { return geometry(d); }},
+  };
+  const double steps[kVariableCount] = {1e-6, 1e-7, 1e-6, 1e-7}; // rad, m, rad, m
+  for (const auto& [name, fn] : modules) {
+    const ConstraintResult r = fn(c);
+    ASSERT_TRUE(r.gradient) << name;
+    for (int i = 0; i < kVariableCount; ++i) {
+      DesignVariables up = x0, down = x0;
+      double* u = &up.cone_angle_rad + i;
+      double* d = &down.cone_angle_rad + i;
+      *u += steps[i];
+      *d -= steps[i];
+      const double fd = (fn(with_design(c, up)).margin - fn(with_design(c, down)).margin) / (2 * steps[i]);
+      // Central differences: truncation O(h^2) and rounding 1e-16 / h; 1e-5 relative plus a floor.
+      EXPECT_NEAR((*r.gradient)[i], fd, 1e-5 * std::abs(fd) + 1e-6) << name << " variable " << i;
+    }
+  }
+}
+
+TEST(Constraints, WorstPointIsTheBruteForceMaximumOfTheMap) {
+  const model::Case c = gear_case(2);
+  const std::vector<model::DragMapPoint> map = model::drag_map(c, {313.15, 273.15}, 7);
+  const ConstraintResult sync = sync_capacity(c, map), out = block_out(c, map), index = indexing(c, map);
+  double peak = -1e300, end = -1e300, magnitude = -1e300;
+  const model::DragMapPoint* at_peak = nullptr;
+  for (const auto& p : map) {
+    if (p.peak_opposing_nm > peak) peak = p.peak_opposing_nm, at_peak = &p;
+    end = std::max(end, p.end_opposing_nm);
+    magnitude = std::max(magnitude, std::abs(p.end_opposing_nm));
+  }
+  EXPECT_DOUBLE_EQ(sync.value, peak);
+  EXPECT_DOUBLE_EQ(out.value, end);
+  EXPECT_DOUBLE_EQ(index.value, magnitude);
+  ASSERT_TRUE(sync.worst);
+  EXPECT_EQ(sync.worst->previous_gear, at_peak->previous_gear);
+  EXPECT_NEAR(sync.worst->engine_speed_rpm, at_peak->engine_rad_s * 60 / (2 * model::kPi), 1e-9);
+  EXPECT_NEAR(sync.worst->oil_temp_c, at_peak->oil_temperature_k - 273.15, 1e-9);
+}
+
+TEST(Constraints, DragMarginsChangeSignWhereTheDragMeetsTheLimit) {
+  // T_C,max of 4th gear at low friction: 0.09 x 353.4 N x 0.0475 m / sin 7 deg; with a 10 % margin.
+  const model::Case c = gear_case(4);
+  const double limit = 0.9 * 0.09 * c.actuator.hydraulic_force_limit_n() * 0.0475 / std::sin(7 * kDeg);
+  model::DragMapPoint p;
+  p.gear = 4;
+  p.previous_gear = 5;
+  for (double factor : {0.999, 1.001}) {
+    p.peak_opposing_nm = factor * limit;
+    const ConstraintResult r = sync_capacity(c, {p});
+    EXPECT_NEAR(r.limit, limit, 1e-9);
+    EXPECT_EQ(r.satisfied(), factor < 1) << factor;
+  }
+}
+
+TEST(Geometry, RadiusRatioAndPackage) {
+  EXPECT_GT(geometry(gear_case(4)).margin, 0); // 120 / 95 = 1.263
+  const ConstraintResult wide = geometry(gear_case(4, {"chamfer.pitch_diameter_mm=130"})); // 1.368
+  EXPECT_LT(wide.margin, 0);
+  EXPECT_NE(wide.detail.find("R_I / R_C below its maximum"), std::string::npos);
+  const ConstraintResult long_travel = geometry(gear_case(4, {"bounds.max_sleeve_travel_mm=8"})); // travel 8.44 mm
+  EXPECT_LT(long_travel.margin, 0);
+  EXPECT_NE(long_travel.detail.find("sleeve travel"), std::string::npos);
+}
+
+TEST(Thermal, SpecificWorkPerSurfaceOfTheDefaultShift) {
+  const model::Case c = gear_case(4, {"constraints.max_specific_work_j_mm2=0.01"});
+  const auto shifts = simulate_design_shifts(c, c.oil.temperature_k);
+  const ConstraintResult r = thermal(c, shifts);
+  // Design shift: 33.4 J over 2 pi x 47.5 mm x 8 mm = 2388 mm^2: 0.0140 J/mm^2 > 0.01.
+  ASSERT_EQ(shifts.size(), 2u); // 4th gear lists a kick-down at 4000 rpm
+  EXPECT_NEAR(shifts[0].result.specific_friction_work_j_mm2, 33.4 / (2 * model::kPi * 47.5 * 8), 0.01 * 0.014);
+  EXPECT_LT(r.margin, 0);
+  EXPECT_NE(r.detail.find("specific friction work"), std::string::npos);
+  // The worst of the two shifts: the kick-down, with more slip to remove.
+  const double worst = std::max(shifts[0].result.specific_friction_work_j_mm2, shifts[1].result.specific_friction_work_j_mm2);
+  EXPECT_NEAR(r.value, worst * 1e6, 1e-9 * r.value);
+  EXPECT_NE(r.worst->what.find("severe shift"), std::string::npos);
+  // A double cone shares the work: half per surface.
+  const model::Case twin = gear_case(4, {"cone.count=2", "constraints.max_specific_work_j_mm2=0.01"});
+  const ConstraintResult shared = thermal(twin, simulate_design_shifts(twin, twin.oil.temperature_k));
+  EXPECT_GT(shared.margin, r.margin);
+}
+
+TEST(Assessment, DefaultFourthGearIsFeasibleAndReportsItsEngagement) {
+  const GearAssessment a = assess_gear(gear_case(4));
+  EXPECT_TRUE(a.feasible);
+  EXPECT_EQ(a.constraints.size(), 7u);
+  EXPECT_NEAR(a.engagement_time_s, 0.1188, 0.002);
+}
+
+} // namespace
+} // namespace syncopt::constraints
