@@ -5,6 +5,8 @@ add_executable(syncopt
   simulate.cpp
   dragmap.cpp
   check.cpp
+  whatif.cpp
+  maps.cpp
   gear_report.cpp
   dimensionless_maps.cpp
   engagement_report.cpp

@@ -24,4 +24,10 @@ int run_dragmap(const CommonOptions& options, const std::string& gear_choice, co
 /// strict: exit 1 when anything is infeasible.
 int run_check(const CommonOptions& options, const std::string& gear_choice, const std::vector<double>& oil_temps_c, bool strict);
 
+/// `syncopt whatif --oil-temp C...`: every gear at other oil temperatures beside the nominal one.
+int run_whatif(const CommonOptions& options, const std::string& gear_choice, const std::vector<double>& oil_temps_c);
+
+/// `syncopt maps`: the dimensionless maps Pi_C and Pi_I with the design point, and Pi_D per gear.
+int run_maps(const CommonOptions& options, int gear);
+
 } // namespace syncopt::apps

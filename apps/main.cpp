@@ -65,6 +65,21 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(-50.0, 150.0));
   check_gears_cmd->add_flag("--strict", strict, "exit 1 when anything is infeasible");
 
+  CLI::App* whatif_cmd = app.add_subcommand("whatif", "every gear at other oil temperatures: what flips, what restores it")->fallthrough();
+  std::string whatif_gear = "all";
+  std::vector<double> whatif_temps_c;
+  whatif_cmd->add_option("--gear", whatif_gear, "gear to study, or all")
+      ->check(CLI::IsMember({"all", "1", "2", "3", "4", "5", "6", "7", "8", "9", "10"}))
+      ->capture_default_str();
+  whatif_cmd->add_option("--oil-temp", whatif_temps_c, "oil temperatures [degC] beside the nominal one, comma-separated")
+      ->required()
+      ->delimiter(',')
+      ->check(CLI::Range(-50.0, 150.0));
+
+  CLI::App* maps_cmd = app.add_subcommand("maps", "dimensionless torque maps Pi_C, Pi_I (design point marked) and Pi_D")->fallthrough();
+  int maps_gear = 0;
+  maps_cmd->add_option("--gear", maps_gear, "gear whose design point is marked (default: the case's default gear)")->check(CLI::Range(1, 10));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -79,6 +94,8 @@ int main(int argc, char** argv) {
     }
     if (*simulate_cmd) return syncopt::apps::run_simulate(common, gear, alignment_rad);
     if (*check_gears_cmd) return syncopt::apps::run_check(common, check_gear, check_temps_c, strict);
+    if (*whatif_cmd) return syncopt::apps::run_whatif(common, whatif_gear, whatif_temps_c);
+    if (*maps_cmd) return syncopt::apps::run_maps(common, maps_gear);
     if (*dragmap_cmd) return syncopt::apps::run_dragmap(common, dragmap_gear, oil_temps_c, speed_count);
     // No subcommand: still validate what was given, so a bad --set is named, then ask for one.
     if (!common.sets.empty() || !common.case_path.empty()) (void)syncopt::apps::load_cases(common);

@@ -36,11 +36,17 @@ std::vector<ShiftEvidence> simulate_design_shifts(const model::Case& c, double o
 }
 
 GearAssessment assess_gear(const model::Case& c, const std::vector<double>& oil_temperatures_k) {
+  return assess_design(c,
+                       model::drag_map(c, oil_temperatures_k.empty() ? c.requirements.oil_temperatures_k : oil_temperatures_k,
+                                       c.requirements.map_speeds),
+                       c.oil.temperature_k);
+}
+
+GearAssessment assess_design(const model::Case& c, std::vector<model::DragMapPoint> map, double oil_temperature_k) {
   GearAssessment a;
   a.design = c;
-  a.map = model::drag_map(c, oil_temperatures_k.empty() ? c.requirements.oil_temperatures_k : oil_temperatures_k,
-                          c.requirements.map_speeds);
-  a.shifts = simulate_design_shifts(c, c.oil.temperature_k);
+  a.map = std::move(map);
+  a.shifts = simulate_design_shifts(c, oil_temperature_k);
   a.constraints = evaluate_constraints(c, a.map, a.shifts);
   const model::EngagementResult& design = a.shifts.front().result;
   a.engagement_time_s = design.total_time_s;

@@ -31,4 +31,8 @@ std::vector<ShiftEvidence> simulate_design_shifts(const model::Case& c, double o
 /// shifts at the case's oil temperature, and evaluates every constraint.
 GearAssessment assess_gear(const model::Case& c, const std::vector<double>& oil_temperatures_k = {});
 
+/// The same with a drag map already built (it does not depend on the design), the design shifts
+/// simulated at `oil_temperature_k`: what a study that varies the design calls.
+GearAssessment assess_design(const model::Case& c, std::vector<model::DragMapPoint> map, double oil_temperature_k);
+
 } // namespace syncopt::constraints

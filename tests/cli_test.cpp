@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "tests/support/run_cli.hpp"
@@ -149,6 +151,85 @@ TEST(Cli, DragmapJsonListsEveryPointWithItsBreakdown) {
   }
   // drag.md table 8.5: 2-1 at 6000 rpm, 40 degC, -11.2 N m at synchronism, where it peaks.
   EXPECT_NEAR(j["points"][2]["t_d_nm"].get<double>(), 11.2, 1.12);
+}
+
+TEST(Cli, CheckJsonAndStrictExitCode) {
+  const auto dir = scratch_dir("check");
+  const std::string dct = "--case '" + bundled_case("dct6.toml").string() + "'";
+  const CliResult r = run_cli("check " + dct + " --gear 1 --json", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err; // infeasible, but not --strict
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["feasible"].get<bool>()); // the assumed 1st-gear chamfer blocks out at 2-1, 6000 rpm
+  ASSERT_EQ(j["gears"].size(), 1u);
+  const auto& g = j["gears"][0];
+  for (const char* key : {"gear", "feasible", "engagement_time_s", "constraints"}) EXPECT_TRUE(g.contains(key)) << key;
+  bool block_out_named = false;
+  for (const auto& c : g["constraints"]) {
+    for (const char* key : {"name", "satisfied", "margin", "value", "limit", "worst_point"}) EXPECT_TRUE(c.contains(key)) << key;
+    if (c["name"] == "block_out") {
+      block_out_named = true;
+      EXPECT_FALSE(c["satisfied"].get<bool>());
+      EXPECT_EQ(c["worst_point"]["previous_gear"], 2);
+      EXPECT_NEAR(c["worst_point"]["engine_speed_rpm"].get<double>(), 6000, 1e-6);
+    }
+  }
+  EXPECT_TRUE(block_out_named);
+  EXPECT_EQ(run_cli("check " + dct + " --gear 1 --strict", dir).exit_code, 1);
+  EXPECT_EQ(run_cli("check " + dct + " --gear 4 --strict", dir).exit_code, 0);
+}
+
+TEST(Cli, CheckReportHtmlIsWellFormedAndEmbedsItsFigures) {
+  const auto dir = scratch_dir("report");
+  const CliResult r = run_cli("check --gear 4 --out '" + (dir / "report").string() + "'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string html = read_text(dir / "report" / "report.html");
+  const std::string md = read_text(dir / "report" / "report.md");
+  EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
+  EXPECT_NE(html.find("</html>"), std::string::npos);
+  // Self-contained: inline SVG figures (drag map, two dimensionless maps, the trace), no links out.
+  size_t svgs = 0;
+  for (size_t pos = html.find("<svg"); pos != std::string::npos; pos = html.find("<svg", pos + 1)) ++svgs;
+  EXPECT_GE(svgs, 4u);
+  EXPECT_EQ(html.find("src=\"http"), std::string::npos);
+  EXPECT_EQ(html.find("href=\"http"), std::string::npos);
+  // Balanced structure: every table, figure and svg that opens closes.
+  for (const std::string tag : {"table", "figure", "svg", "tr"}) {
+    size_t open = 0, close = 0;
+    for (size_t p = html.find("<" + tag); p != std::string::npos; p = html.find("<" + tag, p + 1))
+      if (html[p + 1 + tag.size()] == '>' || html[p + 1 + tag.size()] == ' ') ++open;
+    for (size_t p = html.find("</" + tag + ">"); p != std::string::npos; p = html.find("</" + tag + ">", p + 1)) ++close;
+    EXPECT_EQ(open, close) << tag;
+  }
+  EXPECT_NE(md.find("| cone_lock |"), std::string::npos);
+}
+
+TEST(Cli, WhatifReportsAColdBlockOut) {
+  // A triple cone synchronises 4th gear at -20 degC, but its chamfer cannot turn the gear
+  // against 40 N m of cold drag: block-out.
+  const auto dir = scratch_dir("whatif");
+  const CliResult r = run_cli("whatif --case '" + bundled_case("dct6.toml").string() +
+                                  "' --gear 4 --set gears.4.cone.count=3 --oil-temp -20 --json", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& by_t = j["gears"][0]["by_temperature"];
+  ASSERT_EQ(by_t.size(), 2u);
+  EXPECT_TRUE(by_t[0]["feasible"].get<bool>()); // 40 degC
+  EXPECT_EQ(by_t[1]["outcome"], "block_out");
+  const auto& flipped = by_t[1]["flipped"];
+  EXPECT_NE(std::find(flipped.begin(), flipped.end(), "block_out"), flipped.end());
+  EXPECT_FALSE(j["gears"][0]["fixes"].empty());
+}
+
+TEST(Cli, MapsWritesBothDimensionlessMaps) {
+  const auto dir = scratch_dir("maps");
+  const CliResult r = run_cli("maps --json --out '" + (dir / "m").string() + "'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["design"]["pi_c"].get<double>(), 0.8206, 1e-4);
+  for (const char* f : {"pi_c.csv", "pi_i.csv", "pi_c_map.svg", "pi_i_map.svg", "pi_c_map.png", "pi_i_map.png"})
+    EXPECT_TRUE(std::filesystem::exists(dir / "m" / f)) << f;
+  // Pi_I(60 deg, 0.1) at ratio 1.2 = 0.5416 is a row of the CSV.
+  EXPECT_NE(read_text(dir / "m" / "pi_i.csv").find("60,0.1,0.54155"), std::string::npos);
 }
 
 TEST(Cli, OutWritesLoadableFilesAndNoTemporaries) {

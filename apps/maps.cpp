@@ -1,0 +1,45 @@
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/commands.hpp"
+#include "apps/dimensionless_maps.hpp"
+#include "model/synchroniser_laws.hpp"
+
+namespace syncopt::apps {
+
+int run_maps(const CommonOptions& options, int gear) {
+  const cases::CaseSet set = load_cases(options);
+  const model::Case& c = set.gear(gear > 0 ? gear : set.default_gear);
+  const double ratio = c.chamfer.pitch_radius_m / c.cone.mean_radius_m;
+  const nlohmann::json json = {
+      {"case", set.source},
+      {"gear", c.gear.number},
+      {"design", {{"cone_angle_deg", c.cone.angle_rad * 180 / model::kPi}, {"cone_friction", c.cone.friction_dynamic},
+                  {"cone_count", c.cone.count}, {"chamfer_angle_deg", c.chamfer.angle_rad * 180 / model::kPi},
+                  {"chamfer_friction", c.chamfer.friction}, {"radius_ratio", ratio},
+                  {"pi_c", model::laws::pi_cone(c.cone)}, {"pi_i", model::laws::pi_index(c.chamfer, c.cone)}}},
+      {"pi_c_map", "cone angle 6-10 deg x cone friction 0.06-0.16 (pi_c.csv)"},
+      {"pi_i_map", "chamfer angle 55-75 deg x chamfer friction 0-0.1 at R_I / R_C = 1.2 (pi_i.csv)"}};
+  if (options.json) {
+    std::cout << json.dump(2) << "\n";
+  } else {
+    std::cout << "gear " << c.gear.number << ": Pi_C = " << model::laws::pi_cone(c.cone) << ", Pi_I = "
+              << model::laws::pi_index(c.chamfer, c.cone) << " (R_I / R_C = " << ratio << ")\n"
+              << "maps: Pi_C over cone angle 6-10 deg x friction 0.06-0.16; Pi_I over chamfer angle 55-75 deg x friction 0-0.1 at ratio 1.2"
+              << (options.out_dir.empty() ? " (use --out DIR for the CSV and figures)" : "") << "\n";
+  }
+  if (!options.out_dir.empty()) {
+    OutputFiles files(options.out_dir);
+    files.add("pi_c.csv", pi_cone_csv(c.cone.count));
+    files.add("pi_i.csv", pi_index_csv(1.2));
+    model::Case at_ratio = c; // the paper's Figure 7 is drawn at R_I / R_C = 1.2
+    at_ratio.chamfer.pitch_radius_m = 1.2 * c.cone.mean_radius_m;
+    for (const auto& f : dimensionless_figures(at_ratio, "", true)) files.add(f.name, f.content);
+    files.add("maps.json", json.dump(2) + "\n");
+    for (const auto& path : files.commit()) std::cerr << "wrote " << path.string() << "\n";
+  }
+  return kSuccess;
+}
+
+} // namespace syncopt::apps
