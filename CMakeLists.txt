@@ -28,6 +28,7 @@ set(SYNCOPT_CASES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/cases")
 # library other than its integrator.
 add_subdirectory(model)
 add_subdirectory(constraints)
+add_subdirectory(optim)
 add_subdirectory(cases)
 add_subdirectory(apps)
 

@@ -1,0 +1,148 @@
+#include "optim/ipopt_backend.hpp"
+
+#include <mutex>
+
+#include "IpIpoptApplication.hpp"
+#include "IpSolveStatistics.hpp"
+#include "IpTNLP.hpp"
+
+namespace syncopt::optim {
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+// The scaled problem: u in [0, 1]^n, margins c(u) in [0, inf), dense Jacobian (analytic rows
+// where the problem has them), objective gradient by forward differences (3.11 has no option
+// for it), limited-memory Hessian.
+class ScaledTnlp final : public Ipopt::TNLP {
+ public:
+  ScaledTnlp(Recorder& rec, std::vector<double> u0) : rec_(rec), u0_(std::move(u0)) {}
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& style) override {
+    n = rec_.n();
+    m = rec_.m();
+    nnz_jac_g = n * m;
+    nnz_h_lag = 0;
+    style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l, Number* g_u) override {
+    for (Index i = 0; i < n; ++i) x_l[i] = 0.0, x_u[i] = 1.0;
+    for (Index j = 0; j < m; ++j) g_l[j] = 0.0, g_u[j] = 2e19;
+    return true;
+  }
+  bool get_starting_point(Index n, bool init_x, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
+    if (init_x)
+      for (Index i = 0; i < n; ++i) x[i] = u0_[i];
+    return true;
+  }
+  bool eval_f(Index, const Number* u, bool, Number& f) override {
+    return guard([&] {
+      const PointValues& v = rec_.at(u);
+      f = v.objective * rec_.objective_scale();
+      return v.ok;
+    });
+  }
+  bool eval_grad_f(Index n, const Number* u, bool, Number* grad) override {
+    return guard([&] {
+      if (!rec_.at(u).ok) return false;
+      rec_.objective_gradient(u, grad);
+      for (Index i = 0; i < n; ++i) grad[i] *= rec_.objective_scale();
+      return true;
+    });
+  }
+  bool eval_g(Index, const Number* u, bool, Index m, Number* g) override {
+    return guard([&] {
+      const PointValues& v = rec_.at(u);
+      if (!v.ok) return false;
+      for (Index j = 0; j < m; ++j) g[j] = v.constraints[j];
+      return true;
+    });
+  }
+  bool eval_jac_g(Index n, const Number* u, bool, Index m, Index, Index* rows, Index* cols, Number* values) override {
+    if (!values) {
+      for (Index j = 0, k = 0; j < m; ++j)
+        for (Index i = 0; i < n; ++i, ++k) rows[k] = j, cols[k] = i;
+      return true;
+    }
+    return guard([&] {
+      if (!rec_.at(u).ok) return false;
+      for (Index j = 0; j < m; ++j) rec_.constraint_gradient(j, u, values + j * n);
+      return true;
+    });
+  }
+  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* u, const Number*, const Number*, Index m,
+                         const Number*, const Number* lambda, Number, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    status_ = status;
+    u_.assign(u, u + n);
+    lambda_.assign(lambda, lambda + m);
+  }
+
+  Ipopt::SolverReturn status_ = Ipopt::INTERNAL_ERROR;
+  std::vector<double> u_, lambda_;
+
+ private:
+  // No exception crosses into Ipopt: it is stored and the evaluation reported failed.
+  template <typename F>
+  bool guard(F&& f) {
+    try {
+      return f();
+    } catch (...) {
+      if (!rec_.error) rec_.error = std::current_exception();
+      return false;
+    }
+  }
+  Recorder& rec_;
+  std::vector<double> u0_;
+};
+
+std::mutex& ipopt_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+} // namespace
+
+BackendOutcome ipopt_solve(Recorder& rec, const SolverOptions& options, const std::vector<double>& u0) {
+  std::lock_guard<std::mutex> lock(ipopt_mutex());
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->RethrowNonIpoptException(true);
+  auto opts = app->Options();
+  bool ok = opts->SetStringValue("hessian_approximation", "limited-memory");
+  ok = opts->SetStringValue("sb", "yes") && ok;
+  ok = opts->SetIntegerValue("print_level", 0) && ok;
+  ok = opts->SetNumericValue("tol", options.relative_tolerance) && ok;
+  ok = opts->SetNumericValue("acceptable_tol", 10 * options.relative_tolerance) && ok;
+  ok = opts->SetIntegerValue("max_iter", std::max(10, options.max_evaluations / 5)) && ok;
+  ok = opts->SetNumericValue("max_cpu_time", 60.0) && ok;
+  ok = opts->SetStringValue("mu_strategy", "adaptive") && ok;
+  ok = opts->SetNumericValue("bound_relax_factor", 0.0) && ok; // stay inside the box the model accepts
+  BackendOutcome out;
+  if (!ok || app->Initialize("") != Ipopt::Solve_Succeeded) { // "": no stray ipopt.opt file
+    out.status = "failed";
+    out.message = "Ipopt rejected its options";
+    out.u = u0;
+    return out;
+  }
+  Ipopt::SmartPtr<ScaledTnlp> nlp = new ScaledTnlp(rec, u0);
+  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(nlp));
+  if (rec.error) std::rethrow_exception(rec.error);
+  out.u = nlp->u_.empty() ? u0 : nlp->u_;
+  out.multipliers = nlp->lambda_;
+  switch (status) {
+    case Ipopt::Solve_Succeeded:
+    case Ipopt::Solved_To_Acceptable_Level: out.status = "converged"; break;
+    case Ipopt::Maximum_Iterations_Exceeded:
+    case Ipopt::Maximum_CpuTime_Exceeded: out.status = "iteration_limit"; break;
+    case Ipopt::Infeasible_Problem_Detected: out.status = "infeasible"; break;
+    default: out.status = "failed";
+  }
+  out.message = "Ipopt status " + std::to_string(static_cast<int>(status)) + ", " +
+                (Ipopt::IsValid(app->Statistics()) ? std::to_string(app->Statistics()->IterationCount()) : std::string("?")) + " iterations";
+  return out;
+}
+
+std::string ipopt_version() { return "Ipopt 3.11 (MUMPS)"; }
+
+} // namespace syncopt::optim

@@ -1,0 +1,131 @@
+#include "optim/nlopt_backend.hpp"
+
+#include <cmath>
+#include <mutex>
+#include <stdexcept>
+
+#include <nlopt.hpp>
+
+namespace syncopt::optim {
+namespace {
+
+struct Context {
+  Recorder* rec;
+  int constraint = -1;
+};
+
+// Callbacks never let an exception into NLopt: it is stored and the run forced to stop.
+double objective(unsigned n, const double* u, double* grad, void* data) {
+  auto* ctx = static_cast<Context*>(data);
+  try {
+    const PointValues& v = ctx->rec->at(u);
+    if (!v.ok) return HUGE_VAL;
+    if (grad) ctx->rec->objective_gradient(u, grad);
+    (void)n;
+    return v.objective * ctx->rec->objective_scale();
+  } catch (...) {
+    ctx->rec->error = std::current_exception();
+    throw nlopt::forced_stop();
+  }
+}
+
+// NLopt wants fc(x) <= 0: the negated margin.
+double constraint(unsigned /*n*/, const double* u, double* grad, void* data) {
+  auto* ctx = static_cast<Context*>(data);
+  try {
+    const PointValues& v = ctx->rec->at(u);
+    if (!v.ok) return 1.0;
+    if (grad) {
+      ctx->rec->constraint_gradient(ctx->constraint, u, grad);
+      for (int i = 0; i < ctx->rec->n(); ++i) grad[i] = -grad[i];
+    }
+    return -v.constraints.at(ctx->constraint);
+  } catch (...) {
+    ctx->rec->error = std::current_exception();
+    throw nlopt::forced_stop();
+  }
+}
+
+nlopt::algorithm local_algorithm(const std::string& name) {
+  if (name.empty() || name == "cobyla") return nlopt::LN_COBYLA;
+  if (name == "slsqp") return nlopt::LD_SLSQP;
+  // MMA was tried and left out: with a finite-difference objective gradient it stalls on an
+  // active constraint (0.486 for 0.5 on the tests' quadratic), where SLSQP converges.
+  throw std::invalid_argument("unknown NLopt algorithm \"" + name + "\"; accepted: cobyla, slsqp, isres");
+}
+
+// ISRES draws from NLopt's process-wide generator: seed and run under one lock, so results do
+// not depend on what other threads do.
+std::mutex& global_rng_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+BackendOutcome run(nlopt::opt& opt, Recorder& rec, std::vector<double> u) {
+  BackendOutcome out;
+  double f = 0;
+  try {
+    const nlopt::result r = opt.optimize(u, f);
+    out.status = (r == nlopt::MAXEVAL_REACHED || r == nlopt::MAXTIME_REACHED) ? "iteration_limit" : "converged";
+    out.message = std::string(opt.get_algorithm_name()) + ": result " + std::to_string(static_cast<int>(r));
+  } catch (const nlopt::roundoff_limited&) {
+    out.status = "converged";
+    out.message = "roundoff limited (x usable)";
+  } catch (const nlopt::forced_stop&) {
+    out.status = "failed";
+    out.message = "forced stop";
+  } catch (const std::exception& e) {
+    out.status = "failed";
+    out.message = e.what();
+  }
+  if (rec.error) std::rethrow_exception(rec.error);
+  out.u = u;
+  return out;
+}
+
+void add_constraints(nlopt::opt& opt, std::vector<Context>& contexts, double tolerance) {
+  for (Context& ctx : contexts) opt.add_inequality_constraint(constraint, &ctx, tolerance);
+}
+
+} // namespace
+
+BackendOutcome nlopt_solve(Recorder& rec, const SolverOptions& options, const std::vector<double>& u0) {
+  const unsigned n = static_cast<unsigned>(rec.n());
+  std::vector<Context> contexts(rec.m(), Context{&rec});
+  for (int i = 0; i < rec.m(); ++i) contexts[i].constraint = i;
+  Context obj{&rec};
+  const std::vector<double> lo(n, 0.0), hi(n, 1.0);
+  std::vector<double> start = u0;
+
+  if (options.algorithm == "isres") {
+    std::lock_guard<std::mutex> lock(global_rng_mutex());
+    nlopt::srand(options.seed);
+    nlopt::opt global(nlopt::GN_ISRES, n);
+    global.set_lower_bounds(lo);
+    global.set_upper_bounds(hi);
+    global.set_min_objective(objective, &obj);
+    add_constraints(global, contexts, options.feasibility_tolerance);
+    global.set_maxeval(4 * options.max_evaluations);
+    global.set_population(20 * (n + 1));
+    BackendOutcome g = run(global, rec, start);
+    if (g.status == "failed") return g;
+    start = g.u; // ISRES never converges on xtol: polish locally (toolchain.md B1)
+  }
+  nlopt::opt local(options.algorithm == "isres" ? nlopt::LN_COBYLA : local_algorithm(options.algorithm), n);
+  local.set_lower_bounds(lo);
+  local.set_upper_bounds(hi);
+  local.set_min_objective(objective, &obj);
+  add_constraints(local, contexts, options.feasibility_tolerance);
+  local.set_xtol_rel(options.relative_tolerance);
+  local.set_maxeval(options.max_evaluations);
+  if (local.get_algorithm() == nlopt::LN_COBYLA) local.set_initial_step(0.1);
+  return run(local, rec, start);
+}
+
+std::string nlopt_version() {
+  int major = 0, minor = 0, bugfix = 0;
+  nlopt::version(major, minor, bugfix);
+  return "NLopt " + std::to_string(major) + "." + std::to_string(minor) + "." + std::to_string(bugfix);
+}
+
+} // namespace syncopt::optim

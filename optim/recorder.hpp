@@ -1,0 +1,50 @@
+#pragma once
+// The shared bookkeeping of every back end: scaling to [0, 1], caching the last point (back
+// ends ask for the objective and the constraints separately), finite differences, recording.
+
+#include <exception>
+#include <vector>
+
+#include "optim/problem.hpp"
+#include "optim/solve.hpp"
+
+namespace syncopt::optim {
+
+class Recorder {
+ public:
+  Recorder(Problem& p, const SolverOptions& o);
+
+  int n() const { return static_cast<int>(vars_.size()); }
+  int m() const { return static_cast<int>(names_.size()); }
+  std::vector<double> unscale(const double* u) const;
+  std::vector<double> scale(const std::vector<double>& x) const;
+
+  /// Values at scaled point u (cached for the last point), recorded.
+  const PointValues& at(const double* u);
+  /// Forward-difference gradient of the objective at u (scaled).
+  void objective_gradient(const double* u, double* grad);
+  /// Gradient of constraint i w.r.t. the scaled variables: analytic when the problem has one.
+  void constraint_gradient(int i, const double* u, double* grad);
+
+  void begin_start(int start) { start_ = start; }
+  const std::vector<Evaluation>& record() const { return record_; }
+  bool feasible(const PointValues& v) const;
+  double objective_scale() const { return objective_scale_; }
+  void set_objective_scale(double s) { objective_scale_ = s; }
+
+  std::exception_ptr error; ///< an exception caught inside a callback, rethrown after the solve
+
+ private:
+  Problem& problem_;
+  SolverOptions options_;
+  std::vector<Variable> vars_;
+  std::vector<std::string> names_;
+  std::vector<double> last_u_;
+  PointValues last_;
+  bool has_last_ = false;
+  int start_ = 0;
+  double objective_scale_ = 1;
+  std::vector<Evaluation> record_;
+};
+
+} // namespace syncopt::optim

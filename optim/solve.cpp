@@ -1,0 +1,74 @@
+#include "optim/solve.hpp"
+
+#include <chrono>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include "optim/ipopt_backend.hpp"
+#include "optim/nlopt_backend.hpp"
+#include "optim/recorder.hpp"
+
+namespace syncopt::optim {
+
+std::string SolveResult::brief() const {
+  std::ostringstream os;
+  os << status << (feasible ? ", feasible" : ", infeasible") << ", objective " << values.objective << ", " << evaluations
+     << " evaluations, " << wall_s << " s";
+  return os.str();
+}
+
+SolveResult solve(Problem& problem, const SolverOptions& options) {
+  if (options.backend != "nlopt" && options.backend != "ipopt")
+    throw std::invalid_argument("unknown back end \"" + options.backend + "\"; accepted: nlopt, ipopt");
+  const auto t0 = std::chrono::steady_clock::now();
+  Recorder rec(problem, options);
+  const std::vector<Variable> vars = problem.variables();
+  std::vector<double> x0;
+  for (const Variable& v : vars) x0.push_back(v.start);
+  const std::vector<double> u_first = rec.scale(x0);
+
+  // The objective is scaled by its value at the first start, so tolerances are relative.
+  const PointValues& first = rec.at(u_first.data());
+  if (first.ok && first.objective != 0) rec.set_objective_scale(1.0 / std::abs(first.objective));
+
+  std::mt19937 rng(options.seed); // our own generator: starts depend on the seed alone
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  SolveResult result;
+  std::vector<std::string> messages;
+  for (int s = 0; s < std::max(1, options.starts); ++s) {
+    std::vector<double> u0 = u_first;
+    if (s > 0)
+      for (double& u : u0) u = uniform(rng);
+    rec.begin_start(s);
+    SolverOptions per_start = options;
+    per_start.seed = options.seed + static_cast<unsigned>(s);
+    const BackendOutcome o = options.backend == "ipopt" ? ipopt_solve(rec, per_start, u0) : nlopt_solve(rec, per_start, u0);
+    messages.push_back(o.message);
+    if (s == 0 || o.status == "converged") result.status = o.status;
+    if (!o.multipliers.empty()) result.multipliers = o.multipliers;
+  }
+  // The answer is the best feasible point of the record (COBYLA may return its last point,
+  // SLSQP an infeasible one: toolchain.md B1), re-evaluated.
+  const Evaluation* best = nullptr;
+  for (const Evaluation& e : rec.record())
+    if (e.feasible && (!best || e.values.objective < best->values.objective)) best = &e;
+  if (!best) {
+    for (const Evaluation& e : rec.record())
+      if (e.values.ok && (!best || e.values.objective < best->values.objective)) best = &e;
+    result.status = "infeasible";
+  }
+  result.x = best ? best->x : x0;
+  result.values = problem.evaluate(result.x);
+  result.feasible = rec.feasible(result.values);
+  if (!result.feasible && result.status != "failed") result.status = "infeasible";
+  result.record = rec.record();
+  result.evaluations = static_cast<int>(result.record.size());
+  for (const std::string& m : messages) result.message += (result.message.empty() ? "" : "; ") + m;
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+std::string backend_versions() { return nlopt_version() + ", " + ipopt_version(); }
+
+} // namespace syncopt::optim

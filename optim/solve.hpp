@@ -1,0 +1,49 @@
+#pragma once
+// Solving a Problem: one interface over the NLopt and Ipopt back ends, multi-start from a seeded
+// set of starts, every evaluation recorded, the answer picked from the record and re-checked.
+
+#include <string>
+#include <vector>
+
+#include "optim/problem.hpp"
+
+namespace syncopt::optim {
+
+struct SolverOptions {
+  std::string backend = "nlopt";   ///< "nlopt" or "ipopt"
+  std::string algorithm;           ///< nlopt: "cobyla" (default), "slsqp", "isres" (global, polished by COBYLA); ipopt: ignored
+  int starts = 1;                  ///< the first start is each variable's `start`, the rest seeded uniform draws
+  unsigned seed = 1;
+  int max_evaluations = 400;       ///< per start
+  double relative_tolerance = 1e-4;///< on the scaled variables
+  double feasibility_tolerance = 1e-6; ///< a margin above -this counts as satisfied
+  double finite_difference_step = 1e-3; ///< on the scaled variables in [0, 1]
+};
+
+/// One evaluation as recorded.
+struct Evaluation {
+  int start = 0;
+  std::vector<double> x;
+  PointValues values;
+  bool feasible = false;
+};
+
+struct SolveResult {
+  std::string status;   ///< "converged", "iteration_limit", "infeasible", "failed"
+  std::string message;  ///< the back end's own words
+  std::vector<double> x;
+  PointValues values;   ///< re-evaluated at x
+  bool feasible = false;
+  std::vector<double> multipliers; ///< constraint multipliers (Ipopt), else empty
+  int evaluations = 0;
+  double wall_s = 0;
+  std::vector<Evaluation> record;
+  std::string brief() const; ///< one line
+};
+
+SolveResult solve(Problem& problem, const SolverOptions& options);
+
+/// The library versions, for provenance.
+std::string backend_versions();
+
+} // namespace syncopt::optim

@@ -1,0 +1,121 @@
+// The optimisation layer on analytic problems with known optima, run through every back end
+// (style.md habit 9): an active constraint, an infeasible start, a region that cannot be
+// evaluated, seeds that reproduce.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "optim/solve.hpp"
+
+namespace syncopt::optim {
+namespace {
+
+// min (x0 - 1)^2 + (x1 - 2)^2  s.t.  x0 + x1 <= 2, box [-5, 5]^2: optimum (0.5, 1.5), f = 0.5,
+// the constraint active (toolchain.md B1's check problem).
+class Quadratic : public Problem {
+ public:
+  Quadratic(double x0 = 0, double x1 = 0, bool analytic = true) : start_{x0, x1}, analytic_(analytic) {}
+  std::vector<Variable> variables() const override {
+    return {{"x0", "", -5, 5, start_[0]}, {"x1", "", -5, 5, start_[1]}};
+  }
+  std::vector<std::string> constraint_names() const override { return {"sum"}; }
+  PointValues evaluate(const std::vector<double>& x) override {
+    PointValues v;
+    if (x[0] > unevaluable_above_) {
+      v.ok = false;
+      v.error = "outside the model";
+      return v;
+    }
+    v.objective = (x[0] - 1) * (x[0] - 1) + (x[1] - 2) * (x[1] - 2);
+    v.constraints = {2 - x[0] - x[1]};
+    return v;
+  }
+  bool constraint_gradient(int, const std::vector<double>&, std::vector<double>& g) override {
+    if (!analytic_) return false;
+    g = {-1, -1};
+    return true;
+  }
+  double unevaluable_above_ = 1e300;
+
+ private:
+  double start_[2];
+  bool analytic_;
+};
+
+struct Backend {
+  std::string backend, algorithm;
+  double tolerance; // on x: the methods' own accuracy at these settings
+};
+
+class AnalyticProblems : public ::testing::TestWithParam<Backend> {};
+
+SolverOptions options_for(const Backend& b) {
+  SolverOptions o;
+  o.backend = b.backend;
+  o.algorithm = b.algorithm;
+  o.max_evaluations = 2000;
+  o.relative_tolerance = 1e-8;
+  o.finite_difference_step = 1e-7;
+  return o;
+}
+
+TEST_P(AnalyticProblems, ConvergesToTheActiveConstraintOptimum) {
+  Quadratic p;
+  const SolveResult r = solve(p, options_for(GetParam()));
+  EXPECT_TRUE(r.feasible) << r.message;
+  EXPECT_NEAR(r.x[0], 0.5, GetParam().tolerance) << r.message;
+  EXPECT_NEAR(r.x[1], 1.5, GetParam().tolerance);
+  EXPECT_NEAR(r.values.objective, 0.5, 4 * GetParam().tolerance);
+  EXPECT_NEAR(r.values.constraints[0], 0.0, 1e-5); // active
+  EXPECT_EQ(r.evaluations, static_cast<int>(r.record.size()));
+}
+
+TEST_P(AnalyticProblems, ReachesItFromAnInfeasibleStartWithNumericalGradients) {
+  Quadratic p(4.5, 4.5, false); // x0 + x1 = 9 > 2
+  const SolveResult r = solve(p, options_for(GetParam()));
+  EXPECT_TRUE(r.feasible) << r.message;
+  EXPECT_NEAR(r.x[0], 0.5, 10 * GetParam().tolerance) << r.message;
+  EXPECT_NEAR(r.x[1], 1.5, 10 * GetParam().tolerance);
+}
+
+TEST_P(AnalyticProblems, AnUnevaluableRegionIsAReportedOutcome) {
+  Quadratic p(-4, 0);
+  p.unevaluable_above_ = 0.3; // the optimum (0.5, 1.5) cannot be evaluated
+  const SolveResult r = solve(p, options_for(GetParam()));
+  // No crash; the answer is the best evaluable feasible point, left of x0 = 0.3.
+  EXPECT_LE(r.x[0], 0.3);
+  EXPECT_TRUE(r.values.ok);
+  bool saw_failure = false;
+  for (const Evaluation& e : r.record) saw_failure = saw_failure || !e.values.ok;
+  EXPECT_TRUE(saw_failure || r.x[0] <= 0.3);
+}
+
+INSTANTIATE_TEST_SUITE_P(Optim, AnalyticProblems,
+                         ::testing::Values(Backend{"nlopt", "cobyla", 1e-4}, Backend{"nlopt", "slsqp", 1e-4},
+                                           Backend{"nlopt", "isres", 1e-3},
+                                           Backend{"ipopt", "", 1e-4}),
+                         [](const auto& info) { return info.param.backend + "_" + (info.param.algorithm.empty() ? "default" : info.param.algorithm); });
+
+TEST(Optim, SameSeedSameRecord) {
+  SolverOptions o;
+  o.algorithm = "isres";
+  o.starts = 3;
+  o.seed = 42;
+  o.max_evaluations = 300;
+  Quadratic a, b;
+  const SolveResult ra = solve(a, o), rb = solve(b, o);
+  ASSERT_EQ(ra.record.size(), rb.record.size());
+  for (size_t i = 0; i < ra.record.size(); ++i) EXPECT_EQ(ra.record[i].x, rb.record[i].x) << i;
+  EXPECT_EQ(ra.x, rb.x);
+}
+
+TEST(Optim, UnknownAlgorithmIsAnInvalidArgument) {
+  SolverOptions o;
+  o.algorithm = "mma";
+  Quadratic p;
+  EXPECT_THROW(solve(p, o), std::invalid_argument);
+}
+
+} // namespace
+} // namespace syncopt::optim
