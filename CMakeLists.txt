@@ -15,6 +15,7 @@ find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvodes nvecserial sunmatrixdense s
 find_package(tomlplusplus 3.3 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
+find_package(Threads REQUIRED)
 
 # Project code is warning-clean; third-party headers come in as SYSTEM includes through
 # their imported targets, so -Werror only ever fires on our own code.

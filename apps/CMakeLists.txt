@@ -1,5 +1,5 @@
-add_executable(syncopt
-  main.cpp
+# Everything but main.cpp is a library, so that the tests reach the commands' building blocks.
+add_library(syncopt_app STATIC
   cli_common.cpp
   case_check.cpp
   simulate.cpp
@@ -7,10 +7,16 @@ add_executable(syncopt
   check.cpp
   whatif.cpp
   maps.cpp
+  optimise.cpp
+  synchroniser_problem.cpp
   gear_report.cpp
   dimensionless_maps.cpp
   engagement_report.cpp
 )
-target_include_directories(syncopt PRIVATE ${PROJECT_SOURCE_DIR})
+target_include_directories(syncopt_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(syncopt_app PUBLIC syncopt_cases syncopt_constraints syncopt_optim syncopt_model Threads::Threads
+                                  PRIVATE syncopt_warnings)
+
+add_executable(syncopt main.cpp)
 target_compile_definitions(syncopt PRIVATE SYNCOPT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(syncopt PRIVATE syncopt_cases syncopt_constraints syncopt_model CLI11::CLI11 syncopt_warnings)
+target_link_libraries(syncopt PRIVATE syncopt_app CLI11::CLI11 syncopt_warnings)

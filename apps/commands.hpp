@@ -30,4 +30,19 @@ int run_whatif(const CommonOptions& options, const std::string& gear_choice, con
 /// `syncopt maps`: the dimensionless maps Pi_C and Pi_I with the design point, and Pi_D per gear.
 int run_maps(const CommonOptions& options, int gear);
 
+struct OptimiseOptions {
+  std::string gear = "all";
+  std::string solver = "both";  ///< nlopt, ipopt or both
+  std::string algorithm;        ///< NLopt's: cobyla (default), slsqp, isres
+  std::string cones;            ///< "1", "2", "3", "auto"; empty: the case's
+  int starts = 1;
+  unsigned seed = 1;
+  int threads = 1;
+  int alignments = 4;
+  int max_evaluations = 300;
+};
+
+/// `syncopt optimise`: the fastest feasible geometry of each gear.
+int run_optimise(const CommonOptions& options, const OptimiseOptions& optimise);
+
 } // namespace syncopt::apps

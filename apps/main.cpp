@@ -80,6 +80,22 @@ int main(int argc, char** argv) {
   int maps_gear = 0;
   maps_cmd->add_option("--gear", maps_gear, "gear whose design point is marked (default: the case's default gear)")->check(CLI::Range(1, 10));
 
+  CLI::App* optimise_cmd = app.add_subcommand("optimise", "optimise each gear's cone and chamfer geometry (NLopt, Ipopt)")->fallthrough();
+  syncopt::apps::OptimiseOptions optimise;
+  optimise_cmd->add_option("--gear", optimise.gear, "gear to optimise, or all")
+      ->check(CLI::IsMember({"all", "1", "2", "3", "4", "5", "6", "7", "8", "9", "10"}))
+      ->capture_default_str();
+  optimise_cmd->add_option("--solver", optimise.solver, "back end")->transform(CLI::IsMember({"nlopt", "ipopt", "both"}, CLI::ignore_case))->capture_default_str();
+  optimise_cmd->add_option("--algorithm", optimise.algorithm, "NLopt algorithm: cobyla (default), slsqp, isres (global, polished by COBYLA)")
+      ->transform(CLI::IsMember({"cobyla", "slsqp", "isres"}, CLI::ignore_case));
+  optimise_cmd->add_option("--cones", optimise.cones, "number of cones: 1, 2, 3 or auto (each, best kept); default: the case's")
+      ->check(CLI::IsMember({"1", "2", "3", "auto"}));
+  optimise_cmd->add_option("--starts", optimise.starts, "starts: the case's design, then seeded draws")->check(CLI::Range(1, 100))->capture_default_str();
+  optimise_cmd->add_option("--seed", optimise.seed, "seed of the starts and of ISRES")->capture_default_str();
+  optimise_cmd->add_option("--threads", optimise.threads, "gears optimised in parallel")->check(CLI::Range(1, 64))->capture_default_str();
+  optimise_cmd->add_option("--alignments", optimise.alignments, "tooth alignments averaged in the objective")->check(CLI::Range(1, 64))->capture_default_str();
+  optimise_cmd->add_option("--max-evaluations", optimise.max_evaluations, "per start and cone count")->check(CLI::Range(10, 100000))->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -94,6 +110,7 @@ int main(int argc, char** argv) {
     }
     if (*simulate_cmd) return syncopt::apps::run_simulate(common, gear, alignment_rad);
     if (*check_gears_cmd) return syncopt::apps::run_check(common, check_gear, check_temps_c, strict);
+    if (*optimise_cmd) return syncopt::apps::run_optimise(common, optimise);
     if (*whatif_cmd) return syncopt::apps::run_whatif(common, whatif_gear, whatif_temps_c);
     if (*maps_cmd) return syncopt::apps::run_maps(common, maps_gear);
     if (*dragmap_cmd) return syncopt::apps::run_dragmap(common, dragmap_gear, oil_temps_c, speed_count);
@@ -103,6 +120,9 @@ int main(int argc, char** argv) {
     return syncopt::apps::kBadInput;
   } catch (const syncopt::cases::CaseError& e) {
     print_case_error(e);
+    return syncopt::apps::kBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "syncopt: error: " << e.what() << "\n";
     return syncopt::apps::kBadInput;
   } catch (const std::exception& e) {
     std::cerr << "syncopt: internal error: " << e.what() << "\n";

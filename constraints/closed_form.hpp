@@ -29,6 +29,9 @@ ConstraintResult indexing(const model::Case& c, const std::vector<model::DragMap
 /// the smallest of those margins (detail names it).
 ConstraintResult geometry(const model::Case& c);
 
+/// Each of geometry's conditions on its own (smooth, for the optimiser), detail naming it.
+std::vector<ConstraintResult> geometry_terms(const model::Case& c);
+
 /// dk/dbeta of the chamfer factor k = (1 - mu tan b) / (tan b + mu).
 double chamfer_factor_derivative(double angle_rad, double friction);
 

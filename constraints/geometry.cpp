@@ -5,7 +5,7 @@
 
 namespace syncopt::constraints {
 
-ConstraintResult geometry(const model::Case& c) {
+std::vector<ConstraintResult> geometry_terms(const model::Case& c) {
   const model::DesignBounds& b = c.bounds;
   const DesignVariables x = design_of(c);
   const double ratio = x.chamfer_radius_m / x.cone_radius_m;
@@ -34,26 +34,32 @@ ConstraintResult geometry(const model::Case& c) {
       {"chamfer radius below its bound", x.chamfer_radius_m, b.chamfer_radius_max_m, true, {0, 0, 0, 1}, "m"},
       {"sleeve travel within the package", travel, b.max_sleeve_travel_m, true, {0, 0, dtravel_dbeta, 0}, "m"},
   };
-  ConstraintResult r;
-  r.name = "geometry";
-  bool first = true;
+  std::vector<ConstraintResult> out;
   for (const Term& t : terms) {
     // upper: (limit - value) / limit; lower: (value - limit) / limit.
-    const double m = t.upper ? (t.limit - t.value) / t.limit : (t.value - t.limit) / t.limit;
-    if (first || m < r.margin) {
-      r.margin = m;
-      r.value = t.value;
-      r.limit = t.limit;
-      r.detail = t.what;
-      r.unit = t.unit;
-      Gradient g{};
-      for (int i = 0; i < kVariableCount; ++i) g[i] = (t.upper ? -1.0 : 1.0) * t.dvalue[i] / t.limit;
-      r.gradient = g;
-      first = false;
-    }
+    ConstraintResult r;
+    r.name = "geometry";
+    r.margin = t.upper ? (t.limit - t.value) / t.limit : (t.value - t.limit) / t.limit;
+    r.value = t.value;
+    r.limit = t.limit;
+    r.detail = t.what;
+    r.unit = t.unit;
+    Gradient g{};
+    for (int i = 0; i < kVariableCount; ++i) g[i] = (t.upper ? -1.0 : 1.0) * t.dvalue[i] / t.limit;
+    r.gradient = g;
+    out.push_back(r);
   }
+  return out;
+}
+
+ConstraintResult geometry(const model::Case& c) {
+  const std::vector<ConstraintResult> terms = geometry_terms(c);
+  ConstraintResult r = terms.front();
+  for (const ConstraintResult& t : terms)
+    if (t.margin < r.margin) r = t;
+  const double ratio = c.chamfer.pitch_radius_m / c.cone.mean_radius_m;
   std::ostringstream os;
-  os << r.detail << " (R_I / R_C = " << ratio << ", sleeve travel " << travel * 1e3 << " mm)";
+  os << r.detail << " (R_I / R_C = " << ratio << ", sleeve travel " << terms.back().value * 1e3 << " mm)";
   r.detail = os.str();
   return r;
 }

@@ -1,5 +1,6 @@
 #include "optim/nlopt_backend.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <mutex>
 #include <stdexcept>
@@ -83,8 +84,10 @@ BackendOutcome run(nlopt::opt& opt, Recorder& rec, std::vector<double> u) {
   return out;
 }
 
+// The tolerance only affects NLopt's stopping test (toolchain.md B1); feasibility of the answer
+// is judged on the record.
 void add_constraints(nlopt::opt& opt, std::vector<Context>& contexts, double tolerance) {
-  for (Context& ctx : contexts) opt.add_inequality_constraint(constraint, &ctx, tolerance);
+  for (Context& ctx : contexts) opt.add_inequality_constraint(constraint, &ctx, std::max(tolerance, 1e-8));
 }
 
 } // namespace

@@ -16,7 +16,7 @@ struct SolverOptions {
   unsigned seed = 1;
   int max_evaluations = 400;       ///< per start
   double relative_tolerance = 1e-4;///< on the scaled variables
-  double feasibility_tolerance = 1e-6; ///< a margin above -this counts as satisfied
+  double feasibility_tolerance = 0;    ///< a margin above -this counts as satisfied (0: the answer passes the constraint modules exactly)
   double finite_difference_step = 1e-3; ///< on the scaled variables in [0, 1]
 };
 

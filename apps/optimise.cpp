@@ -1,0 +1,247 @@
+// `syncopt optimise`: per gear, the cone and chamfer geometry that engages fastest with every
+// constraint satisfied, by NLopt and/or Ipopt; gears in parallel.
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/commands.hpp"
+#include "apps/engagement_report.hpp"
+#include "apps/synchroniser_problem.hpp"
+#include "cases/case_writer.hpp"
+#include "optim/solve.hpp"
+
+namespace syncopt::apps {
+
+std::vector<const model::Case*> selected_gears(const cases::CaseSet& set, const std::string& choice);
+
+namespace {
+
+struct GearOptimum {
+  int gear = 0;
+  std::string solver;
+  int cone_count = 1;
+  optim::SolveResult result;
+  std::vector<std::string> names;
+  std::vector<optim::Variable> variables;
+  model::Case design;
+  double baseline_objective_s = 0;
+  int evaluations = 0;
+  double wall_s = 0;
+  bool recheck_feasible = false;
+  int failed_alignments = 0;
+};
+
+std::vector<std::string> active_constraints(const GearOptimum& g) {
+  std::vector<std::string> active;
+  for (size_t i = 0; i < g.names.size(); ++i) {
+    // Active: the margin is (nearly) used up. Ipopt's multipliers are reported beside it in the
+    // JSON; an interior-point method leaves small positive ones on inactive constraints too.
+    if (std::abs(g.result.values.constraints[i]) < 2e-3) active.push_back(g.names[i]);
+  }
+  for (size_t i = 0; i < g.variables.size(); ++i) {
+    const optim::Variable& v = g.variables[i];
+    const double span = v.upper - v.lower;
+    if (g.result.x[i] - v.lower < 1e-3 * span) active.push_back(v.name + " at its lower bound");
+    if (v.upper - g.result.x[i] < 1e-3 * span) active.push_back(v.name + " at its upper bound");
+  }
+  return active;
+}
+
+GearOptimum optimise_gear(const model::Case& c, const std::string& solver, const optim::SolverOptions& base_options,
+                          const std::vector<int>& cone_counts, int alignments) {
+  GearOptimum best;
+  best.gear = c.gear.number;
+  best.solver = solver;
+  bool have = false;
+  {
+    SynchroniserProblem baseline(c, c.cone.count, alignments);
+    best.baseline_objective_s = baseline.evaluate(baseline.start()).objective;
+  }
+  for (int n : cone_counts) {
+    SynchroniserProblem problem(c, n, alignments);
+    optim::SolverOptions options = base_options;
+    options.backend = solver;
+    optim::SolveResult r = optim::solve(problem, options);
+    best.evaluations += r.evaluations;
+    best.wall_s += r.wall_s;
+    const bool better = !have || (r.feasible && !best.result.feasible) ||
+                        (r.feasible == best.result.feasible && r.values.objective < best.result.values.objective);
+    if (better) {
+      best.cone_count = n;
+      best.result = r;
+      best.names = problem.constraint_names();
+      best.variables = problem.variables();
+      best.design = problem.design(r.x);
+      problem.evaluate(r.x);
+      best.failed_alignments = problem.failed_alignments();
+      have = true;
+    }
+  }
+  // Re-check the optimum with constraints/ over the full drag map (style.md habit 5).
+  best.recheck_feasible = constraints::assess_gear(best.design).feasible;
+  return best;
+}
+
+nlohmann::json optimum_json(const GearOptimum& g) {
+  nlohmann::json margins = nlohmann::json::object();
+  for (size_t i = 0; i < g.names.size(); ++i) margins[g.names[i]] = g.result.values.constraints[i];
+  nlohmann::json multipliers = nlohmann::json::object();
+  for (size_t i = 0; i < g.result.multipliers.size() && i < g.names.size(); ++i) multipliers[g.names[i]] = g.result.multipliers[i];
+  const auto& x = g.result.x;
+  return {{"gear", g.gear},
+          {"solver", g.solver},
+          {"status", g.result.status},
+          {"message", g.result.message},
+          {"design", {{"cone_angle_deg", x[0]}, {"mean_cone_diameter_mm", x[1]}, {"chamfer_angle_deg", x[2]},
+                      {"chamfer_pitch_diameter_mm", x[3]}, {"cone_count", g.cone_count}}},
+          {"objective_s", g.result.values.objective},
+          {"baseline_objective_s", g.baseline_objective_s},
+          {"feasible", g.result.feasible},
+          {"recheck_feasible", g.recheck_feasible},
+          {"failed_alignments", g.failed_alignments},
+          {"active_constraints", active_constraints(g)},
+          {"margins", margins},
+          {"multipliers", multipliers},
+          {"evaluations", g.evaluations},
+          {"wall_s", g.wall_s}};
+}
+
+std::string evaluations_csv(const GearOptimum& g) {
+  std::ostringstream os;
+  os << std::setprecision(10) << "index,start";
+  for (const auto& v : g.variables) os << "," << v.name;
+  os << ",objective_s";
+  for (const auto& n : g.names) os << "," << n;
+  os << ",ok,feasible\n";
+  int i = 0;
+  for (const auto& e : g.result.record) {
+    os << i++ << "," << e.start;
+    for (double x : e.x) os << "," << x;
+    os << "," << e.values.objective;
+    for (size_t k = 0; k < g.names.size(); ++k) os << "," << (k < e.values.constraints.size() ? e.values.constraints[k] : NAN);
+    os << "," << e.values.ok << "," << e.feasible << "\n";
+  }
+  return os.str();
+}
+
+std::vector<Figure> convergence_figures(const std::vector<GearOptimum>& all) {
+  std::ostringstream data, plot;
+  int block = 0;
+  plot << "plot ";
+  for (const auto& g : all) {
+    double best = INFINITY;
+    int i = 0;
+    for (const auto& e : g.result.record) {
+      if (e.feasible) best = std::min(best, e.values.objective);
+      if (std::isfinite(best)) data << i << " " << best * 1e3 << "\n";
+      ++i;
+    }
+    data << "\n\n";
+    plot << (block ? ", " : "") << "'convergence.dat' index " << block << " with lines lw 2 title 'gear " << g.gear << " " << g.solver << "'";
+    ++block;
+  }
+  std::string script;
+  for (const std::string term : {"svg size 800,450 dynamic", "pngcairo size 800,450"}) {
+    const std::string ext = term.rfind("svg", 0) == 0 ? "svg" : "png";
+    script += "set terminal " + term + " noenhanced\nset output 'convergence." + ext +
+              "'\nset grid\nset key outside right\nset title 'Best feasible objective against evaluations'\n"
+              "set xlabel 'evaluation'\nset ylabel 'mean engagement time [ms]'\n" + plot.str() + "\n";
+  }
+  return run_gnuplot(script, "convergence.dat", data.str(), {"convergence.svg", "convergence.png"});
+}
+
+} // namespace
+
+int run_optimise(const CommonOptions& options, const OptimiseOptions& o) {
+  const cases::CaseSet set = load_cases(options);
+  const auto gears = selected_gears(set, o.gear);
+  std::vector<std::string> solvers = o.solver == "both" ? std::vector<std::string>{"nlopt", "ipopt"} : std::vector<std::string>{o.solver};
+  optim::SolverOptions base;
+  base.algorithm = o.algorithm;
+  base.starts = o.starts;
+  base.seed = o.seed;
+  base.max_evaluations = o.max_evaluations;
+  struct Job {
+    const model::Case* c;
+    std::string solver;
+  };
+  std::vector<Job> jobs;
+  for (const model::Case* c : gears)
+    for (const auto& s : solvers) jobs.push_back({c, s});
+  std::vector<GearOptimum> results(jobs.size());
+  std::mutex progress;
+  std::size_t next = 0;
+  auto worker = [&] {
+    for (;;) {
+      std::size_t i;
+      {
+        std::lock_guard<std::mutex> lock(progress);
+        if (next >= jobs.size()) return;
+        i = next++;
+        std::cerr << "optimise: gear " << jobs[i].c->gear.number << " with " << jobs[i].solver << "...\n";
+      }
+      std::vector<int> counts;
+      if (o.cones == "auto") counts = {1, 2, 3};
+      else if (o.cones.empty()) counts = {jobs[i].c->cone.count};
+      else counts = {std::stoi(o.cones)};
+      results[i] = optimise_gear(*jobs[i].c, jobs[i].solver, base, counts, o.alignments);
+      std::lock_guard<std::mutex> lock(progress);
+      std::cerr << "optimise: gear " << results[i].gear << " " << results[i].solver << ": " << results[i].result.brief() << "\n";
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::max(1, o.threads); ++t) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+
+  nlohmann::json list = nlohmann::json::array();
+  bool all_feasible = true;
+  for (const auto& g : results) {
+    list.push_back(optimum_json(g));
+    all_feasible = all_feasible && g.result.feasible && g.recheck_feasible;
+  }
+  const nlohmann::json json = {{"case", set.source}, {"seed", o.seed}, {"versions", optim::backend_versions()}, {"gears", list}};
+  if (options.json) {
+    std::cout << json.dump(2) << "\n";
+  } else {
+    std::cout << "optimise, case " << set.source << " (" << optim::backend_versions() << ", seed " << o.seed << ", "
+              << o.alignments << " alignments)\n\n"
+              << "gear  solver  cones  alpha [deg]  D_C [mm]  beta [deg]  D_I [mm]  optimum [ms]  baseline [ms]  change   evals  wall [s]  status\n";
+    for (const auto& g : results) {
+      const auto& x = g.result.x;
+      std::cout << std::fixed << std::setw(4) << g.gear << "  " << std::left << std::setw(6) << g.solver << std::right
+                << std::setw(7) << g.cone_count << std::setprecision(3) << std::setw(13) << x[0] << std::setprecision(2)
+                << std::setw(10) << x[1] << std::setprecision(3) << std::setw(12) << x[2] << std::setprecision(2) << std::setw(10)
+                << x[3] << std::setw(14) << g.result.values.objective * 1e3 << std::setw(15) << g.baseline_objective_s * 1e3
+                << std::setprecision(1) << std::setw(7) << (g.result.values.objective / g.baseline_objective_s - 1) * 100 << " %"
+                << std::setw(7) << g.evaluations << std::setprecision(2) << std::setw(10) << g.wall_s << "  " << g.result.status
+                << (g.recheck_feasible ? "" : ", RE-CHECK INFEASIBLE") << "\n";
+    }
+    std::cout << "\nactive constraints:\n";
+    for (const auto& g : results) {
+      std::cout << "  gear " << g.gear << " " << g.solver << ":";
+      for (const auto& a : active_constraints(g)) std::cout << " " << a << ";";
+      std::cout << "\n";
+    }
+  }
+  if (!options.out_dir.empty()) {
+    OutputFiles files(options.out_dir);
+    for (const auto& g : results) {
+      const std::string stem = "gear" + std::to_string(g.gear) + "_" + g.solver;
+      files.add("optimised_" + stem + ".toml", "# optimised by syncopt optimise (" + g.solver + ", seed " +
+                                                   std::to_string(o.seed) + ") from " + set.source + "\n" + cases::case_to_toml(g.design));
+      files.add("evaluations_" + stem + ".csv", evaluations_csv(g));
+    }
+    files.add("optimise.json", json.dump(2) + "\n");
+    for (const auto& f : convergence_figures(results)) files.add(f.name, f.content);
+    for (const auto& path : files.commit()) std::cerr << "wrote " << path.string() << "\n";
+  }
+  return all_feasible ? kSuccess : kResultFailed;
+}
+
+} // namespace syncopt::apps
