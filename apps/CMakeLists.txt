@@ -8,6 +8,7 @@ add_library(syncopt_app STATIC
   whatif.cpp
   maps.cpp
   optimise.cpp
+  sweep.cpp
   synchroniser_problem.cpp
   gear_report.cpp
   dimensionless_maps.cpp

@@ -45,4 +45,15 @@ struct OptimiseOptions {
 /// `syncopt optimise`: the fastest feasible geometry of each gear.
 int run_optimise(const CommonOptions& options, const OptimiseOptions& optimise);
 
+struct SweepOptions {
+  std::string param;               ///< a case key path
+  std::vector<std::string> values; ///< explicit values, or from/to/steps
+  double from = 0, to = 0;
+  int steps = 0;
+  int gear = 0;                    ///< 0: the case's default gear
+};
+
+/// `syncopt sweep`: one case value varied, each value simulated.
+int run_sweep(const CommonOptions& options, const SweepOptions& sweep);
+
 } // namespace syncopt::apps

@@ -96,6 +96,18 @@ int main(int argc, char** argv) {
   optimise_cmd->add_option("--alignments", optimise.alignments, "tooth alignments averaged in the objective")->check(CLI::Range(1, 64))->capture_default_str();
   optimise_cmd->add_option("--max-evaluations", optimise.max_evaluations, "per start and cone count")->check(CLI::Range(10, 100000))->capture_default_str();
 
+  CLI::App* sweep_cmd = app.add_subcommand("sweep", "parameter study: vary one case value, simulate each")->fallthrough();
+  syncopt::apps::SweepOptions sweep;
+  sweep_cmd->add_option("--param", sweep.param, "case key path to vary, e.g. cone.angle_deg")->required();
+  auto* values_opt = sweep_cmd->add_option("--values", sweep.values, "values, comma-separated")->delimiter(',');
+  auto* from_opt = sweep_cmd->add_option("--from", sweep.from, "first value");
+  auto* to_opt = sweep_cmd->add_option("--to", sweep.to, "last value");
+  auto* steps_opt = sweep_cmd->add_option("--steps", sweep.steps, "number of values from --from to --to")->check(CLI::Range(1, 1000));
+  from_opt->needs(to_opt)->needs(steps_opt)->excludes(values_opt);
+  to_opt->needs(from_opt);
+  steps_opt->needs(from_opt);
+  sweep_cmd->add_option("--gear", sweep.gear, "gear to simulate (default: the case's default gear)")->check(CLI::Range(1, 10));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -110,6 +122,13 @@ int main(int argc, char** argv) {
     }
     if (*simulate_cmd) return syncopt::apps::run_simulate(common, gear, alignment_rad);
     if (*check_gears_cmd) return syncopt::apps::run_check(common, check_gear, check_temps_c, strict);
+    if (*sweep_cmd) {
+      if (sweep.values.empty() && sweep.steps == 0) {
+        std::cerr << "syncopt: error: sweep needs --values LIST or --from A --to B --steps N\n";
+        return syncopt::apps::kBadInput;
+      }
+      return syncopt::apps::run_sweep(common, sweep);
+    }
     if (*optimise_cmd) return syncopt::apps::run_optimise(common, optimise);
     if (*whatif_cmd) return syncopt::apps::run_whatif(common, whatif_gear, whatif_temps_c);
     if (*maps_cmd) return syncopt::apps::run_maps(common, maps_gear);

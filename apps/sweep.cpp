@@ -1,0 +1,111 @@
+// `syncopt sweep`: the paper's parameter study. One case value is varied, each value simulated;
+// the outcomes, total and per-phase times, and the sleeve displacements overlaid (the paper's
+// Figures 10-13).
+
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/commands.hpp"
+#include "apps/engagement_report.hpp"
+#include "model/drag_torque.hpp"
+
+namespace syncopt::apps {
+
+std::vector<std::string> sweep_values(const SweepOptions& o) {
+  if (!o.values.empty()) return o.values;
+  std::vector<std::string> out;
+  for (int i = 0; i < o.steps; ++i) {
+    const double v = o.steps == 1 ? o.from : o.from + (o.to - o.from) * i / (o.steps - 1);
+    std::ostringstream os;
+    os << std::setprecision(12) << v;
+    out.push_back(os.str());
+  }
+  return out;
+}
+
+int run_sweep(const CommonOptions& options, const SweepOptions& o) {
+  const std::vector<std::string> values = sweep_values(o);
+  struct Point {
+    std::string value;
+    model::EngagementResult result;
+  };
+  std::vector<Point> points;
+  int gear_number = 0;
+  std::string source;
+  for (const std::string& value : values) {
+    CommonOptions with_value = options;
+    with_value.sets.push_back(o.param + "=" + value); // validated exactly like the file
+    const cases::CaseSet set = load_cases(with_value);
+    const model::Case& c = set.gear(o.gear > 0 ? o.gear : set.default_gear);
+    gear_number = c.gear.number;
+    source = set.source;
+    std::cerr << "sweep: " << o.param << " = " << value << "\n";
+    const auto drag = model::make_shift_drag(c);
+    model::SimulationOptions sim;
+    sim.record_trace = !options.out_dir.empty();
+    points.push_back({value, model::EngagementSimulator(c, *drag, sim).simulate()});
+  }
+
+  nlohmann::json list = nlohmann::json::array();
+  std::ostringstream csv, text;
+  csv << std::setprecision(9) << "value,outcome,total_time_s,sync_time_s";
+  for (int p = 0; p < model::kPhaseCount; ++p) csv << "," << model::phase_name(static_cast<model::Phase>(p)) << "_end_s";
+  csv << "\n";
+  text << "sweep of " << o.param << ", gear " << gear_number << ", case " << source << "\n\n"
+       << std::left << std::setw(14) << "value" << std::setw(20) << "outcome" << std::right << std::setw(12) << "total [ms]"
+       << std::setw(11) << "sync [ms]";
+  for (int p = 0; p < model::kPhaseCount; ++p) text << std::setw(8) << ("end " + std::to_string(p));
+  text << "\n";
+  for (const Point& pt : points) {
+    const auto& r = pt.result;
+    nlohmann::json phases = nlohmann::json::array();
+    for (const auto& ph : r.phases) phases.push_back({{"name", model::phase_name(ph.phase)}, {"start_s", ph.start_s}, {"end_s", ph.end_s}});
+    list.push_back({{"value", pt.value},
+                    {"outcome", model::outcome_name(r.outcome)},
+                    {"total_time_s", model::given(r.total_time_s) ? nlohmann::json(r.total_time_s) : nlohmann::json(nullptr)},
+                    {"sync_time_s", model::given(r.sync_time_s) ? nlohmann::json(r.sync_time_s) : nlohmann::json(nullptr)},
+                    {"phases", phases}});
+    csv << pt.value << "," << model::outcome_name(r.outcome) << "," << r.total_time_s << "," << r.sync_time_s;
+    text << std::left << std::setw(14) << pt.value << std::setw(20) << model::outcome_name(r.outcome) << std::right << std::fixed
+         << std::setprecision(2) << std::setw(12) << r.total_time_s * 1e3 << std::setw(11) << r.sync_time_s * 1e3;
+    for (int p = 0; p < model::kPhaseCount; ++p) {
+      const bool has = p < static_cast<int>(r.phases.size());
+      csv << "," << (has ? r.phases[p].end_s : NAN);
+      text << std::setprecision(1) << std::setw(8) << (has ? r.phases[p].end_s * 1e3 : NAN);
+    }
+    csv << "\n";
+    text << std::defaultfloat << "\n";
+  }
+  const nlohmann::json json = {{"case", source}, {"gear", gear_number}, {"param", o.param}, {"points", list}};
+  if (options.json) std::cout << json.dump(2) << "\n";
+  else std::cout << text.str();
+
+  if (!options.out_dir.empty()) {
+    OutputFiles files(options.out_dir);
+    files.add("sweep.csv", csv.str());
+    files.add("sweep.json", json.dump(2) + "\n");
+    std::ostringstream traces, plot;
+    for (size_t i = 0; i < points.size(); ++i) {
+      for (const auto& s : points[i].result.trace) traces << s.t_s * 1e3 << " " << s.x_m * 1e3 << "\n";
+      traces << "\n\n";
+      plot << (i ? ", " : "") << "'traces.dat' index " << i << " with lines lw 2 title '" << o.param << " = " << points[i].value << "'";
+    }
+    std::string script;
+    for (const std::string term : {"svg size 900,500 dynamic", "pngcairo size 900,500"}) {
+      const std::string ext = term.rfind("svg", 0) == 0 ? "svg" : "png";
+      script += "set terminal " + term + " noenhanced\nset output 'sleeve_displacement." + ext +
+                "'\nset grid\nset key bottom right\nset title 'Sleeve displacement, " + o.param + " varied'\n"
+                "set xlabel 'time [ms]'\nset ylabel 'sleeve position [mm]'\nplot " + plot.str() + "\n";
+    }
+    const auto figures = run_gnuplot(script, "traces.dat", traces.str(), {"sleeve_displacement.svg", "sleeve_displacement.png"});
+    if (figures.empty()) std::cerr << "syncopt: warning: gnuplot not available, no figures written\n";
+    for (const auto& f : figures) files.add(f.name, f.content);
+    for (const auto& path : files.commit()) std::cerr << "wrote " << path.string() << "\n";
+  }
+  return kSuccess;
+}
+
+} // namespace syncopt::apps
