@@ -7,11 +7,12 @@ add_executable(syncopt_tests
   drag_test.cpp
   constraints_test.cpp
   optim_test.cpp
+  optimise_test.cpp
 )
 target_include_directories(syncopt_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(syncopt_tests PRIVATE
   SYNCOPT_CASES_DIR="${SYNCOPT_CASES_DIR}"
   SYNCOPT_EXE="$<TARGET_FILE:syncopt>")
-target_link_libraries(syncopt_tests PRIVATE syncopt_cases syncopt_constraints syncopt_optim syncopt_model GTest::gtest_main syncopt_warnings)
+target_link_libraries(syncopt_tests PRIVATE syncopt_app GTest::gtest_main syncopt_warnings)
 add_dependencies(syncopt_tests syncopt)
 gtest_discover_tests(syncopt_tests)

@@ -1,0 +1,112 @@
+// The synchroniser design problem on the default 4th gear: NLopt and Ipopt agree, the optimum
+// is feasible when re-simulated and re-checked by constraints/, no feasible point of a 6x6x6x6
+// grid over the same bounds beats it, and results repeat for a seed and any thread count.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/synchroniser_problem.hpp"
+#include "cases/case_loader.hpp"
+#include "constraints/assessment.hpp"
+#include "optim/solve.hpp"
+#include "tests/support/run_cli.hpp"
+
+namespace syncopt::apps {
+namespace {
+
+model::Case fourth_gear() { return cases::load_case_file(test::bundled_case("paper_4th_gear.toml")).gears.front(); }
+
+optim::SolveResult solve_with(const std::string& backend, SynchroniserProblem& p) {
+  optim::SolverOptions o;
+  o.backend = backend;
+  return optim::solve(p, o);
+}
+
+class DefaultGear : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    problem_ = new SynchroniserProblem(fourth_gear(), 1);
+    nlopt_ = new optim::SolveResult(solve_with("nlopt", *problem_));
+    ipopt_ = new optim::SolveResult(solve_with("ipopt", *problem_));
+  }
+  static void TearDownTestSuite() {
+    delete problem_;
+    delete nlopt_;
+    delete ipopt_;
+  }
+  static SynchroniserProblem* problem_;
+  static optim::SolveResult* nlopt_;
+  static optim::SolveResult* ipopt_;
+};
+SynchroniserProblem* DefaultGear::problem_ = nullptr;
+optim::SolveResult* DefaultGear::nlopt_ = nullptr;
+optim::SolveResult* DefaultGear::ipopt_ = nullptr;
+
+TEST_F(DefaultGear, NloptAndIpoptAgree) {
+  ASSERT_TRUE(nlopt_->feasible) << nlopt_->message;
+  ASSERT_TRUE(ipopt_->feasible) << ipopt_->message;
+  EXPECT_NEAR(nlopt_->values.objective, ipopt_->values.objective, 5e-3 * ipopt_->values.objective);
+  EXPECT_NEAR(nlopt_->x[0], ipopt_->x[0], 0.1); // deg
+  EXPECT_NEAR(nlopt_->x[1], ipopt_->x[1], 0.1); // mm
+  EXPECT_NEAR(nlopt_->x[2], ipopt_->x[2], 0.1); // deg
+  EXPECT_NEAR(nlopt_->x[3], ipopt_->x[3], 0.1); // mm
+}
+
+TEST_F(DefaultGear, OptimumBeatsTheBaselineAndRechecksFeasible) {
+  const double baseline = problem_->evaluate(problem_->start()).objective;
+  EXPECT_LT(nlopt_->values.objective, baseline);
+  const model::Case design = problem_->design(nlopt_->x);
+  const constraints::GearAssessment a = constraints::assess_gear(design);
+  EXPECT_TRUE(a.feasible);
+  for (const auto& r : a.constraints) EXPECT_TRUE(r.satisfied()) << r.name << " " << r.margin;
+  // The cone angle sits on the friction lock (mu_C,S / sin(alpha) = 0.95 with the design margin).
+  EXPECT_NEAR(std::sin(design.cone.angle_rad), 0.11 / 0.95, 1e-4);
+}
+
+TEST_F(DefaultGear, NoFeasibleGridPointIsBetter) {
+  const auto vars = problem_->variables();
+  double best_grid = INFINITY;
+  constexpr int kN = 6;
+  std::vector<double> x(4);
+  for (int a = 0; a < kN; ++a)
+    for (int b = 0; b < kN; ++b)
+      for (int c = 0; c < kN; ++c)
+        for (int d = 0; d < kN; ++d) {
+          const int idx[4] = {a, b, c, d};
+          for (int i = 0; i < 4; ++i) x[i] = vars[i].lower + (vars[i].upper - vars[i].lower) * idx[i] / (kN - 1);
+          const optim::PointValues v = problem_->evaluate(x);
+          bool feasible = v.ok;
+          for (double m : v.constraints) feasible = feasible && m >= 0;
+          if (feasible) best_grid = std::min(best_grid, v.objective);
+        }
+  ASSERT_TRUE(std::isfinite(best_grid)); // the grid has feasible points
+  EXPECT_LE(nlopt_->values.objective, best_grid * 1.005);
+  EXPECT_LE(ipopt_->values.objective, best_grid * 1.005);
+}
+
+TEST(Optimise, SameSeedAndAnyThreadCountGiveTheSameResult) {
+  const auto dir = test::scratch_dir("optimise");
+  const std::string args = "optimise --case '" + test::bundled_case("dct6.toml").string() +
+                           "' --gear all --solver nlopt --starts 2 --seed 7 --max-evaluations 60 --json";
+  const test::CliResult one = test::run_cli(args + " --threads 1", dir);
+  const test::CliResult two = test::run_cli(args + " --threads 2", dir);
+  ASSERT_EQ(one.exit_code, two.exit_code) << one.err << two.err;
+  auto strip = [](std::string s) { // wall times differ, nothing else may
+    auto j = nlohmann::json::parse(s);
+    for (auto& g : j["gears"]) g.erase("wall_s");
+    return j;
+  };
+  EXPECT_EQ(strip(one.out), strip(two.out));
+  const auto j = strip(one.out);
+  ASSERT_EQ(j["gears"].size(), 6u);
+  for (const auto& g : j["gears"])
+    for (const char* key : {"gear", "solver", "status", "design", "objective_s", "baseline_objective_s", "active_constraints",
+                            "margins", "evaluations"})
+      EXPECT_TRUE(g.contains(key)) << key;
+}
+
+} // namespace
+} // namespace syncopt::apps
