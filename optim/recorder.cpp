@@ -1,5 +1,6 @@
 #include "optim/recorder.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace syncopt::optim {
@@ -26,26 +27,23 @@ bool Recorder::feasible(const PointValues& v) const {
   return true;
 }
 
-const PointValues& Recorder::at(const double* u) {
-  if (has_last_) {
-    bool same = true;
-    for (int i = 0; i < n() && same; ++i) same = last_u_[i] == u[i];
-    if (same) return last_;
-  }
-  last_u_.assign(u, u + n());
+PointValues Recorder::at(const double* u) {
+  for (auto it = cache_.rbegin(); it != cache_.rend(); ++it)
+    if (std::equal(it->u.begin(), it->u.end(), u)) return it->values;
   const std::vector<double> x = unscale(u);
-  last_ = problem_.evaluate(x);
-  if (last_.ok) {
-    bool finite = std::isfinite(last_.objective) && static_cast<int>(last_.constraints.size()) == m();
-    for (double c : last_.constraints) finite = finite && std::isfinite(c);
+  PointValues v = problem_.evaluate(x);
+  if (v.ok) {
+    bool finite = std::isfinite(v.objective) && static_cast<int>(v.constraints.size()) == m();
+    for (double c : v.constraints) finite = finite && std::isfinite(c);
     if (!finite) {
-      last_.ok = false;
-      last_.error = "non-finite objective or constraint";
+      v.ok = false;
+      v.error = "non-finite objective or constraint";
     }
   }
-  has_last_ = true;
-  record_.push_back({start_, x, last_, feasible(last_)});
-  return last_;
+  record_.push_back({start_, x, v, feasible(v)});
+  if (cache_.size() == kCacheSize) cache_.erase(cache_.begin());
+  cache_.push_back({std::vector<double>(u, u + n()), v});
+  return cache_.back().values;
 }
 
 void Recorder::objective_gradient(const double* u, double* grad) {
@@ -58,7 +56,6 @@ void Recorder::objective_gradient(const double* u, double* grad) {
     grad[i] = (at(w.data()).objective - f0) / h;
     w[i] = u[i];
   }
-  at(u); // leave the cache at u
 }
 
 void Recorder::constraint_gradient(int k, const double* u, double* grad) {
@@ -76,7 +73,6 @@ void Recorder::constraint_gradient(int k, const double* u, double* grad) {
     grad[i] = (at(w.data()).constraints.at(k) - c0) / h;
     w[i] = u[i];
   }
-  at(u);
 }
 
 } // namespace syncopt::optim

@@ -19,8 +19,10 @@ class Recorder {
   std::vector<double> unscale(const double* u) const;
   std::vector<double> scale(const std::vector<double>& x) const;
 
-  /// Values at scaled point u (cached for the last point), recorded.
-  const PointValues& at(const double* u);
+  /// Values at scaled point u, recorded. The last few points are cached: back ends ask for the
+  /// objective and the constraints separately, and the finite differences of the objective and
+  /// of a constraint without a gradient visit the same points.
+  PointValues at(const double* u);
   /// Forward-difference gradient of the objective at u (scaled).
   void objective_gradient(const double* u, double* grad);
   /// Gradient of constraint i w.r.t. the scaled variables: analytic when the problem has one.
@@ -39,9 +41,12 @@ class Recorder {
   SolverOptions options_;
   std::vector<Variable> vars_;
   std::vector<std::string> names_;
-  std::vector<double> last_u_;
-  PointValues last_;
-  bool has_last_ = false;
+  struct Cached {
+    std::vector<double> u;
+    PointValues values;
+  };
+  std::vector<Cached> cache_; ///< most recent last
+  static constexpr std::size_t kCacheSize = 16;
   int start_ = 0;
   double objective_scale_ = 1;
   std::vector<Evaluation> record_;

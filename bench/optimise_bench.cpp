@@ -1,0 +1,39 @@
+// Optimisation speed: one gear (the default 4th) and all six gears of dct6, per back end.
+
+#include <benchmark/benchmark.h>
+
+#include "apps/synchroniser_problem.hpp"
+#include "cases/case_loader.hpp"
+#include "optim/solve.hpp"
+
+namespace {
+
+using namespace syncopt;
+
+void optimise(benchmark::State& state, const std::string& backend, bool all_gears) {
+  const cases::CaseSet set = cases::load_case_file(std::filesystem::path(SYNCOPT_CASES_DIR) / "dct6.toml");
+  long evaluations = 0;
+  for (auto _ : state) {
+    for (const model::Case& c : set.gears) {
+      if (!all_gears && c.gear.number != 4) continue;
+      apps::SynchroniserProblem p(c, c.cone.count);
+      optim::SolverOptions o;
+      o.backend = backend;
+      const optim::SolveResult r = optim::solve(p, o);
+      benchmark::DoNotOptimize(r.values.objective);
+      evaluations += r.evaluations;
+    }
+  }
+  state.counters["evaluations"] = static_cast<double>(evaluations) / static_cast<double>(state.iterations());
+}
+
+void BM_OptimiseGear4_Nlopt(benchmark::State& s) { optimise(s, "nlopt", false); }
+void BM_OptimiseGear4_Ipopt(benchmark::State& s) { optimise(s, "ipopt", false); }
+void BM_OptimiseSixGears_Nlopt(benchmark::State& s) { optimise(s, "nlopt", true); }
+void BM_OptimiseSixGears_Ipopt(benchmark::State& s) { optimise(s, "ipopt", true); }
+BENCHMARK(BM_OptimiseGear4_Nlopt)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_OptimiseGear4_Ipopt)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_OptimiseSixGears_Nlopt)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_OptimiseSixGears_Ipopt)->Unit(benchmark::kSecond)->Iterations(1);
+
+} // namespace
