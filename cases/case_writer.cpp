@@ -21,21 +21,24 @@ double rounded(double v) {
   return std::strtod(buffer, nullptr);
 }
 
-// The value of one key in file units; null when an optional value is not given.
-nlohmann::json file_value(const KeySpec& k, model::Case& c) {
+// The value of one key in file units; null when an optional value is not given. `exact`: every
+// bit kept (a written case must load back to the same design, on a constraint boundary too);
+// otherwise rounded for people.
+nlohmann::json file_value(const KeySpec& k, model::Case& c, bool exact = false) {
+  auto shown = [exact](double v) { return exact ? v : rounded(v); };
   switch (k.kind) {
     case ValueKind::Text: return k.text(c);
     case ValueKind::Boolean: return k.flag(c);
     case ValueKind::NumberList: {
       nlohmann::json list = nlohmann::json::array();
-      for (double si : k.numbers(c)) list.push_back(rounded((si - k.offset) / k.scale));
+      for (double si : k.numbers(c)) list.push_back(shown((si - k.offset) / k.scale));
       return list;
     }
     case ValueKind::Integer: return k.integer(c);
     case ValueKind::Number: {
       const double si = k.number(c);
       if (!model::given(si)) return nullptr;
-      return rounded((si - k.offset) / k.scale);
+      return shown((si - k.offset) / k.scale);
     }
   }
   return nullptr;
@@ -82,7 +85,7 @@ std::string case_to_toml(const model::Case& original) {
   std::ostringstream os;
   std::string section;
   for (const KeySpec& k : case_schema()) {
-    const nlohmann::json v = file_value(k, c);
+    const nlohmann::json v = file_value(k, c, true);
     if (v.is_null() || (v.is_string() && v.get<std::string>().empty())) continue;
     if (section_of(k) != section) {
       section = section_of(k);

@@ -110,3 +110,24 @@ TEST(Optimise, SameSeedAndAnyThreadCountGiveTheSameResult) {
 
 } // namespace
 } // namespace syncopt::apps
+
+namespace syncopt::apps {
+namespace {
+
+TEST(Optimise, WrittenOptimaPassCheckStrict) {
+  // The optimised case file is loadable as is, and every optimum passes `syncopt check`, even
+  // with the cone angle exactly on the friction-lock limit (the file keeps every bit).
+  const auto dir = test::scratch_dir("optimise_out");
+  const test::CliResult r = test::run_cli("optimise --solver both --out '" + (dir / "o").string() + "'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* solver : {"nlopt", "ipopt"}) {
+    const auto file = dir / "o" / ("optimised_gear4_" + std::string(solver) + ".toml");
+    ASSERT_TRUE(std::filesystem::exists(file)) << file;
+    const test::CliResult check = test::run_cli("check --case '" + file.string() + "' --strict", dir);
+    EXPECT_EQ(check.exit_code, 0) << solver << "\n" << check.out << check.err;
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir / "o" / "evaluations_gear4_nlopt.csv"));
+}
+
+} // namespace
+} // namespace syncopt::apps
