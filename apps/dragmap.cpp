@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "apps/commands.hpp"
+#include "apps/drag_figures.hpp"
 #include "apps/engagement_report.hpp"
 #include "model/drag_map.hpp"
 #include "model/oil.hpp"
@@ -26,6 +27,27 @@ std::string temperature_label(double t_c) {
   std::ostringstream os;
   os << (t_c < 0 ? "m" : "") << std::abs(t_c) << "C";
   return os.str();
+}
+
+} // namespace
+
+std::string dragmap_csv(const std::vector<model::DragMapPoint>& points) {
+  std::ostringstream csv;
+  csv << std::setprecision(9)
+      << "gear,shift,engine_speed_rpm,oil_temp_c,t_d_nm,pi_d,previous_gear,idle_speed_rpm,initial_slip_rad_s,"
+         "peak_slip_rad_s,end_t_d_nm,clutch,couette,support_bearings,intershaft_needles,idler_needles,churning,windage,film_temp_c\n";
+  const double rpm = 60.0 / (2 * model::kPi);
+  for (const auto& p : points) {
+    if (!p.valid) continue;
+    const auto& b = p.breakdown;
+    csv << p.gear << "," << (p.upshift ? "up" : "down") << "," << p.engine_rad_s * rpm << ","
+        << p.oil_temperature_k - model::kCelsiusToKelvin << "," << p.peak_opposing_nm << "," << p.pi_d << ","
+        << p.previous_gear << "," << p.idle_shaft_rad_s * rpm << "," << p.initial_slip_rad_s << "," << p.peak_slip_rad_s
+        << "," << p.end_opposing_nm << "," << b.clutch << "," << b.couette << "," << b.support_bearings << ","
+        << b.intershaft_needles << "," << b.idler_needles << "," << b.churning << "," << b.windage << ","
+        << b.film_temperature_k - model::kCelsiusToKelvin << "\n";
+  }
+  return csv.str();
 }
 
 // Figures of Pi_D against engine speed, every gear, one per direction and temperature
@@ -61,7 +83,6 @@ std::vector<Figure> dragmap_figures(const std::string& csv, const std::vector<do
   return run_gnuplot(script, "dragmap.csv", csv, outputs);
 }
 
-} // namespace
 
 int run_dragmap(const CommonOptions& options, const std::string& gear_choice, const std::vector<double>& temps_c_in,
                 int speed_count) {
@@ -88,10 +109,6 @@ int run_dragmap(const CommonOptions& options, const std::string& gear_choice, co
   }
 
   nlohmann::json list = nlohmann::json::array();
-  std::ostringstream csv;
-  csv << std::setprecision(9)
-      << "gear,shift,engine_speed_rpm,oil_temp_c,t_d_nm,pi_d,previous_gear,idle_speed_rpm,initial_slip_rad_s,"
-         "peak_slip_rad_s,end_t_d_nm,clutch,couette,support_bearings,intershaft_needles,idler_needles,churning,windage,film_temp_c\n";
   const double rpm = 60.0 / (2 * model::kPi);
   for (const auto& p : points) {
     if (!p.valid) {
@@ -99,12 +116,11 @@ int run_dragmap(const CommonOptions& options, const std::string& gear_choice, co
                 << " rpm has no idle equilibrium; left out\n";
       continue;
     }
-    const double t_c = p.oil_temperature_k - model::kCelsiusToKelvin;
     list.push_back({{"gear", p.gear},
                     {"shift", p.upshift ? "up" : "down"},
                     {"previous_gear", p.previous_gear},
                     {"engine_speed_rpm", p.engine_rad_s * rpm},
-                    {"oil_temp_c", t_c},
+                    {"oil_temp_c", p.oil_temperature_k - model::kCelsiusToKelvin},
                     {"t_d_nm", p.peak_opposing_nm},
                     {"pi_d", p.pi_d},
                     {"end_t_d_nm", p.end_opposing_nm},
@@ -112,13 +128,8 @@ int run_dragmap(const CommonOptions& options, const std::string& gear_choice, co
                     {"initial_slip_rad_s", p.initial_slip_rad_s},
                     {"peak_slip_rad_s", p.peak_slip_rad_s},
                     {"breakdown", breakdown_json(p.breakdown)}});
-    const auto& b = p.breakdown;
-    csv << p.gear << "," << (p.upshift ? "up" : "down") << "," << p.engine_rad_s * rpm << "," << t_c << ","
-        << p.peak_opposing_nm << "," << p.pi_d << "," << p.previous_gear << "," << p.idle_shaft_rad_s * rpm << ","
-        << p.initial_slip_rad_s << "," << p.peak_slip_rad_s << "," << p.end_opposing_nm << "," << b.clutch << ","
-        << b.couette << "," << b.support_bearings << "," << b.intershaft_needles << "," << b.idler_needles << ","
-        << b.churning << "," << b.windage << "," << b.film_temperature_k - model::kCelsiusToKelvin << "\n";
   }
+  const std::string csv = dragmap_csv(points);
 
   if (options.json) {
     std::cout << nlohmann::json{{"case", set.source}, {"points", list}}.dump(2) << "\n";
@@ -147,10 +158,10 @@ int run_dragmap(const CommonOptions& options, const std::string& gear_choice, co
   }
   if (!options.out_dir.empty()) {
     OutputFiles files(options.out_dir);
-    files.add("dragmap.csv", csv.str());
+    files.add("dragmap.csv", csv);
     files.add("dragmap.json", nlohmann::json{{"case", set.source}, {"points", list}}.dump(2) + "\n");
     std::cerr << "plotting with gnuplot...\n";
-    const auto figures = dragmap_figures(csv.str(), temps_c, points);
+    const auto figures = dragmap_figures(csv, temps_c, points);
     if (figures.empty()) std::cerr << "syncopt: warning: gnuplot not available, no figures written\n";
     for (const auto& f : figures) files.add(f.name, f.content);
     for (const auto& path : files.commit()) std::cerr << "wrote " << path.string() << "\n";

@@ -103,10 +103,11 @@ std::string engagement_to_text(const model::EngagementResult& r) {
 std::string trace_to_csv(const model::EngagementResult& r) {
   std::ostringstream os;
   os << std::setprecision(9);
-  os << "time_s,sleeve_position_m,sleeve_speed_m_s,p1_pa,p2_pa,slip_rad_s,cone_torque_nm,chamfer_torque_nm,"
+  os << "time_s,sleeve_position_m,sleeve_speed_m_s,p1_pa,p2_pa,slip_rad_s,gear_speed_rad_s,cone_torque_nm,chamfer_torque_nm,"
         "drag_torque_nm,sleeve_force_n,phase\n";
   for (const auto& s : r.trace)
     os << s.t_s << "," << s.x_m << "," << s.v_m_s << "," << s.p1_pa << "," << s.p2_pa << "," << s.slip_rad_s << ","
+       << s.gear_speed_rad_s << ","
        << s.cone_torque_nm << "," << s.chamfer_torque_nm << "," << s.drag_torque_nm << "," << s.sleeve_force_n << ","
        << model::phase_name(s.phase) << "\n";
   return os.str();

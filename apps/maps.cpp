@@ -4,6 +4,8 @@
 
 #include "apps/commands.hpp"
 #include "apps/dimensionless_maps.hpp"
+#include "apps/drag_figures.hpp"
+#include "model/oil.hpp"
 #include "model/synchroniser_laws.hpp"
 
 namespace syncopt::apps {
@@ -37,6 +39,17 @@ int run_maps(const CommonOptions& options, int gear) {
     at_ratio.chamfer.pitch_radius_m = 1.2 * c.cone.mean_radius_m;
     for (const auto& f : dimensionless_figures(at_ratio, "", true)) files.add(f.name, f.content);
     files.add("maps.json", json.dump(2) + "\n");
+    // Pi_D over engine speed for every gear of the case, beside the two maps.
+    std::vector<model::DragMapPoint> points;
+    for (const model::Case& g : set.gears) {
+      const auto map = model::drag_map(g, g.requirements.oil_temperatures_k, g.requirements.map_speeds);
+      points.insert(points.end(), map.begin(), map.end());
+    }
+    std::vector<double> temps_c;
+    for (double t : c.requirements.oil_temperatures_k) temps_c.push_back(t - model::kCelsiusToKelvin);
+    const std::string csv = dragmap_csv(points);
+    files.add("pi_d.csv", csv);
+    for (const auto& f : dragmap_figures(csv, temps_c, points)) files.add(f.name, f.content);
     for (const auto& path : files.commit()) std::cerr << "wrote " << path.string() << "\n";
   }
   return kSuccess;

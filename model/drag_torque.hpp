@@ -20,6 +20,8 @@ class ShiftDrag {
   virtual double torque_nm(double slip_rad_s) const = 0;
   /// The slip at which the free gear settles before the shift (NaN: the model cannot tell).
   virtual double equilibrium_slip_rad_s() const { return kNotGiven; }
+  /// w_o, the speed of the output shaft carrying the gear (NaN: the model does not know it).
+  virtual double output_speed_rad_s() const { return kNotGiven; }
 };
 
 /// The design rule the paper cites (Lechner & Naunheimer: "of the order of 2 N m"): a torque
@@ -44,6 +46,7 @@ class DctShiftDrag final : public ShiftDrag {
                double engine_rad_s, double oil_temperature_k);
   double torque_nm(double slip_rad_s) const override;
   double equilibrium_slip_rad_s() const override { return equilibrium_slip_; }
+  double output_speed_rad_s() const override { return kinematics_.output_rad_s; }
 
   /// The full model, component by component (no table).
   DragBreakdown breakdown(double slip_rad_s) const;

@@ -363,7 +363,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
     }
     if (st.phase == Phase::GearIndexing) res.second_bump_force_n = std::max(res.second_bump_force_n, e.sleeve_force_n);
     if (record)
-      res.trace.push_back({t, y[X], y[V], y[P1], y[P2], y[DW], e.cone_torque_nm, e.chamfer_torque_nm, e.drag_torque_nm,
+      res.trace.push_back({t, y[X], y[V], y[P1], y[P2], y[DW], drag.output_speed_rad_s() + y[DW], e.cone_torque_nm, e.chamfer_torque_nm, e.drag_torque_nm,
                            e.sleeve_force_n, st.phase});
   }
 

@@ -55,6 +55,7 @@ struct ImpactRecord {
 /// One row of the engagement trace.
 struct TraceSample {
   double t_s, x_m, v_m_s, p1_pa, p2_pa, slip_rad_s;
+  double gear_speed_rad_s;  ///< w_o + dw (NaN when the drag model does not know w_o)
   double cone_torque_nm;    ///< on the gear from the cone (viscous, kinetic or locked)
   double chamfer_torque_nm; ///< on ring + gear (unblocking) or gear (indexing) from the chamfers
   double drag_torque_nm;

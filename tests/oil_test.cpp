@@ -39,6 +39,17 @@ TEST(Oil, ViscosityAndDensityTableWithinOnePercent) {
   }
 }
 
+TEST(Oil, VogelFitThroughThreePointsReproducesThem) {
+  Oil o = default_oil();
+  o.cold_point_k = -20 + kCelsiusToKelvin;
+  o.kinematic_viscosity_cold_m2_s = 1000e-6; // a measured cold point below Walther's 1160 cSt
+  EXPECT_NEAR(oil_state(o, 313.15).kinematic_viscosity_m2_s, 35e-6, 1e-6 * 35e-6);
+  EXPECT_NEAR(oil_state(o, 373.15).kinematic_viscosity_m2_s, 7e-6, 1e-6 * 7e-6);
+  EXPECT_NEAR(oil_state(o, 253.15).kinematic_viscosity_m2_s, 1000e-6, 1e-6 * 1000e-6);
+  // Between its points it stays monotone, and below Walther's curve near the cold point.
+  EXPECT_LT(oil_state(o, 263.15).kinematic_viscosity_m2_s, oil_state(default_oil(), 263.15).kinematic_viscosity_m2_s);
+}
+
 TEST(Oil, ColderOilIsMoreViscous) {
   double previous = 0;
   for (double t = 150; t >= -40; t -= 10) {

@@ -1,0 +1,20 @@
+#pragma once
+// Pi_D against engine speed for every gear: one figure per shift direction and oil temperature
+// (the paper's Figures 8 and 9). Used by `dragmap` and `maps`.
+
+#include <string>
+#include <vector>
+
+#include "apps/engagement_report.hpp"
+#include "model/drag_map.hpp"
+
+namespace syncopt::apps {
+
+/// The drag-map CSV (`dragmap.csv`'s columns) of these points.
+std::string dragmap_csv(const std::vector<model::DragMapPoint>& points);
+
+/// pi_d_{down,up}_<T>C.{svg,png} for each temperature (m20C is -20 degC).
+std::vector<Figure> dragmap_figures(const std::string& csv, const std::vector<double>& temps_c,
+                                    const std::vector<model::DragMapPoint>& points);
+
+} // namespace syncopt::apps
