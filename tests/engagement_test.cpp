@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "cases/case_loader.hpp"
 #include "model/dct_drag.hpp"
 #include "model/drag_torque.hpp"
 #include "model/engagement.hpp"
+#include "model/oil.hpp"
 #include "model/synchroniser_laws.hpp"
 #include "tests/support/run_cli.hpp"
 
@@ -276,6 +278,49 @@ INSTANTIATE_TEST_SUITE_P(
                     Outcome::TipStall, Phase::GearIndexing},
         FailureCase{"timeout", {"solver.max_time_s=0.05"}, kNotGiven, Outcome::Timeout, Phase::Synchronisation}),
     [](const auto& info) { return info.param.name; });
+
+} // namespace
+} // namespace syncopt::model
+
+namespace syncopt::model {
+namespace {
+
+// Every failure is an outcome: 300 random designs, gears, speeds and oil temperatures across and
+// beyond the bounds, each simulated; none may crash, return NaN or leave its outcome unnamed.
+TEST(Robustness, RandomDesignsAlwaysEndInANamedOutcome) {
+  const cases::CaseSet set = cases::load_case_file(test::bundled_case("dct6.toml"));
+  std::mt19937 rng(2026);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int engaged = 0, failed = 0;
+  for (int i = 0; i < 300; ++i) {
+    Case c = set.gears[i % 6];
+    c.cone.angle_rad = (4 + 10 * u(rng)) * kPi / 180;
+    c.cone.mean_radius_m = (0.030 + 0.040 * u(rng));
+    c.cone.count = 1 + static_cast<int>(3 * u(rng));
+    c.chamfer.angle_rad = (45 + 35 * u(rng)) * kPi / 180;
+    c.chamfer.pitch_radius_m = c.cone.mean_radius_m * (1.0 + 0.4 * u(rng));
+    c.operating.engine_speed_rad_s = (1000 + 5000 * u(rng)) * 2 * kPi / 60;
+    c.oil.temperature_k = (-30 + 110 * u(rng)) + kCelsiusToKelvin;
+    c.solver.max_time_s = 0.6;
+    const auto drag = make_shift_drag(c);
+    const EngagementResult r = EngagementSimulator(c, *drag).simulate(2 * kPi * u(rng));
+    ASSERT_TRUE(std::isfinite(r.end_time_s)) << i;
+    ASSERT_FALSE(r.phases.empty()) << i;
+    if (r.outcome == Outcome::Engaged) {
+      ++engaged;
+      ASSERT_TRUE(std::isfinite(r.total_time_s)) << i;
+      ASSERT_NEAR(r.phases.back().end_s, r.total_time_s, 1e-12) << i;
+    } else {
+      ++failed;
+      ASSERT_FALSE(r.cause.empty()) << i << " " << outcome_name(r.outcome);
+      ASSERT_NE(r.outcome, Outcome::SolverFailure) << i << ": " << r.cause;
+    }
+    ASSERT_TRUE(std::isfinite(r.friction_work_j) && std::isfinite(r.peak_p1_pa)) << i;
+  }
+  // The draw covers both: warm designs that engage and cold or weak ones that fail.
+  EXPECT_GT(engaged, 30);
+  EXPECT_GT(failed, 30);
+}
 
 } // namespace
 } // namespace syncopt::model
