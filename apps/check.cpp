@@ -12,16 +12,6 @@
 
 namespace syncopt::apps {
 
-std::vector<const model::Case*> selected_gears(const cases::CaseSet& set, const std::string& choice) {
-  std::vector<const model::Case*> gears;
-  if (choice == "all") {
-    for (const model::Case& c : set.gears) gears.push_back(&c);
-  } else {
-    gears.push_back(&set.gear(std::stoi(choice)));
-  }
-  return gears;
-}
-
 nlohmann::json constraint_to_json(const constraints::ConstraintResult& r) {
   nlohmann::json j = {{"name", r.name}, {"satisfied", r.satisfied()}, {"margin", r.margin}, {"value", r.value},
                       {"limit", r.limit}, {"unit", r.unit}, {"detail", r.detail}, {"worst_point", nullptr}};

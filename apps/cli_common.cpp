@@ -11,6 +11,16 @@ cases::CaseSet load_cases(const CommonOptions& options) {
   return cases::load_case_file(path, options.sets);
 }
 
+std::vector<const model::Case*> selected_gears(const cases::CaseSet& set, const std::string& choice) {
+  std::vector<const model::Case*> gears;
+  if (choice == "all") {
+    for (const model::Case& c : set.gears) gears.push_back(&c);
+  } else {
+    gears.push_back(&set.gear(std::stoi(choice)));
+  }
+  return gears;
+}
+
 void OutputFiles::add(const std::string& name, std::string content) { files_.emplace_back(name, std::move(content)); }
 
 std::vector<std::filesystem::path> OutputFiles::commit() const {

@@ -28,6 +28,9 @@ struct CommonOptions {
 /// Loads the case named by the options (or the default), applying the overrides.
 cases::CaseSet load_cases(const CommonOptions& options);
 
+/// The gears a `--gear all|N` option names (CaseError for a gear the case lacks).
+std::vector<const model::Case*> selected_gears(const cases::CaseSet& set, const std::string& choice);
+
 /// Files of one run: staged in memory, written to DIR only by commit(), each through a
 /// temporary name and a rename, so a failed run leaves nothing half-written.
 class OutputFiles {

@@ -87,12 +87,7 @@ std::vector<Figure> dragmap_figures(const std::string& csv, const std::vector<do
 int run_dragmap(const CommonOptions& options, const std::string& gear_choice, const std::vector<double>& temps_c_in,
                 int speed_count) {
   const cases::CaseSet set = load_cases(options);
-  std::vector<const model::Case*> gears;
-  if (gear_choice == "all") {
-    for (const model::Case& c : set.gears) gears.push_back(&c);
-  } else {
-    gears.push_back(&set.gear(std::stoi(gear_choice)));
-  }
+  const std::vector<const model::Case*> gears = selected_gears(set, gear_choice);
   std::vector<double> temps_c = temps_c_in;
   if (temps_c.empty()) temps_c.push_back(gears.front()->oil.temperature_k - model::kCelsiusToKelvin);
   std::vector<double> temps_k;

@@ -18,8 +18,6 @@
 
 namespace syncopt::apps {
 
-std::vector<const model::Case*> selected_gears(const cases::CaseSet& set, const std::string& choice);
-
 namespace {
 
 struct GearOptimum {

@@ -16,8 +16,6 @@
 
 namespace syncopt::apps {
 
-std::vector<const model::Case*> selected_gears(const cases::CaseSet& set, const std::string& choice);
-
 namespace {
 
 constexpr double kDeg = model::kPi / 180;
