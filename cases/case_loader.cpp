@@ -430,6 +430,33 @@ std::string read_file_or_throw(const std::filesystem::path& path, const std::str
   return content.str();
 }
 
+// File problems in line order, then the `--set` ones in argument order; missing keys last.
+void sort_by_location(std::vector<Diagnostic>& diags) {
+  auto key = [](const Diagnostic& d) {
+    long group = 1, first = 0, second = 0;
+    std::string file = d.location.substr(0, d.location.find(':'));
+    if (d.location.rfind("--set #", 0) == 0) {
+      file.clear();
+      group = 2;
+      first = std::strtol(d.location.c_str() + 7, nullptr, 10);
+    } else {
+      const auto colon = d.location.rfind(':');
+      const auto before = colon == std::string::npos ? std::string::npos : d.location.rfind(':', colon - 1);
+      char* end = nullptr;
+      if (before != std::string::npos) {
+        first = std::strtol(d.location.c_str() + before + 1, &end, 10);
+        if (end && *end == ':') {
+          second = std::strtol(d.location.c_str() + colon + 1, nullptr, 10);
+          group = 0;
+          file = d.location.substr(0, before);
+        }
+      }
+    }
+    return std::tuple{group, file, first, second};
+  };
+  std::stable_sort(diags.begin(), diags.end(), [&](const Diagnostic& a, const Diagnostic& b) { return key(a) < key(b); });
+}
+
 CaseSet resolve(const toml::table& root, const std::string& file, const std::vector<std::string>& set_overrides) {
   std::vector<Diagnostic> diags;
   Flat base;
@@ -525,7 +552,10 @@ CaseSet resolve(const toml::table& root, const std::string& file, const std::vec
       diags.push_back({flat.begin()->second.location, flat.begin()->second.display_path,
                        "the case has no gear " + std::to_string(n)});
   }
-  if (!diags.empty()) throw CaseError(std::move(diags));
+  if (!diags.empty()) {
+    sort_by_location(diags);
+    throw CaseError(std::move(diags));
+  }
   return set;
 }
 
