@@ -29,6 +29,20 @@ std::string inline_svg(const std::string& svg) {
   return start == std::string::npos ? "" : svg.substr(start);
 }
 
+// Markdown table cells cannot hold a bare '|'.
+std::string md_cell(const std::string& s) {
+  std::string out;
+  for (char ch : s) out += ch == '|' ? std::string("\\|") : std::string(1, ch);
+  return out;
+}
+
+// Values for people: specific work and power per mm^2 (the code keeps SI).
+std::pair<double, std::string> for_people(double value, const std::string& unit) {
+  if (unit == "J/m^2") return {value * 1e-6, "J/mm^2"};
+  if (unit == "W/m^2") return {value * 1e-6, "W/mm^2"};
+  return {value, unit};
+}
+
 std::string percent(double margin) {
   std::ostringstream os;
   os << std::fixed << std::setprecision(1) << margin * 100 << " %";
@@ -121,22 +135,25 @@ GearReport gear_report(const cases::CaseSet& set, const std::vector<constraints:
     const model::Case& c = a.design;
     md << "\n## Gear " << c.gear.number << "\n\nDesign: cone " << c.cone.angle_rad * 180 / model::kPi << " deg, mean diameter "
        << 2e3 * c.cone.mean_radius_m << " mm, " << c.cone.count << " cone(s); chamfer " << c.chamfer.angle_rad * 180 / model::kPi
-       << " deg, pitch diameter " << 2e3 * c.chamfer.pitch_radius_m << " mm. Design shift: " << a.shifts.front().what << ", "
-       << model::outcome_name(a.shifts.front().result.outcome) << ".\n\n| constraint | margin | value | limit | unit | worst point | detail |\n|---|---|---|---|---|---|---|\n";
+       << " deg, pitch diameter " << 2e3 * c.chamfer.pitch_radius_m << " mm. Simulated " << a.shifts.front().what << " at " << a.shifts.front().engine_speed_rpm << " rpm, "
+       << a.shifts.front().oil_temp_c << " degC: " << model::outcome_name(a.shifts.front().result.outcome) << ".\n\n| constraint | margin | value | limit | unit | worst point | detail |\n|---|---|---|---|---|---|---|\n";
     html << "<h2>Gear " << c.gear.number << "</h2>\n<p>Design: cone " << c.cone.angle_rad * 180 / model::kPi << " deg, mean diameter "
          << 2e3 * c.cone.mean_radius_m << " mm, " << c.cone.count << " cone(s); chamfer " << c.chamfer.angle_rad * 180 / model::kPi
-         << " deg, pitch diameter " << 2e3 * c.chamfer.pitch_radius_m << " mm. Design shift: " << escape(a.shifts.front().what)
-         << ", " << model::outcome_name(a.shifts.front().result.outcome)
+         << " deg, pitch diameter " << 2e3 * c.chamfer.pitch_radius_m << " mm. Simulated " << escape(a.shifts.front().what)
+         << " at " << a.shifts.front().engine_speed_rpm << " rpm, " << a.shifts.front().oil_temp_c << " degC: "
+         << model::outcome_name(a.shifts.front().result.outcome)
          << ".</p>\n<table><tr><th>constraint</th><th>margin</th><th>value</th><th>limit</th><th>unit</th><th>worst point</th><th>detail</th></tr>\n";
     for (const auto& r : a.constraints) {
       std::ostringstream worst;
       if (r.worst)
         worst << r.worst->what << ", " << std::fixed << std::setprecision(0) << r.worst->engine_speed_rpm << " rpm, "
               << r.worst->oil_temp_c << " degC";
-      md << "| " << r.name << " | " << percent(r.margin) << " | " << r.value << " | " << r.limit << " | " << r.unit << " | "
-         << worst.str() << " | " << r.detail << " |\n";
+      const auto [value, unit] = for_people(r.value, r.unit);
+      const double limit = for_people(r.limit, r.unit).first;
+      md << "| " << r.name << " | " << percent(r.margin) << " | " << value << " | " << limit << " | " << unit << " | "
+         << worst.str() << " | " << md_cell(r.detail) << " |\n";
       html << "<tr><td class=\"l\">" << r.name << "</td><td style=\"background:" << colour(r.margin) << "\">" << percent(r.margin)
-           << "</td><td>" << r.value << "</td><td>" << r.limit << "</td><td>" << escape(r.unit) << "</td><td class=\"l\">"
+           << "</td><td>" << value << "</td><td>" << limit << "</td><td>" << escape(unit) << "</td><td class=\"l\">"
            << escape(worst.str()) << "</td><td class=\"l\">" << escape(r.detail) << "</td></tr>\n";
     }
     html << "</table>\n";

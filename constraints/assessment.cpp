@@ -26,7 +26,7 @@ std::vector<ShiftEvidence> simulate_design_shifts(const model::Case& c, double o
     const auto drag = model::make_shift_drag(shift);
     model::EngagementSimulator sim(shift, *drag);
     std::ostringstream label;
-    label << what << " " << c.operating.previous_gear << "-" << c.gear.number << " at " << engine_rad_s * rpm << " rpm";
+    label << what << " " << c.operating.previous_gear << "-" << c.gear.number; // speed and temperature travel beside it
     shifts.push_back({label.str(), c.operating.previous_gear, engine_rad_s * rpm,
                       oil_temperature_k - model::kCelsiusToKelvin, sim.simulate()});
   };

@@ -12,7 +12,7 @@
 namespace syncopt::constraints {
 
 struct ShiftEvidence {
-  std::string what;            ///< "design shift 5-4 at 2000 rpm", "kick-down at 5000 rpm"
+  std::string what;            ///< "design shift 5-4", "severe shift 5-4"
   int previous_gear = 0;
   double engine_speed_rpm = 0;
   double oil_temp_c = 0;
