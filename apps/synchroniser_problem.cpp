@@ -26,10 +26,8 @@ SynchroniserProblem::SynchroniserProblem(const model::Case& base, int cone_count
   // The drag of a shift does not depend on the synchroniser: build it once.
   design_drag_ = model::make_shift_drag(base_);
   if (model::given(base_.requirements.severe_engine_speed_rad_s)) {
-    model::Case severe = base_;
-    severe.operating.engine_speed_rad_s = base_.requirements.severe_engine_speed_rad_s;
-    if (severe.drag.model == "full") severe.operating.initial_slip_rad_s = model::kNotGiven;
-    severe_drag_ = model::make_shift_drag(severe);
+    severe_drag_ = model::make_shift_drag(
+        constraints::at_operating_point(base_, base_.requirements.severe_engine_speed_rad_s, base_.oil.temperature_k));
   }
 }
 
@@ -92,9 +90,7 @@ optim::PointValues SynchroniserProblem::evaluate(const std::vector<double>& x) {
   }
   v.objective = total / alignments_;
   if (severe_drag_) {
-    model::Case severe = d;
-    severe.operating.engine_speed_rad_s = d.requirements.severe_engine_speed_rad_s;
-    if (severe.drag.model == "full") severe.operating.initial_slip_rad_s = model::kNotGiven;
+    const model::Case severe = constraints::at_operating_point(d, d.requirements.severe_engine_speed_rad_s, d.oil.temperature_k);
     shifts.push_back({"severe shift", d.operating.previous_gear, severe.operating.engine_speed_rad_s * rpm,
                       d.oil.temperature_k - model::kCelsiusToKelvin, model::EngagementSimulator(severe, *severe_drag_).simulate()});
   }

@@ -12,17 +12,20 @@ std::vector<ConstraintResult> evaluate_constraints(const model::Case& c, const s
   return {cone_lock(c), blocking(c), sync_capacity(c, map), block_out(c, map), indexing(c, map), geometry(c), thermal(c, shifts)};
 }
 
+model::Case at_operating_point(const model::Case& c, double engine_rad_s, double oil_temperature_k) {
+  model::Case shift = c;
+  shift.operating.engine_speed_rad_s = engine_rad_s;
+  shift.oil.temperature_k = oil_temperature_k;
+  const bool moved = engine_rad_s != c.operating.engine_speed_rad_s || oil_temperature_k != c.oil.temperature_k;
+  if (moved && shift.drag.model != "constant") shift.operating.initial_slip_rad_s = model::kNotGiven;
+  return shift;
+}
+
 std::vector<ShiftEvidence> simulate_design_shifts(const model::Case& c, double oil_temperature_k) {
   std::vector<ShiftEvidence> shifts;
   const double rpm = 60.0 / (2.0 * model::kPi);
   auto run = [&](double engine_rad_s, const std::string& what) {
-    model::Case shift = c;
-    shift.operating.engine_speed_rad_s = engine_rad_s;
-    shift.oil.temperature_k = oil_temperature_k;
-    if (engine_rad_s != c.operating.engine_speed_rad_s || oil_temperature_k != c.oil.temperature_k)
-      shift.operating.initial_slip_rad_s = model::kNotGiven; // the idle equilibrium of that shift
-    if (shift.drag.model == "constant" && !model::given(shift.operating.initial_slip_rad_s))
-      shift.operating.initial_slip_rad_s = c.operating.initial_slip_rad_s;
+    const model::Case shift = at_operating_point(c, engine_rad_s, oil_temperature_k);
     const auto drag = model::make_shift_drag(shift);
     model::EngagementSimulator sim(shift, *drag);
     std::ostringstream label;

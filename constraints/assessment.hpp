@@ -24,6 +24,10 @@ struct GearAssessment {
 std::vector<ConstraintResult> evaluate_constraints(const model::Case& c, const std::vector<model::DragMapPoint>& map,
                                                    const std::vector<ShiftEvidence>& shifts);
 
+/// The case's shift at another engine speed and oil temperature: it starts from that shift's idle
+/// equilibrium (a constant-drag case keeps its given initial slip).
+model::Case at_operating_point(const model::Case& c, double engine_rad_s, double oil_temperature_k);
+
 /// The design shift (and the case's severe shift) at one oil temperature, simulated.
 std::vector<ShiftEvidence> simulate_design_shifts(const model::Case& c, double oil_temperature_k);
 
