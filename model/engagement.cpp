@@ -294,7 +294,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
         if (y[X] < c.detent.travel_m) g[2] = y[X] - c.detent.travel_m; // the detent's kink
         break;
       case Mode::Sync2: g[0] = y[DW]; break;
-      case Mode::Hold3: g[0] = f_h - st.s * drag.torque_nm(y[DW]) / (k_forward * r_i) - c.losses.coulomb_force_n; break;
+      case Mode::Hold3: g[0] = hold3_release_n(y); break;
       case Mode::Unblock3: {
         double ydot[kStates];
         Evaluation e;
@@ -473,9 +473,12 @@ struct EngagementSimulator::Impl final : OdeSystem {
   // and the losses; zero length when it already can.
   void enter_hold3() {
     st.y[V] = 0;
-    const double release = sleeve_force(st.y.data()) - st.s * drag.torque_nm(st.y[DW]) / (k_forward * r_i) -
-                           c.losses.coulomb_force_n;
-    enter(release > 0 ? Mode::Unblock3 : Mode::Hold3);
+    enter(hold3_release_n(st.y.data()) > 0 ? Mode::Unblock3 : Mode::Hold3);
+  }
+
+  // F_H - T_D,theta / (k R_I) - F_c: positive once the sleeve can push the chamfer.
+  double hold3_release_n(const double* y) const {
+    return sleeve_force(y) - st.s * drag.torque_nm(y[DW]) / (k_forward * r_i) - c.losses.coulomb_force_n;
   }
 
   void on_unblocked() {

@@ -113,7 +113,7 @@ TEST(Clutch, FilmHeatingWarmsTheFilmAndLowersColdDrag) {
   const Case c = dct_gear(4);
   ClutchPack p = c.transmission.clutch2;
   const double sump = -20 + kCelsiusToKelvin;
-  const drag::ClutchDrag heated = drag::clutch_pack_torque_nm(p, c.oil, sump, 2937 * kRpm * 0 + 2000 * kRpm, 3000 * kRpm);
+  const drag::ClutchDrag heated = drag::clutch_pack_torque_nm(p, c.oil, sump, 2000 * kRpm, 3000 * kRpm);
   p.film_heating = false;
   const drag::ClutchDrag isothermal = drag::clutch_pack_torque_nm(p, c.oil, sump, 2000 * kRpm, 3000 * kRpm);
   EXPECT_GT(heated.film_temperature_k, sump + 1.0);

@@ -83,12 +83,16 @@ TEST_P(AnalyticProblems, AnUnevaluableRegionIsAReportedOutcome) {
   Quadratic p(-4, 0);
   p.unevaluable_above_ = 0.3; // the optimum (0.5, 1.5) cannot be evaluated
   const SolveResult r = solve(p, options_for(GetParam()));
-  // No crash; the answer is the best evaluable feasible point, left of x0 = 0.3.
+  // No crash: the failed points are in the record, and the answer is an evaluable feasible point
+  // left of x0 = 0.3, far better than the start (f = 29; the best there is f = 0.58 at (0.3, 1.7)).
   EXPECT_LE(r.x[0], 0.3);
   EXPECT_TRUE(r.values.ok);
+  EXPECT_TRUE(r.feasible);
   bool saw_failure = false;
   for (const Evaluation& e : r.record) saw_failure = saw_failure || !e.values.ok;
-  EXPECT_TRUE(saw_failure || r.x[0] <= 0.3);
+  EXPECT_TRUE(saw_failure) << "the solver never stepped into the region: the test proves nothing";
+  EXPECT_LT(r.values.objective, 1.0);
+  EXPECT_GE(r.values.objective, 0.58 - 1e-9);
 }
 
 INSTANTIATE_TEST_SUITE_P(Optim, AnalyticProblems,
