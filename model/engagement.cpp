@@ -36,14 +36,14 @@ namespace {
 
 // State layout.
 enum : int { P1, P2, X, V, DW, PSI, PHI, PHID, WFRIC, IMPULSE, WDRAG, kStates };
-constexpr int kRootSlots = 3;
+constexpr int kRootSlots = 4;
 constexpr double kUnused = 1.0;               // value of an unused root slot
 constexpr double kSpeedScaleMs = 1e-4;        // smooth sign of the sleeve speed (chamfer friction)
 constexpr double kSlipScaleRadS = 1e-2;       // smooth sign of the slip (kinetic cone torque)
 constexpr double kTorqueScaleNm = 1e-3;       // smooth |T_D| in the spline friction
 
 // Modes: each phase, and the holds the smooth signs cannot represent.
-enum class Mode { Hold0, Free1, Sync2, Hold3, Unblock3, Travel4, Flight5, Contact5, Tip5, Final6, Done };
+enum class Mode { Hold0, Free1, Sync2, Hold3, Unblock3, Slip3, Travel4, Flight5, Contact5, Tip5, Final6, Done };
 
 Phase phase_of(Mode m, bool resync) {
   switch (m) {
@@ -51,7 +51,8 @@ Phase phase_of(Mode m, bool resync) {
     case Mode::Free1: return Phase::FirstFreeTravel;
     case Mode::Sync2: return resync ? Phase::RingUnblocking : Phase::Synchronisation;
     case Mode::Hold3:
-    case Mode::Unblock3: return Phase::RingUnblocking;
+    case Mode::Unblock3:
+    case Mode::Slip3: return Phase::RingUnblocking;
     case Mode::Travel4: return Phase::SecondFreeTravel;
     case Mode::Flight5:
     case Mode::Contact5:
@@ -174,6 +175,11 @@ struct EngagementSimulator::Impl final : OdeSystem {
     return c.ring.spline_friction * std::sqrt(drag_nm * drag_nm + kTorqueScaleNm * kTorqueScaleNm) / r_i;
   }
 
+  // The cone pressed only by the spline friction F_SLD: a kinetic torque on the gear.
+  double kinetic_cone_torque_nm(double f_sld, double slip) const {
+    return -lever_m * c.cone.friction_dynamic * f_sld * laws::smooth_sign(slip, kSlipScaleRadS);
+  }
+
   // The laws of the current mode: ydot and the quantities the trace and roots need.
   void evaluate(double t, const double* y, double* ydot, Evaluation& e) const {
     std::fill(ydot, ydot + kStates, 0.0);
@@ -218,14 +224,19 @@ struct EngagementSimulator::Impl final : OdeSystem {
       case Mode::Unblock3:
       case Mode::Contact5: {
         // One degree of freedom along the chamfer (model.md 5.1 phase 3, 5.2 flank contact).
+        // In flank contact the loads of free flight go on (model.md 5.2): the spline friction
+        // on the sleeve and the kinetic cone torque on the gear.
         const bool ring = st.mode == Mode::Unblock3;
         const double dir = ring ? -st.s : st.flank;       // rotation the chamfer imposes
         const double moved = ring ? inertia_unblock : inertia;
-        const double t_theta = -dir * td;                 // drag opposing that rotation
         const double v = y[V];
+        const double f_sld = ring ? 0.0 : spline_force(td);
+        const double t_cone = ring ? 0.0 : kinetic_cone_torque_nm(f_sld, y[DW]);
+        const double t_theta = -dir * (td + t_cone);      // loads opposing that rotation
         const double k = laws::chamfer_factor(c.chamfer.angle_rad, c.chamfer.friction * laws::smooth_sign(v, kSpeedScaleMs));
         const double mass = c.sleeve.mass_kg + moved * tan_b / (k * r_i * r_i);
-        const double accel = (f_h - laws::loss_force_n(c.losses, v) - t_theta / (k * r_i)) / mass;
+        const double accel = (f_h - laws::loss_force_n(c.losses, v) - f_sld * laws::smooth_sign(v, kSpeedScaleMs) -
+                              t_theta / (k * r_i)) / mass;
         const double theta_dd = tan_b * accel / r_i;
         ydot[X] = v;
         ydot[V] = accel;
@@ -237,14 +248,40 @@ struct EngagementSimulator::Impl final : OdeSystem {
           const double demand = inertia * theta_dd + t_theta; // what the cone must give the gear
           e.cone_torque_nm = dir * demand;
           e.lock_margin_nm = lever_m * c.cone.friction_static * std::max(e.chamfer_force_n, 0.0) - std::abs(demand);
+        } else {
+          e.cone_torque_nm = t_cone;
+          ydot[WFRIC] = -t_cone * y[DW];
         }
+        break;
+      }
+      case Mode::Slip3: {
+        // The cone slips under the ring (model.md 5.1 phase 3): the ring alone follows the
+        // chamfer, and the kinetic cone torque k-limited by the chamfer force drags the gear.
+        const double dir = -st.s;
+        const double v = y[V];
+        const double k = laws::chamfer_factor(c.chamfer.angle_rad, c.chamfer.friction * laws::smooth_sign(v, kSpeedScaleMs));
+        const double lever_kinetic = lever_m * c.cone.friction_dynamic;
+        const double excess_m = k * r_i - lever_kinetic; // > 0 while the ring can slip
+        const double accel = (f_h - laws::loss_force_n(c.losses, v)) /
+                             (c.sleeve.mass_kg + c.ring.inertia_kgm2 * tan_b / (r_i * std::max(excess_m, 1e-12)));
+        const double force = f_h - laws::loss_force_n(c.losses, v) - c.sleeve.mass_kg * accel;
+        const double t_k = lever_kinetic * force;
+        ydot[X] = v;
+        ydot[V] = accel;
+        ydot[DW] = (dir * t_k + td) / inertia;
+        ydot[PSI] = y[DW];
+        ydot[WFRIC] = t_k * (tan_b * v / r_i - dir * y[DW]);
+        e.chamfer_force_n = force;
+        e.chamfer_torque_nm = dir * k * force * r_i;
+        e.cone_torque_nm = dir * t_k;
+        e.lock_margin_nm = excess_m;
         break;
       }
       case Mode::Travel4:
       case Mode::Flight5:
       case Mode::Tip5: {
         const double f_sld = spline_force(td);
-        const double t_cone = -lever_m * c.cone.friction_dynamic * f_sld * laws::smooth_sign(y[DW], kSlipScaleRadS);
+        const double t_cone = kinetic_cone_torque_nm(f_sld, y[DW]);
         e.cone_torque_nm = t_cone;
         double t_tip = 0;
         if (st.mode == Mode::Tip5) {
@@ -304,6 +341,15 @@ struct EngagementSimulator::Impl final : OdeSystem {
         g[2] = y[V];
         break;
       }
+      case Mode::Slip3: {
+        double ydot[kStates];
+        Evaluation e;
+        evaluate(t, y, ydot, e);
+        g[0] = y[X] - x_unblocked;
+        g[1] = tan_b * y[V] / r_i + st.s * y[DW]; // ring speed ahead of the gear's, along -s
+        g[2] = e.lock_margin_nm;                   // k R_I - n_c mu_C R_C / sin(alpha)
+        break;
+      }
       case Mode::Travel4: g[0] = y[X] - x_h; break;
       case Mode::Flight5: {
         const double e = std::abs(offset_m(y));
@@ -318,6 +364,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
         g[0] = y[X] - x_clr;
         g[1] = e.chamfer_force_n;
         g[2] = y[V];
+        g[3] = y[X] - x_h; // pushed back up the flank to the tip land
         break;
       }
       case Mode::Tip5:
@@ -332,16 +379,17 @@ struct EngagementSimulator::Impl final : OdeSystem {
 
   std::vector<int> directions() const {
     switch (st.mode) {
-      case Mode::Hold0: return {+1, +1, 0};
-      case Mode::Free1: return {+1, +1, +1};
-      case Mode::Sync2: return {st.sync_sign > 0 ? -1 : +1, 0, 0};
-      case Mode::Hold3: return {+1, 0, 0};
-      case Mode::Unblock3: return {+1, -1, -1};
-      case Mode::Travel4: return {+1, 0, 0};
-      case Mode::Flight5: return {+1, -1, 0};
-      case Mode::Contact5: return {+1, -1, -1};
-      case Mode::Tip5: return {st.tip_sign > 0 ? -1 : +1, +1, 0};
-      default: return {+1, 0, 0};
+      case Mode::Hold0: return {+1, +1, 0, 0};
+      case Mode::Free1: return {+1, +1, +1, 0};
+      case Mode::Sync2: return {st.sync_sign > 0 ? -1 : +1, 0, 0, 0};
+      case Mode::Hold3: return {+1, 0, 0, 0};
+      case Mode::Unblock3: return {+1, -1, -1, 0};
+      case Mode::Slip3: return {+1, -1, -1, 0};
+      case Mode::Travel4: return {+1, 0, 0, 0};
+      case Mode::Flight5: return {+1, -1, 0, 0};
+      case Mode::Contact5: return {+1, -1, -1, -1};
+      case Mode::Tip5: return {st.tip_sign > 0 ? -1 : +1, +1, 0, 0};
+      default: return {+1, 0, 0, 0};
     }
   }
 
@@ -473,7 +521,44 @@ struct EngagementSimulator::Impl final : OdeSystem {
   // and the losses; zero length when it already can.
   void enter_hold3() {
     st.y[V] = 0;
-    enter(hold3_release_n(st.y.data()) > 0 ? Mode::Unblock3 : Mode::Hold3);
+    if (hold3_release_n(st.y.data()) > 0) return enter_unblock3();
+    enter(Mode::Hold3);
+  }
+
+  // Unblocking starts with the cone locked only if the static cone torque holds the gear at
+  // once: the lock-margin root sees only a crossing, and at the sleeve's breakaway the chamfer
+  // factor is the frictionless 1 / tan(beta), above the forward one (model.md 5.1, issue 9).
+  void enter_unblock3() {
+    st.mode = Mode::Unblock3;
+    double ydot[kStates];
+    Evaluation e;
+    evaluate(st.t, st.y.data(), ydot, e);
+    if (e.lock_margin_nm < 0) {
+      const double k = laws::chamfer_factor(c.chamfer.angle_rad, c.chamfer.friction * laws::smooth_sign(st.y[V], kSpeedScaleMs));
+      if (k * r_i > lever_m * c.cone.friction_dynamic) {
+        impact("cone slipped at the start of unblocking (static cone torque below the chamfer's)", 0.0);
+        return enter(Mode::Slip3);
+      }
+    }
+    enter(Mode::Unblock3);
+  }
+
+  // The gear caught up with the ring, or the kinetic cone torque holds the ring again: ring and
+  // gear lock inelastically; the generalised momentum along the chamfer is conserved.
+  void on_cone_relocked() {
+    double* y = st.y.data();
+    const double dir = -st.s;
+    const double ring_rate = tan_b * y[V] / r_i;
+    const double gear_rate = dir * y[DW];
+    const double lever = tan_b / r_i;
+    const double momentum = c.sleeve.mass_kg * y[V] + (c.ring.inertia_kgm2 * ring_rate + inertia_kgm2 * gear_rate) * lever;
+    const double mass = c.sleeve.mass_kg + inertia_unblock * lever * lever;
+    const double ke_before = 0.5 * c.sleeve.mass_kg * y[V] * y[V] + 0.5 * c.ring.inertia_kgm2 * ring_rate * ring_rate +
+                             0.5 * inertia_kgm2 * gear_rate * gear_rate;
+    y[V] = momentum / mass;
+    y[DW] = dir * lever * y[V];
+    impact("cone locked again during unblocking", ke_before - 0.5 * mass * y[V] * y[V]);
+    enter(Mode::Unblock3);
   }
 
   // F_H - T_D,theta / (k R_I) - F_c: positive once the sleeve can push the chamfer.
@@ -552,6 +637,32 @@ struct EngagementSimulator::Impl final : OdeSystem {
     enter(Mode::Contact5);
   }
 
+  // The flank law ends where its flank does (model.md 5.2): the sleeve stops on the tip land
+  // and the gear, keeping its slip, slides over the land or stalls there.
+  void on_flank_to_tip_land() {
+    double* y = st.y.data();
+    impact("sleeve pushed back up the gear flank onto the tip land", 0.5 * c.sleeve.mass_kg * y[V] * y[V]);
+    y[X] = x_h;
+    y[V] = 0;
+    enter_tip(y[DW] != 0 ? sign_of(y[DW]) : 0.0);
+  }
+
+  // The sleeve's speed reached zero on a flank: the drag either pushes it back up the flank
+  // (against the backward chamfer factor, the losses and the spline friction) or holds it there.
+  void on_sleeve_stopped_on_flank() {
+    const double* y = st.y.data();
+    const double td = drag.torque_nm(y[DW]);
+    const double f_sld = spline_force(td);
+    const double t_theta = -st.flank * (td + kinetic_cone_torque_nm(f_sld, y[DW]));
+    const double k_backward = laws::chamfer_factor(c.chamfer.angle_rad, -c.chamfer.friction);
+    const double push_back_n = t_theta / (k_backward * r_i) - sleeve_force(y) - c.losses.coulomb_force_n - f_sld;
+    if (push_back_n > 0) return enter(Mode::Contact5);
+    std::ostringstream why;
+    why << "sleeve stopped on the gear chamfer: drag " << td << " N m against the indexing torque (T_D,theta = " << t_theta
+        << " N m, F_H = " << sleeve_force(y) << " N)";
+    fail(Outcome::BlockOut, why.str());
+  }
+
   void on_chamfer_cleared() {
     double* y = st.y.data();
     impact("chamfer cleared, dog teeth stop the slip", 0.5 * inertia_kgm2 * y[DW] * y[DW]);
@@ -582,11 +693,14 @@ struct EngagementSimulator::Impl final : OdeSystem {
         if (fired[1]) return on_ring_at_lug();
         return enter(Mode::Free1); // past the detent's kink
       case Mode::Sync2: return on_synchronised();
-      case Mode::Hold3: return enter(Mode::Unblock3);
+      case Mode::Hold3: return enter_unblock3();
       case Mode::Unblock3:
         if (fired[0]) return on_unblocked();
         if (fired[1]) return on_cone_slip();
         return enter_hold3();
+      case Mode::Slip3:
+        if (fired[0]) return on_unblocked();
+        return on_cone_relocked();
       case Mode::Travel4: return; // handled by the caller: the prefix ends here
       case Mode::Flight5:
         if (fired[0] && std::abs(offset_m(y)) >= c.chamfer.gear_overlap_m - 1e-12) return on_chamfer_cleared();
@@ -595,12 +709,8 @@ struct EngagementSimulator::Impl final : OdeSystem {
       case Mode::Contact5:
         if (fired[0]) return on_chamfer_cleared();
         if (fired[1]) return enter(Mode::Flight5); // the gear ran ahead: free flight
-        {
-          std::ostringstream why;
-          why << "sleeve stopped on the gear chamfer: drag " << drag.torque_nm(y[DW])
-              << " N m against the indexing torque";
-          return fail(Outcome::BlockOut, why.str());
-        }
+        if (fired[3]) return on_flank_to_tip_land();
+        return on_sleeve_stopped_on_flank();
       case Mode::Tip5:
         if (fired[0]) {
           st.y[DW] = 0;

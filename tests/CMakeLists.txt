@@ -8,6 +8,7 @@ add_executable(syncopt_tests
   constraints_test.cpp
   optim_test.cpp
   optimise_test.cpp
+  indexing_test.cpp
 )
 target_include_directories(syncopt_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(syncopt_tests PRIVATE

@@ -1,0 +1,168 @@
+// Gear indexing (model.md 5.2 as revised): a flank contact that pushes the sleeve back up its
+// flank ends at the tip land; the loads of free flight act in contact; the cone's static limit
+// is checked on entry to ring unblocking. Against the independent implementation's reference
+// point and the geometry's own invariants, for several chamfer angles and both flanks.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cases/case_loader.hpp"
+#include "model/drag_torque.hpp"
+#include "model/engagement.hpp"
+#include "tests/support/run_cli.hpp"
+
+namespace syncopt::model {
+namespace {
+
+Case full_drag_case(const std::vector<std::string>& sets) {
+  return cases::load_case_file(test::bundled_case("paper_4th_gear.toml"), sets).gears.front();
+}
+
+bool has_impact(const EngagementResult& r, const std::string& what) {
+  for (const auto& i : r.impacts)
+    if (i.what.find(what) != std::string::npos) return true;
+  return false;
+}
+
+double x_h_m(const Case& c) {
+  return c.sleeve.cone_contact_travel_m + c.chamfer.blocking_overlap_m / std::tan(c.chamfer.angle_rad) +
+         c.sleeve.second_free_travel_m;
+}
+
+// One case, its alignment-independent prefix, and psi_0 for a gear-tooth offset e at x_h.
+struct Scan {
+  Case c;
+  std::unique_ptr<ShiftDrag> drag;
+  std::unique_ptr<EngagementSimulator> sim;
+  std::shared_ptr<const EngagementSimulator::Prefix> prefix;
+  double ideal_rad = 0;
+
+  explicit Scan(const std::vector<std::string>& sets, bool trace = false) : c(full_drag_case(sets)) {
+    drag = make_shift_drag(c);
+    SimulationOptions o;
+    o.record_trace = trace;
+    sim = std::make_unique<EngagementSimulator>(c, *drag, o);
+    prefix = sim->run_to_indexing();
+    ideal_rad = sim->finish(*prefix).alignment_rad;
+  }
+  // psi_0 = psi_ideal - pitch / 2 + e / R_I (the definition of the offset).
+  EngagementResult at_offset(double e_m) {
+    return sim->finish(*prefix, ideal_rad - kPi / c.chamfer.teeth + e_m / c.chamfer.pitch_radius_m);
+  }
+};
+
+TEST(IndexingTipLand, ReferencePointOfTheIndependentImplementation) {
+  // Default case, chamfer 70 deg, e = -0.30 mm: one tip-land contact, engaged in 122.4 ms.
+  Scan scan({"chamfer.angle_deg=70"});
+  const EngagementResult r = scan.at_offset(-0.30e-3);
+  ASSERT_EQ(r.outcome, Outcome::Engaged) << r.cause;
+  EXPECT_TRUE(has_impact(r, "tip land")) << "the contact must reach the tip land";
+  EXPECT_NEAR(r.total_time_s, 0.1224, 0.005 * 0.1224);
+}
+
+// Across a whole pitch, for three chamfer angles and both directions of the unblocking slip
+// (a downshift leaves the gear turning one way at x_h, an upshift the other): the sleeve never
+// goes behind x_h during indexing, each tip-land contact comes from the flank the gear's slip
+// presses against the sleeve, and the phases tile the engagement.
+struct FlankCase {
+  const char* name;
+  std::vector<std::string> sets;
+};
+class IndexingScan : public ::testing::TestWithParam<FlankCase> {};
+
+TEST_P(IndexingScan, FlankLawNeverRunsPastItsFlank) {
+  Scan scan(GetParam().sets, true);
+  const Case& c = scan.c;
+  const double x_h = x_h_m(c);
+  const double pitch_m = 2 * kPi * c.chamfer.pitch_radius_m / c.chamfer.teeth;
+  int tip_land = 0, tip_stall = 0, engaged = 0;
+  double slip_at_xh = 0;
+  for (int i = 0; i < 240; ++i) {
+    const double e = -0.5 * pitch_m + (i + 0.5) * pitch_m / 240;
+    const EngagementResult r = scan.at_offset(e);
+    slip_at_xh = r.indexing_slip_rad_s;
+    ASSERT_TRUE(r.outcome == Outcome::Engaged || r.outcome == Outcome::TipStall)
+        << "e = " << e * 1e3 << " mm: " << outcome_name(r.outcome) << ": " << r.cause;
+    engaged += r.outcome == Outcome::Engaged;
+    tip_stall += r.outcome == Outcome::TipStall;
+    for (const TraceSample& s : r.trace)
+      if (s.phase == Phase::GearIndexing) {
+        ASSERT_GE(s.x_m, x_h - 1e-9) << "e = " << e * 1e3 << " mm, t = " << s.t_s;
+      }
+    if (has_impact(r, "tip land")) {
+      ++tip_land;
+      // The pushed-back contact is on the flank that moves towards the sleeve tooth: d dw < 0.
+      EXPECT_LT(e * r.indexing_slip_rad_s, 0.0) << "e = " << e * 1e3 << " mm";
+    }
+    double sum = 0;
+    for (const auto& p : r.phases) sum += p.end_s - p.start_s;
+    EXPECT_NEAR(sum, r.end_time_s, 1e-12);
+  }
+  EXPECT_NE(slip_at_xh, 0.0);
+  EXPECT_GT(tip_land, 2) << "contacts near the tip land must reach it";
+  EXPECT_GT(engaged, 200);
+  std::cout << GetParam().name << ": " << engaged << " engaged, " << tip_stall << " tip_stall, " << tip_land
+            << " tip-land contacts of 240 alignments\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Indexing, IndexingScan,
+    ::testing::Values(FlankCase{"down_60deg", {"chamfer.angle_deg=60"}}, FlankCase{"down_70deg", {"chamfer.angle_deg=70"}},
+                      FlankCase{"down_80deg", {"chamfer.angle_deg=80"}},
+                      FlankCase{"up_60deg", {"chamfer.angle_deg=60", "operating.previous_gear=3"}},
+                      FlankCase{"up_70deg", {"chamfer.angle_deg=70", "operating.previous_gear=3"}}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(IndexingTipLand, ASleeveArrivingAtRestOnTheLandStalls) {
+  // At the edge of the tip-land band the contact returns the sleeve to x_h with almost no speed,
+  // so the gear, coupled to it, arrives at rest and the tip-land friction holds it: tip_stall,
+  // which the flank law running on through the land reported as engaged.
+  Scan scan({"chamfer.angle_deg=80"});
+  int stalls = 0;
+  for (int i = 0; i <= 40; ++i) {
+    const EngagementResult r = scan.at_offset(-0.30e-3 - i * 0.005e-3);
+    if (r.outcome != Outcome::TipStall) continue;
+    ++stalls;
+    EXPECT_TRUE(has_impact(r, "tip land"));
+    EXPECT_EQ(r.final_phase, Phase::GearIndexing);
+    EXPECT_NE(r.cause.find("tip land"), std::string::npos) << r.cause;
+  }
+  EXPECT_GT(stalls, 0);
+}
+
+TEST(IndexingContact, SplineFrictionAndKineticConeTorqueActInContact) {
+  // model.md 5.2: the loads of free flight go on in contact. The cone torque on the gear never
+  // switches off in gear indexing, and it is the kinetic torque from F_SLD there.
+  Scan scan({"chamfer.angle_deg=70"}, true);
+  const EngagementResult r = scan.at_offset(-1.5e-3); // a positive-flank contact far from the land
+  ASSERT_EQ(r.outcome, Outcome::Engaged) << r.cause;
+  ASSERT_EQ(r.indexing_case, IndexingCase::PositiveFlank);
+  int in_contact = 0;
+  for (const TraceSample& s : r.trace) {
+    if (s.phase != Phase::GearIndexing || s.chamfer_torque_nm == 0.0) continue;
+    ++in_contact;
+    EXPECT_NE(s.cone_torque_nm, 0.0) << "t = " << s.t_s;
+    EXPECT_LT(std::abs(s.cone_torque_nm), std::abs(s.drag_torque_nm)) << "F_SLD's cone torque is a few % of T_D";
+  }
+  EXPECT_GT(in_contact, 3);
+}
+
+TEST(UnblockingEntry, ConeStaticLimitIsCheckedOnEntry) {
+  // At 9.5 deg (mu_C,S = 0.105) the frictionless chamfer factor 1/tan(beta) of a sleeve at rest
+  // exceeds the static cone lock for microseconds: the cone slips, then locks again.
+  for (const double angle : {8.5, 9.5}) {
+    Scan scan({"cone.angle_deg=" + std::to_string(angle), "cone.friction_static=0.105"});
+    const EngagementResult r = scan.sim->finish(*scan.prefix);
+    ASSERT_EQ(r.outcome, Outcome::Engaged) << r.cause;
+    EXPECT_TRUE(has_impact(r, "cone slipped at the start of unblocking")) << angle;
+    EXPECT_TRUE(has_impact(r, "cone locked again")) << angle;
+    for (const auto& i : r.impacts) EXPECT_GE(i.energy_loss_j, 0.0) << i.what;
+  }
+  // At 7 deg the static lock holds from the start.
+  Scan nominal({});
+  EXPECT_FALSE(has_impact(nominal.sim->finish(*nominal.prefix), "cone slipped"));
+}
+
+} // namespace
+} // namespace syncopt::model
