@@ -381,6 +381,14 @@ void cross_check(const model::Case& c, const Flat& merged, const std::string& co
   if (c.drag.model == "constant" && !model::given(c.operating.initial_slip_rad_s))
     diags.push_back({where("drag.model"), display("operating.initial_slip_rad_s"),
                      "missing: required with drag.model = \"constant\" (no drag model to find the idle speed from)"});
+  if (c.solver.max_time_s / c.solver.output_interval_s > model::kMaxTraceSamples) {
+    os.str("");
+    os << "with solver.max_time_s = " << c.solver.max_time_s << " s this interval gives "
+       << c.solver.max_time_s / c.solver.output_interval_s << " trace samples; accepted at most "
+       << model::kMaxTraceSamples << ", i.e. an interval of at least " << c.solver.max_time_s / model::kMaxTraceSamples * 1e3
+       << " ms";
+    diags.push_back({where("solver.output_interval_ms"), display("solver.output_interval_ms"), os.str()});
+  }
   const double hydraulic_n = c.actuator.hydraulic_force_limit_n();
   if (model::given(c.actuator.max_sleeve_force_n) &&
       std::abs(c.actuator.max_sleeve_force_n - hydraulic_n) > 0.05 * hydraulic_n) {
@@ -404,6 +412,8 @@ model::Case resolve_gear(const Flat& merged, const std::string& context, std::ve
                        "missing required key (" + std::string(spec.meaning) + "; " + accepted_range(spec) + ")"});
     } else if (spec.kind == ValueKind::Number && spec.number) {
       spec.number(c) = model::given(spec.default_value) ? spec.default_value * spec.scale + spec.offset : model::kNotGiven;
+    } else if (spec.kind == ValueKind::Integer && spec.integer && model::given(spec.default_value)) {
+      spec.integer(c) = static_cast<int>(spec.default_value);
     }
   }
   if (diags.size() == before) cross_check(c, merged, context, diags);

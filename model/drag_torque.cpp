@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
+
+#include "model/oil.hpp"
 
 namespace syncopt::model {
 
@@ -12,6 +15,18 @@ DctShiftDrag::DctShiftDrag(const Transmission& t, const Oil& oil, const DragComp
       temperature_k_(oil_temperature_k) {
   const double idle = idle_shaft_speed_rad_s(t, oil, on, kinematics_, oil_temperature_k);
   equilibrium_slip_ = given(idle) ? kinematics_.slip_of(t, idle) : kNotGiven;
+  if (!given(idle)) {
+    // The bisection's bracket [0, 2 w_e]: the shaft drag has one sign at both ends.
+    const double hi = 2.0 * kinematics_.engine_rad_s, to_rpm = 60.0 / (2.0 * kPi);
+    std::ostringstream why;
+    why << "no idle equilibrium of the free input shaft: its drag torque is "
+        << gear_drag(t, oil, on, kinematics_, 0.0, oil_temperature_k).total() << " N m at 0 rpm and "
+        << gear_drag(t, oil, on, kinematics_, hi, oil_temperature_k).total() << " N m at " << hi * to_rpm
+        << " rpm (twice the engine speed), the same sign, so no shaft speed in between is at rest (gear " << target
+        << ", from gear " << previous << ", engine " << engine_rad_s * to_rpm << " rpm, oil "
+        << oil_temperature_k - kCelsiusToKelvin << " degC); give operating.initial_slip_rad_s to simulate anyway";
+    no_equilibrium_reason_ = why.str();
+  }
   // The table covers the synchronisation path and the slip the unblocking and indexing add.
   const double start = given(equilibrium_slip_) ? equilibrium_slip_ : 0.0;
   const double pad = 0.25 * std::abs(start) + 20.0;

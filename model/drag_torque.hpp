@@ -4,6 +4,7 @@
 // dw = w_G - w_o alone (model.md section 6). A drag model builds one ShiftDrag per shift.
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "model/dct_drag.hpp"
@@ -20,6 +21,8 @@ class ShiftDrag {
   virtual double torque_nm(double slip_rad_s) const = 0;
   /// The slip at which the free gear settles before the shift (NaN: the model cannot tell).
   virtual double equilibrium_slip_rad_s() const { return kNotGiven; }
+  /// Why there is no equilibrium slip, naming the speeds and torques (empty when there is one).
+  virtual std::string no_equilibrium_reason() const { return "the drag model gives no idle equilibrium for this shift"; }
   /// w_o, the speed of the output shaft carrying the gear (NaN: the model does not know it).
   virtual double output_speed_rad_s() const { return kNotGiven; }
 };
@@ -46,6 +49,7 @@ class DctShiftDrag final : public ShiftDrag {
                double engine_rad_s, double oil_temperature_k);
   double torque_nm(double slip_rad_s) const override;
   double equilibrium_slip_rad_s() const override { return equilibrium_slip_; }
+  std::string no_equilibrium_reason() const override { return no_equilibrium_reason_; }
   double output_speed_rad_s() const override { return kinematics_.output_rad_s; }
 
   /// The full model, component by component (no table).
@@ -60,6 +64,7 @@ class DctShiftDrag final : public ShiftDrag {
   ShiftKinematics kinematics_;
   double temperature_k_;
   double equilibrium_slip_ = kNotGiven;
+  std::string no_equilibrium_reason_;
   double first_ = 0, spacing_ = 1;
   std::vector<double> values_;
 };

@@ -23,7 +23,8 @@ const char* phase_name(Phase p) {
 
 const char* outcome_name(Outcome o) {
   static const char* names[] = {"engaged", "no_breakaway", "no_synchronisation", "early_unblocking",
-                                "block_out", "tip_stall",   "timeout",            "solver_failure"};
+                                "block_out", "tip_stall",   "timeout",            "no_idle_equilibrium",
+                                "solver_failure"};
   return names[static_cast<int>(o)];
 }
 
@@ -94,6 +95,7 @@ struct EngagementState {
   double next_sample = 0;
   double sync_work_start = 0; // cone and drag work counters at cone contact
   double sync_drag_start = 0;
+  long steps = 0;             // integrator steps taken, against solver.max_steps
   EngagementResult result;
 };
 
@@ -419,7 +421,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
   void sample_until(double t_now) {
     if (!options.record_trace) return;
     double y[kStates];
-    while (st.next_sample < t_now) {
+    while (st.next_sample < t_now && static_cast<double>(r().trace.size()) < kMaxTraceSamples) {
       integrator.interpolate(st.next_sample, y);
       observe(st.next_sample, y, true);
       st.next_sample += c.solver.output_interval_s;
@@ -730,8 +732,45 @@ struct EngagementSimulator::Impl final : OdeSystem {
   }
 
   // Integrates until the outcome is decided or the sleeve reaches the gear chamfers (x = x_h).
+  // A leg whose end is where it starts (a zero travel) is empty: its end event happens at once
+  // instead of a root that CVODE cannot see at the initial point.
+  bool leg_is_empty() {
+    switch (st.mode) {
+      case Mode::Free1:
+        if (st.y[X] < x_c) return false;
+        on_cone_contact();
+        return true;
+      case Mode::Final6:
+        if (st.y[X] < x_end) return false;
+        on_end_stop();
+        return true;
+      default: return false;
+    }
+  }
+
+  bool over_budget() {
+    std::ostringstream why;
+    if (st.steps > c.solver.max_steps)
+      why << "step budget solver.max_steps = " << c.solver.max_steps << " exhausted in " << phase_name(st.phase)
+          << " at t = " << st.t * 1e3 << " ms";
+    else if (r().events > kMaxEvents)
+      why << "event budget of " << kMaxEvents << " mode changes exhausted in " << phase_name(st.phase) << " at t = "
+          << st.t * 1e3 << " ms";
+    else
+      return false;
+    fail(Outcome::SolverFailure, why.str());
+    return true;
+  }
+
   void run() {
     while (st.mode != Mode::Done) {
+      if (over_budget()) return;
+      if (st.mode == Mode::Travel4 && st.y[X] >= x_h) { // an empty second free travel
+        st.y[X] = x_h;
+        return;
+      }
+      if (leg_is_empty()) continue;
+      ++st.steps;
       const auto status = integrator.step(c.solver.max_time_s);
       sample_until(integrator.t());
       st.t = integrator.t();
@@ -760,7 +799,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
     const double slip0 = initial_slip;
     res.initial_slip_rad_s = slip0;
     if (!std::isfinite(slip0))
-      return fail(Outcome::SolverFailure, "no initial slip: the drag model has no idle equilibrium for this shift");
+      return fail(Outcome::NoIdleEquilibrium, drag.no_equilibrium_reason());
     res.sleeve_travel_m = x_end;
     st.s = sign_of(slip0);
     st.y[DW] = slip0;

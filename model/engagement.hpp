@@ -33,7 +33,8 @@ enum class Outcome {
   BlockOut,          ///< the chamfer cannot turn the gear against the drag (ring or gear chamfer)
   TipStall,          ///< tooth tip on tip with the gear held by the tip-land friction
   Timeout,           ///< t_max passed
-  SolverFailure,     ///< the integrator gave up; the message says why
+  NoIdleEquilibrium, ///< the free input shaft has no idle speed: a property of the transmission at this point
+  SolverFailure,     ///< the integrator gave up or a budget ran out; the message says why
 };
 const char* outcome_name(Outcome o); ///< "engaged", "no_breakaway", ...
 

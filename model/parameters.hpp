@@ -183,7 +183,14 @@ struct SolverSettings {
   double max_time_s = 0;      ///< t_max: a run still going then is a `timeout`
   double max_step_s = 0;      ///< so that no short phase is stepped over unseen
   double output_interval_s = 0; ///< trace sampling
+  int max_steps = 200000;       ///< step budget of one engagement: more is a `solver_failure`
 };
+
+/// Most trace samples one engagement may record (about 20 MB); the case loader refuses a
+/// sampling interval that would need more over t_max.
+inline constexpr double kMaxTraceSamples = 200000;
+/// Most mode changes (events) one engagement may take: a guard against a zero-time event loop.
+inline constexpr long kMaxEvents = 10000;
 
 /// What a design must satisfy (constraints/), per gear: margins as fractions of each limit,
 /// the friction scatter band, thermal limits of the ring material, and the operating range of
