@@ -1,6 +1,7 @@
 #include "cases/case_loader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -14,6 +15,7 @@
 #include <toml++/toml.h>
 
 #include "cases/case_schema.hpp"
+#include "cases/input_guard.hpp"
 
 namespace syncopt::cases {
 
@@ -151,7 +153,10 @@ void flatten(const toml::table& table, const std::string& schema_prefix, const s
     const std::string display = display_prefix + path;
     if (top_level && schema_prefix.empty() && name == "gears") continue; // handled by the caller
     if (const toml::table* sub = node.as_table()) {
-      if (is_section(path)) {
+      if (const KeySpec* spec = find_any_key(path)) {
+        diags.push_back({location_of(file, key), display,
+                         "expected a value (" + accepted_range(*spec) + "), got a table"});
+      } else if (is_section(path)) {
         flatten(*sub, path, display_prefix, file, top_level, out, diags);
       } else {
         diags.push_back({location_of(file, key), display, "unknown section" + did_you_mean(path)});
@@ -200,7 +205,7 @@ bool read_leaf(const KeySpec& spec, const Leaf& leaf, model::Case* target, doubl
   if (spec.kind == ValueKind::NumberList) {
     const auto* array = node.as_array();
     if (!array || array->empty())
-      return fail("expected a non-empty array of numbers, each in " + range + ", got " + type_name(node) + " " + shown(node));
+      return fail("expected a non-empty array of numbers, " + range + ", got " + type_name(node) + " " + shown(node));
     std::vector<double> values;
     bool ok = true;
     for (std::size_t i = 0; i < array->size(); ++i) {
@@ -266,7 +271,7 @@ void parse_overrides(const std::vector<std::string>& args, OverrideStore& store,
     }
     std::string path = arg.substr(0, eq);
     const std::string value = arg.substr(eq + 1);
-    Flat* target = &store.all_gears;
+    int gear = 0; // 0: every gear
     std::string display_prefix;
     if (path.rfind("gears.", 0) == 0) {
       const auto dot = path.find('.', 6);
@@ -277,24 +282,46 @@ void parse_overrides(const std::vector<std::string>& args, OverrideStore& store,
         diags.push_back({where, path, "expected gears.N.section.key with N a gear number 1..10"});
         continue;
       }
-      target = &store.per_gear[static_cast<int>(n)];
+      gear = static_cast<int>(n);
       display_prefix = path.substr(0, dot + 1);
       path = path.substr(dot + 1);
     }
     const KeySpec* spec = find_any_key(path);
     if (!spec) {
-      diags.push_back({where, display_prefix + path, "unknown key" + did_you_mean(path)});
+      diags.push_back({where, display_prefix + path,
+                       (is_section(path) ? "is a section; give one of its keys" : "unknown key" + did_you_mean(path))});
       continue;
     }
-    // The value is TOML (a number, "text", true); anything that does not parse is text.
+    if (spec == &base_spec()) {
+      diags.push_back({where, path, "a base file can only be named in the case file itself, not with --set"});
+      continue;
+    }
+    if (value.size() > 4096) {
+      diags.push_back({where, display_prefix + path, "value of " + std::to_string(value.size()) + " characters; at most 4096"});
+      continue;
+    }
+    if (const auto deep = nesting_problem(value)) {
+      diags.push_back({where, display_prefix + path, "value " + deep->substr(deep->find(':') + 2)});
+      continue;
+    }
+    // The value is TOML (a number, "text", true); anything that does not parse is text,
+    // except what starts like a number: that is a malformed or unrepresentable number.
     auto table = std::make_unique<toml::table>();
     try {
       toml::table parsed = toml::parse("v = " + value, std::string_view("--set"));
       if (parsed.size() == 1 && parsed.contains("v")) *table = std::move(parsed);
-    } catch (const toml::parse_error&) {
+    } catch (const toml::parse_error& e) {
+      const bool numeric = spec->kind == ValueKind::Number || spec->kind == ValueKind::Integer;
+      if (numeric && !value.empty() && (std::isdigit(static_cast<unsigned char>(value[0])) || value[0] == '-' || value[0] == '+')) {
+        diags.push_back({where, display_prefix + path,
+                         "'" + value + "' is not a representable number (" + std::string(e.description()) + "); accepted " +
+                             accepted_range(*spec)});
+        continue;
+      }
     }
     if (!table->contains("v")) table->insert("v", value);
-    target->insert_or_assign(path, Leaf{table->get("v"), where, display_prefix + path});
+    Flat& target = gear ? store.per_gear[gear] : store.all_gears;
+    target.insert_or_assign(path, Leaf{table->get("v"), where, display_prefix + path});
     store.tables.push_back(std::move(table));
   }
 }
@@ -306,9 +333,17 @@ const toml::node* leaf_node(const Flat& flat, std::string_view path) {
 
 // Checks across keys, once each key is valid on its own.
 void cross_check(const model::Case& c, const Flat& merged, const std::string& context, std::vector<Diagnostic>& diags) {
+  // A check of several keys is reported where the user last changed one of them: at the
+  // `--set` that broke it, not at a file line that is fine on its own.
   auto where = [&](std::string_view path) {
     auto it = merged.find(path);
-    return it == merged.end() ? context : it->second.location;
+    std::string location = it == merged.end() ? context : it->second.location;
+    const std::string section(path.substr(0, path.find('.') + 1));
+    for (const auto& [other, leaf] : merged)
+      if (leaf.location.rfind("--set #", 0) == 0 && other.rfind(section, 0) == 0 &&
+          (location.rfind("--set #", 0) != 0 || leaf.location > location))
+        location = leaf.location;
+    return location;
   };
   auto display = [&](std::string_view path) {
     auto it = merged.find(path);
@@ -403,11 +438,13 @@ void cross_check(const model::Case& c, const Flat& merged, const std::string& co
 model::Case resolve_gear(const Flat& merged, const std::string& context, std::vector<Diagnostic>& diags) {
   model::Case c;
   const std::size_t before = diags.size();
+  std::vector<std::string_view> missing;
   for (const KeySpec& spec : case_schema()) {
     auto it = merged.find(spec.path);
     if (it != merged.end()) {
       read_leaf(spec, it->second, &c, nullptr, diags);
     } else if (spec.required) {
+      missing.push_back(spec.path);
       diags.push_back({context, std::string(spec.path),
                        "missing required key (" + std::string(spec.meaning) + "; " + accepted_range(spec) + ")"});
     } else if (spec.kind == ValueKind::Number && spec.number) {
@@ -416,11 +453,23 @@ model::Case resolve_gear(const Flat& merged, const std::string& context, std::ve
       spec.integer(c) = static_cast<int>(spec.default_value);
     }
   }
+  if (missing.size() > 10) { // not a case at all: one cause, not a hundred lines
+    diags.erase(std::remove_if(diags.begin() + static_cast<std::ptrdiff_t>(before), diags.end(),
+                               [](const Diagnostic& d) { return d.message.rfind("missing required key", 0) == 0; }),
+                diags.end());
+    diags.push_back({context, "", std::to_string(missing.size()) + " of the required keys are missing (" +
+                                      std::string(missing[0]) + ", " + std::string(missing[1]) + ", " +
+                                      std::string(missing[2]) + ", ...): is this a syncopt case file? `syncopt case "
+                                      "check` on cases/dct6.toml prints every key"});
+  }
   if (diags.size() == before) cross_check(c, merged, context, diags);
   return c;
 }
 
 toml::table parse_or_throw(std::string_view text, const std::string& source_name) {
+  if (text.size() > kMaxCaseBytes)
+    throw CaseError({{source_name, "", "case text of " + std::to_string(text.size()) + " bytes; at most 16 MiB"}});
+  if (const auto deep = nesting_problem(text)) throw CaseError({{source_name, "", *deep}});
   try {
     return toml::parse(text, std::string_view(source_name));
   } catch (const toml::parse_error& e) {
@@ -431,13 +480,16 @@ toml::table parse_or_throw(std::string_view text, const std::string& source_name
 }
 
 std::string read_file_or_throw(const std::filesystem::path& path, const std::string& referred_from) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
+  FileText file = read_case_text(path);
+  if (!file.problem.empty())
     throw CaseError({{referred_from.empty() ? path.string() : referred_from, referred_from.empty() ? "" : "case.base",
-                      "cannot read the case file " + path.string() + ": " + std::strerror(errno)}});
-  std::ostringstream content;
-  content << in.rdbuf();
-  return content.str();
+                      file.problem}});
+  return std::move(file.text);
+}
+
+// A file with no keys at all is one problem, not a list of every missing key.
+void throw_if_empty(const toml::table& root, const std::string& file) {
+  if (root.empty()) throw CaseError({{file, "", "the case file is empty (no sections or keys)"}});
 }
 
 // File problems in line order, then the `--set` ones in argument order; missing keys last.
@@ -478,9 +530,12 @@ CaseSet resolve(const toml::table& root, const std::string& file, const std::vec
       const std::filesystem::path base_path = std::filesystem::path(file).parent_path() / name->get();
       base_file = base_path.string();
       base_root = parse_or_throw(read_file_or_throw(base_path, location_of(file, *base_name)), base_file);
-      if (base_root.at_path("case.base").node())
-        diags.push_back({location_of(base_file, *base_root.at_path("case.base").node()), "case.base",
-                         "a base file cannot have a base of its own"});
+      throw_if_empty(base_root, base_file);
+      if (const toml::node* next = base_root.at_path("case.base").node()) {
+        const std::string names = next->as_string() ? " (it names " + next->as_string()->get() + ")" : "";
+        throw CaseError({{location_of(base_file, *next), "case.base",
+                          "a base file cannot have a base of its own" + names + "; a base is one level deep, so no chain or cycle"}});
+      }
       Flat inherited;
       flatten(base_root, "", "", base_file, true, inherited, diags);
       for (auto& [path, leaf] : inherited)
@@ -585,6 +640,7 @@ const model::Case& CaseSet::gear(int number) const {
 
 CaseSet load_case_text(std::string_view text, const std::string& source_name, const std::vector<std::string>& set_overrides) {
   const toml::table root = parse_or_throw(text, source_name);
+  throw_if_empty(root, source_name);
   return resolve(root, source_name, set_overrides);
 }
 
