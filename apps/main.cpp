@@ -5,11 +5,30 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/cli_numbers.hpp"
 #include "apps/commands.hpp"
 
 namespace {
 
 using syncopt::apps::CommonOptions;
+
+using syncopt::apps::NumberRule;
+
+// CLI11's Range lets NaN through; these reject every non-finite or partial number.
+CLI::Validator finite_in(NumberRule rule) {
+  return CLI::Validator([rule](std::string& text) { return syncopt::apps::check_number("", text, rule); },
+                        "NUMBER", "finite number");
+}
+CLI::Validator finite_list_in(NumberRule rule) {
+  return CLI::Validator([rule](std::string& text) { return syncopt::apps::check_number_list("", text, rule); },
+                        "LIST", "comma-separated finite numbers");
+}
+std::vector<double> as_list(const std::string& text, NumberRule rule) {
+  std::vector<double> values;
+  if (!text.empty()) (void)syncopt::apps::check_number_list("", text, rule, &values); // validated by the parser
+  return values;
+}
+constexpr NumberRule kOilTemps{-50.0, 150.0, "degC"};
 
 void print_case_error(const syncopt::cases::CaseError& e) {
   for (const auto& d : e.diagnostics()) std::cerr << "syncopt: error: " << d.str() << "\n";
@@ -39,42 +58,39 @@ int main(int argc, char** argv) {
   double alignment_rad = syncopt::model::kNotGiven;
   simulate_cmd->add_option("--gear", gear, "gear to engage (default: the case's default gear)")->check(CLI::Range(1, 10));
   simulate_cmd->add_option("--alignment", alignment_rad, "tooth alignment psi_0 at the start of phase 4 [rad]")
-      ->check(CLI::Range(-6.3, 6.3));
+      ->check(finite_in({-6.3, 6.3, "rad"}));
 
   CLI::App* dragmap_cmd = app.add_subcommand("dragmap", "drag maps: peak opposing drag per gear, shift, speed, oil temperature")->fallthrough();
   std::string dragmap_gear = "all";
-  std::vector<double> oil_temps_c;
+  std::string oil_temps_c_text;
   int speed_count = 50;
   dragmap_cmd->add_option("--gear", dragmap_gear, "gear to map, or all")
       ->check(CLI::IsMember({"all", "1", "2", "3", "4", "5", "6", "7", "8", "9", "10"}))
       ->capture_default_str();
-  dragmap_cmd->add_option("--oil-temp", oil_temps_c, "oil temperatures [degC], comma-separated (default: the case's)")
-      ->delimiter(',')
-      ->check(CLI::Range(-50.0, 150.0));
+  dragmap_cmd->add_option("--oil-temp", oil_temps_c_text, "oil temperatures [degC], comma-separated (default: the case's)")
+      ->check(finite_list_in(kOilTemps));
   dragmap_cmd->add_option("--speeds", speed_count, "engine speeds from idle to maximum")->check(CLI::Range(2, 1000))->capture_default_str();
 
   CLI::App* check_gears_cmd = app.add_subcommand("check", "check every constraint of every gear; feasibility report")->fallthrough();
   std::string check_gear = "all";
-  std::vector<double> check_temps_c;
+  std::string check_temps_c_text;
   bool strict = false;
   check_gears_cmd->add_option("--gear", check_gear, "gear to check, or all")
       ->check(CLI::IsMember({"all", "1", "2", "3", "4", "5", "6", "7", "8", "9", "10"}))
       ->capture_default_str();
-  check_gears_cmd->add_option("--oil-temp", check_temps_c, "drag-map oil temperatures [degC], comma-separated (default: the case's constraints.oil_temps_c)")
-      ->delimiter(',')
-      ->check(CLI::Range(-50.0, 150.0));
+  check_gears_cmd->add_option("--oil-temp", check_temps_c_text, "drag-map oil temperatures [degC], comma-separated (default: the case's constraints.oil_temps_c)")
+      ->check(finite_list_in(kOilTemps));
   check_gears_cmd->add_flag("--strict", strict, "exit 1 when anything is infeasible");
 
   CLI::App* whatif_cmd = app.add_subcommand("whatif", "every gear at other oil temperatures: what flips, what restores it")->fallthrough();
   std::string whatif_gear = "all";
-  std::vector<double> whatif_temps_c;
+  std::string whatif_temps_c_text;
   whatif_cmd->add_option("--gear", whatif_gear, "gear to study, or all")
       ->check(CLI::IsMember({"all", "1", "2", "3", "4", "5", "6", "7", "8", "9", "10"}))
       ->capture_default_str();
-  whatif_cmd->add_option("--oil-temp", whatif_temps_c, "oil temperatures [degC] beside the nominal one, comma-separated")
+  whatif_cmd->add_option("--oil-temp", whatif_temps_c_text, "oil temperatures [degC] beside the nominal one, comma-separated")
       ->required()
-      ->delimiter(',')
-      ->check(CLI::Range(-50.0, 150.0));
+      ->check(finite_list_in(kOilTemps));
 
   CLI::App* maps_cmd = app.add_subcommand("maps", "dimensionless torque maps Pi_C, Pi_I (design point marked) and Pi_D")->fallthrough();
   int maps_gear = 0;
@@ -99,9 +115,13 @@ int main(int argc, char** argv) {
   CLI::App* sweep_cmd = app.add_subcommand("sweep", "parameter study: vary one case value, simulate each")->fallthrough();
   syncopt::apps::SweepOptions sweep;
   sweep_cmd->add_option("--param", sweep.param, "case key path to vary, e.g. cone.angle_deg")->required();
-  auto* values_opt = sweep_cmd->add_option("--values", sweep.values, "values, comma-separated")->delimiter(',');
-  auto* from_opt = sweep_cmd->add_option("--from", sweep.from, "first value");
-  auto* to_opt = sweep_cmd->add_option("--to", sweep.to, "last value");
+  std::string sweep_values_text;
+  auto* values_opt = sweep_cmd->add_option("--values", sweep_values_text, "values, comma-separated")
+                         ->check(CLI::Validator([](std::string& text) { return syncopt::apps::split_list("", text, nullptr); },
+                                                "LIST", "comma-separated values"));
+  constexpr NumberRule kAnyFinite{-1e300, 1e300, ""};
+  auto* from_opt = sweep_cmd->add_option("--from", sweep.from, "first value")->check(finite_in(kAnyFinite));
+  auto* to_opt = sweep_cmd->add_option("--to", sweep.to, "last value")->check(finite_in(kAnyFinite));
   auto* steps_opt = sweep_cmd->add_option("--steps", sweep.steps, "number of values from --from to --to")->check(CLI::Range(1, 1000));
   from_opt->needs(to_opt)->needs(steps_opt)->excludes(values_opt);
   to_opt->needs(from_opt);
@@ -121,8 +141,9 @@ int main(int argc, char** argv) {
       return syncopt::apps::run_case_check(common);
     }
     if (*simulate_cmd) return syncopt::apps::run_simulate(common, gear, alignment_rad);
-    if (*check_gears_cmd) return syncopt::apps::run_check(common, check_gear, check_temps_c, strict);
+    if (*check_gears_cmd) return syncopt::apps::run_check(common, check_gear, as_list(check_temps_c_text, kOilTemps), strict);
     if (*sweep_cmd) {
+      if (!sweep_values_text.empty()) (void)syncopt::apps::split_list("", sweep_values_text, &sweep.values);
       if (sweep.values.empty() && sweep.steps == 0) {
         std::cerr << "syncopt: error: sweep needs --values LIST or --from A --to B --steps N\n";
         return syncopt::apps::kBadInput;
@@ -130,9 +151,9 @@ int main(int argc, char** argv) {
       return syncopt::apps::run_sweep(common, sweep);
     }
     if (*optimise_cmd) return syncopt::apps::run_optimise(common, optimise);
-    if (*whatif_cmd) return syncopt::apps::run_whatif(common, whatif_gear, whatif_temps_c);
+    if (*whatif_cmd) return syncopt::apps::run_whatif(common, whatif_gear, as_list(whatif_temps_c_text, kOilTemps));
     if (*maps_cmd) return syncopt::apps::run_maps(common, maps_gear);
-    if (*dragmap_cmd) return syncopt::apps::run_dragmap(common, dragmap_gear, oil_temps_c, speed_count);
+    if (*dragmap_cmd) return syncopt::apps::run_dragmap(common, dragmap_gear, as_list(oil_temps_c_text, kOilTemps), speed_count);
     // No subcommand: still validate what was given, so a bad --set is named, then ask for one.
     if (!common.sets.empty() || !common.case_path.empty()) (void)syncopt::apps::load_cases(common);
     std::cerr << app.help() << "\nsyncopt: error: a subcommand is required\n";

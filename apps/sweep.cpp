@@ -35,14 +35,20 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
   std::vector<Point> points;
   int gear_number = 0;
   std::string source;
+  // Every value is validated (exactly like the file) before the first is run.
+  std::vector<model::Case> cases_to_run;
   for (const std::string& value : values) {
     CommonOptions with_value = options;
-    with_value.sets.push_back(o.param + "=" + value); // validated exactly like the file
+    with_value.sets.push_back(o.param + "=" + value);
     const cases::CaseSet set = load_cases(with_value);
-    const model::Case& c = set.gear(o.gear > 0 ? o.gear : set.default_gear);
-    gear_number = c.gear.number;
+    cases_to_run.push_back(set.gear(o.gear > 0 ? o.gear : set.default_gear));
     source = set.source;
-    std::cerr << "sweep: " << o.param << " = " << value << "\n";
+  }
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const std::string& value = values[i];
+    const model::Case& c = cases_to_run[i];
+    gear_number = c.gear.number;
+    std::cerr << "sweep: " << o.param << " = " << value << " (" << i + 1 << " of " << values.size() << ")\n";
     const auto drag = model::make_shift_drag(c);
     model::SimulationOptions sim;
     sim.record_trace = !options.out_dir.empty();

@@ -1,0 +1,65 @@
+#include "apps/cli_numbers.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace syncopt::apps {
+
+namespace {
+
+std::string range_text(const NumberRule& rule) {
+  std::ostringstream os;
+  os << "[" << rule.min << ", " << rule.max << "]" << (*rule.unit ? " " : "") << rule.unit;
+  return os.str();
+}
+
+} // namespace
+
+std::string check_number(const std::string& option, const std::string& text, const NumberRule& rule, double* out) {
+  const std::string accepted = "; accepted a finite number in " + range_text(rule);
+  const std::string who = option.empty() ? "" : option + ": ";
+  if (text.empty()) return who + "empty value" + accepted;
+  errno = 0;
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0') return who + "'" + text + "' is not a number" + accepted;
+  if (!std::isfinite(value) || errno == ERANGE) return who + "'" + text + "' is not a finite number" + accepted;
+  if (value < rule.min || value > rule.max) return who + text + " is outside the accepted range " + range_text(rule);
+  if (out) *out = value;
+  return "";
+}
+
+std::string split_list(const std::string& option, const std::string& text, std::vector<std::string>* out) {
+  std::vector<std::string> items;
+  std::size_t start = 0;
+  for (int element = 1;; ++element) {
+    const std::size_t comma = text.find(',', start);
+    items.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (items.back().empty())
+      return (option.empty() ? "" : option + ": ") + "element " + std::to_string(element) + " of '" + text +
+             "' is empty; separate the values by single commas";
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (out) *out = std::move(items);
+  return "";
+}
+
+std::string check_number_list(const std::string& option, const std::string& text, const NumberRule& rule,
+                              std::vector<double>* out) {
+  std::vector<std::string> items;
+  if (std::string why = split_list(option, text, &items); !why.empty()) return why;
+  std::vector<double> values;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    double value = 0;
+    if (std::string why = check_number("", items[i], rule, &value); !why.empty())
+      return (option.empty() ? "" : option + ": ") + "element " + std::to_string(i + 1) + ": " + why;
+    values.push_back(value);
+  }
+  if (out) *out = std::move(values);
+  return "";
+}
+
+} // namespace syncopt::apps

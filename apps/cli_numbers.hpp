@@ -1,0 +1,27 @@
+#pragma once
+// Numbers typed on the command line. CLI11's Range compares with < and >, which NaN passes, and
+// its delimiter drops empty list elements; every numeric option goes through these instead.
+// Each returns an error message naming the option, the text and the accepted range ("" if fine).
+
+#include <string>
+#include <vector>
+
+namespace syncopt::apps {
+
+struct NumberRule {
+  double min;
+  double max;
+  const char* unit; ///< "" for none
+};
+
+/// A finite number in [min, max], the whole text consumed (no "7abc", no "nan", no "inf").
+std::string check_number(const std::string& option, const std::string& text, const NumberRule& rule, double* out = nullptr);
+
+/// The elements of a comma-separated list, none of them empty.
+std::string split_list(const std::string& option, const std::string& text, std::vector<std::string>* out);
+
+/// A comma-separated list of such numbers, none empty.
+std::string check_number_list(const std::string& option, const std::string& text, const NumberRule& rule,
+                              std::vector<double>* out = nullptr);
+
+} // namespace syncopt::apps
