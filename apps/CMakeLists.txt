@@ -2,6 +2,8 @@
 add_library(syncopt_app STATIC
   cli_common.cpp
   cli_numbers.cpp
+  interrupt.cpp
+  gnuplot.cpp
   case_check.cpp
   simulate.cpp
   dragmap.cpp

@@ -1,8 +1,14 @@
 #include "apps/cli_common.hpp"
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fcntl.h>
 #include <fstream>
 #include <stdexcept>
 #include <unistd.h>
+
+#include "apps/interrupt.hpp"
 
 namespace syncopt::apps {
 
@@ -23,24 +29,73 @@ std::vector<const model::Case*> selected_gears(const cases::CaseSet& set, const 
 
 void OutputFiles::add(const std::string& name, std::string content) { files_.emplace_back(name, std::move(content)); }
 
-std::vector<std::filesystem::path> OutputFiles::commit() const {
-  std::filesystem::create_directories(dir_);
-  std::vector<std::filesystem::path> written;
-  for (const auto& [name, content] : files_) {
-    const std::filesystem::path final_path = dir_ / name;
-    const std::filesystem::path temp_path = dir_ / ("." + name + "." + std::to_string(::getpid()) + ".tmp");
-    {
-      std::ofstream out(temp_path, std::ios::binary | std::ios::trunc);
-      out << content;
-      out.close();
-      if (!out) {
-        std::filesystem::remove(temp_path);
-        throw std::runtime_error("cannot write " + temp_path.string());
-      }
-    }
-    std::filesystem::rename(temp_path, final_path);
-    written.push_back(final_path);
+namespace {
+
+std::filesystem::path absolute_of(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::path abs = std::filesystem::absolute(dir, ec);
+  if (ec) throw OutputError("--out " + dir.string() + ": " + ec.message());
+  abs = abs.lexically_normal();
+  if (!abs.has_filename()) abs = abs.parent_path(); // "out/" names "out"
+  return abs;
+}
+
+// A new directory beside `dir` (same file system, so a rename can swap it in).
+std::filesystem::path make_sibling(const std::filesystem::path& dir) {
+  std::string pattern = (dir.parent_path() / ("." + dir.filename().string() + ".syncopt-XXXXXX")).string();
+  if (!::mkdtemp(pattern.data()))
+    throw OutputError("--out " + dir.string() + ": cannot create a directory in " + dir.parent_path().string() + ": " +
+                      std::strerror(errno));
+  return pattern;
+}
+
+} // namespace
+
+void check_output_dir(const std::filesystem::path& given) {
+  namespace fs = std::filesystem;
+  const fs::path dir = absolute_of(given);
+  std::error_code ec;
+  const fs::file_status status = fs::symlink_status(dir, ec);
+  if (fs::exists(status)) {
+    if (!fs::is_directory(status))
+      throw OutputError("--out " + given.string() + " exists and is not a directory; give a new directory");
+    const bool empty = fs::is_empty(dir, ec);
+    if (ec) throw OutputError("--out " + given.string() + ": cannot read it: " + ec.message());
+    if (!empty && !fs::exists(dir / OutputFiles::kMarker))
+      throw OutputError("--out " + given.string() +
+                        " holds files syncopt did not write; give a new or empty directory, or an earlier result "
+                        "directory (it is replaced whole)");
   }
+  fs::create_directories(dir.parent_path(), ec);
+  if (ec) throw OutputError("--out " + given.string() + ": cannot create " + dir.parent_path().string() + ": " + ec.message());
+  fs::remove(make_sibling(dir), ec); // proves that commit() will be able to stage the set
+}
+
+std::vector<std::filesystem::path> OutputFiles::commit() const {
+  namespace fs = std::filesystem;
+  check_output_dir(dir_);
+  const fs::path dir = absolute_of(dir_);
+  const TemporaryPath stage(make_sibling(dir));
+  auto write = [&](const std::string& name, const std::string& content) {
+    std::ofstream out(stage.path() / name, std::ios::binary | std::ios::trunc);
+    out << content;
+    out.close();
+    if (!out) throw OutputError("cannot write " + (dir_ / name).string() + ": " + std::strerror(errno) + "; nothing was written");
+  };
+  for (const auto& [name, content] : files_) write(name, content);
+  write(kMarker, "a result set written by syncopt; the directory is replaced whole by the next run\n");
+  std::error_code ec;
+  fs::permissions(stage.path(), fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                                    fs::perms::others_read | fs::perms::others_exec, ec);
+  {
+    const auto hold = hold_interruption(); // a swap is never interrupted halfway
+    const bool replace = fs::exists(fs::symlink_status(dir));
+    const int rc = replace ? ::renameat2(AT_FDCWD, stage.path().c_str(), AT_FDCWD, dir.c_str(), RENAME_EXCHANGE)
+                           : ::rename(stage.path().c_str(), dir.c_str());
+    if (rc != 0) throw OutputError("cannot move the result set into " + dir_.string() + ": " + std::strerror(errno) + "; nothing was written");
+  } // the stage now holds the previous set (or nothing): removed with it
+  std::vector<fs::path> written;
+  for (const auto& [name, content] : files_) written.push_back(dir_ / name);
   return written;
 }
 

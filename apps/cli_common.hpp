@@ -2,6 +2,7 @@
 // Conventions every subcommand follows (README "Conventions"): options, exit codes, output.
 
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -31,15 +32,29 @@ cases::CaseSet load_cases(const CommonOptions& options);
 /// The gears a `--gear all|N` option names (CaseError for a gear the case lacks).
 std::vector<const model::Case*> selected_gears(const cases::CaseSet& set, const std::string& choice);
 
-/// Files of one run: staged in memory, written to DIR only by commit(), each through a
-/// temporary name and a rename, so a failed run leaves nothing half-written.
+/// A result directory that cannot be written: exit 2, with nothing written.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Checks before any computation that `--out DIR` can take a result set: DIR is new, empty or
+/// a result set syncopt wrote (it holds the marker file), and its parent lets us create a
+/// directory beside it. Throws OutputError naming the problem.
+void check_output_dir(const std::filesystem::path& dir);
+
+/// Files of one run: staged in memory, written by commit() into a sibling temporary directory
+/// that then replaces DIR whole (an atomic exchange), so DIR holds either the previous result
+/// set or this one, never a mix and never half a file, also when the run is interrupted.
 class OutputFiles {
  public:
   explicit OutputFiles(std::filesystem::path dir) : dir_(std::move(dir)) {}
   void add(const std::string& name, std::string content);
-  /// Creates DIR if needed and moves every staged file into place; returns the paths written.
+  /// Writes and swaps in the set; returns the paths written. OutputError if it cannot.
   std::vector<std::filesystem::path> commit() const;
   const std::filesystem::path& dir() const { return dir_; }
+
+  static constexpr const char* kMarker = ".syncopt-result"; ///< marks a directory as a result set
 
  private:
   std::filesystem::path dir_;

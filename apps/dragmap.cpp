@@ -157,7 +157,6 @@ int run_dragmap(const CommonOptions& options, const std::string& gear_choice, co
     files.add("dragmap.json", nlohmann::json{{"case", set.source}, {"points", list}}.dump(2) + "\n");
     std::cerr << "plotting with gnuplot...\n";
     const auto figures = dragmap_figures(csv, temps_c, points);
-    if (figures.empty()) std::cerr << "syncopt: warning: gnuplot not available, no figures written\n";
     for (const auto& f : figures) files.add(f.name, f.content);
     for (const auto& path : files.commit()) std::cerr << "wrote " << path.string() << "\n";
   }

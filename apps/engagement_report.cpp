@@ -113,28 +113,6 @@ std::string trace_to_csv(const model::EngagementResult& r) {
   return os.str();
 }
 
-std::vector<Figure> run_gnuplot(const std::string& script, const std::string& data_name, const std::string& data,
-                                const std::vector<std::string>& outputs) {
-  std::vector<Figure> figures;
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) return figures;
-  std::string pattern = (std::filesystem::temp_directory_path() / "syncopt_plot_XXXXXX").string();
-  if (!::mkdtemp(pattern.data())) return figures;
-  const std::filesystem::path dir(pattern);
-  std::ofstream(dir / data_name) << data;
-  std::ofstream(dir / "plot.gp") << script;
-  const std::string cmd = "cd '" + dir.string() + "' && gnuplot plot.gp >gnuplot.log 2>&1";
-  if (std::system(cmd.c_str()) == 0) {
-    for (const std::string& name : outputs) {
-      std::ifstream in(dir / name, std::ios::binary);
-      std::ostringstream content;
-      content << in.rdbuf();
-      if (!content.str().empty()) figures.push_back({name, content.str()});
-    }
-  }
-  std::filesystem::remove_all(dir);
-  return figures;
-}
-
 std::vector<Figure> engagement_figures(const model::EngagementResult& r, const std::string& csv) {
   std::ostringstream marks;
   int n = 0;

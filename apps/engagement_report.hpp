@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "apps/gnuplot.hpp"
 #include "model/engagement.hpp"
 
 namespace syncopt::apps {
@@ -14,16 +15,8 @@ nlohmann::json engagement_to_json(const model::EngagementResult& r);
 std::string engagement_to_text(const model::EngagementResult& r);
 std::string trace_to_csv(const model::EngagementResult& r);
 
-/// Files a gnuplot script needs for the sleeve-displacement and pressure figures; empty if
-/// gnuplot is missing (figures are optional output, the CSV is not).
-struct Figure {
-  std::string name;    ///< "sleeve_displacement.svg"
-  std::string content;
-};
+/// The sleeve-displacement and pressure figures; empty if gnuplot is missing (figures are
+/// optional output, the CSV is not).
 std::vector<Figure> engagement_figures(const model::EngagementResult& r, const std::string& csv);
-
-/// Runs a gnuplot script and returns what it wrote to the named outputs (in a temporary dir).
-std::vector<Figure> run_gnuplot(const std::string& script, const std::string& data_name, const std::string& data,
-                                const std::vector<std::string>& outputs);
 
 } // namespace syncopt::apps

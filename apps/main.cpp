@@ -7,6 +7,7 @@
 
 #include "apps/cli_numbers.hpp"
 #include "apps/commands.hpp"
+#include "apps/interrupt.hpp"
 
 namespace {
 
@@ -38,6 +39,7 @@ void print_case_error(const syncopt::cases::CaseError& e) {
 } // namespace
 
 int main(int argc, char** argv) {
+  syncopt::apps::install_interrupt_handling(); // before any thread starts
   CLI::App app{"syncopt: design optimisation of synchromesh synchronisers for wet dual clutch transmissions"};
   app.set_version_flag("--version", std::string("syncopt ") + SYNCOPT_VERSION);
   CommonOptions common;
@@ -136,6 +138,7 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (!common.out_dir.empty()) syncopt::apps::check_output_dir(common.out_dir); // before any work
     if (*check_cmd) {
       if (!check_file.empty()) common.case_path = check_file;
       return syncopt::apps::run_case_check(common);
@@ -160,6 +163,9 @@ int main(int argc, char** argv) {
     return syncopt::apps::kBadInput;
   } catch (const syncopt::cases::CaseError& e) {
     print_case_error(e);
+    return syncopt::apps::kBadInput;
+  } catch (const syncopt::apps::OutputError& e) {
+    std::cerr << "syncopt: error: " << e.what() << "\n";
     return syncopt::apps::kBadInput;
   } catch (const std::invalid_argument& e) {
     std::cerr << "syncopt: error: " << e.what() << "\n";

@@ -29,7 +29,6 @@ int run_simulate(const CommonOptions& options, int gear, double alignment_rad) {
     files.add("summary.json", json.dump(2) + "\n");
     std::cerr << "plotting with gnuplot...\n";
     const auto figures = engagement_figures(r, csv);
-    if (figures.empty()) std::cerr << "syncopt: warning: gnuplot not available, no figures written\n";
     for (const auto& f : figures) files.add(f.name, f.content);
     for (const auto& path : files.commit()) std::cerr << "wrote " << path.string() << "\n";
   }

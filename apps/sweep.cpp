@@ -97,17 +97,16 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
     for (size_t i = 0; i < points.size(); ++i) {
       for (const auto& s : points[i].result.trace) traces << s.t_s * 1e3 << " " << s.x_m * 1e3 << "\n";
       traces << "\n\n";
-      plot << (i ? ", " : "") << "'traces.dat' index " << i << " with lines lw 2 title '" << o.param << " = " << points[i].value << "'";
+      plot << (i ? ", " : "") << "'traces.dat' index " << i << " with lines lw 2 title " << gnuplot_quote(o.param + " = " + points[i].value);
     }
     std::string script;
     for (const std::string term : {"svg size 900,500 dynamic", "pngcairo size 900,500"}) {
       const std::string ext = term.rfind("svg", 0) == 0 ? "svg" : "png";
       script += "set terminal " + term + " noenhanced\nset output 'sleeve_displacement." + ext +
-                "'\nset grid\nset key bottom right\nset title 'Sleeve displacement, " + o.param + " varied'\n"
+                "'\nset grid\nset key bottom right\nset title " + gnuplot_quote("Sleeve displacement, " + o.param + " varied") + "\n"
                 "set xlabel 'time [ms]'\nset ylabel 'sleeve position [mm]'\nplot " + plot.str() + "\n";
     }
     const auto figures = run_gnuplot(script, "traces.dat", traces.str(), {"sleeve_displacement.svg", "sleeve_displacement.png"});
-    if (figures.empty()) std::cerr << "syncopt: warning: gnuplot not available, no figures written\n";
     for (const auto& f : figures) files.add(f.name, f.content);
     for (const auto& path : files.commit()) std::cerr << "wrote " << path.string() << "\n";
   }

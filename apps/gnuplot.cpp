@@ -1,0 +1,125 @@
+#include "apps/gnuplot.hpp"
+
+#include <cerrno>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <fcntl.h>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "apps/interrupt.hpp"
+
+namespace syncopt::apps {
+
+namespace {
+
+// The executable `name` on PATH, or "" when there is none.
+std::string find_on_path(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path && *path ? path : "/usr/bin:/bin");
+  std::string dir;
+  while (std::getline(dirs, dir, ':')) {
+    const std::string candidate = (dir.empty() ? "." : dir) + "/" + name;
+    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
+  }
+  return "";
+}
+
+// fork + exec, stdout and stderr to `log`, stdin from /dev/null, in `cwd`; the exit status.
+int run_child(const std::string& program, const std::vector<std::string>& args, const std::string& cwd,
+              const std::string& log) {
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  // Blocked here, so the child cannot be interrupted before it is registered.
+  auto lock = hold_interruption();
+  const pid_t pid = ::fork();
+  if (pid < 0) return -1;
+  if (pid == 0) { // only async-signal-safe calls until exec
+    sigset_t none;
+    sigemptyset(&none);
+    ::sigprocmask(SIG_SETMASK, &none, nullptr); // gnuplot must see the signals we forward
+    ::setpgid(0, 0);                            // its own group: interruption stops all of it
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) ::signal(sig, SIG_DFL); // not ignored, as from a background job
+    const int in = ::open("/dev/null", O_RDONLY);
+    const int out = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    if (::chdir(cwd.c_str()) != 0 || in < 0 || out < 0) ::_exit(127);
+    ::dup2(in, 0);
+    ::dup2(out, 1);
+    ::dup2(out, 2);
+    ::execv(program.c_str(), argv.data());
+    ::_exit(127);
+  }
+  lock.unlock();
+  set_running_child(pid);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  set_running_child(0);
+  return status;
+}
+
+std::string tail_of(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last;
+}
+
+} // namespace
+
+std::string gnuplot_quote(std::string_view text) {
+  std::string out = "'";
+  for (char ch : text) {
+    if (ch == '\'') out += "''";
+    else if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) out += ' ';
+    else out += ch;
+  }
+  return out + "'";
+}
+
+std::vector<Figure> run_gnuplot(const std::string& script, const std::string& data_name, const std::string& data,
+                                const std::vector<std::string>& outputs) {
+  std::vector<Figure> figures;
+  const std::string gnuplot = find_on_path("gnuplot");
+  if (gnuplot.empty()) {
+    std::cerr << "syncopt: warning: gnuplot is not on PATH; no figures written\n";
+    return figures;
+  }
+  std::string pattern = (std::filesystem::temp_directory_path() / "syncopt_plot_XXXXXX").string();
+  if (!::mkdtemp(pattern.data())) {
+    std::cerr << "syncopt: warning: cannot create a temporary directory for gnuplot (" << std::strerror(errno)
+              << "); no figures written\n";
+    return figures;
+  }
+  const TemporaryPath dir{std::filesystem::path(pattern)};
+  std::ofstream(dir.path() / data_name, std::ios::binary) << data;
+  std::ofstream(dir.path() / "plot.gp", std::ios::binary) << script;
+  const std::string log = (dir.path() / "gnuplot.log").string();
+  const int status = run_child(gnuplot, {"gnuplot", "plot.gp"}, dir.path().string(), log);
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    if (sig == SIGINT || sig == SIGTERM || sig == SIGHUP) exit_interrupted(sig); // Ctrl-C reached the group
+    std::cerr << "syncopt: warning: gnuplot was stopped by signal " << WTERMSIG(status) << "; no figures written\n";
+    return figures;
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::cerr << "syncopt: warning: gnuplot failed (exit status " << (WIFEXITED(status) ? WEXITSTATUS(status) : -1)
+              << "): " << (tail_of(log).empty() ? std::string("no output") : tail_of(log)) << "; no figures written\n";
+    return figures;
+  }
+  for (const std::string& name : outputs) {
+    std::ifstream in(dir.path() / name, std::ios::binary);
+    std::ostringstream content;
+    content << in.rdbuf();
+    if (!content.str().empty()) figures.push_back({name, content.str()});
+  }
+  return figures;
+}
+
+} // namespace syncopt::apps

@@ -1,0 +1,85 @@
+#include "apps/interrupt.hpp"
+
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <pthread.h>
+#include <set>
+#include <thread>
+#include <unistd.h>
+
+namespace syncopt::apps {
+
+namespace {
+
+std::mutex& registry_mutex() {
+  static std::mutex m;
+  return m;
+}
+std::set<std::filesystem::path>& registry() {
+  static std::set<std::filesystem::path> paths;
+  return paths;
+}
+pid_t running_child = 0; // guarded by registry_mutex()
+
+sigset_t interrupt_signals() {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  sigaddset(&set, SIGHUP);
+  return set;
+}
+
+[[noreturn]] void on_interrupt(int signal) {
+  std::lock_guard lock(registry_mutex());
+  if (running_child > 0) ::kill(-running_child, signal); // its process group
+  for (const auto& path : registry()) {
+    std::error_code ignored;
+    std::filesystem::remove_all(path, ignored);
+  }
+  const char* name = signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "SIGHUP";
+  const std::string message = std::string("syncopt: interrupted (") + name + "); nothing was written\n";
+  (void)!::write(STDERR_FILENO, message.data(), message.size());
+  std::_Exit(128 + signal);
+}
+
+} // namespace
+
+void exit_interrupted(int signal) { on_interrupt(signal); }
+
+void install_interrupt_handling() {
+  const sigset_t set = interrupt_signals();
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  std::thread([set] {
+    int signal = 0;
+    while (sigwait(&set, &signal) != 0) {
+    }
+    on_interrupt(signal);
+  }).detach();
+}
+
+TemporaryPath::TemporaryPath(std::filesystem::path path) : path_(std::move(path)) {
+  std::lock_guard lock(registry_mutex());
+  registry().insert(path_);
+}
+
+TemporaryPath::~TemporaryPath() {
+  std::lock_guard lock(registry_mutex());
+  registry().erase(path_);
+  if (!released_) {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+}
+
+void TemporaryPath::release() { released_ = true; }
+
+std::unique_lock<std::mutex> hold_interruption() { return std::unique_lock(registry_mutex()); }
+
+void set_running_child(pid_t pid) {
+  std::lock_guard lock(registry_mutex());
+  running_child = pid;
+}
+
+} // namespace syncopt::apps

@@ -1,0 +1,42 @@
+#pragma once
+// Interruption (SIGINT, SIGTERM, SIGHUP) without half-written results: the signals are blocked
+// in every thread and taken by one thread with sigwait, which stops the running child process,
+// removes every registered temporary path and exits 128 + signal (130 for Ctrl-C).
+
+#include <filesystem>
+#include <mutex>
+#include <sys/types.h>
+
+namespace syncopt::apps {
+
+/// Call once, first thing in main(), before any thread starts.
+void install_interrupt_handling();
+
+/// A temporary file or directory removed when it goes out of scope or the run is interrupted.
+class TemporaryPath {
+ public:
+  explicit TemporaryPath(std::filesystem::path path);
+  ~TemporaryPath();
+  TemporaryPath(const TemporaryPath&) = delete;
+  TemporaryPath& operator=(const TemporaryPath&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  /// The path is no longer temporary (it was renamed into place): forget it.
+  void release();
+
+ private:
+  std::filesystem::path path_;
+  bool released_ = false;
+};
+
+/// Held while a temporary path is renamed into place, so that an interruption removes either
+/// the temporary or nothing, never half a swap.
+std::unique_lock<std::mutex> hold_interruption();
+
+/// Ends the run as an interruption by `signal` would (a child stopped by Ctrl-C means the user
+/// pressed it): temporaries removed, exit 128 + signal.
+[[noreturn]] void exit_interrupted(int signal);
+
+/// The child process to stop on interruption (0: none).
+void set_running_child(pid_t pid);
+
+} // namespace syncopt::apps
