@@ -22,12 +22,15 @@ std::set<std::filesystem::path>& registry() {
 }
 pid_t running_child = 0; // guarded by registry_mutex()
 
+// The interrupting signals not ignored at startup: a shell ignores SIGINT for a background job
+// and nohup SIGHUP, and that choice is kept.
 sigset_t interrupt_signals() {
   sigset_t set;
   sigemptyset(&set);
-  sigaddset(&set, SIGINT);
-  sigaddset(&set, SIGTERM);
-  sigaddset(&set, SIGHUP);
+  for (int signal : {SIGINT, SIGTERM, SIGHUP}) {
+    struct sigaction current {};
+    if (::sigaction(signal, nullptr, &current) == 0 && current.sa_handler != SIG_IGN) sigaddset(&set, signal);
+  }
   return set;
 }
 

@@ -288,8 +288,10 @@ void parse_overrides(const std::vector<std::string>& args, OverrideStore& store,
     }
     const KeySpec* spec = find_any_key(path);
     if (!spec) {
-      diags.push_back({where, display_prefix + path,
-                       (is_section(path) ? "is a section; give one of its keys" : "unknown key" + did_you_mean(path))});
+      std::string why = is_section(path) ? "is a section; give one of its keys" : "unknown key" + did_you_mean(path);
+      for (auto dot = path.find('.'); dot != std::string::npos; dot = path.find('.', dot + 1))
+        if (find_any_key(path.substr(0, dot))) why = path.substr(0, dot) + " is a value, not a table";
+      diags.push_back({where, display_prefix + path, why});
       continue;
     }
     if (spec == &base_spec()) {

@@ -9,6 +9,8 @@ add_executable(syncopt_tests
   optim_test.cpp
   optimise_test.cpp
   indexing_test.cpp
+  hostile_input_test.cpp
+  cli_numbers_test.cpp
 )
 target_include_directories(syncopt_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(syncopt_tests PRIVATE

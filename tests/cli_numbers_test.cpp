@@ -1,0 +1,42 @@
+// The command line's number parser: what CLI11's Range let through.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "apps/cli_numbers.hpp"
+
+namespace syncopt::apps {
+namespace {
+
+constexpr NumberRule kRule{-50, 150, "degC"};
+
+TEST(CliNumbers, AcceptsFiniteNumbersInRange) {
+  double v = 0;
+  EXPECT_EQ(check_number("--x", "40", kRule, &v), "");
+  EXPECT_EQ(v, 40);
+  EXPECT_EQ(check_number("--x", "-2.5e1", kRule, &v), "");
+  EXPECT_EQ(v, -25);
+  EXPECT_EQ(check_number("--x", "150", kRule, &v), "");
+}
+
+TEST(CliNumbers, RejectsNonFinitePartialEmptyAndOutOfRange) {
+  for (const char* bad : {"nan", "NaN", "-nan", "inf", "-inf", "infinity", "1e999", "", "40abc", "abc", "4 0", "151", "-50.001"}) {
+    double v = 7;
+    const std::string why = check_number("--x", bad, kRule, &v);
+    EXPECT_NE(why, "") << bad;
+    EXPECT_NE(why.find("[-50, 150] degC"), std::string::npos) << why;
+    EXPECT_EQ(v, 7) << "nothing assigned for " << bad;
+  }
+}
+
+TEST(CliNumbers, ListsRejectEmptyElements) {
+  std::vector<double> v;
+  EXPECT_EQ(check_number_list("--t", "40,0,-20", kRule, &v), "");
+  EXPECT_EQ(v, (std::vector<double>{40, 0, -20}));
+  for (const char* bad : {"40,,20", ",40", "40,", ",", "", "40,nan"}) EXPECT_NE(check_number_list("--t", bad, kRule), "") << bad;
+  EXPECT_NE(check_number_list("--t", "40,,20", kRule).find("element 2"), std::string::npos);
+}
+
+} // namespace
+} // namespace syncopt::apps

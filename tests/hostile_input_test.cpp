@@ -1,0 +1,269 @@
+// Every probe of the hostile-user review (issue 9), through the real binary: bad numbers, bad
+// files, budgets, output directories, interruption and script injection. Each asserts the exit
+// code, the message and that nothing was written.
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "tests/support/run_cli.hpp"
+
+namespace syncopt::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kDct6 = "--case '" + bundled_case("dct6.toml").string() + "' ";
+
+int count_lines_with(const std::string& text, const std::string& needle) {
+  int n = 0;
+  for (std::size_t at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++n;
+  return n;
+}
+
+struct Probe {
+  const char* name;
+  std::string args;
+  int exit_code;
+  std::string message; ///< on stderr
+  std::string absent = "";  ///< must not be on stderr
+};
+void PrintTo(const Probe& p, std::ostream* os) { *os << p.name; }
+
+class Hostile : public ::testing::TestWithParam<Probe> {};
+
+TEST_P(Hostile, IsRefusedOrBoundedWithItsMessage) {
+  const Probe& p = GetParam();
+  const fs::path dir = scratch_dir(std::string("hostile_") + p.name);
+  const CliResult r = run_cli(p.args + " --out '" + (dir / "out").string() + "'", dir);
+  EXPECT_EQ(r.exit_code, p.exit_code) << r.err;
+  EXPECT_NE((r.err + r.out).find(p.message), std::string::npos) << r.err << r.out;
+  if (!p.absent.empty()) {
+    EXPECT_EQ(r.err.find(p.absent), std::string::npos) << r.err;
+  }
+  if (p.exit_code == 2) {
+    EXPECT_FALSE(fs::exists(dir / "out")) << "nothing may be written";
+  }
+  EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Issue9, Hostile,
+    ::testing::Values(
+        // 2.1 non-finite numbers and empty list elements
+        Probe{"check_oil_temp_nan", "check " + kDct6 + "--oil-temp nan --strict", 2, "'nan' is not a finite number"},
+        Probe{"dragmap_oil_temp_nan", "dragmap --oil-temp nan", 2, "'nan' is not a finite number"},
+        Probe{"simulate_alignment_nan", "simulate --alignment nan", 2, "'nan' is not a finite number"},
+        Probe{"simulate_alignment_inf", "simulate --alignment -inf", 2, "not a finite number"},
+        Probe{"simulate_alignment_partial", "simulate --alignment 0.1abc", 2, "is not a number"},
+        Probe{"whatif_oil_temp_nan", "whatif --oil-temp nan", 2, "'nan' is not a finite number"},
+        Probe{"check_empty_element", "check --oil-temp 40,,20", 2, "element 2 of '40,,20' is empty"},
+        Probe{"whatif_trailing_comma", "whatif --oil-temp 40,", 2, "is empty"},
+        Probe{"sweep_values_empty_element", "sweep --param cone.angle_deg --values 7,,8", 2, "is empty"},
+        // 2.2 a missing gear with an unknown key (heap overflow before)
+        Probe{"set_missing_gear_unknown_key", "case check --set gears.9.cone.angel_deg=7", 2, "unknown key; did you mean 'cone.angle_deg'"},
+        Probe{"set_missing_gear", "case check --set gears.9.cone.angle_deg=7", 2, "the case has no gear 9"},
+        // 2.4 solver settings that would hang or exhaust memory
+        Probe{"max_step_tiny", "simulate --set solver.max_step_ms=1e-6", 2, "solver.max_step_ms: value 1e-06 ms is outside"},
+        Probe{"output_interval_tiny", "simulate --set solver.output_interval_ms=1e-6", 2, "solver.output_interval_ms"},
+        Probe{"trace_sample_cap", "simulate --set solver.output_interval_ms=0.001", 2, "trace samples; accepted at most 200000"},
+        Probe{"step_budget", "simulate --set solver.max_steps=100", 1, "step budget solver.max_steps = 100 exhausted"},
+        // 2.9 messages
+        Probe{"table_given_as_key", "case check --set cone.angle_deg.x=1", 2, "cone.angle_deg is a value, not a table", "did you mean"},
+        Probe{"list_message", "case check --set constraints.oil_temps_c=true", 2, "each in", "each in each in"},
+        Probe{"overflowing_integer", "case check --set cone.count=99999999999999999999", 2, "is not a representable number", "a string"},
+        Probe{"sweep_from_inf", "sweep --param cone.angle_deg --from inf --to 7 --steps 2", 2, "'inf' is not a finite number", "nan"},
+        Probe{"set_case_base", "case check --set case.base=dct6.toml", 2, "not with --set"},
+        Probe{"sweep_checks_all_values_first", "sweep --param cone.angle_deg --values 7,nan", 2, "cone.angle_deg=nan", "sweep: cone.angle_deg = 7"},
+        Probe{"set_cross_check_points_at_set", "case check --set cone.friction_dynamic=0.2", 2,
+              "--set #1 'cone.friction_dynamic=0.2': cone.friction_static: static friction 0.11 is below"},
+        // 2.10 a transmission without an idle equilibrium is its own outcome
+        Probe{"no_idle_equilibrium",
+              "simulate --set drag.clutch=false --set drag.couette=false --set drag.bearings=false --set drag.churning=false "
+              "--set drag.windage=false",
+              1, "no_idle_equilibrium", "solver_failure"},
+        // 2.8 input that is not a case file
+        Probe{"case_dev_zero", "case check /dev/zero", 2, "is not a regular file"},
+        Probe{"case_directory", "case check /tmp", 2, "is a directory, not a case file"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+// 2.3: zero and tiny lengths end their legs at once (a timeout after 15 million steps before).
+TEST(HostileLengths, EmptyLegsEngage) {
+  const fs::path dir = scratch_dir("empty_legs");
+  for (const std::string set : {"sleeve.second_free_travel_mm=0", "sleeve.final_travel_mm=0", "sleeve.cone_contact_travel_mm=1e-300"}) {
+    const CliResult r = run_cli("simulate --json --set " + set, dir);
+    EXPECT_EQ(r.exit_code, 0) << set << ": " << r.out;
+    EXPECT_NE(r.out.find("\"outcome\": \"engaged\""), std::string::npos) << set;
+  }
+  fs::remove_all(dir);
+}
+
+fs::path write_file(const fs::path& dir, const std::string& name, const std::string& text) {
+  write_text(dir / name, text);
+  return dir / name;
+}
+
+// 2.8, 2.9: files that are no case give one cause, not a hundred "missing key" lines.
+TEST(HostileFiles, OneCausePerBrokenFile) {
+  const fs::path dir = scratch_dir("files");
+  struct File {
+    std::string name, text, message;
+  };
+  const std::string deep_key = "a" + [] {
+    std::string s;
+    for (int i = 0; i < 50000; ++i) s += ".a";
+    return s;
+  }() + " = 1\n";
+  const std::vector<File> files = {
+      {"empty.toml", "", "the case file is empty"},
+      {"comments.toml", "# nothing but a comment\n", "the case file is empty"},
+      {"self_base.toml", "[case]\nbase = \"self_base.toml\"\n", "a base file cannot have a base of its own"},
+      {"deep_key.toml", deep_key, "dotted keys nest deeper than 64 levels"},
+      {"deep_array.toml", "x = " + std::string(50000, '[') + "\n", "arrays or tables nest deeper than 64 levels"},
+      {"other.toml", "[server]\nport = 80\n", "is this a syncopt case file?"},
+  };
+  for (const File& f : files) {
+    const fs::path path = write_file(dir, f.name, f.text);
+    const CliResult r = run_cli("case check '" + path.string() + "'", dir);
+    EXPECT_EQ(r.exit_code, 2) << f.name << ": " << r.err;
+    EXPECT_NE(r.err.find(f.message), std::string::npos) << f.name << ": " << r.err;
+    EXPECT_LE(count_lines_with(r.err, "syncopt: error:"), 2) << f.name << ": " << r.err;
+    EXPECT_EQ(count_lines_with(r.err, "missing required key"), 0) << f.name;
+  }
+  // Larger than 16 MiB: refused before it is read.
+  {
+    std::ofstream big(dir / "big.toml", std::ios::binary);
+    const std::string line(1023, '#');
+    for (int i = 0; i < 17 * 1024; ++i) big << line << "\n";
+  }
+  const CliResult big = run_cli("case check '" + (dir / "big.toml").string() + "'", dir);
+  EXPECT_EQ(big.exit_code, 2);
+  EXPECT_NE(big.err.find("at most 16777216"), std::string::npos) << big.err;
+  // A FIFO is refused, not waited on.
+  ASSERT_EQ(::mkfifo((dir / "fifo.toml").c_str(), 0600), 0);
+  const CliResult fifo = run_cli("case check '" + (dir / "fifo.toml").string() + "'", dir);
+  EXPECT_EQ(fifo.exit_code, 2);
+  EXPECT_NE(fifo.err.find("is not a regular file"), std::string::npos) << fifo.err;
+  fs::remove_all(dir);
+}
+
+// 2.5: output directories that cannot take a result, refused before any work; a result set is
+// replaced whole, never mixed with an earlier one.
+TEST(HostileOutput, UnwritableOutIsRefusedBeforeWork) {
+  const fs::path dir = scratch_dir("out_refused");
+  write_text(dir / "a_file", "x");
+  fs::create_directories(dir / "foreign");
+  write_text(dir / "foreign" / "notes.txt", "mine");
+  for (const std::string& out : {(dir / "a_file").string(), (dir / "foreign").string(), std::string("/proc/syncopt_out")}) {
+    const CliResult r = run_cli("simulate --out '" + out + "'", dir);
+    EXPECT_EQ(r.exit_code, 2) << out << ": " << r.err;
+    EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
+    EXPECT_EQ(r.out, "") << "refused before the engagement ran";
+  }
+  EXPECT_EQ(read_text(dir / "foreign" / "notes.txt"), "mine");
+  fs::remove_all(dir);
+}
+
+TEST(HostileOutput, ResultSetIsReplacedWhole) {
+  const fs::path dir = scratch_dir("out_whole");
+  const fs::path out = dir / "out";
+  ASSERT_EQ(run_cli("sweep --param cone.angle_deg --values 7 --out '" + out.string() + "'", dir).exit_code, 0);
+  ASSERT_TRUE(fs::exists(out / "sweep.csv"));
+  ASSERT_EQ(run_cli("simulate --out '" + out.string() + "'", dir).exit_code, 0);
+  EXPECT_TRUE(fs::exists(out / "trace.csv"));
+  EXPECT_FALSE(fs::exists(out / "sweep.csv")) << "an earlier run's file beside this run's";
+  for (const auto& entry : fs::directory_iterator(dir))
+    EXPECT_EQ(entry.path().filename().string().find(".out.syncopt-"), std::string::npos) << "staging left behind";
+  fs::remove_all(dir);
+}
+
+// 2.6: gnuplot runs without a shell; interruption is forwarded and leaves nothing behind.
+struct FakeGnuplot {
+  fs::path bin;
+  FakeGnuplot(const fs::path& dir, const std::string& body) : bin(dir / "bin") {
+    fs::create_directories(bin);
+    write_text(bin / "gnuplot", "#!/bin/sh\n" + body + "\n");
+    fs::permissions(bin / "gnuplot", fs::perms::owner_all);
+  }
+  std::string env() const { return "PATH='" + bin.string() + "':\"$PATH\" "; }
+};
+
+int count_plot_temporaries() {
+  int n = 0;
+  for (const auto& entry : fs::directory_iterator(fs::temp_directory_path()))
+    n += entry.path().filename().string().rfind("syncopt_plot_", 0) == 0;
+  return n;
+}
+
+// Starts syncopt with the signals at their defaults (whoever runs the tests may ignore SIGINT,
+// as a shell does for a background job), sends `signal` after a second, returns the exit code.
+int interrupted_run(const std::vector<std::string>& args, const fs::path& bin, const fs::path& err, int signal) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    for (int s : {SIGINT, SIGTERM, SIGHUP}) ::signal(s, SIG_DFL);
+    const std::string path = bin.string() + ":" + (std::getenv("PATH") ? std::getenv("PATH") : "/usr/bin:/bin");
+    ::setenv("PATH", path.c_str(), 1);
+    std::freopen("/dev/null", "w", stdout);
+    std::freopen(err.c_str(), "w", stderr);
+    std::vector<char*> argv{const_cast<char*>(SYNCOPT_EXE)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(SYNCOPT_EXE, argv.data());
+    ::_exit(127);
+  }
+  ::sleep(1);
+  ::kill(pid, signal);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(HostileInterrupt, SignalDuringPlottingExitsWithNothingWritten) {
+  const fs::path dir = scratch_dir("interrupt");
+  const FakeGnuplot slow(dir, "sleep 30");
+  const int temporaries = count_plot_temporaries();
+  for (const auto& [signal, code] : {std::pair{SIGINT, 130}, std::pair{SIGTERM, 143}}) {
+    const fs::path out = dir / ("out_" + std::to_string(signal));
+    const int rc = interrupted_run({"simulate", "--out", out.string()}, slow.bin, dir / "err.txt", signal);
+    EXPECT_EQ(rc, code) << read_text(dir / "err.txt");
+    EXPECT_NE(read_text(dir / "err.txt").find("interrupted"), std::string::npos);
+    EXPECT_FALSE(fs::exists(out));
+  }
+  EXPECT_EQ(count_plot_temporaries(), temporaries) << "a /tmp/syncopt_plot_* left behind";
+  fs::remove_all(dir);
+}
+
+TEST(HostileInterrupt, GnuplotFailureIsNamedAsSuch) {
+  const fs::path dir = scratch_dir("gnuplot_fails");
+  const FakeGnuplot failing(dir, "echo 'line 3: undefined variable' >&2; exit 3");
+  const std::string cmd = failing.env() + "'" + SYNCOPT_EXE + "' simulate --out '" + (dir / "out").string() + "' >/dev/null 2>'" +
+                          (dir / "err.txt").string() + "'";
+  EXPECT_EQ(std::system(cmd.c_str()), 0);
+  const std::string err = read_text(dir / "err.txt");
+  EXPECT_NE(err.find("gnuplot failed (exit status 3): line 3: undefined variable"), std::string::npos) << err;
+  EXPECT_EQ(err.find("not available"), std::string::npos) << err;
+  fs::remove_all(dir);
+}
+
+// 2.7: no user text reaches a gnuplot script unquoted, and a quote does not lose the figures.
+TEST(HostileInjection, QuotedValueCannotRunCommands) {
+  const fs::path dir = scratch_dir("injection");
+  const fs::path marker = dir / "pwned";
+  const std::string value = "x'.system('touch " + marker.string() + "').'";
+  const CliResult r = run_cli("sweep --param case.name --values \"" + value + "\" --out '" + (dir / "out").string() + "'", dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(marker)) << "the value ran as gnuplot code";
+  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
+    EXPECT_TRUE(fs::exists(dir / "out" / "sleeve_displacement.svg")) << r.err;
+  }
+  fs::remove_all(dir);
+}
+
+} // namespace
+} // namespace syncopt::test
