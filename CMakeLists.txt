@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SYNCOPT_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SYNCOPT_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(SYNCOPT_BUILD_FUZZERS "Build the libFuzzer targets (clang; preset fuzz)" OFF)
 
 # Third-party packages, all from Debian 12 (scripts/install-deps installs them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -44,4 +45,8 @@ endif()
 if(SYNCOPT_BUILD_BENCH)
   find_package(benchmark 1.7 REQUIRED)
   add_subdirectory(bench)
+endif()
+
+if(SYNCOPT_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()

@@ -614,7 +614,8 @@ CaseSet resolve(const toml::table& root, const std::string& file, const std::vec
   }
   for (model::Case& c : set.gears) c.name = set.name;
   for (const auto& [n, flat] : overrides.per_gear) {
-    const bool known = std::any_of(set.gears.begin(), set.gears.end(), [&](const model::Case& c) { return c.gear.number == n; });
+    const int gear = n; // a structured binding cannot be captured before C++20's P1091 (clang 14)
+    const bool known = std::any_of(set.gears.begin(), set.gears.end(), [&](const model::Case& c) { return c.gear.number == gear; });
     if (!known)
       diags.push_back({flat.begin()->second.location, flat.begin()->second.display_path,
                        "the case has no gear " + std::to_string(n)});
