@@ -337,14 +337,20 @@ const toml::node* leaf_node(const Flat& flat, std::string_view path) {
 void cross_check(const model::Case& c, const Flat& merged, const std::string& context, std::vector<Diagnostic>& diags) {
   // A check of several keys is reported where the user last changed one of them: at the
   // `--set` that broke it, not at a file line that is fine on its own.
+  auto set_number = [](const std::string& location) {
+    return location.rfind("--set #", 0) == 0 ? std::strtol(location.c_str() + 7, nullptr, 10) : 0L;
+  };
   auto where = [&](std::string_view path) {
     auto it = merged.find(path);
     std::string location = it == merged.end() ? context : it->second.location;
+    if (set_number(location) > 0) return location; // the key itself was set
     const std::string section(path.substr(0, path.find('.') + 1));
+    long latest = 0;
     for (const auto& [other, leaf] : merged)
-      if (leaf.location.rfind("--set #", 0) == 0 && other.rfind(section, 0) == 0 &&
-          (location.rfind("--set #", 0) != 0 || leaf.location > location))
+      if (other.rfind(section, 0) == 0 && set_number(leaf.location) > latest) {
+        latest = set_number(leaf.location);
         location = leaf.location;
+      }
     return location;
   };
   auto display = [&](std::string_view path) {

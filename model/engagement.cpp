@@ -37,9 +37,13 @@ namespace {
 
 // State layout.
 enum : int { P1, P2, X, V, DW, PSI, PHI, PHID, WFRIC, IMPULSE, WDRAG, kStates };
-constexpr int kRootSlots = 4;
+constexpr int kRootSlots = 7;
 constexpr double kUnused = 1.0;               // value of an unused root slot
 constexpr double kSpeedScaleMs = 1e-4;        // smooth sign of the sleeve speed (chamfer friction)
+// Below this sleeve speed on a chamfer the smoothed friction no longer holds its full value, and
+// a sleeve that the loads hold would creep on instead of stopping: the stick/slip decision is
+// taken here, with the full friction (1 mm/s: 0.995 of it).
+constexpr double kCreepSpeedMs = 10 * kSpeedScaleMs;
 constexpr double kSlipScaleRadS = 1e-2;       // smooth sign of the slip (kinetic cone torque)
 constexpr double kTorqueScaleNm = 1e-3;       // smooth |T_D| in the spline friction
 
@@ -340,7 +344,8 @@ struct EngagementSimulator::Impl final : OdeSystem {
         evaluate(t, y, ydot, e);
         g[0] = y[X] - x_unblocked;
         g[1] = e.lock_margin_nm;
-        g[2] = y[V];
+        g[2] = y[V] - kCreepSpeedMs;
+        g[3] = hold3_release_n(y); // the full friction would hold a slow sleeve
         break;
       }
       case Mode::Slip3: {
@@ -365,8 +370,12 @@ struct EngagementSimulator::Impl final : OdeSystem {
         evaluate(t, y, ydot, e);
         g[0] = y[X] - x_clr;
         g[1] = e.chamfer_force_n;
-        g[2] = y[V];
-        g[3] = y[X] - x_h; // pushed back up the flank to the tip land
+        g[2] = y[V] - kCreepSpeedMs; // forward motion fading
+        g[3] = y[X] - x_h;           // pushed back up the flank to the tip land
+        g[4] = y[V] + kCreepSpeedMs; // backward motion fading
+        const FlankBalance b = flank_balance(y);
+        g[5] = b.drive_on_n;         // the full friction would hold a slow sleeve...
+        g[6] = b.push_back_n;        // ...in either direction
         break;
       }
       case Mode::Tip5:
@@ -385,11 +394,11 @@ struct EngagementSimulator::Impl final : OdeSystem {
       case Mode::Free1: return {+1, +1, +1, 0};
       case Mode::Sync2: return {st.sync_sign > 0 ? -1 : +1, 0, 0, 0};
       case Mode::Hold3: return {+1, 0, 0, 0};
-      case Mode::Unblock3: return {+1, -1, -1, 0};
+      case Mode::Unblock3: return {+1, -1, -1, -1};
       case Mode::Slip3: return {+1, -1, -1, 0};
       case Mode::Travel4: return {+1, 0, 0, 0};
       case Mode::Flight5: return {+1, -1, 0, 0};
-      case Mode::Contact5: return {+1, -1, -1, -1};
+      case Mode::Contact5: return {+1, -1, -1, -1, +1, -1, -1};
       case Mode::Tip5: return {st.tip_sign > 0 ? -1 : +1, +1, 0, 0};
       default: return {+1, 0, 0, 0};
     }
@@ -636,6 +645,8 @@ struct EngagementSimulator::Impl final : OdeSystem {
     y[DW] += st.flank * j * r_i / (inertia * tan_b);
     const double ke_after = 0.5 * c.sleeve.mass_kg * y[V] * y[V] + 0.5 * inertia * y[DW] * y[DW];
     impact("gear flank contact", ke_before - ke_after);
+    st.mode = Mode::Contact5;
+    if (std::abs(y[V]) < kCreepSpeedMs) return on_sleeve_slowing_on_flank(); // the creep roots cannot see it
     enter(Mode::Contact5);
   }
 
@@ -649,16 +660,29 @@ struct EngagementSimulator::Impl final : OdeSystem {
     enter_tip(y[DW] != 0 ? sign_of(y[DW]) : 0.0);
   }
 
-  // The sleeve's speed reached zero on a flank: the drag either pushes it back up the flank
-  // (against the backward chamfer factor, the losses and the spline friction) or holds it there.
-  void on_sleeve_stopped_on_flank() {
-    const double* y = st.y.data();
+  // The sleeve slows to a creep on a flank: with the full friction, either the loads drive it on
+  // (forward against the forward chamfer factor, or back up the flank against the backward one)
+  // or they hold it there, where the smoothed friction would let it creep for ever.
+  struct FlankBalance {
+    double drive_on_n;  // net force down the flank with the full forward friction
+    double push_back_n; // net force up the flank with the full backward friction
+    double t_theta_nm;
+  };
+  FlankBalance flank_balance(const double* y) const {
     const double td = drag.torque_nm(y[DW]);
     const double f_sld = spline_force(td);
     const double t_theta = -st.flank * (td + kinetic_cone_torque_nm(f_sld, y[DW]));
+    const double resisting_n = c.losses.coulomb_force_n + f_sld;
     const double k_backward = laws::chamfer_factor(c.chamfer.angle_rad, -c.chamfer.friction);
-    const double push_back_n = t_theta / (k_backward * r_i) - sleeve_force(y) - c.losses.coulomb_force_n - f_sld;
-    if (push_back_n > 0) return enter(Mode::Contact5);
+    return {sleeve_force(y) - resisting_n - t_theta / (k_forward * r_i),
+            t_theta / (k_backward * r_i) - sleeve_force(y) - resisting_n, t_theta};
+  }
+
+  void on_sleeve_slowing_on_flank() {
+    const double* y = st.y.data();
+    const FlankBalance b = flank_balance(y);
+    if (b.drive_on_n > 0 || b.push_back_n > 0) return enter(Mode::Contact5);
+    const double td = drag.torque_nm(y[DW]), t_theta = b.t_theta_nm;
     std::ostringstream why;
     why << "sleeve stopped on the gear chamfer: drag " << td << " N m against the indexing torque (T_D,theta = " << t_theta
         << " N m, F_H = " << sleeve_force(y) << " N)";
@@ -699,6 +723,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
       case Mode::Unblock3:
         if (fired[0]) return on_unblocked();
         if (fired[1]) return on_cone_slip();
+        if (fired[3] && st.y[V] >= kCreepSpeedMs) return enter(Mode::Unblock3); // fast: it slows down first
         return enter_hold3();
       case Mode::Slip3:
         if (fired[0]) return on_unblocked();
@@ -712,7 +737,8 @@ struct EngagementSimulator::Impl final : OdeSystem {
         if (fired[0]) return on_chamfer_cleared();
         if (fired[1]) return enter(Mode::Flight5); // the gear ran ahead: free flight
         if (fired[3]) return on_flank_to_tip_land();
-        return on_sleeve_stopped_on_flank();
+        if ((fired[5] || fired[6]) && std::abs(y[V]) >= kCreepSpeedMs) return enter(Mode::Contact5); // fast: not yet
+        return on_sleeve_slowing_on_flank();
       case Mode::Tip5:
         if (fired[0]) {
           st.y[DW] = 0;
@@ -787,6 +813,13 @@ struct EngagementSimulator::Impl final : OdeSystem {
       }
       if (status == CvodeIntegrator::Status::StopTime || st.t >= c.solver.max_time_s) {
         std::ostringstream why;
+        if (st.mode == Mode::Hold3) { // the force settled below what unblocking needs: a block-out, not a slow run
+          const double needed_n = sleeve_force(st.y.data()) - hold3_release_n(st.y.data());
+          why << "sleeve held at the ring chamfer until t_max = " << c.solver.max_time_s << " s: F_H = "
+              << sleeve_force(st.y.data()) << " N (the supply less the leakage) never exceeded T_D,theta / (k R_I) + F_c = "
+              << needed_n << " N";
+          return fail(Outcome::BlockOut, why.str());
+        }
         why << "t_max = " << c.solver.max_time_s << " s passed in " << phase_name(st.phase);
         return fail(Outcome::Timeout, why.str());
       }

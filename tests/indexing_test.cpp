@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "cases/case_loader.hpp"
+#include "model/dct_drag.hpp"
 #include "model/drag_torque.hpp"
 #include "model/engagement.hpp"
 #include "tests/support/run_cli.hpp"
@@ -162,6 +163,42 @@ TEST(UnblockingEntry, ConeStaticLimitIsCheckedOnEntry) {
   // At 7 deg the static lock holds from the start.
   Scan nominal({});
   EXPECT_FALSE(has_impact(nominal.sim->finish(*nominal.prefix), "cone slipped"));
+}
+
+} // namespace
+} // namespace syncopt::model
+
+namespace syncopt::model {
+namespace {
+
+TEST(IndexingContact, ASleeveTheLoadsHoldOnAFlankIsABlockOutNotACreep) {
+  // Found by the property run: a triple-cone 2nd gear in 15 degC oil, 3-2 downshift. On the
+  // negative flank the drag, the spline friction and its kinetic cone torque hold the sleeve
+  // against the full chamfer friction; the smoothed friction let it creep at 0.5 mm/s until
+  // t_max (reported as a timeout) instead of stopping: a block-out.
+  std::vector<std::string> sets;
+  for (const char* kv : {"operating.previous_gear=3", "oil.temperature_c=15", "cone.angle_deg=8.03", "cone.mean_diameter_mm=82.4",
+                         "cone.count=3", "cone.friction_dynamic=0.1056", "cone.friction_static=0.1156", "chamfer.angle_deg=57.55",
+                         "chamfer.pitch_diameter_mm=104.3", "chamfer.friction=0.0962", "operating.engine_speed_rpm=1281.5"})
+    sets.push_back(std::string("gears.2.") + kv);
+  const Case c = cases::load_case_file(test::bundled_case("dct6.toml"), sets).gear(2);
+  const auto drag = make_shift_drag(c);
+  const EngagementResult r = EngagementSimulator(c, *drag).simulate(0.007);
+  EXPECT_EQ(r.indexing_case, IndexingCase::NegativeFlank);
+  EXPECT_EQ(r.outcome, Outcome::BlockOut) << outcome_name(r.outcome) << ": " << r.cause;
+  EXPECT_EQ(r.final_phase, Phase::GearIndexing);
+  EXPECT_NE(r.cause.find("sleeve stopped on the gear chamfer"), std::string::npos) << r.cause;
+  EXPECT_LT(r.end_time_s, 0.2) << "decided when the sleeve stops, not at t_max";
+}
+
+TEST(UnblockingHold, AForceThatSettlesBelowTheUnblockingNeedIsABlockOut) {
+  // Between k R_I (F_H,settled - F_c) and k R_I (P_IN A_S - F_c) the end-of-synchronisation check
+  // passes, but the hold before unblocking never releases: the leakage keeps F_H below P_IN A_S.
+  Scan scan({"drag.model=constant", "drag.constant_nm=9.29", "operating.initial_slip_rad_s=-82.1"});
+  const EngagementResult r = scan.sim->finish(*scan.prefix);
+  ASSERT_NE(r.outcome, Outcome::Engaged);
+  EXPECT_EQ(r.outcome, Outcome::BlockOut) << outcome_name(r.outcome) << ": " << r.cause;
+  EXPECT_EQ(r.final_phase, Phase::RingUnblocking);
 }
 
 } // namespace
