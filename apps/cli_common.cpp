@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
 #include <fstream>
@@ -13,8 +14,17 @@
 namespace syncopt::apps {
 
 cases::CaseSet load_cases(const CommonOptions& options) {
-  const std::filesystem::path path = options.case_path.empty() ? cases::default_case_path() : std::filesystem::path(options.case_path);
-  return cases::load_case_file(path, options.sets);
+  if (!options.case_path.empty()) return cases::load_case_file(options.case_path, options.sets);
+  try {
+    return cases::load_case_file(cases::default_case_path(), options.sets);
+  } catch (const cases::CaseError& e) {
+    const char* dir = std::getenv("SYNCOPT_CASES_DIR");
+    if (!dir || !*dir || std::filesystem::exists(cases::default_case_path())) throw;
+    std::vector<cases::Diagnostic> diags = e.diagnostics();
+    diags.push_back({"SYNCOPT_CASES_DIR", "", std::string("the environment names '") + dir +
+                                                  "', which holds no paper_4th_gear.toml; unset it or give --case"});
+    throw cases::CaseError(std::move(diags));
+  }
 }
 
 std::vector<const model::Case*> selected_gears(const cases::CaseSet& set, const std::string& choice) {

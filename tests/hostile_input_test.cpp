@@ -93,6 +93,17 @@ INSTANTIATE_TEST_SUITE_P(
         Probe{"case_directory", "case check /tmp", 2, "is a directory, not a case file"}),
     [](const auto& info) { return std::string(info.param.name); });
 
+// The environment is an input too.
+TEST(HostileEnvironment, CasesDirWithoutTheDefaultCaseIsNamed) {
+  const fs::path dir = scratch_dir("env");
+  const std::string cmd = "SYNCOPT_CASES_DIR='" + dir.string() + "' '" + SYNCOPT_EXE + "' simulate >/dev/null 2>'" +
+                          (dir / "err.txt").string() + "'";
+  const int status = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_NE(read_text(dir / "err.txt").find("SYNCOPT_CASES_DIR"), std::string::npos) << read_text(dir / "err.txt");
+  fs::remove_all(dir);
+}
+
 // 2.3: zero and tiny lengths end their legs at once (a timeout after 15 million steps before).
 TEST(HostileLengths, EmptyLegsEngage) {
   const fs::path dir = scratch_dir("empty_legs");
