@@ -313,6 +313,14 @@ struct EngagementSimulator::Impl final : OdeSystem {
     }
   }
 
+  // The laws' side results (forces, torques, margins) at a state, its rates discarded.
+  Evaluation evaluated(double t, const double* y) const {
+    double ydot[kStates];
+    Evaluation e;
+    evaluate(t, y, ydot, e);
+    return e;
+  }
+
   int rhs(double t, const double* y, double* ydot) override {
     Evaluation e;
     evaluate(t, y, ydot, e);
@@ -339,9 +347,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
       case Mode::Sync2: g[0] = y[DW]; break;
       case Mode::Hold3: g[0] = hold3_release_n(y); break;
       case Mode::Unblock3: {
-        double ydot[kStates];
-        Evaluation e;
-        evaluate(t, y, ydot, e);
+        const Evaluation e = evaluated(t, y);
         g[0] = y[X] - x_unblocked;
         g[1] = e.lock_margin_nm;
         g[2] = y[V] - kCreepSpeedMs;
@@ -349,9 +355,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
         break;
       }
       case Mode::Slip3: {
-        double ydot[kStates];
-        Evaluation e;
-        evaluate(t, y, ydot, e);
+        const Evaluation e = evaluated(t, y);
         g[0] = y[X] - x_unblocked;
         g[1] = tan_b * y[V] / r_i + st.s * y[DW]; // ring speed ahead of the gear's, along -s
         g[2] = e.lock_margin_nm;                   // k R_I - n_c mu_C R_C / sin(alpha)
@@ -365,9 +369,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
         break;
       }
       case Mode::Contact5: {
-        double ydot[kStates];
-        Evaluation e;
-        evaluate(t, y, ydot, e);
+        const Evaluation e = evaluated(t, y);
         g[0] = y[X] - x_clr;
         g[1] = e.chamfer_force_n;
         g[2] = y[V] - kCreepSpeedMs; // forward motion fading
@@ -409,9 +411,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
   EngagementResult& r() { return st.result; }
 
   void observe(double t, const double* y, bool record) {
-    double ydot[kStates];
-    Evaluation e;
-    evaluate(t, y, ydot, e);
+    const Evaluation e = evaluated(t, y);
     EngagementResult& res = r();
     res.peak_p1_pa = std::max(res.peak_p1_pa, y[P1]);
     res.peak_sleeve_force_n = std::max(res.peak_sleeve_force_n, e.sleeve_force_n);
@@ -541,10 +541,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
   // factor is the frictionless 1 / tan(beta), above the forward one (model.md 5.1, issue 9).
   void enter_unblock3() {
     st.mode = Mode::Unblock3;
-    double ydot[kStates];
-    Evaluation e;
-    evaluate(st.t, st.y.data(), ydot, e);
-    if (e.lock_margin_nm < 0) {
+    if (evaluated(st.t, st.y.data()).lock_margin_nm < 0) {
       const double k = laws::chamfer_factor(c.chamfer.angle_rad, c.chamfer.friction * laws::smooth_sign(st.y[V], kSpeedScaleMs));
       if (k * r_i > lever_m * c.cone.friction_dynamic) {
         impact("cone slipped at the start of unblocking (static cone torque below the chamfer's)", 0.0);
