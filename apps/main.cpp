@@ -31,6 +31,12 @@ std::vector<double> as_list(const std::string& text, NumberRule rule) {
 }
 constexpr NumberRule kOilTemps{-50.0, 150.0, "degC"};
 
+// An empty --case or --out would silently mean "the default" or "no files".
+CLI::Validator non_empty_path() {
+  return CLI::Validator([](std::string& text) { return text.empty() ? std::string("an empty path; give a file or directory name") : std::string(); },
+                        "PATH", "non-empty path");
+}
+
 void print_case_error(const syncopt::cases::CaseError& e) {
   for (const auto& d : e.diagnostics()) std::cerr << "syncopt: error: " << d.str() << "\n";
   std::cerr << "syncopt: " << e.diagnostics().size() << " problem(s); nothing was run or written\n";
@@ -43,12 +49,13 @@ int main(int argc, char** argv) {
   CLI::App app{"syncopt: design optimisation of synchromesh synchronisers for wet dual clutch transmissions"};
   app.set_version_flag("--version", std::string("syncopt ") + SYNCOPT_VERSION);
   CommonOptions common;
-  app.add_option("--case", common.case_path, "case file (TOML); default: the bundled cases/paper_4th_gear.toml");
+  app.add_option("--case", common.case_path, "case file (TOML); default: the bundled cases/paper_4th_gear.toml")
+      ->check(non_empty_path());
   app.add_option("--set", common.sets, "override a case value, key.path=value (repeatable)")
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
       ->expected(1);
   app.add_flag("--json", common.json, "print one JSON object on stdout");
-  app.add_option("--out", common.out_dir, "write result files into this directory");
+  app.add_option("--out", common.out_dir, "write result files into this directory")->check(non_empty_path());
 
   CLI::App* case_cmd = app.add_subcommand("case", "work with case files")->fallthrough()->require_subcommand(1);
   CLI::App* check_cmd = case_cmd->add_subcommand("check", "validate a case file and print it resolved, with units")->fallthrough();

@@ -89,6 +89,7 @@ INSTANTIATE_TEST_SUITE_P(
               "--set drag.windage=false",
               1, "no_idle_equilibrium", "solver_failure"},
         // 2.8 input that is not a case file
+        Probe{"empty_case_path", "simulate --case ''", 2, "an empty path"},
         Probe{"case_dev_zero", "case check /dev/zero", 2, "is not a regular file"},
         Probe{"case_directory", "case check /tmp", 2, "is a directory, not a case file"}),
     [](const auto& info) { return std::string(info.param.name); });
