@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -190,6 +191,35 @@ TEST(HostileOutput, ResultSetIsReplacedWhole) {
   ASSERT_EQ(run_cli("simulate --out '" + out.string() + "'", dir).exit_code, 0);
   EXPECT_TRUE(fs::exists(out / "trace.csv"));
   EXPECT_FALSE(fs::exists(out / "sweep.csv")) << "an earlier run's file beside this run's";
+  for (const auto& entry : fs::directory_iterator(dir))
+    EXPECT_EQ(entry.path().filename().string().find(".out.syncopt-"), std::string::npos) << "staging left behind";
+  fs::remove_all(dir);
+}
+
+// A write that fails halfway (here a file-size limit, as a full disk would) leaves the previous
+// result set untouched and no staging directory behind: exit 2, "nothing was written".
+TEST(HostileOutput, AFailedWriteKeepsThePreviousSet) {
+  const fs::path dir = scratch_dir("out_full");
+  const fs::path out = dir / "out";
+  ASSERT_EQ(run_cli("simulate --out '" + out.string() + "'", dir).exit_code, 0);
+  const std::string before = read_text(out / "summary.json");
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const struct rlimit limit{20000, 20000}; // bytes: trace.csv needs some 150 kB
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+    ::signal(SIGXFSZ, SIG_IGN); // the write fails with EFBIG instead of killing the process
+    std::freopen("/dev/null", "w", stdout);
+    std::freopen((dir / "err.txt").c_str(), "w", stderr);
+    const std::string set = "--set=chamfer.angle_deg=70";
+    ::execl(SYNCOPT_EXE, SYNCOPT_EXE, "simulate", set.c_str(), "--out", out.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  const std::string err = read_text(dir / "err.txt");
+  EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 2) << err;
+  EXPECT_NE(err.find("nothing was written"), std::string::npos) << err;
+  EXPECT_EQ(read_text(out / "summary.json"), before) << "the previous set must stay whole";
   for (const auto& entry : fs::directory_iterator(dir))
     EXPECT_EQ(entry.path().filename().string().find(".out.syncopt-"), std::string::npos) << "staging left behind";
   fs::remove_all(dir);
