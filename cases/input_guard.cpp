@@ -23,10 +23,13 @@ FileText read_case_text(const std::filesystem::path& path) {
                     std::to_string(kMaxCaseBytes) + " (16 MiB)"};
   std::ifstream in(path, std::ios::binary);
   if (!in) return {"", "cannot read the case file " + path.string() + ": " + std::strerror(errno)};
+  // In chunks, so that a file which grows while it is read still stops at the limit.
   FileText out;
-  out.text.resize(kMaxCaseBytes + 1);
-  in.read(out.text.data(), static_cast<std::streamsize>(out.text.size()));
-  out.text.resize(static_cast<std::size_t>(in.gcount()));
+  char chunk[1 << 16];
+  while (in && out.text.size() <= kMaxCaseBytes) {
+    in.read(chunk, sizeof chunk);
+    out.text.append(chunk, static_cast<std::size_t>(in.gcount()));
+  }
   if (in.bad()) return {"", "cannot read the case file " + path.string() + ": " + std::strerror(errno)};
   if (out.text.size() > kMaxCaseBytes) // it grew while we read it
     return {"", path.string() + " has more than " + std::to_string(kMaxCaseBytes) + " bytes (16 MiB), the limit of a case file"};
