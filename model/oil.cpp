@@ -47,17 +47,38 @@ double vogel_kinematic_viscosity_m2_s(const VogelFit& fit, double temperature_k)
   return std::exp(fit.ln_a + fit.b / (temperature_k - fit.c_k));
 }
 
+namespace {
+
+// The fits depend on the oil's data points alone, but oil_state() is called thousands of times
+// per drag table (the clutch's film heating iterates on temperature): the last fit of each
+// thread is kept (the Vogel fit is a 200-step bisection). Same arithmetic, same bits.
+struct FitCache {
+  double key[4] = {kNotGiven, kNotGiven, kNotGiven, kNotGiven};
+  VogelFit vogel;
+  WaltherFit walther;
+  bool holds(const double k[4]) const { return std::equal(k, k + 4, key); }
+};
+
+} // namespace
+
 OilState oil_state(const Oil& oil, double temperature_k) {
   OilState s;
+  thread_local FitCache cache;
   if (given(oil.cold_point_k) && given(oil.kinematic_viscosity_cold_m2_s)) {
-    const double t[3] = {100.0 + kCelsiusToKelvin, 40.0 + kCelsiusToKelvin, oil.cold_point_k};
-    const double nu[3] = {oil.kinematic_viscosity_100c_m2_s, oil.kinematic_viscosity_40c_m2_s,
-                          oil.kinematic_viscosity_cold_m2_s};
-    s.kinematic_viscosity_m2_s = vogel_kinematic_viscosity_m2_s(vogel_fit(t, nu), temperature_k);
+    const double key[4] = {oil.kinematic_viscosity_100c_m2_s, oil.kinematic_viscosity_40c_m2_s,
+                           oil.kinematic_viscosity_cold_m2_s, oil.cold_point_k};
+    if (!cache.holds(key)) {
+      const double t[3] = {100.0 + kCelsiusToKelvin, 40.0 + kCelsiusToKelvin, oil.cold_point_k};
+      const double nu[3] = {key[0], key[1], key[2]};
+      cache = FitCache{{key[0], key[1], key[2], key[3]}, vogel_fit(t, nu), {}};
+    }
+    s.kinematic_viscosity_m2_s = vogel_kinematic_viscosity_m2_s(cache.vogel, temperature_k);
   } else {
-    const WaltherFit fit = walther_fit(oil.kinematic_viscosity_40c_m2_s, 40.0 + kCelsiusToKelvin,
-                                       oil.kinematic_viscosity_100c_m2_s, 100.0 + kCelsiusToKelvin);
-    s.kinematic_viscosity_m2_s = walther_kinematic_viscosity_m2_s(fit, temperature_k);
+    const double key[4] = {oil.kinematic_viscosity_40c_m2_s, oil.kinematic_viscosity_100c_m2_s, -1.0, -1.0};
+    if (!cache.holds(key))
+      cache = FitCache{{key[0], key[1], key[2], key[3]}, {},
+                       walther_fit(key[0], 40.0 + kCelsiusToKelvin, key[1], 100.0 + kCelsiusToKelvin)};
+    s.kinematic_viscosity_m2_s = walther_kinematic_viscosity_m2_s(cache.walther, temperature_k);
   }
   s.temperature_k = temperature_k;
   s.density_kg_m3 = oil.density_15c_kg_m3 *

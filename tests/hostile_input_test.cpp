@@ -236,12 +236,6 @@ struct FakeGnuplot {
   std::string env() const { return "PATH='" + bin.string() + "':\"$PATH\" "; }
 };
 
-int count_plot_temporaries() {
-  int n = 0;
-  for (const auto& entry : fs::directory_iterator(fs::temp_directory_path()))
-    n += entry.path().filename().string().rfind("syncopt_plot_", 0) == 0;
-  return n;
-}
 
 // Starts syncopt with the signals at their defaults (whoever runs the tests may ignore SIGINT,
 // as a shell does for a background job), sends `signal` after a second, returns the exit code.
@@ -251,6 +245,7 @@ int interrupted_run(const std::vector<std::string>& args, const fs::path& bin, c
     for (int s : {SIGINT, SIGTERM, SIGHUP}) ::signal(s, SIG_DFL);
     const std::string path = bin.string() + ":" + (std::getenv("PATH") ? std::getenv("PATH") : "/usr/bin:/bin");
     ::setenv("PATH", path.c_str(), 1);
+    ::setenv("TMPDIR", (err.parent_path() / "tmp").c_str(), 1); // its own: other tests plot meanwhile
     std::freopen("/dev/null", "w", stdout);
     std::freopen(err.c_str(), "w", stderr);
     std::vector<char*> argv{const_cast<char*>(SYNCOPT_EXE)};
@@ -269,7 +264,7 @@ int interrupted_run(const std::vector<std::string>& args, const fs::path& bin, c
 TEST(HostileInterrupt, SignalDuringPlottingExitsWithNothingWritten) {
   const fs::path dir = scratch_dir("interrupt");
   const FakeGnuplot slow(dir, "sleep 30");
-  const int temporaries = count_plot_temporaries();
+  fs::create_directories(dir / "tmp");
   for (const auto& [signal, code] : {std::pair{SIGINT, 130}, std::pair{SIGTERM, 143}}) {
     const fs::path out = dir / ("out_" + std::to_string(signal));
     const int rc = interrupted_run({"simulate", "--out", out.string()}, slow.bin, dir / "err.txt", signal);
@@ -277,7 +272,7 @@ TEST(HostileInterrupt, SignalDuringPlottingExitsWithNothingWritten) {
     EXPECT_NE(read_text(dir / "err.txt").find("interrupted"), std::string::npos);
     EXPECT_FALSE(fs::exists(out));
   }
-  EXPECT_EQ(count_plot_temporaries(), temporaries) << "a /tmp/syncopt_plot_* left behind";
+  EXPECT_TRUE(fs::is_empty(dir / "tmp")) << "a syncopt_plot_* temporary left behind";
   fs::remove_all(dir);
 }
 
