@@ -527,30 +527,56 @@ void sort_by_location(std::vector<Diagnostic>& diags) {
   std::stable_sort(diags.begin(), diags.end(), [&](const Diagnostic& a, const Diagnostic& b) { return key(a) < key(b); });
 }
 
-CaseSet resolve(const toml::table& root, const std::string& file, const std::vector<std::string>& set_overrides) {
-  std::vector<Diagnostic> diags;
-  Flat base;
-  // case.base: a file (often a transmission) whose top-level sections lie under this file's.
+} // namespace
+
+// A case file parsed once, with its base: overrides are resolved against it any number of times.
+struct CaseSource::Document {
+  toml::table root;
+  std::string file;
   toml::table base_root;
   std::string base_file;
-  if (const toml::node* base_name = root.at_path("case.base").node()) {
+  bool has_base = false;
+  std::vector<Diagnostic> base_diagnostics; // a case.base that is no file name
+};
+
+namespace {
+
+std::shared_ptr<const CaseSource::Document> read_document(std::string_view text, const std::string& file) {
+  auto doc = std::make_shared<CaseSource::Document>();
+  doc->file = file;
+  doc->root = parse_or_throw(text, file);
+  throw_if_empty(doc->root, file);
+  // case.base: a file (often a transmission) whose top-level sections lie under this file's.
+  if (const toml::node* base_name = doc->root.at_path("case.base").node()) {
     if (const auto* name = base_name->as_string()) {
       const std::filesystem::path base_path = std::filesystem::path(file).parent_path() / name->get();
-      base_file = base_path.string();
-      base_root = parse_or_throw(read_file_or_throw(base_path, location_of(file, *base_name)), base_file);
-      throw_if_empty(base_root, base_file);
-      if (const toml::node* next = base_root.at_path("case.base").node()) {
+      doc->base_file = base_path.string();
+      doc->base_root = parse_or_throw(read_file_or_throw(base_path, location_of(file, *base_name)), doc->base_file);
+      throw_if_empty(doc->base_root, doc->base_file);
+      if (const toml::node* next = doc->base_root.at_path("case.base").node()) {
         const std::string names = next->as_string() ? " (it names " + next->as_string()->get() + ")" : "";
-        throw CaseError({{location_of(base_file, *next), "case.base",
+        throw CaseError({{location_of(doc->base_file, *next), "case.base",
                           "a base file cannot have a base of its own" + names + "; a base is one level deep, so no chain or cycle"}});
       }
-      Flat inherited;
-      flatten(base_root, "", "", base_file, true, inherited, diags);
-      for (auto& [path, leaf] : inherited)
-        if (path.rfind("case.", 0) != 0) base[path] = leaf;
+      doc->has_base = true;
     } else {
-      diags.push_back({location_of(file, *base_name), "case.base", "expected a file name (a string), got " + type_name(*base_name)});
+      doc->base_diagnostics.push_back(
+          {location_of(file, *base_name), "case.base", "expected a file name (a string), got " + type_name(*base_name)});
     }
+  }
+  return doc;
+}
+
+CaseSet resolve(const CaseSource::Document& doc, const std::vector<std::string>& set_overrides) {
+  const toml::table& root = doc.root;
+  const std::string& file = doc.file;
+  std::vector<Diagnostic> diags = doc.base_diagnostics;
+  Flat base;
+  if (doc.has_base) {
+    Flat inherited;
+    flatten(doc.base_root, "", "", doc.base_file, true, inherited, diags);
+    for (auto& [path, leaf] : inherited)
+      if (path.rfind("case.", 0) != 0) base[path] = leaf;
   }
   flatten(root, "", "", file, true, base, diags);
 
@@ -647,14 +673,26 @@ const model::Case& CaseSet::gear(int number) const {
   throw CaseError({{source, "--gear", "the case has no gear " + std::to_string(number) + "; it has " + known}});
 }
 
+CaseSource CaseSource::from_text(std::string_view text, const std::string& source_name) {
+  CaseSource source;
+  source.document_ = read_document(text, source_name);
+  return source;
+}
+
+CaseSource CaseSource::from_file(const std::filesystem::path& path) {
+  return from_text(read_file_or_throw(path, ""), path.string());
+}
+
+CaseSet CaseSource::resolve(const std::vector<std::string>& set_overrides) const {
+  return syncopt::cases::resolve(*document_, set_overrides);
+}
+
 CaseSet load_case_text(std::string_view text, const std::string& source_name, const std::vector<std::string>& set_overrides) {
-  const toml::table root = parse_or_throw(text, source_name);
-  throw_if_empty(root, source_name);
-  return resolve(root, source_name, set_overrides);
+  return CaseSource::from_text(text, source_name).resolve(set_overrides);
 }
 
 CaseSet load_case_file(const std::filesystem::path& path, const std::vector<std::string>& set_overrides) {
-  return load_case_text(read_file_or_throw(path, ""), path.string(), set_overrides);
+  return CaseSource::from_file(path).resolve(set_overrides);
 }
 
 std::filesystem::path default_case_path() {

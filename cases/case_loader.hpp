@@ -6,6 +6,7 @@
 // overrides one gear.
 
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -42,6 +43,20 @@ struct CaseSet {
 
   /// The case of gear `number`; throws CaseError naming the gears the file has.
   const model::Case& gear(int number) const;
+};
+
+/// A case file read and parsed once (with its base), to resolve with different overrides: a
+/// study varying one value validates each exactly as `--set`, without reading the files again.
+/// resolve() may be called from several threads at once.
+class CaseSource {
+ public:
+  static CaseSource from_file(const std::filesystem::path& path);
+  static CaseSource from_text(std::string_view text, const std::string& source_name);
+  CaseSet resolve(const std::vector<std::string>& set_overrides = {}) const;
+  struct Document;
+
+ private:
+  std::shared_ptr<const Document> document_;
 };
 
 CaseSet load_case_file(const std::filesystem::path& path, const std::vector<std::string>& set_overrides = {});
