@@ -4,6 +4,7 @@ add_library(syncopt_app STATIC
   cli_numbers.cpp
   interrupt.cpp
   gnuplot.cpp
+  work_pool.cpp
   case_check.cpp
   simulate.cpp
   dragmap.cpp

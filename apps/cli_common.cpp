@@ -13,10 +13,12 @@
 
 namespace syncopt::apps {
 
-cases::CaseSet load_cases(const CommonOptions& options) {
-  if (!options.case_path.empty()) return cases::load_case_file(options.case_path, options.sets);
+cases::CaseSet load_cases(const CommonOptions& options) { return case_source(options).resolve(options.sets); }
+
+cases::CaseSource case_source(const CommonOptions& options) {
+  if (!options.case_path.empty()) return cases::CaseSource::from_file(options.case_path);
   try {
-    return cases::load_case_file(cases::default_case_path(), options.sets);
+    return cases::CaseSource::from_file(cases::default_case_path());
   } catch (const cases::CaseError& e) {
     const char* dir = std::getenv("SYNCOPT_CASES_DIR");
     if (!dir || !*dir || std::filesystem::exists(cases::default_case_path())) throw;

@@ -29,6 +29,9 @@ struct CommonOptions {
 /// Loads the case named by the options (or the default), applying the overrides.
 cases::CaseSet load_cases(const CommonOptions& options);
 
+/// The case file named by the options (or the default), read once, to resolve many times.
+cases::CaseSource case_source(const CommonOptions& options);
+
 /// The gears a `--gear all|N` option names (CaseError for a gear the case lacks).
 std::vector<const model::Case*> selected_gears(const cases::CaseSet& set, const std::string& choice);
 

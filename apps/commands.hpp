@@ -51,6 +51,7 @@ struct SweepOptions {
   double from = 0, to = 0;
   int steps = 0;
   int gear = 0;                    ///< 0: the case's default gear
+  int threads = 1;                 ///< values simulated at once (the CLI's default: all cores)
 };
 
 /// `syncopt sweep`: one case value varied, each value simulated.

@@ -8,6 +8,7 @@
 #include "apps/cli_numbers.hpp"
 #include "apps/commands.hpp"
 #include "apps/interrupt.hpp"
+#include "apps/work_pool.hpp"
 
 namespace {
 
@@ -136,6 +137,8 @@ int main(int argc, char** argv) {
   to_opt->needs(from_opt);
   steps_opt->needs(from_opt);
   sweep_cmd->add_option("--gear", sweep.gear, "gear to simulate (default: the case's default gear)")->check(CLI::Range(1, 10));
+  sweep.threads = syncopt::apps::default_threads();
+  sweep_cmd->add_option("--threads", sweep.threads, "values simulated at once (default: all cores)")->check(CLI::Range(1, 256));
 
   try {
     app.parse(argc, argv);

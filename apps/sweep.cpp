@@ -4,12 +4,15 @@
 
 #include <iomanip>
 #include <iostream>
+#include <memory>
+#include <mutex>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
 #include "apps/engagement_report.hpp"
+#include "apps/work_pool.hpp"
 #include "model/drag_torque.hpp"
 
 namespace syncopt::apps {
@@ -32,35 +35,51 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
     std::string value;
     model::EngagementResult result;
   };
-  std::vector<Point> points;
-  int gear_number = 0;
-  std::string source;
-  // Every value is validated (exactly like the file) before the first is run.
+  // The files are read once; every value is resolved from them exactly as `--set` is, and all
+  // are validated before the first is run.
+  const cases::CaseSource source = case_source(options);
   std::vector<model::Case> cases_to_run;
+  std::string source_name;
   for (const std::string& value : values) {
-    CommonOptions with_value = options;
-    with_value.sets.push_back(o.param + "=" + value);
-    const cases::CaseSet set = load_cases(with_value);
+    std::vector<std::string> sets = options.sets;
+    sets.push_back(o.param + "=" + value);
+    const cases::CaseSet set = source.resolve(sets);
     cases_to_run.push_back(set.gear(o.gear > 0 ? o.gear : set.default_gear));
-    source = set.source;
+    source_name = set.source;
   }
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    const std::string& value = values[i];
-    const model::Case& c = cases_to_run[i];
-    gear_number = c.gear.number;
-    std::cerr << "sweep: " << o.param << " = " << value << " (" << i + 1 << " of " << values.size() << ")\n";
-    const auto drag = model::make_shift_drag(c);
+  // A drag table serves every following value that leaves the drag's inputs alone.
+  std::vector<std::shared_ptr<const model::ShiftDrag>> drags(values.size());
+  std::vector<std::size_t> first_with_drag(values.size());
+  for (std::size_t i = 0; i < values.size(); ++i)
+    first_with_drag[i] = i > 0 && model::same_shift_drag(cases_to_run[i], cases_to_run[first_with_drag[i - 1]])
+                             ? first_with_drag[i - 1]
+                             : i;
+  std::vector<std::size_t> distinct;
+  for (std::size_t i = 0; i < values.size(); ++i)
+    if (first_with_drag[i] == i) distinct.push_back(i);
+  run_parallel(distinct.size(), o.threads, [&](std::size_t k) {
+    drags[distinct[k]] = model::make_shift_drag(cases_to_run[distinct[k]]);
+  });
+  std::vector<Point> points(values.size());
+  std::mutex progress;
+  std::size_t done = 0;
+  run_parallel(values.size(), o.threads, [&](std::size_t i) {
     model::SimulationOptions sim;
     sim.record_trace = !options.out_dir.empty();
-    points.push_back({value, model::EngagementSimulator(c, *drag, sim).simulate()});
-  }
+    points[i] = {values[i], model::EngagementSimulator(cases_to_run[i], *drags[first_with_drag[i]], sim).simulate()};
+    std::lock_guard lock(progress);
+    if (++done % 50 == 0 || done == values.size())
+      std::cerr << "sweep: " << done << " of " << values.size() << " values of " << o.param << " simulated\n";
+  });
+  const int gear_number = cases_to_run.front().gear.number;
+  const std::string& source_label = source_name;
 
   nlohmann::json list = nlohmann::json::array();
   std::ostringstream csv, text;
   csv << std::setprecision(9) << "value,outcome,total_time_s,sync_time_s";
   for (int p = 0; p < model::kPhaseCount; ++p) csv << "," << model::phase_name(static_cast<model::Phase>(p)) << "_end_s";
   csv << "\n";
-  text << "sweep of " << o.param << ", gear " << gear_number << ", case " << source << "\n\n"
+  text << "sweep of " << o.param << ", gear " << gear_number << ", case " << source_label << "\n\n"
        << std::left << std::setw(14) << "value" << std::setw(20) << "outcome" << std::right << std::setw(12) << "total [ms]"
        << std::setw(11) << "sync [ms]";
   for (int p = 0; p < model::kPhaseCount; ++p) text << std::setw(8) << ("end " + std::to_string(p));
@@ -85,7 +104,7 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
     csv << "\n";
     text << std::defaultfloat << "\n";
   }
-  const nlohmann::json json = {{"case", source}, {"gear", gear_number}, {"param", o.param}, {"points", list}};
+  const nlohmann::json json = {{"case", source_label}, {"gear", gear_number}, {"param", o.param}, {"points", list}};
   if (options.json) std::cout << json.dump(2) << "\n";
   else std::cout << text.str();
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <type_traits>
 #include <sstream>
 #include <stdexcept>
 
@@ -64,6 +66,17 @@ std::unique_ptr<ShiftDrag> make_shift_drag(const Case& c) {
     return std::make_unique<DctShiftDrag>(c.transmission, c.oil, c.drag.components, c.gear.number,
                                           c.operating.previous_gear, c.operating.engine_speed_rad_s, c.oil.temperature_k);
   throw std::invalid_argument("drag.model = \"" + c.drag.model + "\" is not implemented");
+}
+
+bool same_shift_drag(const Case& a, const Case& b) {
+  static_assert(std::is_trivially_copyable_v<Oil>);
+  // Bitwise for the oil (all numbers, NaN for "not given"): equal bits give equal drag.
+  const bool same_oil = std::memcmp(&a.oil, &b.oil, sizeof(Oil)) == 0;
+  auto same = [](double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; };
+  return same_oil && a.transmission == b.transmission && a.drag == b.drag && a.gear.number == b.gear.number &&
+         a.operating.previous_gear == b.operating.previous_gear &&
+         same(a.operating.engine_speed_rad_s, b.operating.engine_speed_rad_s) &&
+         same(a.operating.initial_slip_rad_s, b.operating.initial_slip_rad_s);
 }
 
 double initial_slip_rad_s(const Case& c, const ShiftDrag& drag) {

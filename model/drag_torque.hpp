@@ -72,6 +72,10 @@ class DctShiftDrag final : public ShiftDrag {
 /// The drag of the case's shift at its oil temperature, as its `drag.model` says.
 std::unique_ptr<ShiftDrag> make_shift_drag(const Case& c);
 
+/// Whether two cases give the same ShiftDrag (transmission, oil, drag setting, shift, engine
+/// speed): a study that varies the synchroniser can build the drag table once.
+bool same_shift_drag(const Case& a, const Case& b);
+
 /// The case's initial slip: as given, else the drag model's idle equilibrium.
 double initial_slip_rad_s(const Case& c, const ShiftDrag& drag);
 

@@ -116,6 +116,7 @@ struct ClutchPack {
   std::string film_model = "area"; ///< "area" closure (smooth) or "yuan" flow-limited radius
   bool film_heating = true;    ///< lumped shear heating of the film (cold start)
   double hub_inertia_kgm2 = 0; ///< hub and plates turning with the input shaft
+  bool operator==(const ClutchPack&) const = default;
 };
 
 /// A generic 6-speed wet DCT (drag.md sections 1.2, 8): the layout, ratios, inertias and
@@ -150,6 +151,7 @@ struct Transmission {
   double windage_gas_density_kg_m3 = 0;    ///< air or oil mist
   double windage_gas_viscosity_m2_s = 0;
 
+  bool operator==(const Transmission&) const = default;
   int gear_count() const { return static_cast<int>(gear_ratios.size()); }
   int shaft_of(int gear) const { return static_cast<int>(gear_shaft.at(gear - 1)); }
 };
@@ -161,6 +163,7 @@ struct DragComponents {
   bool bearings = true;
   bool churning = true;
   bool windage = true;
+  bool operator==(const DragComponents&) const = default;
 };
 
 /// The shift: where it comes from, how fast, and the initial state where the case fixes it.
@@ -176,6 +179,7 @@ struct DragSetting {
   std::string model = "full";     ///< "full": drag.md's model; "constant": |T_D| fixed, always opposing synchronisation
   double constant_torque_nm = 0;  ///< the constant's magnitude
   DragComponents components;
+  bool operator==(const DragSetting&) const = default;
 };
 
 struct SolverSettings {

@@ -11,6 +11,7 @@ add_executable(syncopt_tests
   indexing_test.cpp
   hostile_input_test.cpp
   property_test.cpp
+  batch_test.cpp
   cli_numbers_test.cpp
 )
 target_include_directories(syncopt_tests PRIVATE ${PROJECT_SOURCE_DIR})

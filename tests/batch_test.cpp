@@ -1,0 +1,47 @@
+// Batches on a pool of threads (issue 10): the same bytes for any thread count, and the drag
+// table shared only where the drag's inputs are the same.
+
+#include <gtest/gtest.h>
+
+#include "cases/case_loader.hpp"
+#include "model/drag_torque.hpp"
+#include "tests/support/run_cli.hpp"
+
+namespace syncopt::test {
+namespace {
+
+TEST(Batch, SweepIsByteIdenticalForAnyThreadCount) {
+  const auto dir = scratch_dir("sweep_threads");
+  for (const std::string& sweep : {std::string("--param cone.angle_deg --from 6 --to 10 --steps 9"),
+                                   std::string("--param oil.temperature_c --values 40,0,-20,80")}) {
+    const CliResult one = run_cli("sweep --json --threads 1 " + sweep, dir);
+    const CliResult two = run_cli("sweep --json --threads 2 " + sweep, dir);
+    const CliResult many = run_cli("sweep --json --threads 7 " + sweep, dir);
+    ASSERT_EQ(one.exit_code, 0) << one.err;
+    EXPECT_EQ(one.out, two.out) << sweep;
+    EXPECT_EQ(one.out, many.out) << sweep;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Batch, SameShiftDragSeesEveryDragInput) {
+  const model::Case c = cases::load_case_file(bundled_case("paper_4th_gear.toml")).gears.front();
+  model::Case geometry = c;
+  geometry.cone.angle_rad += 0.01;
+  geometry.chamfer.pitch_radius_m += 0.001;
+  EXPECT_TRUE(model::same_shift_drag(c, geometry)) << "the synchroniser does not change the drag";
+  for (auto change : std::vector<void (*)(model::Case&)>{
+           [](model::Case& d) { d.oil.temperature_k += 1; },
+           [](model::Case& d) { d.operating.engine_speed_rad_s += 1; },
+           [](model::Case& d) { d.operating.previous_gear = 3; },
+           [](model::Case& d) { d.transmission.clutch2.clearance_m *= 1.1; },
+           [](model::Case& d) { d.drag.components.churning = false; },
+           [](model::Case& d) { d.oil.kinematic_viscosity_40c_m2_s *= 1.01; }}) {
+    model::Case d = c;
+    change(d);
+    EXPECT_FALSE(model::same_shift_drag(c, d));
+  }
+}
+
+} // namespace
+} // namespace syncopt::test
