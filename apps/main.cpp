@@ -118,7 +118,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"1", "2", "3", "auto"}));
   optimise_cmd->add_option("--starts", optimise.starts, "starts: the case's design, then seeded draws")->check(CLI::Range(1, 100))->capture_default_str();
   optimise_cmd->add_option("--seed", optimise.seed, "seed of the starts and of ISRES")->capture_default_str();
-  optimise_cmd->add_option("--threads", optimise.threads, "gears optimised in parallel")->check(CLI::Range(1, 64))->capture_default_str();
+  optimise.threads = syncopt::apps::default_threads();
+  optimise_cmd->add_option("--threads", optimise.threads, "gears and solvers optimised at once (default: all cores)")
+      ->check(CLI::Range(1, 256));
   optimise_cmd->add_option("--alignments", optimise.alignments, "tooth alignments averaged in the objective")->check(CLI::Range(1, 64))->capture_default_str();
   optimise_cmd->add_option("--max-evaluations", optimise.max_evaluations, "per start and cone count")->check(CLI::Range(10, 100000))->capture_default_str();
 

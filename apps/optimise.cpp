@@ -6,13 +6,13 @@
 #include <iostream>
 #include <mutex>
 #include <sstream>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
 #include "apps/engagement_report.hpp"
 #include "apps/synchroniser_problem.hpp"
+#include "apps/work_pool.hpp"
 #include "cases/case_writer.hpp"
 #include "optim/solve.hpp"
 
@@ -174,28 +174,19 @@ int run_optimise(const CommonOptions& options, const OptimiseOptions& o) {
     for (const auto& s : solvers) jobs.push_back({c, s});
   std::vector<GearOptimum> results(jobs.size());
   std::mutex progress;
-  std::size_t next = 0;
-  auto worker = [&] {
-    for (;;) {
-      std::size_t i;
-      {
-        std::lock_guard<std::mutex> lock(progress);
-        if (next >= jobs.size()) return;
-        i = next++;
-        std::cerr << "optimise: gear " << jobs[i].c->gear.number << " with " << jobs[i].solver << "...\n";
-      }
-      std::vector<int> counts;
-      if (o.cones == "auto") counts = {1, 2, 3};
-      else if (o.cones.empty()) counts = {jobs[i].c->cone.count};
-      else counts = {std::stoi(o.cones)};
-      results[i] = optimise_gear(*jobs[i].c, jobs[i].solver, base, counts, o.alignments);
+  run_parallel(jobs.size(), o.threads, [&](std::size_t i) {
+    {
       std::lock_guard<std::mutex> lock(progress);
-      std::cerr << "optimise: gear " << results[i].gear << " " << results[i].solver << ": " << results[i].result.brief() << "\n";
+      std::cerr << "optimise: gear " << jobs[i].c->gear.number << " with " << jobs[i].solver << "...\n";
     }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < std::max(1, o.threads); ++t) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+    std::vector<int> counts;
+    if (o.cones == "auto") counts = {1, 2, 3};
+    else if (o.cones.empty()) counts = {jobs[i].c->cone.count};
+    else counts = {std::stoi(o.cones)};
+    results[i] = optimise_gear(*jobs[i].c, jobs[i].solver, base, counts, o.alignments);
+    std::lock_guard<std::mutex> lock(progress);
+    std::cerr << "optimise: gear " << results[i].gear << " " << results[i].solver << ": " << results[i].result.brief() << "\n";
+  });
 
   nlohmann::json list = nlohmann::json::array();
   bool all_feasible = true;
