@@ -1,10 +1,12 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <mutex>
 #include <sstream>
 
 #include "apps/commands.hpp"
 #include "apps/gear_report.hpp"
+#include "apps/work_pool.hpp"
 
 #include <nlohmann/json.hpp>
 #include "constraints/assessment.hpp"
@@ -66,11 +68,14 @@ int run_check(const CommonOptions& options, const std::string& gear_choice, cons
   const cases::CaseSet set = load_cases(options);
   std::vector<double> temps_k;
   for (double t : oil_temps_c) temps_k.push_back(t + model::kCelsiusToKelvin);
-  std::vector<constraints::GearAssessment> all;
-  for (const model::Case* c : selected_gears(set, gear_choice)) {
-    std::cerr << "check: gear " << c->gear.number << " (drag map, design shifts)...\n";
-    all.push_back(constraints::assess_gear(*c, temps_k));
-  }
+  const std::vector<const model::Case*> selected = selected_gears(set, gear_choice);
+  std::vector<constraints::GearAssessment> all(selected.size());
+  std::mutex progress;
+  run_parallel(selected.size(), options.threads, [&](std::size_t i) {
+    all[i] = constraints::assess_gear(*selected[i], temps_k);
+    std::lock_guard lock(progress);
+    std::cerr << "check: gear " << selected[i]->gear.number << " assessed (drag map, design shifts)\n";
+  });
   bool feasible = true;
   nlohmann::json gears = nlohmann::json::array();
   for (const auto& a : all) {

@@ -24,6 +24,7 @@ struct CommonOptions {
   std::vector<std::string> sets; ///< `--set key.path=value`, in order
   bool json = false;             ///< one JSON object on stdout
   std::string out_dir;           ///< empty: write no files
+  int threads = 1;               ///< workers for a batch's independent items (the CLI's default: all cores)
 };
 
 /// Loads the case named by the options (or the default), applying the overrides.

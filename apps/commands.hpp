@@ -37,7 +37,6 @@ struct OptimiseOptions {
   std::string cones;            ///< "1", "2", "3", "auto"; empty: the case's
   int starts = 1;
   unsigned seed = 1;
-  int threads = 1;
   int alignments = 4;
   int max_evaluations = 300;
 };
@@ -51,7 +50,6 @@ struct SweepOptions {
   double from = 0, to = 0;
   int steps = 0;
   int gear = 0;                    ///< 0: the case's default gear
-  int threads = 1;                 ///< values simulated at once (the CLI's default: all cores)
 };
 
 /// `syncopt sweep`: one case value varied, each value simulated.

@@ -1,12 +1,14 @@
 #include <algorithm>
 #include <iomanip>
 #include <iostream>
+#include <mutex>
 #include <map>
 #include <sstream>
 
 #include "apps/commands.hpp"
 #include "apps/drag_figures.hpp"
 #include "apps/engagement_report.hpp"
+#include "apps/work_pool.hpp"
 #include "model/drag_map.hpp"
 #include "model/oil.hpp"
 
@@ -94,13 +96,18 @@ int run_dragmap(const CommonOptions& options, const std::string& gear_choice, co
   for (double t : temps_c) temps_k.push_back(t + model::kCelsiusToKelvin);
 
   // A single-gear case still maps every gear's shift into that gear: its transmission is whole.
+  std::vector<std::vector<model::DragMapPoint>> maps(gears.size());
+  std::mutex progress;
+  run_parallel(gears.size(), options.threads, [&](std::size_t i) {
+    maps[i] = model::drag_map(*gears[i], temps_k, speed_count);
+    std::lock_guard lock(progress);
+    std::cerr << "drag map: gear " << gears[i]->gear.number << " done\n";
+  });
   std::vector<model::DragMapPoint> points;
   std::vector<int> numbers;
-  for (const model::Case* c : gears) {
-    std::cerr << "drag map: gear " << c->gear.number << "...\n";
-    const auto map = model::drag_map(*c, temps_k, speed_count);
-    points.insert(points.end(), map.begin(), map.end());
-    numbers.push_back(c->gear.number);
+  for (std::size_t i = 0; i < gears.size(); ++i) {
+    points.insert(points.end(), maps[i].begin(), maps[i].end());
+    numbers.push_back(gears[i]->gear.number);
   }
 
   nlohmann::json list = nlohmann::json::array();

@@ -56,6 +56,11 @@ int main(int argc, char** argv) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
       ->expected(1);
   app.add_flag("--json", common.json, "print one JSON object on stdout");
+  common.threads = syncopt::apps::default_threads();
+  app.add_option("--threads", common.threads,
+                 "workers for a batch's independent items: gears, sweep values, solvers (default: all cores; "
+                 "results identical for any count)")
+      ->check(CLI::Range(1, 256));
   app.add_option("--out", common.out_dir, "write result files into this directory")->check(non_empty_path());
 
   CLI::App* case_cmd = app.add_subcommand("case", "work with case files")->fallthrough()->require_subcommand(1);
@@ -118,9 +123,6 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"1", "2", "3", "auto"}));
   optimise_cmd->add_option("--starts", optimise.starts, "starts: the case's design, then seeded draws")->check(CLI::Range(1, 100))->capture_default_str();
   optimise_cmd->add_option("--seed", optimise.seed, "seed of the starts and of ISRES")->capture_default_str();
-  optimise.threads = syncopt::apps::default_threads();
-  optimise_cmd->add_option("--threads", optimise.threads, "gears and solvers optimised at once (default: all cores)")
-      ->check(CLI::Range(1, 256));
   optimise_cmd->add_option("--alignments", optimise.alignments, "tooth alignments averaged in the objective")->check(CLI::Range(1, 64))->capture_default_str();
   optimise_cmd->add_option("--max-evaluations", optimise.max_evaluations, "per start and cone count")->check(CLI::Range(10, 100000))->capture_default_str();
 
@@ -139,8 +141,6 @@ int main(int argc, char** argv) {
   to_opt->needs(from_opt);
   steps_opt->needs(from_opt);
   sweep_cmd->add_option("--gear", sweep.gear, "gear to simulate (default: the case's default gear)")->check(CLI::Range(1, 10));
-  sweep.threads = syncopt::apps::default_threads();
-  sweep_cmd->add_option("--threads", sweep.threads, "values simulated at once (default: all cores)")->check(CLI::Range(1, 256));
 
   try {
     app.parse(argc, argv);

@@ -174,7 +174,7 @@ int run_optimise(const CommonOptions& options, const OptimiseOptions& o) {
     for (const auto& s : solvers) jobs.push_back({c, s});
   std::vector<GearOptimum> results(jobs.size());
   std::mutex progress;
-  run_parallel(jobs.size(), o.threads, [&](std::size_t i) {
+  run_parallel(jobs.size(), options.threads, [&](std::size_t i) {
     {
       std::lock_guard<std::mutex> lock(progress);
       std::cerr << "optimise: gear " << jobs[i].c->gear.number << " with " << jobs[i].solver << "...\n";

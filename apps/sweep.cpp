@@ -57,13 +57,13 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
   std::vector<std::size_t> distinct;
   for (std::size_t i = 0; i < values.size(); ++i)
     if (first_with_drag[i] == i) distinct.push_back(i);
-  run_parallel(distinct.size(), o.threads, [&](std::size_t k) {
+  run_parallel(distinct.size(), options.threads, [&](std::size_t k) {
     drags[distinct[k]] = model::make_shift_drag(cases_to_run[distinct[k]]);
   });
   std::vector<Point> points(values.size());
   std::mutex progress;
   std::size_t done = 0;
-  run_parallel(values.size(), o.threads, [&](std::size_t i) {
+  run_parallel(values.size(), options.threads, [&](std::size_t i) {
     model::SimulationOptions sim;
     sim.record_trace = !options.out_dir.empty();
     points[i] = {values[i], model::EngagementSimulator(cases_to_run[i], *drags[first_with_drag[i]], sim).simulate()};

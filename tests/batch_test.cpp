@@ -24,6 +24,20 @@ TEST(Batch, SweepIsByteIdenticalForAnyThreadCount) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Batch, CheckAndDragmapAreByteIdenticalForAnyThreadCount) {
+  const auto dir = scratch_dir("check_threads");
+  const std::string dct6 = "--case '" + bundled_case("dct6.toml").string() + "' ";
+  for (const std::string& command : {"check " + dct6 + "--oil-temp 40,-20 --json", "dragmap " + dct6 + "--oil-temp 40,-20 --speeds 5 --json"}) {
+    const CliResult one = run_cli(command + " --threads 1", dir);
+    const CliResult two = run_cli(command + " --threads 2", dir);
+    const CliResult many = run_cli(command + " --threads 5", dir);
+    ASSERT_FALSE(one.out.empty()) << one.err;
+    EXPECT_EQ(one.out, two.out) << command;
+    EXPECT_EQ(one.out, many.out) << command;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Batch, SameShiftDragSeesEveryDragInput) {
   const model::Case c = cases::load_case_file(bundled_case("paper_4th_gear.toml")).gears.front();
   model::Case geometry = c;
