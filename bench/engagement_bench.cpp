@@ -3,6 +3,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "cases/case_loader.hpp"
@@ -17,6 +19,23 @@ model::Case default_case() {
   return cases::load_case_file(std::filesystem::path(SYNCOPT_CASES_DIR) / "paper_4th_gear.toml").gears.front();
 }
 
+// The largest relative difference of any phase end or the total from a reference run: the
+// accuracy that a speed-up must keep (issue 10: within 1e-4 of rtol 1e-10).
+double largest_relative_error(const model::EngagementResult& r, const model::EngagementResult& ref) {
+  if (r.outcome != ref.outcome || r.phases.size() != ref.phases.size()) return 1.0;
+  double worst = 0;
+  for (std::size_t i = 0; i < r.phases.size(); ++i)
+    if (ref.phases[i].end_s > 0)
+      worst = std::max(worst, std::abs(r.phases[i].end_s - ref.phases[i].end_s) / ref.phases[i].end_s);
+  return worst;
+}
+
+model::EngagementResult reference_run(model::Case c, const model::ShiftDrag& drag) {
+  c.solver.relative_tolerance = 1e-10;
+  c.solver.max_steps = 2000000;
+  return model::EngagementSimulator(c, drag).simulate();
+}
+
 void counters(benchmark::State& state, long steps, long rhs, long engagements) {
   state.counters["steps_per_engagement"] = static_cast<double>(steps) / engagements;
   state.counters["rhs_per_engagement"] = static_cast<double>(rhs) / engagements;
@@ -27,15 +46,19 @@ void BM_DefaultEngagement(benchmark::State& state) {
   const model::Case c = default_case();
   const auto drag = model::make_shift_drag(c);
   model::EngagementSimulator sim(c, *drag);
+  const model::EngagementResult reference = reference_run(c, *drag);
   long steps = 0, rhs = 0, n = 0;
+  double error = 0;
   for (auto _ : state) {
     const model::EngagementResult r = sim.simulate();
     benchmark::DoNotOptimize(r.total_time_s);
+    error = std::max(error, largest_relative_error(r, reference));
     steps += r.solver.steps;
     rhs += r.solver.rhs_evaluations;
     ++n;
   }
   counters(state, steps, rhs, n);
+  state.counters["max_rel_error"] = error;
 }
 BENCHMARK(BM_DefaultEngagement)->Unit(benchmark::kMillisecond);
 
@@ -53,18 +76,23 @@ void BM_BatchOf1000Designs(benchmark::State& state) {
     c.chamfer.pitch_radius_m = c.cone.mean_radius_m * (1.1 + 0.2 * u(rng));
   }
   const auto drag = model::make_shift_drag(base);
+  std::vector<model::EngagementResult> references;
+  for (const model::Case& c : designs) references.push_back(reference_run(c, *drag));
   long steps = 0, rhs = 0, n = 0;
+  double error = 0;
   for (auto _ : state) {
-    for (const model::Case& c : designs) {
-      model::EngagementSimulator sim(c, *drag);
+    for (std::size_t i = 0; i < designs.size(); ++i) {
+      model::EngagementSimulator sim(designs[i], *drag);
       const model::EngagementResult r = sim.simulate();
       benchmark::DoNotOptimize(r.total_time_s);
+      error = std::max(error, largest_relative_error(r, references[i]));
       steps += r.solver.steps;
       rhs += r.solver.rhs_evaluations;
       ++n;
     }
   }
   counters(state, steps, rhs, n);
+  state.counters["max_rel_error"] = error;
 }
 BENCHMARK(BM_BatchOf1000Designs)->Unit(benchmark::kMillisecond)->Iterations(1);
 
