@@ -6,11 +6,13 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <mutex>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
+#include "apps/work_pool.hpp"
 #include "constraints/assessment.hpp"
 #include "model/oil.hpp"
 
@@ -125,18 +127,35 @@ int run_whatif(const CommonOptions& options, const std::string& gear_choice, con
   text << "what if, case " << set.source << ": oil at";
   for (double t : all_c) text << " " << t << " degC" << (t == nominal_c ? " (nominal)" : "");
   text << "\n";
+  // Every (gear, temperature) is independent: assessed, and its restoring changes searched, on the
+  // pool; the report below reads the results in order.
+  struct Cell {
+    constraints::GearAssessment a;
+    std::vector<Fix> fixes;
+  };
+  std::vector<Cell> cells(gears.size() * all_c.size());
+  std::mutex progress;
+  run_parallel(cells.size(), options.threads, [&](std::size_t i) {
+    const model::Case& c = *gears[i / all_c.size()];
+    const double t_k = all_c[i % all_c.size()] + model::kCelsiusToKelvin;
+    const auto map = model::drag_map(c, {t_k}, c.requirements.map_speeds);
+    cells[i].a = constraints::assess_design(c, map, t_k);
+    if (!cells[i].a.feasible) cells[i].fixes = restoring_changes(c, map, t_k);
+    std::lock_guard lock(progress);
+    std::cerr << "whatif: gear " << c.gear.number << " at " << all_c[i % all_c.size()] << " degC assessed\n";
+  });
   bool all_feasible = true;
-  for (const model::Case* c : gears) {
-    std::cerr << "whatif: gear " << c->gear.number << "...\n";
+  for (std::size_t g = 0; g < gears.size(); ++g) {
+    const model::Case* c = gears[g];
     nlohmann::json by_t = nlohmann::json::array();
     nlohmann::json fixes_json = nlohmann::json::array();
     std::vector<std::string> nominal_failed;
     text << "\ngear " << c->gear.number << " (design shift " << c->operating.previous_gear << "-" << c->gear.number << ")\n"
          << "  oil [C]   engaged [ms]   sync [ms]   outcome              failing constraints\n";
-    for (double t_c : all_c) {
-      const double t_k = t_c + model::kCelsiusToKelvin;
-      const auto map = model::drag_map(*c, {t_k}, c->requirements.map_speeds);
-      const constraints::GearAssessment a = constraints::assess_design(*c, map, t_k);
+    for (std::size_t t = 0; t < all_c.size(); ++t) {
+      const double t_c = all_c[t];
+      const Cell& cell = cells[g * all_c.size() + t];
+      const constraints::GearAssessment& a = cell.a;
       const auto& design = a.shifts.front().result;
       const std::vector<std::string> fails = failed(a);
       if (t_c == nominal_c) nominal_failed = fails;
@@ -159,7 +178,7 @@ int run_whatif(const CommonOptions& options, const std::string& gear_choice, con
                               {"failing", fails},
                               {"flipped", flipped}};
       if (!a.feasible) {
-        for (const Fix& f : restoring_changes(*c, map, t_k)) {
+        for (const Fix& f : cell.fixes) {
           text << "      change: " << f.change;
           if (f.found) text << std::fixed << std::setprecision(1) << "  (engages in " << f.engagement_time_s * 1e3 << " ms)" << std::defaultfloat;
           text << "\n";

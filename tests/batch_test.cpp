@@ -24,10 +24,11 @@ TEST(Batch, SweepIsByteIdenticalForAnyThreadCount) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(Batch, CheckAndDragmapAreByteIdenticalForAnyThreadCount) {
+TEST(Batch, CheckDragmapAndWhatifAreByteIdenticalForAnyThreadCount) {
   const auto dir = scratch_dir("check_threads");
   const std::string dct6 = "--case '" + bundled_case("dct6.toml").string() + "' ";
-  for (const std::string& command : {"check " + dct6 + "--oil-temp 40,-20 --json", "dragmap " + dct6 + "--oil-temp 40,-20 --speeds 5 --json"}) {
+  for (const std::string& command : {"check " + dct6 + "--oil-temp 40,-20 --json", "dragmap " + dct6 + "--oil-temp 40,-20 --speeds 5 --json",
+                                     "whatif " + dct6 + "--gear 4 --oil-temp -20 --json"}) {
     const CliResult one = run_cli(command + " --threads 1", dir);
     const CliResult two = run_cli(command + " --threads 2", dir);
     const CliResult many = run_cli(command + " --threads 5", dir);
