@@ -92,10 +92,6 @@ CvodeIntegrator::CvodeIntegrator(int n, int root_count, double relative_toleranc
   check(CVodeSetLinearSolver(m.cvode, m.solver, m.matrix), "CVodeSetLinearSolver");
   check(CVodeSetMaxNumSteps(m.cvode, 100000), "CVodeSetMaxNumSteps");
   check(CVodeSetMaxStep(m.cvode, max_step_s), "CVodeSetMaxStep");
-  // BDF order at most 4 (of 5): every event restarts the method at order 1, and the legs between
-  // events are too short for order 5 to pay; 815 -> 720 steps on the default engagement, 828 -> 750
-  // on the 1000-design batch, the same error against rtol 1e-10 (docs/decisions.md, speed).
-  check(CVodeSetMaxOrd(m.cvode, 4), "CVodeSetMaxOrd");
   check(CVodeRootInit(m.cvode, root_count, &Impl::roots), "CVodeRootInit");
   check(CVodeSetNoInactiveRootWarn(m.cvode), "CVodeSetNoInactiveRootWarn");
 }

@@ -772,6 +772,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
   }
 
   bool over_budget() {
+    if (st.steps <= c.solver.max_steps && r().events <= kMaxEvents) return false; // every step: no stream
     std::ostringstream why;
     if (st.steps > c.solver.max_steps)
       why << "step budget solver.max_steps = " << c.solver.max_steps << " exhausted in " << phase_name(st.phase)
