@@ -70,13 +70,9 @@ TemporaryPath::TemporaryPath(std::filesystem::path path) : path_(std::move(path)
 TemporaryPath::~TemporaryPath() {
   std::lock_guard lock(registry_mutex());
   registry().erase(path_);
-  if (!released_) {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
+  std::error_code ignored;
+  std::filesystem::remove_all(path_, ignored); // a renamed stage is gone already, an exchanged one holds the old set
 }
-
-void TemporaryPath::release() { released_ = true; }
 
 std::unique_lock<std::mutex> hold_interruption() { return std::unique_lock(registry_mutex()); }
 

@@ -20,12 +20,9 @@ class TemporaryPath {
   TemporaryPath(const TemporaryPath&) = delete;
   TemporaryPath& operator=(const TemporaryPath&) = delete;
   const std::filesystem::path& path() const { return path_; }
-  /// The path is no longer temporary (it was renamed into place): forget it.
-  void release();
 
  private:
   std::filesystem::path path_;
-  bool released_ = false;
 };
 
 /// Held while a temporary path is renamed into place, so that an interruption removes either
