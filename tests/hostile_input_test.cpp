@@ -67,6 +67,17 @@ INSTANTIATE_TEST_SUITE_P(
         Probe{"check_empty_element", "check --oil-temp 40,,20", 2, "element 2 of '40,,20' is empty"},
         Probe{"whatif_trailing_comma", "whatif --oil-temp 40,", 2, "is empty"},
         Probe{"sweep_values_empty_element", "sweep --param cone.angle_deg --values 7,,8", 2, "is empty"},
+        // the option and the key this issue added
+        Probe{"threads_nan", "sweep --param cone.angle_deg --values 7 --threads nan", 2, "--threads: Value nan not in range 1 to 256"},
+        Probe{"threads_inf", "sweep --param cone.angle_deg --values 7 --threads inf", 2, "--threads: Value inf not in range"},
+        Probe{"threads_empty", "sweep --param cone.angle_deg --values 7 --threads ''", 2, "--threads"},
+        Probe{"threads_zero", "check --threads 0", 2, "--threads: Value 0 not in range 1 to 256"},
+        Probe{"threads_fraction", "check --threads 2.5", 2, "--threads"},
+        Probe{"max_steps_nan", "simulate --set solver.max_steps=nan", 2, "solver.max_steps: expected an integer in [100, 2e+06], got a float nan"},
+        Probe{"max_steps_inf", "simulate --set solver.max_steps=inf", 2, "solver.max_steps: expected an integer"},
+        Probe{"max_steps_empty", "simulate --set solver.max_steps=", 2, "solver.max_steps: expected an integer"},
+        Probe{"max_steps_below_range", "simulate --set solver.max_steps=50", 2, "solver.max_steps: value 50 is outside the accepted range"},
+        Probe{"empty_out_path", "simulate --out ''", 2, "an empty path"},
         // 2.2 a missing gear with an unknown key (heap overflow before)
         Probe{"set_missing_gear_unknown_key", "case check --set gears.9.cone.angel_deg=7", 2, "unknown key; did you mean 'cone.angle_deg'"},
         Probe{"set_missing_gear", "case check --set gears.9.cone.angle_deg=7", 2, "the case has no gear 9"},

@@ -138,6 +138,7 @@ TEST(Properties, RandomValidDesignsAndOperatingPoints) {
       const EngagementResult r_p = EngagementSimulator(stronger, *drag).simulate();
       ++counts[label(r_p)];
       const bool pressure_pair = given(first.sync_time_s) && given(r_p.sync_time_s);
+      // 1e-4: the accuracy issue 10 asks of every phase end (solver noise, not physics)
       if (pressure_pair && r_p.sync_time_s > first.sync_time_s * (1 + 1e-4))
         local.push_back("point " + std::to_string(i) + ": 10 % more supply pressure lengthened synchronisation from " +
                         std::to_string(first.sync_time_s) + " to " + std::to_string(r_p.sync_time_s) + " s");
