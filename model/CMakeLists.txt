@@ -11,5 +11,5 @@ add_library(syncopt_model
 target_include_directories(syncopt_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(syncopt_model
   PUBLIC Eigen3::Eigen
-  PRIVATE SUNDIALS::cvodes SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
+  PRIVATE SUNDIALS::cvodes SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
           syncopt_warnings)

@@ -2,13 +2,69 @@
 
 #include <stdexcept>
 
+#include <Eigen/Dense>
 #include <cvodes/cvodes.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 namespace syncopt::model {
+
+namespace {
+
+// The Newton matrix I - gamma J of at most kMaxStates states, factored by Eigen in storage of
+// fixed size: SUNDIALS' own dense LU spends about 3.5k instructions on one 11-state back
+// substitution (a fifth of the engagement's instructions), Eigen's a fraction of that.
+constexpr int kMaxStates = 16;
+using NewtonMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxStates, kMaxStates>;
+using NewtonVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxStates, 1>;
+
+struct EigenDenseSolver {
+  Eigen::PartialPivLU<NewtonMatrix> lu;
+  long last_flag = 0;
+
+  static EigenDenseSolver& of(SUNLinearSolver s) { return *static_cast<EigenDenseSolver*>(s->content); }
+
+  static SUNLinearSolver_Type type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
+  static SUNLinearSolver_ID id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
+  static int setup(SUNLinearSolver s, SUNMatrix a) {
+    const auto n = SUNDenseMatrix_Rows(a);
+    EigenDenseSolver& self = of(s);
+    self.lu.compute(Eigen::Map<const NewtonMatrix>(SUNDenseMatrix_Data(a), n, n));
+    // PartialPivLU does not report singularity: a zero pivot is what SUNDIALS' dense LU flags.
+    const auto& factors = self.lu.matrixLU();
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (factors(i, i) == 0.0) return self.last_flag = i + 1, SUNLS_LUFACT_FAIL;
+    return self.last_flag = 0, SUNLS_SUCCESS;
+  }
+  static int solve(SUNLinearSolver s, SUNMatrix a, N_Vector x, N_Vector b, sunrealtype) {
+    const auto n = SUNDenseMatrix_Rows(a);
+    Eigen::Map<NewtonVector>(N_VGetArrayPointer(x), n) = of(s).lu.solve(Eigen::Map<const NewtonVector>(N_VGetArrayPointer(b), n));
+    return SUNLS_SUCCESS;
+  }
+  static sunindextype lastflag(SUNLinearSolver s) { return of(s).last_flag; }
+  static int release(SUNLinearSolver s) {
+    delete &of(s);
+    s->content = nullptr;
+    SUNLinSolFreeEmpty(s);
+    return SUNLS_SUCCESS;
+  }
+
+  static SUNLinearSolver make(SUNContext context) {
+    SUNLinearSolver s = SUNLinSolNewEmpty(context);
+    if (!s) throw std::runtime_error("SUNLinSolNewEmpty failed");
+    s->content = new EigenDenseSolver;
+    s->ops->gettype = &type;
+    s->ops->getid = &id;
+    s->ops->setup = &setup;
+    s->ops->solve = &solve;
+    s->ops->lastflag = &lastflag;
+    s->ops->free = &release;
+    return s;
+  }
+};
+
+} // namespace
 
 struct CvodeIntegrator::Impl {
   SUNContext context = nullptr;
@@ -88,7 +144,8 @@ CvodeIntegrator::CvodeIntegrator(int n, int root_count, double relative_toleranc
   check(CVodeSetErrHandlerFn(m.cvode, &Impl::on_error, &m), "CVodeSetErrHandlerFn");
   check(CVodeSVtolerances(m.cvode, relative_tolerance, m.abstol), "CVodeSVtolerances");
   m.matrix = SUNDenseMatrix(n, n, m.context);
-  m.solver = SUNLinSol_Dense(m.y, m.matrix, m.context);
+  if (n > kMaxStates) throw std::invalid_argument("CvodeIntegrator: more than 16 states");
+  m.solver = EigenDenseSolver::make(m.context);
   check(CVodeSetLinearSolver(m.cvode, m.solver, m.matrix), "CVodeSetLinearSolver");
   check(CVodeSetMaxNumSteps(m.cvode, 100000), "CVodeSetMaxNumSteps");
   check(CVodeSetMaxStep(m.cvode, max_step_s), "CVodeSetMaxStep");
