@@ -126,12 +126,11 @@ IntegratorStats& IntegratorStats::operator+=(const IntegratorStats& b) {
   return *this;
 }
 
-CvodeIntegrator::CvodeIntegrator(int n, int root_count, double relative_tolerance,
-                                 const std::vector<double>& absolute_tolerances, double max_step_s)
-    : impl_(std::make_unique<Impl>()), y_(n, 0.0), fired_(root_count, 0) {
+CvodeIntegrator::CvodeIntegrator(int n, double relative_tolerance, const std::vector<double>& absolute_tolerances,
+                                 double max_step_s)
+    : impl_(std::make_unique<Impl>()), y_(n, 0.0) {
   Impl& m = *impl_;
   m.n = n;
-  m.root_count = root_count;
   m.error = &error_;
   check(SUNContext_Create(nullptr, &m.context), "SUNContext_Create");
   m.y = N_VNew_Serial(n, m.context);
@@ -149,7 +148,6 @@ CvodeIntegrator::CvodeIntegrator(int n, int root_count, double relative_toleranc
   check(CVodeSetLinearSolver(m.cvode, m.solver, m.matrix), "CVodeSetLinearSolver");
   check(CVodeSetMaxNumSteps(m.cvode, 100000), "CVodeSetMaxNumSteps");
   check(CVodeSetMaxStep(m.cvode, max_step_s), "CVodeSetMaxStep");
-  check(CVodeRootInit(m.cvode, root_count, &Impl::roots), "CVodeRootInit");
   check(CVodeSetNoInactiveRootWarn(m.cvode), "CVodeSetNoInactiveRootWarn");
 }
 
@@ -172,9 +170,16 @@ void CvodeIntegrator::restart(OdeSystem& system, double t0, const double* y0, co
   for (int i = 0; i < m.n; ++i) y[i] = y_[i] = y0[i];
   t_ = t0;
   check(CVodeReInit(m.cvode, t0, m.y), "CVodeReInit");
-  std::vector<int> dirs(directions);
-  dirs.resize(m.root_count, 0);
-  check(CVodeSetRootDirection(m.cvode, dirs.data()), "CVodeSetRootDirection");
+  const int count = static_cast<int>(directions.size());
+  if (count != m.root_count || !m.initialised) { // each mode has its own number of witnesses
+    check(CVodeRootInit(m.cvode, count, &Impl::roots), "CVodeRootInit");
+    m.root_count = count;
+    fired_.assign(count, 0);
+  }
+  if (count > 0) {
+    std::vector<int> dirs(directions);
+    check(CVodeSetRootDirection(m.cvode, dirs.data()), "CVodeSetRootDirection");
+  }
   m.initialised = true;
 }
 
@@ -197,6 +202,8 @@ CvodeIntegrator::Status CvodeIntegrator::step(double t_stop) {
   }
   return Status::Step;
 }
+
+int CvodeIntegrator::size() const { return impl_->n; }
 
 void CvodeIntegrator::interpolate(double t, double* y_out) const {
   N_Vector out = N_VMake_Serial(impl_->n, y_out, impl_->context);

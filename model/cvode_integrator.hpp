@@ -34,21 +34,21 @@ struct IntegratorStats {
 
 class CvodeIntegrator {
  public:
-  /// n states, `root_count` root slots, relative tolerance and one absolute tolerance per state.
-  CvodeIntegrator(int n, int root_count, double relative_tolerance, const std::vector<double>& absolute_tolerances,
-                  double max_step_s);
+  /// n states (at most 16), relative tolerance and one absolute tolerance per state.
+  CvodeIntegrator(int n, double relative_tolerance, const std::vector<double>& absolute_tolerances, double max_step_s);
   ~CvodeIntegrator();
   CvodeIntegrator(const CvodeIntegrator&) = delete;
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
 
-  /// Starts (or restarts after an event) from y0 at t0; `directions` gives each root slot's
-  /// crossing direction (+1 rising, -1 falling, 0 both).
+  /// Starts (or restarts after an event) from y0 at t0 with one root slot per entry of
+  /// `directions`, each slot's crossing direction (+1 rising, -1 falling, 0 both).
   void restart(OdeSystem& system, double t0, const double* y0, const std::vector<int>& directions);
 
   enum class Status { Step, Root, StopTime, Failure };
   /// One internal step, never past t_stop. On Root, root_slots() says which slots fired.
   Status step(double t_stop);
 
+  int size() const;
   double t() const { return t_; }
   const double* y() const { return y_.data(); }
   /// The solution at t in the last step (dense output).

@@ -1,6 +1,8 @@
-// The engagement phase machine. Pattern for every event (style.md habit 8): a mode has its own
-// laws and root slots; after a root the state is settled (clamped, impact applied), the mode
-// switched, the integrator re-initialised; statistics are accumulated across legs.
+// The engagement phase machine. Each mode is declared once (style.md, as Drake's witness
+// functions): its law, the states it integrates, and its named witness functions with their
+// directions and handlers. After a witness crosses zero the state is settled (clamped, impact
+// applied), the mode switched and the integrator of the new mode's states restarted;
+// statistics are accumulated across legs and integrators.
 
 #include "model/engagement.hpp"
 
@@ -37,8 +39,7 @@ namespace {
 
 // State layout.
 enum : int { P1, P2, X, V, DW, PSI, PHI, PHID, WFRIC, IMPULSE, WDRAG, kStates };
-constexpr int kRootSlots = 7;
-constexpr double kUnused = 1.0;               // value of an unused root slot
+constexpr double kUnused = 1.0;               // value of a witness that does not apply now
 constexpr double kSpeedScaleMs = 1e-4;        // smooth sign of the sleeve speed (chamfer friction)
 // Below this sleeve speed on a chamfer the smoothed friction no longer holds its full value, and
 // a sleeve that the loads hold would creep on instead of stopping: the stick/slip decision is
@@ -49,22 +50,7 @@ constexpr double kTorqueScaleNm = 1e-3;       // smooth |T_D| in the spline fric
 
 // Modes: each phase, and the holds the smooth signs cannot represent.
 enum class Mode { Hold0, Free1, Sync2, Hold3, Unblock3, Slip3, Travel4, Flight5, Contact5, Tip5, Final6, Done };
-
-Phase phase_of(Mode m, bool resync) {
-  switch (m) {
-    case Mode::Hold0: return Phase::PressureBuildUp;
-    case Mode::Free1: return Phase::FirstFreeTravel;
-    case Mode::Sync2: return resync ? Phase::RingUnblocking : Phase::Synchronisation;
-    case Mode::Hold3:
-    case Mode::Unblock3:
-    case Mode::Slip3: return Phase::RingUnblocking;
-    case Mode::Travel4: return Phase::SecondFreeTravel;
-    case Mode::Flight5:
-    case Mode::Contact5:
-    case Mode::Tip5: return Phase::GearIndexing;
-    default: return Phase::FinalTravel;
-  }
-}
+constexpr int kModes = 12;
 
 double sign_of(double x) { return x < 0 ? -1.0 : 1.0; }
 
@@ -111,8 +97,10 @@ struct EngagementSimulator::Impl final : OdeSystem {
   const Case& c;
   const ShiftDrag& drag;
   SimulationOptions options;
-  CvodeIntegrator integrator;
   EngagementState st;
+  std::vector<std::pair<std::vector<int>, std::unique_ptr<CvodeIntegrator>>> integrators;
+  CvodeIntegrator* active = nullptr; // the current mode's
+  long restarts = 0;
 
   // Derived once per case.
   double area_m2, rho, eta, tan_b, r_i, lever_m, k_forward, lug_rad, pitch_rad;
@@ -130,9 +118,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
   }
 
   Impl(const Case& cs, const ShiftDrag& d, SimulationOptions o)
-      : c(cs), drag(d), options(o),
-        integrator(kStates, kRootSlots, cs.solver.relative_tolerance, absolute_tolerances(cs.solver.relative_tolerance),
-                   cs.solver.max_step_s) {
+      : c(cs), drag(d), options(o) {
     const OilState oil = oil_state(c.oil, c.oil.temperature_k);
     area_m2 = c.actuator.piston_area_m2();
     rho = oil.density_kg_m3;
@@ -186,131 +172,131 @@ struct EngagementSimulator::Impl final : OdeSystem {
     return -lever_m * c.cone.friction_dynamic * f_sld * laws::smooth_sign(slip, kSlipScaleRadS);
   }
 
-  // The laws of the current mode: ydot and the quantities the trace and roots need.
+  // ---- laws: one per mode family, each writing the rates of the states its modes integrate --
+
+  // What every mode shares: the chambers, the drag, the impulse and drag-work counters.
   void evaluate(double t, const double* y, double* ydot, Evaluation& e) const {
     std::fill(ydot, ydot + kStates, 0.0);
     pressure_rates(t, y, ydot);
-    const double f_h = sleeve_force(y);
-    const double td = drag.torque_nm(y[DW]);
-    const double inertia = inertia_kgm2;
-    e.sleeve_force_n = f_h;
-    e.drag_torque_nm = td;
-    ydot[IMPULSE] = f_h;
-    ydot[WDRAG] = td * y[DW];
-    switch (st.mode) {
-      case Mode::Hold0:
-      case Mode::Free1: {
-        const double x = st.mode == Mode::Hold0 ? 0.0 : y[X];
-        const double h = laws::film_height_m(c.cone, c.sleeve, x);
-        const double rel = y[DW] - y[PHID];
-        const double t_visc = laws::viscous_cone_torque_nm(c.cone, eta, rel, h);
-        e.cone_torque_nm = -t_visc;
-        ydot[DW] = (-t_visc + td) / inertia;
-        ydot[PHI] = y[PHID];
-        ydot[PHID] = st.ring_at_lug ? 0.0 : t_visc / c.ring.inertia_kgm2;
-        ydot[WFRIC] = t_visc * rel;
-        if (st.mode == Mode::Free1) {
-          const double v = y[V];
-          ydot[X] = v;
-          ydot[V] = (f_h - laws::detent_force_n(c.detent, x) - laws::squeeze_film_force_n(c.cone, eta, v, h) -
-                     laws::loss_force_n(c.losses, v)) / mass_free1;
-        }
-        break;
-      }
-      case Mode::Sync2: {
-        const double t_c = lever_m * c.cone.friction_dynamic * std::max(f_h, 0.0);
-        e.cone_torque_nm = -st.sync_sign * t_c;
-        ydot[DW] = (-st.sync_sign * t_c + td) / inertia;
-        ydot[WFRIC] = t_c * st.sync_sign * y[DW];
-        break;
-      }
-      case Mode::Hold3:
-        e.cone_torque_nm = -td; // the locked cone holds the drag
-        break;
-      case Mode::Unblock3:
-      case Mode::Contact5: {
-        // One degree of freedom along the chamfer (model.md 5.1 phase 3, 5.2 flank contact).
-        // In flank contact the loads of free flight go on (model.md 5.2): the spline friction
-        // on the sleeve and the kinetic cone torque on the gear.
-        const bool ring = st.mode == Mode::Unblock3;
-        const double dir = ring ? -st.s : st.flank;       // rotation the chamfer imposes
-        const double moved = ring ? inertia_unblock : inertia;
-        const double v = y[V];
-        const double f_sld = ring ? 0.0 : spline_force(td);
-        const double t_cone = ring ? 0.0 : kinetic_cone_torque_nm(f_sld, y[DW]);
-        const double t_theta = -dir * (td + t_cone);      // loads opposing that rotation
-        const double k = laws::chamfer_factor(c.chamfer.angle_rad, c.chamfer.friction * laws::smooth_sign(v, kSpeedScaleMs));
-        const double mass = c.sleeve.mass_kg + moved * tan_b / (k * r_i * r_i);
-        const double accel = (f_h - laws::loss_force_n(c.losses, v) - f_sld * laws::smooth_sign(v, kSpeedScaleMs) -
-                              t_theta / (k * r_i)) / mass;
-        const double theta_dd = tan_b * accel / r_i;
-        ydot[X] = v;
-        ydot[V] = accel;
-        ydot[DW] = dir * theta_dd;
-        ydot[PSI] = y[DW];
-        e.chamfer_force_n = (moved * theta_dd + t_theta) / (k * r_i);
-        e.chamfer_torque_nm = dir * k * e.chamfer_force_n * r_i;
-        if (ring) {
-          const double demand = inertia * theta_dd + t_theta; // what the cone must give the gear
-          e.cone_torque_nm = dir * demand;
-          e.lock_margin_nm = lever_m * c.cone.friction_static * std::max(e.chamfer_force_n, 0.0) - std::abs(demand);
-        } else {
-          e.cone_torque_nm = t_cone;
-          ydot[WFRIC] = -t_cone * y[DW];
-        }
-        break;
-      }
-      case Mode::Slip3: {
-        // The cone slips under the ring (model.md 5.1 phase 3): the ring alone follows the
-        // chamfer, and the kinetic cone torque k-limited by the chamfer force drags the gear.
-        const double dir = -st.s;
-        const double v = y[V];
-        const double k = laws::chamfer_factor(c.chamfer.angle_rad, c.chamfer.friction * laws::smooth_sign(v, kSpeedScaleMs));
-        const double lever_kinetic = lever_m * c.cone.friction_dynamic;
-        const double excess_m = k * r_i - lever_kinetic; // > 0 while the ring can slip
-        const double accel = (f_h - laws::loss_force_n(c.losses, v)) /
-                             (c.sleeve.mass_kg + c.ring.inertia_kgm2 * tan_b / (r_i * std::max(excess_m, 1e-12)));
-        const double force = f_h - laws::loss_force_n(c.losses, v) - c.sleeve.mass_kg * accel;
-        const double t_k = lever_kinetic * force;
-        ydot[X] = v;
-        ydot[V] = accel;
-        ydot[DW] = (dir * t_k + td) / inertia;
-        ydot[PSI] = y[DW];
-        ydot[WFRIC] = t_k * (tan_b * v / r_i - dir * y[DW]);
-        e.chamfer_force_n = force;
-        e.chamfer_torque_nm = dir * k * force * r_i;
-        e.cone_torque_nm = dir * t_k;
-        e.lock_margin_nm = excess_m;
-        break;
-      }
-      case Mode::Travel4:
-      case Mode::Flight5:
-      case Mode::Tip5: {
-        const double f_sld = spline_force(td);
-        const double t_cone = kinetic_cone_torque_nm(f_sld, y[DW]);
-        e.cone_torque_nm = t_cone;
-        double t_tip = 0;
-        if (st.mode == Mode::Tip5) {
-          t_tip = -c.chamfer.friction * std::max(f_h, 0.0) * r_i * st.tip_sign;
-          e.chamfer_torque_nm = t_tip;
-        } else {
-          const double v = y[V];
-          ydot[X] = v;
-          ydot[V] = (f_h - f_sld * laws::smooth_sign(v, kSpeedScaleMs) - laws::loss_force_n(c.losses, v)) / c.sleeve.mass_kg;
-        }
-        ydot[DW] = (td + t_cone + t_tip) / inertia;
-        ydot[PSI] = y[DW];
-        ydot[WFRIC] = -t_cone * y[DW];
-        break;
-      }
-      case Mode::Final6:
-      case Mode::Done: {
-        const double v = y[V];
-        ydot[X] = v;
-        ydot[V] = (f_h - laws::loss_force_n(c.losses, v)) / c.sleeve.mass_kg;
-        break;
-      }
+    e.sleeve_force_n = sleeve_force(y);
+    e.drag_torque_nm = drag.torque_nm(y[DW]);
+    ydot[IMPULSE] = e.sleeve_force_n;
+    ydot[WDRAG] = e.drag_torque_nm * y[DW];
+    (this->*spec().law)(y, ydot, e);
+  }
+
+  // Phase 0 and 1: the viscous cone drags the ring; in phase 1 the sleeve and ring travel.
+  void free_travel_law(const double* y, double* ydot, Evaluation& e) const {
+    const bool moving = st.mode == Mode::Free1;
+    const double x = moving ? y[X] : 0.0;
+    const double h = laws::film_height_m(c.cone, c.sleeve, x);
+    const double rel = y[DW] - y[PHID];
+    const double t_visc = laws::viscous_cone_torque_nm(c.cone, eta, rel, h);
+    e.cone_torque_nm = -t_visc;
+    ydot[DW] = (-t_visc + e.drag_torque_nm) / inertia_kgm2;
+    ydot[PHI] = y[PHID];
+    ydot[PHID] = st.ring_at_lug ? 0.0 : t_visc / c.ring.inertia_kgm2;
+    ydot[WFRIC] = t_visc * rel;
+    if (moving) {
+      const double v = y[V];
+      ydot[X] = v;
+      ydot[V] = (e.sleeve_force_n - laws::detent_force_n(c.detent, x) - laws::squeeze_film_force_n(c.cone, eta, v, h) -
+                 laws::loss_force_n(c.losses, v)) / mass_free1;
     }
+  }
+
+  // Phase 2: the sleeve held at x_c, the cone's kinetic torque against the drag.
+  void synchronisation_law(const double* y, double* ydot, Evaluation& e) const {
+    const double t_c = lever_m * c.cone.friction_dynamic * std::max(e.sleeve_force_n, 0.0);
+    e.cone_torque_nm = -st.sync_sign * t_c;
+    ydot[DW] = (-st.sync_sign * t_c + e.drag_torque_nm) / inertia_kgm2;
+    ydot[WFRIC] = t_c * st.sync_sign * y[DW];
+  }
+
+  // The sleeve held at the ring chamfer: the locked cone holds the drag.
+  void held_at_ring_law(const double*, double*, Evaluation& e) const { e.cone_torque_nm = -e.drag_torque_nm; }
+
+  // One degree of freedom along the chamfer (model.md 5.1 phase 3, 5.2 flank contact). In flank
+  // contact the loads of free flight go on (model.md 5.2): the spline friction on the sleeve and
+  // the kinetic cone torque on the gear.
+  void chamfer_law(const double* y, double* ydot, Evaluation& e) const {
+    const bool ring = st.mode == Mode::Unblock3;
+    const double td = e.drag_torque_nm;
+    const double dir = ring ? -st.s : st.flank;       // rotation the chamfer imposes
+    const double moved = ring ? inertia_unblock : inertia_kgm2;
+    const double v = y[V];
+    const double f_sld = ring ? 0.0 : spline_force(td);
+    const double t_cone = ring ? 0.0 : kinetic_cone_torque_nm(f_sld, y[DW]);
+    const double t_theta = -dir * (td + t_cone);      // loads opposing that rotation
+    const double k = laws::chamfer_factor(c.chamfer.angle_rad, c.chamfer.friction * laws::smooth_sign(v, kSpeedScaleMs));
+    const double mass = c.sleeve.mass_kg + moved * tan_b / (k * r_i * r_i);
+    const double accel = (e.sleeve_force_n - laws::loss_force_n(c.losses, v) - f_sld * laws::smooth_sign(v, kSpeedScaleMs) -
+                          t_theta / (k * r_i)) / mass;
+    const double theta_dd = tan_b * accel / r_i;
+    ydot[X] = v;
+    ydot[V] = accel;
+    ydot[DW] = dir * theta_dd;
+    ydot[PSI] = y[DW];
+    e.chamfer_force_n = (moved * theta_dd + t_theta) / (k * r_i);
+    e.chamfer_torque_nm = dir * k * e.chamfer_force_n * r_i;
+    if (ring) {
+      const double demand = inertia_kgm2 * theta_dd + t_theta; // what the cone must give the gear
+      e.cone_torque_nm = dir * demand;
+      e.lock_margin_nm = lever_m * c.cone.friction_static * std::max(e.chamfer_force_n, 0.0) - std::abs(demand);
+    } else {
+      e.cone_torque_nm = t_cone;
+      ydot[WFRIC] = -t_cone * y[DW];
+    }
+  }
+
+  // The cone slips under the ring (model.md 5.1 phase 3): the ring alone follows the chamfer,
+  // and the kinetic cone torque k-limited by the chamfer force drags the gear.
+  void slip_law(const double* y, double* ydot, Evaluation& e) const {
+    const double dir = -st.s;
+    const double v = y[V];
+    const double k = laws::chamfer_factor(c.chamfer.angle_rad, c.chamfer.friction * laws::smooth_sign(v, kSpeedScaleMs));
+    const double lever_kinetic = lever_m * c.cone.friction_dynamic;
+    const double excess_m = k * r_i - lever_kinetic; // > 0 while the ring can slip
+    const double accel = (e.sleeve_force_n - laws::loss_force_n(c.losses, v)) /
+                         (c.sleeve.mass_kg + c.ring.inertia_kgm2 * tan_b / (r_i * std::max(excess_m, 1e-12)));
+    const double force = e.sleeve_force_n - laws::loss_force_n(c.losses, v) - c.sleeve.mass_kg * accel;
+    const double t_k = lever_kinetic * force;
+    ydot[X] = v;
+    ydot[V] = accel;
+    ydot[DW] = (dir * t_k + e.drag_torque_nm) / inertia_kgm2;
+    ydot[PSI] = y[DW];
+    ydot[WFRIC] = t_k * (tan_b * v / r_i - dir * y[DW]);
+    e.chamfer_force_n = force;
+    e.chamfer_torque_nm = dir * k * force * r_i;
+    e.cone_torque_nm = dir * t_k;
+    e.lock_margin_nm = excess_m;
+  }
+
+  // Phase 4 and 5 off the flanks: the sleeve in flight (or stopped on the tip land), the gear
+  // dragged by the spline-pressed cone.
+  void flight_law(const double* y, double* ydot, Evaluation& e) const {
+    const double f_sld = spline_force(e.drag_torque_nm);
+    const double t_cone = kinetic_cone_torque_nm(f_sld, y[DW]);
+    e.cone_torque_nm = t_cone;
+    double t_tip = 0;
+    if (st.mode == Mode::Tip5) {
+      t_tip = -c.chamfer.friction * std::max(e.sleeve_force_n, 0.0) * r_i * st.tip_sign;
+      e.chamfer_torque_nm = t_tip;
+    } else {
+      const double v = y[V];
+      ydot[X] = v;
+      ydot[V] = (e.sleeve_force_n - f_sld * laws::smooth_sign(v, kSpeedScaleMs) - laws::loss_force_n(c.losses, v)) /
+                c.sleeve.mass_kg;
+    }
+    ydot[DW] = (e.drag_torque_nm + t_cone + t_tip) / inertia_kgm2;
+    ydot[PSI] = y[DW];
+    ydot[WFRIC] = -t_cone * y[DW];
+  }
+
+  // Phase 6: the sleeve alone to its end stop.
+  void final_travel_law(const double* y, double* ydot, Evaluation&) const {
+    ydot[X] = y[V];
+    ydot[V] = (sleeve_force(y) - laws::loss_force_n(c.losses, y[V])) / c.sleeve.mass_kg;
   }
 
   // The laws' side results (forces, torques, margins) at a state, its rates discarded.
@@ -321,109 +307,252 @@ struct EngagementSimulator::Impl final : OdeSystem {
     return e;
   }
 
-  int rhs(double t, const double* y, double* ydot) override {
+  // ---- modes --------------------------------------------------------------------------------
+
+  // A witness function (style.md): a named quantity whose zero, crossed in its direction, is
+  // an event; its handler settles the state and picks the next mode. A witness that does not
+  // apply at a state returns kUnused.
+  struct Witness {
+    const char* meaning;
+    int direction; // +1 rising, -1 falling
+    double (*value)(const Impl&, const double* y, const Evaluation& e);
+    void (*on_cross)(Impl&);
+  };
+
+  struct ModeSpec {
+    Phase phase;
+    void (Impl::*law)(const double* y, double* ydot, Evaluation& e) const;
+    std::vector<int> states;    // integrated; the laws give the others zero rates
+    bool witnesses_read_laws;   // some witness needs the law's side results
+    std::vector<Witness> witnesses; // in priority order: the first that fired is handled
+  };
+
+  static const std::array<ModeSpec, kModes>& modes() {
+    using I = Impl;
+    using E = Evaluation;
+    // The quadratures (cone work, impulse, drag work) ride along with every mode's states.
+    static const std::array<ModeSpec, kModes> table = {{
+        {Phase::PressureBuildUp, &I::free_travel_law, {P1, P2, DW, PHI, PHID, WFRIC, IMPULSE, WDRAG}, false,
+         {{"force exceeds the detent and the losses", +1,
+           [](const I& m, const double* y, const E&) { return m.sleeve_force(y) - m.breakaway_force_n(); },
+           [](I& m) { m.enter(Mode::Free1); }},
+          {"ring at its lug", +1, [](const I& m, const double* y, const E&) { return m.ring_to_lug_rad(y); },
+           [](I& m) { m.on_ring_at_lug(); }}}},
+        {Phase::FirstFreeTravel, &I::free_travel_law, {P1, P2, X, V, DW, PHI, PHID, WFRIC, IMPULSE, WDRAG}, false,
+         {{"cone contact (x = x_c)", +1, [](const I& m, const double* y, const E&) { return y[X] - m.x_c; },
+           [](I& m) { m.on_cone_contact(); }},
+          {"ring at its lug", +1, [](const I& m, const double* y, const E&) { return m.ring_to_lug_rad(y); },
+           [](I& m) { m.on_ring_at_lug(); }},
+          {"past the detent (its force law's kink)", +1,
+           [](const I& m, const double* y, const E&) {
+             return y[X] < m.c.detent.travel_m ? y[X] - m.c.detent.travel_m : kUnused;
+           },
+           [](I& m) { m.enter(Mode::Free1); }}}},
+        {Phase::Synchronisation, &I::synchronisation_law, {P1, P2, DW, WFRIC, IMPULSE, WDRAG}, false,
+         {{"slip removed", -1, [](const I& m, const double* y, const E&) { return m.st.sync_sign * y[DW]; },
+           [](I& m) { m.on_synchronised(); }}}},
+        {Phase::RingUnblocking, &I::held_at_ring_law, {P1, P2, IMPULSE, WDRAG}, false,
+         {{"force can push the ring chamfer", +1, [](const I& m, const double* y, const E&) { return m.hold3_release_n(y); },
+           [](I& m) { m.enter_unblock3(); }}}},
+        {Phase::RingUnblocking, &I::chamfer_law, {P1, P2, X, V, DW, PSI, IMPULSE, WDRAG}, true,
+         {{"ring unblocked", +1, [](const I& m, const double* y, const E&) { return y[X] - m.x_unblocked; },
+           [](I& m) { m.on_unblocked(); }},
+          {"static cone torque exceeded", -1, [](const I&, const double*, const E& e) { return e.lock_margin_nm; },
+           [](I& m) { m.on_cone_slip(); }},
+          {"sleeve slowing to a creep", -1, [](const I&, const double* y, const E&) { return y[V] - kCreepSpeedMs; },
+           [](I& m) { m.enter_hold3(); }},
+          {"full friction would hold a slow sleeve", -1,
+           [](const I& m, const double* y, const E&) { return m.hold3_release_n(y); },
+           [](I& m) {
+             if (m.st.y[V] >= kCreepSpeedMs) return m.enter(Mode::Unblock3); // fast: it slows down first
+             m.enter_hold3();
+           }}}},
+        {Phase::RingUnblocking, &I::slip_law, {P1, P2, X, V, DW, PSI, WFRIC, IMPULSE, WDRAG}, false,
+         {{"ring unblocked", +1, [](const I& m, const double* y, const E&) { return y[X] - m.x_unblocked; },
+           [](I& m) { m.on_unblocked(); }},
+          {"gear caught up with the ring", -1,
+           [](const I& m, const double* y, const E&) { return m.tan_b * y[V] / m.r_i + m.st.s * y[DW]; },
+           [](I& m) { m.on_cone_relocked(); }},
+          {"kinetic cone torque holds the ring", -1, [](const I& m, const double* y, const E&) { return m.slip_excess_m(y); },
+           [](I& m) { m.on_cone_relocked(); }}}},
+        {Phase::SecondFreeTravel, &I::flight_law, {P1, P2, X, V, DW, PSI, WFRIC, IMPULSE, WDRAG}, false,
+         {{"sleeve at the gear chamfers (x = x_h)", +1, [](const I& m, const double* y, const E&) { return y[X] - m.x_h; },
+           [](I& m) { m.st.y[X] = m.x_h; }}}}, // run() hands over to the alignment here
+        {Phase::GearIndexing, &I::flight_law, {P1, P2, X, V, DW, PSI, WFRIC, IMPULSE, WDRAG}, false,
+         {{"chamfer cleared (x = x_clr)", +1, [](const I& m, const double* y, const E&) { return y[X] - m.x_clr; },
+           [](I& m) { m.on_flight_at_clear_travel(); }},
+          {"gear flank reached", -1, [](const I& m, const double* y, const E&) { return m.flank_gap_m(y); },
+           [](I& m) { m.on_flank_contact(); }}}},
+        {Phase::GearIndexing, &I::chamfer_law, {P1, P2, X, V, DW, PSI, WFRIC, IMPULSE, WDRAG}, true,
+         {{"chamfer cleared (x = x_clr)", +1, [](const I& m, const double* y, const E&) { return y[X] - m.x_clr; },
+           [](I& m) { m.on_chamfer_cleared(); }},
+          {"gear ran ahead of the flank", -1, [](const I&, const double*, const E& e) { return e.chamfer_force_n; },
+           [](I& m) { m.enter(Mode::Flight5); }},
+          {"sleeve pushed back to the tip land (x = x_h)", -1, [](const I& m, const double* y, const E&) { return y[X] - m.x_h; },
+           [](I& m) { m.on_flank_to_tip_land(); }},
+          {"forward motion fading", -1, [](const I&, const double* y, const E&) { return y[V] - kCreepSpeedMs; },
+           [](I& m) { m.on_sleeve_slowing_on_flank(); }},
+          {"backward motion fading", +1, [](const I&, const double* y, const E&) { return y[V] + kCreepSpeedMs; },
+           [](I& m) { m.on_sleeve_slowing_on_flank(); }},
+          {"full friction would hold the sleeve going on", -1,
+           [](const I& m, const double* y, const E& e) { return m.flank_balance(y, e.drag_torque_nm).drive_on_n; },
+           [](I& m) { m.on_flank_balance_crossed(); }},
+          {"full friction would hold the sleeve pushed back", -1,
+           [](const I& m, const double* y, const E& e) { return m.flank_balance(y, e.drag_torque_nm).push_back_n; },
+           [](I& m) { m.on_flank_balance_crossed(); }}}},
+        {Phase::GearIndexing, &I::flight_law, {P1, P2, DW, PSI, WFRIC, IMPULSE, WDRAG}, false,
+         {{"gear stopped on the tip land", -1, [](const I& m, const double* y, const E&) { return m.st.tip_sign * y[DW]; },
+           [](I& m) {
+             m.st.y[DW] = 0;
+             m.enter_tip(0.0);
+           }},
+          {"slid off the tip land", +1,
+           [](const I& m, const double* y, const E&) { return std::abs(m.offset_m(y)) - m.c.chamfer.tip_land_half_width_m; },
+           [](I& m) { m.enter(Mode::Flight5); }}}},
+        {Phase::FinalTravel, &I::final_travel_law, {P1, P2, X, V, IMPULSE}, false,
+         {{"sleeve at its end stop (x = x_end)", +1, [](const I& m, const double* y, const E&) { return y[X] - m.x_end; },
+           [](I& m) { m.on_end_stop(); }}}},
+        {Phase::FinalTravel, &I::final_travel_law, {}, false, {}},
+    }};
+    return table;
+  }
+
+  const ModeSpec& spec() const { return modes()[static_cast<int>(st.mode)]; }
+
+  Phase phase_of(Mode m) const {
+    if (m == Mode::Sync2 && st.resync) return Phase::RingUnblocking;
+    return modes()[static_cast<int>(m)].phase;
+  }
+
+  // The full state from the active integrator's states and the held ones.
+  void unpack(const double* packed, double* y) const {
+    std::copy(st.y.begin(), st.y.end(), y);
+    const std::vector<int>& states = spec().states;
+    for (std::size_t i = 0; i < states.size(); ++i) y[states[i]] = packed[i];
+  }
+
+  int rhs(double t, const double* packed, double* packed_dot) override {
+    double y[kStates], ydot[kStates];
+    unpack(packed, y);
     Evaluation e;
     evaluate(t, y, ydot, e);
-    for (int i = 0; i < kStates; ++i)
-      if (!std::isfinite(ydot[i])) return 1; // recoverable: CVODE retries with a smaller step
+    const std::vector<int>& states = spec().states;
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      packed_dot[i] = ydot[states[i]];
+      if (!std::isfinite(packed_dot[i])) return 1; // recoverable: CVODE retries with a smaller step
+    }
+#ifndef NDEBUG
+    for (int i = 0; i < kStates; ++i) // a held state must be one the law holds
+      if (ydot[i] != 0.0 && std::find(states.begin(), states.end(), i) == states.end()) return -1;
+#endif
     return 0;
   }
 
+  int roots(double t, const double* packed, double* g) override {
+    double y[kStates];
+    unpack(packed, y);
+    const ModeSpec& m = spec();
+    Evaluation e;
+    if (m.witnesses_read_laws) {
+      double ydot[kStates];
+      evaluate(t, y, ydot, e);
+    }
+    for (std::size_t i = 0; i < m.witnesses.size(); ++i) g[i] = m.witnesses[i].value(*this, y, e);
+    return 0;
+  }
+
+  // Handles the first witness that fired, in the mode's priority order.
+  void on_root(const std::vector<int>& fired) {
+    const ModeSpec& m = spec();
+    for (std::size_t i = 0; i < m.witnesses.size(); ++i)
+      if (fired[i]) return m.witnesses[i].on_cross(*this);
+  }
+
+  // ---- witness quantities -------------------------------------------------------------------
+
+  // Circumferential offset of the sleeve tooth from the gear tooth, within one pitch.
   double offset_m(const double* y) const { return r_i * wrap(y[PSI], pitch_rad); }
 
-  int roots(double t, const double* y, double* g) override {
-    std::fill(g, g + kRootSlots, kUnused);
-    const double f_h = sleeve_force(y);
-    switch (st.mode) {
-      case Mode::Hold0:
-        g[0] = f_h - (c.detent.force_n + c.losses.coulomb_force_n);
-        if (!st.ring_at_lug) g[1] = st.s * y[PHI] - lug_rad;
-        break;
-      case Mode::Free1:
-        g[0] = y[X] - x_c;
-        if (!st.ring_at_lug) g[1] = st.s * y[PHI] - lug_rad;
-        if (y[X] < c.detent.travel_m) g[2] = y[X] - c.detent.travel_m; // the detent's kink
-        break;
-      case Mode::Sync2: g[0] = y[DW]; break;
-      case Mode::Hold3: g[0] = hold3_release_n(y); break;
-      case Mode::Unblock3: {
-        const Evaluation e = evaluated(t, y);
-        g[0] = y[X] - x_unblocked;
-        g[1] = e.lock_margin_nm;
-        g[2] = y[V] - kCreepSpeedMs;
-        g[3] = hold3_release_n(y); // the full friction would hold a slow sleeve
-        break;
-      }
-      case Mode::Slip3: {
-        const Evaluation e = evaluated(t, y);
-        g[0] = y[X] - x_unblocked;
-        g[1] = tan_b * y[V] / r_i + st.s * y[DW]; // ring speed ahead of the gear's, along -s
-        g[2] = e.lock_margin_nm;                   // k R_I - n_c mu_C R_C / sin(alpha)
-        break;
-      }
-      case Mode::Travel4: g[0] = y[X] - x_h; break;
-      case Mode::Flight5: {
-        const double e = std::abs(offset_m(y));
-        g[0] = y[X] - x_clr;
-        g[1] = x_h + (std::min(e, c.chamfer.gear_overlap_m) - c.chamfer.tip_land_half_width_m) / tan_b - y[X];
-        break;
-      }
-      case Mode::Contact5: {
-        const Evaluation e = evaluated(t, y);
-        g[0] = y[X] - x_clr;
-        g[1] = e.chamfer_force_n;
-        g[2] = y[V] - kCreepSpeedMs; // forward motion fading
-        g[3] = y[X] - x_h;           // pushed back up the flank to the tip land
-        g[4] = y[V] + kCreepSpeedMs; // backward motion fading
-        const FlankBalance b = flank_balance(y);
-        g[5] = b.drive_on_n;         // the full friction would hold a slow sleeve...
-        g[6] = b.push_back_n;        // ...in either direction
-        break;
-      }
-      case Mode::Tip5:
-        g[0] = y[DW];
-        g[1] = std::abs(offset_m(y)) - c.chamfer.tip_land_half_width_m;
-        break;
-      case Mode::Final6: g[0] = y[X] - x_end; break;
-      case Mode::Done: break;
-    }
-    return 0;
+  double breakaway_force_n() const { return c.detent.force_n + c.losses.coulomb_force_n; }
+
+  double ring_to_lug_rad(const double* y) const { return st.ring_at_lug ? kUnused : st.s * y[PHI] - lug_rad; }
+
+  // k R_I - n_c mu_C R_C / sin(alpha): the ring slips while positive.
+  double slip_excess_m(const double* y) const {
+    const double k = laws::chamfer_factor(c.chamfer.angle_rad, c.chamfer.friction * laws::smooth_sign(y[V], kSpeedScaleMs));
+    return k * r_i - lever_m * c.cone.friction_dynamic;
   }
 
-  std::vector<int> directions() const {
-    switch (st.mode) {
-      case Mode::Hold0: return {+1, +1, 0, 0};
-      case Mode::Free1: return {+1, +1, +1, 0};
-      case Mode::Sync2: return {st.sync_sign > 0 ? -1 : +1, 0, 0, 0};
-      case Mode::Hold3: return {+1, 0, 0, 0};
-      case Mode::Unblock3: return {+1, -1, -1, -1};
-      case Mode::Slip3: return {+1, -1, -1, 0};
-      case Mode::Travel4: return {+1, 0, 0, 0};
-      case Mode::Flight5: return {+1, -1, 0, 0};
-      case Mode::Contact5: return {+1, -1, -1, -1, +1, -1, -1};
-      case Mode::Tip5: return {st.tip_sign > 0 ? -1 : +1, +1, 0, 0};
-      default: return {+1, 0, 0, 0};
-    }
+  // Axial distance from the sleeve tooth to the gear flank it is heading for (free flight).
+  double flank_gap_m(const double* y) const {
+    const double e = std::abs(offset_m(y));
+    return x_h + (std::min(e, c.chamfer.gear_overlap_m) - c.chamfer.tip_land_half_width_m) / tan_b - y[X];
+  }
+
+  // ---- integrators: one per set of integrated states, made when a mode first needs it -------
+
+  CvodeIntegrator& integrator_for(const std::vector<int>& states) {
+    for (auto& [set, integrator] : integrators)
+      if (set == states) return *integrator;
+    const std::vector<double> all = absolute_tolerances(c.solver.relative_tolerance);
+    std::vector<double> atol;
+    for (int i : states) atol.push_back(all[i]);
+    integrators.emplace_back(states, std::make_unique<CvodeIntegrator>(static_cast<int>(states.size()),
+                                                                       c.solver.relative_tolerance, atol, c.solver.max_step_s));
+    return *integrators.back().second;
+  }
+
+  // Restarts the current mode's integrator at st.t from st.y.
+  void restart_integrator() {
+    const ModeSpec& m = spec();
+    if (m.states.empty()) return;
+    active = &integrator_for(m.states);
+    double packed[kStates];
+    for (std::size_t i = 0; i < m.states.size(); ++i) packed[i] = st.y[m.states[i]];
+    std::vector<int> directions;
+    for (const Witness& w : m.witnesses) directions.push_back(w.direction);
+    active->restart(*this, st.t, packed, directions);
+    ++restarts;
+  }
+
+  // The full state at t within the active integrator's last step.
+  void interpolate(double t, double* y) const {
+    double packed[kStates];
+    active->interpolate(t, packed);
+    unpack(packed, y);
+  }
+
+  IntegratorStats integrator_stats() const {
+    IntegratorStats total;
+    for (const auto& entry : integrators) total += entry.second->stats();
+    total.reinitialisations = restarts;
+    return total;
+  }
+
+  void reset_integrator_stats() {
+    for (auto& entry : integrators) entry.second->reset_stats();
+    restarts = 0;
   }
 
   // ---- bookkeeping --------------------------------------------------------------------------
 
   EngagementResult& r() { return st.result; }
 
+  // The peaks at a state; a trace row too when recording (only then are the laws evaluated).
   void observe(double t, const double* y, bool record) {
-    const Evaluation e = evaluated(t, y);
+    const double f_h = sleeve_force(y);
     EngagementResult& res = r();
     res.peak_p1_pa = std::max(res.peak_p1_pa, y[P1]);
-    res.peak_sleeve_force_n = std::max(res.peak_sleeve_force_n, e.sleeve_force_n);
+    res.peak_sleeve_force_n = std::max(res.peak_sleeve_force_n, f_h);
     if (st.phase == Phase::Synchronisation) {
-      res.sync_force_peak_n = std::max(res.sync_force_peak_n, e.sleeve_force_n);
-      res.max_cone_pressure_n_mm2 =
-          std::max(res.max_cone_pressure_n_mm2, e.sleeve_force_n / (cone_area_mm2 * std::sin(c.cone.angle_rad)));
+      res.sync_force_peak_n = std::max(res.sync_force_peak_n, f_h);
+      res.max_cone_pressure_n_mm2 = std::max(res.max_cone_pressure_n_mm2, f_h / (cone_area_mm2 * std::sin(c.cone.angle_rad)));
     }
-    if (st.phase == Phase::GearIndexing) res.second_bump_force_n = std::max(res.second_bump_force_n, e.sleeve_force_n);
-    if (record)
-      res.trace.push_back({t, y[X], y[V], y[P1], y[P2], y[DW], drag.output_speed_rad_s() + y[DW], e.cone_torque_nm, e.chamfer_torque_nm, e.drag_torque_nm,
-                           e.sleeve_force_n, st.phase});
+    if (st.phase == Phase::GearIndexing) res.second_bump_force_n = std::max(res.second_bump_force_n, f_h);
+    if (!record) return;
+    const Evaluation e = evaluated(t, y);
+    res.trace.push_back({t, y[X], y[V], y[P1], y[P2], y[DW], drag.output_speed_rad_s() + y[DW], e.cone_torque_nm,
+                         e.chamfer_torque_nm, e.drag_torque_nm, f_h, st.phase});
   }
 
   // Samples the trace on its grid up to the integrator's current time.
@@ -431,7 +560,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
     if (!options.record_trace) return;
     double y[kStates];
     while (st.next_sample < t_now && static_cast<double>(r().trace.size()) < kMaxTraceSamples) {
-      integrator.interpolate(st.next_sample, y);
+      interpolate(st.next_sample, y);
       observe(st.next_sample, y, true);
       st.next_sample += c.solver.output_interval_s;
     }
@@ -447,9 +576,9 @@ struct EngagementSimulator::Impl final : OdeSystem {
 
   void enter(Mode m) {
     st.mode = m;
-    begin_phase(phase_of(m, st.resync));
+    begin_phase(phase_of(m));
     ++r().events;
-    integrator.restart(*this, st.t, st.y.data(), directions());
+    restart_integrator();
   }
 
   void impact(const std::string& what, double loss_j) { r().impacts.push_back({what, st.t, loss_j}); }
@@ -665,8 +794,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
     double push_back_n; // net force up the flank with the full backward friction
     double t_theta_nm;
   };
-  FlankBalance flank_balance(const double* y) const {
-    const double td = drag.torque_nm(y[DW]);
+  FlankBalance flank_balance(const double* y, double td) const {
     const double f_sld = spline_force(td);
     const double t_theta = -st.flank * (td + kinetic_cone_torque_nm(f_sld, y[DW]));
     const double resisting_n = c.losses.coulomb_force_n + f_sld;
@@ -677,13 +805,28 @@ struct EngagementSimulator::Impl final : OdeSystem {
 
   void on_sleeve_slowing_on_flank() {
     const double* y = st.y.data();
-    const FlankBalance b = flank_balance(y);
+    const double td = drag.torque_nm(y[DW]);
+    const FlankBalance b = flank_balance(y, td);
     if (b.drive_on_n > 0 || b.push_back_n > 0) return enter(Mode::Contact5);
-    const double td = drag.torque_nm(y[DW]), t_theta = b.t_theta_nm;
+    const double t_theta = b.t_theta_nm;
     std::ostringstream why;
     why << "sleeve stopped on the gear chamfer: drag " << td << " N m against the indexing torque (T_D,theta = " << t_theta
         << " N m, F_H = " << sleeve_force(y) << " N)";
     fail(Outcome::BlockOut, why.str());
+  }
+
+  // Either balance crossed: a fast sleeve slows down first; a slow one is decided now.
+  void on_flank_balance_crossed() {
+    if (std::abs(st.y[V]) >= kCreepSpeedMs) return enter(Mode::Contact5);
+    on_sleeve_slowing_on_flank();
+  }
+
+  // In free flight the sleeve reached x_clr: cleared if the tooth passes beside the gear tooth;
+  // inside it, the flank witness crossed in the same step and the flank is met first.
+  void on_flight_at_clear_travel() {
+    if (std::abs(offset_m(st.y.data())) >= c.chamfer.gear_overlap_m - 1e-12 || flank_gap_m(st.y.data()) > 0)
+      return on_chamfer_cleared();
+    on_flank_contact();
   }
 
   void on_chamfer_cleared() {
@@ -702,49 +845,6 @@ struct EngagementSimulator::Impl final : OdeSystem {
     res.final_phase = st.phase;
     res.end_time_s = res.total_time_s = st.t;
     st.mode = Mode::Done;
-  }
-
-  // Dispatches the root that fired in the current mode.
-  void on_root(const std::vector<int>& fired) {
-    const double* y = st.y.data();
-    switch (st.mode) {
-      case Mode::Hold0:
-        if (fired[0]) return enter(Mode::Free1);
-        return on_ring_at_lug();
-      case Mode::Free1:
-        if (fired[0]) return on_cone_contact();
-        if (fired[1]) return on_ring_at_lug();
-        return enter(Mode::Free1); // past the detent's kink
-      case Mode::Sync2: return on_synchronised();
-      case Mode::Hold3: return enter_unblock3();
-      case Mode::Unblock3:
-        if (fired[0]) return on_unblocked();
-        if (fired[1]) return on_cone_slip();
-        if (fired[3] && st.y[V] >= kCreepSpeedMs) return enter(Mode::Unblock3); // fast: it slows down first
-        return enter_hold3();
-      case Mode::Slip3:
-        if (fired[0]) return on_unblocked();
-        return on_cone_relocked();
-      case Mode::Travel4: return; // handled by the caller: the prefix ends here
-      case Mode::Flight5:
-        if (fired[0] && std::abs(offset_m(y)) >= c.chamfer.gear_overlap_m - 1e-12) return on_chamfer_cleared();
-        if (fired[1]) return on_flank_contact();
-        return on_chamfer_cleared();
-      case Mode::Contact5:
-        if (fired[0]) return on_chamfer_cleared();
-        if (fired[1]) return enter(Mode::Flight5); // the gear ran ahead: free flight
-        if (fired[3]) return on_flank_to_tip_land();
-        if ((fired[5] || fired[6]) && std::abs(y[V]) >= kCreepSpeedMs) return enter(Mode::Contact5); // fast: not yet
-        return on_sleeve_slowing_on_flank();
-      case Mode::Tip5:
-        if (fired[0]) {
-          st.y[DW] = 0;
-          return enter_tip(0.0);
-        }
-        return enter(Mode::Flight5); // slid off the tip land onto a flank
-      case Mode::Final6: return on_end_stop();
-      case Mode::Done: return;
-    }
   }
 
   void on_ring_at_lug() {
@@ -795,18 +895,14 @@ struct EngagementSimulator::Impl final : OdeSystem {
       }
       if (leg_is_empty()) continue;
       ++st.steps;
-      const auto status = integrator.step(c.solver.max_time_s);
-      sample_until(integrator.t());
-      st.t = integrator.t();
-      std::copy(integrator.y(), integrator.y() + kStates, st.y.begin());
+      const auto status = active->step(c.solver.max_time_s);
+      sample_until(active->t());
+      st.t = active->t();
+      unpack(active->y(), st.y.data());
       observe(st.t, st.y.data(), false);
-      if (status == CvodeIntegrator::Status::Failure) return fail(Outcome::SolverFailure, integrator.last_error());
+      if (status == CvodeIntegrator::Status::Failure) return fail(Outcome::SolverFailure, active->last_error());
       if (status == CvodeIntegrator::Status::Root) {
-        if (st.mode == Mode::Travel4) { // x = x_h: the alignment takes over from here
-          st.y[X] = x_h;
-          return;
-        }
-        on_root(integrator.root_slots());
+        on_root(active->root_slots());
         continue;
       }
       if (status == CvodeIntegrator::Status::StopTime || st.t >= c.solver.max_time_s) {
@@ -842,15 +938,16 @@ struct EngagementSimulator::Impl final : OdeSystem {
       return fail(Outcome::NoBreakaway, why.str());
     }
     st.mode = Mode::Hold0;
-    integrator.restart(*this, 0.0, st.y.data(), directions());
+    restart_integrator();
+    restarts = 0; // the start is not a re-initialisation
     // Zero-length phase 0 when the force already exceeds the detent at t = 0.
-    if (sleeve_force(st.y.data()) > c.detent.force_n + c.losses.coulomb_force_n) enter(Mode::Free1);
+    if (sleeve_force(st.y.data()) > breakaway_force_n()) enter(Mode::Free1);
   }
 
   EngagementResult complete(const IntegratorStats& earlier) {
     EngagementResult res = st.result;
     res.solver = earlier;
-    res.solver += integrator.stats();
+    res.solver += integrator_stats();
     res.friction_work_j = st.y[WFRIC];
     res.shift_impulse_ns = st.y[IMPULSE];
     const double area_total = c.cone.count * cone_area_mm2;
@@ -870,12 +967,12 @@ EngagementSimulator::~EngagementSimulator() = default;
 
 std::shared_ptr<const EngagementSimulator::Prefix> EngagementSimulator::run_to_indexing() {
   Impl& m = *impl_;
-  m.integrator.reset_stats();
+  m.reset_integrator_stats();
   m.begin();
   m.run();
   auto prefix = std::make_shared<Prefix>();
   prefix->state = m.st;
-  prefix->state.result.solver = m.integrator.stats();
+  prefix->state.result.solver = m.integrator_stats();
   return prefix;
 }
 
@@ -883,7 +980,7 @@ EngagementResult EngagementSimulator::finish(const Prefix& prefix, double alignm
   Impl& m = *impl_;
   m.st = prefix.state;
   if (m.st.mode == Mode::Done) return m.complete(prefix.state.result.solver);
-  m.integrator.reset_stats();
+  m.reset_integrator_stats();
   if (!given(alignment_rad)) alignment_rad = m.c.operating.alignment_rad;
   m.start_indexing(alignment_rad);
   m.run();
