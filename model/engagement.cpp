@@ -109,9 +109,13 @@ struct EngagementSimulator::Impl final : OdeSystem {
   double inertia_kgm2; // I_FW
   double initial_slip;
 
-  static std::vector<double> absolute_tolerances(double rtol) {
-    // rtol times a typical magnitude of each state, so rtol alone sets the accuracy.
-    const double scale[kStates] = {1e6, 1e6, 1e-3, 1e-2, 1.0, 1e-2, 1e-3, 1e-1, 1.0, 1.0, 1.0};
+  // rtol times the size at which each state matters, so rtol alone sets the accuracy. The
+  // chambers' pressures are measured against the supply (a vent pressure of 1 Pa means nothing
+  // to a 2 MPa actuator), the sleeve speed against its free-travel speed (about 0.1 m/s); the
+  // other scales are the resolution of the phase ends (travel, slip, angles, work integrals).
+  std::vector<double> absolute_tolerances(double rtol) const {
+    const double p = c.actuator.supply_pressure_pa;
+    const double scale[kStates] = {p, p, 1e-3, 1e-1, 1.0, 1e-2, 1e-3, 1e-1, 1.0, 1.0, 1.0};
     std::vector<double> atol(kStates);
     for (int i = 0; i < kStates; ++i) atol[i] = rtol * scale[i];
     return atol;
