@@ -114,6 +114,11 @@ BackendOutcome ipopt_solve(Recorder& rec, const SolverOptions& options, const st
   ok = opts->SetIntegerValue("print_level", 0) && ok;
   ok = opts->SetNumericValue("tol", options.relative_tolerance) && ok;
   ok = opts->SetNumericValue("acceptable_tol", 10 * options.relative_tolerance) && ok;
+  // The objective's forward-difference gradient carries the integrator's noise (about 1e-6 of
+  // the objective), so near the optimum the scaled optimality error stalls between tol and
+  // acceptable_tol. Five iterations there in a row end the search (the default 15 spent most
+  // of the evaluations on dct6 chasing that noise; the optima moved by under 1e-6 relative).
+  ok = opts->SetIntegerValue("acceptable_iter", 5) && ok;
   ok = opts->SetIntegerValue("max_iter", std::max(10, options.max_evaluations / 5)) && ok;
   ok = opts->SetNumericValue("max_cpu_time", 60.0) && ok;
   ok = opts->SetStringValue("mu_strategy", "adaptive") && ok;
