@@ -186,13 +186,15 @@ bool read_leaf(const KeySpec& spec, const Leaf& leaf, model::Case* target, doubl
     diags.push_back({leaf.location, leaf.display_path, why});
     return false;
   };
-  const std::string range = accepted_range(spec);
+  // Only a diagnostic needs the range's text: formatting it for every valid key was a third of
+  // a sweep point's instructions.
+  const auto range = [&spec] { return accepted_range(spec); };
   if (spec.kind == ValueKind::Text) {
     const auto* s = node.as_string();
-    if (!s) return fail("expected a string (" + range + "), got " + type_name(node) + " " + shown(node));
+    if (!s) return fail("expected a string (" + range() + "), got " + type_name(node) + " " + shown(node));
     if (!spec.choices.empty() &&
         std::find(spec.choices.begin(), spec.choices.end(), std::string_view(s->get())) == spec.choices.end())
-      return fail(shown(node) + " is not accepted; expected " + range);
+      return fail(shown(node) + " is not accepted; expected " + range());
     if (target && spec.text) spec.text(*target) = s->get();
     return true;
   }
@@ -205,7 +207,7 @@ bool read_leaf(const KeySpec& spec, const Leaf& leaf, model::Case* target, doubl
   if (spec.kind == ValueKind::NumberList) {
     const auto* array = node.as_array();
     if (!array || array->empty())
-      return fail("expected a non-empty array of numbers, " + range + ", got " + type_name(node) + " " + shown(node));
+      return fail("expected a non-empty array of numbers, " + range() + ", got " + type_name(node) + " " + shown(node));
     std::vector<double> values;
     bool ok = true;
     for (std::size_t i = 0; i < array->size(); ++i) {
@@ -220,7 +222,7 @@ bool read_leaf(const KeySpec& spec, const Leaf& leaf, model::Case* target, doubl
       }
       const bool out_of_range = !std::isfinite(x) || (spec.min_open ? x <= spec.min : x < spec.min) || x > spec.max;
       if (out_of_range || (spec.integral && x != std::floor(x))) {
-        ok = fail(item + shown(element) + " is outside the accepted range " + range +
+        ok = fail(item + shown(element) + " is outside the accepted range " + range() +
                   (spec.integral ? " (whole numbers)" : "") + " (" + std::string(spec.meaning) + ")");
         continue;
       }
@@ -232,19 +234,19 @@ bool read_leaf(const KeySpec& spec, const Leaf& leaf, model::Case* target, doubl
   double v = 0;
   if (spec.kind == ValueKind::Integer) {
     const auto* i = node.as_integer();
-    if (!i) return fail("expected " + range + ", got " + type_name(node) + " " + shown(node));
+    if (!i) return fail("expected " + range() + ", got " + type_name(node) + " " + shown(node));
     v = static_cast<double>(i->get());
   } else {
     if (const auto* i = node.as_integer()) v = static_cast<double>(i->get());
     else if (const auto* f = node.as_floating_point()) v = f->get();
-    else return fail("expected a number in " + range + ", got " + type_name(node) + " " + shown(node));
-    if (!std::isfinite(v)) return fail("value " + shown(node) + " is not a finite number; accepted " + range);
+    else return fail("expected a number in " + range() + ", got " + type_name(node) + " " + shown(node));
+    if (!std::isfinite(v)) return fail("value " + shown(node) + " is not a finite number; accepted " + range());
   }
   const bool below = spec.min_open ? v <= spec.min : v < spec.min;
   const bool above = spec.max_open ? v >= spec.max : v > spec.max;
   if (below || above)
     return fail("value " + shown(node) + (spec.unit.empty() ? "" : " " + std::string(spec.unit)) +
-                " is outside the accepted range " + range + " (" + std::string(spec.meaning) + ")");
+                " is outside the accepted range " + range() + " (" + std::string(spec.meaning) + ")");
   if (number_out) *number_out = v;
   if (target) {
     if (spec.kind == ValueKind::Integer && spec.integer) spec.integer(*target) = static_cast<int>(v);
