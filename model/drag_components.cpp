@@ -119,11 +119,15 @@ double churning_torque_nm(double rp, double b, double h, double v0, double rho, 
   const double re = w * rp * rp / nu;
   const double fr = w * w * rp / kGravity;
   const double re_c = w * rp * b / nu;
-  const double laminar = 1.366 * std::pow(h / dp, 0.45) * std::pow(v0 / (dp * dp * dp), 0.1) * std::pow(fr, -0.6) * std::pow(re, -0.21);
-  const double turbulent = 3.644 * std::pow(h / dp, 0.1) * std::pow(v0 / (dp * dp * dp), -0.35) * std::pow(fr, -0.88) * std::pow(b / dp, 0.85);
-  double cm = laminar;
-  if (re_c > 9000) cm = turbulent;
-  else if (re_c > 6000) cm = laminar + (turbulent - laminar) * (re_c - 6000) / 3000; // linear blend [A]
+  // The power laws as one exponential of logarithms each, and only the regime in use: the
+  // drag map spends a quarter of its time here.
+  const double ln_h = std::log(h / dp), ln_v = std::log(v0 / (dp * dp * dp)), ln_fr = std::log(fr);
+  const auto laminar = [&] { return 1.366 * std::exp(0.45 * ln_h + 0.1 * ln_v - 0.6 * ln_fr - 0.21 * std::log(re)); };
+  const auto turbulent = [&] { return 3.644 * std::exp(0.1 * ln_h - 0.35 * ln_v - 0.88 * ln_fr + 0.85 * std::log(b / dp)); };
+  double cm = 0;
+  if (re_c > 9000) cm = turbulent();
+  else if (re_c > 6000) cm = laminar() + (turbulent() - laminar()) * (re_c - 6000) / 3000; // linear blend [A]
+  else cm = laminar();
   const double theta = std::acos(1.0 - std::min(h / rp, 2.0));
   const double wetted = rp * rp * (2 * theta - std::sin(2 * theta)) + 2 * rp * b * theta;
   return 0.5 * rho * w * w * wetted * rp * rp * rp * cm;

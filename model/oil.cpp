@@ -17,7 +17,10 @@ WaltherFit walther_fit(double nu1_m2_s, double t1_k, double nu2_m2_s, double t2_
 }
 
 double walther_kinematic_viscosity_m2_s(const WaltherFit& fit, double temperature_k) {
-  const double nu_cst = std::pow(10.0, std::pow(10.0, fit.a - fit.b * std::log10(temperature_k))) - kWaltherOffsetCst;
+  // 10^x as exp(x ln 10): the same function, a third of pow's cost (the drag map calls this in
+  // every film-heating iteration).
+  constexpr double kLn10 = 2.302585092994045684;
+  const double nu_cst = std::exp(kLn10 * std::exp(kLn10 * (fit.a - fit.b * std::log10(temperature_k)))) - kWaltherOffsetCst;
   return nu_cst * 1e-6;
 }
 
