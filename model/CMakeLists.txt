@@ -2,6 +2,7 @@ add_library(syncopt_model
   oil.cpp
   synchroniser_laws.cpp
   cvode_integrator.cpp
+  cvode_vector.cpp
   engagement.cpp
   drag_torque.cpp
   drag_components.cpp

@@ -4,7 +4,8 @@
 
 #include <Eigen/Dense>
 #include <cvodes/cvodes.h>
-#include <nvector/nvector_serial.h>
+
+#include "model/cvode_vector.hpp"
 #include <sundials/sundials_context.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
@@ -133,9 +134,10 @@ CvodeIntegrator::CvodeIntegrator(int n, double relative_tolerance, const std::ve
   m.n = n;
   m.error = &error_;
   check(SUNContext_Create(nullptr, &m.context), "SUNContext_Create");
-  m.y = N_VNew_Serial(n, m.context);
-  m.abstol = N_VNew_Serial(n, m.context);
-  for (int i = 0; i < n; ++i) NV_Ith_S(m.abstol, i) = absolute_tolerances.at(i);
+  m.y = cvode::new_vector(n, m.context);
+  m.abstol = cvode::new_vector(n, m.context);
+  if (!m.y || !m.abstol) throw std::runtime_error("CVODE vector allocation failed");
+  for (int i = 0; i < n; ++i) N_VGetArrayPointer(m.abstol)[i] = absolute_tolerances.at(i);
   m.cvode = CVodeCreate(CV_BDF, m.context);
   if (!m.cvode) throw std::runtime_error("CVodeCreate failed");
   check(CVodeInit(m.cvode, &Impl::rhs, 0.0, m.y), "CVodeInit");
@@ -206,7 +208,7 @@ CvodeIntegrator::Status CvodeIntegrator::step(double t_stop) {
 int CvodeIntegrator::size() const { return impl_->n; }
 
 void CvodeIntegrator::interpolate(double t, double* y_out) const {
-  N_Vector out = N_VMake_Serial(impl_->n, y_out, impl_->context);
+  N_Vector out = cvode::wrap_vector(impl_->n, y_out, impl_->context);
   CVodeGetDky(impl_->cvode, t, 0, out);
   N_VDestroy(out);
 }

@@ -1,6 +1,7 @@
 #pragma once
-// The one adapter to SUNDIALS CVODE(S) 6.4 (BDF, Newton, dense direct solver, root finding).
-// No other file includes a SUNDIALS header. Callbacks never throw into C: the system returns
+// The one adapter to SUNDIALS CVODE(S) 6.4 (BDF, Newton, dense direct solver, root finding);
+// cvode_vector.* is its vector, private to it.
+// No other file outside the adapter includes a SUNDIALS header. Callbacks never throw into C: the system returns
 // a status code, as CVODE expects.
 
 #include <memory>
