@@ -3,6 +3,7 @@ add_library(syncopt_model
   synchroniser_laws.cpp
   cvode_integrator.cpp
   cvode_vector.cpp
+  cvode_dense.cpp
   engagement.cpp
   drag_torque.cpp
   drag_components.cpp
@@ -12,5 +13,5 @@ add_library(syncopt_model
 target_include_directories(syncopt_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(syncopt_model
   PUBLIC Eigen3::Eigen
-  PRIVATE SUNDIALS::cvodes SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
+  PRIVATE SUNDIALS::cvodes SUNDIALS::nvecserial
           syncopt_warnings)

@@ -1,77 +1,25 @@
 #include "model/cvode_integrator.hpp"
 
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
 #include <stdexcept>
 
-#include <Eigen/Dense>
 #include <cvodes/cvodes.h>
-
-#include "model/cvode_vector.hpp"
 #include <sundials/sundials_context.h>
-#include <sunmatrix/sunmatrix_dense.h>
+
+#include "model/cvode_dense.hpp"
+#include "model/cvode_vector.hpp"
 
 namespace syncopt::model {
-
-namespace {
-
-// The Newton matrix I - gamma J of at most kMaxStates states, factored by Eigen in storage of
-// fixed size: SUNDIALS' own dense LU spends about 3.5k instructions on one 11-state back
-// substitution (a fifth of the engagement's instructions), Eigen's a fraction of that.
-constexpr int kMaxStates = 16;
-using NewtonMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxStates, kMaxStates>;
-using NewtonVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxStates, 1>;
-
-struct EigenDenseSolver {
-  Eigen::PartialPivLU<NewtonMatrix> lu;
-  long last_flag = 0;
-
-  static EigenDenseSolver& of(SUNLinearSolver s) { return *static_cast<EigenDenseSolver*>(s->content); }
-
-  static SUNLinearSolver_Type type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
-  static SUNLinearSolver_ID id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
-  static int setup(SUNLinearSolver s, SUNMatrix a) {
-    const auto n = SUNDenseMatrix_Rows(a);
-    EigenDenseSolver& self = of(s);
-    self.lu.compute(Eigen::Map<const NewtonMatrix>(SUNDenseMatrix_Data(a), n, n));
-    // PartialPivLU does not report singularity: a zero pivot is what SUNDIALS' dense LU flags.
-    const auto& factors = self.lu.matrixLU();
-    for (Eigen::Index i = 0; i < n; ++i)
-      if (factors(i, i) == 0.0) return self.last_flag = i + 1, SUNLS_LUFACT_FAIL;
-    return self.last_flag = 0, SUNLS_SUCCESS;
-  }
-  static int solve(SUNLinearSolver s, SUNMatrix a, N_Vector x, N_Vector b, sunrealtype) {
-    const auto n = SUNDenseMatrix_Rows(a);
-    Eigen::Map<NewtonVector>(N_VGetArrayPointer(x), n) = of(s).lu.solve(Eigen::Map<const NewtonVector>(N_VGetArrayPointer(b), n));
-    return SUNLS_SUCCESS;
-  }
-  static sunindextype lastflag(SUNLinearSolver s) { return of(s).last_flag; }
-  static int release(SUNLinearSolver s) {
-    delete &of(s);
-    s->content = nullptr;
-    SUNLinSolFreeEmpty(s);
-    return SUNLS_SUCCESS;
-  }
-
-  static SUNLinearSolver make(SUNContext context) {
-    SUNLinearSolver s = SUNLinSolNewEmpty(context);
-    if (!s) throw std::runtime_error("SUNLinSolNewEmpty failed");
-    s->content = new EigenDenseSolver;
-    s->ops->gettype = &type;
-    s->ops->getid = &id;
-    s->ops->setup = &setup;
-    s->ops->solve = &solve;
-    s->ops->lastflag = &lastflag;
-    s->ops->free = &release;
-    return s;
-  }
-};
-
-} // namespace
 
 struct CvodeIntegrator::Impl {
   SUNContext context = nullptr;
   void* cvode = nullptr;
   N_Vector y = nullptr;
   N_Vector abstol = nullptr;
+  N_Vector weights = nullptr; // CVODE's error weights, read for the Jacobian's increments
+  long jacobian_rhs = 0;      // right-hand sides of the current leg's difference Jacobians
   SUNMatrix matrix = nullptr;
   SUNLinearSolver solver = nullptr;
   OdeSystem* system = nullptr;
@@ -84,6 +32,36 @@ struct CvodeIntegrator::Impl {
   static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
     auto* self = static_cast<Impl*>(data);
     return self->system->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+  }
+  // The difference-quotient Jacobian of CVODE's dense default (cvLsDenseDQJac, the same
+  // increments), written here because that one works only on SUNDIALS' own dense matrix.
+  static int jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jac, void* data, N_Vector tmp1, N_Vector,
+                      N_Vector) {
+    auto* self = static_cast<Impl*>(data);
+    CVodeGetErrWeights(self->cvode, self->weights);
+    sunrealtype h = 0;
+    CVodeGetCurrentStep(self->cvode, &h);
+    const double* w = N_VGetArrayPointer(self->weights);
+    const double* f0 = N_VGetArrayPointer(fy);
+    double* yd = N_VGetArrayPointer(y);
+    double* ft = N_VGetArrayPointer(tmp1);
+    const int n = self->n;
+    const double fnorm = N_VWrmsNorm(fy, self->weights);
+    const double min_inc = fnorm != 0 ? 1000.0 * std::abs(h) * DBL_EPSILON * n * fnorm : 1.0;
+    const double srur = std::sqrt(DBL_EPSILON);
+    for (int j = 0; j < n; ++j) {
+      const double saved = yd[j];
+      const double inc = std::max(srur * std::abs(saved), min_inc / w[j]);
+      yd[j] = saved + inc;
+      const int status = self->system->rhs(t, yd, ft);
+      ++self->jacobian_rhs;
+      yd[j] = saved;
+      if (status != 0) return status;
+      double* column = cvode::matrix_column(jac, j);
+      const double inv = 1.0 / inc;
+      for (int i = 0; i < n; ++i) column[i] = inv * ft[i] - inv * f0[i];
+    }
+    return 0;
   }
   static int roots(sunrealtype t, N_Vector y, sunrealtype* g, void* data) {
     auto* self = static_cast<Impl*>(data);
@@ -101,7 +79,7 @@ struct CvodeIntegrator::Impl {
     long v = 0;
     CVodeGetNumSteps(cvode, &v), s.steps = v;
     CVodeGetNumRhsEvals(cvode, &v), s.rhs_evaluations = v;
-    CVodeGetNumLinRhsEvals(cvode, &v), s.rhs_evaluations += v;
+    s.rhs_evaluations += jacobian_rhs;
     CVodeGetNumJacEvals(cvode, &v), s.jacobian_evaluations = v;
     CVodeGetNumGEvals(cvode, &v), s.root_evaluations = v;
     CVodeGetNumErrTestFails(cvode, &v), s.error_test_failures = v;
@@ -144,10 +122,13 @@ CvodeIntegrator::CvodeIntegrator(int n, double relative_tolerance, const std::ve
   check(CVodeSetUserData(m.cvode, &m), "CVodeSetUserData");
   check(CVodeSetErrHandlerFn(m.cvode, &Impl::on_error, &m), "CVodeSetErrHandlerFn");
   check(CVodeSVtolerances(m.cvode, relative_tolerance, m.abstol), "CVodeSVtolerances");
-  m.matrix = SUNDenseMatrix(n, n, m.context);
-  if (n > kMaxStates) throw std::invalid_argument("CvodeIntegrator: more than 16 states");
-  m.solver = EigenDenseSolver::make(m.context);
+  if (n < 1 || n > cvode::kMaxStates) throw std::invalid_argument("CvodeIntegrator: 1 to 16 states");
+  m.weights = cvode::new_vector(n, m.context);
+  m.matrix = cvode::new_matrix(n, m.context);
+  m.solver = cvode::new_dense_solver(m.context);
+  if (!m.weights || !m.matrix || !m.solver) throw std::runtime_error("CVODE linear algebra allocation failed");
   check(CVodeSetLinearSolver(m.cvode, m.solver, m.matrix), "CVodeSetLinearSolver");
+  check(CVodeSetJacFn(m.cvode, &Impl::jacobian), "CVodeSetJacFn");
   check(CVodeSetMaxNumSteps(m.cvode, 100000), "CVodeSetMaxNumSteps");
   check(CVodeSetMaxStep(m.cvode, max_step_s), "CVodeSetMaxStep");
   check(CVodeSetNoInactiveRootWarn(m.cvode), "CVodeSetNoInactiveRootWarn");
@@ -158,6 +139,7 @@ CvodeIntegrator::~CvodeIntegrator() {
   CVodeFree(&m.cvode);
   SUNLinSolFree(m.solver);
   SUNMatDestroy(m.matrix);
+  N_VDestroy(m.weights);
   N_VDestroy(m.abstol);
   N_VDestroy(m.y);
   SUNContext_Free(&m.context);
@@ -166,6 +148,7 @@ CvodeIntegrator::~CvodeIntegrator() {
 void CvodeIntegrator::restart(OdeSystem& system, double t0, const double* y0, const std::vector<int>& directions) {
   Impl& m = *impl_;
   m.finished += m.leg();
+  m.jacobian_rhs = 0;
   if (m.initialised) ++m.finished.reinitialisations;
   m.system = &system;
   double* y = N_VGetArrayPointer(m.y);

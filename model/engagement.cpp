@@ -421,11 +421,12 @@ struct EngagementSimulator::Impl final : OdeSystem {
     return table;
   }
 
-  const ModeSpec& spec() const { return modes()[static_cast<int>(st.mode)]; }
+  const std::array<ModeSpec, kModes>& mode_table = modes(); // bound once: no guard check per call
+  const ModeSpec& spec() const { return mode_table[static_cast<int>(st.mode)]; }
 
   Phase phase_of(Mode m) const {
     if (m == Mode::Sync2 && st.resync) return Phase::RingUnblocking;
-    return modes()[static_cast<int>(m)].phase;
+    return mode_table[static_cast<int>(m)].phase;
   }
 
   // The full state from the active integrator's states and the held ones.
