@@ -37,16 +37,19 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
   };
   // The files are read once; every value is resolved from them exactly as `--set` is, and all
   // are validated before the first is run.
+  // Resolving is a fifth of a point's work, so it runs on the pool too; the first bad value in
+  // order is the one reported, whatever the thread count.
   const cases::CaseSource source = case_source(options);
-  std::vector<model::Case> cases_to_run;
-  std::string source_name;
-  for (const std::string& value : values) {
+  std::vector<model::Case> cases_to_run(values.size());
+  std::vector<std::string> source_names(values.size());
+  run_parallel(values.size(), options.threads, [&](std::size_t i) {
     std::vector<std::string> sets = options.sets;
-    sets.push_back(o.param + "=" + value);
+    sets.push_back(o.param + "=" + values[i]);
     const cases::CaseSet set = source.resolve(sets);
-    cases_to_run.push_back(set.gear(o.gear > 0 ? o.gear : set.default_gear));
-    source_name = set.source;
-  }
+    cases_to_run[i] = set.gear(o.gear > 0 ? o.gear : set.default_gear);
+    source_names[i] = set.source;
+  });
+  const std::string source_name = source_names.back();
   // A drag table serves every following value that leaves the drag's inputs alone.
   std::vector<std::shared_ptr<const model::ShiftDrag>> drags(values.size());
   std::vector<std::size_t> first_with_drag(values.size());
