@@ -165,6 +165,7 @@ int run_optimise(const CommonOptions& options, const OptimiseOptions& o) {
   base.starts = o.starts;
   base.seed = o.seed;
   base.max_evaluations = o.max_evaluations;
+  base.threads = options.threads; // a finite difference's points, inside each job
   struct Job {
     const model::Case* c;
     std::string solver;

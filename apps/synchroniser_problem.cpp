@@ -76,19 +76,20 @@ optim::PointValues SynchroniserProblem::evaluate(const std::vector<double>& x) {
   const auto prefix = sim.run_to_indexing();
   const double pitch = 2.0 * model::kPi / d.chamfer.teeth;
   double total = 0;
-  failed_alignments_ = 0;
+  int failed = 0;
   std::vector<constraints::ShiftEvidence> shifts;
   const double rpm = 60.0 / (2.0 * model::kPi);
   for (int k = 0; k < alignments_; ++k) {
     const model::EngagementResult r = sim.finish(*prefix, (k + 0.5) * pitch / alignments_);
     const bool engaged = r.outcome == model::Outcome::Engaged;
-    failed_alignments_ += engaged ? 0 : 1;
+    failed += engaged ? 0 : 1;
     total += engaged ? r.total_time_s : d.solver.max_time_s;
     if (k == 0)
       shifts.push_back({"design shift", d.operating.previous_gear, d.operating.engine_speed_rad_s * rpm,
                         d.oil.temperature_k - model::kCelsiusToKelvin, r});
   }
   v.objective = total / alignments_;
+  failed_alignments_ = failed;
   if (severe_drag_) {
     const model::Case severe = constraints::at_operating_point(d, d.requirements.severe_engine_speed_rad_s, d.oil.temperature_k);
     shifts.push_back({"severe shift", d.operating.previous_gear, severe.operating.engine_speed_rad_s * rpm,

@@ -5,6 +5,7 @@
 // over a fixed quadrature of tooth alignments (a failed alignment scores t_max); constraints the
 // margins of constraints/ (closed-form ones with analytic gradients).
 
+#include <atomic>
 #include <memory>
 #include <vector>
 
@@ -23,6 +24,8 @@ class SynchroniserProblem final : public optim::Problem {
   std::vector<std::string> constraint_names() const override;
   optim::PointValues evaluate(const std::vector<double>& x) override;
   bool constraint_gradient(int i, const std::vector<double>& x, std::vector<double>& grad) override;
+  /// Each evaluation builds its own simulators over the shared, immutable drag tables.
+  bool concurrent_evaluation() const override { return true; }
 
   model::Case design(const std::vector<double>& x) const; ///< x in deg, mm, deg, mm
   std::vector<double> start() const;                      ///< the case's design, inside the bounds
@@ -36,7 +39,7 @@ class SynchroniserProblem final : public optim::Problem {
   int alignments_;
   std::vector<model::DragMapPoint> map_;
   std::unique_ptr<model::ShiftDrag> design_drag_, severe_drag_;
-  int failed_alignments_ = 0;
+  std::atomic<int> failed_alignments_{0};
 };
 
 } // namespace syncopt::apps

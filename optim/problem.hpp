@@ -37,6 +37,9 @@ class Problem {
   virtual bool constraint_gradient(int /*i*/, const std::vector<double>& /*x*/, std::vector<double>& /*grad*/) {
     return false;
   }
+  /// True when evaluate() may run on several threads at once with results that do not depend
+  /// on it: the back ends then evaluate a finite difference's points together.
+  virtual bool concurrent_evaluation() const { return false; }
 };
 
 } // namespace syncopt::optim

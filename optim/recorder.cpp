@@ -1,7 +1,9 @@
 #include "optim/recorder.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <thread>
 
 namespace syncopt::optim {
 
@@ -27,11 +29,14 @@ bool Recorder::feasible(const PointValues& v) const {
   return true;
 }
 
-PointValues Recorder::at(const double* u) {
+bool Recorder::cached(const double* u, PointValues* v) const {
   for (auto it = cache_.rbegin(); it != cache_.rend(); ++it)
-    if (std::equal(it->u.begin(), it->u.end(), u)) return it->values;
-  const std::vector<double> x = unscale(u);
-  PointValues v = problem_.evaluate(x);
+    if (std::equal(it->u.begin(), it->u.end(), u)) return *v = it->values, true;
+  return false;
+}
+
+PointValues Recorder::computed(const double* u) const {
+  PointValues v = problem_.evaluate(unscale(u));
   if (v.ok) {
     bool finite = std::isfinite(v.objective) && static_cast<int>(v.constraints.size()) == m();
     for (double c : v.constraints) finite = finite && std::isfinite(c);
@@ -40,22 +45,71 @@ PointValues Recorder::at(const double* u) {
       v.error = "non-finite objective or constraint";
     }
   }
-  record_.push_back({start_, x, v, feasible(v)});
+  return v;
+}
+
+PointValues Recorder::remember(const double* u, PointValues v) {
+  record_.push_back({start_, unscale(u), v, feasible(v)});
   if (cache_.size() == kCacheSize) cache_.erase(cache_.begin());
-  cache_.push_back({std::vector<double>(u, u + n()), v});
+  cache_.push_back({std::vector<double>(u, u + n()), std::move(v)});
   return cache_.back().values;
+}
+
+PointValues Recorder::at(const double* u) {
+  PointValues v;
+  if (cached(u, &v)) return v;
+  return remember(u, computed(u));
+}
+
+std::vector<PointValues> Recorder::at_all(const std::vector<std::vector<double>>& points) {
+  std::vector<PointValues> out(points.size());
+  std::vector<std::size_t> missing;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (!cached(points[i].data(), &out[i])) missing.push_back(i);
+  const std::size_t workers = std::min<std::size_t>(missing.size(), static_cast<std::size_t>(std::max(1, options_.threads)));
+  if (workers > 1 && problem_.concurrent_evaluation()) {
+    std::vector<PointValues> fresh(missing.size());
+    std::vector<std::exception_ptr> errors(missing.size());
+    std::atomic<std::size_t> next{0};
+    auto work = [&] {
+      for (std::size_t k = next++; k < missing.size(); k = next++) {
+        try {
+          fresh[k] = computed(points[missing[k]].data());
+        } catch (...) {
+          errors[k] = std::current_exception();
+        }
+      }
+    };
+    std::vector<std::thread> pool;
+    for (std::size_t t = 1; t < workers; ++t) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+    for (const auto& e : errors)
+      if (e) std::rethrow_exception(e);
+    // Recorded in the points' order, so the record is the same for any thread count.
+    for (std::size_t k = 0; k < missing.size(); ++k) out[missing[k]] = remember(points[missing[k]].data(), std::move(fresh[k]));
+    return out;
+  }
+  for (std::size_t i : missing) out[i] = at(points[i].data()); // a later point may repeat an earlier one
+  return out;
+}
+
+std::vector<std::vector<double>> Recorder::difference_points(const double* u, std::vector<double>& steps) const {
+  std::vector<std::vector<double>> points(n(), std::vector<double>(u, u + n()));
+  steps.assign(n(), 0.0);
+  for (int i = 0; i < n(); ++i) {
+    // Step inwards at the upper bound so the point stays in the box.
+    steps[i] = u[i] + options_.finite_difference_step > 1.0 ? -options_.finite_difference_step : options_.finite_difference_step;
+    points[i][i] += steps[i];
+  }
+  return points;
 }
 
 void Recorder::objective_gradient(const double* u, double* grad) {
   const double f0 = at(u).objective;
-  std::vector<double> w(u, u + n());
-  for (int i = 0; i < n(); ++i) {
-    // Step inwards at the upper bound so the point stays in the box.
-    const double h = w[i] + options_.finite_difference_step > 1.0 ? -options_.finite_difference_step : options_.finite_difference_step;
-    w[i] += h;
-    grad[i] = (at(w.data()).objective - f0) / h;
-    w[i] = u[i];
-  }
+  std::vector<double> steps;
+  const std::vector<PointValues> values = at_all(difference_points(u, steps));
+  for (int i = 0; i < n(); ++i) grad[i] = (values[i].objective - f0) / steps[i];
 }
 
 void Recorder::constraint_gradient(int k, const double* u, double* grad) {
@@ -66,13 +120,9 @@ void Recorder::constraint_gradient(int k, const double* u, double* grad) {
     return;
   }
   const double c0 = at(u).constraints.at(k);
-  std::vector<double> w(u, u + n());
-  for (int i = 0; i < n(); ++i) {
-    const double h = w[i] + options_.finite_difference_step > 1.0 ? -options_.finite_difference_step : options_.finite_difference_step;
-    w[i] += h;
-    grad[i] = (at(w.data()).constraints.at(k) - c0) / h;
-    w[i] = u[i];
-  }
+  std::vector<double> steps;
+  const std::vector<PointValues> values = at_all(difference_points(u, steps));
+  for (int i = 0; i < n(); ++i) grad[i] = (values[i].constraints.at(k) - c0) / steps[i];
 }
 
 } // namespace syncopt::optim

@@ -23,6 +23,9 @@ class Recorder {
   /// objective and the constraints separately, and the finite differences of the objective and
   /// of a constraint without a gradient visit the same points.
   PointValues at(const double* u);
+  /// Values at several scaled points, in order, recorded in that order; the points not cached
+  /// are evaluated together on up to SolverOptions::threads threads where the problem allows.
+  std::vector<PointValues> at_all(const std::vector<std::vector<double>>& points);
   /// Forward-difference gradient of the objective at u (scaled).
   void objective_gradient(const double* u, double* grad);
   /// Gradient of constraint i w.r.t. the scaled variables: analytic when the problem has one.
@@ -37,6 +40,12 @@ class Recorder {
   std::exception_ptr error; ///< an exception caught inside a callback, rethrown after the solve
 
  private:
+  bool cached(const double* u, PointValues* v) const;
+  PointValues computed(const double* u) const;       // evaluated and checked, not recorded
+  PointValues remember(const double* u, PointValues v); // recorded and cached
+  /// The forward-difference points of u, one per variable (stepping inwards at the upper bound).
+  std::vector<std::vector<double>> difference_points(const double* u, std::vector<double>& steps) const;
+
   Problem& problem_;
   SolverOptions options_;
   std::vector<Variable> vars_;

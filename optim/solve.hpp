@@ -18,6 +18,7 @@ struct SolverOptions {
   double relative_tolerance = 1e-4;///< on the scaled variables
   double feasibility_tolerance = 0;    ///< a margin above -this counts as satisfied (0: the answer passes the constraint modules exactly)
   double finite_difference_step = 1e-3; ///< on the scaled variables in [0, 1]
+  int threads = 1; ///< points of one finite difference evaluated at once (Problem::concurrent_evaluation); any count gives the same result
 };
 
 /// One evaluation as recorded.

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 
 #include "optim/solve.hpp"
@@ -112,6 +113,43 @@ TEST(Optim, SameSeedSameRecord) {
   ASSERT_EQ(ra.record.size(), rb.record.size());
   for (size_t i = 0; i < ra.record.size(); ++i) EXPECT_EQ(ra.record[i].x, rb.record[i].x) << i;
   EXPECT_EQ(ra.x, rb.x);
+}
+
+// The quadratic with its constraint differentiated numerically, declared safe to evaluate on
+// several threads; it counts its evaluations so the test can see they overlapped in number.
+class ConcurrentQuadratic : public Quadratic {
+ public:
+  ConcurrentQuadratic() : Quadratic(0, 0, false) {}
+  bool concurrent_evaluation() const override { return true; }
+  PointValues evaluate(const std::vector<double>& x) override {
+    ++calls;
+    return Quadratic::evaluate(x);
+  }
+  std::atomic<int> calls{0};
+};
+
+// Finite differences evaluated together give the same record, point for point and in the same
+// order, as one after another: a result never depends on the thread count.
+TEST(Optim, ConcurrentFiniteDifferencesGiveTheSameRecord) {
+  for (const std::string backend : {"ipopt", "nlopt"}) {
+    SolverOptions o;
+    o.backend = backend;
+    o.algorithm = backend == "nlopt" ? "slsqp" : "";
+    o.max_evaluations = 300;
+    ConcurrentQuadratic serial, parallel;
+    o.threads = 1;
+    const SolveResult a = solve(serial, o);
+    o.threads = 4;
+    const SolveResult b = solve(parallel, o);
+    ASSERT_EQ(a.record.size(), b.record.size()) << backend;
+    for (size_t i = 0; i < a.record.size(); ++i) {
+      EXPECT_EQ(a.record[i].x, b.record[i].x) << backend << " " << i;
+      EXPECT_EQ(a.record[i].values.objective, b.record[i].values.objective) << backend << " " << i;
+    }
+    EXPECT_EQ(a.x, b.x) << backend;
+    EXPECT_EQ(serial.calls.load(), parallel.calls.load()) << backend;
+    EXPECT_NEAR(b.x[0], 0.5, 1e-3) << backend;
+  }
 }
 
 TEST(Optim, UnknownAlgorithmIsAnInvalidArgument) {
