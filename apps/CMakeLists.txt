@@ -13,13 +13,12 @@ add_library(syncopt_app STATIC
   maps.cpp
   optimise.cpp
   sweep.cpp
-  synchroniser_problem.cpp
   gear_report.cpp
   dimensionless_maps.cpp
   engagement_report.cpp
 )
 target_include_directories(syncopt_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(syncopt_app PUBLIC syncopt_cases syncopt_constraints syncopt_optim syncopt_model Threads::Threads
+target_link_libraries(syncopt_app PUBLIC syncopt_cases syncopt_design syncopt_constraints syncopt_optim syncopt_model Threads::Threads
                                   PRIVATE syncopt_warnings)
 
 add_executable(syncopt main.cpp)

@@ -39,6 +39,7 @@ struct OptimiseOptions {
   unsigned seed = 1;
   int alignments = 4;
   int max_evaluations = 300;
+  std::string objective = "design"; ///< design, mean or worst (design/evaluation.hpp)
 };
 
 /// `syncopt optimise`: the fastest feasible geometry of each gear.

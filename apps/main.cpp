@@ -123,7 +123,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"1", "2", "3", "auto"}));
   optimise_cmd->add_option("--starts", optimise.starts, "starts: the case's design, then seeded draws")->check(CLI::Range(1, 100))->capture_default_str();
   optimise_cmd->add_option("--seed", optimise.seed, "seed of the starts and of ISRES")->capture_default_str();
-  optimise_cmd->add_option("--alignments", optimise.alignments, "tooth alignments averaged in the objective")->check(CLI::Range(1, 64))->capture_default_str();
+  optimise_cmd->add_option("--objective", optimise.objective, "design: the case's shift; mean: the envelope's weighted mean time; worst: its largest")
+      ->transform(CLI::IsMember({"design", "mean", "worst"}, CLI::ignore_case))->capture_default_str();
+  optimise_cmd->add_option("--alignments", optimise.alignments, "tooth alignments averaged in the design objective (the envelope sets its own)")->check(CLI::Range(1, 64))->capture_default_str();
   optimise_cmd->add_option("--max-evaluations", optimise.max_evaluations, "per start and cone count")->check(CLI::Range(10, 100000))->capture_default_str();
 
   CLI::App* sweep_cmd = app.add_subcommand("sweep", "parameter study: vary one case value, simulate each")->fallthrough();

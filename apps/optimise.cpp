@@ -11,9 +11,10 @@
 
 #include "apps/commands.hpp"
 #include "apps/engagement_report.hpp"
-#include "apps/synchroniser_problem.hpp"
 #include "apps/work_pool.hpp"
 #include "cases/case_writer.hpp"
+#include "design/synchroniser_problem.hpp"
+#include "model/oil.hpp"
 #include "optim/solve.hpp"
 
 namespace syncopt::apps {
@@ -32,7 +33,13 @@ struct GearOptimum {
   int evaluations = 0;
   double wall_s = 0;
   bool recheck_feasible = false;
-  int failed_alignments = 0;
+  design::Objective objective = design::Objective::Design;
+  design::DesignEvaluation evaluation; ///< of the optimum, as the re-check saw it
+  int failed_alignments() const {
+    int n = 0;
+    for (const auto& p : evaluation.points) n += p.failed_alignments;
+    return n;
+  }
 };
 
 std::vector<std::string> active_constraints(const GearOptimum& g) {
@@ -52,20 +59,19 @@ std::vector<std::string> active_constraints(const GearOptimum& g) {
 }
 
 GearOptimum optimise_gear(const model::Case& c, const std::string& solver, const optim::SolverOptions& base_options,
-                          const std::vector<int>& cone_counts, int alignments) {
+                          const std::vector<int>& cone_counts, design::Objective objective, int alignments) {
   GearOptimum best;
   best.gear = c.gear.number;
   best.solver = solver;
+  best.objective = objective;
   bool have = false;
-  {
-    SynchroniserProblem baseline(c, c.cone.count, alignments);
-    best.baseline_objective_s = baseline.evaluate(baseline.start()).objective;
-  }
+  std::unique_ptr<design::SynchroniserProblem> kept;
   for (int n : cone_counts) {
-    SynchroniserProblem problem(c, n, alignments);
+    auto problem = std::make_unique<design::SynchroniserProblem>(c, n, objective, alignments);
+    if (n == c.cone.count) best.baseline_objective_s = problem->start_evaluation().objective_s;
     optim::SolverOptions options = base_options;
     options.backend = solver;
-    optim::SolveResult r = optim::solve(problem, options);
+    optim::SolveResult r = optim::solve(*problem, options);
     best.evaluations += r.evaluations;
     best.wall_s += r.wall_s;
     const bool better = !have || (r.feasible && !best.result.feasible) ||
@@ -73,17 +79,38 @@ GearOptimum optimise_gear(const model::Case& c, const std::string& solver, const
     if (better) {
       best.cone_count = n;
       best.result = r;
-      best.names = problem.constraint_names();
-      best.variables = problem.variables();
-      best.design = problem.design(r.x);
-      problem.evaluate(r.x);
-      best.failed_alignments = problem.failed_alignments();
+      best.names = problem->constraint_names();
+      best.variables = problem->variables();
+      best.design = problem->design(r.x);
+      kept = std::move(problem);
       have = true;
     }
   }
-  // Re-check the optimum with constraints/ over the full drag map (style.md habit 5).
-  best.recheck_feasible = constraints::assess_gear(best.design).feasible;
+  if (!model::given(best.baseline_objective_s) || best.baseline_objective_s == 0)
+    best.baseline_objective_s = design::DesignEvaluator(c, objective, alignments).evaluate(c).objective_s;
+  // Re-check the optimum (style.md habit 5): every constraint as reported, over the full drag
+  // map, with the same engagements the optimiser evaluated.
+  best.evaluation = kept->evaluator().evaluate(best.design);
+  best.recheck_feasible = kept->evaluator().recheck(best.evaluation).feasible;
   return best;
+}
+
+nlohmann::json envelope_json(const design::DesignEvaluation& e) {
+  nlohmann::json list = nlohmann::json::array();
+  const double rpm = 60.0 / (2.0 * model::kPi);
+  for (const design::PointResult& p : e.points)
+    list.push_back(nlohmann::json{{"shift", std::to_string(p.point.previous_gear) + "-" + std::to_string(e.design.gear.number) +
+                                  (p.point.upshift ? " upshift" : " downshift")},
+                    {"engine_speed_rpm", p.point.engine_speed_rad_s * rpm},
+                    {"oil_temp_c", p.point.oil_temperature_k - model::kCelsiusToKelvin},
+                    {"friction", design::to_string(p.point.friction)},
+                    {"weight", p.point.weight},
+                    {"total_time_s", p.time_s},
+                    {"slowest_alignment_s", p.slowest_s},
+                    {"time_limit_s", p.point.time_limit_s},
+                    {"failed_alignments", p.failed_alignments},
+                    {"outcome", p.outcome}});
+  return list;
 }
 
 nlohmann::json optimum_json(const GearOptimum& g) {
@@ -98,11 +125,13 @@ nlohmann::json optimum_json(const GearOptimum& g) {
           {"message", g.result.message},
           {"design", {{"cone_angle_deg", x[0]}, {"mean_cone_diameter_mm", x[1]}, {"chamfer_angle_deg", x[2]},
                       {"chamfer_pitch_diameter_mm", x[3]}, {"cone_count", g.cone_count}}},
-          {"objective_s", g.result.values.objective},
+          {"objective_s", g.evaluation.objective_s}, // worst: the largest point time itself, not the epigraph variable
           {"baseline_objective_s", g.baseline_objective_s},
           {"feasible", g.result.feasible},
           {"recheck_feasible", g.recheck_feasible},
-          {"failed_alignments", g.failed_alignments},
+          {"failed_alignments", g.failed_alignments()},
+          {"objective", design::to_string(g.objective)},
+          {"envelope", envelope_json(g.evaluation)},
           {"active_constraints", active_constraints(g)},
           {"margins", margins},
           {"multipliers", multipliers},
@@ -159,6 +188,13 @@ std::vector<Figure> convergence_figures(const std::vector<GearOptimum>& all) {
 int run_optimise(const CommonOptions& options, const OptimiseOptions& o) {
   const cases::CaseSet set = load_cases(options);
   const auto gears = selected_gears(set, o.gear);
+  const design::Objective objective = design::objective_from(o.objective);
+  if (objective != design::Objective::Design)
+    for (const model::Case* c : gears)
+      if (design::envelope_points(*c).empty())
+        throw std::invalid_argument("--objective " + o.objective + ": gear " + std::to_string(c->gear.number) +
+                                    " has no operating envelope; give the case an [envelope] (envelope.engine_speeds_rpm, "
+                                    "envelope.oil_temps_c) or use --objective design");
   std::vector<std::string> solvers = o.solver == "both" ? std::vector<std::string>{"nlopt", "ipopt"} : std::vector<std::string>{o.solver};
   optim::SolverOptions base;
   base.algorithm = o.algorithm;
@@ -184,7 +220,7 @@ int run_optimise(const CommonOptions& options, const OptimiseOptions& o) {
     if (o.cones == "auto") counts = {1, 2, 3};
     else if (o.cones.empty()) counts = {jobs[i].c->cone.count};
     else counts = {std::stoi(o.cones)};
-    results[i] = optimise_gear(*jobs[i].c, jobs[i].solver, base, counts, o.alignments);
+    results[i] = optimise_gear(*jobs[i].c, jobs[i].solver, base, counts, objective, o.alignments);
     std::lock_guard<std::mutex> lock(progress);
     std::cerr << "optimise: gear " << results[i].gear << " " << results[i].solver << ": " << results[i].result.brief() << "\n";
   });
@@ -195,22 +231,32 @@ int run_optimise(const CommonOptions& options, const OptimiseOptions& o) {
     list.push_back(optimum_json(g));
     all_feasible = all_feasible && g.result.feasible && g.recheck_feasible;
   }
-  const nlohmann::json json = {{"case", set.source}, {"seed", o.seed}, {"versions", optim::backend_versions()}, {"gears", list}};
+  const nlohmann::json json = {{"case", set.source}, {"seed", o.seed}, {"objective", o.objective}, {"versions", optim::backend_versions()}, {"gears", list}};
   if (options.json) {
     std::cout << json.dump(2) << "\n";
   } else {
-    std::cout << "optimise, case " << set.source << " (" << optim::backend_versions() << ", seed " << o.seed << ", "
-              << o.alignments << " alignments)\n\n"
+    std::cout << "optimise, case " << set.source << " (" << optim::backend_versions() << ", seed " << o.seed << ", objective "
+              << o.objective << ", "
+              << (objective == design::Objective::Design ? std::to_string(o.alignments) + " alignments" : "the case's envelope")
+              << ")\n\n"
               << "gear  solver  cones  alpha [deg]  D_C [mm]  beta [deg]  D_I [mm]  optimum [ms]  baseline [ms]  change   evals  wall [s]  status\n";
     for (const auto& g : results) {
       const auto& x = g.result.x;
       std::cout << std::fixed << std::setw(4) << g.gear << "  " << std::left << std::setw(6) << g.solver << std::right
                 << std::setw(7) << g.cone_count << std::setprecision(3) << std::setw(13) << x[0] << std::setprecision(2)
                 << std::setw(10) << x[1] << std::setprecision(3) << std::setw(12) << x[2] << std::setprecision(2) << std::setw(10)
-                << x[3] << std::setw(14) << g.result.values.objective * 1e3 << std::setw(15) << g.baseline_objective_s * 1e3
-                << std::setprecision(1) << std::setw(7) << (g.result.values.objective / g.baseline_objective_s - 1) * 100 << " %"
+                << x[3] << std::setw(14) << g.evaluation.objective_s * 1e3 << std::setw(15) << g.baseline_objective_s * 1e3
+                << std::setprecision(1) << std::setw(7) << (g.evaluation.objective_s / g.baseline_objective_s - 1) * 100 << " %"
                 << std::setw(7) << g.evaluations << std::setprecision(2) << std::setw(10) << g.wall_s << "  " << g.result.status
                 << (g.recheck_feasible ? "" : ", RE-CHECK INFEASIBLE") << "\n";
+    }
+    if (objective != design::Objective::Design) {
+      std::cout << "\nworst operating point of each optimum:\n";
+      for (const auto& g : results) {
+        const design::PointResult& w = g.evaluation.worst();
+        std::cout << "  gear " << g.gear << " " << g.solver << ": " << w.point.label() << ", " << std::setprecision(2)
+                  << w.time_s * 1e3 << " ms (" << g.evaluation.points.size() << " points, " << w.outcome << ")\n";
+      }
     }
     std::cout << "\nactive constraints:\n";
     for (const auto& g : results) {

@@ -2,7 +2,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "apps/synchroniser_problem.hpp"
+#include "design/synchroniser_problem.hpp"
 #include "cases/case_loader.hpp"
 #include "optim/solve.hpp"
 
@@ -16,7 +16,7 @@ void optimise(benchmark::State& state, const std::string& backend, bool all_gear
   for (auto _ : state) {
     for (const model::Case& c : set.gears) {
       if (!all_gears && c.gear.number != 4) continue;
-      apps::SynchroniserProblem p(c, c.cone.count);
+      design::SynchroniserProblem p(c, c.cone.count, design::Objective::Design);
       optim::SolverOptions o;
       o.backend = backend;
       const optim::SolveResult r = optim::solve(p, o);

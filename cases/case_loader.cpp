@@ -415,6 +415,25 @@ void cross_check(const model::Case& c, const Flat& merged, const std::string& co
   if (model::given(c.oil.cold_point_k) != model::given(c.oil.kinematic_viscosity_cold_m2_s))
     diags.push_back({where("oil.cold_point_c"), display("oil.cold_point_c"),
                      "oil.cold_point_c and oil.viscosity_cold_mm2_s go together (a Vogel fit needs both)"});
+  const model::OperatingEnvelope& env = c.envelope;
+  for (auto [weights, values, path, of] :
+       {std::tuple{&env.speed_weights, &env.engine_speeds_rad_s, "envelope.speed_weights", "envelope.engine_speeds_rpm"},
+        std::tuple{&env.temperature_weights, &env.oil_temperatures_k, "envelope.temp_weights", "envelope.oil_temps_c"}}) {
+    if (!weights->empty() && weights->size() != values->size())
+      diags.push_back({where(path), display(path), "must have one entry per value of " + std::string(of) + " (" +
+                                                       std::to_string(values->size()) + ")"});
+    else if (!weights->empty() && std::all_of(weights->begin(), weights->end(), [](double w) { return w == 0; }))
+      diags.push_back({where(path), display(path), "at least one weight must be positive"});
+  }
+  if (!env.empty() && env.oil_temperatures_k.empty())
+    diags.push_back({where("envelope.oil_temps_c"), display("envelope.oil_temps_c"),
+                     "missing: an envelope (envelope.engine_speeds_rpm given) needs its oil temperatures"});
+  if (env.empty() && !env.oil_temperatures_k.empty())
+    diags.push_back({where("envelope.engine_speeds_rpm"), display("envelope.engine_speeds_rpm"),
+                     "missing: an envelope (envelope.oil_temps_c given) needs its engine speeds"});
+  if (model::given(env.cold_below_k) != model::given(env.cold_time_limit_s))
+    diags.push_back({where("envelope.cold_below_c"), display("envelope.cold_below_c"),
+                     "envelope.cold_below_c and envelope.cold_time_limit_ms go together"});
   const model::DesignBounds& bd = c.bounds;
   for (auto [lo, hi, name] : {std::tuple{bd.cone_angle_min_rad, bd.cone_angle_max_rad, "bounds.cone_angle_max_deg"},
                               std::tuple{bd.cone_radius_min_m, bd.cone_radius_max_m, "bounds.cone_diameter_max_mm"},

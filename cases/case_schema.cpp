@@ -242,6 +242,24 @@ std::vector<KeySpec> make_schema() {
   s.push_back(num("bounds.radius_ratio_max", "", 0.5, kClosed, 3, kClosed, 1, [](Case& c) -> double& { return c.bounds.radius_ratio_max; }, "upper bound of R_I / R_C (paper: 1.3)"));
   s.push_back(num("bounds.max_sleeve_travel_mm", "mm", 0, kOpen, 100, kClosed, kMm, [](Case& c) -> double& { return c.bounds.max_sleeve_travel_m; }, "sleeve travel the package allows"));
 
+  s.push_back(optional(text("envelope.shifts", {"down", "up", "both"}, [](Case& c) -> std::string& { return c.envelope.shifts; }, "shifts into the gear the envelope covers (where the DCT has them)")));
+  s.push_back(optional(num("envelope.upshift_weight", "", 0, kClosed, 1, kClosed, 1, [](Case& c) -> double& { return c.envelope.upshift_weight; }, "share of the shifts into the gear that are upshifts"), 0.5));
+  s.push_back(list("envelope.engine_speeds_rpm", "rpm", 0, kOpen, 20000, kRpm, [](Case& c) -> std::vector<double>& { return c.envelope.engine_speeds_rad_s; }, "engine speeds of the operating envelope (none: no envelope)"));
+  s.back().required = false;
+  s.push_back(list("envelope.speed_weights", "", 0, kClosed, 1e6, 1, [](Case& c) -> std::vector<double>& { return c.envelope.speed_weights; }, "duty-cycle weight of each envelope speed (none: equal)"));
+  s.back().required = false;
+  s.push_back(list("envelope.oil_temps_c", "degC", -50, kClosed, 150, 1, [](Case& c) -> std::vector<double>& { return c.envelope.oil_temperatures_k; }, "oil temperatures of the operating envelope"));
+  s.back().offset = 273.15;
+  s.back().required = false;
+  s.push_back(list("envelope.temp_weights", "", 0, kClosed, 1e6, 1, [](Case& c) -> std::vector<double>& { return c.envelope.temperature_weights; }, "duty-cycle weight of each envelope temperature (none: equal)"));
+  s.back().required = false;
+  s.push_back(optional(text("envelope.friction", {"nominal", "ends", "all"}, [](Case& c) -> std::string& { return c.envelope.friction; }, "friction corners: nominal, ends (low and high by constraints.friction_scatter), all")));
+  s.push_back(optional(integer("envelope.alignments", 1, 64, [](Case& c) -> int& { return c.envelope.alignments; }, "tooth alignments per envelope point, over one pitch"), 4));
+  s.push_back(optional(num("envelope.time_limit_ms", "ms", 0, kOpen, 100000, kClosed, 1e-3, [](Case& c) -> double& { return c.envelope.time_limit_s; }, "every alignment of every envelope point engages within this")));
+  s.push_back(optional(num("envelope.cold_below_c", "degC", -50, kClosed, 150, kClosed, 1, [](Case& c) -> double& { return c.envelope.cold_below_k; }, "envelope points below this oil temperature use envelope.cold_time_limit_ms")));
+  s.back().offset = 273.15;
+  s.push_back(optional(num("envelope.cold_time_limit_ms", "ms", 0, kOpen, 100000, kClosed, 1e-3, [](Case& c) -> double& { return c.envelope.cold_time_limit_s; }, "time limit of the cold envelope points")));
+
   s.push_back(num("solver.relative_tolerance", "", 1e-12, kClosed, 1e-2, kClosed, 1, [](Case& c) -> double& { return c.solver.relative_tolerance; }, "integrator relative tolerance"));
   s.push_back(num("solver.max_time_s", "s", 0, kOpen, 100, kClosed, 1, [](Case& c) -> double& { return c.solver.max_time_s; }, "t_max: later is a timeout"));
   s.push_back(num("solver.max_step_ms", "ms", 0.01, kClosed, 1000, kClosed, 1e-3, [](Case& c) -> double& { return c.solver.max_step_s; }, "largest integrator step (below 0.01 ms only costs steps)"));

@@ -86,7 +86,7 @@ std::string case_to_toml(const model::Case& original) {
   std::string section;
   for (const KeySpec& k : case_schema()) {
     const nlohmann::json v = file_value(k, c, true);
-    if (v.is_null() || (v.is_string() && v.get<std::string>().empty())) continue;
+    if (v.is_null() || (v.is_string() && v.get<std::string>().empty()) || (v.is_array() && v.empty())) continue;
     if (section_of(k) != section) {
       section = section_of(k);
       os << (os.tellp() > 0 ? "\n" : "") << "[" << section << "]\n";

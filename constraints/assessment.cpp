@@ -1,5 +1,7 @@
 #include "constraints/assessment.hpp"
 
+#include "constraints/registry.hpp"
+
 #include <sstream>
 
 #include "model/drag_torque.hpp"
@@ -9,7 +11,7 @@ namespace syncopt::constraints {
 
 std::vector<ConstraintResult> evaluate_constraints(const model::Case& c, const std::vector<model::DragMapPoint>& map,
                                                    const std::vector<ShiftEvidence>& shifts) {
-  return {cone_lock(c), blocking(c), sync_capacity(c, map), block_out(c, map), indexing(c, map), geometry(c), thermal(c, shifts)};
+  return evaluate_all({c, map, shifts});
 }
 
 model::Case at_operating_point(const model::Case& c, double engine_rad_s, double oil_temperature_k) {

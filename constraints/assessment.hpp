@@ -19,8 +19,7 @@ struct GearAssessment {
   double engagement_time_s = model::kNotGiven; ///< of the design shift
 };
 
-/// Every constraint from a map and simulated shifts (cone_lock, blocking, sync_capacity,
-/// block_out, indexing, geometry, thermal).
+/// Every constraint of the registry (constraints/registry.hpp) from a map and simulated shifts.
 std::vector<ConstraintResult> evaluate_constraints(const model::Case& c, const std::vector<model::DragMapPoint>& map,
                                                    const std::vector<ShiftEvidence>& shifts);
 

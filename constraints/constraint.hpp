@@ -41,6 +41,7 @@ struct ConstraintResult {
   double limit = 0;
   std::string unit;   ///< of value and limit
   std::string detail; ///< which sub-condition, which friction end
+  std::string condition; ///< the sub-condition's key where a constraint has several (geometry)
   std::optional<WorstPoint> worst;
   std::optional<Gradient> gradient;
   bool satisfied() const { return margin >= 0; }

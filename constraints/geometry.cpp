@@ -15,6 +15,7 @@ std::vector<ConstraintResult> geometry_terms(const model::Case& c) {
   const double dtravel_dbeta = -(c.chamfer.blocking_overlap_m + c.chamfer.gear_overlap_m - c.chamfer.tip_land_half_width_m) *
                                (1.0 + tan_b * tan_b) / (tan_b * tan_b);
   struct Term {
+    const char* condition;
     const char* what;
     double value, limit; // value <= limit (upper) or limit <= value (lower)
     bool upper;
@@ -22,17 +23,17 @@ std::vector<ConstraintResult> geometry_terms(const model::Case& c) {
     const char* unit;
   };
   const Term terms[] = {
-      {"R_I / R_C above its minimum", ratio, b.radius_ratio_min, false, {0, -ratio / x.cone_radius_m, 0, 1 / x.cone_radius_m}, ""},
-      {"R_I / R_C below its maximum", ratio, b.radius_ratio_max, true, {0, -ratio / x.cone_radius_m, 0, 1 / x.cone_radius_m}, ""},
-      {"cone angle above its bound", x.cone_angle_rad, b.cone_angle_min_rad, false, {1, 0, 0, 0}, "rad"},
-      {"cone angle below its bound", x.cone_angle_rad, b.cone_angle_max_rad, true, {1, 0, 0, 0}, "rad"},
-      {"cone radius above its bound", x.cone_radius_m, b.cone_radius_min_m, false, {0, 1, 0, 0}, "m"},
-      {"cone radius below its bound", x.cone_radius_m, b.cone_radius_max_m, true, {0, 1, 0, 0}, "m"},
-      {"chamfer angle above its bound", x.chamfer_angle_rad, b.chamfer_angle_min_rad, false, {0, 0, 1, 0}, "rad"},
-      {"chamfer angle below its bound", x.chamfer_angle_rad, b.chamfer_angle_max_rad, true, {0, 0, 1, 0}, "rad"},
-      {"chamfer radius above its bound", x.chamfer_radius_m, b.chamfer_radius_min_m, false, {0, 0, 0, 1}, "m"},
-      {"chamfer radius below its bound", x.chamfer_radius_m, b.chamfer_radius_max_m, true, {0, 0, 0, 1}, "m"},
-      {"sleeve travel within the package", travel, b.max_sleeve_travel_m, true, {0, 0, dtravel_dbeta, 0}, "m"},
+      {"radius_ratio_min", "R_I / R_C above its minimum", ratio, b.radius_ratio_min, false, {0, -ratio / x.cone_radius_m, 0, 1 / x.cone_radius_m}, ""},
+      {"radius_ratio_max", "R_I / R_C below its maximum", ratio, b.radius_ratio_max, true, {0, -ratio / x.cone_radius_m, 0, 1 / x.cone_radius_m}, ""},
+      {"cone_angle_min", "cone angle above its bound", x.cone_angle_rad, b.cone_angle_min_rad, false, {1, 0, 0, 0}, "rad"},
+      {"cone_angle_max", "cone angle below its bound", x.cone_angle_rad, b.cone_angle_max_rad, true, {1, 0, 0, 0}, "rad"},
+      {"cone_radius_min", "cone radius above its bound", x.cone_radius_m, b.cone_radius_min_m, false, {0, 1, 0, 0}, "m"},
+      {"cone_radius_max", "cone radius below its bound", x.cone_radius_m, b.cone_radius_max_m, true, {0, 1, 0, 0}, "m"},
+      {"chamfer_angle_min", "chamfer angle above its bound", x.chamfer_angle_rad, b.chamfer_angle_min_rad, false, {0, 0, 1, 0}, "rad"},
+      {"chamfer_angle_max", "chamfer angle below its bound", x.chamfer_angle_rad, b.chamfer_angle_max_rad, true, {0, 0, 1, 0}, "rad"},
+      {"chamfer_radius_min", "chamfer radius above its bound", x.chamfer_radius_m, b.chamfer_radius_min_m, false, {0, 0, 0, 1}, "m"},
+      {"chamfer_radius_max", "chamfer radius below its bound", x.chamfer_radius_m, b.chamfer_radius_max_m, true, {0, 0, 0, 1}, "m"},
+      {"sleeve_travel", "sleeve travel within the package", travel, b.max_sleeve_travel_m, true, {0, 0, dtravel_dbeta, 0}, "m"},
   };
   std::vector<ConstraintResult> out;
   for (const Term& t : terms) {
@@ -43,6 +44,7 @@ std::vector<ConstraintResult> geometry_terms(const model::Case& c) {
     r.value = t.value;
     r.limit = t.limit;
     r.detail = t.what;
+    r.condition = t.condition;
     r.unit = t.unit;
     Gradient g{};
     for (int i = 0; i < kVariableCount; ++i) g[i] = (t.upper ? -1.0 : 1.0) * t.dvalue[i] / t.limit;

@@ -213,6 +213,24 @@ struct DesignRequirements {
   int map_speeds = 0;                           ///< engine speeds of the drag map
 };
 
+/// The operating points a robust design must serve (design/envelope): a grid of the shifts into
+/// the gear, engine speeds, oil temperatures and friction corners, each axis weighted (a duty
+/// cycle); a point's weight is the product of its axes' weights. Empty speeds: no envelope.
+struct OperatingEnvelope {
+  std::string shifts = "both";             ///< "down", "up" or "both" (where the DCT has that shift)
+  double upshift_weight = 0.5;             ///< share of the shifts into the gear that are upshifts
+  std::vector<double> engine_speeds_rad_s;
+  std::vector<double> speed_weights;       ///< one per speed; empty: equal
+  std::vector<double> oil_temperatures_k;
+  std::vector<double> temperature_weights; ///< one per temperature; empty: equal
+  std::string friction = "nominal";        ///< "nominal", "ends" (low and high) or "all" (low, nominal, high)
+  int alignments = 4;                      ///< tooth alignments per point, over one pitch
+  double time_limit_s = kNotGiven;         ///< every alignment of every point engages within this
+  double cold_below_k = kNotGiven;         ///< points colder than this use cold_time_limit_s
+  double cold_time_limit_s = kNotGiven;
+  bool empty() const { return engine_speeds_rad_s.empty(); }
+};
+
 /// Bounds of the design variables and the package (constraints/geometry, optim/).
 struct DesignBounds {
   double cone_angle_min_rad = 0, cone_angle_max_rad = 0;
@@ -241,6 +259,7 @@ struct Case {
   Transmission transmission;
   DesignRequirements requirements;
   DesignBounds bounds;
+  OperatingEnvelope envelope;
 };
 
 } // namespace syncopt::model

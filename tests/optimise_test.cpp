@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apps/synchroniser_problem.hpp"
+#include "design/synchroniser_problem.hpp"
 #include "cases/case_loader.hpp"
 #include "constraints/assessment.hpp"
 #include "optim/solve.hpp"
@@ -16,6 +16,8 @@
 
 namespace syncopt::apps {
 namespace {
+
+using design::SynchroniserProblem;
 
 model::Case fourth_gear() { return cases::load_case_file(test::bundled_case("paper_4th_gear.toml")).gears.front(); }
 
@@ -28,7 +30,7 @@ optim::SolveResult solve_with(const std::string& backend, SynchroniserProblem& p
 class DefaultGear : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    problem_ = new SynchroniserProblem(fourth_gear(), 1);
+    problem_ = new SynchroniserProblem(fourth_gear(), 1, design::Objective::Design);
     nlopt_ = new optim::SolveResult(solve_with("nlopt", *problem_));
     ipopt_ = new optim::SolveResult(solve_with("ipopt", *problem_));
   }

@@ -1,0 +1,66 @@
+#include "constraints/registry.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "constraints/closed_form.hpp"
+
+namespace syncopt::constraints {
+const std::vector<ConstraintSpec>& registry() {
+  // clang-format off
+  static const std::vector<ConstraintSpec> specs = {
+      {"cone_lock", "the cone must release: mu_C,S / sin(alpha) below 1 less the lock margin", "", false,
+       [](const Evidence& e) { return cone_lock(e.design); }, nullptr, {}},
+      {"blocking", "no early unblocking: T_B / T_C below 1 less the margin at low friction", "", false,
+       [](const Evidence& e) { return blocking(e.design); }, nullptr, {}},
+      {"sync_capacity", "the cone overcomes the largest opposing drag of the map", "N m", false,
+       [](const Evidence& e) { return sync_capacity(e.design, e.map); }, nullptr, {}},
+      {"block_out", "the chamfer overcomes the drag at synchronism (unblocking)", "N m", false,
+       [](const Evidence& e) { return block_out(e.design, e.map); }, nullptr, {}},
+      {"indexing", "the chamfer indexes the gear against |T_D| at synchronism", "N m", false,
+       [](const Evidence& e) { return indexing(e.design, e.map); }, nullptr, {}},
+      {"geometry", "R_I / R_C in its range, variables in their bounds, sleeve travel in the package", "m, rad or 1", false,
+       [](const Evidence& e) { return geometry(e.design); },
+       [](const Evidence& e) { return geometry_terms(e.design); },
+       {"radius_ratio_min", "radius_ratio_max", "sleeve_travel"}},
+      {"thermal", "specific friction work and power per cone surface within the ring's limits", "J/m^2 or W/m^2", true,
+       [](const Evidence& e) { return thermal(e.design, e.shifts); }, nullptr, {}},
+  };
+  // clang-format on
+  return specs;
+}
+
+std::vector<ConstraintResult> evaluate_all(const Evidence& e) {
+  std::vector<ConstraintResult> out;
+  for (const ConstraintSpec& s : registry()) out.push_back(s.evaluate(e));
+  return out;
+}
+
+std::vector<std::string> optimiser_condition_names() {
+  std::vector<std::string> out;
+  for (const ConstraintSpec& s : registry()) {
+    if (!s.terms) out.emplace_back(s.name);
+    for (std::string_view t : s.term_names) out.emplace_back(t);
+  }
+  return out;
+}
+
+std::vector<ConstraintResult> optimiser_conditions(const Evidence& e) {
+  std::vector<ConstraintResult> out;
+  for (const ConstraintSpec& s : registry()) {
+    if (!s.terms) {
+      out.push_back(s.evaluate(e));
+      continue;
+    }
+    const std::vector<ConstraintResult> terms = s.terms(e);
+    for (std::string_view name : s.term_names) {
+      auto it = std::find_if(terms.begin(), terms.end(), [&](const ConstraintResult& r) { return r.condition == name; });
+      if (it == terms.end()) throw std::logic_error("constraint " + std::string(s.name) + " has no condition " + std::string(name));
+      out.push_back(*it);
+    }
+  }
+  return out;
+}
+
+} // namespace syncopt::constraints

@@ -1,0 +1,47 @@
+#pragma once
+// The one list of every constraint a gear's design must satisfy. The gear assessment (`check`,
+// `whatif`, the reports), the design problem the optimisers see and the tests all read it, so
+// a constraint exists in one place: adding one is a new file and one line in registry.cpp.
+
+#include <string_view>
+#include <vector>
+
+#include "constraints/constraint.hpp"
+#include "constraints/thermal.hpp"
+#include "model/drag_map.hpp"
+
+namespace syncopt::constraints {
+
+/// What a constraint may weigh a design against: the design, its drag map and its simulated
+/// shifts (the map and the shifts are empty where a constraint needs neither).
+struct Evidence {
+  const model::Case& design;
+  const std::vector<model::DragMapPoint>& map;
+  const std::vector<ShiftEvidence>& shifts;
+};
+
+struct ConstraintSpec {
+  std::string_view name;        ///< as in the JSON, the CSVs and the report
+  std::string_view description; ///< one line, for the report and `check --json`
+  std::string_view unit;        ///< of value and limit
+  bool simulated = false;       ///< needs simulated shifts (no analytic gradient)
+  /// The constraint as reported: its worst condition.
+  ConstraintResult (*evaluate)(const Evidence&) = nullptr;
+  /// The constraint's separate conditions (each result's `condition` names it); the optimiser
+  /// sees those listed in `term_names`, in that order, as smooth margins (a variable's own
+  /// bounds are left to its bounds). Null: the optimiser sees the constraint itself.
+  std::vector<ConstraintResult> (*terms)(const Evidence&) = nullptr;
+  std::vector<std::string_view> term_names;
+};
+
+/// Every constraint, in report order.
+const std::vector<ConstraintSpec>& registry();
+
+/// Every constraint evaluated, in registry order.
+std::vector<ConstraintResult> evaluate_all(const Evidence& e);
+
+/// The optimiser's conditions in registry order: names, then margins (the same order).
+std::vector<std::string> optimiser_condition_names();
+std::vector<ConstraintResult> optimiser_conditions(const Evidence& e);
+
+} // namespace syncopt::constraints

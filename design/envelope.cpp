@@ -1,0 +1,80 @@
+#include "design/envelope.hpp"
+
+#include <numeric>
+#include <sstream>
+
+#include "constraints/assessment.hpp"
+#include "model/drag_map.hpp"
+#include "model/oil.hpp"
+
+namespace syncopt::design {
+
+std::string to_string(FrictionCorner f) {
+  switch (f) {
+    case FrictionCorner::Low: return "low";
+    case FrictionCorner::Nominal: return "nominal";
+    case FrictionCorner::High: return "high";
+  }
+  return "nominal";
+}
+
+std::string EnvelopePoint::label() const {
+  std::ostringstream os;
+  os << previous_gear << (upshift ? " upshift" : " downshift") << ", " << engine_speed_rad_s * 60.0 / (2.0 * model::kPi)
+     << " rpm, " << oil_temperature_k - model::kCelsiusToKelvin << " degC, " << to_string(friction) << " friction";
+  return os.str();
+}
+
+std::vector<EnvelopePoint> envelope_points(const model::Case& c) {
+  const model::OperatingEnvelope& e = c.envelope;
+  std::vector<EnvelopePoint> points;
+  if (e.empty()) return points;
+  std::vector<FrictionCorner> corners = {FrictionCorner::Nominal};
+  if (e.friction == "ends") corners = {FrictionCorner::Low, FrictionCorner::High};
+  if (e.friction == "all") corners = {FrictionCorner::Low, FrictionCorner::Nominal, FrictionCorner::High};
+  auto weight_of = [](const std::vector<double>& weights, std::size_t i) { return weights.empty() ? 1.0 : weights[i]; };
+  for (int previous : model::previous_gears(c.transmission, c.gear.number)) {
+    const bool up = previous < c.gear.number;
+    if ((up && e.shifts == "down") || (!up && e.shifts == "up")) continue;
+    const double shift_weight = e.shifts == "both" ? (up ? e.upshift_weight : 1.0 - e.upshift_weight) : 1.0;
+    for (std::size_t t = 0; t < e.oil_temperatures_k.size(); ++t)
+      for (std::size_t s = 0; s < e.engine_speeds_rad_s.size(); ++s)
+        for (FrictionCorner f : corners) {
+          EnvelopePoint p;
+          p.previous_gear = previous;
+          p.upshift = up;
+          p.engine_speed_rad_s = e.engine_speeds_rad_s[s];
+          p.oil_temperature_k = e.oil_temperatures_k[t];
+          p.friction = f;
+          p.weight = shift_weight * weight_of(e.temperature_weights, t) * weight_of(e.speed_weights, s);
+          p.cold = model::given(e.cold_below_k) && p.oil_temperature_k < e.cold_below_k;
+          p.time_limit_s = p.cold ? e.cold_time_limit_s : model::given(e.time_limit_s) ? e.time_limit_s : c.solver.max_time_s;
+          points.push_back(p);
+        }
+  }
+  const double total = std::accumulate(points.begin(), points.end(), 0.0, [](double a, const EnvelopePoint& p) { return a + p.weight; });
+  if (total > 0)
+    for (EnvelopePoint& p : points) p.weight /= total;
+  return points;
+}
+
+model::Case shift_at(const model::Case& design, const EnvelopePoint& p) {
+  model::Case c = constraints::at_operating_point(design, p.engine_speed_rad_s, p.oil_temperature_k);
+  if (p.previous_gear != c.operating.previous_gear) {
+    c.operating.previous_gear = p.previous_gear;
+    c.operating.initial_slip_rad_s = model::kNotGiven; // from the new shift's idle equilibrium
+  }
+  return c;
+}
+
+model::Case case_at(const model::Case& design, const EnvelopePoint& p) {
+  model::Case c = shift_at(design, p);
+  const double scatter = c.requirements.friction_scatter;
+  const double factor = p.friction == FrictionCorner::Low ? 1.0 - scatter : p.friction == FrictionCorner::High ? 1.0 + scatter : 1.0;
+  c.cone.friction_dynamic *= factor;
+  c.cone.friction_static *= factor;
+  c.chamfer.friction *= factor;
+  return c;
+}
+
+} // namespace syncopt::design

@@ -1,0 +1,171 @@
+#include "design/evaluation.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "constraints/registry.hpp"
+#include "model/drag_map.hpp"
+#include "model/oil.hpp"
+
+namespace syncopt::design {
+namespace {
+
+constexpr double kRpm = 60.0 / (2.0 * model::kPi);
+
+constraints::ShiftEvidence evidence_of(std::string what, const model::Case& shift, model::EngagementResult r) {
+  return {std::move(what), shift.operating.previous_gear, shift.operating.engine_speed_rad_s * kRpm,
+          shift.oil.temperature_k - model::kCelsiusToKelvin, std::move(r)};
+}
+
+std::string shift_name(const model::Case& c) {
+  return std::to_string(c.operating.previous_gear) + "-" + std::to_string(c.gear.number);
+}
+
+} // namespace
+
+std::string to_string(Objective o) {
+  switch (o) {
+    case Objective::Design: return "design";
+    case Objective::Mean: return "mean";
+    case Objective::Worst: return "worst";
+  }
+  return "design";
+}
+
+Objective objective_from(const std::string& name) {
+  if (name == "design") return Objective::Design;
+  if (name == "mean") return Objective::Mean;
+  if (name == "worst") return Objective::Worst;
+  throw std::invalid_argument("objective '" + name + "': accepted design, mean or worst");
+}
+
+double PointResult::margin() const {
+  if (failed_alignments > 0) return -static_cast<double>(failed_alignments) / (failed_alignments + engaged_alignments);
+  return (point.time_limit_s - slowest_s) / point.time_limit_s;
+}
+
+const PointResult& DesignEvaluation::worst() const {
+  return *std::max_element(points.begin(), points.end(), [](const PointResult& a, const PointResult& b) { return a.time_s < b.time_s; });
+}
+
+DesignEvaluator::DesignEvaluator(const model::Case& base, Objective objective, int design_alignments)
+    : base_(base), objective_(objective) {
+  design_drag_ = model::make_shift_drag(base_);
+  if (model::given(base_.requirements.severe_engine_speed_rad_s))
+    severe_drag_ = model::make_shift_drag(
+        constraints::at_operating_point(base_, base_.requirements.severe_engine_speed_rad_s, base_.oil.temperature_k));
+  std::vector<double> temperatures = base_.requirements.oil_temperatures_k;
+  if (objective_ == Objective::Design) {
+    EnvelopePoint p;
+    p.previous_gear = base_.operating.previous_gear;
+    p.upshift = p.previous_gear < base_.gear.number;
+    p.engine_speed_rad_s = base_.operating.engine_speed_rad_s;
+    p.oil_temperature_k = base_.oil.temperature_k;
+    p.weight = 1;
+    p.time_limit_s = base_.solver.max_time_s;
+    points_ = {p};
+    alignments_ = {design_alignments};
+    point_drag_ = {design_drag_.get()};
+  } else {
+    if (base_.drag.model == "constant")
+      throw std::invalid_argument("objective " + to_string(objective_) + " needs drag.model = \"full\": a constant drag has no "
+                                  "speed, temperature or shift direction for the operating envelope to vary");
+    points_ = envelope_points(base_);
+    if (points_.empty())
+      throw std::invalid_argument("gear " + std::to_string(base_.gear.number) + " has no operating envelope: objective " +
+                                  to_string(objective_) + " needs the case's [envelope] (envelope.engine_speeds_rpm, envelope.oil_temps_c)");
+    for (const EnvelopePoint& p : points_) {
+      alignments_.push_back(base_.envelope.alignments);
+      const model::Case shift = shift_at(base_, p);
+      // Points that differ only in their friction corner share a drag table.
+      const model::ShiftDrag* shared = nullptr;
+      for (std::size_t k = 0; k < point_drag_.size() && !shared; ++k)
+        if (model::same_shift_drag(shift_at(base_, points_[k]), shift)) shared = point_drag_[k];
+      if (shared) {
+        point_drag_.push_back(shared);
+      } else {
+        drags_.push_back(model::make_shift_drag(shift));
+        point_drag_.push_back(drags_.back().get());
+      }
+      if (!p.cold && std::find(temperatures.begin(), temperatures.end(), p.oil_temperature_k) == temperatures.end())
+        temperatures.push_back(p.oil_temperature_k);
+    }
+  }
+  // The map-based constraints hold at the envelope's temperatures too, but for its cold points:
+  // those are held to their own acceptance, a simulated engagement within the cold time limit.
+  map_ = model::drag_map(base_, temperatures, base_.requirements.map_speeds);
+}
+
+DesignEvaluator::~DesignEvaluator() = default;
+
+PointResult DesignEvaluator::run_point(const model::Case& design, std::size_t i, constraints::ShiftEvidence* evidence) const {
+  const model::Case c = case_at(design, points_[i]);
+  model::EngagementSimulator sim(c, *point_drag_[i]);
+  const auto prefix = sim.run_to_indexing();
+  const int n = alignments_[i];
+  const double pitch = 2.0 * model::kPi / c.chamfer.teeth;
+  PointResult r;
+  r.point = points_[i];
+  r.outcome = "engaged";
+  double engaged_sum = 0, failed_sum = 0;
+  for (int k = 0; k < n; ++k) {
+    const model::EngagementResult e = sim.finish(*prefix, (k + 0.5) * pitch / n);
+    if (e.outcome == model::Outcome::Engaged) {
+      engaged_sum += e.total_time_s;
+      r.slowest_s = std::max(r.slowest_s, e.total_time_s);
+      ++r.engaged_alignments;
+    } else {
+      failed_sum += e.end_time_s;
+      if (r.failed_alignments++ == 0) r.outcome = model::outcome_name(e.outcome);
+    }
+  }
+  r.time_s = r.engaged_alignments > 0 ? engaged_sum / r.engaged_alignments : failed_sum / n;
+  if (evidence) {
+    const std::string what = objective_ == Objective::Design ? "design shift " + shift_name(c) : "envelope " + r.point.label();
+    *evidence = evidence_of(what, c, sim.finish(*prefix));
+  }
+  return r;
+}
+
+DesignEvaluation DesignEvaluator::evaluate(const model::Case& design) const {
+  DesignEvaluation e;
+  e.design = design;
+  e.points.resize(points_.size());
+  std::vector<constraints::ShiftEvidence> point_shifts(points_.size());
+  for (std::size_t i = 0; i < points_.size(); ++i) e.points[i] = run_point(design, i, &point_shifts[i]);
+  if (objective_ == Objective::Design) {
+    e.shifts.push_back(point_shifts[0]);
+  } else {
+    model::EngagementSimulator sim(design, *design_drag_);
+    e.shifts.push_back(evidence_of("design shift " + shift_name(design), design, sim.simulate()));
+  }
+  if (severe_drag_) {
+    const model::Case severe = constraints::at_operating_point(design, design.requirements.severe_engine_speed_rad_s, design.oil.temperature_k);
+    e.shifts.push_back(evidence_of("severe shift " + shift_name(design), severe, model::EngagementSimulator(severe, *severe_drag_).simulate()));
+  }
+  if (objective_ != Objective::Design) e.shifts.insert(e.shifts.end(), point_shifts.begin(), point_shifts.end());
+  switch (objective_) {
+    case Objective::Design: e.objective_s = e.points[0].time_s; break;
+    case Objective::Mean:
+      for (const PointResult& p : e.points) e.objective_s += p.point.weight * p.time_s;
+      break;
+    case Objective::Worst: e.objective_s = e.worst().time_s; break;
+  }
+  return e;
+}
+
+constraints::GearAssessment DesignEvaluator::recheck(const DesignEvaluation& e) const {
+  constraints::GearAssessment a;
+  a.design = e.design;
+  a.map = map_;
+  a.shifts = e.shifts;
+  a.constraints = constraints::evaluate_all({a.design, a.map, a.shifts});
+  const model::EngagementResult& design_shift = a.shifts.front().result;
+  a.engagement_time_s = design_shift.total_time_s;
+  a.feasible = design_shift.outcome == model::Outcome::Engaged;
+  for (const constraints::ConstraintResult& r : a.constraints) a.feasible = a.feasible && r.satisfied();
+  for (const PointResult& p : e.points) a.feasible = a.feasible && p.margin() >= 0;
+  return a;
+}
+
+} // namespace syncopt::design

@@ -1,0 +1,76 @@
+#pragma once
+// One design of one gear evaluated over the operating points its objective covers: the
+// engagements (every tooth alignment at every point), the shifts the thermal constraint weighs
+// and every constraint of the registry. The design problem the optimisers see and the re-check
+// of their answers both call this, so they evaluate the same engagements.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "constraints/assessment.hpp"
+#include "design/envelope.hpp"
+#include "model/drag_torque.hpp"
+
+namespace syncopt::design {
+
+/// design: the case's shift alone (today's objective); mean: the weighted mean engagement time
+/// over the envelope; worst: its largest point.
+enum class Objective { Design, Mean, Worst };
+std::string to_string(Objective o);
+Objective objective_from(const std::string& name); ///< "design", "mean" or "worst"; throws otherwise
+
+/// One operating point's engagements.
+struct PointResult {
+  EnvelopePoint point;
+  double time_s = 0;          ///< mean total time over the engaged alignments (all failed: mean time of failure)
+  double slowest_s = 0;       ///< slowest engaged alignment
+  int engaged_alignments = 0;
+  int failed_alignments = 0;
+  std::string outcome;        ///< "engaged", or the first failed alignment's outcome
+  /// The engagement condition: (limit - slowest) / limit when every alignment engages, else
+  /// minus the failed fraction (docs/decisions.md, "Robust design").
+  double margin() const;
+};
+
+struct DesignEvaluation {
+  model::Case design;
+  std::vector<PointResult> points;                // the objective's operating points
+  std::vector<constraints::ShiftEvidence> shifts; ///< thermal evidence: design, severe and every envelope shift
+  double objective_s = 0;                         ///< design: points[0]; mean: weighted mean; worst: largest point
+  const PointResult& worst() const;               ///< the point with the largest time
+};
+
+class DesignEvaluator {
+ public:
+  /// `design_alignments`: alignments of the design objective's shift (the envelope has its own).
+  DesignEvaluator(const model::Case& base, Objective objective, int design_alignments = 4);
+  ~DesignEvaluator();
+  DesignEvaluator(const DesignEvaluator&) = delete;
+  DesignEvaluator& operator=(const DesignEvaluator&) = delete;
+
+  /// May run on several threads at once: each call builds its own simulators.
+  DesignEvaluation evaluate(const model::Case& design) const;
+
+  /// Every registry constraint as reported (geometry's bounds too) with the evaluation's shifts,
+  /// and the engagement of every point: feasible when all hold.
+  constraints::GearAssessment recheck(const DesignEvaluation& e) const;
+
+  Objective objective() const { return objective_; }
+  const std::vector<EnvelopePoint>& points() const { return points_; }
+  const std::vector<model::DragMapPoint>& drag_map() const { return map_; }
+
+ private:
+  PointResult run_point(const model::Case& design, std::size_t i, constraints::ShiftEvidence* evidence) const;
+
+  model::Case base_;
+  Objective objective_;
+  std::vector<EnvelopePoint> points_;
+  std::vector<int> alignments_;                        ///< per point
+  std::vector<const model::ShiftDrag*> point_drag_;    ///< per point, into drags_
+  std::vector<std::unique_ptr<model::ShiftDrag>> drags_;
+  std::unique_ptr<model::ShiftDrag> design_drag_, severe_drag_;
+  std::vector<model::DragMapPoint> map_;
+};
+
+} // namespace syncopt::design

@@ -1,0 +1,79 @@
+#include "design/synchroniser_problem.hpp"
+
+#include "constraints/registry.hpp"
+
+namespace syncopt::design {
+namespace {
+model::Case with_cones(model::Case c, int n) {
+  c.cone.count = n;
+  return c;
+}
+} // namespace
+
+SynchroniserProblem::SynchroniserProblem(const model::Case& base, int cone_count, Objective objective, int design_alignments)
+    : base_(with_cones(base, cone_count)), evaluator_(base_, objective, design_alignments), start_(evaluator_.evaluate(design(start()))) {}
+
+std::vector<optim::Variable> SynchroniserProblem::variables() const {
+  std::vector<optim::Variable> out;
+  for (const DesignVariable& v : geometry_variables(base_)) out.push_back({v.name, v.unit, v.lower, v.upper, v.value});
+  if (evaluator_.objective() == Objective::Worst)
+    out.push_back({"worst_time_ms", "ms", 0, base_.solver.max_time_s * 1e3, start_.objective_s * 1e3});
+  return out;
+}
+
+std::vector<double> SynchroniserProblem::start() const {
+  std::vector<double> x;
+  for (const DesignVariable& v : geometry_variables(base_)) x.push_back(v.value);
+  if (evaluator_.objective() == Objective::Worst && !start_.points.empty()) x.push_back(start_.objective_s * 1e3);
+  return x;
+}
+
+std::vector<std::string> SynchroniserProblem::constraint_names() const {
+  std::vector<std::string> names = constraints::optimiser_condition_names();
+  const std::size_t n = evaluator_.points().size();
+  for (std::size_t i = 0; i < n; ++i) names.push_back("engages_" + std::to_string(i + 1));
+  if (evaluator_.objective() == Objective::Worst)
+    for (std::size_t i = 0; i < n; ++i) names.push_back("epigraph_" + std::to_string(i + 1));
+  return names;
+}
+
+model::Case SynchroniserProblem::design(const std::vector<double>& x) const { return with_geometry(base_, x); }
+
+optim::PointValues SynchroniserProblem::evaluate(const std::vector<double>& x) {
+  const DesignEvaluation e = evaluator_.evaluate(design(x));
+  optim::PointValues v;
+  for (const auto& r : constraints::optimiser_conditions({e.design, evaluator_.drag_map(), e.shifts})) v.constraints.push_back(r.margin);
+  for (const PointResult& p : e.points) v.constraints.push_back(p.margin());
+  if (evaluator_.objective() == Objective::Worst) {
+    const double t_s = x.at(kGeometryVariables) * 1e-3;
+    for (const PointResult& p : e.points) v.constraints.push_back((t_s - p.time_s) / p.point.time_limit_s);
+    v.objective = t_s;
+  } else {
+    v.objective = e.objective_s;
+  }
+  return v;
+}
+
+bool SynchroniserProblem::constraint_gradient(int i, const std::vector<double>& x, std::vector<double>& grad) {
+  // The registry's conditions come first, in its order; only closed-form ones have gradients.
+  int index = 0;
+  for (const constraints::ConstraintSpec& s : constraints::registry()) {
+    const int count = s.terms ? static_cast<int>(s.term_names.size()) : 1;
+    if (i < index + count) {
+      if (s.simulated) return false;
+      const std::vector<constraints::ShiftEvidence> no_shifts;
+      const model::Case d = design(x);
+      const auto conditions = constraints::optimiser_conditions({d, evaluator_.drag_map(), no_shifts});
+      const auto& g = conditions.at(static_cast<std::size_t>(i)).gradient;
+      if (!g) return false;
+      const std::vector<DesignVariable> vars = geometry_variables(base_);
+      grad.assign(x.size(), 0.0);
+      for (int k = 0; k < kGeometryVariables; ++k) grad[k] = (*g)[k] * vars[k].to_si;
+      return true;
+    }
+    index += count;
+  }
+  return false; // engagement and epigraph conditions need the simulations
+}
+
+} // namespace syncopt::design

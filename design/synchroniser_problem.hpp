@@ -1,0 +1,39 @@
+#pragma once
+// The synchroniser design problem of model.md section 9 for one gear and one cone count, as an
+// optim::Problem. Variables: cone angle, mean cone diameter, chamfer angle, chamfer pitch
+// diameter (the case's bounds), and for the worst-case objective an epigraph variable t (ms).
+// Objective: the evaluator's (design shift, envelope mean) or t. Constraints: the registry's
+// optimiser conditions (closed-form ones with analytic gradients), one engagement condition per
+// operating point, and for the worst case t >= each point's time.
+
+#include <vector>
+
+#include "design/evaluation.hpp"
+#include "design/variables.hpp"
+#include "optim/problem.hpp"
+
+namespace syncopt::design {
+
+class SynchroniserProblem final : public optim::Problem {
+ public:
+  SynchroniserProblem(const model::Case& base, int cone_count, Objective objective, int design_alignments = 4);
+
+  std::vector<optim::Variable> variables() const override;
+  std::vector<std::string> constraint_names() const override;
+  optim::PointValues evaluate(const std::vector<double>& x) override;
+  bool constraint_gradient(int i, const std::vector<double>& x, std::vector<double>& grad) override;
+  /// Each evaluation builds its own simulators over the evaluator's immutable drag tables.
+  bool concurrent_evaluation() const override { return true; }
+
+  model::Case design(const std::vector<double>& x) const; ///< the geometry of x (the epigraph variable ignored)
+  std::vector<double> start() const;                      ///< the case's design, inside the bounds
+  const DesignEvaluator& evaluator() const { return evaluator_; }
+  const DesignEvaluation& start_evaluation() const { return start_; }
+
+ private:
+  model::Case base_;
+  DesignEvaluator evaluator_;
+  DesignEvaluation start_;
+};
+
+} // namespace syncopt::design

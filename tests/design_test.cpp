@@ -1,0 +1,253 @@
+// The design/ module: the operating envelope (points, weights, cold acceptance), the robust
+// objectives against independent evaluations (the mean as a hand-weighted sum, the worst case
+// as the largest point of a brute-force run), NLopt and Ipopt agreeing on both, and the
+// constraint registry as the one list of names.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include <nlohmann/json.hpp>
+
+#include "cases/case_loader.hpp"
+#include "constraints/registry.hpp"
+#include "design/synchroniser_problem.hpp"
+#include "optim/solve.hpp"
+#include "tests/support/run_cli.hpp"
+
+namespace syncopt::design {
+namespace {
+
+constexpr double kRpm = 2.0 * model::kPi / 60.0;
+
+model::Case dct6_gear(int gear, const std::vector<std::string>& overrides = {}) {
+  return cases::load_case_file(test::bundled_case("dct6.toml"), overrides).gear(gear);
+}
+
+// A small envelope (8 points, 2 alignments each) that the tests can afford to optimise over.
+const std::vector<std::string> kSmallEnvelope = {
+    "envelope.engine_speeds_rpm=[1500.0, 4000.0]", "envelope.speed_weights=[0.7, 0.3]",
+    "envelope.oil_temps_c=[80.0, 40.0]",          "envelope.temp_weights=[0.25, 0.75]",
+    "envelope.friction=\"nominal\""};
+
+TEST(Envelope, PointsAndWeightsOfTheBundledCase) {
+  const model::Case c = dct6_gear(4);
+  const std::vector<EnvelopePoint> points = envelope_points(c);
+  // 3-4 up and 5-4 down, 3 speeds, 3 temperatures, 2 friction ends.
+  ASSERT_EQ(points.size(), 36u);
+  const double total = std::accumulate(points.begin(), points.end(), 0.0, [](double a, const EnvelopePoint& p) { return a + p.weight; });
+  EXPECT_NEAR(total, 1.0, 1e-12);
+  // The 5-4 downshift at 3000 rpm and 40 degC, low friction: 0.5 (down) x 0.35 x 0.3 over the
+  // unnormalised total 2 (two friction corners of weight 1 each).
+  const auto it = std::find_if(points.begin(), points.end(), [](const EnvelopePoint& p) {
+    return !p.upshift && std::abs(p.engine_speed_rad_s - 3000 * kRpm) < 1e-9 && std::abs(p.oil_temperature_k - 313.15) < 1e-9 &&
+           p.friction == FrictionCorner::Low;
+  });
+  ASSERT_NE(it, points.end());
+  EXPECT_NEAR(it->weight, 0.5 * 0.35 * 0.3 / 2.0, 1e-15);
+  EXPECT_EQ(it->previous_gear, 5);
+  EXPECT_DOUBLE_EQ(it->time_limit_s, 0.4);
+  // 20 degC is below cold_below_c = 30: the cold limit, and no drag-map margins.
+  for (const EnvelopePoint& p : points) {
+    EXPECT_EQ(p.cold, p.oil_temperature_k < 303.15) << p.label();
+    EXPECT_DOUBLE_EQ(p.time_limit_s, p.cold ? 0.8 : 0.4) << p.label();
+  }
+  // The top gear has no gear above it: the 5-6 upshift alone, with all the weight.
+  const std::vector<EnvelopePoint> sixth = envelope_points(dct6_gear(6));
+  ASSERT_EQ(sixth.size(), 18u);
+  for (const EnvelopePoint& p : sixth) EXPECT_TRUE(p.upshift);
+}
+
+TEST(Envelope, FrictionCornersScaleBothFrictions) {
+  const model::Case c = dct6_gear(4);
+  EnvelopePoint p = envelope_points(c).front();
+  p.friction = FrictionCorner::Low;
+  const model::Case low = case_at(c, p);
+  EXPECT_DOUBLE_EQ(low.cone.friction_dynamic, c.cone.friction_dynamic * 0.9);
+  EXPECT_DOUBLE_EQ(low.cone.friction_static, c.cone.friction_static * 0.9);
+  EXPECT_DOUBLE_EQ(low.chamfer.friction, c.chamfer.friction * 0.9);
+  EXPECT_EQ(low.operating.previous_gear, p.previous_gear);
+  EXPECT_FALSE(model::given(low.operating.initial_slip_rad_s) && p.previous_gear != c.operating.previous_gear);
+}
+
+TEST(Envelope, EngagementConditionIsTheSlowestAlignmentOrTheFailedFraction) {
+  PointResult r;
+  r.point.time_limit_s = 0.4;
+  r.slowest_s = 0.3;
+  r.engaged_alignments = 4;
+  EXPECT_DOUBLE_EQ(r.margin(), 0.25);
+  r.engaged_alignments = 3;
+  r.failed_alignments = 1;
+  EXPECT_DOUBLE_EQ(r.margin(), -0.25);
+}
+
+// Each point simulated from scratch, without the evaluator's prefix reuse or aggregation.
+std::vector<double> brute_force_point_times(const model::Case& design, const std::vector<EnvelopePoint>& points, int alignments) {
+  std::vector<double> times;
+  for (const EnvelopePoint& p : points) {
+    const model::Case c = case_at(design, p);
+    const auto drag = model::make_shift_drag(c);
+    double sum = 0;
+    int engaged = 0;
+    for (int k = 0; k < alignments; ++k) {
+      const double alignment = (k + 0.5) * 2.0 * model::kPi / c.chamfer.teeth / alignments;
+      const model::EngagementResult r = model::EngagementSimulator(c, *drag).simulate(alignment);
+      if (r.outcome == model::Outcome::Engaged) sum += r.total_time_s, ++engaged;
+    }
+    EXPECT_EQ(engaged, alignments) << p.label();
+    times.push_back(sum / engaged);
+  }
+  return times;
+}
+
+TEST(DesignEvaluator, MeanIsTheHandWeightedSum) {
+  const model::Case c = dct6_gear(4, kSmallEnvelope);
+  const DesignEvaluator mean(c, Objective::Mean);
+  const DesignEvaluation e = mean.evaluate(c);
+  ASSERT_EQ(e.points.size(), 8u);
+  const std::vector<double> times = brute_force_point_times(c, mean.points(), c.envelope.alignments);
+  // Weights by hand: shift 0.5 each, speeds 0.7 / 0.3, temperatures 0.25 / 0.75 (sum 1).
+  double expected = 0;
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const EnvelopePoint& p = mean.points()[i];
+    const double w = 0.5 * (p.engine_speed_rad_s < 2000 * kRpm ? 0.7 : 0.3) * (p.oil_temperature_k > 330 ? 0.25 : 0.75);
+    EXPECT_NEAR(p.weight, w, 1e-15);
+    expected += w * times[i];
+  }
+  EXPECT_NEAR(e.objective_s, expected, 1e-12 * expected);
+  // The worst objective of the same design is the largest of the same times.
+  const DesignEvaluation w = DesignEvaluator(c, Objective::Worst).evaluate(c);
+  EXPECT_NEAR(w.objective_s, *std::max_element(times.begin(), times.end()), 1e-12);
+}
+
+TEST(DesignEvaluator, AnObjectiveOverTheEnvelopeNeedsOne) {
+  model::Case c = dct6_gear(4);
+  c.envelope = model::OperatingEnvelope{};
+  EXPECT_THROW(DesignEvaluator(c, Objective::Mean), std::invalid_argument);
+  EXPECT_THROW(objective_from("median"), std::invalid_argument);
+}
+
+TEST(DesignEvaluator, OptimiserAndRecheckSeeTheSameEngagements) {
+  const model::Case c = dct6_gear(4);
+  const DesignEvaluator evaluator(c, Objective::Design);
+  const DesignEvaluation e = evaluator.evaluate(c);
+  // The thermal evidence is the design shift at the case's own alignment, as `check` simulates it.
+  const constraints::GearAssessment checked = constraints::assess_gear(c);
+  ASSERT_FALSE(e.shifts.empty());
+  EXPECT_EQ(e.shifts.front().result.total_time_s, checked.shifts.front().result.total_time_s);
+  EXPECT_EQ(e.shifts.front().result.friction_work_j, checked.shifts.front().result.friction_work_j);
+  const constraints::GearAssessment re = evaluator.recheck(e);
+  ASSERT_EQ(re.constraints.size(), checked.constraints.size());
+  for (std::size_t i = 0; i < re.constraints.size(); ++i) {
+    EXPECT_EQ(re.constraints[i].name, checked.constraints[i].name);
+    EXPECT_EQ(re.constraints[i].margin, checked.constraints[i].margin) << re.constraints[i].name;
+  }
+}
+
+optim::SolveResult solve(SynchroniserProblem& p, const std::string& backend) {
+  optim::SolverOptions o;
+  o.backend = backend;
+  return optim::solve(p, o);
+}
+
+class RobustGear4 : public ::testing::TestWithParam<Objective> {};
+
+TEST_P(RobustGear4, SolversAgreeAndTheOptimumIsTheBruteForceValue) {
+  const model::Case c = dct6_gear(4, kSmallEnvelope);
+  SynchroniserProblem problem(c, c.cone.count, GetParam());
+  const optim::SolveResult nlopt = solve(problem, "nlopt");
+  const optim::SolveResult ipopt = solve(problem, "ipopt");
+  ASSERT_TRUE(nlopt.feasible) << nlopt.message;
+  ASSERT_TRUE(ipopt.feasible) << ipopt.message;
+  const DesignEvaluation at_nlopt = problem.evaluator().evaluate(problem.design(nlopt.x));
+  const DesignEvaluation at_ipopt = problem.evaluator().evaluate(problem.design(ipopt.x));
+  EXPECT_NEAR(at_nlopt.objective_s, at_ipopt.objective_s, 5e-3 * at_ipopt.objective_s);
+  EXPECT_LT(at_nlopt.objective_s, problem.start_evaluation().objective_s);
+  const std::vector<double> times = brute_force_point_times(problem.design(nlopt.x), problem.evaluator().points(), 2);
+  if (GetParam() == Objective::Worst) {
+    const double worst = *std::max_element(times.begin(), times.end());
+    EXPECT_NEAR(at_nlopt.objective_s, worst, 1e-12);
+    // The epigraph variable sits on the worst point (within the solvers' tolerance on t).
+    EXPECT_NEAR(nlopt.x[4] * 1e-3, worst, 5e-3 * worst);
+    EXPECT_GE(nlopt.x[4] * 1e-3, worst * (1 - 1e-9));
+  } else {
+    double expected = 0;
+    for (std::size_t i = 0; i < times.size(); ++i) expected += problem.evaluator().points()[i].weight * times[i];
+    EXPECT_NEAR(at_nlopt.objective_s, expected, 1e-12);
+  }
+  EXPECT_TRUE(problem.evaluator().recheck(at_nlopt).feasible);
+}
+
+INSTANTIATE_TEST_SUITE_P(Objectives, RobustGear4, ::testing::Values(Objective::Mean, Objective::Worst),
+                         [](const auto& info) { return to_string(info.param); });
+
+TEST(Registry, OneListOfNamesForCheckOptimiseAndTheTests) {
+  std::vector<std::string> names;
+  for (const constraints::ConstraintSpec& s : constraints::registry()) {
+    names.emplace_back(s.name);
+    EXPECT_FALSE(s.description.empty()) << s.name;
+  }
+  // check's JSON lists the registry's constraints, in its order.
+  const auto dir = test::scratch_dir("registry");
+  const test::CliResult check = test::run_cli("check --case '" + test::bundled_case("dct6.toml").string() + "' --gear 4 --json", dir);
+  ASSERT_LE(check.exit_code, 1) << check.err;
+  std::vector<std::string> from_check;
+  const nlohmann::json report = nlohmann::json::parse(check.out);
+  for (const auto& r : report["gears"][0]["constraints"]) from_check.push_back(r["name"]);
+  EXPECT_EQ(from_check, names);
+  // The design problem's conditions are the registry's optimiser conditions, then one
+  // engagement condition per point.
+  const model::Case c = dct6_gear(4);
+  const SynchroniserProblem problem(c, 1, Objective::Design);
+  std::vector<std::string> expected = constraints::optimiser_condition_names();
+  expected.push_back("engages_1");
+  EXPECT_EQ(problem.constraint_names(), expected);
+  const std::vector<constraints::ShiftEvidence> none;
+  EXPECT_EQ(constraints::optimiser_conditions({c, problem.evaluator().drag_map(), none}).size(),
+            constraints::optimiser_condition_names().size());
+}
+
+TEST(OptimiseCli, RobustObjectiveReportsItsEnvelope) {
+  const auto dir = test::scratch_dir("optimise_mean");
+  std::string sets;
+  for (const std::string& s : kSmallEnvelope) sets += " --set '" + s + "'";
+  const test::CliResult r = test::run_cli("optimise --case '" + test::bundled_case("dct6.toml").string() +
+                                              "' --gear 4 --solver nlopt --objective worst --max-evaluations 60 --json" + sets, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["objective"], "worst");
+  const auto& g = j["gears"][0];
+  EXPECT_EQ(g["objective"], "worst");
+  ASSERT_EQ(g["envelope"].size(), 8u);
+  double worst = 0;
+  for (const auto& p : g["envelope"]) {
+    for (const char* key : {"shift", "engine_speed_rpm", "oil_temp_c", "friction", "weight", "total_time_s", "outcome"})
+      EXPECT_TRUE(p.contains(key)) << key;
+    worst = std::max(worst, p["total_time_s"].get<double>());
+  }
+  EXPECT_EQ(g["objective_s"].get<double>(), worst);
+  // Without an envelope the robust objectives are refused as bad input.
+  std::string text = test::single_gear_case_text();
+  text.erase(text.find("[envelope]"), text.find("[bounds]") - text.find("[envelope]"));
+  test::write_text(dir / "no_envelope.toml", text);
+  const test::CliResult none = test::run_cli("optimise --case '" + (dir / "no_envelope.toml").string() + "' --objective mean", dir);
+  EXPECT_EQ(none.exit_code, 2) << none.err;
+  EXPECT_NE(none.err.find("envelope"), std::string::npos) << none.err;
+}
+
+TEST(EnvelopeInput, BadEnvelopesAreRefusedWithTheKey) {
+  const auto dir = test::scratch_dir("envelope_input");
+  const std::string dct6 = "--case '" + test::bundled_case("dct6.toml").string() + "'";
+  for (const char* set : {"envelope.speed_weights=[1.0]", "envelope.temp_weights=[0.0, 0.0, 0.0]", "envelope.alignments=0",
+                          "envelope.friction=\"worst\"", "envelope.engine_speeds_rpm=[-5.0]"}) {
+    const test::CliResult r = test::run_cli("case check " + dct6 + " --set '" + std::string(set) + "'", dir);
+    EXPECT_EQ(r.exit_code, 2) << set << "\n" << r.out << r.err;
+    const std::string key(set, std::string(set).find('='));
+    EXPECT_NE(r.err.find(key), std::string::npos) << set << "\n" << r.err;
+  }
+}
+
+} // namespace
+} // namespace syncopt::design
