@@ -1,4 +1,5 @@
-// Optimisation speed: one gear (the default 4th) and all six gears of dct6, per back end.
+// Optimisation speed: one gear (the default 4th) and all six gears of dct6, per back end, and
+// the robust objectives of 4th gear.
 
 #include <benchmark/benchmark.h>
 
@@ -10,13 +11,14 @@ namespace {
 
 using namespace syncopt;
 
-void optimise(benchmark::State& state, const std::string& backend, bool all_gears) {
+void optimise(benchmark::State& state, const std::string& backend, bool all_gears,
+              design::Objective objective = design::Objective::Design) {
   const cases::CaseSet set = cases::load_case_file(std::filesystem::path(SYNCOPT_CASES_DIR) / "dct6.toml");
   long evaluations = 0;
   for (auto _ : state) {
     for (const model::Case& c : set.gears) {
       if (!all_gears && c.gear.number != 4) continue;
-      design::SynchroniserProblem p(c, c.cone.count, design::Objective::Design);
+      design::SynchroniserProblem p(c, c.cone.count, objective);
       optim::SolverOptions o;
       o.backend = backend;
       const optim::SolveResult r = optim::solve(p, o);
@@ -31,6 +33,11 @@ void BM_OptimiseGear4_Nlopt(benchmark::State& s) { optimise(s, "nlopt", false); 
 void BM_OptimiseGear4_Ipopt(benchmark::State& s) { optimise(s, "ipopt", false); }
 void BM_OptimiseSixGears_Nlopt(benchmark::State& s) { optimise(s, "nlopt", true); }
 void BM_OptimiseSixGears_Ipopt(benchmark::State& s) { optimise(s, "ipopt", true); }
+// Robust design of 4th gear over dct6's envelope (36 points, 2 alignments each).
+void BM_RobustMeanGear4_Nlopt(benchmark::State& s) { optimise(s, "nlopt", false, design::Objective::Mean); }
+void BM_RobustWorstGear4_Nlopt(benchmark::State& s) { optimise(s, "nlopt", false, design::Objective::Worst); }
+BENCHMARK(BM_RobustMeanGear4_Nlopt)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_RobustWorstGear4_Nlopt)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_OptimiseGear4_Nlopt)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_OptimiseGear4_Ipopt)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_OptimiseSixGears_Nlopt)->Unit(benchmark::kSecond)->Iterations(1);

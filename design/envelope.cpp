@@ -20,7 +20,7 @@ std::string to_string(FrictionCorner f) {
 
 std::string EnvelopePoint::label() const {
   std::ostringstream os;
-  os << previous_gear << (upshift ? " upshift" : " downshift") << ", " << engine_speed_rad_s * 60.0 / (2.0 * model::kPi)
+  os << previous_gear << "-" << gear << (upshift ? " upshift" : " downshift") << ", " << engine_speed_rad_s * 60.0 / (2.0 * model::kPi)
      << " rpm, " << oil_temperature_k - model::kCelsiusToKelvin << " degC, " << to_string(friction) << " friction";
   return os.str();
 }
@@ -41,6 +41,7 @@ std::vector<EnvelopePoint> envelope_points(const model::Case& c) {
       for (std::size_t s = 0; s < e.engine_speeds_rad_s.size(); ++s)
         for (FrictionCorner f : corners) {
           EnvelopePoint p;
+          p.gear = c.gear.number;
           p.previous_gear = previous;
           p.upshift = up;
           p.engine_speed_rad_s = e.engine_speeds_rad_s[s];

@@ -15,6 +15,7 @@ enum class FrictionCorner { Low, Nominal, High };
 std::string to_string(FrictionCorner f);
 
 struct EnvelopePoint {
+  int gear = 0; ///< the gear engaged
   int previous_gear = 0;
   bool upshift = false;
   double engine_speed_rad_s = 0;

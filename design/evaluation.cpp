@@ -44,6 +44,13 @@ double PointResult::margin() const {
   return (point.time_limit_s - slowest_s) / point.time_limit_s;
 }
 
+std::vector<constraints::ShiftEvidence> DesignEvaluation::all_shifts() const {
+  std::vector<constraints::ShiftEvidence> out = shifts;
+  if (envelope)
+    for (const PointResult& p : points) out.push_back(p.evidence);
+  return out;
+}
+
 const PointResult& DesignEvaluation::worst() const {
   return *std::max_element(points.begin(), points.end(), [](const PointResult& a, const PointResult& b) { return a.time_s < b.time_s; });
 }
@@ -57,6 +64,7 @@ DesignEvaluator::DesignEvaluator(const model::Case& base, Objective objective, i
   std::vector<double> temperatures = base_.requirements.oil_temperatures_k;
   if (objective_ == Objective::Design) {
     EnvelopePoint p;
+    p.gear = base_.gear.number;
     p.previous_gear = base_.operating.previous_gear;
     p.upshift = p.previous_gear < base_.gear.number;
     p.engine_speed_rad_s = base_.operating.engine_speed_rad_s;
@@ -98,7 +106,7 @@ DesignEvaluator::DesignEvaluator(const model::Case& base, Objective objective, i
 
 DesignEvaluator::~DesignEvaluator() = default;
 
-PointResult DesignEvaluator::run_point(const model::Case& design, std::size_t i, constraints::ShiftEvidence* evidence) const {
+PointResult DesignEvaluator::run_point(const model::Case& design, std::size_t i) const {
   const model::Case c = case_at(design, points_[i]);
   model::EngagementSimulator sim(c, *point_drag_[i]);
   const auto prefix = sim.run_to_indexing();
@@ -120,21 +128,19 @@ PointResult DesignEvaluator::run_point(const model::Case& design, std::size_t i,
     }
   }
   r.time_s = r.engaged_alignments > 0 ? engaged_sum / r.engaged_alignments : failed_sum / n;
-  if (evidence) {
-    const std::string what = objective_ == Objective::Design ? "design shift " + shift_name(c) : "envelope " + r.point.label();
-    *evidence = evidence_of(what, c, sim.finish(*prefix));
-  }
+  const std::string what = objective_ == Objective::Design ? "design shift " + shift_name(c) : "envelope " + r.point.label();
+  r.evidence = evidence_of(what, c, sim.finish(*prefix));
   return r;
 }
 
 DesignEvaluation DesignEvaluator::evaluate(const model::Case& design) const {
   DesignEvaluation e;
   e.design = design;
+  e.envelope = objective_ != Objective::Design;
   e.points.resize(points_.size());
-  std::vector<constraints::ShiftEvidence> point_shifts(points_.size());
-  for (std::size_t i = 0; i < points_.size(); ++i) e.points[i] = run_point(design, i, &point_shifts[i]);
-  if (objective_ == Objective::Design) {
-    e.shifts.push_back(point_shifts[0]);
+  for (std::size_t i = 0; i < points_.size(); ++i) e.points[i] = run_point(design, i);
+  if (!e.envelope) {
+    e.shifts.push_back(e.points[0].evidence);
   } else {
     model::EngagementSimulator sim(design, *design_drag_);
     e.shifts.push_back(evidence_of("design shift " + shift_name(design), design, sim.simulate()));
@@ -143,7 +149,6 @@ DesignEvaluation DesignEvaluator::evaluate(const model::Case& design) const {
     const model::Case severe = constraints::at_operating_point(design, design.requirements.severe_engine_speed_rad_s, design.oil.temperature_k);
     e.shifts.push_back(evidence_of("severe shift " + shift_name(design), severe, model::EngagementSimulator(severe, *severe_drag_).simulate()));
   }
-  if (objective_ != Objective::Design) e.shifts.insert(e.shifts.end(), point_shifts.begin(), point_shifts.end());
   switch (objective_) {
     case Objective::Design: e.objective_s = e.points[0].time_s; break;
     case Objective::Mean:
@@ -158,7 +163,7 @@ constraints::GearAssessment DesignEvaluator::recheck(const DesignEvaluation& e) 
   constraints::GearAssessment a;
   a.design = e.design;
   a.map = map_;
-  a.shifts = e.shifts;
+  a.shifts = e.all_shifts();
   a.constraints = constraints::evaluate_all({a.design, a.map, a.shifts});
   const model::EngagementResult& design_shift = a.shifts.front().result;
   a.engagement_time_s = design_shift.total_time_s;

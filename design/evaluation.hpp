@@ -28,6 +28,7 @@ struct PointResult {
   int engaged_alignments = 0;
   int failed_alignments = 0;
   std::string outcome;        ///< "engaged", or the first failed alignment's outcome
+  constraints::ShiftEvidence evidence; ///< the engagement at the case's own alignment (thermal evidence)
   /// The engagement condition: (limit - slowest) / limit when every alignment engages, else
   /// minus the failed fraction (docs/decisions.md, "Robust design").
   double margin() const;
@@ -36,9 +37,12 @@ struct PointResult {
 struct DesignEvaluation {
   model::Case design;
   std::vector<PointResult> points;                // the objective's operating points
-  std::vector<constraints::ShiftEvidence> shifts; ///< thermal evidence: design, severe and every envelope shift
+  std::vector<constraints::ShiftEvidence> shifts; ///< the design shift and the case's severe shift
   double objective_s = 0;                         ///< design: points[0]; mean: weighted mean; worst: largest point
+  bool envelope = false;                          ///< the points are the envelope's (not the design shift)
   const PointResult& worst() const;               ///< the point with the largest time
+  /// The thermal evidence: `shifts`, and for an envelope every point's engagement.
+  std::vector<constraints::ShiftEvidence> all_shifts() const;
 };
 
 class DesignEvaluator {
@@ -61,7 +65,7 @@ class DesignEvaluator {
   const std::vector<model::DragMapPoint>& drag_map() const { return map_; }
 
  private:
-  PointResult run_point(const model::Case& design, std::size_t i, constraints::ShiftEvidence* evidence) const;
+  PointResult run_point(const model::Case& design, std::size_t i) const;
 
   model::Case base_;
   Objective objective_;

@@ -32,6 +32,8 @@ std::vector<std::string> SynchroniserProblem::constraint_names() const {
   std::vector<std::string> names = constraints::optimiser_condition_names();
   const std::size_t n = evaluator_.points().size();
   for (std::size_t i = 0; i < n; ++i) names.push_back("engages_" + std::to_string(i + 1));
+  if (evaluator_.objective() != Objective::Design)
+    for (std::size_t i = 0; i < n; ++i) names.push_back("thermal_" + std::to_string(i + 1));
   if (evaluator_.objective() == Objective::Worst)
     for (std::size_t i = 0; i < n; ++i) names.push_back("epigraph_" + std::to_string(i + 1));
   return names;
@@ -44,6 +46,10 @@ optim::PointValues SynchroniserProblem::evaluate(const std::vector<double>& x) {
   optim::PointValues v;
   for (const auto& r : constraints::optimiser_conditions({e.design, evaluator_.drag_map(), e.shifts})) v.constraints.push_back(r.margin);
   for (const PointResult& p : e.points) v.constraints.push_back(p.margin());
+  // One thermal condition per envelope point: the registry's thermal above weighs the design
+  // and severe shifts, and a maximum over every point would be a kink for Ipopt.
+  if (e.envelope)
+    for (const PointResult& p : e.points) v.constraints.push_back(constraints::thermal(e.design, {p.evidence}).margin);
   if (evaluator_.objective() == Objective::Worst) {
     const double t_s = x.at(kGeometryVariables) * 1e-3;
     for (const PointResult& p : e.points) v.constraints.push_back((t_s - p.time_s) / p.point.time_limit_s);

@@ -4,7 +4,8 @@
 // diameter (the case's bounds), and for the worst-case objective an epigraph variable t (ms).
 // Objective: the evaluator's (design shift, envelope mean) or t. Constraints: the registry's
 // optimiser conditions (closed-form ones with analytic gradients), one engagement condition per
-// operating point, and for the worst case t >= each point's time.
+// operating point, for an envelope one thermal condition per point, and for the worst case
+// t >= each point's time.
 
 #include <vector>
 
