@@ -12,6 +12,7 @@ add_library(syncopt_app STATIC
   whatif.cpp
   maps.cpp
   optimise.cpp
+  sensitivity.cpp
   sweep.cpp
   gear_report.cpp
   dimensionless_maps.cpp

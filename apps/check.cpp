@@ -88,8 +88,11 @@ int run_check(const CommonOptions& options, const std::string& gear_choice, cons
                  << assessment_table(all);
   if (!options.out_dir.empty()) {
     OutputFiles files(options.out_dir);
-    std::cerr << "writing the report (gnuplot figures)...\n";
-    const GearReport report = gear_report(set, all);
+    std::cerr << "writing the report (sensitivities, gnuplot figures)...\n";
+    std::vector<design::GearSensitivity> sensitivities(selected.size());
+    run_parallel(selected.size(), options.threads,
+                 [&](std::size_t i) { sensitivities[i] = design::sensitivity(*selected[i], design::Objective::Design, 4); });
+    const GearReport report = gear_report(set, all, sensitivities);
     files.add("report.md", report.markdown);
     files.add("report.html", report.html);
     files.add("check.json", json.dump(2) + "\n");

@@ -45,6 +45,16 @@ struct OptimiseOptions {
 /// `syncopt optimise`: the fastest feasible geometry of each gear.
 int run_optimise(const CommonOptions& options, const OptimiseOptions& optimise);
 
+struct SensitivityOptions {
+  std::string gear = "all";
+  std::string objective = "design"; ///< design, mean or worst
+  int alignments = 4;
+  double relative_step = 1e-3;
+};
+
+/// `syncopt sensitivity`: derivatives and elasticities of the objective and every margin.
+int run_sensitivity(const CommonOptions& options, const SensitivityOptions& sensitivity);
+
 struct SweepOptions {
   std::string param;               ///< a case key path
   std::vector<std::string> values; ///< explicit values, or from/to/steps

@@ -89,7 +89,36 @@ std::string trace_svg(const model::Case& c) {
 
 } // namespace
 
-GearReport gear_report(const cases::CaseSet& set, const std::vector<constraints::GearAssessment>& gears) {
+namespace {
+
+// The ranked sensitivities of one gear: markdown and HTML tables with the same rows.
+void sensitivity_section(const design::GearSensitivity& g, std::ostringstream& md, std::ostringstream& html) {
+  md << "\nSensitivities of the design shift's engagement time over 4 tooth alignments (" << std::fixed << std::setprecision(2) << g.objective_s * 1e3
+     << " ms), ranked by |elasticity| (central differences; margins of closed-form constraints analytic):\n\n"
+     << "| parameter | value | unit | d t / d p [ms per unit] | elasticity | margin most affected |\n|---|---|---|---|---|---|\n";
+  html << "<h3>Sensitivities</h3>\n<p>Of the design shift's engagement time over 4 tooth alignments (" << std::fixed << std::setprecision(2) << g.objective_s * 1e3
+       << " ms), ranked by |elasticity| = (dt/t)/(dp/p).</p>\n<table><tr><th>parameter</th><th>value</th><th>unit</th>"
+       << "<th>d t / d p [ms per unit]</th><th>elasticity</th><th>margin most affected</th></tr>\n";
+  for (const design::ParameterSensitivity& p : g.parameters) {
+    const design::MarginDerivative* most = nullptr;
+    for (const design::MarginDerivative& m : p.d_margins)
+      if (!most || std::abs(m.derivative) > std::abs(most->derivative)) most = &m;
+    std::ostringstream value, d, e, margin;
+    value << std::setprecision(6) << p.value;
+    d << std::scientific << std::setprecision(3) << p.d_objective * 1e3;
+    e << std::fixed << std::setprecision(3) << p.elasticity;
+    if (most && most->derivative != 0) margin << most->constraint << " (" << std::scientific << std::setprecision(2) << most->derivative << " per unit)";
+    md << "| " << p.key << " | " << value.str() << " | " << p.unit << " | " << d.str() << " | " << e.str() << " | " << margin.str() << " |\n";
+    html << "<tr><td class=\"l\">" << p.key << "</td><td>" << value.str() << "</td><td>" << escape(p.unit) << "</td><td>" << d.str()
+         << "</td><td>" << e.str() << "</td><td class=\"l\">" << escape(margin.str()) << "</td></tr>\n";
+  }
+  html << "</table>\n";
+}
+
+} // namespace
+
+GearReport gear_report(const cases::CaseSet& set, const std::vector<constraints::GearAssessment>& gears,
+                       const std::vector<design::GearSensitivity>& sensitivities) {
   bool feasible = true;
   for (const auto& a : gears) feasible = feasible && a.feasible;
   std::ostringstream md, html;
@@ -131,7 +160,8 @@ GearReport gear_report(const cases::CaseSet& set, const std::vector<constraints:
   }
   html << "</table>\n";
 
-  for (const auto& a : gears) {
+  for (std::size_t gi = 0; gi < gears.size(); ++gi) {
+    const auto& a = gears[gi];
     const model::Case& c = a.design;
     md << "\n## Gear " << c.gear.number << "\n\nDesign: cone " << c.cone.angle_rad * 180 / model::kPi << " deg, mean diameter "
        << 2e3 * c.cone.mean_radius_m << " mm, " << c.cone.count << " cone(s); chamfer " << c.chamfer.angle_rad * 180 / model::kPi
@@ -157,6 +187,7 @@ GearReport gear_report(const cases::CaseSet& set, const std::vector<constraints:
            << escape(worst.str()) << "</td><td class=\"l\">" << escape(r.detail) << "</td></tr>\n";
     }
     html << "</table>\n";
+    if (gi < sensitivities.size()) sensitivity_section(sensitivities[gi], md, html);
     const std::string map = drag_map_svg(a), trace = trace_svg(c);
     if (!map.empty()) html << "<figure>" << inline_svg(map) << "<figcaption>Drag map of gear " << c.gear.number << "</figcaption></figure>\n";
     for (const auto& f : dimensionless_figures(c, "", false))

@@ -128,6 +128,19 @@ int main(int argc, char** argv) {
   optimise_cmd->add_option("--alignments", optimise.alignments, "tooth alignments averaged in the design objective (the envelope sets its own)")->check(CLI::Range(1, 64))->capture_default_str();
   optimise_cmd->add_option("--max-evaluations", optimise.max_evaluations, "per start and cone count")->check(CLI::Range(10, 100000))->capture_default_str();
 
+  CLI::App* sensitivity_cmd =
+      app.add_subcommand("sensitivity", "derivatives and elasticities of the objective and every margin, ranked")->fallthrough();
+  syncopt::apps::SensitivityOptions sensitivity;
+  sensitivity_cmd->add_option("--gear", sensitivity.gear, "gear to study, or all")
+      ->check(CLI::IsMember({"all", "1", "2", "3", "4", "5", "6", "7", "8", "9", "10"}))
+      ->capture_default_str();
+  sensitivity_cmd->add_option("--objective", sensitivity.objective, "design, mean or worst (as optimise)")
+      ->transform(CLI::IsMember({"design", "mean", "worst"}, CLI::ignore_case))->capture_default_str();
+  sensitivity_cmd->add_option("--alignments", sensitivity.alignments, "tooth alignments of the design objective")->check(CLI::Range(1, 64))->capture_default_str();
+  constexpr NumberRule kRelativeStep{1e-6, 0.05, ""};
+  sensitivity_cmd->add_option("--step", sensitivity.relative_step, "difference step relative to each value")
+      ->check(finite_in(kRelativeStep))->capture_default_str();
+
   CLI::App* sweep_cmd = app.add_subcommand("sweep", "parameter study: vary one case value, simulate each")->fallthrough();
   syncopt::apps::SweepOptions sweep;
   sweep_cmd->add_option("--param", sweep.param, "case key path to vary, e.g. cone.angle_deg")->required();
@@ -168,6 +181,7 @@ int main(int argc, char** argv) {
       return syncopt::apps::run_sweep(common, sweep);
     }
     if (*optimise_cmd) return syncopt::apps::run_optimise(common, optimise);
+    if (*sensitivity_cmd) return syncopt::apps::run_sensitivity(common, sensitivity);
     if (*whatif_cmd) return syncopt::apps::run_whatif(common, whatif_gear, as_list(whatif_temps_c_text, kOilTemps));
     if (*maps_cmd) return syncopt::apps::run_maps(common, maps_gear);
     if (*dragmap_cmd) return syncopt::apps::run_dragmap(common, dragmap_gear, as_list(oil_temps_c_text, kOilTemps), speed_count);

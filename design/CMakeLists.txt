@@ -3,7 +3,8 @@ add_library(syncopt_design
   envelope.cpp
   evaluation.cpp
   synchroniser_problem.cpp
+  sensitivity.cpp
 )
 target_include_directories(syncopt_design PUBLIC ${PROJECT_SOURCE_DIR})
 # Between constraints/ and apps/: the design problem knows the optimiser's interface, not its back ends.
-target_link_libraries(syncopt_design PUBLIC syncopt_constraints syncopt_model syncopt_optim PRIVATE syncopt_warnings)
+target_link_libraries(syncopt_design PUBLIC syncopt_constraints syncopt_cases syncopt_model syncopt_optim PRIVATE syncopt_warnings)

@@ -13,6 +13,7 @@ add_executable(syncopt_tests
   property_test.cpp
   batch_test.cpp
   design_test.cpp
+  sensitivity_test.cpp
   cli_numbers_test.cpp
 )
 target_include_directories(syncopt_tests PRIVATE ${PROJECT_SOURCE_DIR})

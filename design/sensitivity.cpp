@@ -1,0 +1,118 @@
+#include "design/sensitivity.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+#include "cases/case_schema.hpp"
+#include "design/variables.hpp"
+#include "model/dct_drag.hpp"
+
+namespace syncopt::design {
+namespace {
+
+struct Values {
+  double objective_s = 0;
+  std::vector<double> margins;
+};
+
+// The objective and every margin of `c`, with the base's evaluator where the drag is the same.
+Values values_at(const model::Case& c, const model::Case& base, const DesignEvaluator& shared, Objective objective,
+                 int alignments) {
+  std::unique_ptr<DesignEvaluator> own;
+  const DesignEvaluator* evaluator = &shared;
+  if (!model::same_shift_drag(c, base) || c.oil.temperature_k != base.oil.temperature_k) {
+    own = std::make_unique<DesignEvaluator>(c, objective, alignments);
+    evaluator = own.get();
+  }
+  const DesignEvaluation e = evaluator->evaluate(c);
+  Values v;
+  v.objective_s = e.objective_s;
+  for (const auto& r : evaluator->recheck(e).constraints) v.margins.push_back(r.margin);
+  return v;
+}
+
+// `c` with the key at `file_value` (in the key's unit).
+model::Case with_value(model::Case c, const cases::KeySpec& spec, double file_value) {
+  spec.number(c) = file_value * spec.scale + spec.offset;
+  return c;
+}
+
+} // namespace
+
+const std::vector<std::string>& sensitivity_keys() {
+  static const std::vector<std::string> keys = {
+      "cone.angle_deg",      "cone.mean_diameter_mm",       "chamfer.angle_deg", "chamfer.pitch_diameter_mm",
+      "cone.friction_dynamic", "chamfer.friction",           "actuator.supply_pressure_bar",
+      "oil.temperature_c",   "gear.reflected_inertia_kgm2", "operating.engine_speed_rpm"};
+  return keys;
+}
+
+GearSensitivity sensitivity(const model::Case& original, Objective objective, int alignments, double relative_step) {
+  model::Case c = original;
+  // A derived inertia is made explicit, so that it can be varied like a given one.
+  if (!model::given(c.gear.reflected_inertia_kgm2)) c.gear.reflected_inertia_kgm2 = model::reflected_inertia_kgm2(c);
+  const DesignEvaluator evaluator(c, objective, alignments);
+  const DesignEvaluation at_design = evaluator.evaluate(c);
+  GearSensitivity out;
+  out.gear = c.gear.number;
+  out.objective = objective;
+  out.objective_s = at_design.objective_s;
+  out.constraints = evaluator.recheck(at_design).constraints;
+  const std::vector<DesignVariable> variables = geometry_variables(c);
+  for (const std::string& key : sensitivity_keys()) {
+    const cases::KeySpec* spec = cases::find_key(key);
+    if (!spec || !spec->number) throw std::logic_error("sensitivity key " + key + " is not a number of the schema");
+    ParameterSensitivity p;
+    p.key = key;
+    p.unit = std::string(spec->unit);
+    p.value = (spec->number(c) - spec->offset) / spec->scale;
+    p.step = relative_step * (p.value != 0 ? std::abs(p.value) : spec->max - spec->min);
+    const double h = p.step;
+    auto inside = [&](double v) { return (spec->min_open ? v > spec->min : v >= spec->min) && (spec->max_open ? v < spec->max : v <= spec->max); };
+    auto at = [&](double v) { return values_at(with_value(c, *spec, v), c, evaluator, objective, alignments); };
+    std::vector<double> d1, d2; // per quantity: objective, then the margins
+    auto differences = [](const Values& plus, const Values& minus, double width) {
+      std::vector<double> d = {(plus.objective_s - minus.objective_s) / width};
+      for (std::size_t i = 0; i < plus.margins.size(); ++i) d.push_back((plus.margins[i] - minus.margins[i]) / width);
+      return d;
+    };
+    if (inside(p.value - 2 * h) && inside(p.value + 2 * h)) {
+      d1 = differences(at(p.value + h), at(p.value - h), 2 * h);
+      d2 = differences(at(p.value + 2 * h), at(p.value - 2 * h), 4 * h);
+    } else { // one-sided, towards the inside of the range
+      p.one_sided = true;
+      const double s = inside(p.value + 2 * h) ? 1.0 : -1.0;
+      Values here{at_design.objective_s, {}};
+      for (const auto& r : out.constraints) here.margins.push_back(r.margin);
+      d1 = differences(at(p.value + s * h), here, s * h);
+      d2 = differences(at(p.value + 2 * s * h), here, 2 * s * h);
+    }
+    p.d_objective = d1[0];
+    // Central differences: error ~ (D(h) - D(2h)) / 3 (Richardson); one-sided: D(h) - D(2h).
+    p.error = std::abs(d1[0] - d2[0]) / (p.one_sided ? 1.0 : 3.0);
+    // A key with an offset (a temperature in degC) is relative to its SI zero (kelvin).
+    const double from_zero = spec->offset != 0 ? spec->number(c) / spec->scale : p.value;
+    p.elasticity = p.d_objective * from_zero / out.objective_s;
+    const auto variable = std::find_if(variables.begin(), variables.end(), [&](const DesignVariable& v) { return v.case_key == key; });
+    for (std::size_t i = 0; i < out.constraints.size(); ++i) {
+      MarginDerivative m;
+      m.constraint = out.constraints[i].name;
+      m.derivative = d1[i + 1];
+      const auto& g = out.constraints[i].gradient;
+      if (variable != variables.end() && g) {
+        m.derivative = (*g)[static_cast<std::size_t>(variable - variables.begin())] * variable->to_si;
+        m.analytic = true;
+      }
+      p.d_margins.push_back(m);
+    }
+    out.parameters.push_back(std::move(p));
+  }
+  std::stable_sort(out.parameters.begin(), out.parameters.end(), [](const ParameterSensitivity& a, const ParameterSensitivity& b) {
+    return std::abs(a.elasticity) > std::abs(b.elasticity);
+  });
+  return out;
+}
+
+} // namespace syncopt::design
