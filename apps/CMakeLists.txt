@@ -13,6 +13,7 @@ add_library(syncopt_app STATIC
   maps.cpp
   optimise.cpp
   sensitivity.cpp
+  pareto.cpp
   sweep.cpp
   gear_report.cpp
   dimensionless_maps.cpp

@@ -55,6 +55,19 @@ struct SensitivityOptions {
 /// `syncopt sensitivity`: derivatives and elasticities of the objective and every margin.
 int run_sensitivity(const CommonOptions& options, const SensitivityOptions& sensitivity);
 
+struct ParetoOptions {
+  int gear = 0;                     ///< 0: the case's default gear
+  std::string versus;               ///< friction_work, peak_force or cone_diameter
+  int points = 10;
+  std::string solver = "nlopt";     ///< nlopt, ipopt or both (the better per point)
+  std::string objective = "design";
+  int alignments = 4;
+  int max_evaluations = 300;
+};
+
+/// `syncopt pareto`: the front of engagement time against a second measure.
+int run_pareto(const CommonOptions& options, const ParetoOptions& pareto);
+
 struct SweepOptions {
   std::string param;               ///< a case key path
   std::vector<std::string> values; ///< explicit values, or from/to/steps

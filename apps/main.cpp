@@ -141,6 +141,20 @@ int main(int argc, char** argv) {
   sensitivity_cmd->add_option("--step", sensitivity.relative_step, "difference step relative to each value")
       ->check(finite_in(kRelativeStep))->capture_default_str();
 
+  CLI::App* pareto_cmd = app.add_subcommand("pareto", "trade-off front: engagement time against friction work, peak force or cone diameter")->fallthrough();
+  syncopt::apps::ParetoOptions pareto;
+  pareto_cmd->add_option("--gear", pareto.gear, "gear (default: the case's default gear)")->check(CLI::Range(1, 10));
+  pareto_cmd->add_option("--versus", pareto.versus, "the second measure")
+      ->required()
+      ->transform(CLI::IsMember({"friction_work", "peak_force", "cone_diameter"}, CLI::ignore_case));
+  pareto_cmd->add_option("--points", pareto.points, "points of the front, its two ends included")->check(CLI::Range(2, 50))->capture_default_str();
+  pareto_cmd->add_option("--solver", pareto.solver, "back end (both: the better per point)")
+      ->transform(CLI::IsMember({"nlopt", "ipopt", "both"}, CLI::ignore_case))->capture_default_str();
+  pareto_cmd->add_option("--objective", pareto.objective, "design, mean or worst (as optimise)")
+      ->transform(CLI::IsMember({"design", "mean", "worst"}, CLI::ignore_case))->capture_default_str();
+  pareto_cmd->add_option("--alignments", pareto.alignments, "tooth alignments of the design objective")->check(CLI::Range(1, 64))->capture_default_str();
+  pareto_cmd->add_option("--max-evaluations", pareto.max_evaluations, "per solve")->check(CLI::Range(10, 100000))->capture_default_str();
+
   CLI::App* sweep_cmd = app.add_subcommand("sweep", "parameter study: vary one case value, simulate each")->fallthrough();
   syncopt::apps::SweepOptions sweep;
   sweep_cmd->add_option("--param", sweep.param, "case key path to vary, e.g. cone.angle_deg")->required();
@@ -182,6 +196,7 @@ int main(int argc, char** argv) {
     }
     if (*optimise_cmd) return syncopt::apps::run_optimise(common, optimise);
     if (*sensitivity_cmd) return syncopt::apps::run_sensitivity(common, sensitivity);
+    if (*pareto_cmd) return syncopt::apps::run_pareto(common, pareto);
     if (*whatif_cmd) return syncopt::apps::run_whatif(common, whatif_gear, as_list(whatif_temps_c_text, kOilTemps));
     if (*maps_cmd) return syncopt::apps::run_maps(common, maps_gear);
     if (*dragmap_cmd) return syncopt::apps::run_dragmap(common, dragmap_gear, as_list(oil_temps_c_text, kOilTemps), speed_count);

@@ -41,8 +41,9 @@ std::vector<std::string> SynchroniserProblem::constraint_names() const {
 
 model::Case SynchroniserProblem::design(const std::vector<double>& x) const { return with_geometry(base_, x); }
 
-optim::PointValues SynchroniserProblem::evaluate(const std::vector<double>& x) {
-  const DesignEvaluation e = evaluator_.evaluate(design(x));
+optim::PointValues SynchroniserProblem::evaluate(const std::vector<double>& x) { return values_of(evaluator_.evaluate(design(x)), x); }
+
+optim::PointValues SynchroniserProblem::values_of(const DesignEvaluation& e, const std::vector<double>& x) const {
   optim::PointValues v;
   for (const auto& r : constraints::optimiser_conditions({e.design, evaluator_.drag_map(), e.shifts})) v.constraints.push_back(r.margin);
   for (const PointResult& p : e.points) v.constraints.push_back(p.margin());

@@ -26,6 +26,8 @@ class SynchroniserProblem final : public optim::Problem {
   /// Each evaluation builds its own simulators over the evaluator's immutable drag tables.
   bool concurrent_evaluation() const override { return true; }
 
+  /// The objective and margins of an evaluation of design(x) (what evaluate() returns).
+  optim::PointValues values_of(const DesignEvaluation& e, const std::vector<double>& x) const;
   model::Case design(const std::vector<double>& x) const; ///< the geometry of x (the epigraph variable ignored)
   std::vector<double> start() const;                      ///< the case's design, inside the bounds
   const DesignEvaluator& evaluator() const { return evaluator_; }

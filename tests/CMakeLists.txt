@@ -14,6 +14,7 @@ add_executable(syncopt_tests
   batch_test.cpp
   design_test.cpp
   sensitivity_test.cpp
+  pareto_test.cpp
   cli_numbers_test.cpp
 )
 target_include_directories(syncopt_tests PRIVATE ${PROJECT_SOURCE_DIR})

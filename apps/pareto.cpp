@@ -1,0 +1,126 @@
+// `syncopt pareto`: the front of engagement time against a second measure for one gear
+// (design/pareto.hpp), with its knee; text, JSON, and with --out the CSV, one loadable case per
+// front point and the figure.
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/commands.hpp"
+#include "apps/gnuplot.hpp"
+#include "cases/case_writer.hpp"
+#include "design/pareto.hpp"
+
+namespace syncopt::apps {
+namespace {
+
+nlohmann::json design_json(const std::vector<double>& x, int cones) {
+  return {{"cone_angle_deg", x[0]}, {"mean_cone_diameter_mm", x[1]}, {"chamfer_angle_deg", x[2]},
+          {"chamfer_pitch_diameter_mm", x[3]}, {"cone_count", cones}};
+}
+
+std::string front_csv(const design::Front& f) {
+  std::ostringstream os;
+  os << std::setprecision(10) << "index,knee,cone_angle_deg,mean_cone_diameter_mm,chamfer_angle_deg,chamfer_pitch_diameter_mm,objective_s,"
+     << design::measure_key(f.measure) << ",epsilon,solver,status,feasible\n";
+  for (std::size_t i = 0; i < f.points.size(); ++i) {
+    const design::FrontPoint& p = f.points[i];
+    os << i << "," << (static_cast<int>(i) == f.knee) << "," << p.x[0] << "," << p.x[1] << "," << p.x[2] << "," << p.x[3] << ","
+       << p.objective_s << "," << p.measure << "," << (std::isfinite(p.epsilon) ? std::to_string(p.epsilon) : "") << "," << p.solver
+       << "," << p.status << "," << p.feasible << "\n";
+  }
+  return os.str();
+}
+
+std::vector<Figure> front_figures(const design::Front& f, double baseline_s, double baseline_measure) {
+  std::ostringstream data;
+  for (const auto& p : f.points) data << p.objective_s * 1e3 << " " << p.measure << "\n";
+  data << "\n\n";
+  if (f.knee >= 0) data << f.points[f.knee].objective_s * 1e3 << " " << f.points[f.knee].measure << "\n";
+  data << "\n\n" << baseline_s * 1e3 << " " << baseline_measure << "\n";
+  std::string script;
+  for (const std::string term : {"svg size 800,500 dynamic", "pngcairo size 800,500"}) {
+    const std::string ext = term.rfind("svg", 0) == 0 ? "svg" : "png";
+    script += "set terminal " + term + " noenhanced\nset output 'pareto." + ext + "'\nset grid\nset key top right\n" +
+              "set title 'Front of engagement time against " + design::to_string(f.measure) + "'\n" +
+              "set xlabel 'engagement time [ms]'\nset ylabel '" + design::measure_key(f.measure) + "'\n" +
+              "plot 'pareto.dat' index 0 with linespoints lw 2 pt 7 lc rgb '#1f77b4' title 'front', "
+              "'pareto.dat' index 1 with points pt 9 ps 2 lc rgb '#d62728' title 'knee', "
+              "'pareto.dat' index 2 with points pt 5 ps 1.5 lc rgb '#2ca02c' title 'case design'\n";
+  }
+  return run_gnuplot(script, "pareto.dat", data.str(), {"pareto.svg", "pareto.png"});
+}
+
+} // namespace
+
+int run_pareto(const CommonOptions& options, const ParetoOptions& o) {
+  const cases::CaseSet set = load_cases(options);
+  const model::Case& c = set.gear(o.gear > 0 ? o.gear : set.default_gear);
+  const design::Measure measure = design::measure_from(o.versus);
+  design::SynchroniserProblem problem(c, c.cone.count, design::objective_from(o.objective), o.alignments);
+  optim::SolverOptions solver;
+  solver.max_evaluations = o.max_evaluations;
+  solver.threads = options.threads;
+  const std::vector<std::string> backends =
+      o.solver == "both" ? std::vector<std::string>{"nlopt", "ipopt"} : std::vector<std::string>{o.solver};
+  std::cerr << "pareto: gear " << c.gear.number << ", " << o.points << " levels of " << o.versus << " with " << o.solver << "...\n";
+  const design::Front front = design::pareto_front(problem, measure, o.points, backends, solver);
+  const double baseline_measure = design::measure_of(problem.start_evaluation(), measure);
+
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& p : front.points)
+    list.push_back({{"design", design_json(p.x, c.cone.count)},
+                    {"objective_s", p.objective_s},
+                    {design::measure_key(measure), p.measure},
+                    {"epsilon", std::isfinite(p.epsilon) ? nlohmann::json(p.epsilon) : nlohmann::json(nullptr)},
+                    {"solver", p.solver},
+                    {"status", p.status},
+                    {"feasible", p.feasible}});
+  const nlohmann::json json = {{"case", set.source},
+                               {"gear", c.gear.number},
+                               {"versus", o.versus},
+                               {"objective", o.objective},
+                               {"front", list},
+                               {"knee", front.knee >= 0 ? nlohmann::json(front.knee) : nlohmann::json(nullptr)},
+                               {"baseline", {{"objective_s", problem.start_evaluation().objective_s}, {design::measure_key(measure), baseline_measure}}},
+                               {"solves", front.solves},
+                               {"dropped", front.dominated}};
+  if (options.json) {
+    std::cout << json.dump(2) << "\n";
+  } else {
+    std::cout << "pareto, case " << set.source << ", gear " << c.gear.number << ": " << o.objective << " engagement time against "
+              << design::measure_key(measure) << " (" << front.solves << " solves with " << o.solver << ", " << front.dominated
+              << " dominated or infeasible dropped)\n\n"
+              << "point  alpha [deg]  D_C [mm]  beta [deg]  D_I [mm]  time [ms]  " << std::setw(28) << design::measure_key(measure) << "  solver\n";
+    for (std::size_t i = 0; i < front.points.size(); ++i) {
+      const auto& p = front.points[i];
+      std::ostringstream m;
+      m << std::setprecision(5) << p.measure;
+      std::cout << std::fixed << std::setw(5) << i << std::setprecision(3) << std::setw(13) << p.x[0] << std::setprecision(2)
+                << std::setw(10) << p.x[1] << std::setprecision(3) << std::setw(12) << p.x[2] << std::setprecision(2) << std::setw(10)
+                << p.x[3] << std::setw(11) << p.objective_s * 1e3 << "  " << std::setw(28) << m.str() << "  " << p.solver
+                << (static_cast<int>(i) == front.knee ? "  <- knee" : "") << "\n";
+    }
+    if (front.points.size() < 3)
+      std::cout << "\nno trade-off: the fastest design also (nearly) minimises " << design::measure_key(measure)
+                << " over the design space; the levels below it are slower without lowering it\n";
+    std::cout << "\ncase design: " << std::fixed << std::setprecision(2) << problem.start_evaluation().objective_s * 1e3 << " ms, "
+              << std::setprecision(5) << baseline_measure << "\n";
+  }
+  if (!options.out_dir.empty()) {
+    OutputFiles files(options.out_dir);
+    files.add("pareto.csv", front_csv(front));
+    files.add("pareto.json", json.dump(2) + "\n");
+    for (std::size_t i = 0; i < front.points.size(); ++i)
+      files.add("front_" + std::to_string(i) + ".toml", "# front point " + std::to_string(i) + " of syncopt pareto --versus " + o.versus +
+                                                            " from " + set.source + "\n" + cases::case_to_toml(front.points[i].design));
+    for (const auto& f : front_figures(front, problem.start_evaluation().objective_s, baseline_measure)) files.add(f.name, f.content);
+    for (const auto& path : files.commit()) std::cerr << "wrote " << path.string() << "\n";
+  }
+  return front.points.empty() ? kResultFailed : kSuccess;
+}
+
+} // namespace syncopt::apps

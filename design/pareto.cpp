@@ -1,0 +1,174 @@
+#include "design/pareto.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace syncopt::design {
+namespace {
+
+// The design problem with the measure as a constraint (measure <= epsilon) or as the objective.
+class EpsilonProblem final : public optim::Problem {
+ public:
+  enum class Mode { FastestOnly, MeasureBelowEpsilon, SmallestMeasure };
+
+  EpsilonProblem(SynchroniserProblem& base, Measure measure, Mode mode, double epsilon, double scale, std::vector<double> start)
+      : base_(base), measure_(measure), mode_(mode), epsilon_(epsilon), scale_(scale), start_(std::move(start)) {}
+
+  std::vector<optim::Variable> variables() const override {
+    std::vector<optim::Variable> v = base_.variables();
+    for (std::size_t i = 0; i < v.size() && i < start_.size(); ++i) v[i].start = std::clamp(start_[i], v[i].lower, v[i].upper);
+    return v;
+  }
+  std::vector<std::string> constraint_names() const override {
+    std::vector<std::string> names = base_.constraint_names();
+    if (mode_ == Mode::MeasureBelowEpsilon) names.push_back("epsilon_" + to_string(measure_));
+    return names;
+  }
+  optim::PointValues evaluate(const std::vector<double>& x) override {
+    const DesignEvaluation e = base_.evaluator().evaluate(base_.design(x));
+    optim::PointValues v = base_.values_of(e, x);
+    const double m = measure_of(e, measure_);
+    if (mode_ == Mode::MeasureBelowEpsilon) v.constraints.push_back((epsilon_ - m) / scale_);
+    if (mode_ == Mode::SmallestMeasure) v.objective = m / scale_;
+    return v;
+  }
+  bool constraint_gradient(int i, const std::vector<double>& x, std::vector<double>& grad) override {
+    const int own = static_cast<int>(base_.constraint_names().size());
+    if (i < own) return base_.constraint_gradient(i, x, grad);
+    if (measure_ != Measure::ConeDiameter) return false; // simulated measures: differences
+    grad.assign(x.size(), 0.0);
+    grad[1] = -1.0 / scale_; // d (epsilon - D) / d D, D the second variable (mm)
+    return true;
+  }
+  bool concurrent_evaluation() const override { return base_.concurrent_evaluation(); }
+
+ private:
+  SynchroniserProblem& base_;
+  Measure measure_;
+  Mode mode_;
+  double epsilon_, scale_;
+  std::vector<double> start_;
+};
+
+struct Solved {
+  optim::SolveResult result;
+  std::string solver;
+  bool have = false;
+};
+
+Solved solve_best(EpsilonProblem& p, const std::vector<std::string>& backends, optim::SolverOptions options) {
+  Solved best;
+  for (const std::string& b : backends) {
+    options.backend = b;
+    optim::SolveResult r = optim::solve(p, options);
+    const bool better = !best.have || (r.feasible && !best.result.feasible) ||
+                        (r.feasible == best.result.feasible && r.values.objective < best.result.values.objective);
+    if (better) best = {std::move(r), b, true};
+  }
+  return best;
+}
+
+} // namespace
+
+Measure measure_from(const std::string& name) {
+  if (name == "friction_work") return Measure::FrictionWork;
+  if (name == "peak_force") return Measure::PeakForce;
+  if (name == "cone_diameter") return Measure::ConeDiameter;
+  throw std::invalid_argument("measure '" + name + "': accepted friction_work, peak_force or cone_diameter");
+}
+
+std::string to_string(Measure m) {
+  switch (m) {
+    case Measure::FrictionWork: return "friction_work";
+    case Measure::PeakForce: return "peak_force";
+    case Measure::ConeDiameter: return "cone_diameter";
+  }
+  return "friction_work";
+}
+
+std::string measure_key(Measure m) {
+  switch (m) {
+    case Measure::FrictionWork: return "specific_friction_work_j_mm2";
+    case Measure::PeakForce: return "peak_sleeve_force_n";
+    case Measure::ConeDiameter: return "mean_cone_diameter_mm";
+  }
+  return "";
+}
+
+double measure_of(const DesignEvaluation& e, Measure m) {
+  switch (m) {
+    case Measure::FrictionWork: {
+      // The severe shift where the case lists one (shifts[1]), else the design shift.
+      const constraints::ShiftEvidence& s = e.shifts.size() > 1 ? e.shifts[1] : e.shifts.front();
+      return s.result.specific_friction_work_j_mm2;
+    }
+    case Measure::PeakForce: return e.shifts.front().result.peak_sleeve_force_n;
+    case Measure::ConeDiameter: return 2e3 * e.design.cone.mean_radius_m;
+  }
+  return 0;
+}
+
+Front pareto_front(SynchroniserProblem& problem, Measure measure, int points, const std::vector<std::string>& backends,
+                   const optim::SolverOptions& options) {
+  if (points < 2) throw std::invalid_argument("a front needs at least 2 points");
+  Front front;
+  front.measure = measure;
+  std::vector<FrontPoint> candidates;
+  auto record = [&](const Solved& s, double epsilon) {
+    ++front.solves;
+    FrontPoint p;
+    p.x = s.result.x;
+    p.design = problem.design(p.x);
+    const DesignEvaluation e = problem.evaluator().evaluate(p.design);
+    p.objective_s = e.objective_s;
+    p.measure = measure_of(e, measure);
+    p.epsilon = epsilon;
+    p.solver = s.solver;
+    p.status = s.result.status;
+    p.feasible = s.result.feasible && problem.evaluator().recheck(e).feasible;
+    candidates.push_back(p);
+    return p;
+  };
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  // The fastest end, then the smallest measure.
+  EpsilonProblem fastest(problem, measure, EpsilonProblem::Mode::FastestOnly, kNone, 1.0, problem.start());
+  const FrontPoint fast = record(solve_best(fastest, backends, options), kNone);
+  const double scale = std::max(std::abs(fast.measure), 1e-12);
+  EpsilonProblem smallest(problem, measure, EpsilonProblem::Mode::SmallestMeasure, 0, scale, fast.x);
+  const Solved small_solved = solve_best(smallest, backends, options);
+  const double m_min = measure_of(problem.evaluator().evaluate(problem.design(small_solved.result.x)), measure);
+  // Levels between, each warm-started from its neighbour; the last one is the smallest measure.
+  std::vector<double> x = fast.x;
+  for (int k = 1; k < points; ++k) {
+    const double epsilon = fast.measure - (fast.measure - m_min) * k / (points - 1);
+    EpsilonProblem level(problem, measure, EpsilonProblem::Mode::MeasureBelowEpsilon, epsilon, scale,
+                         k == points - 1 ? small_solved.result.x : x);
+    const FrontPoint p = record(solve_best(level, backends, options), epsilon);
+    if (p.feasible) x = p.x;
+  }
+  // Non-dominated feasible points, fastest first: each must lower the measure.
+  std::stable_sort(candidates.begin(), candidates.end(), [](const FrontPoint& a, const FrontPoint& b) { return a.objective_s < b.objective_s; });
+  for (const FrontPoint& p : candidates) {
+    const double tolerance = 1e-9 * scale;
+    if (p.feasible && (front.points.empty() || p.measure < front.points.back().measure - tolerance)) front.points.push_back(p);
+    else ++front.dominated;
+  }
+  // The knee: farthest from the line through the two ends, both axes normalised to the front.
+  if (front.points.size() >= 3) {
+    const FrontPoint &a = front.points.front(), &b = front.points.back();
+    const double dt = b.objective_s - a.objective_s, dm = a.measure - b.measure;
+    double best = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 1; i + 1 < front.points.size(); ++i) {
+      const double u = (front.points[i].objective_s - a.objective_s) / dt, v = (a.measure - front.points[i].measure) / dm;
+      const double distance = (v - u) / std::sqrt(2.0); // above the line u = v: more measure saved than time lost
+      if (distance > best) best = distance, front.knee = static_cast<int>(i);
+    }
+  } else if (!front.points.empty()) {
+    front.knee = 0;
+  }
+  return front;
+}
+
+} // namespace syncopt::design

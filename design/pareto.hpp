@@ -1,0 +1,50 @@
+#pragma once
+// Trade-offs (issue 11, section 3): the front of the engagement time (the chosen objective)
+// against a second measure, by the epsilon-constraint method. The two ends are single-objective
+// optima (fastest; smallest measure); between them the time is minimised with the measure held
+// below evenly spaced levels, each solve warm-started from its neighbour. Dominated points are
+// dropped, the knee is marked, every point re-checked.
+
+#include <string>
+#include <vector>
+
+#include "design/synchroniser_problem.hpp"
+#include "optim/solve.hpp"
+
+namespace syncopt::design {
+
+/// friction_work: specific friction work of the severe shift (the design shift where the case
+/// lists none), J/mm^2 (wear and thermal load); peak_force: the design shift's peak sleeve
+/// force, N (actuator sizing, shift comfort); cone_diameter: the mean cone diameter, mm (package).
+enum class Measure { FrictionWork, PeakForce, ConeDiameter };
+Measure measure_from(const std::string& name); ///< "friction_work", "peak_force", "cone_diameter"
+std::string to_string(Measure m);
+std::string measure_key(Measure m); ///< with its unit: "specific_friction_work_j_mm2", ...
+
+/// The measure of an evaluated design.
+double measure_of(const DesignEvaluation& e, Measure m);
+
+struct FrontPoint {
+  std::vector<double> x;    ///< the problem's variables
+  model::Case design;
+  double objective_s = 0;
+  double measure = 0;       ///< in measure_key's unit
+  double epsilon = 0;       ///< the level it was held below (the fastest end: none, +inf)
+  bool feasible = false;    ///< re-checked
+  std::string solver;       ///< which back end found it
+  std::string status;
+};
+
+struct Front {
+  Measure measure = Measure::FrictionWork;
+  std::vector<FrontPoint> points; ///< non-dominated, fastest first (the measure falls along it)
+  int knee = -1;                  ///< index into points
+  int solves = 0, dominated = 0;  ///< solves run; points dropped as dominated or infeasible
+};
+
+/// `points` levels from the fastest design's measure down to the smallest; `backends` each
+/// solve every level and the better feasible answer is kept.
+Front pareto_front(SynchroniserProblem& problem, Measure measure, int points, const std::vector<std::string>& backends,
+                   const optim::SolverOptions& options);
+
+} // namespace syncopt::design
