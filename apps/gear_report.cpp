@@ -100,14 +100,12 @@ void sensitivity_section(const design::GearSensitivity& g, std::ostringstream& m
        << " ms), ranked by |elasticity| = (dt/t)/(dp/p).</p>\n<table><tr><th>parameter</th><th>value</th><th>unit</th>"
        << "<th>d t / d p [ms per unit]</th><th>elasticity</th><th>margin most affected</th></tr>\n";
   for (const design::ParameterSensitivity& p : g.parameters) {
-    const design::MarginDerivative* most = nullptr;
-    for (const design::MarginDerivative& m : p.d_margins)
-      if (!most || std::abs(m.derivative) > std::abs(most->derivative)) most = &m;
+    const design::MarginDerivative* most = design::most_affected(p);
     std::ostringstream value, d, e, margin;
     value << std::setprecision(6) << p.value;
     d << std::scientific << std::setprecision(3) << p.d_objective * 1e3;
     e << std::fixed << std::setprecision(3) << p.elasticity;
-    if (most && most->derivative != 0) margin << most->constraint << " (" << std::scientific << std::setprecision(2) << most->derivative << " per unit)";
+    if (most) margin << most->constraint << " (" << std::scientific << std::setprecision(2) << most->derivative << " per unit)";
     md << "| " << p.key << " | " << value.str() << " | " << p.unit << " | " << d.str() << " | " << e.str() << " | " << margin.str() << " |\n";
     html << "<tr><td class=\"l\">" << p.key << "</td><td>" << value.str() << "</td><td>" << escape(p.unit) << "</td><td>" << d.str()
          << "</td><td>" << e.str() << "</td><td class=\"l\">" << escape(margin.str()) << "</td></tr>\n";

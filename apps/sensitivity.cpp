@@ -54,14 +54,12 @@ std::string sensitivity_table(const design::GearSensitivity& g) {
      << g.objective_s * 1e3 << " ms; ranked by |elasticity|\n"
      << "  key                            value         unit     d objective [ms/unit]   error     elasticity  most sensitive margin\n";
   for (const design::ParameterSensitivity& p : g.parameters) {
-    const design::MarginDerivative* most = nullptr;
-    for (const design::MarginDerivative& m : p.d_margins)
-      if (!most || std::abs(m.derivative) > std::abs(most->derivative)) most = &m;
+    const design::MarginDerivative* most = design::most_affected(p);
     std::ostringstream value, d, error, margin;
     value << std::setprecision(6) << p.value;
     d << std::scientific << std::setprecision(3) << p.d_objective * 1e3;
     error << std::scientific << std::setprecision(1) << p.error * 1e3;
-    if (!most || most->derivative == 0) margin << "none changes";
+    if (!most) margin << "none changes";
     else margin << most->constraint << " " << std::scientific << std::setprecision(2) << most->derivative << (most->analytic ? " (analytic)" : "");
     os << "  " << std::left << std::setw(30) << p.key << " " << std::setw(13) << value.str() << std::setw(8) << p.unit << std::right
        << std::setw(22) << d.str() << std::setw(10) << error.str() << std::fixed << std::setprecision(4) << std::setw(14)

@@ -3,6 +3,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "design/pareto.hpp"
 #include "design/synchroniser_problem.hpp"
 #include "cases/case_loader.hpp"
 #include "optim/solve.hpp"
@@ -36,6 +37,18 @@ void BM_OptimiseSixGears_Ipopt(benchmark::State& s) { optimise(s, "ipopt", true)
 // Robust design of 4th gear over dct6's envelope (36 points, 2 alignments each).
 void BM_RobustMeanGear4_Nlopt(benchmark::State& s) { optimise(s, "nlopt", false, design::Objective::Mean); }
 void BM_RobustWorstGear4_Nlopt(benchmark::State& s) { optimise(s, "nlopt", false, design::Objective::Worst); }
+// A 10-point front of 4th gear's engagement time against its mean cone diameter.
+void BM_ParetoFront10Gear4_Nlopt(benchmark::State& state) {
+  const cases::CaseSet set = cases::load_case_file(std::filesystem::path(SYNCOPT_CASES_DIR) / "dct6.toml");
+  const model::Case& c = set.gear(4);
+  for (auto _ : state) {
+    design::SynchroniserProblem p(c, c.cone.count, design::Objective::Design);
+    const design::Front f = design::pareto_front(p, design::Measure::ConeDiameter, 10, {"nlopt"}, optim::SolverOptions{});
+    benchmark::DoNotOptimize(f.points.size());
+    state.counters["points"] = static_cast<double>(f.points.size());
+  }
+}
+BENCHMARK(BM_ParetoFront10Gear4_Nlopt)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_RobustMeanGear4_Nlopt)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_RobustWorstGear4_Nlopt)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_OptimiseGear4_Nlopt)->Unit(benchmark::kSecond)->Iterations(1);

@@ -151,7 +151,8 @@ Front pareto_front(SynchroniserProblem& problem, Measure measure, int points, co
   // Non-dominated feasible points, fastest first: each must lower the measure.
   std::stable_sort(candidates.begin(), candidates.end(), [](const FrontPoint& a, const FrontPoint& b) { return a.objective_s < b.objective_s; });
   for (const FrontPoint& p : candidates) {
-    const double tolerance = 1e-9 * scale;
+    // A point must lower the measure by more than the solvers' noise (1e-4 of the fastest end's).
+    const double tolerance = 1e-4 * scale;
     if (p.feasible && (front.points.empty() || p.measure < front.points.back().measure - tolerance)) front.points.push_back(p);
     else ++front.dominated;
   }

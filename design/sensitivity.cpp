@@ -41,6 +41,13 @@ model::Case with_value(model::Case c, const cases::KeySpec& spec, double file_va
 
 } // namespace
 
+const MarginDerivative* most_affected(const ParameterSensitivity& p) {
+  const MarginDerivative* most = nullptr;
+  for (const MarginDerivative& m : p.d_margins)
+    if (m.derivative != 0 && (!most || std::abs(m.derivative) > std::abs(most->derivative))) most = &m;
+  return most;
+}
+
 const std::vector<std::string>& sensitivity_keys() {
   static const std::vector<std::string> keys = {
       "cone.angle_deg",      "cone.mean_diameter_mm",       "chamfer.angle_deg", "chamfer.pitch_diameter_mm",

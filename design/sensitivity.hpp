@@ -31,6 +31,9 @@ struct ParameterSensitivity {
   std::vector<MarginDerivative> d_margins; ///< every registry constraint, in its order
 };
 
+/// The margin that moves most per unit of the parameter; nullptr when none moves.
+const MarginDerivative* most_affected(const ParameterSensitivity& p);
+
 struct GearSensitivity {
   int gear = 0;
   Objective objective = Objective::Design;
