@@ -26,14 +26,15 @@ target_compile_options(syncopt_warnings INTERFACE -Wall -Wextra -Wpedantic -Werr
 # Where the bundled cases live, so that `--case` has a default wherever the binary runs from.
 set(SYNCOPT_CASES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/cases")
 
-# Dependency rule (README "Architecture"): model <- constraints <- design <- apps, model <- cases <-
-# design, optim <- design; the model links no solver library other than its integrator, optim knows no
+# Dependency rule (README "Architecture"): model <- constraints <- design <- report <- apps, model <-
+# cases <- design, optim <- design; the model links no solver library other than its integrator, optim knows no
 # synchroniser. Each module links only what the rule allows, so a wrong include fails to link.
 add_subdirectory(model)
 add_subdirectory(constraints)
 add_subdirectory(optim)
 add_subdirectory(cases)
 add_subdirectory(design)
+add_subdirectory(report)
 add_subdirectory(apps)
 
 if(SYNCOPT_BUILD_TESTS)

@@ -2,8 +2,6 @@
 add_library(syncopt_app STATIC
   cli_common.cpp
   cli_numbers.cpp
-  interrupt.cpp
-  gnuplot.cpp
   work_pool.cpp
   case_check.cpp
   simulate.cpp
@@ -15,12 +13,9 @@ add_library(syncopt_app STATIC
   sensitivity.cpp
   pareto.cpp
   sweep.cpp
-  gear_report.cpp
-  dimensionless_maps.cpp
-  engagement_report.cpp
 )
 target_include_directories(syncopt_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(syncopt_app PUBLIC syncopt_cases syncopt_design syncopt_constraints syncopt_optim syncopt_model Threads::Threads
+target_link_libraries(syncopt_app PUBLIC syncopt_report syncopt_cases syncopt_design syncopt_constraints syncopt_optim syncopt_model Threads::Threads
                                   PRIVATE syncopt_warnings)
 
 add_executable(syncopt main.cpp)

@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "apps/commands.hpp"
-#include "apps/gear_report.hpp"
+#include "report/gear_report.hpp"
 #include "apps/work_pool.hpp"
 
 #include <nlohmann/json.hpp>
@@ -13,6 +13,8 @@
 #include "model/oil.hpp"
 
 namespace syncopt::apps {
+
+using namespace report; // figures, reports, interruption
 
 nlohmann::json constraint_to_json(const constraints::ConstraintResult& r) {
   nlohmann::json j = {{"name", r.name}, {"satisfied", r.satisfied()}, {"margin", r.margin}, {"value", r.value},

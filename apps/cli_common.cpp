@@ -9,9 +9,11 @@
 #include <stdexcept>
 #include <unistd.h>
 
-#include "apps/interrupt.hpp"
+#include "report/interrupt.hpp"
 
 namespace syncopt::apps {
+
+using namespace report; // figures, reports, interruption
 
 cases::CaseSet load_cases(const CommonOptions& options) { return case_source(options).resolve(options.sets); }
 

@@ -7,7 +7,7 @@
 
 #include "apps/cli_numbers.hpp"
 #include "apps/commands.hpp"
-#include "apps/interrupt.hpp"
+#include "report/interrupt.hpp"
 #include "apps/work_pool.hpp"
 
 namespace {
@@ -46,7 +46,7 @@ void print_case_error(const syncopt::cases::CaseError& e) {
 } // namespace
 
 int main(int argc, char** argv) {
-  syncopt::apps::install_interrupt_handling(); // before any thread starts
+  syncopt::report::install_interrupt_handling(); // before any thread starts
   CLI::App app{"syncopt: design optimisation of synchromesh synchronisers for wet dual clutch transmissions"};
   app.set_version_flag("--version", std::string("syncopt ") + SYNCOPT_VERSION);
   CommonOptions common;

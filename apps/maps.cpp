@@ -3,12 +3,14 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
-#include "apps/dimensionless_maps.hpp"
-#include "apps/drag_figures.hpp"
+#include "report/dimensionless_maps.hpp"
+#include "report/drag_figures.hpp"
 #include "model/oil.hpp"
 #include "model/synchroniser_laws.hpp"
 
 namespace syncopt::apps {
+
+using namespace report; // figures, reports, interruption
 
 int run_maps(const CommonOptions& options, int gear) {
   const cases::CaseSet set = load_cases(options);

@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
-#include "apps/engagement_report.hpp"
+#include "report/engagement_report.hpp"
 #include "apps/work_pool.hpp"
 #include "cases/case_writer.hpp"
 #include "design/synchroniser_problem.hpp"
@@ -18,6 +18,8 @@
 #include "optim/solve.hpp"
 
 namespace syncopt::apps {
+
+using namespace report; // figures, reports, interruption
 
 namespace {
 

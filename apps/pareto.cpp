@@ -10,11 +10,13 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
-#include "apps/gnuplot.hpp"
+#include "report/gnuplot.hpp"
 #include "cases/case_writer.hpp"
 #include "design/pareto.hpp"
 
 namespace syncopt::apps {
+
+using namespace report; // figures, reports, interruption
 namespace {
 
 nlohmann::json design_json(const std::vector<double>& x, int cones) {

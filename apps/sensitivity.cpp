@@ -11,11 +11,13 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
-#include "apps/gnuplot.hpp"
+#include "report/gnuplot.hpp"
 #include "apps/work_pool.hpp"
 #include "design/sensitivity.hpp"
 
 namespace syncopt::apps {
+
+using namespace report; // figures, reports, interruption
 namespace {
 
 nlohmann::json sensitivity_json(const design::GearSensitivity& g, double relative_step) {

@@ -1,10 +1,12 @@
 #include <iostream>
 
 #include "apps/commands.hpp"
-#include "apps/engagement_report.hpp"
+#include "report/engagement_report.hpp"
 #include "model/drag_torque.hpp"
 
 namespace syncopt::apps {
+
+using namespace report; // figures, reports, interruption
 
 int run_simulate(const CommonOptions& options, int gear, double alignment_rad) {
   const cases::CaseSet set = load_cases(options);

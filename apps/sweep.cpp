@@ -11,11 +11,13 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
-#include "apps/engagement_report.hpp"
+#include "report/engagement_report.hpp"
 #include "apps/work_pool.hpp"
 #include "model/drag_torque.hpp"
 
 namespace syncopt::apps {
+
+using namespace report; // figures, reports, interruption
 
 std::vector<std::string> sweep_values(const SweepOptions& o) {
   if (!o.values.empty()) return o.values;

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-namespace syncopt::apps {
+namespace syncopt::report {
 
 /// A file a gnuplot script wrote ("sleeve_displacement.svg").
 struct Figure {
@@ -25,4 +25,4 @@ std::string gnuplot_quote(std::string_view text);
 std::vector<Figure> run_gnuplot(const std::string& script, const std::string& data_name, const std::string& data,
                                 const std::vector<std::string>& outputs);
 
-} // namespace syncopt::apps
+} // namespace syncopt::report

@@ -6,10 +6,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apps/gnuplot.hpp"
+#include "report/gnuplot.hpp"
 #include "model/engagement.hpp"
 
-namespace syncopt::apps {
+namespace syncopt::report {
 
 nlohmann::json engagement_to_json(const model::EngagementResult& r);
 std::string engagement_to_text(const model::EngagementResult& r);
@@ -19,4 +19,4 @@ std::string trace_to_csv(const model::EngagementResult& r);
 /// optional output, the CSV is not).
 std::vector<Figure> engagement_figures(const model::EngagementResult& r, const std::string& csv);
 
-} // namespace syncopt::apps
+} // namespace syncopt::report

@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "apps/engagement_report.hpp"
+#include "report/engagement_report.hpp"
 #include "model/drag_map.hpp"
 
-namespace syncopt::apps {
+namespace syncopt::report {
 
 /// The drag-map CSV (`dragmap.csv`'s columns) of these points.
 std::string dragmap_csv(const std::vector<model::DragMapPoint>& points);
@@ -17,4 +17,4 @@ std::string dragmap_csv(const std::vector<model::DragMapPoint>& points);
 std::vector<Figure> dragmap_figures(const std::string& csv, const std::vector<double>& temps_c,
                                     const std::vector<model::DragMapPoint>& points);
 
-} // namespace syncopt::apps
+} // namespace syncopt::report

@@ -1,4 +1,4 @@
-#include "apps/engagement_report.hpp"
+#include "report/engagement_report.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -8,7 +8,7 @@
 #include <sstream>
 #include <unistd.h>
 
-namespace syncopt::apps {
+namespace syncopt::report {
 namespace {
 
 nlohmann::json number_or_null(double v) { return model::given(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
@@ -138,4 +138,4 @@ std::vector<Figure> engagement_figures(const model::EngagementResult& r, const s
                      {"sleeve_displacement.svg", "chamber_pressures.svg", "sleeve_displacement.png", "chamber_pressures.png"});
 }
 
-} // namespace syncopt::apps
+} // namespace syncopt::report

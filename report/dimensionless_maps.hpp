@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "apps/engagement_report.hpp"
+#include "report/engagement_report.hpp"
 #include "model/parameters.hpp"
 
-namespace syncopt::apps {
+namespace syncopt::report {
 
 /// Pi_C = n_c mu_C / sin(alpha): alpha 6-10 deg x mu_C 0.06-0.16 (n_c of the design).
 std::string pi_cone_csv(int cone_count);
@@ -19,4 +19,4 @@ std::string pi_index_csv(double radius_ratio);
 /// the design point (alpha, mu_C) and (beta, mu_I) marked. `prefix` names the files.
 std::vector<Figure> dimensionless_figures(const model::Case& design, const std::string& prefix, bool png);
 
-} // namespace syncopt::apps
+} // namespace syncopt::report

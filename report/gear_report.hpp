@@ -11,7 +11,7 @@
 #include "constraints/assessment.hpp"
 #include "design/sensitivity.hpp"
 
-namespace syncopt::apps {
+namespace syncopt::report {
 
 struct GearReport {
   std::string markdown;
@@ -22,4 +22,4 @@ struct GearReport {
 GearReport gear_report(const cases::CaseSet& set, const std::vector<constraints::GearAssessment>& gears,
                        const std::vector<design::GearSensitivity>& sensitivities);
 
-} // namespace syncopt::apps
+} // namespace syncopt::report

@@ -1,4 +1,4 @@
-#include "apps/gnuplot.hpp"
+#include "report/gnuplot.hpp"
 
 #include <cerrno>
 #include <csignal>
@@ -11,9 +11,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "apps/interrupt.hpp"
+#include "report/interrupt.hpp"
 
-namespace syncopt::apps {
+namespace syncopt::report {
 
 namespace {
 
@@ -122,4 +122,4 @@ std::vector<Figure> run_gnuplot(const std::string& script, const std::string& da
   return figures;
 }
 
-} // namespace syncopt::apps
+} // namespace syncopt::report

@@ -1,4 +1,4 @@
-#include "apps/interrupt.hpp"
+#include "report/interrupt.hpp"
 
 #include <csignal>
 #include <cstdlib>
@@ -8,7 +8,7 @@
 #include <thread>
 #include <unistd.h>
 
-namespace syncopt::apps {
+namespace syncopt::report {
 
 namespace {
 
@@ -81,4 +81,4 @@ void set_running_child(pid_t pid) {
   running_child = pid;
 }
 
-} // namespace syncopt::apps
+} // namespace syncopt::report

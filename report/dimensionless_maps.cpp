@@ -1,4 +1,4 @@
-#include "apps/dimensionless_maps.hpp"
+#include "report/dimensionless_maps.hpp"
 
 #include <cmath>
 #include <iomanip>
@@ -6,7 +6,7 @@
 
 #include "model/synchroniser_laws.hpp"
 
-namespace syncopt::apps {
+namespace syncopt::report {
 namespace {
 constexpr double kDeg = model::kPi / 180.0;
 }
@@ -75,4 +75,4 @@ std::vector<Figure> dimensionless_figures(const model::Case& d, const std::strin
   return run_gnuplot(inline_i + s, "pi_c.csv", pi_cone_csv(d.cone.count), outputs);
 }
 
-} // namespace syncopt::apps
+} // namespace syncopt::report

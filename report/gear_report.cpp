@@ -1,14 +1,14 @@
-#include "apps/gear_report.hpp"
+#include "report/gear_report.hpp"
 
 #include <iomanip>
 #include <sstream>
 
-#include "apps/dimensionless_maps.hpp"
-#include "apps/engagement_report.hpp"
+#include "report/dimensionless_maps.hpp"
+#include "report/engagement_report.hpp"
 #include "model/drag_torque.hpp"
 #include "model/oil.hpp"
 
-namespace syncopt::apps {
+namespace syncopt::report {
 namespace {
 
 std::string escape(const std::string& s) {
@@ -196,4 +196,4 @@ GearReport gear_report(const cases::CaseSet& set, const std::vector<constraints:
   return {md.str(), html.str()};
 }
 
-} // namespace syncopt::apps
+} // namespace syncopt::report

@@ -7,7 +7,7 @@
 #include <mutex>
 #include <sys/types.h>
 
-namespace syncopt::apps {
+namespace syncopt::report {
 
 /// Call once, first thing in main(), before any thread starts.
 void install_interrupt_handling();
@@ -36,4 +36,4 @@ std::unique_lock<std::mutex> hold_interruption();
 /// The child process to stop on interruption (0: none).
 void set_running_child(pid_t pid);
 
-} // namespace syncopt::apps
+} // namespace syncopt::report

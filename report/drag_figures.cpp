@@ -1,0 +1,73 @@
+#include "report/drag_figures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "model/oil.hpp"
+
+namespace syncopt::report {
+namespace {
+
+std::string temperature_label(double t_c) {
+  std::ostringstream os;
+  os << (t_c < 0 ? "m" : "") << std::abs(t_c) << "C";
+  return os.str();
+}
+
+} // namespace
+
+std::string dragmap_csv(const std::vector<model::DragMapPoint>& points) {
+  std::ostringstream csv;
+  csv << std::setprecision(9)
+      << "gear,shift,engine_speed_rpm,oil_temp_c,t_d_nm,pi_d,previous_gear,idle_speed_rpm,initial_slip_rad_s,"
+         "peak_slip_rad_s,end_t_d_nm,clutch,couette,support_bearings,intershaft_needles,idler_needles,churning,windage,film_temp_c\n";
+  const double rpm = 60.0 / (2 * model::kPi);
+  for (const auto& p : points) {
+    if (!p.valid) continue;
+    const auto& b = p.breakdown;
+    csv << p.gear << "," << (p.upshift ? "up" : "down") << "," << p.engine_rad_s * rpm << ","
+        << p.oil_temperature_k - model::kCelsiusToKelvin << "," << p.peak_opposing_nm << "," << p.pi_d << ","
+        << p.previous_gear << "," << p.idle_shaft_rad_s * rpm << "," << p.initial_slip_rad_s << "," << p.peak_slip_rad_s
+        << "," << p.end_opposing_nm << "," << b.clutch << "," << b.couette << "," << b.support_bearings << ","
+        << b.intershaft_needles << "," << b.idler_needles << "," << b.churning << "," << b.windage << ","
+        << b.film_temperature_k - model::kCelsiusToKelvin << "\n";
+  }
+  return csv.str();
+}
+
+// Figures of Pi_D against engine speed, every gear, one per direction and temperature
+// (the paper's Figures 8 and 9).
+std::vector<Figure> dragmap_figures(const std::string& csv, const std::vector<double>& temps_c,
+                                    const std::vector<model::DragMapPoint>& points) {
+  std::string script;
+  std::vector<std::string> outputs;
+  for (double t_c : temps_c)
+    for (const std::string dir : {"down", "up"}) {
+      for (const std::string ext : {"svg", "png"}) {
+        const std::string name = "pi_d_" + dir + "_" + temperature_label(t_c) + "." + ext;
+        outputs.push_back(name);
+        script += std::string("set terminal ") + (ext == "svg" ? "svg size 800,500 dynamic" : "pngcairo size 800,500") +
+                  " noenhanced\nset output '" + name + "'\nset datafile separator ','\nset grid\nset key outside right\n";
+        std::ostringstream title;
+        title << "Dimensionless drag Pi_D, " << (dir == "down" ? "downshifts" : "upshifts") << " into each gear, " << t_c << " degC";
+        script += "set title '" + title.str() + "'\nset xlabel 'engine speed [rpm]'\nset ylabel 'Pi_D = T_D / (F_A R_C)'\nplot ";
+        bool first = true;
+        std::vector<int> gears; // those with a shift in this direction
+        for (const auto& p : points)
+          if (p.valid && p.upshift == (dir == "up") && std::find(gears.begin(), gears.end(), p.gear) == gears.end())
+            gears.push_back(p.gear);
+        for (int g : gears) {
+          std::ostringstream filter;
+          filter << "(stringcolumn(2) eq '" << dir << "' && abs($4 - " << t_c << ") < 1e-6 && $1 == " << g << " ? $6 : 1/0)";
+          script += std::string(first ? "" : ", ") + "'dragmap.csv' using 3:" + filter.str() + " every ::1 with linespoints pt 7 ps 0.4 title 'gear " + std::to_string(g) + "'";
+          first = false;
+        }
+        script += "\n";
+      }
+    }
+  return run_gnuplot(script, "dragmap.csv", csv, outputs);
+}
+
+} // namespace syncopt::report
