@@ -197,6 +197,22 @@ TEST(Registry, OneListOfNamesForCheckOptimiseAndTheTests) {
   const nlohmann::json report = nlohmann::json::parse(check.out);
   for (const auto& r : report["gears"][0]["constraints"]) from_check.push_back(r["name"]);
   EXPECT_EQ(from_check, names);
+  // The report's summary table has one column per registry constraint, in the same order.
+  const test::CliResult with_report =
+      test::run_cli("check --case '" + test::bundled_case("dct6.toml").string() + "' --gear 4 --out '" + (dir / "r").string() + "'", dir);
+  ASSERT_EQ(with_report.exit_code, 0) << with_report.err;
+  const std::string md = test::read_text(dir / "r" / "report.md");
+  std::string header = md.substr(md.find("| gear | verdict | engagement [ms] |"));
+  header = header.substr(0, header.find('\n'));
+  std::vector<std::string> from_report;
+  for (std::size_t at = 0; (at = header.find("| ", at)) != std::string::npos; at += 2) {
+    const std::size_t end = header.find(" |", at + 2);
+    if (end == std::string::npos) break;
+    from_report.push_back(header.substr(at + 2, end - at - 2));
+  }
+  ASSERT_GE(from_report.size(), 3u) << header;
+  from_report.erase(from_report.begin(), from_report.begin() + 3); // gear, verdict, engagement
+  EXPECT_EQ(from_report, names) << header;
   // The design problem's conditions are the registry's optimiser conditions, then one
   // engagement condition per point.
   const model::Case c = dct6_gear(4);
