@@ -69,7 +69,9 @@ int run_pareto(const CommonOptions& options, const ParetoOptions& o) {
   const std::vector<std::string> backends =
       o.solver == "both" ? std::vector<std::string>{"nlopt", "ipopt"} : std::vector<std::string>{o.solver};
   std::cerr << "pareto: gear " << c.gear.number << ", " << o.points << " levels of " << o.versus << " with " << o.solver << "...\n";
-  const design::Front front = design::pareto_front(problem, measure, o.points, backends, solver);
+  const design::Front front = design::pareto_front(problem, measure, o.points, backends, solver, [](int done, int total) {
+    std::cerr << "pareto: " << done << " of " << total << " solves\n";
+  });
   const double baseline_measure = design::measure_of(problem.start_evaluation(), measure);
 
   nlohmann::json list = nlohmann::json::array();

@@ -111,13 +111,15 @@ double measure_of(const DesignEvaluation& e, Measure m) {
 }
 
 Front pareto_front(SynchroniserProblem& problem, Measure measure, int points, const std::vector<std::string>& backends,
-                   const optim::SolverOptions& options) {
+                   const optim::SolverOptions& options, const std::function<void(int, int)>& progress) {
   if (points < 2) throw std::invalid_argument("a front needs at least 2 points");
   Front front;
   front.measure = measure;
   std::vector<FrontPoint> candidates;
+  const int total = points + 1; // the two ends, then the levels after the fastest
   auto record = [&](const Solved& s, double epsilon) {
     ++front.solves;
+    if (progress) progress(front.solves + (front.solves > 1 ? 1 : 0), total);
     FrontPoint p;
     p.x = s.result.x;
     p.design = problem.design(p.x);
@@ -138,6 +140,7 @@ Front pareto_front(SynchroniserProblem& problem, Measure measure, int points, co
   const double scale = std::max(std::abs(fast.measure), 1e-12);
   EpsilonProblem smallest(problem, measure, EpsilonProblem::Mode::SmallestMeasure, 0, scale, fast.x);
   const Solved small_solved = solve_best(smallest, backends, options);
+  if (progress) progress(2, total);
   const double m_min = measure_of(problem.evaluator().evaluate(problem.design(small_solved.result.x)), measure);
   // Levels between, each warm-started from its neighbour; the last one is the smallest measure.
   std::vector<double> x = fast.x;

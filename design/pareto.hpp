@@ -5,6 +5,7 @@
 // below evenly spaced levels, each solve warm-started from its neighbour. Dominated points are
 // dropped, the knee is marked, every point re-checked.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -44,7 +45,8 @@ struct Front {
 
 /// `points` levels from the fastest design's measure down to the smallest; `backends` each
 /// solve every level and the better feasible answer is kept.
+/// `progress(done, total)` after each solve, if given.
 Front pareto_front(SynchroniserProblem& problem, Measure measure, int points, const std::vector<std::string>& backends,
-                   const optim::SolverOptions& options);
+                   const optim::SolverOptions& options, const std::function<void(int, int)>& progress = {});
 
 } // namespace syncopt::design
