@@ -588,9 +588,10 @@ struct EngagementSimulator::Impl final : OdeSystem {
 
   void impact(const std::string& what, double loss_j) { r().impacts.push_back({what, st.t, loss_j}); }
 
-  void fail(Outcome o, const std::string& cause) {
+  void fail(Outcome o, const std::string& cause, double have = kNotGiven, double need = kNotGiven) {
     EngagementResult& res = r();
     res.outcome = o;
+    if (given(have) && given(need) && need > 0) res.failure_margin = std::min((have - need) / need, 0.0);
     res.final_phase = st.phase;
     res.end_time_s = st.t;
     res.cause = cause;
@@ -626,14 +627,14 @@ struct EngagementSimulator::Impl final : OdeSystem {
     std::ostringstream why;
     if (pi_i > pi_c) {
       why << "blocking torque exceeds cone torque at contact: Pi_I = " << pi_i << " > Pi_C = " << pi_c;
-      return fail(Outcome::EarlyUnblocking, why.str());
+      return fail(Outcome::EarlyUnblocking, why.str(), pi_c, pi_i);
     }
     const double t_c_max = lever_m * c.cone.friction_dynamic * c.actuator.hydraulic_force_limit_n();
     const double opposing = largest_opposing_drag(y[DW]);
     if (opposing >= t_c_max) {
       why << "largest opposing drag " << opposing << " N m over the slip range reaches the cone capacity T_C,max = "
           << t_c_max << " N m";
-      return fail(Outcome::NoSynchronisation, why.str());
+      return fail(Outcome::NoSynchronisation, why.str(), t_c_max, opposing);
     }
     st.sync_sign = st.s;
     st.sync_work_start = y[WFRIC];
@@ -655,7 +656,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
         std::ostringstream why;
         why << "drag opposing unblocking T_D,theta = " << t_theta << " N m reaches k R_I (P_IN A_S - F_c) = " << capacity
             << " N m";
-        return fail(Outcome::BlockOut, why.str());
+        return fail(Outcome::BlockOut, why.str(), capacity, t_theta);
       }
     }
     st.resync = true; // any further synchronisation happens inside ring unblocking
@@ -757,7 +758,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
       if (std::abs(td) <= hold) {
         std::ostringstream why;
         why << "gear at rest on the tip land: |T_D| = " << std::abs(td) << " N m <= mu_I F_H R_I = " << hold << " N m";
-        return fail(Outcome::TipStall, why.str());
+        return fail(Outcome::TipStall, why.str(), std::abs(td), hold);
       }
       motion_sign = sign_of(td);
     }
@@ -917,7 +918,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
           why << "sleeve held at the ring chamfer until t_max = " << c.solver.max_time_s << " s: F_H = "
               << sleeve_force(st.y.data()) << " N (the supply less the leakage) never exceeded T_D,theta / (k R_I) + F_c = "
               << needed_n << " N";
-          return fail(Outcome::BlockOut, why.str());
+          return fail(Outcome::BlockOut, why.str(), sleeve_force(st.y.data()), needed_n);
         }
         why << "t_max = " << c.solver.max_time_s << " s passed in " << phase_name(st.phase);
         return fail(Outcome::Timeout, why.str());
@@ -940,7 +941,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
       std::ostringstream why;
       why << "P_IN A_S = " << c.actuator.hydraulic_force_limit_n() << " N <= F_d0 + F_c = "
           << c.detent.force_n + c.losses.coulomb_force_n << " N";
-      return fail(Outcome::NoBreakaway, why.str());
+      return fail(Outcome::NoBreakaway, why.str(), c.actuator.hydraulic_force_limit_n(), c.detent.force_n + c.losses.coulomb_force_n);
     }
     st.mode = Mode::Hold0;
     restart_integrator();

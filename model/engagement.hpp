@@ -69,6 +69,10 @@ struct EngagementResult {
   Phase final_phase = Phase::PressureBuildUp; ///< the phase the run ended in
   double end_time_s = 0;                      ///< time of the outcome
   std::string cause;                          ///< for a failure: the quantities that caused it
+  /// For a failure decided by an inequality (have >= need): (have - need) / need, negative; a
+  /// continuous measure of how far the design is from not failing this way. Not given for a
+  /// timeout, a solver failure or a missing idle equilibrium.
+  double failure_margin = kNotGiven;
   std::vector<PhaseRecord> phases;            ///< in order; boundaries are event times
   IndexingCase indexing_case = IndexingCase::NotReached;
   double alignment_rad = kNotGiven; ///< psi_0 used at the start of phase 4

@@ -26,6 +26,7 @@ nlohmann::json engagement_to_json(const model::EngagementResult& r) {
       {"phase", model::phase_name(r.final_phase)},
       {"end_time_s", r.end_time_s},
       {"cause", r.cause},
+      {"failure_margin", number_or_null(r.failure_margin)},
       {"total_time_s", number_or_null(r.total_time_s)},
       {"sync_time_s", number_or_null(r.sync_time_s)},
       {"phases", phases},

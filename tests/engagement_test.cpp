@@ -258,6 +258,18 @@ TEST_P(Outcomes, ConstructedCaseProducesItsOutcome) {
     EXPECT_FALSE(r.cause.empty());
     EXPECT_FALSE(given(r.total_time_s));
   }
+  // Failures decided by an inequality say how far it is from holding; a timeout has none.
+  if (f.outcome == Outcome::Engaged || f.outcome == Outcome::Timeout) {
+    EXPECT_FALSE(given(r.failure_margin));
+  } else {
+    ASSERT_TRUE(given(r.failure_margin)) << f.name;
+    EXPECT_LT(r.failure_margin, 0) << f.name;
+  }
+  if (f.outcome == Outcome::NoBreakaway) { // (P_IN A_S - F_d0 - F_c) / (F_d0 + F_c), by hand: (53.1 - 60) / 60
+    const double need = c.detent.force_n + c.losses.coulomb_force_n;
+    EXPECT_NEAR(r.failure_margin, (c.actuator.hydraulic_force_limit_n() - need) / need, 1e-12);
+    EXPECT_NEAR(r.failure_margin, -0.115, 0.01);
+  }
   if (f.outcome != Outcome::NoBreakaway) expect_finite_trace(r);
 }
 
