@@ -19,6 +19,16 @@ namespace syncopt::apps {
 
 using namespace report; // figures, reports, interruption
 
+namespace {
+// A CSV field: quoted, quotes doubled, when it holds a comma, a quote or a line break (RFC 4180).
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char ch : text) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return out + "\"";
+}
+} // namespace
+
 std::vector<std::string> sweep_values(const SweepOptions& o) {
   if (!o.values.empty()) return o.values;
   std::vector<std::string> out;
@@ -81,7 +91,8 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
 
   nlohmann::json list = nlohmann::json::array();
   std::ostringstream csv, text;
-  csv << std::setprecision(9) << "value,outcome,total_time_s,sync_time_s";
+  // The varied column is named by its key (with its unit); a failure says why.
+  csv << std::setprecision(9) << csv_field(o.param) << ",outcome,cause,total_time_s,sync_time_s";
   for (int p = 0; p < model::kPhaseCount; ++p) csv << "," << model::phase_name(static_cast<model::Phase>(p)) << "_end_s";
   csv << "\n";
   text << "sweep of " << o.param << ", gear " << gear_number << ", case " << source_label << "\n\n"
@@ -98,7 +109,8 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
                     {"total_time_s", model::given(r.total_time_s) ? nlohmann::json(r.total_time_s) : nlohmann::json(nullptr)},
                     {"sync_time_s", model::given(r.sync_time_s) ? nlohmann::json(r.sync_time_s) : nlohmann::json(nullptr)},
                     {"phases", phases}});
-    csv << pt.value << "," << model::outcome_name(r.outcome) << "," << r.total_time_s << "," << r.sync_time_s;
+    csv << csv_field(pt.value) << "," << model::outcome_name(r.outcome) << "," << csv_field(r.cause) << "," << r.total_time_s << ","
+        << r.sync_time_s;
     text << std::left << std::setw(14) << pt.value << std::setw(20) << model::outcome_name(r.outcome) << std::right << std::fixed
          << std::setprecision(2) << std::setw(12) << r.total_time_s * 1e3 << std::setw(11) << r.sync_time_s * 1e3;
     for (int p = 0; p < model::kPhaseCount; ++p) {
@@ -121,7 +133,10 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
     for (size_t i = 0; i < points.size(); ++i) {
       for (const auto& s : points[i].result.trace) traces << s.t_s * 1e3 << " " << s.x_m * 1e3 << "\n";
       traces << "\n\n";
-      plot << (i ? ", " : "") << "'traces.dat' index " << i << " with lines lw 2 title " << gnuplot_quote(o.param + " = " + points[i].value);
+      const model::EngagementResult& r = points[i].result;
+      const std::string failed = r.outcome == model::Outcome::Engaged ? "" : std::string(" (") + model::outcome_name(r.outcome) + ")";
+      plot << (i ? ", " : "") << "'traces.dat' index " << i << " with lines lw 2" << (failed.empty() ? "" : " dt 2") << " title "
+           << gnuplot_quote(o.param + " = " + points[i].value + failed);
     }
     std::string script;
     for (const std::string term : {"svg size 900,500 dynamic", "pngcairo size 900,500"}) {

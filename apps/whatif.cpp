@@ -190,8 +190,15 @@ int run_whatif(const CommonOptions& options, const std::string& gear_choice, con
     }
     gears_json.push_back({{"gear", c->gear.number}, {"by_temperature", by_t}, {"fixes", fixes_json}});
   }
-  if (options.json) std::cout << nlohmann::json{{"case", set.source}, {"temperatures_c", all_c}, {"gears", gears_json}}.dump(2) << "\n";
+  const nlohmann::json json = {{"case", set.source}, {"temperatures_c", all_c}, {"gears", gears_json}};
+  if (options.json) std::cout << json.dump(2) << "\n";
   else std::cout << text.str();
+  if (!options.out_dir.empty()) { // the same results as files: the report people read, the JSON scripts read
+    OutputFiles files(options.out_dir);
+    files.add("whatif.txt", text.str());
+    files.add("whatif.json", json.dump(2) + "\n");
+    for (const auto& path : files.commit()) std::cerr << "wrote " << path.string() << "\n";
+  }
   (void)all_feasible;
   return kSuccess;
 }

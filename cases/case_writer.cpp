@@ -1,5 +1,6 @@
 #include "cases/case_writer.hpp"
 
+#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <iomanip>
@@ -22,32 +23,39 @@ double rounded(double v) {
 }
 
 // The value of one key in file units; null when an optional value is not given. `exact`: every
-// bit kept (a written case must load back to the same design, on a constraint boundary too);
-// otherwise rounded for people.
+// bit kept (a written case must load back to the same design, on a constraint boundary too),
+// in the 12-digit rounding where that loads back to the same SI bits (60, not
+// 59.99999999999999), else in full; otherwise rounded for people.
 nlohmann::json file_value(const KeySpec& k, model::Case& c, bool exact = false) {
-  auto shown = [exact](double v) { return exact ? v : rounded(v); };
+  auto exact_or_rounded = [&](double si) {
+    const double file = (si - k.offset) / k.scale;
+    if (!exact) return rounded(file);
+    const double short_form = rounded(file);
+    return short_form * k.scale + k.offset == si ? short_form : file;
+  };
   switch (k.kind) {
     case ValueKind::Text: return k.text(c);
     case ValueKind::Boolean: return k.flag(c);
     case ValueKind::NumberList: {
       nlohmann::json list = nlohmann::json::array();
-      for (double si : k.numbers(c)) list.push_back(shown((si - k.offset) / k.scale));
+      for (double si : k.numbers(c)) list.push_back(exact_or_rounded(si));
       return list;
     }
     case ValueKind::Integer: return k.integer(c);
     case ValueKind::Number: {
       const double si = k.number(c);
       if (!model::given(si)) return nullptr;
-      return shown((si - k.offset) / k.scale);
+      return exact_or_rounded(si);
     }
   }
   return nullptr;
 }
 
+// The shortest text that reads back as the same double (0.8, not 0.80000000000000004).
 std::string toml_number(double v) {
-  std::ostringstream os;
-  os << std::setprecision(17) << v;
-  std::string s = os.str();
+  char buffer[64];
+  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, v);
+  std::string s = error == std::errc() ? std::string(buffer, end) : std::to_string(v);
   if (s.find_first_of(".eE") == std::string::npos) s += ".0";
   return s;
 }

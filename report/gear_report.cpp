@@ -2,6 +2,7 @@
 
 #include <iomanip>
 #include <sstream>
+#include <vector>
 
 #include "report/dimensionless_maps.hpp"
 #include "report/engagement_report.hpp"
@@ -24,9 +25,33 @@ std::string escape(const std::string& s) {
 }
 
 // An SVG file's <svg> element, to inline in HTML.
-std::string inline_svg(const std::string& svg) {
+// gnuplot names the same elements in every SVG (gnuplot_canvas, gpPt0, ...): inline, each
+// figure's ids and the references to them get the figure's own prefix, so the page has no
+// duplicate ids and no figure picks up another's markers.
+std::string inline_svg(const std::string& svg, int figure) {
   const auto start = svg.find("<svg");
-  return start == std::string::npos ? "" : svg.substr(start);
+  if (start == std::string::npos) return "";
+  std::string out = svg.substr(start);
+  std::vector<std::string> ids;
+  for (const char* open : {"id=\"", "id='"}) {
+    const char close = open[3];
+    for (std::size_t at = out.find(open); at != std::string::npos; at = out.find(open, at + 4)) {
+      const std::size_t end = out.find(close, at + 4);
+      if (end != std::string::npos) ids.push_back(out.substr(at + 4, end - at - 4));
+    }
+  }
+  const std::string prefix = "f" + std::to_string(figure) + "-";
+  auto replace_all = [&out](const std::string& from, const std::string& to) {
+    for (std::size_t at = out.find(from); at != std::string::npos; at = out.find(from, at + to.size())) out.replace(at, from.size(), to);
+  };
+  for (const std::string& id : ids) {
+    for (const char* q : {"\"", "'"}) {
+      replace_all(std::string("id=") + q + id + q, std::string("id=") + q + prefix + id + q);
+      replace_all("#" + id + q, "#" + prefix + id + q);
+    }
+    replace_all("#" + id + ")", "#" + prefix + id + ")");
+  }
+  return out;
 }
 
 // Markdown table cells cannot hold a bare '|'.
@@ -158,6 +183,7 @@ GearReport gear_report(const cases::CaseSet& set, const std::vector<constraints:
   }
   html << "</table>\n";
 
+  int figure = 0; // figures numbered through the page
   for (std::size_t gi = 0; gi < gears.size(); ++gi) {
     const auto& a = gears[gi];
     const model::Case& c = a.design;
@@ -187,10 +213,10 @@ GearReport gear_report(const cases::CaseSet& set, const std::vector<constraints:
     html << "</table>\n";
     if (gi < sensitivities.size()) sensitivity_section(sensitivities[gi], md, html);
     const std::string map = drag_map_svg(a), trace = trace_svg(c);
-    if (!map.empty()) html << "<figure>" << inline_svg(map) << "<figcaption>Drag map of gear " << c.gear.number << "</figcaption></figure>\n";
+    if (!map.empty()) html << "<figure>" << inline_svg(map, ++figure) << "<figcaption>Drag map of gear " << c.gear.number << "</figcaption></figure>\n";
     for (const auto& f : dimensionless_figures(c, "", false))
-      html << "<figure>" << inline_svg(f.content) << "<figcaption>" << f.name << "</figcaption></figure>\n";
-    if (!trace.empty()) html << "<figure>" << inline_svg(trace) << "<figcaption>Engagement of the design shift</figcaption></figure>\n";
+      html << "<figure>" << inline_svg(f.content, ++figure) << "<figcaption>" << f.name << "</figcaption></figure>\n";
+    if (!trace.empty()) html << "<figure>" << inline_svg(trace, ++figure) << "<figcaption>Engagement of the design shift</figcaption></figure>\n";
   }
   html << "</body></html>\n";
   return {md.str(), html.str()};

@@ -1,0 +1,81 @@
+// Issue 12's defects in the written results, each with the test that would have caught it:
+// whatif --out writes its results, sweep.csv names its varied key and a failure's cause, the
+// report has no duplicate element ids, and case files are written with the shortest exact digits.
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "cases/case_loader.hpp"
+#include "cases/case_writer.hpp"
+#include "tests/support/run_cli.hpp"
+
+namespace syncopt {
+namespace {
+
+TEST(Outputs, WhatifOutWritesItsResults) {
+  const auto dir = test::scratch_dir("whatif_out");
+  const std::string out = (dir / "w").string();
+  const test::CliResult r = test::run_cli("whatif --case '" + test::bundled_case("dct6.toml").string() +
+                                              "' --gear 4 --oil-temp 0 --out '" + out + "'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(test::read_text(std::filesystem::path(out) / "whatif.txt"), r.out);
+  const nlohmann::json j = nlohmann::json::parse(test::read_text(std::filesystem::path(out) / "whatif.json"));
+  ASSERT_EQ(j["gears"].size(), 1u);
+  EXPECT_EQ(j["gears"][0]["gear"], 4);
+}
+
+TEST(Outputs, SweepCsvNamesItsKeyAndEachFailuresCause) {
+  const auto dir = test::scratch_dir("sweep_csv");
+  const std::string out = (dir / "s").string();
+  const test::CliResult r = test::run_cli("sweep --param actuator.supply_pressure_bar --values 3,20 --out '" + out + "'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string csv = test::read_text(std::filesystem::path(out) / "sweep.csv");
+  EXPECT_EQ(csv.rfind("actuator.supply_pressure_bar,outcome,cause,total_time_s,", 0), 0u) << csv;
+  // 3 bar x 177 mm^2 cannot break the detent away: the row says so, with its numbers.
+  const std::string failed = csv.substr(csv.find("\n3,") + 1);
+  EXPECT_EQ(failed.rfind("3,no_breakaway,P_IN A_S = ", 0), 0u) << failed;
+  EXPECT_NE(csv.find("\n20,engaged,,"), std::string::npos) << csv;
+}
+
+TEST(Outputs, ReportHasNoDuplicateElementIds) {
+  const auto dir = test::scratch_dir("report_ids");
+  const std::string out = (dir / "r").string();
+  const test::CliResult r = test::run_cli("check --case '" + test::bundled_case("dct6.toml").string() + "' --gear 4 --out '" + out + "'", dir);
+  ASSERT_LE(r.exit_code, 1) << r.err;
+  const std::string html = test::read_text(std::filesystem::path(out) / "report.html");
+  std::map<std::string, int> ids;
+  for (const char* open : {"id=\"", "id='"}) {
+    const char close = open[3];
+    for (std::size_t at = html.find(open); at != std::string::npos; at = html.find(open, at + 4))
+      ++ids[html.substr(at + 4, html.find(close, at + 4) - at - 4)];
+  }
+  ASSERT_GT(ids.size(), 20u); // the figures are there
+  for (const auto& [id, count] : ids) EXPECT_EQ(count, 1) << id;
+  // Every local reference points at an id of the page.
+  for (const auto& [open, close] : {std::pair{std::string("href='#"), '\''}, std::pair{std::string("href=\"#"), '"'},
+                                     std::pair{std::string("url(#"), ')'}}) {
+    const std::string& o = open;
+    for (std::size_t at = html.find(o); at != std::string::npos; at = html.find(o, at + o.size())) {
+      const std::string id = html.substr(at + o.size(), html.find(close, at + o.size()) - at - o.size());
+      EXPECT_TRUE(ids.count(id)) << o << id;
+    }
+  }
+}
+
+TEST(Outputs, CaseFilesUseTheShortestExactDigits) {
+  const model::Case c = cases::load_case_file(test::bundled_case("dct6.toml")).gear(4);
+  const std::string toml = cases::case_to_toml(c);
+  EXPECT_NE(toml.find("\nmass_kg = 0.8\n"), std::string::npos) << toml.substr(0, 2000);
+  EXPECT_EQ(toml.find("0000000000"), std::string::npos);
+  // Read back, written again: the same text (every value kept exactly).
+  const model::Case again = cases::load_case_text(toml, "written").gears.front();
+  EXPECT_EQ(cases::case_to_toml(again), toml);
+  EXPECT_EQ(again.cone.angle_rad, c.cone.angle_rad);
+}
+
+} // namespace
+} // namespace syncopt
