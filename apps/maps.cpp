@@ -51,7 +51,12 @@ int run_maps(const CommonOptions& options, int gear) {
     for (double t : c.requirements.oil_temperatures_k) temps_c.push_back(t - model::kCelsiusToKelvin);
     const std::string csv = dragmap_csv(points);
     files.add("pi_d.csv", csv);
-    for (const auto& f : dragmap_figures(csv, temps_c, points)) files.add(f.name, f.content);
+    // Named by the gears they hold, so that they never pass for `dragmap --out`'s figures of
+    // every gear at its own speeds: pi_d_gear4_down_40C.svg, pi_d_gears1-6_down_40C.svg.
+    const std::string gears = set.gears.size() == 1 ? "gear" + std::to_string(set.gears.front().gear.number)
+                                                    : "gears" + std::to_string(set.gears.front().gear.number) + "-" +
+                                                          std::to_string(set.gears.back().gear.number);
+    for (const auto& f : dragmap_figures(csv, temps_c, points)) files.add("pi_d_" + gears + f.name.substr(4), f.content);
     for (const auto& path : files.commit()) std::cerr << "wrote " << path.string() << "\n";
   }
   return kSuccess;

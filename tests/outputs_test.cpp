@@ -66,6 +66,15 @@ TEST(Outputs, ReportHasNoDuplicateElementIds) {
   }
 }
 
+TEST(Outputs, MapsNameTheirDragFiguresByTheirGears) {
+  const auto dir = test::scratch_dir("maps_names");
+  const std::filesystem::path out = dir / "m";
+  const test::CliResult r = test::run_cli("maps --out '" + out.string() + "'", dir); // the single-gear default case
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(out / "pi_d_gear4_down_40C.svg"));
+  EXPECT_FALSE(std::filesystem::exists(out / "pi_d_down_40C.svg")); // dragmap's name, for every gear at its speeds
+}
+
 TEST(Outputs, CaseFilesUseTheShortestExactDigits) {
   const model::Case c = cases::load_case_file(test::bundled_case("dct6.toml")).gear(4);
   const std::string toml = cases::case_to_toml(c);
