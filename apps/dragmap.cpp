@@ -74,7 +74,7 @@ int run_dragmap(const CommonOptions& options, const std::string& gear_choice, co
                     {"idle_speed_rpm", p.idle_shaft_rad_s * rpm},
                     {"initial_slip_rad_s", p.initial_slip_rad_s},
                     {"peak_slip_rad_s", p.peak_slip_rad_s},
-                    {"breakdown", breakdown_json(p.breakdown)}});
+                    {"breakdown", breakdown_json(opposing_breakdown(p))}});
   }
   const std::string csv = dragmap_csv(points);
 

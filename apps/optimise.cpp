@@ -146,7 +146,7 @@ std::string evaluations_csv(const GearOptimum& g) {
   os << std::setprecision(10) << "index,start";
   for (const auto& v : g.variables) os << "," << v.name;
   os << ",objective_s";
-  for (const auto& n : g.names) os << "," << n;
+  for (const auto& n : g.names) os << "," << n << "_margin"; // (limit - value) / limit, >= 0 satisfied
   os << ",ok,feasible\n";
   int i = 0;
   for (const auto& e : g.result.record) {

@@ -18,15 +18,24 @@ std::string temperature_label(double t_c) {
 
 } // namespace
 
+model::DragBreakdown opposing_breakdown(const model::DragMapPoint& p) {
+  const double s = p.initial_slip_rad_s < 0 ? -1.0 : 1.0; // the sign of the slip, as the map takes it
+  model::DragBreakdown b = p.breakdown;
+  for (double* c : {&b.clutch, &b.couette, &b.support_bearings, &b.intershaft_needles, &b.idler_needles, &b.churning, &b.windage})
+    *c *= s;
+  return b;
+}
+
 std::string dragmap_csv(const std::vector<model::DragMapPoint>& points) {
   std::ostringstream csv;
   csv << std::setprecision(9)
       << "gear,shift,engine_speed_rpm,oil_temp_c,t_d_nm,pi_d,previous_gear,idle_speed_rpm,initial_slip_rad_s,"
-         "peak_slip_rad_s,end_t_d_nm,clutch,couette,support_bearings,intershaft_needles,idler_needles,churning,windage,film_temp_c\n";
+         "peak_slip_rad_s,end_t_d_nm,clutch_nm,couette_nm,support_bearings_nm,intershaft_needles_nm,idler_needles_nm,churning_nm,"
+         "windage_nm,film_temp_c\n";
   const double rpm = 60.0 / (2 * model::kPi);
   for (const auto& p : points) {
     if (!p.valid) continue;
-    const auto& b = p.breakdown;
+    const model::DragBreakdown b = opposing_breakdown(p);
     csv << p.gear << "," << (p.upshift ? "up" : "down") << "," << p.engine_rad_s * rpm << ","
         << p.oil_temperature_k - model::kCelsiusToKelvin << "," << p.peak_opposing_nm << "," << p.pi_d << ","
         << p.previous_gear << "," << p.idle_shaft_rad_s * rpm << "," << p.initial_slip_rad_s << "," << p.peak_slip_rad_s

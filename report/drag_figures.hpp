@@ -10,6 +10,10 @@
 
 namespace syncopt::report {
 
+/// A point's breakdown with one sign convention for every shift: positive opposes
+/// synchronisation, and the components sum to the point's peak_opposing_nm (t_d_nm).
+model::DragBreakdown opposing_breakdown(const model::DragMapPoint& p);
+
 /// The drag-map CSV (`dragmap.csv`'s columns) of these points.
 std::string dragmap_csv(const std::vector<model::DragMapPoint>& points);
 

@@ -6,6 +6,7 @@
 
 #include <map>
 #include <set>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -73,6 +74,47 @@ TEST(Outputs, MapsNameTheirDragFiguresByTheirGears) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(out / "pi_d_gear4_down_40C.svg"));
   EXPECT_FALSE(std::filesystem::exists(out / "pi_d_down_40C.svg")); // dragmap's name, for every gear at its speeds
+}
+
+TEST(Outputs, DragMapBreakdownOpposesSynchronisationOnEveryShift) {
+  const auto dir = test::scratch_dir("dragmap_csv");
+  const std::filesystem::path out = dir / "d";
+  const test::CliResult r = test::run_cli("dragmap --case '" + test::bundled_case("dct6.toml").string() +
+                                              "' --gear 4 --speeds 5 --out '" + out.string() + "'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream csv(test::read_text(out / "dragmap.csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_NE(line.find(",clutch_nm,couette_nm,support_bearings_nm,intershaft_needles_nm,idler_needles_nm,churning_nm,windage_nm,"),
+            std::string::npos) << line;
+  std::set<std::string> shifts;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> f;
+    std::istringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) f.push_back(cell);
+    ASSERT_EQ(f.size(), 19u) << line;
+    shifts.insert(f[1]);
+    double sum = 0;
+    for (int i = 11; i <= 17; ++i) sum += std::stod(f[i]);
+    EXPECT_NEAR(sum, std::stod(f[4]), 1e-6 * std::abs(std::stod(f[4])) + 1e-9) << line; // components sum to t_d_nm
+  }
+  EXPECT_EQ(shifts, (std::set<std::string>{"down", "up"}));
+}
+
+TEST(Outputs, EvaluationRecordsNameTheirMargins) {
+  const auto dir = test::scratch_dir("evaluations_csv");
+  const std::filesystem::path out = dir / "o";
+  const test::CliResult r = test::run_cli("optimise --solver nlopt --max-evaluations 20 --out '" + out.string() + "'", dir);
+  ASSERT_LE(r.exit_code, 1) << r.err;
+  std::istringstream csv(test::read_text(out / "evaluations_gear4_nlopt.csv"));
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("index,start,cone_angle_deg,mean_cone_diameter_mm,chamfer_angle_deg,chamfer_pitch_diameter_mm,objective_s,"
+                         "cone_lock_margin,blocking_margin,",
+                         0),
+            0u)
+      << header;
+  EXPECT_NE(header.find(",sleeve_travel_margin,thermal_margin,engages_1_margin,ok,feasible"), std::string::npos) << header;
 }
 
 TEST(Outputs, CaseFilesUseTheShortestExactDigits) {
