@@ -37,42 +37,73 @@ std::string pi_index_csv(double ratio) {
   return os.str();
 }
 
+namespace {
+
+// Eleven friction curves in colours that read on white (no yellow), the same in both maps.
+const char* const kCurveColours =
+    "set linetype 1 lc rgb '#1f77b4'\nset linetype 2 lc rgb '#ff7f0e'\nset linetype 3 lc rgb '#2ca02c'\n"
+    "set linetype 4 lc rgb '#d62728'\nset linetype 5 lc rgb '#9467bd'\nset linetype 6 lc rgb '#8c564b'\n"
+    "set linetype 7 lc rgb '#e377c2'\nset linetype 8 lc rgb '#7f7f7f'\nset linetype 9 lc rgb '#17becf'\n"
+    "set linetype 10 lc rgb '#393b79'\nset linetype 11 lc rgb '#637939'\n";
+
+// One gnuplot data block per friction value (two blank lines apart, selected with `index j`), so
+// that each curve is drawn as one line: the CSVs are ordered by angle for people and scripts.
+std::string friction_blocks(const std::string& name, double angle0, double angle_span, double mu0,
+                            double (*value)(double angle_deg, double mu, const model::Case& d), const model::Case& d) {
+  std::ostringstream os;
+  os << std::setprecision(6) << name << " << EOD\n";
+  for (int j = 0; j <= 10; ++j) {
+    const double mu = mu0 + 0.01 * j;
+    for (int i = 0; i <= 40; ++i) {
+      const double angle = angle0 + angle_span * i / 40;
+      os << angle << " " << mu << " " << value(angle, mu, d) << "\n";
+    }
+    os << "\n\n";
+  }
+  os << "EOD\n";
+  return os.str();
+}
+
+double pi_c_at(double a, double mu, const model::Case& d) { return d.cone.count * mu / std::sin(a * kDeg); }
+double pi_i_at(double b, double mu, const model::Case& d) {
+  return model::laws::chamfer_factor(b * kDeg, mu) * d.chamfer.pitch_radius_m / d.cone.mean_radius_m;
+}
+
+} // namespace
+
 std::vector<Figure> dimensionless_figures(const model::Case& d, const std::string& prefix, bool png) {
   const double ratio = d.chamfer.pitch_radius_m / d.cone.mean_radius_m;
   std::ostringstream script;
   std::vector<std::string> outputs;
   const double alpha = d.cone.angle_rad / kDeg, beta = d.chamfer.angle_rad / kDeg;
   const double pi_c = model::laws::pi_cone(d.cone), pi_i = model::laws::pi_index(d.chamfer, d.cone);
-  std::vector<std::string> terms = {"svg size 700,450 dynamic"};
-  if (png) terms.push_back("pngcairo size 700,450");
+  // cone_lock weighs the static friction: the design at mu_C,S, beside the dynamic Pi_C.
+  const double pi_c_static = d.cone.count * d.cone.friction_static / std::sin(d.cone.angle_rad);
+  script << friction_blocks("$PIC", 6.0, 4.0, 0.06, pi_c_at, d) << friction_blocks("$PII", 55.0, 20.0, 0.0, pi_i_at, d);
+  std::vector<std::string> terms = {"svg size 760,520 dynamic"};
+  if (png) terms.push_back("pngcairo size 760,520");
   for (const std::string& term : terms) {
     const std::string ext = term.rfind("svg", 0) == 0 ? "svg" : "png";
     const std::string c_name = prefix + "pi_c_map." + ext, i_name = prefix + "pi_i_map." + ext;
     outputs.push_back(c_name);
     outputs.push_back(i_name);
-    script << "set terminal " << term << " noenhanced\nset datafile separator ','\nset grid\nset key outside right\n";
-    script << "set output '" << c_name << "'\nset title 'Pi_C = n_c mu_C / sin(alpha), n_c = " << d.cone.count
-           << "'\nset xlabel 'cone angle alpha [deg]'\nset ylabel 'Pi_C'\n";
-    script << "set label 1 'design' at " << alpha << "," << pi_c << " offset 1,1\n";
-    script << "plot for [j=0:10] 'pi_c.csv' using 1:($2 > 0.06 + 0.01*j - 1e-6 && $2 < 0.06 + 0.01*j + 1e-6 ? $3 : 1/0) every ::1 "
-              "with lines title sprintf('mu_C = %.2f', 0.06 + 0.01*j), 1 with lines lw 3 dt 2 lc rgb 'red' title 'friction limit Pi_C = 1 (n_c = 1)', "
-              "'-' using 1:2 with points pt 7 ps 2 lc rgb 'black' title 'design'\n"
-           << alpha << "," << pi_c << "\ne\n";
-    script << "unset label 1\nset output '" << i_name << "'\nset title 'Pi_I = k(beta, mu_I) R_I / R_C, R_I / R_C = " << ratio
-           << "'\nset xlabel 'chamfer angle beta [deg]'\nset ylabel 'Pi_I'\n";
-    script << "plot for [j=0:10] 'pi_i.csv' using 1:($2 > 0.01*j - 1e-6 && $2 < 0.01*j + 1e-6 ? $3 : 1/0) every ::1 "
-              "with lines title sprintf('mu_I = %.2f', 0.01*j), "
-           << pi_c << " with lines lw 3 dt 2 lc rgb 'red' title 'Pi_C of the design (blocking limit)', "
+    script << "set terminal " << term << " noenhanced\nset grid\nset key outside below center horizontal maxrows 4 font ',9'\n"
+           << kCurveColours;
+    script << std::setprecision(3) << "set output '" << c_name << "'\nset title 'Pi_C = n_c mu_C / sin(alpha), n_c = " << d.cone.count
+           << "'\nset xlabel 'cone angle alpha [deg]'\nset ylabel 'Pi_C'\nset xtics 1\n";
+    script << "plot for [j=0:10] $PIC index j using 1:3 with lines lw 1.5 title sprintf('mu_C %.2f', 0.06 + 0.01*j), "
+           << d.cone.count << " with lines lw 3 dt 2 lc rgb 'red' title 'lock limit, Pi_C = n_c', "
+           << "'-' using 1:2 with points pt 7 ps 2 lc rgb 'black' title 'design', "
+           << "'-' using 1:2 with points pt 6 ps 2 lw 2 lc rgb 'black' title 'design, static mu_C,S'\n"
+           << std::setprecision(10) << alpha << " " << pi_c << "\ne\n" << alpha << " " << pi_c_static << "\ne\n";
+    script << std::setprecision(3) << "set output '" << i_name << "'\nset title 'Pi_I = k(beta, mu_I) R_I / R_C at R_I / R_C = " << ratio
+           << "'\nset xlabel 'chamfer angle beta [deg]'\nset ylabel 'Pi_I'\nset xtics 5\n";
+    script << "plot for [j=0:10] $PII index j using 1:3 with lines lw 1.5 title sprintf('mu_I %.2f', 0.01*j), " << std::setprecision(10)
+           << pi_c << " with lines lw 3 dt 2 lc rgb 'red' title 'blocking limit, Pi_C of the design', "
            << "'-' using 1:2 with points pt 7 ps 2 lc rgb 'black' title 'design'\n"
-           << beta << "," << pi_i << "\ne\n";
+           << beta << " " << pi_i << "\ne\n";
   }
-  // The two data files go in one directory: run_gnuplot takes one; put the Pi_I data inline.
-  std::string s = script.str();
-  const std::string csv_i = pi_index_csv(ratio);
-  std::string inline_i = "$PII << EOD\n" + csv_i + "EOD\n";
-  std::string::size_type pos;
-  while ((pos = s.find("'pi_i.csv'")) != std::string::npos) s.replace(pos, 10, "$PII");
-  return run_gnuplot(inline_i + s, "pi_c.csv", pi_cone_csv(d.cone.count), outputs);
+  return run_gnuplot(script.str(), "pi_c.csv", pi_cone_csv(d.cone.count), outputs);
 }
 
 } // namespace syncopt::report

@@ -117,6 +117,41 @@ TEST(Outputs, EvaluationRecordsNameTheirMargins) {
   EXPECT_NE(header.find(",sleeve_travel_margin,thermal_margin,engages_1_margin,ok,feasible"), std::string::npos) << header;
 }
 
+// Line segments drawn by each gnuplot series of an SVG, in plot order (the key's sample included).
+std::vector<int> segments_per_series(const std::string& svg) {
+  std::vector<int> out;
+  const std::string open = "<g id=\"gnuplot_plot_";
+  for (std::size_t at = svg.find(open); at != std::string::npos;) {
+    const std::size_t next = svg.find(open, at + open.size());
+    const std::string chunk = svg.substr(at, next == std::string::npos ? std::string::npos : next - at);
+    int lines = 0;
+    for (std::size_t d = chunk.find(" d='"); d != std::string::npos; d = chunk.find(" d='", d + 4))
+      for (std::size_t i = d + 4; i < chunk.size() && chunk[i] != '\''; ++i) lines += chunk[i] == 'L';
+    out.push_back(lines);
+    at = next;
+  }
+  return out;
+}
+
+TEST(Outputs, DimensionlessMapsDrawEveryFrictionCurve) {
+  const auto dir = test::scratch_dir("maps_curves");
+  const std::filesystem::path out = dir / "m";
+  const test::CliResult r = test::run_cli("maps --set cone.count=3 --out '" + out.string() + "'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* name : {"pi_c_map.svg", "pi_i_map.svg"}) {
+    const std::string svg = test::read_text(out / name);
+    const std::vector<int> series = segments_per_series(svg);
+    ASSERT_GE(series.size(), 13u) << name; // 11 friction curves, the limit, the design
+    for (int i = 0; i < 11; ++i) EXPECT_GE(series[i], 41) << name << " curve " << i; // 40 segments and the key's sample
+    EXPECT_GE(series[11], 2) << name << ": the limit line";
+  }
+  // The lock limit of a triple cone is Pi_C = 3 (mu_C,S / sin(alpha) = 1 per cone), drawn as such.
+  const std::string pi_c = test::read_text(out / "pi_c_map.svg");
+  EXPECT_NE(pi_c.find("n_c = 3"), std::string::npos);
+  EXPECT_NE(pi_c.find("design, static mu_C,S"), std::string::npos);
+  EXPECT_NE(test::read_text(out / "pi_i_map.svg").find("R_I / R_C = 1.2<"), std::string::npos); // no 15-digit ratio clipped
+}
+
 TEST(Outputs, CaseFilesUseTheShortestExactDigits) {
   const model::Case c = cases::load_case_file(test::bundled_case("dct6.toml")).gear(4);
   const std::string toml = cases::case_to_toml(c);
