@@ -15,6 +15,7 @@
 #include "cases/case_writer.hpp"
 #include "design/synchroniser_problem.hpp"
 #include "model/oil.hpp"
+#include "report/colours.hpp"
 #include "optim/solve.hpp"
 
 namespace syncopt::apps {
@@ -172,7 +173,8 @@ std::vector<Figure> convergence_figures(const std::vector<GearOptimum>& all) {
       ++i;
     }
     data << "\n\n";
-    plot << (block ? ", " : "") << "'convergence.dat' index " << block << " with lines lw 2 title 'gear " << g.gear << " " << g.solver << "'";
+    plot << (block ? ", " : "") << "'convergence.dat' index " << block << " with lines lw 2 " << gear_colour(g.gear)
+         << (g.solver == "ipopt" ? " dt 2" : "") << " title 'gear " << g.gear << " " << g.solver << "'";
     ++block;
   }
   std::string script;

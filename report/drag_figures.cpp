@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "model/oil.hpp"
+#include "report/colours.hpp"
 
 namespace syncopt::report {
 namespace {
@@ -70,7 +71,8 @@ std::vector<Figure> dragmap_figures(const std::string& csv, const std::vector<do
         for (int g : gears) {
           std::ostringstream filter;
           filter << "(stringcolumn(2) eq '" << dir << "' && abs($4 - " << t_c << ") < 1e-6 && $1 == " << g << " ? $6 : 1/0)";
-          script += std::string(first ? "" : ", ") + "'dragmap.csv' using 3:" + filter.str() + " every ::1 with linespoints pt 7 ps 0.4 title 'gear " + std::to_string(g) + "'";
+          script += std::string(first ? "" : ", ") + "'dragmap.csv' using 3:" + filter.str() + " every ::1 with linespoints pt 7 ps 0.4 lw 1.5 " + gear_colour(g) +
+                    " title 'gear " + std::to_string(g) + "'";
           first = false;
         }
         script += "\n";

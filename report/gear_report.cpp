@@ -95,7 +95,7 @@ std::string drag_map_svg(const constraints::GearAssessment& a) {
     << ": peak opposing drag against the synchroniser limits'\nset xlabel 'engine speed [rpm]'\nset ylabel 'torque [N m]'\n"
     << "plot 'map.csv' using 3:(stringcolumn(1) eq 'down' ? $4 : 1/0) with linespoints pt 7 ps 0.4 title 'T_D,opp downshift', "
     << "'' using 3:(stringcolumn(1) eq 'up' ? $4 : 1/0) with linespoints pt 5 ps 0.4 title 'T_D,opp upshift', "
-    << "'' using 3:5 with points pt 1 ps 0.5 title '|T_D| at synchronism', " << sync_limit
+    << "'' using 3:5 with linespoints pt 6 ps 0.6 lw 1.5 lc rgb '#2ca02c' title '|T_D| at synchronism', " << sync_limit
     << " with lines lw 2 lc rgb 'red' title 'T_C,max with margin', " << chamfer_limit
     << " with lines lw 2 dt 2 lc rgb 'blue' title 'T_B,max = T_I,max with margin'\n";
   const auto figures = run_gnuplot(s.str(), "map.csv", data.str(), {"map.svg"});

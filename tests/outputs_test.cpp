@@ -152,6 +152,43 @@ TEST(Outputs, DimensionlessMapsDrawEveryFrictionCurve) {
   EXPECT_NE(test::read_text(out / "pi_i_map.svg").find("R_I / R_C = 1.2<"), std::string::npos); // no 15-digit ratio clipped
 }
 
+// gear number -> the stroke colour of its series in a drag-map figure.
+std::map<std::string, std::string> gear_strokes(const std::string& svg) {
+  std::map<std::string, std::string> out;
+  const std::string open = "<g id=\"gnuplot_plot_";
+  for (std::size_t at = svg.find(open); at != std::string::npos;) {
+    const std::size_t next = svg.find(open, at + open.size());
+    const std::string chunk = svg.substr(at, next == std::string::npos ? std::string::npos : next - at);
+    const std::size_t text = chunk.find("<text>gear "), stroke = chunk.find("stroke='rgb(");
+    if (text != std::string::npos && stroke != std::string::npos)
+      out[chunk.substr(text + 6, chunk.find('<', text + 6) - text - 6)] = chunk.substr(stroke + 8, chunk.find('\'', stroke + 8) - stroke - 8);
+    at = next;
+  }
+  return out;
+}
+
+TEST(Outputs, EachGearKeepsItsColourInEveryFigure) {
+  const auto dir = test::scratch_dir("gear_colours");
+  const std::filesystem::path out = dir / "d";
+  const test::CliResult r = test::run_cli("dragmap --case '" + test::bundled_case("dct6.toml").string() + "' --speeds 5 --out '" + out.string() + "'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto down = gear_strokes(test::read_text(out / "pi_d_down_40C.svg"));
+  const auto up = gear_strokes(test::read_text(out / "pi_d_up_40C.svg"));
+  ASSERT_EQ(down.size(), 5u); // gears 1-5 have a gear above them
+  ASSERT_EQ(up.size(), 5u);   // gears 2-6 one below
+  int shared = 0;
+  for (const auto& [gear, colour] : down)
+    if (up.count(gear)) {
+      EXPECT_EQ(colour, up.at(gear)) << gear;
+      ++shared;
+    }
+  EXPECT_EQ(shared, 4);
+  std::set<std::string> colours;
+  for (const auto& [gear, colour] : down) colours.insert(colour);
+  EXPECT_EQ(colours.size(), down.size()); // no two gears alike
+  EXPECT_EQ(colours.count("rgb(255, 255,   0)"), 0u);
+}
+
 TEST(Outputs, CaseFilesUseTheShortestExactDigits) {
   const model::Case c = cases::load_case_file(test::bundled_case("dct6.toml")).gear(4);
   const std::string toml = cases::case_to_toml(c);
