@@ -67,5 +67,17 @@ TEST(ParetoCli, JsonFrontAndLoadableCases) {
   EXPECT_EQ(bad.exit_code, 2);
 }
 
+TEST(ParetoCli, AnyThreadCountGivesTheSameFrontAndSensitivities) {
+  const auto dir = test::scratch_dir("pareto_threads");
+  const std::string dct6 = "--case '" + test::bundled_case("dct6.toml").string() + "' ";
+  for (const std::string args : {"pareto --gear 4 --versus cone_diameter --points 3 --json", "sensitivity --json"}) {
+    const test::CliResult one = test::run_cli(dct6 + args + " --threads 1", dir);
+    const test::CliResult two = test::run_cli(dct6 + args + " --threads 2", dir);
+    ASSERT_EQ(one.exit_code, 0) << one.err;
+    EXPECT_EQ(one.exit_code, two.exit_code);
+    EXPECT_EQ(one.out, two.out) << args;
+  }
+}
+
 } // namespace
 } // namespace syncopt::design
