@@ -13,6 +13,7 @@
 #include "report/engagement_report.hpp"
 #include "apps/work_pool.hpp"
 #include "cases/case_writer.hpp"
+#include "design/rounding.hpp"
 #include "design/synchroniser_problem.hpp"
 #include "model/oil.hpp"
 #include "report/colours.hpp"
@@ -38,6 +39,8 @@ struct GearOptimum {
   bool recheck_feasible = false;
   design::Objective objective = design::Objective::Design;
   design::DesignEvaluation evaluation; ///< of the optimum, as the re-check saw it
+  design::RoundedDesign rounded;       ///< on the manufacturing grid, re-checked
+  model::Case rounded_design;
   int failed_alignments() const {
     int n = 0;
     for (const auto& p : evaluation.points) n += p.failed_alignments;
@@ -95,6 +98,8 @@ GearOptimum optimise_gear(const model::Case& c, const std::string& solver, const
   // map, with the same engagements the optimiser evaluated.
   best.evaluation = kept->evaluator().evaluate(best.design);
   best.recheck_feasible = kept->evaluator().recheck(best.evaluation).feasible;
+  best.rounded = design::round_to_manufacturable(*kept, best.result.x);
+  best.rounded_design = kept->design(best.rounded.x);
   return best;
 }
 
@@ -134,6 +139,11 @@ nlohmann::json optimum_json(const GearOptimum& g) {
           {"recheck_feasible", g.recheck_feasible},
           {"failed_alignments", g.failed_alignments()},
           {"objective", design::to_string(g.objective)},
+          {"manufacturable", {{"design", {{"cone_angle_deg", g.rounded.x[0]}, {"mean_cone_diameter_mm", g.rounded.x[1]},
+                                          {"chamfer_angle_deg", g.rounded.x[2]}, {"chamfer_pitch_diameter_mm", g.rounded.x[3]},
+                                          {"cone_count", g.cone_count}}},
+                              {"objective_s", g.rounded.evaluation.objective_s},
+                              {"feasible", g.rounded.feasible}}},
           {"envelope", envelope_json(g.evaluation)},
           {"active_constraints", active_constraints(g)},
           {"margins", margins},
@@ -273,8 +283,16 @@ int run_optimise(const CommonOptions& options, const OptimiseOptions& o) {
     OutputFiles files(options.out_dir);
     for (const auto& g : results) {
       const std::string stem = "gear" + std::to_string(g.gear) + "_" + g.solver;
-      files.add("optimised_" + stem + ".toml", "# optimised by syncopt optimise (" + g.solver + ", seed " +
-                                                   std::to_string(o.seed) + ") from " + set.source + "\n" + cases::case_to_toml(g.design));
+      // The design as a drawing states it: on the manufacturing grid where a grid point around the
+      // optimum passes the re-check, else the exact optimum (and the file says so).
+      std::ostringstream header;
+      header << "# optimised by syncopt optimise (" << g.solver << ", seed " << o.seed << ") from " << set.source << "\n";
+      if (g.rounded.feasible)
+        header << "# rounded to 0.01 deg and 0.1 mm and re-checked: objective " << std::setprecision(6)
+               << g.rounded.evaluation.objective_s * 1e3 << " ms (unrounded " << g.evaluation.objective_s * 1e3 << " ms)\n";
+      else
+        header << "# exact optimum: no design on the 0.01 deg / 0.1 mm grid around it passes the re-check\n";
+      files.add("optimised_" + stem + ".toml", header.str() + cases::case_to_toml(g.rounded.feasible ? g.rounded_design : g.design));
       files.add("evaluations_" + stem + ".csv", evaluations_csv(g));
     }
     files.add("optimise.json", json.dump(2) + "\n");

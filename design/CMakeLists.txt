@@ -5,6 +5,7 @@ add_library(syncopt_design
   synchroniser_problem.cpp
   sensitivity.cpp
   pareto.cpp
+  rounding.cpp
 )
 target_include_directories(syncopt_design PUBLIC ${PROJECT_SOURCE_DIR})
 # Between constraints/ and apps/: the design problem knows the optimiser's interface, not its back ends.

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <set>
 #include <sstream>
@@ -187,6 +188,33 @@ TEST(Outputs, EachGearKeepsItsColourInEveryFigure) {
   for (const auto& [gear, colour] : down) colours.insert(colour);
   EXPECT_EQ(colours.size(), down.size()); // no two gears alike
   EXPECT_EQ(colours.count("rgb(255, 255,   0)"), 0u);
+}
+
+TEST(Outputs, OptimisedCasesAreOnTheManufacturingGridAndPassCheck) {
+  const auto dir = test::scratch_dir("rounded_optima");
+  const std::filesystem::path out = dir / "o";
+  const test::CliResult r = test::run_cli("optimise --solver nlopt --json --out '" + out.string() + "'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const auto& m = j["gears"][0]["manufacturable"];
+  ASSERT_TRUE(m["feasible"].get<bool>());
+  // On the grid: 0.01 deg, 0.1 mm; and no faster than the exact optimum, within 1 % of it.
+  for (const auto& [key, step] : {std::pair{"cone_angle_deg", 0.01}, std::pair{"mean_cone_diameter_mm", 0.1},
+                                  std::pair{"chamfer_angle_deg", 0.01}, std::pair{"chamfer_pitch_diameter_mm", 0.1}}) {
+    const double v = m["design"][key].get<double>();
+    EXPECT_NEAR(v / step, std::round(v / step), 1e-6) << key << " " << v;
+  }
+  const double exact = j["gears"][0]["objective_s"].get<double>(), rounded = m["objective_s"].get<double>();
+  EXPECT_GE(rounded, exact * (1 - 1e-6));
+  EXPECT_LE(rounded, exact * 1.01);
+  // The cone angle sits on the lock limit at the optimum: rounded up, to the side that releases.
+  EXPECT_GT(m["design"]["cone_angle_deg"].get<double>(), j["gears"][0]["design"]["cone_angle_deg"].get<double>());
+  const std::string toml = test::read_text(out / "optimised_gear4_nlopt.toml");
+  EXPECT_NE(toml.find("# rounded to 0.01 deg and 0.1 mm and re-checked"), std::string::npos);
+  const std::string angle = "\nangle_deg = " + m["design"]["cone_angle_deg"].dump() + "\n";
+  EXPECT_NE(toml.find(angle), std::string::npos) << angle << toml.substr(0, 1500);
+  const test::CliResult check = test::run_cli("check --strict --case '" + (out / "optimised_gear4_nlopt.toml").string() + "'", dir);
+  EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
 }
 
 TEST(Outputs, CaseFilesUseTheShortestExactDigits) {

@@ -1,0 +1,35 @@
+#include "design/rounding.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace syncopt::design {
+
+std::vector<double> manufacturing_steps() { return {0.01, 0.1, 0.01, 0.1}; } // deg, mm, deg, mm
+
+RoundedDesign round_to_manufacturable(const SynchroniserProblem& problem, const std::vector<double>& x) {
+  const std::vector<double> steps = manufacturing_steps();
+  const std::vector<optim::Variable> variables = problem.variables();
+  RoundedDesign best;
+  bool have = false;
+  // Every combination of the grid point below and above each variable (16), inside the bounds.
+  for (int corner = 0; corner < (1 << kGeometryVariables); ++corner) {
+    std::vector<double> candidate = x;
+    for (int i = 0; i < kGeometryVariables; ++i) {
+      const double grid = (corner >> i & 1) ? std::ceil(x[i] / steps[i] - 1e-9) : std::floor(x[i] / steps[i] + 1e-9);
+      // Printed as the grid value (0.01 * 665, not 6.6500000000000004): round to 12 digits.
+      const double value = std::round(grid * steps[i] * 1e9) / 1e9;
+      candidate[i] = std::clamp(value, variables[i].lower, variables[i].upper);
+    }
+    RoundedDesign r;
+    r.x = candidate;
+    r.evaluation = problem.evaluator().evaluate(problem.design(candidate));
+    r.feasible = problem.evaluator().recheck(r.evaluation).feasible;
+    const bool better = !have || (r.feasible && !best.feasible) ||
+                        (r.feasible == best.feasible && r.evaluation.objective_s < best.evaluation.objective_s);
+    if (better) best = std::move(r), have = true;
+  }
+  return best;
+}
+
+} // namespace syncopt::design
