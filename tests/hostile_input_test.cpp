@@ -106,6 +106,42 @@ INSTANTIATE_TEST_SUITE_P(
         Probe{"case_directory", "case check /tmp", 2, "is a directory, not a case file"}),
     [](const auto& info) { return std::string(info.param.name); });
 
+// The options and keys of the robust-design issue: non-finite, empty and out-of-range values are
+// refused with exit 2, naming the option or key.
+INSTANTIATE_TEST_SUITE_P(
+    Issue11, Hostile,
+    ::testing::Values(
+        Probe{"sensitivity_step_inf", "sensitivity --step inf", 2, "--step: 'inf' is not a finite number"},
+        Probe{"sensitivity_step_empty", "sensitivity --step ''", 2, "--step: empty value"},
+        Probe{"sensitivity_step_tiny", "sensitivity --step 1e-9", 2, "--step: 1e-9 is outside the accepted range [1e-06, 0.05]"},
+        Probe{"sensitivity_alignments_zero", "sensitivity --alignments 0", 2, "--alignments: Value 0 not in range 1 to 64"},
+        Probe{"pareto_points_nan", "pareto --versus cone_diameter --points nan", 2, "--points: Value nan not in range 2 to 50"},
+        Probe{"pareto_points_one", "pareto --versus cone_diameter --points 1", 2, "--points: Value 1 not in range 2 to 50"},
+        Probe{"pareto_points_empty", "pareto --versus cone_diameter --points ''", 2, "--points"},
+        Probe{"pareto_evaluations_inf", "pareto --versus cone_diameter --max-evaluations inf", 2, "--max-evaluations: Value inf not in range"},
+        Probe{"pareto_versus_empty", "pareto --versus ''", 2, "--versus"},
+        Probe{"optimise_objective_nan", "optimise --objective nan", 2, "--objective: nan not in {design,mean,worst}"},
+        Probe{"envelope_speed_nan", "case check " + kDct6 + "--set 'envelope.engine_speeds_rpm=[nan]'", 2,
+              "envelope.engine_speeds_rpm: element 1 nan is outside the accepted range each in (0, 20000] rpm"},
+        Probe{"envelope_speed_inf", "case check " + kDct6 + "--set 'envelope.engine_speeds_rpm=[inf]'", 2,
+              "envelope.engine_speeds_rpm: element 1 inf is outside"},
+        Probe{"envelope_speeds_empty", "case check " + kDct6 + "--set 'envelope.engine_speeds_rpm=[]'", 2,
+              "envelope.engine_speeds_rpm: expected a non-empty array"},
+        Probe{"envelope_limit_nan", "case check " + kDct6 + "--set envelope.time_limit_ms=nan", 2,
+              "envelope.time_limit_ms: value nan is not a finite number; accepted (0, 100000] ms"},
+        Probe{"envelope_limit_empty", "case check " + kDct6 + "--set envelope.time_limit_ms=", 2, "envelope.time_limit_ms: expected a number"},
+        Probe{"envelope_cold_limit_inf", "case check " + kDct6 + "--set envelope.cold_time_limit_ms=inf", 2,
+              "envelope.cold_time_limit_ms: value inf is not a finite number"},
+        Probe{"envelope_upshift_weight_range", "case check " + kDct6 + "--set envelope.upshift_weight=1.5", 2,
+              "envelope.upshift_weight: value 1.5 is outside the accepted range [0, 1]"},
+        Probe{"envelope_alignments_nan", "case check " + kDct6 + "--set envelope.alignments=nan", 2,
+              "envelope.alignments: expected an integer in [1, 64]"},
+        Probe{"envelope_weights_mismatch", "case check " + kDct6 + "--set 'envelope.oil_temps_c=[20.0]'", 2,
+              "envelope.temp_weights: must have one entry per value of envelope.oil_temps_c (1)"},
+        Probe{"envelope_shifts_unknown", "case check " + kDct6 + "--set envelope.shifts=sideways", 2,
+              "envelope.shifts: \"sideways\" is not accepted"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
 // The environment is an input too.
 TEST(HostileEnvironment, CasesDirWithoutTheDefaultCaseIsNamed) {
   const fs::path dir = scratch_dir("env");
