@@ -70,11 +70,11 @@ GearOptimum optimise_gear(const model::Case& c, const std::string& solver, const
   best.gear = c.gear.number;
   best.solver = solver;
   best.objective = objective;
-  bool have = false;
+  bool have = false, have_baseline = false;
   std::unique_ptr<design::SynchroniserProblem> kept;
   for (int n : cone_counts) {
     auto problem = std::make_unique<design::SynchroniserProblem>(c, n, objective, alignments);
-    if (n == c.cone.count) best.baseline_objective_s = problem->start_evaluation().objective_s;
+    if (n == c.cone.count) best.baseline_objective_s = problem->start_evaluation().objective_s, have_baseline = true;
     optim::SolverOptions options = base_options;
     options.backend = solver;
     optim::SolveResult r = optim::solve(*problem, options);
@@ -92,7 +92,7 @@ GearOptimum optimise_gear(const model::Case& c, const std::string& solver, const
       have = true;
     }
   }
-  if (!model::given(best.baseline_objective_s) || best.baseline_objective_s == 0)
+  if (!have_baseline) // the case's own cone count was not among those solved
     best.baseline_objective_s = design::DesignEvaluator(c, objective, alignments).evaluate(c).objective_s;
   // Re-check the optimum (style.md habit 5): every constraint as reported, over the full drag
   // map, with the same engagements the optimiser evaluated.

@@ -40,7 +40,7 @@ Objective objective_from(const std::string& name) {
 }
 
 double PointResult::margin() const {
-  if (failed_alignments > 0) return failure_margin_sum / (failed_alignments + engaged_alignments);
+  if (failed_alignments > 0) return -static_cast<double>(failed_alignments) / (failed_alignments + engaged_alignments);
   return (point.time_limit_s - slowest_s) / point.time_limit_s;
 }
 
@@ -124,9 +124,6 @@ PointResult DesignEvaluator::run_point(const model::Case& design, std::size_t i)
       ++r.engaged_alignments;
     } else {
       failed_sum += e.end_time_s;
-      // A step: each failed alignment counts -1 (decisions, "Robust design" item 13: the
-      // failure's own margin as a slope was tried and made COBYLA's answers worse).
-      r.failure_margin_sum += -1.0;
       if (r.failed_alignments++ == 0) r.outcome = model::outcome_name(e.outcome);
     }
   }

@@ -27,7 +27,6 @@ struct PointResult {
   double slowest_s = 0;       ///< slowest engaged alignment
   int engaged_alignments = 0;
   int failed_alignments = 0;
-  double failure_margin_sum = 0; ///< over the failed alignments, -1 each
   std::string outcome;        ///< "engaged", or the first failed alignment's outcome
   constraints::ShiftEvidence evidence; ///< the engagement at the case's own alignment (thermal evidence)
   /// The engagement condition: (limit - slowest) / limit when every alignment engages, else

@@ -117,9 +117,12 @@ Front pareto_front(SynchroniserProblem& problem, Measure measure, int points, co
   front.measure = measure;
   std::vector<FrontPoint> candidates;
   const int total = points + 1; // the two ends, then the levels after the fastest
+  int done = 0;
+  auto solved = [&] {
+    front.solves = ++done;
+    if (progress) progress(done, total);
+  };
   auto record = [&](const Solved& s, double epsilon) {
-    ++front.solves;
-    if (progress) progress(front.solves + (front.solves > 1 ? 1 : 0), total);
     FrontPoint p;
     p.x = s.result.x;
     p.design = problem.design(p.x);
@@ -137,10 +140,11 @@ Front pareto_front(SynchroniserProblem& problem, Measure measure, int points, co
   // The fastest end, then the smallest measure.
   EpsilonProblem fastest(problem, measure, EpsilonProblem::Mode::FastestOnly, kNone, 1.0, problem.start());
   const FrontPoint fast = record(solve_best(fastest, backends, options), kNone);
+  solved();
   const double scale = std::max(std::abs(fast.measure), 1e-12);
   EpsilonProblem smallest(problem, measure, EpsilonProblem::Mode::SmallestMeasure, 0, scale, fast.x);
   const Solved small_solved = solve_best(smallest, backends, options);
-  if (progress) progress(2, total);
+  solved();
   const double m_min = measure_of(problem.evaluator().evaluate(problem.design(small_solved.result.x)), measure);
   // Levels between, each warm-started from its neighbour; the last one is the smallest measure.
   std::vector<double> x = fast.x;
@@ -149,6 +153,7 @@ Front pareto_front(SynchroniserProblem& problem, Measure measure, int points, co
     EpsilonProblem level(problem, measure, EpsilonProblem::Mode::MeasureBelowEpsilon, epsilon, scale,
                          k == points - 1 ? small_solved.result.x : x);
     const FrontPoint p = record(solve_best(level, backends, options), epsilon);
+    solved();
     if (p.feasible) x = p.x;
   }
   // Non-dominated feasible points, fastest first: each must lower the measure.

@@ -22,7 +22,7 @@ Values values_at(const model::Case& c, const model::Case& base, const DesignEval
                  int alignments) {
   std::unique_ptr<DesignEvaluator> own;
   const DesignEvaluator* evaluator = &shared;
-  if (!model::same_shift_drag(c, base) || c.oil.temperature_k != base.oil.temperature_k) {
+  if (!model::same_shift_drag(c, base)) { // the oil's temperature included
     own = std::make_unique<DesignEvaluator>(c, objective, alignments);
     evaluator = own.get();
   }

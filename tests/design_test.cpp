@@ -80,7 +80,6 @@ TEST(Envelope, EngagementConditionIsTheSlowestAlignmentOrTheFailedFraction) {
   EXPECT_DOUBLE_EQ(r.margin(), 0.25);
   r.engaged_alignments = 3;
   r.failed_alignments = 1;
-  r.failure_margin_sum = -1.0;
   EXPECT_DOUBLE_EQ(r.margin(), -0.25);
 }
 
