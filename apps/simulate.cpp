@@ -30,7 +30,7 @@ int run_simulate(const CommonOptions& options, int gear, double alignment_rad) {
     files.add("trace.csv", csv);
     files.add("summary.json", json.dump(2) + "\n");
     std::cerr << "plotting with gnuplot...\n";
-    const auto figures = engagement_figures(r, csv);
+    const auto figures = engagement_figures(c, r, csv);
     for (const auto& f : figures) files.add(f.name, f.content);
     for (const auto& path : files.commit()) std::cerr << "wrote " << path.string() << "\n";
   }

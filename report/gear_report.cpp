@@ -107,8 +107,8 @@ std::string trace_svg(const model::Case& c) {
   model::SimulationOptions traced;
   traced.record_trace = true;
   const model::EngagementResult r = model::EngagementSimulator(c, *drag, traced).simulate();
-  for (const auto& f : engagement_figures(r, trace_to_csv(r)))
-    if (f.name == "sleeve_displacement.svg") return f.content;
+  for (const auto& f : engagement_figures(c, r, trace_to_csv(r)))
+    if (f.name == "engagement.svg") return f.content;
   return "";
 }
 
