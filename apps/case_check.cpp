@@ -7,7 +7,7 @@ namespace syncopt::apps {
 
 int run_case_check(const CommonOptions& options) {
   const cases::CaseSet set = load_cases(options);
-  const nlohmann::json json = cases::case_set_to_json(set);
+  const nlohmann::json json = with_provenance(cases::case_set_to_json(set), set);
   if (options.json) {
     std::cout << json.dump(2) << "\n";
   } else {

@@ -84,7 +84,7 @@ int run_check(const CommonOptions& options, const std::string& gear_choice, cons
     feasible = feasible && a.feasible;
     gears.push_back(assessment_to_json(a));
   }
-  const nlohmann::json json = {{"case", set.source}, {"feasible", feasible}, {"gears", gears}};
+  const nlohmann::json json = with_provenance({{"case", set.source}, {"feasible", feasible}, {"gears", gears}}, set);
   if (options.json) std::cout << json.dump(2) << "\n";
   else std::cout << "check, case " << set.source << ": " << (feasible ? "every gear feasible" : "INFEASIBLE") << "\n\n"
                  << assessment_table(all);

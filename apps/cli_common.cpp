@@ -1,5 +1,7 @@
 #include "apps/cli_common.hpp"
 
+#include "report/provenance.hpp"
+
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -111,6 +113,15 @@ std::vector<std::filesystem::path> OutputFiles::commit() const {
   std::vector<fs::path> written;
   for (const auto& [name, content] : files_) written.push_back(dir_ / name);
   return written;
+}
+
+nlohmann::json with_provenance(nlohmann::json json, const cases::CaseSet& set) {
+  return with_provenance(std::move(json), set.gears);
+}
+
+nlohmann::json with_provenance(nlohmann::json json, const std::vector<model::Case>& cases) {
+  json["provenance"] = report::provenance_json(report::provenance_of(cases));
+  return json;
 }
 
 } // namespace syncopt::apps

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "cases/case_loader.hpp"
 
 namespace syncopt::apps {
@@ -50,6 +52,10 @@ void check_output_dir(const std::filesystem::path& dir);
 /// Files of one run: staged in memory, written by commit() into a sibling temporary directory
 /// that then replaces DIR whole (an atomic exchange), so DIR holds either the previous result
 /// set or this one, never a mix and never half a file, also when the run is interrupted.
+/// `json` with a "provenance" object (report/provenance.hpp) for the cases it came from.
+nlohmann::json with_provenance(nlohmann::json json, const cases::CaseSet& set);
+nlohmann::json with_provenance(nlohmann::json json, const std::vector<model::Case>& cases);
+
 class OutputFiles {
  public:
   explicit OutputFiles(std::filesystem::path dir) : dir_(std::move(dir)) {}

@@ -79,7 +79,7 @@ int run_dragmap(const CommonOptions& options, const std::string& gear_choice, co
   const std::string csv = dragmap_csv(points);
 
   if (options.json) {
-    std::cout << nlohmann::json{{"case", set.source}, {"points", list}}.dump(2) << "\n";
+    std::cout << with_provenance({{"case", set.source}, {"points", list}}, set).dump(2) << "\n";
   } else {
     std::cout << "drag map, case " << set.source << ": peak drag opposing synchronisation (T_D > 0 opposes), "
               << speed_count << " engine speeds from idle to maximum\n\n";
@@ -106,7 +106,7 @@ int run_dragmap(const CommonOptions& options, const std::string& gear_choice, co
   if (!options.out_dir.empty()) {
     OutputFiles files(options.out_dir);
     files.add("dragmap.csv", csv);
-    files.add("dragmap.json", nlohmann::json{{"case", set.source}, {"points", list}}.dump(2) + "\n");
+    files.add("dragmap.json", with_provenance({{"case", set.source}, {"points", list}}, set).dump(2) + "\n");
     std::cerr << "plotting with gnuplot...\n";
     const auto figures = dragmap_figures(csv, temps_c, points);
     for (const auto& f : figures) files.add(f.name, f.content);

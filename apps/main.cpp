@@ -8,6 +8,7 @@
 #include "apps/cli_numbers.hpp"
 #include "apps/commands.hpp"
 #include "report/interrupt.hpp"
+#include "report/provenance.hpp"
 #include "apps/work_pool.hpp"
 
 namespace {
@@ -46,6 +47,7 @@ void print_case_error(const syncopt::cases::CaseError& e) {
 } // namespace
 
 int main(int argc, char** argv) {
+  syncopt::report::record_command_line(argc, argv);
   syncopt::report::install_interrupt_handling(); // before any thread starts
   CLI::App app{"syncopt: design optimisation of synchromesh synchronisers for wet dual clutch transmissions"};
   app.set_version_flag("--version", std::string("syncopt ") + SYNCOPT_VERSION);

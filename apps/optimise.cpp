@@ -245,7 +245,7 @@ int run_optimise(const CommonOptions& options, const OptimiseOptions& o) {
     list.push_back(optimum_json(g));
     all_feasible = all_feasible && g.result.feasible && g.recheck_feasible;
   }
-  const nlohmann::json json = {{"case", set.source}, {"seed", o.seed}, {"objective", o.objective}, {"versions", optim::backend_versions()}, {"gears", list}};
+  const nlohmann::json json = with_provenance({{"case", set.source}, {"seed", o.seed}, {"objective", o.objective}, {"versions", optim::backend_versions()}, {"gears", list}}, set);
   if (options.json) {
     std::cout << json.dump(2) << "\n";
   } else {

@@ -83,7 +83,7 @@ int run_pareto(const CommonOptions& options, const ParetoOptions& o) {
                     {"solver", p.solver},
                     {"status", p.status},
                     {"feasible", p.feasible}});
-  const nlohmann::json json = {{"case", set.source},
+  const nlohmann::json json = with_provenance({{"case", set.source},
                                {"gear", c.gear.number},
                                {"versus", o.versus},
                                {"objective", o.objective},
@@ -91,7 +91,7 @@ int run_pareto(const CommonOptions& options, const ParetoOptions& o) {
                                {"knee", front.knee >= 0 ? nlohmann::json(front.knee) : nlohmann::json(nullptr)},
                                {"baseline", {{"objective_s", problem.start_evaluation().objective_s}, {design::measure_key(measure), baseline_measure}}},
                                {"solves", front.solves},
-                               {"dropped", front.dominated}};
+                               {"dropped", front.dominated}}, set);
   if (options.json) {
     std::cout << json.dump(2) << "\n";
   } else {

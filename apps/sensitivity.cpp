@@ -107,7 +107,7 @@ int run_sensitivity(const CommonOptions& options, const SensitivityOptions& o) {
   });
   nlohmann::json list = nlohmann::json::array();
   for (const auto& g : results) list.push_back(sensitivity_json(g, o.relative_step));
-  const nlohmann::json json = {{"case", set.source}, {"objective", o.objective}, {"gears", list}};
+  const nlohmann::json json = with_provenance({{"case", set.source}, {"objective", o.objective}, {"gears", list}}, set);
   if (options.json) {
     std::cout << json.dump(2) << "\n";
   } else {

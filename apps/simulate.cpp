@@ -20,6 +20,7 @@ int run_simulate(const CommonOptions& options, int gear, double alignment_rad) {
   nlohmann::json json = engagement_to_json(r);
   json["case"] = set.source;
   json["gear"] = c.gear.number;
+  json = with_provenance(std::move(json), set);
   if (options.json) std::cout << json.dump(2) << "\n";
   else std::cout << "gear " << c.gear.number << " (" << c.operating.previous_gear << "-" << c.gear.number << " shift), case "
                  << set.source << "\n" << engagement_to_text(r);

@@ -121,7 +121,7 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
     csv << "\n";
     text << std::defaultfloat << "\n";
   }
-  const nlohmann::json json = {{"case", source_label}, {"gear", gear_number}, {"param", o.param}, {"points", list}};
+  const nlohmann::json json = with_provenance({{"case", source_label}, {"gear", gear_number}, {"param", o.param}, {"points", list}}, cases_to_run);
   if (options.json) std::cout << json.dump(2) << "\n";
   else std::cout << text.str();
 

@@ -190,7 +190,7 @@ int run_whatif(const CommonOptions& options, const std::string& gear_choice, con
     }
     gears_json.push_back({{"gear", c->gear.number}, {"by_temperature", by_t}, {"fixes", fixes_json}});
   }
-  const nlohmann::json json = {{"case", set.source}, {"temperatures_c", all_c}, {"gears", gears_json}};
+  const nlohmann::json json = with_provenance({{"case", set.source}, {"temperatures_c", all_c}, {"gears", gears_json}}, set);
   if (options.json) std::cout << json.dump(2) << "\n";
   else std::cout << text.str();
   if (!options.out_dir.empty()) { // the same results as files: the report people read, the JSON scripts read

@@ -1,6 +1,27 @@
 # Figures and reports: gnuplot run without a shell (gnuplot.*), the interruption that cleans up
 # after it (interrupt.*), the engagement, drag-map and dimensionless figures, check's report.
+# The commit of the build, found at configure time and refreshed when HEAD moves.
+find_package(Git QUIET)
+set(SYNCOPT_GIT_COMMIT "unknown")
+if(GIT_FOUND AND EXISTS "${PROJECT_SOURCE_DIR}/.git")
+  execute_process(COMMAND "${GIT_EXECUTABLE}" rev-parse --short=12 HEAD WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
+                  OUTPUT_VARIABLE SYNCOPT_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_result)
+  if(NOT git_result EQUAL 0)
+    set(SYNCOPT_GIT_COMMIT "unknown")
+  endif()
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/.git/HEAD")
+  file(READ "${PROJECT_SOURCE_DIR}/.git/HEAD" git_head)
+  if(git_head MATCHES "^ref: ([^\n]+)")
+    string(STRIP "${CMAKE_MATCH_1}" git_ref)
+    if(EXISTS "${PROJECT_SOURCE_DIR}/.git/${git_ref}")
+      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/.git/${git_ref}")
+    endif()
+  endif()
+endif()
+configure_file(build_info.hpp.in "${PROJECT_BINARY_DIR}/generated/report/build_info.hpp" @ONLY)
+
 add_library(syncopt_report STATIC
+  provenance.cpp
   interrupt.cpp
   gnuplot.cpp
   engagement_report.cpp
@@ -8,6 +29,6 @@ add_library(syncopt_report STATIC
   drag_figures.cpp
   gear_report.cpp
 )
-target_include_directories(syncopt_report PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(syncopt_report PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE "${PROJECT_BINARY_DIR}/generated")
 target_link_libraries(syncopt_report PUBLIC syncopt_design syncopt_constraints syncopt_cases syncopt_model Threads::Threads
                                      PRIVATE syncopt_warnings)

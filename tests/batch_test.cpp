@@ -18,8 +18,10 @@ TEST(Batch, SweepIsByteIdenticalForAnyThreadCount) {
     const CliResult two = run_cli("sweep --json --threads 2 " + sweep, dir);
     const CliResult many = run_cli("sweep --json --threads 7 " + sweep, dir);
     ASSERT_EQ(one.exit_code, 0) << one.err;
-    EXPECT_EQ(one.out, two.out) << sweep;
-    EXPECT_EQ(one.out, many.out) << sweep;
+    std::string hash_one, hash_many;
+    EXPECT_EQ(without_provenance(one.out, &hash_one), without_provenance(two.out)) << sweep;
+    EXPECT_EQ(without_provenance(one.out), without_provenance(many.out, &hash_many)) << sweep;
+    EXPECT_EQ(hash_one, hash_many);
   }
   std::filesystem::remove_all(dir);
 }
@@ -33,8 +35,8 @@ TEST(Batch, CheckDragmapAndWhatifAreByteIdenticalForAnyThreadCount) {
     const CliResult two = run_cli(command + " --threads 2", dir);
     const CliResult many = run_cli(command + " --threads 5", dir);
     ASSERT_FALSE(one.out.empty()) << one.err;
-    EXPECT_EQ(one.out, two.out) << command;
-    EXPECT_EQ(one.out, many.out) << command;
+    EXPECT_EQ(without_provenance(one.out), without_provenance(two.out)) << command;
+    EXPECT_EQ(without_provenance(one.out), without_provenance(many.out)) << command;
   }
   std::filesystem::remove_all(dir);
 }

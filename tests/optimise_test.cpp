@@ -99,6 +99,7 @@ TEST(Optimise, SameSeedAndAnyThreadCountGiveTheSameResult) {
   auto strip = [](std::string s) { // wall times differ, nothing else may
     auto j = nlohmann::json::parse(s);
     for (auto& g : j["gears"]) g.erase("wall_s");
+    j.erase("provenance"); // the command line and date
     return j;
   };
   EXPECT_EQ(strip(one.out), strip(two.out));

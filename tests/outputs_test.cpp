@@ -13,6 +13,7 @@
 
 #include "cases/case_loader.hpp"
 #include "cases/case_writer.hpp"
+#include "report/provenance.hpp"
 #include "tests/support/run_cli.hpp"
 
 namespace syncopt {
@@ -226,6 +227,46 @@ TEST(Outputs, CaseFilesUseTheShortestExactDigits) {
   const model::Case again = cases::load_case_text(toml, "written").gears.front();
   EXPECT_EQ(cases::case_to_toml(again), toml);
   EXPECT_EQ(again.cone.angle_rad, c.cone.angle_rad);
+}
+
+// FIPS 180-4's examples (one block, two blocks) and the empty message.
+TEST(Provenance, Sha256MatchesThePublishedExamples) {
+  EXPECT_EQ(report::sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(report::sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(report::sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+}
+
+// Every JSON names its version, commit, command line, date and the resolved case's hash; the hash
+// follows the values, not the text of the file.
+TEST(Provenance, EveryJsonSaysWhereItCameFrom) {
+  const auto dir = test::scratch_dir("provenance");
+  const std::string dct6 = "--case '" + test::bundled_case("dct6.toml").string() + "' ";
+  std::set<std::string> hashes;
+  for (const std::string args : {"simulate --json", "check --gear 4 --json", "dragmap --gear 4 --speeds 3 --json",
+                                 "maps --json", "case check --json", "sweep --param cone.angle_deg --values 7,8 --json",
+                                 "whatif --gear 4 --oil-temp 0 --json", "sensitivity --gear 4 --alignments 1 --json"}) {
+    const test::CliResult r = test::run_cli(dct6 + args, dir);
+    ASSERT_EQ(r.exit_code, 0) << args << r.err;
+    const nlohmann::json p = nlohmann::json::parse(r.out).at("provenance");
+    EXPECT_EQ(p.at("syncopt_version").get<std::string>().empty(), false) << args;
+    EXPECT_FALSE(p.at("git_commit").get<std::string>().empty()) << args;
+    EXPECT_NE(p.at("command_line").get<std::string>().find(args.substr(0, args.find(' '))), std::string::npos) << args;
+    EXPECT_EQ(p.at("date_utc").get<std::string>().size(), 20u) << "YYYY-MM-DDTHH:MM:SSZ";
+    EXPECT_EQ(p.at("case_sha256").get<std::string>().size(), 64u);
+    if (args.rfind("simulate", 0) == 0 || args.rfind("maps", 0) == 0 || args.rfind("case", 0) == 0) hashes.insert(p["case_sha256"]);
+  }
+  EXPECT_EQ(hashes.size(), 1u) << "the same resolved case, the same hash";
+  // The same values in another spelling: the same hash; another value: another.
+  const std::string text = test::read_text(test::bundled_case("dct6.toml"));
+  test::write_text(dir / "respelt.toml", "# the same case, commented\n" + text);
+  const auto hash_of = [&](const std::string& args) {
+    const test::CliResult r = test::run_cli(args + " simulate --json", dir);
+    return nlohmann::json::parse(r.out).at("provenance").at("case_sha256").get<std::string>();
+  };
+  EXPECT_EQ(hash_of("--case '" + (dir / "respelt.toml").string() + "'"), *hashes.begin());
+  EXPECT_NE(hash_of(dct6 + "--set gears.4.cone.angle_deg=7.5"), *hashes.begin());
+  std::filesystem::remove_all(dir);
 }
 
 } // namespace

@@ -75,7 +75,7 @@ TEST(ParetoCli, AnyThreadCountGivesTheSameFrontAndSensitivities) {
     const test::CliResult two = test::run_cli(dct6 + args + " --threads 2", dir);
     ASSERT_EQ(one.exit_code, 0) << one.err;
     EXPECT_EQ(one.exit_code, two.exit_code);
-    EXPECT_EQ(one.out, two.out) << args;
+    EXPECT_EQ(test::without_provenance(one.out), test::without_provenance(two.out)) << args;
   }
 }
 

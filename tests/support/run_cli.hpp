@@ -9,6 +9,8 @@
 #include <string>
 #include <sys/wait.h>
 
+#include <nlohmann/json.hpp>
+
 namespace syncopt::test {
 
 struct CliResult {
@@ -27,6 +29,15 @@ inline std::string read_text(const std::filesystem::path& p) {
 inline void write_text(const std::filesystem::path& p, const std::string& text) {
   std::ofstream out(p, std::ios::binary);
   out << text;
+}
+
+/// A JSON result with its "provenance" (command line, date: what differs between two runs of
+/// the same study) taken out, for comparing results byte for byte; the case hash must agree.
+inline std::string without_provenance(const std::string& json_text, std::string* case_sha256 = nullptr) {
+  auto j = nlohmann::json::parse(json_text);
+  if (case_sha256) *case_sha256 = j.at("provenance").at("case_sha256").get<std::string>();
+  j.erase("provenance");
+  return j.dump(2);
 }
 
 /// A fresh directory under the system temp dir, unique per test.
