@@ -80,6 +80,14 @@ std::vector<Figure> dimensionless_figures(const model::Case& d, const std::strin
   // cone_lock weighs the static friction: the design at mu_C,S, beside the dynamic Pi_C.
   const double pi_c_static = d.cone.count * d.cone.friction_static / std::sin(d.cone.angle_rad);
   script << friction_blocks("$PIC", 6.0, 4.0, 0.06, pi_c_at, d) << friction_blocks("$PII", 55.0, 20.0, 0.0, pi_i_at, d);
+  // The friction-scatter box of the design: the case's +- scatter on each friction coefficient
+  // (cone: from the low dynamic to the high static value, what the lock and blocking checks see).
+  const double scatter = d.requirements.friction_scatter;
+  const double pi_c_low = pi_c * (1 - scatter), pi_c_high = pi_c_static * (1 + scatter);
+  model::Chamfer low_chamfer = d.chamfer, high_chamfer = d.chamfer;
+  low_chamfer.friction *= 1 - scatter;
+  high_chamfer.friction *= 1 + scatter;
+  const double pi_i_low = model::laws::pi_index(low_chamfer, d.cone), pi_i_high = model::laws::pi_index(high_chamfer, d.cone);
   std::vector<std::string> terms = {"svg size 760,520 dynamic"};
   if (png) terms.push_back("pngcairo size 760,520");
   for (const std::string& term : terms) {
@@ -87,21 +95,39 @@ std::vector<Figure> dimensionless_figures(const model::Case& d, const std::strin
     const std::string c_name = prefix + "pi_c_map." + ext, i_name = prefix + "pi_i_map." + ext;
     outputs.push_back(c_name);
     outputs.push_back(i_name);
-    script << "set terminal " << term << " noenhanced\nset grid\nset key outside below center horizontal maxrows 4 font ',9'\n"
+    script << "set terminal " << term << " noenhanced\nset grid front\nset key outside below center horizontal maxrows 4 font ',9'\n"
            << kCurveColours;
+    // Feasible region shaded green below the limit, the failing one red above it.
+    script << std::setprecision(10) << "set object 1 rect from graph 0, graph 0 to graph 1, first " << d.cone.count
+           << " behind fc rgb '#e3f2e3' fs solid 1.0 noborder\nset object 2 rect from graph 0, first " << d.cone.count
+           << " to graph 1, graph 1 behind fc rgb '#f9e0e0' fs solid 1.0 noborder\n"
+           << "set label 1 'cone locks (mu_C,S >= n_c sin alpha)' at graph 0.98, first " << d.cone.count
+           << " right offset 0, 0.8 font ',9' tc rgb '#a00000' front\n"
+           << "set label 2 'no lock: feasible' at graph 0.98, first " << d.cone.count << " right offset 0, -0.8 font ',9' tc rgb '#1a6b1a' front\n";
     script << std::setprecision(3) << "set output '" << c_name << "'\nset title 'Pi_C = n_c mu_C / sin(alpha), n_c = " << d.cone.count
            << "'\nset xlabel 'cone angle alpha [deg]'\nset ylabel 'Pi_C'\nset xtics 1\n";
     script << "plot for [j=0:10] $PIC index j using 1:3 with lines lw 1.5 title sprintf('mu_C %.2f', 0.06 + 0.01*j), "
            << d.cone.count << " with lines lw 3 dt 2 lc rgb 'red' title 'lock limit, Pi_C = n_c', "
+           << "'-' using 1:2:3:4:5:6 with boxxyerror fs empty lw 2 lc rgb 'black' title 'friction scatter +-" << scatter * 100 << " %', "
            << "'-' using 1:2 with points pt 7 ps 2 lc rgb 'black' title 'design', "
            << "'-' using 1:2 with points pt 6 ps 2 lw 2 lc rgb 'black' title 'design, static mu_C,S'\n"
-           << std::setprecision(10) << alpha << " " << pi_c << "\ne\n" << alpha << " " << pi_c_static << "\ne\n";
+           << std::setprecision(10) << alpha << " " << pi_c << " " << alpha - 0.06 << " " << alpha + 0.06 << " " << pi_c_low << " "
+           << pi_c_high << "\ne\n" << alpha << " " << pi_c << "\ne\n" << alpha << " " << pi_c_static << "\ne\n";
+    script << "unset object\nunset label\n";
+    script << std::setprecision(10) << "set object 1 rect from graph 0, graph 0 to graph 1, first " << pi_c
+           << " behind fc rgb '#e3f2e3' fs solid 1.0 noborder\nset object 2 rect from graph 0, first " << pi_c
+           << " to graph 1, graph 1 behind fc rgb '#f9e0e0' fs solid 1.0 noborder\n"
+           << "set label 1 'unblocks early (Pi_I > Pi_C)' at graph 0.02, first " << pi_c << " left offset 0, 0.8 font ',9' tc rgb '#a00000' front\n"
+           << "set label 2 'blocks: feasible' at graph 0.02, first " << pi_c << " left offset 0, -0.8 font ',9' tc rgb '#1a6b1a' front\n";
     script << std::setprecision(3) << "set output '" << i_name << "'\nset title 'Pi_I = k(beta, mu_I) R_I / R_C at R_I / R_C = " << ratio
            << "'\nset xlabel 'chamfer angle beta [deg]'\nset ylabel 'Pi_I'\nset xtics 5\n";
     script << "plot for [j=0:10] $PII index j using 1:3 with lines lw 1.5 title sprintf('mu_I %.2f', 0.01*j), " << std::setprecision(10)
            << pi_c << " with lines lw 3 dt 2 lc rgb 'red' title 'blocking limit, Pi_C of the design', "
+           << "'-' using 1:2:3:4:5:6 with boxxyerror fs empty lw 2 lc rgb 'black' title 'friction scatter', "
            << "'-' using 1:2 with points pt 7 ps 2 lc rgb 'black' title 'design'\n"
+           << beta << " " << pi_i << " " << beta - 0.3 << " " << beta + 0.3 << " " << pi_i_low << " " << pi_i_high << "\ne\n"
            << beta << " " << pi_i << "\ne\n";
+    script << "unset object\nunset label\n";
   }
   return run_gnuplot(script.str(), "pi_c.csv", pi_cone_csv(d.cone.count), outputs);
 }
