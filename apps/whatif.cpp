@@ -14,105 +14,10 @@
 #include "apps/commands.hpp"
 #include "apps/work_pool.hpp"
 #include "constraints/assessment.hpp"
+#include "design/restoring.hpp"
 #include "model/oil.hpp"
 
 namespace syncopt::apps {
-
-namespace {
-
-constexpr double kDeg = model::kPi / 180;
-
-struct Fix {
-  std::string change; ///< "cone.count = 2", "chamfer.angle_deg = 56", ...
-  bool found = false;
-  double engagement_time_s = model::kNotGiven;
-};
-
-std::vector<std::string> failed(const constraints::GearAssessment& a) {
-  std::vector<std::string> out;
-  for (const auto& r : a.constraints)
-    if (!r.satisfied()) out.push_back(r.name);
-  if (a.shifts.front().result.outcome != model::Outcome::Engaged)
-    out.push_back(std::string("simulation: ") + model::outcome_name(a.shifts.front().result.outcome));
-  return out;
-}
-
-// Walks one family of changes in order and returns the first that makes the gear feasible.
-template <typename Apply>
-Fix first_feasible(const model::Case& c, const std::vector<model::DragMapPoint>& map, double t_k, int steps, Apply apply) {
-  for (int i = 1; i <= steps; ++i) {
-    model::Case candidate = c;
-    std::string label;
-    if (!apply(candidate, i, label)) break;
-    const constraints::GearAssessment a = constraints::assess_design(candidate, map, t_k);
-    if (a.feasible) return {label, true, a.engagement_time_s};
-  }
-  return {};
-}
-
-std::vector<Fix> restoring_changes(const model::Case& c, const std::vector<model::DragMapPoint>& map, double t_k) {
-  std::vector<Fix> fixes;
-  const model::DesignBounds& b = c.bounds;
-  // More cones (single -> double -> triple).
-  Fix cones = first_feasible(c, map, t_k, 2, [](model::Case& d, int i, std::string& label) {
-    d.cone.count += i;
-    label = "cone.count = " + std::to_string(d.cone.count);
-    return d.cone.count <= 3;
-  });
-  if (!cones.found) cones.change = "more cones: none up to a triple cone";
-  fixes.push_back(cones);
-  // A more acute chamfer, 1 deg at a time, down to its bound.
-  Fix chamfer = first_feasible(c, map, t_k, 40, [&](model::Case& d, int i, std::string& label) {
-    d.chamfer.angle_rad -= i * kDeg;
-    std::ostringstream os;
-    os << "chamfer.angle_deg = " << std::round(d.chamfer.angle_rad / kDeg * 10) / 10;
-    label = os.str();
-    return d.chamfer.angle_rad >= b.chamfer_angle_min_rad - 1e-9;
-  });
-  if (!chamfer.found) chamfer.change = "more acute chamfer: none down to the bound";
-  fixes.push_back(chamfer);
-  // A larger cone, 2 mm of diameter at a time, the chamfer pitch radius keeping its ratio.
-  Fix cone = first_feasible(c, map, t_k, 60, [&](model::Case& d, int i, std::string& label) {
-    const double ratio = d.chamfer.pitch_radius_m / d.cone.mean_radius_m;
-    d.cone.mean_radius_m += i * 1e-3;
-    d.chamfer.pitch_radius_m = ratio * d.cone.mean_radius_m;
-    std::ostringstream os;
-    os << "cone.mean_diameter_mm = " << d.cone.mean_radius_m * 2e3 << " (chamfer.pitch_diameter_mm = "
-       << d.chamfer.pitch_radius_m * 2e3 << ")";
-    label = os.str();
-    return d.cone.mean_radius_m <= b.cone_radius_max_m + 1e-9 && d.chamfer.pitch_radius_m <= b.chamfer_radius_max_m + 1e-9;
-  });
-  if (!cone.found) cone.change = "larger cone: none up to the bounds";
-  fixes.push_back(cone);
-  if (!cones.found && !chamfer.found && !cone.found) {
-    // All three at their limits together: does any design in the bounds restore it?
-    model::Case extreme = c;
-    extreme.cone.count = 3;
-    extreme.chamfer.angle_rad = b.chamfer_angle_min_rad;
-    const double ratio = std::min(b.radius_ratio_max, b.chamfer_radius_max_m / b.cone_radius_max_m);
-    extreme.cone.mean_radius_m = b.cone_radius_max_m;
-    extreme.chamfer.pitch_radius_m = ratio * b.cone_radius_max_m;
-    const constraints::GearAssessment a = constraints::assess_design(extreme, map, t_k);
-    Fix all;
-    all.found = a.feasible;
-    all.engagement_time_s = a.engagement_time_s;
-    std::ostringstream os;
-    os << "all three at their limits (triple cone, chamfer " << b.chamfer_angle_min_rad / kDeg << " deg, cone "
-       << b.cone_radius_max_m * 2e3 << " mm): " << (a.feasible ? "restores it" : "does not restore it");
-    if (!a.feasible) {
-      const constraints::ConstraintResult* worst = nullptr;
-      for (const auto& r : a.constraints)
-        if (!worst || r.margin < worst->margin) worst = &r;
-      os << "; " << worst->name << " still needs " << std::setprecision(3) << worst->value / worst->limit
-         << " x its limit (reduce the drag, e.g. evacuate the open clutch)";
-    }
-    all.change = os.str();
-    fixes.push_back(all);
-  }
-  return fixes;
-}
-
-} // namespace
 
 int run_whatif(const CommonOptions& options, const std::string& gear_choice, const std::vector<double>& temps_c) {
   const cases::CaseSet set = load_cases(options);
@@ -131,7 +36,7 @@ int run_whatif(const CommonOptions& options, const std::string& gear_choice, con
   // pool; the report below reads the results in order.
   struct Cell {
     constraints::GearAssessment a;
-    std::vector<Fix> fixes;
+    std::vector<design::RestoringChange> fixes;
   };
   std::vector<Cell> cells(gears.size() * all_c.size());
   std::mutex progress;
@@ -140,7 +45,7 @@ int run_whatif(const CommonOptions& options, const std::string& gear_choice, con
     const double t_k = all_c[i % all_c.size()] + model::kCelsiusToKelvin;
     const auto map = model::drag_map(c, {t_k}, c.requirements.map_speeds);
     cells[i].a = constraints::assess_design(c, map, t_k);
-    if (!cells[i].a.feasible) cells[i].fixes = restoring_changes(c, map, t_k);
+    if (!cells[i].a.feasible) cells[i].fixes = design::restoring_changes(c, map, t_k);
     std::lock_guard lock(progress);
     std::cerr << "whatif: gear " << c.gear.number << " at " << all_c[i % all_c.size()] << " degC assessed\n";
   });
@@ -157,7 +62,7 @@ int run_whatif(const CommonOptions& options, const std::string& gear_choice, con
       const Cell& cell = cells[g * all_c.size() + t];
       const constraints::GearAssessment& a = cell.a;
       const auto& design = a.shifts.front().result;
-      const std::vector<std::string> fails = failed(a);
+      const std::vector<std::string> fails = design::failing_checks(a);
       if (t_c == nominal_c) nominal_failed = fails;
       all_feasible = all_feasible && a.feasible;
       std::vector<std::string> flipped;
@@ -178,7 +83,7 @@ int run_whatif(const CommonOptions& options, const std::string& gear_choice, con
                               {"failing", fails},
                               {"flipped", flipped}};
       if (!a.feasible) {
-        for (const Fix& f : cell.fixes) {
+        for (const design::RestoringChange& f : cell.fixes) {
           text << "      change: " << f.change;
           if (f.found) text << std::fixed << std::setprecision(1) << "  (engages in " << f.engagement_time_s * 1e3 << " ms)" << std::defaultfloat;
           text << "\n";

@@ -6,6 +6,7 @@ add_library(syncopt_design
   sensitivity.cpp
   pareto.cpp
   rounding.cpp
+  restoring.cpp
 )
 target_include_directories(syncopt_design PUBLIC ${PROJECT_SOURCE_DIR})
 # Between constraints/ and apps/: the design problem knows the optimiser's interface, not its back ends.
