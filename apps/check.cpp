@@ -6,6 +6,8 @@
 
 #include "apps/commands.hpp"
 #include "report/gear_report.hpp"
+#include "cases/assumptions.hpp"
+#include "design/restoring.hpp"
 #include "apps/work_pool.hpp"
 
 #include <nlohmann/json.hpp>
@@ -91,13 +93,23 @@ int run_check(const CommonOptions& options, const std::string& gear_choice, cons
   if (!options.out_dir.empty()) {
     OutputFiles files(options.out_dir);
     std::cerr << "writing the report (sensitivities, gnuplot figures)...\n";
-    std::vector<design::GearSensitivity> sensitivities(selected.size());
-    run_parallel(selected.size(), options.threads,
-                 [&](std::size_t i) { sensitivities[i] = design::sensitivity(*selected[i], design::Objective::Design, 4); });
-    const GearReport report = gear_report(set, all, sensitivities);
+    ReportInputs inputs;
+    inputs.set = &set;
+    inputs.gears = all;
+    inputs.sensitivities.resize(selected.size());
+    inputs.fixes.resize(selected.size());
+    run_parallel(selected.size(), options.threads, [&](std::size_t i) {
+      inputs.sensitivities[i] = design::sensitivity(*selected[i], design::Objective::Design, 4);
+      if (!all[i].feasible) // the banner's fix: the smallest change of each kind that restores the gear
+        inputs.fixes[i] = design::restoring_changes(*selected[i], all[i].map, selected[i]->oil.temperature_k);
+    });
+    inputs.provenance = provenance_of(set);
+    inputs.assumed = cases::assumed_values_of_file(set.source);
+    const GearReport report = gear_report(inputs);
     files.add("report.md", report.markdown);
     files.add("report.html", report.html);
     files.add("check.json", json.dump(2) + "\n");
+    for (const auto& f : report.figures) files.add(f.name, f.content);
     for (const auto& path : files.commit()) std::cerr << "wrote " << path.string() << "\n";
   }
   return strict && !feasible ? kResultFailed : kSuccess;

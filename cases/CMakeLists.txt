@@ -3,6 +3,7 @@ add_library(syncopt_cases
   case_loader.cpp
   case_writer.cpp
   input_guard.cpp
+  assumptions.cpp
 )
 target_include_directories(syncopt_cases PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(syncopt_cases PRIVATE SYNCOPT_CASES_DIR="${SYNCOPT_CASES_DIR}")

@@ -55,6 +55,16 @@ std::vector<RestoringChange> restoring_changes(const model::Case& c, const std::
   });
   if (!chamfer.found) chamfer.change = "more acute chamfer: none down to the bound";
   fixes.push_back(chamfer);
+  // A blunter chamfer, for a ring that unblocks early (or a chamfer below its bound).
+  RestoringChange blunter = first_feasible(c, map, t_k, 40, [&](model::Case& d, int i, std::string& label) {
+    d.chamfer.angle_rad += i * kDeg;
+    std::ostringstream os;
+    os << "chamfer.angle_deg = " << std::round(d.chamfer.angle_rad / kDeg * 10) / 10;
+    label = os.str();
+    return d.chamfer.angle_rad <= b.chamfer_angle_max_rad + 1e-9;
+  });
+  if (!blunter.found) blunter.change = "blunter chamfer: none up to the bound";
+  fixes.push_back(blunter);
   // A larger cone, 2 mm of diameter at a time, the chamfer pitch radius keeping its ratio.
   RestoringChange cone = first_feasible(c, map, t_k, 60, [&](model::Case& d, int i, std::string& label) {
     const double ratio = d.chamfer.pitch_radius_m / d.cone.mean_radius_m;
@@ -68,7 +78,7 @@ std::vector<RestoringChange> restoring_changes(const model::Case& c, const std::
   });
   if (!cone.found) cone.change = "larger cone: none up to the bounds";
   fixes.push_back(cone);
-  if (!cones.found && !chamfer.found && !cone.found) {
+  if (!cones.found && !chamfer.found && !blunter.found && !cone.found) {
     // All three at their limits together: does any design in the bounds restore it?
     model::Case extreme = c;
     extreme.cone.count = 3;

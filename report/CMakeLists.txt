@@ -27,8 +27,10 @@ add_library(syncopt_report STATIC
   engagement_report.cpp
   dimensionless_maps.cpp
   drag_figures.cpp
+  html.cpp
   gear_report.cpp
 )
 target_include_directories(syncopt_report PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE "${PROJECT_BINARY_DIR}/generated")
+target_compile_definitions(syncopt_report PRIVATE SYNCOPT_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 target_link_libraries(syncopt_report PUBLIC syncopt_design syncopt_constraints syncopt_cases syncopt_model Threads::Threads
                                      PRIVATE syncopt_warnings)

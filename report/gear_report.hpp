@@ -1,25 +1,44 @@
 #pragma once
 // The feasibility report of `syncopt check --out`: report.md for reading and diffing, and a
-// self-contained report.html (inline SVG figures, no network): margin tables coloured by
-// margin, each gear's drag map with T_C,max, T_B,max and T_I,max across it, the dimensionless
-// maps with the design point, each gear's engagement trace and its sensitivities.
+// self-contained report.html (inline SVG figures, no network, an A4 print stylesheet): a verdict
+// banner (which gear fails, which constraint, at which worst point, and the changes that restore
+// it), what the drag maps covered with a warning when cold oil was not checked, provenance,
+// margin tables, per gear its drag map against its capacity lines, the design charts and the
+// engagement of its design shift as numbered, captioned figures (also written as SVG and PNG
+// files), its sensitivities, and the inputs with units and the values the case marks as assumed.
 
 #include <string>
 #include <vector>
 
+#include "cases/assumptions.hpp"
 #include "cases/case_loader.hpp"
 #include "constraints/assessment.hpp"
+#include "design/restoring.hpp"
 #include "design/sensitivity.hpp"
+#include "report/gnuplot.hpp"
+#include "report/provenance.hpp"
 
 namespace syncopt::report {
+
+/// Oil at or below this was "cold" for the coverage warning: cold-start drag is several times the
+/// warm drag (docs/decisions.md).
+inline constexpr double kColdOilC = 0.0;
+
+struct ReportInputs {
+  const cases::CaseSet* set = nullptr;
+  std::vector<constraints::GearAssessment> gears;
+  std::vector<design::GearSensitivity> sensitivities;          ///< one per gear, or none
+  std::vector<std::vector<design::RestoringChange>> fixes;     ///< one per gear; empty for a feasible gear
+  Provenance provenance;
+  std::vector<cases::AssumedValue> assumed;
+};
 
 struct GearReport {
   std::string markdown;
   std::string html;
+  std::vector<Figure> figures; ///< figNN_<what>.svg and .png, numbered as in the report
 };
 
-/// `sensitivities`: one per gear, in the same order (a section per gear).
-GearReport gear_report(const cases::CaseSet& set, const std::vector<constraints::GearAssessment>& gears,
-                       const std::vector<design::GearSensitivity>& sensitivities);
+GearReport gear_report(const ReportInputs& in);
 
 } // namespace syncopt::report
