@@ -16,6 +16,7 @@ add_executable(syncopt_tests
   sensitivity_test.cpp
   pareto_test.cpp
   outputs_test.cpp
+  figures_test.cpp
   cli_numbers_test.cpp
 )
 target_include_directories(syncopt_tests PRIVATE ${PROJECT_SOURCE_DIR})

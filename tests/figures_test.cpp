@@ -1,0 +1,170 @@
+// Figures and the report tested as a person looks at them (issue 12): every series a legend names
+// is drawn and its legend sample can be seen; the engagement figure has its panels, phases, title
+// block and failure mark; the report has its verdict, coverage, provenance, numbered figures (also
+// as files), print stylesheet and the values the case assumes.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <regex>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "cases/assumptions.hpp"
+#include "tests/support/run_cli.hpp"
+#include "tests/support/svg_series.hpp"
+
+namespace syncopt {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string dct6() { return "--case '" + test::bundled_case("dct6.toml").string() + "' "; }
+
+// Every titled series draws something, and its legend entry shows a line or a marker that can be
+// seen on white; `min_segments` for the curves drawn as lines.
+void expect_every_series_drawn(const fs::path& svg_file, int min_segments) {
+  const auto series = test::svg_series(test::read_text(svg_file));
+  int drawn = 0;
+  for (const auto& s : series) {
+    if (s.subpaths > 0 || s.points > 0) ++drawn;
+    if (s.title.empty()) continue;
+    const bool marker = s.points >= 2;             // the legend's marker and at least one on the plot
+    const bool box = !s.key_sample && s.subpaths >= 2; // a box series: its legend box and the box
+    EXPECT_TRUE(marker || box || (s.key_sample && s.visible_stroke)) << svg_file.filename() << ": legend of '" << s.title << "' shows nothing visible";
+    if (s.key_sample) {
+      EXPECT_GE(s.longest_subpath, min_segments) << svg_file.filename() << ": '" << s.title << "' is not drawn as a line";
+    }
+  }
+  EXPECT_GT(drawn, 0) << svg_file.filename();
+}
+
+TEST(Figures, EveryFigureOfEveryCommandDrawsEachSeriesItsLegendNames) {
+  const auto dir = test::scratch_dir("figures_all");
+  struct Run {
+    std::string args, out;
+    int min_segments;
+  };
+  for (const Run& run : {Run{"simulate", "sim", 10}, Run{"maps --gear 2", "maps", 4}, Run{"dragmap --speeds 6 --oil-temp 40,-20", "drag", 4},
+                         Run{"sweep --param cone.angle_deg --values 6.5,7.5", "sweep", 10}}) {
+    const fs::path out = dir / run.out;
+    const test::CliResult r = test::run_cli(dct6() + run.args + " --out '" + out.string() + "'", dir);
+    ASSERT_LE(r.exit_code, 1) << run.args << r.err;
+    int svgs = 0;
+    for (const auto& entry : fs::directory_iterator(out))
+      if (entry.path().extension() == ".svg") {
+        ++svgs;
+        expect_every_series_drawn(entry.path(), run.min_segments);
+        EXPECT_TRUE(fs::exists(fs::path(entry.path()).replace_extension(".png"))) << entry.path();
+      }
+    EXPECT_GT(svgs, 0) << run.args;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Figures, EngagementFigureIsAScopeWithPhasesTitleBlockAndItsFailureMarked) {
+  const auto dir = test::scratch_dir("figures_engagement");
+  const test::CliResult ok = test::run_cli(dct6() + "simulate --out '" + (dir / "ok").string() + "'", dir);
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  const std::string svg = test::read_text(dir / "ok" / "engagement.svg");
+  const auto series = test::svg_series(svg);
+  for (const char* title : {"x sleeve", "target gear", "sleeve (output shaft)", "P1 (apply)", "P2 (vented)", "P_IN (supply)",
+                            "F_H = (P1-P2) A_S", "cone T_C", "chamfer", "drag T_D, opposing"}) {
+    const test::SvgSeries* s = test::series_titled(series, title);
+    ASSERT_NE(s, nullptr) << title;
+    EXPECT_TRUE(s->visible_stroke && s->key_sample) << title;
+    EXPECT_GE(s->longest_subpath, 99) << title << ": one continuous line over the engagement";
+  }
+  for (const char* phase : {">pressure build-up<", ">free travel 1<", ">synchronisation<", ">unblocking<", ">free travel 2<",
+                            ">indexing<", ">final travel<"})
+    EXPECT_NE(svg.find(phase), std::string::npos) << phase;
+  EXPECT_NE(svg.find(">Gear 4, 5-4 downshift, engine 2000 rpm, oil 40 degC"), std::string::npos);
+  EXPECT_NE(svg.find(">Outcome: engaged in 118.85 ms<"), std::string::npos);
+  EXPECT_EQ(svg.find("Cause:"), std::string::npos);
+  // The synchronisation band behind the phase strip and each of the five panels.
+  int bands = 0;
+  for (std::size_t at = svg.find("<polygon fill = 'rgb(253, 226, 200)'"); at != std::string::npos;
+       at = svg.find("<polygon fill = 'rgb(253, 226, 200)'", at + 1))
+    ++bands;
+  EXPECT_EQ(bands, 6);
+
+  // A failure: the outcome, its cause and a mark at the failure time.
+  const test::CliResult bad = test::run_cli(dct6() + "--set gears.4.chamfer.angle_deg=12 simulate --out '" + (dir / "bad").string() + "'", dir);
+  ASSERT_EQ(bad.exit_code, 1) << bad.err;
+  const std::string failed = test::read_text(dir / "bad" / "engagement.svg");
+  EXPECT_NE(failed.find(">Outcome: early_unblocking in synchronisation at"), std::string::npos);
+  EXPECT_NE(failed.find(">Cause: blocking torque exceeds cone torque at contact"), std::string::npos);
+  EXPECT_NE(failed.find("stroke='rgb(192,   0,   0)'"), std::string::npos) << "the failure line";
+  // The trace's torques: positive cone torque drives synchronisation, positive drag opposes it.
+  const std::string csv = test::read_text(dir / "ok" / "trace.csv");
+  EXPECT_NE(csv.find(",cone_torque_nm,chamfer_torque_nm,drag_opposing_nm,"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(Figures, ReportIsFitForADesignReview) {
+  const auto dir = test::scratch_dir("figures_report");
+  const fs::path out = dir / "r";
+  const test::CliResult r = test::run_cli(dct6() + "check --out '" + out.string() + "'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string html = test::read_text(out / "report.html");
+  const std::string md = test::read_text(out / "report.md");
+  // The verdict banner: the failing gear, its constraints with worst points, and a fix.
+  EXPECT_NE(html.find("<section id=\"verdict\" class=\"banner fail\">"), std::string::npos);
+  EXPECT_NE(html.find("Gear 1 fails block_out (margin -38.0 %, worst at 2-1 downshift, 6000 rpm, 40 degC)"), std::string::npos);
+  EXPECT_NE(html.find("<ul class=\"fixes\">\n<li>Gear 1"), std::string::npos);
+  EXPECT_NE(md.find("**Verdict: INFEASIBLE**"), std::string::npos);
+  // Coverage: dct6 checks 40 degC only, so the cold-oil warning is there.
+  EXPECT_NE(html.find("Drag maps cover oil at 40 degC and engine speeds 1000-6000 rpm"), std::string::npos);
+  EXPECT_NE(html.find("id=\"cold-warning\""), std::string::npos);
+  // Provenance agrees with the JSON written beside it.
+  const nlohmann::json check = nlohmann::json::parse(test::read_text(out / "check.json"));
+  EXPECT_NE(html.find(check["provenance"]["case_sha256"].get<std::string>()), std::string::npos);
+  EXPECT_NE(html.find("check --out"), std::string::npos);
+  // Numbered figures in order, each caption naming its files, and those files written.
+  std::regex caption("<figcaption><b>Figure ([0-9]+)\\.</b>[^<]*Files: (fig[0-9]+_[a-z0-9_]+)\\.svg, (fig[0-9]+_[a-z0-9_]+)\\.png\\.</figcaption>");
+  int expected = 1;
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), caption); it != std::sregex_iterator(); ++it, ++expected) {
+    EXPECT_EQ(std::stoi((*it)[1]), expected);
+    EXPECT_TRUE(fs::file_size(out / ((*it)[2].str() + ".svg")) > 1000) << (*it)[2];
+    EXPECT_TRUE(fs::file_size(out / ((*it)[3].str() + ".png")) > 1000) << (*it)[3];
+  }
+  EXPECT_EQ(expected - 1, 24) << "four figures for each of six gears";
+  // Print: A4, figures kept whole, colours kept, and violations marked in text as well.
+  EXPECT_NE(html.find("@page{size:A4"), std::string::npos);
+  EXPECT_NE(html.find("print-color-adjust:exact"), std::string::npos);
+  EXPECT_NE(html.find("-38.0 % \u2717 violated"), std::string::npos);
+  // The inputs with units and what the case assumes.
+  EXPECT_NE(html.find("supply_pressure_bar"), std::string::npos);
+  EXPECT_NE(html.find("<code>actuator.supply_pressure_bar</code></td><td class=\"l\">20.0</td><td class=\"l\">assumed: DCT shift-actuator line pressure"),
+            std::string::npos);
+
+  // With cold oil in the map the warning goes.
+  const test::CliResult cold = test::run_cli(dct6() + "check --gear 4 --oil-temp 40,-20 --out '" + (dir / "cold").string() + "'", dir);
+  ASSERT_EQ(cold.exit_code, 0) << cold.err;
+  const std::string cold_html = test::read_text(dir / "cold" / "report.html");
+  EXPECT_EQ(cold_html.find("id=\"cold-warning\""), std::string::npos);
+  EXPECT_NE(cold_html.find("Drag maps cover oil at -20, 40 degC"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(Figures, AssumedValuesAreReadFromKeysAndTableComments) {
+  const std::string text = "[case]\nname = \"a # not a comment\"  # assumed? no: this is the name\n"
+                           "[actuator]\nsupply_pressure_bar = 20.0   # assumed: line pressure\npiston_diameter_mm = 15.0\n"
+                           "[clutch1]   # all assumed (a generic pack)\nplates = 6\n\n[gears.2]  # assumed: double cone\ncone.count = 2\n"
+                           "[ring]\nmass_kg = 0.06\n";
+  const auto values = cases::assumed_values(text);
+  ASSERT_EQ(values.size(), 4u);
+  EXPECT_EQ(values[0].key, "case.name"); // its comment says "assumed", though in a question
+  EXPECT_EQ(values[0].value, "\"a # not a comment\"");
+  EXPECT_EQ(values[1].key, "actuator.supply_pressure_bar");
+  EXPECT_EQ(values[1].value, "20.0");
+  EXPECT_EQ(values[1].reason, "assumed: line pressure");
+  EXPECT_EQ(values[1].line, 4);
+  EXPECT_EQ(values[2].key, "clutch1.plates");
+  EXPECT_EQ(values[2].reason, "all assumed (a generic pack)");
+  EXPECT_EQ(values[3].key, "gears.2.cone.count");
+}
+
+} // namespace
+} // namespace syncopt
