@@ -26,3 +26,12 @@ target_compile_definitions(syncopt_tests PRIVATE
 target_link_libraries(syncopt_tests PRIVATE syncopt_app GTest::gtest_main syncopt_warnings)
 add_dependencies(syncopt_tests syncopt)
 gtest_discover_tests(syncopt_tests)
+
+# The report in a real browser (headless Chromium, network blocked): scripts/install-deps
+# installs chromium; without it the test reports itself skipped (exit 77). Its screenshots and
+# PDF stay in build/<preset>/browser_test for a person to look at.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME Browser.ReportInHeadlessChromium
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_in_browser.py
+                 --syncopt $<TARGET_FILE:syncopt> --case ${SYNCOPT_CASES_DIR}/dct6.toml --out ${CMAKE_BINARY_DIR}/browser_test)
+set_tests_properties(Browser.ReportInHeadlessChromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS browser)
