@@ -94,7 +94,7 @@ GearOptimum optimise_gear(const model::Case& c, const std::string& solver, const
   }
   if (!have_baseline) // the case's own cone count was not among those solved
     best.baseline_objective_s = design::DesignEvaluator(c, objective, alignments).evaluate(c).objective_s;
-  // Re-check the optimum (style.md habit 5): every constraint as reported, over the full drag
+  // Re-check the optimum (never trust a solver's own report): every constraint as reported, over the full drag
   // map, with the same engagements the optimiser evaluated.
   best.evaluation = kept->evaluator().evaluate(best.design);
   best.recheck_feasible = kept->evaluator().recheck(best.evaluation).feasible;

@@ -78,7 +78,19 @@ std::vector<RestoringChange> restoring_changes(const model::Case& c, const std::
   });
   if (!cone.found) cone.change = "larger cone: none up to the bounds";
   fixes.push_back(cone);
-  if (!cones.found && !chamfer.found && !blunter.found && !cone.found) {
+  // A larger chamfer pitch circle alone, 2 mm of diameter at a time: more index torque for the
+  // same force, up to the package and the radius-ratio limit.
+  RestoringChange pitch = first_feasible(c, map, t_k, 60, [&](model::Case& d, int i, std::string& label) {
+    d.chamfer.pitch_radius_m += i * 1e-3;
+    std::ostringstream os;
+    os << "chamfer.pitch_diameter_mm = " << d.chamfer.pitch_radius_m * 2e3;
+    label = os.str();
+    return d.chamfer.pitch_radius_m <= b.chamfer_radius_max_m + 1e-9 &&
+           d.chamfer.pitch_radius_m <= b.radius_ratio_max * d.cone.mean_radius_m + 1e-9;
+  });
+  if (!pitch.found) pitch.change = "larger chamfer pitch circle: none up to the bounds";
+  fixes.push_back(pitch);
+  if (!cones.found && !chamfer.found && !blunter.found && !cone.found && !pitch.found) {
     // All three at their limits together: does any design in the bounds restore it?
     model::Case extreme = c;
     extreme.cone.count = 3;

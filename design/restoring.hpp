@@ -1,8 +1,9 @@
 #pragma once
 // The smallest evaluated change of each kind that makes a failing gear feasible: more cones, a
-// more acute or a blunter chamfer, a larger cone (the chamfer keeping its radius ratio), and, when none of
-// these alone does it, all three at their bounds together. What `whatif` prints and the
-// report's verdict banner offers as the fix.
+// more acute or a blunter chamfer, a larger cone (the chamfer keeping its radius ratio), a larger
+// chamfer pitch circle alone, and, when none of these alone does it, cone count, chamfer angle and
+// cone size at their bounds together. What `whatif` prints and the report's verdict banner offers
+// as the fix.
 
 #include <string>
 #include <vector>

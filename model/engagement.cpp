@@ -1,4 +1,4 @@
-// The engagement phase machine. Each mode is declared once (style.md, as Drake's witness
+// The engagement phase machine. Each mode is declared once (as Drake's witness
 // functions): its law, the states it integrates, and its named witness functions with their
 // directions and handlers. After a witness crosses zero the state is settled (clamped, impact
 // applied), the mode switched and the integrator of the new mode's states restarted;
@@ -313,7 +313,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
 
   // ---- modes --------------------------------------------------------------------------------
 
-  // A witness function (style.md): a named quantity whose zero, crossed in its direction, is
+  // A witness function (as in Drake): a named quantity whose zero, crossed in its direction, is
   // an event; its handler settles the state and picks the next mode. A witness that does not
   // apply at a state returns kUnused.
   struct Witness {

@@ -1,7 +1,7 @@
 #pragma once
 // Parameters of one synchroniser engagement, SI units throughout (m, kg, s, N, Pa, rad, rad/s, K).
 // Immutable inputs: the case loader (cases/) fills them, the simulator only reads them.
-// Symbols in comments are those of shared/design/model.md.
+// Symbols in comments are those of docs/model.md and docs/drag.md (the theory manual).
 
 #include <cmath>
 #include <limits>

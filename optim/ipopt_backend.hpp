@@ -1,5 +1,5 @@
 #pragma once
-// The one adapter to Ipopt 3.11 (toolchain.md B2): no other file includes an Ipopt header.
+// The one adapter to Ipopt 3.11: no other file includes an Ipopt header.
 // Ipopt with MUMPS is not thread-safe: every solve holds one process-wide lock.
 
 #include "optim/nlopt_backend.hpp"

@@ -84,8 +84,8 @@ BackendOutcome run(nlopt::opt& opt, Recorder& rec, std::vector<double> u) {
   return out;
 }
 
-// The tolerance only affects NLopt's stopping test (toolchain.md B1); feasibility of the answer
-// is judged on the record.
+// A constraint's tolerance only affects NLopt's stopping test ("considered feasible for judging
+// whether to stop", NLopt 2.7.1's reference); feasibility of the answer is judged on the record.
 void add_constraints(nlopt::opt& opt, std::vector<Context>& contexts, double tolerance) {
   for (Context& ctx : contexts) opt.add_inequality_constraint(constraint, &ctx, std::max(tolerance, 1e-8));
 }
@@ -112,7 +112,7 @@ BackendOutcome nlopt_solve(Recorder& rec, const SolverOptions& options, const st
     global.set_population(20 * (n + 1));
     BackendOutcome g = run(global, rec, start);
     if (g.status == "failed") return g;
-    start = g.u; // ISRES never converges on xtol: polish locally (toolchain.md B1)
+    start = g.u; // ISRES never converges on xtol: polish locally
   }
   nlopt::opt local(options.algorithm == "isres" ? nlopt::LN_COBYLA : local_algorithm(options.algorithm), n);
   local.set_lower_bounds(lo);

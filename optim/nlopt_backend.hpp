@@ -1,5 +1,5 @@
 #pragma once
-// The one adapter to NLopt 2.7.1 (toolchain.md B1): no other file includes nlopt.hpp.
+// The one adapter to NLopt 2.7.1: no other file includes nlopt.hpp.
 
 #include "optim/recorder.hpp"
 

@@ -49,7 +49,7 @@ SolveResult solve(Problem& problem, const SolverOptions& options) {
     if (!o.multipliers.empty()) result.multipliers = o.multipliers;
   }
   // The answer is the best feasible point of the record (COBYLA may return its last point,
-  // SLSQP an infeasible one: toolchain.md B1), re-evaluated.
+  // SLSQP an infeasible one), re-evaluated.
   const Evaluation* best = nullptr;
   for (const Evaluation& e : rec.record())
     if (e.feasible && (!best || e.values.objective < best->values.objective)) best = &e;

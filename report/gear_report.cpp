@@ -208,7 +208,7 @@ Verdict verdict_of(const ReportInputs& in) {
       any = true;
     }
     if (!any) {
-      fix << "no single change of cone count, chamfer angle or cone size within the bounds restores it";
+      fix << "no single change of cone count, chamfer angle, cone size or chamfer pitch circle within the bounds restores it";
       if (!together.empty()) fix << "; " << together;
     }
     v.fixes.push_back("Gear " + std::to_string(a.design.gear.number) + (any ? ", the smallest evaluated change of each kind that restores it alone: " : ": ") + fix.str());
@@ -335,10 +335,11 @@ GearReport gear_report(const ReportInputs& in) {
        << "<dt>syncopt</dt><dd>" << html_escape(p.version) << ", commit " << html_escape(p.git_commit) << "</dd>"
        << "<dt>command line</dt><dd>" << html_escape(p.command_line) << "</dd><dt>date (UTC)</dt><dd>" << html_escape(p.date_utc)
        << "</dd><dt>case SHA-256</dt><dd>" << p.case_sha256 << "</dd><dt>model</dt><dd><a href=\"file://" << html_escape(SYNCOPT_DOCS_DIR)
-       << "/theory.md\">docs/theory.md</a> (syncopt's theory manual: equations cited as (n))</dd></dl></section>\n";
+       << "/model.md\">docs/model.md</a> and <a href=\"file://" << html_escape(SYNCOPT_DOCS_DIR)
+       << "/drag.md\">docs/drag.md</a>, syncopt's theory manual (sections and equations (M1)..., (D1)... cited there)</dd></dl></section>\n";
   md << "\n## Provenance\n\n| | |\n|---|---|\n| syncopt | " << p.version << ", commit " << p.git_commit << " |\n| command line | `"
      << md_cell(p.command_line) << "` |\n| date (UTC) | " << p.date_utc << " |\n| case SHA-256 | `" << p.case_sha256
-     << "` |\n| model | docs/theory.md, syncopt's theory manual |\n";
+     << "` |\n| model | docs/model.md and docs/drag.md, syncopt's theory manual |\n";
 
   // Summary: gears x constraints.
   html << "<section id=\"summary\"><h2 style=\"break-before:auto\">Summary</h2>\n<table><tr><th>gear</th><th>verdict</th><th>engagement [ms]</th>";
@@ -374,7 +375,7 @@ GearReport gear_report(const ReportInputs& in) {
     std::ostringstream design;
     design << "Design: cone " << rounded(c.cone.angle_rad * 180 / model::kPi) << " deg, mean diameter " << rounded(2e3 * c.cone.mean_radius_m)
            << " mm, " << c.cone.count << " cone(s); chamfer " << rounded(c.chamfer.angle_rad * 180 / model::kPi) << " deg, pitch diameter "
-           << rounded(2e3 * c.chamfer.pitch_radius_m) << " mm. Design shift " << shift.what << " at " << fixed(shift.engine_speed_rpm, 0)
+           << rounded(2e3 * c.chamfer.pitch_radius_m) << " mm. Simulated: " << shift.what << " at " << fixed(shift.engine_speed_rpm, 0)
            << " rpm, " << fixed(shift.oil_temp_c, 0) << " degC: " << model::outcome_name(shift.result.outcome)
            << (model::given(shift.result.total_time_s) ? " in " + fixed(shift.result.total_time_s * 1e3, 1) + " ms" : "") << ".";
     md << "\n## Gear " << c.gear.number << (a.feasible ? "" : " (infeasible)") << "\n\n" << design.str()

@@ -1,5 +1,5 @@
 // The optimisation layer on analytic problems with known optima, run through every back end
-// (style.md habit 9): an active constraint, an infeasible start, a region that cannot be
+// (as a solver library tests its own): an active constraint, an infeasible start, a region that cannot be
 // evaluated, seeds that reproduce.
 
 #include <gtest/gtest.h>
@@ -13,7 +13,8 @@ namespace syncopt::optim {
 namespace {
 
 // min (x0 - 1)^2 + (x1 - 2)^2  s.t.  x0 + x1 <= 2, box [-5, 5]^2: optimum (0.5, 1.5), f = 0.5,
-// the constraint active (toolchain.md B1's check problem).
+// the constraint active: the smallest problem on which a back end can mistake its stopping
+// tolerance for feasibility.
 class Quadratic : public Problem {
  public:
   Quadratic(double x0 = 0, double x1 = 0, bool analytic = true) : start_{x0, x1}, analytic_(analytic) {}
