@@ -24,10 +24,12 @@ nlohmann::json design_json(const std::vector<double>& x, int cones) {
           {"chamfer_pitch_diameter_mm", x[3]}, {"cone_count", cones}};
 }
 
+// The measure and its epsilon bound get their own column names, so a measure that is also a
+// variable (the cone diameter) is not a second column of the same name.
 std::string front_csv(const design::Front& f) {
   std::ostringstream os;
   os << std::setprecision(10) << "index,knee,cone_angle_deg,mean_cone_diameter_mm,chamfer_angle_deg,chamfer_pitch_diameter_mm,objective_s,"
-     << design::measure_key(f.measure) << ",epsilon,solver,status,feasible\n";
+     << "measure_" << design::measure_key(f.measure) << ",epsilon_" << design::measure_key(f.measure) << ",solver,status,feasible\n";
   for (std::size_t i = 0; i < f.points.size(); ++i) {
     const design::FrontPoint& p = f.points[i];
     os << i << "," << (static_cast<int>(i) == f.knee) << "," << p.x[0] << "," << p.x[1] << "," << p.x[2] << "," << p.x[3] << ","

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <regex>
 #include <set>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -164,6 +165,39 @@ TEST(Figures, AssumedValuesAreReadFromKeysAndTableComments) {
   EXPECT_EQ(values[2].key, "clutch1.plates");
   EXPECT_EQ(values[2].reason, "all assumed (a generic pack)");
   EXPECT_EQ(values[3].key, "gears.2.cone.count");
+}
+
+// The data contract (README, "Output files"): every CSV column appears once and names its unit,
+// or is one of the documented dimensionless or text columns.
+TEST(DataContract, EveryCsvColumnIsUniqueAndNamesItsUnit) {
+  const auto dir = test::scratch_dir("data_contract");
+  const std::regex unit(".*_(s|m|m_s|pa|rad_s|nm|n|rpm|c|deg|mm|j_mm2|w_mm2|rad|j)$");
+  const std::set<std::string> unitless = {"gear", "previous_gear", "shift", "outcome", "cause", "phase", "solver", "status",
+                                          "index", "knee", "start", "ok", "feasible", "pi_c", "pi_i", "pi_d",
+                                          "cone_friction", "chamfer_friction"};
+  int files = 0;
+  for (const std::string args : {"simulate", "maps", "dragmap --gear 4 --speeds 3", "sweep --param cone.angle_deg --values 7,8",
+                                 "pareto --gear 4 --versus cone_diameter --points 2 --max-evaluations 20",
+                                 "optimise --gear 6 --solver nlopt --max-evaluations 20"}) {
+    const fs::path out = dir / std::to_string(files);
+    const test::CliResult r = test::run_cli(dct6() + args + " --out '" + out.string() + "'", dir);
+    ASSERT_LE(r.exit_code, 1) << args << r.err;
+    for (const auto& entry : fs::directory_iterator(out)) {
+      if (entry.path().extension() != ".csv") continue;
+      ++files;
+      const std::string text = test::read_text(entry.path());
+      std::istringstream header(text.substr(0, text.find('\n')));
+      std::set<std::string> seen;
+      for (std::string column; std::getline(header, column, ',');) {
+        EXPECT_TRUE(seen.insert(column).second) << entry.path().filename() << ": '" << column << "' twice";
+        const bool margin = column.size() > 7 && column.compare(column.size() - 7, 7, "_margin") == 0;
+        EXPECT_TRUE(std::regex_match(column, unit) || unitless.count(column) || margin)
+            << entry.path().filename() << ": '" << column << "' names no unit";
+      }
+    }
+  }
+  EXPECT_GE(files, 7);
+  fs::remove_all(dir);
 }
 
 } // namespace
