@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <map>
 #include <sstream>
 
+#include "constraints/closed_form.hpp"
 #include "model/oil.hpp"
 #include "report/colours.hpp"
 
@@ -50,7 +52,15 @@ std::string dragmap_csv(const std::vector<model::DragMapPoint>& points) {
 // Figures of Pi_D against engine speed, every gear, one per direction and temperature
 // (the paper's Figures 8 and 9).
 std::vector<Figure> dragmap_figures(const std::string& csv, const std::vector<double>& temps_c,
-                                    const std::vector<model::DragMapPoint>& points) {
+                                    const std::vector<model::DragMapPoint>& points, const std::vector<model::Case>& gears) {
+  // Each gear's binding capacity in Pi_D units: T / (F_A R_C) with its own design.
+  std::map<int, std::pair<double, std::string>> capacity;
+  for (const model::Case& c : gears) {
+    const double scale = c.actuator.design_force_n() * c.cone.mean_radius_m;
+    const constraints::ConstraintResult sync = constraints::sync_capacity(c, {}), block = constraints::block_out(c, {});
+    capacity[c.gear.number] = sync.limit <= block.limit ? std::make_pair(sync.limit / scale, std::string("T_C,max"))
+                                                        : std::make_pair(block.limit / scale, std::string("T_B,max"));
+  }
   std::string script;
   std::vector<std::string> outputs;
   for (double t_c : temps_c)
@@ -59,7 +69,7 @@ std::vector<Figure> dragmap_figures(const std::string& csv, const std::vector<do
         const std::string name = "pi_d_" + dir + "_" + temperature_label(t_c) + "." + ext;
         outputs.push_back(name);
         script += std::string("set terminal ") + (ext == "svg" ? "svg size 800,500 dynamic" : "pngcairo size 800,500") +
-                  " noenhanced\nset output '" + name + "'\nset datafile separator ','\nset grid\nset key outside right\n";
+                  " noenhanced\nset output '" + name + "'\nset datafile separator ','\nset grid\nset key outside right font ',9'\n";
         std::ostringstream title;
         title << "Dimensionless drag Pi_D, " << (dir == "down" ? "downshifts" : "upshifts") << " into each gear, " << t_c << " degC";
         script += "set title '" + title.str() + "'\nset xlabel 'engine speed [rpm]'\nset ylabel 'Pi_D = T_D / (F_A R_C)'\nplot ";
@@ -75,6 +85,13 @@ std::vector<Figure> dragmap_figures(const std::string& csv, const std::vector<do
                     " title 'gear " + std::to_string(g) + "'";
           first = false;
         }
+        for (int g : gears)
+          if (const auto it = capacity.find(g); it != capacity.end()) {
+            std::ostringstream line;
+            line << std::setprecision(9) << ", " << it->second.first << " with lines lw 2 dt 2 " << gear_colour(g) << " title 'gear "
+                 << g << " limit (" << it->second.second << ")'";
+            script += line.str();
+          }
         script += "\n";
       }
     }

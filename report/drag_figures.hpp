@@ -17,8 +17,10 @@ model::DragBreakdown opposing_breakdown(const model::DragMapPoint& p);
 /// The drag-map CSV (`dragmap.csv`'s columns) of these points.
 std::string dragmap_csv(const std::vector<model::DragMapPoint>& points);
 
-/// pi_d_{down,up}_<T>C.{svg,png} for each temperature (m20C is -20 degC).
+/// pi_d_{down,up}_<T>C.{svg,png} for each temperature (m20C is -20 degC): each gear's Pi_D curve
+/// and, in the gear's colour, its binding capacity on the same scale (the lower of T_C,max and
+/// T_B,max with their margins, from `gears`), so that a curve above its line is infeasible.
 std::vector<Figure> dragmap_figures(const std::string& csv, const std::vector<double>& temps_c,
-                                    const std::vector<model::DragMapPoint>& points);
+                                    const std::vector<model::DragMapPoint>& points, const std::vector<model::Case>& gears);
 
 } // namespace syncopt::report

@@ -174,8 +174,22 @@ TEST(Outputs, EachGearKeepsItsColourInEveryFigure) {
   const std::filesystem::path out = dir / "d";
   const test::CliResult r = test::run_cli("dragmap --case '" + test::bundled_case("dct6.toml").string() + "' --speeds 5 --out '" + out.string() + "'", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto down = gear_strokes(test::read_text(out / "pi_d_down_40C.svg"));
-  const auto up = gear_strokes(test::read_text(out / "pi_d_up_40C.svg"));
+  auto down = gear_strokes(test::read_text(out / "pi_d_down_40C.svg"));
+  auto up = gear_strokes(test::read_text(out / "pi_d_up_40C.svg"));
+  // Each gear's capacity line is drawn in the gear's colour; then only the curves are compared.
+  for (auto* figure : {&down, &up}) {
+    for (auto it = figure->begin(); it != figure->end();) {
+      const std::size_t limit = it->first.find(" limit (");
+      if (limit == std::string::npos) {
+        ++it;
+        continue;
+      }
+      const std::string gear = it->first.substr(0, limit);
+      ASSERT_TRUE(figure->count(gear)) << it->first;
+      EXPECT_EQ(it->second, figure->at(gear)) << it->first;
+      it = figure->erase(it);
+    }
+  }
   ASSERT_EQ(down.size(), 5u); // gears 1-5 have a gear above them
   ASSERT_EQ(up.size(), 5u);   // gears 2-6 one below
   int shared = 0;
