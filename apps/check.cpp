@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 #include "constraints/assessment.hpp"
+#include "constraints/closed_form.hpp"
 #include "model/oil.hpp"
 
 namespace syncopt::apps {
@@ -32,7 +33,17 @@ nlohmann::json constraint_to_json(const constraints::ConstraintResult& r) {
 
 nlohmann::json assessment_to_json(const constraints::GearAssessment& a) {
   nlohmann::json list = nlohmann::json::array();
-  for (const auto& r : a.constraints) list.push_back(constraint_to_json(r));
+  for (const auto& r : a.constraints) {
+    nlohmann::json j = constraint_to_json(r);
+    // geometry is one constraint here and several conditions in the optimiser: name them alike.
+    if (r.name == "geometry") {
+      j["conditions"] = nlohmann::json::array();
+      for (const auto& t : constraints::geometry_terms(a.design))
+        j["conditions"].push_back({{"name", t.condition}, {"margin", t.margin}, {"value", t.value}, {"limit", t.limit},
+                                   {"unit", t.unit}, {"detail", t.detail}});
+    }
+    list.push_back(j);
+  }
   const model::EngagementResult& design = a.shifts.front().result;
   return {{"gear", a.design.gear.number},
           {"feasible", a.feasible},

@@ -200,5 +200,27 @@ TEST(DataContract, EveryCsvColumnIsUniqueAndNamesItsUnit) {
   fs::remove_all(dir);
 }
 
+// check reports geometry as one constraint and lists its conditions under the optimiser's names,
+// so a margin column of optimise (radius_ratio_max_margin) is found in check.json.
+TEST(DataContract, CheckNamesGeometrysConditionsAsTheOptimiserDoes) {
+  const auto dir = test::scratch_dir("data_contract_geometry");
+  const test::CliResult r = test::run_cli(dct6() + "check --gear 4 --json", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::set<std::string> names;
+  double smallest = 1e9, reported = 0;
+  const nlohmann::json check = nlohmann::json::parse(r.out);
+  for (const auto& c : check["gears"][0]["constraints"])
+    if (c["name"] == "geometry") {
+      reported = c["margin"].get<double>();
+      for (const auto& t : c["conditions"]) {
+        names.insert(t["name"].get<std::string>());
+        smallest = std::min(smallest, t["margin"].get<double>());
+      }
+    }
+  for (const char* name : {"radius_ratio_min", "radius_ratio_max", "sleeve_travel"}) EXPECT_TRUE(names.count(name)) << name;
+  EXPECT_DOUBLE_EQ(reported, smallest) << "geometry's margin is its smallest condition's";
+  fs::remove_all(dir);
+}
+
 } // namespace
 } // namespace syncopt
