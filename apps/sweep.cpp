@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
+#include "cases/case_schema.hpp"
 #include "report/engagement_report.hpp"
 #include "apps/work_pool.hpp"
 #include "model/drag_torque.hpp"
@@ -129,6 +130,12 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
     OutputFiles files(options.out_dir);
     files.add("sweep.csv", csv.str());
     files.add("sweep.json", json.dump(2) + "\n");
+    // The legend in the words of the schema ("cone half angle alpha = 7 deg"), the key in the title.
+    std::string key = o.param;
+    if (key.rfind("gears.", 0) == 0 && key.find('.', 6) != std::string::npos) key = key.substr(key.find('.', 6) + 1);
+    const cases::KeySpec* spec = cases::find_key(key);
+    const std::string quantity = spec ? std::string(spec->meaning) : o.param;
+    const std::string unit = spec && !spec->unit.empty() ? " " + std::string(spec->unit) : "";
     std::ostringstream traces, plot;
     for (size_t i = 0; i < points.size(); ++i) {
       for (const auto& s : points[i].result.trace) traces << s.t_s * 1e3 << " " << s.x_m * 1e3 << "\n";
@@ -136,13 +143,13 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
       const model::EngagementResult& r = points[i].result;
       const std::string failed = r.outcome == model::Outcome::Engaged ? "" : std::string(" (") + model::outcome_name(r.outcome) + ")";
       plot << (i ? ", " : "") << "'traces.dat' index " << i << " with lines lw 2" << (failed.empty() ? "" : " dt 2") << " title "
-           << gnuplot_quote(o.param + " = " + points[i].value + failed);
+           << gnuplot_quote(quantity + " = " + points[i].value + unit + failed);
     }
     std::string script;
     for (const std::string term : {"svg size 900,500 dynamic", "pngcairo size 900,500"}) {
       const std::string ext = term.rfind("svg", 0) == 0 ? "svg" : "png";
       script += "set terminal " + term + " noenhanced\nset output 'sleeve_displacement." + ext +
-                "'\nset grid\nset key bottom right\nset title " + gnuplot_quote("Sleeve displacement, " + o.param + " varied") + "\n"
+                "'\nset grid\nset key bottom right\nset title " + gnuplot_quote("Sleeve displacement, " + quantity + " (" + o.param + ") varied; dashed: failed") + "\n"
                 "set xlabel 'time [ms]'\nset ylabel 'sleeve position [mm]'\nplot " + plot.str() + "\n";
     }
     const auto figures = run_gnuplot(script, "traces.dat", traces.str(), {"sleeve_displacement.svg", "sleeve_displacement.png"});

@@ -61,6 +61,9 @@ TEST(Figures, EveryFigureOfEveryCommandDrawsEachSeriesItsLegendNames) {
       }
     EXPECT_GT(svgs, 0) << run.args;
   }
+  // The sweep's legend speaks the schema's words and units, not the raw key.
+  const std::string sweep = test::read_text(dir / "sweep" / "sleeve_displacement.svg");
+  EXPECT_NE(sweep.find("<text>cone half angle alpha = 6.5 deg</text>"), std::string::npos);
   fs::remove_all(dir);
 }
 
