@@ -152,6 +152,27 @@ TEST(Figures, ReportIsFitForADesignReview) {
   fs::remove_all(dir);
 }
 
+// The design charts show where a design is feasible: regions shaded on both sides of the limit,
+// the limit scaled by the cone count, the design with its friction-scatter box.
+TEST(Figures, DesignChartsShadeTheFeasibleRegionAndShowTheScatterBox) {
+  const auto dir = test::scratch_dir("figures_charts");
+  const test::CliResult r = test::run_cli(dct6() + "maps --gear 2 --out '" + (dir / "m").string() + "'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* name : {"pi_c_map.svg", "pi_i_map.svg"}) {
+    const std::string svg = test::read_text(dir / "m" / name);
+    EXPECT_NE(svg.find("fill = 'rgb(227, 242, 227)'"), std::string::npos) << name << ": feasible region";
+    EXPECT_NE(svg.find("fill = 'rgb(249, 224, 224)'"), std::string::npos) << name << ": failing region";
+    bool box = false;
+    for (const auto& s : test::svg_series(svg))
+      if (s.title.rfind("friction scatter", 0) == 0) box = s.subpaths >= 2; // its legend box and the box itself
+    EXPECT_TRUE(box) << name;
+  }
+  const std::string pi_c = test::read_text(dir / "m" / "pi_c_map.svg");
+  EXPECT_NE(pi_c.find("n_c = 2"), std::string::npos) << "gear 2 is a double cone";
+  EXPECT_NE(pi_c.find(">cone locks (mu_C,S >= n_c sin alpha)<"), std::string::npos);
+  fs::remove_all(dir);
+}
+
 TEST(Figures, AssumedValuesAreReadFromKeysAndTableComments) {
   const std::string text = "[case]\nname = \"a # not a comment\"  # assumed? no: this is the name\n"
                            "[actuator]\nsupply_pressure_bar = 20.0   # assumed: line pressure\npiston_diameter_mm = 15.0\n"
