@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -126,12 +125,18 @@ TEST(Figures, ReportIsFitForADesignReview) {
   EXPECT_NE(html.find(check["provenance"]["case_sha256"].get<std::string>()), std::string::npos);
   EXPECT_NE(html.find("check --out"), std::string::npos);
   // Numbered figures in order, each caption naming its files, and those files written.
-  std::regex caption("<figcaption><b>Figure ([0-9]+)\\.</b>[^<]*Files: (fig[0-9]+_[a-z0-9_]+)\\.svg, (fig[0-9]+_[a-z0-9_]+)\\.png\\.</figcaption>");
   int expected = 1;
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), caption); it != std::sregex_iterator(); ++it, ++expected) {
-    EXPECT_EQ(std::stoi((*it)[1]), expected);
-    EXPECT_TRUE(fs::file_size(out / ((*it)[2].str() + ".svg")) > 1000) << (*it)[2];
-    EXPECT_TRUE(fs::file_size(out / ((*it)[3].str() + ".png")) > 1000) << (*it)[3];
+  for (std::size_t at = html.find("<figcaption><b>Figure "); at != std::string::npos;
+       at = html.find("<figcaption><b>Figure ", at + 1), ++expected) {
+    const std::size_t number = at + std::string("<figcaption><b>Figure ").size();
+    EXPECT_EQ(std::stoi(html.substr(number)), expected);
+    const std::size_t files = html.find("Files: ", at), end = html.find("</figcaption>", at);
+    ASSERT_LT(files, end) << "figure " << expected << " names no files";
+    const std::string names = html.substr(files + 7, end - files - 7); // "figNN_x.svg, figNN_x.png."
+    const std::string svg = names.substr(0, names.find(", ")), png = names.substr(names.find(", ") + 2, names.size() - names.find(", ") - 3);
+    EXPECT_EQ(svg.rfind("fig", 0), 0u) << svg;
+    EXPECT_GT(fs::file_size(out / svg), 1000u) << svg;
+    EXPECT_GT(fs::file_size(out / png), 1000u) << png;
   }
   EXPECT_EQ(expected - 1, 24) << "four figures for each of six gears";
   // Print: A4, figures kept whole, colours kept, and violations marked in text as well.
@@ -195,7 +200,12 @@ TEST(Figures, AssumedValuesAreReadFromKeysAndTableComments) {
 // or is one of the documented dimensionless or text columns.
 TEST(DataContract, EveryCsvColumnIsUniqueAndNamesItsUnit) {
   const auto dir = test::scratch_dir("data_contract");
-  const std::regex unit(".*_(s|m|m_s|pa|rad_s|nm|n|rpm|c|deg|mm|j_mm2|w_mm2|rad|j)$");
+  const std::vector<std::string> units = {"_s", "_m", "_m_s", "_pa", "_rad_s", "_nm", "_n", "_rpm", "_c", "_deg", "_mm", "_j_mm2", "_w_mm2", "_rad", "_j"};
+  const auto names_unit = [&units](const std::string& column) {
+    for (const std::string& u : units)
+      if (column.size() > u.size() && column.compare(column.size() - u.size(), u.size(), u) == 0) return true;
+    return false;
+  };
   const std::set<std::string> unitless = {"gear", "previous_gear", "shift", "outcome", "cause", "phase", "solver", "status",
                                           "index", "knee", "start", "ok", "feasible", "pi_c", "pi_i", "pi_d",
                                           "cone_friction", "chamfer_friction"};
@@ -215,7 +225,7 @@ TEST(DataContract, EveryCsvColumnIsUniqueAndNamesItsUnit) {
       for (std::string column; std::getline(header, column, ',');) {
         EXPECT_TRUE(seen.insert(column).second) << entry.path().filename() << ": '" << column << "' twice";
         const bool margin = column.size() > 7 && column.compare(column.size() - 7, 7, "_margin") == 0;
-        EXPECT_TRUE(std::regex_match(column, unit) || unitless.count(column) || margin)
+        EXPECT_TRUE(names_unit(column) || unitless.count(column) || margin)
             << entry.path().filename() << ": '" << column << "' names no unit";
       }
     }
