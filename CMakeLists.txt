@@ -9,6 +9,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SYNCOPT_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SYNCOPT_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(SYNCOPT_BUILD_FUZZERS "Build the libFuzzer targets (clang; preset fuzz)" OFF)
+option(SYNCOPT_BUILD_PYTHON "Build the Python module (needs pybind11)" ON)
 
 # Third-party packages, all from Debian 12 (scripts/install-deps installs them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -17,14 +18,27 @@ find_package(tomlplusplus 3.3 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(Threads REQUIRED)
+# Python (the module, its tests, the browser test): Debian's interpreter by default, whose
+# dist-packages has numpy and takes the installed module, not whichever python3 is first on PATH.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python 3 interpreter")
+endif()
 
-# Project code is warning-clean; third-party headers come in as SYSTEM includes through
-# their imported targets, so -Werror only ever fires on our own code.
+include(GNUInstallDirs)
+# Static libraries that a Python module or another shared object may link.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+# Project code is warning-clean. Warnings become errors only where we choose it: the presets set
+# CMAKE_COMPILE_WARNING_AS_ERROR (dev and CI); a plain `cmake -B build` does not, so a compiler's
+# false positive (GCC 12's -Wrestrict inside libstdc++) cannot break a user's build. Third-party
+# headers come in as SYSTEM includes through their imported targets.
 add_library(syncopt_warnings INTERFACE)
-target_compile_options(syncopt_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+target_compile_options(syncopt_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
-# Where the bundled cases live, so that `--case` has a default wherever the binary runs from.
+# Where the bundled cases live: in the source tree for a build, under share/syncopt/cases once
+# installed (the binary looks there relative to itself first: cases/case_loader.cpp).
 set(SYNCOPT_CASES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/cases")
+set(SYNCOPT_INSTALL_CASES_DIR "${CMAKE_INSTALL_DATADIR}/syncopt/cases")
 
 # Dependency rule (README "Architecture"): model <- constraints <- design <- report <- apps, model <-
 # cases <- design, optim <- design; the model links no solver library other than its integrator, optim knows no
@@ -36,6 +50,11 @@ add_subdirectory(cases)
 add_subdirectory(design)
 add_subdirectory(report)
 add_subdirectory(apps)
+if(SYNCOPT_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
+include(cmake/install.cmake)
 
 if(SYNCOPT_BUILD_TESTS)
   find_package(GTest 1.12 REQUIRED)

@@ -14,10 +14,10 @@ add_library(syncopt_app STATIC
   pareto.cpp
   sweep.cpp
 )
-target_include_directories(syncopt_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(syncopt_app PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/syncopt>)
 target_link_libraries(syncopt_app PUBLIC syncopt_report syncopt_cases syncopt_design syncopt_constraints syncopt_optim syncopt_model Threads::Threads
-                                  PRIVATE syncopt_warnings)
+                                  PRIVATE $<BUILD_INTERFACE:syncopt_warnings>)
 
 add_executable(syncopt main.cpp)
 target_compile_definitions(syncopt PRIVATE SYNCOPT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(syncopt PRIVATE syncopt_app CLI11::CLI11 syncopt_warnings)
+target_link_libraries(syncopt PRIVATE syncopt_app CLI11::CLI11 $<BUILD_INTERFACE:syncopt_warnings>)

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "apps/cli_common.hpp"
+#include "constraints/assessment.hpp"
 
 namespace syncopt::apps {
 
@@ -23,6 +24,9 @@ int run_dragmap(const CommonOptions& options, const std::string& gear_choice, co
 /// `syncopt check`: every constraint of every selected gear, a verdict per gear and overall.
 /// strict: exit 1 when anything is infeasible.
 int run_check(const CommonOptions& options, const std::string& gear_choice, const std::vector<double>& oil_temps_c, bool strict);
+
+/// One gear's assessment as `check --json` prints it (also the Python module's `check`).
+nlohmann::json assessment_to_json(const constraints::GearAssessment& a);
 
 /// `syncopt whatif --oil-temp C...`: every gear at other oil temperatures beside the nominal one.
 int run_whatif(const CommonOptions& options, const std::string& gear_choice, const std::vector<double>& oil_temps_c);

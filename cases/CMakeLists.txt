@@ -5,8 +5,8 @@ add_library(syncopt_cases
   input_guard.cpp
   assumptions.cpp
 )
-target_include_directories(syncopt_cases PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(syncopt_cases PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/syncopt>)
 target_compile_definitions(syncopt_cases PRIVATE SYNCOPT_CASES_DIR="${SYNCOPT_CASES_DIR}")
 target_link_libraries(syncopt_cases
   PUBLIC syncopt_model nlohmann_json::nlohmann_json
-  PRIVATE tomlplusplus::tomlplusplus syncopt_warnings)
+  PRIVATE tomlplusplus::tomlplusplus $<BUILD_INTERFACE:syncopt_warnings>)

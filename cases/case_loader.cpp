@@ -716,10 +716,18 @@ CaseSet load_case_file(const std::filesystem::path& path, const std::vector<std:
   return CaseSource::from_file(path).resolve(set_overrides);
 }
 
-std::filesystem::path default_case_path() {
-  if (const char* dir = std::getenv("SYNCOPT_CASES_DIR"); dir && *dir)
-    return std::filesystem::path(dir) / "paper_4th_gear.toml";
-  return std::filesystem::path(SYNCOPT_CASES_DIR) / "paper_4th_gear.toml";
+std::filesystem::path bundled_cases_dir() {
+  if (const char* dir = std::getenv("SYNCOPT_CASES_DIR"); dir && *dir) return dir;
+  // Installed: <prefix>/bin/syncopt (or python3 with the module) and <prefix>/share/syncopt/cases.
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path installed = exe.parent_path().parent_path() / "share" / "syncopt" / "cases";
+    if (std::filesystem::is_regular_file(installed / "paper_4th_gear.toml", ec)) return installed;
+  }
+  return SYNCOPT_CASES_DIR; // the source tree of this build
 }
+
+std::filesystem::path default_case_path() { return bundled_cases_dir() / "paper_4th_gear.toml"; }
 
 } // namespace syncopt::cases

@@ -63,7 +63,11 @@ CaseSet load_case_file(const std::filesystem::path& path, const std::vector<std:
 CaseSet load_case_text(std::string_view text, const std::string& source_name,
                        const std::vector<std::string>& set_overrides = {});
 
-/// The bundled default case (`cases/paper_4th_gear.toml`), or $SYNCOPT_CASES_DIR's copy.
+/// Where the bundled cases are: $SYNCOPT_CASES_DIR when set; else, installed, share/syncopt/cases
+/// beside the running program's bin/ folder; else the source tree syncopt was built from.
+std::filesystem::path bundled_cases_dir();
+
+/// The bundled default case, `paper_4th_gear.toml` in bundled_cases_dir().
 std::filesystem::path default_case_path();
 
 } // namespace syncopt::cases

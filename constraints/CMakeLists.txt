@@ -8,5 +8,5 @@ add_library(syncopt_constraints
   assessment.cpp
   registry.cpp
 )
-target_include_directories(syncopt_constraints PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(syncopt_constraints PUBLIC syncopt_model PRIVATE syncopt_warnings)
+target_include_directories(syncopt_constraints PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/syncopt>)
+target_link_libraries(syncopt_constraints PUBLIC syncopt_model PRIVATE $<BUILD_INTERFACE:syncopt_warnings>)

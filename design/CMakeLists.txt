@@ -8,6 +8,6 @@ add_library(syncopt_design
   rounding.cpp
   restoring.cpp
 )
-target_include_directories(syncopt_design PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(syncopt_design PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/syncopt>)
 # Between constraints/ and apps/: the design problem knows the optimiser's interface, not its back ends.
-target_link_libraries(syncopt_design PUBLIC syncopt_constraints syncopt_cases syncopt_model syncopt_optim PRIVATE syncopt_warnings)
+target_link_libraries(syncopt_design PUBLIC syncopt_constraints syncopt_cases syncopt_model syncopt_optim PRIVATE $<BUILD_INTERFACE:syncopt_warnings>)

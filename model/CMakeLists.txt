@@ -10,8 +10,8 @@ add_library(syncopt_model
   dct_drag.cpp
   drag_map.cpp
 )
-target_include_directories(syncopt_model PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(syncopt_model PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/syncopt>)
 target_link_libraries(syncopt_model
   PUBLIC Eigen3::Eigen
   PRIVATE SUNDIALS::cvodes SUNDIALS::nvecserial
-          syncopt_warnings)
+          $<BUILD_INTERFACE:syncopt_warnings>)

@@ -8,5 +8,5 @@ add_library(syncopt_optim
   nlopt_backend.cpp
   ipopt_backend.cpp
 )
-target_include_directories(syncopt_optim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(syncopt_optim PRIVATE ${NLOPT_LIBRARIES} PkgConfig::IPOPT syncopt_warnings)
+target_include_directories(syncopt_optim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/syncopt>)
+target_link_libraries(syncopt_optim PRIVATE ${NLOPT_LIBRARIES} PkgConfig::IPOPT $<BUILD_INTERFACE:syncopt_warnings>)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <set>
 #include <sstream>
@@ -21,6 +22,17 @@
 
 namespace syncopt::report {
 namespace {
+
+// The theory manual: installed beside the program (share/doc/syncopt), else the source tree's.
+std::string docs_dir() {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path installed = exe.parent_path().parent_path() / "share" / "doc" / "syncopt";
+    if (std::filesystem::is_regular_file(installed / "model.md", ec)) return installed.string();
+  }
+  return SYNCOPT_DOCS_DIR;
+}
 
 // Values for people: specific work and power per mm^2 (the code keeps SI).
 std::pair<double, std::string> for_people(double value, const std::string& unit) {
@@ -334,8 +346,8 @@ GearReport gear_report(const ReportInputs& in) {
   html << "<section id=\"provenance\"><h2 style=\"break-before:auto\">Provenance</h2><dl class=\"prov\">"
        << "<dt>syncopt</dt><dd>" << html_escape(p.version) << ", commit " << html_escape(p.git_commit) << "</dd>"
        << "<dt>command line</dt><dd>" << html_escape(p.command_line) << "</dd><dt>date (UTC)</dt><dd>" << html_escape(p.date_utc)
-       << "</dd><dt>case SHA-256</dt><dd>" << p.case_sha256 << "</dd><dt>model</dt><dd><a href=\"file://" << html_escape(SYNCOPT_DOCS_DIR)
-       << "/model.md\">docs/model.md</a> and <a href=\"file://" << html_escape(SYNCOPT_DOCS_DIR)
+       << "</dd><dt>case SHA-256</dt><dd>" << p.case_sha256 << "</dd><dt>model</dt><dd><a href=\"file://" << html_escape(docs_dir())
+       << "/model.md\">docs/model.md</a> and <a href=\"file://" << html_escape(docs_dir())
        << "/drag.md\">docs/drag.md</a>, syncopt's theory manual (sections and equations (M1)..., (D1)... cited there)</dd></dl></section>\n";
   md << "\n## Provenance\n\n| | |\n|---|---|\n| syncopt | " << p.version << ", commit " << p.git_commit << " |\n| command line | `"
      << md_cell(p.command_line) << "` |\n| date (UTC) | " << p.date_utc << " |\n| case SHA-256 | `" << p.case_sha256

@@ -35,3 +35,12 @@ add_test(NAME Browser.ReportInHeadlessChromium
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_in_browser.py
                  --syncopt $<TARGET_FILE:syncopt> --case ${SYNCOPT_CASES_DIR}/dct6.toml --out ${CMAKE_BINARY_DIR}/browser_test)
 set_tests_properties(Browser.ReportInHeadlessChromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS browser)
+
+# The Python module against the CLI (tests/python): built when pybind11 is found.
+if(TARGET syncopt_python)
+  add_test(NAME Python.ModuleAgainstTheCli COMMAND Python3::Interpreter -m unittest -v test_syncopt
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(Python.ModuleAgainstTheCli PROPERTIES TIMEOUT 600 LABELS python ENVIRONMENT
+                       "PYTHONPATH=${SYNCOPT_PYTHON_MODULE_DIR};SYNCOPT_EXE=$<TARGET_FILE:syncopt>;SYNCOPT_TEST_CASES_DIR=${SYNCOPT_CASES_DIR}")
+  add_dependencies(syncopt_tests syncopt_python)
+endif()

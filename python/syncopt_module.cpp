@@ -1,0 +1,271 @@
+// `import syncopt`: the case loader, one engagement with its trace as NumPy arrays, the checks of a
+// design, a gear's drag map and batches of engagements on the thread pool, with the same inputs,
+// validation and results as the command line (the JSON objects become dicts).
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <dlfcn.h>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "apps/commands.hpp"
+#include "apps/work_pool.hpp"
+#include "cases/case_loader.hpp"
+#include "cases/case_writer.hpp"
+#include "constraints/assessment.hpp"
+#include "model/drag_map.hpp"
+#include "model/drag_torque.hpp"
+#include "model/engagement.hpp"
+#include "model/oil.hpp"
+#include "report/drag_figures.hpp"
+#include "report/engagement_report.hpp"
+
+namespace py = pybind11;
+using namespace syncopt;
+
+namespace {
+
+// nlohmann::json -> Python objects, through Python's own json module (exact float round trip).
+py::object to_python(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
+
+// A `--set` value from a Python value: text as given, numbers with every digit, booleans as TOML.
+std::string override_text(const py::handle& value) {
+  if (py::isinstance<py::bool_>(value)) return value.cast<bool>() ? "true" : "false";
+  if (py::isinstance<py::int_>(value) || py::isinstance<py::float_>(value)) return py::repr(value).cast<std::string>();
+  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
+  if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
+    std::string out = "[";
+    bool first = true;
+    for (const py::handle& item : value) {
+      out += (first ? "" : ", ") + override_text(item);
+      first = false;
+    }
+    return out + "]";
+  }
+  throw py::type_error("an override's value must be a str, int, float, bool or a list of them, not " +
+                       py::str(py::type::of(value)).cast<std::string>());
+}
+
+std::vector<std::string> overrides_of(const py::dict& overrides) {
+  std::vector<std::string> sets;
+  for (const auto& [key, value] : overrides) sets.push_back(key.cast<std::string>() + "=" + override_text(value));
+  return sets;
+}
+
+// The bundled default case: $SYNCOPT_CASES_DIR, else installed beside this module
+// (<prefix>/lib/python3/dist-packages/syncopt.so and <prefix>/share/syncopt/cases), else the
+// library's own search (cases::bundled_cases_dir()).
+std::filesystem::path module_default_case() {
+  if (const char* dir = std::getenv("SYNCOPT_CASES_DIR"); dir && *dir) return cases::default_case_path();
+  Dl_info info{};
+  if (::dladdr(reinterpret_cast<void*>(&module_default_case), &info) && info.dli_fname) {
+    std::error_code ec;
+    const std::filesystem::path so = std::filesystem::canonical(info.dli_fname, ec);
+    if (!ec) {
+      const std::filesystem::path installed = so.parent_path().parent_path().parent_path().parent_path() / "share" / "syncopt" /
+                                              "cases" / "paper_4th_gear.toml";
+      if (std::filesystem::is_regular_file(installed, ec)) return installed;
+    }
+  }
+  return cases::default_case_path();
+}
+
+std::filesystem::path case_path_or_default(const std::string& path) {
+  return path.empty() ? module_default_case() : std::filesystem::path(path);
+}
+
+cases::CaseSet load_case(const std::string& path, const py::dict& overrides) {
+  const std::vector<std::string> sets = overrides_of(overrides);
+  py::gil_scoped_release free;
+  const cases::CaseSource source = cases::CaseSource::from_file(case_path_or_default(path));
+  return source.resolve(sets);
+}
+
+const model::Case& gear_of(const cases::CaseSet& set, int gear) { return set.gear(gear > 0 ? gear : set.default_gear); }
+
+// The JSON fields of `simulate --json`, and with `trace` the samples as arrays.
+py::dict result_dict(const cases::CaseSet& set, const model::Case& c, const model::EngagementResult& r, bool trace) {
+  nlohmann::json j = report::engagement_to_json(r);
+  j["case"] = set.source;
+  j["gear"] = c.gear.number;
+  py::dict out = to_python(j);
+  if (trace) {
+    const double toward_sync = r.initial_slip_rad_s > 0 ? -1.0 : 1.0; // the CSV's sign (docs/model.md 1)
+    auto column = [&](auto field) {
+      py::array_t<double> a(static_cast<py::ssize_t>(r.trace.size()));
+      auto v = a.mutable_unchecked<1>();
+      for (py::ssize_t i = 0; i < static_cast<py::ssize_t>(r.trace.size()); ++i) v(i) = field(r.trace[i]);
+      return a;
+    };
+    py::dict t;
+    t["time_s"] = column([](const model::TraceSample& s) { return s.t_s; });
+    t["sleeve_position_m"] = column([](const model::TraceSample& s) { return s.x_m; });
+    t["sleeve_speed_m_s"] = column([](const model::TraceSample& s) { return s.v_m_s; });
+    t["p1_pa"] = column([](const model::TraceSample& s) { return s.p1_pa; });
+    t["p2_pa"] = column([](const model::TraceSample& s) { return s.p2_pa; });
+    t["slip_rad_s"] = column([](const model::TraceSample& s) { return s.slip_rad_s; });
+    t["gear_speed_rad_s"] = column([](const model::TraceSample& s) { return s.gear_speed_rad_s; });
+    t["cone_torque_nm"] = column([&](const model::TraceSample& s) { return toward_sync * s.cone_torque_nm; });
+    t["chamfer_torque_nm"] = column([&](const model::TraceSample& s) { return toward_sync * s.chamfer_torque_nm; });
+    t["drag_opposing_nm"] = column([&](const model::TraceSample& s) { return -toward_sync * s.drag_torque_nm; });
+    t["sleeve_force_n"] = column([](const model::TraceSample& s) { return s.sleeve_force_n; });
+    py::list phases;
+    for (const auto& s : r.trace) phases.append(model::phase_name(s.phase));
+    t["phase"] = phases;
+    out["trace"] = t;
+  }
+  return out;
+}
+
+py::dict simulate(const cases::CaseSet& set, int gear, py::object alignment_rad, bool trace) {
+  const model::Case& c = gear_of(set, gear);
+  const double alignment = alignment_rad.is_none() ? model::kNotGiven : alignment_rad.cast<double>();
+  model::EngagementResult r;
+  {
+    py::gil_scoped_release free;
+    const auto drag = model::make_shift_drag(c);
+    model::SimulationOptions options;
+    options.record_trace = trace;
+    r = model::EngagementSimulator(c, *drag, options).simulate(alignment);
+  }
+  return result_dict(set, c, r, trace);
+}
+
+// Engagements of many variants of one case (a list of override dicts), on `threads` workers;
+// results in the order given, the same for any thread count.
+py::list simulate_batch(const std::string& path, const py::dict& base, const py::list& variants, int gear, int threads) {
+  const std::vector<std::string> base_sets = overrides_of(base);
+  std::vector<std::vector<std::string>> sets;
+  for (const py::handle& v : variants) {
+    std::vector<std::string> s = base_sets;
+    for (std::string& o : overrides_of(v.cast<py::dict>())) s.push_back(std::move(o));
+    sets.push_back(std::move(s));
+  }
+  std::vector<cases::CaseSet> resolved(sets.size());
+  std::vector<model::EngagementResult> results(sets.size());
+  {
+    py::gil_scoped_release free;
+    const cases::CaseSource source = cases::CaseSource::from_file(case_path_or_default(path));
+    apps::run_parallel(sets.size(), threads > 0 ? threads : apps::default_threads(), [&](std::size_t i) {
+      resolved[i] = source.resolve(sets[i]);
+      const model::Case& c = gear_of(resolved[i], gear);
+      const auto drag = model::make_shift_drag(c);
+      results[i] = model::EngagementSimulator(c, *drag, {}).simulate();
+    });
+  }
+  py::list out;
+  for (std::size_t i = 0; i < sets.size(); ++i) out.append(result_dict(resolved[i], gear_of(resolved[i], gear), results[i], false));
+  return out;
+}
+
+py::list check(const cases::CaseSet& set, int gear, const std::vector<double>& oil_temps_c, int threads) {
+  std::vector<const model::Case*> selected;
+  if (gear > 0) selected.push_back(&set.gear(gear));
+  else
+    for (const model::Case& c : set.gears) selected.push_back(&c);
+  std::vector<double> temps_k;
+  for (double t : oil_temps_c) temps_k.push_back(t + model::kCelsiusToKelvin);
+  std::vector<constraints::GearAssessment> all(selected.size());
+  {
+    py::gil_scoped_release free;
+    apps::run_parallel(selected.size(), threads > 0 ? threads : apps::default_threads(), [&](std::size_t i) { all[i] = constraints::assess_gear(*selected[i], temps_k); });
+  }
+  py::list out;
+  for (const auto& a : all) out.append(to_python(apps::assessment_to_json(a)));
+  return out;
+}
+
+py::list drag_map(const cases::CaseSet& set, int gear, const std::vector<double>& oil_temps_c, int speeds) {
+  const model::Case& c = gear_of(set, gear);
+  std::vector<double> temps_k;
+  for (double t : oil_temps_c) temps_k.push_back(t + model::kCelsiusToKelvin);
+  if (temps_k.empty()) temps_k = c.requirements.oil_temperatures_k;
+  std::vector<model::DragMapPoint> points;
+  {
+    py::gil_scoped_release free;
+    points = model::drag_map(c, temps_k, speeds > 0 ? speeds : c.requirements.map_speeds);
+  }
+  py::list out;
+  for (const auto& p : points) {
+    const model::DragBreakdown b = report::opposing_breakdown(p);
+    py::dict d;
+    d["gear"] = p.gear;
+    d["previous_gear"] = p.previous_gear;
+    d["shift"] = p.upshift ? "up" : "down";
+    d["engine_speed_rpm"] = p.engine_rad_s * 30 / model::kPi;
+    d["oil_temp_c"] = p.oil_temperature_k - model::kCelsiusToKelvin;
+    d["valid"] = p.valid;
+    d["t_d_nm"] = p.peak_opposing_nm;
+    d["end_t_d_nm"] = p.end_opposing_nm;
+    d["pi_d"] = p.pi_d;
+    d["idle_speed_rpm"] = p.idle_shaft_rad_s * 30 / model::kPi;
+    d["initial_slip_rad_s"] = p.initial_slip_rad_s;
+    d["peak_slip_rad_s"] = p.peak_slip_rad_s;
+    d["breakdown"] = py::dict(py::arg("clutch_nm") = b.clutch, py::arg("couette_nm") = b.couette,
+                              py::arg("support_bearings_nm") = b.support_bearings, py::arg("intershaft_needles_nm") = b.intershaft_needles,
+                              py::arg("idler_needles_nm") = b.idler_needles, py::arg("churning_nm") = b.churning,
+                              py::arg("windage_nm") = b.windage);
+    out.append(d);
+  }
+  return out;
+}
+
+} // namespace
+
+PYBIND11_MODULE(syncopt, m) {
+  m.doc() = "syncopt: synchroniser design for wet dual clutch transmissions (docs/model.md, docs/drag.md)";
+  m.attr("__version__") = SYNCOPT_PYTHON_VERSION;
+
+  // CaseError lists every problem of the input, as the CLI does before it exits 2.
+  static py::exception<cases::CaseError> case_error(m, "CaseError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const cases::CaseError& e) {
+      py::list problems;
+      std::string text;
+      for (const auto& d : e.diagnostics()) {
+        problems.append(py::dict(py::arg("location") = d.location, py::arg("key") = d.key, py::arg("message") = d.message));
+        text += (text.empty() ? "" : "\n") + d.str();
+      }
+      const py::object type = case_error; // exception's own operator() would only set the error
+      py::object error = type(text);
+      error.attr("problems") = problems;
+      PyErr_SetObject(case_error.ptr(), error.ptr());
+    }
+  });
+
+  py::class_<cases::CaseSet>(m, "CaseSet", "A case file resolved with its overrides: one validated case per gear.")
+      .def_readonly("source", &cases::CaseSet::source)
+      .def_readonly("name", &cases::CaseSet::name)
+      .def_readonly("default_gear", &cases::CaseSet::default_gear)
+      .def_property_readonly("gears", [](const cases::CaseSet& s) {
+        std::vector<int> gears;
+        for (const auto& c : s.gears) gears.push_back(c.gear.number);
+        return gears;
+      })
+      .def("to_dict", [](const cases::CaseSet& s) { return to_python(cases::case_set_to_json(s)); },
+           "The resolved case in file units, as `syncopt case check --json` prints it.")
+      .def("__repr__", [](const cases::CaseSet& s) {
+        return "<syncopt.CaseSet " + s.source + ", " + std::to_string(s.gears.size()) + " gear(s)>";
+      });
+
+  m.def("default_case_path", []() { return module_default_case().string(); }, "The bundled default case.");
+  m.def("load_case", &load_case, py::arg("path") = "", py::arg("overrides") = py::dict(),
+        "Loads a case file (default: the bundled one); `overrides` maps keys as for --set to values "
+        "(\"cone.angle_deg\": 7.5), validated as the file is. Raises syncopt.CaseError listing every problem.");
+  m.def("simulate", &simulate, py::arg("case"), py::arg("gear") = 0, py::arg("alignment_rad") = py::none(),
+        py::arg("trace") = false,
+        "One engagement: the fields of `syncopt simulate --json`; with trace=True also 'trace', the samples as NumPy arrays.");
+  m.def("simulate_batch", &simulate_batch, py::arg("path") = "", py::arg("overrides") = py::dict(), py::arg("variants") = py::list(),
+        py::arg("gear") = 0, py::arg("threads") = 0,
+        "Engagements of many variants of one case file (`variants`: a list of override dicts applied after "
+        "`overrides`) on `threads` workers (0: all cores), without the GIL; results in order.");
+  m.def("check", &check, py::arg("case"), py::arg("gear") = 0, py::arg("oil_temps_c") = std::vector<double>{}, py::arg("threads") = 0,
+        "Every constraint of each gear (or one): the gear objects of `syncopt check --json`.");
+  m.def("drag_map", &drag_map, py::arg("case"), py::arg("gear") = 0, py::arg("oil_temps_c") = std::vector<double>{},
+        py::arg("speeds") = 0, "A gear's drag map: the points of `syncopt dragmap --json`.");
+}

@@ -1,0 +1,90 @@
+"""The Python module against the command line (issue 13): the same case, the same validation,
+the same numbers. Run by ctest with PYTHONPATH at the built module and SYNCOPT_EXE at the CLI."""
+
+import json
+import os
+import subprocess
+import unittest
+
+import numpy
+
+import syncopt
+
+CLI = os.environ["SYNCOPT_EXE"]
+CASES = os.environ["SYNCOPT_TEST_CASES_DIR"]
+
+
+def cli_json(*args):
+    out = subprocess.run([CLI, *args, "--json"], check=True, capture_output=True, text=True).stdout
+    return json.loads(out)
+
+
+class Engagement(unittest.TestCase):
+    def test_default_total_equals_the_clis_bit_for_bit(self):
+        result = syncopt.simulate(syncopt.load_case())
+        self.assertEqual(result["outcome"], "engaged")
+        self.assertEqual(result["total_time_s"], cli_json("simulate")["total_time_s"])
+        self.assertEqual(result["phases"], cli_json("simulate")["phases"])
+
+    def test_overrides_are_the_sets_of_the_cli(self):
+        case = syncopt.load_case(overrides={"cone.angle_deg": 7.5, "drag.model": "constant", "drag.constant_nm": 2,
+                                            "operating.initial_slip_rad_s": -82.1})
+        cli = cli_json("simulate", "--set", "cone.angle_deg=7.5", "--set", "drag.model=constant",
+                       "--set", "drag.constant_nm=2", "--set", "operating.initial_slip_rad_s=-82.1")
+        self.assertEqual(syncopt.simulate(case)["total_time_s"], cli["total_time_s"])
+
+    def test_trace_is_numpy_arrays_of_one_length(self):
+        result = syncopt.simulate(syncopt.load_case(), trace=True)
+        trace = result["trace"]
+        n = len(trace["time_s"])
+        self.assertGreater(n, 1000)
+        for name in ("sleeve_position_m", "p1_pa", "p2_pa", "slip_rad_s", "cone_torque_nm", "drag_opposing_nm", "sleeve_force_n"):
+            self.assertIsInstance(trace[name], numpy.ndarray)
+            self.assertEqual(trace[name].shape, (n,), name)
+        self.assertAlmostEqual(trace["sleeve_position_m"][-1], result["sleeve_travel_m"], delta=1e-4)
+        self.assertTrue(numpy.all(numpy.diff(trace["time_s"]) > 0))
+
+
+class BadInput(unittest.TestCase):
+    def test_a_bad_override_raises_naming_every_key(self):
+        with self.assertRaises(syncopt.CaseError) as raised:
+            syncopt.load_case(overrides={"cone.angle_deg": 95, "cone.angel_deg": 7})
+        problems = raised.exception.problems
+        self.assertEqual(len(problems), 2)
+        self.assertEqual(problems[0]["key"], "cone.angle_deg")
+        self.assertIn("[1, 45] deg", problems[0]["message"])
+        self.assertIn("did you mean 'cone.angle_deg'", problems[1]["message"])
+        self.assertIsInstance(raised.exception, ValueError)
+
+    def test_nan_and_a_missing_file_are_case_errors(self):
+        with self.assertRaises(syncopt.CaseError):
+            syncopt.load_case(overrides={"cone.angle_deg": float("nan")})
+        with self.assertRaises(syncopt.CaseError):
+            syncopt.load_case("/nonexistent/case.toml")
+        with self.assertRaises(TypeError):
+            syncopt.load_case(overrides={"cone.angle_deg": object()})
+
+
+class Batches(unittest.TestCase):
+    def test_a_batch_of_100_designs_in_parallel_equals_a_serial_loop(self):
+        variants = [{"cone.angle_deg": 6.0 + 0.04 * i, "chamfer.angle_deg": 58.0 + 0.05 * i} for i in range(100)]
+        parallel = syncopt.simulate_batch(variants=variants, threads=4)
+        serial = syncopt.simulate_batch(variants=variants, threads=1)
+        self.assertEqual(parallel, serial)
+        for i in (0, 37, 99):
+            one = syncopt.simulate(syncopt.load_case(overrides=variants[i]))
+            self.assertEqual(parallel[i]["total_time_s"], one["total_time_s"])
+            self.assertEqual(parallel[i]["outcome"], one["outcome"])
+
+    def test_check_and_drag_map_match_the_cli(self):
+        dct6 = os.path.join(CASES, "dct6.toml")
+        gears = syncopt.check(syncopt.load_case(dct6), gear=4)
+        cli = cli_json("--case", dct6, "check", "--gear", "4")["gears"]
+        self.assertEqual(gears, cli)
+        points = syncopt.drag_map(syncopt.load_case(dct6), gear=4, speeds=5)
+        cli_points = cli_json("--case", dct6, "dragmap", "--gear", "4", "--speeds", "5")["points"]
+        self.assertEqual([p["t_d_nm"] for p in points], [p["t_d_nm"] for p in cli_points])
+
+
+if __name__ == "__main__":
+    unittest.main()
