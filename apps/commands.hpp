@@ -49,6 +49,9 @@ struct OptimiseOptions {
 /// `syncopt optimise`: the fastest feasible geometry of each gear.
 int run_optimise(const CommonOptions& options, const OptimiseOptions& optimise);
 
+/// The same study, its `--json` object (the Python module's `optimise`); threads <= 0: all cores.
+nlohmann::json optimise_to_json(const cases::CaseSet& set, const OptimiseOptions& optimise, int threads);
+
 struct SensitivityOptions {
   std::string gear = "all";
   std::string objective = "design"; ///< design, mean or worst

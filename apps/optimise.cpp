@@ -199,8 +199,16 @@ std::vector<Figure> convergence_figures(const std::vector<GearOptimum>& all) {
 
 } // namespace
 
-int run_optimise(const CommonOptions& options, const OptimiseOptions& o) {
-  const cases::CaseSet set = load_cases(options);
+namespace {
+
+struct OptimiseRun {
+  std::vector<GearOptimum> results;
+  nlohmann::json json;
+  bool all_feasible = true;
+};
+
+// Every selected gear with every solver, on `threads` workers: the optima and the JSON object.
+OptimiseRun optimise_study(const cases::CaseSet& set, const OptimiseOptions& o, int threads) {
   const auto gears = selected_gears(set, o.gear);
   const design::Objective objective = design::objective_from(o.objective);
   if (objective != design::Objective::Design)
@@ -215,7 +223,7 @@ int run_optimise(const CommonOptions& options, const OptimiseOptions& o) {
   base.starts = o.starts;
   base.seed = o.seed;
   base.max_evaluations = o.max_evaluations;
-  base.threads = options.threads; // a finite difference's points, inside each job
+  base.threads = threads; // a finite difference's points, inside each job
   struct Job {
     const model::Case* c;
     std::string solver;
@@ -225,7 +233,7 @@ int run_optimise(const CommonOptions& options, const OptimiseOptions& o) {
     for (const auto& s : solvers) jobs.push_back({c, s});
   std::vector<GearOptimum> results(jobs.size());
   std::mutex progress;
-  run_parallel(jobs.size(), options.threads, [&](std::size_t i) {
+  run_parallel(jobs.size(), threads, [&](std::size_t i) {
     {
       std::lock_guard<std::mutex> lock(progress);
       std::cerr << "optimise: gear " << jobs[i].c->gear.number << " with " << jobs[i].solver << "...\n";
@@ -245,7 +253,23 @@ int run_optimise(const CommonOptions& options, const OptimiseOptions& o) {
     list.push_back(optimum_json(g));
     all_feasible = all_feasible && g.result.feasible && g.recheck_feasible;
   }
-  const nlohmann::json json = with_provenance({{"case", set.source}, {"seed", o.seed}, {"objective", o.objective}, {"versions", optim::backend_versions()}, {"gears", list}}, set);
+  nlohmann::json json = with_provenance({{"case", set.source}, {"seed", o.seed}, {"objective", o.objective}, {"versions", optim::backend_versions()}, {"gears", list}}, set);
+  return {std::move(results), std::move(json), all_feasible};
+}
+
+} // namespace
+
+nlohmann::json optimise_to_json(const cases::CaseSet& set, const OptimiseOptions& o, int threads) {
+  return optimise_study(set, o, threads > 0 ? threads : default_threads()).json;
+}
+
+int run_optimise(const CommonOptions& options, const OptimiseOptions& o) {
+  const cases::CaseSet set = load_cases(options);
+  const design::Objective objective = design::objective_from(o.objective);
+  OptimiseRun run = optimise_study(set, o, options.threads);
+  const std::vector<GearOptimum>& results = run.results;
+  const nlohmann::json& json = run.json;
+  const bool all_feasible = run.all_feasible;
   if (options.json) {
     std::cout << json.dump(2) << "\n";
   } else {

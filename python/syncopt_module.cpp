@@ -9,6 +9,7 @@
 #include <dlfcn.h>
 #include <filesystem>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "apps/commands.hpp"
@@ -213,6 +214,35 @@ py::list drag_map(const cases::CaseSet& set, int gear, const std::vector<double>
   return out;
 }
 
+py::list optimise(const cases::CaseSet& set, int gear, const std::string& solver, const std::string& objective,
+                  const std::string& algorithm, const std::string& cones, int starts, unsigned seed, int alignments,
+                  int max_evaluations, int threads) {
+  apps::OptimiseOptions o;
+  o.gear = gear > 0 ? std::to_string(gear) : "all";
+  o.solver = solver;
+  o.objective = objective;
+  o.algorithm = algorithm;
+  o.cones = cones;
+  o.starts = starts;
+  o.seed = seed;
+  o.alignments = alignments;
+  o.max_evaluations = max_evaluations;
+  for (const auto& [name, value, low, high] : {std::tuple{"starts", starts, 1, 1000}, std::tuple{"alignments", alignments, 1, 64},
+                                               std::tuple{"max_evaluations", max_evaluations, 1, 100000}})
+    if (value < low || value > high)
+      throw py::value_error(std::string(name) + " = " + std::to_string(value) + " is outside [" + std::to_string(low) + ", " +
+                            std::to_string(high) + "]");
+  if (solver != "nlopt" && solver != "ipopt" && solver != "both") throw py::value_error("solver must be nlopt, ipopt or both, not " + solver);
+  if (cones != "" && cones != "1" && cones != "2" && cones != "3" && cones != "auto")
+    throw py::value_error("cones must be '', '1', '2', '3' or 'auto', not '" + cones + "'");
+  nlohmann::json j;
+  {
+    py::gil_scoped_release free;
+    j = apps::optimise_to_json(set, o, threads);
+  }
+  return to_python(j["gears"]);
+}
+
 } // namespace
 
 PYBIND11_MODULE(syncopt, m) {
@@ -266,6 +296,11 @@ PYBIND11_MODULE(syncopt, m) {
         "`overrides`) on `threads` workers (0: all cores), without the GIL; results in order.");
   m.def("check", &check, py::arg("case"), py::arg("gear") = 0, py::arg("oil_temps_c") = std::vector<double>{}, py::arg("threads") = 0,
         "Every constraint of each gear (or one): the gear objects of `syncopt check --json`.");
+  m.def("optimise", &optimise, py::arg("case"), py::arg("gear") = 0, py::arg("solver") = "nlopt",
+        py::arg("objective") = "design", py::arg("algorithm") = "", py::arg("cones") = "", py::arg("starts") = 1,
+        py::arg("seed") = 1u, py::arg("alignments") = 4, py::arg("max_evaluations") = 300, py::arg("threads") = 0,
+        "The fastest feasible geometry of each gear (or one): the gear objects of `syncopt optimise --json` "
+        "(design, objective_s, margins, active constraints, the manufacturable design, ...).");
   m.def("drag_map", &drag_map, py::arg("case"), py::arg("gear") = 0, py::arg("oil_temps_c") = std::vector<double>{},
         py::arg("speeds") = 0, "A gear's drag map: the points of `syncopt dragmap --json`.");
 }

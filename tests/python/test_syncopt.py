@@ -86,5 +86,25 @@ class Batches(unittest.TestCase):
         self.assertEqual([p["t_d_nm"] for p in points], [p["t_d_nm"] for p in cli_points])
 
 
+class Optimisation(unittest.TestCase):
+    def test_optimise_equals_the_clis_optimum(self):
+        args = dict(gear=4, solver="nlopt", max_evaluations=40)
+        gears = syncopt.optimise(syncopt.load_case(), **args)
+        cli = cli_json("optimise", "--gear", "4", "--solver", "nlopt", "--max-evaluations", "40")["gears"]
+        self.assertEqual(len(gears), 1)
+        for key in ("design", "objective_s", "baseline_objective_s", "margins", "active_constraints", "manufacturable", "status"):
+            self.assertEqual(gears[0][key], cli[0][key], key)
+        self.assertLess(gears[0]["objective_s"], gears[0]["baseline_objective_s"])
+
+    def test_bad_options_raise(self):
+        with self.assertRaises(ValueError):
+            syncopt.optimise(syncopt.load_case(), solver="simplex")
+        with self.assertRaises(ValueError):
+            syncopt.optimise(syncopt.load_case(), max_evaluations=0)
+        with self.assertRaises(ValueError) as raised:
+            syncopt.optimise(syncopt.load_case(), objective="fastest")
+        self.assertIn("accepted design, mean or worst", str(raised.exception))
+
+
 if __name__ == "__main__":
     unittest.main()
