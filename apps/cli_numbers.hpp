@@ -14,6 +14,11 @@ struct NumberRule {
   const char* unit; ///< "" for none
 };
 
+/// Oil temperatures a study may ask for (`--oil-temp`, the Python module's oil_temps_c).
+inline constexpr NumberRule kOilTemperatures{-50.0, 150.0, "degC"};
+/// Engine speeds of a drag map (`dragmap --speeds`, the Python module's speeds).
+inline constexpr int kMinMapSpeeds = 2, kMaxMapSpeeds = 1000;
+
 /// A finite number in [min, max], the whole text consumed (no "7abc", no "nan", no "inf").
 std::string check_number(const std::string& option, const std::string& text, const NumberRule& rule, double* out = nullptr);
 

@@ -46,6 +46,12 @@ struct OptimiseOptions {
   std::string objective = "design"; ///< design, mean or worst (design/evaluation.hpp)
 };
 
+/// The accepted ranges of OptimiseOptions, for the CLI's options and the Python module alike.
+inline constexpr int kMaxStarts = 100, kMaxAlignments = 64, kMinEvaluations = 10, kMaxEvaluations = 100000;
+
+/// Throws std::invalid_argument naming the first option outside its accepted values.
+void check_optimise_options(const OptimiseOptions& optimise);
+
 /// `syncopt optimise`: the fastest feasible geometry of each gear.
 int run_optimise(const CommonOptions& options, const OptimiseOptions& optimise);
 

@@ -15,22 +15,6 @@
 namespace syncopt::apps {
 
 using namespace report; // figures, reports, interruption
-namespace {
-
-nlohmann::json breakdown_json(const model::DragBreakdown& b) {
-  return {{"clutch", b.clutch},
-          {"couette", b.couette},
-          {"support_bearings", b.support_bearings},
-          {"intershaft_needles", b.intershaft_needles},
-          {"idler_needles", b.idler_needles},
-          {"churning", b.churning},
-          {"windage", b.windage}};
-}
-
-} // namespace
-
-
-
 int run_dragmap(const CommonOptions& options, const std::string& gear_choice, const std::vector<double>& temps_c_in,
                 int speed_count) {
   const cases::CaseSet set = load_cases(options);
@@ -63,18 +47,7 @@ int run_dragmap(const CommonOptions& options, const std::string& gear_choice, co
                 << " rpm has no idle equilibrium; left out\n";
       continue;
     }
-    list.push_back({{"gear", p.gear},
-                    {"shift", p.upshift ? "up" : "down"},
-                    {"previous_gear", p.previous_gear},
-                    {"engine_speed_rpm", p.engine_rad_s * rpm},
-                    {"oil_temp_c", p.oil_temperature_k - model::kCelsiusToKelvin},
-                    {"t_d_nm", p.peak_opposing_nm},
-                    {"pi_d", p.pi_d},
-                    {"end_t_d_nm", p.end_opposing_nm},
-                    {"idle_speed_rpm", p.idle_shaft_rad_s * rpm},
-                    {"initial_slip_rad_s", p.initial_slip_rad_s},
-                    {"peak_slip_rad_s", p.peak_slip_rad_s},
-                    {"breakdown", breakdown_json(opposing_breakdown(p))}});
+    list.push_back(dragmap_point_json(p));
   }
   const std::string csv = dragmap_csv(points);
 

@@ -31,7 +31,7 @@ std::vector<double> as_list(const std::string& text, NumberRule rule) {
   if (!text.empty()) (void)syncopt::apps::check_number_list("", text, rule, &values); // validated by the parser
   return values;
 }
-constexpr NumberRule kOilTemps{-50.0, 150.0, "degC"};
+constexpr NumberRule kOilTemps = syncopt::apps::kOilTemperatures;
 
 // An empty --case or --out would silently mean "the default" or "no files".
 CLI::Validator non_empty_path() {
@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   dragmap_cmd->add_option("--oil-temp", oil_temps_c_text, "oil temperatures [degC], comma-separated (default: the case's)")
       ->check(finite_list_in(kOilTemps));
-  dragmap_cmd->add_option("--speeds", speed_count, "engine speeds from idle to maximum")->check(CLI::Range(2, 1000))->capture_default_str();
+  dragmap_cmd->add_option("--speeds", speed_count, "engine speeds from idle to maximum")->check(CLI::Range(syncopt::apps::kMinMapSpeeds, syncopt::apps::kMaxMapSpeeds))->capture_default_str();
 
   CLI::App* check_gears_cmd = app.add_subcommand("check", "check every constraint of every gear; feasibility report")->fallthrough();
   std::string check_gear = "all";
@@ -123,12 +123,12 @@ int main(int argc, char** argv) {
       ->transform(CLI::IsMember({"cobyla", "slsqp", "isres"}, CLI::ignore_case));
   optimise_cmd->add_option("--cones", optimise.cones, "number of cones: 1, 2, 3 or auto (each, best kept); default: the case's")
       ->check(CLI::IsMember({"1", "2", "3", "auto"}));
-  optimise_cmd->add_option("--starts", optimise.starts, "starts: the case's design, then seeded draws")->check(CLI::Range(1, 100))->capture_default_str();
+  optimise_cmd->add_option("--starts", optimise.starts, "starts: the case's design, then seeded draws")->check(CLI::Range(1, syncopt::apps::kMaxStarts))->capture_default_str();
   optimise_cmd->add_option("--seed", optimise.seed, "seed of the starts and of ISRES")->capture_default_str();
   optimise_cmd->add_option("--objective", optimise.objective, "design: the case's shift; mean: the envelope's weighted mean time; worst: its largest")
       ->transform(CLI::IsMember({"design", "mean", "worst"}, CLI::ignore_case))->capture_default_str();
-  optimise_cmd->add_option("--alignments", optimise.alignments, "tooth alignments averaged in the design objective (the envelope sets its own)")->check(CLI::Range(1, 64))->capture_default_str();
-  optimise_cmd->add_option("--max-evaluations", optimise.max_evaluations, "per start and cone count")->check(CLI::Range(10, 100000))->capture_default_str();
+  optimise_cmd->add_option("--alignments", optimise.alignments, "tooth alignments averaged in the design objective (the envelope sets its own)")->check(CLI::Range(1, syncopt::apps::kMaxAlignments))->capture_default_str();
+  optimise_cmd->add_option("--max-evaluations", optimise.max_evaluations, "per start and cone count")->check(CLI::Range(syncopt::apps::kMinEvaluations, syncopt::apps::kMaxEvaluations))->capture_default_str();
 
   CLI::App* sensitivity_cmd =
       app.add_subcommand("sensitivity", "derivatives and elasticities of the objective and every margin, ranked")->fallthrough();

@@ -259,7 +259,30 @@ OptimiseRun optimise_study(const cases::CaseSet& set, const OptimiseOptions& o, 
 
 } // namespace
 
+void check_optimise_options(const OptimiseOptions& o) {
+  auto one_of = [](const std::string& name, const std::string& value, std::initializer_list<const char*> accepted) {
+    std::string list;
+    for (const char* a : accepted) {
+      if (value == a) return;
+      list += std::string(list.empty() ? "" : ", ") + "'" + a + "'";
+    }
+    throw std::invalid_argument(name + " '" + value + "' is not one of " + list);
+  };
+  auto within = [](const std::string& name, int value, int low, int high) {
+    if (value < low || value > high)
+      throw std::invalid_argument(name + " " + std::to_string(value) + " is outside [" + std::to_string(low) + ", " + std::to_string(high) + "]");
+  };
+  one_of("solver", o.solver, {"nlopt", "ipopt", "both"});
+  one_of("algorithm", o.algorithm, {"", "cobyla", "slsqp", "isres"});
+  one_of("cones", o.cones, {"", "1", "2", "3", "auto"});
+  one_of("objective", o.objective, {"design", "mean", "worst"});
+  within("starts", o.starts, 1, kMaxStarts);
+  within("alignments", o.alignments, 1, kMaxAlignments);
+  within("max_evaluations", o.max_evaluations, kMinEvaluations, kMaxEvaluations);
+}
+
 nlohmann::json optimise_to_json(const cases::CaseSet& set, const OptimiseOptions& o, int threads) {
+  check_optimise_options(o);
   return optimise_study(set, o, threads > 0 ? threads : default_threads()).json;
 }
 

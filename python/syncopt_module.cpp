@@ -9,9 +9,9 @@
 #include <dlfcn.h>
 #include <filesystem>
 #include <string>
-#include <tuple>
 #include <vector>
 
+#include "apps/cli_numbers.hpp"
 #include "apps/commands.hpp"
 #include "apps/work_pool.hpp"
 #include "cases/case_loader.hpp"
@@ -87,6 +87,17 @@ cases::CaseSet load_case(const std::string& path, const py::dict& overrides) {
 
 const model::Case& gear_of(const cases::CaseSet& set, int gear) { return set.gear(gear > 0 ? gear : set.default_gear); }
 
+// Oil temperatures [degC] to kelvin, each finite and in the CLI's --oil-temp range.
+std::vector<double> temperatures_k(const std::vector<double>& temps_c) {
+  std::vector<double> out;
+  for (double t : temps_c) {
+    const std::string error = apps::check_number("oil_temps_c", py::repr(py::float_(t)).cast<std::string>(), apps::kOilTemperatures);
+    if (!error.empty()) throw py::value_error(error);
+    out.push_back(t + model::kCelsiusToKelvin);
+  }
+  return out;
+}
+
 // The JSON fields of `simulate --json`, and with `trace` the samples as arrays.
 py::dict result_dict(const cases::CaseSet& set, const model::Case& c, const model::EngagementResult& r, bool trace) {
   nlohmann::json j = report::engagement_to_json(r);
@@ -94,7 +105,7 @@ py::dict result_dict(const cases::CaseSet& set, const model::Case& c, const mode
   j["gear"] = c.gear.number;
   py::dict out = to_python(j);
   if (trace) {
-    const double toward_sync = r.initial_slip_rad_s > 0 ? -1.0 : 1.0; // the CSV's sign (docs/model.md 1)
+    const double toward_sync = report::toward_synchronism(r); // the CSV's sign
     auto column = [&](auto field) {
       py::array_t<double> a(static_cast<py::ssize_t>(r.trace.size()));
       auto v = a.mutable_unchecked<1>();
@@ -167,8 +178,7 @@ py::list check(const cases::CaseSet& set, int gear, const std::vector<double>& o
   if (gear > 0) selected.push_back(&set.gear(gear));
   else
     for (const model::Case& c : set.gears) selected.push_back(&c);
-  std::vector<double> temps_k;
-  for (double t : oil_temps_c) temps_k.push_back(t + model::kCelsiusToKelvin);
+  const std::vector<double> temps_k = temperatures_k(oil_temps_c);
   std::vector<constraints::GearAssessment> all(selected.size());
   {
     py::gil_scoped_release free;
@@ -179,39 +189,22 @@ py::list check(const cases::CaseSet& set, int gear, const std::vector<double>& o
   return out;
 }
 
-py::list drag_map(const cases::CaseSet& set, int gear, const std::vector<double>& oil_temps_c, int speeds) {
+py::object drag_map(const cases::CaseSet& set, int gear, const std::vector<double>& oil_temps_c, int speeds) {
   const model::Case& c = gear_of(set, gear);
-  std::vector<double> temps_k;
-  for (double t : oil_temps_c) temps_k.push_back(t + model::kCelsiusToKelvin);
-  if (temps_k.empty()) temps_k = c.requirements.oil_temperatures_k;
+  if (speeds < apps::kMinMapSpeeds || speeds > apps::kMaxMapSpeeds)
+    throw py::value_error("speeds " + std::to_string(speeds) + " is outside [" + std::to_string(apps::kMinMapSpeeds) + ", " +
+                          std::to_string(apps::kMaxMapSpeeds) + "]");
+  std::vector<double> temps_k = temperatures_k(oil_temps_c);
+  if (temps_k.empty()) temps_k.push_back(c.oil.temperature_k); // as `dragmap`: the case's oil
   std::vector<model::DragMapPoint> points;
   {
     py::gil_scoped_release free;
-    points = model::drag_map(c, temps_k, speeds > 0 ? speeds : c.requirements.map_speeds);
+    points = model::drag_map(c, temps_k, speeds);
   }
-  py::list out;
-  for (const auto& p : points) {
-    const model::DragBreakdown b = report::opposing_breakdown(p);
-    py::dict d;
-    d["gear"] = p.gear;
-    d["previous_gear"] = p.previous_gear;
-    d["shift"] = p.upshift ? "up" : "down";
-    d["engine_speed_rpm"] = p.engine_rad_s * 30 / model::kPi;
-    d["oil_temp_c"] = p.oil_temperature_k - model::kCelsiusToKelvin;
-    d["valid"] = p.valid;
-    d["t_d_nm"] = p.peak_opposing_nm;
-    d["end_t_d_nm"] = p.end_opposing_nm;
-    d["pi_d"] = p.pi_d;
-    d["idle_speed_rpm"] = p.idle_shaft_rad_s * 30 / model::kPi;
-    d["initial_slip_rad_s"] = p.initial_slip_rad_s;
-    d["peak_slip_rad_s"] = p.peak_slip_rad_s;
-    d["breakdown"] = py::dict(py::arg("clutch_nm") = b.clutch, py::arg("couette_nm") = b.couette,
-                              py::arg("support_bearings_nm") = b.support_bearings, py::arg("intershaft_needles_nm") = b.intershaft_needles,
-                              py::arg("idler_needles_nm") = b.idler_needles, py::arg("churning_nm") = b.churning,
-                              py::arg("windage_nm") = b.windage);
-    out.append(d);
-  }
-  return out;
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& p : points)
+    if (p.valid) list.push_back(report::dragmap_point_json(p)); // as the CLI: a point without idle speed is left out
+  return to_python(list);
 }
 
 py::list optimise(const cases::CaseSet& set, int gear, const std::string& solver, const std::string& objective,
@@ -227,14 +220,6 @@ py::list optimise(const cases::CaseSet& set, int gear, const std::string& solver
   o.seed = seed;
   o.alignments = alignments;
   o.max_evaluations = max_evaluations;
-  for (const auto& [name, value, low, high] : {std::tuple{"starts", starts, 1, 1000}, std::tuple{"alignments", alignments, 1, 64},
-                                               std::tuple{"max_evaluations", max_evaluations, 1, 100000}})
-    if (value < low || value > high)
-      throw py::value_error(std::string(name) + " = " + std::to_string(value) + " is outside [" + std::to_string(low) + ", " +
-                            std::to_string(high) + "]");
-  if (solver != "nlopt" && solver != "ipopt" && solver != "both") throw py::value_error("solver must be nlopt, ipopt or both, not " + solver);
-  if (cones != "" && cones != "1" && cones != "2" && cones != "3" && cones != "auto")
-    throw py::value_error("cones must be '', '1', '2', '3' or 'auto', not '" + cones + "'");
   nlohmann::json j;
   {
     py::gil_scoped_release free;
@@ -302,5 +287,5 @@ PYBIND11_MODULE(syncopt, m) {
         "The fastest feasible geometry of each gear (or one): the gear objects of `syncopt optimise --json` "
         "(design, objective_s, margins, active constraints, the manufacturable design, ...).");
   m.def("drag_map", &drag_map, py::arg("case"), py::arg("gear") = 0, py::arg("oil_temps_c") = std::vector<double>{},
-        py::arg("speeds") = 0, "A gear's drag map: the points of `syncopt dragmap --json`.");
+        py::arg("speeds") = 50, "A gear's drag map: the points of `syncopt dragmap --json` (defaults as there: the case's oil, 50 speeds).");
 }

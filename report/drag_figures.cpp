@@ -49,6 +49,30 @@ std::string dragmap_csv(const std::vector<model::DragMapPoint>& points) {
   return csv.str();
 }
 
+nlohmann::json dragmap_point_json(const model::DragMapPoint& p) {
+  const double rpm = 60.0 / (2 * model::kPi);
+  const model::DragBreakdown b = opposing_breakdown(p);
+  return {{"gear", p.gear},
+          {"shift", p.upshift ? "up" : "down"},
+          {"previous_gear", p.previous_gear},
+          {"engine_speed_rpm", p.engine_rad_s * rpm},
+          {"oil_temp_c", p.oil_temperature_k - model::kCelsiusToKelvin},
+          {"t_d_nm", p.peak_opposing_nm},
+          {"pi_d", p.pi_d},
+          {"end_t_d_nm", p.end_opposing_nm},
+          {"idle_speed_rpm", p.idle_shaft_rad_s * rpm},
+          {"initial_slip_rad_s", p.initial_slip_rad_s},
+          {"peak_slip_rad_s", p.peak_slip_rad_s},
+          {"breakdown",
+           {{"clutch", b.clutch},
+            {"couette", b.couette},
+            {"support_bearings", b.support_bearings},
+            {"intershaft_needles", b.intershaft_needles},
+            {"idler_needles", b.idler_needles},
+            {"churning", b.churning},
+            {"windage", b.windage}}}};
+}
+
 // Figures of Pi_D against engine speed, every gear, one per direction and temperature
 // (the paper's Figures 8 and 9).
 std::vector<Figure> dragmap_figures(const std::string& csv, const std::vector<double>& temps_c,

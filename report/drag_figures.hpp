@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "report/engagement_report.hpp"
 #include "model/drag_map.hpp"
 
@@ -13,6 +15,9 @@ namespace syncopt::report {
 /// A point's breakdown with one sign convention for every shift: positive opposes
 /// synchronisation, and the components sum to the point's peak_opposing_nm (t_d_nm).
 model::DragBreakdown opposing_breakdown(const model::DragMapPoint& p);
+
+/// One point as `dragmap --json` lists it (breakdown with opposing_breakdown's sign).
+nlohmann::json dragmap_point_json(const model::DragMapPoint& p);
 
 /// The drag-map CSV (`dragmap.csv`'s columns) of these points.
 std::string dragmap_csv(const std::vector<model::DragMapPoint>& points);

@@ -102,11 +102,12 @@ std::string engagement_to_text(const model::EngagementResult& r) {
   return os.str();
 }
 
+double toward_synchronism(const model::EngagementResult& r) { return r.initial_slip_rad_s > 0 ? -1.0 : 1.0; }
+
 std::string trace_to_csv(const model::EngagementResult& r) {
-  // One sign for torques in every output: the direction that brings the gear to the sleeve's
-  // speed (set by the initial slip) is positive for the cone and chamfer torques, and positive
-  // drag opposes it, as in the drag map. The model keeps torques signed on the gear.
-  const double toward_sync = r.initial_slip_rad_s > 0 ? -1.0 : 1.0;
+  // The cone and chamfer torques positive toward synchronism, drag positive opposing it, as in
+  // the drag map; the model keeps torques signed on the gear.
+  const double toward_sync = toward_synchronism(r);
   std::ostringstream os;
   os << std::setprecision(9);
   os << "time_s,sleeve_position_m,sleeve_speed_m_s,p1_pa,p2_pa,slip_rad_s,gear_speed_rad_s,cone_torque_nm,chamfer_torque_nm,"

@@ -13,6 +13,10 @@ namespace syncopt::report {
 
 nlohmann::json engagement_to_json(const model::EngagementResult& r);
 std::string engagement_to_text(const model::EngagementResult& r);
+/// +1 or -1: the factor that makes a torque on the gear positive toward synchronism (set by the
+/// initial slip), the one sign of every output's torques (docs/model.md 1).
+double toward_synchronism(const model::EngagementResult& r);
+
 std::string trace_to_csv(const model::EngagementResult& r);
 
 /// The engagement as a scope shows it, `engagement.{svg,png}`: stacked panels on one time axis

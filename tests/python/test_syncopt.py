@@ -83,7 +83,16 @@ class Batches(unittest.TestCase):
         self.assertEqual(gears, cli)
         points = syncopt.drag_map(syncopt.load_case(dct6), gear=4, speeds=5)
         cli_points = cli_json("--case", dct6, "dragmap", "--gear", "4", "--speeds", "5")["points"]
-        self.assertEqual([p["t_d_nm"] for p in points], [p["t_d_nm"] for p in cli_points])
+        self.assertEqual(points, cli_points)
+
+    def test_numbers_outside_the_clis_ranges_raise(self):
+        dct6 = syncopt.load_case(os.path.join(CASES, "dct6.toml"))
+        for temps in ([float("nan")], [float("inf")], [-60.0], [200.0]):
+            with self.assertRaises(ValueError) as raised:
+                syncopt.check(dct6, gear=4, oil_temps_c=temps)
+            self.assertIn("oil_temps_c", str(raised.exception))
+        with self.assertRaises(ValueError):
+            syncopt.drag_map(dct6, gear=4, speeds=1)
 
 
 class Optimisation(unittest.TestCase):
@@ -99,11 +108,14 @@ class Optimisation(unittest.TestCase):
     def test_bad_options_raise(self):
         with self.assertRaises(ValueError):
             syncopt.optimise(syncopt.load_case(), solver="simplex")
+        with self.assertRaises(ValueError) as raised:  # the CLI's range, --max-evaluations 10-100000
+            syncopt.optimise(syncopt.load_case(), max_evaluations=9)
+        self.assertIn("max_evaluations 9 is outside [10, 100000]", str(raised.exception))
         with self.assertRaises(ValueError):
-            syncopt.optimise(syncopt.load_case(), max_evaluations=0)
+            syncopt.optimise(syncopt.load_case(), algorithm="nelder-mead")
         with self.assertRaises(ValueError) as raised:
             syncopt.optimise(syncopt.load_case(), objective="fastest")
-        self.assertIn("accepted design, mean or worst", str(raised.exception))
+        self.assertIn("objective 'fastest' is not one of 'design', 'mean', 'worst'", str(raised.exception))
 
 
 if __name__ == "__main__":
