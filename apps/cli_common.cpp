@@ -17,6 +17,12 @@ namespace syncopt::apps {
 
 using namespace report; // figures, reports, interruption
 
+std::vector<optim::Backend> backends_of(const std::string& solver) {
+  if (solver == "both") return {optim::Backend::NLopt, optim::Backend::Ipopt};
+  if (const auto b = optim::parse_backend(solver)) return {*b};
+  throw std::invalid_argument("solver '" + solver + "' is not one of 'nlopt', 'ipopt', 'both'");
+}
+
 cases::CaseSet load_cases(const CommonOptions& options) { return case_source(options).resolve(options.sets); }
 
 cases::CaseSource case_source(const CommonOptions& options) {

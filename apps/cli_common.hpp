@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cases/case_loader.hpp"
+#include "optim/solve.hpp"
 
 namespace syncopt::apps {
 
@@ -31,6 +32,9 @@ struct CommonOptions {
 
 /// Loads the case named by the options (or the default), applying the overrides.
 cases::CaseSet load_cases(const CommonOptions& options);
+
+/// --solver's back ends: "nlopt", "ipopt", or "both" (each run, the better kept).
+std::vector<optim::Backend> backends_of(const std::string& solver);
 
 /// The case file named by the options (or the default), read once, to resolve many times.
 cases::CaseSource case_source(const CommonOptions& options);

@@ -16,6 +16,9 @@ struct NumberRule {
 
 /// Oil temperatures a study may ask for (`--oil-temp`, the Python module's oil_temps_c).
 inline constexpr NumberRule kOilTemperatures{-50.0, 150.0, "degC"};
+/// A tooth alignment psi_0 (`simulate --alignment`, the Python module's alignment_rad): a
+/// little over one turn either way.
+inline constexpr NumberRule kAlignment{-6.3, 6.3, "rad"};
 /// Engine speeds of a drag map (`dragmap --speeds`, the Python module's speeds).
 inline constexpr int kMinMapSpeeds = 2, kMaxMapSpeeds = 1000;
 

@@ -1,6 +1,7 @@
 #pragma once
 // One function per subcommand. Each returns an ExitCode and throws cases::CaseError for bad input.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,7 +15,7 @@ int run_case_check(const CommonOptions& options);
 
 /// `syncopt simulate`: one engagement of one gear. gear <= 0: the case's default gear;
 /// alignment not given: the case's, else the ideal gap.
-int run_simulate(const CommonOptions& options, int gear, double alignment_rad);
+int run_simulate(const CommonOptions& options, int gear, std::optional<double> alignment_rad);
 
 /// `syncopt dragmap`: peak opposing drag per gear, shift direction, engine speed, oil temperature.
 /// gear_choice: "all" or a gear number; temperatures empty: the case's.

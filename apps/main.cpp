@@ -72,10 +72,10 @@ int main(int argc, char** argv) {
 
   CLI::App* simulate_cmd = app.add_subcommand("simulate", "simulate one engagement of one gear")->fallthrough();
   int gear = 0;
-  double alignment_rad = syncopt::model::kNotGiven;
+  double alignment_rad = syncopt::model::kNotGiven; // NaN only until CLI11 has parsed: see run_simulate below
   simulate_cmd->add_option("--gear", gear, "gear to engage (default: the case's default gear)")->check(CLI::Range(1, 10));
   simulate_cmd->add_option("--alignment", alignment_rad, "tooth alignment psi_0 at the start of phase 4 [rad]")
-      ->check(finite_in({-6.3, 6.3, "rad"}));
+      ->check(finite_in(syncopt::apps::kAlignment));
 
   CLI::App* dragmap_cmd = app.add_subcommand("dragmap", "drag maps: peak opposing drag per gear, shift, speed, oil temperature")->fallthrough();
   std::string dragmap_gear = "all";
@@ -186,7 +186,8 @@ int main(int argc, char** argv) {
       if (!check_file.empty()) common.case_path = check_file;
       return syncopt::apps::run_case_check(common);
     }
-    if (*simulate_cmd) return syncopt::apps::run_simulate(common, gear, alignment_rad);
+    if (*simulate_cmd)
+      return syncopt::apps::run_simulate(common, gear, simulate_cmd->count("--alignment") ? std::optional(alignment_rad) : std::nullopt);
     if (*check_gears_cmd) return syncopt::apps::run_check(common, check_gear, as_list(check_temps_c_text, kOilTemps), strict);
     if (*sweep_cmd) {
       if (!sweep_values_text.empty()) (void)syncopt::apps::split_list("", sweep_values_text, &sweep.values);

@@ -27,7 +27,7 @@ namespace {
 
 struct GearOptimum {
   int gear = 0;
-  std::string solver;
+  optim::Backend backend = optim::Backend::NLopt;
   int cone_count = 1;
   optim::SolveResult result;
   std::vector<std::string> names;
@@ -64,11 +64,11 @@ std::vector<std::string> active_constraints(const GearOptimum& g) {
   return active;
 }
 
-GearOptimum optimise_gear(const model::Case& c, const std::string& solver, const optim::SolverOptions& base_options,
+GearOptimum optimise_gear(const model::Case& c, optim::Backend backend, const optim::SolverOptions& base_options,
                           const std::vector<int>& cone_counts, design::Objective objective, int alignments) {
   GearOptimum best;
   best.gear = c.gear.number;
-  best.solver = solver;
+  best.backend = backend;
   best.objective = objective;
   bool have = false, have_baseline = false;
   std::unique_ptr<design::SynchroniserProblem> kept;
@@ -76,7 +76,7 @@ GearOptimum optimise_gear(const model::Case& c, const std::string& solver, const
     auto problem = std::make_unique<design::SynchroniserProblem>(c, n, objective, alignments);
     if (n == c.cone.count) best.baseline_objective_s = problem->start_evaluation().objective_s, have_baseline = true;
     optim::SolverOptions options = base_options;
-    options.backend = solver;
+    options.backend = backend;
     optim::SolveResult r = optim::solve(*problem, options);
     best.evaluations += r.evaluations;
     best.wall_s += r.wall_s;
@@ -128,8 +128,8 @@ nlohmann::json optimum_json(const GearOptimum& g) {
   for (size_t i = 0; i < g.result.multipliers.size() && i < g.names.size(); ++i) multipliers[g.names[i]] = g.result.multipliers[i];
   const auto& x = g.result.x;
   return {{"gear", g.gear},
-          {"solver", g.solver},
-          {"status", g.result.status},
+          {"solver", optim::name_of(g.backend)},
+          {"status", optim::name_of(g.result.status)},
           {"message", g.result.message},
           {"design", {{"cone_angle_deg", x[0]}, {"mean_cone_diameter_mm", x[1]}, {"chamfer_angle_deg", x[2]},
                       {"chamfer_pitch_diameter_mm", x[3]}, {"cone_count", g.cone_count}}},
@@ -184,7 +184,7 @@ std::vector<Figure> convergence_figures(const std::vector<GearOptimum>& all) {
     }
     data << "\n\n";
     plot << (block ? ", " : "") << "'convergence.dat' index " << block << " with lines lw 2 " << gear_colour(g.gear)
-         << (g.solver == "ipopt" ? " dt 2" : "") << " title 'gear " << g.gear << " " << g.solver << "'";
+         << (g.backend == optim::Backend::Ipopt ? " dt 2" : "") << " title 'gear " << g.gear << " " << optim::name_of(g.backend) << "'";
     ++block;
   }
   std::string script;
@@ -217,34 +217,34 @@ OptimiseRun optimise_study(const cases::CaseSet& set, const OptimiseOptions& o, 
         throw std::invalid_argument("--objective " + o.objective + ": gear " + std::to_string(c->gear.number) +
                                     " has no operating envelope; give the case an [envelope] (envelope.engine_speeds_rpm, "
                                     "envelope.oil_temps_c) or use --objective design");
-  std::vector<std::string> solvers = o.solver == "both" ? std::vector<std::string>{"nlopt", "ipopt"} : std::vector<std::string>{o.solver};
+  const std::vector<optim::Backend> backends = backends_of(o.solver);
   optim::SolverOptions base;
-  base.algorithm = o.algorithm;
+  base.algorithm = optim::parse_nlopt_algorithm(o.algorithm).value(); // checked by check_optimise_options
   base.starts = o.starts;
   base.seed = o.seed;
   base.max_evaluations = o.max_evaluations;
   base.threads = threads; // a finite difference's points, inside each job
   struct Job {
     const model::Case* c;
-    std::string solver;
+    optim::Backend backend;
   };
   std::vector<Job> jobs;
   for (const model::Case* c : gears)
-    for (const auto& s : solvers) jobs.push_back({c, s});
+    for (const optim::Backend b : backends) jobs.push_back({c, b});
   std::vector<GearOptimum> results(jobs.size());
   std::mutex progress;
   run_parallel(jobs.size(), threads, [&](std::size_t i) {
     {
       std::lock_guard<std::mutex> lock(progress);
-      std::cerr << "optimise: gear " << jobs[i].c->gear.number << " with " << jobs[i].solver << "...\n";
+      std::cerr << "optimise: gear " << jobs[i].c->gear.number << " with " << optim::name_of(jobs[i].backend) << "...\n";
     }
     std::vector<int> counts;
     if (o.cones == "auto") counts = {1, 2, 3};
     else if (o.cones.empty()) counts = {jobs[i].c->cone.count};
     else counts = {std::stoi(o.cones)};
-    results[i] = optimise_gear(*jobs[i].c, jobs[i].solver, base, counts, objective, o.alignments);
+    results[i] = optimise_gear(*jobs[i].c, jobs[i].backend, base, counts, objective, o.alignments);
     std::lock_guard<std::mutex> lock(progress);
-    std::cerr << "optimise: gear " << results[i].gear << " " << results[i].solver << ": " << results[i].result.brief() << "\n";
+    std::cerr << "optimise: gear " << results[i].gear << " " << optim::name_of(results[i].backend) << ": " << results[i].result.brief() << "\n";
   });
 
   nlohmann::json list = nlohmann::json::array();
@@ -303,25 +303,25 @@ int run_optimise(const CommonOptions& options, const OptimiseOptions& o) {
               << "gear  solver  cones  alpha [deg]  D_C [mm]  beta [deg]  D_I [mm]  optimum [ms]  baseline [ms]  change   evals  wall [s]  status\n";
     for (const auto& g : results) {
       const auto& x = g.result.x;
-      std::cout << std::fixed << std::setw(4) << g.gear << "  " << std::left << std::setw(6) << g.solver << std::right
+      std::cout << std::fixed << std::setw(4) << g.gear << "  " << std::left << std::setw(6) << optim::name_of(g.backend) << std::right
                 << std::setw(7) << g.cone_count << std::setprecision(3) << std::setw(13) << x[0] << std::setprecision(2)
                 << std::setw(10) << x[1] << std::setprecision(3) << std::setw(12) << x[2] << std::setprecision(2) << std::setw(10)
                 << x[3] << std::setw(14) << g.evaluation.objective_s * 1e3 << std::setw(15) << g.baseline_objective_s * 1e3
                 << std::setprecision(1) << std::setw(7) << (g.evaluation.objective_s / g.baseline_objective_s - 1) * 100 << " %"
-                << std::setw(7) << g.evaluations << std::setprecision(2) << std::setw(10) << g.wall_s << "  " << g.result.status
+                << std::setw(7) << g.evaluations << std::setprecision(2) << std::setw(10) << g.wall_s << "  " << optim::name_of(g.result.status)
                 << (g.recheck_feasible ? "" : ", RE-CHECK INFEASIBLE") << "\n";
     }
     if (objective != design::Objective::Design) {
       std::cout << "\nworst operating point of each optimum:\n";
       for (const auto& g : results) {
         const design::PointResult& w = g.evaluation.worst();
-        std::cout << "  gear " << g.gear << " " << g.solver << ": " << w.point.label() << ", " << std::setprecision(2)
+        std::cout << "  gear " << g.gear << " " << optim::name_of(g.backend) << ": " << w.point.label() << ", " << std::setprecision(2)
                   << w.time_s * 1e3 << " ms (" << g.evaluation.points.size() << " points, " << w.outcome << ")\n";
       }
     }
     std::cout << "\nactive constraints:\n";
     for (const auto& g : results) {
-      std::cout << "  gear " << g.gear << " " << g.solver << ":";
+      std::cout << "  gear " << g.gear << " " << optim::name_of(g.backend) << ":";
       for (const auto& a : active_constraints(g)) std::cout << " " << a << ";";
       std::cout << "\n";
     }
@@ -329,11 +329,11 @@ int run_optimise(const CommonOptions& options, const OptimiseOptions& o) {
   if (!options.out_dir.empty()) {
     OutputFiles files(options.out_dir);
     for (const auto& g : results) {
-      const std::string stem = "gear" + std::to_string(g.gear) + "_" + g.solver;
+      const std::string stem = "gear" + std::to_string(g.gear) + "_" + std::string(optim::name_of(g.backend));
       // The design as a drawing states it: on the manufacturing grid where a grid point around the
       // optimum passes the re-check, else the exact optimum (and the file says so).
       std::ostringstream header;
-      header << "# optimised by syncopt optimise (" << g.solver << ", seed " << o.seed << ") from " << set.source << "\n";
+      header << "# optimised by syncopt optimise (" << optim::name_of(g.backend) << ", seed " << o.seed << ") from " << set.source << "\n";
       if (g.rounded.feasible)
         header << "# rounded to 0.01 deg and 0.1 mm and re-checked: objective " << std::setprecision(6)
                << g.rounded.evaluation.objective_s * 1e3 << " ms (unrounded " << g.evaluation.objective_s * 1e3 << " ms)\n";

@@ -33,8 +33,8 @@ std::string front_csv(const design::Front& f) {
   for (std::size_t i = 0; i < f.points.size(); ++i) {
     const design::FrontPoint& p = f.points[i];
     os << i << "," << (static_cast<int>(i) == f.knee) << "," << p.x[0] << "," << p.x[1] << "," << p.x[2] << "," << p.x[3] << ","
-       << p.objective_s << "," << p.measure << "," << (std::isfinite(p.epsilon) ? std::to_string(p.epsilon) : "") << "," << p.solver
-       << "," << p.status << "," << p.feasible << "\n";
+       << p.objective_s << "," << p.measure << "," << (std::isfinite(p.epsilon) ? std::to_string(p.epsilon) : "") << "," << optim::name_of(p.backend)
+       << "," << optim::name_of(p.status) << "," << p.feasible << "\n";
   }
   return os.str();
 }
@@ -68,8 +68,7 @@ int run_pareto(const CommonOptions& options, const ParetoOptions& o) {
   optim::SolverOptions solver;
   solver.max_evaluations = o.max_evaluations;
   solver.threads = options.threads;
-  const std::vector<std::string> backends =
-      o.solver == "both" ? std::vector<std::string>{"nlopt", "ipopt"} : std::vector<std::string>{o.solver};
+  const std::vector<optim::Backend> backends = backends_of(o.solver);
   std::cerr << "pareto: gear " << c.gear.number << ", " << o.points << " levels of " << o.versus << " with " << o.solver << "...\n";
   const design::Front front = design::pareto_front(problem, measure, o.points, backends, solver, [](int done, int total) {
     std::cerr << "pareto: " << done << " of " << total << " solves\n";
@@ -82,8 +81,8 @@ int run_pareto(const CommonOptions& options, const ParetoOptions& o) {
                     {"objective_s", p.objective_s},
                     {design::measure_key(measure), p.measure},
                     {"epsilon", std::isfinite(p.epsilon) ? nlohmann::json(p.epsilon) : nlohmann::json(nullptr)},
-                    {"solver", p.solver},
-                    {"status", p.status},
+                    {"solver", optim::name_of(p.backend)},
+                    {"status", optim::name_of(p.status)},
                     {"feasible", p.feasible}});
   const nlohmann::json json = with_provenance({{"case", set.source},
                                {"gear", c.gear.number},
@@ -107,7 +106,7 @@ int run_pareto(const CommonOptions& options, const ParetoOptions& o) {
       m << std::setprecision(5) << p.measure;
       std::cout << std::fixed << std::setw(5) << i << std::setprecision(3) << std::setw(13) << p.x[0] << std::setprecision(2)
                 << std::setw(10) << p.x[1] << std::setprecision(3) << std::setw(12) << p.x[2] << std::setprecision(2) << std::setw(10)
-                << p.x[3] << std::setw(11) << p.objective_s * 1e3 << "  " << std::setw(28) << m.str() << "  " << p.solver
+                << p.x[3] << std::setw(11) << p.objective_s * 1e3 << "  " << std::setw(28) << m.str() << "  " << optim::name_of(p.backend)
                 << (static_cast<int>(i) == front.knee ? "  <- knee" : "") << "\n";
     }
     if (front.points.size() < 3)

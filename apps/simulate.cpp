@@ -8,7 +8,7 @@ namespace syncopt::apps {
 
 using namespace report; // figures, reports, interruption
 
-int run_simulate(const CommonOptions& options, int gear, double alignment_rad) {
+int run_simulate(const CommonOptions& options, int gear, std::optional<double> alignment_rad) {
   const cases::CaseSet set = load_cases(options);
   const model::Case& c = set.gear(gear > 0 ? gear : set.default_gear);
   const auto drag = model::make_shift_drag(c);

@@ -195,7 +195,7 @@ bool read_leaf(const KeySpec& spec, const Leaf& leaf, model::Case* target, doubl
     if (!spec.choices.empty() &&
         std::find(spec.choices.begin(), spec.choices.end(), std::string_view(s->get())) == spec.choices.end())
       return fail(shown(node) + " is not accepted; expected " + range());
-    if (target && spec.text) spec.text(*target) = s->get();
+    if (target) spec.set_text(*target, s->get());
     return true;
   }
   if (spec.kind == ValueKind::Boolean) {
@@ -250,7 +250,7 @@ bool read_leaf(const KeySpec& spec, const Leaf& leaf, model::Case* target, doubl
   if (number_out) *number_out = v;
   if (target) {
     if (spec.kind == ValueKind::Integer && spec.integer) spec.integer(*target) = static_cast<int>(v);
-    if (spec.kind == ValueKind::Number && spec.number) spec.number(*target) = v * spec.scale + spec.offset;
+    if (spec.kind == ValueKind::Number && (spec.number || spec.optional_number)) spec.set_si(*target, v * spec.scale + spec.offset);
   }
   return true;
 }
@@ -412,7 +412,7 @@ void cross_check(const model::Case& c, const Flat& merged, const std::string& co
   if (tr.max_engine_speed_rad_s <= tr.idle_engine_speed_rad_s)
     diags.push_back({where("transmission.max_engine_speed_rpm"), display("transmission.max_engine_speed_rpm"),
                      "must exceed transmission.idle_engine_speed_rpm"});
-  if (model::given(c.oil.cold_point_k) != model::given(c.oil.kinematic_viscosity_cold_m2_s))
+  if (c.oil.cold_point_k.has_value() != c.oil.kinematic_viscosity_cold_m2_s.has_value())
     diags.push_back({where("oil.cold_point_c"), display("oil.cold_point_c"),
                      "oil.cold_point_c and oil.viscosity_cold_mm2_s go together (a Vogel fit needs both)"});
   const model::OperatingEnvelope& env = c.envelope;
@@ -431,7 +431,7 @@ void cross_check(const model::Case& c, const Flat& merged, const std::string& co
   if (env.empty() && !env.oil_temperatures_k.empty())
     diags.push_back({where("envelope.engine_speeds_rpm"), display("envelope.engine_speeds_rpm"),
                      "missing: an envelope (envelope.oil_temps_c given) needs its engine speeds"});
-  if (model::given(env.cold_below_k) != model::given(env.cold_time_limit_s))
+  if (env.cold_below_k.has_value() != env.cold_time_limit_s.has_value())
     diags.push_back({where("envelope.cold_below_c"), display("envelope.cold_below_c"),
                      "envelope.cold_below_c and envelope.cold_time_limit_ms go together"});
   const model::DesignBounds& bd = c.bounds;
@@ -442,7 +442,7 @@ void cross_check(const model::Case& c, const Flat& merged, const std::string& co
                               std::tuple{bd.radius_ratio_min, bd.radius_ratio_max, "bounds.radius_ratio_max"}}) {
     if (hi < lo) diags.push_back({where(name), display(name), "the upper bound is below the lower bound"});
   }
-  if (c.drag.model == "constant" && !model::given(c.operating.initial_slip_rad_s))
+  if (c.drag.model == model::DragModel::Constant && !c.operating.initial_slip_rad_s)
     diags.push_back({where("drag.model"), display("operating.initial_slip_rad_s"),
                      "missing: required with drag.model = \"constant\" (no drag model to find the idle speed from)"});
   if (c.solver.max_time_s / c.solver.output_interval_s > model::kMaxTraceSamples) {
@@ -454,10 +454,9 @@ void cross_check(const model::Case& c, const Flat& merged, const std::string& co
     diags.push_back({where("solver.output_interval_ms"), display("solver.output_interval_ms"), os.str()});
   }
   const double hydraulic_n = c.actuator.hydraulic_force_limit_n();
-  if (model::given(c.actuator.max_sleeve_force_n) &&
-      std::abs(c.actuator.max_sleeve_force_n - hydraulic_n) > 0.05 * hydraulic_n) {
+  if (c.actuator.max_sleeve_force_n && std::abs(*c.actuator.max_sleeve_force_n - hydraulic_n) > 0.05 * hydraulic_n) {
     os.str("");
-    os << "given " << c.actuator.max_sleeve_force_n << " N, but supply pressure x piston area is " << hydraulic_n
+    os << "given " << *c.actuator.max_sleeve_force_n << " N, but supply pressure x piston area is " << hydraulic_n
        << " N; accepted within 5 % of it (or leave the key out to derive it)";
     diags.push_back({where("actuator.max_sleeve_force_n"), display("actuator.max_sleeve_force_n"), os.str()});
   }
@@ -476,8 +475,10 @@ model::Case resolve_gear(const Flat& merged, const std::string& context, std::ve
       missing.push_back(spec.path);
       diags.push_back({context, std::string(spec.path),
                        "missing required key (" + std::string(spec.meaning) + "; " + accepted_range(spec) + ")"});
-    } else if (spec.kind == ValueKind::Number && spec.number) {
-      spec.number(c) = model::given(spec.default_value) ? spec.default_value * spec.scale + spec.offset : model::kNotGiven;
+    } else if (spec.kind == ValueKind::Number && spec.optional_number) {
+      spec.optional_number(c) = model::given(spec.default_value) ? std::optional(spec.default_value * spec.scale + spec.offset) : std::nullopt;
+    } else if (spec.kind == ValueKind::Number && spec.number && model::given(spec.default_value)) {
+      spec.number(c) = spec.default_value * spec.scale + spec.offset;
     } else if (spec.kind == ValueKind::Integer && spec.integer && model::given(spec.default_value)) {
       spec.integer(c) = static_cast<int>(spec.default_value);
     }

@@ -1,5 +1,6 @@
 #include "cases/case_schema.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 namespace syncopt::cases {
@@ -25,6 +26,13 @@ KeySpec num(std::string_view path, std::string_view unit, double min, bool min_o
   k.meaning = meaning;
   return k;
 }
+// A number that may be absent: the field is a std::optional, empty when not given.
+KeySpec num(std::string_view path, std::string_view unit, double min, bool min_open, double max, bool max_open,
+            double scale, std::optional<double>& (*field)(Case&), std::string_view meaning) {
+  KeySpec k = num(path, unit, min, min_open, max, max_open, scale, static_cast<double& (*)(Case&)>(nullptr), meaning);
+  k.optional_number = field;
+  return k;
+}
 KeySpec optional(KeySpec k, double default_value = model::kNotGiven) {
   k.required = false;
   k.default_value = default_value;
@@ -47,6 +55,19 @@ KeySpec text(std::string_view path, std::vector<std::string_view> choices, std::
   k.kind = ValueKind::Text;
   k.choices = std::move(choices);
   k.text = field;
+  k.meaning = meaning;
+  return k;
+}
+
+// A choice among an enum's file names (model::ChoiceNames), stored as the enum.
+template <class E>
+KeySpec choice(std::string_view path, E& (*field)(Case&), std::string_view meaning) {
+  KeySpec k;
+  k.path = path;
+  k.kind = ValueKind::Text;
+  k.choices.assign(model::ChoiceNames<E>::names.begin(), model::ChoiceNames<E>::names.end());
+  k.choice_get = [field](Case& c) { return static_cast<std::size_t>(field(c)); };
+  k.choice_set = [field](Case& c, std::size_t i) { field(c) = static_cast<E>(i); };
   k.meaning = meaning;
   return k;
 }
@@ -93,7 +114,7 @@ std::vector<KeySpec> make_schema() {
   s.push_back(num("actuator.leakage_gap_um", "um", 0, kClosed, 100, kClosed, 1e-6, [](Case& c) -> double& { return c.actuator.leakage_gap_m; }, "piston leakage gap c_RS"));
   s.push_back(num("actuator.bulk_modulus_gpa", "GPa", 0, kOpen, 3, kClosed, 1e9, [](Case& c) -> double& { return c.actuator.bulk_modulus_pa; }, "effective bulk modulus B"));
   s.push_back(num("actuator.dead_volume_cm3", "cm3", 0, kOpen, 1000, kClosed, 1e-6, [](Case& c) -> double& { return c.actuator.dead_volume_m3; }, "dead volume V0 per chamber"));
-  s.push_back(optional(num("actuator.max_sleeve_force_n", "N", 0, kOpen, 1e5, kClosed, 1, [](Case& c) -> double& { return c.actuator.max_sleeve_force_n; }, "maximum sleeve force F_A; derived as P_IN A_S when absent")));
+  s.push_back(optional(num("actuator.max_sleeve_force_n", "N", 0, kOpen, 1e5, kClosed, 1, [](Case& c) -> std::optional<double>& { return c.actuator.max_sleeve_force_n; }, "maximum sleeve force F_A; derived as P_IN A_S when absent")));
 
   s.push_back(num("sleeve.mass_kg", "kg", 0, kOpen, 100, kClosed, 1, [](Case& c) -> double& { return c.sleeve.mass_kg; }, "sleeve + fork + rod + piston mass m_S"));
   s.push_back(num("sleeve.cone_contact_travel_mm", "mm", 0, kOpen, 50, kClosed, kMm, [](Case& c) -> double& { return c.sleeve.cone_contact_travel_m; }, "travel to cone contact x_c"));
@@ -123,7 +144,7 @@ std::vector<KeySpec> make_schema() {
   s.push_back(integer("chamfer.teeth", 3, 500, [](Case& c) -> int& { return c.chamfer.teeth; }, "number of sleeve / gear dog teeth z"));
 
   s.push_back(integer("gear.number", 1, 10, [](Case& c) -> int& { return c.gear.number; }, "gear being engaged"));
-  s.push_back(optional(num("gear.reflected_inertia_kgm2", "kg m^2", 0, kOpen, 100, kClosed, 1, [](Case& c) -> double& { return c.gear.reflected_inertia_kgm2; }, "reflected inertia I_FW of the free gear; from the transmission when absent")));
+  s.push_back(optional(num("gear.reflected_inertia_kgm2", "kg m^2", 0, kOpen, 100, kClosed, 1, [](Case& c) -> std::optional<double>& { return c.gear.reflected_inertia_kgm2; }, "reflected inertia I_FW of the free gear; from the transmission when absent")));
 
   s.push_back(num("detent.force_n", "N", 0, kClosed, 1e4, kClosed, 1, [](Case& c) -> double& { return c.detent.force_n; }, "detent force F_d0 at neutral"));
   s.push_back(num("detent.travel_mm", "mm", 0, kOpen, 50, kClosed, kMm, [](Case& c) -> double& { return c.detent.travel_m; }, "travel x_d over which the detent force falls to zero"));
@@ -137,9 +158,9 @@ std::vector<KeySpec> make_schema() {
   s.push_back(num("oil.viscosity_100c_mm2_s", "mm^2/s", 2, kClosed, 1e4, kClosed, 1e-6, [](Case& c) -> double& { return c.oil.kinematic_viscosity_100c_m2_s; }, "kinematic viscosity at 100 degC"));
   s.push_back(num("oil.density_15c_kg_m3", "kg/m^3", 500, kClosed, 1500, kClosed, 1, [](Case& c) -> double& { return c.oil.density_15c_kg_m3; }, "density at 15 degC"));
   s.push_back(num("oil.density_coefficient_per_k", "1/K", 0, kClosed, 2e-3, kClosed, 1, [](Case& c) -> double& { return c.oil.density_coefficient_per_k; }, "thermal expansion a_rho of the density"));
-  s.push_back(optional(num("oil.cold_point_c", "degC", -60, kClosed, 30, kClosed, 1, [](Case& c) -> double& { return c.oil.cold_point_k; }, "third viscosity point for a Vogel fit (with oil.viscosity_cold_mm2_s)")));
+  s.push_back(optional(num("oil.cold_point_c", "degC", -60, kClosed, 30, kClosed, 1, [](Case& c) -> std::optional<double>& { return c.oil.cold_point_k; }, "third viscosity point for a Vogel fit (with oil.viscosity_cold_mm2_s)")));
   s.back().offset = 273.15;
-  s.push_back(optional(num("oil.viscosity_cold_mm2_s", "mm^2/s", 2, kClosed, 1e6, kClosed, 1e-6, [](Case& c) -> double& { return c.oil.kinematic_viscosity_cold_m2_s; }, "kinematic viscosity at oil.cold_point_c")));
+  s.push_back(optional(num("oil.viscosity_cold_mm2_s", "mm^2/s", 2, kClosed, 1e6, kClosed, 1e-6, [](Case& c) -> std::optional<double>& { return c.oil.kinematic_viscosity_cold_m2_s; }, "kinematic viscosity at oil.cold_point_c")));
   s.push_back(num("oil.heat_capacity_j_kgk", "J/(kg K)", 500, kClosed, 5000, kClosed, 1, [](Case& c) -> double& { return c.oil.heat_capacity_j_kgk; }, "specific heat c_p"));
   s.push_back(num("oil.conductivity_w_mk", "W/(m K)", 0.01, kClosed, 1, kClosed, 1, [](Case& c) -> double& { return c.oil.conductivity_w_mk; }, "thermal conductivity k"));
   s.push_back(num("oil.surface_tension_n_m", "N/m", 0, kClosed, 0.1, kClosed, 1, [](Case& c) -> double& { return c.oil.surface_tension_n_m; }, "surface tension sigma"));
@@ -147,10 +168,10 @@ std::vector<KeySpec> make_schema() {
 
   s.push_back(integer("operating.previous_gear", 1, 10, [](Case& c) -> int& { return c.operating.previous_gear; }, "active gear during preselection (shift from)"));
   s.push_back(num("operating.engine_speed_rpm", "rpm", 0, kOpen, 20000, kClosed, kRpm, [](Case& c) -> double& { return c.operating.engine_speed_rad_s; }, "engine speed w_e"));
-  s.push_back(optional(num("operating.initial_slip_rad_s", "rad/s", -5000, kClosed, 5000, kClosed, 1, [](Case& c) -> double& { return c.operating.initial_slip_rad_s; }, "gear slip w_G - w_o at t = 0; idle equilibrium when absent")));
-  s.push_back(optional(num("operating.alignment_rad", "rad", -6.3, kClosed, 6.3, kClosed, 1, [](Case& c) -> double& { return c.operating.alignment_rad; }, "tooth alignment psi_0 at the start of indexing; ideal gap when absent")));
+  s.push_back(optional(num("operating.initial_slip_rad_s", "rad/s", -5000, kClosed, 5000, kClosed, 1, [](Case& c) -> std::optional<double>& { return c.operating.initial_slip_rad_s; }, "gear slip w_G - w_o at t = 0; idle equilibrium when absent")));
+  s.push_back(optional(num("operating.alignment_rad", "rad", -6.3, kClosed, 6.3, kClosed, 1, [](Case& c) -> std::optional<double>& { return c.operating.alignment_rad; }, "tooth alignment psi_0 at the start of indexing; ideal gap when absent")));
 
-  s.push_back(text("drag.model", {"full", "constant"}, [](Case& c) -> std::string& { return c.drag.model; }, "drag torque model: drag.md's components, or a constant"));
+  s.push_back(choice("drag.model", +[](Case& c) -> model::DragModel& { return c.drag.model; }, "drag torque model: drag.md's components, or a constant"));
   s.back().required = false;
   s.push_back(optional(num("drag.constant_nm", "N m", 0, kClosed, 1e4, kClosed, 1, [](Case& c) -> double& { return c.drag.constant_torque_nm; }, "constant drag opposing synchronisation"), 2.0));
 
@@ -182,7 +203,7 @@ std::vector<KeySpec> make_schema() {
   s.push_back(num("clutch1.open_flow_l_min", "L/min", 0, kClosed, 100, kClosed, 1e-3 / 60, [](Case& c) -> double& { return c.transmission.clutch1.open_flow_m3_s; }, "cooling flow to the open pack"));
   s.push_back(num("clutch1.groove_factor", "", 0, kOpen, 1, kClosed, 1, [](Case& c) -> double& { return c.transmission.clutch1.groove_factor; }, "land-area factor k_g of grooved plates"));
   s.push_back(num("clutch1.mist_ratio", "", 0, kClosed, 1, kClosed, 1, [](Case& c) -> double& { return c.transmission.clutch1.mist_ratio; }, "mist viscosity ratio m of the aerated zone"));
-  s.push_back(text("clutch1.film_model", {"area", "yuan"}, [](Case& c) -> std::string& { return c.transmission.clutch1.film_model; }, "film closure: smooth area fraction, or Yuan's flow-limited radius"));
+  s.push_back(choice("clutch1.film_model", +[](Case& c) -> model::FilmModel& { return c.transmission.clutch1.film_model; }, "film closure: smooth area fraction, or Yuan's flow-limited radius"));
   s.back().required = false;
   s.push_back(flag("clutch1.film_heating", [](Case& c) -> bool& { return c.transmission.clutch1.film_heating; }, "lumped shear heating of the film"));
   s.push_back(num("clutch1.hub_inertia_kgm2", "kg m^2", 0, kClosed, 1, kClosed, 1, [](Case& c) -> double& { return c.transmission.clutch1.hub_inertia_kgm2; }, "hub and plates turning with the input shaft"));
@@ -194,7 +215,7 @@ std::vector<KeySpec> make_schema() {
   s.push_back(num("clutch2.open_flow_l_min", "L/min", 0, kClosed, 100, kClosed, 1e-3 / 60, [](Case& c) -> double& { return c.transmission.clutch2.open_flow_m3_s; }, "cooling flow to the open pack"));
   s.push_back(num("clutch2.groove_factor", "", 0, kOpen, 1, kClosed, 1, [](Case& c) -> double& { return c.transmission.clutch2.groove_factor; }, "land-area factor k_g of grooved plates"));
   s.push_back(num("clutch2.mist_ratio", "", 0, kClosed, 1, kClosed, 1, [](Case& c) -> double& { return c.transmission.clutch2.mist_ratio; }, "mist viscosity ratio m of the aerated zone"));
-  s.push_back(text("clutch2.film_model", {"area", "yuan"}, [](Case& c) -> std::string& { return c.transmission.clutch2.film_model; }, "film closure: smooth area fraction, or Yuan's flow-limited radius"));
+  s.push_back(choice("clutch2.film_model", +[](Case& c) -> model::FilmModel& { return c.transmission.clutch2.film_model; }, "film closure: smooth area fraction, or Yuan's flow-limited radius"));
   s.back().required = false;
   s.push_back(flag("clutch2.film_heating", [](Case& c) -> bool& { return c.transmission.clutch2.film_heating; }, "lumped shear heating of the film"));
   s.push_back(num("clutch2.hub_inertia_kgm2", "kg m^2", 0, kClosed, 1, kClosed, 1, [](Case& c) -> double& { return c.transmission.clutch2.hub_inertia_kgm2; }, "hub and plates turning with the input shaft"));
@@ -225,7 +246,7 @@ std::vector<KeySpec> make_schema() {
   s.push_back(num("constraints.friction_scatter", "", 0, kClosed, 0.5, kClosed, 1, [](Case& c) -> double& { return c.requirements.friction_scatter; }, "friction coefficients vary by +- this fraction"));
   s.push_back(num("constraints.max_specific_work_j_mm2", "J/mm^2", 0, kOpen, 10, kClosed, 1e6, [](Case& c) -> double& { return c.requirements.max_specific_work_j_m2; }, "ring material: friction work per surface"));
   s.push_back(num("constraints.max_specific_power_w_mm2", "W/mm^2", 0, kOpen, 100, kClosed, 1e6, [](Case& c) -> double& { return c.requirements.max_specific_power_w_m2; }, "ring material: mean friction power per surface"));
-  s.push_back(optional(num("constraints.severe_engine_speed_rpm", "rpm", 0, kOpen, 20000, kClosed, kRpm, [](Case& c) -> double& { return c.requirements.severe_engine_speed_rad_s; }, "a kick-down: the design shift at this engine speed, for the thermal check")));
+  s.push_back(optional(num("constraints.severe_engine_speed_rpm", "rpm", 0, kOpen, 20000, kClosed, kRpm, [](Case& c) -> std::optional<double>& { return c.requirements.severe_engine_speed_rad_s; }, "a kick-down: the design shift at this engine speed, for the thermal check")));
   s.push_back(list("constraints.oil_temps_c", "degC", -50, kClosed, 150, 1, [](Case& c) -> std::vector<double>& { return c.requirements.oil_temperatures_k; }, "oil temperatures of the drag map"));
   s.back().offset = 273.15;
   s.push_back(integer("constraints.map_speeds", 2, 1000, [](Case& c) -> int& { return c.requirements.map_speeds; }, "engine speeds of the drag map, idle to maximum"));
@@ -242,7 +263,7 @@ std::vector<KeySpec> make_schema() {
   s.push_back(num("bounds.radius_ratio_max", "", 0.5, kClosed, 3, kClosed, 1, [](Case& c) -> double& { return c.bounds.radius_ratio_max; }, "upper bound of R_I / R_C (paper: 1.3)"));
   s.push_back(num("bounds.max_sleeve_travel_mm", "mm", 0, kOpen, 100, kClosed, kMm, [](Case& c) -> double& { return c.bounds.max_sleeve_travel_m; }, "sleeve travel the package allows"));
 
-  s.push_back(optional(text("envelope.shifts", {"down", "up", "both"}, [](Case& c) -> std::string& { return c.envelope.shifts; }, "shifts into the gear the envelope covers (where the DCT has them)")));
+  s.push_back(optional(choice("envelope.shifts", +[](Case& c) -> model::ShiftSelection& { return c.envelope.shifts; }, "shifts into the gear the envelope covers (where the DCT has them)")));
   s.push_back(optional(num("envelope.upshift_weight", "", 0, kClosed, 1, kClosed, 1, [](Case& c) -> double& { return c.envelope.upshift_weight; }, "share of the shifts into the gear that are upshifts"), 0.5));
   s.push_back(list("envelope.engine_speeds_rpm", "rpm", 0, kOpen, 20000, kRpm, [](Case& c) -> std::vector<double>& { return c.envelope.engine_speeds_rad_s; }, "engine speeds of the operating envelope (none: no envelope)"));
   s.back().required = false;
@@ -253,12 +274,12 @@ std::vector<KeySpec> make_schema() {
   s.back().required = false;
   s.push_back(list("envelope.temp_weights", "", 0, kClosed, 1e6, 1, [](Case& c) -> std::vector<double>& { return c.envelope.temperature_weights; }, "duty-cycle weight of each envelope temperature (none: equal)"));
   s.back().required = false;
-  s.push_back(optional(text("envelope.friction", {"nominal", "ends", "all"}, [](Case& c) -> std::string& { return c.envelope.friction; }, "friction corners: nominal, ends (low and high by constraints.friction_scatter), all")));
+  s.push_back(optional(choice("envelope.friction", +[](Case& c) -> model::FrictionSelection& { return c.envelope.friction; }, "friction corners: nominal, ends (low and high by constraints.friction_scatter), all")));
   s.push_back(optional(integer("envelope.alignments", 1, 64, [](Case& c) -> int& { return c.envelope.alignments; }, "tooth alignments per envelope point, over one pitch"), 4));
-  s.push_back(optional(num("envelope.time_limit_ms", "ms", 0, kOpen, 100000, kClosed, 1e-3, [](Case& c) -> double& { return c.envelope.time_limit_s; }, "every alignment of every envelope point engages within this")));
-  s.push_back(optional(num("envelope.cold_below_c", "degC", -50, kClosed, 150, kClosed, 1, [](Case& c) -> double& { return c.envelope.cold_below_k; }, "envelope points below this oil temperature use envelope.cold_time_limit_ms")));
+  s.push_back(optional(num("envelope.time_limit_ms", "ms", 0, kOpen, 100000, kClosed, 1e-3, [](Case& c) -> std::optional<double>& { return c.envelope.time_limit_s; }, "every alignment of every envelope point engages within this")));
+  s.push_back(optional(num("envelope.cold_below_c", "degC", -50, kClosed, 150, kClosed, 1, [](Case& c) -> std::optional<double>& { return c.envelope.cold_below_k; }, "envelope points below this oil temperature use envelope.cold_time_limit_ms")));
   s.back().offset = 273.15;
-  s.push_back(optional(num("envelope.cold_time_limit_ms", "ms", 0, kOpen, 100000, kClosed, 1e-3, [](Case& c) -> double& { return c.envelope.cold_time_limit_s; }, "time limit of the cold envelope points")));
+  s.push_back(optional(num("envelope.cold_time_limit_ms", "ms", 0, kOpen, 100000, kClosed, 1e-3, [](Case& c) -> std::optional<double>& { return c.envelope.cold_time_limit_s; }, "time limit of the cold envelope points")));
 
   s.push_back(num("solver.relative_tolerance", "", 1e-12, kClosed, 1e-2, kClosed, 1, [](Case& c) -> double& { return c.solver.relative_tolerance; }, "integrator relative tolerance"));
   s.push_back(num("solver.max_time_s", "s", 0, kOpen, 100, kClosed, 1, [](Case& c) -> double& { return c.solver.max_time_s; }, "t_max: later is a timeout"));
@@ -286,6 +307,33 @@ const KeySpec* find_key(std::string_view path) {
   for (const KeySpec& k : case_schema())
     if (k.path == path) return &k;
   return nullptr;
+}
+
+void KeySpec::set_si(model::Case& c, double si) const {
+  if (optional_number) optional_number(c) = si;
+  else number(c) = si;
+}
+
+std::optional<double> KeySpec::si(model::Case& c) const {
+  if (optional_number) return optional_number(c);
+  return number(c);
+}
+
+std::string KeySpec::text_of(model::Case& c) const {
+  if (choice_get) return std::string(choices.at(choice_get(c)));
+  return text ? text(c) : std::string();
+}
+
+bool KeySpec::set_text(model::Case& c, std::string_view value) const {
+  if (choice_set) {
+    const auto it = std::find(choices.begin(), choices.end(), value);
+    if (it == choices.end()) return false;
+    choice_set(c, static_cast<std::size_t>(it - choices.begin()));
+    return true;
+  }
+  if (!choices.empty() && std::find(choices.begin(), choices.end(), value) == choices.end()) return false;
+  if (text) text(c) = std::string(value);
+  return true;
 }
 
 std::string accepted_range(const KeySpec& spec) {

@@ -34,7 +34,7 @@ nlohmann::json file_value(const KeySpec& k, model::Case& c, bool exact = false) 
     return short_form * k.scale + k.offset == si ? short_form : file;
   };
   switch (k.kind) {
-    case ValueKind::Text: return k.text(c);
+    case ValueKind::Text: return k.text_of(c);
     case ValueKind::Boolean: return k.flag(c);
     case ValueKind::NumberList: {
       nlohmann::json list = nlohmann::json::array();
@@ -43,9 +43,9 @@ nlohmann::json file_value(const KeySpec& k, model::Case& c, bool exact = false) 
     }
     case ValueKind::Integer: return k.integer(c);
     case ValueKind::Number: {
-      const double si = k.number(c);
-      if (!model::given(si)) return nullptr;
-      return exact_or_rounded(si);
+      const std::optional<double> si = k.si(c);
+      if (!si) return nullptr;
+      return exact_or_rounded(*si);
     }
   }
   return nullptr;

@@ -19,7 +19,7 @@ model::Case at_operating_point(const model::Case& c, double engine_rad_s, double
   shift.operating.engine_speed_rad_s = engine_rad_s;
   shift.oil.temperature_k = oil_temperature_k;
   const bool moved = engine_rad_s != c.operating.engine_speed_rad_s || oil_temperature_k != c.oil.temperature_k;
-  if (moved && shift.drag.model != "constant") shift.operating.initial_slip_rad_s = model::kNotGiven;
+  if (moved && shift.drag.model != model::DragModel::Constant) shift.operating.initial_slip_rad_s.reset();
   return shift;
 }
 
@@ -36,7 +36,7 @@ std::vector<ShiftEvidence> simulate_design_shifts(const model::Case& c, double o
                       oil_temperature_k - model::kCelsiusToKelvin, sim.simulate()});
   };
   run(c.operating.engine_speed_rad_s, "design shift");
-  if (model::given(c.requirements.severe_engine_speed_rad_s)) run(c.requirements.severe_engine_speed_rad_s, "severe shift");
+  if (c.requirements.severe_engine_speed_rad_s) run(*c.requirements.severe_engine_speed_rad_s, "severe shift");
   return shifts;
 }
 

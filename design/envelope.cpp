@@ -30,13 +30,14 @@ std::vector<EnvelopePoint> envelope_points(const model::Case& c) {
   std::vector<EnvelopePoint> points;
   if (e.empty()) return points;
   std::vector<FrictionCorner> corners = {FrictionCorner::Nominal};
-  if (e.friction == "ends") corners = {FrictionCorner::Low, FrictionCorner::High};
-  if (e.friction == "all") corners = {FrictionCorner::Low, FrictionCorner::Nominal, FrictionCorner::High};
+  if (e.friction == model::FrictionSelection::Ends) corners = {FrictionCorner::Low, FrictionCorner::High};
+  if (e.friction == model::FrictionSelection::All) corners = {FrictionCorner::Low, FrictionCorner::Nominal, FrictionCorner::High};
   auto weight_of = [](const std::vector<double>& weights, std::size_t i) { return weights.empty() ? 1.0 : weights[i]; };
   for (int previous : model::previous_gears(c.transmission, c.gear.number)) {
     const bool up = previous < c.gear.number;
-    if ((up && e.shifts == "down") || (!up && e.shifts == "up")) continue;
-    const double shift_weight = e.shifts == "both" ? (up ? e.upshift_weight : 1.0 - e.upshift_weight) : 1.0;
+    using model::ShiftSelection;
+    if ((up && e.shifts == ShiftSelection::Down) || (!up && e.shifts == ShiftSelection::Up)) continue;
+    const double shift_weight = e.shifts == ShiftSelection::Both ? (up ? e.upshift_weight : 1.0 - e.upshift_weight) : 1.0;
     for (std::size_t t = 0; t < e.oil_temperatures_k.size(); ++t)
       for (std::size_t s = 0; s < e.engine_speeds_rad_s.size(); ++s)
         for (FrictionCorner f : corners) {
@@ -48,8 +49,8 @@ std::vector<EnvelopePoint> envelope_points(const model::Case& c) {
           p.oil_temperature_k = e.oil_temperatures_k[t];
           p.friction = f;
           p.weight = shift_weight * weight_of(e.temperature_weights, t) * weight_of(e.speed_weights, s);
-          p.cold = model::given(e.cold_below_k) && p.oil_temperature_k < e.cold_below_k;
-          p.time_limit_s = p.cold ? e.cold_time_limit_s : model::given(e.time_limit_s) ? e.time_limit_s : c.solver.max_time_s;
+          p.cold = e.cold_below_k && p.oil_temperature_k < *e.cold_below_k;
+          p.time_limit_s = p.cold ? e.cold_time_limit_s.value() : e.time_limit_s.value_or(c.solver.max_time_s);
           points.push_back(p);
         }
   }
@@ -63,7 +64,7 @@ model::Case shift_at(const model::Case& design, const EnvelopePoint& p) {
   model::Case c = constraints::at_operating_point(design, p.engine_speed_rad_s, p.oil_temperature_k);
   if (p.previous_gear != c.operating.previous_gear) {
     c.operating.previous_gear = p.previous_gear;
-    c.operating.initial_slip_rad_s = model::kNotGiven; // from the new shift's idle equilibrium
+    c.operating.initial_slip_rad_s.reset(); // from the new shift's idle equilibrium
   }
   return c;
 }

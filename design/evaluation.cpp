@@ -58,9 +58,9 @@ const PointResult& DesignEvaluation::worst() const {
 DesignEvaluator::DesignEvaluator(const model::Case& base, Objective objective, int design_alignments)
     : base_(base), objective_(objective) {
   design_drag_ = model::make_shift_drag(base_);
-  if (model::given(base_.requirements.severe_engine_speed_rad_s))
+  if (base_.requirements.severe_engine_speed_rad_s)
     severe_drag_ = model::make_shift_drag(
-        constraints::at_operating_point(base_, base_.requirements.severe_engine_speed_rad_s, base_.oil.temperature_k));
+        constraints::at_operating_point(base_, *base_.requirements.severe_engine_speed_rad_s, base_.oil.temperature_k));
   std::vector<double> temperatures = base_.requirements.oil_temperatures_k;
   if (objective_ == Objective::Design) {
     EnvelopePoint p;
@@ -75,7 +75,7 @@ DesignEvaluator::DesignEvaluator(const model::Case& base, Objective objective, i
     alignments_ = {design_alignments};
     point_drag_ = {design_drag_.get()};
   } else {
-    if (base_.drag.model == "constant")
+    if (base_.drag.model == model::DragModel::Constant)
       throw std::invalid_argument("objective " + to_string(objective_) + " needs drag.model = \"full\": a constant drag has no "
                                   "speed, temperature or shift direction for the operating envelope to vary");
     points_ = envelope_points(base_);
@@ -146,7 +146,7 @@ DesignEvaluation DesignEvaluator::evaluate(const model::Case& design) const {
     e.shifts.push_back(evidence_of("design shift " + shift_name(design), design, sim.simulate()));
   }
   if (severe_drag_) {
-    const model::Case severe = constraints::at_operating_point(design, design.requirements.severe_engine_speed_rad_s, design.oil.temperature_k);
+    const model::Case severe = constraints::at_operating_point(design, *design.requirements.severe_engine_speed_rad_s, design.oil.temperature_k);
     e.shifts.push_back(evidence_of("severe shift " + shift_name(design), severe, model::EngagementSimulator(severe, *severe_drag_).simulate()));
   }
   switch (objective_) {

@@ -54,13 +54,13 @@ class EpsilonProblem final : public optim::Problem {
 
 struct Solved {
   optim::SolveResult result;
-  std::string solver;
+  optim::Backend backend = optim::Backend::NLopt;
   bool have = false;
 };
 
-Solved solve_best(EpsilonProblem& p, const std::vector<std::string>& backends, optim::SolverOptions options) {
+Solved solve_best(EpsilonProblem& p, const std::vector<optim::Backend>& backends, optim::SolverOptions options) {
   Solved best;
-  for (const std::string& b : backends) {
+  for (const optim::Backend b : backends) {
     options.backend = b;
     optim::SolveResult r = optim::solve(p, options);
     const bool better = !best.have || (r.feasible && !best.result.feasible) ||
@@ -110,7 +110,7 @@ double measure_of(const DesignEvaluation& e, Measure m) {
   return 0;
 }
 
-Front pareto_front(SynchroniserProblem& problem, Measure measure, int points, const std::vector<std::string>& backends,
+Front pareto_front(SynchroniserProblem& problem, Measure measure, int points, const std::vector<optim::Backend>& backends,
                    const optim::SolverOptions& options, const std::function<void(int, int)>& progress) {
   if (points < 2) throw std::invalid_argument("a front needs at least 2 points");
   Front front;
@@ -130,7 +130,7 @@ Front pareto_front(SynchroniserProblem& problem, Measure measure, int points, co
     p.objective_s = e.objective_s;
     p.measure = measure_of(e, measure);
     p.epsilon = epsilon;
-    p.solver = s.solver;
+    p.backend = s.backend;
     p.status = s.result.status;
     p.feasible = s.result.feasible && problem.evaluator().recheck(e).feasible;
     candidates.push_back(p);

@@ -32,8 +32,8 @@ struct FrontPoint {
   double measure = 0;       ///< in measure_key's unit
   double epsilon = 0;       ///< the level it was held below (the fastest end: none, +inf)
   bool feasible = false;    ///< re-checked
-  std::string solver;       ///< which back end found it
-  std::string status;
+  optim::Backend backend = optim::Backend::NLopt; ///< which back end found it
+  optim::SolveStatus status = optim::SolveStatus::Failed;
 };
 
 struct Front {
@@ -46,7 +46,7 @@ struct Front {
 /// `points` levels from the fastest design's measure down to the smallest; `backends` each
 /// solve every level and the better feasible answer is kept.
 /// `progress(done, total)` after each solve, if given.
-Front pareto_front(SynchroniserProblem& problem, Measure measure, int points, const std::vector<std::string>& backends,
+Front pareto_front(SynchroniserProblem& problem, Measure measure, int points, const std::vector<optim::Backend>& backends,
                    const optim::SolverOptions& options, const std::function<void(int, int)>& progress = {});
 
 } // namespace syncopt::design

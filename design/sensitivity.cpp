@@ -35,7 +35,7 @@ Values values_at(const model::Case& c, const model::Case& base, const DesignEval
 
 // `c` with the key at `file_value` (in the key's unit).
 model::Case with_value(model::Case c, const cases::KeySpec& spec, double file_value) {
-  spec.number(c) = file_value * spec.scale + spec.offset;
+  spec.set_si(c, file_value * spec.scale + spec.offset);
   return c;
 }
 
@@ -59,7 +59,7 @@ const std::vector<std::string>& sensitivity_keys() {
 GearSensitivity sensitivity(const model::Case& original, Objective objective, int alignments, double relative_step) {
   model::Case c = original;
   // A derived inertia is made explicit, so that it can be varied like a given one.
-  if (!model::given(c.gear.reflected_inertia_kgm2)) c.gear.reflected_inertia_kgm2 = model::reflected_inertia_kgm2(c);
+  if (!c.gear.reflected_inertia_kgm2) c.gear.reflected_inertia_kgm2 = model::reflected_inertia_kgm2(c);
   const DesignEvaluator evaluator(c, objective, alignments);
   const DesignEvaluation at_design = evaluator.evaluate(c);
   GearSensitivity out;
@@ -70,11 +70,12 @@ GearSensitivity sensitivity(const model::Case& original, Objective objective, in
   const std::vector<DesignVariable> variables = geometry_variables(c);
   for (const std::string& key : sensitivity_keys()) {
     const cases::KeySpec* spec = cases::find_key(key);
-    if (!spec || !spec->number) throw std::logic_error("sensitivity key " + key + " is not a number of the schema");
+    if (!spec || !spec->si(c)) throw std::logic_error("sensitivity key " + key + " is not a number the design states");
     ParameterSensitivity p;
     p.key = key;
     p.unit = std::string(spec->unit);
-    p.value = (spec->number(c) - spec->offset) / spec->scale;
+    const double si = *spec->si(c);
+    p.value = (si - spec->offset) / spec->scale;
     p.step = relative_step * (p.value != 0 ? std::abs(p.value) : spec->max - spec->min);
     const double h = p.step;
     auto inside = [&](double v) { return (spec->min_open ? v > spec->min : v >= spec->min) && (spec->max_open ? v < spec->max : v <= spec->max); };
@@ -100,7 +101,7 @@ GearSensitivity sensitivity(const model::Case& original, Objective objective, in
     // Central differences: error ~ (D(h) - D(2h)) / 3 (Richardson); one-sided: D(h) - D(2h).
     p.error = std::abs(d1[0] - d2[0]) / (p.one_sided ? 1.0 : 3.0);
     // A key with an offset (a temperature in degC) is relative to its SI zero (kelvin).
-    const double from_zero = spec->offset != 0 ? spec->number(c) / spec->scale : p.value;
+    const double from_zero = spec->offset != 0 ? si / spec->scale : p.value;
     p.elasticity = p.d_objective * from_zero / out.objective_s;
     const auto variable = std::find_if(variables.begin(), variables.end(), [&](const DesignVariable& v) { return v.case_key == key; });
     for (std::size_t i = 0; i < out.constraints.size(); ++i) {

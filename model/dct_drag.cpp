@@ -110,8 +110,7 @@ double reflected_inertia_kgm2(const Transmission& t, int gear) {
 }
 
 double reflected_inertia_kgm2(const Case& c) {
-  return given(c.gear.reflected_inertia_kgm2) ? c.gear.reflected_inertia_kgm2
-                                              : reflected_inertia_kgm2(c.transmission, c.gear.number);
+  return c.gear.reflected_inertia_kgm2 ? *c.gear.reflected_inertia_kgm2 : reflected_inertia_kgm2(c.transmission, c.gear.number);
 }
 
 } // namespace syncopt::model

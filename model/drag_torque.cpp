@@ -16,7 +16,7 @@ DctShiftDrag::DctShiftDrag(const Transmission& t, const Oil& oil, const DragComp
     : transmission_(t), oil_(oil), on_(on), kinematics_(shift_kinematics(t, target, previous, engine_rad_s)),
       temperature_k_(oil_temperature_k) {
   const double idle = idle_shaft_speed_rad_s(t, oil, on, kinematics_, oil_temperature_k);
-  equilibrium_slip_ = given(idle) ? kinematics_.slip_of(t, idle) : kNotGiven;
+  if (given(idle)) equilibrium_slip_ = kinematics_.slip_of(t, idle);
   if (!given(idle)) {
     // The bisection's bracket [0, 2 w_e]: the shaft drag has one sign at both ends.
     const double hi = 2.0 * kinematics_.engine_rad_s, to_rpm = 60.0 / (2.0 * kPi);
@@ -30,7 +30,7 @@ DctShiftDrag::DctShiftDrag(const Transmission& t, const Oil& oil, const DragComp
     no_equilibrium_reason_ = why.str();
   }
   // The table covers the synchronisation path and the slip the unblocking and indexing add.
-  const double start = given(equilibrium_slip_) ? equilibrium_slip_ : 0.0;
+  const double start = equilibrium_slip_.value_or(0.0);
   const double pad = 0.25 * std::abs(start) + 20.0;
   const double lo = std::min(start, 0.0) - pad, hi = std::max(start, 0.0) + pad;
   constexpr double kShaftSpacingRadS = 0.05; // resolves the 0.5 rad/s smoothed signs
@@ -60,27 +60,28 @@ double DctShiftDrag::torque_nm(double slip_rad_s) const {
 }
 
 std::unique_ptr<ShiftDrag> make_shift_drag(const Case& c) {
-  if (c.drag.model == "constant")
-    return std::make_unique<ConstantOpposingDrag>(c.drag.constant_torque_nm, c.operating.initial_slip_rad_s);
-  if (c.drag.model == "full")
-    return std::make_unique<DctShiftDrag>(c.transmission, c.oil, c.drag.components, c.gear.number,
-                                          c.operating.previous_gear, c.operating.engine_speed_rad_s, c.oil.temperature_k);
-  throw std::invalid_argument("drag.model = \"" + c.drag.model + "\" is not implemented");
+  switch (c.drag.model) {
+    case DragModel::Constant:
+      // The case loader requires the slip with a constant drag: its sign is the drag's.
+      if (!c.operating.initial_slip_rad_s)
+        throw std::invalid_argument("drag.model = \"constant\" needs operating.initial_slip_rad_s (no drag model to find the idle speed from)");
+      return std::make_unique<ConstantOpposingDrag>(c.drag.constant_torque_nm, *c.operating.initial_slip_rad_s);
+    case DragModel::Full:
+      return std::make_unique<DctShiftDrag>(c.transmission, c.oil, c.drag.components, c.gear.number,
+                                            c.operating.previous_gear, c.operating.engine_speed_rad_s, c.oil.temperature_k);
+  }
+  throw std::logic_error("drag.model has no implementation");
 }
 
 bool same_shift_drag(const Case& a, const Case& b) {
-  static_assert(std::is_trivially_copyable_v<Oil>);
-  // Bitwise for the oil (all numbers, NaN for "not given"): equal bits give equal drag.
-  const bool same_oil = std::memcmp(&a.oil, &b.oil, sizeof(Oil)) == 0;
-  auto same = [](double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; };
-  return same_oil && a.transmission == b.transmission && a.drag == b.drag && a.gear.number == b.gear.number &&
+  return a.oil == b.oil && a.transmission == b.transmission && a.drag == b.drag && a.gear.number == b.gear.number &&
          a.operating.previous_gear == b.operating.previous_gear &&
-         same(a.operating.engine_speed_rad_s, b.operating.engine_speed_rad_s) &&
-         same(a.operating.initial_slip_rad_s, b.operating.initial_slip_rad_s);
+         a.operating.engine_speed_rad_s == b.operating.engine_speed_rad_s &&
+         a.operating.initial_slip_rad_s == b.operating.initial_slip_rad_s;
 }
 
-double initial_slip_rad_s(const Case& c, const ShiftDrag& drag) {
-  return given(c.operating.initial_slip_rad_s) ? c.operating.initial_slip_rad_s : drag.equilibrium_slip_rad_s();
+std::optional<double> initial_slip_rad_s(const Case& c, const ShiftDrag& drag) {
+  return c.operating.initial_slip_rad_s ? c.operating.initial_slip_rad_s : drag.equilibrium_slip_rad_s();
 }
 
 } // namespace syncopt::model

@@ -4,6 +4,7 @@
 // dw = w_G - w_o alone (model.md section 6). A drag model builds one ShiftDrag per shift.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,8 +20,8 @@ class ShiftDrag {
  public:
   virtual ~ShiftDrag() = default;
   virtual double torque_nm(double slip_rad_s) const = 0;
-  /// The slip at which the free gear settles before the shift (NaN: the model cannot tell).
-  virtual double equilibrium_slip_rad_s() const { return kNotGiven; }
+  /// The slip at which the free gear settles before the shift (nothing: the model cannot tell).
+  virtual std::optional<double> equilibrium_slip_rad_s() const { return std::nullopt; }
   /// Why there is no equilibrium slip, naming the speeds and torques (empty when there is one).
   virtual std::string no_equilibrium_reason() const { return "the drag model gives no idle equilibrium for this shift"; }
   /// w_o, the speed of the output shaft carrying the gear (NaN: the model does not know it).
@@ -48,7 +49,7 @@ class DctShiftDrag final : public ShiftDrag {
   DctShiftDrag(const Transmission& t, const Oil& oil, const DragComponents& on, int target, int previous,
                double engine_rad_s, double oil_temperature_k);
   double torque_nm(double slip_rad_s) const override;
-  double equilibrium_slip_rad_s() const override { return equilibrium_slip_; }
+  std::optional<double> equilibrium_slip_rad_s() const override { return equilibrium_slip_; }
   std::string no_equilibrium_reason() const override { return no_equilibrium_reason_; }
   double output_speed_rad_s() const override { return kinematics_.output_rad_s; }
 
@@ -63,7 +64,7 @@ class DctShiftDrag final : public ShiftDrag {
   DragComponents on_;
   ShiftKinematics kinematics_;
   double temperature_k_;
-  double equilibrium_slip_ = kNotGiven;
+  std::optional<double> equilibrium_slip_;
   std::string no_equilibrium_reason_;
   double first_ = 0, spacing_ = 1;
   std::vector<double> values_;
@@ -76,7 +77,7 @@ std::unique_ptr<ShiftDrag> make_shift_drag(const Case& c);
 /// speed): a study that varies the synchroniser can build the drag table once.
 bool same_shift_drag(const Case& a, const Case& b);
 
-/// The case's initial slip: as given, else the drag model's idle equilibrium.
-double initial_slip_rad_s(const Case& c, const ShiftDrag& drag);
+/// The case's initial slip: as given, else the drag model's idle equilibrium (nothing: neither).
+std::optional<double> initial_slip_rad_s(const Case& c, const ShiftDrag& drag);
 
 } // namespace syncopt::model

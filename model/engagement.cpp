@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
 #include <sstream>
 
 #include "model/dct_drag.hpp"
@@ -107,7 +108,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
   double x_c, x_unblocked, x_h, x_clr, x_end, mass_free1, inertia_unblock;
   double cone_area_mm2;
   double inertia_kgm2; // I_FW
-  double initial_slip;
+  std::optional<double> initial_slip;
 
   // rtol times the size at which each state matters, so rtol alone sets the accuracy. The
   // chambers' pressures are measured against the supply (a vent pressure of 1 Pa means nothing
@@ -729,10 +730,10 @@ struct EngagementSimulator::Impl final : OdeSystem {
   }
 
   // Start of phase 5: the alignment decides the case (model.md 5.2).
-  void start_indexing(double alignment_rad) {
+  void start_indexing(std::optional<double> alignment_rad) {
     double* y = st.y.data();
     const double travelled = y[PSI];
-    const double psi0 = given(alignment_rad) ? alignment_rad : pitch_rad / 2.0 - travelled;
+    const double psi0 = alignment_rad.value_or(pitch_rad / 2.0 - travelled);
     r().alignment_rad = psi0;
     y[PSI] = psi0 + travelled;
     y[X] = x_h;
@@ -929,10 +930,12 @@ struct EngagementSimulator::Impl final : OdeSystem {
   void begin() {
     st = EngagementState{};
     EngagementResult& res = r();
-    const double slip0 = initial_slip;
-    res.initial_slip_rad_s = slip0;
-    if (!std::isfinite(slip0))
+    if (!initial_slip || !std::isfinite(*initial_slip)) {
+      res.initial_slip_rad_s = kNotGiven;
       return fail(Outcome::NoIdleEquilibrium, drag.no_equilibrium_reason());
+    }
+    const double slip0 = *initial_slip;
+    res.initial_slip_rad_s = slip0;
     res.sleeve_travel_m = x_end;
     st.s = sign_of(slip0);
     st.y[DW] = slip0;
@@ -982,18 +985,20 @@ std::shared_ptr<const EngagementSimulator::Prefix> EngagementSimulator::run_to_i
   return prefix;
 }
 
-EngagementResult EngagementSimulator::finish(const Prefix& prefix, double alignment_rad) {
+EngagementResult EngagementSimulator::finish(const Prefix& prefix, std::optional<double> alignment_rad) {
   Impl& m = *impl_;
   m.st = prefix.state;
   if (m.st.mode == Mode::Done) return m.complete(prefix.state.result.solver);
   m.reset_integrator_stats();
-  if (!given(alignment_rad)) alignment_rad = m.c.operating.alignment_rad;
+  if (!alignment_rad) alignment_rad = m.c.operating.alignment_rad;
+  if (alignment_rad && !std::isfinite(*alignment_rad)) // "not given" is std::nullopt, never NaN
+    throw std::invalid_argument("the tooth alignment psi_0 must be a finite angle");
   m.start_indexing(alignment_rad);
   m.run();
   return m.complete(prefix.state.result.solver); // the prefix's solver work plus this continuation's
 }
 
-EngagementResult EngagementSimulator::simulate(double alignment_rad) {
+EngagementResult EngagementSimulator::simulate(std::optional<double> alignment_rad) {
   const auto prefix = run_to_indexing();
   return finish(*prefix, alignment_rad);
 }

@@ -4,6 +4,7 @@
 // a mode with its own laws and root functions. Failures are outcomes, never exceptions.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -119,13 +120,13 @@ class EngagementSimulator {
 
   /// The whole engagement. `alignment_rad` is psi_0 at the start of phase 4; not given: the
   /// case's, else the one that puts the sleeve tooth mid-gap at x_h (ideal gap).
-  EngagementResult simulate(double alignment_rad = kNotGiven);
+  EngagementResult simulate(std::optional<double> alignment_rad = std::nullopt);
 
   /// Phases 0-4 do not depend on the tooth alignment: run them once...
   struct Prefix;
   std::shared_ptr<const Prefix> run_to_indexing();
   /// ...and finish from there for any alignment.
-  EngagementResult finish(const Prefix& prefix, double alignment_rad = kNotGiven);
+  EngagementResult finish(const Prefix& prefix, std::optional<double> alignment_rad = std::nullopt);
 
  private:
   struct Impl;

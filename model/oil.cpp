@@ -67,11 +67,11 @@ struct FitCache {
 OilState oil_state(const Oil& oil, double temperature_k) {
   OilState s;
   thread_local FitCache cache;
-  if (given(oil.cold_point_k) && given(oil.kinematic_viscosity_cold_m2_s)) {
+  if (oil.cold_point_k && oil.kinematic_viscosity_cold_m2_s) {
     const double key[4] = {oil.kinematic_viscosity_100c_m2_s, oil.kinematic_viscosity_40c_m2_s,
-                           oil.kinematic_viscosity_cold_m2_s, oil.cold_point_k};
+                           *oil.kinematic_viscosity_cold_m2_s, *oil.cold_point_k};
     if (!cache.holds(key)) {
-      const double t[3] = {100.0 + kCelsiusToKelvin, 40.0 + kCelsiusToKelvin, oil.cold_point_k};
+      const double t[3] = {100.0 + kCelsiusToKelvin, 40.0 + kCelsiusToKelvin, *oil.cold_point_k};
       const double nu[3] = {key[0], key[1], key[2]};
       cache = FitCache{{key[0], key[1], key[2], key[3]}, vogel_fit(t, nu), {}};
     }

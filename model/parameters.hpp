@@ -3,16 +3,67 @@
 // Immutable inputs: the case loader (cases/) fills them, the simulator only reads them.
 // Symbols in comments are those of docs/model.md and docs/drag.md (the theory manual).
 
+#include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace syncopt::model {
 
 inline constexpr double kPi = 3.14159265358979323846;
+/// NaN in a result: a quantity the run did not reach (an input that may be absent is a std::optional).
 inline constexpr double kNotGiven = std::numeric_limits<double>::quiet_NaN();
 inline bool given(double v) { return !std::isnan(v); }
+
+/// The case file's choices, as enums: each has its file names, in enum order, in
+/// ChoiceNames<E>, so the loader, the writers and messages share one spelling.
+template <class E> struct ChoiceNames;
+
+/// How the drag torque on the target gear is modelled.
+enum class DragModel {
+  Full,     ///< drag.md's model: every switched-on component, speed and temperature dependent
+  Constant, ///< |T_D| fixed, always opposing synchronisation (the paper's validation runs)
+};
+template <> struct ChoiceNames<DragModel> {
+  static constexpr std::array<std::string_view, 2> names{"full", "constant"};
+};
+
+/// Film closure of an open wet clutch pack (drag.md section 3).
+enum class FilmModel {
+  Area, ///< smooth area-fraction closure
+  Yuan, ///< Yuan's flow-limited wetted radius with the capillary term
+};
+template <> struct ChoiceNames<FilmModel> {
+  static constexpr std::array<std::string_view, 2> names{"area", "yuan"};
+};
+
+/// Which shifts into a gear an operating envelope covers.
+enum class ShiftSelection { Down, Up, Both };
+template <> struct ChoiceNames<ShiftSelection> {
+  static constexpr std::array<std::string_view, 3> names{"down", "up", "both"};
+};
+
+/// Which friction corners an operating envelope covers.
+enum class FrictionSelection {
+  Nominal, ///< nominal coefficients only
+  Ends,    ///< low and high, by constraints.friction_scatter
+  All,     ///< low, nominal and high
+};
+template <> struct ChoiceNames<FrictionSelection> {
+  static constexpr std::array<std::string_view, 3> names{"nominal", "ends", "all"};
+};
+
+/// The file name of a choice ("full").
+template <class E> constexpr std::string_view name_of(E e) { return ChoiceNames<E>::names.at(static_cast<std::size_t>(e)); }
+/// The choice a file name spells, or nothing.
+template <class E> constexpr std::optional<E> parse_choice(std::string_view name) {
+  for (std::size_t i = 0; i < ChoiceNames<E>::names.size(); ++i)
+    if (ChoiceNames<E>::names[i] == name) return static_cast<E>(i);
+  return std::nullopt;
+}
 
 /// Electro-hydraulic shift actuator (model.md section 2).
 struct Actuator {
@@ -25,12 +76,12 @@ struct Actuator {
   double leakage_gap_m = 0;              ///< c_RS
   double bulk_modulus_pa = 0;            ///< B (effective)
   double dead_volume_m3 = 0;             ///< V0 per chamber
-  double max_sleeve_force_n = kNotGiven; ///< F_A as the case states it; see design_force_n()
+  std::optional<double> max_sleeve_force_n; ///< F_A as the case states it; see design_force_n()
 
   double piston_area_m2() const { return kPi * piston_diameter_m * piston_diameter_m / 4.0; }
   double hydraulic_force_limit_n() const { return supply_pressure_pa * piston_area_m2(); }
   /// F_A for the dimensionless torques: the case's value, else P_IN A_S.
-  double design_force_n() const { return given(max_sleeve_force_n) ? max_sleeve_force_n : hydraulic_force_limit_n(); }
+  double design_force_n() const { return max_sleeve_force_n.value_or(hydraulic_force_limit_n()); }
 };
 
 /// Sleeve, fork, rod and piston, moving axially (travel measured from neutral).
@@ -75,7 +126,7 @@ struct Chamfer {
 /// The free (target) gear with everything geared to it.
 struct Gear {
   int number = 0;                ///< gear being engaged
-  double reflected_inertia_kgm2 = kNotGiven; ///< I_FW; from the transmission when not given (see reflected_inertia())
+  std::optional<double> reflected_inertia_kgm2; ///< I_FW; from the transmission when not given (see reflected_inertia())
 };
 
 struct Detent {
@@ -94,14 +145,15 @@ struct Oil {
   double temperature_k = 0;                   ///< sump temperature of this engagement
   double kinematic_viscosity_40c_m2_s = 0;    ///< nu_40
   double kinematic_viscosity_100c_m2_s = 0;   ///< nu_100
-  double cold_point_k = kNotGiven;            ///< optional third point for a Vogel fit
-  double kinematic_viscosity_cold_m2_s = kNotGiven;
+  std::optional<double> cold_point_k;          ///< optional third point for a Vogel fit
+  std::optional<double> kinematic_viscosity_cold_m2_s;
   double density_15c_kg_m3 = 0;               ///< rho_15
   double density_coefficient_per_k = 0;       ///< a_rho in rho = rho_15 (1 - a_rho (T - 15 C))
   double heat_capacity_j_kgk = 0;             ///< c_p (clutch film heating)
   double conductivity_w_mk = 0;               ///< k (clutch film heating)
   double surface_tension_n_m = 0;             ///< sigma (capillary term of the "yuan" clutch film)
   double contact_angle_cos = 1;               ///< cos(theta) of the meniscus
+  bool operator==(const Oil&) const = default;
 };
 
 /// One wet clutch pack, open during preselection: drum at engine speed, hub on its input shaft.
@@ -113,7 +165,7 @@ struct ClutchPack {
   double open_flow_m3_s = 0;   ///< cooling flow to the open pack, shared by its interfaces
   double groove_factor = 1;    ///< k_g, land-area factor of grooved plates
   double mist_ratio = 0;       ///< m, viscosity ratio of the aerated zone
-  std::string film_model = "area"; ///< "area" closure (smooth) or "yuan" flow-limited radius
+  FilmModel film_model = FilmModel::Area;
   bool film_heating = true;    ///< lumped shear heating of the film (cold start)
   double hub_inertia_kgm2 = 0; ///< hub and plates turning with the input shaft
   bool operator==(const ClutchPack&) const = default;
@@ -170,13 +222,13 @@ struct DragComponents {
 struct OperatingPoint {
   int previous_gear = 0;              ///< the active gear (its clutch closed) during preselection
   double engine_speed_rad_s = 0;      ///< w_e
-  double initial_slip_rad_s = kNotGiven; ///< dw at t = 0; from the drag model's idle equilibrium when not given
-  double alignment_rad = kNotGiven;   ///< psi_0 at the start of indexing; "ideal gap" when not given
+  std::optional<double> initial_slip_rad_s; ///< dw at t = 0; from the drag model's idle equilibrium when not given
+  std::optional<double> alignment_rad; ///< psi_0 at the start of indexing; "ideal gap" when not given
 };
 
 /// How the drag torque on the target gear is modelled.
 struct DragSetting {
-  std::string model = "full";     ///< "full": drag.md's model; "constant": |T_D| fixed, always opposing synchronisation
+  DragModel model = DragModel::Full;
   double constant_torque_nm = 0;  ///< the constant's magnitude
   DragComponents components;
   bool operator==(const DragSetting&) const = default;
@@ -208,7 +260,7 @@ struct DesignRequirements {
   double friction_scatter = 0; ///< friction coefficients vary by +- this fraction
   double max_specific_work_j_m2 = 0;  ///< per friction surface
   double max_specific_power_w_m2 = 0; ///< mean over synchronisation, per surface
-  double severe_engine_speed_rad_s = kNotGiven; ///< a kick-down: the design shift at this speed
+  std::optional<double> severe_engine_speed_rad_s; ///< a kick-down: the design shift at this speed
   std::vector<double> oil_temperatures_k;       ///< of the drag map
   int map_speeds = 0;                           ///< engine speeds of the drag map
 };
@@ -217,17 +269,17 @@ struct DesignRequirements {
 /// the gear, engine speeds, oil temperatures and friction corners, each axis weighted (a duty
 /// cycle); a point's weight is the product of its axes' weights. Empty speeds: no envelope.
 struct OperatingEnvelope {
-  std::string shifts = "both";             ///< "down", "up" or "both" (where the DCT has that shift)
+  ShiftSelection shifts = ShiftSelection::Both; ///< where the DCT has that shift
   double upshift_weight = 0.5;             ///< share of the shifts into the gear that are upshifts
   std::vector<double> engine_speeds_rad_s;
   std::vector<double> speed_weights;       ///< one per speed; empty: equal
   std::vector<double> oil_temperatures_k;
   std::vector<double> temperature_weights; ///< one per temperature; empty: equal
-  std::string friction = "nominal";        ///< "nominal", "ends" (low and high) or "all" (low, nominal, high)
+  FrictionSelection friction = FrictionSelection::Nominal;
   int alignments = 4;                      ///< tooth alignments per point, over one pitch
-  double time_limit_s = kNotGiven;         ///< every alignment of every point engages within this
-  double cold_below_k = kNotGiven;         ///< points colder than this use cold_time_limit_s
-  double cold_time_limit_s = kNotGiven;
+  std::optional<double> time_limit_s;       ///< every alignment of every point engages within this
+  std::optional<double> cold_below_k;       ///< points colder than this use cold_time_limit_s
+  std::optional<double> cold_time_limit_s;
   bool empty() const { return engine_speeds_rad_s.empty(); }
 };
 

@@ -125,7 +125,7 @@ BackendOutcome ipopt_solve(Recorder& rec, const SolverOptions& options, const st
   ok = opts->SetNumericValue("bound_relax_factor", 0.0) && ok; // stay inside the box the model accepts
   BackendOutcome out;
   if (!ok || app->Initialize("") != Ipopt::Solve_Succeeded) { // "": no stray ipopt.opt file
-    out.status = "failed";
+    out.status = SolveStatus::Failed;
     out.message = "Ipopt rejected its options";
     out.u = u0;
     return out;
@@ -137,11 +137,11 @@ BackendOutcome ipopt_solve(Recorder& rec, const SolverOptions& options, const st
   out.multipliers = nlp->lambda_;
   switch (status) {
     case Ipopt::Solve_Succeeded:
-    case Ipopt::Solved_To_Acceptable_Level: out.status = "converged"; break;
+    case Ipopt::Solved_To_Acceptable_Level: out.status = SolveStatus::Converged; break;
     case Ipopt::Maximum_Iterations_Exceeded:
-    case Ipopt::Maximum_CpuTime_Exceeded: out.status = "iteration_limit"; break;
-    case Ipopt::Infeasible_Problem_Detected: out.status = "infeasible"; break;
-    default: out.status = "failed";
+    case Ipopt::Maximum_CpuTime_Exceeded: out.status = SolveStatus::IterationLimit; break;
+    case Ipopt::Infeasible_Problem_Detected: out.status = SolveStatus::Infeasible; break;
+    default: out.status = SolveStatus::Failed;
   }
   out.message = "Ipopt status " + std::to_string(static_cast<int>(status)) + ", " +
                 (Ipopt::IsValid(app->Statistics()) ? std::to_string(app->Statistics()->IterationCount()) : std::string("?")) + " iterations";

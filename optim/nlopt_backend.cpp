@@ -47,13 +47,9 @@ double constraint(unsigned /*n*/, const double* u, double* grad, void* data) {
   }
 }
 
-nlopt::algorithm local_algorithm(const std::string& name) {
-  if (name.empty() || name == "cobyla") return nlopt::LN_COBYLA;
-  if (name == "slsqp") return nlopt::LD_SLSQP;
-  // MMA was tried and left out: with a finite-difference objective gradient it stalls on an
-  // active constraint (0.486 for 0.5 on the tests' quadratic), where SLSQP converges.
-  throw std::invalid_argument("unknown NLopt algorithm \"" + name + "\"; accepted: cobyla, slsqp, isres");
-}
+// MMA was tried and left out: with a finite-difference objective gradient it stalls on an
+// active constraint (0.486 for 0.5 on the tests' quadratic), where SLSQP converges.
+nlopt::algorithm local_algorithm(NloptAlgorithm a) { return a == NloptAlgorithm::Slsqp ? nlopt::LD_SLSQP : nlopt::LN_COBYLA; }
 
 // ISRES draws from NLopt's process-wide generator: seed and run under one lock, so results do
 // not depend on what other threads do.
@@ -67,16 +63,16 @@ BackendOutcome run(nlopt::opt& opt, Recorder& rec, std::vector<double> u) {
   double f = 0;
   try {
     const nlopt::result r = opt.optimize(u, f);
-    out.status = (r == nlopt::MAXEVAL_REACHED || r == nlopt::MAXTIME_REACHED) ? "iteration_limit" : "converged";
+    out.status = (r == nlopt::MAXEVAL_REACHED || r == nlopt::MAXTIME_REACHED) ? SolveStatus::IterationLimit : SolveStatus::Converged;
     out.message = std::string(opt.get_algorithm_name()) + ": result " + std::to_string(static_cast<int>(r));
   } catch (const nlopt::roundoff_limited&) {
-    out.status = "converged";
+    out.status = SolveStatus::Converged;
     out.message = "roundoff limited (x usable)";
   } catch (const nlopt::forced_stop&) {
-    out.status = "failed";
+    out.status = SolveStatus::Failed;
     out.message = "forced stop";
   } catch (const std::exception& e) {
-    out.status = "failed";
+    out.status = SolveStatus::Failed;
     out.message = e.what();
   }
   if (rec.error) std::rethrow_exception(rec.error);
@@ -100,7 +96,7 @@ BackendOutcome nlopt_solve(Recorder& rec, const SolverOptions& options, const st
   const std::vector<double> lo(n, 0.0), hi(n, 1.0);
   std::vector<double> start = u0;
 
-  if (options.algorithm == "isres") {
+  if (options.algorithm == NloptAlgorithm::Isres) {
     std::lock_guard<std::mutex> lock(global_rng_mutex());
     nlopt::srand(options.seed);
     nlopt::opt global(nlopt::GN_ISRES, n);
@@ -111,10 +107,10 @@ BackendOutcome nlopt_solve(Recorder& rec, const SolverOptions& options, const st
     global.set_maxeval(4 * options.max_evaluations);
     global.set_population(20 * (n + 1));
     BackendOutcome g = run(global, rec, start);
-    if (g.status == "failed") return g;
+    if (g.status == SolveStatus::Failed) return g;
     start = g.u; // ISRES never converges on xtol: polish locally
   }
-  nlopt::opt local(options.algorithm == "isres" ? nlopt::LN_COBYLA : local_algorithm(options.algorithm), n);
+  nlopt::opt local(local_algorithm(options.algorithm), n);
   local.set_lower_bounds(lo);
   local.set_upper_bounds(hi);
   local.set_min_objective(objective, &obj);

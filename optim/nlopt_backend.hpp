@@ -6,7 +6,7 @@
 namespace syncopt::optim {
 
 struct BackendOutcome {
-  std::string status;  ///< converged, iteration_limit, failed
+  SolveStatus status = SolveStatus::Failed; ///< converged, iteration_limit, failed (infeasible: Ipopt only)
   std::string message;
   std::vector<double> u; ///< scaled point the back end returned
   std::vector<double> multipliers;

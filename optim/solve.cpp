@@ -11,16 +11,48 @@
 
 namespace syncopt::optim {
 
+std::string_view name_of(Backend b) { return b == Backend::Ipopt ? "ipopt" : "nlopt"; }
+
+std::string_view name_of(NloptAlgorithm a) {
+  switch (a) {
+    case NloptAlgorithm::Slsqp: return "slsqp";
+    case NloptAlgorithm::Isres: return "isres";
+    case NloptAlgorithm::Cobyla: break;
+  }
+  return "cobyla";
+}
+
+std::string_view name_of(SolveStatus s) {
+  switch (s) {
+    case SolveStatus::Converged: return "converged";
+    case SolveStatus::IterationLimit: return "iteration_limit";
+    case SolveStatus::Infeasible: return "infeasible";
+    case SolveStatus::Failed: break;
+  }
+  return "failed";
+}
+
+std::optional<Backend> parse_backend(std::string_view name) {
+  for (Backend b : {Backend::NLopt, Backend::Ipopt})
+    if (name == name_of(b)) return b;
+  return std::nullopt;
+}
+
+std::optional<NloptAlgorithm> parse_nlopt_algorithm(std::string_view name) {
+  if (name.empty()) return NloptAlgorithm::Cobyla;
+  for (NloptAlgorithm a : {NloptAlgorithm::Cobyla, NloptAlgorithm::Slsqp, NloptAlgorithm::Isres})
+    if (name == name_of(a)) return a;
+  return std::nullopt;
+}
+
 std::string SolveResult::brief() const {
   std::ostringstream os;
-  os << status << (feasible ? ", feasible" : ", infeasible") << ", objective " << values.objective << ", " << evaluations
+  os << name_of(status) << (feasible ? ", feasible" : ", infeasible") << ", objective " << values.objective << ", " << evaluations
      << " evaluations, " << wall_s << " s";
   return os.str();
 }
 
 SolveResult solve(Problem& problem, const SolverOptions& options) {
-  if (options.backend != "nlopt" && options.backend != "ipopt")
-    throw std::invalid_argument("unknown back end \"" + options.backend + "\"; accepted: nlopt, ipopt");
   const auto t0 = std::chrono::steady_clock::now();
   Recorder rec(problem, options);
   const std::vector<Variable> vars = problem.variables();
@@ -43,9 +75,9 @@ SolveResult solve(Problem& problem, const SolverOptions& options) {
     rec.begin_start(s);
     SolverOptions per_start = options;
     per_start.seed = options.seed + static_cast<unsigned>(s);
-    const BackendOutcome o = options.backend == "ipopt" ? ipopt_solve(rec, per_start, u0) : nlopt_solve(rec, per_start, u0);
+    const BackendOutcome o = options.backend == Backend::Ipopt ? ipopt_solve(rec, per_start, u0) : nlopt_solve(rec, per_start, u0);
     messages.push_back(o.message);
-    if (s == 0 || o.status == "converged") result.status = o.status;
+    if (s == 0 || o.status == SolveStatus::Converged) result.status = o.status;
     if (!o.multipliers.empty()) result.multipliers = o.multipliers;
   }
   // The answer is the best feasible point of the record (COBYLA may return its last point,
@@ -56,12 +88,12 @@ SolveResult solve(Problem& problem, const SolverOptions& options) {
   if (!best) {
     for (const Evaluation& e : rec.record())
       if (e.values.ok && (!best || e.values.objective < best->values.objective)) best = &e;
-    result.status = "infeasible";
+    result.status = SolveStatus::Infeasible;
   }
   result.x = best ? best->x : x0;
   result.values = problem.evaluate(result.x);
   result.feasible = rec.feasible(result.values);
-  if (!result.feasible && result.status != "failed") result.status = "infeasible";
+  if (!result.feasible && result.status != SolveStatus::Failed) result.status = SolveStatus::Infeasible;
   result.record = rec.record();
   result.evaluations = static_cast<int>(result.record.size());
   for (const std::string& m : messages) result.message += (result.message.empty() ? "" : "; ") + m;

@@ -2,16 +2,34 @@
 // Solving a Problem: one interface over the NLopt and Ipopt back ends, multi-start from a seeded
 // set of starts, every evaluation recorded, the answer picked from the record and re-checked.
 
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "optim/problem.hpp"
 
 namespace syncopt::optim {
 
+enum class Backend { NLopt, Ipopt };
+/// NLopt's algorithm (Ipopt has one).
+enum class NloptAlgorithm {
+  Cobyla, ///< local, derivative-free
+  Slsqp,  ///< local, finite-difference gradients
+  Isres,  ///< global, polished by COBYLA
+};
+enum class SolveStatus { Converged, IterationLimit, Infeasible, Failed };
+
+/// Lower-case names, as options and outputs spell them ("nlopt", "iteration_limit").
+std::string_view name_of(Backend b);
+std::string_view name_of(NloptAlgorithm a);
+std::string_view name_of(SolveStatus s);
+std::optional<Backend> parse_backend(std::string_view name);
+std::optional<NloptAlgorithm> parse_nlopt_algorithm(std::string_view name); ///< "" is COBYLA
+
 struct SolverOptions {
-  std::string backend = "nlopt";   ///< "nlopt" or "ipopt"
-  std::string algorithm;           ///< nlopt: "cobyla" (default), "slsqp", "isres" (global, polished by COBYLA); ipopt: ignored
+  Backend backend = Backend::NLopt;
+  NloptAlgorithm algorithm = NloptAlgorithm::Cobyla; ///< ignored by Ipopt
   int starts = 1;                  ///< the first start is each variable's `start`, the rest seeded uniform draws
   unsigned seed = 1;
   int max_evaluations = 400;       ///< per start
@@ -30,7 +48,7 @@ struct Evaluation {
 };
 
 struct SolveResult {
-  std::string status;   ///< "converged", "iteration_limit", "infeasible", "failed"
+  SolveStatus status = SolveStatus::Failed;
   std::string message;  ///< the back end's own words
   std::vector<double> x;
   PointValues values;   ///< re-evaluated at x

@@ -134,7 +134,12 @@ py::dict result_dict(const cases::CaseSet& set, const model::Case& c, const mode
 
 py::dict simulate(const cases::CaseSet& set, int gear, py::object alignment_rad, bool trace) {
   const model::Case& c = gear_of(set, gear);
-  const double alignment = alignment_rad.is_none() ? model::kNotGiven : alignment_rad.cast<double>();
+  std::optional<double> alignment;
+  if (!alignment_rad.is_none()) {
+    const std::string error = apps::check_number("alignment_rad", py::repr(py::float_(alignment_rad)).cast<std::string>(), apps::kAlignment);
+    if (!error.empty()) throw py::value_error(error);
+    alignment = alignment_rad.cast<double>();
+  }
   model::EngagementResult r;
   {
     py::gil_scoped_release free;

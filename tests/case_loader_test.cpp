@@ -33,14 +33,14 @@ TEST(CaseLoader, BundledDefaultConvertsToSi) {
   EXPECT_EQ(c.operating.previous_gear, 5);
   EXPECT_NEAR(c.actuator.design_force_n(), 2.0e6 * M_PI * 0.015 * 0.015 / 4, 1e-9); // derived P_IN A_S
   // Optional keys left out stay "not given": the simulator derives them.
-  EXPECT_FALSE(model::given(c.operating.initial_slip_rad_s));
-  EXPECT_FALSE(model::given(c.operating.alignment_rad));
-  EXPECT_FALSE(model::given(c.gear.reflected_inertia_kgm2));
+  EXPECT_FALSE(c.operating.initial_slip_rad_s.has_value());
+  EXPECT_FALSE(c.operating.alignment_rad.has_value());
+  EXPECT_FALSE(c.gear.reflected_inertia_kgm2.has_value());
   // The transmission comes from the base file, cases/dct6.toml.
   ASSERT_EQ(c.transmission.gear_ratios.size(), 6u);
   EXPECT_DOUBLE_EQ(c.transmission.gear_ratios[3], 0.902);
   EXPECT_NEAR(c.transmission.clutch2.open_flow_m3_s, 1e-3 / 60, 1e-15);
-  EXPECT_EQ(c.drag.model, "full");
+  EXPECT_EQ(c.drag.model, model::DragModel::Full);
   EXPECT_EQ(set.default_gear, 4);
 }
 
@@ -92,7 +92,7 @@ TEST(CaseLoader, GearTablesOverrideSharedSections) {
   EXPECT_EQ(set.gears[1].gear.number, 4);
   EXPECT_NEAR(set.gears[0].cone.angle_rad, 6.5 * M_PI / 180, 1e-15);
   EXPECT_NEAR(set.gears[1].cone.angle_rad, 7.0 * M_PI / 180, 1e-15);
-  EXPECT_DOUBLE_EQ(set.gears[0].gear.reflected_inertia_kgm2, 0.024);
+  EXPECT_DOUBLE_EQ(set.gears[0].gear.reflected_inertia_kgm2.value(), 0.024);
   EXPECT_EQ(set.default_gear, 4);
   EXPECT_EQ(&set.gear(3), &set.gears[0]);
   EXPECT_THROW((void)set.gear(6), CaseError);

@@ -69,7 +69,7 @@ TEST(Envelope, FrictionCornersScaleBothFrictions) {
   EXPECT_DOUBLE_EQ(low.cone.friction_static, c.cone.friction_static * 0.9);
   EXPECT_DOUBLE_EQ(low.chamfer.friction, c.chamfer.friction * 0.9);
   EXPECT_EQ(low.operating.previous_gear, p.previous_gear);
-  EXPECT_FALSE(model::given(low.operating.initial_slip_rad_s) && p.previous_gear != c.operating.previous_gear);
+  EXPECT_FALSE(low.operating.initial_slip_rad_s.has_value() && p.previous_gear != c.operating.previous_gear);
 }
 
 TEST(Envelope, EngagementConditionIsTheSlowestAlignmentOrTheFailedFraction) {
@@ -146,7 +146,7 @@ TEST(DesignEvaluator, OptimiserAndRecheckSeeTheSameEngagements) {
   }
 }
 
-optim::SolveResult solve(SynchroniserProblem& p, const std::string& backend) {
+optim::SolveResult solve(SynchroniserProblem& p, optim::Backend backend) {
   optim::SolverOptions o;
   o.backend = backend;
   return optim::solve(p, o);
@@ -157,8 +157,8 @@ class RobustGear4 : public ::testing::TestWithParam<Objective> {};
 TEST_P(RobustGear4, SolversAgreeAndTheOptimumIsTheBruteForceValue) {
   const model::Case c = dct6_gear(4, kSmallEnvelope);
   SynchroniserProblem problem(c, c.cone.count, GetParam());
-  const optim::SolveResult nlopt = solve(problem, "nlopt");
-  const optim::SolveResult ipopt = solve(problem, "ipopt");
+  const optim::SolveResult nlopt = solve(problem, optim::Backend::NLopt);
+  const optim::SolveResult ipopt = solve(problem, optim::Backend::Ipopt);
   ASSERT_TRUE(nlopt.feasible) << nlopt.message;
   ASSERT_TRUE(ipopt.feasible) << ipopt.message;
   const DesignEvaluation at_nlopt = problem.evaluator().evaluate(problem.design(nlopt.x));

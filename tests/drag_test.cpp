@@ -100,7 +100,7 @@ TEST(Clutch, ZeroSlipGivesZeroDragAndTheTermFollowsTheSlip) {
 TEST(Clutch, YuanFilmWithCapillarityIsBetweenCollapseAndFullFilm) {
   const OilState s = oil_at(40);
   ClutchPack p = k2();
-  p.film_model = "yuan";
+  p.film_model = FilmModel::Yuan;
   const double full = drag::clutch_pack_torque_isothermal_nm(k2(1e4), s.dynamic_viscosity_pa_s, s.density_kg_m3, 1776 * kRpm, 3000 * kRpm, 0);
   const double dry = drag::clutch_pack_torque_isothermal_nm(p, s.dynamic_viscosity_pa_s, s.density_kg_m3, 1776 * kRpm, 3000 * kRpm, 0);
   const double wetting = drag::clutch_pack_torque_isothermal_nm(p, s.dynamic_viscosity_pa_s, s.density_kg_m3, 1776 * kRpm, 3000 * kRpm, -2 * 0.03 / 0.2e-3);
@@ -265,7 +265,7 @@ TEST(ShiftDrag, InterpolantErrorIsBelowAMilliNewtonMetre) {
     const Case c = dct_gear(4, {"oil.temperature_c=" + std::to_string(t_c)});
     const DctShiftDrag drag(c.transmission, c.oil, c.drag.components, 4, 5, 2000 * kRpm, c.oil.temperature_k);
     std::mt19937 rng(7);
-    std::uniform_real_distribution<double> slip(drag.equilibrium_slip_rad_s() - 10, 15.0);
+    std::uniform_real_distribution<double> slip(drag.equilibrium_slip_rad_s().value() - 10, 15.0);
     double worst = 0;
     for (int i = 0; i < 2000; ++i) {
       const double dw = slip(rng);
@@ -278,7 +278,7 @@ TEST(ShiftDrag, InterpolantErrorIsBelowAMilliNewtonMetre) {
 TEST(ShiftDrag, EquilibriumSlipOfTheDefaultCase) {
   const Case c = cases::load_case_file(test::bundled_case("paper_4th_gear.toml")).gears.front();
   const auto drag = make_shift_drag(c);
-  EXPECT_NEAR(drag->equilibrium_slip_rad_s(), -82.1, 0.01 * 82.1); // model.md section 11
+  EXPECT_NEAR(drag->equilibrium_slip_rad_s().value(), -82.1, 0.01 * 82.1); // model.md section 11
 }
 
 TEST(ShiftDrag, PeakConstantDragBoundsTheSynchronisationTime) {
@@ -287,7 +287,7 @@ TEST(ShiftDrag, PeakConstantDragBoundsTheSynchronisationTime) {
   // only if the drag opposes everywhere.
   const Case c = cases::load_case_file(test::bundled_case("paper_4th_gear.toml")).gears.front();
   const auto full = make_shift_drag(c);
-  const double slip0 = full->equilibrium_slip_rad_s();
+  const double slip0 = full->equilibrium_slip_rad_s().value();
   double peak = 0, least = 1e300;
   for (int i = 0; i <= 200; ++i) {
     const double opposing = -full->torque_nm(slip0 * (1 - i / 200.0)); // s = -1

@@ -26,7 +26,7 @@ Case default_case(const std::vector<std::string>& sets = {}) {
   return cases::load_case_file(test::bundled_case("paper_4th_gear.toml"), all).gears.front();
 }
 
-EngagementResult run(const Case& c, double alignment = kNotGiven, SimulationOptions options = {}) {
+EngagementResult run(const Case& c, std::optional<double> alignment = std::nullopt, SimulationOptions options = {}) {
   const auto drag = make_shift_drag(c);
   EngagementSimulator sim(c, *drag, options);
   return sim.simulate(alignment);
@@ -59,7 +59,7 @@ TEST(Engagement, HeldForceSynchronisationMatchesCorrectedEq23) {
   const Case c = default_case();
   SimulationOptions held;
   held.hold_supply_force = true;
-  const EngagementResult r = run(c, kNotGiven, held);
+  const EngagementResult r = run(c, std::nullopt, held);
   ASSERT_EQ(r.outcome, Outcome::Engaged) << r.cause;
   const double t_c = laws::cone_lever_m(c.cone) * c.cone.friction_dynamic * c.actuator.hydraulic_force_limit_n();
   const double t_d = -c.drag.constant_torque_nm; // opposing a negative slip
@@ -73,7 +73,7 @@ TEST(Engagement, HeldForceUnblockingMatchesCorrectedEq24) {
   const Case c = default_case({"sleeve.mass_kg=1e-3", "losses.coulomb_force_n=0", "losses.viscous_ns_per_m=0"});
   SimulationOptions held;
   held.hold_supply_force = true;
-  const EngagementResult r = run(c, kNotGiven, held);
+  const EngagementResult r = run(c, std::nullopt, held);
   ASSERT_EQ(r.outcome, Outcome::Engaged) << r.cause;
   const double t_b = laws::chamfer_factor(c.chamfer.angle_rad, c.chamfer.friction) * c.actuator.hydraulic_force_limit_n() *
                      c.chamfer.pitch_radius_m;
@@ -119,7 +119,7 @@ TEST(Engagement, ToleranceRefinementChangesTotalTimeByLessThanAThousandth) {
 TEST(Engagement, PhasesOccurInOrderAndTileTheEngagement) {
   SimulationOptions traced;
   traced.record_trace = true;
-  const EngagementResult r = run(default_case(), kNotGiven, traced);
+  const EngagementResult r = run(default_case(), std::nullopt, traced);
   ASSERT_EQ(r.outcome, Outcome::Engaged);
   ASSERT_EQ(r.phases.size(), static_cast<size_t>(kPhaseCount));
   double sum = 0;
@@ -194,7 +194,7 @@ TEST(Indexing, EachCaseIsReachedByItsAlignment) {
   traced.record_trace = true;
   // T_D = -2 N m here (it opposes the negative initial slip), so the flank with d = sgn(e) < 0
   // turns the gear with the drag: the positive flank.
-  const EngagementResult ideal = run(c, kNotGiven, traced);
+  const EngagementResult ideal = run(c, std::nullopt, traced);
   const EngagementResult positive = run(c, alignment_for(c, -0.02), traced);
   const EngagementResult negative = run(c, alignment_for(c, +0.02), traced);
   const EngagementResult tip = run(c, alignment_for(c, 0.0), traced);
@@ -249,7 +249,7 @@ TEST_P(Outcomes, ConstructedCaseProducesItsOutcome) {
   const Case c = default_case(f.sets);
   SimulationOptions traced;
   traced.record_trace = true;
-  const double alignment = std::isnan(f.psi_at_xh) ? kNotGiven : alignment_for(c, f.psi_at_xh);
+  const std::optional<double> alignment = std::isnan(f.psi_at_xh) ? std::nullopt : std::optional(alignment_for(c, f.psi_at_xh));
   const EngagementResult r = run(c, alignment, traced);
   EXPECT_EQ(r.outcome, f.outcome) << outcome_name(r.outcome) << ": " << r.cause;
   EXPECT_EQ(r.final_phase, f.phase) << phase_name(r.final_phase);

@@ -45,17 +45,17 @@ class Quadratic : public Problem {
   bool analytic_;
 };
 
-struct Backend {
+struct Method {
   std::string backend, algorithm;
   double tolerance; // on x: the methods' own accuracy at these settings
 };
 
-class AnalyticProblems : public ::testing::TestWithParam<Backend> {};
+class AnalyticProblems : public ::testing::TestWithParam<Method> {};
 
-SolverOptions options_for(const Backend& b) {
+SolverOptions options_for(const Method& b) {
   SolverOptions o;
-  o.backend = b.backend;
-  o.algorithm = b.algorithm;
+  o.backend = parse_backend(b.backend).value();
+  o.algorithm = parse_nlopt_algorithm(b.algorithm).value();
   o.max_evaluations = 2000;
   o.relative_tolerance = 1e-8;
   o.finite_difference_step = 1e-7;
@@ -98,14 +98,14 @@ TEST_P(AnalyticProblems, AnUnevaluableRegionIsAReportedOutcome) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Optim, AnalyticProblems,
-                         ::testing::Values(Backend{"nlopt", "cobyla", 1e-4}, Backend{"nlopt", "slsqp", 1e-4},
-                                           Backend{"nlopt", "isres", 1e-3},
-                                           Backend{"ipopt", "", 1e-4}),
+                         ::testing::Values(Method{"nlopt", "cobyla", 1e-4}, Method{"nlopt", "slsqp", 1e-4},
+                                           Method{"nlopt", "isres", 1e-3},
+                                           Method{"ipopt", "", 1e-4}),
                          [](const auto& info) { return info.param.backend + "_" + (info.param.algorithm.empty() ? "default" : info.param.algorithm); });
 
 TEST(Optim, SameSeedSameRecord) {
   SolverOptions o;
-  o.algorithm = "isres";
+  o.algorithm = NloptAlgorithm::Isres;
   o.starts = 3;
   o.seed = 42;
   o.max_evaluations = 300;
@@ -132,32 +132,36 @@ class ConcurrentQuadratic : public Quadratic {
 // Finite differences evaluated together give the same record, point for point and in the same
 // order, as one after another: a result never depends on the thread count.
 TEST(Optim, ConcurrentFiniteDifferencesGiveTheSameRecord) {
-  for (const std::string backend : {"ipopt", "nlopt"}) {
+  for (const Backend backend : {Backend::Ipopt, Backend::NLopt}) {
     SolverOptions o;
     o.backend = backend;
-    o.algorithm = backend == "nlopt" ? "slsqp" : "";
+    o.algorithm = NloptAlgorithm::Slsqp; // Ipopt ignores it
     o.max_evaluations = 300;
     ConcurrentQuadratic serial, parallel;
     o.threads = 1;
     const SolveResult a = solve(serial, o);
     o.threads = 4;
     const SolveResult b = solve(parallel, o);
-    ASSERT_EQ(a.record.size(), b.record.size()) << backend;
+    ASSERT_EQ(a.record.size(), b.record.size()) << name_of(backend);
     for (size_t i = 0; i < a.record.size(); ++i) {
-      EXPECT_EQ(a.record[i].x, b.record[i].x) << backend << " " << i;
-      EXPECT_EQ(a.record[i].values.objective, b.record[i].values.objective) << backend << " " << i;
+      EXPECT_EQ(a.record[i].x, b.record[i].x) << name_of(backend) << " " << i;
+      EXPECT_EQ(a.record[i].values.objective, b.record[i].values.objective) << name_of(backend) << " " << i;
     }
-    EXPECT_EQ(a.x, b.x) << backend;
-    EXPECT_EQ(serial.calls.load(), parallel.calls.load()) << backend;
-    EXPECT_NEAR(b.x[0], 0.5, 1e-3) << backend;
+    EXPECT_EQ(a.x, b.x) << name_of(backend);
+    EXPECT_EQ(serial.calls.load(), parallel.calls.load()) << name_of(backend);
+    EXPECT_NEAR(b.x[0], 0.5, 1e-3) << name_of(backend);
   }
 }
 
-TEST(Optim, UnknownAlgorithmIsAnInvalidArgument) {
-  SolverOptions o;
-  o.algorithm = "mma";
-  Quadratic p;
-  EXPECT_THROW(solve(p, o), std::invalid_argument);
+// The names options and outputs use read back as the same choice; anything else is no choice.
+TEST(Optim, ChoiceNamesRoundTrip) {
+  for (const Backend b : {Backend::NLopt, Backend::Ipopt}) EXPECT_EQ(parse_backend(name_of(b)), b);
+  for (const NloptAlgorithm a : {NloptAlgorithm::Cobyla, NloptAlgorithm::Slsqp, NloptAlgorithm::Isres})
+    EXPECT_EQ(parse_nlopt_algorithm(name_of(a)), a);
+  EXPECT_EQ(parse_nlopt_algorithm(""), NloptAlgorithm::Cobyla);
+  EXPECT_FALSE(parse_nlopt_algorithm("mma").has_value());
+  EXPECT_FALSE(parse_backend("NLopt").has_value());
+  EXPECT_EQ(name_of(SolveStatus::IterationLimit), "iteration_limit");
 }
 
 } // namespace

@@ -21,7 +21,7 @@ using design::SynchroniserProblem;
 
 model::Case fourth_gear() { return cases::load_case_file(test::bundled_case("paper_4th_gear.toml")).gears.front(); }
 
-optim::SolveResult solve_with(const std::string& backend, SynchroniserProblem& p) {
+optim::SolveResult solve_with(optim::Backend backend, SynchroniserProblem& p) {
   optim::SolverOptions o;
   o.backend = backend;
   return optim::solve(p, o);
@@ -31,8 +31,8 @@ class DefaultGear : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     problem_ = new SynchroniserProblem(fourth_gear(), 1, design::Objective::Design);
-    nlopt_ = new optim::SolveResult(solve_with("nlopt", *problem_));
-    ipopt_ = new optim::SolveResult(solve_with("ipopt", *problem_));
+    nlopt_ = new optim::SolveResult(solve_with(optim::Backend::NLopt, *problem_));
+    ipopt_ = new optim::SolveResult(solve_with(optim::Backend::Ipopt, *problem_));
   }
   static void TearDownTestSuite() {
     delete problem_;

@@ -18,7 +18,7 @@ TEST(Pareto, ConeDiameterFrontIsMonotoneFeasibleAndEndsAtTheOptima) {
   const model::Case c = gear4();
   SynchroniserProblem problem(c, c.cone.count, Objective::Design);
   optim::SolverOptions options;
-  const Front front = pareto_front(problem, Measure::ConeDiameter, 5, {"nlopt"}, options);
+  const Front front = pareto_front(problem, Measure::ConeDiameter, 5, {optim::Backend::NLopt}, options);
   ASSERT_EQ(front.points.size(), 5u) << "every level of the cone diameter is a distinct trade-off";
   for (std::size_t i = 1; i < front.points.size(); ++i) {
     EXPECT_GT(front.points[i].objective_s, front.points[i - 1].objective_s) << i; // slower ...
@@ -33,7 +33,7 @@ TEST(Pareto, ConeDiameterFrontIsMonotoneFeasibleAndEndsAtTheOptima) {
   }
   // The fastest end is the single-objective optimum, here found independently by Ipopt.
   SynchroniserProblem independent(c, c.cone.count, Objective::Design);
-  options.backend = "ipopt";
+  options.backend = optim::Backend::Ipopt;
   const optim::SolveResult fastest = optim::solve(independent, options);
   ASSERT_TRUE(fastest.feasible);
   EXPECT_NEAR(front.points.front().objective_s, fastest.values.objective, 5e-3 * fastest.values.objective);

@@ -60,7 +60,7 @@ Case random_case(const cases::CaseSet& set, Sampler& s) {
   const int gear = c.gear.number, gears = static_cast<int>(t.gear_ratios.size());
   const bool up = (s.u() < 0.5 && gear > 1) || gear == gears; // from the gear below
   c.operating.previous_gear = up ? gear - 1 : gear + 1;
-  c.operating.initial_slip_rad_s = kNotGiven;
+  c.operating.initial_slip_rad_s.reset();
   return c;
 }
 
@@ -144,9 +144,9 @@ TEST(Properties, RandomValidDesignsAndOperatingPoints) {
                         std::to_string(first.sync_time_s) + " to " + std::to_string(r_p.sync_time_s) + " s");
       // More opposing drag never shortens it (the constant design-rule drag, so only its size changes).
       Case rule = c;
-      rule.drag.model = "constant";
+      rule.drag.model = DragModel::Constant;
       rule.drag.constant_torque_nm = s.between(0.0, 5.0);
-      rule.operating.initial_slip_rad_s = given(drag->equilibrium_slip_rad_s()) ? drag->equilibrium_slip_rad_s() : -80.0;
+      rule.operating.initial_slip_rad_s = drag->equilibrium_slip_rad_s().value_or(-80.0);
       Case more = rule;
       more.drag.constant_torque_nm += 0.5;
       const auto rule_drag = make_shift_drag(rule), more_drag = make_shift_drag(more);

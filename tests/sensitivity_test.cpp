@@ -72,7 +72,7 @@ TEST(Sensitivity, AnalyticMarginDerivativesMatchDifferences) {
       ++analytic;
       auto margin_at = [&](double file_value) {
         model::Case d = c;
-        spec->number(d) = file_value * spec->scale + spec->offset;
+        spec->set_si(d, file_value * spec->scale + spec->offset);
         for (const auto& spec_c : constraints::registry())
           if (spec_c.name == m.constraint && !spec_c.simulated) {
             const std::vector<model::DragMapPoint> map =

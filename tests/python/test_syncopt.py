@@ -93,6 +93,12 @@ class Batches(unittest.TestCase):
             self.assertIn("oil_temps_c", str(raised.exception))
         with self.assertRaises(ValueError):
             syncopt.drag_map(dct6, gear=4, speeds=1)
+        for alignment in (float("nan"), 7.0):  # NaN is no longer "not given": None is
+            with self.assertRaises(ValueError) as raised:
+                syncopt.simulate(dct6, gear=4, alignment_rad=alignment)
+            self.assertIn("alignment_rad", str(raised.exception))
+        self.assertEqual(syncopt.simulate(dct6, gear=4, alignment_rad=None)["total_time_s"],
+                         syncopt.simulate(dct6, gear=4)["total_time_s"])
 
 
 class Optimisation(unittest.TestCase):
