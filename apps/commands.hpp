@@ -1,6 +1,7 @@
 #pragma once
 // One function per subcommand. Each returns an ExitCode and throws cases::CaseError for bad input.
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -92,5 +93,20 @@ struct SweepOptions {
 
 /// `syncopt sweep`: one case value varied, each value simulated.
 int run_sweep(const CommonOptions& options, const SweepOptions& sweep);
+
+struct StudyCliOptions {
+  int gear = 0;                       ///< <= 0: the case's default gear
+  std::uint64_t samples = 1000;
+  std::uint64_t seed = 1;
+  std::string sampling = "mc";        ///< mc, lhs, factorial
+  std::vector<std::string> vary;      ///< KEY=DISTRIBUTION (study/sampling.hpp)
+  std::optional<double> alignment_rad;///< fixed; else uniform over one pitch
+  std::optional<std::uint64_t> sample;///< print this sample's case and stop
+  bool resume = false;
+};
+
+/// `syncopt study`: Monte Carlo, Latin hypercube or full factorial over uncertain case keys,
+/// one engagement per sample, rows streamed to DIR/study.csv, a summary on stdout.
+int run_study(const CommonOptions& options, const StudyCliOptions& study);
 
 } // namespace syncopt::apps

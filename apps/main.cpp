@@ -173,6 +173,27 @@ int main(int argc, char** argv) {
   steps_opt->needs(from_opt);
   sweep_cmd->add_option("--gear", sweep.gear, "gear to simulate (default: the case's default gear)")->check(CLI::Range(1, 10));
 
+  CLI::App* study_cmd =
+      app.add_subcommand("study", "Monte Carlo or design of experiments over uncertain case values: which fraction of shifts fails, how, and what drives it")
+          ->fallthrough();
+  syncopt::apps::StudyCliOptions study;
+  study_cmd->add_option("--gear", study.gear, "gear to study (default: the case's default gear)")->check(CLI::Range(1, 10));
+  study_cmd->add_option("--samples", study.samples, "number of samples (a full factorial: every combination)")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1000000000}))->capture_default_str();
+  study_cmd->add_option("--seed", study.seed, "seed of the counter-based generator")->capture_default_str();
+  study_cmd->add_option("--sampling", study.sampling, "mc (Monte Carlo), lhs (Latin hypercube) or factorial")
+      ->transform(CLI::IsMember({"mc", "lhs", "factorial"}))->capture_default_str();
+  study_cmd->add_option("--vary", study.vary,
+                        "an uncertain key, in its file unit: KEY=normal:SD (mean: the case's value), KEY=uniform:LOW:HIGH, "
+                        "KEY=values:A,B,... (repeatable)")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)->expected(1)->required();
+  double study_alignment = 0;
+  study_cmd->add_option("--alignment", study_alignment, "fix the tooth alignment psi_0 [rad] (default: uniform over one pitch)")
+      ->check(finite_in(syncopt::apps::kAlignment));
+  std::uint64_t study_sample = 0;
+  study_cmd->add_option("--sample", study_sample, "print sample K's case (loadable as a case file) and stop");
+  study_cmd->add_flag("--resume", study.resume, "continue the study in --out DIR from its study.csv");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -181,7 +202,13 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (!common.out_dir.empty()) syncopt::apps::check_output_dir(common.out_dir); // before any work
+    // before any work; a study's directory takes its rows as they come (and resumes), so its own rules
+    if (!common.out_dir.empty() && !*study_cmd) syncopt::apps::check_output_dir(common.out_dir);
+    if (*study_cmd) {
+      if (study_cmd->count("--alignment")) study.alignment_rad = study_alignment;
+      if (study_cmd->count("--sample")) study.sample = study_sample;
+      return syncopt::apps::run_study(common, study);
+    }
     if (*check_cmd) {
       if (!check_file.empty()) common.case_path = check_file;
       return syncopt::apps::run_case_check(common);

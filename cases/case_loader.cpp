@@ -717,6 +717,12 @@ CaseSet load_case_file(const std::filesystem::path& path, const std::vector<std:
   return CaseSource::from_file(path).resolve(set_overrides);
 }
 
+std::vector<Diagnostic> relation_problems(const model::Case& c, const std::string& context) {
+  std::vector<Diagnostic> diags;
+  cross_check(c, Flat{}, context, diags);
+  return diags;
+}
+
 std::filesystem::path bundled_cases_dir() {
   if (const char* dir = std::getenv("SYNCOPT_CASES_DIR"); dir && *dir) return dir;
   // Installed: <prefix>/bin/syncopt (or python3 with the module) and <prefix>/share/syncopt/cases.

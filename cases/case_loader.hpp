@@ -63,6 +63,10 @@ CaseSet load_case_file(const std::filesystem::path& path, const std::vector<std:
 CaseSet load_case_text(std::string_view text, const std::string& source_name,
                        const std::vector<std::string>& set_overrides = {});
 
+/// The checks across keys the loader makes once every key is in its range (static friction
+/// above dynamic, ...), for a case built in code: what a study's sampled values break.
+std::vector<Diagnostic> relation_problems(const model::Case& c, const std::string& context);
+
 /// Where the bundled cases are: $SYNCOPT_CASES_DIR when set; else, installed, share/syncopt/cases
 /// beside the running program's bin/ folder; else the source tree syncopt was built from.
 std::filesystem::path bundled_cases_dir();

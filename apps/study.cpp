@@ -1,0 +1,188 @@
+// `syncopt study`: what fraction of shifts fails, how, and which scatter drives it. The engine
+// is study/ (sampling, the streamed CSV, the summary); this file is the command's edges: options,
+// the study directory, the text and JSON summaries.
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/commands.hpp"
+#include "cases/case_writer.hpp"
+#include "report/provenance.hpp"
+#include "study/runner.hpp"
+
+namespace syncopt::apps {
+namespace {
+
+namespace fs = std::filesystem;
+
+study::Sampling sampling_of(const std::string& name) {
+  if (name == "mc") return study::Sampling::MonteCarlo;
+  if (name == "lhs") return study::Sampling::LatinHypercube;
+  if (name == "factorial") return study::Sampling::FullFactorial;
+  throw std::invalid_argument("--sampling '" + name + "' is not one of 'mc', 'lhs', 'factorial'");
+}
+
+const char* sampling_words(study::Sampling s) {
+  switch (s) {
+    case study::Sampling::LatinHypercube: return "Latin hypercube";
+    case study::Sampling::FullFactorial: return "full factorial";
+    case study::Sampling::MonteCarlo: break;
+  }
+  return "Monte Carlo";
+}
+
+nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+// A file of the study directory, whole or not at all: written beside, then renamed.
+void write_whole(const fs::path& path, const std::string& text) {
+  const fs::path part = path.string() + ".part";
+  {
+    std::ofstream out(part, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.close();
+    if (!out) throw OutputError("cannot write " + path.string());
+  }
+  fs::rename(part, path);
+}
+
+// The study directory: new or empty for a new study; holding its study.csv to resume one.
+fs::path study_csv(const std::string& out_dir, bool resume) {
+  if (out_dir.empty()) throw std::invalid_argument("study needs --out DIR: its rows stream to DIR/study.csv");
+  const fs::path dir(out_dir), csv = dir / "study.csv";
+  std::error_code ec;
+  if (resume) {
+    if (!fs::is_regular_file(csv, ec))
+      throw OutputError("--resume: " + csv.string() + " does not exist; run the study without --resume first");
+    return csv;
+  }
+  if (fs::exists(dir, ec) && (!fs::is_directory(dir, ec) || !fs::is_empty(dir, ec)))
+    throw OutputError("--out " + out_dir + " exists and is not an empty directory; give a new one, or --resume to "
+                      "continue the study it holds");
+  fs::create_directories(dir, ec);
+  if (ec) throw OutputError("--out " + out_dir + ": cannot create it: " + ec.message());
+  return csv;
+}
+
+std::string percent(double f) {
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(f < 0.001 && f > 0 ? 4 : 2) << f * 100;
+  return os.str();
+}
+
+} // namespace
+
+int run_study(const CommonOptions& options, const StudyCliOptions& o) {
+  const cases::CaseSet set = load_cases(options);
+  const model::Case& nominal = set.gear(o.gear > 0 ? o.gear : set.default_gear);
+  study::StudyPlan plan;
+  plan.gear = nominal.gear.number;
+  plan.samples = o.samples;
+  plan.seed = o.seed;
+  plan.sampling = sampling_of(o.sampling);
+  plan.alignment_rad = o.alignment_rad;
+  for (const std::string& v : o.vary) {
+    plan.keys.push_back(study::parse_uncertain_key(v));
+    if (plan.keys.back().key == "operating.alignment_rad")
+      throw std::invalid_argument("--vary operating.alignment_rad: the alignment is uniform over one pitch; --alignment fixes it");
+  }
+  const study::Sampler sampler(plan, nominal);
+
+  if (o.sample) { // one sample's case, loadable as a case file
+    if (*o.sample >= sampler.samples())
+      throw std::invalid_argument("--sample " + std::to_string(*o.sample) + ": the study has samples 0 to " +
+                                  std::to_string(sampler.samples() - 1));
+    const study::Sample s = sampler.sample(*o.sample);
+    std::string problem;
+    const model::Case c = sampler.case_of(s, &problem);
+    std::cout << "# sample " << s.index << " of a syncopt study (seed " << plan.seed << ", " << sampling_words(plan.sampling)
+              << ", " << sampler.samples() << " samples) of gear " << plan.gear << " from " << set.source << "\n";
+    for (std::size_t i = 0; i < plan.keys.size(); ++i)
+      std::cout << "# " << plan.keys[i].key << " = " << std::setprecision(17) << s.values[i] << " ("
+                << study::distribution_text(plan.keys[i]) << ")\n";
+    std::cout << "# operating.alignment_rad = " << s.alignment_rad << "\n";
+    if (!problem.empty()) std::cout << "# rejected: " << problem << "\n";
+    std::cout << cases::case_to_toml(c);
+    return 0;
+  }
+
+  const fs::path csv = study_csv(options.out_dir, o.resume);
+  study::StudyOptions run;
+  run.threads = options.threads;
+  run.resume = o.resume;
+  const std::uint64_t ran = study::run_study(sampler, csv, run, [](const study::Progress& p) {
+    std::cerr << "study: " << p.done << " of " << p.total << " samples, " << std::fixed << std::setprecision(0)
+              << p.samples_per_s << " per second, " << p.seconds_left << " s left\n" << std::defaultfloat;
+  });
+  const study::StudySummary s = study::summarise(sampler, csv);
+
+  nlohmann::json keys = nlohmann::json::array();
+  for (std::size_t i = 0; i < plan.keys.size(); ++i)
+    keys.push_back({{"key", plan.keys[i].key}, {"distribution", study::distribution_text(plan.keys[i])}, {"nominal", sampler.nominal_value(i)}});
+  nlohmann::json outcomes = nlohmann::json::array();
+  for (const auto& share : s.outcomes)
+    outcomes.push_back({{"outcome", share.outcome}, {"count", share.count}, {"fraction", share.fraction},
+                        {"interval_95", {share.interval.low, share.interval.high}}});
+  nlohmann::json quantiles = nlohmann::json::object();
+  for (std::size_t i = 0; i < s.total_time_quantiles_s.size(); ++i) {
+    std::ostringstream name;
+    name << study::kQuantiles[i];
+    quantiles[name.str()] = number_or_null(s.total_time_quantiles_s[i]);
+  }
+  nlohmann::json influences = nlohmann::json::array();
+  for (const auto& k : s.influences)
+    influences.push_back({{"key", k.key}, {"failure_rank_correlation", number_or_null(k.failure_rank_correlation)},
+                          {"time_rank_correlation", number_or_null(k.time_rank_correlation)}});
+  const report::Provenance prov = report::provenance_of(set);
+  const nlohmann::json json = with_provenance({{"case", set.source},
+                                               {"gear", plan.gear},
+                                               {"samples", s.samples},
+                                               {"samples_run_now", ran},
+                                               {"seed", plan.seed},
+                                               {"sampling", o.sampling},
+                                               {"ranks", 1},
+                                               {"threads", options.threads},
+                                               {"version", prov.version},
+                                               {"keys", keys},
+                                               {"alignment", plan.alignment_rad ? nlohmann::json(*plan.alignment_rad) : nlohmann::json("uniform over one pitch")},
+                                               {"outcomes", outcomes},
+                                               {"engaged", s.engaged},
+                                               {"total_time_s", {{"mean", number_or_null(s.mean_total_time_s)}, {"quantiles", quantiles}}},
+                                               {"influences", influences},
+                                               {"csv", csv.string()}},
+                                              set);
+  std::ostringstream text;
+  text << "study of gear " << plan.gear << ", case " << set.source << ": " << s.samples << " samples ("
+       << sampling_words(plan.sampling) << ", seed " << plan.seed << "), 1 rank, " << options.threads << " threads, syncopt "
+       << prov.version << "\n";
+  for (const auto& k : plan.keys) text << "  " << k.key << ": " << study::distribution_text(k) << "\n";
+  text << "  tooth alignment: " << (plan.alignment_rad ? std::to_string(*plan.alignment_rad) + " rad" : "uniform over one pitch") << "\n\n"
+       << std::left << std::setw(22) << "outcome" << std::right << std::setw(10) << "count" << std::setw(11) << "fraction"
+       << "   95 % interval (Wilson)\n";
+  for (const auto& share : s.outcomes)
+    text << std::left << std::setw(22) << share.outcome << std::right << std::setw(10) << share.count << std::setw(9)
+         << percent(share.fraction) << " %   [" << percent(share.interval.low) << ", " << percent(share.interval.high) << "] %\n";
+  text << "\nengagement time of the " << s.engaged << " engaged [ms]: mean " << std::fixed << std::setprecision(2)
+       << s.mean_total_time_s * 1e3;
+  for (std::size_t i = 0; i < s.total_time_quantiles_s.size(); ++i)
+    text << ", " << std::defaultfloat << study::kQuantiles[i] * 100 << " % " << std::fixed << std::setprecision(2)
+         << s.total_time_quantiles_s[i] * 1e3;
+  text << "\n\nwhat drives failure and time (Spearman rank correlation with not engaging; with the time, engaged only):\n"
+       << std::left << std::setw(36) << "key" << std::right << std::setw(10) << "failure" << std::setw(10) << "time" << "\n";
+  for (const auto& k : s.influences)
+    text << std::left << std::setw(36) << k.key << std::right << std::setprecision(3) << std::setw(10)
+         << k.failure_rank_correlation << std::setw(10) << k.time_rank_correlation << "\n";
+  text << "\nrows: " << csv.string() << "\n";
+
+  write_whole(csv.parent_path() / "summary.json", json.dump(2) + "\n");
+  write_whole(csv.parent_path() / "summary.txt", text.str());
+  if (options.json) std::cout << json.dump(2) << "\n";
+  else std::cout << text.str();
+  return 0;
+}
+
+} // namespace syncopt::apps

@@ -1,0 +1,283 @@
+#include "study/runner.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "model/drag_torque.hpp"
+
+namespace syncopt::study {
+namespace {
+
+// Every number in its shortest round-trip form: the same bits give the same text on any
+// thread, so files compare byte for byte. Not reached: an empty field.
+void put_number(std::string& out, double v) {
+  out += ',';
+  if (std::isnan(v)) return;
+  char buffer[32];
+  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, v);
+  out.append(buffer, error == std::errc() ? end : buffer);
+}
+
+// RFC 4180: quoted, quotes doubled, when it holds a comma, a quote or a line break.
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char ch : text) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return out + "\"";
+}
+
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char ch = line[i];
+    if (quoted) {
+      if (ch == '"' && i + 1 < line.size() && line[i + 1] == '"') fields.back() += '"', ++i;
+      else if (ch == '"') quoted = false;
+      else fields.back() += ch;
+    } else if (ch == '"') {
+      quoted = true;
+    } else if (ch == ',') {
+      fields.emplace_back();
+    } else {
+      fields.back() += ch;
+    }
+  }
+  return fields;
+}
+
+double field_number(const std::string& text) {
+  if (text.empty()) return std::nan("");
+  double v = 0;
+  std::from_chars(text.data(), text.data() + text.size(), v);
+  return v;
+}
+
+// The engagement's drag for this thread, rebuilt only when a sample changes its inputs.
+const model::ShiftDrag& drag_for(const model::Case& c) {
+  thread_local model::Case cached;
+  thread_local std::unique_ptr<model::ShiftDrag> drag;
+  if (!drag || !model::same_shift_drag(cached, c)) {
+    drag = model::make_shift_drag(c);
+    cached = c;
+  }
+  return *drag;
+}
+
+// The rows already in the file: checked to be this study's, cut after the last whole one.
+std::uint64_t rows_to_keep(const Sampler& sampler, const std::filesystem::path& csv) {
+  std::ifstream in(csv, std::ios::binary);
+  if (!in) throw std::invalid_argument(csv.string() + ": cannot be read to resume");
+  std::string line;
+  if (!std::getline(in, line) || line + "\n" != csv_header(sampler))
+    throw std::invalid_argument(csv.string() + ": its columns are not this study's (other keys or another version); "
+                                "remove it or choose another --out");
+  std::uint64_t rows = 0;
+  std::streamoff whole_end = in.tellg();
+  std::string last;
+  while (std::getline(in, line)) {
+    if (in.eof()) break; // no line end: cut short by the kill
+    last = line;
+    ++rows;
+    whole_end = in.tellg();
+  }
+  if (rows > sampler.samples())
+    throw std::invalid_argument(csv.string() + ": holds " + std::to_string(rows) + " samples, more than this study's " +
+                                std::to_string(sampler.samples()));
+  if (rows > 0) {
+    // The last whole row must be what this plan draws for its index (same seed, keys, sampling).
+    const std::string expected = evaluate_row(sampler, rows - 1);
+    const std::vector<std::string> have = split_csv_line(last), want = split_csv_line(expected.substr(0, expected.size() - 1));
+    const std::size_t drawn = 2 + sampler.plan().keys.size(); // index, the keys, the alignment
+    if (have.size() != want.size() || !std::equal(want.begin(), want.begin() + static_cast<std::ptrdiff_t>(drawn), have.begin()))
+      throw std::invalid_argument(csv.string() + ": row " + std::to_string(rows - 1) +
+                                  " is not what this study draws (another seed, distribution or sampling); remove it or "
+                                  "choose another --out");
+  }
+  in.close();
+  std::filesystem::resize_file(csv, static_cast<std::uintmax_t>(whole_end));
+  return rows;
+}
+
+} // namespace
+
+std::string csv_header(const Sampler& sampler) {
+  std::string h = "sample";
+  for (const UncertainKey& k : sampler.plan().keys) h += "," + k.key;
+  h += ",alignment_rad,outcome,final_phase,end_time_s,total_time_s,sync_time_s,friction_work_j,peak_sleeve_force_n,cause\n";
+  return h;
+}
+
+std::string evaluate_row(const Sampler& sampler, std::uint64_t index) {
+  const Sample s = sampler.sample(index);
+  std::string problem;
+  const model::Case c = sampler.case_of(s, &problem);
+  std::string row = std::to_string(index);
+  for (double v : s.values) put_number(row, v);
+  put_number(row, s.alignment_rad);
+  if (!problem.empty()) {
+    row += std::string(",") + kRejectedOutcome + ",,,,,,," + csv_field(problem) + "\n";
+    return row;
+  }
+  const model::EngagementResult r = model::EngagementSimulator(c, drag_for(c)).simulate();
+  row += std::string(",") + model::outcome_name(r.outcome) + "," + model::phase_name(r.final_phase);
+  put_number(row, r.end_time_s);
+  put_number(row, r.total_time_s);
+  put_number(row, r.sync_time_s);
+  put_number(row, r.friction_work_j);
+  put_number(row, r.peak_sleeve_force_n);
+  std::string cause = r.cause;
+  std::replace(cause.begin(), cause.end(), '\n', ' '); // one row, one line
+  row += "," + csv_field(cause) + "\n";
+  return row;
+}
+
+std::uint64_t run_study(const Sampler& sampler, const std::filesystem::path& csv, const StudyOptions& options,
+                        const std::function<void(const Progress&)>& progress) {
+  const bool exists = std::filesystem::exists(csv);
+  if (exists && !options.resume)
+    throw std::invalid_argument(csv.string() + " exists: --resume continues its study, or remove it");
+  const std::uint64_t first = exists ? rows_to_keep(sampler, csv) : 0;
+  std::ofstream out(csv, std::ios::binary | std::ios::app);
+  if (!out) throw std::invalid_argument(csv.string() + ": cannot be written");
+  if (!exists) out << csv_header(sampler) << std::flush;
+
+  const std::uint64_t total = sampler.samples(), block = std::max<std::uint64_t>(1, options.block_samples);
+  const std::uint64_t blocks = (total - first + block - 1) / block;
+  const int threads = static_cast<int>(std::clamp<std::uint64_t>(static_cast<std::uint64_t>(std::max(1, options.threads)), 1, std::max<std::uint64_t>(1, blocks)));
+  // Workers take blocks in order; at most `window` blocks wait for the writer, so memory stays
+  // bounded even when one slow block holds the file back.
+  const std::uint64_t window = 4 * static_cast<std::uint64_t>(threads);
+  std::mutex m;
+  std::condition_variable changed;
+  std::map<std::uint64_t, std::string> finished;
+  std::uint64_t written = 0, next = 0;
+  std::exception_ptr error;
+  auto worker = [&] {
+    for (;;) {
+      std::uint64_t b;
+      {
+        std::unique_lock lock(m);
+        changed.wait(lock, [&] { return error || next >= blocks || next < written + window; });
+        if (error || next >= blocks) return;
+        b = next++;
+      }
+      std::string text;
+      try {
+        const std::uint64_t from = first + b * block, to = std::min(total, from + block);
+        for (std::uint64_t k = from; k < to; ++k) text += evaluate_row(sampler, k);
+      } catch (...) {
+        std::lock_guard lock(m);
+        if (!error) error = std::current_exception();
+        changed.notify_all();
+        return;
+      }
+      std::lock_guard lock(m);
+      finished.emplace(b, std::move(text));
+      changed.notify_all();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int i = 0; i < threads; ++i) pool.emplace_back(worker);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto last_report = t0;
+  {
+    std::unique_lock lock(m);
+    while (written < blocks) {
+      changed.wait(lock, [&] { return error || finished.count(written); });
+      if (error) break;
+      const std::string text = std::move(finished.at(written));
+      finished.erase(written);
+      lock.unlock();
+      out << text << std::flush;
+      lock.lock();
+      if (!out) {
+        error = std::make_exception_ptr(std::runtime_error(csv.string() + ": writing failed (disk full?)"));
+        break;
+      }
+      ++written;
+      changed.notify_all();
+      const auto now = std::chrono::steady_clock::now();
+      if (progress && (now - last_report > std::chrono::seconds(2) || written == blocks)) {
+        last_report = now;
+        Progress p;
+        p.total = total;
+        p.done = std::min(total, first + written * block);
+        const double seconds = std::chrono::duration<double>(now - t0).count();
+        p.samples_per_s = seconds > 0 ? static_cast<double>(p.done - first) / seconds : 0;
+        p.seconds_left = p.samples_per_s > 0 ? static_cast<double>(total - p.done) / p.samples_per_s : 0;
+        lock.unlock();
+        progress(p);
+        lock.lock();
+      }
+    }
+    changed.notify_all();
+  }
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  return total - first;
+}
+
+StudySummary summarise(const Sampler& sampler, const std::filesystem::path& csv) {
+  std::ifstream in(csv, std::ios::binary);
+  std::string line;
+  if (!in || !std::getline(in, line) || line + "\n" != csv_header(sampler))
+    throw std::invalid_argument(csv.string() + ": not this study's file");
+  const std::size_t keys = sampler.plan().keys.size();
+  const std::size_t outcome_at = 2 + keys, total_at = outcome_at + 3; // outcome, final_phase, end_time_s, total_time_s
+  std::vector<std::vector<double>> values(keys);
+  std::vector<double> failed, totals;
+  std::vector<std::vector<double>> engaged_values(keys);
+  std::map<std::string, std::uint64_t> counts;
+  StudySummary s;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> f = split_csv_line(line);
+    if (f.size() != outcome_at + 8) throw std::invalid_argument(csv.string() + ": row " + std::to_string(s.samples) + " is incomplete");
+    ++counts[f[outcome_at]];
+    ++s.samples;
+    if (f[outcome_at] == kRejectedOutcome) continue; // not a shift: in the fractions, not in the rankings
+    const bool engaged = f[outcome_at] == model::outcome_name(model::Outcome::Engaged);
+    failed.push_back(engaged ? 0.0 : 1.0);
+    for (std::size_t i = 0; i < keys; ++i) {
+      values[i].push_back(field_number(f[1 + i]));
+      if (engaged) engaged_values[i].push_back(values[i].back());
+    }
+    if (engaged) totals.push_back(field_number(f[total_at]));
+  }
+  if (s.samples != sampler.samples())
+    throw std::invalid_argument(csv.string() + ": holds " + std::to_string(s.samples) + " of the study's " +
+                                std::to_string(sampler.samples()) + " samples; --resume completes it");
+  for (const auto& [name, count] : counts)
+    s.outcomes.push_back({name, count, static_cast<double>(count) / static_cast<double>(s.samples), wilson_interval(count, s.samples)});
+  std::stable_sort(s.outcomes.begin(), s.outcomes.end(), [](const OutcomeShare& a, const OutcomeShare& b) { return a.count > b.count; });
+  s.engaged = totals.size();
+  double sum = 0;
+  for (double t : totals) sum += t;
+  s.mean_total_time_s = totals.empty() ? std::nan("") : sum / static_cast<double>(totals.size());
+  std::vector<double> sorted = totals;
+  std::sort(sorted.begin(), sorted.end());
+  for (double p : kQuantiles) s.total_time_quantiles_s.push_back(quantile_of_sorted(sorted, p));
+  for (std::size_t i = 0; i < keys; ++i)
+    s.influences.push_back({sampler.plan().keys[i].key, spearman(values[i], failed), spearman(engaged_values[i], totals)});
+  auto strength = [](double rho) { return std::isnan(rho) ? -1.0 : std::abs(rho); };
+  std::stable_sort(s.influences.begin(), s.influences.end(), [&](const KeyInfluence& a, const KeyInfluence& b) {
+    if (strength(a.failure_rank_correlation) != strength(b.failure_rank_correlation))
+      return strength(a.failure_rank_correlation) > strength(b.failure_rank_correlation);
+    return strength(a.time_rank_correlation) > strength(b.time_rank_correlation);
+  });
+  return s;
+}
+
+} // namespace syncopt::study

@@ -1,0 +1,72 @@
+#pragma once
+// Running a study: every sample one engagement, on a pool of threads, the rows streamed to a CSV
+// file in sample order as blocks complete (memory bounded at any sample count); a study whose
+// file is cut short resumes from it. The summary is computed from the file alone, so a resumed
+// study and an uninterrupted one summarise identically.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "model/engagement.hpp"
+#include "study/sampling.hpp"
+#include "study/statistics.hpp"
+
+namespace syncopt::study {
+
+/// The outcome of a sample whose values break a relation between keys (static friction below
+/// dynamic, ...): not a shift, counted on its own.
+inline constexpr const char* kRejectedOutcome = "rejected_sample";
+
+struct StudyOptions {
+  int threads = 1;
+  std::uint64_t block_samples = 64; ///< samples a worker takes at a time
+  bool resume = false;              ///< continue the file's study (else the file must not exist)
+};
+
+struct Progress {
+  std::uint64_t done = 0, total = 0; ///< samples in the file
+  double samples_per_s = 0;          ///< of this run
+  double seconds_left = 0;
+};
+
+std::string csv_header(const Sampler& sampler);
+
+/// One sample as its CSV row (with its line end): its values, outcome and measures.
+std::string evaluate_row(const Sampler& sampler, std::uint64_t index);
+
+/// Appends every sample the file lacks, in order; returns how many this call ran. Throws
+/// std::invalid_argument for a file that exists without `resume`, or that another study wrote.
+std::uint64_t run_study(const Sampler& sampler, const std::filesystem::path& csv, const StudyOptions& options,
+                        const std::function<void(const Progress&)>& progress = {});
+
+struct OutcomeShare {
+  std::string outcome;
+  std::uint64_t count = 0;
+  double fraction = 0;
+  Interval interval; ///< Wilson, 95 %
+};
+
+struct KeyInfluence {
+  std::string key;
+  double failure_rank_correlation = 0; ///< Spearman, with "not engaged" (1) over the samples not rejected
+  double time_rank_correlation = 0;    ///< Spearman, with the total time over the engaged
+};
+
+struct StudySummary {
+  std::uint64_t samples = 0;
+  std::vector<OutcomeShare> outcomes;     ///< most frequent first
+  std::uint64_t engaged = 0;
+  double mean_total_time_s = 0;           ///< of the engaged
+  std::vector<double> total_time_quantiles_s; ///< at kQuantiles, of the engaged
+  std::vector<KeyInfluence> influences;   ///< strongest failure correlation first
+};
+
+inline constexpr double kQuantiles[] = {0.05, 0.5, 0.95, 0.99};
+
+/// The summary of the file's rows; throws std::invalid_argument when the file is not complete.
+StudySummary summarise(const Sampler& sampler, const std::filesystem::path& csv);
+
+} // namespace syncopt::study

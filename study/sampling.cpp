@@ -1,0 +1,193 @@
+#include "study/sampling.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+#include "cases/case_loader.hpp"
+#include "constraints/assessment.hpp"
+#include "study/random.hpp"
+
+namespace syncopt::study {
+namespace {
+
+// Streams of the counter-based generator: key i draws from stream i.
+constexpr std::uint64_t kAlignmentStream = 1ULL << 32;
+constexpr std::uint64_t kStrataStream = 1ULL << 33; // + key: the Latin hypercube's shuffles
+
+double number(const std::string& text, const std::string& whole) {
+  double v = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(v))
+    throw std::invalid_argument("--vary " + whole + ": '" + text + "' is not a finite number");
+  return v;
+}
+
+std::vector<std::string> split(const std::string& text, char by) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t at = text.find(by, start);
+    out.push_back(text.substr(start, at == std::string::npos ? std::string::npos : at - start));
+    if (at == std::string::npos) return out;
+    start = at + 1;
+  }
+}
+
+bool inside(const cases::KeySpec& s, double v) {
+  return (s.min_open ? v > s.min : v >= s.min) && (s.max_open ? v < s.max : v <= s.max);
+}
+
+std::string shortest(double v) {
+  char buffer[32];
+  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return error == std::errc() ? std::string(buffer, end) : std::to_string(v);
+}
+
+} // namespace
+
+UncertainKey parse_uncertain_key(const std::string& text) {
+  const std::string forms = "accepted: KEY=normal:SD, KEY=uniform:LOW:HIGH, KEY=values:A,B,...";
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--vary " + text + ": no KEY=; " + forms);
+  UncertainKey k;
+  k.key = text.substr(0, eq);
+  const std::vector<std::string> parts = split(text.substr(eq + 1), ':');
+  const std::string& kind = parts[0];
+  if (kind == "normal" && parts.size() == 2) {
+    k.distribution = Distribution::Normal;
+    k.sd = number(parts[1], text);
+    if (!(k.sd > 0)) throw std::invalid_argument("--vary " + text + ": the standard deviation must be positive");
+  } else if (kind == "uniform" && parts.size() == 3) {
+    k.distribution = Distribution::Uniform;
+    k.low = number(parts[1], text);
+    k.high = number(parts[2], text);
+    if (!(k.high > k.low)) throw std::invalid_argument("--vary " + text + ": HIGH must exceed LOW");
+  } else if (kind == "values" && parts.size() == 2) {
+    k.distribution = Distribution::Values;
+    for (const std::string& v : split(parts[1], ',')) k.values.push_back(number(v, text));
+  } else {
+    throw std::invalid_argument("--vary " + text + ": " + forms);
+  }
+  return k;
+}
+
+std::string distribution_text(const UncertainKey& k) {
+  switch (k.distribution) {
+    case Distribution::Normal: return "normal:" + shortest(k.sd);
+    case Distribution::Uniform: return "uniform:" + shortest(k.low) + ":" + shortest(k.high);
+    case Distribution::Values: break;
+  }
+  std::string out = "values:";
+  for (std::size_t i = 0; i < k.values.size(); ++i) out += (i ? "," : "") + shortest(k.values[i]);
+  return out;
+}
+
+Sampler::Sampler(StudyPlan plan, model::Case nominal) : plan_(std::move(plan)), nominal_(std::move(nominal)) {
+  if (plan_.keys.empty()) throw std::invalid_argument("a study needs at least one --vary KEY=DISTRIBUTION");
+  for (std::size_t i = 0; i < plan_.keys.size(); ++i) {
+    const UncertainKey& k = plan_.keys[i];
+    for (std::size_t j = 0; j < i; ++j)
+      if (plan_.keys[j].key == k.key) throw std::invalid_argument("--vary " + k.key + ": given twice");
+    const cases::KeySpec* spec = cases::find_key(k.key);
+    if (!spec || spec->kind != cases::ValueKind::Number)
+      throw std::invalid_argument("--vary " + k.key + ": not a numeric key of a gear's case (see `syncopt case check`)");
+    const std::optional<double> si = spec->si(nominal_);
+    if (!si) throw std::invalid_argument("--vary " + k.key + ": the case does not state it, so it has no nominal value");
+    const double nominal_value = (*si - spec->offset) / spec->scale;
+    const std::string range = cases::accepted_range(*spec);
+    auto require_inside = [&](double v) {
+      if (!inside(*spec, v))
+        throw std::invalid_argument("--vary " + k.key + "=" + distribution_text(k) + ": " + shortest(v) +
+                                    " is outside the key's accepted range " + range);
+    };
+    if (k.distribution == Distribution::Uniform) require_inside(k.low), require_inside(k.high);
+    for (double v : k.values) require_inside(v);
+    if (k.distribution == Distribution::Values && k.values.empty()) throw std::invalid_argument("--vary " + k.key + ": no values");
+    specs_.push_back(spec);
+    nominal_values_.push_back(nominal_value);
+  }
+  if (plan_.sampling == Sampling::FullFactorial) {
+    samples_ = 1;
+    for (const UncertainKey& k : plan_.keys) {
+      if (k.distribution != Distribution::Values)
+        throw std::invalid_argument("--vary " + k.key + ": a full factorial needs every key as values:A,B,...");
+      if (samples_ > kMaxSamples / k.values.size()) throw std::invalid_argument("the full factorial has more than 1e9 combinations");
+      samples_ *= k.values.size();
+    }
+  } else {
+    samples_ = plan_.samples;
+    if (samples_ < 1 || samples_ > kMaxSamples) throw std::invalid_argument("--samples must lie in [1, 1e9]");
+  }
+  if (plan_.sampling == Sampling::LatinHypercube) {
+    if (samples_ > kMaxLatinHypercubeSamples)
+      throw std::invalid_argument("--sampling lhs holds its strata in memory: at most 1e7 samples; use mc beyond");
+    // Per key, a Fisher-Yates shuffle of the strata drawn from the key's own stream.
+    strata_.resize(plan_.keys.size());
+    for (std::size_t i = 0; i < plan_.keys.size(); ++i) {
+      std::vector<std::uint32_t>& p = strata_[i];
+      p.resize(samples_);
+      std::iota(p.begin(), p.end(), 0u);
+      for (std::uint64_t n = samples_; n > 1; --n) {
+        const auto j = static_cast<std::uint64_t>(uniform_open(plan_.seed, n, kStrataStream + i) * static_cast<double>(n));
+        std::swap(p[n - 1], p[std::min(j, n - 1)]);
+      }
+    }
+  }
+  pitch_rad_ = 2.0 * model::kPi / nominal_.chamfer.teeth;
+}
+
+double Sampler::draw(std::size_t i, std::uint64_t index) const {
+  const UncertainKey& k = plan_.keys[i];
+  if (plan_.sampling == Sampling::FullFactorial) { // mixed radix, the first key fastest
+    std::uint64_t rest = index;
+    for (std::size_t j = 0; j < i; ++j) rest /= plan_.keys[j].values.size();
+    return k.values[rest % k.values.size()];
+  }
+  double u = uniform_open(plan_.seed, index, i);
+  if (plan_.sampling == Sampling::LatinHypercube) u = (strata_[i][index] + u) / static_cast<double>(samples_);
+  switch (k.distribution) {
+    case Distribution::Uniform: return k.low + u * (k.high - k.low);
+    case Distribution::Values: return k.values[std::min(k.values.size() - 1, static_cast<std::size_t>(u * k.values.size()))];
+    case Distribution::Normal: break;
+  }
+  // Truncated to the accepted range by inversion: u maps onto [Phi(a), Phi(b)].
+  const cases::KeySpec& s = *specs_[i];
+  const double mean = nominal_values_[i];
+  const double pa = normal_cdf((s.min - mean) / k.sd), pb = normal_cdf((s.max - mean) / k.sd);
+  const double p = std::clamp(pa + u * (pb - pa), 1e-300, 1.0 - 1e-16);
+  double v = mean + k.sd * normal_quantile(p);
+  // An open end of the range is never reached, however close the draw comes.
+  if (!inside(s, v)) v = std::clamp(v, std::nextafter(s.min, s.max), std::nextafter(s.max, s.min));
+  return v;
+}
+
+Sample Sampler::sample(std::uint64_t index) const {
+  Sample s;
+  s.index = index;
+  for (std::size_t i = 0; i < plan_.keys.size(); ++i) s.values.push_back(draw(i, index));
+  s.alignment_rad = plan_.alignment_rad ? *plan_.alignment_rad : uniform_open(plan_.seed, index, kAlignmentStream) * pitch_rad_;
+  return s;
+}
+
+model::Case Sampler::case_of(const Sample& s, std::string* problem) const {
+  model::Case c = nominal_;
+  for (std::size_t i = 0; i < specs_.size(); ++i) specs_[i]->set_si(c, s.values[i] * specs_[i]->scale + specs_[i]->offset);
+  // A new engine speed or oil temperature is a new shift: its idle equilibrium, as `check` does.
+  const double engine_rad_s = c.operating.engine_speed_rad_s, oil_k = c.oil.temperature_k;
+  c.operating.engine_speed_rad_s = nominal_.operating.engine_speed_rad_s;
+  c.oil.temperature_k = nominal_.oil.temperature_k;
+  c = constraints::at_operating_point(c, engine_rad_s, oil_k);
+  c.operating.alignment_rad = s.alignment_rad;
+  if (problem) {
+    problem->clear();
+    for (const cases::Diagnostic& d : cases::relation_problems(c, "sample " + std::to_string(s.index)))
+      *problem += (problem->empty() ? "" : "; ") + d.key + ": " + d.message;
+  }
+  return c;
+}
+
+} // namespace syncopt::study
