@@ -18,6 +18,7 @@ add_executable(syncopt_tests
   outputs_test.cpp
   figures_test.cpp
   cli_numbers_test.cpp
+  study_test.cpp
 )
 target_include_directories(syncopt_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(syncopt_tests PRIVATE
