@@ -10,6 +10,7 @@ option(SYNCOPT_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SYNCOPT_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(SYNCOPT_BUILD_FUZZERS "Build the libFuzzer targets (clang; preset fuzz)" OFF)
 option(SYNCOPT_BUILD_PYTHON "Build the Python module (needs pybind11)" ON)
+option(SYNCOPT_MPI "Build `syncopt study` for MPI (Open MPI): mpirun -n N shares the samples out" OFF)
 
 # Third-party packages, all from Debian 12 (scripts/install-deps installs them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -14,6 +14,9 @@
 #include "cases/case_writer.hpp"
 #include "report/provenance.hpp"
 #include "study/runner.hpp"
+#ifdef SYNCOPT_MPI
+#include "study/mpi.hpp"
+#endif
 
 namespace syncopt::apps {
 namespace {
@@ -77,6 +80,13 @@ std::string percent(double f) {
 } // namespace
 
 int run_study(const CommonOptions& options, const StudyCliOptions& o) {
+#ifdef SYNCOPT_MPI
+  const study::MpiSession session;
+  const int rank = session.ranks() > 1 ? session.rank() : 0, ranks = session.ranks();
+#else
+  const int rank = 0, ranks = 1;
+#endif
+  // Every rank reads and checks the same inputs, so bad input ends them all alike (exit 2).
   const cases::CaseSet set = load_cases(options);
   const model::Case& nominal = set.gear(o.gear > 0 ? o.gear : set.default_gear);
   study::StudyPlan plan;
@@ -92,6 +102,7 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
   }
   const study::Sampler sampler(plan, nominal);
 
+  if (o.sample && rank > 0) return 0;
   if (o.sample) { // one sample's case, loadable as a case file
     if (*o.sample >= sampler.samples())
       throw std::invalid_argument("--sample " + std::to_string(*o.sample) + ": the study has samples 0 to " +
@@ -110,14 +121,37 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
     return 0;
   }
 
-  const fs::path csv = study_csv(options.out_dir, o.resume);
   study::StudyOptions run;
   run.threads = options.threads;
   run.resume = o.resume;
-  const std::uint64_t ran = study::run_study(sampler, csv, run, [](const study::Progress& p) {
+  auto show = [](const study::Progress& p) {
     std::cerr << "study: " << p.done << " of " << p.total << " samples, " << std::fixed << std::setprecision(0)
               << p.samples_per_s << " per second, " << p.seconds_left << " s left\n" << std::defaultfloat;
-  });
+  };
+  std::uint64_t ran = 0;
+  fs::path csv;
+#ifdef SYNCOPT_MPI
+  if (ranks > 1) {
+    // Past this point one rank's failure would leave the others waiting: it ends them all.
+    try {
+      if (rank > 0) {
+        study::serve_as_remote(session, sampler, run);
+        return 0;
+      }
+      csv = study_csv(options.out_dir, o.resume);
+      const auto remote = study::mpi_remote_workers(session);
+      ran = study::run_study(sampler, csv, run, show, remote.get());
+    } catch (const std::exception& e) {
+      const bool input = dynamic_cast<const std::invalid_argument*>(&e) || dynamic_cast<const OutputError*>(&e);
+      std::cerr << "syncopt: " << (input ? "error: " : "internal error: ") << e.what() << " (rank " << rank << ")\n";
+      session.abort(input ? kBadInput : kInternalError);
+    }
+  }
+#endif
+  if (ranks == 1) {
+    csv = study_csv(options.out_dir, o.resume);
+    ran = study::run_study(sampler, csv, run, show);
+  }
   const study::StudySummary s = study::summarise(sampler, csv);
 
   nlohmann::json keys = nlohmann::json::array();
@@ -144,7 +178,7 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
                                                {"samples_run_now", ran},
                                                {"seed", plan.seed},
                                                {"sampling", o.sampling},
-                                               {"ranks", 1},
+                                               {"ranks", ranks},
                                                {"threads", options.threads},
                                                {"version", prov.version},
                                                {"keys", keys},
@@ -157,7 +191,8 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
                                               set);
   std::ostringstream text;
   text << "study of gear " << plan.gear << ", case " << set.source << ": " << s.samples << " samples ("
-       << sampling_words(plan.sampling) << ", seed " << plan.seed << "), 1 rank, " << options.threads << " threads, syncopt "
+       << sampling_words(plan.sampling) << ", seed " << plan.seed << "), " << ranks << (ranks == 1 ? " rank, " : " ranks, ")
+       << options.threads << (options.threads == 1 ? " thread" : " threads") << (ranks > 1 ? " each" : "") << ", syncopt "
        << prov.version << "\n";
   for (const auto& k : plan.keys) text << "  " << k.key << ": " << study::distribution_text(k) << "\n";
   text << "  tooth alignment: " << (plan.alignment_rad ? std::to_string(*plan.alignment_rad) + " rad" : "uniform over one pitch") << "\n\n"

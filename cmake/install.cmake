@@ -3,7 +3,7 @@
 # package (syncoptConfig.cmake + version file) so that another project can find_package(syncopt).
 include(CMakePackageConfigHelpers)
 
-set(syncopt_libraries syncopt_model syncopt_cases syncopt_constraints syncopt_optim syncopt_design syncopt_report)
+set(syncopt_libraries syncopt_model syncopt_cases syncopt_constraints syncopt_optim syncopt_design syncopt_report syncopt_study)
 foreach(lib IN LISTS syncopt_libraries)
   string(REPLACE "syncopt_" "" short "${lib}")
   set_target_properties(${lib} PROPERTIES EXPORT_NAME ${short})
@@ -15,7 +15,7 @@ install(TARGETS ${syncopt_libraries} EXPORT syncoptTargets
 install(TARGETS syncopt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 
 # Public headers: every header of the library modules, in their module folders.
-foreach(module model cases constraints optim design report)
+foreach(module model cases constraints optim design report study)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/syncopt/${module}
           COMPONENT development FILES_MATCHING PATTERN "*.hpp")
 endforeach()

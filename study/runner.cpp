@@ -144,8 +144,32 @@ std::string evaluate_row(const Sampler& sampler, std::uint64_t index) {
   return row;
 }
 
+std::string block_rows(const Sampler& sampler, std::uint64_t from, std::uint64_t to, int threads) {
+  const std::uint64_t n = to - from;
+  const auto parts = static_cast<std::uint64_t>(std::clamp<std::uint64_t>(static_cast<std::uint64_t>(std::max(1, threads)), 1, std::max<std::uint64_t>(1, n)));
+  std::vector<std::string> texts(parts);
+  std::vector<std::exception_ptr> errors(parts);
+  auto part = [&](std::uint64_t p) {
+    try {
+      for (std::uint64_t k = from + p * n / parts; k < from + (p + 1) * n / parts; ++k) texts[p] += evaluate_row(sampler, k);
+    } catch (...) {
+      errors[p] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::uint64_t p = 1; p < parts; ++p) pool.emplace_back(part, p);
+  part(0);
+  for (std::thread& t : pool) t.join();
+  std::string all;
+  for (std::uint64_t p = 0; p < parts; ++p) {
+    if (errors[p]) std::rethrow_exception(errors[p]);
+    all += texts[p];
+  }
+  return all;
+}
+
 std::uint64_t run_study(const Sampler& sampler, const std::filesystem::path& csv, const StudyOptions& options,
-                        const std::function<void(const Progress&)>& progress) {
+                        const std::function<void(const Progress&)>& progress, RemoteWorkers* remote) {
   const bool exists = std::filesystem::exists(csv);
   if (exists && !options.resume)
     throw std::invalid_argument(csv.string() + " exists: --resume continues its study, or remove it");
@@ -153,13 +177,14 @@ std::uint64_t run_study(const Sampler& sampler, const std::filesystem::path& csv
   std::ofstream out(csv, std::ios::binary | std::ios::app);
   if (!out) throw std::invalid_argument(csv.string() + ": cannot be written");
   if (!exists) out << csv_header(sampler) << std::flush;
+  if (remote) remote->start(first);
 
   const std::uint64_t total = sampler.samples(), block = std::max<std::uint64_t>(1, options.block_samples);
   const std::uint64_t blocks = (total - first + block - 1) / block;
   const int threads = static_cast<int>(std::clamp<std::uint64_t>(static_cast<std::uint64_t>(std::max(1, options.threads)), 1, std::max<std::uint64_t>(1, blocks)));
   // Workers take blocks in order; at most `window` blocks wait for the writer, so memory stays
   // bounded even when one slow block holds the file back.
-  const std::uint64_t window = 4 * static_cast<std::uint64_t>(threads);
+  const std::uint64_t window = 4 * static_cast<std::uint64_t>(threads + (remote ? remote->ranks() - 1 : 0));
   std::mutex m;
   std::condition_variable changed;
   std::map<std::uint64_t, std::string> finished;
@@ -176,8 +201,8 @@ std::uint64_t run_study(const Sampler& sampler, const std::filesystem::path& csv
       }
       std::string text;
       try {
-        const std::uint64_t from = first + b * block, to = std::min(total, from + block);
-        for (std::uint64_t k = from; k < to; ++k) text += evaluate_row(sampler, k);
+        const std::uint64_t from = first + b * block;
+        text = block_rows(sampler, from, std::min(total, from + block));
       } catch (...) {
         std::lock_guard lock(m);
         if (!error) error = std::current_exception();
@@ -193,10 +218,37 @@ std::uint64_t run_study(const Sampler& sampler, const std::filesystem::path& csv
   for (int i = 0; i < threads; ++i) pool.emplace_back(worker);
   const auto t0 = std::chrono::steady_clock::now();
   auto last_report = t0;
+  // The other processes' requests and rows, served between writes (never under the lock).
+  auto take = [&]() -> std::int64_t {
+    std::lock_guard lock(m);
+    if (next >= blocks) return -1;
+    if (next >= written + window) return -2;
+    return static_cast<std::int64_t>(next++);
+  };
+  auto deliver = [&](std::uint64_t b, std::string text) {
+    std::lock_guard lock(m);
+    finished.emplace(b, std::move(text));
+    changed.notify_all();
+  };
   {
     std::unique_lock lock(m);
-    while (written < blocks) {
-      changed.wait(lock, [&] { return error || finished.count(written); });
+    while (written < blocks || (remote && !remote->all_released())) {
+      if (remote) {
+        changed.wait_for(lock, std::chrono::milliseconds(1), [&] { return error || finished.count(written); });
+        lock.unlock();
+        try {
+          remote->serve(take, deliver);
+        } catch (...) {
+          lock.lock();
+          if (!error) error = std::current_exception();
+          break;
+        }
+        lock.lock();
+        if (error) break;
+        if (!finished.count(written)) continue;
+      } else {
+        changed.wait(lock, [&] { return error || finished.count(written); });
+      }
       if (error) break;
       const std::string text = std::move(finished.at(written));
       finished.erase(written);

@@ -37,10 +37,29 @@ std::string csv_header(const Sampler& sampler);
 /// One sample as its CSV row (with its line end): its values, outcome and measures.
 std::string evaluate_row(const Sampler& sampler, std::uint64_t index);
 
+/// The rows of samples [from, to), in order, computed on `threads`.
+std::string block_rows(const Sampler& sampler, std::uint64_t from, std::uint64_t to, int threads = 1);
+
+/// The other processes of a distributed study as the writing process sees them (study/mpi.hpp):
+/// they ask for blocks and send their rows back. No MPI here, so a plain build needs none.
+class RemoteWorkers {
+ public:
+  virtual ~RemoteWorkers() = default;
+  virtual int ranks() const = 0; ///< processes, this one included
+  /// Once the file is open: tells every process the first sample still to run.
+  virtual void start(std::uint64_t first_sample) = 0;
+  /// Never blocks: answers the requests that came in (take(): a block, -1 none left, -2 not
+  /// yet) and hands in the blocks that arrived.
+  virtual void serve(const std::function<std::int64_t()>& take,
+                     const std::function<void(std::uint64_t, std::string)>& deliver) = 0;
+  virtual bool all_released() const = 0; ///< every other process told that no block is left
+};
+
 /// Appends every sample the file lacks, in order; returns how many this call ran. Throws
 /// std::invalid_argument for a file that exists without `resume`, or that another study wrote.
+/// With `remote`, the other processes take blocks too (dynamically, as they finish theirs).
 std::uint64_t run_study(const Sampler& sampler, const std::filesystem::path& csv, const StudyOptions& options,
-                        const std::function<void(const Progress&)>& progress = {});
+                        const std::function<void(const Progress&)>& progress = {}, RemoteWorkers* remote = nullptr);
 
 struct OutcomeShare {
   std::string outcome;

@@ -20,6 +20,10 @@ add_executable(syncopt_tests
   cli_numbers_test.cpp
   study_test.cpp
 )
+if(SYNCOPT_MPI)
+  target_sources(syncopt_tests PRIVATE study_mpi_test.cpp)
+  target_compile_definitions(syncopt_tests PRIVATE SYNCOPT_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 target_include_directories(syncopt_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(syncopt_tests PRIVATE
   SYNCOPT_CASES_DIR="${SYNCOPT_CASES_DIR}"
