@@ -13,6 +13,7 @@
 #include "apps/commands.hpp"
 #include "cases/case_writer.hpp"
 #include "report/provenance.hpp"
+#include "report/study_figures.hpp"
 #include "study/runner.hpp"
 #ifdef SYNCOPT_MPI
 #include "study/mpi.hpp"
@@ -215,6 +216,7 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
 
   write_whole(csv.parent_path() / "summary.json", json.dump(2) + "\n");
   write_whole(csv.parent_path() / "summary.txt", text.str());
+  for (const report::Figure& f : report::study_figures(s, plan)) write_whole(csv.parent_path() / f.name, f.content);
   if (options.json) std::cout << json.dump(2) << "\n";
   else std::cout << text.str();
   return 0;

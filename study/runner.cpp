@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -307,6 +308,12 @@ StudySummary summarise(const Sampler& sampler, const std::filesystem::path& csv)
       if (engaged) engaged_values[i].push_back(values[i].back());
     }
     if (engaged) totals.push_back(field_number(f[total_at]));
+    if (s.scatter.size() < kScatterSamples) {
+      std::vector<double> row;
+      for (std::size_t i = 0; i < keys; ++i) row.push_back(values[i].back());
+      row.push_back(engaged ? 1.0 : 0.0);
+      s.scatter.push_back(std::move(row));
+    }
   }
   if (s.samples != sampler.samples())
     throw std::invalid_argument(csv.string() + ": holds " + std::to_string(s.samples) + " of the study's " +
@@ -321,6 +328,41 @@ StudySummary summarise(const Sampler& sampler, const std::filesystem::path& csv)
   std::vector<double> sorted = totals;
   std::sort(sorted.begin(), sorted.end());
   for (double p : kQuantiles) s.total_time_quantiles_s.push_back(quantile_of_sorted(sorted, p));
+  if (!sorted.empty()) {
+    const double lo = sorted.front(), hi = sorted.back(), width = hi > lo ? (hi - lo) / kTimeBins : 1.0;
+    s.time_histogram.resize(kTimeBins);
+    for (std::size_t b = 0; b < kTimeBins; ++b) s.time_histogram[b].x = lo + (static_cast<double>(b) + 0.5) * width;
+    for (double t : sorted) ++s.time_histogram[std::min(kTimeBins - 1, static_cast<std::size_t>((t - lo) / width))].count;
+    for (std::size_t b = 0; b < kTimeBins; ++b) s.time_histogram[b].y = static_cast<double>(s.time_histogram[b].count);
+    const std::size_t points = std::min<std::size_t>(sorted.size(), 500);
+    for (std::size_t k = 0; k < points; ++k) {
+      const std::size_t at = points == 1 ? sorted.size() - 1 : k * (sorted.size() - 1) / (points - 1);
+      s.time_cdf.push_back({sorted[at], static_cast<double>(at + 1) / static_cast<double>(sorted.size())});
+    }
+  }
+  for (std::size_t i = 0; i < keys; ++i) { // equal-count bins of the key, each bin's failed fraction
+    std::vector<std::size_t> order(values[i].size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return values[i][a] < values[i][b]; });
+    std::vector<Bin> bins;
+    const std::size_t n = order.size(), count = std::min(kKeyBins, n);
+    for (std::size_t b = 0; b < count; ++b) {
+      Bin bin;
+      std::uint64_t failures = 0;
+      double sum = 0;
+      for (std::size_t k = b * n / count; k < (b + 1) * n / count; ++k) {
+        sum += values[i][order[k]];
+        failures += failed[order[k]] > 0 ? 1 : 0;
+        ++bin.count;
+      }
+      if (bin.count == 0) continue;
+      bin.x = sum / static_cast<double>(bin.count);
+      bin.y = static_cast<double>(failures) / static_cast<double>(bin.count);
+      bin.interval = wilson_interval(failures, bin.count);
+      bins.push_back(bin);
+    }
+    s.failure_by_key.push_back(std::move(bins));
+  }
   for (std::size_t i = 0; i < keys; ++i)
     s.influences.push_back({sampler.plan().keys[i].key, spearman(values[i], failed), spearman(engaged_values[i], totals)});
   auto strength = [](double rho) { return std::isnan(rho) ? -1.0 : std::abs(rho); };

@@ -74,6 +74,18 @@ struct KeyInfluence {
   double time_rank_correlation = 0;    ///< Spearman, with the total time over the engaged
 };
 
+/// A bin of a figure: where (x), what (y), from how many samples; with a fraction's interval.
+struct Bin {
+  double x = 0, y = 0;
+  std::uint64_t count = 0;
+  Interval interval;
+};
+
+/// Samples the scatter matrix shows (the first ones not rejected: enough to see a boundary).
+inline constexpr std::size_t kScatterSamples = 3000;
+/// Bins of the time histogram and of each key's failure fraction (equal-count bins).
+inline constexpr std::size_t kTimeBins = 40, kKeyBins = 10;
+
 struct StudySummary {
   std::uint64_t samples = 0;
   std::vector<OutcomeShare> outcomes;     ///< most frequent first
@@ -81,6 +93,11 @@ struct StudySummary {
   double mean_total_time_s = 0;           ///< of the engaged
   std::vector<double> total_time_quantiles_s; ///< at kQuantiles, of the engaged
   std::vector<KeyInfluence> influences;   ///< strongest failure correlation first
+  // For the figures: bounded in size whatever the sample count.
+  std::vector<Bin> time_histogram;                  ///< x: bin centre [s], count
+  std::vector<std::pair<double, double>> time_cdf;  ///< (total time [s], fraction of the engaged at or below)
+  std::vector<std::vector<Bin>> failure_by_key;     ///< plan order; x: the bin's mean value, y: failed fraction
+  std::vector<std::vector<double>> scatter;         ///< rows: each key's value, then 1 engaged / 0 not
 };
 
 inline constexpr double kQuantiles[] = {0.05, 0.5, 0.95, 0.99};

@@ -15,6 +15,7 @@
 #include "study/sampling.hpp"
 #include "study/statistics.hpp"
 #include "tests/support/run_cli.hpp"
+#include "tests/support/svg_series.hpp"
 
 namespace syncopt::study {
 namespace {
@@ -256,6 +257,41 @@ TEST(StudyCommand, OneSampleRerunAloneGivesItsRow) {
     const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, total);
     EXPECT_EQ(fields[8], std::string(buffer, end)); // bit for bit
   }
+}
+
+// Each figure draws what its legend names: the time distribution, a failed fraction per key,
+// and the scatter of the keys that drive failure, engaged and failed apart.
+TEST(StudyCommand, FiguresDrawEverySeriesTheyName) {
+  const auto dir = test::scratch_dir("study_figures");
+  const test::CliResult r = test::run_cli("--out '" + (dir / "s").string() +
+                                              "' study --samples 300 --vary actuator.supply_pressure_bar=uniform:3:6 --vary cone.angle_deg=normal:0.3",
+                                          dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  if (r.err.find("gnuplot") != std::string::npos && !std::filesystem::exists(dir / "s" / "engagement_time.svg"))
+    GTEST_SKIP() << "no gnuplot: " << r.err;
+  auto series = [&](const std::string& name) { return test::svg_series(test::read_text(dir / "s" / name)); };
+  const auto time = series("engagement_time.svg");
+  const test::SvgSeries* histogram = test::series_titled(time, "samples per bin");
+  const test::SvgSeries* cdf = test::series_titled(time, "cumulative distribution");
+  ASSERT_TRUE(histogram && cdf);
+  EXPECT_GT(histogram->subpaths, 10);
+  EXPECT_GT(cdf->longest_subpath, 100);
+  const auto by_key = series("failure_by_key.svg");
+  ASSERT_EQ(std::count_if(by_key.begin(), by_key.end(), [](const test::SvgSeries& x) { return x.title == "failed"; }), 2);
+  for (const auto& x : by_key) EXPECT_TRUE(x.visible_stroke) << x.title;
+  // The scatter's markers, counted by colour over its panels (multiplot groups nest per panel).
+  const std::string scatter = test::read_text(dir / "s" / "scatter_matrix.svg");
+  auto markers = [&](const std::string& colour) {
+    int n = 0;
+    for (std::size_t at = scatter.find("<use"); at != std::string::npos; at = scatter.find("<use", at + 1))
+      n += scatter.substr(at, scatter.find('>', at) - at).find(colour) != std::string::npos;
+    return n;
+  };
+  EXPECT_NE(scatter.find("<text>engaged</text>"), std::string::npos);
+  EXPECT_NE(scatter.find("<text>failed</text>"), std::string::npos);
+  EXPECT_GT(markers("rgb( 48, 160,  80)"), 100); // engaged
+  EXPECT_GT(markers("rgb(192,  48,  48)"), 20);  // failed: about a seventh do not break away below 3.4 bar
+  EXPECT_TRUE(std::filesystem::exists(dir / "s" / "scatter_matrix.png"));
 }
 
 TEST(StudyCommand, BadOptionsExitTwoWithNothingWritten) {
