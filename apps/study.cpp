@@ -2,6 +2,7 @@
 // is study/ (sampling, the streamed CSV, the summary); this file is the command's edges: options,
 // the study directory, the text and JSON summaries.
 
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -131,6 +132,7 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
   };
   std::uint64_t ran = 0;
   fs::path csv;
+  const auto t0 = std::chrono::steady_clock::now();
 #ifdef SYNCOPT_MPI
   if (ranks > 1) {
     // Past this point one rank's failure would leave the others waiting: it ends them all.
@@ -153,6 +155,7 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
     csv = study_csv(options.out_dir, o.resume);
     ran = study::run_study(sampler, csv, run, show);
   }
+  const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const study::StudySummary s = study::summarise(sampler, csv);
 
   nlohmann::json keys = nlohmann::json::array();
@@ -188,7 +191,9 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
                                                {"engaged", s.engaged},
                                                {"total_time_s", {{"mean", number_or_null(s.mean_total_time_s)}, {"quantiles", quantiles}}},
                                                {"influences", influences},
-                                               {"csv", csv.string()}},
+                                               {"csv", csv.string()},
+                                               // What differs between identical studies, kept apart for comparing them.
+                                               {"timing", {{"run_s", run_s}, {"samples_per_s", run_s > 0 ? static_cast<double>(ran) / run_s : 0.0}}}},
                                               set);
   std::ostringstream text;
   text << "study of gear " << plan.gear << ", case " << set.source << ": " << s.samples << " samples ("

@@ -37,7 +37,7 @@ TEST(StudyMpi, TwoRanksGiveTheFileOfOneProcess) {
     EXPECT_EQ(test::read_text(dir / name / "study.csv"), reference) << name;
     auto j = nlohmann::json::parse(r.out), w = nlohmann::json::parse(one.out);
     EXPECT_EQ(j.at("ranks"), 2);
-    for (auto* x : {&j, &w}) x->erase("provenance"), x->erase("csv"), x->erase("ranks"), x->erase("threads");
+    for (auto* x : {&j, &w}) x->erase("provenance"), x->erase("csv"), x->erase("ranks"), x->erase("threads"), x->erase("timing");
     EXPECT_EQ(j.dump(), w.dump()) << name;
   }
 }

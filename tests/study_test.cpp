@@ -178,6 +178,7 @@ TEST(StudyCommand, SameFileForOneAndTwoThreads) {
     j.erase("provenance");
     j.erase("threads");
     j.erase("csv");
+    j.erase("timing");
     return j.dump();
   };
   EXPECT_EQ(nlohmann::json::parse(two.out).at("threads"), 2);
@@ -197,7 +198,7 @@ TEST(StudyCommand, ResumedStudyEqualsAnUninterruptedOne) {
   EXPECT_EQ(test::read_text(dir / "cut" / "study.csv"), full);
   auto j = nlohmann::json::parse(resumed.out), w = nlohmann::json::parse(whole.out);
   EXPECT_LT(j.at("samples_run_now").get<int>(), 120);
-  for (auto* x : {&j, &w}) x->erase("provenance"), x->erase("csv"), x->erase("samples_run_now");
+  for (auto* x : {&j, &w}) x->erase("provenance"), x->erase("csv"), x->erase("samples_run_now"), x->erase("timing");
   EXPECT_EQ(j.dump(), w.dump());
   // Another study's file is refused, and a finished directory is not overwritten.
   const test::CliResult other = test::run_cli("--out '" + (dir / "cut").string() + "' " + kStudy + " --seed 2 --resume", dir);
