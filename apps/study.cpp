@@ -145,7 +145,8 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
       const auto remote = study::mpi_remote_workers(session);
       ran = study::run_study(sampler, csv, run, show, remote.get());
     } catch (const std::exception& e) {
-      const bool input = dynamic_cast<const std::invalid_argument*>(&e) || dynamic_cast<const OutputError*>(&e);
+      const bool input = dynamic_cast<const std::invalid_argument*>(&e) || dynamic_cast<const OutputError*>(&e) ||
+                         dynamic_cast<const study::StudyFileError*>(&e);
       std::cerr << "syncopt: " << (input ? "error: " : "internal error: ") << e.what() << " (rank " << rank << ")\n";
       session.abort(input ? kBadInput : kInternalError);
     }
@@ -153,7 +154,11 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
 #endif
   if (ranks == 1) {
     csv = study_csv(options.out_dir, o.resume);
-    ran = study::run_study(sampler, csv, run, show);
+    try {
+      ran = study::run_study(sampler, csv, run, show);
+    } catch (const study::StudyFileError& e) {
+      throw OutputError(e.what()); // exit 2: the rows written so far stay, for --resume
+    }
   }
   const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const study::StudySummary s = study::summarise(sampler, csv);

@@ -80,7 +80,7 @@ const model::ShiftDrag& drag_for(const model::Case& c) {
 // The rows already in the file: checked to be this study's, cut after the last whole one.
 std::uint64_t rows_to_keep(const Sampler& sampler, const std::filesystem::path& csv) {
   std::ifstream in(csv, std::ios::binary);
-  if (!in) throw std::invalid_argument(csv.string() + ": cannot be read to resume");
+  if (!in) throw StudyFileError(csv.string() + ": cannot be read to resume");
   std::string line;
   if (!std::getline(in, line) || line + "\n" != csv_header(sampler))
     throw std::invalid_argument(csv.string() + ": its columns are not this study's (other keys or another version); "
@@ -108,7 +108,9 @@ std::uint64_t rows_to_keep(const Sampler& sampler, const std::filesystem::path& 
                                   "choose another --out");
   }
   in.close();
-  std::filesystem::resize_file(csv, static_cast<std::uintmax_t>(whole_end));
+  std::error_code ec;
+  std::filesystem::resize_file(csv, static_cast<std::uintmax_t>(whole_end), ec);
+  if (ec) throw StudyFileError(csv.string() + ": cannot drop its cut last row: " + ec.message());
   return rows;
 }
 
@@ -176,7 +178,7 @@ std::uint64_t run_study(const Sampler& sampler, const std::filesystem::path& csv
     throw std::invalid_argument(csv.string() + " exists: --resume continues its study, or remove it");
   const std::uint64_t first = exists ? rows_to_keep(sampler, csv) : 0;
   std::ofstream out(csv, std::ios::binary | std::ios::app);
-  if (!out) throw std::invalid_argument(csv.string() + ": cannot be written");
+  if (!out) throw StudyFileError(csv.string() + ": cannot be opened for writing");
   if (!exists) out << csv_header(sampler) << std::flush;
   if (remote) remote->start(first);
 
@@ -257,7 +259,7 @@ std::uint64_t run_study(const Sampler& sampler, const std::filesystem::path& csv
       out << text << std::flush;
       lock.lock();
       if (!out) {
-        error = std::make_exception_ptr(std::runtime_error(csv.string() + ": writing failed (disk full?)"));
+        error = std::make_exception_ptr(StudyFileError(csv.string() + ": writing failed (disk full?); --resume continues from what was written"));
         break;
       }
       ++written;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,13 @@ namespace syncopt::study {
 /// The outcome of a sample whose values break a relation between keys (static friction below
 /// dynamic, ...): not a shift, counted on its own.
 inline constexpr const char* kRejectedOutcome = "rejected_sample";
+
+/// The study file could not be read or written (a full disk, a permission): the machine's
+/// problem, not the input's and not a bug.
+class StudyFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 struct StudyOptions {
   int threads = 1;
