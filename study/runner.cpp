@@ -131,7 +131,7 @@ std::string evaluate_row(const Sampler& sampler, std::uint64_t index) {
   for (double v : s.values) put_number(row, v);
   put_number(row, s.alignment_rad);
   if (!problem.empty()) {
-    row += std::string(",") + kRejectedOutcome + ",,,,,,," + csv_field(problem) + "\n";
+    row.append(",").append(kRejectedOutcome).append(",,,,,,,").append(csv_field(problem)).append("\n");
     return row;
   }
   const model::EngagementResult r = model::EngagementSimulator(c, drag_for(c)).simulate();
@@ -143,7 +143,7 @@ std::string evaluate_row(const Sampler& sampler, std::uint64_t index) {
   put_number(row, r.peak_sleeve_force_n);
   std::string cause = r.cause;
   std::replace(cause.begin(), cause.end(), '\n', ' '); // one row, one line
-  row += "," + csv_field(cause) + "\n";
+  row.append(",").append(csv_field(cause)).append("\n"); // appended: see distribution_text on -Wrestrict
   return row;
 }
 

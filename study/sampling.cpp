@@ -76,13 +76,19 @@ UncertainKey parse_uncertain_key(const std::string& text) {
 }
 
 std::string distribution_text(const UncertainKey& k) {
+  // Appended piece by piece: GCC 12's -Wrestrict misreads "literal" + std::string&& at -O3.
+  std::string out;
   switch (k.distribution) {
-    case Distribution::Normal: return "normal:" + shortest(k.sd);
-    case Distribution::Uniform: return "uniform:" + shortest(k.low) + ":" + shortest(k.high);
+    case Distribution::Normal:
+      out.append("normal:").append(shortest(k.sd));
+      return out;
+    case Distribution::Uniform:
+      out.append("uniform:").append(shortest(k.low)).append(":").append(shortest(k.high));
+      return out;
     case Distribution::Values: break;
   }
-  std::string out = "values:";
-  for (std::size_t i = 0; i < k.values.size(); ++i) out += (i ? "," : "") + shortest(k.values[i]);
+  out.append("values:");
+  for (std::size_t i = 0; i < k.values.size(); ++i) out.append(i ? "," : "").append(shortest(k.values[i]));
   return out;
 }
 
