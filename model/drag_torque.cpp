@@ -36,10 +36,21 @@ DctShiftDrag::DctShiftDrag(const Transmission& t, const Oil& oil, const DragComp
   constexpr double kShaftSpacingRadS = 0.05; // resolves the 0.5 rad/s smoothed signs
   constexpr int kMaxNodes = 40001;
   spacing_ = std::max(kShaftSpacingRadS / t.gear_ratios.at(target - 1), (hi - lo) / (kMaxNodes - 1));
-  const int n = static_cast<int>(std::ceil((hi - lo) / spacing_)) + 1;
+  nodes_ = static_cast<int>(std::ceil((hi - lo) / spacing_)) + 1;
   first_ = lo;
-  values_.resize(n);
-  for (int i = 0; i < n; ++i) values_[i] = breakdown(first_ + i * spacing_).total();
+  values_ = std::make_unique<std::atomic<double>[]>(static_cast<std::size_t>(nodes_));
+  for (int i = 0; i < nodes_; ++i) values_[i].store(kNotGiven, std::memory_order_relaxed);
+}
+
+double DctShiftDrag::node(int i) const {
+  // Relaxed is enough: a node's value is a pure function of i, so two threads that both find it
+  // missing store the same bits.
+  double v = values_[i].load(std::memory_order_relaxed);
+  if (std::isnan(v)) {
+    v = breakdown(first_ + i * spacing_).total();
+    values_[i].store(v, std::memory_order_relaxed);
+  }
+  return v;
 }
 
 DragBreakdown DctShiftDrag::breakdown(double slip_rad_s) const {
@@ -48,13 +59,12 @@ DragBreakdown DctShiftDrag::breakdown(double slip_rad_s) const {
 
 double DctShiftDrag::torque_nm(double slip_rad_s) const {
   const double u = (slip_rad_s - first_) / spacing_;
-  const int n = static_cast<int>(values_.size());
   const int i = static_cast<int>(std::floor(u));
-  if (i < 1 || i >= n - 2) return breakdown(slip_rad_s).total();
+  if (i < 1 || i >= nodes_ - 2) return breakdown(slip_rad_s).total();
   // Cubic Hermite with central-difference slopes (Catmull-Rom): C1 and exact for cubics.
   const double s = u - i;
-  const double p0 = values_[i], p1 = values_[i + 1];
-  const double m0 = 0.5 * (values_[i + 1] - values_[i - 1]), m1 = 0.5 * (values_[i + 2] - values_[i]);
+  const double before = node(i - 1), p0 = node(i), p1 = node(i + 1), after = node(i + 2);
+  const double m0 = 0.5 * (p1 - before), m1 = 0.5 * (after - p0);
   const double s2 = s * s, s3 = s2 * s;
   return (2 * s3 - 3 * s2 + 1) * p0 + (s3 - 2 * s2 + s) * m0 + (-2 * s3 + 3 * s2) * p1 + (s3 - s2) * m1;
 }

@@ -3,6 +3,7 @@
 // output speeds and the oil temperature are fixed, so the drag is a function of the slip
 // dw = w_G - w_o alone (model.md section 6). A drag model builds one ShiftDrag per shift.
 
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <string>
@@ -43,7 +44,9 @@ class ConstantOpposingDrag final : public ShiftDrag {
 
 /// drag.md's model for one shift at one oil temperature. torque_nm() interpolates a table of
 /// the full model (cubic Hermite, 0.05 rad/s of idle-shaft speed between nodes) over the slips
-/// an engagement visits; outside the table it evaluates the full model.
+/// an engagement visits; outside the table it evaluates the full model. A node is evaluated the
+/// first time a lookup needs it (an engagement visits about half the table), and kept: the same
+/// value it would have had if the table were built whole, whichever thread computes it.
 class DctShiftDrag final : public ShiftDrag {
  public:
   DctShiftDrag(const Transmission& t, const Oil& oil, const DragComponents& on, int target, int previous,
@@ -66,8 +69,10 @@ class DctShiftDrag final : public ShiftDrag {
   double temperature_k_;
   std::optional<double> equilibrium_slip_;
   std::string no_equilibrium_reason_;
+  double node(int i) const;
   double first_ = 0, spacing_ = 1;
-  std::vector<double> values_;
+  int nodes_ = 0;
+  std::unique_ptr<std::atomic<double>[]> values_; ///< NaN: not evaluated yet
 };
 
 /// The drag of the case's shift at its oil temperature, as its `drag.model` says.
