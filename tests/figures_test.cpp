@@ -208,11 +208,12 @@ TEST(DataContract, EveryCsvColumnIsUniqueAndNamesItsUnit) {
   };
   const std::set<std::string> unitless = {"gear", "previous_gear", "shift", "outcome", "cause", "phase", "solver", "status",
                                           "index", "knee", "start", "ok", "feasible", "pi_c", "pi_i", "pi_d",
-                                          "cone_friction", "chamfer_friction"};
+                                          "cone_friction", "chamfer_friction", "sample", "final_phase"};
   int files = 0;
   for (const std::string args : {"simulate", "maps", "dragmap --gear 4 --speeds 3", "sweep --param cone.angle_deg --values 7,8",
                                  "pareto --gear 4 --versus cone_diameter --points 2 --max-evaluations 20",
-                                 "optimise --gear 6 --solver nlopt --max-evaluations 20"}) {
+                                 "optimise --gear 6 --solver nlopt --max-evaluations 20",
+                                 "study --gear 4 --samples 20 --vary cone.angle_deg=normal:0.1 --vary oil.temperature_c=uniform:20:80"}) {
     const fs::path out = dir / std::to_string(files);
     const test::CliResult r = test::run_cli(dct6() + args + " --out '" + out.string() + "'", dir);
     ASSERT_LE(r.exit_code, 1) << args << r.err;
@@ -230,7 +231,7 @@ TEST(DataContract, EveryCsvColumnIsUniqueAndNamesItsUnit) {
       }
     }
   }
-  EXPECT_GE(files, 7);
+  EXPECT_GE(files, 8);
   fs::remove_all(dir);
 }
 
