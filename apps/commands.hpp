@@ -103,6 +103,7 @@ struct StudyCliOptions {
   std::optional<double> alignment_rad;///< fixed; else uniform over one pitch
   std::optional<std::uint64_t> sample;///< print this sample's case and stop
   bool resume = false;
+  bool margins = false;               ///< each sample's design-only constraint margins too
 };
 
 /// `syncopt study`: Monte Carlo, Latin hypercube or full factorial over uncertain case keys,

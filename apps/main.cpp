@@ -193,6 +193,7 @@ int main(int argc, char** argv) {
   std::uint64_t study_sample = 0;
   study_cmd->add_option("--sample", study_sample, "print sample K's case (loadable as a case file) and stop");
   study_cmd->add_flag("--resume", study.resume, "continue the study in --out DIR from its study.csv");
+  study_cmd->add_flag("--margins", study.margins, "also each sample's cone_lock, blocking and geometry margins");
 
   try {
     app.parse(argc, argv);

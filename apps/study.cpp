@@ -97,6 +97,7 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
   plan.seed = o.seed;
   plan.sampling = sampling_of(o.sampling);
   plan.alignment_rad = o.alignment_rad;
+  plan.margins = o.margins;
   for (const std::string& v : o.vary) {
     plan.keys.push_back(study::parse_uncertain_key(v));
     if (plan.keys.back().key == "operating.alignment_rad")
@@ -176,6 +177,11 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
     name << study::kQuantiles[i];
     quantiles[name.str()] = number_or_null(s.total_time_quantiles_s[i]);
   }
+  nlohmann::json violations = nlohmann::json::array();
+  for (std::size_t m = 0; m < s.violations.size(); ++m)
+    violations.push_back({{"constraint", s.violations[m].outcome}, {"below_zero", s.violations[m].count},
+                          {"fraction", s.violations[m].fraction}, {"interval_95", {s.violations[m].interval.low, s.violations[m].interval.high}},
+                          {"smallest_margin", number_or_null(s.smallest_margins[m])}});
   nlohmann::json influences = nlohmann::json::array();
   for (const auto& k : s.influences)
     influences.push_back({{"key", k.key}, {"failure_rank_correlation", number_or_null(k.failure_rank_correlation)},
@@ -196,6 +202,7 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
                                                {"engaged", s.engaged},
                                                {"total_time_s", {{"mean", number_or_null(s.mean_total_time_s)}, {"quantiles", quantiles}}},
                                                {"influences", influences},
+                                               {"margins", plan.margins ? violations : nlohmann::json(nullptr)},
                                                {"csv", csv.string()},
                                                // What differs between identical studies, kept apart for comparing them.
                                                {"timing", {{"run_s", run_s}, {"samples_per_s", run_s > 0 ? static_cast<double>(ran) / run_s : 0.0}}}},
@@ -217,6 +224,14 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
   for (std::size_t i = 0; i < s.total_time_quantiles_s.size(); ++i)
     text << ", " << std::defaultfloat << study::kQuantiles[i] * 100 << " % " << std::fixed << std::setprecision(2)
          << s.total_time_quantiles_s[i] * 1e3;
+  if (plan.margins) {
+    text << "\n\nconstraint margins below zero (samples not rejected; zero is the case's required margin):";
+    for (std::size_t m = 0; m < s.violations.size(); ++m)
+      text << "\n  " << std::left << std::setw(20) << s.violations[m].outcome << std::right << std::setw(10) << s.violations[m].count
+           << std::setw(9) << percent(s.violations[m].fraction) << " %   [" << percent(s.violations[m].interval.low) << ", "
+           << percent(s.violations[m].interval.high) << "] %, smallest margin " << std::setprecision(4) << s.smallest_margins[m];
+    text << std::fixed << std::setprecision(2);
+  }
   text << "\n\nwhat drives failure and time (Spearman rank correlation with not engaging; with the time, engaged only):\n"
        << std::left << std::setw(36) << "key" << std::right << std::setw(10) << "failure" << std::setw(10) << "time" << "\n";
   for (const auto& k : s.influences)

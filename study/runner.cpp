@@ -8,6 +8,8 @@
 #include <condition_variable>
 #include <exception>
 #include <fstream>
+#include <limits>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -16,6 +18,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "constraints/closed_form.hpp"
 #include "model/drag_torque.hpp"
 
 namespace syncopt::study {
@@ -119,7 +122,10 @@ std::uint64_t rows_to_keep(const Sampler& sampler, const std::filesystem::path& 
 std::string csv_header(const Sampler& sampler) {
   std::string h = "sample";
   for (const UncertainKey& k : sampler.plan().keys) h += "," + k.key;
-  h += ",alignment_rad,outcome,final_phase,end_time_s,total_time_s,sync_time_s,friction_work_j,peak_sleeve_force_n,cause\n";
+  h += ",alignment_rad,outcome,final_phase,end_time_s,total_time_s,sync_time_s,friction_work_j,peak_sleeve_force_n";
+  if (sampler.plan().margins)
+    for (const char* name : kSampleConstraints) h += std::string(",") + name + "_margin";
+  h += ",cause\n";
   return h;
 }
 
@@ -131,7 +137,9 @@ std::string evaluate_row(const Sampler& sampler, std::uint64_t index) {
   for (double v : s.values) put_number(row, v);
   put_number(row, s.alignment_rad);
   if (!problem.empty()) {
-    row.append(",").append(kRejectedOutcome).append(",,,,,,,").append(csv_field(problem)).append("\n");
+    row.append(",").append(kRejectedOutcome).append(",,,,,,");
+    if (sampler.plan().margins) row.append(std::size(kSampleConstraints), ',');
+    row.append(",").append(csv_field(problem)).append("\n");
     return row;
   }
   const model::EngagementResult r = model::EngagementSimulator(c, drag_for(c)).simulate();
@@ -141,6 +149,11 @@ std::string evaluate_row(const Sampler& sampler, std::uint64_t index) {
   put_number(row, r.sync_time_s);
   put_number(row, r.friction_work_j);
   put_number(row, r.peak_sleeve_force_n);
+  if (sampler.plan().margins) {
+    put_number(row, constraints::cone_lock(c).margin);
+    put_number(row, constraints::blocking(c).margin);
+    put_number(row, constraints::geometry(c).margin);
+  }
   std::string cause = r.cause;
   std::replace(cause.begin(), cause.end(), '\n', ' '); // one row, one line
   row.append(",").append(csv_field(cause)).append("\n"); // appended: see distribution_text on -Wrestrict
@@ -296,13 +309,24 @@ StudySummary summarise(const Sampler& sampler, const std::filesystem::path& csv)
   std::vector<double> failed, totals;
   std::vector<std::vector<double>> engaged_values(keys);
   std::map<std::string, std::uint64_t> counts;
+  std::vector<std::uint64_t> violated;
+  std::vector<double> smallest;
+  std::uint64_t shifts = 0; // not rejected
   StudySummary s;
   while (std::getline(in, line)) {
     const std::vector<std::string> f = split_csv_line(line);
-    if (f.size() != outcome_at + 8) throw std::invalid_argument(csv.string() + ": row " + std::to_string(s.samples) + " is incomplete");
+    const std::size_t margins = sampler.plan().margins ? std::size(kSampleConstraints) : 0;
+    if (f.size() != outcome_at + 8 + margins) throw std::invalid_argument(csv.string() + ": row " + std::to_string(s.samples) + " is incomplete");
     ++counts[f[outcome_at]];
     ++s.samples;
     if (f[outcome_at] == kRejectedOutcome) continue; // not a shift: in the fractions, not in the rankings
+    for (std::size_t m = 0; m < margins; ++m) {
+      const double margin = field_number(f[outcome_at + 7 + m]);
+      if (violated.size() < margins) violated.resize(margins, 0), smallest.resize(margins, std::numeric_limits<double>::infinity());
+      violated[m] += margin < 0 ? 1 : 0;
+      smallest[m] = std::min(smallest[m], margin);
+    }
+    ++shifts;
     const bool engaged = f[outcome_at] == model::outcome_name(model::Outcome::Engaged);
     failed.push_back(engaged ? 0.0 : 1.0);
     for (std::size_t i = 0; i < keys; ++i) {
@@ -323,6 +347,15 @@ StudySummary summarise(const Sampler& sampler, const std::filesystem::path& csv)
   for (const auto& [name, count] : counts)
     s.outcomes.push_back({name, count, static_cast<double>(count) / static_cast<double>(s.samples), wilson_interval(count, s.samples)});
   std::stable_sort(s.outcomes.begin(), s.outcomes.end(), [](const OutcomeShare& a, const OutcomeShare& b) { return a.count > b.count; });
+  if (sampler.plan().margins) {
+    violated.resize(std::size(kSampleConstraints), 0);
+    smallest.resize(std::size(kSampleConstraints), std::nan(""));
+    for (std::size_t m = 0; m < violated.size(); ++m)
+      s.violations.push_back({kSampleConstraints[m], violated[m],
+                              shifts ? static_cast<double>(violated[m]) / static_cast<double>(shifts) : 0.0,
+                              wilson_interval(violated[m], shifts)});
+    s.smallest_margins = smallest;
+  }
   s.engaged = totals.size();
   double sum = 0;
   for (double t : totals) sum += t;

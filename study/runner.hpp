@@ -101,6 +101,10 @@ struct StudySummary {
   double mean_total_time_s = 0;           ///< of the engaged
   std::vector<double> total_time_quantiles_s; ///< at kQuantiles, of the engaged
   std::vector<KeyInfluence> influences;   ///< strongest failure correlation first
+  /// With plan.margins: per kSampleConstraints entry, the samples (not rejected) whose margin is
+  /// below zero (`outcome` names the constraint), and the smallest margin seen.
+  std::vector<OutcomeShare> violations;
+  std::vector<double> smallest_margins;
   // For the figures: bounded in size whatever the sample count.
   std::vector<Bin> time_histogram;                  ///< x: bin centre [s], count
   std::vector<std::pair<double, double>> time_cdf;  ///< (total time [s], fraction of the engaged at or below)

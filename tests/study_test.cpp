@@ -10,6 +10,7 @@
 #include <set>
 
 #include "cases/case_loader.hpp"
+#include "constraints/closed_form.hpp"
 #include "study/random.hpp"
 #include "study/runner.hpp"
 #include "study/sampling.hpp"
@@ -293,6 +294,46 @@ TEST(StudyCommand, FiguresDrawEverySeriesTheyName) {
   EXPECT_GT(markers("rgb( 48, 160,  80)"), 100); // engaged
   EXPECT_GT(markers("rgb(192,  48,  48)"), 20);  // failed: about a seventh do not break away below 3.4 bar
   EXPECT_TRUE(std::filesystem::exists(dir / "s" / "scatter_matrix.png"));
+}
+
+// --margins: each sample's closed-form margins, as `check` computes them for that design; the
+// summary counts those below zero.
+TEST(StudyCommand, MarginsAreTheConstraintModulesOwn) {
+  const auto dir = test::scratch_dir("study_margins");
+  const test::CliResult r = test::run_cli("--json --out '" + (dir / "s").string() +
+                                              "' study --samples 200 --margins --vary cone.friction_static=normal:0.008 --vary cone.angle_deg=normal:0.3",
+                                          dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string csv = test::read_text(dir / "s" / "study.csv");
+  ASSERT_NE(csv.find(",cone_lock_margin,blocking_margin,geometry_margin,cause\n"), std::string::npos);
+  // Sample 0 by hand: its case through the constraint modules.
+  const test::CliResult sample = test::run_cli("study --samples 200 --margins --vary cone.friction_static=normal:0.008 "
+                                               "--vary cone.angle_deg=normal:0.3 --sample 0", dir);
+  ASSERT_EQ(sample.exit_code, 0) << sample.err;
+  const model::Case c = cases::load_case_text(sample.out, "sample 0").gears.front();
+  const double lock = constraints::cone_lock(c).margin;
+  const std::string row0 = csv.substr(csv.find("\n0,") + 1, csv.find('\n', csv.find("\n0,") + 1) - csv.find("\n0,") - 1);
+  char buffer[32];
+  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, lock);
+  EXPECT_NE(row0.find("," + std::string(buffer, end) + ","), std::string::npos) << row0;
+  // The summary's count of cone_lock margins below zero is the file's.
+  int below = 0, shifts = 0;
+  std::istringstream lines(csv);
+  std::string line;
+  std::getline(lines, line);
+  while (std::getline(lines, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    if (f[4] == "rejected_sample") continue;
+    ++shifts;
+    below += std::stod(f[11]) < 0;
+  }
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("margins")[0].at("constraint"), "cone_lock");
+  EXPECT_EQ(j.at("margins")[0].at("below_zero").get<int>(), below);
+  EXPECT_GT(below, 0);
+  EXPECT_LT(below, shifts);
 }
 
 TEST(StudyCommand, BadOptionsExitTwoWithNothingWritten) {
