@@ -31,6 +31,20 @@ std::string check_number(const std::string& option, const std::string& text, con
   return "";
 }
 
+std::string check_whole_number(const std::string& option, const std::string& text, std::uint64_t min, std::uint64_t max,
+                               std::uint64_t* out) {
+  const std::string range = "[" + std::to_string(min) + ", " + std::to_string(max) + "]";
+  const std::string accepted = "; accepted a whole number in " + range;
+  const std::string who = option.empty() ? "" : option + ": ";
+  if (text.empty()) return who + "empty value" + accepted;
+  if (text.find_first_not_of("0123456789") != std::string::npos) return who + "'" + text + "' is not a whole number" + accepted;
+  errno = 0;
+  const unsigned long long value = std::strtoull(text.c_str(), nullptr, 10);
+  if (errno == ERANGE || value < min || value > max) return who + text + " is outside the accepted range " + range;
+  if (out) *out = value;
+  return "";
+}
+
 std::string split_list(const std::string& option, const std::string& text, std::vector<std::string>* out) {
   std::vector<std::string> items;
   std::size_t start = 0;

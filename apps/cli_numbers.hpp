@@ -3,6 +3,7 @@
 // its delimiter drops empty list elements; every numeric option goes through these instead.
 // Each returns an error message naming the option, the text and the accepted range ("" if fine).
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,11 @@ inline constexpr int kMinMapSpeeds = 2, kMaxMapSpeeds = 1000;
 
 /// A finite number in [min, max], the whole text consumed (no "7abc", no "nan", no "inf").
 std::string check_number(const std::string& option, const std::string& text, const NumberRule& rule, double* out = nullptr);
+
+/// A whole number in [min, max], digits only (no sign, no "1e3", no "nan"): CLI11 reads "-1"
+/// into an unsigned option as 2^64 - 1 and an empty text as 0.
+std::string check_whole_number(const std::string& option, const std::string& text, std::uint64_t min, std::uint64_t max,
+                               std::uint64_t* out = nullptr);
 
 /// The elements of a comma-separated list, none of them empty.
 std::string split_list(const std::string& option, const std::string& text, std::vector<std::string>* out);

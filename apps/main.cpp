@@ -2,6 +2,7 @@
 // subcommand's work is a function in apps/commands.hpp.
 
 #include <iostream>
+#include <limits>
 
 #include <CLI/CLI.hpp>
 
@@ -10,6 +11,7 @@
 #include "report/interrupt.hpp"
 #include "report/provenance.hpp"
 #include "apps/work_pool.hpp"
+#include "study/sampling.hpp"
 
 namespace {
 
@@ -21,6 +23,10 @@ using syncopt::apps::NumberRule;
 CLI::Validator finite_in(NumberRule rule) {
   return CLI::Validator([rule](std::string& text) { return syncopt::apps::check_number("", text, rule); },
                         "NUMBER", "finite number");
+}
+CLI::Validator whole_in(std::uint64_t min, std::uint64_t max) {
+  return CLI::Validator([min, max](std::string& text) { return syncopt::apps::check_whole_number("", text, min, max); },
+                        "INTEGER", "whole number");
 }
 CLI::Validator finite_list_in(NumberRule rule) {
   return CLI::Validator([rule](std::string& text) { return syncopt::apps::check_number_list("", text, rule); },
@@ -179,8 +185,9 @@ int main(int argc, char** argv) {
   syncopt::apps::StudyCliOptions study;
   study_cmd->add_option("--gear", study.gear, "gear to study (default: the case's default gear)")->check(CLI::Range(1, 10));
   study_cmd->add_option("--samples", study.samples, "number of samples (a full factorial: every combination)")
-      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1000000000}))->capture_default_str();
-  study_cmd->add_option("--seed", study.seed, "seed of the counter-based generator")->capture_default_str();
+      ->check(whole_in(1, syncopt::study::kMaxSamples))->capture_default_str();
+  study_cmd->add_option("--seed", study.seed, "seed of the counter-based generator")
+      ->check(whole_in(0, std::numeric_limits<std::uint64_t>::max()))->capture_default_str();
   study_cmd->add_option("--sampling", study.sampling, "mc (Monte Carlo), lhs (Latin hypercube) or factorial")
       ->transform(CLI::IsMember({"mc", "lhs", "factorial"}))->capture_default_str();
   study_cmd->add_option("--vary", study.vary,
@@ -191,7 +198,8 @@ int main(int argc, char** argv) {
   study_cmd->add_option("--alignment", study_alignment, "fix the tooth alignment psi_0 [rad] (default: uniform over one pitch)")
       ->check(finite_in(syncopt::apps::kAlignment));
   std::uint64_t study_sample = 0;
-  study_cmd->add_option("--sample", study_sample, "print sample K's case (loadable as a case file) and stop");
+  study_cmd->add_option("--sample", study_sample, "print sample K's case (loadable as a case file) and stop")
+      ->check(whole_in(0, syncopt::study::kMaxSamples - 1));
   study_cmd->add_flag("--resume", study.resume, "continue the study in --out DIR from its study.csv");
   study_cmd->add_flag("--margins", study.margins, "also each sample's cone_lock, blocking and geometry margins");
 

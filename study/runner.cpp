@@ -80,6 +80,14 @@ const model::ShiftDrag& drag_for(const model::Case& c) {
   return *drag;
 }
 
+// A row's first fields: the index, each key's value and the alignment.
+std::string drawn_fields(const Sample& s) {
+  std::string row = std::to_string(s.index);
+  for (double v : s.values) put_number(row, v);
+  put_number(row, s.alignment_rad);
+  return row;
+}
+
 // The rows already in the file: checked to be this study's, cut after the last whole one.
 std::uint64_t rows_to_keep(const Sampler& sampler, const std::filesystem::path& csv) {
   std::ifstream in(csv, std::ios::binary);
@@ -101,11 +109,10 @@ std::uint64_t rows_to_keep(const Sampler& sampler, const std::filesystem::path& 
     throw std::invalid_argument(csv.string() + ": holds " + std::to_string(rows) + " samples, more than this study's " +
                                 std::to_string(sampler.samples()));
   if (rows > 0) {
-    // The last whole row must be what this plan draws for its index (same seed, keys, sampling).
-    const std::string expected = evaluate_row(sampler, rows - 1);
-    const std::vector<std::string> have = split_csv_line(last), want = split_csv_line(expected.substr(0, expected.size() - 1));
-    const std::size_t drawn = 2 + sampler.plan().keys.size(); // index, the keys, the alignment
-    if (have.size() != want.size() || !std::equal(want.begin(), want.begin() + static_cast<std::ptrdiff_t>(drawn), have.begin()))
+    // The last whole row must start with what this plan draws for its index (same seed, keys,
+    // sampling): the drawn fields alone, no engagement needed.
+    const std::string drawn = drawn_fields(sampler.sample(rows - 1)) + ",";
+    if (last.compare(0, drawn.size(), drawn) != 0)
       throw std::invalid_argument(csv.string() + ": row " + std::to_string(rows - 1) +
                                   " is not what this study draws (another seed, distribution or sampling); remove it or "
                                   "choose another --out");
@@ -133,9 +140,7 @@ std::string evaluate_row(const Sampler& sampler, std::uint64_t index) {
   const Sample s = sampler.sample(index);
   std::string problem;
   const model::Case c = sampler.case_of(s, &problem);
-  std::string row = std::to_string(index);
-  for (double v : s.values) put_number(row, v);
-  put_number(row, s.alignment_rad);
+  std::string row = drawn_fields(s);
   if (!problem.empty()) {
     row.append(",").append(kRejectedOutcome).append(",,,,,,");
     if (sampler.plan().margins) row.append(std::size(kSampleConstraints), ',');

@@ -38,5 +38,17 @@ TEST(CliNumbers, ListsRejectEmptyElements) {
   EXPECT_NE(check_number_list("--t", "40,,20", kRule).find("element 2"), std::string::npos);
 }
 
+TEST(CliNumbers, WholeNumbersAreDigitsInRange) {
+  std::uint64_t v = 0;
+  EXPECT_EQ(check_whole_number("--n", "42", 1, 100, &v), "");
+  EXPECT_EQ(v, 42u);
+  EXPECT_EQ(check_whole_number("--n", "18446744073709551615", 0, UINT64_MAX, &v), "");
+  EXPECT_EQ(v, UINT64_MAX);
+  for (const char* bad : {"", "-1", "+1", "1e3", "1.0", "nan", "inf", " 1", "0x10", "18446744073709551616"})
+    EXPECT_NE(check_whole_number("--n", bad, 0, UINT64_MAX), "") << bad;
+  EXPECT_EQ(check_whole_number("--n", "0", 1, 100), "--n: 0 is outside the accepted range [1, 100]");
+  EXPECT_EQ(check_whole_number("--n", "-1", 1, 100), "--n: '-1' is not a whole number; accepted a whole number in [1, 100]");
+}
+
 } // namespace
 } // namespace syncopt::apps

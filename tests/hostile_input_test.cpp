@@ -106,6 +106,42 @@ INSTANTIATE_TEST_SUITE_P(
         Probe{"case_directory", "case check /tmp", 2, "is a directory, not a case file"}),
     [](const auto& info) { return std::string(info.param.name); });
 
+// The options of `study` (issue 14): non-finite, empty, signed and out-of-range values are refused
+// with exit 2, naming the option, before any directory is made.
+const std::string kStudyArgs = "study --vary cone.angle_deg=normal:0.1 ";
+INSTANTIATE_TEST_SUITE_P(
+    Issue14, Hostile,
+    ::testing::Values(
+        Probe{"study_samples_nan", kStudyArgs + "--samples nan", 2, "--samples: 'nan' is not a whole number; accepted a whole number in [1, 1000000000]"},
+        Probe{"study_samples_inf", kStudyArgs + "--samples inf", 2, "--samples: 'inf' is not a whole number"},
+        Probe{"study_samples_empty", kStudyArgs + "--samples ''", 2, "--samples: empty value"},
+        Probe{"study_samples_zero", kStudyArgs + "--samples 0", 2, "--samples: 0 is outside the accepted range [1, 1000000000]"},
+        Probe{"study_samples_huge", kStudyArgs + "--samples 99999999999999999999999", 2, "--samples: 99999999999999999999999 is outside"},
+        Probe{"study_samples_fraction", kStudyArgs + "--samples 1e3", 2, "--samples: '1e3' is not a whole number"},
+        Probe{"study_seed_negative", kStudyArgs + "--seed -1", 2, "--seed: '-1' is not a whole number"},
+        Probe{"study_seed_nan", kStudyArgs + "--seed nan", 2, "--seed: 'nan' is not a whole number"},
+        Probe{"study_seed_empty", kStudyArgs + "--seed ''", 2, "--seed: empty value"},
+        Probe{"study_sample_negative", kStudyArgs + "--sample -1", 2, "--sample: '-1' is not a whole number"},
+        Probe{"study_sample_empty", kStudyArgs + "--sample ''", 2, "--sample: empty value"},
+        Probe{"study_sample_inf", kStudyArgs + "--sample inf", 2, "--sample: 'inf' is not a whole number"},
+        Probe{"study_sample_beyond", kStudyArgs + "--samples 10 --sample 10", 2, "--sample 10: the study has samples 0 to 9"},
+        Probe{"study_alignment_nan", kStudyArgs + "--alignment nan", 2, "--alignment: 'nan' is not a finite number"},
+        Probe{"study_alignment_inf", kStudyArgs + "--alignment inf", 2, "--alignment: 'inf' is not a finite number"},
+        Probe{"study_alignment_empty", kStudyArgs + "--alignment ''", 2, "--alignment: empty value"},
+        Probe{"study_alignment_range", kStudyArgs + "--alignment 7", 2, "--alignment: 7 is outside the accepted range [-6.3, 6.3] rad"},
+        Probe{"study_sampling_empty", kStudyArgs + "--sampling ''", 2, "--sampling:  not in {mc,lhs,factorial}"},
+        Probe{"study_vary_empty", "study --vary ''", 2, "--vary : no KEY="},
+        Probe{"study_vary_missing", "study --samples 10", 2, "--vary is required"},
+        Probe{"study_vary_sd_nan", "study --vary cone.angle_deg=normal:nan", 2, "--vary cone.angle_deg=normal:nan: 'nan' is not a finite number"},
+        Probe{"study_vary_sd_empty", "study --vary cone.angle_deg=normal:", 2, "'' is not a finite number"},
+        Probe{"study_vary_low_inf", "study --vary cone.angle_deg=uniform:-inf:9", 2, "'-inf' is not a finite number"},
+        Probe{"study_vary_high_out_of_range", "study --vary cone.angle_deg=uniform:5:60", 2,
+              "--vary cone.angle_deg=uniform:5:60: 60 is outside the key's accepted range"},
+        Probe{"study_vary_value_nan", "study --vary cone.angle_deg=values:6,nan", 2, "'nan' is not a finite number"},
+        Probe{"study_vary_value_empty", "study --vary cone.angle_deg=values:6,", 2, "'' is not a finite number"},
+        Probe{"study_vary_unknown_key", "study --vary cone.angle=normal:1", 2, "--vary cone.angle: not a numeric key"},
+        Probe{"study_resume_nothing", kStudyArgs + "--resume", 2, "--resume:"}));
+
 // The options and keys of the robust-design issue: non-finite, empty and out-of-range values are
 // refused with exit 2, naming the option or key.
 INSTANTIATE_TEST_SUITE_P(

@@ -160,6 +160,16 @@ TEST(StudySampler, BadPlansNameTheKey) {
 
 // ---- the command -------------------------------------------------------------------------------
 
+// Row `index` of a study.csv, split at its commas (the fields compared hold none).
+std::vector<std::string> row_fields(const std::string& csv, int index) {
+  const std::size_t at = csv.find("\n" + std::to_string(index) + ",");
+  if (at == std::string::npos) return {};
+  std::stringstream row(csv.substr(at + 1, csv.find('\n', at + 1) - at - 1));
+  std::vector<std::string> fields;
+  for (std::string f; std::getline(row, f, ',');) fields.push_back(f);
+  return fields;
+}
+
 const std::string kStudy =
     "study --samples 120 --vary cone.friction_dynamic=normal:0.005 --vary operating.engine_speed_rpm=uniform:1500:5000 "
     "--vary cone.angle_deg=normal:0.3";
@@ -244,13 +254,7 @@ TEST(StudyCommand, OneSampleRerunAloneGivesItsRow) {
   const test::CliResult sim = test::run_cli("--case '" + (dir / "sample17.toml").string() + "' --json simulate", dir);
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
   const auto j = nlohmann::json::parse(sim.out);
-  const std::string csv = test::read_text(dir / "s" / "study.csv");
-  const std::size_t at = csv.find("\n17,");
-  ASSERT_NE(at, std::string::npos);
-  const std::string row = csv.substr(at + 1, csv.find('\n', at + 1) - at - 1);
-  std::vector<std::string> fields;
-  std::stringstream ss(row);
-  for (std::string f; std::getline(ss, f, ',');) fields.push_back(f);
+  const std::vector<std::string> fields = row_fields(test::read_text(dir / "s" / "study.csv"), 17);
   ASSERT_GE(fields.size(), 9u);
   EXPECT_EQ(fields[5], j.at("outcome").get<std::string>());
   if (j.at("outcome") == "engaged") {
@@ -311,23 +315,18 @@ TEST(StudyCommand, MarginsAreTheConstraintModulesOwn) {
                                                "--vary cone.angle_deg=normal:0.3 --sample 0", dir);
   ASSERT_EQ(sample.exit_code, 0) << sample.err;
   const model::Case c = cases::load_case_text(sample.out, "sample 0").gears.front();
-  const double lock = constraints::cone_lock(c).margin;
-  const std::string row0 = csv.substr(csv.find("\n0,") + 1, csv.find('\n', csv.find("\n0,") + 1) - csv.find("\n0,") - 1);
   char buffer[32];
-  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, lock);
-  EXPECT_NE(row0.find("," + std::string(buffer, end) + ","), std::string::npos) << row0;
+  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, constraints::cone_lock(c).margin);
+  const std::vector<std::string> row0 = row_fields(csv, 0);
+  ASSERT_GE(row0.size(), 12u);
+  EXPECT_EQ(row0[11], std::string(buffer, end)); // cone_lock_margin, bit for bit
   // The summary's count of cone_lock margins below zero is the file's.
   int below = 0, shifts = 0;
-  std::istringstream lines(csv);
-  std::string line;
-  std::getline(lines, line);
-  while (std::getline(lines, line)) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-    if (f[4] == "rejected_sample") continue;
+  for (int k = 0; k < 200; ++k) {
+    const std::vector<std::string> f = row_fields(csv, k);
+    if (f.at(4) == "rejected_sample") continue;
     ++shifts;
-    below += std::stod(f[11]) < 0;
+    below += std::stod(f.at(11)) < 0;
   }
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j.at("margins")[0].at("constraint"), "cone_lock");
