@@ -98,11 +98,7 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
   plan.sampling = sampling_of(o.sampling);
   plan.alignment_rad = o.alignment_rad;
   plan.margins = o.margins;
-  for (const std::string& v : o.vary) {
-    plan.keys.push_back(study::parse_uncertain_key(v));
-    if (plan.keys.back().key == "operating.alignment_rad")
-      throw std::invalid_argument("--vary operating.alignment_rad: the alignment is uniform over one pitch; --alignment fixes it");
-  }
+  for (const std::string& v : o.vary) plan.keys.push_back(study::parse_uncertain_key(v));
   const study::Sampler sampler(plan, nominal);
 
   if (o.sample && rank > 0) return 0;

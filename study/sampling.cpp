@@ -98,6 +98,8 @@ Sampler::Sampler(StudyPlan plan, model::Case nominal) : plan_(std::move(plan)), 
     const UncertainKey& k = plan_.keys[i];
     for (std::size_t j = 0; j < i; ++j)
       if (plan_.keys[j].key == k.key) throw std::invalid_argument("--vary " + k.key + ": given twice");
+    if (k.key == "operating.alignment_rad") // every sample sets it (Sample::alignment_rad)
+      throw std::invalid_argument("--vary operating.alignment_rad: the alignment is uniform over one pitch; --alignment fixes it");
     const cases::KeySpec* spec = cases::find_key(k.key);
     if (!spec || spec->kind != cases::ValueKind::Number)
       throw std::invalid_argument("--vary " + k.key + ": not a numeric key of a gear's case (see `syncopt case check`)");
