@@ -31,6 +31,22 @@ nlohmann::json constraint_to_json(const constraints::ConstraintResult& r) {
   return j;
 }
 
+// What "feasible" covers of the tooth alignments: the pitch sample's engaged fraction and every run.
+static nlohmann::json alignments_to_json(const constraints::AlignmentCoverage& c) {
+  nlohmann::json runs = nlohmann::json::array();
+  for (const auto& r : c.runs)
+    runs.push_back({{"what", r.what},
+                    {"alignment_rad", r.alignment_rad},
+                    {"outcome", model::outcome_name(r.result.outcome)},
+                    {"indexing_case", model::indexing_case_name(r.result.indexing_case)},
+                    {"total_time_s", model::given(r.result.total_time_s) ? nlohmann::json(r.result.total_time_s) : nlohmann::json(nullptr)},
+                    {"cause", r.result.cause}});
+  return {{"pitch_samples", c.pitch_samples},
+          {"pitch_engaged_fraction", c.pitch_samples ? static_cast<double>(c.pitch_engaged()) / c.pitch_samples : 0.0},
+          {"all_engaged", c.all_engaged()},
+          {"runs", runs}};
+}
+
 nlohmann::json assessment_to_json(const constraints::GearAssessment& a) {
   nlohmann::json list = nlohmann::json::array();
   for (const auto& r : a.constraints) {
@@ -50,6 +66,7 @@ nlohmann::json assessment_to_json(const constraints::GearAssessment& a) {
           {"engagement_time_s", model::given(a.engagement_time_s) ? nlohmann::json(a.engagement_time_s) : nlohmann::json(nullptr)},
           {"sync_time_s", model::given(design.sync_time_s) ? nlohmann::json(design.sync_time_s) : nlohmann::json(nullptr)},
           {"design_shift_outcome", model::outcome_name(design.outcome)},
+          {"alignments", alignments_to_json(a.alignments)},
           {"constraints", list}};
 }
 
@@ -68,6 +85,20 @@ std::string assessment_table(const std::vector<constraints::GearAssessment>& all
       cell << std::fixed << std::setprecision(1) << r.margin * 100 << " %" << (r.satisfied() ? " " : "!");
       os << std::setw(15) << cell.str();
     }
+    os << "\n";
+  }
+  os << "\ntooth alignments of the design shift (" << all.front().alignments.pitch_samples
+     << " over one pitch, then tip on tip and a flank beside the tip on either side; feasible needs all engaged):\n";
+  for (const auto& a : all) {
+    os << "  gear " << a.design.gear.number << ": " << a.alignments.pitch_engaged() << " of " << a.alignments.pitch_samples
+       << " over the pitch engaged";
+    for (std::size_t k = static_cast<std::size_t>(a.alignments.pitch_samples); k < a.alignments.runs.size(); ++k)
+      os << "; " << a.alignments.runs[k].what << ": " << model::outcome_name(a.alignments.runs[k].result.outcome);
+    for (std::size_t k = 0; k < static_cast<std::size_t>(a.alignments.pitch_samples); ++k)
+      if (a.alignments.runs[k].result.outcome != model::Outcome::Engaged) {
+        os << "; first failing " << a.alignments.runs[k].what << ": " << model::outcome_name(a.alignments.runs[k].result.outcome);
+        break;
+      }
     os << "\n";
   }
   os << "\nmargins: (limit - value) / limit; '!' marks a violated constraint. Worst points:\n";

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <fcntl.h>
 #include <fstream>
+#include <set>
 #include <stdexcept>
 #include <unistd.h>
 
@@ -79,6 +80,9 @@ void check_output_dir(const std::filesystem::path& given) {
   std::error_code ec;
   const fs::file_status status = fs::symlink_status(dir, ec);
   if (fs::exists(status)) {
+    if (fs::is_symlink(status))
+      throw OutputError("--out " + given.string() + " is a symbolic link; give the directory it points to, or a new one (a "
+                        "result directory is replaced whole, which would replace the link)");
     if (!fs::is_directory(status))
       throw OutputError("--out " + given.string() + " exists and is not a directory; give a new directory");
     const bool empty = fs::is_empty(dir, ec);
@@ -87,6 +91,22 @@ void check_output_dir(const std::filesystem::path& given) {
       throw OutputError("--out " + given.string() +
                         " holds files syncopt did not write; give a new or empty directory, or an earlier result "
                         "directory (it is replaced whole)");
+    if (!empty) { // a result directory: every entry must be one the marker lists as written
+      std::ifstream marker(dir / OutputFiles::kMarker, std::ios::binary);
+      std::string line;
+      std::set<std::string> written;
+      std::getline(marker, line); // the marker's sentence
+      while (std::getline(marker, line))
+        if (!line.empty()) written.insert(line);
+      for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+        const std::string name = e.path().filename().string();
+        if (name != OutputFiles::kMarker && !written.count(name))
+          throw OutputError("--out " + given.string() + " is an earlier result directory, but '" + name +
+                            "' in it was not written by syncopt (the next run replaces the directory whole and would "
+                            "delete it); move it out, or give another directory");
+      }
+      if (ec) throw OutputError("--out " + given.string() + ": cannot read it: " + ec.message());
+    }
   }
   fs::create_directories(dir.parent_path(), ec);
   if (ec) throw OutputError("--out " + given.string() + ": cannot create " + dir.parent_path().string() + ": " + ec.message());
@@ -105,7 +125,10 @@ std::vector<std::filesystem::path> OutputFiles::commit() const {
     if (!out) throw OutputError("cannot write " + (dir_ / name).string() + ": " + std::strerror(errno) + "; nothing was written");
   };
   for (const auto& [name, content] : files_) write(name, content);
-  write(kMarker, "a result set written by syncopt; the directory is replaced whole by the next run\n");
+  // The marker lists what syncopt wrote, so a file someone adds later is never deleted unseen.
+  std::string manifest = "a result set written by syncopt; the directory is replaced whole by the next run; its files:\n";
+  for (const auto& [name, content] : files_) manifest += name + "\n";
+  write(kMarker, manifest);
   std::error_code ec;
   fs::permissions(stage.path(), fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
                                     fs::perms::others_read | fs::perms::others_exec, ec);

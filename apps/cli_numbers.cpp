@@ -1,5 +1,6 @@
 #include "apps/cli_numbers.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -46,6 +47,11 @@ std::string check_whole_number(const std::string& option, const std::string& tex
 }
 
 std::string split_list(const std::string& option, const std::string& text, std::vector<std::string>* out) {
+  // Capped before a single element is copied: memory and run time grow with the list.
+  const std::size_t count = 1 + static_cast<std::size_t>(std::count(text.begin(), text.end(), ','));
+  if (count > kMaxListElements)
+    return (option.empty() ? "" : option + ": ") + "a list of " + std::to_string(count) + " values; accepted at most " +
+           std::to_string(kMaxListElements);
   std::vector<std::string> items;
   std::size_t start = 0;
   for (int element = 1;; ++element) {
@@ -70,6 +76,11 @@ std::string check_number_list(const std::string& option, const std::string& text
     double value = 0;
     if (std::string why = check_number("", items[i], rule, &value); !why.empty())
       return (option.empty() ? "" : option + ": ") + "element " + std::to_string(i + 1) + ": " + why;
+    if (value == 0) value = 0; // -0 is 0
+    for (std::size_t j = 0; j < values.size(); ++j)
+      if (values[j] == value)
+        return (option.empty() ? "" : option + ": ") + "element " + std::to_string(i + 1) + " ('" + items[i] + "') repeats element " +
+               std::to_string(j + 1) + " ('" + items[j] + "'); give each value once";
     values.push_back(value);
   }
   if (out) *out = std::move(values);

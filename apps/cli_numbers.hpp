@@ -22,6 +22,8 @@ inline constexpr NumberRule kOilTemperatures{-50.0, 150.0, "degC"};
 inline constexpr NumberRule kAlignment{-6.3, 6.3, "rad"};
 /// Engine speeds of a drag map (`dragmap --speeds`, the Python module's speeds).
 inline constexpr int kMinMapSpeeds = 2, kMaxMapSpeeds = 1000;
+/// Elements of any comma-separated option list at most (sweep --values as --steps, --oil-temp).
+inline constexpr std::size_t kMaxListElements = 1000;
 
 /// A finite number in [min, max], the whole text consumed (no "7abc", no "nan", no "inf").
 std::string check_number(const std::string& option, const std::string& text, const NumberRule& rule, double* out = nullptr);

@@ -43,7 +43,7 @@ struct OptimiseOptions {
   std::string cones;            ///< "1", "2", "3", "auto"; empty: the case's
   int starts = 1;
   unsigned seed = 1;
-  int alignments = 4;
+  int alignments = 8; // the case default of constraints.check_alignments: the optimiser sees the pitch sample check does
   int max_evaluations = 300;
   std::string objective = "design"; ///< design, mean or worst (design/evaluation.hpp)
 };
@@ -63,7 +63,7 @@ nlohmann::json optimise_to_json(const cases::CaseSet& set, const OptimiseOptions
 struct SensitivityOptions {
   std::string gear = "all";
   std::string objective = "design"; ///< design, mean or worst
-  int alignments = 4;
+  int alignments = 8; // the case default of constraints.check_alignments: the optimiser sees the pitch sample check does
   double relative_step = 1e-3;
 };
 
@@ -76,7 +76,7 @@ struct ParetoOptions {
   int points = 10;
   std::string solver = "nlopt";     ///< nlopt, ipopt or both (the better per point)
   std::string objective = "design";
-  int alignments = 4;
+  int alignments = 8; // the case default of constraints.check_alignments: the optimiser sees the pitch sample check does
   int max_evaluations = 300;
 };
 

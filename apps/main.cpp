@@ -1,6 +1,7 @@
 // The syncopt command line. CLI11 lives in this file alone (it is slow to compile); each
 // subcommand's work is a function in apps/commands.hpp.
 
+#include <algorithm>
 #include <iostream>
 #include <limits>
 
@@ -11,6 +12,7 @@
 #include "report/interrupt.hpp"
 #include "report/provenance.hpp"
 #include "apps/work_pool.hpp"
+#include "parallel/threads.hpp"
 #include "study/sampling.hpp"
 
 namespace {
@@ -45,9 +47,19 @@ CLI::Validator non_empty_path() {
                         "PATH", "non-empty path");
 }
 
+// A problem every gear of a transmission file shares (a shared key set once) is said once,
+// with how many gears it applies to.
 void print_case_error(const syncopt::cases::CaseError& e) {
-  for (const auto& d : e.diagnostics()) std::cerr << "syncopt: error: " << d.str() << "\n";
-  std::cerr << "syncopt: " << e.diagnostics().size() << " problem(s); nothing was run or written\n";
+  std::vector<std::pair<std::string, int>> lines;
+  for (const auto& d : e.diagnostics()) {
+    const std::string text = d.str();
+    auto it = std::find_if(lines.begin(), lines.end(), [&](const auto& l) { return l.first == text; });
+    if (it == lines.end()) lines.emplace_back(text, 1);
+    else ++it->second;
+  }
+  for (const auto& [text, count] : lines)
+    std::cerr << "syncopt: error: " << text << (count > 1 ? " (in each of " + std::to_string(count) + " gears)" : "") << "\n";
+  std::cerr << "syncopt: " << lines.size() << " problem(s); nothing was run or written\n";
 }
 
 } // namespace
@@ -68,7 +80,7 @@ int main(int argc, char** argv) {
   app.add_option("--threads", common.threads,
                  "workers for a batch's independent items: gears, sweep values, solvers (default: all cores; "
                  "results identical for any count)")
-      ->check(CLI::Range(1, 256));
+      ->check(CLI::Range(1, syncopt::parallel::kMaxThreads));
   app.add_option("--out", common.out_dir, "write result files into this directory")->check(non_empty_path());
 
   CLI::App* case_cmd = app.add_subcommand("case", "work with case files")->fallthrough()->require_subcommand(1);
@@ -251,6 +263,10 @@ int main(int argc, char** argv) {
     return syncopt::apps::kBadInput;
   } catch (const std::invalid_argument& e) {
     std::cerr << "syncopt: error: " << e.what() << "\n";
+    return syncopt::apps::kBadInput;
+  } catch (const std::bad_alloc&) { // a memory limit (ulimit -v, a container's): the machine's, not a bug
+    std::cerr << "syncopt: error: out of memory (a memory limit of this process?); fewer --threads or a smaller run "
+                 "needs less; nothing was written\n";
     return syncopt::apps::kBadInput;
   } catch (const std::exception& e) {
     std::cerr << "syncopt: internal error: " << e.what() << "\n";

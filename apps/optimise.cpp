@@ -135,7 +135,10 @@ nlohmann::json optimum_json(const GearOptimum& g) {
                       {"chamfer_pitch_diameter_mm", x[3]}, {"cone_count", g.cone_count}}},
           {"objective_s", g.evaluation.objective_s}, // worst: the largest point time itself, not the epigraph variable
           {"baseline_objective_s", g.baseline_objective_s},
-          {"feasible", g.result.feasible},
+          // One verdict, the re-check's; what each stage said is named apart: the solver's status,
+          // the solver's own feasibility of its returned point, the re-check, the rounded design.
+          {"feasible", g.recheck_feasible},
+          {"solver_feasible", g.result.feasible},
           {"recheck_feasible", g.recheck_feasible},
           {"failed_alignments", g.failed_alignments()},
           {"objective", design::to_string(g.objective)},
@@ -251,7 +254,7 @@ OptimiseRun optimise_study(const cases::CaseSet& set, const OptimiseOptions& o, 
   bool all_feasible = true;
   for (const auto& g : results) {
     list.push_back(optimum_json(g));
-    all_feasible = all_feasible && g.result.feasible && g.recheck_feasible;
+    all_feasible = all_feasible && g.recheck_feasible; // the headline follows the re-check
   }
   nlohmann::json json = with_provenance({{"case", set.source}, {"seed", o.seed}, {"objective", o.objective}, {"versions", optim::backend_versions()}, {"gears", list}}, set);
   return {std::move(results), std::move(json), all_feasible};
@@ -300,7 +303,7 @@ int run_optimise(const CommonOptions& options, const OptimiseOptions& o) {
               << o.objective << ", "
               << (objective == design::Objective::Design ? std::to_string(o.alignments) + " alignments" : "the case's envelope")
               << ")\n\n"
-              << "gear  solver  cones  alpha [deg]  D_C [mm]  beta [deg]  D_I [mm]  optimum [ms]  baseline [ms]  change   evals  wall [s]  status\n";
+              << "gear  solver  cones  alpha [deg]  D_C [mm]  beta [deg]  D_I [mm]  optimum [ms]  baseline [ms]  change   evals  wall [s]  verdict\n";
     for (const auto& g : results) {
       const auto& x = g.result.x;
       std::cout << std::fixed << std::setw(4) << g.gear << "  " << std::left << std::setw(6) << optim::name_of(g.backend) << std::right
@@ -308,8 +311,8 @@ int run_optimise(const CommonOptions& options, const OptimiseOptions& o) {
                 << std::setw(10) << x[1] << std::setprecision(3) << std::setw(12) << x[2] << std::setprecision(2) << std::setw(10)
                 << x[3] << std::setw(14) << g.evaluation.objective_s * 1e3 << std::setw(15) << g.baseline_objective_s * 1e3
                 << std::setprecision(1) << std::setw(7) << (g.evaluation.objective_s / g.baseline_objective_s - 1) * 100 << " %"
-                << std::setw(7) << g.evaluations << std::setprecision(2) << std::setw(10) << g.wall_s << "  " << optim::name_of(g.result.status)
-                << (g.recheck_feasible ? "" : ", RE-CHECK INFEASIBLE") << "\n";
+                << std::setw(7) << g.evaluations << std::setprecision(2) << std::setw(10) << g.wall_s << "  "
+                << (g.recheck_feasible ? "feasible" : "INFEASIBLE") << " (re-check; solver: " << optim::name_of(g.result.status) << ")\n";
     }
     if (objective != design::Objective::Design) {
       std::cout << "\nworst operating point of each optimum:\n";

@@ -89,6 +89,7 @@ int run_pareto(const CommonOptions& options, const ParetoOptions& o) {
                                {"versus", o.versus},
                                {"objective", o.objective},
                                {"front", list},
+                               {"trade_off", design::has_trade_off(front, 10 * solver.relative_tolerance)},
                                {"knee", front.knee >= 0 ? nlohmann::json(front.knee) : nlohmann::json(nullptr)},
                                {"baseline", {{"objective_s", problem.start_evaluation().objective_s}, {design::measure_key(measure), baseline_measure}}},
                                {"solves", front.solves},
@@ -109,7 +110,7 @@ int run_pareto(const CommonOptions& options, const ParetoOptions& o) {
                 << p.x[3] << std::setw(11) << p.objective_s * 1e3 << "  " << std::setw(28) << m.str() << "  " << optim::name_of(p.backend)
                 << (static_cast<int>(i) == front.knee ? "  <- knee" : "") << "\n";
     }
-    if (front.points.size() < 3)
+    if (!design::has_trade_off(front, 10 * solver.relative_tolerance))
       std::cout << "\nno trade-off: the fastest design also (nearly) minimises " << design::measure_key(measure)
                 << " over the design space; the levels below it are slower without lowering it\n";
     std::cout << "\ncase design: " << std::fixed << std::setprecision(2) << problem.start_evaluation().objective_s * 1e3 << " ms, "

@@ -2,7 +2,10 @@
 // is study/ (sampling, the streamed CSV, the summary); this file is the command's edges: options,
 // the study directory, the text and JSON summaries.
 
+#include <cerrno>
 #include <chrono>
+#include <cstdlib>
+#include <cstring>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -13,6 +16,7 @@
 
 #include "apps/commands.hpp"
 #include "cases/case_writer.hpp"
+#include "report/interrupt.hpp"
 #include "report/provenance.hpp"
 #include "report/study_figures.hpp"
 #include "study/runner.hpp"
@@ -43,16 +47,24 @@ const char* sampling_words(study::Sampling s) {
 
 nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
-// A file of the study directory, whole or not at all: written beside, then renamed.
-void write_whole(const fs::path& path, const std::string& text) {
-  const fs::path part = path.string() + ".part";
-  {
-    std::ofstream out(part, std::ios::binary | std::ios::trunc);
+// The summary and its figures, one set: staged beside, then renamed into place together with
+// interruption held off, so Ctrl-C leaves the earlier set or this one, never a mix.
+void write_summary_set(const fs::path& dir, const std::vector<std::pair<std::string, std::string>>& files) {
+  std::string pattern = (dir / ".summary-XXXXXX").string();
+  if (!::mkdtemp(pattern.data())) throw OutputError("cannot stage the summary in " + dir.string() + ": " + std::strerror(errno));
+  const report::TemporaryPath stage{fs::path(pattern)};
+  for (const auto& [name, text] : files) {
+    std::ofstream out(stage.path() / name, std::ios::binary | std::ios::trunc);
     out << text;
     out.close();
-    if (!out) throw OutputError("cannot write " + path.string());
+    if (!out) throw OutputError("cannot write " + (dir / name).string() + ": " + std::strerror(errno) + "; the rows are kept");
   }
-  fs::rename(part, path);
+  const auto hold = report::hold_interruption();
+  for (const auto& [name, text] : files) {
+    std::error_code ec;
+    fs::rename(stage.path() / name, dir / name, ec);
+    if (ec) throw OutputError("cannot move " + name + " into " + dir.string() + ": " + ec.message());
+  }
 }
 
 // The study directory: new or empty for a new study; holding its study.csv to resume one.
@@ -83,6 +95,7 @@ std::string percent(double f) {
 
 int run_study(const CommonOptions& options, const StudyCliOptions& o) {
 #ifdef SYNCOPT_MPI
+  if (const std::string problem = study::mpi_start_problem(); !problem.empty()) throw OutputError("study: " + problem);
   const study::MpiSession session;
   const int rank = session.ranks() > 1 ? session.rank() : 0, ranks = session.ranks();
 #else
@@ -123,17 +136,31 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
   study::StudyOptions run;
   run.threads = options.threads;
   run.resume = o.resume;
+  {
+    const report::Provenance identity = report::provenance_of(set);
+    run.fingerprint = study::study_fingerprint(sampler, {{"syncopt", identity.version}, {"case_sha256", identity.case_sha256}});
+  }
   auto show = [](const study::Progress& p) {
     std::cerr << "study: " << p.done << " of " << p.total << " samples, " << std::fixed << std::setprecision(0)
               << p.samples_per_s << " per second, " << p.seconds_left << " s left\n" << std::defaultfloat;
   };
   std::uint64_t ran = 0;
   fs::path csv;
+  if (rank == 0 && !options.out_dir.empty())
+    report::set_interrupt_note("the finished rows are kept in " + (fs::path(options.out_dir) / "study.csv").string() +
+                               "; the same command with --resume continues the study (the summary and figures there, if "
+                               "any, are an earlier run's)");
   const auto t0 = std::chrono::steady_clock::now();
 #ifdef SYNCOPT_MPI
   if (ranks > 1) {
     // Past this point one rank's failure would leave the others waiting: it ends them all.
     try {
+      // Every rank must run the one study rank 0 writes: its fingerprint against each rank's own.
+      const std::string first = study::broadcast_from_first_rank(session, run.fingerprint);
+      if (const std::string difference = study::fingerprint_difference(first, run.fingerprint, "rank 0", "rank " + std::to_string(rank));
+          !difference.empty())
+        throw std::invalid_argument("rank " + std::to_string(rank) + " was given another study than rank 0 (" + difference +
+                                    "); give every rank the same options");
       if (rank > 0) {
         study::serve_as_remote(session, sampler, run);
         return 0;
@@ -235,9 +262,9 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
          << k.failure_rank_correlation << std::setw(10) << k.time_rank_correlation << "\n";
   text << "\nrows: " << csv.string() << "\n";
 
-  write_whole(csv.parent_path() / "summary.json", json.dump(2) + "\n");
-  write_whole(csv.parent_path() / "summary.txt", text.str());
-  for (const report::Figure& f : report::study_figures(s, plan)) write_whole(csv.parent_path() / f.name, f.content);
+  std::vector<std::pair<std::string, std::string>> summary = {{"summary.json", json.dump(2) + "\n"}, {"summary.txt", text.str()}};
+  for (const report::Figure& f : report::study_figures(s, plan)) summary.emplace_back(f.name, f.content);
+  write_summary_set(csv.parent_path(), summary);
   if (options.json) std::cout << json.dump(2) << "\n";
   else std::cout << text.str();
   return 0;

@@ -6,6 +6,8 @@
 #include <thread>
 #include <vector>
 
+#include "parallel/threads.hpp"
+
 namespace syncopt::apps {
 
 int default_threads() { return std::max(1u, std::thread::hardware_concurrency()); }
@@ -23,10 +25,7 @@ void run_parallel(std::size_t n, int threads, const std::function<void(std::size
     }
   };
   const std::size_t workers = std::min<std::size_t>(n, static_cast<std::size_t>(std::max(1, threads)));
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < workers; ++t) pool.emplace_back(worker);
-  worker(); // the calling thread works too
-  for (auto& t : pool) t.join();
+  parallel::run_workers(workers - 1, worker); // the calling thread works too
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
 }

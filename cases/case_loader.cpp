@@ -16,6 +16,7 @@
 
 #include "cases/case_schema.hpp"
 #include "cases/input_guard.hpp"
+#include "model/envelope_weights.hpp"
 
 namespace syncopt::cases {
 
@@ -189,6 +190,13 @@ bool read_leaf(const KeySpec& spec, const Leaf& leaf, model::Case* target, doubl
   // Only a diagnostic needs the range's text: formatting it for every valid key was a third of
   // a sweep point's instructions.
   const auto range = [&spec] { return accepted_range(spec); };
+  // "outside the accepted range [3, 500]", not "... range an integer in [3, 500]".
+  const auto bare_range = [&spec] {
+    std::string r = accepted_range(spec);
+    for (const char* words : {"an integer in ", "each in "})
+      if (r.rfind(words, 0) == 0) r.erase(0, std::string(words).size());
+    return r;
+  };
   if (spec.kind == ValueKind::Text) {
     const auto* s = node.as_string();
     if (!s) return fail("expected a string (" + range() + "), got " + type_name(node) + " " + shown(node));
@@ -222,7 +230,7 @@ bool read_leaf(const KeySpec& spec, const Leaf& leaf, model::Case* target, doubl
       }
       const bool out_of_range = !std::isfinite(x) || (spec.min_open ? x <= spec.min : x < spec.min) || x > spec.max;
       if (out_of_range || (spec.integral && x != std::floor(x))) {
-        ok = fail(item + shown(element) + " is outside the accepted range " + range() +
+        ok = fail(item + shown(element) + " is outside the accepted range " + bare_range() +
                   (spec.integral ? " (whole numbers)" : "") + " (" + std::string(spec.meaning) + ")");
         continue;
       }
@@ -246,7 +254,7 @@ bool read_leaf(const KeySpec& spec, const Leaf& leaf, model::Case* target, doubl
   const bool above = spec.max_open ? v >= spec.max : v > spec.max;
   if (below || above)
     return fail("value " + shown(node) + (spec.unit.empty() ? "" : " " + std::string(spec.unit)) +
-                " is outside the accepted range " + range() + " (" + std::string(spec.meaning) + ")");
+                " is outside the accepted range " + bare_range() + " (" + std::string(spec.meaning) + ")");
   if (number_out) *number_out = v;
   if (target) {
     if (spec.kind == ValueKind::Integer && spec.integer) spec.integer(*target) = static_cast<int>(v);
@@ -431,6 +439,10 @@ void cross_check(const model::Case& c, const Flat& merged, const std::string& co
   if (env.empty() && !env.oil_temperatures_k.empty())
     diags.push_back({where("envelope.engine_speeds_rpm"), display("envelope.engine_speeds_rpm"),
                      "missing: an envelope (envelope.oil_temps_c given) needs its engine speeds"});
+  const bool weights_fit = (env.speed_weights.empty() || env.speed_weights.size() == env.engine_speeds_rad_s.size()) &&
+                           (env.temperature_weights.empty() || env.temperature_weights.size() == env.oil_temperatures_k.size());
+  if (weights_fit && gears == tr.gear_shaft.size() && c.gear.number <= static_cast<int>(gears))
+    if (const auto problem = model::envelope_problem(c)) diags.push_back({where(problem->key), display(problem->key), problem->message});
   if (env.cold_below_k.has_value() != env.cold_time_limit_s.has_value())
     diags.push_back({where("envelope.cold_below_c"), display("envelope.cold_below_c"),
                      "envelope.cold_below_c and envelope.cold_time_limit_ms go together"});

@@ -250,6 +250,7 @@ std::vector<KeySpec> make_schema() {
   s.push_back(list("constraints.oil_temps_c", "degC", -50, kClosed, 150, 1, [](Case& c) -> std::vector<double>& { return c.requirements.oil_temperatures_k; }, "oil temperatures of the drag map"));
   s.back().offset = 273.15;
   s.push_back(integer("constraints.map_speeds", 2, 1000, [](Case& c) -> int& { return c.requirements.map_speeds; }, "engine speeds of the drag map, idle to maximum"));
+  s.push_back(optional(integer("constraints.check_alignments", 1, 64, [](Case& c) -> int& { return c.requirements.check_alignments; }, "tooth alignments over one pitch at which check simulates the design shift (besides tip on tip and the flank extremes)"), 8));
 
   s.push_back(num("bounds.cone_angle_min_deg", "deg", 1, kClosed, 45, kClosed, kDeg, [](Case& c) -> double& { return c.bounds.cone_angle_min_rad; }, "lower bound of the cone angle"));
   s.push_back(num("bounds.cone_angle_max_deg", "deg", 1, kClosed, 45, kClosed, kDeg, [](Case& c) -> double& { return c.bounds.cone_angle_max_rad; }, "upper bound of the cone angle"));

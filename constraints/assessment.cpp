@@ -2,6 +2,7 @@
 
 #include "constraints/registry.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 #include "model/drag_torque.hpp"
@@ -40,6 +41,37 @@ std::vector<ShiftEvidence> simulate_design_shifts(const model::Case& c, double o
   return shifts;
 }
 
+int AlignmentCoverage::engaged() const {
+  return static_cast<int>(std::count_if(runs.begin(), runs.end(), [](const AlignmentRun& r) { return r.result.outcome == model::Outcome::Engaged; }));
+}
+
+int AlignmentCoverage::pitch_engaged() const {
+  return static_cast<int>(std::count_if(runs.begin(), runs.begin() + pitch_samples,
+                                        [](const AlignmentRun& r) { return r.result.outcome == model::Outcome::Engaged; }));
+}
+
+AlignmentCoverage alignment_coverage(const model::Case& c) {
+  AlignmentCoverage cov;
+  const auto drag = model::make_shift_drag(c);
+  model::EngagementSimulator sim(c, *drag);
+  const auto prefix = sim.run_to_indexing(); // phases 0-4 do not depend on the alignment
+  const int n = c.requirements.check_alignments;
+  const double pitch = 2.0 * model::kPi / c.chamfer.teeth;
+  cov.pitch_samples = n;
+  for (int k = 0; k < n; ++k) {
+    const double psi = (k + 0.5) * pitch / n; // the envelope's quadrature over one pitch
+    cov.runs.push_back({"pitch " + std::to_string(k + 1) + "/" + std::to_string(n), psi, sim.finish(*prefix, psi)});
+  }
+  // The flank extremes sit a thousandth of the flank's width beside the tip land.
+  const double beside_tip_m = c.chamfer.tip_land_half_width_m + 1e-3 * (c.chamfer.gear_overlap_m - c.chamfer.tip_land_half_width_m);
+  for (const auto& [what, offset_m] : {std::pair<const char*, double>{"tip on tip", 0.0}, {"flank beside the tip (+)", beside_tip_m},
+                                       {"flank beside the tip (-)", -beside_tip_m}}) {
+    const double psi = sim.alignment_for_offset(*prefix, offset_m);
+    cov.runs.push_back({what, psi, sim.finish(*prefix, psi)});
+  }
+  return cov;
+}
+
 GearAssessment assess_gear(const model::Case& c, const std::vector<double>& oil_temperatures_k) {
   return assess_design(c,
                        model::drag_map(c, oil_temperatures_k.empty() ? c.requirements.oil_temperatures_k : oil_temperatures_k,
@@ -55,7 +87,8 @@ GearAssessment assess_design(const model::Case& c, std::vector<model::DragMapPoi
   a.constraints = evaluate_constraints(c, a.map, a.shifts);
   const model::EngagementResult& design = a.shifts.front().result;
   a.engagement_time_s = design.total_time_s;
-  a.feasible = design.outcome == model::Outcome::Engaged;
+  a.alignments = alignment_coverage(at_operating_point(c, c.operating.engine_speed_rad_s, oil_temperature_k));
+  a.feasible = design.outcome == model::Outcome::Engaged && a.alignments.all_engaged();
   for (const ConstraintResult& r : a.constraints) a.feasible = a.feasible && r.satisfied();
   return a;
 }

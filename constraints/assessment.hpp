@@ -2,6 +2,7 @@
 // A gear's whole assessment: its drag map, its simulated shifts and every constraint, with a
 // verdict. This is what `syncopt check`, `whatif` and the optimiser's re-check read.
 
+#include <string>
 #include <vector>
 
 #include "constraints/closed_form.hpp"
@@ -10,13 +11,36 @@
 
 namespace syncopt::constraints {
 
+/// The design shift at one tooth alignment psi_0 (model.md 5.2).
+struct AlignmentRun {
+  std::string what;          ///< "pitch 3/8", "tip on tip", "flank next to the tip (+)", ...
+  double alignment_rad = 0;  ///< psi_0
+  model::EngagementResult result;
+};
+
+/// The design shift over the alignments a shift can meet: `constraints.check_alignments` evenly
+/// over one pitch (the sample an engaged fraction is read from) and the extremes (tip on tip, a
+/// flank just beside the tip land on either side), which a sample can miss. The verdict needs
+/// every one of them engaged.
+struct AlignmentCoverage {
+  std::vector<AlignmentRun> runs; ///< the pitch sample first, then the extremes
+  int pitch_samples = 0;
+  int engaged() const;
+  int pitch_engaged() const;      ///< of the pitch sample
+  bool all_engaged() const { return engaged() == static_cast<int>(runs.size()); }
+};
+
+/// The design shift `c` (at its operating point) over the alignments of AlignmentCoverage.
+AlignmentCoverage alignment_coverage(const model::Case& c);
+
 struct GearAssessment {
   model::Case design;
   std::vector<model::DragMapPoint> map;
   std::vector<ShiftEvidence> shifts; ///< [0]: the design shift
   std::vector<ConstraintResult> constraints;
-  bool feasible = false;              ///< every constraint satisfied and the design shift engaged
-  double engagement_time_s = model::kNotGiven; ///< of the design shift
+  AlignmentCoverage alignments;       ///< the design shift over the tooth alignments
+  bool feasible = false;              ///< every constraint satisfied, the design shift engaged at every alignment
+  double engagement_time_s = model::kNotGiven; ///< of the design shift (ideal gap)
 };
 
 /// Every constraint of the registry (constraints/registry.hpp) from a map and simulated shifts.

@@ -20,10 +20,11 @@ WorstPoint point_of(const model::DragMapPoint& p) {
   return w;
 }
 
-// The largest `value(p)` over the valid points of the map, with where it is.
+// The largest `value(p)` over the valid points of the map, with where it is; NaN when the map
+// has no valid point (no idle equilibrium anywhere): nothing was shown to hold.
 template <typename Value>
 double worst_over(const std::vector<model::DragMapPoint>& map, Value value, std::optional<WorstPoint>& where) {
-  double worst = 0;
+  double worst = std::nan("");
   bool any = false;
   for (const auto& p : map) {
     if (!p.valid) continue;
@@ -31,6 +32,17 @@ double worst_over(const std::vector<model::DragMapPoint>& map, Value value, std:
     if (!any || v > worst) worst = v, where = point_of(p), any = true;
   }
   return worst;
+}
+
+// A map without one valid point fails the constraint with its cause; it never passes.
+void fail_without_valid_point(ConstraintResult& r, const std::vector<model::DragMapPoint>& map) {
+  if (!std::isnan(r.value)) return;
+  r.margin = -1;
+  r.gradient = Gradient{0, 0, 0, 0};
+  r.detail = map.empty() ? "the drag map has no points: nothing shows the drag stays within the limit"
+                         : "no point of the drag map (" + std::to_string(map.size()) +
+                               " points) has an idle equilibrium, so no drag along a synchronisation could be mapped: "
+                               "a failure, not a pass (" + r.detail + ")";
 }
 
 // margin = (L - v) / L with L = (1 - m) capacity; d margin / d L = v / L^2.
@@ -56,6 +68,7 @@ ConstraintResult sync_capacity(const model::Case& c, const std::vector<model::Dr
   r.detail = "largest opposing drag along any synchronisation of the map against T_C,max at low cone friction";
   const double g = v / (r.limit * r.limit); // d margin / d limit
   r.gradient = Gradient{-g * r.limit / std::tan(c.cone.angle_rad), g * r.limit / c.cone.mean_radius_m, 0, 0};
+  fail_without_valid_point(r, map);
   return r;
 }
 
@@ -79,6 +92,7 @@ ConstraintResult block_out(const model::Case& c, const std::vector<model::DragMa
   ConstraintResult r = against_chamfer(c, "block_out", v, c.requirements.block_out_margin,
                                        "drag opposing unblocking at synchronism against k R_I (P_IN A_S - F_c), high chamfer friction");
   r.worst = where;
+  fail_without_valid_point(r, map);
   return r;
 }
 
@@ -88,6 +102,7 @@ ConstraintResult indexing(const model::Case& c, const std::vector<model::DragMap
   ConstraintResult r = against_chamfer(c, "indexing", v, c.requirements.indexing_margin,
                                        "|T_D| at synchronism (either flank) against T_I,max = k R_I (P_IN A_S - F_c), high chamfer friction");
   r.worst = where;
+  fail_without_valid_point(r, map);
   return r;
 }
 

@@ -1,10 +1,13 @@
 #include "design/envelope.hpp"
 
+#include <cmath>
 #include <numeric>
+#include <stdexcept>
 #include <sstream>
 
 #include "constraints/assessment.hpp"
 #include "model/drag_map.hpp"
+#include "model/envelope_weights.hpp"
 #include "model/oil.hpp"
 
 namespace syncopt::design {
@@ -29,34 +32,37 @@ std::vector<EnvelopePoint> envelope_points(const model::Case& c) {
   const model::OperatingEnvelope& e = c.envelope;
   std::vector<EnvelopePoint> points;
   if (e.empty()) return points;
+  // The loader refuses such an envelope with the key to blame; a case built in code is told too.
+  if (const auto problem = model::envelope_problem(c))
+    throw std::invalid_argument("gear " + std::to_string(c.gear.number) + ": " + problem->key + ": " + problem->message);
   std::vector<FrictionCorner> corners = {FrictionCorner::Nominal};
   if (e.friction == model::FrictionSelection::Ends) corners = {FrictionCorner::Low, FrictionCorner::High};
   if (e.friction == model::FrictionSelection::All) corners = {FrictionCorner::Low, FrictionCorner::Nominal, FrictionCorner::High};
-  auto weight_of = [](const std::vector<double>& weights, std::size_t i) { return weights.empty() ? 1.0 : weights[i]; };
-  for (int previous : model::previous_gears(c.transmission, c.gear.number)) {
-    const bool up = previous < c.gear.number;
-    using model::ShiftSelection;
-    if ((up && e.shifts == ShiftSelection::Down) || (!up && e.shifts == ShiftSelection::Up)) continue;
-    const double shift_weight = e.shifts == ShiftSelection::Both ? (up ? e.upshift_weight : 1.0 - e.upshift_weight) : 1.0;
+  const std::vector<double> temperature_weights = model::normalised_weights(e.temperature_weights, e.oil_temperatures_k.size());
+  const std::vector<double> speed_weights = model::normalised_weights(e.speed_weights, e.engine_speeds_rad_s.size());
+  for (const model::EnvelopeShift& shift : model::envelope_shifts(c)) {
     for (std::size_t t = 0; t < e.oil_temperatures_k.size(); ++t)
       for (std::size_t s = 0; s < e.engine_speeds_rad_s.size(); ++s)
         for (FrictionCorner f : corners) {
           EnvelopePoint p;
           p.gear = c.gear.number;
-          p.previous_gear = previous;
-          p.upshift = up;
+          p.previous_gear = shift.previous_gear;
+          p.upshift = shift.upshift;
           p.engine_speed_rad_s = e.engine_speeds_rad_s[s];
           p.oil_temperature_k = e.oil_temperatures_k[t];
           p.friction = f;
-          p.weight = shift_weight * weight_of(e.temperature_weights, t) * weight_of(e.speed_weights, s);
+          p.weight = shift.weight * temperature_weights[t] * speed_weights[s];
           p.cold = e.cold_below_k && p.oil_temperature_k < *e.cold_below_k;
           p.time_limit_s = p.cold ? e.cold_time_limit_s.value() : e.time_limit_s.value_or(c.solver.max_time_s);
           points.push_back(p);
         }
   }
+  // Checked after the product is formed (envelope_problem), so the total is positive here; each
+  // friction corner counts as its own point.
   const double total = std::accumulate(points.begin(), points.end(), 0.0, [](double a, const EnvelopePoint& p) { return a + p.weight; });
-  if (total > 0)
-    for (EnvelopePoint& p : points) p.weight /= total;
+  if (!(total > 0) || !std::isfinite(total))
+    throw std::logic_error("envelope weights of gear " + std::to_string(c.gear.number) + " sum to " + std::to_string(total));
+  for (EnvelopePoint& p : points) p.weight /= total;
   return points;
 }
 

@@ -1,8 +1,11 @@
 #include "design/evaluation.hpp"
 
 #include <algorithm>
+#include <map>
+#include <tuple>
 #include <stdexcept>
 
+#include "constraints/assessment.hpp"
 #include "constraints/registry.hpp"
 #include "model/drag_map.hpp"
 #include "model/oil.hpp"
@@ -82,19 +85,18 @@ DesignEvaluator::DesignEvaluator(const model::Case& base, Objective objective, i
     if (points_.empty())
       throw std::invalid_argument("gear " + std::to_string(base_.gear.number) + " has no operating envelope: objective " +
                                   to_string(objective_) + " needs the case's [envelope] (envelope.engine_speeds_rpm, envelope.oil_temps_c)");
+    // Points that differ only in their friction corner share a drag table: keyed by what the
+    // shift is (shift_at), so the set-up is linear in the points.
+    std::map<std::tuple<int, double, double>, const model::ShiftDrag*> by_shift;
     for (const EnvelopePoint& p : points_) {
       alignments_.push_back(base_.envelope.alignments);
-      const model::Case shift = shift_at(base_, p);
-      // Points that differ only in their friction corner share a drag table.
-      const model::ShiftDrag* shared = nullptr;
-      for (std::size_t k = 0; k < point_drag_.size() && !shared; ++k)
-        if (model::same_shift_drag(shift_at(base_, points_[k]), shift)) shared = point_drag_[k];
-      if (shared) {
-        point_drag_.push_back(shared);
-      } else {
-        drags_.push_back(model::make_shift_drag(shift));
-        point_drag_.push_back(drags_.back().get());
+      const auto key = std::tuple{p.previous_gear, p.engine_speed_rad_s, p.oil_temperature_k};
+      auto found = by_shift.find(key);
+      if (found == by_shift.end()) {
+        drags_.push_back(model::make_shift_drag(shift_at(base_, p)));
+        found = by_shift.emplace(key, drags_.back().get()).first;
       }
+      point_drag_.push_back(found->second);
       if (!p.cold && std::find(temperatures.begin(), temperatures.end(), p.oil_temperature_k) == temperatures.end())
         temperatures.push_back(p.oil_temperature_k);
     }
@@ -170,6 +172,9 @@ constraints::GearAssessment DesignEvaluator::recheck(const DesignEvaluation& e) 
   a.feasible = design_shift.outcome == model::Outcome::Engaged;
   for (const constraints::ConstraintResult& r : a.constraints) a.feasible = a.feasible && r.satisfied();
   for (const PointResult& p : e.points) a.feasible = a.feasible && p.margin() >= 0;
+  // What `check` says of the design shift's tooth alignments, so the two verdicts agree.
+  a.alignments = constraints::alignment_coverage(e.design);
+  a.feasible = a.feasible && a.alignments.all_engaged();
   return a;
 }
 

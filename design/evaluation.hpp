@@ -48,7 +48,7 @@ struct DesignEvaluation {
 class DesignEvaluator {
  public:
   /// `design_alignments`: alignments of the design objective's shift (the envelope has its own).
-  DesignEvaluator(const model::Case& base, Objective objective, int design_alignments = 4);
+  DesignEvaluator(const model::Case& base, Objective objective, int design_alignments = 8);
   ~DesignEvaluator();
   DesignEvaluator(const DesignEvaluator&) = delete;
   DesignEvaluator& operator=(const DesignEvaluator&) = delete;

@@ -180,4 +180,14 @@ Front pareto_front(SynchroniserProblem& problem, Measure measure, int points, co
   return front;
 }
 
+bool has_trade_off(const Front& f, double relative_noise) {
+  if (f.points.size() < 2) return false;
+  auto spread = [&](auto value) {
+    double lo = value(f.points.front()), hi = lo;
+    for (const FrontPoint& p : f.points) lo = std::min(lo, value(p)), hi = std::max(hi, value(p));
+    return hi - lo > relative_noise * std::max(std::abs(lo), std::abs(hi));
+  };
+  return spread([](const FrontPoint& p) { return p.objective_s; }) && spread([](const FrontPoint& p) { return p.measure; });
+}
+
 } // namespace syncopt::design

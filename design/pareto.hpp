@@ -43,6 +43,11 @@ struct Front {
   int solves = 0, dominated = 0;  ///< solves run; points dropped as dominated or infeasible
 };
 
+/// Whether the front trades one measure against the other: at least two points whose engagement
+/// times and measures each spread by more than `relative_noise` of their largest (the solvers'
+/// noise), decided from the points, not from how many there are.
+bool has_trade_off(const Front& f, double relative_noise);
+
 /// `points` levels from the fastest design's measure down to the smallest; `backends` each
 /// solve every level and the better feasible answer is kept.
 /// `progress(done, total)` after each solve, if given.

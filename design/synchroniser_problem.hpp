@@ -17,7 +17,7 @@ namespace syncopt::design {
 
 class SynchroniserProblem final : public optim::Problem {
  public:
-  SynchroniserProblem(const model::Case& base, int cone_count, Objective objective, int design_alignments = 4);
+  SynchroniserProblem(const model::Case& base, int cone_count, Objective objective, int design_alignments = 8);
 
   std::vector<optim::Variable> variables() const override;
   std::vector<std::string> constraint_names() const override;

@@ -9,6 +9,7 @@ add_library(syncopt_model
   drag_components.cpp
   dct_drag.cpp
   drag_map.cpp
+  envelope_weights.cpp
 )
 target_include_directories(syncopt_model PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/syncopt>)
 target_link_libraries(syncopt_model

@@ -998,6 +998,10 @@ EngagementResult EngagementSimulator::finish(const Prefix& prefix, std::optional
   return m.complete(prefix.state.result.solver); // the prefix's solver work plus this continuation's
 }
 
+double EngagementSimulator::alignment_for_offset(const Prefix& prefix, double offset_m) const {
+  return offset_m / impl_->c.chamfer.pitch_radius_m - prefix.state.y[PSI];
+}
+
 EngagementResult EngagementSimulator::simulate(std::optional<double> alignment_rad) {
   const auto prefix = run_to_indexing();
   return finish(*prefix, alignment_rad);

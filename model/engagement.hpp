@@ -127,6 +127,9 @@ class EngagementSimulator {
   std::shared_ptr<const Prefix> run_to_indexing();
   /// ...and finish from there for any alignment.
   EngagementResult finish(const Prefix& prefix, std::optional<double> alignment_rad = std::nullopt);
+  /// The alignment psi_0 that puts the nearest gear tooth `offset_m` from the sleeve tooth at x_h
+  /// (e of (M20): 0 is tip on tip, half a pitch the ideal gap), after this prefix.
+  double alignment_for_offset(const Prefix& prefix, double offset_m) const;
 
  private:
   struct Impl;

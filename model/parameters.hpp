@@ -263,6 +263,7 @@ struct DesignRequirements {
   std::optional<double> severe_engine_speed_rad_s; ///< a kick-down: the design shift at this speed
   std::vector<double> oil_temperatures_k;       ///< of the drag map
   int map_speeds = 0;                           ///< engine speeds of the drag map
+  int check_alignments = 8; ///< tooth alignments over one pitch the design shift must engage at (besides the extremes)
 };
 
 /// The operating points a robust design must serve (design/envelope): a grid of the shifts into

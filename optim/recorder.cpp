@@ -5,6 +5,8 @@
 #include <cmath>
 #include <thread>
 
+#include "parallel/threads.hpp"
+
 namespace syncopt::optim {
 
 Recorder::Recorder(Problem& p, const SolverOptions& o)
@@ -80,10 +82,7 @@ std::vector<PointValues> Recorder::at_all(const std::vector<std::vector<double>>
         }
       }
     };
-    std::vector<std::thread> pool;
-    for (std::size_t t = 1; t < workers; ++t) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
+    parallel::run_workers(workers - 1, work);
     for (const auto& e : errors)
       if (e) std::rethrow_exception(e);
     // Recorded in the points' order, so the record is the same for any thread count.

@@ -6,7 +6,14 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
 #include <dlfcn.h>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <thread>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -21,6 +28,7 @@
 #include "model/drag_torque.hpp"
 #include "model/engagement.hpp"
 #include "model/oil.hpp"
+#include "parallel/threads.hpp"
 #include "report/drag_figures.hpp"
 #include "report/engagement_report.hpp"
 
@@ -28,6 +36,69 @@ namespace py = pybind11;
 using namespace syncopt;
 
 namespace {
+
+// threads=: 0 for all cores, else 1 to the CLI's --threads cap (parallel::kMaxThreads).
+int worker_threads(int threads) {
+  if (threads < 0 || threads > parallel::kMaxThreads)
+    throw py::value_error("threads " + std::to_string(threads) + " is outside [0, " + std::to_string(parallel::kMaxThreads) +
+                          "] (0: all cores)");
+  return threads > 0 ? threads : apps::default_threads();
+}
+
+// job(i) for i in [0, n) on `workers` threads without the GIL, while the calling thread takes
+// the GIL back every 0.1 s to let Python see a signal (Ctrl-C, Jupyter's interrupt): then the
+// workers stop after their current item and KeyboardInterrupt (or the handler's exception) is raised.
+void run_interruptibly(std::size_t n, int workers, const std::function<void(std::size_t)>& job) {
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> cancelled{false};
+  std::atomic<std::size_t> running{0};
+  std::vector<std::exception_ptr> errors(n);
+  std::mutex m;
+  std::condition_variable finished;
+  auto worker = [&] {
+    for (std::size_t i = next++; i < n && !cancelled; i = next++) {
+      try {
+        job(i);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+    std::lock_guard lock(m);
+    --running;
+    finished.notify_all();
+  };
+  const std::size_t count = std::max<std::size_t>(1, std::min<std::size_t>(n, static_cast<std::size_t>(workers)));
+  running = count;
+  std::vector<std::thread> pool;
+  bool interrupted = false;
+  {
+    py::gil_scoped_release free;
+    pool = parallel::start_threads(count, worker);
+    {
+      std::lock_guard lock(m);
+      running -= count - pool.size(); // the threads the system refused
+    }
+    std::unique_lock lock(m);
+    while (running > 0) {
+      if (finished.wait_for(lock, std::chrono::milliseconds(100), [&] { return running == 0; })) break;
+      lock.unlock();
+      {
+        py::gil_scoped_acquire python;
+        if (PyErr_CheckSignals() != 0) interrupted = true, cancelled = true;
+      }
+      lock.lock();
+    }
+  }
+  for (std::thread& t : pool) t.join();
+  if (pool.empty() && !interrupted) { // no thread at all: this one works, and signals wait for it
+    py::gil_scoped_release free;
+    running = 1;
+    worker();
+  }
+  if (interrupted) throw py::error_already_set();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
 
 // nlohmann::json -> Python objects, through Python's own json module (exact float round trip).
 py::object to_python(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
@@ -161,18 +232,16 @@ py::list simulate_batch(const std::string& path, const py::dict& base, const py:
     for (std::string& o : overrides_of(v.cast<py::dict>())) s.push_back(std::move(o));
     sets.push_back(std::move(s));
   }
+  const int workers = worker_threads(threads);
   std::vector<cases::CaseSet> resolved(sets.size());
   std::vector<model::EngagementResult> results(sets.size());
-  {
-    py::gil_scoped_release free;
-    const cases::CaseSource source = cases::CaseSource::from_file(case_path_or_default(path));
-    apps::run_parallel(sets.size(), threads > 0 ? threads : apps::default_threads(), [&](std::size_t i) {
-      resolved[i] = source.resolve(sets[i]);
-      const model::Case& c = gear_of(resolved[i], gear);
-      const auto drag = model::make_shift_drag(c);
-      results[i] = model::EngagementSimulator(c, *drag, {}).simulate();
-    });
-  }
+  const cases::CaseSource source = cases::CaseSource::from_file(case_path_or_default(path));
+  run_interruptibly(sets.size(), workers, [&](std::size_t i) {
+    resolved[i] = source.resolve(sets[i]);
+    const model::Case& c = gear_of(resolved[i], gear);
+    const auto drag = model::make_shift_drag(c);
+    results[i] = model::EngagementSimulator(c, *drag, {}).simulate();
+  });
   py::list out;
   for (std::size_t i = 0; i < sets.size(); ++i) out.append(result_dict(resolved[i], gear_of(resolved[i], gear), results[i], false));
   return out;
@@ -184,10 +253,11 @@ py::list check(const cases::CaseSet& set, int gear, const std::vector<double>& o
   else
     for (const model::Case& c : set.gears) selected.push_back(&c);
   const std::vector<double> temps_k = temperatures_k(oil_temps_c);
+  const int workers = worker_threads(threads);
   std::vector<constraints::GearAssessment> all(selected.size());
   {
     py::gil_scoped_release free;
-    apps::run_parallel(selected.size(), threads > 0 ? threads : apps::default_threads(), [&](std::size_t i) { all[i] = constraints::assess_gear(*selected[i], temps_k); });
+    apps::run_parallel(selected.size(), workers, [&](std::size_t i) { all[i] = constraints::assess_gear(*selected[i], temps_k); });
   }
   py::list out;
   for (const auto& a : all) out.append(to_python(apps::assessment_to_json(a)));
@@ -225,10 +295,11 @@ py::list optimise(const cases::CaseSet& set, int gear, const std::string& solver
   o.seed = seed;
   o.alignments = alignments;
   o.max_evaluations = max_evaluations;
+  const int workers = worker_threads(threads);
   nlohmann::json j;
   {
     py::gil_scoped_release free;
-    j = apps::optimise_to_json(set, o, threads);
+    j = apps::optimise_to_json(set, o, workers);
   }
   return to_python(j["gears"]);
 }
@@ -258,7 +329,14 @@ PYBIND11_MODULE(syncopt, m) {
     }
   });
 
-  py::class_<cases::CaseSet>(m, "CaseSet", "A case file resolved with its overrides: one validated case per gear.")
+  py::class_<cases::CaseSet> case_set(m, "CaseSet", "A case file resolved with its overrides: one validated case per gear.");
+  // No CaseSet exists uninitialised: CaseSet.__new__(CaseSet) would make one (pybind11 allocates
+  // without constructing), and a call on it would read garbage. Instances come from C++ casts,
+  // which do not go through __new__.
+  case_set.attr("__new__") = py::staticmethod(py::cpp_function([](const py::args&, const py::kwargs&) -> py::object {
+    throw py::type_error("a CaseSet is made by syncopt.load_case(path, overrides), not directly");
+  }));
+  case_set
       .def_readonly("source", &cases::CaseSet::source)
       .def_readonly("name", &cases::CaseSet::name)
       .def_readonly("default_gear", &cases::CaseSet::default_gear)
@@ -288,7 +366,7 @@ PYBIND11_MODULE(syncopt, m) {
         "Every constraint of each gear (or one): the gear objects of `syncopt check --json`.");
   m.def("optimise", &optimise, py::arg("case"), py::arg("gear") = 0, py::arg("solver") = "nlopt",
         py::arg("objective") = "design", py::arg("algorithm") = "", py::arg("cones") = "", py::arg("starts") = 1,
-        py::arg("seed") = 1u, py::arg("alignments") = 4, py::arg("max_evaluations") = 300, py::arg("threads") = 0,
+        py::arg("seed") = 1u, py::arg("alignments") = 8, py::arg("max_evaluations") = 300, py::arg("threads") = 0,
         "The fastest feasible geometry of each gear (or one): the gear objects of `syncopt optimise --json` "
         "(design, objective_s, margins, active constraints, the manufacturable design, ...).");
   m.def("drag_map", &drag_map, py::arg("case"), py::arg("gear") = 0, py::arg("oil_temps_c") = std::vector<double>{},

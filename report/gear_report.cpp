@@ -202,8 +202,19 @@ Verdict verdict_of(const ReportInputs& in) {
       first = false;
     }
     const auto& design = a.shifts.front().result;
-    if (design.outcome != model::Outcome::Engaged)
+    if (design.outcome != model::Outcome::Engaged) {
       line << (first ? "" : "; ") << "its design shift does not engage (" << model::outcome_name(design.outcome) << ")";
+    } else if (!a.alignments.all_engaged()) {
+      line << (first ? "" : "; ") << "its design shift does not engage at " << a.alignments.runs.size() - a.alignments.engaged() << " of "
+           << a.alignments.runs.size() << " tooth alignments (";
+      bool first_run = true;
+      for (const auto& r : a.alignments.runs)
+        if (r.result.outcome != model::Outcome::Engaged) {
+          line << (first_run ? "" : ", ") << r.what << ": " << model::outcome_name(r.result.outcome);
+          first_run = false;
+        }
+      line << ")";
+    }
     v.lines.push_back(line.str());
     std::ostringstream fix;
     const auto& fixes = i < in.fixes.size() ? in.fixes[i] : std::vector<design::RestoringChange>{};

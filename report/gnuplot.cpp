@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -83,6 +84,30 @@ std::string gnuplot_quote(std::string_view text) {
   return out + "'";
 }
 
+namespace {
+
+// syncopt_plot_<pid>_* directories of processes that no longer exist (killed with SIGKILL, say).
+void remove_stale_plot_directories() {
+  std::error_code ec;
+  const std::filesystem::path tmp = std::filesystem::temp_directory_path(ec);
+  if (ec) return;
+  const std::string prefix = "syncopt_plot_";
+  for (const auto& e : std::filesystem::directory_iterator(tmp, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::size_t end = name.find('_', prefix.size());
+    if (end == std::string::npos || end == prefix.size()) continue;
+    const std::string digits = name.substr(prefix.size(), end - prefix.size());
+    if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9) continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(digits));
+    struct stat st {};
+    if (::lstat(e.path().c_str(), &st) != 0 || st.st_uid != ::getuid() || !S_ISDIR(st.st_mode)) continue; // only our own
+    if (::kill(pid, 0) != 0 && errno == ESRCH) std::filesystem::remove_all(e.path(), ec);
+  }
+}
+
+} // namespace
+
 std::vector<Figure> run_gnuplot(const std::string& script, const std::string& data_name, const std::string& data,
                                 const std::vector<std::string>& outputs) {
   std::vector<Figure> figures;
@@ -91,15 +116,25 @@ std::vector<Figure> run_gnuplot(const std::string& script, const std::string& da
     std::cerr << "syncopt: warning: gnuplot is not on PATH; no figures written\n";
     return figures;
   }
-  std::string pattern = (std::filesystem::temp_directory_path() / "syncopt_plot_XXXXXX").string();
+  remove_stale_plot_directories();
+  // The process id in the name lets a later run remove what a killed one left behind.
+  std::string pattern = (std::filesystem::temp_directory_path() / ("syncopt_plot_" + std::to_string(::getpid()) + "_XXXXXX")).string();
   if (!::mkdtemp(pattern.data())) {
     std::cerr << "syncopt: warning: cannot create a temporary directory for gnuplot (" << std::strerror(errno)
               << "); no figures written\n";
     return figures;
   }
   const TemporaryPath dir{std::filesystem::path(pattern)};
-  std::ofstream(dir.path() / data_name, std::ios::binary) << data;
-  std::ofstream(dir.path() / "plot.gp", std::ios::binary) << script;
+  for (const auto& [name, text] : {std::pair{data_name, data}, std::pair{std::string("plot.gp"), script}}) {
+    std::ofstream file(dir.path() / name, std::ios::binary);
+    file << text;
+    file.close();
+    if (!file) { // a full disk or a file size limit (SIGXFSZ is ignored, so the write fails instead)
+      std::cerr << "syncopt: warning: cannot write gnuplot's input in " << dir.path().string() << " (" << std::strerror(errno)
+                << "); no figures written\n";
+      return figures;
+    }
+  }
   const std::string log = (dir.path() / "gnuplot.log").string();
   const int status = run_child(gnuplot, {"gnuplot", "plot.gp"}, dir.path().string(), log);
   if (WIFSIGNALED(status)) {

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <pthread.h>
 #include <set>
+#include <string>
 #include <thread>
 #include <unistd.h>
 
@@ -21,6 +22,10 @@ std::set<std::filesystem::path>& registry() {
   return paths;
 }
 pid_t running_child = 0; // guarded by registry_mutex()
+std::string& interrupt_note() { // guarded by registry_mutex()
+  static std::string note = "nothing was written";
+  return note;
+}
 
 // The interrupting signals not ignored at startup: a shell ignores SIGINT for a background job
 // and nohup SIGHUP, and that choice is kept.
@@ -42,7 +47,7 @@ sigset_t interrupt_signals() {
     std::filesystem::remove_all(path, ignored);
   }
   const char* name = signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "SIGHUP";
-  const std::string message = std::string("syncopt: interrupted (") + name + "); nothing was written\n";
+  const std::string message = std::string("syncopt: interrupted (") + name + "); " + interrupt_note() + "\n";
   (void)!::write(STDERR_FILENO, message.data(), message.size());
   std::_Exit(128 + signal);
 }
@@ -52,6 +57,9 @@ sigset_t interrupt_signals() {
 void exit_interrupted(int signal) { on_interrupt(signal); }
 
 void install_interrupt_handling() {
+  // Past a file size limit (ulimit -f) a write fails with EFBIG instead of killing the process,
+  // so it is a write error like a full disk: exit 2, temporaries removed.
+  std::signal(SIGXFSZ, SIG_IGN);
   const sigset_t set = interrupt_signals();
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
   std::thread([set] {
@@ -75,6 +83,11 @@ TemporaryPath::~TemporaryPath() {
 }
 
 std::unique_lock<std::mutex> hold_interruption() { return std::unique_lock(registry_mutex()); }
+
+void set_interrupt_note(std::string note) {
+  std::lock_guard lock(registry_mutex());
+  interrupt_note() = std::move(note);
+}
 
 void set_running_child(pid_t pid) {
   std::lock_guard lock(registry_mutex());

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <mutex>
+#include <string>
 #include <sys/types.h>
 
 namespace syncopt::report {
@@ -32,6 +33,10 @@ std::unique_lock<std::mutex> hold_interruption();
 /// Ends the run as an interruption by `signal` would (a child stopped by Ctrl-C means the user
 /// pressed it): temporaries removed, exit 128 + signal.
 [[noreturn]] void exit_interrupted(int signal);
+
+/// What an interruption says was kept (default: "nothing was written"); a command that keeps
+/// finished work as it goes (study) says where it is and how to go on.
+void set_interrupt_note(std::string note);
 
 /// The child process to stop on interruption (0: none).
 void set_running_child(pid_t pid);

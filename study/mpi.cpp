@@ -2,7 +2,10 @@
 
 #include <mpi.h>
 
+#include <cstdlib>
 #include <cstring>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -81,6 +84,27 @@ MpiSession::~MpiSession() { MPI_Finalize(); }
 void MpiSession::abort(int code) const {
   MPI_Abort(MPI_COMM_WORLD, code);
   std::abort(); // not reached
+}
+
+std::string broadcast_from_first_rank(const MpiSession& session, const std::string& text) {
+  unsigned long long bytes = session.rank() == 0 ? text.size() : 0;
+  check(MPI_Bcast(&bytes, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD), "broadcasting a length");
+  std::string out = session.rank() == 0 ? text : std::string(bytes, '\0');
+  check(MPI_Bcast(out.data(), static_cast<int>(bytes), MPI_CHAR, 0, MPI_COMM_WORLD), "broadcasting text");
+  return out;
+}
+
+std::string mpi_start_problem() {
+  const char* tmpdir = std::getenv("TMPDIR");
+  const std::string dir = tmpdir && *tmpdir ? tmpdir : "/tmp";
+  struct stat st {};
+  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+    return "the temporary directory " + dir + (tmpdir ? " (TMPDIR)" : "") + " does not exist; Open MPI keeps its session files "
+           "there: set TMPDIR to a writable directory";
+  if (::access(dir.c_str(), W_OK | X_OK) != 0)
+    return "the temporary directory " + dir + (tmpdir ? " (TMPDIR)" : "") + " is not writable; Open MPI keeps its session files "
+           "there: set TMPDIR to a writable directory";
+  return "";
 }
 
 std::unique_ptr<RemoteWorkers> mpi_remote_workers(const MpiSession& session) {

@@ -7,6 +7,7 @@
 // calls MPI (MPI_THREAD_FUNNELED).
 
 #include <memory>
+#include <string>
 
 #include "study/runner.hpp"
 
@@ -26,6 +27,13 @@ class MpiSession {
  private:
   int rank_ = 0, ranks_ = 1;
 };
+
+/// Rank 0's `text` on every rank (a collective call: every rank makes it).
+std::string broadcast_from_first_rank(const MpiSession& session, const std::string& text);
+
+/// Why Open MPI could not start here (its session directory needs a writable TMPDIR), in our
+/// words; empty when it can. Checked before MPI_Init, which would end the process with its own text.
+std::string mpi_start_problem();
 
 /// Rank 0's view of ranks 1..n-1, for run_study.
 std::unique_ptr<RemoteWorkers> mpi_remote_workers(const MpiSession& session);

@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "constraints/closed_form.hpp"
+#include "parallel/threads.hpp"
 #include "model/drag_torque.hpp"
 
 namespace syncopt::study {
@@ -88,7 +89,26 @@ std::string drawn_fields(const Sample& s) {
   return row;
 }
 
-// The rows already in the file: checked to be this study's, cut after the last whole one.
+bool known_outcome(const std::string& name) {
+  if (name == kRejectedOutcome) return true;
+  for (int o = 0; o <= static_cast<int>(model::Outcome::SolverFailure); ++o)
+    if (name == model::outcome_name(static_cast<model::Outcome>(o))) return true;
+  return false;
+}
+
+std::size_t row_fields(const Sampler& sampler) {
+  return 2 + sampler.plan().keys.size() + 8 + (sampler.plan().margins ? std::size(kSampleConstraints) : 0);
+}
+
+std::string read_whole(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The rows already in the file: every whole row checked to be this study's (its form, its drawn
+// values, its outcome) before anything runs; the file is cut after the last whole one.
 std::uint64_t rows_to_keep(const Sampler& sampler, const std::filesystem::path& csv) {
   std::ifstream in(csv, std::ios::binary);
   if (!in) throw StudyFileError(csv.string() + ": cannot be read to resume");
@@ -98,24 +118,24 @@ std::uint64_t rows_to_keep(const Sampler& sampler, const std::filesystem::path& 
                                 "remove it or choose another --out");
   std::uint64_t rows = 0;
   std::streamoff whole_end = in.tellg();
-  std::string last;
+  const std::size_t fields = row_fields(sampler);
+  const std::size_t outcome_at = 2 + sampler.plan().keys.size();
+  auto refuse = [&](const std::string& why) {
+    throw std::invalid_argument(csv.string() + ": row " + std::to_string(rows) + " (line " + std::to_string(rows + 2) + ") " + why +
+                                "; the file is not this study's whole rows: remove it or choose another --out");
+  };
   while (std::getline(in, line)) {
     if (in.eof()) break; // no line end: cut short by the kill
-    last = line;
+    if (rows >= sampler.samples())
+      throw std::invalid_argument(csv.string() + ": holds more than this study's " + std::to_string(sampler.samples()) + " samples");
+    const std::vector<std::string> f = split_csv_line(line);
+    if (f.size() != fields) refuse("has " + std::to_string(f.size()) + " fields, not " + std::to_string(fields));
+    // The drawn fields alone say whether the row is this plan's sample (no engagement needed).
+    const std::string drawn = drawn_fields(sampler.sample(rows)) + ",";
+    if (line.compare(0, drawn.size(), drawn) != 0) refuse("is not what this study draws for it (another seed, distribution or sampling, or edited)");
+    if (!known_outcome(f[outcome_at])) refuse("has the unknown outcome '" + f[outcome_at] + "'");
     ++rows;
     whole_end = in.tellg();
-  }
-  if (rows > sampler.samples())
-    throw std::invalid_argument(csv.string() + ": holds " + std::to_string(rows) + " samples, more than this study's " +
-                                std::to_string(sampler.samples()));
-  if (rows > 0) {
-    // The last whole row must start with what this plan draws for its index (same seed, keys,
-    // sampling): the drawn fields alone, no engagement needed.
-    const std::string drawn = drawn_fields(sampler.sample(rows - 1)) + ",";
-    if (last.compare(0, drawn.size(), drawn) != 0)
-      throw std::invalid_argument(csv.string() + ": row " + std::to_string(rows - 1) +
-                                  " is not what this study draws (another seed, distribution or sampling); remove it or "
-                                  "choose another --out");
   }
   in.close();
   std::error_code ec;
@@ -125,6 +145,43 @@ std::uint64_t rows_to_keep(const Sampler& sampler, const std::filesystem::path& 
 }
 
 } // namespace
+
+std::string study_fingerprint(const Sampler& sampler, const std::vector<std::pair<std::string, std::string>>& identity) {
+  const StudyPlan& plan = sampler.plan();
+  std::string out = "syncopt study fingerprint 1\n";
+  for (const auto& [name, value] : identity) out.append(name).append(": ").append(value).append("\n");
+  out.append("gear: ").append(std::to_string(plan.gear)).append("\n");
+  out.append("samples: ").append(std::to_string(sampler.samples())).append("\n");
+  out.append("seed: ").append(std::to_string(plan.seed)).append("\n");
+  const char* sampling = plan.sampling == Sampling::LatinHypercube ? "lhs" : plan.sampling == Sampling::FullFactorial ? "factorial" : "mc";
+  out.append("sampling: ").append(sampling).append("\n");
+  std::string alignment;
+  if (plan.alignment_rad) put_number(alignment, *plan.alignment_rad);
+  out.append("alignment: ").append(plan.alignment_rad ? alignment.substr(1) : "uniform over one pitch").append("\n");
+  out.append("margins: ").append(plan.margins ? "yes" : "no").append("\n");
+  for (std::size_t i = 0; i < plan.keys.size(); ++i)
+    out.append("vary ").append(std::to_string(i + 1)).append(": ").append(plan.keys[i].key).append("=").append(distribution_text(plan.keys[i])).append("\n");
+  return out;
+}
+
+std::filesystem::path fingerprint_path(const std::filesystem::path& csv) { return csv.parent_path() / "study.fingerprint"; }
+
+std::string fingerprint_difference(const std::string& a, const std::string& b, const std::string& a_name, const std::string& b_name) {
+  if (a == b) return "";
+  std::istringstream in_a(a), in_b(b);
+  std::string la, lb;
+  for (;;) {
+    const bool ha = static_cast<bool>(std::getline(in_a, la)), hb = static_cast<bool>(std::getline(in_b, lb));
+    if (!ha && !hb) return "they differ in their line ends";
+    if (ha && hb && la == lb) continue;
+    if (!hb) return a_name + " has '" + la + "', " + b_name + " none";
+    if (!ha) return b_name + " has '" + lb + "', " + a_name + " none";
+    const std::size_t colon = la.find(": ");
+    if (colon != std::string::npos && lb.compare(0, colon + 2, la, 0, colon + 2) == 0)
+      return la.substr(0, colon) + " " + la.substr(colon + 2) + " in " + a_name + ", " + lb.substr(colon + 2) + " in " + b_name;
+    return "'" + la + "' in " + a_name + ", '" + lb + "' in " + b_name;
+  }
+}
 
 std::string csv_header(const Sampler& sampler) {
   std::string h = "sample";
@@ -177,10 +234,10 @@ std::string block_rows(const Sampler& sampler, std::uint64_t from, std::uint64_t
       errors[p] = std::current_exception();
     }
   };
-  std::vector<std::thread> pool;
-  for (std::uint64_t p = 1; p < parts; ++p) pool.emplace_back(part, p);
-  part(0);
-  for (std::thread& t : pool) t.join();
+  std::atomic<std::uint64_t> next_part{0};
+  parallel::run_workers(parts - 1, [&] {
+    for (std::uint64_t p = next_part++; p < parts; p = next_part++) part(p);
+  });
   std::string all;
   for (std::uint64_t p = 0; p < parts; ++p) {
     if (errors[p]) std::rethrow_exception(errors[p]);
@@ -194,7 +251,30 @@ std::uint64_t run_study(const Sampler& sampler, const std::filesystem::path& csv
   const bool exists = std::filesystem::exists(csv);
   if (exists && !options.resume)
     throw std::invalid_argument(csv.string() + " exists: --resume continues its study, or remove it");
+  const std::filesystem::path print = fingerprint_path(csv);
+  if (exists && !options.fingerprint.empty()) { // what defines the study first, then every row's form
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(print, ec))
+      throw std::invalid_argument(print.string() + " is missing: the study's definition is unknown, so its rows cannot be "
+                                  "continued safely; run the study again into a new --out");
+    const std::string difference = fingerprint_difference(read_whole(print), options.fingerprint, "the file's study", "this command");
+    if (!difference.empty())
+      throw std::invalid_argument("--resume: " + csv.parent_path().string() + " holds another study (" + difference +
+                                  "); resume it with its own options, or choose another --out");
+  }
   const std::uint64_t first = exists ? rows_to_keep(sampler, csv) : 0;
+  if (!exists && !options.fingerprint.empty()) {
+    const std::filesystem::path part = print.string() + ".part";
+    {
+      std::ofstream f(part, std::ios::binary | std::ios::trunc);
+      f << options.fingerprint;
+      f.close();
+      if (!f) throw StudyFileError(print.string() + ": cannot be written");
+    }
+    std::error_code ec;
+    std::filesystem::rename(part, print, ec);
+    if (ec) throw StudyFileError(print.string() + ": cannot be written: " + ec.message());
+  }
   std::ofstream out(csv, std::ios::binary | std::ios::app);
   if (!out) throw StudyFileError(csv.string() + ": cannot be opened for writing");
   if (!exists) out << csv_header(sampler) << std::flush;
@@ -235,8 +315,8 @@ std::uint64_t run_study(const Sampler& sampler, const std::filesystem::path& csv
       changed.notify_all();
     }
   };
-  std::vector<std::thread> pool;
-  for (int i = 0; i < threads; ++i) pool.emplace_back(worker);
+  std::vector<std::thread> pool = parallel::start_threads(static_cast<std::size_t>(threads), worker);
+  if (pool.empty()) throw StudyFileError("the system refused every worker thread (a process or memory limit); nothing was run");
   const auto t0 = std::chrono::steady_clock::now();
   auto last_report = t0;
   // The other processes' requests and rows, served between writes (never under the lock).

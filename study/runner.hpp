@@ -32,7 +32,20 @@ struct StudyOptions {
   int threads = 1;
   std::uint64_t block_samples = 64; ///< samples a worker takes at a time
   bool resume = false;              ///< continue the file's study (else the file must not exist)
+  /// Everything that defines the study, one "name: value" line each (study_fingerprint): written
+  /// beside the rows before the first one, and compared first on --resume.
+  std::string fingerprint;
 };
+
+/// The fingerprint of a study: its plan (keys and distributions, sampling, seed, samples,
+/// alignment, margins) and `identity` lines the caller adds (version, resolved case hash, ...).
+std::string study_fingerprint(const Sampler& sampler, const std::vector<std::pair<std::string, std::string>>& identity);
+
+/// The fingerprint file of a study file: DIR/study.fingerprint beside DIR/study.csv.
+std::filesystem::path fingerprint_path(const std::filesystem::path& csv);
+
+/// The first line where two fingerprints differ, as "gear 4 in A, 3 in B"; empty when they agree.
+std::string fingerprint_difference(const std::string& a, const std::string& b, const std::string& a_name, const std::string& b_name);
 
 struct Progress {
   std::uint64_t done = 0, total = 0; ///< samples in the file

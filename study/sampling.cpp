@@ -112,6 +112,13 @@ Sampler::Sampler(StudyPlan plan, model::Case nominal) : plan_(std::move(plan)), 
         throw std::invalid_argument("--vary " + k.key + "=" + distribution_text(k) + ": " + shortest(v) +
                                     " is outside the key's accepted range " + range);
     };
+    // A normal wider than the whole range is a uniform over it, and its truncation by inversion
+    // would cancel (both tails round to 1/2): refused. With the nominal inside the range and the
+    // SD at most its width, Phi(b) - Phi(a) >= Phi(1) - 1/2, so the inversion keeps its digits.
+    if (k.distribution == Distribution::Normal && k.sd > spec->max - spec->min)
+      throw std::invalid_argument("--vary " + k.key + "=" + distribution_text(k) + ": the standard deviation exceeds the width " +
+                                  shortest(spec->max - spec->min) + " of the key's accepted range " + range +
+                                  "; a normal that wide is a uniform: give uniform:LOW:HIGH");
     if (k.distribution == Distribution::Uniform) require_inside(k.low), require_inside(k.high);
     for (double v : k.values) require_inside(v);
     if (k.distribution == Distribution::Values && k.values.empty()) throw std::invalid_argument("--vary " + k.key + ": no values");

@@ -19,6 +19,7 @@ add_executable(syncopt_tests
   figures_test.cpp
   cli_numbers_test.cpp
   study_test.cpp
+  reliability_test.cpp
 )
 if(SYNCOPT_MPI)
   target_sources(syncopt_tests PRIVATE study_mpi_test.cpp)

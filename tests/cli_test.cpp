@@ -83,7 +83,7 @@ std::vector<BadInput> bad_inputs() {
       {"max_force_inconsistent", edited("dead_volume_cm3 = 5.0", "max_sleeve_force_n = 500.0\ndead_volume_cm3 = 5.0"), "",
        {"actuator.max_sleeve_force_n: given 500 N, but supply pressure x piston area is 353"}},
       {"every_problem_at_once", edited("mass_kg = 0.06", "mass_kg = -1.0").replace(text.find("teeth = 36"), 10, "teeth = 2 "), "",
-       {"ring.mass_kg: value -1 kg", "chamfer.teeth: value 2 is outside the accepted range an integer in [3, 500]", "2 problem(s)"}},
+       {"ring.mass_kg: value -1 kg", "chamfer.teeth: value 2 is outside the accepted range [3, 500]", "2 problem(s)"}},
       {"missing_file", "", "'/nonexistent/case.toml'", {"/nonexistent/case.toml: cannot read the case file"}},
       {"set_bad_path", "", "--set cone.angel_deg=7", {"--set #1 'cone.angel_deg=7': cone.angel_deg: unknown key; did you mean 'cone.angle_deg'?"}},
       {"set_bad_value", "", "--set cone.angle_deg=abc", {"--set #1 'cone.angle_deg=abc': cone.angle_deg: expected a number in [1, 45] deg, got a string \"abc\""}},

@@ -158,7 +158,7 @@ INSTANTIATE_TEST_SUITE_P(
         Probe{"pareto_versus_empty", "pareto --versus ''", 2, "--versus"},
         Probe{"optimise_objective_nan", "optimise --objective nan", 2, "--objective: nan not in {design,mean,worst}"},
         Probe{"envelope_speed_nan", "case check " + kDct6 + "--set 'envelope.engine_speeds_rpm=[nan]'", 2,
-              "envelope.engine_speeds_rpm: element 1 nan is outside the accepted range each in (0, 20000] rpm"},
+              "envelope.engine_speeds_rpm: element 1 nan is outside the accepted range (0, 20000] rpm"},
         Probe{"envelope_speed_inf", "case check " + kDct6 + "--set 'envelope.engine_speeds_rpm=[inf]'", 2,
               "envelope.engine_speeds_rpm: element 1 inf is outside"},
         Probe{"envelope_speeds_empty", "case check " + kDct6 + "--set 'envelope.engine_speeds_rpm=[]'", 2,

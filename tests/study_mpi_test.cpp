@@ -49,6 +49,8 @@ TEST(StudyMpi, ResumeOnTwoRanksEqualsAnUninterruptedRun) {
   const std::string full = test::read_text(dir / "whole" / "study.csv");
   std::filesystem::create_directories(dir / "cut");
   test::write_text(dir / "cut" / "study.csv", full.substr(0, full.size() / 3));
+  // The killed run had written its fingerprint before its first row.
+  std::filesystem::copy_file(dir / "whole" / "study.fingerprint", dir / "cut" / "study.fingerprint");
   const test::CliResult r = mpirun("--threads 1 --out '" + (dir / "cut").string() + "' " + kStudy + " --resume", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(test::read_text(dir / "cut" / "study.csv"), full);

@@ -113,13 +113,15 @@ TEST(StudySampler, LatinHypercubeUsesEveryStratumOnce) {
 TEST(StudySampler, NormalHasTheCasesMeanAndStaysInTheAcceptedRange) {
   const model::Case c = paper_case();
   const std::uint64_t n = 20000;
-  const Sampler s(plan_of({"cone.angle_deg=normal:0.2", "cone.friction_dynamic=normal:5"}, Sampling::MonteCarlo, n), c);
+  // A standard deviation as wide as the range (0, 1) is truncated hard; a wider one is refused.
+  EXPECT_THROW(Sampler(plan_of({"cone.friction_dynamic=normal:5"}, Sampling::MonteCarlo, n), c), std::invalid_argument);
+  const Sampler s(plan_of({"cone.angle_deg=normal:0.2", "cone.friction_dynamic=normal:1"}, Sampling::MonteCarlo, n), c);
   double sum = 0, sum2 = 0;
   for (std::uint64_t k = 0; k < n; ++k) {
     const Sample x = s.sample(k);
     sum += x.values[0];
     sum2 += x.values[0] * x.values[0];
-    EXPECT_GT(x.values[1], 0.0); // friction's range is (0, 1): a standard deviation of 5 is truncated
+    EXPECT_GT(x.values[1], 0.0); // friction's range is (0, 1): a standard deviation of 1 is truncated
     EXPECT_LT(x.values[1], 1.0);
     EXPECT_GE(x.alignment_rad, 0.0);
     EXPECT_LT(x.alignment_rad, 2 * model::kPi / c.chamfer.teeth);
@@ -204,6 +206,8 @@ TEST(StudyCommand, ResumedStudyEqualsAnUninterruptedOne) {
   // A killed run: the file ends part-way through a row.
   std::filesystem::create_directories(dir / "cut");
   test::write_text(dir / "cut" / "study.csv", full.substr(0, full.size() * 3 / 5));
+  // The killed run had written its fingerprint before its first row.
+  std::filesystem::copy_file(dir / "whole" / "study.fingerprint", dir / "cut" / "study.fingerprint");
   const test::CliResult resumed = test::run_cli("--threads 2 --json --out '" + (dir / "cut").string() + "' " + kStudy + " --resume", dir);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_EQ(test::read_text(dir / "cut" / "study.csv"), full);
@@ -214,7 +218,7 @@ TEST(StudyCommand, ResumedStudyEqualsAnUninterruptedOne) {
   // Another study's file is refused, and a finished directory is not overwritten.
   const test::CliResult other = test::run_cli("--out '" + (dir / "cut").string() + "' " + kStudy + " --seed 2 --resume", dir);
   EXPECT_EQ(other.exit_code, 2);
-  EXPECT_NE(other.err.find("is not what this study draws"), std::string::npos) << other.err;
+  EXPECT_NE(other.err.find("seed 1 in the file's study, 2 in this command"), std::string::npos) << other.err;
   const test::CliResult again = test::run_cli("--out '" + (dir / "cut").string() + "' " + kStudy, dir);
   EXPECT_EQ(again.exit_code, 2);
   EXPECT_EQ(test::read_text(dir / "cut" / "study.csv"), full);
