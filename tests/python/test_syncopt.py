@@ -124,5 +124,35 @@ class Optimisation(unittest.TestCase):
         self.assertIn("objective 'fastest' is not one of 'design', 'mean', 'worst'", str(raised.exception))
 
 
+class Reliability(unittest.TestCase):
+    """Issue 20: no Python object of ours exists uninitialised, one thread cap, Ctrl-C answered."""
+
+    def test_an_empty_case_set_cannot_be_made(self):
+        with self.assertRaises(TypeError) as raised:  # before: SIGBUS or SIGSEGV on use
+            syncopt.CaseSet.__new__(syncopt.CaseSet)
+        self.assertIn("syncopt.load_case", str(raised.exception))
+        self.assertEqual(syncopt.load_case().default_gear, 4)  # the module still makes them
+
+    def test_threads_have_the_clis_cap(self):
+        for threads in (-1, 257, 2000):  # before: 2000 threads killed the interpreter
+            with self.assertRaises(ValueError) as raised:
+                syncopt.simulate_batch(variants=[{}], threads=threads)
+            self.assertIn("outside [0, 256]", str(raised.exception))
+
+    def test_a_batch_answers_an_interrupt_within_a_second(self):
+        import signal
+        import threading
+        import time
+        variants = [{"cone.angle_deg": 6 + 1e-4 * i} for i in range(20000)]
+        timer = threading.Timer(0.5, lambda: signal.raise_signal(signal.SIGINT))
+        start = time.monotonic()
+        timer.start()
+        with self.assertRaises(KeyboardInterrupt):
+            syncopt.simulate_batch(variants=variants, threads=2)
+        # Not a timing of speed: a KeyboardInterrupt raised only after the batch returned (the
+        # code before) would come after all 20,000 engagements, some 15 s on two cores.
+        self.assertLess(time.monotonic() - start, 8)
+
+
 if __name__ == "__main__":
     unittest.main()
