@@ -26,7 +26,9 @@ std::string check_number(const std::string& option, const std::string& text, con
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
   if (end == text.c_str() || *end != '\0') return who + "'" + text + "' is not a number" + accepted;
-  if (!std::isfinite(value) || errno == ERANGE) return who + "'" + text + "' is not a finite number" + accepted;
+  // ERANGE also flags an underflow (1e-320, a subnormal or zero): a finite number, judged by its range.
+  const bool overflow = errno == ERANGE && std::abs(value) > 1;
+  if (!std::isfinite(value) || overflow) return who + "'" + text + "' is not a finite number" + accepted;
   if (value < rule.min || value > rule.max) return who + text + " is outside the accepted range " + range_text(rule);
   if (out) *out = value;
   return "";

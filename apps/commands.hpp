@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "parallel/cancellation.hpp"
 #include "apps/cli_common.hpp"
 #include "constraints/assessment.hpp"
 
@@ -46,6 +47,8 @@ struct OptimiseOptions {
   int alignments = 8; // the case default of constraints.check_alignments: the optimiser sees the pitch sample check does
   int max_evaluations = 300;
   std::string objective = "design"; ///< design, mean or worst (design/evaluation.hpp)
+  const parallel::CancelToken* cancel = nullptr; ///< set from outside: the solves end with parallel::Cancelled
+  bool progress = true; ///< a line on stderr every 2 s of a solve (evaluations, best feasible time)
 };
 
 /// The accepted ranges of OptimiseOptions, for the CLI's options and the Python module alike.

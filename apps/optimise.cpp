@@ -1,6 +1,7 @@
 // `syncopt optimise`: per gear, the cone and chamfer geometry that engages fastest with every
 // constraint satisfied, by NLopt and/or Ipopt; gears in parallel.
 
+#include <chrono>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -227,6 +228,7 @@ OptimiseRun optimise_study(const cases::CaseSet& set, const OptimiseOptions& o, 
   base.seed = o.seed;
   base.max_evaluations = o.max_evaluations;
   base.threads = threads; // a finite difference's points, inside each job
+  base.cancel = o.cancel;
   struct Job {
     const model::Case* c;
     optim::Backend backend;
@@ -245,7 +247,20 @@ OptimiseRun optimise_study(const cases::CaseSet& set, const OptimiseOptions& o, 
     if (o.cones == "auto") counts = {1, 2, 3};
     else if (o.cones.empty()) counts = {jobs[i].c->cone.count};
     else counts = {std::stoi(o.cones)};
-    results[i] = optimise_gear(*jobs[i].c, jobs[i].backend, base, counts, objective, o.alignments);
+    optim::SolverOptions job_options = base;
+    if (o.progress) {
+      auto last = std::chrono::steady_clock::now();
+      job_options.progress = [&, i, last](int evaluations, double best_s) mutable {
+        const auto now = std::chrono::steady_clock::now();
+        if (now - last < std::chrono::seconds(2)) return;
+        last = now;
+        std::lock_guard<std::mutex> lock(progress);
+        std::cerr << "optimise: gear " << jobs[i].c->gear.number << " " << optim::name_of(jobs[i].backend) << ": " << evaluations
+                  << " evaluations, best feasible " << (std::isnan(best_s) ? std::string("none yet") : std::to_string(best_s * 1e3) + " ms")
+                  << "\n";
+      };
+    }
+    results[i] = optimise_gear(*jobs[i].c, jobs[i].backend, job_options, counts, objective, o.alignments);
     std::lock_guard<std::mutex> lock(progress);
     std::cerr << "optimise: gear " << results[i].gear << " " << optim::name_of(results[i].backend) << ": " << results[i].result.brief() << "\n";
   });

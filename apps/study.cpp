@@ -73,8 +73,12 @@ fs::path study_csv(const std::string& out_dir, bool resume) {
   const fs::path dir(out_dir), csv = dir / "study.csv";
   std::error_code ec;
   if (resume) {
-    if (!fs::is_regular_file(csv, ec))
+    const fs::file_status st = fs::status(csv, ec);
+    if (!fs::exists(st))
       throw OutputError("--resume: " + csv.string() + " does not exist; run the study without --resume first");
+    if (!fs::is_regular_file(st))
+      throw OutputError("--resume: " + csv.string() + " is " + (fs::is_directory(st) ? "a directory" : "not a regular file (a FIFO, a device?)") +
+                        ", not a study's rows; give the --out of a study");
     return csv;
   }
   if (fs::exists(dir, ec) && (!fs::is_directory(dir, ec) || !fs::is_empty(dir, ec)))
@@ -94,14 +98,9 @@ std::string percent(double f) {
 } // namespace
 
 int run_study(const CommonOptions& options, const StudyCliOptions& o) {
-#ifdef SYNCOPT_MPI
-  if (const std::string problem = study::mpi_start_problem(); !problem.empty()) throw OutputError("study: " + problem);
-  const study::MpiSession session;
-  const int rank = session.ranks() > 1 ? session.rank() : 0, ranks = session.ranks();
-#else
-  const int rank = 0, ranks = 1;
-#endif
-  // Every rank reads and checks the same inputs, so bad input ends them all alike (exit 2).
+  // Every rank reads and checks the same inputs before MPI starts (its start takes a while, and
+  // a rank that never starts it ends the job through mpirun alike), so bad input ends them all
+  // alike with exit 2.
   const cases::CaseSet set = load_cases(options);
   const model::Case& nominal = set.gear(o.gear > 0 ? o.gear : set.default_gear);
   study::StudyPlan plan;
@@ -113,6 +112,13 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
   plan.margins = o.margins;
   for (const std::string& v : o.vary) plan.keys.push_back(study::parse_uncertain_key(v));
   const study::Sampler sampler(plan, nominal);
+#ifdef SYNCOPT_MPI
+  if (const std::string problem = study::mpi_start_problem(); !problem.empty()) throw OutputError("study: " + problem);
+  const study::MpiSession session;
+  const int rank = session.ranks() > 1 ? session.rank() : 0, ranks = session.ranks();
+#else
+  const int rank = 0, ranks = 1;
+#endif
 
   if (o.sample && rank > 0) return 0;
   if (o.sample) { // one sample's case, loadable as a case file

@@ -30,6 +30,25 @@ std::string csv_field(const std::string& text) {
 }
 } // namespace
 
+// What a figure can show: a series of at most kFigureSamples points (first and last kept), and
+// at most kFigureSeries series (evenly chosen, both ends kept); sweep.csv keeps every value.
+constexpr std::size_t kFigureSamples = 400, kFigureSeries = 12;
+
+void decimate(std::vector<model::TraceSample>& trace) {
+  if (trace.size() <= kFigureSamples) return;
+  std::vector<model::TraceSample> kept;
+  kept.reserve(kFigureSamples);
+  for (std::size_t k = 0; k < kFigureSamples; ++k) kept.push_back(trace[k * (trace.size() - 1) / (kFigureSamples - 1)]);
+  trace = std::move(kept);
+}
+
+std::vector<std::size_t> drawn_series(std::size_t count) {
+  std::vector<std::size_t> out;
+  const std::size_t n = std::min(count, kFigureSeries);
+  for (std::size_t k = 0; k < n; ++k) out.push_back(n == 1 ? 0 : k * (count - 1) / (n - 1));
+  return out;
+}
+
 std::vector<std::string> sweep_values(const SweepOptions& o) {
   if (!o.values.empty()) return o.values;
   std::vector<std::string> out;
@@ -83,6 +102,7 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
     model::SimulationOptions sim;
     sim.record_trace = !options.out_dir.empty();
     points[i] = {values[i], model::EngagementSimulator(cases_to_run[i], *drags[first_with_drag[i]], sim).simulate()};
+    decimate(points[i].result.trace); // memory bounded by the number of values
     std::lock_guard lock(progress);
     if (++done % 50 == 0 || done == values.size())
       std::cerr << "sweep: " << done << " of " << values.size() << " values of " << o.param << " simulated\n";
@@ -137,19 +157,24 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
     const std::string quantity = spec ? std::string(spec->meaning) : o.param;
     const std::string unit = spec && !spec->unit.empty() ? " " + std::string(spec->unit) : "";
     std::ostringstream traces, plot;
-    for (size_t i = 0; i < points.size(); ++i) {
+    const std::vector<std::size_t> drawn = drawn_series(points.size());
+    for (size_t k = 0; k < drawn.size(); ++k) {
+      const std::size_t i = drawn[k];
       for (const auto& s : points[i].result.trace) traces << s.t_s * 1e3 << " " << s.x_m * 1e3 << "\n";
       traces << "\n\n";
       const model::EngagementResult& r = points[i].result;
       const std::string failed = r.outcome == model::Outcome::Engaged ? "" : std::string(" (") + model::outcome_name(r.outcome) + ")";
-      plot << (i ? ", " : "") << "'traces.dat' index " << i << " with lines lw 2" << (failed.empty() ? "" : " dt 2") << " title "
+      plot << (k ? ", " : "") << "'traces.dat' index " << k << " with lines lw 2" << (failed.empty() ? "" : " dt 2") << " title "
            << gnuplot_quote(quantity + " = " + points[i].value + unit + failed);
     }
     std::string script;
     for (const std::string term : {"svg size 900,500 dynamic", "pngcairo size 900,500"}) {
       const std::string ext = term.rfind("svg", 0) == 0 ? "svg" : "png";
       script += "set terminal " + term + " noenhanced\nset output 'sleeve_displacement." + ext +
-                "'\nset grid\nset key bottom right\nset title " + gnuplot_quote("Sleeve displacement, " + quantity + " (" + o.param + ") varied; dashed: failed") + "\n"
+                "'\nset grid\nset key bottom right\nset title " + gnuplot_quote("Sleeve displacement, " + quantity + " (" + o.param + ") varied; dashed: failed" +
+                                                         (drawn.size() < points.size() ? "; " + std::to_string(drawn.size()) + " of " +
+                                                                                               std::to_string(points.size()) + " values drawn"
+                                                                                         : "")) + "\n"
                 "set xlabel 'time [ms]'\nset ylabel 'sleeve position [mm]'\nplot " + plot.str() + "\n";
     }
     const auto figures = run_gnuplot(script, "traces.dat", traces.str(), {"sleeve_displacement.svg", "sleeve_displacement.png"});

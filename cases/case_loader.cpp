@@ -286,10 +286,17 @@ void parse_overrides(const std::vector<std::string>& args, OverrideStore& store,
     if (path.rfind("gears.", 0) == 0) {
       const auto dot = path.find('.', 6);
       const std::string number = path.substr(6, dot == std::string::npos ? std::string::npos : dot - 6);
-      char* end = nullptr;
-      const long n = std::strtol(number.c_str(), &end, 10);
-      if (number.empty() || *end != '\0' || n < 1 || n > 10 || dot == std::string::npos) {
-        diags.push_back({where, path, "expected gears.N.section.key with N a gear number 1..10"});
+      // Digits only ("+4", " 4", "04" are not gear numbers: strtol would take them), then a key.
+      const bool digits = !number.empty() && number.size() <= 2 && number[0] != '0' &&
+                          number.find_first_not_of("0123456789") == std::string::npos;
+      const long n = digits ? std::strtol(number.c_str(), nullptr, 10) : 0;
+      if (!digits || n < 1 || n > 10 || dot == std::string::npos) {
+        diags.push_back({where, path, "expected gears.N.section.key with N a gear number 1..10 (digits only)"});
+        continue;
+      }
+      if (dot + 1 == path.size()) {
+        diags.push_back({where, path, "no key after gears." + number + ".; expected gears." + number + ".section.key, e.g. gears." +
+                                          number + ".cone.angle_deg"});
         continue;
       }
       gear = static_cast<int>(n);

@@ -38,6 +38,7 @@ bool Recorder::cached(const double* u, PointValues* v) const {
 }
 
 PointValues Recorder::computed(const double* u) const {
+  if (options_.cancel) options_.cancel->throw_if_cancelled(); // between evaluations, never inside one
   PointValues v = problem_.evaluate(unscale(u));
   if (v.ok) {
     bool finite = std::isfinite(v.objective) && static_cast<int>(v.constraints.size()) == m();
@@ -52,6 +53,8 @@ PointValues Recorder::computed(const double* u) const {
 
 PointValues Recorder::remember(const double* u, PointValues v) {
   record_.push_back({start_, unscale(u), v, feasible(v)});
+  if (record_.back().feasible && !(v.objective >= best_feasible_)) best_feasible_ = v.objective;
+  if (options_.progress) options_.progress(static_cast<int>(record_.size()), best_feasible_);
   if (cache_.size() == kCacheSize) cache_.erase(cache_.begin());
   cache_.push_back({std::vector<double>(u, u + n()), std::move(v)});
   return cache_.back().values;

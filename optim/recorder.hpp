@@ -3,6 +3,7 @@
 // ends ask for the objective and the constraints separately), finite differences, recording.
 
 #include <exception>
+#include <limits>
 #include <vector>
 
 #include "optim/problem.hpp"
@@ -58,6 +59,7 @@ class Recorder {
   static constexpr std::size_t kCacheSize = 16;
   int start_ = 0;
   double objective_scale_ = 1;
+  double best_feasible_ = std::numeric_limits<double>::quiet_NaN(); ///< for SolverOptions::progress
   std::vector<Evaluation> record_;
 };
 

@@ -2,12 +2,14 @@
 // Solving a Problem: one interface over the NLopt and Ipopt back ends, multi-start from a seeded
 // set of starts, every evaluation recorded, the answer picked from the record and re-checked.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "optim/problem.hpp"
+#include "parallel/cancellation.hpp"
 
 namespace syncopt::optim {
 
@@ -37,6 +39,11 @@ struct SolverOptions {
   double feasibility_tolerance = 0;    ///< a margin above -this counts as satisfied (0: the answer passes the constraint modules exactly)
   double finite_difference_step = 1e-3; ///< on the scaled variables in [0, 1]
   int threads = 1; ///< points of one finite difference evaluated at once (Problem::concurrent_evaluation); any count gives the same result
+  /// Checked before each evaluation: once set, the solve ends by throwing parallel::Cancelled.
+  const parallel::CancelToken* cancel = nullptr;
+  /// After each recorded evaluation, if given: evaluations so far (all starts) and the best
+  /// feasible objective so far (NaN: none yet). Called from the solving thread.
+  std::function<void(int evaluations, double best_feasible_objective)> progress;
 };
 
 /// One evaluation as recorded.

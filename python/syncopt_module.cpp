@@ -28,6 +28,7 @@
 #include "model/drag_torque.hpp"
 #include "model/engagement.hpp"
 #include "model/oil.hpp"
+#include "parallel/cancellation.hpp"
 #include "parallel/threads.hpp"
 #include "report/drag_figures.hpp"
 #include "report/engagement_report.hpp"
@@ -48,7 +49,8 @@ int worker_threads(int threads) {
 // job(i) for i in [0, n) on `workers` threads without the GIL, while the calling thread takes
 // the GIL back every 0.1 s to let Python see a signal (Ctrl-C, Jupyter's interrupt): then the
 // workers stop after their current item and KeyboardInterrupt (or the handler's exception) is raised.
-void run_interruptibly(std::size_t n, int workers, const std::function<void(std::size_t)>& job) {
+void run_interruptibly(std::size_t n, int workers, const std::function<void(std::size_t)>& job,
+                       parallel::CancelToken* token = nullptr) {
   std::atomic<std::size_t> next{0};
   std::atomic<bool> cancelled{false};
   std::atomic<std::size_t> running{0};
@@ -84,7 +86,10 @@ void run_interruptibly(std::size_t n, int workers, const std::function<void(std:
       lock.unlock();
       {
         py::gil_scoped_acquire python;
-        if (PyErr_CheckSignals() != 0) interrupted = true, cancelled = true;
+        if (PyErr_CheckSignals() != 0) {
+          interrupted = true, cancelled = true;
+          if (token) token->cancel(); // a long item (a solve) stops at its next evaluation
+        }
       }
       lock.lock();
     }
@@ -123,7 +128,11 @@ std::string override_text(const py::handle& value) {
 
 std::vector<std::string> overrides_of(const py::dict& overrides) {
   std::vector<std::string> sets;
-  for (const auto& [key, value] : overrides) sets.push_back(key.cast<std::string>() + "=" + override_text(value));
+  for (const auto& [key, value] : overrides) {
+    if (!py::isinstance<py::str>(key))
+      throw py::type_error("an override's key must be a str such as 'cone.angle_deg', not " + py::str(py::type::of(key)).cast<std::string>());
+    sets.push_back(key.cast<std::string>() + "=" + override_text(value));
+  }
   return sets;
 }
 
@@ -146,6 +155,8 @@ std::filesystem::path module_default_case() {
 }
 
 std::filesystem::path case_path_or_default(const std::string& path) {
+  // A NUL would cut the path short at the system call: another file than the one named.
+  if (path.find('\0') != std::string::npos) throw py::value_error("the case path holds a NUL character: " + path.substr(0, path.find('\0')) + "\\0...");
   return path.empty() ? module_default_case() : std::filesystem::path(path);
 }
 
@@ -207,6 +218,8 @@ py::dict simulate(const cases::CaseSet& set, int gear, py::object alignment_rad,
   const model::Case& c = gear_of(set, gear);
   std::optional<double> alignment;
   if (!alignment_rad.is_none()) {
+    if (py::isinstance<py::bool_>(alignment_rad) || !(py::isinstance<py::float_>(alignment_rad) || py::isinstance<py::int_>(alignment_rad)))
+      throw py::type_error("alignment_rad must be a number (float) or None, not " + py::str(py::type::of(alignment_rad)).cast<std::string>());
     const std::string error = apps::check_number("alignment_rad", py::repr(py::float_(alignment_rad)).cast<std::string>(), apps::kAlignment);
     if (!error.empty()) throw py::value_error(error);
     alignment = alignment_rad.cast<double>();
@@ -296,11 +309,11 @@ py::list optimise(const cases::CaseSet& set, int gear, const std::string& solver
   o.alignments = alignments;
   o.max_evaluations = max_evaluations;
   const int workers = worker_threads(threads);
+  parallel::CancelToken token;
+  o.cancel = &token;
+  o.progress = false;
   nlohmann::json j;
-  {
-    py::gil_scoped_release free;
-    j = apps::optimise_to_json(set, o, workers);
-  }
+  run_interruptibly(1, 1, [&](std::size_t) { j = apps::optimise_to_json(set, o, workers); }, &token);
   return to_python(j["gears"]);
 }
 

@@ -178,6 +178,28 @@ INSTANTIATE_TEST_SUITE_P(
               "envelope.shifts: \"sideways\" is not accepted"}),
     [](const auto& info) { return std::string(info.param.name); });
 
+// Round two (issue 20): the probes of the review that are one command each.
+const std::string kValues1001 = [] {
+  std::string v;
+  for (int i = 0; i < 1001; ++i) v += (i ? "," : "") + std::to_string(6.0 + 0.001 * i);
+  return v;
+}();
+INSTANTIATE_TEST_SUITE_P(
+    Issue20, Hostile,
+    ::testing::Values(
+        Probe{"sweep_values_cap", "sweep --param cone.angle_deg --values " + kValues1001, 2, "--values: a list of 1001 values; accepted at most 1000"},
+        Probe{"oil_temp_zero_twice", "whatif --oil-temp 0,-0", 2, "element 2 ('-0') repeats element 1 ('0')"},
+        Probe{"gear_plus_sign", "case check " + kDct6 + "--set gears.+4.cone.angle_deg=7", 2, "N a gear number 1..10 (digits only)"},
+        Probe{"gear_space", "case check " + kDct6 + "--set 'gears. 4.cone.angle_deg=7'", 2, "N a gear number 1..10 (digits only)"},
+        Probe{"gear_no_key", "case check " + kDct6 + "--set gears.4.=7", 2, "no key after gears.4.", "did you mean"},
+        Probe{"integer_range_words", "case check --set chamfer.teeth=2", 2, "value 2 is outside the accepted range [3, 500]", "range an integer"},
+        Probe{"shared_key_said_once", "case check " + kDct6 + "--set cone.angle_deg=95", 2, "(in each of 6 gears)"},
+        Probe{"envelope_upshift_only_down", "optimise " + kDct6 + "--gear 1 --objective mean --set envelope.upshift_weight=1", 2,
+              "envelope.upshift_weight = 1 gives every envelope point weight 0"},
+        Probe{"vary_sd_wider_than_range", "study --vary cone.angle_deg=normal:1e18", 2, "the standard deviation exceeds the width"},
+        Probe{"alignment_subnormal", "simulate --alignment 1e-320", 0, "engaged", "not a finite number"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
 // The environment is an input too.
 TEST(HostileEnvironment, CasesDirWithoutTheDefaultCaseIsNamed) {
   const fs::path dir = scratch_dir("env");

@@ -9,6 +9,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -191,6 +192,50 @@ TEST(Issue20StudyResume, AnyCutPointResumesToTheUninterruptedFile) {
   }
   fs::remove_all(dir);
 }
+
+// --resume on something that is not a study's rows says what it is.
+TEST(Issue20StudyResume, AFifoOrADirectoryIsNamedAsSuch) {
+  const fs::path dir = scratch_dir("resume_fifo");
+  fs::create_directories(dir / "d" / "study.csv");
+  const CliResult d = run_cli(kSmallStudy + "--out '" + (dir / "d").string() + "' --resume", dir);
+  EXPECT_EQ(d.exit_code, 2);
+  EXPECT_NE(d.err.find("study.csv is a directory"), std::string::npos) << d.err; // before: "does not exist"
+  fs::create_directories(dir / "f");
+  ASSERT_EQ(::mkfifo((dir / "f" / "study.csv").c_str(), 0600), 0);
+  const CliResult f = run_cli(kSmallStudy + "--out '" + (dir / "f").string() + "' --resume", dir);
+  EXPECT_EQ(f.exit_code, 2);
+  EXPECT_NE(f.err.find("is not a regular file"), std::string::npos) << f.err;
+  fs::remove_all(dir);
+}
+
+#ifdef SYNCOPT_MPIEXEC
+// 4. Ranks given different studies end the job with exit 2; a TMPDIR Open MPI cannot use is
+// exit 2 in our words.
+TEST(Issue20StudyMpi, RanksOfAnotherStudyAreRefused) {
+  const fs::path dir = scratch_dir("mpi_mismatch");
+  const std::string exe = std::string("'") + SYNCOPT_EXE + "' ";
+  const std::string study = "study --vary cone.angle_deg=normal:0.1 --samples 50 --out '" + (dir / "s").string() + "' ";
+  const std::string cmd = std::string("'") + SYNCOPT_MPIEXEC + "' --allow-run-as-root --oversubscribe -n 1 " + exe + study +
+                          "--seed 1 : -n 1 " + exe + study + "--seed 2 >'" + (dir / "o.txt").string() + "' 2>'" +
+                          (dir / "e.txt").string() + "'";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2) << read_text(dir / "e.txt"); // before: 0 over a mixed file
+  EXPECT_NE(read_text(dir / "e.txt").find("rank 1 was given another study than rank 0 (seed 1 in rank 0, 2 in rank 1)"),
+            std::string::npos)
+      << read_text(dir / "e.txt");
+  const CliResult tmp = run_cli(study.substr(0, study.find("--out")) + "--out '" + (dir / "t").string() + "'", dir);
+  EXPECT_EQ(tmp.exit_code, 0) << tmp.err;
+  const std::string bad = "TMPDIR='" + (dir / "none").string() + "' '" + SYNCOPT_EXE + "' " + study.substr(0, study.find("--out")) +
+                          "--out '" + (dir / "u").string() + "' 2>'" + (dir / "e2.txt").string() + "'";
+  const int s2 = std::system(bad.c_str());
+  ASSERT_TRUE(WIFEXITED(s2));
+  EXPECT_EQ(WEXITSTATUS(s2), 2); // before: 1, with only Open MPI's text
+  EXPECT_NE(read_text(dir / "e2.txt").find("does not exist; Open MPI keeps its session files there"), std::string::npos)
+      << read_text(dir / "e2.txt");
+  fs::remove_all(dir);
+}
+#endif
 
 // 12. A standard deviation beyond the key's range is refused, not collapsed onto the mean.
 TEST(Issue20Study, AHugeStandardDeviationIsRefused) {

@@ -153,6 +153,32 @@ class Reliability(unittest.TestCase):
         # code before) would come after all 20,000 engagements, some 15 s on two cores.
         self.assertLess(time.monotonic() - start, 8)
 
+    def test_wrong_types_and_odd_numbers_have_clear_errors(self):
+        case = syncopt.load_case()
+        with self.assertRaises(TypeError) as raised:  # before: RuntimeError "Unable to cast"
+            syncopt.simulate(case, alignment_rad="0.01")
+        self.assertIn("alignment_rad must be a number", str(raised.exception))
+        with self.assertRaises(TypeError) as raised:
+            syncopt.load_case(overrides={4: 7.0})
+        self.assertIn("override's key must be a str", str(raised.exception))
+        with self.assertRaises(ValueError) as raised:  # before: the path was cut at the NUL
+            syncopt.load_case(os.path.join(CASES, "dct6.toml") + "\0.txt")
+        self.assertIn("NUL", str(raised.exception))
+        # A subnormal is a finite number, judged by the range (before: "not a finite number").
+        self.assertEqual(syncopt.simulate(case, alignment_rad=1e-320)["outcome"], "engaged")
+
+    def test_optimise_answers_an_interrupt(self):
+        import signal
+        import threading
+        import time
+        dct6 = syncopt.load_case(os.path.join(CASES, "dct6.toml"))
+        timer = threading.Timer(0.5, lambda: signal.raise_signal(signal.SIGINT))
+        start = time.monotonic()
+        timer.start()
+        with self.assertRaises(KeyboardInterrupt):  # before: only after the whole run, ~9 s
+            syncopt.optimise(dct6, gear=4, objective="mean", solver="both", threads=1)
+        self.assertLess(time.monotonic() - start, 8)
+
 
 if __name__ == "__main__":
     unittest.main()
