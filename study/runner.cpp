@@ -107,9 +107,8 @@ std::string read_whole(const std::filesystem::path& path) {
   return text.str();
 }
 
-// The rows already in the file: every whole row checked to be this study's (its form, its drawn
-// values, its outcome) before anything runs; the file is cut after the last whole one.
-std::uint64_t rows_to_keep(const Sampler& sampler, const std::filesystem::path& csv) {
+// The rows already in the file (rows_to_keep, runner.hpp).
+std::uint64_t checked_rows(const Sampler& sampler, const std::filesystem::path& csv) {
   std::ifstream in(csv, std::ios::binary);
   if (!in) throw StudyFileError(csv.string() + ": cannot be read to resume");
   std::string line;
@@ -145,6 +144,8 @@ std::uint64_t rows_to_keep(const Sampler& sampler, const std::filesystem::path& 
 }
 
 } // namespace
+
+std::uint64_t rows_to_keep(const Sampler& sampler, const std::filesystem::path& csv) { return checked_rows(sampler, csv); }
 
 std::string study_fingerprint(const Sampler& sampler, const std::vector<std::pair<std::string, std::string>>& identity) {
   const StudyPlan& plan = sampler.plan();
@@ -262,7 +263,7 @@ std::uint64_t run_study(const Sampler& sampler, const std::filesystem::path& csv
       throw std::invalid_argument("--resume: " + csv.parent_path().string() + " holds another study (" + difference +
                                   "); resume it with its own options, or choose another --out");
   }
-  const std::uint64_t first = exists ? rows_to_keep(sampler, csv) : 0;
+  const std::uint64_t first = exists ? checked_rows(sampler, csv) : 0;
   if (!exists && !options.fingerprint.empty()) {
     const std::filesystem::path part = print.string() + ".part";
     {

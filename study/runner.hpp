@@ -76,6 +76,11 @@ class RemoteWorkers {
   virtual bool all_released() const = 0; ///< every other process told that no block is left
 };
 
+/// The whole rows of an existing study file that a resume keeps, each checked to be this
+/// sampler's (its form, drawn values and outcome; std::invalid_argument naming the first that is
+/// not); the file is cut after the last whole row. Nothing is simulated.
+std::uint64_t rows_to_keep(const Sampler& sampler, const std::filesystem::path& csv);
+
 /// Appends every sample the file lacks, in order; returns how many this call ran. Throws
 /// std::invalid_argument for a file that exists without `resume`, or that another study wrote.
 /// With `remote`, the other processes take blocks too (dynamically, as they finish theirs).

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sys/stat.h>
@@ -17,12 +18,15 @@
 #include <nlohmann/json.hpp>
 
 #include "cases/case_loader.hpp"
+#include "cases/case_writer.hpp"
 #include "constraints/assessment.hpp"
 #include "constraints/closed_form.hpp"
 #include "design/envelope.hpp"
 #include "design/evaluation.hpp"
 #include "design/pareto.hpp"
+#include "model/engagement.hpp"
 #include "model/envelope_weights.hpp"
+#include "study/runner.hpp"
 #include "tests/support/run_cli.hpp"
 
 namespace syncopt::test {
@@ -83,6 +87,56 @@ TEST(Issue20EnvelopeWeights, PermutedOrDuplicatedPointsLeaveTheMeanUnchanged) {
   const model::Case duplicated =
       dct6_gear(4, {"envelope.engine_speeds_rpm=[1500.0, 3000.0, 5000.0, 1500.0]", "envelope.speed_weights=[0.25, 0.35, 0.15, 0.25]"});
   EXPECT_NEAR(mean_objective(duplicated), mean, 1e-12 * mean);
+}
+
+// The same case written three ways engages bit for bit alike: inherited from its base or
+// written out whole, a number written 95 or 9.5e1, the sleeve force left to P_IN A_S or given.
+TEST(Issue20Equivalence, TheSameCaseWrittenDifferentlyGivesTheSameBits) {
+  auto run = [](const model::Case& c) {
+    const auto drag = model::make_shift_drag(c);
+    return model::EngagementSimulator(c, *drag).simulate();
+  };
+  const model::Case inherited = cases::load_case_file(bundled_case("paper_4th_gear.toml")).gear(4);
+  const model::EngagementResult a = run(inherited);
+  const fs::path dir = scratch_dir("equivalence");
+  write_text(dir / "whole.toml", cases::case_to_toml(inherited));
+  const model::EngagementResult b = run(cases::load_case_file(dir / "whole.toml").gear(4));
+  const model::EngagementResult c = run(cases::load_case_file(bundled_case("paper_4th_gear.toml"), {"cone.mean_diameter_mm=9.5e1"}).gear(4));
+  const double force_n = inherited.actuator.hydraulic_force_limit_n();
+  char force[64];
+  std::snprintf(force, sizeof force, "actuator.max_sleeve_force_n=%.17g", force_n);
+  const model::EngagementResult d = run(cases::load_case_file(bundled_case("paper_4th_gear.toml"), {force}).gear(4));
+  for (const model::EngagementResult* r : {&b, &c, &d}) {
+    EXPECT_EQ(r->outcome, a.outcome);
+    EXPECT_EQ(r->total_time_s, a.total_time_s); // bit for bit
+    EXPECT_EQ(r->sync_time_s, a.sync_time_s);
+    EXPECT_EQ(r->friction_work_j, a.friction_work_j);
+    EXPECT_EQ(r->phases.size(), a.phases.size());
+  }
+  fs::remove_all(dir);
+}
+
+// Blocks of any size, taken by any number of threads, write the same file.
+TEST(Issue20Study, BlockSizeAndThreadsLeaveTheFileUnchanged) {
+  const model::Case nominal = cases::load_case_file(bundled_case("paper_4th_gear.toml")).gear(4);
+  study::StudyPlan plan;
+  plan.gear = 4;
+  plan.samples = 37;
+  plan.keys.push_back(study::parse_uncertain_key("cone.angle_deg=normal:0.1"));
+  plan.keys.push_back(study::parse_uncertain_key("operating.engine_speed_rpm=uniform:1500:3000"));
+  const study::Sampler sampler(plan, nominal);
+  const fs::path dir = scratch_dir("study_blocks");
+  std::string first;
+  for (const auto& [block, threads] : {std::pair{64, 1}, std::pair{1, 2}, std::pair{7, 2}, std::pair{5, 1}}) {
+    study::StudyOptions o;
+    o.block_samples = static_cast<std::uint64_t>(block);
+    o.threads = threads;
+    const fs::path csv = dir / ("b" + std::to_string(block) + "_t" + std::to_string(threads) + ".csv");
+    ASSERT_EQ(study::run_study(sampler, csv, o), 37u);
+    if (first.empty()) first = read_text(csv);
+    EXPECT_EQ(read_text(csv), first) << block << " " << threads;
+  }
+  fs::remove_all(dir);
 }
 
 // 5. The envelope grid has a cap, named with its product, checked when the case is read; a
