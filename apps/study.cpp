@@ -10,7 +10,9 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -114,6 +116,17 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
   const study::Sampler sampler(plan, nominal);
 #ifdef SYNCOPT_MPI
   if (const std::string problem = study::mpi_start_problem(); !problem.empty()) throw OutputError("study: " + problem);
+  // Not started by mpirun, Open MPI makes its session directory itself and leaves it behind when
+  // the run is interrupted: it goes into a directory of ours, removed at the end and on Ctrl-C
+  // (declared before the session, so MPI_Finalize runs first).
+  std::optional<report::TemporaryPath> mpi_session_files;
+  if (!std::getenv("OMPI_COMM_WORLD_SIZE") && !std::getenv("OMPI_MCA_orte_tmpdir_base")) {
+    std::string pattern = (fs::temp_directory_path() / ("syncopt_mpi_" + std::to_string(::getpid()) + "_XXXXXX")).string();
+    if (::mkdtemp(pattern.data())) {
+      mpi_session_files.emplace(fs::path(pattern));
+      ::setenv("OMPI_MCA_orte_tmpdir_base", pattern.c_str(), 1);
+    }
+  }
   const study::MpiSession session;
   const int rank = session.ranks() > 1 ? session.rank() : 0, ranks = session.ranks();
 #else

@@ -328,6 +328,32 @@ TEST(Issue20Study, InterruptionSaysTheRowsAreKept) {
   fs::remove_all(dir);
 }
 
+#ifdef SYNCOPT_MPIEXEC
+// 4. An interrupted study (an MPI build, not under mpirun) leaves no Open MPI session files.
+TEST(Issue20Study, InterruptionLeavesNoOpenMpiSessionFiles) {
+  const fs::path dir = scratch_dir("study_mpi_files");
+  const fs::path tmp = dir / "tmp", out = dir / "s";
+  fs::create_directories(tmp);
+  const pid_t child = ::fork();
+  if (child == 0) {
+    ::setenv("TMPDIR", tmp.c_str(), 1);
+    std::freopen("/dev/null", "w", stderr);
+    std::freopen("/dev/null", "w", stdout);
+    ::execl(SYNCOPT_EXE, "syncopt", "study", "--vary", "cone.angle_deg=normal:0.1", "--samples", "200000", "--threads", "1", "--out",
+            out.c_str(), static_cast<char*>(nullptr));
+    std::_Exit(127);
+  }
+  for (int i = 0; i < 100 && !fs::exists(out / "study.csv"); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_FALSE(fs::is_empty(tmp)) << "Open MPI's session directory, while the study runs";
+  ::kill(child, SIGTERM);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 143);
+  for (const auto& e : fs::directory_iterator(tmp)) ADD_FAILURE() << "left behind: " << e.path(); // before: ompi.<host>.<uid>/...
+  fs::remove_all(dir);
+}
+#endif
+
 // 14. check simulates the design shift over the alignments, and a map without a valid point fails.
 TEST(Issue20Check, EveryAlignmentOfThePitchIsSimulatedAndReported) {
   const fs::path dir = scratch_dir("check_alignments");
