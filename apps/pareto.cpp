@@ -2,6 +2,7 @@
 // (design/pareto.hpp), with its knee; text, JSON, and with --out the CSV, one loadable case per
 // front point and the figure.
 
+#include <chrono>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -68,6 +69,14 @@ int run_pareto(const CommonOptions& options, const ParetoOptions& o) {
   optim::SolverOptions solver;
   solver.max_evaluations = o.max_evaluations;
   solver.threads = options.threads;
+  auto last = std::chrono::steady_clock::now(); // a line every 2 s inside a long solve
+  solver.progress = [last](int evaluations, double best_s) mutable {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last < std::chrono::seconds(2)) return;
+    last = now;
+    std::cerr << "pareto: " << evaluations << " evaluations of this solve, best feasible "
+              << (std::isnan(best_s) ? std::string("none yet") : std::to_string(best_s * 1e3) + " ms") << "\n";
+  };
   const std::vector<optim::Backend> backends = backends_of(o.solver);
   std::cerr << "pareto: gear " << c.gear.number << ", " << o.points << " levels of " << o.versus << " with " << o.solver << "...\n";
   const design::Front front = design::pareto_front(problem, measure, o.points, backends, solver, [](int done, int total) {
