@@ -175,6 +175,14 @@ TEST(Issue20Pareto, TradeOffIsDecidedFromThePoints) {
   EXPECT_FALSE(design::has_trade_off(f, 1e-3));
 }
 
+TEST(Issue20Pareto, TwoPointsOfARealTradeOffAreNotCalledNone) {
+  const fs::path dir = scratch_dir("pareto_two");
+  const CliResult r = run_cli("pareto " + kDct6 + "--gear 4 --versus cone_diameter --points 2", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.find("no trade-off"), std::string::npos) << r.out; // before: said for any front of fewer than 3
+  fs::remove_all(dir);
+}
+
 // 3. Resume reads the study's fingerprint first, then checks every row before running anything.
 const std::string kSmallStudy = "study " + kDct6 + "--gear 4 --vary cone.angle_deg=normal:0.1 --samples 40 --threads 2 ";
 
