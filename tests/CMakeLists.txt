@@ -31,7 +31,29 @@ target_compile_definitions(syncopt_tests PRIVATE
   SYNCOPT_EXE="$<TARGET_FILE:syncopt>")
 target_link_libraries(syncopt_tests PRIVATE syncopt_app GTest::gtest_main syncopt_warnings)
 add_dependencies(syncopt_tests syncopt)
-gtest_discover_tests(syncopt_tests)
+# Every GoogleTest suite carries one label (ctest -L LABEL), by its suite name; each label's
+# filter leaves out the suites of the labels before it, so a test has exactly one, and `other`
+# catches a suite not listed. `./scripts/test --fast` runs `unit` and `physics`.
+set(syncopt_test_labels
+  "physics=Oil.*:Laws.*:Engagement.*:Indexing*:Unblocking*:Outcomes.*:Bearings.*:Churning.*:Clutch.*:Couette.*:Dct.*:Drag.*:DragMap.*:ShiftDrag.*:Windage.*:ConeLock.*:Blocking.*:Geometry.*:Thermal.*:Constraints.*:Assessment.*"
+  "unit=CaseLoader.*:CliNumbers.*:StudyRandom.*:StudySampler.*:StudyStatistics.*:*AnalyticProblems*:Envelope.*:EnvelopeInput.*:DesignEvaluator.*:Registry.*:Sensitivity.*:Issue20EnvelopeWeights.*:Issue20Equivalence.*"
+  "property=Properties.*:Robustness.*"
+  "mpi=StudyMpi.*:Issue20StudyMpi.*"
+  "optimise=DefaultGear.*:Optimise.*:Pareto.*:*RobustGear4*"
+  "cli=*")
+set(syncopt_earlier_filters "")
+foreach(entry IN LISTS syncopt_test_labels)
+  string(REGEX MATCH "^[^=]+" label "${entry}")
+  string(REGEX REPLACE "^[^=]+=" "" filter "${entry}")
+  set(full "${filter}")
+  if(syncopt_earlier_filters)
+    set(full "${filter}-${syncopt_earlier_filters}")
+    set(syncopt_earlier_filters "${syncopt_earlier_filters}:${filter}")
+  else()
+    set(syncopt_earlier_filters "${filter}")
+  endif()
+  gtest_discover_tests(syncopt_tests TEST_FILTER "${full}" PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endforeach()
 
 # The report in a real browser (headless Chromium, network blocked): scripts/install-deps
 # installs chromium; without it the test reports itself skipped (exit 77). Its screenshots and
