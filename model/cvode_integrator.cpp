@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
 #include <cvodes/cvodes.h>
@@ -73,6 +74,17 @@ struct CvodeIntegrator::Impl {
       *self->error = std::string(module) + ":" + function + " (" + std::to_string(code) + "): " + message;
   }
 
+  // Also when the constructor throws half-way (the handles made so far are freed with Impl).
+  ~Impl() {
+    CVodeFree(&cvode);
+    SUNLinSolFree(solver);
+    SUNMatDestroy(matrix);
+    N_VDestroy(weights);
+    N_VDestroy(abstol);
+    N_VDestroy(y);
+    SUNContext_Free(&context);
+  }
+
   IntegratorStats leg() const {
     IntegratorStats s;
     if (!initialised) return s;
@@ -89,6 +101,14 @@ struct CvodeIntegrator::Impl {
 };
 
 namespace {
+// CVODE's name of a return flag; it hands out a malloc'd string, freed here.
+std::string flag_name(int flag) {
+  char* name = CVodeGetReturnFlagName(flag);
+  std::string out = name ? name : std::to_string(flag);
+  std::free(name);
+  return out;
+}
+
 void check(int flag, const char* what) {
   if (flag < 0) throw std::runtime_error(std::string("CVODE setup failed in ") + what + ": " + std::to_string(flag));
 }
@@ -134,16 +154,7 @@ CvodeIntegrator::CvodeIntegrator(int n, double relative_tolerance, const std::ve
   check(CVodeSetNoInactiveRootWarn(m.cvode), "CVodeSetNoInactiveRootWarn");
 }
 
-CvodeIntegrator::~CvodeIntegrator() {
-  Impl& m = *impl_;
-  CVodeFree(&m.cvode);
-  SUNLinSolFree(m.solver);
-  SUNMatDestroy(m.matrix);
-  N_VDestroy(m.weights);
-  N_VDestroy(m.abstol);
-  N_VDestroy(m.y);
-  SUNContext_Free(&m.context);
-}
+CvodeIntegrator::~CvodeIntegrator() = default; // Impl frees the handles
 
 void CvodeIntegrator::restart(OdeSystem& system, double t0, const double* y0, const std::vector<int>& directions) {
   Impl& m = *impl_;
@@ -151,6 +162,7 @@ void CvodeIntegrator::restart(OdeSystem& system, double t0, const double* y0, co
   m.jacobian_rhs = 0;
   if (m.initialised) ++m.finished.reinitialisations;
   m.system = &system;
+  error_.clear(); // a new leg: an earlier leg's message is not this one's
   double* y = N_VGetArrayPointer(m.y);
   for (int i = 0; i < m.n; ++i) y[i] = y_[i] = y0[i];
   t_ = t0;
@@ -170,19 +182,26 @@ void CvodeIntegrator::restart(OdeSystem& system, double t0, const double* y0, co
 
 CvodeIntegrator::Status CvodeIntegrator::step(double t_stop) {
   Impl& m = *impl_;
-  CVodeSetStopTime(m.cvode, t_stop); // re-set on every call: 6.4 does not clear it reliably
+  // Re-set on every call: 6.4 does not clear it reliably.
+  if (const int set = CVodeSetStopTime(m.cvode, t_stop); set < 0) {
+    error_ = std::string("CVodeSetStopTime(") + std::to_string(t_stop) + ") returned " + flag_name(set);
+    return Status::Failure;
+  }
   sunrealtype t_reached = t_;
   const int flag = CVode(m.cvode, t_stop, m.y, &t_reached, CV_ONE_STEP);
   t_ = t_reached;
   const double* y = N_VGetArrayPointer(m.y);
   for (int i = 0; i < m.n; ++i) y_[i] = y[i];
   if (flag == CV_ROOT_RETURN) {
-    CVodeGetRootInfo(m.cvode, fired_.data());
+    if (const int info = CVodeGetRootInfo(m.cvode, fired_.data()); info < 0) {
+      error_ = std::string("CVodeGetRootInfo returned ") + flag_name(info);
+      return Status::Failure;
+    }
     return Status::Root;
   }
   if (flag == CV_TSTOP_RETURN) return Status::StopTime;
   if (flag < 0) {
-    if (error_.empty()) error_ = std::string("CVode returned ") + CVodeGetReturnFlagName(flag);
+    if (error_.empty()) error_ = std::string("CVode returned ") + flag_name(flag);
     return Status::Failure;
   }
   return Status::Step;
@@ -192,8 +211,10 @@ int CvodeIntegrator::size() const { return impl_->n; }
 
 void CvodeIntegrator::interpolate(double t, double* y_out) const {
   N_Vector out = cvode::wrap_vector(impl_->n, y_out, impl_->context);
-  CVodeGetDky(impl_->cvode, t, 0, out);
+  const int flag = CVodeGetDky(impl_->cvode, t, 0, out);
   N_VDestroy(out);
+  // Only a time outside the last step fails: the caller's bug, not the integration's.
+  if (flag < 0) throw std::logic_error(std::string("CVodeGetDky at t = ") + std::to_string(t) + " returned " + flag_name(flag));
 }
 
 IntegratorStats CvodeIntegrator::stats() const {
