@@ -40,7 +40,7 @@ int run_dragmap(const CommonOptions& options, const std::string& gear_choice, co
   }
 
   nlohmann::json list = nlohmann::json::array();
-  const double rpm = 60.0 / (2 * model::kPi);
+  const double rpm = model::kRpmPerRadS;
   for (const auto& p : points) {
     if (!p.valid) {
       std::cerr << "syncopt: warning: gear " << p.gear << " from " << p.previous_gear << " at " << p.engine_rad_s * rpm

@@ -106,7 +106,7 @@ GearOptimum optimise_gear(const model::Case& c, optim::Backend backend, const op
 
 nlohmann::json envelope_json(const design::DesignEvaluation& e) {
   nlohmann::json list = nlohmann::json::array();
-  const double rpm = 60.0 / (2.0 * model::kPi);
+  const double rpm = model::kRpmPerRadS;
   for (const design::PointResult& p : e.points)
     list.push_back(nlohmann::json{{"shift", std::to_string(p.point.previous_gear) + "-" + std::to_string(e.design.gear.number) +
                                   (p.point.upshift ? " upshift" : " downshift")},

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/text.hpp"
 #include "apps/commands.hpp"
 #include "cases/case_schema.hpp"
 #include "report/engagement_report.hpp"
@@ -20,15 +21,7 @@ namespace syncopt::apps {
 
 using namespace report; // figures, reports, interruption
 
-namespace {
-// A CSV field: quoted, quotes doubled, when it holds a comma, a quote or a line break (RFC 4180).
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char ch : text) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return out + "\"";
-}
-} // namespace
+using common::csv_field;
 
 // What a figure can show: a series of at most kFigureSamples points (first and last kept), and
 // at most kFigureSeries series (evenly chosen, both ends kept); sweep.csv keeps every value.

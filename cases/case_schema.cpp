@@ -9,7 +9,7 @@ namespace {
 using model::Case;
 constexpr double kMm = 1e-3;
 constexpr double kDeg = model::kPi / 180.0;
-constexpr double kRpm = 2.0 * model::kPi / 60.0;
+constexpr double kRpm = model::kRadSPerRpm;
 
 // Helpers so each row of the table below reads as one line.
 KeySpec num(std::string_view path, std::string_view unit, double min, bool min_open, double max, bool max_open,

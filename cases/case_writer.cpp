@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "common/text.hpp"
 #include "cases/case_schema.hpp"
 #include "model/oil.hpp"
 
@@ -53,9 +54,7 @@ nlohmann::json file_value(const KeySpec& k, model::Case& c, bool exact = false) 
 
 // The shortest text that reads back as the same double (0.8, not 0.80000000000000004).
 std::string toml_number(double v) {
-  char buffer[64];
-  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, v);
-  std::string s = error == std::errc() ? std::string(buffer, end) : std::to_string(v);
+  std::string s = common::shortest_number(v);
   if (s.find_first_of(".eE") == std::string::npos) s += ".0";
   return s;
 }

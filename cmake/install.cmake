@@ -15,7 +15,7 @@ install(TARGETS ${syncopt_libraries} EXPORT syncoptTargets
 install(TARGETS syncopt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 
 # Public headers: every header of the library modules, in their module folders.
-foreach(module model cases constraints optim design report study parallel)
+foreach(module model cases constraints optim design report study parallel common)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/syncopt/${module}
           COMPONENT development FILES_MATCHING PATTERN "*.hpp")
 endforeach()

@@ -26,7 +26,7 @@ model::Case at_operating_point(const model::Case& c, double engine_rad_s, double
 
 std::vector<ShiftEvidence> simulate_design_shifts(const model::Case& c, double oil_temperature_k) {
   std::vector<ShiftEvidence> shifts;
-  const double rpm = 60.0 / (2.0 * model::kPi);
+  const double rpm = model::kRpmPerRadS;
   auto run = [&](double engine_rad_s, const std::string& what) {
     const model::Case shift = at_operating_point(c, engine_rad_s, oil_temperature_k);
     const auto drag = model::make_shift_drag(shift);

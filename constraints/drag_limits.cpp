@@ -14,7 +14,7 @@ WorstPoint point_of(const model::DragMapPoint& p) {
   WorstPoint w;
   w.previous_gear = p.previous_gear;
   w.upshift = p.upshift;
-  w.engine_speed_rpm = p.engine_rad_s * 60.0 / (2.0 * model::kPi);
+  w.engine_speed_rpm = p.engine_rad_s * model::kRpmPerRadS;
   w.oil_temp_c = p.oil_temperature_k - model::kCelsiusToKelvin;
   w.what = std::to_string(p.previous_gear) + "-" + std::to_string(p.gear) + (p.upshift ? " upshift" : " downshift");
   return w;

@@ -23,7 +23,7 @@ std::string to_string(FrictionCorner f) {
 
 std::string EnvelopePoint::label() const {
   std::ostringstream os;
-  os << previous_gear << "-" << gear << (upshift ? " upshift" : " downshift") << ", " << engine_speed_rad_s * 60.0 / (2.0 * model::kPi)
+  os << previous_gear << "-" << gear << (upshift ? " upshift" : " downshift") << ", " << engine_speed_rad_s * model::kRpmPerRadS
      << " rpm, " << oil_temperature_k - model::kCelsiusToKelvin << " degC, " << to_string(friction) << " friction";
   return os.str();
 }

@@ -13,7 +13,7 @@
 namespace syncopt::design {
 namespace {
 
-constexpr double kRpm = 60.0 / (2.0 * model::kPi);
+constexpr double kRpm = model::kRpmPerRadS;
 
 constraints::ShiftEvidence evidence_of(std::string what, const model::Case& shift, model::EngagementResult r) {
   return {std::move(what), shift.operating.previous_gear, shift.operating.engine_speed_rad_s * kRpm,

@@ -35,7 +35,7 @@ std::string dragmap_csv(const std::vector<model::DragMapPoint>& points) {
       << "gear,shift,engine_speed_rpm,oil_temp_c,t_d_nm,pi_d,previous_gear,idle_speed_rpm,initial_slip_rad_s,"
          "peak_slip_rad_s,end_t_d_nm,clutch_nm,couette_nm,support_bearings_nm,intershaft_needles_nm,idler_needles_nm,churning_nm,"
          "windage_nm,film_temp_c\n";
-  const double rpm = 60.0 / (2 * model::kPi);
+  const double rpm = model::kRpmPerRadS;
   for (const auto& p : points) {
     if (!p.valid) continue;
     const model::DragBreakdown b = opposing_breakdown(p);
@@ -50,7 +50,7 @@ std::string dragmap_csv(const std::vector<model::DragMapPoint>& points) {
 }
 
 nlohmann::json dragmap_point_json(const model::DragMapPoint& p) {
-  const double rpm = 60.0 / (2 * model::kPi);
+  const double rpm = model::kRpmPerRadS;
   const model::DragBreakdown b = opposing_breakdown(p);
   return {{"gear", p.gear},
           {"shift", p.upshift ? "up" : "down"},

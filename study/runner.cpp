@@ -18,6 +18,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "common/text.hpp"
 #include "constraints/closed_form.hpp"
 #include "parallel/threads.hpp"
 #include "model/drag_torque.hpp"
@@ -29,19 +30,10 @@ namespace {
 // thread, so files compare byte for byte. Not reached: an empty field.
 void put_number(std::string& out, double v) {
   out += ',';
-  if (std::isnan(v)) return;
-  char buffer[32];
-  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, v);
-  out.append(buffer, error == std::errc() ? end : buffer);
+  if (!std::isnan(v)) out += common::shortest_number(v);
 }
 
-// RFC 4180: quoted, quotes doubled, when it holds a comma, a quote or a line break.
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char ch : text) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return out + "\"";
-}
+using common::csv_field;
 
 std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> fields(1);

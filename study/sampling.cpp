@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/text.hpp"
 #include "cases/case_loader.hpp"
 #include "constraints/assessment.hpp"
 #include "study/random.hpp"
@@ -41,11 +42,7 @@ bool inside(const cases::KeySpec& s, double v) {
   return (s.min_open ? v > s.min : v >= s.min) && (s.max_open ? v < s.max : v <= s.max);
 }
 
-std::string shortest(double v) {
-  char buffer[32];
-  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return error == std::errc() ? std::string(buffer, end) : std::to_string(v);
-}
+std::string shortest(double v) { return common::shortest_number(v); }
 
 } // namespace
 

@@ -20,7 +20,7 @@
 namespace syncopt::design {
 namespace {
 
-constexpr double kRpm = 2.0 * model::kPi / 60.0;
+constexpr double kRpm = model::kRadSPerRpm;
 
 model::Case dct6_gear(int gear, const std::vector<std::string>& overrides = {}) {
   return cases::load_case_file(test::bundled_case("dct6.toml"), overrides).gear(gear);
