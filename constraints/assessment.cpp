@@ -24,17 +24,22 @@ model::Case at_operating_point(const model::Case& c, double engine_rad_s, double
   return shift;
 }
 
+std::string shift_name(const model::Case& shift) {
+  return std::to_string(shift.operating.previous_gear) + "-" + std::to_string(shift.gear.number);
+}
+
+ShiftEvidence evidence_of(std::string what, const model::Case& shift, model::EngagementResult result) {
+  return {std::move(what), shift.operating.previous_gear, shift.operating.engine_speed_rad_s * model::kRpmPerRadS,
+          shift.oil.temperature_k - model::kCelsiusToKelvin, std::move(result)};
+}
+
 std::vector<ShiftEvidence> simulate_design_shifts(const model::Case& c, double oil_temperature_k) {
   std::vector<ShiftEvidence> shifts;
-  const double rpm = model::kRpmPerRadS;
   auto run = [&](double engine_rad_s, const std::string& what) {
     const model::Case shift = at_operating_point(c, engine_rad_s, oil_temperature_k);
     const auto drag = model::make_shift_drag(shift);
     model::EngagementSimulator sim(shift, *drag);
-    std::ostringstream label;
-    label << what << " " << c.operating.previous_gear << "-" << c.gear.number; // speed and temperature travel beside it
-    shifts.push_back({label.str(), c.operating.previous_gear, engine_rad_s * rpm,
-                      oil_temperature_k - model::kCelsiusToKelvin, sim.simulate()});
+    shifts.push_back(evidence_of(what + " " + shift_name(shift), shift, sim.simulate())); // speed and temperature travel beside it
   };
   run(c.operating.engine_speed_rad_s, "design shift");
   if (c.requirements.severe_engine_speed_rad_s) run(*c.requirements.severe_engine_speed_rad_s, "severe shift");
@@ -72,6 +77,12 @@ AlignmentCoverage alignment_coverage(const model::Case& c) {
   return cov;
 }
 
+bool verdict_of(const GearAssessment& a) {
+  bool feasible = !a.shifts.empty() && a.shifts.front().result.outcome == model::Outcome::Engaged && a.alignments.all_engaged();
+  for (const ConstraintResult& r : a.constraints) feasible = feasible && r.satisfied();
+  return feasible;
+}
+
 GearAssessment assess_gear(const model::Case& c, const std::vector<double>& oil_temperatures_k) {
   return assess_design(c,
                        model::drag_map(c, oil_temperatures_k.empty() ? c.requirements.oil_temperatures_k : oil_temperatures_k,
@@ -88,8 +99,7 @@ GearAssessment assess_design(const model::Case& c, std::vector<model::DragMapPoi
   const model::EngagementResult& design = a.shifts.front().result;
   a.engagement_time_s = design.total_time_s;
   a.alignments = alignment_coverage(at_operating_point(c, c.operating.engine_speed_rad_s, oil_temperature_k));
-  a.feasible = design.outcome == model::Outcome::Engaged && a.alignments.all_engaged();
-  for (const ConstraintResult& r : a.constraints) a.feasible = a.feasible && r.satisfied();
+  a.feasible = verdict_of(a);
   return a;
 }
 

@@ -43,6 +43,17 @@ struct GearAssessment {
   double engagement_time_s = model::kNotGiven; ///< of the design shift (ideal gap)
 };
 
+/// "5-4": the shift of a case (its previous gear, then its gear).
+std::string shift_name(const model::Case& shift);
+
+/// A simulated shift as a constraint weighs it: what it is, where it ran (the case's previous
+/// gear, engine speed and oil) and its result.
+ShiftEvidence evidence_of(std::string what, const model::Case& shift, model::EngagementResult result);
+
+/// The verdict of an assessment, derived one way wherever one is made: its design shift (shifts[0])
+/// engaged, at every alignment of its coverage, and every constraint satisfied.
+bool verdict_of(const GearAssessment& a);
+
 /// Every constraint of the registry (constraints/registry.hpp) from a map and simulated shifts.
 std::vector<ConstraintResult> evaluate_constraints(const model::Case& c, const std::vector<model::DragMapPoint>& map,
                                                    const std::vector<ShiftEvidence>& shifts);

@@ -13,16 +13,8 @@
 namespace syncopt::design {
 namespace {
 
-constexpr double kRpm = model::kRpmPerRadS;
-
-constraints::ShiftEvidence evidence_of(std::string what, const model::Case& shift, model::EngagementResult r) {
-  return {std::move(what), shift.operating.previous_gear, shift.operating.engine_speed_rad_s * kRpm,
-          shift.oil.temperature_k - model::kCelsiusToKelvin, std::move(r)};
-}
-
-std::string shift_name(const model::Case& c) {
-  return std::to_string(c.operating.previous_gear) + "-" + std::to_string(c.gear.number);
-}
+using constraints::evidence_of;
+using constraints::shift_name;
 
 } // namespace
 
@@ -169,12 +161,11 @@ constraints::GearAssessment DesignEvaluator::recheck(const DesignEvaluation& e) 
   a.constraints = constraints::evaluate_all({a.design, a.map, a.shifts});
   const model::EngagementResult& design_shift = a.shifts.front().result;
   a.engagement_time_s = design_shift.total_time_s;
-  a.feasible = design_shift.outcome == model::Outcome::Engaged;
-  for (const constraints::ConstraintResult& r : a.constraints) a.feasible = a.feasible && r.satisfied();
-  for (const PointResult& p : e.points) a.feasible = a.feasible && p.margin() >= 0;
-  // What `check` says of the design shift's tooth alignments, so the two verdicts agree.
+  // What `check` says of the design shift's tooth alignments, so the two verdicts agree; and
+  // every point the optimiser evaluated.
   a.alignments = constraints::alignment_coverage(e.design);
-  a.feasible = a.feasible && a.alignments.all_engaged();
+  a.feasible = constraints::verdict_of(a);
+  for (const PointResult& p : e.points) a.feasible = a.feasible && p.margin() >= 0;
   return a;
 }
 
