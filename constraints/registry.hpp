@@ -20,11 +20,16 @@ struct Evidence {
   const std::vector<ShiftEvidence>& shifts;
 };
 
+/// What a constraint weighs a design against: the design alone (closed form, microseconds), its
+/// drag map too, or simulated shifts (no analytic gradient).
+enum class Needs { Design, DragMap, Shifts };
+
 struct ConstraintSpec {
   std::string_view name;        ///< as in the JSON, the CSVs and the report
   std::string_view description; ///< one line, for the report and `check --json`
   std::string_view unit;        ///< of value and limit
-  bool simulated = false;       ///< needs simulated shifts (no analytic gradient)
+  Needs needs = Needs::Design;
+  bool simulated() const { return needs == Needs::Shifts; }
   /// The constraint as reported: its worst condition.
   ConstraintResult (*evaluate)(const Evidence&) = nullptr;
   /// The constraint's separate conditions (each result's `condition` names it); the optimiser
@@ -36,6 +41,9 @@ struct ConstraintSpec {
 
 /// Every constraint, in report order.
 const std::vector<ConstraintSpec>& registry();
+
+/// Those that need the design alone, in registry order (a study's per-sample margins).
+std::vector<const ConstraintSpec*> design_only_constraints();
 
 /// Every constraint evaluated, in registry order.
 std::vector<ConstraintResult> evaluate_all(const Evidence& e);

@@ -67,7 +67,7 @@ bool SynchroniserProblem::constraint_gradient(int i, const std::vector<double>& 
   for (const constraints::ConstraintSpec& s : constraints::registry()) {
     const int count = s.terms ? static_cast<int>(s.term_names.size()) : 1;
     if (i < index + count) {
-      if (s.simulated) return false;
+      if (s.simulated()) return false;
       const std::vector<constraints::ShiftEvidence> no_shifts;
       const model::Case d = design(x);
       const auto conditions = constraints::optimiser_conditions({d, evaluator_.drag_map(), no_shifts});

@@ -89,7 +89,7 @@ bool known_outcome(const std::string& name) {
 }
 
 std::size_t row_fields(const Sampler& sampler) {
-  return 2 + sampler.plan().keys.size() + 8 + (sampler.plan().margins ? std::size(kSampleConstraints) : 0);
+  return 2 + sampler.plan().keys.size() + 8 + (sampler.plan().margins ? sample_constraints().size() : 0);
 }
 
 std::string read_whole(const std::filesystem::path& path) {
@@ -181,7 +181,7 @@ std::string csv_header(const Sampler& sampler) {
   for (const UncertainKey& k : sampler.plan().keys) h += "," + k.key;
   h += ",alignment_rad,outcome,final_phase,end_time_s,total_time_s,sync_time_s,friction_work_j,peak_sleeve_force_n";
   if (sampler.plan().margins)
-    for (const char* name : kSampleConstraints) h += std::string(",") + name + "_margin";
+    for (const constraints::ConstraintSpec* spec : sample_constraints()) h.append(",").append(spec->name).append("_margin");
   h += ",cause\n";
   return h;
 }
@@ -193,7 +193,7 @@ std::string evaluate_row(const Sampler& sampler, std::uint64_t index) {
   std::string row = drawn_fields(s);
   if (!problem.empty()) {
     row.append(",").append(kRejectedOutcome).append(",,,,,,");
-    if (sampler.plan().margins) row.append(std::size(kSampleConstraints), ',');
+    if (sampler.plan().margins) row.append(sample_constraints().size(), ',');
     row.append(",").append(csv_field(problem)).append("\n");
     return row;
   }
@@ -205,9 +205,9 @@ std::string evaluate_row(const Sampler& sampler, std::uint64_t index) {
   put_number(row, r.friction_work_j);
   put_number(row, r.peak_sleeve_force_n);
   if (sampler.plan().margins) {
-    put_number(row, constraints::cone_lock(c).margin);
-    put_number(row, constraints::blocking(c).margin);
-    put_number(row, constraints::geometry(c).margin);
+    static const std::vector<model::DragMapPoint> no_map;
+    static const std::vector<constraints::ShiftEvidence> no_shifts;
+    for (const constraints::ConstraintSpec* spec : sample_constraints()) put_number(row, spec->evaluate({c, no_map, no_shifts}).margin);
   }
   std::string cause = r.cause;
   std::replace(cause.begin(), cause.end(), '\n', ' '); // one row, one line
@@ -393,7 +393,7 @@ StudySummary summarise(const Sampler& sampler, const std::filesystem::path& csv)
   StudySummary s;
   while (std::getline(in, line)) {
     const std::vector<std::string> f = split_csv_line(line);
-    const std::size_t margins = sampler.plan().margins ? std::size(kSampleConstraints) : 0;
+    const std::size_t margins = sampler.plan().margins ? sample_constraints().size() : 0;
     if (f.size() != outcome_at + 8 + margins) throw std::invalid_argument(csv.string() + ": row " + std::to_string(s.samples) + " is incomplete");
     ++counts[f[outcome_at]];
     ++s.samples;
@@ -426,10 +426,10 @@ StudySummary summarise(const Sampler& sampler, const std::filesystem::path& csv)
     s.outcomes.push_back({name, count, static_cast<double>(count) / static_cast<double>(s.samples), wilson_interval(count, s.samples)});
   std::stable_sort(s.outcomes.begin(), s.outcomes.end(), [](const OutcomeShare& a, const OutcomeShare& b) { return a.count > b.count; });
   if (sampler.plan().margins) {
-    violated.resize(std::size(kSampleConstraints), 0);
-    smallest.resize(std::size(kSampleConstraints), std::nan(""));
+    violated.resize(sample_constraints().size(), 0);
+    smallest.resize(sample_constraints().size(), std::nan(""));
     for (std::size_t m = 0; m < violated.size(); ++m)
-      s.violations.push_back({kSampleConstraints[m], violated[m],
+      s.violations.push_back({std::string(sample_constraints()[m]->name), violated[m],
                               shifts ? static_cast<double>(violated[m]) / static_cast<double>(shifts) : 0.0,
                               wilson_interval(violated[m], shifts)});
     s.smallest_margins = smallest;

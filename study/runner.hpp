@@ -119,7 +119,7 @@ struct StudySummary {
   double mean_total_time_s = 0;           ///< of the engaged
   std::vector<double> total_time_quantiles_s; ///< at kQuantiles, of the engaged
   std::vector<KeyInfluence> influences;   ///< strongest failure correlation first
-  /// With plan.margins: per kSampleConstraints entry, the samples (not rejected) whose margin is
+  /// With plan.margins: per sample_constraints() entry, the samples (not rejected) whose margin is
   /// below zero (`outcome` names the constraint), and the smallest margin seen.
   std::vector<OutcomeShare> violations;
   std::vector<double> smallest_margins;

@@ -89,6 +89,11 @@ std::string distribution_text(const UncertainKey& k) {
   return out;
 }
 
+const std::vector<const constraints::ConstraintSpec*>& sample_constraints() {
+  static const std::vector<const constraints::ConstraintSpec*> specs = constraints::design_only_constraints();
+  return specs;
+}
+
 Sampler::Sampler(StudyPlan plan, model::Case nominal) : plan_(std::move(plan)), nominal_(std::move(nominal)) {
   if (plan_.keys.empty()) throw std::invalid_argument("a study needs at least one --vary KEY=DISTRIBUTION");
   for (std::size_t i = 0; i < plan_.keys.size(); ++i) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cases/case_schema.hpp"
+#include "constraints/registry.hpp"
 #include "model/parameters.hpp"
 
 namespace syncopt::study {
@@ -41,12 +42,12 @@ struct StudyPlan {
   Sampling sampling = Sampling::MonteCarlo;
   std::vector<UncertainKey> keys;
   std::optional<double> alignment_rad; ///< fixed psi_0; absent: uniform over one tooth pitch
-  bool margins = false; ///< also each sample's design-only constraint margins (kSampleConstraints)
+  bool margins = false; ///< also each sample's design-only constraint margins (sample_constraints())
 };
 
-/// The constraints a sample's margins cover: those that depend on the design alone (closed
-/// form, microseconds); the drag-map ones would need a drag map per sample.
-inline constexpr const char* kSampleConstraints[] = {"cone_lock", "blocking", "geometry"};
+/// The constraints a sample's margins cover: the registry's that depend on the design alone
+/// (closed form, microseconds); the drag-map ones would need a drag map per sample.
+const std::vector<const constraints::ConstraintSpec*>& sample_constraints();
 
 /// Most samples of a Latin hypercube (its strata permutations are held in memory: 4 bytes per
 /// sample and key) and of any study (a CSV row is about 200 bytes: 200 GB at this cap).

@@ -213,6 +213,18 @@ TEST(Registry, OneListOfNamesForCheckOptimiseAndTheTests) {
   ASSERT_GE(from_report.size(), 3u) << header;
   from_report.erase(from_report.begin(), from_report.begin() + 3); // gear, verdict, engagement
   EXPECT_EQ(from_report, names) << header;
+  // A study's margin columns are the registry's design-only constraints, by their names.
+  std::vector<std::string> design_only;
+  for (const constraints::ConstraintSpec& s : constraints::registry())
+    if (s.needs == constraints::Needs::Design) design_only.emplace_back(s.name);
+  EXPECT_EQ(design_only, (std::vector<std::string>{"cone_lock", "blocking", "geometry"})); // closed form: no map, no shifts
+  const test::CliResult study = test::run_cli("study --vary cone.angle_deg=normal:0.1 --samples 2 --margins --out '" +
+                                                  (dir / "s").string() + "'", dir);
+  ASSERT_EQ(study.exit_code, 0) << study.err;
+  const std::string columns = test::read_text(dir / "s" / "study.csv").substr(0, test::read_text(dir / "s" / "study.csv").find('\n'));
+  std::string margin_columns;
+  for (const std::string& n : design_only) margin_columns += "," + n + "_margin";
+  EXPECT_NE(columns.find(margin_columns + ",cause"), std::string::npos) << columns;
   // The design problem's conditions are the registry's optimiser conditions, then one
   // engagement condition per point.
   const model::Case c = dct6_gear(4);

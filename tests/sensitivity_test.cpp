@@ -74,7 +74,7 @@ TEST(Sensitivity, AnalyticMarginDerivativesMatchDifferences) {
         model::Case d = c;
         spec->set_si(d, file_value * spec->scale + spec->offset);
         for (const auto& spec_c : constraints::registry())
-          if (spec_c.name == m.constraint && !spec_c.simulated) {
+          if (spec_c.name == m.constraint && !spec_c.simulated()) {
             const std::vector<model::DragMapPoint> map =
                 model::drag_map(d, d.requirements.oil_temperatures_k, d.requirements.map_speeds);
             const std::vector<constraints::ShiftEvidence> none;
