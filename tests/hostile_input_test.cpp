@@ -343,8 +343,10 @@ struct FakeGnuplot {
 
 
 // Starts syncopt with the signals at their defaults (whoever runs the tests may ignore SIGINT,
-// as a shell does for a background job), sends `signal` after a second, returns the exit code.
-int interrupted_run(const std::vector<std::string>& args, const fs::path& bin, const fs::path& err, int signal) {
+// as a shell does for a background job), sends `signal` once `started` exists (the fake gnuplot
+// makes it: syncopt is plotting), returns the exit code.
+int interrupted_run(const std::vector<std::string>& args, const fs::path& bin, const fs::path& err, int signal, const fs::path& started) {
+  fs::remove(started);
   const pid_t pid = ::fork();
   if (pid == 0) {
     for (int s : {SIGINT, SIGTERM, SIGHUP}) ::signal(s, SIG_DFL);
@@ -359,7 +361,7 @@ int interrupted_run(const std::vector<std::string>& args, const fs::path& bin, c
     ::execv(SYNCOPT_EXE, argv.data());
     ::_exit(127);
   }
-  ::sleep(1);
+  for (int i = 0; i < 2000 && !fs::exists(started); ++i) ::usleep(10000); // at most 20 s
   ::kill(pid, signal);
   int status = 0;
   ::waitpid(pid, &status, 0);
@@ -368,11 +370,11 @@ int interrupted_run(const std::vector<std::string>& args, const fs::path& bin, c
 
 TEST(HostileInterrupt, SignalDuringPlottingExitsWithNothingWritten) {
   const fs::path dir = scratch_dir("interrupt");
-  const FakeGnuplot slow(dir, "sleep 30");
+  const FakeGnuplot slow(dir, "touch '" + (dir / "plotting").string() + "'; sleep 30");
   fs::create_directories(dir / "tmp");
   for (const auto& [signal, code] : {std::pair{SIGINT, 130}, std::pair{SIGTERM, 143}}) {
     const fs::path out = dir / ("out_" + std::to_string(signal));
-    const int rc = interrupted_run({"simulate", "--out", out.string()}, slow.bin, dir / "err.txt", signal);
+    const int rc = interrupted_run({"simulate", "--out", out.string()}, slow.bin, dir / "err.txt", signal, dir / "plotting");
     EXPECT_EQ(rc, code) << read_text(dir / "err.txt");
     EXPECT_NE(read_text(dir / "err.txt").find("interrupted"), std::string::npos);
     EXPECT_FALSE(fs::exists(out));

@@ -322,8 +322,12 @@ TEST(Issue20Study, InterruptionSaysTheRowsAreKept) {
             out.c_str(), static_cast<char*>(nullptr));
     std::_Exit(127);
   }
-  for (int i = 0; i < 100 && !fs::exists(out / "study.csv"); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  // Once a row is written (the file has a second line), not after a guessed time.
+  auto has_a_row = [&] {
+    const std::string text = read_text(out / "study.csv");
+    return std::count(text.begin(), text.end(), '\n') >= 2;
+  };
+  for (int i = 0; i < 2000 && !has_a_row(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   ::kill(child, SIGINT);
   int status = 0;
   ::waitpid(child, &status, 0);
