@@ -35,15 +35,16 @@ TEST(Laws, DimensionlessIndexingTorqueAtRatio1p2) {
 TEST(Laws, BackwardChamferFactorIsPositive) {
   // model.md section 4: backward (1 + mu tan b)/(tan b - mu) > 0; the paper's eq 6 gives -0.72.
   const double b = 60 * kDeg;
-  EXPECT_NEAR(chamfer_factor(b, -0.1), (1 + 0.1 * std::tan(b)) / (std::tan(b) - 0.1), 1e-15);
+  // By hand: (1 + 0.1 x 1.7320508) / (1.7320508 - 0.1) = 0.718853; 1 / tan 60 deg = 0.577350.
+  EXPECT_NEAR(chamfer_factor(b, -0.1), 0.718853, 1e-6);
   EXPECT_GT(chamfer_factor(b, -0.1), 0.0);
-  EXPECT_NEAR(chamfer_factor(b, 0.0), 1 / std::tan(b), 1e-15);
+  EXPECT_NEAR(chamfer_factor(b, 0.0), 0.577350, 1e-6);
 }
 
 TEST(Laws, OrificeFlowOfTheDefaultActuator) {
   // C_D pi D^2/4 sqrt(2 dP / rho): 0.61 x 1.131e-6 m^2 x sqrt(2 x 1e6 / 836.19) = 3.374e-5 m^3/s.
   const double q = orifice_flow_m3_s(0.61, 1.2e-3, 1e6, 836.1875);
-  EXPECT_NEAR(q, 0.61 * kPi * 1.44e-6 / 4 * std::sqrt(2e6 / 836.1875), 1e-9 * 3.4e-5 + 2e-11);
+  EXPECT_NEAR(q, 3.3740e-5, 5e-9); // the hand value above, to its digits
   EXPECT_NEAR(orifice_flow_m3_s(0.61, 1.2e-3, -1e6, 836.1875), -q, 1e-20); // odd in dP
   EXPECT_EQ(orifice_flow_m3_s(0.61, 1.2e-3, 0, 836.1875), 0.0);
 }
@@ -73,8 +74,8 @@ TEST(Laws, SqueezeFilmAtContactOfTheDefaultCone) {
 
 TEST(Laws, AnalyticTimesOfTheDefaultCase) {
   // eq 23: 82.1 x 0.0097 / (13.78 - 2) = 67.6 ms; eq 24: sqrt(2 x 0.05 x 0.00973 / (9.57 - 2)) = 11.34 ms.
-  EXPECT_NEAR(analytic_sync_time_s(-82.1, 0.0097, 13.78, -2.0), 82.1 * 0.0097 / 11.78, 1e-12);
-  EXPECT_NEAR(analytic_unblock_time_s(0.05, 0.00973, 9.57, 2.0), std::sqrt(0.1 * 0.00973 / 7.57), 1e-12);
+  EXPECT_NEAR(analytic_sync_time_s(-82.1, 0.0097, 13.78, -2.0), 67.60e-3, 0.01e-3);
+  EXPECT_NEAR(analytic_unblock_time_s(0.05, 0.00973, 9.57, 2.0), 11.34e-3, 0.01e-3);
 }
 
 } // namespace
