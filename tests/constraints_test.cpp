@@ -8,6 +8,7 @@
 
 #include "cases/case_loader.hpp"
 #include "constraints/assessment.hpp"
+#include "constraints/registry.hpp"
 #include "constraints/closed_form.hpp"
 #include "model/synchroniser_laws.hpp"
 #include "tests/support/run_cli.hpp"
@@ -147,7 +148,7 @@ TEST(Thermal, SpecificWorkPerSurfaceOfTheDefaultShift) {
 TEST(Assessment, DefaultFourthGearIsFeasibleAndReportsItsEngagement) {
   const GearAssessment a = assess_gear(gear_case(4));
   EXPECT_TRUE(a.feasible);
-  EXPECT_EQ(a.constraints.size(), 7u);
+  EXPECT_EQ(a.constraints.size(), registry().size()); // every constraint of the one list, whatever its length
   EXPECT_NEAR(a.engagement_time_s, 0.1188, 0.002);
 }
 

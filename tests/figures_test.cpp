@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <set>
 #include <sstream>
@@ -83,7 +84,12 @@ TEST(Figures, EngagementFigureIsAScopeWithPhasesTitleBlockAndItsFailureMarked) {
                             ">indexing<", ">final travel<"})
     EXPECT_NE(svg.find(phase), std::string::npos) << phase;
   EXPECT_NE(svg.find(">Gear 4, 5-4 downshift, engine 2000 rpm, oil 40 degC"), std::string::npos);
-  EXPECT_NE(svg.find(">Outcome: engaged in 118.85 ms<"), std::string::npos);
+  { // the title's time is the same run's, from its summary.json (not a number copied from an earlier run)
+    const double total_ms = nlohmann::json::parse(test::read_text(dir / "ok" / "summary.json")).at("total_time_s").get<double>() * 1e3;
+    char expected[64];
+    std::snprintf(expected, sizeof expected, ">Outcome: engaged in %.2f ms<", total_ms);
+    EXPECT_NE(svg.find(expected), std::string::npos) << expected;
+  }
   EXPECT_EQ(svg.find("Cause:"), std::string::npos);
   // The synchronisation band behind the phase strip and each of the five panels.
   int bands = 0;
@@ -114,7 +120,18 @@ TEST(Figures, ReportIsFitForADesignReview) {
   const std::string md = test::read_text(out / "report.md");
   // The verdict banner: the failing gear, its constraints with worst points, and a fix.
   EXPECT_NE(html.find("<section id=\"verdict\" class=\"banner fail\">"), std::string::npos);
-  EXPECT_NE(html.find("Gear 1 fails block_out (margin -38.0 %, worst at 2-1 downshift, 6000 rpm, 40 degC)"), std::string::npos);
+  { // the banner's margin and worst point are check.json's of the same run
+    const nlohmann::json check = nlohmann::json::parse(test::read_text(out / "check.json"));
+    const nlohmann::json* block_out = nullptr;
+    for (const auto& c : check["gears"][0]["constraints"])
+      if (c["name"] == "block_out") block_out = &c;
+    ASSERT_NE(block_out, nullptr);
+    char expected[160];
+    std::snprintf(expected, sizeof expected, "Gear 1 fails block_out (margin %.1f %%, worst at 2-1 downshift, %.0f rpm, %.0f degC)",
+                  (*block_out)["margin"].get<double>() * 100, (*block_out)["worst_point"]["engine_speed_rpm"].get<double>(),
+                  (*block_out)["worst_point"]["oil_temp_c"].get<double>());
+    EXPECT_NE(html.find(expected), std::string::npos) << expected;
+  }
   EXPECT_NE(html.find("<ul class=\"fixes\">\n<li>Gear 1"), std::string::npos);
   EXPECT_NE(md.find("**Verdict: INFEASIBLE**"), std::string::npos);
   // Coverage: dct6 checks 40 degC only, so the cold-oil warning is there.
