@@ -403,7 +403,8 @@ TEST(Issue20Optimise, TheHeadlineFollowsTheRecheck) {
   const fs::path dir = scratch_dir("optimise_verdict");
   const CliResult r = run_cli("optimise " + kDct6 + "--gear 4 --solver nlopt --max-evaluations 30 --json", dir);
   ASSERT_LE(r.exit_code, 1) << r.err;
-  for (const auto& g : nlohmann::json::parse(r.out)["gears"]) {
+  const nlohmann::json j = nlohmann::json::parse(r.out); // named: a range-for over a temporary's member would dangle
+  for (const auto& g : j["gears"]) {
     for (const char* key : {"status", "solver_feasible", "recheck_feasible", "feasible"}) EXPECT_TRUE(g.contains(key)) << key;
     EXPECT_EQ(g["feasible"], g["recheck_feasible"]);
     EXPECT_EQ(r.exit_code, g["recheck_feasible"].get<bool>() ? 0 : 1);
@@ -448,6 +449,9 @@ TEST(Issue20Output, AFileSizeLimitIsAWriteError) {
 
 // 7. A thread the system refuses is no abort: the work goes on with fewer.
 TEST(Issue20Threads, ARefusedThreadIsNoAbort) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer reserves terabytes of shadow memory: it cannot start under ulimit -v";
+#endif
   const fs::path dir = scratch_dir("threads_refused");
   // Each thread reserves an 8 MiB stack: 200 of them do not fit into 1.2 GB with the program.
   const std::string cmd = "ulimit -v 1200000; '" + std::string(SYNCOPT_EXE) + "' sweep --param cone.angle_deg --from 6 --to 8 --steps 300 "
