@@ -31,21 +31,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-study::Sampling sampling_of(const std::string& name) {
-  if (name == "mc") return study::Sampling::MonteCarlo;
-  if (name == "lhs") return study::Sampling::LatinHypercube;
-  if (name == "factorial") return study::Sampling::FullFactorial;
-  throw std::invalid_argument("--sampling '" + name + "' is not one of 'mc', 'lhs', 'factorial'");
-}
-
-const char* sampling_words(study::Sampling s) {
-  switch (s) {
-    case study::Sampling::LatinHypercube: return "Latin hypercube";
-    case study::Sampling::FullFactorial: return "full factorial";
-    case study::Sampling::MonteCarlo: break;
-  }
-  return "Monte Carlo";
-}
+using study::sampling_words;
 
 nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
@@ -109,7 +95,7 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
   plan.gear = nominal.gear.number;
   plan.samples = o.samples;
   plan.seed = o.seed;
-  plan.sampling = sampling_of(o.sampling);
+  plan.sampling = study::sampling_from(o.sampling);
   plan.alignment_rad = o.alignment_rad;
   plan.margins = o.margins;
   for (const std::string& v : o.vary) plan.keys.push_back(study::parse_uncertain_key(v));

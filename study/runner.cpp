@@ -146,8 +146,7 @@ std::string study_fingerprint(const Sampler& sampler, const std::vector<std::pai
   out.append("gear: ").append(std::to_string(plan.gear)).append("\n");
   out.append("samples: ").append(std::to_string(sampler.samples())).append("\n");
   out.append("seed: ").append(std::to_string(plan.seed)).append("\n");
-  const char* sampling = plan.sampling == Sampling::LatinHypercube ? "lhs" : plan.sampling == Sampling::FullFactorial ? "factorial" : "mc";
-  out.append("sampling: ").append(sampling).append("\n");
+  out.append("sampling: ").append(to_string(plan.sampling)).append("\n");
   std::string alignment;
   if (plan.alignment_rad) put_number(alignment, *plan.alignment_rad);
   out.append("alignment: ").append(plan.alignment_rad ? alignment.substr(1) : "uniform over one pitch").append("\n");

@@ -35,6 +35,12 @@ enum class Sampling {
   FullFactorial,  ///< every combination of the keys' values (every key a Values list)
 };
 
+/// The one spelling of each sampling: its option name ("mc", "lhs", "factorial"), read back by
+/// sampling_from (std::invalid_argument for another), and its words for a reader.
+std::string to_string(Sampling s);
+Sampling sampling_from(const std::string& name);
+std::string sampling_words(Sampling s);
+
 struct StudyPlan {
   int gear = 0;
   std::uint64_t samples = 0; ///< ignored by a full factorial (the product of the levels)
