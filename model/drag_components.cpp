@@ -15,6 +15,7 @@ double smooth_max(double a, double b, double width) { return 0.5 * (a + b + std:
 
 double smooth_sign(double speed_rad_s) { return std::tanh(speed_rad_s / kSignSpeedRadS); }
 
+// drag.md (D10), (D11)
 double bearing_torque_nm(double f0, double pitch_diameter_m, double nu_m2_s, double speed_rad_s) {
   // Catalogue form 1e-7 f0 (nu n)^(2/3) dm^3 [N mm] with nu in cSt, n in rpm, dm in mm.
   const double nu_n = nu_m2_s * 1e6 * std::abs(speed_rad_s) * 60.0 / (2.0 * kPi);
@@ -23,6 +24,7 @@ double bearing_torque_nm(double f0, double pitch_diameter_m, double nu_m2_s, dou
   return 1e-7 * f0 * speed_term * dm_mm * dm_mm * dm_mm * 1e-3;
 }
 
+// drag.md (D12), (D13)
 double couette_torque_nm(double r1, double r2, double length_m, double mu_pa_s, double nu_m2_s, double dw) {
   const double w = std::abs(dw);
   const double laminar = 4.0 * kPi * mu_pa_s * length_m * w * r1 * r1 * r2 * r2 / (r2 * r2 - r1 * r1);
@@ -34,6 +36,7 @@ double couette_torque_nm(double r1, double r2, double length_m, double mu_pa_s, 
   return laminar * std::max(1.0, e);
 }
 
+// drag.md (D14)-(D16)
 double clutch_pack_torque_isothermal_nm(const ClutchPack& p, double mu, double rho, double w1, double w2,
                                         double capillary_pressure_pa) {
   const double ri = p.inner_radius_m, ro = p.outer_radius_m, h = p.clearance_m;
@@ -73,6 +76,7 @@ double clutch_pack_torque_isothermal_nm(const ClutchPack& p, double mu, double r
   return p.interfaces * (liquid + mist);
 }
 
+// drag.md (D17), (D18)
 ClutchDrag clutch_pack_torque_nm(const ClutchPack& p, const Oil& oil, double sump_k, double w1, double w2) {
   const double capillary = -2.0 * oil.surface_tension_n_m * oil.contact_angle_cos / p.clearance_m;
   auto torque_at = [&](double t_k) {
@@ -112,6 +116,7 @@ ClutchDrag clutch_pack_torque_nm(const ClutchPack& p, const Oil& oil, double sum
   return {torque, t};
 }
 
+// drag.md (D19)
 double churning_torque_nm(double rp, double b, double h, double v0, double rho, double nu, double speed_rad_s) {
   const double w = std::abs(speed_rad_s);
   if (w == 0 || h <= 0) return 0.0;
@@ -133,6 +138,7 @@ double churning_torque_nm(double rp, double b, double h, double v0, double rho, 
   return 0.5 * rho * w * w * wetted * rp * rp * rp * cm;
 }
 
+// drag.md (D20)
 double windage_torque_nm(double radius_m, double multiplier, double rho_g, double nu_g, double speed_rad_s) {
   const double w = std::abs(speed_rad_s);
   if (w == 0) return 0.0;

@@ -477,7 +477,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
   // ---- witness quantities -------------------------------------------------------------------
 
   // Circumferential offset of the sleeve tooth from the gear tooth, within one pitch.
-  double offset_m(const double* y) const { return r_i * wrap(y[PSI], pitch_rad); }
+  double offset_m(const double* y) const { return r_i * wrap(y[PSI], pitch_rad); } // (M20)
 
   double breakaway_force_n() const { return c.detent.force_n + c.losses.coulomb_force_n; }
 
@@ -767,7 +767,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
     enter(Mode::Tip5);
   }
 
-  void on_flank_contact() {
+  void on_flank_contact() { // the inelastic flank impact (M22)
     double* y = st.y.data();
     st.flank = sign_of(offset_m(y));
     const double inertia = inertia_kgm2;

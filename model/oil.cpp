@@ -9,6 +9,7 @@ constexpr double kWaltherOffsetCst = 0.7; // ASTM D341, valid for nu >= 2 cSt
 double loglog(double nu_m2_s) { return std::log10(std::log10(nu_m2_s * 1e6 + kWaltherOffsetCst)); }
 } // namespace
 
+// drag.md (D8)
 WaltherFit walther_fit(double nu1_m2_s, double t1_k, double nu2_m2_s, double t2_k) {
   WaltherFit fit;
   fit.b = (loglog(nu1_m2_s) - loglog(nu2_m2_s)) / (std::log10(t2_k) - std::log10(t1_k));
@@ -16,6 +17,7 @@ WaltherFit walther_fit(double nu1_m2_s, double t1_k, double nu2_m2_s, double t2_
   return fit;
 }
 
+// drag.md (D8)
 double walther_kinematic_viscosity_m2_s(const WaltherFit& fit, double temperature_k) {
   // 10^x as exp(x ln 10): the same function, a third of pow's cost (the drag map calls this in
   // every film-heating iteration).
@@ -64,6 +66,7 @@ struct FitCache {
 
 } // namespace
 
+// drag.md (D8), (D9)
 OilState oil_state(const Oil& oil, double temperature_k) {
   OilState s;
   thread_local FitCache cache;
