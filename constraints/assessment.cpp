@@ -55,16 +55,17 @@ int AlignmentCoverage::pitch_engaged() const {
                                         [](const AlignmentRun& r) { return r.result.outcome == model::Outcome::Engaged; }));
 }
 
+double pitch_alignment_rad(const model::Case& c, int k, int n) { return (k + 0.5) * (2.0 * model::kPi / c.chamfer.teeth) / n; }
+
 AlignmentCoverage alignment_coverage(const model::Case& c) {
   AlignmentCoverage cov;
   const auto drag = model::make_shift_drag(c);
   model::EngagementSimulator sim(c, *drag);
   const auto prefix = sim.run_to_indexing(); // phases 0-4 do not depend on the alignment
   const int n = c.requirements.check_alignments;
-  const double pitch = 2.0 * model::kPi / c.chamfer.teeth;
   cov.pitch_samples = n;
   for (int k = 0; k < n; ++k) {
-    const double psi = (k + 0.5) * pitch / n; // the envelope's quadrature over one pitch
+    const double psi = pitch_alignment_rad(c, k, n);
     cov.runs.push_back({"pitch " + std::to_string(k + 1) + "/" + std::to_string(n), psi, sim.finish(*prefix, psi)});
   }
   // The flank extremes sit a thousandth of the flank's width beside the tip land.

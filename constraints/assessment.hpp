@@ -30,6 +30,10 @@ struct AlignmentCoverage {
   bool all_engaged() const { return engaged() == static_cast<int>(runs.size()); }
 };
 
+/// Alignment k of n spread evenly over one tooth pitch, psi_0 = (k + 1/2) 2 pi / (z n): the one
+/// quadrature of `check`, the optimiser's objectives and their re-check.
+double pitch_alignment_rad(const model::Case& c, int k, int n);
+
 /// The design shift `c` (at its operating point) over the alignments of AlignmentCoverage.
 AlignmentCoverage alignment_coverage(const model::Case& c);
 

@@ -105,13 +105,12 @@ PointResult DesignEvaluator::run_point(const model::Case& design, std::size_t i)
   model::EngagementSimulator sim(c, *point_drag_[i]);
   const auto prefix = sim.run_to_indexing();
   const int n = alignments_[i];
-  const double pitch = 2.0 * model::kPi / c.chamfer.teeth;
   PointResult r;
   r.point = points_[i];
   r.outcome = "engaged";
   double engaged_sum = 0, failed_sum = 0;
   for (int k = 0; k < n; ++k) {
-    const model::EngagementResult e = sim.finish(*prefix, (k + 0.5) * pitch / n);
+    const model::EngagementResult e = sim.finish(*prefix, constraints::pitch_alignment_rad(c, k, n));
     if (e.outcome == model::Outcome::Engaged) {
       engaged_sum += e.total_time_s;
       r.slowest_s = std::max(r.slowest_s, e.total_time_s);

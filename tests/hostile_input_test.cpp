@@ -197,7 +197,12 @@ INSTANTIATE_TEST_SUITE_P(
         Probe{"envelope_upshift_only_down", "optimise " + kDct6 + "--gear 1 --objective mean --set envelope.upshift_weight=1", 2,
               "envelope.upshift_weight = 1 gives every envelope point weight 0"},
         Probe{"vary_sd_wider_than_range", "study --vary cone.angle_deg=normal:1e18", 2, "the standard deviation exceeds the width"},
-        Probe{"alignment_subnormal", "simulate --alignment 1e-320", 0, "engaged", "not a finite number"}),
+        Probe{"alignment_subnormal", "simulate --alignment 1e-320", 0, "engaged", "not a finite number"},
+        Probe{"check_alignments_nan", "check --set constraints.check_alignments=nan", 2, "constraints.check_alignments: expected an integer in [1, 64]"},
+        Probe{"check_alignments_inf", "check --set constraints.check_alignments=inf", 2, "constraints.check_alignments: expected an integer"},
+        Probe{"check_alignments_empty", "check --set constraints.check_alignments=", 2, "constraints.check_alignments: expected an integer"},
+        Probe{"check_alignments_zero", "check --set constraints.check_alignments=0", 2,
+              "constraints.check_alignments: value 0 is outside the accepted range [1, 64]"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 // The environment is an input too.
