@@ -8,20 +8,44 @@
 #include <cstring>
 #include <fcntl.h>
 #include <fstream>
+#include <iomanip>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <unistd.h>
 
+#include "optim/backend.hpp"
 #include "report/interrupt.hpp"
 
 namespace syncopt::apps {
 
 using namespace report; // figures, reports, interruption
 
+std::vector<std::string> solver_choices() {
+  std::vector<std::string> out = optim::backend_names();
+  out.emplace_back("both");
+  return out;
+}
+
+std::vector<std::string> algorithm_choices() {
+  std::vector<std::string> out;
+  for (const optim::BackendInfo& b : optim::backends())
+    for (std::string_view a : b.algorithms) out.emplace_back(a);
+  return out;
+}
+
 std::vector<optim::Backend> backends_of(const std::string& solver) {
-  if (solver == "both") return {optim::Backend::NLopt, optim::Backend::Ipopt};
-  if (const auto b = optim::parse_backend(solver)) return {*b};
-  throw std::invalid_argument("solver '" + solver + "' is not one of 'nlopt', 'ipopt', 'both'");
+  std::vector<optim::Backend> out;
+  for (const optim::BackendInfo& b : optim::backends())
+    if (solver == "both" || solver == b.name) out.push_back(b.id);
+  if (out.empty()) throw std::invalid_argument("solver '" + solver + "' is not one of " + quoted_list(solver_choices()));
+  return out;
+}
+
+std::string quoted_list(const std::vector<std::string>& names) {
+  std::string list;
+  for (const std::string& n : names) list += std::string(list.empty() ? "" : ", ") + "'" + n + "'";
+  return list;
 }
 
 cases::CaseSet load_cases(const CommonOptions& options) { return case_source(options).resolve(options.sets); }
@@ -142,6 +166,27 @@ std::vector<std::filesystem::path> OutputFiles::commit() const {
   std::vector<fs::path> written;
   for (const auto& [name, content] : files_) written.push_back(dir_ / name);
   return written;
+}
+
+nlohmann::json design_json(const std::vector<double>& x, int cone_count) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const model::DesignVariableInfo& v : model::design_variables()) out[std::string(v.name)] = x.at(model::index_of(v.id));
+  out["cone_count"] = cone_count;
+  return out;
+}
+
+std::string design_headings() {
+  std::string out;
+  for (const model::DesignVariableInfo& v : model::design_variables()) out += "  " + std::string(v.heading);
+  return out;
+}
+
+std::string design_cells(const std::vector<double>& x) {
+  std::ostringstream os;
+  os << std::fixed;
+  for (const model::DesignVariableInfo& v : model::design_variables())
+    os << std::setprecision(v.digits) << std::setw(static_cast<int>(v.heading.size()) + 2) << x.at(model::index_of(v.id));
+  return os.str();
 }
 
 nlohmann::json with_provenance(nlohmann::json json, const cases::CaseSet& set) {

@@ -136,9 +136,9 @@ int main(int argc, char** argv) {
   optimise_cmd->add_option("--gear", optimise.gear, "gear to optimise, or all")
       ->check(CLI::IsMember({"all", "1", "2", "3", "4", "5", "6", "7", "8", "9", "10"}))
       ->capture_default_str();
-  optimise_cmd->add_option("--solver", optimise.solver, "back end")->transform(CLI::IsMember({"nlopt", "ipopt", "both"}, CLI::ignore_case))->capture_default_str();
+  optimise_cmd->add_option("--solver", optimise.solver, "back end")->transform(CLI::IsMember(syncopt::apps::solver_choices(), CLI::ignore_case))->capture_default_str();
   optimise_cmd->add_option("--algorithm", optimise.algorithm, "NLopt algorithm: cobyla (default), slsqp, isres (global, polished by COBYLA)")
-      ->transform(CLI::IsMember({"cobyla", "slsqp", "isres"}, CLI::ignore_case));
+      ->transform(CLI::IsMember(syncopt::apps::algorithm_choices(), CLI::ignore_case));
   optimise_cmd->add_option("--cones", optimise.cones, "number of cones: 1, 2, 3 or auto (each, best kept); default: the case's")
       ->check(CLI::IsMember({"1", "2", "3", "auto"}));
   optimise_cmd->add_option("--starts", optimise.starts, "starts: the case's design, then seeded draws")->check(CLI::Range(1, syncopt::apps::kMaxStarts))->capture_default_str();
@@ -169,7 +169,7 @@ int main(int argc, char** argv) {
       ->transform(CLI::IsMember({"friction_work", "peak_force", "cone_diameter"}, CLI::ignore_case));
   pareto_cmd->add_option("--points", pareto.points, "points of the front, its two ends included")->check(CLI::Range(2, 50))->capture_default_str();
   pareto_cmd->add_option("--solver", pareto.solver, "back end (both: the better per point)")
-      ->transform(CLI::IsMember({"nlopt", "ipopt", "both"}, CLI::ignore_case))->capture_default_str();
+      ->transform(CLI::IsMember(syncopt::apps::solver_choices(), CLI::ignore_case))->capture_default_str();
   pareto_cmd->add_option("--objective", pareto.objective, "design, mean or worst (as optimise)")
       ->transform(CLI::IsMember({"design", "mean", "worst"}, CLI::ignore_case))->capture_default_str();
   pareto_cmd->add_option("--alignments", pareto.alignments, "tooth alignments of the design objective")->check(CLI::Range(1, 64))->capture_default_str();

@@ -1,6 +1,7 @@
 // `syncopt optimise`: per gear, the cone and chamfer geometry that engages fastest with every
 // constraint satisfied, by NLopt and/or Ipopt; gears in parallel.
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
@@ -18,6 +19,7 @@
 #include "design/synchroniser_problem.hpp"
 #include "model/oil.hpp"
 #include "report/colours.hpp"
+#include "optim/backend.hpp"
 #include "optim/solve.hpp"
 
 namespace syncopt::apps {
@@ -25,6 +27,15 @@ namespace syncopt::apps {
 using namespace report; // figures, reports, interruption
 
 namespace {
+
+// Each back end its own dash (the first solid), in the back-end table's order.
+std::string dash_of(optim::Backend b) {
+  const auto& table = optim::backends();
+  for (std::size_t i = 1; i < table.size(); ++i)
+    if (table[i].id == b) return " dt " + std::to_string(i + 1);
+  return "";
+}
+
 
 struct GearOptimum {
   int gear = 0;
@@ -132,8 +143,7 @@ nlohmann::json optimum_json(const GearOptimum& g) {
           {"solver", optim::name_of(g.backend)},
           {"status", optim::name_of(g.result.status)},
           {"message", g.result.message},
-          {"design", {{"cone_angle_deg", x[0]}, {"mean_cone_diameter_mm", x[1]}, {"chamfer_angle_deg", x[2]},
-                      {"chamfer_pitch_diameter_mm", x[3]}, {"cone_count", g.cone_count}}},
+          {"design", design_json(x, g.cone_count)},
           {"objective_s", g.evaluation.objective_s}, // worst: the largest point time itself, not the epigraph variable
           {"baseline_objective_s", g.baseline_objective_s},
           // One verdict, the re-check's; what each stage said is named apart: the solver's status,
@@ -143,9 +153,7 @@ nlohmann::json optimum_json(const GearOptimum& g) {
           {"recheck_feasible", g.recheck_feasible},
           {"failed_alignments", g.failed_alignments()},
           {"objective", design::to_string(g.objective)},
-          {"manufacturable", {{"design", {{"cone_angle_deg", g.rounded.x[0]}, {"mean_cone_diameter_mm", g.rounded.x[1]},
-                                          {"chamfer_angle_deg", g.rounded.x[2]}, {"chamfer_pitch_diameter_mm", g.rounded.x[3]},
-                                          {"cone_count", g.cone_count}}},
+          {"manufacturable", {{"design", design_json(g.rounded.x, g.cone_count)},
                               {"objective_s", g.rounded.evaluation.objective_s},
                               {"feasible", g.rounded.feasible}}},
           {"envelope", envelope_json(g.evaluation)},
@@ -188,7 +196,7 @@ std::vector<Figure> convergence_figures(const std::vector<GearOptimum>& all) {
     }
     data << "\n\n";
     plot << (block ? ", " : "") << "'convergence.dat' index " << block << " with lines lw 2 " << gear_colour(g.gear)
-         << (g.backend == optim::Backend::Ipopt ? " dt 2" : "") << " title 'gear " << g.gear << " " << optim::name_of(g.backend) << "'";
+         << dash_of(g.backend) << " title 'gear " << g.gear << " " << optim::name_of(g.backend) << "'";
     ++block;
   }
   std::string script;
@@ -278,20 +286,18 @@ OptimiseRun optimise_study(const cases::CaseSet& set, const OptimiseOptions& o, 
 } // namespace
 
 void check_optimise_options(const OptimiseOptions& o) {
-  auto one_of = [](const std::string& name, const std::string& value, std::initializer_list<const char*> accepted) {
-    std::string list;
-    for (const char* a : accepted) {
-      if (value == a) return;
-      list += std::string(list.empty() ? "" : ", ") + "'" + a + "'";
-    }
-    throw std::invalid_argument(name + " '" + value + "' is not one of " + list);
+  auto one_of = [](const std::string& name, const std::string& value, const std::vector<std::string>& accepted) {
+    if (std::find(accepted.begin(), accepted.end(), value) == accepted.end())
+      throw std::invalid_argument(name + " '" + value + "' is not one of " + quoted_list(accepted));
   };
   auto within = [](const std::string& name, int value, int low, int high) {
     if (value < low || value > high)
       throw std::invalid_argument(name + " " + std::to_string(value) + " is outside [" + std::to_string(low) + ", " + std::to_string(high) + "]");
   };
-  one_of("solver", o.solver, {"nlopt", "ipopt", "both"});
-  one_of("algorithm", o.algorithm, {"", "cobyla", "slsqp", "isres"});
+  one_of("solver", o.solver, solver_choices());
+  std::vector<std::string> algorithms = algorithm_choices();
+  algorithms.insert(algorithms.begin(), ""); // the default
+  one_of("algorithm", o.algorithm, algorithms);
   one_of("cones", o.cones, {"", "1", "2", "3", "auto"});
   one_of("objective", o.objective, {"design", "mean", "worst"});
   within("starts", o.starts, 1, kMaxStarts);
@@ -318,13 +324,11 @@ int run_optimise(const CommonOptions& options, const OptimiseOptions& o) {
               << o.objective << ", "
               << (objective == design::Objective::Design ? std::to_string(o.alignments) + " alignments" : "the case's envelope")
               << ")\n\n"
-              << "gear  solver  cones  alpha [deg]  D_C [mm]  beta [deg]  D_I [mm]  optimum [ms]  baseline [ms]  change   evals  wall [s]  verdict\n";
+              << "gear  solver  cones" << design_headings() << "  optimum [ms]  baseline [ms]  change   evals  wall [s]  verdict\n";
     for (const auto& g : results) {
       const auto& x = g.result.x;
       std::cout << std::fixed << std::setw(4) << g.gear << "  " << std::left << std::setw(6) << optim::name_of(g.backend) << std::right
-                << std::setw(7) << g.cone_count << std::setprecision(3) << std::setw(13) << x[0] << std::setprecision(2)
-                << std::setw(10) << x[1] << std::setprecision(3) << std::setw(12) << x[2] << std::setprecision(2) << std::setw(10)
-                << x[3] << std::setw(14) << g.evaluation.objective_s * 1e3 << std::setw(15) << g.baseline_objective_s * 1e3
+                << std::setw(7) << g.cone_count << design_cells(x) << std::setprecision(2) << std::setw(14) << g.evaluation.objective_s * 1e3 << std::setw(15) << g.baseline_objective_s * 1e3
                 << std::setprecision(1) << std::setw(7) << (g.evaluation.objective_s / g.baseline_objective_s - 1) * 100 << " %"
                 << std::setw(7) << g.evaluations << std::setprecision(2) << std::setw(10) << g.wall_s << "  "
                 << (g.recheck_feasible ? "feasible" : "INFEASIBLE") << " (re-check; solver: " << optim::name_of(g.result.status) << ")\n";

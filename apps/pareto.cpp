@@ -20,21 +20,18 @@ namespace syncopt::apps {
 using namespace report; // figures, reports, interruption
 namespace {
 
-nlohmann::json design_json(const std::vector<double>& x, int cones) {
-  return {{"cone_angle_deg", x[0]}, {"mean_cone_diameter_mm", x[1]}, {"chamfer_angle_deg", x[2]},
-          {"chamfer_pitch_diameter_mm", x[3]}, {"cone_count", cones}};
-}
-
 // The measure and its epsilon bound get their own column names, so a measure that is also a
 // variable (the cone diameter) is not a second column of the same name.
 std::string front_csv(const design::Front& f) {
   std::ostringstream os;
-  os << std::setprecision(10) << "index,knee,cone_angle_deg,mean_cone_diameter_mm,chamfer_angle_deg,chamfer_pitch_diameter_mm,objective_s,"
-     << "measure_" << design::measure_key(f.measure) << ",epsilon_" << design::measure_key(f.measure) << ",solver,status,feasible\n";
+  os << std::setprecision(10) << "index,knee,";
+  for (const model::DesignVariableInfo& v : model::design_variables()) os << v.name << ",";
+  os << "objective_s,measure_" << design::measure_key(f.measure) << ",epsilon_" << design::measure_key(f.measure) << ",solver,status,feasible\n";
   for (std::size_t i = 0; i < f.points.size(); ++i) {
     const design::FrontPoint& p = f.points[i];
-    os << i << "," << (static_cast<int>(i) == f.knee) << "," << p.x[0] << "," << p.x[1] << "," << p.x[2] << "," << p.x[3] << ","
-       << p.objective_s << "," << p.measure << "," << (std::isfinite(p.epsilon) ? std::to_string(p.epsilon) : "") << "," << optim::name_of(p.backend)
+    os << i << "," << (static_cast<int>(i) == f.knee) << ",";
+    for (std::size_t k = 0; k < model::kDesignVariableCount; ++k) os << p.x[k] << ",";
+    os << p.objective_s << "," << p.measure << "," << (std::isfinite(p.epsilon) ? std::to_string(p.epsilon) : "") << "," << optim::name_of(p.backend)
        << "," << optim::name_of(p.status) << "," << p.feasible << "\n";
   }
   return os.str();
@@ -109,14 +106,12 @@ int run_pareto(const CommonOptions& options, const ParetoOptions& o) {
     std::cout << "pareto, case " << set.source << ", gear " << c.gear.number << ": " << o.objective << " engagement time against "
               << design::measure_key(measure) << " (" << front.solves << " solves with " << o.solver << ", " << front.dominated
               << " dominated or infeasible dropped)\n\n"
-              << "point  alpha [deg]  D_C [mm]  beta [deg]  D_I [mm]  time [ms]  " << std::setw(28) << design::measure_key(measure) << "  solver\n";
+              << "point" << design_headings() << "  time [ms]  " << std::setw(28) << design::measure_key(measure) << "  solver\n";
     for (std::size_t i = 0; i < front.points.size(); ++i) {
       const auto& p = front.points[i];
       std::ostringstream m;
       m << std::setprecision(5) << p.measure;
-      std::cout << std::fixed << std::setw(5) << i << std::setprecision(3) << std::setw(13) << p.x[0] << std::setprecision(2)
-                << std::setw(10) << p.x[1] << std::setprecision(3) << std::setw(12) << p.x[2] << std::setprecision(2) << std::setw(10)
-                << p.x[3] << std::setw(11) << p.objective_s * 1e3 << "  " << std::setw(28) << m.str() << "  " << optim::name_of(p.backend)
+      std::cout << std::fixed << std::setw(5) << i << design_cells(p.x) << std::setprecision(2) << std::setw(11) << p.objective_s * 1e3 << "  " << std::setw(28) << m.str() << "  " << optim::name_of(p.backend)
                 << (static_cast<int>(i) == front.knee ? "  <- knee" : "") << "\n";
     }
     if (!design::has_trade_off(front, 10 * solver.relative_tolerance))

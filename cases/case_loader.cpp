@@ -454,13 +454,12 @@ void cross_check(const model::Case& c, const Flat& merged, const std::string& co
     diags.push_back({where("envelope.cold_below_c"), display("envelope.cold_below_c"),
                      "envelope.cold_below_c and envelope.cold_time_limit_ms go together"});
   const model::DesignBounds& bd = c.bounds;
-  for (auto [lo, hi, name] : {std::tuple{bd.cone_angle_min_rad, bd.cone_angle_max_rad, "bounds.cone_angle_max_deg"},
-                              std::tuple{bd.cone_radius_min_m, bd.cone_radius_max_m, "bounds.cone_diameter_max_mm"},
-                              std::tuple{bd.chamfer_angle_min_rad, bd.chamfer_angle_max_rad, "bounds.chamfer_angle_max_deg"},
-                              std::tuple{bd.chamfer_radius_min_m, bd.chamfer_radius_max_m, "bounds.chamfer_pitch_diameter_max_mm"},
-                              std::tuple{bd.radius_ratio_min, bd.radius_ratio_max, "bounds.radius_ratio_max"}}) {
+  std::vector<std::tuple<double, double, std::string>> ordered;
+  for (const model::DesignVariableInfo& v : model::design_variables())
+    ordered.emplace_back(bd.min(v.id), bd.max(v.id), std::string(v.max_key));
+  ordered.emplace_back(bd.radius_ratio_min, bd.radius_ratio_max, "bounds.radius_ratio_max");
+  for (const auto& [lo, hi, name] : ordered)
     if (hi < lo) diags.push_back({where(name), display(name), "the upper bound is below the lower bound"});
-  }
   if (c.drag.model == model::DragModel::Constant && !c.operating.initial_slip_rad_s)
     diags.push_back({where("drag.model"), display("operating.initial_slip_rad_s"),
                      "missing: required with drag.model = \"constant\" (no drag model to find the idle speed from)"});

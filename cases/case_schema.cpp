@@ -2,14 +2,16 @@
 
 #include <algorithm>
 #include <sstream>
+#include <utility>
 
 namespace syncopt::cases {
 namespace {
 
 using model::Case;
 constexpr double kMm = 1e-3;
-constexpr double kDeg = model::kPi / 180.0;
 constexpr double kRpm = model::kRadSPerRpm;
+constexpr bool kOpen = true;
+constexpr bool kClosed = false;
 
 // Helpers so each row of the table below reads as one line.
 KeySpec num(std::string_view path, std::string_view unit, double min, bool min_open, double max, bool max_open,
@@ -32,6 +34,28 @@ KeySpec num(std::string_view path, std::string_view unit, double min, bool min_o
   KeySpec k = num(path, unit, min, min_open, max, max_open, scale, static_cast<double& (*)(Case&)>(nullptr), meaning);
   k.optional_number = field;
   return k;
+}
+// A design variable's value and its two bounds: key, unit, range and SI scale from its row of
+// the design-variable table.
+KeySpec design_value(model::DesignVariable id) {
+  const model::DesignVariableInfo& v = model::info_of(id);
+  return num(v.case_key, v.unit, v.range_min, v.range_min_open, v.range_max, kClosed, v.si_per_unit, v.si, v.meaning);
+}
+template <std::size_t I, bool Upper>
+double& bound_field(Case& c) {
+  return Upper ? c.bounds.max_si[I] : c.bounds.min_si[I];
+}
+template <std::size_t... I>
+constexpr std::array<double& (*)(Case&), 2 * sizeof...(I)> bound_fields(std::index_sequence<I...>) {
+  return {bound_field<I, false>..., bound_field<I, true>...};
+}
+KeySpec design_bound(const model::DesignVariableInfo& v, bool upper) {
+  static constexpr auto fields = bound_fields(std::make_index_sequence<model::kDesignVariableCount>{});
+  static std::array<std::string, 2 * model::kDesignVariableCount> meanings; // the schema is built once
+  const std::size_t at = (upper ? model::kDesignVariableCount : 0) + model::index_of(v.id);
+  meanings[at] = std::string(upper ? "upper" : "lower") + " bound of the " + std::string(v.quantity);
+  return num(upper ? v.max_key : v.min_key, v.unit, v.range_min, v.range_min_open, v.range_max, kClosed, v.si_per_unit,
+             fields[at], meanings[at]);
 }
 KeySpec optional(KeySpec k, double default_value = model::kNotGiven) {
   k.required = false;
@@ -96,9 +120,6 @@ KeySpec list(std::string_view path, std::string_view unit, double min, bool min_
   return k;
 }
 
-constexpr bool kOpen = true;
-constexpr bool kClosed = false;
-
 std::vector<KeySpec> make_schema() {
   std::vector<KeySpec> s;
   // clang-format off
@@ -125,8 +146,8 @@ std::vector<KeySpec> make_schema() {
   s.push_back(num("ring.inertia_kgm2", "kg m^2", 0, kOpen, 1, kClosed, 1, [](Case& c) -> double& { return c.ring.inertia_kgm2; }, "blocker ring inertia I_R"));
   s.push_back(num("ring.spline_friction", "", 0, kClosed, 1, kOpen, 1, [](Case& c) -> double& { return c.ring.spline_friction; }, "sleeve-spline friction on the ring teeth mu_R"));
 
-  s.push_back(num("cone.angle_deg", "deg", 1, kClosed, 45, kClosed, kDeg, [](Case& c) -> double& { return c.cone.angle_rad; }, "cone half angle alpha"));
-  s.push_back(num("cone.mean_diameter_mm", "mm", 0, kOpen, 1000, kClosed, kMm / 2, [](Case& c) -> double& { return c.cone.mean_radius_m; }, "mean cone diameter 2 R_C"));
+  s.push_back(design_value(model::DesignVariable::ConeAngle));
+  s.push_back(design_value(model::DesignVariable::ConeRadius));
   s.push_back(num("cone.land_semi_width_mm", "mm", 0, kOpen, 50, kClosed, kMm, [](Case& c) -> double& { return c.cone.land_semi_width_m; }, "semi-width b of one land of the grooved cone"));
   s.push_back(integer("cone.land_count", 1, 100, [](Case& c) -> int& { return c.cone.land_count; }, "number of lands n_L"));
   s.push_back(num("cone.residual_film_um", "um", 0, kOpen, 1000, kClosed, 1e-6, [](Case& c) -> double& { return c.cone.residual_film_m; }, "residual film h_0 at contact"));
@@ -135,8 +156,8 @@ std::vector<KeySpec> make_schema() {
   s.push_back(num("cone.friction_static", "", 0, kOpen, 1, kOpen, 1, [](Case& c) -> double& { return c.cone.friction_static; }, "static cone friction mu_C,S (>= mu_C)"));
   s.push_back(integer("cone.count", 1, 3, [](Case& c) -> int& { return c.cone.count; }, "friction surfaces n_c (single, double, triple cone)"));
 
-  s.push_back(num("chamfer.angle_deg", "deg", 10, kClosed, 85, kClosed, kDeg, [](Case& c) -> double& { return c.chamfer.angle_rad; }, "chamfer roof half-angle beta"));
-  s.push_back(num("chamfer.pitch_diameter_mm", "mm", 0, kOpen, 1000, kClosed, kMm / 2, [](Case& c) -> double& { return c.chamfer.pitch_radius_m; }, "chamfer pitch diameter 2 R_I"));
+  s.push_back(design_value(model::DesignVariable::ChamferAngle));
+  s.push_back(design_value(model::DesignVariable::ChamferRadius));
   s.push_back(num("chamfer.friction", "", 0, kClosed, 1, kOpen, 1, [](Case& c) -> double& { return c.chamfer.friction; }, "chamfer friction mu_I"));
   s.push_back(num("chamfer.blocking_overlap_mm", "mm", 0, kOpen, 50, kClosed, kMm, [](Case& c) -> double& { return c.chamfer.blocking_overlap_m; }, "ring chamfer overlap d_B at R_I"));
   s.push_back(num("chamfer.gear_overlap_mm", "mm", 0, kOpen, 50, kClosed, kMm, [](Case& c) -> double& { return c.chamfer.gear_overlap_m; }, "largest circumferential gear-chamfer overlap w_gc"));
@@ -252,14 +273,10 @@ std::vector<KeySpec> make_schema() {
   s.push_back(integer("constraints.map_speeds", 2, 1000, [](Case& c) -> int& { return c.requirements.map_speeds; }, "engine speeds of the drag map, idle to maximum"));
   s.push_back(optional(integer("constraints.check_alignments", 1, 64, [](Case& c) -> int& { return c.requirements.check_alignments; }, "tooth alignments over one pitch at which check simulates the design shift (besides tip on tip and the flank extremes)"), 8));
 
-  s.push_back(num("bounds.cone_angle_min_deg", "deg", 1, kClosed, 45, kClosed, kDeg, [](Case& c) -> double& { return c.bounds.cone_angle_min_rad; }, "lower bound of the cone angle"));
-  s.push_back(num("bounds.cone_angle_max_deg", "deg", 1, kClosed, 45, kClosed, kDeg, [](Case& c) -> double& { return c.bounds.cone_angle_max_rad; }, "upper bound of the cone angle"));
-  s.push_back(num("bounds.cone_diameter_min_mm", "mm", 0, kOpen, 1000, kClosed, kMm / 2, [](Case& c) -> double& { return c.bounds.cone_radius_min_m; }, "lower bound of the mean cone diameter"));
-  s.push_back(num("bounds.cone_diameter_max_mm", "mm", 0, kOpen, 1000, kClosed, kMm / 2, [](Case& c) -> double& { return c.bounds.cone_radius_max_m; }, "upper bound of the mean cone diameter"));
-  s.push_back(num("bounds.chamfer_angle_min_deg", "deg", 10, kClosed, 85, kClosed, kDeg, [](Case& c) -> double& { return c.bounds.chamfer_angle_min_rad; }, "lower bound of the chamfer angle"));
-  s.push_back(num("bounds.chamfer_angle_max_deg", "deg", 10, kClosed, 85, kClosed, kDeg, [](Case& c) -> double& { return c.bounds.chamfer_angle_max_rad; }, "upper bound of the chamfer angle"));
-  s.push_back(num("bounds.chamfer_pitch_diameter_min_mm", "mm", 0, kOpen, 1000, kClosed, kMm / 2, [](Case& c) -> double& { return c.bounds.chamfer_radius_min_m; }, "lower bound of the chamfer pitch diameter"));
-  s.push_back(num("bounds.chamfer_pitch_diameter_max_mm", "mm", 0, kOpen, 1000, kClosed, kMm / 2, [](Case& c) -> double& { return c.bounds.chamfer_radius_max_m; }, "upper bound of the chamfer pitch diameter"));
+  for (const model::DesignVariableInfo& v : model::design_variables()) {
+    s.push_back(design_bound(v, false));
+    s.push_back(design_bound(v, true));
+  }
   s.push_back(num("bounds.radius_ratio_min", "", 0.5, kClosed, 3, kClosed, 1, [](Case& c) -> double& { return c.bounds.radius_ratio_min; }, "lower bound of R_I / R_C (paper: 1.1)"));
   s.push_back(num("bounds.radius_ratio_max", "", 0.5, kClosed, 3, kClosed, 1, [](Case& c) -> double& { return c.bounds.radius_ratio_max; }, "upper bound of R_I / R_C (paper: 1.3)"));
   s.push_back(num("bounds.max_sleeve_travel_mm", "mm", 0, kOpen, 100, kClosed, kMm, [](Case& c) -> double& { return c.bounds.max_sleeve_travel_m; }, "sleeve travel the package allows"));

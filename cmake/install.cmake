@@ -14,10 +14,12 @@ install(TARGETS ${syncopt_libraries} EXPORT syncoptTargets
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/syncopt)
 install(TARGETS syncopt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 
-# Public headers: every header of the library modules, in their module folders.
+# Public headers: every header of the library modules, in their module folders, but the
+# adapters' internals (they include SUNDIALS and Eigen headers; only their .cpp files use them).
 foreach(module model cases constraints optim design report study parallel common)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/syncopt/${module}
-          COMPONENT development FILES_MATCHING PATTERN "*.hpp")
+          COMPONENT development FILES_MATCHING PATTERN "*.hpp"
+          PATTERN "cvode_dense.hpp" EXCLUDE PATTERN "cvode_vector.hpp" EXCLUDE)
 endforeach()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/cases/ DESTINATION ${SYNCOPT_INSTALL_CASES_DIR} COMPONENT runtime
         FILES_MATCHING PATTERN "*.toml")

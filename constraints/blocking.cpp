@@ -26,7 +26,12 @@ ConstraintResult blocking(const model::Case& c) {
   r.detail = "T_B / T_C = Pi_I / Pi_C at the low end of cone and chamfer friction";
   const double v = r.value;
   const double dk = chamfer_factor_derivative(c.chamfer.angle_rad, mu_i);
-  r.gradient = Gradient{-v / std::tan(a) / r.limit, v / rc / r.limit, -v * dk / k / r.limit, -v / ri / r.limit};
+  Gradient g;
+  g[DesignVariable::ConeAngle] = -v / std::tan(a) / r.limit;
+  g[DesignVariable::ConeRadius] = v / rc / r.limit;
+  g[DesignVariable::ChamferAngle] = -v * dk / k / r.limit;
+  g[DesignVariable::ChamferRadius] = -v / ri / r.limit;
+  r.gradient = g;
   return r;
 }
 

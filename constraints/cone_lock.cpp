@@ -16,7 +16,9 @@ ConstraintResult cone_lock(const model::Case& c) {
   r.margin = margin_of(r.value, r.limit);
   r.detail = "mu_C,S / sin(alpha) (the cone must release)";
   const double dvalue_dalpha = -mu * std::cos(c.cone.angle_rad) / (sin_a * sin_a);
-  r.gradient = Gradient{-dvalue_dalpha / r.limit, 0, 0, 0};
+  Gradient g;
+  g[DesignVariable::ConeAngle] = -dvalue_dalpha / r.limit;
+  r.gradient = g;
   return r;
 }
 

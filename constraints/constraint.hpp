@@ -12,15 +12,22 @@
 
 namespace syncopt::constraints {
 
-/// The continuous design variables of one gear, SI (the optimiser's x).
+using model::DesignVariable;
+
+/// The continuous design variables of one gear, SI (the optimiser's x), indexed as the
+/// design-variable table (model/design_variables.hpp).
 struct DesignVariables {
-  double cone_angle_rad = 0;    ///< alpha
-  double cone_radius_m = 0;     ///< R_C
-  double chamfer_angle_rad = 0; ///< beta
-  double chamfer_radius_m = 0;  ///< R_I
+  std::array<double, model::kDesignVariableCount> si{};
+  double& operator[](model::DesignVariable v) { return si[model::index_of(v)]; }
+  double operator[](model::DesignVariable v) const { return si[model::index_of(v)]; }
 };
-inline constexpr int kVariableCount = 4;
-using Gradient = std::array<double, kVariableCount>; ///< d margin / d (alpha, R_C, beta, R_I)
+/// d margin / d (each design variable, SI); entries a constraint does not set are zero.
+struct Gradient {
+  std::array<double, model::kDesignVariableCount> d{};
+  double& operator[](model::DesignVariable v) { return d[model::index_of(v)]; }
+  double operator[](model::DesignVariable v) const { return d[model::index_of(v)]; }
+  double operator[](std::size_t i) const { return d[i]; }
+};
 
 DesignVariables design_of(const model::Case& c);
 model::Case with_design(model::Case c, const DesignVariables& x);

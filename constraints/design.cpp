@@ -3,14 +3,13 @@
 namespace syncopt::constraints {
 
 DesignVariables design_of(const model::Case& c) {
-  return {c.cone.angle_rad, c.cone.mean_radius_m, c.chamfer.angle_rad, c.chamfer.pitch_radius_m};
+  DesignVariables x;
+  for (const model::DesignVariableInfo& v : model::design_variables()) x[v.id] = model::value_si(c, v.id);
+  return x;
 }
 
 model::Case with_design(model::Case c, const DesignVariables& x) {
-  c.cone.angle_rad = x.cone_angle_rad;
-  c.cone.mean_radius_m = x.cone_radius_m;
-  c.chamfer.angle_rad = x.chamfer_angle_rad;
-  c.chamfer.pitch_radius_m = x.chamfer_radius_m;
+  for (const model::DesignVariableInfo& v : model::design_variables()) v.si(c) = x[v.id];
   return c;
 }
 

@@ -38,7 +38,7 @@ double worst_over(const std::vector<model::DragMapPoint>& map, Value value, std:
 void fail_without_valid_point(ConstraintResult& r, const std::vector<model::DragMapPoint>& map) {
   if (!std::isnan(r.value)) return;
   r.margin = -1;
-  r.gradient = Gradient{0, 0, 0, 0};
+  r.gradient = Gradient{};
   r.detail = map.empty() ? "the drag map has no points: nothing shows the drag stays within the limit"
                          : "no point of the drag map (" + std::to_string(map.size()) +
                                " points) has an idle equilibrium, so no drag along a synchronisation could be mapped: "
@@ -67,7 +67,10 @@ ConstraintResult sync_capacity(const model::Case& c, const std::vector<model::Dr
   r.worst = where;
   r.detail = "largest opposing drag along any synchronisation of the map against T_C,max at low cone friction";
   const double g = v / (r.limit * r.limit); // d margin / d limit
-  r.gradient = Gradient{-g * r.limit / std::tan(c.cone.angle_rad), g * r.limit / c.cone.mean_radius_m, 0, 0};
+  Gradient d;
+  d[DesignVariable::ConeAngle] = -g * r.limit / std::tan(c.cone.angle_rad);
+  d[DesignVariable::ConeRadius] = g * r.limit / c.cone.mean_radius_m;
+  r.gradient = d;
   fail_without_valid_point(r, map);
   return r;
 }
@@ -81,7 +84,10 @@ ConstraintResult against_chamfer(const model::Case& c, std::string name, double 
   r.detail = std::move(detail);
   const double g = v / (r.limit * r.limit);
   const double dk = chamfer_factor_derivative(c.chamfer.angle_rad, mu);
-  r.gradient = Gradient{0, 0, g * r.limit * dk / k, g * r.limit / c.chamfer.pitch_radius_m};
+  Gradient d;
+  d[DesignVariable::ChamferAngle] = g * r.limit * dk / k;
+  d[DesignVariable::ChamferRadius] = g * r.limit / c.chamfer.pitch_radius_m;
+  r.gradient = d;
   return r;
 }
 } // namespace

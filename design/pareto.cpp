@@ -39,7 +39,7 @@ class EpsilonProblem final : public optim::Problem {
     if (i < own) return base_.constraint_gradient(i, x, grad);
     if (measure_ != Measure::ConeDiameter) return false; // simulated measures: differences
     grad.assign(x.size(), 0.0);
-    grad[1] = -1.0 / scale_; // d (epsilon - D) / d D, D the second variable (mm)
+    grad[model::index_of(model::DesignVariable::ConeRadius)] = -1.0 / scale_; // d (epsilon - D) / d D (mm)
     return true;
   }
   bool concurrent_evaluation() const override { return base_.concurrent_evaluation(); }
@@ -92,7 +92,7 @@ std::string measure_key(Measure m) {
   switch (m) {
     case Measure::FrictionWork: return "specific_friction_work_j_mm2";
     case Measure::PeakForce: return "peak_sleeve_force_n";
-    case Measure::ConeDiameter: return "mean_cone_diameter_mm";
+    case Measure::ConeDiameter: return std::string(model::info_of(model::DesignVariable::ConeRadius).name);
   }
   return "";
 }

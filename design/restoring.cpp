@@ -51,7 +51,7 @@ std::vector<RestoringChange> restoring_changes(const model::Case& c, const std::
     std::ostringstream os;
     os << "chamfer.angle_deg = " << std::round(d.chamfer.angle_rad / kDeg * 10) / 10;
     label = os.str();
-    return d.chamfer.angle_rad >= b.chamfer_angle_min_rad - 1e-9;
+    return d.chamfer.angle_rad >= b.min(model::DesignVariable::ChamferAngle) - 1e-9;
   });
   if (!chamfer.found) chamfer.change = "more acute chamfer: none down to the bound";
   fixes.push_back(chamfer);
@@ -61,7 +61,7 @@ std::vector<RestoringChange> restoring_changes(const model::Case& c, const std::
     std::ostringstream os;
     os << "chamfer.angle_deg = " << std::round(d.chamfer.angle_rad / kDeg * 10) / 10;
     label = os.str();
-    return d.chamfer.angle_rad <= b.chamfer_angle_max_rad + 1e-9;
+    return d.chamfer.angle_rad <= b.max(model::DesignVariable::ChamferAngle) + 1e-9;
   });
   if (!blunter.found) blunter.change = "blunter chamfer: none up to the bound";
   fixes.push_back(blunter);
@@ -74,7 +74,7 @@ std::vector<RestoringChange> restoring_changes(const model::Case& c, const std::
     os << "cone.mean_diameter_mm = " << d.cone.mean_radius_m * 2e3 << " (chamfer.pitch_diameter_mm = "
        << d.chamfer.pitch_radius_m * 2e3 << ")";
     label = os.str();
-    return d.cone.mean_radius_m <= b.cone_radius_max_m + 1e-9 && d.chamfer.pitch_radius_m <= b.chamfer_radius_max_m + 1e-9;
+    return d.cone.mean_radius_m <= b.max(model::DesignVariable::ConeRadius) + 1e-9 && d.chamfer.pitch_radius_m <= b.max(model::DesignVariable::ChamferRadius) + 1e-9;
   });
   if (!cone.found) cone.change = "larger cone: none up to the bounds";
   fixes.push_back(cone);
@@ -85,7 +85,7 @@ std::vector<RestoringChange> restoring_changes(const model::Case& c, const std::
     std::ostringstream os;
     os << "chamfer.pitch_diameter_mm = " << d.chamfer.pitch_radius_m * 2e3;
     label = os.str();
-    return d.chamfer.pitch_radius_m <= b.chamfer_radius_max_m + 1e-9 &&
+    return d.chamfer.pitch_radius_m <= b.max(model::DesignVariable::ChamferRadius) + 1e-9 &&
            d.chamfer.pitch_radius_m <= b.radius_ratio_max * d.cone.mean_radius_m + 1e-9;
   });
   if (!pitch.found) pitch.change = "larger chamfer pitch circle: none up to the bounds";
@@ -94,17 +94,17 @@ std::vector<RestoringChange> restoring_changes(const model::Case& c, const std::
     // All three at their limits together: does any design in the bounds restore it?
     model::Case extreme = c;
     extreme.cone.count = 3;
-    extreme.chamfer.angle_rad = b.chamfer_angle_min_rad;
-    const double ratio = std::min(b.radius_ratio_max, b.chamfer_radius_max_m / b.cone_radius_max_m);
-    extreme.cone.mean_radius_m = b.cone_radius_max_m;
-    extreme.chamfer.pitch_radius_m = ratio * b.cone_radius_max_m;
+    extreme.chamfer.angle_rad = b.min(model::DesignVariable::ChamferAngle);
+    const double ratio = std::min(b.radius_ratio_max, b.max(model::DesignVariable::ChamferRadius) / b.max(model::DesignVariable::ConeRadius));
+    extreme.cone.mean_radius_m = b.max(model::DesignVariable::ConeRadius);
+    extreme.chamfer.pitch_radius_m = ratio * b.max(model::DesignVariable::ConeRadius);
     const constraints::GearAssessment a = constraints::assess_design(extreme, map, t_k);
     RestoringChange all;
     all.found = a.feasible;
     all.engagement_time_s = a.engagement_time_s;
     std::ostringstream os;
-    os << "all three at their limits (triple cone, chamfer " << b.chamfer_angle_min_rad / kDeg << " deg, cone "
-       << b.cone_radius_max_m * 2e3 << " mm): " << (a.feasible ? "restores it" : "does not restore it");
+    os << "all three at their limits (triple cone, chamfer " << b.min(model::DesignVariable::ChamferAngle) / kDeg << " deg, cone "
+       << b.max(model::DesignVariable::ConeRadius) * 2e3 << " mm): " << (a.feasible ? "restores it" : "does not restore it");
     if (!a.feasible) {
       const constraints::ConstraintResult* worst = nullptr;
       for (const auto& r : a.constraints)

@@ -5,10 +5,8 @@
 
 namespace syncopt::design {
 
-std::vector<double> manufacturing_steps() { return {0.01, 0.1, 0.01, 0.1}; } // deg, mm, deg, mm
-
 RoundedDesign round_to_manufacturable(const SynchroniserProblem& problem, const std::vector<double>& x) {
-  const std::vector<double> steps = manufacturing_steps();
+  const auto& table = model::design_variables();
   const std::vector<optim::Variable> variables = problem.variables();
   RoundedDesign best;
   bool have = false;
@@ -16,9 +14,10 @@ RoundedDesign round_to_manufacturable(const SynchroniserProblem& problem, const 
   for (int corner = 0; corner < (1 << kGeometryVariables); ++corner) {
     std::vector<double> candidate = x;
     for (int i = 0; i < kGeometryVariables; ++i) {
-      const double grid = (corner >> i & 1) ? std::ceil(x[i] / steps[i] - 1e-9) : std::floor(x[i] / steps[i] + 1e-9);
+      const double step = table[static_cast<std::size_t>(i)].manufacturing_step;
+      const double grid = (corner >> i & 1) ? std::ceil(x[i] / step - 1e-9) : std::floor(x[i] / step + 1e-9);
       // Printed as the grid value (0.01 * 665, not 6.6500000000000004): round to 12 digits.
-      const double value = std::round(grid * steps[i] * 1e9) / 1e9;
+      const double value = std::round(grid * step * 1e9) / 1e9;
       candidate[i] = std::clamp(value, variables[i].lower, variables[i].upper);
     }
     RoundedDesign r;

@@ -1,6 +1,6 @@
 #pragma once
-// An optimum as a drawing can state it: each geometry variable on its manufacturing grid (0.01 deg
-// for angles, 0.1 mm for diameters), choosing among the grid points around the optimum the
+// An optimum as a drawing can state it: each geometry variable on its manufacturing grid (the
+// design-variable table's step: 0.01 deg for angles, 0.1 mm for diameters), choosing among the grid points around the optimum the
 // fastest one that the re-check still passes; an optimum on a constraint boundary (the cone angle
 // on the lock limit) rounds to the side that keeps the margin.
 
@@ -15,9 +15,6 @@ struct RoundedDesign {
   DesignEvaluation evaluation; ///< of the rounded design
   bool feasible = false;       ///< re-checked; false: no grid point around the optimum passes
 };
-
-/// The grid step of each geometry variable, in its unit.
-std::vector<double> manufacturing_steps();
 
 RoundedDesign round_to_manufacturable(const SynchroniserProblem& problem, const std::vector<double>& x);
 

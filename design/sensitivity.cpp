@@ -67,8 +67,7 @@ GearSensitivity sensitivity(const model::Case& original, Objective objective, in
   out.objective = objective;
   out.objective_s = at_design.objective_s;
   out.constraints = evaluator.recheck(at_design).constraints;
-  const std::vector<DesignVariable> variables = geometry_variables(c);
-  for (const std::string& key : sensitivity_keys()) {
+    for (const std::string& key : sensitivity_keys()) {
     const cases::KeySpec* spec = cases::find_key(key);
     if (!spec || !spec->si(c)) throw std::logic_error("sensitivity key " + key + " is not a number the design states");
     ParameterSensitivity p;
@@ -103,14 +102,15 @@ GearSensitivity sensitivity(const model::Case& original, Objective objective, in
     // A key with an offset (a temperature in degC) is relative to its SI zero (kelvin).
     const double from_zero = spec->offset != 0 ? si / spec->scale : p.value;
     p.elasticity = p.d_objective * from_zero / out.objective_s;
-    const auto variable = std::find_if(variables.begin(), variables.end(), [&](const DesignVariable& v) { return v.case_key == key; });
+    const auto& table = model::design_variables();
+    const auto variable = std::find_if(table.begin(), table.end(), [&](const model::DesignVariableInfo& v) { return v.case_key == key; });
     for (std::size_t i = 0; i < out.constraints.size(); ++i) {
       MarginDerivative m;
       m.constraint = out.constraints[i].name;
       m.derivative = d1[i + 1];
       const auto& g = out.constraints[i].gradient;
-      if (variable != variables.end() && g) {
-        m.derivative = (*g)[static_cast<std::size_t>(variable - variables.begin())] * variable->to_si;
+      if (variable != table.end() && g) {
+        m.derivative = (*g)[variable->id] * variable->si_per_unit;
         m.analytic = true;
       }
       p.d_margins.push_back(m);

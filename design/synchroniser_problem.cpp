@@ -15,7 +15,7 @@ SynchroniserProblem::SynchroniserProblem(const model::Case& base, int cone_count
 
 std::vector<optim::Variable> SynchroniserProblem::variables() const {
   std::vector<optim::Variable> out;
-  for (const DesignVariable& v : geometry_variables(base_)) out.push_back({v.name, v.unit, v.lower, v.upper, v.value});
+  for (const BoundedVariable& v : geometry_variables(base_)) out.push_back({v.name(), v.unit(), v.lower, v.upper, v.value});
   if (evaluator_.objective() == Objective::Worst)
     out.push_back({"worst_time_ms", "ms", 0, base_.solver.max_time_s * 1e3, start_.objective_s * 1e3});
   return out;
@@ -23,7 +23,7 @@ std::vector<optim::Variable> SynchroniserProblem::variables() const {
 
 std::vector<double> SynchroniserProblem::start() const {
   std::vector<double> x;
-  for (const DesignVariable& v : geometry_variables(base_)) x.push_back(v.value);
+  for (const BoundedVariable& v : geometry_variables(base_)) x.push_back(v.value);
   if (evaluator_.objective() == Objective::Worst && !start_.points.empty()) x.push_back(start_.objective_s * 1e3);
   return x;
 }
@@ -73,9 +73,8 @@ bool SynchroniserProblem::constraint_gradient(int i, const std::vector<double>& 
       const auto conditions = constraints::optimiser_conditions({d, evaluator_.drag_map(), no_shifts});
       const auto& g = conditions.at(static_cast<std::size_t>(i)).gradient;
       if (!g) return false;
-      const std::vector<DesignVariable> vars = geometry_variables(base_);
       grad.assign(x.size(), 0.0);
-      for (int k = 0; k < kGeometryVariables; ++k) grad[k] = (*g)[k] * vars[k].to_si;
+      for (const model::DesignVariableInfo& v : model::design_variables()) grad[model::index_of(v.id)] = (*g)[v.id] * v.si_per_unit;
       return true;
     }
     index += count;

@@ -1,6 +1,7 @@
 #pragma once
 // The design variables of one gear (model.md section 9) as the optimisers and studies see them:
-// engineering units (deg, mm), the case key each one is, its bounds from the case.
+// the rows of the design-variable table (model/design_variables.hpp) in engineering units
+// (deg, mm), with this case's bounds and value.
 
 #include <string>
 #include <vector>
@@ -9,20 +10,20 @@
 
 namespace syncopt::design {
 
-struct DesignVariable {
-  std::string name;     ///< "cone_angle_deg"
-  std::string case_key; ///< "cone.angle_deg"
-  std::string unit;     ///< "deg"
-  double lower = 0, upper = 0, value = 0; ///< in `unit`; value: the case's, clamped into the bounds
-  double to_si = 1;     ///< SI per unit (rad per deg, m of radius per mm of diameter)
+struct BoundedVariable {
+  const model::DesignVariableInfo* info = nullptr; ///< the table's row: name, case key, unit, step
+  double lower = 0, upper = 0, value = 0;          ///< in the row's unit; value: the case's, clamped into the bounds
+  std::string name() const { return std::string(info->name); }
+  std::string unit() const { return std::string(info->unit); }
+  double to_si() const { return info->si_per_unit; }
 };
 
-inline constexpr int kGeometryVariables = 4;
+inline constexpr int kGeometryVariables = static_cast<int>(model::kDesignVariableCount);
 
-/// cone angle, mean cone diameter, chamfer angle, chamfer pitch diameter of `c`.
-std::vector<DesignVariable> geometry_variables(const model::Case& c);
+/// Every design variable of `c`, in the table's order.
+std::vector<BoundedVariable> geometry_variables(const model::Case& c);
 
-/// `c` with the four geometry variables set from `x` (in their units).
+/// `c` with the design variables set from `x` (in their units, the table's order).
 model::Case with_geometry(const model::Case& c, const std::vector<double>& x);
 
 } // namespace syncopt::design

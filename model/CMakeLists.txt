@@ -10,9 +10,9 @@ add_library(syncopt_model
   dct_drag.cpp
   drag_map.cpp
   envelope_weights.cpp
+  design_variables.cpp
 )
 target_include_directories(syncopt_model PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/syncopt>)
 target_link_libraries(syncopt_model
-  PUBLIC Eigen3::Eigen
-  PRIVATE SUNDIALS::cvodes SUNDIALS::nvecserial
+  PRIVATE Eigen3::Eigen SUNDIALS::cvodes SUNDIALS::nvecserial
           $<BUILD_INTERFACE:syncopt_warnings>)

@@ -11,6 +11,8 @@
 #include <string_view>
 #include <vector>
 
+#include "model/design_variables.hpp"
+
 namespace syncopt::model {
 
 inline constexpr double kPi = 3.14159265358979323846;
@@ -288,10 +290,11 @@ struct OperatingEnvelope {
 
 /// Bounds of the design variables and the package (constraints/geometry, optim/).
 struct DesignBounds {
-  double cone_angle_min_rad = 0, cone_angle_max_rad = 0;
-  double cone_radius_min_m = 0, cone_radius_max_m = 0;
-  double chamfer_angle_min_rad = 0, chamfer_angle_max_rad = 0;
-  double chamfer_radius_min_m = 0, chamfer_radius_max_m = 0;
+  std::array<double, kDesignVariableCount> min_si{}, max_si{}; ///< per design variable (design_variables.hpp), SI
+  double& min(DesignVariable v) { return min_si[index_of(v)]; }
+  double& max(DesignVariable v) { return max_si[index_of(v)]; }
+  double min(DesignVariable v) const { return min_si[index_of(v)]; }
+  double max(DesignVariable v) const { return max_si[index_of(v)]; }
   double radius_ratio_min = 0, radius_ratio_max = 0; ///< R_I / R_C
   double max_sleeve_travel_m = 0;                    ///< package
 };

@@ -1,4 +1,5 @@
 #include "optim/ipopt_backend.hpp"
+#include "optim/recorder.hpp"
 
 #include <mutex>
 
@@ -102,8 +103,6 @@ std::mutex& ipopt_mutex() {
   return m;
 }
 
-} // namespace
-
 BackendOutcome ipopt_solve(Recorder& rec, const SolverOptions& options, const std::vector<double>& u0) {
   std::lock_guard<std::mutex> lock(ipopt_mutex());
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
@@ -149,5 +148,14 @@ BackendOutcome ipopt_solve(Recorder& rec, const SolverOptions& options, const st
 }
 
 std::string ipopt_version() { return "Ipopt 3.11 (MUMPS)"; }
+
+} // namespace
+
+BackendInfo describe_ipopt() {
+  BackendCapabilities can;
+  can.uses_gradients = true;
+  can.multipliers = true;
+  return {Backend::Ipopt, "ipopt", "Ipopt: interior point with MUMPS, gradients, constraint multipliers", can, {}, ipopt_solve, ipopt_version};
+}
 
 } // namespace syncopt::optim

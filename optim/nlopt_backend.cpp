@@ -1,4 +1,5 @@
 #include "optim/nlopt_backend.hpp"
+#include "optim/recorder.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -86,8 +87,6 @@ void add_constraints(nlopt::opt& opt, std::vector<Context>& contexts, double tol
   for (Context& ctx : contexts) opt.add_inequality_constraint(constraint, &ctx, std::max(tolerance, 1e-8));
 }
 
-} // namespace
-
 BackendOutcome nlopt_solve(Recorder& rec, const SolverOptions& options, const std::vector<double>& u0) {
   const unsigned n = static_cast<unsigned>(rec.n());
   std::vector<Context> contexts(rec.m(), Context{&rec});
@@ -125,6 +124,15 @@ std::string nlopt_version() {
   int major = 0, minor = 0, bugfix = 0;
   nlopt::version(major, minor, bugfix);
   return "NLopt " + std::to_string(major) + "." + std::to_string(minor) + "." + std::to_string(bugfix);
+}
+
+} // namespace
+
+BackendInfo describe_nlopt() {
+  BackendCapabilities can;
+  can.uses_gradients = true; // SLSQP; COBYLA and ISRES ask for none
+  return {Backend::NLopt, "nlopt", "NLopt: COBYLA (local, derivative-free), SLSQP (gradients), ISRES (global, polished by COBYLA)",
+          can, {name_of(NloptAlgorithm::Cobyla), name_of(NloptAlgorithm::Slsqp), name_of(NloptAlgorithm::Isres)}, nlopt_solve, nlopt_version};
 }
 
 } // namespace syncopt::optim

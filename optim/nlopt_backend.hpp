@@ -1,20 +1,11 @@
 #pragma once
 // The one adapter to NLopt 2.7.1: no other file includes nlopt.hpp.
 
-#include "optim/recorder.hpp"
+#include "optim/backend.hpp"
 
 namespace syncopt::optim {
 
-struct BackendOutcome {
-  SolveStatus status = SolveStatus::Failed; ///< converged, iteration_limit, failed (infeasible: Ipopt only)
-  std::string message;
-  std::vector<double> u; ///< scaled point the back end returned
-  std::vector<double> multipliers;
-};
-
-/// One local (or global + polish) solve from scaled start u0.
-BackendOutcome nlopt_solve(Recorder& rec, const SolverOptions& options, const std::vector<double>& u0);
-
-std::string nlopt_version();
+/// Its row of the back-end table: one local (or global + polish) solve per start.
+BackendInfo describe_nlopt();
 
 } // namespace syncopt::optim

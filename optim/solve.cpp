@@ -5,13 +5,12 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "optim/ipopt_backend.hpp"
-#include "optim/nlopt_backend.hpp"
+#include "optim/backend.hpp"
 #include "optim/recorder.hpp"
 
 namespace syncopt::optim {
 
-std::string_view name_of(Backend b) { return b == Backend::Ipopt ? "ipopt" : "nlopt"; }
+std::string_view name_of(Backend b) { return info_of(b).name; }
 
 std::string_view name_of(NloptAlgorithm a) {
   switch (a) {
@@ -33,8 +32,8 @@ std::string_view name_of(SolveStatus s) {
 }
 
 std::optional<Backend> parse_backend(std::string_view name) {
-  for (Backend b : {Backend::NLopt, Backend::Ipopt})
-    if (name == name_of(b)) return b;
+  for (const BackendInfo& b : backends())
+    if (name == b.name) return b.id;
   return std::nullopt;
 }
 
@@ -75,7 +74,7 @@ SolveResult solve(Problem& problem, const SolverOptions& options) {
     rec.begin_start(s);
     SolverOptions per_start = options;
     per_start.seed = options.seed + static_cast<unsigned>(s);
-    const BackendOutcome o = options.backend == Backend::Ipopt ? ipopt_solve(rec, per_start, u0) : nlopt_solve(rec, per_start, u0);
+    const BackendOutcome o = info_of(options.backend).solve(rec, per_start, u0);
     messages.push_back(o.message);
     if (s == 0 || o.status == SolveStatus::Converged) result.status = o.status;
     if (!o.multipliers.empty()) result.multipliers = o.multipliers;
@@ -101,6 +100,10 @@ SolveResult solve(Problem& problem, const SolverOptions& options) {
   return result;
 }
 
-std::string backend_versions() { return nlopt_version() + ", " + ipopt_version(); }
+std::string backend_versions() {
+  std::string out;
+  for (const BackendInfo& b : backends()) out += (out.empty() ? "" : ", ") + b.version();
+  return out;
+}
 
 } // namespace syncopt::optim

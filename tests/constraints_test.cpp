@@ -64,19 +64,17 @@ TEST(Constraints, ClosedFormGradientsMatchFiniteDifferences) {
       {"indexing", [&](const model::Case& d) { return indexing(d, map); }},
       {"geometry", [](const model::Case& d) { return geometry(d); }},
   };
-  const double steps[kVariableCount] = {1e-6, 1e-7, 1e-6, 1e-7}; // rad, m, rad, m
   for (const auto& [name, fn] : modules) {
     const ConstraintResult r = fn(c);
     ASSERT_TRUE(r.gradient) << name;
-    for (int i = 0; i < kVariableCount; ++i) {
+    for (const model::DesignVariableInfo& v : model::design_variables()) {
+      const double step = v.si_unit == "rad" ? 1e-6 : 1e-7; // rad or m
       DesignVariables up = x0, down = x0;
-      double* u = &up.cone_angle_rad + i;
-      double* d = &down.cone_angle_rad + i;
-      *u += steps[i];
-      *d -= steps[i];
-      const double fd = (fn(with_design(c, up)).margin - fn(with_design(c, down)).margin) / (2 * steps[i]);
+      up[v.id] += step;
+      down[v.id] -= step;
+      const double fd = (fn(with_design(c, up)).margin - fn(with_design(c, down)).margin) / (2 * step);
       // Central differences: truncation O(h^2) and rounding 1e-16 / h; 1e-5 relative plus a floor.
-      EXPECT_NEAR((*r.gradient)[i], fd, 1e-5 * std::abs(fd) + 1e-6) << name << " variable " << i;
+      EXPECT_NEAR((*r.gradient)[v.id], fd, 1e-5 * std::abs(fd) + 1e-6) << name << " variable " << v.name;
     }
   }
 }

@@ -38,7 +38,7 @@ TEST(Pareto, ConeDiameterFrontIsMonotoneFeasibleAndEndsAtTheOptima) {
   ASSERT_TRUE(fastest.feasible);
   EXPECT_NEAR(front.points.front().objective_s, fastest.values.objective, 5e-3 * fastest.values.objective);
   // The other end is the smallest diameter the constraints allow: its lower bound here.
-  EXPECT_NEAR(front.points.back().measure, 2e3 * c.bounds.cone_radius_min_m, 1e-6);
+  EXPECT_NEAR(front.points.back().measure, 2e3 * c.bounds.min(model::DesignVariable::ConeRadius), 1e-6);
   EXPECT_GT(front.knee, 0);
   EXPECT_LT(front.knee, 4);
 }

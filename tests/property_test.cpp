@@ -44,12 +44,12 @@ struct Sampler {
 Case random_case(const cases::CaseSet& set, Sampler& s) {
   Case c = set.gears[static_cast<std::size_t>(s.u() * static_cast<double>(set.gears.size())) % set.gears.size()];
   const DesignBounds& b = c.bounds;
-  c.cone.angle_rad = s.between(b.cone_angle_min_rad, b.cone_angle_max_rad);
-  c.cone.mean_radius_m = s.between(b.cone_radius_min_m, b.cone_radius_max_m);
+  c.cone.angle_rad = s.between(b.min(model::DesignVariable::ConeAngle), b.max(model::DesignVariable::ConeAngle));
+  c.cone.mean_radius_m = s.between(b.min(model::DesignVariable::ConeRadius), b.max(model::DesignVariable::ConeRadius));
   c.cone.count = 1 + static_cast<int>(3 * s.u()) % 3;
-  c.chamfer.angle_rad = s.between(b.chamfer_angle_min_rad, b.chamfer_angle_max_rad);
+  c.chamfer.angle_rad = s.between(b.min(model::DesignVariable::ChamferAngle), b.max(model::DesignVariable::ChamferAngle));
   const double ratio = s.between(b.radius_ratio_min, b.radius_ratio_max);
-  c.chamfer.pitch_radius_m = std::clamp(ratio * c.cone.mean_radius_m, b.chamfer_radius_min_m, b.chamfer_radius_max_m);
+  c.chamfer.pitch_radius_m = std::clamp(ratio * c.cone.mean_radius_m, b.min(model::DesignVariable::ChamferRadius), b.max(model::DesignVariable::ChamferRadius));
   const double scatter = c.requirements.friction_scatter;
   c.cone.friction_dynamic *= s.between(1 - scatter, 1 + scatter);
   c.cone.friction_static = c.cone.friction_dynamic + 0.01;

@@ -1,0 +1,147 @@
+// One table per concept: every consumer of a table reads it, so a change is one row. Each test
+// walks a table's rows and checks each reader against the row, not against a copied list, so a
+// row added (or reordered) is checked without editing the test.
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/cli_common.hpp"
+#include "cases/case_loader.hpp"
+#include "cases/case_schema.hpp"
+#include "constraints/closed_form.hpp"
+#include "design/synchroniser_problem.hpp"
+#include "design/variables.hpp"
+#include "model/design_variables.hpp"
+#include "optim/backend.hpp"
+#include "tests/support/run_cli.hpp"
+
+namespace syncopt {
+namespace {
+
+model::Case gear4() { return cases::load_case_file(test::bundled_case("dct6.toml")).gear(4); }
+
+TEST(DesignVariableTable, RowsAreInTheirEnumOrderAndDistinct) {
+  std::set<std::string_view> names, keys;
+  for (std::size_t i = 0; i < model::kDesignVariableCount; ++i) {
+    const model::DesignVariableInfo& v = model::design_variables()[i];
+    EXPECT_EQ(model::index_of(v.id), i) << v.name;
+    EXPECT_TRUE(names.insert(v.name).second) << v.name;
+    EXPECT_TRUE(keys.insert(v.case_key).second) << v.case_key;
+    EXPECT_GT(v.si_per_unit, 0) << v.name;
+    EXPECT_GT(v.manufacturing_step, 0) << v.name;
+    EXPECT_LT(v.range_min, v.range_max) << v.name;
+    // The output name ends with the unit, as every key does.
+    EXPECT_TRUE(v.name.ends_with("_" + std::string(v.unit))) << v.name;
+    EXPECT_TRUE(v.case_key.ends_with("_" + std::string(v.unit))) << v.case_key;
+  }
+}
+
+TEST(DesignVariableTable, TheSchemaHasEachValueAndBothBoundsWithTheRowsUnitAndRange) {
+  for (const model::DesignVariableInfo& v : model::design_variables()) {
+    for (std::string_view key : {v.case_key, v.min_key, v.max_key}) {
+      const cases::KeySpec* spec = cases::find_key(key);
+      ASSERT_NE(spec, nullptr) << key;
+      EXPECT_EQ(spec->unit, v.unit) << key;
+      EXPECT_EQ(spec->scale, v.si_per_unit) << key;
+      EXPECT_EQ(spec->min, v.range_min) << key;
+      EXPECT_EQ(spec->min_open, v.range_min_open) << key;
+      EXPECT_EQ(spec->max, v.range_max) << key;
+    }
+    model::Case c = gear4();
+    EXPECT_EQ(*cases::find_key(v.case_key)->si(c), model::value_si(c, v.id)) << v.name;
+    EXPECT_EQ(*cases::find_key(v.min_key)->si(c), c.bounds.min(v.id)) << v.min_key;
+    EXPECT_EQ(*cases::find_key(v.max_key)->si(c), c.bounds.max(v.id)) << v.max_key;
+  }
+}
+
+TEST(DesignVariableTable, TheLoaderRefusesEachRowsCrossedBoundsByItsUpperKey) {
+  const model::Case c = gear4();
+  for (const model::DesignVariableInfo& v : model::design_variables()) {
+    const double lower_in_unit = c.bounds.min(v.id) / v.si_per_unit;
+    const std::string crossed = std::string(v.max_key) + "=" + std::to_string(lower_in_unit * 0.5);
+    try {
+      cases::load_case_file(test::bundled_case("dct6.toml"), {crossed});
+      ADD_FAILURE() << crossed << " was accepted";
+    } catch (const cases::CaseError& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string(v.max_key)), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("the upper bound is below the lower bound"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(DesignVariableTable, GeometryBoundsEachRowWithAUnitGradient) {
+  const std::vector<constraints::ConstraintResult> terms = constraints::geometry_terms(gear4());
+  for (const model::DesignVariableInfo& v : model::design_variables()) {
+    for (const char* side : {"_min", "_max"}) {
+      const std::string condition = std::string(v.condition) + side;
+      const auto t = std::find_if(terms.begin(), terms.end(), [&](const auto& r) { return r.condition == condition; });
+      ASSERT_NE(t, terms.end()) << condition;
+      EXPECT_EQ(t->unit, v.si_unit) << condition;
+      ASSERT_TRUE(t->gradient) << condition;
+      for (const model::DesignVariableInfo& w : model::design_variables())
+        EXPECT_EQ((*t->gradient)[w.id] != 0, w.id == v.id) << condition << " d/d " << w.name;
+    }
+  }
+}
+
+TEST(DesignVariableTable, TheOptimisersVariablesAndTheJsonAreTheRowsInOrder) {
+  const model::Case c = gear4();
+  const design::SynchroniserProblem problem(c, c.cone.count, design::Objective::Design, 1);
+  const std::vector<optim::Variable> variables = problem.variables();
+  ASSERT_EQ(variables.size(), model::kDesignVariableCount);
+  const nlohmann::json json = apps::design_json(problem.start(), c.cone.count);
+  EXPECT_EQ(json.size(), model::kDesignVariableCount + 1); // and the cone count
+  for (const model::DesignVariableInfo& v : model::design_variables()) {
+    const optim::Variable& x = variables[model::index_of(v.id)];
+    EXPECT_EQ(x.name, v.name);
+    EXPECT_EQ(x.unit, v.unit);
+    EXPECT_DOUBLE_EQ(x.lower, c.bounds.min(v.id) / v.si_per_unit) << v.name;
+    EXPECT_DOUBLE_EQ(x.upper, c.bounds.max(v.id) / v.si_per_unit) << v.name;
+    EXPECT_DOUBLE_EQ(x.start, model::value_si(c, v.id) / v.si_per_unit) << v.name;
+    EXPECT_EQ(json.at(std::string(v.name)).get<double>(), problem.start()[model::index_of(v.id)]) << v.name;
+    // Writing one variable changes that field of the case and no other.
+    std::vector<double> moved = problem.start();
+    moved[model::index_of(v.id)] += v.manufacturing_step;
+    const model::Case d = design::with_geometry(c, moved);
+    for (const model::DesignVariableInfo& w : model::design_variables())
+      EXPECT_EQ(model::value_si(d, w.id) != model::value_si(c, w.id), w.id == v.id) << v.name << " moved " << w.name;
+  }
+}
+
+TEST(BackendTable, NamesChoicesDispatchAndVersionsComeFromTheTable) {
+  const std::vector<optim::BackendInfo>& table = optim::backends();
+  ASSERT_FALSE(table.empty());
+  std::vector<std::string> names;
+  std::string versions;
+  for (const optim::BackendInfo& b : table) {
+    EXPECT_EQ(&optim::info_of(b.id), &b) << b.name;
+    EXPECT_EQ(optim::name_of(b.id), b.name);
+    EXPECT_EQ(optim::parse_backend(b.name), b.id) << b.name;
+    EXPECT_EQ(apps::backends_of(std::string(b.name)), std::vector<optim::Backend>{b.id});
+    EXPECT_NE(b.solve, nullptr) << b.name;
+    EXPECT_FALSE(b.summary.empty()) << b.name;
+    EXPECT_NE(optim::backend_versions().find(b.version()), std::string::npos) << b.name;
+    for (std::string_view a : b.algorithms) EXPECT_TRUE(optim::parse_nlopt_algorithm(a).has_value()) << a;
+    names.emplace_back(b.name);
+  }
+  EXPECT_EQ(optim::backend_names(), names);
+  std::vector<std::string> choices = names;
+  choices.emplace_back("both");
+  EXPECT_EQ(apps::solver_choices(), choices);
+  EXPECT_EQ(apps::backends_of("both").size(), table.size());
+  EXPECT_THROW(apps::backends_of("simplex"), std::invalid_argument);
+}
+
+TEST(BackendTable, TheCliOffersTheTablesNames) {
+  const std::filesystem::path dir = test::scratch_dir("backend_table");
+  const test::CliResult r = test::run_cli("optimise --solver simplex", dir);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  for (const std::string& name : apps::solver_choices()) EXPECT_NE(r.err.find(name), std::string::npos) << name << "\n" << r.err;
+}
+
+} // namespace
+} // namespace syncopt
