@@ -28,6 +28,7 @@ add_library(syncopt_report STATIC
   dimensionless_maps.cpp
   drag_figures.cpp
   html.cpp
+  document.cpp
   gear_report.cpp
   study_figures.cpp
 )

@@ -14,7 +14,7 @@
 #include "model/oil.hpp"
 #include "report/dimensionless_maps.hpp"
 #include "report/engagement_report.hpp"
-#include "report/html.hpp"
+#include "report/document.hpp"
 
 #ifndef SYNCOPT_DOCS_DIR
 #define SYNCOPT_DOCS_DIR "docs"
@@ -311,189 +311,168 @@ GearReport gear_report(const ReportInputs& in) {
   const Verdict verdict = verdict_of(in);
   const Coverage coverage = coverage_of(in);
   const Provenance& p = in.provenance;
-  std::ostringstream md, html;
   GearReport out;
+  Document doc;
+  doc.title = "syncopt feasibility report: " + (set.name.empty() ? set.source : set.name);
+  doc.style = kStyle;
 
-  // Title, verdict banner, coverage, provenance.
-  md << "# Synchroniser feasibility report\n\nCase: `" << set.source << "`" << (set.name.empty() ? "" : " (" + set.name + ")") << "\n\n";
-  html << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
-       << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>syncopt feasibility report: "
-       << html_escape(set.name.empty() ? set.source : set.name) << "</title>\n<style>" << kStyle << "</style></head><body>\n";
-  html << "<section id=\"verdict\" class=\"banner " << (verdict.feasible ? "pass" : "fail") << "\">\n<h1>Synchroniser feasibility report</h1>\n"
-       << "<p>Case <code>" << html_escape(set.source) << "</code>" << (set.name.empty() ? "" : ": " + html_escape(set.name)) << "</p>\n"
-       << "<p class=\"verdict\">Verdict: " << (verdict.feasible ? "every gear is feasible" : "INFEASIBLE") << "</p>\n";
-  md << "**Verdict: " << (verdict.feasible ? "every gear is feasible" : "INFEASIBLE") << "**\n\n";
+  // Title and verdict banner.
+  Section banner;
+  banner.id = "verdict";
+  banner.css = std::string("banner ") + (verdict.feasible ? "pass" : "fail");
+  banner.level = 1;
+  banner.title = {plain("Synchroniser feasibility report")};
+  banner.blocks.push_back(paragraph({plain("Case "), code(set.source), plain(set.name.empty() ? "" : ": " + set.name)}));
+  banner.blocks.push_back(paragraph({bold(std::string("Verdict: ") + (verdict.feasible ? "every gear is feasible" : "INFEASIBLE"))}, "verdict"));
   if (!verdict.feasible) {
-    html << "<ul class=\"failures\">\n";
-    for (const auto& l : verdict.lines) {
-      html << "<li>" << html_escape(l) << "</li>\n";
-      md << "- " << md_cell(l) << "\n";
-    }
-    html << "</ul>\n<p><b>Fix:</b></p><ul class=\"fixes\">\n";
-    md << "\nFix:\n\n";
-    for (const auto& f : verdict.fixes) {
-      html << "<li>" << html_escape(f) << "</li>\n";
-      md << "- " << md_cell(f) << "\n";
-    }
-    html << "</ul>\n";
+    std::vector<Spans> failures, fixes;
+    for (const auto& l : verdict.lines) failures.push_back({plain(l)});
+    for (const auto& f : verdict.fixes) fixes.push_back({plain(f)});
+    banner.blocks.push_back(bullets(std::move(failures), "failures"));
+    banner.blocks.push_back(paragraph({bold("Fix:")}));
+    banner.blocks.push_back(bullets(std::move(fixes), "fixes"));
   }
-  html << "</section>\n";
-  const std::string covered = "Drag maps cover oil at " + join_temps(coverage.temps_c) + " and engine speeds " +
-                              fixed(coverage.min_rpm, 0) + "-" + fixed(coverage.max_rpm, 0) + " rpm, every shift into each gear (" +
-                              std::to_string(coverage.points) + " points" +
-                              (coverage.invalid ? ", " + std::to_string(coverage.invalid) + " without an idle equilibrium" : "") + ").";
-  html << "<section id=\"coverage\"><h2 style=\"break-before:auto\">What was checked</h2><p>" << html_escape(covered) << "</p>\n";
-  md << "\n## What was checked\n\n" << covered << "\n";
-  if (!coverage.cold_checked) {
-    const std::string warn = "Cold oil was not checked: no drag map at or below " + rounded(kColdOilC) +
-                             " degC. Cold-start drag is several times the warm drag and decides block-out and "
-                             "synchronising capacity; run `syncopt check --oil-temp 40,-20` (or `whatif --oil-temp -20`).";
-    html << "<p class=\"warning\" id=\"cold-warning\"><b>Warning:</b> " << html_escape(warn) << "</p>\n";
-    md << "\n> **Warning:** " << warn << "\n";
-  }
-  html << "<p>Margins are (limit - value) / limit: positive is satisfied, the number says how much room is left. "
-       << "Green: more than 10 % left; amber, marked (tight): within 10 %; red, marked \u2717 violated: violated.</p>\n</section>\n";
-  md << "\nMargins are (limit - value) / limit: positive is satisfied; (tight) marks one within 10 %, \u2717 one violated.\n";
-  html << "<section id=\"provenance\"><h2 style=\"break-before:auto\">Provenance</h2><dl class=\"prov\">"
-       << "<dt>syncopt</dt><dd>" << html_escape(p.version) << ", commit " << html_escape(p.git_commit) << "</dd>"
-       << "<dt>command line</dt><dd>" << html_escape(p.command_line) << "</dd><dt>date (UTC)</dt><dd>" << html_escape(p.date_utc)
-       << "</dd><dt>case SHA-256</dt><dd>" << p.case_sha256 << "</dd><dt>model</dt><dd><a href=\"file://" << html_escape(docs_dir())
-       << "/model.md\">docs/model.md</a> and <a href=\"file://" << html_escape(docs_dir())
-       << "/drag.md\">docs/drag.md</a>, syncopt's theory manual (sections and equations (M1)..., (D1)... cited there)</dd></dl></section>\n";
-  md << "\n## Provenance\n\n| | |\n|---|---|\n| syncopt | " << p.version << ", commit " << p.git_commit << " |\n| command line | `"
-     << md_cell(p.command_line) << "` |\n| date (UTC) | " << p.date_utc << " |\n| case SHA-256 | `" << p.case_sha256
-     << "` |\n| model | docs/model.md and docs/drag.md, syncopt's theory manual |\n";
+  doc.sections.push_back(std::move(banner));
+
+  // What was checked.
+  Section checked;
+  checked.id = "coverage";
+  checked.title = {plain("What was checked")};
+  checked.page_break = false;
+  checked.blocks.push_back(paragraph({plain("Drag maps cover oil at " + join_temps(coverage.temps_c) + " and engine speeds " +
+                                            fixed(coverage.min_rpm, 0) + "-" + fixed(coverage.max_rpm, 0) + " rpm, every shift into each gear (" +
+                                            std::to_string(coverage.points) + " points" +
+                                            (coverage.invalid ? ", " + std::to_string(coverage.invalid) + " without an idle equilibrium" : "") + ").")}));
+  if (!coverage.cold_checked)
+    checked.blocks.push_back(paragraph({bold("Warning:"), plain(" Cold oil was not checked: no drag map at or below " + rounded(kColdOilC) +
+                                                                " degC. Cold-start drag is several times the warm drag and decides block-out and "
+                                                                "synchronising capacity; run "),
+                                        code("syncopt check --oil-temp 40,-20"), plain(" (or "), code("whatif --oil-temp -20"), plain(").")},
+                                       "warning", "cold-warning"));
+  checked.blocks.push_back(paragraph({plain("Margins are (limit - value) / limit: positive is satisfied, the number says how much room is left. "
+                                            "Green: more than 10 % left; amber, marked (tight): within 10 %; red, marked \u2717 violated: violated.")}));
+  doc.sections.push_back(std::move(checked));
+
+  // Provenance.
+  Section provenance;
+  provenance.id = "provenance";
+  provenance.title = {plain("Provenance")};
+  provenance.page_break = false;
+  const std::string docs = docs_dir();
+  provenance.blocks.push_back(definitions({{text_cell("syncopt"), text_cell(p.version + ", commit " + p.git_commit)},
+                                           {text_cell("command line"), text_cell({code(p.command_line)})},
+                                           {text_cell("date (UTC)"), text_cell(p.date_utc)},
+                                           {text_cell("case SHA-256"), text_cell({code(p.case_sha256)})},
+                                           {text_cell("model"), text_cell({link("docs/model.md", "file://" + docs + "/model.md"), plain(" and "),
+                                                                           link("docs/drag.md", "file://" + docs + "/drag.md"),
+                                                                           plain(", syncopt's theory manual (sections and equations (M1)..., (D1)... cited there)")})}},
+                                          "prov"));
+  doc.sections.push_back(std::move(provenance));
 
   // Summary: gears x constraints.
-  html << "<section id=\"summary\"><h2 style=\"break-before:auto\">Summary</h2>\n<table><tr><th>gear</th><th>verdict</th><th>engagement [ms]</th>";
-  md << "\n## Summary\n\n| gear | verdict | engagement [ms] |";
-  for (const auto& r : in.gears.front().constraints) {
-    md << " " << r.name << " |";
-    html << "<th>" << r.name << "</th>";
-  }
-  md << "\n|---|---|---|";
-  for (size_t i = 0; i < in.gears.front().constraints.size(); ++i) md << "---|";
-  md << "\n";
-  html << "</tr>\n";
+  Section summary;
+  summary.id = "summary";
+  summary.title = {plain("Summary")};
+  summary.page_break = false;
+  std::vector<Cell> header = {number_cell("gear"), number_cell("verdict"), number_cell("engagement [ms]")};
+  for (const auto& r : in.gears.front().constraints) header.push_back(number_cell(r.name));
+  std::vector<std::vector<Cell>> rows;
   for (const auto& a : in.gears) {
     const std::string t = model::given(a.engagement_time_s) ? fixed(a.engagement_time_s * 1e3, 1)
                                                             : model::outcome_name(a.shifts.front().result.outcome);
-    md << "| " << a.design.gear.number << " | " << (a.feasible ? "feasible" : "**infeasible**") << " | " << t << " |";
-    html << "<tr><td>" << a.design.gear.number << "</td><td class=\"" << (a.feasible ? "ok" : "bad") << "\">"
-         << (a.feasible ? "feasible" : "\u2717 infeasible") << "</td><td>" << t << "</td>";
-    for (const auto& r : a.constraints) {
-      md << " " << percent(r.margin) << margin_mark(r.margin) << " |";
-      html << "<td class=\"" << margin_class(r.margin) << "\">" << percent(r.margin) << margin_mark(r.margin) << "</td>";
-    }
-    md << "\n";
-    html << "</tr>\n";
+    std::vector<Cell> row = {number_cell(std::to_string(a.design.gear.number)),
+                             number_cell(a.feasible ? "feasible" : "\u2717 infeasible", a.feasible ? "ok" : "bad"), number_cell(t)};
+    for (const auto& r : a.constraints) row.push_back(number_cell(percent(r.margin) + margin_mark(r.margin), margin_class(r.margin)));
+    rows.push_back(std::move(row));
   }
-  html << "</table></section>\n";
+  summary.blocks.push_back(table(std::move(header), std::move(rows)));
+  doc.sections.push_back(std::move(summary));
 
   int next_figure = 1;
   for (std::size_t gi = 0; gi < in.gears.size(); ++gi) {
     const auto& a = in.gears[gi];
     const model::Case& c = a.design;
     const auto& shift = a.shifts.front();
+    Section gear;
+    gear.id = "gear-" + std::to_string(c.gear.number);
+    gear.css = "gear";
+    gear.title = {plain("Gear " + std::to_string(c.gear.number) + (a.feasible ? "" : " \u2717 infeasible"))};
     std::ostringstream design;
     design << "Design: cone " << rounded(c.cone.angle_rad * 180 / model::kPi) << " deg, mean diameter " << rounded(2e3 * c.cone.mean_radius_m)
            << " mm, " << c.cone.count << " cone(s); chamfer " << rounded(c.chamfer.angle_rad * 180 / model::kPi) << " deg, pitch diameter "
            << rounded(2e3 * c.chamfer.pitch_radius_m) << " mm. Simulated: " << shift.what << " at " << fixed(shift.engine_speed_rpm, 0)
            << " rpm, " << fixed(shift.oil_temp_c, 0) << " degC: " << model::outcome_name(shift.result.outcome)
            << (model::given(shift.result.total_time_s) ? " in " + fixed(shift.result.total_time_s * 1e3, 1) + " ms" : "") << ".";
-    md << "\n## Gear " << c.gear.number << (a.feasible ? "" : " (infeasible)") << "\n\n" << design.str()
-       << "\n\n| constraint | margin | value | limit | unit | worst point | detail |\n|---|---|---|---|---|---|---|\n";
-    html << "<section class=\"gear\" id=\"gear-" << c.gear.number << "\"><h2>Gear " << c.gear.number << (a.feasible ? "" : " \u2717 infeasible")
-         << "</h2>\n<p>" << html_escape(design.str()) << "</p>\n<table><tr><th class=\"l\">constraint</th><th>margin</th><th>value</th><th>limit</th>"
-         << "<th class=\"l\">unit</th><th class=\"l\">worst point</th><th class=\"l\">detail</th></tr>\n";
+    gear.blocks.push_back(paragraph({plain(design.str())}));
+    std::vector<std::vector<Cell>> constraint_rows;
     for (const auto& r : a.constraints) {
       const auto [value, unit] = for_people(r.value, r.unit);
       const double limit = for_people(r.limit, r.unit).first;
-      md << "| " << r.name << " | " << percent(r.margin) << margin_mark(r.margin) << " | " << rounded(value) << " | " << rounded(limit)
-         << " | " << unit << " | " << worst_text(r) << " | " << md_cell(r.detail) << " |\n";
-      html << "<tr><td class=\"l\">" << r.name << "</td><td class=\"" << margin_class(r.margin) << "\">" << percent(r.margin)
-           << margin_mark(r.margin) << "</td><td>" << rounded(value) << "</td><td>" << rounded(limit) << "</td><td class=\"l\">"
-           << html_escape(unit) << "</td><td class=\"l\">" << html_escape(worst_text(r)) << "</td><td class=\"l\">" << html_escape(r.detail)
-           << "</td></tr>\n";
+      constraint_rows.push_back({text_cell(r.name), number_cell(percent(r.margin) + margin_mark(r.margin), margin_class(r.margin)),
+                                 number_cell(rounded(value)), number_cell(rounded(limit)), text_cell(unit), text_cell(worst_text(r)),
+                                 text_cell(r.detail)});
     }
-    html << "</table>\n";
+    gear.blocks.push_back(table({text_cell("constraint"), number_cell("margin"), number_cell("value"), number_cell("limit"), text_cell("unit"),
+                                 text_cell("worst point"), text_cell("detail")},
+                                std::move(constraint_rows)));
     for (const ReportFigure& f : gear_figures(a, next_figure)) {
       const std::string svg_name = figure_file(f, "svg"), png_name = figure_file(f, "png");
-      html << "<figure id=\"figure-" << f.number << "\">" << inline_svg(f.svg, f.number) << "<figcaption><b>Figure " << f.number
-           << ".</b> " << html_escape(f.caption) << " Files: " << svg_name << ", " << png_name << ".</figcaption></figure>\n";
-      md << "\n![Figure " << f.number << "](" << svg_name << ")\n\n**Figure " << f.number << ".** " << f.caption << "\n";
+      gear.blocks.push_back(figure(f.number, f.svg, svg_name, {plain(f.caption + " Files: " + svg_name + ", " + png_name + ".")}));
       out.figures.push_back({svg_name, f.svg});
       if (!f.png.empty()) out.figures.push_back({png_name, f.png});
     }
     if (gi < in.sensitivities.size()) {
       const design::GearSensitivity& g = in.sensitivities[gi];
-      md << "\nSensitivities of the design shift's engagement time over 4 tooth alignments (" << fixed(g.objective_s * 1e3, 2)
-         << " ms), ranked by |elasticity| (central differences; margins of closed-form constraints analytic):\n\n"
-         << "| parameter | value | unit | d t / d p [ms per unit] | elasticity | margin most affected |\n|---|---|---|---|---|---|\n";
-      html << "<h3>Sensitivities</h3>\n<p>Of the design shift's engagement time over 4 tooth alignments (" << fixed(g.objective_s * 1e3, 2)
-           << " ms), ranked by |elasticity| = (dt/t)/(dp/p).</p>\n<table><tr><th class=\"l\">parameter</th><th>value</th><th class=\"l\">unit</th>"
-           << "<th>d t / d p [ms per unit]</th><th>elasticity</th><th class=\"l\">margin most affected [per unit]</th></tr>\n";
+      gear.blocks.push_back(heading({plain("Sensitivities")}));
+      gear.blocks.push_back(paragraph({plain("Of the design shift's engagement time over 4 tooth alignments (" + fixed(g.objective_s * 1e3, 2) +
+                                             " ms), ranked by |elasticity| = (dt/t)/(dp/p) (central differences; margins of closed-form "
+                                             "constraints analytic).")}));
+      std::vector<std::vector<Cell>> sensitivity_rows;
       for (const design::ParameterSensitivity& s : g.parameters) {
         const design::MarginDerivative* most = design::most_affected(s);
         std::ostringstream d, margin;
         d << std::scientific << std::setprecision(3) << s.d_objective * 1e3;
         if (most) margin << most->constraint << " (" << std::scientific << std::setprecision(2) << most->derivative << ")";
-        md << "| " << s.key << " | " << rounded(s.value, 6) << " | " << s.unit << " | " << d.str() << " | " << fixed(s.elasticity, 3)
-           << " | " << margin.str() << " |\n";
-        html << "<tr><td class=\"l\">" << s.key << "</td><td>" << rounded(s.value, 6) << "</td><td class=\"l\">" << html_escape(s.unit)
-             << "</td><td>" << d.str() << "</td><td>" << fixed(s.elasticity, 3) << "</td><td class=\"l\">" << html_escape(margin.str())
-             << "</td></tr>\n";
+        sensitivity_rows.push_back({text_cell(s.key), number_cell(rounded(s.value, 6)), text_cell(s.unit), number_cell(d.str()),
+                                    number_cell(fixed(s.elasticity, 3)), text_cell(margin.str())});
       }
-      html << "</table>\n";
+      gear.blocks.push_back(table({text_cell("parameter"), number_cell("value"), text_cell("unit"), number_cell("d t / d p [ms per unit]"),
+                                   number_cell("elasticity"), text_cell("margin most affected [per unit]")},
+                                  std::move(sensitivity_rows)));
     }
-    html << "</section>\n";
+    doc.sections.push_back(std::move(gear));
   }
 
   // Appendix: the inputs with units, and what the case assumes.
   const model::Case& reference = set.gear(set.default_gear);
   const std::vector<std::string> reference_lines = lines_of(cases::case_to_text(reference));
-  html << "<section id=\"inputs\"><h2>Inputs</h2>\n<p>The resolved case of gear " << reference.gear.number
-       << " (the default gear), every value with its unit; the other gears list only what differs.</p>\n<pre>";
-  md << "\n## Inputs\n\nThe resolved case of gear " << reference.gear.number << " (the default gear); the other gears list only what differs.\n\n```\n";
-  for (const auto& l : reference_lines) {
-    html << html_escape(l) << "\n";
-    md << l << "\n";
-  }
-  html << "</pre>\n";
-  md << "```\n";
+  Section inputs;
+  inputs.id = "inputs";
+  inputs.title = {plain("Inputs")};
+  inputs.blocks.push_back(paragraph({plain("The resolved case of gear " + std::to_string(reference.gear.number) +
+                                           " (the default gear), every value with its unit; the other gears list only what differs.")}));
+  inputs.blocks.push_back(code_block(reference_lines));
   for (const model::Case& c : set.gears) {
     if (c.gear.number == reference.gear.number) continue;
-    const std::vector<std::string> lines = lines_of(cases::case_to_text(c));
     std::vector<std::string> differs;
-    for (const auto& l : lines)
+    for (const auto& l : lines_of(cases::case_to_text(c)))
       if (std::find(reference_lines.begin(), reference_lines.end(), l) == reference_lines.end()) differs.push_back(l);
-    html << "<h3>Gear " << c.gear.number << ", where it differs</h3><pre>";
-    md << "\nGear " << c.gear.number << ", where it differs:\n\n```\n";
-    for (const auto& l : differs) {
-      html << html_escape(l) << "\n";
-      md << l << "\n";
-    }
-    html << "</pre>\n";
-    md << "```\n";
+    inputs.blocks.push_back(heading({plain("Gear " + std::to_string(c.gear.number) + ", where it differs")}));
+    inputs.blocks.push_back(code_block(std::move(differs)));
   }
-  html << "<h3 id=\"assumed\">Values the case marks as assumed</h3>\n";
-  md << "\n### Values the case marks as assumed\n\n";
+  inputs.blocks.push_back(heading({plain("Values the case marks as assumed")}, "assumed"));
   if (in.assumed.empty()) {
-    html << "<p>None are marked (or the case file could not be read again).</p>\n";
-    md << "None are marked.\n";
+    inputs.blocks.push_back(paragraph({plain("None are marked (or the case file could not be read again).")}));
   } else {
-    html << "<table><tr><th class=\"l\">key</th><th class=\"l\">value</th><th class=\"l\">reason, as the case gives it</th><th>line</th></tr>\n";
-    md << "| key | value | reason | line |\n|---|---|---|---|\n";
-    for (const auto& v : in.assumed) {
-      html << "<tr><td class=\"l\"><code>" << html_escape(v.key) << "</code></td><td class=\"l\">" << html_escape(v.value)
-           << "</td><td class=\"l\">" << html_escape(v.reason) << "</td><td>" << v.line << "</td></tr>\n";
-      md << "| `" << md_cell(v.key) << "` | " << md_cell(v.value) << " | " << md_cell(v.reason) << " | " << v.line << " |\n";
-    }
-    html << "</table>\n";
+    std::vector<std::vector<Cell>> assumed_rows;
+    for (const auto& v : in.assumed)
+      assumed_rows.push_back({text_cell({code(v.key)}), text_cell(v.value), text_cell(v.reason), number_cell(std::to_string(v.line))});
+    inputs.blocks.push_back(table({text_cell("key"), text_cell("value"), text_cell("reason, as the case gives it"), number_cell("line")},
+                                  std::move(assumed_rows)));
   }
-  html << "</section>\n</body></html>\n";
-  out.markdown = md.str();
-  out.html = html.str();
+  doc.sections.push_back(std::move(inputs));
+  out.markdown = to_markdown(doc);
+  out.html = to_html(doc);
   return out;
 }
 

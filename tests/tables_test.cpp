@@ -17,6 +17,7 @@
 #include "design/variables.hpp"
 #include "model/design_variables.hpp"
 #include "optim/backend.hpp"
+#include "report/document.hpp"
 #include "tests/support/run_cli.hpp"
 
 namespace syncopt {
@@ -141,6 +142,52 @@ TEST(BackendTable, TheCliOffersTheTablesNames) {
   const test::CliResult r = test::run_cli("optimise --solver simplex", dir);
   EXPECT_EQ(r.exit_code, 2) << r.err;
   for (const std::string& name : apps::solver_choices()) EXPECT_NE(r.err.find(name), std::string::npos) << name << "\n" << r.err;
+}
+
+// The report is one document rendered twice: every text of every kind of block reaches both
+// renderings, escaped for each.
+TEST(ReportDocument, EveryBlockReachesMarkdownAndHtmlEscapedForEach) {
+  using namespace report;
+  Document d;
+  d.title = "t<1>";
+  Section title;
+  title.level = 1;
+  title.id = "verdict";
+  title.css = "banner";
+  title.title = {plain("Report title")};
+  title.blocks = {paragraph({plain("para "), code("a|b"), plain(" "), bold("loud"), plain(" "), link("manual", "file:///m.md")}, "verdict"),
+                  bullets({{plain("first item")}, {plain("x < y")}}, "fixes")};
+  Section body;
+  body.title = {plain("Body")};
+  body.page_break = false;
+  body.blocks = {heading({plain("Sub heading")}, "sub"),
+                 paragraph({bold("Warning:"), plain(" cold")}, "warning", "cold-warning"),
+                 table({text_cell("name"), number_cell("margin")}, {{text_cell({code("key|pipe")}), number_cell("-1.0 %", "bad")}}),
+                 definitions({{text_cell("term"), text_cell("meaning & more")}}, "prov"),
+                 figure(3, "<svg id=\"gnuplot_canvas\"></svg>", "fig03.svg", {plain("Caption text.")}),
+                 code_block({"line <one>", "line two"})};
+  d.sections = {title, body};
+  const std::string md = to_markdown(d), html = to_html(d);
+  for (const std::string text : {"Report title", "para ", "loud", "first item", "Body", "Sub heading", "Warning:", " cold", "name", "margin",
+                                 "-1.0 %", "term", "Caption text.", "line two"}) {
+    EXPECT_NE(md.find(text), std::string::npos) << text << "\n" << md;
+    EXPECT_NE(html.find(text), std::string::npos) << text << "\n" << html;
+  }
+  // Markdown: its own marks; a '|' inside a table cell escaped, outside kept.
+  for (const std::string mark : {"# Report title", "## Body", "### Sub heading", "`a|b`", "**loud**", "[manual](file:///m.md)", "- first item",
+                                 "> **Warning:** cold", "| `key\\|pipe` | -1.0 % |", "|---|---|", "![Figure 3](fig03.svg)",
+                                 "**Figure 3.** Caption text.", "```\nline <one>\nline two\n```"})
+    EXPECT_NE(md.find(mark), std::string::npos) << mark << "\n" << md;
+  // HTML: escaped text, the attributes given, the figure's ids prefixed.
+  for (const std::string mark : {"<title>t&lt;1&gt;</title>", "<section id=\"verdict\" class=\"banner\">\n<h1>Report title</h1>",
+                                 "<p class=\"verdict\">para <code>a|b</code> <b>loud</b> <a href=\"file:///m.md\">manual</a></p>",
+                                 "<ul class=\"fixes\">\n<li>first item</li>\n<li>x &lt; y</li>", "<h2 style=\"break-before:auto\">Body</h2>",
+                                 "<h3 id=\"sub\">Sub heading</h3>", "<p id=\"cold-warning\" class=\"warning\"><b>Warning:</b> cold</p>",
+                                 "<th class=\"l\">name</th><th>margin</th>", "<td class=\"l\"><code>key|pipe</code></td><td class=\"bad\">-1.0 %</td>",
+                                 "<dl class=\"prov\"><dt>term</dt><dd>meaning &amp; more</dd></dl>", "<figure id=\"figure-3\"><svg id=\"f3-gnuplot_canvas\">",
+                                 "<figcaption><b>Figure 3.</b> Caption text.</figcaption></figure>", "<pre>line &lt;one&gt;\nline two\n</pre>"})
+    EXPECT_NE(html.find(mark), std::string::npos) << mark << "\n" << html;
+  EXPECT_EQ(html.rfind("</body></html>\n"), html.size() - 15);
 }
 
 } // namespace
