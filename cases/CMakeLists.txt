@@ -1,6 +1,7 @@
 add_library(syncopt_cases
   case_schema.cpp
   case_loader.cpp
+  case_relations.cpp
   case_writer.cpp
   input_guard.cpp
   assumptions.cpp

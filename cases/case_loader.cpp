@@ -1,4 +1,5 @@
 #include "cases/case_loader.hpp"
+#include "cases/case_relations.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -228,8 +229,7 @@ bool read_leaf(const KeySpec& spec, const Leaf& leaf, model::Case* target, doubl
         ok = fail(item + "expected a number, got " + type_name(element) + " " + shown(element));
         continue;
       }
-      const bool out_of_range = !std::isfinite(x) || (spec.min_open ? x <= spec.min : x < spec.min) || x > spec.max;
-      if (out_of_range || (spec.integral && x != std::floor(x))) {
+      if (!spec.accepts(x) || (spec.integral && x != std::floor(x))) {
         ok = fail(item + shown(element) + " is outside the accepted range " + bare_range() +
                   (spec.integral ? " (whole numbers)" : "") + " (" + std::string(spec.meaning) + ")");
         continue;
@@ -250,9 +250,7 @@ bool read_leaf(const KeySpec& spec, const Leaf& leaf, model::Case* target, doubl
     else return fail("expected a number in " + range() + ", got " + type_name(node) + " " + shown(node));
     if (!std::isfinite(v)) return fail("value " + shown(node) + " is not a finite number; accepted " + range());
   }
-  const bool below = spec.min_open ? v <= spec.min : v < spec.min;
-  const bool above = spec.max_open ? v >= spec.max : v > spec.max;
-  if (below || above)
+  if (!spec.accepts(v))
     return fail("value " + shown(node) + (spec.unit.empty() ? "" : " " + std::string(spec.unit)) +
                 " is outside the accepted range " + bare_range() + " (" + std::string(spec.meaning) + ")");
   if (number_out) *number_out = v;
@@ -350,7 +348,7 @@ const toml::node* leaf_node(const Flat& flat, std::string_view path) {
   return it == flat.end() ? nullptr : it->second.node;
 }
 
-// Checks across keys, once each key is valid on its own.
+// The relations between keys (cases/case_relations), once each key is valid on its own.
 void cross_check(const model::Case& c, const Flat& merged, const std::string& context, std::vector<Diagnostic>& diags) {
   // A check of several keys is reported where the user last changed one of them: at the
   // `--set` that broke it, not at a file line that is fine on its own.
@@ -374,110 +372,8 @@ void cross_check(const model::Case& c, const Flat& merged, const std::string& co
     auto it = merged.find(path);
     return it == merged.end() ? std::string(path) : it->second.display_path;
   };
-  std::ostringstream os;
-  if (c.cone.friction_static < c.cone.friction_dynamic) {
-    os.str("");
-    os << "static friction " << c.cone.friction_static << " is below the dynamic friction " << c.cone.friction_dynamic
-       << "; accepted [cone.friction_dynamic, 1)";
-    diags.push_back({where("cone.friction_static"), display("cone.friction_static"), os.str()});
-  }
-  if (c.oil.kinematic_viscosity_100c_m2_s >= c.oil.kinematic_viscosity_40c_m2_s)
-    diags.push_back({where("oil.viscosity_100c_mm2_s"), display("oil.viscosity_100c_mm2_s"),
-                     "viscosity at 100 degC must be below the viscosity at 40 degC"});
-  if (c.operating.previous_gear == c.gear.number)
-    diags.push_back({where("operating.previous_gear"), display("operating.previous_gear"),
-                     "the previous gear must differ from the gear being engaged (" + std::to_string(c.gear.number) + ")"});
-  if (c.chamfer.tip_land_half_width_m >= c.chamfer.gear_overlap_m)
-    diags.push_back({where("chamfer.tip_land_half_width_mm"), display("chamfer.tip_land_half_width_mm"),
-                     "the tip land half-width must be below the gear chamfer overlap chamfer.gear_overlap_mm"});
-  const double half_pitch_m = model::kPi * c.chamfer.pitch_radius_m / c.chamfer.teeth;
-  if (c.chamfer.gear_overlap_m >= half_pitch_m) {
-    os.str("");
-    os << "gear chamfer overlap must be below half the tooth pitch, " << half_pitch_m * 1e3 << " mm";
-    diags.push_back({where("chamfer.gear_overlap_mm"), display("chamfer.gear_overlap_mm"), os.str()});
-  }
-  const model::Transmission& tr = c.transmission;
-  const std::size_t gears = tr.gear_ratios.size();
-  for (const char* path : {"transmission.final_drives", "transmission.gear_shaft", "transmission.idler_inertia_kgm2",
-                           "transmission.idler_pitch_radius_mm", "transmission.idler_dipped"}) {
-    model::Case copy = c;
-    if (find_key(path)->numbers(copy).size() != gears)
-      diags.push_back({where(path), display(path),
-                       "must have one entry per gear, as transmission.gear_ratios (" + std::to_string(gears) + ")"});
-  }
-  for (const auto& [path, number] : {std::pair{"gear.number", c.gear.number}, std::pair{"operating.previous_gear", c.operating.previous_gear}}) {
-    if (number > static_cast<int>(gears))
-      diags.push_back({where(path), display(path), "the transmission has only " + std::to_string(gears) + " gears"});
-  }
-  if (c.gear.number <= static_cast<int>(tr.gear_shaft.size()) && c.operating.previous_gear <= static_cast<int>(tr.gear_shaft.size()) &&
-      c.operating.previous_gear != c.gear.number && tr.gear_shaft.size() == gears &&
-      tr.shaft_of(c.gear.number) == tr.shaft_of(c.operating.previous_gear))
-    diags.push_back({where("operating.previous_gear"), display("operating.previous_gear"),
-                     "gear " + std::to_string(c.operating.previous_gear) + " is on the same input shaft as gear " +
-                         std::to_string(c.gear.number) + ": a DCT preselects on the other half"});
-  if (tr.couette_outer_radius_m <= tr.couette_inner_radius_m)
-    diags.push_back({where("shafts.couette_outer_radius_mm"), display("shafts.couette_outer_radius_mm"),
-                     "must exceed shafts.couette_inner_radius_mm"});
-  for (const char* pack : {"clutch1", "clutch2"}) {
-    const model::ClutchPack& p = std::string(pack) == "clutch1" ? tr.clutch1 : tr.clutch2;
-    const std::string path = std::string(pack) + ".outer_radius_mm";
-    if (p.outer_radius_m <= p.inner_radius_m)
-      diags.push_back({where(path), display(path), "must exceed " + std::string(pack) + ".inner_radius_mm"});
-  }
-  if (tr.max_engine_speed_rad_s <= tr.idle_engine_speed_rad_s)
-    diags.push_back({where("transmission.max_engine_speed_rpm"), display("transmission.max_engine_speed_rpm"),
-                     "must exceed transmission.idle_engine_speed_rpm"});
-  if (c.oil.cold_point_k.has_value() != c.oil.kinematic_viscosity_cold_m2_s.has_value())
-    diags.push_back({where("oil.cold_point_c"), display("oil.cold_point_c"),
-                     "oil.cold_point_c and oil.viscosity_cold_mm2_s go together (a Vogel fit needs both)"});
-  const model::OperatingEnvelope& env = c.envelope;
-  for (auto [weights, values, path, of] :
-       {std::tuple{&env.speed_weights, &env.engine_speeds_rad_s, "envelope.speed_weights", "envelope.engine_speeds_rpm"},
-        std::tuple{&env.temperature_weights, &env.oil_temperatures_k, "envelope.temp_weights", "envelope.oil_temps_c"}}) {
-    if (!weights->empty() && weights->size() != values->size())
-      diags.push_back({where(path), display(path), "must have one entry per value of " + std::string(of) + " (" +
-                                                       std::to_string(values->size()) + ")"});
-    else if (!weights->empty() && std::all_of(weights->begin(), weights->end(), [](double w) { return w == 0; }))
-      diags.push_back({where(path), display(path), "at least one weight must be positive"});
-  }
-  if (!env.empty() && env.oil_temperatures_k.empty())
-    diags.push_back({where("envelope.oil_temps_c"), display("envelope.oil_temps_c"),
-                     "missing: an envelope (envelope.engine_speeds_rpm given) needs its oil temperatures"});
-  if (env.empty() && !env.oil_temperatures_k.empty())
-    diags.push_back({where("envelope.engine_speeds_rpm"), display("envelope.engine_speeds_rpm"),
-                     "missing: an envelope (envelope.oil_temps_c given) needs its engine speeds"});
-  const bool weights_fit = (env.speed_weights.empty() || env.speed_weights.size() == env.engine_speeds_rad_s.size()) &&
-                           (env.temperature_weights.empty() || env.temperature_weights.size() == env.oil_temperatures_k.size());
-  if (weights_fit && gears == tr.gear_shaft.size() && c.gear.number <= static_cast<int>(gears))
-    if (const auto problem = model::envelope_problem(c)) diags.push_back({where(problem->key), display(problem->key), problem->message});
-  if (env.cold_below_k.has_value() != env.cold_time_limit_s.has_value())
-    diags.push_back({where("envelope.cold_below_c"), display("envelope.cold_below_c"),
-                     "envelope.cold_below_c and envelope.cold_time_limit_ms go together"});
-  const model::DesignBounds& bd = c.bounds;
-  std::vector<std::tuple<double, double, std::string>> ordered;
-  for (const model::DesignVariableInfo& v : model::design_variables())
-    ordered.emplace_back(bd.min(v.id), bd.max(v.id), std::string(v.max_key));
-  ordered.emplace_back(bd.radius_ratio_min, bd.radius_ratio_max, "bounds.radius_ratio_max");
-  for (const auto& [lo, hi, name] : ordered)
-    if (hi < lo) diags.push_back({where(name), display(name), "the upper bound is below the lower bound"});
-  if (c.drag.model == model::DragModel::Constant && !c.operating.initial_slip_rad_s)
-    diags.push_back({where("drag.model"), display("operating.initial_slip_rad_s"),
-                     "missing: required with drag.model = \"constant\" (no drag model to find the idle speed from)"});
-  if (c.solver.max_time_s / c.solver.output_interval_s > model::kMaxTraceSamples) {
-    os.str("");
-    os << "with solver.max_time_s = " << c.solver.max_time_s << " s this interval gives "
-       << c.solver.max_time_s / c.solver.output_interval_s << " trace samples; accepted at most "
-       << model::kMaxTraceSamples << ", i.e. an interval of at least " << c.solver.max_time_s / model::kMaxTraceSamples * 1e3
-       << " ms";
-    diags.push_back({where("solver.output_interval_ms"), display("solver.output_interval_ms"), os.str()});
-  }
-  const double hydraulic_n = c.actuator.hydraulic_force_limit_n();
-  if (c.actuator.max_sleeve_force_n && std::abs(*c.actuator.max_sleeve_force_n - hydraulic_n) > 0.05 * hydraulic_n) {
-    os.str("");
-    os << "given " << *c.actuator.max_sleeve_force_n << " N, but supply pressure x piston area is " << hydraulic_n
-       << " N; accepted within 5 % of it (or leave the key out to derive it)";
-    diags.push_back({where("actuator.max_sleeve_force_n"), display("actuator.max_sleeve_force_n"), os.str()});
-  }
+  for (const Violation& v : violations_of(c))
+    diags.push_back({where(v.located_at.empty() ? v.key : v.located_at), display(v.key), v.message});
 }
 
 // Resolves one gear from the merged leaves.
@@ -739,6 +635,34 @@ std::vector<Diagnostic> relation_problems(const model::Case& c, const std::strin
   std::vector<Diagnostic> diags;
   cross_check(c, Flat{}, context, diags);
   return diags;
+}
+
+void validate(const model::Case& c, const std::string& context) {
+  std::vector<Diagnostic> diags;
+  model::Case copy = c; // the schema's accessors take a mutable case
+  // SI -> file units and back may move a value on its range's end by an ulp: not a violation.
+  auto accepted = [](const KeySpec& spec, double v) { return spec.accepts(v) || spec.accepts(v * (1 - 1e-12)) || spec.accepts(v * (1 + 1e-12)); };
+  auto refuse = [&](const KeySpec& spec, double v, const std::string& which) {
+    std::ostringstream os;
+    os << which << "value " << v << (spec.unit.empty() ? "" : " " + std::string(spec.unit)) << " is outside the accepted range "
+       << accepted_range(spec) << " (" << spec.meaning << ")";
+    diags.push_back({context, std::string(spec.path), os.str()});
+  };
+  for (const KeySpec& spec : case_schema()) {
+    if (spec.kind == ValueKind::Number) {
+      if (const auto si = spec.si(copy); si && !accepted(spec, (*si - spec.offset) / spec.scale)) refuse(spec, (*si - spec.offset) / spec.scale, "");
+    } else if (spec.kind == ValueKind::Integer && spec.integer) {
+      if (!spec.accepts(spec.integer(copy))) refuse(spec, spec.integer(copy), "");
+    } else if (spec.kind == ValueKind::NumberList && spec.numbers) {
+      const std::vector<double>& values = spec.numbers(copy);
+      for (std::size_t i = 0; i < values.size(); ++i)
+        if (!accepted(spec, (values[i] - spec.offset) / spec.scale))
+          refuse(spec, (values[i] - spec.offset) / spec.scale, "element " + std::to_string(i + 1) + " ");
+    }
+  }
+  if (diags.empty())
+    for (const Violation& v : violations_of(c)) diags.push_back({context, v.key, v.message});
+  if (!diags.empty()) throw CaseError(std::move(diags));
 }
 
 std::filesystem::path bundled_cases_dir() {

@@ -67,6 +67,10 @@ CaseSet load_case_text(std::string_view text, const std::string& source_name,
 /// above dynamic, ...), for a case built in code: what a study's sampled values break.
 std::vector<Diagnostic> relation_problems(const model::Case& c, const std::string& context);
 
+/// A Case built in code checked as a file would be: every key the schema knows within its range,
+/// then every relation (cases/case_relations); throws CaseError naming each problem at `context`.
+void validate(const model::Case& c, const std::string& context);
+
 /// Where the bundled cases are: $SYNCOPT_CASES_DIR when set; else, installed, share/syncopt/cases
 /// beside the running program's bin/ folder; else the source tree syncopt was built from.
 std::filesystem::path bundled_cases_dir();

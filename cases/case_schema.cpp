@@ -1,6 +1,7 @@
 #include "cases/case_schema.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <utility>
 
@@ -330,6 +331,10 @@ const KeySpec* find_key(std::string_view path) {
 void KeySpec::set_si(model::Case& c, double si) const {
   if (optional_number) optional_number(c) = si;
   else number(c) = si;
+}
+
+bool KeySpec::accepts(double v) const {
+  return std::isfinite(v) && (min_open ? v > min : v >= min) && (max_open ? v < max : v <= max);
 }
 
 std::optional<double> KeySpec::si(model::Case& c) const {

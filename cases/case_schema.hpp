@@ -37,6 +37,8 @@ struct KeySpec {
   bool integral = false;                                   ///< NumberList elements must be whole numbers
   std::string_view meaning; ///< one line, for messages and `case check`
 
+  /// A number in file units inside the accepted range (finite, the ends as min_open/max_open say).
+  bool accepts(double file_value) const;
   /// Number keys: the field's SI value (nothing: an optional number not given), and writing it.
   std::optional<double> si(model::Case& c) const;
   void set_si(model::Case& c, double si) const;

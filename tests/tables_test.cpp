@@ -11,6 +11,7 @@
 
 #include "apps/cli_common.hpp"
 #include "cases/case_loader.hpp"
+#include "cases/case_relations.hpp"
 #include "cases/case_schema.hpp"
 #include "constraints/closed_form.hpp"
 #include "design/synchroniser_problem.hpp"
@@ -188,6 +189,59 @@ TEST(ReportDocument, EveryBlockReachesMarkdownAndHtmlEscapedForEach) {
                                  "<figcaption><b>Figure 3.</b> Caption text.</figcaption></figure>", "<pre>line &lt;one&gt;\nline two\n</pre>"})
     EXPECT_NE(html.find(mark), std::string::npos) << mark << "\n" << html;
   EXPECT_EQ(html.rfind("</body></html>\n"), html.size() - 15);
+}
+
+// The relations between keys are one table, applied by the loader and to a Case built in code.
+TEST(CaseRelations, TheLoaderAndValidateApplyTheSameTable) {
+  ASSERT_FALSE(cases::case_relations().empty());
+  for (const cases::Relation& r : cases::case_relations()) {
+    EXPECT_FALSE(r.rule.empty());
+    EXPECT_NE(r.check, nullptr) << r.rule;
+  }
+  for (const char* file : {"dct6.toml", "paper_4th_gear.toml"})
+    for (const model::Case& c : cases::load_case_file(test::bundled_case(file)).gears) {
+      EXPECT_TRUE(cases::violations_of(c).empty()) << file << " gear " << c.gear.number;
+      EXPECT_NO_THROW(cases::validate(c, file)) << file << " gear " << c.gear.number;
+    }
+  // A relation broken in code: the same key and words as the loader gives for the file.
+  model::Case c = gear4();
+  c.cone.friction_static = 0.5 * c.cone.friction_dynamic;
+  std::string from_code;
+  try {
+    cases::validate(c, "built in code");
+    ADD_FAILURE() << "static friction below dynamic was accepted";
+  } catch (const cases::CaseError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 1u) << e.what();
+    EXPECT_EQ(e.diagnostics()[0].location, "built in code");
+    EXPECT_EQ(e.diagnostics()[0].key, "cone.friction_static");
+    from_code = e.diagnostics()[0].message;
+  }
+  try {
+    cases::load_case_file(test::bundled_case("dct6.toml"), {"cone.friction_static=" + std::to_string(c.cone.friction_static)});
+    ADD_FAILURE() << "the loader accepted it";
+  } catch (const cases::CaseError& e) {
+    ASSERT_FALSE(e.diagnostics().empty());
+    EXPECT_EQ(e.diagnostics()[0].message, from_code);
+  }
+}
+
+TEST(CaseRelations, ValidateChecksEachKeysRangeOfACaseBuiltInCode) {
+  model::Case c = gear4();
+  c.cone.angle_rad = 50 * model::kPi / 180; // the schema accepts [1, 45] deg
+  c.chamfer.teeth = 0;                      // an integer below its range
+  try {
+    cases::validate(c, "built in code");
+    ADD_FAILURE() << "accepted";
+  } catch (const cases::CaseError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("cone.angle_deg"), std::string::npos) << what;
+    EXPECT_NE(what.find("value 50 deg is outside the accepted range [1, 45] deg"), std::string::npos) << what;
+    EXPECT_NE(what.find("chamfer.teeth"), std::string::npos) << what;
+  }
+  // On the range's end, after SI and back: accepted.
+  c = gear4();
+  c.cone.angle_rad = 45 * (model::kPi / 180.0);
+  EXPECT_NO_THROW(cases::validate(c, "built in code"));
 }
 
 } // namespace

@@ -1,0 +1,193 @@
+#include "cases/case_relations.hpp"
+
+#include <algorithm>
+#include <sstream>
+#include <tuple>
+
+#include "cases/case_schema.hpp"
+#include "model/envelope_weights.hpp"
+
+namespace syncopt::cases {
+namespace {
+
+using model::Case;
+using Out = std::vector<Violation>;
+
+std::string str(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+void friction_order(const Case& c, Out& out) {
+  if (c.cone.friction_static < c.cone.friction_dynamic)
+    out.push_back({"cone.friction_static", "static friction " + str(c.cone.friction_static) + " is below the dynamic friction " +
+                                               str(c.cone.friction_dynamic) + "; accepted [cone.friction_dynamic, 1)", {}});
+}
+
+void viscosity_order(const Case& c, Out& out) {
+  if (c.oil.kinematic_viscosity_100c_m2_s >= c.oil.kinematic_viscosity_40c_m2_s)
+    out.push_back({"oil.viscosity_100c_mm2_s", "viscosity at 100 degC must be below the viscosity at 40 degC", {}});
+}
+
+void previous_gear_differs(const Case& c, Out& out) {
+  if (c.operating.previous_gear == c.gear.number)
+    out.push_back({"operating.previous_gear",
+                   "the previous gear must differ from the gear being engaged (" + std::to_string(c.gear.number) + ")", {}});
+}
+
+void tip_land_within_overlap(const Case& c, Out& out) {
+  if (c.chamfer.tip_land_half_width_m >= c.chamfer.gear_overlap_m)
+    out.push_back({"chamfer.tip_land_half_width_mm", "the tip land half-width must be below the gear chamfer overlap chamfer.gear_overlap_mm", {}});
+}
+
+void overlap_within_half_pitch(const Case& c, Out& out) {
+  const double half_pitch_m = model::kPi * c.chamfer.pitch_radius_m / c.chamfer.teeth;
+  if (c.chamfer.gear_overlap_m >= half_pitch_m)
+    out.push_back({"chamfer.gear_overlap_mm", "gear chamfer overlap must be below half the tooth pitch, " + str(half_pitch_m * 1e3) + " mm", {}});
+}
+
+void one_entry_per_gear(const Case& c, Out& out) {
+  const std::size_t gears = c.transmission.gear_ratios.size();
+  for (const char* path : {"transmission.final_drives", "transmission.gear_shaft", "transmission.idler_inertia_kgm2",
+                           "transmission.idler_pitch_radius_mm", "transmission.idler_dipped"}) {
+    Case copy = c;
+    if (find_key(path)->numbers(copy).size() != gears)
+      out.push_back({path, "must have one entry per gear, as transmission.gear_ratios (" + std::to_string(gears) + ")", {}});
+  }
+}
+
+void gears_exist(const Case& c, Out& out) {
+  const std::size_t gears = c.transmission.gear_ratios.size();
+  for (const auto& [path, number] : {std::pair{"gear.number", c.gear.number}, std::pair{"operating.previous_gear", c.operating.previous_gear}})
+    if (number > static_cast<int>(gears)) out.push_back({path, "the transmission has only " + std::to_string(gears) + " gears", {}});
+}
+
+void previous_gear_on_other_shaft(const Case& c, Out& out) {
+  const model::Transmission& tr = c.transmission;
+  const std::size_t shafts = tr.gear_shaft.size();
+  if (c.gear.number <= static_cast<int>(shafts) && c.operating.previous_gear <= static_cast<int>(shafts) &&
+      c.operating.previous_gear != c.gear.number && shafts == tr.gear_ratios.size() &&
+      tr.shaft_of(c.gear.number) == tr.shaft_of(c.operating.previous_gear))
+    out.push_back({"operating.previous_gear",
+                   "gear " + std::to_string(c.operating.previous_gear) + " is on the same input shaft as gear " + std::to_string(c.gear.number) +
+                       ": a DCT preselects on the other half",
+                   {}});
+}
+
+void outer_above_inner(const Case& c, Out& out) {
+  const model::Transmission& tr = c.transmission;
+  if (tr.couette_outer_radius_m <= tr.couette_inner_radius_m)
+    out.push_back({"shafts.couette_outer_radius_mm", "must exceed shafts.couette_inner_radius_mm", {}});
+  for (const auto& [pack, p] : {std::pair{"clutch1", &tr.clutch1}, std::pair{"clutch2", &tr.clutch2}})
+    if (p->outer_radius_m <= p->inner_radius_m)
+      out.push_back({std::string(pack) + ".outer_radius_mm", "must exceed " + std::string(pack) + ".inner_radius_mm", {}});
+  if (tr.max_engine_speed_rad_s <= tr.idle_engine_speed_rad_s)
+    out.push_back({"transmission.max_engine_speed_rpm", "must exceed transmission.idle_engine_speed_rpm", {}});
+}
+
+void cold_point_pairs(const Case& c, Out& out) {
+  if (c.oil.cold_point_k.has_value() != c.oil.kinematic_viscosity_cold_m2_s.has_value())
+    out.push_back({"oil.cold_point_c", "oil.cold_point_c and oil.viscosity_cold_mm2_s go together (a Vogel fit needs both)", {}});
+}
+
+bool weights_fit(const model::OperatingEnvelope& env) {
+  return (env.speed_weights.empty() || env.speed_weights.size() == env.engine_speeds_rad_s.size()) &&
+         (env.temperature_weights.empty() || env.temperature_weights.size() == env.oil_temperatures_k.size());
+}
+
+void envelope_weights(const Case& c, Out& out) {
+  const model::OperatingEnvelope& env = c.envelope;
+  for (auto [weights, values, path, of] :
+       {std::tuple{&env.speed_weights, &env.engine_speeds_rad_s, "envelope.speed_weights", "envelope.engine_speeds_rpm"},
+        std::tuple{&env.temperature_weights, &env.oil_temperatures_k, "envelope.temp_weights", "envelope.oil_temps_c"}}) {
+    if (!weights->empty() && weights->size() != values->size())
+      out.push_back({path, "must have one entry per value of " + std::string(of) + " (" + std::to_string(values->size()) + ")", {}});
+    else if (!weights->empty() && std::all_of(weights->begin(), weights->end(), [](double w) { return w == 0; }))
+      out.push_back({path, "at least one weight must be positive", {}});
+  }
+}
+
+void envelope_complete(const Case& c, Out& out) {
+  const model::OperatingEnvelope& env = c.envelope;
+  if (!env.empty() && env.oil_temperatures_k.empty())
+    out.push_back({"envelope.oil_temps_c", "missing: an envelope (envelope.engine_speeds_rpm given) needs its oil temperatures", {}});
+  if (env.empty() && !env.oil_temperatures_k.empty())
+    out.push_back({"envelope.engine_speeds_rpm", "missing: an envelope (envelope.oil_temps_c given) needs its engine speeds", {}});
+}
+
+void envelope_weighs_something(const Case& c, Out& out) {
+  const std::size_t gears = c.transmission.gear_ratios.size();
+  if (weights_fit(c.envelope) && gears == c.transmission.gear_shaft.size() && c.gear.number <= static_cast<int>(gears))
+    if (const auto problem = model::envelope_problem(c)) out.push_back({problem->key, problem->message, {}});
+}
+
+void cold_limit_pairs(const Case& c, Out& out) {
+  if (c.envelope.cold_below_k.has_value() != c.envelope.cold_time_limit_s.has_value())
+    out.push_back({"envelope.cold_below_c", "envelope.cold_below_c and envelope.cold_time_limit_ms go together", {}});
+}
+
+void bounds_in_order(const Case& c, Out& out) {
+  const model::DesignBounds& b = c.bounds;
+  for (const model::DesignVariableInfo& v : model::design_variables())
+    if (b.max(v.id) < b.min(v.id)) out.push_back({std::string(v.max_key), "the upper bound is below the lower bound", {}});
+  if (b.radius_ratio_max < b.radius_ratio_min) out.push_back({"bounds.radius_ratio_max", "the upper bound is below the lower bound", {}});
+}
+
+void constant_drag_needs_slip(const Case& c, Out& out) {
+  if (c.drag.model == model::DragModel::Constant && !c.operating.initial_slip_rad_s)
+    out.push_back({"operating.initial_slip_rad_s",
+                   "missing: required with drag.model = \"constant\" (no drag model to find the idle speed from)", "drag.model"});
+}
+
+void trace_within_cap(const Case& c, Out& out) {
+  const double samples = c.solver.max_time_s / c.solver.output_interval_s;
+  if (samples > model::kMaxTraceSamples)
+    out.push_back({"solver.output_interval_ms",
+                   "with solver.max_time_s = " + str(c.solver.max_time_s) + " s this interval gives " + str(samples) +
+                       " trace samples; accepted at most " + str(model::kMaxTraceSamples) + ", i.e. an interval of at least " +
+                       str(c.solver.max_time_s / model::kMaxTraceSamples * 1e3) + " ms",
+                   {}});
+}
+
+void sleeve_force_matches_hydraulics(const Case& c, Out& out) {
+  const double hydraulic_n = c.actuator.hydraulic_force_limit_n();
+  if (c.actuator.max_sleeve_force_n && std::abs(*c.actuator.max_sleeve_force_n - hydraulic_n) > 0.05 * hydraulic_n)
+    out.push_back({"actuator.max_sleeve_force_n", "given " + str(*c.actuator.max_sleeve_force_n) + " N, but supply pressure x piston area is " +
+                                                      str(hydraulic_n) + " N; accepted within 5 % of it (or leave the key out to derive it)",
+                   {}});
+}
+
+} // namespace
+
+const std::vector<Relation>& case_relations() {
+  static const std::vector<Relation> table = {
+      {"cone.friction_static >= cone.friction_dynamic", friction_order},
+      {"oil.viscosity_100c_mm2_s < oil.viscosity_40c_mm2_s", viscosity_order},
+      {"operating.previous_gear != gear.number", previous_gear_differs},
+      {"chamfer.tip_land_half_width_mm < chamfer.gear_overlap_mm", tip_land_within_overlap},
+      {"chamfer.gear_overlap_mm < pi chamfer.pitch_diameter_mm / (2 chamfer.teeth)", overlap_within_half_pitch},
+      {"every per-gear list of transmission has one entry per transmission.gear_ratios", one_entry_per_gear},
+      {"gear.number, operating.previous_gear <= the transmission's gears", gears_exist},
+      {"operating.previous_gear on the other input shaft (transmission.gear_shaft)", previous_gear_on_other_shaft},
+      {"outer radii above inner (shafts, clutch1, clutch2); transmission.max_engine_speed_rpm > idle", outer_above_inner},
+      {"oil.cold_point_c and oil.viscosity_cold_mm2_s together", cold_point_pairs},
+      {"envelope weights: one per value, at least one positive", envelope_weights},
+      {"envelope.engine_speeds_rpm and envelope.oil_temps_c together", envelope_complete},
+      {"the envelope's weights leave a point of positive weight (model/envelope_weights)", envelope_weighs_something},
+      {"envelope.cold_below_c and envelope.cold_time_limit_ms together", cold_limit_pairs},
+      {"each design variable's bounds and bounds.radius_ratio in order (lower <= upper)", bounds_in_order},
+      {"drag.model = \"constant\" needs operating.initial_slip_rad_s", constant_drag_needs_slip},
+      {"solver.max_time_ms / solver.output_interval_ms <= the trace cap", trace_within_cap},
+      {"actuator.max_sleeve_force_n within 5 % of supply pressure x piston area", sleeve_force_matches_hydraulics},
+  };
+  return table;
+}
+
+std::vector<Violation> violations_of(const model::Case& c) {
+  std::vector<Violation> out;
+  for (const Relation& r : case_relations()) r.check(c, out);
+  return out;
+}
+
+} // namespace syncopt::cases
