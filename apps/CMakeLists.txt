@@ -1,8 +1,6 @@
 # Everything but main.cpp is a library, so that the tests reach the commands' building blocks.
 add_library(syncopt_app STATIC
   cli_common.cpp
-  cli_numbers.cpp
-  work_pool.cpp
   case_check.cpp
   simulate.cpp
   dragmap.cpp

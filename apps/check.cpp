@@ -8,7 +8,7 @@
 #include "report/gear_report.hpp"
 #include "cases/assumptions.hpp"
 #include "design/restoring.hpp"
-#include "apps/work_pool.hpp"
+#include "parallel/work_pool.hpp"
 
 #include <nlohmann/json.hpp>
 #include "constraints/assessment.hpp"
@@ -18,57 +18,6 @@
 namespace syncopt::apps {
 
 using namespace report; // figures, reports, interruption
-
-nlohmann::json constraint_to_json(const constraints::ConstraintResult& r) {
-  nlohmann::json j = {{"name", r.name}, {"satisfied", r.satisfied()}, {"margin", r.margin}, {"value", r.value},
-                      {"limit", r.limit}, {"unit", r.unit}, {"detail", r.detail}, {"worst_point", nullptr}};
-  if (r.worst)
-    j["worst_point"] = {{"what", r.worst->what},
-                        {"previous_gear", r.worst->previous_gear},
-                        {"shift", r.worst->upshift ? "up" : "down"},
-                        {"engine_speed_rpm", r.worst->engine_speed_rpm},
-                        {"oil_temp_c", r.worst->oil_temp_c}};
-  return j;
-}
-
-// What "feasible" covers of the tooth alignments: the pitch sample's engaged fraction and every run.
-static nlohmann::json alignments_to_json(const constraints::AlignmentCoverage& c) {
-  nlohmann::json runs = nlohmann::json::array();
-  for (const auto& r : c.runs)
-    runs.push_back({{"what", r.what},
-                    {"alignment_rad", r.alignment_rad},
-                    {"outcome", model::outcome_name(r.result.outcome)},
-                    {"indexing_case", model::indexing_case_name(r.result.indexing_case)},
-                    {"total_time_s", model::given(r.result.total_time_s) ? nlohmann::json(r.result.total_time_s) : nlohmann::json(nullptr)},
-                    {"cause", r.result.cause}});
-  return {{"pitch_samples", c.pitch_samples},
-          {"pitch_engaged_fraction", c.pitch_samples ? static_cast<double>(c.pitch_engaged()) / c.pitch_samples : 0.0},
-          {"all_engaged", c.all_engaged()},
-          {"runs", runs}};
-}
-
-nlohmann::json assessment_to_json(const constraints::GearAssessment& a) {
-  nlohmann::json list = nlohmann::json::array();
-  for (const auto& r : a.constraints) {
-    nlohmann::json j = constraint_to_json(r);
-    // geometry is one constraint here and several conditions in the optimiser: name them alike.
-    if (r.name == "geometry") {
-      j["conditions"] = nlohmann::json::array();
-      for (const auto& t : constraints::geometry_terms(a.design))
-        j["conditions"].push_back({{"name", t.condition}, {"margin", t.margin}, {"value", t.value}, {"limit", t.limit},
-                                   {"unit", t.unit}, {"detail", t.detail}});
-    }
-    list.push_back(j);
-  }
-  const model::EngagementResult& design = a.shifts.front().result;
-  return {{"gear", a.design.gear.number},
-          {"feasible", a.feasible},
-          {"engagement_time_s", model::given(a.engagement_time_s) ? nlohmann::json(a.engagement_time_s) : nlohmann::json(nullptr)},
-          {"sync_time_s", model::given(design.sync_time_s) ? nlohmann::json(design.sync_time_s) : nlohmann::json(nullptr)},
-          {"design_shift_outcome", model::outcome_name(design.outcome)},
-          {"alignments", alignments_to_json(a.alignments)},
-          {"constraints", list}};
-}
 
 std::string assessment_table(const std::vector<constraints::GearAssessment>& all) {
   std::ostringstream os;
@@ -117,7 +66,7 @@ int run_check(const CommonOptions& options, const std::string& gear_choice, cons
   const std::vector<const model::Case*> selected = selected_gears(set, gear_choice);
   std::vector<constraints::GearAssessment> all(selected.size());
   std::mutex progress;
-  run_parallel(selected.size(), options.threads, [&](std::size_t i) {
+  parallel::run_parallel(selected.size(), options.threads, [&](std::size_t i) {
     all[i] = constraints::assess_gear(*selected[i], temps_k);
     std::lock_guard lock(progress);
     std::cerr << "check: gear " << selected[i]->gear.number << " assessed (drag map, design shifts)\n";
@@ -140,7 +89,7 @@ int run_check(const CommonOptions& options, const std::string& gear_choice, cons
     inputs.gears = all;
     inputs.sensitivities.resize(selected.size());
     inputs.fixes.resize(selected.size());
-    run_parallel(selected.size(), options.threads, [&](std::size_t i) {
+    parallel::run_parallel(selected.size(), options.threads, [&](std::size_t i) {
       inputs.sensitivities[i] = design::sensitivity(*selected[i], design::Objective::Design, 4);
       if (!all[i].feasible) // the banner's fix: the smallest change of each kind that restores the gear
         inputs.fixes[i] = design::restoring_changes(*selected[i], all[i].map, selected[i]->oil.temperature_k);

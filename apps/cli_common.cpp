@@ -21,31 +21,11 @@ namespace syncopt::apps {
 
 using namespace report; // figures, reports, interruption
 
-std::vector<std::string> solver_choices() {
-  std::vector<std::string> out = optim::backend_names();
-  out.emplace_back("both");
-  return out;
-}
-
 std::vector<std::string> algorithm_choices() {
   std::vector<std::string> out;
   for (const optim::BackendInfo& b : optim::backends())
     for (std::string_view a : b.algorithms) out.emplace_back(a);
   return out;
-}
-
-std::vector<optim::Backend> backends_of(const std::string& solver) {
-  std::vector<optim::Backend> out;
-  for (const optim::BackendInfo& b : optim::backends())
-    if (solver == "both" || solver == b.name) out.push_back(b.id);
-  if (out.empty()) throw std::invalid_argument("solver '" + solver + "' is not one of " + quoted_list(solver_choices()));
-  return out;
-}
-
-std::string quoted_list(const std::vector<std::string>& names) {
-  std::string list;
-  for (const std::string& n : names) list += std::string(list.empty() ? "" : ", ") + "'" + n + "'";
-  return list;
 }
 
 cases::CaseSet load_cases(const CommonOptions& options) { return case_source(options).resolve(options.sets); }
@@ -168,13 +148,6 @@ std::vector<std::filesystem::path> OutputFiles::commit() const {
   return written;
 }
 
-nlohmann::json design_json(const std::vector<double>& x, int cone_count) {
-  nlohmann::json out = nlohmann::json::object();
-  for (const model::DesignVariableInfo& v : model::design_variables()) out[std::string(v.name)] = x.at(model::index_of(v.id));
-  out["cone_count"] = cone_count;
-  return out;
-}
-
 std::string design_headings() {
   std::string out;
   for (const model::DesignVariableInfo& v : model::design_variables()) out += "  " + std::string(v.heading);
@@ -187,15 +160,6 @@ std::string design_cells(const std::vector<double>& x) {
   for (const model::DesignVariableInfo& v : model::design_variables())
     os << std::setprecision(v.digits) << std::setw(static_cast<int>(v.heading.size()) + 2) << x.at(model::index_of(v.id));
   return os.str();
-}
-
-nlohmann::json with_provenance(nlohmann::json json, const cases::CaseSet& set) {
-  return with_provenance(std::move(json), set.gears);
-}
-
-nlohmann::json with_provenance(nlohmann::json json, const std::vector<model::Case>& cases) {
-  json["provenance"] = report::provenance_json(report::provenance_of(cases));
-  return json;
 }
 
 } // namespace syncopt::apps

@@ -10,8 +10,14 @@
 
 #include "cases/case_loader.hpp"
 #include "optim/solve.hpp"
+#include "report/provenance.hpp"
+#include "report/results_json.hpp"
 
 namespace syncopt::apps {
+
+// The JSON writers every subcommand uses (report/provenance.hpp, report/results_json.hpp).
+using report::design_json;
+using report::with_provenance;
 
 /// Exit codes: the contract with scripts. Outside CLI11's 100-127.
 enum ExitCode : int {
@@ -33,13 +39,9 @@ struct CommonOptions {
 /// Loads the case named by the options (or the default), applying the overrides.
 cases::CaseSet load_cases(const CommonOptions& options);
 
-/// --solver's back ends: one of the back-end table's names, or "both" (each run, the better kept).
-std::vector<optim::Backend> backends_of(const std::string& solver);
-/// --solver's choices (the table's names and "both") and --algorithm's (every back end's algorithms).
-std::vector<std::string> solver_choices();
+
+/// --algorithm's choices: every back end's algorithms (optim/backends.cpp).
 std::vector<std::string> algorithm_choices();
-/// "'a', 'b', 'c'".
-std::string quoted_list(const std::vector<std::string>& names);
 
 /// The case file named by the options (or the default), read once, to resolve many times.
 cases::CaseSource case_source(const CommonOptions& options);
@@ -61,17 +63,10 @@ void check_output_dir(const std::filesystem::path& dir);
 /// Files of one run: staged in memory, written by commit() into a sibling temporary directory
 /// that then replaces DIR whole (an atomic exchange), so DIR holds either the previous result
 /// set or this one, never a mix and never half a file, also when the run is interrupted.
-/// A design as JSON: each design variable by the table's name (in its unit), and the cone count.
-nlohmann::json design_json(const std::vector<double>& x, int cone_count);
-
 /// A text table's design columns: the headings ("  alpha [deg]  D_C [mm] ...") and one row's
 /// cells, each right-aligned under its heading with the table's decimals.
 std::string design_headings();
 std::string design_cells(const std::vector<double>& x);
-
-/// `json` with a "provenance" object (report/provenance.hpp) for the cases it came from.
-nlohmann::json with_provenance(nlohmann::json json, const cases::CaseSet& set);
-nlohmann::json with_provenance(nlohmann::json json, const std::vector<model::Case>& cases);
 
 class OutputFiles {
  public:

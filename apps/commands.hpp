@@ -9,6 +9,7 @@
 #include "parallel/cancellation.hpp"
 #include "apps/cli_common.hpp"
 #include "constraints/assessment.hpp"
+#include "design/gear_optimum.hpp"
 
 namespace syncopt::apps {
 
@@ -28,18 +29,17 @@ int run_dragmap(const CommonOptions& options, const std::string& gear_choice, co
 /// strict: exit 1 when anything is infeasible.
 int run_check(const CommonOptions& options, const std::string& gear_choice, const std::vector<double>& oil_temps_c, bool strict);
 
-/// One gear's assessment as `check --json` prints it (also the Python module's `check`).
-nlohmann::json assessment_to_json(const constraints::GearAssessment& a);
-
 /// `syncopt whatif --oil-temp C...`: every gear at other oil temperatures beside the nominal one.
 int run_whatif(const CommonOptions& options, const std::string& gear_choice, const std::vector<double>& oil_temps_c);
 
 /// `syncopt maps`: the dimensionless maps Pi_C and Pi_I with the design point, and Pi_D per gear.
 int run_maps(const CommonOptions& options, int gear);
 
-struct OptimiseOptions {
+/// `optimise`'s options as typed on the command line; typed_options() reads them into the
+/// library's (design/gear_optimum.hpp), which checks them.
+struct OptimiseCliOptions {
   std::string gear = "all";
-  std::string solver = "both";  ///< nlopt, ipopt or both
+  std::string solver = "both";  ///< a back end's name or both
   std::string algorithm;        ///< NLopt's: cobyla (default), slsqp, isres
   std::string cones;            ///< "1", "2", "3", "auto"; empty: the case's
   int starts = 1;
@@ -51,17 +51,11 @@ struct OptimiseOptions {
   bool progress = true; ///< a line on stderr every 2 s of a solve (evaluations, best feasible time)
 };
 
-/// The accepted ranges of OptimiseOptions, for the CLI's options and the Python module alike.
-inline constexpr int kMaxStarts = 100, kMaxAlignments = 64, kMinEvaluations = 10, kMaxEvaluations = 100000;
-
-/// Throws std::invalid_argument naming the first option outside its accepted values.
-void check_optimise_options(const OptimiseOptions& optimise);
+/// The library's options from the command line's words; throws std::invalid_argument naming a word not accepted.
+design::OptimiseOptions typed_options(const OptimiseCliOptions& cli);
 
 /// `syncopt optimise`: the fastest feasible geometry of each gear.
-int run_optimise(const CommonOptions& options, const OptimiseOptions& optimise);
-
-/// The same study, its `--json` object (the Python module's `optimise`); threads <= 0: all cores.
-nlohmann::json optimise_to_json(const cases::CaseSet& set, const OptimiseOptions& optimise, int threads);
+int run_optimise(const CommonOptions& options, const OptimiseCliOptions& optimise);
 
 struct SensitivityOptions {
   std::string gear = "all";

@@ -8,7 +8,7 @@
 #include "apps/commands.hpp"
 #include "report/drag_figures.hpp"
 #include "report/engagement_report.hpp"
-#include "apps/work_pool.hpp"
+#include "parallel/work_pool.hpp"
 #include "model/drag_map.hpp"
 #include "model/oil.hpp"
 
@@ -27,7 +27,7 @@ int run_dragmap(const CommonOptions& options, const std::string& gear_choice, co
   // A single-gear case still maps every gear's shift into that gear: its transmission is whole.
   std::vector<std::vector<model::DragMapPoint>> maps(gears.size());
   std::mutex progress;
-  run_parallel(gears.size(), options.threads, [&](std::size_t i) {
+  parallel::run_parallel(gears.size(), options.threads, [&](std::size_t i) {
     maps[i] = model::drag_map(*gears[i], temps_k, speed_count);
     std::lock_guard lock(progress);
     std::cerr << "drag map: gear " << gears[i]->gear.number << " done\n";

@@ -7,11 +7,11 @@
 
 #include <CLI/CLI.hpp>
 
-#include "apps/cli_numbers.hpp"
+#include "cases/number_text.hpp"
 #include "apps/commands.hpp"
 #include "report/interrupt.hpp"
 #include "report/provenance.hpp"
-#include "apps/work_pool.hpp"
+#include "parallel/work_pool.hpp"
 #include "parallel/threads.hpp"
 #include "study/sampling.hpp"
 
@@ -19,27 +19,27 @@ namespace {
 
 using syncopt::apps::CommonOptions;
 
-using syncopt::apps::NumberRule;
+using syncopt::cases::NumberRule;
 
 // CLI11's Range lets NaN through; these reject every non-finite or partial number.
 CLI::Validator finite_in(NumberRule rule) {
-  return CLI::Validator([rule](std::string& text) { return syncopt::apps::check_number("", text, rule); },
+  return CLI::Validator([rule](std::string& text) { return syncopt::cases::check_number("", text, rule); },
                         "NUMBER", "finite number");
 }
 CLI::Validator whole_in(std::uint64_t min, std::uint64_t max) {
-  return CLI::Validator([min, max](std::string& text) { return syncopt::apps::check_whole_number("", text, min, max); },
+  return CLI::Validator([min, max](std::string& text) { return syncopt::cases::check_whole_number("", text, min, max); },
                         "INTEGER", "whole number");
 }
 CLI::Validator finite_list_in(NumberRule rule) {
-  return CLI::Validator([rule](std::string& text) { return syncopt::apps::check_number_list("", text, rule); },
+  return CLI::Validator([rule](std::string& text) { return syncopt::cases::check_number_list("", text, rule); },
                         "LIST", "comma-separated finite numbers");
 }
 std::vector<double> as_list(const std::string& text, NumberRule rule) {
   std::vector<double> values;
-  if (!text.empty()) (void)syncopt::apps::check_number_list("", text, rule, &values); // validated by the parser
+  if (!text.empty()) (void)syncopt::cases::check_number_list("", text, rule, &values); // validated by the parser
   return values;
 }
-constexpr NumberRule kOilTemps = syncopt::apps::kOilTemperatures;
+constexpr NumberRule kOilTemps = syncopt::cases::kOilTemperatures;
 
 // An empty --case or --out would silently mean "the default" or "no files".
 CLI::Validator non_empty_path() {
@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
       ->expected(1);
   app.add_flag("--json", common.json, "print one JSON object on stdout");
-  common.threads = syncopt::apps::default_threads();
+  common.threads = syncopt::parallel::default_threads();
   app.add_option("--threads", common.threads,
                  "workers for a batch's independent items: gears, sweep values, solvers (default: all cores; "
                  "results identical for any count)")
@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
   double alignment_rad = syncopt::model::kNotGiven; // NaN only until CLI11 has parsed: see run_simulate below
   simulate_cmd->add_option("--gear", gear, "gear to engage (default: the case's default gear)")->check(CLI::Range(1, 10));
   simulate_cmd->add_option("--alignment", alignment_rad, "tooth alignment psi_0 at the start of phase 4 [rad]")
-      ->check(finite_in(syncopt::apps::kAlignment));
+      ->check(finite_in(syncopt::cases::kAlignment));
 
   CLI::App* dragmap_cmd = app.add_subcommand("dragmap", "drag maps: peak opposing drag per gear, shift, speed, oil temperature")->fallthrough();
   std::string dragmap_gear = "all";
@@ -104,7 +104,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   dragmap_cmd->add_option("--oil-temp", oil_temps_c_text, "oil temperatures [degC], comma-separated (default: the case's)")
       ->check(finite_list_in(kOilTemps));
-  dragmap_cmd->add_option("--speeds", speed_count, "engine speeds from idle to maximum")->check(CLI::Range(syncopt::apps::kMinMapSpeeds, syncopt::apps::kMaxMapSpeeds))->capture_default_str();
+  dragmap_cmd->add_option("--speeds", speed_count, "engine speeds from idle to maximum")->check(CLI::Range(syncopt::cases::kMinMapSpeeds, syncopt::cases::kMaxMapSpeeds))->capture_default_str();
 
   CLI::App* check_gears_cmd = app.add_subcommand("check", "check every constraint of every gear; feasibility report")->fallthrough();
   std::string check_gear = "all";
@@ -132,21 +132,21 @@ int main(int argc, char** argv) {
   maps_cmd->add_option("--gear", maps_gear, "gear whose design point is marked (default: the case's default gear)")->check(CLI::Range(1, 10));
 
   CLI::App* optimise_cmd = app.add_subcommand("optimise", "optimise each gear's cone and chamfer geometry (NLopt, Ipopt)")->fallthrough();
-  syncopt::apps::OptimiseOptions optimise;
+  syncopt::apps::OptimiseCliOptions optimise;
   optimise_cmd->add_option("--gear", optimise.gear, "gear to optimise, or all")
       ->check(CLI::IsMember({"all", "1", "2", "3", "4", "5", "6", "7", "8", "9", "10"}))
       ->capture_default_str();
-  optimise_cmd->add_option("--solver", optimise.solver, "back end")->transform(CLI::IsMember(syncopt::apps::solver_choices(), CLI::ignore_case))->capture_default_str();
+  optimise_cmd->add_option("--solver", optimise.solver, "back end")->transform(CLI::IsMember(syncopt::design::solver_words(), CLI::ignore_case))->capture_default_str();
   optimise_cmd->add_option("--algorithm", optimise.algorithm, "NLopt algorithm: cobyla (default), slsqp, isres (global, polished by COBYLA)")
       ->transform(CLI::IsMember(syncopt::apps::algorithm_choices(), CLI::ignore_case));
   optimise_cmd->add_option("--cones", optimise.cones, "number of cones: 1, 2, 3 or auto (each, best kept); default: the case's")
       ->check(CLI::IsMember({"1", "2", "3", "auto"}));
-  optimise_cmd->add_option("--starts", optimise.starts, "starts: the case's design, then seeded draws")->check(CLI::Range(1, syncopt::apps::kMaxStarts))->capture_default_str();
+  optimise_cmd->add_option("--starts", optimise.starts, "starts: the case's design, then seeded draws")->check(CLI::Range(1, syncopt::design::kMaxStarts))->capture_default_str();
   optimise_cmd->add_option("--seed", optimise.seed, "seed of the starts and of ISRES")->capture_default_str();
   optimise_cmd->add_option("--objective", optimise.objective, "design: the case's shift; mean: the envelope's weighted mean time; worst: its largest")
       ->transform(CLI::IsMember({"design", "mean", "worst"}, CLI::ignore_case))->capture_default_str();
-  optimise_cmd->add_option("--alignments", optimise.alignments, "tooth alignments averaged in the design objective (the envelope sets its own)")->check(CLI::Range(1, syncopt::apps::kMaxAlignments))->capture_default_str();
-  optimise_cmd->add_option("--max-evaluations", optimise.max_evaluations, "per start and cone count")->check(CLI::Range(syncopt::apps::kMinEvaluations, syncopt::apps::kMaxEvaluations))->capture_default_str();
+  optimise_cmd->add_option("--alignments", optimise.alignments, "tooth alignments averaged in the design objective (the envelope sets its own)")->check(CLI::Range(1, syncopt::design::kMaxAlignments))->capture_default_str();
+  optimise_cmd->add_option("--max-evaluations", optimise.max_evaluations, "per start and cone count")->check(CLI::Range(syncopt::design::kMinEvaluations, syncopt::design::kMaxEvaluations))->capture_default_str();
 
   CLI::App* sensitivity_cmd =
       app.add_subcommand("sensitivity", "derivatives and elasticities of the objective and every margin, ranked")->fallthrough();
@@ -169,7 +169,7 @@ int main(int argc, char** argv) {
       ->transform(CLI::IsMember({"friction_work", "peak_force", "cone_diameter"}, CLI::ignore_case));
   pareto_cmd->add_option("--points", pareto.points, "points of the front, its two ends included")->check(CLI::Range(2, 50))->capture_default_str();
   pareto_cmd->add_option("--solver", pareto.solver, "back end (both: the better per point)")
-      ->transform(CLI::IsMember(syncopt::apps::solver_choices(), CLI::ignore_case))->capture_default_str();
+      ->transform(CLI::IsMember(syncopt::design::solver_words(), CLI::ignore_case))->capture_default_str();
   pareto_cmd->add_option("--objective", pareto.objective, "design, mean or worst (as optimise)")
       ->transform(CLI::IsMember({"design", "mean", "worst"}, CLI::ignore_case))->capture_default_str();
   pareto_cmd->add_option("--alignments", pareto.alignments, "tooth alignments of the design objective")->check(CLI::Range(1, 64))->capture_default_str();
@@ -180,7 +180,7 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--param", sweep.param, "case key path to vary, e.g. cone.angle_deg")->required();
   std::string sweep_values_text;
   auto* values_opt = sweep_cmd->add_option("--values", sweep_values_text, "values, comma-separated")
-                         ->check(CLI::Validator([](std::string& text) { return syncopt::apps::split_list("", text, nullptr); },
+                         ->check(CLI::Validator([](std::string& text) { return syncopt::cases::split_list("", text, nullptr); },
                                                 "LIST", "comma-separated values"));
   constexpr NumberRule kAnyFinite{-1e300, 1e300, ""};
   auto* from_opt = sweep_cmd->add_option("--from", sweep.from, "first value")->check(finite_in(kAnyFinite));
@@ -208,7 +208,7 @@ int main(int argc, char** argv) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)->expected(1)->required();
   double study_alignment = 0;
   study_cmd->add_option("--alignment", study_alignment, "fix the tooth alignment psi_0 [rad] (default: uniform over one pitch)")
-      ->check(finite_in(syncopt::apps::kAlignment));
+      ->check(finite_in(syncopt::cases::kAlignment));
   std::uint64_t study_sample = 0;
   study_cmd->add_option("--sample", study_sample, "print sample K's case (loadable as a case file) and stop")
       ->check(whole_in(0, syncopt::study::kMaxSamples - 1));
@@ -238,7 +238,7 @@ int main(int argc, char** argv) {
       return syncopt::apps::run_simulate(common, gear, simulate_cmd->count("--alignment") ? std::optional(alignment_rad) : std::nullopt);
     if (*check_gears_cmd) return syncopt::apps::run_check(common, check_gear, as_list(check_temps_c_text, kOilTemps), strict);
     if (*sweep_cmd) {
-      if (!sweep_values_text.empty()) (void)syncopt::apps::split_list("", sweep_values_text, &sweep.values);
+      if (!sweep_values_text.empty()) (void)syncopt::cases::split_list("", sweep_values_text, &sweep.values);
       if (sweep.values.empty() && sweep.steps == 0) {
         std::cerr << "syncopt: error: sweep needs --values LIST or --from A --to B --steps N\n";
         return syncopt::apps::kBadInput;

@@ -74,7 +74,7 @@ int run_pareto(const CommonOptions& options, const ParetoOptions& o) {
     std::cerr << "pareto: " << evaluations << " evaluations of this solve, best feasible "
               << (std::isnan(best_s) ? std::string("none yet") : std::to_string(best_s * 1e3) + " ms") << "\n";
   };
-  const std::vector<optim::Backend> backends = backends_of(o.solver);
+  const std::vector<optim::Backend> backends = design::options_from_words(o.solver, "", "", o.objective).backends;
   std::cerr << "pareto: gear " << c.gear.number << ", " << o.points << " levels of " << o.versus << " with " << o.solver << "...\n";
   const design::Front front = design::pareto_front(problem, measure, o.points, backends, solver, [](int done, int total) {
     std::cerr << "pareto: " << done << " of " << total << " solves\n";

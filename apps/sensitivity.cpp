@@ -12,7 +12,7 @@
 
 #include "apps/commands.hpp"
 #include "report/gnuplot.hpp"
-#include "apps/work_pool.hpp"
+#include "parallel/work_pool.hpp"
 #include "design/sensitivity.hpp"
 
 namespace syncopt::apps {
@@ -100,7 +100,7 @@ int run_sensitivity(const CommonOptions& options, const SensitivityOptions& o) {
   const design::Objective objective = design::objective_from(o.objective);
   std::vector<design::GearSensitivity> results(gears.size());
   std::mutex progress;
-  run_parallel(gears.size(), options.threads, [&](std::size_t i) {
+  parallel::run_parallel(gears.size(), options.threads, [&](std::size_t i) {
     results[i] = design::sensitivity(*gears[i], objective, o.alignments, o.relative_step);
     std::lock_guard<std::mutex> lock(progress);
     std::cerr << "sensitivity: gear " << gears[i]->gear.number << " done (" << results[i].parameters.size() << " parameters)\n";

@@ -14,7 +14,7 @@
 #include "apps/commands.hpp"
 #include "cases/case_schema.hpp"
 #include "report/engagement_report.hpp"
-#include "apps/work_pool.hpp"
+#include "parallel/work_pool.hpp"
 #include "model/drag_torque.hpp"
 
 namespace syncopt::apps {
@@ -67,7 +67,7 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
   const cases::CaseSource source = case_source(options);
   std::vector<model::Case> cases_to_run(values.size());
   std::vector<std::string> source_names(values.size());
-  run_parallel(values.size(), options.threads, [&](std::size_t i) {
+  parallel::run_parallel(values.size(), options.threads, [&](std::size_t i) {
     std::vector<std::string> sets = options.sets;
     sets.push_back(o.param + "=" + values[i]);
     const cases::CaseSet set = source.resolve(sets);
@@ -85,13 +85,13 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
   std::vector<std::size_t> distinct;
   for (std::size_t i = 0; i < values.size(); ++i)
     if (first_with_drag[i] == i) distinct.push_back(i);
-  run_parallel(distinct.size(), options.threads, [&](std::size_t k) {
+  parallel::run_parallel(distinct.size(), options.threads, [&](std::size_t k) {
     drags[distinct[k]] = model::make_shift_drag(cases_to_run[distinct[k]]);
   });
   std::vector<Point> points(values.size());
   std::mutex progress;
   std::size_t done = 0;
-  run_parallel(values.size(), options.threads, [&](std::size_t i) {
+  parallel::run_parallel(values.size(), options.threads, [&](std::size_t i) {
     model::SimulationOptions sim;
     sim.record_trace = !options.out_dir.empty();
     points[i] = {values[i], model::EngagementSimulator(cases_to_run[i], *drags[first_with_drag[i]], sim).simulate()};

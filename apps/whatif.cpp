@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
-#include "apps/work_pool.hpp"
+#include "parallel/work_pool.hpp"
 #include "constraints/assessment.hpp"
 #include "design/restoring.hpp"
 #include "model/oil.hpp"
@@ -40,7 +40,7 @@ int run_whatif(const CommonOptions& options, const std::string& gear_choice, con
   };
   std::vector<Cell> cells(gears.size() * all_c.size());
   std::mutex progress;
-  run_parallel(cells.size(), options.threads, [&](std::size_t i) {
+  parallel::run_parallel(cells.size(), options.threads, [&](std::size_t i) {
     const model::Case& c = *gears[i / all_c.size()];
     const double t_k = all_c[i % all_c.size()] + model::kCelsiusToKelvin;
     const auto map = model::drag_map(c, {t_k}, c.requirements.map_speeds);

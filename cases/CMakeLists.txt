@@ -4,6 +4,7 @@ add_library(syncopt_cases
   case_relations.cpp
   case_writer.cpp
   input_guard.cpp
+  number_text.cpp
   assumptions.cpp
 )
 target_include_directories(syncopt_cases PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/syncopt>)

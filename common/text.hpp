@@ -1,10 +1,11 @@
 #pragma once
 // Text every writer shares: a number in its shortest round-trip form (the same bits give the same
-// text on any thread, so files compare byte for byte) and an RFC 4180 CSV field.
+// text on any thread, so files compare byte for byte), an RFC 4180 CSV field, a list of words.
 
 #include <charconv>
 #include <string>
 #include <system_error>
+#include <vector>
 
 namespace syncopt::common {
 
@@ -21,6 +22,13 @@ inline std::string csv_field(const std::string& text) {
   std::string out = "\"";
   for (char ch : text) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
   return out + "\"";
+}
+
+/// "'a', 'b', 'c'": the accepted words of a message.
+inline std::string quoted_list(const std::vector<std::string>& words) {
+  std::string list;
+  for (const std::string& w : words) list += std::string(list.empty() ? "" : ", ") + "'" + w + "'";
+  return list;
 }
 
 } // namespace syncopt::common

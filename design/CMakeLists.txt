@@ -7,6 +7,7 @@ add_library(syncopt_design
   pareto.cpp
   rounding.cpp
   restoring.cpp
+  gear_optimum.cpp
 )
 target_include_directories(syncopt_design PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/syncopt>)
 # Between constraints/ and apps/: the design problem knows the optimiser's interface, not its back ends.

@@ -63,9 +63,7 @@ Solved solve_best(EpsilonProblem& p, const std::vector<optim::Backend>& backends
   for (const optim::Backend b : backends) {
     options.backend = b;
     optim::SolveResult r = optim::solve(p, options);
-    const bool better = !best.have || (r.feasible && !best.result.feasible) ||
-                        (r.feasible == best.result.feasible && r.values.objective < best.result.values.objective);
-    if (better) best = {std::move(r), b, true};
+    if (!best.have || optim::better_than(r.feasible, r.values.objective, best.result.feasible, best.result.values.objective)) best = {std::move(r), b, true};
   }
   return best;
 }

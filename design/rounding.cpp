@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "optim/solve.hpp"
+
 namespace syncopt::design {
 
 RoundedDesign round_to_manufacturable(const SynchroniserProblem& problem, const std::vector<double>& x) {
@@ -24,9 +26,7 @@ RoundedDesign round_to_manufacturable(const SynchroniserProblem& problem, const 
     r.x = candidate;
     r.evaluation = problem.evaluator().evaluate(problem.design(candidate));
     r.feasible = problem.evaluator().recheck(r.evaluation).feasible;
-    const bool better = !have || (r.feasible && !best.feasible) ||
-                        (r.feasible == best.feasible && r.evaluation.objective_s < best.evaluation.objective_s);
-    if (better) best = std::move(r), have = true;
+    if (!have || optim::better_than(r.feasible, r.evaluation.objective_s, best.feasible, best.evaluation.objective_s)) best = std::move(r), have = true;
   }
   return best;
 }

@@ -69,6 +69,11 @@ struct SolveResult {
 
 SolveResult solve(Problem& problem, const SolverOptions& options);
 
+/// The one order of answers: a feasible one beats an infeasible one, then the lower objective.
+inline bool better_than(bool feasible, double objective, bool best_feasible, double best_objective) {
+  return (feasible && !best_feasible) || (feasible == best_feasible && objective < best_objective);
+}
+
 /// The library versions, for provenance.
 std::string backend_versions();
 

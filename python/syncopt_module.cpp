@@ -18,12 +18,12 @@
 #include <string>
 #include <vector>
 
-#include "apps/cli_numbers.hpp"
-#include "apps/commands.hpp"
-#include "apps/work_pool.hpp"
+#include "cases/number_text.hpp"
+#include "parallel/work_pool.hpp"
 #include "cases/case_loader.hpp"
 #include "cases/case_writer.hpp"
 #include "constraints/assessment.hpp"
+#include "design/gear_optimum.hpp"
 #include "model/drag_map.hpp"
 #include "model/drag_torque.hpp"
 #include "model/engagement.hpp"
@@ -32,6 +32,7 @@
 #include "parallel/threads.hpp"
 #include "report/drag_figures.hpp"
 #include "report/engagement_report.hpp"
+#include "report/results_json.hpp"
 
 namespace py = pybind11;
 using namespace syncopt;
@@ -43,7 +44,7 @@ int worker_threads(int threads) {
   if (threads < 0 || threads > parallel::kMaxThreads)
     throw py::value_error("threads " + std::to_string(threads) + " is outside [0, " + std::to_string(parallel::kMaxThreads) +
                           "] (0: all cores)");
-  return threads > 0 ? threads : apps::default_threads();
+  return threads > 0 ? threads : parallel::default_threads();
 }
 
 // job(i) for i in [0, n) on `workers` threads without the GIL, while the calling thread takes
@@ -173,7 +174,7 @@ const model::Case& gear_of(const cases::CaseSet& set, int gear) { return set.gea
 std::vector<double> temperatures_k(const std::vector<double>& temps_c) {
   std::vector<double> out;
   for (double t : temps_c) {
-    const std::string error = apps::check_number("oil_temps_c", py::repr(py::float_(t)).cast<std::string>(), apps::kOilTemperatures);
+    const std::string error = cases::check_number("oil_temps_c", py::repr(py::float_(t)).cast<std::string>(), cases::kOilTemperatures);
     if (!error.empty()) throw py::value_error(error);
     out.push_back(t + model::kCelsiusToKelvin);
   }
@@ -220,7 +221,7 @@ py::dict simulate(const cases::CaseSet& set, int gear, py::object alignment_rad,
   if (!alignment_rad.is_none()) {
     if (py::isinstance<py::bool_>(alignment_rad) || !(py::isinstance<py::float_>(alignment_rad) || py::isinstance<py::int_>(alignment_rad)))
       throw py::type_error("alignment_rad must be a number (float) or None, not " + py::str(py::type::of(alignment_rad)).cast<std::string>());
-    const std::string error = apps::check_number("alignment_rad", py::repr(py::float_(alignment_rad)).cast<std::string>(), apps::kAlignment);
+    const std::string error = cases::check_number("alignment_rad", py::repr(py::float_(alignment_rad)).cast<std::string>(), cases::kAlignment);
     if (!error.empty()) throw py::value_error(error);
     alignment = alignment_rad.cast<double>();
   }
@@ -270,18 +271,18 @@ py::list check(const cases::CaseSet& set, int gear, const std::vector<double>& o
   std::vector<constraints::GearAssessment> all(selected.size());
   {
     py::gil_scoped_release free;
-    apps::run_parallel(selected.size(), workers, [&](std::size_t i) { all[i] = constraints::assess_gear(*selected[i], temps_k); });
+    parallel::run_parallel(selected.size(), workers, [&](std::size_t i) { all[i] = constraints::assess_gear(*selected[i], temps_k); });
   }
   py::list out;
-  for (const auto& a : all) out.append(to_python(apps::assessment_to_json(a)));
+  for (const auto& a : all) out.append(to_python(report::assessment_to_json(a)));
   return out;
 }
 
 py::object drag_map(const cases::CaseSet& set, int gear, const std::vector<double>& oil_temps_c, int speeds) {
   const model::Case& c = gear_of(set, gear);
-  if (speeds < apps::kMinMapSpeeds || speeds > apps::kMaxMapSpeeds)
-    throw py::value_error("speeds " + std::to_string(speeds) + " is outside [" + std::to_string(apps::kMinMapSpeeds) + ", " +
-                          std::to_string(apps::kMaxMapSpeeds) + "]");
+  if (speeds < cases::kMinMapSpeeds || speeds > cases::kMaxMapSpeeds)
+    throw py::value_error("speeds " + std::to_string(speeds) + " is outside [" + std::to_string(cases::kMinMapSpeeds) + ", " +
+                          std::to_string(cases::kMaxMapSpeeds) + "]");
   std::vector<double> temps_k = temperatures_k(oil_temps_c);
   if (temps_k.empty()) temps_k.push_back(c.oil.temperature_k); // as `dragmap`: the case's oil
   std::vector<model::DragMapPoint> points;
@@ -298,22 +299,21 @@ py::object drag_map(const cases::CaseSet& set, int gear, const std::vector<doubl
 py::list optimise(const cases::CaseSet& set, int gear, const std::string& solver, const std::string& objective,
                   const std::string& algorithm, const std::string& cones, int starts, unsigned seed, int alignments,
                   int max_evaluations, int threads) {
-  apps::OptimiseOptions o;
-  o.gear = gear > 0 ? std::to_string(gear) : "all";
-  o.solver = solver;
-  o.objective = objective;
-  o.algorithm = algorithm;
-  o.cones = cones;
+  std::vector<const model::Case*> gears;
+  if (gear > 0) gears.push_back(&set.gear(gear));
+  else
+    for (const model::Case& c : set.gears) gears.push_back(&c);
+  design::OptimiseOptions o = design::options_from_words(solver, algorithm, cones, objective);
   o.starts = starts;
   o.seed = seed;
   o.alignments = alignments;
   o.max_evaluations = max_evaluations;
+  if (std::string error; !o.IsValid(&error)) throw std::invalid_argument(error);
   const int workers = worker_threads(threads);
   parallel::CancelToken token;
   o.cancel = &token;
-  o.progress = false;
   nlohmann::json j;
-  run_interruptibly(1, 1, [&](std::size_t) { j = apps::optimise_to_json(set, o, workers); }, &token);
+  run_interruptibly(1, 1, [&](std::size_t) { j = report::optimise_json(set, o, design::optimise_gears(gears, o, workers)); }, &token);
   return to_python(j["gears"]);
 }
 

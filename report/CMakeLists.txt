@@ -29,6 +29,7 @@ add_library(syncopt_report STATIC
   drag_figures.cpp
   html.cpp
   document.cpp
+  results_json.cpp
   gear_report.cpp
   study_figures.cpp
 )

@@ -107,4 +107,11 @@ nlohmann::json provenance_json(const Provenance& p) {
           {"date_utc", p.date_utc}, {"case_sha256", p.case_sha256}};
 }
 
+nlohmann::json with_provenance(nlohmann::json json, const cases::CaseSet& set) { return with_provenance(std::move(json), set.gears); }
+
+nlohmann::json with_provenance(nlohmann::json json, const std::vector<model::Case>& cases) {
+  json["provenance"] = provenance_json(provenance_of(cases));
+  return json;
+}
+
 } // namespace syncopt::report

@@ -27,6 +27,10 @@ Provenance provenance_of(const cases::CaseSet& set);
 Provenance provenance_of(const std::vector<model::Case>& cases);
 nlohmann::json provenance_json(const Provenance& p);
 
+/// `json` with a "provenance" object for the cases it came from.
+nlohmann::json with_provenance(nlohmann::json json, const cases::CaseSet& set);
+nlohmann::json with_provenance(nlohmann::json json, const std::vector<model::Case>& cases);
+
 /// SHA-256 of `bytes`, as 64 lowercase hex digits (FIPS 180-4).
 std::string sha256_hex(const std::string& bytes);
 

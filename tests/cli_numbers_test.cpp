@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "apps/cli_numbers.hpp"
+#include "cases/number_text.hpp"
 
-namespace syncopt::apps {
+namespace syncopt::cases {
 namespace {
 
 constexpr NumberRule kRule{-50, 150, "degC"};
@@ -51,4 +51,4 @@ TEST(CliNumbers, WholeNumbersAreDigitsInRange) {
 }
 
 } // namespace
-} // namespace syncopt::apps
+} // namespace syncopt::cases

@@ -14,11 +14,13 @@
 #include "cases/case_relations.hpp"
 #include "cases/case_schema.hpp"
 #include "constraints/closed_form.hpp"
+#include "design/gear_optimum.hpp"
 #include "design/synchroniser_problem.hpp"
 #include "design/variables.hpp"
 #include "model/design_variables.hpp"
 #include "optim/backend.hpp"
 #include "report/document.hpp"
+#include "report/results_json.hpp"
 #include "tests/support/run_cli.hpp"
 
 namespace syncopt {
@@ -95,7 +97,7 @@ TEST(DesignVariableTable, TheOptimisersVariablesAndTheJsonAreTheRowsInOrder) {
   const design::SynchroniserProblem problem(c, c.cone.count, design::Objective::Design, 1);
   const std::vector<optim::Variable> variables = problem.variables();
   ASSERT_EQ(variables.size(), model::kDesignVariableCount);
-  const nlohmann::json json = apps::design_json(problem.start(), c.cone.count);
+  const nlohmann::json json = report::design_json(problem.start(), c.cone.count);
   EXPECT_EQ(json.size(), model::kDesignVariableCount + 1); // and the cone count
   for (const model::DesignVariableInfo& v : model::design_variables()) {
     const optim::Variable& x = variables[model::index_of(v.id)];
@@ -123,7 +125,7 @@ TEST(BackendTable, NamesChoicesDispatchAndVersionsComeFromTheTable) {
     EXPECT_EQ(&optim::info_of(b.id), &b) << b.name;
     EXPECT_EQ(optim::name_of(b.id), b.name);
     EXPECT_EQ(optim::parse_backend(b.name), b.id) << b.name;
-    EXPECT_EQ(apps::backends_of(std::string(b.name)), std::vector<optim::Backend>{b.id});
+    EXPECT_EQ(design::options_from_words(b.name, "", "", "design").backends, std::vector<optim::Backend>{b.id});
     EXPECT_NE(b.solve, nullptr) << b.name;
     EXPECT_FALSE(b.summary.empty()) << b.name;
     EXPECT_NE(optim::backend_versions().find(b.version()), std::string::npos) << b.name;
@@ -133,16 +135,16 @@ TEST(BackendTable, NamesChoicesDispatchAndVersionsComeFromTheTable) {
   EXPECT_EQ(optim::backend_names(), names);
   std::vector<std::string> choices = names;
   choices.emplace_back("both");
-  EXPECT_EQ(apps::solver_choices(), choices);
-  EXPECT_EQ(apps::backends_of("both").size(), table.size());
-  EXPECT_THROW(apps::backends_of("simplex"), std::invalid_argument);
+  EXPECT_EQ(design::solver_words(), choices);
+  EXPECT_EQ(design::options_from_words("both", "", "", "design").backends.size(), table.size());
+  EXPECT_THROW(design::options_from_words("simplex", "", "", "design"), std::invalid_argument);
 }
 
 TEST(BackendTable, TheCliOffersTheTablesNames) {
   const std::filesystem::path dir = test::scratch_dir("backend_table");
   const test::CliResult r = test::run_cli("optimise --solver simplex", dir);
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  for (const std::string& name : apps::solver_choices()) EXPECT_NE(r.err.find(name), std::string::npos) << name << "\n" << r.err;
+  for (const std::string& name : design::solver_words()) EXPECT_NE(r.err.find(name), std::string::npos) << name << "\n" << r.err;
 }
 
 // The report is one document rendered twice: every text of every kind of block reaches both
@@ -242,6 +244,45 @@ TEST(CaseRelations, ValidateChecksEachKeysRangeOfACaseBuiltInCode) {
   c = gear4();
   c.cone.angle_rad = 45 * (model::kPi / 180.0);
   EXPECT_NO_THROW(cases::validate(c, "built in code"));
+}
+
+// The optimiser's options are typed in the library and check themselves; the words a user types
+// (CLI, Python) are read into them by one function.
+TEST(TypedOptions, OptimiseOptionsCheckThemselvesAndReadTheUsersWords) {
+  design::OptimiseOptions o;
+  std::string error;
+  EXPECT_TRUE(o.IsValid(&error)) << error;
+  o.starts = 0;
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_EQ(error, "starts 0 is outside [1, " + std::to_string(design::kMaxStarts) + "]");
+  o = {};
+  o.cone_counts = {1, 4};
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_EQ(error, "cones 4 is outside [1, 3]");
+  o = {};
+  o.max_evaluations = design::kMaxEvaluations + 1;
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_NE(error.find("max_evaluations"), std::string::npos) << error;
+
+  const design::OptimiseOptions words = design::options_from_words("nlopt", "slsqp", "auto", "worst");
+  EXPECT_EQ(words.backends, std::vector<optim::Backend>{optim::Backend::NLopt});
+  EXPECT_EQ(words.algorithm, optim::NloptAlgorithm::Slsqp);
+  EXPECT_EQ(words.cone_counts, (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(words.objective, design::Objective::Worst);
+  EXPECT_TRUE(design::options_from_words("both", "", "", "design").cone_counts.empty()); // the case's
+  EXPECT_EQ(design::options_from_words("ipopt", "", "2", "mean").cone_counts, std::vector<int>{2});
+  auto refused = [](std::string_view solver, std::string_view algorithm, std::string_view cones, std::string_view objective) {
+    try {
+      design::options_from_words(solver, algorithm, cones, objective);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(refused("nlopt", "mma", "", "design"), "algorithm 'mma' is not one of '', 'cobyla', 'slsqp', 'isres'");
+  EXPECT_EQ(refused("nlopt", "", "4", "design"), "cones '4' is not one of '', '1', '2', '3', 'auto'");
+  EXPECT_EQ(refused("nlopt", "", "", "fastest"), "objective 'fastest' is not one of 'design', 'mean', 'worst'");
+  EXPECT_NE(refused("simplex", "", "", "design").find("'both'"), std::string::npos);
 }
 
 } // namespace

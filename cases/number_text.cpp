@@ -1,4 +1,4 @@
-#include "apps/cli_numbers.hpp"
+#include "cases/number_text.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <sstream>
 
-namespace syncopt::apps {
+namespace syncopt::cases {
 
 namespace {
 
@@ -89,4 +89,4 @@ std::string check_number_list(const std::string& option, const std::string& text
   return "";
 }
 
-} // namespace syncopt::apps
+} // namespace syncopt::cases

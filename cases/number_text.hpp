@@ -1,5 +1,5 @@
 #pragma once
-// Numbers typed on the command line. CLI11's Range compares with < and >, which NaN passes, and
+// Numbers typed as text: command-line options and the Python module's arguments. CLI11's Range compares with < and >, which NaN passes, and
 // its delimiter drops empty list elements; every numeric option goes through these instead.
 // Each returns an error message naming the option, the text and the accepted range ("" if fine).
 
@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace syncopt::apps {
+namespace syncopt::cases {
 
 struct NumberRule {
   double min;
@@ -40,4 +40,4 @@ std::string split_list(const std::string& option, const std::string& text, std::
 std::string check_number_list(const std::string& option, const std::string& text, const NumberRule& rule,
                               std::vector<double>* out = nullptr);
 
-} // namespace syncopt::apps
+} // namespace syncopt::cases

@@ -1,0 +1,172 @@
+#include "design/gear_optimum.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+
+#include "common/text.hpp"
+#include "optim/backend.hpp"
+#include "parallel/work_pool.hpp"
+
+namespace syncopt::design {
+
+bool OptimiseOptions::IsValid(std::string* error) const {
+  auto within = [&](const char* name, int value, int low, int high) {
+    if (value >= low && value <= high) return true;
+    if (error) *error = std::string(name) + " " + std::to_string(value) + " is outside [" + std::to_string(low) + ", " + std::to_string(high) + "]";
+    return false;
+  };
+  for (int n : cone_counts)
+    if (!within("cones", n, 1, 3)) return false;
+  return within("starts", starts, 1, kMaxStarts) && within("alignments", alignments, 1, kMaxAlignments) &&
+         within("max_evaluations", max_evaluations, kMinEvaluations, kMaxEvaluations);
+}
+
+std::vector<std::string> solver_words() {
+  std::vector<std::string> out = optim::backend_names();
+  out.emplace_back("both");
+  return out;
+}
+
+OptimiseOptions options_from_words(std::string_view solver, std::string_view algorithm, std::string_view cones, std::string_view objective) {
+  auto refuse = [](const char* name, std::string_view word, const std::vector<std::string>& accepted) {
+    throw std::invalid_argument(std::string(name) + " '" + std::string(word) + "' is not one of " + common::quoted_list(accepted));
+  };
+  OptimiseOptions o;
+  for (const optim::BackendInfo& b : optim::backends())
+    if (solver == "both" || solver == b.name) o.backends.push_back(b.id);
+  if (o.backends.empty()) refuse("solver", solver, solver_words());
+  const auto parsed = optim::parse_nlopt_algorithm(algorithm);
+  if (!parsed) {
+    std::vector<std::string> accepted = {""}; // the default
+    for (const optim::BackendInfo& b : optim::backends())
+      for (std::string_view a : b.algorithms) accepted.emplace_back(a);
+    refuse("algorithm", algorithm, accepted);
+  }
+  o.algorithm = *parsed;
+  if (cones == "auto") o.cone_counts = {1, 2, 3};
+  else if (cones == "1" || cones == "2" || cones == "3") o.cone_counts = {cones[0] - '0'};
+  else if (!cones.empty()) refuse("cones", cones, {"", "1", "2", "3", "auto"});
+  if (objective != "design" && objective != "mean" && objective != "worst") refuse("objective", objective, {"design", "mean", "worst"});
+  o.objective = objective_from(std::string(objective));
+  return o;
+}
+
+int GearOptimum::failed_alignments() const {
+  int n = 0;
+  for (const auto& p : evaluation.points) n += p.failed_alignments;
+  return n;
+}
+
+std::vector<std::string> GearOptimum::active_constraints() const {
+  std::vector<std::string> active;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    // Active: the margin is (nearly) used up. Ipopt's multipliers are reported beside it in the
+    // JSON; an interior-point method leaves small positive ones on inactive constraints too.
+    if (std::abs(result.values.constraints[i]) < 2e-3) active.push_back(names[i]);
+  }
+  for (std::size_t i = 0; i < variables.size(); ++i) {
+    const optim::Variable& v = variables[i];
+    const double span = v.upper - v.lower;
+    if (result.x[i] - v.lower < 1e-3 * span) active.push_back(v.name + " at its lower bound");
+    if (v.upper - result.x[i] < 1e-3 * span) active.push_back(v.name + " at its upper bound");
+  }
+  return active;
+}
+
+GearOptimum optimise_gear(const model::Case& c, optim::Backend backend, const optim::SolverOptions& base_options,
+                          const std::vector<int>& cone_counts, Objective objective, int alignments) {
+  GearOptimum best;
+  best.gear = c.gear.number;
+  best.backend = backend;
+  best.objective = objective;
+  bool have = false, have_baseline = false;
+  std::unique_ptr<SynchroniserProblem> kept;
+  for (int n : cone_counts) {
+    auto problem = std::make_unique<SynchroniserProblem>(c, n, objective, alignments);
+    if (n == c.cone.count) best.baseline_objective_s = problem->start_evaluation().objective_s, have_baseline = true;
+    optim::SolverOptions options = base_options;
+    options.backend = backend;
+    optim::SolveResult r = optim::solve(*problem, options);
+    best.evaluations += r.evaluations;
+    best.wall_s += r.wall_s;
+    if (!have || optim::better_than(r.feasible, r.values.objective, best.result.feasible, best.result.values.objective)) {
+      best.cone_count = n;
+      best.result = r;
+      best.names = problem->constraint_names();
+      best.variables = problem->variables();
+      best.design = problem->design(r.x);
+      kept = std::move(problem);
+      have = true;
+    }
+  }
+  if (!have_baseline) // the case's own cone count was not among those solved
+    best.baseline_objective_s = DesignEvaluator(c, objective, alignments).evaluate(c).objective_s;
+  // Re-check the optimum (never trust a solver's own report): every constraint as reported, over the full drag
+  // map, with the same engagements the optimiser evaluated.
+  best.evaluation = kept->evaluator().evaluate(best.design);
+  best.recheck_feasible = kept->evaluator().recheck(best.evaluation).feasible;
+  best.rounded = round_to_manufacturable(*kept, best.result.x);
+  best.rounded_design = kept->design(best.rounded.x);
+  return best;
+}
+
+std::vector<GearOptimum> optimise_gears(const std::vector<const model::Case*>& gears, const OptimiseOptions& o, int threads,
+                                        const OptimiseProgress& progress) {
+  std::string error;
+  if (!o.IsValid(&error)) throw std::invalid_argument(error);
+  if (o.objective != Objective::Design)
+    for (const model::Case* c : gears)
+      if (envelope_points(*c).empty())
+        throw std::invalid_argument("--objective " + to_string(o.objective) + ": gear " + std::to_string(c->gear.number) +
+                                    " has no operating envelope; give the case an [envelope] (envelope.engine_speeds_rpm, "
+                                    "envelope.oil_temps_c) or use --objective design");
+  std::vector<optim::Backend> backends = o.backends;
+  if (backends.empty())
+    for (const optim::BackendInfo& b : optim::backends()) backends.push_back(b.id);
+  optim::SolverOptions base;
+  base.algorithm = o.algorithm;
+  base.starts = o.starts;
+  base.seed = o.seed;
+  base.max_evaluations = o.max_evaluations;
+  base.threads = threads; // a finite difference's points, inside each job
+  base.cancel = o.cancel;
+  struct Job {
+    const model::Case* c;
+    optim::Backend backend;
+  };
+  std::vector<Job> jobs;
+  for (const model::Case* c : gears)
+    for (const optim::Backend b : backends) jobs.push_back({c, b});
+  std::vector<GearOptimum> results(jobs.size());
+  std::mutex lock;
+  parallel::run_parallel(jobs.size(), threads, [&](std::size_t i) {
+    const Job& job = jobs[i];
+    if (progress.started) {
+      std::lock_guard<std::mutex> hold(lock);
+      progress.started(job.c->gear.number, job.backend);
+    }
+    optim::SolverOptions job_options = base;
+    if (progress.working) {
+      auto last = std::chrono::steady_clock::now();
+      job_options.progress = [&, last](int evaluations, double best_s) mutable {
+        const auto now = std::chrono::steady_clock::now();
+        if (now - last < std::chrono::seconds(2)) return;
+        last = now;
+        std::lock_guard<std::mutex> hold(lock);
+        progress.working(job.c->gear.number, job.backend, evaluations, best_s);
+      };
+    }
+    const std::vector<int> counts = o.cone_counts.empty() ? std::vector<int>{job.c->cone.count} : o.cone_counts;
+    results[i] = optimise_gear(*job.c, job.backend, job_options, counts, o.objective, o.alignments);
+    if (progress.done) {
+      std::lock_guard<std::mutex> hold(lock);
+      progress.done(results[i]);
+    }
+  });
+  return results;
+}
+
+} // namespace syncopt::design

@@ -1,0 +1,84 @@
+#pragma once
+// The gear workflow of `optimise`: for each gear and back end, solve (over the cone counts
+// asked for), re-check the optimum with the evaluator it was found with, and round it to the
+// manufacturing grid. The options are typed and checked here; the CLI and Python only parse
+// the user's words into them (options_from_words).
+
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "design/rounding.hpp"
+#include "design/synchroniser_problem.hpp"
+#include "optim/solve.hpp"
+#include "parallel/cancellation.hpp"
+
+namespace syncopt::design {
+
+/// The accepted ranges of OptimiseOptions.
+inline constexpr int kMaxStarts = 100, kMaxAlignments = 64, kMinEvaluations = 10, kMaxEvaluations = 100000;
+
+struct OptimiseOptions {
+  std::vector<optim::Backend> backends;       ///< each solves every gear; empty: every back end of the table
+  optim::NloptAlgorithm algorithm = optim::NloptAlgorithm::Cobyla;
+  std::vector<int> cone_counts;               ///< each tried, the better kept; empty: the case's
+  int starts = 1;                             ///< the case's design, then seeded draws
+  unsigned seed = 1;
+  int alignments = 8;                         ///< of the design objective (the case default of constraints.check_alignments)
+  int max_evaluations = 300;                  ///< per start
+  Objective objective = Objective::Design;
+  const parallel::CancelToken* cancel = nullptr; ///< once set, the solves end with parallel::Cancelled
+
+  /// True when every option is in its range; else false with `error` naming the first that is not.
+  bool IsValid(std::string* error) const;
+};
+
+/// The user's words for the options (the CLI's --solver, --algorithm, --cones, --objective and the
+/// Python module's arguments), the numbers left at their defaults; throws std::invalid_argument
+/// naming the first word not accepted and the accepted ones.
+OptimiseOptions options_from_words(std::string_view solver, std::string_view algorithm, std::string_view cones, std::string_view objective);
+
+/// --solver's words: every back end's name, and "both" (each of them).
+std::vector<std::string> solver_words();
+
+struct GearOptimum {
+  int gear = 0;
+  optim::Backend backend = optim::Backend::NLopt;
+  int cone_count = 1;
+  optim::SolveResult result;
+  std::vector<std::string> names;        ///< of the constraints, as result's margins
+  std::vector<optim::Variable> variables;
+  model::Case design;
+  double baseline_objective_s = 0;       ///< the case's own design, same objective
+  int evaluations = 0;
+  double wall_s = 0;
+  bool recheck_feasible = false;         ///< the verdict: the re-check's, not the solver's
+  Objective objective = Objective::Design;
+  DesignEvaluation evaluation;           ///< of the optimum, as the re-check saw it
+  RoundedDesign rounded;                 ///< on the manufacturing grid, re-checked
+  model::Case rounded_design;
+  int failed_alignments() const;
+  /// Constraints whose margin is (nearly) used up, and variables at a bound, in words.
+  std::vector<std::string> active_constraints() const;
+};
+
+/// One gear with one back end over `cone_counts`, re-checked and rounded.
+GearOptimum optimise_gear(const model::Case& c, optim::Backend backend, const optim::SolverOptions& options,
+                          const std::vector<int>& cone_counts, Objective objective, int alignments);
+
+/// What optimise_gears tells while it works, if given: a job starting, a job's progress (every
+/// 2 s: evaluations, best feasible objective or NaN), a job done. Called under one lock.
+struct OptimiseProgress {
+  std::function<void(int gear, optim::Backend)> started;
+  std::function<void(int gear, optim::Backend, int evaluations, double best_feasible_s)> working;
+  std::function<void(const GearOptimum&)> done;
+};
+
+/// Every gear with every back end of `o`, jobs on `threads` workers (threads inside each job for
+/// its finite differences), in gear-major order. Throws std::invalid_argument for options that
+/// are not valid or an envelope objective on a gear without an envelope.
+std::vector<GearOptimum> optimise_gears(const std::vector<const model::Case*>& gears, const OptimiseOptions& o, int threads,
+                                        const OptimiseProgress& progress = {});
+
+} // namespace syncopt::design

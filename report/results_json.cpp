@@ -1,0 +1,132 @@
+#include "report/results_json.hpp"
+
+#include "constraints/closed_form.hpp"
+#include "model/oil.hpp"
+#include "optim/solve.hpp"
+#include "report/provenance.hpp"
+
+namespace syncopt::report {
+namespace {
+
+nlohmann::json constraint_to_json(const constraints::ConstraintResult& r) {
+  nlohmann::json j = {{"name", r.name}, {"satisfied", r.satisfied()}, {"margin", r.margin}, {"value", r.value},
+                      {"limit", r.limit}, {"unit", r.unit}, {"detail", r.detail}, {"worst_point", nullptr}};
+  if (r.worst)
+    j["worst_point"] = {{"what", r.worst->what},
+                        {"previous_gear", r.worst->previous_gear},
+                        {"shift", r.worst->upshift ? "up" : "down"},
+                        {"engine_speed_rpm", r.worst->engine_speed_rpm},
+                        {"oil_temp_c", r.worst->oil_temp_c}};
+  return j;
+}
+
+// What "feasible" covers of the tooth alignments: the pitch sample's engaged fraction and every run.
+nlohmann::json alignments_to_json(const constraints::AlignmentCoverage& c) {
+  nlohmann::json runs = nlohmann::json::array();
+  for (const auto& r : c.runs)
+    runs.push_back({{"what", r.what},
+                    {"alignment_rad", r.alignment_rad},
+                    {"outcome", model::outcome_name(r.result.outcome)},
+                    {"indexing_case", model::indexing_case_name(r.result.indexing_case)},
+                    {"total_time_s", model::given(r.result.total_time_s) ? nlohmann::json(r.result.total_time_s) : nlohmann::json(nullptr)},
+                    {"cause", r.result.cause}});
+  return {{"pitch_samples", c.pitch_samples},
+          {"pitch_engaged_fraction", c.pitch_samples ? static_cast<double>(c.pitch_engaged()) / c.pitch_samples : 0.0},
+          {"all_engaged", c.all_engaged()},
+          {"runs", runs}};
+}
+
+} // namespace
+
+nlohmann::json assessment_to_json(const constraints::GearAssessment& a) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& r : a.constraints) {
+    nlohmann::json j = constraint_to_json(r);
+    // geometry is one constraint here and several conditions in the optimiser: name them alike.
+    if (r.name == "geometry") {
+      j["conditions"] = nlohmann::json::array();
+      for (const auto& t : constraints::geometry_terms(a.design))
+        j["conditions"].push_back({{"name", t.condition}, {"margin", t.margin}, {"value", t.value}, {"limit", t.limit},
+                                   {"unit", t.unit}, {"detail", t.detail}});
+    }
+    list.push_back(j);
+  }
+  const model::EngagementResult& design = a.shifts.front().result;
+  return {{"gear", a.design.gear.number},
+          {"feasible", a.feasible},
+          {"engagement_time_s", model::given(a.engagement_time_s) ? nlohmann::json(a.engagement_time_s) : nlohmann::json(nullptr)},
+          {"sync_time_s", model::given(design.sync_time_s) ? nlohmann::json(design.sync_time_s) : nlohmann::json(nullptr)},
+          {"design_shift_outcome", model::outcome_name(design.outcome)},
+          {"alignments", alignments_to_json(a.alignments)},
+          {"constraints", list}};
+}
+
+nlohmann::json design_json(const std::vector<double>& x, int cone_count) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const model::DesignVariableInfo& v : model::design_variables()) out[std::string(v.name)] = x.at(model::index_of(v.id));
+  out["cone_count"] = cone_count;
+  return out;
+}
+
+namespace {
+
+nlohmann::json envelope_json(const design::DesignEvaluation& e) {
+  nlohmann::json list = nlohmann::json::array();
+  const double rpm = model::kRpmPerRadS;
+  for (const design::PointResult& p : e.points)
+    list.push_back(nlohmann::json{{"shift", std::to_string(p.point.previous_gear) + "-" + std::to_string(e.design.gear.number) +
+                                  (p.point.upshift ? " upshift" : " downshift")},
+                    {"engine_speed_rpm", p.point.engine_speed_rad_s * rpm},
+                    {"oil_temp_c", p.point.oil_temperature_k - model::kCelsiusToKelvin},
+                    {"friction", design::to_string(p.point.friction)},
+                    {"weight", p.point.weight},
+                    {"total_time_s", p.time_s},
+                    {"slowest_alignment_s", p.slowest_s},
+                    {"time_limit_s", p.point.time_limit_s},
+                    {"failed_alignments", p.failed_alignments},
+                    {"outcome", p.outcome}});
+  return list;
+}
+
+} // namespace
+
+nlohmann::json optimum_json(const design::GearOptimum& g) {
+  nlohmann::json margins = nlohmann::json::object();
+  for (size_t i = 0; i < g.names.size(); ++i) margins[g.names[i]] = g.result.values.constraints[i];
+  nlohmann::json multipliers = nlohmann::json::object();
+  for (size_t i = 0; i < g.result.multipliers.size() && i < g.names.size(); ++i) multipliers[g.names[i]] = g.result.multipliers[i];
+  const auto& x = g.result.x;
+  return {{"gear", g.gear},
+          {"solver", optim::name_of(g.backend)},
+          {"status", optim::name_of(g.result.status)},
+          {"message", g.result.message},
+          {"design", design_json(x, g.cone_count)},
+          {"objective_s", g.evaluation.objective_s}, // worst: the largest point time itself, not the epigraph variable
+          {"baseline_objective_s", g.baseline_objective_s},
+          // One verdict, the re-check's; what each stage said is named apart: the solver's status,
+          // the solver's own feasibility of its returned point, the re-check, the rounded design.
+          {"feasible", g.recheck_feasible},
+          {"solver_feasible", g.result.feasible},
+          {"recheck_feasible", g.recheck_feasible},
+          {"failed_alignments", g.failed_alignments()},
+          {"objective", design::to_string(g.objective)},
+          {"manufacturable", {{"design", design_json(g.rounded.x, g.cone_count)},
+                              {"objective_s", g.rounded.evaluation.objective_s},
+                              {"feasible", g.rounded.feasible}}},
+          {"envelope", envelope_json(g.evaluation)},
+          {"active_constraints", g.active_constraints()},
+          {"margins", margins},
+          {"multipliers", multipliers},
+          {"evaluations", g.evaluations},
+          {"wall_s", g.wall_s}};
+}
+
+nlohmann::json optimise_json(const cases::CaseSet& set, const design::OptimiseOptions& o, const std::vector<design::GearOptimum>& results) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& g : results) list.push_back(optimum_json(g));
+  return with_provenance({{"case", set.source}, {"seed", o.seed}, {"objective", design::to_string(o.objective)},
+                          {"versions", optim::backend_versions()}, {"gears", list}},
+                         set);
+}
+
+} // namespace syncopt::report

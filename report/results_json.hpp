@@ -1,0 +1,25 @@
+#pragma once
+// The JSON of results, as `--json` prints them and the Python module returns them: one writer
+// per result, shared by the CLI and the module (the keys are the README's data contract).
+
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cases/case_loader.hpp"
+#include "constraints/assessment.hpp"
+#include "design/gear_optimum.hpp"
+
+namespace syncopt::report {
+
+/// A design: each design variable by the table's name (in its unit), and the cone count.
+nlohmann::json design_json(const std::vector<double>& x, int cone_count);
+
+/// One gear's assessment as `check --json` prints it.
+nlohmann::json assessment_to_json(const constraints::GearAssessment& a);
+
+/// One optimum as `optimise --json` lists it, and the whole run with its provenance.
+nlohmann::json optimum_json(const design::GearOptimum& g);
+nlohmann::json optimise_json(const cases::CaseSet& set, const design::OptimiseOptions& o, const std::vector<design::GearOptimum>& results);
+
+} // namespace syncopt::report
