@@ -28,7 +28,7 @@ std::string assessment_table(const std::vector<constraints::GearAssessment>& all
     os << std::setw(4) << a.design.gear.number << "  " << std::left << std::setw(10) << (a.feasible ? "feasible" : "INFEASIBLE")
        << std::right << std::setw(14);
     if (model::given(a.engagement_time_s)) os << std::fixed << std::setprecision(1) << a.engagement_time_s * 1e3;
-    else os << model::outcome_name(a.shifts.front().result.outcome);
+    else os << model::name_of(a.shifts.front().result.outcome);
     for (const auto& r : a.constraints) {
       std::ostringstream cell;
       cell << std::fixed << std::setprecision(1) << r.margin * 100 << " %" << (r.satisfied() ? " " : "!");
@@ -42,10 +42,10 @@ std::string assessment_table(const std::vector<constraints::GearAssessment>& all
     os << "  gear " << a.design.gear.number << ": " << a.alignments.pitch_engaged() << " of " << a.alignments.pitch_samples
        << " over the pitch engaged";
     for (std::size_t k = static_cast<std::size_t>(a.alignments.pitch_samples); k < a.alignments.runs.size(); ++k)
-      os << "; " << a.alignments.runs[k].what << ": " << model::outcome_name(a.alignments.runs[k].result.outcome);
+      os << "; " << a.alignments.runs[k].what << ": " << model::name_of(a.alignments.runs[k].result.outcome);
     for (std::size_t k = 0; k < static_cast<std::size_t>(a.alignments.pitch_samples); ++k)
       if (a.alignments.runs[k].result.outcome != model::Outcome::Engaged) {
-        os << "; first failing " << a.alignments.runs[k].what << ": " << model::outcome_name(a.alignments.runs[k].result.outcome);
+        os << "; first failing " << a.alignments.runs[k].what << ": " << model::name_of(a.alignments.runs[k].result.outcome);
         break;
       }
     os << "\n";

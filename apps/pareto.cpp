@@ -47,7 +47,7 @@ std::vector<Figure> front_figures(const design::Front& f, double baseline_s, dou
   for (const std::string term : {"svg size 800,500 dynamic", "pngcairo size 800,500"}) {
     const std::string ext = term.rfind("svg", 0) == 0 ? "svg" : "png";
     script += "set terminal " + term + " noenhanced\nset output 'pareto." + ext + "'\nset grid\nset key top right\n" +
-              "set title 'Front of engagement time against " + design::to_string(f.measure) + "'\n" +
+              "set title 'Front of engagement time against " + design::name_of(f.measure) + "'\n" +
               "set xlabel 'engagement time [ms]'\nset ylabel '" + design::measure_key(f.measure) + "'\n" +
               "plot 'pareto.dat' index 0 with linespoints lw 2 pt 7 lc rgb '#1f77b4' title 'front', "
               "'pareto.dat' index 1 with points pt 9 ps 2 lc rgb '#d62728' title 'knee', "
@@ -61,8 +61,8 @@ std::vector<Figure> front_figures(const design::Front& f, double baseline_s, dou
 int run_pareto(const CommonOptions& options, const ParetoOptions& o) {
   const cases::CaseSet set = load_cases(options);
   const model::Case& c = set.gear(o.gear > 0 ? o.gear : set.default_gear);
-  const design::Measure measure = design::measure_from(o.versus);
-  design::SynchroniserProblem problem(c, c.cone.count, design::objective_from(o.objective), o.alignments);
+  const design::Measure measure = design::choice_from<design::Measure>("measure", o.versus);
+  design::SynchroniserProblem problem(c, c.cone.count, design::choice_from<design::Objective>("objective", o.objective), o.alignments);
   optim::SolverOptions solver;
   solver.max_evaluations = o.max_evaluations;
   solver.threads = options.threads;

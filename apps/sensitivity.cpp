@@ -43,7 +43,7 @@ nlohmann::json sensitivity_json(const design::GearSensitivity& g, double relativ
   nlohmann::json margins = nlohmann::json::object();
   for (const auto& r : g.constraints) margins[r.name] = r.margin;
   return {{"gear", g.gear},
-          {"objective", design::to_string(g.objective)},
+          {"objective", design::name_of(g.objective)},
           {"objective_s", g.objective_s},
           {"relative_step", relative_step},
           {"margins", margins},
@@ -52,7 +52,7 @@ nlohmann::json sensitivity_json(const design::GearSensitivity& g, double relativ
 
 std::string sensitivity_table(const design::GearSensitivity& g) {
   std::ostringstream os;
-  os << "gear " << g.gear << ", objective " << design::to_string(g.objective) << " " << std::fixed << std::setprecision(2)
+  os << "gear " << g.gear << ", objective " << design::name_of(g.objective) << " " << std::fixed << std::setprecision(2)
      << g.objective_s * 1e3 << " ms; ranked by |elasticity|\n"
      << "  key                            value         unit     d objective [ms/unit]   error     elasticity  most sensitive margin\n";
   for (const design::ParameterSensitivity& p : g.parameters) {
@@ -82,7 +82,7 @@ std::vector<Figure> tornado_figures(const std::vector<design::GearSensitivity>& 
     for (const std::string term : {"svg size 800,450 dynamic", "pngcairo size 800,450"}) {
       const std::string ext = term.rfind("svg", 0) == 0 ? "svg" : "png";
       script += "set terminal " + term + " noenhanced\nset output '" + stem + "." + ext + "'\n" +
-                "set title 'Gear " + std::to_string(g.gear) + ": elasticity of the " + design::to_string(g.objective) +
+                "set title 'Gear " + std::to_string(g.gear) + ": elasticity of the " + design::name_of(g.objective) +
                 " engagement time'\nset xlabel '(d t / t) / (d p / p)'\nset grid x\nset key off\nset style fill solid 0.6\n"
                 "set yrange [-0.7:" + std::to_string(n) + "-0.3]\nset xzeroaxis\n"
                 "plot '" + stem + ".dat' using (0.5*$2):1:(0.5*abs($2)):(0.35):ytic(3) with boxxyerror lc rgb '#1f77b4'\n";
@@ -97,7 +97,7 @@ std::vector<Figure> tornado_figures(const std::vector<design::GearSensitivity>& 
 int run_sensitivity(const CommonOptions& options, const SensitivityOptions& o) {
   const cases::CaseSet set = load_cases(options);
   const auto gears = selected_gears(set, o.gear);
-  const design::Objective objective = design::objective_from(o.objective);
+  const design::Objective objective = design::choice_from<design::Objective>("objective", o.objective);
   std::vector<design::GearSensitivity> results(gears.size());
   std::mutex progress;
   parallel::run_parallel(gears.size(), options.threads, [&](std::size_t i) {

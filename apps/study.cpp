@@ -95,7 +95,7 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
   plan.gear = nominal.gear.number;
   plan.samples = o.samples;
   plan.seed = o.seed;
-  plan.sampling = study::sampling_from(o.sampling);
+  plan.sampling = study::choice_from<study::Sampling>("--sampling", o.sampling);
   plan.alignment_rad = o.alignment_rad;
   plan.margins = o.margins;
   for (const std::string& v : o.vary) plan.keys.push_back(study::parse_uncertain_key(v));

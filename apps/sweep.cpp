@@ -107,7 +107,7 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
   std::ostringstream csv, text;
   // The varied column is named by its key (with its unit); a failure says why.
   csv << std::setprecision(9) << csv_field(o.param) << ",outcome,cause,total_time_s,sync_time_s";
-  for (int p = 0; p < model::kPhaseCount; ++p) csv << "," << model::phase_name(static_cast<model::Phase>(p)) << "_end_s";
+  for (int p = 0; p < model::kPhaseCount; ++p) csv << "," << model::name_of(static_cast<model::Phase>(p)) << "_end_s";
   csv << "\n";
   text << "sweep of " << o.param << ", gear " << gear_number << ", case " << source_label << "\n\n"
        << std::left << std::setw(14) << "value" << std::setw(20) << "outcome" << std::right << std::setw(12) << "total [ms]"
@@ -117,15 +117,15 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
   for (const Point& pt : points) {
     const auto& r = pt.result;
     nlohmann::json phases = nlohmann::json::array();
-    for (const auto& ph : r.phases) phases.push_back({{"name", model::phase_name(ph.phase)}, {"start_s", ph.start_s}, {"end_s", ph.end_s}});
+    for (const auto& ph : r.phases) phases.push_back({{"name", model::name_of(ph.phase)}, {"start_s", ph.start_s}, {"end_s", ph.end_s}});
     list.push_back({{"value", pt.value},
-                    {"outcome", model::outcome_name(r.outcome)},
+                    {"outcome", model::name_of(r.outcome)},
                     {"total_time_s", model::given(r.total_time_s) ? nlohmann::json(r.total_time_s) : nlohmann::json(nullptr)},
                     {"sync_time_s", model::given(r.sync_time_s) ? nlohmann::json(r.sync_time_s) : nlohmann::json(nullptr)},
                     {"phases", phases}});
-    csv << csv_field(pt.value) << "," << model::outcome_name(r.outcome) << "," << csv_field(r.cause) << "," << r.total_time_s << ","
+    csv << csv_field(pt.value) << "," << model::name_of(r.outcome) << "," << csv_field(r.cause) << "," << r.total_time_s << ","
         << r.sync_time_s;
-    text << std::left << std::setw(14) << pt.value << std::setw(20) << model::outcome_name(r.outcome) << std::right << std::fixed
+    text << std::left << std::setw(14) << pt.value << std::setw(20) << model::name_of(r.outcome) << std::right << std::fixed
          << std::setprecision(2) << std::setw(12) << r.total_time_s * 1e3 << std::setw(11) << r.sync_time_s * 1e3;
     for (int p = 0; p < model::kPhaseCount; ++p) {
       const bool has = p < static_cast<int>(r.phases.size());
@@ -156,7 +156,7 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
       for (const auto& s : points[i].result.trace) traces << s.t_s * 1e3 << " " << s.x_m * 1e3 << "\n";
       traces << "\n\n";
       const model::EngagementResult& r = points[i].result;
-      const std::string failed = r.outcome == model::Outcome::Engaged ? "" : std::string(" (") + model::outcome_name(r.outcome) + ")";
+      const std::string failed = r.outcome == model::Outcome::Engaged ? "" : std::string(" (") + model::name_of(r.outcome) + ")";
       plot << (k ? ", " : "") << "'traces.dat' index " << k << " with lines lw 2" << (failed.empty() ? "" : " dt 2") << " title "
            << gnuplot_quote(quantity + " = " + points[i].value + unit + failed);
     }

@@ -73,11 +73,11 @@ int run_whatif(const CommonOptions& options, const std::string& gear_choice, con
       text << std::fixed << std::setprecision(0) << std::setw(9) << t_c << std::setprecision(1) << std::setw(15)
            << (model::given(design.total_time_s) ? design.total_time_s * 1e3 : NAN) << std::setw(12)
            << (model::given(design.sync_time_s) ? design.sync_time_s * 1e3 : NAN) << "   " << std::left << std::setw(21)
-           << model::outcome_name(design.outcome) << (fails.empty() ? "none" : fail_text.str()) << std::right
+           << model::name_of(design.outcome) << (fails.empty() ? "none" : fail_text.str()) << std::right
            << std::defaultfloat << "\n";
       nlohmann::json entry = {{"oil_temp_c", t_c},
                               {"feasible", a.feasible},
-                              {"outcome", model::outcome_name(design.outcome)},
+                              {"outcome", model::name_of(design.outcome)},
                               {"engagement_time_s", model::given(design.total_time_s) ? nlohmann::json(design.total_time_s) : nlohmann::json(nullptr)},
                               {"sync_time_s", model::given(design.sync_time_s) ? nlohmann::json(design.sync_time_s) : nlohmann::json(nullptr)},
                               {"failing", fails},

@@ -84,13 +84,14 @@ KeySpec text(std::string_view path, std::vector<std::string_view> choices, std::
   return k;
 }
 
-// A choice among an enum's file names (model::ChoiceNames), stored as the enum.
+// A choice among an enum's file names (its enum_names), stored as the enum.
 template <class E>
 KeySpec choice(std::string_view path, E& (*field)(Case&), std::string_view meaning) {
   KeySpec k;
   k.path = path;
   k.kind = ValueKind::Text;
-  k.choices.assign(model::ChoiceNames<E>::names.begin(), model::ChoiceNames<E>::names.end());
+  const auto names = enum_names(E{}); // views of literals: they outlive the array
+  k.choices.assign(names.begin(), names.end());
   k.choice_get = [field](Case& c) { return static_cast<std::size_t>(field(c)); };
   k.choice_set = [field](Case& c, std::size_t i) { field(c) = static_cast<E>(i); };
   k.meaning = meaning;

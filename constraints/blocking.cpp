@@ -1,6 +1,7 @@
 #include <cmath>
 
 #include "constraints/closed_form.hpp"
+#include "constraints/names.hpp"
 #include "model/synchroniser_laws.hpp"
 
 namespace syncopt::constraints {
@@ -19,7 +20,7 @@ ConstraintResult blocking(const model::Case& c) {
   const double k = model::laws::chamfer_factor(c.chamfer.angle_rad, mu_i);
   const double a = c.cone.angle_rad, rc = c.cone.mean_radius_m, ri = c.chamfer.pitch_radius_m;
   ConstraintResult r;
-  r.name = "blocking";
+  r.name = names::kBlocking;
   r.value = k * ri * std::sin(a) / (c.cone.count * mu_c * rc);
   r.limit = 1.0 - c.requirements.blocking_margin;
   r.margin = margin_of(r.value, r.limit);

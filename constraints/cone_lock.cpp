@@ -1,6 +1,7 @@
 #include <cmath>
 
 #include "constraints/closed_form.hpp"
+#include "constraints/names.hpp"
 
 namespace syncopt::constraints {
 
@@ -10,7 +11,7 @@ ConstraintResult cone_lock(const model::Case& c) {
   const double mu = c.cone.friction_static;
   const double sin_a = std::sin(c.cone.angle_rad);
   ConstraintResult r;
-  r.name = "cone_lock";
+  r.name = names::kConeLock;
   r.value = mu / sin_a;
   r.limit = 1.0 - c.requirements.lock_margin;
   r.margin = margin_of(r.value, r.limit);

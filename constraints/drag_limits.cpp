@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "constraints/closed_form.hpp"
+#include "constraints/names.hpp"
 #include "model/oil.hpp"
 #include "model/synchroniser_laws.hpp"
 
@@ -46,9 +47,9 @@ void fail_without_valid_point(ConstraintResult& r, const std::vector<model::Drag
 }
 
 // margin = (L - v) / L with L = (1 - m) capacity; d margin / d L = v / L^2.
-ConstraintResult against_capacity(std::string name, double value, double capacity, double design_margin) {
+ConstraintResult against_capacity(std::string_view name, double value, double capacity, double design_margin) {
   ConstraintResult r;
-  r.name = std::move(name);
+  r.name = name;
   r.unit = "N m";
   r.value = value;
   r.limit = (1.0 - design_margin) * capacity;
@@ -63,7 +64,7 @@ ConstraintResult sync_capacity(const model::Case& c, const std::vector<model::Dr
   const double v = worst_over(map, [](const model::DragMapPoint& p) { return p.peak_opposing_nm; }, where);
   const double mu = c.cone.friction_dynamic * (1.0 - c.requirements.friction_scatter);
   const double t_c_max = model::laws::cone_lever_m(c.cone) * mu * c.actuator.hydraulic_force_limit_n();
-  ConstraintResult r = against_capacity("sync_capacity", v, t_c_max, c.requirements.sync_margin);
+  ConstraintResult r = against_capacity(names::kSyncCapacity, v, t_c_max, c.requirements.sync_margin);
   r.worst = where;
   r.detail = "largest opposing drag along any synchronisation of the map against T_C,max at low cone friction";
   const double g = v / (r.limit * r.limit); // d margin / d limit
@@ -76,11 +77,11 @@ ConstraintResult sync_capacity(const model::Case& c, const std::vector<model::Dr
 }
 
 namespace {
-ConstraintResult against_chamfer(const model::Case& c, std::string name, double v, double margin, std::string detail) {
+ConstraintResult against_chamfer(const model::Case& c, std::string_view name, double v, double margin, std::string detail) {
   const double mu = c.chamfer.friction * (1.0 + c.requirements.friction_scatter); // friction resists the chamfer
   const double k = model::laws::chamfer_factor(c.chamfer.angle_rad, mu);
   const double force = c.actuator.hydraulic_force_limit_n() - c.losses.coulomb_force_n;
-  ConstraintResult r = against_capacity(std::move(name), v, k * c.chamfer.pitch_radius_m * force, margin);
+  ConstraintResult r = against_capacity(name, v, k * c.chamfer.pitch_radius_m * force, margin);
   r.detail = std::move(detail);
   const double g = v / (r.limit * r.limit);
   const double dk = chamfer_factor_derivative(c.chamfer.angle_rad, mu);
@@ -95,7 +96,7 @@ ConstraintResult against_chamfer(const model::Case& c, std::string name, double 
 ConstraintResult block_out(const model::Case& c, const std::vector<model::DragMapPoint>& map) {
   std::optional<WorstPoint> where;
   const double v = worst_over(map, [](const model::DragMapPoint& p) { return p.end_opposing_nm; }, where);
-  ConstraintResult r = against_chamfer(c, "block_out", v, c.requirements.block_out_margin,
+  ConstraintResult r = against_chamfer(c, names::kBlockOut, v, c.requirements.block_out_margin,
                                        "drag opposing unblocking at synchronism against k R_I (P_IN A_S - F_c), high chamfer friction");
   r.worst = where;
   fail_without_valid_point(r, map);
@@ -105,7 +106,7 @@ ConstraintResult block_out(const model::Case& c, const std::vector<model::DragMa
 ConstraintResult indexing(const model::Case& c, const std::vector<model::DragMapPoint>& map) {
   std::optional<WorstPoint> where;
   const double v = worst_over(map, [](const model::DragMapPoint& p) { return std::abs(p.end_opposing_nm); }, where);
-  ConstraintResult r = against_chamfer(c, "indexing", v, c.requirements.indexing_margin,
+  ConstraintResult r = against_chamfer(c, names::kIndexing, v, c.requirements.indexing_margin,
                                        "|T_D| at synchronism (either flank) against T_I,max = k R_I (P_IN A_S - F_c), high chamfer friction");
   r.worst = where;
   fail_without_valid_point(r, map);

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "constraints/closed_form.hpp"
+#include "constraints/names.hpp"
 
 namespace syncopt::constraints {
 
@@ -51,7 +52,7 @@ std::vector<ConstraintResult> geometry_terms(const model::Case& c) {
   for (const Term& t : terms) {
     // upper: (limit - value) / limit; lower: (value - limit) / limit.
     ConstraintResult r;
-    r.name = "geometry";
+    r.name = names::kGeometry;
     r.margin = t.upper ? (t.limit - t.value) / t.limit : (t.value - t.limit) / t.limit;
     r.value = t.value;
     r.limit = t.limit;

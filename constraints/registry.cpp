@@ -5,26 +5,27 @@
 #include <string>
 
 #include "constraints/closed_form.hpp"
+#include "constraints/names.hpp"
 
 namespace syncopt::constraints {
 const std::vector<ConstraintSpec>& registry() {
   // clang-format off
   static const std::vector<ConstraintSpec> specs = {
-      {"cone_lock", "the cone must release: mu_C,S / sin(alpha) below 1 less the lock margin", "", Needs::Design,
+      {names::kConeLock, "the cone must release: mu_C,S / sin(alpha) below 1 less the lock margin", "", Needs::Design,
        [](const Evidence& e) { return cone_lock(e.design); }, nullptr, {}},
-      {"blocking", "no early unblocking: T_B / T_C below 1 less the margin at low friction", "", Needs::Design,
+      {names::kBlocking, "no early unblocking: T_B / T_C below 1 less the margin at low friction", "", Needs::Design,
        [](const Evidence& e) { return blocking(e.design); }, nullptr, {}},
-      {"sync_capacity", "the cone overcomes the largest opposing drag of the map", "N m", Needs::DragMap,
+      {names::kSyncCapacity, "the cone overcomes the largest opposing drag of the map", "N m", Needs::DragMap,
        [](const Evidence& e) { return sync_capacity(e.design, e.map); }, nullptr, {}},
-      {"block_out", "the chamfer overcomes the drag at synchronism (unblocking)", "N m", Needs::DragMap,
+      {names::kBlockOut, "the chamfer overcomes the drag at synchronism (unblocking)", "N m", Needs::DragMap,
        [](const Evidence& e) { return block_out(e.design, e.map); }, nullptr, {}},
-      {"indexing", "the chamfer indexes the gear against |T_D| at synchronism", "N m", Needs::DragMap,
+      {names::kIndexing, "the chamfer indexes the gear against |T_D| at synchronism", "N m", Needs::DragMap,
        [](const Evidence& e) { return indexing(e.design, e.map); }, nullptr, {}},
-      {"geometry", "R_I / R_C in its range, variables in their bounds, sleeve travel in the package", "m, rad or 1", Needs::Design,
+      {names::kGeometry, "R_I / R_C in its range, variables in their bounds, sleeve travel in the package", "m, rad or 1", Needs::Design,
        [](const Evidence& e) { return geometry(e.design); },
        [](const Evidence& e) { return geometry_terms(e.design); },
        {"radius_ratio_min", "radius_ratio_max", "sleeve_travel"}},
-      {"thermal", "specific friction work and power per cone surface within the ring's limits", "J/m^2 or W/m^2", Needs::Shifts,
+      {names::kThermal, "specific friction work and power per cone surface within the ring's limits", "J/m^2 or W/m^2", Needs::Shifts,
        [](const Evidence& e) { return thermal(e.design, e.shifts); }, nullptr, {}},
   };
   // clang-format on

@@ -1,12 +1,14 @@
 #include "constraints/thermal.hpp"
 
+#include "constraints/names.hpp"
+
 #include <tuple>
 
 namespace syncopt::constraints {
 
 ConstraintResult thermal(const model::Case& c, const std::vector<ShiftEvidence>& shifts) {
   ConstraintResult r;
-  r.name = "thermal";
+  r.name = names::kThermal;
   r.margin = 1.0;
   r.detail = "no engagement reached synchronism";
   bool first = true;

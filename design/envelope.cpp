@@ -12,19 +12,10 @@
 
 namespace syncopt::design {
 
-std::string to_string(FrictionCorner f) {
-  switch (f) {
-    case FrictionCorner::Low: return "low";
-    case FrictionCorner::Nominal: return "nominal";
-    case FrictionCorner::High: return "high";
-  }
-  return "nominal";
-}
-
 std::string EnvelopePoint::label() const {
   std::ostringstream os;
   os << previous_gear << "-" << gear << (upshift ? " upshift" : " downshift") << ", " << engine_speed_rad_s * model::kRpmPerRadS
-     << " rpm, " << oil_temperature_k - model::kCelsiusToKelvin << " degC, " << to_string(friction) << " friction";
+     << " rpm, " << oil_temperature_k - model::kCelsiusToKelvin << " degC, " << name_of(friction) << " friction";
   return os.str();
 }
 

@@ -12,7 +12,9 @@
 namespace syncopt::design {
 
 enum class FrictionCorner { Low, Nominal, High };
-std::string to_string(FrictionCorner f);
+constexpr std::array<std::string_view, 3> enum_names(FrictionCorner) { return {"low", "nominal", "high"}; }
+using common::choice_from;
+using common::name_of;
 
 struct EnvelopePoint {
   int gear = 0; ///< the gear engaged

@@ -18,22 +18,6 @@ using constraints::shift_name;
 
 } // namespace
 
-std::string to_string(Objective o) {
-  switch (o) {
-    case Objective::Design: return "design";
-    case Objective::Mean: return "mean";
-    case Objective::Worst: return "worst";
-  }
-  return "design";
-}
-
-Objective objective_from(const std::string& name) {
-  if (name == "design") return Objective::Design;
-  if (name == "mean") return Objective::Mean;
-  if (name == "worst") return Objective::Worst;
-  throw std::invalid_argument("objective '" + name + "': accepted design, mean or worst");
-}
-
 double PointResult::margin() const {
   if (failed_alignments > 0) return -static_cast<double>(failed_alignments) / (failed_alignments + engaged_alignments);
   return (point.time_limit_s - slowest_s) / point.time_limit_s;
@@ -71,12 +55,12 @@ DesignEvaluator::DesignEvaluator(const model::Case& base, Objective objective, i
     point_drag_ = {design_drag_.get()};
   } else {
     if (base_.drag.model == model::DragModel::Constant)
-      throw std::invalid_argument("objective " + to_string(objective_) + " needs drag.model = \"full\": a constant drag has no "
+      throw std::invalid_argument("objective " + name_of(objective_) + " needs drag.model = \"full\": a constant drag has no "
                                   "speed, temperature or shift direction for the operating envelope to vary");
     points_ = envelope_points(base_);
     if (points_.empty())
       throw std::invalid_argument("gear " + std::to_string(base_.gear.number) + " has no operating envelope: objective " +
-                                  to_string(objective_) + " needs the case's [envelope] (envelope.engine_speeds_rpm, envelope.oil_temps_c)");
+                                  name_of(objective_) + " needs the case's [envelope] (envelope.engine_speeds_rpm, envelope.oil_temps_c)");
     // Points that differ only in their friction corner share a drag table: keyed by what the
     // shift is (shift_at), so the set-up is linear in the points.
     std::map<std::tuple<int, double, double>, const model::ShiftDrag*> by_shift;
@@ -117,7 +101,7 @@ PointResult DesignEvaluator::run_point(const model::Case& design, std::size_t i)
       ++r.engaged_alignments;
     } else {
       failed_sum += e.end_time_s;
-      if (r.failed_alignments++ == 0) r.outcome = model::outcome_name(e.outcome);
+      if (r.failed_alignments++ == 0) r.outcome = model::name_of(e.outcome);
     }
   }
   r.time_s = r.engaged_alignments > 0 ? engaged_sum / r.engaged_alignments : failed_sum / n;

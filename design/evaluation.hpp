@@ -17,8 +17,8 @@ namespace syncopt::design {
 /// design: the case's shift alone (today's objective); mean: the weighted mean engagement time
 /// over the envelope; worst: its largest point.
 enum class Objective { Design, Mean, Worst };
-std::string to_string(Objective o);
-Objective objective_from(const std::string& name); ///< "design", "mean" or "worst"; throws otherwise
+constexpr std::array<std::string_view, 3> enum_names(Objective) { return {"design", "mean", "worst"}; }
+
 
 /// One operating point's engagements.
 struct PointResult {

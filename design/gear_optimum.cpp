@@ -50,7 +50,7 @@ OptimiseOptions options_from_words(std::string_view solver, std::string_view alg
   else if (cones == "1" || cones == "2" || cones == "3") o.cone_counts = {cones[0] - '0'};
   else if (!cones.empty()) refuse("cones", cones, {"", "1", "2", "3", "auto"});
   if (objective != "design" && objective != "mean" && objective != "worst") refuse("objective", objective, {"design", "mean", "worst"});
-  o.objective = objective_from(std::string(objective));
+  o.objective = choice_from<Objective>("objective", std::string(objective));
   return o;
 }
 
@@ -120,7 +120,7 @@ std::vector<GearOptimum> optimise_gears(const std::vector<const model::Case*>& g
   if (o.objective != Objective::Design)
     for (const model::Case* c : gears)
       if (envelope_points(*c).empty())
-        throw std::invalid_argument("--objective " + to_string(o.objective) + ": gear " + std::to_string(c->gear.number) +
+        throw std::invalid_argument("--objective " + name_of(o.objective) + ": gear " + std::to_string(c->gear.number) +
                                     " has no operating envelope; give the case an [envelope] (envelope.engine_speeds_rpm, "
                                     "envelope.oil_temps_c) or use --objective design");
   std::vector<optim::Backend> backends = o.backends;

@@ -23,7 +23,7 @@ class EpsilonProblem final : public optim::Problem {
   }
   std::vector<std::string> constraint_names() const override {
     std::vector<std::string> names = base_.constraint_names();
-    if (mode_ == Mode::MeasureBelowEpsilon) names.push_back("epsilon_" + to_string(measure_));
+    if (mode_ == Mode::MeasureBelowEpsilon) names.push_back("epsilon_" + name_of(measure_));
     return names;
   }
   optim::PointValues evaluate(const std::vector<double>& x) override {
@@ -69,22 +69,6 @@ Solved solve_best(EpsilonProblem& p, const std::vector<optim::Backend>& backends
 }
 
 } // namespace
-
-Measure measure_from(const std::string& name) {
-  if (name == "friction_work") return Measure::FrictionWork;
-  if (name == "peak_force") return Measure::PeakForce;
-  if (name == "cone_diameter") return Measure::ConeDiameter;
-  throw std::invalid_argument("measure '" + name + "': accepted friction_work, peak_force or cone_diameter");
-}
-
-std::string to_string(Measure m) {
-  switch (m) {
-    case Measure::FrictionWork: return "friction_work";
-    case Measure::PeakForce: return "peak_force";
-    case Measure::ConeDiameter: return "cone_diameter";
-  }
-  return "friction_work";
-}
 
 std::string measure_key(Measure m) {
   switch (m) {

@@ -18,8 +18,7 @@ namespace syncopt::design {
 /// lists none), J/mm^2 (wear and thermal load); peak_force: the design shift's peak sleeve
 /// force, N (actuator sizing, shift comfort); cone_diameter: the mean cone diameter, mm (package).
 enum class Measure { FrictionWork, PeakForce, ConeDiameter };
-Measure measure_from(const std::string& name); ///< "friction_work", "peak_force", "cone_diameter"
-std::string to_string(Measure m);
+constexpr std::array<std::string_view, 3> enum_names(Measure) { return {"friction_work", "peak_force", "cone_diameter"}; }
 std::string measure_key(Measure m); ///< with its unit: "specific_friction_work_j_mm2", ...
 
 /// The measure of an evaluated design.

@@ -30,7 +30,7 @@ std::vector<std::string> failing_checks(const constraints::GearAssessment& a) {
   for (const auto& r : a.constraints)
     if (!r.satisfied()) out.push_back(r.name);
   if (a.shifts.front().result.outcome != model::Outcome::Engaged)
-    out.push_back(std::string("simulation: ") + model::outcome_name(a.shifts.front().result.outcome));
+    out.push_back(std::string("simulation: ") + model::name_of(a.shifts.front().result.outcome));
   return out;
 }
 

@@ -18,24 +18,6 @@
 
 namespace syncopt::model {
 
-const char* phase_name(Phase p) {
-  static const char* names[] = {"pressure_build_up", "first_free_travel", "synchronisation", "ring_unblocking",
-                                "second_free_travel", "gear_indexing",    "final_travel"};
-  return names[static_cast<int>(p)];
-}
-
-const char* outcome_name(Outcome o) {
-  static const char* names[] = {"engaged", "no_breakaway", "no_synchronisation", "early_unblocking",
-                                "block_out", "tip_stall",   "timeout",            "no_idle_equilibrium",
-                                "solver_failure"};
-  return names[static_cast<int>(o)];
-}
-
-const char* indexing_case_name(IndexingCase c) {
-  static const char* names[] = {"not_reached", "ideal_gap", "positive_flank", "negative_flank", "tip_on_tip"};
-  return names[static_cast<int>(c)];
-}
-
 namespace {
 
 // State layout.
@@ -882,10 +864,10 @@ struct EngagementSimulator::Impl final : OdeSystem {
     if (st.steps <= c.solver.max_steps && r().events <= kMaxEvents) return false; // every step: no stream
     std::ostringstream why;
     if (st.steps > c.solver.max_steps)
-      why << "step budget solver.max_steps = " << c.solver.max_steps << " exhausted in " << phase_name(st.phase)
+      why << "step budget solver.max_steps = " << c.solver.max_steps << " exhausted in " << name_of(st.phase)
           << " at t = " << st.t * 1e3 << " ms";
     else if (r().events > kMaxEvents)
-      why << "event budget of " << kMaxEvents << " mode changes exhausted in " << phase_name(st.phase) << " at t = "
+      why << "event budget of " << kMaxEvents << " mode changes exhausted in " << name_of(st.phase) << " at t = "
           << st.t * 1e3 << " ms";
     else
       return false;
@@ -921,7 +903,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
               << needed_n << " N";
           return fail(Outcome::BlockOut, why.str(), sleeve_force(st.y.data()), needed_n);
         }
-        why << "t_max = " << c.solver.max_time_s << " s passed in " << phase_name(st.phase);
+        why << "t_max = " << c.solver.max_time_s << " s passed in " << name_of(st.phase);
         return fail(Outcome::Timeout, why.str());
       }
     }

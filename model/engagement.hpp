@@ -24,7 +24,9 @@ enum class Phase {
   FinalTravel,
 };
 inline constexpr int kPhaseCount = 7;
-const char* phase_name(Phase p); ///< "pressure_build_up", ...
+constexpr std::array<std::string_view, kPhaseCount> enum_names(Phase) {
+  return {"pressure_build_up", "first_free_travel", "synchronisation", "ring_unblocking", "second_free_travel", "gear_indexing", "final_travel"};
+}
 
 enum class Outcome {
   Engaged,
@@ -37,10 +39,15 @@ enum class Outcome {
   NoIdleEquilibrium, ///< the free input shaft has no idle speed: a property of the transmission at this point
   SolverFailure,     ///< the integrator gave up or a budget ran out; the message says why
 };
-const char* outcome_name(Outcome o); ///< "engaged", "no_breakaway", ...
+constexpr std::array<std::string_view, 9> enum_names(Outcome) {
+  return {"engaged",  "no_breakaway", "no_synchronisation", "early_unblocking", "block_out",
+          "tip_stall", "timeout",      "no_idle_equilibrium", "solver_failure"};
+}
 
 enum class IndexingCase { NotReached, IdealGap, PositiveFlank, NegativeFlank, TipOnTip };
-const char* indexing_case_name(IndexingCase c); ///< "ideal_gap", ...
+constexpr std::array<std::string_view, 5> enum_names(IndexingCase) {
+  return {"not_reached", "ideal_gap", "positive_flank", "negative_flank", "tip_on_tip"};
+}
 
 struct PhaseRecord {
   Phase phase;

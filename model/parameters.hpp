@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "common/enum_names.hpp"
 #include "model/design_variables.hpp"
 
 namespace syncopt::model {
@@ -22,33 +23,28 @@ inline constexpr double kRadSPerRpm = 2.0 * kPi / 60.0, kRpmPerRadS = 60.0 / (2.
 inline constexpr double kNotGiven = std::numeric_limits<double>::quiet_NaN();
 inline bool given(double v) { return !std::isnan(v); }
 
-/// The case file's choices, as enums: each has its file names, in enum order, in
-/// ChoiceNames<E>, so the loader, the writers and messages share one spelling.
-template <class E> struct ChoiceNames;
+/// The case file's choices, as enums: each has its file names, in enum order, in enum_names(E)
+/// (common/enum_names.hpp), so the loader, the writers and messages share one spelling.
+using common::name_of;
+using common::parse_choice;
 
 /// How the drag torque on the target gear is modelled.
 enum class DragModel {
   Full,     ///< drag.md's model: every switched-on component, speed and temperature dependent
   Constant, ///< |T_D| fixed, always opposing synchronisation (the paper's validation runs)
 };
-template <> struct ChoiceNames<DragModel> {
-  static constexpr std::array<std::string_view, 2> names{"full", "constant"};
-};
+constexpr std::array<std::string_view, 2> enum_names(DragModel) { return {"full", "constant"}; }
 
 /// Film closure of an open wet clutch pack (drag.md section 3).
 enum class FilmModel {
   Area, ///< smooth area-fraction closure
   Yuan, ///< Yuan's flow-limited wetted radius with the capillary term
 };
-template <> struct ChoiceNames<FilmModel> {
-  static constexpr std::array<std::string_view, 2> names{"area", "yuan"};
-};
+constexpr std::array<std::string_view, 2> enum_names(FilmModel) { return {"area", "yuan"}; }
 
 /// Which shifts into a gear an operating envelope covers.
 enum class ShiftSelection { Down, Up, Both };
-template <> struct ChoiceNames<ShiftSelection> {
-  static constexpr std::array<std::string_view, 3> names{"down", "up", "both"};
-};
+constexpr std::array<std::string_view, 3> enum_names(ShiftSelection) { return {"down", "up", "both"}; }
 
 /// Which friction corners an operating envelope covers.
 enum class FrictionSelection {
@@ -56,18 +52,7 @@ enum class FrictionSelection {
   Ends,    ///< low and high, by constraints.friction_scatter
   All,     ///< low, nominal and high
 };
-template <> struct ChoiceNames<FrictionSelection> {
-  static constexpr std::array<std::string_view, 3> names{"nominal", "ends", "all"};
-};
-
-/// The file name of a choice ("full").
-template <class E> constexpr std::string_view name_of(E e) { return ChoiceNames<E>::names.at(static_cast<std::size_t>(e)); }
-/// The choice a file name spells, or nothing.
-template <class E> constexpr std::optional<E> parse_choice(std::string_view name) {
-  for (std::size_t i = 0; i < ChoiceNames<E>::names.size(); ++i)
-    if (ChoiceNames<E>::names[i] == name) return static_cast<E>(i);
-  return std::nullopt;
-}
+constexpr std::array<std::string_view, 3> enum_names(FrictionSelection) { return {"nominal", "ends", "all"}; }
 
 /// Electro-hydraulic shift actuator (model.md section 2).
 struct Actuator {

@@ -131,8 +131,9 @@ std::string nlopt_version() {
 BackendInfo describe_nlopt() {
   BackendCapabilities can;
   can.uses_gradients = true; // SLSQP; COBYLA and ISRES ask for none
+  const auto names = enum_names(NloptAlgorithm{}); // views of literals: they outlive the array
   return {Backend::NLopt, "nlopt", "NLopt: COBYLA (local, derivative-free), SLSQP (gradients), ISRES (global, polished by COBYLA)",
-          can, {name_of(NloptAlgorithm::Cobyla), name_of(NloptAlgorithm::Slsqp), name_of(NloptAlgorithm::Isres)}, nlopt_solve, nlopt_version};
+          can, {names.begin(), names.end()}, nlopt_solve, nlopt_version};
 }
 
 } // namespace syncopt::optim

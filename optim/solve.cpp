@@ -12,25 +12,6 @@ namespace syncopt::optim {
 
 std::string_view name_of(Backend b) { return info_of(b).name; }
 
-std::string_view name_of(NloptAlgorithm a) {
-  switch (a) {
-    case NloptAlgorithm::Slsqp: return "slsqp";
-    case NloptAlgorithm::Isres: return "isres";
-    case NloptAlgorithm::Cobyla: break;
-  }
-  return "cobyla";
-}
-
-std::string_view name_of(SolveStatus s) {
-  switch (s) {
-    case SolveStatus::Converged: return "converged";
-    case SolveStatus::IterationLimit: return "iteration_limit";
-    case SolveStatus::Infeasible: return "infeasible";
-    case SolveStatus::Failed: break;
-  }
-  return "failed";
-}
-
 std::optional<Backend> parse_backend(std::string_view name) {
   for (const BackendInfo& b : backends())
     if (name == b.name) return b.id;
@@ -39,9 +20,7 @@ std::optional<Backend> parse_backend(std::string_view name) {
 
 std::optional<NloptAlgorithm> parse_nlopt_algorithm(std::string_view name) {
   if (name.empty()) return NloptAlgorithm::Cobyla;
-  for (NloptAlgorithm a : {NloptAlgorithm::Cobyla, NloptAlgorithm::Slsqp, NloptAlgorithm::Isres})
-    if (name == name_of(a)) return a;
-  return std::nullopt;
+  return common::parse_choice<NloptAlgorithm>(name);
 }
 
 std::string SolveResult::brief() const {

@@ -2,12 +2,14 @@
 // Solving a Problem: one interface over the NLopt and Ipopt back ends, multi-start from a seeded
 // set of starts, every evaluation recorded, the answer picked from the record and re-checked.
 
+#include <array>
 #include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "common/enum_names.hpp"
 #include "optim/problem.hpp"
 #include "parallel/cancellation.hpp"
 
@@ -21,11 +23,13 @@ enum class NloptAlgorithm {
   Isres,  ///< global, polished by COBYLA
 };
 enum class SolveStatus { Converged, IterationLimit, Infeasible, Failed };
+constexpr std::array<std::string_view, 3> enum_names(NloptAlgorithm) { return {"cobyla", "slsqp", "isres"}; }
+constexpr std::array<std::string_view, 4> enum_names(SolveStatus) { return {"converged", "iteration_limit", "infeasible", "failed"}; }
 
-/// Lower-case names, as options and outputs spell them ("nlopt", "iteration_limit").
+/// Lower-case names, as options and outputs spell them ("nlopt", "iteration_limit"): a back
+/// end's from its table (backend.hpp), the others' from enum_names (common/enum_names.hpp).
 std::string_view name_of(Backend b);
-std::string_view name_of(NloptAlgorithm a);
-std::string_view name_of(SolveStatus s);
+using common::name_of;
 std::optional<Backend> parse_backend(std::string_view name);
 std::optional<NloptAlgorithm> parse_nlopt_algorithm(std::string_view name); ///< "" is COBYLA
 

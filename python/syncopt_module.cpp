@@ -208,7 +208,7 @@ py::dict result_dict(const cases::CaseSet& set, const model::Case& c, const mode
     t["drag_opposing_nm"] = column([&](const model::TraceSample& s) { return -toward_sync * s.drag_torque_nm; });
     t["sleeve_force_n"] = column([](const model::TraceSample& s) { return s.sleeve_force_n; });
     py::list phases;
-    for (const auto& s : r.trace) phases.append(model::phase_name(s.phase));
+    for (const auto& s : r.trace) phases.append(model::name_of(s.phase));
     t["phase"] = phases;
     out["trace"] = t;
   }

@@ -19,19 +19,19 @@ nlohmann::json number_or_null(double v) { return model::given(v) ? nlohmann::jso
 nlohmann::json engagement_to_json(const model::EngagementResult& r) {
   nlohmann::json phases = nlohmann::json::array();
   for (const auto& p : r.phases)
-    phases.push_back({{"name", model::phase_name(p.phase)}, {"start_s", p.start_s}, {"end_s", p.end_s}});
+    phases.push_back({{"name", model::name_of(p.phase)}, {"start_s", p.start_s}, {"end_s", p.end_s}});
   nlohmann::json impacts = nlohmann::json::array();
   for (const auto& i : r.impacts) impacts.push_back({{"what", i.what}, {"time_s", i.time_s}, {"energy_loss_j", i.energy_loss_j}});
   nlohmann::json j = {
-      {"outcome", model::outcome_name(r.outcome)},
-      {"phase", model::phase_name(r.final_phase)},
+      {"outcome", model::name_of(r.outcome)},
+      {"phase", model::name_of(r.final_phase)},
       {"end_time_s", r.end_time_s},
       {"cause", r.cause},
       {"failure_margin", number_or_null(r.failure_margin)},
       {"total_time_s", number_or_null(r.total_time_s)},
       {"sync_time_s", number_or_null(r.sync_time_s)},
       {"phases", phases},
-      {"indexing_case", model::indexing_case_name(r.indexing_case)},
+      {"indexing_case", model::name_of(r.indexing_case)},
       {"alignment_rad", number_or_null(r.alignment_rad)},
       {"initial_slip_rad_s", r.initial_slip_rad_s},
       {"contact_slip_rad_s", number_or_null(r.contact_slip_rad_s)},
@@ -65,12 +65,12 @@ nlohmann::json engagement_to_json(const model::EngagementResult& r) {
 std::string engagement_to_text(const model::EngagementResult& r) {
   std::ostringstream os;
   os << std::fixed;
-  os << "outcome: " << model::outcome_name(r.outcome);
+  os << "outcome: " << model::name_of(r.outcome);
   if (r.outcome == model::Outcome::Engaged) os << " in " << std::setprecision(2) << r.total_time_s * 1e3 << " ms";
-  else os << " in " << model::phase_name(r.final_phase) << " at " << std::setprecision(2) << r.end_time_s * 1e3 << " ms: " << r.cause;
+  else os << " in " << model::name_of(r.final_phase) << " at " << std::setprecision(2) << r.end_time_s * 1e3 << " ms: " << r.cause;
   os << "\n\nphase                  start [ms]   end [ms]   length [ms]\n";
   for (const auto& p : r.phases)
-    os << "  " << std::left << std::setw(20) << model::phase_name(p.phase) << std::right << std::setw(10) << p.start_s * 1e3
+    os << "  " << std::left << std::setw(20) << model::name_of(p.phase) << std::right << std::setw(10) << p.start_s * 1e3
        << std::setw(11) << p.end_s * 1e3 << std::setw(12) << (p.end_s - p.start_s) * 1e3 << "\n";
   auto line = [&](const char* what, double v, const char* unit, int precision) {
     os << "  " << std::left << std::setw(36) << what << std::right << std::setw(12) << std::setprecision(precision);
@@ -84,7 +84,7 @@ std::string engagement_to_text(const model::EngagementResult& r) {
   line("slip at cone contact", r.contact_slip_rad_s, "rad/s", 2);
   line("slip at gear chamfers", r.indexing_slip_rad_s, "rad/s", 2);
   os << "  " << std::left << std::setw(36) << "indexing case" << std::right << std::setw(12)
-     << model::indexing_case_name(r.indexing_case) << "\n";
+     << model::name_of(r.indexing_case) << "\n";
   line("tooth alignment psi_0", r.alignment_rad, "rad", 4);
   line("peak chamber pressure P1", r.peak_p1_pa * 1e-6, "MPa", 3);
   line("peak sleeve force", r.peak_sleeve_force_n, "N", 1);
@@ -115,7 +115,7 @@ std::string trace_to_csv(const model::EngagementResult& r) {
   for (const auto& s : r.trace)
     os << s.t_s << "," << s.x_m << "," << s.v_m_s << "," << s.p1_pa << "," << s.p2_pa << "," << s.slip_rad_s << ","
        << s.gear_speed_rad_s << "," << toward_sync * s.cone_torque_nm << "," << toward_sync * s.chamfer_torque_nm << ","
-       << -toward_sync * s.drag_torque_nm << "," << s.sleeve_force_n << "," << model::phase_name(s.phase) << "\n";
+       << -toward_sync * s.drag_torque_nm << "," << s.sleeve_force_n << "," << model::name_of(s.phase) << "\n";
   return os.str();
 }
 
@@ -147,13 +147,13 @@ std::string engagement_title(const model::Case& c, const model::EngagementResult
                       fixed(c.operating.engine_speed_rad_s * 30 / model::kPi, 0) + " rpm, oil " +
                       fixed(c.oil.temperature_k - 273.15, 0) + " degC, alignment psi_0 = " +
                       (model::given(r.alignment_rad) ? fixed(r.alignment_rad * 1e3, 2) + " mrad" : std::string("-")) +
-                      ", indexing " + model::indexing_case_name(r.indexing_case);
+                      ", indexing " + model::name_of(r.indexing_case);
   return title;
 }
 
 std::string engagement_outcome_line(const model::EngagementResult& r) {
   if (r.outcome == model::Outcome::Engaged) return "Outcome: engaged in " + fixed(r.total_time_s * 1e3, 2) + " ms";
-  return std::string("Outcome: ") + model::outcome_name(r.outcome) + " in " + phase_label(r.final_phase) + " at " +
+  return std::string("Outcome: ") + model::name_of(r.outcome) + " in " + phase_label(r.final_phase) + " at " +
          fixed(r.end_time_s * 1e3, 2) + " ms";
 }
 
@@ -238,7 +238,7 @@ std::vector<Figure> engagement_figures(const model::Case& c, const model::Engage
   for (const auto& p : r.phases) {
     marks << "set arrow " << ++n << " from " << p.end_s * 1e3 << ", graph 0 to " << p.end_s * 1e3
           << ", graph 1 nohead dt 2 lc rgb '#888888'\n";
-    marks << "set label " << n << " '" << model::phase_name(p.phase) << "' at " << 0.5 * (p.start_s + p.end_s) * 1e3
+    marks << "set label " << n << " '" << model::name_of(p.phase) << "' at " << 0.5 * (p.start_s + p.end_s) * 1e3
           << ", graph " << (n % 2 ? 0.95 : 0.88) << " center font ',8'\n";
   }
   for (const std::string& term : {std::string("svg size 900,500 dynamic"), std::string("pngcairo size 900,500")}) {

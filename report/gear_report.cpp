@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cases/case_writer.hpp"
+#include "constraints/names.hpp"
 #include "model/drag_torque.hpp"
 #include "model/oil.hpp"
 #include "report/dimensionless_maps.hpp"
@@ -107,8 +108,8 @@ const Figure* find(const std::vector<Figure>& figures, const std::string& name) 
 std::vector<Figure> drag_map_figure(const constraints::GearAssessment& a) {
   double sync_limit = 0, chamfer_limit = 0;
   for (const auto& r : a.constraints) {
-    if (r.name == "sync_capacity") sync_limit = r.limit;
-    if (r.name == "block_out") chamfer_limit = r.limit;
+    if (r.name == constraints::names::kSyncCapacity) sync_limit = r.limit;
+    if (r.name == constraints::names::kBlockOut) chamfer_limit = r.limit;
   }
   std::set<std::pair<int, long>> series; // (upshift, temperature in mK)
   for (const auto& p : a.map)
@@ -203,14 +204,14 @@ Verdict verdict_of(const ReportInputs& in) {
     }
     const auto& design = a.shifts.front().result;
     if (design.outcome != model::Outcome::Engaged) {
-      line << (first ? "" : "; ") << "its design shift does not engage (" << model::outcome_name(design.outcome) << ")";
+      line << (first ? "" : "; ") << "its design shift does not engage (" << model::name_of(design.outcome) << ")";
     } else if (!a.alignments.all_engaged()) {
       line << (first ? "" : "; ") << "its design shift does not engage at " << a.alignments.runs.size() - a.alignments.engaged() << " of "
            << a.alignments.runs.size() << " tooth alignments (";
       bool first_run = true;
       for (const auto& r : a.alignments.runs)
         if (r.result.outcome != model::Outcome::Engaged) {
-          line << (first_run ? "" : ", ") << r.what << ": " << model::outcome_name(r.result.outcome);
+          line << (first_run ? "" : ", ") << r.what << ": " << model::name_of(r.result.outcome);
           first_run = false;
         }
       line << ")";
@@ -379,7 +380,7 @@ GearReport gear_report(const ReportInputs& in) {
   std::vector<std::vector<Cell>> rows;
   for (const auto& a : in.gears) {
     const std::string t = model::given(a.engagement_time_s) ? fixed(a.engagement_time_s * 1e3, 1)
-                                                            : model::outcome_name(a.shifts.front().result.outcome);
+                                                            : model::name_of(a.shifts.front().result.outcome);
     std::vector<Cell> row = {number_cell(std::to_string(a.design.gear.number)),
                              number_cell(a.feasible ? "feasible" : "\u2717 infeasible", a.feasible ? "ok" : "bad"), number_cell(t)};
     for (const auto& r : a.constraints) row.push_back(number_cell(percent(r.margin) + margin_mark(r.margin), margin_class(r.margin)));
@@ -401,7 +402,7 @@ GearReport gear_report(const ReportInputs& in) {
     design << "Design: cone " << rounded(c.cone.angle_rad * 180 / model::kPi) << " deg, mean diameter " << rounded(2e3 * c.cone.mean_radius_m)
            << " mm, " << c.cone.count << " cone(s); chamfer " << rounded(c.chamfer.angle_rad * 180 / model::kPi) << " deg, pitch diameter "
            << rounded(2e3 * c.chamfer.pitch_radius_m) << " mm. Simulated: " << shift.what << " at " << fixed(shift.engine_speed_rpm, 0)
-           << " rpm, " << fixed(shift.oil_temp_c, 0) << " degC: " << model::outcome_name(shift.result.outcome)
+           << " rpm, " << fixed(shift.oil_temp_c, 0) << " degC: " << model::name_of(shift.result.outcome)
            << (model::given(shift.result.total_time_s) ? " in " + fixed(shift.result.total_time_s * 1e3, 1) + " ms" : "") << ".";
     gear.blocks.push_back(paragraph({plain(design.str())}));
     std::vector<std::vector<Cell>> constraint_rows;

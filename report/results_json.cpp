@@ -1,6 +1,7 @@
 #include "report/results_json.hpp"
 
 #include "constraints/closed_form.hpp"
+#include "constraints/names.hpp"
 #include "model/oil.hpp"
 #include "optim/solve.hpp"
 #include "report/provenance.hpp"
@@ -26,8 +27,8 @@ nlohmann::json alignments_to_json(const constraints::AlignmentCoverage& c) {
   for (const auto& r : c.runs)
     runs.push_back({{"what", r.what},
                     {"alignment_rad", r.alignment_rad},
-                    {"outcome", model::outcome_name(r.result.outcome)},
-                    {"indexing_case", model::indexing_case_name(r.result.indexing_case)},
+                    {"outcome", model::name_of(r.result.outcome)},
+                    {"indexing_case", model::name_of(r.result.indexing_case)},
                     {"total_time_s", model::given(r.result.total_time_s) ? nlohmann::json(r.result.total_time_s) : nlohmann::json(nullptr)},
                     {"cause", r.result.cause}});
   return {{"pitch_samples", c.pitch_samples},
@@ -43,7 +44,7 @@ nlohmann::json assessment_to_json(const constraints::GearAssessment& a) {
   for (const auto& r : a.constraints) {
     nlohmann::json j = constraint_to_json(r);
     // geometry is one constraint here and several conditions in the optimiser: name them alike.
-    if (r.name == "geometry") {
+    if (r.name == constraints::names::kGeometry) {
       j["conditions"] = nlohmann::json::array();
       for (const auto& t : constraints::geometry_terms(a.design))
         j["conditions"].push_back({{"name", t.condition}, {"margin", t.margin}, {"value", t.value}, {"limit", t.limit},
@@ -56,7 +57,7 @@ nlohmann::json assessment_to_json(const constraints::GearAssessment& a) {
           {"feasible", a.feasible},
           {"engagement_time_s", model::given(a.engagement_time_s) ? nlohmann::json(a.engagement_time_s) : nlohmann::json(nullptr)},
           {"sync_time_s", model::given(design.sync_time_s) ? nlohmann::json(design.sync_time_s) : nlohmann::json(nullptr)},
-          {"design_shift_outcome", model::outcome_name(design.outcome)},
+          {"design_shift_outcome", model::name_of(design.outcome)},
           {"alignments", alignments_to_json(a.alignments)},
           {"constraints", list}};
 }
@@ -78,7 +79,7 @@ nlohmann::json envelope_json(const design::DesignEvaluation& e) {
                                   (p.point.upshift ? " upshift" : " downshift")},
                     {"engine_speed_rpm", p.point.engine_speed_rad_s * rpm},
                     {"oil_temp_c", p.point.oil_temperature_k - model::kCelsiusToKelvin},
-                    {"friction", design::to_string(p.point.friction)},
+                    {"friction", design::name_of(p.point.friction)},
                     {"weight", p.point.weight},
                     {"total_time_s", p.time_s},
                     {"slowest_alignment_s", p.slowest_s},
@@ -109,7 +110,7 @@ nlohmann::json optimum_json(const design::GearOptimum& g) {
           {"solver_feasible", g.result.feasible},
           {"recheck_feasible", g.recheck_feasible},
           {"failed_alignments", g.failed_alignments()},
-          {"objective", design::to_string(g.objective)},
+          {"objective", design::name_of(g.objective)},
           {"manufacturable", {{"design", design_json(g.rounded.x, g.cone_count)},
                               {"objective_s", g.rounded.evaluation.objective_s},
                               {"feasible", g.rounded.feasible}}},
@@ -124,7 +125,7 @@ nlohmann::json optimum_json(const design::GearOptimum& g) {
 nlohmann::json optimise_json(const cases::CaseSet& set, const design::OptimiseOptions& o, const std::vector<design::GearOptimum>& results) {
   nlohmann::json list = nlohmann::json::array();
   for (const auto& g : results) list.push_back(optimum_json(g));
-  return with_provenance({{"case", set.source}, {"seed", o.seed}, {"objective", design::to_string(o.objective)},
+  return with_provenance({{"case", set.source}, {"seed", o.seed}, {"objective", design::name_of(o.objective)},
                           {"versions", optim::backend_versions()}, {"gears", list}},
                          set);
 }

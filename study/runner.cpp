@@ -84,7 +84,7 @@ std::string drawn_fields(const Sample& s) {
 bool known_outcome(const std::string& name) {
   if (name == kRejectedOutcome) return true;
   for (int o = 0; o <= static_cast<int>(model::Outcome::SolverFailure); ++o)
-    if (name == model::outcome_name(static_cast<model::Outcome>(o))) return true;
+    if (name == model::name_of(static_cast<model::Outcome>(o))) return true;
   return false;
 }
 
@@ -146,7 +146,7 @@ std::string study_fingerprint(const Sampler& sampler, const std::vector<std::pai
   out.append("gear: ").append(std::to_string(plan.gear)).append("\n");
   out.append("samples: ").append(std::to_string(sampler.samples())).append("\n");
   out.append("seed: ").append(std::to_string(plan.seed)).append("\n");
-  out.append("sampling: ").append(to_string(plan.sampling)).append("\n");
+  out.append("sampling: ").append(name_of(plan.sampling)).append("\n");
   std::string alignment;
   if (plan.alignment_rad) put_number(alignment, *plan.alignment_rad);
   out.append("alignment: ").append(plan.alignment_rad ? alignment.substr(1) : "uniform over one pitch").append("\n");
@@ -197,7 +197,7 @@ std::string evaluate_row(const Sampler& sampler, std::uint64_t index) {
     return row;
   }
   const model::EngagementResult r = model::EngagementSimulator(c, drag_for(c)).simulate();
-  row += std::string(",") + model::outcome_name(r.outcome) + "," + model::phase_name(r.final_phase);
+  row += std::string(",") + model::name_of(r.outcome) + "," + model::name_of(r.final_phase);
   put_number(row, r.end_time_s);
   put_number(row, r.total_time_s);
   put_number(row, r.sync_time_s);
@@ -404,7 +404,7 @@ StudySummary summarise(const Sampler& sampler, const std::filesystem::path& csv)
       smallest[m] = std::min(smallest[m], margin);
     }
     ++shifts;
-    const bool engaged = f[outcome_at] == model::outcome_name(model::Outcome::Engaged);
+    const bool engaged = f[outcome_at] == model::name_of(model::Outcome::Engaged);
     failed.push_back(engaged ? 0.0 : 1.0);
     for (std::size_t i = 0; i < keys; ++i) {
       values[i].push_back(field_number(f[1 + i]));

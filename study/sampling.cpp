@@ -89,21 +89,6 @@ std::string distribution_text(const UncertainKey& k) {
   return out;
 }
 
-std::string to_string(Sampling s) {
-  switch (s) {
-    case Sampling::LatinHypercube: return "lhs";
-    case Sampling::FullFactorial: return "factorial";
-    case Sampling::MonteCarlo: break;
-  }
-  return "mc";
-}
-
-Sampling sampling_from(const std::string& name) {
-  for (Sampling s : {Sampling::MonteCarlo, Sampling::LatinHypercube, Sampling::FullFactorial})
-    if (to_string(s) == name) return s;
-  throw std::invalid_argument("--sampling '" + name + "' is not one of 'mc', 'lhs', 'factorial'");
-}
-
 std::string sampling_words(Sampling s) {
   switch (s) {
     case Sampling::LatinHypercube: return "Latin hypercube";

@@ -3,7 +3,11 @@
 // how the sample points are drawn, and the case of any one sample. A sample's values depend on
 // (seed, sample index) alone (study/random.hpp), never on how many workers draw them.
 
+#include <array>
 #include <cstdint>
+#include <string_view>
+
+#include "common/enum_names.hpp"
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,10 +39,10 @@ enum class Sampling {
   FullFactorial,  ///< every combination of the keys' values (every key a Values list)
 };
 
-/// The one spelling of each sampling: its option name ("mc", "lhs", "factorial"), read back by
-/// sampling_from (std::invalid_argument for another), and its words for a reader.
-std::string to_string(Sampling s);
-Sampling sampling_from(const std::string& name);
+/// Its option names (common/enum_names.hpp: name_of, choice_from), and its words for a reader.
+constexpr std::array<std::string_view, 3> enum_names(Sampling) { return {"mc", "lhs", "factorial"}; }
+using common::choice_from;
+using common::name_of;
 std::string sampling_words(Sampling s);
 
 struct StudyPlan {

@@ -126,7 +126,7 @@ TEST(DesignEvaluator, AnObjectiveOverTheEnvelopeNeedsOne) {
   model::Case c = dct6_gear(4);
   c.envelope = model::OperatingEnvelope{};
   EXPECT_THROW(DesignEvaluator(c, Objective::Mean), std::invalid_argument);
-  EXPECT_THROW(objective_from("median"), std::invalid_argument);
+  EXPECT_THROW(choice_from<Objective>("objective", "median"), std::invalid_argument);
 }
 
 TEST(DesignEvaluator, OptimiserAndRecheckSeeTheSameEngagements) {
@@ -181,7 +181,7 @@ TEST_P(RobustGear4, SolversAgreeAndTheOptimumIsTheBruteForceValue) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Objectives, RobustGear4, ::testing::Values(Objective::Mean, Objective::Worst),
-                         [](const auto& info) { return to_string(info.param); });
+                         [](const auto& info) { return name_of(info.param); });
 
 TEST(Registry, OneListOfNamesForCheckOptimiseAndTheTests) {
   std::vector<std::string> names;

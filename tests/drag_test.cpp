@@ -316,7 +316,7 @@ TEST(ShiftDrag, FullDragDefaultMatchesReferenceFigures) {
   ASSERT_EQ(r.outcome, Outcome::Engaged) << r.cause;
   const double ends_ms[] = {1.88, 18.39, 79.37, 93.27, 101.38, 107.93, 118.73};
   ASSERT_EQ(r.phases.size(), 7u);
-  for (int i = 0; i < 7; ++i) EXPECT_NEAR(r.phases[i].end_s * 1e3, ends_ms[i], 0.01 * ends_ms[i]) << phase_name(r.phases[i].phase);
+  for (int i = 0; i < 7; ++i) EXPECT_NEAR(r.phases[i].end_s * 1e3, ends_ms[i], 0.01 * ends_ms[i]) << name_of(r.phases[i].phase);
   EXPECT_NEAR(r.sync_time_s * 1e3, 61.0, 0.61);
   EXPECT_NEAR(r.friction_work_j, 33.3, 0.333);
   EXPECT_NEAR(r.initial_slip_rad_s, -82.1, 0.821);

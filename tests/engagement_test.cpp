@@ -125,7 +125,7 @@ TEST(Engagement, PhasesOccurInOrderAndTileTheEngagement) {
   double sum = 0;
   for (int i = 0; i < kPhaseCount; ++i) {
     EXPECT_EQ(r.phases[i].phase, static_cast<Phase>(i));
-    EXPECT_GT(r.phases[i].end_s, r.phases[i].start_s) << phase_name(r.phases[i].phase);
+    EXPECT_GT(r.phases[i].end_s, r.phases[i].start_s) << name_of(r.phases[i].phase);
     if (i > 0) {
       EXPECT_EQ(r.phases[i].start_s, r.phases[i - 1].end_s);
     }
@@ -203,7 +203,7 @@ TEST(Indexing, EachCaseIsReachedByItsAlignment) {
   EXPECT_EQ(negative.indexing_case, IndexingCase::NegativeFlank);
   EXPECT_EQ(tip.indexing_case, IndexingCase::TipOnTip);
   for (const auto* r : {&ideal, &positive, &negative, &tip}) {
-    EXPECT_EQ(r->outcome, Outcome::Engaged) << indexing_case_name(r->indexing_case) << ": " << r->cause;
+    EXPECT_EQ(r->outcome, Outcome::Engaged) << name_of(r->indexing_case) << ": " << r->cause;
     expect_finite_trace(*r);
   }
   // Ideal gap: the sleeve passes straight, no chamfer contact; the others touch a flank.
@@ -251,8 +251,8 @@ TEST_P(Outcomes, ConstructedCaseProducesItsOutcome) {
   traced.record_trace = true;
   const std::optional<double> alignment = std::isnan(f.psi_at_xh) ? std::nullopt : std::optional(alignment_for(c, f.psi_at_xh));
   const EngagementResult r = run(c, alignment, traced);
-  EXPECT_EQ(r.outcome, f.outcome) << outcome_name(r.outcome) << ": " << r.cause;
-  EXPECT_EQ(r.final_phase, f.phase) << phase_name(r.final_phase);
+  EXPECT_EQ(r.outcome, f.outcome) << name_of(r.outcome) << ": " << r.cause;
+  EXPECT_EQ(r.final_phase, f.phase) << name_of(r.final_phase);
   EXPECT_TRUE(std::isfinite(r.end_time_s));
   if (f.outcome != Outcome::Engaged) {
     EXPECT_FALSE(r.cause.empty());
@@ -324,7 +324,7 @@ TEST(Robustness, RandomDesignsAlwaysEndInANamedOutcome) {
       ASSERT_NEAR(r.phases.back().end_s, r.total_time_s, 1e-12) << i;
     } else {
       ++failed;
-      ASSERT_FALSE(r.cause.empty()) << i << " " << outcome_name(r.outcome);
+      ASSERT_FALSE(r.cause.empty()) << i << " " << name_of(r.outcome);
       ASSERT_NE(r.outcome, Outcome::SolverFailure) << i << ": " << r.cause;
     }
     ASSERT_TRUE(std::isfinite(r.friction_work_j) && std::isfinite(r.peak_p1_pa)) << i;

@@ -84,7 +84,7 @@ TEST_P(IndexingScan, FlankLawNeverRunsPastItsFlank) {
     const EngagementResult r = scan.at_offset(e);
     slip_at_xh = r.indexing_slip_rad_s;
     ASSERT_TRUE(r.outcome == Outcome::Engaged || r.outcome == Outcome::TipStall)
-        << "e = " << e * 1e3 << " mm: " << outcome_name(r.outcome) << ": " << r.cause;
+        << "e = " << e * 1e3 << " mm: " << name_of(r.outcome) << ": " << r.cause;
     engaged += r.outcome == Outcome::Engaged;
     tip_stall += r.outcome == Outcome::TipStall;
     for (const TraceSample& s : r.trace)
@@ -185,7 +185,7 @@ TEST(IndexingContact, ASleeveTheLoadsHoldOnAFlankIsABlockOutNotACreep) {
   const auto drag = make_shift_drag(c);
   const EngagementResult r = EngagementSimulator(c, *drag).simulate(0.007);
   EXPECT_EQ(r.indexing_case, IndexingCase::NegativeFlank);
-  EXPECT_EQ(r.outcome, Outcome::BlockOut) << outcome_name(r.outcome) << ": " << r.cause;
+  EXPECT_EQ(r.outcome, Outcome::BlockOut) << name_of(r.outcome) << ": " << r.cause;
   EXPECT_EQ(r.final_phase, Phase::GearIndexing);
   EXPECT_NE(r.cause.find("sleeve stopped on the gear chamfer"), std::string::npos) << r.cause;
   EXPECT_LT(r.end_time_s, 0.2) << "decided when the sleeve stops, not at t_max";
@@ -197,7 +197,7 @@ TEST(UnblockingHold, AForceThatSettlesBelowTheUnblockingNeedIsABlockOut) {
   Scan scan({"drag.model=constant", "drag.constant_nm=9.29", "operating.initial_slip_rad_s=-82.1"});
   const EngagementResult r = scan.sim->finish(*scan.prefix);
   ASSERT_NE(r.outcome, Outcome::Engaged);
-  EXPECT_EQ(r.outcome, Outcome::BlockOut) << outcome_name(r.outcome) << ": " << r.cause;
+  EXPECT_EQ(r.outcome, Outcome::BlockOut) << name_of(r.outcome) << ": " << r.cause;
   EXPECT_EQ(r.final_phase, Phase::RingUnblocking);
 }
 

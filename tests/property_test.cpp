@@ -68,11 +68,11 @@ bool finite_or_not_given(double x) { return std::isfinite(x) || std::isnan(x); }
 
 // Every check of one result; returns "" or what failed.
 std::string label(const EngagementResult& r) {
-  return r.outcome == Outcome::Engaged ? "engaged" : std::string(outcome_name(r.outcome)) + "@" + phase_name(r.final_phase);
+  return r.outcome == Outcome::Engaged ? "engaged" : std::string(name_of(r.outcome)) + "@" + name_of(r.final_phase);
 }
 
 std::string check_result(const Case& c, const EngagementResult& r) {
-  auto fail = [&](const std::string& what) { return std::string(outcome_name(r.outcome)) + ": " + what; };
+  auto fail = [&](const std::string& what) { return std::string(name_of(r.outcome)) + ": " + what; };
   if (r.outcome == Outcome::SolverFailure) return fail("solver_failure: " + r.cause);
   if (r.outcome != Outcome::Engaged && r.cause.empty()) return fail("a failure without a cause");
   for (double x : {r.end_time_s, r.initial_slip_rad_s, r.peak_p1_pa, r.peak_sleeve_force_n, r.friction_work_j,

@@ -1,0 +1,17 @@
+#pragma once
+// The name of each constraint, as the JSON, the CSVs and the report spell it: one spelling, which
+// the modules stamp on their results and the registry (registry.cpp) lists them by.
+
+#include <string_view>
+
+namespace syncopt::constraints::names {
+
+inline constexpr std::string_view kConeLock = "cone_lock";
+inline constexpr std::string_view kBlocking = "blocking";
+inline constexpr std::string_view kSyncCapacity = "sync_capacity";
+inline constexpr std::string_view kBlockOut = "block_out";
+inline constexpr std::string_view kIndexing = "indexing";
+inline constexpr std::string_view kGeometry = "geometry";
+inline constexpr std::string_view kThermal = "thermal";
+
+} // namespace syncopt::constraints::names
