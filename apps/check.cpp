@@ -27,7 +27,7 @@ std::string assessment_table(const std::vector<constraints::GearAssessment>& all
   for (const auto& a : all) {
     os << std::setw(4) << a.design.gear.number << "  " << std::left << std::setw(10) << (a.feasible ? "feasible" : "INFEASIBLE")
        << std::right << std::setw(14);
-    if (model::given(a.engagement_time_s)) os << std::fixed << std::setprecision(1) << a.engagement_time_s * 1e3;
+    if (a.engagement_time_s) os << std::fixed << std::setprecision(1) << *a.engagement_time_s * 1e3;
     else os << model::name_of(a.shifts.front().result.outcome);
     for (const auto& r : a.constraints) {
       std::ostringstream cell;

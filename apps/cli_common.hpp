@@ -17,6 +17,7 @@ namespace syncopt::apps {
 
 // The JSON writers every subcommand uses (report/provenance.hpp, report/results_json.hpp).
 using report::design_json;
+using report::number_or_null;
 using report::with_provenance;
 
 /// Exit codes: the contract with scripts. Outside CLI11's 100-127.

@@ -120,13 +120,14 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
     for (const auto& ph : r.phases) phases.push_back({{"name", model::name_of(ph.phase)}, {"start_s", ph.start_s}, {"end_s", ph.end_s}});
     list.push_back({{"value", pt.value},
                     {"outcome", model::name_of(r.outcome)},
-                    {"total_time_s", model::given(r.total_time_s) ? nlohmann::json(r.total_time_s) : nlohmann::json(nullptr)},
-                    {"sync_time_s", model::given(r.sync_time_s) ? nlohmann::json(r.sync_time_s) : nlohmann::json(nullptr)},
+                    {"total_time_s", number_or_null(r.total_time_s)},
+                    {"sync_time_s", number_or_null(r.sync_time_s)},
                     {"phases", phases}});
-    csv << csv_field(pt.value) << "," << model::name_of(r.outcome) << "," << csv_field(r.cause) << "," << r.total_time_s << ","
-        << r.sync_time_s;
+    // The CSV and the table print "nan" for a time the run did not reach, as they always have.
+    const double total_s = r.total_time_s.value_or(model::kNotGiven), sync_s = r.sync_time_s.value_or(model::kNotGiven);
+    csv << csv_field(pt.value) << "," << model::name_of(r.outcome) << "," << csv_field(r.cause) << "," << total_s << "," << sync_s;
     text << std::left << std::setw(14) << pt.value << std::setw(20) << model::name_of(r.outcome) << std::right << std::fixed
-         << std::setprecision(2) << std::setw(12) << r.total_time_s * 1e3 << std::setw(11) << r.sync_time_s * 1e3;
+         << std::setprecision(2) << std::setw(12) << total_s * 1e3 << std::setw(11) << sync_s * 1e3;
     for (int p = 0; p < model::kPhaseCount; ++p) {
       const bool has = p < static_cast<int>(r.phases.size());
       csv << "," << (has ? r.phases[p].end_s : NAN);

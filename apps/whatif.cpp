@@ -71,24 +71,24 @@ int run_whatif(const CommonOptions& options, const std::string& gear_choice, con
       std::ostringstream fail_text;
       for (size_t i = 0; i < fails.size(); ++i) fail_text << (i ? ", " : "") << fails[i];
       text << std::fixed << std::setprecision(0) << std::setw(9) << t_c << std::setprecision(1) << std::setw(15)
-           << (model::given(design.total_time_s) ? design.total_time_s * 1e3 : NAN) << std::setw(12)
-           << (model::given(design.sync_time_s) ? design.sync_time_s * 1e3 : NAN) << "   " << std::left << std::setw(21)
+           << (design.total_time_s ? *design.total_time_s * 1e3 : NAN) << std::setw(12)
+           << (design.sync_time_s ? *design.sync_time_s * 1e3 : NAN) << "   " << std::left << std::setw(21)
            << model::name_of(design.outcome) << (fails.empty() ? "none" : fail_text.str()) << std::right
            << std::defaultfloat << "\n";
       nlohmann::json entry = {{"oil_temp_c", t_c},
                               {"feasible", a.feasible},
                               {"outcome", model::name_of(design.outcome)},
-                              {"engagement_time_s", model::given(design.total_time_s) ? nlohmann::json(design.total_time_s) : nlohmann::json(nullptr)},
-                              {"sync_time_s", model::given(design.sync_time_s) ? nlohmann::json(design.sync_time_s) : nlohmann::json(nullptr)},
+                              {"engagement_time_s", number_or_null(design.total_time_s)},
+                              {"sync_time_s", number_or_null(design.sync_time_s)},
                               {"failing", fails},
                               {"flipped", flipped}};
       if (!a.feasible) {
         for (const design::RestoringChange& f : cell.fixes) {
           text << "      change: " << f.change;
-          if (f.found) text << std::fixed << std::setprecision(1) << "  (engages in " << f.engagement_time_s * 1e3 << " ms)" << std::defaultfloat;
+          if (f.found) text << std::fixed << std::setprecision(1) << "  (engages in " << f.engagement_time_s.value_or(model::kNotGiven) * 1e3 << " ms)" << std::defaultfloat;
           text << "\n";
           fixes_json.push_back({{"oil_temp_c", t_c}, {"change", f.change}, {"restores", f.found},
-                                {"engagement_time_s", f.found && model::given(f.engagement_time_s) ? nlohmann::json(f.engagement_time_s) : nlohmann::json(nullptr)}});
+                                {"engagement_time_s", f.found ? number_or_null(f.engagement_time_s) : nlohmann::json(nullptr)}});
         }
       }
       by_t.push_back(entry);

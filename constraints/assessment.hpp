@@ -2,6 +2,7 @@
 // A gear's whole assessment: its drag map, its simulated shifts and every constraint, with a
 // verdict. This is what `syncopt check`, `whatif` and the optimiser's re-check read.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,7 +45,7 @@ struct GearAssessment {
   std::vector<ConstraintResult> constraints;
   AlignmentCoverage alignments;       ///< the design shift over the tooth alignments
   bool feasible = false;              ///< every constraint satisfied, the design shift engaged at every alignment
-  double engagement_time_s = model::kNotGiven; ///< of the design shift (ideal gap)
+  std::optional<double> engagement_time_s; ///< of the design shift (ideal gap), if it engaged
 };
 
 /// "5-4": the shift of a case (its previous gear, then its gear).

@@ -96,8 +96,8 @@ PointResult DesignEvaluator::run_point(const model::Case& design, std::size_t i)
   for (int k = 0; k < n; ++k) {
     const model::EngagementResult e = sim.finish(*prefix, constraints::pitch_alignment_rad(c, k, n));
     if (e.outcome == model::Outcome::Engaged) {
-      engaged_sum += e.total_time_s;
-      r.slowest_s = std::max(r.slowest_s, e.total_time_s);
+      engaged_sum += *e.total_time_s;
+      r.slowest_s = std::max(r.slowest_s, *e.total_time_s);
       ++r.engaged_alignments;
     } else {
       failed_sum += e.end_time_s;

@@ -5,6 +5,7 @@
 // cone size at their bounds together. What `whatif` prints and the report's verdict banner offers
 // as the fix.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,7 +16,7 @@ namespace syncopt::design {
 struct RestoringChange {
   std::string change; ///< "cone.count = 2", "chamfer.angle_deg = 56", ...; or why none was found
   bool found = false;
-  double engagement_time_s = model::kNotGiven;
+  std::optional<double> engagement_time_s;
 };
 
 /// The checks a gear fails: constraint names, and "simulation: <outcome>" for the design shift.

@@ -832,7 +832,8 @@ struct EngagementSimulator::Impl final : OdeSystem {
     res.phases.push_back({st.phase, st.phase_start, st.t});
     res.outcome = Outcome::Engaged;
     res.final_phase = st.phase;
-    res.end_time_s = res.total_time_s = st.t;
+    res.end_time_s = st.t;
+    res.total_time_s = st.t;
     st.mode = Mode::Done;
   }
 
@@ -943,8 +944,8 @@ struct EngagementSimulator::Impl final : OdeSystem {
     res.shift_impulse_ns = st.y[IMPULSE];
     const double area_total = c.cone.count * cone_area_mm2;
     res.specific_friction_work_j_mm2 = res.friction_work_j / area_total;
-    if (given(res.sync_time_s) && res.sync_time_s > 0)
-      res.mean_specific_friction_power_w_mm2 = res.sync_friction_work_j / area_total / res.sync_time_s;
+    if (res.sync_time_s && *res.sync_time_s > 0)
+      res.mean_specific_friction_power_w_mm2 = res.sync_friction_work_j / area_total / *res.sync_time_s;
     if (res.sync_force_peak_n > 0 && res.second_bump_force_n > 0)
       res.second_bump_ratio = res.second_bump_force_n / res.sync_force_peak_n;
     return res;

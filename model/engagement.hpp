@@ -72,6 +72,7 @@ struct TraceSample {
   Phase phase;
 };
 
+/// Quantities a run may not reach are std::optional: absent, not NaN.
 struct EngagementResult {
   Outcome outcome = Outcome::Timeout;
   Phase final_phase = Phase::PressureBuildUp; ///< the phase the run ended in
@@ -80,23 +81,23 @@ struct EngagementResult {
   /// For a failure decided by an inequality (have >= need): (have - need) / need, negative; a
   /// continuous measure of how far the design is from not failing this way. Not given for a
   /// timeout, a solver failure or a missing idle equilibrium.
-  double failure_margin = kNotGiven;
+  std::optional<double> failure_margin;
   std::vector<PhaseRecord> phases;            ///< in order; boundaries are event times
   IndexingCase indexing_case = IndexingCase::NotReached;
-  double alignment_rad = kNotGiven; ///< psi_0 used at the start of phase 4
+  std::optional<double> alignment_rad;  ///< psi_0 used at the start of phase 4
 
-  double total_time_s = kNotGiven; ///< sleeve at x_end (engaged only)
-  double sync_time_s = kNotGiven;  ///< length of phase 2
+  std::optional<double> total_time_s;  ///< sleeve at x_end (engaged only)
+  std::optional<double> sync_time_s;   ///< length of phase 2
   double initial_slip_rad_s = 0;
-  double contact_slip_rad_s = kNotGiven;     ///< dw_c
-  double ring_angle_at_contact_rad = kNotGiven; ///< the angle the viscous torque had turned the ring to
-  double indexing_slip_rad_s = kNotGiven;    ///< dw at x_h
+  std::optional<double> contact_slip_rad_s;      ///< dw_c
+  std::optional<double> ring_angle_at_contact_rad;  ///< the angle the viscous torque had turned the ring to
+  std::optional<double> indexing_slip_rad_s;     ///< dw at x_h
 
   double peak_p1_pa = 0;
   double peak_sleeve_force_n = 0;
   double sync_force_peak_n = 0;        ///< largest F_H in phase 2
   double second_bump_force_n = 0;      ///< largest F_H in gear indexing
-  double second_bump_ratio = kNotGiven;///< second / sync peak
+  std::optional<double> second_bump_ratio; ///< second / sync peak
   double friction_work_j = 0;          ///< cone friction work, all phases
   double sync_friction_work_j = 0;     ///< of which in phase 2
   double sync_drag_work_j = 0;         ///< drag work on the gear in phase 2

@@ -22,6 +22,7 @@ inline constexpr double kRadSPerRpm = 2.0 * kPi / 60.0, kRpmPerRadS = 60.0 / (2.
 /// NaN in a result: a quantity the run did not reach (an input that may be absent is a std::optional).
 inline constexpr double kNotGiven = std::numeric_limits<double>::quiet_NaN();
 inline bool given(double v) { return !std::isnan(v); }
+inline bool given(const std::optional<double>& v) { return v.has_value(); }
 
 /// The case file's choices, as enums: each has its file names, in enum order, in enum_names(E)
 /// (common/enum_names.hpp), so the loader, the writers and messages share one spelling.

@@ -9,10 +9,11 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "report/results_json.hpp"
+
 namespace syncopt::report {
 namespace {
 
-nlohmann::json number_or_null(double v) { return model::given(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 } // namespace
 
@@ -66,20 +67,20 @@ std::string engagement_to_text(const model::EngagementResult& r) {
   std::ostringstream os;
   os << std::fixed;
   os << "outcome: " << model::name_of(r.outcome);
-  if (r.outcome == model::Outcome::Engaged) os << " in " << std::setprecision(2) << r.total_time_s * 1e3 << " ms";
+  if (r.outcome == model::Outcome::Engaged) os << " in " << std::setprecision(2) << *r.total_time_s * 1e3 << " ms";
   else os << " in " << model::name_of(r.final_phase) << " at " << std::setprecision(2) << r.end_time_s * 1e3 << " ms: " << r.cause;
   os << "\n\nphase                  start [ms]   end [ms]   length [ms]\n";
   for (const auto& p : r.phases)
     os << "  " << std::left << std::setw(20) << model::name_of(p.phase) << std::right << std::setw(10) << p.start_s * 1e3
        << std::setw(11) << p.end_s * 1e3 << std::setw(12) << (p.end_s - p.start_s) * 1e3 << "\n";
-  auto line = [&](const char* what, double v, const char* unit, int precision) {
+  auto line = [&](const char* what, std::optional<double> v, const char* unit, int precision) {
     os << "  " << std::left << std::setw(36) << what << std::right << std::setw(12) << std::setprecision(precision);
-    if (model::given(v)) os << v;
+    if (v) os << *v;
     else os << "-";
     os << " " << unit << "\n";
   };
   os << "\n";
-  line("synchronisation time", r.sync_time_s * 1e3, "ms", 2);
+  line("synchronisation time", r.sync_time_s ? std::optional(*r.sync_time_s * 1e3) : std::nullopt, "ms", 2);
   line("initial slip", r.initial_slip_rad_s, "rad/s", 2);
   line("slip at cone contact", r.contact_slip_rad_s, "rad/s", 2);
   line("slip at gear chamfers", r.indexing_slip_rad_s, "rad/s", 2);
@@ -146,13 +147,13 @@ std::string engagement_title(const model::Case& c, const model::EngagementResult
                       (from > to ? " downshift" : " upshift") + ", engine " +
                       fixed(c.operating.engine_speed_rad_s * 30 / model::kPi, 0) + " rpm, oil " +
                       fixed(c.oil.temperature_k - 273.15, 0) + " degC, alignment psi_0 = " +
-                      (model::given(r.alignment_rad) ? fixed(r.alignment_rad * 1e3, 2) + " mrad" : std::string("-")) +
+                      (r.alignment_rad ? fixed(*r.alignment_rad * 1e3, 2) + " mrad" : std::string("-")) +
                       ", indexing " + model::name_of(r.indexing_case);
   return title;
 }
 
 std::string engagement_outcome_line(const model::EngagementResult& r) {
-  if (r.outcome == model::Outcome::Engaged) return "Outcome: engaged in " + fixed(r.total_time_s * 1e3, 2) + " ms";
+  if (r.outcome == model::Outcome::Engaged) return "Outcome: engaged in " + fixed(*r.total_time_s * 1e3, 2) + " ms";
   return std::string("Outcome: ") + model::name_of(r.outcome) + " in " + phase_label(r.final_phase) + " at " +
          fixed(r.end_time_s * 1e3, 2) + " ms";
 }

@@ -228,7 +228,7 @@ Verdict verdict_of(const ReportInputs& in) {
       }
       if (!f.found) continue;
       fix << (any ? "; or " : "") << f.change;
-      if (model::given(f.engagement_time_s)) fix << " (engages in " << fixed(f.engagement_time_s * 1e3, 1) << " ms)";
+      if (f.engagement_time_s) fix << " (engages in " << fixed(*f.engagement_time_s * 1e3, 1) << " ms)";
       any = true;
     }
     if (!any) {
@@ -379,7 +379,7 @@ GearReport gear_report(const ReportInputs& in) {
   for (const auto& r : in.gears.front().constraints) header.push_back(number_cell(r.name));
   std::vector<std::vector<Cell>> rows;
   for (const auto& a : in.gears) {
-    const std::string t = model::given(a.engagement_time_s) ? fixed(a.engagement_time_s * 1e3, 1)
+    const std::string t = a.engagement_time_s ? fixed(*a.engagement_time_s * 1e3, 1)
                                                             : model::name_of(a.shifts.front().result.outcome);
     std::vector<Cell> row = {number_cell(std::to_string(a.design.gear.number)),
                              number_cell(a.feasible ? "feasible" : "\u2717 infeasible", a.feasible ? "ok" : "bad"), number_cell(t)};
@@ -403,7 +403,7 @@ GearReport gear_report(const ReportInputs& in) {
            << " mm, " << c.cone.count << " cone(s); chamfer " << rounded(c.chamfer.angle_rad * 180 / model::kPi) << " deg, pitch diameter "
            << rounded(2e3 * c.chamfer.pitch_radius_m) << " mm. Simulated: " << shift.what << " at " << fixed(shift.engine_speed_rpm, 0)
            << " rpm, " << fixed(shift.oil_temp_c, 0) << " degC: " << model::name_of(shift.result.outcome)
-           << (model::given(shift.result.total_time_s) ? " in " + fixed(shift.result.total_time_s * 1e3, 1) + " ms" : "") << ".";
+           << (shift.result.total_time_s ? " in " + fixed(*shift.result.total_time_s * 1e3, 1) + " ms" : "") << ".";
     gear.blocks.push_back(paragraph({plain(design.str())}));
     std::vector<std::vector<Cell>> constraint_rows;
     for (const auto& r : a.constraints) {

@@ -29,7 +29,7 @@ nlohmann::json alignments_to_json(const constraints::AlignmentCoverage& c) {
                     {"alignment_rad", r.alignment_rad},
                     {"outcome", model::name_of(r.result.outcome)},
                     {"indexing_case", model::name_of(r.result.indexing_case)},
-                    {"total_time_s", model::given(r.result.total_time_s) ? nlohmann::json(r.result.total_time_s) : nlohmann::json(nullptr)},
+                    {"total_time_s", number_or_null(r.result.total_time_s)},
                     {"cause", r.result.cause}});
   return {{"pitch_samples", c.pitch_samples},
           {"pitch_engaged_fraction", c.pitch_samples ? static_cast<double>(c.pitch_engaged()) / c.pitch_samples : 0.0},
@@ -55,12 +55,14 @@ nlohmann::json assessment_to_json(const constraints::GearAssessment& a) {
   const model::EngagementResult& design = a.shifts.front().result;
   return {{"gear", a.design.gear.number},
           {"feasible", a.feasible},
-          {"engagement_time_s", model::given(a.engagement_time_s) ? nlohmann::json(a.engagement_time_s) : nlohmann::json(nullptr)},
-          {"sync_time_s", model::given(design.sync_time_s) ? nlohmann::json(design.sync_time_s) : nlohmann::json(nullptr)},
+          {"engagement_time_s", number_or_null(a.engagement_time_s)},
+          {"sync_time_s", number_or_null(design.sync_time_s)},
           {"design_shift_outcome", model::name_of(design.outcome)},
           {"alignments", alignments_to_json(a.alignments)},
           {"constraints", list}};
 }
+
+nlohmann::json number_or_null(std::optional<double> v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
 
 nlohmann::json design_json(const std::vector<double>& x, int cone_count) {
   nlohmann::json out = nlohmann::json::object();

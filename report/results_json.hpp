@@ -2,6 +2,7 @@
 // The JSON of results, as `--json` prints them and the Python module returns them: one writer
 // per result, shared by the CLI and the module (the keys are the README's data contract).
 
+#include <optional>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -11,6 +12,9 @@
 #include "design/gear_optimum.hpp"
 
 namespace syncopt::report {
+
+/// A value a run may not have reached: the number, or null.
+nlohmann::json number_or_null(std::optional<double> v);
 
 /// A design: each design variable by the table's name (in its unit), and the cone count.
 nlohmann::json design_json(const std::vector<double>& x, int cone_count);

@@ -1,5 +1,6 @@
 #include "study/runner.hpp"
 
+#include <optional>
 #include <algorithm>
 #include <atomic>
 #include <charconv>
@@ -28,9 +29,9 @@ namespace {
 
 // Every number in its shortest round-trip form: the same bits give the same text on any
 // thread, so files compare byte for byte. Not reached: an empty field.
-void put_number(std::string& out, double v) {
+void put_number(std::string& out, std::optional<double> v) {
   out += ',';
-  if (!std::isnan(v)) out += common::shortest_number(v);
+  if (v && !std::isnan(*v)) out += common::shortest_number(*v);
 }
 
 using common::csv_field;

@@ -147,7 +147,7 @@ TEST(Assessment, DefaultFourthGearIsFeasibleAndReportsItsEngagement) {
   const GearAssessment a = assess_gear(gear_case(4));
   EXPECT_TRUE(a.feasible);
   EXPECT_EQ(a.constraints.size(), registry().size()); // every constraint of the one list, whatever its length
-  EXPECT_NEAR(a.engagement_time_s, 0.1188, 0.002);
+  EXPECT_NEAR(a.engagement_time_s.value(), 0.1188, 0.002);
 }
 
 } // namespace

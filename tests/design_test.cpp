@@ -94,7 +94,7 @@ std::vector<double> brute_force_point_times(const model::Case& design, const std
     for (int k = 0; k < alignments; ++k) {
       const double alignment = (k + 0.5) * 2.0 * model::kPi / c.chamfer.teeth / alignments;
       const model::EngagementResult r = model::EngagementSimulator(c, *drag).simulate(alignment);
-      if (r.outcome == model::Outcome::Engaged) sum += r.total_time_s, ++engaged;
+      if (r.outcome == model::Outcome::Engaged) sum += r.total_time_s.value(), ++engaged;
     }
     EXPECT_EQ(engaged, alignments) << p.label();
     times.push_back(sum / engaged);

@@ -317,18 +317,18 @@ TEST(ShiftDrag, FullDragDefaultMatchesReferenceFigures) {
   const double ends_ms[] = {1.88, 18.39, 79.37, 93.27, 101.38, 107.93, 118.73};
   ASSERT_EQ(r.phases.size(), 7u);
   for (int i = 0; i < 7; ++i) EXPECT_NEAR(r.phases[i].end_s * 1e3, ends_ms[i], 0.01 * ends_ms[i]) << name_of(r.phases[i].phase);
-  EXPECT_NEAR(r.sync_time_s * 1e3, 61.0, 0.61);
+  EXPECT_NEAR(r.sync_time_s.value() * 1e3, 61.0, 0.61);
   EXPECT_NEAR(r.friction_work_j, 33.3, 0.333);
   EXPECT_NEAR(r.initial_slip_rad_s, -82.1, 0.821);
 
   // "Positive flank: 125.5 ms": the flank that turns the gear with the drag (e < 0 here, the
   // drag decelerating the gear); the total hardly depends on where on the flank (+-0.2 ms).
   EngagementSimulator sim(c, *drag);
-  const double travelled = kPi / c.chamfer.teeth - r.alignment_rad; // psi gained in phase 4
+  const double travelled = kPi / c.chamfer.teeth - r.alignment_rad.value(); // psi gained in phase 4
   for (double e_mm : {-0.6, -1.2, -1.8}) {
     const EngagementResult flank = sim.simulate(e_mm * 1e-3 / c.chamfer.pitch_radius_m - travelled);
     ASSERT_EQ(flank.indexing_case, IndexingCase::PositiveFlank) << e_mm;
-    EXPECT_NEAR(flank.total_time_s * 1e3, 125.5, 1.255) << e_mm;
+    EXPECT_NEAR(flank.total_time_s.value() * 1e3, 125.5, 1.255) << e_mm;
   }
 }
 

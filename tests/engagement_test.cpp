@@ -49,7 +49,7 @@ void expect_finite_trace(const EngagementResult& r) {
 // Alignment psi_0 that puts the gear-tooth offset at x_h at `psi_at_xh` (the default run
 // reports psi_0 for psi(x_h) = pi / z; phases 0-4 do not depend on it).
 double alignment_for(const Case& c, double psi_at_xh) {
-  const double ideal = run(c).alignment_rad;
+  const double ideal = run(c).alignment_rad.value();
   return psi_at_xh - kPi / c.chamfer.teeth + ideal;
 }
 
@@ -63,9 +63,9 @@ TEST(Engagement, HeldForceSynchronisationMatchesCorrectedEq23) {
   ASSERT_EQ(r.outcome, Outcome::Engaged) << r.cause;
   const double t_c = laws::cone_lever_m(c.cone) * c.cone.friction_dynamic * c.actuator.hydraulic_force_limit_n();
   const double t_d = -c.drag.constant_torque_nm; // opposing a negative slip
-  const double expected = laws::analytic_sync_time_s(r.contact_slip_rad_s, reflected_inertia_kgm2(c), t_c, t_d);
+  const double expected = laws::analytic_sync_time_s(r.contact_slip_rad_s.value(), reflected_inertia_kgm2(c), t_c, t_d);
   // Held force and constant drag make phase 2 exactly eq 23: only solver error remains (0.1 %).
-  EXPECT_NEAR(r.sync_time_s, expected, 1e-3 * expected);
+  EXPECT_NEAR(r.sync_time_s.value(), expected, 1e-3 * expected);
 }
 
 TEST(Engagement, HeldForceUnblockingMatchesCorrectedEq24) {
@@ -88,7 +88,7 @@ TEST(Engagement, HeldForceUnblockingMatchesCorrectedEq24) {
 TEST(Engagement, ConeFrictionWorkBalancesKineticEnergyAndDragWork) {
   const EngagementResult r = run(default_case());
   ASSERT_EQ(r.outcome, Outcome::Engaged);
-  const double kinetic = 0.5 * reflected_inertia_kgm2(default_case()) * r.contact_slip_rad_s * r.contact_slip_rad_s;
+  const double kinetic = 0.5 * reflected_inertia_kgm2(default_case()) * r.contact_slip_rad_s.value() * r.contact_slip_rad_s.value();
   const double expected = kinetic + r.sync_drag_work_j;
   EXPECT_GT(r.sync_drag_work_j, 0.0); // the constant drag opposes: the cone absorbs its work too
   EXPECT_NEAR(r.sync_friction_work_j, expected, 5e-3 * expected);
@@ -99,8 +99,8 @@ TEST(Engagement, ConeFrictionWorkBalancesKineticEnergyAndDragWork) {
 TEST(Engagement, ConstantDragDefaultMatchesReferenceWithinOnePercent) {
   const EngagementResult r = run(default_case());
   ASSERT_EQ(r.outcome, Outcome::Engaged) << r.cause;
-  EXPECT_NEAR(r.sync_time_s, 73.1e-3, 0.01 * 73.1e-3);
-  EXPECT_NEAR(r.total_time_s, 132.3e-3, 0.01 * 132.3e-3);
+  EXPECT_NEAR(r.sync_time_s.value(), 73.1e-3, 0.01 * 73.1e-3);
+  EXPECT_NEAR(r.total_time_s.value(), 132.3e-3, 0.01 * 132.3e-3);
   EXPECT_NEAR(r.sleeve_travel_m, 8.44e-3, 0.01 * 8.44e-3);
   EXPECT_NEAR(r.peak_p1_pa, 2.0e6, 0.01 * 2.0e6);
   EXPECT_NEAR(r.phases[0].end_s, 1.88e-3, 0.01 * 1.88e-3); // phase 0 does not depend on the drag
@@ -111,7 +111,7 @@ TEST(Engagement, ToleranceRefinementChangesTotalTimeByLessThanAThousandth) {
   const EngagementResult fine = run(default_case({"solver.relative_tolerance=1e-9"}));
   ASSERT_EQ(coarse.outcome, Outcome::Engaged);
   ASSERT_EQ(fine.outcome, Outcome::Engaged);
-  EXPECT_NEAR(coarse.total_time_s, fine.total_time_s, 1e-3 * fine.total_time_s);
+  EXPECT_NEAR(coarse.total_time_s.value(), fine.total_time_s.value(), 1e-3 * fine.total_time_s.value());
 }
 
 // ---- phases and events ----------------------------------------------------------------------
@@ -132,7 +132,7 @@ TEST(Engagement, PhasesOccurInOrderAndTileTheEngagement) {
     sum += r.phases[i].end_s - r.phases[i].start_s;
   }
   EXPECT_DOUBLE_EQ(r.phases.front().start_s, 0.0);
-  EXPECT_NEAR(sum, r.total_time_s, 1e-12);
+  EXPECT_NEAR(sum, r.total_time_s.value(), 1e-12);
   // Each boundary is an event: the trace's phase changes only at a recorded boundary.
   for (size_t i = 1; i < r.trace.size(); ++i) {
     if (r.trace[i].phase == r.trace[i - 1].phase) continue;
@@ -152,7 +152,7 @@ TEST(Engagement, ContinuingFromThePrefixEqualsAWholeRun) {
     const EngagementResult continued = sim.finish(*prefix, psi0);
     const EngagementResult whole = sim.simulate(psi0);
     EXPECT_EQ(continued.outcome, whole.outcome);
-    EXPECT_DOUBLE_EQ(continued.total_time_s, whole.total_time_s) << psi0;
+    EXPECT_DOUBLE_EQ(continued.total_time_s.value(), whole.total_time_s.value()) << psi0;
     EXPECT_EQ(continued.solver.steps, whole.solver.steps);
   }
 }
@@ -267,8 +267,8 @@ TEST_P(Outcomes, ConstructedCaseProducesItsOutcome) {
   }
   if (f.outcome == Outcome::NoBreakaway) { // (P_IN A_S - F_d0 - F_c) / (F_d0 + F_c), by hand: (53.1 - 60) / 60
     const double need = c.detent.force_n + c.losses.coulomb_force_n;
-    EXPECT_NEAR(r.failure_margin, (c.actuator.hydraulic_force_limit_n() - need) / need, 1e-12);
-    EXPECT_NEAR(r.failure_margin, -0.115, 0.01);
+    EXPECT_NEAR(r.failure_margin.value(), (c.actuator.hydraulic_force_limit_n() - need) / need, 1e-12);
+    EXPECT_NEAR(r.failure_margin.value(), -0.115, 0.01);
   }
   if (f.outcome != Outcome::NoBreakaway) expect_finite_trace(r);
 }
@@ -320,8 +320,8 @@ TEST(Robustness, RandomDesignsAlwaysEndInANamedOutcome) {
     ASSERT_FALSE(r.phases.empty()) << i;
     if (r.outcome == Outcome::Engaged) {
       ++engaged;
-      ASSERT_TRUE(std::isfinite(r.total_time_s)) << i;
-      ASSERT_NEAR(r.phases.back().end_s, r.total_time_s, 1e-12) << i;
+      ASSERT_TRUE(std::isfinite(r.total_time_s.value())) << i;
+      ASSERT_NEAR(r.phases.back().end_s, r.total_time_s.value(), 1e-12) << i;
     } else {
       ++failed;
       ASSERT_FALSE(r.cause.empty()) << i << " " << name_of(r.outcome);

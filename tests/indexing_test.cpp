@@ -45,7 +45,7 @@ struct Scan {
     o.record_trace = trace;
     sim = std::make_unique<EngagementSimulator>(c, *drag, o);
     prefix = sim->run_to_indexing();
-    ideal_rad = sim->finish(*prefix).alignment_rad;
+    ideal_rad = sim->finish(*prefix).alignment_rad.value_or(kNotGiven); // absent when the run ends before indexing
   }
   // psi_0 = psi_ideal - pitch / 2 + e / R_I (the definition of the offset).
   EngagementResult at_offset(double e_m) {
@@ -59,7 +59,7 @@ TEST(IndexingTipLand, ReferencePointOfTheIndependentImplementation) {
   const EngagementResult r = scan.at_offset(-0.30e-3);
   ASSERT_EQ(r.outcome, Outcome::Engaged) << r.cause;
   EXPECT_TRUE(has_impact(r, "tip land")) << "the contact must reach the tip land";
-  EXPECT_NEAR(r.total_time_s, 0.1224, 0.005 * 0.1224);
+  EXPECT_NEAR(r.total_time_s.value(), 0.1224, 0.005 * 0.1224);
 }
 
 // Across a whole pitch, for three chamfer angles and both directions of the unblocking slip
@@ -82,7 +82,7 @@ TEST_P(IndexingScan, FlankLawNeverRunsPastItsFlank) {
   for (int i = 0; i < 240; ++i) {
     const double e = -0.5 * pitch_m + (i + 0.5) * pitch_m / 240;
     const EngagementResult r = scan.at_offset(e);
-    slip_at_xh = r.indexing_slip_rad_s;
+    slip_at_xh = r.indexing_slip_rad_s.value();
     ASSERT_TRUE(r.outcome == Outcome::Engaged || r.outcome == Outcome::TipStall)
         << "e = " << e * 1e3 << " mm: " << name_of(r.outcome) << ": " << r.cause;
     engaged += r.outcome == Outcome::Engaged;
@@ -94,7 +94,7 @@ TEST_P(IndexingScan, FlankLawNeverRunsPastItsFlank) {
     if (has_impact(r, "tip land")) {
       ++tip_land;
       // The pushed-back contact is on the flank that moves towards the sleeve tooth: d dw < 0.
-      EXPECT_LT(e * r.indexing_slip_rad_s, 0.0) << "e = " << e * 1e3 << " mm";
+      EXPECT_LT(e * r.indexing_slip_rad_s.value(), 0.0) << "e = " << e * 1e3 << " mm";
     }
     double sum = 0;
     for (const auto& p : r.phases) sum += p.end_s - p.start_s;

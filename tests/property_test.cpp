@@ -64,8 +64,6 @@ Case random_case(const cases::CaseSet& set, Sampler& s) {
   return c;
 }
 
-bool finite_or_not_given(double x) { return std::isfinite(x) || std::isnan(x); }
-
 // Every check of one result; returns "" or what failed.
 std::string label(const EngagementResult& r) {
   return r.outcome == Outcome::Engaged ? "engaged" : std::string(name_of(r.outcome)) + "@" + name_of(r.final_phase);
@@ -79,9 +77,9 @@ std::string check_result(const Case& c, const EngagementResult& r) {
                    r.sync_friction_work_j, r.sync_drag_work_j, r.specific_friction_work_j_mm2, r.shift_impulse_ns,
                    r.sleeve_travel_m, r.max_cone_pressure_n_mm2, r.mean_specific_friction_power_w_mm2})
     if (!std::isfinite(x)) return fail("a number that must be finite is not");
-  for (double x : {r.total_time_s, r.sync_time_s, r.contact_slip_rad_s, r.ring_angle_at_contact_rad, r.indexing_slip_rad_s,
-                   r.second_bump_ratio, r.alignment_rad})
-    if (!finite_or_not_given(x)) return fail("an optional number is infinite");
+  for (const std::optional<double>& x : {r.total_time_s, r.sync_time_s, r.contact_slip_rad_s, r.ring_angle_at_contact_rad,
+                                         r.indexing_slip_rad_s, r.second_bump_ratio, r.alignment_rad})
+    if (x && !std::isfinite(*x)) return fail("an optional number is absent or finite, not NaN or infinite");
   for (const auto& i : r.impacts)
     if (!std::isfinite(i.energy_loss_j) || i.energy_loss_j < -1e-9) return fail("impact '" + i.what + "' gains energy");
   if (r.friction_work_j < -1e-12) return fail("negative friction work");
@@ -93,12 +91,12 @@ std::string check_result(const Case& c, const EngagementResult& r) {
     length += r.phases[i].end_s - r.phases[i].start_s;
   }
   if (std::abs(length - r.end_time_s) > 1e-9) return fail("phase lengths do not add up to the end time");
-  if (r.outcome == Outcome::Engaged && std::abs(r.total_time_s - r.end_time_s) > 1e-12) return fail("total != end time");
+  if (r.outcome == Outcome::Engaged && std::abs(r.total_time_s.value() - r.end_time_s) > 1e-12) return fail("total != end time");
   if (r.solver.steps > c.solver.max_steps + 1) return fail("more steps than the budget");
   // Synchronisation: the cone's friction work is the gear's kinetic energy at contact plus the
   // drag's work over the phase (0.5 %, the solver's share at rtol 1e-6 with the real actuator).
   if (given(r.sync_time_s) && r.sync_time_s > 0) {
-    const double kinetic = 0.5 * reflected_inertia_kgm2(c) * r.contact_slip_rad_s * r.contact_slip_rad_s;
+    const double kinetic = 0.5 * reflected_inertia_kgm2(c) * r.contact_slip_rad_s.value() * r.contact_slip_rad_s.value();
     const double expected = kinetic + r.sync_drag_work_j;
     if (std::abs(r.sync_friction_work_j - expected) > 5e-3 * std::abs(expected) + 1e-6)
       return fail("synchronisation energy balance off: " + std::to_string(r.sync_friction_work_j) + " J against " +
@@ -139,9 +137,9 @@ TEST(Properties, RandomValidDesignsAndOperatingPoints) {
       ++counts[label(r_p)];
       const bool pressure_pair = given(first.sync_time_s) && given(r_p.sync_time_s);
       // 1e-4: the accuracy issue 10 asks of every phase end (solver noise, not physics)
-      if (pressure_pair && r_p.sync_time_s > first.sync_time_s * (1 + 1e-4))
+      if (pressure_pair && r_p.sync_time_s > first.sync_time_s.value() * (1 + 1e-4))
         local.push_back("point " + std::to_string(i) + ": 10 % more supply pressure lengthened synchronisation from " +
-                        std::to_string(first.sync_time_s) + " to " + std::to_string(r_p.sync_time_s) + " s");
+                        std::to_string(first.sync_time_s.value()) + " to " + std::to_string(r_p.sync_time_s.value()) + " s");
       // More opposing drag never shortens it (the constant design-rule drag, so only its size changes).
       Case rule = c;
       rule.drag.model = DragModel::Constant;
