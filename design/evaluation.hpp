@@ -30,7 +30,7 @@ struct PointResult {
   std::string outcome;        ///< "engaged", or the first failed alignment's outcome
   constraints::ShiftEvidence evidence; ///< the engagement at the case's own alignment (thermal evidence)
   /// The engagement condition: (limit - slowest) / limit when every alignment engages, else
-  /// minus the failed fraction (docs/decisions.md, "Robust design" items 5 and 13).
+  /// minus the failed fraction (docs/decisions.md, "Design and optimisation" items 14 and 20).
   double margin() const;
 };
 
