@@ -12,7 +12,7 @@ double ShiftKinematics::slip_of(const Transmission& t, double shaft_rad_s) const
 }
 
 double ShiftKinematics::shaft_of(const Transmission& t, double slip_rad_s) const {
-  return t.gear_ratios.at(target - 1) * (output_rad_s + slip_rad_s);
+  return t.gear_ratios.at(target - 1) * (output_rad_s + slip_rad_s); // (D3), w_G = w_o + dw
 }
 
 ShiftKinematics shift_kinematics(const Transmission& t, int target, int previous, double engine_rad_s) {
@@ -22,10 +22,11 @@ ShiftKinematics shift_kinematics(const Transmission& t, int target, int previous
   k.engine_rad_s = engine_rad_s;
   k.differential_rad_s = engine_rad_s / (t.gear_ratios.at(previous - 1) * t.final_drives.at(previous - 1));
   k.output_rad_s = k.differential_rad_s * t.final_drives.at(target - 1);
-  k.sync_shaft_rad_s = t.gear_ratios.at(target - 1) * k.output_rad_s;
+  k.sync_shaft_rad_s = t.gear_ratios.at(target - 1) * k.output_rad_s; // (D4)
   return k;
 }
 
+// The torque balance of the idle input shaft (D6), referred to the target gear (D7).
 DragBreakdown gear_drag(const Transmission& t, const Oil& oil, const DragComponents& on, const ShiftKinematics& k,
                         double w_s, double oil_temperature_k) {
   const OilState s = oil_state(oil, oil_temperature_k);
@@ -54,7 +55,7 @@ DragBreakdown gear_drag(const Transmission& t, const Oil& oil, const DragCompone
     for (double dm : half == 1 ? t.inner_shaft_support_dm_m : t.outer_shaft_support_dm_m)
       b.support_bearings -= sg_abs * drag::bearing_torque_nm(t.support_f0, dm, s.kinematic_viscosity_m2_s, w_s);
   }
-  // The idlers of the idle half turn at w_s / i_m; losses on them are referred to the shaft by / i_m.
+  // The idlers of the idle half turn at w_s / i_m (D5); losses on them are referred to the shaft by / i_m.
   for (int m = 1; m <= t.gear_count(); ++m) {
     if (t.shaft_of(m) != half) continue;
     const double i_m = t.gear_ratios[m - 1];
@@ -72,7 +73,7 @@ DragBreakdown gear_drag(const Transmission& t, const Oil& oil, const DragCompone
       b.windage -= sg_abs * drag::windage_torque_nm(t.idler_pitch_radius_m[m - 1], t.windage_multiplier,
                                                     t.windage_gas_density_kg_m3, t.windage_gas_viscosity_m2_s, w_m) / i_m;
   }
-  // T_D = i_k T_shaft.
+  // T_D = i_k T_shaft (D7).
   b.clutch *= i_k, b.couette *= i_k, b.support_bearings *= i_k, b.intershaft_needles *= i_k;
   b.idler_needles *= i_k, b.churning *= i_k, b.windage *= i_k;
   return b;
@@ -94,6 +95,7 @@ double idle_shaft_speed_rad_s(const Transmission& t, const Oil& oil, const DragC
   return 0.5 * (lo + hi);
 }
 
+// I_FW,k (D21): the idle half and its idlers referred to the target gear.
 double reflected_inertia_kgm2(const Transmission& t, int gear) {
   const int half = t.shaft_of(gear);
   const double i_k = t.gear_ratios.at(gear - 1);

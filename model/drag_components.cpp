@@ -50,7 +50,7 @@ double clutch_pack_torque_isothermal_nm(const ClutchPack& p, double mu, double r
     const double q_full = kPi * h * h * h * c * (ro2 - ri2) / (12.0 * mu * std::log(ro / ri));
     if (p.film_model == FilmModel::Yuan) {
       if (q < q_full) {
-        // Root of p(r) - p_b = 0 on the rising branch (drag.md 5.2), p_b the meniscus pressure.
+        // Root of p(r) - p_b = 0 on the rising branch (drag.md 5.2; p(r) integrates (D15)), p_b the meniscus pressure.
         const double k = 6.0 * mu * q / (kPi * h * h * h);
         auto f = [&](double r) { return 0.5 * c * (r * r - ri2) - k * std::log(r / ri) - capillary_pressure_pa; };
         const double lo0 = std::max(ri, std::sqrt(k / c));

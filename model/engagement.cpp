@@ -120,7 +120,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
     x_unblocked = x_c + c.chamfer.blocking_overlap_m / tan_b;
     x_h = x_unblocked + c.sleeve.second_free_travel_m;
     x_clr = x_h + (c.chamfer.gear_overlap_m - c.chamfer.tip_land_half_width_m) / tan_b;
-    x_end = x_clr + c.sleeve.final_travel_m;
+    x_end = x_clr + c.sleeve.final_travel_m; // (M21)
     mass_free1 = c.sleeve.mass_kg + c.ring.mass_kg;
     inertia_kgm2 = reflected_inertia_kgm2(c);
     inertia_unblock = inertia_kgm2 + c.ring.inertia_kgm2;
@@ -130,8 +130,9 @@ struct EngagementSimulator::Impl final : OdeSystem {
 
   // ---- laws ---------------------------------------------------------------------------------
 
-  double sleeve_force(const double* y) const { return (y[P1] - y[P2]) * area_m2; }
+  double sleeve_force(const double* y) const { return (y[P1] - y[P2]) * area_m2; } // (M9)
 
+  // The two chambers, (M4) and (M5).
   void pressure_rates(double t, const double* y, double* ydot) const {
     if (options.hold_supply_force) {
       ydot[P1] = ydot[P2] = 0;
@@ -192,7 +193,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
     }
   }
 
-  // Phase 2: the sleeve held at x_c, the cone's kinetic torque against the drag.
+  // Phase 2: the sleeve held at x_c, the cone's kinetic torque (M14) against the drag.
   void synchronisation_law(const double* y, double* ydot, Evaluation& e) const {
     const double t_c = lever_m * c.cone.friction_dynamic * std::max(e.sleeve_force_n, 0.0);
     e.cone_torque_nm = -st.sync_sign * t_c;
@@ -214,8 +215,9 @@ struct EngagementSimulator::Impl final : OdeSystem {
     const double v = y[V];
     const double f_sld = ring ? 0.0 : spline_force(td);
     const double t_cone = ring ? 0.0 : kinetic_cone_torque_nm(f_sld, y[DW]);
-    const double t_theta = -dir * (td + t_cone);      // loads opposing that rotation
-    const double k = laws::chamfer_factor(c.chamfer.angle_rad, c.chamfer.friction * laws::smooth_sign(v, kSpeedScaleMs));
+    const double t_theta = -dir * (td + t_cone);      // loads opposing that rotation, (M2) for the ring
+    const double k = laws::chamfer_factor(c.chamfer.angle_rad, c.chamfer.friction * laws::smooth_sign(v, kSpeedScaleMs)); // (M16)
+    // The chamfer couples rotation to travel, R_I d theta = tan(beta) dx (M17): one degree of freedom (M18).
     const double mass = c.sleeve.mass_kg + moved * tan_b / (k * r_i * r_i);
     const double accel = (e.sleeve_force_n - laws::loss_force_n(c.losses, v) - f_sld * laws::smooth_sign(v, kSpeedScaleMs) -
                           t_theta / (k * r_i)) / mass;
@@ -224,12 +226,12 @@ struct EngagementSimulator::Impl final : OdeSystem {
     ydot[V] = accel;
     ydot[DW] = dir * theta_dd;
     ydot[PSI] = y[DW];
-    e.chamfer_force_n = (moved * theta_dd + t_theta) / (k * r_i);
+    e.chamfer_force_n = (moved * theta_dd + t_theta) / (k * r_i); // (M19)
     e.chamfer_torque_nm = dir * k * e.chamfer_force_n * r_i;
     if (ring) {
       const double demand = inertia_kgm2 * theta_dd + t_theta; // what the cone must give the gear
       e.cone_torque_nm = dir * demand;
-      e.lock_margin_nm = lever_m * c.cone.friction_static * std::max(e.chamfer_force_n, 0.0) - std::abs(demand);
+      e.lock_margin_nm = lever_m * c.cone.friction_static * std::max(e.chamfer_force_n, 0.0) - std::abs(demand); // (M15)
     } else {
       e.cone_torque_nm = t_cone;
       ydot[WFRIC] = -t_cone * y[DW];
@@ -584,6 +586,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
 
   // ---- events -------------------------------------------------------------------------------
 
+  // The largest T_D,opp (M1) on the way from `from_slip` to synchronism.
   double largest_opposing_drag(double from_slip) const {
     double largest = -1e300;
     constexpr int kSamples = 64;

@@ -47,28 +47,28 @@ double viscous_cone_torque_nm(const Cone& c, double eta_pa_s, double relative_sp
 /// n_c R_C / sin(alpha): the cone torque per unit friction coefficient and axial force [m].
 inline double cone_lever_m(const Cone& c) { return c.count * c.mean_radius_m / std::sin(c.angle_rad); }
 
-/// Chamfer torque factor k = (1 - mu_e tan b) / (tan b + mu_e): T = k F R_I.
+/// Chamfer torque factor k = (1 - mu_e tan b) / (tan b + mu_e): T = k F R_I (M16).
 inline double chamfer_factor(double angle_rad, double effective_friction) {
   const double t = std::tan(angle_rad);
   return (1.0 - effective_friction * t) / (t + effective_friction);
 }
 
-/// Pi_C = n_c mu_C / sin(alpha) (eq 25).
+/// Pi_C = n_c mu_C / sin(alpha) (M23; the paper's eq 25).
 inline double pi_cone(const Cone& c) { return c.count * c.friction_dynamic / std::sin(c.angle_rad); }
 
-/// Pi_I = k(beta, mu_I) R_I / R_C with the forward factor (eq 25b).
+/// Pi_I = k(beta, mu_I) R_I / R_C with the forward factor (M24; the paper's eq 25b).
 inline double pi_index(const Chamfer& ch, const Cone& c) {
   return chamfer_factor(ch.angle_rad, ch.friction) * ch.pitch_radius_m / c.mean_radius_m;
 }
 
-/// Corrected eq 23: t_sync = |dw_c| I_FW / (T_C - s T_D), held axial force, constant drag.
+/// t_sync = |dw_c| I_FW / (T_C - s T_D), held axial force, constant drag (M26; the paper's eq 23 corrected).
 inline double analytic_sync_time_s(double initial_slip_rad_s, double inertia_kgm2, double cone_torque_nm,
                                    double drag_torque_nm) {
   const double s = initial_slip_rad_s < 0 ? -1.0 : 1.0;
   return std::abs(initial_slip_rad_s) * inertia_kgm2 / (cone_torque_nm - s * drag_torque_nm);
 }
 
-/// Corrected eq 24: t_block = sqrt(2 delta (I_FW + I_R) / (T_B - T_D,theta)), m_S -> 0.
+/// t_block = sqrt(2 delta (I_FW + I_R) / (T_B - T_D,theta)), m_S -> 0 (M27; the paper's eq 24 corrected).
 inline double analytic_unblock_time_s(double ring_angle_rad, double inertia_kgm2, double blocking_torque_nm,
                                       double opposing_drag_nm) {
   return std::sqrt(2.0 * ring_angle_rad * inertia_kgm2 / (blocking_torque_nm - opposing_drag_nm));

@@ -77,7 +77,7 @@ nlohmann::json dragmap_point_json(const model::DragMapPoint& p) {
 // (the paper's Figures 8 and 9).
 std::vector<Figure> dragmap_figures(const std::string& csv, const std::vector<double>& temps_c,
                                     const std::vector<model::DragMapPoint>& points, const std::vector<model::Case>& gears) {
-  // Each gear's binding capacity in Pi_D units: T / (F_A R_C) with its own design.
+  // Each gear's binding capacity in Pi_D units (M25): T / (F_A R_C) with its own design.
   std::map<int, std::pair<double, std::string>> capacity;
   for (const model::Case& c : gears) {
     const double scale = c.actuator.design_force_n() * c.cone.mean_radius_m;
