@@ -9,6 +9,7 @@
 #include <fcntl.h>
 #include <fstream>
 #include <iomanip>
+#include <iostream>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -28,7 +29,14 @@ std::vector<std::string> algorithm_choices() {
   return out;
 }
 
-cases::CaseSet load_cases(const CommonOptions& options) { return case_source(options).resolve(options.sets); }
+cases::CaseSet load_cases(const CommonOptions& options) {
+  cases::CaseSet set = case_source(options).resolve(options.sets);
+  static bool warned = false; // a command that loads twice warns once
+  if (!warned)
+    for (const cases::Diagnostic& w : set.warnings) std::cerr << "syncopt: warning: " << w.str() << "\n";
+  warned = true;
+  return set;
+}
 
 cases::CaseSource case_source(const CommonOptions& options) {
   if (!options.case_path.empty()) return cases::CaseSource::from_file(options.case_path);

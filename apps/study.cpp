@@ -214,6 +214,10 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
   for (const auto& k : s.influences)
     influences.push_back({{"key", k.key}, {"failure_rank_correlation", number_or_null(k.failure_rank_correlation)},
                           {"time_rank_correlation", number_or_null(k.time_rank_correlation)}});
+  std::vector<std::string> feasible_constraints; // what "feasible" asks of a sample besides engaging
+  for (const constraints::ConstraintSpec* spec : study::sample_constraints()) feasible_constraints.emplace_back(spec->name);
+  std::string feasible_words;
+  for (const std::string& n : feasible_constraints) feasible_words += (feasible_words.empty() ? "" : ", ") + n;
   const report::Provenance prov = report::provenance_of(set);
   const nlohmann::json json = with_provenance({{"case", set.source},
                                                {"gear", plan.gear},
@@ -226,6 +230,11 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
                                                {"version", prov.version},
                                                {"keys", keys},
                                                {"alignment", plan.alignment_rad ? nlohmann::json(*plan.alignment_rad) : nlohmann::json("uniform over one pitch")},
+                                               {"feasible", {{"count", s.feasible},
+                                                             {"fraction", s.samples ? static_cast<double>(s.feasible) / static_cast<double>(s.samples) : 0.0},
+                                                             {"interval_95", {s.feasible_interval.low, s.feasible_interval.high}},
+                                                             {"engaged_infeasible", s.engaged_infeasible},
+                                                             {"constraints", feasible_constraints}}},
                                                {"outcomes", outcomes},
                                                {"engaged", s.engaged},
                                                {"total_time_s", {{"mean", number_or_null(s.mean_total_time_s)}, {"quantiles", quantiles}}},
@@ -241,8 +250,13 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
        << options.threads << (options.threads == 1 ? " thread" : " threads") << (ranks > 1 ? " each" : "") << ", syncopt "
        << prov.version << "\n";
   for (const auto& k : plan.keys) text << "  " << k.key << ": " << study::distribution_text(k) << "\n";
-  text << "  tooth alignment: " << (plan.alignment_rad ? std::to_string(*plan.alignment_rad) + " rad" : "uniform over one pitch") << "\n\n"
-       << std::left << std::setw(22) << "outcome" << std::right << std::setw(10) << "count" << std::setw(11) << "fraction"
+  text << "  tooth alignment: " << (plan.alignment_rad ? std::to_string(*plan.alignment_rad) + " rad" : "uniform over one pitch") << "\n\n";
+  const double feasible_fraction = s.samples ? static_cast<double>(s.feasible) / static_cast<double>(s.samples) : 0.0;
+  text << "feasible: " << s.feasible << " of " << s.samples << " samples, " << percent(feasible_fraction) << " %   ["
+       << percent(s.feasible_interval.low) << ", " << percent(s.feasible_interval.high) << "] % (Wilson 95 %)\n"
+       << "  feasible = engaged, and " << feasible_words << " at their required margins (the drag-map constraints are check's)\n"
+       << "  engaged but infeasible: " << s.engaged_infeasible << " (a design constraint violated, a locking cone among them)\n\n"
+       << std::left << std::setw(22) << "simulated outcome" << std::right << std::setw(10) << "count" << std::setw(11) << "fraction"
        << "   95 % interval (Wilson)\n";
   for (const auto& share : s.outcomes)
     text << std::left << std::setw(22) << share.outcome << std::right << std::setw(10) << share.count << std::setw(9)

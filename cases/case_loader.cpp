@@ -349,7 +349,8 @@ const toml::node* leaf_node(const Flat& flat, std::string_view path) {
 }
 
 // The relations between keys (cases/case_relations), once each key is valid on its own.
-void cross_check(const model::Case& c, const Flat& merged, const std::string& context, std::vector<Diagnostic>& diags) {
+void cross_check(const model::Case& c, const Flat& merged, const std::string& context, std::vector<Diagnostic>& diags,
+                 std::vector<Diagnostic>* warnings = nullptr) {
   // A check of several keys is reported where the user last changed one of them: at the
   // `--set` that broke it, not at a file line that is fine on its own.
   auto set_number = [](const std::string& location) {
@@ -372,12 +373,33 @@ void cross_check(const model::Case& c, const Flat& merged, const std::string& co
     auto it = merged.find(path);
     return it == merged.end() ? std::string(path) : it->second.display_path;
   };
-  for (const Violation& v : violations_of(c))
-    diags.push_back({where(v.located_at.empty() ? v.key : v.located_at), display(v.key), v.message});
+  // The key the user changed last among those the relation reads, else the relation's own.
+  auto set_of = [&](const std::string& path) {
+    auto it = merged.find(path);
+    return it == merged.end() ? 0L : set_number(it->second.location);
+  };
+  for (const Violation& v : violations_of(c)) {
+    std::string key = v.key;
+    if (set_of(v.key) == 0)
+      for (const std::string& other : v.also)
+        if (set_of(other) > set_of(key)) key = other;
+    const std::string& at = key != v.key ? key : v.located_at.empty() ? v.key : v.located_at;
+    diags.push_back({where(at), display(key), v.message});
+  }
+  if (warnings)
+    for (const Violation& v : implausible_values(c)) {
+      auto it = merged.find(v.key); // where the value was written: a warning blames no other key
+      Diagnostic d{it == merged.end() ? context : it->second.location, display(v.key), v.message};
+      const bool seen = std::any_of(warnings->begin(), warnings->end(), [&](const Diagnostic& w) {
+        return w.location == d.location && w.key == d.key && w.message == d.message;
+      });
+      if (!seen) warnings->push_back(std::move(d));
+    }
 }
 
 // Resolves one gear from the merged leaves.
-model::Case resolve_gear(const Flat& merged, const std::string& context, std::vector<Diagnostic>& diags) {
+model::Case resolve_gear(const Flat& merged, const std::string& context, std::vector<Diagnostic>& diags,
+                         std::vector<Diagnostic>& warnings) {
   model::Case c;
   const std::size_t before = diags.size();
   std::vector<std::string_view> missing;
@@ -406,7 +428,7 @@ model::Case resolve_gear(const Flat& merged, const std::string& context, std::ve
                                       std::string(missing[2]) + ", ...): is this a syncopt case file? `syncopt case "
                                       "check` on cases/dct6.toml prints every key"});
   }
-  if (diags.size() == before) cross_check(c, merged, context, diags);
+  if (diags.size() == before) cross_check(c, merged, context, diags, &warnings);
   return c;
 }
 
@@ -564,7 +586,7 @@ CaseSet resolve(const CaseSource::Document& doc, const std::vector<std::string>&
     if (auto it = overrides.per_gear.find(number); it != overrides.per_gear.end())
       for (auto& [path, leaf] : it->second) merged[path] = leaf;
     const std::string context = n ? file + ": gear " + std::to_string(n) : file;
-    set.gears.push_back(resolve_gear(merged, context, diags));
+    set.gears.push_back(resolve_gear(merged, context, diags, set.warnings));
   }
   if (const toml::node* name = leaf_node(base, "case.name"); name && name->as_string()) set.name = name->as_string()->get();
   if (overrides.all_gears.count("case.name")) set.name = overrides.all_gears["case.name"].node->value_or(set.name);

@@ -40,6 +40,8 @@ struct CaseSet {
   std::string name;
   int default_gear = 0;
   std::vector<model::Case> gears;
+  /// Values accepted but implausible (cases::implausible_values), each once for all gears.
+  std::vector<Diagnostic> warnings;
 
   /// The case of gear `number`; throws CaseError naming the gears the file has.
   const model::Case& gear(int number) const;

@@ -22,29 +22,31 @@ std::string str(double v) {
 void friction_order(const Case& c, Out& out) {
   if (c.cone.friction_static < c.cone.friction_dynamic)
     out.push_back({"cone.friction_static", "static friction " + str(c.cone.friction_static) + " is below the dynamic friction " +
-                                               str(c.cone.friction_dynamic) + "; accepted [cone.friction_dynamic, 1)", {}});
+                                               str(c.cone.friction_dynamic) + "; accepted [cone.friction_dynamic, 1)", {}, {"cone.friction_dynamic"}});
 }
 
 void viscosity_order(const Case& c, Out& out) {
   if (c.oil.kinematic_viscosity_100c_m2_s >= c.oil.kinematic_viscosity_40c_m2_s)
-    out.push_back({"oil.viscosity_100c_mm2_s", "viscosity at 100 degC must be below the viscosity at 40 degC", {}});
+    out.push_back({"oil.viscosity_100c_mm2_s", "viscosity at 100 degC must be below the viscosity at 40 degC", {}, {"oil.viscosity_40c_mm2_s"}});
 }
 
 void previous_gear_differs(const Case& c, Out& out) {
   if (c.operating.previous_gear == c.gear.number)
     out.push_back({"operating.previous_gear",
-                   "the previous gear must differ from the gear being engaged (" + std::to_string(c.gear.number) + ")", {}});
+                   "the previous gear must differ from the gear being engaged (" + std::to_string(c.gear.number) + ")", {}, {"gear.number"}});
 }
 
 void tip_land_within_overlap(const Case& c, Out& out) {
   if (c.chamfer.tip_land_half_width_m >= c.chamfer.gear_overlap_m)
-    out.push_back({"chamfer.tip_land_half_width_mm", "the tip land half-width must be below the gear chamfer overlap chamfer.gear_overlap_mm", {}});
+    out.push_back({"chamfer.tip_land_half_width_mm", "the tip land half-width must be below the gear chamfer overlap chamfer.gear_overlap_mm", {},
+                   {"chamfer.gear_overlap_mm"}});
 }
 
 void overlap_within_half_pitch(const Case& c, Out& out) {
   const double half_pitch_m = model::kPi * c.chamfer.pitch_radius_m / c.chamfer.teeth;
   if (c.chamfer.gear_overlap_m >= half_pitch_m)
-    out.push_back({"chamfer.gear_overlap_mm", "gear chamfer overlap must be below half the tooth pitch, " + str(half_pitch_m * 1e3) + " mm", {}});
+    out.push_back({"chamfer.gear_overlap_mm", "gear chamfer overlap must be below half the tooth pitch, " + str(half_pitch_m * 1e3) + " mm", {},
+                   {"chamfer.pitch_diameter_mm", "chamfer.teeth"}});
 }
 
 void one_entry_per_gear(const Case& c, Out& out) {
@@ -78,12 +80,13 @@ void previous_gear_on_other_shaft(const Case& c, Out& out) {
 void outer_above_inner(const Case& c, Out& out) {
   const model::Transmission& tr = c.transmission;
   if (tr.couette_outer_radius_m <= tr.couette_inner_radius_m)
-    out.push_back({"shafts.couette_outer_radius_mm", "must exceed shafts.couette_inner_radius_mm", {}});
+    out.push_back({"shafts.couette_outer_radius_mm", "must exceed shafts.couette_inner_radius_mm", {}, {"shafts.couette_inner_radius_mm"}});
   for (const auto& [pack, p] : {std::pair{"clutch1", &tr.clutch1}, std::pair{"clutch2", &tr.clutch2}})
     if (p->outer_radius_m <= p->inner_radius_m)
-      out.push_back({std::string(pack) + ".outer_radius_mm", "must exceed " + std::string(pack) + ".inner_radius_mm", {}});
+      out.push_back({std::string(pack) + ".outer_radius_mm", "must exceed " + std::string(pack) + ".inner_radius_mm", {},
+                     {std::string(pack) + ".inner_radius_mm"}});
   if (tr.max_engine_speed_rad_s <= tr.idle_engine_speed_rad_s)
-    out.push_back({"transmission.max_engine_speed_rpm", "must exceed transmission.idle_engine_speed_rpm", {}});
+    out.push_back({"transmission.max_engine_speed_rpm", "must exceed transmission.idle_engine_speed_rpm", {}, {"transmission.idle_engine_speed_rpm"}});
 }
 
 void cold_point_pairs(const Case& c, Out& out) {
@@ -130,8 +133,10 @@ void cold_limit_pairs(const Case& c, Out& out) {
 void bounds_in_order(const Case& c, Out& out) {
   const model::DesignBounds& b = c.bounds;
   for (const model::DesignVariableInfo& v : model::design_variables())
-    if (b.max(v.id) < b.min(v.id)) out.push_back({std::string(v.max_key), "the upper bound is below the lower bound", {}});
-  if (b.radius_ratio_max < b.radius_ratio_min) out.push_back({"bounds.radius_ratio_max", "the upper bound is below the lower bound", {}});
+    if (b.max(v.id) < b.min(v.id))
+      out.push_back({std::string(v.max_key), "the upper bound is below the lower bound", {}, {std::string(v.min_key)}});
+  if (b.radius_ratio_max < b.radius_ratio_min)
+    out.push_back({"bounds.radius_ratio_max", "the upper bound is below the lower bound", {}, {"bounds.radius_ratio_min"}});
 }
 
 void constant_drag_needs_slip(const Case& c, Out& out) {
@@ -155,7 +160,7 @@ void sleeve_force_matches_hydraulics(const Case& c, Out& out) {
   if (c.actuator.max_sleeve_force_n && std::abs(*c.actuator.max_sleeve_force_n - hydraulic_n) > 0.05 * hydraulic_n)
     out.push_back({"actuator.max_sleeve_force_n", "given " + str(*c.actuator.max_sleeve_force_n) + " N, but supply pressure x piston area is " +
                                                       str(hydraulic_n) + " N; accepted within 5 % of it (or leave the key out to derive it)",
-                   {}});
+                   {}, {"actuator.supply_pressure_bar", "actuator.piston_diameter_mm"}});
 }
 
 } // namespace
@@ -187,6 +192,30 @@ const std::vector<Relation>& case_relations() {
 std::vector<Violation> violations_of(const model::Case& c) {
   std::vector<Violation> out;
   for (const Relation& r : case_relations()) r.check(c, out);
+  return out;
+}
+
+std::vector<Violation> implausible_values(const model::Case& c) {
+  std::vector<Violation> out;
+  for (const model::DesignVariableInfo& v : model::design_variables()) {
+    const double value = model::value_si(c, v.id) / v.si_per_unit;
+    const double lo = c.bounds.min(v.id) / v.si_per_unit, hi = c.bounds.max(v.id) / v.si_per_unit;
+    if (!(lo > 0) || !(hi >= lo) || (value >= lo / 10 && value <= 10 * hi)) continue;
+    const std::string unit = v.unit.empty() ? "" : " " + std::string(v.unit);
+    std::string message = "value " + str(value) + unit + " is far outside its bounds [" + str(lo) + ", " + str(hi) + "]" + unit + " (" +
+                          std::string(v.min_key) + ", " + std::string(v.max_key) + ")";
+    struct Slip {
+      double factor;
+      const char* words;
+    };
+    const std::vector<Slip> slips = v.unit == "mm" ? std::vector<Slip>{{1e3, "metres typed as mm"}, {1e-3, "micrometres typed as mm"}}
+                                    : v.unit == "deg" ? std::vector<Slip>{{180 / model::kPi, "radians typed as degrees"}}
+                                                      : std::vector<Slip>{};
+    for (const Slip& s : slips)
+      if (value * s.factor >= lo && value * s.factor <= hi)
+        message += "; " + std::string(s.words) + "? " + str(value * s.factor) + unit + " would be inside";
+    out.push_back({std::string(v.case_key), message + "; accepted, but check the unit", {}, {}});
+  }
   return out;
 }
 

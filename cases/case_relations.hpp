@@ -13,12 +13,14 @@
 
 namespace syncopt::cases {
 
-/// One relation a case breaks: the key it is reported under, the message, and the key whose
-/// location the message points at (empty: `key`'s own).
+/// One relation a case breaks: the key it is reported under, the message, the key whose
+/// location the message points at (empty: `key`'s own), and the other keys the relation reads:
+/// the loader names the one of them the user changed last instead of `key` when `key` was not.
 struct Violation {
   std::string key;
   std::string message;
   std::string located_at;
+  std::vector<std::string> also = {};
 };
 
 struct Relation {
@@ -31,5 +33,10 @@ const std::vector<Relation>& case_relations();
 
 /// The violations of every relation by `c` (keys each valid on their own).
 std::vector<Violation> violations_of(const model::Case& c);
+
+/// Values accepted but implausible, for a warning: a design variable ten times outside its own
+/// [bounds] (or a tenth of the lower bound), with the unit slip that would bring it inside
+/// (metres or micrometres typed as mm, radians as degrees) when there is one.
+std::vector<Violation> implausible_values(const model::Case& c);
 
 } // namespace syncopt::cases

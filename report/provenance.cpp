@@ -107,7 +107,14 @@ nlohmann::json provenance_json(const Provenance& p) {
           {"date_utc", p.date_utc}, {"case_sha256", p.case_sha256}};
 }
 
-nlohmann::json with_provenance(nlohmann::json json, const cases::CaseSet& set) { return with_provenance(std::move(json), set.gears); }
+nlohmann::json with_provenance(nlohmann::json json, const cases::CaseSet& set) {
+  if (!set.warnings.empty()) { // values accepted but implausible: scripts see what a person sees on stderr
+    nlohmann::json warnings = nlohmann::json::array();
+    for (const cases::Diagnostic& w : set.warnings) warnings.push_back({{"location", w.location}, {"key", w.key}, {"message", w.message}});
+    json["warnings"] = warnings;
+  }
+  return with_provenance(std::move(json), set.gears);
+}
 
 nlohmann::json with_provenance(nlohmann::json json, const std::vector<model::Case>& cases) {
   json["provenance"] = provenance_json(provenance_of(cases));

@@ -27,7 +27,7 @@ Provenance provenance_of(const cases::CaseSet& set);
 Provenance provenance_of(const std::vector<model::Case>& cases);
 nlohmann::json provenance_json(const Provenance& p);
 
-/// `json` with a "provenance" object for the cases it came from.
+/// `json` with a "provenance" object for the cases it came from (and the set's "warnings", if any).
 nlohmann::json with_provenance(nlohmann::json json, const cases::CaseSet& set);
 nlohmann::json with_provenance(nlohmann::json json, const std::vector<model::Case>& cases);
 

@@ -90,7 +90,7 @@ bool known_outcome(const std::string& name) {
 }
 
 std::size_t row_fields(const Sampler& sampler) {
-  return 2 + sampler.plan().keys.size() + 8 + (sampler.plan().margins ? sample_constraints().size() : 0);
+  return 2 + sampler.plan().keys.size() + 9 + (sampler.plan().margins ? sample_constraints().size() : 0);
 }
 
 std::string read_whole(const std::filesystem::path& path) {
@@ -182,7 +182,7 @@ std::string csv_header(const Sampler& sampler) {
   h += ",alignment_rad,outcome,final_phase,end_time_s,total_time_s,sync_time_s,friction_work_j,peak_sleeve_force_n";
   if (sampler.plan().margins)
     for (const constraints::ConstraintSpec* spec : sample_constraints()) h.append(",").append(spec->name).append("_margin");
-  h += ",cause\n";
+  h += ",feasible,cause\n";
   return h;
 }
 
@@ -194,7 +194,7 @@ std::string evaluate_row(const Sampler& sampler, std::uint64_t index) {
   if (!problem.empty()) {
     row.append(",").append(kRejectedOutcome).append(",,,,,,");
     if (sampler.plan().margins) row.append(sample_constraints().size(), ',');
-    row.append(",").append(csv_field(problem)).append("\n");
+    row.append(",,").append(csv_field(problem)).append("\n"); // feasible: empty, not a design
     return row;
   }
   const model::EngagementResult r = model::EngagementSimulator(c, drag_for(c)).simulate();
@@ -204,11 +204,17 @@ std::string evaluate_row(const Sampler& sampler, std::uint64_t index) {
   put_number(row, r.sync_time_s);
   put_number(row, r.friction_work_j);
   put_number(row, r.peak_sleeve_force_n);
-  if (sampler.plan().margins) {
-    static const std::vector<model::DragMapPoint> no_map;
-    static const std::vector<constraints::ShiftEvidence> no_shifts;
-    for (const constraints::ConstraintSpec* spec : sample_constraints()) put_number(row, spec->evaluate({c, no_map, no_shifts}).margin);
+  // Feasible: engaged and every design-only constraint at its required margin (the drag-map and
+  // thermal constraints are check's: a sample has no map).
+  static const std::vector<model::DragMapPoint> no_map;
+  static const std::vector<constraints::ShiftEvidence> no_shifts;
+  bool feasible = r.outcome == model::Outcome::Engaged;
+  for (const constraints::ConstraintSpec* spec : sample_constraints()) {
+    const double margin = spec->evaluate({c, no_map, no_shifts}).margin;
+    feasible = feasible && margin >= 0;
+    if (sampler.plan().margins) put_number(row, margin);
   }
+  row.append(feasible ? ",1" : ",0");
   std::string cause = r.cause;
   std::replace(cause.begin(), cause.end(), '\n', ' '); // one row, one line
   row.append(",").append(csv_field(cause)).append("\n"); // appended: see distribution_text on -Wrestrict
@@ -394,7 +400,7 @@ StudySummary summarise(const Sampler& sampler, const std::filesystem::path& csv)
   while (std::getline(in, line)) {
     const std::vector<std::string> f = split_csv_line(line);
     const std::size_t margins = sampler.plan().margins ? sample_constraints().size() : 0;
-    if (f.size() != outcome_at + 8 + margins) throw std::invalid_argument(csv.string() + ": row " + std::to_string(s.samples) + " is incomplete");
+    if (f.size() != outcome_at + 9 + margins) throw std::invalid_argument(csv.string() + ": row " + std::to_string(s.samples) + " is incomplete");
     ++counts[f[outcome_at]];
     ++s.samples;
     if (f[outcome_at] == kRejectedOutcome) continue; // not a shift: in the fractions, not in the rankings
@@ -406,6 +412,9 @@ StudySummary summarise(const Sampler& sampler, const std::filesystem::path& csv)
     }
     ++shifts;
     const bool engaged = f[outcome_at] == model::name_of(model::Outcome::Engaged);
+    const bool feasible = f[outcome_at + 7 + margins] == "1";
+    s.feasible += feasible ? 1 : 0;
+    s.engaged_infeasible += engaged && !feasible ? 1 : 0;
     failed.push_back(engaged ? 0.0 : 1.0);
     for (std::size_t i = 0; i < keys; ++i) {
       values[i].push_back(field_number(f[1 + i]));
@@ -435,6 +444,7 @@ StudySummary summarise(const Sampler& sampler, const std::filesystem::path& csv)
     s.smallest_margins = smallest;
   }
   s.engaged = totals.size();
+  s.feasible_interval = wilson_interval(s.feasible, s.samples);
   double sum = 0;
   for (double t : totals) sum += t;
   s.mean_total_time_s = totals.empty() ? std::nan("") : sum / static_cast<double>(totals.size());

@@ -116,6 +116,11 @@ struct StudySummary {
   std::uint64_t samples = 0;
   std::vector<OutcomeShare> outcomes;     ///< most frequent first
   std::uint64_t engaged = 0;
+  /// The verdict: engaged and every design-only constraint (sample_constraints()) at its required
+  /// margin; of all samples, rejected ones counted as not feasible.
+  std::uint64_t feasible = 0;
+  Interval feasible_interval;
+  std::uint64_t engaged_infeasible = 0; ///< engaged, but a design-only constraint violated (a locking cone among them)
   double mean_total_time_s = 0;           ///< of the engaged
   std::vector<double> total_time_quantiles_s; ///< at kQuantiles, of the engaged
   std::vector<KeyInfluence> influences;   ///< strongest failure correlation first

@@ -21,6 +21,7 @@ add_executable(syncopt_tests
   study_test.cpp
   reliability_test.cpp
   tables_test.cpp
+  answers_test.cpp
 )
 if(SYNCOPT_MPI)
   target_sources(syncopt_tests PRIVATE study_mpi_test.cpp)

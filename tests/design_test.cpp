@@ -224,7 +224,7 @@ TEST(Registry, OneListOfNamesForCheckOptimiseAndTheTests) {
   const std::string columns = test::read_text(dir / "s" / "study.csv").substr(0, test::read_text(dir / "s" / "study.csv").find('\n'));
   std::string margin_columns;
   for (const std::string& n : design_only) margin_columns += "," + n + "_margin";
-  EXPECT_NE(columns.find(margin_columns + ",cause"), std::string::npos) << columns;
+  EXPECT_NE(columns.find(margin_columns + ",feasible,cause"), std::string::npos) << columns;
   // The design problem's conditions are the registry's optimiser conditions, then one
   // engagement condition per point.
   const model::Case c = dct6_gear(4);

@@ -94,7 +94,7 @@ INSTANTIATE_TEST_SUITE_P(
         Probe{"set_case_base", "case check --set case.base=dct6.toml", 2, "not with --set"},
         Probe{"sweep_checks_all_values_first", "sweep --param cone.angle_deg --values 7,nan", 2, "cone.angle_deg=nan", "sweep: cone.angle_deg = 7"},
         Probe{"set_cross_check_points_at_set", "case check --set cone.friction_dynamic=0.2", 2,
-              "--set #1 'cone.friction_dynamic=0.2': cone.friction_static: static friction 0.11 is below"},
+              "--set #1 'cone.friction_dynamic=0.2': cone.friction_dynamic: static friction 0.11 is below"}, // the key set is named
         // 2.10 a transmission without an idle equilibrium is its own outcome
         Probe{"no_idle_equilibrium",
               "simulate --set drag.clutch=false --set drag.couette=false --set drag.bearings=false --set drag.churning=false "

@@ -313,7 +313,7 @@ TEST(StudyCommand, MarginsAreTheConstraintModulesOwn) {
                                           dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string csv = test::read_text(dir / "s" / "study.csv");
-  ASSERT_NE(csv.find(",cone_lock_margin,blocking_margin,geometry_margin,cause\n"), std::string::npos);
+  ASSERT_NE(csv.find(",cone_lock_margin,blocking_margin,geometry_margin,feasible,cause\n"), std::string::npos);
   // Sample 0 by hand: its case through the constraint modules.
   const test::CliResult sample = test::run_cli("study --samples 200 --margins --vary cone.friction_static=normal:0.008 "
                                                "--vary cone.angle_deg=normal:0.3 --sample 0", dir);
@@ -337,6 +337,43 @@ TEST(StudyCommand, MarginsAreTheConstraintModulesOwn) {
   EXPECT_EQ(j.at("margins")[0].at("below_zero").get<int>(), below);
   EXPECT_GT(below, 0);
   EXPECT_LT(below, shifts);
+}
+
+// A sample is feasible when it engages and every design-only constraint holds its required margin:
+// checked against the constraint modules applied to each sample's own case, and the summary's
+// counts against the file. Samples whose cone locks engage in the simulation but are not feasible.
+TEST(StudyCommand, FeasibleIsEngagedWithEveryDesignMarginAndTheSummaryLeadsWithIt) {
+  const auto dir = test::scratch_dir("study_feasible");
+  const std::string plan = "study --samples 200 --vary cone.friction_static=normal:0.008 --vary cone.angle_deg=normal:0.3";
+  const test::CliResult r = test::run_cli("--json --out '" + (dir / "s").string() + "' " + plan, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string csv = test::read_text(dir / "s" / "study.csv");
+  ASSERT_NE(csv.find(",peak_sleeve_force_n,feasible,cause\n"), std::string::npos);
+  int feasible = 0, engaged_infeasible = 0, locked_engaged = 0;
+  for (int k = 0; k < 200; ++k) {
+    const std::vector<std::string> f = row_fields(csv, k);
+    ASSERT_GE(f.size(), 12u); // an empty cause may end the row
+    const bool engaged = f.at(4) == "engaged", in_file = f.at(11) == "1";
+    feasible += in_file;
+    engaged_infeasible += engaged && !in_file;
+    if (k >= 24 || f.at(4) == "rejected_sample") continue; // the first 24 designs by hand: each case through the modules
+    const test::CliResult sample = test::run_cli(plan + " --sample " + std::to_string(k), dir);
+    ASSERT_EQ(sample.exit_code, 0) << sample.err;
+    const model::Case c = cases::load_case_text(sample.out, "sample").gears.front();
+    const bool lock_ok = constraints::cone_lock(c).margin >= 0;
+    const bool by_hand = engaged && lock_ok && constraints::blocking(c).margin >= 0 && constraints::geometry(c).margin >= 0;
+    EXPECT_EQ(in_file, by_hand) << "sample " << k;
+    locked_engaged += engaged && !lock_ok;
+  }
+  EXPECT_GT(locked_engaged, 0) << "the plan should lock some cones among the first samples";
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("feasible").at("count").get<int>(), feasible);
+  EXPECT_EQ(j.at("feasible").at("engaged_infeasible").get<int>(), engaged_infeasible);
+  EXPECT_NEAR(j.at("feasible").at("fraction").get<double>(), feasible / 200.0, 1e-12);
+  EXPECT_EQ(j.at("feasible").at("constraints"), (nlohmann::json{"cone_lock", "blocking", "geometry"}));
+  const std::string text = test::read_text(dir / "s" / "summary.txt");
+  EXPECT_NE(text.find("feasible: " + std::to_string(feasible) + " of 200 samples"), std::string::npos) << text;
+  EXPECT_LT(text.find("feasible: "), text.find("simulated outcome")) << "the verdict leads";
 }
 
 TEST(StudyCommand, BadOptionsExitTwoWithNothingWritten) {
