@@ -5,6 +5,7 @@ add_library(syncopt_app STATIC
   simulate.cpp
   dragmap.cpp
   check.cpp
+  compare.cpp
   whatif.cpp
   maps.cpp
   optimise.cpp

@@ -29,6 +29,11 @@ int run_dragmap(const CommonOptions& options, const std::string& gear_choice, co
 /// strict: exit 1 when anything is infeasible.
 int run_check(const CommonOptions& options, const std::string& gear_choice, const std::vector<double>& oil_temps_c, bool strict);
 
+/// `syncopt check --compare A B`: the two case files (each with the --set overrides) side by side
+/// per selected gear: verdicts, engagement times, margins and their change, the keys that differ.
+int run_check_compare(const CommonOptions& options, const std::string& gear_choice, const std::vector<double>& oil_temps_c,
+                      const std::string& a_path, const std::string& b_path);
+
 /// `syncopt whatif --oil-temp C...`: every gear at other oil temperatures beside the nominal one.
 int run_whatif(const CommonOptions& options, const std::string& gear_choice, const std::vector<double>& oil_temps_c);
 

@@ -115,7 +115,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   check_gears_cmd->add_option("--oil-temp", check_temps_c_text, "drag-map oil temperatures [degC], comma-separated (default: the case's constraints.oil_temps_c)")
       ->check(finite_list_in(kOilTemps));
-  check_gears_cmd->add_flag("--strict", strict, "exit 1 when anything is infeasible");
+  CLI::Option* strict_flag = check_gears_cmd->add_flag("--strict", strict, "exit 1 when anything is infeasible");
+  std::vector<std::string> compare_paths;
+  check_gears_cmd->add_option("--compare", compare_paths, "two case files A B: margins, times and keys side by side (instead of --case)")
+      ->expected(2)
+      ->check(non_empty_path())
+      ->excludes(strict_flag);
 
   CLI::App* whatif_cmd = app.add_subcommand("whatif", "every gear at other oil temperatures: what flips, what restores it")->fallthrough();
   std::string whatif_gear = "all";
@@ -236,6 +241,10 @@ int main(int argc, char** argv) {
     }
     if (*simulate_cmd)
       return syncopt::apps::run_simulate(common, gear, simulate_cmd->count("--alignment") ? std::optional(alignment_rad) : std::nullopt);
+    if (*check_gears_cmd && !compare_paths.empty()) {
+      if (!common.case_path.empty()) throw std::invalid_argument("check --compare takes the two case files itself; leave out --case");
+      return syncopt::apps::run_check_compare(common, check_gear, as_list(check_temps_c_text, kOilTemps), compare_paths[0], compare_paths[1]);
+    }
     if (*check_gears_cmd) return syncopt::apps::run_check(common, check_gear, as_list(check_temps_c_text, kOilTemps), strict);
     if (*sweep_cmd) {
       if (!sweep_values_text.empty()) (void)syncopt::cases::split_list("", sweep_values_text, &sweep.values);

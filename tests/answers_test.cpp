@@ -65,5 +65,50 @@ TEST(Issue22Plausibility, ABrokenRelationIsBlamedOnTheKeyTheUserSet) {
   }
 }
 
+// check --compare: each side's margins are check's own for that file; the difference and the keys
+// that differ follow.
+TEST(Issue22Compare, TwoVariantsSideBySideAgreeWithCheckOfEach) {
+  const auto dir = test::scratch_dir("compare");
+  std::string b = test::read_text(test::bundled_case("dct6.toml"));
+  const std::size_t at = b.find("\nangle_deg = 7.0");
+  ASSERT_NE(at, std::string::npos);
+  b.replace(at, 16, "\nangle_deg = 6.8");
+  test::write_text(dir / "b.toml", b);
+  const std::string a_path = test::bundled_case("dct6.toml").string(), b_path = (dir / "b.toml").string();
+  const test::CliResult r = test::run_cli("--json check --gear 4 --compare '" + a_path + "' '" + b_path + "'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const test::CliResult ca = test::run_cli("--json --case '" + a_path + "' check --gear 4", dir);
+  const test::CliResult cb = test::run_cli("--json --case '" + b_path + "' check --gear 4", dir);
+  ASSERT_LE(ca.exit_code, 1) << ca.err;
+  ASSERT_LE(cb.exit_code, 1) << cb.err;
+  const nlohmann::json ja = nlohmann::json::parse(ca.out).at("gears")[0], jb = nlohmann::json::parse(cb.out).at("gears")[0];
+  const nlohmann::json& g = j.at("gears")[0];
+  EXPECT_EQ(g.at("gear"), 4);
+  EXPECT_EQ(g.at("a").at("feasible"), ja.at("feasible"));
+  EXPECT_EQ(g.at("b").at("engagement_time_s"), jb.at("engagement_time_s"));
+  ASSERT_EQ(g.at("constraints").size(), ja.at("constraints").size());
+  for (std::size_t k = 0; k < ja.at("constraints").size(); ++k) {
+    const nlohmann::json& c = g.at("constraints")[k];
+    EXPECT_EQ(c.at("name"), ja.at("constraints")[k].at("name"));
+    EXPECT_EQ(c.at("margin_a").get<double>(), ja.at("constraints")[k].at("margin").get<double>());
+    EXPECT_EQ(c.at("margin_b").get<double>(), jb.at("constraints")[k].at("margin").get<double>());
+    EXPECT_DOUBLE_EQ(c.at("difference").get<double>(), c.at("margin_b").get<double>() - c.at("margin_a").get<double>());
+  }
+  ASSERT_EQ(g.at("changed").size(), 1u) << g.at("changed").dump();
+  EXPECT_EQ(g.at("changed")[0].at("key"), "cone.angle_deg");
+  EXPECT_EQ(g.at("changed")[0].at("a").get<double>(), 7.0);
+  EXPECT_EQ(g.at("changed")[0].at("b").get<double>(), 6.8);
+  // The text says the same, and bad uses are exit 2.
+  const test::CliResult text = test::run_cli("check --gear 4 --compare '" + a_path + "' '" + b_path + "'", dir);
+  EXPECT_NE(text.out.find("cone.angle_deg: 7.0 -> 6.8"), std::string::npos) << text.out;
+  EXPECT_EQ(test::run_cli("--case '" + a_path + "' check --compare '" + a_path + "' '" + b_path + "'", dir).exit_code, 2);
+  EXPECT_EQ(test::run_cli("check --compare '" + a_path + "'", dir).exit_code, 2);
+  EXPECT_EQ(test::run_cli("check --strict --compare '" + a_path + "' '" + b_path + "'", dir).exit_code, 2);
+  const test::CliResult missing = test::run_cli("check --compare '" + a_path + "' '" + (dir / "none.toml").string() + "'", dir);
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("none.toml"), std::string::npos) << missing.err;
+}
+
 } // namespace
 } // namespace syncopt
