@@ -5,10 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "cases/case_loader.hpp"
 #include "cases/case_relations.hpp"
+#include "design/nearest_fix.hpp"
 #include "tests/support/run_cli.hpp"
 
 namespace syncopt {
@@ -108,6 +111,69 @@ TEST(Issue22Compare, TwoVariantsSideBySideAgreeWithCheckOfEach) {
   const test::CliResult missing = test::run_cli("check --compare '" + a_path + "' '" + (dir / "none.toml").string() + "'", dir);
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("none.toml"), std::string::npos) << missing.err;
+}
+
+// The smallest fix by optimisation against a brute-force grid over the variables the fix moves
+// (gear 1 of dct6 fails block-out and indexing, the chamfer's k R_I; the radius-ratio bound makes
+// the cone diameter move with the pitch diameter): no feasible grid point is nearer than the fix
+// by more than a grid cell's diagonal.
+TEST(Issue22SmallestFix, NoFeasibleGridPointIsNearerThanTheFix) {
+  const model::Case c = cases::load_case_file(test::bundled_case("dct6.toml")).gear(1);
+  optim::SolverOptions options;
+  options.max_evaluations = 300;
+  options.threads = 2;
+  const std::vector<design::DesignFix> fixes = design::smallest_fixes(c, 2, options);
+  ASSERT_FALSE(fixes.empty());
+  const design::DesignFix& best = fixes.front();
+  ASSERT_TRUE(best.feasible);
+  // Brute force over the variables the fix moved by more than 1 % of their span, the others held.
+  design::SynchroniserProblem problem(c, c.cone.count, design::Objective::Design, 2);
+  const std::vector<optim::Variable> v = problem.variables();
+  const std::vector<double> x0 = problem.start();
+  std::vector<std::size_t> moved;
+  for (std::size_t i = 0; i < 4; ++i)
+    if (std::abs(best.x[i] - x0[i]) > 0.01 * (v[i].upper - v[i].lower)) moved.push_back(i);
+  ASSERT_GE(moved.size(), 2u);
+  ASSERT_LE(moved.size(), 3u);
+  double nearest = INFINITY;
+  const int n = 10;
+  const int cells = moved.size() == 2 ? (n + 1) * (n + 1) : (n + 1) * (n + 1) * (n + 1);
+  for (int k = 0; k < cells; ++k) {
+    std::vector<double> x = x0;
+    int rest = k;
+    for (std::size_t m : moved) {
+      x[m] = v[m].lower + (v[m].upper - v[m].lower) * (rest % (n + 1)) / n;
+      rest /= n + 1;
+    }
+    const double d = design::scaled_distance(problem, x);
+    if (d >= nearest) continue;
+    if (problem.evaluator().recheck(problem.evaluator().evaluate(problem.design(x))).feasible) nearest = d;
+  }
+  ASSERT_TRUE(std::isfinite(nearest)) << "the grid finds a feasible design";
+  EXPECT_LE(best.distance, nearest + std::sqrt(static_cast<double>(moved.size())) / n) << "within a grid cell's diagonal";
+}
+
+// check's fixes are ready to apply: the first fix's --set line makes the gear feasible.
+TEST(Issue22SmallestFix, CheckPrintsAFixThatRestoresTheGearWhenApplied) {
+  const auto dir = test::scratch_dir("fix_applied");
+  const test::CliResult r = test::run_cli(dct6() + "--json check --gear 1", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json g = nlohmann::json::parse(r.out).at("gears")[0];
+  ASSERT_FALSE(g.at("feasible").get<bool>());
+  ASSERT_TRUE(g.contains("fixes"));
+  ASSERT_FALSE(g.at("fixes").empty());
+  const nlohmann::json& fix = g.at("fixes")[0];
+  EXPECT_TRUE(fix.at("feasible").get<bool>());
+  EXPECT_FALSE(fix.at("changes").empty());
+  for (const auto& c : fix.at("changes")) EXPECT_NE(c.at("from"), c.at("to")) << "never a no-op";
+  const std::string set = fix.at("set").get<std::string>();
+  EXPECT_EQ(set.rfind("--set gears.1.", 0), 0u) << set;
+  const test::CliResult applied = test::run_cli(dct6() + set + " --json check --gear 1", dir);
+  ASSERT_EQ(applied.exit_code, 0) << applied.err;
+  const nlohmann::json after = nlohmann::json::parse(applied.out).at("gears")[0];
+  EXPECT_TRUE(after.at("feasible").get<bool>()) << set;
+  EXPECT_EQ(after.at("engagement_time_s"), fix.at("engagement_time_s"));
+  EXPECT_FALSE(after.contains("fixes")) << "a feasible gear needs none";
 }
 
 } // namespace

@@ -1,0 +1,94 @@
+#include "design/nearest_fix.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace syncopt::design {
+namespace {
+
+// The design problem with the squared scaled distance from the case's design as its objective,
+// over the variables in `free` (the others held at the case's values).
+class NearestProblem final : public optim::Problem {
+ public:
+  NearestProblem(SynchroniserProblem& base, std::vector<std::size_t> free) : base_(base), free_(std::move(free)), x0_(base.start()) {
+    for (const optim::Variable& v : base_.variables()) span_.push_back(v.upper - v.lower);
+  }
+  std::vector<optim::Variable> variables() const override {
+    const std::vector<optim::Variable> all = base_.variables();
+    std::vector<optim::Variable> out;
+    for (std::size_t i : free_) out.push_back(all[i]);
+    return out;
+  }
+  std::vector<std::string> constraint_names() const override { return base_.constraint_names(); }
+  std::vector<double> full(const std::vector<double>& x) const {
+    std::vector<double> out = x0_;
+    for (std::size_t k = 0; k < free_.size(); ++k) out[free_[k]] = x[k];
+    return out;
+  }
+  optim::PointValues evaluate(const std::vector<double>& x) override {
+    const std::vector<double> at = full(x);
+    optim::PointValues v = base_.evaluate(at);
+    v.objective = 0;
+    for (std::size_t k = 0; k < free_.size(); ++k) v.objective += std::pow((at[free_[k]] - x0_[free_[k]]) / span_[free_[k]], 2);
+    return v;
+  }
+  bool concurrent_evaluation() const override { return base_.concurrent_evaluation(); }
+
+ private:
+  SynchroniserProblem& base_;
+  std::vector<std::size_t> free_;
+  std::vector<double> x0_, span_;
+};
+
+} // namespace
+
+double scaled_distance(const SynchroniserProblem& problem, const std::vector<double>& x) {
+  const std::vector<optim::Variable> v = problem.variables();
+  const std::vector<double> x0 = problem.start();
+  double sum = 0;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(kGeometryVariables); ++i)
+    sum += std::pow((x[i] - x0[i]) / (v[i].upper - v[i].lower), 2);
+  return std::sqrt(sum);
+}
+
+std::vector<DesignFix> smallest_fixes(const model::Case& c, int alignments, const optim::SolverOptions& options) {
+  SynchroniserProblem base(c, c.cone.count, Objective::Design, alignments);
+  const std::vector<optim::Variable> variables = base.variables();
+  std::vector<std::vector<std::size_t>> searches = {{}};
+  for (std::size_t i = 0; i < static_cast<std::size_t>(kGeometryVariables); ++i) searches.front().push_back(i), searches.push_back({i});
+  std::vector<DesignFix> out;
+  for (const std::vector<std::size_t>& free : searches) {
+    NearestProblem problem(base, free);
+    const optim::SolveResult r = optim::solve(problem, options);
+    DesignFix f;
+    for (std::size_t i : free) f.free.push_back(variables[i].name);
+    f.x = problem.full(r.x);
+    // On the manufacturing grid as a drawing states it: a move below half a step is no move, a
+    // larger one rounds away from the case's value (deeper into the feasible side of the boundary
+    // the solver stopped on), inside the bounds.
+    const std::vector<double> x_case = base.start();
+    for (std::size_t i = 0; i < static_cast<std::size_t>(kGeometryVariables); ++i) {
+      const double step = model::design_variables()[i].manufacturing_step, dx = f.x[i] - x_case[i];
+      if (std::abs(dx) < step / 2) f.x[i] = x_case[i];
+      else f.x[i] = std::clamp(std::round((dx > 0 ? std::ceil(f.x[i] / step - 1e-9) : std::floor(f.x[i] / step + 1e-9)) * step * 1e9) / 1e9,
+                               variables[i].lower, variables[i].upper);
+    }
+    f.status = r.status;
+    f.evaluations = r.evaluations;
+    f.distance = scaled_distance(base, f.x);
+    const std::vector<double> x0 = base.start();
+    for (std::size_t i = 0; i < static_cast<std::size_t>(kGeometryVariables); ++i)
+      if (f.x[i] != x0[i])
+        f.changes.push_back({std::string(model::design_variables()[i].case_key), variables[i].unit, x0[i], f.x[i]});
+    if (f.changes.empty()) continue; // never a no-op
+    f.recheck = base.evaluator().recheck(base.evaluator().evaluate(base.design(f.x)));
+    f.feasible = f.recheck.feasible;
+    out.push_back(std::move(f));
+  }
+  std::stable_sort(out.begin(), out.end(), [](const DesignFix& a, const DesignFix& b) {
+    return a.feasible != b.feasible ? a.feasible : a.distance < b.distance;
+  });
+  return out;
+}
+
+} // namespace syncopt::design

@@ -1,0 +1,41 @@
+#pragma once
+// The smallest fix of a failing gear, by optimisation (issue 22, item 1): the feasible design
+// nearest to the case's, distance measured in the design variables scaled by their bounds' spans,
+// subject to every margin the optimiser sees (the registry's conditions over the evaluator's drag
+// map and the design shift's engagement at its tooth alignments), re-checked as `check` would.
+// First over every design variable, then each variable alone; feasible fixes ranked by distance.
+
+#include <string>
+#include <vector>
+
+#include "design/synchroniser_problem.hpp"
+#include "optim/solve.hpp"
+
+namespace syncopt::design {
+
+/// One changed design variable, in its unit.
+struct FixChange {
+  std::string key;  ///< case key, "chamfer.angle_deg"
+  std::string unit;
+  double from = 0, to = 0;
+};
+
+struct DesignFix {
+  std::vector<std::string> free; ///< the variables the search could move
+  std::vector<double> x;         ///< the fix, every design variable in its unit
+  std::vector<FixChange> changes;///< those that moved (by half a manufacturing step or more)
+  double distance = 0;           ///< sqrt(sum ((x - x0) / span)^2) over the variables
+  bool feasible = false;         ///< the re-check's verdict
+  constraints::GearAssessment recheck;
+  optim::SolveStatus status = optim::SolveStatus::Failed;
+  int evaluations = 0;
+};
+
+/// The fixes of `c` (with its own cone count): over all variables, then each alone; the
+/// feasible ones first, nearest first; a "fix" that changes nothing is dropped.
+std::vector<DesignFix> smallest_fixes(const model::Case& c, int alignments, const optim::SolverOptions& options);
+
+/// The scaled distance of design x from the case's design (the fix's objective, squared root).
+double scaled_distance(const SynchroniserProblem& problem, const std::vector<double>& x);
+
+} // namespace syncopt::design
