@@ -108,6 +108,9 @@ TEST(Issue22Compare, TwoVariantsSideBySideAgreeWithCheckOfEach) {
   EXPECT_EQ(test::run_cli("--case '" + a_path + "' check --compare '" + a_path + "' '" + b_path + "'", dir).exit_code, 2);
   EXPECT_EQ(test::run_cli("check --compare '" + a_path + "'", dir).exit_code, 2);
   EXPECT_EQ(test::run_cli("check --strict --compare '" + a_path + "' '" + b_path + "'", dir).exit_code, 2);
+  const test::CliResult empty = test::run_cli("check --compare '" + a_path + "' ''", dir);
+  EXPECT_EQ(empty.exit_code, 2) << empty.err;
+  EXPECT_NE(empty.err.find("--compare"), std::string::npos) << empty.err;
   const test::CliResult missing = test::run_cli("check --compare '" + a_path + "' '" + (dir / "none.toml").string() + "'", dir);
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("none.toml"), std::string::npos) << missing.err;
