@@ -88,7 +88,9 @@ std::string assessment_table(const std::vector<constraints::GearAssessment>& all
     os << "\n";
   }
   os << "\ntooth alignments of the design shift (" << all.front().alignments.pitch_samples
-     << " over one pitch, then tip on tip and a flank beside the tip on either side; feasible needs all engaged):\n";
+     << " over one pitch, then tip on tip and a flank beside the tip on either side; failing bands located from "
+     << all.front().alignments.bands.scanned << " over the pitch; feasible needs at most "
+     << all.front().alignments.allowed_failing_fraction * 100 << " % of the pitch failing):\n";
   for (const auto& a : all) {
     os << "  gear " << a.design.gear.number << ": " << a.alignments.pitch_engaged() << " of " << a.alignments.pitch_samples
        << " over the pitch engaged";
@@ -99,7 +101,7 @@ std::string assessment_table(const std::vector<constraints::GearAssessment>& all
         os << "; first failing " << a.alignments.runs[k].what << ": " << model::name_of(a.alignments.runs[k].result.outcome);
         break;
       }
-    os << "\n";
+    os << "\n    " << report::bands_text(a.alignments) << "\n";
   }
   os << "\nmargins: (limit - value) / limit; '!' marks a violated constraint. Worst points:\n";
   for (const auto& a : all)

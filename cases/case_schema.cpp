@@ -274,6 +274,8 @@ std::vector<KeySpec> make_schema() {
   s.back().offset = 273.15;
   s.push_back(integer("constraints.map_speeds", 2, 1000, [](Case& c) -> int& { return c.requirements.map_speeds; }, "engine speeds of the drag map, idle to maximum"));
   s.push_back(optional(integer("constraints.check_alignments", 1, 64, [](Case& c) -> int& { return c.requirements.check_alignments; }, "tooth alignments over one pitch at which check simulates the design shift (besides tip on tip and the flank extremes)"), 8));
+  s.push_back(optional(integer("constraints.alignment_scan", 16, 4096, [](Case& c) -> int& { return c.requirements.alignment_scan; }, "tooth alignments over one pitch at which check locates the failing bands (resolution: pitch / scan)"), 240));
+  s.push_back(optional(num("constraints.max_failing_alignments_pct", "%", 0, kClosed, 100, kOpen, 0.01, [](Case& c) -> double& { return c.requirements.max_failing_alignment_fraction; }, "share of the pitch's alignments at which a shift may fail (a tip stall the shift control retries)"), 1.0));
 
   for (const model::DesignVariableInfo& v : model::design_variables()) {
     s.push_back(design_bound(v, false));

@@ -5,6 +5,7 @@ add_library(syncopt_constraints
   drag_limits.cpp
   geometry.cpp
   thermal.cpp
+  alignment_bands.cpp
   assessment.cpp
   registry.cpp
 )

@@ -3,6 +3,7 @@
 #include "constraints/registry.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "model/drag_torque.hpp"
@@ -75,11 +76,23 @@ AlignmentCoverage alignment_coverage(const model::Case& c) {
     const double psi = sim.alignment_for_offset(*prefix, offset_m);
     cov.runs.push_back({what, psi, sim.finish(*prefix, psi)});
   }
+  const double pitch_rad = 2.0 * model::kPi / c.chamfer.teeth;
+  cov.allowed_failing_fraction = c.requirements.max_failing_alignment_fraction;
+  cov.bands = failing_bands(sim, *prefix, pitch_rad, c.requirements.alignment_scan);
+  for (const AlignmentRun& run : cov.runs) {
+    if (run.result.outcome == model::Outcome::Engaged) continue;
+    const double psi = run.alignment_rad - pitch_rad * std::floor(run.alignment_rad / pitch_rad); // into [0, pitch)
+    const auto inside = [&](const AlignmentBand& b) {
+      return (psi >= b.from_rad && psi <= b.to_rad) || (psi + pitch_rad >= b.from_rad && psi + pitch_rad <= b.to_rad);
+    };
+    if (std::none_of(cov.bands.bands.begin(), cov.bands.bands.end(), inside))
+      cov.bands.bands.push_back(band_around(sim, *prefix, psi, model::name_of(run.result.outcome), pitch_rad / c.requirements.alignment_scan));
+  }
   return cov;
 }
 
 bool verdict_of(const GearAssessment& a) {
-  bool feasible = !a.shifts.empty() && a.shifts.front().result.outcome == model::Outcome::Engaged && a.alignments.all_engaged();
+  bool feasible = !a.shifts.empty() && a.shifts.front().result.outcome == model::Outcome::Engaged && a.alignments.acceptable();
   for (const ConstraintResult& r : a.constraints) feasible = feasible && r.satisfied();
   return feasible;
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "constraints/alignment_bands.hpp"
 #include "constraints/closed_form.hpp"
 #include "constraints/thermal.hpp"
 #include "model/drag_map.hpp"
@@ -20,15 +21,19 @@ struct AlignmentRun {
 };
 
 /// The design shift over the alignments a shift can meet: `constraints.check_alignments` evenly
-/// over one pitch (the sample an engaged fraction is read from) and the extremes (tip on tip, a
-/// flank just beside the tip land on either side), which a sample can miss. The verdict needs
-/// every one of them engaged.
+/// over one pitch (the sample an engaged fraction is read from), the extremes (tip on tip, a
+/// flank just beside the tip land on either side), and the bands of failing alignments over the
+/// pitch (`constraints.alignment_scan`, edges bisected; a failing run outside them adds its own).
+/// The verdict needs the failing share of the pitch within `constraints.max_failing_alignments_pct`.
 struct AlignmentCoverage {
   std::vector<AlignmentRun> runs; ///< the pitch sample first, then the extremes
   int pitch_samples = 0;
+  AlignmentBands bands;
+  double allowed_failing_fraction = 0;
   int engaged() const;
   int pitch_engaged() const;      ///< of the pitch sample
   bool all_engaged() const { return engaged() == static_cast<int>(runs.size()); }
+  bool acceptable() const { return bands.failing_fraction() <= allowed_failing_fraction; }
 };
 
 /// Alignment k of n spread evenly over one tooth pitch, psi_0 = (k + 1/2) 2 pi / (z n): the one

@@ -19,7 +19,12 @@ using constraints::shift_name;
 } // namespace
 
 double PointResult::margin() const {
-  if (failed_alignments > 0) return -static_cast<double>(failed_alignments) / (failed_alignments + engaged_alignments);
+  // Half a step and half the shortfall: a slope for gradient solvers, and a violation COBYLA
+  // does not settle for (the shortfall alone, often a few per cent, let it stop infeasible).
+  if (early_failure_depth) return -0.5 * (1 + *early_failure_depth);
+  if (failing_fraction > allowed_failing_fraction) return -(failing_fraction - allowed_failing_fraction) / (1 - allowed_failing_fraction);
+  if (engaged_alignments + bridged_alignments == 0) return -1; // no time to weigh
+
   return (point.time_limit_s - slowest_s) / point.time_limit_s;
 }
 
@@ -93,18 +98,36 @@ PointResult DesignEvaluator::run_point(const model::Case& design, std::size_t i)
   r.point = points_[i];
   r.outcome = "engaged";
   double engaged_sum = 0, failed_sum = 0;
+  // Each alignment stands for its share of the pitch: a failure's band is sought that far.
+  const double pitch_rad = 2.0 * model::kPi / c.chamfer.teeth, reach_rad = pitch_rad / (2.0 * n);
+  r.allowed_failing_fraction = c.requirements.max_failing_alignment_fraction;
   for (int k = 0; k < n; ++k) {
-    const model::EngagementResult e = sim.finish(*prefix, constraints::pitch_alignment_rad(c, k, n));
+    const double alignment_rad = constraints::pitch_alignment_rad(c, k, n);
+    const model::EngagementResult e = sim.finish(*prefix, alignment_rad);
     if (e.outcome == model::Outcome::Engaged) {
       engaged_sum += *e.total_time_s;
       r.slowest_s = std::max(r.slowest_s, *e.total_time_s);
       ++r.engaged_alignments;
     } else {
       failed_sum += e.end_time_s;
+      if (e.final_phase < model::Phase::GearIndexing) // decided before the alignment matters
+        r.early_failure_depth = e.failure_margin ? std::clamp(-*e.failure_margin, 1e-12, 1.0) : 1.0;
+      else {
+        const constraints::AlignmentBand band = constraints::band_around(sim, *prefix, alignment_rad, model::name_of(e.outcome), reach_rad);
+        r.failing_fraction += band.width_rad() / pitch_rad;
+        // The alignment takes the time from beside its band, so the point's time does not jump
+        // when a narrow band moves onto it.
+        if (const std::optional<double> t = band.time_inside_s(alignment_rad)) {
+          engaged_sum += *t;
+          r.slowest_s = std::max(r.slowest_s, *t);
+          ++r.bridged_alignments;
+        }
+      }
       if (r.failed_alignments++ == 0) r.outcome = model::name_of(e.outcome);
     }
   }
-  r.time_s = r.engaged_alignments > 0 ? engaged_sum / r.engaged_alignments : failed_sum / n;
+  const int timed = r.engaged_alignments + r.bridged_alignments;
+  r.time_s = timed > 0 ? engaged_sum / timed : failed_sum / n;
   const std::string what = objective_ == Objective::Design ? "design shift " + shift_name(c) : "envelope " + r.point.label();
   r.evidence = evidence_of(what, c, sim.finish(*prefix));
   return r;

@@ -23,14 +23,24 @@ constexpr std::array<std::string_view, 3> enum_names(Objective) { return {"desig
 /// One operating point's engagements.
 struct PointResult {
   EnvelopePoint point;
-  double time_s = 0;          ///< mean total time over the engaged alignments (all failed: mean time of failure)
+  double time_s = 0;          ///< mean total time over the engaged and bridged alignments (none: mean time of failure)
   double slowest_s = 0;       ///< slowest engaged alignment
   int engaged_alignments = 0;
   int failed_alignments = 0;
+  int bridged_alignments = 0; ///< failed ones inside a band, timed from beside it (counted in time_s and slowest_s)
+  /// Of the pitch: the widths of the failing bands its failed alignments fell in (each sought
+  /// within its alignment's share of the pitch; constraints/alignment_bands.hpp).
+  double failing_fraction = 0;
+  double allowed_failing_fraction = 0; ///< constraints.max_failing_alignments_pct of the point's case
+  /// A failure before the teeth meet (every alignment fails alike): how short the inequality
+  /// that decided it is, -failure_margin capped to (0, 1]; 1 where none is given.
+  std::optional<double> early_failure_depth;
   std::string outcome;        ///< "engaged", or the first failed alignment's outcome
   constraints::ShiftEvidence evidence; ///< the engagement at the case's own alignment (thermal evidence)
-  /// The engagement condition: (limit - slowest) / limit when every alignment engages, else
-  /// minus the failed fraction (docs/decisions.md, "Design and optimisation" items 14 and 20).
+  /// The engagement condition (M29) (docs/decisions.md, "Design and optimisation" items 14 and 19):
+  /// minus the early failure's depth; else, where the failing share of the pitch exceeds the
+  /// allowed one, -(share - allowed) / (1 - allowed); else (limit - slowest) / limit over the
+  /// engaged alignments. Each failing branch varies continuously with the design.
   double margin() const;
 };
 

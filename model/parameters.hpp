@@ -254,6 +254,8 @@ struct DesignRequirements {
   std::vector<double> oil_temperatures_k;       ///< of the drag map
   int map_speeds = 0;                           ///< engine speeds of the drag map
   int check_alignments = 8; ///< tooth alignments over one pitch the design shift must engage at (besides the extremes)
+  int alignment_scan = 240; ///< alignments over one pitch that locate the failing bands (constraints/alignment_bands)
+  double max_failing_alignment_fraction = 0.01; ///< of the pitch at which a shift may fail (tip stall, a flank held)
 };
 
 /// The operating points a robust design must serve (design/envelope): a grid of the shifts into

@@ -205,16 +205,8 @@ Verdict verdict_of(const ReportInputs& in) {
     const auto& design = a.shifts.front().result;
     if (design.outcome != model::Outcome::Engaged) {
       line << (first ? "" : "; ") << "its design shift does not engage (" << model::name_of(design.outcome) << ")";
-    } else if (!a.alignments.all_engaged()) {
-      line << (first ? "" : "; ") << "its design shift does not engage at " << a.alignments.runs.size() - a.alignments.engaged() << " of "
-           << a.alignments.runs.size() << " tooth alignments (";
-      bool first_run = true;
-      for (const auto& r : a.alignments.runs)
-        if (r.result.outcome != model::Outcome::Engaged) {
-          line << (first_run ? "" : ", ") << r.what << ": " << model::name_of(r.result.outcome);
-          first_run = false;
-        }
-      line << ")";
+    } else if (!a.alignments.acceptable()) {
+      line << (first ? "" : "; ") << "its design shift fails at too many tooth alignments (" << bands_text(a.alignments) << ")";
     }
     v.lines.push_back(line.str());
     std::ostringstream fix;
@@ -306,6 +298,26 @@ dl.prov{display:grid;grid-template-columns:max-content 1fr;gap:.1em 1em}dl.prov 
 )css";
 
 } // namespace
+
+std::string bands_text(const constraints::AlignmentCoverage& c) {
+  std::ostringstream os;
+  const double pitch = c.bands.pitch_rad;
+  if (c.bands.bands.empty()) {
+    os << "failing alignments: none found (scan of " << c.bands.scanned << ", resolution " << fixed(100.0 / std::max(c.bands.scanned, 1), 2)
+       << " % of the pitch)";
+    return os.str();
+  }
+  os << "failing alignments: " << fixed(c.bands.failing_fraction() * 100, 2) << " % of the pitch (allowed "
+     << rounded(c.allowed_failing_fraction * 100) << " %";
+  os << (c.acceptable() ? ", accepted): " : ", exceeded): ");
+  bool first = true;
+  for (const constraints::AlignmentBand& b : c.bands.bands) {
+    os << (first ? "" : "; ") << b.outcome << " at psi_0 " << fixed(b.from_rad, 5) << " to " << fixed(b.to_rad, 5) << " rad ("
+       << fixed(b.width_rad() / pitch * 100, 2) << " %)";
+    first = false;
+  }
+  return os.str();
+}
 
 GearReport gear_report(const ReportInputs& in) {
   const cases::CaseSet& set = *in.set;

@@ -41,4 +41,8 @@ struct GearReport {
 
 GearReport gear_report(const ReportInputs& in);
 
+/// One line of the failing share of the pitch: its bands (outcome, psi_0 range) against the
+/// allowed share, or none at the scan's resolution.
+std::string bands_text(const constraints::AlignmentCoverage& c);
+
 } // namespace syncopt::report

@@ -31,10 +31,18 @@ nlohmann::json alignments_to_json(const constraints::AlignmentCoverage& c) {
                     {"indexing_case", model::name_of(r.result.indexing_case)},
                     {"total_time_s", number_or_null(r.result.total_time_s)},
                     {"cause", r.result.cause}});
+  nlohmann::json bands = nlohmann::json::array();
+  for (const auto& b : c.bands.bands)
+    bands.push_back({{"from_rad", b.from_rad}, {"to_rad", b.to_rad}, {"fraction", b.width_rad() / c.bands.pitch_rad}, {"outcome", b.outcome}});
   return {{"pitch_samples", c.pitch_samples},
           {"pitch_engaged_fraction", c.pitch_samples ? static_cast<double>(c.pitch_engaged()) / c.pitch_samples : 0.0},
           {"all_engaged", c.all_engaged()},
-          {"runs", runs}};
+          {"runs", runs},
+          {"scanned", c.bands.scanned},
+          {"failing_fraction", c.bands.failing_fraction()},
+          {"allowed_failing_fraction", c.allowed_failing_fraction},
+          {"acceptable", c.acceptable()},
+          {"failing_bands", bands}};
 }
 
 } // namespace

@@ -8,6 +8,7 @@ add_executable(syncopt_tests
   constraints_test.cpp
   optim_test.cpp
   optimise_test.cpp
+  alignment_bands_test.cpp
   indexing_test.cpp
   hostile_input_test.cpp
   property_test.cpp
@@ -37,7 +38,7 @@ add_dependencies(syncopt_tests syncopt)
 # filter leaves out the suites of the labels before it, so a test has exactly one, and `other`
 # catches a suite not listed. `./scripts/test --fast` runs `unit` and `physics`.
 set(syncopt_test_labels
-  "physics=Oil.*:Laws.*:Engagement.*:Indexing*:Unblocking*:Outcomes.*:Bearings.*:Churning.*:Clutch.*:Couette.*:Dct.*:Drag.*:DragMap.*:ShiftDrag.*:Windage.*:ConeLock.*:Blocking.*:Geometry.*:Thermal.*:Constraints.*:Assessment.*"
+  "physics=Oil.*:Laws.*:Engagement.*:Indexing*:Unblocking*:Outcomes.*:Bearings.*:Churning.*:Clutch.*:Couette.*:Dct.*:Drag.*:DragMap.*:ShiftDrag.*:Windage.*:ConeLock.*:Blocking.*:Geometry.*:Thermal.*:Constraints.*:Assessment.*:AlignmentBands.*"
   "unit=DesignVariableTable.*:TypedOptions.*:CaseRelations.*:ReportDocument.*:BackendTable.*:CaseLoader.*:CliNumbers.*:StudyRandom.*:StudySampler.*:StudyStatistics.*:*AnalyticProblems*:Envelope.*:EnvelopeInput.*:DesignEvaluator.*:Registry.*:Sensitivity.*:Issue20EnvelopeWeights.*:Issue20Equivalence.*"
   "property=Properties.*:Robustness.*"
   "mpi=StudyMpi.*:Issue20StudyMpi.*"

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <nlohmann/json.hpp>
@@ -150,7 +151,12 @@ TEST(Issue22SmallestFix, NoFeasibleGridPointIsNearerThanTheFix) {
     }
     const double d = design::scaled_distance(problem, x);
     if (d >= nearest) continue;
-    if (problem.evaluator().recheck(problem.evaluator().evaluate(problem.design(x))).feasible) nearest = d;
+    // The optimiser's margins first (the closed-form ones alone rule out most of the grid), then
+    // the re-check `check` would make.
+    const design::DesignEvaluation e = problem.evaluator().evaluate(problem.design(x));
+    const optim::PointValues values = problem.values_of(e, x);
+    if (std::any_of(values.constraints.begin(), values.constraints.end(), [](double m) { return m < 0; })) continue;
+    if (problem.evaluator().recheck(e).feasible) nearest = d;
   }
   ASSERT_TRUE(std::isfinite(nearest)) << "the grid finds a feasible design";
   EXPECT_LE(best.distance, nearest + std::sqrt(static_cast<double>(moved.size())) / n) << "within a grid cell's diagonal";

@@ -72,17 +72,6 @@ TEST(Envelope, FrictionCornersScaleBothFrictions) {
   EXPECT_FALSE(low.operating.initial_slip_rad_s.has_value() && p.previous_gear != c.operating.previous_gear);
 }
 
-TEST(Envelope, EngagementConditionIsTheSlowestAlignmentOrTheFailedFraction) {
-  PointResult r;
-  r.point.time_limit_s = 0.4;
-  r.slowest_s = 0.3;
-  r.engaged_alignments = 4;
-  EXPECT_DOUBLE_EQ(r.margin(), 0.25);
-  r.engaged_alignments = 3;
-  r.failed_alignments = 1;
-  EXPECT_DOUBLE_EQ(r.margin(), -0.25);
-}
-
 // Each point simulated from scratch, without the evaluator's prefix reuse or aggregation.
 std::vector<double> brute_force_point_times(const model::Case& design, const std::vector<EnvelopePoint>& points, int alignments) {
   std::vector<double> times;

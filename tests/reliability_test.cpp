@@ -376,13 +376,26 @@ TEST(Issue20Check, EveryAlignmentOfThePitchIsSimulatedAndReported) {
   EXPECT_EQ(a["pitch_samples"], 8);
   ASSERT_EQ(a["runs"].size(), 11u); // 8 over the pitch, tip on tip, both flanks beside the tip
   // Gear 6 passed every constraint at the ideal gap, yet one alignment of eight tip-stalls
-  // (a study over random alignments saw it): the verdict now says infeasible, and why.
+  // (a study over random alignments saw it). Issue 22: that alignment lies in a band of 0.66 %
+  // of the pitch, as narrow as gears 2-5 have between their samples; the verdict weighs the
+  // band's share against constraints.max_failing_alignments_pct (default 1 %), and says so.
   int stalls = 0;
   for (const auto& run : a["runs"]) stalls += run["outcome"] == "tip_stall";
   EXPECT_GE(stalls, 1);
   EXPECT_FALSE(a["all_engaged"].get<bool>());
-  EXPECT_FALSE(gear["feasible"].get<bool>());
+  ASSERT_EQ(a["failing_bands"].size(), 1u);
+  EXPECT_EQ(a["failing_bands"][0]["outcome"], "tip_stall");
+  EXPECT_NEAR(a["failing_fraction"].get<double>(), 0.0066, 0.0005);
+  EXPECT_DOUBLE_EQ(a["allowed_failing_fraction"].get<double>(), 0.01);
+  EXPECT_TRUE(a["acceptable"].get<bool>());
+  EXPECT_TRUE(gear["feasible"].get<bool>());
   EXPECT_EQ(gear["design_shift_outcome"], "engaged");
+  // Allowed half a per cent, the same band makes it infeasible, and the text says why.
+  const CliResult text = run_cli("check " + kDct6 + "--gear 6 --set constraints.max_failing_alignments_pct=0.5", dir);
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find(": INFEASIBLE"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("failing alignments: 0.66 % of the pitch (allowed 0.5 %, exceeded): tip_stall at psi_0"), std::string::npos)
+      << text.out;
   fs::remove_all(dir);
 }
 
