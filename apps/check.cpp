@@ -9,7 +9,7 @@
 #include "cases/assumptions.hpp"
 #include "common/text.hpp"
 #include "design/nearest_fix.hpp"
-#include "design/restoring.hpp"
+#include "report/fixes.hpp"
 #include "parallel/work_pool.hpp"
 
 #include <nlohmann/json.hpp>
@@ -20,55 +20,6 @@
 namespace syncopt::apps {
 
 using namespace report; // figures, reports, interruption
-
-// A fix as the user applies it: --set lines (gear-prefixed in a file of several gears) and a TOML patch.
-std::string set_line(const design::DesignFix& f, int gear, bool several_gears) {
-  std::string out;
-  for (const auto& c : f.changes)
-    out += (out.empty() ? "" : " ") + std::string("--set ") + (several_gears ? "gears." + std::to_string(gear) + "." : "") + c.key + "=" +
-           common::shortest_number(c.to);
-  return out;
-}
-
-std::string toml_patch(const design::DesignFix& f, int gear, bool several_gears) {
-  std::string out = several_gears ? "[gears." + std::to_string(gear) + "]\n" : "";
-  for (const auto& c : f.changes)
-    out += c.key + " = " + common::shortest_number(c.to) + "   # was " + common::shortest_number(c.from) + " " + c.unit + "\n";
-  return out;
-}
-
-nlohmann::json fixes_json(const std::vector<design::DesignFix>& fixes, int gear, bool several_gears) {
-  nlohmann::json list = nlohmann::json::array();
-  for (const auto& f : fixes) {
-    nlohmann::json changes = nlohmann::json::array();
-    for (const auto& c : f.changes) changes.push_back({{"key", c.key}, {"unit", c.unit}, {"from", c.from}, {"to", c.to}});
-    nlohmann::json margins = nlohmann::json::object();
-    for (const auto& r : f.recheck.constraints) margins[r.name] = r.margin;
-    list.push_back({{"free", f.free}, {"changes", changes}, {"scaled_distance", f.distance}, {"feasible", f.feasible},
-                    {"engagement_time_s", number_or_null(f.recheck.engagement_time_s)}, {"margins", margins},
-                    {"set", set_line(f, gear, several_gears)}, {"toml", toml_patch(f, gear, several_gears)},
-                    {"solver_status", optim::name_of(f.status)}, {"evaluations", f.evaluations}});
-  }
-  return list;
-}
-
-std::string fixes_text(const std::vector<design::DesignFix>& fixes, int gear, bool several_gears) {
-  std::ostringstream os;
-  os << "\ngear " << gear << ": the nearest feasible designs (smallest change in the design variables scaled by their bounds):\n";
-  bool any = false;
-  for (const auto& f : fixes) {
-    if (!f.feasible) continue;
-    any = true;
-    os << "  " << (f.free.size() == 1 ? f.free.front() + " alone" : "all variables") << ", distance " << std::fixed << std::setprecision(3)
-       << f.distance;
-    if (f.recheck.engagement_time_s) os << ", engages in " << std::setprecision(1) << *f.recheck.engagement_time_s * 1e3 << " ms";
-    double smallest = INFINITY;
-    for (const auto& r : f.recheck.constraints) smallest = std::min(smallest, r.margin);
-    os << ", smallest margin " << std::setprecision(1) << smallest * 100 << " %:\n    " << set_line(f, gear, several_gears) << "\n";
-  }
-  if (!any) os << "  none found in the bounds (each variable alone and all together were searched)\n";
-  return os.str();
-}
 
 std::string assessment_table(const std::vector<constraints::GearAssessment>& all) {
   std::ostringstream os;
@@ -126,14 +77,19 @@ int run_check(const CommonOptions& options, const std::string& gear_choice, cons
   });
   // The smallest fix of each failing gear, by optimisation (design/nearest_fix.hpp).
   std::vector<std::vector<design::DesignFix>> fixes(selected.size());
-  for (std::size_t i = 0; i < selected.size(); ++i) {
-    if (all[i].feasible) continue;
-    std::cerr << "check: gear " << selected[i]->gear.number << " fails; searching its smallest fix...\n";
-    optim::SolverOptions search;
+  parallel::run_parallel(selected.size(), options.threads, [&](std::size_t i) {
+    if (all[i].feasible) return;
+    {
+      std::lock_guard lock(progress);
+      std::cerr << "check: gear " << selected[i]->gear.number << " fails; searching its smallest fix...\n";
+    }
+    optim::SolverOptions search; // one thread per gear: the gears are the pool's items
     search.max_evaluations = 200;
-    search.threads = options.threads;
-    fixes[i] = design::smallest_fixes(*selected[i], selected[i]->requirements.check_alignments, search);
-  }
+    // Over the drag map that failed: the temperatures of --oil-temp where given.
+    model::Case searched = *selected[i];
+    if (!temps_k.empty()) searched.requirements.oil_temperatures_k = temps_k;
+    fixes[i] = design::smallest_fixes(searched, searched.requirements.check_alignments, search);
+  });
   const bool several_gears = set.gears.size() > 1;
   bool feasible = true;
   nlohmann::json gears = nlohmann::json::array();
@@ -141,7 +97,10 @@ int run_check(const CommonOptions& options, const std::string& gear_choice, cons
     const auto& a = all[i];
     feasible = feasible && a.feasible;
     nlohmann::json g = assessment_to_json(a);
-    if (!a.feasible) g["fixes"] = fixes_json(fixes[i], a.design.gear.number, several_gears);
+    if (!a.feasible) {
+      g["fixes"] = fixes_json(fixes[i], a.design.gear.number, several_gears);
+      g["drag_relief"] = relief_json(design::drag_relief(a));
+    }
     gears.push_back(std::move(g));
   }
   const nlohmann::json json = with_provenance({{"case", set.source}, {"feasible", feasible}, {"gears", gears}}, set);
@@ -150,7 +109,7 @@ int run_check(const CommonOptions& options, const std::string& gear_choice, cons
     std::cout << "check, case " << set.source << ": " << (feasible ? "every gear feasible" : "INFEASIBLE") << "\n\n"
               << assessment_table(all);
     for (std::size_t i = 0; i < all.size(); ++i)
-      if (!all[i].feasible) std::cout << fixes_text(fixes[i], all[i].design.gear.number, several_gears);
+      if (!all[i].feasible) std::cout << fixes_text(fixes[i], all[i], several_gears);
   }
   if (!options.out_dir.empty()) {
     OutputFiles files(options.out_dir);
@@ -159,11 +118,9 @@ int run_check(const CommonOptions& options, const std::string& gear_choice, cons
     inputs.set = &set;
     inputs.gears = all;
     inputs.sensitivities.resize(selected.size());
-    inputs.fixes.resize(selected.size());
+    inputs.fixes = fixes;
     parallel::run_parallel(selected.size(), options.threads, [&](std::size_t i) {
       inputs.sensitivities[i] = design::sensitivity(*selected[i], design::Objective::Design, 4);
-      if (!all[i].feasible) // the banner's fix: the smallest change of each kind that restores the gear
-        inputs.fixes[i] = design::restoring_changes(*selected[i], all[i].map, selected[i]->oil.temperature_k);
     });
     inputs.provenance = provenance_of(set);
     inputs.assumed = cases::assumed_values_of_file(set.source);

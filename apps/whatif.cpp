@@ -1,6 +1,6 @@
 // `syncopt whatif --oil-temp C [...]`: the checks and simulations of every gear at other oil
-// temperatures beside the nominal one, what flips, and the smallest evaluated change that
-// restores each failing gear.
+// temperatures beside the nominal one, what flips, each failing gear's nearest feasible designs
+// at that temperature (design/nearest_fix) and what its drag must give.
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +14,8 @@
 #include "apps/commands.hpp"
 #include "parallel/work_pool.hpp"
 #include "constraints/assessment.hpp"
-#include "design/restoring.hpp"
+#include "design/nearest_fix.hpp"
+#include "report/fixes.hpp"
 #include "model/oil.hpp"
 
 namespace syncopt::apps {
@@ -32,11 +33,11 @@ int run_whatif(const CommonOptions& options, const std::string& gear_choice, con
   text << "what if, case " << set.source << ": oil at";
   for (double t : all_c) text << " " << t << " degC" << (t == nominal_c ? " (nominal)" : "");
   text << "\n";
-  // Every (gear, temperature) is independent: assessed, and its restoring changes searched, on the
+  // Every (gear, temperature) is independent: assessed, and its nearest fixes searched, on the
   // pool; the report below reads the results in order.
   struct Cell {
     constraints::GearAssessment a;
-    std::vector<design::RestoringChange> fixes;
+    std::vector<design::DesignFix> fixes;
   };
   std::vector<Cell> cells(gears.size() * all_c.size());
   std::mutex progress;
@@ -45,7 +46,13 @@ int run_whatif(const CommonOptions& options, const std::string& gear_choice, con
     const double t_k = all_c[i % all_c.size()] + model::kCelsiusToKelvin;
     const auto map = model::drag_map(c, {t_k}, c.requirements.map_speeds);
     cells[i].a = constraints::assess_design(c, map, t_k);
-    if (!cells[i].a.feasible) cells[i].fixes = design::restoring_changes(c, map, t_k);
+    if (!cells[i].a.feasible) { // the nearest feasible design at this temperature, over its drag map
+      model::Case at_t = constraints::at_operating_point(c, c.operating.engine_speed_rad_s, t_k);
+      at_t.requirements.oil_temperatures_k = {t_k};
+      optim::SolverOptions search;
+      search.max_evaluations = 200;
+      cells[i].fixes = design::smallest_fixes(at_t, c.requirements.check_alignments, search);
+    }
     std::lock_guard lock(progress);
     std::cerr << "whatif: gear " << c.gear.number << " at " << all_c[i % all_c.size()] << " degC assessed\n";
   });
@@ -83,13 +90,22 @@ int run_whatif(const CommonOptions& options, const std::string& gear_choice, con
                               {"failing", fails},
                               {"flipped", flipped}};
       if (!a.feasible) {
-        for (const design::RestoringChange& f : cell.fixes) {
-          text << "      change: " << f.change;
-          if (f.found) text << std::fixed << std::setprecision(1) << "  (engages in " << f.engagement_time_s.value_or(model::kNotGiven) * 1e3 << " ms)" << std::defaultfloat;
-          text << "\n";
-          fixes_json.push_back({{"oil_temp_c", t_c}, {"change", f.change}, {"restores", f.found},
-                                {"engagement_time_s", f.found ? number_or_null(f.engagement_time_s) : nlohmann::json(nullptr)}});
+        const bool several_gears = set.gears.size() > 1;
+        bool any = false;
+        for (const design::DesignFix& f : cell.fixes) {
+          if (!f.feasible) continue;
+          text << "      fix: " << report::fix_sentence(f, c->gear.number, several_gears) << "\n";
+          any = true;
         }
+        if (!any) text << "      fix: none in the bounds (all design variables together were searched)\n";
+        const std::vector<design::DragRelief> relief = design::drag_relief(a);
+        for (const design::DragRelief& r : relief) text << "      drag: " << report::relief_text(r) << "\n";
+        entry["fixes"] = report::fixes_json(cell.fixes, c->gear.number, several_gears);
+        entry["drag_relief"] = report::relief_json(relief);
+        for (const design::DesignFix& f : cell.fixes)
+          if (f.feasible)
+            fixes_json.push_back({{"oil_temp_c", t_c}, {"set", report::set_line(f, c->gear.number, several_gears)},
+                                  {"engagement_time_s", number_or_null(f.recheck.engagement_time_s)}, {"scaled_distance", f.distance}});
       }
       by_t.push_back(entry);
     }

@@ -6,7 +6,6 @@ add_library(syncopt_design
   sensitivity.cpp
   pareto.cpp
   rounding.cpp
-  restoring.cpp
   gear_optimum.cpp
   nearest_fix.cpp
 )

@@ -58,6 +58,7 @@ std::vector<DesignFix> smallest_fixes(const model::Case& c, int alignments, cons
   for (std::size_t i = 0; i < static_cast<std::size_t>(kGeometryVariables); ++i) searches.front().push_back(i), searches.push_back({i});
   std::vector<DesignFix> out;
   for (const std::vector<std::size_t>& free : searches) {
+    if (free.size() == 1 && (out.empty() || !out.front().feasible)) break; // all together found none
     NearestProblem problem(base, free);
     const optim::SolveResult r = optim::solve(problem, options);
     DesignFix f;
@@ -88,6 +89,23 @@ std::vector<DesignFix> smallest_fixes(const model::Case& c, int alignments, cons
   std::stable_sort(out.begin(), out.end(), [](const DesignFix& a, const DesignFix& b) {
     return a.feasible != b.feasible ? a.feasible : a.distance < b.distance;
   });
+  return out;
+}
+
+std::vector<DragRelief> drag_relief(const constraints::GearAssessment& a) {
+  std::vector<DragRelief> out;
+  for (const constraints::ConstraintResult& r : a.constraints)
+    if (!r.satisfied() && r.unit == "N m" && r.worst && std::isfinite(r.value)) out.push_back({r.name, r.value, r.limit, *r.worst});
+  return out;
+}
+
+std::vector<std::string> failing_checks(const constraints::GearAssessment& a) {
+  std::vector<std::string> out;
+  for (const constraints::ConstraintResult& r : a.constraints)
+    if (!r.satisfied()) out.push_back(r.name);
+  const model::EngagementResult& design = a.shifts.front().result;
+  if (design.outcome != model::Outcome::Engaged) out.push_back("simulation: " + model::name_of(design.outcome));
+  else if (!a.alignments.acceptable()) out.push_back("alignments: " + std::to_string(a.alignments.bands.failing_fraction() * 100) + " % failing");
   return out;
 }
 

@@ -31,9 +31,25 @@ struct DesignFix {
   int evaluations = 0;
 };
 
-/// The fixes of `c` (with its own cone count): over all variables, then each alone; the
-/// feasible ones first, nearest first; a "fix" that changes nothing is dropped.
+/// The fixes of `c` (with its own cone count) over the drag map of its constraints.oil_temps_c:
+/// over all variables, then, where that finds a feasible design, each alone (a variable alone
+/// cannot reach what all together do not); the feasible ones first, nearest first; a "fix" that
+/// changes nothing is dropped.
 std::vector<DesignFix> smallest_fixes(const model::Case& c, int alignments, const optim::SolverOptions& options);
+
+/// What the drag must give: a violated drag-map constraint's excess at its worst point, for a
+/// gear no design in the bounds restores (cold oil) or as the size of the problem beside a fix.
+struct DragRelief {
+  std::string constraint;
+  double drag_nm = 0, limit_nm = 0; ///< at the worst point; the reduction needed is their difference
+  constraints::WorstPoint at;
+  double reduction_nm() const { return drag_nm - limit_nm; }
+};
+std::vector<DragRelief> drag_relief(const constraints::GearAssessment& a);
+
+/// The checks a gear fails: constraint names, and "simulation: <outcome>" for the design shift,
+/// "alignments: <share> failing" for its tooth alignments.
+std::vector<std::string> failing_checks(const constraints::GearAssessment& a);
 
 /// The scaled distance of design x from the case's design (the fix's objective, squared root).
 double scaled_distance(const SynchroniserProblem& problem, const std::vector<double>& x);

@@ -22,6 +22,7 @@ configure_file(build_info.hpp.in "${PROJECT_BINARY_DIR}/generated/report/build_i
 
 add_library(syncopt_report STATIC
   provenance.cpp
+  fixes.cpp
   interrupt.cpp
   gnuplot.cpp
   engagement_report.cpp

@@ -1,4 +1,5 @@
 #include "report/gear_report.hpp"
+#include "report/fixes.hpp"
 
 #include <algorithm>
 #include <array>
@@ -210,24 +211,17 @@ Verdict verdict_of(const ReportInputs& in) {
     }
     v.lines.push_back(line.str());
     std::ostringstream fix;
-    const auto& fixes = i < in.fixes.size() ? in.fixes[i] : std::vector<design::RestoringChange>{};
+    const auto& fixes = i < in.fixes.size() ? in.fixes[i] : std::vector<design::DesignFix>{};
+    const bool several_gears = in.set && in.set->gears.size() > 1;
     bool any = false;
-    std::string together; // whatif's last resort: every variable at its bound
     for (const auto& f : fixes) {
-      if (f.change.rfind("all three", 0) == 0) {
-        together = f.change;
-        continue;
-      }
-      if (!f.found) continue;
-      fix << (any ? "; or " : "") << f.change;
-      if (f.engagement_time_s) fix << " (engages in " << fixed(*f.engagement_time_s * 1e3, 1) << " ms)";
+      if (!f.feasible) continue;
+      fix << (any ? "; or " : "") << fix_sentence(f, a.design.gear.number, several_gears);
       any = true;
     }
-    if (!any) {
-      fix << "no single change of cone count, chamfer angle, cone size or chamfer pitch circle within the bounds restores it";
-      if (!together.empty()) fix << "; " << together;
-    }
-    v.fixes.push_back("Gear " + std::to_string(a.design.gear.number) + (any ? ", the smallest evaluated change of each kind that restores it alone: " : ": ") + fix.str());
+    if (!any) fix << "no design within the bounds restores it (all design variables together were searched)";
+    for (const design::DragRelief& r : design::drag_relief(a)) fix << "; " << relief_text(r);
+    v.fixes.push_back("Gear " + std::to_string(a.design.gear.number) + (any ? ", the nearest feasible designs: " : ": ") + fix.str());
   }
   return v;
 }

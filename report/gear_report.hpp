@@ -1,8 +1,8 @@
 #pragma once
 // The feasibility report of `syncopt check --out`: report.md for reading and diffing, and a
 // self-contained report.html (inline SVG figures, no network, an A4 print stylesheet): a verdict
-// banner (which gear fails, which constraint, at which worst point, and the changes that restore
-// it), what the drag maps covered with a warning when cold oil was not checked, provenance,
+// banner (which gear fails, which constraint, at which worst point, its nearest feasible designs
+// as --set lines, and what the drag must give), what the drag maps covered with a warning when cold oil was not checked, provenance,
 // margin tables, per gear its drag map against its capacity lines, the design charts and the
 // engagement of its design shift as numbered, captioned figures (also written as SVG and PNG
 // files), its sensitivities, and the inputs with units and the values the case marks as assumed.
@@ -13,7 +13,7 @@
 #include "cases/assumptions.hpp"
 #include "cases/case_loader.hpp"
 #include "constraints/assessment.hpp"
-#include "design/restoring.hpp"
+#include "design/nearest_fix.hpp"
 #include "design/sensitivity.hpp"
 #include "report/gnuplot.hpp"
 #include "report/provenance.hpp"
@@ -28,7 +28,7 @@ struct ReportInputs {
   const cases::CaseSet* set = nullptr;
   std::vector<constraints::GearAssessment> gears;
   std::vector<design::GearSensitivity> sensitivities;          ///< one per gear, or none
-  std::vector<std::vector<design::RestoringChange>> fixes;     ///< one per gear; empty for a feasible gear
+  std::vector<std::vector<design::DesignFix>> fixes;          ///< one per gear (design::smallest_fixes); empty for a feasible gear
   Provenance provenance;
   std::vector<cases::AssumedValue> assumed;
 };

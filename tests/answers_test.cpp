@@ -185,5 +185,23 @@ TEST(Issue22SmallestFix, CheckPrintsAFixThatRestoresTheGearWhenApplied) {
   EXPECT_FALSE(after.contains("fixes")) << "a feasible gear needs none";
 }
 
+// The report's verdict banner offers the fix that check prints (one fix everywhere), with its
+// --set line, and no longer the enumeration of kinds.
+TEST(Issue22SmallestFix, TheReportBannerNamesTheFixCheckPrints) {
+  const auto dir = test::scratch_dir("fix_banner");
+  const test::CliResult r = test::run_cli(dct6() + "--json check --gear 1 --out '" + (dir / "r").string() + "'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json g = nlohmann::json::parse(r.out).at("gears")[0];
+  ASSERT_FALSE(g.at("fixes").empty());
+  const std::string set = g.at("fixes")[0].at("set").get<std::string>();
+  const std::string md = test::read_text(dir / "r" / "report.md");
+  EXPECT_NE(md.find("Gear 1, the nearest feasible designs: all variables (distance "), std::string::npos) << md.substr(0, 3000);
+  EXPECT_NE(md.find(set), std::string::npos) << set;
+  EXPECT_EQ(md.find("the smallest evaluated change of each kind"), std::string::npos);
+  // Beside it, what the drag must give at the worst point of each violated drag constraint.
+  ASSERT_FALSE(g.at("drag_relief").empty());
+  EXPECT_NE(md.find("block_out needs "), std::string::npos);
+}
+
 } // namespace
 } // namespace syncopt

@@ -217,7 +217,27 @@ TEST(Cli, WhatifReportsAColdBlockOut) {
   EXPECT_EQ(by_t[1]["outcome"], "block_out");
   const auto& flipped = by_t[1]["flipped"];
   EXPECT_NE(std::find(flipped.begin(), flipped.end(), "block_out"), flipped.end());
-  EXPECT_FALSE(j["gears"][0]["fixes"].empty());
+  // No design in the bounds turns the gear against that drag (the search over every variable
+  // together found none; issue 22): what must give is the drag, in N m at the worst point, the
+  // excess of the drag over the block-out limit that check reports at -20 degC.
+  for (const auto& f : by_t[1]["fixes"]) EXPECT_FALSE(f["feasible"].get<bool>()) << f.dump();
+  EXPECT_TRUE(j["gears"][0]["fixes"].empty());
+  const CliResult check = run_cli("check --case '" + bundled_case("dct6.toml").string() +
+                                      "' --gear 4 --set gears.4.cone.count=3 --oil-temp -20 --json", dir);
+  ASSERT_EQ(check.exit_code, 0) << check.err;
+  double drag = 0, limit = 0;
+  const nlohmann::json checked = nlohmann::json::parse(check.out); // named: a loop over a temporary's member dangles
+  for (const auto& c : checked["gears"][0]["constraints"])
+    if (c["name"] == "block_out") drag = c["value"].get<double>(), limit = c["limit"].get<double>();
+  bool found = false;
+  for (const auto& r : by_t[1]["drag_relief"])
+    if (r["constraint"] == "block_out") {
+      found = true;
+      EXPECT_NEAR(r["reduction_nm"].get<double>(), drag - limit, 1e-9);
+      EXPECT_NEAR(r["reduction_nm"].get<double>(), 32.2, 0.05);
+      EXPECT_EQ(r["oil_temp_c"], -20);
+    }
+  EXPECT_TRUE(found) << by_t[1].dump();
 }
 
 TEST(Cli, MapsWritesBothDimensionlessMaps) {

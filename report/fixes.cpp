@@ -1,0 +1,89 @@
+#include "report/fixes.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "common/text.hpp"
+#include "optim/backend.hpp"
+#include "report/results_json.hpp"
+
+namespace syncopt::report {
+
+// A fix as the user applies it: --set lines (gear-prefixed in a file of several gears) and a TOML patch.
+std::string set_line(const design::DesignFix& f, int gear, bool several_gears) {
+  std::string out;
+  for (const auto& c : f.changes)
+    out += (out.empty() ? "" : " ") + std::string("--set ") + (several_gears ? "gears." + std::to_string(gear) + "." : "") + c.key + "=" +
+           common::shortest_number(c.to);
+  return out;
+}
+
+std::string toml_patch(const design::DesignFix& f, int gear, bool several_gears) {
+  std::string out = several_gears ? "[gears." + std::to_string(gear) + "]\n" : "";
+  for (const auto& c : f.changes)
+    out += c.key + " = " + common::shortest_number(c.to) + "   # was " + common::shortest_number(c.from) + " " + c.unit + "\n";
+  return out;
+}
+
+nlohmann::json fixes_json(const std::vector<design::DesignFix>& fixes, int gear, bool several_gears) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& f : fixes) {
+    nlohmann::json changes = nlohmann::json::array();
+    for (const auto& c : f.changes) changes.push_back({{"key", c.key}, {"unit", c.unit}, {"from", c.from}, {"to", c.to}});
+    nlohmann::json margins = nlohmann::json::object();
+    for (const auto& r : f.recheck.constraints) margins[r.name] = r.margin;
+    list.push_back({{"free", f.free}, {"changes", changes}, {"scaled_distance", f.distance}, {"feasible", f.feasible},
+                    {"engagement_time_s", number_or_null(f.recheck.engagement_time_s)}, {"margins", margins},
+                    {"set", set_line(f, gear, several_gears)}, {"toml", toml_patch(f, gear, several_gears)},
+                    {"solver_status", optim::name_of(f.status)}, {"evaluations", f.evaluations}});
+  }
+  return list;
+}
+
+std::string fix_sentence(const design::DesignFix& f, int gear, bool several_gears) {
+  std::ostringstream os;
+  os << (f.free.size() == 1 ? f.free.front() + " alone" : "all variables") << " (distance " << std::fixed << std::setprecision(3)
+     << f.distance;
+  if (f.recheck.engagement_time_s) os << ", engages in " << std::setprecision(1) << *f.recheck.engagement_time_s * 1e3 << " ms";
+  double smallest = INFINITY;
+  for (const auto& r : f.recheck.constraints) smallest = std::min(smallest, r.margin);
+  os << ", smallest margin " << std::setprecision(1) << smallest * 100 << " %): " << set_line(f, gear, several_gears);
+  return os.str();
+}
+
+std::string fixes_text(const std::vector<design::DesignFix>& fixes, const constraints::GearAssessment& a, bool several_gears) {
+  const int gear = a.design.gear.number;
+  std::ostringstream os;
+  os << "\ngear " << gear << ": the nearest feasible designs (smallest change in the design variables scaled by their bounds):\n";
+  bool any = false;
+  for (const auto& f : fixes) {
+    if (!f.feasible) continue;
+    any = true;
+    const std::string sentence = fix_sentence(f, gear, several_gears);
+    const std::size_t colon = sentence.find("): ");
+    os << "  " << sentence.substr(0, colon + 1) << ":\n    " << sentence.substr(colon + 3) << "\n";
+  }
+  if (!any) os << "  none found in the bounds (all variables together were searched)\n";
+  for (const design::DragRelief& r : design::drag_relief(a)) os << "  " << relief_text(r) << "\n";
+  return os.str();
+}
+
+std::string relief_text(const design::DragRelief& r) {
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(1) << r.constraint << " needs " << r.reduction_nm() << " N m less drag at " << r.at.what << ", "
+     << std::setprecision(0) << r.at.engine_speed_rpm << " rpm, " << r.at.oil_temp_c << " degC (drag " << std::setprecision(1) << r.drag_nm
+     << " N m, limit " << r.limit_nm << " N m)";
+  return os.str();
+}
+
+nlohmann::json relief_json(const std::vector<design::DragRelief>& relief) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const design::DragRelief& r : relief)
+    list.push_back({{"constraint", r.constraint}, {"reduction_nm", r.reduction_nm()}, {"drag_nm", r.drag_nm}, {"limit_nm", r.limit_nm},
+                    {"previous_gear", r.at.previous_gear}, {"upshift", r.at.upshift}, {"engine_speed_rpm", r.at.engine_speed_rpm},
+                    {"oil_temp_c", r.at.oil_temp_c}});
+  return list;
+}
+
+} // namespace syncopt::report

@@ -1,0 +1,29 @@
+#pragma once
+// A failing gear's fixes and what its drag must give, in the words of every output that shows
+// them (check's text and JSON, the report's verdict banner, whatif): the fix as the user applies
+// it (--set lines, gear-prefixed in a file of several gears, and a TOML patch), its distance,
+// time and margins; the drag reduction needed at a violated drag constraint's worst point.
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "design/nearest_fix.hpp"
+
+namespace syncopt::report {
+
+std::string set_line(const design::DesignFix& f, int gear, bool several_gears);
+std::string toml_patch(const design::DesignFix& f, int gear, bool several_gears);
+nlohmann::json fixes_json(const std::vector<design::DesignFix>& fixes, int gear, bool several_gears);
+/// "gear N: the nearest feasible designs ...", one entry per feasible fix with its --set line,
+/// and where none is feasible what the drag must give.
+std::string fixes_text(const std::vector<design::DesignFix>& fixes, const constraints::GearAssessment& a, bool several_gears);
+/// One fix in a sentence: "all variables (distance 0.333, engages in 284.9 ms): --set ...".
+std::string fix_sentence(const design::DesignFix& f, int gear, bool several_gears);
+
+/// "block_out needs 12.3 N m less drag at 2-1 downshift, 6000 rpm, -20 degC (drag 52.3 N m, limit 40.0 N m)".
+std::string relief_text(const design::DragRelief& r);
+nlohmann::json relief_json(const std::vector<design::DragRelief>& relief);
+
+} // namespace syncopt::report
