@@ -1,5 +1,5 @@
 #pragma once
-// The smallest fix of a failing gear, by optimisation (issue 22, item 1): the feasible design
+// The smallest fix of a failing gear, by optimisation (issue 22, item 1; model.md (M30)): the feasible design
 // nearest to the case's, distance measured in the design variables scaled by their bounds' spans,
 // subject to every margin the optimiser sees (the registry's conditions over the evaluator's drag
 // map and the design shift's engagement at its tooth alignments), re-checked as `check` would.
