@@ -56,7 +56,9 @@ int AlignmentCoverage::pitch_engaged() const {
                                         [](const AlignmentRun& r) { return r.result.outcome == model::Outcome::Engaged; }));
 }
 
-double pitch_alignment_rad(const model::Case& c, int k, int n) { return (k + 0.5) * (2.0 * model::kPi / c.chamfer.teeth) / n; }
+double tooth_pitch_rad(const model::Case& c) { return 2.0 * model::kPi / c.chamfer.teeth; }
+
+double pitch_alignment_rad(const model::Case& c, int k, int n) { return (k + 0.5) * tooth_pitch_rad(c) / n; }
 
 AlignmentCoverage alignment_coverage(const model::Case& c) {
   AlignmentCoverage cov;
@@ -76,7 +78,7 @@ AlignmentCoverage alignment_coverage(const model::Case& c) {
     const double psi = sim.alignment_for_offset(*prefix, offset_m);
     cov.runs.push_back({what, psi, sim.finish(*prefix, psi)});
   }
-  const double pitch_rad = 2.0 * model::kPi / c.chamfer.teeth;
+  const double pitch_rad = tooth_pitch_rad(c);
   cov.allowed_failing_fraction = c.requirements.max_failing_alignment_fraction;
   cov.bands = failing_bands(sim, *prefix, pitch_rad, c.requirements.alignment_scan);
   for (const AlignmentRun& run : cov.runs) {

@@ -36,6 +36,9 @@ struct AlignmentCoverage {
   bool acceptable() const { return bands.failing_fraction() <= allowed_failing_fraction; }
 };
 
+/// One tooth pitch 2 pi / z of the gear's chamfers.
+double tooth_pitch_rad(const model::Case& c);
+
 /// Alignment k of n spread evenly over one tooth pitch, psi_0 = (k + 1/2) 2 pi / (z n): the one
 /// quadrature of `check`, the optimiser's objectives and their re-check.
 double pitch_alignment_rad(const model::Case& c, int k, int n);

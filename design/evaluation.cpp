@@ -24,7 +24,6 @@ double PointResult::margin() const {
   if (early_failure_depth) return -0.5 * (1 + *early_failure_depth);
   if (failing_fraction > allowed_failing_fraction) return -(failing_fraction - allowed_failing_fraction) / (1 - allowed_failing_fraction);
   if (engaged_alignments + bridged_alignments == 0) return -1; // no time to weigh
-
   return (point.time_limit_s - slowest_s) / point.time_limit_s;
 }
 
@@ -99,7 +98,7 @@ PointResult DesignEvaluator::run_point(const model::Case& design, std::size_t i)
   r.outcome = "engaged";
   double engaged_sum = 0, failed_sum = 0;
   // Each alignment stands for its share of the pitch: a failure's band is sought that far.
-  const double pitch_rad = 2.0 * model::kPi / c.chamfer.teeth, reach_rad = pitch_rad / (2.0 * n);
+  const double pitch_rad = constraints::tooth_pitch_rad(c), reach_rad = pitch_rad / (2.0 * n);
   r.allowed_failing_fraction = c.requirements.max_failing_alignment_fraction;
   for (int k = 0; k < n; ++k) {
     const double alignment_rad = constraints::pitch_alignment_rad(c, k, n);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 namespace syncopt::design {
 namespace {
@@ -105,7 +107,11 @@ std::vector<std::string> failing_checks(const constraints::GearAssessment& a) {
     if (!r.satisfied()) out.push_back(r.name);
   const model::EngagementResult& design = a.shifts.front().result;
   if (design.outcome != model::Outcome::Engaged) out.push_back("simulation: " + model::name_of(design.outcome));
-  else if (!a.alignments.acceptable()) out.push_back("alignments: " + std::to_string(a.alignments.bands.failing_fraction() * 100) + " % failing");
+  else if (!a.alignments.acceptable()) {
+    std::ostringstream share;
+    share << std::fixed << std::setprecision(2) << a.alignments.bands.failing_fraction() * 100;
+    out.push_back("alignments: " + share.str() + " % failing");
+  }
   return out;
 }
 
