@@ -72,6 +72,16 @@ struct SensitivityOptions {
 /// `syncopt sensitivity`: derivatives and elasticities of the objective and every margin.
 int run_sensitivity(const CommonOptions& options, const SensitivityOptions& sensitivity);
 
+struct AssumptionsOptions {
+  std::string gear = "all";
+  double range_pct = 20;           ///< +- of each assumed value where no --range gives one
+  std::vector<std::string> ranges; ///< KEY=LOW:HIGH, the key as the case file writes it
+  int alignments = 8;              ///< of the design shift in the linear screen
+};
+
+/// `syncopt assumptions`: the assumed values that can change a gear's verdict, ranked.
+int run_assumptions(const CommonOptions& options, const AssumptionsOptions& assumptions);
+
 struct ParetoOptions {
   int gear = 0;                     ///< 0: the case's default gear
   std::string versus;               ///< friction_work, peak_force or cone_diameter

@@ -166,6 +166,21 @@ int main(int argc, char** argv) {
   sensitivity_cmd->add_option("--step", sensitivity.relative_step, "difference step relative to each value")
       ->check(finite_in(kRelativeStep))->capture_default_str();
 
+  CLI::App* assumptions_cmd =
+      app.add_subcommand("assumptions", "which assumed values of the case can change a gear's verdict within a plausible range, ranked")
+          ->fallthrough();
+  syncopt::apps::AssumptionsOptions assumptions;
+  assumptions_cmd->add_option("--gear", assumptions.gear, "gear to screen, or all")
+      ->check(CLI::IsMember({"all", "1", "2", "3", "4", "5", "6", "7", "8", "9", "10"}))
+      ->capture_default_str();
+  constexpr NumberRule kRangePct{0.1, 90, "%"};
+  assumptions_cmd->add_option("--range-pct", assumptions.range_pct, "+- of each assumed value where no --range gives one [%]")
+      ->check(finite_in(kRangePct))->capture_default_str();
+  assumptions_cmd->add_option("--range", assumptions.ranges, "KEY=LOW:HIGH for one assumed value, in its file unit (repeatable)")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)->expected(1);
+  assumptions_cmd->add_option("--alignments", assumptions.alignments, "tooth alignments of the design shift in the linear screen")
+      ->check(CLI::Range(1, 64))->capture_default_str();
+
   CLI::App* pareto_cmd = app.add_subcommand("pareto", "trade-off front: engagement time against friction work, peak force or cone diameter")->fallthrough();
   syncopt::apps::ParetoOptions pareto;
   pareto_cmd->add_option("--gear", pareto.gear, "gear (default: the case's default gear)")->check(CLI::Range(1, 10));
@@ -256,6 +271,7 @@ int main(int argc, char** argv) {
     }
     if (*optimise_cmd) return syncopt::apps::run_optimise(common, optimise);
     if (*sensitivity_cmd) return syncopt::apps::run_sensitivity(common, sensitivity);
+    if (*assumptions_cmd) return syncopt::apps::run_assumptions(common, assumptions);
     if (*pareto_cmd) return syncopt::apps::run_pareto(common, pareto);
     if (*whatif_cmd) return syncopt::apps::run_whatif(common, whatif_gear, as_list(whatif_temps_c_text, kOilTemps));
     if (*maps_cmd) return syncopt::apps::run_maps(common, maps_gear);

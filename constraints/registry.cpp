@@ -45,6 +45,18 @@ std::vector<ConstraintResult> evaluate_all(const Evidence& e) {
   return out;
 }
 
+std::vector<ConstraintResult> all_conditions(const Evidence& e) {
+  std::vector<ConstraintResult> out;
+  for (const ConstraintSpec& s : registry()) {
+    if (!s.terms) {
+      out.push_back(s.evaluate(e));
+      continue;
+    }
+    for (ConstraintResult& r : s.terms(e)) out.push_back(std::move(r));
+  }
+  return out;
+}
+
 std::vector<std::string> optimiser_condition_names() {
   std::vector<std::string> out;
   for (const ConstraintSpec& s : registry()) {

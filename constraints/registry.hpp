@@ -48,6 +48,11 @@ std::vector<const ConstraintSpec*> design_only_constraints();
 /// Every constraint evaluated, in registry order.
 std::vector<ConstraintResult> evaluate_all(const Evidence& e);
 
+/// Every constraint's separate conditions in registry order (its terms where it has them, each
+/// result's `condition` naming it): a screen that moves one value sees a condition that is not
+/// the worst one yet.
+std::vector<ConstraintResult> all_conditions(const Evidence& e);
+
 /// The optimiser's conditions in registry order: names, then margins (the same order).
 std::vector<std::string> optimiser_condition_names();
 std::vector<ConstraintResult> optimiser_conditions(const Evidence& e);

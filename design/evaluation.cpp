@@ -88,6 +88,11 @@ DesignEvaluator::DesignEvaluator(const model::Case& base, Objective objective, i
 
 DesignEvaluator::~DesignEvaluator() = default;
 
+bool DesignEvaluator::serves(const model::Case& c) const {
+  return model::same_shift_drag(c, base_) && c.operating == base_.operating && c.requirements == base_.requirements &&
+         c.envelope == base_.envelope && c.solver == base_.solver;
+}
+
 PointResult DesignEvaluator::run_point(const model::Case& design, std::size_t i) const {
   const model::Case c = case_at(design, points_[i]);
   model::EngagementSimulator sim(c, *point_drag_[i]);

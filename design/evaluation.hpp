@@ -70,6 +70,11 @@ class DesignEvaluator {
   /// and the engagement of every point: feasible when all hold.
   constraints::GearAssessment recheck(const DesignEvaluation& e) const;
 
+  /// Whether this evaluator's drag tables, drag map and operating points hold for `c` as they do
+  /// for its base (the drag, the operating point, the requirements, the envelope and the solver
+  /// unchanged): else `c` needs an evaluator of its own.
+  bool serves(const model::Case& c) const;
+
   Objective objective() const { return objective_; }
   const std::vector<EnvelopePoint>& points() const { return points_; }
   const std::vector<model::DragMapPoint>& drag_map() const { return map_; }

@@ -18,11 +18,11 @@ struct Values {
 };
 
 // The objective and every margin of `c`, with the base's evaluator where the drag is the same.
-Values values_at(const model::Case& c, const model::Case& base, const DesignEvaluator& shared, Objective objective,
+Values values_at(const model::Case& c, const DesignEvaluator& shared, Objective objective,
                  int alignments) {
   std::unique_ptr<DesignEvaluator> own;
   const DesignEvaluator* evaluator = &shared;
-  if (!model::same_shift_drag(c, base)) { // the oil's temperature included
+  if (!shared.serves(c)) { // the oil's temperature included
     own = std::make_unique<DesignEvaluator>(c, objective, alignments);
     evaluator = own.get();
   }
@@ -78,7 +78,7 @@ GearSensitivity sensitivity(const model::Case& original, Objective objective, in
     p.step = relative_step * (p.value != 0 ? std::abs(p.value) : spec->max - spec->min);
     const double h = p.step;
     auto inside = [&](double v) { return (spec->min_open ? v > spec->min : v >= spec->min) && (spec->max_open ? v < spec->max : v <= spec->max); };
-    auto at = [&](double v) { return values_at(with_value(c, *spec, v), c, evaluator, objective, alignments); };
+    auto at = [&](double v) { return values_at(with_value(c, *spec, v), evaluator, objective, alignments); };
     std::vector<double> d1, d2; // per quantity: objective, then the margins
     auto differences = [](const Values& plus, const Values& minus, double width) {
       std::vector<double> d = {(plus.objective_s - minus.objective_s) / width};

@@ -214,6 +214,7 @@ struct OperatingPoint {
   double engine_speed_rad_s = 0;      ///< w_e
   std::optional<double> initial_slip_rad_s; ///< dw at t = 0; from the drag model's idle equilibrium when not given
   std::optional<double> alignment_rad; ///< psi_0 at the start of indexing; "ideal gap" when not given
+  bool operator==(const OperatingPoint&) const = default;
 };
 
 /// How the drag torque on the target gear is modelled.
@@ -230,6 +231,7 @@ struct SolverSettings {
   double max_step_s = 0;      ///< so that no short phase is stepped over unseen
   double output_interval_s = 0; ///< trace sampling
   int max_steps = 200000;       ///< step budget of one engagement: more is a `solver_failure`
+  bool operator==(const SolverSettings&) const = default;
 };
 
 /// Most trace samples one engagement may record (about 20 MB); the case loader refuses a
@@ -256,6 +258,7 @@ struct DesignRequirements {
   int check_alignments = 8; ///< tooth alignments over one pitch the design shift must engage at (besides the extremes)
   int alignment_scan = 240; ///< alignments over one pitch that locate the failing bands (constraints/alignment_bands)
   double max_failing_alignment_fraction = 0.01; ///< of the pitch at which a shift may fail (tip stall, a flank held)
+  bool operator==(const DesignRequirements&) const = default;
 };
 
 /// The operating points a robust design must serve (design/envelope): a grid of the shifts into
@@ -274,6 +277,7 @@ struct OperatingEnvelope {
   std::optional<double> cold_below_k;       ///< points colder than this use cold_time_limit_s
   std::optional<double> cold_time_limit_s;
   bool empty() const { return engine_speeds_rad_s.empty(); }
+  bool operator==(const OperatingEnvelope&) const = default;
 };
 
 /// Bounds of the design variables and the package (constraints/geometry, optim/).

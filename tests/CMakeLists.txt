@@ -23,6 +23,7 @@ add_executable(syncopt_tests
   reliability_test.cpp
   tables_test.cpp
   answers_test.cpp
+  assumption_screen_test.cpp
 )
 if(SYNCOPT_MPI)
   target_sources(syncopt_tests PRIVATE study_mpi_test.cpp)
