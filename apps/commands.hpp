@@ -82,6 +82,17 @@ struct AssumptionsOptions {
 /// `syncopt assumptions`: the assumed values that can change a gear's verdict, ranked.
 int run_assumptions(const CommonOptions& options, const AssumptionsOptions& assumptions);
 
+struct WindowCliOptions {
+  std::string gear = "all";
+  std::string vars = "cone.angle_deg,chamfer.angle_deg"; ///< X,Y: two design variables by case key or name
+  int fine = 81;       ///< closed-form grid per side
+  int coarse = 11;     ///< simulated grid per side
+  bool markers = true; ///< search the plane's fastest and nearest feasible designs
+};
+
+/// `syncopt window`: each gear's design window in the plane of two design variables.
+int run_window(const CommonOptions& options, const WindowCliOptions& window);
+
 struct ParetoOptions {
   int gear = 0;                     ///< 0: the case's default gear
   std::string versus;               ///< friction_work, peak_force or cone_diameter

@@ -181,6 +181,19 @@ int main(int argc, char** argv) {
   assumptions_cmd->add_option("--alignments", assumptions.alignments, "tooth alignments of the design shift in the linear screen")
       ->check(CLI::Range(1, 64))->capture_default_str();
 
+  CLI::App* window_cmd =
+      app.add_subcommand("window", "each gear's design window: the zero-margin line of every condition in the plane of two design variables")
+          ->fallthrough();
+  syncopt::apps::WindowCliOptions window;
+  window_cmd->add_option("--gear", window.gear, "gear, or all")
+      ->check(CLI::IsMember({"all", "1", "2", "3", "4", "5", "6", "7", "8", "9", "10"}))
+      ->capture_default_str();
+  window_cmd->add_option("--vars", window.vars, "the plane's two design variables X,Y (case keys or names)")->capture_default_str();
+  window_cmd->add_option("--fine", window.fine, "grid points a side for the closed-form conditions")->check(CLI::Range(5, 401))->capture_default_str();
+  window_cmd->add_option("--coarse", window.coarse, "grid points a side for the simulated conditions")->check(CLI::Range(3, 41))->capture_default_str();
+  bool no_markers = false;
+  window_cmd->add_flag("--no-search", no_markers, "leave out the searches for the plane's fastest and nearest feasible designs");
+
   CLI::App* pareto_cmd = app.add_subcommand("pareto", "trade-off front: engagement time against friction work, peak force or cone diameter")->fallthrough();
   syncopt::apps::ParetoOptions pareto;
   pareto_cmd->add_option("--gear", pareto.gear, "gear (default: the case's default gear)")->check(CLI::Range(1, 10));
@@ -271,6 +284,10 @@ int main(int argc, char** argv) {
     }
     if (*optimise_cmd) return syncopt::apps::run_optimise(common, optimise);
     if (*sensitivity_cmd) return syncopt::apps::run_sensitivity(common, sensitivity);
+    if (*window_cmd) {
+      window.markers = !no_markers;
+      return syncopt::apps::run_window(common, window);
+    }
     if (*assumptions_cmd) return syncopt::apps::run_assumptions(common, assumptions);
     if (*pareto_cmd) return syncopt::apps::run_pareto(common, pareto);
     if (*whatif_cmd) return syncopt::apps::run_whatif(common, whatif_gear, as_list(whatif_temps_c_text, kOilTemps));

@@ -8,11 +8,12 @@
 namespace syncopt::design {
 namespace {
 
-// The design problem with the squared scaled distance from the case's design as its objective,
-// over the variables in `free` (the others held at the case's values).
-class NearestProblem final : public optim::Problem {
+// The design problem over the variables in `free` (the others held at the case's values), with
+// the squared scaled distance from the case's design as its objective or the base's own.
+class RestrictedProblem final : public optim::Problem {
  public:
-  NearestProblem(SynchroniserProblem& base, std::vector<std::size_t> free) : base_(base), free_(std::move(free)), x0_(base.start()) {
+  RestrictedProblem(SynchroniserProblem& base, std::vector<std::size_t> free, bool nearest)
+      : base_(base), free_(std::move(free)), x0_(base.start()), nearest_(nearest) {
     for (const optim::Variable& v : base_.variables()) span_.push_back(v.upper - v.lower);
   }
   std::vector<optim::Variable> variables() const override {
@@ -30,6 +31,7 @@ class NearestProblem final : public optim::Problem {
   optim::PointValues evaluate(const std::vector<double>& x) override {
     const std::vector<double> at = full(x);
     optim::PointValues v = base_.evaluate(at);
+    if (!nearest_) return v;
     v.objective = 0;
     for (std::size_t k = 0; k < free_.size(); ++k) v.objective += std::pow((at[free_[k]] - x0_[free_[k]]) / span_[free_[k]], 2);
     return v;
@@ -40,9 +42,19 @@ class NearestProblem final : public optim::Problem {
   SynchroniserProblem& base_;
   std::vector<std::size_t> free_;
   std::vector<double> x0_, span_;
+  bool nearest_;
 };
 
 } // namespace
+
+std::vector<double> solve_over(SynchroniserProblem& base, const std::vector<std::size_t>& free, bool nearest,
+                               const optim::SolverOptions& options, optim::SolveResult* result) {
+  RestrictedProblem problem(base, free, nearest);
+  optim::SolveResult r = optim::solve(problem, options);
+  std::vector<double> x = problem.full(r.x);
+  if (result) *result = std::move(r);
+  return x;
+}
 
 double scaled_distance(const SynchroniserProblem& problem, const std::vector<double>& x) {
   const std::vector<optim::Variable> v = problem.variables();
@@ -61,11 +73,10 @@ std::vector<DesignFix> smallest_fixes(const model::Case& c, int alignments, cons
   std::vector<DesignFix> out;
   for (const std::vector<std::size_t>& free : searches) {
     if (free.size() == 1 && (out.empty() || !out.front().feasible)) break; // all together found none
-    NearestProblem problem(base, free);
-    const optim::SolveResult r = optim::solve(problem, options);
+    optim::SolveResult r;
     DesignFix f;
     for (std::size_t i : free) f.free.push_back(variables[i].name);
-    f.x = problem.full(r.x);
+    f.x = solve_over(base, free, true, options, &r);
     // On the manufacturing grid as a drawing states it: a move below half a step is no move, a
     // larger one rounds away from the case's value (deeper into the feasible side of the boundary
     // the solver stopped on), inside the bounds.

@@ -51,6 +51,12 @@ std::vector<DragRelief> drag_relief(const constraints::GearAssessment& a);
 /// "alignments: <share> failing" for its tooth alignments.
 std::vector<std::string> failing_checks(const constraints::GearAssessment& a);
 
+/// The design problem of `base` over the variables in `free` alone (indices into its variables,
+/// the others at the case's values): the nearest feasible design (`nearest`, the objective of
+/// (M30)) or the fastest (the base's objective). Returns every variable of the answer.
+std::vector<double> solve_over(SynchroniserProblem& base, const std::vector<std::size_t>& free, bool nearest,
+                               const optim::SolverOptions& options, optim::SolveResult* result = nullptr);
+
 /// The scaled distance of design x from the case's design (the fix's objective, squared root).
 double scaled_distance(const SynchroniserProblem& problem, const std::vector<double>& x);
 

@@ -20,6 +20,7 @@ inline int default_threads() { return static_cast<int>(std::max(1u, std::thread:
 /// job(i) for every i in [0, n) on min(threads, n) workers, items taken in index order. If jobs
 /// throw, the exception of the lowest index is rethrown once every worker has stopped.
 inline void run_parallel(std::size_t n, int threads, const std::function<void(std::size_t)>& job) {
+  if (n == 0) return; // no workers to start (and none "less one")
   std::vector<std::exception_ptr> errors(n);
   std::atomic<std::size_t> next{0};
   auto worker = [&] {

@@ -28,6 +28,7 @@ add_library(syncopt_report STATIC
   engagement_report.cpp
   dimensionless_maps.cpp
   drag_figures.cpp
+  window_figure.cpp
   html.cpp
   document.cpp
   results_json.cpp

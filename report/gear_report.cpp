@@ -17,6 +17,7 @@
 #include "report/dimensionless_maps.hpp"
 #include "report/engagement_report.hpp"
 #include "report/document.hpp"
+#include "report/window_figure.hpp"
 
 #ifndef SYNCOPT_DOCS_DIR
 #define SYNCOPT_DOCS_DIR "docs"
@@ -427,6 +428,19 @@ GearReport gear_report(const ReportInputs& in) {
       gear.blocks.push_back(figure(f.number, f.svg, svg_name, {plain(f.caption + " Files: " + svg_name + ", " + png_name + ".")}));
       out.figures.push_back({svg_name, f.svg});
       if (!f.png.empty()) out.figures.push_back({png_name, f.png});
+    }
+    if (gi < in.windows.size()) {
+      const design::DesignWindow& w = in.windows[gi];
+      const auto files = window_figures(w);
+      const Figure* svg = find(files, "window_gear" + std::to_string(w.gear) + ".svg");
+      const Figure* png = find(files, "window_gear" + std::to_string(w.gear) + ".png");
+      if (svg) {
+        const ReportFigure f{next_figure++, "gear" + std::to_string(w.gear) + "_window", window_caption(w), svg->content, png ? png->content : ""};
+        const std::string svg_name = figure_file(f, "svg"), png_name = figure_file(f, "png");
+        gear.blocks.push_back(figure(f.number, f.svg, svg_name, {plain(f.caption + " Files: " + svg_name + ", " + png_name + ".")}));
+        out.figures.push_back({svg_name, f.svg});
+        if (!f.png.empty()) out.figures.push_back({png_name, f.png});
+      }
     }
     if (gi < in.sensitivities.size()) {
       const design::GearSensitivity& g = in.sensitivities[gi];

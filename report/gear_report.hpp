@@ -15,6 +15,7 @@
 #include "constraints/assessment.hpp"
 #include "design/nearest_fix.hpp"
 #include "design/sensitivity.hpp"
+#include "design/window.hpp"
 #include "report/gnuplot.hpp"
 #include "report/provenance.hpp"
 
@@ -29,6 +30,7 @@ struct ReportInputs {
   std::vector<constraints::GearAssessment> gears;
   std::vector<design::GearSensitivity> sensitivities;          ///< one per gear, or none
   std::vector<std::vector<design::DesignFix>> fixes;          ///< one per gear (design::smallest_fixes); empty for a feasible gear
+  std::vector<design::DesignWindow> windows;                  ///< one per gear (design::design_window), or none
   Provenance provenance;
   std::vector<cases::AssumedValue> assumed;
 };

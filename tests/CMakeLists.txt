@@ -24,6 +24,7 @@ add_executable(syncopt_tests
   tables_test.cpp
   answers_test.cpp
   assumption_screen_test.cpp
+  window_test.cpp
 )
 if(SYNCOPT_MPI)
   target_sources(syncopt_tests PRIVATE study_mpi_test.cpp)
