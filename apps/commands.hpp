@@ -93,6 +93,16 @@ struct WindowCliOptions {
 /// `syncopt window`: each gear's design window in the plane of two design variables.
 int run_window(const CommonOptions& options, const WindowCliOptions& window);
 
+struct PricesOptions {
+  std::string gear = "all";
+  std::string objective = "design"; ///< design or mean
+  int alignments = 8;
+  int max_evaluations = 300;        ///< per solve
+};
+
+/// `syncopt prices`: what each active limit, bound and candidate parameter costs at each gear's optimum.
+int run_prices(const CommonOptions& options, const PricesOptions& prices);
+
 struct ParetoOptions {
   int gear = 0;                     ///< 0: the case's default gear
   std::string versus;               ///< friction_work, peak_force or cone_diameter

@@ -194,6 +194,19 @@ int main(int argc, char** argv) {
   bool no_markers = false;
   window_cmd->add_flag("--no-search", no_markers, "leave out the searches for the plane's fastest and nearest feasible designs");
 
+  CLI::App* prices_cmd =
+      app.add_subcommand("prices", "what each active limit, bound and candidate change costs at each gear's optimum (Ipopt, checked by re-solving)")
+          ->fallthrough();
+  syncopt::apps::PricesOptions prices;
+  prices_cmd->add_option("--gear", prices.gear, "gear, or all")
+      ->check(CLI::IsMember({"all", "1", "2", "3", "4", "5", "6", "7", "8", "9", "10"}))
+      ->capture_default_str();
+  prices_cmd->add_option("--objective", prices.objective, "design or mean (as optimise)")
+      ->transform(CLI::IsMember({"design", "mean"}, CLI::ignore_case))->capture_default_str();
+  prices_cmd->add_option("--alignments", prices.alignments, "tooth alignments of the design objective")->check(CLI::Range(1, 64))->capture_default_str();
+  prices_cmd->add_option("--max-evaluations", prices.max_evaluations, "per solve")
+      ->check(CLI::Range(syncopt::design::kMinEvaluations, syncopt::design::kMaxEvaluations))->capture_default_str();
+
   CLI::App* pareto_cmd = app.add_subcommand("pareto", "trade-off front: engagement time against friction work, peak force or cone diameter")->fallthrough();
   syncopt::apps::ParetoOptions pareto;
   pareto_cmd->add_option("--gear", pareto.gear, "gear (default: the case's default gear)")->check(CLI::Range(1, 10));
@@ -284,6 +297,7 @@ int main(int argc, char** argv) {
     }
     if (*optimise_cmd) return syncopt::apps::run_optimise(common, optimise);
     if (*sensitivity_cmd) return syncopt::apps::run_sensitivity(common, sensitivity);
+    if (*prices_cmd) return syncopt::apps::run_prices(common, prices);
     if (*window_cmd) {
       window.markers = !no_markers;
       return syncopt::apps::run_window(common, window);

@@ -10,6 +10,7 @@ add_library(syncopt_design
   nearest_fix.cpp
   assumption_screen.cpp
   window.cpp
+  prices.cpp
 )
 target_include_directories(syncopt_design PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/syncopt>)
 # Between constraints/ and apps/: the design problem knows the optimiser's interface, not its back ends.

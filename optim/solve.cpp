@@ -56,7 +56,12 @@ SolveResult solve(Problem& problem, const SolverOptions& options) {
     const BackendOutcome o = info_of(options.backend).solve(rec, per_start, u0);
     messages.push_back(o.message);
     if (s == 0 || o.status == SolveStatus::Converged) result.status = o.status;
-    if (!o.multipliers.empty()) result.multipliers = o.multipliers;
+    if (!o.multipliers.empty()) {
+      // In the problem's units and sign: the optimum objective's rise per unit the constraint's
+      // margin must rise (the back end saw the objective scaled, and writes L = f + lambda g).
+      result.multipliers.clear();
+      for (double lambda : o.multipliers) result.multipliers.push_back(-lambda / rec.objective_scale());
+    }
   }
   // The answer is the best feasible point of the record (COBYLA may return its last point,
   // SLSQP an infeasible one), re-evaluated.

@@ -64,7 +64,9 @@ struct SolveResult {
   std::vector<double> x;
   PointValues values;   ///< re-evaluated at x
   bool feasible = false;
-  std::vector<double> multipliers; ///< constraint multipliers (Ipopt), else empty
+  /// Constraint multipliers (Ipopt), else empty: d objective* / d (the margin a constraint must
+  /// keep), in the objective's unit per unit margin; >= 0 (near 0 for an inactive constraint).
+  std::vector<double> multipliers;
   int evaluations = 0;
   double wall_s = 0;
   std::vector<Evaluation> record;

@@ -127,7 +127,7 @@ nlohmann::json optimum_json(const design::GearOptimum& g) {
           {"envelope", envelope_json(g.evaluation)},
           {"active_constraints", g.active_constraints()},
           {"margins", margins},
-          {"multipliers", multipliers},
+          {"multipliers_s", multipliers},
           {"evaluations", g.evaluations},
           {"wall_s", g.wall_s}};
 }

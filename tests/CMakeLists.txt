@@ -25,6 +25,7 @@ add_executable(syncopt_tests
   answers_test.cpp
   assumption_screen_test.cpp
   window_test.cpp
+  prices_test.cpp
 )
 if(SYNCOPT_MPI)
   target_sources(syncopt_tests PRIVATE study_mpi_test.cpp)
@@ -44,7 +45,7 @@ set(syncopt_test_labels
   "unit=DesignVariableTable.*:TypedOptions.*:CaseRelations.*:ReportDocument.*:BackendTable.*:CaseLoader.*:CliNumbers.*:StudyRandom.*:StudySampler.*:StudyStatistics.*:*AnalyticProblems*:Envelope.*:EnvelopeInput.*:DesignEvaluator.*:Registry.*:Sensitivity.*:Issue20EnvelopeWeights.*:Issue20Equivalence.*"
   "property=Properties.*:Robustness.*"
   "mpi=StudyMpi.*:Issue20StudyMpi.*"
-  "optimise=DefaultGear.*:Optimise.*:Pareto.*:*RobustGear4*"
+  "optimise=DefaultGear.*:Optimise.*:Pareto.*:*RobustGear4*:Prices.*"
   "cli=*")
 set(syncopt_earlier_filters "")
 foreach(entry IN LISTS syncopt_test_labels)

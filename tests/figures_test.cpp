@@ -155,7 +155,7 @@ TEST(Figures, ReportIsFitForADesignReview) {
     EXPECT_GT(fs::file_size(out / svg), 1000u) << svg;
     EXPECT_GT(fs::file_size(out / png), 1000u) << png;
   }
-  EXPECT_EQ(expected - 1, 24) << "four figures for each of six gears";
+  EXPECT_EQ(expected - 1, 30) << "five figures for each of six gears (drag map, Pi_C, Pi_I, engagement, design window)";
   // Print: A4, figures kept whole, colours kept, and violations marked in text as well.
   EXPECT_NE(html.find("@page{size:A4"), std::string::npos);
   EXPECT_NE(html.find("print-color-adjust:exact"), std::string::npos);

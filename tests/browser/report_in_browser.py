@@ -244,7 +244,7 @@ def main():
     check(requests == [url] or requests == [], "no request but the report itself" + ("" if requests in ([url], []) else ": " + ", ".join(requests[:5])))
     check(layout["banner"] is not None and "Verdict:" in layout["banner"], "the verdict banner is there")
     figures = layout["figures"]
-    check(len(figures) == 24, "24 figures (4 for each of 6 gears), found %d" % len(figures))
+    check(len(figures) == 30, "30 figures (5 for each of 6 gears), found %d" % len(figures))
     small = [f["id"] for f in figures if f["width"] < 300 or f["height"] < 200]
     check(not small, "every figure rendered with a real size" + ("" if not small else ": too small " + ", ".join(small)))
     numbered = all(f["caption"].startswith("Figure %d." % (i + 1)) for i, f in enumerate(figures))
