@@ -47,7 +47,13 @@ nlohmann::json prices_json(const design::GearPrices& g) {
     for (std::size_t i = 0; i < g.variables.size() && i < g.least->x.size(); ++i) x[g.variables[i]] = g.least->x[i];
     nlohmann::json violated = nlohmann::json::object();
     for (const auto& [name, m] : g.least->violated) violated[name] = m;
-    j["least_violation"] = {{"design", x}, {"violated_margins", violated}, {"sum_of_squares", g.least->total}};
+    nlohmann::json reliefs = nlohmann::json::array();
+    for (const design::MarginRelief& r : g.least->reliefs) {
+      nlohmann::json changes = nlohmann::json::object();
+      for (const auto& [name, d] : r.changes) changes[name] = d;
+      reliefs.push_back({{"what", r.what}, {"step", r.step}, {"unit", r.unit}, {"margin_changes", changes}});
+    }
+    j["least_violation"] = {{"design", x}, {"violated_margins", violated}, {"sum_of_squares", g.least->total}, {"reliefs", reliefs}};
   }
   return j;
 }
@@ -76,7 +82,16 @@ std::string prices_text(const design::GearPrices& g) {
       os << "\n  still violated there:";
       for (const auto& [name, m] : g.least->violated) os << " " << name << " " << std::setprecision(1) << m * 100 << " %;";
     }
-    os << "\n  no design of this gear's bounds restores it: the limits to move are those still violated (check's drag relief says by how much)\n";
+    os << "\n  what one step beyond the bounds or the geometry restores of those margins there:\n";
+    if (g.least)
+      for (const design::MarginRelief& r : g.least->reliefs) {
+        std::ostringstream step;
+        step << std::showpos << r.step << (r.unit.empty() ? "" : " " + r.unit);
+        os << "    " << std::left << std::setw(38) << r.what << std::setw(12) << step.str() << std::right;
+        for (const auto& [name, d] : r.changes) os << " " << name << " " << std::showpos << std::setprecision(1) << d * 100 << " %" << std::noshowpos;
+        os << "\n";
+      }
+    os << "  (check's drag relief says how much less drag the map's conditions need)\n";
     return os.str();
   }
   os << "optimum " << g.optimum_s * 1e3 << " ms (case design " << g.case_s * 1e3 << " ms, objective " << design::name_of(g.objective) << ") at";

@@ -86,6 +86,32 @@ void priced(Price& p, const Solved& plus, const Solved& minus, double reference_
   else p.note = "no feasible optimum either side";
 }
 
+// Candidates outside the geometry and their steps: the supply pressure, the chamfer friction.
+const std::vector<std::pair<std::string, double>>& candidates() {
+  static const std::vector<std::pair<std::string, double>> list = {{"actuator.supply_pressure_bar", 1.0}, {"chamfer.friction", -0.01}};
+  return list;
+}
+
+// `c` with a number key moved by `by` in its file unit.
+model::Case with_key_moved(const model::Case& c, const cases::KeySpec& spec, double by) {
+  model::Case m = c;
+  const double value = (*spec.si(m) - spec.offset) / spec.scale;
+  spec.set_si(m, (value + by) * spec.scale + spec.offset);
+  return m;
+}
+
+// The violated margins' change at x when the case or the cone count changes (one evaluation).
+MarginRelief relief_at(const std::string& what, double step, const std::string& unit, const model::Case& moved, int cones,
+                       Objective objective, int alignments, const std::vector<double>& x,
+                       const std::vector<std::pair<std::size_t, double>>& violated, const std::vector<std::string>& names) {
+  SynchroniserProblem problem(moved, cones, objective, alignments);
+  const optim::PointValues v = problem.evaluate(x);
+  MarginRelief r{what, step, unit, {}};
+  for (const auto& [i, m] : violated)
+    if (i < v.constraints.size()) r.changes.emplace_back(names[i], v.constraints[i] - m);
+  return r;
+}
+
 } // namespace
 
 GearPrices gear_prices(const model::Case& c, Objective objective, const PriceOptions& o) {
@@ -122,6 +148,30 @@ GearPrices gear_prices(const model::Case& c, Objective objective, const PriceOpt
         name += " (" + problem.evaluator().points()[n - 1].label() + ")";
       least.violated.emplace_back(name, v.constraints[i]);
     }
+    // What a step beyond each bound it sits on, or outside the geometry, restores of them.
+    std::vector<std::pair<std::size_t, double>> violated_at;
+    for (std::size_t i = 0; i < v.constraints.size() && i < names.size(); ++i)
+      if (v.constraints[i] < 0) violated_at.emplace_back(i, v.constraints[i]);
+    for (std::size_t i = 0; i < variables.size(); ++i) {
+      const BoundedVariable& b = variables[i];
+      const double span = b.upper - b.lower, step = 10 * b.info->manufacturing_step;
+      const bool at_upper = least.x[i] >= b.upper - 1e-3 * span, at_lower = least.x[i] <= b.lower + 1e-3 * span;
+      if (!at_upper && !at_lower) continue;
+      std::vector<double> beyond = least.x;
+      beyond[i] += at_upper ? step : -step;
+      const optim::PointValues w = problem.evaluate(beyond);
+      MarginRelief r{std::string(at_upper ? b.info->max_key : b.info->min_key), at_upper ? step : -step, b.unit(), {}};
+      for (const auto& [k, m] : violated_at)
+        if (k < w.constraints.size()) r.changes.emplace_back(names[k], w.constraints[k] - m);
+      least.reliefs.push_back(std::move(r));
+    }
+    for (const auto& [key, step] : candidates()) {
+      const cases::KeySpec* spec = cases::find_key(key);
+      least.reliefs.push_back(relief_at(key, step, std::string(spec->unit), with_key_moved(c, *spec, step), c.cone.count, objective,
+                                        o.alignments, least.x, violated_at, names));
+    }
+    if (c.cone.count < 3)
+      least.reliefs.push_back(relief_at("cone.count", 1, "", c, c.cone.count + 1, objective, o.alignments, least.x, violated_at, names));
     out.least = std::move(least);
     return out;
   }
@@ -168,7 +218,7 @@ GearPrices gear_prices(const model::Case& c, Objective objective, const PriceOpt
     out.prices.push_back(std::move(p));
   }
   // Candidates outside the geometry.
-  for (const auto& [key, step] : std::vector<std::pair<std::string, double>>{{"actuator.supply_pressure_bar", 1.0}, {"chamfer.friction", -0.01}}) {
+  for (const auto& [key, step] : candidates()) {
     const cases::KeySpec* spec = cases::find_key(key);
     model::Case copy = c;
     if (!spec || !spec->si(copy)) throw std::logic_error("price key " + key + " is not a number of the case");
@@ -177,11 +227,7 @@ GearPrices gear_prices(const model::Case& c, Objective objective, const PriceOpt
     p.what = key;
     p.step = step;
     p.unit = std::string(spec->unit);
-    auto moved = [&](double by) {
-      model::Case m = c;
-      spec->set_si(m, (value + by) * spec->scale + spec->offset);
-      return m;
-    };
+    auto moved = [&](double by) { return with_key_moved(c, *spec, by); };
     if (!spec->accepts(value + step) || !spec->accepts(value - step)) {
       p.note = "a step of " + std::to_string(step) + " leaves the key's accepted range";
     } else {

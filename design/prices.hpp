@@ -29,11 +29,20 @@ struct Price {
   std::string note;    ///< why a change is absent
 };
 
+/// What one change beyond the bounds or the geometry restores of the violated margins there.
+struct MarginRelief {
+  std::string what;  ///< "bounds.cone_diameter_max_mm", "actuator.supply_pressure_bar", "cone.count"
+  double step = 0;
+  std::string unit;
+  std::vector<std::pair<std::string, double>> changes; ///< each violated condition's margin change per step
+};
+
 /// The design of least total violation over the bounds: each violated condition's margin.
 struct LeastViolation {
   std::vector<double> x; ///< every design variable in its unit
   std::vector<std::pair<std::string, double>> violated;
   double total = 0;      ///< sum of squared shortfalls
+  std::vector<MarginRelief> reliefs; ///< the bounds it sits on, moved out, and the candidates outside the geometry
 };
 
 struct GearPrices {

@@ -64,7 +64,9 @@ std::string fixes_text(const std::vector<design::DesignFix>& fixes, const constr
     const std::size_t colon = sentence.find("): ");
     os << "  " << sentence.substr(0, colon + 1) << ":\n    " << sentence.substr(colon + 3) << "\n";
   }
-  if (!any) os << "  none found in the bounds (all variables together were searched)\n";
+  if (!any)
+    os << "  none found in the bounds (all variables together were searched); `syncopt prices --gear " << gear
+       << "` gives the design of least total violation and what stays violated there\n";
   for (const design::DragRelief& r : design::drag_relief(a)) os << "  " << relief_text(r) << "\n";
   return os.str();
 }

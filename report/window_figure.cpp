@@ -1,5 +1,6 @@
 #include "report/window_figure.hpp"
 
+#include <algorithm>
 #include <iomanip>
 #include <sstream>
 
@@ -37,14 +38,28 @@ std::string window_caption(const design::DesignWindow& w) {
 std::vector<Figure> window_figures(const design::DesignWindow& w) {
   std::ostringstream data;
   data << std::setprecision(10);
-  // index 0: the feasible region on the fine grid, one scan line per y
-  for (int j = 0; j < w.fine; ++j) {
-    for (int i = 0; i < w.fine; ++i) data << w.x_at(i) << " " << w.y_at(j) << " " << int(w.feasible[static_cast<std::size_t>(j * w.fine + i)]) << "\n";
-    data << "\n";
-  }
+  // index 0: the feasible region as one box per run of feasible grid points in a row (an image
+  // would be a PNG inside the SVG: a data: request in the report)
+  const double dx = (w.x.upper - w.x.lower) / (w.fine - 1), dy = (w.y.upper - w.y.lower) / (w.fine - 1);
+  bool any_box = false;
+  for (int j = 0; j < w.fine; ++j)
+    for (int i = 0; i < w.fine;) {
+      if (!w.feasible[static_cast<std::size_t>(j * w.fine + i)]) {
+        ++i;
+        continue;
+      }
+      int end = i;
+      while (end + 1 < w.fine && w.feasible[static_cast<std::size_t>(j * w.fine + end + 1)]) ++end;
+      const double x0 = std::max(w.x.lower, w.x_at(i) - dx / 2), x1 = std::min(w.x.upper, w.x_at(end) + dx / 2);
+      const double y0 = std::max(w.y.lower, w.y_at(j) - dy / 2), y1 = std::min(w.y.upper, w.y_at(j) + dy / 2);
+      data << 0.5 * (x0 + x1) << " " << 0.5 * (y0 + y1) << " " << 0.5 * (x1 - x0) << " " << 0.5 * (y1 - y0) << "\n";
+      any_box = true;
+      i = end + 1;
+    }
+  if (!any_box) data << "NaN NaN 0 0\n";
   int index = 1;
   std::ostringstream plot;
-  plot << "plot 'window.dat' index 0 using 1:2:3 with image notitle, NaN with boxes fs solid 1.0 lc rgb '#cfe8c8' title 'every condition holds'";
+  plot << "plot 'window.dat' index 0 using 1:2:3:4 with boxxyerror fs solid 1.0 noborder lc rgb '#cfe8c8' title 'every condition holds'";
   for (std::size_t k = 0; k < w.boundaries.size(); ++k) {
     const design::WindowBoundary& b = w.boundaries[k];
     data << "\n\n";
@@ -81,7 +96,7 @@ std::vector<Figure> window_figures(const design::DesignWindow& w) {
       << "set xlabel " << gnuplot_quote(std::string(w.x.info->quantity) + " " + std::string(w.x.info->symbol) + " [" + w.x.unit() + "]") << "\n"
       << "set ylabel " << gnuplot_quote(std::string(w.y.info->quantity) + " " + std::string(w.y.info->symbol) + " [" + w.y.unit() + "]") << "\n"
       << "set xrange [" << w.x.lower << ":" << w.x.upper << "]\nset yrange [" << w.y.lower << ":" << w.y.upper << "]\n"
-      << "set palette defined (0 '#ffffff', 1 '#cfe8c8')\nset cbrange [0:1]\nunset colorbox\nset grid front\n"
+      << "set grid front\n"
       << "set key below maxrows 5 font ',10'\n" << plot.str() << "\n";
     script += s.str();
   }

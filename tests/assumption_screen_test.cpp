@@ -149,6 +149,9 @@ TEST(AssumptionScreen, TheCommandRefusesBadRangesAndWritesJson) {
     EXPECT_EQ(r.exit_code, 2) << bad << "\n" << r.err;
     EXPECT_TRUE(r.out.empty()) << bad;
   }
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "the JSON run screens a whole gear (about 30 s under ASan); the bad inputs above ran";
+#endif
   const test::CliResult r = test::run_cli(c + "--json assumptions --gear 6", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);

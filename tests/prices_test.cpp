@@ -77,6 +77,13 @@ TEST(Prices, WhereNothingIsFeasibleTheLeastViolationSaysWhatStaysViolated) {
     if (m < 0) at_case += m * m;
   EXPECT_LE(g.least->total, at_case);
   EXPECT_TRUE(g.prices.empty());
+  // One more cone raises the synchronising capacity: sync_capacity's margin there rises; a
+  // higher supply pressure raises the chamfers' block-out capacity less than the cone's torque.
+  const auto cones = std::find_if(g.least->reliefs.begin(), g.least->reliefs.end(), [](const auto& r) { return r.what == "cone.count"; });
+  ASSERT_NE(cones, g.least->reliefs.end());
+  const auto sync = std::find_if(cones->changes.begin(), cones->changes.end(), [](const auto& p) { return p.first == "sync_capacity"; });
+  ASSERT_NE(sync, cones->changes.end());
+  EXPECT_GT(sync->second, 0);
 }
 
 TEST(Prices, TheCommandRefusesTheWorstObjectiveAndPrintsPrices) {
