@@ -41,6 +41,13 @@ std::vector<double> as_list(const std::string& text, NumberRule rule) {
 }
 constexpr NumberRule kOilTemps = syncopt::cases::kOilTemperatures;
 
+// `--gear all|N`, the gear-choice option of every command over several gears.
+void add_gear_choice(CLI::App* command, std::string& choice, const std::string& what) {
+  command->add_option("--gear", choice, what)
+      ->check(CLI::IsMember({"all", "1", "2", "3", "4", "5", "6", "7", "8", "9", "10"}))
+      ->capture_default_str();
+}
+
 // An empty --case or --out would silently mean "the default" or "no files".
 CLI::Validator non_empty_path() {
   return CLI::Validator([](std::string& text) { return text.empty() ? std::string("an empty path; give a file or directory name") : std::string(); },
@@ -99,9 +106,7 @@ int main(int argc, char** argv) {
   std::string dragmap_gear = "all";
   std::string oil_temps_c_text;
   int speed_count = 50;
-  dragmap_cmd->add_option("--gear", dragmap_gear, "gear to map, or all")
-      ->check(CLI::IsMember({"all", "1", "2", "3", "4", "5", "6", "7", "8", "9", "10"}))
-      ->capture_default_str();
+  add_gear_choice(dragmap_cmd, dragmap_gear, "gear to map, or all");
   dragmap_cmd->add_option("--oil-temp", oil_temps_c_text, "oil temperatures [degC], comma-separated (default: the case's)")
       ->check(finite_list_in(kOilTemps));
   dragmap_cmd->add_option("--speeds", speed_count, "engine speeds from idle to maximum")->check(CLI::Range(syncopt::cases::kMinMapSpeeds, syncopt::cases::kMaxMapSpeeds))->capture_default_str();
@@ -110,9 +115,7 @@ int main(int argc, char** argv) {
   std::string check_gear = "all";
   std::string check_temps_c_text;
   bool strict = false;
-  check_gears_cmd->add_option("--gear", check_gear, "gear to check, or all")
-      ->check(CLI::IsMember({"all", "1", "2", "3", "4", "5", "6", "7", "8", "9", "10"}))
-      ->capture_default_str();
+  add_gear_choice(check_gears_cmd, check_gear, "gear to check, or all");
   check_gears_cmd->add_option("--oil-temp", check_temps_c_text, "drag-map oil temperatures [degC], comma-separated (default: the case's constraints.oil_temps_c)")
       ->check(finite_list_in(kOilTemps));
   CLI::Option* strict_flag = check_gears_cmd->add_flag("--strict", strict, "exit 1 when anything is infeasible");
@@ -125,9 +128,7 @@ int main(int argc, char** argv) {
   CLI::App* whatif_cmd = app.add_subcommand("whatif", "every gear at other oil temperatures: what flips, what restores it")->fallthrough();
   std::string whatif_gear = "all";
   std::string whatif_temps_c_text;
-  whatif_cmd->add_option("--gear", whatif_gear, "gear to study, or all")
-      ->check(CLI::IsMember({"all", "1", "2", "3", "4", "5", "6", "7", "8", "9", "10"}))
-      ->capture_default_str();
+  add_gear_choice(whatif_cmd, whatif_gear, "gear to study, or all");
   whatif_cmd->add_option("--oil-temp", whatif_temps_c_text, "oil temperatures [degC] beside the nominal one, comma-separated")
       ->required()
       ->check(finite_list_in(kOilTemps));
@@ -138,9 +139,7 @@ int main(int argc, char** argv) {
 
   CLI::App* optimise_cmd = app.add_subcommand("optimise", "optimise each gear's cone and chamfer geometry (NLopt, Ipopt)")->fallthrough();
   syncopt::apps::OptimiseCliOptions optimise;
-  optimise_cmd->add_option("--gear", optimise.gear, "gear to optimise, or all")
-      ->check(CLI::IsMember({"all", "1", "2", "3", "4", "5", "6", "7", "8", "9", "10"}))
-      ->capture_default_str();
+  add_gear_choice(optimise_cmd, optimise.gear, "gear to optimise, or all");
   optimise_cmd->add_option("--solver", optimise.solver, "back end")->transform(CLI::IsMember(syncopt::design::solver_words(), CLI::ignore_case))->capture_default_str();
   optimise_cmd->add_option("--algorithm", optimise.algorithm, "NLopt algorithm: cobyla (default), slsqp, isres (global, polished by COBYLA)")
       ->transform(CLI::IsMember(syncopt::apps::algorithm_choices(), CLI::ignore_case));
@@ -156,9 +155,7 @@ int main(int argc, char** argv) {
   CLI::App* sensitivity_cmd =
       app.add_subcommand("sensitivity", "derivatives and elasticities of the objective and every margin, ranked")->fallthrough();
   syncopt::apps::SensitivityOptions sensitivity;
-  sensitivity_cmd->add_option("--gear", sensitivity.gear, "gear to study, or all")
-      ->check(CLI::IsMember({"all", "1", "2", "3", "4", "5", "6", "7", "8", "9", "10"}))
-      ->capture_default_str();
+  add_gear_choice(sensitivity_cmd, sensitivity.gear, "gear to study, or all");
   sensitivity_cmd->add_option("--objective", sensitivity.objective, "design, mean or worst (as optimise)")
       ->transform(CLI::IsMember({"design", "mean", "worst"}, CLI::ignore_case))->capture_default_str();
   sensitivity_cmd->add_option("--alignments", sensitivity.alignments, "tooth alignments of the design objective")->check(CLI::Range(1, 64))->capture_default_str();
@@ -170,9 +167,7 @@ int main(int argc, char** argv) {
       app.add_subcommand("assumptions", "which assumed values of the case can change a gear's verdict within a plausible range, ranked")
           ->fallthrough();
   syncopt::apps::AssumptionsOptions assumptions;
-  assumptions_cmd->add_option("--gear", assumptions.gear, "gear to screen, or all")
-      ->check(CLI::IsMember({"all", "1", "2", "3", "4", "5", "6", "7", "8", "9", "10"}))
-      ->capture_default_str();
+  add_gear_choice(assumptions_cmd, assumptions.gear, "gear to screen, or all");
   constexpr NumberRule kRangePct{0.1, 90, "%"};
   assumptions_cmd->add_option("--range-pct", assumptions.range_pct, "+- of each assumed value where no --range gives one [%]")
       ->check(finite_in(kRangePct))->capture_default_str();
@@ -185,9 +180,7 @@ int main(int argc, char** argv) {
       app.add_subcommand("window", "each gear's design window: the zero-margin line of every condition in the plane of two design variables")
           ->fallthrough();
   syncopt::apps::WindowCliOptions window;
-  window_cmd->add_option("--gear", window.gear, "gear, or all")
-      ->check(CLI::IsMember({"all", "1", "2", "3", "4", "5", "6", "7", "8", "9", "10"}))
-      ->capture_default_str();
+  add_gear_choice(window_cmd, window.gear, "gear, or all");
   window_cmd->add_option("--vars", window.vars, "the plane's two design variables X,Y (case keys or names)")->capture_default_str();
   window_cmd->add_option("--fine", window.fine, "grid points a side for the closed-form conditions")->check(CLI::Range(5, 401))->capture_default_str();
   window_cmd->add_option("--coarse", window.coarse, "grid points a side for the simulated conditions")->check(CLI::Range(3, 41))->capture_default_str();
@@ -198,9 +191,7 @@ int main(int argc, char** argv) {
       app.add_subcommand("prices", "what each active limit, bound and candidate change costs at each gear's optimum (Ipopt, checked by re-solving)")
           ->fallthrough();
   syncopt::apps::PricesOptions prices;
-  prices_cmd->add_option("--gear", prices.gear, "gear, or all")
-      ->check(CLI::IsMember({"all", "1", "2", "3", "4", "5", "6", "7", "8", "9", "10"}))
-      ->capture_default_str();
+  add_gear_choice(prices_cmd, prices.gear, "gear, or all");
   prices_cmd->add_option("--objective", prices.objective, "design or mean (as optimise)")
       ->transform(CLI::IsMember({"design", "mean"}, CLI::ignore_case))->capture_default_str();
   prices_cmd->add_option("--alignments", prices.alignments, "tooth alignments of the design objective")->check(CLI::Range(1, 64))->capture_default_str();

@@ -58,17 +58,21 @@ struct Solved {
   std::vector<double> x, margins, multipliers;
 };
 
+optim::SolverOptions solver_options(const PriceOptions& o, optim::Backend backend) {
+  optim::SolverOptions so;
+  so.backend = backend;
+  so.max_evaluations = o.max_evaluations;
+  so.threads = o.threads;
+  return so;
+}
+
 // Ipopt over `c`'s design problem with `cones`, from `start` (every geometry variable in its unit)
 // where given, the conditions' margins lowered by `offsets`.
 Solved solve_case(const model::Case& c, int cones, Objective objective, const PriceOptions& o, const std::vector<double>* start,
                   std::vector<double> offsets = {}) {
   SynchroniserProblem problem(start ? with_geometry(c, *start) : c, cones, objective, o.alignments);
   OffsetProblem offset(problem, std::move(offsets));
-  optim::SolverOptions so;
-  so.backend = optim::Backend::Ipopt;
-  so.max_evaluations = o.max_evaluations;
-  so.threads = o.threads;
-  const optim::SolveResult r = optim::solve(offset, so);
+  const optim::SolveResult r = optim::solve(offset, solver_options(o, optim::Backend::Ipopt));
   Solved s;
   s.feasible = r.feasible;
   s.objective_s = r.values.objective;
@@ -128,11 +132,8 @@ GearPrices gear_prices(const model::Case& c, Objective objective, const PriceOpt
 
   const Solved base = solve_case(c, c.cone.count, objective, o, nullptr);
   if (!base.feasible) {
-    ViolationProblem violation(problem);
-    optim::SolverOptions so;
-    so.max_evaluations = o.max_evaluations;
-    so.threads = o.threads;
-    const optim::SolveResult r = optim::solve(violation, so);
+    ViolationProblem violation(problem); // COBYLA: the squared shortfalls have kinks at zero
+    const optim::SolveResult r = optim::solve(violation, solver_options(o, optim::Backend::NLopt));
     LeastViolation least;
     least.x = r.x;
     least.total = r.values.objective;
