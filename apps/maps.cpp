@@ -24,22 +24,22 @@ int run_maps(const CommonOptions& options, int gear) {
                   {"chamfer_friction", c.chamfer.friction}, {"radius_ratio", ratio},
                   {"pi_c", model::laws::pi_cone(c.cone)}, {"pi_i", model::laws::pi_index(c.chamfer, c.cone)}}},
       {"pi_c_map", "cone angle 6-10 deg x cone friction 0.06-0.16 (pi_c.csv)"},
-      {"pi_i_map", "chamfer angle 55-75 deg x chamfer friction 0-0.1 at R_I / R_C = 1.2 (pi_i.csv)"}}, set);
+      {"pi_i_map", "chamfer angle 55-75 deg x chamfer friction 0-0.1 at the design's R_I / R_C (pi_i.csv)"}}, set);
   if (options.json) {
     std::cout << json.dump(2) << "\n";
   } else {
     std::cout << "gear " << c.gear.number << ": Pi_C = " << model::laws::pi_cone(c.cone) << ", Pi_I = "
               << model::laws::pi_index(c.chamfer, c.cone) << " (R_I / R_C = " << ratio << ")\n"
-              << "maps: Pi_C over cone angle 6-10 deg x friction 0.06-0.16; Pi_I over chamfer angle 55-75 deg x friction 0-0.1 at ratio 1.2"
+              << "maps: Pi_C over cone angle 6-10 deg x friction 0.06-0.16; Pi_I over chamfer angle 55-75 deg x friction 0-0.1 at the design's ratio"
               << (options.out_dir.empty() ? " (use --out DIR for the CSV and figures)" : "") << "\n";
   }
   if (!options.out_dir.empty()) {
     OutputFiles files(options.out_dir);
     files.add("pi_c.csv", pi_cone_csv(c.cone.count));
-    files.add("pi_i.csv", pi_index_csv(1.2));
-    model::Case at_ratio = c; // the paper's Figure 7 is drawn at R_I / R_C = 1.2
-    at_ratio.chamfer.pitch_radius_m = 1.2 * c.cone.mean_radius_m;
-    for (const auto& f : dimensionless_figures(at_ratio, "", true)) files.add(f.name, f.content);
+    // At the design's own radius ratio (the paper's Figure 7 is drawn at 1.2): the design's dot is
+    // the Pi_I printed above, and the chart is the report's.
+    files.add("pi_i.csv", pi_index_csv(ratio));
+    for (const auto& f : dimensionless_figures(c, "", true)) files.add(f.name, f.content);
     files.add("maps.json", json.dump(2) + "\n");
     // Pi_D over engine speed for every gear of the case, beside the two maps.
     std::vector<model::DragMapPoint> points;

@@ -4,6 +4,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "constraints/closed_form.hpp"
 #include "model/synchroniser_laws.hpp"
 
 namespace syncopt::report {
@@ -71,23 +72,35 @@ double pi_i_at(double b, double mu, const model::Case& d) {
 
 } // namespace
 
+ChartLimits chart_limits(const model::Case& d) {
+  ChartLimits l;
+  const constraints::ConstraintResult lock = constraints::cone_lock(d), block = constraints::blocking(d);
+  const double low = 1 - d.requirements.friction_scatter, high = 1 + d.requirements.friction_scatter;
+  l.design_pi_c_static = d.cone.count * d.cone.friction_static / std::sin(d.cone.angle_rad);
+  // cone_lock's value is mu_C,S / sin(alpha): in Pi_C its limit scales by the same n_c.
+  l.lock_pi_c = l.design_pi_c_static * lock.limit / lock.value;
+  l.design_pi_c_low = model::laws::pi_cone(d.cone) * low;
+  model::Chamfer low_chamfer = d.chamfer, high_chamfer = d.chamfer;
+  low_chamfer.friction *= low;
+  high_chamfer.friction *= high;
+  l.design_pi_i_low = model::laws::pi_index(low_chamfer, d.cone);
+  l.design_pi_i_high = model::laws::pi_index(high_chamfer, d.cone);
+  // blocking's value is Pi_I,low / Pi_C,low: its limit in Pi_I at the same cone.
+  l.blocking_pi_i = l.design_pi_i_low * block.limit / block.value;
+  l.lock_margin = lock.margin;
+  l.blocking_margin = block.margin;
+  return l;
+}
+
 std::vector<Figure> dimensionless_figures(const model::Case& d, const std::string& prefix, bool png) {
   const double ratio = d.chamfer.pitch_radius_m / d.cone.mean_radius_m;
   std::ostringstream script;
   std::vector<std::string> outputs;
   const double alpha = d.cone.angle_rad / kDeg, beta = d.chamfer.angle_rad / kDeg;
   const double pi_c = model::laws::pi_cone(d.cone), pi_i = model::laws::pi_index(d.chamfer, d.cone);
-  // cone_lock weighs the static friction: the design at mu_C,S, beside the dynamic Pi_C.
-  const double pi_c_static = d.cone.count * d.cone.friction_static / std::sin(d.cone.angle_rad);
+  const ChartLimits l = chart_limits(d);
   script << friction_blocks("$PIC", 6.0, 4.0, 0.06, pi_c_at, d) << friction_blocks("$PII", 55.0, 20.0, 0.0, pi_i_at, d);
-  // The friction-scatter box of the design: the case's +- scatter on each friction coefficient
-  // (cone: from the low dynamic to the high static value, what the lock and blocking checks see).
   const double scatter = d.requirements.friction_scatter;
-  const double pi_c_low = pi_c * (1 - scatter), pi_c_high = pi_c_static * (1 + scatter);
-  model::Chamfer low_chamfer = d.chamfer, high_chamfer = d.chamfer;
-  low_chamfer.friction *= 1 - scatter;
-  high_chamfer.friction *= 1 + scatter;
-  const double pi_i_low = model::laws::pi_index(low_chamfer, d.cone), pi_i_high = model::laws::pi_index(high_chamfer, d.cone);
   std::vector<std::string> terms = {"svg size 760,520 dynamic"};
   if (png) terms.push_back("pngcairo size 760,520");
   for (const std::string& term : terms) {
@@ -98,35 +111,38 @@ std::vector<Figure> dimensionless_figures(const model::Case& d, const std::strin
     script << "set terminal " << term << " noenhanced\nset grid front\nset key outside below center horizontal maxrows 4 font ',9'\n"
            << kCurveColours;
     // Feasible region shaded green below the limit, the failing one red above it.
-    script << std::setprecision(10) << "set object 1 rect from graph 0, graph 0 to graph 1, first " << d.cone.count
-           << " behind fc rgb '#e3f2e3' fs solid 1.0 noborder\nset object 2 rect from graph 0, first " << d.cone.count
+    script << std::setprecision(10) << "set object 1 rect from graph 0, graph 0 to graph 1, first " << l.lock_pi_c
+           << " behind fc rgb '#e3f2e3' fs solid 1.0 noborder\nset object 2 rect from graph 0, first " << l.lock_pi_c
            << " to graph 1, graph 1 behind fc rgb '#f9e0e0' fs solid 1.0 noborder\n"
-           << "set label 1 'cone locks (mu_C,S >= n_c sin alpha)' at graph 0.98, first " << d.cone.count
+           << "set label 1 'cone locks (mu_C,S / sin alpha >= 1 - lock margin)' at graph 0.98, first " << l.lock_pi_c
            << " right offset 0, 0.8 font ',9' tc rgb '#a00000' front\n"
-           << "set label 2 'no lock: feasible' at graph 0.98, first " << d.cone.count << " right offset 0, -0.8 font ',9' tc rgb '#1a6b1a' front\n";
+           << "set label 2 'no lock: feasible' at graph 0.98, first " << l.lock_pi_c << " right offset 0, -0.8 font ',9' tc rgb '#1a6b1a' front\n";
     script << std::setprecision(3) << "set output '" << c_name << "'\nset title 'Pi_C = n_c mu_C / sin(alpha), n_c = " << d.cone.count
            << "'\nset xlabel 'cone angle alpha [deg]'\nset ylabel 'Pi_C'\nset xtics 1\n";
     script << "plot for [j=0:10] $PIC index j using 1:3 with lines lw 1.5 title sprintf('mu_C %.2f', 0.06 + 0.01*j), "
-           << d.cone.count << " with lines lw 3 dt 2 lc rgb 'red' title 'lock limit, Pi_C = n_c', "
-           << "'-' using 1:2:3:4:5:6 with boxxyerror fs empty lw 2 lc rgb 'black' title 'friction scatter +-" << scatter * 100 << " %', "
-           << "'-' using 1:2 with points pt 7 ps 2 lc rgb 'black' title 'design', "
-           << "'-' using 1:2 with points pt 6 ps 2 lw 2 lc rgb 'black' title 'design, static mu_C,S'\n"
-           << std::setprecision(10) << alpha << " " << pi_c << " " << alpha - 0.06 << " " << alpha + 0.06 << " " << pi_c_low << " "
-           << pi_c_high << "\ne\n" << alpha << " " << pi_c << "\ne\n" << alpha << " " << pi_c_static << "\ne\n";
+           << std::setprecision(10) << l.lock_pi_c << " with lines lw 3 dt 2 lc rgb 'red' title " << gnuplot_quote(
+                  "lock limit (cone_lock), Pi_C = n_c (1 - " + std::to_string(static_cast<int>(std::lround(d.requirements.lock_margin * 100))) + " %)")
+           << ", '-' using 1:2:3:4:5:6 with boxxyerror fs empty lw 2 lc rgb 'black' title 'friction scatter the checks weigh: low dynamic (blocking) to static (cone_lock)', "
+           << "'-' using 1:2 with points pt 7 ps 2 lc rgb 'black' title 'design, dynamic mu_C', "
+           << "'-' using 1:2 with points pt 6 ps 2 lw 2 lc rgb 'black' title 'design, static mu_C,S (cone_lock)'\n"
+           << alpha << " " << pi_c << " " << alpha - 0.06 << " " << alpha + 0.06 << " " << l.design_pi_c_low << " "
+           << l.design_pi_c_static << "\ne\n" << alpha << " " << pi_c << "\ne\n" << alpha << " " << l.design_pi_c_static << "\ne\n";
     script << "unset object\nunset label\n";
-    script << std::setprecision(10) << "set object 1 rect from graph 0, graph 0 to graph 1, first " << pi_c
-           << " behind fc rgb '#e3f2e3' fs solid 1.0 noborder\nset object 2 rect from graph 0, first " << pi_c
+    script << std::setprecision(10) << "set object 1 rect from graph 0, graph 0 to graph 1, first " << l.blocking_pi_i
+           << " behind fc rgb '#e3f2e3' fs solid 1.0 noborder\nset object 2 rect from graph 0, first " << l.blocking_pi_i
            << " to graph 1, graph 1 behind fc rgb '#f9e0e0' fs solid 1.0 noborder\n"
-           << "set label 1 'unblocks early (Pi_I > Pi_C)' at graph 0.02, first " << pi_c << " left offset 0, 0.8 font ',9' tc rgb '#a00000' front\n"
-           << "set label 2 'blocks: feasible' at graph 0.02, first " << pi_c << " left offset 0, -0.8 font ',9' tc rgb '#1a6b1a' front\n";
+           << "set label 1 'unblocks early (blocking margin below zero)' at graph 0.02, first " << l.blocking_pi_i
+           << " left offset 0, 0.8 font ',9' tc rgb '#a00000' front\n"
+           << "set label 2 'blocks: feasible' at graph 0.02, first " << l.blocking_pi_i << " left offset 0, -0.8 font ',9' tc rgb '#1a6b1a' front\n";
     script << std::setprecision(3) << "set output '" << i_name << "'\nset title 'Pi_I = k(beta, mu_I) R_I / R_C at R_I / R_C = " << ratio
            << "'\nset xlabel 'chamfer angle beta [deg]'\nset ylabel 'Pi_I'\nset xtics 5\n";
     script << "plot for [j=0:10] $PII index j using 1:3 with lines lw 1.5 title sprintf('mu_I %.2f', 0.01*j), " << std::setprecision(10)
-           << pi_c << " with lines lw 3 dt 2 lc rgb 'red' title 'blocking limit, Pi_C of the design', "
-           << "'-' using 1:2:3:4:5:6 with boxxyerror fs empty lw 2 lc rgb 'black' title 'friction scatter', "
-           << "'-' using 1:2 with points pt 7 ps 2 lc rgb 'black' title 'design'\n"
-           << beta << " " << pi_i << " " << beta - 0.3 << " " << beta + 0.3 << " " << pi_i_low << " " << pi_i_high << "\ne\n"
-           << beta << " " << pi_i << "\ne\n";
+           << l.blocking_pi_i << " with lines lw 3 dt 2 lc rgb 'red' title 'blocking limit (blocking): (1 - margin) Pi_C at low cone friction', "
+           << "'-' using 1:2:3:4:5:6 with boxxyerror fs empty lw 2 lc rgb 'black' title 'friction scatter of the chamfer, +-" << scatter * 100 << " %', "
+           << "'-' using 1:2 with points pt 7 ps 2 lc rgb 'black' title 'design, low-end chamfer friction (blocking)', "
+           << "'-' using 1:2 with points pt 6 ps 2 lw 2 lc rgb 'black' title 'design, nominal chamfer friction'\n"
+           << beta << " " << pi_i << " " << beta - 0.3 << " " << beta + 0.3 << " " << l.design_pi_i_low << " " << l.design_pi_i_high << "\ne\n"
+           << beta << " " << l.design_pi_i_low << "\ne\n" << beta << " " << pi_i << "\ne\n";
     script << "unset object\nunset label\n";
   }
   return run_gnuplot(script.str(), "pi_c.csv", pi_cone_csv(d.cone.count), outputs);

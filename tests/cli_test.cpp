@@ -248,8 +248,10 @@ TEST(Cli, MapsWritesBothDimensionlessMaps) {
   EXPECT_NEAR(j["design"]["pi_c"].get<double>(), 0.8206, 1e-4);
   for (const char* f : {"pi_c.csv", "pi_i.csv", "pi_c_map.svg", "pi_i_map.svg", "pi_c_map.png", "pi_i_map.png"})
     EXPECT_TRUE(std::filesystem::exists(dir / "m" / f)) << f;
-  // Pi_I(60 deg, 0.1) at ratio 1.2 = 0.5416 is a row of the CSV.
-  EXPECT_NE(read_text(dir / "m" / "pi_i.csv").find("60,0.1,0.54155"), std::string::npos);
+  // Pi_I(60 deg, 0.1) at the design's ratio 1.26316 (the paper's 0.5416 at 1.2, times 1.26316 / 1.2)
+  // is a row of the CSV, and the design's printed Pi_I.
+  EXPECT_NE(read_text(dir / "m" / "pi_i.csv").find("60,0.1,0.570057"), std::string::npos);
+  EXPECT_NEAR(j["design"]["pi_i"].get<double>(), 0.570057, 1e-6);
 }
 
 TEST(Cli, OutWritesLoadableFilesAndNoTemporaries) {

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include "constraints/closed_form.hpp"
+#include "report/dimensionless_maps.hpp"
+
 #include <cstdio>
 #include <filesystem>
 #include <set>
@@ -13,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cases/assumptions.hpp"
+#include "cases/case_loader.hpp"
 #include "tests/support/run_cli.hpp"
 #include "tests/support/svg_series.hpp"
 
@@ -191,8 +195,39 @@ TEST(Figures, DesignChartsShadeTheFeasibleRegionAndShowTheScatterBox) {
   }
   const std::string pi_c = test::read_text(dir / "m" / "pi_c_map.svg");
   EXPECT_NE(pi_c.find("n_c = 2"), std::string::npos) << "gear 2 is a double cone";
-  EXPECT_NE(pi_c.find(">cone locks (mu_C,S >= n_c sin alpha)<"), std::string::npos);
+  EXPECT_NE(pi_c.find(">cone locks (mu_C,S / sin alpha >= 1 - lock margin)<"), std::string::npos) << "the condition of every cone count";
   fs::remove_all(dir);
+}
+
+// Issue 23: each chart's limit is where its constraint module's margin is zero, and the design's
+// dot lies on the side of it that the module's sign says: dct6 gear 4 with a 55 deg chamfer fails
+// blocking (-3.4 %), and its dot at the low-end friction blocking weighs lies above the line.
+TEST(Figures, ChartLimitsAreWhereTheirModulesHaveZeroMargin) {
+  model::Case c = cases::load_case_file(test::bundled_case("dct6.toml")).gear(4);
+  c.chamfer.angle_rad = 55 * model::kPi / 180;
+  const report::ChartLimits l = report::chart_limits(c);
+  EXPECT_LT(l.blocking_margin, 0);
+  EXPECT_NEAR(l.blocking_margin, -0.034, 0.001);
+  EXPECT_GT(l.design_pi_i_low, l.blocking_pi_i) << "the dot in the failing region, as check says";
+  EXPECT_EQ(l.design_pi_c_static < l.lock_pi_c, l.lock_margin > 0);
+  // The lock line: a static friction that puts the design on it has zero cone_lock margin.
+  model::Case on_lock = c;
+  on_lock.cone.friction_static = l.lock_pi_c * std::sin(c.cone.angle_rad) / c.cone.count;
+  EXPECT_NEAR(constraints::cone_lock(on_lock).margin, 0.0, 1e-12);
+  EXPECT_NEAR(l.lock_pi_c, c.cone.count * (1 - c.requirements.lock_margin), 1e-12) << "n_c (1 - margin), not n_c";
+  // The blocking line: the chamfer angle whose low-friction Pi_I is on it has zero blocking margin.
+  double lo = 40, hi = 80; // Pi_I falls as the chamfer angle rises
+  model::Case on_block = c;
+  for (int i = 0; i < 80; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    on_block.chamfer.angle_rad = mid * model::kPi / 180;
+    (report::chart_limits(on_block).design_pi_i_low > l.blocking_pi_i ? lo : hi) = mid;
+  }
+  EXPECT_NEAR(constraints::blocking(on_block).margin, 0.0, 1e-9);
+  // Two cones: the lock condition is per cone, so the line is at 2 (1 - margin).
+  model::Case two = c;
+  two.cone.count = 2;
+  EXPECT_NEAR(report::chart_limits(two).lock_pi_c, 2 * (1 - c.requirements.lock_margin), 1e-12);
 }
 
 TEST(Figures, AssumedValuesAreReadFromKeysAndTableComments) {

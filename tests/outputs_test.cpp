@@ -147,11 +147,11 @@ TEST(Outputs, DimensionlessMapsDrawEveryFrictionCurve) {
     for (int i = 0; i < 11; ++i) EXPECT_GE(series[i], 41) << name << " curve " << i; // 40 segments and the key's sample
     EXPECT_GE(series[11], 2) << name << ": the limit line";
   }
-  // The lock limit of a triple cone is Pi_C = 3 (mu_C,S / sin(alpha) = 1 per cone), drawn as such.
+  // The lock limit of a triple cone is Pi_C = 3 (1 - lock margin) (mu_C,S / sin(alpha) = 1 - margin per cone).
   const std::string pi_c = test::read_text(out / "pi_c_map.svg");
   EXPECT_NE(pi_c.find("n_c = 3"), std::string::npos);
   EXPECT_NE(pi_c.find("design, static mu_C,S"), std::string::npos);
-  EXPECT_NE(test::read_text(out / "pi_i_map.svg").find("R_I / R_C = 1.2<"), std::string::npos); // no 15-digit ratio clipped
+  EXPECT_NE(test::read_text(out / "pi_i_map.svg").find("R_I / R_C = 1.26<"), std::string::npos); // the design's, no 15-digit ratio clipped
 }
 
 // gear number -> the stroke colour of its series in a drag-map figure.
