@@ -164,12 +164,15 @@ std::vector<ReportFigure> gear_figures(const constraints::GearAssessment& a, int
       find(map, "map.svg"), find(map, "map.png"));
   const auto maps = dimensionless_figures(c, "", true);
   add("pi_c_map", "Gear " + std::to_string(c.gear.number) + ": cone design chart, Pi_C = n_c mu_C / sin(alpha) over cone angle for "
-                      "cone friction 0.06-0.16; green is free of cone lock (limit Pi_C = n_c = " + std::to_string(c.cone.count) +
-                      "); the design at its dynamic (filled) and static (open) friction, the box its friction scatter.",
+                      "cone friction 0.06-0.16; green is free of cone lock (cone_lock's limit, Pi_C = n_c (1 - lock margin) at the "
+                      "static friction, n_c = " + std::to_string(c.cone.count) +
+                      "); the design at its dynamic (filled) and static (open) friction, the box from blocking's low dynamic to "
+                      "cone_lock's static friction.",
       find(maps, "pi_c_map.svg"), find(maps, "pi_c_map.png"));
   add("pi_i_map", "Gear " + std::to_string(c.gear.number) + ": chamfer design chart, Pi_I over chamfer angle for chamfer "
-                      "friction 0-0.1 at the design's radius ratio; green blocks until synchronism (Pi_I < Pi_C of the design), "
-                      "the box is the friction scatter.",
+                      "friction 0-0.1 at the design's radius ratio; green blocks until synchronism (blocking's limit, "
+                      "Pi_I = (1 - margin) Pi_C with both frictions at the low end of their scatter); the design at the low-end "
+                      "chamfer friction blocking weighs (filled) and its nominal one (open), the box the chamfer friction's scatter.",
       find(maps, "pi_i_map.svg"), find(maps, "pi_i_map.png"));
   const auto drag = model::make_shift_drag(c);
   model::SimulationOptions traced;
