@@ -67,6 +67,10 @@ std::string sensitivity_table(const design::GearSensitivity& g) {
        << std::setw(22) << d.str() << std::setw(10) << error.str() << std::fixed << std::setprecision(4) << std::setw(14)
        << p.elasticity << "  " << margin.str() << (p.one_sided ? " [one-sided]" : "") << "\n";
   }
+  for (const design::ParameterSensitivity& p : g.parameters)
+    if (p.unit == "degC")
+      os << "  (" << p.key << ": elasticity against kelvin, " << std::fixed << std::setprecision(0) << p.value + 273.15
+         << " K, so it ranks high; per degC read d objective: " << std::setprecision(3) << p.d_objective * 1e3 << " ms)\n";
   return os.str();
 }
 

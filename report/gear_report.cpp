@@ -450,7 +450,8 @@ GearReport gear_report(const ReportInputs& in) {
       gear.blocks.push_back(heading({plain("Sensitivities")}));
       gear.blocks.push_back(paragraph({plain("Of the design shift's engagement time over 4 tooth alignments (" + fixed(g.objective_s * 1e3, 2) +
                                              " ms), ranked by |elasticity| = (dt/t)/(dp/p) (central differences; margins of closed-form "
-                                             "constraints analytic).")}));
+                                             "constraints analytic). The oil temperature's elasticity is against kelvin, which ranks "
+                                             "it high; its d t / d p is per degC.")}));
       std::vector<std::vector<Cell>> sensitivity_rows;
       for (const design::ParameterSensitivity& s : g.parameters) {
         const design::MarginDerivative* most = design::most_affected(s);
