@@ -123,15 +123,29 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
                     {"total_time_s", number_or_null(r.total_time_s)},
                     {"sync_time_s", number_or_null(r.sync_time_s)},
                     {"phases", phases}});
-    // The CSV and the table print "nan" for a time the run did not reach, as they always have.
-    const double total_s = r.total_time_s.value_or(model::kNotGiven), sync_s = r.sync_time_s.value_or(model::kNotGiven);
-    csv << csv_field(pt.value) << "," << model::name_of(r.outcome) << "," << csv_field(r.cause) << "," << total_s << "," << sync_s;
-    text << std::left << std::setw(14) << pt.value << std::setw(20) << model::name_of(r.outcome) << std::right << std::fixed
-         << std::setprecision(2) << std::setw(12) << total_s * 1e3 << std::setw(11) << sync_s * 1e3;
+    // A time the run did not reach is an empty cell in the CSV (as in study.csv) and "-" in the table.
+    auto cell = [](bool has, double s) {
+      std::ostringstream os;
+      if (has) os << std::setprecision(9) << s;
+      return os.str();
+    };
+    auto ms = [](bool has, double s, int decimals) {
+      if (!has) return std::string("-");
+      std::ostringstream os;
+      os << std::fixed << std::setprecision(decimals) << s * 1e3;
+      return os.str();
+    };
+    const bool engaged = r.total_time_s.has_value(), synced = r.sync_time_s.has_value();
+    const double total_s = r.total_time_s.value_or(0), sync_s = r.sync_time_s.value_or(0);
+    csv << csv_field(pt.value) << "," << model::name_of(r.outcome) << "," << csv_field(r.cause) << "," << cell(engaged, total_s) << ","
+        << cell(synced, sync_s);
+    text << std::left << std::setw(14) << pt.value << std::setw(20) << model::name_of(r.outcome) << std::right << std::setw(12)
+         << ms(engaged, total_s, 2) << std::setw(11) << ms(synced, sync_s, 2);
     for (int p = 0; p < model::kPhaseCount; ++p) {
       const bool has = p < static_cast<int>(r.phases.size());
-      csv << "," << (has ? r.phases[p].end_s : NAN);
-      text << std::setprecision(1) << std::setw(8) << (has ? r.phases[p].end_s * 1e3 : NAN);
+      const double end_s = has ? r.phases[p].end_s : 0;
+      csv << "," << cell(has, end_s);
+      text << std::setw(8) << ms(has, end_s, 1);
     }
     csv << "\n";
     text << std::defaultfloat << "\n";

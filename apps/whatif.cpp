@@ -77,9 +77,14 @@ int run_whatif(const CommonOptions& options, const std::string& gear_choice, con
         if (std::find(nominal_failed.begin(), nominal_failed.end(), f) == nominal_failed.end()) flipped.push_back(f);
       std::ostringstream fail_text;
       for (size_t i = 0; i < fails.size(); ++i) fail_text << (i ? ", " : "") << fails[i];
-      text << std::fixed << std::setprecision(0) << std::setw(9) << t_c << std::setprecision(1) << std::setw(15)
-           << (design.total_time_s ? *design.total_time_s * 1e3 : NAN) << std::setw(12)
-           << (design.sync_time_s ? *design.sync_time_s * 1e3 : NAN) << "   " << std::left << std::setw(21)
+      auto ms = [](const std::optional<double>& s) { // "-": not reached
+        std::ostringstream os;
+        if (s) os << std::fixed << std::setprecision(1) << *s * 1e3;
+        else os << "-";
+        return os.str();
+      };
+      text << std::fixed << std::setprecision(0) << std::setw(9) << t_c << std::setw(15) << ms(design.total_time_s) << std::setw(12)
+           << ms(design.sync_time_s) << "   " << std::left << std::setw(21)
            << model::name_of(design.outcome) << (fails.empty() ? "none" : fail_text.str()) << std::right
            << std::defaultfloat << "\n";
       nlohmann::json entry = {{"oil_temp_c", t_c},
@@ -97,7 +102,9 @@ int run_whatif(const CommonOptions& options, const std::string& gear_choice, con
           text << "      fix: " << report::fix_sentence(f, c->gear.number, several_gears) << "\n";
           any = true;
         }
-        if (!any) text << "      fix: none in the bounds (all design variables together were searched)\n";
+        if (!any)
+          text << "      fix: none in the bounds (all design variables together were searched; `syncopt prices` shows what stays "
+                  "violated at the least violation)\n";
         const std::vector<design::DragRelief> relief = design::drag_relief(a);
         for (const design::DragRelief& r : relief) text << "      drag: " << report::relief_text(r) << "\n";
         entry["fixes"] = report::fixes_json(cell.fixes, c->gear.number, several_gears);
