@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cases/number_text.hpp"
+#include "common/text.hpp"
 #include "apps/commands.hpp"
 #include "report/interrupt.hpp"
 #include "report/provenance.hpp"
@@ -252,8 +253,27 @@ int main(int argc, char** argv) {
   study_cmd->add_flag("--resume", study.resume, "continue the study in --out DIR from its study.csv");
   study_cmd->add_flag("--margins", study.margins, "also each sample's cone_lock, blocking and geometry margins");
 
+  // Each command's --help names the options every command takes, and what --out writes for it.
+  const std::string globals =
+      "Options of every command (before or after its name): --case FILE, --set KEY=VALUE (repeatable), --json (one JSON "
+      "object on stdout), --out DIR (result files), --threads N. `syncopt --help` describes them.";
+  std::vector<std::string> command_names;
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    command_names.push_back(sub->get_name());
+    sub->footer(globals);
+  }
+  check_gears_cmd->footer(globals + "\ncheck --out DIR writes the feasibility report (report.html, report.md, its figures) and check.json.");
   try {
     app.parse(argc, argv);
+  } catch (const CLI::ExtrasError& e) {
+    // A misspelt command: name the likely one rather than "argument was not expected".
+    const std::vector<std::string> rest = app.remaining();
+    const auto word = std::find_if(rest.begin(), rest.end(), [](const std::string& w) { return !w.empty() && w[0] != '-'; });
+    if (!app.get_subcommands().empty() || word == rest.end()) return app.exit(e) == 0 ? syncopt::apps::kSuccess : syncopt::apps::kBadInput;
+    const std::string meant = syncopt::common::likely_meant(*word, command_names);
+    std::cerr << "syncopt: error: '" << *word << "' is not a command" << (meant.empty() ? "" : "; did you mean '" + meant + "'?")
+              << "\nthe commands: " << syncopt::common::quoted_list(command_names) << "\n";
+    return syncopt::apps::kBadInput;
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e); // prints help, version or the error
     return rc == 0 ? syncopt::apps::kSuccess : syncopt::apps::kBadInput;

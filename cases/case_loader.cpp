@@ -1,4 +1,5 @@
 #include "cases/case_loader.hpp"
+#include "common/text.hpp"
 #include "cases/case_relations.hpp"
 
 #include <algorithm>
@@ -82,24 +83,7 @@ bool is_section(std::string_view path) {
   return false;
 }
 
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
 std::string did_you_mean(std::string_view path) {
-  std::string best;
-  std::size_t best_distance = std::string::npos;
   std::vector<std::string> candidates;
   for (const KeySpec& k : case_schema()) {
     candidates.emplace_back(k.path);
@@ -107,15 +91,10 @@ std::string did_you_mean(std::string_view path) {
   }
   candidates.emplace_back(default_gear_spec().path);
   candidates.emplace_back(base_spec().path);
-  for (const std::string& c : candidates) {
-    const std::size_t d = edit_distance(path, c);
-    if (d < best_distance) {
-      best_distance = d;
-      best = c;
-    }
-  }
-  if (best_distance <= std::max<std::size_t>(3, path.size() / 4)) return "; did you mean '" + best + "'?";
-  return "";
+  std::sort(candidates.begin(), candidates.end());
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  const std::string best = common::likely_meant(path, candidates);
+  return best.empty() ? "" : "; did you mean '" + best + "'?";
 }
 
 template <typename Located>

@@ -2,8 +2,10 @@
 // Text every writer shares: a number in its shortest round-trip form (the same bits give the same
 // text on any thread, so files compare byte for byte), an RFC 4180 CSV field, a list of words.
 
+#include <algorithm>
 #include <charconv>
 #include <string>
+#include <string_view>
 #include <system_error>
 #include <vector>
 
@@ -29,6 +31,37 @@ inline std::string quoted_list(const std::vector<std::string>& words) {
   std::string list;
   for (const std::string& w : words) list += std::string(list.empty() ? "" : ", ") + "'" + w + "'";
   return list;
+}
+
+/// Levenshtein distance: the edits that turn one word into the other.
+inline std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+/// The word a user most likely meant: the one candidate `word` begins (a key typed without its
+/// unit, "cone.angle" for "cone.angle_deg"), else the nearest within a few edits; "" if none.
+inline std::string likely_meant(std::string_view word, const std::vector<std::string>& candidates) {
+  std::string begun;
+  int begun_count = 0;
+  for (const std::string& c : candidates)
+    if (c.size() > word.size() && c.compare(0, word.size(), word) == 0 && c != begun) begun = c, ++begun_count;
+  if (begun_count == 1 && word.size() >= 3) return begun;
+  std::string best;
+  std::size_t best_distance = std::string::npos;
+  for (const std::string& c : candidates)
+    if (const std::size_t d = edit_distance(word, c); d < best_distance) best_distance = d, best = c;
+  return best_distance <= std::max<std::size_t>(3, word.size() / 4) ? best : "";
 }
 
 } // namespace syncopt::common

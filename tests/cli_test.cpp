@@ -268,3 +268,28 @@ TEST(Cli, OutWritesLoadableFilesAndNoTemporaries) {
 
 } // namespace
 } // namespace syncopt::test
+
+namespace syncopt {
+namespace {
+
+// Issue 23: a misspelt command or a key typed without its unit gets a suggestion; each command's
+// --help names the options every command takes (check's says what --out writes).
+TEST(CliHelp, AMisspeltCommandAndAKeyWithoutItsUnitGetASuggestion) {
+  const auto dir = test::scratch_dir("cli_help");
+  const test::CliResult typo = test::run_cli("chekc --gear 4", dir);
+  EXPECT_EQ(typo.exit_code, 2);
+  EXPECT_NE(typo.err.find("'chekc' is not a command; did you mean 'check'?"), std::string::npos) << typo.err;
+  EXPECT_NE(typo.err.find("'window'"), std::string::npos) << "the commands are listed";
+  const test::CliResult key = test::run_cli("simulate --set cone.angle=7", dir);
+  EXPECT_EQ(key.exit_code, 2);
+  EXPECT_NE(key.err.find("cone.angle: unknown key; did you mean 'cone.angle_deg'?"), std::string::npos) << key.err;
+  const test::CliResult help = test::run_cli("check --help", dir);
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("--case FILE, --set KEY=VALUE"), std::string::npos) << help.out;
+  EXPECT_NE(help.out.find("check --out DIR writes the feasibility report"), std::string::npos) << help.out;
+  const test::CliResult extra = test::run_cli("check --gear 4 extra", dir);
+  EXPECT_EQ(extra.exit_code, 2) << "an extra word after a command is still refused";
+}
+
+} // namespace
+} // namespace syncopt
