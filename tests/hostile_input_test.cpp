@@ -219,7 +219,26 @@ INSTANTIATE_TEST_SUITE_P(
         Probe{"failing_pct_negative", "check --set constraints.max_failing_alignments_pct=-1", 2,
               "constraints.max_failing_alignments_pct: value -1 % is outside the accepted range [0, 100) %"},
         Probe{"failing_pct_all", "check --set constraints.max_failing_alignments_pct=100", 2,
-              "constraints.max_failing_alignments_pct: value 100 % is outside the accepted range [0, 100) %"}),
+              "constraints.max_failing_alignments_pct: value 100 % is outside the accepted range [0, 100) %"},
+        // The options of assumptions, window and prices (issue 22).
+        Probe{"range_pct_nan", "assumptions --range-pct nan", 2, "--range-pct: 'nan' is not a finite number; accepted a finite number in [0.1, 90] %"},
+        Probe{"range_pct_inf", "assumptions --range-pct inf", 2, "--range-pct: 'inf' is not a finite number"},
+        Probe{"range_pct_empty", "assumptions --range-pct ''", 2, "--range-pct: empty value"},
+        Probe{"range_pct_large", "assumptions --range-pct 95", 2, "--range-pct: 95 is outside the accepted range [0.1, 90] %"},
+        Probe{"range_empty", "assumptions --range ''", 2, "--range '': give KEY=LOW:HIGH, two finite numbers"},
+        Probe{"range_nan", "assumptions --range cone.face_width_mm=nan:9", 2, "--range 'cone.face_width_mm=nan:9': give KEY=LOW:HIGH"},
+        Probe{"range_outside_key", "assumptions " + kDct6 + "--range cone.face_width_mm=-1:9", 2,
+              "cone.face_width_mm: needs LOW < HIGH, both in (0"},
+        Probe{"screen_alignments_nan", "assumptions --alignments nan", 2, "--alignments: Value nan not in range 1 to 64"},
+        Probe{"window_vars_empty", "window --vars ''", 2, "--vars '': give two design variables, X,Y"},
+        Probe{"window_fine_nan", "window --fine nan", 2, "--fine: Value nan not in range 5 to 401"},
+        Probe{"window_fine_inf", "window --fine inf", 2, "--fine: Value inf not in range 5 to 401"},
+        Probe{"window_fine_empty", "window --fine ''", 2, "--fine: Value  not in range 5 to 401"},
+        Probe{"window_coarse_large", "window --coarse 42", 2, "--coarse: Value 42 not in range 3 to 41"},
+        Probe{"prices_evaluations_nan", "prices --max-evaluations nan", 2, "--max-evaluations: Value nan not in range 10 to 100000"},
+        Probe{"prices_evaluations_empty", "prices --max-evaluations ''", 2, "--max-evaluations: Value  not in range 10 to 100000"},
+        Probe{"prices_alignments_large", "prices --alignments 65", 2, "--alignments: Value 65 not in range 1 to 64"},
+        Probe{"prices_objective_worst", "prices --objective worst", 2, "--objective: worst not in {design,mean}"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 // The environment is an input too.
