@@ -81,13 +81,13 @@ nlohmann::json screen_json(const design::AssumptionScreen& s) {
 }
 
 // The gears whose verdict an end changes (re-run by check), or the nearest predicted ones.
-std::string gear_lines(const design::ScreenedAssumption& a, bool confirmed_only) {
+std::string gear_lines(const design::ScreenedAssumption& a, bool confirmed_only, double near_share) {
   std::ostringstream os;
   for (const design::ScreenedGear& g : a.gears)
     for (const design::ScreenedEnd* e : {&g.low, &g.high}) {
       if (!e->refused.empty()) continue;
       const bool changes = e->feasible && *e->feasible != g.feasible;
-      if (confirmed_only ? !changes : e->share < 0.5) continue;
+      if (confirmed_only ? !changes : e->share < near_share) continue;
       os << "      gear " << g.gear << " at " << number(e->value) << (a.list ? " (factor)" : "") << ": " << verdict(g.feasible)
          << " -> " << (e->feasible ? verdict(*e->feasible) + " by check" : "not re-run") << "; smallest margin " << g.deciding << " "
          << percent(g.margin) << " -> " << e->predicted_deciding << " " << percent(e->predicted_margin) << " predicted\n";
@@ -100,7 +100,7 @@ std::string screen_text(const design::AssumptionScreen& s, const std::string& so
   std::size_t changing = 0, near = 0;
   for (const auto& a : s.ranked) {
     if (a.flips()) ++changing;
-    else if (a.share() >= 0.5) ++near;
+    else if (a.share() >= s.confirm_share) ++near;
   }
   os << "assumptions, case " << source << ": " << s.ranked.size() << " assumed numbers, each over +-" << relative_range * 100
      << " % unless --range gives one; every margin linear from central differences over the design shift, check re-run at "
@@ -114,15 +114,15 @@ std::string screen_text(const design::AssumptionScreen& s, const std::string& so
   };
   os << "These can change the verdict within their range; measure them first (" << changing << "):\n";
   for (const auto& a : s.ranked)
-    if (a.flips()) row(a), os << gear_lines(a, true);
+    if (a.flips()) row(a), os << gear_lines(a, true, s.confirm_share);
   if (changing == 0) os << "  none\n";
   os << "\nClose to it: predicted at least half way to the other verdict, check unchanged (" << near << "):\n";
   for (const auto& a : s.ranked)
-    if (!a.flips() && a.share() >= 0.5) row(a), os << gear_lines(a, false);
+    if (!a.flips() && a.share() >= s.confirm_share) row(a), os << gear_lines(a, false, s.confirm_share);
   if (near == 0) os << "  none\n";
   os << "\nThe other " << s.ranked.size() - changing - near << " move no gear's smallest margin half way to zero";
   for (const auto& a : s.ranked)
-    if (!a.flips() && a.share() < 0.5) {
+    if (!a.flips() && a.share() < s.confirm_share) {
       os << "; the most: " << a.assumed.key << " (" << std::fixed << std::setprecision(0) << a.share() * 100 << " % of the way)";
       break;
     }

@@ -148,6 +148,7 @@ AssumptionScreen screen_assumptions(const cases::CaseSource& source, const std::
                                     const std::vector<cases::AssumedValue>& assumed, const ScreenOptions& options) {
   const cases::CaseSet nominal = source.resolve(sets);
   AssumptionScreen screen;
+  screen.confirm_share = options.confirm_share;
   std::vector<std::size_t> selected; // indices into nominal.gears
   for (std::size_t i = 0; i < nominal.gears.size(); ++i)
     if (options.gears.empty() || std::count(options.gears.begin(), options.gears.end(), nominal.gears[i].gear.number))

@@ -61,6 +61,7 @@ struct AssumptionScreen {
   std::vector<ScreenedAssumption> ranked; ///< confirmed flips first, then by share
   std::vector<std::string> skipped;       ///< "key: why" (integers, texts, gears not selected)
   int confirmations = 0;                  ///< `check` assessments re-run
+  double confirm_share = 0;               ///< ScreenOptions::confirm_share: "close to a change" from here
 };
 
 struct ScreenOptions {
