@@ -38,7 +38,7 @@ const std::vector<Condition>& conditions() {
 class Plane {
  public:
   Plane(const model::Case& c, std::size_t x, std::size_t y, int alignments)
-      : base_(c), x_(x), y_(y), evaluator_(c, Objective::Design, alignments), variables_(geometry_variables(c)) {
+      : base_(c), x_(x), y_(y), problem_(c, c.cone.count, Objective::Design, alignments), variables_(geometry_variables(c)) {
     for (const BoundedVariable& v : variables_) values_.push_back(v.value);
   }
   model::Case design(PlanePoint p) const {
@@ -52,10 +52,10 @@ class Plane {
     std::vector<constraints::ShiftEvidence> shifts;
     std::optional<DesignEvaluation> e;
     if (simulated) {
-      e = evaluator_.evaluate(d);
+      e = problem_.evaluator().evaluate(d);
       shifts = e->shifts;
     }
-    const auto results = constraints::optimiser_conditions({d, evaluator_.drag_map(), shifts});
+    const auto results = constraints::optimiser_conditions({d, problem_.evaluator().drag_map(), shifts});
     for (std::size_t k = 0; k < results.size(); ++k)
       if (conditions()[k].simulated == simulated) out[k] = results[k].margin;
     if (simulated) {
@@ -66,15 +66,18 @@ class Plane {
     return out;
   }
   WindowMarker marker(PlanePoint p) const {
-    const constraints::GearAssessment a = evaluator_.recheck(evaluator_.evaluate(design(p)));
+    const DesignEvaluator& evaluator = problem_.evaluator();
+    const constraints::GearAssessment a = evaluator.recheck(evaluator.evaluate(design(p)));
     return {p, a.feasible, a.engagement_time_s};
   }
   const std::vector<BoundedVariable>& variables() const { return variables_; }
+  /// The design problem of the case (its evaluator is the plane's), for the markers' searches.
+  SynchroniserProblem& problem() { return problem_; }
 
  private:
   model::Case base_;
   std::size_t x_, y_;
-  DesignEvaluator evaluator_;
+  SynchroniserProblem problem_;
   std::vector<BoundedVariable> variables_;
   std::vector<double> values_;
 };
@@ -204,7 +207,7 @@ DesignWindow design_window(const model::Case& c, std::size_t x, std::size_t y, c
   if (x == y || x >= static_cast<std::size_t>(kGeometryVariables) || y >= static_cast<std::size_t>(kGeometryVariables))
     throw std::invalid_argument("a design window needs two different design variables");
   if (o.fine < 3 || o.coarse < 3) throw std::invalid_argument("a design window's grids need at least 3 points a side");
-  const Plane plane(c, x, y, o.alignments);
+  Plane plane(c, x, y, o.alignments);
   DesignWindow w;
   w.gear = c.gear.number;
   w.x = plane.variables()[x];
@@ -257,9 +260,8 @@ DesignWindow design_window(const model::Case& c, std::size_t x, std::size_t y, c
 
   w.design = plane.marker({w.x.value, w.y.value});
   if (o.markers) {
-    SynchroniserProblem problem(c, c.cone.count, Objective::Design, o.alignments);
     auto search = [&](bool nearest) -> std::optional<WindowMarker> {
-      const std::vector<double> v = solve_over(problem, {x, y}, nearest, o.solver);
+      const std::vector<double> v = solve_over(plane.problem(), {x, y}, nearest, o.solver);
       WindowMarker marker = plane.marker({v[x], v[y]});
       if (!marker.feasible) return std::nullopt;
       return marker;
