@@ -66,11 +66,8 @@ optim::SolverOptions solver_options(const PriceOptions& o, optim::Backend backen
   return so;
 }
 
-// Ipopt over `c`'s design problem with `cones`, from `start` (every geometry variable in its unit)
-// where given, the conditions' margins lowered by `offsets`.
-Solved solve_case(const model::Case& c, int cones, Objective objective, const PriceOptions& o, const std::vector<double>* start,
-                  std::vector<double> offsets = {}) {
-  SynchroniserProblem problem(start ? with_geometry(c, *start) : c, cones, objective, o.alignments);
+// Ipopt over a design problem from its start, the conditions' margins lowered by `offsets`.
+Solved solve_problem(SynchroniserProblem& problem, const PriceOptions& o, std::vector<double> offsets = {}) {
   OffsetProblem offset(problem, std::move(offsets));
   const optim::SolveResult r = optim::solve(offset, solver_options(o, optim::Backend::Ipopt));
   Solved s;
@@ -80,6 +77,14 @@ Solved solve_case(const model::Case& c, int cones, Objective objective, const Pr
   s.margins = r.values.constraints;
   s.multipliers = r.multipliers;
   return s;
+}
+
+// The same over `c`'s design problem with `cones`, from `start` (every geometry variable in its
+// unit) where given.
+Solved solve_case(const model::Case& c, int cones, Objective objective, const PriceOptions& o, const std::vector<double>* start,
+                  std::vector<double> offsets = {}) {
+  SynchroniserProblem problem(start ? with_geometry(c, *start) : c, cones, objective, o.alignments);
+  return solve_problem(problem, o, std::move(offsets));
 }
 
 // The optimum's change per step from re-solves at +step and -step (one-sided where one fails).
@@ -130,7 +135,7 @@ GearPrices gear_prices(const model::Case& c, Objective objective, const PriceOpt
   out.case_s = problem.start_evaluation().objective_s;
   const std::vector<std::string> names = problem.constraint_names();
 
-  const Solved base = solve_case(c, c.cone.count, objective, o, nullptr);
+  const Solved base = solve_problem(problem, o);
   if (!base.feasible) {
     ViolationProblem violation(problem); // COBYLA: the squared shortfalls have kinks at zero
     const optim::SolveResult r = optim::solve(violation, solver_options(o, optim::Backend::NLopt));
