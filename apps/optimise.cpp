@@ -74,12 +74,11 @@ std::vector<Figure> convergence_figures(const std::vector<GearOptimum>& all) {
     ++block;
   }
   std::string script;
-  for (const std::string term : {"svg size 800,450 dynamic", "pngcairo size 800,450"}) {
-    const std::string ext = term.rfind("svg", 0) == 0 ? "svg" : "png";
-    script += "set terminal " + term + " noenhanced\nset output 'convergence." + ext +
-              "'\nset grid\nset key outside right\nset title 'Best feasible objective against evaluations'\n"
+  const Canvas canvas{800, 520};
+  for (const std::string ext : {"svg", "png"})
+    script += begin_figure("convergence", ext, canvas) + "set grid\n" + std::string(kKeyBelow) +
+              title_command("Best feasible objective against evaluations, each gear and solver", canvas) +
               "set xlabel 'evaluation'\nset ylabel 'mean engagement time [ms]'\n" + plot.str() + "\n";
-  }
   return run_gnuplot(script, "convergence.dat", data.str(), {"convergence.svg", "convergence.png"});
 }
 

@@ -43,16 +43,21 @@ std::vector<Figure> front_figures(const design::Front& f, double baseline_s, dou
   data << "\n\n";
   if (f.knee >= 0) data << f.points[f.knee].objective_s * 1e3 << " " << f.points[f.knee].measure << "\n";
   data << "\n\n" << baseline_s * 1e3 << " " << baseline_measure << "\n";
+  // Each point numbered as its front_N.toml.
+  std::ostringstream numbers;
+  numbers << std::setprecision(10);
+  for (std::size_t i = 0; i < f.points.size(); ++i)
+    numbers << "set label " << i + 1 << " '" << i << "' at " << f.points[i].objective_s * 1e3 << ", " << f.points[i].measure
+            << " offset 0.8, 0.8 font ',9'\n";
   std::string script;
-  for (const std::string term : {"svg size 800,500 dynamic", "pngcairo size 800,500"}) {
-    const std::string ext = term.rfind("svg", 0) == 0 ? "svg" : "png";
-    script += "set terminal " + term + " noenhanced\nset output 'pareto." + ext + "'\nset grid\nset key top right\n" +
-              "set title 'Front of engagement time against " + design::name_of(f.measure) + "'\n" +
-              "set xlabel 'engagement time [ms]'\nset ylabel '" + design::measure_key(f.measure) + "'\n" +
+  const Canvas canvas{800, 560};
+  for (const std::string ext : {"svg", "png"})
+    script += begin_figure("pareto", ext, canvas) + "set grid\n" + std::string(kKeyBelow) +
+              title_command("Front of engagement time against " + design::name_of(f.measure) + "; each point numbered as its front_N.toml", canvas) +
+              numbers.str() + "set xlabel 'engagement time [ms]'\nset ylabel " + gnuplot_quote(design::measure_words(f.measure)) + "\n" +
               "plot 'pareto.dat' index 0 with linespoints lw 2 pt 7 lc rgb '#1f77b4' title 'front', "
               "'pareto.dat' index 1 with points pt 9 ps 2 lc rgb '#d62728' title 'knee', "
-              "'pareto.dat' index 2 with points pt 5 ps 1.5 lc rgb '#2ca02c' title 'case design'\n";
-  }
+              "'pareto.dat' index 2 with points pt 5 ps 1.5 lc rgb '#2ca02c' title 'case design'\nunset label\n";
   return run_gnuplot(script, "pareto.dat", data.str(), {"pareto.svg", "pareto.png"});
 }
 

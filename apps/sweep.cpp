@@ -13,7 +13,9 @@
 #include "common/text.hpp"
 #include "apps/commands.hpp"
 #include "cases/case_schema.hpp"
+#include "report/colours.hpp"
 #include "report/engagement_report.hpp"
+#include "report/key_words.hpp"
 #include "parallel/work_pool.hpp"
 #include "model/drag_torque.hpp"
 
@@ -159,11 +161,8 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
     files.add("sweep.csv", csv.str());
     files.add("sweep.json", json.dump(2) + "\n");
     // The legend in the words of the schema ("cone half angle alpha = 7 deg"), the key in the title.
-    std::string key = o.param;
-    if (key.rfind("gears.", 0) == 0 && key.find('.', 6) != std::string::npos) key = key.substr(key.find('.', 6) + 1);
-    const cases::KeySpec* spec = cases::find_key(key);
-    const std::string quantity = spec ? std::string(spec->meaning) : o.param;
-    const std::string unit = spec && !spec->unit.empty() ? " " + std::string(spec->unit) : "";
+    const std::string quantity = report::key_meaning(o.param);
+    const std::string unit = report::key_unit(o.param).empty() ? "" : " " + report::key_unit(o.param);
     std::ostringstream traces, plot;
     const std::vector<std::size_t> drawn = drawn_series(points.size());
     for (size_t k = 0; k < drawn.size(); ++k) {
@@ -172,19 +171,20 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
       traces << "\n\n";
       const model::EngagementResult& r = points[i].result;
       const std::string failed = r.outcome == model::Outcome::Engaged ? "" : std::string(" (") + model::name_of(r.outcome) + ")";
-      plot << (k ? ", " : "") << "'traces.dat' index " << k << " with lines lw 2" << (failed.empty() ? "" : " dt 2") << " title "
+      plot << (k ? ", " : "") << "'traces.dat' index " << k << " with lines lw 2 " << report::series_colour(static_cast<int>(k))
+           << (failed.empty() ? "" : " dt 2") << " title "
            << gnuplot_quote(quantity + " = " + points[i].value + unit + failed);
     }
     std::string script;
-    for (const std::string term : {"svg size 900,500 dynamic", "pngcairo size 900,500"}) {
-      const std::string ext = term.rfind("svg", 0) == 0 ? "svg" : "png";
-      script += "set terminal " + term + " noenhanced\nset output 'sleeve_displacement." + ext +
-                "'\nset grid\nset key bottom right\nset title " + gnuplot_quote("Sleeve displacement, " + quantity + " (" + o.param + ") varied; dashed: failed" +
-                                                         (drawn.size() < points.size() ? "; " + std::to_string(drawn.size()) + " of " +
-                                                                                               std::to_string(points.size()) + " values drawn"
-                                                                                         : "")) + "\n"
+    const report::Canvas canvas{900, 600};
+    for (const std::string ext : {"svg", "png"})
+      script += report::begin_figure("sleeve_displacement", ext, canvas) + "set grid\n" + std::string(report::kKeyBelow) +
+                report::title_command("Sleeve displacement, " + quantity + " (" + o.param + ") varied; dashed: failed" +
+                                          (drawn.size() < points.size() ? "; " + std::to_string(drawn.size()) + " of " +
+                                                                              std::to_string(points.size()) + " values drawn"
+                                                                        : ""),
+                                      canvas) +
                 "set xlabel 'time [ms]'\nset ylabel 'sleeve position [mm]'\nplot " + plot.str() + "\n";
-    }
     const auto figures = run_gnuplot(script, "traces.dat", traces.str(), {"sleeve_displacement.svg", "sleeve_displacement.png"});
     for (const auto& f : figures) files.add(f.name, f.content);
     for (const auto& path : files.commit()) std::cerr << "wrote " << path.string() << "\n";

@@ -79,6 +79,15 @@ std::string measure_key(Measure m) {
   return "";
 }
 
+std::string measure_words(Measure m) {
+  switch (m) {
+    case Measure::FrictionWork: return "specific friction work, severe shift [J/mm^2]";
+    case Measure::PeakForce: return "peak sleeve force, design shift [N]";
+    case Measure::ConeDiameter: return "mean cone diameter [mm]";
+  }
+  return "";
+}
+
 double measure_of(const DesignEvaluation& e, Measure m) {
   switch (m) {
     case Measure::FrictionWork: {

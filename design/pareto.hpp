@@ -20,6 +20,7 @@ namespace syncopt::design {
 enum class Measure { FrictionWork, PeakForce, ConeDiameter };
 constexpr std::array<std::string_view, 3> enum_names(Measure) { return {"friction_work", "peak_force", "cone_diameter"}; }
 std::string measure_key(Measure m); ///< with its unit: "specific_friction_work_j_mm2", ...
+std::string measure_words(Measure m); ///< an axis label: "specific friction work, severe shift [J/mm^2]", ...
 
 /// The measure of an evaluated design.
 double measure_of(const DesignEvaluation& e, Measure m);

@@ -584,6 +584,13 @@ struct EngagementSimulator::Impl final : OdeSystem {
     st.mode = Mode::Done;
   }
 
+  // A failure between the capacity of a torque path and the drag opposing it, both kept for figures.
+  void fail_torques(Outcome o, const std::string& cause, double capacity_nm, double drag_nm) {
+    r().failure_capacity_nm = capacity_nm;
+    r().failure_drag_nm = drag_nm;
+    fail(o, cause, capacity_nm, drag_nm);
+  }
+
   // ---- events -------------------------------------------------------------------------------
 
   // The largest T_D,opp (M1) on the way from `from_slip` to synchronism.
@@ -620,7 +627,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
     if (opposing >= t_c_max) {
       why << "largest opposing drag " << opposing << " N m over the slip range reaches the cone capacity T_C,max = "
           << t_c_max << " N m";
-      return fail(Outcome::NoSynchronisation, why.str(), t_c_max, opposing);
+      return fail_torques(Outcome::NoSynchronisation, why.str(), t_c_max, opposing);
     }
     st.sync_sign = st.s;
     st.sync_work_start = y[WFRIC];
@@ -642,7 +649,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
         std::ostringstream why;
         why << "drag opposing unblocking T_D,theta = " << t_theta << " N m reaches k R_I (P_IN A_S - F_c) = " << capacity
             << " N m";
-        return fail(Outcome::BlockOut, why.str(), capacity, t_theta);
+        return fail_torques(Outcome::BlockOut, why.str(), capacity, t_theta);
       }
     }
     st.resync = true; // any further synchronisation happens inside ring unblocking

@@ -82,6 +82,9 @@ struct EngagementResult {
   /// continuous measure of how far the design is from not failing this way. Not given for a
   /// timeout, a solver failure or a missing idle equilibrium.
   std::optional<double> failure_margin;
+  /// For a failure between two torques on the gear (no synchronisation, block-out at unblocking):
+  /// the capacity it failed against and the opposing drag it cites, N m, both positive.
+  std::optional<double> failure_capacity_nm, failure_drag_nm;
   std::vector<PhaseRecord> phases;            ///< in order; boundaries are event times
   IndexingCase indexing_case = IndexingCase::NotReached;
   std::optional<double> alignment_rad;  ///< psi_0 used at the start of phase 4

@@ -25,6 +25,7 @@ add_library(syncopt_report STATIC
   fixes.cpp
   interrupt.cpp
   gnuplot.cpp
+  key_words.cpp
   engagement_report.cpp
   dimensionless_maps.cpp
   drag_figures.cpp

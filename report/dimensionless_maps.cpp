@@ -101,15 +101,14 @@ std::vector<Figure> dimensionless_figures(const model::Case& d, const std::strin
   const ChartLimits l = chart_limits(d);
   script << friction_blocks("$PIC", 6.0, 4.0, 0.06, pi_c_at, d) << friction_blocks("$PII", 55.0, 20.0, 0.0, pi_i_at, d);
   const double scatter = d.requirements.friction_scatter;
-  std::vector<std::string> terms = {"svg size 760,520 dynamic"};
-  if (png) terms.push_back("pngcairo size 760,520");
-  for (const std::string& term : terms) {
-    const std::string ext = term.rfind("svg", 0) == 0 ? "svg" : "png";
+  std::vector<std::string> exts = {"svg"};
+  if (png) exts.push_back("png");
+  const Canvas canvas{760, 560};
+  for (const std::string& ext : exts) {
     const std::string c_name = prefix + "pi_c_map." + ext, i_name = prefix + "pi_i_map." + ext;
     outputs.push_back(c_name);
     outputs.push_back(i_name);
-    script << "set terminal " << term << " noenhanced\nset grid front\nset key outside below center horizontal maxrows 4 font ',9'\n"
-           << kCurveColours;
+    script << "set grid front\nset key outside below center horizontal maxrows 4 font ',9'\n" << kCurveColours;
     // Feasible region shaded green below the limit, the failing one red above it.
     script << std::setprecision(10) << "set object 1 rect from graph 0, graph 0 to graph 1, first " << l.lock_pi_c
            << " behind fc rgb '#e3f2e3' fs solid 1.0 noborder\nset object 2 rect from graph 0, first " << l.lock_pi_c
@@ -117,8 +116,9 @@ std::vector<Figure> dimensionless_figures(const model::Case& d, const std::strin
            << "set label 1 'cone locks (mu_C,S / sin alpha >= 1 - lock margin)' at graph 0.98, first " << l.lock_pi_c
            << " right offset 0, 0.8 font ',9' tc rgb '#a00000' front\n"
            << "set label 2 'no lock: feasible' at graph 0.98, first " << l.lock_pi_c << " right offset 0, -0.8 font ',9' tc rgb '#1a6b1a' front\n";
-    script << std::setprecision(3) << "set output '" << c_name << "'\nset title 'Pi_C = n_c mu_C / sin(alpha), n_c = " << d.cone.count
-           << "'\nset xlabel 'cone angle alpha [deg]'\nset ylabel 'Pi_C'\nset xtics 1\n";
+    script << begin_figure(prefix + "pi_c_map", ext, canvas)
+           << title_command("Cone design chart: Pi_C = n_c mu_C / sin(alpha), n_c = " + std::to_string(d.cone.count), canvas)
+           << std::setprecision(3) << "set xlabel 'cone angle alpha [deg]'\nset ylabel 'Pi_C'\nset xtics 1\n";
     script << "plot for [j=0:10] $PIC index j using 1:3 with lines lw 1.5 title sprintf('mu_C %.2f', 0.06 + 0.01*j), "
            << std::setprecision(10) << l.lock_pi_c << " with lines lw 3 dt 2 lc rgb 'red' title " << gnuplot_quote(
                   "lock limit (cone_lock), Pi_C = n_c (1 - " + std::to_string(static_cast<int>(std::lround(d.requirements.lock_margin * 100))) + " %)")
@@ -134,8 +134,10 @@ std::vector<Figure> dimensionless_figures(const model::Case& d, const std::strin
            << "set label 1 'unblocks early (blocking margin below zero)' at graph 0.02, first " << l.blocking_pi_i
            << " left offset 0, 0.8 font ',9' tc rgb '#a00000' front\n"
            << "set label 2 'blocks: feasible' at graph 0.02, first " << l.blocking_pi_i << " left offset 0, -0.8 font ',9' tc rgb '#1a6b1a' front\n";
-    script << std::setprecision(3) << "set output '" << i_name << "'\nset title 'Pi_I = k(beta, mu_I) R_I / R_C at R_I / R_C = " << ratio
-           << "'\nset xlabel 'chamfer angle beta [deg]'\nset ylabel 'Pi_I'\nset xtics 5\n";
+    std::ostringstream title;
+    title << std::setprecision(3) << "Chamfer design chart: Pi_I = k(beta, mu_I) R_I / R_C at the design's R_I / R_C = " << ratio;
+    script << begin_figure(prefix + "pi_i_map", ext, canvas) << title_command(title.str(), canvas)
+           << std::setprecision(3) << "set xlabel 'chamfer angle beta [deg]'\nset ylabel 'Pi_I'\nset xtics 5\n";
     script << "plot for [j=0:10] $PII index j using 1:3 with lines lw 1.5 title sprintf('mu_I %.2f', 0.01*j), " << std::setprecision(10)
            << l.blocking_pi_i << " with lines lw 3 dt 2 lc rgb 'red' title 'blocking limit (blocking): (1 - margin) Pi_C at low cone friction', "
            << "'-' using 1:2:3:4:5:6 with boxxyerror fs empty lw 2 lc rgb 'black' title 'friction scatter of the chamfer, +-" << scatter * 100 << " %', "

@@ -146,9 +146,10 @@ std::string engagement_title(const model::Case& c, const model::EngagementResult
   std::string title = "Gear " + std::to_string(to) + ", " + std::to_string(from) + "-" + std::to_string(to) +
                       (from > to ? " downshift" : " upshift") + ", engine " +
                       fixed(c.operating.engine_speed_rad_s * 30 / model::kPi, 0) + " rpm, oil " +
-                      fixed(c.oil.temperature_k - 273.15, 0) + " degC, alignment psi_0 = " +
-                      (r.alignment_rad ? fixed(*r.alignment_rad * 1e3, 2) + " mrad" : std::string("-")) +
-                      ", indexing " + model::name_of(r.indexing_case);
+                      fixed(c.oil.temperature_k - 273.15, 0) + " degC";
+  // What the run did not reach is left out, not printed as "-" or "not_reached".
+  if (r.alignment_rad) title += ", alignment psi_0 = " + fixed(*r.alignment_rad * 1e3, 2) + " mrad";
+  if (r.indexing_case != model::IndexingCase::NotReached) title += ", indexing " + std::string(model::name_of(r.indexing_case));
   return title;
 }
 
@@ -158,31 +159,81 @@ std::string engagement_outcome_line(const model::EngagementResult& r) {
          fixed(r.end_time_s * 1e3, 2) + " ms";
 }
 
-std::vector<Figure> engagement_figures(const model::Case& c, const model::EngagementResult& r, const std::string& csv) {
-  const bool failed = r.outcome != model::Outcome::Engaged;
-  const double end_ms = std::max(r.end_time_s * 1e3, 1e-3);
-  // Phases as shaded bands behind every panel (objects belong to every plot of a multiplot).
+std::vector<PhaseLabel> phase_labels(const std::vector<model::PhaseRecord>& phases, double axis_end_ms, double plot_width_px,
+                                     double font_pt, int rows) {
+  // Each name centred on its phase but kept on the axis; its extent estimated at 0.7 of the font
+  // size a character (the figures' sans font) plus a gap; the first row whose last name ends
+  // before it starts, or else the row that frees first.
+  const double ms_per_px = axis_end_ms / std::max(plot_width_px, 1.0);
+  std::vector<double> row_end(static_cast<std::size_t>(rows), -1e300);
+  std::vector<PhaseLabel> out;
+  for (const auto& p : phases) {
+    const double half_ms = 0.5 * (std::string(phase_label(p.phase)).size() * 0.7 * font_pt + 8.0) * ms_per_px;
+    double centre = 0.5 * (p.start_s + p.end_s) * 1e3;
+    if (2 * half_ms < axis_end_ms) centre = std::clamp(centre, half_ms, axis_end_ms - half_ms);
+    std::size_t chosen = 0;
+    for (std::size_t k = 0; k < row_end.size(); ++k) {
+      if (row_end[k] <= centre - half_ms) {
+        chosen = k;
+        break;
+      }
+      if (row_end[k] < row_end[chosen]) chosen = k;
+    }
+    row_end[chosen] = centre + half_ms;
+    out.push_back({static_cast<int>(chosen), centre});
+  }
+  return out;
+}
+
+namespace {
+
+// The phases as shaded bands behind the plots (objects belong to every plot of a multiplot) and
+// the failure's time as a red line.
+std::string phase_bands(const model::EngagementResult& r, double end_ms) {
   std::ostringstream bands;
   int n = 0;
   for (const auto& p : r.phases)
     bands << "set object " << ++n << " rect from " << p.start_s * 1e3 << ", graph 0 to " << p.end_s * 1e3
           << ", graph 1 behind fc rgb '" << phase_fill(p.phase) << "' fs solid 1.0 noborder\n";
-  if (failed)
+  if (r.outcome != model::Outcome::Engaged)
     bands << "set arrow 1 from " << end_ms << ", graph 0 to " << end_ms << ", graph 1 nohead lw 2.5 lc rgb '#c00000' front\n";
-  // The phase names on a strip of their own, staggered over three rows so short phases stay readable.
+  return bands.str();
+}
+
+// The phase names in rows at graph heights `row_y` (bottom row first), none overlapping another.
+std::string phase_names(const model::EngagementResult& r, double axis_end_ms, double plot_width_px, const std::vector<double>& row_y) {
+  constexpr double kFontPt = 9;
+  const std::vector<PhaseLabel> labels = phase_labels(r.phases, axis_end_ms, plot_width_px, kFontPt, static_cast<int>(row_y.size()));
   std::ostringstream names;
-  n = 0;
-  for (const auto& p : r.phases) {
-    ++n;
-    names << "set label " << n << " " << gnuplot_quote(phase_label(p.phase)) << " at " << 0.5 * (p.start_s + p.end_s) * 1e3
-          << ", graph " << (n % 3 == 1 ? 0.78 : n % 3 == 2 ? 0.50 : 0.22) << " center font ',9'\n";
-  }
+  for (std::size_t i = 0; i < r.phases.size(); ++i)
+    names << "set label " << i + 1 << " " << gnuplot_quote(phase_label(r.phases[i].phase)) << " at " << labels[i].centre_ms << ", graph "
+          << row_y[static_cast<std::size_t>(labels[i].row)] << " center font '," << kFontPt << "'\n";
+  return names.str();
+}
+
+} // namespace
+
+std::vector<Figure> engagement_figures(const model::Case& c, const model::EngagementResult& r, const std::string& csv) {
+  const bool failed = r.outcome != model::Outcome::Engaged;
+  const double end_ms = std::max(r.end_time_s * 1e3, 1e-3), axis_end_ms = end_ms * 1.02;
+  const std::string bands = phase_bands(r, end_ms);
   const bool speeds = !r.trace.empty() && model::given(r.trace.front().gear_speed_rad_s);
   const double p_in_mpa = c.actuator.supply_pressure_pa * 1e-6;
   const std::string title = engagement_title(c, r);
   std::string outcome = engagement_outcome_line(r);
   std::string cause = failed ? r.cause : "";
   if (cause.size() > 110) cause = cause.substr(0, 107) + "...";
+
+  // Every torque positive toward synchronism (the trace's drag column is positive opposing it,
+  // so it is drawn negated); a failure between torques adds the capacity and the drag it cites.
+  std::string torques = "'trace.csv' using ($1*1e3):8 every ::1 with lines lw 2 lc rgb '#d62728' title 'cone T_C', "
+                        "'' using ($1*1e3):9 every ::1 with lines lw 2 lc rgb '#2ca02c' title 'chamfer T_I', "
+                        "'' using ($1*1e3):(-$10) every ::1 with lines lw 2 lc rgb '#8c564b' title 'drag -T_D (opposes)'";
+  if (r.failure_capacity_nm && r.failure_drag_nm)
+    torques += ", " + fixed(*r.failure_capacity_nm, 6) + " with lines lw 2 dt 2 lc rgb '#c00000' title " +
+               gnuplot_quote("capacity " + fixed(*r.failure_capacity_nm, 2) + " N m") + ", " +
+               fixed(-*r.failure_drag_nm, 6) + " with lines lw 2 dt 4 lc rgb '#8c564b' title " +
+               gnuplot_quote("drag cited -" + fixed(*r.failure_drag_nm, 2) + " N m");
 
   // Five panels on one time axis; margins at fixed screen positions so the axes line up.
   struct Panel {
@@ -198,28 +249,27 @@ std::vector<Figure> engagement_figures(const model::Case& c, const model::Engage
                              "($5*1e-6) every ::1 with lines lw 2 lc rgb '#ff7f0e' title 'P2 (vented)', " + fixed(p_in_mpa, 6) +
                              " with lines lw 1.5 dt 2 lc rgb '#444444' title 'P_IN (supply)'"},
       {"sleeve force [N]", t + "11 every ::1 with lines lw 2 lc rgb '#9467bd' title 'F_H = (P1-P2) A_S'"},
-      {"torque toward sync [N m]", t + "8 every ::1 with lines lw 2 lc rgb '#d62728' title 'cone T_C', " + t +
-                           "9 every ::1 with lines lw 2 lc rgb '#2ca02c' title 'chamfer', " + t +
-                           "10 every ::1 with lines lw 2 lc rgb '#8c564b' title 'drag T_D, opposing'"},
+      {"torque toward sync [N m]", torques},
   };
-  const double left = 0.10, right = 0.76, top = 0.895, bottom = 0.06, strip = 0.035;
+  const Canvas scope{1000, 1100};
+  const double left = 0.10, right = 0.76, top = 0.895, bottom = 0.06, strip = 0.045;
   const double height = (top - strip - bottom) / panels.size();
+  const std::string names = phase_names(r, axis_end_ms, (right - left) * scope.width_px, {0.20, 0.50, 0.80});
 
   std::string script;
-  for (const std::string& term : {std::string("svg size 1000,1100 dynamic font 'sans,11'"), std::string("pngcairo size 1000,1100 font 'sans,10'")}) {
-    const std::string ext = term.rfind("svg", 0) == 0 ? "svg" : "png";
-    script += "set terminal " + term + " noenhanced\nset output 'engagement." + ext + "'\n";
-    script += "set datafile separator ','\nset grid front lc rgb '#bbbbbb'\nset xrange [0:" + fixed(end_ms * 1.02, 4) + "]\n";
+  for (const std::string ext : {"svg", "png"}) {
+    script += begin_figure("engagement", ext, scope);
+    script += "set datafile separator ','\nset grid front lc rgb '#bbbbbb'\nset xrange [0:" + fixed(axis_end_ms, 4) + "]\n";
     script += "set lmargin at screen " + fixed(left, 3) + "\nset rmargin at screen " + fixed(right, 3) + "\n";
     script += "set multiplot\n";
     script += "set label 101 " + gnuplot_quote(title) + " at screen 0.5, screen 0.975 center font ',13'\n";
     script += "set label 102 " + gnuplot_quote(outcome) + " at screen 0.5, screen 0.948 center font ',12' tc rgb '" +
               (failed ? "#c00000" : "#1a6b1a") + "'\n";
     if (failed) script += "set label 103 " + gnuplot_quote("Cause: " + cause) + " at screen 0.5, screen 0.922 center font ',10' tc rgb '#c00000'\n";
-    script += bands.str();
+    script += bands;
     // The phase strip: bands and names, no axes.
     script += "set tmargin at screen " + fixed(top, 3) + "\nset bmargin at screen " + fixed(top - strip, 3) + "\n";
-    script += "unset ylabel\nunset ytics\nunset xtics\nunset grid\nset yrange [0:1]\nset key off\nset border 0\n" + names.str();
+    script += "unset ylabel\nunset ytics\nunset xtics\nunset grid\nset yrange [0:1]\nset key off\nset border 0\n" + names;
     if (failed) script += "set label 104 'X' at " + fixed(end_ms, 4) + ", graph 0.5 center font ',14' tc rgb '#c00000' front\n";
     script += "plot NaN notitle\n";
     script += "unset label\nset border 15\nset grid front lc rgb '#bbbbbb'\nset xtics\nset ytics\nset autoscale y\nset offsets 0, 0, graph 0.08, graph 0.08\n";
@@ -233,26 +283,23 @@ std::vector<Figure> engagement_figures(const model::Case& c, const model::Engage
     }
     script += "unset multiplot\nunset object\nunset arrow\nunset label\nset border 15\nset offsets 0, 0, 0, 0\n";
   }
-  // The paper's Figures 4 and 5, for comparison with it.
-  std::ostringstream marks;
-  n = 0;
-  for (const auto& p : r.phases) {
-    marks << "set arrow " << ++n << " from " << p.end_s * 1e3 << ", graph 0 to " << p.end_s * 1e3
-          << ", graph 1 nohead dt 2 lc rgb '#888888'\n";
-    marks << "set label " << n << " '" << model::name_of(p.phase) << "' at " << 0.5 * (p.start_s + p.end_s) * 1e3
-          << ", graph " << (n % 2 ? 0.95 : 0.88) << " center font ',8'\n";
-  }
-  for (const std::string& term : {std::string("svg size 900,500 dynamic"), std::string("pngcairo size 900,500")}) {
-    const std::string ext = term.rfind("svg", 0) == 0 ? "svg" : "png";
-    script += "set terminal " + term + " noenhanced\nset autoscale\nset lmargin -1\nset rmargin -1\nset tmargin -1\nset bmargin -1\n"
-              "set format x '%g'\nset key off\nset grid\n" + marks.str();
-    script += "set output 'sleeve_displacement." + ext +
-              "'\nset title 'Sleeve displacement'\nset xlabel 'time [ms]'\nset ylabel 'sleeve position [mm]'\n"
-              "plot 'trace.csv' using ($1*1e3):($2*1e3) every ::1 with lines lw 2 lc rgb '#1f77b4'\n";
-    script += "set output 'chamber_pressures." + ext +
-              "'\nset title 'Chamber pressures'\nset key on bottom right\nset ylabel 'pressure [MPa]'\n"
-              "plot 'trace.csv' using ($1*1e3):($4*1e-6) every ::1 with lines lw 2 title 'P1 (apply)', "
-              "'' using ($1*1e3):($5*1e-6) every ::1 with lines lw 2 title 'P2 (vented)'\nunset key\n";
+  // The paper's Figures 4 and 5 in the scope's style: its colours, bands, phase names above the
+  // plot and time axis, the shift in the title.
+  const Canvas single{900, 560};
+  const double single_plot_px = single.width_px - 90.0;
+  const std::string above = phase_names(r, axis_end_ms, single_plot_px, {1.03, 1.08, 1.13});
+  for (const std::string ext : {"svg", "png"}) {
+    const std::string common = "set autoscale\nset xrange [0:" + fixed(axis_end_ms, 4) + "]\nset lmargin 10\nset rmargin 3\nset tmargin 8\nset bmargin -1\n"
+                               "set format x '%g'\nset grid front lc rgb '#bbbbbb'\nset datafile separator ','\n" + std::string(kKeyBelow) + bands + above +
+                               "set xlabel 'time [ms]'\nset offsets 0, 0, graph 0.05, 0\n";
+    const std::string above_names = "set title offset 0, 3\n"; // the title above the rows of phase names
+    script += begin_figure("sleeve_displacement", ext, single) + common + title_command("Sleeve displacement: " + title, single) + above_names +
+              "set ylabel 'sleeve position [mm]'\nplot 'trace.csv' using ($1*1e3):($2*1e3) every ::1 with lines lw 2 lc rgb '#1f77b4' title 'x sleeve'\n";
+    script += begin_figure("chamber_pressures", ext, single) + common + title_command("Chamber pressures: " + title, single) + above_names +
+              "set ylabel 'pressure [MPa]'\nplot 'trace.csv' using ($1*1e3):($4*1e-6) every ::1 with lines lw 2 lc rgb '#1f77b4' title 'P1 (apply)', "
+              "'' using ($1*1e3):($5*1e-6) every ::1 with lines lw 2 lc rgb '#ff7f0e' title 'P2 (vented)', " + fixed(p_in_mpa, 6) +
+              " with lines lw 1.5 dt 2 lc rgb '#444444' title 'P_IN (supply)'\n";
+    script += "unset object\nunset arrow\nunset label\nset title offset 0, 0\n";
   }
   return run_gnuplot(script, "trace.csv", csv,
                      {"engagement.svg", "engagement.png", "sleeve_displacement.svg", "chamber_pressures.svg",

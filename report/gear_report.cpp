@@ -134,11 +134,11 @@ std::vector<Figure> drag_map_figure(const constraints::GearAssessment& a) {
   if (block == 0) return {};
   std::ostringstream s;
   s << data.str();
-  for (const std::string term : {"svg size 760,440 dynamic", "pngcairo size 760,440"}) {
-    const std::string ext = term.rfind("svg", 0) == 0 ? "svg" : "png";
-    s << "set terminal " << term << " noenhanced\nset output 'map." << ext << "'\nset grid\nset key outside right top font ',9'\n"
-      << "set title " << gnuplot_quote("Gear " + std::to_string(a.design.gear.number) + ": peak opposing drag against the synchroniser's capacity")
-      << "\nset xlabel 'engine speed [rpm]'\nset ylabel 'torque [N m]'\nset yrange [0:*]\nset offsets 0, 0, graph 0.08, 0\n"
+  const Canvas canvas{760, 480};
+  for (const std::string ext : {"svg", "png"}) {
+    s << begin_figure("map", ext, canvas) << "set grid\n" << kKeyBelow
+      << title_command("Gear " + std::to_string(a.design.gear.number) + ": peak drag opposing synchronisation against the synchroniser's capacity", canvas)
+      << "set xlabel 'engine speed [rpm]'\nset ylabel 'torque [N m]'\nset yrange [0:*]\nset offsets 0, 0, graph 0.08, 0\n"
       << "plot " << plot.str() << ", " << std::setprecision(9) << sync_limit
       << " with lines lw 3 lc rgb '#c00000' title 'T_C,max with margin (sync_capacity)', " << chamfer_limit
       << " with lines lw 3 dt 4 lc rgb '#000000' title 'T_B,max = T_I,max with margin (block_out)'\n";

@@ -1,5 +1,6 @@
 #include "report/gnuplot.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
@@ -82,6 +83,54 @@ std::string gnuplot_quote(std::string_view text) {
     else out += ch;
   }
   return out + "'";
+}
+
+namespace {
+
+// The width of an average character of the figures' sans font (DejaVu Sans, as pngcairo and a
+// browser draw it) is about 0.6 of its size; 0.7 leaves room for wide letters and capitals.
+constexpr double kCharWidthPerPt = 0.7;
+constexpr int kFontPt = 10, kTitleFontPt = 11;
+
+} // namespace
+
+std::string begin_figure(std::string_view stem, std::string_view ext, Canvas canvas) {
+  const std::string size = " size " + std::to_string(canvas.width_px) + "," + std::to_string(canvas.height_px);
+  const std::string font = " font 'sans," + std::to_string(kFontPt) + "'";
+  const std::string terminal = ext == "svg" ? "svg" + size + " dynamic" : "pngcairo" + size;
+  return "set terminal " + terminal + " noenhanced" + font + "\nset output " + gnuplot_quote(std::string(stem) + "." + std::string(ext)) + "\n";
+}
+
+std::vector<std::string> wrap_words(std::string_view text, std::size_t chars) {
+  std::vector<std::string> lines;
+  std::string line;
+  std::size_t at = 0;
+  while (at < text.size()) {
+    const std::size_t space = text.find(' ', at);
+    const std::string_view word = text.substr(at, space == std::string_view::npos ? std::string_view::npos : space - at);
+    if (!word.empty()) {
+      if (!line.empty() && line.size() + 1 + word.size() > chars) {
+        lines.push_back(line);
+        line.clear();
+      }
+      line += (line.empty() ? "" : " ") + std::string(word);
+    }
+    if (space == std::string_view::npos) break;
+    at = space + 1;
+  }
+  if (!line.empty() || lines.empty()) lines.push_back(line);
+  return lines;
+}
+
+std::string title_command(std::string_view title, Canvas canvas, double plot_left_px) {
+  // Centred over the plot area (from plot_left_px to ~20 px before the right edge): the room is
+  // twice the distance from that centre to the nearer edge, less 20 px.
+  const double centre = 0.5 * (plot_left_px + canvas.width_px - 20.0);
+  const double usable_px = std::max(100.0, 2 * std::min(centre, canvas.width_px - centre) - 20.0);
+  const auto chars = static_cast<std::size_t>(usable_px / (kCharWidthPerPt * kTitleFontPt));
+  std::string expression;
+  for (const std::string& line : wrap_words(title, chars)) expression += (expression.empty() ? "" : ".\"\\n\".") + gnuplot_quote(line);
+  return "set title " + expression + " font '," + std::to_string(kTitleFontPt) + "'\n";
 }
 
 namespace {

@@ -19,6 +19,28 @@ struct Figure {
 /// (a newline would end the command) replaced by spaces. Nothing in it is interpreted.
 std::string gnuplot_quote(std::string_view text);
 
+/// The page of a figure in pixels; every figure's text is sized for it (one font for all figures).
+struct Canvas {
+  int width_px = 800;
+  int height_px = 500;
+};
+
+/// `set terminal` ("svg" or "png") on `canvas` with the one font of every figure, and
+/// `set output 'stem.ext'`.
+std::string begin_figure(std::string_view stem, std::string_view ext, Canvas canvas);
+
+/// Lines of at most `chars` characters broken at spaces; a longer word stays whole on its line.
+std::vector<std::string> wrap_words(std::string_view text, std::size_t chars);
+
+/// `set title` with `title` broken into lines that fit the canvas's width: every figure's whole
+/// title shows, on the page and on a slide (a gnuplot string expression, quoted). gnuplot centres
+/// it over the plot area, which starts `plot_left_px` in.
+std::string title_command(std::string_view title, Canvas canvas, double plot_left_px = 60);
+
+/// The legend of every single-plot figure: below the plot area, centred, in rows, so it neither
+/// covers data nor narrows the plot.
+inline constexpr std::string_view kKeyBelow = "set key outside below center horizontal Left reverse samplen 2 height 1 font ',9'\n";
+
 /// Runs `script` with `data` saved as `data_name` beside it and returns the named outputs.
 /// Without gnuplot on PATH: no figures and a warning on stderr; a gnuplot that fails: no
 /// figures and a warning naming its exit status and the end of its log.

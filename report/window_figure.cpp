@@ -88,11 +88,10 @@ std::vector<Figure> window_figures(const design::DesignWindow& w) {
   title << "Gear " << w.gear << " design window (other variables as the case): "
         << std::fixed << std::setprecision(1) << w.feasible_fraction * 100 << " % feasible";
   std::string script;
-  for (const std::string term : {"svg size 900,780 dynamic", "pngcairo size 900,780"}) {
-    const std::string ext = term.rfind("svg", 0) == 0 ? "svg" : "png";
+  const Canvas canvas{900, 780};
+  for (const std::string ext : {"svg", "png"}) {
     std::ostringstream s;
-    s << std::setprecision(10) << "set terminal " << term << " noenhanced font 'sans,11'\nset output '" << stem << "." << ext << "'\n"
-      << "set title " << gnuplot_quote(title.str()) << " font ',11'\n"
+    s << std::setprecision(10) << begin_figure(stem, ext, canvas) << title_command(title.str(), canvas)
       << "set xlabel " << gnuplot_quote(std::string(w.x.info->quantity) + " " + std::string(w.x.info->symbol) + " [" + w.x.unit() + "]") << "\n"
       << "set ylabel " << gnuplot_quote(std::string(w.y.info->quantity) + " " + std::string(w.y.info->symbol) + " [" + w.y.unit() + "]") << "\n"
       << "set xrange [" << w.x.lower << ":" << w.x.upper << "]\nset yrange [" << w.y.lower << ":" << w.y.upper << "]\n"

@@ -18,7 +18,10 @@
 #include "cases/assumptions.hpp"
 #include "cases/case_loader.hpp"
 #include "tests/support/run_cli.hpp"
+#include "tests/support/svg_layout.hpp"
 #include "tests/support/svg_series.hpp"
+#include "report/engagement_report.hpp"
+#include "report/gnuplot.hpp"
 
 namespace syncopt {
 namespace {
@@ -78,7 +81,7 @@ TEST(Figures, EngagementFigureIsAScopeWithPhasesTitleBlockAndItsFailureMarked) {
   const std::string svg = test::read_text(dir / "ok" / "engagement.svg");
   const auto series = test::svg_series(svg);
   for (const char* title : {"x sleeve", "target gear", "sleeve (output shaft)", "P1 (apply)", "P2 (vented)", "P_IN (supply)",
-                            "F_H = (P1-P2) A_S", "cone T_C", "chamfer", "drag T_D, opposing"}) {
+                            "F_H = (P1-P2) A_S", "cone T_C", "chamfer T_I", "drag -T_D (opposes)"}) {
     const test::SvgSeries* s = test::series_titled(series, title);
     ASSERT_NE(s, nullptr) << title;
     EXPECT_TRUE(s->visible_stroke && s->key_sample) << title;
@@ -109,10 +112,112 @@ TEST(Figures, EngagementFigureIsAScopeWithPhasesTitleBlockAndItsFailureMarked) {
   EXPECT_NE(failed.find(">Outcome: early_unblocking in synchronisation at"), std::string::npos);
   EXPECT_NE(failed.find(">Cause: blocking torque exceeds cone torque at contact"), std::string::npos);
   EXPECT_NE(failed.find("stroke='rgb(192,   0,   0)'"), std::string::npos) << "the failure line";
+  // A title names only what the run reached: no "psi_0 = -", no "not_reached".
+  EXPECT_EQ(failed.find("psi_0 = -"), std::string::npos);
+  EXPECT_EQ(failed.find("not_reached"), std::string::npos);
+
+  // A failure between torques draws the capacity it failed against and the drag it cites, with
+  // the values of its cause, over the whole time axis.
+  const test::CliResult stuck = test::run_cli(dct6() + "--set gears.4.cone.angle_deg=4 --set gears.4.oil.temperature_c=-20 simulate --json --out '" +
+                                                  (dir / "stuck").string() + "'",
+                                              dir);
+  ASSERT_EQ(stuck.exit_code, 1) << stuck.err;
+  const std::string cause = nlohmann::json::parse(stuck.out).at("cause").get<std::string>();
+  ASSERT_EQ(cause.rfind("largest opposing drag ", 0), 0u) << cause;
+  const double drag_nm = std::stod(cause.substr(22)), capacity_nm = std::stod(cause.substr(cause.find("T_C,max = ") + 10));
+  char capacity[64], drag[64];
+  std::snprintf(capacity, sizeof capacity, "capacity %.2f N m", capacity_nm);
+  std::snprintf(drag, sizeof drag, "drag cited -%.2f N m", drag_nm);
+  const auto stuck_series = test::svg_series(test::read_text(dir / "stuck" / "engagement.svg"));
+  for (const char* title : {capacity, drag}) {
+    const test::SvgSeries* s = test::series_titled(stuck_series, title);
+    ASSERT_NE(s, nullptr) << title;
+    EXPECT_TRUE(s->visible_stroke && s->key_sample) << title;
+  }
   // The trace's torques: positive cone torque drives synchronisation, positive drag opposes it.
   const std::string csv = test::read_text(dir / "ok" / "trace.csv");
   EXPECT_NE(csv.find(",cone_torque_nm,chamfer_torque_nm,drag_opposing_nm,"), std::string::npos);
   fs::remove_all(dir);
+}
+
+// What a person sees of one figure: every text on the page (a title that does not fit is cut),
+// no legend entry over a plot area, the plots at least 55 % of the page's width, no two phase
+// names on top of each other.
+void expect_readable_layout(const fs::path& svg_file) {
+  const test::SvgLayout l = test::svg_layout(test::read_text(svg_file));
+  const std::string name = svg_file.parent_path().filename().string() + "/" + svg_file.filename().string();
+  ASSERT_GT(l.width, 0) << name;
+  ASSERT_FALSE(l.plot_areas.empty()) << name;
+  double left = l.width, right = 0;
+  for (const test::SvgBox& p : l.plot_areas) {
+    left = std::min(left, p.left);
+    right = std::max(right, p.right);
+  }
+  EXPECT_GE(right - left, 0.55 * l.width) << name << ": the plots take " << (right - left) / l.width * 100 << " % of the width";
+  const std::set<std::string> phases = {"pressure build-up", "free travel 1", "synchronisation", "unblocking", "free travel 2", "indexing", "final travel"};
+  std::vector<test::SvgBox> phase_names;
+  for (const test::SvgText& t : l.texts) {
+    const test::SvgBox b = t.box();
+    if (t.rotated) {
+      EXPECT_TRUE(b.top >= 0 && b.bottom <= l.height) << name << ": '" << t.text << "' runs off the page";
+    } else {
+      EXPECT_TRUE(b.left >= -1 && b.right <= l.width + 1) << name << ": '" << t.text << "' runs off the page (" << b.left << " to "
+                                                          << b.right << " of " << l.width << ")";
+    }
+    if (t.key_entry) {
+      for (const test::SvgBox& p : l.plot_areas) EXPECT_FALSE(b.overlaps(p)) << name << ": legend entry '" << t.text << "' over a plot";
+    }
+    if (phases.count(t.text)) {
+      for (const test::SvgBox& other : phase_names) {
+        EXPECT_FALSE(b.overlaps(other)) << name << ": phase name '" << t.text << "' on another";
+      }
+      phase_names.push_back(b);
+    }
+  }
+}
+
+TEST(Figures, TitlesFitAndLegendsStayOutsideThePlots) {
+  const auto dir = test::scratch_dir("figures_layout");
+  int svgs = 0;
+  for (const std::string args : {"simulate", "--set gears.4.cone.angle_deg=4 --set gears.4.oil.temperature_c=-20 simulate", "maps --gear 2",
+                                 "dragmap --speeds 6 --oil-temp 40,-20", "sweep --param cone.angle_deg --values 6.5,7,7.5,8,8.5",
+                                 "check --gear 4", "sensitivity --gear 4", "pareto --gear 4 --versus cone_diameter --points 2 --max-evaluations 20",
+                                 "optimise --gear 4 --solver nlopt --max-evaluations 20",
+                                 "study --gear 4 --samples 40 --vary cone.angle_deg=uniform:6:8 --vary chamfer.angle_deg=uniform:50:62 "
+                                 "--vary cone.friction_dynamic=normal:0.01"}) {
+    const fs::path out = dir / std::to_string(svgs);
+    const test::CliResult r = test::run_cli(dct6() + args + " --out '" + out.string() + "'", dir);
+    ASSERT_LE(r.exit_code, 1) << args << r.err;
+    int here = 0;
+    for (const auto& entry : fs::directory_iterator(out))
+      if (entry.path().extension() == ".svg") {
+        ++here;
+        expect_readable_layout(entry.path());
+      }
+    EXPECT_GT(here, 0) << args;
+    svgs += here;
+  }
+  EXPECT_GE(svgs, 25);
+  fs::remove_all(dir);
+}
+
+TEST(Figures, LongTitlesBreakAtSpacesToFitTheirCanvas) {
+  const std::string title = "Gear 4: peak drag opposing synchronisation against the synchroniser's capacity, every shift into the gear at 40 degC";
+  EXPECT_EQ(report::wrap_words(title, 200), std::vector<std::string>{title});
+  const auto lines = report::wrap_words(title, 40);
+  ASSERT_GE(lines.size(), 3u);
+  std::string joined;
+  for (const std::string& line : lines) {
+    EXPECT_LE(line.size(), 40u) << line;
+    EXPECT_NE(line.front(), ' ');
+    joined += (joined.empty() ? "" : " ") + line;
+  }
+  EXPECT_EQ(joined, title);
+  EXPECT_EQ(report::wrap_words("a_single_word_longer_than_the_line", 10).size(), 1u);
+  // On a narrow canvas the title command joins its lines with gnuplot's newline.
+  const std::string command = report::title_command(title, report::Canvas{500, 400});
+  EXPECT_NE(command.find(".\"\\n\"."), std::string::npos) << command;
+  EXPECT_EQ(report::title_command(title, report::Canvas{1400, 400}).find("\\n"), std::string::npos);
 }
 
 TEST(Figures, ReportIsFitForADesignReview) {

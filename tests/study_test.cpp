@@ -299,8 +299,9 @@ TEST(StudyCommand, FiguresDrawEverySeriesTheyName) {
   };
   EXPECT_NE(scatter.find("<text>engaged</text>"), std::string::npos);
   EXPECT_NE(scatter.find("<text>failed</text>"), std::string::npos);
-  EXPECT_GT(markers("rgb( 48, 160,  80)"), 100); // engaged
-  EXPECT_GT(markers("rgb(192,  48,  48)"), 20);  // failed: about a seventh do not break away below 3.4 bar
+  // Blue and vermillion (Okabe-Ito), which readers with any colour vision tell apart.
+  EXPECT_GT(markers("rgb(  0, 114, 178)"), 100); // engaged
+  EXPECT_GT(markers("rgb(213,  94,   0)"), 20);  // failed: about a seventh do not break away below 3.4 bar
   EXPECT_TRUE(std::filesystem::exists(dir / "s" / "scatter_matrix.png"));
 }
 
