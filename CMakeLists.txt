@@ -41,7 +41,7 @@ target_compile_options(syncopt_warnings INTERFACE -Wall -Wextra -Wpedantic)
 set(SYNCOPT_CASES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/cases")
 set(SYNCOPT_INSTALL_CASES_DIR "${CMAKE_INSTALL_DATADIR}/syncopt/cases")
 
-# Dependency rule (README "Architecture"): model <- constraints <- design <- report <- apps, model <-
+# Dependency rule (docs/architecture.md): model <- constraints <- design <- report <- apps, model <-
 # cases <- design, optim <- design; the model links no solver library other than its integrator, optim knows no
 # synchroniser. Each module links only what the rule allows, so a wrong include fails to link.
 add_subdirectory(model)

@@ -1,5 +1,5 @@
 #pragma once
-// Conventions every subcommand follows (README "Conventions"): options, exit codes, output.
+// Conventions every subcommand follows (docs/commands.md "Conventions"): options, exit codes, output.
 
 #include <filesystem>
 #include <stdexcept>

@@ -106,7 +106,7 @@ int run_whatif(const CommonOptions& options, const std::string& gear_choice, con
           text << "      fix: none in the bounds (all design variables together were searched; `syncopt prices` shows what stays "
                   "violated at the least violation)\n";
         const std::vector<design::DragRelief> relief = design::drag_relief(a);
-        for (const design::DragRelief& r : relief) text << "      drag: " << report::relief_text(r) << "\n";
+        for (const std::string& line : report::relief_lines(relief)) text << "      drag: " << line << "\n";
         entry["fixes"] = report::fixes_json(cell.fixes, c->gear.number, several_gears);
         entry["drag_relief"] = report::relief_json(relief);
         for (const design::DesignFix& f : cell.fixes)

@@ -24,7 +24,7 @@ endforeach()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/cases/ DESTINATION ${SYNCOPT_INSTALL_CASES_DIR} COMPONENT runtime
         FILES_MATCHING PATTERN "*.toml")
 install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs/model.md ${PROJECT_SOURCE_DIR}/docs/drag.md
-              ${PROJECT_SOURCE_DIR}/docs/decisions.md
+              ${PROJECT_SOURCE_DIR}/docs/decisions.md ${PROJECT_SOURCE_DIR}/docs/commands.md ${PROJECT_SOURCE_DIR}/docs/validation.md
         DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
 
 install(EXPORT syncoptTargets NAMESPACE syncopt:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/syncopt COMPONENT development)

@@ -161,7 +161,7 @@ void html_block(std::ostringstream& os, const Block& b) {
       os << "</dl>\n";
       break;
     case Block::Kind::Figure:
-      os << "<figure id=\"figure-" << b.figure_number << "\">" << inline_svg(b.svg, b.figure_number) << "<figcaption><b>Figure "
+      os << "<figure" << attributes("figure-" + std::to_string(b.figure_number), b.css) << ">" << inline_svg(b.svg, b.figure_number) << "<figcaption><b>Figure "
          << b.figure_number << ".</b> " << html_spans(b.spans) << "</figcaption></figure>\n";
       break;
     case Block::Kind::Code:
@@ -177,6 +177,8 @@ void html_block(std::ostringstream& os, const Block& b) {
 std::string to_markdown(const Document& d) {
   std::ostringstream os;
   for (const Section& s : d.sections) {
+    // An explicit anchor: the contents' links resolve whatever a renderer makes of the heading.
+    if (!s.id.empty()) os << "<a id=\"" << html_escape(s.id) << "\"></a>\n\n";
     os << (s.level == 1 ? "# " : "## ") << md_spans(s.title, false) << "\n\n";
     for (const Block& b : s.blocks) md_block(os, b);
   }

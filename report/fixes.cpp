@@ -1,5 +1,6 @@
 #include "report/fixes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -67,16 +68,26 @@ std::string fixes_text(const std::vector<design::DesignFix>& fixes, const constr
   if (!any)
     os << "  none found in the bounds (all variables together were searched); `syncopt prices --gear " << gear
        << "` gives the design of least total violation and what stays violated there\n";
-  for (const design::DragRelief& r : design::drag_relief(a)) os << "  " << relief_text(r) << "\n";
+  for (const std::string& line : relief_lines(design::drag_relief(a))) os << "  " << line << "\n";
   return os.str();
 }
 
-std::string relief_text(const design::DragRelief& r) {
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(1) << r.constraint << " needs " << r.reduction_nm() << " N m less drag at " << r.at.what << ", "
-     << std::setprecision(0) << r.at.engine_speed_rpm << " rpm, " << r.at.oil_temp_c << " degC (drag " << std::setprecision(1) << r.drag_nm
-     << " N m, limit " << r.limit_nm << " N m)";
-  return os.str();
+std::vector<std::string> relief_lines(const std::vector<design::DragRelief>& relief) {
+  // Constraints that need the same reduction at the same point (block_out and indexing share
+  // their limit) are said once.
+  std::vector<std::pair<std::string, std::string>> lines; // names, what they need
+  for (const design::DragRelief& r : relief) {
+    std::ostringstream need;
+    need << std::fixed << std::setprecision(1) << r.reduction_nm() << " N m less drag at " << r.at.what << ", " << std::setprecision(0)
+         << r.at.engine_speed_rpm << " rpm, " << r.at.oil_temp_c << " degC (drag " << std::setprecision(1) << r.drag_nm << " N m, limit "
+         << r.limit_nm << " N m)";
+    auto same = std::find_if(lines.begin(), lines.end(), [&](const auto& l) { return l.second == need.str(); });
+    if (same != lines.end()) same->first += " and " + r.constraint;
+    else lines.push_back({r.constraint, need.str()});
+  }
+  std::vector<std::string> out;
+  for (const auto& [names, need] : lines) out.push_back(names + (names.find(" and ") == std::string::npos ? " needs " : " need ") + need);
+  return out;
 }
 
 nlohmann::json relief_json(const std::vector<design::DragRelief>& relief) {

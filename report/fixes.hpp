@@ -22,8 +22,10 @@ std::string fixes_text(const std::vector<design::DesignFix>& fixes, const constr
 /// One fix in a sentence: "all variables (distance 0.333, engages in 284.9 ms): --set ...".
 std::string fix_sentence(const design::DesignFix& f, int gear, bool several_gears);
 
-/// "block_out needs 12.3 N m less drag at 2-1 downshift, 6000 rpm, -20 degC (drag 52.3 N m, limit 40.0 N m)".
-std::string relief_text(const design::DragRelief& r);
+/// "block_out needs 12.3 N m less drag at 2-1 downshift, 6000 rpm, -20 degC (drag 52.3 N m, limit
+/// 40.0 N m)", one line a reduction: constraints needing the same one at the same point together
+/// ("block_out and indexing need ...").
+std::vector<std::string> relief_lines(const std::vector<design::DragRelief>& relief);
 nlohmann::json relief_json(const std::vector<design::DragRelief>& relief);
 
 } // namespace syncopt::report

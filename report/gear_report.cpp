@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <set>
 #include <sstream>
@@ -201,10 +202,18 @@ Verdict verdict_of(const ReportInputs& in) {
     v.feasible = false;
     std::ostringstream line;
     line << "Gear " << a.design.gear.number << " fails ";
-    bool first = true;
+    // Constraints failing by the same margin at the same point are said once ("block_out and indexing").
+    std::vector<std::pair<std::string, std::string>> failing; // names, "(margin ..., worst at ...)"
     for (const auto& r : a.constraints) {
       if (r.satisfied()) continue;
-      line << (first ? "" : "; ") << r.name << " (margin " << percent(r.margin) << (r.worst ? ", worst at " + worst_text(r) : "") << ")";
+      const std::string how = " (margin " + percent(r.margin) + (r.worst ? ", worst at " + worst_text(r) : "") + ")";
+      auto same = std::find_if(failing.begin(), failing.end(), [&](const auto& f) { return f.second == how; });
+      if (same != failing.end()) same->first += " and " + r.name;
+      else failing.push_back({r.name, how});
+    }
+    bool first = true;
+    for (const auto& [names, how] : failing) {
+      line << (first ? "" : "; ") << names << how;
       first = false;
     }
     const auto& design = a.shifts.front().result;
@@ -224,7 +233,7 @@ Verdict verdict_of(const ReportInputs& in) {
       any = true;
     }
     if (!any) fix << "no design within the bounds restores it (all design variables together were searched)";
-    for (const design::DragRelief& r : design::drag_relief(a)) fix << "; " << relief_text(r);
+    for (const std::string& line : relief_lines(design::drag_relief(a))) fix << "; " << line;
     v.fixes.push_back("Gear " + std::to_string(a.design.gear.number) + (any ? ", the nearest feasible designs: " : ": ") + fix.str());
   }
   return v;
@@ -270,10 +279,42 @@ std::vector<std::string> lines_of(const std::string& text) {
   return out;
 }
 
+// case_to_text's lines with each key under its section ("cone.count", not "count"), so a
+// difference names the key as --set and the case file do.
+std::vector<std::string> qualified_lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::string section;
+  for (const std::string& line : lines_of(text)) {
+    if (!line.empty() && line.front() == '[') {
+      section = line.substr(1, line.find(']') - 1);
+      continue;
+    }
+    const std::size_t start = line.find_first_not_of(' ');
+    if (start == std::string::npos) continue;
+    const std::size_t end = line.find(' ', start);
+    const std::string key = (section.empty() ? "" : section + ".") + line.substr(start, end - start);
+    const std::size_t rest = end == std::string::npos ? line.size() : line.find_first_not_of(' ', end);
+    std::string padded = "  " + key;
+    padded.resize(std::max<std::size_t>(padded.size() + 2, 44), ' ');
+    out.push_back(padded + (rest == std::string::npos ? "" : line.substr(rest)));
+  }
+  return out;
+}
+
+// The theory manual's file, read to be copied beside the report ("" when it cannot be read).
+std::string manual_text(const std::string& name) {
+  std::ifstream in(std::filesystem::path(docs_dir()) / name, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return in ? text.str() : std::string();
+}
+
 constexpr const char* kStyle = R"css(
 body{font-family:"DejaVu Sans",Arial,sans-serif;margin:2em auto;max-width:1100px;color:#111;line-height:1.35}
 h1{margin:0 0 .3em 0;font-size:1.6em}h2{border-bottom:2px solid #444;padding-bottom:.2em;margin-top:2em}
-table{border-collapse:collapse;margin:.8em 0}td,th{border:1px solid #999;padding:3px 7px;text-align:right;vertical-align:top}
+table{border-collapse:collapse;margin:.8em 0;max-width:100%;display:block;overflow-x:auto}td,th{border:1px solid #999;padding:3px 7px;text-align:right;vertical-align:top}
+td{overflow-wrap:break-word}
+ul.toc{columns:2;margin:.3em 0}
 th{background:#eee}td.l,th.l{text-align:left}
 td.ok{background:#bfe5bf}td.tight{background:#f8e1a0}td.bad{background:#f4b6b6;font-weight:bold}
 .banner{border:3px solid;padding:.8em 1.2em;margin:1em 0;border-radius:4px}
@@ -289,8 +330,10 @@ dl.prov{display:grid;grid-template-columns:max-content 1fr;gap:.1em 1em}dl.prov 
   body{margin:0;max-width:none;font-size:9.5pt}
   *{-webkit-print-color-adjust:exact;print-color-adjust:exact}
   h2{break-before:page;page-break-before:always}
+  h2,h3{break-after:avoid;page-break-after:avoid}
+  table{font-size:8.5pt;display:table}
   table,figure,.banner{break-inside:avoid;page-break-inside:avoid}
-  figure svg{max-height:235mm;width:auto;max-width:100%}
+  figure svg{max-height:112mm;width:auto;max-width:100%}figure.tall svg{max-height:235mm}
   pre{white-space:pre-wrap}
 }
 )css";
@@ -369,14 +412,14 @@ GearReport gear_report(const ReportInputs& in) {
   provenance.id = "provenance";
   provenance.title = {plain("Provenance")};
   provenance.page_break = false;
-  const std::string docs = docs_dir();
   provenance.blocks.push_back(definitions({{text_cell("syncopt"), text_cell(p.version + ", commit " + p.git_commit)},
                                            {text_cell("command line"), text_cell({code(p.command_line)})},
                                            {text_cell("date (UTC)"), text_cell(p.date_utc)},
                                            {text_cell("case SHA-256"), text_cell({code(p.case_sha256)})},
-                                           {text_cell("model"), text_cell({link("docs/model.md", "file://" + docs + "/model.md"), plain(" and "),
-                                                                           link("docs/drag.md", "file://" + docs + "/drag.md"),
-                                                                           plain(", syncopt's theory manual (sections and equations (M1)..., (D1)... cited there)")})}},
+                                           {text_cell("model"), text_cell({link("theory_model.md", "theory_model.md"), plain(" and "),
+                                                                           link("theory_drag.md", "theory_drag.md"),
+                                                                           plain(": syncopt's theory manual (sections and equations (M1)..., (D1)... cited "
+                                                                                 "there), copied beside this report from the syncopt that wrote it")})}},
                                           "prov"));
   doc.sections.push_back(std::move(provenance));
 
@@ -385,18 +428,60 @@ GearReport gear_report(const ReportInputs& in) {
   summary.id = "summary";
   summary.title = {plain("Summary")};
   summary.page_break = false;
+  // One column per distinct constraint: a column equal to an earlier one on every gear joins it
+  // ("block_out = indexing"); a column tight on every gear is not toned amber (a margin every
+  // gear shares tells nothing about one of them) and is said once below the table.
+  const std::size_t n_constraints = in.gears.front().constraints.size();
+  std::vector<int> same_as(n_constraints, -1);
+  std::vector<bool> tight_everywhere(n_constraints, true);
+  for (std::size_t j = 0; j < n_constraints; ++j) {
+    for (const auto& a : in.gears) {
+      const double m = a.constraints[j].margin;
+      if (!(m >= 0 && m < 0.10) || in.gears.size() < 2) tight_everywhere[j] = false;
+    }
+    for (std::size_t k = 0; k < j && same_as[j] < 0 && in.gears.size() >= 2; ++k)
+      if (same_as[k] < 0 && std::all_of(in.gears.begin(), in.gears.end(), [&](const constraints::GearAssessment& a) {
+            return std::abs(a.constraints[j].margin - a.constraints[k].margin) <= 1e-9 * (1 + std::abs(a.constraints[k].margin));
+          }))
+        same_as[j] = static_cast<int>(k);
+  }
+  std::vector<std::string> column_names(n_constraints);
+  for (std::size_t j = 0; j < n_constraints; ++j) column_names[j] = in.gears.front().constraints[j].name;
+  for (std::size_t j = 0; j < n_constraints; ++j)
+    if (same_as[j] >= 0) column_names[static_cast<std::size_t>(same_as[j])] += " = " + in.gears.front().constraints[j].name;
   std::vector<Cell> header = {number_cell("gear"), number_cell("verdict"), number_cell("engagement [ms]")};
-  for (const auto& r : in.gears.front().constraints) header.push_back(number_cell(r.name));
+  for (std::size_t j = 0; j < n_constraints; ++j)
+    if (same_as[j] < 0) header.push_back(number_cell(column_names[j]));
   std::vector<std::vector<Cell>> rows;
   for (const auto& a : in.gears) {
     const std::string t = a.engagement_time_s ? fixed(*a.engagement_time_s * 1e3, 1)
                                                             : model::name_of(a.shifts.front().result.outcome);
-    std::vector<Cell> row = {number_cell(std::to_string(a.design.gear.number)),
+    std::vector<Cell> row = {Cell{{link(std::to_string(a.design.gear.number), "#gear-" + std::to_string(a.design.gear.number))}, false, {}},
                              number_cell(a.feasible ? "feasible" : "\u2717 infeasible", a.feasible ? "ok" : "bad"), number_cell(t)};
-    for (const auto& r : a.constraints) row.push_back(number_cell(percent(r.margin) + margin_mark(r.margin), margin_class(r.margin)));
+    for (std::size_t j = 0; j < n_constraints; ++j) {
+      if (same_as[j] >= 0) continue;
+      const double m = a.constraints[j].margin;
+      row.push_back(tight_everywhere[j] ? number_cell(percent(m)) : number_cell(percent(m) + margin_mark(m), margin_class(m)));
+    }
     rows.push_back(std::move(row));
   }
   summary.blocks.push_back(table(std::move(header), std::move(rows)));
+  for (std::size_t j = 0; j < n_constraints; ++j) {
+    if (same_as[j] >= 0) {
+      summary.blocks.push_back(paragraph({code(in.gears.front().constraints[j].name), plain(" has the margins of "),
+                                          code(in.gears.front().constraints[static_cast<std::size_t>(same_as[j])].name),
+                                          plain(" on every gear (the same limit and the same worst point): one column.")}));
+    } else if (tight_everywhere[j]) {
+      double low = 1, high = 0;
+      for (const auto& a : in.gears) {
+        low = std::min(low, a.constraints[j].margin);
+        high = std::max(high, a.constraints[j].margin);
+      }
+      summary.blocks.push_back(paragraph({code(column_names[j]), plain(" is within 10 % on every gear (" + percent(low) +
+                                                                      (high > low + 5e-4 ? " to " + percent(high) : "") +
+                                                                      "), so it is not marked amber here; each gear's table marks it.")}));
+    }
+  }
   doc.sections.push_back(std::move(summary));
 
   int next_figure = 1;
@@ -429,6 +514,8 @@ GearReport gear_report(const ReportInputs& in) {
     for (const ReportFigure& f : gear_figures(a, next_figure)) {
       const std::string svg_name = figure_file(f, "svg"), png_name = figure_file(f, "png");
       gear.blocks.push_back(figure(f.number, f.svg, svg_name, {plain(f.caption + " Files: " + svg_name + ", " + png_name + ".")}));
+      // The five-panel scope needs a page of its own in print; the others share one two by two.
+      if (f.slug.size() > 11 && f.slug.compare(f.slug.size() - 11, 11, "_engagement") == 0) gear.blocks.back().css = "tall";
       out.figures.push_back({svg_name, f.svg});
       if (!f.png.empty()) out.figures.push_back({png_name, f.png});
     }
@@ -475,13 +562,14 @@ GearReport gear_report(const ReportInputs& in) {
   inputs.id = "inputs";
   inputs.title = {plain("Inputs")};
   inputs.blocks.push_back(paragraph({plain("The resolved case of gear " + std::to_string(reference.gear.number) +
-                                           " (the default gear), every value with its unit; the other gears list only what differs.")}));
+                                           " (the default gear), every value with its unit; the other gears list only what differs, each key under its section.")}));
   inputs.blocks.push_back(code_block(reference_lines));
+  const std::vector<std::string> reference_keys = qualified_lines(cases::case_to_text(reference));
   for (const model::Case& c : set.gears) {
     if (c.gear.number == reference.gear.number) continue;
     std::vector<std::string> differs;
-    for (const auto& l : lines_of(cases::case_to_text(c)))
-      if (std::find(reference_lines.begin(), reference_lines.end(), l) == reference_lines.end()) differs.push_back(l);
+    for (const auto& l : qualified_lines(cases::case_to_text(c)))
+      if (std::find(reference_keys.begin(), reference_keys.end(), l) == reference_keys.end()) differs.push_back(l);
     inputs.blocks.push_back(heading({plain("Gear " + std::to_string(c.gear.number) + ", where it differs")}));
     inputs.blocks.push_back(code_block(std::move(differs)));
   }
@@ -496,6 +584,25 @@ GearReport gear_report(const ReportInputs& in) {
                                   std::move(assumed_rows)));
   }
   doc.sections.push_back(std::move(inputs));
+
+  // Contents, after the banner: every section, each gear with its verdict.
+  Section contents;
+  contents.id = "contents";
+  contents.title = {plain("Contents")};
+  contents.page_break = false;
+  std::vector<Spans> entries;
+  for (const Section& s : doc.sections) {
+    if (s.level == 1 || s.id.empty()) continue;
+    std::string title;
+    for (const Span& span : s.title) title += span.text;
+    entries.push_back({link(title, "#" + s.id)});
+  }
+  entries.push_back({link("Theory manual: model", "theory_model.md"), plain(", "), link("drag", "theory_drag.md")});
+  contents.blocks.push_back(bullets(std::move(entries), "toc"));
+  doc.sections.insert(doc.sections.begin() + 1, std::move(contents));
+  for (const char* name : {"model.md", "drag.md"})
+    if (const std::string text = manual_text(name); !text.empty()) out.figures.push_back({std::string("theory_") + name, text});
+
   out.markdown = to_markdown(doc);
   out.html = to_html(doc);
   return out;

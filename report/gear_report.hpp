@@ -38,7 +38,8 @@ struct ReportInputs {
 struct GearReport {
   std::string markdown;
   std::string html;
-  std::vector<Figure> figures; ///< figNN_<what>.svg and .png, numbered as in the report
+  std::vector<Figure> figures; ///< figNN_<what>.svg and .png, numbered as in the report, and the
+                               ///< theory manual the report links to (theory_model.md, theory_drag.md)
 };
 
 GearReport gear_report(const ReportInputs& in);

@@ -26,6 +26,7 @@ add_executable(syncopt_tests
   assumption_screen_test.cpp
   window_test.cpp
   prices_test.cpp
+  readme_test.cpp
 )
 if(SYNCOPT_MPI)
   target_sources(syncopt_tests PRIVATE study_mpi_test.cpp)

@@ -236,13 +236,38 @@ TEST(Figures, ReportIsFitForADesignReview) {
       if (c["name"] == "block_out") block_out = &c;
     ASSERT_NE(block_out, nullptr);
     char expected[160];
-    std::snprintf(expected, sizeof expected, "Gear 1 fails block_out (margin %.1f %%, worst at 2-1 downshift, %.0f rpm, %.0f degC)",
+    // indexing shares block_out's limit and worst point: the two are named together, once.
+    std::snprintf(expected, sizeof expected, "Gear 1 fails block_out and indexing (margin %.1f %%, worst at 2-1 downshift, %.0f rpm, %.0f degC)",
                   (*block_out)["margin"].get<double>() * 100, (*block_out)["worst_point"]["engine_speed_rpm"].get<double>(),
                   (*block_out)["worst_point"]["oil_temp_c"].get<double>());
     EXPECT_NE(html.find(expected), std::string::npos) << expected;
   }
   EXPECT_NE(html.find("<ul class=\"fixes\">\n<li>Gear 1"), std::string::npos);
   EXPECT_NE(md.find("**Verdict: INFEASIBLE**"), std::string::npos);
+  // Contents linking every section and gear, the summary's gears linking theirs; the manual is
+  // copied beside the report and linked relatively, never as a path of this machine.
+  EXPECT_NE(html.find("<ul class=\"toc\">"), std::string::npos);
+  for (int g = 1; g <= 6; ++g) {
+    const std::string id = "gear-" + std::to_string(g);
+    EXPECT_NE(html.find("<section id=\"" + id + "\""), std::string::npos) << id;
+    EXPECT_NE(md.find("<a id=\"" + id + "\"></a>"), std::string::npos) << id;
+    std::size_t links = 0;
+    for (std::size_t at = html.find("href=\"#" + id + "\""); at != std::string::npos; at = html.find("href=\"#" + id + "\"", at + 1)) ++links;
+    EXPECT_EQ(links, 2u) << id << ": the contents and the summary";
+  }
+  EXPECT_EQ(html.find("file://"), std::string::npos);
+  EXPECT_EQ(md.find("file://"), std::string::npos);
+  for (const char* manual : {"theory_model.md", "theory_drag.md"}) {
+    EXPECT_NE(html.find(std::string("href=\"") + manual + "\""), std::string::npos) << manual;
+    EXPECT_GT(fs::file_size(out / manual), 10000u) << manual;
+  }
+  // The other gears' differences name full keys; columns equal on every gear are one; a margin
+  // tight on every gear is said once, not toned.
+  const std::string differences = md.substr(md.find(", where it differs"));
+  EXPECT_NE(differences.find("\n  cone.count "), std::string::npos);
+  EXPECT_EQ(differences.find("\n  count "), std::string::npos);
+  EXPECT_NE(html.find("<th>block_out = indexing</th>"), std::string::npos);
+  EXPECT_NE(html.find("<code>cone_lock</code> is within 10 % on every gear"), std::string::npos);
   // Coverage: dct6 checks 40 degC only, so the cold-oil warning is there.
   EXPECT_NE(html.find("Drag maps cover oil at 40 degC and engine speeds 1000-6000 rpm"), std::string::npos);
   EXPECT_NE(html.find("id=\"cold-warning\""), std::string::npos);

@@ -217,9 +217,21 @@ def main():
                   return {id: f.id, width: r.width, height: r.height, caption: (f.querySelector('figcaption') || {}).textContent || ''};
                 });
                 const banner = document.querySelector('#verdict');
+                // The contents' and the summary's links: an anchor must name an element, a file a file.
+                const links = [...document.querySelectorAll('ul.toc a, #summary a')].map(a => {
+                  const href = a.getAttribute('href');
+                  return {href, text: a.textContent, resolves: href.startsWith('#') ? !!document.getElementById(href.slice(1)) : null};
+                });
                 return {figures, banner: banner ? banner.innerText : null, height: document.documentElement.scrollHeight,
-                        title: document.title};
+                        title: document.title, links, gears: document.querySelectorAll('section.gear').length};
             })()"""})["result"]["value"]
+            # In print, a heading stays with what follows it.
+            browser.send("Emulation.setEmulatedMedia", {"media": "print"})
+            printed = browser.send("Runtime.evaluate", {"returnByValue": True, "expression": """(() => {
+                const after = sel => { const e = document.querySelector(sel); return e ? getComputedStyle(e).breakAfter : null; };
+                return {h2: after('section.gear h2'), h3: after('section h3')};
+            })()"""})["result"]["value"]
+            browser.send("Emulation.setEmulatedMedia", {"media": ""})
             shot = base64.b64decode(browser.send("Page.captureScreenshot", {"format": "png"})["data"])
             with open(os.path.join(out, "report_first_screen.png"), "wb") as f:
                 f.write(shot)
@@ -251,7 +263,21 @@ def main():
     check(numbered, "figures numbered in order, each with its caption")
     inked, colours = not_blank(shot)
     check(inked > 0.03 and colours > 20, "the screenshot is not blank (%.1f %% inked, %d colours)" % (inked * 100, colours))
+    links = layout["links"]
+    anchors = [l for l in links if l["href"].startswith("#")]
+    files = [l for l in links if not l["href"].startswith("#")]
+    check(len(anchors) >= layout["gears"] * 2 + 4, "contents and summary link every section and gear (%d anchors)" % len(anchors))
+    broken = [l["href"] for l in anchors if not l["resolves"]] + \
+             [l["href"] for l in files if not os.path.isfile(os.path.join(report_dir, l["href"]))]
+    check(not broken, "every link of the contents and the summary resolves" + ("" if not broken else ": " + ", ".join(broken)))
+    check(len(files) >= 2, "the contents link the theory manual copied beside the report")
+    html_text = open(report, encoding="utf-8").read()
+    check("file://" not in html_text, "no file:// link (a path of the machine that wrote it)")
+    check(printed["h2"] == "avoid" and printed["h3"] == "avoid", "in print, headings stay with what follows them (%s)" % printed)
     pages = pdf_page_sizes(pdf)
+    gears = layout["gears"]
+    # Two figures a page, the scope a page of its own: about four pages a gear (issue 23 measured 37 for six).
+    check(gears + 3 <= len(pages) <= 5 * gears + 6, "printed length: %d pages for %d gears (at most %d)" % (len(pages), gears, 5 * gears + 6))
     a4 = [p for p in pages if abs(p[0] - A4_POINTS[0]) < 2 and abs(p[1] - A4_POINTS[1]) < 2]
     check(len(pages) >= 6 and len(a4) == len(pages), "print-to-PDF: %d pages, all A4 (%d)" % (len(pages), len(a4)))
     print("screenshots and PDF in " + out)

@@ -1,0 +1,97 @@
+// The README's "Your first design check in five minutes" as a new user follows it (issue 23):
+// every fenced `sh` block is run, in order, from a directory laid out like the repository (its
+// cases/ and build/release/apps/syncopt), and the `text` block after it is what it must print.
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "tests/support/run_cli.hpp"
+
+namespace syncopt {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Step {
+  std::string commands, expected;
+};
+
+// The section `title` of `markdown`: from its heading to the next heading of its level.
+std::string section(const std::string& markdown, const std::string& title) {
+  const std::size_t start = markdown.find("\n## " + title + "\n");
+  if (start == std::string::npos) return "";
+  const std::size_t end = markdown.find("\n## ", start + 4);
+  return markdown.substr(start, end == std::string::npos ? std::string::npos : end - start);
+}
+
+// Each ```sh block with the ```text block that follows it (empty when another comes first).
+std::vector<Step> steps_of(const std::string& text) {
+  std::vector<Step> steps;
+  std::size_t at = 0;
+  while ((at = text.find("```", at)) != std::string::npos) {
+    const std::size_t info_end = text.find('\n', at);
+    const std::string info = text.substr(at + 3, info_end - at - 3);
+    const std::size_t close = text.find("\n```", info_end);
+    if (close == std::string::npos) break;
+    const std::string body = text.substr(info_end + 1, close - info_end);
+    if (info == "sh") steps.push_back({body, ""});
+    else if (info == "text" && !steps.empty() && steps.back().expected.empty()) steps.back().expected = body;
+    at = close + 4;
+  }
+  return steps;
+}
+
+std::string without_trailing_spaces(const std::string& text) {
+  std::string out;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string line = text.substr(start, end - start);
+    line.erase(line.find_last_not_of(' ') + 1);
+    out += line + "\n";
+    start = end + 1;
+  }
+  while (out.size() >= 2 && out[out.size() - 1] == '\n' && out[out.size() - 2] == '\n') out.pop_back();
+  return out;
+}
+
+TEST(Readme, FirstDesignCheckRunsAndPrintsWhatTheReadmeShows) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "the check with its report takes minutes under ASan; the release suite runs it";
+#endif
+  const fs::path repo = fs::path(SYNCOPT_CASES_DIR).parent_path();
+  const std::string readme = test::read_text(repo / "README.md");
+  const std::string first = section(readme, "Your first design check in five minutes");
+  ASSERT_FALSE(first.empty()) << "README.md has no 'Your first design check in five minutes' section";
+  const std::vector<Step> steps = steps_of(first);
+  ASSERT_GE(steps.size(), 4u);
+  EXPECT_LT(readme.find("## Your first design check"), readme.find("## Commands")) << "the first check comes before the reference";
+
+  const fs::path dir = test::scratch_dir("readme_first_check");
+  fs::create_directory_symlink(repo / "cases", dir / "cases");
+  fs::create_directories(dir / "build" / "release" / "apps");
+  fs::create_symlink(SYNCOPT_EXE, dir / "build" / "release" / "apps" / "syncopt");
+  int compared = 0;
+  for (const Step& step : steps) {
+    const std::string script = (dir / "step.sh").string();
+    test::write_text(script, step.commands);
+    const std::string command = "cd '" + dir.string() + "' && sh '" + script + "' > out.txt 2> err.txt";
+    const int status = std::system(command.c_str());
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) <= 1) << step.commands << test::read_text(dir / "err.txt");
+    if (step.expected.empty()) continue;
+    EXPECT_EQ(without_trailing_spaces(test::read_text(dir / "out.txt")), without_trailing_spaces(step.expected)) << step.commands;
+    ++compared;
+  }
+  EXPECT_GE(compared, 3);
+  // The report the section tells the reader to open is there.
+  EXPECT_TRUE(fs::exists(dir / "my_check" / "report.html"));
+  fs::remove_all(dir);
+}
+
+} // namespace
+} // namespace syncopt
