@@ -14,7 +14,35 @@ option(SYNCOPT_MPI "Build `syncopt study` for MPI (Open MPI): mpirun -n N shares
 
 # Third-party packages, all from Debian 12 (scripts/install-deps installs them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# SUNDIALS: the optimised build scripts/build-sundials makes from Debian's source package where it
+# is (Debian's binary is built without optimisation), Debian's otherwise; SUNDIALS_ROOT overrides.
+set(syncopt_sundials_version "6.4.1+dfsg1-3")
+set(syncopt_sundials_prefixes "/opt/syncopt-deps/sundials-${syncopt_sundials_version}"
+                              "${PROJECT_SOURCE_DIR}/build/deps/sundials-${syncopt_sundials_version}")
+if(DEFINED ENV{SYNCOPT_DEPS_PREFIX})
+  list(PREPEND syncopt_sundials_prefixes "$ENV{SYNCOPT_DEPS_PREFIX}/sundials-${syncopt_sundials_version}")
+endif()
+if(NOT SUNDIALS_ROOT AND NOT DEFINED ENV{SUNDIALS_ROOT})
+  foreach(prefix IN LISTS syncopt_sundials_prefixes)
+    if(EXISTS "${prefix}/.syncopt-built")
+      set(SUNDIALS_ROOT "${prefix}")
+      string(FIND "${SUNDIALS_DIR}" "${prefix}" at)
+      if(SUNDIALS_DIR AND NOT at EQUAL 0) # found elsewhere by an earlier configure
+        unset(SUNDIALS_DIR CACHE)
+      endif()
+      break()
+    endif()
+  endforeach()
+endif()
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvodes nvecserial sunmatrixdense sunlinsoldense)
+string(FIND "${SUNDIALS_DIR}" "${SUNDIALS_ROOT}" at)
+set(SYNCOPT_SUNDIALS_ROOT "") # for the installed package's config
+if(SUNDIALS_ROOT AND at EQUAL 0)
+  set(SYNCOPT_SUNDIALS_ROOT "${SUNDIALS_ROOT}")
+  message(STATUS "SUNDIALS ${SUNDIALS_VERSION}: the optimised static build in ${SUNDIALS_ROOT}")
+else()
+  message(STATUS "SUNDIALS ${SUNDIALS_VERSION}: ${SUNDIALS_DIR} (Debian's is built without optimisation: scripts/build-sundials)")
+endif()
 find_package(tomlplusplus 3.3 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)

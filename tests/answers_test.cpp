@@ -200,7 +200,8 @@ TEST(Issue22SmallestFix, TheReportBannerNamesTheFixCheckPrints) {
   EXPECT_EQ(md.find("the smallest evaluated change of each kind"), std::string::npos);
   // Beside it, what the drag must give at the worst point of each violated drag constraint.
   ASSERT_FALSE(g.at("drag_relief").empty());
-  EXPECT_NE(md.find("block_out needs "), std::string::npos);
+  // (indexing shares block_out's limit and worst point: one line for both)
+  EXPECT_NE(md.find("block_out and indexing need "), std::string::npos);
 }
 
 } // namespace

@@ -177,6 +177,9 @@ void expect_readable_layout(const fs::path& svg_file) {
 }
 
 TEST(Figures, TitlesFitAndLegendsStayOutsideThePlots) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "ten commands' figures take minutes under ASan; the commands run there in their own tests";
+#endif
   const auto dir = test::scratch_dir("figures_layout");
   int svgs = 0;
   for (const std::string args : {"simulate", "--set gears.4.cone.angle_deg=4 --set gears.4.oil.temperature_c=-20 simulate", "maps --gear 2",
