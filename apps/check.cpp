@@ -29,8 +29,10 @@ std::string assessment_table(const std::vector<constraints::GearAssessment>& all
   for (const auto& a : all) {
     os << std::setw(4) << a.design.gear.number << "  " << std::left << std::setw(10) << (a.feasible ? "feasible" : "INFEASIBLE")
        << std::right << std::setw(14);
+    // A shift that does not engage has no time: "-" here, its outcome below (a name in this
+    // column ran into the verdict's).
     if (a.engagement_time_s) os << std::fixed << std::setprecision(1) << *a.engagement_time_s * 1e3;
-    else os << model::name_of(a.shifts.front().result.outcome);
+    else os << "-";
     for (const auto& r : a.constraints) {
       std::ostringstream cell;
       cell << std::fixed << std::setprecision(1) << r.margin * 100 << " %" << (r.satisfied() ? " " : "!");
@@ -38,6 +40,9 @@ std::string assessment_table(const std::vector<constraints::GearAssessment>& all
     }
     os << "\n";
   }
+  for (const auto& a : all)
+    if (!a.engagement_time_s)
+      os << "  gear " << a.design.gear.number << ": the design shift does not engage (" << model::name_of(a.shifts.front().result.outcome) << ")\n";
   os << "\ntooth alignments of the design shift (" << all.front().alignments.pitch_samples
      << " over one pitch, then tip on tip and a flank beside the tip on either side; failing bands located from "
      << all.front().alignments.bands.scanned << " over the pitch; feasible needs at most "

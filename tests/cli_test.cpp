@@ -178,6 +178,17 @@ TEST(Cli, CheckJsonAndStrictExitCode) {
   EXPECT_EQ(run_cli("check " + dct + " --gear 4 --strict", dir).exit_code, 0);
 }
 
+// A design shift that does not engage: no time in the table (its outcome's name ran into the
+// verdict, "INFEASIBLEearly_unblocking"), the outcome on a line of its own.
+TEST(Cli, CheckTableGivesAShiftThatDoesNotEngageItsOwnLine) {
+  const auto dir = scratch_dir("check_not_engaged");
+  const CliResult r = run_cli("check --case '" + bundled_case("dct6.toml").string() + "' --gear 4 --set gears.4.chamfer.angle_deg=40", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.find("INFEASIBLEearly"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("   4  INFEASIBLE             -"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\n  gear 4: the design shift does not engage (early_unblocking)\n"), std::string::npos) << r.out;
+}
+
 TEST(Cli, CheckReportHtmlIsWellFormedAndEmbedsItsFigures) {
   const auto dir = scratch_dir("report");
   const CliResult r = run_cli("check --gear 4 --out '" + (dir / "report").string() + "'", dir);
