@@ -88,56 +88,56 @@ std::vector<Figure> dragmap_figures(const std::string& csv, const std::vector<do
   std::string script;
   std::vector<std::string> outputs;
   const Canvas canvas{800, 560};
+  const auto joined = [](const std::vector<int>& gears) {
+    std::string out;
+    for (int g : gears) out += (out.empty() ? "" : ", ") + std::to_string(g);
+    return out;
+  };
   for (double t_c : temps_c)
     for (const std::string dir : {"down", "up"}) {
+      std::vector<int> gears; // those with a shift in this direction
+      for (const auto& p : points)
+        if (p.valid && p.upshift == (dir == "up") && std::find(gears.begin(), gears.end(), p.gear) == gears.end())
+          gears.push_back(p.gear);
+      std::sort(gears.begin(), gears.end());
+      std::ostringstream title;
+      title << "Dimensionless drag Pi_D of " << (dir == "down" ? "downshifts" : "upshifts") << " into gear" << (gears.size() == 1 ? " " : "s ")
+            << joined(gears) << " at " << t_c << " degC oil, with each gear's synchronising limit";
+      std::string plot = "plot ";
+      for (int g : gears) {
+        std::ostringstream filter;
+        filter << "(stringcolumn(2) eq '" << dir << "' && abs($4 - " << t_c << ") < 1e-6 && $1 == " << g << " ? $6 : 1/0)";
+        plot += std::string(g == gears.front() ? "" : ", ") + "'dragmap.csv' using 3:" + filter.str() + " every ::1 with linespoints pt 7 ps 0.4 lw 1.5 " +
+                gear_colour(g) + " title 'gear " + std::to_string(g) + "'";
+      }
+      // Gears whose limits lie within 5 % share one line at the lowest of them (lines that close
+      // would overprint); its legend gives the range.
+      std::vector<int> by_limit;
+      for (int g : gears)
+        if (capacity.count(g)) by_limit.push_back(g);
+      std::sort(by_limit.begin(), by_limit.end(), [&](int a, int b) { return capacity[a].first < capacity[b].first; });
+      std::vector<std::vector<int>> groups;
+      for (int g : by_limit)
+        if (!groups.empty() && capacity[g].first <= 1.05 * capacity[groups.back().front()].first) groups.back().push_back(g);
+        else groups.push_back({g});
+      for (std::vector<int> shared : groups) {
+        const double low = capacity[shared.front()].first, high = capacity[shared.back()].first;
+        std::sort(shared.begin(), shared.end());
+        std::string kinds;
+        for (int g : shared)
+          if (kinds.find(capacity[g].second) == std::string::npos) kinds += (kinds.empty() ? "" : ", ") + capacity[g].second;
+        std::ostringstream value, line;
+        value << std::setprecision(2) << std::fixed << low;
+        if (high > low * 1.005) value << "-" << high;
+        line << std::setprecision(9) << ", " << low << " with lines lw 2 dt 2 " << (shared.size() == 1 ? gear_colour(shared.front()) : "lc rgb '#000000'")
+             << " title " << gnuplot_quote((shared.size() == 1 ? "gear " : "gears ") + joined(shared) + " limit (" + kinds + "), Pi_D " + value.str());
+        plot += line.str();
+      }
+      const std::string stem = "pi_d_" + dir + "_" + temperature_label(t_c);
       for (const std::string ext : {"svg", "png"}) {
-        outputs.push_back("pi_d_" + dir + "_" + temperature_label(t_c) + "." + ext);
-        std::vector<int> gears; // those with a shift in this direction
-        for (const auto& p : points)
-          if (p.valid && p.upshift == (dir == "up") && std::find(gears.begin(), gears.end(), p.gear) == gears.end())
-            gears.push_back(p.gear);
-        std::sort(gears.begin(), gears.end());
-        std::string which;
-        for (int g : gears) which += (which.empty() ? "" : ", ") + std::to_string(g);
-        std::ostringstream title;
-        title << "Dimensionless drag Pi_D of " << (dir == "down" ? "downshifts" : "upshifts") << " into gear" << (gears.size() == 1 ? " " : "s ")
-              << which << " at " << t_c << " degC oil, with each gear's synchronising limit";
-        script += begin_figure("pi_d_" + dir + "_" + temperature_label(t_c), ext, canvas) + "set datafile separator ','\nset grid\n" +
-                  std::string(kKeyBelow) + title_command(title.str(), canvas) + "set xlabel 'engine speed [rpm]'\nset ylabel 'Pi_D = T_D / (F_A R_C)'\nplot ";
-        bool first = true;
-        for (int g : gears) {
-          std::ostringstream filter;
-          filter << "(stringcolumn(2) eq '" << dir << "' && abs($4 - " << t_c << ") < 1e-6 && $1 == " << g << " ? $6 : 1/0)";
-          script += std::string(first ? "" : ", ") + "'dragmap.csv' using 3:" + filter.str() + " every ::1 with linespoints pt 7 ps 0.4 lw 1.5 " + gear_colour(g) +
-                    " title 'gear " + std::to_string(g) + "'";
-          first = false;
-        }
-        // Gears whose limits lie within 5 % share one line at the lowest of them (lines that close
-        // would overprint); its legend gives the range.
-        std::vector<std::vector<int>> groups;
-        std::vector<int> by_limit;
-        for (int g : gears)
-          if (capacity.count(g)) by_limit.push_back(g);
-        std::sort(by_limit.begin(), by_limit.end(), [&](int a, int b) { return capacity[a].first < capacity[b].first; });
-        for (int g : by_limit)
-          if (!groups.empty() && capacity[g].first <= 1.05 * capacity[groups.back().front()].first) groups.back().push_back(g);
-          else groups.push_back({g});
-        for (std::vector<int> shared : groups) {
-          const double low = capacity[shared.front()].first, high = capacity[shared.back()].first;
-          std::sort(shared.begin(), shared.end());
-          std::string names, kinds;
-          for (int g : shared) {
-            names += (names.empty() ? "" : ", ") + std::to_string(g);
-            if (kinds.find(capacity[g].second) == std::string::npos) kinds += (kinds.empty() ? "" : ", ") + capacity[g].second;
-          }
-          std::ostringstream value, line;
-          value << std::setprecision(2) << std::fixed << low;
-          if (high > low * 1.005) value << "-" << high;
-          line << std::setprecision(9) << ", " << low << " with lines lw 2 dt 2 " << (shared.size() == 1 ? gear_colour(shared.front()) : "lc rgb '#000000'")
-               << " title " << gnuplot_quote((shared.size() == 1 ? "gear " : "gears ") + names + " limit (" + kinds + "), Pi_D " + value.str());
-          script += line.str();
-        }
-        script += "\n";
+        outputs.push_back(stem + "." + ext);
+        script += begin_figure(stem, ext, canvas) + "set datafile separator ','\nset grid\n" + std::string(kKeyBelow) + title_command(title.str(), canvas) +
+                  "set xlabel 'engine speed [rpm]'\nset ylabel 'Pi_D = T_D / (F_A R_C)'\n" + plot + "\n";
       }
     }
   return run_gnuplot(script, "dragmap.csv", csv, outputs);
