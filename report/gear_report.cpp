@@ -431,15 +431,17 @@ GearReport gear_report(const ReportInputs& in) {
   // One column per distinct constraint: a column equal to an earlier one on every gear joins it
   // ("block_out = indexing"); a column tight on every gear is not toned amber (a margin every
   // gear shares tells nothing about one of them) and is said once below the table.
+  // With one gear, "every gear" says nothing: its columns stay as they are.
   const std::size_t n_constraints = in.gears.front().constraints.size();
+  const bool several_gears = in.gears.size() >= 2;
   std::vector<int> same_as(n_constraints, -1);
-  std::vector<bool> tight_everywhere(n_constraints, true);
-  for (std::size_t j = 0; j < n_constraints; ++j) {
+  std::vector<bool> tight_everywhere(n_constraints, several_gears);
+  for (std::size_t j = 0; j < n_constraints && several_gears; ++j) {
     for (const auto& a : in.gears) {
       const double m = a.constraints[j].margin;
-      if (!(m >= 0 && m < 0.10) || in.gears.size() < 2) tight_everywhere[j] = false;
+      if (!(m >= 0 && m < 0.10)) tight_everywhere[j] = false;
     }
-    for (std::size_t k = 0; k < j && same_as[j] < 0 && in.gears.size() >= 2; ++k)
+    for (std::size_t k = 0; k < j && same_as[j] < 0; ++k)
       if (same_as[k] < 0 && std::all_of(in.gears.begin(), in.gears.end(), [&](const constraints::GearAssessment& a) {
             return std::abs(a.constraints[j].margin - a.constraints[k].margin) <= 1e-9 * (1 + std::abs(a.constraints[k].margin));
           }))
