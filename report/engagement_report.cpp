@@ -159,6 +159,15 @@ std::string engagement_outcome_line(const model::EngagementResult& r) {
          fixed(r.end_time_s * 1e3, 2) + " ms";
 }
 
+namespace {
+
+// Where a phase's name goes: its row (0 = first) and centre; no two names in a row overlap.
+struct PhaseLabel {
+  int row = 0;
+  double centre_ms = 0;
+};
+
+// Names centred on their phases and kept on an axis of `plot_width_px` reaching `axis_end_ms`.
 std::vector<PhaseLabel> phase_labels(const std::vector<model::PhaseRecord>& phases, double axis_end_ms, double plot_width_px,
                                      double font_pt, int rows) {
   // Each name centred on its phase but kept on the axis; its extent estimated at 0.7 of the font
@@ -184,8 +193,6 @@ std::vector<PhaseLabel> phase_labels(const std::vector<model::PhaseRecord>& phas
   }
   return out;
 }
-
-namespace {
 
 // The phases as shaded bands behind the plots (objects belong to every plot of a multiplot) and
 // the failure's time as a red line.

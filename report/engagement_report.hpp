@@ -30,13 +30,4 @@ std::vector<Figure> engagement_figures(const model::Case& c, const model::Engage
 std::string engagement_title(const model::Case& c, const model::EngagementResult& r);
 std::string engagement_outcome_line(const model::EngagementResult& r);
 
-/// Where a phase's name goes: its row (0 = first) and centre; no two names in a row overlap.
-struct PhaseLabel {
-  int row = 0;
-  double centre_ms = 0;
-};
-/// Names centred on their phases and kept on an axis of `plot_width_px` reaching `axis_end_ms`.
-std::vector<PhaseLabel> phase_labels(const std::vector<model::PhaseRecord>& phases, double axis_end_ms, double plot_width_px,
-                                     double font_pt, int rows);
-
 } // namespace syncopt::report
