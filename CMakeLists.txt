@@ -34,7 +34,7 @@ if(NOT SUNDIALS_ROOT AND NOT DEFINED ENV{SUNDIALS_ROOT})
     endif()
   endforeach()
 endif()
-find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvodes nvecserial sunmatrixdense sunlinsoldense)
+find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvodes arkode nvecserial sunmatrixdense sunlinsoldense)
 string(FIND "${SUNDIALS_DIR}" "${SUNDIALS_ROOT}" at)
 set(SYNCOPT_SUNDIALS_ROOT "") # for the installed package's config
 if(SUNDIALS_ROOT AND at EQUAL 0)

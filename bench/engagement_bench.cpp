@@ -31,6 +31,7 @@ double largest_relative_error(const model::EngagementResult& r, const model::Eng
 }
 
 model::EngagementResult reference_run(model::Case c, const model::ShiftDrag& drag) {
+  c.solver.method = model::IntegrationMethod::Bdf;
   c.solver.relative_tolerance = 1e-10;
   c.solver.max_steps = 2000000;
   return model::EngagementSimulator(c, drag).simulate();
@@ -61,6 +62,34 @@ void BM_DefaultEngagement(benchmark::State& state) {
   state.counters["max_rel_error"] = error;
 }
 BENCHMARK(BM_DefaultEngagement)->Unit(benchmark::kMillisecond);
+
+// The method comparison of docs/decisions.md: the default engagement with method m (the first
+// argument, IntegrationMethod's order) at rtol 10^-k (the second), with the Jacobians and
+// error-test failures beside the steps. The reference is BDF at rtol 1e-10, as everywhere.
+void BM_MethodAtTolerance(benchmark::State& state) {
+  model::Case c = default_case();
+  c.solver.method = static_cast<model::IntegrationMethod>(state.range(0));
+  c.solver.relative_tolerance = std::pow(10.0, -static_cast<double>(state.range(1)));
+  state.SetLabel(std::string(model::name_of(c.solver.method)));
+  const auto drag = model::make_shift_drag(c);
+  model::EngagementSimulator sim(c, *drag);
+  const model::EngagementResult reference = reference_run(c, *drag);
+  model::IntegratorStats work;
+  long n = 0;
+  double error = 0;
+  for (auto _ : state) {
+    const model::EngagementResult r = sim.simulate();
+    benchmark::DoNotOptimize(r.total_time_s);
+    error = std::max(error, largest_relative_error(r, reference));
+    work += r.solver;
+    ++n;
+  }
+  counters(state, work.steps, work.rhs_evaluations, n);
+  state.counters["jacobians_per_engagement"] = static_cast<double>(work.jacobian_evaluations) / n;
+  state.counters["error_test_failures"] = static_cast<double>(work.error_test_failures) / n;
+  state.counters["max_rel_error"] = error;
+}
+BENCHMARK(BM_MethodAtTolerance)->ArgsProduct({benchmark::CreateDenseRange(0, 6, 1), {3, 4, 5, 6}})->Unit(benchmark::kMillisecond);
 
 // 1000 designs drawn once (fixed seed) over the optimiser's box: cone angle 6-10 deg, cone
 // diameter 80-110 mm, chamfer angle 55-75 deg, chamfer pitch diameter 1.1-1.3 x cone.

@@ -303,6 +303,7 @@ std::vector<KeySpec> make_schema() {
   s.back().offset = 273.15;
   s.push_back(optional(num("envelope.cold_time_limit_ms", "ms", 0, kOpen, 100000, kClosed, 1e-3, [](Case& c) -> std::optional<double>& { return c.envelope.cold_time_limit_s; }, "time limit of the cold envelope points")));
 
+  s.push_back(optional(choice("solver.method", +[](Case& c) -> model::IntegrationMethod& { return c.solver.method; }, "integration method: CVODE's BDF (the reference) or one of ARKODE's diagonally implicit Runge-Kutta tables")));
   s.push_back(num("solver.relative_tolerance", "", 1e-12, kClosed, 1e-2, kClosed, 1, [](Case& c) -> double& { return c.solver.relative_tolerance; }, "integrator relative tolerance"));
   s.push_back(num("solver.max_time_s", "s", 0, kOpen, 100, kClosed, 1, [](Case& c) -> double& { return c.solver.max_time_s; }, "t_max: later is a timeout"));
   s.push_back(num("solver.max_step_ms", "ms", 0.01, kClosed, 1000, kClosed, 1e-3, [](Case& c) -> double& { return c.solver.max_step_s; }, "largest integrator step (below 0.01 ms only costs steps)"));

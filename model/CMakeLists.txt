@@ -1,7 +1,7 @@
 add_library(syncopt_model
   oil.cpp
   synchroniser_laws.cpp
-  cvode_integrator.cpp
+  integrator.cpp
   cvode_vector.cpp
   cvode_dense.cpp
   engagement.cpp
@@ -14,5 +14,5 @@ add_library(syncopt_model
 )
 target_include_directories(syncopt_model PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/syncopt>)
 target_link_libraries(syncopt_model
-  PRIVATE Eigen3::Eigen SUNDIALS::cvodes SUNDIALS::nvecserial
+  PRIVATE Eigen3::Eigen SUNDIALS::cvodes SUNDIALS::arkode SUNDIALS::nvecserial
           $<BUILD_INTERFACE:syncopt_warnings>)

@@ -1,5 +1,5 @@
 #pragma once
-// Part of the CVODE adapter (included by cvode_integrator.cpp only): the Newton matrix and its
+// Part of the CVODE adapter (included by integrator.cpp only): the Newton matrix and its
 // direct solver, in Eigen storage of fixed largest size (at most kMaxStates states). Debian 12's
 // SUNDIALS 6.4 is built without optimisation: its dense LU spent about 3.5k instructions on
 // one 11-state back substitution, and its matrix copy and shift another 8 % of an engagement.

@@ -1,5 +1,5 @@
 #pragma once
-// Part of the CVODE adapter (included by cvode_integrator.cpp only): a serial N_Vector whose
+// Part of the CVODE adapter (included by integrator.cpp only): a serial N_Vector whose
 // kernels are compiled with the project. Debian 12 ships SUNDIALS 6.4 built without
 // optimisation (its N_VLinearSum_Serial keeps every variable on the stack: about 20
 // instructions per element), and the vector kernels were 40 % of an engagement's instructions.

@@ -81,8 +81,8 @@ struct EngagementSimulator::Impl final : OdeSystem {
   const ShiftDrag& drag;
   SimulationOptions options;
   EngagementState st;
-  std::vector<std::pair<std::vector<int>, std::unique_ptr<CvodeIntegrator>>> integrators;
-  CvodeIntegrator* active = nullptr; // the current mode's
+  std::vector<std::pair<std::vector<int>, std::unique_ptr<Integrator>>> integrators;
+  Integrator* active = nullptr; // the current mode's
   long restarts = 0;
 
   // Derived once per case.
@@ -93,11 +93,13 @@ struct EngagementSimulator::Impl final : OdeSystem {
   std::optional<double> initial_slip;
 
   // rtol times the size at which each state matters, so rtol alone sets the accuracy. The
-  // chambers' pressures are measured against the supply (a vent pressure of 1 Pa means nothing
-  // to a 2 MPa actuator), the sleeve speed against its free-travel speed (about 0.1 m/s); the
-  // other scales are the resolution of the phase ends (travel, slip, angles, work integrals).
+  // chambers' pressures against the breakaway pressure (F_d0 + F_c) / A_S, the smallest at which
+  // they decide an event (phase 0 ends there); against the supply, six times more in the default
+  // case, the phase ends were 7.4 rtol out at rtol 1e-4. The sleeve speed against its
+  // free-travel speed (about 0.1 m/s); the other scales are the resolution of the phase ends
+  // (travel, slip, angles, work integrals).
   std::vector<double> absolute_tolerances(double rtol) const {
-    const double p = c.actuator.supply_pressure_pa;
+    const double p = breakaway_force_n() / area_m2;
     const double scale[kStates] = {p, p, 1e-3, 1e-1, 1.0, 1e-2, 1e-3, 1e-1, 1.0, 1.0, 1.0};
     std::vector<double> atol(kStates);
     for (int i = 0; i < kStates; ++i) atol[i] = rtol * scale[i];
@@ -481,14 +483,14 @@ struct EngagementSimulator::Impl final : OdeSystem {
 
   // ---- integrators: one per set of integrated states, made when a mode first needs it -------
 
-  CvodeIntegrator& integrator_for(const std::vector<int>& states) {
+  Integrator& integrator_for(const std::vector<int>& states) {
     for (auto& [set, integrator] : integrators)
       if (set == states) return *integrator;
     const std::vector<double> all = absolute_tolerances(c.solver.relative_tolerance);
     std::vector<double> atol;
     for (int i : states) atol.push_back(all[i]);
-    integrators.emplace_back(states, std::make_unique<CvodeIntegrator>(static_cast<int>(states.size()),
-                                                                       c.solver.relative_tolerance, atol, c.solver.max_step_s));
+    integrators.emplace_back(states, std::make_unique<Integrator>(static_cast<int>(states.size()), c.solver.method,
+                                                                   c.solver.relative_tolerance, atol, c.solver.max_step_s));
     return *integrators.back().second;
   }
 
@@ -900,12 +902,12 @@ struct EngagementSimulator::Impl final : OdeSystem {
       st.t = active->t();
       unpack(active->y(), st.y.data());
       observe(st.t, st.y.data(), false);
-      if (status == CvodeIntegrator::Status::Failure) return fail(Outcome::SolverFailure, active->last_error());
-      if (status == CvodeIntegrator::Status::Root) {
+      if (status == Integrator::Status::Failure) return fail(Outcome::SolverFailure, active->last_error());
+      if (status == Integrator::Status::Root) {
         on_root(active->root_slots());
         continue;
       }
-      if (status == CvodeIntegrator::Status::StopTime || st.t >= c.solver.max_time_s) {
+      if (status == Integrator::Status::StopTime || st.t >= c.solver.max_time_s) {
         std::ostringstream why;
         if (st.mode == Mode::Hold3) { // the force settled below what unblocking needs: a block-out, not a slow run
           const double needed_n = sleeve_force(st.y.data()) - hold3_release_n(st.y.data());

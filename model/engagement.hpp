@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "model/cvode_integrator.hpp"
+#include "model/integrator.hpp"
 #include "model/drag_torque.hpp"
 #include "model/parameters.hpp"
 

@@ -225,7 +225,24 @@ struct DragSetting {
   bool operator==(const DragSetting&) const = default;
 };
 
+/// The integrator of the engagement's modes (docs/decisions.md, Speed 13): SUNDIALS CVODE's
+/// variable-order BDF, the reference, or ARKODE's diagonally implicit Runge-Kutta tables (the
+/// number gives stages, order and embedded order; L2SA: L-stable, stiffly accurate).
+enum class IntegrationMethod {
+  Bdf,        ///< CVODE, BDF orders 1-5
+  Esdirk547,  ///< ESDIRK547L2SA_7_4_5
+  Esdirk436,  ///< ESDIRK436L2SA_6_3_4
+  Esdirk325,  ///< ESDIRK325L2SA_5_2_3
+  Ark548,     ///< ARK548L2SA_DIRK_8_4_5
+  Kvaerno745, ///< KVAERNO_7_4_5
+  Sdirk534,   ///< SDIRK_5_3_4
+};
+constexpr std::array<std::string_view, 7> enum_names(IntegrationMethod) {
+  return {"bdf", "esdirk547", "esdirk436", "esdirk325", "ark548", "kvaerno745", "sdirk534"};
+}
+
 struct SolverSettings {
+  IntegrationMethod method = IntegrationMethod::Bdf;
   double relative_tolerance = 0;
   double max_time_s = 0;      ///< t_max: a run still going then is a `timeout`
   double max_step_s = 0;      ///< so that no short phase is stepped over unseen

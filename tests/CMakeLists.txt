@@ -26,6 +26,7 @@ add_executable(syncopt_tests
   assumption_screen_test.cpp
   window_test.cpp
   prices_test.cpp
+  integration_method_test.cpp
   readme_test.cpp
 )
 if(SYNCOPT_MPI)
@@ -42,7 +43,7 @@ add_dependencies(syncopt_tests syncopt)
 # filter leaves out the suites of the labels before it, so a test has exactly one, and `other`
 # catches a suite not listed. `./scripts/test --fast` runs `unit` and `physics`.
 set(syncopt_test_labels
-  "physics=Oil.*:Laws.*:Engagement.*:Indexing*:Unblocking*:Outcomes.*:Bearings.*:Churning.*:Clutch.*:Couette.*:Dct.*:Drag.*:DragMap.*:ShiftDrag.*:Windage.*:ConeLock.*:Blocking.*:Geometry.*:Thermal.*:Constraints.*:Assessment.*:AlignmentBands.*"
+  "physics=Oil.*:IntegrationMethods.*:Laws.*:Engagement.*:Indexing*:Unblocking*:Outcomes.*:Bearings.*:Churning.*:Clutch.*:Couette.*:Dct.*:Drag.*:DragMap.*:ShiftDrag.*:Windage.*:ConeLock.*:Blocking.*:Geometry.*:Thermal.*:Constraints.*:Assessment.*:AlignmentBands.*"
   "unit=DesignVariableTable.*:TypedOptions.*:CaseRelations.*:ReportDocument.*:BackendTable.*:CaseLoader.*:CliNumbers.*:StudyRandom.*:StudySampler.*:StudyStatistics.*:*AnalyticProblems*:Envelope.*:EnvelopeInput.*:DesignEvaluator.*:Registry.*:Sensitivity.*:Issue20EnvelopeWeights.*:Issue20Equivalence.*"
   "property=Properties.*:Robustness.*"
   "mpi=StudyMpi.*:Issue20StudyMpi.*"

@@ -56,7 +56,9 @@ TEST(AlignmentBands, AgreeWithABruteForceScanOfThePitch) {
   EXPECT_NEAR(around.from_rad, b.from_rad, 1e-6);
   EXPECT_NEAR(around.to_rad, b.to_rad, 1e-6);
   ASSERT_TRUE(around.time_before_s && around.time_after_s);
-  const auto beside = sim.finish(*prefix, around.to_rad + 1e-10);
+  // Just outside the bisection's last bracket (1e-7 of at most a quarter pitch, the edge at its
+  // middle): 1e-10 rad was inside it, and passed only while the edge lay in its left half.
+  const auto beside = sim.finish(*prefix, around.to_rad + 1e-7 * pitch / 4);
   ASSERT_EQ(beside.outcome, model::Outcome::Engaged);
   EXPECT_NEAR(*around.time_after_s, *beside.total_time_s, 1e-3 * *beside.total_time_s);
   EXPECT_DOUBLE_EQ(*around.time_inside_s(around.from_rad), *around.time_before_s);

@@ -1,12 +1,15 @@
 #pragma once
-// The one adapter to SUNDIALS CVODE(S) 6.4 (BDF, Newton, dense direct solver, root finding);
-// cvode_vector.* is its vector, private to it.
+// The one adapter to SUNDIALS 6.4: CVODE(S)'s BDF and ARKODE's ARKStep with a diagonally implicit
+// Runge-Kutta table, each with Newton iteration, this adapter's dense direct solver and root
+// finding. cvode_vector.* and cvode_dense.* are its vector and matrix, private to it.
 // No other file outside the adapter includes a SUNDIALS header. Callbacks never throw into C: the system returns
-// a status code, as CVODE expects.
+// a status code, as SUNDIALS expects.
 
 #include <memory>
 #include <string>
 #include <vector>
+
+#include "model/parameters.hpp"
 
 namespace syncopt::model {
 
@@ -20,7 +23,7 @@ class OdeSystem {
   virtual int roots(double t, const double* y, double* g) = 0;
 };
 
-/// Counters summed over every leg (CVodeReInit resets CVODE's own).
+/// Counters summed over every leg (a restart resets the package's own).
 struct IntegratorStats {
   long steps = 0;
   long rhs_evaluations = 0;  ///< including those for the finite-difference Jacobian
@@ -33,13 +36,14 @@ struct IntegratorStats {
   IntegratorStats& operator+=(const IntegratorStats& b);
 };
 
-class CvodeIntegrator {
+class Integrator {
  public:
-  /// n states (at most 16), relative tolerance and one absolute tolerance per state.
-  CvodeIntegrator(int n, double relative_tolerance, const std::vector<double>& absolute_tolerances, double max_step_s);
-  ~CvodeIntegrator();
-  CvodeIntegrator(const CvodeIntegrator&) = delete;
-  CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
+  /// n states (at most 16), the method, relative tolerance and one absolute tolerance per state.
+  Integrator(int n, IntegrationMethod method, double relative_tolerance, const std::vector<double>& absolute_tolerances,
+             double max_step_s);
+  ~Integrator();
+  Integrator(const Integrator&) = delete;
+  Integrator& operator=(const Integrator&) = delete;
 
   /// Starts (or restarts after an event) from y0 at t0 with one root slot per entry of
   /// `directions`, each slot's crossing direction (+1 rising, -1 falling, 0 both).
