@@ -3,18 +3,26 @@
 # The commit of the build, found at configure time and refreshed when HEAD moves.
 find_package(Git QUIET)
 set(SYNCOPT_GIT_COMMIT "unknown")
+# `.git` is a folder in a clone and a file in a worktree: git says where HEAD and its ref are.
 if(GIT_FOUND AND EXISTS "${PROJECT_SOURCE_DIR}/.git")
   execute_process(COMMAND "${GIT_EXECUTABLE}" rev-parse --short=12 HEAD WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
                   OUTPUT_VARIABLE SYNCOPT_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_result)
+  execute_process(COMMAND "${GIT_EXECUTABLE}" rev-parse --absolute-git-dir WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
+                  OUTPUT_VARIABLE git_dir OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_dir_result)
   if(NOT git_result EQUAL 0)
     set(SYNCOPT_GIT_COMMIT "unknown")
   endif()
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/.git/HEAD")
-  file(READ "${PROJECT_SOURCE_DIR}/.git/HEAD" git_head)
-  if(git_head MATCHES "^ref: ([^\n]+)")
-    string(STRIP "${CMAKE_MATCH_1}" git_ref)
-    if(EXISTS "${PROJECT_SOURCE_DIR}/.git/${git_ref}")
-      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/.git/${git_ref}")
+  if(git_dir_result EQUAL 0 AND EXISTS "${git_dir}/HEAD")
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${git_dir}/HEAD")
+    file(READ "${git_dir}/HEAD" git_head)
+    if(git_head MATCHES "^ref: ([^\n]+)")
+      string(STRIP "${CMAKE_MATCH_1}" git_ref)
+      execute_process(COMMAND "${GIT_EXECUTABLE}" rev-parse --git-path "${git_ref}" WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
+                      OUTPUT_VARIABLE git_ref_path OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+      get_filename_component(git_ref_path "${git_ref_path}" ABSOLUTE BASE_DIR "${PROJECT_SOURCE_DIR}")
+      if(EXISTS "${git_ref_path}")
+        set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${git_ref_path}")
+      endif()
     endif()
   endif()
 endif()
