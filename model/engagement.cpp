@@ -7,6 +7,7 @@
 #include "model/engagement.hpp"
 
 #include <algorithm>
+#include <initializer_list>
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -57,6 +58,7 @@ struct EngagementState {
   Mode mode = Mode::Hold0;
   bool resync = false;      // Sync2 entered again during ring unblocking (the cone slipped)
   bool ring_at_lug = false;
+  bool at_gear_chamfers = false; // phase 4 ended at x_h: the alignment decides what follows
   double s = 1;             // sign of the slip at cone contact (of the initial slip before)
   double sync_sign = 1;     // sign of the slip the current Sync2 leg removes
   double flank = 1;         // d: direction the gear flank turns the gear
@@ -177,7 +179,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
 
   // Phase 0 and 1: the viscous cone drags the ring; in phase 1 the sleeve and ring travel.
   void free_travel_law(const double* y, double* ydot, Evaluation& e) const {
-    const bool moving = st.mode == Mode::Free1;
+    const bool moving = spec().sleeve_free;
     const double x = moving ? y[X] : 0.0;
     const double h = laws::film_height_m(c.cone, c.sleeve, x);
     const double rel = y[DW] - y[PHID];
@@ -210,7 +212,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
   // contact the loads of free flight go on (model.md 5.2): the spline friction on the sleeve and
   // the kinetic cone torque on the gear.
   void chamfer_law(const double* y, double* ydot, Evaluation& e) const {
-    const bool ring = st.mode == Mode::Unblock3;
+    const bool ring = spec().ring_turns;
     const double td = e.drag_torque_nm;
     const double dir = ring ? -st.s : st.flank;       // rotation the chamfer imposes
     const double moved = ring ? inertia_unblock : inertia_kgm2;
@@ -270,7 +272,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
     const double t_cone = kinetic_cone_torque_nm(f_sld, y[DW]);
     e.cone_torque_nm = t_cone;
     double t_tip = 0;
-    if (st.mode == Mode::Tip5) {
+    if (!spec().sleeve_free) { // held on the tip land
       t_tip = -c.chamfer.friction * std::max(e.sleeve_force_n, 0.0) * r_i * st.tip_sign;
       e.chamfer_torque_nm = t_tip;
     } else {
@@ -304,32 +306,58 @@ struct EngagementSimulator::Impl final : OdeSystem {
   // an event; its handler settles the state and picks the next mode. A witness that does not
   // apply at a state returns kUnused.
   struct Witness {
-    const char* meaning;
-    int direction; // +1 rising, -1 falling
-    double (*value)(const Impl&, const double* y, const Evaluation& e);
-    void (*on_cross)(Impl&);
+    const char* meaning = nullptr;
+    int direction = 0; // +1 rising, -1 falling
+    double (*value)(const Impl&, const double* y, const Evaluation& e) = nullptr;
+    void (*on_cross)(Impl&) = nullptr;
+  };
+
+  // A list of at most N entries that a constant expression can hold (the mode table is one).
+  template <class T, int N>
+  struct FixedList {
+    std::array<T, N> items{};
+    int count = 0;
+    constexpr FixedList() = default;
+    constexpr FixedList(std::initializer_list<T> list) {
+      for (const T& t : list) items[count++] = t; // more than N does not compile
+    }
+    constexpr const T* begin() const { return items.data(); }
+    constexpr const T* end() const { return items.data() + count; }
+    constexpr std::size_t size() const { return static_cast<std::size_t>(count); }
+    constexpr bool empty() const { return count == 0; }
+    constexpr const T& operator[](std::size_t i) const { return items[i]; }
   };
 
   struct ModeSpec {
+    Mode mode;                  // the row's own mode: the table is in Mode's order (static_assert)
     Phase phase;
     void (Impl::*law)(const double* y, double* ydot, Evaluation& e) const;
-    std::vector<int> states;    // integrated; the laws give the others zero rates
+    FixedList<int, kStates> states; // integrated; the laws give the others zero rates
     bool witnesses_read_laws;   // some witness needs the law's side results
-    std::vector<Witness> witnesses; // in priority order: the first that fired is handled
+    FixedList<Witness, 7> witnesses; // in priority order: the first that fired is handled
+    bool sleeve_free = false;   // free travel and flight laws: the sleeve travels (not held at neutral or on a tip land)
+    bool ring_turns = false;    // chamfer law: the chamfer turns ring and gear (unblocking), not the gear alone (a flank)
+    bool may_start_at_end = false; // a zero travel: the first witness may start crossed, its event happens at once
   };
+
+  static constexpr bool in_mode_order(const std::array<ModeSpec, kModes>& rows) {
+    for (int i = 0; i < kModes; ++i)
+      if (static_cast<int>(rows[i].mode) != i) return false;
+    return true;
+  }
 
   static const std::array<ModeSpec, kModes>& modes() {
     using I = Impl;
     using E = Evaluation;
     // The quadratures (cone work, impulse, drag work) ride along with every mode's states.
-    static const std::array<ModeSpec, kModes> table = {{
-        {Phase::PressureBuildUp, &I::free_travel_law, {P1, P2, DW, PHI, PHID, WFRIC, IMPULSE, WDRAG}, false,
+    static constexpr std::array<ModeSpec, kModes> table = {{
+        {Mode::Hold0, Phase::PressureBuildUp, &I::free_travel_law, {P1, P2, DW, PHI, PHID, WFRIC, IMPULSE, WDRAG}, false,
          {{"force exceeds the detent and the losses", +1,
            [](const I& m, const double* y, const E&) { return m.sleeve_force(y) - m.breakaway_force_n(); },
            [](I& m) { m.enter(Mode::Free1); }},
           {"ring at its lug", +1, [](const I& m, const double* y, const E&) { return m.ring_to_lug_rad(y); },
            [](I& m) { m.on_ring_at_lug(); }}}},
-        {Phase::FirstFreeTravel, &I::free_travel_law, {P1, P2, X, V, DW, PHI, PHID, WFRIC, IMPULSE, WDRAG}, false,
+        {Mode::Free1, Phase::FirstFreeTravel, &I::free_travel_law, {P1, P2, X, V, DW, PHI, PHID, WFRIC, IMPULSE, WDRAG}, false,
          {{"cone contact (x = x_c)", +1, [](const I& m, const double* y, const E&) { return y[X] - m.x_c; },
            [](I& m) { m.on_cone_contact(); }},
           {"ring at its lug", +1, [](const I& m, const double* y, const E&) { return m.ring_to_lug_rad(y); },
@@ -338,14 +366,14 @@ struct EngagementSimulator::Impl final : OdeSystem {
            [](const I& m, const double* y, const E&) {
              return y[X] < m.c.detent.travel_m ? y[X] - m.c.detent.travel_m : kUnused;
            },
-           [](I& m) { m.enter(Mode::Free1); }}}},
-        {Phase::Synchronisation, &I::synchronisation_law, {P1, P2, DW, WFRIC, IMPULSE, WDRAG}, false,
+           [](I& m) { m.enter(Mode::Free1); }}}, /*sleeve_free*/ true, /*ring_turns*/ false, /*may_start_at_end*/ true},
+        {Mode::Sync2, Phase::Synchronisation, &I::synchronisation_law, {P1, P2, DW, WFRIC, IMPULSE, WDRAG}, false,
          {{"slip removed", -1, [](const I& m, const double* y, const E&) { return m.st.sync_sign * y[DW]; },
            [](I& m) { m.on_synchronised(); }}}},
-        {Phase::RingUnblocking, &I::held_at_ring_law, {P1, P2, IMPULSE, WDRAG}, false,
+        {Mode::Hold3, Phase::RingUnblocking, &I::held_at_ring_law, {P1, P2, IMPULSE, WDRAG}, false,
          {{"force can push the ring chamfer", +1, [](const I& m, const double* y, const E&) { return m.hold3_release_n(y); },
            [](I& m) { m.enter_unblock3(); }}}},
-        {Phase::RingUnblocking, &I::chamfer_law, {P1, P2, X, V, DW, PSI, IMPULSE, WDRAG}, true,
+        {Mode::Unblock3, Phase::RingUnblocking, &I::chamfer_law, {P1, P2, X, V, DW, PSI, IMPULSE, WDRAG}, true,
          {{"ring unblocked", +1, [](const I& m, const double* y, const E&) { return y[X] - m.x_unblocked; },
            [](I& m) { m.on_unblocked(); }},
           {"static cone torque exceeded", -1, [](const I&, const double*, const E& e) { return e.lock_margin_nm; },
@@ -357,8 +385,8 @@ struct EngagementSimulator::Impl final : OdeSystem {
            [](I& m) {
              if (m.st.y[V] >= kCreepSpeedMs) return m.enter(Mode::Unblock3); // fast: it slows down first
              m.enter_hold3();
-           }}}},
-        {Phase::RingUnblocking, &I::slip_law, {P1, P2, X, V, DW, PSI, WFRIC, IMPULSE, WDRAG}, false,
+           }}}, /*sleeve_free*/ false, /*ring_turns*/ true},
+        {Mode::Slip3, Phase::RingUnblocking, &I::slip_law, {P1, P2, X, V, DW, PSI, WFRIC, IMPULSE, WDRAG}, false,
          {{"ring unblocked", +1, [](const I& m, const double* y, const E&) { return y[X] - m.x_unblocked; },
            [](I& m) { m.on_unblocked(); }},
           {"gear caught up with the ring", -1,
@@ -366,15 +394,18 @@ struct EngagementSimulator::Impl final : OdeSystem {
            [](I& m) { m.on_cone_relocked(); }},
           {"kinetic cone torque holds the ring", -1, [](const I& m, const double* y, const E&) { return m.slip_excess_m(y); },
            [](I& m) { m.on_cone_relocked(); }}}},
-        {Phase::SecondFreeTravel, &I::flight_law, {P1, P2, X, V, DW, PSI, WFRIC, IMPULSE, WDRAG}, false,
+        {Mode::Travel4, Phase::SecondFreeTravel, &I::flight_law, {P1, P2, X, V, DW, PSI, WFRIC, IMPULSE, WDRAG}, false,
          {{"sleeve at the gear chamfers (x = x_h)", +1, [](const I& m, const double* y, const E&) { return y[X] - m.x_h; },
-           [](I& m) { m.st.y[X] = m.x_h; }}}}, // run() hands over to the alignment here
-        {Phase::GearIndexing, &I::flight_law, {P1, P2, X, V, DW, PSI, WFRIC, IMPULSE, WDRAG}, false,
+           [](I& m) {
+             m.st.y[X] = m.x_h;
+             m.st.at_gear_chamfers = true; // run() hands over to the alignment
+           }}}, /*sleeve_free*/ true, /*ring_turns*/ false, /*may_start_at_end*/ true},
+        {Mode::Flight5, Phase::GearIndexing, &I::flight_law, {P1, P2, X, V, DW, PSI, WFRIC, IMPULSE, WDRAG}, false,
          {{"chamfer cleared (x = x_clr)", +1, [](const I& m, const double* y, const E&) { return y[X] - m.x_clr; },
            [](I& m) { m.on_flight_at_clear_travel(); }},
           {"gear flank reached", -1, [](const I& m, const double* y, const E&) { return m.flank_gap_m(y); },
-           [](I& m) { m.on_flank_contact(); }}}},
-        {Phase::GearIndexing, &I::chamfer_law, {P1, P2, X, V, DW, PSI, WFRIC, IMPULSE, WDRAG}, true,
+           [](I& m) { m.on_flank_contact(); }}}, /*sleeve_free*/ true},
+        {Mode::Contact5, Phase::GearIndexing, &I::chamfer_law, {P1, P2, X, V, DW, PSI, WFRIC, IMPULSE, WDRAG}, true,
          {{"chamfer cleared (x = x_clr)", +1, [](const I& m, const double* y, const E&) { return y[X] - m.x_clr; },
            [](I& m) { m.on_chamfer_cleared(); }},
           {"gear ran ahead of the flank", -1, [](const I&, const double*, const E& e) { return e.chamfer_force_n; },
@@ -391,7 +422,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
           {"full friction would hold the sleeve pushed back", -1,
            [](const I& m, const double* y, const E& e) { return m.flank_balance(y, e.drag_torque_nm).push_back_n; },
            [](I& m) { m.on_flank_balance_crossed(); }}}},
-        {Phase::GearIndexing, &I::flight_law, {P1, P2, DW, PSI, WFRIC, IMPULSE, WDRAG}, false,
+        {Mode::Tip5, Phase::GearIndexing, &I::flight_law, {P1, P2, DW, PSI, WFRIC, IMPULSE, WDRAG}, false,
          {{"gear stopped on the tip land", -1, [](const I& m, const double* y, const E&) { return m.st.tip_sign * y[DW]; },
            [](I& m) {
              m.st.y[DW] = 0;
@@ -400,11 +431,12 @@ struct EngagementSimulator::Impl final : OdeSystem {
           {"slid off the tip land", +1,
            [](const I& m, const double* y, const E&) { return std::abs(m.offset_m(y)) - m.c.chamfer.tip_land_half_width_m; },
            [](I& m) { m.enter(Mode::Flight5); }}}},
-        {Phase::FinalTravel, &I::final_travel_law, {P1, P2, X, V, IMPULSE}, false,
+        {Mode::Final6, Phase::FinalTravel, &I::final_travel_law, {P1, P2, X, V, IMPULSE}, false,
          {{"sleeve at its end stop (x = x_end)", +1, [](const I& m, const double* y, const E&) { return y[X] - m.x_end; },
-           [](I& m) { m.on_end_stop(); }}}},
-        {Phase::FinalTravel, &I::final_travel_law, {}, false, {}},
+           [](I& m) { m.on_end_stop(); }}}, /*sleeve_free*/ false, /*ring_turns*/ false, /*may_start_at_end*/ true},
+        {Mode::Done, Phase::FinalTravel, &I::final_travel_law, {}, false, {}},
     }};
+    static_assert(in_mode_order(table), "the mode table's rows are in Mode's order");
     return table;
   }
 
@@ -419,7 +451,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
   // The full state from the active integrator's states and the held ones.
   void unpack(const double* packed, double* y) const {
     std::copy(st.y.begin(), st.y.end(), y);
-    const std::vector<int>& states = spec().states;
+    const auto& states = spec().states;
     for (std::size_t i = 0; i < states.size(); ++i) y[states[i]] = packed[i];
   }
 
@@ -428,7 +460,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
     unpack(packed, y);
     Evaluation e;
     evaluate(t, y, ydot, e);
-    const std::vector<int>& states = spec().states;
+    const auto& states = spec().states;
     for (std::size_t i = 0; i < states.size(); ++i) {
       packed_dot[i] = ydot[states[i]];
       if (!std::isfinite(packed_dot[i])) return 1; // recoverable: CVODE retries with a smaller step
@@ -483,13 +515,13 @@ struct EngagementSimulator::Impl final : OdeSystem {
 
   // ---- integrators: one per set of integrated states, made when a mode first needs it -------
 
-  Integrator& integrator_for(const std::vector<int>& states) {
+  Integrator& integrator_for(const FixedList<int, kStates>& states) {
     for (auto& [set, integrator] : integrators)
-      if (set == states) return *integrator;
+      if (std::equal(set.begin(), set.end(), states.begin(), states.end())) return *integrator;
     const std::vector<double> all = absolute_tolerances(c.solver.relative_tolerance);
     std::vector<double> atol;
     for (int i : states) atol.push_back(all[i]);
-    integrators.emplace_back(states, std::make_unique<Integrator>(static_cast<int>(states.size()), c.solver.method,
+    integrators.emplace_back(std::vector<int>(states.begin(), states.end()), std::make_unique<Integrator>(static_cast<int>(states.size()), c.solver.method,
                                                                    c.solver.relative_tolerance, atol, c.solver.max_step_s));
     return *integrators.back().second;
   }
@@ -728,6 +760,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
     double* y = st.y.data();
     const double travelled = y[PSI];
     const double psi0 = alignment_rad.value_or(pitch_rad / 2.0 - travelled);
+    st.at_gear_chamfers = false;
     r().alignment_rad = psi0;
     y[PSI] = psi0 + travelled;
     y[X] = x_h;
@@ -856,21 +889,14 @@ struct EngagementSimulator::Impl final : OdeSystem {
     enter(st.mode);
   }
 
-  // Integrates until the outcome is decided or the sleeve reaches the gear chamfers (x = x_h).
-  // A leg whose end is where it starts (a zero travel) is empty: its end event happens at once
-  // instead of a root that CVODE cannot see at the initial point.
+  // A leg whose end is where it starts (a zero travel) is empty: its end event, the row's first
+  // witness, happens at once instead of a root that CVODE cannot see at the initial point.
   bool leg_is_empty() {
-    switch (st.mode) {
-      case Mode::Free1:
-        if (st.y[X] < x_c) return false;
-        on_cone_contact();
-        return true;
-      case Mode::Final6:
-        if (st.y[X] < x_end) return false;
-        on_end_stop();
-        return true;
-      default: return false;
-    }
+    const ModeSpec& m = spec();
+    if (!m.may_start_at_end) return false;
+    if (m.witnesses[0].value(*this, st.y.data(), Evaluation{}) < 0) return false;
+    m.witnesses[0].on_cross(*this);
+    return true;
   }
 
   bool over_budget() {
@@ -888,13 +914,11 @@ struct EngagementSimulator::Impl final : OdeSystem {
     return true;
   }
 
+  // Integrates until the outcome is decided or the sleeve reaches the gear chamfers (x = x_h).
   void run() {
     while (st.mode != Mode::Done) {
       if (over_budget()) return;
-      if (st.mode == Mode::Travel4 && st.y[X] >= x_h) { // an empty second free travel
-        st.y[X] = x_h;
-        return;
-      }
+      if (st.at_gear_chamfers) return;
       if (leg_is_empty()) continue;
       ++st.steps;
       const auto status = active->step(c.solver.max_time_s);
