@@ -4,10 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -77,6 +80,12 @@ INSTANTIATE_TEST_SUITE_P(
         Probe{"max_steps_inf", "simulate --set solver.max_steps=inf", 2, "solver.max_steps: expected an integer"},
         Probe{"max_steps_empty", "simulate --set solver.max_steps=", 2, "solver.max_steps: expected an integer"},
         Probe{"max_steps_below_range", "simulate --set solver.max_steps=50", 2, "solver.max_steps: value 50 is outside the accepted range"},
+        Probe{"method_nan", "simulate --set solver.method=nan", 2, "solver.method: expected a string (one of \"bdf\", \"esdirk547\""},
+        Probe{"method_inf", "simulate --set solver.method=-inf", 2, "solver.method: expected a string"},
+        Probe{"method_empty", "simulate --set solver.method=", 2, "solver.method: \"\" is not accepted; expected one of \"bdf\""},
+        Probe{"method_number", "simulate --set solver.method=3", 2, "solver.method: expected a string"},
+        Probe{"method_unknown", "simulate --set solver.method=radau", 2, "solver.method: \"radau\" is not accepted; expected one of"},
+        Probe{"method_wrong_case", "simulate --set solver.method=BDF", 2, "solver.method: \"BDF\" is not accepted"},
         Probe{"empty_out_path", "simulate --out ''", 2, "an empty path"},
         // 2.2 a missing gear with an unknown key (heap overflow before)
         Probe{"set_missing_gear_unknown_key", "case check --set gears.9.cone.angel_deg=7", 2, "unknown key; did you mean 'cone.angle_deg'"},
@@ -266,6 +275,24 @@ TEST(HostileLengths, EmptyLegsEngage) {
 fs::path write_file(const fs::path& dir, const std::string& name, const std::string& text) {
   write_text(dir / name, text);
   return dir / name;
+}
+
+// A bad solver.method in a case file names the file, line and column, and the accepted names.
+TEST(HostileFiles, SolverMethodInAFileNamesItsLineAndTheChoices) {
+  const fs::path dir = scratch_dir("method_file");
+  std::ifstream in(bundled_case("paper_4th_gear.toml"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string base = "base = \"dct6.toml\"";
+  ASSERT_NE(text.find(base), std::string::npos);
+  text.replace(text.find(base), base.size(), "base = \"" + bundled_case("dct6.toml").string() + "\"");
+  const int last_line = static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 3;
+  const fs::path path = write_file(dir, "method.toml", text + "\n[solver]\nmethod = 3\n");
+  const CliResult r = run_cli("simulate --case '" + path.string() + "' --out '" + (dir / "out").string() + "'", dir);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(path.string() + ":" + std::to_string(last_line) + ":10: solver.method: expected a string (one of \"bdf\""),
+            std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
 }
 
 // 2.8, 2.9: files that are no case give one cause, not a hundred "missing key" lines.
