@@ -60,36 +60,57 @@ std::string without_trailing_spaces(const std::string& text) {
   return out;
 }
 
-TEST(Readme, FirstDesignCheckRunsAndPrintsWhatTheReadmeShows) {
-#if defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "the check with its report takes minutes under ASan; the release suite runs it";
-#endif
+// A directory laid out like the repository for the README's commands: its cases/ and
+// build/release/apps/syncopt.
+fs::path repository_like(const std::string& name) {
   const fs::path repo = fs::path(SYNCOPT_CASES_DIR).parent_path();
-  const std::string readme = test::read_text(repo / "README.md");
-  const std::string first = section(readme, "Your first design check in five minutes");
-  ASSERT_FALSE(first.empty()) << "README.md has no 'Your first design check in five minutes' section";
-  const std::vector<Step> steps = steps_of(first);
-  ASSERT_GE(steps.size(), 4u);
-  EXPECT_LT(readme.find("## Your first design check"), readme.find("## Commands")) << "the first check comes before the reference";
-
-  const fs::path dir = test::scratch_dir("readme_first_check");
+  const fs::path dir = test::scratch_dir(name);
   fs::create_directory_symlink(repo / "cases", dir / "cases");
   fs::create_directories(dir / "build" / "release" / "apps");
   fs::create_symlink(SYNCOPT_EXE, dir / "build" / "release" / "apps" / "syncopt");
+  return dir;
+}
+
+// Runs each step in `dir`, in order; returns how many had a `text` block, each compared exactly.
+int run_steps(const std::vector<Step>& steps, const fs::path& dir) {
   int compared = 0;
   for (const Step& step : steps) {
     const std::string script = (dir / "step.sh").string();
     test::write_text(script, step.commands);
     const std::string command = "cd '" + dir.string() + "' && sh '" + script + "' > out.txt 2> err.txt";
     const int status = std::system(command.c_str());
-    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) <= 1) << step.commands << test::read_text(dir / "err.txt");
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) <= 1) << step.commands << test::read_text(dir / "err.txt");
     if (step.expected.empty()) continue;
     EXPECT_EQ(without_trailing_spaces(test::read_text(dir / "out.txt")), without_trailing_spaces(step.expected)) << step.commands;
     ++compared;
   }
-  EXPECT_GE(compared, 3);
+  return compared;
+}
+
+std::string readme_text() { return test::read_text(fs::path(SYNCOPT_CASES_DIR).parent_path() / "README.md"); }
+
+TEST(Readme, FirstDesignCheckRunsAndPrintsWhatTheReadmeShows) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "the check with its report takes minutes under ASan; the release suite runs it";
+#endif
+  const std::string readme = readme_text();
+  const std::string first = section(readme, "Your first design check in five minutes");
+  ASSERT_FALSE(first.empty()) << "README.md has no 'Your first design check in five minutes' section";
+  const std::vector<Step> steps = steps_of(first);
+  ASSERT_GE(steps.size(), 4u);
+  EXPECT_LT(readme.find("## Your first design check"), readme.find("## Commands")) << "the first check comes before the reference";
+  const fs::path dir = repository_like("readme_first_check");
+  EXPECT_GE(run_steps(steps, dir), 3);
   // The report the section tells the reader to open is there.
   EXPECT_TRUE(fs::exists(dir / "my_check" / "report.html"));
+  fs::remove_all(dir);
+}
+
+TEST(Readme, SpeedSectionsMethodExamplePrintsWhatItShows) {
+  const std::vector<Step> steps = steps_of(section(readme_text(), "Speed"));
+  ASSERT_GE(steps.size(), 1u) << "README.md's Speed section shows solver.method with its output";
+  const fs::path dir = repository_like("readme_speed");
+  EXPECT_EQ(run_steps(steps, dir), static_cast<int>(steps.size()));
   fs::remove_all(dir);
 }
 
