@@ -143,4 +143,19 @@ struct StudyCliOptions {
 /// one engagement per sample, rows streamed to DIR/study.csv, a summary on stdout.
 int run_study(const CommonOptions& options, const StudyCliOptions& study);
 
+struct CalibrateOptions {
+  std::string manifest;          ///< --traces: the manifest of measured traces
+  std::vector<std::string> fit;  ///< KEY[=LOW:HIGH], the key as the case file writes it
+  std::string loss = "none";     ///< none, huber or cauchy
+  double loss_scale = 3;         ///< in standard deviations
+  int max_iterations = 50;
+  int max_simulations = 5000;
+};
+
+/// `syncopt calibrate`: the case values that best reproduce measured engagements, with intervals.
+int run_calibrate(const CommonOptions& options, const CalibrateOptions& calibrate);
+
+/// `syncopt validate`: measured engagements against the case as it is, and the manifest's verdict.
+int run_validate(const CommonOptions& options, const std::string& manifest);
+
 } // namespace syncopt::apps

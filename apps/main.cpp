@@ -253,6 +253,28 @@ int main(int argc, char** argv) {
   study_cmd->add_flag("--resume", study.resume, "continue the study in --out DIR from its study.csv");
   study_cmd->add_flag("--margins", study.margins, "also each sample's cone_lock, blocking and geometry margins");
 
+  CLI::App* calibrate_cmd =
+      app.add_subcommand("calibrate", "fit case values to measured engagements: values with 95 % intervals, correlations, residuals")->fallthrough();
+  syncopt::apps::CalibrateOptions calibrate;
+  calibrate_cmd->add_option("--traces", calibrate.manifest, "the manifest (TOML) listing the measured traces and their operating points")
+      ->required()->check(non_empty_path());
+  calibrate_cmd->add_option("--fit", calibrate.fit, "a case key to fit, optionally with bounds in its file unit: KEY or KEY=LOW:HIGH (repeatable)")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)->expected(1)->required();
+  calibrate_cmd->add_option("--loss", calibrate.loss, "none, or huber / cauchy: residuals beyond --loss-scale standard deviations count less")
+      ->check(CLI::IsMember({"none", "huber", "cauchy"}))->capture_default_str();
+  constexpr NumberRule kLossScale{0.1, 100, ""};
+  calibrate_cmd->add_option("--loss-scale", calibrate.loss_scale, "where the robust loss begins, in standard deviations")
+      ->check(finite_in(kLossScale))->capture_default_str();
+  calibrate_cmd->add_option("--max-iterations", calibrate.max_iterations, "Levenberg-Marquardt iterations, per stage")
+      ->check(CLI::Range(1, 1000))->capture_default_str();
+  calibrate_cmd->add_option("--max-simulations", calibrate.max_simulations, "engagements simulated, per stage, differences included")
+      ->check(CLI::Range(10, 1000000))->capture_default_str();
+  CLI::App* validate_cmd =
+      app.add_subcommand("validate", "compare measured engagements with the case as it is: errors per channel, phase ends, verdict")->fallthrough();
+  std::string validate_manifest;
+  validate_cmd->add_option("--traces", validate_manifest, "the manifest (TOML) listing the measured traces, their operating points and tolerances")
+      ->required()->check(non_empty_path());
+
   // Each command's --help names the options every command takes, and what --out writes for it.
   const std::string globals =
       "Options of every command (before or after its name): --case FILE, --set KEY=VALUE (repeatable), --json (one JSON "
@@ -316,6 +338,8 @@ int main(int argc, char** argv) {
     if (*assumptions_cmd) return syncopt::apps::run_assumptions(common, assumptions);
     if (*pareto_cmd) return syncopt::apps::run_pareto(common, pareto);
     if (*whatif_cmd) return syncopt::apps::run_whatif(common, whatif_gear, as_list(whatif_temps_c_text, kOilTemps));
+    if (*calibrate_cmd) return syncopt::apps::run_calibrate(common, calibrate);
+    if (*validate_cmd) return syncopt::apps::run_validate(common, validate_manifest);
     if (*maps_cmd) return syncopt::apps::run_maps(common, maps_gear);
     if (*dragmap_cmd) return syncopt::apps::run_dragmap(common, dragmap_gear, as_list(oil_temps_c_text, kOilTemps), speed_count);
     // No subcommand: still validate what was given, so a bad --set is named, then ask for one.

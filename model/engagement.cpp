@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <initializer_list>
+#include <limits>
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -68,6 +69,7 @@ struct EngagementState {
   Phase phase = Phase::PressureBuildUp;
   double phase_start = 0;
   double next_sample = 0;
+  std::size_t sample_index = 0; // into SimulationOptions::sample_times_s
   double sync_work_start = 0; // cone and drag work counters at cone contact
   double sync_drag_start = 0;
   long steps = 0;             // integrator steps taken, against solver.max_steps
@@ -586,7 +588,30 @@ struct EngagementSimulator::Impl final : OdeSystem {
     while (st.next_sample < t_now && static_cast<double>(r().trace.size()) < kMaxTraceSamples) {
       interpolate(st.next_sample, y);
       observe(st.next_sample, y, true);
-      st.next_sample += c.solver.output_interval_s;
+      st.next_sample = following_sample();
+    }
+  }
+
+  double following_sample() {
+    if (options.sample_times_s.empty()) return st.next_sample + c.solver.output_interval_s;
+    ++st.sample_index;
+    return st.sample_index < options.sample_times_s.size() ? options.sample_times_s[st.sample_index]
+                                                            : std::numeric_limits<double>::infinity();
+  }
+
+  // The given sample times after the run's end: the end state, held.
+  void hold_end_state(EngagementResult& res) const {
+    if (!options.record_trace || options.sample_times_s.empty()) return;
+    TraceSample held{0, st.y[X], st.y[V], st.y[P1], st.y[P2], st.y[DW], drag.output_speed_rad_s() + st.y[DW], 0, 0, 0,
+                     sleeve_force(st.y.data()), st.phase};
+    if (!res.trace.empty()) {
+      held.cone_torque_nm = res.trace.back().cone_torque_nm;
+      held.chamfer_torque_nm = res.trace.back().chamfer_torque_nm;
+      held.drag_torque_nm = res.trace.back().drag_torque_nm;
+    }
+    for (std::size_t i = res.trace.size(); i < options.sample_times_s.size(); ++i) {
+      held.t_s = options.sample_times_s[i];
+      res.trace.push_back(held);
     }
   }
 
@@ -948,6 +973,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
 
   void begin() {
     st = EngagementState{};
+    if (!options.sample_times_s.empty()) st.next_sample = options.sample_times_s.front();
     EngagementResult& res = r();
     if (!initial_slip || !std::isfinite(*initial_slip)) {
       res.initial_slip_rad_s = kNotGiven;
@@ -976,6 +1002,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
     EngagementResult res = st.result;
     res.solver = earlier;
     res.solver += integrator_stats();
+    hold_end_state(res);
     res.friction_work_j = st.y[WFRIC];
     res.shift_impulse_ns = st.y[IMPULSE];
     const double area_total = c.cone.count * cone_area_mm2;

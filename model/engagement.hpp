@@ -118,6 +118,10 @@ struct EngagementResult {
 
 struct SimulationOptions {
   bool record_trace = false;
+  /// With record_trace: the trace at exactly these times (ascending, >= 0) instead of every
+  /// solver.output_interval; those after the run's end hold the end state (the engagement is
+  /// over), so the trace has one row per time. Calibration compares it with a measured trace.
+  std::vector<double> sample_times_s;
   /// Analytic reductions (model.md section 7): the chambers held at P1 = P_IN, P2 = 0 from t = 0.
   bool hold_supply_force = false;
 };

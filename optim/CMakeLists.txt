@@ -1,5 +1,6 @@
 find_package(NLopt 2.7 REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(Ceres 2.1 REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt>=3.11)
 
 add_library(syncopt_optim
@@ -8,6 +9,7 @@ add_library(syncopt_optim
   backends.cpp
   nlopt_backend.cpp
   ipopt_backend.cpp
+  ceres_least_squares.cpp
 )
 target_include_directories(syncopt_optim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/syncopt>)
-target_link_libraries(syncopt_optim PRIVATE ${NLOPT_LIBRARIES} PkgConfig::IPOPT $<BUILD_INTERFACE:syncopt_warnings>)
+target_link_libraries(syncopt_optim PUBLIC Eigen3::Eigen PRIVATE ${NLOPT_LIBRARIES} PkgConfig::IPOPT Ceres::ceres $<BUILD_INTERFACE:syncopt_warnings>)

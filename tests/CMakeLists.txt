@@ -28,6 +28,7 @@ add_executable(syncopt_tests
   prices_test.cpp
   integration_method_test.cpp
   readme_test.cpp
+  calibration_test.cpp
 )
 if(SYNCOPT_MPI)
   target_sources(syncopt_tests PRIVATE study_mpi_test.cpp)
@@ -48,6 +49,7 @@ set(syncopt_test_labels
   "property=Properties.*:Robustness.*"
   "mpi=StudyMpi.*:Issue20StudyMpi.*"
   "optimise=DefaultGear.*:Optimise.*:Pareto.*:*RobustGear4*:Prices.*"
+  "calibration=Calibration.*:CalibrationInput.*"
   "cli=*")
 set(syncopt_earlier_filters "")
 foreach(entry IN LISTS syncopt_test_labels)

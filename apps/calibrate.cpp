@@ -1,0 +1,98 @@
+#include <iostream>
+
+#include "apps/commands.hpp"
+#include "calibration/calibration.hpp"
+#include "cases/case_writer.hpp"
+#include "common/enum_names.hpp"
+#include "report/calibration_report.hpp"
+#include "report/interrupt.hpp"
+
+namespace syncopt::apps {
+namespace {
+
+calibration::Calibration load(const CommonOptions& options, const std::string& manifest) {
+  calibration::Calibration cal(case_source(options), options.sets, calibration::read_manifest(manifest));
+  for (const std::string& note : cal.notes()) std::cerr << "syncopt: note: " << note << "\n";
+  return cal;
+}
+
+std::string file_stem(const std::string& source, std::size_t index) {
+  return "trace" + std::to_string(index + 1) + "_" + std::filesystem::path(source).stem().string();
+}
+
+} // namespace
+
+int run_calibrate(const CommonOptions& options, const CalibrateOptions& cli) {
+  const calibration::Calibration cal = load(options, cli.manifest);
+  calibration::CalibrationOptions opts;
+  for (const std::string& f : cli.fit) opts.fit.push_back(calibration::parse_fit_key(f));
+  opts.solver.loss = common::choice_from<optim::RobustLoss>("--loss", cli.loss);
+  opts.solver.loss_scale = cli.loss_scale;
+  opts.solver.max_iterations = cli.max_iterations;
+  opts.solver.max_evaluations = cli.max_simulations;
+  opts.solver.threads = options.threads;
+  std::vector<std::string> keys;
+  for (const auto& f : opts.fit) keys.push_back(f.key);
+  opts.solver.progress = [&](int iteration, double cost, double step, const std::vector<double>& best) {
+    std::cerr << "calibrate: iteration " << iteration << ", cost " << cost << ", step " << step << "\n";
+    std::string kept;
+    for (std::size_t j = 0; j < keys.size() && j < best.size(); ++j) kept += " --set " + keys[j] + "=" + common::shortest_number(best[j]);
+    report::set_interrupt_note("the best point so far (iteration " + std::to_string(iteration) + "):" + kept + "; nothing was written");
+  };
+  const calibration::CalibrationResult r = cal.calibrate(opts);
+
+  const cases::CaseSet base = load_cases(options);
+  nlohmann::json json = report::calibration_json(r);
+  json["manifest"] = cli.manifest;
+  json["case"] = base.source;
+  json = with_provenance(std::move(json), base);
+  if (options.json) std::cout << json.dump(2) << "\n";
+  else std::cout << "calibration of " << base.source << " to the " << r.traces.size() << " trace(s) of " << cli.manifest << "\n"
+                 << report::calibration_text(r);
+
+  if (!options.out_dir.empty() && !r.overrides.empty()) {
+    std::vector<std::string> sets = options.sets;
+    sets.insert(sets.end(), r.overrides.begin(), r.overrides.end());
+    const cases::CaseSet fitted = case_source(options).resolve(sets);
+    const int gear = cal.manifest().traces.front().gear.value_or(fitted.default_gear);
+    OutputFiles files(options.out_dir);
+    files.add("calibration.json", json.dump(2) + "\n");
+    files.add("calibration.txt", report::calibration_text(r));
+    files.add("calibrated.toml", report::calibrated_case_toml(cases::case_to_toml(fitted.gear(gear)), r));
+    for (std::size_t i = 0; i < r.traces.size(); ++i) files.add(file_stem(r.traces[i].source, i) + "_overlay.csv", report::overlay_csv(r.traces[i]));
+    const auto written = files.commit();
+    std::cerr << "wrote " << written.size() << " files to " << options.out_dir << "\n";
+  }
+  return r.status == optim::FitStatus::Converged ? kSuccess : kResultFailed;
+}
+
+int run_validate(const CommonOptions& options, const std::string& manifest) {
+  const calibration::Calibration cal = load(options, manifest);
+  const std::vector<calibration::TraceComparison> traces = cal.validate();
+  bool within = true;
+  for (const auto& t : traces) within = within && t.within_tolerance();
+  const cases::CaseSet base = load_cases(options);
+  nlohmann::json json;
+  json["manifest"] = manifest;
+  json["case"] = base.source;
+  json["within_tolerance"] = within;
+  json["traces"] = nlohmann::json::array();
+  for (const auto& t : traces) json["traces"].push_back(report::trace_comparison_json(t));
+  json = with_provenance(std::move(json), base);
+  if (options.json) std::cout << json.dump(2) << "\n";
+  else {
+    std::cout << "validation of " << base.source << " against the " << traces.size() << " trace(s) of " << manifest << ": "
+              << (within ? "within the manifest's tolerances" : "OUTSIDE the manifest's tolerances") << "\n";
+    for (const auto& t : traces) std::cout << report::trace_comparison_text(t);
+  }
+  if (!options.out_dir.empty()) {
+    OutputFiles files(options.out_dir);
+    files.add("validation.json", json.dump(2) + "\n");
+    for (std::size_t i = 0; i < traces.size(); ++i) files.add(file_stem(traces[i].source, i) + "_overlay.csv", report::overlay_csv(traces[i]));
+    const auto written = files.commit();
+    std::cerr << "wrote " << written.size() << " files to " << options.out_dir << "\n";
+  }
+  return within ? kSuccess : kResultFailed;
+}
+
+} // namespace syncopt::apps

@@ -1,0 +1,484 @@
+#include "calibration/calibration.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <stdexcept>
+
+#include "cases/case_schema.hpp"
+#include "common/enum_names.hpp"
+#include "common/text.hpp"
+#include "model/drag_torque.hpp"
+
+namespace syncopt::calibration {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// A rig trace may run on after the end stop, but not for many times the case's t_max.
+constexpr double kLongestTraceOverMaxTime = 2.0;
+// Phase ends as both traces show them: synchronism once the slip is within this fraction of
+// its first value, the end stop once the sleeve is this close to its end position.
+constexpr double kSynchronismSlipFraction = 0.02;
+constexpr double kEndStopDistanceM = 1e-4;
+// Identifiability (docs/decisions.md, Calibration).
+constexpr double kCorrelationWarning = 0.95;
+constexpr double kRelativeErrorWarning = 0.5;
+// The residuals' finite differences (a relative step of 1e-5) need the model's own error well
+// below it: at the default 1e-6 a fit crawls along a correlated valley for 50 iterations, at
+// 1e-8 it converges in 6 (docs/decisions.md, Calibration).
+constexpr double kComparisonRelativeTolerance = 1e-8;
+constexpr double kUnseenResponse = 1e-6;
+constexpr double kZ95 = 1.959963984540054; // two-sided 95 % of the normal distribution
+constexpr double kTimeOffsetRangeS = 0.05;
+
+std::string key_of_offset(std::size_t trace) { return "trace[" + std::to_string(trace + 1) + "].time_offset_ms"; }
+
+const cases::KeySpec& number_key(std::string_view key) {
+  const cases::KeySpec* spec = cases::find_key(key);
+  if (spec == nullptr) throw std::invalid_argument("--fit: '" + std::string(key) + "' is not a case key (see `syncopt case keys`)");
+  if (spec->kind != cases::ValueKind::Number)
+    throw std::invalid_argument("--fit: '" + std::string(key) + "' is not a number key; only numbers can be fitted");
+  return *spec;
+}
+
+// The first time (interpolated) at which `values` reaches `threshold` going the way `rising` says.
+std::optional<double> first_crossing(const std::vector<double>& t, const std::vector<double>& values, double threshold, bool rising) {
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    const bool past = rising ? values[k] >= threshold : values[k] <= threshold;
+    if (!past) continue;
+    if (k == 0) return t[0];
+    const double a = values[k - 1], b = values[k];
+    const double f = b != a ? (threshold - a) / (b - a) : 1.0;
+    return t[k - 1] + std::clamp(f, 0.0, 1.0) * (t[k] - t[k - 1]);
+  }
+  return std::nullopt;
+}
+
+std::vector<PhaseEndComparison> phase_ends(const TraceComparison& tc, double cone_contact_m, double end_m) {
+  std::vector<PhaseEndComparison> out;
+  auto column = [&](Channel c) -> int {
+    for (std::size_t k = 0; k < tc.channels.size(); ++k)
+      if (tc.channels[k].channel == c) return static_cast<int>(k);
+    return -1;
+  };
+  if (const int x = column(Channel::SleevePosition); x >= 0) {
+    out.push_back({"cone_contact", first_crossing(tc.time_s, tc.measured[x], cone_contact_m, true),
+                   first_crossing(tc.time_s, tc.simulated[x], cone_contact_m, true)});
+    out.push_back({"end_stop", first_crossing(tc.time_s, tc.measured[x], end_m - kEndStopDistanceM, true),
+                   first_crossing(tc.time_s, tc.simulated[x], end_m - kEndStopDistanceM, true)});
+  }
+  if (const int s = column(Channel::Slip); s >= 0) {
+    auto magnitude = [](std::vector<double> v) {
+      for (double& e : v) e = std::abs(e);
+      return v;
+    };
+    const std::vector<double> m = magnitude(tc.measured[s]), sim = magnitude(tc.simulated[s]);
+    out.push_back({"synchronism", first_crossing(tc.time_s, m, kSynchronismSlipFraction * m.front(), false),
+                   first_crossing(tc.time_s, sim, kSynchronismSlipFraction * sim.front(), false)});
+  }
+  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
+    static const std::vector<std::string> order = {"cone_contact", "synchronism", "end_stop"};
+    return std::find(order.begin(), order.end(), a.what) < std::find(order.begin(), order.end(), b.what);
+  });
+  return out;
+}
+
+// The samples a trace compares: those up to its end_s.
+std::size_t compared_samples(const TraceEntry& e, const MeasuredTrace& t) {
+  if (!e.end_s) return t.time_s.size();
+  return static_cast<std::size_t>(std::upper_bound(t.time_s.begin(), t.time_s.end(), *e.end_s) - t.time_s.begin());
+}
+
+// The residual weights of one trace: weight / standard deviation per channel.
+struct TraceWeights {
+  std::vector<double> per_channel; // in the trace's channel order
+  std::vector<char> estimated;
+  std::vector<double> sd;
+};
+
+class CalibrationProblem final : public optim::LeastSquaresProblem {
+ public:
+  CalibrationProblem(const cases::CaseSource& source, const std::vector<std::string>& set, const Manifest& manifest,
+                     const std::vector<MeasuredTrace>& traces, std::vector<optim::Variable> vars, std::vector<const cases::KeySpec*> keys,
+                     std::vector<int> offset_of_trace, std::vector<TraceWeights> weights)
+      : source_(source), set_(set), manifest_(manifest), traces_(traces), vars_(std::move(vars)), keys_(std::move(keys)),
+        offset_of_trace_(std::move(offset_of_trace)), weights_(std::move(weights)) {
+    for (std::size_t i = 0; i < traces_.size(); ++i)
+      count_ += static_cast<int>(compared_samples(manifest_.traces[i], traces_[i]) * traces_[i].channels.size());
+  }
+  std::vector<optim::Variable> variables() const override { return vars_; }
+  int residual_count() const override { return count_; }
+  bool concurrent_evaluation() const override { return true; }
+  void set_weights(std::vector<TraceWeights> w) { weights_ = std::move(w); }
+
+  std::vector<std::string> overrides_at(const std::vector<double>& x) const {
+    std::vector<std::string> out;
+    for (std::size_t j = 0; j < keys_.size(); ++j) out.push_back(std::string(keys_[j]->path) + "=" + common::shortest_number(x[j]));
+    return out;
+  }
+  double offset_at(const std::vector<double>& x, std::size_t trace) const {
+    const int j = offset_of_trace_[trace];
+    return j < 0 ? manifest_.traces[trace].time_offset_s : x[static_cast<std::size_t>(j)] * 1e-3;
+  }
+  std::vector<std::string> trace_overrides(const std::vector<double>& x, std::size_t i) const {
+    std::vector<std::string> all = set_;
+    const auto& own = manifest_.traces[i].overrides;
+    all.insert(all.end(), own.begin(), own.end());
+    const auto fitted = overrides_at(x);
+    all.insert(all.end(), fitted.begin(), fitted.end());
+    return all;
+  }
+  TraceComparison compare(const std::vector<double>& x, std::size_t i) const {
+    return compare_trace(source_, trace_overrides(x, i), manifest_.traces[i], traces_[i], offset_at(x, i));
+  }
+
+  bool residuals(const std::vector<double>& x, std::vector<double>& r, std::string& error) override {
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < traces_.size(); ++i) {
+      TraceComparison tc;
+      try {
+        tc = compare(x, i);
+      } catch (const std::exception& e) {
+        error = e.what();
+        return false;
+      }
+      for (std::size_t c = 0; c < tc.channels.size(); ++c) {
+        const double w = weights_[i].per_channel[c];
+        for (std::size_t s = 0; s < tc.time_s.size(); ++s) r[k++] = w * (tc.simulated[c][s] - tc.measured[c][s]);
+      }
+    }
+    return true;
+  }
+
+ private:
+  const cases::CaseSource& source_;
+  const std::vector<std::string>& set_;
+  const Manifest& manifest_;
+  const std::vector<MeasuredTrace>& traces_;
+  std::vector<optim::Variable> vars_;
+  std::vector<const cases::KeySpec*> keys_;
+  std::vector<int> offset_of_trace_;
+  std::vector<TraceWeights> weights_;
+  int count_ = 0;
+};
+
+double span_of(const std::vector<double>& v) {
+  const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+  return *hi - *lo;
+}
+
+// Given standard deviations, else a first guess (1 % of the channel's span) to be replaced by
+// the residuals' own once the first fit is done.
+std::vector<TraceWeights> initial_weights(const Manifest& m, const std::vector<MeasuredTrace>& traces) {
+  std::vector<TraceWeights> out;
+  for (std::size_t i = 0; i < traces.size(); ++i) {
+    TraceWeights w;
+    for (const auto& [channel, values] : traces[i].channels) {
+      const auto given = m.traces[i].noise_sd.find(channel);
+      const double span = span_of(values);
+      const double sd = given != m.traces[i].noise_sd.end() ? given->second : (span > 0 ? 0.01 * span : 1.0);
+      const auto weight = m.traces[i].weights.find(channel);
+      w.sd.push_back(sd);
+      w.estimated.push_back(given == m.traces[i].noise_sd.end() ? 1 : 0);
+      w.per_channel.push_back((weight != m.traces[i].weights.end() ? weight->second : 1.0) / sd);
+    }
+    out.push_back(std::move(w));
+  }
+  return out;
+}
+
+} // namespace
+
+FitKey parse_fit_key(std::string_view text) {
+  FitKey f;
+  const std::size_t eq = text.find('=');
+  f.key = std::string(text.substr(0, eq));
+  const cases::KeySpec& spec = number_key(f.key);
+  if (eq == std::string_view::npos) return f;
+  const std::string_view range = text.substr(eq + 1);
+  const std::size_t colon = range.find(':');
+  auto bound = [&](std::string_view s) -> double {
+    try {
+      std::size_t used = 0;
+      const double v = std::stod(std::string(s), &used);
+      if (used == s.size() && std::isfinite(v)) return v;
+    } catch (const std::exception&) {
+    }
+    throw std::invalid_argument("--fit " + std::string(text) + ": '" + std::string(s) + "' is not a finite number; expected KEY=LOW:HIGH in " +
+                                cases::accepted_range(spec));
+  };
+  if (colon == std::string_view::npos)
+    throw std::invalid_argument("--fit " + std::string(text) + ": expected KEY=LOW:HIGH, both in " + cases::accepted_range(spec));
+  f.low = bound(range.substr(0, colon));
+  f.high = bound(range.substr(colon + 1));
+  if (!spec.accepts(*f.low) || !spec.accepts(*f.high) || !(*f.low < *f.high))
+    throw std::invalid_argument("--fit " + std::string(text) + ": LOW < HIGH, both in " + cases::accepted_range(spec));
+  return f;
+}
+
+bool TraceComparison::within_tolerance() const {
+  for (const ChannelComparison& c : channels)
+    if (c.tolerance && !(c.rms <= *c.tolerance)) return false;
+  if (phase_tolerance_s)
+    for (const PhaseEndComparison& p : phase_ends) {
+      if (p.measured_s.has_value() != p.simulated_s.has_value()) return false;
+      if (p.measured_s && !(std::abs(*p.measured_s - *p.simulated_s) <= *phase_tolerance_s)) return false;
+    }
+  return true;
+}
+
+TraceComparison compare_trace(const cases::CaseSource& source, const std::vector<std::string>& overrides, const TraceEntry& entry,
+                              const MeasuredTrace& trace, double time_offset_s) {
+  const cases::CaseSet set = source.resolve(overrides);
+  model::Case c = set.gear(entry.gear.value_or(set.default_gear));
+  c.solver.relative_tolerance = std::min(c.solver.relative_tolerance, kComparisonRelativeTolerance);
+  const std::size_t n = compared_samples(entry, trace);
+  model::SimulationOptions options;
+  options.record_trace = true;
+  options.sample_times_s.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) options.sample_times_s.push_back(std::max(0.0, trace.time_s[k] - time_offset_s));
+  const auto drag = model::make_shift_drag(c);
+  model::EngagementSimulator simulator(c, *drag, options);
+  const model::EngagementResult r = simulator.simulate();
+
+  TraceComparison tc;
+  tc.source = trace.source;
+  tc.gear = c.gear.number;
+  tc.outcome = model::name_of(r.outcome);
+  tc.time_offset_s = time_offset_s;
+  tc.phase_tolerance_s = entry.phase_tolerance_s;
+  tc.time_s.assign(trace.time_s.begin(), trace.time_s.begin() + static_cast<std::ptrdiff_t>(n));
+  for (const auto& [channel, values] : trace.channels) {
+    const ChannelSpec& spec = spec_of(channel);
+    std::vector<double> sim(n);
+    for (std::size_t k = 0; k < n; ++k) sim[k] = spec.simulated(r.trace.at(k));
+    ChannelComparison cc;
+    cc.channel = channel;
+    cc.samples = n;
+    double sum = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double d = sim[k] - values[k];
+      sum += d * d;
+      cc.max_abs = std::max(cc.max_abs, std::abs(d));
+    }
+    cc.rms = n > 0 ? std::sqrt(sum / static_cast<double>(n)) : 0;
+    if (const auto tol = entry.rms_tolerance.find(channel); tol != entry.rms_tolerance.end()) cc.tolerance = tol->second;
+    tc.channels.push_back(cc);
+    tc.measured.emplace_back(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(n));
+    tc.simulated.push_back(std::move(sim));
+  }
+  tc.phase_ends = phase_ends(tc, c.sleeve.cone_contact_travel_m, r.sleeve_travel_m);
+  return tc;
+}
+
+Calibration::Calibration(cases::CaseSource source, std::vector<std::string> set_overrides, Manifest manifest)
+    : source_(std::move(source)), set_(std::move(set_overrides)), manifest_(std::move(manifest)) {
+  for (std::size_t i = 0; i < manifest_.traces.size(); ++i) {
+    const TraceEntry& e = manifest_.traces[i];
+    const std::string key = "trace[" + std::to_string(i + 1) + "]";
+    traces_.push_back(read_measured_trace(e.file));
+    const MeasuredTrace& t = traces_.back();
+    std::vector<std::string> all = set_;
+    all.insert(all.end(), e.overrides.begin(), e.overrides.end());
+    cases::CaseSet set;
+    try {
+      set = source_.resolve(all);
+      (void)set.gear(e.gear.value_or(set.default_gear));
+    } catch (const cases::CaseError& err) {
+      std::vector<cases::Diagnostic> d;
+      for (const auto& one : err.diagnostics()) d.push_back({e.location, key + ".set", one.str()});
+      throw cases::CaseError(d);
+    }
+    const model::Case& c = set.gear(e.gear.value_or(set.default_gear));
+    const double length_s = t.time_s.back() - std::max(t.time_s.front(), e.time_offset_s);
+    if (length_s > kLongestTraceOverMaxTime * c.solver.max_time_s)
+      throw cases::CaseError({{t.source + ":" + std::to_string(t.time_s.size() + 1), "time_s",
+                               "the trace runs " + common::shortest_number(length_s) + " s after the command, more than " +
+                                   common::shortest_number(kLongestTraceOverMaxTime) + " x the case's t_max (solver.max_time_ms = " +
+                                   common::shortest_number(c.solver.max_time_s * 1e3) + " ms): cut it with end_ms in " + e.location}});
+    if (compared_samples(e, t) < kMinSamples)
+      throw cases::CaseError({{e.location, key + ".end_ms",
+                               "leaves " + std::to_string(compared_samples(e, t)) + " samples; at least " + std::to_string(kMinSamples) + " are needed"}});
+    if (t.column(Channel::GearSpeed) != nullptr && c.drag.model != model::DragModel::Full)
+      throw cases::CaseError({{e.location, "gear_speed_rad_s",
+                               "the gear's speed needs the output shaft's, which only drag.model = \"full\" knows; record slip_rad_s instead"}});
+  }
+}
+
+std::vector<std::string> Calibration::notes() const {
+  std::vector<std::string> out;
+  for (const MeasuredTrace& t : traces_)
+    for (const std::string& col : t.ignored_columns)
+      out.push_back(t.source + ": column '" + col + "' is no channel of the model; ignored (accepted: " +
+                    common::quoted_list(common::names_of<Channel>()) + ")");
+  return out;
+}
+
+std::vector<TraceComparison> Calibration::validate() const {
+  std::vector<TraceComparison> out;
+  for (std::size_t i = 0; i < traces_.size(); ++i) {
+    std::vector<std::string> all = set_;
+    all.insert(all.end(), manifest_.traces[i].overrides.begin(), manifest_.traces[i].overrides.end());
+    out.push_back(compare_trace(source_, all, manifest_.traces[i], traces_[i], manifest_.traces[i].time_offset_s));
+  }
+  return out;
+}
+
+CalibrationResult Calibration::calibrate(const CalibrationOptions& options) const {
+  if (options.fit.empty()) throw std::invalid_argument("--fit: name at least one case key to fit");
+  const cases::CaseSet base = source_.resolve(set_);
+  model::Case start_case = base.gear(manifest_.traces.front().gear.value_or(base.default_gear));
+  std::vector<optim::Variable> vars;
+  std::vector<const cases::KeySpec*> keys;
+  std::set<std::string> seen;
+  for (const FitKey& f : options.fit) {
+    const cases::KeySpec& spec = number_key(f.key);
+    if (!seen.insert(f.key).second) throw std::invalid_argument("--fit: '" + f.key + "' is given twice");
+    for (const TraceEntry& e : manifest_.traces)
+      for (const std::string& o : e.overrides)
+        if (o.rfind(f.key + "=", 0) == 0)
+          throw std::invalid_argument("--fit " + f.key + ": " + e.location + " sets it for one trace; a fitted value is shared by all");
+    const std::optional<double> si = spec.si(start_case);
+    if (!si) throw std::invalid_argument("--fit " + f.key + ": the case does not give it; set a start value with --set " + f.key + "=...");
+    optim::Variable v;
+    v.name = f.key;
+    v.unit = std::string(spec.unit);
+    v.start = (*si - spec.offset) / spec.scale;
+    // An open end of the schema's range is not itself a value: stay a hair inside it.
+    const double room = 1e-9 * std::max({1.0, std::abs(spec.min), std::abs(spec.max)});
+    v.lower = f.low.value_or(spec.min_open ? spec.min + room : spec.min);
+    v.upper = f.high.value_or(spec.max_open ? spec.max - room : spec.max);
+    if (!(v.start >= v.lower && v.start <= v.upper))
+      throw std::invalid_argument("--fit " + f.key + ": the start " + common::shortest_number(v.start) + " is outside the bounds [" +
+                                  common::shortest_number(v.lower) + ", " + common::shortest_number(v.upper) + "]");
+    vars.push_back(v);
+    keys.push_back(&spec);
+  }
+  std::vector<int> offset_of_trace(manifest_.traces.size(), -1);
+  for (std::size_t i = 0; i < manifest_.traces.size(); ++i) {
+    const TraceEntry& e = manifest_.traces[i];
+    if (!e.fit_time_offset) continue;
+    offset_of_trace[i] = static_cast<int>(vars.size());
+    vars.push_back({key_of_offset(i), "ms", (e.time_offset_s - kTimeOffsetRangeS) * 1e3, (e.time_offset_s + kTimeOffsetRangeS) * 1e3,
+                    e.time_offset_s * 1e3});
+  }
+
+  CalibrationProblem problem(source_, set_, manifest_, traces_, vars, keys, offset_of_trace, initial_weights(manifest_, traces_));
+  if (static_cast<std::size_t>(problem.residual_count()) <= vars.size())
+    throw std::invalid_argument("the traces give " + std::to_string(problem.residual_count()) + " values for " + std::to_string(vars.size()) +
+                                " fitted ones; a fit needs more measurements than unknowns");
+  CalibrationResult out;
+  optim::LeastSquaresResult fit = optim::fit_least_squares(problem, options.solver);
+  out.iterations = fit.iterations;
+  out.evaluations = fit.evaluations;
+  out.initial_cost = fit.initial_cost;
+  out.wall_s = fit.wall_s;
+
+  // The standard deviations not given, from the first fit's residuals; then the fit again from there.
+  std::vector<TraceWeights> weights = initial_weights(manifest_, traces_);
+  bool estimated = false;
+  if (!fit.x.empty() && fit.status != optim::FitStatus::Cancelled && fit.status != optim::FitStatus::Failed) {
+    for (std::size_t i = 0; i < traces_.size(); ++i) {
+      const TraceComparison tc = problem.compare(fit.x, i);
+      for (std::size_t c = 0; c < tc.channels.size(); ++c) {
+        if (!weights[i].estimated[c]) continue;
+        const double floor = 1e-9 * std::max(1.0, span_of(tc.measured[c]));
+        const auto weight = manifest_.traces[i].weights.find(tc.channels[c].channel);
+        weights[i].sd[c] = std::max(tc.channels[c].rms, floor);
+        weights[i].per_channel[c] = (weight != manifest_.traces[i].weights.end() ? weight->second : 1.0) / weights[i].sd[c];
+        estimated = true;
+      }
+    }
+  }
+  if (estimated) {
+    problem.set_weights(weights);
+    std::vector<optim::Variable> restart = vars;
+    for (std::size_t j = 0; j < vars.size(); ++j) restart[j].start = fit.x[j];
+    CalibrationProblem second(source_, set_, manifest_, traces_, restart, keys, offset_of_trace, weights);
+    const double first_wall = fit.wall_s;
+    fit = optim::fit_least_squares(second, options.solver);
+    out.iterations += fit.iterations;
+    out.evaluations += fit.evaluations;
+    out.wall_s = first_wall + fit.wall_s;
+  }
+  out.status = fit.status;
+  out.message = fit.message;
+  out.cost = fit.cost;
+  out.residual_count = fit.residuals.size();
+
+  const optim::FitCovariance cov = fit.jacobian.size() > 0 ? optim::fit_covariance(fit) : optim::FitCovariance{};
+  out.correlation = cov.correlation;
+  out.residual_variance = cov.residual_variance;
+  out.condition_number = cov.condition_number;
+  for (std::size_t j = 0; j < vars.size(); ++j) {
+    FittedValue v;
+    v.key = vars[j].name;
+    v.unit = vars[j].unit;
+    v.start = vars[j].start;
+    v.lower = vars[j].lower;
+    v.upper = vars[j].upper;
+    v.value = fit.x.empty() ? v.start : fit.x[j];
+    v.standard_error = cov.standard_error.size() > 0 ? cov.standard_error(static_cast<Eigen::Index>(j)) : kInf;
+    v.low95 = v.value - kZ95 * v.standard_error;
+    v.high95 = v.value + kZ95 * v.standard_error;
+    const double width = v.upper - v.lower;
+    v.at_bound = std::abs(v.value - v.lower) <= 1e-6 * width || std::abs(v.value - v.upper) <= 1e-6 * width;
+    out.values.push_back(v);
+  }
+  // What the engineer must know before trusting the numbers.
+  if (fit.status != optim::FitStatus::Converged)
+    out.warnings.push_back("the fit did not converge (" + common::name_of(fit.status) + "): " + fit.message);
+  // A variable nothing measured responds to: its column of J, per unit of its own value, is
+  // nil beside the others'.
+  std::vector<char> unseen(vars.size(), 0);
+  if (fit.jacobian.cols() == static_cast<Eigen::Index>(vars.size()) && !vars.empty()) {
+    std::vector<double> response(vars.size());
+    double largest = 0;
+    for (std::size_t j = 0; j < vars.size(); ++j) {
+      response[j] = fit.jacobian.col(static_cast<Eigen::Index>(j)).norm() * std::max(std::abs(fit.x[j]), 1e-12);
+      largest = std::max(largest, response[j]);
+    }
+    for (std::size_t j = 0; j < vars.size(); ++j)
+      if (!(response[j] > kUnseenResponse * largest)) {
+        unseen[j] = 1;
+        out.warnings.push_back("nothing in these traces responds to " + vars[j].name +
+                               ": too few channels or samples for it; record a channel that does (slip_rad_s for friction and drag, "
+                               "p1_pa for the hydraulics), or fix it");
+      }
+  }
+  if (cov.singular) {
+    std::vector<std::string> involved;
+    for (Eigen::Index j = 0; j < cov.weakest_direction.size(); ++j)
+      if (std::abs(cov.weakest_direction(j)) > 0.3) involved.push_back(vars[static_cast<std::size_t>(j)].name);
+    out.warnings.push_back("near-singular fit (condition number " + common::shortest_number(cov.condition_number) + "): " +
+                           common::quoted_list(involved) + " cannot be told apart from these traces: fix one, or add a channel or a trace that separates them");
+  }
+  for (std::size_t a = 0; a < vars.size(); ++a)
+    for (std::size_t b = a + 1; b < vars.size(); ++b) {
+      const double rho = cov.correlation.size() > 0 ? cov.correlation(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) : 0;
+      if (std::abs(rho) > kCorrelationWarning)
+        out.warnings.push_back(vars[a].name + " and " + vars[b].name + " cannot be told apart from these traces (correlation " +
+                               common::shortest_number(std::round(rho * 1000) / 1000) + "): fix one");
+    }
+  for (const FittedValue& v : out.values) {
+    if (v.at_bound) out.warnings.push_back(v.key + " ended at a bound (" + common::shortest_number(v.value) + " " + v.unit + "): widen it or question the model");
+    else if (std::isfinite(v.standard_error) && v.standard_error > kRelativeErrorWarning * std::abs(v.value))
+      out.warnings.push_back(v.key + " is poorly determined (standard error " + common::shortest_number(v.standard_error) + " " + v.unit +
+                             " on " + common::shortest_number(v.value) + "): too few channels respond to it; record one that does, or fix it");
+  }
+  if (!fit.x.empty()) {
+    out.overrides = problem.overrides_at(fit.x);
+    for (std::size_t i = 0; i < traces_.size(); ++i) {
+      TraceComparison tc = problem.compare(fit.x, i);
+      for (std::size_t c = 0; c < tc.channels.size(); ++c) {
+        tc.channels[c].noise_sd = weights[i].sd[c];
+        tc.channels[c].noise_estimated = weights[i].estimated[c] != 0;
+      }
+      out.traces.push_back(std::move(tc));
+    }
+  }
+  return out;
+}
+
+} // namespace syncopt::calibration

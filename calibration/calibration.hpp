@@ -1,0 +1,116 @@
+#pragma once
+// Fitting case values to measured engagements (`syncopt calibrate`) and comparing a case with
+// them without fitting (`syncopt validate`). Weighted least squares over every channel of every
+// trace of a manifest, the traces sharing the fitted values; the answer's uncertainty from the
+// Gauss-Newton covariance. The model runs as every command runs it: the case resolved with the
+// fitted values as `--set` overrides, so a value outside the schema's range is a failed point.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "calibration/manifest.hpp"
+#include "calibration/measured_trace.hpp"
+#include "cases/case_loader.hpp"
+#include "optim/least_squares.hpp"
+
+namespace syncopt::calibration {
+
+/// `--fit KEY[=LOW:HIGH]`: a case key to fit, its bounds in file units (default: the schema's range).
+struct FitKey {
+  std::string key;
+  std::optional<double> low, high;
+};
+/// Parses one `--fit` argument; std::invalid_argument naming the key's accepted range.
+FitKey parse_fit_key(std::string_view text);
+
+struct CalibrationOptions {
+  std::vector<FitKey> fit;
+  optim::LeastSquaresOptions solver;
+};
+
+/// One channel of one trace, measured against simulated.
+struct ChannelComparison {
+  Channel channel;
+  std::size_t samples = 0;
+  double rms = 0, max_abs = 0;  ///< of simulated - measured, in the channel's unit
+  double noise_sd = 0;          ///< the weight's standard deviation (given, or estimated from the residuals)
+  bool noise_estimated = false;
+  std::optional<double> tolerance; ///< the manifest's RMS tolerance
+};
+
+/// A phase end found the same way in both traces: the first time a channel crosses its threshold.
+struct PhaseEndComparison {
+  std::string what;  ///< "cone_contact", "synchronism", "end_stop"
+  std::optional<double> measured_s, simulated_s; ///< on the rig's clock; nothing: not reached
+};
+
+struct TraceComparison {
+  std::string source;
+  int gear = 0;
+  std::string outcome;                ///< the simulated engagement's
+  double time_offset_s = 0;
+  std::vector<ChannelComparison> channels;
+  std::vector<PhaseEndComparison> phase_ends;
+  std::optional<double> phase_tolerance_s;
+  /// The compared samples, for figures: time (rig's clock), then per channel measured and simulated.
+  std::vector<double> time_s;
+  std::vector<std::vector<double>> measured, simulated;
+  bool within_tolerance() const; ///< every tolerance the manifest states met (true when it states none)
+};
+
+struct FittedValue {
+  std::string key;   ///< a case key, or "trace[N].time_offset_ms"
+  std::string unit;
+  double start = 0, value = 0;
+  double lower = 0, upper = 0;
+  double standard_error = 0; ///< inf: not determined
+  double low95 = 0, high95 = 0;
+  bool at_bound = false;
+};
+
+struct CalibrationResult {
+  std::vector<FittedValue> values;
+  Eigen::MatrixXd correlation;
+  std::vector<std::string> warnings; ///< identifiability and fit quality, each a sentence
+  optim::FitStatus status = optim::FitStatus::Failed;
+  std::string message;
+  int iterations = 0, evaluations = 0;
+  double initial_cost = 0, cost = 0;
+  std::size_t residual_count = 0;
+  double residual_variance = 0;
+  double condition_number = 0;
+  std::vector<TraceComparison> traces;
+  std::vector<std::string> overrides; ///< the fitted case values as --set overrides
+  double wall_s = 0;
+};
+
+/// The traces of a manifest read, checked against the case and ready to compare.
+class Calibration {
+ public:
+  /// Reads every trace; throws cases::CaseError for a bad trace, an override that does not
+  /// resolve, a trace far longer than t_max or a channel the case cannot simulate.
+  Calibration(cases::CaseSource source, std::vector<std::string> set_overrides, Manifest manifest);
+
+  CalibrationResult calibrate(const CalibrationOptions& options) const;
+  /// Every trace compared with the case as it is.
+  std::vector<TraceComparison> validate() const;
+
+  const Manifest& manifest() const { return manifest_; }
+  const std::vector<MeasuredTrace>& traces() const { return traces_; }
+  std::vector<std::string> notes() const; ///< ignored columns, said once each
+
+ private:
+  cases::CaseSource source_;
+  std::vector<std::string> set_;
+  Manifest manifest_;
+  std::vector<MeasuredTrace> traces_;
+};
+
+/// One simulated engagement resampled at a trace's times (rig's clock = model time + offset):
+/// the comparison without weights. Throws cases::CaseError when the overrides do not resolve.
+TraceComparison compare_trace(const cases::CaseSource& source, const std::vector<std::string>& overrides,
+                              const TraceEntry& entry, const MeasuredTrace& trace, double time_offset_s);
+
+} // namespace syncopt::calibration

@@ -1,0 +1,209 @@
+#include "report/calibration_report.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "common/enum_names.hpp"
+#include "common/text.hpp"
+#include "report/results_json.hpp"
+
+namespace syncopt::report {
+namespace {
+
+using calibration::Channel;
+
+std::string channel_name(Channel c) { return common::name_of(c); }
+
+nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+std::string g(double v, int digits = 5) {
+  if (!std::isfinite(v)) return "-";
+  std::ostringstream os;
+  os << std::setprecision(digits) << v;
+  return os.str();
+}
+
+std::string ms(std::optional<double> s) { return s ? g(*s * 1e3, 5) + " ms" : std::string("not reached"); }
+
+std::string signed_g(double v, int digits) { return (v > 0 ? "+" : "") + g(v, digits); }
+
+} // namespace
+
+nlohmann::json trace_comparison_json(const calibration::TraceComparison& t) {
+  nlohmann::json j;
+  j["source"] = t.source;
+  j["gear"] = t.gear;
+  j["outcome"] = t.outcome;
+  j["time_offset_ms"] = t.time_offset_s * 1e3;
+  j["channels"] = nlohmann::json::array();
+  for (const auto& c : t.channels)
+    j["channels"].push_back({{"channel", channel_name(c.channel)},
+                             {"unit", std::string(calibration::spec_of(c.channel).unit)},
+                             {"samples", c.samples},
+                             {"rms", c.rms},
+                             {"max_abs", c.max_abs},
+                             {"noise_sd", c.noise_sd > 0 ? nlohmann::json(c.noise_sd) : nlohmann::json(nullptr)},
+                             {"noise_estimated", c.noise_estimated},
+                             {"tolerance", number_or_null(c.tolerance)},
+                             {"within_tolerance", !c.tolerance || c.rms <= *c.tolerance}});
+  j["phase_ends"] = nlohmann::json::array();
+  for (const auto& p : t.phase_ends) {
+    std::optional<double> difference;
+    if (p.measured_s && p.simulated_s) difference = (*p.simulated_s - *p.measured_s) * 1e3;
+    j["phase_ends"].push_back({{"what", p.what},
+                               {"measured_ms", number_or_null(p.measured_s ? std::optional(*p.measured_s * 1e3) : std::nullopt)},
+                               {"simulated_ms", number_or_null(p.simulated_s ? std::optional(*p.simulated_s * 1e3) : std::nullopt)},
+                               {"difference_ms", number_or_null(difference)}});
+  }
+  j["phase_tolerance_ms"] = number_or_null(t.phase_tolerance_s ? std::optional(*t.phase_tolerance_s * 1e3) : std::nullopt);
+  j["within_tolerance"] = t.within_tolerance();
+  return j;
+}
+
+nlohmann::json calibration_json(const calibration::CalibrationResult& r) {
+  nlohmann::json j;
+  j["status"] = common::name_of(r.status);
+  j["message"] = r.message;
+  j["iterations"] = r.iterations;
+  j["simulations"] = r.evaluations;
+  j["initial_cost"] = r.initial_cost;
+  j["cost"] = r.cost;
+  j["residuals"] = r.residual_count;
+  j["residual_variance"] = r.residual_variance;
+  j["condition_number"] = finite_or_null(r.condition_number);
+  j["values"] = nlohmann::json::array();
+  std::vector<std::string> keys;
+  for (const auto& v : r.values) {
+    keys.push_back(v.key);
+    j["values"].push_back({{"key", v.key},
+                           {"unit", v.unit},
+                           {"start", v.start},
+                           {"value", v.value},
+                           {"standard_error", finite_or_null(v.standard_error)},
+                           {"interval_95", {finite_or_null(v.low95), finite_or_null(v.high95)}},
+                           {"bounds", {v.lower, v.upper}},
+                           {"at_bound", v.at_bound}});
+  }
+  nlohmann::json matrix = nlohmann::json::array();
+  for (Eigen::Index a = 0; a < r.correlation.rows(); ++a) {
+    nlohmann::json row = nlohmann::json::array();
+    for (Eigen::Index b = 0; b < r.correlation.cols(); ++b) row.push_back(finite_or_null(r.correlation(a, b)));
+    matrix.push_back(row);
+  }
+  j["correlation"] = {{"keys", keys}, {"matrix", matrix}};
+  j["warnings"] = r.warnings;
+  j["overrides"] = r.overrides;
+  j["traces"] = nlohmann::json::array();
+  for (const auto& t : r.traces) j["traces"].push_back(trace_comparison_json(t));
+  j["wall_s"] = r.wall_s;
+  return j;
+}
+
+std::string trace_comparison_text(const calibration::TraceComparison& t) {
+  std::ostringstream os;
+  os << "trace " << t.source << " (gear " << t.gear << ", simulated " << t.outcome << ", time offset " << g(t.time_offset_s * 1e3) << " ms)"
+     << (t.within_tolerance() ? "" : "  OUTSIDE TOLERANCE") << "\n";
+  for (const auto& c : t.channels) {
+    const std::string unit(calibration::spec_of(c.channel).unit);
+    os << "  " << std::left << std::setw(18) << channel_name(c.channel) << std::right << " RMS " << std::setw(10) << g(c.rms, 4) << " "
+       << unit << ", largest " << g(c.max_abs, 4) << " " << unit;
+    if (c.noise_sd > 0) os << ", noise " << g(c.noise_sd, 3) << " " << unit << (c.noise_estimated ? " (estimated)" : " (given)");
+    if (c.tolerance) os << ", tolerance " << g(*c.tolerance, 3) << " " << unit << (c.rms <= *c.tolerance ? " ok" : " EXCEEDED");
+    os << "\n";
+  }
+  for (const auto& p : t.phase_ends) {
+    os << "  " << std::left << std::setw(18) << p.what << std::right << " measured " << ms(p.measured_s) << ", simulated " << ms(p.simulated_s);
+    if (p.measured_s && p.simulated_s) os << " (" << signed_g((*p.simulated_s - *p.measured_s) * 1e3, 3) << " ms)";
+    os << "\n";
+  }
+  return os.str();
+}
+
+std::string calibration_text(const calibration::CalibrationResult& r) {
+  std::ostringstream os;
+  os << "fit: " << common::name_of(r.status) << ", " << r.iterations << " iterations, " << r.evaluations << " simulations, cost "
+     << g(r.initial_cost) << " -> " << g(r.cost) << " (" << r.residual_count << " residuals, residual variance " << g(r.residual_variance, 3)
+     << ")\n\n";
+  os << "  " << std::left << std::setw(40) << "value" << std::right << std::setw(12) << "start" << std::setw(14) << "fitted" << std::setw(12)
+     << "std. error" << "   95 % interval\n";
+  for (const auto& v : r.values) {
+    const std::string name = v.key + (v.unit.empty() ? "" : " [" + v.unit + "]");
+    os << "  " << std::left << std::setw(40) << name << std::right << std::setw(12) << g(v.start) << std::setw(14) << g(v.value, 6) << std::setw(12)
+       << g(v.standard_error, 3) << "   [" << g(v.low95, 6) << ", " << g(v.high95, 6) << "]" << (v.at_bound ? "  at a bound" : "") << "\n";
+  }
+  if (r.values.size() > 1 && r.correlation.rows() == static_cast<Eigen::Index>(r.values.size())) {
+    os << "\ncorrelation:\n";
+    for (std::size_t a = 0; a < r.values.size(); ++a) {
+      os << "  " << std::left << std::setw(40) << r.values[a].key << std::right;
+      for (std::size_t b = 0; b < r.values.size(); ++b)
+        os << std::setw(8) << std::fixed << std::setprecision(3) << r.correlation(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b))
+           << std::defaultfloat;
+      os << "\n";
+    }
+  }
+  if (!r.warnings.empty()) {
+    os << "\nwarnings:\n";
+    for (const auto& w : r.warnings) os << "  - " << w << "\n";
+  }
+  os << "\n";
+  for (const auto& t : r.traces) os << trace_comparison_text(t);
+  return os.str();
+}
+
+std::string calibrated_case_toml(const std::string& case_toml, const calibration::CalibrationResult& r) {
+  std::string sources;
+  for (const auto& t : r.traces) sources += (sources.empty() ? "" : ", ") + t.source;
+  std::ostringstream head;
+  head << "# Calibrated by `syncopt calibrate` to " << r.traces.size() << " measured trace(s): " << sources << "\n"
+       << "# fit " << common::name_of(r.status) << "; fitted values marked on their lines, with their 95 % intervals.\n";
+  for (const auto& v : r.values)
+    if (v.key.rfind("trace[", 0) == 0) head << "# " << v.key << " = " << g(v.value, 6) << " (not a case value)\n";
+  for (const auto& w : r.warnings) head << "# warning: " << w << "\n";
+  // Each fitted key's line: "[section]" then "name = value".
+  std::vector<std::string> lines;
+  std::istringstream in(case_toml);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  for (const auto& v : r.values) {
+    const std::size_t dot = v.key.find('.');
+    if (dot == std::string::npos || v.key.rfind("trace[", 0) == 0) continue;
+    const std::string section = "[" + v.key.substr(0, dot) + "]", name = v.key.substr(dot + 1);
+    bool in_section = false;
+    for (std::string& line : lines) {
+      if (!line.empty() && line[0] == '[') in_section = line.rfind(section, 0) == 0;
+      if (in_section && line.rfind(name + " ", 0) == 0) {
+        std::ostringstream note;
+        note << "  # fitted: " << g(v.value, 6) << " +- " << g(v.standard_error, 3) << " (95 %: [" << g(v.low95, 6) << ", " << g(v.high95, 6)
+             << "]) from " << sources;
+        const std::size_t hash = line.find('#');
+        if (hash != std::string::npos) line.erase(hash);
+        while (!line.empty() && line.back() == ' ') line.pop_back();
+        line += note.str();
+        break;
+      }
+    }
+  }
+  std::string out = head.str();
+  for (const auto& line : lines) out += line + "\n";
+  return out;
+}
+
+std::string overlay_csv(const calibration::TraceComparison& t) {
+  std::ostringstream os;
+  os << "time_s";
+  for (const auto& c : t.channels) {
+    const std::string n = channel_name(c.channel);
+    os << ",measured_" << n << ",simulated_" << n << ",residual_" << n;
+  }
+  os << "\n";
+  for (std::size_t k = 0; k < t.time_s.size(); ++k) {
+    os << common::shortest_number(t.time_s[k]);
+    for (std::size_t c = 0; c < t.channels.size(); ++c)
+      os << "," << common::shortest_number(t.measured[c][k]) << "," << common::shortest_number(t.simulated[c][k]) << ","
+         << common::shortest_number(t.simulated[c][k] - t.measured[c][k]);
+    os << "\n";
+  }
+  return os.str();
+}
+
+} // namespace syncopt::report

@@ -1,0 +1,26 @@
+#pragma once
+// What `calibrate` and `validate` write: JSON for scripts, text for people, the calibrated case
+// file (fitted values with their intervals and traces in comments) and each trace's overlay.
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "calibration/calibration.hpp"
+
+namespace syncopt::report {
+
+nlohmann::json trace_comparison_json(const calibration::TraceComparison& t);
+nlohmann::json calibration_json(const calibration::CalibrationResult& r);
+
+std::string trace_comparison_text(const calibration::TraceComparison& t);
+std::string calibration_text(const calibration::CalibrationResult& r);
+
+/// The case with the fitted values as a loadable single-gear file: `case_toml` (cases::case_to_toml
+/// of the calibrated case) with each fitted line commented with its interval and traces.
+std::string calibrated_case_toml(const std::string& case_toml, const calibration::CalibrationResult& r);
+
+/// time_s, then measured and simulated columns and their difference per channel.
+std::string overlay_csv(const calibration::TraceComparison& t);
+
+} // namespace syncopt::report
