@@ -2,6 +2,7 @@ add_library(syncopt_calibration
   measured_trace.cpp
   manifest.cpp
   calibration.cpp
+  synthetic_trace.cpp
 )
 target_include_directories(syncopt_calibration PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/syncopt>)
 # Between cases/ and apps/: fitting case values knows the model and the least-squares interface, not its solver.

@@ -97,6 +97,8 @@ struct TraceWeights {
   std::vector<double> sd;
 };
 
+} // namespace
+
 class CalibrationProblem final : public optim::LeastSquaresProblem {
  public:
   CalibrationProblem(const cases::CaseSource& source, const std::vector<std::string>& set, const Manifest& manifest,
@@ -111,6 +113,9 @@ class CalibrationProblem final : public optim::LeastSquaresProblem {
   int residual_count() const override { return count_; }
   bool concurrent_evaluation() const override { return true; }
   void set_weights(std::vector<TraceWeights> w) { weights_ = std::move(w); }
+  CalibrationProblem restarted(std::vector<optim::Variable> vars, std::vector<TraceWeights> w) const {
+    return CalibrationProblem(source_, set_, manifest_, traces_, std::move(vars), keys_, offset_of_trace_, std::move(w));
+  }
 
   std::vector<std::string> overrides_at(const std::vector<double>& x) const {
     std::vector<std::string> out;
@@ -162,6 +167,8 @@ class CalibrationProblem final : public optim::LeastSquaresProblem {
   std::vector<TraceWeights> weights_;
   int count_ = 0;
 };
+
+namespace {
 
 double span_of(const std::vector<double>& v) {
   const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
@@ -325,14 +332,14 @@ std::vector<TraceComparison> Calibration::validate() const {
   return out;
 }
 
-CalibrationResult Calibration::calibrate(const CalibrationOptions& options) const {
-  if (options.fit.empty()) throw std::invalid_argument("--fit: name at least one case key to fit");
+std::unique_ptr<CalibrationProblem> Calibration::problem_for(const std::vector<FitKey>& fit) const {
+  if (fit.empty()) throw std::invalid_argument("--fit: name at least one case key to fit");
   const cases::CaseSet base = source_.resolve(set_);
   model::Case start_case = base.gear(manifest_.traces.front().gear.value_or(base.default_gear));
   std::vector<optim::Variable> vars;
   std::vector<const cases::KeySpec*> keys;
   std::set<std::string> seen;
-  for (const FitKey& f : options.fit) {
+  for (const FitKey& f : fit) {
     const cases::KeySpec& spec = number_key(f.key);
     if (!seen.insert(f.key).second) throw std::invalid_argument("--fit: '" + f.key + "' is given twice");
     for (const TraceEntry& e : manifest_.traces)
@@ -364,10 +371,20 @@ CalibrationResult Calibration::calibrate(const CalibrationOptions& options) cons
                     e.time_offset_s * 1e3});
   }
 
-  CalibrationProblem problem(source_, set_, manifest_, traces_, vars, keys, offset_of_trace, initial_weights(manifest_, traces_));
-  if (static_cast<std::size_t>(problem.residual_count()) <= vars.size())
-    throw std::invalid_argument("the traces give " + std::to_string(problem.residual_count()) + " values for " + std::to_string(vars.size()) +
+  auto problem = std::make_unique<CalibrationProblem>(source_, set_, manifest_, traces_, vars, keys, offset_of_trace,
+                                                      initial_weights(manifest_, traces_));
+  if (static_cast<std::size_t>(problem->residual_count()) <= vars.size())
+    throw std::invalid_argument("the traces give " + std::to_string(problem->residual_count()) + " values for " + std::to_string(vars.size()) +
                                 " fitted ones; a fit needs more measurements than unknowns");
+  return problem;
+}
+
+std::unique_ptr<optim::LeastSquaresProblem> Calibration::least_squares_problem(const std::vector<FitKey>& fit) const { return problem_for(fit); }
+
+CalibrationResult Calibration::calibrate(const CalibrationOptions& options) const {
+  const std::unique_ptr<CalibrationProblem> owned = problem_for(options.fit);
+  CalibrationProblem& problem = *owned;
+  const std::vector<optim::Variable> vars = problem.variables();
   CalibrationResult out;
   optim::LeastSquaresResult fit = optim::fit_least_squares(problem, options.solver);
   out.iterations = fit.iterations;
@@ -395,7 +412,7 @@ CalibrationResult Calibration::calibrate(const CalibrationOptions& options) cons
     problem.set_weights(weights);
     std::vector<optim::Variable> restart = vars;
     for (std::size_t j = 0; j < vars.size(); ++j) restart[j].start = fit.x[j];
-    CalibrationProblem second(source_, set_, manifest_, traces_, restart, keys, offset_of_trace, weights);
+    CalibrationProblem second = problem.restarted(restart, weights);
     const double first_wall = fit.wall_s;
     fit = optim::fit_least_squares(second, options.solver);
     out.iterations += fit.iterations;

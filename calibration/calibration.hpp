@@ -5,6 +5,7 @@
 // Gauss-Newton covariance. The model runs as every command runs it: the case resolved with the
 // fitted values as `--set` overrides, so a value outside the schema's range is a failed point.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -86,6 +87,8 @@ struct CalibrationResult {
   double wall_s = 0;
 };
 
+class CalibrationProblem;
+
 /// The traces of a manifest read, checked against the case and ready to compare.
 class Calibration {
  public:
@@ -94,6 +97,9 @@ class Calibration {
   Calibration(cases::CaseSource source, std::vector<std::string> set_overrides, Manifest manifest);
 
   CalibrationResult calibrate(const CalibrationOptions& options) const;
+  /// The weighted residuals of the first stage (noise given, or 1 % of each channel's span) as
+  /// the least-squares interface sees them: for measuring other solvers on the same problem.
+  std::unique_ptr<optim::LeastSquaresProblem> least_squares_problem(const std::vector<FitKey>& fit) const;
   /// Every trace compared with the case as it is.
   std::vector<TraceComparison> validate() const;
 
@@ -102,6 +108,7 @@ class Calibration {
   std::vector<std::string> notes() const; ///< ignored columns, said once each
 
  private:
+  std::unique_ptr<CalibrationProblem> problem_for(const std::vector<FitKey>& fit) const;
   cases::CaseSource source_;
   std::vector<std::string> set_;
   Manifest manifest_;

@@ -5,14 +5,13 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
-#include <random>
 #include <sstream>
 
 #include <gtest/gtest.h>
 
 #include "calibration/calibration.hpp"
+#include "calibration/synthetic_trace.hpp"
 #include "common/text.hpp"
-#include "model/drag_torque.hpp"
 #include "tests/support/run_cli.hpp"
 
 namespace syncopt {
@@ -46,32 +45,17 @@ std::vector<std::string> with_values(std::vector<std::string> sets, const std::v
   return sets;
 }
 
-// The engagement of the case with `sets`, sampled at 1 kHz to 5 ms past its end, with seeded
-// Gaussian noise of noise_sd() on each channel; `rig_offset_s` added to the time column.
+// The engagement of the case with `sets` as a rig at `rate_hz` would record it, with noise_sd()
+// on each channel (calibration/synthetic_trace); `rig_offset_s` added to the time column.
 std::string synthetic_trace(const std::vector<std::string>& sets, unsigned seed, const std::vector<Channel>& channels,
                             double rig_offset_s = 0, double rate_hz = 1000) {
   const cases::CaseSet set = cases::load_case_file(kPaperCase, sets);
-  const model::Case& c = set.gear(set.default_gear);
-  const auto drag = model::make_shift_drag(c);
-  model::EngagementSimulator probe(c, *drag);
-  const double end_s = probe.simulate().end_time_s;
-  model::SimulationOptions options;
-  options.record_trace = true;
-  for (int k = 0; k / rate_hz <= end_s + 5e-3; ++k) options.sample_times_s.push_back(k / rate_hz);
-  model::EngagementSimulator sim(c, *drag, options);
-  const model::EngagementResult r = sim.simulate();
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> unit(0.0, 1.0);
-  std::ostringstream os;
-  os << "time_s";
-  for (Channel ch : channels) os << "," << common::name_of(ch);
-  os << "\n";
-  for (const model::TraceSample& s : r.trace) {
-    os << common::shortest_number(s.t_s + rig_offset_s);
-    for (Channel ch : channels) os << "," << common::shortest_number(calibration::spec_of(ch).simulated(s) + noise_sd(ch) * unit(rng));
-    os << "\n";
-  }
-  return os.str();
+  calibration::SyntheticTraceOptions options;
+  for (Channel ch : channels) options.noise_sd[ch] = noise_sd(ch);
+  options.seed = seed;
+  options.rate_hz = rate_hz;
+  options.rig_offset_s = rig_offset_s;
+  return calibration::synthetic_trace_csv(set.gear(set.default_gear), channels, options);
 }
 
 struct TraceSpec {
@@ -129,6 +113,9 @@ std::string warnings_of(const calibration::CalibrationResult& r) {
 }
 
 bool covers(const calibration::FittedValue& v, double truth) { return v.low95 <= truth && truth <= v.high95; }
+// One seed's fit: within 3 standard errors (noise fails it 0.3 % of the time per value; the 95 %
+// intervals' own rate is the coverage test's).
+bool near_truth(const calibration::FittedValue& v, double truth) { return std::abs(v.value - truth) <= 3 * v.standard_error; }
 
 bool any_warning_has(const calibration::CalibrationResult& r, const std::string& text) {
   for (const auto& w : r.warnings)
@@ -136,7 +123,7 @@ bool any_warning_has(const calibration::CalibrationResult& r, const std::string&
   return false;
 }
 
-TEST(Calibration, RecoversFourValuesFromAStartUpTo30PercentOffWithinTheirIntervals) {
+TEST(Calibration, RecoversFourValuesFromAStartUpTo30PercentOffWithinThreeStandardErrors) {
   const fs::path dir = test::scratch_dir("calibration_recovery");
   const std::string csv = synthetic_trace(with_values(kConstantDrag, kFourKeys, kTruth), 1, kThreeChannels);
   const std::vector<double> start = {0.075, 1.5, 13.0, 2.6}; // -25 %, +25 %, +30 %, +30 %
@@ -145,7 +132,7 @@ TEST(Calibration, RecoversFourValuesFromAStartUpTo30PercentOffWithinTheirInterva
   ASSERT_EQ(r.values.size(), 4u);
   for (std::size_t j = 0; j < 4; ++j) {
     const auto& v = r.values[j];
-    EXPECT_TRUE(covers(v, kTruth[j])) << v.key << " = " << v.value << " +- " << v.standard_error << ", truth " << kTruth[j];
+    EXPECT_TRUE(near_truth(v, kTruth[j])) << v.key << " = " << v.value << " +- " << v.standard_error << ", truth " << kTruth[j];
     EXPECT_LT(v.standard_error, 0.02 * kTruth[j]) << v.key; // 3 channels at 1 kHz pin each to 2 %
     EXPECT_DOUBLE_EQ(v.start, start[j]);
   }
@@ -195,7 +182,7 @@ TEST(Calibration, TwoTracesAtTwoOilTemperaturesNarrowEveryIntervalAgainstEitherA
   for (std::size_t j = 0; j < kFourKeys.size(); ++j) {
     EXPECT_LT(both.values[j].standard_error, only_warm.values[j].standard_error) << kFourKeys[j];
     EXPECT_LT(both.values[j].standard_error, only_hot.values[j].standard_error) << kFourKeys[j];
-    EXPECT_TRUE(covers(both.values[j], kTruth[j])) << kFourKeys[j];
+    EXPECT_TRUE(near_truth(both.values[j], kTruth[j])) << kFourKeys[j];
   }
   ASSERT_EQ(both.traces.size(), 2u);
 }
@@ -214,7 +201,7 @@ TEST(Calibration, SupplyPressureAndPistonDiameterFromThePositionAloneAreFlagged)
 // torque less the drag: the two are nearly one unknown, and said to be. (A second line pressure
 // does not separate them well either: the drag is the cone torque's intercept at zero force,
 // far outside 14-20 bar; correlation 0.989 with both. A coast-down trace before the command would.)
-TEST(Calibration, FrictionAndDragFromOneShiftAreFlaggedYetTheirIntervalsCoverTheTruth) {
+TEST(Calibration, FrictionAndDragFromOneShiftAreFlaggedYetFoundWithinThreeStandardErrors) {
   const fs::path dir = test::scratch_dir("calibration_friction_drag");
   const std::vector<std::string> keys = {"cone.friction_dynamic", "drag.constant_nm"};
   const std::vector<double> truth = {0.1, 2.0};
@@ -222,7 +209,7 @@ TEST(Calibration, FrictionAndDragFromOneShiftAreFlaggedYetTheirIntervalsCoverThe
   const auto one = fit(dir, {nominal}, kThreeChannels, keys, {0.09, 2.4});
   EXPECT_TRUE(any_warning_has(one, "cone.friction_dynamic and drag.constant_nm cannot be told apart")) << warnings_of(one);
   EXPECT_GT(one.correlation(0, 1), 0.95);
-  for (std::size_t j = 0; j < keys.size(); ++j) EXPECT_TRUE(covers(one.values[j], truth[j])) << keys[j];
+  for (std::size_t j = 0; j < keys.size(); ++j) EXPECT_TRUE(near_truth(one.values[j], truth[j])) << keys[j];
 }
 
 // Friction and drag act only once the cone touches: a trace cut before cone contact cannot see them.
@@ -233,6 +220,173 @@ TEST(Calibration, AValueNothingMeasuredRespondsToIsFlagged) {
                      {0.1, 1.2});
   EXPECT_TRUE(any_warning_has(r, "nothing in these traces responds to cone.friction_dynamic")) << warnings_of(r);
   EXPECT_FALSE(any_warning_has(r, "responds to actuator.apply_orifice_diameter_mm")) << warnings_of(r);
+}
+
+// No noise given: a first fit with a guess, the standard deviations from its residuals, a second fit.
+TEST(Calibration, NoiseNotGivenIsEstimatedFromTheResidualsAndTheValuesStillFound) {
+  const fs::path dir = test::scratch_dir("calibration_noise");
+  const std::string csv = synthetic_trace(with_values(kConstantDrag, kFourKeys, kTruth), 21, kThreeChannels);
+  const auto r = fit(dir, {trace_of(csv, {}, false)}, kThreeChannels, kFourKeys, {0.09, 1.3, 11.0, 2.2});
+  ASSERT_EQ(r.status, optim::FitStatus::Converged) << r.message;
+  ASSERT_EQ(r.traces.size(), 1u);
+  for (const auto& c : r.traces[0].channels) {
+    EXPECT_TRUE(c.noise_estimated);
+    EXPECT_NEAR(c.noise_sd / noise_sd(c.channel), 1.0, 0.15) << common::name_of(c.channel); // ~120 samples: +-7 % at 1 sd
+  }
+  for (std::size_t j = 0; j < kFourKeys.size(); ++j) EXPECT_TRUE(near_truth(r.values[j], kTruth[j])) << kFourKeys[j];
+}
+
+// The rig's clock started 7 ms before the solenoid command: the offset is fitted with the rest.
+TEST(Calibration, TheRigsTimeOffsetIsFittedWithinThreeStandardErrors) {
+  const fs::path dir = test::scratch_dir("calibration_offset");
+  const std::vector<std::string> keys = {"cone.friction_dynamic", "actuator.solenoid_delay_ms"};
+  const std::vector<double> truth = {0.1, 10.0};
+  const std::string csv = synthetic_trace(with_values(kConstantDrag, keys, truth), 31, kThreeChannels, 7e-3);
+  const auto r = fit(dir, {trace_of(csv, {}, true, "fit_time_offset = true\ntime_offset_ms = 3.0\n")}, kThreeChannels, keys, {0.09, 12.0});
+  ASSERT_EQ(r.status, optim::FitStatus::Converged) << r.message;
+  ASSERT_EQ(r.values.size(), 3u);
+  EXPECT_EQ(r.values[2].key, "trace[1].time_offset_ms");
+  EXPECT_EQ(r.values[2].unit, "ms");
+  EXPECT_TRUE(near_truth(r.values[2], 7.0)) << r.values[2].value << " +- " << r.values[2].standard_error;
+  for (std::size_t j = 0; j < keys.size(); ++j) EXPECT_TRUE(near_truth(r.values[j], truth[j])) << keys[j];
+  EXPECT_NEAR(r.traces[0].time_offset_s, r.values[2].value * 1e-3, 1e-12);
+}
+
+// ---- bad input: exit 2, the file, line and column named, nothing written ------------------------
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+std::string joined(const std::vector<std::string>& lines) {
+  std::string out;
+  for (const auto& l : lines) out += l + "\n";
+  return out;
+}
+
+struct BadRun {
+  test::CliResult result;
+  bool out_written = false;
+};
+
+// `calibrate` (or `validate`) on a manifest of one trace with `csv`, asking for --out.
+BadRun run_on(const std::string& name, const std::string& csv, const std::string& manifest_extra = "", const std::string& args = "",
+              const std::string& command = "calibrate --fit cone.friction_dynamic") {
+  const fs::path dir = test::scratch_dir("calibration_input_" + name);
+  test::write_text(dir / "bad.csv", csv);
+  test::write_text(dir / "manifest.toml", "[[trace]]\nfile = \"bad.csv\"\n" + manifest_extra);
+  BadRun r;
+  r.result = test::run_cli(command + " --traces '" + (dir / "manifest.toml").string() + "' --out '" + (dir / "out").string() + "' " + args, dir);
+  r.out_written = fs::exists(dir / "out");
+  return r;
+}
+
+const std::string& good_csv() {
+  static const std::string csv = synthetic_trace(kConstantDrag, 41, kThreeChannels);
+  return csv;
+}
+
+void expect_refused(const BadRun& r, const std::string& where, const std::string& what) {
+  EXPECT_EQ(r.result.exit_code, 2) << r.result.err;
+  EXPECT_NE(r.result.err.find(where), std::string::npos) << r.result.err;
+  EXPECT_NE(r.result.err.find(what), std::string::npos) << r.result.err;
+  EXPECT_FALSE(r.out_written);
+}
+
+TEST(CalibrationInput, TimeThatDoesNotIncreaseNamesItsLineAndColumn) {
+  auto lines = lines_of(good_csv());
+  std::swap(lines[10], lines[11]); // rows 10 and 11: line 12 holds the earlier time
+  expect_refused(run_on("time", joined(lines), "set = [\"drag.model=constant\", \"operating.initial_slip_rad_s=-82.27\"]\n"), "bad.csv:12:1: time_s",
+                 "time does not increase");
+}
+
+TEST(CalibrationInput, NanInAChannelNamesItsLineColumnAndChannel) {
+  auto lines = lines_of(good_csv());
+  lines[5] = lines[5].substr(0, lines[5].rfind(',') + 1) + "nan"; // the slip of row 5
+  const std::size_t column = lines[5].rfind(',') + 2;
+  expect_refused(run_on("nan", joined(lines)), "bad.csv:6:" + std::to_string(column) + ": slip_rad_s", "'nan' is not a finite number");
+}
+
+TEST(CalibrationInput, MissingTimeColumnIsNamed) {
+  auto lines = lines_of(good_csv());
+  lines[0].replace(0, 6, "t");
+  expect_refused(run_on("no_time", joined(lines)), "bad.csv:1: time_s", "no time_s column");
+}
+
+TEST(CalibrationInput, APositionInMillimetresGetsTheUnitSlipHint) {
+  auto lines = lines_of(good_csv());
+  std::ostringstream mm;
+  mm << lines[0] << "\n";
+  for (std::size_t k = 1; k < lines.size(); ++k) { // the sleeve position times 1000
+    const std::size_t a = lines[k].find(','), b = lines[k].find(',', a + 1);
+    mm << lines[k].substr(0, a + 1) << common::shortest_number(std::stod(lines[k].substr(a + 1, b - a - 1)) * 1000) << lines[k].substr(b) << "\n";
+  }
+  const BadRun r = run_on("mm", mm.str());
+  expect_refused(r, "bad.csv:", "millimetres where metres are expected");
+  EXPECT_NE(r.result.err.find("sleeve_position_m"), std::string::npos);
+}
+
+TEST(CalibrationInput, ApplyPressureInBarGetsTheUnitSlipHint) {
+  auto lines = lines_of(good_csv());
+  std::ostringstream bar;
+  bar << lines[0] << "\n";
+  for (std::size_t k = 1; k < lines.size(); ++k) { // p1 divided by 1e5
+    const std::size_t a = lines[k].find(','), b = lines[k].find(',', a + 1), c = lines[k].find(',', b + 1);
+    bar << lines[k].substr(0, b + 1) << common::shortest_number(std::stod(lines[k].substr(b + 1, c - b - 1)) / 1e5) << lines[k].substr(c) << "\n";
+  }
+  expect_refused(run_on("bar", bar.str()), "bad.csv:2: p1_pa", "bar or MPa where pascals are expected");
+}
+
+TEST(CalibrationInput, FewerThanTwentySamplesAreRefused) {
+  auto lines = lines_of(good_csv());
+  lines.resize(15);
+  expect_refused(run_on("short", joined(lines)), "bad.csv:15: time_s", "at least 20 are needed");
+}
+
+TEST(CalibrationInput, ATraceFarLongerThanTMaxIsRefused) {
+  std::ostringstream csv;
+  csv << "time_s,sleeve_position_m\n";
+  for (int k = 0; k < 30; ++k) csv << k * 0.1 << ",0.001\n"; // 2.9 s against t_max = 1 s
+  expect_refused(run_on("long", csv.str()), "bad.csv:31: time_s", "more than 2 x the case's t_max");
+}
+
+TEST(CalibrationInput, AnUnknownManifestKeyOrChannelIsNamedWithItsLine) {
+  expect_refused(run_on("manifest_key", good_csv(), "weight = { slip_rad_s = 2.0 }\n"), "manifest.toml:3:", "trace[1].weight: unknown key");
+  expect_refused(run_on("manifest_channel", good_csv(), "noise = { slip_rpm = 2.0 }\n"), "manifest.toml:3:", "trace[1].noise.slip_rpm: not a channel");
+  expect_refused(run_on("manifest_nan", good_csv(), "noise = { slip_rad_s = nan }\n"), "manifest.toml:3:", "outside the accepted range");
+}
+
+TEST(CalibrationInput, AMissingTraceFileIsNamed) {
+  const fs::path dir = test::scratch_dir("calibration_input_missing");
+  test::write_text(dir / "manifest.toml", "[[trace]]\nfile = \"absent.csv\"\n");
+  const auto r = test::run_cli("validate --traces '" + (dir / "manifest.toml").string() + "'", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("absent.csv"), std::string::npos) << r.err;
+}
+
+TEST(CalibrationInput, BadFitKeysAndOptionsExitTwo) {
+  const std::string drag = "set = [\"drag.model=constant\", \"operating.initial_slip_rad_s=-82.27\"]\n";
+  expect_refused(run_on("fit_unknown", good_csv(), drag, "", "calibrate --fit cone.friction"), "--fit: 'cone.friction'", "not a case key");
+  expect_refused(run_on("fit_nan", good_csv(), drag, "", "calibrate --fit cone.friction_dynamic=nan:0.2"), "--fit cone.friction_dynamic=nan:0.2",
+                 "not a finite number");
+  expect_refused(run_on("fit_order", good_csv(), drag, "", "calibrate --fit cone.friction_dynamic=0.2:0.1"), "--fit", "LOW < HIGH");
+  expect_refused(run_on("fit_text", good_csv(), drag, "", "calibrate --fit drag.model"), "--fit: 'drag.model'", "not a number key");
+  expect_refused(run_on("fit_shared", good_csv(), "set = [\"drag.model=constant\", \"operating.initial_slip_rad_s=-82.27\", \"drag.constant_nm=2\"]\n",
+                        "", "calibrate --fit drag.constant_nm"),
+                 "--fit drag.constant_nm", "a fitted value is shared by all");
+  expect_refused(run_on("loss_nan", good_csv(), drag, "--loss-scale nan"), "--loss-scale", "");
+  expect_refused(run_on("trace_set", good_csv(), "set = [\"cone.angle_deg=60\"]\n"), "manifest.toml:1:1: trace[1].set", "cone.angle_deg");
+}
+
+TEST(CalibrationInput, ColumnsThatAreNoChannelAreIgnoredWithANote) {
+  auto lines = lines_of(good_csv());
+  lines[0] += ",oil_temp_c";
+  for (std::size_t k = 1; k < lines.size(); ++k) lines[k] += ",40";
+  const BadRun r = run_on("ignored", joined(lines), "set = [\"drag.model=constant\", \"operating.initial_slip_rad_s=-82.27\"]\n", "", "validate");
+  EXPECT_EQ(r.result.exit_code, 0) << r.result.err;
+  EXPECT_NE(r.result.err.find("column 'oil_temp_c' is no channel of the model; ignored"), std::string::npos) << r.result.err;
 }
 
 } // namespace
