@@ -323,6 +323,15 @@ std::vector<std::string> Calibration::notes() const {
 }
 
 std::vector<TraceComparison> Calibration::validate() const {
+  // A rig's trigger is the trace's, not the model's: where the manifest says to fit it, the
+  // offsets alone are fitted (no case value), and the comparison is made there.
+  const bool any_offset = std::any_of(manifest_.traces.begin(), manifest_.traces.end(), [](const TraceEntry& e) { return e.fit_time_offset; });
+  if (any_offset) {
+    CalibrationOptions offsets_only;
+    CalibrationResult r = calibrate(offsets_only);
+    for (std::size_t i = 0; i < r.traces.size(); ++i) r.traces[i].time_offset_fitted = manifest_.traces[i].fit_time_offset;
+    return r.traces;
+  }
   std::vector<TraceComparison> out;
   for (std::size_t i = 0; i < traces_.size(); ++i) {
     std::vector<std::string> all = set_;
@@ -333,7 +342,8 @@ std::vector<TraceComparison> Calibration::validate() const {
 }
 
 std::unique_ptr<CalibrationProblem> Calibration::problem_for(const std::vector<FitKey>& fit) const {
-  if (fit.empty()) throw std::invalid_argument("--fit: name at least one case key to fit");
+  const bool any_offset = std::any_of(manifest_.traces.begin(), manifest_.traces.end(), [](const TraceEntry& e) { return e.fit_time_offset; });
+  if (fit.empty() && !any_offset) throw std::invalid_argument("--fit: name at least one case key to fit");
   const cases::CaseSet base = source_.resolve(set_);
   model::Case start_case = base.gear(manifest_.traces.front().gear.value_or(base.default_gear));
   std::vector<optim::Variable> vars;
@@ -488,6 +498,7 @@ CalibrationResult Calibration::calibrate(const CalibrationOptions& options) cons
     out.overrides = problem.overrides_at(fit.x);
     for (std::size_t i = 0; i < traces_.size(); ++i) {
       TraceComparison tc = problem.compare(fit.x, i);
+      tc.time_offset_fitted = manifest_.traces[i].fit_time_offset;
       for (std::size_t c = 0; c < tc.channels.size(); ++c) {
         tc.channels[c].noise_sd = weights[i].sd[c];
         tc.channels[c].noise_estimated = weights[i].estimated[c] != 0;

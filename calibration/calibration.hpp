@@ -52,6 +52,7 @@ struct TraceComparison {
   int gear = 0;
   std::string outcome;                ///< the simulated engagement's
   double time_offset_s = 0;
+  bool time_offset_fitted = false;
   std::vector<ChannelComparison> channels;
   std::vector<PhaseEndComparison> phase_ends;
   std::optional<double> phase_tolerance_s;
@@ -100,7 +101,8 @@ class Calibration {
   /// The weighted residuals of the first stage (noise given, or 1 % of each channel's span) as
   /// the least-squares interface sees them: for measuring other solvers on the same problem.
   std::unique_ptr<optim::LeastSquaresProblem> least_squares_problem(const std::vector<FitKey>& fit) const;
-  /// Every trace compared with the case as it is.
+  /// Every trace compared with the case as it is (the time offsets the manifest marks
+  /// fit_time_offset fitted alone: the rig's trigger is no case value).
   std::vector<TraceComparison> validate() const;
 
   const Manifest& manifest() const { return manifest_; }

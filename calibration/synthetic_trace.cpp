@@ -1,6 +1,8 @@
 #include "calibration/synthetic_trace.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 #include <sstream>
@@ -45,8 +47,12 @@ std::string synthetic_trace_csv(const model::Case& c, const std::vector<Channel>
   const double end_s = probe.simulate().end_time_s;
   model::SimulationOptions sampling;
   sampling.record_trace = true;
-  for (long k = 0; static_cast<double>(k) / options.rate_hz <= end_s + options.tail_s && k < static_cast<long>(kMaxSamples); ++k)
-    sampling.sample_times_s.push_back(static_cast<double>(k) / options.rate_hz);
+  // On the rig's clock from its zero: before the command the state is the initial one.
+  std::vector<double> rig_times;
+  for (long k = 0; static_cast<double>(k) / options.rate_hz <= end_s + options.tail_s + options.rig_offset_s && k < static_cast<long>(kMaxSamples); ++k) {
+    rig_times.push_back(static_cast<double>(k) / options.rate_hz);
+    sampling.sample_times_s.push_back(std::max(0.0, rig_times.back() - options.rig_offset_s));
+  }
   model::EngagementSimulator simulator(c, *drag, sampling);
   const model::EngagementResult r = simulator.simulate();
   Normal normal(options.seed);
@@ -54,12 +60,15 @@ std::string synthetic_trace_csv(const model::Case& c, const std::vector<Channel>
   os << "time_s";
   for (Channel ch : channels) os << "," << common::name_of(ch);
   os << "\n";
-  for (const model::TraceSample& s : r.trace) {
-    os << common::shortest_number(s.t_s + options.rig_offset_s);
+  for (std::size_t k = 0; k < r.trace.size(); ++k) {
+    const model::TraceSample& s = r.trace[k];
+    os << common::shortest_number(rig_times[k]);
     for (Channel ch : channels) {
       const auto sd = options.noise_sd.find(ch);
       const double noise = sd == options.noise_sd.end() ? 0.0 : sd->second * normal();
-      os << "," << common::shortest_number(spec_of(ch).simulated(s) + noise);
+      char digits[32]; // six significant digits, as a rig's logger writes them (far finer than the noise)
+      std::snprintf(digits, sizeof digits, "%.6g", spec_of(ch).simulated(s) + noise);
+      os << "," << digits;
     }
     os << "\n";
   }

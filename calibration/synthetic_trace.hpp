@@ -17,7 +17,7 @@ struct SyntheticTraceOptions {
   unsigned seed = 1;
   double rate_hz = 1000;
   double tail_s = 5e-3;      ///< samples after the engagement's end (the end state held)
-  double rig_offset_s = 0;   ///< added to the time column: the rig's clock started this long before the command
+  double rig_offset_s = 0;   ///< the rig's clock started this long before the command (its samples from its zero)
 };
 
 /// time_s, then `channels`: the CSV a rig would record of the case's engagement. The noise is

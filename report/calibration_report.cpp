@@ -36,6 +36,7 @@ nlohmann::json trace_comparison_json(const calibration::TraceComparison& t) {
   j["gear"] = t.gear;
   j["outcome"] = t.outcome;
   j["time_offset_ms"] = t.time_offset_s * 1e3;
+  j["time_offset_fitted"] = t.time_offset_fitted;
   j["channels"] = nlohmann::json::array();
   for (const auto& c : t.channels)
     j["channels"].push_back({{"channel", channel_name(c.channel)},
@@ -102,7 +103,7 @@ nlohmann::json calibration_json(const calibration::CalibrationResult& r) {
 
 std::string trace_comparison_text(const calibration::TraceComparison& t) {
   std::ostringstream os;
-  os << "trace " << t.source << " (gear " << t.gear << ", simulated " << t.outcome << ", time offset " << g(t.time_offset_s * 1e3) << " ms)"
+  os << "trace " << t.source << " (gear " << t.gear << ", simulated " << t.outcome << ", time offset " << g(t.time_offset_s * 1e3) << " ms" << (t.time_offset_fitted ? ", fitted" : "") << ")"
      << (t.within_tolerance() ? "" : "  OUTSIDE TOLERANCE") << "\n";
   for (const auto& c : t.channels) {
     const std::string unit(calibration::spec_of(c.channel).unit);

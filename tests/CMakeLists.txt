@@ -37,6 +37,7 @@ endif()
 target_include_directories(syncopt_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(syncopt_tests PRIVATE
   SYNCOPT_CASES_DIR="${SYNCOPT_CASES_DIR}"
+  SYNCOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SYNCOPT_EXE="$<TARGET_FILE:syncopt>")
 target_link_libraries(syncopt_tests PRIVATE syncopt_app GTest::gtest_main syncopt_warnings)
 add_dependencies(syncopt_tests syncopt)

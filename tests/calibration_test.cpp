@@ -3,6 +3,7 @@
 // the intervals' coverage over 40 seeds; identifiability flags; every bad trace refused.
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -250,6 +251,41 @@ TEST(Calibration, TheRigsTimeOffsetIsFittedWithinThreeStandardErrors) {
   EXPECT_TRUE(near_truth(r.values[2], 7.0)) << r.values[2].value << " +- " << r.values[2].standard_error;
   for (std::size_t j = 0; j < keys.size(); ++j) EXPECT_TRUE(near_truth(r.values[j], truth[j])) << keys[j];
   EXPECT_NEAR(r.traces[0].time_offset_s, r.values[2].value * 1e-3, 1e-12);
+}
+
+// ---- the shipped example (README "Calibration") ----------------------------------------------
+
+const fs::path kExampleDir = fs::path(SYNCOPT_SOURCE_DIR) / "tests" / "data" / "calibration";
+
+// What its manifest says it is: the bundled case with the "rig's" three values, 1 kHz, a clock
+// started 5 ms early, seed 2026.
+std::string example_trace() {
+  const cases::CaseSet rig = cases::load_case_file(kPaperCase, {"cone.friction_dynamic=0.092", "actuator.apply_orifice_diameter_mm=1.1",
+                                                                 "actuator.solenoid_delay_ms=12"});
+  calibration::SyntheticTraceOptions options;
+  for (Channel ch : kThreeChannels) options.noise_sd[ch] = noise_sd(ch);
+  options.seed = 2026;
+  options.rig_offset_s = 5e-3;
+  return calibration::synthetic_trace_csv(rig.gear(rig.default_gear), kThreeChannels, options);
+}
+
+TEST(Calibration, TheShippedExampleTraceIsTheSyntheticTraceItsManifestDescribes) {
+  if (std::getenv("SYNCOPT_REGENERATE_EXAMPLES") != nullptr) test::write_text(kExampleDir / "example_trace.csv", example_trace());
+  EXPECT_EQ(test::read_text(kExampleDir / "example_trace.csv"), example_trace());
+}
+
+TEST(Calibration, TheExampleIsOutsideItsTolerancesBeforeTheFitAndWithinAfter) {
+  const calibration::Calibration cal(cases::CaseSource::from_file(kPaperCase), {}, calibration::read_manifest(kExampleDir / "manifest.toml"));
+  for (const auto& t : cal.validate()) EXPECT_FALSE(t.within_tolerance());
+  calibration::CalibrationOptions options;
+  for (const char* k : {"cone.friction_dynamic", "actuator.apply_orifice_diameter_mm", "actuator.solenoid_delay_ms"})
+    options.fit.push_back(calibration::parse_fit_key(k));
+  const auto r = cal.calibrate(options);
+  ASSERT_EQ(r.status, optim::FitStatus::Converged) << r.message;
+  const std::vector<double> rig = {0.092, 1.1, 12.0, 5.0};
+  ASSERT_EQ(r.values.size(), rig.size());
+  for (std::size_t j = 0; j < rig.size(); ++j) EXPECT_TRUE(near_truth(r.values[j], rig[j])) << r.values[j].key << " = " << r.values[j].value;
+  for (const auto& t : r.traces) EXPECT_TRUE(t.within_tolerance()) << t.source;
 }
 
 // ---- bad input: exit 2, the file, line and column named, nothing written ------------------------

@@ -60,12 +60,14 @@ std::string without_trailing_spaces(const std::string& text) {
   return out;
 }
 
-// A directory laid out like the repository for the README's commands: its cases/ and
-// build/release/apps/syncopt.
+// A directory laid out like the repository for the README's commands: its cases/, tests/data/
+// and build/release/apps/syncopt.
 fs::path repository_like(const std::string& name) {
   const fs::path repo = fs::path(SYNCOPT_CASES_DIR).parent_path();
   const fs::path dir = test::scratch_dir(name);
   fs::create_directory_symlink(repo / "cases", dir / "cases");
+  fs::create_directories(dir / "tests");
+  fs::create_directory_symlink(repo / "tests" / "data", dir / "tests" / "data");
   fs::create_directories(dir / "build" / "release" / "apps");
   fs::create_symlink(SYNCOPT_EXE, dir / "build" / "release" / "apps" / "syncopt");
   return dir;
@@ -111,6 +113,15 @@ TEST(Readme, SpeedSectionsMethodExamplePrintsWhatItShows) {
   ASSERT_GE(steps.size(), 1u) << "README.md's Speed section shows solver.method with its output";
   const fs::path dir = repository_like("readme_speed");
   EXPECT_EQ(run_steps(steps, dir), static_cast<int>(steps.size()));
+  fs::remove_all(dir);
+}
+
+TEST(Readme, CalibrationSectionsExamplePrintsWhatItShows) {
+  const std::vector<Step> steps = steps_of(section(readme_text(), "Calibration: the model against your rig"));
+  ASSERT_EQ(steps.size(), 3u) << "README.md's Calibration section: validate, calibrate, validate the calibrated case";
+  const fs::path dir = repository_like("readme_calibration");
+  EXPECT_EQ(run_steps(steps, dir), 3);
+  EXPECT_TRUE(fs::exists(dir / "calibrated" / "calibrated.toml"));
   fs::remove_all(dir);
 }
 
