@@ -20,6 +20,16 @@ std::string file_stem(const std::string& source, std::size_t index) {
   return "trace" + std::to_string(index + 1) + "_" + std::filesystem::path(source).stem().string();
 }
 
+// Per trace its overlay as data and as figures.
+void add_overlays(OutputFiles& files, const std::vector<calibration::TraceComparison>& traces) {
+  if (!traces.empty()) std::cerr << "plotting with gnuplot...\n";
+  for (std::size_t i = 0; i < traces.size(); ++i) {
+    const std::string stem = file_stem(traces[i].source, i) + "_overlay";
+    files.add(stem + ".csv", report::overlay_csv(traces[i]));
+    for (const auto& f : report::overlay_figures(traces[i], stem)) files.add(f.name, f.content);
+  }
+}
+
 } // namespace
 
 int run_calibrate(const CommonOptions& options, const CalibrateOptions& cli) {
@@ -59,7 +69,7 @@ int run_calibrate(const CommonOptions& options, const CalibrateOptions& cli) {
     files.add("calibration.json", json.dump(2) + "\n");
     files.add("calibration.txt", report::calibration_text(r));
     files.add("calibrated.toml", report::calibrated_case_toml(cases::case_to_toml(fitted.gear(gear)), r));
-    for (std::size_t i = 0; i < r.traces.size(); ++i) files.add(file_stem(r.traces[i].source, i) + "_overlay.csv", report::overlay_csv(r.traces[i]));
+    add_overlays(files, r.traces);
     const auto written = files.commit();
     std::cerr << "wrote " << written.size() << " files to " << options.out_dir << "\n";
   }
@@ -88,7 +98,7 @@ int run_validate(const CommonOptions& options, const std::string& manifest) {
   if (!options.out_dir.empty()) {
     OutputFiles files(options.out_dir);
     files.add("validation.json", json.dump(2) + "\n");
-    for (std::size_t i = 0; i < traces.size(); ++i) files.add(file_stem(traces[i].source, i) + "_overlay.csv", report::overlay_csv(traces[i]));
+    add_overlays(files, traces);
     const auto written = files.commit();
     std::cerr << "wrote " << written.size() << " files to " << options.out_dir << "\n";
   }

@@ -1,6 +1,7 @@
 #include "report/calibration_report.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <sstream>
 
@@ -205,6 +206,60 @@ std::string overlay_csv(const calibration::TraceComparison& t) {
     os << "\n";
   }
   return os.str();
+}
+
+std::vector<Figure> overlay_figures(const calibration::TraceComparison& t, const std::string& stem) {
+  if (t.channels.empty() || t.time_s.empty()) return {};
+  // Each channel in the unit an engineer reads it in.
+  struct Shown {
+    std::string label;
+    double factor;
+  };
+  auto shown = [](Channel c) -> Shown {
+    switch (c) {
+      case Channel::SleevePosition: return {"sleeve position [mm]", 1e3};
+      case Channel::P1: return {"P1 apply [bar]", 1e-5};
+      case Channel::P2: return {"P2 vented [bar]", 1e-5};
+      case Channel::GearSpeed: return {"gear speed [rad/s]", 1};
+      case Channel::Slip: return {"slip [rad/s]", 1};
+      case Channel::SleeveForce: return {"sleeve force [N]", 1};
+    }
+    return {"", 1};
+  };
+  const int n = static_cast<int>(t.channels.size());
+  const Canvas canvas{1000, 120 + 300 * n};
+  const std::string title = "measured and simulated: " + std::filesystem::path(t.source).filename().string() + " (gear " +
+                            std::to_string(t.gear) + ", time offset " + g(t.time_offset_s * 1e3, 4) + " ms)";
+  const std::string xmax = g(t.time_s.back() * 1e3 * 1.01, 6);
+  std::string script;
+  std::vector<std::string> outputs;
+  for (const std::string ext : {"svg", "png"}) {
+    outputs.push_back(stem + "." + ext);
+    script += begin_figure(stem, ext, canvas);
+    script += "set datafile separator ','\nset grid lc rgb '#bbbbbb'\nset xrange [0:" + xmax + "]\n";
+    script += "set lmargin 12\nset rmargin 4\nset key top left opaque font ',9'\n";
+    script += "set multiplot layout " + std::to_string(2 * n) + ",1 title " + gnuplot_quote(title) + " font ',11'\n";
+    for (int c = 0; c < n; ++c) {
+      const calibration::ChannelComparison& cc = t.channels[static_cast<std::size_t>(c)];
+      const Shown s = shown(cc.channel);
+      const std::string unit = s.label.substr(s.label.find('['));
+      if (c == 1) script += "set key off\n"; // the first panel's legend says it for all
+      const std::string k = g(s.factor, 10);
+      const int m = 2 + 3 * c;
+      script += "set ylabel " + gnuplot_quote(s.label) + "\nunset xlabel\n";
+      script += "plot 'overlay.csv' using ($1*1e3):($" + std::to_string(m) + "*" + k + ") every ::1 with points pt 7 ps 0.35 lc rgb '#777777' title 'measured', " +
+                "'' using ($1*1e3):($" + std::to_string(m + 1) + "*" + k + ") every ::1 with lines lw 2 lc rgb '#1f77b4' title 'simulated'\n";
+      script += "set ylabel " + gnuplot_quote("residual " + unit) + "\n";
+      script += "set label 1 " + gnuplot_quote("RMS " + g(cc.rms * s.factor, 3) + " " + unit.substr(1, unit.size() - 2)) +
+                " at graph 0.99, graph 0.88 right front font ',9'\n";
+      if (c == n - 1) script += "set xlabel 'time on the rig clock [ms]'\n";
+      script += "plot 'overlay.csv' using ($1*1e3):($" + std::to_string(m + 2) + "*" + k + ") every ::1 with points pt 7 ps 0.3 lc rgb '#d62728' notitle, " +
+                "0 with lines lc rgb '#444444' notitle\n";
+      script += "unset label 1\n";
+    }
+    script += "unset multiplot\nunset output\n";
+  }
+  return run_gnuplot(script, "overlay.csv", overlay_csv(t), outputs);
 }
 
 } // namespace syncopt::report

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "calibration/calibration.hpp"
+#include "report/gnuplot.hpp"
 
 namespace syncopt::report {
 
@@ -22,5 +23,9 @@ std::string calibrated_case_toml(const std::string& case_toml, const calibration
 
 /// time_s, then measured and simulated columns and their difference per channel.
 std::string overlay_csv(const calibration::TraceComparison& t);
+
+/// `stem`.svg and .png: per channel the measured samples and the simulated line, the residuals
+/// below, on one time axis (the rig's clock, ms); the title names the trace and its RMS errors.
+std::vector<Figure> overlay_figures(const calibration::TraceComparison& t, const std::string& stem);
 
 } // namespace syncopt::report

@@ -12,6 +12,7 @@
 
 #include "calibration/calibration.hpp"
 #include "calibration/synthetic_trace.hpp"
+#include "cases/case_loader.hpp"
 #include "common/text.hpp"
 #include "tests/support/run_cli.hpp"
 
@@ -286,6 +287,37 @@ TEST(Calibration, TheExampleIsOutsideItsTolerancesBeforeTheFitAndWithinAfter) {
   ASSERT_EQ(r.values.size(), rig.size());
   for (std::size_t j = 0; j < rig.size(); ++j) EXPECT_TRUE(near_truth(r.values[j], rig[j])) << r.values[j].key << " = " << r.values[j].value;
   for (const auto& t : r.traces) EXPECT_TRUE(t.within_tolerance()) << t.source;
+}
+
+TEST(Calibration, CalibrateOutWritesALoadableCaseTheJsonAndEachTracesOverlay) {
+  const fs::path dir = test::scratch_dir("calibration_out");
+  const std::string manifest = (kExampleDir / "manifest.toml").string();
+  const auto r = test::run_cli("calibrate --json --traces '" + manifest + "' --fit cone.friction_dynamic --fit actuator.apply_orifice_diameter_mm "
+                               "--fit actuator.solenoid_delay_ms --out '" + (dir / "out").string() + "'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto json = nlohmann::json::parse(r.out);
+  EXPECT_EQ(json.at("status"), "converged");
+  ASSERT_EQ(json.at("values").size(), 4u);
+  EXPECT_EQ(json.at("values")[0].at("key"), "cone.friction_dynamic");
+  EXPECT_EQ(json.at("correlation").at("matrix").size(), 4u);
+  EXPECT_TRUE(json.contains("provenance"));
+  EXPECT_EQ(test::without_provenance(test::read_text(dir / "out" / "calibration.json")), test::without_provenance(r.out));
+  // The calibrated case: loadable, the fitted value on its line with its interval.
+  const std::string toml = test::read_text(dir / "out" / "calibrated.toml");
+  EXPECT_NE(toml.find("friction_dynamic = "), std::string::npos);
+  EXPECT_NE(toml.find("# fitted: "), std::string::npos) << toml;
+  const cases::CaseSet calibrated = cases::load_case_file(dir / "out" / "calibrated.toml");
+  EXPECT_DOUBLE_EQ(calibrated.gear(4).cone.friction_dynamic, json.at("values")[0].at("value").get<double>());
+  // The overlay: data always, figures where gnuplot is.
+  const std::string overlay = test::read_text(dir / "out" / "trace1_example_trace_overlay.csv");
+  EXPECT_EQ(overlay.substr(0, overlay.find('\n')),
+            "time_s,measured_sleeve_position_m,simulated_sleeve_position_m,residual_sleeve_position_m,measured_p1_pa,simulated_p1_pa,"
+            "residual_p1_pa,measured_slip_rad_s,simulated_slip_rad_s,residual_slip_rad_s");
+  if (std::system("command -v gnuplot > /dev/null 2>&1") == 0) {
+    const std::string svg = test::read_text(dir / "out" / "trace1_example_trace_overlay.svg");
+    for (const char* label : {"sleeve position [mm]", "residual [mm]", "P1 apply [bar]", "slip [rad/s]", "time on the rig clock [ms]", "measured"})
+      EXPECT_NE(svg.find(label), std::string::npos) << label;
+  }
 }
 
 // ---- bad input: exit 2, the file, line and column named, nothing written ------------------------
