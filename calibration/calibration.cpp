@@ -29,6 +29,9 @@ constexpr double kRelativeErrorWarning = 0.5;
 // 1e-8 it converges in 6 (docs/decisions.md, Calibration).
 constexpr double kComparisonRelativeTolerance = 1e-8;
 constexpr double kUnseenResponse = 1e-6;
+// Residual variance of a fit whose noise is given: 1 when the model fits; above 2 with hundreds
+// of residuals is far beyond chance (chi-square).
+constexpr double kLackOfFitVariance = 2.0;
 constexpr double kZ95 = 1.959963984540054; // two-sided 95 % of the normal distribution
 constexpr double kTimeOffsetRangeS = 0.05;
 
@@ -474,6 +477,15 @@ CalibrationResult Calibration::calibrate(const CalibrationOptions& options) cons
                                "p1_pa for the hydraulics), or fix it");
       }
   }
+  // The noise given and the residuals disagree: the model, or a value left out of the fit, does
+  // not reproduce the traces; the intervals are then scaled by the residuals, not the noise.
+  const bool all_noise_given = std::all_of(weights.begin(), weights.end(), [](const TraceWeights& w) {
+    return std::none_of(w.estimated.begin(), w.estimated.end(), [](char e) { return e != 0; });
+  });
+  if (all_noise_given && cov.residual_variance > kLackOfFitVariance)
+    out.warnings.push_back("the residuals are " + common::shortest_number(std::round(std::sqrt(cov.residual_variance) * 10) / 10) +
+                           " times the noise the manifest gives: the model, or a value not fitted, does not reproduce these traces "
+                           "(the intervals are widened by that factor); fit more values or question the model");
   if (cov.singular) {
     std::vector<std::string> involved;
     for (Eigen::Index j = 0; j < cov.weakest_direction.size(); ++j)

@@ -10,7 +10,7 @@ endif()
 pybind11_add_module(syncopt_python MODULE syncopt_module.cpp)
 set_target_properties(syncopt_python PROPERTIES OUTPUT_NAME syncopt LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_compile_definitions(syncopt_python PRIVATE SYNCOPT_PYTHON_VERSION="${PROJECT_VERSION}")
-target_link_libraries(syncopt_python PRIVATE syncopt_report syncopt_design syncopt_cases syncopt_model $<BUILD_INTERFACE:syncopt_warnings>)
+target_link_libraries(syncopt_python PRIVATE syncopt_report syncopt_calibration syncopt_design syncopt_cases syncopt_model $<BUILD_INTERFACE:syncopt_warnings>)
 # Debian's path for modules of any Python 3 (not the multiarch library directory).
 set(SYNCOPT_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING "where the module syncopt is installed, under the prefix")
 install(TARGETS syncopt_python LIBRARY DESTINATION ${SYNCOPT_PYTHON_INSTALL_DIR} COMPONENT python)

@@ -18,7 +18,10 @@
 #include <string>
 #include <vector>
 
+#include "calibration/calibration.hpp"
 #include "cases/number_text.hpp"
+#include "common/enum_names.hpp"
+#include "report/calibration_report.hpp"
 #include "parallel/work_pool.hpp"
 #include "cases/case_loader.hpp"
 #include "cases/case_writer.hpp"
@@ -317,6 +320,61 @@ py::list optimise(const cases::CaseSet& set, int gear, const std::string& solver
   return to_python(j["gears"]);
 }
 
+// Number options in the CLI's ranges (calibrate's --loss-scale, --max-iterations, --max-simulations).
+void check_range(const char* name, double v, double lo, double hi) {
+  if (!(v >= lo && v <= hi))
+    throw py::value_error(std::string(name) + " " + py::repr(py::float_(v)).cast<std::string>() + " is outside [" +
+                          py::repr(py::float_(lo)).cast<std::string>() + ", " + py::repr(py::float_(hi)).cast<std::string>() + "]");
+}
+
+calibration::Calibration calibration_of(const std::string& traces, const std::string& path, const py::dict& overrides) {
+  if (traces.empty()) throw py::value_error("traces: the manifest's path is empty");
+  const std::vector<std::string> sets = overrides_of(overrides);
+  py::gil_scoped_release free;
+  return calibration::Calibration(cases::CaseSource::from_file(case_path_or_default(path)), sets, calibration::read_manifest(traces));
+}
+
+py::object calibrate(const std::string& traces, const std::vector<std::string>& fit, const std::string& path, const py::dict& overrides,
+                     const std::string& loss, double loss_scale, int max_iterations, int max_simulations, int threads) {
+  check_range("loss_scale", loss_scale, 0.1, 100);
+  check_range("max_iterations", max_iterations, 1, 1000);
+  check_range("max_simulations", max_simulations, 10, 1000000);
+  if (fit.empty()) throw py::value_error("fit: name at least one case key to fit, e.g. ['cone.friction_dynamic']");
+  calibration::CalibrationOptions options;
+  for (const std::string& f : fit) options.fit.push_back(calibration::parse_fit_key(f));
+  options.solver.loss = common::choice_from<optim::RobustLoss>("loss", loss);
+  options.solver.loss_scale = loss_scale;
+  options.solver.max_iterations = max_iterations;
+  options.solver.max_evaluations = max_simulations;
+  options.solver.threads = worker_threads(threads);
+  const calibration::Calibration cal = calibration_of(traces, path, overrides);
+  parallel::CancelToken token;
+  options.solver.cancel = &token;
+  calibration::CalibrationResult r;
+  run_interruptibly(1, 1, [&](std::size_t) { r = cal.calibrate(options); }, &token);
+  nlohmann::json j = report::calibration_json(r);
+  j["manifest"] = traces;
+  j["case"] = case_path_or_default(path).string();
+  return to_python(j);
+}
+
+py::object validate(const std::string& traces, const std::string& path, const py::dict& overrides) {
+  const calibration::Calibration cal = calibration_of(traces, path, overrides);
+  std::vector<calibration::TraceComparison> compared;
+  run_interruptibly(1, 1, [&](std::size_t) { compared = cal.validate(); });
+  nlohmann::json j;
+  j["manifest"] = traces;
+  j["case"] = case_path_or_default(path).string();
+  bool within = true;
+  j["traces"] = nlohmann::json::array();
+  for (const auto& t : compared) {
+    within = within && t.within_tolerance();
+    j["traces"].push_back(report::trace_comparison_json(t));
+  }
+  j["within_tolerance"] = within;
+  return to_python(j);
+}
+
 } // namespace
 
 PYBIND11_MODULE(syncopt, m) {
@@ -382,6 +440,14 @@ PYBIND11_MODULE(syncopt, m) {
         py::arg("seed") = 1u, py::arg("alignments") = 8, py::arg("max_evaluations") = 300, py::arg("threads") = 0,
         "The fastest feasible geometry of each gear (or one): the gear objects of `syncopt optimise --json` "
         "(design, objective_s, margins, active constraints, the manufacturable design, ...).");
+  m.def("calibrate", &calibrate, py::arg("traces"), py::arg("fit"), py::arg("path") = "", py::arg("overrides") = py::dict(),
+        py::arg("loss") = "none", py::arg("loss_scale") = 3.0, py::arg("max_iterations") = 50, py::arg("max_simulations") = 5000,
+        py::arg("threads") = 0,
+        "Fits the case values `fit` (keys, or 'KEY=LOW:HIGH') to the traces of the manifest `traces`: the object of "
+        "`syncopt calibrate --json` (values with standard errors and 95 % intervals, correlation, warnings, per-trace "
+        "comparisons). The case: `path` (default: the bundled one) with `overrides`, as load_case takes them.");
+  m.def("validate", &validate, py::arg("traces"), py::arg("path") = "", py::arg("overrides") = py::dict(),
+        "The traces of the manifest `traces` against the case as it is: the object of `syncopt validate --json`.");
   m.def("drag_map", &drag_map, py::arg("case"), py::arg("gear") = 0, py::arg("oil_temps_c") = std::vector<double>{},
         py::arg("speeds") = 50, "A gear's drag map: the points of `syncopt dragmap --json` (defaults as there: the case's oil, 50 speeds).");
 }

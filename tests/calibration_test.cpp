@@ -289,6 +289,20 @@ TEST(Calibration, TheExampleIsOutsideItsTolerancesBeforeTheFitAndWithinAfter) {
   for (const auto& t : r.traces) EXPECT_TRUE(t.within_tolerance()) << t.source;
 }
 
+// The example's rig differs in three values: fitting two leaves residuals far above the noise.
+TEST(Calibration, ResidualsFarAboveTheGivenNoiseAreFlaggedAsALackOfFit) {
+  const calibration::Calibration cal(cases::CaseSource::from_file(kPaperCase), {}, calibration::read_manifest(kExampleDir / "manifest.toml"));
+  calibration::CalibrationOptions options;
+  for (const char* k : {"cone.friction_dynamic", "actuator.solenoid_delay_ms"}) options.fit.push_back(calibration::parse_fit_key(k));
+  const auto two = cal.calibrate(options);
+  EXPECT_GT(two.residual_variance, 2.0);
+  EXPECT_TRUE(any_warning_has(two, "times the noise the manifest gives")) << warnings_of(two);
+  options.fit.push_back(calibration::parse_fit_key("actuator.apply_orifice_diameter_mm"));
+  const auto three = cal.calibrate(options);
+  EXPECT_LT(three.residual_variance, 1.3);
+  EXPECT_FALSE(any_warning_has(three, "times the noise")) << warnings_of(three);
+}
+
 TEST(Calibration, CalibrateOutWritesALoadableCaseTheJsonAndEachTracesOverlay) {
   const fs::path dir = test::scratch_dir("calibration_out");
   const std::string manifest = (kExampleDir / "manifest.toml").string();

@@ -101,6 +101,40 @@ class Batches(unittest.TestCase):
                          syncopt.simulate(dct6, gear=4)["total_time_s"])
 
 
+class Calibration(unittest.TestCase):
+    """Issue 25: syncopt.calibrate and syncopt.validate give the CLI's results."""
+
+    MANIFEST = os.path.join(os.path.dirname(CASES), "tests", "data", "calibration", "manifest.toml")
+    FIT = ["cone.friction_dynamic", "actuator.apply_orifice_diameter_mm", "actuator.solenoid_delay_ms"]
+
+    def test_calibrate_equals_the_clis_fit(self):
+        fit = syncopt.calibrate(self.MANIFEST, self.FIT, threads=1)
+        args = ["calibrate", "--traces", self.MANIFEST, "--threads", "1"]
+        for key in self.FIT:
+            args += ["--fit", key]
+        cli = cli_json(*args)
+        for key in ("status", "iterations", "simulations", "cost", "values", "correlation", "warnings", "overrides", "traces"):
+            self.assertEqual(fit[key], cli[key], key)
+        self.assertAlmostEqual(fit["values"][0]["value"], 0.092, delta=3 * fit["values"][0]["standard_error"])
+
+    def test_validate_equals_the_clis_verdict(self):
+        verdict = syncopt.validate(self.MANIFEST)
+        cli = subprocess.run([CLI, "validate", "--traces", self.MANIFEST, "--json"], capture_output=True, text=True)
+        self.assertEqual(cli.returncode, 1)  # the bundled case is outside the example's tolerances
+        self.assertEqual(verdict["within_tolerance"], False)
+        self.assertEqual(verdict["traces"], json.loads(cli.stdout)["traces"])
+
+    def test_bad_arguments_raise(self):
+        with self.assertRaises(ValueError):
+            syncopt.calibrate(self.MANIFEST, ["cone.friction"])
+        with self.assertRaises(ValueError):
+            syncopt.calibrate(self.MANIFEST, self.FIT, loss="l1")
+        with self.assertRaises(ValueError):
+            syncopt.calibrate(self.MANIFEST, self.FIT, loss_scale=float("nan"))
+        with self.assertRaises(syncopt.CaseError):
+            syncopt.validate(os.path.join(CASES, "absent_manifest.toml"))
+
+
 class Optimisation(unittest.TestCase):
     def test_optimise_equals_the_clis_optimum(self):
         args = dict(gear=4, solver="nlopt", max_evaluations=40)
