@@ -20,14 +20,20 @@ std::string file_stem(const std::string& source, std::size_t index) {
   return "trace" + std::to_string(index + 1) + "_" + std::filesystem::path(source).stem().string();
 }
 
-// Per trace its overlay as data and as figures.
-void add_overlays(OutputFiles& files, const std::vector<calibration::TraceComparison>& traces) {
+// Per trace its overlay as data and as figures; returns each trace's SVG and its file name.
+std::pair<std::vector<std::string>, std::vector<std::string>> add_overlays(OutputFiles& files,
+                                                                           const std::vector<calibration::TraceComparison>& traces) {
   if (!traces.empty()) std::cerr << "plotting with gnuplot...\n";
+  std::vector<std::string> svgs(traces.size()), names(traces.size());
   for (std::size_t i = 0; i < traces.size(); ++i) {
     const std::string stem = file_stem(traces[i].source, i) + "_overlay";
     files.add(stem + ".csv", report::overlay_csv(traces[i]));
-    for (const auto& f : report::overlay_figures(traces[i], stem)) files.add(f.name, f.content);
+    for (const auto& f : report::overlay_figures(traces[i], stem)) {
+      if (f.name == stem + ".svg") svgs[i] = f.content, names[i] = f.name;
+      files.add(f.name, f.content);
+    }
   }
+  return {svgs, names};
 }
 
 } // namespace
@@ -69,7 +75,10 @@ int run_calibrate(const CommonOptions& options, const CalibrateOptions& cli) {
     files.add("calibration.json", json.dump(2) + "\n");
     files.add("calibration.txt", report::calibration_text(r));
     files.add("calibrated.toml", report::calibrated_case_toml(cases::case_to_toml(fitted.gear(gear)), r));
-    add_overlays(files, r.traces);
+    const auto [svgs, names] = add_overlays(files, r.traces);
+    const report::Document doc = report::calibration_document(r, base.source, cli.manifest, svgs, names, report::provenance_of(base));
+    files.add("report.md", report::to_markdown(doc));
+    files.add("report.html", report::to_html(doc));
     const auto written = files.commit();
     std::cerr << "wrote " << written.size() << " files to " << options.out_dir << "\n";
   }
@@ -98,7 +107,7 @@ int run_validate(const CommonOptions& options, const std::string& manifest) {
   if (!options.out_dir.empty()) {
     OutputFiles files(options.out_dir);
     files.add("validation.json", json.dump(2) + "\n");
-    add_overlays(files, traces);
+    (void)add_overlays(files, traces);
     const auto written = files.commit();
     std::cerr << "wrote " << written.size() << " files to " << options.out_dir << "\n";
   }

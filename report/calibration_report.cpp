@@ -262,4 +262,119 @@ std::vector<Figure> overlay_figures(const calibration::TraceComparison& t, const
   return run_gnuplot(script, "overlay.csv", overlay_csv(t), outputs);
 }
 
+Document calibration_document(const calibration::CalibrationResult& r, const std::string& case_source, const std::string& manifest,
+                              const std::vector<std::string>& figure_svgs, const std::vector<std::string>& figure_files,
+                              const Provenance& p) {
+  Document doc;
+  doc.title = "syncopt calibration report: " + case_source;
+  doc.style = std::string(report_stylesheet());
+  const bool trusted = r.status == optim::FitStatus::Converged && r.warnings.empty();
+
+  Section banner;
+  banner.id = "verdict";
+  banner.css = std::string("banner ") + (trusted ? "pass" : "fail");
+  banner.level = 1;
+  banner.title = {plain("Calibration report")};
+  banner.blocks.push_back(paragraph({plain("Case "), code(case_source), plain(" fitted to the " + std::to_string(r.traces.size()) +
+                                                                              " trace(s) of "),
+                                     code(manifest)}));
+  banner.blocks.push_back(paragraph({bold("Fit: " + common::name_of(r.status) + (r.warnings.empty() ? ", no warnings" : ", " +
+                                                                                   std::to_string(r.warnings.size()) + " warning(s)"))},
+                                    "verdict"));
+  banner.blocks.push_back(paragraph({plain(std::to_string(r.iterations) + " iterations, " + std::to_string(r.evaluations) +
+                                           " simulations; cost " + g(r.initial_cost) + " -> " + g(r.cost) + " over " +
+                                           std::to_string(r.residual_count) + " residuals (residual variance " + g(r.residual_variance, 3) +
+                                           ": 1 when the traces' noise is what the manifest says)")}));
+  doc.sections.push_back(banner);
+
+  Section values;
+  values.id = "values";
+  values.title = {plain("Fitted values")};
+  values.page_break = false;
+  std::vector<std::vector<Cell>> rows;
+  for (const auto& v : r.values)
+    rows.push_back({text_cell({code(v.key)}), text_cell(v.unit), number_cell(g(v.start)), number_cell(g(v.value, 6)),
+                    number_cell(g(v.standard_error, 3)), number_cell("[" + g(v.low95, 6) + ", " + g(v.high95, 6) + "]"),
+                    number_cell("[" + g(v.lower) + ", " + g(v.upper) + "]", v.at_bound ? "bad" : "")});
+  values.blocks.push_back(table({text_cell("value"), text_cell("unit"), number_cell("start"), number_cell("fitted"), number_cell("std. error"),
+                                 number_cell("95 % interval"), number_cell("bounds")},
+                                rows));
+  values.blocks.push_back(paragraph({plain("The intervals are +-1.96 standard errors of the Gauss-Newton covariance scaled by the residual "
+                                           "variance. The fitted case values as overrides: ")}));
+  std::vector<std::string> sets;
+  for (const auto& o : r.overrides) sets.push_back("--set " + o);
+  values.blocks.push_back(code_block(sets.empty() ? std::vector<std::string>{"(none)"} : sets));
+  if (!r.warnings.empty()) {
+    std::vector<Spans> items;
+    for (const auto& w : r.warnings) items.push_back({plain(w)});
+    values.blocks.push_back(paragraph({bold("Before trusting these values:")}, "warning"));
+    values.blocks.push_back(bullets(items, "warning"));
+  }
+  if (r.values.size() > 1 && r.correlation.rows() == static_cast<Eigen::Index>(r.values.size())) {
+    values.blocks.push_back(heading({plain("Correlation")}));
+    std::vector<Cell> header = {text_cell("")};
+    for (const auto& v : r.values) header.push_back(text_cell({code(v.key)}));
+    std::vector<std::vector<Cell>> corr;
+    for (std::size_t a = 0; a < r.values.size(); ++a) {
+      std::vector<Cell> row = {text_cell({code(r.values[a].key)})};
+      for (std::size_t b = 0; b < r.values.size(); ++b) {
+        const double rho = r.correlation(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b));
+        std::ostringstream cell;
+        cell << std::fixed << std::setprecision(3) << rho;
+        row.push_back(number_cell(cell.str(), a != b && std::abs(rho) > 0.95 ? "bad" : (a != b && std::abs(rho) > 0.8 ? "tight" : "")));
+      }
+      corr.push_back(row);
+    }
+    values.blocks.push_back(table(header, corr));
+  }
+  doc.sections.push_back(values);
+
+  for (std::size_t i = 0; i < r.traces.size(); ++i) {
+    const auto& t = r.traces[i];
+    Section s;
+    s.id = "trace" + std::to_string(i + 1);
+    s.title = {plain("Trace " + std::to_string(i + 1) + ": "), code(t.source)};
+    s.blocks.push_back(paragraph({plain("Gear " + std::to_string(t.gear) + ", simulated " + t.outcome + ", time offset " +
+                                        g(t.time_offset_s * 1e3) + " ms" + (t.time_offset_fitted ? " (fitted)" : "") + "; " +
+                                        (t.within_tolerance() ? "within the manifest's tolerances" : "OUTSIDE the manifest's tolerances"))}));
+    std::vector<std::vector<Cell>> channels;
+    for (const auto& c : t.channels) {
+      const std::string unit(calibration::spec_of(c.channel).unit);
+      const bool ok = !c.tolerance || c.rms <= *c.tolerance;
+      channels.push_back({text_cell({code(channel_name(c.channel))}), number_cell(g(c.rms, 4) + " " + unit, c.tolerance ? (ok ? "ok" : "bad") : ""),
+                          number_cell(g(c.max_abs, 4) + " " + unit),
+                          number_cell(c.noise_sd > 0 ? g(c.noise_sd, 3) + " " + unit + (c.noise_estimated ? " (estimated)" : " (given)") : "-"),
+                          number_cell(c.tolerance ? g(*c.tolerance, 3) + " " + unit : "-")});
+    }
+    s.blocks.push_back(table({text_cell("channel"), number_cell("RMS error"), number_cell("largest"), number_cell("noise"), number_cell("tolerance")},
+                             channels));
+    std::vector<std::vector<Cell>> ends;
+    for (const auto& e : t.phase_ends) {
+      std::string diff = "-";
+      if (e.measured_s && e.simulated_s) diff = signed_g((*e.simulated_s - *e.measured_s) * 1e3, 3) + " ms";
+      ends.push_back({text_cell(e.what), number_cell(ms(e.measured_s)), number_cell(ms(e.simulated_s)), number_cell(diff)});
+    }
+    if (!ends.empty())
+      s.blocks.push_back(table({text_cell("phase end"), number_cell("measured"), number_cell("simulated"), number_cell("difference")}, ends));
+    if (i < figure_svgs.size() && !figure_svgs[i].empty())
+      s.blocks.push_back(figure(static_cast<int>(i + 1), figure_svgs[i], i < figure_files.size() ? figure_files[i] : "",
+                                {bold("Figure " + std::to_string(i + 1) + "."),
+                                 plain(" Measured samples (grey) and the calibrated model (blue) per channel, the residuals below, "
+                                       "on the rig's clock.")}));
+    doc.sections.push_back(s);
+  }
+
+  Section prov;
+  prov.id = "provenance";
+  prov.title = {plain("Provenance")};
+  prov.blocks.push_back(definitions({{text_cell("syncopt"), text_cell(p.version + ", commit " + p.git_commit)},
+                                     {text_cell("command line"), text_cell({code(p.command_line)})},
+                                     {text_cell("date (UTC)"), text_cell(p.date_utc)},
+                                     {text_cell("case SHA-256"), text_cell({code(p.case_sha256)})},
+                                     {text_cell("solver"), text_cell(optim::least_squares_version())}},
+                                    "prov"));
+  doc.sections.push_back(prov);
+  return doc;
+}
+
 } // namespace syncopt::report

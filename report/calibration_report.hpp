@@ -7,7 +7,9 @@
 #include <nlohmann/json.hpp>
 
 #include "calibration/calibration.hpp"
+#include "report/document.hpp"
 #include "report/gnuplot.hpp"
+#include "report/provenance.hpp"
 
 namespace syncopt::report {
 
@@ -27,5 +29,12 @@ std::string overlay_csv(const calibration::TraceComparison& t);
 /// `stem`.svg and .png: per channel the measured samples and the simulated line, the residuals
 /// below, on one time axis (the rig's clock, ms); the title names the trace and its RMS errors.
 std::vector<Figure> overlay_figures(const calibration::TraceComparison& t, const std::string& stem);
+
+/// The report of a calibration in check's format (report/document.hpp): the fitted values with
+/// their intervals, the warnings, the correlations, and per trace its errors, phase ends and
+/// overlay figure (`figures`: each trace's SVG, in trace order; empty without gnuplot).
+Document calibration_document(const calibration::CalibrationResult& r, const std::string& case_source, const std::string& manifest,
+                              const std::vector<std::string>& figure_svgs, const std::vector<std::string>& figure_files,
+                              const Provenance& provenance);
 
 } // namespace syncopt::report

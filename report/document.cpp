@@ -203,4 +203,37 @@ std::string to_html(const Document& d) {
   return os.str();
 }
 
+namespace {
+constexpr const char* kStyle = R"css(
+body{font-family:"DejaVu Sans",Arial,sans-serif;margin:2em auto;max-width:1100px;color:#111;line-height:1.35}
+h1{margin:0 0 .3em 0;font-size:1.6em}h2{border-bottom:2px solid #444;padding-bottom:.2em;margin-top:2em}
+table{border-collapse:collapse;margin:.8em 0;max-width:100%;display:block;overflow-x:auto}td,th{border:1px solid #999;padding:3px 7px;text-align:right;vertical-align:top}
+td{overflow-wrap:break-word}
+ul.toc{columns:2;margin:.3em 0}
+th{background:#eee}td.l,th.l{text-align:left}
+td.ok{background:#bfe5bf}td.tight{background:#f8e1a0}td.bad{background:#f4b6b6;font-weight:bold}
+.banner{border:3px solid;padding:.8em 1.2em;margin:1em 0;border-radius:4px}
+.banner.pass{border-color:#1a6b1a;background:#e6f4e6}.banner.fail{border-color:#c00000;background:#fdeaea}
+.banner .verdict{font-size:1.35em;font-weight:bold;margin:.2em 0}
+.warning{border-left:6px solid #d08000;background:#fff4dc;padding:.5em 1em;margin:1em 0}
+figure{margin:1.2em 0;break-inside:avoid;page-break-inside:avoid}figure svg{max-width:100%;height:auto;display:block}
+figcaption{font-size:.92em;color:#222;margin-top:.3em}figcaption b{color:#000}
+pre{font-size:.8em;background:#f6f6f6;padding:.6em;overflow-x:auto}
+dl.prov{display:grid;grid-template-columns:max-content 1fr;gap:.1em 1em}dl.prov dt{font-weight:bold}dl.prov dd{margin:0;font-family:monospace;word-break:break-all}
+@media print{
+  @page{size:A4;margin:14mm 12mm}
+  body{margin:0;max-width:none;font-size:9.5pt}
+  *{-webkit-print-color-adjust:exact;print-color-adjust:exact}
+  h2{break-before:page;page-break-before:always}
+  h2,h3{break-after:avoid;page-break-after:avoid}
+  table{font-size:8.5pt;display:table}
+  table,figure,.banner{break-inside:avoid;page-break-inside:avoid}
+  figure svg{max-height:112mm;width:auto;max-width:100%}figure.tall svg{max-height:235mm}
+  pre{white-space:pre-wrap}
+}
+)css";
+} // namespace
+
+std::string_view report_stylesheet() { return kStyle; }
+
 } // namespace syncopt::report

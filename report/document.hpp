@@ -4,6 +4,7 @@
 // the document; each renderer escapes it for its format.
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace syncopt::report {
@@ -73,6 +74,9 @@ struct Document {
   std::string style; ///< its stylesheet
   std::vector<Section> sections;
 };
+
+/// The stylesheet of every report syncopt writes (screen and A4 print).
+std::string_view report_stylesheet();
 
 std::string to_markdown(const Document& d);
 /// A self-contained page: figures inline (inline_svg), the stylesheet in the head.

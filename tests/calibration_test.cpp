@@ -327,7 +327,15 @@ TEST(Calibration, CalibrateOutWritesALoadableCaseTheJsonAndEachTracesOverlay) {
   EXPECT_EQ(overlay.substr(0, overlay.find('\n')),
             "time_s,measured_sleeve_position_m,simulated_sleeve_position_m,residual_sleeve_position_m,measured_p1_pa,simulated_p1_pa,"
             "residual_p1_pa,measured_slip_rad_s,simulated_slip_rad_s,residual_slip_rad_s");
+  // The report in check's format: the values table, each trace's section, provenance.
+  const std::string md = test::read_text(dir / "out" / "report.md");
+  for (const char* part : {"# Calibration report", "## Fitted values", "| `cone.friction_dynamic` |", "### Correlation", "## Trace 1:",
+                           "| cone_contact |", "## Provenance"})
+    EXPECT_NE(md.find(part), std::string::npos) << part;
+  const std::string html = test::read_text(dir / "out" / "report.html");
+  EXPECT_NE(html.find("<h2>Fitted values</h2>"), std::string::npos);
   if (std::system("command -v gnuplot > /dev/null 2>&1") == 0) {
+    EXPECT_NE(html.find("<svg"), std::string::npos); // the overlay inline
     const std::string svg = test::read_text(dir / "out" / "trace1_example_trace_overlay.svg");
     for (const char* label : {"sleeve position [mm]", "residual [mm]", "P1 apply [bar]", "slip [rad/s]", "time on the rig clock [ms]", "measured"})
       EXPECT_NE(svg.find(label), std::string::npos) << label;
