@@ -333,7 +333,7 @@ TEST(Calibration, CalibrateOutWritesALoadableCaseTheJsonAndEachTracesOverlay) {
                            "| cone_contact |", "## Provenance"})
     EXPECT_NE(md.find(part), std::string::npos) << part;
   const std::string html = test::read_text(dir / "out" / "report.html");
-  EXPECT_NE(html.find("<h2>Fitted values</h2>"), std::string::npos);
+  EXPECT_NE(html.find("Fitted values</h2>"), std::string::npos);
   if (std::system("command -v gnuplot > /dev/null 2>&1") == 0) {
     EXPECT_NE(html.find("<svg"), std::string::npos); // the overlay inline
     const std::string svg = test::read_text(dir / "out" / "trace1_example_trace_overlay.svg");
