@@ -3,7 +3,12 @@
 // the intervals' coverage over 40 seeds; identifiability flags; every bad trace refused.
 
 #include <cmath>
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
+#include <thread>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -340,6 +345,37 @@ TEST(Calibration, CalibrateOutWritesALoadableCaseTheJsonAndEachTracesOverlay) {
     for (const char* label : {"sleeve position [mm]", "residual [mm]", "P1 apply [bar]", "slip [rad/s]", "time on the rig clock [ms]", "measured"})
       EXPECT_NE(svg.find(label), std::string::npos) << label;
   }
+}
+
+// Ctrl-C during a fit: exit 130, the best point so far said as --set overrides, nothing written.
+TEST(Calibration, CtrlCDuringAFitSaysTheBestPointSoFarAndWritesNothing) {
+  const fs::path dir = test::scratch_dir("calibration_interrupt");
+  std::string manifest; // the example ten times: a fit of about two seconds
+  for (int i = 0; i < 10; ++i) manifest += "[[trace]]\nfile = '" + (kExampleDir / "example_trace.csv").string() + "'\ntime_offset_ms = 5.0\n";
+  test::write_text(dir / "manifest.toml", manifest);
+  const fs::path err = dir / "err.txt", out = dir / "out";
+  const pid_t child = ::fork();
+  if (child == 0) {
+    for (int s : {SIGINT, SIGTERM, SIGHUP}) ::signal(s, SIG_DFL);
+    std::freopen(err.c_str(), "w", stderr);
+    std::freopen("/dev/null", "w", stdout);
+    const std::string m = (dir / "manifest.toml").string();
+    ::execl(SYNCOPT_EXE, "syncopt", "calibrate", "--traces", m.c_str(), "--fit", "cone.friction_dynamic", "--fit",
+            "actuator.apply_orifice_diameter_mm", "--threads", "1", "--out", out.c_str(), static_cast<char*>(nullptr));
+    std::_Exit(127);
+  }
+  // Once the first iteration is reported, not after a guessed time.
+  for (int i = 0; i < 3000 && test::read_text(err).find("iteration 1,") == std::string::npos; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ::kill(child, SIGINT);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130) << test::read_text(err);
+  const std::string said = test::read_text(err);
+  EXPECT_NE(said.find("the best point so far (iteration "), std::string::npos) << said;
+  EXPECT_NE(said.find("--set cone.friction_dynamic="), std::string::npos) << said;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 // ---- bad input: exit 2, the file, line and column named, nothing written ------------------------
