@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <set>
 #include <stdexcept>
@@ -29,11 +30,21 @@ constexpr double kRelativeErrorWarning = 0.5;
 // 1e-8 it converges in 6 (docs/decisions.md, Calibration).
 constexpr double kComparisonRelativeTolerance = 1e-8;
 constexpr double kUnseenResponse = 1e-6;
+// Bounds on a fit's memory: the Jacobian is residuals x unknowns doubles (at most 160 MB).
+constexpr std::size_t kMaxFittedValues = 32;
+constexpr std::size_t kMaxResiduals = 500000;
 // Residual variance of a fit whose noise is given: 1 when the model fits; above 2 with hundreds
 // of residuals is far beyond chance (chi-square).
 constexpr double kLackOfFitVariance = 2.0;
 constexpr double kZ95 = 1.959963984540054; // two-sided 95 % of the normal distribution
 constexpr double kTimeOffsetRangeS = 0.05;
+
+// A number for a sentence: three significant digits.
+std::string brief(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", v);
+  return text;
+}
 
 std::string key_of_offset(std::size_t trace) { return "trace[" + std::to_string(trace + 1) + "].time_offset_ms"; }
 
@@ -384,11 +395,17 @@ std::unique_ptr<CalibrationProblem> Calibration::problem_for(const std::vector<F
                     e.time_offset_s * 1e3});
   }
 
+  if (vars.size() > kMaxFittedValues)
+    throw std::invalid_argument("the fit has " + std::to_string(vars.size()) + " unknowns (case values and time offsets); accepted at most " +
+                                std::to_string(kMaxFittedValues));
   auto problem = std::make_unique<CalibrationProblem>(source_, set_, manifest_, traces_, vars, keys, offset_of_trace,
                                                       initial_weights(manifest_, traces_));
   if (static_cast<std::size_t>(problem->residual_count()) <= vars.size())
     throw std::invalid_argument("the traces give " + std::to_string(problem->residual_count()) + " values for " + std::to_string(vars.size()) +
                                 " fitted ones; a fit needs more measurements than unknowns");
+  if (static_cast<std::size_t>(problem->residual_count()) > kMaxResiduals)
+    throw std::invalid_argument("the traces give " + std::to_string(problem->residual_count()) + " values (samples x channels); accepted at most " +
+                                std::to_string(kMaxResiduals) + ": resample them (1 kHz is plenty for an engagement) or cut them with end_ms");
   return problem;
 }
 
@@ -490,7 +507,7 @@ CalibrationResult Calibration::calibrate(const CalibrationOptions& options) cons
     std::vector<std::string> involved;
     for (Eigen::Index j = 0; j < cov.weakest_direction.size(); ++j)
       if (std::abs(cov.weakest_direction(j)) > 0.3) involved.push_back(vars[static_cast<std::size_t>(j)].name);
-    out.warnings.push_back("near-singular fit (condition number " + common::shortest_number(cov.condition_number) + "): " +
+    out.warnings.push_back("near-singular fit (condition number " + brief(cov.condition_number) + "): " +
                            common::quoted_list(involved) + " cannot be told apart from these traces: fix one, or add a channel or a trace that separates them");
   }
   for (std::size_t a = 0; a < vars.size(); ++a)
@@ -501,10 +518,10 @@ CalibrationResult Calibration::calibrate(const CalibrationOptions& options) cons
                                common::shortest_number(std::round(rho * 1000) / 1000) + "): fix one");
     }
   for (const FittedValue& v : out.values) {
-    if (v.at_bound) out.warnings.push_back(v.key + " ended at a bound (" + common::shortest_number(v.value) + " " + v.unit + "): widen it or question the model");
+    if (v.at_bound) out.warnings.push_back(v.key + " ended at a bound (" + brief(v.value) + " " + v.unit + "): widen it or question the model");
     else if (std::isfinite(v.standard_error) && v.standard_error > kRelativeErrorWarning * std::abs(v.value))
-      out.warnings.push_back(v.key + " is poorly determined (standard error " + common::shortest_number(v.standard_error) + " " + v.unit +
-                             " on " + common::shortest_number(v.value) + "): too few channels respond to it; record one that does, or fix it");
+      out.warnings.push_back(v.key + " is poorly determined (standard error " + brief(v.standard_error) + " " + v.unit + " on " + brief(v.value) +
+                             "): too few channels respond to it; record one that does, or fix it");
   }
   if (!fit.x.empty()) {
     out.overrides = problem.overrides_at(fit.x);

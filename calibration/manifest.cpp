@@ -111,6 +111,9 @@ Manifest read_manifest(const std::filesystem::path& path) {
   const toml::array* traces = root["trace"].as_array();
   if (traces == nullptr || traces->empty())
     throw cases::CaseError({{path.string(), "trace", "the manifest lists no [[trace]] tables (each: file = \"...\", its operating point)"}});
+  if (traces->size() > kMaxTraces)
+    reader.refuse(*traces, "trace", "the manifest lists " + std::to_string(traces->size()) + " traces; accepted at most " +
+                                        std::to_string(kMaxTraces) + " (a fit of more shifts: fit them in groups, or resample)");
   const std::filesystem::path dir = path.parent_path();
   for (std::size_t i = 0; i < traces->size(); ++i) {
     const toml::table* t = (*traces)[i].as_table();

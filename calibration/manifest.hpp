@@ -3,6 +3,7 @@
 // operating point as case overrides, its time offset, channel weights and noise, and the
 // tolerances `validate` judges against. Paths are relative to the manifest.
 
+#include <cstddef>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -12,6 +13,9 @@
 #include "calibration/measured_trace.hpp"
 
 namespace syncopt::calibration {
+
+/// Bounds on one fit's size (its Jacobian is residuals x values doubles).
+inline constexpr std::size_t kMaxTraces = 64;
 
 struct TraceEntry {
   std::filesystem::path file;

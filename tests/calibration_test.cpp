@@ -219,6 +219,56 @@ TEST(Calibration, FrictionAndDragFromOneShiftAreFlaggedYetFoundWithinThreeStanda
   for (std::size_t j = 0; j < keys.size(); ++j) EXPECT_TRUE(near_truth(one.values[j], truth[j])) << keys[j];
 }
 
+// Both orifices from the sleeve's position alone act as one (how fast the sleeve moves); the two
+// chambers' pressures tell them apart.
+TEST(Calibration, TooFewChannelsAreFlaggedAndTheChambersPressuresSeparateTheOrifices) {
+  const fs::path dir = test::scratch_dir("calibration_channels");
+  const std::vector<std::string> keys = {"actuator.apply_orifice_diameter_mm", "actuator.vent_orifice_diameter_mm"};
+  const std::vector<Channel> position = {Channel::SleevePosition};
+  const std::vector<Channel> with_pressures = {Channel::SleevePosition, Channel::P1, Channel::P2};
+  const auto few = fit(dir, {trace_of(synthetic_trace(kConstantDrag, 51, position))}, position, keys, {1.3, 1.1});
+  EXPECT_TRUE(any_warning_has(few, "cannot be told apart") || any_warning_has(few, "poorly determined") || any_warning_has(few, "near-singular"))
+      << warnings_of(few);
+  const auto enough = fit(dir, {trace_of(synthetic_trace(kConstantDrag, 52, with_pressures))}, with_pressures, keys, {1.3, 1.1});
+  EXPECT_TRUE(enough.warnings.empty()) << warnings_of(enough);
+  for (std::size_t j = 0; j < keys.size(); ++j) {
+    EXPECT_TRUE(near_truth(enough.values[j], 1.2)) << keys[j];
+    EXPECT_LT(enough.values[j].standard_error, 0.1 * few.values[j].standard_error) << keys[j];
+  }
+}
+
+// Five spikes of 2 mm in the position (a loose connector): least squares bends toward them, a
+// Cauchy loss at 3 standard deviations does not.
+TEST(Calibration, ARobustLossKeepsOutliersFromBiasingTheFit) {
+  const fs::path dir = test::scratch_dir("calibration_outliers");
+  const std::vector<std::string> keys = {"cone.friction_dynamic", "actuator.solenoid_delay_ms"};
+  std::istringstream in(synthetic_trace(kConstantDrag, 61, kThreeChannels));
+  std::string csv, line;
+  for (int k = 0; std::getline(in, line); ++k) {
+    if (k > 0 && k % 23 == 0 && k < 120) { // position is the second column
+      const std::size_t a = line.find(','), b = line.find(',', a + 1);
+      line = line.substr(0, a + 1) + common::shortest_number(std::stod(line.substr(a + 1, b - a - 1)) + 2e-3) + line.substr(b);
+    }
+    csv += line + "\n";
+  }
+  const fs::path manifest = write_manifest(dir, {trace_of(csv)}, kThreeChannels);
+  const calibration::Calibration cal(cases::CaseSource::from_file(kPaperCase), with_values(kConstantDrag, keys, {0.095, 11.0}),
+                                     calibration::read_manifest(manifest));
+  calibration::CalibrationOptions options;
+  for (const auto& k : keys) options.fit.push_back(calibration::parse_fit_key(k));
+  const auto plain_fit = cal.calibrate(options);
+  options.solver.loss = optim::RobustLoss::Cauchy;
+  options.solver.loss_scale = 3;
+  const auto robust = cal.calibrate(options);
+  ASSERT_EQ(robust.status, optim::FitStatus::Converged) << robust.message;
+  const std::vector<double> truth = {0.1, 10.0};
+  for (std::size_t j = 0; j < keys.size(); ++j) {
+    EXPECT_LT(std::abs(robust.values[j].value - truth[j]), std::abs(plain_fit.values[j].value - truth[j])) << keys[j];
+    EXPECT_LT(std::abs(robust.values[j].value - truth[j]), 0.01 * truth[j]) << keys[j];
+  }
+  EXPECT_TRUE(any_warning_has(plain_fit, "times the noise the manifest gives")) << warnings_of(plain_fit); // the spikes show
+}
+
 // Friction and drag act only once the cone touches: a trace cut before cone contact cannot see them.
 TEST(Calibration, AValueNothingMeasuredRespondsToIsFlagged) {
   const fs::path dir = test::scratch_dir("calibration_unseen");
@@ -482,6 +532,17 @@ TEST(CalibrationInput, AnUnknownManifestKeyOrChannelIsNamedWithItsLine) {
   expect_refused(run_on("manifest_key", good_csv(), "weight = { slip_rad_s = 2.0 }\n"), "manifest.toml:3:", "trace[1].weight: unknown key");
   expect_refused(run_on("manifest_channel", good_csv(), "noise = { slip_rpm = 2.0 }\n"), "manifest.toml:3:", "trace[1].noise.slip_rpm: not a channel");
   expect_refused(run_on("manifest_nan", good_csv(), "noise = { slip_rad_s = nan }\n"), "manifest.toml:3:", "outside the accepted range");
+}
+
+TEST(CalibrationInput, AManifestOfMoreThan64TracesIsRefused) {
+  std::string many;
+  for (int i = 0; i < 65; ++i) many += "[[trace]]\nfile = 'bad.csv'\n";
+  const fs::path dir = test::scratch_dir("calibration_input_many");
+  test::write_text(dir / "bad.csv", good_csv());
+  test::write_text(dir / "manifest.toml", many);
+  const auto r = test::run_cli("validate --traces '" + (dir / "manifest.toml").string() + "'", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("the manifest lists 65 traces; accepted at most 64"), std::string::npos) << r.err;
 }
 
 TEST(CalibrationInput, AMissingTraceFileIsNamed) {
