@@ -317,7 +317,10 @@ Calibration::Calibration(cases::CaseSource source, std::vector<std::string> set_
       throw cases::CaseError({{t.source + ":" + std::to_string(t.time_s.size() + 1), "time_s",
                                "the trace runs " + common::shortest_number(length_s) + " s after the command, more than " +
                                    common::shortest_number(kLongestTraceOverMaxTime) + " x the case's t_max (solver.max_time_ms = " +
-                                   common::shortest_number(c.solver.max_time_s * 1e3) + " ms): cut it with end_ms in " + e.location}});
+                                   common::shortest_number(c.solver.max_time_s * 1e3) + " ms): cut it with end_ms in " + e.location +
+                                   (length_s / 1000 <= kLongestTraceOverMaxTime * c.solver.max_time_s
+                                        ? "; or is time_s in milliseconds where seconds are expected? (divide by 1000)"
+                                        : "")}});
     if (compared_samples(e, t) < kMinSamples)
       throw cases::CaseError({{e.location, key + ".end_ms",
                                "leaves " + std::to_string(compared_samples(e, t)) + " samples; at least " + std::to_string(kMinSamples) + " are needed"}});

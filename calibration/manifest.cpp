@@ -72,7 +72,7 @@ class Reader {
         e.overrides.push_back(item.value<std::string>().value());
       }
     }
-    if (const toml::node* o = t.get("time_offset_ms")) e.time_offset_s = number(*o, key + ".time_offset_ms", -1000, 1000) * 1e-3;
+    if (const toml::node* o = t.get("time_offset_ms")) e.time_offset_s = number(*o, key + ".time_offset_ms", -1e7, 1e7) * 1e-3; // any rig clock: about 2.8 h either way
     if (const toml::node* f = t.get("fit_time_offset")) {
       if (!f->is_boolean()) refuse(*f, key + ".fit_time_offset", "expected true or false");
       e.fit_time_offset = f->value<bool>().value();

@@ -91,6 +91,8 @@ MeasuredTrace parse_measured_trace(std::string_view text, const std::string& sou
     start = end + 1;
   }
   while (!lines.empty() && lines.back().empty()) lines.pop_back();
+  // A spreadsheet's export starts with a UTF-8 byte-order mark: not part of the first name.
+  if (!lines.empty() && lines[0].substr(0, 3) == "\xEF\xBB\xBF") lines[0].remove_prefix(3);
   if (lines.empty()) refuse(source, 1, 0, "time_s", "the trace is empty: expected a header line with time_s and channel names");
 
   // The header: time_s, the model's channels, anything else ignored (said once).
@@ -110,8 +112,12 @@ MeasuredTrace parse_measured_trace(std::string_view text, const std::string& sou
       trace.ignored_columns.push_back(name);
     }
   }
-  if (!time_column)
-    refuse(source, 1, 0, "time_s", "the header has no time_s column (the time of each sample, in seconds)");
+  if (!time_column) {
+    std::string hint;
+    if (lines[0].find(';') != std::string_view::npos) hint = "; the fields are separated by ';': syncopt reads comma-separated values";
+    else if (lines[0].find('\t') != std::string_view::npos) hint = "; the fields are separated by tabs: syncopt reads comma-separated values";
+    refuse(source, 1, 0, "time_s", "the header has no time_s column (the time of each sample, in seconds)" + hint);
+  }
   if (used.empty())
     refuse(source, 1, 0, "time_s",
            "the header names none of the model's channels; accepted: " + common::quoted_list(common::names_of<Channel>()));

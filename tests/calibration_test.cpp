@@ -3,6 +3,7 @@
 // the intervals' coverage over 40 seeds; identifiability flags; every bad trace refused.
 
 #include <cmath>
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
@@ -526,6 +527,21 @@ TEST(CalibrationInput, ATraceFarLongerThanTMaxIsRefused) {
   csv << "time_s,sleeve_position_m\n";
   for (int k = 0; k < 30; ++k) csv << k * 0.1 << ",0.001\n"; // 2.9 s against t_max = 1 s
   expect_refused(run_on("long", csv.str()), "bad.csv:31: time_s", "more than 2 x the case's t_max");
+}
+
+// What a spreadsheet or a rig's logger writes: a byte-order mark is read past; semicolons and
+// time in milliseconds get a hint naming the slip.
+TEST(CalibrationInput, SpreadsheetExportsAreReadOrGetAHint) {
+  const BadRun bom = run_on("bom", "\xEF\xBB\xBF" + good_csv(), "set = [\"drag.model=constant\", \"operating.initial_slip_rad_s=-82.27\"]\n", "",
+                            "validate");
+  EXPECT_EQ(bom.result.exit_code, 0) << bom.result.err;
+  std::string semicolons = good_csv();
+  std::replace(semicolons.begin(), semicolons.end(), ',', ';');
+  expect_refused(run_on("semicolons", semicolons), "bad.csv:1: time_s", "the fields are separated by ';'");
+  std::ostringstream in_ms;
+  in_ms << "time_s,sleeve_position_m\n";
+  for (int k = 0; k < 150; ++k) in_ms << k << ",0.001\n"; // 0..149 "s": milliseconds
+  expect_refused(run_on("milliseconds", in_ms.str()), "bad.csv:151: time_s", "is time_s in milliseconds where seconds are expected?");
 }
 
 TEST(CalibrationInput, AnUnknownManifestKeyOrChannelIsNamedWithItsLine) {
