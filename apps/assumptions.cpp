@@ -169,7 +169,7 @@ int run_assumptions(const CommonOptions& options, const AssumptionsOptions& o) {
     OutputFiles files(options.out_dir);
     files.add("assumptions.json", json.dump(2) + "\n");
     files.add("assumptions.txt", screen_text(screen, set.source, screen_options.relative_range));
-    for (const auto& p : files.commit()) std::cerr << "wrote " << p.string() << "\n";
+    say_written(files.commit(), options);
   }
   return kSuccess;
 }

@@ -79,8 +79,7 @@ int run_calibrate(const CommonOptions& options, const CalibrateOptions& cli) {
     const report::Document doc = report::calibration_document(r, base.source, cli.manifest, svgs, names, report::provenance_of(base));
     files.add("report.md", report::to_markdown(doc));
     files.add("report.html", report::to_html(doc));
-    const auto written = files.commit();
-    std::cerr << "wrote " << written.size() << " files to " << options.out_dir << "\n";
+    say_written(files.commit(), options);
   }
   return r.status == optim::FitStatus::Converged ? kSuccess : kResultFailed;
 }
@@ -108,8 +107,7 @@ int run_validate(const CommonOptions& options, const std::string& manifest) {
     OutputFiles files(options.out_dir);
     files.add("validation.json", json.dump(2) + "\n");
     (void)add_overlays(files, traces);
-    const auto written = files.commit();
-    std::cerr << "wrote " << written.size() << " files to " << options.out_dir << "\n";
+    say_written(files.commit(), options);
   }
   return within ? kSuccess : kResultFailed;
 }

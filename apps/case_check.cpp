@@ -21,7 +21,7 @@ int run_case_check(const CommonOptions& options) {
     files.add("case.json", json.dump(2) + "\n");
     for (const model::Case& c : set.gears)
       files.add("gear" + std::to_string(c.gear.number) + ".toml", cases::case_to_toml(c));
-    for (const auto& path : files.commit()) std::cerr << "wrote " << path.string() << "\n";
+    say_written(files.commit(), options);
   }
   return kSuccess;
 }

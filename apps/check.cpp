@@ -142,7 +142,7 @@ int run_check(const CommonOptions& options, const std::string& gear_choice, cons
     files.add("report.html", report.html);
     files.add("check.json", json.dump(2) + "\n");
     for (const auto& f : report.figures) files.add(f.name, f.content);
-    for (const auto& path : files.commit()) std::cerr << "wrote " << path.string() << "\n";
+    say_written(files.commit(), options);
   }
   return strict && !feasible ? kResultFailed : kSuccess;
 }

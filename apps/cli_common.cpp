@@ -125,6 +125,13 @@ void check_output_dir(const std::filesystem::path& given) {
   fs::remove(make_sibling(dir), ec); // proves that commit() will be able to stage the set
 }
 
+void say_written(const std::vector<std::filesystem::path>& written, const CommonOptions& options) {
+  std::cerr << "wrote " << written.size() << (written.size() == 1 ? " file" : " files") << " to " << options.out_dir
+            << (options.verbose || written.empty() ? "" : " (--verbose lists them)") << "\n";
+  if (options.verbose)
+    for (const auto& path : written) std::cerr << "  " << path.string() << "\n";
+}
+
 std::vector<std::filesystem::path> OutputFiles::commit() const {
   namespace fs = std::filesystem;
   check_output_dir(dir_);

@@ -35,6 +35,7 @@ struct CommonOptions {
   bool json = false;             ///< one JSON object on stdout
   std::string out_dir;           ///< empty: write no files
   int threads = 1;               ///< workers for a batch's independent items (the CLI's default: all cores)
+  bool verbose = false;          ///< list every result file written (else one line says how many, where)
 };
 
 /// Loads the case named by the options (or the default), applying the overrides.
@@ -68,6 +69,11 @@ void check_output_dir(const std::filesystem::path& dir);
 /// cells, each right-aligned under its heading with the table's decimals.
 std::string design_headings();
 std::string design_cells(const std::vector<double>& x);
+
+class OutputFiles;
+
+/// After a commit: one line on stderr, "wrote N files to DIR", and with --verbose each path.
+void say_written(const std::vector<std::filesystem::path>& written, const CommonOptions& options);
 
 class OutputFiles {
  public:

@@ -111,7 +111,7 @@ int run_check_compare(const CommonOptions& options, const std::string& gear_choi
     OutputFiles files(options.out_dir);
     files.add("compare.json", json.dump(2) + "\n");
     files.add("compare.txt", text.str());
-    for (const auto& path : files.commit()) std::cerr << "wrote " << path.string() << "\n";
+    say_written(files.commit(), options);
   }
   return kSuccess;
 }

@@ -83,7 +83,7 @@ int run_dragmap(const CommonOptions& options, const std::string& gear_choice, co
     std::cerr << "plotting with gnuplot...\n";
     const auto figures = dragmap_figures(csv, temps_c, points, set.gears);
     for (const auto& f : figures) files.add(f.name, f.content);
-    for (const auto& path : files.commit()) std::cerr << "wrote " << path.string() << "\n";
+    say_written(files.commit(), options);
   }
   return kSuccess;
 }

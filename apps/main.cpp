@@ -84,6 +84,7 @@ int main(int argc, char** argv) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
       ->expected(1);
   app.add_flag("--json", common.json, "print one JSON object on stdout");
+  app.add_flag("--verbose", common.verbose, "with --out: list every file written (else one line says how many)");
   common.threads = syncopt::parallel::default_threads();
   app.add_option("--threads", common.threads,
                  "workers for a batch's independent items: gears, sweep values, solvers (default: all cores; "
@@ -278,7 +279,7 @@ int main(int argc, char** argv) {
   // Each command's --help names the options every command takes, and what --out writes for it.
   const std::string globals =
       "Options of every command (before or after its name): --case FILE, --set KEY=VALUE (repeatable), --json (one JSON "
-      "object on stdout), --out DIR (result files), --threads N. `syncopt --help` describes them.";
+      "object on stdout), --out DIR (result files), --verbose (list them), --threads N. `syncopt --help` describes them.";
   std::vector<std::string> command_names;
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
     command_names.push_back(sub->get_name());

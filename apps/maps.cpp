@@ -57,7 +57,7 @@ int run_maps(const CommonOptions& options, int gear) {
                                                     : "gears" + std::to_string(set.gears.front().gear.number) + "-" +
                                                           std::to_string(set.gears.back().gear.number);
     for (const auto& f : dragmap_figures(csv, temps_c, points, set.gears)) files.add("pi_d_" + gears + f.name.substr(4), f.content);
-    for (const auto& path : files.commit()) std::cerr << "wrote " << path.string() << "\n";
+    say_written(files.commit(), options);
   }
   return kSuccess;
 }

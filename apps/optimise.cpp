@@ -171,7 +171,7 @@ int run_optimise(const CommonOptions& options, const OptimiseCliOptions& o) {
     }
     files.add("optimise.json", json.dump(2) + "\n");
     for (const auto& f : convergence_figures(results)) files.add(f.name, f.content);
-    for (const auto& path : files.commit()) std::cerr << "wrote " << path.string() << "\n";
+    say_written(files.commit(), options);
   }
   return all_feasible ? kSuccess : kResultFailed;
 }

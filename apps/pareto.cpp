@@ -133,7 +133,7 @@ int run_pareto(const CommonOptions& options, const ParetoOptions& o) {
       files.add("front_" + std::to_string(i) + ".toml", "# front point " + std::to_string(i) + " of syncopt pareto --versus " + o.versus +
                                                             " from " + set.source + "\n" + cases::case_to_toml(front.points[i].design));
     for (const auto& f : front_figures(front, problem.start_evaluation().objective_s, baseline_measure)) files.add(f.name, f.content);
-    for (const auto& path : files.commit()) std::cerr << "wrote " << path.string() << "\n";
+    say_written(files.commit(), options);
   }
   return front.points.empty() ? kResultFailed : kSuccess;
 }

@@ -134,7 +134,7 @@ int run_prices(const CommonOptions& options, const PricesOptions& o) {
   if (!options.out_dir.empty()) {
     OutputFiles files(options.out_dir);
     files.add("prices.json", json.dump(2) + "\n");
-    for (const auto& p : files.commit()) std::cerr << "wrote " << p.string() << "\n";
+    say_written(files.commit(), options);
   }
   return kSuccess;
 }

@@ -151,7 +151,7 @@ int run_sensitivity(const CommonOptions& options, const SensitivityOptions& o) {
     OutputFiles files(options.out_dir);
     files.add("sensitivity.json", json.dump(2) + "\n");
     for (const auto& f : tornado_figures(results)) files.add(f.name, f.content);
-    for (const auto& path : files.commit()) std::cerr << "wrote " << path.string() << "\n";
+    say_written(files.commit(), options);
   }
   return kSuccess;
 }

@@ -33,7 +33,7 @@ int run_simulate(const CommonOptions& options, int gear, std::optional<double> a
     std::cerr << "plotting with gnuplot...\n";
     const auto figures = engagement_figures(c, r, csv);
     for (const auto& f : figures) files.add(f.name, f.content);
-    for (const auto& path : files.commit()) std::cerr << "wrote " << path.string() << "\n";
+    say_written(files.commit(), options);
   }
   return r.outcome == model::Outcome::Engaged ? kSuccess : kResultFailed;
 }

@@ -187,7 +187,7 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
                 "set xlabel 'time [ms]'\nset ylabel 'sleeve position [mm]'\nplot " + plot.str() + "\n";
     const auto figures = run_gnuplot(script, "traces.dat", traces.str(), {"sleeve_displacement.svg", "sleeve_displacement.png"});
     for (const auto& f : figures) files.add(f.name, f.content);
-    for (const auto& path : files.commit()) std::cerr << "wrote " << path.string() << "\n";
+    say_written(files.commit(), options);
   }
   return kSuccess;
 }

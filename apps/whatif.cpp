@@ -125,7 +125,7 @@ int run_whatif(const CommonOptions& options, const std::string& gear_choice, con
     OutputFiles files(options.out_dir);
     files.add("whatif.txt", text.str());
     files.add("whatif.json", json.dump(2) + "\n");
-    for (const auto& path : files.commit()) std::cerr << "wrote " << path.string() << "\n";
+    say_written(files.commit(), options);
   }
   (void)all_feasible;
   return kSuccess;

@@ -117,7 +117,7 @@ int run_window(const CommonOptions& options, const WindowCliOptions& o) {
     files.add("window.json", json.dump(2) + "\n");
     for (const auto& win : windows)
       for (auto& f : report::window_figures(win)) files.add(f.name, std::move(f.content));
-    for (const auto& p : files.commit()) std::cerr << "wrote " << p.string() << "\n";
+    say_written(files.commit(), options);
   }
   return kSuccess;
 }

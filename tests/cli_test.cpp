@@ -103,6 +103,22 @@ TEST(Cli, BadSetWithoutSubcommandExitsTwo) {
   EXPECT_NE(r.err.find("cone.angle_deg: expected a number"), std::string::npos) << r.err;
 }
 
+// Issue 26: one line for a result set, not a line per file; --verbose lists them.
+TEST(Cli, OutSaysHowManyFilesInOneLineAndVerboseListsThem) {
+  const auto dir = scratch_dir("wrote");
+  const CliResult quiet = run_cli("simulate --out '" + (dir / "a").string() + "'", dir);
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+  std::size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "a"))
+    if (e.path().filename().string()[0] != '.') ++files;
+  EXPECT_NE(quiet.err.find("wrote " + std::to_string(files) + " files to " + (dir / "a").string() + " (--verbose lists them)\n"), std::string::npos)
+      << quiet.err;
+  EXPECT_EQ(quiet.err.find("trace.csv"), std::string::npos) << quiet.err;
+  const CliResult verbose = run_cli("simulate --verbose --out '" + (dir / "b").string() + "'", dir);
+  ASSERT_EQ(verbose.exit_code, 0) << verbose.err;
+  EXPECT_NE(verbose.err.find("  " + (dir / "b" / "trace.csv").string() + "\n"), std::string::npos) << verbose.err;
+}
+
 TEST(Cli, UnknownOptionIsUsageErrorTwo) {
   const auto dir = scratch_dir("usage");
   const CliResult r = run_cli("case check --no-such-option", dir);
