@@ -96,8 +96,14 @@ std::vector<GearOptimum> optimise_study(const cases::CaseSet& set, const Optimis
       std::cerr << "optimise: gear " << gear << " " << optim::name_of(b) << ": " << evaluations << " evaluations, best feasible "
                 << (std::isnan(best_s) ? std::string("none yet") : std::to_string(best_s * 1e3) + " ms") << "\n";
     };
-  progress.done = [](const GearOptimum& g) {
-    std::cerr << "optimise: gear " << g.gear << " " << optim::name_of(g.backend) << ": " << g.result.brief() << "\n";
+  // The objective is an engagement time (design, mean or worst): said in ms, as the progress lines say it.
+  progress.done = [objective = cli.objective](const GearOptimum& g) {
+    const optim::SolveResult& r = g.result;
+    std::ostringstream line;
+    line << "optimise: gear " << g.gear << " " << optim::name_of(g.backend) << ": " << optim::name_of(r.status)
+         << (r.feasible ? ", feasible" : ", infeasible") << ", " << objective << " engagement time " << std::fixed << std::setprecision(2)
+         << r.values.objective * 1e3 << " ms, " << r.evaluations << " evaluations, " << std::setprecision(1) << r.wall_s << " s";
+    std::cerr << line.str() << "\n";
   };
   return design::optimise_gears(selected_gears(set, cli.gear), o, threads, progress);
 }

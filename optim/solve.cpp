@@ -23,13 +23,6 @@ std::optional<NloptAlgorithm> parse_nlopt_algorithm(std::string_view name) {
   return common::parse_choice<NloptAlgorithm>(name);
 }
 
-std::string SolveResult::brief() const {
-  std::ostringstream os;
-  os << name_of(status) << (feasible ? ", feasible" : ", infeasible") << ", objective " << values.objective << ", " << evaluations
-     << " evaluations, " << wall_s << " s";
-  return os.str();
-}
-
 SolveResult solve(Problem& problem, const SolverOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   Recorder rec(problem, options);

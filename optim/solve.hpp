@@ -70,7 +70,6 @@ struct SolveResult {
   int evaluations = 0;
   double wall_s = 0;
   std::vector<Evaluation> record;
-  std::string brief() const; ///< one line
 };
 
 SolveResult solve(Problem& problem, const SolverOptions& options);

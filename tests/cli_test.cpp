@@ -119,6 +119,17 @@ TEST(Cli, OutSaysHowManyFilesInOneLineAndVerboseListsThem) {
   EXPECT_NE(verbose.err.find("  " + (dir / "b" / "trace.csv").string() + "\n"), std::string::npos) << verbose.err;
 }
 
+// Issue 26: a solve's last line names the objective's unit (it said "objective 0.265139").
+TEST(Cli, OptimiseSaysTheObjectiveAsAnEngagementTimeInMs) {
+  const auto dir = scratch_dir("optimise_line");
+  const CliResult r = run_cli("optimise --gear 4 --solver nlopt --max-evaluations 20", dir);
+  ASSERT_LE(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("optimise: gear 4 nlopt: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(", design engagement time "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(" ms, 20 evaluations, "), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("objective 0."), std::string::npos) << r.err;
+}
+
 TEST(Cli, UnknownOptionIsUsageErrorTwo) {
   const auto dir = scratch_dir("usage");
   const CliResult r = run_cli("case check --no-such-option", dir);
