@@ -13,6 +13,7 @@
 #include <exception>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <filesystem>
 #include <string>
@@ -158,16 +159,37 @@ std::filesystem::path module_default_case() {
   return cases::default_case_path();
 }
 
-std::filesystem::path case_path_or_default(const std::string& path) {
-  // A NUL would cut the path short at the system call: another file than the one named.
-  if (path.find('\0') != std::string::npos) throw py::value_error("the case path holds a NUL character: " + path.substr(0, path.find('\0')) + "\\0...");
-  return path.empty() ? module_default_case() : std::filesystem::path(path);
+// A path from Python: a str or any os.PathLike (pathlib.Path). A NUL would cut it short at the
+// system call: another file than the one named.
+std::filesystem::path checked_path(const py::object& path, const char* what) {
+  if (!py::isinstance<py::str>(path) && !py::hasattr(path, "__fspath__"))
+    throw py::type_error(std::string("the ") + what + " path must be a str or an os.PathLike (pathlib.Path), not " +
+                         py::str(py::type::of(path)).cast<std::string>());
+  const py::object text_object = py::module_::import("os").attr("fspath")(path);
+  if (!py::isinstance<py::str>(text_object)) throw py::type_error(std::string("the ") + what + " path must name a file as text, not bytes");
+  const std::string text = text_object.cast<std::string>();
+  if (text.find('\0') != std::string::npos)
+    throw py::value_error(std::string("the ") + what + " path holds a NUL character: " + text.substr(0, text.find('\0')) + "\\0...");
+  return std::filesystem::path(text);
 }
 
-cases::CaseSet load_case(const std::string& path, const py::dict& overrides) {
+std::filesystem::path case_path_or_default(const py::object& path) {
+  const std::filesystem::path p = checked_path(path, "case");
+  return p.empty() ? module_default_case() : p;
+}
+
+// gear=None: the case's default gear (or, for the calls over gears, every gear); else a gear number.
+int gear_number(std::optional<int> gear) {
+  if (!gear) return 0;
+  if (*gear < 1) throw py::value_error("gear " + std::to_string(*gear) + ": gears are numbered from 1 (None: the case's default gear)");
+  return *gear;
+}
+
+cases::CaseSet load_case(const py::object& path, const py::dict& overrides) {
   const std::vector<std::string> sets = overrides_of(overrides);
+  const std::filesystem::path file = case_path_or_default(path);
   py::gil_scoped_release free;
-  const cases::CaseSource source = cases::CaseSource::from_file(case_path_or_default(path));
+  const cases::CaseSource source = cases::CaseSource::from_file(file);
   return source.resolve(sets);
 }
 
@@ -218,8 +240,8 @@ py::dict result_dict(const cases::CaseSet& set, const model::Case& c, const mode
   return out;
 }
 
-py::dict simulate(const cases::CaseSet& set, int gear, py::object alignment_rad, bool trace) {
-  const model::Case& c = gear_of(set, gear);
+py::dict simulate(const cases::CaseSet& set, std::optional<int> gear, py::object alignment_rad, bool trace) {
+  const model::Case& c = gear_of(set, gear_number(gear));
   std::optional<double> alignment;
   if (!alignment_rad.is_none()) {
     if (py::isinstance<py::bool_>(alignment_rad) || !(py::isinstance<py::float_>(alignment_rad) || py::isinstance<py::int_>(alignment_rad)))
@@ -241,7 +263,9 @@ py::dict simulate(const cases::CaseSet& set, int gear, py::object alignment_rad,
 
 // Engagements of many variants of one case (a list of override dicts), on `threads` workers;
 // results in the order given, the same for any thread count.
-py::list simulate_batch(const std::string& path, const py::dict& base, const py::list& variants, int gear, int threads) {
+py::list simulate_batch(const py::object& path, const py::dict& base, const py::list& variants, std::optional<int> gear_choice,
+                       int threads) {
+  const int gear = gear_number(gear_choice);
   const std::vector<std::string> base_sets = overrides_of(base);
   std::vector<std::vector<std::string>> sets;
   for (const py::handle& v : variants) {
@@ -264,7 +288,8 @@ py::list simulate_batch(const std::string& path, const py::dict& base, const py:
   return out;
 }
 
-py::list check(const cases::CaseSet& set, int gear, const std::vector<double>& oil_temps_c, int threads) {
+py::list check(const cases::CaseSet& set, std::optional<int> gear_choice, const std::vector<double>& oil_temps_c, int threads) {
+  const int gear = gear_number(gear_choice);
   std::vector<const model::Case*> selected;
   if (gear > 0) selected.push_back(&set.gear(gear));
   else
@@ -281,8 +306,8 @@ py::list check(const cases::CaseSet& set, int gear, const std::vector<double>& o
   return out;
 }
 
-py::object drag_map(const cases::CaseSet& set, int gear, const std::vector<double>& oil_temps_c, int speeds) {
-  const model::Case& c = gear_of(set, gear);
+py::object drag_map(const cases::CaseSet& set, std::optional<int> gear, const std::vector<double>& oil_temps_c, int speeds) {
+  const model::Case& c = gear_of(set, gear_number(gear));
   if (speeds < cases::kMinMapSpeeds || speeds > cases::kMaxMapSpeeds)
     throw py::value_error("speeds " + std::to_string(speeds) + " is outside [" + std::to_string(cases::kMinMapSpeeds) + ", " +
                           std::to_string(cases::kMaxMapSpeeds) + "]");
@@ -299,9 +324,10 @@ py::object drag_map(const cases::CaseSet& set, int gear, const std::vector<doubl
   return to_python(list);
 }
 
-py::list optimise(const cases::CaseSet& set, int gear, const std::string& solver, const std::string& objective,
+py::list optimise(const cases::CaseSet& set, std::optional<int> gear_choice, const std::string& solver, const std::string& objective,
                   const std::string& algorithm, const std::string& cones, int starts, unsigned seed, int alignments,
                   int max_evaluations, int threads) {
+  const int gear = gear_number(gear_choice);
   std::vector<const model::Case*> gears;
   if (gear > 0) gears.push_back(&set.gear(gear));
   else
@@ -327,14 +353,15 @@ void check_range(const char* name, double v, double lo, double hi) {
                           py::repr(py::float_(lo)).cast<std::string>() + ", " + py::repr(py::float_(hi)).cast<std::string>() + "]");
 }
 
-calibration::Calibration calibration_of(const std::string& traces, const std::string& path, const py::dict& overrides) {
+calibration::Calibration calibration_of(const std::filesystem::path& traces, const std::filesystem::path& case_file,
+                                        const py::dict& overrides) {
   if (traces.empty()) throw py::value_error("traces: the manifest's path is empty");
   const std::vector<std::string> sets = overrides_of(overrides);
   py::gil_scoped_release free;
-  return calibration::Calibration(cases::CaseSource::from_file(case_path_or_default(path)), sets, calibration::read_manifest(traces));
+  return calibration::Calibration(cases::CaseSource::from_file(case_file), sets, calibration::read_manifest(traces));
 }
 
-py::object calibrate(const std::string& traces, const std::vector<std::string>& fit, const std::string& path, const py::dict& overrides,
+py::object calibrate(const py::object& traces_path, const std::vector<std::string>& fit, const py::object& path, const py::dict& overrides,
                      const std::string& loss, double loss_scale, int max_iterations, int max_simulations, int threads) {
   check_range("loss_scale", loss_scale, 0.1, 100);
   check_range("max_iterations", max_iterations, 1, 1000);
@@ -347,24 +374,26 @@ py::object calibrate(const std::string& traces, const std::vector<std::string>& 
   options.solver.max_iterations = max_iterations;
   options.solver.max_evaluations = max_simulations;
   options.solver.threads = worker_threads(threads);
-  const calibration::Calibration cal = calibration_of(traces, path, overrides);
+  const std::filesystem::path traces = checked_path(traces_path, "manifest"), case_file = case_path_or_default(path);
+  const calibration::Calibration cal = calibration_of(traces, case_file, overrides);
   parallel::CancelToken token;
   options.solver.cancel = &token;
   calibration::CalibrationResult r;
   run_interruptibly(1, 1, [&](std::size_t) { r = cal.calibrate(options); }, &token);
   nlohmann::json j = report::calibration_json(r);
-  j["manifest"] = traces;
-  j["case"] = case_path_or_default(path).string();
+  j["manifest"] = traces.string();
+  j["case"] = case_file.string();
   return to_python(j);
 }
 
-py::object validate(const std::string& traces, const std::string& path, const py::dict& overrides) {
-  const calibration::Calibration cal = calibration_of(traces, path, overrides);
+py::object validate(const py::object& traces_path, const py::object& path, const py::dict& overrides) {
+  const std::filesystem::path traces = checked_path(traces_path, "manifest"), case_file = case_path_or_default(path);
+  const calibration::Calibration cal = calibration_of(traces, case_file, overrides);
   std::vector<calibration::TraceComparison> compared;
   run_interruptibly(1, 1, [&](std::size_t) { compared = cal.validate(); });
   nlohmann::json j;
-  j["manifest"] = traces;
-  j["case"] = case_path_or_default(path).string();
+  j["manifest"] = traces.string();
+  j["case"] = case_file.string();
   bool within = true;
   j["traces"] = nlohmann::json::array();
   for (const auto& t : compared) {
@@ -426,16 +455,16 @@ PYBIND11_MODULE(syncopt, m) {
   m.def("load_case", &load_case, py::arg("path") = "", py::arg("overrides") = py::dict(),
         "Loads a case file (default: the bundled one); `overrides` maps keys as for --set to values "
         "(\"cone.angle_deg\": 7.5), validated as the file is. Raises syncopt.CaseError listing every problem.");
-  m.def("simulate", &simulate, py::arg("case"), py::arg("gear") = 0, py::arg("alignment_rad") = py::none(),
+  m.def("simulate", &simulate, py::arg("case"), py::arg("gear") = py::none(), py::arg("alignment_rad") = py::none(),
         py::arg("trace") = false,
         "One engagement: the fields of `syncopt simulate --json`; with trace=True also 'trace', the samples as NumPy arrays.");
   m.def("simulate_batch", &simulate_batch, py::arg("path") = "", py::arg("overrides") = py::dict(), py::arg("variants") = py::list(),
-        py::arg("gear") = 0, py::arg("threads") = 0,
+        py::arg("gear") = py::none(), py::arg("threads") = 0,
         "Engagements of many variants of one case file (`variants`: a list of override dicts applied after "
         "`overrides`) on `threads` workers (0: all cores), without the GIL; results in order.");
-  m.def("check", &check, py::arg("case"), py::arg("gear") = 0, py::arg("oil_temps_c") = std::vector<double>{}, py::arg("threads") = 0,
+  m.def("check", &check, py::arg("case"), py::arg("gear") = py::none(), py::arg("oil_temps_c") = std::vector<double>{}, py::arg("threads") = 0,
         "Every constraint of each gear (or one): the gear objects of `syncopt check --json`.");
-  m.def("optimise", &optimise, py::arg("case"), py::arg("gear") = 0, py::arg("solver") = "nlopt",
+  m.def("optimise", &optimise, py::arg("case"), py::arg("gear") = py::none(), py::arg("solver") = "nlopt",
         py::arg("objective") = "design", py::arg("algorithm") = "", py::arg("cones") = "", py::arg("starts") = 1,
         py::arg("seed") = 1u, py::arg("alignments") = 8, py::arg("max_evaluations") = 300, py::arg("threads") = 0,
         "The fastest feasible geometry of each gear (or one): the gear objects of `syncopt optimise --json` "
@@ -448,6 +477,6 @@ PYBIND11_MODULE(syncopt, m) {
         "comparisons). The case: `path` (default: the bundled one) with `overrides`, as load_case takes them.");
   m.def("validate", &validate, py::arg("traces"), py::arg("path") = "", py::arg("overrides") = py::dict(),
         "The traces of the manifest `traces` against the case as it is: the object of `syncopt validate --json`.");
-  m.def("drag_map", &drag_map, py::arg("case"), py::arg("gear") = 0, py::arg("oil_temps_c") = std::vector<double>{},
+  m.def("drag_map", &drag_map, py::arg("case"), py::arg("gear") = py::none(), py::arg("oil_temps_c") = std::vector<double>{},
         py::arg("speeds") = 50, "A gear's drag map: the points of `syncopt dragmap --json` (defaults as there: the case's oil, 50 speeds).");
 }

@@ -101,6 +101,27 @@ class Batches(unittest.TestCase):
                          syncopt.simulate(dct6, gear=4)["total_time_s"])
 
 
+class PythonConventions(unittest.TestCase):
+    """Issue 26 (part): paths as os.PathLike, gear=None for the case's default."""
+
+    def test_a_pathlib_path_is_taken_wherever_a_path_goes(self):
+        import pathlib
+        case = pathlib.Path(CASES) / "paper_4th_gear.toml"
+        self.assertEqual(syncopt.simulate(syncopt.load_case(case))["total_time_s"],
+                         syncopt.simulate(syncopt.load_case(str(case)))["total_time_s"])
+        self.assertEqual(len(syncopt.simulate_batch(case, variants=[{}])), 1)
+        manifest = pathlib.Path(Calibration.MANIFEST)
+        self.assertEqual(syncopt.validate(manifest, path=case)["traces"], syncopt.validate(str(manifest))["traces"])
+
+    def test_gear_none_is_the_default_gear_and_zero_is_refused(self):
+        dct6 = syncopt.load_case(os.path.join(CASES, "dct6.toml"))
+        self.assertEqual(syncopt.simulate(dct6, gear=None)["gear"], dct6.default_gear)
+        self.assertEqual(len(syncopt.check(dct6, gear=None)), len(dct6.gears))
+        with self.assertRaises(ValueError) as raised:
+            syncopt.simulate(dct6, gear=0)
+        self.assertIn("gears are numbered from 1 (None: the case's default gear)", str(raised.exception))
+
+
 class Calibration(unittest.TestCase):
     """Issue 25: syncopt.calibrate and syncopt.validate give the CLI's results."""
 
