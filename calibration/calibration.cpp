@@ -98,6 +98,10 @@ std::vector<PhaseEndComparison> phase_ends(const TraceComparison& tc, double con
   return out;
 }
 
+bool fits_any_offset(const Manifest& m) {
+  return std::any_of(m.traces.begin(), m.traces.end(), [](const TraceEntry& e) { return e.fit_time_offset; });
+}
+
 // The samples a trace compares: those up to its end_s.
 std::size_t compared_samples(const TraceEntry& e, const MeasuredTrace& t) {
   if (!e.end_s) return t.time_s.size();
@@ -126,7 +130,6 @@ class CalibrationProblem final : public optim::LeastSquaresProblem {
   std::vector<optim::Variable> variables() const override { return vars_; }
   int residual_count() const override { return count_; }
   bool concurrent_evaluation() const override { return true; }
-  void set_weights(std::vector<TraceWeights> w) { weights_ = std::move(w); }
   CalibrationProblem restarted(std::vector<optim::Variable> vars, std::vector<TraceWeights> w) const {
     return CalibrationProblem(source_, set_, manifest_, traces_, std::move(vars), keys_, offset_of_trace_, std::move(w));
   }
@@ -342,13 +345,8 @@ std::vector<std::string> Calibration::notes() const {
 std::vector<TraceComparison> Calibration::validate() const {
   // A rig's trigger is the trace's, not the model's: where the manifest says to fit it, the
   // offsets alone are fitted (no case value), and the comparison is made there.
-  const bool any_offset = std::any_of(manifest_.traces.begin(), manifest_.traces.end(), [](const TraceEntry& e) { return e.fit_time_offset; });
-  if (any_offset) {
-    CalibrationOptions offsets_only;
-    CalibrationResult r = calibrate(offsets_only);
-    for (std::size_t i = 0; i < r.traces.size(); ++i) r.traces[i].time_offset_fitted = manifest_.traces[i].fit_time_offset;
-    return r.traces;
-  }
+  const bool any_offset = fits_any_offset(manifest_);
+  if (any_offset) return calibrate(CalibrationOptions{}).traces; // offsets only
   std::vector<TraceComparison> out;
   for (std::size_t i = 0; i < traces_.size(); ++i) {
     std::vector<std::string> all = set_;
@@ -359,7 +357,7 @@ std::vector<TraceComparison> Calibration::validate() const {
 }
 
 std::unique_ptr<CalibrationProblem> Calibration::problem_for(const std::vector<FitKey>& fit) const {
-  const bool any_offset = std::any_of(manifest_.traces.begin(), manifest_.traces.end(), [](const TraceEntry& e) { return e.fit_time_offset; });
+  const bool any_offset = fits_any_offset(manifest_);
   if (fit.empty() && !any_offset) throw std::invalid_argument("--fit: name at least one case key to fit");
   const cases::CaseSet base = source_.resolve(set_);
   model::Case start_case = base.gear(manifest_.traces.front().gear.value_or(base.default_gear));
@@ -442,7 +440,6 @@ CalibrationResult Calibration::calibrate(const CalibrationOptions& options) cons
     }
   }
   if (estimated) {
-    problem.set_weights(weights);
     std::vector<optim::Variable> restart = vars;
     for (std::size_t j = 0; j < vars.size(); ++j) restart[j].start = fit.x[j];
     CalibrationProblem second = problem.restarted(restart, weights);

@@ -583,6 +583,29 @@ TEST(CalibrationInput, BadFitKeysAndOptionsExitTwo) {
   expect_refused(run_on("trace_set", good_csv(), "set = [\"cone.angle_deg=60\"]\n"), "manifest.toml:1:1: trace[1].set", "cone.angle_deg");
 }
 
+// Every number option of calibrate: NaN, inf, empty, out of range and partial numbers exit 2 naming it.
+TEST(CalibrationInput, EveryNumberOptionRejectsNanInfEmptyAndOutOfRange) {
+  const std::string drag = "set = [\"drag.model=constant\", \"operating.initial_slip_rad_s=-82.27\"]\n";
+  int k = 0;
+  for (const char* option : {"--loss-scale", "--max-iterations", "--max-simulations"})
+    for (const char* value : {"nan", "inf", "-inf", "''", "0", "1e9", "3x"}) {
+      const BadRun r = run_on("option_" + std::to_string(k++), good_csv(), drag, std::string(option) + " " + value);
+      EXPECT_EQ(r.result.exit_code, 2) << option << " " << value << ": " << r.result.err;
+      EXPECT_NE(r.result.err.find(option), std::string::npos) << option << " " << value << ": " << r.result.err;
+      EXPECT_FALSE(r.out_written);
+    }
+  for (const char* value : {"''", "huber2", "NaN"}) {
+    const BadRun r = run_on("loss_" + std::to_string(k++), good_csv(), drag, std::string("--loss ") + value);
+    EXPECT_EQ(r.result.exit_code, 2) << value << ": " << r.result.err;
+    EXPECT_NE(r.result.err.find("--loss"), std::string::npos) << r.result.err;
+  }
+  expect_refused(run_on("fit_empty", good_csv(), drag, "", "calibrate --fit ''"), "--fit", "not a case key");
+  expect_refused(run_on("fit_inf", good_csv(), drag, "", "calibrate --fit cone.friction_dynamic=0.05:inf"), "--fit", "not a finite number");
+  expect_refused(run_on("traces_empty", good_csv(), drag, "--traces ''", "validate"), "--traces", "");
+  expect_refused(run_on("offset_inf", good_csv(), drag + "time_offset_ms = inf\n"), "manifest.toml:4:", "trace[1].time_offset_ms");
+  expect_refused(run_on("end_empty", good_csv(), drag + "end_ms = \"\"\n"), "manifest.toml:4:", "trace[1].end_ms: expected a number");
+}
+
 TEST(CalibrationInput, ColumnsThatAreNoChannelAreIgnoredWithANote) {
   auto lines = lines_of(good_csv());
   lines[0] += ",oil_temp_c";

@@ -145,6 +145,22 @@ class Calibration(unittest.TestCase):
         self.assertEqual(verdict["within_tolerance"], False)
         self.assertEqual(verdict["traces"], json.loads(cli.stdout)["traces"])
 
+    def test_the_docstrings_examples_run(self):
+        import doctest
+        here = os.getcwd()
+        os.chdir(os.path.dirname(CASES))  # the examples name paths from the repository's root
+        try:
+            for function in (syncopt.calibrate, syncopt.validate):
+                self.assertIn("Parameters\n----------", function.__doc__)
+                finder = doctest.DocTestFinder()
+                runner = doctest.DocTestRunner(verbose=False)
+                for test in finder.find(function, globs={"syncopt": syncopt}):
+                    runner.run(test)
+                self.assertEqual(runner.failures, 0, function.__name__)
+                self.assertGreater(runner.tries, 0, function.__name__)
+        finally:
+            os.chdir(here)
+
     def test_bad_arguments_raise(self):
         with self.assertRaises(ValueError):
             syncopt.calibrate(self.MANIFEST, ["cone.friction"])
