@@ -1,6 +1,7 @@
 # Everything but main.cpp is a library, so that the tests reach the commands' building blocks.
 add_library(syncopt_app STATIC
   cli_common.cpp
+  progress.cpp
   case_check.cpp
   simulate.cpp
   dragmap.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include <unistd.h>
@@ -11,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
+#include "apps/progress.hpp"
 #include "cases/assumptions.hpp"
 #include "cases/number_text.hpp"
 #include "design/assumption_screen.hpp"
@@ -153,12 +155,13 @@ int run_assumptions(const CommonOptions& options, const AssumptionsOptions& o) {
   for (const model::Case* g : selected_gears(set, o.gear)) screen_options.gears.push_back(g->gear.number);
   const std::string path = options.case_path.empty() ? cases::default_case_path().string() : options.case_path;
   const std::vector<cases::AssumedValue> assumed = cases::assumed_values_of_file(path);
-  const bool terminal = isatty(2);
-  screen_options.progress = [terminal](std::size_t done, std::size_t total) {
-    if (terminal) std::cerr << "\rassumptions: " << done << " / " << total << " evaluations" << std::flush;
+  std::optional<Progress> bar; // the total is known at the first report
+  screen_options.progress = [&](std::size_t done, std::size_t total) {
+    if (!bar) bar.emplace(options, "assumptions", total, "evaluations");
+    bar->set(done);
   };
   const design::AssumptionScreen screen = design::screen_assumptions(source, options.sets, assumed, screen_options);
-  if (terminal) std::cerr << "\n";
+  if (bar) bar->finish();
   const nlohmann::json body = screen_json(screen);
   nlohmann::json json = {{"case", set.source}, {"relative_range", screen_options.relative_range}};
   json.update(body);

@@ -1,6 +1,9 @@
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include "apps/commands.hpp"
+#include "apps/progress.hpp"
 #include "calibration/calibration.hpp"
 #include "cases/case_writer.hpp"
 #include "common/enum_names.hpp"
@@ -49,13 +52,17 @@ int run_calibrate(const CommonOptions& options, const CalibrateOptions& cli) {
   opts.solver.threads = options.threads;
   std::vector<std::string> keys;
   for (const auto& f : opts.fit) keys.push_back(f.key);
+  Progress bar(options, "calibrate", static_cast<std::size_t>(cli.max_iterations), "iterations (at most)");
   opts.solver.progress = [&](int iteration, double cost, double step, const std::vector<double>& best) {
-    std::cerr << "calibrate: iteration " << iteration << ", cost " << cost << ", step " << step << "\n";
+    std::ostringstream note;
+    note << "cost " << std::setprecision(6) << cost << ", step " << step;
+    bar.set(static_cast<std::size_t>(iteration), note.str());
     std::string kept;
     for (std::size_t j = 0; j < keys.size() && j < best.size(); ++j) kept += " --set " + keys[j] + "=" + common::shortest_number(best[j]);
     report::set_interrupt_note("the best point so far (iteration " + std::to_string(iteration) + "):" + kept + "; nothing was written");
   };
   const calibration::CalibrationResult r = cal.calibrate(opts);
+  bar.finish();
 
   const cases::CaseSet base = load_cases(options);
   nlohmann::json json = report::calibration_json(r);

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "apps/commands.hpp"
+#include "apps/progress.hpp"
 #include "report/gear_report.hpp"
 #include "cases/assumptions.hpp"
 #include "common/text.hpp"
@@ -74,17 +75,19 @@ int run_check(const CommonOptions& options, const std::string& gear_choice, cons
   for (double t : oil_temps_c) temps_k.push_back(t + model::kCelsiusToKelvin);
   const std::vector<const model::Case*> selected = selected_gears(set, gear_choice);
   std::vector<constraints::GearAssessment> all(selected.size());
+  {
+    Progress bar(options, "check", selected.size(), "gears assessed (drag map, design shifts)");
+    parallel::run_parallel(selected.size(), options.threads, [&](std::size_t i) {
+      all[i] = constraints::assess_gear(*selected[i], temps_k);
+      bar.advance(1, "gear " + std::to_string(selected[i]->gear.number) + " done");
+    });
+  }
   std::mutex progress;
-  parallel::run_parallel(selected.size(), options.threads, [&](std::size_t i) {
-    all[i] = constraints::assess_gear(*selected[i], temps_k);
-    std::lock_guard lock(progress);
-    std::cerr << "check: gear " << selected[i]->gear.number << " assessed (drag map, design shifts)\n";
-  });
   // The smallest fix of each failing gear, by optimisation (design/nearest_fix.hpp).
   std::vector<std::vector<design::DesignFix>> fixes(selected.size());
   parallel::run_parallel(selected.size(), options.threads, [&](std::size_t i) {
     if (all[i].feasible) return;
-    {
+    if (!options.quiet) {
       std::lock_guard lock(progress);
       std::cerr << "check: gear " << selected[i]->gear.number << " fails; searching its smallest fix...\n";
     }

@@ -126,6 +126,7 @@ void check_output_dir(const std::filesystem::path& given) {
 }
 
 void say_written(const std::vector<std::filesystem::path>& written, const CommonOptions& options) {
+  if (options.quiet) return;
   std::cerr << "wrote " << written.size() << (written.size() == 1 ? " file" : " files") << " to " << options.out_dir
             << (options.verbose || written.empty() ? "" : " (--verbose lists them)") << "\n";
   if (options.verbose)

@@ -36,6 +36,7 @@ struct CommonOptions {
   std::string out_dir;           ///< empty: write no files
   int threads = 1;               ///< workers for a batch's independent items (the CLI's default: all cores)
   bool verbose = false;          ///< list every result file written (else one line says how many, where)
+  bool quiet = false;            ///< no progress and no "wrote" line on stderr (warnings and errors still)
 };
 
 /// Loads the case named by the options (or the default), applying the overrides.

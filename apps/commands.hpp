@@ -53,7 +53,8 @@ struct OptimiseCliOptions {
   int max_evaluations = 300;
   std::string objective = "design"; ///< design, mean or worst (design/evaluation.hpp)
   const parallel::CancelToken* cancel = nullptr; ///< set from outside: the solves end with parallel::Cancelled
-  bool progress = true; ///< a line on stderr every 2 s of a solve (evaluations, best feasible time)
+  bool progress = true; ///< the running solve on the progress line (evaluations, best feasible time)
+  bool resume = false;  ///< go on from the evaluations an interrupted run kept in --out DIR
 };
 
 /// The library's options from the command line's words; throws std::invalid_argument naming a word not accepted.

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
+#include "apps/progress.hpp"
 #include "cases/case_writer.hpp"
 #include "model/oil.hpp"
 #include "parallel/work_pool.hpp"
@@ -50,14 +51,15 @@ int run_check_compare(const CommonOptions& options, const std::string& gear_choi
   std::vector<const model::Case*> b_gears;
   for (const model::Case* a : a_gears) b_gears.push_back(&b_set.gear(a->gear.number)); // CaseError names B's gears
   std::vector<constraints::GearAssessment> a_all(a_gears.size()), b_all(b_gears.size());
-  std::mutex progress;
-  parallel::run_parallel(2 * a_gears.size(), options.threads, [&](std::size_t i) {
-    const bool second = i >= a_gears.size();
-    const std::size_t g = second ? i - a_gears.size() : i;
-    (second ? b_all : a_all)[g] = constraints::assess_gear(*(second ? b_gears : a_gears)[g], temps_k);
-    std::lock_guard lock(progress);
-    std::cerr << "check --compare: gear " << a_gears[g]->gear.number << " of " << (second ? "B" : "A") << " assessed\n";
-  });
+  {
+    Progress bar(options, "check --compare", 2 * a_gears.size(), "gears assessed");
+    parallel::run_parallel(2 * a_gears.size(), options.threads, [&](std::size_t i) {
+      const bool second = i >= a_gears.size();
+      const std::size_t g = second ? i - a_gears.size() : i;
+      (second ? b_all : a_all)[g] = constraints::assess_gear(*(second ? b_gears : a_gears)[g], temps_k);
+      bar.advance(1, "gear " + std::to_string(a_gears[g]->gear.number) + " of " + (second ? "B" : "A") + " done");
+    });
+  }
 
   nlohmann::json gears = nlohmann::json::array();
   std::ostringstream text;

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "apps/commands.hpp"
+#include "apps/progress.hpp"
 #include "report/drag_figures.hpp"
 #include "report/engagement_report.hpp"
 #include "parallel/work_pool.hpp"
@@ -26,12 +27,13 @@ int run_dragmap(const CommonOptions& options, const std::string& gear_choice, co
 
   // A single-gear case still maps every gear's shift into that gear: its transmission is whole.
   std::vector<std::vector<model::DragMapPoint>> maps(gears.size());
-  std::mutex progress;
-  parallel::run_parallel(gears.size(), options.threads, [&](std::size_t i) {
-    maps[i] = model::drag_map(*gears[i], temps_k, speed_count);
-    std::lock_guard lock(progress);
-    std::cerr << "drag map: gear " << gears[i]->gear.number << " done\n";
-  });
+  {
+    Progress bar(options, "dragmap", gears.size(), "gears mapped");
+    parallel::run_parallel(gears.size(), options.threads, [&](std::size_t i) {
+      maps[i] = model::drag_map(*gears[i], temps_k, speed_count);
+      bar.advance(1, "gear " + std::to_string(gears[i]->gear.number) + " done");
+    });
+  }
   std::vector<model::DragMapPoint> points;
   std::vector<int> numbers;
   for (std::size_t i = 0; i < gears.size(); ++i) {

@@ -84,7 +84,8 @@ int main(int argc, char** argv) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
       ->expected(1);
   app.add_flag("--json", common.json, "print one JSON object on stdout");
-  app.add_flag("--verbose", common.verbose, "with --out: list every file written (else one line says how many)");
+  CLI::Option* verbose_flag = app.add_flag("--verbose", common.verbose, "with --out: list every file written (else one line says how many)");
+  app.add_flag("--quiet", common.quiet, "no progress on stderr and no line for the files written (warnings and errors still)")->excludes(verbose_flag);
   common.threads = syncopt::parallel::default_threads();
   app.add_option("--threads", common.threads,
                  "workers for a batch's independent items: gears, sweep values, solvers (default: all cores; "
@@ -152,6 +153,7 @@ int main(int argc, char** argv) {
   optimise_cmd->add_option("--objective", optimise.objective, "design: the case's shift; mean: the envelope's weighted mean time; worst: its largest")
       ->transform(CLI::IsMember({"design", "mean", "worst"}, CLI::ignore_case))->capture_default_str();
   optimise_cmd->add_option("--alignments", optimise.alignments, "tooth alignments averaged in the design objective (the envelope sets its own)")->check(CLI::Range(1, syncopt::design::kMaxAlignments))->capture_default_str();
+  optimise_cmd->add_flag("--resume", optimise.resume, "go on from the evaluations an interrupted run kept in --out DIR");
   optimise_cmd->add_option("--max-evaluations", optimise.max_evaluations, "per start and cone count")->check(CLI::Range(syncopt::design::kMinEvaluations, syncopt::design::kMaxEvaluations))->capture_default_str();
 
   CLI::App* sensitivity_cmd =
@@ -279,7 +281,7 @@ int main(int argc, char** argv) {
   // Each command's --help names the options every command takes, and what --out writes for it.
   const std::string globals =
       "Options of every command (before or after its name): --case FILE, --set KEY=VALUE (repeatable), --json (one JSON "
-      "object on stdout), --out DIR (result files), --verbose (list them), --threads N. `syncopt --help` describes them.";
+      "object on stdout), --out DIR (result files), --verbose (list them), --quiet (no progress), --threads N. `syncopt --help` describes them.";
   std::vector<std::string> command_names;
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
     command_names.push_back(sub->get_name());
@@ -304,7 +306,7 @@ int main(int argc, char** argv) {
 
   try {
     // before any work; a study's directory takes its rows as they come (and resumes), so its own rules
-    if (!common.out_dir.empty() && !*study_cmd) syncopt::apps::check_output_dir(common.out_dir);
+    if (!common.out_dir.empty() && !*study_cmd) syncopt::apps::check_output_dir(common.out_dir); // --resume: its records are ours
     if (*study_cmd) {
       if (study_cmd->count("--alignment")) study.alignment_rad = study_alignment;
       if (study_cmd->count("--sample")) study.sample = study_sample;

@@ -4,6 +4,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
 #include <iomanip>
 #include <iostream>
 #include <mutex>
@@ -12,6 +16,10 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
+#include "apps/progress.hpp"
+#include "optim/evaluation_log.hpp"
+#include "report/interrupt.hpp"
+#include "report/provenance.hpp"
 #include "report/engagement_report.hpp"
 #include "parallel/work_pool.hpp"
 #include "cases/case_writer.hpp"
@@ -86,26 +94,86 @@ std::vector<Figure> convergence_figures(const std::vector<GearOptimum>& all) {
 
 namespace {
 
-// Every selected gear with every solver, on `threads` workers, telling on stderr how far it is.
-std::vector<GearOptimum> optimise_study(const cases::CaseSet& set, const OptimiseCliOptions& cli, const design::OptimiseOptions& o,
-                                        int threads) {
+// Every selected gear with every solver, on `threads` workers, telling on stderr how far it is:
+// solves done, and the running one's gear, solver, evaluations and best feasible time.
+std::vector<GearOptimum> optimise_study(const CommonOptions& options, const cases::CaseSet& set, const OptimiseCliOptions& cli,
+                                        const design::OptimiseOptions& o) {
+  const std::vector<const model::Case*> gears = selected_gears(set, cli.gear);
+  const std::size_t solvers = o.backends.empty() ? optim::backends().size() : o.backends.size();
+  Progress bar(options, "optimise", gears.size() * solvers, "solves");
   design::OptimiseProgress progress;
-  progress.started = [](int gear, optim::Backend b) { std::cerr << "optimise: gear " << gear << " with " << optim::name_of(b) << "...\n"; };
   if (cli.progress)
-    progress.working = [](int gear, optim::Backend b, int evaluations, double best_s) {
-      std::cerr << "optimise: gear " << gear << " " << optim::name_of(b) << ": " << evaluations << " evaluations, best feasible "
-                << (std::isnan(best_s) ? std::string("none yet") : std::to_string(best_s * 1e3) + " ms") << "\n";
+    progress.working = [&bar, objective = cli.objective](int gear, optim::Backend b, int evaluations, double best_s) {
+      std::ostringstream note;
+      note << "gear " << gear << " " << optim::name_of(b) << ": " << evaluations << " evaluations, best feasible " << objective
+           << " time ";
+      if (std::isnan(best_s)) note << "none yet";
+      else note << std::fixed << std::setprecision(2) << best_s * 1e3 << " ms";
+      bar.advance(0, note.str());
     };
   // The objective is an engagement time (design, mean or worst): said in ms, as the progress lines say it.
-  progress.done = [objective = cli.objective](const GearOptimum& g) {
+  progress.done = [&bar, objective = cli.objective](const GearOptimum& g) {
     const optim::SolveResult& r = g.result;
     std::ostringstream line;
     line << "optimise: gear " << g.gear << " " << optim::name_of(g.backend) << ": " << optim::name_of(r.status)
          << (r.feasible ? ", feasible" : ", infeasible") << ", " << objective << " engagement time " << std::fixed << std::setprecision(2)
          << r.values.objective * 1e3 << " ms, " << r.evaluations << " evaluations, " << std::setprecision(1) << r.wall_s << " s";
-    std::cerr << line.str() << "\n";
+    bar.say(line.str());
+    bar.advance();
   };
-  return design::optimise_gears(selected_gears(set, cli.gear), o, threads, progress);
+  return design::optimise_gears(gears, o, options.threads, progress);
+}
+
+// What a resumed run must share with the interrupted one for its records to answer the same
+// points: the resolved case and every option that changes a solve's path.
+std::string resume_fingerprint(const cases::CaseSet& set, const OptimiseCliOptions& o) {
+  std::ostringstream os;
+  os << "syncopt optimise resume 1\ncase_sha256 " << report::provenance_of(set).case_sha256 << "\ngear " << o.gear << "\nsolver "
+     << o.solver << "\nalgorithm " << o.algorithm << "\ncones " << o.cones << "\nstarts " << o.starts << "\nseed " << o.seed
+     << "\nobjective " << o.objective << "\nalignments " << o.alignments << "\nmax_evaluations " << o.max_evaluations << "\n";
+  return os.str();
+}
+
+constexpr const char* kFingerprintFile = "resume.fingerprint";
+constexpr const char* kLogPrefix = "resume_";
+constexpr const char* kLogSuffix = ".evaluations";
+
+// The records of the interrupted run in DIR, by solve key; OutputError when DIR holds none or
+// they were made by another case or other options.
+std::map<std::string, optim::EvaluationReplay> read_resume(const std::string& dir, const std::string& fingerprint) {
+  namespace fs = std::filesystem;
+  const fs::path file = fs::path(dir) / kFingerprintFile;
+  if (!fs::is_regular_file(file))
+    throw OutputError("--resume: " + file.string() + " does not exist: --out " + dir +
+                      " holds no interrupted optimise (an interrupted run writes it); run without --resume");
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (text.str() != fingerprint) {
+    std::istringstream was(text.str()), now(fingerprint);
+    std::string a, b;
+    while (std::getline(was, a) && std::getline(now, b) && a == b) {
+    }
+    throw OutputError("--resume: " + dir + " was interrupted with another case or options (" + a + " there, " + b +
+                      " now); give the same --case, --set and optimise options, or run without --resume");
+  }
+  std::map<std::string, optim::EvaluationReplay> replay;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind(kLogPrefix, 0) != 0 || name.size() <= std::strlen(kLogPrefix) + std::strlen(kLogSuffix) ||
+        name.compare(name.size() - std::strlen(kLogSuffix), std::string::npos, kLogSuffix) != 0)
+      continue;
+    std::ifstream log(e.path(), std::ios::binary);
+    std::ostringstream content;
+    content << log.rdbuf();
+    const std::string key = name.substr(std::strlen(kLogPrefix), name.size() - std::strlen(kLogPrefix) - std::strlen(kLogSuffix));
+    try {
+      replay.emplace(key, optim::EvaluationReplay(optim::evaluations_from_text(content.str(), e.path().string())));
+    } catch (const std::invalid_argument& error) {
+      throw OutputError(std::string("--resume: ") + error.what());
+    }
+  }
+  return replay;
 }
 
 } // namespace
@@ -122,10 +190,44 @@ design::OptimiseOptions typed_options(const OptimiseCliOptions& cli) {
 
 int run_optimise(const CommonOptions& options, const OptimiseCliOptions& o) {
   const cases::CaseSet set = load_cases(options);
-  const design::OptimiseOptions typed = typed_options(o);
+  design::OptimiseOptions typed = typed_options(o);
   const design::Objective objective = typed.objective;
-  const std::vector<GearOptimum> results = optimise_study(set, o, typed, options.threads);
-  const nlohmann::json json = optimise_json(set, typed, results);
+  const std::string fingerprint = resume_fingerprint(set, o);
+  std::map<std::string, optim::EvaluationReplay> replay;
+  if (o.resume) {
+    if (options.out_dir.empty()) throw OutputError("--resume continues the interrupted run in --out DIR; give --out DIR");
+    replay = read_resume(options.out_dir, fingerprint);
+    typed.replay = &replay;
+    if (!options.quiet) {
+      std::size_t recorded = 0;
+      for (const auto& [key, r] : replay) recorded += r.size();
+      std::cerr << "optimise: resuming from " << recorded << " recorded evaluations of " << replay.size() << " solves in "
+                << options.out_dir << "\n";
+    }
+  }
+  // Ctrl-C: the finished solves are kept, and every solve's evaluations, to go on with --resume.
+  std::map<std::string, std::vector<optim::Evaluation>> logs;
+  std::mutex logs_lock;
+  typed.recorded = [&](const std::string& key, const optim::Evaluation& e) {
+    std::lock_guard hold(logs_lock);
+    logs[key].push_back(e);
+  };
+  parallel::CancelToken token;
+  typed.cancel = &token;
+  typed.keep_finished = true;
+  const StopOnInterrupt stop(token, "the finished solves and the evaluations of the others");
+  const std::vector<GearOptimum> all = optimise_study(options, set, o, typed);
+  std::vector<GearOptimum> results;
+  nlohmann::json unfinished = nlohmann::json::array();
+  for (const auto& g : all) {
+    if (g.finished) results.push_back(g);
+    else unfinished.push_back({{"gear", g.gear}, {"solver", optim::name_of(g.backend)}});
+  }
+  nlohmann::json json = optimise_json(set, typed, results);
+  if (stop.interrupted()) {
+    json["partial"] = true; // interrupted: the solves in "unfinished" did not end
+    json["unfinished"] = unfinished;
+  }
   bool all_feasible = true; // the headline follows the re-check
   for (const auto& g : results) all_feasible = all_feasible && g.recheck_feasible;
   if (options.json) {
@@ -158,6 +260,8 @@ int run_optimise(const CommonOptions& options, const OptimiseCliOptions& o) {
       for (const auto& a : g.active_constraints()) std::cout << " " << a << ";";
       std::cout << "\n";
     }
+    if (stop.interrupted())
+      std::cout << "\npartial: " << results.size() << " of " << all.size() << " solves finished (interrupted)\n";
   }
   if (!options.out_dir.empty()) {
     OutputFiles files(options.out_dir);
@@ -176,8 +280,24 @@ int run_optimise(const CommonOptions& options, const OptimiseCliOptions& o) {
       files.add("evaluations_" + stem + ".csv", evaluations_csv(g));
     }
     files.add("optimise.json", json.dump(2) + "\n");
-    for (const auto& f : convergence_figures(results)) files.add(f.name, f.content);
+    if (!results.empty())
+      for (const auto& f : convergence_figures(results)) files.add(f.name, f.content);
+    if (stop.interrupted()) {
+      files.add(kFingerprintFile, fingerprint);
+      for (const auto& [key, evaluations] : logs) files.add(kLogPrefix + key + kLogSuffix, optim::evaluations_text(evaluations));
+    }
     say_written(files.commit(), options);
+  }
+  if (stop.interrupted()) {
+    std::size_t recorded = 0;
+    for (const auto& [key, evaluations] : logs) recorded += evaluations.size();
+    std::cerr << "syncopt: optimise interrupted: " << results.size() << " of " << all.size() << " solves finished"
+              << (options.out_dir.empty()
+                      ? "; nothing was written (with --out DIR the finished solves and the evaluations are kept, and --resume goes on)"
+                      : ", written to " + options.out_dir + " marked partial with " + std::to_string(recorded) +
+                            " evaluations; the same command with --resume goes on from them")
+              << "\n";
+    return stop.exit_code();
   }
   return all_feasible ? kSuccess : kResultFailed;
 }

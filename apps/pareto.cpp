@@ -11,6 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
+#include "apps/progress.hpp"
+#include "report/interrupt.hpp"
 #include "report/gnuplot.hpp"
 #include "cases/case_writer.hpp"
 #include "design/pareto.hpp"
@@ -71,19 +73,25 @@ int run_pareto(const CommonOptions& options, const ParetoOptions& o) {
   optim::SolverOptions solver;
   solver.max_evaluations = o.max_evaluations;
   solver.threads = options.threads;
-  auto last = std::chrono::steady_clock::now(); // a line every 2 s inside a long solve
-  solver.progress = [last](int evaluations, double best_s) mutable {
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last < std::chrono::seconds(2)) return;
-    last = now;
-    std::cerr << "pareto: " << evaluations << " evaluations of this solve, best feasible "
-              << (std::isnan(best_s) ? std::string("none yet") : std::to_string(best_s * 1e3) + " ms") << "\n";
-  };
   const std::vector<optim::Backend> backends = design::options_from_words(o.solver, "", "", o.objective).backends;
-  std::cerr << "pareto: gear " << c.gear.number << ", " << o.points << " levels of " << o.versus << " with " << o.solver << "...\n";
-  const design::Front front = design::pareto_front(problem, measure, o.points, backends, solver, [](int done, int total) {
-    std::cerr << "pareto: " << done << " of " << total << " solves\n";
-  });
+  // Ctrl-C: the points solved so far make the front, written marked partial (exit 130).
+  parallel::CancelToken token;
+  solver.cancel = &token;
+  const StopOnInterrupt stop(token, "the points of the front solved so far");
+  design::Front front;
+  {
+    Progress bar(options, "pareto", static_cast<std::size_t>(o.points) + 1, "solves");
+    bar.say("pareto: gear " + std::to_string(c.gear.number) + ", " + std::to_string(o.points) + " levels of " + o.versus + " with " +
+            o.solver);
+    solver.progress = [&bar, objective = o.objective](int evaluations, double best_s) {
+      std::ostringstream note;
+      note << "this solve: " << evaluations << " evaluations, best feasible " << objective << " time ";
+      if (std::isnan(best_s)) note << "none yet";
+      else note << std::fixed << std::setprecision(2) << best_s * 1e3 << " ms";
+      bar.advance(0, note.str());
+    };
+    front = design::pareto_front(problem, measure, o.points, backends, solver, [&bar](int done, int) { bar.set(static_cast<std::size_t>(done)); });
+  }
   const double baseline_measure = design::measure_of(problem.start_evaluation(), measure);
 
   nlohmann::json list = nlohmann::json::array();
@@ -95,7 +103,7 @@ int run_pareto(const CommonOptions& options, const ParetoOptions& o) {
                     {"solver", optim::name_of(p.backend)},
                     {"status", optim::name_of(p.status)},
                     {"feasible", p.feasible}});
-  const nlohmann::json json = with_provenance({{"case", set.source},
+  nlohmann::json json = with_provenance({{"case", set.source},
                                {"gear", c.gear.number},
                                {"versus", o.versus},
                                {"objective", o.objective},
@@ -105,6 +113,7 @@ int run_pareto(const CommonOptions& options, const ParetoOptions& o) {
                                {"baseline", {{"objective_s", problem.start_evaluation().objective_s}, {design::measure_key(measure), baseline_measure}}},
                                {"solves", front.solves},
                                {"dropped", front.dominated}}, set);
+  if (front.interrupted) json["partial"] = true; // interrupted: the levels after the last point were not solved
   if (options.json) {
     std::cout << json.dump(2) << "\n";
   } else {
@@ -124,6 +133,8 @@ int run_pareto(const CommonOptions& options, const ParetoOptions& o) {
                 << " over the design space; the levels below it are slower without lowering it\n";
     std::cout << "\ncase design: " << std::fixed << std::setprecision(2) << problem.start_evaluation().objective_s * 1e3 << " ms, "
               << std::setprecision(5) << baseline_measure << "\n";
+    if (front.interrupted)
+      std::cout << "\npartial: " << front.solves << " of " << o.points + 1 << " solves finished (interrupted)\n";
   }
   if (!options.out_dir.empty()) {
     OutputFiles files(options.out_dir);
@@ -134,6 +145,12 @@ int run_pareto(const CommonOptions& options, const ParetoOptions& o) {
                                                             " from " + set.source + "\n" + cases::case_to_toml(front.points[i].design));
     for (const auto& f : front_figures(front, problem.start_evaluation().objective_s, baseline_measure)) files.add(f.name, f.content);
     say_written(files.commit(), options);
+  }
+  if (front.interrupted) {
+    std::cerr << "syncopt: pareto interrupted: " << front.solves << " of " << o.points + 1 << " solves finished"
+              << (options.out_dir.empty() ? "" : ", written to " + options.out_dir + " marked partial")
+              << "; the full front needs the command run again (or fewer --points)\n";
+    return stop.exit_code();
   }
   return front.points.empty() ? kResultFailed : kSuccess;
 }

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
+#include "apps/progress.hpp"
 #include "report/key_words.hpp"
 #include "report/gnuplot.hpp"
 #include "parallel/work_pool.hpp"
@@ -131,12 +132,14 @@ int run_sensitivity(const CommonOptions& options, const SensitivityOptions& o) {
   const auto gears = selected_gears(set, o.gear);
   const design::Objective objective = design::choice_from<design::Objective>("objective", o.objective);
   std::vector<design::GearSensitivity> results(gears.size());
-  std::mutex progress;
-  parallel::run_parallel(gears.size(), options.threads, [&](std::size_t i) {
-    results[i] = design::sensitivity(*gears[i], objective, o.alignments, o.relative_step);
-    std::lock_guard<std::mutex> lock(progress);
-    std::cerr << "sensitivity: gear " << gears[i]->gear.number << " done (" << results[i].parameters.size() << " parameters)\n";
-  });
+  {
+    Progress bar(options, "sensitivity", gears.size(), "gears");
+    parallel::run_parallel(gears.size(), options.threads, [&](std::size_t i) {
+      results[i] = design::sensitivity(*gears[i], objective, o.alignments, o.relative_step);
+      bar.advance(1, "gear " + std::to_string(gears[i]->gear.number) + " done (" + std::to_string(results[i].parameters.size()) +
+                         " parameters)");
+    });
+  }
   nlohmann::json list = nlohmann::json::array();
   for (const auto& g : results) list.push_back(sensitivity_json(g, o.relative_step));
   const nlohmann::json json = with_provenance({{"case", set.source}, {"objective", o.objective}, {"gears", list}}, set);

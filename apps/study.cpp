@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
+#include "apps/progress.hpp"
 #include "cases/case_writer.hpp"
 #include "report/interrupt.hpp"
 #include "report/provenance.hpp"
@@ -145,9 +146,13 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
     const report::Provenance identity = report::provenance_of(set);
     run.fingerprint = study::study_fingerprint(sampler, {{"syncopt", identity.version}, {"case_sha256", identity.case_sha256}});
   }
-  auto show = [](const study::Progress& p) {
-    std::cerr << "study: " << p.done << " of " << p.total << " samples, " << std::fixed << std::setprecision(0)
-              << p.samples_per_s << " per second, " << p.seconds_left << " s left\n" << std::defaultfloat;
+  std::optional<Progress> bar; // from the first report: a resumed study's earlier rows are not this run's rate
+  auto show = [&](const study::Progress& p) {
+    if (!bar) {
+      bar.emplace(options, "study", p.total, "samples");
+      bar->begin_at(p.done);
+    }
+    bar->set(p.done);
   };
   std::uint64_t ran = 0;
   fs::path csv;
@@ -189,6 +194,7 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
       throw OutputError(e.what()); // exit 2: the rows written so far stay, for --resume
     }
   }
+  if (bar) bar->finish();
   const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const study::StudySummary s = study::summarise(sampler, csv);
 

@@ -5,13 +5,14 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <mutex>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "common/text.hpp"
 #include "apps/commands.hpp"
+#include "apps/progress.hpp"
+#include "report/interrupt.hpp"
 #include "cases/case_schema.hpp"
 #include "report/colours.hpp"
 #include "report/engagement_report.hpp"
@@ -91,17 +92,31 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
     drags[distinct[k]] = model::make_shift_drag(cases_to_run[distinct[k]]);
   });
   std::vector<Point> points(values.size());
-  std::mutex progress;
-  std::size_t done = 0;
-  parallel::run_parallel(values.size(), options.threads, [&](std::size_t i) {
-    model::SimulationOptions sim;
-    sim.record_trace = !options.out_dir.empty();
-    points[i] = {values[i], model::EngagementSimulator(cases_to_run[i], *drags[first_with_drag[i]], sim).simulate()};
-    decimate(points[i].result.trace); // memory bounded by the number of values
-    std::lock_guard lock(progress);
-    if (++done % 50 == 0 || done == values.size())
-      std::cerr << "sweep: " << done << " of " << values.size() << " values of " << o.param << " simulated\n";
-  });
+  std::vector<char> ran(values.size(), 0);
+  // Ctrl-C: the values simulated so far are kept and written, marked partial (exit 130).
+  parallel::CancelToken token;
+  const report::StopOnInterrupt stop(token, "the values simulated so far");
+  {
+    Progress progress(options, "sweep", values.size(), "values of " + o.param);
+    parallel::run_parallel(values.size(), options.threads, [&](std::size_t i) {
+      if (token.cancelled()) return;
+      model::SimulationOptions sim;
+      sim.record_trace = !options.out_dir.empty();
+      points[i] = {values[i], model::EngagementSimulator(cases_to_run[i], *drags[first_with_drag[i]], sim).simulate()};
+      decimate(points[i].result.trace); // memory bounded by the number of values
+      ran[i] = 1;
+      progress.advance();
+    });
+  }
+  std::vector<std::string> not_run;
+  if (stop.interrupted()) {
+    std::vector<Point> kept;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (ran[i]) kept.push_back(std::move(points[i]));
+      else not_run.push_back(values[i]);
+    }
+    points = std::move(kept);
+  }
   const int gear_number = cases_to_run.front().gear.number;
   const std::string& source_label = source_name;
 
@@ -152,7 +167,13 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
     csv << "\n";
     text << std::defaultfloat << "\n";
   }
-  const nlohmann::json json = with_provenance({{"case", source_label}, {"gear", gear_number}, {"param", o.param}, {"points", list}}, cases_to_run);
+  nlohmann::json fields = {{"case", source_label}, {"gear", gear_number}, {"param", o.param}, {"points", list}};
+  if (stop.interrupted()) {
+    fields["partial"] = true; // interrupted: the values in not_run were not simulated
+    fields["not_run"] = not_run;
+    text << "\npartial: " << points.size() << " of " << values.size() << " values simulated (interrupted)\n";
+  }
+  const nlohmann::json json = with_provenance(fields, cases_to_run);
   if (options.json) std::cout << json.dump(2) << "\n";
   else std::cout << text.str();
 
@@ -188,6 +209,12 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
     const auto figures = run_gnuplot(script, "traces.dat", traces.str(), {"sleeve_displacement.svg", "sleeve_displacement.png"});
     for (const auto& f : figures) files.add(f.name, f.content);
     say_written(files.commit(), options);
+  }
+  if (stop.interrupted()) {
+    std::cerr << "syncopt: sweep interrupted: " << points.size() << " of " << values.size() << " values simulated"
+              << (options.out_dir.empty() ? "" : ", written to " + options.out_dir + " marked partial")
+              << "; to run the rest: --values " << common::join(not_run, ",") << "\n";
+    return stop.exit_code();
   }
   return kSuccess;
 }

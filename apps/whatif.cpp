@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
+#include "apps/progress.hpp"
 #include "parallel/work_pool.hpp"
 #include "constraints/assessment.hpp"
 #include "design/nearest_fix.hpp"
@@ -40,7 +41,7 @@ int run_whatif(const CommonOptions& options, const std::string& gear_choice, con
     std::vector<design::DesignFix> fixes;
   };
   std::vector<Cell> cells(gears.size() * all_c.size());
-  std::mutex progress;
+  Progress bar(options, "whatif", cells.size(), "gears and temperatures assessed");
   parallel::run_parallel(cells.size(), options.threads, [&](std::size_t i) {
     const model::Case& c = *gears[i / all_c.size()];
     const double t_k = all_c[i % all_c.size()] + model::kCelsiusToKelvin;
@@ -53,9 +54,11 @@ int run_whatif(const CommonOptions& options, const std::string& gear_choice, con
       search.max_evaluations = 200;
       cells[i].fixes = design::smallest_fixes(at_t, c.requirements.check_alignments, search);
     }
-    std::lock_guard lock(progress);
-    std::cerr << "whatif: gear " << c.gear.number << " at " << all_c[i % all_c.size()] << " degC assessed\n";
+    std::ostringstream note;
+    note << "gear " << c.gear.number << " at " << all_c[i % all_c.size()] << " degC done";
+    bar.advance(1, note.str());
   });
+  bar.finish();
   bool all_feasible = true;
   for (std::size_t g = 0; g < gears.size(); ++g) {
     const model::Case* c = gears[g];

@@ -26,6 +26,13 @@ inline std::string csv_field(const std::string& text) {
   return out + "\"";
 }
 
+/// "a,b,c" with `separator` between the words.
+inline std::string join(const std::vector<std::string>& words, const std::string& separator) {
+  std::string out;
+  for (std::size_t i = 0; i < words.size(); ++i) out += (i ? separator : std::string()) + words[i];
+  return out;
+}
+
 /// "'a', 'b', 'c'": the accepted words of a message.
 inline std::string quoted_list(const std::vector<std::string>& words) {
   std::string list;

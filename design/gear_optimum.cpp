@@ -76,8 +76,12 @@ std::vector<std::string> GearOptimum::active_constraints() const {
   return active;
 }
 
+std::string solve_key(int gear, optim::Backend backend, int cones) {
+  return "gear" + std::to_string(gear) + "_" + std::string(optim::name_of(backend)) + "_cones" + std::to_string(cones);
+}
+
 GearOptimum optimise_gear(const model::Case& c, optim::Backend backend, const optim::SolverOptions& base_options,
-                          const std::vector<int>& cone_counts, Objective objective, int alignments) {
+                          const std::vector<int>& cone_counts, Objective objective, int alignments, const OptimiseOptions* o) {
   GearOptimum best;
   best.gear = c.gear.number;
   best.backend = backend;
@@ -89,6 +93,10 @@ GearOptimum optimise_gear(const model::Case& c, optim::Backend backend, const op
     if (n == c.cone.count) best.baseline_objective_s = problem->start_evaluation().objective_s, have_baseline = true;
     optim::SolverOptions options = base_options;
     options.backend = backend;
+    const std::string key = solve_key(c.gear.number, backend, n);
+    if (o && o->recorded) options.recorded = [&](const optim::Evaluation& e) { o->recorded(key, e); };
+    if (o && o->replay)
+      if (const auto it = o->replay->find(key); it != o->replay->end()) options.replay = &it->second;
     optim::SolveResult r = optim::solve(*problem, options);
     best.evaluations += r.evaluations;
     best.wall_s += r.wall_s;
@@ -153,14 +161,23 @@ std::vector<GearOptimum> optimise_gears(const std::vector<const model::Case*>& g
       auto last = std::chrono::steady_clock::now();
       job_options.progress = [&, last](int evaluations, double best_s) mutable {
         const auto now = std::chrono::steady_clock::now();
-        if (now - last < std::chrono::seconds(2)) return;
+        if (now - last < std::chrono::milliseconds(250)) return;
         last = now;
         std::lock_guard<std::mutex> hold(lock);
         progress.working(job.c->gear.number, job.backend, evaluations, best_s);
       };
     }
     const std::vector<int> counts = o.cone_counts.empty() ? std::vector<int>{job.c->cone.count} : o.cone_counts;
-    results[i] = optimise_gear(*job.c, job.backend, job_options, counts, o.objective, o.alignments);
+    try {
+      if (o.cancel) o.cancel->throw_if_cancelled();
+      results[i] = optimise_gear(*job.c, job.backend, job_options, counts, o.objective, o.alignments, &o);
+    } catch (const parallel::Cancelled&) {
+      if (!o.keep_finished) throw;
+      results[i].gear = job.c->gear.number;
+      results[i].backend = job.backend;
+      results[i].finished = false;
+      return;
+    }
     if (progress.done) {
       std::lock_guard<std::mutex> hold(lock);
       progress.done(results[i]);

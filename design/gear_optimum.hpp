@@ -5,12 +5,14 @@
 // the user's words into them (options_from_words).
 
 #include <functional>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "design/rounding.hpp"
 #include "design/synchroniser_problem.hpp"
+#include "optim/evaluation_log.hpp"
 #include "optim/solve.hpp"
 #include "parallel/cancellation.hpp"
 
@@ -29,6 +31,14 @@ struct OptimiseOptions {
   int max_evaluations = 300;                  ///< per start
   Objective objective = Objective::Design;
   const parallel::CancelToken* cancel = nullptr; ///< once set, the solves end with parallel::Cancelled
+  /// On cancellation, optimise_gears returns the finished jobs and the others marked unfinished
+  /// (GearOptimum::finished) instead of throwing parallel::Cancelled.
+  bool keep_finished = false;
+  /// Every recorded evaluation of every solve, if given: its solve's key (solve_key()) and the
+  /// evaluation, from the solving threads; kept by an interrupted run to resume it.
+  std::function<void(const std::string& solve, const optim::Evaluation&)> recorded;
+  /// Evaluations an earlier run recorded, by solve key: each solve replays its own.
+  const std::map<std::string, optim::EvaluationReplay>* replay = nullptr;
 
   /// True when every option is in its range; else false with `error` naming the first that is not.
   bool IsValid(std::string* error) const;
@@ -42,8 +52,14 @@ OptimiseOptions options_from_words(std::string_view solver, std::string_view alg
 /// --solver's words: every back end's name, and "both" (each of them).
 std::vector<std::string> solver_words();
 
+/// The key of one solve (a gear, a back end, a cone count) in OptimiseOptions::recorded and
+/// ::replay: "gear4_nlopt_cones1".
+std::string solve_key(int gear, optim::Backend backend, int cones);
+
 struct GearOptimum {
   int gear = 0;
+  /// False: interrupted before its solves ended; only gear, backend and evaluations are set.
+  bool finished = true;
   optim::Backend backend = optim::Backend::NLopt;
   int cone_count = 1;
   optim::SolveResult result;
@@ -64,11 +80,12 @@ struct GearOptimum {
 };
 
 /// One gear with one back end over `cone_counts`, re-checked and rounded.
+/// `o`'s recorded and replay, if given, are passed to each cone count's solve under its key.
 GearOptimum optimise_gear(const model::Case& c, optim::Backend backend, const optim::SolverOptions& options,
-                          const std::vector<int>& cone_counts, Objective objective, int alignments);
+                          const std::vector<int>& cone_counts, Objective objective, int alignments, const OptimiseOptions* o = nullptr);
 
 /// What optimise_gears tells while it works, if given: a job starting, a job's progress (every
-/// 2 s: evaluations, best feasible objective or NaN), a job done. Called under one lock.
+/// 0.25 s: evaluations, best feasible objective or NaN), a job done. Called under one lock.
 struct OptimiseProgress {
   std::function<void(int gear, optim::Backend)> started;
   std::function<void(int gear, optim::Backend, int evaluations, double best_feasible_s)> working;

@@ -128,24 +128,30 @@ Front pareto_front(SynchroniserProblem& problem, Measure measure, int points, co
     return p;
   };
   constexpr double kNone = std::numeric_limits<double>::infinity();
-  // The fastest end, then the smallest measure.
-  EpsilonProblem fastest(problem, measure, EpsilonProblem::Mode::FastestOnly, kNone, 1.0, problem.start());
-  const FrontPoint fast = record(solve_best(fastest, backends, options), kNone);
-  solved();
-  const double scale = std::max(std::abs(fast.measure), 1e-12);
-  EpsilonProblem smallest(problem, measure, EpsilonProblem::Mode::SmallestMeasure, 0, scale, fast.x);
-  const Solved small_solved = solve_best(smallest, backends, options);
-  solved();
-  const double m_min = measure_of(problem.evaluator().evaluate(problem.design(small_solved.result.x)), measure);
-  // Levels between, each warm-started from its neighbour; the last one is the smallest measure.
-  std::vector<double> x = fast.x;
-  for (int k = 1; k < points; ++k) {
-    const double epsilon = fast.measure - (fast.measure - m_min) * k / (points - 1);
-    EpsilonProblem level(problem, measure, EpsilonProblem::Mode::MeasureBelowEpsilon, epsilon, scale,
-                         k == points - 1 ? small_solved.result.x : x);
-    const FrontPoint p = record(solve_best(level, backends, options), epsilon);
+  // Cancelled (options.cancel): the points solved so far make the front, marked interrupted.
+  double scale = 1e-12; // of the measure: the fastest end's
+  try {
+    // The fastest end, then the smallest measure.
+    EpsilonProblem fastest(problem, measure, EpsilonProblem::Mode::FastestOnly, kNone, 1.0, problem.start());
+    const FrontPoint fast = record(solve_best(fastest, backends, options), kNone);
     solved();
-    if (p.feasible) x = p.x;
+    scale = std::max(std::abs(fast.measure), 1e-12);
+    EpsilonProblem smallest(problem, measure, EpsilonProblem::Mode::SmallestMeasure, 0, scale, fast.x);
+    const Solved small_solved = solve_best(smallest, backends, options);
+    solved();
+    const double m_min = measure_of(problem.evaluator().evaluate(problem.design(small_solved.result.x)), measure);
+    // Levels between, each warm-started from its neighbour; the last one is the smallest measure.
+    std::vector<double> x = fast.x;
+    for (int k = 1; k < points; ++k) {
+      const double epsilon = fast.measure - (fast.measure - m_min) * k / (points - 1);
+      EpsilonProblem level(problem, measure, EpsilonProblem::Mode::MeasureBelowEpsilon, epsilon, scale,
+                           k == points - 1 ? small_solved.result.x : x);
+      const FrontPoint p = record(solve_best(level, backends, options), epsilon);
+      solved();
+      if (p.feasible) x = p.x;
+    }
+  } catch (const parallel::Cancelled&) {
+    front.interrupted = true;
   }
   // Non-dominated feasible points, fastest first: each must lower the measure.
   std::stable_sort(candidates.begin(), candidates.end(), [](const FrontPoint& a, const FrontPoint& b) { return a.objective_s < b.objective_s; });

@@ -41,6 +41,7 @@ struct Front {
   std::vector<FrontPoint> points; ///< non-dominated, fastest first (the measure falls along it)
   int knee = -1;                  ///< index into points
   int solves = 0, dominated = 0;  ///< solves run; points dropped as dominated or infeasible
+  bool interrupted = false;       ///< cancelled (SolverOptions::cancel): the points solved before it
 };
 
 /// Whether the front trades one measure against the other: at least two points whose engagement
@@ -50,7 +51,8 @@ bool has_trade_off(const Front& f, double relative_noise);
 
 /// `points` levels from the fastest design's measure down to the smallest; `backends` each
 /// solve every level and the better feasible answer is kept.
-/// `progress(done, total)` after each solve, if given.
+/// `progress(done, total)` after each solve, if given. Cancelled through options.cancel, the
+/// front of the points solved so far, marked interrupted.
 Front pareto_front(SynchroniserProblem& problem, Measure measure, int points, const std::vector<optim::Backend>& backends,
                    const optim::SolverOptions& options, const std::function<void(int, int)>& progress = {});
 

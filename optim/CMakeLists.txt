@@ -5,6 +5,7 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt>=3.11)
 
 add_library(syncopt_optim
   recorder.cpp
+  evaluation_log.cpp
   solve.cpp
   backends.cpp
   nlopt_backend.cpp

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <thread>
 
+#include "optim/evaluation_log.hpp"
 #include "parallel/threads.hpp"
 
 namespace syncopt::optim {
@@ -39,7 +40,10 @@ bool Recorder::cached(const double* u, PointValues* v) const {
 
 PointValues Recorder::computed(const double* u) const {
   if (options_.cancel) options_.cancel->throw_if_cancelled(); // between evaluations, never inside one
-  PointValues v = problem_.evaluate(unscale(u));
+  const std::vector<double> x = unscale(u);
+  if (options_.replay)
+    if (const PointValues* recorded = options_.replay->find(x)) return *recorded;
+  PointValues v = problem_.evaluate(x);
   if (v.ok) {
     bool finite = std::isfinite(v.objective) && static_cast<int>(v.constraints.size()) == m();
     for (double c : v.constraints) finite = finite && std::isfinite(c);
@@ -54,6 +58,7 @@ PointValues Recorder::computed(const double* u) const {
 PointValues Recorder::remember(const double* u, PointValues v) {
   record_.push_back({start_, unscale(u), v, feasible(v)});
   if (record_.back().feasible && !(v.objective >= best_feasible_)) best_feasible_ = v.objective;
+  if (options_.recorded) options_.recorded(record_.back());
   if (options_.progress) options_.progress(static_cast<int>(record_.size()), best_feasible_);
   if (cache_.size() == kCacheSize) cache_.erase(cache_.begin());
   cache_.push_back({std::vector<double>(u, u + n()), std::move(v)});

@@ -33,6 +33,9 @@ using common::name_of;
 std::optional<Backend> parse_backend(std::string_view name);
 std::optional<NloptAlgorithm> parse_nlopt_algorithm(std::string_view name); ///< "" is COBYLA
 
+struct Evaluation;
+class EvaluationReplay; // optim/evaluation_log.hpp
+
 struct SolverOptions {
   Backend backend = Backend::NLopt;
   NloptAlgorithm algorithm = NloptAlgorithm::Cobyla; ///< ignored by Ipopt
@@ -48,6 +51,12 @@ struct SolverOptions {
   /// After each recorded evaluation, if given: evaluations so far (all starts) and the best
   /// feasible objective so far (NaN: none yet). Called from the solving thread.
   std::function<void(int evaluations, double best_feasible_objective)> progress;
+  /// After each recorded evaluation, if given: the evaluation (an interrupted solve's record is
+  /// kept this way, to be replayed). Called from the solving thread, in the record's order.
+  std::function<void(const Evaluation&)> recorded;
+  /// Values recorded by an earlier run of the same solve (optim/evaluation_log.hpp): a point
+  /// found there is answered from it instead of evaluated.
+  const EvaluationReplay* replay = nullptr;
 };
 
 /// One evaluation as recorded.

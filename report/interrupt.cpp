@@ -1,5 +1,6 @@
 #include "report/interrupt.hpp"
 
+#include <atomic>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
@@ -22,6 +23,9 @@ std::set<std::filesystem::path>& registry() {
   return paths;
 }
 pid_t running_child = 0; // guarded by registry_mutex()
+parallel::CancelToken* stop_token = nullptr; // guarded by registry_mutex(): a StopOnInterrupt's
+std::string stop_note;                       // what it keeps
+std::atomic<int> stop_signal{0};
 std::string& interrupt_note() { // guarded by registry_mutex()
   static std::string note = "nothing was written";
   return note;
@@ -39,6 +43,21 @@ sigset_t interrupt_signals() {
   return set;
 }
 
+const char* signal_name(int signal) { return signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "SIGHUP"; }
+
+// The first signal while a StopOnInterrupt is alive: cancel its token and say so; true if it did.
+bool stop_gracefully(int signal) {
+  std::lock_guard lock(registry_mutex());
+  if (!stop_token || stop_signal != 0) return false;
+  stop_signal = signal;
+  stop_token->cancel();
+  // On a terminal the progress line is cleared first (the line is ours: stderr).
+  const std::string message = std::string(::isatty(STDERR_FILENO) ? "\r\033[K" : "") + "syncopt: interrupted (" + signal_name(signal) +
+                              "); stopping after the items running now and keeping " + stop_note + " (once more to stop at once)\n";
+  (void)!::write(STDERR_FILENO, message.data(), message.size());
+  return true;
+}
+
 [[noreturn]] void on_interrupt(int signal) {
   std::lock_guard lock(registry_mutex());
   if (running_child > 0) ::kill(-running_child, signal); // its process group
@@ -46,8 +65,7 @@ sigset_t interrupt_signals() {
     std::error_code ignored;
     std::filesystem::remove_all(path, ignored);
   }
-  const char* name = signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "SIGHUP";
-  const std::string message = std::string("syncopt: interrupted (") + name + "); " + interrupt_note() + "\n";
+  const std::string message = std::string("syncopt: interrupted (") + signal_name(signal) + "); " + interrupt_note() + "\n";
   (void)!::write(STDERR_FILENO, message.data(), message.size());
   std::_Exit(128 + signal);
 }
@@ -63,10 +81,11 @@ void install_interrupt_handling() {
   const sigset_t set = interrupt_signals();
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
   std::thread([set] {
-    int signal = 0;
-    while (sigwait(&set, &signal) != 0) {
+    for (;;) {
+      int signal = 0;
+      if (sigwait(&set, &signal) != 0) continue;
+      if (!stop_gracefully(signal)) on_interrupt(signal);
     }
-    on_interrupt(signal);
   }).detach();
 }
 
@@ -88,6 +107,20 @@ void set_interrupt_note(std::string note) {
   std::lock_guard lock(registry_mutex());
   interrupt_note() = std::move(note);
 }
+
+StopOnInterrupt::StopOnInterrupt(parallel::CancelToken& token, std::string what_is_kept) {
+  std::lock_guard lock(registry_mutex());
+  stop_token = &token;
+  stop_note = std::move(what_is_kept);
+  stop_signal = 0;
+}
+
+StopOnInterrupt::~StopOnInterrupt() {
+  std::lock_guard lock(registry_mutex());
+  stop_token = nullptr;
+}
+
+int StopOnInterrupt::signal() const { return stop_signal; }
 
 void set_running_child(pid_t pid) {
   std::lock_guard lock(registry_mutex());

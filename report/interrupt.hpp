@@ -8,6 +8,8 @@
 #include <string>
 #include <sys/types.h>
 
+#include "parallel/cancellation.hpp"
+
 namespace syncopt::report {
 
 /// Call once, first thing in main(), before any thread starts.
@@ -37,6 +39,21 @@ std::unique_lock<std::mutex> hold_interruption();
 /// What an interruption says was kept (default: "nothing was written"); a command that keeps
 /// finished work as it goes (study) says where it is and how to go on.
 void set_interrupt_note(std::string note);
+
+/// While one is alive, the first interruption cancels its token instead of ending the run: the
+/// command stops at its next item, keeps and writes what is finished (marked partial) and exits
+/// 128 + signal (exit_code()). A second interruption ends the run at once, as without one.
+class StopOnInterrupt {
+ public:
+  explicit StopOnInterrupt(parallel::CancelToken& token, std::string what_is_kept);
+  ~StopOnInterrupt();
+  StopOnInterrupt(const StopOnInterrupt&) = delete;
+  StopOnInterrupt& operator=(const StopOnInterrupt&) = delete;
+  /// The signal that cancelled the token, 0 while none has.
+  int signal() const;
+  bool interrupted() const { return signal() != 0; }
+  int exit_code() const { return 128 + signal(); }
+};
 
 /// The child process to stop on interruption (0: none).
 void set_running_child(pid_t pid);

@@ -362,7 +362,7 @@ std::uint64_t run_study(const Sampler& sampler, const std::filesystem::path& csv
       ++written;
       changed.notify_all();
       const auto now = std::chrono::steady_clock::now();
-      if (progress && (now - last_report > std::chrono::seconds(2) || written == blocks)) {
+      if (progress && (now - last_report > std::chrono::milliseconds(200) || written == blocks)) {
         last_report = now;
         Progress p;
         p.total = total;

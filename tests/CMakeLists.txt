@@ -29,6 +29,7 @@ add_executable(syncopt_tests
   integration_method_test.cpp
   readme_test.cpp
   calibration_test.cpp
+  progress_test.cpp
 )
 if(SYNCOPT_MPI)
   target_sources(syncopt_tests PRIVATE study_mpi_test.cpp)

@@ -415,8 +415,8 @@ TEST(Calibration, CtrlCDuringAFitSaysTheBestPointSoFarAndWritesNothing) {
             "actuator.apply_orifice_diameter_mm", "--threads", "1", "--out", out.c_str(), static_cast<char*>(nullptr));
     std::_Exit(127);
   }
-  // Once the first iteration is reported, not after a guessed time.
-  for (int i = 0; i < 3000 && test::read_text(err).find("iteration 1,") == std::string::npos; ++i)
+  // Once the first iteration is reported (the progress line), not after a guessed time.
+  for (int i = 0; i < 3000 && test::read_text(err).find("iterations (at most)") == std::string::npos; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   ::kill(child, SIGINT);
   int status = 0;

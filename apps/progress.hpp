@@ -1,0 +1,50 @@
+#pragma once
+// How far a long run is, on stderr (docs/commands.md "Progress"): on a terminal one line
+// rewritten in place (bar, %, items, rate, time left, a note); else a plain line at the start,
+// at each tenth and every 5 s, and one at the end; nothing with --quiet. Results never go here.
+
+#include <chrono>
+#include <cstddef>
+#include <mutex>
+#include <string>
+
+namespace syncopt::apps {
+
+struct CommonOptions;
+
+class Progress {
+ public:
+  /// `command` starts each line ("sweep"); `items` names what is counted ("values", "solves").
+  Progress(const CommonOptions& options, std::string command, std::size_t total, std::string items);
+  ~Progress(); ///< ends the line (finish())
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
+
+  /// `n` more items done; `note` (if not empty) replaces the line's note. Thread-safe.
+  void advance(std::size_t n = 1, const std::string& note = {});
+  /// `done` items in all (not below the count so far); thread-safe.
+  void set(std::size_t done, const std::string& note = {});
+  /// Items done before this run (a resumed study): counted as done, left out of the rate.
+  void begin_at(std::size_t done);
+  /// A line that stays (a solve's result), printed above the progress line. Thread-safe.
+  void say(const std::string& line);
+  /// The closing line ("sweep: 401 values in 1.2 s"), once; later calls do nothing.
+  void finish();
+
+  enum class Mode { Quiet, Terminal, Lines };
+  /// The mode for stderr as it is now: Quiet with --quiet, Terminal on a tty, else Lines.
+  static Mode mode_for(const CommonOptions& options);
+
+ private:
+  void draw(bool force); // under mutex_
+  std::string status_text(bool terminal) const;
+
+  Mode mode_;
+  std::string command_, items_, note_;
+  std::size_t total_, done_ = 0, base_ = 0, tenth_shown_ = 0;
+  std::chrono::steady_clock::time_point start_, last_draw_;
+  bool drawn_ = false, finished_ = false, reported_ = false;
+  std::mutex mutex_;
+};
+
+} // namespace syncopt::apps
