@@ -47,7 +47,7 @@ add_dependencies(syncopt_tests syncopt)
 # catches a suite not listed. `./scripts/test --fast` runs `unit` and `physics`.
 set(syncopt_test_labels
   "physics=Oil.*:IntegrationMethods.*:Laws.*:Engagement.*:Indexing*:Unblocking*:Outcomes.*:Bearings.*:Churning.*:Clutch.*:Couette.*:Dct.*:Drag.*:DragMap.*:ShiftDrag.*:Windage.*:ConeLock.*:Blocking.*:Geometry.*:Thermal.*:Constraints.*:Assessment.*:AlignmentBands.*"
-  "unit=DesignVariableTable.*:TypedOptions.*:CaseRelations.*:ReportDocument.*:BackendTable.*:CaseLoader.*:CliNumbers.*:StudyRandom.*:StudySampler.*:StudyStatistics.*:*AnalyticProblems*:Envelope.*:EnvelopeInput.*:DesignEvaluator.*:Registry.*:Sensitivity.*:Issue20EnvelopeWeights.*:Issue20Equivalence.*"
+  "unit=DesignVariableTable.*:EvaluationLog.*:TypedOptions.*:CaseRelations.*:ReportDocument.*:BackendTable.*:CaseLoader.*:CliNumbers.*:StudyRandom.*:StudySampler.*:StudyStatistics.*:*AnalyticProblems*:Envelope.*:EnvelopeInput.*:DesignEvaluator.*:Registry.*:Sensitivity.*:Issue20EnvelopeWeights.*:Issue20Equivalence.*"
   "property=Properties.*:Robustness.*"
   "mpi=StudyMpi.*:Issue20StudyMpi.*"
   "optimise=DefaultGear.*:Optimise.*:Pareto.*:*RobustGear4*:Prices.*"

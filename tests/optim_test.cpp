@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 
+#include "optim/evaluation_log.hpp"
 #include "optim/solve.hpp"
 
 namespace syncopt::optim {
@@ -166,3 +167,43 @@ TEST(Optim, ChoiceNamesRoundTrip) {
 
 } // namespace
 } // namespace syncopt::optim
+
+// optimise --resume's record: every bit of every value back, a line cut short by a kill left
+// out, anything else refused with its line.
+TEST(EvaluationLog, TextRestoresEveryBitAndRefusesWhatSyncoptDidNotWrite) {
+  std::vector<syncopt::optim::Evaluation> record(3);
+  record[0] = {0, {0.1, 1.0 / 3.0, 7e-300}, {0.118849, {0.25, -1e-17, 5.0}, true, ""}, true};
+  record[1] = {1, {-2.5, std::nextafter(1.0, 2.0), 4.94e-324}, {-0.0, {}, false, "solver failed:\nline two"}, false};
+  record[2] = {2, {1e300, -1e-300, 0.0}, {1.0 / 7.0, {1.0 / 9.0}, true, ""}, true};
+  const std::string text = syncopt::optim::evaluations_text(record);
+  const auto back = syncopt::optim::evaluations_from_text(text, "log");
+  ASSERT_EQ(back.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(back[i].start, record[i].start);
+    EXPECT_EQ(back[i].x, record[i].x); // exact equality: the replay finds points by their bits
+    EXPECT_EQ(back[i].values.objective, record[i].values.objective);
+    EXPECT_EQ(back[i].values.constraints, record[i].values.constraints);
+    EXPECT_EQ(back[i].values.ok, record[i].values.ok);
+  }
+  EXPECT_TRUE(std::signbit(back[1].values.objective));
+  EXPECT_EQ(back[1].values.error, "solver failed: line two");
+  const syncopt::optim::EvaluationReplay replay(back);
+  ASSERT_NE(replay.find(record[2].x), nullptr);
+  EXPECT_EQ(replay.find(record[2].x)->objective, 1.0 / 7.0);
+  EXPECT_EQ(replay.find({1e300, -1e-300, 1e-320}), nullptr);
+  // A last line cut short (the run killed while writing) is left out; the rest is kept.
+  EXPECT_EQ(syncopt::optim::evaluations_from_text(text.substr(0, text.size() - 5), "log").size(), 2u);
+  auto refused = [](const std::string& bad) {
+    try {
+      (void)syncopt::optim::evaluations_from_text(bad, "log");
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(refused("0 1 0x1p+0 0x1p+0 0 1\n").find("log:1: the first line is not"), std::string::npos);
+  const std::string header = text.substr(0, text.find('\n') + 1);
+  EXPECT_NE(refused(header + "0 1 0x1p+0 0x1p+0 0 7\n").find("log:2: no ok flag in [0, 1]"), std::string::npos);
+  EXPECT_NE(refused(header + "0 2 0x1p+0 abc 0x1p+0 0 1\n").find("log:2: 'abc' is not a number"), std::string::npos);
+  EXPECT_NE(refused(header + "0 1 nan 0x1p+0 0 1\n").find("log:2: a variable is not finite"), std::string::npos);
+}
