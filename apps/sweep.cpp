@@ -133,13 +133,7 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
   text << "\n";
   for (const Point& pt : points) {
     const auto& r = pt.result;
-    nlohmann::json phases = nlohmann::json::array();
-    for (const auto& ph : r.phases) phases.push_back({{"name", model::name_of(ph.phase)}, {"start_s", ph.start_s}, {"end_s", ph.end_s}});
-    list.push_back({{"value", pt.value},
-                    {"outcome", model::name_of(r.outcome)},
-                    {"total_time_s", number_or_null(r.total_time_s)},
-                    {"sync_time_s", number_or_null(r.sync_time_s)},
-                    {"phases", phases}});
+    list.push_back(report::sweep_point_json(pt.value, r));
     // A time the run did not reach is an empty cell in the CSV (as in study.csv) and "-" in the table.
     auto cell = [](bool has, double s) {
       std::ostringstream os;

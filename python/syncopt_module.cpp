@@ -1,11 +1,14 @@
-// `import syncopt`: the case loader, one engagement with its trace as NumPy arrays, the checks of a
-// design, a gear's drag map and batches of engagements on the thread pool, with the same inputs,
-// validation and results as the command line (the JSON objects become dicts).
+// `syncopt._syncopt`, the compiled core of the package `syncopt` (python/syncopt/__init__.py, the
+// API people use): the case loader, one engagement with its trace as NumPy arrays, the checks of
+// a design, a gear's drag map, sweeps and batches of engagements on the thread pool, optimisation
+// and calibration, with the same inputs, validation and results as the command line (the JSON
+// objects become dicts; the package wraps them).
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -54,9 +57,11 @@ int worker_threads(int threads) {
 // job(i) for i in [0, n) on `workers` threads without the GIL, while the calling thread takes
 // the GIL back every 0.1 s to let Python see a signal (Ctrl-C, Jupyter's interrupt): then the
 // workers stop after their current item and KeyboardInterrupt (or the handler's exception) is raised.
+// `progress`, if not None, is called as progress(done, total) from this thread at each check and
+// once at the end (an exception it raises stops the work, as a signal does).
 void run_interruptibly(std::size_t n, int workers, const std::function<void(std::size_t)>& job,
-                       parallel::CancelToken* token = nullptr) {
-  std::atomic<std::size_t> next{0};
+                       parallel::CancelToken* token = nullptr, const py::object& progress = py::none()) {
+  std::atomic<std::size_t> next{0}, done{0};
   std::atomic<bool> cancelled{false};
   std::atomic<std::size_t> running{0};
   std::vector<std::exception_ptr> errors(n);
@@ -69,6 +74,7 @@ void run_interruptibly(std::size_t n, int workers, const std::function<void(std:
       } catch (...) {
         errors[i] = std::current_exception();
       }
+      ++done;
     }
     std::lock_guard lock(m);
     --running;
@@ -91,7 +97,16 @@ void run_interruptibly(std::size_t n, int workers, const std::function<void(std:
       lock.unlock();
       {
         py::gil_scoped_acquire python;
-        if (PyErr_CheckSignals() != 0) {
+        bool stop = PyErr_CheckSignals() != 0;
+        if (!stop && !progress.is_none()) {
+          try {
+            progress(done.load(), n);
+          } catch (py::error_already_set& e) {
+            e.restore(); // raised below, once the workers have stopped
+            stop = true;
+          }
+        }
+        if (stop) {
           interrupted = true, cancelled = true;
           if (token) token->cancel(); // a long item (a solve) stops at its next evaluation
         }
@@ -108,6 +123,7 @@ void run_interruptibly(std::size_t n, int workers, const std::function<void(std:
   if (interrupted) throw py::error_already_set();
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
+  if (!progress.is_none()) progress(done.load(), n);
 }
 
 // nlohmann::json -> Python objects, through Python's own json module (exact float round trip).
@@ -142,7 +158,7 @@ std::vector<std::string> overrides_of(const py::dict& overrides) {
 }
 
 // The bundled default case: $SYNCOPT_CASES_DIR, else installed beside this module
-// (<prefix>/lib/python3/dist-packages/syncopt.so and <prefix>/share/syncopt/cases), else the
+// (<prefix>/lib/python3/dist-packages/syncopt/ and <prefix>/share/syncopt/cases), else the
 // library's own search (cases::bundled_cases_dir()).
 std::filesystem::path module_default_case() {
   if (const char* dir = std::getenv("SYNCOPT_CASES_DIR"); dir && *dir) return cases::default_case_path();
@@ -150,9 +166,9 @@ std::filesystem::path module_default_case() {
   if (::dladdr(reinterpret_cast<void*>(&module_default_case), &info) && info.dli_fname) {
     std::error_code ec;
     const std::filesystem::path so = std::filesystem::canonical(info.dli_fname, ec);
-    if (!ec) {
-      const std::filesystem::path installed = so.parent_path().parent_path().parent_path().parent_path() / "share" / "syncopt" /
-                                              "cases" / "paper_4th_gear.toml";
+    // <prefix>/lib/python3/dist-packages/syncopt/_syncopt.so: the prefix is five levels up.
+    for (std::filesystem::path dir = so.parent_path(); !ec && !dir.empty() && dir != dir.root_path(); dir = dir.parent_path()) {
+      const std::filesystem::path installed = dir / "share" / "syncopt" / "cases" / "paper_4th_gear.toml";
       if (std::filesystem::is_regular_file(installed, ec)) return installed;
     }
   }
@@ -207,8 +223,9 @@ std::vector<double> temperatures_k(const std::vector<double>& temps_c) {
 }
 
 // The JSON fields of `simulate --json`, and with `trace` the samples as arrays.
-py::dict result_dict(const cases::CaseSet& set, const model::Case& c, const model::EngagementResult& r, bool trace) {
-  nlohmann::json j = report::engagement_to_json(r);
+// `provenance`: as the CLI's (a batch's items leave it out: one hash per item would be a tenth of its time).
+py::dict result_dict(const cases::CaseSet& set, const model::Case& c, const model::EngagementResult& r, bool trace, bool provenance = true) {
+  nlohmann::json j = provenance ? report::with_provenance(report::engagement_to_json(r), set) : report::engagement_to_json(r);
   j["case"] = set.source;
   j["gear"] = c.gear.number;
   py::dict out = to_python(j);
@@ -234,7 +251,7 @@ py::dict result_dict(const cases::CaseSet& set, const model::Case& c, const mode
     t["sleeve_force_n"] = column([](const model::TraceSample& s) { return s.sleeve_force_n; });
     py::list phases;
     for (const auto& s : r.trace) phases.append(model::name_of(s.phase));
-    t["phase"] = phases;
+    t["phase"] = py::module_::import("numpy").attr("array")(phases); // an array like the other columns (dtype str)
     out["trace"] = t;
   }
   return out;
@@ -261,31 +278,103 @@ py::dict simulate(const cases::CaseSet& set, std::optional<int> gear, py::object
   return result_dict(set, c, r, trace);
 }
 
+// A CaseError of item `index` of a batch (a variant, a sweep value): Python's CaseError gets `.index`.
+class IndexedCaseError : public cases::CaseError {
+ public:
+  IndexedCaseError(const cases::CaseError& e, std::size_t index, const std::string& what)
+      : cases::CaseError(with_place(e.diagnostics(), what)), index(index) {}
+  std::size_t index;
+
+ private:
+  static std::vector<cases::Diagnostic> with_place(std::vector<cases::Diagnostic> diagnostics, const std::string& what) {
+    for (cases::Diagnostic& d : diagnostics) d.location = what + (d.location.empty() ? "" : ", " + d.location);
+    return diagnostics;
+  }
+};
+
+// The case a batch call starts from: a CaseSet's file and overrides, or a path (str, os.PathLike).
+struct BatchBase {
+  cases::CaseSource source;
+  std::vector<std::string> sets;
+};
+BatchBase batch_base(const py::object& case_or_path, const py::dict& overrides) {
+  BatchBase base;
+  std::filesystem::path file;
+  if (py::hasattr(case_or_path, "_core")) { // a syncopt.Case: its file, its overrides first
+    const py::object c = case_or_path;
+    file = checked_path(c.attr("path"), "case");
+    base.sets = overrides_of(c.attr("overrides").cast<py::dict>());
+  } else {
+    file = checked_path(case_or_path, "case");
+  }
+  for (std::string& o : overrides_of(overrides)) base.sets.push_back(std::move(o));
+  base.source = cases::CaseSource::from_file(file.empty() ? module_default_case() : file);
+  return base;
+}
+
 // Engagements of many variants of one case (a list of override dicts), on `threads` workers;
 // results in the order given, the same for any thread count.
-py::list simulate_batch(const py::object& path, const py::dict& base, const py::list& variants, std::optional<int> gear_choice,
-                       int threads) {
+py::list simulate_batch(const py::object& case_or_path, const py::dict& base_overrides, const py::list& variants,
+                        std::optional<int> gear_choice, int threads, const py::object& progress) {
   const int gear = gear_number(gear_choice);
-  const std::vector<std::string> base_sets = overrides_of(base);
+  const BatchBase base = batch_base(case_or_path, base_overrides);
   std::vector<std::vector<std::string>> sets;
   for (const py::handle& v : variants) {
-    std::vector<std::string> s = base_sets;
+    if (!py::isinstance<py::dict>(v))
+      throw py::type_error("variants[" + std::to_string(sets.size()) + "] must be a dict of overrides, not " +
+                           py::str(py::type::of(v)).cast<std::string>());
+    std::vector<std::string> s = base.sets;
     for (std::string& o : overrides_of(v.cast<py::dict>())) s.push_back(std::move(o));
     sets.push_back(std::move(s));
   }
   const int workers = worker_threads(threads);
   std::vector<cases::CaseSet> resolved(sets.size());
   std::vector<model::EngagementResult> results(sets.size());
-  const cases::CaseSource source = cases::CaseSource::from_file(case_path_or_default(path));
   run_interruptibly(sets.size(), workers, [&](std::size_t i) {
-    resolved[i] = source.resolve(sets[i]);
+    try {
+      resolved[i] = base.source.resolve(sets[i]);
+    } catch (const cases::CaseError& e) {
+      throw IndexedCaseError(e, i, "variants[" + std::to_string(i) + "]");
+    }
     const model::Case& c = gear_of(resolved[i], gear);
     const auto drag = model::make_shift_drag(c);
     results[i] = model::EngagementSimulator(c, *drag, {}).simulate();
-  });
+  }, nullptr, progress);
   py::list out;
-  for (std::size_t i = 0; i < sets.size(); ++i) out.append(result_dict(resolved[i], gear_of(resolved[i], gear), results[i], false));
+  for (std::size_t i = 0; i < sets.size(); ++i) out.append(result_dict(resolved[i], gear_of(resolved[i], gear), results[i], false, false));
   return out;
+}
+
+// `sweep --json`: one case value varied, each value simulated (values as text, as --values takes them).
+py::object sweep(const py::object& case_or_path, const std::string& param, const py::list& values, const py::dict& base_overrides,
+                 std::optional<int> gear_choice, int threads, const py::object& progress) {
+  const int gear = gear_number(gear_choice);
+  if (values.empty()) throw py::value_error("values: give at least one value of " + param);
+  const BatchBase base = batch_base(case_or_path, base_overrides);
+  std::vector<std::string> texts;
+  for (const py::handle& v : values) texts.push_back(override_text(v));
+  std::vector<model::Case> cases_to_run(texts.size());
+  std::vector<model::EngagementResult> results(texts.size());
+  std::string source_name;
+  const int workers = worker_threads(threads);
+  run_interruptibly(texts.size(), workers, [&](std::size_t i) {
+    std::vector<std::string> sets = base.sets;
+    sets.push_back(param + "=" + texts[i]);
+    cases::CaseSet set;
+    try {
+      set = base.source.resolve(sets);
+    } catch (const cases::CaseError& e) {
+      throw IndexedCaseError(e, i, "values[" + std::to_string(i) + "]");
+    }
+    cases_to_run[i] = set.gear(gear > 0 ? gear : set.default_gear);
+    if (i + 1 == texts.size()) source_name = set.source;
+    const auto drag = model::make_shift_drag(cases_to_run[i]);
+    results[i] = model::EngagementSimulator(cases_to_run[i], *drag, {}).simulate();
+  }, nullptr, progress);
+  nlohmann::json list = nlohmann::json::array();
+  for (std::size_t i = 0; i < texts.size(); ++i) list.push_back(report::sweep_point_json(texts[i], results[i]));
+  return to_python(report::with_provenance(
+      {{"case", source_name}, {"gear", cases_to_run.front().gear.number}, {"param", param}, {"points", list}}, cases_to_run));
 }
 
 py::list check(const cases::CaseSet& set, std::optional<int> gear_choice, const std::vector<double>& oil_temps_c, int threads) {
@@ -406,26 +495,53 @@ py::object validate(const py::object& traces_path, const py::object& path, const
 
 } // namespace
 
-PYBIND11_MODULE(syncopt, m) {
-  m.doc() = "syncopt: synchroniser design for wet dual clutch transmissions (docs/model.md, docs/drag.md)";
+PYBIND11_MODULE(_syncopt, m) {
+  m.doc() = "The compiled core of syncopt; use the package (import syncopt), whose functions document themselves.";
   m.attr("__version__") = SYNCOPT_PYTHON_VERSION;
 
-  // CaseError lists every problem of the input, as the CLI does before it exits 2.
+  // CaseError lists every problem of the input, as the CLI does before it exits 2, in Python's
+  // words: an override is named as the dict entry it came from, not as the CLI's "--set #N"; a
+  // problem every gear of a transmission shares is listed once; a batch's item has `.index`.
   static py::exception<cases::CaseError> case_error(m, "CaseError", PyExc_ValueError);
   py::register_exception_translator([](std::exception_ptr p) {
-    try {
-      if (p) std::rethrow_exception(p);
-    } catch (const cases::CaseError& e) {
+    auto python_words = [](std::string location) {
+      // "--set #3 'cone.angle_deg=70'" -> "overrides['cone.angle_deg'] = 70"
+      const std::size_t quote = location.find(" '");
+      if (location.rfind("--set #", 0) != 0 || quote == std::string::npos || location.back() != '\'') return location;
+      const std::string pair = location.substr(quote + 2, location.size() - quote - 3);
+      const std::size_t eq = pair.find('=');
+      if (eq == std::string::npos) return location;
+      return "overrides['" + pair.substr(0, eq) + "'] = " + pair.substr(eq + 1);
+    };
+    auto raise = [&](const cases::CaseError& e, py::object index) {
       py::list problems;
       std::string text;
+      std::vector<std::string> seen;
       for (const auto& d : e.diagnostics()) {
-        problems.append(py::dict(py::arg("location") = d.location, py::arg("key") = d.key, py::arg("message") = d.message));
-        text += (text.empty() ? "" : "\n") + d.str();
+        std::string location = d.location;
+        for (std::size_t at = 0; (at = location.find("--set #", at)) != std::string::npos;) {
+          const std::string words = python_words(location.substr(at));
+          location = location.substr(0, at) + words;
+          at += words.size();
+        }
+        const cases::Diagnostic said{location, d.key, d.message};
+        if (std::find(seen.begin(), seen.end(), said.str()) != seen.end()) continue;
+        seen.push_back(said.str());
+        problems.append(py::dict(py::arg("location") = said.location, py::arg("key") = said.key, py::arg("message") = said.message));
+        text += (text.empty() ? "" : "\n") + said.str();
       }
       const py::object type = case_error; // exception's own operator() would only set the error
       py::object error = type(text);
       error.attr("problems") = problems;
+      error.attr("index") = index;
       PyErr_SetObject(case_error.ptr(), error.ptr());
+    };
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const IndexedCaseError& e) {
+      raise(e, py::int_(e.index));
+    } catch (const cases::CaseError& e) {
+      raise(e, py::none());
     }
   });
 
@@ -447,6 +563,9 @@ PYBIND11_MODULE(syncopt, m) {
       })
       .def("to_dict", [](const cases::CaseSet& s) { return to_python(cases::case_set_to_json(s)); },
            "The resolved case in file units, as `syncopt case check --json` prints it.")
+      .def("to_toml", [](const cases::CaseSet& s, std::optional<int> gear) { return cases::case_to_toml(gear_of(s, gear_number(gear))); },
+           py::arg("gear") = py::none(), "One gear's resolved case as a case file (TOML) that loads back to the same values.")
+      .def_property_readonly("provenance", [](const cases::CaseSet& s) { return to_python(report::provenance_json(report::provenance_of(s))); })
       .def("__repr__", [](const cases::CaseSet& s) {
         return "<syncopt.CaseSet " + s.source + ", " + std::to_string(s.gears.size()) + " gear(s)>";
       });
@@ -458,10 +577,13 @@ PYBIND11_MODULE(syncopt, m) {
   m.def("simulate", &simulate, py::arg("case"), py::arg("gear") = py::none(), py::arg("alignment_rad") = py::none(),
         py::arg("trace") = false,
         "One engagement: the fields of `syncopt simulate --json`; with trace=True also 'trace', the samples as NumPy arrays.");
-  m.def("simulate_batch", &simulate_batch, py::arg("path") = "", py::arg("overrides") = py::dict(), py::arg("variants") = py::list(),
-        py::arg("gear") = py::none(), py::arg("threads") = 0,
-        "Engagements of many variants of one case file (`variants`: a list of override dicts applied after "
-        "`overrides`) on `threads` workers (0: all cores), without the GIL; results in order.");
+  m.def("simulate_batch", &simulate_batch, py::arg("case") = "", py::arg("overrides") = py::dict(), py::arg("variants") = py::list(),
+        py::arg("gear") = py::none(), py::arg("threads") = 0, py::arg("progress") = py::none(),
+        "Engagements of many variants of one case (a syncopt.Case or a path; `variants`: override dicts applied after "
+        "`overrides`) on `threads` workers (0: all cores), without the GIL; results in order; progress(done, total) if given.");
+  m.def("sweep", &sweep, py::arg("case"), py::arg("param"), py::arg("values"), py::arg("overrides") = py::dict(),
+        py::arg("gear") = py::none(), py::arg("threads") = 0, py::arg("progress") = py::none(),
+        "One case value varied over `values`, each simulated: the object of `syncopt sweep --json`.");
   m.def("check", &check, py::arg("case"), py::arg("gear") = py::none(), py::arg("oil_temps_c") = std::vector<double>{}, py::arg("threads") = 0,
         "Every constraint of each gear (or one): the gear objects of `syncopt check --json`.");
   m.def("optimise", &optimise, py::arg("case"), py::arg("gear") = py::none(), py::arg("solver") = "nlopt",

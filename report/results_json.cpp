@@ -132,6 +132,16 @@ nlohmann::json optimum_json(const design::GearOptimum& g) {
           {"wall_s", g.wall_s}};
 }
 
+nlohmann::json sweep_point_json(const std::string& value, const model::EngagementResult& r) {
+  nlohmann::json phases = nlohmann::json::array();
+  for (const auto& ph : r.phases) phases.push_back({{"name", model::name_of(ph.phase)}, {"start_s", ph.start_s}, {"end_s", ph.end_s}});
+  return {{"value", value},
+          {"outcome", model::name_of(r.outcome)},
+          {"total_time_s", number_or_null(r.total_time_s)},
+          {"sync_time_s", number_or_null(r.sync_time_s)},
+          {"phases", phases}};
+}
+
 nlohmann::json optimise_json(const cases::CaseSet& set, const design::OptimiseOptions& o, const std::vector<design::GearOptimum>& results) {
   nlohmann::json list = nlohmann::json::array();
   for (const auto& g : results) list.push_back(optimum_json(g));

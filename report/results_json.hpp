@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "model/engagement.hpp"
+
 #include "cases/case_loader.hpp"
 #include "constraints/assessment.hpp"
 #include "design/gear_optimum.hpp"
@@ -24,6 +26,8 @@ nlohmann::json assessment_to_json(const constraints::GearAssessment& a);
 
 /// One optimum as `optimise --json` lists it, and the whole run with its provenance.
 nlohmann::json optimum_json(const design::GearOptimum& g);
+/// One value of `sweep --json`'s points: the value as given, outcome, times, phases.
+nlohmann::json sweep_point_json(const std::string& value, const model::EngagementResult& r);
 nlohmann::json optimise_json(const cases::CaseSet& set, const design::OptimiseOptions& o, const std::vector<design::GearOptimum>& results);
 
 } // namespace syncopt::report

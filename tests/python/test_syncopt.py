@@ -4,6 +4,7 @@ the same numbers. Run by ctest with PYTHONPATH at the built module and SYNCOPT_E
 import json
 import os
 import subprocess
+import sys
 import unittest
 
 import numpy
@@ -111,7 +112,7 @@ class PythonConventions(unittest.TestCase):
                          syncopt.simulate(syncopt.load_case(str(case)))["total_time_s"])
         self.assertEqual(len(syncopt.simulate_batch(case, variants=[{}])), 1)
         manifest = pathlib.Path(Calibration.MANIFEST)
-        self.assertEqual(syncopt.validate(manifest, path=case)["traces"], syncopt.validate(str(manifest))["traces"])
+        self.assertEqual(syncopt.validate(manifest, case=case)["traces"], syncopt.validate(str(manifest))["traces"])
 
     def test_gear_none_is_the_default_gear_and_zero_is_refused(self):
         dct6 = syncopt.load_case(os.path.join(CASES, "dct6.toml"))
@@ -147,11 +148,12 @@ class Calibration(unittest.TestCase):
 
     def test_the_docstrings_examples_run(self):
         import doctest
+        import inspect
         here = os.getcwd()
         os.chdir(os.path.dirname(CASES))  # the examples name paths from the repository's root
         try:
             for function in (syncopt.calibrate, syncopt.validate):
-                self.assertIn("Parameters\n----------", function.__doc__)
+                self.assertIn("Parameters\n----------", inspect.getdoc(function))
                 finder = doctest.DocTestFinder()
                 runner = doctest.DocTestRunner(verbose=False)
                 for test in finder.find(function, globs={"syncopt": syncopt}):
@@ -200,7 +202,7 @@ class Reliability(unittest.TestCase):
 
     def test_an_empty_case_set_cannot_be_made(self):
         with self.assertRaises(TypeError) as raised:  # before: SIGBUS or SIGSEGV on use
-            syncopt.CaseSet.__new__(syncopt.CaseSet)
+            syncopt._syncopt.CaseSet.__new__(syncopt._syncopt.CaseSet)
         self.assertIn("syncopt.load_case", str(raised.exception))
         self.assertEqual(syncopt.load_case().default_gear, 4)  # the module still makes them
 
@@ -210,19 +212,25 @@ class Reliability(unittest.TestCase):
                 syncopt.simulate_batch(variants=[{}], threads=threads)
             self.assertIn("outside [0, 256]", str(raised.exception))
 
-    def test_a_batch_answers_an_interrupt_within_a_second(self):
+    def test_a_batch_answers_an_interrupt_within_two_seconds_and_leaves_no_thread(self):
         import signal
         import threading
         import time
         variants = [{"cone.angle_deg": 6 + 1e-4 * i} for i in range(20000)]
-        timer = threading.Timer(0.5, lambda: signal.raise_signal(signal.SIGINT))
-        start = time.monotonic()
-        timer.start()
-        with self.assertRaises(KeyboardInterrupt):
-            syncopt.simulate_batch(variants=variants, threads=2)
-        # Not a timing of speed: a KeyboardInterrupt raised only after the batch returned (the
-        # code before) would come after all 20,000 engagements, some 15 s on two cores.
-        self.assertLess(time.monotonic() - start, 8)
+        for call in (lambda: syncopt.simulate_batch(variants=variants, threads=2),
+                     lambda: syncopt.sweep(None, "cone.angle_deg", [6 + 1e-4 * i for i in range(20000)], threads=2)):
+            threads_before = threading.active_count()
+            raised_at = []
+            timer = threading.Timer(0.5, lambda: (raised_at.append(time.monotonic()), signal.raise_signal(signal.SIGINT)))
+            timer.start()
+            with self.assertRaises(KeyboardInterrupt):
+                call()
+            # Not a timing of speed: a KeyboardInterrupt raised only after the batch returned (the
+            # code before) would come after all 20,000 engagements, some 15 s on two cores.
+            self.assertLess(time.monotonic() - raised_at[0], 2)
+            timer.join()
+            self.assertEqual(threading.active_count(), threads_before)  # the workers are joined
+            self.assertEqual(len(syncopt.simulate_batch(variants=variants[:3])), 3)  # and the module works on
 
     def test_wrong_types_and_odd_numbers_have_clear_errors(self):
         case = syncopt.load_case()
@@ -249,6 +257,192 @@ class Reliability(unittest.TestCase):
         with self.assertRaises(KeyboardInterrupt):  # before: only after the whole run, ~9 s
             syncopt.optimise(dct6, gear=4, objective="mean", solver="both", threads=1)
         self.assertLess(time.monotonic() - start, 8)
+
+
+
+class PythonApi(unittest.TestCase):
+    """Issue 26: the conventions of scientific Python, every call against the CLI."""
+
+    ROOT = os.path.dirname(CASES)
+
+    def test_every_public_name_documents_itself_and_its_examples_run(self):
+        import doctest
+        import inspect
+        for name in syncopt.__all__:
+            thing = getattr(syncopt, name)
+            if name.startswith("__") or not (inspect.isfunction(thing) or inspect.isclass(thing)):
+                continue
+            doc = inspect.getdoc(thing) or ""
+            self.assertIn("Examples\n--------", doc, name)
+            if inspect.isfunction(thing) and inspect.signature(thing).parameters:
+                self.assertIn("Parameters\n----------", doc, name)
+                self.assertIn("Returns\n-------", doc, name)
+        here = os.getcwd()
+        os.chdir(self.ROOT)  # the examples name paths from the repository's root
+        try:
+            result = doctest.testmod(syncopt, extraglobs={"syncopt": syncopt}, optionflags=doctest.ELLIPSIS)
+        finally:
+            os.chdir(here)
+        self.assertEqual(result.failed, 0)
+        self.assertGreater(result.attempted, 30)
+
+    def test_the_notebook_style_tour_runs(self):
+        tour = os.path.join(self.ROOT, "python", "examples", "tour.py")
+        env = dict(os.environ, MPLBACKEND="Agg")
+        run = subprocess.run([sys.executable, tour], capture_output=True, text=True, cwd=self.ROOT, env=env, timeout=300)
+        self.assertEqual(run.returncode, 0, run.stderr)
+        self.assertIn("default case: engaged in 118.85 ms", run.stdout)
+        self.assertIn("fastest angle of the sweep: 6 deg", run.stdout)
+
+    def test_a_case_derives_writes_and_reads_its_values(self):
+        case = syncopt.load_case(os.path.join(CASES, "dct6.toml"), {"gears.3.cone.angle_deg": 8.5})
+        derived = case.with_overrides({"cone.angle_deg": 7.25})
+        self.assertEqual(case.overrides, {"gears.3.cone.angle_deg": 8.5})  # unchanged
+        self.assertEqual(derived["cone.angle_deg"], 7.25)
+        both = cli_json("--case", os.path.join(CASES, "dct6.toml"), "--set", "gears.3.cone.angle_deg=8.5", "--set",
+                        "cone.angle_deg=7.25", "case", "check")["gears"]
+        self.assertEqual(derived["gears.3.cone.angle_deg"], both[2]["cone"]["angle_deg"])  # a gear's own key, as the CLI
+        self.assertEqual(derived["gears.4.cone.angle_deg"], both[3]["cone"]["angle_deg"])
+        self.assertEqual(case["gears.3.cone.angle_deg"], 8.5)
+        self.assertEqual(case["gears.3.cone.angle_deg"],
+                         cli_json("--case", os.path.join(CASES, "dct6.toml"), "--set", "gears.3.cone.angle_deg=8.5", "case",
+                                  "check")["gears"][2]["cone"]["angle_deg"])
+        with self.assertRaises(KeyError):
+            case["cone.angel_deg"]
+        with self.assertRaises(KeyError):
+            case["gears.9.cone.angle_deg"]
+        # to_toml loads back to the same resolved gear.
+        import tempfile
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "gear3.toml")
+            with open(path, "w") as f:
+                f.write(case.to_toml(gear=3))
+            back = syncopt.load_case(path)
+            self.assertEqual(back["cone.angle_deg"], 8.5)
+            self.assertEqual(syncopt.simulate(back).total_time_s, syncopt.simulate(case, gear=3).total_time_s)
+        self.assertIn("overrides={'gears.3.cone.angle_deg': 8.5}", repr(case))
+
+    def test_results_are_mappings_with_attributes_and_the_clis_provenance(self):
+        result = syncopt.simulate(syncopt.load_case(), trace=True)
+        cli = cli_json("simulate")
+        self.assertEqual(result.total_time_s, result["total_time_s"])
+        self.assertEqual(result.provenance["case_sha256"], cli["provenance"]["case_sha256"])
+        self.assertEqual(set(result.to_dict()) - {"trace"}, set(cli))  # the CLI's fields, and the trace
+        self.assertIsInstance(result.trace["phase"], numpy.ndarray)
+        self.assertEqual(result.trace["phase"][0], "pressure_build_up")
+        self.assertEqual(result.trace["phase"].shape, result.trace["time_s"].shape)
+        with self.assertRaises(AttributeError):
+            result.total_time = 1
+        with self.assertRaises(AttributeError) as raised:
+            result.totl_time_s
+        self.assertIn("total_time_s", str(raised.exception))
+        with self.assertRaises(AttributeError):
+            syncopt.simulate(syncopt.load_case()).trace  # simulated without it
+        try:
+            import pandas  # noqa: F401
+        except ImportError:
+            with self.assertRaises(ImportError):
+                result.to_dataframe()
+        else:
+            self.assertEqual(len(result.to_dataframe()), len(result.trace["time_s"]))
+
+    def test_sweep_equals_the_clis(self):
+        sweep = syncopt.sweep(syncopt.load_case(), "cone.angle_deg", [6, 7.5, 9], threads=2)
+        cli = cli_json("sweep", "--param", "cone.angle_deg", "--values", "6,7.5,9")
+        self.assertEqual(sweep.points, cli["points"])
+        self.assertEqual(sweep.provenance["case_sha256"], cli["provenance"]["case_sha256"])
+        self.assertEqual(list(sweep.columns["value"]), [6.0, 7.5, 9.0])
+        self.assertEqual(list(sweep.columns["total_time_s"]), [p["total_time_s"] for p in cli["points"]])
+        dct6 = os.path.join(CASES, "dct6.toml")
+        by_path = syncopt.sweep(dct6, "cone.angle_deg", [7], gear=3)
+        self.assertEqual(by_path.points, cli_json("--case", dct6, "sweep", "--param", "cone.angle_deg", "--values", "7", "--gear",
+                                                  "3")["points"])
+
+    def test_errors_name_the_dict_entry_and_the_batch_index_once(self):
+        dct6 = os.path.join(CASES, "dct6.toml")
+        with self.assertRaises(syncopt.CaseError) as raised:
+            syncopt.simulate_batch(dct6, variants=[{}, {"cone.angle_deg": 70}])
+        error = raised.exception
+        self.assertEqual(error.index, 1)
+        # before: "--set #1 'cone.angle_deg=70': ..." six times (once per gear), without the index
+        self.assertEqual(str(error).count("\n"), 0, str(error))
+        self.assertTrue(str(error).startswith("variants[1], overrides['cone.angle_deg'] = 70: cone.angle_deg: value 70 deg"), str(error))
+        with self.assertRaises(syncopt.CaseError) as raised:
+            syncopt.sweep(None, "cone.angle_deg", [7, 8, "x"])
+        self.assertEqual(raised.exception.index, 2)
+        with self.assertRaises(syncopt.CaseError) as raised:
+            syncopt.load_case(overrides={"cone.angle_deg": 70})
+        self.assertIsNone(raised.exception.index)
+        self.assertNotIn("--set", str(raised.exception))
+        with self.assertRaises(TypeError):
+            syncopt.simulate_batch(variants=[7.0])
+        with self.assertRaises(TypeError):
+            syncopt.simulate("cases/dct6.toml")  # a path where a Case goes: said as a TypeError
+        with self.assertRaises(TypeError):
+            syncopt.calibrate(Calibration.MANIFEST, "cone.friction_dynamic")
+
+    def test_progress_reaches_a_callback_a_tqdm_bar_or_stderr(self):
+        variants = [{"cone.angle_deg": 6 + 0.01 * i} for i in range(300)]
+        seen = []
+        rows = syncopt.simulate_batch(variants=variants, threads=2, progress=lambda done, total: seen.append((done, total)))
+        self.assertEqual(len(rows), 300)
+        self.assertEqual(seen[-1], (300, 300))
+        self.assertEqual(seen, sorted(seen))  # never backwards
+        # A callback that raises stops the work, and its exception is the caller's.
+        def stop(done, total):
+            if done > 0:
+                raise RuntimeError("enough")
+        with self.assertRaises(RuntimeError):
+            syncopt.simulate_batch(variants=variants * 20, threads=2, progress=stop)
+        # progress=True: tqdm when importable (a stand-in here), else a line on stderr.
+        import io
+        import types
+        from contextlib import redirect_stderr
+        bars = []
+
+        class FakeTqdm:
+            def __init__(self, **kwargs):
+                self.kwargs, self.n, self.total, self.closed = kwargs, 0, None, False
+                bars.append(self)
+
+            def refresh(self):
+                pass
+
+            def close(self):
+                self.closed = True
+
+        fake = types.ModuleType("tqdm.auto")
+        fake.tqdm = FakeTqdm
+        saved = {name: sys.modules.get(name) for name in ("tqdm", "tqdm.auto")}
+        sys.modules["tqdm"], sys.modules["tqdm.auto"] = types.ModuleType("tqdm"), fake
+        try:
+            syncopt.sweep(None, "cone.angle_deg", [6, 7, 8], progress=True)
+        finally:
+            for name, module in saved.items():
+                if module is None:
+                    sys.modules.pop(name, None)
+                else:
+                    sys.modules[name] = module
+        self.assertEqual((bars[0].n, bars[0].total, bars[0].closed, bars[0].kwargs["desc"]), (3, 3, True, "sweep"))
+        sys.modules["tqdm.auto"] = None  # importing it fails: the plain line
+        try:
+            err = io.StringIO()
+            with redirect_stderr(err):
+                syncopt.simulate_batch(variants=variants[:5], progress=True)
+        finally:
+            sys.modules.pop("tqdm.auto", None)
+        self.assertIn("simulate_batch: 5 of 5\n", err.getvalue())
+        with self.assertRaises(TypeError):
+            syncopt.simulate_batch(variants=variants[:1], progress="yes")
+
+    def test_check_drag_map_and_optimise_take_the_same_case_objects(self):
+        case = syncopt.load_case(overrides={"cone.angle_deg": 7.5})
+        self.assertEqual(syncopt.check(case), cli_json("--set", "cone.angle_deg=7.5", "check")["gears"])
+        self.assertEqual(syncopt.drag_map(case, speeds=5),
+                         cli_json("--set", "cone.angle_deg=7.5", "dragmap", "--speeds", "5")["points"])
+        self.assertEqual(syncopt.simulate_batch(case, variants=[{}])[0].total_time_s, syncopt.simulate(case).total_time_s)
+        fit = syncopt.validate(Calibration.MANIFEST, case=case)
+        self.assertEqual(fit.case, case.path)
 
 
 if __name__ == "__main__":

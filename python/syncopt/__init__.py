@@ -1,0 +1,740 @@
+"""syncopt: synchroniser design for wet dual clutch transmissions.
+
+The package the command line's engine answers through, with the command line's inputs,
+validation and numbers (``syncopt simulate --json`` and ``syncopt.simulate`` agree bit for bit).
+Physics: ``docs/model.md`` and ``docs/drag.md``; the commands: ``docs/commands.md``.
+
+Cases are :class:`Case` objects (:func:`load_case`, :meth:`Case.with_overrides`); results are
+:class:`Result` mappings holding the fields of the command's JSON, also as attributes, with
+``to_dict()`` and their provenance; an engagement's trace is a dict of NumPy arrays.
+
+Examples
+--------
+>>> import syncopt
+>>> case = syncopt.load_case()
+>>> result = syncopt.simulate(case)
+>>> result.outcome, round(result.total_time_s * 1e3, 2)
+('engaged', 118.85)
+>>> steeper = case.with_overrides({"cone.angle_deg": 8.0})
+>>> round(syncopt.simulate(steeper).total_time_s * 1e3, 2)
+127.48
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from typing import Any, Optional, Union
+
+from . import _syncopt as _core
+from ._syncopt import CaseError, __version__
+
+CaseError.__module__ = "syncopt"  # raised as syncopt.CaseError, where people catch it
+CaseError.__doc__ = """Bad input (a ``ValueError``): every problem of a case, override or trace at once.
+
+Attributes
+----------
+problems : list of dict
+    Each problem's ``location`` (file:line:column, or the override as ``overrides['key'] =
+    value``), ``key`` and ``message`` (with the accepted range); one shared by every gear of a
+    transmission is listed once.
+index : int or None
+    The position of the bad item in a batch's ``variants`` or a sweep's ``values``; else None.
+
+Examples
+--------
+>>> try:
+...     syncopt.simulate_batch(variants=[{}, {"cone.angel_deg": 7}])
+... except syncopt.CaseError as error:
+...     print(error.index, error.problems[0]["message"])
+1 unknown key; did you mean 'cone.angle_deg'?
+"""
+
+__all__ = [
+    "Case", "CaseError", "Engagement", "Result", "Sweep", "__version__", "calibrate", "check", "default_case_path",
+    "drag_map", "load_case", "optimise", "simulate", "simulate_batch", "sweep", "validate",
+]
+
+PathLike = Union[str, "os.PathLike[str]"]
+#: A progress= argument: None (nothing), True (a tqdm bar when tqdm is importable, else a line
+#: on stderr) or a callable progress(done, total).
+Progress = Union[None, bool, Callable[[int, int], Any]]
+
+
+class Case:
+    """A case file resolved with its overrides: one validated case per gear.
+
+    Made by :func:`load_case` or :meth:`with_overrides`, never directly. Values are read by their
+    key in file units, as the case file and ``--set`` write them: ``case["cone.angle_deg"]`` (the
+    default gear) or ``case["gears.3.cone.angle_deg"]``.
+
+    Attributes
+    ----------
+    path : str
+        The case file.
+    overrides : dict
+        The overrides applied to it, key to value, in the order given.
+
+    Examples
+    --------
+    >>> case = syncopt.load_case(overrides={"cone.angle_deg": 7.5})
+    >>> case["cone.angle_deg"], case.default_gear, case.gears
+    (7.5, 4, [4])
+    >>> case.with_overrides({"chamfer.angle_deg": 60}).overrides
+    {'cone.angle_deg': 7.5, 'chamfer.angle_deg': 60}
+    """
+
+    __slots__ = ("_core", "path", "overrides", "_values")
+
+    def __init__(self, core: Any, path: str, overrides: dict):
+        self._core = core
+        self.path = path
+        self.overrides = dict(overrides)
+        self._values: Optional[dict] = None
+
+    @property
+    def source(self) -> str:
+        """The case file as the results name it."""
+        return self._core.source
+
+    @property
+    def name(self) -> str:
+        """The case's name (its ``name`` key)."""
+        return self._core.name
+
+    @property
+    def default_gear(self) -> int:
+        """The gear a call with ``gear=None`` uses."""
+        return self._core.default_gear
+
+    @property
+    def gears(self) -> list:
+        """The gear numbers the case holds."""
+        return list(self._core.gears)
+
+    @property
+    def provenance(self) -> dict:
+        """syncopt's version and commit, the date and the resolved case's SHA-256."""
+        return self._core.provenance
+
+    def with_overrides(self, overrides: Optional[Mapping[str, Any]] = None) -> "Case":
+        """This case with more overrides (later ones win), validated as the file is.
+
+        Parameters
+        ----------
+        overrides : mapping of str to value
+            Keys as ``--set`` takes them (``"cone.angle_deg"``, ``"gears.3.cone.angle_deg"``) to
+            values in file units (numbers, str, bool or lists of them).
+
+        Returns
+        -------
+        Case
+            A new case; this one is unchanged.
+
+        Raises
+        ------
+        CaseError
+            An unknown key or a value outside its range, naming each.
+
+        Examples
+        --------
+        >>> syncopt.load_case().with_overrides({"cone.angle_deg": 9})["cone.angle_deg"]
+        9.0
+        """
+        merged = dict(self.overrides)
+        merged.update(overrides or {})
+        return load_case(self.path, merged)
+
+    def to_dict(self) -> dict:
+        """The resolved case in file units, as ``syncopt case check --json`` prints it."""
+        return self._core.to_dict()
+
+    def to_toml(self, gear: Optional[int] = None) -> str:
+        """One gear's resolved case as a case file that loads back to the same values.
+
+        Parameters
+        ----------
+        gear : int, optional
+            The gear; None: the default gear.
+
+        Returns
+        -------
+        str
+            TOML text with units in the keys.
+
+        Examples
+        --------
+        >>> "angle_deg = 7" in syncopt.load_case().to_toml()
+        True
+        """
+        return self._core.to_toml(gear)
+
+    def __getitem__(self, key: str) -> Any:
+        if not isinstance(key, str):
+            raise TypeError(f"a case key is a str such as 'cone.angle_deg', not {type(key).__name__}")
+        if self._values is None:
+            self._values = self._core.to_dict()
+        parts = key.split(".")
+        gear = self.default_gear
+        if len(parts) > 2 and parts[0] == "gears":
+            if not parts[1].isdigit():
+                raise KeyError(f"{key!r}: gears.N.section.key, N a gear number")
+            gear, parts = int(parts[1]), parts[2:]
+        found = [g for g in self._values["gears"] if g["gear"]["number"] == gear]
+        if not found:
+            raise KeyError(f"{key!r}: the case has no gear {gear} (its gears: {self.gears})")
+        value: Any = found[0]
+        for part in parts:
+            if not isinstance(value, dict) or part not in value:
+                raise KeyError(f"{key!r} is not a key of the case (`syncopt case check --json` lists them)")
+            value = value[part]
+        return value
+
+    def __repr__(self) -> str:
+        extra = f", overrides={self.overrides!r}" if self.overrides else ""
+        return f"<syncopt.Case {self.source}, gears {self.gears}{extra}>"
+
+
+class Result(Mapping):
+    """A command's result: the fields of its JSON as a read-only mapping, also as attributes.
+
+    ``result["total_time_s"]`` and ``result.total_time_s`` are the same value; ``to_dict()``
+    gives a plain dict (for ``json.dump``); ``provenance`` says which syncopt and which resolved
+    case made it (None for the items of a batch: the batch's case is the caller's).
+
+    Examples
+    --------
+    >>> r = syncopt.simulate(syncopt.load_case())
+    >>> r["outcome"] == r.outcome, sorted(r.provenance)[:2]
+    (True, ['case_sha256', 'command_line'])
+    """
+
+    __slots__ = ("_fields",)
+
+    def __init__(self, fields: dict):
+        object.__setattr__(self, "_fields", fields)
+
+    def __getitem__(self, key: str) -> Any:
+        return self._fields[key]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._fields)
+
+    def __len__(self) -> int:
+        return len(self._fields)
+
+    def __getattr__(self, name: str) -> Any:
+        try:
+            return self._fields[name]
+        except KeyError:
+            raise AttributeError(f"{type(self).__name__} has no field {name!r} (its fields: {sorted(self._fields)})") from None
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        raise AttributeError(f"a {type(self).__name__} is read-only")
+
+    @property
+    def provenance(self) -> Optional[dict]:
+        """syncopt's version and commit, the date and the resolved case's SHA-256, or None."""
+        return self._fields.get("provenance")
+
+    def to_dict(self) -> dict:
+        """The fields as a plain dict (the trace's arrays stay arrays)."""
+        return dict(self._fields)
+
+    def __repr__(self) -> str:
+        shown = ", ".join(f"{k}={self._fields[k]!r}" for k in list(self._fields)[:4] if k not in ("trace", "provenance"))
+        return f"<syncopt.{type(self).__name__} {shown}, ...>"
+
+
+class Engagement(Result):
+    """One engagement: the fields of ``syncopt simulate --json``.
+
+    With ``trace=True`` also ``trace``: the samples as a dict of NumPy arrays of one length
+    (``time_s``, ``sleeve_position_m``, ..., ``phase`` as an array of str).
+
+    Examples
+    --------
+    >>> e = syncopt.simulate(syncopt.load_case(), trace=True)
+    >>> e.trace["time_s"].shape == e.trace["phase"].shape
+    True
+    """
+
+    __slots__ = ()
+
+    @property
+    def trace(self) -> dict:
+        """The samples as NumPy arrays (only with ``trace=True``)."""
+        if "trace" not in self._fields:
+            raise AttributeError("this engagement was simulated without its trace: simulate(..., trace=True)")
+        return self._fields["trace"]
+
+    def to_dataframe(self) -> Any:
+        """The trace as a pandas DataFrame (pandas is needed for this alone)."""
+        try:
+            import pandas
+        except ImportError as error:
+            raise ImportError("to_dataframe() needs pandas (apt install python3-pandas); the trace itself is a dict of "
+                              "NumPy arrays") from error
+        return pandas.DataFrame(self.trace)
+
+
+class Sweep(Result):
+    """A sweep: the fields of ``syncopt sweep --json`` (``points``: value, outcome, times, phases).
+
+    ``columns`` gives the points as NumPy arrays: ``value`` (float), ``total_time_s`` and
+    ``sync_time_s`` (NaN where the engagement did not get there), ``outcome`` (str).
+
+    Examples
+    --------
+    >>> s = syncopt.sweep(syncopt.load_case(), "cone.angle_deg", [6, 7, 8])
+    >>> [round(t * 1e3, 2) for t in s.columns["total_time_s"]]
+    [110.25, 118.85, 127.48]
+    """
+
+    __slots__ = ()
+
+    @property
+    def columns(self) -> dict:
+        """The points as arrays: value, outcome, total_time_s, sync_time_s."""
+        import numpy
+
+        points = self._fields["points"]
+
+        def number(text: str) -> float:
+            try:
+                return float(text)
+            except ValueError:
+                return float("nan")
+
+        def time(value: Optional[float]) -> float:
+            return float("nan") if value is None else value
+
+        return {
+            "value": numpy.array([number(p["value"]) for p in points]),
+            "outcome": numpy.array([p["outcome"] for p in points]),
+            "total_time_s": numpy.array([time(p["total_time_s"]) for p in points]),
+            "sync_time_s": numpy.array([time(p["sync_time_s"]) for p in points]),
+        }
+
+
+def _path_text(path: Optional[PathLike], what: str) -> str:
+    if path is None:
+        return ""
+    if not isinstance(path, (str, os.PathLike)):
+        raise TypeError(f"the {what} path must be a str or an os.PathLike (pathlib.Path), not {type(path).__name__}")
+    text = os.fspath(path)
+    if not isinstance(text, str):
+        raise TypeError(f"the {what} path must name a file as text, not bytes")
+    return text
+
+
+def _core_case(case: Case, what: str = "case") -> Any:
+    if not isinstance(case, Case):
+        raise TypeError(f"{what} must be a syncopt.Case (syncopt.load_case(path)), not {type(case).__name__}")
+    return case._core
+
+
+def _case_or_path(case: Union[Case, PathLike, None]) -> Any:
+    if case is None:
+        return ""
+    if isinstance(case, Case):
+        return case
+    return _path_text(case, "case")
+
+
+def _progress(progress: Progress, description: str) -> tuple:
+    """The callable the core calls as progress(done, total), and what to close after."""
+    if progress is None or progress is False:
+        return None, None
+    if progress is True:
+        try:
+            from tqdm.auto import tqdm
+        except ImportError:
+            tqdm = None
+        if tqdm is not None:
+            bar = tqdm(desc=description, unit="item")
+
+            def update(done: int, total: int) -> None:
+                bar.total = total
+                bar.n = done
+                bar.refresh()
+
+            return update, bar
+
+        def line(done: int, total: int) -> None:
+            end = "\n" if done == total else ""
+            print(f"\r{description}: {done} of {total}", end=end, file=sys.stderr, flush=True)
+
+        return line, None
+    if callable(progress):
+        return progress, None
+    raise TypeError(f"progress must be None, True or a callable progress(done, total), not {type(progress).__name__}")
+
+
+def _with_progress(progress: Progress, description: str, call: Callable[[Any], Any]) -> Any:
+    update, bar = _progress(progress, description)
+    try:
+        return call(update)
+    finally:
+        if bar is not None:
+            bar.close()
+
+
+def default_case_path() -> str:
+    """The bundled default case (``cases/paper_4th_gear.toml``, the paper's 4th gear).
+
+    Examples
+    --------
+    >>> syncopt.default_case_path().endswith("paper_4th_gear.toml")
+    True
+    """
+    return _core.default_case_path()
+
+
+def load_case(path: Optional[PathLike] = None, overrides: Optional[Mapping[str, Any]] = None) -> Case:
+    """Load a case file and apply overrides, validated as the command line validates them.
+
+    Parameters
+    ----------
+    path : str or os.PathLike, optional
+        The case file (TOML); None: the bundled default case.
+    overrides : mapping of str to value, optional
+        Keys as ``--set`` takes them (``"cone.angle_deg"``) to values in file units: numbers,
+        str, bool or lists of them.
+
+    Returns
+    -------
+    Case
+
+    Raises
+    ------
+    CaseError
+        Every problem at once (a ``ValueError``): ``problems`` lists each with its location, key
+        and message; an override is named as ``overrides['key'] = value``.
+    TypeError
+        A path or an override that is not of a type named above.
+
+    Examples
+    --------
+    >>> syncopt.load_case("cases/dct6.toml").gears
+    [1, 2, 3, 4, 5, 6]
+    >>> syncopt.load_case(overrides={"cone.angle_deg": 70})
+    Traceback (most recent call last):
+    ...
+    syncopt.CaseError: overrides['cone.angle_deg'] = 70: cone.angle_deg: value 70 deg is outside the accepted range [1, 45] deg (cone half angle alpha)
+    """
+    given = dict(overrides or {})
+    text = _path_text(path, "case")
+    core = _core.load_case(text, given)
+    return Case(core, text or _core.default_case_path(), given)
+
+
+def simulate(case: Case, gear: Optional[int] = None, alignment_rad: Optional[float] = None, trace: bool = False) -> Engagement:
+    """Simulate one engagement: the result of ``syncopt simulate --json``.
+
+    Parameters
+    ----------
+    case : Case
+    gear : int, optional
+        The gear to engage; None: the case's default gear.
+    alignment_rad : float, optional
+        The tooth alignment psi_0 at the start of indexing [rad]; None: the case's, else the ideal gap.
+    trace : bool
+        Also the samples, as NumPy arrays (``result.trace``).
+
+    Returns
+    -------
+    Engagement
+        outcome, total_time_s, sync_time_s, phases, ..., provenance.
+
+    Raises
+    ------
+    ValueError
+        A gear below 1 or an alignment outside its range.
+    CaseError
+        A gear the case does not hold.
+
+    Examples
+    --------
+    >>> e = syncopt.simulate(syncopt.load_case())
+    >>> e.outcome, [p["name"] for p in e.phases][:3]
+    ('engaged', ['pressure_build_up', 'first_free_travel', 'synchronisation'])
+    """
+    return Engagement(_core.simulate(_core_case(case), gear, alignment_rad, trace))
+
+
+def simulate_batch(case: Union[Case, PathLike, None] = None, overrides: Optional[Mapping[str, Any]] = None,
+                   variants: Sequence[Mapping[str, Any]] = (), gear: Optional[int] = None, threads: int = 0,
+                   progress: Progress = None) -> list:
+    """Simulate many variants of one case on a pool of threads, without the GIL.
+
+    Parameters
+    ----------
+    case : Case or str or os.PathLike, optional
+        The case (its file and its overrides) or a case file; None: the bundled default case.
+    overrides : mapping, optional
+        Overrides for every variant, applied after the case's own.
+    variants : sequence of mappings
+        One override mapping per engagement, applied last.
+    gear : int, optional
+        None: the case's default gear.
+    threads : int
+        Workers (0: all cores; at most 256). Results are the same for any count.
+    progress : None, True or callable
+        True: a tqdm bar when tqdm is importable, else a line on stderr; a callable is called as
+        ``progress(done, total)`` about ten times a second and at the end.
+
+    Returns
+    -------
+    list of Engagement
+        In the order of ``variants`` (without provenance: the batch's case is the caller's).
+
+    Raises
+    ------
+    CaseError
+        A bad variant, with ``index`` its position in ``variants``.
+    KeyboardInterrupt
+        Ctrl-C (or Jupyter's interrupt) within about a second; the workers stop after their item.
+
+    Examples
+    --------
+    >>> rows = syncopt.simulate_batch(variants=[{"cone.angle_deg": a} for a in (6, 7)], threads=2)
+    >>> [round(r.total_time_s * 1e3, 2) for r in rows]
+    [110.25, 118.85]
+    """
+    base = _case_or_path(case)
+
+    def call(update: Any) -> list:
+        return _core.simulate_batch(base, dict(overrides or {}), list(variants), gear, threads, update)
+
+    return [Engagement(r) for r in _with_progress(progress, "simulate_batch", call)]
+
+
+def sweep(case: Union[Case, PathLike, None], param: str, values: Sequence[Any], gear: Optional[int] = None, threads: int = 0,
+          progress: Progress = None) -> Sweep:
+    """Vary one case value and simulate each: the result of ``syncopt sweep --json``.
+
+    Parameters
+    ----------
+    case : Case or str or os.PathLike or None
+        The case or a case file (None: the bundled default).
+    param : str
+        The key to vary, as ``--set`` names it (``"cone.angle_deg"``).
+    values : sequence
+        Its values in file units, each validated as ``--set`` is.
+    gear : int, optional
+        None: the case's default gear.
+    threads : int
+        Workers (0: all cores).
+    progress : None, True or callable
+        As for :func:`simulate_batch`.
+
+    Returns
+    -------
+    Sweep
+        ``points`` (value, outcome, total_time_s, sync_time_s, phases), ``columns`` as arrays.
+
+    Raises
+    ------
+    CaseError
+        A bad value, with ``index`` its position in ``values``.
+    KeyboardInterrupt
+        Ctrl-C within about a second.
+
+    Examples
+    --------
+    >>> s = syncopt.sweep(None, "cone.angle_deg", [6, 10])
+    >>> [p["outcome"] for p in s.points]
+    ['engaged', 'engaged']
+    """
+    if not isinstance(param, str):
+        raise TypeError(f"param must be a case key (str) such as 'cone.angle_deg', not {type(param).__name__}")
+    base = _case_or_path(case)
+
+    def call(update: Any) -> Any:
+        return _core.sweep(base, param, list(values), {}, gear, threads, update)
+
+    return Sweep(_with_progress(progress, "sweep", call))
+
+
+def check(case: Case, gear: Optional[int] = None, oil_temps_c: Sequence[float] = (), threads: int = 0) -> list:
+    """Every constraint of each gear (or one): the gears of ``syncopt check --json``.
+
+    Parameters
+    ----------
+    case : Case
+    gear : int, optional
+        None: every gear.
+    oil_temps_c : sequence of float, optional
+        Drag-map oil temperatures [degC]; empty: the case's ``constraints.oil_temps_c``.
+    threads : int
+        Workers (0: all cores).
+
+    Returns
+    -------
+    list of Result
+        Per gear: feasible, engagement_time_s, constraints (each with its margin), ...
+
+    Raises
+    ------
+    ValueError
+        A temperature outside [-40, 150] degC or not finite.
+
+    Examples
+    --------
+    >>> [g.feasible for g in syncopt.check(syncopt.load_case())]
+    [True]
+    """
+    return [Result(g) for g in _core.check(_core_case(case), gear, list(oil_temps_c), threads)]
+
+
+def drag_map(case: Case, gear: Optional[int] = None, oil_temps_c: Sequence[float] = (), speeds: int = 50) -> list:
+    """A gear's drag map: the points of ``syncopt dragmap --json``.
+
+    Parameters
+    ----------
+    case : Case
+    gear : int, optional
+        None: the default gear.
+    oil_temps_c : sequence of float, optional
+        Oil temperatures [degC]; empty: the case's oil.
+    speeds : int
+        Engine speeds from idle to maximum (2 to 1000).
+
+    Returns
+    -------
+    list of Result
+        One per shift into the gear, engine speed and temperature: the drag opposing synchronisation.
+
+    Examples
+    --------
+    >>> len(syncopt.drag_map(syncopt.load_case("cases/dct6.toml"), gear=4, speeds=5)) > 0
+    True
+    """
+    return [Result(p) for p in _core.drag_map(_core_case(case), gear, list(oil_temps_c), speeds)]
+
+
+def optimise(case: Case, gear: Optional[int] = None, solver: str = "nlopt", objective: str = "design", algorithm: str = "",
+             cones: str = "", starts: int = 1, seed: int = 1, alignments: int = 8, max_evaluations: int = 300,
+             threads: int = 0) -> list:
+    """The fastest feasible geometry of each gear (or one): the gears of ``syncopt optimise --json``.
+
+    Parameters
+    ----------
+    case : Case
+    gear : int, optional
+        None: every gear.
+    solver : {"nlopt", "ipopt", "both"}
+    objective : {"design", "mean", "worst"}
+        The design shift's time, or the envelope's weighted mean or worst time.
+    algorithm : {"", "cobyla", "slsqp", "isres"}
+        NLopt's algorithm ("": COBYLA).
+    cones : {"", "1", "2", "3", "auto"}
+        "": the case's cone count.
+    starts, seed, alignments, max_evaluations, threads : int
+        As the command's options of those names.
+
+    Returns
+    -------
+    list of Result
+        Per gear and solver: design, objective_s, margins, active constraints, the manufacturable design, ...
+
+    Raises
+    ------
+    ValueError
+        A word or number outside the accepted ones, naming them.
+    KeyboardInterrupt
+        Ctrl-C, after the evaluation running then.
+
+    Examples
+    --------
+    >>> best = syncopt.optimise(syncopt.load_case(), gear=4, max_evaluations=20)[0]
+    >>> best.objective_s < best.baseline_objective_s
+    True
+    """
+    return [Result(g) for g in _core.optimise(_core_case(case), gear, solver, objective, algorithm, cones, starts, seed,
+                                               alignments, max_evaluations, threads)]
+
+
+def _calibration_case(case: Union[Case, PathLike, None]) -> tuple:
+    if isinstance(case, Case):
+        return case.path, dict(case.overrides)
+    return _path_text(case, "case"), {}
+
+
+def calibrate(traces: PathLike, fit: Sequence[str], case: Union[Case, PathLike, None] = None, loss: str = "none",
+              loss_scale: float = 3.0, max_iterations: int = 50, max_simulations: int = 5000, threads: int = 0) -> Result:
+    """Fit case values to the measured traces of a manifest: the result of ``syncopt calibrate --json``.
+
+    Parameters
+    ----------
+    traces : str or os.PathLike
+        The manifest (TOML) listing the traces, their operating points, noise and tolerances.
+    fit : sequence of str
+        Case keys to fit, each optionally with bounds in its file unit: ``"KEY"`` or ``"KEY=LOW:HIGH"``.
+    case : Case or str or os.PathLike, optional
+        The case (its file and overrides) or a case file; None: the bundled one.
+    loss : {"none", "huber", "cauchy"}
+        Robust loss for outliers; ``loss_scale`` (0.1-100 standard deviations) is where it begins.
+    max_iterations, max_simulations : int
+        Budgets per stage (1-1000 and 10-1000000).
+    threads : int
+        Workers for a Jacobian's columns (0: all cores).
+
+    Returns
+    -------
+    Result
+        ``status``, ``values`` (each with ``value``, ``standard_error``, ``interval_95``),
+        ``correlation``, ``warnings``, ``traces``, ...
+
+    Raises
+    ------
+    CaseError
+        A bad trace, manifest or override, naming the file, line and column.
+    ValueError
+        An unknown key or bound in ``fit``, or an option outside its range.
+    KeyboardInterrupt
+        On Ctrl-C, within about a second.
+
+    Examples
+    --------
+    >>> fit = syncopt.calibrate("tests/data/calibration/manifest.toml",
+    ...                         ["cone.friction_dynamic", "actuator.apply_orifice_diameter_mm", "actuator.solenoid_delay_ms"])
+    >>> fit.status
+    'converged'
+    """
+    path, overrides = _calibration_case(case)
+    if isinstance(fit, str):
+        raise TypeError("fit must be a list of case keys, e.g. ['cone.friction_dynamic'], not one str")
+    return Result(_core.calibrate(_path_text(traces, "manifest"), list(fit), path, overrides, loss, loss_scale, max_iterations,
+                                  max_simulations, threads))
+
+
+def validate(traces: PathLike, case: Union[Case, PathLike, None] = None) -> Result:
+    """Compare the measured traces of a manifest with the case as it is: ``syncopt validate --json``.
+
+    Parameters
+    ----------
+    traces : str or os.PathLike
+        The manifest; the trigger offsets it marks ``fit_time_offset`` are fitted alone.
+    case : Case or str or os.PathLike, optional
+        The case or a case file; None: the bundled one.
+
+    Returns
+    -------
+    Result
+        ``within_tolerance`` and per trace its errors and phase ends.
+
+    Raises
+    ------
+    CaseError
+        A bad trace, manifest or override.
+
+    Examples
+    --------
+    >>> syncopt.validate("tests/data/calibration/manifest.toml").within_tolerance
+    False
+    """
+    path, overrides = _calibration_case(case)
+    return Result(_core.validate(_path_text(traces, "manifest"), path, overrides))
