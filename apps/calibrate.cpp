@@ -26,7 +26,6 @@ std::string file_stem(const std::string& source, std::size_t index) {
 // Per trace its overlay as data and as figures; returns each trace's SVG and its file name.
 std::pair<std::vector<std::string>, std::vector<std::string>> add_overlays(OutputFiles& files,
                                                                            const std::vector<calibration::TraceComparison>& traces) {
-  if (!traces.empty()) std::cerr << "plotting with gnuplot...\n";
   std::vector<std::string> svgs(traces.size()), names(traces.size());
   for (std::size_t i = 0; i < traces.size(); ++i) {
     const std::string stem = file_stem(traces[i].source, i) + "_overlay";

@@ -121,7 +121,7 @@ int run_check(const CommonOptions& options, const std::string& gear_choice, cons
   }
   if (!options.out_dir.empty()) {
     OutputFiles files(options.out_dir);
-    std::cerr << "writing the report (sensitivities, design windows, gnuplot figures)...\n";
+    if (!options.quiet) std::cerr << "writing the report (sensitivities, design windows, gnuplot figures)...\n";
     ReportInputs inputs;
     inputs.set = &set;
     inputs.gears = all;

@@ -82,7 +82,7 @@ int run_dragmap(const CommonOptions& options, const std::string& gear_choice, co
     OutputFiles files(options.out_dir);
     files.add("dragmap.csv", csv);
     files.add("dragmap.json", with_provenance({{"case", set.source}, {"points", list}}, set).dump(2) + "\n");
-    std::cerr << "plotting with gnuplot...\n";
+    if (!options.quiet) std::cerr << "plotting with gnuplot...\n";
     const auto figures = dragmap_figures(csv, temps_c, points, set.gears);
     for (const auto& f : figures) files.add(f.name, f.content);
     say_written(files.commit(), options);

@@ -12,6 +12,7 @@
 
 #include "apps/commands.hpp"
 #include "apps/progress.hpp"
+#include "report/results_json.hpp"
 #include "report/key_words.hpp"
 #include "report/gnuplot.hpp"
 #include "parallel/work_pool.hpp"
@@ -21,36 +22,6 @@ namespace syncopt::apps {
 
 using namespace report; // figures, reports, interruption
 namespace {
-
-nlohmann::json sensitivity_json(const design::GearSensitivity& g, double relative_step) {
-  nlohmann::json parameters = nlohmann::json::array();
-  for (const design::ParameterSensitivity& p : g.parameters) {
-    nlohmann::json margins = nlohmann::json::object();
-    nlohmann::json analytic = nlohmann::json::array();
-    for (const design::MarginDerivative& m : p.d_margins) {
-      margins[m.constraint] = m.derivative;
-      if (m.analytic) analytic.push_back(m.constraint);
-    }
-    parameters.push_back({{"key", p.key},
-                          {"unit", p.unit},
-                          {"value", p.value},
-                          {"d_objective", p.d_objective},
-                          {"d_objective_error", p.error},
-                          {"elasticity", p.elasticity},
-                          {"step", p.step},
-                          {"one_sided", p.one_sided},
-                          {"d_margins", margins},
-                          {"analytic_margins", analytic}});
-  }
-  nlohmann::json margins = nlohmann::json::object();
-  for (const auto& r : g.constraints) margins[r.name] = r.margin;
-  return {{"gear", g.gear},
-          {"objective", design::name_of(g.objective)},
-          {"objective_s", g.objective_s},
-          {"relative_step", relative_step},
-          {"margins", margins},
-          {"parameters", parameters}};
-}
 
 std::string sensitivity_table(const design::GearSensitivity& g) {
   std::ostringstream os;

@@ -30,7 +30,7 @@ int run_simulate(const CommonOptions& options, int gear, std::optional<double> a
     const std::string csv = trace_to_csv(r);
     files.add("trace.csv", csv);
     files.add("summary.json", json.dump(2) + "\n");
-    std::cerr << "plotting with gnuplot...\n";
+    if (!options.quiet) std::cerr << "plotting with gnuplot...\n";
     const auto figures = engagement_figures(c, r, csv);
     for (const auto& f : figures) files.add(f.name, f.content);
     say_written(files.commit(), options);

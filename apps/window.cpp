@@ -9,44 +9,14 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
+#include "apps/progress.hpp"
+#include "report/results_json.hpp"
 #include "design/window.hpp"
 #include "parallel/work_pool.hpp"
 #include "report/window_figure.hpp"
 
 namespace syncopt::apps {
 namespace {
-
-nlohmann::json marker_json(const std::optional<design::WindowMarker>& m, const design::DesignWindow& w) {
-  if (!m) return nullptr;
-  return {{w.x.info->case_key, m->at[0]}, {w.y.info->case_key, m->at[1]}, {"feasible", m->feasible}, {"time_s", number_or_null(m->time_s)}};
-}
-
-nlohmann::json window_json(const design::DesignWindow& w) {
-  nlohmann::json boundaries = nlohmann::json::array();
-  for (const design::WindowBoundary& b : w.boundaries) {
-    nlohmann::json lines = nlohmann::json::array();
-    for (const auto& line : b.lines) {
-      nlohmann::json points = nlohmann::json::array();
-      for (const design::PlanePoint& p : line) points.push_back({p[0], p[1]});
-      lines.push_back(points);
-    }
-    boundaries.push_back({{"condition", b.condition}, {"simulated", b.simulated}, {"polylines", lines}});
-  }
-  auto axis = [](const design::BoundedVariable& v) {
-    return nlohmann::json{{"key", v.info->case_key}, {"unit", v.unit()}, {"lower", v.lower}, {"upper", v.upper}, {"value", v.value}};
-  };
-  return {{"gear", w.gear},
-          {"x", axis(w.x)},
-          {"y", axis(w.y)},
-          {"fine_grid", w.fine},
-          {"coarse_grid", w.coarse},
-          {"feasible_fraction", w.feasible_fraction},
-          {"violated_everywhere", w.violated_everywhere},
-          {"boundaries", boundaries},
-          {"design", marker_json(w.design, w)},
-          {"optimum", marker_json(w.optimum, w)},
-          {"fix", marker_json(w.fix, w)}};
-}
 
 std::string point_text(const design::PlanePoint& p) {
   std::ostringstream os;
@@ -99,12 +69,15 @@ int run_window(const CommonOptions& options, const WindowCliOptions& o) {
   // Gears one after another, each grid's simulations on every thread.
   w.threads = options.threads;
   std::vector<design::DesignWindow> windows;
-  for (const model::Case* g : gears) {
-    windows.push_back(design::design_window(*g, x, y, w));
-    std::cerr << "window: gear " << g->gear.number << " done\n";
+  {
+    Progress bar(options, "window", gears.size(), "gears");
+    for (const model::Case* g : gears) {
+      windows.push_back(design::design_window(*g, x, y, w));
+      bar.advance(1, "gear " + std::to_string(g->gear.number) + " done");
+    }
   }
   nlohmann::json list = nlohmann::json::array();
-  for (const auto& win : windows) list.push_back(window_json(win));
+  for (const auto& win : windows) list.push_back(report::window_json(win));
   const nlohmann::json json = with_provenance({{"case", set.source}, {"windows", list}}, set);
   if (options.json) std::cout << json.dump(2) << "\n";
   else {

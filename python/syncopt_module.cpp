@@ -31,6 +31,8 @@
 #include "cases/case_writer.hpp"
 #include "constraints/assessment.hpp"
 #include "design/gear_optimum.hpp"
+#include "design/sensitivity.hpp"
+#include "design/window.hpp"
 #include "model/drag_map.hpp"
 #include "model/drag_torque.hpp"
 #include "model/engagement.hpp"
@@ -435,6 +437,59 @@ py::list optimise(const cases::CaseSet& set, std::optional<int> gear_choice, con
   return to_python(j["gears"]);
 }
 
+// The gears a call over gears names: one, or (None) every gear of the case.
+std::vector<const model::Case*> gears_of(const cases::CaseSet& set, std::optional<int> gear_choice) {
+  const int gear = gear_number(gear_choice);
+  std::vector<const model::Case*> gears;
+  if (gear > 0) gears.push_back(&set.gear(gear));
+  else
+    for (const model::Case& c : set.gears) gears.push_back(&c);
+  return gears;
+}
+
+void check_whole(const char* name, int v, int lo, int hi) {
+  if (v < lo || v > hi)
+    throw py::value_error(std::string(name) + " " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+}
+
+// `sensitivity --json`'s gears: derivatives and elasticities of the objective and every margin.
+py::object sensitivity(const cases::CaseSet& set, std::optional<int> gear, const std::string& objective, int alignments,
+                       double relative_step, int threads) {
+  const auto gears = gears_of(set, gear);
+  const design::Objective typed = common::choice_from<design::Objective>("objective", objective);
+  check_whole("alignments", alignments, 1, 64);
+  if (!(relative_step >= 1e-6 && relative_step <= 0.05))
+    throw py::value_error("relative_step " + py::repr(py::float_(relative_step)).cast<std::string>() + " is outside [1e-06, 0.05]");
+  std::vector<design::GearSensitivity> results(gears.size());
+  const int workers = worker_threads(threads);
+  run_interruptibly(gears.size(), workers, [&](std::size_t i) { results[i] = design::sensitivity(*gears[i], typed, alignments, relative_step); });
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& g : results) list.push_back(report::sensitivity_json(g, relative_step));
+  return to_python(list);
+}
+
+// `window --json`'s windows: each gear's zero-margin lines in the plane of two design variables.
+py::object window(const cases::CaseSet& set, std::optional<int> gear, const std::vector<std::string>& vars, int fine, int coarse,
+                  bool search, int threads) {
+  const auto gears = gears_of(set, gear);
+  if (vars.size() != 2) throw py::value_error("vars: give two design variables, e.g. ['cone.angle_deg', 'chamfer.angle_deg']");
+  const std::size_t x = design::design_variable_index(vars[0]), y = design::design_variable_index(vars[1]);
+  if (x == y) throw py::value_error("vars: the two design variables must differ");
+  check_whole("fine", fine, 5, 401);
+  check_whole("coarse", coarse, 3, 41);
+  design::WindowOptions w;
+  w.fine = fine;
+  w.coarse = coarse;
+  w.markers = search;
+  w.solver.max_evaluations = 200; // as the CLI's
+  w.threads = worker_threads(threads);
+  std::vector<design::DesignWindow> windows(gears.size());
+  run_interruptibly(gears.size(), 1, [&](std::size_t i) { windows[i] = design::design_window(*gears[i], x, y, w); });
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& win : windows) list.push_back(report::window_json(win));
+  return to_python(list);
+}
+
 // Number options in the CLI's ranges (calibrate's --loss-scale, --max-iterations, --max-simulations).
 void check_range(const char* name, double v, double lo, double hi) {
   if (!(v >= lo && v <= hi))
@@ -661,6 +716,11 @@ Examples
 >>> syncopt.validate("tests/data/calibration/manifest.toml")["within_tolerance"]
 False
 )doc");
+  m.def("sensitivity", &sensitivity, py::arg("case"), py::arg("gear") = py::none(), py::arg("objective") = "design",
+        py::arg("alignments") = 8, py::arg("relative_step") = 1e-3, py::arg("threads") = 0, "The gears of `syncopt sensitivity --json`.");
+  m.def("window", &window, py::arg("case"), py::arg("gear") = py::none(),
+        py::arg("vars") = std::vector<std::string>{"cone.angle_deg", "chamfer.angle_deg"}, py::arg("fine") = 81, py::arg("coarse") = 11,
+        py::arg("search") = true, py::arg("threads") = 0, "The windows of `syncopt window --json`.");
   m.def("drag_map", &drag_map, py::arg("case"), py::arg("gear") = py::none(), py::arg("oil_temps_c") = std::vector<double>{},
         py::arg("speeds") = 50, "A gear's drag map: the points of `syncopt dragmap --json` (defaults as there: the case's oil, 50 speeds).");
 }

@@ -1,5 +1,9 @@
 #include "report/results_json.hpp"
 
+#include "design/window.hpp"
+
+#include "design/sensitivity.hpp"
+
 #include "constraints/closed_form.hpp"
 #include "constraints/names.hpp"
 #include "model/oil.hpp"
@@ -148,6 +152,72 @@ nlohmann::json optimise_json(const cases::CaseSet& set, const design::OptimiseOp
   return with_provenance({{"case", set.source}, {"seed", o.seed}, {"objective", design::name_of(o.objective)},
                           {"versions", optim::backend_versions()}, {"gears", list}},
                          set);
+}
+
+nlohmann::json sensitivity_json(const design::GearSensitivity& g, double relative_step) {
+  nlohmann::json parameters = nlohmann::json::array();
+  for (const design::ParameterSensitivity& p : g.parameters) {
+    nlohmann::json margins = nlohmann::json::object();
+    nlohmann::json analytic = nlohmann::json::array();
+    for (const design::MarginDerivative& m : p.d_margins) {
+      margins[m.constraint] = m.derivative;
+      if (m.analytic) analytic.push_back(m.constraint);
+    }
+    parameters.push_back({{"key", p.key},
+                          {"unit", p.unit},
+                          {"value", p.value},
+                          {"d_objective", p.d_objective},
+                          {"d_objective_error", p.error},
+                          {"elasticity", p.elasticity},
+                          {"step", p.step},
+                          {"one_sided", p.one_sided},
+                          {"d_margins", margins},
+                          {"analytic_margins", analytic}});
+  }
+  nlohmann::json margins = nlohmann::json::object();
+  for (const auto& r : g.constraints) margins[r.name] = r.margin;
+  return {{"gear", g.gear},
+          {"objective", design::name_of(g.objective)},
+          {"objective_s", g.objective_s},
+          {"relative_step", relative_step},
+          {"margins", margins},
+          {"parameters", parameters}};
+}
+
+namespace {
+
+nlohmann::json marker_json(const std::optional<design::WindowMarker>& m, const design::DesignWindow& w) {
+  if (!m) return nullptr;
+  return {{w.x.info->case_key, m->at[0]}, {w.y.info->case_key, m->at[1]}, {"feasible", m->feasible}, {"time_s", number_or_null(m->time_s)}};
+}
+
+} // namespace
+
+nlohmann::json window_json(const design::DesignWindow& w) {
+  nlohmann::json boundaries = nlohmann::json::array();
+  for (const design::WindowBoundary& b : w.boundaries) {
+    nlohmann::json lines = nlohmann::json::array();
+    for (const auto& line : b.lines) {
+      nlohmann::json points = nlohmann::json::array();
+      for (const design::PlanePoint& p : line) points.push_back({p[0], p[1]});
+      lines.push_back(points);
+    }
+    boundaries.push_back({{"condition", b.condition}, {"simulated", b.simulated}, {"polylines", lines}});
+  }
+  auto axis = [](const design::BoundedVariable& v) {
+    return nlohmann::json{{"key", v.info->case_key}, {"unit", v.unit()}, {"lower", v.lower}, {"upper", v.upper}, {"value", v.value}};
+  };
+  return {{"gear", w.gear},
+          {"x", axis(w.x)},
+          {"y", axis(w.y)},
+          {"fine_grid", w.fine},
+          {"coarse_grid", w.coarse},
+          {"feasible_fraction", w.feasible_fraction},
+          {"violated_everywhere", w.violated_everywhere},
+          {"boundaries", boundaries},
+          {"design", marker_json(w.design, w)},
+          {"optimum", marker_json(w.optimum, w)},
+          {"fix", marker_json(w.fix, w)}};
 }
 
 } // namespace syncopt::report

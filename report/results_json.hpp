@@ -12,6 +12,8 @@
 #include "cases/case_loader.hpp"
 #include "constraints/assessment.hpp"
 #include "design/gear_optimum.hpp"
+#include "design/sensitivity.hpp"
+#include "design/window.hpp"
 
 namespace syncopt::report {
 
@@ -26,6 +28,10 @@ nlohmann::json assessment_to_json(const constraints::GearAssessment& a);
 
 /// One optimum as `optimise --json` lists it, and the whole run with its provenance.
 nlohmann::json optimum_json(const design::GearOptimum& g);
+/// One gear of `sensitivity --json`: the objective, margins and each parameter's derivatives.
+nlohmann::json sensitivity_json(const design::GearSensitivity& g, double relative_step);
+/// One window of `window --json`: axes, zero-margin polylines, feasible share, markers.
+nlohmann::json window_json(const design::DesignWindow& w);
 /// One value of `sweep --json`'s points: the value as given, outcome, times, phases.
 nlohmann::json sweep_point_json(const std::string& value, const model::EngagementResult& r);
 nlohmann::json optimise_json(const cases::CaseSet& set, const design::OptimiseOptions& o, const std::vector<design::GearOptimum>& results);

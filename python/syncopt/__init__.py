@@ -53,7 +53,7 @@ Examples
 
 __all__ = [
     "Case", "CaseError", "Engagement", "Result", "Sweep", "__version__", "calibrate", "check", "default_case_path",
-    "drag_map", "load_case", "optimise", "simulate", "simulate_batch", "sweep", "validate",
+    "drag_map", "load_case", "optimise", "sensitivity", "simulate", "simulate_batch", "sweep", "validate", "window",
 ]
 
 PathLike = Union[str, "os.PathLike[str]"]
@@ -738,3 +738,70 @@ def validate(traces: PathLike, case: Union[Case, PathLike, None] = None) -> Resu
     """
     path, overrides = _calibration_case(case)
     return Result(_core.validate(_path_text(traces, "manifest"), path, overrides))
+
+
+def sensitivity(case: Case, gear: Optional[int] = None, objective: str = "design", alignments: int = 8,
+                relative_step: float = 1e-3, threads: int = 0) -> list:
+    """Derivatives and elasticities of the objective and every margin: the gears of ``syncopt sensitivity --json``.
+
+    Parameters
+    ----------
+    case : Case
+    gear : int, optional
+        None: every gear.
+    objective : {"design", "mean", "worst"}
+    alignments : int
+        Tooth alignments of the design objective (1-64).
+    relative_step : float
+        The difference step relative to each value (1e-6 to 0.05).
+    threads : int
+        Workers, one gear each (0: all cores).
+
+    Returns
+    -------
+    list of Result
+        Per gear: objective_s, margins, and ``parameters`` ranked by |elasticity| (key, unit,
+        value, d_objective, its error, elasticity, d_margins).
+
+    Examples
+    --------
+    >>> g = syncopt.sensitivity(syncopt.load_case())[0]
+    >>> g.gear, g.parameters[0]["key"] in [p["key"] for p in g.parameters]
+    (4, True)
+    """
+    return [Result(g) for g in _core.sensitivity(_core_case(case), gear, objective, alignments, relative_step, threads)]
+
+
+def window(case: Case, gear: Optional[int] = None, vars: Sequence[str] = ("cone.angle_deg", "chamfer.angle_deg"), fine: int = 81,
+           coarse: int = 11, search: bool = True, threads: int = 0) -> list:
+    """Each gear's design window in the plane of two design variables: ``syncopt window --json``.
+
+    Parameters
+    ----------
+    case : Case
+    gear : int, optional
+        None: every gear.
+    vars : pair of str
+        The plane's two design variables (case keys or names).
+    fine, coarse : int
+        Grid points a side for the closed-form (5-401) and the simulated conditions (3-41).
+    search : bool
+        Also search the plane's fastest and nearest feasible designs.
+    threads : int
+        Workers for a grid's simulations (0: all cores).
+
+    Returns
+    -------
+    list of Result
+        Per gear: the axes, each condition's zero-margin polylines, the feasible share of the
+        plane, the case's design, the plane's optimum and the nearest feasible design.
+
+    Examples
+    --------
+    >>> w = syncopt.window(syncopt.load_case(), fine=21, coarse=5, search=False)[0]
+    >>> w.x["key"], 0 <= w.feasible_fraction <= 1
+    ('cone.angle_deg', True)
+    """
+    if isinstance(vars, str):
+        raise TypeError("vars must be two design variables, e.g. ('cone.angle_deg', 'chamfer.angle_deg'), not one str")
+    return [Result(w) for w in _core.window(_core_case(case), gear, list(vars), fine, coarse, search, threads)]

@@ -280,7 +280,7 @@ class PythonApi(unittest.TestCase):
         here = os.getcwd()
         os.chdir(self.ROOT)  # the examples name paths from the repository's root
         try:
-            result = doctest.testmod(syncopt, extraglobs={"syncopt": syncopt}, optionflags=doctest.ELLIPSIS)
+            result = doctest.testmod(syncopt, extraglobs={"syncopt": syncopt}, optionflags=doctest.ELLIPSIS, verbose=False)
         finally:
             os.chdir(here)
         self.assertEqual(result.failed, 0)
@@ -434,6 +434,21 @@ class PythonApi(unittest.TestCase):
         self.assertIn("simulate_batch: 5 of 5\n", err.getvalue())
         with self.assertRaises(TypeError):
             syncopt.simulate_batch(variants=variants[:1], progress="yes")
+
+    def test_sensitivity_and_window_equal_the_clis(self):
+        case = syncopt.load_case()
+        self.assertEqual(syncopt.sensitivity(case, alignments=2, threads=2),
+                         cli_json("sensitivity", "--alignments", "2")["gears"])
+        windows = syncopt.window(case, fine=21, coarse=5, search=False)
+        self.assertEqual(windows, cli_json("window", "--fine", "21", "--coarse", "5", "--no-search")["windows"])
+        with self.assertRaises(ValueError):
+            syncopt.window(case, vars=("cone.angle_deg", "cone.angle_deg"))
+        with self.assertRaises(ValueError):
+            syncopt.window(case, fine=4)
+        with self.assertRaises(ValueError):
+            syncopt.sensitivity(case, relative_step=float("nan"))
+        with self.assertRaises(ValueError):
+            syncopt.sensitivity(case, objective="fastest")
 
     def test_check_drag_map_and_optimise_take_the_same_case_objects(self):
         case = syncopt.load_case(overrides={"cone.angle_deg": 7.5})
