@@ -91,12 +91,7 @@ int run_check(const CommonOptions& options, const std::string& gear_choice, cons
       std::lock_guard lock(progress);
       std::cerr << "check: gear " << selected[i]->gear.number << " fails; searching its smallest fix...\n";
     }
-    optim::SolverOptions search; // one thread per gear: the gears are the pool's items
-    search.max_evaluations = 200;
-    // Over the drag map that failed: the temperatures of --oil-temp where given.
-    model::Case searched = *selected[i];
-    if (!temps_k.empty()) searched.requirements.oil_temperatures_k = temps_k;
-    fixes[i] = design::smallest_fixes(searched, searched.requirements.check_alignments, search);
+    fixes[i] = design::check_fixes(*selected[i], temps_k); // one thread per gear: the gears are the pool's items
   });
   const bool several_gears = set.gears.size() > 1;
   bool feasible = true;
@@ -104,12 +99,7 @@ int run_check(const CommonOptions& options, const std::string& gear_choice, cons
   for (std::size_t i = 0; i < all.size(); ++i) {
     const auto& a = all[i];
     feasible = feasible && a.feasible;
-    nlohmann::json g = assessment_to_json(a);
-    if (!a.feasible) {
-      g["fixes"] = fixes_json(fixes[i], a.design.gear.number, several_gears);
-      g["drag_relief"] = relief_json(design::drag_relief(a));
-    }
-    gears.push_back(std::move(g));
+    gears.push_back(checked_gear_json(a, fixes[i], several_gears));
   }
   const nlohmann::json json = with_provenance({{"case", set.source}, {"feasible", feasible}, {"gears", gears}}, set);
   if (options.json) std::cout << json.dump(2) << "\n";

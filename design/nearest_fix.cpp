@@ -126,4 +126,12 @@ std::vector<std::string> failing_checks(const constraints::GearAssessment& a) {
   return out;
 }
 
+std::vector<DesignFix> check_fixes(const model::Case& c, const std::vector<double>& oil_temps_k) {
+  optim::SolverOptions search; // one thread: the callers run gears in parallel
+  search.max_evaluations = 200;
+  model::Case searched = c;
+  if (!oil_temps_k.empty()) searched.requirements.oil_temperatures_k = oil_temps_k;
+  return smallest_fixes(searched, searched.requirements.check_alignments, search);
+}
+
 } // namespace syncopt::design

@@ -37,6 +37,10 @@ struct DesignFix {
 /// changes nothing is dropped.
 std::vector<DesignFix> smallest_fixes(const model::Case& c, int alignments, const optim::SolverOptions& options);
 
+/// The fixes `check` reports for a failing gear: smallest_fixes with a 200-evaluation search,
+/// over the drag map that failed (the temperatures `oil_temps_k` where given, else the case's).
+std::vector<DesignFix> check_fixes(const model::Case& c, const std::vector<double>& oil_temps_k);
+
 /// What the drag must give: a violated drag-map constraint's excess at its worst point, for a
 /// gear no design in the bounds restores (cold oil) or as the size of the problem beside a fix.
 struct DragRelief {

@@ -41,6 +41,7 @@
 #include "parallel/threads.hpp"
 #include "report/drag_figures.hpp"
 #include "report/engagement_report.hpp"
+#include "report/fixes.hpp"
 #include "report/results_json.hpp"
 
 namespace py = pybind11;
@@ -388,12 +389,14 @@ py::list check(const cases::CaseSet& set, std::optional<int> gear_choice, const 
   const std::vector<double> temps_k = temperatures_k(oil_temps_c);
   const int workers = worker_threads(threads);
   std::vector<constraints::GearAssessment> all(selected.size());
-  {
-    py::gil_scoped_release free;
-    parallel::run_parallel(selected.size(), workers, [&](std::size_t i) { all[i] = constraints::assess_gear(*selected[i], temps_k); });
-  }
+  std::vector<std::vector<design::DesignFix>> fixes(selected.size());
+  // As `check`: each failing gear's smallest fixes searched (and interruptible between gears).
+  run_interruptibly(selected.size(), workers, [&](std::size_t i) {
+    all[i] = constraints::assess_gear(*selected[i], temps_k);
+    if (!all[i].feasible) fixes[i] = design::check_fixes(*selected[i], temps_k);
+  });
   py::list out;
-  for (const auto& a : all) out.append(to_python(report::assessment_to_json(a)));
+  for (std::size_t i = 0; i < all.size(); ++i) out.append(to_python(report::checked_gear_json(all[i], fixes[i], set.gears.size() > 1)));
   return out;
 }
 

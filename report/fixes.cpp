@@ -99,4 +99,13 @@ nlohmann::json relief_json(const std::vector<design::DragRelief>& relief) {
   return list;
 }
 
+nlohmann::json checked_gear_json(const constraints::GearAssessment& a, const std::vector<design::DesignFix>& fixes, bool several_gears) {
+  nlohmann::json g = assessment_to_json(a);
+  if (!a.feasible) {
+    g["fixes"] = fixes_json(fixes, a.design.gear.number, several_gears);
+    g["drag_relief"] = relief_json(design::drag_relief(a));
+  }
+  return g;
+}
+
 } // namespace syncopt::report

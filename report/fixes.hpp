@@ -27,5 +27,7 @@ std::string fix_sentence(const design::DesignFix& f, int gear, bool several_gear
 /// ("block_out and indexing need ...").
 std::vector<std::string> relief_lines(const std::vector<design::DragRelief>& relief);
 nlohmann::json relief_json(const std::vector<design::DragRelief>& relief);
+/// One gear of `check --json`: its assessment and, when it fails, its fixes and drag relief.
+nlohmann::json checked_gear_json(const constraints::GearAssessment& a, const std::vector<design::DesignFix>& fixes, bool several_gears);
 
 } // namespace syncopt::report

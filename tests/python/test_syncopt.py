@@ -82,6 +82,13 @@ class Batches(unittest.TestCase):
         gears = syncopt.check(syncopt.load_case(dct6), gear=4)
         cli = cli_json("--case", dct6, "check", "--gear", "4")["gears"]
         self.assertEqual(gears, cli)
+        # A failing gear with its smallest fixes and drag relief, as the CLI's (before: no fixes).
+        cold = syncopt.check(syncopt.load_case(dct6), gear=4, oil_temps_c=[-20])
+        cold_cli = subprocess.run([CLI, "--case", dct6, "check", "--gear", "4", "--oil-temp", "-20", "--json"], capture_output=True,
+                                  text=True)
+        self.assertFalse(cold[0]["feasible"])
+        self.assertIn("fixes", cold[0])
+        self.assertEqual(cold, json.loads(cold_cli.stdout)["gears"])
         points = syncopt.drag_map(syncopt.load_case(dct6), gear=4, speeds=5)
         cli_points = cli_json("--case", dct6, "dragmap", "--gear", "4", "--speeds", "5")["points"]
         self.assertEqual(points, cli_points)
