@@ -94,25 +94,10 @@ int run_pareto(const CommonOptions& options, const ParetoOptions& o) {
   }
   const double baseline_measure = design::measure_of(problem.start_evaluation(), measure);
 
-  nlohmann::json list = nlohmann::json::array();
-  for (const auto& p : front.points)
-    list.push_back({{"design", design_json(p.x, c.cone.count)},
-                    {"objective_s", p.objective_s},
-                    {design::measure_key(measure), p.measure},
-                    {"epsilon", std::isfinite(p.epsilon) ? nlohmann::json(p.epsilon) : nlohmann::json(nullptr)},
-                    {"solver", optim::name_of(p.backend)},
-                    {"status", optim::name_of(p.status)},
-                    {"feasible", p.feasible}});
-  nlohmann::json json = with_provenance({{"case", set.source},
-                               {"gear", c.gear.number},
-                               {"versus", o.versus},
-                               {"objective", o.objective},
-                               {"front", list},
-                               {"trade_off", design::has_trade_off(front, 10 * solver.relative_tolerance)},
-                               {"knee", front.knee >= 0 ? nlohmann::json(front.knee) : nlohmann::json(nullptr)},
-                               {"baseline", {{"objective_s", problem.start_evaluation().objective_s}, {design::measure_key(measure), baseline_measure}}},
-                               {"solves", front.solves},
-                               {"dropped", front.dominated}}, set);
+  nlohmann::json json = with_provenance(pareto_json(front, c, o.versus, o.objective, problem.start_evaluation().objective_s,
+                                                    baseline_measure, 10 * solver.relative_tolerance),
+                                        set);
+  json["case"] = set.source;
   if (front.interrupted) json["partial"] = true; // interrupted: the levels after the last point were not solved
   if (options.json) {
     std::cout << json.dump(2) << "\n";

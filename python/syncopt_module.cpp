@@ -31,6 +31,7 @@
 #include "cases/case_writer.hpp"
 #include "constraints/assessment.hpp"
 #include "design/gear_optimum.hpp"
+#include "design/pareto.hpp"
 #include "design/sensitivity.hpp"
 #include "design/window.hpp"
 #include "model/drag_map.hpp"
@@ -493,6 +494,31 @@ py::object window(const cases::CaseSet& set, std::optional<int> gear, const std:
   return to_python(list);
 }
 
+// `pareto --json`: the front of the engagement time against a second measure, one gear.
+py::object pareto(const cases::CaseSet& set, const std::string& versus, std::optional<int> gear, int points, const std::string& solver,
+                  const std::string& objective, int alignments, int max_evaluations, int threads) {
+  const model::Case& c = gear_of(set, gear_number(gear));
+  const design::Measure measure = common::choice_from<design::Measure>("versus", versus);
+  check_whole("points", points, 2, 50);
+  check_whole("alignments", alignments, 1, 64);
+  check_whole("max_evaluations", max_evaluations, 10, 100000);
+  const std::vector<optim::Backend> backends = design::options_from_words(solver, "", "", objective).backends;
+  design::SynchroniserProblem problem(c, c.cone.count, common::choice_from<design::Objective>("objective", objective), alignments);
+  optim::SolverOptions options;
+  options.max_evaluations = max_evaluations;
+  options.threads = worker_threads(threads);
+  parallel::CancelToken token;
+  options.cancel = &token;
+  design::Front front;
+  run_interruptibly(1, 1, [&](std::size_t) { front = design::pareto_front(problem, measure, points, backends, options); }, &token);
+  nlohmann::json j = report::with_provenance(report::pareto_json(front, c, versus, objective, problem.start_evaluation().objective_s,
+                                                                 design::measure_of(problem.start_evaluation(), measure),
+                                                                 10 * options.relative_tolerance),
+                                             set);
+  j["case"] = set.source;
+  return to_python(j);
+}
+
 // Number options in the CLI's ranges (calibrate's --loss-scale, --max-iterations, --max-simulations).
 void check_range(const char* name, double v, double lo, double hi) {
   if (!(v >= lo && v <= hi))
@@ -719,6 +745,9 @@ Examples
 >>> syncopt.validate("tests/data/calibration/manifest.toml")["within_tolerance"]
 False
 )doc");
+  m.def("pareto", &pareto, py::arg("case"), py::arg("versus"), py::arg("gear") = py::none(), py::arg("points") = 10,
+        py::arg("solver") = "nlopt", py::arg("objective") = "design", py::arg("alignments") = 8, py::arg("max_evaluations") = 300,
+        py::arg("threads") = 0, "The object of `syncopt pareto --json`.");
   m.def("sensitivity", &sensitivity, py::arg("case"), py::arg("gear") = py::none(), py::arg("objective") = "design",
         py::arg("alignments") = 8, py::arg("relative_step") = 1e-3, py::arg("threads") = 0, "The gears of `syncopt sensitivity --json`.");
   m.def("window", &window, py::arg("case"), py::arg("gear") = py::none(),

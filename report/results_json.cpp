@@ -220,4 +220,27 @@ nlohmann::json window_json(const design::DesignWindow& w) {
           {"fix", marker_json(w.fix, w)}};
 }
 
+nlohmann::json pareto_json(const design::Front& front, const model::Case& c, const std::string& versus, const std::string& objective,
+                           double baseline_objective_s, double baseline_measure, double relative_noise) {
+  const std::string measure = design::measure_key(front.measure);
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& p : front.points)
+    list.push_back({{"design", design_json(p.x, c.cone.count)},
+                    {"objective_s", p.objective_s},
+                    {measure, p.measure},
+                    {"epsilon", std::isfinite(p.epsilon) ? nlohmann::json(p.epsilon) : nlohmann::json(nullptr)},
+                    {"solver", optim::name_of(p.backend)},
+                    {"status", optim::name_of(p.status)},
+                    {"feasible", p.feasible}});
+  return {{"gear", c.gear.number},
+          {"versus", versus},
+          {"objective", objective},
+          {"front", list},
+          {"trade_off", design::has_trade_off(front, relative_noise)},
+          {"knee", front.knee >= 0 ? nlohmann::json(front.knee) : nlohmann::json(nullptr)},
+          {"baseline", {{"objective_s", baseline_objective_s}, {measure, baseline_measure}}},
+          {"solves", front.solves},
+          {"dropped", front.dominated}};
+}
+
 } // namespace syncopt::report

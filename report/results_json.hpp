@@ -12,6 +12,7 @@
 #include "cases/case_loader.hpp"
 #include "constraints/assessment.hpp"
 #include "design/gear_optimum.hpp"
+#include "design/pareto.hpp"
 #include "design/sensitivity.hpp"
 #include "design/window.hpp"
 
@@ -32,6 +33,10 @@ nlohmann::json optimum_json(const design::GearOptimum& g);
 nlohmann::json sensitivity_json(const design::GearSensitivity& g, double relative_step);
 /// One window of `window --json`: axes, zero-margin polylines, feasible share, markers.
 nlohmann::json window_json(const design::DesignWindow& w);
+/// `pareto --json` without its case and provenance: the front's points, trade-off, knee,
+/// the case design's baseline; `relative_noise` as design::has_trade_off takes it.
+nlohmann::json pareto_json(const design::Front& front, const model::Case& c, const std::string& versus, const std::string& objective,
+                           double baseline_objective_s, double baseline_measure, double relative_noise);
 /// One value of `sweep --json`'s points: the value as given, outcome, times, phases.
 nlohmann::json sweep_point_json(const std::string& value, const model::EngagementResult& r);
 nlohmann::json optimise_json(const cases::CaseSet& set, const design::OptimiseOptions& o, const std::vector<design::GearOptimum>& results);

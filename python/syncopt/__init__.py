@@ -53,7 +53,7 @@ Examples
 
 __all__ = [
     "Case", "CaseError", "Engagement", "Result", "Sweep", "__version__", "calibrate", "check", "default_case_path",
-    "drag_map", "load_case", "optimise", "sensitivity", "simulate", "simulate_batch", "sweep", "validate", "window",
+    "drag_map", "load_case", "optimise", "pareto", "sensitivity", "simulate", "simulate_batch", "sweep", "validate", "window",
 ]
 
 PathLike = Union[str, "os.PathLike[str]"]
@@ -805,3 +805,45 @@ def window(case: Case, gear: Optional[int] = None, vars: Sequence[str] = ("cone.
     if isinstance(vars, str):
         raise TypeError("vars must be two design variables, e.g. ('cone.angle_deg', 'chamfer.angle_deg'), not one str")
     return [Result(w) for w in _core.window(_core_case(case), gear, list(vars), fine, coarse, search, threads)]
+
+
+def pareto(case: Case, versus: str, gear: Optional[int] = None, points: int = 10, solver: str = "nlopt", objective: str = "design",
+           alignments: int = 8, max_evaluations: int = 300, threads: int = 0) -> Result:
+    """The front of the engagement time against a second measure: ``syncopt pareto --json``.
+
+    Parameters
+    ----------
+    case : Case
+    versus : {"friction_work", "peak_force", "cone_diameter"}
+        The second measure: the severe shift's specific friction work, the design shift's peak
+        sleeve force, or the mean cone diameter.
+    gear : int, optional
+        None: the default gear.
+    points : int
+        Points of the front, its two ends included (2-50).
+    solver : {"nlopt", "ipopt", "both"}
+        "both": the better answer per point.
+    objective : {"design", "mean", "worst"}
+    alignments, max_evaluations, threads : int
+        As the command's options of those names.
+
+    Returns
+    -------
+    Result
+        ``front`` (each point's design, objective_s, measure, epsilon, solver, status),
+        ``trade_off``, ``knee``, ``baseline``, ``solves``, ``dropped``.
+
+    Raises
+    ------
+    ValueError
+        A word or number outside the accepted ones.
+    KeyboardInterrupt
+        Ctrl-C, after the evaluation running then.
+
+    Examples
+    --------
+    >>> f = syncopt.pareto(syncopt.load_case(), "cone_diameter", points=2, max_evaluations=30)
+    >>> f.solves, len(f.front) >= 1
+    (3, True)
+    """
+    return Result(_core.pareto(_core_case(case), versus, gear, points, solver, objective, alignments, max_evaluations, threads))

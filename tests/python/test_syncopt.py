@@ -457,6 +457,17 @@ class PythonApi(unittest.TestCase):
         with self.assertRaises(ValueError):
             syncopt.sensitivity(case, objective="fastest")
 
+    def test_pareto_equals_the_clis(self):
+        front = syncopt.pareto(syncopt.load_case(), "cone_diameter", points=3, max_evaluations=40, threads=2)
+        cli = cli_json("pareto", "--versus", "cone_diameter", "--points", "3", "--max-evaluations", "40")
+        for key in ("front", "trade_off", "knee", "baseline", "solves", "dropped", "gear", "versus", "objective", "case"):
+            self.assertEqual(front[key], cli[key], key)
+        self.assertEqual(front.provenance["case_sha256"], cli["provenance"]["case_sha256"])
+        with self.assertRaises(ValueError):
+            syncopt.pareto(syncopt.load_case(), "mass")
+        with self.assertRaises(ValueError):
+            syncopt.pareto(syncopt.load_case(), "peak_force", points=1)
+
     def test_check_drag_map_and_optimise_take_the_same_case_objects(self):
         case = syncopt.load_case(overrides={"cone.angle_deg": 7.5})
         self.assertEqual(syncopt.check(case), cli_json("--set", "cone.angle_deg=7.5", "check")["gears"])
