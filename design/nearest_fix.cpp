@@ -5,6 +5,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "model/drag_map.hpp"
+
 namespace syncopt::design {
 namespace {
 
@@ -132,6 +134,20 @@ std::vector<DesignFix> check_fixes(const model::Case& c, const std::vector<doubl
   model::Case searched = c;
   if (!oil_temps_k.empty()) searched.requirements.oil_temperatures_k = oil_temps_k;
   return smallest_fixes(searched, searched.requirements.check_alignments, search);
+}
+
+TemperatureCheck check_at_temperature(const model::Case& c, double oil_temp_k) {
+  TemperatureCheck out;
+  const auto map = model::drag_map(c, {oil_temp_k}, c.requirements.map_speeds);
+  out.assessment = constraints::assess_design(c, map, oil_temp_k);
+  if (!out.assessment.feasible) { // the nearest feasible design at this temperature, over its drag map
+    model::Case at_t = constraints::at_operating_point(c, c.operating.engine_speed_rad_s, oil_temp_k);
+    at_t.requirements.oil_temperatures_k = {oil_temp_k};
+    optim::SolverOptions search;
+    search.max_evaluations = 200;
+    out.fixes = smallest_fixes(at_t, c.requirements.check_alignments, search);
+  }
+  return out;
 }
 
 } // namespace syncopt::design

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "constraints/assessment.hpp"
 #include "design/synchroniser_problem.hpp"
 #include "optim/solve.hpp"
 
@@ -40,6 +41,14 @@ std::vector<DesignFix> smallest_fixes(const model::Case& c, int alignments, cons
 /// The fixes `check` reports for a failing gear: smallest_fixes with a 200-evaluation search,
 /// over the drag map that failed (the temperatures `oil_temps_k` where given, else the case's).
 std::vector<DesignFix> check_fixes(const model::Case& c, const std::vector<double>& oil_temps_k);
+
+/// A gear's design at one oil temperature (`whatif`): assessed over that temperature's drag map
+/// and, when it fails, the nearest feasible designs at that temperature.
+struct TemperatureCheck {
+  constraints::GearAssessment assessment;
+  std::vector<DesignFix> fixes;
+};
+TemperatureCheck check_at_temperature(const model::Case& c, double oil_temp_k);
 
 /// What the drag must give: a violated drag-map constraint's excess at its worst point, for a
 /// gear no design in the bounds restores (cold oil) or as the size of the problem beside a fix.

@@ -31,6 +31,7 @@
 #include "cases/case_writer.hpp"
 #include "constraints/assessment.hpp"
 #include "design/gear_optimum.hpp"
+#include "design/nearest_fix.hpp"
 #include "design/pareto.hpp"
 #include "design/sensitivity.hpp"
 #include "design/window.hpp"
@@ -494,6 +495,30 @@ py::object window(const cases::CaseSet& set, std::optional<int> gear, const std:
   return to_python(list);
 }
 
+// `whatif --json`'s gears: each gear at other oil temperatures beside the nominal one.
+py::object whatif(const cases::CaseSet& set, const std::vector<double>& oil_temps_c, std::optional<int> gear, int threads) {
+  const auto gears = gears_of(set, gear);
+  const std::vector<double> given_k = temperatures_k(oil_temps_c);
+  if (given_k.empty()) throw py::value_error("oil_temps_c: give at least one oil temperature [degC] beside the nominal one");
+  const double nominal_c = gears.front()->oil.temperature_k - model::kCelsiusToKelvin;
+  std::vector<double> all_c = {nominal_c};
+  for (double t : oil_temps_c)
+    if (std::abs(t - nominal_c) > 1e-9) all_c.push_back(t);
+  std::vector<design::TemperatureCheck> cells(gears.size() * all_c.size());
+  run_interruptibly(cells.size(), worker_threads(threads), [&](std::size_t i) {
+    cells[i] = design::check_at_temperature(*gears[i / all_c.size()], all_c[i % all_c.size()] + model::kCelsiusToKelvin);
+  });
+  nlohmann::json list = nlohmann::json::array();
+  for (std::size_t g = 0; g < gears.size(); ++g)
+    list.push_back(report::whatif_gear_json(*gears[g], all_c,
+                                            {cells.begin() + static_cast<std::ptrdiff_t>(g * all_c.size()),
+                                             cells.begin() + static_cast<std::ptrdiff_t>((g + 1) * all_c.size())},
+                                            set.gears.size() > 1));
+  nlohmann::json j = report::with_provenance({{"temperatures_c", all_c}, {"gears", list}}, set);
+  j["case"] = set.source;
+  return to_python(j);
+}
+
 // `pareto --json`: the front of the engagement time against a second measure, one gear.
 py::object pareto(const cases::CaseSet& set, const std::string& versus, std::optional<int> gear, int points, const std::string& solver,
                   const std::string& objective, int alignments, int max_evaluations, int threads) {
@@ -745,6 +770,8 @@ Examples
 >>> syncopt.validate("tests/data/calibration/manifest.toml")["within_tolerance"]
 False
 )doc");
+  m.def("whatif", &whatif, py::arg("case"), py::arg("oil_temps_c"), py::arg("gear") = py::none(), py::arg("threads") = 0,
+        "The object of `syncopt whatif --json`.");
   m.def("pareto", &pareto, py::arg("case"), py::arg("versus"), py::arg("gear") = py::none(), py::arg("points") = 10,
         py::arg("solver") = "nlopt", py::arg("objective") = "design", py::arg("alignments") = 8, py::arg("max_evaluations") = 300,
         py::arg("threads") = 0, "The object of `syncopt pareto --json`.");

@@ -108,4 +108,37 @@ nlohmann::json checked_gear_json(const constraints::GearAssessment& a, const std
   return g;
 }
 
+nlohmann::json whatif_gear_json(const model::Case& c, const std::vector<double>& temps_c, const std::vector<design::TemperatureCheck>& checks,
+                                bool several_gears) {
+  nlohmann::json by_t = nlohmann::json::array();
+  nlohmann::json all_fixes = nlohmann::json::array();
+  std::vector<std::string> nominal_failed;
+  for (std::size_t t = 0; t < temps_c.size(); ++t) {
+    const constraints::GearAssessment& a = checks[t].assessment;
+    const auto& design = a.shifts.front().result;
+    const std::vector<std::string> fails = design::failing_checks(a);
+    if (t == 0) nominal_failed = fails; // the nominal temperature comes first
+    std::vector<std::string> flipped;
+    for (const auto& f : fails)
+      if (std::find(nominal_failed.begin(), nominal_failed.end(), f) == nominal_failed.end()) flipped.push_back(f);
+    nlohmann::json entry = {{"oil_temp_c", temps_c[t]},
+                            {"feasible", a.feasible},
+                            {"outcome", model::name_of(design.outcome)},
+                            {"engagement_time_s", number_or_null(design.total_time_s)},
+                            {"sync_time_s", number_or_null(design.sync_time_s)},
+                            {"failing", fails},
+                            {"flipped", flipped}};
+    if (!a.feasible) {
+      entry["fixes"] = fixes_json(checks[t].fixes, c.gear.number, several_gears);
+      entry["drag_relief"] = relief_json(design::drag_relief(a));
+      for (const design::DesignFix& f : checks[t].fixes)
+        if (f.feasible)
+          all_fixes.push_back({{"oil_temp_c", temps_c[t]}, {"set", set_line(f, c.gear.number, several_gears)},
+                               {"engagement_time_s", number_or_null(f.recheck.engagement_time_s)}, {"scaled_distance", f.distance}});
+    }
+    by_t.push_back(entry);
+  }
+  return {{"gear", c.gear.number}, {"by_temperature", by_t}, {"fixes", all_fixes}};
+}
+
 } // namespace syncopt::report

@@ -27,6 +27,11 @@ std::string fix_sentence(const design::DesignFix& f, int gear, bool several_gear
 /// ("block_out and indexing need ...").
 std::vector<std::string> relief_lines(const std::vector<design::DragRelief>& relief);
 nlohmann::json relief_json(const std::vector<design::DragRelief>& relief);
+/// One gear of `whatif --json`: per temperature (the nominal one first) the verdict, times, the
+/// failing checks and those that flipped against the nominal, a failing one's fixes and drag
+/// relief; and the fixes found at every temperature.
+nlohmann::json whatif_gear_json(const model::Case& c, const std::vector<double>& temps_c, const std::vector<design::TemperatureCheck>& checks,
+                                bool several_gears);
 /// One gear of `check --json`: its assessment and, when it fails, its fixes and drag relief.
 nlohmann::json checked_gear_json(const constraints::GearAssessment& a, const std::vector<design::DesignFix>& fixes, bool several_gears);
 

@@ -53,7 +53,7 @@ Examples
 
 __all__ = [
     "Case", "CaseError", "Engagement", "Result", "Sweep", "__version__", "calibrate", "check", "default_case_path",
-    "drag_map", "load_case", "optimise", "pareto", "sensitivity", "simulate", "simulate_batch", "sweep", "validate", "window",
+    "drag_map", "load_case", "optimise", "pareto", "sensitivity", "simulate", "simulate_batch", "sweep", "validate", "whatif", "window",
 ]
 
 PathLike = Union[str, "os.PathLike[str]"]
@@ -847,3 +847,37 @@ def pareto(case: Case, versus: str, gear: Optional[int] = None, points: int = 10
     (3, True)
     """
     return Result(_core.pareto(_core_case(case), versus, gear, points, solver, objective, alignments, max_evaluations, threads))
+
+
+def whatif(case: Case, oil_temps_c: Sequence[float], gear: Optional[int] = None, threads: int = 0) -> Result:
+    """Each gear at other oil temperatures beside the nominal one: ``syncopt whatif --json``.
+
+    Parameters
+    ----------
+    case : Case
+    oil_temps_c : sequence of float
+        Oil temperatures [degC] (-40 to 150) beside the case's nominal one.
+    gear : int, optional
+        None: every gear.
+    threads : int
+        Workers, one gear and temperature each (0: all cores).
+
+    Returns
+    -------
+    Result
+        ``temperatures_c`` (the nominal first) and per gear ``by_temperature`` (verdict, times,
+        the failing checks, those that flipped against the nominal, a failing one's fixes and
+        drag relief) and the ``fixes`` found at every temperature.
+
+    Raises
+    ------
+    ValueError
+        No temperature, or one outside the range or not finite.
+
+    Examples
+    --------
+    >>> w = syncopt.whatif(syncopt.load_case("cases/dct6.toml"), [-20], gear=4)
+    >>> [(t["oil_temp_c"], t["feasible"]) for t in w.gears[0]["by_temperature"]]
+    [(40.0, True), (-20.0, False)]
+    """
+    return Result(_core.whatif(_core_case(case), list(oil_temps_c), gear, threads))

@@ -468,6 +468,17 @@ class PythonApi(unittest.TestCase):
         with self.assertRaises(ValueError):
             syncopt.pareto(syncopt.load_case(), "peak_force", points=1)
 
+    def test_whatif_equals_the_clis(self):
+        dct6 = os.path.join(CASES, "dct6.toml")
+        answer = syncopt.whatif(syncopt.load_case(dct6), [-20, 40], gear=4, threads=2)
+        cli = cli_json("--case", dct6, "whatif", "--gear", "4", "--oil-temp", "-20,40")
+        for key in ("temperatures_c", "gears", "case"):
+            self.assertEqual(answer[key], cli[key], key)
+        with self.assertRaises(ValueError):
+            syncopt.whatif(syncopt.load_case(dct6), [])
+        with self.assertRaises(ValueError):
+            syncopt.whatif(syncopt.load_case(dct6), [float("nan")])
+
     def test_check_drag_map_and_optimise_take_the_same_case_objects(self):
         case = syncopt.load_case(overrides={"cone.angle_deg": 7.5})
         self.assertEqual(syncopt.check(case), cli_json("--set", "cone.angle_deg=7.5", "check")["gears"])
