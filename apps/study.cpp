@@ -21,6 +21,7 @@
 #include "cases/case_writer.hpp"
 #include "report/interrupt.hpp"
 #include "report/provenance.hpp"
+#include "report/results_json.hpp"
 #include "report/study_figures.hpp"
 #include "study/runner.hpp"
 #ifdef SYNCOPT_MPI
@@ -34,7 +35,6 @@ namespace fs = std::filesystem;
 
 using study::sampling_words;
 
-nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 // The summary and its figures, one set: staged beside, then renamed into place together with
 // interruption held off, so Ctrl-C leaves the earlier set or this one, never a mix.
@@ -146,12 +146,12 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
     const report::Provenance identity = report::provenance_of(set);
     run.fingerprint = study::study_fingerprint(sampler, {{"syncopt", identity.version}, {"case_sha256", identity.case_sha256}});
   }
-  std::optional<Progress> bar; // from the first report: a resumed study's earlier rows are not this run's rate
+  std::optional<Progress> bar;
+  if (rank == 0) bar.emplace(options, "study", sampler.samples(), "samples");
+  bool began = false;
   auto show = [&](const study::Progress& p) {
-    if (!bar) {
-      bar.emplace(options, "study", p.total, "samples");
-      bar->begin_at(p.done);
-    }
+    if (!began) bar->begin_at(p.first); // a resumed study's earlier rows are not this run's rate
+    began = true;
     bar->set(p.done);
   };
   std::uint64_t ran = 0;
@@ -198,58 +198,21 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
   const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const study::StudySummary s = study::summarise(sampler, csv);
 
-  nlohmann::json keys = nlohmann::json::array();
-  for (std::size_t i = 0; i < plan.keys.size(); ++i)
-    keys.push_back({{"key", plan.keys[i].key}, {"distribution", study::distribution_text(plan.keys[i])}, {"nominal", sampler.nominal_value(i)}});
-  nlohmann::json outcomes = nlohmann::json::array();
-  for (const auto& share : s.outcomes)
-    outcomes.push_back({{"outcome", share.outcome}, {"count", share.count}, {"fraction", share.fraction},
-                        {"interval_95", {share.interval.low, share.interval.high}}});
-  nlohmann::json quantiles = nlohmann::json::object();
-  for (std::size_t i = 0; i < s.total_time_quantiles_s.size(); ++i) {
-    std::ostringstream name;
-    name << study::kQuantiles[i];
-    quantiles[name.str()] = number_or_null(s.total_time_quantiles_s[i]);
-  }
-  nlohmann::json violations = nlohmann::json::array();
-  for (std::size_t m = 0; m < s.violations.size(); ++m)
-    violations.push_back({{"constraint", s.violations[m].outcome}, {"below_zero", s.violations[m].count},
-                          {"fraction", s.violations[m].fraction}, {"interval_95", {s.violations[m].interval.low, s.violations[m].interval.high}},
-                          {"smallest_margin", number_or_null(s.smallest_margins[m])}});
-  nlohmann::json influences = nlohmann::json::array();
-  for (const auto& k : s.influences)
-    influences.push_back({{"key", k.key}, {"failure_rank_correlation", number_or_null(k.failure_rank_correlation)},
-                          {"time_rank_correlation", number_or_null(k.time_rank_correlation)}});
   std::vector<std::string> feasible_constraints; // what "feasible" asks of a sample besides engaging
   for (const constraints::ConstraintSpec* spec : study::sample_constraints()) feasible_constraints.emplace_back(spec->name);
   std::string feasible_words;
   for (const std::string& n : feasible_constraints) feasible_words += (feasible_words.empty() ? "" : ", ") + n;
   const report::Provenance prov = report::provenance_of(set);
-  const nlohmann::json json = with_provenance({{"case", set.source},
-                                               {"gear", plan.gear},
-                                               {"samples", s.samples},
-                                               {"samples_run_now", ran},
-                                               {"seed", plan.seed},
-                                               {"sampling", o.sampling},
-                                               {"ranks", ranks},
-                                               {"threads", options.threads},
-                                               {"version", prov.version},
-                                               {"keys", keys},
-                                               {"alignment", plan.alignment_rad ? nlohmann::json(*plan.alignment_rad) : nlohmann::json("uniform over one pitch")},
-                                               {"feasible", {{"count", s.feasible},
-                                                             {"fraction", s.samples ? static_cast<double>(s.feasible) / static_cast<double>(s.samples) : 0.0},
-                                                             {"interval_95", {s.feasible_interval.low, s.feasible_interval.high}},
-                                                             {"engaged_infeasible", s.engaged_infeasible},
-                                                             {"constraints", feasible_constraints}}},
-                                               {"outcomes", outcomes},
-                                               {"engaged", s.engaged},
-                                               {"total_time_s", {{"mean", number_or_null(s.mean_total_time_s)}, {"quantiles", quantiles}}},
-                                               {"influences", influences},
-                                               {"margins", plan.margins ? violations : nlohmann::json(nullptr)},
-                                               {"csv", csv.string()},
-                                               // What differs between identical studies, kept apart for comparing them.
-                                               {"timing", {{"run_s", run_s}, {"samples_per_s", run_s > 0 ? static_cast<double>(ran) / run_s : 0.0}}}},
-                                              set);
+  nlohmann::json fields = report::study_summary_json(sampler, s);
+  fields["case"] = set.source;
+  fields["samples_run_now"] = ran;
+  fields["ranks"] = ranks;
+  fields["threads"] = options.threads;
+  fields["version"] = prov.version;
+  fields["csv"] = csv.string();
+  // What differs between identical studies, kept apart for comparing them.
+  fields["timing"] = {{"run_s", run_s}, {"samples_per_s", run_s > 0 ? static_cast<double>(ran) / run_s : 0.0}};
+  const nlohmann::json json = with_provenance(fields, set);
   std::ostringstream text;
   text << "study of gear " << plan.gear << ", case " << set.source << ": " << s.samples << " samples ("
        << sampling_words(plan.sampling) << ", seed " << plan.seed << "), " << ranks << (ranks == 1 ? " rank, " : " ranks, ")

@@ -31,6 +31,8 @@
 #include "cases/case_writer.hpp"
 #include "constraints/assessment.hpp"
 #include "design/gear_optimum.hpp"
+#include "study/runner.hpp"
+#include "study/sampling.hpp"
 #include "design/nearest_fix.hpp"
 #include "design/pareto.hpp"
 #include "design/sensitivity.hpp"
@@ -64,8 +66,13 @@ int worker_threads(int threads) {
 // workers stop after their current item and KeyboardInterrupt (or the handler's exception) is raised.
 // `progress`, if not None, is called as progress(done, total) from this thread at each check and
 // once at the end (an exception it raises stops the work, as a signal does).
+// `count`, if given, is what progress reports instead of the items (a study's samples).
+struct ProgressCount {
+  std::atomic<std::size_t> done{0};
+  std::size_t total = 0;
+};
 void run_interruptibly(std::size_t n, int workers, const std::function<void(std::size_t)>& job,
-                       parallel::CancelToken* token = nullptr, const py::object& progress = py::none()) {
+                       parallel::CancelToken* token = nullptr, const py::object& progress = py::none(), ProgressCount* counted = nullptr) {
   std::atomic<std::size_t> next{0}, done{0};
   std::atomic<bool> cancelled{false};
   std::atomic<std::size_t> running{0};
@@ -105,7 +112,8 @@ void run_interruptibly(std::size_t n, int workers, const std::function<void(std:
         bool stop = PyErr_CheckSignals() != 0;
         if (!stop && !progress.is_none()) {
           try {
-            progress(done.load(), n);
+            if (counted) progress(counted->done.load(), counted->total);
+            else progress(done.load(), n);
           } catch (py::error_already_set& e) {
             e.restore(); // raised below, once the workers have stopped
             stop = true;
@@ -128,7 +136,10 @@ void run_interruptibly(std::size_t n, int workers, const std::function<void(std:
   if (interrupted) throw py::error_already_set();
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
-  if (!progress.is_none()) progress(done.load(), n);
+  if (!progress.is_none()) {
+    if (counted) progress(counted->done.load(), counted->total);
+    else progress(done.load(), n);
+  }
 }
 
 // nlohmann::json -> Python objects, through Python's own json module (exact float round trip).
@@ -495,6 +506,48 @@ py::object window(const cases::CaseSet& set, std::optional<int> gear, const std:
   return to_python(list);
 }
 
+// `study`: the samples' rows streamed to `csv` (as `study --out DIR` writes DIR/study.csv, with its
+// fingerprint beside it) and the summary of `study --json`.
+py::object run_study(const cases::CaseSet& set, const std::vector<std::string>& vary, std::uint64_t samples, std::uint64_t seed,
+                     const std::string& sampling, std::optional<int> gear, py::object alignment_rad, bool margins, const py::object& csv_path,
+                     int threads, const py::object& progress) {
+  const model::Case& nominal = gear_of(set, gear_number(gear));
+  if (vary.empty()) throw py::value_error("vary: give at least one uncertain key, e.g. ['cone.friction_dynamic=normal:0.01']");
+  if (samples < 1 || samples > study::kMaxSamples)
+    throw py::value_error("samples " + std::to_string(samples) + " is outside [1, " + std::to_string(study::kMaxSamples) + "]");
+  study::StudyPlan plan;
+  plan.gear = nominal.gear.number;
+  plan.samples = samples;
+  plan.seed = seed;
+  plan.sampling = common::choice_from<study::Sampling>("sampling", sampling);
+  if (!alignment_rad.is_none()) {
+    const std::string error = cases::check_number("alignment_rad", py::repr(py::float_(alignment_rad)).cast<std::string>(), cases::kAlignment);
+    if (!error.empty()) throw py::value_error(error);
+    plan.alignment_rad = alignment_rad.cast<double>();
+  }
+  plan.margins = margins;
+  for (const std::string& v : vary) plan.keys.push_back(study::parse_uncertain_key(v));
+  const study::Sampler sampler(plan, nominal);
+  const std::filesystem::path csv = checked_path(csv_path, "rows");
+  study::StudyOptions run;
+  run.threads = worker_threads(threads);
+  {
+    const report::Provenance identity = report::provenance_of(set);
+    run.fingerprint = study::study_fingerprint(sampler, {{"syncopt", identity.version}, {"case_sha256", identity.case_sha256}});
+  }
+  parallel::CancelToken token;
+  run.cancel = &token;
+  ProgressCount count;
+  count.total = sampler.samples();
+  run_interruptibly(1, 1, [&](std::size_t) {
+    study::run_study(sampler, csv, run, [&](const study::Progress& p) { count.done = p.done; });
+  }, &token, progress, &count);
+  nlohmann::json j = report::with_provenance(report::study_summary_json(sampler, study::summarise(sampler, csv)), set);
+  j["case"] = set.source;
+  j["csv"] = csv.string();
+  return to_python(j);
+}
+
 // `whatif --json`'s gears: each gear at other oil temperatures beside the nominal one.
 py::object whatif(const cases::CaseSet& set, const std::vector<double>& oil_temps_c, std::optional<int> gear, int threads) {
   const auto gears = gears_of(set, gear);
@@ -770,6 +823,9 @@ Examples
 >>> syncopt.validate("tests/data/calibration/manifest.toml")["within_tolerance"]
 False
 )doc");
+  m.def("study", &run_study, py::arg("case"), py::arg("vary"), py::arg("samples"), py::arg("seed"), py::arg("sampling"), py::arg("gear"),
+        py::arg("alignment_rad"), py::arg("margins"), py::arg("csv"), py::arg("threads"), py::arg("progress"),
+        "The summary of `syncopt study --json`, the rows streamed to `csv`.");
   m.def("whatif", &whatif, py::arg("case"), py::arg("oil_temps_c"), py::arg("gear") = py::none(), py::arg("threads") = 0,
         "The object of `syncopt whatif --json`.");
   m.def("pareto", &pareto, py::arg("case"), py::arg("versus"), py::arg("gear") = py::none(), py::arg("points") = 10,

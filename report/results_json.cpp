@@ -1,5 +1,8 @@
 #include "report/results_json.hpp"
 
+#include <cmath>
+#include <sstream>
+
 #include "design/window.hpp"
 
 #include "design/sensitivity.hpp"
@@ -9,6 +12,7 @@
 #include "model/oil.hpp"
 #include "optim/solve.hpp"
 #include "report/provenance.hpp"
+#include "study/runner.hpp"
 
 namespace syncopt::report {
 namespace {
@@ -241,6 +245,54 @@ nlohmann::json pareto_json(const design::Front& front, const model::Case& c, con
           {"baseline", {{"objective_s", baseline_objective_s}, {measure, baseline_measure}}},
           {"solves", front.solves},
           {"dropped", front.dominated}};
+}
+
+namespace {
+nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+} // namespace
+
+nlohmann::json study_summary_json(const study::Sampler& sampler, const study::StudySummary& s) {
+  const study::StudyPlan& plan = sampler.plan();
+  nlohmann::json keys = nlohmann::json::array();
+  for (std::size_t i = 0; i < plan.keys.size(); ++i)
+    keys.push_back({{"key", plan.keys[i].key}, {"distribution", study::distribution_text(plan.keys[i])}, {"nominal", sampler.nominal_value(i)}});
+  nlohmann::json outcomes = nlohmann::json::array();
+  for (const auto& share : s.outcomes)
+    outcomes.push_back({{"outcome", share.outcome}, {"count", share.count}, {"fraction", share.fraction},
+                        {"interval_95", {share.interval.low, share.interval.high}}});
+  nlohmann::json quantiles = nlohmann::json::object();
+  for (std::size_t i = 0; i < s.total_time_quantiles_s.size(); ++i) {
+    std::ostringstream name;
+    name << study::kQuantiles[i];
+    quantiles[name.str()] = finite_or_null(s.total_time_quantiles_s[i]);
+  }
+  nlohmann::json violations = nlohmann::json::array();
+  for (std::size_t m = 0; m < s.violations.size(); ++m)
+    violations.push_back({{"constraint", s.violations[m].outcome}, {"below_zero", s.violations[m].count},
+                          {"fraction", s.violations[m].fraction}, {"interval_95", {s.violations[m].interval.low, s.violations[m].interval.high}},
+                          {"smallest_margin", finite_or_null(s.smallest_margins[m])}});
+  nlohmann::json influences = nlohmann::json::array();
+  for (const auto& k : s.influences)
+    influences.push_back({{"key", k.key}, {"failure_rank_correlation", finite_or_null(k.failure_rank_correlation)},
+                          {"time_rank_correlation", finite_or_null(k.time_rank_correlation)}});
+  std::vector<std::string> feasible_constraints; // what "feasible" asks of a sample besides engaging
+  for (const constraints::ConstraintSpec* spec : study::sample_constraints()) feasible_constraints.emplace_back(spec->name);
+  return {{"gear", plan.gear},
+          {"samples", s.samples},
+          {"seed", plan.seed},
+          {"sampling", common::name_of(plan.sampling)},
+          {"keys", keys},
+          {"alignment", plan.alignment_rad ? nlohmann::json(*plan.alignment_rad) : nlohmann::json("uniform over one pitch")},
+          {"feasible", {{"count", s.feasible},
+                        {"fraction", s.samples ? static_cast<double>(s.feasible) / static_cast<double>(s.samples) : 0.0},
+                        {"interval_95", {s.feasible_interval.low, s.feasible_interval.high}},
+                        {"engaged_infeasible", s.engaged_infeasible},
+                        {"constraints", feasible_constraints}}},
+          {"outcomes", outcomes},
+          {"engaged", s.engaged},
+          {"total_time_s", {{"mean", finite_or_null(s.mean_total_time_s)}, {"quantiles", quantiles}}},
+          {"influences", influences},
+          {"margins", plan.margins ? violations : nlohmann::json(nullptr)}};
 }
 
 } // namespace syncopt::report

@@ -15,6 +15,7 @@
 #include "design/pareto.hpp"
 #include "design/sensitivity.hpp"
 #include "design/window.hpp"
+#include "study/runner.hpp"
 
 namespace syncopt::report {
 
@@ -37,6 +38,9 @@ nlohmann::json window_json(const design::DesignWindow& w);
 /// the case design's baseline; `relative_noise` as design::has_trade_off takes it.
 nlohmann::json pareto_json(const design::Front& front, const model::Case& c, const std::string& versus, const std::string& objective,
                            double baseline_objective_s, double baseline_measure, double relative_noise);
+/// `study --json`'s summary of the rows: keys, feasible share, outcomes, times, influences,
+/// margins (the run's own fields, its timing and provenance, are the caller's).
+nlohmann::json study_summary_json(const study::Sampler& sampler, const study::StudySummary& s);
 /// One value of `sweep --json`'s points: the value as given, outcome, times, phases.
 nlohmann::json sweep_point_json(const std::string& value, const model::EngagementResult& r);
 nlohmann::json optimise_json(const cases::CaseSet& set, const design::OptimiseOptions& o, const std::vector<design::GearOptimum>& results);

@@ -297,6 +297,11 @@ std::uint64_t run_study(const Sampler& sampler, const std::filesystem::path& csv
         std::unique_lock lock(m);
         changed.wait(lock, [&] { return error || next >= blocks || next < written + window; });
         if (error || next >= blocks) return;
+        if (options.cancel && options.cancel->cancelled()) {
+          error = std::make_exception_ptr(parallel::Cancelled());
+          changed.notify_all();
+          return;
+        }
         b = next++;
       }
       std::string text;
@@ -366,6 +371,7 @@ std::uint64_t run_study(const Sampler& sampler, const std::filesystem::path& csv
         last_report = now;
         Progress p;
         p.total = total;
+        p.first = first;
         p.done = std::min(total, first + written * block);
         const double seconds = std::chrono::duration<double>(now - t0).count();
         p.samples_per_s = seconds > 0 ? static_cast<double>(p.done - first) / seconds : 0;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "model/engagement.hpp"
+#include "parallel/cancellation.hpp"
 #include "study/sampling.hpp"
 #include "study/statistics.hpp"
 
@@ -35,6 +36,9 @@ struct StudyOptions {
   /// Everything that defines the study, one "name: value" line each (study_fingerprint): written
   /// beside the rows before the first one, and compared first on --resume.
   std::string fingerprint;
+  /// Checked before each block: once set, the workers stop, the rows written so far stay and
+  /// run_study throws parallel::Cancelled.
+  const parallel::CancelToken* cancel = nullptr;
 };
 
 /// The fingerprint of a study: its plan (keys and distributions, sampling, seed, samples,
@@ -49,6 +53,7 @@ std::string fingerprint_difference(const std::string& a, const std::string& b, c
 
 struct Progress {
   std::uint64_t done = 0, total = 0; ///< samples in the file
+  std::uint64_t first = 0;           ///< samples the file held before this run (a resumed study)
   double samples_per_s = 0;          ///< of this run
   double seconds_left = 0;
 };

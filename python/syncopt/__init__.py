@@ -52,8 +52,8 @@ Examples
 """
 
 __all__ = [
-    "Case", "CaseError", "Engagement", "Result", "Sweep", "__version__", "calibrate", "check", "default_case_path",
-    "drag_map", "load_case", "optimise", "pareto", "sensitivity", "simulate", "simulate_batch", "sweep", "validate", "whatif", "window",
+    "Case", "CaseError", "Engagement", "Result", "Study", "Sweep", "__version__", "calibrate", "check", "default_case_path",
+    "drag_map", "load_case", "optimise", "pareto", "sensitivity", "simulate", "simulate_batch", "study", "sweep", "validate", "whatif", "window",
 ]
 
 PathLike = Union[str, "os.PathLike[str]"]
@@ -881,3 +881,121 @@ def whatif(case: Case, oil_temps_c: Sequence[float], gear: Optional[int] = None,
     [(40.0, True), (-20.0, False)]
     """
     return Result(_core.whatif(_core_case(case), list(oil_temps_c), gear, threads))
+
+
+class Study(Result):
+    """A study: the summary of ``syncopt study --json`` and, in ``rows``, every sample's row.
+
+    ``rows`` holds the columns of ``study.csv`` as NumPy arrays: numbers as floats (NaN where a
+    cell is empty: a time not reached), text (``outcome``, ``final_phase``, ...) as str.
+
+    Examples
+    --------
+    >>> s = syncopt.study(syncopt.load_case(), ["cone.friction_dynamic=normal:0.005"], samples=50, seed=2)
+    >>> s.samples, len(s.rows["cone.friction_dynamic"]), s.feasible["count"] <= 50
+    (50, 50, True)
+    """
+
+    __slots__ = ()
+
+    @property
+    def rows(self) -> dict:
+        """Every sample's row (the columns of study.csv) as NumPy arrays."""
+        return self._fields["rows"]
+
+
+def _csv_columns(path: str) -> dict:
+    import csv
+
+    import numpy
+
+    with open(path, newline="") as f:
+        reader = csv.reader(f)
+        header = next(reader)
+        cells = [[] for _ in header]
+        for row in reader:
+            for i, cell in enumerate(row):
+                cells[i].append(cell)
+    columns = {}
+    for name, values in zip(header, cells):
+        try:
+            columns[name] = numpy.array([float(v) if v != "" else float("nan") for v in values])
+        except ValueError:
+            columns[name] = numpy.array(values)
+    return columns
+
+
+def study(case: Case, vary: Sequence[str], samples: int = 1000, seed: int = 1, sampling: str = "mc", gear: Optional[int] = None,
+          alignment_rad: Optional[float] = None, margins: bool = False, out_dir: Optional[PathLike] = None, threads: int = 0,
+          progress: Progress = None) -> Study:
+    """Monte Carlo or a design of experiments over uncertain case values: ``syncopt study``.
+
+    Parameters
+    ----------
+    case : Case
+    vary : sequence of str
+        The uncertain keys, in their file units: ``"KEY=normal:SD"`` (mean: the case's value),
+        ``"KEY=uniform:LOW:HIGH"``, ``"KEY=values:A,B,..."``.
+    samples : int
+        Number of samples (a full factorial: every combination).
+    seed : int
+        Seed of the counter-based generator: the same seed, the same samples.
+    sampling : {"mc", "lhs", "factorial"}
+    gear : int, optional
+        None: the default gear.
+    alignment_rad : float, optional
+        Fix the tooth alignment [rad]; None: uniform over one pitch.
+    margins : bool
+        Also each sample's cone-lock, blocking and geometry margins.
+    out_dir : str or os.PathLike, optional
+        Keep the rows there (``study.csv`` and ``study.fingerprint``, as ``--out DIR``); None: a
+        temporary directory, removed once the rows are read.
+    threads : int
+        Workers (0: all cores); the rows are the same for any count.
+    progress : None, True or callable
+        As for :func:`simulate_batch`, counting samples.
+
+    Returns
+    -------
+    Study
+        The summary (feasible share with its interval, outcomes, time quantiles, influences,
+        margins) and ``rows``.
+
+    Raises
+    ------
+    ValueError
+        A bad ``vary`` entry, sampling or number.
+    KeyboardInterrupt
+        Ctrl-C within about a second; with ``out_dir`` the rows written so far stay.
+
+    Examples
+    --------
+    >>> s = syncopt.study(syncopt.load_case(), ["cone.angle_deg=uniform:6:8"], samples=20)
+    >>> s.sampling, s.samples, len(s.rows["outcome"])
+    ('mc', 20, 20)
+    """
+    import tempfile
+
+    if isinstance(vary, str):
+        raise TypeError("vary must be a list of uncertain keys, e.g. ['cone.friction_dynamic=normal:0.005'], not one str")
+    core = _core_case(case)
+
+    def run(directory: str) -> Study:
+        os.makedirs(directory, exist_ok=True)
+        rows = os.path.join(directory, "study.csv")
+        if os.path.exists(rows):
+            raise ValueError(f"{rows} exists: give a new or empty out_dir (the command line's --resume continues a study)")
+
+        def call(update: Any) -> dict:
+            return _core.study(core, list(vary), samples, seed, sampling, gear, alignment_rad, margins, rows, threads, update)
+
+        fields = _with_progress(progress, "study", call)
+        fields["rows"] = _csv_columns(rows)
+        return Study(fields)
+
+    if out_dir is not None:
+        return run(_path_text(out_dir, "out_dir"))
+    with tempfile.TemporaryDirectory(prefix="syncopt_study_") as directory:
+        result = run(directory)
+    result._fields.pop("csv")  # gone with its directory
+    return result

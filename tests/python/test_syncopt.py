@@ -468,6 +468,44 @@ class PythonApi(unittest.TestCase):
         with self.assertRaises(ValueError):
             syncopt.pareto(syncopt.load_case(), "peak_force", points=1)
 
+    def test_study_equals_the_clis_rows_and_summary(self):
+        import tempfile
+        vary = ["cone.friction_dynamic=normal:0.005", "cone.angle_deg=uniform:6.5:7.5"]
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "cli")
+            args = ["study", "--samples", "64", "--seed", "5", "--sampling", "lhs", "--margins", "--out", out]
+            for v in vary:
+                args += ["--vary", v]
+            cli = cli_json(*args)
+            mine = syncopt.study(syncopt.load_case(), vary, samples=64, seed=5, sampling="lhs", margins=True, threads=2,
+                                 out_dir=os.path.join(tmp, "py"))
+            with open(os.path.join(out, "study.csv")) as a, open(os.path.join(tmp, "py", "study.csv")) as b:
+                self.assertEqual(a.read(), b.read())  # every row, byte for byte
+            for key in ("gear", "samples", "seed", "sampling", "keys", "alignment", "feasible", "outcomes", "engaged", "total_time_s",
+                        "influences", "margins", "case"):
+                self.assertEqual(mine[key], cli[key], key)
+        self.assertEqual(len(mine.rows["outcome"]), 64)
+        self.assertIsInstance(mine.rows["total_time_s"], numpy.ndarray)
+        self.assertEqual(mine.rows["outcome"].dtype.kind, "U")
+        with self.assertRaises(ValueError):
+            syncopt.study(syncopt.load_case(), ["cone.angle_deg=normal"], samples=10)
+        with self.assertRaises(ValueError):
+            syncopt.study(syncopt.load_case(), vary, samples=0)
+        with self.assertRaises(ValueError):
+            syncopt.study(syncopt.load_case(), vary, sampling="sobol")
+
+    def test_a_study_answers_an_interrupt_within_two_seconds(self):
+        import signal
+        import threading
+        import time
+        raised_at = []
+        timer = threading.Timer(0.5, lambda: (raised_at.append(time.monotonic()), signal.raise_signal(signal.SIGINT)))
+        timer.start()
+        with self.assertRaises(KeyboardInterrupt):
+            syncopt.study(syncopt.load_case(), ["cone.angle_deg=normal:0.1"], samples=100000, threads=2)
+        self.assertLess(time.monotonic() - raised_at[0], 2)
+        timer.join()
+
     def test_whatif_equals_the_clis(self):
         dct6 = os.path.join(CASES, "dct6.toml")
         answer = syncopt.whatif(syncopt.load_case(dct6), [-20, 40], gear=4, threads=2)
