@@ -112,25 +112,7 @@ int run_check(const CommonOptions& options, const std::string& gear_choice, cons
   if (!options.out_dir.empty()) {
     OutputFiles files(options.out_dir);
     if (!options.quiet) std::cerr << "writing the report (sensitivities, design windows, gnuplot figures)...\n";
-    ReportInputs inputs;
-    inputs.set = &set;
-    inputs.gears = all;
-    inputs.sensitivities.resize(selected.size());
-    inputs.windows.resize(selected.size());
-    inputs.fixes = fixes;
-    design::WindowOptions window; // the default plane, a coarser simulated grid than `syncopt window`'s
-    window.coarse = 9;
-    window.solver.max_evaluations = 200;
-    parallel::run_parallel(2 * selected.size(), options.threads, [&](std::size_t k) {
-      const std::size_t i = k / 2;
-      if (k % 2 == 0) inputs.sensitivities[i] = design::sensitivity(*selected[i], design::Objective::Design, 4);
-      else
-        inputs.windows[i] = design::design_window(*selected[i], design::design_variable_index("cone.angle_deg"),
-                                                  design::design_variable_index("chamfer.angle_deg"), window);
-    });
-    inputs.provenance = provenance_of(set);
-    inputs.assumed = cases::assumed_values_of_file(set.source);
-    const GearReport report = gear_report(inputs);
+    const GearReport report = feasibility_report(set, selected, all, fixes, options.threads);
     files.add("report.md", report.markdown);
     files.add("report.html", report.html);
     files.add("check.json", json.dump(2) + "\n");

@@ -46,6 +46,7 @@
 #include "report/drag_figures.hpp"
 #include "report/engagement_report.hpp"
 #include "report/fixes.hpp"
+#include "report/gear_report.hpp"
 #include "report/results_json.hpp"
 
 namespace py = pybind11;
@@ -506,6 +507,35 @@ py::object window(const cases::CaseSet& set, std::optional<int> gear, const std:
   return to_python(list);
 }
 
+// `check --out`'s result set: check.json, report.md, report.html and their figures, as
+// (name, bytes) pairs for the package to write (PNG figures are binary).
+py::list feasibility_report(const cases::CaseSet& set, std::optional<int> gear_choice, const std::vector<double>& oil_temps_c, int threads) {
+  const auto selected = gears_of(set, gear_choice);
+  const std::vector<double> temps_k = temperatures_k(oil_temps_c);
+  const int workers = worker_threads(threads);
+  std::vector<constraints::GearAssessment> all(selected.size());
+  std::vector<std::vector<design::DesignFix>> fixes(selected.size());
+  report::GearReport report;
+  run_interruptibly(selected.size(), workers, [&](std::size_t i) {
+    all[i] = constraints::assess_gear(*selected[i], temps_k);
+    if (!all[i].feasible) fixes[i] = design::check_fixes(*selected[i], temps_k);
+  });
+  run_interruptibly(1, 1, [&](std::size_t) { report = report::feasibility_report(set, selected, all, fixes, workers); });
+  bool feasible = true;
+  nlohmann::json gears = nlohmann::json::array();
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    feasible = feasible && all[i].feasible;
+    gears.push_back(report::checked_gear_json(all[i], fixes[i], set.gears.size() > 1));
+  }
+  const nlohmann::json json = report::with_provenance({{"case", set.source}, {"feasible", feasible}, {"gears", gears}}, set);
+  py::list files;
+  files.append(py::make_tuple("report.md", py::bytes(report.markdown)));
+  files.append(py::make_tuple("report.html", py::bytes(report.html)));
+  files.append(py::make_tuple("check.json", py::bytes(json.dump(2) + "\n")));
+  for (const auto& f : report.figures) files.append(py::make_tuple(f.name, py::bytes(f.content)));
+  return files;
+}
+
 // `study`: the samples' rows streamed to `csv` (as `study --out DIR` writes DIR/study.csv, with its
 // fingerprint beside it) and the summary of `study --json`.
 py::object run_study(const cases::CaseSet& set, const std::vector<std::string>& vary, std::uint64_t samples, std::uint64_t seed,
@@ -823,6 +853,8 @@ Examples
 >>> syncopt.validate("tests/data/calibration/manifest.toml")["within_tolerance"]
 False
 )doc");
+  m.def("feasibility_report", &feasibility_report, py::arg("case"), py::arg("gear"), py::arg("oil_temps_c"), py::arg("threads"),
+        "The files of `syncopt check --out DIR` as (name, bytes) pairs.");
   m.def("study", &run_study, py::arg("case"), py::arg("vary"), py::arg("samples"), py::arg("seed"), py::arg("sampling"), py::arg("gear"),
         py::arg("alignment_rad"), py::arg("margins"), py::arg("csv"), py::arg("threads"), py::arg("progress"),
         "The summary of `syncopt study --json`, the rows streamed to `csv`.");

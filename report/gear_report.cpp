@@ -11,10 +11,12 @@
 #include <sstream>
 #include <vector>
 
+#include "cases/assumptions.hpp"
 #include "cases/case_writer.hpp"
 #include "constraints/names.hpp"
 #include "model/drag_torque.hpp"
 #include "model/oil.hpp"
+#include "parallel/work_pool.hpp"
 #include "report/dimensionless_maps.hpp"
 #include "report/engagement_report.hpp"
 #include "report/document.hpp"
@@ -581,6 +583,30 @@ GearReport gear_report(const ReportInputs& in) {
   out.markdown = to_markdown(doc);
   out.html = to_html(doc);
   return out;
+}
+
+GearReport feasibility_report(const cases::CaseSet& set, const std::vector<const model::Case*>& gears,
+                              const std::vector<constraints::GearAssessment>& assessments,
+                              const std::vector<std::vector<design::DesignFix>>& fixes, int threads) {
+  ReportInputs inputs;
+  inputs.set = &set;
+  inputs.gears = assessments;
+  inputs.sensitivities.resize(gears.size());
+  inputs.windows.resize(gears.size());
+  inputs.fixes = fixes;
+  design::WindowOptions window;
+  window.coarse = 9;
+  window.solver.max_evaluations = 200;
+  parallel::run_parallel(2 * gears.size(), threads, [&](std::size_t k) {
+    const std::size_t i = k / 2;
+    if (k % 2 == 0) inputs.sensitivities[i] = design::sensitivity(*gears[i], design::Objective::Design, 4);
+    else
+      inputs.windows[i] = design::design_window(*gears[i], design::design_variable_index("cone.angle_deg"),
+                                                design::design_variable_index("chamfer.angle_deg"), window);
+  });
+  inputs.provenance = provenance_of(set);
+  inputs.assumed = cases::assumed_values_of_file(set.source);
+  return gear_report(inputs);
 }
 
 } // namespace syncopt::report

@@ -44,6 +44,13 @@ struct GearReport {
 
 GearReport gear_report(const ReportInputs& in);
 
+/// The feasibility report of `check --out`: the gears' assessments and fixes as `check` found
+/// them, each gear's sensitivities and design window (the default plane, a coarser simulated grid
+/// than `syncopt window`'s) computed on `threads` workers, then gear_report().
+GearReport feasibility_report(const cases::CaseSet& set, const std::vector<const model::Case*>& gears,
+                              const std::vector<constraints::GearAssessment>& assessments,
+                              const std::vector<std::vector<design::DesignFix>>& fixes, int threads);
+
 /// One line of the failing share of the pitch: its bands (outcome, psi_0 range) against the
 /// allowed share, or none at the scan's resolution.
 std::string bands_text(const constraints::AlignmentCoverage& c);

@@ -53,7 +53,7 @@ Examples
 
 __all__ = [
     "Case", "CaseError", "Engagement", "Result", "Study", "Sweep", "__version__", "calibrate", "check", "default_case_path",
-    "drag_map", "load_case", "optimise", "pareto", "sensitivity", "simulate", "simulate_batch", "study", "sweep", "validate", "whatif", "window",
+    "drag_map", "load_case", "optimise", "pareto", "report", "sensitivity", "simulate", "simulate_batch", "study", "sweep", "validate", "whatif", "window",
 ]
 
 PathLike = Union[str, "os.PathLike[str]"]
@@ -999,3 +999,50 @@ def study(case: Case, vary: Sequence[str], samples: int = 1000, seed: int = 1, s
         result = run(directory)
     result._fields.pop("csv")  # gone with its directory
     return result
+
+
+def report(case: Case, out_dir: PathLike, gear: Optional[int] = None, oil_temps_c: Sequence[float] = (), threads: int = 0) -> list:
+    """Write the feasibility report of ``syncopt check --out DIR``: report.html, report.md, check.json, figures.
+
+    Parameters
+    ----------
+    case : Case
+    out_dir : str or os.PathLike
+        A new or empty directory (made if missing): the report's files go there.
+    gear : int, optional
+        None: every gear.
+    oil_temps_c : sequence of float, optional
+        Drag-map oil temperatures [degC]; empty: the case's ``constraints.oil_temps_c``.
+    threads : int
+        Workers (0: all cores).
+
+    Returns
+    -------
+    list of str
+        The paths written, report.html first after report.md.
+
+    Raises
+    ------
+    ValueError
+        ``out_dir`` exists and is not an empty directory, or a temperature outside its range.
+
+    Examples
+    --------
+    >>> import os, tempfile
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     written = syncopt.report(syncopt.load_case(), os.path.join(tmp, "report"))
+    ...     [os.path.basename(p) for p in written[:3]]
+    ['report.md', 'report.html', 'check.json']
+    """
+    directory = _path_text(out_dir, "out_dir")
+    if os.path.exists(directory) and (not os.path.isdir(directory) or os.listdir(directory)):
+        raise ValueError(f"out_dir {directory} exists and is not an empty directory; give a new or empty one")
+    files = _core.feasibility_report(_core_case(case), gear, list(oil_temps_c), threads)
+    os.makedirs(directory, exist_ok=True)
+    written = []
+    for name, content in files:
+        path = os.path.join(directory, name)
+        with open(path, "wb") as f:
+            f.write(content)
+        written.append(path)
+    return written

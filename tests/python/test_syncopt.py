@@ -506,6 +506,28 @@ class PythonApi(unittest.TestCase):
         self.assertLess(time.monotonic() - raised_at[0], 2)
         timer.join()
 
+    def test_report_writes_the_clis_result_set(self):
+        import tempfile
+        dct6 = os.path.join(CASES, "dct6.toml")
+        with tempfile.TemporaryDirectory() as tmp:
+            cli_dir, py_dir = os.path.join(tmp, "cli"), os.path.join(tmp, "py")
+            subprocess.run([CLI, "--case", dct6, "check", "--gear", "2", "--out", cli_dir], check=True, capture_output=True)
+            written = syncopt.report(syncopt.load_case(dct6), py_dir, gear=2)
+            names = sorted(os.path.basename(p) for p in written)
+            self.assertEqual(names, sorted(n for n in os.listdir(cli_dir) if not n.startswith(".")))
+            for name in ("report.md", "check.json"):
+                with open(os.path.join(cli_dir, name)) as a, open(os.path.join(py_dir, name)) as b:
+                    mine, theirs = b.read(), a.read()
+                if name == "check.json":
+                    mine, theirs = json.loads(mine), json.loads(theirs)
+                    mine.pop("provenance"), theirs.pop("provenance")
+                    self.assertEqual(mine, theirs)
+                else:  # the provenance table's date and command line differ; every other line is the CLI's
+                    differ = [(x, y) for x, y in zip(theirs.splitlines(), mine.splitlines()) if x != y]
+                    self.assertLessEqual(len(differ), 2, differ)
+            with self.assertRaises(ValueError):
+                syncopt.report(syncopt.load_case(dct6), py_dir)  # not empty: nothing overwritten
+
     def test_whatif_equals_the_clis(self):
         dct6 = os.path.join(CASES, "dct6.toml")
         answer = syncopt.whatif(syncopt.load_case(dct6), [-20, 40], gear=4, threads=2)
