@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
+#include "report/results_json.hpp"
 #include "report/dimensionless_maps.hpp"
 #include "report/drag_figures.hpp"
 #include "model/oil.hpp"
@@ -16,15 +17,8 @@ int run_maps(const CommonOptions& options, int gear) {
   const cases::CaseSet set = load_cases(options);
   const model::Case& c = set.gear(gear > 0 ? gear : set.default_gear);
   const double ratio = c.chamfer.pitch_radius_m / c.cone.mean_radius_m;
-  const nlohmann::json json = with_provenance({
-      {"case", set.source},
-      {"gear", c.gear.number},
-      {"design", {{"cone_angle_deg", c.cone.angle_rad * 180 / model::kPi}, {"cone_friction", c.cone.friction_dynamic},
-                  {"cone_count", c.cone.count}, {"chamfer_angle_deg", c.chamfer.angle_rad * 180 / model::kPi},
-                  {"chamfer_friction", c.chamfer.friction}, {"radius_ratio", ratio},
-                  {"pi_c", model::laws::pi_cone(c.cone)}, {"pi_i", model::laws::pi_index(c.chamfer, c.cone)}}},
-      {"pi_c_map", "cone angle 6-10 deg x cone friction 0.06-0.16 (pi_c.csv)"},
-      {"pi_i_map", "chamfer angle 55-75 deg x chamfer friction 0-0.1 at the design's R_I / R_C (pi_i.csv)"}}, set);
+  nlohmann::json json = with_provenance(maps_json(c), set);
+  json["case"] = set.source;
   if (options.json) {
     std::cout << json.dump(2) << "\n";
   } else {

@@ -785,74 +785,14 @@ PYBIND11_MODULE(_syncopt, m) {
         "(design, objective_s, margins, active constraints, the manufacturable design, ...).");
   m.def("calibrate", &calibrate, py::arg("traces"), py::arg("fit"), py::arg("path") = "", py::arg("overrides") = py::dict(),
         py::arg("loss") = "none", py::arg("loss_scale") = 3.0, py::arg("max_iterations") = 50, py::arg("max_simulations") = 5000,
-        py::arg("threads") = 0, R"doc(Fit case values to the measured traces of a manifest.
-
-Parameters
-----------
-traces : str or os.PathLike
-    The manifest (TOML) listing the traces, their operating points, noise and tolerances.
-fit : list of str
-    Case keys to fit, each optionally with bounds in its file unit: ``"KEY"`` or ``"KEY=LOW:HIGH"``.
-path : str or os.PathLike, optional
-    The case file; default the bundled one.
-overrides : dict, optional
-    Case overrides, as ``load_case`` takes them.
-loss : {"none", "huber", "cauchy"}
-    Robust loss for outliers; ``loss_scale`` (0.1-100 standard deviations) is where it begins.
-max_iterations, max_simulations : int
-    Budgets per stage (1-1000 and 10-1000000).
-threads : int
-    Workers for a Jacobian's columns (0: all cores).
-
-Returns
--------
-dict
-    The object of ``syncopt calibrate --json``: ``status``, ``values`` (each with ``value``,
-    ``standard_error``, ``interval_95``), ``correlation``, ``warnings``, ``traces``, ...
-
-Raises
-------
-syncopt.CaseError
-    A bad trace, manifest or override, naming the file, line and column.
-ValueError
-    An unknown key or bound in ``fit``, or an option outside its range.
-KeyboardInterrupt
-    On Ctrl-C, within about a second.
-
-Examples
---------
->>> fit = syncopt.calibrate("tests/data/calibration/manifest.toml",
-...                         ["cone.friction_dynamic", "actuator.apply_orifice_diameter_mm", "actuator.solenoid_delay_ms"])
->>> fit["status"]
-'converged'
-)doc");
+        py::arg("threads") = 0, "The object of `syncopt calibrate --json` (syncopt.calibrate documents it).");
   m.def("validate", &validate, py::arg("traces"), py::arg("path") = "", py::arg("overrides") = py::dict(),
-        R"doc(Compare the measured traces of a manifest with the case as it is (no case value fitted).
-
-Parameters
-----------
-traces : str or os.PathLike
-    The manifest; the trigger offsets it marks ``fit_time_offset`` are fitted alone.
-path : str or os.PathLike, optional
-    The case file; default the bundled one.
-overrides : dict, optional
-    Case overrides, as ``load_case`` takes them.
-
-Returns
--------
-dict
-    The object of ``syncopt validate --json``: ``within_tolerance`` and per trace its errors and phase ends.
-
-Raises
-------
-syncopt.CaseError
-    A bad trace, manifest or override.
-
-Examples
---------
->>> syncopt.validate("tests/data/calibration/manifest.toml")["within_tolerance"]
-False
-)doc");
+        "The object of `syncopt validate --json` (syncopt.validate documents it).");
+  m.def("maps", [](const cases::CaseSet& set, std::optional<int> gear) {
+          nlohmann::json j = report::with_provenance(report::maps_json(gear_of(set, gear_number(gear))), set);
+          j["case"] = set.source;
+          return to_python(j);
+        }, py::arg("case"), py::arg("gear") = py::none(), "The object of `syncopt maps --json`.");
   m.def("feasibility_report", &feasibility_report, py::arg("case"), py::arg("gear"), py::arg("oil_temps_c"), py::arg("threads"),
         "The files of `syncopt check --out DIR` as (name, bytes) pairs.");
   m.def("study", &run_study, py::arg("case"), py::arg("vary"), py::arg("samples"), py::arg("seed"), py::arg("sampling"), py::arg("gear"),

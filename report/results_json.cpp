@@ -9,6 +9,7 @@
 
 #include "constraints/closed_form.hpp"
 #include "constraints/names.hpp"
+#include "model/synchroniser_laws.hpp"
 #include "model/oil.hpp"
 #include "optim/solve.hpp"
 #include "report/provenance.hpp"
@@ -293,6 +294,17 @@ nlohmann::json study_summary_json(const study::Sampler& sampler, const study::St
           {"total_time_s", {{"mean", finite_or_null(s.mean_total_time_s)}, {"quantiles", quantiles}}},
           {"influences", influences},
           {"margins", plan.margins ? violations : nlohmann::json(nullptr)}};
+}
+
+nlohmann::json maps_json(const model::Case& c) {
+  const double ratio = c.chamfer.pitch_radius_m / c.cone.mean_radius_m;
+  return {{"gear", c.gear.number},
+          {"design", {{"cone_angle_deg", c.cone.angle_rad * 180 / model::kPi}, {"cone_friction", c.cone.friction_dynamic},
+                      {"cone_count", c.cone.count}, {"chamfer_angle_deg", c.chamfer.angle_rad * 180 / model::kPi},
+                      {"chamfer_friction", c.chamfer.friction}, {"radius_ratio", ratio},
+                      {"pi_c", model::laws::pi_cone(c.cone)}, {"pi_i", model::laws::pi_index(c.chamfer, c.cone)}}},
+          {"pi_c_map", "cone angle 6-10 deg x cone friction 0.06-0.16 (pi_c.csv)"},
+          {"pi_i_map", "chamfer angle 55-75 deg x chamfer friction 0-0.1 at the design's R_I / R_C (pi_i.csv)"}};
 }
 
 } // namespace syncopt::report

@@ -53,7 +53,7 @@ Examples
 
 __all__ = [
     "Case", "CaseError", "Engagement", "Result", "Study", "Sweep", "__version__", "calibrate", "check", "default_case_path",
-    "drag_map", "load_case", "optimise", "pareto", "report", "sensitivity", "simulate", "simulate_batch", "study", "sweep", "validate", "whatif", "window",
+    "drag_map", "load_case", "maps", "optimise", "pareto", "report", "sensitivity", "simulate", "simulate_batch", "study", "sweep", "validate", "whatif", "window",
 ]
 
 PathLike = Union[str, "os.PathLike[str]"]
@@ -1046,3 +1046,27 @@ def report(case: Case, out_dir: PathLike, gear: Optional[int] = None, oil_temps_
             f.write(content)
         written.append(path)
     return written
+
+
+def maps(case: Case, gear: Optional[int] = None) -> Result:
+    """The design's dimensionless torques Pi_C (cone) and Pi_I (indexing): ``syncopt maps --json``.
+
+    Parameters
+    ----------
+    case : Case
+    gear : int, optional
+        None: the default gear.
+
+    Returns
+    -------
+    Result
+        ``design``: cone and chamfer angles and frictions, the radius ratio R_I / R_C, ``pi_c``
+        and ``pi_i`` (docs/model.md); and what the command's maps span.
+
+    Examples
+    --------
+    >>> d = syncopt.maps(syncopt.load_case()).design
+    >>> d["cone_angle_deg"], d["pi_c"] > 0
+    (7.0, True)
+    """
+    return Result(_core.maps(_core_case(case), gear))

@@ -528,6 +528,13 @@ class PythonApi(unittest.TestCase):
             with self.assertRaises(ValueError):
                 syncopt.report(syncopt.load_case(dct6), py_dir)  # not empty: nothing overwritten
 
+    def test_maps_equals_the_clis(self):
+        dct6 = os.path.join(CASES, "dct6.toml")
+        mine = syncopt.maps(syncopt.load_case(dct6), gear=3)
+        cli = cli_json("--case", dct6, "maps", "--gear", "3")
+        for key in ("design", "gear", "pi_c_map", "pi_i_map", "case"):
+            self.assertEqual(mine[key], cli[key], key)
+
     def test_whatif_equals_the_clis(self):
         dct6 = os.path.join(CASES, "dct6.toml")
         answer = syncopt.whatif(syncopt.load_case(dct6), [-20, 40], gear=4, threads=2)
