@@ -69,14 +69,15 @@ nlohmann::json case_to_json(const model::Case& original) {
     out[section_of(k)][key_of(k)] = file_value(k, c);
   }
   const model::OilState oil = model::oil_state(c.oil, c.oil.temperature_k);
+  // Read by people (nothing loads them back): 12 digits, 35 mm^2/s rather than 34.999999999999815.
   out["derived"] = {
-      {"max_sleeve_force_n", c.actuator.design_force_n()},
-      {"hydraulic_force_limit_n", c.actuator.hydraulic_force_limit_n()},
-      {"piston_area_mm2", c.actuator.piston_area_m2() * 1e6},
-      {"oil_density_kg_m3", oil.density_kg_m3},
-      {"oil_kinematic_viscosity_mm2_s", oil.kinematic_viscosity_m2_s * 1e6},
-      {"oil_dynamic_viscosity_mpa_s", oil.dynamic_viscosity_pa_s * 1e3},
-      {"radius_ratio", c.chamfer.pitch_radius_m / c.cone.mean_radius_m},
+      {"max_sleeve_force_n", rounded(c.actuator.design_force_n())},
+      {"hydraulic_force_limit_n", rounded(c.actuator.hydraulic_force_limit_n())},
+      {"piston_area_mm2", rounded(c.actuator.piston_area_m2() * 1e6)},
+      {"oil_density_kg_m3", rounded(oil.density_kg_m3)},
+      {"oil_kinematic_viscosity_mm2_s", rounded(oil.kinematic_viscosity_m2_s * 1e6)},
+      {"oil_dynamic_viscosity_mpa_s", rounded(oil.dynamic_viscosity_pa_s * 1e3)},
+      {"radius_ratio", rounded(c.chamfer.pitch_radius_m / c.cone.mean_radius_m)},
   };
   return out;
 }
