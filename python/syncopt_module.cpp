@@ -31,6 +31,7 @@
 #include "cases/case_writer.hpp"
 #include "constraints/assessment.hpp"
 #include "design/gear_optimum.hpp"
+#include "optim/backend.hpp"
 #include "study/runner.hpp"
 #include "study/sampling.hpp"
 #include "design/nearest_fix.hpp"
@@ -228,6 +229,16 @@ cases::CaseSet load_case(const py::object& path, const py::dict& overrides) {
 
 const model::Case& gear_of(const cases::CaseSet& set, int gear) { return set.gear(gear > 0 ? gear : set.default_gear); }
 
+// The gears a call over gears names: one, or (None) every gear of the case.
+std::vector<const model::Case*> gears_of(const cases::CaseSet& set, std::optional<int> gear_choice) {
+  const int gear = gear_number(gear_choice);
+  std::vector<const model::Case*> gears;
+  if (gear > 0) gears.push_back(&set.gear(gear));
+  else
+    for (const model::Case& c : set.gears) gears.push_back(&c);
+  return gears;
+}
+
 // Oil temperatures [degC] to kelvin, each finite and in the CLI's --oil-temp range.
 std::vector<double> temperatures_k(const std::vector<double>& temps_c) {
   std::vector<double> out;
@@ -395,11 +406,7 @@ py::object sweep(const py::object& case_or_path, const std::string& param, const
 }
 
 py::list check(const cases::CaseSet& set, std::optional<int> gear_choice, const std::vector<double>& oil_temps_c, int threads) {
-  const int gear = gear_number(gear_choice);
-  std::vector<const model::Case*> selected;
-  if (gear > 0) selected.push_back(&set.gear(gear));
-  else
-    for (const model::Case& c : set.gears) selected.push_back(&c);
+  const std::vector<const model::Case*> selected = gears_of(set, gear_choice);
   const std::vector<double> temps_k = temperatures_k(oil_temps_c);
   const int workers = worker_threads(threads);
   std::vector<constraints::GearAssessment> all(selected.size());
@@ -432,14 +439,12 @@ py::object drag_map(const cases::CaseSet& set, std::optional<int> gear, const st
   return to_python(list);
 }
 
+// `progress`: progress(evaluations, budget) (every start, cone count, gear and solver at its
+// evaluation cap; at the end the evaluations run, twice).
 py::list optimise(const cases::CaseSet& set, std::optional<int> gear_choice, const std::string& solver, const std::string& objective,
                   const std::string& algorithm, const std::string& cones, int starts, unsigned seed, int alignments,
-                  int max_evaluations, int threads) {
-  const int gear = gear_number(gear_choice);
-  std::vector<const model::Case*> gears;
-  if (gear > 0) gears.push_back(&set.gear(gear));
-  else
-    for (const model::Case& c : set.gears) gears.push_back(&c);
+                  int max_evaluations, int threads, const py::object& progress) {
+  const std::vector<const model::Case*> gears = gears_of(set, gear_choice);
   design::OptimiseOptions o = design::options_from_words(solver, algorithm, cones, objective);
   o.starts = starts;
   o.seed = seed;
@@ -449,19 +454,17 @@ py::list optimise(const cases::CaseSet& set, std::optional<int> gear_choice, con
   const int workers = worker_threads(threads);
   parallel::CancelToken token;
   o.cancel = &token;
+  ProgressCount count;
+  const std::size_t solvers = o.backends.empty() ? optim::backends().size() : o.backends.size();
+  const std::size_t counts = o.cone_counts.empty() ? 1 : o.cone_counts.size();
+  count.total = gears.size() * solvers * counts * static_cast<std::size_t>(starts) * static_cast<std::size_t>(max_evaluations);
+  if (!progress.is_none()) o.recorded = [&count](const std::string&, const optim::Evaluation&) { ++count.done; };
   nlohmann::json j;
-  run_interruptibly(1, 1, [&](std::size_t) { j = report::optimise_json(set, o, design::optimise_gears(gears, o, workers)); }, &token);
+  run_interruptibly(1, 1, [&](std::size_t) {
+    j = report::optimise_json(set, o, design::optimise_gears(gears, o, workers));
+    count.total = count.done; // the budget was a bound: the run is done
+  }, &token, progress, &count);
   return to_python(j["gears"]);
-}
-
-// The gears a call over gears names: one, or (None) every gear of the case.
-std::vector<const model::Case*> gears_of(const cases::CaseSet& set, std::optional<int> gear_choice) {
-  const int gear = gear_number(gear_choice);
-  std::vector<const model::Case*> gears;
-  if (gear > 0) gears.push_back(&set.gear(gear));
-  else
-    for (const model::Case& c : set.gears) gears.push_back(&c);
-  return gears;
 }
 
 void check_whole(const char* name, int v, int lo, int hi) {
@@ -781,6 +784,7 @@ PYBIND11_MODULE(_syncopt, m) {
   m.def("optimise", &optimise, py::arg("case"), py::arg("gear") = py::none(), py::arg("solver") = "nlopt",
         py::arg("objective") = "design", py::arg("algorithm") = "", py::arg("cones") = "", py::arg("starts") = 1,
         py::arg("seed") = 1u, py::arg("alignments") = 8, py::arg("max_evaluations") = 300, py::arg("threads") = 0,
+        py::arg("progress") = py::none(),
         "The fastest feasible geometry of each gear (or one): the gear objects of `syncopt optimise --json` "
         "(design, objective_s, margins, active constraints, the manufacturable design, ...).");
   m.def("calibrate", &calibrate, py::arg("traces"), py::arg("fit"), py::arg("path") = "", py::arg("overrides") = py::dict(),

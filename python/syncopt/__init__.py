@@ -617,7 +617,7 @@ def drag_map(case: Case, gear: Optional[int] = None, oil_temps_c: Sequence[float
 
 def optimise(case: Case, gear: Optional[int] = None, solver: str = "nlopt", objective: str = "design", algorithm: str = "",
              cones: str = "", starts: int = 1, seed: int = 1, alignments: int = 8, max_evaluations: int = 300,
-             threads: int = 0) -> list:
+             threads: int = 0, progress: Progress = None) -> list:
     """The fastest feasible geometry of each gear (or one): the gears of ``syncopt optimise --json``.
 
     Parameters
@@ -634,6 +634,9 @@ def optimise(case: Case, gear: Optional[int] = None, solver: str = "nlopt", obje
         "": the case's cone count.
     starts, seed, alignments, max_evaluations, threads : int
         As the command's options of those names.
+    progress : None, True or callable
+        As for :func:`simulate_batch`, counting evaluations against the budget (every solve at
+        its cap); the last call is ``(evaluations, evaluations)``.
 
     Returns
     -------
@@ -653,8 +656,13 @@ def optimise(case: Case, gear: Optional[int] = None, solver: str = "nlopt", obje
     >>> best.objective_s < best.baseline_objective_s
     True
     """
-    return [Result(g) for g in _core.optimise(_core_case(case), gear, solver, objective, algorithm, cones, starts, seed,
-                                               alignments, max_evaluations, threads)]
+    core = _core_case(case)
+
+    def call(update: Any) -> list:
+        return _core.optimise(core, gear, solver, objective, algorithm, cones, starts, seed, alignments, max_evaluations, threads,
+                              update)
+
+    return [Result(g) for g in _with_progress(progress, "optimise", call)]
 
 
 def _calibration_case(case: Union[Case, PathLike, None]) -> tuple:

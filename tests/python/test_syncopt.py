@@ -76,6 +76,9 @@ class Batches(unittest.TestCase):
             one = syncopt.simulate(syncopt.load_case(overrides=variants[i]))
             self.assertEqual(parallel[i]["total_time_s"], one["total_time_s"])
             self.assertEqual(parallel[i]["outcome"], one["outcome"])
+        cli = cli_json("simulate", "--set", "cone.angle_deg=%r" % variants[37]["cone.angle_deg"], "--set",
+                       "chamfer.angle_deg=%r" % variants[37]["chamfer.angle_deg"])
+        self.assertEqual(parallel[37]["total_time_s"], cli["total_time_s"])
 
     def test_check_and_drag_map_match_the_cli(self):
         dct6 = os.path.join(CASES, "dct6.toml")
@@ -184,7 +187,10 @@ class Calibration(unittest.TestCase):
 class Optimisation(unittest.TestCase):
     def test_optimise_equals_the_clis_optimum(self):
         args = dict(gear=4, solver="nlopt", max_evaluations=40)
-        gears = syncopt.optimise(syncopt.load_case(), **args)
+        seen = []
+        gears = syncopt.optimise(syncopt.load_case(), progress=lambda done, total: seen.append((done, total)), **args)
+        self.assertEqual(seen[-1][0], seen[-1][1])  # the end: every evaluation run, of as many
+        self.assertLessEqual(seen[0][0], seen[0][1])
         cli = cli_json("optimise", "--gear", "4", "--solver", "nlopt", "--max-evaluations", "40")["gears"]
         self.assertEqual(len(gears), 1)
         for key in ("design", "objective_s", "baseline_objective_s", "margins", "active_constraints", "manufacturable", "status"):
@@ -230,8 +236,11 @@ class Reliability(unittest.TestCase):
             raised_at = []
             timer = threading.Timer(0.5, lambda: (raised_at.append(time.monotonic()), signal.raise_signal(signal.SIGINT)))
             timer.start()
-            with self.assertRaises(KeyboardInterrupt):
-                call()
+            try:
+                with self.assertRaises(KeyboardInterrupt):
+                    call()
+            finally:
+                timer.cancel()
             # Not a timing of speed: a KeyboardInterrupt raised only after the batch returned (the
             # code before) would come after all 20,000 engagements, some 15 s on two cores.
             self.assertLess(time.monotonic() - raised_at[0], 2)
@@ -501,8 +510,11 @@ class PythonApi(unittest.TestCase):
         raised_at = []
         timer = threading.Timer(0.5, lambda: (raised_at.append(time.monotonic()), signal.raise_signal(signal.SIGINT)))
         timer.start()
-        with self.assertRaises(KeyboardInterrupt):
-            syncopt.study(syncopt.load_case(), ["cone.angle_deg=normal:0.1"], samples=100000, threads=2)
+        try:
+            with self.assertRaises(KeyboardInterrupt):
+                syncopt.study(syncopt.load_case(), ["cone.angle_deg=normal:0.1"], samples=100000, threads=2)
+        finally:
+            timer.cancel()  # a study that ended early must not leave the signal to a later test
         self.assertLess(time.monotonic() - raised_at[0], 2)
         timer.join()
 
