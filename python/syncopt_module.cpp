@@ -185,9 +185,11 @@ std::filesystem::path module_default_case() {
     std::error_code ec;
     const std::filesystem::path so = std::filesystem::canonical(info.dli_fname, ec);
     // <prefix>/lib/python3/dist-packages/syncopt/_syncopt.so: the prefix is five levels up.
+    // (A miss sets its own error code, ENOENT: each look-up has one, and the search goes on.)
     for (std::filesystem::path dir = so.parent_path(); !ec && !dir.empty() && dir != dir.root_path(); dir = dir.parent_path()) {
       const std::filesystem::path installed = dir / "share" / "syncopt" / "cases" / "paper_4th_gear.toml";
-      if (std::filesystem::is_regular_file(installed, ec)) return installed;
+      std::error_code missing;
+      if (std::filesystem::is_regular_file(installed, missing)) return installed;
     }
   }
   return cases::default_case_path();
