@@ -17,9 +17,9 @@ std::string section_of(const KeySpec& k) { return std::string(k.path.substr(0, k
 std::string key_of(const KeySpec& k) { return std::string(k.path.substr(k.path.find('.') + 1)); }
 
 // 12 significant digits undo the unit conversion's last-bit noise (60 deg, not 59.99999999999999).
-double rounded(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.12g", v);
+double rounded(double v, int digits = 12) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
   return std::strtod(buffer, nullptr);
 }
 
@@ -69,15 +69,16 @@ nlohmann::json case_to_json(const model::Case& original) {
     out[section_of(k)][key_of(k)] = file_value(k, c);
   }
   const model::OilState oil = model::oil_state(c.oil, c.oil.temperature_k);
-  // Read by people (nothing loads them back): 12 digits, 35 mm^2/s rather than 34.999999999999815.
+  // Read by people (nothing loads them back): 15 digits, 35 mm^2/s rather than
+  // 34.999999999999815 (the conversions' last-bit noise), each kept to 15 significant digits.
   out["derived"] = {
-      {"max_sleeve_force_n", rounded(c.actuator.design_force_n())},
-      {"hydraulic_force_limit_n", rounded(c.actuator.hydraulic_force_limit_n())},
-      {"piston_area_mm2", rounded(c.actuator.piston_area_m2() * 1e6)},
-      {"oil_density_kg_m3", rounded(oil.density_kg_m3)},
-      {"oil_kinematic_viscosity_mm2_s", rounded(oil.kinematic_viscosity_m2_s * 1e6)},
-      {"oil_dynamic_viscosity_mpa_s", rounded(oil.dynamic_viscosity_pa_s * 1e3)},
-      {"radius_ratio", rounded(c.chamfer.pitch_radius_m / c.cone.mean_radius_m)},
+      {"max_sleeve_force_n", rounded(c.actuator.design_force_n(), 15)},
+      {"hydraulic_force_limit_n", rounded(c.actuator.hydraulic_force_limit_n(), 15)},
+      {"piston_area_mm2", rounded(c.actuator.piston_area_m2() * 1e6, 15)},
+      {"oil_density_kg_m3", rounded(oil.density_kg_m3, 15)},
+      {"oil_kinematic_viscosity_mm2_s", rounded(oil.kinematic_viscosity_m2_s * 1e6, 15)},
+      {"oil_dynamic_viscosity_mpa_s", rounded(oil.dynamic_viscosity_pa_s * 1e3, 15)},
+      {"radius_ratio", rounded(c.chamfer.pitch_radius_m / c.cone.mean_radius_m, 15)},
   };
   return out;
 }
