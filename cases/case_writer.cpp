@@ -69,16 +69,16 @@ nlohmann::json case_to_json(const model::Case& original) {
     out[section_of(k)][key_of(k)] = file_value(k, c);
   }
   const model::OilState oil = model::oil_state(c.oil, c.oil.temperature_k);
-  // Read by people (nothing loads them back): 15 digits, 35 mm^2/s rather than
-  // 34.999999999999815 (the conversions' last-bit noise), each kept to 15 significant digits.
+  // Read by people (nothing loads them back): 13 digits, 35 mm^2/s rather than
+  // 34.999999999999815: the viscosity law's rounding, not a property of the oil.
   out["derived"] = {
-      {"max_sleeve_force_n", rounded(c.actuator.design_force_n(), 15)},
-      {"hydraulic_force_limit_n", rounded(c.actuator.hydraulic_force_limit_n(), 15)},
-      {"piston_area_mm2", rounded(c.actuator.piston_area_m2() * 1e6, 15)},
-      {"oil_density_kg_m3", rounded(oil.density_kg_m3, 15)},
-      {"oil_kinematic_viscosity_mm2_s", rounded(oil.kinematic_viscosity_m2_s * 1e6, 15)},
-      {"oil_dynamic_viscosity_mpa_s", rounded(oil.dynamic_viscosity_pa_s * 1e3, 15)},
-      {"radius_ratio", rounded(c.chamfer.pitch_radius_m / c.cone.mean_radius_m, 15)},
+      {"max_sleeve_force_n", rounded(c.actuator.design_force_n(), 13)},
+      {"hydraulic_force_limit_n", rounded(c.actuator.hydraulic_force_limit_n(), 13)},
+      {"piston_area_mm2", rounded(c.actuator.piston_area_m2() * 1e6, 13)},
+      {"oil_density_kg_m3", rounded(oil.density_kg_m3, 13)},
+      {"oil_kinematic_viscosity_mm2_s", rounded(oil.kinematic_viscosity_m2_s * 1e6, 13)},
+      {"oil_dynamic_viscosity_mpa_s", rounded(oil.dynamic_viscosity_pa_s * 1e3, 13)},
+      {"radius_ratio", rounded(c.chamfer.pitch_radius_m / c.cone.mean_radius_m, 13)},
   };
   return out;
 }
