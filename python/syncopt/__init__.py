@@ -225,6 +225,8 @@ class Result(Mapping):
         return len(self._fields)
 
     def __getattr__(self, name: str) -> Any:
+        if name.startswith("_"):  # not a field; and copy and pickle ask before _fields is set
+            raise AttributeError(name)
         try:
             return self._fields[name]
         except KeyError:
@@ -232,6 +234,9 @@ class Result(Mapping):
 
     def __setattr__(self, name: str, value: Any) -> None:
         raise AttributeError(f"a {type(self).__name__} is read-only")
+
+    def __reduce__(self) -> tuple:
+        return (type(self), (self._fields,))  # copy.deepcopy and pickle make the same kind of result
 
     @property
     def provenance(self) -> Optional[dict]:

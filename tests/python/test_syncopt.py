@@ -354,6 +354,12 @@ class PythonApi(unittest.TestCase):
         self.assertIn("total_time_s", str(raised.exception))
         with self.assertRaises(AttributeError):
             syncopt.simulate(syncopt.load_case()).trace  # simulated without it
+        import copy
+        import pickle
+        for again in (copy.deepcopy(result), pickle.loads(pickle.dumps(result))):  # before: RecursionError
+            self.assertIsInstance(again, syncopt.Engagement)
+            self.assertEqual(again.total_time_s, result.total_time_s)
+            self.assertTrue(numpy.array_equal(again.trace["time_s"], result.trace["time_s"]))
         try:
             import pandas  # noqa: F401
         except ImportError:
@@ -534,9 +540,12 @@ class PythonApi(unittest.TestCase):
                     mine, theirs = json.loads(mine), json.loads(theirs)
                     mine.pop("provenance"), theirs.pop("provenance")
                     self.assertEqual(mine, theirs)
-                else:  # the provenance table's date and command line differ; every other line is the CLI's
-                    differ = [(x, y) for x, y in zip(theirs.splitlines(), mine.splitlines()) if x != y]
-                    self.assertLessEqual(len(differ), 2, differ)
+                else:  # every line is the CLI's but the provenance table's build, command line and date
+                    run_rows = ("| syncopt |", "| command line |", "| date (UTC) |")
+                    differ = [(x, y) for x, y in zip(theirs.splitlines(), mine.splitlines())
+                              if x != y and not (x.startswith(run_rows) and y.startswith(run_rows))]
+                    self.assertEqual(differ, [])
+                    self.assertEqual(len(theirs.splitlines()), len(mine.splitlines()))
             with self.assertRaises(ValueError):
                 syncopt.report(syncopt.load_case(dct6), py_dir)  # not empty: nothing overwritten
 
