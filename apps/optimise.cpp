@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
+#include "common/text.hpp"
 #include "apps/progress.hpp"
 #include "optim/evaluation_log.hpp"
 #include "report/interrupt.hpp"
@@ -270,7 +271,7 @@ int run_optimise(const CommonOptions& options, const OptimiseCliOptions& o) {
       // The design as a drawing states it: on the manufacturing grid where a grid point around the
       // optimum passes the re-check, else the exact optimum (and the file says so).
       std::ostringstream header;
-      header << "# optimised by syncopt optimise (" << optim::name_of(g.backend) << ", seed " << o.seed << ") from " << set.source << "\n";
+      header << "# optimised by syncopt optimise (" << optim::name_of(g.backend) << ", seed " << o.seed << ") from " << common::one_line(set.source) << "\n";
       if (g.rounded.feasible)
         header << "# rounded to 0.01 deg and 0.1 mm and re-checked: objective " << std::setprecision(6)
                << g.rounded.evaluation.objective_s * 1e3 << " ms (unrounded " << g.evaluation.objective_s * 1e3 << " ms)\n";

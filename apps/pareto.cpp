@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
+#include "common/text.hpp"
 #include "apps/progress.hpp"
 #include "report/interrupt.hpp"
 #include "report/gnuplot.hpp"
@@ -127,7 +128,7 @@ int run_pareto(const CommonOptions& options, const ParetoOptions& o) {
     files.add("pareto.json", json.dump(2) + "\n");
     for (std::size_t i = 0; i < front.points.size(); ++i)
       files.add("front_" + std::to_string(i) + ".toml", "# front point " + std::to_string(i) + " of syncopt pareto --versus " + o.versus +
-                                                            " from " + set.source + "\n" + cases::case_to_toml(front.points[i].design));
+                                                            " from " + common::one_line(set.source) + "\n" + cases::case_to_toml(front.points[i].design));
     for (const auto& f : front_figures(front, problem.start_evaluation().objective_s, baseline_measure)) files.add(f.name, f.content);
     say_written(files.commit(), options);
   }

@@ -145,16 +145,6 @@ void constant_drag_needs_slip(const Case& c, Out& out) {
                    "missing: required with drag.model = \"constant\" (no drag model to find the idle speed from)", "drag.model"});
 }
 
-void trace_within_cap(const Case& c, Out& out) {
-  const double samples = c.solver.max_time_s / c.solver.output_interval_s;
-  if (samples > model::kMaxTraceSamples)
-    out.push_back({"solver.output_interval_ms",
-                   "with solver.max_time_s = " + str(c.solver.max_time_s) + " s this interval gives " + str(samples) +
-                       " trace samples; accepted at most " + str(model::kMaxTraceSamples) + ", i.e. an interval of at least " +
-                       str(c.solver.max_time_s / model::kMaxTraceSamples * 1e3) + " ms",
-                   {}});
-}
-
 void sleeve_force_matches_hydraulics(const Case& c, Out& out) {
   const double hydraulic_n = c.actuator.hydraulic_force_limit_n();
   if (c.actuator.max_sleeve_force_n && std::abs(*c.actuator.max_sleeve_force_n - hydraulic_n) > 0.05 * hydraulic_n)
@@ -183,7 +173,6 @@ const std::vector<Relation>& case_relations() {
       {"envelope.cold_below_c and envelope.cold_time_limit_ms together", cold_limit_pairs},
       {"each design variable's bounds and bounds.radius_ratio in order (lower <= upper)", bounds_in_order},
       {"drag.model = \"constant\" needs operating.initial_slip_rad_s", constant_drag_needs_slip},
-      {"solver.max_time_ms / solver.output_interval_ms <= the trace cap", trace_within_cap},
       {"actuator.max_sleeve_force_n within 5 % of supply pressure x piston area", sleeve_force_matches_hydraulics},
   };
   return table;

@@ -307,7 +307,7 @@ std::vector<KeySpec> make_schema() {
   s.push_back(num("solver.relative_tolerance", "", 1e-12, kClosed, 1e-2, kClosed, 1, [](Case& c) -> double& { return c.solver.relative_tolerance; }, "integrator relative tolerance"));
   s.push_back(num("solver.max_time_s", "s", 0, kOpen, 100, kClosed, 1, [](Case& c) -> double& { return c.solver.max_time_s; }, "t_max: later is a timeout"));
   s.push_back(num("solver.max_step_ms", "ms", 0.01, kClosed, 1000, kClosed, 1e-3, [](Case& c) -> double& { return c.solver.max_step_s; }, "largest integrator step (below 0.01 ms only costs steps)"));
-  s.push_back(num("solver.output_interval_ms", "ms", 0.001, kClosed, 1000, kClosed, 1e-3, [](Case& c) -> double& { return c.solver.output_interval_s; }, "trace sampling interval (at most 200000 samples over t_max)"));
+  s.push_back(num("solver.output_interval_ms", "ms", 0.001, kClosed, 1000, kClosed, 1e-3, [](Case& c) -> double& { return c.solver.output_interval_s; }, "trace sampling interval (widened where it would give more than 200000 samples over t_max)"));
   s.push_back(optional(integer("solver.max_steps", 100, 2000000, [](Case& c) -> int& { return c.solver.max_steps; }, "step budget of one engagement; more is a solver_failure"), 200000));
   // clang-format on
   return s;

@@ -101,7 +101,7 @@ std::string case_to_toml(const model::Case& original) {
       os << (os.tellp() > 0 ? "\n" : "") << "[" << section << "]\n";
     }
     os << key_of(k) << " = ";
-    if (v.is_string()) os << std::quoted(v.get<std::string>());
+    if (v.is_string()) os << common::toml_string(v.get<std::string>());
     else if (v.is_boolean()) os << (v.get<bool>() ? "true" : "false");
     else if (v.is_array()) {
       os << "[";

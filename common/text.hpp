@@ -26,6 +26,38 @@ inline std::string csv_field(const std::string& text) {
   return out + "\"";
 }
 
+/// A TOML basic string with its quotes: the backslash, the quote and every control character
+/// escaped (TOML forbids them raw), so any text a user gave loads back as itself.
+inline std::string toml_string(std::string_view text) {
+  static const char* const kHex = "0123456789ABCDEF";
+  std::string out = "\"";
+  for (const char ch : text) {
+    const auto u = static_cast<unsigned char>(ch);
+    switch (ch) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      case '\r': out += "\\r"; break;
+      default:
+        if (u < 0x20 || u == 0x7F) out += std::string("\\u00") + kHex[u >> 4] + kHex[u & 0xF];
+        else out += ch;
+    }
+  }
+  return out + "\"";
+}
+
+/// Text for one comment line (of a TOML or CSV header): control characters written as escapes,
+/// so a file name with a line break cannot end the comment and start a line of values.
+inline std::string one_line(std::string_view text) {
+  const std::string quoted = toml_string(text);
+  std::string out;
+  for (std::size_t i = 1; i + 1 < quoted.size(); ++i) // the escapes without the quotes; \\ and \" kept
+    if (quoted[i] == '\\' && (quoted[i + 1] == '\\' || quoted[i + 1] == '"')) out += quoted[++i];
+    else out += quoted[i];
+  return out;
+}
+
 /// "a,b,c" with `separator` between the words.
 inline std::string join(const std::vector<std::string>& words, const std::string& separator) {
   std::string out;

@@ -34,8 +34,8 @@ constexpr double kSlipScaleRadS = 1e-2;       // smooth sign of the slip (kineti
 constexpr double kTorqueScaleNm = 1e-3;       // smooth |T_D| in the spline friction
 
 // Modes: each phase, and the holds the smooth signs cannot represent.
-enum class Mode { Hold0, Free1, Sync2, Hold3, Unblock3, Slip3, Travel4, Flight5, Contact5, Tip5, Final6, Done };
-constexpr int kModes = 12;
+enum class Mode { Hold0, Free1, Sync2, Hold3, Unblock3, Slip3, Travel4, Flight5, Contact5, Hold5, Tip5, Final6, Done };
+constexpr int kModes = 13;
 
 double sign_of(double x) { return x < 0 ? -1.0 : 1.0; }
 
@@ -93,6 +93,8 @@ struct EngagementSimulator::Impl final : OdeSystem {
   double area_m2, rho, eta, tan_b, r_i, lever_m, k_forward, lug_rad, pitch_rad;
   double x_c, x_unblocked, x_h, x_clr, x_end, mass_free1, inertia_unblock;
   double cone_area_mm2;
+  double trace_interval_s; // solver.output_interval, widened to keep the trace within its cap over t_max
+  double settled_force_n;  // F_H of a held sleeve once the chambers settle: the most a hold can reach
   double inertia_kgm2; // I_FW
   std::optional<double> initial_slip;
 
@@ -132,6 +134,8 @@ struct EngagementSimulator::Impl final : OdeSystem {
     inertia_unblock = inertia_kgm2 + c.ring.inertia_kgm2;
     initial_slip = initial_slip_rad_s(c, drag);
     cone_area_mm2 = 2.0 * kPi * c.cone.mean_radius_m * c.cone.face_width_m * 1e6;
+    trace_interval_s = std::max(c.solver.output_interval_s, c.solver.max_time_s / kMaxTraceSamples);
+    settled_force_n = laws::settled_apply_pressure_pa(c.actuator, rho) * area_m2;
   }
 
   // ---- laws ---------------------------------------------------------------------------------
@@ -209,6 +213,10 @@ struct EngagementSimulator::Impl final : OdeSystem {
 
   // The sleeve held at the ring chamfer: the locked cone holds the drag.
   void held_at_ring_law(const double*, double*, Evaluation& e) const { e.cone_torque_nm = -e.drag_torque_nm; }
+
+  // The sleeve held on a gear flank: the flank holds the gear against the drag while the
+  // chambers go on filling.
+  void held_on_flank_law(const double*, double*, Evaluation& e) const { e.chamfer_torque_nm = -e.drag_torque_nm; }
 
   // One degree of freedom along the chamfer (model.md 5.1 phase 3, 5.2 flank contact). In flank
   // contact the loads of free flight go on (model.md 5.2): the spline friction on the sleeve and
@@ -424,6 +432,13 @@ struct EngagementSimulator::Impl final : OdeSystem {
           {"full friction would hold the sleeve pushed back", -1,
            [](const I& m, const double* y, const E& e) { return m.flank_balance(y, e.drag_torque_nm).push_back_n; },
            [](I& m) { m.on_flank_balance_crossed(); }}}},
+        {Mode::Hold5, Phase::GearIndexing, &I::held_on_flank_law, {P1, P2, IMPULSE, WDRAG}, false,
+         {{"full friction lets the sleeve drive on", +1,
+           [](const I& m, const double* y, const E&) { return m.flank_balance(y, m.drag.torque_nm(y[DW])).drive_on_n; },
+           [](I& m) { m.enter(Mode::Contact5); }},
+          {"full friction lets the loads push the sleeve back", +1,
+           [](const I& m, const double* y, const E&) { return m.flank_balance(y, m.drag.torque_nm(y[DW])).push_back_n; },
+           [](I& m) { m.enter(Mode::Contact5); }}}},
         {Mode::Tip5, Phase::GearIndexing, &I::flight_law, {P1, P2, DW, PSI, WFRIC, IMPULSE, WDRAG}, false,
          {{"gear stopped on the tip land", -1, [](const I& m, const double* y, const E&) { return m.st.tip_sign * y[DW]; },
            [](I& m) {
@@ -593,7 +608,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
   }
 
   double following_sample() {
-    if (options.sample_times_s.empty()) return st.next_sample + c.solver.output_interval_s;
+    if (options.sample_times_s.empty()) return st.next_sample + trace_interval_s;
     ++st.sample_index;
     return st.sample_index < options.sample_times_s.size() ? options.sample_times_s[st.sample_index]
                                                             : std::numeric_limits<double>::infinity();
@@ -853,25 +868,43 @@ struct EngagementSimulator::Impl final : OdeSystem {
     double push_back_n; // net force up the flank with the full backward friction
     double t_theta_nm;
   };
+  // The spline-pressed cone resists the gear's motion with its full kinetic torque either way (the
+  // smoothed sign gives none at rest, where a held sleeve would then be driven on at once).
   FlankBalance flank_balance(const double* y, double td) const {
     const double f_sld = spline_force(td);
-    const double t_theta = -st.flank * (td + kinetic_cone_torque_nm(f_sld, y[DW]));
+    const double cone_nm = lever_m * c.cone.friction_dynamic * f_sld;
+    const double t_drive = -st.flank * td + cone_nm; // opposing the rotation the flank imposes going on
+    const double t_back = -st.flank * td - cone_nm;  // turning the gear back while the sleeve is pushed up
     const double resisting_n = c.losses.coulomb_force_n + f_sld;
     const double k_backward = laws::chamfer_factor(c.chamfer.angle_rad, -c.chamfer.friction);
-    return {sleeve_force(y) - resisting_n - t_theta / (k_forward * r_i),
-            t_theta / (k_backward * r_i) - sleeve_force(y) - resisting_n, t_theta};
+    return {sleeve_force(y) - resisting_n - t_drive / (k_forward * r_i),
+            t_back / (k_backward * r_i) - sleeve_force(y) - resisting_n, t_drive};
   }
 
+  // A sleeve the loads hold on the flank stops there (the flank couples the gear's slip to the
+  // sleeve's travel, so the gear stops with it) and waits for the chambers: the hold releases
+  // when the full-friction balance turns. The drag at rest is constant in the hold and F_H rises
+  // monotonically to its settled value, so the hold is a block-out at once when even the settled
+  // force cannot drive the sleeve on (t_max ends it otherwise, as a guard).
   void on_sleeve_slowing_on_flank() {
-    const double* y = st.y.data();
-    const double td = drag.torque_nm(y[DW]);
-    const FlankBalance b = flank_balance(y, td);
+    double* y = st.y.data();
+    const FlankBalance b = flank_balance(y, drag.torque_nm(y[DW]));
     if (b.drive_on_n > 0 || b.push_back_n > 0) return enter(Mode::Contact5);
-    const double t_theta = b.t_theta_nm;
-    std::ostringstream why;
-    why << "sleeve stopped on the gear chamfer: drag " << td << " N m against the indexing torque (T_D,theta = " << t_theta
-        << " N m, F_H = " << sleeve_force(y) << " N)";
-    fail(Outcome::BlockOut, why.str());
+    y[V] = 0;
+    y[DW] = 0;
+    const double td = drag.torque_nm(0.0);
+    const FlankBalance held = flank_balance(y, td);
+    if (held.drive_on_n > 0 || held.push_back_n > 0) return enter(Mode::Contact5); // at rest the kinetic cone torque is gone
+    const double needed_n = sleeve_force(y) - held.drive_on_n;
+    if (settled_force_n <= needed_n) {
+      std::ostringstream why;
+      why << "sleeve stopped on the gear chamfer: drag " << td << " N m against the indexing torque (T_D,theta = "
+          << held.t_theta_nm << " N m); driving on needs F_H > " << needed_n << " N, more than the settled "
+          << settled_force_n << " N (P_IN A_S less the leakage; F_H = " << sleeve_force(y) << " N at the stop)";
+      return fail(Outcome::BlockOut, why.str(), settled_force_n, needed_n);
+    }
+    impact("sleeve held on the gear flank until the chambers drive it on", 0.0);
+    enter(Mode::Hold5);
   }
 
   // Either balance crossed: a fast sleeve slows down first; a slow one is decided now.
@@ -965,6 +998,13 @@ struct EngagementSimulator::Impl final : OdeSystem {
               << needed_n << " N";
           return fail(Outcome::BlockOut, why.str(), sleeve_force(st.y.data()), needed_n);
         }
+        if (st.mode == Mode::Hold5) { // likewise on a gear flank
+          const double needed_n = sleeve_force(st.y.data()) - flank_balance(st.y.data(), drag.torque_nm(0.0)).drive_on_n;
+          why << "sleeve stopped on the gear chamfer until t_max = " << c.solver.max_time_s << " s: F_H = "
+              << sleeve_force(st.y.data()) << " N (the supply less the leakage) never exceeded the " << needed_n
+              << " N that drives it on against the drag";
+          return fail(Outcome::BlockOut, why.str(), sleeve_force(st.y.data()), needed_n);
+        }
         why << "t_max = " << c.solver.max_time_s << " s passed in " << name_of(st.phase);
         return fail(Outcome::Timeout, why.str());
       }
@@ -1003,6 +1043,10 @@ struct EngagementSimulator::Impl final : OdeSystem {
     res.solver = earlier;
     res.solver += integrator_stats();
     hold_end_state(res);
+    if (options.record_trace && options.sample_times_s.empty()) {
+      res.trace_interval_s = trace_interval_s;
+      res.trace_interval_widened = trace_interval_s > c.solver.output_interval_s;
+    }
     res.friction_work_j = st.y[WFRIC];
     res.shift_impulse_ns = st.y[IMPULSE];
     const double area_total = c.cone.count * cone_area_mm2;

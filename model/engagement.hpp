@@ -114,6 +114,11 @@ struct EngagementResult {
   IntegratorStats solver;
   long events = 0;
   std::vector<TraceSample> trace; ///< only with SimulationOptions::record_trace
+  /// The trace's sampling interval: solver.output_interval, widened where that would give more
+  /// than kMaxTraceSamples over t_max (a long engagement is simulated whole, its trace coarser).
+  /// Absent without a trace or with given sample times.
+  std::optional<double> trace_interval_s;
+  bool trace_interval_widened = false;
 };
 
 struct SimulationOptions {

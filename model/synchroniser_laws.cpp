@@ -30,6 +30,20 @@ double effective_bulk_modulus_pa(double bulk_modulus_pa, double pressure_pa, dou
 }
 
 // model.md (M3)
+double settled_apply_pressure_pa(const Actuator& a, double density_kg_m3) {
+  // The net inflow falls monotonically with P1 from P_IN's orifice flow at 0 to minus the
+  // leakage at P_IN: bisection to the last bit.
+  double low = 0, high = a.supply_pressure_pa;
+  for (int i = 0; i < 200 && high - low > 0; ++i) {
+    const double mid = 0.5 * (low + high);
+    if (mid <= low || mid >= high) break;
+    const double net = orifice_flow_m3_s(a.discharge_coefficient, a.apply_orifice_diameter_m, a.supply_pressure_pa - mid, density_kg_m3) -
+                       leakage_flow_m3_s(a, mid, density_kg_m3);
+    (net > 0 ? low : high) = mid;
+  }
+  return low;
+}
+
 double solenoid_pressure_pa(const Actuator& a, double t_s) {
   if (a.solenoid_delay_s <= 0) return a.supply_pressure_pa;
   return a.supply_pressure_pa * (1.0 - std::exp(-t_s / a.solenoid_delay_s));

@@ -26,6 +26,12 @@ double leakage_flow_m3_s(const Actuator& a, double dp_pa, double density_kg_m3);
 /// chamber is emptying (net inflow negative), so refilling from the floor is not blocked.
 double effective_bulk_modulus_pa(double bulk_modulus_pa, double pressure_pa, double net_inflow_m3_s);
 
+/// The apply chamber's pressure with the piston at rest once the solenoid has opened fully: the
+/// inflow through the apply orifice from P_IN equals the piston leakage (M5, M7 with v = 0), so
+/// the settled sleeve force is this times A_S (the vent chamber settles at 0). The largest force
+/// a held sleeve reaches.
+double settled_apply_pressure_pa(const Actuator& a, double density_kg_m3);
+
 /// Solenoid output pressure P_IN (1 - exp(-t / tau)).
 double solenoid_pressure_pa(const Actuator& a, double t_s);
 

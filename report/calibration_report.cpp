@@ -155,13 +155,13 @@ std::string calibration_text(const calibration::CalibrationResult& r) {
 
 std::string calibrated_case_toml(const std::string& case_toml, const calibration::CalibrationResult& r) {
   std::string sources;
-  for (const auto& t : r.traces) sources += (sources.empty() ? "" : ", ") + t.source;
+  for (const auto& t : r.traces) sources += (sources.empty() ? "" : ", ") + common::one_line(t.source);
   std::ostringstream head;
   head << "# Calibrated by `syncopt calibrate` to " << r.traces.size() << " measured trace(s): " << sources << "\n"
        << "# fit " << common::name_of(r.status) << "; fitted values marked on their lines, with their 95 % intervals.\n";
   for (const auto& v : r.values)
     if (v.key.rfind("trace[", 0) == 0) head << "# " << v.key << " = " << g(v.value, 6) << " (not a case value)\n";
-  for (const auto& w : r.warnings) head << "# warning: " << w << "\n";
+  for (const auto& w : r.warnings) head << "# warning: " << common::one_line(w) << "\n";
   // Each fitted key's line: "[section]" then "name = value".
   std::vector<std::string> lines;
   std::istringstream in(case_toml);

@@ -51,6 +51,8 @@ nlohmann::json engagement_to_json(const model::EngagementResult& r) {
       {"shift_impulse_ns", r.shift_impulse_ns},
       {"sleeve_travel_m", r.sleeve_travel_m},
       {"impacts", impacts},
+      {"trace_interval_s", number_or_null(r.trace_interval_s)},
+      {"trace_interval_widened", r.trace_interval_widened},
       {"solver",
        {{"steps", r.solver.steps},
         {"rhs_evaluations", r.solver.rhs_evaluations},
@@ -100,6 +102,10 @@ std::string engagement_to_text(const model::EngagementResult& r) {
   line("sleeve travel", r.sleeve_travel_m * 1e3, "mm", 3);
   os << "  solver: " << r.solver.steps << " steps, " << r.solver.rhs_evaluations << " rhs, " << r.solver.jacobian_evaluations
      << " jacobians, " << r.solver.root_evaluations << " root evaluations, " << r.events << " events\n";
+  if (r.trace_interval_s && r.trace_interval_widened)
+    os << "  trace: sampled every " << std::setprecision(3) << *r.trace_interval_s * 1e3
+       << " ms, widened from solver.output_interval_ms to keep at most " << std::setprecision(0) << model::kMaxTraceSamples
+       << " samples over solver.max_time_s\n";
   return os.str();
 }
 

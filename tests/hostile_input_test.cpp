@@ -93,7 +93,9 @@ INSTANTIATE_TEST_SUITE_P(
         // 2.4 solver settings that would hang or exhaust memory
         Probe{"max_step_tiny", "simulate --set solver.max_step_ms=1e-6", 2, "solver.max_step_ms: value 1e-06 ms is outside"},
         Probe{"output_interval_tiny", "simulate --set solver.output_interval_ms=1e-6", 2, "solver.output_interval_ms"},
-        Probe{"trace_sample_cap", "simulate --set solver.output_interval_ms=0.001", 2, "trace samples; accepted at most 200000"},
+        // issue 36 item 7: a trace that would pass its cap is sampled more coarsely, the engagement never refused for it
+        Probe{"trace_sample_cap_widens", "simulate --set solver.output_interval_ms=0.001", 0, "widened from solver.output_interval_ms"},
+        Probe{"long_engagement_not_refused", "simulate --set solver.max_time_s=100", 0, "trace: sampled every 0.500 ms, widened"},
         Probe{"step_budget", "simulate --set solver.max_steps=100", 1, "step budget solver.max_steps = 100 exhausted"},
         // 2.9 messages
         Probe{"table_given_as_key", "case check --set cone.angle_deg.x=1", 2, "cone.angle_deg is a value, not a table", "did you mean"},

@@ -191,6 +191,45 @@ TEST(IndexingContact, ASleeveTheLoadsHoldOnAFlankIsABlockOutNotACreep) {
   EXPECT_LT(r.end_time_s, 0.2) << "decided when the sleeve stops, not at t_max";
 }
 
+TEST(IndexingContact, ASleeveStoppedOnAFlankWaitsForTheChambersThenDrivesOn) {
+  // Issue 36 item 5, found against the independent model: 5-4, two cones, 0 degC, 3000 rpm,
+  // 40 bar, negative flank at e = +1.96 mm. The sleeve stops 35 us after the flank impact with
+  // F_H = 128 N while the apply chamber refills (about 263 N drives it on): a block-out at
+  // 60.38 ms before; the reference engages at 69.54 ms.
+  const Case c = full_drag_case({"cone.count=2", "oil.temperature_c=0", "operating.engine_speed_rpm=3000",
+                                 "actuator.supply_pressure_bar=40"});
+  const auto drag = make_shift_drag(c);
+  const EngagementResult r = EngagementSimulator(c, *drag).simulate(0.009274232984636218);
+  ASSERT_EQ(r.outcome, Outcome::Engaged) << name_of(r.outcome) << ": " << r.cause;
+  EXPECT_EQ(r.indexing_case, IndexingCase::NegativeFlank);
+  EXPECT_TRUE(has_impact(r, "held on the gear flank")) << "the sleeve must stop on the flank and be held";
+  EXPECT_NEAR(r.total_time_s.value(), 0.06954, 0.005 * 0.06954);
+}
+
+TEST(IndexingContact, AFlankStallTheSettledForceCannotDriveOnIsKept) {
+  // The true stalls: the default case with three cones at -20 degC, 5000 rpm and 40 bar holds the
+  // sleeve on a flank with F_H at the settled force (P_IN A_S less the leakage) below what drives
+  // it on. Decided when the sleeve stops (the hold cannot release), not at t_max.
+  const Case c = full_drag_case({"cone.count=3", "oil.temperature_c=-20", "operating.engine_speed_rpm=5000",
+                                 "actuator.supply_pressure_bar=40"});
+  const auto drag = make_shift_drag(c);
+  EngagementSimulator sim(c, *drag);
+  const auto prefix = sim.run_to_indexing();
+  int stalls = 0, engaged = 0;
+  for (int i = 0; i < 64; ++i) {
+    const EngagementResult r = sim.finish(*prefix, 2 * kPi / c.chamfer.teeth * i / 64);
+    if (r.outcome == Outcome::Engaged) ++engaged;
+    if (r.outcome != Outcome::BlockOut || r.final_phase != Phase::GearIndexing) continue;
+    ++stalls;
+    EXPECT_NE(r.cause.find("more than the settled"), std::string::npos) << r.cause;
+    EXPECT_LT(r.end_time_s, 0.5 * c.solver.max_time_s) << "decided at the stop";
+    ASSERT_TRUE(r.failure_margin.has_value());
+    EXPECT_LT(*r.failure_margin, 0.0);
+  }
+  EXPECT_GT(stalls, 5);
+  EXPECT_GT(engaged, 30);
+}
+
 TEST(UnblockingHold, AForceThatSettlesBelowTheUnblockingNeedIsABlockOut) {
   // Between k R_I (F_H,settled - F_c) and k R_I (P_IN A_S - F_c) the end-of-synchronisation check
   // passes, but the hold before unblocking never releases: the leakage keeps F_H below P_IN A_S.

@@ -12,7 +12,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cases/case_loader.hpp"
+#include "cases/case_schema.hpp"
 #include "cases/case_writer.hpp"
+#include "common/text.hpp"
 #include "report/provenance.hpp"
 #include "tests/support/run_cli.hpp"
 
@@ -230,6 +232,27 @@ TEST(Outputs, OptimisedCasesAreOnTheManufacturingGridAndPassCheck) {
   EXPECT_NE(toml.find(angle), std::string::npos) << angle << toml.substr(0, 1500);
   const test::CliResult check = test::run_cli("check --strict --case '" + (out / "optimised_gear4_nlopt.toml").string() + "'", dir);
   EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+}
+
+TEST(Outputs, EveryFreeTextKeyLoadsBackAsItselfWhateverItHolds) {
+  // Issue 36 item 12: a case name with a line break (a TOML multi-line string, or --set
+  // 'case.name="a\nb"') was written raw into every written case, which then did not load.
+  const std::string hostile = "a\nb \"quoted\" back\\slash\ttab\r\x01\x1f\x7f # not a comment \xc3\xa9";
+  int free_text_keys = 0;
+  for (const cases::KeySpec& k : cases::case_schema()) {
+    if (!k.text) continue;
+    ++free_text_keys;
+    model::Case c = cases::load_case_file(test::bundled_case("dct6.toml")).gear(4);
+    k.text(c) = hostile;
+    const std::string toml = cases::case_to_toml(c);
+    model::Case again = cases::load_case_text(toml, "written").gears.front();
+    EXPECT_EQ(k.text(again), hostile) << k.path;
+    EXPECT_EQ(cases::case_to_toml(again), toml) << k.path;
+  }
+  EXPECT_GE(free_text_keys, 1);
+  // A comment line (a written file's header naming its source) stays one line.
+  EXPECT_EQ(common::one_line("my\ncase.toml"), "my\\ncase.toml");
+  EXPECT_EQ(common::one_line("a \"b\" c\\d"), "a \"b\" c\\d");
 }
 
 TEST(Outputs, CaseFilesUseTheShortestExactDigits) {
