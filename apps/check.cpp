@@ -73,12 +73,17 @@ int run_check(const CommonOptions& options, const std::string& gear_choice, cons
   const cases::CaseSet set = load_cases(options);
   std::vector<double> temps_k;
   for (double t : oil_temps_c) temps_k.push_back(t + model::kCelsiusToKelvin);
-  const std::vector<const model::Case*> selected = selected_gears(set, gear_choice);
+  // Every gear over the run's temperatures, once: the verdict, its fixes and the report's
+  // windows and sensitivities all judge these cases (issue 36 item 1).
+  std::vector<model::Case> scoped;
+  for (const model::Case* c : selected_gears(set, gear_choice)) scoped.push_back(constraints::over_drag_map_temperatures(*c, temps_k));
+  std::vector<const model::Case*> selected;
+  for (const model::Case& c : scoped) selected.push_back(&c);
   std::vector<constraints::GearAssessment> all(selected.size());
   {
     Progress bar(options, "check", selected.size(), "gears assessed (drag map, design shifts)");
     parallel::run_parallel(selected.size(), options.threads, [&](std::size_t i) {
-      all[i] = constraints::assess_gear(*selected[i], temps_k);
+      all[i] = constraints::assess_gear(*selected[i]);
       bar.advance(1, "gear " + std::to_string(selected[i]->gear.number) + " done");
     });
   }
@@ -91,7 +96,7 @@ int run_check(const CommonOptions& options, const std::string& gear_choice, cons
       std::lock_guard lock(progress);
       std::cerr << "check: gear " << selected[i]->gear.number << " fails; searching its smallest fix...\n";
     }
-    fixes[i] = design::check_fixes(*selected[i], temps_k); // one thread per gear: the gears are the pool's items
+    fixes[i] = design::check_fixes(*selected[i], {}); // one thread per gear: the gears are the pool's items
   });
   const bool several_gears = set.gears.size() > 1;
   bool feasible = true;

@@ -99,6 +99,12 @@ bool verdict_of(const GearAssessment& a) {
   return feasible;
 }
 
+model::Case over_drag_map_temperatures(const model::Case& c, const std::vector<double>& oil_temperatures_k) {
+  model::Case scoped = c;
+  if (!oil_temperatures_k.empty()) scoped.requirements.oil_temperatures_k = oil_temperatures_k;
+  return scoped;
+}
+
 GearAssessment assess_gear(const model::Case& c, const std::vector<double>& oil_temperatures_k) {
   return assess_design(c,
                        model::drag_map(c, oil_temperatures_k.empty() ? c.requirements.oil_temperatures_k : oil_temperatures_k,

@@ -78,6 +78,11 @@ model::Case at_operating_point(const model::Case& c, double engine_rad_s, double
 /// The design shift (and the case's severe shift) at one oil temperature, simulated.
 std::vector<ShiftEvidence> simulate_design_shifts(const model::Case& c, double oil_temperature_k);
 
+/// The gear's case judged over the drag map at `oil_temperatures_k` (empty: the case's own
+/// constraints.oil_temps_c): the one scope that a check's verdict, its fixes and its report's
+/// windows and sensitivities all read, so that none of them judges other temperatures.
+model::Case over_drag_map_temperatures(const model::Case& c, const std::vector<double>& oil_temperatures_k);
+
 /// Builds the gear's drag map over `oil_temperatures_k` (empty: the case's), simulates its design
 /// shifts at the case's oil temperature, and evaluates every constraint.
 GearAssessment assess_gear(const model::Case& c, const std::vector<double>& oil_temperatures_k = {});

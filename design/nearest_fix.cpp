@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 
+#include "constraints/closed_form.hpp"
 #include "model/drag_map.hpp"
 
 namespace syncopt::design {
@@ -14,14 +16,17 @@ namespace {
 // the squared scaled distance from the case's design as its objective or the base's own.
 class RestrictedProblem final : public optim::Problem {
  public:
-  RestrictedProblem(SynchroniserProblem& base, std::vector<std::size_t> free, bool nearest)
-      : base_(base), free_(std::move(free)), x0_(base.start()), nearest_(nearest) {
+  RestrictedProblem(SynchroniserProblem& base, std::vector<std::size_t> free, bool nearest, std::vector<double> from = {})
+      : base_(base), free_(std::move(free)), x0_(base.start()), from_(std::move(from)), nearest_(nearest) {
     for (const optim::Variable& v : base_.variables()) span_.push_back(v.upper - v.lower);
   }
   std::vector<optim::Variable> variables() const override {
     const std::vector<optim::Variable> all = base_.variables();
     std::vector<optim::Variable> out;
-    for (std::size_t i : free_) out.push_back(all[i]);
+    for (std::size_t i : free_) {
+      out.push_back(all[i]);
+      if (!from_.empty()) out.back().start = from_[i]; // another start than the case's design
+    }
     return out;
   }
   std::vector<std::string> constraint_names() const override { return base_.constraint_names(); }
@@ -43,15 +48,15 @@ class RestrictedProblem final : public optim::Problem {
  private:
   SynchroniserProblem& base_;
   std::vector<std::size_t> free_;
-  std::vector<double> x0_, span_;
+  std::vector<double> x0_, from_, span_;
   bool nearest_;
 };
 
 } // namespace
 
 std::vector<double> solve_over(SynchroniserProblem& base, const std::vector<std::size_t>& free, bool nearest,
-                               const optim::SolverOptions& options, optim::SolveResult* result) {
-  RestrictedProblem problem(base, free, nearest);
+                               const optim::SolverOptions& options, optim::SolveResult* result, const std::vector<double>& from) {
+  RestrictedProblem problem(base, free, nearest, from);
   optim::SolveResult r = optim::solve(problem, options);
   std::vector<double> x = problem.full(r.x);
   if (result) *result = std::move(r);
@@ -67,40 +72,116 @@ double scaled_distance(const SynchroniserProblem& problem, const std::vector<dou
   return std::sqrt(sum);
 }
 
+namespace {
+
+enum class Rounding { AwayFromCase, Nearest, TowardCase };
+
+// x on the manufacturing grid as a drawing states it: a move below half a step is no move; a
+// larger one rounds away from the case's value (deeper into the feasible side of the boundary a
+// nearest search stopped on), to the nearest grid point, or toward the case's value, inside the
+// bounds.
+std::vector<double> on_grid(const SynchroniserProblem& base, std::vector<double> x, Rounding mode) {
+  const std::vector<optim::Variable> variables = base.variables();
+  const std::vector<double> x_case = base.start();
+  for (std::size_t i = 0; i < static_cast<std::size_t>(kGeometryVariables); ++i) {
+    const double step = model::design_variables()[i].manufacturing_step, dx = x[i] - x_case[i];
+    if (std::abs(dx) < step / 2) {
+      x[i] = x_case[i];
+      continue;
+    }
+    const double steps = x[i] / step;
+    const bool up = mode == Rounding::AwayFromCase ? dx > 0 : dx < 0;
+    const double grid = mode == Rounding::Nearest ? std::round(steps) : up ? std::ceil(steps - 1e-9) : std::floor(steps + 1e-9);
+    x[i] = std::clamp(std::round(grid * step * 1e9) / 1e9, variables[i].lower, variables[i].upper);
+  }
+  return x;
+}
+
+} // namespace
+
 std::vector<DesignFix> smallest_fixes(const model::Case& c, int alignments, const optim::SolverOptions& options) {
   SynchroniserProblem base(c, c.cone.count, Objective::Design, alignments);
   const std::vector<optim::Variable> variables = base.variables();
-  std::vector<std::vector<std::size_t>> searches = {{}};
-  for (std::size_t i = 0; i < static_cast<std::size_t>(kGeometryVariables); ++i) searches.front().push_back(i), searches.push_back({i});
+  const std::vector<double> x_case = base.start();
+  std::vector<std::size_t> all;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(kGeometryVariables); ++i) all.push_back(i);
   std::vector<DesignFix> out;
-  for (const std::vector<std::size_t>& free : searches) {
-    if (free.size() == 1 && (out.empty() || !out.front().feasible)) break; // all together found none
-    optim::SolveResult r;
-    DesignFix f;
-    for (std::size_t i : free) f.free.push_back(variables[i].name);
-    f.x = solve_over(base, free, true, options, &r);
-    // On the manufacturing grid as a drawing states it: a move below half a step is no move, a
-    // larger one rounds away from the case's value (deeper into the feasible side of the boundary
-    // the solver stopped on), inside the bounds.
-    const std::vector<double> x_case = base.start();
-    for (std::size_t i = 0; i < static_cast<std::size_t>(kGeometryVariables); ++i) {
-      const double step = model::design_variables()[i].manufacturing_step, dx = f.x[i] - x_case[i];
-      if (std::abs(dx) < step / 2) f.x[i] = x_case[i];
-      else f.x[i] = std::clamp(std::round((dx > 0 ? std::ceil(f.x[i] / step - 1e-9) : std::floor(f.x[i] / step + 1e-9)) * step * 1e9) / 1e9,
-                               variables[i].lower, variables[i].upper);
+  // No search where the closed forms prove that no design in the bounds can pass.
+  if (!violated_over_bounds(c, base.evaluator().drag_map()).empty()) return out;
+
+  // A candidate on the grid, re-checked as `check` checks; where the optimiser's answer was
+  // feasible but its rounding is not, the other roundings are tried. Nothing for a no-op.
+  auto add = [&](const std::vector<std::size_t>& free, const std::vector<double>& x, const optim::SolveResult& r) -> const DesignFix* {
+    std::optional<DesignFix> first;
+    for (Rounding mode : {Rounding::AwayFromCase, Rounding::Nearest, Rounding::TowardCase}) {
+      DesignFix f;
+      for (std::size_t i : free) f.free.push_back(variables[i].name);
+      f.x = on_grid(base, x, mode);
+      f.status = r.status;
+      f.evaluations = r.evaluations;
+      f.distance = scaled_distance(base, f.x);
+      for (std::size_t i = 0; i < static_cast<std::size_t>(kGeometryVariables); ++i)
+        if (f.x[i] != x_case[i])
+          f.changes.push_back({std::string(model::design_variables()[i].case_key), variables[i].unit, x_case[i], f.x[i]});
+      if (f.changes.empty()) continue; // never a no-op
+      f.recheck = base.evaluator().recheck(base.evaluator().evaluate(base.design(f.x)));
+      f.feasible = f.recheck.feasible;
+      const bool done = f.feasible || !r.feasible;
+      if (!first || f.feasible) first = std::move(f);
+      if (done) break;
     }
-    f.status = r.status;
-    f.evaluations = r.evaluations;
-    f.distance = scaled_distance(base, f.x);
-    const std::vector<double> x0 = base.start();
-    for (std::size_t i = 0; i < static_cast<std::size_t>(kGeometryVariables); ++i)
-      if (f.x[i] != x0[i])
-        f.changes.push_back({std::string(model::design_variables()[i].case_key), variables[i].unit, x0[i], f.x[i]});
-    if (f.changes.empty()) continue; // never a no-op
-    f.recheck = base.evaluator().recheck(base.evaluator().evaluate(base.design(f.x)));
-    f.feasible = f.recheck.feasible;
-    out.push_back(std::move(f));
+    if (!first) return nullptr;
+    out.push_back(std::move(*first));
+    return &out.back();
+  };
+  auto any_feasible = [&] { return std::any_of(out.begin(), out.end(), [](const DesignFix& f) { return f.feasible; }); };
+
+  // 1. All variables together, from the case's design.
+  optim::SolveResult r;
+  add(all, solve_over(base, all, true, options, &r), r);
+  // 2. Where that finds nothing feasible (a design that fails only by its alignment band, or
+  // whose design shift does not engage, gives the nearest search nothing to follow: its margins
+  // do not see the band), another start: the fastest feasible design a time-minimising search
+  // finds (Ipopt, as `prices`; else COBYLA from seeded starts), the nearest search from there,
+  // and the nearest re-checked point on the segment from the case's design to it (bisection).
+  if (!any_feasible()) {
+    optim::SolverOptions fastest = options;
+    fastest.backend = optim::Backend::Ipopt;
+    optim::SolveResult found;
+    std::vector<double> x_fast = solve_over(base, all, false, fastest, &found);
+    if (!found.feasible) {
+      fastest.backend = optim::Backend::NLopt;
+      fastest.starts = std::max(options.starts, 3);
+      x_fast = solve_over(base, all, false, fastest, &found);
+    }
+    if (found.feasible) {
+      const DesignFix* at_fast = add(all, x_fast, found);
+      add(all, solve_over(base, all, true, options, &r, x_fast), r);
+      if (at_fast && at_fast->feasible) {
+        std::vector<double> feasible_end = at_fast->x; // on the grid and re-checked feasible
+        double lo = 0, hi = 1;
+        std::optional<DesignFix> best;
+        for (int k = 0; k < 6; ++k) { // to 1/64 of the segment
+          const double t = 0.5 * (lo + hi);
+          std::vector<double> x = x_case;
+          for (std::size_t i : all) x[i] = x_case[i] + t * (feasible_end[i] - x_case[i]);
+          const std::size_t before = out.size();
+          const DesignFix* f = add(all, x, found);
+          const bool ok = f && f->feasible;
+          if (out.size() > before) {
+            if (ok && (!best || f->distance < best->distance)) best = *f;
+            out.pop_back(); // only the nearest of the segment is kept
+          }
+          (ok ? hi : lo) = t;
+        }
+        if (best) out.push_back(std::move(*best));
+      }
+    }
   }
+  // 3. Each variable alone, where all together found a feasible design (one alone cannot reach
+  // what all together do not).
+  if (any_feasible())
+    for (std::size_t i : all) add({i}, solve_over(base, {i}, true, options, &r), r);
   std::stable_sort(out.begin(), out.end(), [](const DesignFix& a, const DesignFix& b) {
     return a.feasible != b.feasible ? a.feasible : a.distance < b.distance;
   });
@@ -125,6 +206,21 @@ std::vector<std::string> failing_checks(const constraints::GearAssessment& a) {
     share << std::fixed << std::setprecision(2) << a.alignments.bands.failing_fraction() * 100;
     out.push_back("alignments: " + share.str() + " % failing");
   }
+  return out;
+}
+
+std::vector<std::string> violated_over_bounds(const model::Case& c, const std::vector<model::DragMapPoint>& map) {
+  using model::DesignVariable;
+  model::Case best = c;
+  const model::DesignBounds& b = c.bounds;
+  best.cone.angle_rad = b.min(DesignVariable::ConeAngle);
+  best.cone.mean_radius_m = b.max(DesignVariable::ConeRadius);
+  best.chamfer.angle_rad = b.min(DesignVariable::ChamferAngle);
+  best.chamfer.pitch_radius_m = b.max(DesignVariable::ChamferRadius);
+  std::vector<std::string> out;
+  for (const constraints::ConstraintResult& r : {constraints::sync_capacity(best, map), constraints::block_out(best, map),
+                                                 constraints::indexing(best, map)})
+    if (!r.satisfied()) out.push_back(r.name);
   return out;
 }
 

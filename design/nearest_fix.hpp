@@ -38,6 +38,15 @@ struct DesignFix {
 /// changes nothing is dropped.
 std::vector<DesignFix> smallest_fixes(const model::Case& c, int alignments, const optim::SolverOptions& options);
 
+/// The drag-map conditions that no design within the bounds can pass, proven in closed form:
+/// sync_capacity's T_C,max = n_c mu_C P_IN A_S R_C / sin(alpha) is largest at the smallest cone
+/// angle and the largest cone radius; block_out's and indexing's T_B,max = T_I,max =
+/// k(beta) R_I (P_IN A_S - F_c) at the smallest chamfer angle (k falls with beta) and the largest
+/// pitch radius; the drag map does not depend on the design. A condition still violated there
+/// is violated over the whole box (the radius-ratio relation only shrinks it). Names, in the
+/// registry's order; empty when the closed forms leave room.
+std::vector<std::string> violated_over_bounds(const model::Case& c, const std::vector<model::DragMapPoint>& map);
+
 /// The fixes `check` reports for a failing gear: smallest_fixes with a 200-evaluation search,
 /// over the drag map that failed (the temperatures `oil_temps_k` where given, else the case's).
 std::vector<DesignFix> check_fixes(const model::Case& c, const std::vector<double>& oil_temps_k);
@@ -68,7 +77,8 @@ std::vector<std::string> failing_checks(const constraints::GearAssessment& a);
 /// the others at the case's values): the nearest feasible design (`nearest`, the objective of
 /// (M30)) or the fastest (the base's objective). Returns every variable of the answer.
 std::vector<double> solve_over(SynchroniserProblem& base, const std::vector<std::size_t>& free, bool nearest,
-                               const optim::SolverOptions& options, optim::SolveResult* result = nullptr);
+                               const optim::SolverOptions& options, optim::SolveResult* result = nullptr,
+                               const std::vector<double>& from = {}); ///< from: the start (every variable), else the case's design
 
 /// The scaled distance of design x from the case's design (the fix's objective, squared root).
 double scaled_distance(const SynchroniserProblem& problem, const std::vector<double>& x);

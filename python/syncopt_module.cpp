@@ -408,15 +408,18 @@ py::object sweep(const py::object& case_or_path, const std::string& param, const
 }
 
 py::list check(const cases::CaseSet& set, std::optional<int> gear_choice, const std::vector<double>& oil_temps_c, int threads) {
-  const std::vector<const model::Case*> selected = gears_of(set, gear_choice);
   const std::vector<double> temps_k = temperatures_k(oil_temps_c);
+  std::vector<model::Case> scoped; // as `check`: every output judges the run's temperatures
+  for (const model::Case* c : gears_of(set, gear_choice)) scoped.push_back(constraints::over_drag_map_temperatures(*c, temps_k));
+  std::vector<const model::Case*> selected;
+  for (const model::Case& c : scoped) selected.push_back(&c);
   const int workers = worker_threads(threads);
   std::vector<constraints::GearAssessment> all(selected.size());
   std::vector<std::vector<design::DesignFix>> fixes(selected.size());
   // As `check`: each failing gear's smallest fixes searched (and interruptible between gears).
   run_interruptibly(selected.size(), workers, [&](std::size_t i) {
-    all[i] = constraints::assess_gear(*selected[i], temps_k);
-    if (!all[i].feasible) fixes[i] = design::check_fixes(*selected[i], temps_k);
+    all[i] = constraints::assess_gear(*selected[i]);
+    if (!all[i].feasible) fixes[i] = design::check_fixes(*selected[i], {});
   });
   py::list out;
   for (std::size_t i = 0; i < all.size(); ++i) out.append(to_python(report::checked_gear_json(all[i], fixes[i], set.gears.size() > 1)));
@@ -515,15 +518,18 @@ py::object window(const cases::CaseSet& set, std::optional<int> gear, const std:
 // `check --out`'s result set: check.json, report.md, report.html and their figures, as
 // (name, bytes) pairs for the package to write (PNG figures are binary).
 py::list feasibility_report(const cases::CaseSet& set, std::optional<int> gear_choice, const std::vector<double>& oil_temps_c, int threads) {
-  const auto selected = gears_of(set, gear_choice);
   const std::vector<double> temps_k = temperatures_k(oil_temps_c);
+  std::vector<model::Case> scoped; // as `check`: every output judges the run's temperatures
+  for (const model::Case* c : gears_of(set, gear_choice)) scoped.push_back(constraints::over_drag_map_temperatures(*c, temps_k));
+  std::vector<const model::Case*> selected;
+  for (const model::Case& c : scoped) selected.push_back(&c);
   const int workers = worker_threads(threads);
   std::vector<constraints::GearAssessment> all(selected.size());
   std::vector<std::vector<design::DesignFix>> fixes(selected.size());
   report::GearReport report;
   run_interruptibly(selected.size(), workers, [&](std::size_t i) {
-    all[i] = constraints::assess_gear(*selected[i], temps_k);
-    if (!all[i].feasible) fixes[i] = design::check_fixes(*selected[i], temps_k);
+    all[i] = constraints::assess_gear(*selected[i]);
+    if (!all[i].feasible) fixes[i] = design::check_fixes(*selected[i], {});
   });
   run_interruptibly(1, 1, [&](std::size_t) { report = report::feasibility_report(set, selected, all, fixes, workers); });
   bool feasible = true;

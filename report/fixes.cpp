@@ -66,7 +66,7 @@ std::string fixes_text(const std::vector<design::DesignFix>& fixes, const constr
     os << "  " << sentence.substr(0, colon + 1) << ":\n    " << sentence.substr(colon + 3) << "\n";
   }
   if (!any)
-    os << "  none found in the bounds (all variables together were searched); `syncopt prices --gear " << gear
+    os << "  " << no_fix_text(a) << "; `syncopt prices --gear " << gear
        << "` gives the design of least total violation and what stays violated there\n";
   for (const std::string& line : relief_lines(design::drag_relief(a))) os << "  " << line << "\n";
   return os.str();
@@ -99,9 +99,19 @@ nlohmann::json relief_json(const std::vector<design::DragRelief>& relief) {
   return list;
 }
 
+std::string no_fix_text(const constraints::GearAssessment& a) {
+  const std::vector<std::string> proven = design::violated_over_bounds(a.design, a.map);
+  if (proven.empty())
+    return "the search found none in the bounds (all variables together, from the case's design and, where a "
+           "time-minimising search from several starts found a feasible design, from that design)";
+  return "no design within the bounds restores it: " + common::join(proven, ", ") + (proven.size() == 1 ? " is" : " are") +
+         " violated over the whole box of the bounds (closed form at its most favourable corner)";
+}
+
 nlohmann::json checked_gear_json(const constraints::GearAssessment& a, const std::vector<design::DesignFix>& fixes, bool several_gears) {
   nlohmann::json g = assessment_to_json(a);
   if (!a.feasible) {
+    g["violated_over_bounds"] = design::violated_over_bounds(a.design, a.map);
     g["fixes"] = fixes_json(fixes, a.design.gear.number, several_gears);
     g["drag_relief"] = relief_json(design::drag_relief(a));
   }

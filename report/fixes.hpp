@@ -19,6 +19,10 @@ nlohmann::json fixes_json(const std::vector<design::DesignFix>& fixes, int gear,
 /// "gear N: the nearest feasible designs ...", one entry per feasible fix with its --set line,
 /// and where none is feasible what the drag must give.
 std::string fixes_text(const std::vector<design::DesignFix>& fixes, const constraints::GearAssessment& a, bool several_gears);
+/// Where no fix is feasible, what is known: "no design within the bounds restores it:
+/// sync_capacity is violated over the whole box ..." where the closed forms prove it
+/// (design::violated_over_bounds), else "the search found none ..." (a search, not a proof).
+std::string no_fix_text(const constraints::GearAssessment& a);
 /// One fix in a sentence: "all variables (distance 0.333, engages in 284.9 ms): --set ...".
 std::string fix_sentence(const design::DesignFix& f, int gear, bool several_gears);
 

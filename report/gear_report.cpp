@@ -108,43 +108,74 @@ const Figure* find(const std::vector<Figure>& figures, const std::string& name) 
   return nullptr;
 }
 
-// The gear's peak opposing drag over engine speed, one line per shift direction and oil
-// temperature, against its capacity lines: what "feasible?" needs on one page.
-std::vector<Figure> drag_map_figure(const constraints::GearAssessment& a) {
-  double sync_limit = 0, chamfer_limit = 0;
+} // namespace
+
+DragChart drag_chart(const constraints::GearAssessment& a) {
+  DragChart chart;
   for (const auto& r : a.constraints) {
-    if (r.name == constraints::names::kSyncCapacity) sync_limit = r.limit;
-    if (r.name == constraints::names::kBlockOut) chamfer_limit = r.limit;
+    if (r.name == constraints::names::kSyncCapacity) chart.sync_limit_nm = r.limit;
+    if (r.name == constraints::names::kBlockOut) chart.block_out_limit_nm = r.limit;
+    if (r.name == constraints::names::kIndexing) chart.indexing_limit_nm = r.limit;
   }
-  std::set<std::pair<int, long>> series; // (upshift, temperature in mK)
+  std::set<std::pair<int, long>> keys; // (upshift, temperature in mK)
   for (const auto& p : a.map)
-    if (p.valid) series.insert({p.upshift ? 1 : 0, std::lround((p.oil_temperature_k - model::kCelsiusToKelvin) * 1000)});
+    if (p.valid) keys.insert({p.upshift ? 1 : 0, std::lround((p.oil_temperature_k - model::kCelsiusToKelvin) * 1000)});
+  for (const auto& [up, mk] : keys) {
+    DragChart::Series s;
+    s.upshift = up == 1;
+    s.oil_temp_c = mk / 1000.0;
+    for (const auto& p : a.map)
+      if (p.valid && p.upshift == s.upshift && std::lround((p.oil_temperature_k - model::kCelsiusToKelvin) * 1000) == mk) {
+        s.engine_rpm.push_back(p.engine_rad_s * model::kRpmPerRadS);
+        s.peak_opposing_nm.push_back(p.peak_opposing_nm);
+        s.at_synchronism_nm.push_back(std::abs(p.end_opposing_nm));
+      }
+    chart.series.push_back(std::move(s));
+  }
+  return chart;
+}
+
+namespace {
+
+// The chart over engine speed: each series' peak drag (filled points) against T_C,max and its
+// drag at synchronism (open points, thin) against T_B,max = T_I,max: each line against the limit
+// that checks it.
+std::vector<Figure> drag_map_figure(const constraints::GearAssessment& a) {
+  const DragChart chart = drag_chart(a);
+  if (chart.series.empty()) return {};
   std::ostringstream data, plot;
   data << std::setprecision(9);
   int block = 0;
-  for (const auto& [up, mk] : series) {
+  for (const DragChart::Series& s : chart.series) {
     data << "$S" << block << " << EOD\n";
-    for (const auto& p : a.map)
-      if (p.valid && p.upshift == (up == 1) && std::lround((p.oil_temperature_k - model::kCelsiusToKelvin) * 1000) == mk)
-        data << p.engine_rad_s * 30 / model::kPi << " " << p.peak_opposing_nm << " " << std::abs(p.end_opposing_nm) << "\n";
+    for (std::size_t i = 0; i < s.engine_rpm.size(); ++i)
+      data << s.engine_rpm[i] << " " << s.peak_opposing_nm[i] << " " << s.at_synchronism_nm[i] << "\n";
     data << "EOD\n";
-    const double t_c = mk / 1000.0;
-    plot << (block ? ", " : "") << "$S" << block << " using 1:2 with linespoints pt " << (up ? 5 : 7) << " ps 0.5 lw 2"
-         << (up ? " dt 2" : "") << " lc rgb '" << temperature_colour(t_c) << "' title "
-         << gnuplot_quote(std::string(up ? "upshift" : "downshift") + ", " + fixed(t_c, 0) + " degC");
+    const std::string what = std::string(s.upshift ? "upshift" : "downshift") + ", " + fixed(s.oil_temp_c, 0) + " degC";
+    const std::string colour = " lc rgb '" + temperature_colour(s.oil_temp_c) + "'";
+    plot << (block ? ", " : "") << "$S" << block << " using 1:2 with linespoints pt " << (s.upshift ? 5 : 7) << " ps 0.5 lw 2"
+         << (s.upshift ? " dt 2" : "") << colour << " title " << gnuplot_quote(what + ": peak")
+         << ", $S" << block << " using 1:3 with linespoints pt " << (s.upshift ? 4 : 6) << " ps 0.5 lw 1"
+         << (s.upshift ? " dt 2" : "") << colour << " title " << gnuplot_quote(what + ": at synchronism");
     ++block;
   }
-  if (block == 0) return {};
+  plot << std::setprecision(9) << ", " << chart.sync_limit_nm
+       << " with lines lw 3 lc rgb '#c00000' title 'T_C,max with margin (sync_capacity, against the peak)'";
+  if (std::abs(chart.indexing_limit_nm - chart.block_out_limit_nm) <= 1e-9 * std::abs(chart.block_out_limit_nm))
+    plot << ", " << chart.block_out_limit_nm
+         << " with lines lw 3 dt 4 lc rgb '#000000' title 'T_B,max = T_I,max with margin (block_out, indexing; against the drag at synchronism)'";
+  else
+    plot << ", " << chart.block_out_limit_nm
+         << " with lines lw 3 dt 4 lc rgb '#000000' title 'T_B,max with margin (block_out, against the drag at synchronism)', "
+         << chart.indexing_limit_nm << " with lines lw 2 dt 3 lc rgb '#555555' title 'T_I,max with margin (indexing, against the drag at synchronism)'";
   std::ostringstream s;
   s << data.str();
-  const Canvas canvas{760, 480};
+  const Canvas canvas{760, 520};
   for (const std::string ext : {"svg", "png"}) {
     s << begin_figure("map", ext, canvas) << "set grid\n" << kKeyBelow
-      << title_command("Gear " + std::to_string(a.design.gear.number) + ": peak drag opposing synchronisation against the synchroniser's capacity", canvas)
+      << title_command("Gear " + std::to_string(a.design.gear.number) + ": the drag each capacity checks, peak and at synchronism", canvas)
       << "set xlabel 'engine speed [rpm]'\nset ylabel 'torque [N m]'\nset yrange [0:*]\nset offsets 0, 0, graph 0.08, 0\n"
-      << "plot " << plot.str() << ", " << std::setprecision(9) << sync_limit
-      << " with lines lw 3 lc rgb '#c00000' title 'T_C,max with margin (sync_capacity)', " << chamfer_limit
-      << " with lines lw 3 dt 4 lc rgb '#000000' title 'T_B,max = T_I,max with margin (block_out)'\n";
+      << "plot " << plot.str() << "\n";
   }
   return run_gnuplot(s.str(), "unused.dat", "", {"map.svg", "map.png"});
 }
@@ -160,10 +191,12 @@ std::vector<ReportFigure> gear_figures(const constraints::GearAssessment& a, int
   };
   const auto map = drag_map_figure(a);
   add("drag_map", "Gear " + std::to_string(c.gear.number) +
-                      ": peak drag opposing synchronisation (T_D,opp) over engine speed for every shift into the gear and "
-                      "every mapped oil temperature (one colour scale for all gears), against the cone's synchronising "
-                      "capacity T_C,max and the chamfers' T_B,max = T_I,max, each with its margin. A line above a limit "
-                      "violates it.",
+                      ": the drag opposing synchronisation over engine speed for every shift into the gear and every "
+                      "mapped oil temperature (one colour scale for all gears): its peak along the synchronisation "
+                      "(filled points), checked against the cone's synchronising capacity T_C,max (sync_capacity), and "
+                      "its size at synchronism (open points), checked against the chamfers' T_B,max = T_I,max "
+                      "(block_out, indexing), each limit with its margin. A peak line above T_C,max, or a line at "
+                      "synchronism above T_B,max, violates that limit.",
       find(map, "map.svg"), find(map, "map.png"));
   const auto maps = dimensionless_figures(c, "", true);
   add("pi_c_map", "Gear " + std::to_string(c.gear.number) + ": cone design chart, Pi_C = n_c mu_C / sin(alpha) over cone angle for "
@@ -234,7 +267,7 @@ Verdict verdict_of(const ReportInputs& in) {
       fix << (any ? "; or " : "") << fix_sentence(f, a.design.gear.number, several_gears);
       any = true;
     }
-    if (!any) fix << "no design within the bounds restores it (all design variables together were searched)";
+    if (!any) fix << no_fix_text(a);
     for (const std::string& line : relief_lines(design::drag_relief(a))) fix << "; " << line;
     v.fixes.push_back("Gear " + std::to_string(a.design.gear.number) + (any ? ", the nearest feasible designs: " : ": ") + fix.str());
   }

@@ -44,6 +44,22 @@ struct GearReport {
 
 GearReport gear_report(const ReportInputs& in);
 
+/// What a gear's drag-map figure draws, read from the assessment's own map and constraint
+/// results so that it shows what was checked: per shift direction and oil temperature the peak
+/// opposing drag (sync_capacity's quantity) and the drag at synchronism, |T_D| at dw = 0
+/// (indexing's; block_out's s T_D where that opposes unblocking), and the limits they are checked
+/// against.
+struct DragChart {
+  struct Series {
+    bool upshift = false;
+    double oil_temp_c = 0;
+    std::vector<double> engine_rpm, peak_opposing_nm, at_synchronism_nm;
+  };
+  std::vector<Series> series;
+  double sync_limit_nm = 0, block_out_limit_nm = 0, indexing_limit_nm = 0;
+};
+DragChart drag_chart(const constraints::GearAssessment& a);
+
 /// The feasibility report of `check --out`: the gears' assessments and fixes as `check` found
 /// them, each gear's sensitivities and design window (the default plane, a coarser simulated grid
 /// than `syncopt window`'s) computed on `threads` workers, then gear_report().

@@ -13,6 +13,8 @@
 #include "cases/case_loader.hpp"
 #include "cases/case_relations.hpp"
 #include "design/nearest_fix.hpp"
+#include "model/design_variables.hpp"
+#include "model/oil.hpp"
 #include "tests/support/run_cli.hpp"
 
 namespace syncopt {
@@ -202,6 +204,48 @@ TEST(Issue22SmallestFix, TheReportBannerNamesTheFixCheckPrints) {
   ASSERT_FALSE(g.at("drag_relief").empty());
   // (indexing shares block_out's limit and worst point: one line for both)
   EXPECT_NE(md.find("block_out and indexing need "), std::string::npos);
+}
+
+// Issue 36 item 9: a design that fails only by its alignment band (every margin positive, 1.05 %
+// of the pitch failing against the 1 % allowed) gives the nearest search from the case's design
+// nothing to follow; check said "none found" while prices found a feasible optimum (178.22 ms).
+TEST(Issue36SmallestFix, AGearFailingOnlyByItsAlignmentBandGetsAFixFromAnotherStart) {
+  const std::vector<std::string> sets = {"gears.3.cone.angle_deg=6.99", "gears.3.cone.mean_diameter_mm=77.2",
+                                         "gears.3.chamfer.angle_deg=70.60", "gears.3.chamfer.pitch_diameter_mm=87.5"};
+  const model::Case c = cases::load_case_file(test::bundled_case("dct6.toml"), sets).gear(3);
+  const constraints::GearAssessment a = constraints::assess_gear(c);
+  ASSERT_FALSE(a.feasible);
+  for (const auto& r : a.constraints) EXPECT_TRUE(r.satisfied()) << r.name << ": only the band fails";
+  EXPECT_FALSE(a.alignments.acceptable());
+  EXPECT_TRUE(design::violated_over_bounds(c, a.map).empty());
+  const std::vector<design::DesignFix> fixes = design::check_fixes(c, {});
+  ASSERT_FALSE(fixes.empty());
+  ASSERT_TRUE(fixes.front().feasible) << "a feasible design exists in the bounds (prices finds one)";
+  // Applied as check prints it, the fix passes check.
+  model::Case fixed = c;
+  for (std::size_t i = 0; i < model::kDesignVariableCount; ++i)
+    model::design_variables()[i].si(fixed) = fixes.front().x[i] * model::design_variables()[i].si_per_unit;
+  EXPECT_TRUE(constraints::assess_gear(fixed).feasible);
+}
+
+// "No design within the bounds restores it" only where it is proven: dct6 gear 4 at -20 degC,
+// whose cold drag exceeds T_C,max even at the most favourable corner of the bounds.
+TEST(Issue36SmallestFix, NoFixIsSaidProvenOnlyWhereTheClosedFormsProveIt) {
+  const model::Case c =
+      constraints::over_drag_map_temperatures(cases::load_case_file(test::bundled_case("dct6.toml")).gear(4), {-20 + model::kCelsiusToKelvin});
+  const constraints::GearAssessment a = constraints::assess_gear(c);
+  ASSERT_FALSE(a.feasible);
+  const std::vector<std::string> proven = design::violated_over_bounds(c, a.map);
+  ASSERT_FALSE(proven.empty());
+  EXPECT_EQ(proven.front(), "sync_capacity");
+  EXPECT_TRUE(design::check_fixes(c, {}).empty()) << "no search where none can succeed";
+  const auto dir = test::scratch_dir("proven_none");
+  const test::CliResult r = test::run_cli(dct6() + "check --gear 4 --oil-temp -20", dir);
+  EXPECT_NE(r.out.find("no design within the bounds restores it: sync_capacity"), std::string::npos) << r.out;
+  const test::CliResult warm = test::run_cli(dct6() + "check --gear 3 --set gears.3.cone.angle_deg=6.99 --set gears.3.cone.mean_diameter_mm=77.2 "
+                                                     "--set gears.3.chamfer.angle_deg=70.60 --set gears.3.chamfer.pitch_diameter_mm=87.5",
+                                             dir);
+  EXPECT_EQ(warm.out.find("no design within the bounds"), std::string::npos) << warm.out;
 }
 
 } // namespace

@@ -241,6 +241,23 @@ TEST(Cli, CheckReportHtmlIsWellFormedAndEmbedsItsFigures) {
   EXPECT_NE(md.find("| cone_lock |"), std::string::npos);
 }
 
+TEST(Cli, TheReportsDesignWindowJudgesTheTemperaturesTheCheckJudged) {
+  // Issue 36 item 1: with --oil-temp 40,-20 every gear fails at -20 degC, but the report's design
+  // windows were computed over the case's own temperatures (40 degC) and showed 64.6 % of gear 4's
+  // plane feasible, its design in the green. The window over the check's temperatures is empty.
+  const auto dir = scratch_dir("cold_report");
+  const CliResult r = run_cli("check --gear 4 --oil-temp 40,-20 --out '" + (dir / "report").string() + "'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("INFEASIBLE"), std::string::npos) << r.out;
+  const std::string md = read_text(dir / "report" / "report.md");
+  const auto window = md.find("design window in cone angle");
+  ASSERT_NE(window, std::string::npos) << md.substr(0, 3000);
+  const std::string caption = md.substr(window, md.find('\n', window) - window);
+  EXPECT_NE(caption.find("(0.0 % of the plane)"), std::string::npos) << caption;
+  EXPECT_NE(caption.find("Violated over the whole plane: sync_capacity"), std::string::npos) << caption;
+  EXPECT_NE(caption.find("The case's design (7.00, 60.00), 118.8 ms, infeasible."), std::string::npos) << caption;
+}
+
 TEST(Cli, WhatifReportsAColdBlockOut) {
   // A triple cone synchronises 4th gear at -20 degC, but its chamfer cannot turn the gear
   // against 40 N m of cold drag: block-out.

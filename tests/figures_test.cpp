@@ -22,6 +22,10 @@
 #include "tests/support/svg_series.hpp"
 #include "report/engagement_report.hpp"
 #include "report/gnuplot.hpp"
+#include "report/gear_report.hpp"
+#include "constraints/names.hpp"
+#include "constraints/assessment.hpp"
+#include "model/oil.hpp"
 
 namespace syncopt {
 namespace {
@@ -361,6 +365,38 @@ TEST(Figures, ChartLimitsAreWhereTheirModulesHaveZeroMargin) {
   model::Case two = c;
   two.cone.count = 2;
   EXPECT_NEAR(report::chart_limits(two).lock_pi_c, 2 * (1 - c.requirements.lock_margin), 1e-12);
+}
+
+TEST(Figures, TheDragMapChartDrawsTheQuantityEachLimitChecks) {
+  // Issue 36 item 3: the report's drag-map figure drew the peak drag against the block-out limit
+  // (gear 1 at -20 degC: 218.7 N m drawn, 204.2 N m checked, the drag at synchronism). Each
+  // limit's line now has the quantity it checks beside it, read from the same assessment.
+  const model::Case c = cases::load_case_file(test::bundled_case("dct6.toml")).gear(1);
+  const constraints::GearAssessment a = constraints::assess_gear(c, {-20 + model::kCelsiusToKelvin});
+  const report::DragChart chart = report::drag_chart(a);
+  ASSERT_FALSE(chart.series.empty());
+  double peak = -1e300, at_sync = -1e300;
+  bool block_out_drawn = false;
+  const constraints::ConstraintResult *sync = nullptr, *block = nullptr, *index = nullptr;
+  for (const auto& r : a.constraints) {
+    if (r.name == constraints::names::kSyncCapacity) sync = &r;
+    if (r.name == constraints::names::kBlockOut) block = &r;
+    if (r.name == constraints::names::kIndexing) index = &r;
+  }
+  ASSERT_TRUE(sync && block && index);
+  for (const auto& s : chart.series)
+    for (std::size_t i = 0; i < s.engine_rpm.size(); ++i) {
+      peak = std::max(peak, s.peak_opposing_nm[i]);
+      at_sync = std::max(at_sync, s.at_synchronism_nm[i]);
+      block_out_drawn = block_out_drawn || std::abs(s.at_synchronism_nm[i] - block->value) <= 1e-12 * std::abs(block->value);
+    }
+  EXPECT_DOUBLE_EQ(peak, sync->value);
+  EXPECT_DOUBLE_EQ(at_sync, index->value);
+  EXPECT_TRUE(block_out_drawn) << "block_out's worst drag " << block->value << " N m is not among the drawn points";
+  EXPECT_LT(block->value, peak) << "the case this test was written for: the peak lies above the drag at synchronism";
+  EXPECT_DOUBLE_EQ(chart.sync_limit_nm, sync->limit);
+  EXPECT_DOUBLE_EQ(chart.block_out_limit_nm, block->limit);
+  EXPECT_DOUBLE_EQ(chart.indexing_limit_nm, index->limit);
 }
 
 TEST(Figures, AssumedValuesAreReadFromKeysAndTableComments) {
