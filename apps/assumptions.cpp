@@ -49,6 +49,8 @@ nlohmann::json end_json(const design::ScreenedEnd& e) {
   }
   j["predicted_margin"] = e.predicted_margin;
   j["predicted_deciding"] = e.predicted_deciding;
+  j["evaluated_margin"] = number_or_null(e.evaluated_margin);
+  j["evaluated_deciding"] = e.evaluated_deciding;
   j["share"] = number_or_null(e.share);
   j["check_feasible"] = e.feasible ? nlohmann::json(*e.feasible) : nlohmann::json(nullptr);
   return j;
@@ -92,7 +94,9 @@ std::string gear_lines(const design::ScreenedAssumption& a, bool confirmed_only,
       if (confirmed_only ? !changes : e->share < near_share) continue;
       os << "      gear " << g.gear << " at " << number(e->value) << (a.list ? " (factor)" : "") << ": " << verdict(g.feasible)
          << " -> " << (e->feasible ? verdict(*e->feasible) + " by check" : "not re-run") << "; smallest margin " << g.deciding << " "
-         << percent(g.margin) << " -> " << e->predicted_deciding << " " << percent(e->predicted_margin) << " predicted\n";
+         << percent(g.margin) << " -> " << e->predicted_deciding << " " << percent(e->predicted_margin) << " predicted";
+      if (e->evaluated_margin) os << ", " << e->evaluated_deciding << " " << percent(*e->evaluated_margin) << " evaluated";
+      os << "\n";
     }
   return os.str();
 }
@@ -105,8 +109,9 @@ std::string screen_text(const design::AssumptionScreen& s, const std::string& so
     else if (a.share() >= s.confirm_share) ++near;
   }
   os << "assumptions, case " << source << ": " << s.ranked.size() << " assumed numbers, each over +-" << relative_range * 100
-     << " % unless --range gives one; every margin linear from central differences over the design shift, check re-run at "
-     << s.confirmations << " ends predicted half way or more to the other verdict\n\n";
+     << " % unless --range gives one; every margin linear from central differences over the design shift and evaluated at "
+        "both ends of every range, check re-run at "
+     << s.confirmations << " ends half way or more to the other verdict\n\n";
   auto row = [&](const design::ScreenedAssumption& a) {
     os << "  " << std::left << std::setw(44) << a.assumed.key << std::setw(12) << (a.list ? "list" : number(a.value)) << std::setw(22)
        << range_text(a) << std::setw(8) << a.unit << "line " << a.assumed.line << "\n";

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -87,26 +88,40 @@ int run_calibrate(const CommonOptions& options, const CalibrateOptions& cli) {
     files.add("report.html", report::to_html(doc));
     say_written(files.commit(), options);
   }
-  return r.status == optim::FitStatus::Converged ? kSuccess : kResultFailed;
+  return r.estimates() ? kSuccess : kResultFailed;
 }
 
 int run_validate(const CommonOptions& options, const std::string& manifest) {
   const calibration::Calibration cal = load(options, manifest);
   const std::vector<calibration::TraceComparison> traces = cal.validate();
-  bool within = true;
-  for (const auto& t : traces) within = within && t.within_tolerance();
+  // Validated: every trace's simulated shift engages and meets every tolerance the manifest
+  // states. A manifest that states none is not "within" anything: it says so, and the RMS
+  // against the given noise is in each channel's line.
+  bool validated = true, any_tolerance = false, within = true;
+  for (const auto& t : traces) {
+    validated = validated && t.validated();
+    any_tolerance = any_tolerance || t.tolerance_given();
+    within = within && t.within_tolerance();
+  }
   const cases::CaseSet base = load_cases(options);
   nlohmann::json json;
   json["manifest"] = manifest;
   json["case"] = base.source;
-  json["within_tolerance"] = within;
+  json["validated"] = validated;
+  json["tolerance_given"] = any_tolerance;
+  json["within_tolerance"] = any_tolerance ? nlohmann::json(within) : nlohmann::json(nullptr);
   json["traces"] = nlohmann::json::array();
   for (const auto& t : traces) json["traces"].push_back(report::trace_comparison_json(t));
   json = with_provenance(std::move(json), base);
   if (options.json) std::cout << json.dump(2) << "\n";
   else {
     std::cout << "validation of " << base.source << " against the " << traces.size() << " trace(s) of " << manifest << ": "
-              << (within ? "within the manifest's tolerances" : "OUTSIDE the manifest's tolerances") << "\n";
+              << (!any_tolerance ? "no tolerance given (the manifest states none; each channel's RMS is compared with its noise below)"
+                  : within       ? "within the manifest's tolerances"
+                                 : "OUTSIDE the manifest's tolerances")
+              << (std::all_of(traces.begin(), traces.end(), [](const auto& t) { return t.engaged(); }) ? ""
+                                                                                                     : "; a simulated shift DOES NOT ENGAGE")
+              << "\n";
     for (const auto& t : traces) std::cout << report::trace_comparison_text(t);
   }
   if (!options.out_dir.empty()) {
@@ -115,7 +130,7 @@ int run_validate(const CommonOptions& options, const std::string& manifest) {
     (void)add_overlays(files, traces);
     say_written(files.commit(), options);
   }
-  return within ? kSuccess : kResultFailed;
+  return validated ? kSuccess : kResultFailed;
 }
 
 } // namespace syncopt::apps

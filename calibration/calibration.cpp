@@ -7,6 +7,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "cases/case_relations.hpp"
 #include "cases/case_schema.hpp"
 #include "common/enum_names.hpp"
 #include "common/text.hpp"
@@ -115,6 +116,11 @@ struct TraceWeights {
   std::vector<double> sd;
 };
 
+// The ends of a fitted value's range that a relation of the case moved in: its message and key.
+struct RelationEnds {
+  std::string lower, upper, lower_key, upper_key;
+};
+
 } // namespace
 
 class CalibrationProblem final : public optim::LeastSquaresProblem {
@@ -131,8 +137,11 @@ class CalibrationProblem final : public optim::LeastSquaresProblem {
   int residual_count() const override { return count_; }
   bool concurrent_evaluation() const override { return true; }
   CalibrationProblem restarted(std::vector<optim::Variable> vars, std::vector<TraceWeights> w) const {
-    return CalibrationProblem(source_, set_, manifest_, traces_, std::move(vars), keys_, offset_of_trace_, std::move(w));
+    CalibrationProblem again(source_, set_, manifest_, traces_, std::move(vars), keys_, offset_of_trace_, std::move(w));
+    again.relation_ends = relation_ends;
+    return again;
   }
+  std::vector<RelationEnds> relation_ends; // per case value fitted (not the time offsets)
 
   std::vector<std::string> overrides_at(const std::vector<double>& x) const {
     std::vector<std::string> out;
@@ -239,6 +248,11 @@ FitKey parse_fit_key(std::string_view text) {
   if (!spec.accepts(*f.low) || !spec.accepts(*f.high) || !(*f.low < *f.high))
     throw std::invalid_argument("--fit " + std::string(text) + ": LOW < HIGH, both in " + cases::accepted_range(spec));
   return f;
+}
+
+bool TraceComparison::tolerance_given() const {
+  return phase_tolerance_s.has_value() ||
+         std::any_of(channels.begin(), channels.end(), [](const ChannelComparison& c) { return c.tolerance.has_value(); });
 }
 
 bool TraceComparison::within_tolerance() const {
@@ -351,7 +365,13 @@ std::vector<TraceComparison> Calibration::validate() const {
   for (std::size_t i = 0; i < traces_.size(); ++i) {
     std::vector<std::string> all = set_;
     all.insert(all.end(), manifest_.traces[i].overrides.begin(), manifest_.traces[i].overrides.end());
-    out.push_back(compare_trace(source_, all, manifest_.traces[i], traces_[i], manifest_.traces[i].time_offset_s));
+    TraceComparison tc = compare_trace(source_, all, manifest_.traces[i], traces_[i], manifest_.traces[i].time_offset_s);
+    for (ChannelComparison& c : tc.channels) // the noise the manifest gives, to compare the RMS with
+      if (const auto given = manifest_.traces[i].noise_sd.find(c.channel); given != manifest_.traces[i].noise_sd.end()) {
+        c.noise_sd = given->second;
+        c.noise_estimated = false;
+      }
+    out.push_back(std::move(tc));
   }
   return out;
 }
@@ -363,7 +383,24 @@ std::unique_ptr<CalibrationProblem> Calibration::problem_for(const std::vector<F
   model::Case start_case = base.gear(manifest_.traces.front().gear.value_or(base.default_gear));
   std::vector<optim::Variable> vars;
   std::vector<const cases::KeySpec*> keys;
+  std::vector<RelationEnds> relation_ends;
   std::set<std::string> seen;
+  // The first relation the case (with every trace's operating point) refuses with `key` at
+  // `value` in its file unit, the other values at their starts.
+  auto refusal_at = [&](const std::string& key, double value) -> std::optional<cases::Diagnostic> {
+    for (const TraceEntry& e : manifest_.traces) {
+      std::vector<std::string> all = set_;
+      all.insert(all.end(), e.overrides.begin(), e.overrides.end());
+      all.push_back(key + "=" + common::shortest_number(value));
+      try {
+        (void)source_.resolve(all);
+      } catch (const cases::CaseError& error) {
+        if (!error.diagnostics().empty()) return error.diagnostics().front();
+        return cases::Diagnostic{"", key, error.what()};
+      }
+    }
+    return std::nullopt;
+  };
   for (const FitKey& f : fit) {
     const cases::KeySpec& spec = number_key(f.key);
     if (!seen.insert(f.key).second) throw std::invalid_argument("--fit: '" + f.key + "' is given twice");
@@ -384,6 +421,38 @@ std::unique_ptr<CalibrationProblem> Calibration::problem_for(const std::vector<F
     if (!(v.start >= v.lower && v.start <= v.upper))
       throw std::invalid_argument("--fit " + f.key + ": the start " + common::shortest_number(v.start) + " is outside the bounds [" +
                                   common::shortest_number(v.lower) + ", " + common::shortest_number(v.upper) + "]");
+    // A relation of the case moves the end in: the fit sees a bound there, not a point the
+    // case refuses (which the solver would take as a failed step, ending on the relation with
+    // a one-sided Jacobian that says nothing responds to the value).
+    RelationEnds ends;
+    for (int e = 0; e < 2; ++e) {
+      double& end = e ? v.upper : v.lower;
+      const std::optional<cases::Diagnostic> refused = refusal_at(f.key, end);
+      if (!refused) continue;
+      double good = v.start, bad = end;
+      for (int i = 0; i < 60 && good != bad; ++i) {
+        const double mid = 0.5 * (good + bad);
+        if (mid == good || mid == bad) break;
+        (refusal_at(f.key, mid) ? bad : good) = mid;
+      }
+      end = good;
+      // The key to free: the relation's other key (the loader blames the one set, the fitted).
+      std::string other = refused->key;
+      model::Case beyond = start_case;
+      spec.set_si(beyond, bad * spec.scale + spec.offset);
+      for (const cases::Violation& broken : cases::violations_of(beyond)) {
+        std::vector<std::string> involved = {broken.key};
+        involved.insert(involved.end(), broken.also.begin(), broken.also.end());
+        const auto it = std::find_if(involved.begin(), involved.end(), [&](const std::string& k) { return k != f.key; });
+        if (it != involved.end()) {
+          other = *it;
+          break;
+        }
+      }
+      (e ? ends.upper : ends.lower) = refused->message;
+      (e ? ends.upper_key : ends.lower_key) = other;
+    }
+    relation_ends.push_back(ends);
     vars.push_back(v);
     keys.push_back(&spec);
   }
@@ -401,6 +470,7 @@ std::unique_ptr<CalibrationProblem> Calibration::problem_for(const std::vector<F
                                 std::to_string(kMaxFittedValues));
   auto problem = std::make_unique<CalibrationProblem>(source_, set_, manifest_, traces_, vars, keys, offset_of_trace,
                                                       initial_weights(manifest_, traces_));
+  problem->relation_ends = std::move(relation_ends);
   if (static_cast<std::size_t>(problem->residual_count()) <= vars.size())
     throw std::invalid_argument("the traces give " + std::to_string(problem->residual_count()) + " values for " + std::to_string(vars.size()) +
                                 " fitted ones; a fit needs more measurements than unknowns");
@@ -454,7 +524,54 @@ CalibrationResult Calibration::calibrate(const CalibrationOptions& options) cons
   out.cost = fit.cost;
   out.residual_count = fit.residuals.size();
 
-  const optim::FitCovariance cov = fit.jacobian.size() > 0 ? optim::fit_covariance(fit) : optim::FitCovariance{};
+  // A variable nothing measured responds to: its column of J, per unit of its own value, is
+  // nil beside the others'. It is left out of the covariance (its interval is unknown), so that
+  // it does not take away every other value's.
+  std::vector<char> unseen(vars.size(), 0);
+  if (fit.jacobian.cols() == static_cast<Eigen::Index>(vars.size()) && !vars.empty()) {
+    std::vector<double> response(vars.size());
+    double largest = 0;
+    for (std::size_t j = 0; j < vars.size(); ++j) {
+      response[j] = fit.jacobian.col(static_cast<Eigen::Index>(j)).norm() * std::max(std::abs(fit.x[j]), 1e-12);
+      largest = std::max(largest, response[j]);
+    }
+    for (std::size_t j = 0; j < vars.size(); ++j) unseen[j] = !(response[j] > kUnseenResponse * largest);
+  }
+  std::vector<std::size_t> seen_columns;
+  for (std::size_t j = 0; j < vars.size(); ++j)
+    if (!unseen[j]) seen_columns.push_back(j);
+  optim::FitCovariance cov;
+  if (fit.jacobian.size() > 0) {
+    if (seen_columns.size() == vars.size() || seen_columns.empty()) {
+      cov = optim::fit_covariance(fit);
+    } else {
+      optim::LeastSquaresResult seen = fit;
+      seen.jacobian.resize(fit.jacobian.rows(), static_cast<Eigen::Index>(seen_columns.size()));
+      for (std::size_t k = 0; k < seen_columns.size(); ++k)
+        seen.jacobian.col(static_cast<Eigen::Index>(k)) = fit.jacobian.col(static_cast<Eigen::Index>(seen_columns[k]));
+      const optim::FitCovariance part = optim::fit_covariance(seen);
+      const Eigen::Index n = static_cast<Eigen::Index>(vars.size());
+      cov.covariance = Eigen::MatrixXd::Constant(n, n, kInf);
+      cov.standard_error = Eigen::VectorXd::Constant(n, kInf);
+      cov.correlation = Eigen::MatrixXd::Constant(n, n, std::numeric_limits<double>::quiet_NaN()); // unknown, not uncorrelated
+      for (Eigen::Index a = 0; a < n; ++a) cov.correlation(a, a) = 1;
+      for (std::size_t a = 0; a < seen_columns.size(); ++a) {
+        const auto ia = static_cast<Eigen::Index>(seen_columns[a]);
+        cov.standard_error(ia) = part.standard_error(static_cast<Eigen::Index>(a));
+        for (std::size_t b = 0; b < seen_columns.size(); ++b) {
+          const auto ib = static_cast<Eigen::Index>(seen_columns[b]);
+          cov.covariance(ia, ib) = part.covariance(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b));
+          cov.correlation(ia, ib) = part.correlation(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b));
+        }
+      }
+      cov.residual_variance = part.residual_variance;
+      cov.condition_number = part.condition_number;
+      cov.singular = part.singular;
+      cov.weakest_direction = Eigen::VectorXd::Zero(n);
+      for (std::size_t k = 0; k < seen_columns.size() && k < static_cast<std::size_t>(part.weakest_direction.size()); ++k)
+        cov.weakest_direction(static_cast<Eigen::Index>(seen_columns[k])) = part.weakest_direction(static_cast<Eigen::Index>(k));
+    }
+  }
   out.correlation = cov.correlation;
   out.residual_variance = cov.residual_variance;
   out.condition_number = cov.condition_number;
@@ -471,29 +588,20 @@ CalibrationResult Calibration::calibrate(const CalibrationOptions& options) cons
     v.high95 = v.value + kZ95 * v.standard_error;
     const double width = v.upper - v.lower;
     v.at_bound = std::abs(v.value - v.lower) <= 1e-6 * width || std::abs(v.value - v.upper) <= 1e-6 * width;
+    if (j < problem.relation_ends.size()) {
+      const RelationEnds& r = problem.relation_ends[j];
+      v.lower_relation = r.lower, v.upper_relation = r.upper, v.lower_relation_key = r.lower_key, v.upper_relation_key = r.upper_key;
+    }
     out.values.push_back(v);
   }
   // What the engineer must know before trusting the numbers.
   if (fit.status != optim::FitStatus::Converged)
     out.warnings.push_back("the fit did not converge (" + common::name_of(fit.status) + "): " + fit.message);
-  // A variable nothing measured responds to: its column of J, per unit of its own value, is
-  // nil beside the others'.
-  std::vector<char> unseen(vars.size(), 0);
-  if (fit.jacobian.cols() == static_cast<Eigen::Index>(vars.size()) && !vars.empty()) {
-    std::vector<double> response(vars.size());
-    double largest = 0;
-    for (std::size_t j = 0; j < vars.size(); ++j) {
-      response[j] = fit.jacobian.col(static_cast<Eigen::Index>(j)).norm() * std::max(std::abs(fit.x[j]), 1e-12);
-      largest = std::max(largest, response[j]);
-    }
-    for (std::size_t j = 0; j < vars.size(); ++j)
-      if (!(response[j] > kUnseenResponse * largest)) {
-        unseen[j] = 1;
-        out.warnings.push_back("nothing in these traces responds to " + vars[j].name +
-                               ": too few channels or samples for it; record a channel that does (slip_rad_s for friction and drag, "
-                               "p1_pa for the hydraulics), or fix it");
-      }
-  }
+  for (std::size_t j = 0; j < vars.size(); ++j)
+    if (unseen[j] && !out.values[j].at_bound) // a value stopped at a bound is said so below, not blamed on the traces
+      out.warnings.push_back("nothing in these traces responds to " + vars[j].name +
+                             ": too few channels or samples for it; record a channel that does (slip_rad_s for friction and drag, "
+                             "p1_pa for the hydraulics), or fix it");
   // The noise given and the residuals disagree: the model, or a value left out of the fit, does
   // not reproduce the traces; the intervals are then scaled by the residuals, not the noise.
   const bool all_noise_given = std::all_of(weights.begin(), weights.end(), [](const TraceWeights& w) {
@@ -518,7 +626,11 @@ CalibrationResult Calibration::calibrate(const CalibrationOptions& options) cons
                                common::shortest_number(std::round(rho * 1000) / 1000) + "): fix one");
     }
   for (const FittedValue& v : out.values) {
-    if (v.at_bound) out.warnings.push_back(v.key + " ended at a bound (" + brief(v.value) + " " + v.unit + "): widen it or question the model");
+    if (v.at_bound && !v.stopping_relation().empty())
+      out.warnings.push_back(v.key + " stopped at " + brief(v.value) + " " + v.unit + ", where a relation of the case ends its range (" +
+                             v.stopping_relation() + "): a bound, not an estimate; set " + v.stopping_relation_key() +
+                             " to free it (with --set) and fit again");
+    else if (v.at_bound) out.warnings.push_back(v.key + " ended at a bound (" + brief(v.value) + " " + v.unit + "): widen it or question the model");
     else if (std::isfinite(v.standard_error) && v.standard_error > kRelativeErrorWarning * std::abs(v.value))
       out.warnings.push_back(v.key + " is poorly determined (standard error " + brief(v.standard_error) + " " + v.unit + " on " + brief(v.value) +
                              "): too few channels respond to it; record one that does, or fix it");

@@ -5,6 +5,7 @@
 // Gauss-Newton covariance. The model runs as every command runs it: the case resolved with the
 // fitted values as `--set` overrides, so a value outside the schema's range is a failed point.
 
+#include <algorithm>
 #include <memory>
 #include <optional>
 #include <string>
@@ -60,6 +61,11 @@ struct TraceComparison {
   std::vector<double> time_s;
   std::vector<std::vector<double>> measured, simulated;
   bool within_tolerance() const; ///< every tolerance the manifest states met (true when it states none)
+  bool tolerance_given() const;  ///< the manifest states an RMS or a phase tolerance for this trace
+  bool engaged() const { return outcome == "engaged"; }
+  /// The verdict `validate` gives: every stated tolerance met and the simulated shift engaged; a
+  /// trace without tolerances passes on the engagement alone (its RMS against the noise is said).
+  bool validated() const { return engaged() && within_tolerance(); }
 };
 
 struct FittedValue {
@@ -70,9 +76,23 @@ struct FittedValue {
   double standard_error = 0; ///< inf: not determined
   double low95 = 0, high95 = 0;
   bool at_bound = false;
+  /// Where a relation of the case (static friction >= dynamic, ...) keeps the value inside the
+  /// range asked, its message for the lower and the upper end, and the key it names (the one to
+  /// set to free the value); empty where the range's own end holds.
+  std::string lower_relation, upper_relation;
+  std::string lower_relation_key, upper_relation_key;
+  /// The relation that stopped the fit, where the value ended at such an end.
+  const std::string& stopping_relation() const { return value - lower <= upper - value ? lower_relation : upper_relation; }
+  const std::string& stopping_relation_key() const { return value - lower <= upper - value ? lower_relation_key : upper_relation_key; }
 };
 
 struct CalibrationResult {
+  /// Converged with every value inside its range: the values are estimates. A value that ended
+  /// at a bound (its range's, or a relation's) is where the fit was stopped, not where the
+  /// traces put it; `calibrate` exits 1 then, as for a fit that did not converge.
+  bool estimates() const {
+    return status == optim::FitStatus::Converged && std::none_of(values.begin(), values.end(), [](const FittedValue& v) { return v.at_bound; });
+  }
   std::vector<FittedValue> values;
   Eigen::MatrixXd correlation;
   std::vector<std::string> warnings; ///< identifiability and fit quality, each a sentence

@@ -263,6 +263,7 @@ AssumptionScreen screen_assumptions(const cases::CaseSource& source, const std::
       } catch (const cases::CaseError& error) {
         p.limited_by[e] = error.diagnostics().empty() ? error.what() : error.diagnostics().front().message;
       }
+      const double asked = end;
       double good = p.out.value, bad = end;
       for (int i = 0; i < 40; ++i) {
         const double mid = 0.5 * (good + bad);
@@ -273,7 +274,11 @@ AssumptionScreen screen_assumptions(const cases::CaseSource& source, const std::
           bad = mid;
         }
       }
-      end = good;
+      // Not a hair inside the relation (a Couette gap of 3e-12 mm is no design anyone screens):
+      // the last point of a grid of 1/1000 of the asked range, counted from the value, that the
+      // case accepts.
+      const double grid = std::abs(asked - p.out.value) / 1000;
+      end = grid > 0 ? p.out.value + std::trunc((good - p.out.value) / grid) * grid : good;
     }
     p.out.low = lo, p.out.high = hi;
     p.step = options.relative_step * std::max(std::abs(p.out.value), 1e-300);
@@ -368,11 +373,53 @@ AssumptionScreen screen_assumptions(const cases::CaseSource& source, const std::
         end.predicted_margin = m1;
         end.predicted_deciding = m.names[at1];
         end.share = share_to_zero(m0, m1);
-        if (end.share >= options.confirm_share) to_confirm.push_back({k, p.out.gears.size(), e == 1, end.share});
       }
       p.out.gears.push_back(std::move(g));
     }
   }
+
+  // Every end evaluated as well as predicted (one evaluation of the design shift's alignments and
+  // the closed forms, as a difference step): the linear prediction misses margins that bend over
+  // the range (an open clutch's radius, a relation's end where nothing engages). The share and
+  // the deciding margin are the larger of predicted and evaluated.
+  struct EndJob {
+    std::size_t plan, gear_slot;
+    bool high;
+  };
+  std::vector<EndJob> ends;
+  for (std::size_t k = 0; k < plans.size(); ++k)
+    for (std::size_t slot = 0; slot < plans[k].out.gears.size(); ++slot)
+      for (bool high : {false, true})
+        if ((high ? plans[k].out.gears[slot].high : plans[k].out.gears[slot].low).refused.empty()) ends.push_back({k, slot, high});
+  {
+    std::lock_guard<std::mutex> guard(lock);
+    total += ends.size();
+  }
+  parallel::run_parallel(ends.size(), options.threads, [&](std::size_t t) {
+    throw_if_cancelled(options.cancel);
+    const EndJob& j = ends[t];
+    Plan& p = plans[j.plan];
+    ScreenedGear& g = p.out.gears[j.gear_slot];
+    ScreenedEnd& end = j.high ? g.high : g.low;
+    const std::size_t i = p.gear_index[j.gear_slot];
+    const cases::CaseSet moved = source.resolve(overrides(p, end.value, sets));
+    const Margins m = margins_of(moved.gears[i], *evaluators.at(i), options.alignments);
+    const auto [m1, at1] = smallest(m.values, std::vector<double>(m.values.size(), 0.0), 0.0);
+    {
+      std::lock_guard<std::mutex> guard(lock);
+      end.evaluated_margin = m1;
+      end.evaluated_deciding = m.names[at1];
+      const double evaluated_share = share_to_zero(g.margin, m1);
+      end.share = std::max(end.share, evaluated_share);
+    }
+    tick();
+  });
+  for (std::size_t k = 0; k < plans.size(); ++k)
+    for (std::size_t slot = 0; slot < plans[k].out.gears.size(); ++slot)
+      for (bool high : {false, true}) {
+        const ScreenedEnd& end = high ? plans[k].out.gears[slot].high : plans[k].out.gears[slot].low;
+        if (end.refused.empty() && end.share >= options.confirm_share) to_confirm.push_back({k, slot, high, end.share});
+      }
 
   // `check` at the ends nearest to a change of verdict, the most likely first.
   std::stable_sort(to_confirm.begin(), to_confirm.end(), [](const Confirmation& a, const Confirmation& b) { return a.share > b.share; });

@@ -28,7 +28,10 @@ struct ScreenedEnd {
   double value = 0;               ///< the key's value there (a list: the factor)
   double predicted_margin = 0;    ///< the smallest margin, linear from the derivatives
   std::string predicted_deciding; ///< the constraint that has it
-  /// Of the way from the case's smallest margin to zero (>= 1: the verdict is predicted to change).
+  std::optional<double> evaluated_margin; ///< the smallest margin evaluated at this end (the screen's margins, not linear)
+  std::string evaluated_deciding;
+  /// Of the way from the case's smallest margin to zero (>= 1: the verdict is predicted to change),
+  /// the larger of the linear prediction's and the evaluated margin's.
   double share = 0;
   std::optional<bool> feasible;   ///< `check`'s verdict at this end, where re-run
   std::string limited_by;         ///< the relation that keeps this end nearer the value than the range asks

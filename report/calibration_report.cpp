@@ -47,6 +47,7 @@ nlohmann::json trace_comparison_json(const calibration::TraceComparison& t) {
                              {"max_abs", c.max_abs},
                              {"noise_sd", c.noise_sd > 0 ? nlohmann::json(c.noise_sd) : nlohmann::json(nullptr)},
                              {"noise_estimated", c.noise_estimated},
+                             {"rms_over_noise", c.noise_sd > 0 ? nlohmann::json(c.rms / c.noise_sd) : nlohmann::json(nullptr)},
                              {"tolerance", number_or_null(c.tolerance)},
                              {"within_tolerance", !c.tolerance || c.rms <= *c.tolerance}});
   j["phase_ends"] = nlohmann::json::array();
@@ -59,13 +60,16 @@ nlohmann::json trace_comparison_json(const calibration::TraceComparison& t) {
                                {"difference_ms", number_or_null(difference)}});
   }
   j["phase_tolerance_ms"] = number_or_null(t.phase_tolerance_s ? std::optional(*t.phase_tolerance_s * 1e3) : std::nullopt);
-  j["within_tolerance"] = t.within_tolerance();
+  j["tolerance_given"] = t.tolerance_given();
+  j["within_tolerance"] = t.tolerance_given() ? nlohmann::json(t.within_tolerance()) : nlohmann::json(nullptr); // null: none given
+  j["validated"] = t.validated();
   return j;
 }
 
 nlohmann::json calibration_json(const calibration::CalibrationResult& r) {
   nlohmann::json j;
   j["status"] = common::name_of(r.status);
+  j["estimates"] = r.estimates(); // converged with every value inside its range: calibrate's exit 0
   j["message"] = r.message;
   j["iterations"] = r.iterations;
   j["simulations"] = r.evaluations;
@@ -85,7 +89,9 @@ nlohmann::json calibration_json(const calibration::CalibrationResult& r) {
                            {"standard_error", finite_or_null(v.standard_error)},
                            {"interval_95", {finite_or_null(v.low95), finite_or_null(v.high95)}},
                            {"bounds", {v.lower, v.upper}},
-                           {"at_bound", v.at_bound}});
+                           {"at_bound", v.at_bound},
+                           {"bound_relation", v.at_bound && !v.stopping_relation().empty() ? nlohmann::json(v.stopping_relation()) : nlohmann::json(nullptr)},
+                           {"free_by_setting", v.at_bound && !v.stopping_relation_key().empty() ? nlohmann::json(v.stopping_relation_key()) : nlohmann::json(nullptr)}});
   }
   nlohmann::json matrix = nlohmann::json::array();
   for (Eigen::Index a = 0; a < r.correlation.rows(); ++a) {
@@ -105,12 +111,15 @@ nlohmann::json calibration_json(const calibration::CalibrationResult& r) {
 std::string trace_comparison_text(const calibration::TraceComparison& t) {
   std::ostringstream os;
   os << "trace " << t.source << " (gear " << t.gear << ", simulated " << t.outcome << ", time offset " << g(t.time_offset_s * 1e3) << " ms" << (t.time_offset_fitted ? ", fitted" : "") << ")"
-     << (t.within_tolerance() ? "" : "  OUTSIDE TOLERANCE") << "\n";
+     << (!t.engaged() ? "  THE SIMULATED SHIFT DOES NOT ENGAGE" : "")
+     << (!t.tolerance_given() ? "  no tolerance given" : t.within_tolerance() ? "" : "  OUTSIDE TOLERANCE") << "\n";
   for (const auto& c : t.channels) {
     const std::string unit(calibration::spec_of(c.channel).unit);
     os << "  " << std::left << std::setw(18) << channel_name(c.channel) << std::right << " RMS " << std::setw(10) << g(c.rms, 4) << " "
        << unit << ", largest " << g(c.max_abs, 4) << " " << unit;
-    if (c.noise_sd > 0) os << ", noise " << g(c.noise_sd, 3) << " " << unit << (c.noise_estimated ? " (estimated)" : " (given)");
+    if (c.noise_sd > 0)
+      os << ", noise " << g(c.noise_sd, 3) << " " << unit << (c.noise_estimated ? " (estimated)" : " (given)") << ", RMS "
+         << g(c.rms / c.noise_sd, 3) << " x the noise";
     if (c.tolerance) os << ", tolerance " << g(*c.tolerance, 3) << " " << unit << (c.rms <= *c.tolerance ? " ok" : " EXCEEDED");
     os << "\n";
   }
@@ -124,7 +133,7 @@ std::string trace_comparison_text(const calibration::TraceComparison& t) {
 
 std::string calibration_text(const calibration::CalibrationResult& r) {
   std::ostringstream os;
-  os << "fit: " << common::name_of(r.status) << ", " << r.iterations << " iterations, " << r.evaluations << " simulations, cost "
+  os << "fit: " << common::name_of(r.status) << (r.status == optim::FitStatus::Converged && !r.estimates() ? " at a bound (not an estimate)" : "") << ", " << r.iterations << " iterations, " << r.evaluations << " simulations, cost "
      << g(r.initial_cost) << " -> " << g(r.cost) << " (" << r.residual_count << " residuals, residual variance " << g(r.residual_variance, 3)
      << ")\n\n";
   os << "  " << std::left << std::setw(40) << "value" << std::right << std::setw(12) << "start" << std::setw(14) << "fitted" << std::setw(12)
@@ -336,7 +345,7 @@ Document calibration_document(const calibration::CalibrationResult& r, const std
     s.title = {plain("Trace " + std::to_string(i + 1) + ": "), code(t.source)};
     s.blocks.push_back(paragraph({plain("Gear " + std::to_string(t.gear) + ", simulated " + t.outcome + ", time offset " +
                                         g(t.time_offset_s * 1e3) + " ms" + (t.time_offset_fitted ? " (fitted)" : "") + "; " +
-                                        (t.within_tolerance() ? "within the manifest's tolerances" : "OUTSIDE the manifest's tolerances"))}));
+                                        (!t.tolerance_given() ? "no tolerance given" : t.within_tolerance() ? "within the manifest's tolerances" : "OUTSIDE the manifest's tolerances"))}));
     std::vector<std::vector<Cell>> channels;
     for (const auto& c : t.channels) {
       const std::string unit(calibration::spec_of(c.channel).unit);

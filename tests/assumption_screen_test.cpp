@@ -83,6 +83,49 @@ TEST(AssumptionScreen, EveryVerdictChangeFoundByDirectAssessmentIsListed) {
   EXPECT_TRUE(std::all_of(first_stable, ranked.end(), [](const auto& a) { return !a.flips(); }));
 }
 
+// Issue 36 item 10: the linear screen alone decided which ends to re-check. The open clutch's
+// radius at -20 % makes gear 4 infeasible (thermal -1.3 %) although its derivative at the case
+// predicts +2.0 %; an end pulled in by a relation sat 3e-12 mm inside it. Every end is now
+// evaluated, and `check` re-run where the evaluated margin is half way to the other verdict.
+TEST(AssumptionScreen, EveryEndIsEvaluatedSoAMarginThatBendsOverTheRangeIsCaught) {
+  const design::ScreenedAssumption& clutch = entry("clutch2.outer_radius_mm");
+  const design::ScreenedEnd& low = clutch.gears[0].low;
+  ASSERT_TRUE(low.evaluated_margin.has_value());
+  EXPECT_GT(low.predicted_margin, 0) << "the linear prediction misses it";
+  EXPECT_LT(*low.evaluated_margin, 0);
+  EXPECT_EQ(direct("clutch2.outer_radius_mm", low.value).feasible, false);
+  ASSERT_TRUE(low.feasible.has_value()) << "check re-run at that end";
+  EXPECT_FALSE(*low.feasible);
+  EXPECT_TRUE(clutch.flips());
+  // Not a hair inside the relation that ends the Couette radius' range (at the bore, 18.5 mm).
+  const design::ScreenedAssumption& couette = entry("shafts.couette_inner_radius_mm");
+  EXPECT_FALSE(couette.gears[0].high.limited_by.empty());
+  EXPECT_LT(couette.high, 18.5 - 1e-4);
+  EXPECT_GT(couette.high, 18.4);
+  for (const auto& a : gear4_screen().ranked)
+    for (const auto& g : a.gears)
+      for (const design::ScreenedEnd* e : {&g.low, &g.high})
+        if (e->refused.empty()) {
+          EXPECT_TRUE(e->evaluated_margin.has_value()) << a.assumed.key;
+        }
+}
+
+// A given range is evaluated at its ends too: a 5 mm piston cannot block out the drag.
+TEST(AssumptionScreen, AGivenRangesFarEndThatFailsIsFound) {
+  design::ScreenOptions o;
+  o.gears = {4};
+  o.threads = 2;
+  o.ranges = {{"actuator.piston_diameter_mm", 5, 15}};
+  const std::vector<cases::AssumedValue> assumed = {{"actuator.piston_diameter_mm", "15.0", "test", 91}};
+  const design::AssumptionScreen s = design::screen_assumptions(cases::CaseSource::from_file(dct6_path()), {}, assumed, o);
+  ASSERT_EQ(s.ranked.size(), 1u);
+  const design::ScreenedEnd& low = s.ranked[0].gears[0].low;
+  EXPECT_EQ(low.value, 5);
+  ASSERT_TRUE(low.feasible.has_value());
+  EXPECT_FALSE(*low.feasible);
+  EXPECT_TRUE(s.ranked[0].flips());
+}
+
 // cone_lock's margin is linear in the static friction ((M20): mu_C,S (1 + scatter) / sin alpha
 // against 1 - margin), so the linear prediction at the range's end is the margin itself.
 TEST(AssumptionScreen, TheLinearPredictionOfALinearMarginIsExact) {

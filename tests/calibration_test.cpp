@@ -195,6 +195,70 @@ TEST(Calibration, TwoTracesAtTwoOilTemperaturesNarrowEveryIntervalAgainstEitherA
   ASSERT_EQ(both.traces.size(), 2u);
 }
 
+// Issue 36 item 6: the true dynamic friction 0.112 lies beyond the case's static friction 0.11
+// (dynamic <= static). The fit stopped on that relation, said converged, and blamed the traces
+// ("nothing in these traces responds to" all three values, no interval for any).
+TEST(Calibration, AValueARelationStopsIsAtABoundNamingTheKeyThatFreesIt) {
+  const fs::path dir = test::scratch_dir("calibration_relation");
+  const std::vector<std::string> keys = {"cone.friction_dynamic", "actuator.apply_orifice_diameter_mm", "actuator.solenoid_delay_ms"};
+  const std::vector<double> truth = {0.112, 1.2, 10.0};
+  std::vector<std::string> truth_sets = with_values(kConstantDrag, keys, truth);
+  truth_sets.push_back("cone.friction_static=0.15");
+  const TraceSpec trace = trace_of(synthetic_trace(truth_sets, 71, kThreeChannels));
+  const auto capped = fit(dir, {trace}, kThreeChannels, keys, {0.10, 1.3, 11.0});
+  ASSERT_EQ(capped.values.size(), 3u);
+  const calibration::FittedValue& mu = capped.values[0];
+  EXPECT_TRUE(mu.at_bound) << warnings_of(capped);
+  EXPECT_NEAR(mu.value, 0.11, 1e-6);
+  EXPECT_NEAR(mu.upper, 0.11, 1e-9) << "the relation is the fit's bound";
+  EXPECT_NE(mu.stopping_relation().find("static friction"), std::string::npos) << mu.stopping_relation();
+  EXPECT_EQ(mu.stopping_relation_key(), "cone.friction_static");
+  EXPECT_FALSE(capped.estimates()) << "a value stopped at a bound is no estimate: calibrate exits 1";
+  EXPECT_TRUE(any_warning_has(capped, "set cone.friction_static to free it")) << warnings_of(capped);
+  EXPECT_FALSE(any_warning_has(capped, "nothing in these traces responds to")) << warnings_of(capped);
+  for (std::size_t j = 1; j < 3; ++j) EXPECT_TRUE(std::isfinite(capped.values[j].standard_error)) << keys[j] << "\n" << warnings_of(capped);
+
+  // Freed, the same fit recovers all three inside their intervals.
+  const fs::path manifest = write_manifest(dir, {trace}, kThreeChannels);
+  std::vector<std::string> start = with_values(kConstantDrag, keys, {0.10, 1.3, 11.0});
+  start.push_back("cone.friction_static=0.15");
+  const calibration::Calibration cal(cases::CaseSource::from_file(kPaperCase), start, calibration::read_manifest(manifest));
+  calibration::CalibrationOptions options;
+  for (const std::string& k : keys) options.fit.push_back(calibration::parse_fit_key(k));
+  options.solver.threads = 2;
+  const auto freed = cal.calibrate(options);
+  EXPECT_TRUE(freed.estimates()) << warnings_of(freed);
+  for (std::size_t j = 0; j < 3; ++j) EXPECT_TRUE(near_truth(freed.values[j], truth[j])) << keys[j] << " " << freed.values[j].value;
+}
+
+// Issue 36 item 6 (validate) and 15: a manifest without tolerances was "within tolerance" at
+// 27 x the noise, its JSON showed noise_sd null beside the manifest's noise, and a simulated
+// shift that does not engage (no_breakaway) passed.
+TEST(Calibration, ValidateWithoutTolerancesSaysSoComparesTheRmsWithTheNoiseAndFailsAShiftThatDoesNotEngage) {
+  const fs::path dir = test::scratch_dir("calibration_no_tolerance");
+  const std::string csv = synthetic_trace(with_values(kConstantDrag, {"cone.friction_dynamic"}, {0.08}), 81, kThreeChannels);
+  const fs::path manifest = write_manifest(dir, {trace_of(csv, kConstantDrag)}, kThreeChannels);
+  const auto json = test::run_cli("--json validate --traces '" + manifest.string() + "'", dir);
+  ASSERT_EQ(json.exit_code, 0) << json.err << "nothing to be outside of, and the shift engages";
+  const nlohmann::json j = nlohmann::json::parse(json.out);
+  EXPECT_TRUE(j.at("within_tolerance").is_null());
+  EXPECT_FALSE(j.at("tolerance_given").get<bool>());
+  double worst = 0;
+  for (const auto& c : j.at("traces")[0].at("channels")) {
+    ASSERT_FALSE(c.at("noise_sd").is_null()) << c.dump();
+    EXPECT_FALSE(c.at("noise_estimated").get<bool>());
+    worst = std::max(worst, c.at("rms_over_noise").get<double>());
+  }
+  EXPECT_GT(worst, 3.0) << "the friction is 20 % off: far above the noise";
+  const auto text = test::run_cli("validate --traces '" + manifest.string() + "'", dir);
+  EXPECT_NE(text.out.find("no tolerance given"), std::string::npos) << text.out;
+  EXPECT_EQ(text.out.find("within the manifest's tolerances"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("x the noise"), std::string::npos) << text.out;
+  const auto stuck = test::run_cli("--set actuator.supply_pressure_bar=0.5 validate --traces '" + manifest.string() + "'", dir);
+  EXPECT_EQ(stuck.exit_code, 1) << stuck.out << stuck.err;
+  EXPECT_NE(stuck.out.find("DOES NOT ENGAGE"), std::string::npos) << stuck.out;
+}
+
 TEST(Calibration, SupplyPressureAndPistonDiameterFromThePositionAloneAreFlagged) {
   const fs::path dir = test::scratch_dir("calibration_pair");
   const std::vector<Channel> position = {Channel::SleevePosition};
