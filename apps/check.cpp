@@ -24,7 +24,7 @@ using namespace report; // figures, reports, interruption
 
 std::string assessment_table(const std::vector<constraints::GearAssessment>& all) {
   std::ostringstream os;
-  os << "gear  verdict     engaged [ms]";
+  os << "gear  verdict     engaged [ms]";  // at the case's alignment; the mean over the pitch below
   for (const auto& r : all.front().constraints) os << std::setw(15) << r.name;
   os << "\n";
   for (const auto& a : all) {
@@ -51,6 +51,8 @@ std::string assessment_table(const std::vector<constraints::GearAssessment>& all
   for (const auto& a : all) {
     os << "  gear " << a.design.gear.number << ": " << a.alignments.pitch_engaged() << " of " << a.alignments.pitch_samples
        << " over the pitch engaged";
+    if (const auto mean = a.mean_engagement_time_s())
+      os << " (mean " << std::fixed << std::setprecision(2) << *mean * 1e3 << " ms, as prices and sensitivity give it)";
     for (std::size_t k = static_cast<std::size_t>(a.alignments.pitch_samples); k < a.alignments.runs.size(); ++k)
       os << "; " << a.alignments.runs[k].what << ": " << model::name_of(a.alignments.runs[k].result.outcome);
     for (std::size_t k = 0; k < static_cast<std::size_t>(a.alignments.pitch_samples); ++k)
@@ -60,6 +62,8 @@ std::string assessment_table(const std::vector<constraints::GearAssessment>& all
       }
     os << "\n    " << report::bands_text(a.alignments) << "\n";
   }
+  os << "\nwhat each verdict covers:\n";
+  for (const auto& a : all) os << "  gear " << a.design.gear.number << ": " << constraints::scope_text(a) << "\n";
   os << "\nmargins: (limit - value) / limit; '!' marks a violated constraint. Worst points:\n";
   for (const auto& a : all)
     for (const auto& r : a.constraints)

@@ -255,6 +255,20 @@ int run_optimise(const CommonOptions& options, const OptimiseCliOptions& o) {
                   << w.time_s * 1e3 << " ms (" << g.evaluation.points.size() << " points, " << w.outcome << ")\n";
       }
     }
+    // The baseline's verdict over the optimiser's scope: where it fails there, the condition and
+    // its margin; check's scope (the design shift and the drag map) is narrower, so the two can
+    // disagree on one design (issue 36 item 2).
+    std::cout << "\nbaseline (the case's design) over the same scope ("
+              << (objective == design::Objective::Design ? "the design shift at " + std::to_string(o.alignments) + " alignments"
+                                                          : "the case's envelope, " + std::to_string(results.empty() ? 0 : results.front().evaluation.points.size()) + " points")
+              << ", the drag map):\n";
+    for (const auto& g : results) {
+      std::cout << "  gear " << g.gear << " " << optim::name_of(g.backend) << ": " << (g.baseline_feasible ? "feasible" : "INFEASIBLE");
+      for (std::size_t i = 0; i < g.baseline_failing.size(); ++i) std::cout << (i ? "; " : ": ") << g.baseline_failing[i];
+      std::cout << "\n";
+    }
+    if (objective != design::Objective::Design)
+      std::cout << "  (check judges the design shift and the case's severe shift only: a design can pass check and fail here)\n";
     std::cout << "\nactive constraints:\n";
     for (const auto& g : results) {
       std::cout << "  gear " << g.gear << " " << optim::name_of(g.backend) << ":";

@@ -404,10 +404,17 @@ std::unique_ptr<CalibrationProblem> Calibration::problem_for(const std::vector<F
   for (const FitKey& f : fit) {
     const cases::KeySpec& spec = number_key(f.key);
     if (!seen.insert(f.key).second) throw std::invalid_argument("--fit: '" + f.key + "' is given twice");
+    // A trace that sets the key itself, or for its gear ("gears.4.cone.friction_dynamic", which
+    // would silently beat the fitted shared value), is refused: the key of each override, exactly.
     for (const TraceEntry& e : manifest_.traces)
-      for (const std::string& o : e.overrides)
-        if (o.rfind(f.key + "=", 0) == 0)
-          throw std::invalid_argument("--fit " + f.key + ": " + e.location + " sets it for one trace; a fitted value is shared by all");
+      for (const std::string& o : e.overrides) {
+        std::string set_key = o.substr(0, o.find('='));
+        while (!set_key.empty() && set_key.back() == ' ') set_key.pop_back();
+        if (set_key.rfind("gears.", 0) == 0 && set_key.find('.', 6) != std::string::npos) set_key = set_key.substr(set_key.find('.', 6) + 1);
+        if (set_key == f.key)
+          throw std::invalid_argument("--fit " + f.key + ": " + e.location + " sets it for one trace ('" + o +
+                                      "'); a fitted value is shared by all");
+      }
     const std::optional<double> si = spec.si(start_case);
     if (!si) throw std::invalid_argument("--fit " + f.key + ": the case does not give it; set a start value with --set " + f.key + "=...");
     optim::Variable v;

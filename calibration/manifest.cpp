@@ -79,7 +79,9 @@ class Reader {
     }
     if (const toml::node* end = t.get("end_ms")) e.end_s = number(*end, key + ".end_ms", 0, 1e5, true) * 1e-3;
     if (const toml::node* w = t.get("weights")) e.weights = per_channel(*w, key + ".weights", 0, 1e6);
-    if (const toml::node* n = t.get("noise")) e.noise_sd = per_channel(*n, key + ".noise", 0, 1e9);
+    // A noise far below any transducer's (1e-12 of the channel's SI unit: a picometre, a
+    // picopascal) would overflow the weighted cost: refused, not fitted to "converged after 0".
+    if (const toml::node* n = t.get("noise")) e.noise_sd = per_channel(*n, key + ".noise", 1e-12, 1e9);
     if (const toml::node* tol = t.get("tolerance")) e.rms_tolerance = per_channel(*tol, key + ".tolerance", 0, 1e9);
     if (const toml::node* p = t.get("phase_tolerance_ms")) e.phase_tolerance_s = number(*p, key + ".phase_tolerance_ms", 0, 1e5, true) * 1e-3;
     return e;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <sstream>
 
 #include "model/drag_torque.hpp"
@@ -23,6 +24,32 @@ model::Case at_operating_point(const model::Case& c, double engine_rad_s, double
   const bool moved = engine_rad_s != c.operating.engine_speed_rad_s || oil_temperature_k != c.oil.temperature_k;
   if (moved && shift.drag.model != model::DragModel::Constant) shift.operating.initial_slip_rad_s.reset();
   return shift;
+}
+
+std::string scope_text(const GearAssessment& a) {
+  std::ostringstream os;
+  os << std::defaultfloat;
+  for (std::size_t i = 0; i < a.shifts.size(); ++i) {
+    const ShiftEvidence& s = a.shifts[i];
+    os << (i ? "; " : "") << s.what << " (" << std::llround(s.engine_speed_rpm) << " rpm, " << s.oil_temp_c << " degC)";
+    if (i == 0)
+      os << " over " << a.alignments.pitch_samples << " alignments of the pitch and the tip/flank extremes (bands from a scan of "
+         << a.alignments.bands.scanned << ")";
+  }
+  std::vector<double> temps;
+  std::set<int> previous;
+  int points = 0;
+  for (const model::DragMapPoint& p : a.map) {
+    if (!p.valid) continue;
+    ++points;
+    previous.insert(p.previous_gear);
+    const double t = p.oil_temperature_k - model::kCelsiusToKelvin;
+    if (std::find(temps.begin(), temps.end(), t) == temps.end()) temps.push_back(t);
+  }
+  os << "; drag map: " << points << " points, " << previous.size() << (previous.size() == 1 ? " shift" : " shifts") << " at ";
+  for (std::size_t i = 0; i < temps.size(); ++i) os << (i ? ", " : "") << temps[i];
+  os << " degC";
+  return os.str();
 }
 
 std::string shift_name(const model::Case& shift) {
@@ -54,6 +81,13 @@ int AlignmentCoverage::engaged() const {
 int AlignmentCoverage::pitch_engaged() const {
   return static_cast<int>(std::count_if(runs.begin(), runs.begin() + pitch_samples,
                                         [](const AlignmentRun& r) { return r.result.outcome == model::Outcome::Engaged; }));
+}
+
+std::optional<double> AlignmentCoverage::mean_time_s() const {
+  if (pitch_samples <= 0 || pitch_engaged() != pitch_samples) return std::nullopt;
+  double sum = 0;
+  for (int k = 0; k < pitch_samples; ++k) sum += *runs[static_cast<std::size_t>(k)].result.total_time_s;
+  return sum / pitch_samples;
 }
 
 double tooth_pitch_rad(const model::Case& c) { return 2.0 * model::kPi / c.chamfer.teeth; }

@@ -34,6 +34,10 @@ struct AlignmentCoverage {
   int pitch_engaged() const;      ///< of the pitch sample
   bool all_engaged() const { return engaged() == static_cast<int>(runs.size()); }
   bool acceptable() const { return bands.failing_fraction() <= allowed_failing_fraction; }
+  /// The mean engagement time over the pitch sample, where every one of them engaged: the same
+  /// quadrature as the optimiser's design objective, so the same number as `prices`,
+  /// `sensitivity` and `optimise`'s baseline for the same design.
+  std::optional<double> mean_time_s() const;
 };
 
 /// One tooth pitch 2 pi / z of the gear's chamfers.
@@ -53,8 +57,15 @@ struct GearAssessment {
   std::vector<ConstraintResult> constraints;
   AlignmentCoverage alignments;       ///< the design shift over the tooth alignments
   bool feasible = false;              ///< every constraint satisfied, the design shift engaged at every alignment
-  std::optional<double> engagement_time_s; ///< of the design shift (ideal gap), if it engaged
+  std::optional<double> engagement_time_s; ///< of the design shift at the case's alignment (operating.alignment, else mid-gap), if it engaged
+  std::optional<double> mean_engagement_time_s() const { return alignments.mean_time_s(); } ///< over the pitch sample
 };
+
+/// What an assessment's verdict covers, in words, for every output to print beside it: "design
+/// shift 5-4 (2000 rpm, 40 degC) over 8 alignments of the pitch and the tip/flank extremes (bands
+/// from a scan of 240); severe shift 5-4 (4000 rpm, 40 degC); drag map: 80 points, 2 shifts at
+/// 40, -20 degC".
+std::string scope_text(const GearAssessment& a);
 
 /// "5-4": the shift of a case (its previous gear, then its gear).
 std::string shift_name(const model::Case& shift);

@@ -2,11 +2,14 @@
 
 #include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <memory>
 #include <mutex>
+#include <sstream>
 #include <stdexcept>
 
 #include "common/text.hpp"
+#include "design/nearest_fix.hpp"
 #include "optim/backend.hpp"
 #include "parallel/work_pool.hpp"
 
@@ -80,6 +83,26 @@ std::string solve_key(int gear, optim::Backend backend, int cones) {
   return "gear" + std::to_string(gear) + "_" + std::string(optim::name_of(backend)) + "_cones" + std::to_string(cones);
 }
 
+namespace {
+
+// The conditions an assessment fails, each with its margin ("thermal_24 -38.9 %"), and a design
+// shift that does not engage or too many failing alignments in check's words.
+std::vector<std::string> failing_with_margins(const constraints::GearAssessment& a) {
+  std::vector<std::string> out;
+  for (const constraints::ConstraintResult& r : a.constraints)
+    if (!r.satisfied()) {
+      std::ostringstream one;
+      one << r.name << " " << std::showpos << std::fixed << std::setprecision(1) << r.margin * 100 << " %";
+      if (r.worst) one << " at " << r.worst->what;
+      out.push_back(one.str());
+    }
+  for (const std::string& f : failing_checks(a))
+    if (f.rfind("simulation: ", 0) == 0 || f.rfind("alignments: ", 0) == 0) out.push_back(f);
+  return out;
+}
+
+} // namespace
+
 GearOptimum optimise_gear(const model::Case& c, optim::Backend backend, const optim::SolverOptions& base_options,
                           const std::vector<int>& cone_counts, Objective objective, int alignments, const OptimiseOptions* o) {
   GearOptimum best;
@@ -90,7 +113,12 @@ GearOptimum optimise_gear(const model::Case& c, optim::Backend backend, const op
   std::unique_ptr<SynchroniserProblem> kept;
   for (int n : cone_counts) {
     auto problem = std::make_unique<SynchroniserProblem>(c, n, objective, alignments);
-    if (n == c.cone.count) best.baseline_objective_s = problem->start_evaluation().objective_s, have_baseline = true;
+    if (n == c.cone.count) {
+      best.baseline_objective_s = problem->start_evaluation().objective_s, have_baseline = true;
+      const constraints::GearAssessment a = problem->evaluator().recheck(problem->start_evaluation());
+      best.baseline_feasible = a.feasible;
+      best.baseline_failing = failing_with_margins(a);
+    }
     optim::SolverOptions options = base_options;
     options.backend = backend;
     const std::string key = solve_key(c.gear.number, backend, n);
@@ -110,8 +138,14 @@ GearOptimum optimise_gear(const model::Case& c, optim::Backend backend, const op
       have = true;
     }
   }
-  if (!have_baseline) // the case's own cone count was not among those solved
-    best.baseline_objective_s = DesignEvaluator(c, objective, alignments).evaluate(c).objective_s;
+  if (!have_baseline) { // the case's own cone count was not among those solved
+    const DesignEvaluator own(c, objective, alignments);
+    const DesignEvaluation e = own.evaluate(c);
+    best.baseline_objective_s = e.objective_s;
+    const constraints::GearAssessment a = own.recheck(e);
+    best.baseline_feasible = a.feasible;
+    best.baseline_failing = failing_with_margins(a);
+  }
   // Re-check the optimum (never trust a solver's own report): every constraint as reported, over the full drag
   // map, with the same engagements the optimiser evaluated.
   best.evaluation = kept->evaluator().evaluate(best.design);

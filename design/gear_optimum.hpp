@@ -67,6 +67,12 @@ struct GearOptimum {
   std::vector<optim::Variable> variables;
   model::Case design;
   double baseline_objective_s = 0;       ///< the case's own design, same objective
+  /// The case's own design re-checked over the same scope as the optimum (the design shift's
+  /// alignments, or the case's envelope for mean and worst), and the conditions it fails there
+  /// with their margins ("thermal_24 -38.9 %"): check's scope is narrower, and where the two
+  /// differ this says which condition does.
+  bool baseline_feasible = false;
+  std::vector<std::string> baseline_failing;
   int evaluations = 0;
   double wall_s = 0;
   bool recheck_feasible = false;         ///< the verdict: the re-check's, not the solver's

@@ -214,7 +214,10 @@ FitCovariance fit_covariance(const LeastSquaresResult& fit) {
   const double inf = std::numeric_limits<double>::infinity();
   out.covariance = Eigen::MatrixXd::Constant(n, n, inf);
   out.standard_error = Eigen::VectorXd::Constant(n, inf);
-  out.correlation = Eigen::MatrixXd::Identity(n, n);
+  // Unknown until the covariance is: NaN off the diagonal (a singular fit says nothing of how its
+  // values move together; the identity would read as "uncorrelated").
+  out.correlation = Eigen::MatrixXd::Constant(n, n, std::numeric_limits<double>::quiet_NaN());
+  out.correlation.diagonal().setOnes();
   if (n == 0 || m <= n) {
     out.singular = true;
     out.condition_number = inf;

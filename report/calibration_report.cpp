@@ -148,8 +148,10 @@ std::string calibration_text(const calibration::CalibrationResult& r) {
     for (std::size_t a = 0; a < r.values.size(); ++a) {
       os << "  " << std::left << std::setw(40) << r.values[a].key << std::right;
       for (std::size_t b = 0; b < r.values.size(); ++b)
-        os << std::setw(8) << std::fixed << std::setprecision(3) << r.correlation(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b))
-           << std::defaultfloat;
+        if (const double rho = r.correlation(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)); std::isfinite(rho))
+          os << std::setw(8) << std::fixed << std::setprecision(3) << rho << std::defaultfloat;
+        else
+          os << std::setw(8) << "unknown";
       os << "\n";
     }
   }
@@ -329,7 +331,8 @@ Document calibration_document(const calibration::CalibrationResult& r, const std
       for (std::size_t b = 0; b < r.values.size(); ++b) {
         const double rho = r.correlation(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b));
         std::ostringstream cell;
-        cell << std::fixed << std::setprecision(3) << rho;
+        if (std::isfinite(rho)) cell << std::fixed << std::setprecision(3) << rho;
+        else cell << "unknown";
         row.push_back(number_cell(cell.str(), a != b && std::abs(rho) > 0.95 ? "bad" : (a != b && std::abs(rho) > 0.8 ? "tight" : "")));
       }
       corr.push_back(row);

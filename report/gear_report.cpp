@@ -394,6 +394,15 @@ GearReport gear_report(const ReportInputs& in) {
     banner.blocks.push_back(paragraph({bold("Fix:")}));
     banner.blocks.push_back(bullets(std::move(fixes), "fixes"));
   }
+  {
+    // What each gear's verdict covers (the same words as check's text and check.json's "scope").
+    std::vector<Spans> scopes;
+    for (const auto& a : in.gears)
+      scopes.push_back({plain("Gear " + std::to_string(a.design.gear.number) + (a.feasible ? " feasible" : " INFEASIBLE") + " over: " +
+                              constraints::scope_text(a))});
+    banner.blocks.push_back(paragraph({bold("Scope:")}));
+    banner.blocks.push_back(bullets(std::move(scopes), "scope"));
+  }
   doc.sections.push_back(std::move(banner));
 
   // What was checked.
@@ -545,7 +554,8 @@ GearReport gear_report(const ReportInputs& in) {
     if (gi < in.sensitivities.size()) {
       const design::GearSensitivity& g = in.sensitivities[gi];
       gear.blocks.push_back(heading({plain("Sensitivities")}));
-      gear.blocks.push_back(paragraph({plain("Of the design shift's engagement time over 4 tooth alignments (" + fixed(g.objective_s * 1e3, 2) +
+      gear.blocks.push_back(paragraph({plain("Of the design shift's mean engagement time over " + std::to_string(a.alignments.pitch_samples) +
+                                             " tooth alignments of the pitch (" + fixed(g.objective_s * 1e3, 2) +
                                              " ms), ranked by |elasticity| = (dt/t)/(dp/p) (central differences; margins of closed-form "
                                              "constraints analytic). The oil temperature's elasticity is against kelvin, which ranks "
                                              "it high; its d t / d p is per degC.")}));
@@ -632,7 +642,7 @@ GearReport feasibility_report(const cases::CaseSet& set, const std::vector<const
   window.solver.max_evaluations = 200;
   parallel::run_parallel(2 * gears.size(), threads, [&](std::size_t k) {
     const std::size_t i = k / 2;
-    if (k % 2 == 0) inputs.sensitivities[i] = design::sensitivity(*gears[i], design::Objective::Design, 4);
+    if (k % 2 == 0) inputs.sensitivities[i] = design::sensitivity(*gears[i], design::Objective::Design, gears[i]->requirements.check_alignments);
     else
       inputs.windows[i] = design::design_window(*gears[i], design::design_variable_index("cone.angle_deg"),
                                                 design::design_variable_index("chamfer.angle_deg"), window);

@@ -72,7 +72,10 @@ nlohmann::json assessment_to_json(const constraints::GearAssessment& a) {
   const model::EngagementResult& design = a.shifts.front().result;
   return {{"gear", a.design.gear.number},
           {"feasible", a.feasible},
-          {"engagement_time_s", number_or_null(a.engagement_time_s)},
+          {"engagement_time_s", number_or_null(a.engagement_time_s)}, // at the case's alignment
+          {"mean_engagement_time_s", number_or_null(a.mean_engagement_time_s())}, // over the pitch sample, as prices and sensitivity
+          {"mean_over_alignments", a.alignments.pitch_samples},
+          {"scope", constraints::scope_text(a)}, // what the verdict covers
           {"sync_time_s", number_or_null(design.sync_time_s)},
           {"design_shift_outcome", model::name_of(design.outcome)},
           {"alignments", alignments_to_json(a.alignments)},
@@ -123,6 +126,8 @@ nlohmann::json optimum_json(const design::GearOptimum& g) {
           {"design", design_json(x, g.cone_count)},
           {"objective_s", g.evaluation.objective_s}, // worst: the largest point time itself, not the epigraph variable
           {"baseline_objective_s", g.baseline_objective_s},
+          {"baseline_feasible", g.baseline_feasible}, // the case's design over the optimum's own scope
+          {"baseline_failing", g.baseline_failing},
           // One verdict, the re-check's; what each stage said is named apart: the solver's status,
           // the solver's own feasibility of its returned point, the re-check, the rounded design.
           {"feasible", g.recheck_feasible},

@@ -342,6 +342,13 @@ TEST(Calibration, AValueNothingMeasuredRespondsToIsFlagged) {
                      {0.1, 1.2});
   EXPECT_TRUE(any_warning_has(r, "nothing in these traces responds to cone.friction_dynamic")) << warnings_of(r);
   EXPECT_FALSE(any_warning_has(r, "responds to actuator.apply_orifice_diameter_mm")) << warnings_of(r);
+  // Issue 36 items 6 and 11: the one unseen value keeps the other's interval, and its
+  // correlations are unknown (NaN, null in JSON), not the identity's "uncorrelated".
+  EXPECT_FALSE(std::isfinite(r.values[0].standard_error));
+  EXPECT_TRUE(std::isfinite(r.values[1].standard_error));
+  ASSERT_EQ(r.correlation.rows(), 2);
+  EXPECT_TRUE(std::isnan(r.correlation(0, 1)));
+  EXPECT_NEAR(r.correlation(1, 1), 1.0, 1e-12);
 }
 
 // No noise given: a first fit with a guess, the standard deviations from its residuals, a second fit.
@@ -612,6 +619,16 @@ TEST(CalibrationInput, AnUnknownManifestKeyOrChannelIsNamedWithItsLine) {
   expect_refused(run_on("manifest_key", good_csv(), "weight = { slip_rad_s = 2.0 }\n"), "manifest.toml:3:", "trace[1].weight: unknown key");
   expect_refused(run_on("manifest_channel", good_csv(), "noise = { slip_rpm = 2.0 }\n"), "manifest.toml:3:", "trace[1].noise.slip_rpm: not a channel");
   expect_refused(run_on("manifest_nan", good_csv(), "noise = { slip_rad_s = nan }\n"), "manifest.toml:3:", "outside the accepted range");
+}
+
+// Issue 36 item 11: a trace's own set of the fitted key was found by a prefix match, so a
+// per-gear form ("gears.4.cone.friction_dynamic") passed and silently beat the fitted value; a
+// noise of 1e-300 overflowed the cost ("converged after 0 iterations").
+TEST(CalibrationInput, ATracesPerGearSetOfTheFittedKeyAndANoiseBelowAnyTransducersAreRefused) {
+  const std::string drag = "set = [\"drag.model=constant\", \"operating.initial_slip_rad_s=-82.27\", \"gears.4.cone.friction_dynamic=0.1\"]\n";
+  expect_refused(run_on("fit_per_gear_set", good_csv(), drag), "--fit cone.friction_dynamic", "sets it for one trace ('gears.4.cone.friction_dynamic=0.1')");
+  const std::string tiny = "set = [\"drag.model=constant\", \"operating.initial_slip_rad_s=-82.27\"]\nnoise = { slip_rad_s = 1e-300 }\n";
+  expect_refused(run_on("noise_tiny", good_csv(), tiny), "trace[1].noise.slip_rad_s", "1e-300 is outside the accepted range (1e-12, 1e+09]");
 }
 
 TEST(CalibrationInput, AManifestOfMoreThan64TracesIsRefused) {

@@ -254,6 +254,43 @@ TEST(OptimiseCli, RobustObjectiveReportsItsEnvelope) {
   EXPECT_NE(none.err.find("envelope"), std::string::npos) << none.err;
 }
 
+// Issue 36 item 2: optimise printed "baseline 114.41 ms" and "feasible" for the optimum, but
+// nowhere that the baseline itself fails over the envelope (thermal -38.9 %), while check calls
+// the same design feasible: two scopes, now each verdict printed with its scope and the
+// condition that makes the difference.
+TEST(OptimiseCli, TheBaselinesVerdictOverTheEnvelopeIsSaidWithItsFailingCondition) {
+  const auto dir = test::scratch_dir("optimise_baseline");
+  const std::string dct6 = "--case '" + test::bundled_case("dct6.toml").string() + "' ";
+  const test::CliResult r = test::run_cli(dct6 + "optimise --gear 4 --solver nlopt --objective mean --max-evaluations 10 --json", dir);
+  ASSERT_LE(r.exit_code, 1) << r.err;
+  const auto g = nlohmann::json::parse(r.out)["gears"][0];
+  EXPECT_FALSE(g["baseline_feasible"].get<bool>());
+  ASSERT_FALSE(g["baseline_failing"].empty());
+  const std::string failing = g["baseline_failing"][0].get<std::string>();
+  EXPECT_EQ(failing.rfind("thermal -", 0), 0u) << failing;
+  EXPECT_NE(failing.find("at envelope"), std::string::npos) << failing;
+  const test::CliResult check = test::run_cli(dct6 + "check --gear 4 --json", dir);
+  const auto c = nlohmann::json::parse(check.out)["gears"][0];
+  EXPECT_TRUE(c["feasible"].get<bool>()) << "check's narrower scope passes the same design";
+  EXPECT_NE(c["scope"].get<std::string>().find("severe shift 5-4 (4000 rpm"), std::string::npos) << c["scope"];
+  const test::CliResult text = test::run_cli(dct6 + "optimise --gear 4 --solver nlopt --objective mean --max-evaluations 10", dir);
+  EXPECT_NE(text.out.find("baseline (the case's design) over the same scope (the case's envelope, 36 points"), std::string::npos) << text.out;
+}
+
+// Issue 36 item 4: one design, one mean time: check's mean over the pitch sample is the number
+// sensitivity (and prices) give as the design objective.
+TEST(OptimiseCli, CheckAndSensitivityGiveOneMeanTimeForOneDesign) {
+  const auto dir = test::scratch_dir("one_headline_time");
+  const std::string args = "--case '" + test::bundled_case("dct6.toml").string() + "' --set gears.4.chamfer.angle_deg=55 ";
+  const auto check = nlohmann::json::parse(test::run_cli(args + "check --gear 4 --json", dir).out)["gears"][0];
+  const auto sens = nlohmann::json::parse(test::run_cli(args + "sensitivity --gear 4 --json", dir).out);
+  ASSERT_FALSE(check["mean_engagement_time_s"].is_null());
+  EXPECT_EQ(check["mean_over_alignments"].get<int>(), 8);
+  const double from_sensitivity = sens.contains("gears") ? sens["gears"][0]["objective_s"].get<double>() : sens["objective_s"].get<double>();
+  EXPECT_DOUBLE_EQ(check["mean_engagement_time_s"].get<double>(), from_sensitivity);
+  EXPECT_NE(check["engagement_time_s"].get<double>(), from_sensitivity) << "the case's own alignment is another number, named apart";
+}
+
 TEST(EnvelopeInput, BadEnvelopesAreRefusedWithTheKey) {
   const auto dir = test::scratch_dir("envelope_input");
   const std::string dct6 = "--case '" + test::bundled_case("dct6.toml").string() + "'";
