@@ -97,21 +97,12 @@ int run_validate(const CommonOptions& options, const std::string& manifest) {
   // Validated: every trace's simulated shift engages and meets every tolerance the manifest
   // states. A manifest that states none is not "within" anything: it says so, and the RMS
   // against the given noise is in each channel's line.
-  bool validated = true, any_tolerance = false, within = true;
-  for (const auto& t : traces) {
-    validated = validated && t.validated();
-    any_tolerance = any_tolerance || t.tolerance_given();
-    within = within && t.within_tolerance();
-  }
   const cases::CaseSet base = load_cases(options);
-  nlohmann::json json;
+  nlohmann::json json = report::validation_json(traces);
+  const bool validated = json["validated"].get<bool>(), any_tolerance = json["tolerance_given"].get<bool>();
+  const bool within = !any_tolerance || json["within_tolerance"].get<bool>();
   json["manifest"] = manifest;
   json["case"] = base.source;
-  json["validated"] = validated;
-  json["tolerance_given"] = any_tolerance;
-  json["within_tolerance"] = any_tolerance ? nlohmann::json(within) : nlohmann::json(nullptr);
-  json["traces"] = nlohmann::json::array();
-  for (const auto& t : traces) json["traces"].push_back(report::trace_comparison_json(t));
   json = with_provenance(std::move(json), base);
   if (options.json) std::cout << json.dump(2) << "\n";
   else {

@@ -1,6 +1,7 @@
 // `syncopt check --compare A B`: two variants of a design side by side, gear by gear: verdicts,
 // engagement times, every constraint's margin and its change, and the case keys that differ.
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <iomanip>
@@ -49,7 +50,18 @@ int run_check_compare(const CommonOptions& options, const std::string& gear_choi
   for (double t : oil_temps_c) temps_k.push_back(t + model::kCelsiusToKelvin);
   const std::vector<const model::Case*> a_gears = selected_gears(a_set, gear_choice);
   std::vector<const model::Case*> b_gears;
-  for (const model::Case* a : a_gears) b_gears.push_back(&b_set.gear(a->gear.number)); // CaseError names B's gears
+  for (const model::Case* a : a_gears) {
+    // A gear of A that B lacks: said of B, whether --gear named it or not (not "--gear: ...").
+    const auto in_b = std::find_if(b_set.gears.begin(), b_set.gears.end(), [&](const model::Case& b) { return b.gear.number == a->gear.number; });
+    if (in_b == b_set.gears.end()) {
+      std::string known;
+      for (const model::Case& b : b_set.gears) known += (known.empty() ? "" : ", ") + std::to_string(b.gear.number);
+      throw cases::CaseError({{b_set.source, gear_choice.empty() || gear_choice == "all" ? "gears" : "--gear",
+                               "B has no gear " + std::to_string(a->gear.number) + " (A has it); B has " + known +
+                                   (gear_choice.empty() || gear_choice == "all" ? "; compare one gear with --gear N" : "")}});
+    }
+    b_gears.push_back(&*in_b);
+  }
   std::vector<constraints::GearAssessment> a_all(a_gears.size()), b_all(b_gears.size());
   {
     Progress bar(options, "check --compare", 2 * a_gears.size(), "gears assessed");

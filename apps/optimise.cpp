@@ -138,6 +138,7 @@ std::string resume_fingerprint(const cases::CaseSet& set, const OptimiseCliOptio
 constexpr const char* kFingerprintFile = "resume.fingerprint";
 constexpr const char* kLogPrefix = "resume_";
 constexpr const char* kLogSuffix = ".evaluations";
+constexpr std::uintmax_t kMaxRecordBytes = std::uintmax_t{256} << 20; // a record line per evaluation: far more than any run writes
 
 // The records of the interrupted run in DIR, by solve key; OutputError when DIR holds none or
 // they were made by another case or other options.
@@ -164,6 +165,10 @@ std::map<std::string, optim::EvaluationReplay> read_resume(const std::string& di
     if (name.rfind(kLogPrefix, 0) != 0 || name.size() <= std::strlen(kLogPrefix) + std::strlen(kLogSuffix) ||
         name.compare(name.size() - std::strlen(kLogSuffix), std::string::npos, kLogSuffix) != 0)
       continue;
+    // A FIFO or device in a record's place would block the read for ever (issue 36 item 14).
+    if (!e.is_regular_file() || e.file_size() > kMaxRecordBytes)
+      throw OutputError("--resume: " + e.path().string() + (e.is_regular_file() ? " is larger than a record can be" : " is not a regular file") +
+                        "; an interrupted run writes its records as files: remove it, or run without --resume");
     std::ifstream log(e.path(), std::ios::binary);
     std::ostringstream content;
     content << log.rdbuf();

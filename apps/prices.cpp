@@ -120,7 +120,7 @@ int run_prices(const CommonOptions& options, const PricesOptions& o) {
   std::vector<design::GearPrices> results;
   for (const model::Case* g : gears) {
     results.push_back(design::gear_prices(*g, objective, po));
-    std::cerr << "prices: gear " << g->gear.number << " done\n";
+    if (!options.quiet) std::cerr << "prices: gear " << g->gear.number << " done\n";
   }
   nlohmann::json list = nlohmann::json::array();
   for (const auto& g : results) list.push_back(prices_json(g));

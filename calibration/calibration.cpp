@@ -51,7 +51,14 @@ std::string key_of_offset(std::size_t trace) { return "trace[" + std::to_string(
 
 const cases::KeySpec& number_key(std::string_view key) {
   const cases::KeySpec* spec = cases::find_key(key);
-  if (spec == nullptr) throw std::invalid_argument("--fit: '" + std::string(key) + "' is not a case key (see `syncopt case keys`)");
+  if (spec == nullptr) {
+    std::vector<std::string> keys;
+    for (const cases::KeySpec& k : cases::case_schema())
+      if (k.kind == cases::ValueKind::Number) keys.emplace_back(k.path);
+    const std::string meant = common::likely_meant(key, keys);
+    throw std::invalid_argument("--fit: '" + std::string(key) + "' is not a case key" + (meant.empty() ? "" : "; did you mean '" + meant + "'?") +
+                                " (`syncopt case check` prints every key with its unit)");
+  }
   if (spec->kind != cases::ValueKind::Number)
     throw std::invalid_argument("--fit: '" + std::string(key) + "' is not a number key; only numbers can be fitted");
   return *spec;
@@ -245,8 +252,11 @@ FitKey parse_fit_key(std::string_view text) {
     throw std::invalid_argument("--fit " + std::string(text) + ": expected KEY=LOW:HIGH, both in " + cases::accepted_range(spec));
   f.low = bound(range.substr(0, colon));
   f.high = bound(range.substr(colon + 1));
-  if (!spec.accepts(*f.low) || !spec.accepts(*f.high) || !(*f.low < *f.high))
-    throw std::invalid_argument("--fit " + std::string(text) + ": LOW < HIGH, both in " + cases::accepted_range(spec));
+  for (const double end : {*f.low, *f.high})
+    if (!spec.accepts(end))
+      throw std::invalid_argument("--fit " + std::string(text) + ": " + common::shortest_number(end) + " is outside " + f.key + "'s accepted range " +
+                                  cases::accepted_range(spec));
+  if (!(*f.low < *f.high)) throw std::invalid_argument("--fit " + std::string(text) + ": LOW must be below HIGH");
   return f;
 }
 
@@ -312,6 +322,9 @@ TraceComparison compare_trace(const cases::CaseSource& source, const std::vector
 
 Calibration::Calibration(cases::CaseSource source, std::vector<std::string> set_overrides, Manifest manifest)
     : source_(std::move(source)), set_(std::move(set_overrides)), manifest_(std::move(manifest)) {
+  // The command line's own overrides first, so that their problems are said in their words and
+  // not blamed on a trace of the manifest.
+  const cases::CaseSet command_line = source_.resolve(set_);
   for (std::size_t i = 0; i < manifest_.traces.size(); ++i) {
     const TraceEntry& e = manifest_.traces[i];
     const std::string key = "trace[" + std::to_string(i + 1) + "]";
@@ -319,10 +332,14 @@ Calibration::Calibration(cases::CaseSource source, std::vector<std::string> set_
     const MeasuredTrace& t = traces_.back();
     std::vector<std::string> all = set_;
     all.insert(all.end(), e.overrides.begin(), e.overrides.end());
+    if (e.gear && std::none_of(command_line.gears.begin(), command_line.gears.end(), [&](const model::Case& g) { return g.gear.number == *e.gear; })) {
+      std::string known;
+      for (const model::Case& g : command_line.gears) known += (known.empty() ? "" : ", ") + std::to_string(g.gear.number);
+      throw cases::CaseError({{e.location, key + ".gear", "the case has no gear " + std::to_string(*e.gear) + "; it has " + known}});
+    }
     cases::CaseSet set;
     try {
       set = source_.resolve(all);
-      (void)set.gear(e.gear.value_or(set.default_gear));
     } catch (const cases::CaseError& err) {
       std::vector<cases::Diagnostic> d;
       for (const auto& one : err.diagnostics()) d.push_back({e.location, key + ".set", one.str()});
@@ -333,8 +350,8 @@ Calibration::Calibration(cases::CaseSource source, std::vector<std::string> set_
     if (length_s > kLongestTraceOverMaxTime * c.solver.max_time_s)
       throw cases::CaseError({{t.source + ":" + std::to_string(t.time_s.size() + 1), "time_s",
                                "the trace runs " + common::shortest_number(length_s) + " s after the command, more than " +
-                                   common::shortest_number(kLongestTraceOverMaxTime) + " x the case's t_max (solver.max_time_ms = " +
-                                   common::shortest_number(c.solver.max_time_s * 1e3) + " ms): cut it with end_ms in " + e.location +
+                                   common::shortest_number(kLongestTraceOverMaxTime) + " x the case's t_max (solver.max_time_s = " +
+                                   common::shortest_number(c.solver.max_time_s) + " s): cut it with end_ms in " + e.location +
                                    (length_s / 1000 <= kLongestTraceOverMaxTime * c.solver.max_time_s
                                         ? "; or is time_s in milliseconds where seconds are expected? (divide by 1000)"
                                         : "")}});

@@ -156,6 +156,9 @@ AssumptionScreen screen_assumptions(const cases::CaseSource& source, const std::
 
   // Given ranges name assumed keys, inside their accepted ranges.
   std::vector<cases::Diagnostic> problems;
+  for (std::size_t i = 0; i < options.ranges.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (options.ranges[i].key == options.ranges[j].key) problems.push_back({"--range", options.ranges[i].key, "is given twice"});
   for (const AssumptionRange& r : options.ranges)
     if (std::none_of(assumed.begin(), assumed.end(), [&](const cases::AssumedValue& a) { return a.key == r.key; }))
       problems.push_back({"--range", r.key, "is not a value the case marks as assumed"});
@@ -243,9 +246,15 @@ AssumptionScreen screen_assumptions(const cases::CaseSource& source, const std::
       return std::all_of(p.list_values.begin(), p.list_values.end(), [&](double e) { return p.spec->accepts(e * v); });
     };
     if (p.out.given_range) {
-      if (!(lo < hi) || !inside(lo) || !inside(hi)) {
-        problems.push_back({"--range", a.key, "needs LOW < HIGH, both in " + cases::accepted_range(*p.spec) +
-                                                  (p.out.list ? " (factors on every element)" : "")});
+      if (!(lo < hi)) {
+        problems.push_back({"--range", a.key, "LOW must be below HIGH"});
+        continue;
+      }
+      if (!inside(lo) || !inside(hi)) {
+        const double outside = inside(lo) ? hi : lo;
+        problems.push_back({"--range", a.key,
+                            number_text(outside) + (p.out.list ? " (a factor on every element) takes an element outside " : " is outside ") +
+                                "the key's accepted range " + cases::accepted_range(*p.spec)});
         continue;
       }
     } else {

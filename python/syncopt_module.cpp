@@ -683,16 +683,9 @@ py::object validate(const py::object& traces_path, const py::object& path, const
   const calibration::Calibration cal = calibration_of(traces, case_file, overrides);
   std::vector<calibration::TraceComparison> compared;
   run_interruptibly(1, 1, [&](std::size_t) { compared = cal.validate(); });
-  nlohmann::json j;
+  nlohmann::json j = report::validation_json(compared); // as `validate --json`
   j["manifest"] = traces.string();
   j["case"] = case_file.string();
-  bool within = true;
-  j["traces"] = nlohmann::json::array();
-  for (const auto& t : compared) {
-    within = within && t.within_tolerance();
-    j["traces"].push_back(report::trace_comparison_json(t));
-  }
-  j["within_tolerance"] = within;
   return to_python(j);
 }
 

@@ -66,6 +66,21 @@ nlohmann::json trace_comparison_json(const calibration::TraceComparison& t) {
   return j;
 }
 
+nlohmann::json validation_json(const std::vector<calibration::TraceComparison>& traces) {
+  bool validated = true, any_tolerance = false, within = true;
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& t : traces) {
+    validated = validated && t.validated();
+    any_tolerance = any_tolerance || t.tolerance_given();
+    within = within && t.within_tolerance();
+    list.push_back(trace_comparison_json(t));
+  }
+  return {{"validated", validated},
+          {"tolerance_given", any_tolerance},
+          {"within_tolerance", any_tolerance ? nlohmann::json(within) : nlohmann::json(nullptr)},
+          {"traces", list}};
+}
+
 nlohmann::json calibration_json(const calibration::CalibrationResult& r) {
   nlohmann::json j;
   j["status"] = common::name_of(r.status);

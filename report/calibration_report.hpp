@@ -14,6 +14,10 @@
 namespace syncopt::report {
 
 nlohmann::json trace_comparison_json(const calibration::TraceComparison& t);
+/// `validate --json`'s verdict and traces (both front ends): validated (every simulated shift
+/// engaged and every stated tolerance met), tolerance_given, within_tolerance (null where the
+/// manifest states none) and each trace's comparison.
+nlohmann::json validation_json(const std::vector<calibration::TraceComparison>& traces);
 nlohmann::json calibration_json(const calibration::CalibrationResult& r);
 
 std::string trace_comparison_text(const calibration::TraceComparison& t);

@@ -655,7 +655,10 @@ TEST(CalibrationInput, BadFitKeysAndOptionsExitTwo) {
   expect_refused(run_on("fit_unknown", good_csv(), drag, "", "calibrate --fit cone.friction"), "--fit: 'cone.friction'", "not a case key");
   expect_refused(run_on("fit_nan", good_csv(), drag, "", "calibrate --fit cone.friction_dynamic=nan:0.2"), "--fit cone.friction_dynamic=nan:0.2",
                  "not a finite number");
-  expect_refused(run_on("fit_order", good_csv(), drag, "", "calibrate --fit cone.friction_dynamic=0.2:0.1"), "--fit", "LOW < HIGH");
+  expect_refused(run_on("fit_order", good_csv(), drag, "", "calibrate --fit cone.friction_dynamic=0.2:0.1"), "--fit", "LOW must be below HIGH");
+  // Issue 36 item 15: the range, not the order, named where the range is the problem; a near miss suggested.
+  expect_refused(run_on("fit_range", good_csv(), drag, "", "calibrate --fit cone.friction_dynamic=-1:0.2"), "--fit", "-1 is outside cone.friction_dynamic's accepted range");
+  expect_refused(run_on("fit_near_miss", good_csv(), drag, "", "calibrate --fit cone.friction_dynamc"), "--fit", "did you mean 'cone.friction_dynamic'");
   expect_refused(run_on("fit_text", good_csv(), drag, "", "calibrate --fit drag.model"), "--fit: 'drag.model'", "not a number key");
   expect_refused(run_on("fit_shared", good_csv(), "set = [\"drag.model=constant\", \"operating.initial_slip_rad_s=-82.27\", \"drag.constant_nm=2\"]\n",
                         "", "calibrate --fit drag.constant_nm"),

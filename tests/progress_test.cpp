@@ -12,6 +12,7 @@
 #include <poll.h>
 #include <pty.h>
 #include <string>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -218,6 +219,15 @@ TEST(Interruption, OptimiseKeepsItsEvaluationsAndResumeEndsAsAnUninterruptedRun)
   EXPECT_EQ(no_out.exit_code, 2) << no_out.err;
   EXPECT_NE(no_out.err.find("give --out DIR"), std::string::npos) << no_out.err;
   EXPECT_EQ(read_text(out / "resume_gear4_nlopt_cones1.evaluations"), log);
+  // A FIFO in a record's place is refused at once (issue 36 item 14: the read blocked for ever).
+  const fs::path fifo_dir = dir / "fifo";
+  fs::copy(out, fifo_dir, fs::copy_options::recursive);
+  fs::remove(fifo_dir / "resume_gear4_nlopt_cones1.evaluations");
+  ASSERT_EQ(::mkfifo((fifo_dir / "resume_gear4_nlopt_cones1.evaluations").c_str(), 0600), 0);
+  const CliResult fifo = run_cli("--case '" + dct6 + "' optimise --gear 4 --objective mean --solver nlopt --out '" + fifo_dir.string() +
+                                     "' --resume", dir);
+  EXPECT_EQ(fifo.exit_code, 2) << fifo.err;
+  EXPECT_NE(fifo.err.find("resume_gear4_nlopt_cones1.evaluations is not a regular file"), std::string::npos) << fifo.err;
 
   const pid_t resumed = start(with({"--out", out.string(), "--resume"}), dir / "resumed.json", dir / "resumed_err.txt");
   EXPECT_EQ(wait_exit(resumed), 0) << read_text(dir / "resumed_err.txt");

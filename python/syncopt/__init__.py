@@ -737,7 +737,9 @@ def validate(traces: PathLike, case: Union[Case, PathLike, None] = None) -> Resu
     Returns
     -------
     Result
-        ``within_tolerance`` and per trace its errors and phase ends.
+        ``validated`` (every simulated shift engaged and every stated tolerance met),
+        ``tolerance_given``, ``within_tolerance`` (None where the manifest states none) and per
+        trace its errors (each channel's RMS also over the given noise) and phase ends.
 
     Raises
     ------

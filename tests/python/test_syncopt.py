@@ -302,6 +302,31 @@ class PythonApi(unittest.TestCase):
         self.assertEqual(result.failed, 0)
         self.assertGreater(result.attempted, 30)
 
+    def test_every_readme_python_snippet_runs(self):
+        """Issue 36 item 13: the README's calibrate example read ``fit.values``, the Mapping method."""
+        with open(os.path.join(self.ROOT, "README.md"), encoding="utf-8") as f:
+            readme = f.read()
+        snippets = []
+        at = 0
+        while True:
+            start = readme.find("```python\n", at)
+            if start < 0:
+                break
+            end = readme.find("\n```", start + 10)
+            snippets.append(readme[start + 10:end + 1])
+            at = end + 4
+        self.assertGreater(len(snippets), 0)
+        here = os.getcwd()
+        os.chdir(self.ROOT)  # the snippets name paths from the repository's root
+        try:
+            for code in snippets:
+                import contextlib
+                import io
+                with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
+                    exec(compile(code, "README.md", "exec"), {"__name__": "readme"})
+        finally:
+            os.chdir(here)
+
     def test_the_notebook_style_tour_runs(self):
         tour = os.path.join(self.ROOT, "python", "examples", "tour.py")
         env = dict(os.environ, MPLBACKEND="Agg")
