@@ -381,8 +381,16 @@ py::object sweep(const py::object& case_or_path, const std::string& param, const
   const int gear = gear_number(gear_choice);
   if (values.empty()) throw py::value_error("values: give at least one value of " + param);
   const BatchBase base = batch_base(case_or_path, base_overrides);
+  // As `sweep --values`: at most kMaxListElements values, none repeated (issue 36 item 13).
+  if (values.size() > cases::kMaxListElements)
+    throw py::value_error("values: a list of " + std::to_string(values.size()) + " values; accepted at most " +
+                          std::to_string(cases::kMaxListElements));
   std::vector<std::string> texts;
   for (const py::handle& v : values) texts.push_back(override_text(v));
+  for (std::size_t i = 0; i < texts.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (texts[i] == texts[j])
+        throw py::value_error("values[" + std::to_string(i) + "] (" + texts[i] + ") repeats values[" + std::to_string(j) + "]");
   std::vector<model::Case> cases_to_run(texts.size());
   std::vector<model::EngagementResult> results(texts.size());
   std::string source_name;

@@ -191,6 +191,15 @@ class Case:
             value = value[part]
         return value
 
+    def __contains__(self, key: object) -> bool:
+        if not isinstance(key, str):
+            return False
+        try:
+            self[key]
+        except KeyError:
+            return False
+        return True
+
     def __repr__(self) -> str:
         extra = f", overrides={self.overrides!r}" if self.overrides else ""
         return f"<syncopt.Case {self.source}, gears {self.gears}{extra}>"
@@ -555,6 +564,8 @@ def sweep(case: Union[Case, PathLike, None], param: str, values: Sequence[Any], 
     """
     if not isinstance(param, str):
         raise TypeError(f"param must be a case key (str) such as 'cone.angle_deg', not {type(param).__name__}")
+    if isinstance(values, (str, bytes)):  # "678" would sweep 6, 7 and 8
+        raise TypeError(f"values must be a sequence of values such as [6, 7, 8], not a {type(values).__name__}")
     base = _case_or_path(case)
 
     def call(update: Any) -> Any:

@@ -219,6 +219,21 @@ class Reliability(unittest.TestCase):
         self.assertIn("syncopt.load_case", str(raised.exception))
         self.assertEqual(syncopt.load_case().default_gear, 4)  # the module still makes them
 
+    def test_membership_and_sweeps_values_as_the_cli_takes_them(self):
+        """Issue 36 item 13: 'key' in case raised; sweep took a str, repeats and 1,001 values."""
+        case = syncopt.load_case()
+        self.assertIn("cone.angle_deg", case)
+        self.assertNotIn("cone.angle", case)
+        self.assertNotIn(5, case)
+        with self.assertRaises(TypeError):
+            syncopt.sweep(case, "cone.angle_deg", "678")  # before: 6, 7 and 8
+        with self.assertRaises(ValueError) as repeated:
+            syncopt.sweep(case, "cone.angle_deg", [7, 8, 7])
+        self.assertIn("values[2] (7) repeats values[0]", str(repeated.exception))
+        with self.assertRaises(ValueError) as many:
+            syncopt.sweep(case, "cone.angle_deg", [6 + i * 1e-3 for i in range(1001)])
+        self.assertIn("accepted at most 1000", str(many.exception))
+
     def test_threads_have_the_clis_cap(self):
         for threads in (-1, 257, 2000):  # before: 2000 threads killed the interpreter
             with self.assertRaises(ValueError) as raised:
@@ -231,7 +246,9 @@ class Reliability(unittest.TestCase):
         import time
         variants = [{"cone.angle_deg": 6 + 1e-4 * i} for i in range(20000)]
         for call in (lambda: syncopt.simulate_batch(variants=variants, threads=2),
-                     lambda: syncopt.sweep(None, "cone.angle_deg", [6 + 1e-4 * i for i in range(20000)], threads=2)):
+                     # a sweep takes at most 1,000 values (as --values): each made slow by a small step instead
+                     lambda: syncopt.sweep(syncopt.load_case().with_overrides({"solver.max_step_ms": 0.01}), "cone.angle_deg",
+                                           [6 + 1e-3 * i for i in range(1000)], threads=2)):
             threads_before = threading.active_count()
             raised_at = []
             timer = threading.Timer(0.5, lambda: (raised_at.append(time.monotonic()), signal.raise_signal(signal.SIGINT)))
