@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <iomanip>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -256,6 +258,56 @@ TEST(Cli, TheReportsDesignWindowJudgesTheTemperaturesTheCheckJudged) {
   EXPECT_NE(caption.find("(0.0 % of the plane)"), std::string::npos) << caption;
   EXPECT_NE(caption.find("Violated over the whole plane: sync_capacity"), std::string::npos) << caption;
   EXPECT_NE(caption.find("The case's design (7.00, 60.00), 118.8 ms, infeasible."), std::string::npos) << caption;
+}
+
+// Issue 36, "Done when": one check --out run walked output by output (the text, check.json,
+// report.md, report.html and the numbers the figures state): for the scope, one verdict; for
+// each margin, one number; one headline time and one mean time, the same everywhere.
+TEST(Cli, OneCheckRunSaysOneVerdictOneNumberPerMarginAndOneTimeInEveryOutput) {
+  const auto dir = scratch_dir("one_verdict");
+  const CliResult r = run_cli("check --gear 4 --oil-temp 40,-20 --out '" + (dir / "r").string() + "'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(read_text(dir / "r" / "check.json"));
+  const std::string md = read_text(dir / "r" / "report.md"), html = read_text(dir / "r" / "report.html");
+  const nlohmann::json& g = j.at("gears").at(0);
+  auto fixed = [](double v, int digits) {
+    std::ostringstream os;
+    os << std::fixed << std::setprecision(digits) << v;
+    return os.str();
+  };
+  // The verdict, with its scope.
+  const bool feasible = j.at("feasible").get<bool>();
+  EXPECT_FALSE(feasible);
+  EXPECT_EQ(r.out.rfind(std::string("check, case ") , 0), 0u);
+  EXPECT_NE(r.out.find(feasible ? "every gear feasible" : ": INFEASIBLE"), std::string::npos) << r.out.substr(0, 200);
+  EXPECT_NE(md.find(feasible ? "**Verdict: every gear is feasible**" : "**Verdict: INFEASIBLE**"), std::string::npos);
+  EXPECT_NE(html.find(feasible ? "Verdict: every gear is feasible" : "Verdict: INFEASIBLE"), std::string::npos);
+  const std::string scope = g.at("scope").get<std::string>();
+  EXPECT_NE(scope.find("drag map: 80 points, 2 shifts at 40, -20 degC"), std::string::npos) << scope;
+  EXPECT_NE(r.out.find("gear 4: " + scope), std::string::npos) << r.out;
+  EXPECT_NE(md.find("Gear 4 INFEASIBLE over: " + scope), std::string::npos);
+  // Each margin: the same number in the text's table and the report's table.
+  const std::size_t text_row = r.out.find("\n   4  "), md_row = md.find("| [4](#gear-4) |");
+  ASSERT_NE(text_row, std::string::npos);
+  ASSERT_NE(md_row, std::string::npos);
+  const std::string text_line = r.out.substr(text_row + 1, r.out.find('\n', text_row + 1) - text_row - 1);
+  const std::string md_line = md.substr(md_row, md.find('\n', md_row) - md_row);
+  for (const auto& c : g.at("constraints")) {
+    const std::string margin = fixed(c.at("margin").get<double>() * 100, 1) + " %";
+    EXPECT_NE(text_line.find(margin), std::string::npos) << c.at("name") << " " << margin << " in " << text_line;
+    EXPECT_NE(md_line.find(margin), std::string::npos) << c.at("name") << " " << margin << " in " << md_line;
+  }
+  // The headline time (the case's alignment): table, report table, the window figure's caption.
+  const std::string time = fixed(g.at("engagement_time_s").get<double>() * 1e3, 1);
+  EXPECT_NE(text_line.find(" " + time + " "), std::string::npos) << text_line;
+  EXPECT_NE(md_line.find("| " + time + " |"), std::string::npos) << md_line;
+  EXPECT_NE(md.find("The case's design (7.00, 60.00), " + time + " ms"), std::string::npos);
+  // The mean over the pitch: the text's alignment line and the report's sensitivity header.
+  const std::string mean = fixed(g.at("mean_engagement_time_s").get<double>() * 1e3, 2);
+  EXPECT_NE(r.out.find("(mean " + mean + " ms"), std::string::npos) << r.out;
+  EXPECT_NE(md.find("mean engagement time over 8 tooth alignments of the pitch (" + mean + " ms)"), std::string::npos);
+  // The design window judged the check's temperatures (item 1): the same verdict at the design.
+  EXPECT_NE(md.find("The case's design (7.00, 60.00), " + time + " ms, infeasible."), std::string::npos);
 }
 
 TEST(Cli, WhatifReportsAColdBlockOut) {
