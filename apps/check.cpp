@@ -37,7 +37,7 @@ std::string assessment_table(const std::vector<constraints::GearAssessment>& all
     for (const auto& r : a.constraints) {
       std::ostringstream cell;
       cell << std::fixed << std::setprecision(1) << r.margin * 100 << " %" << (r.satisfied() ? " " : "!");
-      os << std::setw(15) << cell.str();
+      os << (cell.str().size() >= 15 ? " " : "") << std::setw(15) << cell.str(); // a huge margin keeps its column apart
     }
     os << "\n";
   }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdio>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -16,6 +17,14 @@ inline std::string shortest_number(double v) {
   char buffer[32];
   const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, v);
   return error == std::errc() ? std::string(buffer, end) : std::to_string(v);
+}
+
+/// A number for people: 12 significant digits, which undo a unit conversion's last-bit noise
+/// (60, not 59.99999999999999); for text that nothing loads back.
+inline std::string readable_number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.12g", v);
+  return buffer;
 }
 
 /// A CSV field: quoted, quotes doubled, when it holds a comma, a quote or a line break.

@@ -23,7 +23,7 @@ std::string set_line(const design::DesignFix& f, int gear, bool several_gears) {
 std::string toml_patch(const design::DesignFix& f, int gear, bool several_gears) {
   std::string out = several_gears ? "[gears." + std::to_string(gear) + "]\n" : "";
   for (const auto& c : f.changes)
-    out += c.key + " = " + common::shortest_number(c.to) + "   # was " + common::shortest_number(c.from) + " " + c.unit + "\n";
+    out += c.key + " = " + common::shortest_number(c.to) + "   # was " + common::readable_number(c.from) + " " + c.unit + "\n";
   return out;
 }
 

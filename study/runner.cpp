@@ -6,6 +6,7 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <condition_variable>
 #include <exception>
 #include <fstream>
@@ -126,6 +127,21 @@ std::uint64_t checked_rows(const Sampler& sampler, const std::filesystem::path& 
     const std::string drawn = drawn_fields(sampler.sample(rows)) + ",";
     if (line.compare(0, drawn.size(), drawn) != 0) refuse("is not what this study draws for it (another seed, distribution or sampling, or edited)");
     if (!known_outcome(f[outcome_at])) refuse("has the unknown outcome '" + f[outcome_at] + "'");
+    // Each number a number (empty where not reached), the verdict one the row can have: an edited
+    // row would count wrongly (a non-number as 0 ms, a block-out as feasible).
+    const std::size_t feasible_at = fields - 2;
+    for (std::size_t k = outcome_at + 2; k < feasible_at; ++k) {
+      if (f[k].empty()) continue;
+      char* end = nullptr;
+      const double v = std::strtod(f[k].c_str(), &end);
+      if (end != f[k].c_str() + f[k].size() || !std::isfinite(v)) refuse("has '" + f[k] + "' where a number belongs (field " + std::to_string(k + 1) + ")");
+    }
+    const std::string& outcome = f[outcome_at];
+    const std::string& feasible = f[feasible_at];
+    if (outcome == kRejectedOutcome ? !feasible.empty() : feasible != "0" && feasible != "1")
+      refuse("has feasible '" + feasible + "' for its outcome " + outcome);
+    if (feasible == "1" && outcome != model::name_of(model::Outcome::Engaged)) refuse("says feasible although its outcome is " + outcome);
+    if (outcome == model::name_of(model::Outcome::Engaged) && f[outcome_at + 3].empty()) refuse("is engaged without a total time");
     ++rows;
     whole_end = in.tellg();
   }

@@ -179,6 +179,8 @@ TEST(Issue22SmallestFix, CheckPrintsAFixThatRestoresTheGearWhenApplied) {
   for (const auto& c : fix.at("changes")) EXPECT_NE(c.at("from"), c.at("to")) << "never a no-op";
   const std::string set = fix.at("set").get<std::string>();
   EXPECT_EQ(set.rfind("--set gears.1.", 0), 0u) << set;
+  // The patch's "was" for people: 60 deg, not the unit conversion's 59.99999999999999 (issue 36 item 15).
+  EXPECT_NE(fix.at("toml").get<std::string>().find("# was 60 deg"), std::string::npos) << fix.at("toml");
   const test::CliResult applied = test::run_cli(dct6() + set + " --json check --gear 1", dir);
   ASSERT_EQ(applied.exit_code, 0) << applied.err;
   const nlohmann::json after = nlohmann::json::parse(applied.out).at("gears")[0];

@@ -244,6 +244,8 @@ INSTANTIATE_TEST_SUITE_P(
         Probe{"range_order", "assumptions " + kDct6 + "--range cone.face_width_mm=9:7", 2, "cone.face_width_mm: LOW must be below HIGH"},
         Probe{"range_list_outside", "assumptions " + kDct6 + "--range bearings.outer_shaft_support_dm_mm=0.5:100", 2,
               "takes an element outside the key's accepted range each in", "both in each in"},
+        Probe{"huge_margin_keeps_its_column", "check " + kDct6 + "--gear 4 --set constraints.max_specific_power_w_mm2=1e-6", 0,
+              "%  -46620041.8 %!"},
         Probe{"prices_quiet", "prices --gear 4 --quiet --max-evaluations 20", 0, "gear 4", "prices: gear 4 done"},
         Probe{"range_twice", "assumptions " + kDct6 + "--range cone.face_width_mm=7:9 --range cone.face_width_mm=6:10", 2,
               "cone.face_width_mm: is given twice"},

@@ -13,6 +13,7 @@
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <thread>
+#include <tuple>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
@@ -228,6 +229,23 @@ TEST(Issue20StudyResume, AnotherStudyOrAnEditedRowIsRefusedBeforeAnyRun) {
   const CliResult c = run_cli(kSmallStudy + out + "--resume", dir);
   EXPECT_EQ(c.exit_code, 2) << c.err;
   EXPECT_NE(c.err.find("row 5 (line 7)"), std::string::npos) << c.err;
+  // Issue 36 item 14: an outcome edited with its verdict left, and a time that is no number.
+  for (const auto& [from, to, message] : {std::tuple<std::string, std::string, std::string>{",engaged,", ",block_out,", "says feasible although its outcome is block_out"},
+                                          {",engaged,final_travel,", ",engaged,final_travel,zzz", "has 'zzz"}}) {
+    std::string bad = cut;
+    const std::size_t at = bad.find(from, row5);
+    ASSERT_NE(at, std::string::npos) << from;
+    if (to.find("zzz") != std::string::npos) { // the end time replaced by a word
+      const std::size_t number = at + from.size();
+      bad.replace(at, from.size() + (bad.find(',', number) - number), to);
+    } else {
+      bad.replace(at, from.size(), to);
+    }
+    write_text(dir / "s" / "study.csv", bad);
+    const CliResult r = run_cli(kSmallStudy + out + "--resume", dir);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("row 5 (line 7) " + message), std::string::npos) << r.err;
+  }
   // A directory without its fingerprint cannot be continued.
   write_text(dir / "s" / "study.csv", cut);
   fs::remove(dir / "s" / "study.fingerprint");
