@@ -110,7 +110,8 @@ std::vector<DesignFix> smallest_fixes(const model::Case& c, int alignments, cons
   if (!violated_over_bounds(c, base.evaluator().drag_map()).empty()) return out;
 
   // A candidate on the grid, re-checked as `check` checks; where the optimiser's answer was
-  // feasible but its rounding is not, the other roundings are tried. Nothing for a no-op.
+  // feasible but its rounding is not, the other roundings are tried. Nothing for a no-op. The
+  // pointer returned is into `out`: valid until the next candidate is added.
   auto add = [&](const std::vector<std::size_t>& free, const std::vector<double>& x, const optim::SolveResult& r) -> const DesignFix* {
     std::optional<DesignFix> first;
     for (Rounding mode : {Rounding::AwayFromCase, Rounding::Nearest, Rounding::TowardCase}) {
@@ -155,10 +156,11 @@ std::vector<DesignFix> smallest_fixes(const model::Case& c, int alignments, cons
       x_fast = solve_over(base, all, false, fastest, &found);
     }
     if (found.feasible) {
-      const DesignFix* at_fast = add(all, x_fast, found);
+      const DesignFix* at_fast = add(all, x_fast, found); // valid until the next add (out may grow)
+      const bool fast_feasible = at_fast && at_fast->feasible;
+      const std::vector<double> feasible_end = fast_feasible ? at_fast->x : std::vector<double>{}; // on the grid, re-checked
       add(all, solve_over(base, all, true, options, &r, x_fast), r);
-      if (at_fast && at_fast->feasible) {
-        std::vector<double> feasible_end = at_fast->x; // on the grid and re-checked feasible
+      if (fast_feasible) {
         double lo = 0, hi = 1;
         std::optional<DesignFix> best;
         for (int k = 0; k < 6; ++k) { // to 1/64 of the segment
