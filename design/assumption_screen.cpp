@@ -423,12 +423,11 @@ AssumptionScreen screen_assumptions(const cases::CaseSource& source, const std::
     }
     tick();
   });
-  for (std::size_t k = 0; k < plans.size(); ++k)
-    for (std::size_t slot = 0; slot < plans[k].out.gears.size(); ++slot)
-      for (bool high : {false, true}) {
-        const ScreenedEnd& end = high ? plans[k].out.gears[slot].high : plans[k].out.gears[slot].low;
-        if (end.refused.empty() && end.share >= options.confirm_share) to_confirm.push_back({k, slot, high, end.share});
-      }
+  for (const EndJob& j : ends) { // the ends not refused, as evaluated
+    const ScreenedGear& g = plans[j.plan].out.gears[j.gear_slot];
+    const ScreenedEnd& end = j.high ? g.high : g.low;
+    if (end.share >= options.confirm_share) to_confirm.push_back({j.plan, j.gear_slot, j.high, end.share});
+  }
 
   // `check` at the ends nearest to a change of verdict, the most likely first.
   std::stable_sort(to_confirm.begin(), to_confirm.end(), [](const Confirmation& a, const Confirmation& b) { return a.share > b.share; });

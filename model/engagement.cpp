@@ -94,7 +94,6 @@ struct EngagementSimulator::Impl final : OdeSystem {
   double x_c, x_unblocked, x_h, x_clr, x_end, mass_free1, inertia_unblock;
   double cone_area_mm2;
   double trace_interval_s; // solver.output_interval, widened to keep the trace within its cap over t_max
-  double settled_force_n;  // F_H of a held sleeve once the chambers settle: the most a hold can reach
   double inertia_kgm2; // I_FW
   std::optional<double> initial_slip;
 
@@ -135,7 +134,6 @@ struct EngagementSimulator::Impl final : OdeSystem {
     initial_slip = initial_slip_rad_s(c, drag);
     cone_area_mm2 = 2.0 * kPi * c.cone.mean_radius_m * c.cone.face_width_m * 1e6;
     trace_interval_s = std::max(c.solver.output_interval_s, c.solver.max_time_s / kMaxTraceSamples);
-    settled_force_n = laws::settled_apply_pressure_pa(c.actuator, rho) * area_m2;
   }
 
   // ---- laws ---------------------------------------------------------------------------------
@@ -896,6 +894,9 @@ struct EngagementSimulator::Impl final : OdeSystem {
     const FlankBalance held = flank_balance(y, td);
     if (held.drive_on_n > 0 || held.push_back_n > 0) return enter(Mode::Contact5); // at rest the kinetic cone torque is gone
     const double needed_n = sleeve_force(y) - held.drive_on_n;
+    // F_H of a held sleeve once the chambers settle, the most a hold can reach: found here, where
+    // a sleeve stops on a flank, not for every engagement.
+    const double settled_force_n = laws::settled_apply_pressure_pa(c.actuator, rho) * area_m2;
     if (settled_force_n <= needed_n) {
       std::ostringstream why;
       why << "sleeve stopped on the gear chamfer: drag " << td << " N m against the indexing torque (T_D,theta = "
