@@ -160,9 +160,10 @@ int run_assumptions(const CommonOptions& options, const AssumptionsOptions& o) {
   for (const model::Case* g : selected_gears(set, o.gear)) screen_options.gears.push_back(g->gear.number);
   const std::string path = options.case_path.empty() ? cases::default_case_path().string() : options.case_path;
   const std::vector<cases::AssumedValue> assumed = cases::assumed_values_of_file(path);
-  std::optional<Progress> bar; // the total is known at the first report
+  std::optional<Progress> bar; // the total is known at the first report, and grows by the ends re-checked
   screen_options.progress = [&](std::size_t done, std::size_t total) {
     if (!bar) bar.emplace(options, "assumptions", total, "evaluations");
+    bar->set_total(total);
     bar->set(done);
   };
   const design::AssumptionScreen screen = design::screen_assumptions(source, options.sets, assumed, screen_options);

@@ -114,6 +114,11 @@ void Progress::set(std::size_t done, const std::string& note) {
   draw(false);
 }
 
+void Progress::set_total(std::size_t total) {
+  std::lock_guard lock(mutex_);
+  total_ = std::max(total, done_);
+}
+
 void Progress::begin_at(std::size_t done) {
   std::lock_guard lock(mutex_);
   done_ = base_ = done;

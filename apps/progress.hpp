@@ -24,6 +24,9 @@ class Progress {
   void advance(std::size_t n = 1, const std::string& note = {});
   /// `done` items in all (not below the count so far); thread-safe.
   void set(std::size_t done, const std::string& note = {});
+  /// The count the run now expects (a run that learns of more work as it goes: the assumption
+  /// screen's re-checked ends); never below the items done. Thread-safe.
+  void set_total(std::size_t total);
   /// Items done before this run (a resumed study): counted as done, left out of the rate.
   void begin_at(std::size_t done);
   /// A line that stays (a solve's result), printed above the progress line. Thread-safe.

@@ -301,7 +301,10 @@ AssumptionScreen screen_assumptions(const cases::CaseSource& source, const std::
   std::map<std::size_t, Margins> base_margins;
   std::map<std::size_t, bool> base_feasible;
   std::mutex lock;
+  // The total counts every end re-checked from the start (refused steps take theirs off) and
+  // grows only by the confirmations, which are known once the ends are evaluated.
   std::size_t done = 0, total = 2 * selected.size() + 2 * plans.size();
+  for (const Plan& p : plans) total += 2 * p.gear_index.size();
   auto tick = [&] {
     std::lock_guard<std::mutex> guard(lock);
     ++done;
@@ -402,6 +405,7 @@ AssumptionScreen screen_assumptions(const cases::CaseSource& source, const std::
         if ((high ? plans[k].out.gears[slot].high : plans[k].out.gears[slot].low).refused.empty()) ends.push_back({k, slot, high});
   {
     std::lock_guard<std::mutex> guard(lock);
+    for (const Plan& p : plans) total -= 2 * p.gear_index.size();
     total += ends.size();
   }
   parallel::run_parallel(ends.size(), options.threads, [&](std::size_t t) {

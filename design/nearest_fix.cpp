@@ -111,7 +111,8 @@ std::vector<DesignFix> smallest_fixes(const model::Case& c, int alignments, cons
 
   // A candidate on the grid, re-checked as `check` checks; where the optimiser's answer was
   // feasible but its rounding is not, the other roundings are tried. Nothing for a no-op. The
-  // pointer returned is into `out`: valid until the next candidate is added.
+  // pointer returned is into `out`: valid until the next candidate is added. A design already
+  // listed is not added again (its listing is returned).
   auto add = [&](const std::vector<std::size_t>& free, const std::vector<double>& x, const optim::SolveResult& r) -> const DesignFix* {
     std::optional<DesignFix> first;
     for (Rounding mode : {Rounding::AwayFromCase, Rounding::Nearest, Rounding::TowardCase}) {
@@ -132,6 +133,10 @@ std::vector<DesignFix> smallest_fixes(const model::Case& c, int alignments, cons
       if (done) break;
     }
     if (!first) return nullptr;
+    // One design is one fix: the search over all variables may move only the one a single-
+    // variable search moves, and the same fix printed twice reads as two.
+    for (const DesignFix& listed : out)
+      if (listed.x == first->x) return &listed;
     out.push_back(std::move(*first));
     return &out.back();
   };

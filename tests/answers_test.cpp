@@ -230,6 +230,19 @@ TEST(Issue36SmallestFix, AGearFailingOnlyByItsAlignmentBandGetsAFixFromAnotherSt
   EXPECT_TRUE(constraints::assess_gear(fixed).feasible);
 }
 
+// Issue 36 item 15: one design is one fix. dct6 gear 4 with a 5 deg cone: the search over all
+// variables moves only the cone angle, as the cone angle's own search does; it was printed twice
+// ("all variables" and "cone_angle_deg alone") with the same --set line.
+TEST(Issue36SmallestFix, OneDesignIsListedOnce) {
+  const model::Case c = cases::load_case_file(test::bundled_case("dct6.toml"), {"gears.4.cone.angle_deg=5"}).gear(4);
+  const std::vector<design::DesignFix> fixes = design::check_fixes(c, {});
+  ASSERT_FALSE(fixes.empty());
+  ASSERT_TRUE(fixes.front().feasible);
+  for (std::size_t i = 0; i < fixes.size(); ++i)
+    for (std::size_t j = i + 1; j < fixes.size(); ++j)
+      EXPECT_NE(fixes[i].x, fixes[j].x) << "fixes " << i << " and " << j << " are one design";
+}
+
 // "No design within the bounds restores it" only where it is proven: dct6 gear 4 at -20 degC,
 // whose cold drag exceeds T_C,max even at the most favourable corner of the bounds.
 TEST(Issue36SmallestFix, NoFixIsSaidProvenOnlyWhereTheClosedFormsProveIt) {

@@ -11,6 +11,8 @@
 #include <filesystem>
 #include <poll.h>
 #include <pty.h>
+#include <cstdio>
+#include <sstream>
 #include <string>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -149,6 +151,27 @@ TEST(Progress, QuietSaysNothingButWarningsAndErrors) {
   EXPECT_NE(bad.err.find("cone.angle_deg=nan"), std::string::npos) << bad.err;
   const CliResult both = run_cli("--quiet --verbose sweep --param cone.angle_deg --values 7", dir);
   EXPECT_EQ(both.exit_code, 2) << both.err;
+  fs::remove_all(dir);
+}
+
+// Issue 36 item 15: the assumption screen learns of its confirmations as it goes; its count
+// never passes its total ("151 of 142 evaluations"), and the closing line has no "of".
+TEST(Progress, ACountNeverPassesItsTotal) {
+  const fs::path dir = scratch_dir("progress_growing");
+  const CliResult r = run_cli("assumptions --threads 1", dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  std::size_t lines = 0;
+  std::istringstream in(r.err);
+  for (std::string line; std::getline(in, line);) {
+    std::size_t done = 0, total = 0;
+    if (std::sscanf(line.c_str(), "assumptions: %zu of %zu evaluations", &done, &total) != 2) continue;
+    ++lines;
+    EXPECT_LE(done, total) << line;
+  }
+  EXPECT_GE(lines, 2u) << r.err;
+  const std::size_t last = r.err.rfind("assumptions: ");
+  ASSERT_NE(last, std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find(" of ", last), std::string::npos) << r.err.substr(last);
   fs::remove_all(dir);
 }
 
