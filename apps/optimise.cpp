@@ -126,12 +126,16 @@ std::vector<GearOptimum> optimise_study(const CommonOptions& options, const case
 }
 
 // What a resumed run must share with the interrupted one for its records to answer the same
-// points: the resolved case and every option that changes a solve's path.
-std::string resume_fingerprint(const cases::CaseSet& set, const OptimiseCliOptions& o) {
+// points: the resolved case and every option that changes a solve's path, as the typed options
+// have it (a default spelt out, `--algorithm cobyla`, is the same run as the default left out).
+std::string resume_fingerprint(const cases::CaseSet& set, const std::string& gear, const design::OptimiseOptions& o) {
   std::ostringstream os;
-  os << "syncopt optimise resume 1\ncase_sha256 " << report::provenance_of(set).case_sha256 << "\ngear " << o.gear << "\nsolver "
-     << o.solver << "\nalgorithm " << o.algorithm << "\ncones " << o.cones << "\nstarts " << o.starts << "\nseed " << o.seed
-     << "\nobjective " << o.objective << "\nalignments " << o.alignments << "\nmax_evaluations " << o.max_evaluations << "\n";
+  os << "syncopt optimise resume 2\ncase_sha256 " << report::provenance_of(set).case_sha256 << "\ngear " << gear << "\nsolver";
+  for (optim::Backend b : o.backends) os << " " << optim::name_of(b);
+  os << "\nalgorithm " << common::name_of(o.algorithm) << "\ncones";
+  for (int n : o.cone_counts) os << " " << n;
+  os << "\nstarts " << o.starts << "\nseed " << o.seed << "\nobjective " << common::name_of(o.objective) << "\nalignments "
+     << o.alignments << "\nmax_evaluations " << o.max_evaluations << "\n";
   return os.str();
 }
 
@@ -198,7 +202,7 @@ int run_optimise(const CommonOptions& options, const OptimiseCliOptions& o) {
   const cases::CaseSet set = load_cases(options);
   design::OptimiseOptions typed = typed_options(o);
   const design::Objective objective = typed.objective;
-  const std::string fingerprint = resume_fingerprint(set, o);
+  const std::string fingerprint = resume_fingerprint(set, o.gear, typed);
   std::map<std::string, optim::EvaluationReplay> replay;
   if (o.resume) {
     if (options.out_dir.empty()) throw OutputError("--resume continues the interrupted run in --out DIR; give --out DIR");

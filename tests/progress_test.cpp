@@ -252,7 +252,9 @@ TEST(Interruption, OptimiseKeepsItsEvaluationsAndResumeEndsAsAnUninterruptedRun)
   EXPECT_EQ(fifo.exit_code, 2) << fifo.err;
   EXPECT_NE(fifo.err.find("resume_gear4_nlopt_cones1.evaluations is not a regular file"), std::string::npos) << fifo.err;
 
-  const pid_t resumed = start(with({"--out", out.string(), "--resume"}), dir / "resumed.json", dir / "resumed_err.txt");
+  // The defaults spelt out are the same run (issue 36 item 15: `--algorithm cobyla` was refused).
+  const pid_t resumed = start(with({"--out", out.string(), "--resume", "--algorithm", "cobyla", "--seed", "1", "--starts", "1"}),
+                              dir / "resumed.json", dir / "resumed_err.txt");
   EXPECT_EQ(wait_exit(resumed), 0) << read_text(dir / "resumed_err.txt");
   EXPECT_NE(read_text(dir / "resumed_err.txt").find("resuming from " + std::to_string(recorded) + " recorded evaluations of 1 solves"),
             std::string::npos)
