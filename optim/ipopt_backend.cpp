@@ -18,7 +18,8 @@ using Ipopt::Number;
 // for it), limited-memory Hessian.
 class ScaledTnlp final : public Ipopt::TNLP {
  public:
-  ScaledTnlp(Recorder& rec, std::vector<double> u0) : rec_(rec), u0_(std::move(u0)) {}
+  ScaledTnlp(Recorder& rec, std::vector<double> u0, int max_evaluations)
+      : rec_(rec), u0_(std::move(u0)), max_evaluations_(static_cast<std::size_t>(max_evaluations)) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& style) override {
     n = rec_.n();
@@ -73,6 +74,15 @@ class ScaledTnlp final : public Ipopt::TNLP {
       return true;
     });
   }
+  // The evaluation budget, which Ipopt 3.11 cannot count (max_iter counts iterations, each of
+  // which costs a point, its n forward differences and any line-search trials): the solve stops
+  // after the iteration that leaves no room for another iteration's n + 1 evaluations.
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number, Number, Number, Number, Index,
+                             const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    const std::size_t used = rec_.start_evaluations();
+    stopped_for_budget_ = used + static_cast<std::size_t>(rec_.n()) + 1 > max_evaluations_;
+    return !stopped_for_budget_;
+  }
   void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* u, const Number*, const Number*, Index m,
                          const Number*, const Number* lambda, Number, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     status_ = status;
@@ -82,6 +92,7 @@ class ScaledTnlp final : public Ipopt::TNLP {
 
   Ipopt::SolverReturn status_ = Ipopt::INTERNAL_ERROR;
   std::vector<double> u_, lambda_;
+  bool stopped_for_budget_ = false;
 
  private:
   // No exception crosses into Ipopt: it is stored and the evaluation reported failed.
@@ -96,6 +107,7 @@ class ScaledTnlp final : public Ipopt::TNLP {
   }
   Recorder& rec_;
   std::vector<double> u0_;
+  std::size_t max_evaluations_; // the start's budget
 };
 
 std::mutex& ipopt_mutex() {
@@ -118,7 +130,9 @@ BackendOutcome ipopt_solve(Recorder& rec, const SolverOptions& options, const st
   // acceptable_tol. Five iterations there in a row end the search (the default 15 spent most
   // of the evaluations on dct6 chasing that noise; the optima moved by under 1e-6 relative).
   ok = opts->SetIntegerValue("acceptable_iter", 5) && ok;
-  ok = opts->SetIntegerValue("max_iter", std::max(10, options.max_evaluations / 5)) && ok;
+  // Every iteration evaluates at least once: the budget bounds the iterations (the callback
+  // above ends the solve within it).
+  ok = opts->SetIntegerValue("max_iter", std::max(1, options.max_evaluations)) && ok;
   ok = opts->SetNumericValue("max_cpu_time", 60.0) && ok;
   ok = opts->SetStringValue("mu_strategy", "adaptive") && ok;
   ok = opts->SetNumericValue("bound_relax_factor", 0.0) && ok; // stay inside the box the model accepts
@@ -129,7 +143,7 @@ BackendOutcome ipopt_solve(Recorder& rec, const SolverOptions& options, const st
     out.u = u0;
     return out;
   }
-  Ipopt::SmartPtr<ScaledTnlp> nlp = new ScaledTnlp(rec, u0);
+  Ipopt::SmartPtr<ScaledTnlp> nlp = new ScaledTnlp(rec, u0, options.max_evaluations);
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(nlp));
   if (rec.error) std::rethrow_exception(rec.error);
   out.u = nlp->u_.empty() ? u0 : nlp->u_;
@@ -137,6 +151,7 @@ BackendOutcome ipopt_solve(Recorder& rec, const SolverOptions& options, const st
   switch (status) {
     case Ipopt::Solve_Succeeded:
     case Ipopt::Solved_To_Acceptable_Level: out.status = SolveStatus::Converged; break;
+    case Ipopt::User_Requested_Stop: // the evaluation budget (intermediate_callback)
     case Ipopt::Maximum_Iterations_Exceeded:
     case Ipopt::Maximum_CpuTime_Exceeded: out.status = SolveStatus::IterationLimit; break;
     case Ipopt::Infeasible_Problem_Detected: out.status = SolveStatus::Infeasible; break;

@@ -11,14 +11,26 @@
 namespace syncopt::optim {
 namespace {
 
+// A start's evaluation budget as the record counts it: NLopt's maxeval counts objective calls,
+// not the forward differences of a gradient (SLSQP spent n + 1 evaluations per call).
+struct Budget {
+  std::size_t max = 0; ///< evaluations allowed
+  bool spent = false;
+};
+
 struct Context {
   Recorder* rec;
   int constraint = -1;
+  Budget* budget = nullptr; ///< the objective's context only
 };
 
 // Callbacks never let an exception into NLopt: it is stored and the run forced to stop.
 double objective(unsigned n, const double* u, double* grad, void* data) {
   auto* ctx = static_cast<Context*>(data);
+  if (ctx->budget && ctx->rec->start_evaluations() + 1 + (grad ? n : 0) > ctx->budget->max) {
+    ctx->budget->spent = true; // the point and its differences would pass the budget
+    throw nlopt::forced_stop();
+  }
   try {
     const PointValues& v = ctx->rec->at(u);
     if (!v.ok) return HUGE_VAL;
@@ -59,7 +71,7 @@ std::mutex& global_rng_mutex() {
   return m;
 }
 
-BackendOutcome run(nlopt::opt& opt, Recorder& rec, std::vector<double> u) {
+BackendOutcome run(nlopt::opt& opt, Recorder& rec, std::vector<double> u, const Budget& budget) {
   BackendOutcome out;
   double f = 0;
   try {
@@ -70,8 +82,8 @@ BackendOutcome run(nlopt::opt& opt, Recorder& rec, std::vector<double> u) {
     out.status = SolveStatus::Converged;
     out.message = "roundoff limited (x usable)";
   } catch (const nlopt::forced_stop&) {
-    out.status = SolveStatus::Failed;
-    out.message = "forced stop";
+    out.status = budget.spent ? SolveStatus::IterationLimit : SolveStatus::Failed;
+    out.message = budget.spent ? "evaluation budget spent" : "forced stop";
   } catch (const std::exception& e) {
     out.status = SolveStatus::Failed;
     out.message = e.what();
@@ -91,7 +103,8 @@ BackendOutcome nlopt_solve(Recorder& rec, const SolverOptions& options, const st
   const unsigned n = static_cast<unsigned>(rec.n());
   std::vector<Context> contexts(rec.m(), Context{&rec});
   for (int i = 0; i < rec.m(); ++i) contexts[i].constraint = i;
-  Context obj{&rec};
+  Budget budget{static_cast<std::size_t>(std::max(1, options.max_evaluations))};
+  Context obj{&rec, -1, &budget};
   const std::vector<double> lo(n, 0.0), hi(n, 1.0);
   std::vector<double> start = u0;
 
@@ -103,10 +116,11 @@ BackendOutcome nlopt_solve(Recorder& rec, const SolverOptions& options, const st
     global.set_upper_bounds(hi);
     global.set_min_objective(objective, &obj);
     add_constraints(global, contexts, options.feasibility_tolerance);
-    global.set_maxeval(4 * options.max_evaluations);
+    // The start's budget shared: four fifths to the global search, the rest to the polish.
+    global.set_maxeval(std::max(1, 4 * options.max_evaluations / 5));
     global.set_population(20 * (n + 1));
-    BackendOutcome g = run(global, rec, start);
-    if (g.status == SolveStatus::Failed) return g;
+    BackendOutcome g = run(global, rec, start, budget);
+    if (g.status == SolveStatus::Failed || budget.spent) return g;
     start = g.u; // ISRES never converges on xtol: polish locally
   }
   nlopt::opt local(local_algorithm(options.algorithm), n);
@@ -115,9 +129,9 @@ BackendOutcome nlopt_solve(Recorder& rec, const SolverOptions& options, const st
   local.set_min_objective(objective, &obj);
   add_constraints(local, contexts, options.feasibility_tolerance);
   local.set_xtol_rel(options.relative_tolerance);
-  local.set_maxeval(options.max_evaluations);
+  local.set_maxeval(options.max_evaluations); // the budget above stops it first where differences count
   if (local.get_algorithm() == nlopt::LN_COBYLA) local.set_initial_step(0.1);
-  return run(local, rec, start);
+  return run(local, rec, start, budget);
 }
 
 std::string nlopt_version() {

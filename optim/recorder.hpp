@@ -32,7 +32,14 @@ class Recorder {
   /// Gradient of constraint i w.r.t. the scaled variables: analytic when the problem has one.
   void constraint_gradient(int i, const double* u, double* grad);
 
-  void begin_start(int start) { start_ = start; }
+  /// A new start; the first start's count includes the first point, evaluated before it begins
+  /// (to scale the objective).
+  void begin_start(int start) {
+    start_ = start;
+    start_first_ = start == 0 ? 0 : record_.size();
+  }
+  /// The evaluations recorded since the current start began: what its budget counts.
+  std::size_t start_evaluations() const { return record_.size() - start_first_; }
   const std::vector<Evaluation>& record() const { return record_; }
   bool feasible(const PointValues& v) const;
   double objective_scale() const { return objective_scale_; }
@@ -58,6 +65,7 @@ class Recorder {
   std::vector<Cached> cache_; ///< most recent last
   static constexpr std::size_t kCacheSize = 16;
   int start_ = 0;
+  std::size_t start_first_ = 0;
   double objective_scale_ = 1;
   double best_feasible_ = std::numeric_limits<double>::quiet_NaN(); ///< for SolverOptions::progress
   std::vector<Evaluation> record_;

@@ -98,6 +98,20 @@ TEST_P(AnalyticProblems, AnUnevaluableRegionIsAReportedOutcome) {
   EXPECT_GE(r.values.objective, 0.58 - 1e-9);
 }
 
+// --max-evaluations bounds each start (issue 36 item 15: Ipopt's 10 ran 56, its max_iter a fifth
+// of the budget with an iteration costing a point and its differences; ISRES ran five times it).
+TEST_P(AnalyticProblems, KeepsTheEvaluationBudget) {
+  for (int budget : {7, 12, 40}) {
+    Quadratic p(4.5, 4.5, false);
+    SolverOptions o = options_for(GetParam());
+    o.max_evaluations = budget;
+    const SolveResult r = solve(p, o);
+    EXPECT_LE(r.evaluations, budget) << r.message;
+    EXPECT_GE(r.evaluations, std::min(budget, 4)) << r.message; // it did search
+    EXPECT_EQ(r.evaluations, static_cast<int>(r.record.size()));
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Optim, AnalyticProblems,
                          ::testing::Values(Method{"nlopt", "cobyla", 1e-4}, Method{"nlopt", "slsqp", 1e-4},
                                            Method{"nlopt", "isres", 1e-3},
