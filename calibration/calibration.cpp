@@ -1,6 +1,7 @@
 #include "calibration/calibration.hpp"
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -432,6 +433,22 @@ std::unique_ptr<CalibrationProblem> Calibration::problem_for(const std::vector<F
           throw std::invalid_argument("--fit " + f.key + ": " + e.location + " sets it for one trace ('" + o +
                                       "'); a fitted value is shared by all");
       }
+    // One fitted value replaces the key in every gear the traces drive: where the case gives
+    // those gears different values (dct6's cone.mean_diameter_mm: 100 mm in gear 1, 95 mm in
+    // gear 4) that would erase a difference the case states, without a word.
+    std::map<int, double> per_gear;
+    for (const TraceEntry& e : manifest_.traces) {
+      const int g = e.gear.value_or(base.default_gear);
+      model::Case gear_case = base.gear(g); // KeySpec::si reads through a non-const accessor
+      if (const std::optional<double> v = spec.si(gear_case)) per_gear[g] = (*v - spec.offset) / spec.scale;
+    }
+    if (std::any_of(per_gear.begin(), per_gear.end(), [&](const auto& g) { return g.second != per_gear.begin()->second; })) {
+      std::string values;
+      for (const auto& [g, v] : per_gear) values += (values.empty() ? "" : ", ") + ("gear " + std::to_string(g) + ": ") + common::shortest_number(v) + " " + std::string(spec.unit);
+      throw std::invalid_argument("--fit " + f.key + ": the case gives it per gear (" + values +
+                                  ") and the traces drive those gears; one fitted value would replace each gear's. Fit it with the traces "
+                                  "of one gear at a time (the manifest's `gear`)");
+    }
     const std::optional<double> si = spec.si(start_case);
     if (!si) throw std::invalid_argument("--fit " + f.key + ": the case does not give it; set a start value with --set " + f.key + "=...");
     optim::Variable v;

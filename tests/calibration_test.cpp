@@ -631,6 +631,22 @@ TEST(CalibrationInput, ATracesPerGearSetOfTheFittedKeyAndANoiseBelowAnyTransduce
   expect_refused(run_on("noise_tiny", good_csv(), tiny), "trace[1].noise.slip_rad_s", "1e-300 is outside the accepted range (1e-12, 1e+09]");
 }
 
+// Issue 36 item 11: a key the case gives per gear, fitted to traces of gears that differ in it
+// (dct6's cone.mean_diameter_mm: 100 mm in gear 1, 95 mm in gear 4), would replace both with one
+// value without a word: refused, naming each gear's value.
+TEST(CalibrationInput, AKeyTheCaseGivesPerGearIsNotFittedAcrossGearsThatDiffer) {
+  const fs::path dir = test::scratch_dir("calibration_input_per_gear");
+  test::write_text(dir / "a.csv", good_csv());
+  test::write_text(dir / "manifest.toml", "[[trace]]\nfile = \"a.csv\"\ngear = 1\n[[trace]]\nfile = \"a.csv\"\ngear = 4\n");
+  const std::string dct6 = std::string(SYNCOPT_CASES_DIR) + "/dct6.toml";
+  const auto r = test::run_cli("--case '" + dct6 + "' calibrate --fit cone.mean_diameter_mm --traces '" + (dir / "manifest.toml").string() +
+                                   "' --out '" + (dir / "out").string() + "'",
+                               dir);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--fit cone.mean_diameter_mm: the case gives it per gear (gear 1: 100 mm, gear 4: 95 mm)"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 TEST(CalibrationInput, AManifestOfMoreThan64TracesIsRefused) {
   std::string many;
   for (int i = 0; i < 65; ++i) many += "[[trace]]\nfile = 'bad.csv'\n";
