@@ -112,6 +112,10 @@ std::vector<GearOptimum> optimise_study(const CommonOptions& options, const case
       else note << std::fixed << std::setprecision(2) << best_s * 1e3 << " ms";
       bar.advance(0, note.str());
     };
+  // After the solves, the re-check and the rounding's grid points: each a whole scope, seconds on a large envelope.
+  progress.finishing = [&bar](int gear, optim::Backend b, const std::string& what) {
+    bar.advance(0, "gear " + std::to_string(gear) + " " + std::string(optim::name_of(b)) + ": " + what);
+  };
   // The objective is an engagement time (design, mean or worst): said in ms, as the progress lines say it.
   progress.done = [&bar, objective = cli.objective](const GearOptimum& g) {
     const optim::SolveResult& r = g.result;

@@ -104,7 +104,12 @@ std::vector<std::string> failing_with_margins(const constraints::GearAssessment&
 } // namespace
 
 GearOptimum optimise_gear(const model::Case& c, optim::Backend backend, const optim::SolverOptions& base_options,
-                          const std::vector<int>& cone_counts, Objective objective, int alignments, const OptimiseOptions* o) {
+                          const std::vector<int>& cone_counts, Objective objective, int alignments, const OptimiseOptions* o,
+                          const std::function<void(const std::string& what)>& finishing) {
+  const auto step = [&](const std::string& what) {
+    if (base_options.cancel) base_options.cancel->throw_if_cancelled();
+    if (finishing) finishing(what);
+  };
   GearOptimum best;
   best.gear = c.gear.number;
   best.backend = backend;
@@ -114,6 +119,7 @@ GearOptimum optimise_gear(const model::Case& c, optim::Backend backend, const op
   for (int n : cone_counts) {
     auto problem = std::make_unique<SynchroniserProblem>(c, n, objective, alignments);
     if (n == c.cone.count) {
+      step("checking the case's design");
       best.baseline_objective_s = problem->start_evaluation().objective_s, have_baseline = true;
       const constraints::GearAssessment a = problem->evaluator().recheck(problem->start_evaluation());
       best.baseline_feasible = a.feasible;
@@ -139,6 +145,7 @@ GearOptimum optimise_gear(const model::Case& c, optim::Backend backend, const op
     }
   }
   if (!have_baseline) { // the case's own cone count was not among those solved
+    step("checking the case's design");
     const DesignEvaluator own(c, objective, alignments);
     const DesignEvaluation e = own.evaluate(c);
     best.baseline_objective_s = e.objective_s;
@@ -148,9 +155,12 @@ GearOptimum optimise_gear(const model::Case& c, optim::Backend backend, const op
   }
   // Re-check the optimum (never trust a solver's own report): every constraint as reported, over the full drag
   // map, with the same engagements the optimiser evaluated.
+  step("re-checking the optimum");
   best.evaluation = kept->evaluator().evaluate(best.design);
   best.recheck_feasible = kept->evaluator().recheck(best.evaluation).feasible;
-  best.rounded = round_to_manufacturable(*kept, best.result.x);
+  best.rounded = round_to_manufacturable(*kept, best.result.x, base_options.cancel, [&](int k, int n) {
+    if (finishing) finishing("rounding to the manufacturing grid, point " + std::to_string(k) + " of " + std::to_string(n));
+  });
   best.rounded_design = kept->design(best.rounded.x);
   return best;
 }
@@ -204,7 +214,13 @@ std::vector<GearOptimum> optimise_gears(const std::vector<const model::Case*>& g
     const std::vector<int> counts = o.cone_counts.empty() ? std::vector<int>{job.c->cone.count} : o.cone_counts;
     try {
       if (o.cancel) o.cancel->throw_if_cancelled();
-      results[i] = optimise_gear(*job.c, job.backend, job_options, counts, o.objective, o.alignments, &o);
+      std::function<void(const std::string&)> finishing;
+      if (progress.finishing)
+        finishing = [&](const std::string& what) {
+          std::lock_guard<std::mutex> hold(lock);
+          progress.finishing(job.c->gear.number, job.backend, what);
+        };
+      results[i] = optimise_gear(*job.c, job.backend, job_options, counts, o.objective, o.alignments, &o, finishing);
     } catch (const parallel::Cancelled&) {
       if (!o.keep_finished) throw;
       results[i].gear = job.c->gear.number;

@@ -87,8 +87,12 @@ struct GearOptimum {
 
 /// One gear with one back end over `cone_counts`, re-checked and rounded.
 /// `o`'s recorded and replay, if given, are passed to each cone count's solve under its key.
+/// `options.cancel` is looked at between the steps after the solves too (the re-check and each
+/// grid point of the rounding, each an evaluation of the whole scope); `finishing(what)`, if
+/// given, is told which of those steps begins.
 GearOptimum optimise_gear(const model::Case& c, optim::Backend backend, const optim::SolverOptions& options,
-                          const std::vector<int>& cone_counts, Objective objective, int alignments, const OptimiseOptions* o = nullptr);
+                          const std::vector<int>& cone_counts, Objective objective, int alignments, const OptimiseOptions* o = nullptr,
+                          const std::function<void(const std::string& what)>& finishing = {});
 
 /// What optimise_gears tells while it works, if given: a job starting, a job's progress (every
 /// 0.25 s: evaluations, best feasible objective or NaN), a job done. Called under one lock.
@@ -96,6 +100,8 @@ struct OptimiseProgress {
   std::function<void(int gear, optim::Backend)> started;
   std::function<void(int gear, optim::Backend, int evaluations, double best_feasible_s)> working;
   std::function<void(const GearOptimum&)> done;
+  /// After a job's solves: the step of its re-check and rounding that begins ("re-checking the optimum").
+  std::function<void(int gear, optim::Backend, const std::string& what)> finishing;
 };
 
 /// Every gear with every back end of `o`, jobs on `threads` workers (threads inside each job for

@@ -7,13 +7,16 @@
 
 namespace syncopt::design {
 
-RoundedDesign round_to_manufacturable(const SynchroniserProblem& problem, const std::vector<double>& x) {
+RoundedDesign round_to_manufacturable(const SynchroniserProblem& problem, const std::vector<double>& x, const parallel::CancelToken* cancel,
+                                      const std::function<void(int k, int n)>& corner_started) {
   const auto& table = model::design_variables();
   const std::vector<optim::Variable> variables = problem.variables();
   RoundedDesign best;
   bool have = false;
   // Every combination of the grid point below and above each variable (16), inside the bounds.
   for (int corner = 0; corner < (1 << kGeometryVariables); ++corner) {
+    if (cancel) cancel->throw_if_cancelled(); // each point re-checks the whole scope: seconds on a large envelope
+    if (corner_started) corner_started(corner + 1, 1 << kGeometryVariables);
     std::vector<double> candidate = x;
     for (int i = 0; i < kGeometryVariables; ++i) {
       const double step = table[static_cast<std::size_t>(i)].manufacturing_step;

@@ -4,9 +4,11 @@
 // fastest one that the re-check still passes; an optimum on a constraint boundary (the cone angle
 // on the lock limit) rounds to the side that keeps the margin.
 
+#include <functional>
 #include <vector>
 
 #include "design/synchroniser_problem.hpp"
+#include "parallel/cancellation.hpp"
 
 namespace syncopt::design {
 
@@ -16,6 +18,10 @@ struct RoundedDesign {
   bool feasible = false;       ///< re-checked; false: no grid point around the optimum passes
 };
 
-RoundedDesign round_to_manufacturable(const SynchroniserProblem& problem, const std::vector<double>& x);
+/// `cancel`, if given, is looked at before each grid point (parallel::Cancelled); `corner(k, n)`,
+/// if given, is told before grid point k of n is evaluated.
+RoundedDesign round_to_manufacturable(const SynchroniserProblem& problem, const std::vector<double>& x,
+                                      const parallel::CancelToken* cancel = nullptr,
+                                      const std::function<void(int k, int n)>& corner = {});
 
 } // namespace syncopt::design

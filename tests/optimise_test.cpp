@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "design/gear_optimum.hpp"
 #include "design/synchroniser_problem.hpp"
 #include "cases/case_loader.hpp"
 #include "constraints/assessment.hpp"
@@ -87,6 +88,29 @@ TEST_F(DefaultGear, NoFeasibleGridPointIsBetter) {
   ASSERT_TRUE(std::isfinite(best_grid)); // the grid has feasible points
   EXPECT_LE(nlopt_->values.objective, best_grid * 1.005);
   EXPECT_LE(ipopt_->values.objective, best_grid * 1.005);
+}
+
+// Issue 36 item 14: Ctrl-C after the solves (the re-check and the rounding's 16 grid points, each
+// a whole scope: 78 s on a 2,040-point envelope) ended the job anyway; the token is looked at
+// before each of those steps, and each is said as it begins.
+TEST(Optimise, ACancelAfterTheSolvesStopsBeforeTheNextStep) {
+  for (const std::string stop_at : {"re-checking the optimum", "rounding to the manufacturing grid, point 3 of 16"}) {
+    parallel::CancelToken token;
+    optim::SolverOptions o;
+    o.max_evaluations = 40;
+    o.cancel = &token;
+    std::vector<std::string> said;
+    const auto finishing = [&](const std::string& what) {
+      said.push_back(what);
+      if (what == stop_at) token.cancel();
+    };
+    EXPECT_THROW(design::optimise_gear(fourth_gear(), optim::Backend::NLopt, o, {1}, design::Objective::Design, 2, nullptr, finishing),
+                 parallel::Cancelled)
+        << stop_at;
+    ASSERT_FALSE(said.empty());
+    EXPECT_EQ(said.front(), "checking the case's design");
+    EXPECT_EQ(said.back(), stop_at) << "nothing begins after the cancel";
+  }
 }
 
 TEST(Optimise, SameSeedAndAnyThreadCountGiveTheSameResult) {
