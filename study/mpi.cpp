@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <stdexcept>
@@ -104,6 +105,15 @@ std::string mpi_start_problem() {
   if (::access(dir.c_str(), W_OK | X_OK) != 0)
     return "the temporary directory " + dir + (tmpdir ? " (TMPDIR)" : "") + " is not writable; Open MPI keeps its session files "
            "there: set TMPDIR to a writable directory";
+  // Open MPI's PMIx keeps its data store in files of about 4 MiB (measured: `ulimit -f 4000`
+  // fails, 4500 starts); under a smaller file size limit MPI_Init dies on SIGXFSZ with its own
+  // text. Twice that is asked for.
+  constexpr rlim_t kSessionFileBytes = rlim_t{8} << 20;
+  struct rlimit limit {};
+  if (::getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY && limit.rlim_cur < kSessionFileBytes)
+    return "the file size limit (ulimit -f " + std::to_string(limit.rlim_cur / 1024) + ", in KiB) is below the " +
+           std::to_string(kSessionFileBytes / 1024) + " KiB Open MPI's session files need; raise it (ulimit -f " +
+           std::to_string(kSessionFileBytes / 1024) + " or more) or remove it (ulimit -f unlimited)";
   return "";
 }
 

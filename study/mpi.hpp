@@ -31,8 +31,8 @@ class MpiSession {
 /// Rank 0's `text` on every rank (a collective call: every rank makes it).
 std::string broadcast_from_first_rank(const MpiSession& session, const std::string& text);
 
-/// Why Open MPI could not start here (its session directory needs a writable TMPDIR), in our
-/// words; empty when it can. Checked before MPI_Init, which would end the process with its own text.
+/// Why Open MPI could not start here (its session directory needs a writable TMPDIR, its
+/// session files a file size limit of 8 MiB or more), in our words; empty when it can. Checked before MPI_Init, which would end the process with its own text.
 std::string mpi_start_problem();
 
 /// Rank 0's view of ranks 1..n-1, for run_study.

@@ -313,6 +313,18 @@ TEST(Issue20StudyMpi, RanksOfAnotherStudyAreRefused) {
   EXPECT_EQ(WEXITSTATUS(s2), 2); // before: 1, with only Open MPI's text
   EXPECT_NE(read_text(dir / "e2.txt").find("does not exist; Open MPI keeps its session files there"), std::string::npos)
       << read_text(dir / "e2.txt");
+  // Under a file size limit too small for Open MPI's session files (issue 36 item 14: exit 1
+  // with 16 lines of PMIx text after SIGXFSZ).
+  const std::string small = "bash -c \"ulimit -f 1000; '" + std::string(SYNCOPT_EXE) + "' " + study.substr(0, study.find("--out")) + "--out '" +
+                            (dir / "f").string() + "' 2>'" + (dir / "e3.txt").string() + "'\"";
+  const int s3 = std::system(small.c_str());
+  ASSERT_TRUE(WIFEXITED(s3));
+  EXPECT_EQ(WEXITSTATUS(s3), 2) << read_text(dir / "e3.txt");
+  EXPECT_NE(read_text(dir / "e3.txt").find("study: the file size limit (ulimit -f 1000, in KiB) is below the 8192 KiB Open MPI's session files need"),
+            std::string::npos)
+      << read_text(dir / "e3.txt");
+  EXPECT_EQ(read_text(dir / "e3.txt").find("PMIX"), std::string::npos) << read_text(dir / "e3.txt");
+  EXPECT_FALSE(fs::exists(dir / "f"));
   fs::remove_all(dir);
 }
 #endif
