@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <set>
@@ -31,6 +32,75 @@ TEST(Outputs, WhatifOutWritesItsResults) {
   const nlohmann::json j = nlohmann::json::parse(test::read_text(std::filesystem::path(out) / "whatif.json"));
   ASSERT_EQ(j["gears"].size(), 1u);
   EXPECT_EQ(j["gears"][0]["gear"], 4);
+}
+
+// The key shape the README's table writes, `{a, b: [{c, d?}]}` (`?`: not always present), as
+// nested key sets; parsed from the table's row for a file.
+struct Shape {
+  std::map<std::string, Shape> keys; // a key and the shape of its object (or its list's objects)
+  std::set<std::string> optional;
+};
+
+Shape parse_shape(const std::string& text, std::size_t& at) {
+  Shape s;
+  auto skip = [&] {
+    while (at < text.size() && (text[at] == ' ' || text[at] == '[' || text[at] == ']')) ++at;
+  };
+  skip();
+  EXPECT_EQ(text[at], '{') << text.substr(at);
+  ++at;
+  while (at < text.size()) {
+    skip();
+    if (text[at] == '}') return ++at, s;
+    std::string key;
+    while (at < text.size() && (std::isalnum(static_cast<unsigned char>(text[at])) || text[at] == '_')) key += text[at++];
+    if (text[at] == '?') s.optional.insert(key), ++at;
+    Shape inner;
+    if (text[at] == ':') {
+      ++at;
+      inner = parse_shape(text, at);
+      skip();
+    }
+    s.keys[key] = inner;
+    if (text[at] == ',') ++at;
+  }
+  return s;
+}
+
+// Every key the README names is in the JSON (unless optional), and every key of the JSON is in
+// the README (provenance is said once for every file).
+void expect_shape(const Shape& readme, const nlohmann::json& j, const std::string& where) {
+  const nlohmann::json& object = j.is_array() ? (j.empty() ? nlohmann::json::object() : j.back()) : j;
+  if (!object.is_object() || object.empty()) return;
+  for (const auto& [key, inner] : readme.keys) {
+    if (!object.contains(key)) {
+      EXPECT_TRUE(readme.optional.count(key)) << where << "." << key << ": in the README, not in the file";
+      continue;
+    }
+    if (!inner.keys.empty()) expect_shape(inner, object.at(key), where + "." + key);
+  }
+  for (const auto& [key, value] : object.items()) {
+    if (key == "provenance") continue;
+    EXPECT_TRUE(readme.keys.count(key)) << where << "." << key << ": in the file, not in the README";
+  }
+}
+
+// Issue 36 item 15: the README's whatif.json fields differed from the file's.
+TEST(Outputs, TheReadmeSaysTheFieldsOfWhatifJson) {
+  const std::string readme = test::read_text(std::filesystem::path(SYNCOPT_SOURCE_DIR) / "README.md");
+  const std::size_t row = readme.find("| `whatif.txt`, `whatif.json` (`whatif`) |");
+  ASSERT_NE(row, std::string::npos);
+  std::size_t at = readme.find("`{", row) + 1;
+  const Shape shape = parse_shape(readme, at);
+  const auto dir = test::scratch_dir("whatif_shape");
+  const std::string out = (dir / "w").string();
+  // A 5 deg cone fails at both temperatures and is fixable: every field is there.
+  const test::CliResult r = test::run_cli("--set cone.angle_deg=5 whatif --oil-temp 40,20 --out '" + out + "'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(test::read_text(std::filesystem::path(out) / "whatif.json"));
+  ASSERT_FALSE(j.at("gears").at(0).at("fixes").empty());
+  expect_shape(shape, j, "whatif.json");
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Outputs, SweepCsvNamesItsKeyAndEachFailuresCause) {
