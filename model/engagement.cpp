@@ -6,6 +6,8 @@
 
 #include "model/engagement.hpp"
 
+#include "parallel/cancellation.hpp"
+
 #include <algorithm>
 #include <initializer_list>
 #include <limits>
@@ -977,6 +979,8 @@ struct EngagementSimulator::Impl final : OdeSystem {
   void run() {
     while (st.mode != Mode::Done) {
       if (over_budget()) return;
+      if ((st.steps & 31) == 0) parallel::Abandonment::throw_if_requested(); // a relaxed load each 32 steps
+
       if (st.at_gear_chamfers) return;
       if (leg_is_empty()) continue;
       ++st.steps;

@@ -73,8 +73,13 @@ struct ProgressCount {
   std::atomic<std::size_t> done{0};
   std::size_t total = 0;
 };
+// Each Ctrl-C that abandoned the work in progress (parallel::Abandonment), counted: a call that
+// ran while one happened returns nothing computed then, even when the Ctrl-C was not its own.
+std::atomic<unsigned long> abandonments{0};
+
 void run_interruptibly(std::size_t n, int workers, const std::function<void(std::size_t)>& job,
                        parallel::CancelToken* token = nullptr, const py::object& progress = py::none(), ProgressCount* counted = nullptr) {
+  const unsigned long abandoned_before = abandonments.load();
   std::atomic<std::size_t> next{0}, done{0};
   std::atomic<bool> cancelled{false};
   std::atomic<std::size_t> running{0};
@@ -124,18 +129,25 @@ void run_interruptibly(std::size_t n, int workers, const std::function<void(std:
         if (stop) {
           interrupted = true, cancelled = true;
           if (token) token->cancel(); // a long item (a solve) stops at its next evaluation
+          // An item without a token (a report's gear, a window's grid) ends at its simulation's
+          // next steps; whatever any call computes meanwhile is discarded.
+          ++abandonments;
+          parallel::Abandonment::request();
         }
       }
       lock.lock();
     }
   }
   for (std::thread& t : pool) t.join();
+  if (interrupted) parallel::Abandonment::clear();
   if (pool.empty() && !interrupted) { // no thread at all: this one works, and signals wait for it
     py::gil_scoped_release free;
     running = 1;
     worker();
   }
   if (interrupted) throw py::error_already_set();
+  if (abandonments.load() != abandoned_before)
+    throw std::runtime_error("interrupted: a Ctrl-C in another call abandoned the simulations this one ran; call it again");
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
   if (!progress.is_none()) {
@@ -152,6 +164,14 @@ std::string override_text(const py::handle& value) {
   if (py::isinstance<py::bool_>(value)) return value.cast<bool>() ? "true" : "false";
   if (py::isinstance<py::int_>(value) || py::isinstance<py::float_>(value)) return py::repr(value).cast<std::string>();
   if (py::isinstance<py::str>(value)) return value.cast<std::string>();
+  // NumPy's scalars (numpy.int64, numpy.float32), as the Python numbers they stand for: a whole
+  // number through __index__, any other real number through __float__.
+  if (py::type::of(value).attr("__name__").cast<std::string>() == "bool_") return PyObject_IsTrue(value.ptr()) == 1 ? "true" : "false";
+  if (PyIndex_Check(value.ptr())) return py::repr(py::reinterpret_steal<py::object>(PyNumber_Index(value.ptr()))).cast<std::string>();
+  if (py::hasattr(value, "__float__") && !py::isinstance<py::sequence>(value)) {
+    const py::float_ real(py::reinterpret_borrow<py::object>(value));
+    if (value.equal(real)) return py::repr(real).cast<std::string>(); // not a complex number's real part
+  }
   if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
     std::string out = "[";
     bool first = true;
@@ -242,13 +262,17 @@ std::vector<const model::Case*> gears_of(const cases::CaseSet& set, std::optiona
 }
 
 // Oil temperatures [degC] to kelvin, each finite and in the CLI's --oil-temp range.
+// The list as --oil-temp's: each in range, none twice (0 and -0 are one), at most
+// cases::kMaxListElements; the same words.
 std::vector<double> temperatures_k(const std::vector<double>& temps_c) {
+  if (temps_c.empty()) return {};
+  std::string text;
+  for (double t : temps_c) text += (text.empty() ? "" : ",") + py::repr(py::float_(t)).cast<std::string>();
+  std::vector<double> checked;
+  if (const std::string error = cases::check_number_list("oil_temps_c", text, cases::kOilTemperatures, &checked); !error.empty())
+    throw py::value_error(error);
   std::vector<double> out;
-  for (double t : temps_c) {
-    const std::string error = cases::check_number("oil_temps_c", py::repr(py::float_(t)).cast<std::string>(), cases::kOilTemperatures);
-    if (!error.empty()) throw py::value_error(error);
-    out.push_back(t + model::kCelsiusToKelvin);
-  }
+  for (double t : checked) out.push_back(t + model::kCelsiusToKelvin);
   return out;
 }
 

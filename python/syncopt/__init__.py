@@ -168,7 +168,7 @@ class Case:
         >>> "angle_deg = 7" in syncopt.load_case().to_toml()
         True
         """
-        return self._core.to_toml(gear)
+        return self._core.to_toml(_gear(gear))
 
     def __getitem__(self, key: str) -> Any:
         if not isinstance(key, str):
@@ -203,6 +203,33 @@ class Case:
     def __repr__(self) -> str:
         extra = f", overrides={self.overrides!r}" if self.overrides else ""
         return f"<syncopt.Case {self.source}, gears {self.gears}{extra}>"
+
+    def __getattr__(self, name: str) -> Any:
+        # Only reached for a slot never filled: a Case made by Case.__new__, not by load_case.
+        if name in Case.__slots__:
+            raise TypeError("this Case was not made by syncopt.load_case or Case.with_overrides (Case.__new__ leaves it empty)")
+        raise AttributeError(f"'Case' object has no attribute {name!r}")
+
+    def __copy__(self) -> "Case":
+        return Case(self._core, self.path, self.overrides)
+
+    def __deepcopy__(self, memo: dict) -> "Case":
+        import copy
+
+        return Case(self._core, self.path, copy.deepcopy(self.overrides, memo))  # the resolved case is never changed: shared
+
+    def __reduce__(self) -> tuple:
+        # Pickled as the file and the overrides, loaded again where it is unpickled (another
+        # process): refused there if the file no longer resolves to the same case.
+        return (_case_from_pickle, (self.path, self.overrides, self.provenance["case_sha256"]))
+
+
+def _case_from_pickle(path: str, overrides: dict, case_sha256: str) -> Case:
+    case = load_case(path, overrides)
+    if case.provenance["case_sha256"] != case_sha256:
+        raise ValueError(f"{path} has changed since the case was pickled (its resolved case's SHA-256 was {case_sha256}, "
+                         f"is {case.provenance['case_sha256']}); load it again with syncopt.load_case")
+    return case
 
 
 class Result(Mapping):
@@ -343,6 +370,31 @@ def _path_text(path: Optional[PathLike], what: str) -> str:
     return text
 
 
+
+def _whole(name: str, value: Any, low: int, high: int = 2**31 - 1) -> int:
+    """An int argument as the command line's option takes it: any whole number (numpy.int64
+    too), never a bool or a float, in [low, high] (the core checks the option's own range where
+    it has one); else the error says which argument and why."""
+    import numbers
+
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise TypeError(f"{name} must be a whole number (int), not {type(value).__name__} {value!r}")
+    whole = int(value)
+    if not low <= whole <= high:
+        raise ValueError(f"{name} {whole} is outside [{low}, {high}]")
+    return whole
+
+
+def _gear(gear: Any) -> Optional[int]:
+    """gear=None (the default gear, or every gear) or a gear number."""
+    return None if gear is None else _whole("gear", gear, -2**31)  # the case says which gears it has
+
+
+def _threads(threads: Any) -> int:
+    """threads=0: all cores."""
+    return _whole("threads", threads, -2**31)  # the core says the range, as --threads does
+
+
 def _core_case(case: Case, what: str = "case") -> Any:
     if not isinstance(case, Case):
         raise TypeError(f"{what} must be a syncopt.Case (syncopt.load_case(path)), not {type(case).__name__}")
@@ -475,7 +527,7 @@ def simulate(case: Case, gear: Optional[int] = None, alignment_rad: Optional[flo
     >>> e.outcome, [p["name"] for p in e.phases][:3]
     ('engaged', ['pressure_build_up', 'first_free_travel', 'synchronisation'])
     """
-    return Engagement(_core.simulate(_core_case(case), gear, alignment_rad, trace))
+    return Engagement(_core.simulate(_core_case(case), _gear(gear), alignment_rad, trace))
 
 
 def simulate_batch(case: Union[Case, PathLike, None] = None, overrides: Optional[Mapping[str, Any]] = None,
@@ -520,7 +572,7 @@ def simulate_batch(case: Union[Case, PathLike, None] = None, overrides: Optional
     base = _case_or_path(case)
 
     def call(update: Any) -> list:
-        return _core.simulate_batch(base, dict(overrides or {}), list(variants), gear, threads, update)
+        return _core.simulate_batch(base, dict(overrides or {}), list(variants), _gear(gear), _threads(threads), update)
 
     return [Engagement(r) for r in _with_progress(progress, "simulate_batch", call)]
 
@@ -569,7 +621,7 @@ def sweep(case: Union[Case, PathLike, None], param: str, values: Sequence[Any], 
     base = _case_or_path(case)
 
     def call(update: Any) -> Any:
-        return _core.sweep(base, param, list(values), {}, gear, threads, update)
+        return _core.sweep(base, param, list(values), {}, _gear(gear), _threads(threads), update)
 
     return Sweep(_with_progress(progress, "sweep", call))
 
@@ -602,7 +654,7 @@ def check(case: Case, gear: Optional[int] = None, oil_temps_c: Sequence[float] =
     >>> [g.feasible for g in syncopt.check(syncopt.load_case())]
     [True]
     """
-    return [Result(g) for g in _core.check(_core_case(case), gear, list(oil_temps_c), threads)]
+    return [Result(g) for g in _core.check(_core_case(case), _gear(gear), list(oil_temps_c), _threads(threads))]
 
 
 def drag_map(case: Case, gear: Optional[int] = None, oil_temps_c: Sequence[float] = (), speeds: int = 50) -> list:
@@ -628,7 +680,7 @@ def drag_map(case: Case, gear: Optional[int] = None, oil_temps_c: Sequence[float
     >>> len(syncopt.drag_map(syncopt.load_case("cases/dct6.toml"), gear=4, speeds=5)) > 0
     True
     """
-    return [Result(p) for p in _core.drag_map(_core_case(case), gear, list(oil_temps_c), speeds)]
+    return [Result(p) for p in _core.drag_map(_core_case(case), _gear(gear), list(oil_temps_c), _whole("speeds", speeds, 0))]
 
 
 def optimise(case: Case, gear: Optional[int] = None, solver: str = "nlopt", objective: str = "design", algorithm: str = "",
@@ -675,8 +727,8 @@ def optimise(case: Case, gear: Optional[int] = None, solver: str = "nlopt", obje
     core = _core_case(case)
 
     def call(update: Any) -> list:
-        return _core.optimise(core, gear, solver, objective, algorithm, cones, starts, seed, alignments, max_evaluations, threads,
-                              update)
+        return _core.optimise(core, _gear(gear), solver, objective, algorithm, cones, _whole("starts", starts, 0), _whole("seed", seed, 0, 2**32 - 1),
+                              _whole("alignments", alignments, 0), _whole("max_evaluations", max_evaluations, 0), _threads(threads), update)
 
     return [Result(g) for g in _with_progress(progress, "optimise", call)]
 
@@ -731,8 +783,9 @@ def calibrate(traces: PathLike, fit: Sequence[str], case: Union[Case, PathLike, 
     path, overrides = _calibration_case(case)
     if isinstance(fit, str):
         raise TypeError("fit must be a list of case keys, e.g. ['cone.friction_dynamic'], not one str")
-    return Result(_core.calibrate(_path_text(traces, "manifest"), list(fit), path, overrides, loss, loss_scale, max_iterations,
-                                  max_simulations, threads))
+    return Result(_core.calibrate(_path_text(traces, "manifest"), list(fit), path, overrides, loss, loss_scale,
+                                  _whole("max_iterations", max_iterations, 0), _whole("max_simulations", max_simulations, 0),
+                                  _threads(threads)))
 
 
 def validate(traces: PathLike, case: Union[Case, PathLike, None] = None) -> Result:
@@ -795,7 +848,7 @@ def sensitivity(case: Case, gear: Optional[int] = None, objective: str = "design
     >>> g.gear, g.parameters[0]["key"] in [p["key"] for p in g.parameters]
     (4, True)
     """
-    return [Result(g) for g in _core.sensitivity(_core_case(case), gear, objective, alignments, relative_step, threads)]
+    return [Result(g) for g in _core.sensitivity(_core_case(case), _gear(gear), objective, _whole("alignments", alignments, 0), relative_step, _threads(threads))]
 
 
 def window(case: Case, gear: Optional[int] = None, vars: Sequence[str] = ("cone.angle_deg", "chamfer.angle_deg"), fine: int = 81,
@@ -830,7 +883,7 @@ def window(case: Case, gear: Optional[int] = None, vars: Sequence[str] = ("cone.
     """
     if isinstance(vars, str):
         raise TypeError("vars must be two design variables, e.g. ('cone.angle_deg', 'chamfer.angle_deg'), not one str")
-    return [Result(w) for w in _core.window(_core_case(case), gear, list(vars), fine, coarse, search, threads)]
+    return [Result(w) for w in _core.window(_core_case(case), _gear(gear), list(vars), _whole("fine", fine, 0), _whole("coarse", coarse, 0), search, _threads(threads))]
 
 
 def pareto(case: Case, versus: str, gear: Optional[int] = None, points: int = 10, solver: str = "nlopt", objective: str = "design",
@@ -872,7 +925,8 @@ def pareto(case: Case, versus: str, gear: Optional[int] = None, points: int = 10
     >>> f.solves, len(f.front) >= 1
     (3, True)
     """
-    return Result(_core.pareto(_core_case(case), versus, gear, points, solver, objective, alignments, max_evaluations, threads))
+    return Result(_core.pareto(_core_case(case), versus, _gear(gear), _whole("points", points, 0), solver, objective, _whole("alignments", alignments, 0),
+                               _whole("max_evaluations", max_evaluations, 0), _threads(threads)))
 
 
 def whatif(case: Case, oil_temps_c: Sequence[float], gear: Optional[int] = None, threads: int = 0) -> Result:
@@ -906,7 +960,7 @@ def whatif(case: Case, oil_temps_c: Sequence[float], gear: Optional[int] = None,
     >>> [(t["oil_temp_c"], t["feasible"]) for t in w.gears[0]["by_temperature"]]
     [(40.0, True), (-20.0, False)]
     """
-    return Result(_core.whatif(_core_case(case), list(oil_temps_c), gear, threads))
+    return Result(_core.whatif(_core_case(case), list(oil_temps_c), _gear(gear), _threads(threads)))
 
 
 class Study(Result):
@@ -1004,6 +1058,8 @@ def study(case: Case, vary: Sequence[str], samples: int = 1000, seed: int = 1, s
 
     if isinstance(vary, str):
         raise TypeError("vary must be a list of uncertain keys, e.g. ['cone.friction_dynamic=normal:0.005'], not one str")
+    samples = _whole("samples", samples, 1, 10**9)
+    seed = _whole("seed", seed, 0, 2**64 - 1)
     core = _core_case(case)
 
     def run(directory: str) -> Study:
@@ -1013,7 +1069,7 @@ def study(case: Case, vary: Sequence[str], samples: int = 1000, seed: int = 1, s
             raise ValueError(f"{rows} exists: give a new or empty out_dir (the command line's --resume continues a study)")
 
         def call(update: Any) -> dict:
-            return _core.study(core, list(vary), samples, seed, sampling, gear, alignment_rad, margins, rows, threads, update)
+            return _core.study(core, list(vary), samples, seed, sampling, _gear(gear), alignment_rad, margins, rows, _threads(threads), update)
 
         fields = _with_progress(progress, "study", call)
         fields["rows"] = _csv_columns(rows)
@@ -1063,7 +1119,7 @@ def report(case: Case, out_dir: PathLike, gear: Optional[int] = None, oil_temps_
     directory = _path_text(out_dir, "out_dir")
     if os.path.exists(directory) and (not os.path.isdir(directory) or os.listdir(directory)):
         raise ValueError(f"out_dir {directory} exists and is not an empty directory; give a new or empty one")
-    files = _core.feasibility_report(_core_case(case), gear, list(oil_temps_c), threads)
+    files = _core.feasibility_report(_core_case(case), _gear(gear), list(oil_temps_c), _threads(threads))
     os.makedirs(directory, exist_ok=True)
     written = []
     for name, content in files:
@@ -1095,4 +1151,4 @@ def maps(case: Case, gear: Optional[int] = None) -> Result:
     >>> d["cone_angle_deg"], d["pi_c"] > 0
     (7.0, True)
     """
-    return Result(_core.maps(_core_case(case), gear))
+    return Result(_core.maps(_core_case(case), _gear(gear)))

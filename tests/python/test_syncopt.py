@@ -551,6 +551,83 @@ class PythonApi(unittest.TestCase):
         with self.assertRaises(ValueError):
             syncopt.study(syncopt.load_case(), vary, sampling="sobol")
 
+    def test_whole_number_arguments_numpy_scalars_and_temperature_lists_as_the_cli_takes_them(self):
+        """Issue 36 item 13: pybind's "incompatible function arguments" for samples=-1, seed=-1 and
+        threads=1.5; numpy.int64 refused where numpy.float64 is taken; whatif took [0.0, -0.0]
+        and 1,001 temperatures, which --oil-temp refuses."""
+        case = syncopt.load_case()
+        vary = ["cone.angle_deg=normal:0.1"]
+        for kwargs, error, words in (({"samples": -1}, ValueError, "samples -1 is outside [1, 1000000000]"),
+                                     ({"seed": -1}, ValueError, "seed -1 is outside [0, "),
+                                     ({"threads": 1.5}, TypeError, "threads must be a whole number (int), not float 1.5"),
+                                     ({"samples": True}, TypeError, "samples must be a whole number")):
+            with self.assertRaises(error) as raised:
+                syncopt.study(case, vary, **kwargs)
+            self.assertIn(words, str(raised.exception))
+        with self.assertRaises(TypeError) as raised:
+            syncopt.simulate(case, gear=4.0)
+        self.assertIn("gear must be a whole number", str(raised.exception))
+        self.assertEqual(syncopt.simulate(case, gear=numpy.int64(4)).outcome, "engaged")
+        self.assertEqual(syncopt.load_case(overrides={"cone.angle_deg": numpy.int64(8)})["cone.angle_deg"], 8.0)
+        self.assertEqual(syncopt.load_case(overrides={"cone.angle_deg": numpy.float32(7.5)})["cone.angle_deg"], 7.5)
+        self.assertEqual(syncopt.load_case(overrides={"cone.count": numpy.int32(2)})["cone.count"], 2)
+        with self.assertRaises(ValueError) as raised:
+            syncopt.whatif(case, [0.0, -0.0])
+        self.assertIn("element 2 ('-0.0') repeats element 1 ('0.0')", str(raised.exception))
+        with self.assertRaises(ValueError) as raised:
+            syncopt.whatif(case, [-40 + 0.1 * i for i in range(1001)])
+        self.assertIn("a list of 1001 values; accepted at most 1000", str(raised.exception))
+
+    def test_a_case_pickles_and_copies_and_an_empty_one_says_so(self):
+        """Issue 36 item 13: a Case could not be pickled or deep-copied; Case.__new__(Case) gave an
+        object whose first use raised AttributeError."""
+        import copy
+        import pickle
+        case = syncopt.load_case(os.path.join(CASES, "dct6.toml"), {"gears.3.cone.angle_deg": 7.25})
+        for made in (pickle.loads(pickle.dumps(case)), copy.deepcopy(case), copy.copy(case)):
+            self.assertEqual(made["gears.3.cone.angle_deg"], 7.25)
+            self.assertEqual(made.provenance["case_sha256"], case.provenance["case_sha256"])
+            self.assertEqual(made.overrides, case.overrides)
+        deep = copy.deepcopy(case)
+        deep.overrides["x"] = 1
+        self.assertNotIn("x", case.overrides)
+        with self.assertRaises(TypeError) as raised:
+            syncopt.Case.__new__(syncopt.Case).gears
+        self.assertIn("not made by syncopt.load_case", str(raised.exception))
+
+    def test_a_report_a_mean_sensitivity_and_a_long_validation_answer_an_interrupt_within_two_seconds(self):
+        """Issue 36 item 13: Ctrl-C waited 43 s in report, 7.8 s in sensitivity(objective="mean")
+        and 16 s in validate of a 100,000-sample trace (their simulations ran on in the workers)."""
+        import signal
+        import tempfile
+        import threading
+        import time
+        dct6 = syncopt.load_case(os.path.join(CASES, "dct6.toml"))
+        with tempfile.TemporaryDirectory() as tmp:
+            shipped = os.path.join(os.path.dirname(CASES), "tests", "data", "calibration")
+            measured = numpy.genfromtxt(os.path.join(shipped, "example_trace.csv"), delimiter=",", names=True)
+            t = numpy.linspace(measured["time_s"][0], measured["time_s"][-1], 100000)
+            columns = [t] + [numpy.interp(t, measured["time_s"], measured[c]) for c in ("sleeve_position_m", "p1_pa", "slip_rad_s")]
+            numpy.savetxt(os.path.join(tmp, "long.csv"), numpy.column_stack(columns), delimiter=",", fmt="%.9g",
+                          header="time_s,sleeve_position_m,p1_pa,slip_rad_s", comments="")
+            with open(os.path.join(shipped, "manifest.toml")) as src, open(os.path.join(tmp, "manifest.toml"), "w") as dst:
+                dst.write(src.read().replace("example_trace.csv", "long.csv"))
+            for name, call in (("report", lambda: syncopt.report(dct6, os.path.join(tmp, "r"))),
+                               ("sensitivity", lambda: syncopt.sensitivity(dct6, gear=4, objective="mean")),
+                               ("validate", lambda: syncopt.validate(os.path.join(tmp, "manifest.toml")))):
+                raised_at = []
+                timer = threading.Timer(1.0, lambda: (raised_at.append(time.monotonic()), signal.raise_signal(signal.SIGINT)))
+                timer.start()
+                try:
+                    with self.assertRaises(KeyboardInterrupt, msg=name):
+                        call()
+                finally:
+                    timer.cancel()
+                timer.join()
+                self.assertLess(time.monotonic() - raised_at[0], 2, name)
+            self.assertFalse(os.path.exists(os.path.join(tmp, "r")), "an interrupted report leaves nothing")
+        self.assertEqual(syncopt.simulate(syncopt.load_case()).outcome, "engaged")  # nothing stays abandoned
+
     def test_a_study_answers_an_interrupt_within_two_seconds(self):
         import signal
         import threading
