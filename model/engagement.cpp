@@ -980,7 +980,6 @@ struct EngagementSimulator::Impl final : OdeSystem {
     while (st.mode != Mode::Done) {
       if (over_budget()) return;
       if ((st.steps & 31) == 0) parallel::Abandonment::throw_if_requested(); // a relaxed load each 32 steps
-
       if (st.at_gear_chamfers) return;
       if (leg_is_empty()) continue;
       ++st.steps;
