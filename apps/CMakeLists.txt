@@ -20,7 +20,7 @@ add_library(syncopt_app STATIC
   prices.cpp
 )
 target_include_directories(syncopt_app PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/syncopt>)
-target_link_libraries(syncopt_app PUBLIC syncopt_study syncopt_report syncopt_cases syncopt_design syncopt_calibration syncopt_constraints syncopt_optim syncopt_model Threads::Threads
+target_link_libraries(syncopt_app PUBLIC syncopt_commands syncopt_study syncopt_report syncopt_cases syncopt_design syncopt_calibration syncopt_constraints syncopt_optim syncopt_model Threads::Threads
                                   PRIVATE $<BUILD_INTERFACE:syncopt_warnings>)
 
 add_executable(syncopt main.cpp)

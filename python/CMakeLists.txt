@@ -16,7 +16,7 @@ foreach(file IN LISTS SYNCOPT_PYTHON_SOURCES)
   configure_file(${file} ${PROJECT_BINARY_DIR}/python/${file} COPYONLY)
 endforeach()
 target_compile_definitions(syncopt_python PRIVATE SYNCOPT_PYTHON_VERSION="${PROJECT_VERSION}")
-target_link_libraries(syncopt_python PRIVATE syncopt_report syncopt_calibration syncopt_design syncopt_cases syncopt_model $<BUILD_INTERFACE:syncopt_warnings>)
+target_link_libraries(syncopt_python PRIVATE syncopt_report syncopt_commands syncopt_calibration syncopt_design syncopt_cases syncopt_model $<BUILD_INTERFACE:syncopt_warnings>)
 # Debian's path for modules of any Python 3 (not the multiarch library directory).
 set(SYNCOPT_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING "where the module syncopt is installed, under the prefix")
 install(TARGETS syncopt_python LIBRARY DESTINATION ${SYNCOPT_PYTHON_INSTALL_DIR}/syncopt COMPONENT python)

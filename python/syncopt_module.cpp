@@ -42,7 +42,9 @@
 #include "model/drag_torque.hpp"
 #include "model/engagement.hpp"
 #include "model/oil.hpp"
+#include "commands/whatif.hpp"
 #include "parallel/cancellation.hpp"
+#include "report/whatif_report.hpp"
 #include "parallel/threads.hpp"
 #include "report/drag_figures.hpp"
 #include "report/engagement_report.hpp"
@@ -621,27 +623,19 @@ py::object run_study(const cases::CaseSet& set, const std::vector<std::string>& 
   return to_python(j);
 }
 
-// `whatif --json`'s gears: each gear at other oil temperatures beside the nominal one.
+// `whatif --json`: commands::whatif, its options from the keyword arguments.
 py::object whatif(const cases::CaseSet& set, const std::vector<double>& oil_temps_c, std::optional<int> gear, int threads) {
-  const auto gears = gears_of(set, gear);
-  const std::vector<double> given_k = temperatures_k(oil_temps_c);
-  if (given_k.empty()) throw py::value_error("oil_temps_c: give at least one oil temperature [degC] beside the nominal one");
-  const double nominal_c = gears.front()->oil.temperature_k - model::kCelsiusToKelvin;
-  std::vector<double> all_c = {nominal_c};
-  for (double t : oil_temps_c)
-    if (std::abs(t - nominal_c) > 1e-9) all_c.push_back(t);
-  std::vector<design::TemperatureCheck> cells(gears.size() * all_c.size());
-  run_interruptibly(cells.size(), worker_threads(threads), [&](std::size_t i) {
-    cells[i] = design::check_at_temperature(*gears[i / all_c.size()], all_c[i % all_c.size()] + model::kCelsiusToKelvin);
-  });
-  nlohmann::json list = nlohmann::json::array();
-  for (std::size_t g = 0; g < gears.size(); ++g)
-    list.push_back(report::whatif_gear_json(*gears[g], all_c,
-                                            {cells.begin() + static_cast<std::ptrdiff_t>(g * all_c.size()),
-                                             cells.begin() + static_cast<std::ptrdiff_t>((g + 1) * all_c.size())},
-                                            set.gears.size() > 1));
-  nlohmann::json j = report::with_provenance({{"temperatures_c", all_c}, {"gears", list}}, set);
-  j["case"] = set.source;
+  commands::WhatifOptions o;
+  o.gear = gear ? std::optional<int>(gear_number(gear)) : std::nullopt;
+  o.oil_temps_c = oil_temps_c;
+  if (const std::optional<commands::OptionsError> p = o.problem()) throw py::value_error(p->what());
+  commands::WhatifResult r;
+  parallel::CancelToken token;
+  commands::RunControl run;
+  run.cancel = &token;
+  run.threads = worker_threads(threads);
+  run_interruptibly(1, 1, [&](std::size_t) { r = commands::whatif(set, o, run); }, &token);
+  nlohmann::json j = report::with_provenance(report::whatif_json(r), set);
   return to_python(j);
 }
 

@@ -44,8 +44,9 @@ add_library(syncopt_report STATIC
   gear_report.cpp
   study_figures.cpp
   calibration_report.cpp
+  whatif_report.cpp
 )
 target_include_directories(syncopt_report PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/syncopt> PRIVATE "${PROJECT_BINARY_DIR}/generated")
 target_compile_definitions(syncopt_report PRIVATE SYNCOPT_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
-target_link_libraries(syncopt_report PUBLIC syncopt_study syncopt_calibration syncopt_design syncopt_constraints syncopt_cases syncopt_model Threads::Threads
+target_link_libraries(syncopt_report PUBLIC syncopt_commands syncopt_study syncopt_calibration syncopt_design syncopt_constraints syncopt_cases syncopt_model Threads::Threads
                                      PRIVATE $<BUILD_INTERFACE:syncopt_warnings>)

@@ -30,6 +30,7 @@ add_executable(syncopt_tests
   readme_test.cpp
   calibration_test.cpp
   progress_test.cpp
+  commands_test.cpp
 )
 if(SYNCOPT_MPI)
   target_sources(syncopt_tests PRIVATE study_mpi_test.cpp)
@@ -52,6 +53,7 @@ set(syncopt_test_labels
   "mpi=StudyMpi.*:Issue20StudyMpi.*"
   "optimise=DefaultGear.*:Optimise.*:Pareto.*:*RobustGear4*:Prices.*"
   "calibration=Calibration.*:CalibrationInput.*"
+  "commands=WhatifCommand.*:SweepCommand.*"
   "cli=*")
 set(syncopt_earlier_filters "")
 foreach(entry IN LISTS syncopt_test_labels)

@@ -573,7 +573,7 @@ class PythonApi(unittest.TestCase):
         self.assertEqual(syncopt.load_case(overrides={"cone.count": numpy.int32(2)})["cone.count"], 2)
         with self.assertRaises(ValueError) as raised:
             syncopt.whatif(case, [0.0, -0.0])
-        self.assertIn("element 2 ('-0.0') repeats element 1 ('0.0')", str(raised.exception))
+        self.assertIn("oil_temps_c: element 2 ('-0') repeats element 1 ('0')", str(raised.exception))
         with self.assertRaises(ValueError) as raised:
             syncopt.whatif(case, [-40 + 0.1 * i for i in range(1001)])
         self.assertIn("a list of 1001 values; accepted at most 1000", str(raised.exception))

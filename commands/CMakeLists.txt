@@ -1,0 +1,10 @@
+# One library function per command (issue 37): typed options that check themselves, a typed
+# result, the run's threads, cancellation and progress; apps/ and python/ translate words and
+# render.
+add_library(syncopt_commands
+  gears.cpp
+  whatif.cpp
+)
+target_include_directories(syncopt_commands PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/syncopt>)
+target_link_libraries(syncopt_commands PUBLIC syncopt_design syncopt_constraints syncopt_cases syncopt_model Threads::Threads
+                                       PRIVATE $<BUILD_INTERFACE:syncopt_warnings>)

@@ -1,0 +1,34 @@
+#pragma once
+// How a command runs, the same from every front end (the CLI, Python): the thread cap, the
+// cancellation token and the progress sink. A command's computation takes its typed options and
+// this, and returns its typed result; the front ends only translate words and render.
+
+#include <cstddef>
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+#include "parallel/cancellation.hpp"
+
+namespace syncopt::commands {
+
+struct RunControl {
+  int threads = 0; ///< workers; 0: every core (parallel::run_parallel's rule)
+  const parallel::CancelToken* cancel = nullptr; ///< once set, the command ends with parallel::Cancelled
+  /// Items done of the total, with a note of the last ("gear 4 at -20 degC done"); called from the
+  /// workers, one at a time.
+  std::function<void(std::size_t done, std::size_t total, const std::string& note)> progress;
+};
+
+/// An option outside what the command accepts: `field` names the option as the options struct
+/// does ("oil_temps_c"); the front ends name it in their words (--oil-temp, oil_temps_c=).
+class OptionsError : public std::invalid_argument {
+ public:
+  OptionsError(std::string field, const std::string& why) : std::invalid_argument(field + ": " + why), field_(std::move(field)), why_(why) {}
+  const std::string& field() const { return field_; }
+  const std::string& why() const { return why_; } ///< the message without the field
+ private:
+  std::string field_, why_;
+};
+
+} // namespace syncopt::commands

@@ -1,0 +1,87 @@
+// The commands as library functions (issue 37): each command's options check themselves, field
+// by field, in the library's words; the function returns its typed result, reports progress and
+// stops on its token, the same from every front end.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "cases/case_loader.hpp"
+#include "commands/whatif.hpp"
+#include "tests/support/run_cli.hpp"
+
+namespace syncopt {
+namespace {
+
+// The field a refusal names and a piece of its words.
+void expect_refused(const commands::WhatifOptions& o, const std::string& words) {
+  const std::optional<commands::OptionsError> p = o.problem();
+  ASSERT_TRUE(p) << words;
+  EXPECT_EQ(p->field(), "oil_temps_c");
+  EXPECT_NE(p->why().find(words), std::string::npos) << p->why();
+  std::string why;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_EQ(why, p->what());
+}
+
+TEST(WhatifCommand, ItsOptionsCheckEachTemperature) {
+  commands::WhatifOptions o;
+  expect_refused(o, "give at least one oil temperature");
+  o.oil_temps_c = {40, -20};
+  EXPECT_TRUE(o.IsValid(nullptr));
+  o.oil_temps_c = {-60};
+  expect_refused(o, "-60 is outside the accepted range [-50, 150] degC");
+  o.oil_temps_c = {std::numeric_limits<double>::quiet_NaN()};
+  expect_refused(o, "not a finite number");
+  o.oil_temps_c = {0.0, -0.0};
+  expect_refused(o, "element 2 ('-0') repeats element 1 ('0')");
+  o.oil_temps_c.clear();
+  for (int i = 0; i < 1001; ++i) o.oil_temps_c.push_back(-40 + 0.1 * i);
+  expect_refused(o, "a list of 1001 values; accepted at most 1000");
+  o.oil_temps_c.pop_back();
+  EXPECT_TRUE(o.IsValid(nullptr));
+}
+
+TEST(WhatifCommand, ReturnsEachGearAtTheNominalFirstAndEachOtherTemperature) {
+  const cases::CaseSet set = cases::load_case_file(test::bundled_case("dct6.toml"));
+  commands::WhatifOptions o;
+  o.gear = 4;
+  o.oil_temps_c = {40, -20}; // 40 degC is the nominal: not twice
+  std::atomic<std::size_t> calls{0}, last_total{0};
+  commands::RunControl run;
+  run.progress = [&](std::size_t, std::size_t total, const std::string& note) {
+    ++calls;
+    last_total = total;
+    EXPECT_NE(note.find("gear 4 at "), std::string::npos) << note;
+  };
+  const commands::WhatifResult r = commands::whatif(set, o, run);
+  EXPECT_EQ(r.temperatures_c, (std::vector<double>{40, -20}));
+  ASSERT_EQ(r.gears.size(), 1u);
+  EXPECT_EQ(r.gears[0].gear->gear.number, 4);
+  ASSERT_EQ(r.gears[0].by_temperature.size(), 2u);
+  EXPECT_TRUE(r.gears[0].by_temperature[0].assessment.feasible);
+  EXPECT_FALSE(r.gears[0].by_temperature[1].assessment.feasible); // the cold drag exceeds the cone's capacity
+  EXPECT_EQ(calls.load(), 2u);
+  EXPECT_EQ(last_total.load(), 2u);
+  EXPECT_TRUE(r.several_gears);
+}
+
+TEST(WhatifCommand, StopsOnItsTokenAndRefusesBadOptionsBeforeWork) {
+  const cases::CaseSet set = cases::load_case_file(test::bundled_case("paper_4th_gear.toml"));
+  commands::WhatifOptions o;
+  o.oil_temps_c = {-20};
+  parallel::CancelToken token;
+  token.cancel();
+  commands::RunControl run;
+  run.cancel = &token;
+  EXPECT_THROW(commands::whatif(set, o, run), parallel::Cancelled);
+  o.oil_temps_c = {200};
+  EXPECT_THROW(commands::whatif(set, o), commands::OptionsError);
+}
+
+} // namespace
+} // namespace syncopt
