@@ -3,22 +3,21 @@
 // Figures 10-13).
 
 #include <iomanip>
+#include <optional>
 #include <iostream>
-#include <memory>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "common/text.hpp"
 #include "apps/commands.hpp"
+#include "commands/sweep.hpp"
 #include "apps/progress.hpp"
 #include "report/interrupt.hpp"
 #include "cases/case_schema.hpp"
 #include "report/colours.hpp"
 #include "report/engagement_report.hpp"
 #include "report/key_words.hpp"
-#include "parallel/work_pool.hpp"
-#include "model/drag_torque.hpp"
 
 namespace syncopt::apps {
 
@@ -29,14 +28,6 @@ using common::csv_field;
 // What a figure can show: a series of at most kFigureSamples points (first and last kept), and
 // at most kFigureSeries series (evenly chosen, both ends kept); sweep.csv keeps every value.
 constexpr std::size_t kFigureSamples = 400, kFigureSeries = 12;
-
-void decimate(std::vector<model::TraceSample>& trace) {
-  if (trace.size() <= kFigureSamples) return;
-  std::vector<model::TraceSample> kept;
-  kept.reserve(kFigureSamples);
-  for (std::size_t k = 0; k < kFigureSamples; ++k) kept.push_back(trace[k * (trace.size() - 1) / (kFigureSamples - 1)]);
-  trace = std::move(kept);
-}
 
 std::vector<std::size_t> drawn_series(std::size_t count) {
   std::vector<std::size_t> out;
@@ -58,67 +49,34 @@ std::vector<std::string> sweep_values(const SweepOptions& o) {
 }
 
 int run_sweep(const CommonOptions& options, const SweepOptions& o) {
-  const std::vector<std::string> values = sweep_values(o);
-  struct Point {
-    std::string value;
-    model::EngagementResult result;
-  };
-  // The files are read once; every value is resolved from them exactly as `--set` is, and all
-  // are validated before the first is run.
-  // Resolving is a fifth of a point's work, so it runs on the pool too; the first bad value in
-  // order is the one reported, whatever the thread count.
-  const cases::CaseSource source = case_source(options);
-  std::vector<model::Case> cases_to_run(values.size());
-  std::vector<std::string> source_names(values.size());
-  parallel::run_parallel(values.size(), options.threads, [&](std::size_t i) {
-    std::vector<std::string> sets = options.sets;
-    sets.push_back(o.param + "=" + values[i]);
-    const cases::CaseSet set = source.resolve(sets);
-    cases_to_run[i] = set.gear(o.gear > 0 ? o.gear : set.default_gear);
-    source_names[i] = set.source;
-  });
-  const std::string source_name = source_names.back();
-  // A drag table serves every following value that leaves the drag's inputs alone.
-  std::vector<std::shared_ptr<const model::ShiftDrag>> drags(values.size());
-  std::vector<std::size_t> first_with_drag(values.size());
-  for (std::size_t i = 0; i < values.size(); ++i)
-    first_with_drag[i] = i > 0 && model::same_shift_drag(cases_to_run[i], cases_to_run[first_with_drag[i - 1]])
-                             ? first_with_drag[i - 1]
-                             : i;
-  std::vector<std::size_t> distinct;
-  for (std::size_t i = 0; i < values.size(); ++i)
-    if (first_with_drag[i] == i) distinct.push_back(i);
-  parallel::run_parallel(distinct.size(), options.threads, [&](std::size_t k) {
-    drags[distinct[k]] = model::make_shift_drag(cases_to_run[distinct[k]]);
-  });
-  std::vector<Point> points(values.size());
-  std::vector<char> ran(values.size(), 0);
+  commands::SweepOptions typed;
+  typed.param = o.param;
+  typed.values = sweep_values(o);
+  if (o.gear > 0) typed.gear = o.gear;
+  typed.trace_samples = options.out_dir.empty() ? 0 : kFigureSamples;
+  const std::vector<std::string>& values = typed.values;
   // Ctrl-C: the values simulated so far are kept and written, marked partial (exit 130).
   parallel::CancelToken token;
   const report::StopOnInterrupt stop(token, "the values simulated so far");
-  {
-    Progress progress(options, "sweep", values.size(), "values of " + o.param);
-    parallel::run_parallel(values.size(), options.threads, [&](std::size_t i) {
-      if (token.cancelled()) return;
-      model::SimulationOptions sim;
-      sim.record_trace = !options.out_dir.empty();
-      points[i] = {values[i], model::EngagementSimulator(cases_to_run[i], *drags[first_with_drag[i]], sim).simulate()};
-      decimate(points[i].result.trace); // memory bounded by the number of values
-      ran[i] = 1;
-      progress.advance();
-    });
+  std::optional<Progress> progress;
+  commands::RunControl run;
+  run.threads = options.threads;
+  run.cancel = &token;
+  run.progress = [&](std::size_t done, std::size_t total, const std::string&) { // begins once every value is accepted
+    if (done == 0) progress.emplace(options, "sweep", total, "values of " + o.param);
+    else progress->advance();
+  };
+  commands::SweepResult swept;
+  try {
+    swept = commands::sweep(case_source(options), options.sets, typed, run);
+  } catch (const commands::SweepValueError& e) {
+    throw cases::CaseError(e); // in --set's words: the value is the command line's last --set
   }
-  std::vector<std::string> not_run;
-  if (stop.interrupted()) {
-    std::vector<Point> kept;
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      if (ran[i]) kept.push_back(std::move(points[i]));
-      else not_run.push_back(values[i]);
-    }
-    points = std::move(kept);
-  }
-  const int gear_number = cases_to_run.front().gear.number;
-  const std::string& source_label = source_name;
+  if (progress) progress->finish();
+  const std::vector<commands::SweepPoint>& points = swept.points;
+  const std::vector<std::string>& not_run = swept.not_run;
+  const int gear_number = swept.gear;
+  const std::string& source_label = swept.source;
 
   nlohmann::json list = nlohmann::json::array();
   std::ostringstream csv, text;
@@ -131,7 +89,7 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
        << std::setw(11) << "sync [ms]";
   for (int p = 0; p < model::kPhaseCount; ++p) text << std::setw(8) << ("end " + std::to_string(p));
   text << "\n";
-  for (const Point& pt : points) {
+  for (const commands::SweepPoint& pt : points) {
     const auto& r = pt.result;
     list.push_back(report::sweep_point_json(pt.value, r));
     // A time the run did not reach is an empty cell in the CSV (as in study.csv) and "-" in the table.
@@ -167,7 +125,7 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
     fields["not_run"] = not_run;
     text << "\npartial: " << points.size() << " of " << values.size() << " values simulated (interrupted)\n";
   }
-  const nlohmann::json json = with_provenance(fields, cases_to_run);
+  const nlohmann::json json = with_provenance(fields, swept.cases);
   if (options.json) std::cout << json.dump(2) << "\n";
   else std::cout << text.str();
 

@@ -21,9 +21,8 @@ int run_whatif(const CommonOptions& options, const std::string& gear_choice, con
   commands::RunControl run;
   run.threads = options.threads;
   run.progress = [&](std::size_t done, std::size_t total, const std::string& note) {
-    if (!bar) bar.emplace(options, "whatif", total, "gears and temperatures assessed");
-    bar->advance(1, note);
-    (void)done;
+    if (done == 0) bar.emplace(options, "whatif", total, "gears and temperatures assessed");
+    else bar->advance(1, note);
   };
   const commands::WhatifResult r = commands::whatif(set, o, run);
   if (bar) bar->finish();

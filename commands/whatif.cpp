@@ -43,6 +43,7 @@ WhatifResult whatif(const cases::CaseSet& set, const WhatifOptions& options, con
   // Every (gear, temperature) is independent: assessed, and its nearest fixes searched, on the pool.
   std::mutex lock;
   std::size_t done = 0;
+  if (run.progress) run.progress(0, gears.size() * n_t, "");
   parallel::run_parallel(gears.size() * n_t, run.threads, [&](std::size_t i) {
     if (run.cancel) run.cancel->throw_if_cancelled();
     const model::Case& c = *gears[i / n_t];

@@ -42,6 +42,7 @@
 #include "model/drag_torque.hpp"
 #include "model/engagement.hpp"
 #include "model/oil.hpp"
+#include "commands/sweep.hpp"
 #include "commands/whatif.hpp"
 #include "parallel/cancellation.hpp"
 #include "report/whatif_report.hpp"
@@ -401,44 +402,36 @@ py::list simulate_batch(const py::object& case_or_path, const py::dict& base_ove
   return out;
 }
 
-// `sweep --json`: one case value varied, each value simulated (values as text, as --values takes them).
+// `sweep --json`: commands::sweep, the values as text (as --values takes them).
 py::object sweep(const py::object& case_or_path, const std::string& param, const py::list& values, const py::dict& base_overrides,
                  std::optional<int> gear_choice, int threads, const py::object& progress) {
-  const int gear = gear_number(gear_choice);
-  if (values.empty()) throw py::value_error("values: give at least one value of " + param);
+  commands::SweepOptions o;
+  o.param = param;
+  if (gear_choice) o.gear = gear_number(gear_choice);
+  // Capped before a value is converted: memory grows with the list.
+  if (values.size() <= cases::kMaxListElements)
+    for (const py::handle& v : values) o.values.push_back(override_text(v));
+  else o.values.resize(values.size());
+  if (const std::optional<commands::OptionsError> p = o.problem()) throw py::value_error(p->what());
   const BatchBase base = batch_base(case_or_path, base_overrides);
-  // As `sweep --values`: at most kMaxListElements values, none repeated (issue 36 item 13).
-  if (values.size() > cases::kMaxListElements)
-    throw py::value_error("values: a list of " + std::to_string(values.size()) + " values; accepted at most " +
-                          std::to_string(cases::kMaxListElements));
-  std::vector<std::string> texts;
-  for (const py::handle& v : values) texts.push_back(override_text(v));
-  for (std::size_t i = 0; i < texts.size(); ++i)
-    for (std::size_t j = 0; j < i; ++j)
-      if (texts[i] == texts[j])
-        throw py::value_error("values[" + std::to_string(i) + "] (" + texts[i] + ") repeats values[" + std::to_string(j) + "]");
-  std::vector<model::Case> cases_to_run(texts.size());
-  std::vector<model::EngagementResult> results(texts.size());
-  std::string source_name;
-  const int workers = worker_threads(threads);
-  run_interruptibly(texts.size(), workers, [&](std::size_t i) {
-    std::vector<std::string> sets = base.sets;
-    sets.push_back(param + "=" + texts[i]);
-    cases::CaseSet set;
+  parallel::CancelToken token;
+  ProgressCount count;
+  count.total = o.values.size();
+  commands::RunControl run;
+  run.threads = worker_threads(threads);
+  run.cancel = &token;
+  run.progress = [&](std::size_t done, std::size_t, const std::string&) { count.done = done; };
+  commands::SweepResult r;
+  run_interruptibly(1, 1, [&](std::size_t) {
     try {
-      set = base.source.resolve(sets);
-    } catch (const cases::CaseError& e) {
-      throw IndexedCaseError(e, i, "values[" + std::to_string(i) + "]");
+      r = commands::sweep(base.source, base.sets, o, run);
+    } catch (const commands::SweepValueError& e) {
+      throw IndexedCaseError(e, e.index, "values[" + std::to_string(e.index) + "]");
     }
-    cases_to_run[i] = set.gear(gear > 0 ? gear : set.default_gear);
-    if (i + 1 == texts.size()) source_name = set.source;
-    const auto drag = model::make_shift_drag(cases_to_run[i]);
-    results[i] = model::EngagementSimulator(cases_to_run[i], *drag, {}).simulate();
-  }, nullptr, progress);
+  }, &token, progress, &count);
   nlohmann::json list = nlohmann::json::array();
-  for (std::size_t i = 0; i < texts.size(); ++i) list.push_back(report::sweep_point_json(texts[i], results[i]));
-  return to_python(report::with_provenance(
-      {{"case", source_name}, {"gear", cases_to_run.front().gear.number}, {"param", param}, {"points", list}}, cases_to_run));
+  for (const commands::SweepPoint& p : r.points) list.push_back(report::sweep_point_json(p.value, p.result));
+  return to_python(report::with_provenance({{"case", r.source}, {"gear", r.gear}, {"param", r.param}, {"points", list}}, r.cases));
 }
 
 py::list check(const cases::CaseSet& set, std::optional<int> gear_choice, const std::vector<double>& oil_temps_c, int threads) {

@@ -11,7 +11,9 @@
 #include <vector>
 
 #include "cases/case_loader.hpp"
+#include "commands/sweep.hpp"
 #include "commands/whatif.hpp"
+#include "model/drag_torque.hpp"
 #include "tests/support/run_cli.hpp"
 
 namespace syncopt {
@@ -53,10 +55,12 @@ TEST(WhatifCommand, ReturnsEachGearAtTheNominalFirstAndEachOtherTemperature) {
   o.oil_temps_c = {40, -20}; // 40 degC is the nominal: not twice
   std::atomic<std::size_t> calls{0}, last_total{0};
   commands::RunControl run;
-  run.progress = [&](std::size_t, std::size_t total, const std::string& note) {
+  run.progress = [&](std::size_t done, std::size_t total, const std::string& note) {
     ++calls;
     last_total = total;
-    EXPECT_NE(note.find("gear 4 at "), std::string::npos) << note;
+    if (done > 0) {
+      EXPECT_NE(note.find("gear 4 at "), std::string::npos) << note;
+    }
   };
   const commands::WhatifResult r = commands::whatif(set, o, run);
   EXPECT_EQ(r.temperatures_c, (std::vector<double>{40, -20}));
@@ -65,7 +69,7 @@ TEST(WhatifCommand, ReturnsEachGearAtTheNominalFirstAndEachOtherTemperature) {
   ASSERT_EQ(r.gears[0].by_temperature.size(), 2u);
   EXPECT_TRUE(r.gears[0].by_temperature[0].assessment.feasible);
   EXPECT_FALSE(r.gears[0].by_temperature[1].assessment.feasible); // the cold drag exceeds the cone's capacity
-  EXPECT_EQ(calls.load(), 2u);
+  EXPECT_EQ(calls.load(), 3u); // the start, then each item
   EXPECT_EQ(last_total.load(), 2u);
   EXPECT_TRUE(r.several_gears);
 }
@@ -81,6 +85,88 @@ TEST(WhatifCommand, StopsOnItsTokenAndRefusesBadOptionsBeforeWork) {
   EXPECT_THROW(commands::whatif(set, o, run), parallel::Cancelled);
   o.oil_temps_c = {200};
   EXPECT_THROW(commands::whatif(set, o), commands::OptionsError);
+}
+
+TEST(SweepCommand, ItsOptionsCheckTheKeyAndTheValues) {
+  commands::SweepOptions o;
+  auto refused = [&](const std::string& field, const std::string& words) {
+    const std::optional<commands::OptionsError> p = o.problem();
+    ASSERT_TRUE(p) << words;
+    EXPECT_EQ(p->field(), field);
+    EXPECT_NE(p->why().find(words), std::string::npos) << p->why();
+    EXPECT_FALSE(o.IsValid(nullptr));
+  };
+  refused("param", "give the case key to vary");
+  o.param = "cone.angle_deg";
+  refused("values", "give at least one value of cone.angle_deg");
+  o.values = {"7", "8", "7"};
+  refused("values", "value 3 ('7') repeats value 1");
+  o.values.clear();
+  for (int i = 0; i < 1001; ++i) o.values.push_back(std::to_string(i));
+  refused("values", "a list of 1001 values; accepted at most 1000");
+  o.values = {"7", "8"};
+  EXPECT_TRUE(o.IsValid(nullptr));
+}
+
+// Every value is resolved before the first simulation and the first the case refuses, in the
+// values' order, is the error whatever the thread count; the points equal single simulations
+// (the drag table shared by values that leave the drag alone changes nothing).
+TEST(SweepCommand, RefusesTheFirstBadValueInOrderAndSimulatesEachValueAsAlone) {
+  const cases::CaseSource source = cases::CaseSource::from_file(test::bundled_case("paper_4th_gear.toml"));
+  commands::SweepOptions o;
+  o.param = "cone.angle_deg";
+  o.values = {"7", "70", "nan", "8"};
+  for (int threads : {1, 2}) {
+    commands::RunControl run;
+    run.threads = threads;
+    bool began = false;
+    run.progress = [&](std::size_t, std::size_t, const std::string&) { began = true; };
+    try {
+      commands::sweep(source, {}, o, run);
+      ADD_FAILURE() << "70 deg is outside the key's range";
+    } catch (const commands::SweepValueError& e) {
+      EXPECT_EQ(e.index, 1u) << threads;
+    }
+    EXPECT_FALSE(began) << "nothing is simulated before every value is accepted";
+  }
+  o.values = {"6.5", "7", "9"};
+  const commands::SweepResult r = commands::sweep(source, {"oil.temperature_c=20"}, o);
+  ASSERT_EQ(r.points.size(), 3u);
+  EXPECT_FALSE(r.interrupted);
+  EXPECT_EQ(r.param, "cone.angle_deg");
+  EXPECT_EQ(r.gear, 4);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const model::Case c = cases::load_case_file(test::bundled_case("paper_4th_gear.toml"), {"oil.temperature_c=20", "cone.angle_deg=" + o.values[i]})
+                              .gear(4);
+    const auto drag = model::make_shift_drag(c);
+    const model::EngagementResult alone = model::EngagementSimulator(c, *drag, {}).simulate();
+    EXPECT_EQ(r.points[i].value, o.values[i]);
+    EXPECT_EQ(r.points[i].result.total_time_s, alone.total_time_s) << o.values[i];
+    EXPECT_TRUE(r.points[i].result.trace.empty()) << "no trace unless asked";
+  }
+}
+
+TEST(SweepCommand, KeepsWhatItSimulatedWhenCancelledAndThinsItsTraces) {
+  const cases::CaseSource source = cases::CaseSource::from_file(test::bundled_case("paper_4th_gear.toml"));
+  commands::SweepOptions o;
+  o.param = "cone.angle_deg";
+  o.values = {"6", "7", "8", "9"};
+  o.trace_samples = 50;
+  parallel::CancelToken token;
+  commands::RunControl run;
+  run.threads = 1;
+  run.cancel = &token;
+  run.progress = [&](std::size_t done, std::size_t, const std::string&) {
+    if (done == 2) token.cancel();
+  };
+  const commands::SweepResult r = commands::sweep(source, {}, o, run);
+  EXPECT_TRUE(r.interrupted);
+  ASSERT_EQ(r.points.size(), 2u);
+  EXPECT_EQ(r.not_run, (std::vector<std::string>{"8", "9"}));
+  for (const commands::SweepPoint& p : r.points) {
+    EXPECT_EQ(p.result.trace.size(), 50u);
+    EXPECT_EQ(p.result.trace.front().t_s, 0.0);
+  }
 }
 
 } // namespace

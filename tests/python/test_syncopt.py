@@ -229,7 +229,7 @@ class Reliability(unittest.TestCase):
             syncopt.sweep(case, "cone.angle_deg", "678")  # before: 6, 7 and 8
         with self.assertRaises(ValueError) as repeated:
             syncopt.sweep(case, "cone.angle_deg", [7, 8, 7])
-        self.assertIn("values[2] (7) repeats values[0]", str(repeated.exception))
+        self.assertIn("values: value 3 ('7') repeats value 1", str(repeated.exception))
         with self.assertRaises(ValueError) as many:
             syncopt.sweep(case, "cone.angle_deg", [6 + i * 1e-3 for i in range(1001)])
         self.assertIn("accepted at most 1000", str(many.exception))
