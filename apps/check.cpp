@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "apps/commands.hpp"
+#include "commands/check.hpp"
+#include "report/check_report.hpp"
 #include "apps/progress.hpp"
 #include "report/gear_report.hpp"
 #include "cases/assumptions.hpp"
@@ -75,60 +77,35 @@ std::string assessment_table(const std::vector<constraints::GearAssessment>& all
 
 int run_check(const CommonOptions& options, const std::string& gear_choice, const std::vector<double>& oil_temps_c, bool strict) {
   const cases::CaseSet set = load_cases(options);
-  std::vector<double> temps_k;
-  for (double t : oil_temps_c) temps_k.push_back(t + model::kCelsiusToKelvin);
-  // Every gear over the run's temperatures, once: the verdict, its fixes and the report's
-  // windows and sensitivities all judge these cases (issue 36 item 1).
-  std::vector<model::Case> scoped;
-  for (const model::Case* c : selected_gears(set, gear_choice)) scoped.push_back(constraints::over_drag_map_temperatures(*c, temps_k));
-  std::vector<const model::Case*> selected;
-  for (const model::Case& c : scoped) selected.push_back(&c);
-  std::vector<constraints::GearAssessment> all(selected.size());
-  {
-    Progress bar(options, "check", selected.size(), "gears assessed (drag map, design shifts)");
-    parallel::run_parallel(selected.size(), options.threads, [&](std::size_t i) {
-      all[i] = constraints::assess_gear(*selected[i]);
-      bar.advance(1, "gear " + std::to_string(selected[i]->gear.number) + " done");
-    });
-  }
-  std::mutex progress;
-  // The smallest fix of each failing gear, by optimisation (design/nearest_fix.hpp).
-  std::vector<std::vector<design::DesignFix>> fixes(selected.size());
-  parallel::run_parallel(selected.size(), options.threads, [&](std::size_t i) {
-    if (all[i].feasible) return;
-    if (!options.quiet) {
-      std::lock_guard lock(progress);
-      std::cerr << "check: gear " << selected[i]->gear.number << " fails; searching its smallest fix...\n";
-    }
-    fixes[i] = design::check_fixes(*selected[i], {}); // one thread per gear: the gears are the pool's items
-  });
-  const bool several_gears = set.gears.size() > 1;
-  bool feasible = true;
-  nlohmann::json gears = nlohmann::json::array();
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    const auto& a = all[i];
-    feasible = feasible && a.feasible;
-    gears.push_back(checked_gear_json(a, fixes[i], several_gears));
-  }
-  const nlohmann::json json = with_provenance({{"case", set.source}, {"feasible", feasible}, {"gears", gears}}, set);
+  commands::CheckOptions o;
+  if (gear_choice != "all") o.gear = std::stoi(gear_choice);
+  o.oil_temps_c = oil_temps_c;
+  std::optional<Progress> bar;
+  commands::RunControl run = counted_run(options, bar, "check", "gears assessed (drag map, design shifts)");
+  run.say = [&](const std::string& line) {
+    if (!options.quiet) std::cerr << "check: " << line << "\n";
+  };
+  const commands::CheckResult r = commands::check(set, o, run);
+  const std::vector<constraints::GearAssessment> all = r.assessments();
+  const nlohmann::json json = with_provenance(report::check_json(r), set);
   if (options.json) std::cout << json.dump(2) << "\n";
   else {
-    std::cout << "check, case " << set.source << ": " << (feasible ? "every gear feasible" : "INFEASIBLE") << "\n\n"
+    std::cout << "check, case " << set.source << ": " << (r.feasible ? "every gear feasible" : "INFEASIBLE") << "\n\n"
               << assessment_table(all);
-    for (std::size_t i = 0; i < all.size(); ++i)
-      if (!all[i].feasible) std::cout << fixes_text(fixes[i], all[i], several_gears);
+    for (const commands::CheckedGear& g : r.gears)
+      if (!g.assessment.feasible) std::cout << fixes_text(g.fixes, g.assessment, r.several_gears);
   }
   if (!options.out_dir.empty()) {
     OutputFiles files(options.out_dir);
     if (!options.quiet) std::cerr << "writing the report (sensitivities, design windows, gnuplot figures)...\n";
-    const GearReport report = feasibility_report(set, selected, all, fixes, options.threads);
+    const GearReport report = feasibility_report(set, r.scoped_gears(), all, r.all_fixes(), options.threads);
     files.add("report.md", report.markdown);
     files.add("report.html", report.html);
     files.add("check.json", json.dump(2) + "\n");
     for (const auto& f : report.figures) files.add(f.name, f.content);
     say_written(files.commit(), options);
   }
-  return strict && !feasible ? kResultFailed : kSuccess;
+  return strict && !r.feasible ? kResultFailed : kSuccess;
 }
 
 } // namespace syncopt::apps

@@ -145,4 +145,16 @@ void Progress::finish() {
   finished_ = true;
 }
 
+commands::RunControl counted_run(const CommonOptions& options, std::optional<Progress>& bar, std::string command, std::string items) {
+  commands::RunControl run;
+  run.threads = options.threads;
+  run.progress = [&options, &bar, command = std::move(command), items = std::move(items)](std::size_t done, std::size_t total,
+                                                                                         const std::string& note) {
+    if (done == 0) bar.emplace(options, command, total, items);
+    else bar->advance(1, note);
+    if (done == total) bar->finish();
+  };
+  return run;
+}
+
 } // namespace syncopt::apps

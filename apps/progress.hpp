@@ -6,7 +6,10 @@
 #include <chrono>
 #include <cstddef>
 #include <mutex>
+#include <optional>
 #include <string>
+
+#include "commands/run_control.hpp"
 
 namespace syncopt::apps {
 
@@ -49,5 +52,10 @@ class Progress {
   bool drawn_ = false, finished_ = false, reported_ = false;
   std::mutex mutex_;
 };
+
+/// A command's RunControl as the CLI runs it: --threads, and progress on `bar`, made when the
+/// counted work begins (`command` starts its lines, `items` names what it counts) and finished
+/// with its last item. The caller keeps `bar` alive over the run.
+commands::RunControl counted_run(const CommonOptions& options, std::optional<Progress>& bar, std::string command, std::string items);
 
 } // namespace syncopt::apps

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
+#include "commands/sensitivity.hpp"
 #include "apps/progress.hpp"
 #include "report/results_json.hpp"
 #include "report/key_words.hpp"
@@ -100,17 +101,13 @@ std::vector<Figure> tornado_figures(const std::vector<design::GearSensitivity>& 
 
 int run_sensitivity(const CommonOptions& options, const SensitivityOptions& o) {
   const cases::CaseSet set = load_cases(options);
-  const auto gears = selected_gears(set, o.gear);
-  const design::Objective objective = design::choice_from<design::Objective>("objective", o.objective);
-  std::vector<design::GearSensitivity> results(gears.size());
-  {
-    Progress bar(options, "sensitivity", gears.size(), "gears");
-    parallel::run_parallel(gears.size(), options.threads, [&](std::size_t i) {
-      results[i] = design::sensitivity(*gears[i], objective, o.alignments, o.relative_step);
-      bar.advance(1, "gear " + std::to_string(gears[i]->gear.number) + " done (" + std::to_string(results[i].parameters.size()) +
-                         " parameters)");
-    });
-  }
+  commands::SensitivityOptions typed;
+  if (o.gear != "all") typed.gear = std::stoi(o.gear);
+  typed.objective = design::choice_from<design::Objective>("objective", o.objective);
+  typed.alignments = o.alignments;
+  typed.relative_step = o.relative_step;
+  std::optional<Progress> bar;
+  const std::vector<design::GearSensitivity> results = commands::sensitivity(set, typed, counted_run(options, bar, "sensitivity", "gears")).gears;
   nlohmann::json list = nlohmann::json::array();
   for (const auto& g : results) list.push_back(sensitivity_json(g, o.relative_step));
   const nlohmann::json json = with_provenance({{"case", set.source}, {"objective", o.objective}, {"gears", list}}, set);

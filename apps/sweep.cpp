@@ -58,21 +58,16 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
   // Ctrl-C: the values simulated so far are kept and written, marked partial (exit 130).
   parallel::CancelToken token;
   const report::StopOnInterrupt stop(token, "the values simulated so far");
-  std::optional<Progress> progress;
-  commands::RunControl run;
-  run.threads = options.threads;
+  std::optional<Progress> progress; // begins once every value is accepted
+  commands::RunControl run = counted_run(options, progress, "sweep", "values of " + o.param);
   run.cancel = &token;
-  run.progress = [&](std::size_t done, std::size_t total, const std::string&) { // begins once every value is accepted
-    if (done == 0) progress.emplace(options, "sweep", total, "values of " + o.param);
-    else progress->advance();
-  };
   commands::SweepResult swept;
   try {
     swept = commands::sweep(case_source(options), options.sets, typed, run);
   } catch (const commands::SweepValueError& e) {
     throw cases::CaseError(e); // in --set's words: the value is the command line's last --set
   }
-  if (progress) progress->finish();
+  if (progress) progress->finish(); // interrupted: the count so far
   const std::vector<commands::SweepPoint>& points = swept.points;
   const std::vector<std::string>& not_run = swept.not_run;
   const int gear_number = swept.gear;

@@ -18,14 +18,7 @@ int run_whatif(const CommonOptions& options, const std::string& gear_choice, con
   if (gear_choice != "all") o.gear = std::stoi(gear_choice);
   o.oil_temps_c = temps_c;
   std::optional<Progress> bar;
-  commands::RunControl run;
-  run.threads = options.threads;
-  run.progress = [&](std::size_t done, std::size_t total, const std::string& note) {
-    if (done == 0) bar.emplace(options, "whatif", total, "gears and temperatures assessed");
-    else bar->advance(1, note);
-  };
-  const commands::WhatifResult r = commands::whatif(set, o, run);
-  if (bar) bar->finish();
+  const commands::WhatifResult r = commands::whatif(set, o, counted_run(options, bar, "whatif", "gears and temperatures assessed"));
   const std::string text = report::whatif_text(r);
   const nlohmann::json json = with_provenance(report::whatif_json(r), set);
   if (options.json) std::cout << json.dump(2) << "\n";

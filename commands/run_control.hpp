@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -19,6 +20,9 @@ struct RunControl {
   /// workers, one at a time, and once with done = 0 when the counted work begins (after the
   /// checks: a refused input reports no progress).
   std::function<void(std::size_t done, std::size_t total, const std::string& note)> progress;
+  /// A line worth keeping about the run's course ("gear 1 fails; searching its smallest fix"),
+  /// from the workers, one at a time; never results.
+  std::function<void(const std::string& line)> say;
 };
 
 /// An option outside what the command accepts: `field` names the option as the options struct
@@ -31,5 +35,12 @@ class OptionsError : public std::invalid_argument {
  private:
   std::string field_, why_;
 };
+
+/// An options struct's IsValid from its problem(): true when there is none; else false with
+/// `why` (if given) naming the field and its accepted range.
+inline bool is_valid(const std::optional<OptionsError>& problem, std::string* why) {
+  if (problem && why) *why = problem->what();
+  return !problem;
+}
 
 } // namespace syncopt::commands

@@ -24,11 +24,7 @@ std::optional<OptionsError> SweepOptions::problem() const {
   return std::nullopt;
 }
 
-bool SweepOptions::IsValid(std::string* why) const {
-  const std::optional<OptionsError> p = problem();
-  if (p && why) *why = p->what();
-  return !p;
-}
+bool SweepOptions::IsValid(std::string* why) const { return is_valid(problem(), why); }
 
 namespace {
 

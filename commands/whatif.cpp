@@ -4,9 +4,8 @@
 #include <mutex>
 #include <sstream>
 
-#include "cases/number_text.hpp"
 #include "commands/gears.hpp"
-#include "common/text.hpp"
+#include "commands/option_rules.hpp"
 #include "model/oil.hpp"
 #include "parallel/work_pool.hpp"
 
@@ -14,19 +13,10 @@ namespace syncopt::commands {
 
 std::optional<OptionsError> WhatifOptions::problem() const {
   if (oil_temps_c.empty()) return OptionsError("oil_temps_c", "give at least one oil temperature [degC] beside the nominal one");
-  // The list's rule as text (the same words as every list of numbers): each in range, none twice.
-  std::string text;
-  for (double t : oil_temps_c) text += (text.empty() ? "" : ",") + common::shortest_number(t);
-  if (std::string why = cases::check_number_list("", text, cases::kOilTemperatures, nullptr); !why.empty())
-    return OptionsError("oil_temps_c", why);
-  return std::nullopt;
+  return oil_temperatures_problem("oil_temps_c", oil_temps_c);
 }
 
-bool WhatifOptions::IsValid(std::string* why) const {
-  const std::optional<OptionsError> p = problem();
-  if (p && why) *why = p->what();
-  return !p;
-}
+bool WhatifOptions::IsValid(std::string* why) const { return is_valid(problem(), why); }
 
 WhatifResult whatif(const cases::CaseSet& set, const WhatifOptions& options, const RunControl& run) {
   if (const std::optional<OptionsError> p = options.problem()) throw *p;

@@ -42,7 +42,10 @@
 #include "model/drag_torque.hpp"
 #include "model/engagement.hpp"
 #include "model/oil.hpp"
+#include "commands/check.hpp"
+#include "commands/sensitivity.hpp"
 #include "commands/sweep.hpp"
+#include "report/check_report.hpp"
 #include "commands/whatif.hpp"
 #include "parallel/cancellation.hpp"
 #include "report/whatif_report.hpp"
@@ -157,6 +160,20 @@ void run_interruptibly(std::size_t n, int workers, const std::function<void(std:
     if (counted) progress(counted->done.load(), counted->total);
     else progress(done.load(), n);
   }
+}
+
+// A command of commands/ from Python: its options checked first (a ValueError in the library's
+// words), then run on its own pool with a token that Ctrl-C cancels.
+template <class Options, class Command>
+auto run_command(const Options& options, int threads, Command&& command) {
+  if (const std::optional<commands::OptionsError> p = options.problem()) throw py::value_error(p->what());
+  parallel::CancelToken token;
+  commands::RunControl run;
+  run.threads = worker_threads(threads);
+  run.cancel = &token;
+  decltype(command(run)) result;
+  run_interruptibly(1, 1, [&](std::size_t) { result = command(run); }, &token);
+  return result;
 }
 
 // nlohmann::json -> Python objects, through Python's own json module (exact float round trip).
@@ -434,22 +451,19 @@ py::object sweep(const py::object& case_or_path, const std::string& param, const
   return to_python(report::with_provenance({{"case", r.source}, {"gear", r.gear}, {"param", r.param}, {"points", list}}, r.cases));
 }
 
+// commands::check, its options from the keyword arguments; interruptible between gears and
+// inside a fix search.
+commands::CheckResult checked(const cases::CaseSet& set, std::optional<int> gear_choice, const std::vector<double>& oil_temps_c, int threads) {
+  commands::CheckOptions o;
+  if (gear_choice) o.gear = gear_number(gear_choice);
+  o.oil_temps_c = oil_temps_c;
+  return run_command(o, threads, [&](const commands::RunControl& run) { return commands::check(set, o, run); });
+}
+
 py::list check(const cases::CaseSet& set, std::optional<int> gear_choice, const std::vector<double>& oil_temps_c, int threads) {
-  const std::vector<double> temps_k = temperatures_k(oil_temps_c);
-  std::vector<model::Case> scoped; // as `check`: every output judges the run's temperatures
-  for (const model::Case* c : gears_of(set, gear_choice)) scoped.push_back(constraints::over_drag_map_temperatures(*c, temps_k));
-  std::vector<const model::Case*> selected;
-  for (const model::Case& c : scoped) selected.push_back(&c);
-  const int workers = worker_threads(threads);
-  std::vector<constraints::GearAssessment> all(selected.size());
-  std::vector<std::vector<design::DesignFix>> fixes(selected.size());
-  // As `check`: each failing gear's smallest fixes searched (and interruptible between gears).
-  run_interruptibly(selected.size(), workers, [&](std::size_t i) {
-    all[i] = constraints::assess_gear(*selected[i]);
-    if (!all[i].feasible) fixes[i] = design::check_fixes(*selected[i], {});
-  });
+  const commands::CheckResult r = checked(set, gear_choice, oil_temps_c, threads);
   py::list out;
-  for (std::size_t i = 0; i < all.size(); ++i) out.append(to_python(report::checked_gear_json(all[i], fixes[i], set.gears.size() > 1)));
+  for (const commands::CheckedGear& g : r.gears) out.append(to_python(report::checked_gear_json(g.assessment, g.fixes, r.several_gears)));
   return out;
 }
 
@@ -507,16 +521,15 @@ void check_whole(const char* name, int v, int lo, int hi) {
 // `sensitivity --json`'s gears: derivatives and elasticities of the objective and every margin.
 py::object sensitivity(const cases::CaseSet& set, std::optional<int> gear, const std::string& objective, int alignments,
                        double relative_step, int threads) {
-  const auto gears = gears_of(set, gear);
-  const design::Objective typed = common::choice_from<design::Objective>("objective", objective);
-  check_whole("alignments", alignments, 1, 64);
-  if (!(relative_step >= 1e-6 && relative_step <= 0.05))
-    throw py::value_error("relative_step " + py::repr(py::float_(relative_step)).cast<std::string>() + " is outside [1e-06, 0.05]");
-  std::vector<design::GearSensitivity> results(gears.size());
-  const int workers = worker_threads(threads);
-  run_interruptibly(gears.size(), workers, [&](std::size_t i) { results[i] = design::sensitivity(*gears[i], typed, alignments, relative_step); });
+  commands::SensitivityOptions o;
+  if (gear) o.gear = gear_number(gear);
+  o.objective = common::choice_from<design::Objective>("objective", objective);
+  o.alignments = alignments;
+  o.relative_step = relative_step;
+  const commands::SensitivityResult r =
+      run_command(o, threads, [&](const commands::RunControl& run) { return commands::sensitivity(set, o, run); });
   nlohmann::json list = nlohmann::json::array();
-  for (const auto& g : results) list.push_back(report::sensitivity_json(g, relative_step));
+  for (const auto& g : r.gears) list.push_back(report::sensitivity_json(g, relative_step));
   return to_python(list);
 }
 
@@ -545,27 +558,12 @@ py::object window(const cases::CaseSet& set, std::optional<int> gear, const std:
 // `check --out`'s result set: check.json, report.md, report.html and their figures, as
 // (name, bytes) pairs for the package to write (PNG figures are binary).
 py::list feasibility_report(const cases::CaseSet& set, std::optional<int> gear_choice, const std::vector<double>& oil_temps_c, int threads) {
-  const std::vector<double> temps_k = temperatures_k(oil_temps_c);
-  std::vector<model::Case> scoped; // as `check`: every output judges the run's temperatures
-  for (const model::Case* c : gears_of(set, gear_choice)) scoped.push_back(constraints::over_drag_map_temperatures(*c, temps_k));
-  std::vector<const model::Case*> selected;
-  for (const model::Case& c : scoped) selected.push_back(&c);
-  const int workers = worker_threads(threads);
-  std::vector<constraints::GearAssessment> all(selected.size());
-  std::vector<std::vector<design::DesignFix>> fixes(selected.size());
+  const commands::CheckResult r = checked(set, gear_choice, oil_temps_c, threads);
   report::GearReport report;
-  run_interruptibly(selected.size(), workers, [&](std::size_t i) {
-    all[i] = constraints::assess_gear(*selected[i]);
-    if (!all[i].feasible) fixes[i] = design::check_fixes(*selected[i], {});
+  run_interruptibly(1, 1, [&](std::size_t) {
+    report = report::feasibility_report(set, r.scoped_gears(), r.assessments(), r.all_fixes(), worker_threads(threads));
   });
-  run_interruptibly(1, 1, [&](std::size_t) { report = report::feasibility_report(set, selected, all, fixes, workers); });
-  bool feasible = true;
-  nlohmann::json gears = nlohmann::json::array();
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    feasible = feasible && all[i].feasible;
-    gears.push_back(report::checked_gear_json(all[i], fixes[i], set.gears.size() > 1));
-  }
-  const nlohmann::json json = report::with_provenance({{"case", set.source}, {"feasible", feasible}, {"gears", gears}}, set);
+  const nlohmann::json json = report::with_provenance(report::check_json(r), set);
   py::list files;
   files.append(py::make_tuple("report.md", py::bytes(report.markdown)));
   files.append(py::make_tuple("report.html", py::bytes(report.html)));
@@ -621,13 +619,7 @@ py::object whatif(const cases::CaseSet& set, const std::vector<double>& oil_temp
   commands::WhatifOptions o;
   o.gear = gear ? std::optional<int>(gear_number(gear)) : std::nullopt;
   o.oil_temps_c = oil_temps_c;
-  if (const std::optional<commands::OptionsError> p = o.problem()) throw py::value_error(p->what());
-  commands::WhatifResult r;
-  parallel::CancelToken token;
-  commands::RunControl run;
-  run.cancel = &token;
-  run.threads = worker_threads(threads);
-  run_interruptibly(1, 1, [&](std::size_t) { r = commands::whatif(set, o, run); }, &token);
+  const commands::WhatifResult r = run_command(o, threads, [&](const commands::RunControl& run) { return commands::whatif(set, o, run); });
   nlohmann::json j = report::with_provenance(report::whatif_json(r), set);
   return to_python(j);
 }

@@ -11,9 +11,12 @@
 #include <vector>
 
 #include "cases/case_loader.hpp"
+#include "commands/check.hpp"
+#include "commands/sensitivity.hpp"
 #include "commands/sweep.hpp"
 #include "commands/whatif.hpp"
 #include "model/drag_torque.hpp"
+#include "model/oil.hpp"
 #include "tests/support/run_cli.hpp"
 
 namespace syncopt {
@@ -167,6 +170,82 @@ TEST(SweepCommand, KeepsWhatItSimulatedWhenCancelledAndThinsItsTraces) {
     EXPECT_EQ(p.result.trace.size(), 50u);
     EXPECT_EQ(p.result.trace.front().t_s, 0.0);
   }
+}
+
+TEST(CheckCommand, ItsOptionsCheckTheTemperatures) {
+  commands::CheckOptions o;
+  EXPECT_TRUE(o.IsValid(nullptr)) << "no temperature: the case's";
+  o.oil_temps_c = {40, 40};
+  std::string why;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_EQ(why, "oil_temps_c: element 2 ('40') repeats element 1 ('40'); give each value once");
+  o.oil_temps_c = {151};
+  ASSERT_TRUE(o.problem());
+  EXPECT_EQ(o.problem()->field(), "oil_temps_c");
+  o.oil_temps_c = {40, -20};
+  EXPECT_TRUE(o.IsValid(nullptr));
+}
+
+// The verdict over the run's temperatures, the scoped gear every output judges, a failing gear's
+// fixes and the searches said as they begin; the gears in the case's order.
+TEST(CheckCommand, JudgesEachGearOverTheRunsTemperaturesAndFixesTheFailingOnes) {
+  const cases::CaseSet set = cases::load_case_file(test::bundled_case("dct6.toml"));
+  commands::CheckOptions o;
+  o.oil_temps_c = {40};
+  std::vector<std::string> said;
+  commands::RunControl run;
+  run.say = [&](const std::string& line) { said.push_back(line); };
+  const commands::CheckResult r = commands::check(set, o, run);
+  ASSERT_EQ(r.gears.size(), 6u);
+  EXPECT_FALSE(r.feasible);
+  for (std::size_t i = 0; i < 6; ++i) {
+    EXPECT_EQ(r.gears[i].scoped.gear.number, static_cast<int>(i) + 1);
+    EXPECT_EQ(r.gears[i].scoped.requirements.oil_temperatures_k, (std::vector<double>{40 + model::kCelsiusToKelvin}));
+    EXPECT_EQ(r.gears[i].assessment.feasible, i != 0) << "gear 1 blocks out at 6000 rpm";
+    EXPECT_EQ(r.gears[i].fixes.empty(), i != 0);
+  }
+  EXPECT_TRUE(r.gears[0].fixes.front().feasible);
+  EXPECT_EQ(said, (std::vector<std::string>{"gear 1 fails; searching its smallest fix..."}));
+  EXPECT_EQ(r.scoped_gears().front(), &r.gears.front().scoped);
+  o.gear = 4;
+  o.oil_temps_c = {-20};
+  const commands::CheckResult cold = commands::check(set, o);
+  ASSERT_EQ(cold.gears.size(), 1u);
+  EXPECT_FALSE(cold.feasible);
+  EXPECT_TRUE(cold.gears[0].fixes.empty()) << "proven: no design in the bounds restores gear 4 at -20 degC";
+}
+
+TEST(SensitivityCommand, ItsOptionsCheckEachField) {
+  commands::SensitivityOptions o;
+  EXPECT_TRUE(o.IsValid(nullptr));
+  for (int a : {0, 65}) {
+    o.alignments = a;
+    ASSERT_TRUE(o.problem()) << a;
+    EXPECT_EQ(o.problem()->field(), "alignments");
+    EXPECT_EQ(o.problem()->why(), std::to_string(a) + " is outside [1, 64]");
+  }
+  o.alignments = 8;
+  for (double step : {std::numeric_limits<double>::quiet_NaN(), 0.1, 1e-7}) {
+    o.relative_step = step;
+    ASSERT_TRUE(o.problem()) << step;
+    EXPECT_EQ(o.problem()->field(), "relative_step");
+    EXPECT_NE(o.problem()->why().find("is outside [1e-06, 0.05]"), std::string::npos);
+  }
+}
+
+// Each gear's sensitivities as design::sensitivity gives them alone, in the case's order.
+TEST(SensitivityCommand, EachGearAsItsOwnSensitivity) {
+  const cases::CaseSet set = cases::load_case_file(test::bundled_case("dct6.toml"));
+  commands::SensitivityOptions o;
+  o.gear = 5;
+  o.alignments = 2;
+  const commands::SensitivityResult r = commands::sensitivity(set, o);
+  ASSERT_EQ(r.gears.size(), 1u);
+  const design::GearSensitivity alone = design::sensitivity(set.gear(5), design::Objective::Design, 2, 1e-3);
+  EXPECT_EQ(r.gears[0].gear, 5);
+  EXPECT_EQ(r.gears[0].objective_s, alone.objective_s);
+  ASSERT_EQ(r.gears[0].parameters.size(), alone.parameters.size());
+  for (std::size_t k = 0; k < alone.parameters.size(); ++k) EXPECT_EQ(r.gears[0].parameters[k].d_objective, alone.parameters[k].d_objective);
 }
 
 } // namespace

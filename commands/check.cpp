@@ -1,0 +1,72 @@
+#include "commands/check.hpp"
+
+#include <mutex>
+
+#include "commands/gears.hpp"
+#include "commands/option_rules.hpp"
+#include "model/oil.hpp"
+#include "parallel/work_pool.hpp"
+
+namespace syncopt::commands {
+
+std::optional<OptionsError> CheckOptions::problem() const { return oil_temperatures_problem("oil_temps_c", oil_temps_c); }
+
+bool CheckOptions::IsValid(std::string* why) const { return is_valid(problem(), why); }
+
+std::vector<const model::Case*> CheckResult::scoped_gears() const {
+  std::vector<const model::Case*> out;
+  for (const CheckedGear& g : gears) out.push_back(&g.scoped);
+  return out;
+}
+
+std::vector<constraints::GearAssessment> CheckResult::assessments() const {
+  std::vector<constraints::GearAssessment> out;
+  for (const CheckedGear& g : gears) out.push_back(g.assessment);
+  return out;
+}
+
+std::vector<std::vector<design::DesignFix>> CheckResult::all_fixes() const {
+  std::vector<std::vector<design::DesignFix>> out;
+  for (const CheckedGear& g : gears) out.push_back(g.fixes);
+  return out;
+}
+
+CheckResult check(const cases::CaseSet& set, const CheckOptions& options, const RunControl& run) {
+  if (const std::optional<OptionsError> p = options.problem()) throw *p;
+  std::vector<double> temps_k;
+  for (double t : options.oil_temps_c) temps_k.push_back(t + model::kCelsiusToKelvin);
+  CheckResult out;
+  out.source = set.source;
+  out.several_gears = set.gears.size() > 1;
+  // Every gear over the run's temperatures, once: the verdict, its fixes and the report's
+  // windows and sensitivities all judge these cases (issue 36 item 1).
+  for (const model::Case* c : gears_of(set, options.gear)) out.gears.push_back({constraints::over_drag_map_temperatures(*c, temps_k), {}, {}});
+  const std::size_t n = out.gears.size();
+  std::mutex lock;
+  std::size_t done = 0;
+  if (run.progress) run.progress(0, n, "");
+  parallel::run_parallel(n, run.threads, [&](std::size_t i) {
+    if (run.cancel) run.cancel->throw_if_cancelled();
+    out.gears[i].assessment = constraints::assess_gear(out.gears[i].scoped);
+    if (run.progress) {
+      std::lock_guard<std::mutex> hold(lock);
+      run.progress(++done, n, "gear " + std::to_string(out.gears[i].scoped.gear.number) + " done");
+    }
+  });
+  // The smallest fix of each failing gear, by optimisation (design/nearest_fix.hpp); one thread
+  // per gear: the gears are the pool's items.
+  parallel::run_parallel(n, run.threads, [&](std::size_t i) {
+    CheckedGear& g = out.gears[i];
+    if (g.assessment.feasible) return;
+    if (run.cancel) run.cancel->throw_if_cancelled();
+    if (run.say) {
+      std::lock_guard<std::mutex> hold(lock);
+      run.say("gear " + std::to_string(g.scoped.gear.number) + " fails; searching its smallest fix...");
+    }
+    g.fixes = design::check_fixes(g.scoped, {});
+  });
+  for (const CheckedGear& g : out.gears) out.feasible = out.feasible && g.assessment.feasible;
+  return out;
+}
+
+} // namespace syncopt::commands

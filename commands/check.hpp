@@ -1,0 +1,48 @@
+#pragma once
+// `check`: every selected gear's verdict over its scope (the design shift at its alignments, the
+// severe shift, the drag map at the run's temperatures) and, for a failing gear, its nearest
+// feasible designs. The feasibility report and every output of `check` read this one result.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cases/case_loader.hpp"
+#include "commands/run_control.hpp"
+#include "constraints/assessment.hpp"
+#include "design/nearest_fix.hpp"
+
+namespace syncopt::commands {
+
+struct CheckOptions {
+  std::optional<int> gear;         ///< nothing: every gear
+  std::vector<double> oil_temps_c; ///< the drag map's temperatures; empty: the case's constraints.oil_temps_c. At most
+                                   ///< cases::kMaxListElements, each in cases::kOilTemperatures, each once
+
+  std::optional<OptionsError> problem() const;
+  bool IsValid(std::string* why) const;
+};
+
+struct CheckedGear {
+  model::Case scoped;                      ///< the gear with the run's temperatures written in (what every output judges)
+  constraints::GearAssessment assessment;
+  std::vector<design::DesignFix> fixes;    ///< a failing gear's nearest feasible designs; empty for a feasible one
+};
+
+struct CheckResult {
+  std::string source;
+  bool several_gears = false; ///< the case holds more than one gear (fixes are gear-prefixed)
+  bool feasible = true;       ///< every checked gear is
+  std::vector<CheckedGear> gears;
+
+  /// The scoped gears, in order (pointers into `gears`: valid while this result lives unchanged).
+  std::vector<const model::Case*> scoped_gears() const;
+  std::vector<constraints::GearAssessment> assessments() const;
+  std::vector<std::vector<design::DesignFix>> all_fixes() const;
+};
+
+/// run.progress counts the gears assessed; run.say, if given, is told of each failing gear's fix
+/// search as it begins. Throws OptionsError, or parallel::Cancelled once run.cancel is set.
+CheckResult check(const cases::CaseSet& set, const CheckOptions& options, const RunControl& run = {});
+
+} // namespace syncopt::commands

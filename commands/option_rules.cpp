@@ -1,0 +1,17 @@
+#include "commands/option_rules.hpp"
+
+#include "cases/number_text.hpp"
+#include "common/text.hpp"
+
+namespace syncopt::commands {
+
+std::optional<OptionsError> oil_temperatures_problem(const std::string& field, const std::vector<double>& temps_c) {
+  if (temps_c.empty()) return std::nullopt;
+  // As text, so that the list's rule and words are those of every list of numbers.
+  std::string text;
+  for (double t : temps_c) text += (text.empty() ? "" : ",") + common::shortest_number(t);
+  if (std::string why = cases::check_number_list("", text, cases::kOilTemperatures, nullptr); !why.empty()) return OptionsError(field, why);
+  return std::nullopt;
+}
+
+} // namespace syncopt::commands

@@ -1,0 +1,13 @@
+#include "report/check_report.hpp"
+
+#include "report/fixes.hpp"
+
+namespace syncopt::report {
+
+nlohmann::json check_json(const commands::CheckResult& r) {
+  nlohmann::json gears = nlohmann::json::array();
+  for (const commands::CheckedGear& g : r.gears) gears.push_back(checked_gear_json(g.assessment, g.fixes, r.several_gears));
+  return {{"case", r.source}, {"feasible", r.feasible}, {"gears", gears}};
+}
+
+} // namespace syncopt::report
