@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
+#include "commands/window.hpp"
 #include "apps/progress.hpp"
 #include "report/results_json.hpp"
 #include "design/window.hpp"
@@ -56,26 +57,19 @@ std::string window_text(const design::DesignWindow& w) {
 
 int run_window(const CommonOptions& options, const WindowCliOptions& o) {
   const cases::CaseSet set = load_cases(options);
-  const auto gears = selected_gears(set, o.gear);
   const auto comma = o.vars.find(',');
   if (comma == std::string::npos) throw std::invalid_argument("--vars '" + o.vars + "': give two design variables, X,Y");
-  const std::size_t x = design::design_variable_index(o.vars.substr(0, comma)), y = design::design_variable_index(o.vars.substr(comma + 1));
-  if (x == y) throw std::invalid_argument("--vars '" + o.vars + "': the two design variables must differ");
-  design::WindowOptions w;
-  w.fine = o.fine;
-  w.coarse = o.coarse;
-  w.markers = o.markers;
-  w.solver.max_evaluations = 200;
-  // Gears one after another, each grid's simulations on every thread.
-  w.threads = options.threads;
-  std::vector<design::DesignWindow> windows;
-  {
-    Progress bar(options, "window", gears.size(), "gears");
-    for (const model::Case* g : gears) {
-      windows.push_back(design::design_window(*g, x, y, w));
-      bar.advance(1, "gear " + std::to_string(g->gear.number) + " done");
-    }
-  }
+  commands::WindowOptions typed;
+  if (o.gear != "all") typed.gear = std::stoi(o.gear);
+  typed.x = o.vars.substr(0, comma);
+  typed.y = o.vars.substr(comma + 1);
+  typed.fine = o.fine;
+  typed.coarse = o.coarse;
+  typed.markers = o.markers;
+  if (const std::optional<commands::OptionsError> p = typed.problem())
+    throw std::invalid_argument("--vars '" + o.vars + "': " + p->why()); // --fine and --coarse are checked by their flags
+  std::optional<Progress> bar;
+  const std::vector<design::DesignWindow> windows = commands::window(set, typed, counted_run(options, bar, "window", "gears")).windows;
   nlohmann::json list = nlohmann::json::array();
   for (const auto& win : windows) list.push_back(report::window_json(win));
   const nlohmann::json json = with_provenance({{"case", set.source}, {"windows", list}}, set);

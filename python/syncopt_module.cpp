@@ -47,6 +47,7 @@
 #include "commands/sweep.hpp"
 #include "report/check_report.hpp"
 #include "commands/whatif.hpp"
+#include "commands/window.hpp"
 #include "parallel/cancellation.hpp"
 #include "report/whatif_report.hpp"
 #include "parallel/threads.hpp"
@@ -536,22 +537,17 @@ py::object sensitivity(const cases::CaseSet& set, std::optional<int> gear, const
 // `window --json`'s windows: each gear's zero-margin lines in the plane of two design variables.
 py::object window(const cases::CaseSet& set, std::optional<int> gear, const std::vector<std::string>& vars, int fine, int coarse,
                   bool search, int threads) {
-  const auto gears = gears_of(set, gear);
   if (vars.size() != 2) throw py::value_error("vars: give two design variables, e.g. ['cone.angle_deg', 'chamfer.angle_deg']");
-  const std::size_t x = design::design_variable_index(vars[0]), y = design::design_variable_index(vars[1]);
-  if (x == y) throw py::value_error("vars: the two design variables must differ");
-  check_whole("fine", fine, 5, 401);
-  check_whole("coarse", coarse, 3, 41);
-  design::WindowOptions w;
-  w.fine = fine;
-  w.coarse = coarse;
-  w.markers = search;
-  w.solver.max_evaluations = 200; // as the CLI's
-  w.threads = worker_threads(threads);
-  std::vector<design::DesignWindow> windows(gears.size());
-  run_interruptibly(gears.size(), 1, [&](std::size_t i) { windows[i] = design::design_window(*gears[i], x, y, w); });
+  commands::WindowOptions o;
+  if (gear) o.gear = gear_number(gear);
+  o.x = vars[0];
+  o.y = vars[1];
+  o.fine = fine;
+  o.coarse = coarse;
+  o.markers = search;
+  const commands::WindowResult r = run_command(o, threads, [&](const commands::RunControl& run) { return commands::window(set, o, run); });
   nlohmann::json list = nlohmann::json::array();
-  for (const auto& win : windows) list.push_back(report::window_json(win));
+  for (const auto& win : r.windows) list.push_back(report::window_json(win));
   return to_python(list);
 }
 

@@ -15,6 +15,7 @@
 #include "commands/sensitivity.hpp"
 #include "commands/sweep.hpp"
 #include "commands/whatif.hpp"
+#include "commands/window.hpp"
 #include "model/drag_torque.hpp"
 #include "model/oil.hpp"
 #include "tests/support/run_cli.hpp"
@@ -246,6 +247,47 @@ TEST(SensitivityCommand, EachGearAsItsOwnSensitivity) {
   EXPECT_EQ(r.gears[0].objective_s, alone.objective_s);
   ASSERT_EQ(r.gears[0].parameters.size(), alone.parameters.size());
   for (std::size_t k = 0; k < alone.parameters.size(); ++k) EXPECT_EQ(r.gears[0].parameters[k].d_objective, alone.parameters[k].d_objective);
+}
+
+TEST(WindowCommand, ItsOptionsCheckEachField) {
+  commands::WindowOptions o;
+  EXPECT_TRUE(o.IsValid(nullptr));
+  auto refused = [&](const std::string& field, const std::string& words) {
+    ASSERT_TRUE(o.problem()) << field;
+    EXPECT_EQ(o.problem()->field(), field);
+    EXPECT_NE(o.problem()->why().find(words), std::string::npos) << o.problem()->why();
+  };
+  o.x = "cone.angel_deg";
+  refused("x", "cone.angel_deg");
+  o.x = "cone.angle_deg";
+  o.y = "cone_angle_deg"; // the same variable by its name
+  refused("y", "the two design variables must differ");
+  o.y = "chamfer.pitch_diameter_mm";
+  o.fine = 4;
+  refused("fine", "4 is outside [5, 401]");
+  o.fine = 81;
+  o.coarse = 42;
+  refused("coarse", "42 is outside [3, 41]");
+  o.coarse = 11;
+  EXPECT_TRUE(o.IsValid(nullptr));
+}
+
+TEST(WindowCommand, EachGearsWindowAsTheDesignModuleDrawsIt) {
+  const cases::CaseSet set = cases::load_case_file(test::bundled_case("paper_4th_gear.toml"));
+  commands::WindowOptions o;
+  o.fine = 21;
+  o.coarse = 5;
+  o.markers = false;
+  const commands::WindowResult r = commands::window(set, o);
+  ASSERT_EQ(r.windows.size(), 1u);
+  design::WindowOptions w;
+  w.fine = 21;
+  w.coarse = 5;
+  w.markers = false;
+  w.solver.max_evaluations = 200;
+  const design::DesignWindow alone = design::design_window(set.gear(4), 0, 2, w);
+  EXPECT_EQ(r.windows[0].feasible_fraction, alone.feasible_fraction);
+  EXPECT_EQ(r.windows[0].boundaries.size(), alone.boundaries.size());
 }
 
 } // namespace
