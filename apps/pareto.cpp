@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
+#include "commands/pareto.hpp"
 #include "common/text.hpp"
 #include "apps/progress.hpp"
 #include "report/interrupt.hpp"
@@ -68,36 +69,36 @@ std::vector<Figure> front_figures(const design::Front& f, double baseline_s, dou
 
 int run_pareto(const CommonOptions& options, const ParetoOptions& o) {
   const cases::CaseSet set = load_cases(options);
-  const model::Case& c = set.gear(o.gear > 0 ? o.gear : set.default_gear);
-  const design::Measure measure = design::choice_from<design::Measure>("measure", o.versus);
-  design::SynchroniserProblem problem(c, c.cone.count, design::choice_from<design::Objective>("objective", o.objective), o.alignments);
-  optim::SolverOptions solver;
-  solver.max_evaluations = o.max_evaluations;
-  solver.threads = options.threads;
-  const std::vector<optim::Backend> backends = design::options_from_words(o.solver, "", "", o.objective).backends;
+  commands::ParetoOptions typed;
+  if (o.gear > 0) typed.gear = o.gear;
+  typed.measure = design::choice_from<design::Measure>("measure", o.versus);
+  typed.points = o.points;
+  typed.backends = design::options_from_words(o.solver, "", "", o.objective).backends;
+  typed.objective = design::choice_from<design::Objective>("objective", o.objective);
+  typed.alignments = o.alignments;
+  typed.max_evaluations = o.max_evaluations;
   // Ctrl-C: the points solved so far make the front, written marked partial (exit 130).
   parallel::CancelToken token;
-  solver.cancel = &token;
   const StopOnInterrupt stop(token, "the points of the front solved so far");
-  design::Front front;
-  {
-    Progress bar(options, "pareto", static_cast<std::size_t>(o.points) + 1, "solves");
-    bar.say("pareto: gear " + std::to_string(c.gear.number) + ", " + std::to_string(o.points) + " levels of " + o.versus + " with " +
-            o.solver);
-    solver.progress = [&bar, objective = o.objective](int evaluations, double best_s) {
-      std::ostringstream note;
-      note << "this solve: " << evaluations << " evaluations, best feasible " << objective << " time ";
-      if (std::isnan(best_s)) note << "none yet";
-      else note << std::fixed << std::setprecision(2) << best_s * 1e3 << " ms";
-      bar.advance(0, note.str());
-    };
-    front = design::pareto_front(problem, measure, o.points, backends, solver, [&bar](int done, int) { bar.set(static_cast<std::size_t>(done)); });
-  }
-  const double baseline_measure = design::measure_of(problem.start_evaluation(), measure);
+  std::optional<Progress> bar;
+  commands::RunControl run = counted_run(options, bar, "pareto", "solves");
+  run.cancel = &token;
+  const auto counted = run.progress;
+  run.progress = [&](std::size_t done, std::size_t total, const std::string& note) {
+    const bool first = !bar;
+    counted(done, total, note);
+    if (first)
+      bar->say("pareto: gear " + std::to_string(set.gear(typed.gear.value_or(set.default_gear)).gear.number) + ", " + std::to_string(o.points) +
+               " levels of " + o.versus + " with " + o.solver);
+  };
+  const commands::ParetoResult r = commands::pareto(set, typed, run);
+  if (bar) bar->finish();
+  const model::Case& c = *r.gear;
+  const design::Front& front = r.front;
+  const double baseline_measure = r.baseline_measure;
+  const design::Measure measure = typed.measure;
 
-  nlohmann::json json = with_provenance(pareto_json(front, c, o.versus, o.objective, problem.start_evaluation().objective_s,
-                                                    baseline_measure, 10 * solver.relative_tolerance),
-                                        set);
+  nlohmann::json json = with_provenance(pareto_json(front, c, o.versus, o.objective, r.baseline_s, baseline_measure, r.trade_off_tolerance), set);
   json["case"] = set.source;
   if (front.interrupted) json["partial"] = true; // interrupted: the levels after the last point were not solved
   if (options.json) {
@@ -114,10 +115,10 @@ int run_pareto(const CommonOptions& options, const ParetoOptions& o) {
       std::cout << std::fixed << std::setw(5) << i << design_cells(p.x) << std::setprecision(2) << std::setw(11) << p.objective_s * 1e3 << "  " << std::setw(28) << m.str() << "  " << optim::name_of(p.backend)
                 << (static_cast<int>(i) == front.knee ? "  <- knee" : "") << "\n";
     }
-    if (!design::has_trade_off(front, 10 * solver.relative_tolerance))
+    if (!design::has_trade_off(front, r.trade_off_tolerance))
       std::cout << "\nno trade-off: the fastest design also (nearly) minimises " << design::measure_key(measure)
                 << " over the design space; the levels below it are slower without lowering it\n";
-    std::cout << "\ncase design: " << std::fixed << std::setprecision(2) << problem.start_evaluation().objective_s * 1e3 << " ms, "
+    std::cout << "\ncase design: " << std::fixed << std::setprecision(2) << r.baseline_s * 1e3 << " ms, "
               << std::setprecision(5) << baseline_measure << "\n";
     if (front.interrupted)
       std::cout << "\npartial: " << front.solves << " of " << o.points + 1 << " solves finished (interrupted)\n";
@@ -129,7 +130,7 @@ int run_pareto(const CommonOptions& options, const ParetoOptions& o) {
     for (std::size_t i = 0; i < front.points.size(); ++i)
       files.add("front_" + std::to_string(i) + ".toml", "# front point " + std::to_string(i) + " of syncopt pareto --versus " + o.versus +
                                                             " from " + common::one_line(set.source) + "\n" + cases::case_to_toml(front.points[i].design));
-    for (const auto& f : front_figures(front, problem.start_evaluation().objective_s, baseline_measure)) files.add(f.name, f.content);
+    for (const auto& f : front_figures(front, r.baseline_s, baseline_measure)) files.add(f.name, f.content);
     say_written(files.commit(), options);
   }
   if (front.interrupted) {

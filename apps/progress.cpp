@@ -150,9 +150,9 @@ commands::RunControl counted_run(const CommonOptions& options, std::optional<Pro
   run.threads = options.threads;
   run.progress = [&options, &bar, command = std::move(command), items = std::move(items)](std::size_t done, std::size_t total,
                                                                                          const std::string& note) {
-    if (done == 0) bar.emplace(options, command, total, items);
-    else bar->advance(1, note);
-    if (done == total) bar->finish();
+    if (!bar) bar.emplace(options, command, total, items);
+    if (done > 0 || !note.empty()) bar->set(done, note);
+    if (done == total && total > 0) bar->finish();
   };
   return run;
 }

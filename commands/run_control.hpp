@@ -16,9 +16,10 @@ namespace syncopt::commands {
 struct RunControl {
   int threads = 0; ///< workers; 0: every core (parallel::run_parallel's rule)
   const parallel::CancelToken* cancel = nullptr; ///< once set, the command ends with parallel::Cancelled
-  /// Items done of the total, with a note of the last ("gear 4 at -20 degC done"); called from the
-  /// workers, one at a time, and once with done = 0 when the counted work begins (after the
-  /// checks: a refused input reports no progress).
+  /// Items done (a count that never falls) of the total, with a note of the last or of the item
+  /// under way ("gear 4 at -20 degC done"; empty: the note stays); called from the workers, one
+  /// at a time, and once with done = 0 when the counted work begins (after the checks: a
+  /// refused input reports no progress).
   std::function<void(std::size_t done, std::size_t total, const std::string& note)> progress;
   /// A line worth keeping about the run's course ("gear 1 fails; searching its smallest fix"),
   /// from the workers, one at a time; never results.

@@ -43,6 +43,7 @@
 #include "model/engagement.hpp"
 #include "model/oil.hpp"
 #include "commands/check.hpp"
+#include "commands/pareto.hpp"
 #include "commands/sensitivity.hpp"
 #include "commands/sweep.hpp"
 #include "report/check_report.hpp"
@@ -514,11 +515,6 @@ py::list optimise(const cases::CaseSet& set, std::optional<int> gear_choice, con
   return to_python(j["gears"]);
 }
 
-void check_whole(const char* name, int v, int lo, int hi) {
-  if (v < lo || v > hi)
-    throw py::value_error(std::string(name) + " " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-}
-
 // `sensitivity --json`'s gears: derivatives and elasticities of the objective and every margin.
 py::object sensitivity(const cases::CaseSet& set, std::optional<int> gear, const std::string& objective, int alignments,
                        double relative_step, int threads) {
@@ -623,23 +619,17 @@ py::object whatif(const cases::CaseSet& set, const std::vector<double>& oil_temp
 // `pareto --json`: the front of the engagement time against a second measure, one gear.
 py::object pareto(const cases::CaseSet& set, const std::string& versus, std::optional<int> gear, int points, const std::string& solver,
                   const std::string& objective, int alignments, int max_evaluations, int threads) {
-  const model::Case& c = gear_of(set, gear_number(gear));
-  const design::Measure measure = common::choice_from<design::Measure>("versus", versus);
-  check_whole("points", points, 2, 50);
-  check_whole("alignments", alignments, 1, 64);
-  check_whole("max_evaluations", max_evaluations, 10, 100000);
-  const std::vector<optim::Backend> backends = design::options_from_words(solver, "", "", objective).backends;
-  design::SynchroniserProblem problem(c, c.cone.count, common::choice_from<design::Objective>("objective", objective), alignments);
-  optim::SolverOptions options;
-  options.max_evaluations = max_evaluations;
-  options.threads = worker_threads(threads);
-  parallel::CancelToken token;
-  options.cancel = &token;
-  design::Front front;
-  run_interruptibly(1, 1, [&](std::size_t) { front = design::pareto_front(problem, measure, points, backends, options); }, &token);
-  nlohmann::json j = report::with_provenance(report::pareto_json(front, c, versus, objective, problem.start_evaluation().objective_s,
-                                                                 design::measure_of(problem.start_evaluation(), measure),
-                                                                 10 * options.relative_tolerance),
+  commands::ParetoOptions o;
+  if (gear) o.gear = gear_number(gear);
+  o.measure = common::choice_from<design::Measure>("versus", versus);
+  o.points = points;
+  o.backends = design::options_from_words(solver, "", "", objective).backends;
+  o.objective = common::choice_from<design::Objective>("objective", objective);
+  o.alignments = alignments;
+  o.max_evaluations = max_evaluations;
+  const commands::ParetoResult r = run_command(o, threads, [&](const commands::RunControl& run) { return commands::pareto(set, o, run); });
+  nlohmann::json j = report::with_provenance(report::pareto_json(r.front, *r.gear, versus, objective, r.baseline_s, r.baseline_measure,
+                                                                 r.trade_off_tolerance),
                                              set);
   j["case"] = set.source;
   return to_python(j);

@@ -12,6 +12,7 @@
 
 #include "cases/case_loader.hpp"
 #include "commands/check.hpp"
+#include "commands/pareto.hpp"
 #include "commands/sensitivity.hpp"
 #include "commands/sweep.hpp"
 #include "commands/whatif.hpp"
@@ -288,6 +289,54 @@ TEST(WindowCommand, EachGearsWindowAsTheDesignModuleDrawsIt) {
   const design::DesignWindow alone = design::design_window(set.gear(4), 0, 2, w);
   EXPECT_EQ(r.windows[0].feasible_fraction, alone.feasible_fraction);
   EXPECT_EQ(r.windows[0].boundaries.size(), alone.boundaries.size());
+}
+
+TEST(ParetoCommand, ItsOptionsCheckEachField) {
+  commands::ParetoOptions o;
+  EXPECT_TRUE(o.IsValid(nullptr));
+  auto refused = [&](const std::string& field, const std::string& words) {
+    ASSERT_TRUE(o.problem()) << field;
+    EXPECT_EQ(o.problem()->field(), field);
+    EXPECT_EQ(o.problem()->why(), words);
+  };
+  o.points = 1;
+  refused("points", "1 is outside [2, 50]");
+  o.points = 51;
+  refused("points", "51 is outside [2, 50]");
+  o.points = 10;
+  o.alignments = 0;
+  refused("alignments", "0 is outside [1, 64]");
+  o.alignments = 8;
+  o.max_evaluations = 9;
+  refused("max_evaluations", "9 is outside [10, 100000]");
+}
+
+// The front as design::pareto_front gives it for the same problem and solver, with the case's
+// design beside it; the solves counted from 0 to points + 1.
+TEST(ParetoCommand, TheFrontOfTheDesignModuleWithItsBaseline) {
+  const cases::CaseSet set = cases::load_case_file(test::bundled_case("paper_4th_gear.toml"));
+  commands::ParetoOptions o;
+  o.measure = design::Measure::ConeDiameter;
+  o.points = 2;
+  o.max_evaluations = 30;
+  std::vector<std::size_t> counts;
+  commands::RunControl run;
+  run.threads = 1;
+  run.progress = [&](std::size_t done, std::size_t total, const std::string&) {
+    EXPECT_EQ(total, 3u);
+    if (counts.empty() || counts.back() != done) counts.push_back(done);
+  };
+  const commands::ParetoResult r = commands::pareto(set, o, run);
+  design::SynchroniserProblem problem(set.gear(4), set.gear(4).cone.count, design::Objective::Design, 8);
+  optim::SolverOptions solver;
+  solver.max_evaluations = 30;
+  solver.threads = 1;
+  const design::Front alone = design::pareto_front(problem, design::Measure::ConeDiameter, 2, {optim::Backend::NLopt}, solver);
+  ASSERT_EQ(r.front.points.size(), alone.points.size());
+  for (std::size_t i = 0; i < alone.points.size(); ++i) EXPECT_EQ(r.front.points[i].objective_s, alone.points[i].objective_s);
+  EXPECT_EQ(r.baseline_s, problem.start_evaluation().objective_s);
+  EXPECT_EQ(r.gear, &set.gear(4));
+  EXPECT_EQ(counts, (std::vector<std::size_t>{0, 1, 2, 3}));
 }
 
 } // namespace

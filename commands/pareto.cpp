@@ -1,0 +1,58 @@
+#include "commands/pareto.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "common/enum_names.hpp"
+#include "design/gear_optimum.hpp"
+
+namespace syncopt::commands {
+
+std::optional<OptionsError> ParetoOptions::problem() const {
+  if (points < 2 || points > 50) return OptionsError("points", std::to_string(points) + " is outside [2, 50]");
+  if (alignments < 1 || alignments > design::kMaxAlignments)
+    return OptionsError("alignments", std::to_string(alignments) + " is outside [1, " + std::to_string(design::kMaxAlignments) + "]");
+  if (max_evaluations < design::kMinEvaluations || max_evaluations > design::kMaxEvaluations)
+    return OptionsError("max_evaluations", std::to_string(max_evaluations) + " is outside [" + std::to_string(design::kMinEvaluations) + ", " +
+                                               std::to_string(design::kMaxEvaluations) + "]");
+  return std::nullopt;
+}
+
+bool ParetoOptions::IsValid(std::string* why) const { return is_valid(problem(), why); }
+
+ParetoResult pareto(const cases::CaseSet& set, const ParetoOptions& options, const RunControl& run) {
+  if (const std::optional<OptionsError> p = options.problem()) throw *p;
+  ParetoResult out;
+  out.source = set.source;
+  out.options = options;
+  out.gear = &set.gear(options.gear.value_or(set.default_gear));
+  design::SynchroniserProblem problem(*out.gear, out.gear->cone.count, options.objective, options.alignments);
+  optim::SolverOptions solver;
+  solver.max_evaluations = options.max_evaluations;
+  solver.threads = run.threads;
+  solver.cancel = run.cancel;
+  const std::size_t solves = static_cast<std::size_t>(options.points) + 1;
+  std::size_t done = 0;
+  if (run.progress) {
+    run.progress(0, solves, "");
+    solver.progress = [&, objective = common::name_of(options.objective)](int evaluations, double best_s) {
+      std::ostringstream note;
+      note << "this solve: " << evaluations << " evaluations, best feasible " << objective << " time ";
+      if (std::isnan(best_s)) note << "none yet";
+      else note << std::fixed << std::setprecision(2) << best_s * 1e3 << " ms";
+      run.progress(done, solves, note.str());
+    };
+  }
+  const std::vector<optim::Backend> backends = options.backends.empty() ? std::vector<optim::Backend>{optim::Backend::NLopt} : options.backends;
+  out.front = design::pareto_front(problem, options.measure, options.points, backends, solver, [&](int solved, int) {
+    done = static_cast<std::size_t>(solved);
+    if (run.progress) run.progress(done, solves, "");
+  });
+  out.baseline_s = problem.start_evaluation().objective_s;
+  out.baseline_measure = design::measure_of(problem.start_evaluation(), options.measure);
+  out.trade_off_tolerance = 10 * solver.relative_tolerance;
+  return out;
+}
+
+} // namespace syncopt::commands
