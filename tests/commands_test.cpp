@@ -24,31 +24,33 @@
 namespace syncopt {
 namespace {
 
-// The field a refusal names and a piece of its words.
-void expect_refused(const commands::WhatifOptions& o, const std::string& words) {
+// An options struct refuses with `field` named and `words` in its reason.
+template <class Options>
+void expect_field_refused(const Options& o, const std::string& field, const std::string& words) {
   const std::optional<commands::OptionsError> p = o.problem();
-  ASSERT_TRUE(p) << words;
-  EXPECT_EQ(p->field(), "oil_temps_c");
+  ASSERT_TRUE(p) << field << ": " << words;
+  EXPECT_EQ(p->field(), field);
   EXPECT_NE(p->why().find(words), std::string::npos) << p->why();
   std::string why;
   EXPECT_FALSE(o.IsValid(&why));
   EXPECT_EQ(why, p->what());
 }
 
+
 TEST(WhatifCommand, ItsOptionsCheckEachTemperature) {
   commands::WhatifOptions o;
-  expect_refused(o, "give at least one oil temperature");
+  expect_field_refused(o, "oil_temps_c", "give at least one oil temperature");
   o.oil_temps_c = {40, -20};
   EXPECT_TRUE(o.IsValid(nullptr));
   o.oil_temps_c = {-60};
-  expect_refused(o, "-60 is outside the accepted range [-50, 150] degC");
+  expect_field_refused(o, "oil_temps_c", "-60 is outside the accepted range [-50, 150] degC");
   o.oil_temps_c = {std::numeric_limits<double>::quiet_NaN()};
-  expect_refused(o, "not a finite number");
+  expect_field_refused(o, "oil_temps_c", "not a finite number");
   o.oil_temps_c = {0.0, -0.0};
-  expect_refused(o, "element 2 ('-0') repeats element 1 ('0')");
+  expect_field_refused(o, "oil_temps_c", "element 2 ('-0') repeats element 1 ('0')");
   o.oil_temps_c.clear();
   for (int i = 0; i < 1001; ++i) o.oil_temps_c.push_back(-40 + 0.1 * i);
-  expect_refused(o, "a list of 1001 values; accepted at most 1000");
+  expect_field_refused(o, "oil_temps_c", "a list of 1001 values; accepted at most 1000");
   o.oil_temps_c.pop_back();
   EXPECT_TRUE(o.IsValid(nullptr));
 }
@@ -94,21 +96,14 @@ TEST(WhatifCommand, StopsOnItsTokenAndRefusesBadOptionsBeforeWork) {
 
 TEST(SweepCommand, ItsOptionsCheckTheKeyAndTheValues) {
   commands::SweepOptions o;
-  auto refused = [&](const std::string& field, const std::string& words) {
-    const std::optional<commands::OptionsError> p = o.problem();
-    ASSERT_TRUE(p) << words;
-    EXPECT_EQ(p->field(), field);
-    EXPECT_NE(p->why().find(words), std::string::npos) << p->why();
-    EXPECT_FALSE(o.IsValid(nullptr));
-  };
-  refused("param", "give the case key to vary");
+  expect_field_refused(o, "param", "give the case key to vary");
   o.param = "cone.angle_deg";
-  refused("values", "give at least one value of cone.angle_deg");
+  expect_field_refused(o, "values", "give at least one value of cone.angle_deg");
   o.values = {"7", "8", "7"};
-  refused("values", "value 3 ('7') repeats value 1");
+  expect_field_refused(o, "values", "value 3 ('7') repeats value 1");
   o.values.clear();
   for (int i = 0; i < 1001; ++i) o.values.push_back(std::to_string(i));
-  refused("values", "a list of 1001 values; accepted at most 1000");
+  expect_field_refused(o, "values", "a list of 1001 values; accepted at most 1000");
   o.values = {"7", "8"};
   EXPECT_TRUE(o.IsValid(nullptr));
 }
@@ -253,22 +248,17 @@ TEST(SensitivityCommand, EachGearAsItsOwnSensitivity) {
 TEST(WindowCommand, ItsOptionsCheckEachField) {
   commands::WindowOptions o;
   EXPECT_TRUE(o.IsValid(nullptr));
-  auto refused = [&](const std::string& field, const std::string& words) {
-    ASSERT_TRUE(o.problem()) << field;
-    EXPECT_EQ(o.problem()->field(), field);
-    EXPECT_NE(o.problem()->why().find(words), std::string::npos) << o.problem()->why();
-  };
   o.x = "cone.angel_deg";
-  refused("x", "cone.angel_deg");
+  expect_field_refused(o, "x", "cone.angel_deg");
   o.x = "cone.angle_deg";
   o.y = "cone_angle_deg"; // the same variable by its name
-  refused("y", "the two design variables must differ");
+  expect_field_refused(o, "y", "the two design variables must differ");
   o.y = "chamfer.pitch_diameter_mm";
   o.fine = 4;
-  refused("fine", "4 is outside [5, 401]");
+  expect_field_refused(o, "fine", "4 is outside [5, 401]");
   o.fine = 81;
   o.coarse = 42;
-  refused("coarse", "42 is outside [3, 41]");
+  expect_field_refused(o, "coarse", "42 is outside [3, 41]");
   o.coarse = 11;
   EXPECT_TRUE(o.IsValid(nullptr));
 }
@@ -294,21 +284,16 @@ TEST(WindowCommand, EachGearsWindowAsTheDesignModuleDrawsIt) {
 TEST(ParetoCommand, ItsOptionsCheckEachField) {
   commands::ParetoOptions o;
   EXPECT_TRUE(o.IsValid(nullptr));
-  auto refused = [&](const std::string& field, const std::string& words) {
-    ASSERT_TRUE(o.problem()) << field;
-    EXPECT_EQ(o.problem()->field(), field);
-    EXPECT_EQ(o.problem()->why(), words);
-  };
   o.points = 1;
-  refused("points", "1 is outside [2, 50]");
+  expect_field_refused(o, "points", "1 is outside [2, 50]");
   o.points = 51;
-  refused("points", "51 is outside [2, 50]");
+  expect_field_refused(o, "points", "51 is outside [2, 50]");
   o.points = 10;
   o.alignments = 0;
-  refused("alignments", "0 is outside [1, 64]");
+  expect_field_refused(o, "alignments", "0 is outside [1, 64]");
   o.alignments = 8;
   o.max_evaluations = 9;
-  refused("max_evaluations", "9 is outside [10, 100000]");
+  expect_field_refused(o, "max_evaluations", "9 is outside [10, 100000]");
 }
 
 // The front as design::pareto_front gives it for the same problem and solver, with the case's
