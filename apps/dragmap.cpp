@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "apps/commands.hpp"
+#include "commands/drag_map.hpp"
 #include "apps/progress.hpp"
 #include "report/drag_figures.hpp"
 #include "report/engagement_report.hpp"
@@ -19,27 +20,16 @@ using namespace report; // figures, reports, interruption
 int run_dragmap(const CommonOptions& options, const std::string& gear_choice, const std::vector<double>& temps_c_in,
                 int speed_count) {
   const cases::CaseSet set = load_cases(options);
-  const std::vector<const model::Case*> gears = selected_gears(set, gear_choice);
-  std::vector<double> temps_c = temps_c_in;
-  if (temps_c.empty()) temps_c.push_back(gears.front()->oil.temperature_k - model::kCelsiusToKelvin);
-  std::vector<double> temps_k;
-  for (double t : temps_c) temps_k.push_back(t + model::kCelsiusToKelvin);
-
+  commands::DragMapOptions o;
+  if (gear_choice != "all") o.gear = std::stoi(gear_choice);
+  o.oil_temps_c = temps_c_in;
+  o.speeds = speed_count;
+  std::optional<Progress> bar;
   // A single-gear case still maps every gear's shift into that gear: its transmission is whole.
-  std::vector<std::vector<model::DragMapPoint>> maps(gears.size());
-  {
-    Progress bar(options, "dragmap", gears.size(), "gears mapped");
-    parallel::run_parallel(gears.size(), options.threads, [&](std::size_t i) {
-      maps[i] = model::drag_map(*gears[i], temps_k, speed_count);
-      bar.advance(1, "gear " + std::to_string(gears[i]->gear.number) + " done");
-    });
-  }
-  std::vector<model::DragMapPoint> points;
-  std::vector<int> numbers;
-  for (std::size_t i = 0; i < gears.size(); ++i) {
-    points.insert(points.end(), maps[i].begin(), maps[i].end());
-    numbers.push_back(gears[i]->gear.number);
-  }
+  const commands::DragMapResult r = commands::drag_map(set, o, counted_run(options, bar, "dragmap", "gears mapped"));
+  const std::vector<double>& temps_c = r.temperatures_c;
+  const std::vector<model::DragMapPoint>& points = r.points;
+  const std::vector<int>& numbers = r.gears;
 
   nlohmann::json list = nlohmann::json::array();
   const double rpm = model::kRpmPerRadS;

@@ -43,6 +43,7 @@
 #include "model/engagement.hpp"
 #include "model/oil.hpp"
 #include "commands/check.hpp"
+#include "commands/drag_map.hpp"
 #include "commands/pareto.hpp"
 #include "commands/sensitivity.hpp"
 #include "commands/sweep.hpp"
@@ -283,20 +284,6 @@ std::vector<const model::Case*> gears_of(const cases::CaseSet& set, std::optiona
   return gears;
 }
 
-// Oil temperatures [degC] to kelvin, each finite and in the CLI's --oil-temp range.
-// The list as --oil-temp's: each in range, none twice (0 and -0 are one), at most
-// cases::kMaxListElements; the same words.
-std::vector<double> temperatures_k(const std::vector<double>& temps_c) {
-  if (temps_c.empty()) return {};
-  std::string text;
-  for (double t : temps_c) text += (text.empty() ? "" : ",") + py::repr(py::float_(t)).cast<std::string>();
-  std::vector<double> checked;
-  if (const std::string error = cases::check_number_list("oil_temps_c", text, cases::kOilTemperatures, &checked); !error.empty())
-    throw py::value_error(error);
-  std::vector<double> out;
-  for (double t : checked) out.push_back(t + model::kCelsiusToKelvin);
-  return out;
-}
 
 // The JSON fields of `simulate --json`, and with `trace` the samples as arrays.
 // `provenance`: as the CLI's (a batch's items leave it out: one hash per item would be a tenth of its time).
@@ -470,19 +457,13 @@ py::list check(const cases::CaseSet& set, std::optional<int> gear_choice, const 
 }
 
 py::object drag_map(const cases::CaseSet& set, std::optional<int> gear, const std::vector<double>& oil_temps_c, int speeds) {
-  const model::Case& c = gear_of(set, gear_number(gear));
-  if (speeds < cases::kMinMapSpeeds || speeds > cases::kMaxMapSpeeds)
-    throw py::value_error("speeds " + std::to_string(speeds) + " is outside [" + std::to_string(cases::kMinMapSpeeds) + ", " +
-                          std::to_string(cases::kMaxMapSpeeds) + "]");
-  std::vector<double> temps_k = temperatures_k(oil_temps_c);
-  if (temps_k.empty()) temps_k.push_back(c.oil.temperature_k); // as `dragmap`: the case's oil
-  std::vector<model::DragMapPoint> points;
-  {
-    py::gil_scoped_release free;
-    points = model::drag_map(c, temps_k, speeds);
-  }
+  commands::DragMapOptions o;
+  o.gear = gear_of(set, gear_number(gear)).gear.number; // None: the default gear (the CLI's default is every gear)
+  o.oil_temps_c = oil_temps_c;
+  o.speeds = speeds;
+  const commands::DragMapResult r = run_command(o, 1, [&](const commands::RunControl& run) { return commands::drag_map(set, o, run); });
   nlohmann::json list = nlohmann::json::array();
-  for (const auto& p : points)
+  for (const auto& p : r.points)
     if (p.valid) list.push_back(report::dragmap_point_json(p)); // as the CLI: a point without idle speed is left out
   return to_python(list);
 }

@@ -12,6 +12,7 @@
 
 #include "cases/case_loader.hpp"
 #include "commands/check.hpp"
+#include "commands/drag_map.hpp"
 #include "commands/pareto.hpp"
 #include "commands/sensitivity.hpp"
 #include "commands/sweep.hpp"
@@ -322,6 +323,34 @@ TEST(ParetoCommand, TheFrontOfTheDesignModuleWithItsBaseline) {
   EXPECT_EQ(r.baseline_s, problem.start_evaluation().objective_s);
   EXPECT_EQ(r.gear, &set.gear(4));
   EXPECT_EQ(counts, (std::vector<std::size_t>{0, 1, 2, 3}));
+}
+
+TEST(DragMapCommand, ItsOptionsCheckEachField) {
+  commands::DragMapOptions o;
+  EXPECT_TRUE(o.IsValid(nullptr)) << "no temperature: the case's oil";
+  o.speeds = 1;
+  expect_field_refused(o, "speeds", "1 is outside [");
+  o.speeds = 50;
+  o.oil_temps_c = {20, 20};
+  expect_field_refused(o, "oil_temps_c", "element 2 ('20') repeats element 1 ('20')");
+}
+
+// Every selected gear's map as model::drag_map gives it, in the case's order, at the first
+// gear's oil when no temperature is given.
+TEST(DragMapCommand, EachGearsMapInOrder) {
+  const cases::CaseSet set = cases::load_case_file(test::bundled_case("dct6.toml"));
+  commands::DragMapOptions o;
+  o.speeds = 5;
+  const commands::DragMapResult r = commands::drag_map(set, o);
+  EXPECT_EQ(r.gears, (std::vector<int>{1, 2, 3, 4, 5, 6}));
+  EXPECT_EQ(r.temperatures_c, (std::vector<double>{set.gear(1).oil.temperature_k - model::kCelsiusToKelvin}));
+  std::vector<model::DragMapPoint> alone;
+  for (const model::Case& c : set.gears) {
+    const auto m = model::drag_map(c, {c.oil.temperature_k}, 5);
+    alone.insert(alone.end(), m.begin(), m.end());
+  }
+  ASSERT_EQ(r.points.size(), alone.size());
+  for (std::size_t i = 0; i < alone.size(); ++i) EXPECT_EQ(r.points[i].peak_opposing_nm, alone[i].peak_opposing_nm) << i;
 }
 
 } // namespace
