@@ -2,7 +2,7 @@
 
 #include "apps/commands.hpp"
 #include "report/engagement_report.hpp"
-#include "model/drag_torque.hpp"
+#include "commands/simulate.hpp"
 
 namespace syncopt::apps {
 
@@ -10,12 +10,13 @@ using namespace report; // figures, reports, interruption
 
 int run_simulate(const CommonOptions& options, int gear, std::optional<double> alignment_rad) {
   const cases::CaseSet set = load_cases(options);
-  const model::Case& c = set.gear(gear > 0 ? gear : set.default_gear);
-  const auto drag = model::make_shift_drag(c);
-  model::SimulationOptions sim;
-  sim.record_trace = !options.out_dir.empty();
-  model::EngagementSimulator simulator(c, *drag, sim);
-  const model::EngagementResult r = simulator.simulate(alignment_rad);
+  commands::SimulateOptions o;
+  if (gear > 0) o.gear = gear;
+  o.alignment_rad = alignment_rad;
+  o.record_trace = !options.out_dir.empty();
+  const commands::SimulateResult simulated = commands::simulate(set, o);
+  const model::Case& c = *simulated.gear;
+  const model::EngagementResult& r = simulated.result;
 
   nlohmann::json json = engagement_to_json(r);
   json["case"] = set.source;

@@ -46,6 +46,7 @@
 #include "commands/drag_map.hpp"
 #include "commands/pareto.hpp"
 #include "commands/sensitivity.hpp"
+#include "commands/simulate.hpp"
 #include "commands/sweep.hpp"
 #include "report/check_report.hpp"
 #include "commands/whatif.hpp"
@@ -321,24 +322,16 @@ py::dict result_dict(const cases::CaseSet& set, const model::Case& c, const mode
 }
 
 py::dict simulate(const cases::CaseSet& set, std::optional<int> gear, py::object alignment_rad, bool trace) {
-  const model::Case& c = gear_of(set, gear_number(gear));
-  std::optional<double> alignment;
+  commands::SimulateOptions o;
+  if (gear) o.gear = gear_number(gear);
   if (!alignment_rad.is_none()) {
     if (py::isinstance<py::bool_>(alignment_rad) || !(py::isinstance<py::float_>(alignment_rad) || py::isinstance<py::int_>(alignment_rad)))
       throw py::type_error("alignment_rad must be a number (float) or None, not " + py::str(py::type::of(alignment_rad)).cast<std::string>());
-    const std::string error = cases::check_number("alignment_rad", py::repr(py::float_(alignment_rad)).cast<std::string>(), cases::kAlignment);
-    if (!error.empty()) throw py::value_error(error);
-    alignment = alignment_rad.cast<double>();
+    o.alignment_rad = alignment_rad.cast<double>();
   }
-  model::EngagementResult r;
-  {
-    py::gil_scoped_release free;
-    const auto drag = model::make_shift_drag(c);
-    model::SimulationOptions options;
-    options.record_trace = trace;
-    r = model::EngagementSimulator(c, *drag, options).simulate(alignment);
-  }
-  return result_dict(set, c, r, trace);
+  o.record_trace = trace;
+  const commands::SimulateResult r = run_command(o, 1, [&](const commands::RunControl& run) { return commands::simulate(set, o, run); });
+  return result_dict(set, *r.gear, r.result, trace);
 }
 
 // A CaseError of item `index` of a batch (a variant, a sweep value): Python's CaseError gets `.index`.

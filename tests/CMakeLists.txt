@@ -53,7 +53,7 @@ set(syncopt_test_labels
   "mpi=StudyMpi.*:Issue20StudyMpi.*"
   "optimise=DefaultGear.*:Optimise.*:Pareto.*:*RobustGear4*:Prices.*"
   "calibration=Calibration.*:CalibrationInput.*"
-  "commands=WhatifCommand.*:SweepCommand.*:CheckCommand.*:SensitivityCommand.*:WindowCommand.*:ParetoCommand.*:DragMapCommand.*"
+  "commands=WhatifCommand.*:SweepCommand.*:CheckCommand.*:SensitivityCommand.*:WindowCommand.*:ParetoCommand.*:DragMapCommand.*:SimulateCommand.*"
   "cli=*")
 set(syncopt_earlier_filters "")
 foreach(entry IN LISTS syncopt_test_labels)

@@ -15,6 +15,7 @@
 #include "commands/drag_map.hpp"
 #include "commands/pareto.hpp"
 #include "commands/sensitivity.hpp"
+#include "commands/simulate.hpp"
 #include "commands/sweep.hpp"
 #include "commands/whatif.hpp"
 #include "commands/window.hpp"
@@ -351,6 +352,34 @@ TEST(DragMapCommand, EachGearsMapInOrder) {
   }
   ASSERT_EQ(r.points.size(), alone.size());
   for (std::size_t i = 0; i < alone.size(); ++i) EXPECT_EQ(r.points[i].peak_opposing_nm, alone[i].peak_opposing_nm) << i;
+}
+
+TEST(SimulateCommand, ItsOptionsCheckTheAlignment) {
+  commands::SimulateOptions o;
+  EXPECT_TRUE(o.IsValid(nullptr)) << "no alignment: the case's";
+  o.alignment_rad = 7.0;
+  expect_field_refused(o, "alignment_rad", "outside the accepted range [-6.3, 6.3] rad");
+  o.alignment_rad = std::numeric_limits<double>::quiet_NaN();
+  expect_field_refused(o, "alignment_rad", "not a finite number");
+  o.alignment_rad = 1e-320; // a subnormal is a number in range
+  EXPECT_TRUE(o.IsValid(nullptr));
+}
+
+TEST(SimulateCommand, OneEngagementAsTheSimulatorGivesIt) {
+  const cases::CaseSet set = cases::load_case_file(test::bundled_case("dct6.toml"));
+  commands::SimulateOptions o;
+  o.gear = 3;
+  o.alignment_rad = 0.01;
+  o.record_trace = true;
+  const commands::SimulateResult r = commands::simulate(set, o);
+  EXPECT_EQ(r.gear, &set.gear(3));
+  const auto drag = model::make_shift_drag(set.gear(3));
+  model::SimulationOptions sim;
+  sim.record_trace = true;
+  const model::EngagementResult alone = model::EngagementSimulator(set.gear(3), *drag, sim).simulate(0.01);
+  EXPECT_EQ(r.result.total_time_s, alone.total_time_s);
+  EXPECT_EQ(r.result.trace.size(), alone.trace.size());
+  EXPECT_FALSE(r.result.trace.empty());
 }
 
 } // namespace
