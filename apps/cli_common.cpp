@@ -1,5 +1,7 @@
 #include "apps/cli_common.hpp"
 
+#include "commands/gears.hpp"
+
 #include "report/provenance.hpp"
 
 #include <cerrno>
@@ -53,13 +55,7 @@ cases::CaseSource case_source(const CommonOptions& options) {
 }
 
 std::vector<const model::Case*> selected_gears(const cases::CaseSet& set, const std::string& choice) {
-  std::vector<const model::Case*> gears;
-  if (choice == "all") {
-    for (const model::Case& c : set.gears) gears.push_back(&c);
-  } else {
-    gears.push_back(&set.gear(std::stoi(choice)));
-  }
-  return gears;
+  return commands::gears_of(set, choice == "all" ? std::nullopt : std::optional<int>(std::stoi(choice)));
 }
 
 void OutputFiles::add(const std::string& name, std::string content) { files_.emplace_back(name, std::move(content)); }

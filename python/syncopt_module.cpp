@@ -43,6 +43,7 @@
 #include "model/engagement.hpp"
 #include "model/oil.hpp"
 #include "commands/check.hpp"
+#include "commands/gears.hpp"
 #include "commands/drag_map.hpp"
 #include "commands/pareto.hpp"
 #include "commands/sensitivity.hpp"
@@ -277,12 +278,7 @@ const model::Case& gear_of(const cases::CaseSet& set, int gear) { return set.gea
 
 // The gears a call over gears names: one, or (None) every gear of the case.
 std::vector<const model::Case*> gears_of(const cases::CaseSet& set, std::optional<int> gear_choice) {
-  const int gear = gear_number(gear_choice);
-  std::vector<const model::Case*> gears;
-  if (gear > 0) gears.push_back(&set.gear(gear));
-  else
-    for (const model::Case& c : set.gears) gears.push_back(&c);
-  return gears;
+  return commands::gears_of(set, gear_choice ? std::optional<int>(gear_number(gear_choice)) : std::nullopt);
 }
 
 
