@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <map>
+
 #include <fcntl.h>
 #include <fstream>
 #include <iomanip>
@@ -52,6 +54,22 @@ cases::CaseSource case_source(const CommonOptions& options) {
                                                   "', which holds no paper_4th_gear.toml; unset it or give --case"});
     throw cases::CaseError(std::move(diags));
   }
+}
+
+std::string flag_of(const std::string& field) {
+  // One row per field name the commands' options use; the same name means the same flag everywhere.
+  static const std::map<std::string, std::string> kFlags = {
+      {"gear", "--gear"},           {"oil_temps_c", "--oil-temp"},   {"alignments", "--alignments"}, {"alignment_rad", "--alignment"},
+      {"speeds", "--speeds"},       {"values", "--values"},          {"param", "--param"},           {"points", "--points"},
+      {"max_evaluations", "--max-evaluations"}, {"relative_step", "--step"}, {"fine", "--fine"},     {"coarse", "--coarse"},
+      {"x", "--vars"},              {"y", "--vars"},                 {"objective", "--objective"},   {"versus", "--versus"},
+      {"range_pct", "--range-pct"}, {"ranges", "--range"},           {"fit", "--fit"},               {"loss", "--loss"},
+      {"loss_scale", "--loss-scale"}, {"max_iterations", "--max-iterations"}, {"max_simulations", "--max-simulations"},
+      {"vary", "--vary"},           {"samples", "--samples"},        {"sampling", "--sampling"},     {"seed", "--seed"},
+      {"starts", "--starts"},       {"cones", "--cones"},            {"solver", "--solver"},         {"algorithm", "--algorithm"},
+  };
+  const auto it = kFlags.find(field);
+  return it == kFlags.end() ? field : it->second;
 }
 
 std::vector<const model::Case*> selected_gears(const cases::CaseSet& set, const std::string& choice) {

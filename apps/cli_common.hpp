@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cases/case_loader.hpp"
+#include "commands/run_control.hpp"
 #include "optim/solve.hpp"
 #include "report/provenance.hpp"
 #include "report/results_json.hpp"
@@ -51,6 +52,10 @@ cases::CaseSource case_source(const CommonOptions& options);
 
 /// The gears a `--gear all|N` option names (CaseError for a gear the case lacks).
 std::vector<const model::Case*> selected_gears(const cases::CaseSet& set, const std::string& choice);
+
+/// The flag that sets an options struct's field ("oil_temps_c" -> "--oil-temp"): the command
+/// line's words for a commands::OptionsError; a field no flag sets is named as it is.
+std::string flag_of(const std::string& field);
 
 /// A result directory that cannot be written: exit 2, with nothing written.
 class OutputError : public std::runtime_error {

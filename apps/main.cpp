@@ -355,6 +355,9 @@ int main(int argc, char** argv) {
   } catch (const syncopt::apps::OutputError& e) {
     std::cerr << "syncopt: error: " << e.what() << "\n";
     return syncopt::apps::kBadInput;
+  } catch (const syncopt::commands::OptionsError& e) { // the library names its field; the command line, its flag
+    std::cerr << "syncopt: error: " << syncopt::apps::flag_of(e.field()) << ": " << e.why() << "\n";
+    return syncopt::apps::kBadInput;
   } catch (const std::invalid_argument& e) {
     std::cerr << "syncopt: error: " << e.what() << "\n";
     return syncopt::apps::kBadInput;

@@ -43,6 +43,7 @@
 #include "model/engagement.hpp"
 #include "model/oil.hpp"
 #include "commands/check.hpp"
+#include "commands/compare.hpp"
 #include "commands/gears.hpp"
 #include "commands/drag_map.hpp"
 #include "commands/pareto.hpp"
@@ -50,6 +51,7 @@
 #include "commands/simulate.hpp"
 #include "commands/sweep.hpp"
 #include "report/check_report.hpp"
+#include "report/compare_report.hpp"
 #include "commands/whatif.hpp"
 #include "commands/window.hpp"
 #include "parallel/cancellation.hpp"
@@ -445,6 +447,18 @@ py::list check(const cases::CaseSet& set, std::optional<int> gear_choice, const 
   return out;
 }
 
+// `check --compare --json`: commands::compare of two cases.
+py::object compare(const cases::CaseSet& a, const cases::CaseSet& b, std::optional<int> gear_choice, const std::vector<double>& oil_temps_c,
+                   int threads) {
+  commands::CompareOptions o;
+  if (gear_choice) o.gear = gear_number(gear_choice);
+  o.oil_temps_c = oil_temps_c;
+  const commands::CompareResult r = run_command(o, threads, [&](const commands::RunControl& run) { return commands::compare(a, b, o, run); });
+  nlohmann::json json = report::compare_json(r);
+  json["provenance_a"] = report::with_provenance(nlohmann::json::object(), a)["provenance"];
+  return to_python(report::with_provenance(std::move(json), b));
+}
+
 py::object drag_map(const cases::CaseSet& set, std::optional<int> gear, const std::vector<double>& oil_temps_c, int speeds) {
   commands::DragMapOptions o;
   o.gear = gear_of(set, gear_number(gear)).gear.number; // None: the default gear (the CLI's default is every gear)
@@ -780,6 +794,8 @@ PYBIND11_MODULE(_syncopt, m) {
   m.def("window", &window, py::arg("case"), py::arg("gear") = py::none(),
         py::arg("vars") = std::vector<std::string>{"cone.angle_deg", "chamfer.angle_deg"}, py::arg("fine") = 81, py::arg("coarse") = 11,
         py::arg("search") = true, py::arg("threads") = 0, "The windows of `syncopt window --json`.");
+  m.def("compare", &compare, py::arg("a"), py::arg("b"), py::arg("gear") = py::none(), py::arg("oil_temps_c") = std::vector<double>{},
+        py::arg("threads") = 0, "Two cases side by side per gear: the object of `syncopt check --compare A B --json`.");
   m.def("drag_map", &drag_map, py::arg("case"), py::arg("gear") = py::none(), py::arg("oil_temps_c") = std::vector<double>{},
         py::arg("speeds") = 50, "A gear's drag map: the points of `syncopt dragmap --json` (defaults as there: the case's oil, 50 speeds).");
 }

@@ -46,6 +46,7 @@ add_library(syncopt_report STATIC
   calibration_report.cpp
   whatif_report.cpp
   check_report.cpp
+  compare_report.cpp
 )
 target_include_directories(syncopt_report PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/syncopt> PRIVATE "${PROJECT_BINARY_DIR}/generated")
 target_compile_definitions(syncopt_report PRIVATE SYNCOPT_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")

@@ -12,6 +12,7 @@
 
 #include "cases/case_loader.hpp"
 #include "commands/check.hpp"
+#include "commands/compare.hpp"
 #include "commands/drag_map.hpp"
 #include "commands/pareto.hpp"
 #include "commands/sensitivity.hpp"
@@ -19,6 +20,7 @@
 #include "commands/sweep.hpp"
 #include "commands/whatif.hpp"
 #include "commands/window.hpp"
+#include "constraints/assessment.hpp"
 #include "model/drag_torque.hpp"
 #include "model/oil.hpp"
 #include "tests/support/run_cli.hpp"
@@ -212,6 +214,54 @@ TEST(CheckCommand, JudgesEachGearOverTheRunsTemperaturesAndFixesTheFailingOnes) 
   ASSERT_EQ(cold.gears.size(), 1u);
   EXPECT_FALSE(cold.feasible);
   EXPECT_TRUE(cold.gears[0].fixes.empty()) << "proven: no design in the bounds restores gear 4 at -20 degC";
+}
+
+TEST(CompareCommand, ItsOptionsCheckTheTemperatures) {
+  commands::CompareOptions o;
+  EXPECT_TRUE(o.IsValid(nullptr)) << "no temperature: each case's";
+  o.oil_temps_c = {200};
+  expect_field_refused(o, "oil_temps_c", "200 is outside the accepted range");
+}
+
+// Each side is check's own assessment of that case; the changed keys are exactly the override;
+// a gear B lacks is refused as the option's when one gear is chosen, as B's case otherwise.
+TEST(CompareCommand, EachSideIsItsOwnAssessmentAndTheChangedKeysAreTheOverride) {
+  const std::filesystem::path dct6 = test::bundled_case("dct6.toml");
+  const cases::CaseSet a = cases::load_case_file(dct6), b = cases::load_case_file(dct6, {"gears.4.cone.angle_deg=6.8"});
+  commands::CompareOptions o;
+  o.gear = 4;
+  std::vector<std::size_t> counts;
+  commands::RunControl run;
+  run.progress = [&](std::size_t done, std::size_t total, const std::string&) {
+    EXPECT_EQ(total, 2u);
+    counts.push_back(done);
+  };
+  const commands::CompareResult r = commands::compare(a, b, o, run);
+  EXPECT_EQ(counts, (std::vector<std::size_t>{0, 1, 2}));
+  ASSERT_EQ(r.gears.size(), 1u);
+  EXPECT_EQ(r.gears[0].gear, 4);
+  const constraints::GearAssessment own_b = constraints::assess_gear(b.gear(4));
+  EXPECT_EQ(r.gears[0].b.feasible, own_b.feasible);
+  ASSERT_TRUE(r.gears[0].b.engagement_time_s && own_b.engagement_time_s);
+  EXPECT_EQ(*r.gears[0].b.engagement_time_s, *own_b.engagement_time_s);
+  ASSERT_EQ(r.gears[0].b.constraints.size(), own_b.constraints.size());
+  for (std::size_t k = 0; k < own_b.constraints.size(); ++k) EXPECT_EQ(r.gears[0].b.constraints[k].margin, own_b.constraints[k].margin);
+  ASSERT_EQ(r.gears[0].changed.size(), 1u);
+  EXPECT_EQ(r.gears[0].changed[0].key, "cone.angle_deg");
+  EXPECT_EQ(r.gears[0].changed[0].b, 6.8);
+  EXPECT_NE(r.gears[0].changed[0].a, r.gears[0].changed[0].b);
+
+  const cases::CaseSet one = cases::load_case_file(test::bundled_case("paper_4th_gear.toml"));
+  o.gear = std::nullopt;
+  EXPECT_THROW((void)commands::compare(a, one, o), cases::CaseError) << "dct6 gear 1 has no counterpart in a one-gear case";
+  o.gear = 1;
+  try {
+    (void)commands::compare(a, one, o);
+    ADD_FAILURE() << "gear 1 is not in B";
+  } catch (const commands::OptionsError& e) {
+    EXPECT_EQ(e.field(), "gear");
+    EXPECT_NE(e.why().find("B has no gear 1 (A has it); B has 4"), std::string::npos) << e.why();
+  }
 }
 
 TEST(SensitivityCommand, ItsOptionsCheckEachField) {

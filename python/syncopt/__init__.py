@@ -52,7 +52,7 @@ Examples
 """
 
 __all__ = [
-    "Case", "CaseError", "Engagement", "Result", "Study", "Sweep", "__version__", "calibrate", "check", "default_case_path",
+    "Case", "CaseError", "Engagement", "Result", "Study", "Sweep", "__version__", "calibrate", "check", "compare", "default_case_path",
     "drag_map", "load_case", "maps", "optimise", "pareto", "report", "sensitivity", "simulate", "simulate_batch", "study", "sweep", "validate", "whatif", "window",
 ]
 
@@ -655,6 +655,42 @@ def check(case: Case, gear: Optional[int] = None, oil_temps_c: Sequence[float] =
     [True]
     """
     return [Result(g) for g in _core.check(_core_case(case), _gear(gear), list(oil_temps_c), _threads(threads))]
+
+
+def compare(a: Case, b: Case, gear: Optional[int] = None, oil_temps_c: Sequence[float] = (), threads: int = 0) -> Result:
+    """Two variants of a design side by side per gear: ``syncopt check --compare A B --json``.
+
+    Parameters
+    ----------
+    a, b : Case
+        The variants; B must hold every compared gear of A.
+    gear : int, optional
+        None: every gear of A.
+    oil_temps_c : sequence of float, optional
+        Drag-map oil temperatures [degC]; empty: each case's ``constraints.oil_temps_c``.
+    threads : int
+        Workers (0: all cores).
+
+    Returns
+    -------
+    Result
+        a, b (the sources), gears: per gear its verdict and engagement time in each, every
+        constraint's margins and their difference, and the case keys that differ.
+
+    Raises
+    ------
+    ValueError
+        A gear B lacks when ``gear`` names it, or a temperature outside [-40, 150] degC.
+    CaseError
+        A gear of A that B lacks when every gear is compared.
+
+    Examples
+    --------
+    >>> a = syncopt.load_case()
+    >>> [g["changed"][0]["key"] for g in syncopt.compare(a, a.with_overrides({"cone.angle_deg": 7.5})).gears]
+    ['cone.angle_deg']
+    """
+    return Result(_core.compare(_core_case(a, "a"), _core_case(b, "b"), _gear(gear), list(oil_temps_c), _threads(threads)))
 
 
 def drag_map(case: Case, gear: Optional[int] = None, oil_temps_c: Sequence[float] = (), speeds: int = 50) -> list:
