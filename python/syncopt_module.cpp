@@ -47,11 +47,13 @@
 #include "commands/gears.hpp"
 #include "commands/drag_map.hpp"
 #include "commands/pareto.hpp"
+#include "commands/prices.hpp"
 #include "commands/sensitivity.hpp"
 #include "commands/simulate.hpp"
 #include "commands/sweep.hpp"
 #include "report/check_report.hpp"
 #include "report/compare_report.hpp"
+#include "report/prices_report.hpp"
 #include "commands/whatif.hpp"
 #include "commands/window.hpp"
 #include "parallel/cancellation.hpp"
@@ -514,6 +516,18 @@ py::object sensitivity(const cases::CaseSet& set, std::optional<int> gear, const
   return to_python(list);
 }
 
+// `prices --json`: commands::prices.
+py::object prices(const cases::CaseSet& set, std::optional<int> gear, const std::string& objective, int alignments, int max_evaluations,
+                  int threads) {
+  commands::PricesOptions o;
+  if (gear) o.gear = gear_number(gear);
+  o.objective = common::choice_from<design::Objective>("objective", objective);
+  o.alignments = alignments;
+  o.max_evaluations = max_evaluations;
+  const commands::PricesResult r = run_command(o, threads, [&](const commands::RunControl& run) { return commands::prices(set, o, run); });
+  return to_python(report::with_provenance(report::prices_json(r), set));
+}
+
 // `window --json`'s windows: each gear's zero-margin lines in the plane of two design variables.
 py::object window(const cases::CaseSet& set, std::optional<int> gear, const std::vector<std::string>& vars, int fine, int coarse,
                   bool search, int threads) {
@@ -796,6 +810,8 @@ PYBIND11_MODULE(_syncopt, m) {
         py::arg("search") = true, py::arg("threads") = 0, "The windows of `syncopt window --json`.");
   m.def("compare", &compare, py::arg("a"), py::arg("b"), py::arg("gear") = py::none(), py::arg("oil_temps_c") = std::vector<double>{},
         py::arg("threads") = 0, "Two cases side by side per gear: the object of `syncopt check --compare A B --json`.");
+  m.def("prices", &prices, py::arg("case"), py::arg("gear") = py::none(), py::arg("objective") = "design", py::arg("alignments") = 8,
+        py::arg("max_evaluations") = 300, py::arg("threads") = 0, "What each limit costs at each gear's optimum: the object of `syncopt prices --json`.");
   m.def("drag_map", &drag_map, py::arg("case"), py::arg("gear") = py::none(), py::arg("oil_temps_c") = std::vector<double>{},
         py::arg("speeds") = 50, "A gear's drag map: the points of `syncopt dragmap --json` (defaults as there: the case's oil, 50 speeds).");
 }

@@ -15,6 +15,7 @@
 #include "commands/compare.hpp"
 #include "commands/drag_map.hpp"
 #include "commands/pareto.hpp"
+#include "commands/prices.hpp"
 #include "commands/sensitivity.hpp"
 #include "commands/simulate.hpp"
 #include "commands/sweep.hpp"
@@ -262,6 +263,46 @@ TEST(CompareCommand, EachSideIsItsOwnAssessmentAndTheChangedKeysAreTheOverride) 
     EXPECT_EQ(e.field(), "gear");
     EXPECT_NE(e.why().find("B has no gear 1 (A has it); B has 4"), std::string::npos) << e.why();
   }
+}
+
+TEST(PricesCommand, ItsOptionsCheckEachField) {
+  commands::PricesOptions o;
+  EXPECT_TRUE(o.IsValid(nullptr));
+  o.objective = design::Objective::Worst;
+  expect_field_refused(o, "objective", "worst is not priced; accepted: design, mean");
+  o.objective = design::Objective::Mean;
+  o.alignments = 0;
+  expect_field_refused(o, "alignments", "0 is outside [1, 64]");
+  o.alignments = 65;
+  expect_field_refused(o, "alignments", "65 is outside [1, 64]");
+  o.alignments = 64;
+  o.max_evaluations = 9;
+  expect_field_refused(o, "max_evaluations", "9 is outside [10, 100000]");
+  o.max_evaluations = 100001;
+  expect_field_refused(o, "max_evaluations", "100001 is outside [10, 100000]");
+  o.max_evaluations = 10;
+  EXPECT_TRUE(o.IsValid(nullptr));
+}
+
+TEST(PricesCommand, EachGearsPricesAsTheDesignModuleGivesThem) {
+  const cases::CaseSet set = cases::load_case_file(test::bundled_case("paper_4th_gear.toml"));
+  commands::PricesOptions o;
+  o.max_evaluations = 10;
+  const commands::PricesResult r = commands::prices(set, o);
+  ASSERT_EQ(r.gears.size(), 1u);
+  design::PriceOptions po;
+  po.max_evaluations = 10;
+  const design::GearPrices own = design::gear_prices(set.gears[0], design::Objective::Design, po);
+  EXPECT_EQ(r.gears[0].gear, 4);
+  EXPECT_EQ(r.gears[0].feasible, own.feasible);
+  EXPECT_EQ(r.gears[0].optimum_s, own.optimum_s);
+  ASSERT_EQ(r.gears[0].prices.size(), own.prices.size());
+  for (std::size_t i = 0; i < own.prices.size(); ++i) EXPECT_EQ(r.gears[0].prices[i].what, own.prices[i].what);
+  parallel::CancelToken token;
+  token.cancel();
+  commands::RunControl run;
+  run.cancel = &token;
+  EXPECT_THROW((void)commands::prices(set, o, run), parallel::Cancelled);
 }
 
 TEST(SensitivityCommand, ItsOptionsCheckEachField) {

@@ -53,7 +53,7 @@ Examples
 
 __all__ = [
     "Case", "CaseError", "Engagement", "Result", "Study", "Sweep", "__version__", "calibrate", "check", "compare", "default_case_path",
-    "drag_map", "load_case", "maps", "optimise", "pareto", "report", "sensitivity", "simulate", "simulate_batch", "study", "sweep", "validate", "whatif", "window",
+    "drag_map", "load_case", "maps", "optimise", "pareto", "prices", "report", "sensitivity", "simulate", "simulate_batch", "study", "sweep", "validate", "whatif", "window",
 ]
 
 PathLike = Union[str, "os.PathLike[str]"]
@@ -853,6 +853,44 @@ def validate(traces: PathLike, case: Union[Case, PathLike, None] = None) -> Resu
     """
     path, overrides = _calibration_case(case)
     return Result(_core.validate(_path_text(traces, "manifest"), path, overrides))
+
+
+def prices(case: Case, gear: Optional[int] = None, objective: str = "design", alignments: int = 8, max_evaluations: int = 300,
+           threads: int = 0) -> Result:
+    """What each limit costs at each gear's optimum: ``syncopt prices --json``.
+
+    Parameters
+    ----------
+    case : Case
+    gear : int, optional
+        None: every gear.
+    objective : {"design", "mean"}
+    alignments : int
+        Tooth alignments of the design objective (1-64).
+    max_evaluations : int
+        Per solve (10-100000).
+    threads : int
+        Workers for each solve's finite differences (0: all cores).
+
+    Returns
+    -------
+    Result
+        case, objective, gears: per gear its optimum and ``prices`` (kind, what, step, unit,
+        change_s, multiplier_change_s), or its ``least_violation`` where none is feasible.
+
+    Raises
+    ------
+    ValueError
+        objective "worst" (a worst case has no multipliers to price) or a count out of range.
+
+    Examples
+    --------
+    >>> g = syncopt.prices(syncopt.load_case(), max_evaluations=10).gears[0]
+    >>> g["gear"], g["feasible"], {p["kind"] for p in g["prices"]} <= {"bound", "condition", "parameter"}
+    (4, True, True)
+    """
+    return Result(_core.prices(_core_case(case), _gear(gear), objective, _whole("alignments", alignments, 0),
+                               _whole("max_evaluations", max_evaluations, 0), _threads(threads)))
 
 
 def sensitivity(case: Case, gear: Optional[int] = None, objective: str = "design", alignments: int = 8,

@@ -5,6 +5,7 @@ import json
 import os
 import subprocess
 import sys
+import tempfile
 import unittest
 
 import numpy
@@ -513,6 +514,24 @@ class PythonApi(unittest.TestCase):
             syncopt.sensitivity(case, relative_step=float("nan"))
         with self.assertRaises(ValueError):
             syncopt.sensitivity(case, objective="fastest")
+
+    def test_prices_and_compare_equal_the_clis(self):
+        case = syncopt.load_case()
+        got = syncopt.prices(case, max_evaluations=10, threads=1).to_dict()
+        cli = cli_json("prices", "--max-evaluations", "10", "--threads", "1")
+        self.assertEqual(got["gears"], cli["gears"])
+        with self.assertRaisesRegex(ValueError, "objective: worst is not priced"):
+            syncopt.prices(case, objective="worst")
+        b = case.with_overrides({"cone.angle_deg": 7.5})
+        compared = syncopt.compare(case, b, oil_temps_c=[40]).to_dict()
+        self.assertEqual([c["key"] for c in compared["gears"][0]["changed"]], ["cone.angle_deg"])
+        with tempfile.TemporaryDirectory() as d:
+            b_path = os.path.join(d, "b.toml")
+            with open(b_path, "w") as f:
+                f.write(b.to_toml())
+            self.assertEqual(compared["gears"], cli_json("check", "--compare", case.source, b_path, "--oil-temp", "40")["gears"])
+        with self.assertRaisesRegex(ValueError, "oil_temps_c: .*outside"):
+            syncopt.compare(case, b, oil_temps_c=[400])
 
     def test_pareto_equals_the_clis(self):
         front = syncopt.pareto(syncopt.load_case(), "cone_diameter", points=3, max_evaluations=40, threads=2)

@@ -1,0 +1,38 @@
+#include "commands/prices.hpp"
+
+#include "commands/gears.hpp"
+#include "design/gear_optimum.hpp"
+#include "parallel/work_pool.hpp"
+
+namespace syncopt::commands {
+
+std::optional<OptionsError> PricesOptions::problem() const {
+  if (objective == design::Objective::Worst) return OptionsError("objective", "worst is not priced; accepted: design, mean");
+  if (alignments < 1 || alignments > design::kMaxAlignments)
+    return OptionsError("alignments", std::to_string(alignments) + " is outside [1, " + std::to_string(design::kMaxAlignments) + "]");
+  if (max_evaluations < design::kMinEvaluations || max_evaluations > design::kMaxEvaluations)
+    return OptionsError("max_evaluations", std::to_string(max_evaluations) + " is outside [" + std::to_string(design::kMinEvaluations) + ", " +
+                                               std::to_string(design::kMaxEvaluations) + "]");
+  return std::nullopt;
+}
+
+bool PricesOptions::IsValid(std::string* why) const { return is_valid(problem(), why); }
+
+PricesResult prices(const cases::CaseSet& set, const PricesOptions& options, const RunControl& run) {
+  if (const std::optional<OptionsError> p = options.problem()) throw *p;
+  const std::vector<const model::Case*> gears = gears_of(set, options.gear);
+  design::PriceOptions po;
+  po.alignments = options.alignments;
+  po.max_evaluations = options.max_evaluations;
+  po.threads = run.threads > 0 ? run.threads : parallel::default_threads(); // the solves count threads, not 0 for all
+  PricesResult out{set.source, options.objective, {}};
+  if (run.progress) run.progress(0, gears.size(), "");
+  for (const model::Case* g : gears) {
+    if (run.cancel) run.cancel->throw_if_cancelled();
+    out.gears.push_back(design::gear_prices(*g, options.objective, po));
+    if (run.progress) run.progress(out.gears.size(), gears.size(), "gear " + std::to_string(g->gear.number) + " done");
+  }
+  return out;
+}
+
+} // namespace syncopt::commands
