@@ -1,152 +1,24 @@
-// `syncopt assumptions`: which of the case's assumed values can change a gear's verdict within a
-// plausible range (design/assumption_screen.hpp), ranked: the ones to measure first.
+// `syncopt assumptions`: commands::assumptions in the command line's words (--range KEY=LOW:HIGH
+// read into typed ranges), its result printed as text or JSON and written with --out.
 
-#include <cmath>
-#include <iomanip>
 #include <iostream>
-#include <optional>
-#include <sstream>
-
-#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
 #include "apps/progress.hpp"
-#include "cases/assumptions.hpp"
 #include "cases/number_text.hpp"
-#include "design/assumption_screen.hpp"
+#include "commands/assumptions.hpp"
+#include "report/assumptions_report.hpp"
 
 namespace syncopt::apps {
-namespace {
-
-std::string number(double v) {
-  std::ostringstream os;
-  os << std::setprecision(4) << v;
-  return os.str();
-}
-
-std::string percent(double margin) {
-  std::ostringstream os;
-  os << std::showpos << std::fixed << std::setprecision(1) << margin * 100 << " %";
-  return os.str();
-}
-
-std::string verdict(bool feasible) { return feasible ? "feasible" : "infeasible"; }
-
-// "0.096 .. 0.144", or factors on a list's elements.
-std::string range_text(const design::ScreenedAssumption& a) {
-  if (a.list) return "x" + number(a.low) + " .. x" + number(a.high);
-  return number(a.low) + " .. " + number(a.high);
-}
-
-nlohmann::json end_json(const design::ScreenedEnd& e) {
-  nlohmann::json j = {{"value", e.value}};
-  if (!e.limited_by.empty()) j["limited_by"] = e.limited_by;
-  if (!e.refused.empty()) {
-    j["refused"] = e.refused;
-    return j;
-  }
-  j["predicted_margin"] = e.predicted_margin;
-  j["predicted_deciding"] = e.predicted_deciding;
-  j["evaluated_margin"] = number_or_null(e.evaluated_margin);
-  j["evaluated_deciding"] = e.evaluated_deciding;
-  j["share"] = number_or_null(e.share);
-  j["check_feasible"] = e.feasible ? nlohmann::json(*e.feasible) : nlohmann::json(nullptr);
-  return j;
-}
-
-nlohmann::json screen_json(const design::AssumptionScreen& s) {
-  nlohmann::json list = nlohmann::json::array();
-  for (const design::ScreenedAssumption& a : s.ranked) {
-    nlohmann::json gears = nlohmann::json::array();
-    for (const design::ScreenedGear& g : a.gears)
-      gears.push_back({{"gear", g.gear},
-                       {"feasible", g.feasible},
-                       {"margin", number_or_null(g.margin)},
-                       {"deciding", g.deciding},
-                       {"changes_verdict", g.flips()},
-                       {"low", end_json(g.low)},
-                       {"high", end_json(g.high)}});
-    list.push_back({{"key", a.assumed.key},
-                    {"unit", a.unit},
-                    {"value", a.value},
-                    {"list", a.list},
-                    {"low", a.low},
-                    {"high", a.high},
-                    {"given_range", a.given_range},
-                    {"line", a.assumed.line},
-                    {"reason", a.assumed.reason},
-                    {"changes_verdict", a.flips()},
-                    {"share", number_or_null(a.share())},
-                    {"gears", gears}});
-  }
-  return {{"assumptions", list}, {"skipped", s.skipped}, {"check_reruns", s.confirmations}};
-}
-
-// The gears whose verdict an end changes (re-run by check), or the nearest predicted ones.
-std::string gear_lines(const design::ScreenedAssumption& a, bool confirmed_only, double near_share) {
-  std::ostringstream os;
-  for (const design::ScreenedGear& g : a.gears)
-    for (const design::ScreenedEnd* e : {&g.low, &g.high}) {
-      if (!e->refused.empty()) continue;
-      const bool changes = e->feasible && *e->feasible != g.feasible;
-      if (confirmed_only ? !changes : e->share < near_share) continue;
-      os << "      gear " << g.gear << " at " << number(e->value) << (a.list ? " (factor)" : "") << ": " << verdict(g.feasible)
-         << " -> " << (e->feasible ? verdict(*e->feasible) + " by check" : "not re-run") << "; smallest margin " << g.deciding << " "
-         << percent(g.margin) << " -> " << e->predicted_deciding << " " << percent(e->predicted_margin) << " predicted";
-      if (e->evaluated_margin) os << ", " << e->evaluated_deciding << " " << percent(*e->evaluated_margin) << " evaluated";
-      os << "\n";
-    }
-  return os.str();
-}
-
-std::string screen_text(const design::AssumptionScreen& s, const std::string& source, double relative_range) {
-  std::ostringstream os;
-  std::size_t changing = 0, near = 0;
-  for (const auto& a : s.ranked) {
-    if (a.flips()) ++changing;
-    else if (a.share() >= s.confirm_share) ++near;
-  }
-  os << "assumptions, case " << source << ": " << s.ranked.size() << " assumed numbers, each over +-" << relative_range * 100
-     << " % unless --range gives one; every margin linear from central differences over the design shift and evaluated at "
-        "both ends of every range, check re-run at "
-     << s.confirmations << " ends half way or more to the other verdict\n\n";
-  auto row = [&](const design::ScreenedAssumption& a) {
-    os << "  " << std::left << std::setw(44) << a.assumed.key << std::setw(12) << (a.list ? "list" : number(a.value)) << std::setw(22)
-       << range_text(a) << std::setw(8) << a.unit << "line " << a.assumed.line << "\n";
-    if (a.gears.empty()) return;
-    for (const design::ScreenedEnd* e : {&a.gears[0].low, &a.gears[0].high})
-      if (!e->limited_by.empty()) os << "      (range ends at " << number(e->value) << ": " << e->limited_by << ")\n";
-  };
-  os << "These can change the verdict within their range; measure them first (" << changing << "):\n";
-  for (const auto& a : s.ranked)
-    if (a.flips()) row(a), os << gear_lines(a, true, s.confirm_share);
-  if (changing == 0) os << "  none\n";
-  os << "\nClose to it: predicted at least half way to the other verdict, check unchanged (" << near << "):\n";
-  for (const auto& a : s.ranked)
-    if (!a.flips() && a.share() >= s.confirm_share) row(a), os << gear_lines(a, false, s.confirm_share);
-  if (near == 0) os << "  none\n";
-  os << "\nThe other " << s.ranked.size() - changing - near << " move no gear's smallest margin half way to zero";
-  for (const auto& a : s.ranked)
-    if (!a.flips() && a.share() < s.confirm_share) {
-      os << "; the most: " << a.assumed.key << " (" << std::fixed << std::setprecision(0) << a.share() * 100 << " % of the way)";
-      break;
-    }
-  os << ".\n";
-  if (!s.skipped.empty()) os << "Not screened: " << s.skipped.size() << " (whole numbers, texts, values no selected gear takes; --json lists them)\n";
-  return os.str();
-}
-
-} // namespace
 
 int run_assumptions(const CommonOptions& options, const AssumptionsOptions& o) {
   const cases::CaseSource source = case_source(options);
-  const cases::CaseSet set = load_cases(options);
-  design::ScreenOptions screen_options;
-  screen_options.relative_range = o.range_pct / 100.0;
-  screen_options.threads = options.threads;
-  screen_options.alignments = o.alignments;
+  commands::AssumptionsOptions typed;
+  if (o.gear != "all") typed.gear = std::stoi(o.gear);
+  typed.range_pct = o.range_pct;
+  typed.alignments = o.alignments;
   for (const std::string& text : o.ranges) {
     const auto eq = text.find('='), colon = text.rfind(':');
     double low = 0, high = 0;
@@ -155,29 +27,22 @@ int run_assumptions(const CommonOptions& options, const AssumptionsOptions& o) {
         !cases::check_number("--range", text.substr(eq + 1, colon - eq - 1), any, &low).empty() ||
         !cases::check_number("--range", text.substr(colon + 1), any, &high).empty())
       throw std::invalid_argument("--range '" + text + "': give KEY=LOW:HIGH, two finite numbers in the key's file unit");
-    screen_options.ranges.push_back({text.substr(0, eq), low, high});
+    typed.ranges.push_back({text.substr(0, eq), low, high});
   }
-  for (const model::Case* g : selected_gears(set, o.gear)) screen_options.gears.push_back(g->gear.number);
   const std::string path = options.case_path.empty() ? cases::default_case_path().string() : options.case_path;
-  const std::vector<cases::AssumedValue> assumed = cases::assumed_values_of_file(path);
-  std::optional<Progress> bar; // the total is known at the first report, and grows by the ends re-checked
-  screen_options.progress = [&](std::size_t done, std::size_t total) {
-    if (!bar) bar.emplace(options, "assumptions", total, "evaluations");
-    bar->set_total(total);
-    bar->set(done);
-  };
-  const design::AssumptionScreen screen = design::screen_assumptions(source, options.sets, assumed, screen_options);
+  std::optional<Progress> bar;
+  const commands::AssumptionsResult r =
+      commands::assumptions(source, options.sets, path, typed, counted_run(options, bar, "assumptions", "evaluations"));
   if (bar) bar->finish();
-  const nlohmann::json body = screen_json(screen);
-  nlohmann::json json = {{"case", set.source}, {"relative_range", screen_options.relative_range}};
-  json.update(body);
-  json = with_provenance(json, set);
+  const cases::CaseSet set = source.resolve(options.sets);
+  const nlohmann::json json = with_provenance(report::assumptions_json(r), set);
+  const std::string text = report::assumptions_text(r);
   if (options.json) std::cout << json.dump(2) << "\n";
-  else std::cout << screen_text(screen, set.source, screen_options.relative_range);
+  else std::cout << text;
   if (!options.out_dir.empty()) {
     OutputFiles files(options.out_dir);
     files.add("assumptions.json", json.dump(2) + "\n");
-    files.add("assumptions.txt", screen_text(screen, set.source, screen_options.relative_range));
+    files.add("assumptions.txt", text);
     say_written(files.commit(), options);
   }
   return kSuccess;

@@ -151,6 +151,7 @@ commands::RunControl counted_run(const CommonOptions& options, std::optional<Pro
   run.progress = [&options, &bar, command = std::move(command), items = std::move(items)](std::size_t done, std::size_t total,
                                                                                          const std::string& note) {
     if (!bar) bar.emplace(options, command, total, items);
+    bar->set_total(total); // a run that learns of more work as it goes (the assumption screen)
     if (done > 0 || !note.empty()) bar->set(done, note);
     if (done == total && total > 0) bar->finish();
   };

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cases/case_loader.hpp"
+#include "commands/assumptions.hpp"
 #include "commands/check.hpp"
 #include "commands/compare.hpp"
 #include "commands/drag_map.hpp"
@@ -303,6 +304,57 @@ TEST(PricesCommand, EachGearsPricesAsTheDesignModuleGivesThem) {
   commands::RunControl run;
   run.cancel = &token;
   EXPECT_THROW((void)commands::prices(set, o, run), parallel::Cancelled);
+}
+
+TEST(AssumptionsCommand, ItsOptionsCheckEachField) {
+  commands::AssumptionsOptions o;
+  EXPECT_TRUE(o.IsValid(nullptr));
+  o.range_pct = 0.05;
+  expect_field_refused(o, "range_pct", "0.05 is outside [0.1, 90] %");
+  o.range_pct = std::numeric_limits<double>::quiet_NaN();
+  expect_field_refused(o, "range_pct", "nan is outside [0.1, 90] %");
+  o.range_pct = 90;
+  o.ranges = {{"cone.friction_static", 0.1, std::numeric_limits<double>::infinity()}};
+  expect_field_refused(o, "ranges", "range 1 (cone.friction_static): give two finite numbers");
+  o.ranges = {{"cone.friction_static", 0.1, 0.12}};
+  o.alignments = 65;
+  expect_field_refused(o, "alignments", "65 is outside [1, 64]");
+  o.alignments = 1;
+  EXPECT_TRUE(o.IsValid(nullptr));
+}
+
+// Every assumed number without a given range is screened over +-range_pct of its value; a given
+// range is taken as given.
+TEST(AssumptionsCommand, ScreensEachAssumedValueOverItsRange) {
+  const std::filesystem::path file = test::bundled_case("paper_4th_gear.toml");
+  commands::AssumptionsOptions o;
+  o.range_pct = 10;
+  o.ranges = {{"actuator.supply_pressure_bar", 18, 21}};
+  std::size_t last_done = 0, last_total = 0;
+  commands::RunControl run;
+  run.progress = [&](std::size_t done, std::size_t total, const std::string&) {
+    EXPECT_GE(done, last_done);
+    EXPECT_LE(done, total);
+    last_done = done, last_total = total;
+  };
+  const commands::AssumptionsResult r = commands::assumptions(cases::CaseSource::from_file(file), {}, file.string(), o, run);
+  EXPECT_EQ(r.relative_range, 0.1);
+  EXPECT_EQ(last_done, last_total);
+  ASSERT_GT(r.screen.ranked.size(), 20u);
+  int given = 0;
+  for (const design::ScreenedAssumption& a : r.screen.ranked) {
+    if (a.assumed.key == "actuator.supply_pressure_bar") {
+      ++given;
+      EXPECT_TRUE(a.given_range);
+      EXPECT_EQ(a.low, 18);
+      EXPECT_EQ(a.high, 21);
+      continue;
+    }
+    if (a.list || a.gears.empty() || !a.gears[0].low.limited_by.empty() || !a.gears[0].high.limited_by.empty()) continue;
+    EXPECT_NEAR(a.low, a.value * 0.9, 1e-12 * std::abs(a.value)) << a.assumed.key;
+    EXPECT_NEAR(a.high, a.value * 1.1, 1e-12 * std::abs(a.value)) << a.assumed.key;
+  }
+  EXPECT_EQ(given, 1);
 }
 
 TEST(SensitivityCommand, ItsOptionsCheckEachField) {

@@ -1,0 +1,43 @@
+#include "commands/assumptions.hpp"
+
+#include <cmath>
+
+#include "cases/assumptions.hpp"
+#include "commands/gears.hpp"
+#include "common/text.hpp"
+#include "design/gear_optimum.hpp"
+
+namespace syncopt::commands {
+
+std::optional<OptionsError> AssumptionsOptions::problem() const {
+  if (!(range_pct >= kMinRangePct && range_pct <= kMaxRangePct))
+    return OptionsError("range_pct", common::shortest_number(range_pct) + " is outside [" + common::shortest_number(kMinRangePct) + ", " +
+                                         common::shortest_number(kMaxRangePct) + "] %");
+  for (std::size_t i = 0; i < ranges.size(); ++i) {
+    const design::AssumptionRange& r = ranges[i];
+    if (!std::isfinite(r.low) || !std::isfinite(r.high))
+      return OptionsError("ranges", "range " + std::to_string(i + 1) + " (" + r.key + "): give two finite numbers in the key's file unit");
+  }
+  if (alignments < 1 || alignments > design::kMaxAlignments)
+    return OptionsError("alignments", std::to_string(alignments) + " is outside [1, " + std::to_string(design::kMaxAlignments) + "]");
+  return std::nullopt;
+}
+
+bool AssumptionsOptions::IsValid(std::string* why) const { return is_valid(problem(), why); }
+
+AssumptionsResult assumptions(const cases::CaseSource& source, const std::vector<std::string>& sets, const std::string& case_path,
+                              const AssumptionsOptions& options, const RunControl& run) {
+  if (const std::optional<OptionsError> p = options.problem()) throw *p;
+  const cases::CaseSet set = source.resolve(sets);
+  design::ScreenOptions screen;
+  screen.relative_range = options.range_pct / 100.0;
+  screen.ranges = options.ranges;
+  screen.alignments = options.alignments;
+  screen.threads = run.threads;
+  screen.cancel = run.cancel;
+  for (const model::Case* g : gears_of(set, options.gear)) screen.gears.push_back(g->gear.number);
+  if (run.progress) screen.progress = [&run](std::size_t done, std::size_t total) { run.progress(done, total, ""); };
+  return {set.source, screen.relative_range, design::screen_assumptions(source, sets, cases::assumed_values_of_file(case_path), screen)};
+}
+
+} // namespace syncopt::commands
