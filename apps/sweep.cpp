@@ -64,7 +64,7 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
   commands::SweepResult swept;
   try {
     swept = commands::sweep(case_source(options), options.sets, typed, run);
-  } catch (const commands::SweepValueError& e) {
+  } catch (const commands::VariantError& e) {
     throw cases::CaseError(e); // in --set's words: the value is the command line's last --set
   }
   if (progress) progress->finish(); // interrupted: the count so far

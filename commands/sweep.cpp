@@ -58,7 +58,7 @@ SweepResult sweep(const cases::CaseSource& source, const std::vector<std::string
       out.cases[i] = set.gear(options.gear.value_or(set.default_gear));
       names[i] = set.source;
     } catch (const cases::CaseError& e) {
-      refused[i] = std::make_exception_ptr(SweepValueError(e, i));
+      refused[i] = std::make_exception_ptr(VariantError(e, i));
     }
   });
   for (const std::exception_ptr& e : refused)

@@ -10,6 +10,7 @@
 
 #include "cases/case_loader.hpp"
 #include "commands/run_control.hpp"
+#include "commands/variant_error.hpp"
 #include "model/engagement.hpp"
 
 namespace syncopt::commands {
@@ -39,15 +40,8 @@ struct SweepResult {
   bool interrupted = false;        ///< RunControl::cancel was set during the run
 };
 
-/// A value the case refuses: the case's error, and the value's position in SweepOptions::values.
-class SweepValueError : public cases::CaseError {
- public:
-  SweepValueError(const cases::CaseError& e, std::size_t index) : cases::CaseError(e), index(index) {}
-  std::size_t index;
-};
-
 /// Each value of `options` resolved from `source` with `sets` and then `param=value`; the first
-/// value the case refuses, in order, is thrown as SweepValueError before anything is simulated.
+/// value the case refuses, in order, is thrown as VariantError (its index in SweepOptions::values) before anything is simulated.
 /// Cancelled (run.cancel) while simulating, the points simulated so far are returned with
 /// `interrupted` and `not_run`; cancelled before, parallel::Cancelled.
 SweepResult sweep(const cases::CaseSource& source, const std::vector<std::string>& sets, const SweepOptions& options,

@@ -46,10 +46,12 @@
 #include "commands/compare.hpp"
 #include "commands/gears.hpp"
 #include "commands/drag_map.hpp"
+#include "commands/maps.hpp"
 #include "commands/pareto.hpp"
 #include "commands/prices.hpp"
 #include "commands/sensitivity.hpp"
 #include "commands/simulate.hpp"
+#include "commands/simulate_batch.hpp"
 #include "commands/sweep.hpp"
 #include "report/check_report.hpp"
 #include "report/compare_report.hpp"
@@ -379,25 +381,29 @@ py::list simulate_batch(const py::object& case_or_path, const py::dict& base_ove
     if (!py::isinstance<py::dict>(v))
       throw py::type_error("variants[" + std::to_string(sets.size()) + "] must be a dict of overrides, not " +
                            py::str(py::type::of(v)).cast<std::string>());
-    std::vector<std::string> s = base.sets;
-    for (std::string& o : overrides_of(v.cast<py::dict>())) s.push_back(std::move(o));
-    sets.push_back(std::move(s));
+    sets.push_back(overrides_of(v.cast<py::dict>()));
   }
-  const int workers = worker_threads(threads);
-  std::vector<cases::CaseSet> resolved(sets.size());
-  std::vector<model::EngagementResult> results(sets.size());
-  run_interruptibly(sets.size(), workers, [&](std::size_t i) {
+  commands::BatchOptions o;
+  if (gear) o.gear = gear;
+  o.variants = std::move(sets);
+  if (const std::optional<commands::OptionsError> p = o.problem()) throw py::value_error(p->what());
+  parallel::CancelToken token;
+  ProgressCount count;
+  count.total = o.variants.size();
+  commands::RunControl run;
+  run.threads = worker_threads(threads);
+  run.cancel = &token;
+  run.progress = [&](std::size_t done, std::size_t, const std::string&) { count.done = done; };
+  std::vector<commands::BatchItem> items;
+  run_interruptibly(1, 1, [&](std::size_t) {
     try {
-      resolved[i] = base.source.resolve(sets[i]);
-    } catch (const cases::CaseError& e) {
-      throw IndexedCaseError(e, i, "variants[" + std::to_string(i) + "]");
+      items = commands::simulate_batch(base.source, base.sets, o, run);
+    } catch (const commands::VariantError& e) {
+      throw IndexedCaseError(e, e.index, "variants[" + std::to_string(e.index) + "]");
     }
-    const model::Case& c = gear_of(resolved[i], gear);
-    const auto drag = model::make_shift_drag(c);
-    results[i] = model::EngagementSimulator(c, *drag, {}).simulate();
-  }, nullptr, progress);
+  }, &token, progress, &count);
   py::list out;
-  for (std::size_t i = 0; i < sets.size(); ++i) out.append(result_dict(resolved[i], gear_of(resolved[i], gear), results[i], false, false));
+  for (const commands::BatchItem& item : items) out.append(result_dict(item.set, item.set.gear(item.gear), item.result, false, false));
   return out;
 }
 
@@ -424,7 +430,7 @@ py::object sweep(const py::object& case_or_path, const std::string& param, const
   run_interruptibly(1, 1, [&](std::size_t) {
     try {
       r = commands::sweep(base.source, base.sets, o, run);
-    } catch (const commands::SweepValueError& e) {
+    } catch (const commands::VariantError& e) {
       throw IndexedCaseError(e, e.index, "values[" + std::to_string(e.index) + "]");
     }
   }, &token, progress, &count);
@@ -789,9 +795,9 @@ PYBIND11_MODULE(_syncopt, m) {
   m.def("validate", &validate, py::arg("traces"), py::arg("path") = "", py::arg("overrides") = py::dict(),
         "The object of `syncopt validate --json` (syncopt.validate documents it).");
   m.def("maps", [](const cases::CaseSet& set, std::optional<int> gear) {
-          nlohmann::json j = report::with_provenance(report::maps_json(gear_of(set, gear_number(gear))), set);
-          j["case"] = set.source;
-          return to_python(j);
+          commands::MapsOptions o;
+          if (gear) o.gear = gear_number(gear);
+          return to_python(report::with_provenance(report::maps_json(commands::maps(set, o)), set));
         }, py::arg("case"), py::arg("gear") = py::none(), "The object of `syncopt maps --json`.");
   m.def("feasibility_report", &feasibility_report, py::arg("case"), py::arg("gear"), py::arg("oil_temps_c"), py::arg("threads"),
         "The files of `syncopt check --out DIR` as (name, bytes) pairs.");

@@ -9,7 +9,6 @@
 
 #include "constraints/closed_form.hpp"
 #include "constraints/names.hpp"
-#include "model/synchroniser_laws.hpp"
 #include "model/oil.hpp"
 #include "optim/solve.hpp"
 #include "report/provenance.hpp"
@@ -301,15 +300,16 @@ nlohmann::json study_summary_json(const study::Sampler& sampler, const study::St
           {"margins", plan.margins ? violations : nlohmann::json(nullptr)}};
 }
 
-nlohmann::json maps_json(const model::Case& c) {
-  const double ratio = c.chamfer.pitch_radius_m / c.cone.mean_radius_m;
+nlohmann::json maps_json(const commands::MapsResult& r) {
+  const model::Case& c = *r.gear;
   return {{"gear", c.gear.number},
           {"design", {{"cone_angle_deg", c.cone.angle_rad * 180 / model::kPi}, {"cone_friction", c.cone.friction_dynamic},
                       {"cone_count", c.cone.count}, {"chamfer_angle_deg", c.chamfer.angle_rad * 180 / model::kPi},
-                      {"chamfer_friction", c.chamfer.friction}, {"radius_ratio", ratio},
-                      {"pi_c", model::laws::pi_cone(c.cone)}, {"pi_i", model::laws::pi_index(c.chamfer, c.cone)}}},
+                      {"chamfer_friction", c.chamfer.friction}, {"radius_ratio", r.radius_ratio},
+                      {"pi_c", r.pi_cone}, {"pi_i", r.pi_index}}},
           {"pi_c_map", "cone angle 6-10 deg x cone friction 0.06-0.16 (pi_c.csv)"},
-          {"pi_i_map", "chamfer angle 55-75 deg x chamfer friction 0-0.1 at the design's R_I / R_C (pi_i.csv)"}};
+          {"pi_i_map", "chamfer angle 55-75 deg x chamfer friction 0-0.1 at the design's R_I / R_C (pi_i.csv)"},
+          {"case", r.source}};
 }
 
 } // namespace syncopt::report

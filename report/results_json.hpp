@@ -10,6 +10,7 @@
 #include "model/engagement.hpp"
 
 #include "cases/case_loader.hpp"
+#include "commands/maps.hpp"
 #include "constraints/assessment.hpp"
 #include "design/gear_optimum.hpp"
 #include "design/pareto.hpp"
@@ -41,8 +42,8 @@ nlohmann::json pareto_json(const design::Front& front, const model::Case& c, con
 /// `study --json`'s summary of the rows: keys, feasible share, outcomes, times, influences,
 /// margins (the run's own fields, its timing and provenance, are the caller's).
 nlohmann::json study_summary_json(const study::Sampler& sampler, const study::StudySummary& s);
-/// `maps --json` without its case and provenance: the design's Pi_C and Pi_I and what the maps span.
-nlohmann::json maps_json(const model::Case& c);
+/// `maps --json` without its provenance: the design's Pi_C and Pi_I and what the maps span.
+nlohmann::json maps_json(const commands::MapsResult& r);
 /// One value of `sweep --json`'s points: the value as given, outcome, times, phases.
 nlohmann::json sweep_point_json(const std::string& value, const model::EngagementResult& r);
 nlohmann::json optimise_json(const cases::CaseSet& set, const design::OptimiseOptions& o, const std::vector<design::GearOptimum>& results);

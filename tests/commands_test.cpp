@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -15,14 +18,17 @@
 #include "commands/check.hpp"
 #include "commands/compare.hpp"
 #include "commands/drag_map.hpp"
+#include "commands/maps.hpp"
 #include "commands/pareto.hpp"
 #include "commands/prices.hpp"
 #include "commands/sensitivity.hpp"
 #include "commands/simulate.hpp"
+#include "commands/simulate_batch.hpp"
 #include "commands/sweep.hpp"
 #include "commands/whatif.hpp"
 #include "commands/window.hpp"
 #include "constraints/assessment.hpp"
+#include "model/drag_map.hpp"
 #include "model/drag_torque.hpp"
 #include "model/oil.hpp"
 #include "tests/support/run_cli.hpp"
@@ -130,7 +136,7 @@ TEST(SweepCommand, RefusesTheFirstBadValueInOrderAndSimulatesEachValueAsAlone) {
     try {
       commands::sweep(source, {}, o, run);
       ADD_FAILURE() << "70 deg is outside the key's range";
-    } catch (const commands::SweepValueError& e) {
+    } catch (const commands::VariantError& e) {
       EXPECT_EQ(e.index, 1u) << threads;
     }
     EXPECT_FALSE(began) << "nothing is simulated before every value is accepted";
@@ -523,6 +529,108 @@ TEST(SimulateCommand, OneEngagementAsTheSimulatorGivesIt) {
   EXPECT_EQ(r.result.total_time_s, alone.total_time_s);
   EXPECT_EQ(r.result.trace.size(), alone.trace.size());
   EXPECT_FALSE(r.result.trace.empty());
+}
+
+} // namespace
+} // namespace syncopt
+
+namespace syncopt {
+namespace {
+
+TEST(BatchCommand, ItsOptionsBoundTheVariants) {
+  commands::BatchOptions o;
+  EXPECT_TRUE(o.IsValid(nullptr));
+  o.variants.resize(commands::kMaxBatchVariants + 1);
+  expect_field_refused(o, "variants", "1000001 variants; accepted at most 1000000");
+}
+
+// Each variant's engagement is the one simulate gives that variant alone, in order; the first
+// variant the case refuses is named by its index before anything is simulated.
+TEST(BatchCommand, EachVariantAsSimulatedAloneAndTheFirstRefusedByIndex) {
+  const std::filesystem::path file = test::bundled_case("paper_4th_gear.toml");
+  const cases::CaseSource source = cases::CaseSource::from_file(file);
+  commands::BatchOptions o;
+  o.variants = {{"cone.angle_deg=6.5"}, {}, {"actuator.supply_pressure_bar=18"}};
+  commands::RunControl run;
+  run.threads = 2;
+  std::size_t last = 0;
+  run.progress = [&](std::size_t done, std::size_t total, const std::string&) {
+    EXPECT_EQ(total, 3u);
+    last = done;
+  };
+  const std::vector<commands::BatchItem> items = commands::simulate_batch(source, {"oil.temperature_c=60"}, o, run);
+  EXPECT_EQ(last, 3u);
+  ASSERT_EQ(items.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    std::vector<std::string> sets{"oil.temperature_c=60"};
+    sets.insert(sets.end(), o.variants[i].begin(), o.variants[i].end());
+    const commands::SimulateResult alone = commands::simulate(source.resolve(sets), {});
+    EXPECT_EQ(items[i].gear, 4);
+    EXPECT_EQ(items[i].result.total_time_s, alone.result.total_time_s) << i;
+  }
+  EXPECT_NE(items[0].result.total_time_s, items[1].result.total_time_s);
+  o.variants = {{}, {"cone.angle_deg=70"}, {"cone.angle_deg=80"}};
+  try {
+    (void)commands::simulate_batch(source, {}, o);
+    ADD_FAILURE() << "variant 1 is refused";
+  } catch (const commands::VariantError& e) {
+    EXPECT_EQ(e.index, 1u);
+  }
+}
+
+} // namespace
+} // namespace syncopt
+
+namespace syncopt {
+namespace {
+
+// Every workflow exists once, in the library: no file of the front ends constructs the engagement
+// simulator, the design evaluator or an assessment, or runs a computation a command wraps
+// (issue 37's done-when, as a test rather than a grep in CI).
+TEST(FrontEnds, ConstructNoSimulatorEvaluatorOrAssessment) {
+  const std::vector<std::string> computing = {"EngagementSimulator", "DesignEvaluator", "assess_gear", "screen_assumptions",
+                                              "gear_prices", "make_shift_drag", "check_fixes", "model::drag_map("};
+  int files = 0;
+  for (const char* folder : {"apps", "python"})
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(std::filesystem::path(SYNCOPT_SOURCE_DIR) / folder)) {
+      const std::string ext = entry.path().extension().string();
+      if (ext != ".cpp" && ext != ".hpp") continue;
+      ++files;
+      std::ifstream in(entry.path());
+      std::stringstream text;
+      text << in.rdbuf();
+      for (const std::string& name : computing)
+        EXPECT_EQ(text.str().find(name), std::string::npos) << entry.path() << " uses " << name << ": a command's work belongs in commands/";
+    }
+  EXPECT_GT(files, 15) << "the front ends' sources were not found";
+}
+
+} // namespace
+} // namespace syncopt
+
+namespace syncopt {
+namespace {
+
+// The design point is model.md's closed forms of the chosen gear; each gear's drag map only when
+// asked, every gear's points in the case's order.
+TEST(MapsCommand, TheDesignPointAndEveryGearsDragMapWhenAsked) {
+  const cases::CaseSet set = cases::load_case_file(test::bundled_case("dct6.toml"));
+  commands::MapsOptions o;
+  EXPECT_TRUE(o.IsValid(nullptr));
+  const commands::MapsResult point = commands::maps(set, o);
+  EXPECT_EQ(point.gear, &set.gear(set.default_gear));
+  EXPECT_TRUE(point.drag_points.empty());
+  o.gear = 2;
+  o.drag_of_every_gear = true;
+  const commands::MapsResult r = commands::maps(set, o);
+  const model::Case& g2 = set.gear(2);
+  const double mu = g2.cone.friction_dynamic, alpha = g2.cone.angle_rad;
+  EXPECT_NEAR(r.radius_ratio, g2.chamfer.pitch_radius_m / g2.cone.mean_radius_m, 1e-15);
+  EXPECT_NEAR(r.pi_cone, g2.cone.count * mu / std::sin(alpha), 1e-14) << "Pi_C = n mu_C / sin(alpha), model.md";
+  std::size_t expected = 0;
+  for (const model::Case& g : set.gears)
+    expected += model::drag_map(g, g.requirements.oil_temperatures_k, g.requirements.map_speeds).size();
+  EXPECT_EQ(r.drag_points.size(), expected);
 }
 
 } // namespace
