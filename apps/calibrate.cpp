@@ -6,6 +6,7 @@
 #include "apps/commands.hpp"
 #include "apps/progress.hpp"
 #include "calibration/calibration.hpp"
+#include "commands/calibrate.hpp"
 #include "cases/case_writer.hpp"
 #include "common/enum_names.hpp"
 #include "report/calibration_report.hpp"
@@ -14,10 +15,10 @@
 namespace syncopt::apps {
 namespace {
 
-calibration::Calibration load(const CommonOptions& options, const std::string& manifest) {
-  calibration::Calibration cal(case_source(options), options.sets, calibration::read_manifest(manifest));
-  for (const std::string& note : cal.notes()) std::cerr << "syncopt: note: " << note << "\n";
-  return cal;
+// The traces' notes on stderr, as warnings are.
+commands::RunControl noting(commands::RunControl run) {
+  run.say = [](const std::string& note) { std::cerr << "syncopt: note: " << note << "\n"; };
+  return run;
 }
 
 std::string file_stem(const std::string& source, std::size_t index) {
@@ -42,29 +43,26 @@ std::pair<std::vector<std::string>, std::vector<std::string>> add_overlays(Outpu
 } // namespace
 
 int run_calibrate(const CommonOptions& options, const CalibrateOptions& cli) {
-  const calibration::Calibration cal = load(options, cli.manifest);
-  calibration::CalibrationOptions opts;
-  for (const std::string& f : cli.fit) opts.fit.push_back(calibration::parse_fit_key(f));
-  opts.solver.loss = common::choice_from<optim::RobustLoss>("--loss", cli.loss);
-  opts.solver.loss_scale = cli.loss_scale;
-  opts.solver.max_iterations = cli.max_iterations;
-  opts.solver.max_evaluations = cli.max_simulations;
-  opts.solver.threads = options.threads;
+  commands::CalibrateOptions typed;
+  for (const std::string& f : cli.fit) typed.fit.push_back(calibration::parse_fit_key(f));
+  typed.loss = common::choice_from<optim::RobustLoss>("--loss", cli.loss);
+  typed.loss_scale = cli.loss_scale;
+  typed.max_iterations = cli.max_iterations;
+  typed.max_simulations = cli.max_simulations;
   std::vector<std::string> keys;
-  for (const auto& f : opts.fit) keys.push_back(f.key);
-  Progress bar(options, "calibrate", static_cast<std::size_t>(cli.max_iterations), "iterations (at most)");
-  opts.solver.progress = [&](int iteration, double cost, double step, const std::vector<double>& best) {
-    std::ostringstream note;
-    note << "cost " << std::setprecision(6) << cost << ", step " << step;
-    bar.set(static_cast<std::size_t>(iteration), note.str());
+  for (const auto& f : typed.fit) keys.push_back(f.key);
+  std::optional<Progress> bar;
+  const commands::RunControl run = noting(counted_run(options, bar, "calibrate", "iterations (at most)"));
+  const cases::CaseSource source = case_source(options);
+  const commands::CalibrateResult fit = commands::calibrate(source, options.sets, cli.manifest, typed, run, [&](int iteration, const std::vector<double>& best) {
     std::string kept;
     for (std::size_t j = 0; j < keys.size() && j < best.size(); ++j) kept += " --set " + keys[j] + "=" + common::shortest_number(best[j]);
     report::set_interrupt_note("the best point so far (iteration " + std::to_string(iteration) + "):" + kept + "; nothing was written");
-  };
-  const calibration::CalibrationResult r = cal.calibrate(opts);
-  bar.finish();
+  });
+  if (bar) bar->finish();
+  const calibration::CalibrationResult& r = fit.result;
 
-  const cases::CaseSet base = load_cases(options);
+  const cases::CaseSet base = source.resolve(options.sets);
   nlohmann::json json = report::calibration_json(r);
   json["manifest"] = cli.manifest;
   json["case"] = base.source;
@@ -76,12 +74,11 @@ int run_calibrate(const CommonOptions& options, const CalibrateOptions& cli) {
   if (!options.out_dir.empty() && !r.overrides.empty()) {
     std::vector<std::string> sets = options.sets;
     sets.insert(sets.end(), r.overrides.begin(), r.overrides.end());
-    const cases::CaseSet fitted = case_source(options).resolve(sets);
-    const int gear = cal.manifest().traces.front().gear.value_or(fitted.default_gear);
+    const cases::CaseSet fitted = source.resolve(sets);
     OutputFiles files(options.out_dir);
     files.add("calibration.json", json.dump(2) + "\n");
     files.add("calibration.txt", report::calibration_text(r));
-    files.add("calibrated.toml", report::calibrated_case_toml(cases::case_to_toml(fitted.gear(gear)), r));
+    files.add("calibrated.toml", report::calibrated_case_toml(cases::case_to_toml(fitted.gear(fit.gear)), r));
     const auto [svgs, names] = add_overlays(files, r.traces);
     const report::Document doc = report::calibration_document(r, base.source, cli.manifest, svgs, names, report::provenance_of(base));
     files.add("report.md", report::to_markdown(doc));
@@ -92,36 +89,31 @@ int run_calibrate(const CommonOptions& options, const CalibrateOptions& cli) {
 }
 
 int run_validate(const CommonOptions& options, const std::string& manifest) {
-  const calibration::Calibration cal = load(options, manifest);
-  const std::vector<calibration::TraceComparison> traces = cal.validate();
-  // Validated: every trace's simulated shift engages and meets every tolerance the manifest
-  // states. A manifest that states none is not "within" anything: it says so, and the RMS
-  // against the given noise is in each channel's line.
-  const cases::CaseSet base = load_cases(options);
-  nlohmann::json json = report::validation_json(traces);
-  const bool validated = json["validated"].get<bool>(), any_tolerance = json["tolerance_given"].get<bool>();
-  const bool within = !any_tolerance || json["within_tolerance"].get<bool>();
+  commands::RunControl run;
+  run.threads = options.threads;
+  const cases::CaseSource source = case_source(options);
+  const commands::ValidateResult v = commands::validate(source, options.sets, manifest, noting(run));
+  const cases::CaseSet base = source.resolve(options.sets);
+  nlohmann::json json = report::validation_json(v);
   json["manifest"] = manifest;
   json["case"] = base.source;
   json = with_provenance(std::move(json), base);
   if (options.json) std::cout << json.dump(2) << "\n";
   else {
-    std::cout << "validation of " << base.source << " against the " << traces.size() << " trace(s) of " << manifest << ": "
-              << (!any_tolerance ? "no tolerance given (the manifest states none; each channel's RMS is compared with its noise below)"
-                  : within       ? "within the manifest's tolerances"
-                                 : "OUTSIDE the manifest's tolerances")
-              << (std::all_of(traces.begin(), traces.end(), [](const auto& t) { return t.engaged(); }) ? ""
-                                                                                                     : "; a simulated shift DOES NOT ENGAGE")
-              << "\n";
-    for (const auto& t : traces) std::cout << report::trace_comparison_text(t);
+    std::cout << "validation of " << base.source << " against the " << v.traces.size() << " trace(s) of " << manifest << ": "
+              << (!v.tolerance_given  ? "no tolerance given (the manifest states none; each channel's RMS is compared with its noise below)"
+                  : v.within_tolerance ? "within the manifest's tolerances"
+                                       : "OUTSIDE the manifest's tolerances")
+              << (v.all_engaged ? "" : "; a simulated shift DOES NOT ENGAGE") << "\n";
+    for (const auto& t : v.traces) std::cout << report::trace_comparison_text(t);
   }
   if (!options.out_dir.empty()) {
     OutputFiles files(options.out_dir);
     files.add("validation.json", json.dump(2) + "\n");
-    (void)add_overlays(files, traces);
+    (void)add_overlays(files, v.traces);
     say_written(files.commit(), options);
   }
-  return validated ? kSuccess : kResultFailed;
+  return v.validated ? kSuccess : kResultFailed;
 }
 
 } // namespace syncopt::apps

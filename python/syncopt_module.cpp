@@ -42,6 +42,7 @@
 #include "model/drag_torque.hpp"
 #include "model/engagement.hpp"
 #include "model/oil.hpp"
+#include "commands/calibrate.hpp"
 #include "commands/check.hpp"
 #include "commands/compare.hpp"
 #include "commands/gears.hpp"
@@ -639,41 +640,21 @@ py::object pareto(const cases::CaseSet& set, const std::string& versus, std::opt
   return to_python(j);
 }
 
-// Number options in the CLI's ranges (calibrate's --loss-scale, --max-iterations, --max-simulations).
-void check_range(const char* name, double v, double lo, double hi) {
-  if (!(v >= lo && v <= hi))
-    throw py::value_error(std::string(name) + " " + py::repr(py::float_(v)).cast<std::string>() + " is outside [" +
-                          py::repr(py::float_(lo)).cast<std::string>() + ", " + py::repr(py::float_(hi)).cast<std::string>() + "]");
-}
-
-calibration::Calibration calibration_of(const std::filesystem::path& traces, const std::filesystem::path& case_file,
-                                        const py::dict& overrides) {
-  if (traces.empty()) throw py::value_error("traces: the manifest's path is empty");
-  const std::vector<std::string> sets = overrides_of(overrides);
-  py::gil_scoped_release free;
-  return calibration::Calibration(cases::CaseSource::from_file(case_file), sets, calibration::read_manifest(traces));
-}
-
 py::object calibrate(const py::object& traces_path, const std::vector<std::string>& fit, const py::object& path, const py::dict& overrides,
                      const std::string& loss, double loss_scale, int max_iterations, int max_simulations, int threads) {
-  check_range("loss_scale", loss_scale, 0.1, 100);
-  check_range("max_iterations", max_iterations, 1, 1000);
-  check_range("max_simulations", max_simulations, 10, 1000000);
-  if (fit.empty()) throw py::value_error("fit: name at least one case key to fit, e.g. ['cone.friction_dynamic']");
-  calibration::CalibrationOptions options;
-  for (const std::string& f : fit) options.fit.push_back(calibration::parse_fit_key(f));
-  options.solver.loss = common::choice_from<optim::RobustLoss>("loss", loss);
-  options.solver.loss_scale = loss_scale;
-  options.solver.max_iterations = max_iterations;
-  options.solver.max_evaluations = max_simulations;
-  options.solver.threads = worker_threads(threads);
+  commands::CalibrateOptions o;
+  for (const std::string& f : fit) o.fit.push_back(calibration::parse_fit_key(f));
+  o.loss = common::choice_from<optim::RobustLoss>("loss", loss);
+  o.loss_scale = loss_scale;
+  o.max_iterations = max_iterations;
+  o.max_simulations = max_simulations;
   const std::filesystem::path traces = checked_path(traces_path, "manifest"), case_file = case_path_or_default(path);
-  const calibration::Calibration cal = calibration_of(traces, case_file, overrides);
-  parallel::CancelToken token;
-  options.solver.cancel = &token;
-  calibration::CalibrationResult r;
-  run_interruptibly(1, 1, [&](std::size_t) { r = cal.calibrate(options); }, &token);
-  nlohmann::json j = report::calibration_json(r);
+  if (traces.empty()) throw py::value_error("traces: the manifest's path is empty");
+  const std::vector<std::string> sets = overrides_of(overrides);
+  const commands::CalibrateResult r = run_command(o, threads, [&](const commands::RunControl& run) {
+    return commands::calibrate(cases::CaseSource::from_file(case_file), sets, traces, o, run);
+  });
+  nlohmann::json j = report::calibration_json(r.result);
   j["manifest"] = traces.string();
   j["case"] = case_file.string();
   return to_python(j);
@@ -681,10 +662,11 @@ py::object calibrate(const py::object& traces_path, const std::vector<std::strin
 
 py::object validate(const py::object& traces_path, const py::object& path, const py::dict& overrides) {
   const std::filesystem::path traces = checked_path(traces_path, "manifest"), case_file = case_path_or_default(path);
-  const calibration::Calibration cal = calibration_of(traces, case_file, overrides);
-  std::vector<calibration::TraceComparison> compared;
-  run_interruptibly(1, 1, [&](std::size_t) { compared = cal.validate(); });
-  nlohmann::json j = report::validation_json(compared); // as `validate --json`
+  if (traces.empty()) throw py::value_error("traces: the manifest's path is empty");
+  const std::vector<std::string> sets = overrides_of(overrides);
+  commands::ValidateResult v;
+  run_interruptibly(1, 1, [&](std::size_t) { v = commands::validate(cases::CaseSource::from_file(case_file), sets, traces); });
+  nlohmann::json j = report::validation_json(v); // as `validate --json`
   j["manifest"] = traces.string();
   j["case"] = case_file.string();
   return to_python(j);

@@ -66,18 +66,12 @@ nlohmann::json trace_comparison_json(const calibration::TraceComparison& t) {
   return j;
 }
 
-nlohmann::json validation_json(const std::vector<calibration::TraceComparison>& traces) {
-  bool validated = true, any_tolerance = false, within = true;
+nlohmann::json validation_json(const commands::ValidateResult& v) {
   nlohmann::json list = nlohmann::json::array();
-  for (const auto& t : traces) {
-    validated = validated && t.validated();
-    any_tolerance = any_tolerance || t.tolerance_given();
-    within = within && t.within_tolerance();
-    list.push_back(trace_comparison_json(t));
-  }
-  return {{"validated", validated},
-          {"tolerance_given", any_tolerance},
-          {"within_tolerance", any_tolerance ? nlohmann::json(within) : nlohmann::json(nullptr)},
+  for (const auto& t : v.traces) list.push_back(trace_comparison_json(t));
+  return {{"validated", v.validated},
+          {"tolerance_given", v.tolerance_given},
+          {"within_tolerance", v.tolerance_given ? nlohmann::json(v.within_tolerance) : nlohmann::json(nullptr)},
           {"traces", list}};
 }
 

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "calibration/calibration.hpp"
+#include "commands/calibrate.hpp"
 #include "report/document.hpp"
 #include "report/gnuplot.hpp"
 #include "report/provenance.hpp"
@@ -17,7 +18,7 @@ nlohmann::json trace_comparison_json(const calibration::TraceComparison& t);
 /// `validate --json`'s verdict and traces (both front ends): validated (every simulated shift
 /// engaged and every stated tolerance met), tolerance_given, within_tolerance (null where the
 /// manifest states none) and each trace's comparison.
-nlohmann::json validation_json(const std::vector<calibration::TraceComparison>& traces);
+nlohmann::json validation_json(const commands::ValidateResult& v);
 nlohmann::json calibration_json(const calibration::CalibrationResult& r);
 
 std::string trace_comparison_text(const calibration::TraceComparison& t);

@@ -15,6 +15,7 @@
 
 #include "cases/case_loader.hpp"
 #include "commands/assumptions.hpp"
+#include "commands/calibrate.hpp"
 #include "commands/check.hpp"
 #include "commands/compare.hpp"
 #include "commands/drag_map.hpp"
@@ -631,6 +632,62 @@ TEST(MapsCommand, TheDesignPointAndEveryGearsDragMapWhenAsked) {
   for (const model::Case& g : set.gears)
     expected += model::drag_map(g, g.requirements.oil_temperatures_k, g.requirements.map_speeds).size();
   EXPECT_EQ(r.drag_points.size(), expected);
+}
+
+} // namespace
+} // namespace syncopt
+
+namespace syncopt {
+namespace {
+
+TEST(CalibrateCommand, ItsOptionsCheckEachField) {
+  commands::CalibrateOptions o;
+  expect_field_refused(o, "fit", "name at least one case key to fit");
+  o.fit = {calibration::parse_fit_key("cone.friction_dynamic")};
+  EXPECT_TRUE(o.IsValid(nullptr));
+  o.loss_scale = std::numeric_limits<double>::quiet_NaN();
+  expect_field_refused(o, "loss_scale", "nan is outside [0.1, 100]");
+  o.loss_scale = 100;
+  o.max_iterations = 0;
+  expect_field_refused(o, "max_iterations", "0 is outside [1, 1000]");
+  o.max_iterations = 1000;
+  o.max_simulations = 9;
+  expect_field_refused(o, "max_simulations", "9 is outside [10, 1000000]");
+  o.max_simulations = 1000000;
+  EXPECT_TRUE(o.IsValid(nullptr));
+}
+
+// validate's verdict is every trace's; calibrate counts iterations up to its cap and tells the
+// best point so far after each.
+TEST(CalibrateCommand, ValidateJudgesEveryTraceAndCalibrateReportsItsIterations) {
+  const std::filesystem::path manifest = std::filesystem::path(SYNCOPT_SOURCE_DIR) / "tests/data/calibration/manifest.toml";
+  const cases::CaseSource source = cases::CaseSource::from_file(test::bundled_case("paper_4th_gear.toml"));
+  const commands::ValidateResult v = commands::validate(source, {}, manifest);
+  ASSERT_FALSE(v.traces.empty());
+  bool validated = true, engaged = true;
+  for (const auto& t : v.traces) validated = validated && t.validated(), engaged = engaged && t.engaged();
+  EXPECT_EQ(v.validated, validated);
+  EXPECT_EQ(v.all_engaged, engaged);
+  commands::CalibrateOptions o;
+  o.fit = {calibration::parse_fit_key("cone.friction_dynamic")};
+  o.max_iterations = 3;
+  std::size_t last = 0;
+  int best_calls = 0;
+  commands::RunControl run;
+  run.progress = [&](std::size_t done, std::size_t total, const std::string&) {
+    EXPECT_EQ(total, 3u);
+    EXPECT_LE(done, total);
+    last = done;
+  };
+  const commands::CalibrateResult r = commands::calibrate(source, {}, manifest, o, run, [&](int, const std::vector<double>& best) {
+    EXPECT_GE(best.size(), 1u) << "the fitted key first (then the manifest's time offsets)";
+    ++best_calls;
+  });
+  EXPECT_EQ(static_cast<int>(last), r.result.iterations);
+  EXPECT_EQ(best_calls, r.result.iterations + 1) << "the start, then each iteration";
+  EXPECT_EQ(r.gear, 4);
+  ASSERT_GE(r.result.values.size(), 1u);
+  EXPECT_EQ(r.result.values[0].key, "cone.friction_dynamic");
 }
 
 } // namespace
