@@ -23,6 +23,7 @@
 #include "report/provenance.hpp"
 #include "report/results_json.hpp"
 #include "report/study_figures.hpp"
+#include "commands/study.hpp"
 #include "study/runner.hpp"
 #ifdef SYNCOPT_MPI
 #include "study/mpi.hpp"
@@ -91,16 +92,18 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
   // a rank that never starts it ends the job through mpirun alike), so bad input ends them all
   // alike with exit 2.
   const cases::CaseSet set = load_cases(options);
-  const model::Case& nominal = set.gear(o.gear > 0 ? o.gear : set.default_gear);
-  study::StudyPlan plan;
-  plan.gear = nominal.gear.number;
-  plan.samples = o.samples;
-  plan.seed = o.seed;
-  plan.sampling = study::choice_from<study::Sampling>("--sampling", o.sampling);
-  plan.alignment_rad = o.alignment_rad;
-  plan.margins = o.margins;
-  for (const std::string& v : o.vary) plan.keys.push_back(study::parse_uncertain_key(v));
-  const study::Sampler sampler(plan, nominal);
+  commands::StudyOptions typed;
+  if (o.gear > 0) typed.gear = o.gear;
+  typed.samples = o.samples;
+  typed.seed = o.seed;
+  typed.sampling = study::choice_from<study::Sampling>("--sampling", o.sampling);
+  typed.alignment_rad = o.alignment_rad;
+  typed.margins = o.margins;
+  for (const std::string& v : o.vary) typed.vary.push_back(study::parse_uncertain_key(v));
+  const report::Provenance identity = report::provenance_of(set);
+  const commands::PlannedStudy planned = commands::plan_study(set, typed, {{"syncopt", identity.version}, {"case_sha256", identity.case_sha256}});
+  const study::Sampler& sampler = planned.sampler;
+  const study::StudyPlan& plan = sampler.plan();
 #ifdef SYNCOPT_MPI
   if (const std::string problem = study::mpi_start_problem(); !problem.empty()) throw OutputError("study: " + problem);
   // Not started by mpirun, Open MPI makes its session directory itself and leaves it behind when
@@ -139,28 +142,26 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
     return 0;
   }
 
-  study::StudyOptions run;
+  study::StudyOptions run; // the ranks' workers (study/mpi.hpp); rank 0 runs through commands::run_study
   run.threads = options.threads;
   run.resume = o.resume;
-  {
-    const report::Provenance identity = report::provenance_of(set);
-    run.fingerprint = study::study_fingerprint(sampler, {{"syncopt", identity.version}, {"case_sha256", identity.case_sha256}});
-  }
+  run.fingerprint = planned.fingerprint;
   std::optional<Progress> bar;
   if (rank == 0) bar.emplace(options, "study", sampler.samples(), "samples");
+  commands::RunControl control;
+  control.threads = options.threads;
   bool began = false;
-  auto show = [&](const study::Progress& p) {
-    if (!began) bar->begin_at(p.first); // a resumed study's earlier rows are not this run's rate
+  control.progress = [&](std::size_t done, std::size_t, const std::string&) {
+    if (!began) bar->begin_at(done); // the first report: the rows a resumed study held, not this run's rate
     began = true;
-    bar->set(p.done);
+    bar->set(done);
   };
-  std::uint64_t ran = 0;
+  commands::StudyResult result;
   fs::path csv;
   if (rank == 0 && !options.out_dir.empty())
     report::set_interrupt_note("the finished rows are kept in " + (fs::path(options.out_dir) / "study.csv").string() +
                                "; the same command with --resume continues the study (the summary and figures there, if "
                                "any, are an earlier run's)");
-  const auto t0 = std::chrono::steady_clock::now();
 #ifdef SYNCOPT_MPI
   if (ranks > 1) {
     // Past this point one rank's failure would leave the others waiting: it ends them all.
@@ -177,7 +178,7 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
       }
       csv = study_csv(options.out_dir, o.resume);
       const auto remote = study::mpi_remote_workers(session);
-      ran = study::run_study(sampler, csv, run, show, remote.get());
+      result = commands::run_study(planned, csv, o.resume, control, remote.get());
     } catch (const std::exception& e) {
       const bool input = dynamic_cast<const std::invalid_argument*>(&e) || dynamic_cast<const OutputError*>(&e) ||
                          dynamic_cast<const study::StudyFileError*>(&e);
@@ -189,26 +190,26 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
   if (ranks == 1) {
     csv = study_csv(options.out_dir, o.resume);
     try {
-      ran = study::run_study(sampler, csv, run, show);
+      result = commands::run_study(planned, csv, o.resume, control);
     } catch (const study::StudyFileError& e) {
       throw OutputError(e.what()); // exit 2: the rows written so far stay, for --resume
     }
   }
   if (bar) bar->finish();
-  const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const study::StudySummary s = study::summarise(sampler, csv);
+  const std::uint64_t ran = result.ran;
+  const double run_s = result.run_s;
+  const study::StudySummary& s = result.summary;
 
   std::vector<std::string> feasible_constraints; // what "feasible" asks of a sample besides engaging
   for (const constraints::ConstraintSpec* spec : study::sample_constraints()) feasible_constraints.emplace_back(spec->name);
   std::string feasible_words;
   for (const std::string& n : feasible_constraints) feasible_words += (feasible_words.empty() ? "" : ", ") + n;
-  const report::Provenance prov = report::provenance_of(set);
   nlohmann::json fields = report::study_summary_json(sampler, s);
   fields["case"] = set.source;
   fields["samples_run_now"] = ran;
   fields["ranks"] = ranks;
   fields["threads"] = options.threads;
-  fields["version"] = prov.version;
+  fields["version"] = identity.version;
   fields["csv"] = csv.string();
   // What differs between identical studies, kept apart for comparing them.
   fields["timing"] = {{"run_s", run_s}, {"samples_per_s", run_s > 0 ? static_cast<double>(ran) / run_s : 0.0}};
@@ -217,7 +218,7 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
   text << "study of gear " << plan.gear << ", case " << set.source << ": " << s.samples << " samples ("
        << sampling_words(plan.sampling) << ", seed " << plan.seed << "), " << ranks << (ranks == 1 ? " rank, " : " ranks, ")
        << options.threads << (options.threads == 1 ? " thread" : " threads") << (ranks > 1 ? " each" : "") << ", syncopt "
-       << prov.version << "\n";
+       << identity.version << "\n";
   for (const auto& k : plan.keys) text << "  " << k.key << ": " << study::distribution_text(k) << "\n";
   text << "  tooth alignment: " << (plan.alignment_rad ? std::to_string(*plan.alignment_rad) + " rad" : "uniform over one pitch") << "\n\n";
   const double feasible_fraction = s.samples ? static_cast<double>(s.feasible) / static_cast<double>(s.samples) : 0.0;

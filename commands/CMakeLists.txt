@@ -18,6 +18,7 @@ add_library(syncopt_commands
   simulate_batch.cpp
   maps.cpp
   calibrate.cpp
+  study.cpp
 )
 target_include_directories(syncopt_commands PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/syncopt>)
 target_link_libraries(syncopt_commands PUBLIC syncopt_calibration syncopt_study syncopt_design syncopt_constraints syncopt_cases syncopt_model Threads::Threads

@@ -14,4 +14,11 @@ std::optional<OptionsError> oil_temperatures_problem(const std::string& field, c
   return std::nullopt;
 }
 
+std::optional<OptionsError> alignment_problem(const std::string& field, const std::optional<double>& alignment_rad) {
+  if (!alignment_rad) return std::nullopt;
+  if (std::string why = cases::check_number("", common::shortest_number(*alignment_rad), cases::kAlignment, nullptr); !why.empty())
+    return OptionsError(field, why);
+  return std::nullopt;
+}
+
 } // namespace syncopt::commands

@@ -1,17 +1,11 @@
 #include "commands/simulate.hpp"
 
-#include "cases/number_text.hpp"
-#include "common/text.hpp"
+#include "commands/option_rules.hpp"
 #include "model/drag_torque.hpp"
 
 namespace syncopt::commands {
 
-std::optional<OptionsError> SimulateOptions::problem() const {
-  if (!alignment_rad) return std::nullopt;
-  if (std::string why = cases::check_number("", common::shortest_number(*alignment_rad), cases::kAlignment, nullptr); !why.empty())
-    return OptionsError("alignment_rad", why);
-  return std::nullopt;
-}
+std::optional<OptionsError> SimulateOptions::problem() const { return alignment_problem("alignment_rad", alignment_rad); }
 
 bool SimulateOptions::IsValid(std::string* why) const { return is_valid(problem(), why); }
 

@@ -53,6 +53,7 @@
 #include "commands/sensitivity.hpp"
 #include "commands/simulate.hpp"
 #include "commands/simulate_batch.hpp"
+#include "commands/study.hpp"
 #include "commands/sweep.hpp"
 #include "report/check_report.hpp"
 #include "report/compare_report.hpp"
@@ -574,38 +575,27 @@ py::list feasibility_report(const cases::CaseSet& set, std::optional<int> gear_c
 py::object run_study(const cases::CaseSet& set, const std::vector<std::string>& vary, std::uint64_t samples, std::uint64_t seed,
                      const std::string& sampling, std::optional<int> gear, py::object alignment_rad, bool margins, const py::object& csv_path,
                      int threads, const py::object& progress) {
-  const model::Case& nominal = gear_of(set, gear_number(gear));
-  if (vary.empty()) throw py::value_error("vary: give at least one uncertain key, e.g. ['cone.friction_dynamic=normal:0.01']");
-  if (samples < 1 || samples > study::kMaxSamples)
-    throw py::value_error("samples " + std::to_string(samples) + " is outside [1, " + std::to_string(study::kMaxSamples) + "]");
-  study::StudyPlan plan;
-  plan.gear = nominal.gear.number;
-  plan.samples = samples;
-  plan.seed = seed;
-  plan.sampling = common::choice_from<study::Sampling>("sampling", sampling);
-  if (!alignment_rad.is_none()) {
-    const std::string error = cases::check_number("alignment_rad", py::repr(py::float_(alignment_rad)).cast<std::string>(), cases::kAlignment);
-    if (!error.empty()) throw py::value_error(error);
-    plan.alignment_rad = alignment_rad.cast<double>();
-  }
-  plan.margins = margins;
-  for (const std::string& v : vary) plan.keys.push_back(study::parse_uncertain_key(v));
-  const study::Sampler sampler(plan, nominal);
+  commands::StudyOptions o;
+  if (gear) o.gear = gear_number(gear);
+  o.samples = samples;
+  o.seed = seed;
+  o.sampling = common::choice_from<study::Sampling>("sampling", sampling);
+  if (!alignment_rad.is_none()) o.alignment_rad = alignment_rad.cast<double>();
+  o.margins = margins;
+  for (const std::string& v : vary) o.vary.push_back(study::parse_uncertain_key(v));
+  const report::Provenance identity = report::provenance_of(set);
+  const commands::PlannedStudy planned = commands::plan_study(set, o, {{"syncopt", identity.version}, {"case_sha256", identity.case_sha256}});
   const std::filesystem::path csv = checked_path(csv_path, "rows");
-  study::StudyOptions run;
-  run.threads = worker_threads(threads);
-  {
-    const report::Provenance identity = report::provenance_of(set);
-    run.fingerprint = study::study_fingerprint(sampler, {{"syncopt", identity.version}, {"case_sha256", identity.case_sha256}});
-  }
   parallel::CancelToken token;
+  commands::RunControl run;
+  run.threads = worker_threads(threads);
   run.cancel = &token;
   ProgressCount count;
-  count.total = sampler.samples();
-  run_interruptibly(1, 1, [&](std::size_t) {
-    study::run_study(sampler, csv, run, [&](const study::Progress& p) { count.done = p.done; });
-  }, &token, progress, &count);
-  nlohmann::json j = report::with_provenance(report::study_summary_json(sampler, study::summarise(sampler, csv)), set);
+  count.total = planned.sampler.samples();
+  run.progress = [&](std::size_t done, std::size_t, const std::string&) { count.done = done; };
+  commands::StudyResult r;
+  run_interruptibly(1, 1, [&](std::size_t) { r = commands::run_study(planned, csv, false, run); }, &token, progress, &count);
+  nlohmann::json j = report::with_provenance(report::study_summary_json(planned.sampler, r.summary), set);
   j["case"] = set.source;
   j["csv"] = csv.string();
   return to_python(j);

@@ -25,6 +25,7 @@
 #include "commands/sensitivity.hpp"
 #include "commands/simulate.hpp"
 #include "commands/simulate_batch.hpp"
+#include "commands/study.hpp"
 #include "commands/sweep.hpp"
 #include "commands/whatif.hpp"
 #include "commands/window.hpp"
@@ -688,6 +689,60 @@ TEST(CalibrateCommand, ValidateJudgesEveryTraceAndCalibrateReportsItsIterations)
   EXPECT_EQ(r.gear, 4);
   ASSERT_GE(r.result.values.size(), 1u);
   EXPECT_EQ(r.result.values[0].key, "cone.friction_dynamic");
+}
+
+} // namespace
+} // namespace syncopt
+
+namespace syncopt {
+namespace {
+
+TEST(StudyAsALibraryCall, ItsOptionsCheckEachField) {
+  commands::StudyOptions o;
+  expect_field_refused(o, "vary", "give at least one uncertain key");
+  o.vary = {study::parse_uncertain_key("cone.friction_dynamic=normal:0.01")};
+  EXPECT_TRUE(o.IsValid(nullptr));
+  o.samples = 0;
+  expect_field_refused(o, "samples", "0 is outside [1, 1000000000]");
+  o.samples = study::kMaxSamples + 1;
+  expect_field_refused(o, "samples", "1000000001 is outside [1, 1000000000]");
+  o.samples = 10;
+  o.alignment_rad = 7;
+  expect_field_refused(o, "alignment_rad", "outside");
+  o.alignment_rad = std::numeric_limits<double>::quiet_NaN();
+  expect_field_refused(o, "alignment_rad", "not a finite number");
+  o.alignment_rad = 0.1;
+  EXPECT_TRUE(o.IsValid(nullptr));
+}
+
+// The rows the file holds are the samples planned; a resumed study runs none again and reports
+// the rows it found first; the fingerprint carries the identity given.
+TEST(StudyAsALibraryCall, RunsThePlanIntoItsFileAndResumesIt) {
+  const cases::CaseSet set = cases::load_case_file(test::bundled_case("paper_4th_gear.toml"));
+  commands::StudyOptions o;
+  o.vary = {study::parse_uncertain_key("cone.friction_dynamic=normal:0.005")};
+  o.samples = 12;
+  const commands::PlannedStudy planned = commands::plan_study(set, o, {{"syncopt", "test"}, {"case_sha256", "0"}});
+  EXPECT_NE(planned.fingerprint.find("case_sha256: 0"), std::string::npos) << planned.fingerprint;
+  const std::filesystem::path dir = test::scratch_dir("study_command"), csv = dir / "study.csv";
+  std::vector<std::size_t> seen;
+  commands::RunControl run;
+  run.progress = [&](std::size_t done, std::size_t total, const std::string&) {
+    EXPECT_EQ(total, 12u);
+    seen.push_back(done);
+  };
+  const commands::StudyResult first = commands::run_study(planned, csv, false, run);
+  EXPECT_EQ(first.ran, 12u);
+  EXPECT_EQ(first.summary.samples, 12u);
+  ASSERT_FALSE(seen.empty());
+  EXPECT_EQ(seen.front(), 0u);
+  EXPECT_EQ(seen.back(), 12u);
+  seen.clear();
+  const commands::StudyResult again = commands::run_study(planned, csv, true, run);
+  EXPECT_EQ(again.ran, 0u);
+  EXPECT_EQ(again.summary.samples, 12u);
+  ASSERT_FALSE(seen.empty());
+  EXPECT_EQ(seen.front(), 12u) << "a resumed study's first report: the rows the file held";
 }
 
 } // namespace
