@@ -26,7 +26,7 @@ int run_assumptions(const CommonOptions& options, const AssumptionsOptions& o) {
     if (eq == std::string::npos || colon == std::string::npos || colon < eq ||
         !cases::check_number("--range", text.substr(eq + 1, colon - eq - 1), any, &low).empty() ||
         !cases::check_number("--range", text.substr(colon + 1), any, &high).empty())
-      throw std::invalid_argument("--range '" + text + "': give KEY=LOW:HIGH, two finite numbers in the key's file unit");
+      throw common::InputError("", "--range '" + text + "': give KEY=LOW:HIGH, two finite numbers in the key's file unit");
     typed.ranges.push_back({text.substr(0, eq), low, high});
   }
   const std::string path = options.case_path.empty() ? cases::default_case_path().string() : options.case_path;

@@ -4,6 +4,7 @@
 
 #include "report/provenance.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -53,6 +54,42 @@ cases::CaseSource case_source(const CommonOptions& options) {
     diags.push_back({"SYNCOPT_CASES_DIR", "", std::string("the environment names '") + dir +
                                                   "', which holds no paper_4th_gear.toml; unset it or give --case"});
     throw cases::CaseError(std::move(diags));
+  }
+}
+
+int failure_exit(std::exception_ptr error, std::ostream& err) {
+  try {
+    std::rethrow_exception(error);
+  } catch (const cases::CaseError& e) {
+    std::vector<std::pair<std::string, int>> lines; // a problem every gear shares, once
+    for (const auto& d : e.diagnostics()) {
+      // An option the library names by its field ("gear", "ranges") is said as its flag.
+      const std::string text = cases::Diagnostic{flag_of(d.location), flag_of(d.key), d.message}.str();
+      auto it = std::find_if(lines.begin(), lines.end(), [&](const auto& l) { return l.first == text; });
+      if (it == lines.end()) lines.emplace_back(text, 1);
+      else ++it->second;
+    }
+    for (const auto& [text, count] : lines)
+      err << "syncopt: error: " << text << (count > 1 ? " (in each of " + std::to_string(count) + " gears)" : "") << "\n";
+    err << "syncopt: " << lines.size() << " problem(s); nothing was run or written\n";
+    return kBadInput;
+  } catch (const OutputError& e) {
+    err << "syncopt: error: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const common::InputError& e) { // the library names its option; the command line, its flag
+    err << "syncopt: error: " << e.said_as(e.field().empty() ? "" : flag_of(e.field())) << "\n";
+    return kBadInput;
+  } catch (const std::invalid_argument& e) { // not input the library refuses as such: a bug
+    err << "syncopt: internal error: " << e.what() << " (a std::invalid_argument that is not an input error; please report it with the "
+           "command line)\n";
+    return kInternalError;
+  } catch (const std::bad_alloc&) { // a memory limit (ulimit -v, a container's): the machine's, not a bug
+    err << "syncopt: error: out of memory (a memory limit of this process?); fewer --threads or a smaller run needs less; nothing was "
+           "written\n";
+    return kBadInput;
+  } catch (const std::exception& e) {
+    err << "syncopt: internal error: " << e.what() << "\n";
+    return kInternalError;
   }
 }
 

@@ -1,7 +1,9 @@
 #pragma once
 // Conventions every subcommand follows (docs/commands.md "Conventions"): options, exit codes, output.
 
+#include <exception>
 #include <filesystem>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -52,6 +54,12 @@ cases::CaseSource case_source(const CommonOptions& options);
 
 /// The gears a `--gear all|N` option names (CaseError for a gear the case lacks).
 std::vector<const model::Case*> selected_gears(const cases::CaseSet& set, const std::string& choice);
+
+/// The exit code of a run that ended with `error`, told on `err` in the command line's words: the
+/// case's problems, a result directory, an input error (its option named by flag) and the
+/// machine's memory limit are exit 2; anything else, a std::invalid_argument that is not an input
+/// error included, is a bug: exit 3 with "internal error".
+int failure_exit(std::exception_ptr error, std::ostream& err);
 
 /// The flag that sets an options struct's field ("oil_temps_c" -> "--oil-temp"): the command
 /// line's words for a commands::OptionsError; a field no flag sets is named as it is.

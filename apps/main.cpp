@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cases/number_text.hpp"
+#include "common/input_error.hpp"
 #include "common/text.hpp"
 #include "apps/commands.hpp"
 #include "report/interrupt.hpp"
@@ -57,19 +58,6 @@ CLI::Validator non_empty_path() {
 
 // A problem every gear of a transmission file shares (a shared key set once) is said once,
 // with how many gears it applies to.
-void print_case_error(const syncopt::cases::CaseError& e) {
-  std::vector<std::pair<std::string, int>> lines;
-  for (const auto& d : e.diagnostics()) {
-    const std::string text = d.str();
-    auto it = std::find_if(lines.begin(), lines.end(), [&](const auto& l) { return l.first == text; });
-    if (it == lines.end()) lines.emplace_back(text, 1);
-    else ++it->second;
-  }
-  for (const auto& [text, count] : lines)
-    std::cerr << "syncopt: error: " << text << (count > 1 ? " (in each of " + std::to_string(count) + " gears)" : "") << "\n";
-  std::cerr << "syncopt: " << lines.size() << " problem(s); nothing was run or written\n";
-}
-
 } // namespace
 
 int main(int argc, char** argv) {
@@ -319,7 +307,7 @@ int main(int argc, char** argv) {
     if (*simulate_cmd)
       return syncopt::apps::run_simulate(common, gear, simulate_cmd->count("--alignment") ? std::optional(alignment_rad) : std::nullopt);
     if (*check_gears_cmd && !compare_paths.empty()) {
-      if (!common.case_path.empty()) throw std::invalid_argument("check --compare takes the two case files itself; leave out --case");
+      if (!common.case_path.empty()) throw syncopt::common::InputError("", "check --compare takes the two case files itself; leave out --case");
       return syncopt::apps::run_check_compare(common, check_gear, as_list(check_temps_c_text, kOilTemps), compare_paths[0], compare_paths[1]);
     }
     if (*check_gears_cmd) return syncopt::apps::run_check(common, check_gear, as_list(check_temps_c_text, kOilTemps), strict);
@@ -349,24 +337,7 @@ int main(int argc, char** argv) {
     if (!common.sets.empty() || !common.case_path.empty()) (void)syncopt::apps::load_cases(common);
     std::cerr << app.help() << "\nsyncopt: error: a subcommand is required\n";
     return syncopt::apps::kBadInput;
-  } catch (const syncopt::cases::CaseError& e) {
-    print_case_error(e);
-    return syncopt::apps::kBadInput;
-  } catch (const syncopt::apps::OutputError& e) {
-    std::cerr << "syncopt: error: " << e.what() << "\n";
-    return syncopt::apps::kBadInput;
-  } catch (const syncopt::commands::OptionsError& e) { // the library names its field; the command line, its flag
-    std::cerr << "syncopt: error: " << syncopt::apps::flag_of(e.field()) << ": " << e.why() << "\n";
-    return syncopt::apps::kBadInput;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "syncopt: error: " << e.what() << "\n";
-    return syncopt::apps::kBadInput;
-  } catch (const std::bad_alloc&) { // a memory limit (ulimit -v, a container's): the machine's, not a bug
-    std::cerr << "syncopt: error: out of memory (a memory limit of this process?); fewer --threads or a smaller run "
-                 "needs less; nothing was written\n";
-    return syncopt::apps::kBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "syncopt: internal error: " << e.what() << "\n";
-    return syncopt::apps::kInternalError;
+  } catch (...) {
+    return syncopt::apps::failure_exit(std::current_exception(), std::cerr);
   }
 }

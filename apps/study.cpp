@@ -59,7 +59,7 @@ void write_summary_set(const fs::path& dir, const std::vector<std::pair<std::str
 
 // The study directory: new or empty for a new study; holding its study.csv to resume one.
 fs::path study_csv(const std::string& out_dir, bool resume) {
-  if (out_dir.empty()) throw std::invalid_argument("study needs --out DIR: its rows stream to DIR/study.csv");
+  if (out_dir.empty()) throw common::InputError("", "study needs --out DIR: its rows stream to DIR/study.csv");
   const fs::path dir(out_dir), csv = dir / "study.csv";
   std::error_code ec;
   if (resume) {
@@ -126,7 +126,7 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
   if (o.sample && rank > 0) return 0;
   if (o.sample) { // one sample's case, loadable as a case file
     if (*o.sample >= sampler.samples())
-      throw std::invalid_argument("--sample " + std::to_string(*o.sample) + ": the study has samples 0 to " +
+      throw common::InputError("", "--sample " + std::to_string(*o.sample) + ": the study has samples 0 to " +
                                   std::to_string(sampler.samples() - 1));
     const study::Sample s = sampler.sample(*o.sample);
     std::string problem;
@@ -170,7 +170,7 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
       const std::string first = study::broadcast_from_first_rank(session, run.fingerprint);
       if (const std::string difference = study::fingerprint_difference(first, run.fingerprint, "rank 0", "rank " + std::to_string(rank));
           !difference.empty())
-        throw std::invalid_argument("rank " + std::to_string(rank) + " was given another study than rank 0 (" + difference +
+        throw common::InputError("", "rank " + std::to_string(rank) + " was given another study than rank 0 (" + difference +
                                     "); give every rank the same options");
       if (rank > 0) {
         study::serve_as_remote(session, sampler, run);
@@ -180,7 +180,7 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
       const auto remote = study::mpi_remote_workers(session);
       result = commands::run_study(planned, csv, o.resume, control, remote.get());
     } catch (const std::exception& e) {
-      const bool input = dynamic_cast<const std::invalid_argument*>(&e) || dynamic_cast<const OutputError*>(&e) ||
+      const bool input = dynamic_cast<const common::InputError*>(&e) || dynamic_cast<const cases::CaseError*>(&e) || dynamic_cast<const OutputError*>(&e) ||
                          dynamic_cast<const study::StudyFileError*>(&e);
       std::cerr << "syncopt: " << (input ? "error: " : "internal error: ") << e.what() << " (rank " << rank << ")\n";
       session.abort(input ? kBadInput : kInternalError);

@@ -58,7 +58,7 @@ std::string window_text(const design::DesignWindow& w) {
 int run_window(const CommonOptions& options, const WindowCliOptions& o) {
   const cases::CaseSet set = load_cases(options);
   const auto comma = o.vars.find(',');
-  if (comma == std::string::npos) throw std::invalid_argument("--vars '" + o.vars + "': give two design variables, X,Y");
+  if (comma == std::string::npos) throw common::InputError("", "--vars '" + o.vars + "': give two design variables, X,Y");
   commands::WindowOptions typed;
   if (o.gear != "all") typed.gear = std::stoi(o.gear);
   typed.x = o.vars.substr(0, comma);
@@ -67,7 +67,7 @@ int run_window(const CommonOptions& options, const WindowCliOptions& o) {
   typed.coarse = o.coarse;
   typed.markers = o.markers;
   if (const std::optional<commands::OptionsError> p = typed.problem())
-    throw std::invalid_argument("--vars '" + o.vars + "': " + p->why()); // --fine and --coarse are checked by their flags
+    throw common::InputError("", "--vars '" + o.vars + "': " + p->why()); // --fine and --coarse are checked by their flags
   std::optional<Progress> bar;
   const std::vector<design::DesignWindow> windows = commands::window(set, typed, counted_run(options, bar, "window", "gears")).windows;
   nlohmann::json list = nlohmann::json::array();

@@ -11,6 +11,7 @@
 #include "cases/case_relations.hpp"
 #include "cases/case_schema.hpp"
 #include "common/enum_names.hpp"
+#include "common/input_error.hpp"
 #include "common/text.hpp"
 #include "model/drag_torque.hpp"
 
@@ -57,11 +58,11 @@ const cases::KeySpec& number_key(std::string_view key) {
     for (const cases::KeySpec& k : cases::case_schema())
       if (k.kind == cases::ValueKind::Number) keys.emplace_back(k.path);
     const std::string meant = common::likely_meant(key, keys);
-    throw std::invalid_argument("--fit: '" + std::string(key) + "' is not a case key" + (meant.empty() ? "" : "; did you mean '" + meant + "'?") +
-                                " (`syncopt case check` prints every key with its unit)");
+    throw common::InputError("fit", "'" + std::string(key) + "' is not a case key" + (meant.empty() ? "" : "; did you mean '" + meant + "'?") +
+                                        " (`syncopt case check` prints every key with its unit)");
   }
   if (spec->kind != cases::ValueKind::Number)
-    throw std::invalid_argument("--fit: '" + std::string(key) + "' is not a number key; only numbers can be fitted");
+    throw common::InputError("fit", "'" + std::string(key) + "' is not a number key; only numbers can be fitted");
   return *spec;
 }
 
@@ -246,18 +247,18 @@ FitKey parse_fit_key(std::string_view text) {
       if (used == s.size() && std::isfinite(v)) return v;
     } catch (const std::exception&) {
     }
-    throw std::invalid_argument("--fit " + std::string(text) + ": '" + std::string(s) + "' is not a finite number; expected KEY=LOW:HIGH in " +
-                                cases::accepted_range(spec));
+    throw common::InputError("fit", "'" + std::string(s) + "' is not a finite number; expected KEY=LOW:HIGH in " + cases::accepted_range(spec),
+                             std::string(text));
   };
   if (colon == std::string_view::npos)
-    throw std::invalid_argument("--fit " + std::string(text) + ": expected KEY=LOW:HIGH, both in " + cases::accepted_range(spec));
+    throw common::InputError("fit", "expected KEY=LOW:HIGH, both in " + cases::accepted_range(spec), std::string(text));
   f.low = bound(range.substr(0, colon));
   f.high = bound(range.substr(colon + 1));
   for (const double end : {*f.low, *f.high})
     if (!spec.accepts(end))
-      throw std::invalid_argument("--fit " + std::string(text) + ": " + common::shortest_number(end) + " is outside " + f.key + "'s accepted range " +
-                                  cases::accepted_range(spec));
-  if (!(*f.low < *f.high)) throw std::invalid_argument("--fit " + std::string(text) + ": LOW must be below HIGH");
+      throw common::InputError("fit", common::shortest_number(end) + " is outside " + f.key + "'s accepted range " + cases::accepted_range(spec),
+                               std::string(text));
+  if (!(*f.low < *f.high)) throw common::InputError("fit", "LOW must be below HIGH", std::string(text));
   return f;
 }
 
@@ -396,7 +397,7 @@ std::vector<TraceComparison> Calibration::validate() const {
 
 std::unique_ptr<CalibrationProblem> Calibration::problem_for(const std::vector<FitKey>& fit) const {
   const bool any_offset = fits_any_offset(manifest_);
-  if (fit.empty() && !any_offset) throw std::invalid_argument("--fit: name at least one case key to fit");
+  if (fit.empty() && !any_offset) throw common::InputError("fit", "name at least one case key to fit");
   const cases::CaseSet base = source_.resolve(set_);
   model::Case start_case = base.gear(manifest_.traces.front().gear.value_or(base.default_gear));
   std::vector<optim::Variable> vars;
@@ -421,7 +422,7 @@ std::unique_ptr<CalibrationProblem> Calibration::problem_for(const std::vector<F
   };
   for (const FitKey& f : fit) {
     const cases::KeySpec& spec = number_key(f.key);
-    if (!seen.insert(f.key).second) throw std::invalid_argument("--fit: '" + f.key + "' is given twice");
+    if (!seen.insert(f.key).second) throw common::InputError("fit", "'" + f.key + "' is given twice");
     // A trace that sets the key itself, or for its gear ("gears.4.cone.friction_dynamic", which
     // would silently beat the fitted shared value), is refused: the key of each override, exactly.
     for (const TraceEntry& e : manifest_.traces)
@@ -430,8 +431,7 @@ std::unique_ptr<CalibrationProblem> Calibration::problem_for(const std::vector<F
         while (!set_key.empty() && set_key.back() == ' ') set_key.pop_back();
         if (set_key.rfind("gears.", 0) == 0 && set_key.find('.', 6) != std::string::npos) set_key = set_key.substr(set_key.find('.', 6) + 1);
         if (set_key == f.key)
-          throw std::invalid_argument("--fit " + f.key + ": " + e.location + " sets it for one trace ('" + o +
-                                      "'); a fitted value is shared by all");
+          throw common::InputError("fit", e.location + " sets it for one trace ('" + o + "'); a fitted value is shared by all", f.key);
       }
     // One fitted value replaces the key in every gear the traces drive: where the case gives
     // those gears different values (dct6's cone.mean_diameter_mm: 100 mm in gear 1, 95 mm in
@@ -445,12 +445,14 @@ std::unique_ptr<CalibrationProblem> Calibration::problem_for(const std::vector<F
     if (std::any_of(per_gear.begin(), per_gear.end(), [&](const auto& g) { return g.second != per_gear.begin()->second; })) {
       std::string values;
       for (const auto& [g, v] : per_gear) values += (values.empty() ? "" : ", ") + ("gear " + std::to_string(g) + ": ") + common::shortest_number(v) + " " + std::string(spec.unit);
-      throw std::invalid_argument("--fit " + f.key + ": the case gives it per gear (" + values +
-                                  ") and the traces drive those gears; one fitted value would replace each gear's. Fit it with the traces "
-                                  "of one gear at a time (the manifest's `gear`)");
+      throw common::InputError("fit",
+                               "the case gives it per gear (" + values +
+                                   ") and the traces drive those gears; one fitted value would replace each gear's. Fit it with the traces "
+                                   "of one gear at a time (the manifest's `gear`)",
+                               f.key);
     }
     const std::optional<double> si = spec.si(start_case);
-    if (!si) throw std::invalid_argument("--fit " + f.key + ": the case does not give it; set a start value with --set " + f.key + "=...");
+    if (!si) throw common::InputError("fit", "the case does not give it; give it a start value (in the case, or as an override of " + f.key + ")", f.key);
     optim::Variable v;
     v.name = f.key;
     v.unit = std::string(spec.unit);
@@ -460,8 +462,9 @@ std::unique_ptr<CalibrationProblem> Calibration::problem_for(const std::vector<F
     v.lower = f.low.value_or(spec.min_open ? spec.min + room : spec.min);
     v.upper = f.high.value_or(spec.max_open ? spec.max - room : spec.max);
     if (!(v.start >= v.lower && v.start <= v.upper))
-      throw std::invalid_argument("--fit " + f.key + ": the start " + common::shortest_number(v.start) + " is outside the bounds [" +
-                                  common::shortest_number(v.lower) + ", " + common::shortest_number(v.upper) + "]");
+      throw common::InputError("fit", "the start " + common::shortest_number(v.start) + " is outside the bounds [" + common::shortest_number(v.lower) +
+                                          ", " + common::shortest_number(v.upper) + "]",
+                               f.key);
     // A relation of the case moves the end in: the fit sees a bound there, not a point the
     // case refuses (which the solver would take as a failed step, ending on the relation with
     // a one-sided Jacobian that says nothing responds to the value).
@@ -507,16 +510,16 @@ std::unique_ptr<CalibrationProblem> Calibration::problem_for(const std::vector<F
   }
 
   if (vars.size() > kMaxFittedValues)
-    throw std::invalid_argument("the fit has " + std::to_string(vars.size()) + " unknowns (case values and time offsets); accepted at most " +
+    throw common::InputError("", "the fit has " + std::to_string(vars.size()) + " unknowns (case values and time offsets); accepted at most " +
                                 std::to_string(kMaxFittedValues));
   auto problem = std::make_unique<CalibrationProblem>(source_, set_, manifest_, traces_, vars, keys, offset_of_trace,
                                                       initial_weights(manifest_, traces_));
   problem->relation_ends = std::move(relation_ends);
   if (static_cast<std::size_t>(problem->residual_count()) <= vars.size())
-    throw std::invalid_argument("the traces give " + std::to_string(problem->residual_count()) + " values for " + std::to_string(vars.size()) +
+    throw common::InputError("", "the traces give " + std::to_string(problem->residual_count()) + " values for " + std::to_string(vars.size()) +
                                 " fitted ones; a fit needs more measurements than unknowns");
   if (static_cast<std::size_t>(problem->residual_count()) > kMaxResiduals)
-    throw std::invalid_argument("the traces give " + std::to_string(problem->residual_count()) + " values (samples x channels); accepted at most " +
+    throw common::InputError("", "the traces give " + std::to_string(problem->residual_count()) + " values (samples x channels); accepted at most " +
                                 std::to_string(kMaxResiduals) + ": resample them (1 kHz is plenty for an engagement) or cut them with end_ms");
   return problem;
 }
@@ -670,7 +673,7 @@ CalibrationResult Calibration::calibrate(const CalibrationOptions& options) cons
     if (v.at_bound && !v.stopping_relation().empty())
       out.warnings.push_back(v.key + " stopped at " + brief(v.value) + " " + v.unit + ", where a relation of the case ends its range (" +
                              v.stopping_relation() + "): a bound, not an estimate; set " + v.stopping_relation_key() +
-                             " to free it (with --set) and fit again");
+                             " to free it (an override) and fit again");
     else if (v.at_bound) out.warnings.push_back(v.key + " ended at a bound (" + brief(v.value) + " " + v.unit + "): widen it or question the model");
     else if (std::isfinite(v.standard_error) && v.standard_error > kRelativeErrorWarning * std::abs(v.value))
       out.warnings.push_back(v.key + " is poorly determined (standard error " + brief(v.standard_error) + " " + v.unit + " on " + brief(v.value) +

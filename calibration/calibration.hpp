@@ -24,7 +24,7 @@ struct FitKey {
   std::string key;
   std::optional<double> low, high;
 };
-/// Parses one `--fit` argument; std::invalid_argument naming the key's accepted range.
+/// Parses one key to fit, KEY or KEY=LOW:HIGH; common::InputError ("fit") naming the key's accepted range.
 FitKey parse_fit_key(std::string_view text);
 
 struct CalibrationOptions {

@@ -66,9 +66,9 @@ class Reader {
     }
     if (const toml::node* s = t.get("set")) {
       const toml::array* a = s->as_array();
-      if (a == nullptr) refuse(*s, key + ".set", "expected a list of \"key=value\" case overrides, as --set takes");
+      if (a == nullptr) refuse(*s, key + ".set", "expected a list of \"key=value\" case overrides");
       for (const toml::node& item : *a) {
-        if (!item.is_string()) refuse(item, key + ".set", "expected \"key=value\" (a string), as --set takes");
+        if (!item.is_string()) refuse(item, key + ".set", "expected \"key=value\" (a string), a case override");
         e.overrides.push_back(item.value<std::string>().value());
       }
     }

@@ -289,7 +289,7 @@ void parse_overrides(const std::vector<std::string>& args, OverrideStore& store,
       continue;
     }
     if (spec == &base_spec()) {
-      diags.push_back({where, path, "a base file can only be named in the case file itself, not with --set"});
+      diags.push_back({where, path, "a base file can only be named in the case file itself, not as an override"});
       continue;
     }
     if (value.size() > 4096) {
@@ -607,7 +607,7 @@ const model::Case& CaseSet::gear(int number) const {
     if (c.gear.number == number) return c;
     known += (known.empty() ? "" : ", ") + std::to_string(c.gear.number);
   }
-  throw CaseError({{source, "--gear", "the case has no gear " + std::to_string(number) + "; it has " + known}});
+  throw CaseError({{source, "gear", "the case has no gear " + std::to_string(number) + "; it has " + known}});
 }
 
 CaseSource CaseSource::from_text(std::string_view text, const std::string& source_name) {

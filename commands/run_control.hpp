@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/input_error.hpp"
 #include "parallel/cancellation.hpp"
 
 namespace syncopt::commands {
@@ -28,13 +29,9 @@ struct RunControl {
 
 /// An option outside what the command accepts: `field` names the option as the options struct
 /// does ("oil_temps_c"); the front ends name it in their words (--oil-temp, oil_temps_c=).
-class OptionsError : public std::invalid_argument {
+class OptionsError : public common::InputError {
  public:
-  OptionsError(std::string field, const std::string& why) : std::invalid_argument(field + ": " + why), field_(std::move(field)), why_(why) {}
-  const std::string& field() const { return field_; }
-  const std::string& why() const { return why_; } ///< the message without the field
- private:
-  std::string field_, why_;
+  OptionsError(std::string field, const std::string& why) : common::InputError(std::move(field), why) {}
 };
 
 /// An options struct's IsValid from its problem(): true when there is none; else false with

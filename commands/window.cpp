@@ -8,13 +8,13 @@ std::optional<OptionsError> WindowOptions::problem() const {
   std::size_t ix = 0, iy = 0;
   try {
     ix = design::design_variable_index(x);
-  } catch (const std::invalid_argument& e) {
-    return OptionsError("x", e.what());
+  } catch (const common::InputError& e) {
+    return OptionsError("x", e.why());
   }
   try {
     iy = design::design_variable_index(y);
-  } catch (const std::invalid_argument& e) {
-    return OptionsError("y", e.what());
+  } catch (const common::InputError& e) {
+    return OptionsError("y", e.why());
   }
   if (ix == iy) return OptionsError("y", "the two design variables must differ");
   if (fine < 5 || fine > 401) return OptionsError("fine", std::to_string(fine) + " is outside [5, 401]");

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "common/input_error.hpp"
 #include "common/text.hpp"
 
 namespace syncopt::common {
@@ -34,10 +35,10 @@ template <class E> std::vector<std::string> names_of() {
   return out;
 }
 
-/// The enum `name` spells; else std::invalid_argument "<what> '<name>' is not one of 'a', 'b'".
+/// The enum `name` spells; else InputError of the option `what`: "'<name>': not one of 'a', 'b'".
 template <class E> E choice_from(std::string_view what, std::string_view name) {
   if (const auto e = parse_choice<E>(name)) return *e;
-  throw std::invalid_argument(std::string(what) + " '" + std::string(name) + "' is not one of " + quoted_list(names_of<E>()));
+  throw InputError(std::string(what), "not one of " + quoted_list(names_of<E>()), "'" + std::string(name) + "'");
 }
 
 } // namespace syncopt::common

@@ -158,10 +158,10 @@ AssumptionScreen screen_assumptions(const cases::CaseSource& source, const std::
   std::vector<cases::Diagnostic> problems;
   for (std::size_t i = 0; i < options.ranges.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
-      if (options.ranges[i].key == options.ranges[j].key) problems.push_back({"--range", options.ranges[i].key, "is given twice"});
+      if (options.ranges[i].key == options.ranges[j].key) problems.push_back({"ranges", options.ranges[i].key, "is given twice"});
   for (const AssumptionRange& r : options.ranges)
     if (std::none_of(assumed.begin(), assumed.end(), [&](const cases::AssumedValue& a) { return a.key == r.key; }))
-      problems.push_back({"--range", r.key, "is not a value the case marks as assumed"});
+      problems.push_back({"ranges", r.key, "is not a value the case marks as assumed"});
 
   std::vector<Plan> plans;
   for (const cases::AssumedValue& a : assumed) {
@@ -235,7 +235,7 @@ AssumptionScreen screen_assumptions(const cases::CaseSource& source, const std::
       lo = given->low, hi = given->high;
       p.out.given_range = true;
     } else if (p.out.value == 0) {
-      screen.skipped.push_back(a.key + ": zero has no relative range; give one with --range " + a.key + "=LOW:HIGH");
+      screen.skipped.push_back(a.key + ": zero has no relative range; give it a range (" + a.key + "=LOW:HIGH)");
       continue;
     } else {
       lo = p.out.value * (1 - options.relative_range), hi = p.out.value * (1 + options.relative_range);
@@ -247,12 +247,12 @@ AssumptionScreen screen_assumptions(const cases::CaseSource& source, const std::
     };
     if (p.out.given_range) {
       if (!(lo < hi)) {
-        problems.push_back({"--range", a.key, "LOW must be below HIGH"});
+        problems.push_back({"ranges", a.key, "LOW must be below HIGH"});
         continue;
       }
       if (!inside(lo) || !inside(hi)) {
         const double outside = inside(lo) ? hi : lo;
-        problems.push_back({"--range", a.key,
+        problems.push_back({"ranges", a.key,
                             number_text(outside) + (p.out.list ? " (a factor on every element) takes an element outside " : " is outside ") +
                                 "the key's accepted range " + cases::accepted_range(*p.spec)});
         continue;

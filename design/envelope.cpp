@@ -1,4 +1,5 @@
 #include "design/envelope.hpp"
+#include "common/input_error.hpp"
 
 #include <cmath>
 #include <numeric>
@@ -25,7 +26,7 @@ std::vector<EnvelopePoint> envelope_points(const model::Case& c) {
   if (e.empty()) return points;
   // The loader refuses such an envelope with the key to blame; a case built in code is told too.
   if (const auto problem = model::envelope_problem(c))
-    throw std::invalid_argument("gear " + std::to_string(c.gear.number) + ": " + problem->key + ": " + problem->message);
+    throw common::InputError("", "gear " + std::to_string(c.gear.number) + ": " + problem->key + ": " + problem->message);
   std::vector<FrictionCorner> corners = {FrictionCorner::Nominal};
   if (e.friction == model::FrictionSelection::Ends) corners = {FrictionCorner::Low, FrictionCorner::High};
   if (e.friction == model::FrictionSelection::All) corners = {FrictionCorner::Low, FrictionCorner::Nominal, FrictionCorner::High};

@@ -1,4 +1,5 @@
 #include "design/evaluation.hpp"
+#include "common/input_error.hpp"
 
 #include <algorithm>
 #include <map>
@@ -59,11 +60,13 @@ DesignEvaluator::DesignEvaluator(const model::Case& base, Objective objective, i
     point_drag_ = {design_drag_.get()};
   } else {
     if (base_.drag.model == model::DragModel::Constant)
-      throw std::invalid_argument("objective " + name_of(objective_) + " needs drag.model = \"full\": a constant drag has no "
-                                  "speed, temperature or shift direction for the operating envelope to vary");
+      throw common::InputError("objective",
+                               "needs drag.model = \"full\": a constant drag has no speed, temperature or shift direction for the operating "
+                               "envelope to vary",
+                               std::string(name_of(objective_)));
     points_ = envelope_points(base_);
     if (points_.empty())
-      throw std::invalid_argument("gear " + std::to_string(base_.gear.number) + " has no operating envelope: objective " +
+      throw common::InputError("", "gear " + std::to_string(base_.gear.number) + " has no operating envelope: objective " +
                                   name_of(objective_) + " needs the case's [envelope] (envelope.engine_speeds_rpm, envelope.oil_temps_c)");
     // Points that differ only in their friction corner share a drag table: keyed by what the
     // shift is (shift_at), so the set-up is linear in the points.

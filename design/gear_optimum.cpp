@@ -1,4 +1,5 @@
 #include "design/gear_optimum.hpp"
+#include "common/input_error.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -35,7 +36,7 @@ std::vector<std::string> solver_words() {
 
 OptimiseOptions options_from_words(std::string_view solver, std::string_view algorithm, std::string_view cones, std::string_view objective) {
   auto refuse = [](const char* name, std::string_view word, const std::vector<std::string>& accepted) {
-    throw std::invalid_argument(std::string(name) + " '" + std::string(word) + "' is not one of " + common::quoted_list(accepted));
+    throw common::InputError(name, "not one of " + common::quoted_list(accepted), "'" + std::string(word) + "'");
   };
   OptimiseOptions o;
   for (const optim::BackendInfo& b : optim::backends())
@@ -168,13 +169,15 @@ GearOptimum optimise_gear(const model::Case& c, optim::Backend backend, const op
 std::vector<GearOptimum> optimise_gears(const std::vector<const model::Case*>& gears, const OptimiseOptions& o, int threads,
                                         const OptimiseProgress& progress) {
   std::string error;
-  if (!o.IsValid(&error)) throw std::invalid_argument(error);
+  if (!o.IsValid(&error)) throw common::InputError("", error);
   if (o.objective != Objective::Design)
     for (const model::Case* c : gears)
       if (envelope_points(*c).empty())
-        throw std::invalid_argument("--objective " + name_of(o.objective) + ": gear " + std::to_string(c->gear.number) +
-                                    " has no operating envelope; give the case an [envelope] (envelope.engine_speeds_rpm, "
-                                    "envelope.oil_temps_c) or use --objective design");
+        throw common::InputError("objective",
+                                 "gear " + std::to_string(c->gear.number) +
+                                     " has no operating envelope; give the case an [envelope] (envelope.engine_speeds_rpm, "
+                                     "envelope.oil_temps_c) or use the objective design",
+                                 std::string(name_of(o.objective)));
   std::vector<optim::Backend> backends = o.backends;
   if (backends.empty())
     for (const optim::BackendInfo& b : optim::backends()) backends.push_back(b.id);

@@ -1,4 +1,5 @@
 #include "design/pareto.hpp"
+#include "common/input_error.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -103,7 +104,7 @@ double measure_of(const DesignEvaluation& e, Measure m) {
 
 Front pareto_front(SynchroniserProblem& problem, Measure measure, int points, const std::vector<optim::Backend>& backends,
                    const optim::SolverOptions& options, const std::function<void(int, int)>& progress) {
-  if (points < 2) throw std::invalid_argument("a front needs at least 2 points");
+  if (points < 2) throw common::InputError("points", "a front needs at least 2 points");
   Front front;
   front.measure = measure;
   std::vector<FrontPoint> candidates;

@@ -1,4 +1,5 @@
 #include "design/prices.hpp"
+#include "common/input_error.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -125,7 +126,7 @@ MarginRelief relief_at(const std::string& what, double step, const std::string& 
 
 GearPrices gear_prices(const model::Case& c, Objective objective, const PriceOptions& o) {
   if (objective == Objective::Worst)
-    throw std::invalid_argument("prices are of the design or the mean objective; worst's epigraph variable has none of its own");
+    throw common::InputError("objective", "prices are of the design or the mean objective; worst's epigraph variable has none of its own");
   GearPrices out;
   out.gear = c.gear.number;
   out.objective = objective;

@@ -1,4 +1,5 @@
 #include "design/window.hpp"
+#include "common/input_error.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -190,7 +191,7 @@ std::size_t design_variable_index(const std::string& key_or_name) {
     if (table[i].case_key == key_or_name || table[i].name == key_or_name) return i;
     accepted += (i ? ", " : "") + std::string(table[i].case_key);
   }
-  throw std::invalid_argument("'" + key_or_name + "' is not a design variable; accepted: " + accepted);
+  throw common::InputError("vars", "'" + key_or_name + "' is not a design variable; accepted: " + accepted);
 }
 
 std::vector<std::pair<std::string, double>> window_margins(const model::Case& c, std::size_t x, std::size_t y, PlanePoint at,
@@ -205,8 +206,8 @@ std::vector<std::pair<std::string, double>> window_margins(const model::Case& c,
 
 DesignWindow design_window(const model::Case& c, std::size_t x, std::size_t y, const WindowOptions& o) {
   if (x == y || x >= static_cast<std::size_t>(kGeometryVariables) || y >= static_cast<std::size_t>(kGeometryVariables))
-    throw std::invalid_argument("a design window needs two different design variables");
-  if (o.fine < 3 || o.coarse < 3) throw std::invalid_argument("a design window's grids need at least 3 points a side");
+    throw common::InputError("vars", "a design window needs two different design variables");
+  if (o.fine < 3 || o.coarse < 3) throw common::InputError("", "a design window's grids need at least 3 points a side");
   Plane plane(c, x, y, o.alignments);
   DesignWindow w;
   w.gear = c.gear.number;

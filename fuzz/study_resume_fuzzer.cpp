@@ -11,6 +11,7 @@
 #include <string>
 #include <unistd.h>
 
+#include "common/input_error.hpp"
 #include "cases/case_loader.hpp"
 #include "study/runner.hpp"
 
@@ -39,7 +40,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const std::uint64_t kept = syncopt::study::rows_to_keep(sampler, csv);
     if (kept > sampler.samples()) std::abort();
-  } catch (const std::invalid_argument&) {
+  } catch (const syncopt::common::InputError&) {
   }
   return 0;
 }

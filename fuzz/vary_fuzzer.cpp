@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/input_error.hpp"
 #include "cases/case_loader.hpp"
 #include "cases/case_schema.hpp"
 #include "study/sampling.hpp"
@@ -21,7 +22,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   plan.samples = 4;
   try {
     plan.keys.push_back(syncopt::study::parse_uncertain_key(text));
-  } catch (const std::invalid_argument&) {
+  } catch (const syncopt::common::InputError&) {
     return 0;
   }
   if (plan.keys.front().distribution == syncopt::study::Distribution::Values) plan.sampling = syncopt::study::Sampling::FullFactorial;
@@ -34,7 +35,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       std::string problem;
       (void)sampler.case_of(sampler.sample(k), &problem);
     }
-  } catch (const std::invalid_argument&) {
+  } catch (const syncopt::common::InputError&) {
   }
   return 0;
 }

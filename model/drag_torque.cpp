@@ -1,4 +1,5 @@
 #include "model/drag_torque.hpp"
+#include "common/input_error.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -74,7 +75,7 @@ std::unique_ptr<ShiftDrag> make_shift_drag(const Case& c) {
     case DragModel::Constant:
       // The case loader requires the slip with a constant drag: its sign is the drag's.
       if (!c.operating.initial_slip_rad_s)
-        throw std::invalid_argument("drag.model = \"constant\" needs operating.initial_slip_rad_s (no drag model to find the idle speed from)");
+        throw common::InputError("", "drag.model = \"constant\" needs operating.initial_slip_rad_s (no drag model to find the idle speed from)");
       return std::make_unique<ConstantOpposingDrag>(c.drag.constant_torque_nm, *c.operating.initial_slip_rad_s);
     case DragModel::Full:
       return std::make_unique<DctShiftDrag>(c.transmission, c.oil, c.drag.components, c.gear.number,

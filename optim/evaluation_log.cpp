@@ -1,4 +1,5 @@
 #include "optim/evaluation_log.hpp"
+#include "common/input_error.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -45,7 +46,7 @@ std::vector<Evaluation> evaluations_from_text(const std::string& text, const std
   std::vector<Evaluation> out;
   int number = 0;
   auto refuse = [&](const std::string& why) {
-    throw std::invalid_argument(what + ":" + std::to_string(number) + ": " + why + "; not a file syncopt wrote (start afresh without --resume)");
+    throw common::InputError("", what + ":" + std::to_string(number) + ": " + why + "; not a file syncopt wrote (start afresh without resuming)");
   };
   if (!std::getline(in, line) || line != kHeader) {
     number = 1;

@@ -1,4 +1,5 @@
 #include "study/runner.hpp"
+#include "common/input_error.hpp"
 
 #include <optional>
 #include <algorithm>
@@ -107,20 +108,20 @@ std::uint64_t checked_rows(const Sampler& sampler, const std::filesystem::path& 
   if (!in) throw StudyFileError(csv.string() + ": cannot be read to resume");
   std::string line;
   if (!std::getline(in, line) || line + "\n" != csv_header(sampler))
-    throw std::invalid_argument(csv.string() + ": its columns are not this study's (other keys or another version); "
-                                "remove it or choose another --out");
+    throw common::InputError("", csv.string() + ": its columns are not this study's (other keys or another version); "
+                                 "remove it or choose another directory");
   std::uint64_t rows = 0;
   std::streamoff whole_end = in.tellg();
   const std::size_t fields = row_fields(sampler);
   const std::size_t outcome_at = 2 + sampler.plan().keys.size();
   auto refuse = [&](const std::string& why) {
-    throw std::invalid_argument(csv.string() + ": row " + std::to_string(rows) + " (line " + std::to_string(rows + 2) + ") " + why +
-                                "; the file is not this study's whole rows: remove it or choose another --out");
+    throw common::InputError("", csv.string() + ": row " + std::to_string(rows) + " (line " + std::to_string(rows + 2) + ") " + why +
+                                     "; the file is not this study's whole rows: remove it or choose another directory");
   };
   while (std::getline(in, line)) {
     if (in.eof()) break; // no line end: cut short by the kill
     if (rows >= sampler.samples())
-      throw std::invalid_argument(csv.string() + ": holds more than this study's " + std::to_string(sampler.samples()) + " samples");
+      throw common::InputError("", csv.string() + ": holds more than this study's " + std::to_string(sampler.samples()) + " samples");
     const std::vector<std::string> f = split_csv_line(line);
     if (f.size() != fields) refuse("has " + std::to_string(f.size()) + " fields, not " + std::to_string(fields));
     // The drawn fields alone say whether the row is this plan's sample (no engagement needed).
@@ -265,17 +266,17 @@ std::uint64_t run_study(const Sampler& sampler, const std::filesystem::path& csv
                         const std::function<void(const Progress&)>& progress, RemoteWorkers* remote) {
   const bool exists = std::filesystem::exists(csv);
   if (exists && !options.resume)
-    throw std::invalid_argument(csv.string() + " exists: --resume continues its study, or remove it");
+    throw common::InputError("", csv.string() + " exists: resuming continues its study, or remove it");
   const std::filesystem::path print = fingerprint_path(csv);
   if (exists && !options.fingerprint.empty()) { // what defines the study first, then every row's form
     std::error_code ec;
     if (!std::filesystem::is_regular_file(print, ec))
-      throw std::invalid_argument(print.string() + " is missing: the study's definition is unknown, so its rows cannot be "
-                                  "continued safely; run the study again into a new --out");
+      throw common::InputError("", print.string() + " is missing: the study's definition is unknown, so its rows cannot be "
+                                       "continued safely; run the study again into a new directory");
     const std::string difference = fingerprint_difference(read_whole(print), options.fingerprint, "the file's study", "this command");
     if (!difference.empty())
-      throw std::invalid_argument("--resume: " + csv.parent_path().string() + " holds another study (" + difference +
-                                  "); resume it with its own options, or choose another --out");
+      throw common::InputError("resume", csv.parent_path().string() + " holds another study (" + difference +
+                                             "); resume it with its own options, or choose another directory");
   }
   const std::uint64_t first = exists ? checked_rows(sampler, csv) : 0;
   if (!exists && !options.fingerprint.empty()) {
@@ -377,7 +378,7 @@ std::uint64_t run_study(const Sampler& sampler, const std::filesystem::path& csv
       out << text << std::flush;
       lock.lock();
       if (!out) {
-        error = std::make_exception_ptr(StudyFileError(csv.string() + ": writing failed (disk full?); --resume continues from what was written"));
+        error = std::make_exception_ptr(StudyFileError(csv.string() + ": writing failed (disk full?); resuming continues from what was written"));
         break;
       }
       ++written;
@@ -408,7 +409,7 @@ StudySummary summarise(const Sampler& sampler, const std::filesystem::path& csv)
   std::ifstream in(csv, std::ios::binary);
   std::string line;
   if (!in || !std::getline(in, line) || line + "\n" != csv_header(sampler))
-    throw std::invalid_argument(csv.string() + ": not this study's file");
+    throw common::InputError("", csv.string() + ": not this study's file");
   const std::size_t keys = sampler.plan().keys.size();
   const std::size_t outcome_at = 2 + keys, total_at = outcome_at + 3; // outcome, final_phase, end_time_s, total_time_s
   std::vector<std::vector<double>> values(keys);
@@ -422,7 +423,7 @@ StudySummary summarise(const Sampler& sampler, const std::filesystem::path& csv)
   while (std::getline(in, line)) {
     const std::vector<std::string> f = split_csv_line(line);
     const std::size_t margins = sampler.plan().margins ? sample_constraints().size() : 0;
-    if (f.size() != outcome_at + 9 + margins) throw std::invalid_argument(csv.string() + ": row " + std::to_string(s.samples) + " is incomplete");
+    if (f.size() != outcome_at + 9 + margins) throw common::InputError("", csv.string() + ": row " + std::to_string(s.samples) + " is incomplete");
     ++counts[f[outcome_at]];
     ++s.samples;
     if (f[outcome_at] == kRejectedOutcome) continue; // not a shift: in the fractions, not in the rankings
@@ -451,8 +452,8 @@ StudySummary summarise(const Sampler& sampler, const std::filesystem::path& csv)
     }
   }
   if (s.samples != sampler.samples())
-    throw std::invalid_argument(csv.string() + ": holds " + std::to_string(s.samples) + " of the study's " +
-                                std::to_string(sampler.samples()) + " samples; --resume completes it");
+    throw common::InputError("", csv.string() + ": holds " + std::to_string(s.samples) + " of the study's " +
+                                std::to_string(sampler.samples()) + " samples; resuming completes it");
   for (const auto& [name, count] : counts)
     s.outcomes.push_back({name, count, static_cast<double>(count) / static_cast<double>(s.samples), wilson_interval(count, s.samples)});
   std::stable_sort(s.outcomes.begin(), s.outcomes.end(), [](const OutcomeShare& a, const OutcomeShare& b) { return a.count > b.count; });

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/input_error.hpp"
 #include "common/text.hpp"
 #include "cases/case_loader.hpp"
 #include "constraints/assessment.hpp"
@@ -23,7 +24,7 @@ double number(const std::string& text, const std::string& whole) {
   double v = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), v);
   if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(v))
-    throw std::invalid_argument("--vary " + whole + ": '" + text + "' is not a finite number");
+    throw common::InputError("vary", "'" + text + "' is not a finite number", whole);
   return v;
 }
 
@@ -49,7 +50,7 @@ std::string shortest(double v) { return common::shortest_number(v); }
 UncertainKey parse_uncertain_key(const std::string& text) {
   const std::string forms = "accepted: KEY=normal:SD, KEY=uniform:LOW:HIGH, KEY=values:A,B,...";
   const std::size_t eq = text.find('=');
-  if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--vary " + text + ": no KEY=; " + forms);
+  if (eq == std::string::npos || eq == 0) throw common::InputError("vary", "no KEY=; " + forms, text.empty() ? "''" : text);
   UncertainKey k;
   k.key = text.substr(0, eq);
   const std::vector<std::string> parts = split(text.substr(eq + 1), ':');
@@ -57,17 +58,17 @@ UncertainKey parse_uncertain_key(const std::string& text) {
   if (kind == "normal" && parts.size() == 2) {
     k.distribution = Distribution::Normal;
     k.sd = number(parts[1], text);
-    if (!(k.sd > 0)) throw std::invalid_argument("--vary " + text + ": the standard deviation must be positive");
+    if (!(k.sd > 0)) throw common::InputError("vary", "the standard deviation must be positive", text);
   } else if (kind == "uniform" && parts.size() == 3) {
     k.distribution = Distribution::Uniform;
     k.low = number(parts[1], text);
     k.high = number(parts[2], text);
-    if (!(k.high > k.low)) throw std::invalid_argument("--vary " + text + ": HIGH must exceed LOW");
+    if (!(k.high > k.low)) throw common::InputError("vary", "HIGH must exceed LOW", text);
   } else if (kind == "values" && parts.size() == 2) {
     k.distribution = Distribution::Values;
     for (const std::string& v : split(parts[1], ',')) k.values.push_back(number(v, text));
   } else {
-    throw std::invalid_argument("--vary " + text + ": " + forms);
+    throw common::InputError("vary", forms, text);
   }
   return k;
 }
@@ -104,35 +105,35 @@ const std::vector<const constraints::ConstraintSpec*>& sample_constraints() {
 }
 
 Sampler::Sampler(StudyPlan plan, model::Case nominal) : plan_(std::move(plan)), nominal_(std::move(nominal)) {
-  if (plan_.keys.empty()) throw std::invalid_argument("a study needs at least one --vary KEY=DISTRIBUTION");
+  if (plan_.keys.empty()) throw common::InputError("vary", "a study needs at least one KEY=DISTRIBUTION");
   for (std::size_t i = 0; i < plan_.keys.size(); ++i) {
     const UncertainKey& k = plan_.keys[i];
     for (std::size_t j = 0; j < i; ++j)
-      if (plan_.keys[j].key == k.key) throw std::invalid_argument("--vary " + k.key + ": given twice");
+      if (plan_.keys[j].key == k.key) throw common::InputError("vary", "given twice", k.key);
     if (k.key == "operating.alignment_rad") // every sample sets it (Sample::alignment_rad)
-      throw std::invalid_argument("--vary operating.alignment_rad: the alignment is uniform over one pitch; --alignment fixes it");
+      throw common::InputError("vary", "the alignment is uniform over one pitch; the study's own alignment option fixes it", "operating.alignment_rad");
     const cases::KeySpec* spec = cases::find_key(k.key);
     if (!spec || spec->kind != cases::ValueKind::Number)
-      throw std::invalid_argument("--vary " + k.key + ": not a numeric key of a gear's case (see `syncopt case check`)");
+      throw common::InputError("vary", "not a numeric key of a gear's case (see `syncopt case check`)", k.key);
     const std::optional<double> si = spec->si(nominal_);
-    if (!si) throw std::invalid_argument("--vary " + k.key + ": the case does not state it, so it has no nominal value");
+    if (!si) throw common::InputError("vary", "the case does not state it, so it has no nominal value", k.key);
     const double nominal_value = (*si - spec->offset) / spec->scale;
     const std::string range = cases::accepted_range(*spec);
     auto require_inside = [&](double v) {
       if (!inside(*spec, v))
-        throw std::invalid_argument("--vary " + k.key + "=" + distribution_text(k) + ": " + shortest(v) +
-                                    " is outside the key's accepted range " + range);
+        throw common::InputError("vary", shortest(v) + " is outside the key's accepted range " + range, k.key + "=" + distribution_text(k));
     };
     // A normal wider than the whole range is a uniform over it, and its truncation by inversion
     // would cancel (both tails round to 1/2): refused. With the nominal inside the range and the
     // SD at most its width, Phi(b) - Phi(a) >= Phi(1) - 1/2, so the inversion keeps its digits.
     if (k.distribution == Distribution::Normal && k.sd > spec->max - spec->min)
-      throw std::invalid_argument("--vary " + k.key + "=" + distribution_text(k) + ": the standard deviation exceeds the width " +
-                                  shortest(spec->max - spec->min) + " of the key's accepted range " + range +
-                                  "; a normal that wide is a uniform: give uniform:LOW:HIGH");
+      throw common::InputError("vary",
+                               "the standard deviation exceeds the width " + shortest(spec->max - spec->min) + " of the key's accepted range " +
+                                   range + "; a normal that wide is a uniform: give uniform:LOW:HIGH",
+                               k.key + "=" + distribution_text(k));
     if (k.distribution == Distribution::Uniform) require_inside(k.low), require_inside(k.high);
     for (double v : k.values) require_inside(v);
-    if (k.distribution == Distribution::Values && k.values.empty()) throw std::invalid_argument("--vary " + k.key + ": no values");
+    if (k.distribution == Distribution::Values && k.values.empty()) throw common::InputError("vary", "no values", k.key);
     specs_.push_back(spec);
     nominal_values_.push_back(nominal_value);
   }
@@ -140,17 +141,17 @@ Sampler::Sampler(StudyPlan plan, model::Case nominal) : plan_(std::move(plan)), 
     samples_ = 1;
     for (const UncertainKey& k : plan_.keys) {
       if (k.distribution != Distribution::Values)
-        throw std::invalid_argument("--vary " + k.key + ": a full factorial needs every key as values:A,B,...");
-      if (samples_ > kMaxSamples / k.values.size()) throw std::invalid_argument("the full factorial has more than 1e9 combinations");
+        throw common::InputError("vary", "a full factorial needs every key as values:A,B,...", k.key);
+      if (samples_ > kMaxSamples / k.values.size()) throw common::InputError("vary", "the full factorial has more than 1e9 combinations");
       samples_ *= k.values.size();
     }
   } else {
     samples_ = plan_.samples;
-    if (samples_ < 1 || samples_ > kMaxSamples) throw std::invalid_argument("--samples must lie in [1, 1e9]");
+    if (samples_ < 1 || samples_ > kMaxSamples) throw common::InputError("samples", "must lie in [1, 1e9]");
   }
   if (plan_.sampling == Sampling::LatinHypercube) {
     if (samples_ > kMaxLatinHypercubeSamples)
-      throw std::invalid_argument("--sampling lhs holds its strata in memory: at most 1e7 samples; use mc beyond");
+      throw common::InputError("sampling", "holds its strata in memory: at most 1e7 samples; use mc beyond", "lhs");
     // Per key, a Fisher-Yates shuffle of the strata drawn from the key's own stream.
     strata_.resize(plan_.keys.size());
     for (std::size_t i = 0; i < plan_.keys.size(); ++i) {

@@ -9,6 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "apps/cli_common.hpp"
+#include "commands/run_control.hpp"
+#include "common/input_error.hpp"
 #include "tests/support/run_cli.hpp"
 
 namespace syncopt::test {
@@ -97,6 +100,31 @@ std::vector<BadInput> bad_inputs() {
 
 INSTANTIATE_TEST_SUITE_P(CaseCheck, BadInputTest, ::testing::ValuesIn(bad_inputs()),
                          [](const auto& info) { return info.param.name; });
+
+// Bad input is exit 2 in the command line's words (an option by its flag); a library
+// std::invalid_argument that is not an input error is a bug: exit 3, "internal error".
+TEST(ExitCodes, InputIsTwoInTheFlagsWordsAndAStrayInvalidArgumentIsABug) {
+  auto exit_of = [](auto error, std::string* said) {
+    std::ostringstream err;
+    const int code = apps::failure_exit(std::make_exception_ptr(error), err);
+    *said = err.str();
+    return code;
+  };
+  std::string said;
+  EXPECT_EQ(exit_of(commands::OptionsError("oil_temps_c", "151 is outside [-50, 150] degC"), &said), 2);
+  EXPECT_EQ(said, "syncopt: error: --oil-temp: 151 is outside [-50, 150] degC\n");
+  EXPECT_EQ(exit_of(common::InputError("vary", "HIGH must exceed LOW", "k=uniform:2:1"), &said), 2);
+  EXPECT_EQ(said, "syncopt: error: --vary k=uniform:2:1: HIGH must exceed LOW\n");
+  EXPECT_EQ(exit_of(common::InputError("", "the traces give 3 values for 4 fitted ones"), &said), 2);
+  EXPECT_EQ(said, "syncopt: error: the traces give 3 values for 4 fitted ones\n");
+  EXPECT_EQ(exit_of(std::invalid_argument("Integrator: 1 to 16 states"), &said), 3);
+  EXPECT_NE(said.find("syncopt: internal error: Integrator: 1 to 16 states"), std::string::npos) << said;
+  EXPECT_NE(said.find("please report"), std::string::npos) << said;
+  EXPECT_EQ(exit_of(std::bad_alloc(), &said), 2);
+  EXPECT_EQ(exit_of(std::logic_error("unreachable"), &said), 3);
+  EXPECT_EQ(exit_of(cases::CaseError({{"a.toml:3", "cone.angle_deg", "70 is outside [5, 12] deg"}}), &said), 2);
+  EXPECT_NE(said.find("1 problem(s); nothing was run or written"), std::string::npos) << said;
+}
 
 TEST(Cli, BadSetWithoutSubcommandExitsTwo) {
   const auto dir = scratch_dir("nosub");

@@ -102,7 +102,7 @@ INSTANTIATE_TEST_SUITE_P(
         Probe{"list_message", "case check --set constraints.oil_temps_c=true", 2, "each in", "each in each in"},
         Probe{"overflowing_integer", "case check --set cone.count=99999999999999999999", 2, "is not a representable number", "a string"},
         Probe{"sweep_from_inf", "sweep --param cone.angle_deg --from inf --to 7 --steps 2", 2, "'inf' is not a finite number", "nan"},
-        Probe{"set_case_base", "case check --set case.base=dct6.toml", 2, "not with --set"},
+        Probe{"set_case_base", "case check --set case.base=dct6.toml", 2, "not as an override"},
         Probe{"sweep_checks_all_values_first", "sweep --param cone.angle_deg --values 7,nan", 2, "cone.angle_deg=nan", "sweep: cone.angle_deg = 7"},
         Probe{"set_cross_check_points_at_set", "case check --set cone.friction_dynamic=0.2", 2,
               "--set #1 'cone.friction_dynamic=0.2': cone.friction_dynamic: static friction 0.11 is below"}, // the key set is named
@@ -141,7 +141,7 @@ INSTANTIATE_TEST_SUITE_P(
         Probe{"study_alignment_empty", kStudyArgs + "--alignment ''", 2, "--alignment: empty value"},
         Probe{"study_alignment_range", kStudyArgs + "--alignment 7", 2, "--alignment: 7 is outside the accepted range [-6.3, 6.3] rad"},
         Probe{"study_sampling_empty", kStudyArgs + "--sampling ''", 2, "--sampling:  not in {mc,lhs,factorial}"},
-        Probe{"study_vary_empty", "study --vary ''", 2, "--vary : no KEY="},
+        Probe{"study_vary_empty", "study --vary ''", 2, "--vary '': no KEY="},
         Probe{"study_vary_missing", "study --samples 10", 2, "--vary is required"},
         Probe{"study_vary_sd_nan", "study --vary cone.angle_deg=normal:nan", 2, "--vary cone.angle_deg=normal:nan: 'nan' is not a finite number"},
         Probe{"study_vary_sd_empty", "study --vary cone.angle_deg=normal:", 2, "'' is not a finite number"},

@@ -279,9 +279,9 @@ TEST(TypedOptions, OptimiseOptionsCheckThemselvesAndReadTheUsersWords) {
     }
     return std::string("accepted");
   };
-  EXPECT_EQ(refused("nlopt", "mma", "", "design"), "algorithm 'mma' is not one of '', 'cobyla', 'slsqp', 'isres'");
-  EXPECT_EQ(refused("nlopt", "", "4", "design"), "cones '4' is not one of '', '1', '2', '3', 'auto'");
-  EXPECT_EQ(refused("nlopt", "", "", "fastest"), "objective 'fastest' is not one of 'design', 'mean', 'worst'");
+  EXPECT_EQ(refused("nlopt", "mma", "", "design"), "algorithm 'mma': not one of '', 'cobyla', 'slsqp', 'isres'");
+  EXPECT_EQ(refused("nlopt", "", "4", "design"), "cones '4': not one of '', '1', '2', '3', 'auto'");
+  EXPECT_EQ(refused("nlopt", "", "", "fastest"), "objective 'fastest': not one of 'design', 'mean', 'worst'");
   EXPECT_NE(refused("simplex", "", "", "design").find("'both'"), std::string::npos);
 }
 

@@ -208,7 +208,7 @@ class Optimisation(unittest.TestCase):
             syncopt.optimise(syncopt.load_case(), algorithm="nelder-mead")
         with self.assertRaises(ValueError) as raised:
             syncopt.optimise(syncopt.load_case(), objective="fastest")
-        self.assertIn("objective 'fastest' is not one of 'design', 'mean', 'worst'", str(raised.exception))
+        self.assertIn("objective 'fastest': not one of 'design', 'mean', 'worst'", str(raised.exception))
 
 
 class Reliability(unittest.TestCase):
