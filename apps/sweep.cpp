@@ -18,23 +18,13 @@
 #include "report/colours.hpp"
 #include "report/engagement_report.hpp"
 #include "report/key_words.hpp"
+#include "report/sweep_figure.hpp"
 
 namespace syncopt::apps {
 
 using namespace report; // figures, reports, interruption
 
 using common::csv_field;
-
-// What a figure can show: a series of at most kFigureSamples points (first and last kept), and
-// at most kFigureSeries series (evenly chosen, both ends kept); sweep.csv keeps every value.
-constexpr std::size_t kFigureSamples = 400, kFigureSeries = 12;
-
-std::vector<std::size_t> drawn_series(std::size_t count) {
-  std::vector<std::size_t> out;
-  const std::size_t n = std::min(count, kFigureSeries);
-  for (std::size_t k = 0; k < n; ++k) out.push_back(n == 1 ? 0 : k * (count - 1) / (n - 1));
-  return out;
-}
 
 std::vector<std::string> sweep_values(const SweepOptions& o) {
   if (!o.values.empty()) return o.values;
@@ -53,7 +43,7 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
   typed.param = o.param;
   typed.values = sweep_values(o);
   if (o.gear > 0) typed.gear = o.gear;
-  typed.trace_samples = options.out_dir.empty() ? 0 : kFigureSamples;
+  typed.trace_samples = options.out_dir.empty() ? 0 : report::kSweepFigureSamples;
   const std::vector<std::string>& values = typed.values;
   // Ctrl-C: the values simulated so far are kept and written, marked partial (exit 130).
   parallel::CancelToken token;
@@ -128,32 +118,7 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
     OutputFiles files(options.out_dir);
     files.add("sweep.csv", csv.str());
     files.add("sweep.json", json.dump(2) + "\n");
-    // The legend in the words of the schema ("cone half angle alpha = 7 deg"), the key in the title.
-    const std::string quantity = report::key_meaning(o.param);
-    const std::string unit = report::key_unit(o.param).empty() ? "" : " " + report::key_unit(o.param);
-    std::ostringstream traces, plot;
-    const std::vector<std::size_t> drawn = drawn_series(points.size());
-    for (size_t k = 0; k < drawn.size(); ++k) {
-      const std::size_t i = drawn[k];
-      for (const auto& s : points[i].result.trace) traces << s.t_s * 1e3 << " " << s.x_m * 1e3 << "\n";
-      traces << "\n\n";
-      const model::EngagementResult& r = points[i].result;
-      const std::string failed = r.outcome == model::Outcome::Engaged ? "" : std::string(" (") + model::name_of(r.outcome) + ")";
-      plot << (k ? ", " : "") << "'traces.dat' index " << k << " with lines lw 2 " << report::series_colour(static_cast<int>(k))
-           << (failed.empty() ? "" : " dt 2") << " title "
-           << gnuplot_quote(quantity + " = " + points[i].value + unit + failed);
-    }
-    std::string script;
-    const report::Canvas canvas{900, 600};
-    for (const std::string ext : {"svg", "png"})
-      script += report::begin_figure("sleeve_displacement", ext, canvas) + "set grid\n" + std::string(report::kKeyBelow) +
-                report::title_command("Sleeve displacement, " + quantity + " (" + o.param + ") varied; dashed: failed" +
-                                          (drawn.size() < points.size() ? "; " + std::to_string(drawn.size()) + " of " +
-                                                                              std::to_string(points.size()) + " values drawn"
-                                                                        : ""),
-                                      canvas) +
-                "set xlabel 'time [ms]'\nset ylabel 'sleeve position [mm]'\nplot " + plot.str() + "\n";
-    const auto figures = run_gnuplot(script, "traces.dat", traces.str(), {"sleeve_displacement.svg", "sleeve_displacement.png"});
+    const auto figures = report::sweep_figures(o.param, points);
     for (const auto& f : figures) files.add(f.name, f.content);
     say_written(files.commit(), options);
   }

@@ -49,6 +49,10 @@ add_library(syncopt_report STATIC
   compare_report.cpp
   prices_report.cpp
   assumptions_report.cpp
+  optimise_files.cpp
+  pareto_figure.cpp
+  sensitivity_report.cpp
+  sweep_figure.cpp
 )
 target_include_directories(syncopt_report PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/syncopt> PRIVATE "${PROJECT_BINARY_DIR}/generated")
 target_compile_definitions(syncopt_report PRIVATE SYNCOPT_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
