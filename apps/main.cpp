@@ -2,6 +2,7 @@
 // subcommand's work is a function in apps/commands.hpp.
 
 #include <algorithm>
+#include <functional>
 #include <iostream>
 #include <limits>
 
@@ -295,44 +296,50 @@ int main(int argc, char** argv) {
   try {
     // before any work; a study's directory takes its rows as they come (and resumes), so its own rules
     if (!common.out_dir.empty() && !*study_cmd) syncopt::apps::check_output_dir(common.out_dir); // --resume: its records are ours
-    if (*study_cmd) {
-      if (study_cmd->count("--alignment")) study.alignment_rad = study_alignment;
-      if (study_cmd->count("--sample")) study.sample = study_sample;
-      return syncopt::apps::run_study(common, study);
-    }
-    if (*check_cmd) {
-      if (!check_file.empty()) common.case_path = check_file;
-      return syncopt::apps::run_case_check(common);
-    }
-    if (*simulate_cmd)
-      return syncopt::apps::run_simulate(common, gear, simulate_cmd->count("--alignment") ? std::optional(alignment_rad) : std::nullopt);
-    if (*check_gears_cmd && !compare_paths.empty()) {
-      if (!common.case_path.empty()) throw syncopt::common::InputError("", "check --compare takes the two case files itself; leave out --case");
-      return syncopt::apps::run_check_compare(common, check_gear, as_list(check_temps_c_text, kOilTemps), compare_paths[0], compare_paths[1]);
-    }
-    if (*check_gears_cmd) return syncopt::apps::run_check(common, check_gear, as_list(check_temps_c_text, kOilTemps), strict);
-    if (*sweep_cmd) {
-      if (!sweep_values_text.empty()) (void)syncopt::cases::split_list("", sweep_values_text, &sweep.values);
-      if (sweep.values.empty() && sweep.steps == 0) {
-        std::cerr << "syncopt: error: sweep needs --values LIST or --from A --to B --steps N\n";
-        return syncopt::apps::kBadInput;
-      }
-      return syncopt::apps::run_sweep(common, sweep);
-    }
-    if (*optimise_cmd) return syncopt::apps::run_optimise(common, optimise);
-    if (*sensitivity_cmd) return syncopt::apps::run_sensitivity(common, sensitivity);
-    if (*prices_cmd) return syncopt::apps::run_prices(common, prices);
-    if (*window_cmd) {
-      window.markers = !no_markers;
-      return syncopt::apps::run_window(common, window);
-    }
-    if (*assumptions_cmd) return syncopt::apps::run_assumptions(common, assumptions);
-    if (*pareto_cmd) return syncopt::apps::run_pareto(common, pareto);
-    if (*whatif_cmd) return syncopt::apps::run_whatif(common, whatif_gear, as_list(whatif_temps_c_text, kOilTemps));
-    if (*calibrate_cmd) return syncopt::apps::run_calibrate(common, calibrate);
-    if (*validate_cmd) return syncopt::apps::run_validate(common, validate_manifest);
-    if (*maps_cmd) return syncopt::apps::run_maps(common, maps_gear);
-    if (*dragmap_cmd) return syncopt::apps::run_dragmap(common, dragmap_gear, as_list(oil_temps_c_text, kOilTemps), speed_count);
+    // One row per subcommand: the words it was given, into its run_ function.
+    using Run = std::function<int()>;
+    const std::vector<std::pair<const CLI::App*, Run>> subcommands = {
+        {study_cmd, [&] {
+           if (study_cmd->count("--alignment")) study.alignment_rad = study_alignment;
+           if (study_cmd->count("--sample")) study.sample = study_sample;
+           return syncopt::apps::run_study(common, study);
+         }},
+        {check_cmd, [&] {
+           if (!check_file.empty()) common.case_path = check_file;
+           return syncopt::apps::run_case_check(common);
+         }},
+        {simulate_cmd,
+         [&] { return syncopt::apps::run_simulate(common, gear, simulate_cmd->count("--alignment") ? std::optional(alignment_rad) : std::nullopt); }},
+        {check_gears_cmd, [&] {
+           if (compare_paths.empty()) return syncopt::apps::run_check(common, check_gear, as_list(check_temps_c_text, kOilTemps), strict);
+           if (!common.case_path.empty()) throw syncopt::common::InputError("", "check --compare takes the two case files itself; leave out --case");
+           return syncopt::apps::run_check_compare(common, check_gear, as_list(check_temps_c_text, kOilTemps), compare_paths[0], compare_paths[1]);
+         }},
+        {sweep_cmd, [&] {
+           if (!sweep_values_text.empty()) (void)syncopt::cases::split_list("", sweep_values_text, &sweep.values);
+           if (sweep.values.empty() && sweep.steps == 0) {
+             std::cerr << "syncopt: error: sweep needs --values LIST or --from A --to B --steps N\n";
+             return int{syncopt::apps::kBadInput};
+           }
+           return syncopt::apps::run_sweep(common, sweep);
+         }},
+        {optimise_cmd, [&] { return syncopt::apps::run_optimise(common, optimise); }},
+        {sensitivity_cmd, [&] { return syncopt::apps::run_sensitivity(common, sensitivity); }},
+        {prices_cmd, [&] { return syncopt::apps::run_prices(common, prices); }},
+        {window_cmd, [&] {
+           window.markers = !no_markers;
+           return syncopt::apps::run_window(common, window);
+         }},
+        {assumptions_cmd, [&] { return syncopt::apps::run_assumptions(common, assumptions); }},
+        {pareto_cmd, [&] { return syncopt::apps::run_pareto(common, pareto); }},
+        {whatif_cmd, [&] { return syncopt::apps::run_whatif(common, whatif_gear, as_list(whatif_temps_c_text, kOilTemps)); }},
+        {calibrate_cmd, [&] { return syncopt::apps::run_calibrate(common, calibrate); }},
+        {validate_cmd, [&] { return syncopt::apps::run_validate(common, validate_manifest); }},
+        {maps_cmd, [&] { return syncopt::apps::run_maps(common, maps_gear); }},
+        {dragmap_cmd, [&] { return syncopt::apps::run_dragmap(common, dragmap_gear, as_list(oil_temps_c_text, kOilTemps), speed_count); }},
+    };
+    for (const auto& [command, run] : subcommands)
+      if (*command) return run();
     // No subcommand: still validate what was given, so a bad --set is named, then ask for one.
     if (!common.sets.empty() || !common.case_path.empty()) (void)syncopt::apps::load_cases(common);
     std::cerr << app.help() << "\nsyncopt: error: a subcommand is required\n";
