@@ -302,11 +302,17 @@ nlohmann::json study_summary_json(const study::Sampler& sampler, const study::St
 
 nlohmann::json maps_json(const commands::MapsResult& r) {
   const model::Case& c = *r.gear;
+  // The two angles the maps span, named and converted by the design-variable table.
+  model::Case own = c; // the table reads through a non-const accessor
+  nlohmann::json design = {{"cone_friction", c.cone.friction_dynamic}, {"cone_count", c.cone.count},
+                           {"chamfer_friction", c.chamfer.friction}, {"radius_ratio", r.radius_ratio},
+                           {"pi_c", r.pi_cone}, {"pi_i", r.pi_index}};
+  for (const model::DesignVariable v : {model::DesignVariable::ConeAngle, model::DesignVariable::ChamferAngle}) {
+    const model::DesignVariableInfo& info = model::info_of(v);
+    design[std::string(info.name)] = info.si(own) / info.si_per_unit;
+  }
   return {{"gear", c.gear.number},
-          {"design", {{"cone_angle_deg", c.cone.angle_rad * 180 / model::kPi}, {"cone_friction", c.cone.friction_dynamic},
-                      {"cone_count", c.cone.count}, {"chamfer_angle_deg", c.chamfer.angle_rad * 180 / model::kPi},
-                      {"chamfer_friction", c.chamfer.friction}, {"radius_ratio", r.radius_ratio},
-                      {"pi_c", r.pi_cone}, {"pi_i", r.pi_index}}},
+          {"design", design},
           {"pi_c_map", "cone angle 6-10 deg x cone friction 0.06-0.16 (pi_c.csv)"},
           {"pi_i_map", "chamfer angle 55-75 deg x chamfer friction 0-0.1 at the design's R_I / R_C (pi_i.csv)"},
           {"case", r.source}};
