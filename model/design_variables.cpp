@@ -4,7 +4,7 @@
 
 namespace syncopt::model {
 namespace {
-constexpr double kPerDeg = kPi / 180.0;
+constexpr double kPerDeg = kRadPerDeg;
 constexpr double kRadiusPerDiameterMm = 0.5e-3;
 constexpr bool kOpen = true, kClosed = false;
 } // namespace

@@ -20,7 +20,7 @@ DctShiftDrag::DctShiftDrag(const Transmission& t, const Oil& oil, const DragComp
   if (given(idle)) equilibrium_slip_ = kinematics_.slip_of(t, idle);
   if (!given(idle)) {
     // The bisection's bracket [0, 2 w_e]: the shaft drag has one sign at both ends.
-    const double hi = 2.0 * kinematics_.engine_rad_s, to_rpm = 60.0 / (2.0 * kPi);
+    const double hi = 2.0 * kinematics_.engine_rad_s, to_rpm = kRpmPerRadS;
     std::ostringstream why;
     why << "no idle equilibrium of the free input shaft: its drag torque is "
         << gear_drag(t, oil, on, kinematics_, 0.0, oil_temperature_k).total() << " N m at 0 rpm and "

@@ -19,6 +19,8 @@ namespace syncopt::model {
 inline constexpr double kPi = 3.14159265358979323846;
 /// rad/s in one rpm, and rpm in one rad/s: every conversion at the boundary uses these two.
 inline constexpr double kRadSPerRpm = 2.0 * kPi / 60.0, kRpmPerRadS = 60.0 / (2.0 * kPi);
+/// rad in one degree, and degrees in one rad: an angle said in degrees at the boundary.
+inline constexpr double kRadPerDeg = kPi / 180.0, kDegPerRad = 180.0 / kPi;
 /// NaN in a result: a quantity the run did not reach (an input that may be absent is a std::optional).
 inline constexpr double kNotGiven = std::numeric_limits<double>::quiet_NaN();
 inline bool given(double v) { return !std::isnan(v); }

@@ -9,7 +9,7 @@
 
 namespace syncopt::report {
 namespace {
-constexpr double kDeg = model::kPi / 180.0;
+constexpr double kDeg = model::kRadPerDeg;
 }
 
 std::string pi_cone_csv(int cone_count) {

@@ -151,7 +151,7 @@ std::string engagement_title(const model::Case& c, const model::EngagementResult
   const int from = c.operating.previous_gear, to = c.gear.number;
   std::string title = "Gear " + std::to_string(to) + ", " + std::to_string(from) + "-" + std::to_string(to) +
                       (from > to ? " downshift" : " upshift") + ", engine " +
-                      fixed(c.operating.engine_speed_rad_s * 30 / model::kPi, 0) + " rpm, oil " +
+                      fixed(c.operating.engine_speed_rad_s * model::kRpmPerRadS, 0) + " rpm, oil " +
                       fixed(c.oil.temperature_k - 273.15, 0) + " degC";
   // What the run did not reach is left out, not printed as "-" or "not_reached".
   if (r.alignment_rad) title += ", alignment psi_0 = " + fixed(*r.alignment_rad * 1e3, 2) + " mrad";
@@ -255,8 +255,8 @@ std::vector<Figure> engagement_figures(const model::Case& c, const model::Engage
   const std::string t = "'trace.csv' using ($1*1e3):";
   const std::vector<Panel> panels = {
       {"sleeve position [mm]", t + "($2*1e3) every ::1 with lines lw 2 lc rgb '#1f77b4' title 'x sleeve'"},
-      speeds ? Panel{"speed [rpm]", t + "($7*9.549296586) every ::1 with lines lw 2 lc rgb '#d62728' title 'target gear', " + t +
-                                        "(($7-$6)*9.549296586) every ::1 with lines lw 2 lc rgb '#2ca02c' title 'sleeve (output shaft)'"}
+      speeds ? Panel{"speed [rpm]", t + "($7*" + fixed(model::kRpmPerRadS, 9) + ") every ::1 with lines lw 2 lc rgb '#d62728' title 'target gear', " + t +
+                                        "(($7-$6)*" + fixed(model::kRpmPerRadS, 9) + ") every ::1 with lines lw 2 lc rgb '#2ca02c' title 'sleeve (output shaft)'"}
              : Panel{"slip [rad/s]", t + "6 every ::1 with lines lw 2 lc rgb '#d62728' title 'slip dw'"},
       {"pressure [MPa]", t + "($4*1e-6) every ::1 with lines lw 2 lc rgb '#1f77b4' title 'P1 (apply)', " + t +
                              "($5*1e-6) every ::1 with lines lw 2 lc rgb '#ff7f0e' title 'P2 (vented)', " + fixed(p_in_mpa, 6) +

@@ -291,8 +291,8 @@ Coverage coverage_of(const ReportInputs& in) {
       ++c.points;
       if (!p.valid) ++c.invalid;
       temps.insert(std::lround((p.oil_temperature_k - model::kCelsiusToKelvin) * 10));
-      c.min_rpm = std::min(c.min_rpm, p.engine_rad_s * 30 / model::kPi);
-      c.max_rpm = std::max(c.max_rpm, p.engine_rad_s * 30 / model::kPi);
+      c.min_rpm = std::min(c.min_rpm, p.engine_rad_s * model::kRpmPerRadS);
+      c.max_rpm = std::max(c.max_rpm, p.engine_rad_s * model::kRpmPerRadS);
     }
   for (long t : temps) c.temps_c.push_back(t / 10.0);
   c.cold_checked = !c.temps_c.empty() && c.temps_c.front() <= kColdOilC;
@@ -513,8 +513,8 @@ GearReport gear_report(const ReportInputs& in) {
     gear.css = "gear";
     gear.title = {plain("Gear " + std::to_string(c.gear.number) + (a.feasible ? "" : " \u2717 infeasible"))};
     std::ostringstream design;
-    design << "Design: cone " << rounded(c.cone.angle_rad * 180 / model::kPi) << " deg, mean diameter " << rounded(2e3 * c.cone.mean_radius_m)
-           << " mm, " << c.cone.count << " cone(s); chamfer " << rounded(c.chamfer.angle_rad * 180 / model::kPi) << " deg, pitch diameter "
+    design << "Design: cone " << rounded(c.cone.angle_rad * model::kDegPerRad) << " deg, mean diameter " << rounded(2e3 * c.cone.mean_radius_m)
+           << " mm, " << c.cone.count << " cone(s); chamfer " << rounded(c.chamfer.angle_rad * model::kDegPerRad) << " deg, pitch diameter "
            << rounded(2e3 * c.chamfer.pitch_radius_m) << " mm. Simulated: " << shift.what << " at " << fixed(shift.engine_speed_rpm, 0)
            << " rpm, " << fixed(shift.oil_temp_c, 0) << " degC: " << model::name_of(shift.result.outcome)
            << (shift.result.total_time_s ? " in " + fixed(*shift.result.total_time_s * 1e3, 1) + " ms" : "") << ".";
