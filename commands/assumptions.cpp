@@ -4,6 +4,7 @@
 
 #include "cases/assumptions.hpp"
 #include "commands/gears.hpp"
+#include "commands/option_rules.hpp"
 #include "common/text.hpp"
 #include "design/gear_optimum.hpp"
 
@@ -18,8 +19,7 @@ std::optional<OptionsError> AssumptionsOptions::problem() const {
     if (!std::isfinite(r.low) || !std::isfinite(r.high))
       return OptionsError("ranges", "range " + std::to_string(i + 1) + " (" + r.key + "): give two finite numbers in the key's file unit");
   }
-  if (alignments < 1 || alignments > design::kMaxAlignments)
-    return OptionsError("alignments", std::to_string(alignments) + " is outside [1, " + std::to_string(design::kMaxAlignments) + "]");
+  if (auto p = alignments_problem(alignments)) return p;
   return std::nullopt;
 }
 

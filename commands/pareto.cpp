@@ -4,6 +4,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "commands/option_rules.hpp"
 #include "common/enum_names.hpp"
 #include "design/gear_optimum.hpp"
 
@@ -11,11 +12,8 @@ namespace syncopt::commands {
 
 std::optional<OptionsError> ParetoOptions::problem() const {
   if (points < 2 || points > 50) return OptionsError("points", std::to_string(points) + " is outside [2, 50]");
-  if (alignments < 1 || alignments > design::kMaxAlignments)
-    return OptionsError("alignments", std::to_string(alignments) + " is outside [1, " + std::to_string(design::kMaxAlignments) + "]");
-  if (max_evaluations < design::kMinEvaluations || max_evaluations > design::kMaxEvaluations)
-    return OptionsError("max_evaluations", std::to_string(max_evaluations) + " is outside [" + std::to_string(design::kMinEvaluations) + ", " +
-                                               std::to_string(design::kMaxEvaluations) + "]");
+  if (auto p = alignments_problem(alignments)) return p;
+  if (auto p = evaluations_problem(max_evaluations)) return p;
   return std::nullopt;
 }
 

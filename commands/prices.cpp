@@ -1,6 +1,7 @@
 #include "commands/prices.hpp"
 
 #include "commands/gears.hpp"
+#include "commands/option_rules.hpp"
 #include "design/gear_optimum.hpp"
 #include "parallel/work_pool.hpp"
 
@@ -8,11 +9,8 @@ namespace syncopt::commands {
 
 std::optional<OptionsError> PricesOptions::problem() const {
   if (objective == design::Objective::Worst) return OptionsError("objective", "worst is not priced; accepted: design, mean");
-  if (alignments < 1 || alignments > design::kMaxAlignments)
-    return OptionsError("alignments", std::to_string(alignments) + " is outside [1, " + std::to_string(design::kMaxAlignments) + "]");
-  if (max_evaluations < design::kMinEvaluations || max_evaluations > design::kMaxEvaluations)
-    return OptionsError("max_evaluations", std::to_string(max_evaluations) + " is outside [" + std::to_string(design::kMinEvaluations) + ", " +
-                                               std::to_string(design::kMaxEvaluations) + "]");
+  if (auto p = alignments_problem(alignments)) return p;
+  if (auto p = evaluations_problem(max_evaluations)) return p;
   return std::nullopt;
 }
 

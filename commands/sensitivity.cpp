@@ -4,6 +4,7 @@
 #include <mutex>
 
 #include "commands/gears.hpp"
+#include "commands/option_rules.hpp"
 #include "common/text.hpp"
 #include "design/gear_optimum.hpp"
 #include "parallel/work_pool.hpp"
@@ -11,8 +12,7 @@
 namespace syncopt::commands {
 
 std::optional<OptionsError> SensitivityOptions::problem() const {
-  if (alignments < 1 || alignments > design::kMaxAlignments)
-    return OptionsError("alignments", std::to_string(alignments) + " is outside [1, " + std::to_string(design::kMaxAlignments) + "]");
+  if (auto p = alignments_problem(alignments)) return p;
   if (!(relative_step >= 1e-6 && relative_step <= 0.05))
     return OptionsError("relative_step", common::shortest_number(relative_step) + " is outside [1e-06, 0.05]");
   return std::nullopt;

@@ -176,16 +176,20 @@ void run_interruptibly(std::size_t n, int workers, const std::function<void(std:
 }
 
 // A command of commands/ from Python: its options checked first (a ValueError in the library's
-// words), then run on its own pool with a token that Ctrl-C cancels.
+// words), then run on its own pool with a token that Ctrl-C cancels; `progress(done, total)`, if
+// given, follows the command's count of `total` items.
 template <class Options, class Command>
-auto run_command(const Options& options, int threads, Command&& command) {
+auto run_command(const Options& options, int threads, Command&& command, const py::object& progress = py::none(), std::size_t total = 0) {
   if (const std::optional<commands::OptionsError> p = options.problem()) throw py::value_error(p->what());
   parallel::CancelToken token;
+  ProgressCount count;
+  count.total = total;
   commands::RunControl run;
   run.threads = worker_threads(threads);
   run.cancel = &token;
+  run.progress = [&count](std::size_t done, std::size_t, const std::string&) { count.done = done; };
   decltype(command(run)) result;
-  run_interruptibly(1, 1, [&](std::size_t) { result = command(run); }, &token);
+  run_interruptibly(1, 1, [&](std::size_t) { result = command(run); }, &token, progress, &count);
   return result;
 }
 
@@ -388,22 +392,13 @@ py::list simulate_batch(const py::object& case_or_path, const py::dict& base_ove
   commands::BatchOptions o;
   if (gear) o.gear = gear;
   o.variants = std::move(sets);
-  if (const std::optional<commands::OptionsError> p = o.problem()) throw py::value_error(p->what());
-  parallel::CancelToken token;
-  ProgressCount count;
-  count.total = o.variants.size();
-  commands::RunControl run;
-  run.threads = worker_threads(threads);
-  run.cancel = &token;
-  run.progress = [&](std::size_t done, std::size_t, const std::string&) { count.done = done; };
-  std::vector<commands::BatchItem> items;
-  run_interruptibly(1, 1, [&](std::size_t) {
+  const std::vector<commands::BatchItem> items = run_command(o, threads, [&](const commands::RunControl& run) {
     try {
-      items = commands::simulate_batch(base.source, base.sets, o, run);
+      return commands::simulate_batch(base.source, base.sets, o, run);
     } catch (const commands::VariantError& e) {
       throw IndexedCaseError(e, e.index, "variants[" + std::to_string(e.index) + "]");
     }
-  }, &token, progress, &count);
+  }, progress, o.variants.size());
   py::list out;
   for (const commands::BatchItem& item : items) out.append(result_dict(item.set, item.set.gear(item.gear), item.result, false, false));
   return out;
@@ -419,23 +414,15 @@ py::object sweep(const py::object& case_or_path, const std::string& param, const
   if (values.size() <= cases::kMaxListElements)
     for (const py::handle& v : values) o.values.push_back(override_text(v));
   else o.values.resize(values.size());
-  if (const std::optional<commands::OptionsError> p = o.problem()) throw py::value_error(p->what());
+  if (const std::optional<commands::OptionsError> p = o.problem()) throw py::value_error(p->what()); // before the case is read
   const BatchBase base = batch_base(case_or_path, base_overrides);
-  parallel::CancelToken token;
-  ProgressCount count;
-  count.total = o.values.size();
-  commands::RunControl run;
-  run.threads = worker_threads(threads);
-  run.cancel = &token;
-  run.progress = [&](std::size_t done, std::size_t, const std::string&) { count.done = done; };
-  commands::SweepResult r;
-  run_interruptibly(1, 1, [&](std::size_t) {
+  const commands::SweepResult r = run_command(o, threads, [&](const commands::RunControl& run) {
     try {
-      r = commands::sweep(base.source, base.sets, o, run);
+      return commands::sweep(base.source, base.sets, o, run);
     } catch (const commands::VariantError& e) {
       throw IndexedCaseError(e, e.index, "values[" + std::to_string(e.index) + "]");
     }
-  }, &token, progress, &count);
+  }, progress, o.values.size());
   nlohmann::json list = nlohmann::json::array();
   for (const commands::SweepPoint& p : r.points) list.push_back(report::sweep_point_json(p.value, p.result));
   return to_python(report::with_provenance({{"case", r.source}, {"gear", r.gear}, {"param", r.param}, {"points", list}}, r.cases));
@@ -586,15 +573,8 @@ py::object run_study(const cases::CaseSet& set, const std::vector<std::string>& 
   const report::Provenance identity = report::provenance_of(set);
   const commands::PlannedStudy planned = commands::plan_study(set, o, {{"syncopt", identity.version}, {"case_sha256", identity.case_sha256}});
   const std::filesystem::path csv = checked_path(csv_path, "rows");
-  parallel::CancelToken token;
-  commands::RunControl run;
-  run.threads = worker_threads(threads);
-  run.cancel = &token;
-  ProgressCount count;
-  count.total = planned.sampler.samples();
-  run.progress = [&](std::size_t done, std::size_t, const std::string&) { count.done = done; };
-  commands::StudyResult r;
-  run_interruptibly(1, 1, [&](std::size_t) { r = commands::run_study(planned, csv, false, run); }, &token, progress, &count);
+  const commands::StudyResult r = run_command(o, threads, [&](const commands::RunControl& run) { return commands::run_study(planned, csv, false, run); },
+                                              progress, planned.sampler.samples());
   nlohmann::json j = report::with_provenance(report::study_summary_json(planned.sampler, r.summary), set);
   j["case"] = set.source;
   j["csv"] = csv.string();
