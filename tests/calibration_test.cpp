@@ -20,6 +20,7 @@
 #include "calibration/synthetic_trace.hpp"
 #include "cases/case_loader.hpp"
 #include "common/text.hpp"
+#include "tests/support/child_process.hpp"
 #include "tests/support/run_cli.hpp"
 
 namespace syncopt {
@@ -476,16 +477,10 @@ TEST(Calibration, CtrlCDuringAFitSaysTheBestPointSoFarAndWritesNothing) {
   for (int i = 0; i < 10; ++i) manifest += "[[trace]]\nfile = '" + (kExampleDir / "example_trace.csv").string() + "'\ntime_offset_ms = 5.0\n";
   test::write_text(dir / "manifest.toml", manifest);
   const fs::path err = dir / "err.txt", out = dir / "out";
-  const pid_t child = ::fork();
-  if (child == 0) {
-    for (int s : {SIGINT, SIGTERM, SIGHUP}) ::signal(s, SIG_DFL);
-    std::freopen(err.c_str(), "w", stderr);
-    std::freopen("/dev/null", "w", stdout);
-    const std::string m = (dir / "manifest.toml").string();
-    ::execl(SYNCOPT_EXE, "syncopt", "calibrate", "--traces", m.c_str(), "--fit", "cone.friction_dynamic", "--fit",
-            "actuator.apply_orifice_diameter_mm", "--threads", "1", "--out", out.c_str(), static_cast<char*>(nullptr));
-    std::_Exit(127);
-  }
+  test::ChildRun run{{"calibrate", "--traces", (dir / "manifest.toml").string(), "--fit", "cone.friction_dynamic", "--fit",
+                      "actuator.apply_orifice_diameter_mm", "--threads", "1", "--out", out.string()}};
+  run.stderr_file = err;
+  const pid_t child = test::start_syncopt(run);
   // Once the first iteration is reported (the progress line), not after a guessed time.
   for (int i = 0; i < 3000 && test::read_text(err).find("iterations (at most)") == std::string::npos; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));

@@ -15,6 +15,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "tests/support/child_process.hpp"
 #include "tests/support/run_cli.hpp"
 
 namespace syncopt::test {
@@ -387,21 +388,12 @@ TEST(HostileOutput, AFailedWriteKeepsThePreviousSet) {
   const fs::path out = dir / "out";
   ASSERT_EQ(run_cli("simulate --out '" + out.string() + "'", dir).exit_code, 0);
   const std::string before = read_text(out / "summary.json");
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const struct rlimit limit{20000, 20000}; // bytes: trace.csv needs some 150 kB
-    ::setrlimit(RLIMIT_FSIZE, &limit);
-    ::signal(SIGXFSZ, SIG_IGN); // the write fails with EFBIG instead of killing the process
-    std::freopen("/dev/null", "w", stdout);
-    std::freopen((dir / "err.txt").c_str(), "w", stderr);
-    const std::string set = "--set=chamfer.angle_deg=70";
-    ::execl(SYNCOPT_EXE, SYNCOPT_EXE, "simulate", set.c_str(), "--out", out.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  int status = 0;
-  ::waitpid(pid, &status, 0);
+  ChildRun run{{"simulate", "--set=chamfer.angle_deg=70", "--out", out.string()}};
+  run.stderr_file = dir / "err.txt";
+  run.file_size_limit_bytes = 20000; // trace.csv needs some 150 kB
+  const int code = wait_exit(start_syncopt(run));
   const std::string err = read_text(dir / "err.txt");
-  EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 2) << err;
+  EXPECT_EQ(code, 2) << err;
   EXPECT_NE(err.find("nothing was written"), std::string::npos) << err;
   EXPECT_EQ(read_text(out / "summary.json"), before) << "the previous set must stay whole";
   for (const auto& entry : fs::directory_iterator(dir))
@@ -426,25 +418,14 @@ struct FakeGnuplot {
 // makes it: syncopt is plotting), returns the exit code.
 int interrupted_run(const std::vector<std::string>& args, const fs::path& bin, const fs::path& err, int signal, const fs::path& started) {
   fs::remove(started);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    for (int s : {SIGINT, SIGTERM, SIGHUP}) ::signal(s, SIG_DFL);
-    const std::string path = bin.string() + ":" + (std::getenv("PATH") ? std::getenv("PATH") : "/usr/bin:/bin");
-    ::setenv("PATH", path.c_str(), 1);
-    ::setenv("TMPDIR", (err.parent_path() / "tmp").c_str(), 1); // its own: other tests plot meanwhile
-    std::freopen("/dev/null", "w", stdout);
-    std::freopen(err.c_str(), "w", stderr);
-    std::vector<char*> argv{const_cast<char*>(SYNCOPT_EXE)};
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(SYNCOPT_EXE, argv.data());
-    ::_exit(127);
-  }
+  ChildRun run{args};
+  run.stderr_file = err;
+  run.environment = {{"PATH", bin.string() + ":" + (std::getenv("PATH") ? std::getenv("PATH") : "/usr/bin:/bin")},
+                     {"TMPDIR", (err.parent_path() / "tmp").string()}}; // its own: other tests plot meanwhile
+  const pid_t pid = start_syncopt(run);
   for (int i = 0; i < 2000 && !fs::exists(started); ++i) ::usleep(10000); // at most 20 s
   ::kill(pid, signal);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return wait_exit(pid);
 }
 
 TEST(HostileInterrupt, SignalDuringPlottingExitsWithNothingWritten) {

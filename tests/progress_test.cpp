@@ -22,6 +22,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/child_process.hpp"
 #include "tests/support/run_cli.hpp"
 
 namespace fs = std::filesystem;
@@ -66,23 +67,9 @@ std::pair<std::string, int> run_on_terminal(std::vector<std::string> args, const
   return {seen, WIFEXITED(status) ? WEXITSTATUS(status) : -1};
 }
 
-// Starts syncopt with stderr into `stderr_file` and stdout into `stdout_file`, the signals at
-// their defaults (whoever runs the tests may ignore SIGINT).
+// Starts syncopt with stderr into `stderr_file` and stdout into `stdout_file`.
 pid_t start(std::vector<std::string> args, const fs::path& stdout_file, const fs::path& stderr_file) {
-  std::vector<std::string> words = {"syncopt"};
-  words.insert(words.end(), args.begin(), args.end());
-  const pid_t child = ::fork();
-  if (child == 0) {
-    for (int s : {SIGINT, SIGTERM, SIGHUP}) ::signal(s, SIG_DFL);
-    const int out = ::open(stdout_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int err = ::open(stderr_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(out, STDOUT_FILENO);
-    ::dup2(err, STDERR_FILENO);
-    std::vector<char*> argv = argv_of(words);
-    ::execv(SYNCOPT_EXE, argv.data());
-    std::_Exit(127);
-  }
-  return child;
+  return start_syncopt(ChildRun(std::move(args), stdout_file, stderr_file));
 }
 
 // Waits (at most 60 s) until `file` holds `marker`: an event of the run, not a guessed time.
@@ -94,11 +81,6 @@ bool wait_for(const fs::path& file, const std::string& marker) {
   return false;
 }
 
-int wait_exit(pid_t child) {
-  int status = 0;
-  ::waitpid(child, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 std::size_t count_of(const std::string& text, const std::string& what) {
   std::size_t n = 0;

@@ -28,6 +28,7 @@
 #include "model/engagement.hpp"
 #include "model/envelope_weights.hpp"
 #include "study/runner.hpp"
+#include "tests/support/child_process.hpp"
 #include "tests/support/run_cli.hpp"
 
 namespace syncopt::test {
@@ -343,15 +344,9 @@ TEST(Issue20Study, AHugeStandardDeviationIsRefused) {
 TEST(Issue20Study, InterruptionSaysTheRowsAreKept) {
   const fs::path dir = scratch_dir("study_interrupt");
   const fs::path out = dir / "s";
-  const pid_t child = ::fork();
-  if (child == 0) {
-    const std::string err = (dir / "err.txt").string();
-    std::freopen(err.c_str(), "w", stderr);
-    std::freopen("/dev/null", "w", stdout);
-    ::execl(SYNCOPT_EXE, "syncopt", "study", "--vary", "cone.angle_deg=normal:0.1", "--samples", "200000", "--threads", "1", "--out",
-            out.c_str(), static_cast<char*>(nullptr));
-    std::_Exit(127);
-  }
+  ChildRun run{{"study", "--vary", "cone.angle_deg=normal:0.1", "--samples", "200000", "--threads", "1", "--out", out.string()}};
+  run.stderr_file = dir / "err.txt";
+  const pid_t child = start_syncopt(run);
   // Once a row is written (the file has a second line), not after a guessed time.
   auto has_a_row = [&] {
     const std::string text = read_text(out / "study.csv");
@@ -376,15 +371,9 @@ TEST(Issue20Study, InterruptionLeavesNoOpenMpiSessionFiles) {
   const fs::path dir = scratch_dir("study_mpi_files");
   const fs::path tmp = dir / "tmp", out = dir / "s";
   fs::create_directories(tmp);
-  const pid_t child = ::fork();
-  if (child == 0) {
-    ::setenv("TMPDIR", tmp.c_str(), 1);
-    std::freopen("/dev/null", "w", stderr);
-    std::freopen("/dev/null", "w", stdout);
-    ::execl(SYNCOPT_EXE, "syncopt", "study", "--vary", "cone.angle_deg=normal:0.1", "--samples", "200000", "--threads", "1", "--out",
-            out.c_str(), static_cast<char*>(nullptr));
-    std::_Exit(127);
-  }
+  ChildRun run{{"study", "--vary", "cone.angle_deg=normal:0.1", "--samples", "200000", "--threads", "1", "--out", out.string()}};
+  run.environment = {{"TMPDIR", tmp.string()}};
+  const pid_t child = start_syncopt(run);
   for (int i = 0; i < 100 && !fs::exists(out / "study.csv"); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   ASSERT_FALSE(fs::is_empty(tmp)) << "Open MPI's session directory, while the study runs";
   ::kill(child, SIGTERM);
