@@ -22,7 +22,7 @@ namespace {
 
 std::string dct6() { return "--case '" + test::bundled_case("dct6.toml").string() + "' "; }
 
-TEST(Issue22Plausibility, AConeDiameterInMetresIsAcceptedWithAWarningNamingTheSlip) {
+TEST(UnitPlausibility, AConeDiameterInMetresIsAcceptedWithAWarningNamingTheSlip) {
   const auto dir = test::scratch_dir("plausible_metres");
   const test::CliResult r = test::run_cli(dct6() + "--json check --gear 4 --set gears.4.cone.mean_diameter_mm=0.095", dir);
   ASSERT_LE(r.exit_code, 1) << r.err; // accepted: a verdict, not exit 2
@@ -35,7 +35,7 @@ TEST(Issue22Plausibility, AConeDiameterInMetresIsAcceptedWithAWarningNamingTheSl
   EXPECT_EQ(j.at("warnings")[0].at("key"), "gears.4.cone.mean_diameter_mm");
 }
 
-TEST(Issue22Plausibility, RadiansTypedAsDegreesAndAPlausibleValueSaysNothing) {
+TEST(UnitPlausibility, RadiansTypedAsDegreesAndAPlausibleValueSaysNothing) {
   cases::CaseSet set = cases::load_case_file(test::bundled_case("dct6.toml"), {"cone.angle_deg=1.2"});
   EXPECT_TRUE(set.warnings.empty()) << "1.2 deg is above a tenth of the lower bound: unusual, but no warning";
   model::Case c = set.gear(4);
@@ -52,7 +52,7 @@ TEST(Issue22Plausibility, RadiansTypedAsDegreesAndAPlausibleValueSaysNothing) {
 }
 
 // A relation broken by a --set names the key that was set, not the other key of the relation.
-TEST(Issue22Plausibility, ABrokenRelationIsBlamedOnTheKeyTheUserSet) {
+TEST(UnitPlausibility, ABrokenRelationIsBlamedOnTheKeyTheUserSet) {
   try {
     cases::load_case_file(test::bundled_case("dct6.toml"), {"chamfer.pitch_diameter_mm=0.12"});
     FAIL() << "a pitch diameter of 0.12 mm was accepted";
@@ -73,7 +73,7 @@ TEST(Issue22Plausibility, ABrokenRelationIsBlamedOnTheKeyTheUserSet) {
 
 // check --compare: each side's margins are check's own for that file; the difference and the keys
 // that differ follow.
-TEST(Issue22Compare, TwoVariantsSideBySideAgreeWithCheckOfEach) {
+TEST(CheckCompare, TwoVariantsSideBySideAgreeWithCheckOfEach) {
   const auto dir = test::scratch_dir("compare");
   std::string b = test::read_text(test::bundled_case("dct6.toml"));
   const std::size_t at = b.find("\nangle_deg = 7.0");
@@ -123,7 +123,7 @@ TEST(Issue22Compare, TwoVariantsSideBySideAgreeWithCheckOfEach) {
 // (gear 1 of dct6 fails block-out and indexing, the chamfer's k R_I; the radius-ratio bound makes
 // the cone diameter move with the pitch diameter): no feasible grid point is nearer than the fix
 // by more than a grid cell's diagonal.
-TEST(Issue22SmallestFix, NoFeasibleGridPointIsNearerThanTheFix) {
+TEST(SmallestFix, NoFeasibleGridPointIsNearerThanTheFix) {
   const model::Case c = cases::load_case_file(test::bundled_case("dct6.toml")).gear(1);
   optim::SolverOptions options;
   options.max_evaluations = 300;
@@ -165,7 +165,7 @@ TEST(Issue22SmallestFix, NoFeasibleGridPointIsNearerThanTheFix) {
 }
 
 // check's fixes are ready to apply: the first fix's --set line makes the gear feasible.
-TEST(Issue22SmallestFix, CheckPrintsAFixThatRestoresTheGearWhenApplied) {
+TEST(SmallestFix, CheckPrintsAFixThatRestoresTheGearWhenApplied) {
   const auto dir = test::scratch_dir("fix_applied");
   const test::CliResult r = test::run_cli(dct6() + "--json check --gear 1", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -191,7 +191,7 @@ TEST(Issue22SmallestFix, CheckPrintsAFixThatRestoresTheGearWhenApplied) {
 
 // The report's verdict banner offers the fix that check prints (one fix everywhere), with its
 // --set line, and no longer the enumeration of kinds.
-TEST(Issue22SmallestFix, TheReportBannerNamesTheFixCheckPrints) {
+TEST(SmallestFix, TheReportBannerNamesTheFixCheckPrints) {
   const auto dir = test::scratch_dir("fix_banner");
   const test::CliResult r = test::run_cli(dct6() + "--json check --gear 1 --out '" + (dir / "r").string() + "'", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -211,7 +211,7 @@ TEST(Issue22SmallestFix, TheReportBannerNamesTheFixCheckPrints) {
 // Issue 36 item 9: a design that fails only by its alignment band (every margin positive, 1.05 %
 // of the pitch failing against the 1 % allowed) gives the nearest search from the case's design
 // nothing to follow; check said "none found" while prices found a feasible optimum (178.22 ms).
-TEST(Issue36SmallestFix, AGearFailingOnlyByItsAlignmentBandGetsAFixFromAnotherStart) {
+TEST(SmallestFixSearch, AGearFailingOnlyByItsAlignmentBandGetsAFixFromAnotherStart) {
   const std::vector<std::string> sets = {"gears.3.cone.angle_deg=6.99", "gears.3.cone.mean_diameter_mm=77.2",
                                          "gears.3.chamfer.angle_deg=70.60", "gears.3.chamfer.pitch_diameter_mm=87.5"};
   const model::Case c = cases::load_case_file(test::bundled_case("dct6.toml"), sets).gear(3);
@@ -233,7 +233,7 @@ TEST(Issue36SmallestFix, AGearFailingOnlyByItsAlignmentBandGetsAFixFromAnotherSt
 // Issue 36 item 15: one design is one fix. dct6 gear 4 with a 5 deg cone: the search over all
 // variables moves only the cone angle, as the cone angle's own search does; it was printed twice
 // ("all variables" and "cone_angle_deg alone") with the same --set line.
-TEST(Issue36SmallestFix, OneDesignIsListedOnce) {
+TEST(SmallestFixSearch, OneDesignIsListedOnce) {
   const model::Case c = cases::load_case_file(test::bundled_case("dct6.toml"), {"gears.4.cone.angle_deg=5"}).gear(4);
   const std::vector<design::DesignFix> fixes = design::check_fixes(c, {});
   ASSERT_FALSE(fixes.empty());
@@ -245,7 +245,7 @@ TEST(Issue36SmallestFix, OneDesignIsListedOnce) {
 
 // "No design within the bounds restores it" only where it is proven: dct6 gear 4 at -20 degC,
 // whose cold drag exceeds T_C,max even at the most favourable corner of the bounds.
-TEST(Issue36SmallestFix, NoFixIsSaidProvenOnlyWhereTheClosedFormsProveIt) {
+TEST(SmallestFixSearch, NoFixIsSaidProvenOnlyWhereTheClosedFormsProveIt) {
   const model::Case c =
       constraints::over_drag_map_temperatures(cases::load_case_file(test::bundled_case("dct6.toml")).gear(4), {-20 + model::kCelsiusToKelvin});
   const constraints::GearAssessment a = constraints::assess_gear(c);

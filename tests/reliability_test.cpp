@@ -49,7 +49,7 @@ double mean_objective(const model::Case& c) {
 
 // 1. Weights that zero every point are refused with the key; weights that would underflow as a
 // product are normalised per axis, so scaling any axis changes nothing.
-TEST(Issue20EnvelopeWeights, AProductOfZeroIsRefusedNamingTheAxis) {
+TEST(EnvelopeWeights, AProductOfZeroIsRefusedNamingTheAxis) {
   const fs::path dir = scratch_dir("weights_zero");
   for (const auto& [gear, set, key] : {std::tuple{1, "envelope.upshift_weight=1", "envelope.upshift_weight"},
                                        std::tuple{6, "envelope.upshift_weight=0", "envelope.upshift_weight"},
@@ -62,7 +62,7 @@ TEST(Issue20EnvelopeWeights, AProductOfZeroIsRefusedNamingTheAxis) {
   fs::remove_all(dir);
 }
 
-TEST(Issue20EnvelopeWeights, ScalingAnAxisLeavesWeightsAndMeanUnchanged) {
+TEST(EnvelopeWeights, ScalingAnAxisLeavesWeightsAndMeanUnchanged) {
   const model::Case plain = dct6_gear(4);
   const model::Case tiny = dct6_gear(4, {"envelope.speed_weights=[5e-201, 3.5e-201, 1.5e-201]",
                                          "envelope.temp_weights=[6e-201, 3e-201, 1e-201]"});
@@ -80,7 +80,7 @@ TEST(Issue20EnvelopeWeights, ScalingAnAxisLeavesWeightsAndMeanUnchanged) {
   EXPECT_NEAR(mean_objective(tiny), mean, 1e-12 * mean);
 }
 
-TEST(Issue20EnvelopeWeights, PermutedOrDuplicatedPointsLeaveTheMeanUnchanged) {
+TEST(EnvelopeWeights, PermutedOrDuplicatedPointsLeaveTheMeanUnchanged) {
   const double mean = mean_objective(dct6_gear(4));
   // The speeds in another order, with their weights.
   const model::Case permuted = dct6_gear(4, {"envelope.engine_speeds_rpm=[5000.0, 1500.0, 3000.0]", "envelope.speed_weights=[0.15, 0.5, 0.35]"});
@@ -93,7 +93,7 @@ TEST(Issue20EnvelopeWeights, PermutedOrDuplicatedPointsLeaveTheMeanUnchanged) {
 
 // The same case written three ways engages bit for bit alike: inherited from its base or
 // written out whole, a number written 95 or 9.5e1, the sleeve force left to P_IN A_S or given.
-TEST(Issue20Equivalence, TheSameCaseWrittenDifferentlyGivesTheSameBits) {
+TEST(CaseEquivalence, TheSameCaseWrittenDifferentlyGivesTheSameBits) {
   auto run = [](const model::Case& c) {
     const auto drag = model::make_shift_drag(c);
     return model::EngagementSimulator(c, *drag).simulate();
@@ -119,7 +119,7 @@ TEST(Issue20Equivalence, TheSameCaseWrittenDifferentlyGivesTheSameBits) {
 }
 
 // Blocks of any size, taken by any number of threads, write the same file.
-TEST(Issue20Study, BlockSizeAndThreadsLeaveTheFileUnchanged) {
+TEST(StudyRows, BlockSizeAndThreadsLeaveTheFileUnchanged) {
   const model::Case nominal = cases::load_case_file(bundled_case("paper_4th_gear.toml")).gear(4);
   study::StudyPlan plan;
   plan.gear = 4;
@@ -143,7 +143,7 @@ TEST(Issue20Study, BlockSizeAndThreadsLeaveTheFileUnchanged) {
 
 // 5. The envelope grid has a cap, named with its product, checked when the case is read; a
 // problem of a shared key is said once for all the gears it applies to.
-TEST(Issue20EnvelopeWeights, AnOversizedEnvelopeIsRefusedWithItsProduct) {
+TEST(EnvelopeWeights, AnOversizedEnvelopeIsRefusedWithItsProduct) {
   std::string speeds = "envelope.engine_speeds_rpm=[";
   for (int i = 0; i < 500; ++i) speeds += (i ? ", " : "") + std::to_string(1000 + 8 * i);
   speeds += "]";
@@ -162,7 +162,7 @@ TEST(Issue20EnvelopeWeights, AnOversizedEnvelopeIsRefusedWithItsProduct) {
 }
 
 // 2. "No trade-off" is decided from the points, not from their count.
-TEST(Issue20Pareto, TradeOffIsDecidedFromThePoints) {
+TEST(ParetoTradeOff, TradeOffIsDecidedFromThePoints) {
   design::Front f;
   design::FrontPoint fast, small;
   fast.objective_s = 0.1086, fast.measure = 110;
@@ -177,7 +177,7 @@ TEST(Issue20Pareto, TradeOffIsDecidedFromThePoints) {
   EXPECT_FALSE(design::has_trade_off(f, 1e-3));
 }
 
-TEST(Issue20Pareto, TwoPointsOfARealTradeOffAreNotCalledNone) {
+TEST(ParetoTradeOff, TwoPointsOfARealTradeOffAreNotCalledNone) {
   const fs::path dir = scratch_dir("pareto_two");
   const CliResult r = run_cli("pareto " + kDct6 + "--gear 4 --versus cone_diameter --points 2", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -188,7 +188,7 @@ TEST(Issue20Pareto, TwoPointsOfARealTradeOffAreNotCalledNone) {
 // 3. Resume reads the study's fingerprint first, then checks every row before running anything.
 const std::string kSmallStudy = "study " + kDct6 + "--gear 4 --vary cone.angle_deg=normal:0.1 --samples 40 --threads 2 ";
 
-TEST(Issue20StudyResume, AnotherStudyOrAnEditedRowIsRefusedBeforeAnyRun) {
+TEST(StudyResume, AnotherStudyOrAnEditedRowIsRefusedBeforeAnyRun) {
   const fs::path dir = scratch_dir("resume_fingerprint");
   const std::string out = "--out '" + (dir / "s").string() + "' ";
   ASSERT_EQ(run_cli(kSmallStudy + out, dir).exit_code, 0);
@@ -257,7 +257,7 @@ TEST(Issue20StudyResume, AnotherStudyOrAnEditedRowIsRefusedBeforeAnyRun) {
 }
 
 // Resume equals an uninterrupted run for any cut point (whole rows or part of one).
-TEST(Issue20StudyResume, AnyCutPointResumesToTheUninterruptedFile) {
+TEST(StudyResume, AnyCutPointResumesToTheUninterruptedFile) {
   const fs::path dir = scratch_dir("resume_any_cut");
   ASSERT_EQ(run_cli(kSmallStudy + "--out '" + (dir / "whole").string() + "'", dir).exit_code, 0);
   const std::string full = read_text(dir / "whole" / "study.csv");
@@ -275,7 +275,7 @@ TEST(Issue20StudyResume, AnyCutPointResumesToTheUninterruptedFile) {
 }
 
 // --resume on something that is not a study's rows says what it is.
-TEST(Issue20StudyResume, AFifoOrADirectoryIsNamedAsSuch) {
+TEST(StudyResume, AFifoOrADirectoryIsNamedAsSuch) {
   const fs::path dir = scratch_dir("resume_fifo");
   fs::create_directories(dir / "d" / "study.csv");
   const CliResult d = run_cli(kSmallStudy + "--out '" + (dir / "d").string() + "' --resume", dir);
@@ -292,7 +292,7 @@ TEST(Issue20StudyResume, AFifoOrADirectoryIsNamedAsSuch) {
 #ifdef SYNCOPT_MPIEXEC
 // 4. Ranks given different studies end the job with exit 2; a TMPDIR Open MPI cannot use is
 // exit 2 in our words.
-TEST(Issue20StudyMpi, RanksOfAnotherStudyAreRefused) {
+TEST(StudyMpiFingerprint, RanksOfAnotherStudyAreRefused) {
   const fs::path dir = scratch_dir("mpi_mismatch");
   const std::string exe = std::string("'") + SYNCOPT_EXE + "' ";
   const std::string study = "study --vary cone.angle_deg=normal:0.1 --samples 50 --out '" + (dir / "s").string() + "' ";
@@ -331,7 +331,7 @@ TEST(Issue20StudyMpi, RanksOfAnotherStudyAreRefused) {
 #endif
 
 // 12. A standard deviation beyond the key's range is refused, not collapsed onto the mean.
-TEST(Issue20Study, AHugeStandardDeviationIsRefused) {
+TEST(StudyRows, AHugeStandardDeviationIsRefused) {
   const fs::path dir = scratch_dir("huge_sd");
   const CliResult r = run_cli("study --vary cone.angle_deg=normal:1e18 --samples 10 --out '" + (dir / "s").string() + "'", dir);
   EXPECT_EQ(r.exit_code, 2) << r.err;
@@ -341,7 +341,7 @@ TEST(Issue20Study, AHugeStandardDeviationIsRefused) {
 }
 
 // 11. Ctrl-C during a study says what was kept and how to go on.
-TEST(Issue20Study, InterruptionSaysTheRowsAreKept) {
+TEST(StudyRows, InterruptionSaysTheRowsAreKept) {
   const fs::path dir = scratch_dir("study_interrupt");
   const fs::path out = dir / "s";
   ChildRun run{{"study", "--vary", "cone.angle_deg=normal:0.1", "--samples", "200000", "--threads", "1", "--out", out.string()}};
@@ -367,7 +367,7 @@ TEST(Issue20Study, InterruptionSaysTheRowsAreKept) {
 
 #ifdef SYNCOPT_MPIEXEC
 // 4. An interrupted study (an MPI build, not under mpirun) leaves no Open MPI session files.
-TEST(Issue20Study, InterruptionLeavesNoOpenMpiSessionFiles) {
+TEST(StudyRows, InterruptionLeavesNoOpenMpiSessionFiles) {
   const fs::path dir = scratch_dir("study_mpi_files");
   const fs::path tmp = dir / "tmp", out = dir / "s";
   fs::create_directories(tmp);
@@ -386,7 +386,7 @@ TEST(Issue20Study, InterruptionLeavesNoOpenMpiSessionFiles) {
 #endif
 
 // 14. check simulates the design shift over the alignments, and a map without a valid point fails.
-TEST(Issue20Check, EveryAlignmentOfThePitchIsSimulatedAndReported) {
+TEST(CheckScope, EveryAlignmentOfThePitchIsSimulatedAndReported) {
   const fs::path dir = scratch_dir("check_alignments");
   const CliResult r = run_cli("check " + kDct6 + "--gear 6 --json", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -418,7 +418,7 @@ TEST(Issue20Check, EveryAlignmentOfThePitchIsSimulatedAndReported) {
   fs::remove_all(dir);
 }
 
-TEST(Issue20Check, AMapWithoutAValidPointFailsEveryMapConstraint) {
+TEST(CheckScope, AMapWithoutAValidPointFailsEveryMapConstraint) {
   const model::Case c = dct6_gear(4);
   std::vector<model::DragMapPoint> map(3);
   for (auto& p : map) p.valid = false, p.peak_opposing_nm = 1e9, p.end_opposing_nm = 1e9;
@@ -431,7 +431,7 @@ TEST(Issue20Check, AMapWithoutAValidPointFailsEveryMapConstraint) {
 }
 
 // 15. One verdict per optimum: the headline is the re-check's, each stage named apart.
-TEST(Issue20Optimise, TheHeadlineFollowsTheRecheck) {
+TEST(OptimiseHeadline, TheHeadlineFollowsTheRecheck) {
   const fs::path dir = scratch_dir("optimise_verdict");
   const CliResult r = run_cli("optimise " + kDct6 + "--gear 4 --solver nlopt --max-evaluations 30 --json", dir);
   ASSERT_LE(r.exit_code, 1) << r.err;
@@ -445,7 +445,7 @@ TEST(Issue20Optimise, TheHeadlineFollowsTheRecheck) {
 }
 
 // 8. A file a user put into a result directory is never deleted by the next run.
-TEST(Issue20Output, AForeignFileInAResultDirectoryIsRefused) {
+TEST(ResultDirectory, AForeignFileInAResultDirectoryIsRefused) {
   const fs::path dir = scratch_dir("foreign_file");
   const std::string out = "--out '" + (dir / "r").string() + "'";
   ASSERT_EQ(run_cli("dragmap --speeds 5 " + out, dir).exit_code, 0);
@@ -465,7 +465,7 @@ TEST(Issue20Output, AForeignFileInAResultDirectoryIsRefused) {
 
 // 13. Past a file size limit the write is an error (exit 2), not SIGXFSZ, and no plot
 // temporaries are left; those of a dead process are removed by the next run.
-TEST(Issue20Output, AFileSizeLimitIsAWriteError) {
+TEST(ResultDirectory, AFileSizeLimitIsAWriteError) {
   const fs::path dir = scratch_dir("ulimit_f");
   const fs::path tmp = dir / "tmp";
   fs::create_directories(tmp / "syncopt_plot_999999999_abcdef"); // no such process
@@ -480,7 +480,7 @@ TEST(Issue20Output, AFileSizeLimitIsAWriteError) {
 }
 
 // 7. A thread the system refuses is no abort: the work goes on with fewer.
-TEST(Issue20Threads, ARefusedThreadIsNoAbort) {
+TEST(ThreadRefusal, ARefusedThreadIsNoAbort) {
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "AddressSanitizer reserves terabytes of shadow memory: it cannot start under ulimit -v";
 #endif
