@@ -42,6 +42,7 @@
 #include "model/drag_torque.hpp"
 #include "model/engagement.hpp"
 #include "model/oil.hpp"
+#include "commands/assumptions.hpp"
 #include "commands/calibrate.hpp"
 #include "commands/check.hpp"
 #include "commands/compare.hpp"
@@ -57,6 +58,7 @@
 #include "commands/sweep.hpp"
 #include "report/check_report.hpp"
 #include "report/compare_report.hpp"
+#include "report/assumptions_report.hpp"
 #include "report/prices_report.hpp"
 #include "commands/whatif.hpp"
 #include "commands/window.hpp"
@@ -360,6 +362,7 @@ class IndexedCaseError : public cases::CaseError {
 struct BatchBase {
   cases::CaseSource source;
   std::vector<std::string> sets;
+  std::filesystem::path file; ///< the case file (its markings say which values are assumed)
 };
 BatchBase batch_base(const py::object& case_or_path, const py::dict& overrides) {
   BatchBase base;
@@ -372,7 +375,8 @@ BatchBase batch_base(const py::object& case_or_path, const py::dict& overrides) 
     file = checked_path(case_or_path, "case");
   }
   for (std::string& o : overrides_of(overrides)) base.sets.push_back(std::move(o));
-  base.source = cases::CaseSource::from_file(file.empty() ? module_default_case() : file);
+  base.file = file.empty() ? module_default_case() : file;
+  base.source = cases::CaseSource::from_file(base.file);
   return base;
 }
 
@@ -521,6 +525,28 @@ py::object prices(const cases::CaseSet& set, std::optional<int> gear, const std:
   o.max_evaluations = max_evaluations;
   const commands::PricesResult r = run_command(o, threads, [&](const commands::RunControl& run) { return commands::prices(set, o, run); });
   return to_python(report::with_provenance(report::prices_json(r), set));
+}
+
+// `assumptions --json`: commands::assumptions of a syncopt.Case (its file's markings), each given
+// range a (low, high) pair in the key's file unit.
+py::object assumptions(const py::object& case_obj, std::optional<int> gear, double range_pct, const py::dict& ranges, int alignments,
+                       int threads) {
+  commands::AssumptionsOptions o;
+  if (gear) o.gear = gear_number(gear);
+  o.range_pct = range_pct;
+  o.alignments = alignments;
+  for (const auto& [key, value] : ranges) {
+    const std::string name = py::str(key).cast<std::string>();
+    if (!py::isinstance<py::sequence>(value) || py::isinstance<py::str>(value) || py::len(value) != 2)
+      throw py::type_error("ranges['" + name + "'] must be a (low, high) pair in the key's file unit");
+    const py::sequence pair = py::reinterpret_borrow<py::sequence>(value);
+    o.ranges.push_back({name, py::float_(pair[0]).cast<double>(), py::float_(pair[1]).cast<double>()});
+  }
+  const BatchBase base = batch_base(case_obj, py::dict());
+  const commands::AssumptionsResult r = run_command(o, threads, [&](const commands::RunControl& run) {
+    return commands::assumptions(base.source, base.sets, base.file.string(), o, run);
+  });
+  return to_python(report::with_provenance(report::assumptions_json(r), base.source.resolve(base.sets)));
 }
 
 // `window --json`'s windows: each gear's zero-margin lines in the plane of two design variables.
@@ -768,6 +794,8 @@ PYBIND11_MODULE(_syncopt, m) {
         py::arg("search") = true, py::arg("threads") = 0, "The windows of `syncopt window --json`.");
   m.def("compare", &compare, py::arg("a"), py::arg("b"), py::arg("gear") = py::none(), py::arg("oil_temps_c") = std::vector<double>{},
         py::arg("threads") = 0, "Two cases side by side per gear: the object of `syncopt check --compare A B --json`.");
+  m.def("assumptions", &assumptions, py::arg("case"), py::arg("gear") = py::none(), py::arg("range_pct") = 20.0, py::arg("ranges") = py::dict(),
+        py::arg("alignments") = 8, py::arg("threads") = 0, "Which assumed values can change a verdict: the object of `syncopt assumptions --json`.");
   m.def("prices", &prices, py::arg("case"), py::arg("gear") = py::none(), py::arg("objective") = "design", py::arg("alignments") = 8,
         py::arg("max_evaluations") = 300, py::arg("threads") = 0, "What each limit costs at each gear's optimum: the object of `syncopt prices --json`.");
   m.def("drag_map", &drag_map, py::arg("case"), py::arg("gear") = py::none(), py::arg("oil_temps_c") = std::vector<double>{},

@@ -52,7 +52,7 @@ Examples
 """
 
 __all__ = [
-    "Case", "CaseError", "Engagement", "Result", "Study", "Sweep", "__version__", "calibrate", "check", "compare", "default_case_path",
+    "Case", "CaseError", "Engagement", "Result", "Study", "Sweep", "__version__", "assumptions", "calibrate", "check", "compare", "default_case_path",
     "drag_map", "load_case", "maps", "optimise", "pareto", "prices", "report", "sensitivity", "simulate", "simulate_batch", "study", "sweep", "validate", "whatif", "window",
 ]
 
@@ -853,6 +853,47 @@ def validate(traces: PathLike, case: Union[Case, PathLike, None] = None) -> Resu
     """
     path, overrides = _calibration_case(case)
     return Result(_core.validate(_path_text(traces, "manifest"), path, overrides))
+
+
+def assumptions(case: Case, gear: Optional[int] = None, range_pct: float = 20.0,
+                ranges: Optional[Mapping[str, Sequence[float]]] = None, alignments: int = 8, threads: int = 0) -> Result:
+    """Which of the case's assumed values can change a gear's verdict: ``syncopt assumptions --json``.
+
+    Parameters
+    ----------
+    case : Case
+        Its file's markings say which values are assumed.
+    gear : int, optional
+        None: every gear.
+    range_pct : float
+        +- of each assumed value where ``ranges`` gives none [%] (0.1-90).
+    ranges : mapping of str to (low, high), optional
+        A key's range in its file unit, e.g. ``{"cone.friction_static": (0.1, 0.13)}``.
+    alignments : int
+        Tooth alignments of the design shift in the linear screen (1-64).
+    threads : int
+        Workers (0: all cores).
+
+    Returns
+    -------
+    Result
+        case, relative_range, assumptions (ranked: key, value, low, high, changes_verdict, share,
+        gears), skipped, check_reruns.
+
+    Raises
+    ------
+    ValueError
+        A range outside the key's accepted range, a key not assumed, or a count out of range.
+
+    Examples
+    --------
+    >>> a = syncopt.assumptions(syncopt.load_case(), range_pct=10)
+    >>> a.relative_range, len(a.assumptions) > 20
+    (0.1, True)
+    """
+    _core_case(case)  # a Case, else TypeError: its file and overrides are what is screened
+    return Result(_core.assumptions(case, _gear(gear), float(range_pct), dict(ranges or {}), _whole("alignments", alignments, 0),
+                                    _threads(threads)))
 
 
 def prices(case: Case, gear: Optional[int] = None, objective: str = "design", alignments: int = 8, max_evaluations: int = 300,

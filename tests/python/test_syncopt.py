@@ -533,6 +533,18 @@ class PythonApi(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "oil_temps_c: .*outside"):
             syncopt.compare(case, b, oil_temps_c=[400])
 
+    def test_assumptions_equals_the_clis(self):
+        case = syncopt.load_case(overrides={"oil.temperature_c": 60})
+        got = syncopt.assumptions(case, range_pct=10, ranges={"actuator.supply_pressure_bar": (18, 21)}, threads=1).to_dict()
+        cli = cli_json("assumptions", "--set", "oil.temperature_c=60", "--range-pct", "10", "--range", "actuator.supply_pressure_bar=18:21",
+                       "--threads", "1")
+        for key in ("assumptions", "skipped", "check_reruns", "relative_range"):
+            self.assertEqual(got[key], cli[key], key)
+        with self.assertRaisesRegex(ValueError, "range_pct: 95 is outside"):
+            syncopt.assumptions(case, range_pct=95)
+        with self.assertRaises(TypeError):
+            syncopt.assumptions(case, ranges={"actuator.supply_pressure_bar": 18})
+
     def test_pareto_equals_the_clis(self):
         front = syncopt.pareto(syncopt.load_case(), "cone_diameter", points=3, max_evaluations=40, threads=2)
         cli = cli_json("pareto", "--versus", "cone_diameter", "--points", "3", "--max-evaluations", "40")
