@@ -148,7 +148,7 @@ int run_optimise(const CommonOptions& options, const OptimiseCliOptions& o) {
       for (const auto& g : results) {
         const design::PointResult& w = g.evaluation.worst();
         std::cout << "  gear " << g.gear << " " << optim::name_of(g.backend) << ": " << w.point.label() << ", " << std::setprecision(2)
-                  << w.time_s * 1e3 << " ms (" << g.evaluation.points.size() << " points, " << w.outcome << ")\n";
+                  << w.time_s * 1e3 << " ms (" << g.evaluation.points.size() << " points, " << model::name_of(w.outcome) << ")\n";
       }
     }
     // The baseline's verdict over the optimiser's scope: where it fails there, the condition and

@@ -295,7 +295,7 @@ TraceComparison compare_trace(const cases::CaseSource& source, const std::vector
   TraceComparison tc;
   tc.source = trace.source;
   tc.gear = c.gear.number;
-  tc.outcome = model::name_of(r.outcome);
+  tc.outcome = r.outcome;
   tc.time_offset_s = time_offset_s;
   tc.phase_tolerance_s = entry.phase_tolerance_s;
   tc.time_s.assign(trace.time_s.begin(), trace.time_s.begin() + static_cast<std::ptrdiff_t>(n));

@@ -51,7 +51,7 @@ struct PhaseEndComparison {
 struct TraceComparison {
   std::string source;
   int gear = 0;
-  std::string outcome;                ///< the simulated engagement's
+  model::Outcome outcome = model::Outcome::Engaged; ///< the simulated engagement's
   double time_offset_s = 0;
   bool time_offset_fitted = false;
   std::vector<ChannelComparison> channels;
@@ -62,7 +62,7 @@ struct TraceComparison {
   std::vector<std::vector<double>> measured, simulated;
   bool within_tolerance() const; ///< every tolerance the manifest states met (true when it states none)
   bool tolerance_given() const;  ///< the manifest states an RMS or a phase tolerance for this trace
-  bool engaged() const { return outcome == "engaged"; }
+  bool engaged() const { return outcome == model::Outcome::Engaged; }
   /// The verdict `validate` gives: every stated tolerance met and the simulated shift engaged; a
   /// trace without tolerances passes on the engagement alone (its RMS against the noise is said).
   bool validated() const { return engaged() && within_tolerance(); }

@@ -44,7 +44,7 @@ double AlignmentBands::failing_fraction() const {
 }
 
 AlignmentBand band_around(model::EngagementSimulator& sim, const model::EngagementSimulator::Prefix& prefix, double alignment_rad,
-                          const std::string& outcome, double reach_rad) {
+                          model::Outcome outcome, double reach_rad) {
   AlignmentBand band{alignment_rad - reach_rad, alignment_rad + reach_rad, outcome, std::nullopt, std::nullopt};
   // Outwards on each side at doubling distances; the first that engages brackets the edge.
   for (const double side : {-1.0, 1.0}) {
@@ -76,7 +76,7 @@ AlignmentBands failing_bands(model::EngagementSimulator& sim, const model::Engag
   int first_engaged = 0;
   while (first_engaged < scan && fails(first_engaged)) ++first_engaged;
   if (first_engaged == scan) { // every alignment fails (a failure before the teeth meet, or everywhere at them)
-    out.bands.push_back({0, pitch_rad, model::name_of(runs.front().outcome), std::nullopt, std::nullopt});
+    out.bands.push_back({0, pitch_rad, runs.front().outcome, std::nullopt, std::nullopt});
     return out;
   }
   // Walk one pitch from an engaging alignment, so a band across the pitch's end stays whole.
@@ -85,7 +85,7 @@ AlignmentBands failing_bands(model::EngagementSimulator& sim, const model::Engag
     int last = k;
     while (fails(last + 1)) ++last;
     AlignmentBand b;
-    b.outcome = model::name_of(runs[static_cast<std::size_t>(k % scan)].outcome);
+    b.outcome = runs[static_cast<std::size_t>(k % scan)].outcome;
     b.from_rad = edge(sim, prefix, at(k), at(k - 1)).at_rad;
     b.to_rad = edge(sim, prefix, at(last), at(last + 1)).at_rad;
     out.bands.push_back(b);

@@ -17,7 +17,7 @@ namespace syncopt::constraints {
 
 struct AlignmentBand {
   double from_rad = 0, to_rad = 0; ///< psi_0 at its edges (to > from; may extend past one pitch)
-  std::string outcome;             ///< of the alignment that found it
+  model::Outcome outcome = model::Outcome::Engaged; ///< of the alignment that found it
   /// The engagement times just outside each edge (band_around; absent where the band was cut at
   /// its reach): what a sample inside the band is given, interpolated, so that an objective
   /// over samples stays continuous while a narrow band crosses one.
@@ -38,7 +38,7 @@ struct AlignmentBands {
 /// The band of failing alignments around `alignment_rad` (a failing one), each edge within
 /// `reach_rad` of it (a band reaching that far is cut there); edges to 1e-7 of the reach.
 AlignmentBand band_around(model::EngagementSimulator& sim, const model::EngagementSimulator::Prefix& prefix, double alignment_rad,
-                          const std::string& outcome, double reach_rad);
+                          model::Outcome outcome, double reach_rad);
 
 /// The failing bands over one pitch from `scan` evenly spaced alignments, each failing run of
 /// them bracketed by its engaging neighbours and its edges bisected. A band narrower than the

@@ -122,7 +122,7 @@ AlignmentCoverage alignment_coverage(const model::Case& c) {
       return (psi >= b.from_rad && psi <= b.to_rad) || (psi + pitch_rad >= b.from_rad && psi + pitch_rad <= b.to_rad);
     };
     if (std::none_of(cov.bands.bands.begin(), cov.bands.bands.end(), inside))
-      cov.bands.bands.push_back(band_around(sim, *prefix, psi, model::name_of(run.result.outcome), pitch_rad / c.requirements.alignment_scan));
+      cov.bands.bands.push_back(band_around(sim, *prefix, psi, run.result.outcome, pitch_rad / c.requirements.alignment_scan));
   }
   return cov;
 }

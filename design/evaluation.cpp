@@ -103,7 +103,7 @@ PointResult DesignEvaluator::run_point(const model::Case& design, std::size_t i)
   const int n = alignments_[i];
   PointResult r;
   r.point = points_[i];
-  r.outcome = "engaged";
+  r.outcome = model::Outcome::Engaged;
   double engaged_sum = 0, failed_sum = 0;
   // Each alignment stands for its share of the pitch: a failure's band is sought that far.
   const double pitch_rad = constraints::tooth_pitch_rad(c), reach_rad = pitch_rad / (2.0 * n);
@@ -120,7 +120,7 @@ PointResult DesignEvaluator::run_point(const model::Case& design, std::size_t i)
       if (e.final_phase < model::Phase::GearIndexing) // decided before the alignment matters
         r.early_failure_depth = e.failure_margin ? std::clamp(-*e.failure_margin, 1e-12, 1.0) : 1.0;
       else {
-        const constraints::AlignmentBand band = constraints::band_around(sim, *prefix, alignment_rad, model::name_of(e.outcome), reach_rad);
+        const constraints::AlignmentBand band = constraints::band_around(sim, *prefix, alignment_rad, e.outcome, reach_rad);
         r.failing_fraction += band.width_rad() / pitch_rad;
         // The alignment takes the time from beside its band, so the point's time does not jump
         // when a narrow band moves onto it.
@@ -130,7 +130,7 @@ PointResult DesignEvaluator::run_point(const model::Case& design, std::size_t i)
           ++r.bridged_alignments;
         }
       }
-      if (r.failed_alignments++ == 0) r.outcome = model::name_of(e.outcome);
+      if (r.failed_alignments++ == 0) r.outcome = e.outcome;
     }
   }
   const int timed = r.engaged_alignments + r.bridged_alignments;

@@ -35,7 +35,7 @@ struct PointResult {
   /// A failure before the teeth meet (every alignment fails alike): how short the inequality
   /// that decided it is, -failure_margin capped to (0, 1]; 1 where none is given.
   std::optional<double> early_failure_depth;
-  std::string outcome;        ///< "engaged", or the first failed alignment's outcome
+  model::Outcome outcome = model::Outcome::Engaged; ///< engaged, or the first failed alignment's outcome
   constraints::ShiftEvidence evidence; ///< the engagement at the case's own alignment (thermal evidence)
   /// The engagement condition (M29) (docs/decisions.md, "Design and optimisation" items 14 and 19):
   /// minus the early failure's depth; else, where the failing share of the pitch exceeds the

@@ -35,7 +35,7 @@ nlohmann::json trace_comparison_json(const calibration::TraceComparison& t) {
   nlohmann::json j;
   j["source"] = t.source;
   j["gear"] = t.gear;
-  j["outcome"] = t.outcome;
+  j["outcome"] = model::name_of(t.outcome);
   j["time_offset_ms"] = t.time_offset_s * 1e3;
   j["time_offset_fitted"] = t.time_offset_fitted;
   j["channels"] = nlohmann::json::array();
@@ -119,7 +119,7 @@ nlohmann::json calibration_json(const calibration::CalibrationResult& r) {
 
 std::string trace_comparison_text(const calibration::TraceComparison& t) {
   std::ostringstream os;
-  os << "trace " << t.source << " (gear " << t.gear << ", simulated " << t.outcome << ", time offset " << g(t.time_offset_s * 1e3) << " ms" << (t.time_offset_fitted ? ", fitted" : "") << ")"
+  os << "trace " << t.source << " (gear " << t.gear << ", simulated " << model::name_of(t.outcome) << ", time offset " << g(t.time_offset_s * 1e3) << " ms" << (t.time_offset_fitted ? ", fitted" : "") << ")"
      << (!t.engaged() ? "  THE SIMULATED SHIFT DOES NOT ENGAGE" : "")
      << (!t.tolerance_given() ? "  no tolerance given" : t.within_tolerance() ? "" : "  OUTSIDE TOLERANCE") << "\n";
   for (const auto& c : t.channels) {
@@ -315,7 +315,7 @@ Document calibration_document(const calibration::CalibrationResult& r, const std
   for (const auto& v : r.values)
     rows.push_back({text_cell({code(v.key)}), text_cell(v.unit), number_cell(g(v.start)), number_cell(g(v.value, 6)),
                     number_cell(g(v.standard_error, 3)), number_cell("[" + g(v.low95, 6) + ", " + g(v.high95, 6) + "]"),
-                    number_cell("[" + g(v.lower) + ", " + g(v.upper) + "]", v.at_bound ? "bad" : "")});
+                    number_cell("[" + g(v.lower) + ", " + g(v.upper) + "]", v.at_bound ? Tone::Bad : Tone::None)});
   values.blocks.push_back(table({text_cell("value"), text_cell("unit"), number_cell("start"), number_cell("fitted"), number_cell("std. error"),
                                  number_cell("95 % interval"), number_cell("bounds")},
                                 rows));
@@ -342,7 +342,7 @@ Document calibration_document(const calibration::CalibrationResult& r, const std
         std::ostringstream cell;
         if (std::isfinite(rho)) cell << std::fixed << std::setprecision(3) << rho;
         else cell << "unknown";
-        row.push_back(number_cell(cell.str(), a != b && std::abs(rho) > 0.95 ? "bad" : (a != b && std::abs(rho) > 0.8 ? "tight" : "")));
+        row.push_back(number_cell(cell.str(), a != b && std::abs(rho) > 0.95 ? Tone::Bad : (a != b && std::abs(rho) > 0.8 ? Tone::Tight : Tone::None)));
       }
       corr.push_back(row);
     }
@@ -355,14 +355,14 @@ Document calibration_document(const calibration::CalibrationResult& r, const std
     Section s;
     s.id = "trace" + std::to_string(i + 1);
     s.title = {plain("Trace " + std::to_string(i + 1) + ": "), code(t.source)};
-    s.blocks.push_back(paragraph({plain("Gear " + std::to_string(t.gear) + ", simulated " + t.outcome + ", time offset " +
+    s.blocks.push_back(paragraph({plain("Gear " + std::to_string(t.gear) + ", simulated " + std::string(model::name_of(t.outcome)) + ", time offset " +
                                         g(t.time_offset_s * 1e3) + " ms" + (t.time_offset_fitted ? " (fitted)" : "") + "; " +
                                         (!t.tolerance_given() ? "no tolerance given" : t.within_tolerance() ? "within the manifest's tolerances" : "OUTSIDE the manifest's tolerances"))}));
     std::vector<std::vector<Cell>> channels;
     for (const auto& c : t.channels) {
       const std::string unit(calibration::spec_of(c.channel).unit);
       const bool ok = !c.tolerance || c.rms <= *c.tolerance;
-      channels.push_back({text_cell({code(channel_name(c.channel))}), number_cell(g(c.rms, 4) + " " + unit, c.tolerance ? (ok ? "ok" : "bad") : ""),
+      channels.push_back({text_cell({code(channel_name(c.channel))}), number_cell(g(c.rms, 4) + " " + unit, c.tolerance ? (ok ? Tone::Ok : Tone::Bad) : Tone::None),
                           number_cell(g(c.max_abs, 4) + " " + unit),
                           number_cell(c.noise_sd > 0 ? g(c.noise_sd, 3) + " " + unit + (c.noise_estimated ? " (estimated)" : " (given)") : "-"),
                           number_cell(c.tolerance ? g(*c.tolerance, 3) + " " + unit : "-")});

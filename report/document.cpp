@@ -132,7 +132,15 @@ std::string html_spans(const Spans& spans) {
   return out;
 }
 
-std::string cell_class(const Cell& c) { return !c.tone.empty() ? c.tone : c.left ? "l" : ""; }
+std::string cell_class(const Cell& c) {
+  switch (c.tone) {
+    case Tone::Ok: return "ok";
+    case Tone::Tight: return "tight";
+    case Tone::Bad: return "bad";
+    case Tone::None: break;
+  }
+  return c.left ? "l" : "";
+}
 
 void html_block(std::ostringstream& os, const Block& b) {
   switch (b.kind) {

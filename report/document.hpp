@@ -22,13 +22,16 @@ inline Span code(std::string t) { return {Span::Style::Code, std::move(t), {}}; 
 inline Span bold(std::string t) { return {Span::Style::Bold, std::move(t), {}}; }
 inline Span link(std::string t, std::string href) { return {Span::Style::Link, std::move(t), std::move(href)}; }
 
-/// A table cell: numbers right-aligned, text `left`; `tone` ("ok", "tight", "bad") colours it.
+/// How a cell is coloured: a margin met with room, tight, or failed (the HTML's classes ok, tight, bad).
+enum class Tone { None, Ok, Tight, Bad };
+
+/// A table cell: numbers right-aligned, text `left`; `tone` colours it.
 struct Cell {
   Spans text;
   bool left = false;
-  std::string tone;
+  Tone tone = Tone::None;
 };
-inline Cell number_cell(std::string t, std::string tone = {}) { return {{plain(std::move(t))}, false, std::move(tone)}; }
+inline Cell number_cell(std::string t, Tone tone = Tone::None) { return {{plain(std::move(t))}, false, tone}; }
 inline Cell text_cell(Spans t) { return {std::move(t), true, {}}; }
 inline Cell text_cell(std::string t) { return {{plain(std::move(t))}, true, {}}; }
 

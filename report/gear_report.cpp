@@ -63,7 +63,7 @@ std::string percent(double margin) { return fixed(margin * 100, 1) + " %"; }
 
 // Green when comfortable, amber when within 10 %, red when violated; the text says it too, so a
 // grey print or a colour-blind reader loses nothing.
-std::string margin_class(double margin) { return margin < 0 ? "bad" : margin < 0.10 ? "tight" : "ok"; }
+Tone margin_class(double margin) { return margin < 0 ? Tone::Bad : margin < 0.10 ? Tone::Tight : Tone::Ok; }
 std::string margin_mark(double margin) { return margin < 0 ? " \u2717 violated" : margin < 0.10 ? " (tight)" : ""; }
 
 std::string worst_text(const constraints::ConstraintResult& r) {
@@ -361,7 +361,7 @@ std::string bands_text(const constraints::AlignmentCoverage& c) {
   os << (c.acceptable() ? ", accepted): " : ", exceeded): ");
   bool first = true;
   for (const constraints::AlignmentBand& b : c.bands.bands) {
-    os << (first ? "" : "; ") << b.outcome << " at psi_0 " << fixed(b.from_rad, 5) << " to " << fixed(b.to_rad, 5) << " rad ("
+    os << (first ? "" : "; ") << model::name_of(b.outcome) << " at psi_0 " << fixed(b.from_rad, 5) << " to " << fixed(b.to_rad, 5) << " rad ("
        << fixed(b.width_rad() / pitch * 100, 2) << " %)";
     first = false;
   }
@@ -476,7 +476,7 @@ GearReport gear_report(const ReportInputs& in) {
     const std::string t = a.engagement_time_s ? fixed(*a.engagement_time_s * 1e3, 1)
                                                             : model::name_of(a.shifts.front().result.outcome);
     std::vector<Cell> row = {Cell{{link(std::to_string(a.design.gear.number), "#gear-" + std::to_string(a.design.gear.number))}, false, {}},
-                             number_cell(a.feasible ? "feasible" : "\u2717 infeasible", a.feasible ? "ok" : "bad"), number_cell(t)};
+                             number_cell(a.feasible ? "feasible" : "\u2717 infeasible", a.feasible ? Tone::Ok : Tone::Bad), number_cell(t)};
     for (std::size_t j = 0; j < n_constraints; ++j) {
       if (same_as[j] >= 0) continue;
       const double m = a.constraints[j].margin;

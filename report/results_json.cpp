@@ -41,7 +41,7 @@ nlohmann::json alignments_to_json(const constraints::AlignmentCoverage& c) {
                     {"cause", r.result.cause}});
   nlohmann::json bands = nlohmann::json::array();
   for (const auto& b : c.bands.bands)
-    bands.push_back({{"from_rad", b.from_rad}, {"to_rad", b.to_rad}, {"fraction", b.width_rad() / c.bands.pitch_rad}, {"outcome", b.outcome}});
+    bands.push_back({{"from_rad", b.from_rad}, {"to_rad", b.to_rad}, {"fraction", b.width_rad() / c.bands.pitch_rad}, {"outcome", model::name_of(b.outcome)}});
   return {{"pitch_samples", c.pitch_samples},
           {"pitch_engaged_fraction", c.pitch_samples ? static_cast<double>(c.pitch_engaged()) / c.pitch_samples : 0.0},
           {"all_engaged", c.all_engaged()},
@@ -106,7 +106,7 @@ nlohmann::json envelope_json(const design::DesignEvaluation& e) {
                     {"slowest_alignment_s", p.slowest_s},
                     {"time_limit_s", p.point.time_limit_s},
                     {"failed_alignments", p.failed_alignments},
-                    {"outcome", p.outcome}});
+                    {"outcome", model::name_of(p.outcome)}});
   return list;
 }
 

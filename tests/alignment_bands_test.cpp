@@ -44,7 +44,7 @@ TEST(AlignmentBands, AgreeWithABruteForceScanOfThePitch) {
   const constraints::AlignmentBands bands = constraints::failing_bands(sim, *prefix, pitch, 240);
   ASSERT_EQ(bands.bands.size(), 1u);
   const constraints::AlignmentBand& b = bands.bands.front();
-  EXPECT_EQ(b.outcome, "tip_stall");
+  EXPECT_EQ(b.outcome, model::Outcome::TipStall);
   const double step = pitch / kScan;
   EXPECT_NEAR(bands.failing_fraction(), static_cast<double>(failing) / kScan, 1.0 / kScan);
   EXPECT_NEAR(b.from_rad, first, step);
@@ -52,7 +52,7 @@ TEST(AlignmentBands, AgreeWithABruteForceScanOfThePitch) {
   EXPECT_GT(bands.failing_fraction(), 0.005); // about three tip-land widths: 0.6 % of the pitch
   EXPECT_LT(bands.failing_fraction(), 0.008);
   // From one failing alignment, the same band; the times beside it are engagements there.
-  const constraints::AlignmentBand around = constraints::band_around(sim, *prefix, 0.5 * (first + last), "tip_stall", pitch / 4);
+  const constraints::AlignmentBand around = constraints::band_around(sim, *prefix, 0.5 * (first + last), model::Outcome::TipStall, pitch / 4);
   EXPECT_NEAR(around.from_rad, b.from_rad, 1e-6);
   EXPECT_NEAR(around.to_rad, b.to_rad, 1e-6);
   ASSERT_TRUE(around.time_before_s && around.time_after_s);

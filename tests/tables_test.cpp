@@ -165,7 +165,7 @@ TEST(ReportDocument, EveryBlockReachesMarkdownAndHtmlEscapedForEach) {
   body.page_break = false;
   body.blocks = {heading({plain("Sub heading")}, "sub"),
                  paragraph({bold("Warning:"), plain(" cold")}, "warning", "cold-warning"),
-                 table({text_cell("name"), number_cell("margin")}, {{text_cell({code("key|pipe")}), number_cell("-1.0 %", "bad")}}),
+                 table({text_cell("name"), number_cell("margin")}, {{text_cell({code("key|pipe")}), number_cell("-1.0 %", report::Tone::Bad)}}),
                  definitions({{text_cell("term"), text_cell("meaning & more")}}, "prov"),
                  figure(3, "<svg id=\"gnuplot_canvas\"></svg>", "fig03.svg", {plain("Caption text.")}),
                  code_block({"line <one>", "line two"})};
