@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "common/text.hpp"
+#include "parallel/work_pool.hpp"
 
 namespace syncopt::commands {
 namespace {
@@ -44,7 +45,7 @@ CalibrateResult calibrate(const cases::CaseSource& source, const std::vector<std
   o.solver.loss_scale = options.loss_scale;
   o.solver.max_iterations = options.max_iterations;
   o.solver.max_evaluations = options.max_simulations;
-  o.solver.threads = run.threads > 0 ? run.threads : 1;
+  o.solver.threads = run.threads > 0 ? run.threads : parallel::default_threads(); // 0: every core, as RunControl says
   o.solver.cancel = run.cancel;
   const std::size_t total = static_cast<std::size_t>(options.max_iterations);
   if (run.progress || best_so_far) {
@@ -59,10 +60,10 @@ CalibrateResult calibrate(const cases::CaseSource& source, const std::vector<std
     };
   }
   CalibrateResult out;
-  out.source = source.resolve(sets).source;
+  const cases::CaseSet base = source.resolve(sets);
+  out.source = base.source;
   out.result = cal.calibrate(o);
-  const std::optional<int> first = cal.manifest().traces.front().gear;
-  out.gear = first ? *first : source.resolve(sets).default_gear;
+  out.gear = cal.manifest().traces.front().gear.value_or(base.default_gear);
   return out;
 }
 

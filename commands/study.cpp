@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "commands/option_rules.hpp"
+#include "parallel/work_pool.hpp"
 
 namespace syncopt::commands {
 
@@ -35,7 +36,7 @@ PlannedStudy plan_study(const cases::CaseSet& set, const StudyOptions& options,
 StudyResult run_study(const PlannedStudy& planned, const std::filesystem::path& csv, bool resume, const RunControl& run,
                       study::RemoteWorkers* remote) {
   study::StudyOptions o;
-  o.threads = run.threads > 0 ? run.threads : 1;
+  o.threads = run.threads > 0 ? run.threads : parallel::default_threads(); // 0: every core, as RunControl says
   o.resume = resume;
   o.fingerprint = planned.fingerprint;
   o.cancel = run.cancel;
