@@ -8,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "cases/case_loader.hpp"
 #include "cases/case_relations.hpp"
 #include "cases/case_schema.hpp"
 #include "common/enum_names.hpp"
@@ -134,19 +135,22 @@ struct RelationEnds {
 
 class CalibrationProblem final : public optim::LeastSquaresProblem {
  public:
-  CalibrationProblem(const cases::CaseSource& source, const std::vector<std::string>& set, const Manifest& manifest,
-                     const std::vector<MeasuredTrace>& traces, std::vector<optim::Variable> vars, std::vector<const cases::KeySpec*> keys,
-                     std::vector<int> offset_of_trace, std::vector<TraceWeights> weights)
-      : source_(source), set_(set), manifest_(manifest), traces_(traces), vars_(std::move(vars)), keys_(std::move(keys)),
+  // `cases`: each trace's case, resolved once; a fitted value is written into a copy with its
+  // key's set_si and checked with the case's relations, not printed and re-read with the file.
+  CalibrationProblem(const std::vector<model::Case>& cases, const Manifest& manifest, const std::vector<MeasuredTrace>& traces,
+                     std::vector<optim::Variable> vars, std::vector<const cases::KeySpec*> keys, std::vector<int> offset_of_trace,
+                     std::vector<TraceWeights> weights)
+      : cases_(cases), manifest_(manifest), traces_(traces), vars_(std::move(vars)), keys_(std::move(keys)),
         offset_of_trace_(std::move(offset_of_trace)), weights_(std::move(weights)) {
     for (std::size_t i = 0; i < traces_.size(); ++i)
       count_ += static_cast<int>(compared_samples(manifest_.traces[i], traces_[i]) * traces_[i].channels.size());
+    for (const model::Case& c : cases_) drags_.push_back(model::make_shift_drag(c));
   }
   std::vector<optim::Variable> variables() const override { return vars_; }
   int residual_count() const override { return count_; }
   bool concurrent_evaluation() const override { return true; }
   CalibrationProblem restarted(std::vector<optim::Variable> vars, std::vector<TraceWeights> w) const {
-    CalibrationProblem again(source_, set_, manifest_, traces_, std::move(vars), keys_, offset_of_trace_, std::move(w));
+    CalibrationProblem again(cases_, manifest_, traces_, std::move(vars), keys_, offset_of_trace_, std::move(w));
     again.relation_ends = relation_ends;
     return again;
   }
@@ -161,16 +165,26 @@ class CalibrationProblem final : public optim::LeastSquaresProblem {
     const int j = offset_of_trace_[trace];
     return j < 0 ? manifest_.traces[trace].time_offset_s : x[static_cast<std::size_t>(j)] * 1e-3;
   }
-  std::vector<std::string> trace_overrides(const std::vector<double>& x, std::size_t i) const {
-    std::vector<std::string> all = set_;
-    const auto& own = manifest_.traces[i].overrides;
-    all.insert(all.end(), own.begin(), own.end());
-    const auto fitted = overrides_at(x);
-    all.insert(all.end(), fitted.begin(), fitted.end());
-    return all;
+  // Trace i's case with the fitted values x; throws for a value the case's range or relations refuse.
+  model::Case case_at(const std::vector<double>& x, std::size_t i) const {
+    model::Case c = cases_[i];
+    for (std::size_t j = 0; j < keys_.size(); ++j) {
+      const cases::KeySpec& spec = *keys_[j];
+      if (!spec.accepts(x[j]))
+        throw common::InputError("fit", common::shortest_number(x[j]) + " is outside the accepted range " + cases::accepted_range(spec),
+                                 std::string(spec.path));
+      spec.set_si(c, x[j] * spec.scale + spec.offset);
+    }
+    if (std::vector<cases::Diagnostic> refused = cases::relation_problems(c, "the fitted values"); !refused.empty())
+      throw cases::CaseError(std::move(refused));
+    return c;
   }
   TraceComparison compare(const std::vector<double>& x, std::size_t i) const {
-    return compare_trace(source_, trace_overrides(x, i), manifest_.traces[i], traces_[i], offset_at(x, i));
+    const model::Case c = case_at(x, i);
+    // The drag table is the trace's own unless a fitted value is one of its inputs.
+    if (model::same_shift_drag(c, cases_[i])) return compare_trace(c, *drags_[i], manifest_.traces[i], traces_[i], offset_at(x, i));
+    const std::unique_ptr<model::ShiftDrag> drag = model::make_shift_drag(c);
+    return compare_trace(c, *drag, manifest_.traces[i], traces_[i], offset_at(x, i));
   }
 
   bool residuals(const std::vector<double>& x, std::vector<double>& r, std::string& error) override {
@@ -192,8 +206,8 @@ class CalibrationProblem final : public optim::LeastSquaresProblem {
   }
 
  private:
-  const cases::CaseSource& source_;
-  const std::vector<std::string>& set_;
+  const std::vector<model::Case>& cases_;
+  std::vector<std::shared_ptr<const model::ShiftDrag>> drags_; // per trace; shared by a restart (its lookups are thread-safe)
   const Manifest& manifest_;
   const std::vector<MeasuredTrace>& traces_;
   std::vector<optim::Variable> vars_;
@@ -278,18 +292,16 @@ bool TraceComparison::within_tolerance() const {
   return true;
 }
 
-TraceComparison compare_trace(const cases::CaseSource& source, const std::vector<std::string>& overrides, const TraceEntry& entry,
-                              const MeasuredTrace& trace, double time_offset_s) {
-  const cases::CaseSet set = source.resolve(overrides);
-  model::Case c = set.gear(entry.gear.value_or(set.default_gear));
+TraceComparison compare_trace(const model::Case& trace_case, const model::ShiftDrag& drag, const TraceEntry& entry, const MeasuredTrace& trace,
+                              double time_offset_s) {
+  model::Case c = trace_case;
   c.solver.relative_tolerance = std::min(c.solver.relative_tolerance, kComparisonRelativeTolerance);
   const std::size_t n = compared_samples(entry, trace);
   model::SimulationOptions options;
   options.record_trace = true;
   options.sample_times_s.reserve(n);
   for (std::size_t k = 0; k < n; ++k) options.sample_times_s.push_back(std::max(0.0, trace.time_s[k] - time_offset_s));
-  const auto drag = model::make_shift_drag(c);
-  model::EngagementSimulator simulator(c, *drag, options);
+  model::EngagementSimulator simulator(c, drag, options);
   const model::EngagementResult r = simulator.simulate();
 
   TraceComparison tc;
@@ -347,7 +359,8 @@ Calibration::Calibration(cases::CaseSource source, std::vector<std::string> set_
       for (const auto& one : err.diagnostics()) d.push_back({e.location, key + ".set", one.str()});
       throw cases::CaseError(d);
     }
-    const model::Case& c = set.gear(e.gear.value_or(set.default_gear));
+    trace_cases_.push_back(set.gear(e.gear.value_or(set.default_gear)));
+    const model::Case& c = trace_cases_.back();
     const double length_s = t.time_s.back() - std::max(t.time_s.front(), e.time_offset_s);
     if (length_s > kLongestTraceOverMaxTime * c.solver.max_time_s)
       throw cases::CaseError({{t.source + ":" + std::to_string(t.time_s.size() + 1), "time_s",
@@ -382,9 +395,8 @@ std::vector<TraceComparison> Calibration::validate() const {
   if (any_offset) return calibrate(CalibrationOptions{}).traces; // offsets only
   std::vector<TraceComparison> out;
   for (std::size_t i = 0; i < traces_.size(); ++i) {
-    std::vector<std::string> all = set_;
-    all.insert(all.end(), manifest_.traces[i].overrides.begin(), manifest_.traces[i].overrides.end());
-    TraceComparison tc = compare_trace(source_, all, manifest_.traces[i], traces_[i], manifest_.traces[i].time_offset_s);
+    const std::unique_ptr<model::ShiftDrag> drag = model::make_shift_drag(trace_cases_[i]);
+    TraceComparison tc = compare_trace(trace_cases_[i], *drag, manifest_.traces[i], traces_[i], manifest_.traces[i].time_offset_s);
     for (ChannelComparison& c : tc.channels) // the noise the manifest gives, to compare the RMS with
       if (const auto given = manifest_.traces[i].noise_sd.find(c.channel); given != manifest_.traces[i].noise_sd.end()) {
         c.noise_sd = given->second;
@@ -406,17 +418,11 @@ std::unique_ptr<CalibrationProblem> Calibration::problem_for(const std::vector<F
   std::set<std::string> seen;
   // The first relation the case (with every trace's operating point) refuses with `key` at
   // `value` in its file unit, the other values at their starts.
-  auto refusal_at = [&](const std::string& key, double value) -> std::optional<cases::Diagnostic> {
-    for (const TraceEntry& e : manifest_.traces) {
-      std::vector<std::string> all = set_;
-      all.insert(all.end(), e.overrides.begin(), e.overrides.end());
-      all.push_back(key + "=" + common::shortest_number(value));
-      try {
-        (void)source_.resolve(all);
-      } catch (const cases::CaseError& error) {
-        if (!error.diagnostics().empty()) return error.diagnostics().front();
-        return cases::Diagnostic{"", key, error.what()};
-      }
+  auto refusal_at = [&](const cases::KeySpec& spec, double value) -> std::optional<cases::Diagnostic> {
+    for (const model::Case& trace_case : trace_cases_) {
+      model::Case c = trace_case;
+      spec.set_si(c, value * spec.scale + spec.offset);
+      if (std::vector<cases::Diagnostic> refused = cases::relation_problems(c, "the fitted values"); !refused.empty()) return refused.front();
     }
     return std::nullopt;
   };
@@ -471,13 +477,13 @@ std::unique_ptr<CalibrationProblem> Calibration::problem_for(const std::vector<F
     RelationEnds ends;
     for (int e = 0; e < 2; ++e) {
       double& end = e ? v.upper : v.lower;
-      const std::optional<cases::Diagnostic> refused = refusal_at(f.key, end);
+      const std::optional<cases::Diagnostic> refused = refusal_at(spec, end);
       if (!refused) continue;
       double good = v.start, bad = end;
       for (int i = 0; i < 60 && good != bad; ++i) {
         const double mid = 0.5 * (good + bad);
         if (mid == good || mid == bad) break;
-        (refusal_at(f.key, mid) ? bad : good) = mid;
+        (refusal_at(spec, mid) ? bad : good) = mid;
       }
       end = good;
       // The key to free: the relation's other key (the loader blames the one set, the fitted).
@@ -512,7 +518,7 @@ std::unique_ptr<CalibrationProblem> Calibration::problem_for(const std::vector<F
   if (vars.size() > kMaxFittedValues)
     throw common::InputError("", "the fit has " + std::to_string(vars.size()) + " unknowns (case values and time offsets); accepted at most " +
                                 std::to_string(kMaxFittedValues));
-  auto problem = std::make_unique<CalibrationProblem>(source_, set_, manifest_, traces_, vars, keys, offset_of_trace,
+  auto problem = std::make_unique<CalibrationProblem>(trace_cases_, manifest_, traces_, vars, keys, offset_of_trace,
                                                       initial_weights(manifest_, traces_));
   problem->relation_ends = std::move(relation_ends);
   if (static_cast<std::size_t>(problem->residual_count()) <= vars.size())

@@ -15,6 +15,7 @@
 #include "calibration/manifest.hpp"
 #include "calibration/measured_trace.hpp"
 #include "cases/case_loader.hpp"
+#include "model/drag_torque.hpp"
 #include "optim/least_squares.hpp"
 
 namespace syncopt::calibration {
@@ -135,11 +136,12 @@ class Calibration {
   std::vector<std::string> set_;
   Manifest manifest_;
   std::vector<MeasuredTrace> traces_;
+  std::vector<model::Case> trace_cases_; ///< per trace: the case with the command line's and the trace's overrides, its gear
 };
 
-/// One simulated engagement resampled at a trace's times (rig's clock = model time + offset):
-/// the comparison without weights. Throws cases::CaseError when the overrides do not resolve.
-TraceComparison compare_trace(const cases::CaseSource& source, const std::vector<std::string>& overrides,
-                              const TraceEntry& entry, const MeasuredTrace& trace, double time_offset_s);
+/// One simulated engagement of `trace_case` with `drag` resampled at a trace's times (rig's
+/// clock = model time + offset): the comparison without weights.
+TraceComparison compare_trace(const model::Case& trace_case, const model::ShiftDrag& drag, const TraceEntry& entry, const MeasuredTrace& trace,
+                              double time_offset_s);
 
 } // namespace syncopt::calibration
