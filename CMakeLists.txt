@@ -69,6 +69,13 @@ target_compile_options(syncopt_warnings INTERFACE -Wall -Wextra -Wpedantic)
 set(SYNCOPT_CASES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/cases")
 set(SYNCOPT_INSTALL_CASES_DIR "${CMAKE_INSTALL_DATADIR}/syncopt/cases")
 
+# Every source, like a consumer of the installed package, includes the project's headers as
+# "syncopt/model/engagement.hpp": a module's generic name (model/, report/) cannot collide with
+# another library's in a consumer's include path. In the build tree syncopt/ is the source root.
+set(SYNCOPT_BUILD_INCLUDE_DIR "${PROJECT_BINARY_DIR}/include")
+file(MAKE_DIRECTORY "${SYNCOPT_BUILD_INCLUDE_DIR}")
+file(CREATE_LINK "${PROJECT_SOURCE_DIR}" "${SYNCOPT_BUILD_INCLUDE_DIR}/syncopt" SYMBOLIC)
+
 # Dependency rule (docs/architecture.md): model <- constraints <- design <- report <- apps, model <-
 # cases <- design, optim <- design; the model links no solver library other than its integrator, optim knows no
 # synchroniser. Each module links only what the rule allows, so a wrong include fails to link.

@@ -5,11 +5,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apps/commands.hpp"
-#include "apps/progress.hpp"
-#include "cases/number_text.hpp"
-#include "commands/assumptions.hpp"
-#include "report/assumptions_report.hpp"
+#include "syncopt/apps/commands.hpp"
+#include "syncopt/apps/progress.hpp"
+#include "syncopt/cases/number_text.hpp"
+#include "syncopt/commands/assumptions.hpp"
+#include "syncopt/report/assumptions_report.hpp"
 
 namespace syncopt::apps {
 

@@ -3,14 +3,14 @@
 #include <iostream>
 #include <sstream>
 
-#include "apps/commands.hpp"
-#include "apps/progress.hpp"
-#include "calibration/calibration.hpp"
-#include "commands/calibrate.hpp"
-#include "cases/case_writer.hpp"
-#include "common/enum_names.hpp"
-#include "report/calibration_report.hpp"
-#include "report/interrupt.hpp"
+#include "syncopt/apps/commands.hpp"
+#include "syncopt/apps/progress.hpp"
+#include "syncopt/calibration/calibration.hpp"
+#include "syncopt/commands/calibrate.hpp"
+#include "syncopt/cases/case_writer.hpp"
+#include "syncopt/common/enum_names.hpp"
+#include "syncopt/report/calibration_report.hpp"
+#include "syncopt/report/interrupt.hpp"
 
 namespace syncopt::apps {
 namespace {

@@ -1,7 +1,7 @@
 #include <iostream>
 
-#include "apps/commands.hpp"
-#include "cases/case_writer.hpp"
+#include "syncopt/apps/commands.hpp"
+#include "syncopt/cases/case_writer.hpp"
 
 namespace syncopt::apps {
 

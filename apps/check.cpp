@@ -4,21 +4,21 @@
 #include <mutex>
 #include <sstream>
 
-#include "apps/commands.hpp"
-#include "commands/check.hpp"
-#include "report/check_report.hpp"
-#include "apps/progress.hpp"
-#include "report/gear_report.hpp"
-#include "cases/assumptions.hpp"
-#include "common/text.hpp"
-#include "design/nearest_fix.hpp"
-#include "report/fixes.hpp"
-#include "parallel/work_pool.hpp"
+#include "syncopt/apps/commands.hpp"
+#include "syncopt/commands/check.hpp"
+#include "syncopt/report/check_report.hpp"
+#include "syncopt/apps/progress.hpp"
+#include "syncopt/report/gear_report.hpp"
+#include "syncopt/cases/assumptions.hpp"
+#include "syncopt/common/text.hpp"
+#include "syncopt/design/nearest_fix.hpp"
+#include "syncopt/report/fixes.hpp"
+#include "syncopt/parallel/work_pool.hpp"
 
 #include <nlohmann/json.hpp>
-#include "constraints/assessment.hpp"
-#include "constraints/closed_form.hpp"
-#include "model/oil.hpp"
+#include "syncopt/constraints/assessment.hpp"
+#include "syncopt/constraints/closed_form.hpp"
+#include "syncopt/model/oil.hpp"
 
 namespace syncopt::apps {
 

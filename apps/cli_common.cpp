@@ -1,8 +1,8 @@
-#include "apps/cli_common.hpp"
+#include "syncopt/apps/cli_common.hpp"
 
-#include "commands/gears.hpp"
+#include "syncopt/commands/gears.hpp"
 
-#include "report/provenance.hpp"
+#include "syncopt/report/provenance.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -20,8 +20,8 @@
 #include <stdexcept>
 #include <unistd.h>
 
-#include "optim/backend.hpp"
-#include "report/interrupt.hpp"
+#include "syncopt/optim/backend.hpp"
+#include "syncopt/report/interrupt.hpp"
 
 namespace syncopt::apps {
 

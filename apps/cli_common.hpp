@@ -10,11 +10,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cases/case_loader.hpp"
-#include "commands/run_control.hpp"
-#include "optim/solve.hpp"
-#include "report/provenance.hpp"
-#include "report/results_json.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/commands/run_control.hpp"
+#include "syncopt/optim/solve.hpp"
+#include "syncopt/report/provenance.hpp"
+#include "syncopt/report/results_json.hpp"
 
 namespace syncopt::apps {
 

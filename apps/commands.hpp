@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "parallel/cancellation.hpp"
-#include "apps/cli_common.hpp"
-#include "constraints/assessment.hpp"
-#include "design/gear_optimum.hpp"
+#include "syncopt/parallel/cancellation.hpp"
+#include "syncopt/apps/cli_common.hpp"
+#include "syncopt/constraints/assessment.hpp"
+#include "syncopt/design/gear_optimum.hpp"
 
 namespace syncopt::apps {
 

@@ -5,10 +5,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apps/commands.hpp"
-#include "apps/progress.hpp"
-#include "commands/compare.hpp"
-#include "report/compare_report.hpp"
+#include "syncopt/apps/commands.hpp"
+#include "syncopt/apps/progress.hpp"
+#include "syncopt/commands/compare.hpp"
+#include "syncopt/report/compare_report.hpp"
 
 namespace syncopt::apps {
 

@@ -5,14 +5,14 @@
 #include <map>
 #include <sstream>
 
-#include "apps/commands.hpp"
-#include "commands/drag_map.hpp"
-#include "apps/progress.hpp"
-#include "report/drag_figures.hpp"
-#include "report/engagement_report.hpp"
-#include "parallel/work_pool.hpp"
-#include "model/drag_map.hpp"
-#include "model/oil.hpp"
+#include "syncopt/apps/commands.hpp"
+#include "syncopt/commands/drag_map.hpp"
+#include "syncopt/apps/progress.hpp"
+#include "syncopt/report/drag_figures.hpp"
+#include "syncopt/report/engagement_report.hpp"
+#include "syncopt/parallel/work_pool.hpp"
+#include "syncopt/model/drag_map.hpp"
+#include "syncopt/model/oil.hpp"
 
 namespace syncopt::apps {
 

@@ -8,15 +8,15 @@
 
 #include <CLI/CLI.hpp>
 
-#include "cases/number_text.hpp"
-#include "common/input_error.hpp"
-#include "common/text.hpp"
-#include "apps/commands.hpp"
-#include "report/interrupt.hpp"
-#include "report/provenance.hpp"
-#include "parallel/work_pool.hpp"
-#include "parallel/threads.hpp"
-#include "study/sampling.hpp"
+#include "syncopt/cases/number_text.hpp"
+#include "syncopt/common/input_error.hpp"
+#include "syncopt/common/text.hpp"
+#include "syncopt/apps/commands.hpp"
+#include "syncopt/report/interrupt.hpp"
+#include "syncopt/report/provenance.hpp"
+#include "syncopt/parallel/work_pool.hpp"
+#include "syncopt/parallel/threads.hpp"
+#include "syncopt/study/sampling.hpp"
 
 namespace {
 

@@ -5,12 +5,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apps/commands.hpp"
-#include "commands/maps.hpp"
-#include "model/oil.hpp"
-#include "report/dimensionless_maps.hpp"
-#include "report/drag_figures.hpp"
-#include "report/results_json.hpp"
+#include "syncopt/apps/commands.hpp"
+#include "syncopt/commands/maps.hpp"
+#include "syncopt/model/oil.hpp"
+#include "syncopt/report/dimensionless_maps.hpp"
+#include "syncopt/report/drag_figures.hpp"
+#include "syncopt/report/results_json.hpp"
 
 namespace syncopt::apps {
 

@@ -15,22 +15,22 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apps/commands.hpp"
-#include "common/text.hpp"
-#include "apps/progress.hpp"
-#include "optim/evaluation_log.hpp"
-#include "report/interrupt.hpp"
-#include "report/provenance.hpp"
-#include "report/engagement_report.hpp"
-#include "parallel/work_pool.hpp"
-#include "cases/case_writer.hpp"
-#include "design/gear_optimum.hpp"
-#include "model/oil.hpp"
-#include "report/colours.hpp"
-#include "report/optimise_files.hpp"
-#include "report/results_json.hpp"
-#include "optim/backend.hpp"
-#include "optim/solve.hpp"
+#include "syncopt/apps/commands.hpp"
+#include "syncopt/common/text.hpp"
+#include "syncopt/apps/progress.hpp"
+#include "syncopt/optim/evaluation_log.hpp"
+#include "syncopt/report/interrupt.hpp"
+#include "syncopt/report/provenance.hpp"
+#include "syncopt/report/engagement_report.hpp"
+#include "syncopt/parallel/work_pool.hpp"
+#include "syncopt/cases/case_writer.hpp"
+#include "syncopt/design/gear_optimum.hpp"
+#include "syncopt/model/oil.hpp"
+#include "syncopt/report/colours.hpp"
+#include "syncopt/report/optimise_files.hpp"
+#include "syncopt/report/results_json.hpp"
+#include "syncopt/optim/backend.hpp"
+#include "syncopt/optim/solve.hpp"
 
 namespace syncopt::apps {
 

@@ -10,14 +10,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apps/commands.hpp"
-#include "commands/pareto.hpp"
-#include "common/text.hpp"
-#include "apps/progress.hpp"
-#include "report/interrupt.hpp"
-#include "report/pareto_figure.hpp"
-#include "cases/case_writer.hpp"
-#include "design/pareto.hpp"
+#include "syncopt/apps/commands.hpp"
+#include "syncopt/commands/pareto.hpp"
+#include "syncopt/common/text.hpp"
+#include "syncopt/apps/progress.hpp"
+#include "syncopt/report/interrupt.hpp"
+#include "syncopt/report/pareto_figure.hpp"
+#include "syncopt/cases/case_writer.hpp"
+#include "syncopt/design/pareto.hpp"
 
 namespace syncopt::apps {
 

@@ -5,10 +5,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apps/commands.hpp"
-#include "apps/progress.hpp"
-#include "commands/prices.hpp"
-#include "report/prices_report.hpp"
+#include "syncopt/apps/commands.hpp"
+#include "syncopt/apps/progress.hpp"
+#include "syncopt/commands/prices.hpp"
+#include "syncopt/report/prices_report.hpp"
 
 namespace syncopt::apps {
 

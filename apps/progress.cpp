@@ -1,4 +1,4 @@
-#include "apps/progress.hpp"
+#include "syncopt/apps/progress.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include <sys/ioctl.h>
 #include <unistd.h>
 
-#include "apps/cli_common.hpp"
+#include "syncopt/apps/cli_common.hpp"
 
 namespace syncopt::apps {
 

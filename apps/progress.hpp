@@ -9,7 +9,7 @@
 #include <optional>
 #include <string>
 
-#include "commands/run_control.hpp"
+#include "syncopt/commands/run_control.hpp"
 
 namespace syncopt::apps {
 

@@ -10,14 +10,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apps/commands.hpp"
-#include "commands/sensitivity.hpp"
-#include "apps/progress.hpp"
-#include "report/results_json.hpp"
-#include "report/key_words.hpp"
-#include "report/sensitivity_report.hpp"
-#include "parallel/work_pool.hpp"
-#include "design/sensitivity.hpp"
+#include "syncopt/apps/commands.hpp"
+#include "syncopt/commands/sensitivity.hpp"
+#include "syncopt/apps/progress.hpp"
+#include "syncopt/report/results_json.hpp"
+#include "syncopt/report/key_words.hpp"
+#include "syncopt/report/sensitivity_report.hpp"
+#include "syncopt/parallel/work_pool.hpp"
+#include "syncopt/design/sensitivity.hpp"
 
 namespace syncopt::apps {
 

@@ -1,8 +1,8 @@
 #include <iostream>
 
-#include "apps/commands.hpp"
-#include "report/engagement_report.hpp"
-#include "commands/simulate.hpp"
+#include "syncopt/apps/commands.hpp"
+#include "syncopt/report/engagement_report.hpp"
+#include "syncopt/commands/simulate.hpp"
 
 namespace syncopt::apps {
 

@@ -16,17 +16,17 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apps/commands.hpp"
-#include "apps/progress.hpp"
-#include "cases/case_writer.hpp"
-#include "report/interrupt.hpp"
-#include "report/provenance.hpp"
-#include "report/results_json.hpp"
-#include "report/study_figures.hpp"
-#include "commands/study.hpp"
-#include "study/runner.hpp"
+#include "syncopt/apps/commands.hpp"
+#include "syncopt/apps/progress.hpp"
+#include "syncopt/cases/case_writer.hpp"
+#include "syncopt/report/interrupt.hpp"
+#include "syncopt/report/provenance.hpp"
+#include "syncopt/report/results_json.hpp"
+#include "syncopt/report/study_figures.hpp"
+#include "syncopt/commands/study.hpp"
+#include "syncopt/study/runner.hpp"
 #ifdef SYNCOPT_MPI
-#include "study/mpi.hpp"
+#include "syncopt/study/mpi.hpp"
 #endif
 
 namespace syncopt::apps {

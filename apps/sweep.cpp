@@ -9,16 +9,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/text.hpp"
-#include "apps/commands.hpp"
-#include "commands/sweep.hpp"
-#include "apps/progress.hpp"
-#include "report/interrupt.hpp"
-#include "cases/case_schema.hpp"
-#include "report/colours.hpp"
-#include "report/engagement_report.hpp"
-#include "report/key_words.hpp"
-#include "report/sweep_figure.hpp"
+#include "syncopt/common/text.hpp"
+#include "syncopt/apps/commands.hpp"
+#include "syncopt/commands/sweep.hpp"
+#include "syncopt/apps/progress.hpp"
+#include "syncopt/report/interrupt.hpp"
+#include "syncopt/cases/case_schema.hpp"
+#include "syncopt/report/colours.hpp"
+#include "syncopt/report/engagement_report.hpp"
+#include "syncopt/report/key_words.hpp"
+#include "syncopt/report/sweep_figure.hpp"
 
 namespace syncopt::apps {
 

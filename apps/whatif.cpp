@@ -5,10 +5,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apps/commands.hpp"
-#include "apps/progress.hpp"
-#include "commands/whatif.hpp"
-#include "report/whatif_report.hpp"
+#include "syncopt/apps/commands.hpp"
+#include "syncopt/apps/progress.hpp"
+#include "syncopt/commands/whatif.hpp"
+#include "syncopt/report/whatif_report.hpp"
 
 namespace syncopt::apps {
 

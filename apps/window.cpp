@@ -8,13 +8,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apps/commands.hpp"
-#include "commands/window.hpp"
-#include "apps/progress.hpp"
-#include "report/results_json.hpp"
-#include "design/window.hpp"
-#include "parallel/work_pool.hpp"
-#include "report/window_figure.hpp"
+#include "syncopt/apps/commands.hpp"
+#include "syncopt/commands/window.hpp"
+#include "syncopt/apps/progress.hpp"
+#include "syncopt/report/results_json.hpp"
+#include "syncopt/design/window.hpp"
+#include "syncopt/parallel/work_pool.hpp"
+#include "syncopt/report/window_figure.hpp"
 
 namespace syncopt::apps {
 namespace {

@@ -10,9 +10,9 @@
 #include <fstream>
 #include <unistd.h>
 
-#include "calibration/calibration.hpp"
-#include "calibration/synthetic_trace.hpp"
-#include "optim/solve.hpp"
+#include "syncopt/calibration/calibration.hpp"
+#include "syncopt/calibration/synthetic_trace.hpp"
+#include "syncopt/optim/solve.hpp"
 
 namespace {
 

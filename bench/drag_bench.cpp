@@ -3,10 +3,10 @@
 
 #include <benchmark/benchmark.h>
 
-#include "cases/case_loader.hpp"
-#include "model/drag_map.hpp"
-#include "model/drag_torque.hpp"
-#include "model/oil.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/model/drag_map.hpp"
+#include "syncopt/model/drag_torque.hpp"
+#include "syncopt/model/oil.hpp"
 
 namespace {
 

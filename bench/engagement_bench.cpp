@@ -7,9 +7,9 @@
 #include <cmath>
 #include <random>
 
-#include "cases/case_loader.hpp"
-#include "model/drag_torque.hpp"
-#include "model/engagement.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/model/drag_torque.hpp"
+#include "syncopt/model/engagement.hpp"
 
 namespace {
 

@@ -3,10 +3,10 @@
 
 #include <benchmark/benchmark.h>
 
-#include "design/pareto.hpp"
-#include "design/synchroniser_problem.hpp"
-#include "cases/case_loader.hpp"
-#include "optim/solve.hpp"
+#include "syncopt/design/pareto.hpp"
+#include "syncopt/design/synchroniser_problem.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/optim/solve.hpp"
 
 namespace {
 

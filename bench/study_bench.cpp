@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <unistd.h>
 
-#include "cases/case_loader.hpp"
-#include "study/runner.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/study/runner.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "calibration/calibration.hpp"
+#include "syncopt/calibration/calibration.hpp"
 
 #include <algorithm>
 #include <map>
@@ -8,13 +8,13 @@
 #include <set>
 #include <stdexcept>
 
-#include "cases/case_loader.hpp"
-#include "cases/case_relations.hpp"
-#include "cases/case_schema.hpp"
-#include "common/enum_names.hpp"
-#include "common/input_error.hpp"
-#include "common/text.hpp"
-#include "model/drag_torque.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/cases/case_relations.hpp"
+#include "syncopt/cases/case_schema.hpp"
+#include "syncopt/common/enum_names.hpp"
+#include "syncopt/common/input_error.hpp"
+#include "syncopt/common/text.hpp"
+#include "syncopt/model/drag_torque.hpp"
 
 namespace syncopt::calibration {
 namespace {

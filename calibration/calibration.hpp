@@ -12,11 +12,11 @@
 #include <string_view>
 #include <vector>
 
-#include "calibration/manifest.hpp"
-#include "calibration/measured_trace.hpp"
-#include "cases/case_loader.hpp"
-#include "model/drag_torque.hpp"
-#include "optim/least_squares.hpp"
+#include "syncopt/calibration/manifest.hpp"
+#include "syncopt/calibration/measured_trace.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/model/drag_torque.hpp"
+#include "syncopt/optim/least_squares.hpp"
 
 namespace syncopt::calibration {
 

@@ -1,14 +1,14 @@
-#include "calibration/manifest.hpp"
+#include "syncopt/calibration/manifest.hpp"
 
 #include <cmath>
 #include <set>
 
 #include <toml++/toml.h>
 
-#include "cases/case_loader.hpp"
-#include "cases/input_guard.hpp"
-#include "common/enum_names.hpp"
-#include "common/text.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/cases/input_guard.hpp"
+#include "syncopt/common/enum_names.hpp"
+#include "syncopt/common/text.hpp"
 
 namespace syncopt::calibration {
 namespace {

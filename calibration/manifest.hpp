@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "calibration/measured_trace.hpp"
+#include "syncopt/calibration/measured_trace.hpp"
 
 namespace syncopt::calibration {
 

@@ -1,13 +1,13 @@
-#include "calibration/measured_trace.hpp"
+#include "syncopt/calibration/measured_trace.hpp"
 
 #include <charconv>
 #include <cmath>
 #include <sstream>
 
-#include "cases/case_loader.hpp"
-#include "cases/input_guard.hpp"
-#include "common/enum_names.hpp"
-#include "common/text.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/cases/input_guard.hpp"
+#include "syncopt/common/enum_names.hpp"
+#include "syncopt/common/text.hpp"
 
 namespace syncopt::calibration {
 namespace {

@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "model/engagement.hpp"
+#include "syncopt/model/engagement.hpp"
 
 namespace syncopt::calibration {
 

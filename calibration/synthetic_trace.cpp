@@ -1,4 +1,4 @@
-#include "calibration/synthetic_trace.hpp"
+#include "syncopt/calibration/synthetic_trace.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,10 +7,10 @@
 #include <random>
 #include <sstream>
 
-#include "common/enum_names.hpp"
-#include "common/text.hpp"
-#include "model/drag_torque.hpp"
-#include "model/engagement.hpp"
+#include "syncopt/common/enum_names.hpp"
+#include "syncopt/common/text.hpp"
+#include "syncopt/model/drag_torque.hpp"
+#include "syncopt/model/engagement.hpp"
 
 namespace syncopt::calibration {
 namespace {

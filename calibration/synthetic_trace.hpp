@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "calibration/measured_trace.hpp"
-#include "model/parameters.hpp"
+#include "syncopt/calibration/measured_trace.hpp"
+#include "syncopt/model/parameters.hpp"
 
 namespace syncopt::calibration {
 

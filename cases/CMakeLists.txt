@@ -7,7 +7,7 @@ add_library(syncopt_cases
   number_text.cpp
   assumptions.cpp
 )
-target_include_directories(syncopt_cases PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/syncopt>)
+target_include_directories(syncopt_cases PUBLIC $<BUILD_INTERFACE:${SYNCOPT_BUILD_INCLUDE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_definitions(syncopt_cases PRIVATE SYNCOPT_CASES_DIR="${SYNCOPT_CASES_DIR}")
 target_link_libraries(syncopt_cases
   PUBLIC syncopt_model nlohmann_json::nlohmann_json

@@ -1,4 +1,4 @@
-#include "cases/assumptions.hpp"
+#include "syncopt/cases/assumptions.hpp"
 
 #include <filesystem>
 #include <fstream>

@@ -1,6 +1,6 @@
-#include "cases/case_loader.hpp"
-#include "common/text.hpp"
-#include "cases/case_relations.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/common/text.hpp"
+#include "syncopt/cases/case_relations.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -16,9 +16,9 @@
 
 #include <toml++/toml.h>
 
-#include "cases/case_schema.hpp"
-#include "cases/input_guard.hpp"
-#include "model/envelope_weights.hpp"
+#include "syncopt/cases/case_schema.hpp"
+#include "syncopt/cases/input_guard.hpp"
+#include "syncopt/model/envelope_weights.hpp"
 
 namespace syncopt::cases {
 

@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-#include "model/parameters.hpp"
+#include "syncopt/model/parameters.hpp"
 
 namespace syncopt::cases {
 

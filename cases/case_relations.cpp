@@ -1,11 +1,11 @@
-#include "cases/case_relations.hpp"
+#include "syncopt/cases/case_relations.hpp"
 
 #include <algorithm>
 #include <sstream>
 #include <tuple>
 
-#include "cases/case_schema.hpp"
-#include "model/envelope_weights.hpp"
+#include "syncopt/cases/case_schema.hpp"
+#include "syncopt/model/envelope_weights.hpp"
 
 namespace syncopt::cases {
 namespace {

@@ -1,4 +1,4 @@
-#include "cases/case_schema.hpp"
+#include "syncopt/cases/case_schema.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "cases/case_writer.hpp"
+#include "syncopt/cases/case_writer.hpp"
 
 #include <charconv>
 #include <cstdio>
@@ -6,9 +6,9 @@
 #include <iomanip>
 #include <sstream>
 
-#include "common/text.hpp"
-#include "cases/case_schema.hpp"
-#include "model/oil.hpp"
+#include "syncopt/common/text.hpp"
+#include "syncopt/cases/case_schema.hpp"
+#include "syncopt/model/oil.hpp"
 
 namespace syncopt::cases {
 namespace {

@@ -1,4 +1,4 @@
-#include "cases/input_guard.hpp"
+#include "syncopt/cases/input_guard.hpp"
 
 #include <cctype>
 #include <cerrno>

@@ -1,4 +1,4 @@
-#include "cases/number_text.hpp"
+#include "syncopt/cases/number_text.hpp"
 
 #include <algorithm>
 #include <cerrno>

@@ -11,7 +11,7 @@ foreach(lib IN LISTS syncopt_libraries)
 endforeach()
 install(TARGETS ${syncopt_libraries} EXPORT syncoptTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development
-        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/syncopt)
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS syncopt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 
 # Public headers: every header of the library modules, in their module folders, but the

@@ -20,6 +20,6 @@ add_library(syncopt_commands
   calibrate.cpp
   study.cpp
 )
-target_include_directories(syncopt_commands PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/syncopt>)
+target_include_directories(syncopt_commands PUBLIC $<BUILD_INTERFACE:${SYNCOPT_BUILD_INCLUDE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(syncopt_commands PUBLIC syncopt_calibration syncopt_study syncopt_design syncopt_constraints syncopt_cases syncopt_model Threads::Threads
                                        PRIVATE $<BUILD_INTERFACE:syncopt_warnings>)

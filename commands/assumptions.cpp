@@ -1,12 +1,12 @@
-#include "commands/assumptions.hpp"
+#include "syncopt/commands/assumptions.hpp"
 
 #include <cmath>
 
-#include "cases/assumptions.hpp"
-#include "commands/gears.hpp"
-#include "commands/option_rules.hpp"
-#include "common/text.hpp"
-#include "design/gear_optimum.hpp"
+#include "syncopt/cases/assumptions.hpp"
+#include "syncopt/commands/gears.hpp"
+#include "syncopt/commands/option_rules.hpp"
+#include "syncopt/common/text.hpp"
+#include "syncopt/design/gear_optimum.hpp"
 
 namespace syncopt::commands {
 

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "cases/case_loader.hpp"
-#include "commands/run_control.hpp"
-#include "design/assumption_screen.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/commands/run_control.hpp"
+#include "syncopt/design/assumption_screen.hpp"
 
 namespace syncopt::commands {
 

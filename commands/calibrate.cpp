@@ -1,10 +1,10 @@
-#include "commands/calibrate.hpp"
+#include "syncopt/commands/calibrate.hpp"
 
 #include <iomanip>
 #include <sstream>
 
-#include "common/text.hpp"
-#include "parallel/work_pool.hpp"
+#include "syncopt/common/text.hpp"
+#include "syncopt/parallel/work_pool.hpp"
 
 namespace syncopt::commands {
 namespace {

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "calibration/calibration.hpp"
-#include "cases/case_loader.hpp"
-#include "commands/run_control.hpp"
+#include "syncopt/calibration/calibration.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/commands/run_control.hpp"
 
 namespace syncopt::commands {
 

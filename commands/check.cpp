@@ -1,11 +1,11 @@
-#include "commands/check.hpp"
+#include "syncopt/commands/check.hpp"
 
 #include <mutex>
 
-#include "commands/gears.hpp"
-#include "commands/option_rules.hpp"
-#include "model/oil.hpp"
-#include "parallel/work_pool.hpp"
+#include "syncopt/commands/gears.hpp"
+#include "syncopt/commands/option_rules.hpp"
+#include "syncopt/model/oil.hpp"
+#include "syncopt/parallel/work_pool.hpp"
 
 namespace syncopt::commands {
 

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "cases/case_loader.hpp"
-#include "commands/run_control.hpp"
-#include "constraints/assessment.hpp"
-#include "design/nearest_fix.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/commands/run_control.hpp"
+#include "syncopt/constraints/assessment.hpp"
+#include "syncopt/design/nearest_fix.hpp"
 
 namespace syncopt::commands {
 

@@ -1,14 +1,14 @@
-#include "commands/compare.hpp"
+#include "syncopt/commands/compare.hpp"
 
 #include <algorithm>
 #include <map>
 #include <mutex>
 
-#include "cases/case_writer.hpp"
-#include "commands/gears.hpp"
-#include "commands/option_rules.hpp"
-#include "model/oil.hpp"
-#include "parallel/work_pool.hpp"
+#include "syncopt/cases/case_writer.hpp"
+#include "syncopt/commands/gears.hpp"
+#include "syncopt/commands/option_rules.hpp"
+#include "syncopt/model/oil.hpp"
+#include "syncopt/parallel/work_pool.hpp"
 
 namespace syncopt::commands {
 namespace {

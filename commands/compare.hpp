@@ -8,9 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cases/case_loader.hpp"
-#include "commands/run_control.hpp"
-#include "constraints/assessment.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/commands/run_control.hpp"
+#include "syncopt/constraints/assessment.hpp"
 
 namespace syncopt::commands {
 

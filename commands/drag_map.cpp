@@ -1,12 +1,12 @@
-#include "commands/drag_map.hpp"
+#include "syncopt/commands/drag_map.hpp"
 
 #include <mutex>
 
-#include "cases/number_text.hpp"
-#include "commands/gears.hpp"
-#include "commands/option_rules.hpp"
-#include "model/oil.hpp"
-#include "parallel/work_pool.hpp"
+#include "syncopt/cases/number_text.hpp"
+#include "syncopt/commands/gears.hpp"
+#include "syncopt/commands/option_rules.hpp"
+#include "syncopt/model/oil.hpp"
+#include "syncopt/parallel/work_pool.hpp"
 
 namespace syncopt::commands {
 

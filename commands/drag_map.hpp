@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "cases/case_loader.hpp"
-#include "commands/run_control.hpp"
-#include "model/drag_map.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/commands/run_control.hpp"
+#include "syncopt/model/drag_map.hpp"
 
 namespace syncopt::commands {
 

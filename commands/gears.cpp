@@ -1,4 +1,4 @@
-#include "commands/gears.hpp"
+#include "syncopt/commands/gears.hpp"
 
 namespace syncopt::commands {
 

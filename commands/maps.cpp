@@ -1,6 +1,6 @@
-#include "commands/maps.hpp"
+#include "syncopt/commands/maps.hpp"
 
-#include "model/synchroniser_laws.hpp"
+#include "syncopt/model/synchroniser_laws.hpp"
 
 namespace syncopt::commands {
 

@@ -1,8 +1,8 @@
-#include "commands/option_rules.hpp"
+#include "syncopt/commands/option_rules.hpp"
 
-#include "cases/number_text.hpp"
-#include "common/text.hpp"
-#include "design/gear_optimum.hpp"
+#include "syncopt/cases/number_text.hpp"
+#include "syncopt/common/text.hpp"
+#include "syncopt/design/gear_optimum.hpp"
 
 namespace syncopt::commands {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "commands/run_control.hpp"
+#include "syncopt/commands/run_control.hpp"
 
 namespace syncopt::commands {
 

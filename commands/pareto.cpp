@@ -1,12 +1,12 @@
-#include "commands/pareto.hpp"
+#include "syncopt/commands/pareto.hpp"
 
 #include <cmath>
 #include <iomanip>
 #include <sstream>
 
-#include "commands/option_rules.hpp"
-#include "common/enum_names.hpp"
-#include "design/gear_optimum.hpp"
+#include "syncopt/commands/option_rules.hpp"
+#include "syncopt/common/enum_names.hpp"
+#include "syncopt/design/gear_optimum.hpp"
 
 namespace syncopt::commands {
 

@@ -1,9 +1,9 @@
-#include "commands/prices.hpp"
+#include "syncopt/commands/prices.hpp"
 
-#include "commands/gears.hpp"
-#include "commands/option_rules.hpp"
-#include "design/gear_optimum.hpp"
-#include "parallel/work_pool.hpp"
+#include "syncopt/commands/gears.hpp"
+#include "syncopt/commands/option_rules.hpp"
+#include "syncopt/design/gear_optimum.hpp"
+#include "syncopt/parallel/work_pool.hpp"
 
 namespace syncopt::commands {
 

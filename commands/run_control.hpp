@@ -9,8 +9,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "common/input_error.hpp"
-#include "parallel/cancellation.hpp"
+#include "syncopt/common/input_error.hpp"
+#include "syncopt/parallel/cancellation.hpp"
 
 namespace syncopt::commands {
 

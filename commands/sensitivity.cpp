@@ -1,13 +1,13 @@
-#include "commands/sensitivity.hpp"
+#include "syncopt/commands/sensitivity.hpp"
 
 #include <cmath>
 #include <mutex>
 
-#include "commands/gears.hpp"
-#include "commands/option_rules.hpp"
-#include "common/text.hpp"
-#include "design/gear_optimum.hpp"
-#include "parallel/work_pool.hpp"
+#include "syncopt/commands/gears.hpp"
+#include "syncopt/commands/option_rules.hpp"
+#include "syncopt/common/text.hpp"
+#include "syncopt/design/gear_optimum.hpp"
+#include "syncopt/parallel/work_pool.hpp"
 
 namespace syncopt::commands {
 

@@ -1,7 +1,7 @@
-#include "commands/simulate.hpp"
+#include "syncopt/commands/simulate.hpp"
 
-#include "commands/option_rules.hpp"
-#include "model/drag_torque.hpp"
+#include "syncopt/commands/option_rules.hpp"
+#include "syncopt/model/drag_torque.hpp"
 
 namespace syncopt::commands {
 

@@ -4,9 +4,9 @@
 #include <optional>
 #include <string>
 
-#include "cases/case_loader.hpp"
-#include "commands/run_control.hpp"
-#include "model/engagement.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/commands/run_control.hpp"
+#include "syncopt/model/engagement.hpp"
 
 namespace syncopt::commands {
 

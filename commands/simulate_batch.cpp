@@ -1,10 +1,10 @@
-#include "commands/simulate_batch.hpp"
+#include "syncopt/commands/simulate_batch.hpp"
 
 #include <exception>
 #include <mutex>
 
-#include "model/drag_torque.hpp"
-#include "parallel/work_pool.hpp"
+#include "syncopt/model/drag_torque.hpp"
+#include "syncopt/parallel/work_pool.hpp"
 
 namespace syncopt::commands {
 

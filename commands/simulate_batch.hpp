@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "cases/case_loader.hpp"
-#include "commands/run_control.hpp"
-#include "commands/variant_error.hpp"
-#include "model/engagement.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/commands/run_control.hpp"
+#include "syncopt/commands/variant_error.hpp"
+#include "syncopt/model/engagement.hpp"
 
 namespace syncopt::commands {
 

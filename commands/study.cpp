@@ -1,9 +1,9 @@
-#include "commands/study.hpp"
+#include "syncopt/commands/study.hpp"
 
 #include <chrono>
 
-#include "commands/option_rules.hpp"
-#include "parallel/work_pool.hpp"
+#include "syncopt/commands/option_rules.hpp"
+#include "syncopt/parallel/work_pool.hpp"
 
 namespace syncopt::commands {
 

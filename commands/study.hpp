@@ -11,10 +11,10 @@
 #include <utility>
 #include <vector>
 
-#include "cases/case_loader.hpp"
-#include "commands/run_control.hpp"
-#include "study/runner.hpp"
-#include "study/sampling.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/commands/run_control.hpp"
+#include "syncopt/study/runner.hpp"
+#include "syncopt/study/sampling.hpp"
 
 namespace syncopt::commands {
 

@@ -1,12 +1,12 @@
-#include "commands/sweep.hpp"
+#include "syncopt/commands/sweep.hpp"
 
 #include <exception>
 #include <memory>
 #include <mutex>
 
-#include "cases/number_text.hpp"
-#include "model/drag_torque.hpp"
-#include "parallel/work_pool.hpp"
+#include "syncopt/cases/number_text.hpp"
+#include "syncopt/model/drag_torque.hpp"
+#include "syncopt/parallel/work_pool.hpp"
 
 namespace syncopt::commands {
 

@@ -4,7 +4,7 @@
 
 #include <cstddef>
 
-#include "cases/case_loader.hpp"
+#include "syncopt/cases/case_loader.hpp"
 
 namespace syncopt::commands {
 

@@ -1,13 +1,13 @@
-#include "commands/whatif.hpp"
+#include "syncopt/commands/whatif.hpp"
 
 #include <cmath>
 #include <mutex>
 #include <sstream>
 
-#include "commands/gears.hpp"
-#include "commands/option_rules.hpp"
-#include "model/oil.hpp"
-#include "parallel/work_pool.hpp"
+#include "syncopt/commands/gears.hpp"
+#include "syncopt/commands/option_rules.hpp"
+#include "syncopt/model/oil.hpp"
+#include "syncopt/parallel/work_pool.hpp"
 
 namespace syncopt::commands {
 

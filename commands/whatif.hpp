@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "cases/case_loader.hpp"
-#include "commands/run_control.hpp"
-#include "design/nearest_fix.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/commands/run_control.hpp"
+#include "syncopt/design/nearest_fix.hpp"
 
 namespace syncopt::commands {
 

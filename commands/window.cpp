@@ -1,6 +1,6 @@
-#include "commands/window.hpp"
+#include "syncopt/commands/window.hpp"
 
-#include "commands/gears.hpp"
+#include "syncopt/commands/gears.hpp"
 
 namespace syncopt::commands {
 

@@ -12,8 +12,8 @@
 #include <string_view>
 #include <vector>
 
-#include "common/input_error.hpp"
-#include "common/text.hpp"
+#include "syncopt/common/input_error.hpp"
+#include "syncopt/common/text.hpp"
 
 namespace syncopt::common {
 

@@ -9,5 +9,5 @@ add_library(syncopt_constraints
   assessment.cpp
   registry.cpp
 )
-target_include_directories(syncopt_constraints PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/syncopt>)
+target_include_directories(syncopt_constraints PUBLIC $<BUILD_INTERFACE:${SYNCOPT_BUILD_INCLUDE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(syncopt_constraints PUBLIC syncopt_model PRIVATE $<BUILD_INTERFACE:syncopt_warnings>)

@@ -1,4 +1,4 @@
-#include "constraints/alignment_bands.hpp"
+#include "syncopt/constraints/alignment_bands.hpp"
 
 #include <algorithm>
 #include <array>

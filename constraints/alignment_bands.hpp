@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "model/engagement.hpp"
+#include "syncopt/model/engagement.hpp"
 
 namespace syncopt::constraints {
 

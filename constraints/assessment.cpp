@@ -1,14 +1,14 @@
-#include "constraints/assessment.hpp"
+#include "syncopt/constraints/assessment.hpp"
 
-#include "constraints/registry.hpp"
+#include "syncopt/constraints/registry.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
 
-#include "model/drag_torque.hpp"
-#include "model/oil.hpp"
+#include "syncopt/model/drag_torque.hpp"
+#include "syncopt/model/oil.hpp"
 
 namespace syncopt::constraints {
 

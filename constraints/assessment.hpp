@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "constraints/alignment_bands.hpp"
-#include "constraints/closed_form.hpp"
-#include "constraints/thermal.hpp"
-#include "model/drag_map.hpp"
+#include "syncopt/constraints/alignment_bands.hpp"
+#include "syncopt/constraints/closed_form.hpp"
+#include "syncopt/constraints/thermal.hpp"
+#include "syncopt/model/drag_map.hpp"
 
 namespace syncopt::constraints {
 

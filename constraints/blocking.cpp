@@ -1,8 +1,8 @@
 #include <cmath>
 
-#include "constraints/closed_form.hpp"
-#include "constraints/names.hpp"
-#include "model/synchroniser_laws.hpp"
+#include "syncopt/constraints/closed_form.hpp"
+#include "syncopt/constraints/names.hpp"
+#include "syncopt/model/synchroniser_laws.hpp"
 
 namespace syncopt::constraints {
 

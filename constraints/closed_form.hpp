@@ -5,8 +5,8 @@
 
 #include <vector>
 
-#include "constraints/constraint.hpp"
-#include "model/drag_map.hpp"
+#include "syncopt/constraints/constraint.hpp"
+#include "syncopt/model/drag_map.hpp"
 
 namespace syncopt::constraints {
 

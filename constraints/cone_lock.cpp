@@ -1,7 +1,7 @@
 #include <cmath>
 
-#include "constraints/closed_form.hpp"
-#include "constraints/names.hpp"
+#include "syncopt/constraints/closed_form.hpp"
+#include "syncopt/constraints/names.hpp"
 
 namespace syncopt::constraints {
 

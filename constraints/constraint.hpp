@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "model/parameters.hpp"
+#include "syncopt/model/parameters.hpp"
 
 namespace syncopt::constraints {
 

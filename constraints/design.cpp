@@ -1,4 +1,4 @@
-#include "constraints/constraint.hpp"
+#include "syncopt/constraints/constraint.hpp"
 
 namespace syncopt::constraints {
 

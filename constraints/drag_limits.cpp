@@ -3,10 +3,10 @@
 
 #include <cmath>
 
-#include "constraints/closed_form.hpp"
-#include "constraints/names.hpp"
-#include "model/oil.hpp"
-#include "model/synchroniser_laws.hpp"
+#include "syncopt/constraints/closed_form.hpp"
+#include "syncopt/constraints/names.hpp"
+#include "syncopt/model/oil.hpp"
+#include "syncopt/model/synchroniser_laws.hpp"
 
 namespace syncopt::constraints {
 namespace {

@@ -2,8 +2,8 @@
 #include <sstream>
 #include <string>
 
-#include "constraints/closed_form.hpp"
-#include "constraints/names.hpp"
+#include "syncopt/constraints/closed_form.hpp"
+#include "syncopt/constraints/names.hpp"
 
 namespace syncopt::constraints {
 

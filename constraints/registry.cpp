@@ -1,11 +1,11 @@
-#include "constraints/registry.hpp"
+#include "syncopt/constraints/registry.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 #include <string>
 
-#include "constraints/closed_form.hpp"
-#include "constraints/names.hpp"
+#include "syncopt/constraints/closed_form.hpp"
+#include "syncopt/constraints/names.hpp"
 
 namespace syncopt::constraints {
 const std::vector<ConstraintSpec>& registry() {

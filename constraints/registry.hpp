@@ -6,9 +6,9 @@
 #include <string_view>
 #include <vector>
 
-#include "constraints/constraint.hpp"
-#include "constraints/thermal.hpp"
-#include "model/drag_map.hpp"
+#include "syncopt/constraints/constraint.hpp"
+#include "syncopt/constraints/thermal.hpp"
+#include "syncopt/model/drag_map.hpp"
 
 namespace syncopt::constraints {
 

@@ -1,6 +1,6 @@
-#include "constraints/thermal.hpp"
+#include "syncopt/constraints/thermal.hpp"
 
-#include "constraints/names.hpp"
+#include "syncopt/constraints/names.hpp"
 
 #include <tuple>
 

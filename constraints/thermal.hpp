@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "constraints/constraint.hpp"
-#include "model/engagement.hpp"
+#include "syncopt/constraints/constraint.hpp"
+#include "syncopt/model/engagement.hpp"
 
 namespace syncopt::constraints {
 

@@ -12,6 +12,6 @@ add_library(syncopt_design
   window.cpp
   prices.cpp
 )
-target_include_directories(syncopt_design PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/syncopt>)
+target_include_directories(syncopt_design PUBLIC $<BUILD_INTERFACE:${SYNCOPT_BUILD_INCLUDE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # Between constraints/ and apps/: the design problem knows the optimiser's interface, not its back ends.
 target_link_libraries(syncopt_design PUBLIC syncopt_constraints syncopt_cases syncopt_model syncopt_optim PRIVATE $<BUILD_INTERFACE:syncopt_warnings>)

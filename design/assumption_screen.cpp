@@ -1,4 +1,4 @@
-#include "design/assumption_screen.hpp"
+#include "syncopt/design/assumption_screen.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,11 +9,11 @@
 #include <memory>
 #include <mutex>
 
-#include "cases/case_schema.hpp"
-#include "constraints/registry.hpp"
-#include "design/evaluation.hpp"
-#include "model/drag_torque.hpp"
-#include "parallel/work_pool.hpp"
+#include "syncopt/cases/case_schema.hpp"
+#include "syncopt/constraints/registry.hpp"
+#include "syncopt/design/evaluation.hpp"
+#include "syncopt/model/drag_torque.hpp"
+#include "syncopt/parallel/work_pool.hpp"
 
 namespace syncopt::design {
 namespace {

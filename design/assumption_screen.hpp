@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "cases/assumptions.hpp"
-#include "cases/case_loader.hpp"
-#include "parallel/cancellation.hpp"
+#include "syncopt/cases/assumptions.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/parallel/cancellation.hpp"
 
 namespace syncopt::design {
 

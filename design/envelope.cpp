@@ -1,15 +1,15 @@
-#include "design/envelope.hpp"
-#include "common/input_error.hpp"
+#include "syncopt/design/envelope.hpp"
+#include "syncopt/common/input_error.hpp"
 
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
 #include <sstream>
 
-#include "constraints/assessment.hpp"
-#include "model/drag_map.hpp"
-#include "model/envelope_weights.hpp"
-#include "model/oil.hpp"
+#include "syncopt/constraints/assessment.hpp"
+#include "syncopt/model/drag_map.hpp"
+#include "syncopt/model/envelope_weights.hpp"
+#include "syncopt/model/oil.hpp"
 
 namespace syncopt::design {
 

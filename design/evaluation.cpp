@@ -1,15 +1,15 @@
-#include "design/evaluation.hpp"
-#include "common/input_error.hpp"
+#include "syncopt/design/evaluation.hpp"
+#include "syncopt/common/input_error.hpp"
 
 #include <algorithm>
 #include <map>
 #include <tuple>
 #include <stdexcept>
 
-#include "constraints/assessment.hpp"
-#include "constraints/registry.hpp"
-#include "model/drag_map.hpp"
-#include "model/oil.hpp"
+#include "syncopt/constraints/assessment.hpp"
+#include "syncopt/constraints/registry.hpp"
+#include "syncopt/model/drag_map.hpp"
+#include "syncopt/model/oil.hpp"
 
 namespace syncopt::design {
 namespace {

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "constraints/assessment.hpp"
-#include "design/envelope.hpp"
-#include "model/drag_torque.hpp"
+#include "syncopt/constraints/assessment.hpp"
+#include "syncopt/design/envelope.hpp"
+#include "syncopt/model/drag_torque.hpp"
 
 namespace syncopt::design {
 

@@ -1,5 +1,5 @@
-#include "design/gear_optimum.hpp"
-#include "common/input_error.hpp"
+#include "syncopt/design/gear_optimum.hpp"
+#include "syncopt/common/input_error.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -9,10 +9,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "common/text.hpp"
-#include "design/nearest_fix.hpp"
-#include "optim/backend.hpp"
-#include "parallel/work_pool.hpp"
+#include "syncopt/common/text.hpp"
+#include "syncopt/design/nearest_fix.hpp"
+#include "syncopt/optim/backend.hpp"
+#include "syncopt/parallel/work_pool.hpp"
 
 namespace syncopt::design {
 

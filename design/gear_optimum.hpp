@@ -10,11 +10,11 @@
 #include <string_view>
 #include <vector>
 
-#include "design/rounding.hpp"
-#include "design/synchroniser_problem.hpp"
-#include "optim/evaluation_log.hpp"
-#include "optim/solve.hpp"
-#include "parallel/cancellation.hpp"
+#include "syncopt/design/rounding.hpp"
+#include "syncopt/design/synchroniser_problem.hpp"
+#include "syncopt/optim/evaluation_log.hpp"
+#include "syncopt/optim/solve.hpp"
+#include "syncopt/parallel/cancellation.hpp"
 
 namespace syncopt::design {
 

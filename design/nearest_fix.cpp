@@ -1,4 +1,4 @@
-#include "design/nearest_fix.hpp"
+#include "syncopt/design/nearest_fix.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 #include <optional>
 #include <sstream>
 
-#include "constraints/closed_form.hpp"
-#include "model/drag_map.hpp"
+#include "syncopt/constraints/closed_form.hpp"
+#include "syncopt/model/drag_map.hpp"
 
 namespace syncopt::design {
 namespace {

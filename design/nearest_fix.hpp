@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "constraints/assessment.hpp"
-#include "design/synchroniser_problem.hpp"
-#include "optim/solve.hpp"
+#include "syncopt/constraints/assessment.hpp"
+#include "syncopt/design/synchroniser_problem.hpp"
+#include "syncopt/optim/solve.hpp"
 
 namespace syncopt::design {
 

@@ -1,5 +1,5 @@
-#include "design/pareto.hpp"
-#include "common/input_error.hpp"
+#include "syncopt/design/pareto.hpp"
+#include "syncopt/common/input_error.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "design/synchroniser_problem.hpp"
-#include "optim/solve.hpp"
+#include "syncopt/design/synchroniser_problem.hpp"
+#include "syncopt/optim/solve.hpp"
 
 namespace syncopt::design {
 

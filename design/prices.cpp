@@ -1,12 +1,12 @@
-#include "design/prices.hpp"
-#include "common/input_error.hpp"
+#include "syncopt/design/prices.hpp"
+#include "syncopt/common/input_error.hpp"
 
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 
-#include "cases/case_schema.hpp"
-#include "design/synchroniser_problem.hpp"
+#include "syncopt/cases/case_schema.hpp"
+#include "syncopt/design/synchroniser_problem.hpp"
 
 namespace syncopt::design {
 namespace {

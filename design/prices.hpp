@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "design/evaluation.hpp"
-#include "optim/solve.hpp"
+#include "syncopt/design/evaluation.hpp"
+#include "syncopt/optim/solve.hpp"
 
 namespace syncopt::design {
 

@@ -1,9 +1,9 @@
-#include "design/rounding.hpp"
+#include "syncopt/design/rounding.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "optim/solve.hpp"
+#include "syncopt/optim/solve.hpp"
 
 namespace syncopt::design {
 

@@ -7,8 +7,8 @@
 #include <functional>
 #include <vector>
 
-#include "design/synchroniser_problem.hpp"
-#include "parallel/cancellation.hpp"
+#include "syncopt/design/synchroniser_problem.hpp"
+#include "syncopt/parallel/cancellation.hpp"
 
 namespace syncopt::design {
 

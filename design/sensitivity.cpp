@@ -1,13 +1,13 @@
-#include "design/sensitivity.hpp"
+#include "syncopt/design/sensitivity.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
 
-#include "cases/case_schema.hpp"
-#include "design/variables.hpp"
-#include "model/dct_drag.hpp"
+#include "syncopt/cases/case_schema.hpp"
+#include "syncopt/design/variables.hpp"
+#include "syncopt/model/dct_drag.hpp"
 
 namespace syncopt::design {
 namespace {

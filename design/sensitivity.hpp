@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "design/evaluation.hpp"
+#include "syncopt/design/evaluation.hpp"
 
 namespace syncopt::design {
 

@@ -1,6 +1,6 @@
-#include "design/synchroniser_problem.hpp"
+#include "syncopt/design/synchroniser_problem.hpp"
 
-#include "constraints/registry.hpp"
+#include "syncopt/constraints/registry.hpp"
 
 namespace syncopt::design {
 namespace {

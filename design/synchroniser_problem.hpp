@@ -9,9 +9,9 @@
 
 #include <vector>
 
-#include "design/evaluation.hpp"
-#include "design/variables.hpp"
-#include "optim/problem.hpp"
+#include "syncopt/design/evaluation.hpp"
+#include "syncopt/design/variables.hpp"
+#include "syncopt/optim/problem.hpp"
 
 namespace syncopt::design {
 

@@ -1,8 +1,8 @@
-#include "design/variables.hpp"
+#include "syncopt/design/variables.hpp"
 
 #include <algorithm>
 
-#include "constraints/constraint.hpp"
+#include "syncopt/constraints/constraint.hpp"
 
 namespace syncopt::design {
 

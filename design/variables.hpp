@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "model/parameters.hpp"
+#include "syncopt/model/parameters.hpp"
 
 namespace syncopt::design {
 

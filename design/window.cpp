@@ -1,5 +1,5 @@
-#include "design/window.hpp"
-#include "common/input_error.hpp"
+#include "syncopt/design/window.hpp"
+#include "syncopt/common/input_error.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,10 +7,10 @@
 #include <map>
 #include <stdexcept>
 
-#include "constraints/registry.hpp"
-#include "design/evaluation.hpp"
-#include "design/nearest_fix.hpp"
-#include "parallel/work_pool.hpp"
+#include "syncopt/constraints/registry.hpp"
+#include "syncopt/design/evaluation.hpp"
+#include "syncopt/design/nearest_fix.hpp"
+#include "syncopt/parallel/work_pool.hpp"
 
 namespace syncopt::design {
 namespace {

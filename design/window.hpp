@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "design/variables.hpp"
-#include "optim/solve.hpp"
+#include "syncopt/design/variables.hpp"
+#include "syncopt/optim/solve.hpp"
 
 namespace syncopt::design {
 

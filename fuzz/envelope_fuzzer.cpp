@@ -10,8 +10,8 @@
 #include <sstream>
 #include <string>
 
-#include "cases/case_loader.hpp"
-#include "design/envelope.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/design/envelope.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string base = [] {

@@ -7,8 +7,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "calibration/measured_trace.hpp"
-#include "cases/case_loader.hpp"
+#include "syncopt/calibration/measured_trace.hpp"
+#include "syncopt/cases/case_loader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

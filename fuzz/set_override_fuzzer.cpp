@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "cases/case_loader.hpp"
+#include "syncopt/cases/case_loader.hpp"
 
 namespace {
 

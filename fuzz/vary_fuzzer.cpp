@@ -9,10 +9,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "common/input_error.hpp"
-#include "cases/case_loader.hpp"
-#include "cases/case_schema.hpp"
-#include "study/sampling.hpp"
+#include "syncopt/common/input_error.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/cases/case_schema.hpp"
+#include "syncopt/study/sampling.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const syncopt::model::Case nominal = syncopt::cases::load_case_file(SYNCOPT_CASES_DIR "/paper_4th_gear.toml").gear(4);

@@ -12,7 +12,7 @@ add_library(syncopt_model
   envelope_weights.cpp
   design_variables.cpp
 )
-target_include_directories(syncopt_model PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/syncopt>)
+target_include_directories(syncopt_model PUBLIC $<BUILD_INTERFACE:${SYNCOPT_BUILD_INCLUDE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(syncopt_model
   PRIVATE Eigen3::Eigen SUNDIALS::cvodes SUNDIALS::arkode SUNDIALS::nvecserial
           $<BUILD_INTERFACE:syncopt_warnings>)

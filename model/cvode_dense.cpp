@@ -1,4 +1,4 @@
-#include "model/cvode_dense.hpp"
+#include "syncopt/model/cvode_dense.hpp"
 
 #include <Eigen/Dense>
 

@@ -1,4 +1,4 @@
-#include "model/cvode_vector.hpp"
+#include "syncopt/model/cvode_vector.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,9 @@
-#include "model/dct_drag.hpp"
+#include "syncopt/model/dct_drag.hpp"
 
 #include <cmath>
 
-#include "model/drag_components.hpp"
-#include "model/oil.hpp"
+#include "syncopt/model/drag_components.hpp"
+#include "syncopt/model/oil.hpp"
 
 namespace syncopt::model {
 

@@ -3,7 +3,7 @@
 // idle input shaft summed from its components and reflected to the target gear, the idle
 // equilibrium speed, and the reflected inertia of each gear.
 
-#include "model/parameters.hpp"
+#include "syncopt/model/parameters.hpp"
 
 namespace syncopt::model {
 

@@ -1,6 +1,6 @@
-#include "model/design_variables.hpp"
+#include "syncopt/model/design_variables.hpp"
 
-#include "model/parameters.hpp"
+#include "syncopt/model/parameters.hpp"
 
 namespace syncopt::model {
 namespace {

@@ -1,9 +1,9 @@
-#include "model/drag_components.hpp"
+#include "syncopt/model/drag_components.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "model/oil.hpp"
+#include "syncopt/model/oil.hpp"
 
 namespace syncopt::model::drag {
 namespace {

@@ -2,7 +2,7 @@
 // The drag sources of drag.md sections 3-6, each a small function of speeds and oil state
 // returning a torque magnitude [N m] (the DCT kinematics give the signs). SI throughout.
 
-#include "model/parameters.hpp"
+#include "syncopt/model/parameters.hpp"
 
 namespace syncopt::model::drag {
 

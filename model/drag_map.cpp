@@ -1,4 +1,4 @@
-#include "model/drag_map.hpp"
+#include "syncopt/model/drag_map.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -6,8 +6,8 @@
 
 #include <vector>
 
-#include "model/dct_drag.hpp"
-#include "model/parameters.hpp"
+#include "syncopt/model/dct_drag.hpp"
+#include "syncopt/model/parameters.hpp"
 
 namespace syncopt::model {
 

@@ -1,5 +1,5 @@
-#include "model/drag_torque.hpp"
-#include "common/input_error.hpp"
+#include "syncopt/model/drag_torque.hpp"
+#include "syncopt/common/input_error.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "model/oil.hpp"
+#include "syncopt/model/oil.hpp"
 
 namespace syncopt::model {
 

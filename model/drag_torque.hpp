@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "model/dct_drag.hpp"
-#include "model/parameters.hpp"
+#include "syncopt/model/dct_drag.hpp"
+#include "syncopt/model/parameters.hpp"
 
 namespace syncopt::model {
 

@@ -4,9 +4,9 @@
 // applied), the mode switched and the integrator of the new mode's states restarted;
 // statistics are accumulated across legs and integrators.
 
-#include "model/engagement.hpp"
+#include "syncopt/model/engagement.hpp"
 
-#include "parallel/cancellation.hpp"
+#include "syncopt/parallel/cancellation.hpp"
 
 #include <algorithm>
 #include <initializer_list>
@@ -16,9 +16,9 @@
 #include <stdexcept>
 #include <sstream>
 
-#include "model/dct_drag.hpp"
-#include "model/oil.hpp"
-#include "model/synchroniser_laws.hpp"
+#include "syncopt/model/dct_drag.hpp"
+#include "syncopt/model/oil.hpp"
+#include "syncopt/model/synchroniser_laws.hpp"
 
 namespace syncopt::model {
 

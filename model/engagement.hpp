@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "model/integrator.hpp"
-#include "model/drag_torque.hpp"
-#include "model/parameters.hpp"
+#include "syncopt/model/integrator.hpp"
+#include "syncopt/model/drag_torque.hpp"
+#include "syncopt/model/parameters.hpp"
 
 namespace syncopt::model {
 

@@ -1,10 +1,10 @@
-#include "model/envelope_weights.hpp"
+#include "syncopt/model/envelope_weights.hpp"
 
 #include <cfloat>
 #include <numeric>
 #include <sstream>
 
-#include "model/drag_map.hpp"
+#include "syncopt/model/drag_map.hpp"
 
 namespace syncopt::model {
 

@@ -1,4 +1,4 @@
-#include "model/integrator.hpp"
+#include "syncopt/model/integrator.hpp"
 
 #include <algorithm>
 #include <cfloat>
@@ -10,8 +10,8 @@
 #include <cvodes/cvodes.h>
 #include <sundials/sundials_context.h>
 
-#include "model/cvode_dense.hpp"
-#include "model/cvode_vector.hpp"
+#include "syncopt/model/cvode_dense.hpp"
+#include "syncopt/model/cvode_vector.hpp"
 
 namespace syncopt::model {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "model/parameters.hpp"
+#include "syncopt/model/parameters.hpp"
 
 namespace syncopt::model {
 

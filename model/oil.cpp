@@ -1,4 +1,4 @@
-#include "model/oil.hpp"
+#include "syncopt/model/oil.hpp"
 
 #include <algorithm>
 #include <cmath>

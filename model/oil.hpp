@@ -2,7 +2,7 @@
 // Oil properties against temperature (drag.md section 2): Walther / ASTM D341 kinematic
 // viscosity through two points (c = 0.7), density linear in temperature, mu = rho nu.
 
-#include "model/parameters.hpp"
+#include "syncopt/model/parameters.hpp"
 
 namespace syncopt::model {
 

@@ -11,8 +11,8 @@
 #include <string_view>
 #include <vector>
 
-#include "common/enum_names.hpp"
-#include "model/design_variables.hpp"
+#include "syncopt/common/enum_names.hpp"
+#include "syncopt/model/design_variables.hpp"
 
 namespace syncopt::model {
 

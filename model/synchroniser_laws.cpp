@@ -1,4 +1,4 @@
-#include "model/synchroniser_laws.hpp"
+#include "syncopt/model/synchroniser_laws.hpp"
 
 #include <algorithm>
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "model/parameters.hpp"
+#include "syncopt/model/parameters.hpp"
 
 namespace syncopt::model::laws {
 

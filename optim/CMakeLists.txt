@@ -12,5 +12,5 @@ add_library(syncopt_optim
   ipopt_backend.cpp
   ceres_least_squares.cpp
 )
-target_include_directories(syncopt_optim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/syncopt>)
+target_include_directories(syncopt_optim PUBLIC $<BUILD_INTERFACE:${SYNCOPT_BUILD_INCLUDE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(syncopt_optim PUBLIC Eigen3::Eigen PRIVATE ${NLOPT_LIBRARIES} PkgConfig::IPOPT Ceres::ceres $<BUILD_INTERFACE:syncopt_warnings>)

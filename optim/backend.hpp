@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "optim/solve.hpp"
+#include "syncopt/optim/solve.hpp"
 
 namespace syncopt::optim {
 

@@ -1,9 +1,9 @@
-#include "optim/backend.hpp"
+#include "syncopt/optim/backend.hpp"
 
 #include <stdexcept>
 
-#include "optim/ipopt_backend.hpp"
-#include "optim/nlopt_backend.hpp"
+#include "syncopt/optim/ipopt_backend.hpp"
+#include "syncopt/optim/nlopt_backend.hpp"
 
 namespace syncopt::optim {
 

@@ -2,7 +2,7 @@
 // with bounds on variables scaled by their starting magnitude; the Jacobian by forward
 // differences, its columns on the thread pool; the final Jacobian by central differences.
 
-#include "optim/least_squares.hpp"
+#include "syncopt/optim/least_squares.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -14,7 +14,7 @@
 #include <ceres/ceres.h>
 #include <ceres/version.h>
 
-#include "parallel/work_pool.hpp"
+#include "syncopt/parallel/work_pool.hpp"
 
 namespace syncopt::optim {
 namespace {

@@ -1,5 +1,5 @@
-#include "optim/evaluation_log.hpp"
-#include "common/input_error.hpp"
+#include "syncopt/optim/evaluation_log.hpp"
+#include "syncopt/common/input_error.hpp"
 
 #include <cmath>
 #include <cstdio>

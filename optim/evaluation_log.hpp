@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "optim/solve.hpp"
+#include "syncopt/optim/solve.hpp"
 
 namespace syncopt::optim {
 

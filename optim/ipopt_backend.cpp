@@ -1,5 +1,5 @@
-#include "optim/ipopt_backend.hpp"
-#include "optim/recorder.hpp"
+#include "syncopt/optim/ipopt_backend.hpp"
+#include "syncopt/optim/recorder.hpp"
 
 #include <mutex>
 

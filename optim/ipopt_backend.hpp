@@ -2,7 +2,7 @@
 // The one adapter to Ipopt 3.11: no other file includes an Ipopt header.
 // Ipopt with MUMPS is not thread-safe: every solve holds one process-wide lock.
 
-#include "optim/backend.hpp"
+#include "syncopt/optim/backend.hpp"
 
 namespace syncopt::optim {
 

@@ -10,9 +10,9 @@
 
 #include <Eigen/Dense>
 
-#include "common/enum_names.hpp"
-#include "optim/problem.hpp"
-#include "parallel/cancellation.hpp"
+#include "syncopt/common/enum_names.hpp"
+#include "syncopt/optim/problem.hpp"
+#include "syncopt/parallel/cancellation.hpp"
 
 namespace syncopt::optim {
 

@@ -1,5 +1,5 @@
-#include "optim/nlopt_backend.hpp"
-#include "optim/recorder.hpp"
+#include "syncopt/optim/nlopt_backend.hpp"
+#include "syncopt/optim/recorder.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 #pragma once
 // The one adapter to NLopt 2.7.1: no other file includes nlopt.hpp.
 
-#include "optim/backend.hpp"
+#include "syncopt/optim/backend.hpp"
 
 namespace syncopt::optim {
 

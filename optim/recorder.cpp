@@ -1,12 +1,12 @@
-#include "optim/recorder.hpp"
+#include "syncopt/optim/recorder.hpp"
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <thread>
 
-#include "optim/evaluation_log.hpp"
-#include "parallel/threads.hpp"
+#include "syncopt/optim/evaluation_log.hpp"
+#include "syncopt/parallel/threads.hpp"
 
 namespace syncopt::optim {
 

@@ -6,8 +6,8 @@
 #include <limits>
 #include <vector>
 
-#include "optim/problem.hpp"
-#include "optim/solve.hpp"
+#include "syncopt/optim/problem.hpp"
+#include "syncopt/optim/solve.hpp"
 
 namespace syncopt::optim {
 

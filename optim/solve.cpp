@@ -1,12 +1,12 @@
-#include "optim/solve.hpp"
+#include "syncopt/optim/solve.hpp"
 
 #include <chrono>
 #include <random>
 #include <sstream>
 #include <stdexcept>
 
-#include "optim/backend.hpp"
-#include "optim/recorder.hpp"
+#include "syncopt/optim/backend.hpp"
+#include "syncopt/optim/recorder.hpp"
 
 namespace syncopt::optim {
 

@@ -9,9 +9,9 @@
 #include <string_view>
 #include <vector>
 
-#include "common/enum_names.hpp"
-#include "optim/problem.hpp"
-#include "parallel/cancellation.hpp"
+#include "syncopt/common/enum_names.hpp"
+#include "syncopt/optim/problem.hpp"
+#include "syncopt/parallel/cancellation.hpp"
 
 namespace syncopt::optim {
 

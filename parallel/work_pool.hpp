@@ -10,7 +10,7 @@
 #include <thread>
 #include <vector>
 
-#include "parallel/threads.hpp"
+#include "syncopt/parallel/threads.hpp"
 
 namespace syncopt::parallel {
 

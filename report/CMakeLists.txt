@@ -26,7 +26,7 @@ if(GIT_FOUND AND EXISTS "${PROJECT_SOURCE_DIR}/.git")
     endif()
   endif()
 endif()
-configure_file(build_info.hpp.in "${PROJECT_BINARY_DIR}/generated/report/build_info.hpp" @ONLY)
+configure_file(build_info.hpp.in "${PROJECT_BINARY_DIR}/generated/syncopt/report/build_info.hpp" @ONLY)
 
 add_library(syncopt_report STATIC
   provenance.cpp
@@ -54,7 +54,7 @@ add_library(syncopt_report STATIC
   sensitivity_report.cpp
   sweep_figure.cpp
 )
-target_include_directories(syncopt_report PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/syncopt> PRIVATE "${PROJECT_BINARY_DIR}/generated")
+target_include_directories(syncopt_report PUBLIC $<BUILD_INTERFACE:${SYNCOPT_BUILD_INCLUDE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> PRIVATE "${PROJECT_BINARY_DIR}/generated")
 target_compile_definitions(syncopt_report PRIVATE SYNCOPT_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 target_link_libraries(syncopt_report PUBLIC syncopt_commands syncopt_study syncopt_calibration syncopt_design syncopt_constraints syncopt_cases syncopt_model Threads::Threads
                                      PRIVATE $<BUILD_INTERFACE:syncopt_warnings>)

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "commands/assumptions.hpp"
+#include "syncopt/commands/assumptions.hpp"
 
 namespace syncopt::report {
 

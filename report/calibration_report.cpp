@@ -1,13 +1,13 @@
-#include "report/calibration_report.hpp"
+#include "syncopt/report/calibration_report.hpp"
 
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <sstream>
 
-#include "common/enum_names.hpp"
-#include "common/text.hpp"
-#include "report/results_json.hpp"
+#include "syncopt/common/enum_names.hpp"
+#include "syncopt/common/text.hpp"
+#include "syncopt/report/results_json.hpp"
 
 namespace syncopt::report {
 namespace {

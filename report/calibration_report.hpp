@@ -6,11 +6,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "calibration/calibration.hpp"
-#include "commands/calibrate.hpp"
-#include "report/document.hpp"
-#include "report/gnuplot.hpp"
-#include "report/provenance.hpp"
+#include "syncopt/calibration/calibration.hpp"
+#include "syncopt/commands/calibrate.hpp"
+#include "syncopt/report/document.hpp"
+#include "syncopt/report/gnuplot.hpp"
+#include "syncopt/report/provenance.hpp"
 
 namespace syncopt::report {
 

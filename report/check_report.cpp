@@ -1,6 +1,6 @@
-#include "report/check_report.hpp"
+#include "syncopt/report/check_report.hpp"
 
-#include "report/fixes.hpp"
+#include "syncopt/report/fixes.hpp"
 
 namespace syncopt::report {
 

@@ -3,7 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "commands/check.hpp"
+#include "syncopt/commands/check.hpp"
 
 namespace syncopt::report {
 

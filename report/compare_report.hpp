@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "commands/compare.hpp"
+#include "syncopt/commands/compare.hpp"
 
 namespace syncopt::report {
 

@@ -1,11 +1,11 @@
-#include "report/dimensionless_maps.hpp"
+#include "syncopt/report/dimensionless_maps.hpp"
 
 #include <cmath>
 #include <iomanip>
 #include <sstream>
 
-#include "constraints/closed_form.hpp"
-#include "model/synchroniser_laws.hpp"
+#include "syncopt/constraints/closed_form.hpp"
+#include "syncopt/model/synchroniser_laws.hpp"
 
 namespace syncopt::report {
 namespace {

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "report/engagement_report.hpp"
-#include "model/parameters.hpp"
+#include "syncopt/report/engagement_report.hpp"
+#include "syncopt/model/parameters.hpp"
 
 namespace syncopt::report {
 

@@ -1,8 +1,8 @@
-#include "report/document.hpp"
+#include "syncopt/report/document.hpp"
 
 #include <sstream>
 
-#include "report/html.hpp"
+#include "syncopt/report/html.hpp"
 
 namespace syncopt::report {
 

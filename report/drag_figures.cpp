@@ -1,4 +1,4 @@
-#include "report/drag_figures.hpp"
+#include "syncopt/report/drag_figures.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 #include <map>
 #include <sstream>
 
-#include "constraints/closed_form.hpp"
-#include "model/oil.hpp"
-#include "report/colours.hpp"
+#include "syncopt/constraints/closed_form.hpp"
+#include "syncopt/model/oil.hpp"
+#include "syncopt/report/colours.hpp"
 
 namespace syncopt::report {
 namespace {

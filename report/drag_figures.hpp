@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "report/engagement_report.hpp"
-#include "model/drag_map.hpp"
+#include "syncopt/report/engagement_report.hpp"
+#include "syncopt/model/drag_map.hpp"
 
 namespace syncopt::report {
 

@@ -1,4 +1,4 @@
-#include "report/engagement_report.hpp"
+#include "syncopt/report/engagement_report.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -9,7 +9,7 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "report/results_json.hpp"
+#include "syncopt/report/results_json.hpp"
 
 namespace syncopt::report {
 namespace {

@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "report/gnuplot.hpp"
-#include "model/engagement.hpp"
+#include "syncopt/report/gnuplot.hpp"
+#include "syncopt/model/engagement.hpp"
 
 namespace syncopt::report {
 

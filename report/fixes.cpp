@@ -1,13 +1,13 @@
-#include "report/fixes.hpp"
+#include "syncopt/report/fixes.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
 
-#include "common/text.hpp"
-#include "optim/backend.hpp"
-#include "report/results_json.hpp"
+#include "syncopt/common/text.hpp"
+#include "syncopt/optim/backend.hpp"
+#include "syncopt/report/results_json.hpp"
 
 namespace syncopt::report {
 

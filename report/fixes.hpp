@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "design/nearest_fix.hpp"
+#include "syncopt/design/nearest_fix.hpp"
 
 namespace syncopt::report {
 

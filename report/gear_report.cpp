@@ -1,5 +1,5 @@
-#include "report/gear_report.hpp"
-#include "report/fixes.hpp"
+#include "syncopt/report/gear_report.hpp"
+#include "syncopt/report/fixes.hpp"
 
 #include <algorithm>
 #include <array>
@@ -11,16 +11,16 @@
 #include <sstream>
 #include <vector>
 
-#include "cases/assumptions.hpp"
-#include "cases/case_writer.hpp"
-#include "constraints/names.hpp"
-#include "model/drag_torque.hpp"
-#include "model/oil.hpp"
-#include "parallel/work_pool.hpp"
-#include "report/dimensionless_maps.hpp"
-#include "report/engagement_report.hpp"
-#include "report/document.hpp"
-#include "report/window_figure.hpp"
+#include "syncopt/cases/assumptions.hpp"
+#include "syncopt/cases/case_writer.hpp"
+#include "syncopt/constraints/names.hpp"
+#include "syncopt/model/drag_torque.hpp"
+#include "syncopt/model/oil.hpp"
+#include "syncopt/parallel/work_pool.hpp"
+#include "syncopt/report/dimensionless_maps.hpp"
+#include "syncopt/report/engagement_report.hpp"
+#include "syncopt/report/document.hpp"
+#include "syncopt/report/window_figure.hpp"
 
 #ifndef SYNCOPT_DOCS_DIR
 #define SYNCOPT_DOCS_DIR "docs"

@@ -10,14 +10,14 @@
 #include <string>
 #include <vector>
 
-#include "cases/assumptions.hpp"
-#include "cases/case_loader.hpp"
-#include "constraints/assessment.hpp"
-#include "design/nearest_fix.hpp"
-#include "design/sensitivity.hpp"
-#include "design/window.hpp"
-#include "report/gnuplot.hpp"
-#include "report/provenance.hpp"
+#include "syncopt/cases/assumptions.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/constraints/assessment.hpp"
+#include "syncopt/design/nearest_fix.hpp"
+#include "syncopt/design/sensitivity.hpp"
+#include "syncopt/design/window.hpp"
+#include "syncopt/report/gnuplot.hpp"
+#include "syncopt/report/provenance.hpp"
 
 namespace syncopt::report {
 

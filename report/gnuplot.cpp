@@ -1,4 +1,4 @@
-#include "report/gnuplot.hpp"
+#include "syncopt/report/gnuplot.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -13,7 +13,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "report/interrupt.hpp"
+#include "syncopt/report/interrupt.hpp"
 
 namespace syncopt::report {
 

@@ -1,4 +1,4 @@
-#include "report/html.hpp"
+#include "syncopt/report/html.hpp"
 
 #include <vector>
 

@@ -1,4 +1,4 @@
-#include "report/interrupt.hpp"
+#include "syncopt/report/interrupt.hpp"
 
 #include <atomic>
 #include <csignal>

@@ -8,7 +8,7 @@
 #include <string>
 #include <sys/types.h>
 
-#include "parallel/cancellation.hpp"
+#include "syncopt/parallel/cancellation.hpp"
 
 namespace syncopt::report {
 

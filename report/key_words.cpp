@@ -1,6 +1,6 @@
-#include "report/key_words.hpp"
+#include "syncopt/report/key_words.hpp"
 
-#include "cases/case_schema.hpp"
+#include "syncopt/cases/case_schema.hpp"
 
 namespace syncopt::report {
 

@@ -1,4 +1,4 @@
-#include "report/optimise_files.hpp"
+#include "syncopt/report/optimise_files.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -6,11 +6,11 @@
 #include <iomanip>
 #include <sstream>
 
-#include "common/input_error.hpp"
-#include "common/enum_names.hpp"
-#include "optim/backend.hpp"
-#include "report/colours.hpp"
-#include "report/provenance.hpp"
+#include "syncopt/common/input_error.hpp"
+#include "syncopt/common/enum_names.hpp"
+#include "syncopt/optim/backend.hpp"
+#include "syncopt/report/colours.hpp"
+#include "syncopt/report/provenance.hpp"
 
 namespace syncopt::report {
 namespace {

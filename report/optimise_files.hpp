@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "cases/case_loader.hpp"
-#include "design/gear_optimum.hpp"
-#include "optim/evaluation_log.hpp"
-#include "report/gnuplot.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/design/gear_optimum.hpp"
+#include "syncopt/optim/evaluation_log.hpp"
+#include "syncopt/report/gnuplot.hpp"
 
 namespace syncopt::report {
 

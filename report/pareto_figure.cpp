@@ -1,10 +1,10 @@
-#include "report/pareto_figure.hpp"
+#include "syncopt/report/pareto_figure.hpp"
 
 #include <cmath>
 #include <iomanip>
 #include <sstream>
 
-#include "optim/backend.hpp"
+#include "syncopt/optim/backend.hpp"
 
 namespace syncopt::report {
 

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "design/pareto.hpp"
-#include "report/gnuplot.hpp"
+#include "syncopt/design/pareto.hpp"
+#include "syncopt/report/gnuplot.hpp"
 
 namespace syncopt::report {
 

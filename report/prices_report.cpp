@@ -1,9 +1,9 @@
-#include "report/prices_report.hpp"
+#include "syncopt/report/prices_report.hpp"
 
 #include <iomanip>
 #include <sstream>
 
-#include "report/results_json.hpp"
+#include "syncopt/report/results_json.hpp"
 
 namespace syncopt::report {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "commands/prices.hpp"
+#include "syncopt/commands/prices.hpp"
 
 namespace syncopt::report {
 

@@ -1,4 +1,4 @@
-#include "report/provenance.hpp"
+#include "syncopt/report/provenance.hpp"
 
 #include <array>
 #include <cctype>
@@ -6,8 +6,8 @@
 #include <ctime>
 #include <mutex>
 
-#include "cases/case_writer.hpp"
-#include "report/build_info.hpp"
+#include "syncopt/cases/case_writer.hpp"
+#include "syncopt/report/build_info.hpp"
 
 namespace syncopt::report {
 namespace {

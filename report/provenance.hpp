@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cases/case_loader.hpp"
+#include "syncopt/cases/case_loader.hpp"
 
 namespace syncopt::report {
 

@@ -1,18 +1,18 @@
-#include "report/results_json.hpp"
+#include "syncopt/report/results_json.hpp"
 
 #include <cmath>
 #include <sstream>
 
-#include "design/window.hpp"
+#include "syncopt/design/window.hpp"
 
-#include "design/sensitivity.hpp"
+#include "syncopt/design/sensitivity.hpp"
 
-#include "constraints/closed_form.hpp"
-#include "constraints/names.hpp"
-#include "model/oil.hpp"
-#include "optim/solve.hpp"
-#include "report/provenance.hpp"
-#include "study/runner.hpp"
+#include "syncopt/constraints/closed_form.hpp"
+#include "syncopt/constraints/names.hpp"
+#include "syncopt/model/oil.hpp"
+#include "syncopt/optim/solve.hpp"
+#include "syncopt/report/provenance.hpp"
+#include "syncopt/study/runner.hpp"
 
 namespace syncopt::report {
 namespace {

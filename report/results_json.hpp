@@ -7,16 +7,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include "model/engagement.hpp"
+#include "syncopt/model/engagement.hpp"
 
-#include "cases/case_loader.hpp"
-#include "commands/maps.hpp"
-#include "constraints/assessment.hpp"
-#include "design/gear_optimum.hpp"
-#include "design/pareto.hpp"
-#include "design/sensitivity.hpp"
-#include "design/window.hpp"
-#include "study/runner.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/commands/maps.hpp"
+#include "syncopt/constraints/assessment.hpp"
+#include "syncopt/design/gear_optimum.hpp"
+#include "syncopt/design/pareto.hpp"
+#include "syncopt/design/sensitivity.hpp"
+#include "syncopt/design/window.hpp"
+#include "syncopt/study/runner.hpp"
 
 namespace syncopt::report {
 

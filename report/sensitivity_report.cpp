@@ -1,11 +1,11 @@
-#include "report/sensitivity_report.hpp"
+#include "syncopt/report/sensitivity_report.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
 
-#include "report/key_words.hpp"
+#include "syncopt/report/key_words.hpp"
 
 namespace syncopt::report {
 

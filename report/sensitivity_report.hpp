@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "design/sensitivity.hpp"
-#include "report/gnuplot.hpp"
+#include "syncopt/design/sensitivity.hpp"
+#include "syncopt/report/gnuplot.hpp"
 
 namespace syncopt::report {
 

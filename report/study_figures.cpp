@@ -1,12 +1,12 @@
-#include "report/study_figures.hpp"
+#include "syncopt/report/study_figures.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
 
-#include "report/colours.hpp"
-#include "report/key_words.hpp"
+#include "syncopt/report/colours.hpp"
+#include "syncopt/report/key_words.hpp"
 
 namespace syncopt::report {
 

@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "report/gnuplot.hpp"
-#include "study/runner.hpp"
+#include "syncopt/report/gnuplot.hpp"
+#include "syncopt/study/runner.hpp"
 
 namespace syncopt::report {
 

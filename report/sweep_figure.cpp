@@ -1,10 +1,10 @@
-#include "report/sweep_figure.hpp"
+#include "syncopt/report/sweep_figure.hpp"
 
 #include <algorithm>
 #include <sstream>
 
-#include "report/colours.hpp"
-#include "report/key_words.hpp"
+#include "syncopt/report/colours.hpp"
+#include "syncopt/report/key_words.hpp"
 
 namespace syncopt::report {
 namespace {

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "commands/sweep.hpp"
-#include "report/gnuplot.hpp"
+#include "syncopt/commands/sweep.hpp"
+#include "syncopt/report/gnuplot.hpp"
 
 namespace syncopt::report {
 

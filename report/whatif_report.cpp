@@ -1,10 +1,10 @@
-#include "report/whatif_report.hpp"
+#include "syncopt/report/whatif_report.hpp"
 
 #include <iomanip>
 #include <sstream>
 
-#include "common/text.hpp"
-#include "report/fixes.hpp"
+#include "syncopt/common/text.hpp"
+#include "syncopt/report/fixes.hpp"
 
 namespace syncopt::report {
 

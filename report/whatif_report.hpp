@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "commands/whatif.hpp"
+#include "syncopt/commands/whatif.hpp"
 
 namespace syncopt::report {
 

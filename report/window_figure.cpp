@@ -1,4 +1,4 @@
-#include "report/window_figure.hpp"
+#include "syncopt/report/window_figure.hpp"
 
 #include <algorithm>
 #include <iomanip>

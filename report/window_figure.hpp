@@ -5,8 +5,8 @@
 
 #include <vector>
 
-#include "design/window.hpp"
-#include "report/gnuplot.hpp"
+#include "syncopt/design/window.hpp"
+#include "syncopt/report/gnuplot.hpp"
 
 namespace syncopt::report {
 

@@ -1,4 +1,4 @@
-#include "study/mpi.hpp"
+#include "syncopt/study/mpi.hpp"
 
 #include <mpi.h>
 

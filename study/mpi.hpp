@@ -9,7 +9,7 @@
 #include <memory>
 #include <string>
 
-#include "study/runner.hpp"
+#include "syncopt/study/runner.hpp"
 
 namespace syncopt::study {
 

@@ -1,4 +1,4 @@
-#include "study/random.hpp"
+#include "syncopt/study/random.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,5 +1,5 @@
-#include "study/runner.hpp"
-#include "common/input_error.hpp"
+#include "syncopt/study/runner.hpp"
+#include "syncopt/common/input_error.hpp"
 
 #include <optional>
 #include <algorithm>
@@ -21,10 +21,10 @@
 #include <stdexcept>
 #include <thread>
 
-#include "common/text.hpp"
-#include "constraints/closed_form.hpp"
-#include "parallel/threads.hpp"
-#include "model/drag_torque.hpp"
+#include "syncopt/common/text.hpp"
+#include "syncopt/constraints/closed_form.hpp"
+#include "syncopt/parallel/threads.hpp"
+#include "syncopt/model/drag_torque.hpp"
 
 namespace syncopt::study {
 namespace {

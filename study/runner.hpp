@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "model/engagement.hpp"
-#include "parallel/cancellation.hpp"
-#include "study/sampling.hpp"
-#include "study/statistics.hpp"
+#include "syncopt/model/engagement.hpp"
+#include "syncopt/parallel/cancellation.hpp"
+#include "syncopt/study/sampling.hpp"
+#include "syncopt/study/statistics.hpp"
 
 namespace syncopt::study {
 

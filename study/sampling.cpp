@@ -1,4 +1,4 @@
-#include "study/sampling.hpp"
+#include "syncopt/study/sampling.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -7,11 +7,11 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "common/input_error.hpp"
-#include "common/text.hpp"
-#include "cases/case_loader.hpp"
-#include "constraints/assessment.hpp"
-#include "study/random.hpp"
+#include "syncopt/common/input_error.hpp"
+#include "syncopt/common/text.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/constraints/assessment.hpp"
+#include "syncopt/study/random.hpp"
 
 namespace syncopt::study {
 namespace {

@@ -7,14 +7,14 @@
 #include <cstdint>
 #include <string_view>
 
-#include "common/enum_names.hpp"
+#include "syncopt/common/enum_names.hpp"
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "cases/case_schema.hpp"
-#include "constraints/registry.hpp"
-#include "model/parameters.hpp"
+#include "syncopt/cases/case_schema.hpp"
+#include "syncopt/constraints/registry.hpp"
+#include "syncopt/model/parameters.hpp"
 
 namespace syncopt::study {
 

@@ -1,4 +1,4 @@
-#include "study/statistics.hpp"
+#include "syncopt/study/statistics.hpp"
 
 #include <algorithm>
 #include <cmath>

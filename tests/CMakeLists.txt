@@ -36,7 +36,7 @@ if(SYNCOPT_MPI)
   target_sources(syncopt_tests PRIVATE study_mpi_test.cpp)
   target_compile_definitions(syncopt_tests PRIVATE SYNCOPT_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
-target_include_directories(syncopt_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_include_directories(syncopt_tests PRIVATE ${SYNCOPT_BUILD_INCLUDE_DIR})
 target_compile_definitions(syncopt_tests PRIVATE
   SYNCOPT_CASES_DIR="${SYNCOPT_CASES_DIR}"
   SYNCOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -6,13 +6,13 @@
 
 #include <cmath>
 
-#include "cases/case_loader.hpp"
-#include "constraints/alignment_bands.hpp"
-#include "constraints/assessment.hpp"
-#include "design/synchroniser_problem.hpp"
-#include "model/drag_torque.hpp"
-#include "optim/solve.hpp"
-#include "tests/support/run_cli.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/constraints/alignment_bands.hpp"
+#include "syncopt/constraints/assessment.hpp"
+#include "syncopt/design/synchroniser_problem.hpp"
+#include "syncopt/model/drag_torque.hpp"
+#include "syncopt/optim/solve.hpp"
+#include "syncopt/tests/support/run_cli.hpp"
 
 namespace syncopt::design {
 namespace {

@@ -10,12 +10,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cases/case_loader.hpp"
-#include "cases/case_relations.hpp"
-#include "design/nearest_fix.hpp"
-#include "model/design_variables.hpp"
-#include "model/oil.hpp"
-#include "tests/support/run_cli.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/cases/case_relations.hpp"
+#include "syncopt/design/nearest_fix.hpp"
+#include "syncopt/model/design_variables.hpp"
+#include "syncopt/model/oil.hpp"
+#include "syncopt/tests/support/run_cli.hpp"
 
 namespace syncopt {
 namespace {

@@ -9,11 +9,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cases/assumptions.hpp"
-#include "cases/case_loader.hpp"
-#include "constraints/assessment.hpp"
-#include "design/assumption_screen.hpp"
-#include "tests/support/run_cli.hpp"
+#include "syncopt/cases/assumptions.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/constraints/assessment.hpp"
+#include "syncopt/design/assumption_screen.hpp"
+#include "syncopt/tests/support/run_cli.hpp"
 
 namespace syncopt {
 namespace {

@@ -3,9 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include "cases/case_loader.hpp"
-#include "model/drag_torque.hpp"
-#include "tests/support/run_cli.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/model/drag_torque.hpp"
+#include "syncopt/tests/support/run_cli.hpp"
 
 namespace syncopt::test {
 namespace {

@@ -16,12 +16,12 @@
 
 #include <gtest/gtest.h>
 
-#include "calibration/calibration.hpp"
-#include "calibration/synthetic_trace.hpp"
-#include "cases/case_loader.hpp"
-#include "common/text.hpp"
-#include "tests/support/child_process.hpp"
-#include "tests/support/run_cli.hpp"
+#include "syncopt/calibration/calibration.hpp"
+#include "syncopt/calibration/synthetic_trace.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/common/text.hpp"
+#include "syncopt/tests/support/child_process.hpp"
+#include "syncopt/tests/support/run_cli.hpp"
 
 namespace syncopt {
 namespace {

@@ -5,9 +5,9 @@
 
 #include <cmath>
 
-#include "cases/case_loader.hpp"
-#include "cases/case_writer.hpp"
-#include "tests/support/run_cli.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/cases/case_writer.hpp"
+#include "syncopt/tests/support/run_cli.hpp"
 
 namespace syncopt::test {
 namespace {

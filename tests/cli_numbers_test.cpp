@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "cases/number_text.hpp"
+#include "syncopt/cases/number_text.hpp"
 
 namespace syncopt::cases {
 namespace {

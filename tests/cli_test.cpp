@@ -9,10 +9,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apps/cli_common.hpp"
-#include "commands/run_control.hpp"
-#include "common/input_error.hpp"
-#include "tests/support/run_cli.hpp"
+#include "syncopt/apps/cli_common.hpp"
+#include "syncopt/commands/run_control.hpp"
+#include "syncopt/common/input_error.hpp"
+#include "syncopt/tests/support/run_cli.hpp"
 
 namespace syncopt::test {
 namespace {

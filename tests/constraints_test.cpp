@@ -6,12 +6,12 @@
 
 #include <cmath>
 
-#include "cases/case_loader.hpp"
-#include "constraints/assessment.hpp"
-#include "constraints/registry.hpp"
-#include "constraints/closed_form.hpp"
-#include "model/synchroniser_laws.hpp"
-#include "tests/support/run_cli.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/constraints/assessment.hpp"
+#include "syncopt/constraints/registry.hpp"
+#include "syncopt/constraints/closed_form.hpp"
+#include "syncopt/model/synchroniser_laws.hpp"
+#include "syncopt/tests/support/run_cli.hpp"
 
 namespace syncopt::constraints {
 namespace {

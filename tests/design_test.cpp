@@ -11,11 +11,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cases/case_loader.hpp"
-#include "constraints/registry.hpp"
-#include "design/synchroniser_problem.hpp"
-#include "optim/solve.hpp"
-#include "tests/support/run_cli.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/constraints/registry.hpp"
+#include "syncopt/design/synchroniser_problem.hpp"
+#include "syncopt/optim/solve.hpp"
+#include "syncopt/tests/support/run_cli.hpp"
 
 namespace syncopt::design {
 namespace {

@@ -7,14 +7,14 @@
 #include <cmath>
 #include <random>
 
-#include "cases/case_loader.hpp"
-#include "model/dct_drag.hpp"
-#include "model/drag_components.hpp"
-#include "model/drag_map.hpp"
-#include "model/drag_torque.hpp"
-#include "model/engagement.hpp"
-#include "model/oil.hpp"
-#include "tests/support/run_cli.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/model/dct_drag.hpp"
+#include "syncopt/model/drag_components.hpp"
+#include "syncopt/model/drag_map.hpp"
+#include "syncopt/model/drag_torque.hpp"
+#include "syncopt/model/engagement.hpp"
+#include "syncopt/model/oil.hpp"
+#include "syncopt/tests/support/run_cli.hpp"
 
 namespace syncopt::model {
 namespace {

@@ -6,13 +6,13 @@
 #include <cmath>
 #include <random>
 
-#include "cases/case_loader.hpp"
-#include "model/dct_drag.hpp"
-#include "model/drag_torque.hpp"
-#include "model/engagement.hpp"
-#include "model/oil.hpp"
-#include "model/synchroniser_laws.hpp"
-#include "tests/support/run_cli.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/model/dct_drag.hpp"
+#include "syncopt/model/drag_torque.hpp"
+#include "syncopt/model/engagement.hpp"
+#include "syncopt/model/oil.hpp"
+#include "syncopt/model/synchroniser_laws.hpp"
+#include "syncopt/tests/support/run_cli.hpp"
 
 namespace syncopt::model {
 namespace {

@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "constraints/closed_form.hpp"
-#include "report/dimensionless_maps.hpp"
+#include "syncopt/constraints/closed_form.hpp"
+#include "syncopt/report/dimensionless_maps.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -15,17 +15,17 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cases/assumptions.hpp"
-#include "cases/case_loader.hpp"
-#include "tests/support/run_cli.hpp"
-#include "tests/support/svg_layout.hpp"
-#include "tests/support/svg_series.hpp"
-#include "report/engagement_report.hpp"
-#include "report/gnuplot.hpp"
-#include "report/gear_report.hpp"
-#include "constraints/names.hpp"
-#include "constraints/assessment.hpp"
-#include "model/oil.hpp"
+#include "syncopt/cases/assumptions.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/tests/support/run_cli.hpp"
+#include "syncopt/tests/support/svg_layout.hpp"
+#include "syncopt/tests/support/svg_series.hpp"
+#include "syncopt/report/engagement_report.hpp"
+#include "syncopt/report/gnuplot.hpp"
+#include "syncopt/report/gear_report.hpp"
+#include "syncopt/constraints/names.hpp"
+#include "syncopt/constraints/assessment.hpp"
+#include "syncopt/model/oil.hpp"
 
 namespace syncopt {
 namespace {

@@ -15,8 +15,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "tests/support/child_process.hpp"
-#include "tests/support/run_cli.hpp"
+#include "syncopt/tests/support/child_process.hpp"
+#include "syncopt/tests/support/run_cli.hpp"
 
 namespace syncopt::test {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "model/synchroniser_laws.hpp"
+#include "syncopt/model/synchroniser_laws.hpp"
 
 namespace syncopt::model::laws {
 namespace {

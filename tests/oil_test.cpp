@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "model/oil.hpp"
+#include "syncopt/model/oil.hpp"
 
 namespace syncopt::model {
 namespace {

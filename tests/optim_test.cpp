@@ -7,8 +7,8 @@
 #include <atomic>
 #include <cmath>
 
-#include "optim/evaluation_log.hpp"
-#include "optim/solve.hpp"
+#include "syncopt/optim/evaluation_log.hpp"
+#include "syncopt/optim/solve.hpp"
 
 namespace syncopt::optim {
 namespace {

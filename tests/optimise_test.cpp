@@ -8,12 +8,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "design/gear_optimum.hpp"
-#include "design/synchroniser_problem.hpp"
-#include "cases/case_loader.hpp"
-#include "constraints/assessment.hpp"
-#include "optim/solve.hpp"
-#include "tests/support/run_cli.hpp"
+#include "syncopt/design/gear_optimum.hpp"
+#include "syncopt/design/synchroniser_problem.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/constraints/assessment.hpp"
+#include "syncopt/optim/solve.hpp"
+#include "syncopt/tests/support/run_cli.hpp"
 
 namespace syncopt::apps {
 namespace {

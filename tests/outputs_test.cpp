@@ -12,12 +12,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cases/case_loader.hpp"
-#include "cases/case_schema.hpp"
-#include "cases/case_writer.hpp"
-#include "common/text.hpp"
-#include "report/provenance.hpp"
-#include "tests/support/run_cli.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/cases/case_schema.hpp"
+#include "syncopt/cases/case_writer.hpp"
+#include "syncopt/common/text.hpp"
+#include "syncopt/report/provenance.hpp"
+#include "syncopt/tests/support/run_cli.hpp"
 
 namespace syncopt {
 namespace {

@@ -5,9 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cases/case_loader.hpp"
-#include "design/pareto.hpp"
-#include "tests/support/run_cli.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/design/pareto.hpp"
+#include "syncopt/tests/support/run_cli.hpp"
 
 namespace syncopt::design {
 namespace {

@@ -7,10 +7,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "cases/case_loader.hpp"
-#include "design/prices.hpp"
-#include "design/synchroniser_problem.hpp"
-#include "tests/support/run_cli.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/design/prices.hpp"
+#include "syncopt/design/synchroniser_problem.hpp"
+#include "syncopt/tests/support/run_cli.hpp"
 
 namespace syncopt {
 namespace {

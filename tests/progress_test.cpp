@@ -22,8 +22,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tests/support/child_process.hpp"
-#include "tests/support/run_cli.hpp"
+#include "syncopt/tests/support/child_process.hpp"
+#include "syncopt/tests/support/run_cli.hpp"
 
 namespace fs = std::filesystem;
 using namespace syncopt::test;

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "tests/support/run_cli.hpp"
+#include "syncopt/tests/support/run_cli.hpp"
 
 namespace syncopt {
 namespace {

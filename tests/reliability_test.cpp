@@ -18,18 +18,18 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cases/case_loader.hpp"
-#include "cases/case_writer.hpp"
-#include "constraints/assessment.hpp"
-#include "constraints/closed_form.hpp"
-#include "design/envelope.hpp"
-#include "design/evaluation.hpp"
-#include "design/pareto.hpp"
-#include "model/engagement.hpp"
-#include "model/envelope_weights.hpp"
-#include "study/runner.hpp"
-#include "tests/support/child_process.hpp"
-#include "tests/support/run_cli.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/cases/case_writer.hpp"
+#include "syncopt/constraints/assessment.hpp"
+#include "syncopt/constraints/closed_form.hpp"
+#include "syncopt/design/envelope.hpp"
+#include "syncopt/design/evaluation.hpp"
+#include "syncopt/design/pareto.hpp"
+#include "syncopt/model/engagement.hpp"
+#include "syncopt/model/envelope_weights.hpp"
+#include "syncopt/study/runner.hpp"
+#include "syncopt/tests/support/child_process.hpp"
+#include "syncopt/tests/support/run_cli.hpp"
 
 namespace syncopt::test {
 namespace {

@@ -8,11 +8,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cases/case_loader.hpp"
-#include "cases/case_schema.hpp"
-#include "constraints/registry.hpp"
-#include "design/sensitivity.hpp"
-#include "tests/support/run_cli.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/cases/case_schema.hpp"
+#include "syncopt/constraints/registry.hpp"
+#include "syncopt/design/sensitivity.hpp"
+#include "syncopt/tests/support/run_cli.hpp"
 
 namespace syncopt::design {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/support/run_cli.hpp"
+#include "syncopt/tests/support/run_cli.hpp"
 
 namespace syncopt::study {
 namespace {

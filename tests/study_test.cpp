@@ -9,14 +9,14 @@
 #include <cmath>
 #include <set>
 
-#include "cases/case_loader.hpp"
-#include "constraints/closed_form.hpp"
-#include "study/random.hpp"
-#include "study/runner.hpp"
-#include "study/sampling.hpp"
-#include "study/statistics.hpp"
-#include "tests/support/run_cli.hpp"
-#include "tests/support/svg_series.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/constraints/closed_form.hpp"
+#include "syncopt/study/random.hpp"
+#include "syncopt/study/runner.hpp"
+#include "syncopt/study/sampling.hpp"
+#include "syncopt/study/statistics.hpp"
+#include "syncopt/tests/support/run_cli.hpp"
+#include "syncopt/tests/support/svg_series.hpp"
 
 namespace syncopt::study {
 namespace {

@@ -9,19 +9,19 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apps/cli_common.hpp"
-#include "cases/case_loader.hpp"
-#include "cases/case_relations.hpp"
-#include "cases/case_schema.hpp"
-#include "constraints/closed_form.hpp"
-#include "design/gear_optimum.hpp"
-#include "design/synchroniser_problem.hpp"
-#include "design/variables.hpp"
-#include "model/design_variables.hpp"
-#include "optim/backend.hpp"
-#include "report/document.hpp"
-#include "report/results_json.hpp"
-#include "tests/support/run_cli.hpp"
+#include "syncopt/apps/cli_common.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/cases/case_relations.hpp"
+#include "syncopt/cases/case_schema.hpp"
+#include "syncopt/constraints/closed_form.hpp"
+#include "syncopt/design/gear_optimum.hpp"
+#include "syncopt/design/synchroniser_problem.hpp"
+#include "syncopt/design/variables.hpp"
+#include "syncopt/model/design_variables.hpp"
+#include "syncopt/optim/backend.hpp"
+#include "syncopt/report/document.hpp"
+#include "syncopt/report/results_json.hpp"
+#include "syncopt/tests/support/run_cli.hpp"
 
 namespace syncopt {
 namespace {

@@ -9,9 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cases/case_loader.hpp"
-#include "design/window.hpp"
-#include "tests/support/run_cli.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/design/window.hpp"
+#include "syncopt/tests/support/run_cli.hpp"
 
 namespace syncopt {
 namespace {

@@ -3,9 +3,9 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "cases/case_loader.hpp"
-#include "model/drag_torque.hpp"
-#include "model/engagement.hpp"
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/model/drag_torque.hpp"
+#include "syncopt/model/engagement.hpp"
 
 int main() {
   const std::filesystem::path file = std::filesystem::path(CONSUMER_CASES_DIR) / "paper_4th_gear.toml";

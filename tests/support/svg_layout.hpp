@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "tests/support/svg_series.hpp"
+#include "syncopt/tests/support/svg_series.hpp"
 
 namespace syncopt::test {
 
