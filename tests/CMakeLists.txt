@@ -44,17 +44,22 @@ target_compile_definitions(syncopt_tests PRIVATE
 target_link_libraries(syncopt_tests PRIVATE syncopt_app GTest::gtest_main syncopt_warnings)
 add_dependencies(syncopt_tests syncopt)
 # Every GoogleTest suite carries one label (ctest -L LABEL), by its suite name; each label's
-# filter leaves out the suites of the labels before it, so a test has exactly one, and `other`
-# catches a suite not listed. `./scripts/test --fast` runs `unit` and `physics`.
+# filter leaves out the suites of the labels before it, so a test has exactly one. A library's
+# suite carries its module's label (or unit, physics); `cli` lists the suites that run the
+# syncopt binary (or test its exit-code mapping). `other` catches a suite not listed, and
+# Labels.EverySuiteIsListed fails while it holds one. `./scripts/test --fast` runs `unit` and `physics`.
 set(syncopt_test_labels
-  "physics=Oil.*:IntegrationMethods.*:Laws.*:Engagement.*:Indexing*:Unblocking*:Outcomes.*:Bearings.*:Churning.*:Clutch.*:Couette.*:Dct.*:Drag.*:DragMap.*:ShiftDrag.*:Windage.*:ConeLock.*:Blocking.*:Geometry.*:Thermal.*:Constraints.*:Assessment.*:AlignmentBands.*"
-  "unit=DesignVariableTable.*:EvaluationLog.*:TypedOptions.*:CaseRelations.*:ReportDocument.*:BackendTable.*:CaseLoader.*:CliNumbers.*:StudyRandom.*:StudySampler.*:StudyStatistics.*:*AnalyticProblems*:Envelope.*:EnvelopeInput.*:DesignEvaluator.*:Registry.*:Sensitivity.*:EnvelopeWeights.*:CaseEquivalence.*"
+  "physics=Oil.*:IntegrationMethods.*:Laws.*:Engagement.*:Indexing*:Unblocking*:Engagement/Outcomes.*:Bearings.*:Churning.*:Clutch.*:Couette.*:Dct.*:Drag.*:DragMap.*:ShiftDrag.*:Windage.*:ConeLock.*:Blocking.*:Geometry.*:Thermal.*:Constraints.*:Assessment.*:AlignmentBands.*"
+  "unit=DesignVariableTable.*:EvaluationLog.*:TypedOptions.*:CaseRelations.*:ReportDocument.*:BackendTable.*:CaseLoader.*:CliNumbers.*:StudyRandom.*:StudySampler.*:StudyStatistics.*:*AnalyticProblems*:Envelope.*:EnvelopeInput.*:DesignEvaluator.*:Registry.*:Sensitivity.*:EnvelopeWeights.*:CaseEquivalence.*:Optim.*:CaseWriter.*:Sha256.*:FigureLayout.*:ParetoFront.*:ProgressLine.*"
   "property=Properties.*:Robustness.*"
   "mpi=StudyMpi.*:StudyMpiFingerprint.*"
   "optimise=DefaultGear.*:Optimise.*:Pareto.*:*RobustGear4*:Prices.*"
   "calibration=Calibration.*:CalibrationInput.*"
-  "commands=WhatifCommand.*:SweepCommand.*:CheckCommand.*:SensitivityCommand.*:WindowCommand.*:ParetoCommand.*:DragMapCommand.*:SimulateCommand.*:CompareCommand.*:PricesCommand.*:AssumptionsCommand.*:BatchCommand.*:MapsCommand.*:CalibrateCommand.*:StudyAsALibraryCall.*:FrontEnds.*"
-  "cli=*")
+  "design=AssumptionScreen.*:DesignWindow.*:SmallestFix.*:SmallestFixSearch.*"
+  "study=StudyFile.*"
+  "commands=WhatifCommand.*:SweepCommand.*:CheckCommand.*:SensitivityCommand.*:WindowCommand.*:ParetoCommand.*:DragMapCommand.*:SimulateCommand.*:CompareCommand.*:PricesCommand.*:AssumptionsCommand.*:BatchCommand.*:MapsCommand.*:CalibrateCommand.*:StudyAsALibraryCall.*:FrontEnds.*:Cancellation.*"
+  "cli=AssumptionsCli.*:Batch.*:*/Hostile.*:CaseCheck/BadInputTest.*:CheckCompare.*:CheckScope.*:Cli.*:CliHelp.*:DataContract.*:ExitCodes.*:Figures.*:HostileEnvironment.*:HostileFiles.*:HostileInjection.*:HostileInterrupt.*:HostileLengths.*:HostileOutput.*:Interruption.*:OptimiseCli.*:OptimiseHeadline.*:Outputs.*:ParetoCli.*:ParetoTradeOff.*:Progress.*:Provenance.*:Readme.*:ResultDirectory.*:SensitivityCli.*:SmallestFixCli.*:StudyCommand.*:StudyResume.*:StudyRows.*:ThreadRefusal.*:UnitPlausibility.*:WindowCli.*"
+  "other=*")
 set(syncopt_earlier_filters "")
 foreach(entry IN LISTS syncopt_test_labels)
   string(REGEX MATCH "^[^=]+" label "${entry}")
@@ -68,6 +73,9 @@ foreach(entry IN LISTS syncopt_test_labels)
   endif()
   gtest_discover_tests(syncopt_tests TEST_FILTER "${full}" PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endforeach()
+
+add_test(NAME Labels.EverySuiteIsListed COMMAND ${CMAKE_CTEST_COMMAND} --test-dir ${CMAKE_BINARY_DIR} -N -L ^other$)
+set_tests_properties(Labels.EverySuiteIsListed PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "Total Tests: 0\n")
 
 # The report in a real browser (headless Chromium, network blocked): scripts/install-deps
 # installs chromium; without it the test reports itself skipped (exit 77). Its screenshots and

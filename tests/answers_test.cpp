@@ -52,7 +52,7 @@ TEST(UnitPlausibility, RadiansTypedAsDegreesAndAPlausibleValueSaysNothing) {
 }
 
 // A relation broken by a --set names the key that was set, not the other key of the relation.
-TEST(UnitPlausibility, ABrokenRelationIsBlamedOnTheKeyTheUserSet) {
+TEST(CaseRelations, ABrokenRelationIsBlamedOnTheKeyTheUserSet) {
   try {
     cases::load_case_file(test::bundled_case("dct6.toml"), {"chamfer.pitch_diameter_mm=0.12"});
     FAIL() << "a pitch diameter of 0.12 mm was accepted";
@@ -165,7 +165,7 @@ TEST(SmallestFix, NoFeasibleGridPointIsNearerThanTheFix) {
 }
 
 // check's fixes are ready to apply: the first fix's --set line makes the gear feasible.
-TEST(SmallestFix, CheckPrintsAFixThatRestoresTheGearWhenApplied) {
+TEST(SmallestFixCli, CheckPrintsAFixThatRestoresTheGearWhenApplied) {
   const auto dir = test::scratch_dir("fix_applied");
   const test::CliResult r = test::run_cli(dct6() + "--json check --gear 1", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -191,7 +191,7 @@ TEST(SmallestFix, CheckPrintsAFixThatRestoresTheGearWhenApplied) {
 
 // The report's verdict banner offers the fix that check prints (one fix everywhere), with its
 // --set line, and no longer the enumeration of kinds.
-TEST(SmallestFix, TheReportBannerNamesTheFixCheckPrints) {
+TEST(SmallestFixCli, TheReportBannerNamesTheFixCheckPrints) {
   const auto dir = test::scratch_dir("fix_banner");
   const test::CliResult r = test::run_cli(dct6() + "--json check --gear 1 --out '" + (dir / "r").string() + "'", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -245,7 +245,7 @@ TEST(SmallestFixSearch, OneDesignIsListedOnce) {
 
 // "No design within the bounds restores it" only where it is proven: dct6 gear 4 at -20 degC,
 // whose cold drag exceeds T_C,max even at the most favourable corner of the bounds.
-TEST(SmallestFixSearch, NoFixIsSaidProvenOnlyWhereTheClosedFormsProveIt) {
+TEST(SmallestFixCli, NoFixIsSaidProvenOnlyWhereTheClosedFormsProveIt) {
   const model::Case c =
       constraints::over_drag_map_temperatures(cases::load_case_file(test::bundled_case("dct6.toml")).gear(4), {-20 + model::kCelsiusToKelvin});
   const constraints::GearAssessment a = constraints::assess_gear(c);

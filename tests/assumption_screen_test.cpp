@@ -183,7 +183,7 @@ TEST(AssumptionScreen, AValueReachesTheGearsThatTakeIt) {
   EXPECT_DOUBLE_EQ(face->gears[0].high.value, 9.0);
 }
 
-TEST(AssumptionScreen, TheCommandRefusesBadRangesAndWritesJson) {
+TEST(AssumptionsCli, TheCommandRefusesBadRangesAndWritesJson) {
   const auto dir = test::scratch_dir("assumptions_cli");
   const std::string c = "--case '" + dct6_path().string() + "' ";
   for (const std::string bad : {"assumptions --range-pct nan", "assumptions --range-pct 0", "assumptions --range cone.face_width_mm=7",

@@ -41,7 +41,7 @@ TEST(Batch, CheckDragmapAndWhatifAreByteIdenticalForAnyThreadCount) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(Batch, SameShiftDragSeesEveryDragInput) {
+TEST(ShiftDrag, SameShiftDragSeesEveryDragInput) {
   const model::Case c = cases::load_case_file(bundled_case("paper_4th_gear.toml")).gears.front();
   model::Case geometry = c;
   geometry.cone.angle_rad += 0.01;

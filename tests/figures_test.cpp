@@ -208,7 +208,7 @@ TEST(Figures, TitlesFitAndLegendsStayOutsideThePlots) {
   fs::remove_all(dir);
 }
 
-TEST(Figures, LongTitlesBreakAtSpacesToFitTheirCanvas) {
+TEST(FigureLayout, LongTitlesBreakAtSpacesToFitTheirCanvas) {
   const std::string title = "Gear 4: peak drag opposing synchronisation against the synchroniser's capacity, every shift into the gear at 40 degC";
   EXPECT_EQ(report::wrap_words(title, 200), std::vector<std::string>{title});
   const auto lines = report::wrap_words(title, 40);
@@ -339,7 +339,7 @@ TEST(Figures, DesignChartsShadeTheFeasibleRegionAndShowTheScatterBox) {
 // Issue 23: each chart's limit is where its constraint module's margin is zero, and the design's
 // dot lies on the side of it that the module's sign says: dct6 gear 4 with a 55 deg chamfer fails
 // blocking (-3.4 %), and its dot at the low-end friction blocking weighs lies above the line.
-TEST(Figures, ChartLimitsAreWhereTheirModulesHaveZeroMargin) {
+TEST(FigureLayout, ChartLimitsAreWhereTheirModulesHaveZeroMargin) {
   model::Case c = cases::load_case_file(test::bundled_case("dct6.toml")).gear(4);
   c.chamfer.angle_rad = 55 * model::kPi / 180;
   const report::ChartLimits l = report::chart_limits(c);
@@ -367,7 +367,7 @@ TEST(Figures, ChartLimitsAreWhereTheirModulesHaveZeroMargin) {
   EXPECT_NEAR(report::chart_limits(two).lock_pi_c, 2 * (1 - c.requirements.lock_margin), 1e-12);
 }
 
-TEST(Figures, TheDragMapChartDrawsTheQuantityEachLimitChecks) {
+TEST(FigureLayout, TheDragMapChartDrawsTheQuantityEachLimitChecks) {
   // Issue 36 item 3: the report's drag-map figure drew the peak drag against the block-out limit
   // (gear 1 at -20 degC: 218.7 N m drawn, 204.2 N m checked, the drag at synchronism). Each
   // limit's line now has the quantity it checks beside it, read from the same assessment.
@@ -399,7 +399,7 @@ TEST(Figures, TheDragMapChartDrawsTheQuantityEachLimitChecks) {
   EXPECT_DOUBLE_EQ(chart.indexing_limit_nm, index->limit);
 }
 
-TEST(Figures, AssumedValuesAreReadFromKeysAndTableComments) {
+TEST(FigureLayout, AssumedValuesAreReadFromKeysAndTableComments) {
   const std::string text = "[case]\nname = \"a # not a comment\"  # assumed? no: this is the name\n"
                            "[actuator]\nsupply_pressure_bar = 20.0   # assumed: line pressure\npiston_diameter_mm = 15.0\n"
                            "[clutch1]   # all assumed (a generic pack)\nplates = 6\n\n[gears.2]  # assumed: double cone\ncone.count = 2\n"

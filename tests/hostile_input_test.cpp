@@ -59,7 +59,7 @@ TEST_P(Hostile, IsRefusedOrBoundedWithItsMessage) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    Issue9, Hostile,
+    CaseAndSimulateInput, Hostile,
     ::testing::Values(
         // 2.1 non-finite numbers and empty list elements
         Probe{"check_oil_temp_nan", "check " + kDct6 + "--oil-temp nan --strict", 2, "'nan' is not a finite number"},
@@ -122,7 +122,7 @@ INSTANTIATE_TEST_SUITE_P(
 // with exit 2, naming the option, before any directory is made.
 const std::string kStudyArgs = "study --vary cone.angle_deg=normal:0.1 ";
 INSTANTIATE_TEST_SUITE_P(
-    Issue14, Hostile,
+    StudyOptions, Hostile,
     ::testing::Values(
         Probe{"study_samples_nan", kStudyArgs + "--samples nan", 2, "--samples: 'nan' is not a whole number; accepted a whole number in [1, 1000000000]"},
         Probe{"study_samples_inf", kStudyArgs + "--samples inf", 2, "--samples: 'inf' is not a whole number"},
@@ -157,7 +157,7 @@ INSTANTIATE_TEST_SUITE_P(
 // The options and keys of the robust-design issue: non-finite, empty and out-of-range values are
 // refused with exit 2, naming the option or key.
 INSTANTIATE_TEST_SUITE_P(
-    Issue11, Hostile,
+    RobustDesignOptions, Hostile,
     ::testing::Values(
         Probe{"sensitivity_step_inf", "sensitivity --step inf", 2, "--step: 'inf' is not a finite number"},
         Probe{"sensitivity_step_empty", "sensitivity --step ''", 2, "--step: empty value"},
@@ -197,7 +197,7 @@ const std::string kValues1001 = [] {
   return v;
 }();
 INSTANTIATE_TEST_SUITE_P(
-    Issue20, Hostile,
+    LimitsAndAlignments, Hostile,
     ::testing::Values(
         Probe{"sweep_values_cap", "sweep --param cone.angle_deg --values " + kValues1001, 2, "--values: a list of 1001 values; accepted at most 1000"},
         Probe{"oil_temp_zero_twice", "whatif --oil-temp 0,-0", 2, "element 2 ('-0') repeats element 1 ('0')"},

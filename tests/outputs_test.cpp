@@ -304,7 +304,7 @@ TEST(Outputs, OptimisedCasesAreOnTheManufacturingGridAndPassCheck) {
   EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
 }
 
-TEST(Outputs, EveryFreeTextKeyLoadsBackAsItselfWhateverItHolds) {
+TEST(CaseWriter, EveryFreeTextKeyLoadsBackAsItselfWhateverItHolds) {
   // Issue 36 item 12: a case name with a line break (a TOML multi-line string, or --set
   // 'case.name="a\nb"') was written raw into every written case, which then did not load.
   const std::string hostile = "a\nb \"quoted\" back\\slash\ttab\r\x01\x1f\x7f # not a comment \xc3\xa9";
@@ -325,7 +325,7 @@ TEST(Outputs, EveryFreeTextKeyLoadsBackAsItselfWhateverItHolds) {
   EXPECT_EQ(common::one_line("a \"b\" c\\d"), "a \"b\" c\\d");
 }
 
-TEST(Outputs, CaseFilesUseTheShortestExactDigits) {
+TEST(CaseWriter, CaseFilesUseTheShortestExactDigits) {
   const model::Case c = cases::load_case_file(test::bundled_case("dct6.toml")).gear(4);
   const std::string toml = cases::case_to_toml(c);
   EXPECT_NE(toml.find("\nmass_kg = 0.8\n"), std::string::npos) << toml.substr(0, 2000);
@@ -337,7 +337,7 @@ TEST(Outputs, CaseFilesUseTheShortestExactDigits) {
 }
 
 // FIPS 180-4's examples (one block, two blocks) and the empty message.
-TEST(Provenance, Sha256MatchesThePublishedExamples) {
+TEST(Sha256, MatchesThePublishedExamples) {
   EXPECT_EQ(report::sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
   EXPECT_EQ(report::sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
   EXPECT_EQ(report::sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),

@@ -90,7 +90,7 @@ std::size_t count_of(const std::string& text, const std::string& what) {
 
 } // namespace
 
-TEST(Progress, OnATerminalOneLineIsRedrawnInPlace) {
+TEST(ProgressLine, OnATerminalOneLineIsRedrawnInPlace) {
   const fs::path dir = scratch_dir("progress_tty");
   const auto [seen, code] =
       run_on_terminal({"sweep", "--param", "cone.angle_deg", "--from", "6", "--to", "10", "--steps", "1000", "--threads", "1"}, dir / "out.txt");
@@ -157,7 +157,7 @@ TEST(Progress, ACountNeverPassesItsTotal) {
   fs::remove_all(dir);
 }
 
-TEST(Interruption, SweepKeepsTheSimulatedValuesMarkedPartial) {
+TEST(Cancellation, SweepKeepsTheSimulatedValuesMarkedPartial) {
   const fs::path dir = scratch_dir("sweep_interrupt");
   const pid_t child = start({"sweep", "--param", "cone.angle_deg", "--from", "6", "--to", "10", "--steps", "1000", "--threads", "1",
                              "--json", "--out", (dir / "s").string()},
@@ -255,7 +255,7 @@ TEST(Interruption, OptimiseKeepsItsEvaluationsAndResumeEndsAsAnUninterruptedRun)
   fs::remove_all(dir);
 }
 
-TEST(Interruption, ParetoKeepsTheSolvedPointsMarkedPartial) {
+TEST(Cancellation, ParetoKeepsTheSolvedPointsMarkedPartial) {
   const fs::path dir = scratch_dir("pareto_interrupt");
   const pid_t child = start({"pareto", "--versus", "cone_diameter", "--points", "8", "--solver", "nlopt", "--threads", "1", "--json", "--out",
                              (dir / "p").string()},

@@ -119,7 +119,7 @@ TEST(CaseEquivalence, TheSameCaseWrittenDifferentlyGivesTheSameBits) {
 }
 
 // Blocks of any size, taken by any number of threads, write the same file.
-TEST(StudyRows, BlockSizeAndThreadsLeaveTheFileUnchanged) {
+TEST(StudyFile, BlockSizeAndThreadsLeaveTheFileUnchanged) {
   const model::Case nominal = cases::load_case_file(bundled_case("paper_4th_gear.toml")).gear(4);
   study::StudyPlan plan;
   plan.gear = 4;
@@ -162,7 +162,7 @@ TEST(EnvelopeWeights, AnOversizedEnvelopeIsRefusedWithItsProduct) {
 }
 
 // 2. "No trade-off" is decided from the points, not from their count.
-TEST(ParetoTradeOff, TradeOffIsDecidedFromThePoints) {
+TEST(ParetoFront, TradeOffIsDecidedFromThePoints) {
   design::Front f;
   design::FrontPoint fast, small;
   fast.objective_s = 0.1086, fast.measure = 110;
@@ -418,7 +418,7 @@ TEST(CheckScope, EveryAlignmentOfThePitchIsSimulatedAndReported) {
   fs::remove_all(dir);
 }
 
-TEST(CheckScope, AMapWithoutAValidPointFailsEveryMapConstraint) {
+TEST(Assessment, AMapWithoutAValidPointFailsEveryMapConstraint) {
   const model::Case c = dct6_gear(4);
   std::vector<model::DragMapPoint> map(3);
   for (auto& p : map) p.valid = false, p.peak_opposing_nm = 1e9, p.end_opposing_nm = 1e9;

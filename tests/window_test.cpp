@@ -108,7 +108,7 @@ TEST(DesignWindow, TheMarkersAreCheckedAndTheFastestIsNotSlower) {
   EXPECT_FALSE(shaded(9.5, 56.0)) << "blocking";
 }
 
-TEST(DesignWindow, TheCommandRefusesBadPlanesAndWritesItsFiles) {
+TEST(WindowCli, TheCommandRefusesBadPlanesAndWritesItsFiles) {
   const auto dir = test::scratch_dir("window_cli");
   const std::string c = "--case '" + test::bundled_case("dct6.toml").string() + "' ";
   for (const std::string bad : {"window --vars cone.angle_deg", "window --vars cone.angle_deg,cone_angle_deg", "window --vars cone.angle_deg,oil.temperature_c",
