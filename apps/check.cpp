@@ -98,7 +98,7 @@ int run_check(const CommonOptions& options, const std::string& gear_choice, cons
   if (!options.out_dir.empty()) {
     OutputFiles files(options.out_dir);
     if (!options.quiet) std::cerr << "writing the report (sensitivities, design windows, gnuplot figures)...\n";
-    const GearReport report = feasibility_report(set, r.scoped_gears(), all, r.all_fixes(), options.threads);
+    const GearReport report = feasibility_report(set, r, commands::feasibility_evidence(set, r, run));
     files.add("report.md", report.markdown);
     files.add("report.html", report.html);
     files.add("check.json", json.dump(2) + "\n");

@@ -7,6 +7,7 @@ add_library(syncopt_commands
   whatif.cpp
   sweep.cpp
   check.cpp
+  feasibility.cpp
   sensitivity.cpp
   window.cpp
   pareto.cpp

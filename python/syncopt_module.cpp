@@ -572,7 +572,9 @@ py::list feasibility_report(const cases::CaseSet& set, std::optional<int> gear_c
   const commands::CheckResult r = checked(set, gear_choice, oil_temps_c, threads);
   report::GearReport report;
   run_interruptibly(1, 1, [&](std::size_t) {
-    report = report::feasibility_report(set, r.scoped_gears(), r.assessments(), r.all_fixes(), worker_threads(threads));
+    commands::RunControl run;
+    run.threads = worker_threads(threads);
+    report = report::feasibility_report(set, r, commands::feasibility_evidence(set, r, run));
   });
   const nlohmann::json json = report::with_provenance(report::check_json(r), set);
   py::list files;

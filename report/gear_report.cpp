@@ -16,7 +16,6 @@
 #include "syncopt/constraints/names.hpp"
 #include "syncopt/model/drag_torque.hpp"
 #include "syncopt/model/oil.hpp"
-#include "syncopt/parallel/work_pool.hpp"
 #include "syncopt/report/dimensionless_maps.hpp"
 #include "syncopt/report/engagement_report.hpp"
 #include "syncopt/report/document.hpp"
@@ -628,27 +627,15 @@ GearReport gear_report(const ReportInputs& in) {
   return out;
 }
 
-GearReport feasibility_report(const cases::CaseSet& set, const std::vector<const model::Case*>& gears,
-                              const std::vector<constraints::GearAssessment>& assessments,
-                              const std::vector<std::vector<design::DesignFix>>& fixes, int threads) {
+GearReport feasibility_report(const cases::CaseSet& set, const commands::CheckResult& checked, const commands::FeasibilityEvidence& evidence) {
   ReportInputs inputs;
   inputs.set = &set;
-  inputs.gears = assessments;
-  inputs.sensitivities.resize(gears.size());
-  inputs.windows.resize(gears.size());
-  inputs.fixes = fixes;
-  design::WindowOptions window;
-  window.coarse = 9;
-  window.solver.max_evaluations = 200;
-  parallel::run_parallel(2 * gears.size(), threads, [&](std::size_t k) {
-    const std::size_t i = k / 2;
-    if (k % 2 == 0) inputs.sensitivities[i] = design::sensitivity(*gears[i], design::Objective::Design, gears[i]->requirements.check_alignments);
-    else
-      inputs.windows[i] = design::design_window(*gears[i], design::design_variable_index("cone.angle_deg"),
-                                                design::design_variable_index("chamfer.angle_deg"), window);
-  });
+  inputs.gears = checked.assessments();
+  inputs.fixes = checked.all_fixes();
+  inputs.sensitivities = evidence.sensitivities;
+  inputs.windows = evidence.windows;
+  inputs.assumed = evidence.assumed;
   inputs.provenance = provenance_of(set);
-  inputs.assumed = cases::assumed_values_of_file(set.source);
   return gear_report(inputs);
 }
 

@@ -12,6 +12,8 @@
 
 #include "syncopt/cases/assumptions.hpp"
 #include "syncopt/cases/case_loader.hpp"
+#include "syncopt/commands/check.hpp"
+#include "syncopt/commands/feasibility.hpp"
 #include "syncopt/constraints/assessment.hpp"
 #include "syncopt/design/nearest_fix.hpp"
 #include "syncopt/design/sensitivity.hpp"
@@ -61,11 +63,8 @@ struct DragChart {
 DragChart drag_chart(const constraints::GearAssessment& a);
 
 /// The feasibility report of `check --out`: the gears' assessments and fixes as `check` found
-/// them, each gear's sensitivities and design window (the default plane, a coarser simulated grid
-/// than `syncopt window`'s) computed on `threads` workers, then gear_report().
-GearReport feasibility_report(const cases::CaseSet& set, const std::vector<const model::Case*>& gears,
-                              const std::vector<constraints::GearAssessment>& assessments,
-                              const std::vector<std::vector<design::DesignFix>>& fixes, int threads);
+/// them, with what commands::feasibility_evidence computed for them, rendered by gear_report().
+GearReport feasibility_report(const cases::CaseSet& set, const commands::CheckResult& checked, const commands::FeasibilityEvidence& evidence);
 
 /// One line of the failing share of the pitch: its bands (outcome, psi_0 range) against the
 /// allowed share, or none at the scan's resolution.

@@ -19,6 +19,7 @@
 #include "syncopt/commands/check.hpp"
 #include "syncopt/commands/compare.hpp"
 #include "syncopt/commands/drag_map.hpp"
+#include "syncopt/commands/feasibility.hpp"
 #include "syncopt/commands/maps.hpp"
 #include "syncopt/commands/pareto.hpp"
 #include "syncopt/commands/prices.hpp"
@@ -199,6 +200,40 @@ TEST(CheckCommand, ItsOptionsCheckTheTemperatures) {
 
 // The verdict over the run's temperatures, the scoped gear every output judges, a failing gear's
 // fixes and the searches said as they begin; the gears in the case's order.
+// The report's evidence is computed for the gears the check scoped, in its order: each gear's
+// sensitivities equal design::sensitivity of its scoped case, its window is the default plane on
+// the report's grid, and the case's assumed values are those its file marks.
+TEST(CheckCommand, TheReportsEvidenceIsComputedForTheScopedGears) {
+  const cases::CaseSet set = cases::load_case_file(test::bundled_case("paper_4th_gear.toml"));
+  commands::CheckOptions o;
+  o.oil_temps_c = {40};
+  const commands::CheckResult r = commands::check(set, o);
+  ASSERT_EQ(r.gears.size(), 1u);
+  commands::RunControl run;
+  run.threads = 2;
+  const commands::FeasibilityEvidence e = commands::feasibility_evidence(set, r, run);
+  ASSERT_EQ(e.sensitivities.size(), 1u);
+  ASSERT_EQ(e.windows.size(), 1u);
+  const design::GearSensitivity direct =
+      design::sensitivity(r.gears[0].scoped, design::Objective::Design, r.gears[0].scoped.requirements.check_alignments);
+  EXPECT_EQ(e.sensitivities[0].objective_s, direct.objective_s);
+  ASSERT_EQ(e.sensitivities[0].parameters.size(), direct.parameters.size());
+  for (std::size_t k = 0; k < direct.parameters.size(); ++k) {
+    EXPECT_EQ(e.sensitivities[0].parameters[k].key, direct.parameters[k].key);
+    EXPECT_EQ(e.sensitivities[0].parameters[k].d_objective, direct.parameters[k].d_objective);
+  }
+  EXPECT_EQ(e.windows[0].gear, 4);
+  EXPECT_EQ(e.windows[0].x.info->case_key, "cone.angle_deg");
+  EXPECT_EQ(e.windows[0].y.info->case_key, "chamfer.angle_deg");
+  EXPECT_EQ(e.windows[0].coarse, commands::kReportWindowCoarse);
+  EXPECT_EQ(e.assumed.size(), cases::assumed_values_of_file(set.source).size());
+  EXPECT_FALSE(e.assumed.empty()) << "the paper's case marks values it assumes";
+  parallel::CancelToken cancelled;
+  cancelled.cancel();
+  run.cancel = &cancelled;
+  EXPECT_THROW(commands::feasibility_evidence(set, r, run), parallel::Cancelled);
+}
+
 TEST(CheckCommand, JudgesEachGearOverTheRunsTemperaturesAndFixesTheFailingOnes) {
   const cases::CaseSet set = cases::load_case_file(test::bundled_case("dct6.toml"));
   commands::CheckOptions o;
