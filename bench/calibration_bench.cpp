@@ -102,7 +102,7 @@ class SumOfSquares final : public optim::Problem {
   optim::LeastSquaresProblem& p_;
 };
 
-void general_solver(benchmark::State& state, optim::Backend backend, optim::NloptAlgorithm algorithm) {
+void general_solver(benchmark::State& state, optim::Backend backend, const char* algorithm) {
   optim::SolveResult r;
   for (auto _ : state) {
     const auto lsq = problem_setup().least_squares_problem(fit_keys());
@@ -118,9 +118,9 @@ void general_solver(benchmark::State& state, optim::Backend backend, optim::Nlop
   state.counters["cost"] = r.values.objective;
   state.counters["worst_error_se"] = worst_error_in_se(r.x);
 }
-void BM_Calibrate_NloptCobyla(benchmark::State& s) { general_solver(s, optim::Backend::NLopt, optim::NloptAlgorithm::Cobyla); }
-void BM_Calibrate_NloptSlsqp(benchmark::State& s) { general_solver(s, optim::Backend::NLopt, optim::NloptAlgorithm::Slsqp); }
-void BM_Calibrate_Ipopt(benchmark::State& s) { general_solver(s, optim::Backend::Ipopt, optim::NloptAlgorithm::Cobyla); }
+void BM_Calibrate_NloptCobyla(benchmark::State& s) { general_solver(s, optim::Backend::NLopt, "cobyla"); }
+void BM_Calibrate_NloptSlsqp(benchmark::State& s) { general_solver(s, optim::Backend::NLopt, "slsqp"); }
+void BM_Calibrate_Ipopt(benchmark::State& s) { general_solver(s, optim::Backend::Ipopt, ""); }
 BENCHMARK(BM_Calibrate_NloptCobyla)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Calibrate_NloptSlsqp)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Calibrate_Ipopt)->Unit(benchmark::kMillisecond)->Iterations(1);

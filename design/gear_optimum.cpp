@@ -15,6 +15,12 @@
 #include "syncopt/parallel/work_pool.hpp"
 
 namespace syncopt::design {
+namespace {
+
+std::vector<std::string> algorithm_words();
+bool algorithm_offered(const OptimiseOptions& o);
+
+} // namespace
 
 bool OptimiseOptions::IsValid(std::string* error) const {
   auto within = [&](const char* name, int value, int low, int high) {
@@ -24,9 +30,32 @@ bool OptimiseOptions::IsValid(std::string* error) const {
   };
   for (int n : cone_counts)
     if (!within("cones", n, 1, 3)) return false;
+  if (!algorithm_offered(*this)) {
+    if (error) *error = "algorithm '" + algorithm + "' is not one of the solvers' " + common::quoted_list(algorithm_words());
+    return false;
+  }
   return within("starts", starts, 1, kMaxStarts) && within("alignments", alignments, 1, kMaxAlignments) &&
          within("max_evaluations", max_evaluations, kMinEvaluations, kMaxEvaluations);
 }
+
+namespace {
+
+std::vector<std::string> algorithm_words() {
+  std::vector<std::string> out = {""}; // the default
+  for (const optim::BackendInfo& b : optim::backends())
+    for (std::string_view a : b.algorithms) out.emplace_back(a);
+  return out;
+}
+
+bool algorithm_offered(const OptimiseOptions& o) {
+  for (const optim::BackendInfo& b : optim::backends())
+    if ((o.backends.empty() || std::find(o.backends.begin(), o.backends.end(), b.id) != o.backends.end()) &&
+        optim::offers_algorithm(b, o.algorithm) && (o.algorithm.empty() || !b.algorithms.empty()))
+      return true;
+  return false;
+}
+
+} // namespace
 
 std::vector<std::string> solver_words() {
   std::vector<std::string> out = optim::backend_names();
@@ -42,14 +71,16 @@ OptimiseOptions options_from_words(std::string_view solver, std::string_view alg
   for (const optim::BackendInfo& b : optim::backends())
     if (solver == "both" || solver == b.name) o.backends.push_back(b.id);
   if (o.backends.empty()) refuse("solver", solver, solver_words());
-  const auto parsed = optim::parse_nlopt_algorithm(algorithm);
-  if (!parsed) {
-    std::vector<std::string> accepted = {""}; // the default
-    for (const optim::BackendInfo& b : optim::backends())
-      for (std::string_view a : b.algorithms) accepted.emplace_back(a);
-    refuse("algorithm", algorithm, accepted);
+  o.algorithm = std::string(algorithm);
+  if (!algorithm_offered(o)) {
+    std::vector<std::string> offered = {""}; // the default
+    for (const optim::Backend id : o.backends)
+      for (std::string_view a : optim::info_of(id).algorithms) offered.emplace_back(a);
+    if (offered.size() == 1)
+      throw common::InputError("algorithm", std::string(optim::info_of(o.backends.front()).name) + " has no choice of algorithm",
+                               "'" + std::string(algorithm) + "'");
+    refuse("algorithm", algorithm, offered);
   }
-  o.algorithm = *parsed;
   if (cones == "auto") o.cone_counts = {1, 2, 3};
   else if (cones == "1" || cones == "2" || cones == "3") o.cone_counts = {cones[0] - '0'};
   else if (!cones.empty()) refuse("cones", cones, {"", "1", "2", "3", "auto"});
@@ -182,7 +213,6 @@ std::vector<GearOptimum> optimise_gears(const std::vector<const model::Case*>& g
   if (backends.empty())
     for (const optim::BackendInfo& b : optim::backends()) backends.push_back(b.id);
   optim::SolverOptions base;
-  base.algorithm = o.algorithm;
   base.starts = o.starts;
   base.seed = o.seed;
   base.max_evaluations = o.max_evaluations;
@@ -204,6 +234,8 @@ std::vector<GearOptimum> optimise_gears(const std::vector<const model::Case*>& g
       progress.started(job.c->gear.number, job.backend);
     }
     optim::SolverOptions job_options = base;
+    // The algorithm goes to the back ends that offer it (`--solver both --algorithm slsqp`: NLopt's).
+    if (!o.algorithm.empty() && !optim::info_of(job.backend).algorithms.empty()) job_options.algorithm = o.algorithm;
     if (progress.working) {
       auto last = std::chrono::steady_clock::now();
       job_options.progress = [&, last](int evaluations, double best_s) mutable {

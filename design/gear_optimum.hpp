@@ -23,7 +23,7 @@ inline constexpr int kMaxStarts = 100, kMaxAlignments = 64, kMinEvaluations = 10
 
 struct OptimiseOptions {
   std::vector<optim::Backend> backends;       ///< each solves every gear; empty: every back end of the table
-  optim::NloptAlgorithm algorithm = optim::NloptAlgorithm::Cobyla;
+  std::string algorithm;                      ///< the NLopt solves' (a back end's algorithms, optim/backend.hpp); empty: each its default
   std::vector<int> cone_counts;               ///< each tried, the better kept; empty: the case's
   int starts = 1;                             ///< the case's design, then seeded draws
   unsigned seed = 1;

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "syncopt/cases/case_schema.hpp"
+#include "syncopt/optim/backend.hpp"
 #include "syncopt/design/synchroniser_problem.hpp"
 
 namespace syncopt::design {
@@ -67,10 +68,17 @@ optim::SolverOptions solver_options(const PriceOptions& o, optim::Backend backen
   return so;
 }
 
-// Ipopt over a design problem from its start, the conditions' margins lowered by `offsets`.
+// The prices are the constraints' multipliers: the first back end that returns them (Ipopt).
+optim::Backend pricing_backend() {
+  const optim::BackendInfo* b = optim::backend_with(&optim::BackendCapabilities::multipliers);
+  if (b == nullptr) throw std::logic_error("no optimiser back end returns multipliers; prices need one");
+  return b->id;
+}
+
+// The pricing back end over a design problem from its start, the conditions' margins lowered by `offsets`.
 Solved solve_problem(SynchroniserProblem& problem, const PriceOptions& o, std::vector<double> offsets = {}) {
   OffsetProblem offset(problem, std::move(offsets));
-  const optim::SolveResult r = optim::solve(offset, solver_options(o, optim::Backend::Ipopt));
+  const optim::SolveResult r = optim::solve(offset, solver_options(o, pricing_backend()));
   Solved s;
   s.feasible = r.feasible;
   s.objective_s = r.values.objective;

@@ -45,5 +45,12 @@ const std::vector<BackendInfo>& backends();
 const BackendInfo& info_of(Backend b);
 /// The names, in the table's order ("nlopt", "ipopt").
 std::vector<std::string> backend_names();
+/// Whether `b` has the algorithm `name` (empty is its default: every back end has that).
+bool offers_algorithm(const BackendInfo& b, std::string_view name);
+/// The algorithm `b` runs for `name`: `name`, or the back end's default where it is empty ("" for
+/// a back end without a choice).
+std::string_view resolved_algorithm(const BackendInfo& b, std::string_view name);
+/// The first back end of the table that has `capability` (prices needs multipliers), or nullptr.
+const BackendInfo* backend_with(bool BackendCapabilities::*capability);
 
 } // namespace syncopt::optim

@@ -2,6 +2,8 @@
 #include "syncopt/optim/recorder.hpp"
 
 #include <algorithm>
+#include <array>
+#include <string_view>
 #include <cmath>
 #include <mutex>
 #include <stdexcept>
@@ -10,6 +12,21 @@
 
 namespace syncopt::optim {
 namespace {
+
+// The algorithms this adapter offers, by the names its table row lists (SolverOptions::algorithm).
+enum class NloptAlgorithm {
+  Cobyla, ///< local, derivative-free
+  Slsqp,  ///< local, finite-difference gradients
+  Isres,  ///< global, polished by COBYLA
+};
+constexpr std::array<std::string_view, 3> kAlgorithmNames = {"cobyla", "slsqp", "isres"};
+
+// solve() has refused a name not in kAlgorithmNames; empty is the first, COBYLA.
+NloptAlgorithm algorithm_of(std::string_view name) {
+  for (std::size_t i = 0; i < kAlgorithmNames.size(); ++i)
+    if (name == kAlgorithmNames[i]) return static_cast<NloptAlgorithm>(i);
+  return NloptAlgorithm::Cobyla;
+}
 
 // A start's evaluation budget as the record counts it: NLopt's maxeval counts objective calls,
 // not the forward differences of a gradient (SLSQP spent n + 1 evaluations per call).
@@ -108,7 +125,8 @@ BackendOutcome nlopt_solve(Recorder& rec, const SolverOptions& options, const st
   const std::vector<double> lo(n, 0.0), hi(n, 1.0);
   std::vector<double> start = u0;
 
-  if (options.algorithm == NloptAlgorithm::Isres) {
+  const NloptAlgorithm algorithm = algorithm_of(options.algorithm);
+  if (algorithm == NloptAlgorithm::Isres) {
     std::lock_guard<std::mutex> lock(global_rng_mutex());
     nlopt::srand(options.seed);
     nlopt::opt global(nlopt::GN_ISRES, n);
@@ -123,7 +141,7 @@ BackendOutcome nlopt_solve(Recorder& rec, const SolverOptions& options, const st
     if (g.status == SolveStatus::Failed || budget.spent) return g;
     start = g.u; // ISRES never converges on xtol: polish locally
   }
-  nlopt::opt local(local_algorithm(options.algorithm), n);
+  nlopt::opt local(local_algorithm(algorithm), n);
   local.set_lower_bounds(lo);
   local.set_upper_bounds(hi);
   local.set_min_objective(objective, &obj);
@@ -145,9 +163,8 @@ std::string nlopt_version() {
 BackendInfo describe_nlopt() {
   BackendCapabilities can;
   can.uses_gradients = true; // SLSQP; COBYLA and ISRES ask for none
-  const auto names = enum_names(NloptAlgorithm{}); // views of literals: they outlive the array
   return {Backend::NLopt, "nlopt", "NLopt: COBYLA (local, derivative-free), SLSQP (gradients), ISRES (global, polished by COBYLA)",
-          can, {names.begin(), names.end()}, nlopt_solve, nlopt_version};
+          can, {kAlgorithmNames.begin(), kAlgorithmNames.end()}, nlopt_solve, nlopt_version};
 }
 
 } // namespace syncopt::optim

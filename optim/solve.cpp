@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "syncopt/common/input_error.hpp"
+#include "syncopt/common/text.hpp"
 #include "syncopt/optim/backend.hpp"
 #include "syncopt/optim/recorder.hpp"
 
@@ -18,12 +20,15 @@ std::optional<Backend> parse_backend(std::string_view name) {
   return std::nullopt;
 }
 
-std::optional<NloptAlgorithm> parse_nlopt_algorithm(std::string_view name) {
-  if (name.empty()) return NloptAlgorithm::Cobyla;
-  return common::parse_choice<NloptAlgorithm>(name);
-}
-
 SolveResult solve(Problem& problem, const SolverOptions& options) {
+  if (!options.algorithm.empty() && !offers_algorithm(info_of(options.backend), options.algorithm)) {
+    const BackendInfo& b = info_of(options.backend);
+    throw common::InputError("algorithm",
+                             b.algorithms.empty() ? std::string(b.name) + " has no choice of algorithm"
+                                                  : "not one of " + std::string(b.name) + "'s " +
+                                                        common::quoted_list(std::vector<std::string>(b.algorithms.begin(), b.algorithms.end())),
+                             "'" + options.algorithm + "'");
+  }
   const auto t0 = std::chrono::steady_clock::now();
   Recorder rec(problem, options);
   const std::vector<Variable> vars = problem.variables();

@@ -16,14 +16,7 @@
 namespace syncopt::optim {
 
 enum class Backend { NLopt, Ipopt };
-/// NLopt's algorithm (Ipopt has one).
-enum class NloptAlgorithm {
-  Cobyla, ///< local, derivative-free
-  Slsqp,  ///< local, finite-difference gradients
-  Isres,  ///< global, polished by COBYLA
-};
 enum class SolveStatus { Converged, IterationLimit, Infeasible, Failed };
-constexpr std::array<std::string_view, 3> enum_names(NloptAlgorithm) { return {"cobyla", "slsqp", "isres"}; }
 constexpr std::array<std::string_view, 4> enum_names(SolveStatus) { return {"converged", "iteration_limit", "infeasible", "failed"}; }
 
 /// Lower-case names, as options and outputs spell them ("nlopt", "iteration_limit"): a back
@@ -31,14 +24,16 @@ constexpr std::array<std::string_view, 4> enum_names(SolveStatus) { return {"con
 std::string_view name_of(Backend b);
 using common::name_of;
 std::optional<Backend> parse_backend(std::string_view name);
-std::optional<NloptAlgorithm> parse_nlopt_algorithm(std::string_view name); ///< "" is COBYLA
 
 struct Evaluation;
 class EvaluationReplay; // optim/evaluation_log.hpp
 
 struct SolverOptions {
   Backend backend = Backend::NLopt;
-  NloptAlgorithm algorithm = NloptAlgorithm::Cobyla; ///< ignored by Ipopt
+  /// One of the back end's algorithms (BackendInfo::algorithms), empty: its default (the first).
+  /// solve() refuses any other name (common::InputError "algorithm"), a name given to a back end
+  /// that has no choice of algorithm included.
+  std::string algorithm;
   int starts = 1;                  ///< the first start is each variable's `start`, the rest seeded uniform draws
   unsigned seed = 1;
   int max_evaluations = 400;       ///< per start

@@ -80,7 +80,7 @@ std::string resume_fingerprint(const cases::CaseSet& set, const std::string& gea
   std::ostringstream os;
   os << "syncopt optimise resume 2\ncase_sha256 " << provenance_of(set).case_sha256 << "\ngear " << gear << "\nsolver";
   for (optim::Backend b : o.backends) os << " " << optim::name_of(b);
-  os << "\nalgorithm " << common::name_of(o.algorithm) << "\ncones";
+  os << "\nalgorithm " << optim::resolved_algorithm(optim::info_of(optim::Backend::NLopt), o.algorithm) << "\ncones";
   for (int n : o.cone_counts) os << " " << n;
   os << "\nstarts " << o.starts << "\nseed " << o.seed << "\nobjective " << common::name_of(o.objective) << "\nalignments "
      << o.alignments << "\nmax_evaluations " << o.max_evaluations << "\n";

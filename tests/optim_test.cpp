@@ -7,7 +7,9 @@
 #include <atomic>
 #include <cmath>
 
+#include "syncopt/common/input_error.hpp"
 #include "syncopt/optim/evaluation_log.hpp"
+#include "syncopt/optim/backend.hpp"
 #include "syncopt/optim/solve.hpp"
 
 namespace syncopt::optim {
@@ -56,7 +58,7 @@ class AnalyticProblems : public ::testing::TestWithParam<Method> {};
 SolverOptions options_for(const Method& b) {
   SolverOptions o;
   o.backend = parse_backend(b.backend).value();
-  o.algorithm = parse_nlopt_algorithm(b.algorithm).value();
+  o.algorithm = b.algorithm;
   o.max_evaluations = 2000;
   o.relative_tolerance = 1e-8;
   o.finite_difference_step = 1e-7;
@@ -120,7 +122,7 @@ INSTANTIATE_TEST_SUITE_P(Optim, AnalyticProblems,
 
 TEST(Optim, SameSeedSameRecord) {
   SolverOptions o;
-  o.algorithm = NloptAlgorithm::Isres;
+  o.algorithm = "isres";
   o.starts = 3;
   o.seed = 42;
   o.max_evaluations = 300;
@@ -150,7 +152,7 @@ TEST(Optim, ConcurrentFiniteDifferencesGiveTheSameRecord) {
   for (const Backend backend : {Backend::Ipopt, Backend::NLopt}) {
     SolverOptions o;
     o.backend = backend;
-    o.algorithm = NloptAlgorithm::Slsqp; // Ipopt ignores it
+    o.algorithm = backend == Backend::NLopt ? "slsqp" : "";
     o.max_evaluations = 300;
     ConcurrentQuadratic serial, parallel;
     o.threads = 1;
@@ -171,10 +173,26 @@ TEST(Optim, ConcurrentFiniteDifferencesGiveTheSameRecord) {
 // The names options and outputs use read back as the same choice; anything else is no choice.
 TEST(Optim, ChoiceNamesRoundTrip) {
   for (const Backend b : {Backend::NLopt, Backend::Ipopt}) EXPECT_EQ(parse_backend(name_of(b)), b);
-  for (const NloptAlgorithm a : {NloptAlgorithm::Cobyla, NloptAlgorithm::Slsqp, NloptAlgorithm::Isres})
-    EXPECT_EQ(parse_nlopt_algorithm(name_of(a)), a);
-  EXPECT_EQ(parse_nlopt_algorithm(""), NloptAlgorithm::Cobyla);
-  EXPECT_FALSE(parse_nlopt_algorithm("mma").has_value());
+  EXPECT_EQ(resolved_algorithm(info_of(Backend::NLopt), ""), "cobyla");
+  EXPECT_EQ(resolved_algorithm(info_of(Backend::NLopt), "isres"), "isres");
+  EXPECT_EQ(resolved_algorithm(info_of(Backend::Ipopt), ""), "");
+  EXPECT_TRUE(offers_algorithm(info_of(Backend::NLopt), "slsqp"));
+  EXPECT_FALSE(offers_algorithm(info_of(Backend::NLopt), "mma"));
+  EXPECT_FALSE(offers_algorithm(info_of(Backend::Ipopt), "slsqp"));
+  EXPECT_EQ(backend_with(&BackendCapabilities::multipliers), &info_of(Backend::Ipopt));
+  // solve() refuses an algorithm its back end does not offer, in the option's words.
+  for (const auto& [backend, name] : {std::pair{Backend::NLopt, "mma"}, std::pair{Backend::Ipopt, "slsqp"}}) {
+    SolverOptions o;
+    o.backend = backend;
+    o.algorithm = name;
+    Quadratic q;
+    try {
+      (void)solve(q, o);
+      ADD_FAILURE() << name;
+    } catch (const common::InputError& e) {
+      EXPECT_EQ(e.field(), "algorithm") << e.what();
+    }
+  }
   EXPECT_FALSE(parse_backend("NLopt").has_value());
   EXPECT_EQ(name_of(SolveStatus::IterationLimit), "iteration_limit");
 }

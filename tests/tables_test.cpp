@@ -129,7 +129,10 @@ TEST(BackendTable, NamesChoicesDispatchAndVersionsComeFromTheTable) {
     EXPECT_NE(b.solve, nullptr) << b.name;
     EXPECT_FALSE(b.summary.empty()) << b.name;
     EXPECT_NE(optim::backend_versions().find(b.version()), std::string::npos) << b.name;
-    for (std::string_view a : b.algorithms) EXPECT_TRUE(optim::parse_nlopt_algorithm(a).has_value()) << a;
+    for (std::string_view a : b.algorithms) EXPECT_EQ(design::options_from_words(b.name, a, "", "design").algorithm, a) << a;
+    if (b.algorithms.empty()) {
+      EXPECT_THROW(design::options_from_words(b.name, "slsqp", "", "design"), std::invalid_argument) << b.name;
+    }
     names.emplace_back(b.name);
   }
   EXPECT_EQ(optim::backend_names(), names);
@@ -266,7 +269,7 @@ TEST(TypedOptions, OptimiseOptionsCheckThemselvesAndReadTheUsersWords) {
 
   const design::OptimiseOptions words = design::options_from_words("nlopt", "slsqp", "auto", "worst");
   EXPECT_EQ(words.backends, std::vector<optim::Backend>{optim::Backend::NLopt});
-  EXPECT_EQ(words.algorithm, optim::NloptAlgorithm::Slsqp);
+  EXPECT_EQ(words.algorithm, "slsqp");
   EXPECT_EQ(words.cone_counts, (std::vector<int>{1, 2, 3}));
   EXPECT_EQ(words.objective, design::Objective::Worst);
   EXPECT_TRUE(design::options_from_words("both", "", "", "design").cone_counts.empty()); // the case's
