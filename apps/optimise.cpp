@@ -23,7 +23,6 @@
 #include "syncopt/report/provenance.hpp"
 #include "syncopt/report/engagement_report.hpp"
 #include "syncopt/parallel/work_pool.hpp"
-#include "syncopt/cases/case_writer.hpp"
 #include "syncopt/design/gear_optimum.hpp"
 #include "syncopt/model/oil.hpp"
 #include "syncopt/report/colours.hpp"
@@ -178,16 +177,7 @@ int run_optimise(const CommonOptions& options, const OptimiseCliOptions& o) {
     OutputFiles files(options.out_dir);
     for (const auto& g : results) {
       const std::string stem = "gear" + std::to_string(g.gear) + "_" + std::string(optim::name_of(g.backend));
-      // The design as a drawing states it: on the manufacturing grid where a grid point around the
-      // optimum passes the re-check, else the exact optimum (and the file says so).
-      std::ostringstream header;
-      header << "# optimised by syncopt optimise (" << optim::name_of(g.backend) << ", seed " << o.seed << ") from " << common::one_line(set.source) << "\n";
-      if (g.rounded.feasible)
-        header << "# rounded to 0.01 deg and 0.1 mm and re-checked: objective " << std::setprecision(6)
-               << g.rounded.evaluation.objective_s * 1e3 << " ms (unrounded " << g.evaluation.objective_s * 1e3 << " ms)\n";
-      else
-        header << "# exact optimum: no design on the 0.01 deg / 0.1 mm grid around it passes the re-check\n";
-      files.add("optimised_" + stem + ".toml", header.str() + cases::case_to_toml(g.rounded.feasible ? g.rounded_design : g.design));
+      files.add("optimised_" + stem + ".toml", optimised_case_file(g, o.seed, set.source));
       files.add("evaluations_" + stem + ".csv", evaluations_csv(g));
     }
     files.add("optimise.json", json.dump(2) + "\n");

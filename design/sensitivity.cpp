@@ -7,6 +7,7 @@
 
 #include "syncopt/cases/case_schema.hpp"
 #include "syncopt/design/variables.hpp"
+#include "syncopt/model/design_variables.hpp"
 #include "syncopt/model/dct_drag.hpp"
 
 namespace syncopt::design {
@@ -49,10 +50,15 @@ const MarginDerivative* most_affected(const ParameterSensitivity& p) {
 }
 
 const std::vector<std::string>& sensitivity_keys() {
-  static const std::vector<std::string> keys = {
-      "cone.angle_deg",      "cone.mean_diameter_mm",       "chamfer.angle_deg", "chamfer.pitch_diameter_mm",
-      "cone.friction_dynamic", "chamfer.friction",           "actuator.supply_pressure_bar",
-      "oil.temperature_c",   "gear.reflected_inertia_kgm2", "operating.engine_speed_rpm"};
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> out;
+    for (const model::DesignVariableInfo& v : model::design_variables()) out.emplace_back(v.case_key);
+    // What the engineer does not choose but must know the answer's dependence on.
+    for (const char* k : {"cone.friction_dynamic", "chamfer.friction", "actuator.supply_pressure_bar", "oil.temperature_c",
+                          "gear.reflected_inertia_kgm2", "operating.engine_speed_rpm"})
+      out.emplace_back(k);
+    return out;
+  }();
   return keys;
 }
 

@@ -1,12 +1,16 @@
 #include "syncopt/report/optimise_files.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
 
+#include "syncopt/cases/case_writer.hpp"
 #include "syncopt/common/input_error.hpp"
+#include "syncopt/common/text.hpp"
+#include "syncopt/model/design_variables.hpp"
 #include "syncopt/common/enum_names.hpp"
 #include "syncopt/optim/backend.hpp"
 #include "syncopt/report/colours.hpp"
@@ -28,6 +32,28 @@ std::string dash_of(optim::Backend b) {
 }
 
 } // namespace
+
+std::string manufacturing_grid_words(const std::string& joint) {
+  std::vector<std::string> steps;
+  for (const model::DesignVariableInfo& v : model::design_variables()) {
+    const std::string step = common::readable_number(v.manufacturing_step) + " " + std::string(v.unit);
+    if (std::find(steps.begin(), steps.end(), step) == steps.end()) steps.push_back(step);
+  }
+  std::string out;
+  for (const std::string& step : steps) out += (out.empty() ? "" : joint) + step;
+  return out;
+}
+
+std::string optimised_case_file(const design::GearOptimum& g, unsigned seed, const std::string& source) {
+  std::ostringstream header;
+  header << "# optimised by syncopt optimise (" << optim::name_of(g.backend) << ", seed " << seed << ") from " << common::one_line(source) << "\n";
+  if (g.rounded.feasible)
+    header << "# rounded to " << manufacturing_grid_words(" and ") << " and re-checked: objective " << std::setprecision(6)
+           << g.rounded.evaluation.objective_s * 1e3 << " ms (unrounded " << g.evaluation.objective_s * 1e3 << " ms)\n";
+  else
+    header << "# exact optimum: no design on the " << manufacturing_grid_words(" / ") << " grid around it passes the re-check\n";
+  return header.str() + cases::case_to_toml(g.rounded.feasible ? g.rounded_design : g.design);
+}
 
 std::string evaluations_csv(const design::GearOptimum& g) {
   std::ostringstream os;

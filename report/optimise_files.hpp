@@ -19,6 +19,15 @@ namespace syncopt::report {
 /// constraint's margin, ok, feasible.
 std::string evaluations_csv(const design::GearOptimum& g);
 
+/// The manufacturing grid as the design-variable table gives it, each step once with its unit:
+/// "0.01 deg and 0.1 mm" (`joint` " and "), "0.01 deg / 0.1 mm".
+std::string manufacturing_grid_words(const std::string& joint);
+
+/// A solve's optimised case file: the design as a drawing states it, on the manufacturing grid
+/// where a grid point around the optimum passes the re-check, else the exact optimum, its header
+/// saying which, the back end, the seed and the source case.
+std::string optimised_case_file(const design::GearOptimum& g, unsigned seed, const std::string& source);
+
 /// The best feasible objective against evaluations, each gear and solver (convergence.svg/.png).
 std::vector<Figure> convergence_figures(const std::vector<design::GearOptimum>& all);
 

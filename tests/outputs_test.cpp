@@ -16,6 +16,7 @@
 #include "syncopt/cases/case_schema.hpp"
 #include "syncopt/cases/case_writer.hpp"
 #include "syncopt/common/text.hpp"
+#include "syncopt/report/optimise_files.hpp"
 #include "syncopt/report/provenance.hpp"
 #include "syncopt/tests/support/run_cli.hpp"
 
@@ -298,6 +299,7 @@ TEST(Outputs, OptimisedCasesAreOnTheManufacturingGridAndPassCheck) {
   EXPECT_GT(m["design"]["cone_angle_deg"].get<double>(), j["gears"][0]["design"]["cone_angle_deg"].get<double>());
   const std::string toml = test::read_text(out / "optimised_gear4_nlopt.toml");
   EXPECT_NE(toml.find("# rounded to 0.01 deg and 0.1 mm and re-checked"), std::string::npos);
+  EXPECT_EQ(report::manufacturing_grid_words(" and "), "0.01 deg and 0.1 mm") << "from the design-variable table";
   const std::string angle = "\nangle_deg = " + m["design"]["cone_angle_deg"].dump() + "\n";
   EXPECT_NE(toml.find(angle), std::string::npos) << angle << toml.substr(0, 1500);
   const test::CliResult check = test::run_cli("check --strict --case '" + (out / "optimised_gear4_nlopt.toml").string() + "'", dir);
