@@ -8,6 +8,7 @@
 #include "syncopt/constraints/closed_form.hpp"
 #include "syncopt/report/dimensionless_maps.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <set>
@@ -300,7 +301,13 @@ TEST(Figures, ReportIsFitForADesignReview) {
   // Print: A4, figures kept whole, colours kept, and violations marked in text as well.
   EXPECT_NE(html.find("@page{size:A4"), std::string::npos);
   EXPECT_NE(html.find("print-color-adjust:exact"), std::string::npos);
-  EXPECT_NE(html.find("-38.0 % \u2717 violated"), std::string::npos);
+  // Gear 1's worst violated margin as the same run's check.json has it, to the report's 0.1 %.
+  double worst_margin = 0;
+  for (const auto& c : check["gears"][0]["constraints"]) worst_margin = std::min(worst_margin, c["margin"].get<double>());
+  ASSERT_LT(worst_margin, 0) << "dct6's gear 1 blocks out at 6000 rpm";
+  char violated[64];
+  std::snprintf(violated, sizeof violated, "%.1f %% \u2717 violated", worst_margin * 100);
+  EXPECT_NE(html.find(violated), std::string::npos) << violated;
   // The inputs with units and what the case assumes.
   EXPECT_NE(html.find("supply_pressure_bar"), std::string::npos);
   EXPECT_NE(html.find("<code>actuator.supply_pressure_bar</code></td><td class=\"l\">20.0</td><td class=\"l\">assumed: DCT shift-actuator line pressure"),
