@@ -1,5 +1,4 @@
 add_library(syncopt_constraints
-  design.cpp
   cone_lock.cpp
   blocking.cpp
   drag_limits.cpp

@@ -14,13 +14,6 @@ namespace syncopt::constraints {
 
 using model::DesignVariable;
 
-/// The continuous design variables of one gear, SI (the optimiser's x), indexed as the
-/// design-variable table (model/design_variables.hpp).
-struct DesignVariables {
-  std::array<double, model::kDesignVariableCount> si{};
-  double& operator[](model::DesignVariable v) { return si[model::index_of(v)]; }
-  double operator[](model::DesignVariable v) const { return si[model::index_of(v)]; }
-};
 /// d margin / d (each design variable, SI); entries a constraint does not set are zero.
 struct Gradient {
   std::array<double, model::kDesignVariableCount> d{};
@@ -29,8 +22,6 @@ struct Gradient {
   double operator[](std::size_t i) const { return d[i]; }
 };
 
-DesignVariables design_of(const model::Case& c);
-model::Case with_design(model::Case c, const DesignVariables& x);
 
 /// An operating point of the drag map, or a named shift.
 struct WorstPoint {

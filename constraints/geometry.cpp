@@ -28,7 +28,7 @@ double sleeve_travel_m(const model::Case& c) {
 
 std::vector<ConstraintResult> geometry_terms(const model::Case& c) {
   const model::DesignBounds& b = c.bounds;
-  const DesignVariables x = design_of(c);
+  const model::DesignVector x = model::design_of(c);
   const double rc = x[DesignVariable::ConeRadius];
   const double ratio = x[DesignVariable::ChamferRadius] / rc;
   const double tan_b = std::tan(x[DesignVariable::ChamferAngle]);

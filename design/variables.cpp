@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "syncopt/constraints/constraint.hpp"
+#include "syncopt/model/design_variables.hpp"
 
 namespace syncopt::design {
 
@@ -16,9 +16,7 @@ std::vector<BoundedVariable> geometry_variables(const model::Case& c) {
 }
 
 model::Case with_geometry(const model::Case& c, const std::vector<double>& x) {
-  constraints::DesignVariables si;
-  for (const model::DesignVariableInfo& v : model::design_variables()) si[v.id] = x.at(model::index_of(v.id)) * v.si_per_unit;
-  return constraints::with_design(c, si);
+  return model::with_design(c, model::DesignVector::from_units(x));
 }
 
 } // namespace syncopt::design

@@ -32,4 +32,27 @@ const std::array<DesignVariableInfo, kDesignVariableCount>& design_variables() {
 
 double value_si(const Case& c, DesignVariable v) { return info_of(v).si(const_cast<Case&>(c)); }
 
+DesignVector DesignVector::from_units(const std::vector<double>& x) {
+  DesignVector out;
+  for (const DesignVariableInfo& v : design_variables()) out[v.id] = x.at(index_of(v.id)) * v.si_per_unit;
+  return out;
+}
+
+std::vector<double> DesignVector::in_units() const {
+  std::vector<double> out;
+  for (const DesignVariableInfo& v : design_variables()) out.push_back((*this)[v.id] / v.si_per_unit);
+  return out;
+}
+
+DesignVector design_of(const Case& c) {
+  DesignVector x;
+  for (const DesignVariableInfo& v : design_variables()) x[v.id] = value_si(c, v.id);
+  return x;
+}
+
+Case with_design(Case c, const DesignVector& x) {
+  for (const DesignVariableInfo& v : design_variables()) v.si(c) = x[v.id];
+  return c;
+}
+
 } // namespace syncopt::model

@@ -9,6 +9,7 @@
 #include <array>
 #include <cstddef>
 #include <string_view>
+#include <vector>
 
 namespace syncopt::model {
 
@@ -50,5 +51,20 @@ inline const DesignVariableInfo& info_of(DesignVariable v) { return design_varia
 
 /// The SI value of `v` in `c`.
 double value_si(const Case& c, DesignVariable v);
+
+/// A gear's design: the table's variables, SI, in its order. The one type for these numbers: the
+/// constraints' closed forms read it, the optimisers' x (in the table's units) converts to it.
+struct DesignVector {
+  std::array<double, kDesignVariableCount> si{};
+  double& operator[](DesignVariable v) { return si[index_of(v)]; }
+  double operator[](DesignVariable v) const { return si[index_of(v)]; }
+  /// From values in the table's units (deg, mm of diameter), in its order; at least
+  /// kDesignVariableCount of them (std::out_of_range otherwise).
+  static DesignVector from_units(const std::vector<double>& x);
+  std::vector<double> in_units() const;
+};
+
+DesignVector design_of(const Case& c);
+Case with_design(Case c, const DesignVector& x);
 
 } // namespace syncopt::model

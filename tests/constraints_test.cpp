@@ -54,7 +54,7 @@ TEST(Blocking, HandValueAndFlip) {
 TEST(Constraints, ClosedFormGradientsMatchFiniteDifferences) {
   const model::Case c = gear_case(4);
   const std::vector<model::DragMapPoint> map = model::drag_map(c, {313.15}, 5);
-  const DesignVariables x0 = design_of(c);
+  const model::DesignVector x0 = model::design_of(c);
   using Fn = std::function<ConstraintResult(const model::Case&)>;
   const std::vector<std::pair<std::string, Fn>> modules = {
       {"cone_lock", [](const model::Case& d) { return cone_lock(d); }},
@@ -69,10 +69,10 @@ TEST(Constraints, ClosedFormGradientsMatchFiniteDifferences) {
     ASSERT_TRUE(r.gradient) << name;
     for (const model::DesignVariableInfo& v : model::design_variables()) {
       const double step = v.si_unit == "rad" ? 1e-6 : 1e-7; // rad or m
-      DesignVariables up = x0, down = x0;
+      model::DesignVector up = x0, down = x0;
       up[v.id] += step;
       down[v.id] -= step;
-      const double fd = (fn(with_design(c, up)).margin - fn(with_design(c, down)).margin) / (2 * step);
+      const double fd = (fn(model::with_design(c, up)).margin - fn(model::with_design(c, down)).margin) / (2 * step);
       // Central differences: truncation O(h^2) and rounding 1e-16 / h; 1e-5 relative plus a floor.
       EXPECT_NEAR((*r.gradient)[v.id], fd, 1e-5 * std::abs(fd) + 1e-6) << name << " variable " << v.name;
     }
