@@ -9,6 +9,7 @@ add_library(syncopt_app STATIC
   compare.cpp
   whatif.cpp
   maps.cpp
+  duty.cpp
   optimise.cpp
   sensitivity.cpp
   pareto.cpp

@@ -40,6 +40,14 @@ int run_whatif(const CommonOptions& options, const std::string& gear_choice, con
 /// `syncopt maps`: the dimensionless maps Pi_C and Pi_I with the design point, and Pi_D per gear.
 int run_maps(const CommonOptions& options, int gear);
 
+/// `duty`'s options as typed on the command line.
+struct DutyCliOptions {
+  std::string cycle;
+  double accelerating_m_s2 = 0.1, decelerating_m_s2 = 0.1; ///< duty::PreselectionRule's defaults
+};
+/// `syncopt duty`: a drive cycle's synchroniser engagements per gear and direction.
+int run_duty(const CommonOptions& options, const DutyCliOptions& cli);
+
 /// `optimise`'s options as typed on the command line; typed_options() reads them into the
 /// library's (design/gear_optimum.hpp), which checks them.
 struct OptimiseCliOptions {

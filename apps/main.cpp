@@ -12,6 +12,7 @@
 #include "syncopt/common/input_error.hpp"
 #include "syncopt/common/text.hpp"
 #include "syncopt/apps/commands.hpp"
+#include "syncopt/commands/duty.hpp"
 #include "syncopt/report/interrupt.hpp"
 #include "syncopt/report/provenance.hpp"
 #include "syncopt/parallel/work_pool.hpp"
@@ -267,6 +268,16 @@ int main(int argc, char** argv) {
   validate_cmd->add_option("--traces", validate_manifest, "the manifest (TOML) listing the measured traces, their operating points and tolerances")
       ->required()->check(non_empty_path());
 
+  CLI::App* duty_cmd = app.add_subcommand("duty", "a drive cycle's synchroniser engagements per gear and direction, per km (DCT preselection)")
+                           ->fallthrough();
+  syncopt::apps::DutyCliOptions duty;
+  duty_cmd->add_option("--cycle", duty.cycle, "the drive cycle's gear trace: CSV with time_s, gear, vehicle_speed_kmh (engine_speed_rpm, oil_temp_c where logged)")
+      ->required()->check(non_empty_path());
+  duty_cmd->add_option("--accelerating", duty.accelerating_m_s2, "the intent is up above this acceleration [m/s^2]")
+      ->check(finite_in(syncopt::commands::kIntentThreshold))->capture_default_str();
+  duty_cmd->add_option("--decelerating", duty.decelerating_m_s2, "the intent is down below minus this acceleration [m/s^2]")
+      ->check(finite_in(syncopt::commands::kIntentThreshold))->capture_default_str();
+
   // Each command's --help names the options every command takes, and what --out writes for it.
   const std::string globals =
       "Options of every command (before or after its name): --case FILE, --set KEY=VALUE (repeatable), --json (one JSON "
@@ -336,6 +347,7 @@ int main(int argc, char** argv) {
         {calibrate_cmd, [&] { return syncopt::apps::run_calibrate(common, calibrate); }},
         {validate_cmd, [&] { return syncopt::apps::run_validate(common, validate_manifest); }},
         {maps_cmd, [&] { return syncopt::apps::run_maps(common, maps_gear); }},
+        {duty_cmd, [&] { return syncopt::apps::run_duty(common, duty); }},
         {dragmap_cmd, [&] { return syncopt::apps::run_dragmap(common, dragmap_gear, as_list(oil_temps_c_text, kOilTemps), speed_count); }},
     };
     for (const auto& [command, run] : subcommands)

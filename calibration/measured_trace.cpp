@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "syncopt/cases/case_loader.hpp"
+#include "syncopt/cases/csv_table.hpp"
 #include "syncopt/cases/input_guard.hpp"
 #include "syncopt/common/enum_names.hpp"
 #include "syncopt/common/text.hpp"
@@ -32,40 +33,8 @@ const std::array<ChannelSpec, kChannelCount> kSpecs = {{
 // An apply chamber that never reaches 0.1 bar cannot have moved a sleeve: bar or MPa read as Pa.
 constexpr double kLeastApplyPeakPa = 1e4;
 
-[[noreturn]] void refuse(const std::string& source, std::size_t line, std::size_t column, const std::string& key,
-                         const std::string& message) {
-  std::string where = source + ":" + std::to_string(line);
-  if (column > 0) where += ":" + std::to_string(column);
-  throw cases::CaseError({{where, key, message}});
-}
-
-struct Field {
-  std::string_view text;
-  std::size_t column; // 1-based
-};
-
-std::vector<Field> split(std::string_view line) {
-  std::vector<Field> fields;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    std::string_view f = line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
-    std::size_t lead = 0;
-    while (lead < f.size() && (f[lead] == ' ' || f[lead] == '\t')) ++lead;
-    f.remove_prefix(lead);
-    while (!f.empty() && (f.back() == ' ' || f.back() == '\t')) f.remove_suffix(1);
-    fields.push_back({f, start + lead + 1});
-    if (comma == std::string_view::npos) return fields;
-    start = comma + 1;
-  }
-}
-
-std::optional<double> number(std::string_view text) {
-  double v = 0;
-  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (error != std::errc() || end != text.data() + text.size()) return std::nullopt;
-  return v;
+[[noreturn]] void refuse(const std::string& source, std::size_t line, std::size_t column, const std::string& key, const std::string& message) {
+  cases::refuse_csv(source, line, column, key, message);
 }
 
 } // namespace
@@ -81,22 +50,11 @@ const std::vector<double>* MeasuredTrace::column(Channel c) const {
 MeasuredTrace parse_measured_trace(std::string_view text, const std::string& source) {
   MeasuredTrace trace;
   trace.source = source;
-  std::vector<std::string_view> lines;
-  for (std::size_t start = 0; start < text.size();) {
-    std::size_t end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view line = text.substr(start, end - start);
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    lines.push_back(line);
-    start = end + 1;
-  }
-  while (!lines.empty() && lines.back().empty()) lines.pop_back();
-  // A spreadsheet's export starts with a UTF-8 byte-order mark: not part of the first name.
-  if (!lines.empty() && lines[0].substr(0, 3) == "\xEF\xBB\xBF") lines[0].remove_prefix(3);
+  const std::vector<std::string_view> lines = cases::csv_lines(text);
   if (lines.empty()) refuse(source, 1, 0, "time_s", "the trace is empty: expected a header line with time_s and channel names");
 
   // The header: time_s, the model's channels, anything else ignored (said once).
-  const std::vector<Field> header = split(lines[0]);
+  const std::vector<cases::CsvField> header = cases::csv_fields(lines[0]);
   std::optional<std::size_t> time_column;
   std::vector<std::pair<std::size_t, Channel>> used;
   for (std::size_t k = 0; k < header.size(); ++k) {
@@ -113,10 +71,7 @@ MeasuredTrace parse_measured_trace(std::string_view text, const std::string& sou
     }
   }
   if (!time_column) {
-    std::string hint;
-    if (lines[0].find(';') != std::string_view::npos) hint = "; the fields are separated by ';': syncopt reads comma-separated values";
-    else if (lines[0].find('\t') != std::string_view::npos) hint = "; the fields are separated by tabs: syncopt reads comma-separated values";
-    refuse(source, 1, 0, "time_s", "the header has no time_s column (the time of each sample, in seconds)" + hint);
+    refuse(source, 1, 0, "time_s", "the header has no time_s column (the time of each sample, in seconds)" + cases::separator_hint(lines[0]));
   }
   if (used.empty())
     refuse(source, 1, 0, "time_s",
@@ -134,12 +89,12 @@ MeasuredTrace parse_measured_trace(std::string_view text, const std::string& sou
   for (const auto& u : used) trace.channels.emplace_back(u.second, std::vector<double>{});
   for (std::size_t r = 0; r < rows; ++r) {
     const std::size_t line_no = r + 2;
-    const std::vector<Field> fields = split(lines[r + 1]);
+    const std::vector<cases::CsvField> fields = cases::csv_fields(lines[r + 1]);
     if (fields.size() != header.size())
       refuse(source, line_no, 0, "time_s",
              "the row has " + std::to_string(fields.size()) + " fields, the header " + std::to_string(header.size()));
     auto value_at = [&](std::size_t k, const std::string& name) {
-      const std::optional<double> v = number(fields[k].text);
+      const std::optional<double> v = cases::csv_number(fields[k].text);
       if (!v || !std::isfinite(*v))
         refuse(source, line_no, fields[k].column, name,
                "'" + std::string(fields[k].text) + "' is not a finite number (no NaN, inf or empty field in a measured trace)");

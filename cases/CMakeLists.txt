@@ -4,6 +4,7 @@ add_library(syncopt_cases
   case_relations.cpp
   case_writer.cpp
   input_guard.cpp
+  csv_table.cpp
   number_text.cpp
   assumptions.cpp
 )

@@ -21,6 +21,8 @@ inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kRadSPerRpm = 2.0 * kPi / 60.0, kRpmPerRadS = 60.0 / (2.0 * kPi);
 /// rad in one degree, and degrees in one rad: an angle said in degrees at the boundary.
 inline constexpr double kRadPerDeg = kPi / 180.0, kDegPerRad = 180.0 / kPi;
+/// m/s in one km/h (a drive cycle's vehicle speed at the boundary).
+inline constexpr double kMetresPerSecondPerKmh = 1.0 / 3.6;
 /// NaN in a result: a quantity the run did not reach (an input that may be absent is a std::optional).
 inline constexpr double kNotGiven = std::numeric_limits<double>::quiet_NaN();
 inline bool given(double v) { return !std::isnan(v); }

@@ -49,6 +49,7 @@
 #include "syncopt/commands/gears.hpp"
 #include "syncopt/commands/drag_map.hpp"
 #include "syncopt/commands/maps.hpp"
+#include "syncopt/commands/duty.hpp"
 #include "syncopt/commands/pareto.hpp"
 #include "syncopt/commands/prices.hpp"
 #include "syncopt/commands/sensitivity.hpp"
@@ -69,6 +70,7 @@
 #include "syncopt/report/engagement_report.hpp"
 #include "syncopt/report/fixes.hpp"
 #include "syncopt/report/gear_report.hpp"
+#include "syncopt/report/duty_report.hpp"
 #include "syncopt/report/results_json.hpp"
 
 namespace py = pybind11;
@@ -779,6 +781,14 @@ PYBIND11_MODULE(_syncopt, m) {
           if (gear) o.gear = gear_number(gear);
           return to_python(report::with_provenance(report::maps_json(commands::maps(set, o)), set));
         }, py::arg("case"), py::arg("gear") = py::none(), "The object of `syncopt maps --json`.");
+  m.def("duty", [](const cases::CaseSet& set, const std::string& cycle, double accelerating_m_s2, double decelerating_m_s2) {
+          commands::DutyOptions o;
+          o.cycle = cycle;
+          o.rule.accelerating_m_s2 = accelerating_m_s2;
+          o.rule.decelerating_m_s2 = decelerating_m_s2;
+          if (const std::optional<commands::OptionsError> p = o.problem()) throw py::value_error(p->what()); // in the keywords' names
+          return to_python(report::with_provenance(report::duty_json(commands::duty(set, o)), set));
+        }, py::arg("case"), py::arg("cycle"), py::arg("accelerating_m_s2"), py::arg("decelerating_m_s2"), "The object of `syncopt duty --json`.");
   m.def("feasibility_report", &feasibility_report, py::arg("case"), py::arg("gear"), py::arg("oil_temps_c"), py::arg("threads"),
         "The files of `syncopt check --out DIR` as (name, bytes) pairs.");
   m.def("study", &run_study, py::arg("case"), py::arg("vary"), py::arg("samples"), py::arg("seed"), py::arg("sampling"), py::arg("gear"),

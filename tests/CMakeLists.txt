@@ -31,6 +31,7 @@ add_executable(syncopt_tests
   calibration_test.cpp
   progress_test.cpp
   commands_test.cpp
+  duty_test.cpp
 )
 if(SYNCOPT_MPI)
   target_sources(syncopt_tests PRIVATE study_mpi_test.cpp)
@@ -41,7 +42,7 @@ target_compile_definitions(syncopt_tests PRIVATE
   SYNCOPT_CASES_DIR="${SYNCOPT_CASES_DIR}"
   SYNCOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SYNCOPT_EXE="$<TARGET_FILE:syncopt>")
-target_link_libraries(syncopt_tests PRIVATE syncopt_app GTest::gtest_main syncopt_warnings)
+target_link_libraries(syncopt_tests PRIVATE syncopt_app syncopt_duty GTest::gtest_main syncopt_warnings)
 add_dependencies(syncopt_tests syncopt)
 # Every GoogleTest suite carries one label (ctest -L LABEL), by its suite name; each label's
 # filter leaves out the suites of the labels before it, so a test has exactly one. A library's
@@ -57,8 +58,9 @@ set(syncopt_test_labels
   "calibration=Calibration.*:CalibrationInput.*"
   "design=AssumptionScreen.*:DesignWindow.*:SmallestFix.*:SmallestFixSearch.*"
   "study=StudyFile.*"
-  "commands=WhatifCommand.*:SweepCommand.*:CheckCommand.*:SensitivityCommand.*:WindowCommand.*:ParetoCommand.*:DragMapCommand.*:SimulateCommand.*:CompareCommand.*:PricesCommand.*:AssumptionsCommand.*:BatchCommand.*:MapsCommand.*:CalibrateCommand.*:StudyAsALibraryCall.*:FrontEnds.*:Cancellation.*"
-  "cli=AssumptionsCli.*:Batch.*:*/Hostile.*:CaseCheck/BadInputTest.*:CheckCompare.*:CheckScope.*:Cli.*:CliHelp.*:DataContract.*:ExitCodes.*:Figures.*:HostileEnvironment.*:HostileFiles.*:HostileInjection.*:HostileInterrupt.*:HostileLengths.*:HostileOutput.*:Interruption.*:OptimiseCli.*:OptimiseHeadline.*:Outputs.*:ParetoCli.*:ParetoTradeOff.*:Progress.*:Provenance.*:Readme.*:ResultDirectory.*:SensitivityCli.*:SmallestFixCli.*:StudyCommand.*:StudyResume.*:StudyRows.*:ThreadRefusal.*:UnitPlausibility.*:WindowCli.*"
+  "duty=DutyCycle.*"
+  "commands=WhatifCommand.*:SweepCommand.*:CheckCommand.*:SensitivityCommand.*:WindowCommand.*:ParetoCommand.*:DragMapCommand.*:SimulateCommand.*:CompareCommand.*:PricesCommand.*:AssumptionsCommand.*:BatchCommand.*:MapsCommand.*:CalibrateCommand.*:StudyAsALibraryCall.*:FrontEnds.*:Cancellation.*:DutyCommand.*"
+  "cli=AssumptionsCli.*:DutyCli.*:Batch.*:*/Hostile.*:CaseCheck/BadInputTest.*:CheckCompare.*:CheckScope.*:Cli.*:CliHelp.*:DataContract.*:ExitCodes.*:Figures.*:HostileEnvironment.*:HostileFiles.*:HostileInjection.*:HostileInterrupt.*:HostileLengths.*:HostileOutput.*:Interruption.*:OptimiseCli.*:OptimiseHeadline.*:Outputs.*:ParetoCli.*:ParetoTradeOff.*:Progress.*:Provenance.*:Readme.*:ResultDirectory.*:SensitivityCli.*:SmallestFixCli.*:StudyCommand.*:StudyResume.*:StudyRows.*:ThreadRefusal.*:UnitPlausibility.*:WindowCli.*"
   "other=*")
 set(syncopt_earlier_filters "")
 foreach(entry IN LISTS syncopt_test_labels)

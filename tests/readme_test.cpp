@@ -125,5 +125,13 @@ TEST(Readme, CalibrationSectionsExamplePrintsWhatItShows) {
   fs::remove_all(dir);
 }
 
+TEST(Readme, DutyCycleSectionsExamplePrintsWhatItShows) {
+  const std::vector<Step> steps = steps_of(section(readme_text(), "Duty cycle: how often each synchroniser engages"));
+  ASSERT_EQ(steps.size(), 1u) << "README.md's Duty cycle section: duty on the example cycle";
+  const fs::path dir = repository_like("readme_duty");
+  EXPECT_EQ(run_steps(steps, dir), 1);
+  fs::remove_all(dir);
+}
+
 } // namespace
 } // namespace syncopt

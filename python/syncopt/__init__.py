@@ -53,7 +53,7 @@ Examples
 
 __all__ = [
     "Case", "CaseError", "Engagement", "Result", "Study", "Sweep", "__version__", "assumptions", "calibrate", "check", "compare", "default_case_path",
-    "drag_map", "load_case", "maps", "optimise", "pareto", "prices", "report", "sensitivity", "simulate", "simulate_batch", "study", "sweep", "validate", "whatif", "window",
+    "drag_map", "duty", "load_case", "maps", "optimise", "pareto", "prices", "report", "sensitivity", "simulate", "simulate_batch", "study", "sweep", "validate", "whatif", "window",
 ]
 
 PathLike = Union[str, "os.PathLike[str]"]
@@ -1267,3 +1267,46 @@ def maps(case: Case, gear: Optional[int] = None) -> Result:
     (7.0, True)
     """
     return Result(_core.maps(_core_case(case), _gear(gear)))
+
+
+def duty(case: Case, cycle: PathLike, accelerating_m_s2: float = 0.1, decelerating_m_s2: float = 0.1) -> Result:
+    """A drive cycle's synchroniser engagements per gear and direction: ``syncopt duty --json``.
+
+    The DCT preselects the next gear on the idle half, up while the vehicle accelerates and down
+    while it decelerates (docs/model.md section 13); a driver shift to the gear preselected
+    engages no synchroniser.
+
+    Parameters
+    ----------
+    case : Case
+        Its transmission gives the gears and which input shaft carries each.
+    cycle : str or os.PathLike
+        The gear trace: CSV with ``time_s``, ``gear`` (0: neutral), ``vehicle_speed_kmh``, and
+        ``engine_speed_rpm``, ``oil_temp_c`` where logged.
+    accelerating_m_s2, decelerating_m_s2 : float
+        The intent is up above the first acceleration, down below minus the second, unchanged
+        between; each in [0.01, 2] m/s^2.
+
+    Returns
+    -------
+    Result
+        ``engagements``, ``engagements_per_km``, ``distance_km``, ``driver_shifts``, and per gear
+        (``gears``) its shaft, engagements ``up`` and ``down``, each per km, and how many were
+        preselections and how many shifts.
+
+    Raises
+    ------
+    CaseError
+        The gear trace: its file, line and column.
+    ValueError
+        A threshold outside its range.
+
+    Examples
+    --------
+    >>> import os
+    >>> cycle = os.path.join(os.path.dirname(syncopt.default_case_path()), "cycles", "example_cycle.csv")
+    >>> d = syncopt.duty(syncopt.load_case(os.path.join(os.path.dirname(cycle), "..", "dct6.toml")), cycle)
+    >>> len(d.gears), d.engagements == sum(g["up"] + g["down"] for g in d.gears)
+    (6, True)
+    """
+    return Result(_core.duty(_core_case(case), _path_text(cycle, "cycle"), float(accelerating_m_s2), float(decelerating_m_s2)))

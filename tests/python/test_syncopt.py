@@ -706,6 +706,18 @@ class PythonApi(unittest.TestCase):
         for key in ("design", "gear", "pi_c_map", "pi_i_map", "case"):
             self.assertEqual(mine[key], cli[key], key)
 
+    def test_duty_equals_the_clis_and_names_a_bad_threshold_by_its_keyword(self):
+        dct6 = os.path.join(CASES, "dct6.toml")
+        cycle = os.path.join(CASES, "cycles", "example_cycle.csv")
+        mine = syncopt.duty(syncopt.load_case(dct6), cycle)
+        cli = cli_json("--case", dct6, "duty", "--cycle", cycle)
+        for key in ("engagements", "gears", "distance_km", "driver_shifts", "rule", "case", "cycle"):
+            self.assertEqual(mine[key], cli[key], key)
+        with self.assertRaisesRegex(ValueError, "accelerating_m_s2"):
+            syncopt.duty(syncopt.load_case(dct6), cycle, accelerating_m_s2=float("nan"))
+        with self.assertRaises(syncopt.CaseError):
+            syncopt.duty(syncopt.load_case(dct6), os.path.join(CASES, "dct6.toml"))
+
     def test_whatif_equals_the_clis(self):
         dct6 = os.path.join(CASES, "dct6.toml")
         answer = syncopt.whatif(syncopt.load_case(dct6), [-20, 40], gear=4, threads=2)
