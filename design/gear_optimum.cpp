@@ -50,7 +50,7 @@ std::vector<std::string> algorithm_words() {
 bool algorithm_offered(const OptimiseOptions& o) {
   for (const optim::BackendInfo& b : optim::backends())
     if ((o.backends.empty() || std::find(o.backends.begin(), o.backends.end(), b.id) != o.backends.end()) &&
-        optim::offers_algorithm(b, o.algorithm) && (o.algorithm.empty() || !b.algorithms.empty()))
+        optim::offers_algorithm(b, o.algorithm))
       return true;
   return false;
 }

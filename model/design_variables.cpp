@@ -38,12 +38,6 @@ DesignVector DesignVector::from_units(const std::vector<double>& x) {
   return out;
 }
 
-std::vector<double> DesignVector::in_units() const {
-  std::vector<double> out;
-  for (const DesignVariableInfo& v : design_variables()) out.push_back((*this)[v.id] / v.si_per_unit);
-  return out;
-}
-
 DesignVector design_of(const Case& c) {
   DesignVector x;
   for (const DesignVariableInfo& v : design_variables()) x[v.id] = value_si(c, v.id);

@@ -61,7 +61,6 @@ struct DesignVector {
   /// From values in the table's units (deg, mm of diameter), in its order; at least
   /// kDesignVariableCount of them (std::out_of_range otherwise).
   static DesignVector from_units(const std::vector<double>& x);
-  std::vector<double> in_units() const;
 };
 
 DesignVector design_of(const Case& c);

@@ -214,6 +214,12 @@ TEST(DutyCli, PrintsTheTableAndJsonAndRefusesBadInput) {
   EXPECT_EQ(nan.exit_code, 2);
   EXPECT_NE(nan.err.find("--accelerating"), std::string::npos) << nan.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
+  for (const std::string bad : {"--accelerating inf", "--accelerating ''", "--decelerating 3", "--decelerating 0", "--cycle ''"}) {
+    const bool of_the_cycle = bad.rfind("--cycle", 0) == 0;
+    const test::CliResult r = test::run_cli("duty " + dct6 + (of_the_cycle ? "" : cycle) + bad, dir);
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_NE(r.err.find(bad.substr(0, bad.find(' '))), std::string::npos) << bad << ": " << r.err;
+  }
   const test::CliResult missing = test::run_cli("duty " + dct6 + "--cycle '" + (dir / "none.csv").string() + "'", dir);
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("none.csv"), std::string::npos) << missing.err;
