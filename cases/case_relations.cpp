@@ -77,6 +77,28 @@ void previous_gear_on_other_shaft(const Case& c, Out& out) {
                    {}});
 }
 
+void package_has_room(const Case& c, Out& out) {
+  const model::Transmission& tr = c.transmission;
+  const model::PackageSpace& p = c.package;
+  if (p.input_shaft_radius_m.size() != 2) {
+    out.push_back({"package.input_shaft_radius_mm", "must have one entry per input shaft (IS1, IS2): 2, got " +
+                                                        std::to_string(p.input_shaft_radius_m.size()), {}});
+    return;
+  }
+  const std::size_t gears = tr.gear_ratios.size();
+  if (c.gear.number < 1 || c.gear.number > static_cast<int>(gears) || tr.gear_shaft.size() != gears ||
+      tr.idler_pitch_radius_m.size() != gears)
+    return; // reported by one_entry_per_gear / gears_exist
+  const double room_m = tr.centre_distance_m(c.gear.number) - p.input_shaft_radius_m.at(tr.shaft_of(c.gear.number) - 1) -
+                        p.radial_clearance_m - p.sleeve_height_m;
+  if (room_m <= 0)
+    out.push_back({"package.input_shaft_radius_mm",
+                   "leaves no room for the sleeve of gear " + std::to_string(c.gear.number) + ": centre distance " +
+                       str(tr.centre_distance_m(c.gear.number) * 1e3) + " mm less this radius, package.radial_clearance_mm and "
+                       "package.sleeve_height_mm must stay positive",
+                   {}, {"package.radial_clearance_mm", "package.sleeve_height_mm", "transmission.idler_pitch_radius_mm"}});
+}
+
 void outer_above_inner(const Case& c, Out& out) {
   const model::Transmission& tr = c.transmission;
   if (tr.couette_outer_radius_m <= tr.couette_inner_radius_m)
@@ -165,6 +187,7 @@ const std::vector<Relation>& case_relations() {
       {"every per-gear list of transmission has one entry per transmission.gear_ratios", one_entry_per_gear},
       {"gear.number, operating.previous_gear <= the transmission's gears", gears_exist},
       {"operating.previous_gear on the other input shaft (transmission.gear_shaft)", previous_gear_on_other_shaft},
+      {"the package leaves the sleeve radial room across from the input shaft", package_has_room},
       {"outer radii above inner (shafts, clutch1, clutch2); transmission.max_engine_speed_rpm > idle", outer_above_inner},
       {"oil.cold_point_c and oil.viscosity_cold_mm2_s together", cold_point_pairs},
       {"envelope weights: one per value, at least one positive", envelope_weights},

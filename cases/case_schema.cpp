@@ -285,6 +285,13 @@ std::vector<KeySpec> make_schema() {
   s.push_back(num("bounds.radius_ratio_max", "", 0.5, kClosed, 3, kClosed, 1, [](Case& c) -> double& { return c.bounds.radius_ratio_max; }, "upper bound of R_I / R_C (paper: 1.3)"));
   s.push_back(num("bounds.max_sleeve_travel_mm", "mm", 0, kOpen, 100, kClosed, kMm, [](Case& c) -> double& { return c.bounds.max_sleeve_travel_m; }, "sleeve travel the package allows"));
 
+  s.push_back(list("package.input_shaft_radius_mm", "mm", 0, kOpen, 200, kMm, [](Case& c) -> std::vector<double>& { return c.package.input_shaft_radius_m; }, "outer radius of each input shaft (IS1, IS2) across from its gears' synchronisers"));
+  s.push_back(num("package.radial_clearance_mm", "mm", 0, kClosed, 20, kClosed, kMm, [](Case& c) -> double& { return c.package.radial_clearance_m; }, "radial clearance left between the sleeve and the input shaft"));
+  s.push_back(num("package.sleeve_height_mm", "mm", 0, kClosed, 50, kClosed, kMm, [](Case& c) -> double& { return c.package.sleeve_height_m; }, "the sleeve's outer radius above the spline pitch radius R_I"));
+  s.push_back(num("package.gear_hub_radius_mm", "mm", 0, kOpen, 200, kClosed, kMm, [](Case& c) -> double& { return c.package.gear_hub_radius_m; }, "outer radius of the idler's hub under its cones"));
+  s.push_back(num("package.cone_layer_mm", "mm", 0, kOpen, 30, kClosed, kMm, [](Case& c) -> double& { return c.package.cone_layer_m; }, "radial thickness of one friction cone layer (ring, lining and cone)"));
+  s.push_back(num("package.side_length_mm", "mm", 0, kOpen, 200, kClosed, kMm, [](Case& c) -> double& { return c.package.side_length_m; }, "axial room of the synchroniser's side, from the sleeve hub's face to the gear"));
+
   s.push_back(optional(choice("envelope.shifts", +[](Case& c) -> model::ShiftSelection& { return c.envelope.shifts; }, "shifts into the gear the envelope covers (where the DCT has them)")));
   s.push_back(optional(num("envelope.upshift_weight", "", 0, kClosed, 1, kClosed, 1, [](Case& c) -> double& { return c.envelope.upshift_weight; }, "share of the shifts into the gear that are upshifts"), 0.5));
   s.push_back(list("envelope.engine_speeds_rpm", "rpm", 0, kOpen, 20000, kRpm, [](Case& c) -> std::vector<double>& { return c.envelope.engine_speeds_rad_s; }, "engine speeds of the operating envelope (none: no envelope)"));

@@ -3,6 +3,7 @@ add_library(syncopt_constraints
   blocking.cpp
   drag_limits.cpp
   geometry.cpp
+  package.cpp
   thermal.cpp
   alignment_bands.cpp
   assessment.cpp

@@ -32,6 +32,19 @@ ConstraintResult geometry(const model::Case& c);
 /// Each of geometry's conditions on its own (smooth, for the optimiser), detail naming it.
 std::vector<ConstraintResult> geometry_terms(const model::Case& c);
 
+/// The package (model.md section 14): the sleeve's outer radius inside the room across from the
+/// input shaft, the innermost cone above the idler's hub, the side's axial length within its
+/// room: the smallest of those margins.
+ConstraintResult package(const model::Case& c);
+
+/// Each of package's conditions on its own, with its closed-form gradient.
+std::vector<ConstraintResult> package_terms(const model::Case& c);
+
+/// x_end, the sleeve's travel from neutral to the end of engagement (model.md (M38)), and
+/// d x_end / d beta.
+double sleeve_travel_m(const model::Case& c);
+double sleeve_travel_derivative(const model::Case& c);
+
 /// dk/dbeta of the chamfer factor k = (1 - mu tan b) / (tan b + mu).
 double chamfer_factor_derivative(double angle_rad, double friction);
 

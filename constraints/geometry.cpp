@@ -18,22 +18,26 @@ struct Term {
   std::string unit;
 };
 
+} // namespace
+
 double sleeve_travel_m(const model::Case& c) {
   const double tan_b = std::tan(c.chamfer.angle_rad);
   return c.sleeve.cone_contact_travel_m + c.chamfer.blocking_overlap_m / tan_b + c.sleeve.second_free_travel_m +
          (c.chamfer.gear_overlap_m - c.chamfer.tip_land_half_width_m) / tan_b + c.sleeve.final_travel_m;
 }
 
-} // namespace
+double sleeve_travel_derivative(const model::Case& c) {
+  const double tan_b = std::tan(c.chamfer.angle_rad);
+  return -(c.chamfer.blocking_overlap_m + c.chamfer.gear_overlap_m - c.chamfer.tip_land_half_width_m) * (1.0 + tan_b * tan_b) /
+         (tan_b * tan_b);
+}
 
 std::vector<ConstraintResult> geometry_terms(const model::Case& c) {
   const model::DesignBounds& b = c.bounds;
   const model::DesignVector x = model::design_of(c);
   const double rc = x[DesignVariable::ConeRadius];
   const double ratio = x[DesignVariable::ChamferRadius] / rc;
-  const double tan_b = std::tan(x[DesignVariable::ChamferAngle]);
-  const double dtravel_dbeta = -(c.chamfer.blocking_overlap_m + c.chamfer.gear_overlap_m - c.chamfer.tip_land_half_width_m) *
-                               (1.0 + tan_b * tan_b) / (tan_b * tan_b);
+  const double dtravel_dbeta = sleeve_travel_derivative(c);
   Gradient dratio, dtravel;
   dratio[DesignVariable::ConeRadius] = -ratio / rc;
   dratio[DesignVariable::ChamferRadius] = 1 / rc;

@@ -13,5 +13,6 @@ inline constexpr std::string_view kBlockOut = "block_out";
 inline constexpr std::string_view kIndexing = "indexing";
 inline constexpr std::string_view kGeometry = "geometry";
 inline constexpr std::string_view kThermal = "thermal";
+inline constexpr std::string_view kPackage = "package";
 
 } // namespace syncopt::constraints::names

@@ -25,6 +25,10 @@ const std::vector<ConstraintSpec>& registry() {
        [](const Evidence& e) { return geometry(e.design); },
        [](const Evidence& e) { return geometry_terms(e.design); },
        {"radius_ratio_min", "radius_ratio_max", "sleeve_travel"}},
+      {names::kPackage, "the synchroniser fits the gearbox: sleeve below the input shaft, cones above the hub, the side within its axial room", "m", Needs::Design,
+       [](const Evidence& e) { return package(e.design); },
+       [](const Evidence& e) { return package_terms(e.design); },
+       {"package_outer_radius", "package_inner_radius", "package_axial"}},
       {names::kThermal, "specific friction work and power per cone surface within the ring's limits", "J/m^2 or W/m^2", Needs::Shifts,
        [](const Evidence& e) { return thermal(e.design, e.shifts); }, nullptr, {}},
   };

@@ -200,6 +200,11 @@ struct Transmission {
   bool operator==(const Transmission&) const = default;
   int gear_count() const { return static_cast<int>(gear_ratios.size()); }
   int shaft_of(int gear) const { return static_cast<int>(gear_shaft.at(gear - 1)); }
+  /// a_g, gear g's output shaft to the input shafts: the idler's and its pinion's pitch radii,
+  /// r_2 (1 + 1 / i_g) (model.md (M36)).
+  double centre_distance_m(int gear) const {
+    return idler_pitch_radius_m.at(gear - 1) * (1.0 + 1.0 / gear_ratios.at(gear - 1));
+  }
 };
 
 /// Which drag sources are on (each switchable for studies).
@@ -312,6 +317,19 @@ struct DesignBounds {
   double max_sleeve_travel_m = 0;                    ///< package
 };
 
+/// The room a gear's synchroniser has in the gearbox (model.md section 14): radially between the
+/// input shaft across from it and the idler's hub under its cones, axially between the sleeve
+/// hub's face and the gear.
+struct PackageSpace {
+  std::vector<double> input_shaft_radius_m; ///< r_in of each input shaft (IS1, IS2) across from its gears' synchronisers
+  double radial_clearance_m = 0;  ///< c_r, left between the sleeve and the input shaft
+  double sleeve_height_m = 0;     ///< h_S, the sleeve's outer radius above the spline pitch radius R_I
+  double gear_hub_radius_m = 0;   ///< r_hub, the idler's hub under its cones (over its needle bearing)
+  double cone_layer_m = 0;        ///< t_c, radial thickness of one friction cone layer (ring, lining, cone)
+  double side_length_m = 0;       ///< L_side, axial room of this side: the sleeve hub's face to the gear
+  bool operator==(const PackageSpace&) const = default;
+};
+
 /// Everything one engagement of one gear needs.
 struct Case {
   std::string name;
@@ -331,6 +349,7 @@ struct Case {
   DesignRequirements requirements;
   DesignBounds bounds;
   OperatingEnvelope envelope;
+  PackageSpace package;
 };
 
 } // namespace syncopt::model

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "syncopt/report/prices_report.hpp"
 
 #include <iomanip>
@@ -96,11 +97,14 @@ std::string prices_text(const design::GearPrices& g) {
   }
   os << "optimum " << g.optimum_s * 1e3 << " ms (case design " << g.case_s * 1e3 << " ms, objective " << design::name_of(g.objective) << ") at";
   for (std::size_t i = 0; i < g.variables.size(); ++i) os << (i ? ", " : " ") << g.variables[i] << " " << g.x[i];
-  os << "\n  " << std::left << std::setw(38) << "limit" << std::setw(16) << "step" << std::right << std::setw(16) << "optimum change"
+  auto label = [](const design::Price& p) { return p.what + (p.kind == design::Price::Kind::Condition ? " (required margin)" : ""); };
+  std::size_t width = 38; // the longest label and two spaces
+  for (const design::Price& p : g.prices) width = std::max(width, label(p).size() + 2);
+  const int label_width = static_cast<int>(width);
+  os << "\n  " << std::left << std::setw(label_width) << "limit" << std::setw(16) << "step" << std::right << std::setw(16) << "optimum change"
      << std::setw(20) << "multiplier says" << "\n";
   for (const design::Price& p : g.prices) {
-    const std::string what = p.what + (p.kind == design::Price::Kind::Condition ? " (required margin)" : "");
-    os << "  " << std::left << std::setw(38) << what << std::setw(16) << step_text(p) << std::right << std::setw(16) << ms(p.change_s)
+    os << "  " << std::left << std::setw(label_width) << label(p) << std::setw(16) << step_text(p) << std::right << std::setw(16) << ms(p.change_s)
        << std::setw(20) << (p.multiplier_change_s ? ms(p.multiplier_change_s) : "") << (p.one_sided ? "  (one side)" : "")
        << (p.note.empty() ? "" : "  " + p.note) << "\n";
   }

@@ -124,6 +124,71 @@ TEST(Geometry, RadiusRatioAndPackage) {
   EXPECT_NE(long_travel.detail.find("sleeve travel"), std::string::npos);
 }
 
+TEST(Package, HandValuesOfTheFourthGear) {
+  // model.md (M36)-(M40) by hand, dct6's package: a_4 = 42 mm (1 + 1 / 0.902) = 88.563 mm; gear 4
+  // is on IS2 (21 mm); the sleeve's outer radius 60 + 4 mm against 88.563 - 21 - 1 mm.
+  const std::vector<ConstraintResult> terms = package_terms(gear_case(4));
+  ASSERT_EQ(terms.size(), 3u);
+  const double room_mm = 42.0 * (1 + 1 / 0.902) - 21.0 - 1.0;
+  EXPECT_EQ(terms[0].condition, "package_outer_radius");
+  EXPECT_NEAR(terms[0].value, 0.064, 1e-15);
+  EXPECT_NEAR(terms[0].limit, room_mm * 1e-3, 1e-15);
+  EXPECT_NEAR(terms[0].margin, (room_mm - 64.0) / room_mm, 1e-12); // 3.85 %
+  EXPECT_EQ(terms[1].condition, "package_inner_radius"); // single cone: 47.5 - 4 / 2 mm above the 30 mm hub
+  EXPECT_NEAR(terms[1].value, 0.0455, 1e-15);
+  EXPECT_NEAR(terms[1].margin, (45.5 - 30.0) / 30.0, 1e-12);
+  // The sleeve travel of model.md's validation table (8.444 mm) and the cone face's axial width.
+  EXPECT_EQ(terms[2].condition, "package_axial");
+  EXPECT_NEAR(terms[2].value, 8.444e-3 + 8e-3 * std::cos(7 * kDeg), 1e-6);
+  EXPECT_NEAR(terms[2].limit, 0.018, 1e-15);
+  EXPECT_EQ(package(gear_case(4)).condition, "package_outer_radius"); // the worst of the three
+  // A triple cone nests three layers: gear 1's innermost lies at 50 - 3 x 4 / 2 mm.
+  EXPECT_NEAR(package_terms(gear_case(1))[1].value, 0.044, 1e-15);
+}
+
+TEST(Package, TheOuterMarginChangesSignWhereTheSleeveMeetsTheInputShaftsRoom) {
+  // Gear 4: R_I + 4 mm = 66.563 mm at a pitch diameter of 125.126 mm; gear 2 (a_2 = 86.293 mm,
+  // same shaft): 120.586 mm. Each gear's own centre distance sets its limit.
+  for (const auto& [gear, flip_mm] : {std::pair{4, 2 * (42.0 * (1 + 1 / 0.902) - 26.0)}, std::pair{2, 2 * (58.0 * (1 + 1 / 2.05) - 26.0)}}) {
+    const auto margin = [&](double d_mm) {
+      return package_terms(gear_case(gear, {"chamfer.pitch_diameter_mm=" + std::to_string(d_mm)}))[0].margin;
+    };
+    EXPECT_GT(margin(flip_mm - 0.01), 0) << gear;
+    EXPECT_LT(margin(flip_mm + 0.01), 0) << gear;
+  }
+  // The 140 mm pitch diameter every dct6 optimum took before the package: no gear has room for it.
+  for (int gear = 1; gear <= 6; ++gear)
+    EXPECT_LT(package(gear_case(gear, {"chamfer.pitch_diameter_mm=140"})).margin, 0) << gear;
+}
+
+TEST(Package, EveryConditionsGradientMatchesFiniteDifferences) {
+  for (int gear : {1, 4}) {
+    const model::Case c = gear_case(gear);
+    const model::DesignVector x0 = model::design_of(c);
+    const std::vector<ConstraintResult> terms = package_terms(c);
+    for (std::size_t k = 0; k < terms.size(); ++k)
+      for (const model::DesignVariableInfo& v : model::design_variables()) {
+        const double step = v.si_unit == "rad" ? 1e-6 : 1e-7;
+        model::DesignVector up = x0, down = x0;
+        up[v.id] += step;
+        down[v.id] -= step;
+        const double fd = (package_terms(model::with_design(c, up))[k].margin - package_terms(model::with_design(c, down))[k].margin) / (2 * step);
+        EXPECT_NEAR((*terms[k].gradient)[v.id], fd, 1e-5 * std::abs(fd) + 1e-6) << terms[k].condition << " " << v.name;
+      }
+  }
+}
+
+TEST(Package, TheLoaderRefusesAPackageWithoutRoomOrWithoutOneRadiusPerInputShaft) {
+  EXPECT_THROW(gear_case(4, {"package.input_shaft_radius_mm=[18.0, 21.0, 25.0]"}), cases::CaseError);
+  try {
+    gear_case(4, {"package.input_shaft_radius_mm=[18.0, 90.0]"});
+    FAIL() << "a 90 mm input shaft leaves no room";
+  } catch (const cases::CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("package.input_shaft_radius_mm"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("leaves no room"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Thermal, SpecificWorkPerSurfaceOfTheDefaultShift) {
   const model::Case c = gear_case(4, {"constraints.max_specific_work_j_mm2=0.01"});
   const auto shifts = simulate_design_shifts(c, c.oil.temperature_k);

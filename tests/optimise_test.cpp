@@ -54,8 +54,13 @@ TEST_F(DefaultGear, NloptAndIpoptAgree) {
   EXPECT_NEAR(nlopt_->values.objective, ipopt_->values.objective, 5e-3 * ipopt_->values.objective);
   EXPECT_NEAR(nlopt_->x[0], ipopt_->x[0], 0.1); // deg
   EXPECT_NEAR(nlopt_->x[1], ipopt_->x[1], 0.1); // mm
-  EXPECT_NEAR(nlopt_->x[2], ipopt_->x[2], 0.1); // deg
-  EXPECT_NEAR(nlopt_->x[3], ipopt_->x[3], 0.1); // mm
+  EXPECT_NEAR(nlopt_->x[3], ipopt_->x[3], 0.1); // mm: the package's room to the input shaft
+  // The chamfer angle is held by no active condition (cone lock, the cone diameter's bound and
+  // the package hold the others), and the mean over the alignments hardly tells 62-67 deg apart:
+  // where the two answers differ, each one's chamfer angle in the other's design costs under 0.1 %.
+  std::vector<double> swapped = nlopt_->x;
+  swapped[2] = ipopt_->x[2];
+  EXPECT_NEAR(problem_->evaluate(swapped).objective, nlopt_->values.objective, 1e-3 * nlopt_->values.objective);
 }
 
 TEST_F(DefaultGear, OptimumBeatsTheBaselineAndRechecksFeasible) {

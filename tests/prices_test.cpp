@@ -26,15 +26,16 @@ const design::Price* find(const design::GearPrices& g, const std::string& what) 
   return nullptr;
 }
 
-// dct6 gear 4, design objective: the optimum sits on cone lock and on the upper bounds of both
-// diameters (107.27 ms). Cone lock's multiplier says what re-solving with 1 % more required
-// margin costs; more room at a bound and more supply pressure make it faster, one more cone too.
+// dct6 gear 4, design objective: the optimum sits on cone lock, the cone diameter's upper bound
+// and the package's room to the input shaft (109.61 ms). Each active condition's multiplier says
+// what re-solving with 1 % more required margin costs; more room at the bound and more supply
+// pressure make it faster, one more cone too.
 TEST(Prices, TheMultiplierOfAnActiveConditionAgreesWithReSolving) {
   design::PriceOptions o;
   o.threads = 2;
   const design::GearPrices g = design::gear_prices(dct6().gear(4), design::Objective::Design, o);
   ASSERT_TRUE(g.feasible);
-  EXPECT_NEAR(g.optimum_s, 0.10727, 2e-5);
+  EXPECT_NEAR(g.optimum_s, 0.10961, 2e-5);
   EXPECT_LT(g.optimum_s, g.case_s);
   const design::Price* lock = find(g, "cone_lock");
   ASSERT_NE(lock, nullptr);
@@ -42,7 +43,13 @@ TEST(Prices, TheMultiplierOfAnActiveConditionAgreesWithReSolving) {
   EXPECT_FALSE(lock->one_sided);
   EXPECT_GT(*lock->change_s, 0) << "a larger required margin costs time";
   EXPECT_NEAR(*lock->multiplier_change_s, *lock->change_s, 0.02 * std::abs(*lock->change_s));
-  for (const std::string bound : {"bounds.cone_diameter_max_mm", "bounds.chamfer_pitch_diameter_max_mm"}) {
+  const design::Price* package = find(g, "package_outer_radius");
+  ASSERT_NE(package, nullptr);
+  ASSERT_TRUE(package->change_s && package->multiplier_change_s);
+  EXPECT_GT(*package->change_s, 0) << "less room for the sleeve costs time";
+  EXPECT_NEAR(*package->multiplier_change_s, *package->change_s, 0.02 * std::abs(*package->change_s));
+  EXPECT_EQ(find(g, "bounds.chamfer_pitch_diameter_max_mm"), nullptr) << "the package, not the bound, holds the pitch diameter";
+  for (const std::string bound : {"bounds.cone_diameter_max_mm"}) {
     const design::Price* p = find(g, bound);
     ASSERT_NE(p, nullptr) << bound;
     ASSERT_TRUE(p->change_s) << bound;
