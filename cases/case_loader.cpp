@@ -126,19 +126,22 @@ std::string shown(const toml::node& node) {
 }
 
 // Collects the leaves of one table into `out`, keyed by schema path.
+// `handled`: the table's own keys the caller reads (the top level's [gears.N] and
+// [synchronisers.NAME] tables, a synchroniser's `gears`).
 void flatten(const toml::table& table, const std::string& schema_prefix, const std::string& display_prefix,
-             const std::string& file, bool top_level, Flat& out, std::vector<Diagnostic>& diags) {
+             const std::string& file, bool top_level, Flat& out, std::vector<Diagnostic>& diags,
+             std::initializer_list<std::string_view> handled = {}) {
   for (auto&& [key, node] : table) {
     const std::string name(key.str());
     const std::string path = schema_prefix.empty() ? name : schema_prefix + "." + name;
     const std::string display = display_prefix + path;
-    if (top_level && schema_prefix.empty() && name == "gears") continue; // handled by the caller
+    if (schema_prefix.empty() && std::find(handled.begin(), handled.end(), name) != handled.end()) continue;
     if (const toml::table* sub = node.as_table()) {
       if (const KeySpec* spec = find_any_key(path)) {
         diags.push_back({location_of(file, key), display,
                          "expected a value (" + accepted_range(*spec) + "), got a table"});
       } else if (is_section(path)) {
-        flatten(*sub, path, display_prefix, file, top_level, out, diags);
+        flatten(*sub, path, display_prefix, file, top_level, out, diags, {});
       } else {
         diags.push_back({location_of(file, key), display, "unknown section" + did_you_mean(path)});
       }
@@ -240,11 +243,23 @@ bool read_leaf(const KeySpec& spec, const Leaf& leaf, model::Case* target, doubl
   return true;
 }
 
+bool is_shared_key(std::string_view path) {
+  const auto& keys = synchroniser_shared_keys();
+  return std::find(keys.begin(), keys.end(), path) != keys.end();
+}
+
+std::string shared_keys_text() {
+  std::string out;
+  for (std::string_view k : synchroniser_shared_keys()) out += (out.empty() ? "" : ", ") + std::string(k);
+  return out;
+}
+
 // Parsed `--set` values are kept alive here for the leaves that point into them.
 struct OverrideStore {
   std::vector<std::unique_ptr<toml::table>> tables;
   Flat all_gears;
   std::map<int, Flat> per_gear;
+  std::map<std::string, Flat, std::less<>> per_synchroniser;
 };
 
 void parse_overrides(const std::vector<std::string>& args, OverrideStore& store, std::vector<Diagnostic>& diags) {
@@ -259,8 +274,21 @@ void parse_overrides(const std::vector<std::string>& args, OverrideStore& store,
     std::string path = arg.substr(0, eq);
     const std::string value = arg.substr(eq + 1);
     int gear = 0; // 0: every gear
-    std::string display_prefix;
-    if (path.rfind("gears.", 0) == 0) {
+    std::string display_prefix, synchroniser;
+    if (path.rfind("synchronisers.", 0) == 0) {
+      const auto dot = path.find('.', 14);
+      if (dot == std::string::npos || dot == 14 || dot + 1 == path.size()) {
+        diags.push_back({where, path, "expected synchronisers.NAME.section.key, e.g. synchronisers.S24.chamfer.pitch_diameter_mm"});
+        continue;
+      }
+      synchroniser = path.substr(14, dot - 14);
+      display_prefix = path.substr(0, dot + 1);
+      path = path.substr(dot + 1);
+      if (find_key(path) && !is_shared_key(path)) {
+        diags.push_back({where, display_prefix + path, "is not shared by a synchroniser's sides; shared: " + shared_keys_text()});
+        continue;
+      }
+    } else if (path.rfind("gears.", 0) == 0) {
       const auto dot = path.find('.', 6);
       const std::string number = path.substr(6, dot == std::string::npos ? std::string::npos : dot - 6);
       // Digits only ("+4", " 4", "04" are not gear numbers: strtol would take them), then a key.
@@ -316,7 +344,7 @@ void parse_overrides(const std::vector<std::string>& args, OverrideStore& store,
       }
     }
     if (!table->contains("v")) table->insert("v", value);
-    Flat& target = gear ? store.per_gear[gear] : store.all_gears;
+    Flat& target = !synchroniser.empty() ? store.per_synchroniser[synchroniser] : gear ? store.per_gear[gear] : store.all_gears;
     target.insert_or_assign(path, Leaf{table->get("v"), where, display_prefix + path});
     store.tables.push_back(std::move(table));
   }
@@ -504,6 +532,142 @@ std::shared_ptr<const CaseSource::Document> read_document(std::string_view text,
   return doc;
 }
 
+// A [synchronisers.NAME] table: the gears on its sides and the values they share.
+struct SynchroniserTable {
+  Synchroniser sides;
+  Flat shared;
+  std::string location; // of its `gears`
+};
+
+std::vector<SynchroniserTable> read_synchronisers(const toml::table& root, const std::string& file, std::vector<Diagnostic>& diags) {
+  std::vector<SynchroniserTable> out;
+  const toml::node* node = root.get("synchronisers");
+  if (!node) return out;
+  const toml::table* table = node->as_table();
+  if (!table) {
+    diags.push_back({location_of(file, *node), "synchronisers", "expected a table of [synchronisers.NAME] tables"});
+    return out;
+  }
+  for (auto&& [key, sub] : *table) {
+    const std::string display = "synchronisers." + std::string(key.str());
+    const toml::table* t = sub.as_table();
+    if (!t) {
+      diags.push_back({location_of(file, sub), display, "expected a table"});
+      continue;
+    }
+    SynchroniserTable s{{std::string(key.str()), {}}, {}, location_of(file, sub)};
+    const toml::node* gears = t->get("gears");
+    const toml::array* list = gears ? gears->as_array() : nullptr;
+    if (gears) s.location = location_of(file, *gears);
+    const std::string expected = "expected the gear of each side, e.g. gears = [1, 3] (one gear: a single-sided synchroniser)";
+    if (!list) diags.push_back({s.location, display + ".gears", gears ? expected + ", got " + type_name(*gears) : "missing: " + expected});
+    static const toml::array kNoGears;
+    for (const toml::node& g : list ? *list : kNoGears) {
+      const std::optional<int64_t> n = g.is_integer() ? g.value<int64_t>() : std::nullopt;
+      if (!n || *n < 1 || *n > 10)
+        diags.push_back({location_of(file, g), display + ".gears", "expected gear numbers 1..10, got " + shown(g)});
+      else if (std::count(s.sides.gears.begin(), s.sides.gears.end(), *n))
+        diags.push_back({location_of(file, g), display + ".gears", "names gear " + std::to_string(*n) + " on both sides"});
+      else
+        s.sides.gears.push_back(static_cast<int>(*n));
+    }
+    if (list && (list->empty() || list->size() > 2))
+      diags.push_back({s.location, display + ".gears", "a sleeve has one or two sides: 1 or 2 gears, got " + std::to_string(list->size())});
+    Flat values;
+    flatten(*t, "", display + ".", file, false, values, diags, {"gears"});
+    for (auto& [path, leaf] : values) {
+      if (is_shared_key(path)) s.shared[path] = leaf;
+      else
+        diags.push_back({leaf.location, leaf.display_path,
+                         "is not shared by a synchroniser's sides; set it per gear ([gears.N]) or for every gear (the top "
+                         "level); shared: " + shared_keys_text()});
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+// Every synchroniser names gears the file has, each gear in one; a gear's own table and `--set
+// gears.N.` leave the values its double-sided synchroniser shares to the synchroniser.
+void check_synchronisers(const std::vector<SynchroniserTable>& syncs, const std::map<int, Flat>& gear_tables,
+                         const OverrideStore& overrides, std::vector<Diagnostic>& diags) {
+  std::map<int, const SynchroniserTable*> owner;
+  for (const SynchroniserTable& s : syncs)
+    for (int g : s.sides.gears) {
+      if (!gear_tables.count(g))
+        diags.push_back({s.location, "synchronisers." + s.sides.name + ".gears", "the case has no gear " + std::to_string(g) + " (no [gears." +
+                                                                                    std::to_string(g) + "] table)"});
+      else if (owner.count(g))
+        diags.push_back({s.location, "synchronisers." + s.sides.name + ".gears",
+                         "gear " + std::to_string(g) + " is already a side of synchroniser " + owner[g]->sides.name});
+      else
+        owner[g] = &s;
+    }
+  auto refuse_shared = [&](int gear, const Flat& flat) {
+    auto it = owner.find(gear);
+    if (it == owner.end() || it->second->sides.gears.size() < 2) return;
+    const Synchroniser& sides = it->second->sides;
+    for (const auto& [path, leaf] : flat)
+      if (is_shared_key(path))
+        diags.push_back({leaf.location, leaf.display_path,
+                         "is shared by both sides of synchroniser " + sides.name + " (gears " + std::to_string(sides.gears[0]) + " and " +
+                             std::to_string(sides.gears[1]) + "); set it in [synchronisers." + sides.name + "] or with --set synchronisers." +
+                             sides.name + "." + path});
+  };
+  for (const auto& [n, flat] : gear_tables) refuse_shared(n, flat);
+  for (const auto& [n, flat] : overrides.per_gear) refuse_shared(n, flat);
+  for (const auto& [name, flat] : overrides.per_synchroniser)
+    if (std::none_of(syncs.begin(), syncs.end(), [&](const SynchroniserTable& s) { return s.sides.name == name; }))
+      diags.push_back({flat.begin()->second.location, flat.begin()->second.display_path, "the case has no synchroniser " + name});
+}
+
+// Both sides of a sleeve on one input shaft: otherwise one gear could not be preselected while
+// the other drives.
+void check_halves(const std::vector<SynchroniserTable>& syncs, const CaseSet& set, std::vector<Diagnostic>& diags) {
+  for (const SynchroniserTable& s : syncs) {
+    if (s.sides.gears.size() != 2) continue;
+    const model::Case* a = nullptr;
+    const model::Case* b = nullptr;
+    for (const model::Case& c : set.gears) {
+      if (c.gear.number == s.sides.gears[0]) a = &c;
+      if (c.gear.number == s.sides.gears[1]) b = &c;
+    }
+    if (!a || !b || a->transmission.gear_shaft.size() < static_cast<std::size_t>(std::max(a->gear.number, b->gear.number))) continue;
+    if (a->transmission.shaft_of(a->gear.number) != a->transmission.shaft_of(b->gear.number))
+      diags.push_back({s.location, "synchronisers." + s.sides.name + ".gears",
+                       "gears " + std::to_string(a->gear.number) + " and " + std::to_string(b->gear.number) +
+                           " are on different input shafts (transmission.gear_shaft): one could not be preselected while the other drives"});
+  }
+}
+
+// One pressure valve feeds the actuators of a half: every gear on an input shaft has its supply.
+void check_one_supply_per_half(const CaseSet& set, const std::map<int, Leaf>& leaves, std::vector<Diagnostic>& diags) {
+  std::map<int, const model::Case*> first_on_shaft;
+  for (const model::Case& c : set.gears) {
+    if (c.gear.number < 1 || static_cast<std::size_t>(c.gear.number) > c.transmission.gear_shaft.size()) continue;
+    const int shaft = c.transmission.shaft_of(c.gear.number);
+    const auto [it, first] = first_on_shaft.emplace(shaft, &c);
+    if (first || it->second->actuator.supply_pressure_pa == c.actuator.supply_pressure_pa) continue;
+    // Blame the gear's own value (its table or --set gears.N.), not the shared one it differs from.
+    auto own = [&](int gear) {
+      const auto l = leaves.find(gear);
+      return l != leaves.end() && l->second.display_path.rfind("gears.", 0) == 0;
+    };
+    const auto leaf = leaves.find(own(c.gear.number) || !own(it->second->gear.number) ? c.gear.number : it->second->gear.number);
+    std::string others;
+    for (const model::Case& o : set.gears)
+      if (o.gear.number != c.gear.number && o.gear.number <= static_cast<int>(o.transmission.gear_shaft.size()) &&
+          o.transmission.shaft_of(o.gear.number) == shaft)
+        others += (others.empty() ? "" : ", ") + std::to_string(o.gear.number);
+    std::ostringstream os;
+    os << "gear " << c.gear.number << "'s supply " << c.actuator.supply_pressure_pa * 1e-5 << " bar differs from gear "
+       << it->second->gear.number << "'s " << it->second->actuator.supply_pressure_pa * 1e-5 << " bar on input shaft " << shaft
+       << ": one pressure valve feeds a half's actuators, so give gears " << others << " and " << c.gear.number << " the same value";
+    diags.push_back({leaf == leaves.end() ? set.source : leaf->second.location,
+                     leaf == leaves.end() ? "actuator.supply_pressure_bar" : leaf->second.display_path, os.str()});
+  }
+}
+
 CaseSet resolve(const CaseSource::Document& doc, const std::vector<std::string>& set_overrides) {
   const toml::table& root = doc.root;
   const std::string& file = doc.file;
@@ -511,11 +675,11 @@ CaseSet resolve(const CaseSource::Document& doc, const std::vector<std::string>&
   Flat base;
   if (doc.has_base) {
     Flat inherited;
-    flatten(doc.base_root, "", "", doc.base_file, true, inherited, diags);
+    flatten(doc.base_root, "", "", doc.base_file, true, inherited, diags, {"gears", "synchronisers"});
     for (auto& [path, leaf] : inherited)
       if (path.rfind("case.", 0) != 0) base[path] = leaf;
   }
-  flatten(root, "", "", file, true, base, diags);
+  flatten(root, "", "", file, true, base, diags, {"gears", "synchronisers"});
 
   std::map<int, Flat> gear_tables;
   std::vector<std::unique_ptr<toml::value<int64_t>>> implied_numbers;
@@ -551,13 +715,31 @@ CaseSet resolve(const CaseSource::Document& doc, const std::vector<std::string>&
 
   OverrideStore overrides;
   parse_overrides(set_overrides, overrides, diags);
+  const std::vector<SynchroniserTable> syncs = read_synchronisers(root, file, diags);
+  if (!syncs.empty() && gear_tables.empty())
+    diags.push_back({syncs.front().location, "synchronisers." + syncs.front().sides.name,
+                     "a synchroniser's sides are gears: the file needs its [gears.N] tables"});
+  check_synchronisers(syncs, gear_tables, overrides, diags);
+  auto synchroniser_of = [&](int gear) -> const SynchroniserTable* {
+    for (const SynchroniserTable& s : syncs)
+      if (std::count(s.sides.gears.begin(), s.sides.gears.end(), gear)) return &s;
+    return nullptr;
+  };
   CaseSet set;
   set.source = file;
+  std::map<int, Leaf> supply_leaves; // where each gear's supply pressure was given
+  for (const SynchroniserTable& s : syncs) set.synchronisers.push_back(s.sides);
   if (gear_tables.empty()) gear_tables[0] = {}; // a single-gear file: the top level is the gear
   for (auto& [n, flat] : gear_tables) {
     Flat merged = base;
+    const SynchroniserTable* sync = synchroniser_of(n);
+    if (sync)
+      for (auto& [path, leaf] : sync->shared) merged[path] = leaf;
     for (auto& [path, leaf] : flat) merged[path] = leaf;
     for (auto& [path, leaf] : overrides.all_gears) merged[path] = leaf;
+    if (sync)
+      if (auto it = overrides.per_synchroniser.find(sync->sides.name); it != overrides.per_synchroniser.end())
+        for (auto& [path, leaf] : it->second) merged[path] = leaf;
     const int number = n ? n : [&] {
       const toml::node* node = leaf_node(merged, "gear.number");
       return node ? static_cast<int>(node->value<int64_t>().value_or(0)) : 0;
@@ -566,6 +748,7 @@ CaseSet resolve(const CaseSource::Document& doc, const std::vector<std::string>&
       for (auto& [path, leaf] : it->second) merged[path] = leaf;
     const std::string context = n ? file + ": gear " + std::to_string(n) : file;
     set.gears.push_back(resolve_gear(merged, context, diags, set.warnings));
+    if (auto it = merged.find("actuator.supply_pressure_bar"); it != merged.end()) supply_leaves[set.gears.back().gear.number] = it->second;
   }
   if (const toml::node* name = leaf_node(base, "case.name"); name && name->as_string()) set.name = name->as_string()->get();
   if (overrides.all_gears.count("case.name")) set.name = overrides.all_gears["case.name"].node->value_or(set.name);
@@ -589,6 +772,8 @@ CaseSet resolve(const CaseSource::Document& doc, const std::vector<std::string>&
       diags.push_back({flat.begin()->second.location, flat.begin()->second.display_path,
                        "the case has no gear " + std::to_string(n)});
   }
+  check_halves(syncs, set, diags);
+  if (diags.empty()) check_one_supply_per_half(set, supply_leaves, diags);
   if (!diags.empty()) {
     sort_by_location(diags);
     throw CaseError(std::move(diags));
@@ -597,6 +782,56 @@ CaseSet resolve(const CaseSource::Document& doc, const std::vector<std::string>&
 }
 
 } // namespace
+
+const std::vector<std::string_view>& synchroniser_shared_keys() {
+  // The sleeve and what moves with it serve both sides: its spline (pitch diameter and teeth), its
+  // mass with fork, rod and piston, the detent, the actuator's piston (model.md section 15).
+  static const std::vector<std::string_view> keys = {"chamfer.pitch_diameter_mm", "chamfer.teeth",    "sleeve.mass_kg",
+                                                     "detent.force_n",            "detent.travel_mm", "actuator.piston_diameter_mm"};
+  return keys;
+}
+
+const Synchroniser* CaseSet::synchroniser_of(int gear) const {
+  for (const Synchroniser& s : synchronisers)
+    if (std::count(s.gears.begin(), s.gears.end(), gear)) return &s;
+  return nullptr;
+}
+
+KeyAddress CaseSet::address_of(int number) const {
+  KeyAddress a{number, gears.size() > 1, "", 0};
+  if (const Synchroniser* s = synchroniser_of(number); s && s->gears.size() == 2) {
+    a.synchroniser = s->name;
+    a.other_side = s->gears[0] == number ? s->gears[1] : s->gears[0];
+  }
+  return a;
+}
+
+std::vector<std::string> CaseSet::override_prefixes(int number, std::string_view key) const {
+  const KeyAddress at = address_of(number);
+  if (key != "actuator.supply_pressure_bar" || !at.several_gears) return {at.prefix(key)};
+  std::vector<std::string> out;
+  const model::Case& c = gear(number);
+  for (const model::Case& o : gears)
+    if (o.gear.number <= static_cast<int>(c.transmission.gear_shaft.size()) && number <= static_cast<int>(c.transmission.gear_shaft.size()) &&
+        c.transmission.shaft_of(o.gear.number) == c.transmission.shaft_of(number))
+      out.push_back("gears." + std::to_string(o.gear.number) + ".");
+  return out;
+}
+
+bool KeyAddress::shared(std::string_view key) const {
+  const auto& keys = synchroniser_shared_keys();
+  return !synchroniser.empty() && std::find(keys.begin(), keys.end(), key) != keys.end();
+}
+
+std::string KeyAddress::prefix(std::string_view key) const {
+  if (shared(key)) return "synchronisers." + synchroniser + ".";
+  return several_gears ? "gears." + std::to_string(gear) + "." : "";
+}
+
+std::string KeyAddress::table(std::string_view key) const {
+  if (shared(key)) return "[synchronisers." + synchroniser + "]";
+  return several_gears ? "[gears." + std::to_string(gear) + "]" : "";
+}
 
 CaseError::CaseError(std::vector<Diagnostic> diagnostics)
     : std::runtime_error(join_diagnostics(diagnostics)), diagnostics_(std::move(diagnostics)) {}

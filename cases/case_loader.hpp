@@ -34,17 +34,50 @@ class CaseError : public std::runtime_error {
   std::vector<Diagnostic> diagnostics_;
 };
 
+/// A sleeve and the gears it engages, one per side (one gear: single-sided), both on one input
+/// shaft: a `[synchronisers.NAME]` table. Its sides' cases hold the same value of every key of
+/// synchroniser_shared_keys() (model.md section 15).
+struct Synchroniser {
+  std::string name;
+  std::vector<int> gears;
+};
+
+/// The keys both sides of a synchroniser share: the sleeve's spline, mass, detent and piston.
+const std::vector<std::string_view>& synchroniser_shared_keys();
+
+/// How a gear's keys are written back to its case (a fix's --set line and TOML patch): bare in a
+/// single-gear file, under `gears.N.` in a file of several, under `synchronisers.NAME.` for a key
+/// both sides of the gear's double-sided synchroniser share.
+struct KeyAddress {
+  int gear = 0;
+  bool several_gears = false;
+  std::string synchroniser; ///< the gear's double-sided synchroniser; empty: none
+  int other_side = 0;       ///< its other gear
+  bool shared(std::string_view key) const;
+  std::string prefix(std::string_view key) const; ///< "", "gears.4." or "synchronisers.S24."
+  std::string table(std::string_view key) const;  ///< "", "[gears.4]" or "[synchronisers.S24]"
+};
+
 /// The resolved content of one case file: one validated Case per gear, ordered by gear.
 struct CaseSet {
   std::string source;
   std::string name;
   int default_gear = 0;
   std::vector<model::Case> gears;
+  /// The file's [synchronisers.NAME] tables, in file order (none: each gear its own).
+  std::vector<Synchroniser> synchronisers;
   /// Values accepted but implausible (cases::implausible_values), each once for all gears.
   std::vector<Diagnostic> warnings;
 
   /// The case of gear `number`; throws CaseError naming the gears the file has.
   const model::Case& gear(int number) const;
+  /// The synchroniser with gear `number` on a side, or nullptr.
+  const Synchroniser* synchroniser_of(int number) const;
+  KeyAddress address_of(int number) const;
+  /// The `--set` prefixes that give gear `number` a new value of `key` the loader accepts: its
+  /// synchroniser's for a key both sides share, every gear of its half for the supply pressure
+  /// (one valve per half), else its own ("gears.N.", or "" in a single-gear file).
+  std::vector<std::string> override_prefixes(int number, std::string_view key) const;
 };
 
 /// A case file read and parsed once (with its base), to resolve with different overrides: a

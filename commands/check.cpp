@@ -40,7 +40,7 @@ CheckResult check(const cases::CaseSet& set, const CheckOptions& options, const 
   out.several_gears = set.gears.size() > 1;
   // Every gear over the run's temperatures, once: the verdict, its fixes and the report's
   // windows and sensitivities all judge these cases (issue 36 item 1).
-  for (const model::Case* c : gears_of(set, options.gear)) out.gears.push_back({constraints::over_drag_map_temperatures(*c, temps_k), {}, {}});
+  for (const model::Case* c : gears_of(set, options.gear)) out.gears.push_back({constraints::over_drag_map_temperatures(*c, temps_k), {}, {}, set.address_of(c->gear.number)});
   const std::size_t n = out.gears.size();
   std::mutex lock;
   std::size_t done = 0;

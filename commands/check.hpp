@@ -27,6 +27,7 @@ struct CheckedGear {
   model::Case scoped;                      ///< the gear with the run's temperatures written in (what every output judges)
   constraints::GearAssessment assessment;
   std::vector<design::DesignFix> fixes;    ///< a failing gear's nearest feasible designs; empty for a feasible one
+  cases::KeyAddress address;               ///< how its fixes name its keys
 };
 
 struct CheckResult {

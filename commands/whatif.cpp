@@ -29,7 +29,7 @@ WhatifResult whatif(const cases::CaseSet& set, const WhatifOptions& options, con
   for (double t : options.oil_temps_c)
     if (std::abs(t - nominal_c) > 1e-9) out.temperatures_c.push_back(t);
   const std::size_t n_t = out.temperatures_c.size();
-  for (const model::Case* c : gears) out.gears.push_back({c, std::vector<design::TemperatureCheck>(n_t)});
+  for (const model::Case* c : gears) out.gears.push_back({c, std::vector<design::TemperatureCheck>(n_t), set.address_of(c->gear.number)});
   // Every (gear, temperature) is independent: assessed, and its nearest fixes searched, on the pool.
   std::mutex lock;
   std::size_t done = 0;

@@ -26,6 +26,7 @@ struct WhatifOptions {
 struct WhatifGear {
   const model::Case* gear = nullptr;               ///< into the case set the result was computed from
   std::vector<design::TemperatureCheck> by_temperature; ///< in WhatifResult::temperatures_c's order
+  cases::KeyAddress address;                           ///< how its fixes name its keys
 };
 
 struct WhatifResult {

@@ -58,7 +58,7 @@ struct Plan {
   ScreenedAssumption out;
   const cases::KeySpec* spec = nullptr;
   std::vector<double> list_values; // file units
-  std::vector<std::string> prefixes; // "" (every gear), or "gears.N." per reached gear
+  std::vector<std::string> prefixes; // "" (every gear), or "gears.N." (or "synchronisers.NAME.") per reached gear
   std::vector<std::size_t> gear_index; // into the nominal set's gears
   double step = 0;
   std::string limited_by[2]; // low, high: why the end is nearer than the range asked
@@ -226,7 +226,11 @@ AssumptionScreen screen_assumptions(const cases::CaseSource& source, const std::
     if (!only_gear && p.gear_index.size() == nominal.gears.size()) {
       p.prefixes = {""};
     } else {
-      for (std::size_t i : p.gear_index) p.prefixes.push_back("gears." + std::to_string(nominal.gears[i].gear.number) + ".");
+      // "gears.N.", the synchroniser's for a key both sides of a sleeve share, each gear of the
+      // half for the supply (cases::CaseSet::override_prefixes), each once.
+      for (std::size_t i : p.gear_index)
+        for (const std::string& prefix : nominal.override_prefixes(nominal.gears[i].gear.number, a.key))
+          if (std::find(p.prefixes.begin(), p.prefixes.end(), prefix) == p.prefixes.end()) p.prefixes.push_back(prefix);
     }
     // The range: given, else relative; kept inside the key's accepted range.
     const auto given = std::find_if(options.ranges.begin(), options.ranges.end(), [&](const AssumptionRange& r) { return r.key == a.key; });

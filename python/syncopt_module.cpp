@@ -446,7 +446,7 @@ commands::CheckResult checked(const cases::CaseSet& set, std::optional<int> gear
 py::list check(const cases::CaseSet& set, std::optional<int> gear_choice, const std::vector<double>& oil_temps_c, int threads) {
   const commands::CheckResult r = checked(set, gear_choice, oil_temps_c, threads);
   py::list out;
-  for (const commands::CheckedGear& g : r.gears) out.append(to_python(report::checked_gear_json(g.assessment, g.fixes, r.several_gears)));
+  for (const commands::CheckedGear& g : r.gears) out.append(to_python(report::checked_gear_json(g.assessment, g.fixes, g.address)));
   return out;
 }
 

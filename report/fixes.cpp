@@ -11,23 +11,36 @@
 
 namespace syncopt::report {
 
-// A fix as the user applies it: --set lines (gear-prefixed in a file of several gears) and a TOML patch.
-std::string set_line(const design::DesignFix& f, int gear, bool several_gears) {
+// A fix as the user applies it: --set lines (gear-prefixed in a file of several gears, under the
+// synchroniser for a key both its sides share) and a TOML patch.
+std::string set_line(const design::DesignFix& f, const cases::KeyAddress& at) {
   std::string out;
   for (const auto& c : f.changes)
-    out += (out.empty() ? "" : " ") + std::string("--set ") + (several_gears ? "gears." + std::to_string(gear) + "." : "") + c.key + "=" +
-           common::shortest_number(c.to);
+    out += (out.empty() ? "" : " ") + std::string("--set ") + at.prefix(c.key) + c.key + "=" + common::shortest_number(c.to);
   return out;
 }
 
-std::string toml_patch(const design::DesignFix& f, int gear, bool several_gears) {
-  std::string out = several_gears ? "[gears." + std::to_string(gear) + "]\n" : "";
+std::string shared_note(const design::DesignFix& f, const cases::KeyAddress& at) {
   for (const auto& c : f.changes)
+    if (at.shared(c.key))
+      return "synchroniser " + at.synchroniser + "'s " + c.key + " is gear " + std::to_string(at.other_side) + "'s too: check gear " +
+             std::to_string(at.other_side) + " again";
+  return "";
+}
+
+std::string toml_patch(const design::DesignFix& f, const cases::KeyAddress& at) {
+  std::string out, table;
+  for (const auto& c : f.changes) {
+    if (at.table(c.key) != table) {
+      table = at.table(c.key);
+      out += table + "\n";
+    }
     out += c.key + " = " + common::shortest_number(c.to) + "   # was " + common::readable_number(c.from) + " " + c.unit + "\n";
+  }
   return out;
 }
 
-nlohmann::json fixes_json(const std::vector<design::DesignFix>& fixes, int gear, bool several_gears) {
+nlohmann::json fixes_json(const std::vector<design::DesignFix>& fixes, const cases::KeyAddress& at) {
   nlohmann::json list = nlohmann::json::array();
   for (const auto& f : fixes) {
     nlohmann::json changes = nlohmann::json::array();
@@ -36,24 +49,24 @@ nlohmann::json fixes_json(const std::vector<design::DesignFix>& fixes, int gear,
     for (const auto& r : f.recheck.constraints) margins[r.name] = r.margin;
     list.push_back({{"free", f.free}, {"changes", changes}, {"scaled_distance", f.distance}, {"feasible", f.feasible},
                     {"engagement_time_s", number_or_null(f.recheck.engagement_time_s)}, {"margins", margins},
-                    {"set", set_line(f, gear, several_gears)}, {"toml", toml_patch(f, gear, several_gears)},
+                    {"set", set_line(f, at)}, {"toml", toml_patch(f, at)}, {"shared_note", shared_note(f, at)},
                     {"solver_status", optim::name_of(f.status)}, {"evaluations", f.evaluations}});
   }
   return list;
 }
 
-std::string fix_sentence(const design::DesignFix& f, int gear, bool several_gears) {
+std::string fix_sentence(const design::DesignFix& f, const cases::KeyAddress& at) {
   std::ostringstream os;
   os << (f.free.size() == 1 ? f.free.front() + " alone" : "all variables") << " (distance " << std::fixed << std::setprecision(3)
      << f.distance;
   if (f.recheck.engagement_time_s) os << ", engages in " << std::setprecision(1) << *f.recheck.engagement_time_s * 1e3 << " ms";
   double smallest = INFINITY;
   for (const auto& r : f.recheck.constraints) smallest = std::min(smallest, r.margin);
-  os << ", smallest margin " << std::setprecision(1) << smallest * 100 << " %): " << set_line(f, gear, several_gears);
+  os << ", smallest margin " << std::setprecision(1) << smallest * 100 << " %): " << set_line(f, at);
   return os.str();
 }
 
-std::string fixes_text(const std::vector<design::DesignFix>& fixes, const constraints::GearAssessment& a, bool several_gears) {
+std::string fixes_text(const std::vector<design::DesignFix>& fixes, const constraints::GearAssessment& a, const cases::KeyAddress& at) {
   const int gear = a.design.gear.number;
   std::ostringstream os;
   os << "\ngear " << gear << ": the nearest feasible designs (smallest change in the design variables scaled by their bounds):\n";
@@ -61,9 +74,10 @@ std::string fixes_text(const std::vector<design::DesignFix>& fixes, const constr
   for (const auto& f : fixes) {
     if (!f.feasible) continue;
     any = true;
-    const std::string sentence = fix_sentence(f, gear, several_gears);
+    const std::string sentence = fix_sentence(f, at);
     const std::size_t colon = sentence.find("): ");
     os << "  " << sentence.substr(0, colon + 1) << ":\n    " << sentence.substr(colon + 3) << "\n";
+    if (const std::string note = shared_note(f, at); !note.empty()) os << "    (" << note << ")\n";
   }
   if (!any)
     os << "  " << no_fix_text(a) << "; `syncopt prices --gear " << gear
@@ -108,18 +122,18 @@ std::string no_fix_text(const constraints::GearAssessment& a) {
          " violated over the whole box of the bounds (closed form at its most favourable corner)";
 }
 
-nlohmann::json checked_gear_json(const constraints::GearAssessment& a, const std::vector<design::DesignFix>& fixes, bool several_gears) {
+nlohmann::json checked_gear_json(const constraints::GearAssessment& a, const std::vector<design::DesignFix>& fixes, const cases::KeyAddress& at) {
   nlohmann::json g = assessment_to_json(a);
   if (!a.feasible) {
     g["violated_over_bounds"] = design::violated_over_bounds(a.design, a.map);
-    g["fixes"] = fixes_json(fixes, a.design.gear.number, several_gears);
+    g["fixes"] = fixes_json(fixes, at);
     g["drag_relief"] = relief_json(design::drag_relief(a));
   }
   return g;
 }
 
 nlohmann::json whatif_gear_json(const model::Case& c, const std::vector<double>& temps_c, const std::vector<design::TemperatureCheck>& checks,
-                                bool several_gears) {
+                                const cases::KeyAddress& at) {
   nlohmann::json by_t = nlohmann::json::array();
   nlohmann::json all_fixes = nlohmann::json::array();
   std::vector<std::string> nominal_failed;
@@ -139,11 +153,11 @@ nlohmann::json whatif_gear_json(const model::Case& c, const std::vector<double>&
                             {"failing", fails},
                             {"flipped", flipped}};
     if (!a.feasible) {
-      entry["fixes"] = fixes_json(checks[t].fixes, c.gear.number, several_gears);
+      entry["fixes"] = fixes_json(checks[t].fixes, at);
       entry["drag_relief"] = relief_json(design::drag_relief(a));
       for (const design::DesignFix& f : checks[t].fixes)
         if (f.feasible)
-          all_fixes.push_back({{"oil_temp_c", temps_c[t]}, {"set", set_line(f, c.gear.number, several_gears)},
+          all_fixes.push_back({{"oil_temp_c", temps_c[t]}, {"set", set_line(f, at)},
                                {"engagement_time_s", number_or_null(f.recheck.engagement_time_s)}, {"scaled_distance", f.distance}});
     }
     by_t.push_back(entry);

@@ -1,7 +1,8 @@
 #pragma once
 // A failing gear's fixes and what its drag must give, in the words of every output that shows
 // them (check's text and JSON, the report's verdict banner, whatif): the fix as the user applies
-// it (--set lines, gear-prefixed in a file of several gears, and a TOML patch), its distance,
+// it (--set lines, gear-prefixed in a file of several gears or under the synchroniser for a key
+// both its sides share, and a TOML patch), its distance,
 // time and margins; the drag reduction needed at a violated drag constraint's worst point.
 
 #include <string>
@@ -9,22 +10,26 @@
 
 #include <nlohmann/json.hpp>
 
+#include "syncopt/cases/case_loader.hpp"
 #include "syncopt/design/nearest_fix.hpp"
 
 namespace syncopt::report {
 
-std::string set_line(const design::DesignFix& f, int gear, bool several_gears);
-std::string toml_patch(const design::DesignFix& f, int gear, bool several_gears);
-nlohmann::json fixes_json(const std::vector<design::DesignFix>& fixes, int gear, bool several_gears);
+std::string set_line(const design::DesignFix& f, const cases::KeyAddress& at);
+/// "synchroniser S24's chamfer.pitch_diameter_mm is gear 2's too: check gear 2 again" where the
+/// fix moves a value both sides of the gear's sleeve share; else empty.
+std::string shared_note(const design::DesignFix& f, const cases::KeyAddress& at);
+std::string toml_patch(const design::DesignFix& f, const cases::KeyAddress& at);
+nlohmann::json fixes_json(const std::vector<design::DesignFix>& fixes, const cases::KeyAddress& at);
 /// "gear N: the nearest feasible designs ...", one entry per feasible fix with its --set line,
 /// and where none is feasible what the drag must give.
-std::string fixes_text(const std::vector<design::DesignFix>& fixes, const constraints::GearAssessment& a, bool several_gears);
+std::string fixes_text(const std::vector<design::DesignFix>& fixes, const constraints::GearAssessment& a, const cases::KeyAddress& at);
 /// Where no fix is feasible, what is known: "no design within the bounds restores it:
 /// sync_capacity is violated over the whole box ..." where the closed forms prove it
 /// (design::violated_over_bounds), else "the search found none ..." (a search, not a proof).
 std::string no_fix_text(const constraints::GearAssessment& a);
 /// One fix in a sentence: "all variables (distance 0.333, engages in 284.9 ms): --set ...".
-std::string fix_sentence(const design::DesignFix& f, int gear, bool several_gears);
+std::string fix_sentence(const design::DesignFix& f, const cases::KeyAddress& at);
 
 /// "block_out needs 12.3 N m less drag at 2-1 downshift, 6000 rpm, -20 degC (drag 52.3 N m, limit
 /// 40.0 N m)", one line a reduction: constraints needing the same one at the same point together
@@ -35,8 +40,8 @@ nlohmann::json relief_json(const std::vector<design::DragRelief>& relief);
 /// failing checks and those that flipped against the nominal, a failing one's fixes and drag
 /// relief; and the fixes found at every temperature.
 nlohmann::json whatif_gear_json(const model::Case& c, const std::vector<double>& temps_c, const std::vector<design::TemperatureCheck>& checks,
-                                bool several_gears);
+                                const cases::KeyAddress& at);
 /// One gear of `check --json`: its assessment and, when it fails, its fixes and drag relief.
-nlohmann::json checked_gear_json(const constraints::GearAssessment& a, const std::vector<design::DesignFix>& fixes, bool several_gears);
+nlohmann::json checked_gear_json(const constraints::GearAssessment& a, const std::vector<design::DesignFix>& fixes, const cases::KeyAddress& at);
 
 } // namespace syncopt::report

@@ -259,11 +259,12 @@ Verdict verdict_of(const ReportInputs& in) {
     v.lines.push_back(line.str());
     std::ostringstream fix;
     const auto& fixes = i < in.fixes.size() ? in.fixes[i] : std::vector<design::DesignFix>{};
-    const bool several_gears = in.set && in.set->gears.size() > 1;
     bool any = false;
     for (const auto& f : fixes) {
       if (!f.feasible) continue;
-      fix << (any ? "; or " : "") << fix_sentence(f, a.design.gear.number, several_gears);
+      const cases::KeyAddress at = in.set ? in.set->address_of(a.design.gear.number) : cases::KeyAddress{a.design.gear.number, false, "", 0};
+      const std::string note = shared_note(f, at);
+      fix << (any ? "; or " : "") << fix_sentence(f, at) << (note.empty() ? "" : " (" + note + ")");
       any = true;
     }
     if (!any) fix << no_fix_text(a);

@@ -10,7 +10,7 @@ namespace syncopt::report {
 
 nlohmann::json whatif_json(const commands::WhatifResult& r) {
   nlohmann::json gears = nlohmann::json::array();
-  for (const commands::WhatifGear& g : r.gears) gears.push_back(whatif_gear_json(*g.gear, r.temperatures_c, g.by_temperature, r.several_gears));
+  for (const commands::WhatifGear& g : r.gears) gears.push_back(whatif_gear_json(*g.gear, r.temperatures_c, g.by_temperature, g.address));
   return {{"case", r.source}, {"temperatures_c", r.temperatures_c}, {"gears", gears}};
 }
 
@@ -40,7 +40,8 @@ std::string whatif_text(const commands::WhatifResult& r) {
       bool any = false;
       for (const design::DesignFix& f : check.fixes) {
         if (!f.feasible) continue;
-        text << "      fix: " << fix_sentence(f, c.gear.number, r.several_gears) << "\n";
+        const std::string note = shared_note(f, g.address);
+        text << "      fix: " << fix_sentence(f, g.address) << (note.empty() ? "" : " (" + note + ")") << "\n";
         any = true;
       }
       if (!any)

@@ -51,7 +51,7 @@ add_dependencies(syncopt_tests syncopt)
 # Labels.EverySuiteIsListed fails while it holds one. `./scripts/test --fast` runs `unit` and `physics`.
 set(syncopt_test_labels
   "physics=Oil.*:IntegrationMethods.*:Laws.*:Engagement.*:Indexing*:Unblocking*:Engagement/Outcomes.*:Bearings.*:Churning.*:Clutch.*:Couette.*:Dct.*:Drag.*:DragMap.*:ShiftDrag.*:Windage.*:ConeLock.*:Blocking.*:Geometry.*:Package.*:Thermal.*:Constraints.*:Assessment.*:AlignmentBands.*"
-  "unit=DesignVariableTable.*:EvaluationLog.*:TypedOptions.*:CaseRelations.*:ReportDocument.*:BackendTable.*:CaseLoader.*:CliNumbers.*:StudyRandom.*:StudySampler.*:StudyStatistics.*:*AnalyticProblems*:Envelope.*:EnvelopeInput.*:DesignEvaluator.*:Registry.*:Sensitivity.*:EnvelopeWeights.*:CaseEquivalence.*:Optim.*:CaseWriter.*:Sha256.*:FigureLayout.*:ParetoFront.*:ProgressLine.*"
+  "unit=DesignVariableTable.*:EvaluationLog.*:TypedOptions.*:CaseRelations.*:ReportDocument.*:BackendTable.*:CaseLoader.*:Synchronisers.*:CliNumbers.*:StudyRandom.*:StudySampler.*:StudyStatistics.*:*AnalyticProblems*:Envelope.*:EnvelopeInput.*:DesignEvaluator.*:Registry.*:Sensitivity.*:EnvelopeWeights.*:CaseEquivalence.*:Optim.*:CaseWriter.*:Sha256.*:FigureLayout.*:ParetoFront.*:ProgressLine.*"
   "property=Properties.*:Robustness.*"
   "mpi=StudyMpi.*:StudyMpiFingerprint.*"
   "optimise=DefaultGear.*:Optimise.*:Pareto.*:*RobustGear4*:Prices.*"

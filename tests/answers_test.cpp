@@ -213,7 +213,7 @@ TEST(SmallestFixCli, TheReportBannerNamesTheFixCheckPrints) {
 // nothing to follow; check said "none found" while prices found a feasible optimum (178.22 ms).
 TEST(SmallestFixSearch, AGearFailingOnlyByItsAlignmentBandGetsAFixFromAnotherStart) {
   const std::vector<std::string> sets = {"gears.3.cone.angle_deg=6.99", "gears.3.cone.mean_diameter_mm=77.2",
-                                         "gears.3.chamfer.angle_deg=70.60", "gears.3.chamfer.pitch_diameter_mm=87.5"};
+                                         "gears.3.chamfer.angle_deg=70.60", "synchronisers.S13.chamfer.pitch_diameter_mm=87.5"};
   const model::Case c = cases::load_case_file(test::bundled_case("dct6.toml"), sets).gear(3);
   const constraints::GearAssessment a = constraints::assess_gear(c);
   ASSERT_FALSE(a.feasible);
@@ -258,8 +258,9 @@ TEST(SmallestFixCli, NoFixIsSaidProvenOnlyWhereTheClosedFormsProveIt) {
   const test::CliResult r = test::run_cli(dct6() + "check --gear 4 --oil-temp -20", dir);
   EXPECT_NE(r.out.find("no design within the bounds restores it: sync_capacity"), std::string::npos) << r.out;
   const test::CliResult warm = test::run_cli(dct6() + "check --gear 3 --set gears.3.cone.angle_deg=6.99 --set gears.3.cone.mean_diameter_mm=77.2 "
-                                                     "--set gears.3.chamfer.angle_deg=70.60 --set gears.3.chamfer.pitch_diameter_mm=87.5",
+                                                     "--set gears.3.chamfer.angle_deg=70.60 --set synchronisers.S13.chamfer.pitch_diameter_mm=87.5",
                                              dir);
+  ASSERT_EQ(warm.exit_code, 0) << warm.err;
   EXPECT_EQ(warm.out.find("no design within the bounds"), std::string::npos) << warm.out;
 }
 

@@ -179,8 +179,9 @@ TEST(IndexingContact, ASleeveTheLoadsHoldOnAFlankIsABlockOutNotACreep) {
   std::vector<std::string> sets;
   for (const char* kv : {"operating.previous_gear=3", "oil.temperature_c=15", "cone.angle_deg=8.03", "cone.mean_diameter_mm=82.4",
                          "cone.count=3", "cone.friction_dynamic=0.1056", "cone.friction_static=0.1156", "chamfer.angle_deg=57.55",
-                         "chamfer.pitch_diameter_mm=104.3", "chamfer.friction=0.0962", "operating.engine_speed_rpm=1281.5"})
+                         "chamfer.friction=0.0962", "operating.engine_speed_rpm=1281.5"})
     sets.push_back(std::string("gears.2.") + kv);
+  sets.push_back("synchronisers.S24.chamfer.pitch_diameter_mm=104.3"); // the sleeve is gear 4's too
   const Case c = cases::load_case_file(test::bundled_case("dct6.toml"), sets).gear(2);
   const auto drag = make_shift_drag(c);
   const EngagementResult r = EngagementSimulator(c, *drag).simulate(0.007);

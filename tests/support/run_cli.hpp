@@ -69,7 +69,7 @@ inline std::filesystem::path bundled_case(const std::string& name) {
 /// sections of cases/dct6.toml without its gear tables. Tests edit it line by line.
 inline std::string single_gear_case_text() {
   std::string text = read_text(bundled_case("dct6.toml"));
-  text = text.substr(0, text.find("# ---- one synchroniser per gear"));
+  text = text.substr(0, text.find("# ---- the sleeves"));
   text.replace(text.find("[operating]\n"), 12, "[operating]\nprevious_gear = 5\n");
   text += "[gear]\nnumber = 4\nreflected_inertia_kgm2 = 0.0097\n";
   return text;
