@@ -269,6 +269,7 @@ std::vector<KeySpec> make_schema() {
   s.push_back(num("constraints.friction_scatter", "", 0, kClosed, 0.5, kClosed, 1, [](Case& c) -> double& { return c.requirements.friction_scatter; }, "friction coefficients vary by +- this fraction"));
   s.push_back(num("constraints.max_specific_work_j_mm2", "J/mm^2", 0, kOpen, 10, kClosed, 1e6, [](Case& c) -> double& { return c.requirements.max_specific_work_j_m2; }, "ring material: friction work per surface"));
   s.push_back(num("constraints.max_specific_power_w_mm2", "W/mm^2", 0, kOpen, 100, kClosed, 1e6, [](Case& c) -> double& { return c.requirements.max_specific_power_w_m2; }, "ring material: mean friction power per surface"));
+  s.push_back(num("constraints.max_cone_pressure_n_mm2", "N/mm^2", 0, kOpen, 100, kClosed, 1e6, [](Case& c) -> double& { return c.requirements.max_cone_pressure_pa; }, "lining: allowed contact pressure of the cone at the full sleeve force"));
   s.push_back(optional(num("constraints.severe_engine_speed_rpm", "rpm", 0, kOpen, 20000, kClosed, kRpm, [](Case& c) -> std::optional<double>& { return c.requirements.severe_engine_speed_rad_s; }, "a kick-down: the design shift at this engine speed, for the thermal check")));
   s.push_back(list("constraints.oil_temps_c", "degC", -50, kClosed, 150, 1, [](Case& c) -> std::vector<double>& { return c.requirements.oil_temperatures_k; }, "oil temperatures of the drag map"));
   s.back().offset = 273.15;

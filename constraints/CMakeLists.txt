@@ -4,6 +4,7 @@ add_library(syncopt_constraints
   drag_limits.cpp
   geometry.cpp
   package.cpp
+  cone_pressure.cpp
   thermal.cpp
   alignment_bands.cpp
   assessment.cpp

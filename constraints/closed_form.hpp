@@ -37,6 +37,9 @@ std::vector<ConstraintResult> geometry_terms(const model::Case& c);
 /// room: the smallest of those margins.
 ConstraintResult package(const model::Case& c);
 
+/// P_IN A_S / (2 pi R_C w_cone sin(alpha)) <= the lining's allowed contact pressure (model.md (M41)).
+ConstraintResult cone_pressure(const model::Case& c);
+
 /// Each of package's conditions on its own, with its closed-form gradient.
 std::vector<ConstraintResult> package_terms(const model::Case& c);
 

@@ -14,5 +14,6 @@ inline constexpr std::string_view kIndexing = "indexing";
 inline constexpr std::string_view kGeometry = "geometry";
 inline constexpr std::string_view kThermal = "thermal";
 inline constexpr std::string_view kPackage = "package";
+inline constexpr std::string_view kConePressure = "cone_pressure";
 
 } // namespace syncopt::constraints::names

@@ -29,6 +29,8 @@ const std::vector<ConstraintSpec>& registry() {
        [](const Evidence& e) { return package(e.design); },
        [](const Evidence& e) { return package_terms(e.design); },
        {"package_outer_radius", "package_inner_radius", "package_axial"}},
+      {names::kConePressure, "the lining carries the cone's contact pressure at the actuator's full force", "N/mm^2", Needs::Design,
+       [](const Evidence& e) { return cone_pressure(e.design); }, nullptr, {}},
       {names::kThermal, "specific friction work and power per cone surface within the ring's limits", "J/m^2 or W/m^2", Needs::Shifts,
        [](const Evidence& e) { return thermal(e.design, e.shifts); }, nullptr, {}},
   };

@@ -278,6 +278,7 @@ struct DesignRequirements {
   double friction_scatter = 0; ///< friction coefficients vary by +- this fraction
   double max_specific_work_j_m2 = 0;  ///< per friction surface
   double max_specific_power_w_m2 = 0; ///< mean over synchronisation, per surface
+  double max_cone_pressure_pa = 0;    ///< the lining's allowed contact pressure (cone_pressure)
   std::optional<double> severe_engine_speed_rad_s; ///< a kick-down: the design shift at this speed
   std::vector<double> oil_temperatures_k;       ///< of the drag map
   int map_speeds = 0;                           ///< engine speeds of the drag map

@@ -10,6 +10,7 @@
 #include "syncopt/constraints/assessment.hpp"
 #include "syncopt/constraints/registry.hpp"
 #include "syncopt/constraints/closed_form.hpp"
+#include "syncopt/model/engagement.hpp"
 #include "syncopt/model/synchroniser_laws.hpp"
 #include "syncopt/tests/support/run_cli.hpp"
 
@@ -63,6 +64,7 @@ TEST(Constraints, ClosedFormGradientsMatchFiniteDifferences) {
       {"block_out", [&](const model::Case& d) { return block_out(d, map); }},
       {"indexing", [&](const model::Case& d) { return indexing(d, map); }},
       {"geometry", [](const model::Case& d) { return geometry(d); }},
+      {"cone_pressure", [](const model::Case& d) { return cone_pressure(d); }},
   };
   for (const auto& [name, fn] : modules) {
     const ConstraintResult r = fn(c);
@@ -187,6 +189,25 @@ TEST(Package, TheLoaderRefusesAPackageWithoutRoomOrWithoutOneRadiusPerInputShaft
     EXPECT_NE(std::string(e.what()).find("package.input_shaft_radius_mm"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("leaves no room"), std::string::npos) << e.what();
   }
+}
+
+TEST(ConePressure, TheHandValueIsTheSimulatedPeakOfABlockedRing) {
+  // (M41) for the paper's 4th gear: 353.4 N / (2 pi 47.5 mm 8 mm sin 7 deg) = 1.215 N/mm^2, the
+  // issue's 1.21. The engagement's largest pressure in phase 2 comes within 0.3 % of it from
+  // below: the held sleeve's apply chamber settles under the supply by the leakage flow.
+  const model::Case c = gear_case(4);
+  const ConstraintResult r = cone_pressure(c);
+  const double hand = c.actuator.hydraulic_force_limit_n() / (2 * model::kPi * 47.5 * 8.0 * std::sin(7 * kDeg));
+  EXPECT_NEAR(r.value, hand, 1e-12);
+  EXPECT_NEAR(r.value, 1.21, 0.005);
+  EXPECT_NEAR(r.limit, 3.0, 1e-12);
+  EXPECT_NEAR(r.margin, (3.0 - hand) / 3.0, 1e-12);
+  const model::EngagementResult run = model::EngagementSimulator(c, *model::make_shift_drag(c)).simulate();
+  EXPECT_LE(run.max_cone_pressure_n_mm2, r.value);
+  EXPECT_GT(run.max_cone_pressure_n_mm2, 0.997 * r.value);
+  // The margin changes sign where the allowed pressure meets the value.
+  EXPECT_GT(cone_pressure(gear_case(4, {"constraints.max_cone_pressure_n_mm2=1.22"})).margin, 0);
+  EXPECT_LT(cone_pressure(gear_case(4, {"constraints.max_cone_pressure_n_mm2=1.20"})).margin, 0);
 }
 
 TEST(Thermal, SpecificWorkPerSurfaceOfTheDefaultShift) {

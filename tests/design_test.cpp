@@ -206,7 +206,7 @@ TEST(Registry, OneListOfNamesForCheckOptimiseAndTheTests) {
   std::vector<std::string> design_only;
   for (const constraints::ConstraintSpec& s : constraints::registry())
     if (s.needs == constraints::Needs::Design) design_only.emplace_back(s.name);
-  EXPECT_EQ(design_only, (std::vector<std::string>{"cone_lock", "blocking", "geometry", "package"})); // closed form: no map, no shifts
+  EXPECT_EQ(design_only, (std::vector<std::string>{"cone_lock", "blocking", "geometry", "package", "cone_pressure"})); // closed form: no map, no shifts
   const test::CliResult study = test::run_cli("study --vary cone.angle_deg=normal:0.1 --samples 2 --margins --out '" +
                                                   (dir / "s").string() + "'", dir);
   ASSERT_EQ(study.exit_code, 0) << study.err;

@@ -189,7 +189,7 @@ TEST(Outputs, EvaluationRecordsNameTheirMargins) {
                          0),
             0u)
       << header;
-  EXPECT_NE(header.find(",sleeve_travel_margin,package_outer_radius_margin,package_inner_radius_margin,package_axial_margin,thermal_margin,"
+  EXPECT_NE(header.find(",sleeve_travel_margin,package_outer_radius_margin,package_inner_radius_margin,package_axial_margin,cone_pressure_margin,thermal_margin,"
                          "engages_1_margin,ok,feasible"), std::string::npos) << header;
 }
 

@@ -314,7 +314,7 @@ TEST(StudyCommand, MarginsAreTheConstraintModulesOwn) {
                                           dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string csv = test::read_text(dir / "s" / "study.csv");
-  ASSERT_NE(csv.find(",cone_lock_margin,blocking_margin,geometry_margin,package_margin,feasible,cause\n"), std::string::npos);
+  ASSERT_NE(csv.find(",cone_lock_margin,blocking_margin,geometry_margin,package_margin,cone_pressure_margin,feasible,cause\n"), std::string::npos);
   // Sample 0 by hand: its case through the constraint modules.
   const test::CliResult sample = test::run_cli("study --samples 200 --margins --vary cone.friction_static=normal:0.008 "
                                                "--vary cone.angle_deg=normal:0.3 --sample 0", dir);
@@ -363,7 +363,7 @@ TEST(StudyCommand, FeasibleIsEngagedWithEveryDesignMarginAndTheSummaryLeadsWithI
     const model::Case c = cases::load_case_text(sample.out, "sample").gears.front();
     const bool lock_ok = constraints::cone_lock(c).margin >= 0;
     const bool by_hand = engaged && lock_ok && constraints::blocking(c).margin >= 0 && constraints::geometry(c).margin >= 0 &&
-                         constraints::package(c).margin >= 0;
+                         constraints::package(c).margin >= 0 && constraints::cone_pressure(c).margin >= 0;
     EXPECT_EQ(in_file, by_hand) << "sample " << k;
     locked_engaged += engaged && !lock_ok;
   }
@@ -372,7 +372,7 @@ TEST(StudyCommand, FeasibleIsEngagedWithEveryDesignMarginAndTheSummaryLeadsWithI
   EXPECT_EQ(j.at("feasible").at("count").get<int>(), feasible);
   EXPECT_EQ(j.at("feasible").at("engaged_infeasible").get<int>(), engaged_infeasible);
   EXPECT_NEAR(j.at("feasible").at("fraction").get<double>(), feasible / 200.0, 1e-12);
-  EXPECT_EQ(j.at("feasible").at("constraints"), (nlohmann::json{"cone_lock", "blocking", "geometry", "package"}));
+  EXPECT_EQ(j.at("feasible").at("constraints"), (nlohmann::json{"cone_lock", "blocking", "geometry", "package", "cone_pressure"}));
   const std::string text = test::read_text(dir / "s" / "summary.txt");
   EXPECT_NE(text.find("feasible: " + std::to_string(feasible) + " of 200 samples"), std::string::npos) << text;
   EXPECT_LT(text.find("feasible: "), text.find("simulated outcome")) << "the verdict leads";
