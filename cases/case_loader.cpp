@@ -616,9 +616,12 @@ void check_synchronisers(const std::vector<SynchroniserTable>& syncs, const std:
   };
   for (const auto& [n, flat] : gear_tables) refuse_shared(n, flat);
   for (const auto& [n, flat] : overrides.per_gear) refuse_shared(n, flat);
-  for (const auto& [name, flat] : overrides.per_synchroniser)
+  for (const auto& entry : overrides.per_synchroniser) { // not a structured binding: clang 14 cannot capture one
+    const std::string& name = entry.first;
+    const Leaf& first = entry.second.begin()->second;
     if (std::none_of(syncs.begin(), syncs.end(), [&](const SynchroniserTable& s) { return s.sides.name == name; }))
-      diags.push_back({flat.begin()->second.location, flat.begin()->second.display_path, "the case has no synchroniser " + name});
+      diags.push_back({first.location, first.display_path, "the case has no synchroniser " + name});
+  }
 }
 
 // Both sides of a sleeve on one input shaft: otherwise one gear could not be preselected while

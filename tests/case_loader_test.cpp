@@ -229,9 +229,10 @@ TEST(Synchronisers, EveryMalformedTableIsRefusedWithItsKey) {
       {"[synchronisers.Sn]\ncone.count = 2\n", "missing: expected the gear of each side"},
       {"[synchronisers]\nS1 = 3\n", "synchronisers.S1: expected a table"},
   };
-  for (const auto& [tables, message] : bad) {
+  for (const auto& entry : bad) { // not a structured binding: clang 14 cannot capture one
+    const std::string& tables = entry.first;
     const std::string why = refusal([&] { with_synchronisers(tables); });
-    EXPECT_NE(why.find(message), std::string::npos) << tables << "\n" << why;
+    EXPECT_NE(why.find(entry.second), std::string::npos) << tables << "\n" << why;
   }
   const std::string unknown = refusal([] { cases::load_case_file(bundled_case("dct6.toml"), {"synchronisers.S99.sleeve.mass_kg=0.9"}); });
   EXPECT_NE(unknown.find("the case has no synchroniser S99"), std::string::npos) << unknown;

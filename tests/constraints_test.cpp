@@ -151,7 +151,8 @@ TEST(Package, HandValuesOfTheFourthGear) {
 TEST(Package, TheOuterMarginChangesSignWhereTheSleeveMeetsTheInputShaftsRoom) {
   // Gear 4: R_I + 4 mm = 66.563 mm at a pitch diameter of 125.126 mm; gear 2 (a_2 = 86.293 mm,
   // same shaft): 120.586 mm. Each gear's own centre distance sets its limit.
-  for (const auto& [gear, flip_mm] : {std::pair{4, 2 * (42.0 * (1 + 1 / 0.902) - 26.0)}, std::pair{2, 2 * (58.0 * (1 + 1 / 2.05) - 26.0)}}) {
+  for (const auto& [number, flip_mm] : {std::pair{4, 2 * (42.0 * (1 + 1 / 0.902) - 26.0)}, std::pair{2, 2 * (58.0 * (1 + 1 / 2.05) - 26.0)}}) {
+    const int gear = number; // clang 14 cannot capture a structured binding
     const auto margin = [&](double d_mm) {
       return package_terms(gear_case(gear, {"chamfer.pitch_diameter_mm=" + std::to_string(d_mm)}))[0].margin;
     };
