@@ -63,6 +63,16 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         // 2.1 non-finite numbers and empty list elements
         Probe{"check_oil_temp_nan", "check " + kDct6 + "--oil-temp nan --strict", 2, "'nan' is not a finite number"},
+        // issue 38's package, cone pressure and synchroniser keys, through --set
+        Probe{"package_side_nan", "check " + kDct6 + "--set package.side_length_mm=nan", 2, "package.side_length_mm: value nan is not a finite number; accepted (0, 200] mm"},
+        Probe{"package_clearance_inf", "check " + kDct6 + "--set package.radial_clearance_mm=inf", 2, "package.radial_clearance_mm: value inf is not a finite number"},
+        Probe{"package_hub_empty", "check " + kDct6 + "--set package.gear_hub_radius_mm=", 2, "package.gear_hub_radius_mm: expected a number in (0, 200] mm, got a string \"\""},
+        Probe{"package_layer_negative", "check " + kDct6 + "--set package.cone_layer_mm=-1", 2, "package.cone_layer_mm: value -1 mm is outside the accepted range (0, 30] mm"},
+        Probe{"package_shaft_nan", "check " + kDct6 + "--set 'package.input_shaft_radius_mm=[18.0, nan]'", 2, "package.input_shaft_radius_mm: element 2 nan is outside the accepted range"},
+        Probe{"cone_pressure_zero", "check " + kDct6 + "--set constraints.max_cone_pressure_n_mm2=0", 2, "constraints.max_cone_pressure_n_mm2: value 0 N/mm^2 is outside the accepted range (0, 100]"},
+        Probe{"synchroniser_nan", "check " + kDct6 + "--set synchronisers.S24.chamfer.pitch_diameter_mm=nan", 2, "synchronisers.S24.chamfer.pitch_diameter_mm: value nan is not a finite number"},
+        Probe{"synchroniser_empty", "check " + kDct6 + "--set synchronisers.S24.sleeve.mass_kg=", 2, "synchronisers.S24.sleeve.mass_kg: expected a number in (0, 100] kg, got a string"},
+        Probe{"synchroniser_no_name", "check " + kDct6 + "--set synchronisers..sleeve.mass_kg=1", 2, "expected synchronisers.NAME.section.key"},
         Probe{"dragmap_oil_temp_nan", "dragmap --oil-temp nan", 2, "'nan' is not a finite number"},
         Probe{"simulate_alignment_nan", "simulate --alignment nan", 2, "'nan' is not a finite number"},
         Probe{"simulate_alignment_inf", "simulate --alignment -inf", 2, "not a finite number"},
