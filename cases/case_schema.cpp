@@ -293,6 +293,9 @@ std::vector<KeySpec> make_schema() {
   s.push_back(num("package.cone_layer_mm", "mm", 0, kOpen, 30, kClosed, kMm, [](Case& c) -> double& { return c.package.cone_layer_m; }, "radial thickness of one friction cone layer (ring, lining and cone)"));
   s.push_back(num("package.side_length_mm", "mm", 0, kOpen, 200, kClosed, kMm, [](Case& c) -> double& { return c.package.side_length_m; }, "axial room of the synchroniser's side, from the sleeve hub's face to the gear"));
 
+  s.push_back(optional(num("vehicle.tyre_rolling_radius_mm", "mm", 100, kClosed, 1000, kClosed, kMm, [](Case& c) -> std::optional<double>& { return c.vehicle.tyre_rolling_radius_m; }, "dynamic rolling radius of the driven wheels: the engine speed of a drive cycle that logs none")));
+  s.push_back(optional(num("vehicle.life_km", "km", 0, kOpen, 1e7, kClosed, 1e3, [](Case& c) -> std::optional<double>& { return c.vehicle.life_distance_m; }, "the distance the transmission is designed for: a drive cycle's counts over a life")));
+
   s.push_back(optional(choice("envelope.shifts", +[](Case& c) -> model::ShiftSelection& { return c.envelope.shifts; }, "shifts into the gear the envelope covers (where the DCT has them)")));
   s.push_back(optional(num("envelope.upshift_weight", "", 0, kClosed, 1, kClosed, 1, [](Case& c) -> double& { return c.envelope.upshift_weight; }, "share of the shifts into the gear that are upshifts"), 0.5));
   s.push_back(list("envelope.engine_speeds_rpm", "rpm", 0, kOpen, 20000, kRpm, [](Case& c) -> std::vector<double>& { return c.envelope.engine_speeds_rad_s; }, "engine speeds of the operating envelope (none: no envelope)"));

@@ -12,6 +12,7 @@
 #include "syncopt/commands/run_control.hpp"
 #include "syncopt/duty/gear_trace.hpp"
 #include "syncopt/duty/preselection.hpp"
+#include "syncopt/model/parameters.hpp"
 
 namespace syncopt::commands {
 
@@ -27,13 +28,45 @@ struct DutyOptions {
   bool IsValid(std::string* why) const;
 };
 
-/// One gear's engagements over the cycle.
+/// Width of the engine-speed bins of the distributions, rad/s (500 rpm).
+inline constexpr double kSpeedBinRadS = 500 * model::kRadSPerRpm;
+/// Width of the oil-temperature bins, K.
+inline constexpr double kTemperatureBinK = 10;
+
+/// One engagement placed in the transmission (docs/model.md (M42), (M43)): the speeds it starts
+/// from and the friction work the current design does on it.
+struct EngagementLoad {
+  double engine_speed_rad_s = 0;  ///< the trace's, else from the road speed (M42)
+  bool engine_speed_logged = false;
+  double oil_temperature_k = 0;   ///< the trace's, else the gear's case (`oil.temperature_c`)
+  bool temperature_logged = false;
+  double initial_slip_rad_s = 0;  ///< from the idle shaft's drag equilibrium (drag.md 1.2); NaN: none
+  double opposing_drag_nm = 0;    ///< the most opposing drag along the synchronisation
+  double friction_work_j = 0;     ///< (M43); NaN where the cone cannot synchronise or no equilibrium
+  bool from_other_side = false;   ///< the sleeve left its other side's gear engaged (it crosses neutral)
+};
+
+/// A bin of a distribution: [from, to) in SI, the engagements in it by direction.
+struct DutyBin {
+  double from = 0, to = 0;
+  int up = 0, down = 0;
+};
+
+/// One gear's engagements over the cycle: the synchroniser side it is.
 struct GearDuty {
   int gear = 0;
   int shaft = 0;                 ///< its input shaft (transmission.gear_shaft)
+  std::string synchroniser;      ///< its [synchronisers.NAME] ("" in a file without them)
   int up = 0, down = 0;          ///< engagements into it from a lower gear (or neutral), from a higher one
   int preselections = 0, shifts = 0; ///< of those, by what asked for them
+  int from_other_side = 0;       ///< of those, crossing from the sleeve's other side
   double up_per_km = 0, down_per_km = 0;
+  double mean_slip_rad_s = 0, max_slip_rad_s = 0; ///< |dw_0| over its engagements
+  double friction_work_j = 0;    ///< (M43) summed over the cycle's engagements that synchronise
+  double friction_work_j_per_km = 0;
+  int unsynchronised = 0;        ///< engagements the cone cannot synchronise (or no idle equilibrium)
+  std::vector<DutyBin> speed_bins;       ///< engine speed, kSpeedBinRadS wide, those with engagements
+  std::vector<DutyBin> temperature_bins; ///< oil temperature, kTemperatureBinK wide, those with engagements
 };
 
 struct DutyResult {
@@ -41,14 +74,26 @@ struct DutyResult {
   std::string cycle;             ///< the gear trace as given
   duty::PreselectionRule rule;
   duty::EngagementCount count;
+  std::vector<EngagementLoad> loads; ///< one per count.engagements, in order
   std::vector<GearDuty> gears;   ///< every gear of the transmission, in order
-  std::vector<std::string> notes;///< columns of the trace that were ignored, said once each
+  std::optional<double> life_distance_m; ///< the case's vehicle.life_km
+  std::vector<std::string> notes;///< columns of the trace that were ignored, derived speeds, said once each
   double distance_km() const { return count.distance_m / 1000; }
+  /// The cycle's count scaled to the life (nothing without vehicle.life_km or distance).
+  std::optional<double> over_life(double per_cycle) const {
+    if (!life_distance_m || count.distance_m <= 0) return std::nullopt;
+    return per_cycle * *life_distance_m / count.distance_m;
+  }
   int total() const { return static_cast<int>(count.engagements.size()); }
 };
 
+/// Places one engagement (M42) from the road speed and the driven wheels' rolling radius, and
+/// prices it with the gear's design (M43).
+EngagementLoad engagement_load(const model::Case& gear_case, const duty::SynchroniserEngagement& e, double tyre_radius_m);
+
 /// Reads the cycle (cases::CaseError for a bad file) and counts its engagements for the case's
-/// transmission. Throws OptionsError for options outside their ranges.
+/// transmission, each placed and priced. Throws OptionsError for options outside their ranges
+/// and for a case without vehicle.tyre_rolling_radius_mm.
 DutyResult duty(const cases::CaseSet& set, const DutyOptions& options, const RunControl& run = {});
 
 } // namespace syncopt::commands

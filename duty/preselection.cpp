@@ -19,11 +19,15 @@ EngagementCount count_engagements(const GearTrace& trace, const std::vector<int>
   if (n == 0 || gear_shaft.empty()) return out;
   const int gears = static_cast<int>(gear_shaft.size());
   auto shaft = [&](int g) { return g >= 1 && g <= gears ? gear_shaft[static_cast<std::size_t>(g - 1)] : 0; };
+  // The gear whose synchroniser is engaged on each input shaft (0: none; it stays engaged while
+  // its clutch is open, in neutral too).
+  std::map<int, int> on_shaft;
   auto engage = [&](std::size_t k, int gear, int engaged, Trigger trigger) {
     SynchroniserEngagement e;
     e.time_s = trace.time_s[k];
     e.gear = gear;
     e.engaged_gear = engaged;
+    e.released_gear = on_shaft[shaft(gear)];
     e.direction = gear > engaged ? Direction::Up : Direction::Down; // from neutral: up
     e.trigger = trigger;
     e.vehicle_speed_m_s = trace.vehicle_speed_m_s[k];
@@ -31,10 +35,8 @@ EngagementCount count_engagements(const GearTrace& trace, const std::vector<int>
     e.oil_temperature_k = trace.oil_temperature_k ? (*trace.oil_temperature_k)[k] : model::kNotGiven;
     out.engagements.push_back(e);
   };
-  // The gear whose synchroniser is engaged on each input shaft (0: none; it stays engaged while
-  // its clutch is open, in neutral too), the gear driving (0: neutral, the clutches open), and
-  // the intent, up at first: a cycle starts at rest, and the next move is away from it.
-  std::map<int, int> on_shaft;
+  // The gear driving (0: neutral, the clutches open), and the intent, up at first: a cycle
+  // starts at rest, and the next move is away from it.
   int driving = 0;
   bool up = true;
   for (std::size_t k = 0; k < n; ++k) {

@@ -33,6 +33,7 @@ struct SynchroniserEngagement {
   double time_s = 0;
   int gear = 0;                        ///< the gear engaged
   int engaged_gear = 0;                ///< the gear driving then (0: neutral)
+  int released_gear = 0;               ///< the gear its input shaft held engaged before (0: none)
   Direction direction = Direction::Up; ///< up: into a higher gear than the one driving (or from neutral)
   Trigger trigger = Trigger::Preselection;
   double vehicle_speed_m_s = 0;

@@ -16,12 +16,18 @@ double ShiftKinematics::shaft_of(const Transmission& t, double slip_rad_s) const
 }
 
 ShiftKinematics shift_kinematics(const Transmission& t, int target, int previous, double engine_rad_s) {
+  return road_kinematics(t, target, previous, engine_rad_s,
+                         engine_rad_s / (t.gear_ratios.at(previous - 1) * t.final_drives.at(previous - 1))); // (D1)
+}
+
+ShiftKinematics road_kinematics(const Transmission& t, int target, int previous, double engine_rad_s,
+                                double differential_rad_s) {
   ShiftKinematics k;
   k.target = target;
   k.previous = previous;
   k.engine_rad_s = engine_rad_s;
-  k.differential_rad_s = engine_rad_s / (t.gear_ratios.at(previous - 1) * t.final_drives.at(previous - 1));
-  k.output_rad_s = k.differential_rad_s * t.final_drives.at(target - 1);
+  k.differential_rad_s = differential_rad_s;
+  k.output_rad_s = k.differential_rad_s * t.final_drives.at(target - 1); // (D2)
   k.sync_shaft_rad_s = t.gear_ratios.at(target - 1) * k.output_rad_s; // (D4)
   return k;
 }

@@ -20,6 +20,11 @@ struct ShiftKinematics {
   double shaft_of(const Transmission& t, double slip_rad_s) const;
 };
 ShiftKinematics shift_kinematics(const Transmission& t, int target, int previous, double engine_rad_s);
+/// The same from the road: the differential at `differential_rad_s` (the wheels, v / r_tyre) and
+/// the engine at w_e, whatever gear drives (`previous` 0: neutral, the clutches open). A drive
+/// cycle's engagement (duty/) is placed by these, not by a gear ratio.
+ShiftKinematics road_kinematics(const Transmission& t, int target, int previous, double engine_rad_s,
+                                double differential_rad_s);
 
 /// Signed drag on the target gear [N m] (positive accelerates it), by component.
 struct DragBreakdown {

@@ -13,14 +13,17 @@ std::vector<int> previous_gears(const Transmission& t, int gear) {
 }
 
 DragMapPoint drag_map_point(const Case& c, int previous, double w_e, double temperature_k) {
+  return drag_path_point(c, shift_kinematics(c.transmission, c.gear.number, previous, w_e), temperature_k);
+}
+
+DragMapPoint drag_path_point(const Case& c, const ShiftKinematics& k, double temperature_k) {
   const Transmission& t = c.transmission;
   DragMapPoint p;
   p.gear = c.gear.number;
-  p.previous_gear = previous;
-  p.upshift = previous < c.gear.number;
-  p.engine_rad_s = w_e;
+  p.previous_gear = k.previous;
+  p.upshift = k.previous < c.gear.number;
+  p.engine_rad_s = k.engine_rad_s;
   p.oil_temperature_k = temperature_k;
-  const ShiftKinematics k = shift_kinematics(t, c.gear.number, previous, w_e);
   p.idle_shaft_rad_s = idle_shaft_speed_rad_s(t, c.oil, c.drag.components, k, temperature_k);
   if (!given(p.idle_shaft_rad_s)) {
     p.valid = false;

@@ -33,6 +33,9 @@ std::vector<int> previous_gears(const Transmission& t, int gear);
 /// One point: the shift previous -> c.gear.number at engine speed and oil temperature.
 DragMapPoint drag_map_point(const Case& c, int previous, double engine_rad_s, double oil_temperature_k);
 
+/// The same for a shift placed by its kinematics (road_kinematics: a drive cycle's engagement).
+DragMapPoint drag_path_point(const Case& c, const ShiftKinematics& k, double oil_temperature_k);
+
 /// The gear's map: every shift into it x `speed_count` engine speeds from idle to maximum x the
 /// temperatures.
 std::vector<DragMapPoint> drag_map(const Case& c, const std::vector<double>& oil_temperatures_k, int speed_count);

@@ -331,6 +331,14 @@ struct PackageSpace {
   bool operator==(const PackageSpace&) const = default;
 };
 
+/// The vehicle the transmission drives, for a drive cycle (duty/, model.md section 13): where the
+/// trace logs no engine speed it follows from the road speed, and the counts per km scale to a life.
+struct Vehicle {
+  std::optional<double> tyre_rolling_radius_m; ///< r_tyre, the driven wheels' dynamic rolling radius
+  std::optional<double> life_distance_m;       ///< the distance the transmission is designed for
+  bool operator==(const Vehicle&) const = default;
+};
+
 /// Everything one engagement of one gear needs.
 struct Case {
   std::string name;
@@ -351,6 +359,7 @@ struct Case {
   DesignBounds bounds;
   OperatingEnvelope envelope;
   PackageSpace package;
+  Vehicle vehicle;
 };
 
 } // namespace syncopt::model

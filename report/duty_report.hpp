@@ -10,10 +10,11 @@
 namespace syncopt::report {
 
 nlohmann::json duty_json(const commands::DutyResult& r);
-/// Per gear: its shaft, engagements up and down, each per km, preselections and shifts; then the totals.
+/// Per gear: its sleeve and shaft, engagements up and down, each per km, preselections and shifts,
+/// crossings, mean slip and friction work per km; over the life; the engine-speed distribution.
 std::string duty_text(const commands::DutyResult& r);
-/// One row per engagement: time_s, gear, engaged_gear, direction, trigger, vehicle_speed_kmh,
-/// engine_speed_rpm, oil_temp_c (empty where the trace has none).
+/// One row per engagement: when, what, the speeds it was placed at (M42) and its load (M43)
+/// (empty where there is no idle equilibrium or the cone cannot synchronise).
 std::string duty_engagements_csv(const commands::DutyResult& r);
 
 } // namespace syncopt::report

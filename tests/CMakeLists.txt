@@ -32,6 +32,7 @@ add_executable(syncopt_tests
   progress_test.cpp
   commands_test.cpp
   duty_test.cpp
+  duty_load_test.cpp
 )
 if(SYNCOPT_MPI)
   target_sources(syncopt_tests PRIVATE study_mpi_test.cpp)
@@ -58,7 +59,7 @@ set(syncopt_test_labels
   "calibration=Calibration.*:CalibrationInput.*"
   "design=AssumptionScreen.*:DesignWindow.*:SmallestFix.*:SmallestFixSearch.*"
   "study=StudyFile.*"
-  "duty=DutyCycle.*"
+  "duty=DutyCycle.*:DutyLoad.*"
   "commands=WhatifCommand.*:SweepCommand.*:CheckCommand.*:SensitivityCommand.*:WindowCommand.*:ParetoCommand.*:DragMapCommand.*:SimulateCommand.*:CompareCommand.*:PricesCommand.*:AssumptionsCommand.*:BatchCommand.*:MapsCommand.*:CalibrateCommand.*:StudyAsALibraryCall.*:FrontEnds.*:Cancellation.*:DutyCommand.*"
   "cli=AssumptionsCli.*:DutyCli.*:Batch.*:*/Hostile.*:CaseCheck/BadInputTest.*:CheckCompare.*:CheckScope.*:Cli.*:CliHelp.*:DataContract.*:ExitCodes.*:Figures.*:HostileEnvironment.*:HostileFiles.*:HostileInjection.*:HostileInterrupt.*:HostileLengths.*:HostileOutput.*:Interruption.*:OptimiseCli.*:OptimiseHeadline.*:Outputs.*:ParetoCli.*:ParetoTradeOff.*:Progress.*:Provenance.*:Readme.*:ResultDirectory.*:SensitivityCli.*:SmallestFixCli.*:StudyCommand.*:StudyResume.*:StudyRows.*:ThreadRefusal.*:UnitPlausibility.*:WindowCli.*"
   "other=*")
