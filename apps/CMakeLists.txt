@@ -10,6 +10,7 @@ add_library(syncopt_app STATIC
   whatif.cpp
   maps.cpp
   duty.cpp
+  check_transmission.cpp
   optimise.cpp
   sensitivity.cpp
   pareto.cpp

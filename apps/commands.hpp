@@ -47,6 +47,8 @@ struct DutyCliOptions {
 };
 /// `syncopt duty`: a drive cycle's synchroniser engagements per gear and direction.
 int run_duty(const CommonOptions& options, const DutyCliOptions& cli);
+/// `syncopt check --transmission --cycle FILE`: every synchroniser side over the cycle's shifts.
+int run_check_transmission(const CommonOptions& options, const DutyCliOptions& cli, bool strict);
 
 /// `optimise`'s options as typed on the command line; typed_options() reads them into the
 /// library's (design/gear_optimum.hpp), which checks them.

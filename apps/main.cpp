@@ -117,6 +117,15 @@ int main(int argc, char** argv) {
       ->expected(2)
       ->check(non_empty_path())
       ->excludes(strict_flag);
+  syncopt::apps::DutyCliOptions transmission_cycle;
+  bool transmission = false;
+  CLI::Option* transmission_flag = check_gears_cmd->add_flag("--transmission", transmission,
+      "the whole transmission over a drive cycle (--cycle): each synchroniser side x oil temperature, the cycle-weighted mean");
+  CLI::Option* check_cycle = check_gears_cmd->add_option("--cycle", transmission_cycle.cycle, "with --transmission: the drive cycle's gear trace (as duty reads it)")
+      ->check(non_empty_path());
+  transmission_flag->needs(check_cycle);
+  check_cycle->needs(transmission_flag);
+  transmission_flag->excludes("--compare")->excludes("--oil-temp")->excludes("--gear");
 
   CLI::App* whatif_cmd = app.add_subcommand("whatif", "every gear at other oil temperatures: what flips, what restores it")->fallthrough();
   std::string whatif_gear = "all";
@@ -322,6 +331,7 @@ int main(int argc, char** argv) {
         {simulate_cmd,
          [&] { return syncopt::apps::run_simulate(common, gear, simulate_cmd->count("--alignment") ? std::optional(alignment_rad) : std::nullopt); }},
         {check_gears_cmd, [&] {
+           if (transmission) return syncopt::apps::run_check_transmission(common, transmission_cycle, strict);
            if (compare_paths.empty()) return syncopt::apps::run_check(common, check_gear, as_list(check_temps_c_text, kOilTemps), strict);
            if (!common.case_path.empty()) throw syncopt::common::InputError("", "check --compare takes the two case files itself; leave out --case");
            return syncopt::apps::run_check_compare(common, check_gear, as_list(check_temps_c_text, kOilTemps), compare_paths[0], compare_paths[1]);

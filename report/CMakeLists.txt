@@ -31,6 +31,7 @@ configure_file(build_info.hpp.in "${PROJECT_BINARY_DIR}/generated/syncopt/report
 add_library(syncopt_report STATIC
   provenance.cpp
   duty_report.cpp
+  transmission_report.cpp
   fixes.cpp
   interrupt.cpp
   gnuplot.cpp

@@ -33,6 +33,7 @@ add_executable(syncopt_tests
   commands_test.cpp
   duty_test.cpp
   duty_load_test.cpp
+  transmission_check_test.cpp
 )
 if(SYNCOPT_MPI)
   target_sources(syncopt_tests PRIVATE study_mpi_test.cpp)
@@ -60,8 +61,8 @@ set(syncopt_test_labels
   "design=AssumptionScreen.*:DesignWindow.*:SmallestFix.*:SmallestFixSearch.*"
   "study=StudyFile.*"
   "duty=DutyCycle.*:DutyLoad.*"
-  "commands=WhatifCommand.*:SweepCommand.*:CheckCommand.*:SensitivityCommand.*:WindowCommand.*:ParetoCommand.*:DragMapCommand.*:SimulateCommand.*:CompareCommand.*:PricesCommand.*:AssumptionsCommand.*:BatchCommand.*:MapsCommand.*:CalibrateCommand.*:StudyAsALibraryCall.*:FrontEnds.*:Cancellation.*:DutyCommand.*"
-  "cli=AssumptionsCli.*:DutyCli.*:Batch.*:*/Hostile.*:CaseCheck/BadInputTest.*:CheckCompare.*:CheckScope.*:Cli.*:CliHelp.*:DataContract.*:ExitCodes.*:Figures.*:HostileEnvironment.*:HostileFiles.*:HostileInjection.*:HostileInterrupt.*:HostileLengths.*:HostileOutput.*:Interruption.*:OptimiseCli.*:OptimiseHeadline.*:Outputs.*:ParetoCli.*:ParetoTradeOff.*:Progress.*:Provenance.*:Readme.*:ResultDirectory.*:SensitivityCli.*:SmallestFixCli.*:StudyCommand.*:StudyResume.*:StudyRows.*:ThreadRefusal.*:UnitPlausibility.*:WindowCli.*"
+  "commands=WhatifCommand.*:SweepCommand.*:CheckCommand.*:SensitivityCommand.*:WindowCommand.*:ParetoCommand.*:DragMapCommand.*:SimulateCommand.*:CompareCommand.*:PricesCommand.*:AssumptionsCommand.*:BatchCommand.*:MapsCommand.*:CalibrateCommand.*:StudyAsALibraryCall.*:FrontEnds.*:Cancellation.*:DutyCommand.*:TransmissionCheck.*"
+  "cli=AssumptionsCli.*:DutyCli.*:TransmissionCli.*:Batch.*:*/Hostile.*:CaseCheck/BadInputTest.*:CheckCompare.*:CheckScope.*:Cli.*:CliHelp.*:DataContract.*:ExitCodes.*:Figures.*:HostileEnvironment.*:HostileFiles.*:HostileInjection.*:HostileInterrupt.*:HostileLengths.*:HostileOutput.*:Interruption.*:OptimiseCli.*:OptimiseHeadline.*:Outputs.*:ParetoCli.*:ParetoTradeOff.*:Progress.*:Provenance.*:Readme.*:ResultDirectory.*:SensitivityCli.*:SmallestFixCli.*:StudyCommand.*:StudyResume.*:StudyRows.*:ThreadRefusal.*:UnitPlausibility.*:WindowCli.*"
   "other=*")
 set(syncopt_earlier_filters "")
 foreach(entry IN LISTS syncopt_test_labels)

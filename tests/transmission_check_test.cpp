@@ -1,0 +1,168 @@
+// `check --transmission`: each synchroniser side judged over the cycle's shifts into it (M44),
+// the cycle-weighted mean (M45), each synchroniser's verdict from its sides, and the command
+// line's refusals.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/commands/check.hpp"
+#include "syncopt/commands/transmission_check.hpp"
+#include "syncopt/model/oil.hpp"
+#include "syncopt/tests/support/run_cli.hpp"
+
+namespace syncopt {
+namespace {
+
+commands::TransmissionCheckOptions example_cycle() {
+  commands::TransmissionCheckOptions o;
+  o.duty.cycle = test::bundled_case("cycles/example_cycle.csv");
+  return o;
+}
+
+// A trace worked by hand on dct6: at rest 1 is preselected (from neutral: counted, not
+// simulated); accelerating in 1st, 2 is preselected (an upshift 1-2); in 2nd, 3 (2-3); in 3rd, 4
+// (3-4). Decelerating in 3rd at 40 km/h, 2 is preselected again (the 3-2 downshift). Gear 2's
+// envelope then has both directions, half each, at the engine speeds its two engagements met.
+TEST(TransmissionCheck, EachSidesEnvelopeIsTheCyclesShiftsIntoIt) {
+  const std::filesystem::path dir = test::scratch_dir("transmission_sides");
+  test::write_text(dir / "trace.csv",
+                   "time_s,gear,vehicle_speed_kmh\n0,0,0\n1,1,0\n2,1,5\n3,1,10\n4,2,15\n5,2,20\n6,3,30\n7,3,40\n8,3,30\n9,3,20\n");
+  const cases::CaseSet set = cases::load_case_file(test::bundled_case("dct6.toml"));
+  commands::DutyOptions o;
+  o.cycle = dir / "trace.csv";
+  const commands::DutyResult duty = commands::duty(set, o);
+  const model::Transmission& t = set.gears.front().transmission;
+  const commands::SideShifts one = commands::side_shifts(t, 1, duty);
+  EXPECT_EQ(one.from_neutral, 1);
+  EXPECT_EQ(one.simulated(), 0);
+  const commands::SideShifts two = commands::side_shifts(t, 2, duty);
+  EXPECT_EQ(two.up, 1);
+  EXPECT_EQ(two.down, 1);
+  EXPECT_EQ(two.other_shift, 0);
+  double weight = 0;
+  for (double w : two.speed_weights) weight += w;
+  EXPECT_EQ(weight, 2.0) << "each engagement in one speed bin";
+  const model::Case two_case = commands::with_cycle_envelope(set.gear(2), two);
+  EXPECT_EQ(two_case.envelope.shifts, model::ShiftSelection::Both);
+  EXPECT_DOUBLE_EQ(two_case.envelope.upshift_weight, 0.5);
+  EXPECT_EQ(two_case.envelope.engine_speeds_rad_s, two.engine_speeds_rad_s);
+  EXPECT_EQ(two_case.envelope.oil_temperatures_k, set.gear(2).envelope.oil_temperatures_k) << "the case's temperatures kept";
+  EXPECT_EQ(two_case.envelope.friction, set.gear(2).envelope.friction) << "and its friction corners";
+  // Each speed is the mean of its engagements' (M42), to 10 rpm.
+  for (double w : two.engine_speeds_rad_s) EXPECT_NEAR(std::fmod(w * model::kRpmPerRadS + 1e-6, 10.0), 0.0, 1e-5);
+  const commands::SideShifts four = commands::side_shifts(t, 4, duty);
+  EXPECT_EQ(four.up, 1);
+  EXPECT_EQ(four.down, 0);
+  EXPECT_EQ(commands::with_cycle_envelope(set.gear(4), four).envelope.shifts, model::ShiftSelection::Up);
+  EXPECT_EQ(commands::with_cycle_envelope(set.gear(1), one).envelope, set.gear(1).envelope) << "a side the cycle never simulates keeps its envelope";
+  std::filesystem::remove_all(dir);
+}
+
+// On dct6 and the example cycle: the weights are the sides' shares of the simulated engagements,
+// the mean is (M45) over them, each side's cell means are its points', a side's constraints are
+// check's own (the design shift and drag map are the same), and a synchroniser's verdict is its
+// sides'.
+TEST(TransmissionCheck, TheVerdictIsTheSidesAndTheMeanIsWeightedByTheCycle) {
+  const cases::CaseSet set = cases::load_case_file(test::bundled_case("dct6.toml"));
+  const commands::TransmissionCheckResult r = commands::check_transmission(set, example_cycle());
+  ASSERT_EQ(r.sides.size(), 6u);
+  const commands::CheckResult per_gear = commands::check(set, {});
+  double weights = 0, mean = 0;
+  int simulated = 0;
+  for (const commands::TransmissionSide& s : r.sides) simulated += s.shifts.simulated();
+  bool all = true;
+  for (std::size_t i = 0; i < r.sides.size(); ++i) {
+    const commands::TransmissionSide& s = r.sides[i];
+    EXPECT_DOUBLE_EQ(s.weight, static_cast<double>(s.shifts.simulated()) / simulated);
+    weights += s.weight;
+    mean += s.weight * s.mean_time_s();
+    all = all && s.assessment.feasible;
+    ASSERT_EQ(s.cells.size(), r.temperatures_k.size());
+    double total_weight = 0;
+    for (const commands::SideCell& c : s.cells) {
+      int points = 0;
+      for (const design::PointResult& p : s.evaluation.points) points += p.point.oil_temperature_k == c.oil_temperature_k;
+      EXPECT_EQ(c.points, points);
+      EXPECT_EQ(c.cold, c.oil_temperature_k < *set.gear(s.gear).envelope.cold_below_k);
+    }
+    for (const design::PointResult& p : s.evaluation.points) total_weight += p.point.weight;
+    EXPECT_NEAR(total_weight, 1.0, 1e-12);
+    ASSERT_EQ(s.assessment.constraints.size(), per_gear.gears[i].assessment.constraints.size());
+    for (std::size_t k = 0; k < s.assessment.constraints.size(); ++k) {
+      const auto& a = s.assessment.constraints[k];
+      const auto& b = per_gear.gears[i].assessment.constraints[k];
+      if (a.name == "thermal") continue; // weighs the cycle's shifts too
+      EXPECT_NEAR(a.margin, b.margin, 1e-12) << "gear " << s.gear << " " << a.name;
+    }
+    if (!per_gear.gears[i].assessment.feasible) {
+      EXPECT_FALSE(s.assessment.feasible) << "the cycle adds shifts, never removes check's";
+    }
+  }
+  EXPECT_NEAR(weights, 1.0, 1e-12);
+  EXPECT_NEAR(r.mean_time_s, mean, 1e-15);
+  EXPECT_EQ(r.feasible, all);
+  EXPECT_FALSE(r.feasible) << "dct6's gear 1 fails block_out at 6000 rpm (check says so)";
+  ASSERT_EQ(r.synchronisers.size(), 4u);
+  EXPECT_EQ(r.synchronisers[0].name, "S13");
+  EXPECT_FALSE(r.synchronisers[0].feasible) << "gear 1 is S13's";
+  EXPECT_TRUE(r.synchronisers[1].feasible) << "S24: gears 2 and 4 pass";
+  EXPECT_EQ(r.synchronisers[1].package_gear, 2) << "gear 2's package is S24's tightest (0.5 %)";
+  ASSERT_GE(r.worst_side, 0);
+  for (const commands::TransmissionSide& s : r.sides)
+    for (const design::PointResult& p : s.evaluation.points) EXPECT_LE(p.slowest_s, r.worst_time_s);
+}
+
+// A case without an envelope has no temperatures, limits or corners to judge a cycle by: refused.
+TEST(TransmissionCheck, ACaseWithoutAnEnvelopeIsRefused) {
+  std::string text = test::read_text(test::bundled_case("dct6.toml"));
+  for (const char* key : {"engine_speeds_rpm = [", "speed_weights = [", "oil_temps_c = [80", "temp_weights = ["}) {
+    const std::size_t at = text.find(key);
+    ASSERT_NE(at, std::string::npos) << key;
+    text.erase(at, text.find('\n', at) - at);
+  }
+  const cases::CaseSet set = cases::load_case_text(text, "no_envelope_temps.toml");
+  EXPECT_THROW(commands::check_transmission(set, example_cycle()), commands::OptionsError);
+}
+
+// The command line: the table and the JSON read one result; --transmission needs --cycle and
+// takes no --gear, --oil-temp or --compare; a bad cycle is exit 2 with nothing written.
+TEST(TransmissionCli, PrintsTheMatrixAndJsonAndRefusesBadInput) {
+  const std::filesystem::path dir = test::scratch_dir("transmission_cli");
+  const std::string dct6 = "--case '" + test::bundled_case("dct6.toml").string() + "' ";
+  const std::string cycle = "--cycle '" + test::bundled_case("cycles/example_cycle.csv").string() + "' ";
+  const test::CliResult text = test::run_cli("check --transmission " + dct6 + cycle, dir);
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("cycle-weighted mean engagement time"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("S24    gears 2 4: feasible"), std::string::npos) << text.out;
+  const test::CliResult json = test::run_cli("check --transmission --json " + dct6 + cycle + "--out '" + (dir / "out").string() + "'", dir);
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const nlohmann::json j = nlohmann::json::parse(json.out);
+  EXPECT_EQ(j["sides"].size(), 6u);
+  EXPECT_FALSE(j["feasible"].get<bool>());
+  char mean[32];
+  std::snprintf(mean, sizeof mean, "%.1f ms", j["mean_time_ms"].get<double>());
+  EXPECT_NE(text.out.find(std::string("engagement time: ") + mean), std::string::npos) << mean << "\n" << text.out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "transmission.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "engagements.csv"));
+  const test::CliResult strict = test::run_cli("check --transmission --strict " + dct6 + cycle, dir);
+  EXPECT_EQ(strict.exit_code, 1) << "--strict: an infeasible side fails the run";
+  for (const std::string& bad : {"check --transmission " + dct6, "check " + dct6 + cycle, "check --transmission --gear 2 " + dct6 + cycle,
+                                "check --transmission --oil-temp 40 " + dct6 + cycle})
+    EXPECT_EQ(test::run_cli(bad, dir).exit_code, 2) << bad;
+  test::write_text(dir / "gear9.csv", "time_s,gear,vehicle_speed_kmh\n0,1,0\n1,9,5\n");
+  const test::CliResult gear9 = test::run_cli("check --transmission " + dct6 + "--cycle '" + (dir / "gear9.csv").string() + "' --out '" +
+                                                  (dir / "bad").string() + "'",
+                                              dir);
+  EXPECT_EQ(gear9.exit_code, 2);
+  EXPECT_NE(gear9.err.find("gear9.csv:3:3"), std::string::npos) << gear9.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
+  std::filesystem::remove_all(dir);
+}
+
+} // namespace
+} // namespace syncopt
