@@ -133,5 +133,13 @@ TEST(Readme, DutyCycleSectionsExamplePrintsWhatItShows) {
   fs::remove_all(dir);
 }
 
+TEST(Readme, TransmissionSectionsExamplePrintsWhatItShows) {
+  const std::vector<Step> steps = steps_of(section(readme_text(), "The transmission over a drive cycle"));
+  ASSERT_EQ(steps.size(), 1u) << "README.md's transmission section: check --transmission on the example cycle";
+  const fs::path dir = repository_like("readme_transmission");
+  EXPECT_EQ(run_steps(steps, dir), 1);
+  fs::remove_all(dir);
+}
+
 } // namespace
 } // namespace syncopt
