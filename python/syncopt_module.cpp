@@ -50,6 +50,7 @@
 #include "syncopt/commands/drag_map.hpp"
 #include "syncopt/commands/maps.hpp"
 #include "syncopt/commands/duty.hpp"
+#include "syncopt/commands/transmission_check.hpp"
 #include "syncopt/commands/pareto.hpp"
 #include "syncopt/commands/prices.hpp"
 #include "syncopt/commands/sensitivity.hpp"
@@ -71,6 +72,7 @@
 #include "syncopt/report/fixes.hpp"
 #include "syncopt/report/gear_report.hpp"
 #include "syncopt/report/duty_report.hpp"
+#include "syncopt/report/transmission_report.hpp"
 #include "syncopt/report/results_json.hpp"
 
 namespace py = pybind11;
@@ -789,6 +791,18 @@ PYBIND11_MODULE(_syncopt, m) {
           if (const std::optional<commands::OptionsError> p = o.problem()) throw py::value_error(p->what()); // in the keywords' names
           return to_python(report::with_provenance(report::duty_json(commands::duty(set, o)), set));
         }, py::arg("case"), py::arg("cycle"), py::arg("accelerating_m_s2"), py::arg("decelerating_m_s2"), "The object of `syncopt duty --json`.");
+  m.def("check_transmission", [](const cases::CaseSet& set, const std::string& cycle, double accelerating_m_s2, double decelerating_m_s2,
+                                 int threads, const py::object& progress) {
+          commands::TransmissionCheckOptions o;
+          o.duty.cycle = cycle;
+          o.duty.rule.accelerating_m_s2 = accelerating_m_s2;
+          o.duty.rule.decelerating_m_s2 = decelerating_m_s2;
+          const commands::TransmissionCheckResult r = run_command(o, threads, [&](const commands::RunControl& run) {
+            return commands::check_transmission(set, o, run);
+          }, progress, set.gears.size());
+          return to_python(report::with_provenance(report::transmission_json(r), set));
+        }, py::arg("case"), py::arg("cycle"), py::arg("accelerating_m_s2"), py::arg("decelerating_m_s2"), py::arg("threads"), py::arg("progress"),
+        "The object of `syncopt check --transmission --json`.");
   m.def("feasibility_report", &feasibility_report, py::arg("case"), py::arg("gear"), py::arg("oil_temps_c"), py::arg("threads"),
         "The files of `syncopt check --out DIR` as (name, bytes) pairs.");
   m.def("study", &run_study, py::arg("case"), py::arg("vary"), py::arg("samples"), py::arg("seed"), py::arg("sampling"), py::arg("gear"),

@@ -52,7 +52,7 @@ Examples
 """
 
 __all__ = [
-    "Case", "CaseError", "Engagement", "Result", "Study", "Sweep", "__version__", "assumptions", "calibrate", "check", "compare", "default_case_path",
+    "Case", "CaseError", "Engagement", "Result", "Study", "Sweep", "__version__", "assumptions", "calibrate", "check", "check_transmission", "compare", "default_case_path",
     "drag_map", "duty", "load_case", "maps", "optimise", "pareto", "prices", "report", "sensitivity", "simulate", "simulate_batch", "study", "sweep", "validate", "whatif", "window",
 ]
 
@@ -1290,9 +1290,13 @@ def duty(case: Case, cycle: PathLike, accelerating_m_s2: float = 0.1, decelerati
     Returns
     -------
     Result
-        ``engagements``, ``engagements_per_km``, ``distance_km``, ``driver_shifts``, and per gear
-        (``gears``) its shaft, engagements ``up`` and ``down``, each per km, and how many were
-        preselections and how many shifts.
+        ``engagements``, ``engagements_per_km``, ``distance_km``, ``driver_shifts``, ``life_km``,
+        and per gear (``gears``) its synchroniser and shaft, engagements ``up`` and ``down``, each
+        per km and over the life, how many were preselections and shifts and how many crossed
+        from the sleeve's other side, the mean and largest slip from the idle shaft's equilibrium
+        (``mean_slip_rpm``, ``max_slip_rpm``), the friction work (``friction_work_kj``, per km,
+        ``friction_work_mj_over_life``; docs/model.md (M43)) and the engine-speed and
+        oil-temperature distributions (``engine_speed_bins_rpm``, ``oil_temperature_bins_c``).
 
     Raises
     ------
@@ -1308,5 +1312,60 @@ def duty(case: Case, cycle: PathLike, accelerating_m_s2: float = 0.1, decelerati
     >>> d = syncopt.duty(syncopt.load_case(os.path.join(os.path.dirname(cycle), "..", "dct6.toml")), cycle)
     >>> len(d.gears), d.engagements == sum(g["up"] + g["down"] for g in d.gears)
     (6, True)
+    >>> d.gears[2]["synchroniser"], d.gears[2]["friction_work_kj_per_km"] > 0
+    ('S13', True)
     """
     return Result(_core.duty(_core_case(case), _path_text(cycle, "cycle"), float(accelerating_m_s2), float(decelerating_m_s2)))
+
+
+def check_transmission(case: Case, cycle: PathLike, accelerating_m_s2: float = 0.1, decelerating_m_s2: float = 0.1,
+                       threads: int = 0, progress: Progress = None) -> Result:
+    """The whole transmission over a drive cycle: ``syncopt check --transmission --json``.
+
+    Every synchroniser side judged over the shifts the cycle makes into it, at the case's
+    envelope temperatures, hot and cold by the envelope's rule, with every constraint
+    (docs/model.md section 16).
+
+    Parameters
+    ----------
+    case : Case
+        A transmission with an ``[envelope]`` (its temperatures, corners and time limits) and
+        ``vehicle.tyre_rolling_radius_mm``.
+    cycle : str or os.PathLike
+        The gear trace, as :func:`duty` reads it.
+    accelerating_m_s2, decelerating_m_s2 : float
+        The preselection rule's thresholds, as for :func:`duty`.
+    threads : int
+        Workers; 0: every core.
+    progress : None, True or callable
+        progress(done, total) over the sides.
+
+    Returns
+    -------
+    Result
+        ``feasible``, ``acceptance`` (the rule in words), ``mean_time_ms`` (the cycle-weighted
+        mean, (M45)), ``worst`` (``gear``, ``point``, ``time_ms``), ``oil_temps_c``, per side
+        (``sides``) its verdict, weight, cycle shifts and ``cells`` per temperature, and each
+        synchroniser's verdict (``synchronisers``); ``duty``: :func:`duty`'s result.
+
+    Raises
+    ------
+    CaseError
+        The gear trace: its file, line and column.
+    ValueError
+        A threshold outside its range; a case without envelope temperatures or tyre radius.
+
+    Examples
+    --------
+    >>> import os
+    >>> cycle = os.path.join(os.path.dirname(syncopt.default_case_path()), "cycles", "example_cycle.csv")
+    >>> t = syncopt.check_transmission(syncopt.load_case(os.path.join(os.path.dirname(cycle), "..", "dct6.toml")), cycle)
+    >>> len(t.sides), [s["name"] for s in t.synchronisers if s["feasible"]]
+    (6, ['S24', 'S5', 'S6'])
+    """
+    core, path = _core_case(case), _path_text(cycle, "cycle")
+
+    def call(update: Any) -> Any:
+        return _core.check_transmission(core, path, float(accelerating_m_s2), float(decelerating_m_s2), _threads(threads), update)
+
+    return Result(_with_progress(progress, "check_transmission", call))

@@ -163,7 +163,7 @@ class Calibration(unittest.TestCase):
         here = os.getcwd()
         os.chdir(os.path.dirname(CASES))  # the examples name paths from the repository's root
         try:
-            for function in (syncopt.calibrate, syncopt.validate):
+            for function in (syncopt.calibrate, syncopt.validate, syncopt.duty, syncopt.check_transmission):
                 self.assertIn("Parameters\n----------", inspect.getdoc(function))
                 finder = doctest.DocTestFinder()
                 runner = doctest.DocTestRunner(verbose=False)
@@ -717,6 +717,18 @@ class PythonApi(unittest.TestCase):
             syncopt.duty(syncopt.load_case(dct6), cycle, accelerating_m_s2=float("nan"))
         with self.assertRaises(syncopt.CaseError):
             syncopt.duty(syncopt.load_case(dct6), os.path.join(CASES, "dct6.toml"))
+
+    def test_check_transmission_equals_the_clis(self):
+        dct6 = os.path.join(CASES, "dct6.toml")
+        cycle = os.path.join(CASES, "cycles", "example_cycle.csv")
+        seen = []
+        mine = syncopt.check_transmission(syncopt.load_case(dct6), cycle, threads=2, progress=lambda done, total: seen.append((done, total)))
+        cli = cli_json("--case", dct6, "check", "--transmission", "--cycle", cycle)
+        for key in ("feasible", "mean_time_ms", "worst", "sides", "synchronisers", "acceptance", "oil_temps_c"):
+            self.assertEqual(mine[key], cli[key], key)
+        self.assertEqual(seen[-1], (6, 6))
+        with self.assertRaisesRegex(ValueError, "decelerating_m_s2"):
+            syncopt.check_transmission(syncopt.load_case(dct6), cycle, decelerating_m_s2=5)
 
     def test_whatif_equals_the_clis(self):
         dct6 = os.path.join(CASES, "dct6.toml")
