@@ -6,7 +6,10 @@
 #include "syncopt/apps/commands.hpp"
 #include "syncopt/apps/progress.hpp"
 #include "syncopt/commands/transmission_check.hpp"
+#include "syncopt/commands/check.hpp"
+#include "syncopt/commands/feasibility.hpp"
 #include "syncopt/report/duty_report.hpp"
+#include "syncopt/report/gear_report.hpp"
 #include "syncopt/report/results_json.hpp"
 #include "syncopt/report/transmission_report.hpp"
 
@@ -25,7 +28,17 @@ int run_check_transmission(const CommonOptions& options, const DutyCliOptions& c
   if (options.json) std::cout << json.dump(2) << "\n";
   else std::cout << report::transmission_text(r);
   if (!options.out_dir.empty()) {
+    // The report: the transmission page in front of check's gear pages (each gear over its own
+    // scope, as `check --out` writes them).
     OutputFiles files(options.out_dir);
+    if (!options.quiet) std::cerr << "writing the report (each gear's check, sensitivities, design windows, gnuplot figures)...\n";
+    commands::RunControl quiet;
+    quiet.threads = options.threads;
+    const commands::CheckResult checked = commands::check(set, {}, quiet);
+    const report::GearReport report = report::feasibility_report(set, checked, commands::feasibility_evidence(set, checked, quiet), &r);
+    files.add("report.md", report.markdown);
+    files.add("report.html", report.html);
+    for (const auto& f : report.figures) files.add(f.name, f.content);
     files.add("transmission.json", json.dump(2) + "\n");
     files.add("engagements.csv", report::duty_engagements_csv(r.duty));
     say_written(files.commit(), options);

@@ -32,6 +32,7 @@ add_library(syncopt_report STATIC
   provenance.cpp
   duty_report.cpp
   transmission_report.cpp
+  transmission_page.cpp
   fixes.cpp
   interrupt.cpp
   gnuplot.cpp

@@ -1,4 +1,5 @@
 #include "syncopt/report/gear_report.hpp"
+#include "syncopt/report/transmission_page.hpp"
 #include "syncopt/report/fixes.hpp"
 
 #include <algorithm>
@@ -403,7 +404,16 @@ GearReport gear_report(const ReportInputs& in) {
     banner.blocks.push_back(paragraph({bold("Scope:")}));
     banner.blocks.push_back(bullets(std::move(scopes), "scope"));
   }
+  if (in.transmission)
+    banner.blocks.push_back(paragraph({bold(std::string("The transmission over the drive cycle: ") + (in.transmission->feasible ? "every side feasible" : "INFEASIBLE")),
+                                       plain(" (cycle-weighted mean " + fixed(in.transmission->mean_time_s * 1e3, 1) + " ms; the next page)")}));
   doc.sections.push_back(std::move(banner));
+  int next_figure = 1;
+  if (in.transmission) {
+    const std::string svg_name = "fig01_transmission.svg";
+    doc.sections.push_back(transmission_section(*in.transmission, next_figure++, svg_name));
+    out.figures.push_back({svg_name, transmission_schematic_svg(*in.transmission)});
+  }
 
   // What was checked.
   Section checked;
@@ -503,7 +513,6 @@ GearReport gear_report(const ReportInputs& in) {
   }
   doc.sections.push_back(std::move(summary));
 
-  int next_figure = 1;
   for (std::size_t gi = 0; gi < in.gears.size(); ++gi) {
     const auto& a = in.gears[gi];
     const model::Case& c = a.design;
@@ -628,8 +637,10 @@ GearReport gear_report(const ReportInputs& in) {
   return out;
 }
 
-GearReport feasibility_report(const cases::CaseSet& set, const commands::CheckResult& checked, const commands::FeasibilityEvidence& evidence) {
+GearReport feasibility_report(const cases::CaseSet& set, const commands::CheckResult& checked, const commands::FeasibilityEvidence& evidence,
+                              const commands::TransmissionCheckResult* transmission) {
   ReportInputs inputs;
+  inputs.transmission = transmission;
   inputs.set = &set;
   inputs.gears = checked.assessments();
   inputs.fixes = checked.all_fixes();

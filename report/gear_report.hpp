@@ -14,6 +14,7 @@
 #include "syncopt/cases/case_loader.hpp"
 #include "syncopt/commands/check.hpp"
 #include "syncopt/commands/feasibility.hpp"
+#include "syncopt/commands/transmission_check.hpp"
 #include "syncopt/constraints/assessment.hpp"
 #include "syncopt/design/nearest_fix.hpp"
 #include "syncopt/design/sensitivity.hpp"
@@ -35,6 +36,8 @@ struct ReportInputs {
   std::vector<design::DesignWindow> windows;                  ///< one per gear (design::design_window), or none
   Provenance provenance;
   std::vector<cases::AssumedValue> assumed;
+  /// check --transmission: its page goes in front of the gear pages (nothing: none).
+  const commands::TransmissionCheckResult* transmission = nullptr;
 };
 
 struct GearReport {
@@ -64,7 +67,8 @@ DragChart drag_chart(const constraints::GearAssessment& a);
 
 /// The feasibility report of `check --out`: the gears' assessments and fixes as `check` found
 /// them, with what commands::feasibility_evidence computed for them, rendered by gear_report().
-GearReport feasibility_report(const cases::CaseSet& set, const commands::CheckResult& checked, const commands::FeasibilityEvidence& evidence);
+GearReport feasibility_report(const cases::CaseSet& set, const commands::CheckResult& checked, const commands::FeasibilityEvidence& evidence,
+                              const commands::TransmissionCheckResult* transmission = nullptr);
 
 /// One line of the failing share of the pitch: its bands (outcome, psi_0 range) against the
 /// allowed share, or none at the scan's resolution.

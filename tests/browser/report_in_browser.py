@@ -175,6 +175,7 @@ def main():
     parser.add_argument("--syncopt", required=True, help="the syncopt executable")
     parser.add_argument("--case", required=True, help="the case file to report on")
     parser.add_argument("--out", required=True, help="directory for the report, screenshots and PDF (replaced)")
+    parser.add_argument("--cycle", help="a drive cycle: the report of check --transmission, its transmission page in front")
     args = parser.parse_args()
 
     chromium = shutil.which("chromium") or shutil.which("chromium-browser") or shutil.which("google-chrome")
@@ -185,7 +186,10 @@ def main():
     shutil.rmtree(out, ignore_errors=True)
     os.makedirs(out)
     report_dir = os.path.join(out, "report")
-    subprocess.run([args.syncopt, "--case", args.case, "check", "--out", report_dir], check=True,
+    command = [args.syncopt, "--case", args.case, "check", "--out", report_dir]
+    if args.cycle:
+        command += ["--transmission", "--cycle", args.cycle]
+    subprocess.run(command, check=True,
                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=600)
     report = os.path.join(report_dir, "report.html")
     url = "file://" + report
@@ -222,8 +226,12 @@ def main():
                   const href = a.getAttribute('href');
                   return {href, text: a.textContent, resolves: href.startsWith('#') ? !!document.getElementById(href.slice(1)) : null};
                 });
+                const page = document.querySelector('#transmission');
+                const sections = [...document.querySelectorAll('section')].map(s => s.id);
+                const toned = page ? [...page.querySelectorAll('td')].filter(td => ['ok', 'tight', 'bad'].includes(td.className)).length : 0;
                 return {figures, banner: banner ? banner.innerText : null, height: document.documentElement.scrollHeight,
-                        title: document.title, links, gears: document.querySelectorAll('section.gear').length};
+                        title: document.title, links, gears: document.querySelectorAll('section.gear').length,
+                        transmission: page ? {toned, text: page.innerText, before_gears: sections.indexOf('transmission') < sections.indexOf('gear-1')} : null};
             })()"""})["result"]["value"]
             # In print, a heading stays with what follows it.
             browser.send("Emulation.setEmulatedMedia", {"media": "print"})
@@ -256,7 +264,15 @@ def main():
     check(requests == [url] or requests == [], "no request but the report itself" + ("" if requests in ([url], []) else ": " + ", ".join(requests[:5])))
     check(layout["banner"] is not None and "Verdict:" in layout["banner"], "the verdict banner is there")
     figures = layout["figures"]
-    check(len(figures) == 30, "30 figures (5 for each of 6 gears), found %d" % len(figures))
+    expected = 30 + (1 if args.cycle else 0)
+    check(len(figures) == expected, "%d figures (5 for each of 6 gears%s), found %d" % (expected, ", the transmission's" if args.cycle else "", len(figures)))
+    if args.cycle:
+        page = layout["transmission"]
+        check(page is not None and page["before_gears"], "the transmission page is there, in front of the gear pages")
+        check(page is not None and page["toned"] >= 6 * 4, "its matrix is coloured (%d toned cells)" % (page["toned"] if page else 0))
+        check(page is not None and "Cycle-weighted mean engagement time" in page["text"] and "S24" in page["text"],
+              "it states the cycle-weighted mean and each synchroniser's verdict")
+        check(figures and figures[0]["caption"].startswith("Figure 1. The transmission"), "the schematic is figure 1")
     small = [f["id"] for f in figures if f["width"] < 300 or f["height"] < 200]
     check(not small, "every figure rendered with a real size" + ("" if not small else ": too small " + ", ".join(small)))
     numbered = all(f["caption"].startswith("Figure %d." % (i + 1)) for i, f in enumerate(figures))
