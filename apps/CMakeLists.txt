@@ -11,6 +11,7 @@ add_library(syncopt_app STATIC
   maps.cpp
   duty.cpp
   check_transmission.cpp
+  optimise_transmission.cpp
   optimise.cpp
   sensitivity.cpp
   pareto.cpp

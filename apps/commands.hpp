@@ -72,6 +72,8 @@ design::OptimiseOptions typed_options(const OptimiseCliOptions& cli);
 
 /// `syncopt optimise`: the fastest feasible geometry of each gear.
 int run_optimise(const CommonOptions& options, const OptimiseCliOptions& optimise);
+/// `syncopt optimise --transmission --cycle FILE`: every synchroniser side at once.
+int run_optimise_transmission(const CommonOptions& options, const OptimiseCliOptions& optimise, const DutyCliOptions& cycle);
 
 struct SensitivityOptions {
   std::string gear = "all";

@@ -154,6 +154,15 @@ int main(int argc, char** argv) {
   optimise_cmd->add_option("--alignments", optimise.alignments, "tooth alignments averaged in the design objective (the envelope sets its own)")->check(CLI::Range(1, syncopt::design::kMaxAlignments))->capture_default_str();
   optimise_cmd->add_flag("--resume", optimise.resume, "go on from the evaluations an interrupted run kept in --out DIR");
   optimise_cmd->add_option("--max-evaluations", optimise.max_evaluations, "per start and cone count")->check(CLI::Range(syncopt::design::kMinEvaluations, syncopt::design::kMaxEvaluations))->capture_default_str();
+  syncopt::apps::DutyCliOptions optimise_cycle;
+  bool optimise_transmission = false;
+  CLI::Option* optimise_transmission_flag = optimise_cmd->add_flag("--transmission", optimise_transmission,
+      "every synchroniser side at once over a drive cycle (--cycle): shared spline pitch diameters, the cycle-weighted mean");
+  CLI::Option* optimise_cycle_option = optimise_cmd->add_option("--cycle", optimise_cycle.cycle, "with --transmission: the drive cycle's gear trace (as duty reads it)")
+      ->check(non_empty_path());
+  optimise_transmission_flag->needs(optimise_cycle_option);
+  optimise_cycle_option->needs(optimise_transmission_flag);
+  for (const char* other : {"--gear", "--cones", "--starts", "--algorithm", "--resume", "--seed"}) optimise_transmission_flag->excludes(other);
 
   CLI::App* sensitivity_cmd =
       app.add_subcommand("sensitivity", "derivatives and elasticities of the objective and every margin, ranked")->fallthrough();
@@ -344,7 +353,12 @@ int main(int argc, char** argv) {
            }
            return syncopt::apps::run_sweep(common, sweep);
          }},
-        {optimise_cmd, [&] { return syncopt::apps::run_optimise(common, optimise); }},
+        {optimise_cmd, [&] {
+           if (!optimise_transmission) return syncopt::apps::run_optimise(common, optimise);
+           // The transmission's objective is the cycle's mean unless --objective says design.
+           if (optimise_cmd->count("--objective") == 0) optimise.objective = "mean";
+           return syncopt::apps::run_optimise_transmission(common, optimise, optimise_cycle);
+         }},
         {sensitivity_cmd, [&] { return syncopt::apps::run_sensitivity(common, sensitivity); }},
         {prices_cmd, [&] { return syncopt::apps::run_prices(common, prices); }},
         {window_cmd, [&] {

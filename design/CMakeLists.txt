@@ -3,6 +3,7 @@ add_library(syncopt_design
   envelope.cpp
   evaluation.cpp
   synchroniser_problem.cpp
+  transmission_problem.cpp
   sensitivity.cpp
   pareto.cpp
   rounding.cpp

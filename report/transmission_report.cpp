@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "syncopt/common/text.hpp"
+#include "syncopt/model/design_variables.hpp"
 #include "syncopt/model/oil.hpp"
 #include "syncopt/report/duty_report.hpp"
 
@@ -145,6 +146,119 @@ std::string transmission_text(const commands::TransmissionCheckResult& r) {
     header = true;
     for (const std::string& w : why) os << "  " << side_name(s) << " " << w << "\n";
   }
+  return os.str();
+}
+
+namespace {
+
+// A design's four geometry values in the table's units (deg, mm of diameter).
+nlohmann::json design_values(const model::Case& c) {
+  nlohmann::json j;
+  for (const model::DesignVariableInfo& v : model::design_variables()) j[std::string(v.name)] = model::value_si(c, v.id) / v.si_per_unit;
+  j["cone_count"] = c.cone.count;
+  return j;
+}
+
+std::string ms(double s) {
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(2) << s * 1e3;
+  return os.str();
+}
+
+double pitch_mm(const model::Case& c) {
+  const model::DesignVariableInfo& v = model::info_of(model::DesignVariable::ChamferRadius);
+  return model::value_si(c, v.id) / v.si_per_unit;
+}
+
+} // namespace
+
+nlohmann::json transmission_optimum_json(const commands::TransmissionOptimum& r) {
+  nlohmann::json j;
+  j["case"] = r.source;
+  j["objective"] = std::string(design::name_of(r.objective));
+  j["objective_meaning"] = "(M46): each side's objective weighted by its share of the cycle's simulated engagements";
+  j["variables"] = r.variable_names;
+  j["lower_bound_ms"] = r.lower_bound_s ? nlohmann::json(*r.lower_bound_s * 1e3) : nlohmann::json(nullptr);
+  j["cost_ms"] = r.cost_s() ? nlohmann::json(*r.cost_s() * 1e3) : nlohmann::json(nullptr);
+  j["cost_fraction"] = r.cost_fraction() ? nlohmann::json(*r.cost_fraction()) : nlohmann::json(nullptr);
+  j["agreement_fraction"] = r.agreement() ? nlohmann::json(*r.agreement()) : nlohmann::json(nullptr);
+  j["best"] = r.best < 0 ? nlohmann::json(nullptr) : nlohmann::json(std::string(optim::name_of(r.solves[static_cast<std::size_t>(r.best)].backend)));
+  nlohmann::json sides = nlohmann::json::array();
+  for (std::size_t k = 0; k < r.sides.size(); ++k) {
+    const commands::TransmissionOptimumSide& s = r.sides[k];
+    nlohmann::json joint = nlohmann::json::object();
+    for (const commands::TransmissionSolve& solve : r.solves)
+      joint[std::string(optim::name_of(solve.backend))] = {{"design", design_values(solve.designs[k])},
+                                                          {"objective_ms", solve.side_objective_s[k] * 1e3},
+                                                          {"feasible", solve.assessments[k].feasible}};
+    sides.push_back({{"gear", s.gear},
+                     {"synchroniser", s.synchroniser.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.synchroniser)},
+                     {"weight", s.weight},
+                     {"alone", {{"design", design_values(s.alone.design)},
+                                {"objective_ms", s.alone.result.values.objective * 1e3},
+                                {"feasible", s.alone.recheck_feasible},
+                                {"backend", std::string(optim::name_of(s.alone.backend))}}},
+                     {"joint", joint}});
+  }
+  j["sides"] = sides;
+  nlohmann::json solves = nlohmann::json::array();
+  for (const commands::TransmissionSolve& solve : r.solves)
+    solves.push_back({{"backend", std::string(optim::name_of(solve.backend))},
+                      {"status", std::string(optim::name_of(solve.result.status))},
+                      {"message", solve.result.message},
+                      {"objective_ms", solve.objective_s * 1e3},
+                      {"feasible", solve.feasible},
+                      {"evaluations", solve.result.evaluations},
+                      {"wall_s", solve.result.wall_s},
+                      {"side_evaluations", solve.side_evaluations},
+                      {"side_evaluations_without_structure", solve.side_evaluations_without_structure},
+                      {"engagements", solve.engagements},
+                      {"failing", solve.failing}});
+  j["solves"] = solves;
+  return j;
+}
+
+std::string transmission_optimum_text(const commands::TransmissionOptimum& r) {
+  std::ostringstream os;
+  os << "optimise --transmission, case " << common::one_line(r.source) << ": objective " << design::name_of(r.objective)
+     << (r.objective == design::Objective::Mean ? " (each side over its cycle shifts" : " (each side's design shift")
+     << ", weighted by the cycle's engagements into it, docs/model.md (M46))\n"
+     << r.variable_names.size() << " variables: each side's cone angle, cone diameter and chamfer angle, each synchroniser's spline pitch diameter\n\n";
+  os << "side            weight   alone [ms]";
+  for (const commands::TransmissionSolve& s : r.solves) os << std::setw(13) << std::string(optim::name_of(s.backend)) + " [ms]";
+  os << "   D_I alone [mm]";
+  for (const commands::TransmissionSolve& s : r.solves) os << std::setw(11) << std::string(optim::name_of(s.backend));
+  os << "\n";
+  for (std::size_t k = 0; k < r.sides.size(); ++k) {
+    const commands::TransmissionOptimumSide& s = r.sides[k];
+    os << std::left << std::setw(16) << ((s.synchroniser.empty() ? "" : common::one_line(s.synchroniser) + " ") + "gear " + std::to_string(s.gear))
+       << std::right << std::setw(6) << std::fixed << std::setprecision(1) << s.weight * 100 << " %" << std::setw(11)
+       << ms(s.alone.result.values.objective) << (s.alone.recheck_feasible ? " " : "!");
+    for (const commands::TransmissionSolve& solve : r.solves)
+      os << std::setw(12) << ms(solve.side_objective_s[k]) << (solve.assessments[k].feasible ? " " : "!");
+    os << std::setw(17) << std::setprecision(1) << pitch_mm(s.alone.design);
+    for (const commands::TransmissionSolve& solve : r.solves) os << std::setw(11) << std::setprecision(1) << pitch_mm(solve.designs[k]);
+    os << "\n";
+  }
+  os << "('!': infeasible on its re-check)\n\n";
+  if (r.lower_bound_s) os << "lower bound (each side alone, its shared parts free): " << ms(*r.lower_bound_s) << " ms\n";
+  else os << "lower bound: none (a side alone is infeasible)\n";
+  for (const commands::TransmissionSolve& solve : r.solves)
+    os << "joint " << optim::name_of(solve.backend) << ": " << ms(solve.objective_s) << " ms, " << (solve.feasible ? "feasible" : "INFEASIBLE") << ", "
+       << optim::name_of(solve.result.status) << " after " << solve.result.evaluations << " evaluations; " << solve.side_evaluations
+       << " side evaluations where " << solve.side_evaluations_without_structure << " would be needed without the structure, "
+       << solve.engagements << " engagements\n";
+  for (const commands::TransmissionSolve& solve : r.solves)
+    if (!solve.failing.empty()) {
+      os << "  " << optim::name_of(solve.backend) << " fails:";
+      for (const std::string& f : solve.failing) os << " " << f << ";";
+      os << "\n";
+    }
+  if (const std::optional<double> c = r.cost_s())
+    os << "what sharing and the package cost: " << std::showpos << ms(*c) << " ms (" << std::setprecision(2) << *r.cost_fraction() * 100
+       << " %)" << std::noshowpos << " over the lower bound\n";
+  if (const std::optional<double> a = r.agreement())
+    os << "the back ends agree within " << std::setprecision(2) << *a * 100 << " %\n";
   return os.str();
 }
 

@@ -1,0 +1,43 @@
+// `syncopt optimise --transmission --cycle FILE`: commands::optimise_transmission in the command
+// line's words: the sides alone and joint as text or JSON, and with --out the JSON.
+
+#include <iostream>
+
+#include "syncopt/apps/commands.hpp"
+#include "syncopt/apps/progress.hpp"
+#include "syncopt/commands/transmission_optimum.hpp"
+#include "syncopt/report/interrupt.hpp"
+#include "syncopt/report/results_json.hpp"
+#include "syncopt/report/transmission_report.hpp"
+
+namespace syncopt::apps {
+
+int run_optimise_transmission(const CommonOptions& options, const OptimiseCliOptions& cli, const DutyCliOptions& cycle) {
+  const cases::CaseSet set = load_cases(options);
+  commands::TransmissionOptimiseOptions o;
+  o.duty.cycle = cycle.cycle;
+  o.duty.rule.accelerating_m_s2 = cycle.accelerating_m_s2;
+  o.duty.rule.decelerating_m_s2 = cycle.decelerating_m_s2;
+  o.backends = design::options_from_words(cli.solver, "", "", cli.objective).backends;
+  o.objective = design::choice_from<design::Objective>("objective", cli.objective);
+  o.max_evaluations = cli.max_evaluations;
+  o.alignments = cli.alignments;
+  parallel::CancelToken token;
+  const report::StopOnInterrupt stop(token, "nothing (the joint solves are not kept; run again)");
+  std::optional<Progress> bar;
+  commands::RunControl run = counted_run(options, bar, "optimise --transmission", "solves (each side alone, then each back end's joint solve)");
+  run.cancel = &token;
+  const commands::TransmissionOptimum r = commands::optimise_transmission(set, o, run);
+  if (bar) bar->finish();
+  const nlohmann::json json = with_provenance(report::transmission_optimum_json(r), set);
+  if (options.json) std::cout << json.dump(2) << "\n";
+  else std::cout << report::transmission_optimum_text(r);
+  if (!options.out_dir.empty()) {
+    OutputFiles files(options.out_dir);
+    files.add("transmission_optimum.json", json.dump(2) + "\n");
+    say_written(files.commit(), options);
+  }
+  return kSuccess;
+}
+
+} // namespace syncopt::apps

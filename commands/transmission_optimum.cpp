@@ -1,0 +1,177 @@
+#include "syncopt/commands/transmission_optimum.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <mutex>
+
+#include "syncopt/common/text.hpp"
+#include "syncopt/parallel/work_pool.hpp"
+
+namespace syncopt::commands {
+
+std::optional<OptionsError> TransmissionOptimiseOptions::problem() const {
+  if (const std::optional<OptionsError> p = duty.problem()) return p;
+  if (backends.empty()) return OptionsError("backends", "give at least one back end (nlopt, ipopt)");
+  if (objective == design::Objective::Worst) return OptionsError("objective", "the transmission's objective is mean or design (worst is not offered)");
+  if (!(max_evaluations >= design::kMinEvaluations && max_evaluations <= design::kMaxEvaluations))
+    return OptionsError("max_evaluations", std::to_string(max_evaluations) + " is outside the accepted range [" + std::to_string(design::kMinEvaluations) +
+                                               ", " + std::to_string(design::kMaxEvaluations) + "]");
+  if (!(alignments >= 1 && alignments <= design::kMaxAlignments))
+    return OptionsError("alignments", std::to_string(alignments) + " is outside the accepted range [1, " + std::to_string(design::kMaxAlignments) + "]");
+  return std::nullopt;
+}
+
+std::optional<double> TransmissionOptimum::cost_s() const {
+  if (best < 0 || !lower_bound_s) return std::nullopt;
+  return solves[static_cast<std::size_t>(best)].objective_s - *lower_bound_s;
+}
+
+std::optional<double> TransmissionOptimum::cost_fraction() const {
+  const std::optional<double> c = cost_s();
+  if (!c || !(*lower_bound_s > 0)) return std::nullopt;
+  return *c / *lower_bound_s;
+}
+
+std::optional<double> TransmissionOptimum::agreement() const {
+  if (solves.size() < 2 || !solves[0].feasible || !solves[1].feasible) return std::nullopt;
+  const double a = solves[0].objective_s, b = solves[1].objective_s;
+  return std::abs(a - b) / std::min(a, b);
+}
+
+TransmissionOptimum optimise_transmission(const cases::CaseSet& set, const TransmissionOptimiseOptions& options, const RunControl& run) {
+  if (const std::optional<OptionsError> p = options.problem()) throw *p;
+  const model::Case& front = set.gears.front();
+  if (options.objective == design::Objective::Mean && front.envelope.oil_temperatures_k.empty())
+    throw OptionsError("cycle", "the case " + set.source + " has no [envelope] oil_temps_c: the mean objective judges each side at the "
+                                "envelope's temperatures (docs/model.md section 16); or use the design objective");
+  TransmissionOptimum out;
+  out.source = set.source;
+  out.objective = options.objective;
+  RunControl quiet;
+  quiet.cancel = run.cancel;
+  const DutyResult cycle = duty(set, options.duty, quiet);
+
+  // The sides, scoped to their cycle shifts and weighted by them (M44)-(M46).
+  std::vector<design::TransmissionSideSpec> specs;
+  int simulated = 0;
+  for (const model::Case& c : set.gears) {
+    const SideShifts shifts = side_shifts(c.transmission, c.gear.number, cycle);
+    design::TransmissionSideSpec s;
+    s.scoped = options.objective == design::Objective::Mean ? with_cycle_envelope(c, shifts) : c;
+    s.cone_count = c.cone.count;
+    s.weight = shifts.simulated();
+    if (const cases::Synchroniser* sync = set.synchroniser_of(c.gear.number)) s.sleeve = sync->name;
+    simulated += shifts.simulated();
+    specs.push_back(std::move(s));
+    TransmissionOptimumSide side;
+    side.gear = c.gear.number;
+    side.synchroniser = specs.back().sleeve;
+    out.sides.push_back(side);
+  }
+  if (simulated == 0) throw OptionsError("cycle", "the cycle " + cycle.cycle + " engages no gear from another: nothing to weigh the sides by");
+  for (std::size_t k = 0; k < specs.size(); ++k) out.sides[k].weight = specs[k].weight /= simulated;
+
+  const std::size_t total = specs.size() + options.backends.size();
+  std::size_t done = 0;
+  std::mutex lock;
+  if (run.progress) run.progress(0, total, "");
+  auto solver_options = [&](optim::Backend b) {
+    optim::SolverOptions so;
+    so.backend = b;
+    so.max_evaluations = options.max_evaluations;
+    so.cancel = run.cancel;
+    so.threads = 1;
+    return so;
+  };
+
+  // Each side alone, its shared parts free: the lower bound.
+  parallel::run_parallel(specs.size(), run.threads, [&](std::size_t k) {
+    if (run.cancel) run.cancel->throw_if_cancelled();
+    out.sides[k].alone = design::optimise_gear(specs[k].scoped, options.backends.front(), solver_options(options.backends.front()),
+                                               {specs[k].cone_count}, options.objective, options.alignments);
+    if (run.progress) {
+      std::lock_guard<std::mutex> hold(lock);
+      run.progress(++done, total, "gear " + std::to_string(out.sides[k].gear) + " alone");
+    }
+  });
+  double bound = 0;
+  bool bounded = true;
+  for (const TransmissionOptimumSide& s : out.sides) {
+    bounded = bounded && s.alone.recheck_feasible;
+    bound += s.weight * s.alone.result.values.objective;
+  }
+  if (bounded) out.lower_bound_s = bound;
+
+  // All at once, from the sides' own optima.
+  for (optim::Backend b : options.backends) {
+    if (run.cancel) run.cancel->throw_if_cancelled();
+    design::TransmissionProblem problem(specs, options.objective, options.alignments);
+    std::vector<optim::Variable> vars = problem.variables();
+    out.variable_names.clear();
+    for (const optim::Variable& v : vars) out.variable_names.push_back(v.name);
+    // A sleeve's pitch diameter starts at the smallest its sides chose alone: each alone sits at
+    // its package limit (M37), so the smallest fits every side's package.
+    std::vector<double> start = problem.start();
+    std::vector<bool> set_yet(vars.size(), false);
+    for (std::size_t k = 0; k < specs.size(); ++k) {
+      const std::vector<double>& x = out.sides[k].alone.result.x;
+      for (std::size_t v = 0; v < model::kDesignVariableCount && v < x.size(); ++v) {
+        const auto i = static_cast<std::size_t>(problem.index_of(k, static_cast<model::DesignVariable>(v)));
+        start[i] = set_yet[i] ? std::min(start[i], x[v]) : x[v];
+        set_yet[i] = true;
+      }
+    }
+    // The start is the problem's variables' start: set it from the sides' optima.
+    class Started final : public optim::Problem {
+     public:
+      Started(design::TransmissionProblem& p, std::vector<double> start) : p_(p), start_(std::move(start)) {}
+      std::vector<optim::Variable> variables() const override {
+        std::vector<optim::Variable> v = p_.variables();
+        for (std::size_t i = 0; i < v.size(); ++i) v[i].start = std::clamp(start_[i], v[i].lower, v[i].upper);
+        return v;
+      }
+      std::vector<std::string> constraint_names() const override { return p_.constraint_names(); }
+      optim::PointValues evaluate(const std::vector<double>& x) override { return p_.evaluate(x); }
+      bool constraint_gradient(int i, const std::vector<double>& x, std::vector<double>& g) override { return p_.constraint_gradient(i, x, g); }
+      bool concurrent_evaluation() const override { return true; }
+
+     private:
+      design::TransmissionProblem& p_;
+      std::vector<double> start_;
+    };
+    Started started(problem, start);
+    optim::SolverOptions so = solver_options(b);
+    // The budget grows with the sides: each has the variables one gear's solve has.
+    so.max_evaluations = options.max_evaluations * static_cast<int>(specs.size());
+    so.threads = std::max(1, run.threads);
+    TransmissionSolve solve;
+    solve.backend = b;
+    solve.result = optim::solve(started, so);
+    solve.objective_s = solve.result.values.objective;
+    solve.feasible = true;
+    for (std::size_t k = 0; k < problem.side_count(); ++k) {
+      const model::Case design = problem.side_design(k, solve.result.x);
+      const design::DesignEvaluation e = problem.side(k).evaluator().evaluate(design);
+      solve.designs.push_back(design);
+      solve.side_objective_s.push_back(e.objective_s);
+      solve.assessments.push_back(problem.side(k).evaluator().recheck(e));
+      solve.feasible = solve.feasible && solve.assessments.back().feasible;
+    }
+    const std::vector<std::string> names = problem.constraint_names();
+    for (std::size_t i = 0; i < names.size() && i < solve.result.values.constraints.size(); ++i)
+      if (solve.result.values.constraints[i] < 0)
+        solve.failing.push_back(names[i] + " " + common::readable_number(solve.result.values.constraints[i] * 100) + " %");
+    solve.side_evaluations = problem.side_evaluations();
+    solve.side_evaluations_without_structure = problem.side_evaluations_without_structure();
+    solve.engagements = problem.engagements();
+    out.solves.push_back(std::move(solve));
+    if (run.progress) run.progress(++done, total, std::string(optim::name_of(b)) + " joint solve done");
+  }
+  for (std::size_t i = 0; i < out.solves.size(); ++i)
+    if (out.solves[i].feasible && (out.best < 0 || out.solves[i].objective_s < out.solves[static_cast<std::size_t>(out.best)].objective_s))
+      out.best = static_cast<int>(i);
+  return out;
+}
+
+} // namespace syncopt::commands

@@ -1,0 +1,70 @@
+#pragma once
+// `optimise --transmission`: every synchroniser side at once over a drive cycle (docs/model.md
+// section 17): each side's own geometry, each synchroniser's spline pitch diameter one variable,
+// the objective the cycle-weighted mean (M46), every side's constraints; beside it each side
+// optimised alone with its shared parts free, whose weighted sum is the lower bound that says
+// what sharing and the package cost.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "syncopt/commands/transmission_check.hpp"
+#include "syncopt/design/gear_optimum.hpp"
+#include "syncopt/design/transmission_problem.hpp"
+
+namespace syncopt::commands {
+
+struct TransmissionOptimiseOptions {
+  DutyOptions duty;                       ///< the drive cycle and its preselection rule
+  std::vector<optim::Backend> backends = {optim::Backend::NLopt, optim::Backend::Ipopt}; ///< each solves the joint problem
+  design::Objective objective = design::Objective::Mean; ///< mean: each side over its cycle shifts; design: its design shift
+  int max_evaluations = 300;              ///< per solve, in design::kMinEvaluations..kMaxEvaluations
+  int alignments = 8;                     ///< of the design objective, 1..design::kMaxAlignments
+
+  std::optional<OptionsError> problem() const;
+  bool IsValid(std::string* why) const { return is_valid(problem(), why); }
+};
+
+/// One joint solve, re-checked side by side.
+struct TransmissionSolve {
+  optim::Backend backend = optim::Backend::NLopt;
+  optim::SolveResult result;
+  double objective_s = 0;                       ///< (M46) at the answer
+  bool feasible = false;                        ///< every side's re-check
+  std::vector<model::Case> designs;             ///< per side
+  std::vector<constraints::GearAssessment> assessments; ///< per side, with its cycle points
+  std::vector<double> side_objective_s;         ///< per side
+  long side_evaluations = 0, side_evaluations_without_structure = 0, engagements = 0;
+  std::vector<std::string> failing;             ///< the joint conditions violated at the answer, with their margins
+};
+
+struct TransmissionOptimumSide {
+  int gear = 0;
+  std::string synchroniser;
+  double weight = 0;
+  design::GearOptimum alone;                    ///< with its shared parts free (the first back end)
+};
+
+struct TransmissionOptimum {
+  std::string source;
+  design::Objective objective = design::Objective::Mean;
+  std::vector<TransmissionOptimumSide> sides;
+  std::vector<std::string> variable_names;      ///< of the joint problem
+  std::vector<TransmissionSolve> solves;        ///< one per back end
+  std::optional<double> lower_bound_s;          ///< sum of weight x alone, where every side alone is feasible
+  int best = -1;                                ///< the feasible solve with the smallest objective
+  /// The joint optimum over the lower bound: what sharing and the package cost.
+  std::optional<double> cost_s() const;
+  std::optional<double> cost_fraction() const;
+  /// The back ends' objectives apart, relative to the smaller (both feasible).
+  std::optional<double> agreement() const;
+};
+
+/// Counts the cycle, scopes every side to its cycle shifts (check_transmission's rule), optimises
+/// each side alone, then all at once with each back end. run.progress counts the solves (the
+/// sides alone, then the joint ones); throws OptionsError, cases::CaseError, parallel::Cancelled.
+TransmissionOptimum optimise_transmission(const cases::CaseSet& set, const TransmissionOptimiseOptions& options,
+                                          const RunControl& run = {});
+
+} // namespace syncopt::commands
