@@ -34,6 +34,7 @@ add_executable(syncopt_tests
   duty_test.cpp
   duty_load_test.cpp
   transmission_check_test.cpp
+  transmission_optimum_test.cpp
 )
 if(SYNCOPT_MPI)
   target_sources(syncopt_tests PRIVATE study_mpi_test.cpp)
@@ -56,7 +57,7 @@ set(syncopt_test_labels
   "unit=DesignVariableTable.*:EvaluationLog.*:TypedOptions.*:CaseRelations.*:ReportDocument.*:BackendTable.*:CaseLoader.*:Synchronisers.*:CliNumbers.*:StudyRandom.*:StudySampler.*:StudyStatistics.*:*AnalyticProblems*:Envelope.*:EnvelopeInput.*:DesignEvaluator.*:Registry.*:Sensitivity.*:EnvelopeWeights.*:CaseEquivalence.*:Optim.*:CaseWriter.*:Sha256.*:FigureLayout.*:ParetoFront.*:ProgressLine.*"
   "property=Properties.*:Robustness.*"
   "mpi=StudyMpi.*:StudyMpiFingerprint.*"
-  "optimise=DefaultGear.*:Optimise.*:Pareto.*:*RobustGear4*:Prices.*"
+  "optimise=DefaultGear.*:TransmissionProblem.*:Optimise.*:Pareto.*:*RobustGear4*:Prices.*"
   "calibration=Calibration.*:CalibrationInput.*"
   "design=AssumptionScreen.*:DesignWindow.*:SmallestFix.*:SmallestFixSearch.*"
   "study=StudyFile.*"
