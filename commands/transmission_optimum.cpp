@@ -103,51 +103,22 @@ TransmissionOptimum optimise_transmission(const cases::CaseSet& set, const Trans
   }
   if (bounded) out.lower_bound_s = bound;
 
-  // All at once, from the sides' own optima.
+  // All at once.
   for (optim::Backend b : options.backends) {
     if (run.cancel) run.cancel->throw_if_cancelled();
     design::TransmissionProblem problem(specs, options.objective, options.alignments);
-    std::vector<optim::Variable> vars = problem.variables();
+    const std::vector<optim::Variable> vars = problem.variables();
     out.variable_names.clear();
     for (const optim::Variable& v : vars) out.variable_names.push_back(v.name);
-    // A sleeve's pitch diameter starts at the smallest its sides chose alone: each alone sits at
-    // its package limit (M37), so the smallest fits every side's package.
-    std::vector<double> start = problem.start();
-    std::vector<bool> set_yet(vars.size(), false);
-    for (std::size_t k = 0; k < specs.size(); ++k) {
-      const std::vector<double>& x = out.sides[k].alone.result.x;
-      for (std::size_t v = 0; v < model::kDesignVariableCount && v < x.size(); ++v) {
-        const auto i = static_cast<std::size_t>(problem.index_of(k, static_cast<model::DesignVariable>(v)));
-        start[i] = set_yet[i] ? std::min(start[i], x[v]) : x[v];
-        set_yet[i] = true;
-      }
-    }
-    // The start is the problem's variables' start: set it from the sides' optima.
-    class Started final : public optim::Problem {
-     public:
-      Started(design::TransmissionProblem& p, std::vector<double> start) : p_(p), start_(std::move(start)) {}
-      std::vector<optim::Variable> variables() const override {
-        std::vector<optim::Variable> v = p_.variables();
-        for (std::size_t i = 0; i < v.size(); ++i) v[i].start = std::clamp(start_[i], v[i].lower, v[i].upper);
-        return v;
-      }
-      std::vector<std::string> constraint_names() const override { return p_.constraint_names(); }
-      optim::PointValues evaluate(const std::vector<double>& x) override { return p_.evaluate(x); }
-      bool constraint_gradient(int i, const std::vector<double>& x, std::vector<double>& g) override { return p_.constraint_gradient(i, x, g); }
-      bool concurrent_evaluation() const override { return true; }
-
-     private:
-      design::TransmissionProblem& p_;
-      std::vector<double> start_;
-    };
-    Started started(problem, start);
+    // From the case's design, as optimise starts a gear (the sides' own optima pull a shared
+    // spline apart: each sits at its package limit, and COBYLA's first steps then leave every package).
     optim::SolverOptions so = solver_options(b);
     // The budget grows with the sides: each has the variables one gear's solve has.
     so.max_evaluations = options.max_evaluations * static_cast<int>(specs.size());
     so.threads = std::max(1, run.threads);
     TransmissionSolve solve;
     solve.backend = b;
-    solve.result = optim::solve(started, so);
+    solve.result = optim::solve(problem, so);
     solve.objective_s = solve.result.values.objective;
     solve.feasible = true;
     for (std::size_t k = 0; k < problem.side_count(); ++k) {

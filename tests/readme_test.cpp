@@ -133,11 +133,14 @@ TEST(Readme, DutyCycleSectionsExamplePrintsWhatItShows) {
   fs::remove_all(dir);
 }
 
-TEST(Readme, TransmissionSectionsExamplePrintsWhatItShows) {
+TEST(Readme, TransmissionSectionsExamplesPrintWhatTheyShow) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "the joint optimisation takes minutes under ASan; the release suite runs it";
+#endif
   const std::vector<Step> steps = steps_of(section(readme_text(), "The transmission over a drive cycle"));
-  ASSERT_EQ(steps.size(), 1u) << "README.md's transmission section: check --transmission on the example cycle";
+  ASSERT_EQ(steps.size(), 2u) << "README.md's transmission section: check --transmission and optimise --transmission on the example cycle";
   const fs::path dir = repository_like("readme_transmission");
-  EXPECT_EQ(run_steps(steps, dir), 1);
+  EXPECT_EQ(run_steps(steps, dir), 2);
   fs::remove_all(dir);
 }
 

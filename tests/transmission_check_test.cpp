@@ -139,7 +139,14 @@ TEST(TransmissionCli, PrintsTheMatrixAndJsonAndRefusesBadInput) {
   ASSERT_EQ(text.exit_code, 0) << text.err;
   EXPECT_NE(text.out.find("cycle-weighted mean engagement time"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("S24    gears 2 4: feasible"), std::string::npos) << text.out;
-  const test::CliResult json = test::run_cli("check --transmission --json " + dct6 + cycle + "--out '" + (dir / "out").string() + "'", dir);
+  // --out writes check's whole report besides (about 20 s; minutes under ASan, where the browser
+  // test's run is not repeated).
+#if defined(__SANITIZE_ADDRESS__)
+  const std::string out_dir;
+#else
+  const std::string out_dir = "--out '" + (dir / "out").string() + "'";
+#endif
+  const test::CliResult json = test::run_cli("check --transmission --json " + dct6 + cycle + out_dir, dir);
   ASSERT_EQ(json.exit_code, 0) << json.err;
   const nlohmann::json j = nlohmann::json::parse(json.out);
   EXPECT_EQ(j["sides"].size(), 6u);
@@ -147,8 +154,10 @@ TEST(TransmissionCli, PrintsTheMatrixAndJsonAndRefusesBadInput) {
   char mean[32];
   std::snprintf(mean, sizeof mean, "%.1f ms", j["mean_time_ms"].get<double>());
   EXPECT_NE(text.out.find(std::string("engagement time: ") + mean), std::string::npos) << mean << "\n" << text.out;
-  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "transmission.json"));
-  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "engagements.csv"));
+  if (!out_dir.empty()) {
+    for (const char* file : {"transmission.json", "engagements.csv", "report.html", "fig01_transmission.svg"})
+      EXPECT_TRUE(std::filesystem::exists(dir / "out" / file)) << file;
+  }
   const test::CliResult strict = test::run_cli("check --transmission --strict " + dct6 + cycle, dir);
   EXPECT_EQ(strict.exit_code, 1) << "--strict: an infeasible side fails the run";
   for (const std::string& bad : {"check --transmission " + dct6, "check " + dct6 + cycle, "check --transmission --gear 2 " + dct6 + cycle,
@@ -161,6 +170,32 @@ TEST(TransmissionCli, PrintsTheMatrixAndJsonAndRefusesBadInput) {
   EXPECT_EQ(gear9.exit_code, 2);
   EXPECT_NE(gear9.err.find("gear9.csv:3:3"), std::string::npos) << gear9.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
+  std::filesystem::remove_all(dir);
+}
+
+// optimise --transmission from the command line: its JSON names 22 variables for dct6 (three per
+// side, one spline per synchroniser), a lower bound and both back ends' re-checked answers, and
+// the structure never costs more side evaluations than a joint evaluation of every side would;
+// options the joint problem has no use for are refused (exit 2).
+TEST(TransmissionCli, OptimiseReportsTheJointProblemAndRefusesWhatItDoesNotTake) {
+  const std::filesystem::path dir = test::scratch_dir("transmission_optimise_cli");
+  const std::string dct6 = "--case '" + test::bundled_case("dct6.toml").string() + "' ";
+  const std::string cycle = "--cycle '" + test::bundled_case("cycles/example_cycle.csv").string() + "' ";
+  const test::CliResult json = test::run_cli("optimise --transmission --json --objective design --max-evaluations 10 --alignments 1 " + dct6 + cycle, dir);
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const nlohmann::json j = nlohmann::json::parse(json.out);
+  EXPECT_EQ(j["variables"].size(), 22u);
+  EXPECT_EQ(j["sides"].size(), 6u);
+  ASSERT_EQ(j["solves"].size(), 2u);
+  for (const nlohmann::json& s : j["solves"]) {
+    EXPECT_LE(s["side_evaluations"].get<long>(), s["side_evaluations_without_structure"].get<long>()) << s.dump();
+    EXPECT_GT(s["engagements"].get<long>(), 0);
+  }
+  EXPECT_EQ(j["sides"][0]["synchroniser"], "S13");
+  for (const std::string& bad : {"optimise --transmission " + dct6, "optimise " + dct6 + cycle, "optimise --transmission --gear 2 " + dct6 + cycle,
+                                 "optimise --transmission --objective worst " + dct6 + cycle, "optimise --transmission --resume " + dct6 + cycle,
+                                 "optimise --transmission --cones 2 " + dct6 + cycle})
+    EXPECT_EQ(test::run_cli(bad, dir).exit_code, 2) << bad;
   std::filesystem::remove_all(dir);
 }
 
