@@ -51,6 +51,7 @@
 #include "syncopt/commands/maps.hpp"
 #include "syncopt/commands/duty.hpp"
 #include "syncopt/commands/transmission_check.hpp"
+#include "syncopt/commands/transmission_optimum.hpp"
 #include "syncopt/commands/pareto.hpp"
 #include "syncopt/commands/prices.hpp"
 #include "syncopt/commands/sensitivity.hpp"
@@ -803,6 +804,24 @@ PYBIND11_MODULE(_syncopt, m) {
           return to_python(report::with_provenance(report::transmission_json(r), set));
         }, py::arg("case"), py::arg("cycle"), py::arg("accelerating_m_s2"), py::arg("decelerating_m_s2"), py::arg("threads"), py::arg("progress"),
         "The object of `syncopt check --transmission --json`.");
+  m.def("optimise_transmission", [](const cases::CaseSet& set, const std::string& cycle, const std::string& solver, const std::string& objective,
+                                    int max_evaluations, int alignments, int threads, const py::object& progress) {
+          commands::TransmissionOptimiseOptions o;
+          o.duty.cycle = cycle;
+          try {
+            o.backends = design::options_from_words(solver, "", "", objective).backends;
+            o.objective = design::choice_from<design::Objective>("objective", objective);
+          } catch (const std::invalid_argument& e) {
+            throw py::value_error(e.what());
+          }
+          o.max_evaluations = max_evaluations;
+          o.alignments = alignments;
+          const commands::TransmissionOptimum r = run_command(o, threads, [&](const commands::RunControl& run) {
+            return commands::optimise_transmission(set, o, run);
+          }, progress, set.gears.size() + o.backends.size());
+          return to_python(report::with_provenance(report::transmission_optimum_json(r), set));
+        }, py::arg("case"), py::arg("cycle"), py::arg("solver"), py::arg("objective"), py::arg("max_evaluations"), py::arg("alignments"),
+        py::arg("threads"), py::arg("progress"), "The object of `syncopt optimise --transmission --json`.");
   m.def("feasibility_report", &feasibility_report, py::arg("case"), py::arg("gear"), py::arg("oil_temps_c"), py::arg("threads"),
         "The files of `syncopt check --out DIR` as (name, bytes) pairs.");
   m.def("study", &run_study, py::arg("case"), py::arg("vary"), py::arg("samples"), py::arg("seed"), py::arg("sampling"), py::arg("gear"),

@@ -52,7 +52,7 @@ Examples
 """
 
 __all__ = [
-    "Case", "CaseError", "Engagement", "Result", "Study", "Sweep", "__version__", "assumptions", "calibrate", "check", "check_transmission", "compare", "default_case_path",
+    "Case", "CaseError", "Engagement", "Result", "Study", "Sweep", "__version__", "assumptions", "calibrate", "check", "check_transmission", "compare", "optimise_transmission", "default_case_path",
     "drag_map", "duty", "load_case", "maps", "optimise", "pareto", "prices", "report", "sensitivity", "simulate", "simulate_batch", "study", "sweep", "validate", "whatif", "window",
 ]
 
@@ -1369,3 +1369,65 @@ def check_transmission(case: Case, cycle: PathLike, accelerating_m_s2: float = 0
         return _core.check_transmission(core, path, float(accelerating_m_s2), float(decelerating_m_s2), _threads(threads), update)
 
     return Result(_with_progress(progress, "check_transmission", call))
+
+
+def optimise_transmission(case: Case, cycle: PathLike, solver: str = "both", objective: str = "mean", max_evaluations: int = 300,
+                          alignments: int = 8, threads: int = 0, progress: Progress = None) -> Result:
+    """Every synchroniser side at once over a drive cycle: ``syncopt optimise --transmission --json``.
+
+    Each side's cone and chamfer geometry its own, each synchroniser's spline pitch diameter one
+    variable, the objective the cycle-weighted mean (docs/model.md section 17); beside it each
+    side alone, the lower bound.
+
+    Parameters
+    ----------
+    case : Case
+        A transmission with ``[synchronisers]`` (its shared splines) and
+        ``vehicle.tyre_rolling_radius_mm``; for ``mean``, an ``[envelope]``.
+    cycle : str or os.PathLike
+        The gear trace, as :func:`duty` reads it.
+    solver : str
+        ``nlopt``, ``ipopt`` or ``both``.
+    objective : str
+        ``mean`` (each side over its cycle shifts) or ``design`` (each side's design shift).
+    max_evaluations : int
+        Per side and solve.
+    alignments : int
+        Tooth alignments of the design objective.
+    threads : int
+        Workers; 0: every core.
+    progress : None, True or callable
+        progress(done, total) over the solves.
+
+    Returns
+    -------
+    Result
+        ``variables``, ``lower_bound_ms``, ``cost_ms``, ``cost_fraction``,
+        ``agreement_fraction``, ``best``, per side (``sides``) its weight and its design and time
+        alone and in each joint answer, and per back end (``solves``) its status, objective,
+        feasibility, the side evaluations the structure ran against those it saved, and the
+        conditions its answer fails.
+
+    Raises
+    ------
+    CaseError
+        The gear trace: its file, line and column.
+    ValueError
+        An option outside its range (``worst`` is not offered).
+
+    Examples
+    --------
+    >>> import os
+    >>> cycle = os.path.join(os.path.dirname(syncopt.default_case_path()), "cycles", "example_cycle.csv")
+    >>> dct6 = syncopt.load_case(os.path.join(os.path.dirname(cycle), "..", "dct6.toml"))
+    >>> r = syncopt.optimise_transmission(dct6, cycle, solver="ipopt", objective="design", max_evaluations=10, alignments=1)
+    >>> len(r.variables), [s["backend"] for s in r.solves]
+    (22, ['ipopt'])
+    """
+    core, path = _core_case(case), _path_text(cycle, "cycle")
+
+    def call(update: Any) -> Any:
+        return _core.optimise_transmission(core, path, str(solver), str(objective), _whole("max_evaluations", max_evaluations, 0),
+                                           _whole("alignments", alignments, 0), _threads(threads), update)
+
+    return Result(_with_progress(progress, "optimise_transmission", call))

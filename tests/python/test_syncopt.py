@@ -163,7 +163,7 @@ class Calibration(unittest.TestCase):
         here = os.getcwd()
         os.chdir(os.path.dirname(CASES))  # the examples name paths from the repository's root
         try:
-            for function in (syncopt.calibrate, syncopt.validate, syncopt.duty, syncopt.check_transmission):
+            for function in (syncopt.calibrate, syncopt.validate, syncopt.duty, syncopt.check_transmission, syncopt.optimise_transmission):
                 self.assertIn("Parameters\n----------", inspect.getdoc(function))
                 finder = doctest.DocTestFinder()
                 runner = doctest.DocTestRunner(verbose=False)
@@ -729,6 +729,18 @@ class PythonApi(unittest.TestCase):
         self.assertEqual(seen[-1], (6, 6))
         with self.assertRaisesRegex(ValueError, "decelerating_m_s2"):
             syncopt.check_transmission(syncopt.load_case(dct6), cycle, decelerating_m_s2=5)
+
+    def test_optimise_transmission_equals_the_clis(self):
+        dct6 = os.path.join(CASES, "dct6.toml")
+        cycle = os.path.join(CASES, "cycles", "example_cycle.csv")
+        mine = syncopt.optimise_transmission(syncopt.load_case(dct6), cycle, objective="design", max_evaluations=10, alignments=1, threads=2)
+        cli = cli_json("--case", dct6, "optimise", "--transmission", "--cycle", cycle, "--objective", "design", "--max-evaluations", "10",
+                       "--alignments", "1")
+        for key in ("variables", "lower_bound_ms", "sides", "best"):
+            self.assertEqual(mine[key], cli[key], key)
+        self.assertEqual([s["objective_ms"] for s in mine["solves"]], [s["objective_ms"] for s in cli["solves"]])
+        with self.assertRaisesRegex(ValueError, "worst"):
+            syncopt.optimise_transmission(syncopt.load_case(dct6), cycle, objective="worst")
 
     def test_whatif_equals_the_clis(self):
         dct6 = os.path.join(CASES, "dct6.toml")
