@@ -58,6 +58,18 @@ CLI::Validator non_empty_path() {
                         "PATH", "non-empty path");
 }
 
+// --transmission and --cycle, each needing the other, on a command whose `excluded` options
+// (already added) mean nothing for the whole transmission.
+void add_transmission_options(CLI::App* command, bool& flag, std::string& cycle, const std::string& what,
+                              const std::vector<std::string>& excluded) {
+  CLI::Option* transmission = command->add_flag("--transmission", flag, what);
+  CLI::Option* trace = command->add_option("--cycle", cycle, "with --transmission: the drive cycle's gear trace (as duty reads it)")
+                           ->check(non_empty_path());
+  transmission->needs(trace);
+  trace->needs(transmission);
+  for (const std::string& other : excluded) transmission->excludes(other);
+}
+
 // A problem every gear of a transmission file shares (a shared key set once) is said once,
 // with how many gears it applies to.
 } // namespace
@@ -119,13 +131,9 @@ int main(int argc, char** argv) {
       ->excludes(strict_flag);
   syncopt::apps::DutyCliOptions transmission_cycle;
   bool transmission = false;
-  CLI::Option* transmission_flag = check_gears_cmd->add_flag("--transmission", transmission,
-      "the whole transmission over a drive cycle (--cycle): each synchroniser side x oil temperature, the cycle-weighted mean");
-  CLI::Option* check_cycle = check_gears_cmd->add_option("--cycle", transmission_cycle.cycle, "with --transmission: the drive cycle's gear trace (as duty reads it)")
-      ->check(non_empty_path());
-  transmission_flag->needs(check_cycle);
-  check_cycle->needs(transmission_flag);
-  transmission_flag->excludes("--compare")->excludes("--oil-temp")->excludes("--gear");
+  add_transmission_options(check_gears_cmd, transmission, transmission_cycle.cycle,
+                           "the whole transmission over a drive cycle (--cycle): each synchroniser side x oil temperature, the cycle-weighted mean",
+                           {"--compare", "--oil-temp", "--gear"});
 
   CLI::App* whatif_cmd = app.add_subcommand("whatif", "every gear at other oil temperatures: what flips, what restores it")->fallthrough();
   std::string whatif_gear = "all";
@@ -156,13 +164,9 @@ int main(int argc, char** argv) {
   optimise_cmd->add_option("--max-evaluations", optimise.max_evaluations, "per start and cone count")->check(CLI::Range(syncopt::design::kMinEvaluations, syncopt::design::kMaxEvaluations))->capture_default_str();
   syncopt::apps::DutyCliOptions optimise_cycle;
   bool optimise_transmission = false;
-  CLI::Option* optimise_transmission_flag = optimise_cmd->add_flag("--transmission", optimise_transmission,
-      "every synchroniser side at once over a drive cycle (--cycle): shared spline pitch diameters, the cycle-weighted mean");
-  CLI::Option* optimise_cycle_option = optimise_cmd->add_option("--cycle", optimise_cycle.cycle, "with --transmission: the drive cycle's gear trace (as duty reads it)")
-      ->check(non_empty_path());
-  optimise_transmission_flag->needs(optimise_cycle_option);
-  optimise_cycle_option->needs(optimise_transmission_flag);
-  for (const char* other : {"--gear", "--cones", "--starts", "--algorithm", "--resume", "--seed"}) optimise_transmission_flag->excludes(other);
+  add_transmission_options(optimise_cmd, optimise_transmission, optimise_cycle.cycle,
+                           "every synchroniser side at once over a drive cycle (--cycle): shared spline pitch diameters, the cycle-weighted mean",
+                           {"--gear", "--cones", "--starts", "--algorithm", "--resume", "--seed"});
 
   CLI::App* sensitivity_cmd =
       app.add_subcommand("sensitivity", "derivatives and elasticities of the objective and every margin, ranked")->fallthrough();
