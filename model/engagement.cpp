@@ -26,6 +26,9 @@ namespace {
 
 // State layout.
 enum : int { P1, P2, X, V, DW, PSI, PHI, PHID, WFRIC, IMPULSE, WDRAG, kStates };
+// A sleeve slower than the Coulomb loss's smooth-sign scale (synchroniser_laws.cpp) no longer
+// feels the full loss: below it, with a force less than what holds it, it is at rest (M47).
+constexpr double kRestSpeedMs = 1e-4;
 constexpr double kUnused = 1.0;               // value of a witness that does not apply now
 constexpr double kSpeedScaleMs = 1e-4;        // smooth sign of the sleeve speed (chamfer friction)
 // Below this sleeve speed on a chamfer the smoothed friction no longer holds its full value, and
@@ -60,6 +63,7 @@ struct Evaluation {
 struct EngagementState {
   Mode mode = Mode::Hold0;
   bool resync = false;      // Sync2 entered again during ring unblocking (the cone slipped)
+  bool in_groove = false;   // Hold0 entered from phase 1: a crossing sleeve at rest in the detent's groove (M47)
   bool ring_at_lug = false;
   bool at_gear_chamfers = false; // phase 4 ended at x_h: the alignment decides what follows
   double s = 1;             // sign of the slip at cone contact (of the initial slip before)
@@ -93,7 +97,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
 
   // Derived once per case.
   double area_m2, rho, eta, tan_b, r_i, lever_m, k_forward, lug_rad, pitch_rad;
-  double x_c, x_unblocked, x_h, x_clr, x_end, mass_free1, inertia_unblock;
+  double x_0, x_c, x_unblocked, x_h, x_clr, x_end, mass_free1, inertia_unblock;
   double cone_area_mm2;
   double trace_interval_s; // solver.output_interval, widened to keep the trace within its cap over t_max
   double inertia_kgm2; // I_FW
@@ -106,7 +110,8 @@ struct EngagementSimulator::Impl final : OdeSystem {
   // free-travel speed (about 0.1 m/s); the other scales are the resolution of the phase ends
   // (travel, slip, angles, work integrals).
   std::vector<double> absolute_tolerances(double rtol) const {
-    const double p = breakaway_force_n() / area_m2;
+    const double held_n = c.detent.force_n + c.losses.coulomb_force_n; // zero only in an analytic reduction
+    const double p = (held_n > 0 ? held_n : 1e-2 * c.actuator.hydraulic_force_limit_n()) / area_m2;
     const double scale[kStates] = {p, p, 1e-3, 1e-1, 1.0, 1e-2, 1e-3, 1e-1, 1.0, 1.0, 1.0};
     std::vector<double> atol(kStates);
     for (int i = 0; i < kStates; ++i) atol[i] = rtol * scale[i];
@@ -125,6 +130,10 @@ struct EngagementSimulator::Impl final : OdeSystem {
     k_forward = laws::chamfer_factor(c.chamfer.angle_rad, c.chamfer.friction);
     lug_rad = c.chamfer.blocking_overlap_m / r_i;
     pitch_rad = 2.0 * kPi / c.chamfer.teeth;
+    x_0 = c.sleeve.start_travel_m;
+    if (!(x_0 == 0.0 || x_0 <= -c.detent.travel_m))
+      throw std::invalid_argument("sleeve.start_travel_m = " + std::to_string(x_0) +
+                                  " m: an engagement starts at neutral (0) or beyond the detent on the other side (<= -x_d)");
     x_c = c.sleeve.cone_contact_travel_m;
     x_unblocked = x_c + c.chamfer.blocking_overlap_m / tan_b;
     x_h = x_unblocked + c.sleeve.second_free_travel_m;
@@ -150,7 +159,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
     }
     const Actuator& a = c.actuator;
     const double v = y[V];
-    const double v1 = a.dead_volume_m3 + area_m2 * y[X];
+    const double v1 = a.dead_volume_m3 + area_m2 * (y[X] - x_0); // (M47): V0 where the stroke starts
     const double v2 = a.dead_volume_m3 + area_m2 * (x_end - y[X]);
     const double q1 = laws::orifice_flow_m3_s(a.discharge_coefficient, a.apply_orifice_diameter_m,
                                               laws::solenoid_pressure_pa(a, t) - y[P1], rho) -
@@ -186,7 +195,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
   // Phase 0 and 1: the viscous cone drags the ring; in phase 1 the sleeve and ring travel.
   void free_travel_law(const double* y, double* ydot, Evaluation& e) const {
     const bool moving = spec().sleeve_free;
-    const double x = moving ? y[X] : 0.0;
+    const double x = y[X]; // held: where phase 0 or the detent's groove holds it
     const double h = laws::film_height_m(c.cone, c.sleeve, x);
     const double rel = y[DW] - y[PHID];
     const double t_visc = laws::viscous_cone_torque_nm(c.cone, eta, rel, h);
@@ -363,7 +372,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
     static constexpr std::array<ModeSpec, kModes> table = {{
         {Mode::Hold0, Phase::PressureBuildUp, &I::free_travel_law, {P1, P2, DW, PHI, PHID, WFRIC, IMPULSE, WDRAG}, false,
          {{"force exceeds the detent and the losses", +1,
-           [](const I& m, const double* y, const E&) { return m.sleeve_force(y) - m.breakaway_force_n(); },
+           [](const I& m, const double* y, const E&) { return m.sleeve_force(y) - m.breakaway_force_n(y[X]); },
            [](I& m) { m.enter(Mode::Free1); }},
           {"ring at its lug", +1, [](const I& m, const double* y, const E&) { return m.ring_to_lug_rad(y); },
            [](I& m) { m.on_ring_at_lug(); }}}},
@@ -376,7 +385,19 @@ struct EngagementSimulator::Impl final : OdeSystem {
            [](const I& m, const double* y, const E&) {
              return y[X] < m.c.detent.travel_m ? y[X] - m.c.detent.travel_m : kUnused;
            },
-           [](I& m) { m.enter(Mode::Free1); }}}, /*sleeve_free*/ true, /*ring_turns*/ false, /*may_start_at_end*/ true},
+           [](I& m) { m.enter(Mode::Free1); }},
+          // (M47), a sleeve crossing from its other side: the groove's edge and neutral, where the
+          // detent's force changes sign; and the sleeve stopped in the groove, held there.
+          {"into the detent's groove (x = -x_d)", +1,
+           [](const I& m, const double* y, const E&) { return y[X] < -m.c.detent.travel_m ? y[X] + m.c.detent.travel_m : kUnused; },
+           [](I& m) { m.at_detent_kink(-m.c.detent.travel_m); }},
+          {"through neutral (x = 0)", +1, [](const I&, const double* y, const E&) { return y[X] < 0.0 ? y[X] : kUnused; },
+           [](I& m) { m.at_detent_kink(0.0); }},
+          {"stopped in the detent's groove", -1,
+           [](const I& m, const double* y, const E&) {
+             return m.x_0 < 0.0 && std::abs(y[X]) < m.c.detent.travel_m ? y[V] - kRestSpeedMs : kUnused;
+           },
+           [](I& m) { m.on_stopped_in_groove(); }}}, /*sleeve_free*/ true, /*ring_turns*/ false, /*may_start_at_end*/ true},
         {Mode::Sync2, Phase::Synchronisation, &I::synchronisation_law, {P1, P2, DW, WFRIC, IMPULSE, WDRAG}, false,
          {{"slip removed", -1, [](const I& m, const double* y, const E&) { return m.st.sync_sign * y[DW]; },
            [](I& m) { m.on_synchronised(); }}}},
@@ -462,6 +483,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
 
   Phase phase_of(Mode m) const {
     if (m == Mode::Sync2 && st.resync) return Phase::RingUnblocking;
+    if (m == Mode::Hold0 && st.in_groove) return Phase::FirstFreeTravel; // (M47): held on the way, not at the start
     return mode_table[static_cast<int>(m)].phase;
   }
 
@@ -514,7 +536,9 @@ struct EngagementSimulator::Impl final : OdeSystem {
   // Circumferential offset of the sleeve tooth from the gear tooth, within one pitch.
   double offset_m(const double* y) const { return r_i * wrap(y[PSI], pitch_rad); } // (M20)
 
-  double breakaway_force_n() const { return c.detent.force_n + c.losses.coulomb_force_n; }
+  // What holds a sleeve at rest at x: the detent (none at the other side's engaged position) and
+  // the Coulomb loss.
+  double breakaway_force_n(double x_m) const { return laws::detent_force_n(c.detent, x_m) + c.losses.coulomb_force_n; }
 
   double ring_to_lug_rad(const double* y) const { return st.ring_at_lug ? kUnused : st.s * y[PHI] - lug_rad; }
 
@@ -943,6 +967,22 @@ struct EngagementSimulator::Impl final : OdeSystem {
     st.mode = Mode::Done;
   }
 
+  // (M47): the detent's force changes its law at x; the travel is put there exactly, so the
+  // witness that fired reads as passed.
+  void at_detent_kink(double x_m) {
+    st.y[X] = x_m;
+    enter(Mode::Free1);
+  }
+
+  // (M47): a crossing sleeve that came to rest in the groove stays there until the force exceeds
+  // the detent and the losses at that travel.
+  void on_stopped_in_groove() {
+    st.y[V] = 0;
+    if (sleeve_force(st.y.data()) > breakaway_force_n(st.y[X])) return enter(Mode::Free1);
+    st.in_groove = true;
+    enter(Mode::Hold0);
+  }
+
   void on_ring_at_lug() {
     st.ring_at_lug = true;
     st.y[PHI] = st.s * lug_rad;
@@ -1028,6 +1068,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
     res.sleeve_travel_m = x_end;
     st.s = sign_of(slip0);
     st.y[DW] = slip0;
+    st.y[X] = x_0;
     if (options.hold_supply_force) st.y[P1] = c.actuator.supply_pressure_pa;
     if (c.actuator.hydraulic_force_limit_n() <= c.detent.force_n + c.losses.coulomb_force_n) {
       std::ostringstream why;
@@ -1039,7 +1080,7 @@ struct EngagementSimulator::Impl final : OdeSystem {
     restart_integrator();
     restarts = 0; // the start is not a re-initialisation
     // Zero-length phase 0 when the force already exceeds the detent at t = 0.
-    if (sleeve_force(st.y.data()) > breakaway_force_n()) enter(Mode::Free1);
+    if (sleeve_force(st.y.data()) > breakaway_force_n(x_0)) enter(Mode::Free1);
   }
 
   EngagementResult complete(const IntegratorStats& earlier) {

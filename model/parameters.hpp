@@ -84,6 +84,10 @@ struct Sleeve {
   double cone_contact_travel_m = 0; ///< x_c
   double second_free_travel_m = 0;  ///< x_h - (x_c + d_B / tan(beta)): the ring teeth
   double final_travel_m = 0;        ///< L_final = x_end - x_clr
+  /// x_0, where the engagement starts: 0 at neutral, or the other side's engaged position
+  /// (minus its travel, <= -x_d) when the sleeve crosses from its other gear (docs/model.md (M47)).
+  /// Not a case key: the transmission's envelope sets it per shift.
+  double start_travel_m = 0;
 };
 
 /// Blocker ring.

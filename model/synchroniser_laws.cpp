@@ -51,8 +51,9 @@ double solenoid_pressure_pa(const Actuator& a, double t_s) {
 
 // model.md (M10)
 double detent_force_n(const Detent& d, double x_m) {
-  if (x_m >= d.travel_m) return 0.0;
-  return d.force_n * (1.0 - std::max(x_m, 0.0) / d.travel_m);
+  if (x_m >= d.travel_m || x_m <= -d.travel_m) return 0.0;
+  if (x_m >= 0.0) return d.force_n * (1.0 - x_m / d.travel_m);
+  return -d.force_n * (1.0 + x_m / d.travel_m); // (M47): coming from the other side, the groove pulls the sleeve in
 }
 
 // model.md (M11)

@@ -35,7 +35,8 @@ double settled_apply_pressure_pa(const Actuator& a, double density_kg_m3);
 /// Solenoid output pressure P_IN (1 - exp(-t / tau)).
 double solenoid_pressure_pa(const Actuator& a, double t_s);
 
-/// Detent force: F_d0 at neutral falling linearly to zero at x_d.
+/// Detent force, resisting a sleeve leaving neutral: F_d0 at neutral falling linearly to zero at
+/// x_d (M10); mirrored for a sleeve arriving from the other side, which the groove pulls in (M47).
 double detent_force_n(const Detent& d, double x_m);
 
 /// Losses F_c sgn_s(v) + c_v v.

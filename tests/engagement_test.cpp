@@ -334,5 +334,115 @@ TEST(Robustness, RandomDesignsAlwaysEndInANamedOutcome) {
   EXPECT_GT(failed, 30);
 }
 
+
+// ---- a sleeve crossing from its other side's engaged position (model.md (M47)) ----------------
+
+// The default case started 8 mm before neutral, at the other side's engaged position (this side's
+// own travel is 8.4 mm).
+Case crossing(Case c) {
+  c.sleeve.start_travel_m = -c.sleeve.cone_contact_travel_m - 6.0e-3;
+  return c;
+}
+
+// Held supply force, no losses, a film too thin to act: the sleeve and ring under one constant force.
+Case frictionless(Case c) {
+  c.losses.coulomb_force_n = 0;
+  c.losses.viscous_coefficient_ns_m = 0;
+  c.cone.land_semi_width_m = 1e-6; // (M12) goes with b^3: 1e-9 of the case's film force
+  return c;
+}
+
+double cone_contact_energy_j(const EngagementResult& r) {
+  for (const ImpactRecord& i : r.impacts)
+    if (i.what == "cone contact") return i.energy_loss_j;
+  return kNotGiven;
+}
+
+TEST(EngagementCrossing, HeldForceFreeTravelIsConstantAcceleration) {
+  Case c = crossing(frictionless(default_case()));
+  c.detent.force_n = 0;
+  SimulationOptions held;
+  held.hold_supply_force = true;
+  const EngagementResult r = run(c, std::nullopt, held);
+  ASSERT_EQ(r.outcome, Outcome::Engaged) << r.cause;
+  const double f = c.actuator.hydraulic_force_limit_n();
+  const double m = c.sleeve.mass_kg + c.ring.mass_kg;
+  const double travel = c.sleeve.cone_contact_travel_m - c.sleeve.start_travel_m;
+  // x = F t^2 / (2 m) from rest: only the solver's error remains (0.1 %).
+  const double expected_s = std::sqrt(2.0 * m * travel / f);
+  EXPECT_NEAR(phase_length(r, Phase::FirstFreeTravel), expected_s, 1e-3 * expected_s);
+  EXPECT_NEAR(cone_contact_energy_j(r), f * travel, 1e-3 * f * travel);
+}
+
+TEST(EngagementCrossing, TheDetentDoesNoNetWorkAcrossNeutral) {
+  SimulationOptions held;
+  held.hold_supply_force = true;
+  const Case neutral = frictionless(default_case());
+  const Case across = crossing(neutral);
+  const double f = neutral.actuator.hydraulic_force_limit_n();
+  const double detent_work_j = 0.5 * neutral.detent.force_n * neutral.detent.travel_m; // the triangle of (M10)
+  ASSERT_GT(detent_work_j, 0.0);
+  // From neutral the detent takes its triangle; across neutral the groove gives it back first.
+  const EngagementResult from_neutral = run(neutral, std::nullopt, held);
+  const EngagementResult from_other_side = run(across, std::nullopt, held);
+  ASSERT_EQ(from_neutral.outcome, Outcome::Engaged) << from_neutral.cause;
+  ASSERT_EQ(from_other_side.outcome, Outcome::Engaged) << from_other_side.cause;
+  const double neutral_j = f * neutral.sleeve.cone_contact_travel_m - detent_work_j;
+  const double across_j = f * (across.sleeve.cone_contact_travel_m - across.sleeve.start_travel_m);
+  EXPECT_NEAR(cone_contact_energy_j(from_neutral), neutral_j, 1e-3 * neutral_j);
+  EXPECT_NEAR(cone_contact_energy_j(from_other_side), across_j, 1e-3 * across_j);
+}
+
+TEST(EngagementCrossing, BreakawayAtTheOtherSideNeedsOnlyTheLosses) {
+  // At the other side's engaged position no detent holds the sleeve, and phase 0's chambers do
+  // not depend on where the stroke starts (P2 stays at the exhaust, V1 = V0): phase 0 is that of
+  // a start at neutral without a detent.
+  Case no_detent = default_case();
+  no_detent.detent.force_n = 0;
+  const EngagementResult reference = run(no_detent);
+  const EngagementResult across = run(crossing(default_case()));
+  const EngagementResult neutral = run(default_case());
+  ASSERT_EQ(across.outcome, Outcome::Engaged) << across.cause;
+  const double t0 = phase_length(across, Phase::PressureBuildUp);
+  EXPECT_NEAR(t0, phase_length(reference, Phase::PressureBuildUp), 1e-4 * t0); // the solver's error (its tolerances scale with the detent)
+  EXPECT_LT(t0, phase_length(neutral, Phase::PressureBuildUp));
+  // The longer stroke is paid for in phase 1, and the engagement as a whole is later.
+  EXPECT_GT(phase_length(across, Phase::FirstFreeTravel), phase_length(neutral, Phase::FirstFreeTravel));
+  EXPECT_GT(across.total_time_s.value(), neutral.total_time_s.value());
+}
+
+TEST(EngagementCrossing, ASleeveStoppedInTheGrooveWaitsThereAndEngages) {
+  // A detent nearly as strong as the supply: the sleeve, pushed off early by a force just above
+  // its losses, reaches neutral before the pressure can carry it over and comes to rest in the groove.
+  Case c = crossing(default_case());
+  c.detent.force_n = 0.99 * c.actuator.hydraulic_force_limit_n() - c.losses.coulomb_force_n;
+  c.detent.travel_m = 2e-3;
+  SimulationOptions traced;
+  traced.record_trace = true;
+  const EngagementResult r = run(c, std::nullopt, traced);
+  ASSERT_EQ(r.outcome, Outcome::Engaged) << r.cause;
+  ASSERT_EQ(r.phases.size(), static_cast<size_t>(kPhaseCount)); // the rest belongs to phase 1
+  int at_rest = 0;
+  for (const TraceSample& s : r.trace)
+    if (s.phase == Phase::FirstFreeTravel && s.v_m_s == 0.0) {
+      ++at_rest;
+      EXPECT_GT(s.x_m, 0.0);
+      EXPECT_LT(s.x_m, c.detent.travel_m);
+      // Held while the force is below the detent's at that travel and the losses.
+      EXPECT_LE(s.sleeve_force_n, laws::detent_force_n(c.detent, s.x_m) + c.losses.coulomb_force_n + 1e-6);
+    }
+  EXPECT_GT(at_rest, 0);
+  expect_finite_trace(r);
+}
+
+TEST(EngagementCrossing, AStartInsideTheGrooveIsRefused) {
+  Case c = default_case();
+  c.sleeve.start_travel_m = -0.5 * c.detent.travel_m;
+  const auto drag = make_shift_drag(c);
+  EXPECT_THROW(EngagementSimulator(c, *drag), std::invalid_argument);
+  c.sleeve.start_travel_m = 1e-3;
+  EXPECT_THROW(EngagementSimulator(c, *drag), std::invalid_argument);
+}
+
 } // namespace
 } // namespace syncopt::model
