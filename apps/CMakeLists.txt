@@ -12,6 +12,7 @@ add_library(syncopt_app STATIC
   duty.cpp
   check_transmission.cpp
   optimise_transmission.cpp
+  solve_records.cpp
   optimise.cpp
   sensitivity.cpp
   pareto.cpp

@@ -18,6 +18,7 @@
 #include "syncopt/apps/commands.hpp"
 #include "syncopt/common/text.hpp"
 #include "syncopt/apps/progress.hpp"
+#include "syncopt/apps/solve_records.hpp"
 #include "syncopt/optim/evaluation_log.hpp"
 #include "syncopt/report/interrupt.hpp"
 #include "syncopt/report/provenance.hpp"
@@ -89,25 +90,13 @@ int run_optimise(const CommonOptions& options, const OptimiseCliOptions& o) {
   design::OptimiseOptions typed = typed_options(o);
   const design::Objective objective = typed.objective;
   const std::string fingerprint = resume_fingerprint(set, o.gear, typed);
-  std::map<std::string, optim::EvaluationReplay> replay;
+  SolveRecords records;
   if (o.resume) {
-    if (options.out_dir.empty()) throw OutputError("--resume continues the interrupted run in --out DIR; give --out DIR");
-    replay = read_resume(options.out_dir, fingerprint);
-    typed.replay = &replay;
-    if (!options.quiet) {
-      std::size_t recorded = 0;
-      for (const auto& [key, r] : replay) recorded += r.size();
-      std::cerr << "optimise: resuming from " << recorded << " recorded evaluations of " << replay.size() << " solves in "
-                << options.out_dir << "\n";
-    }
+    records.resume_from(options, fingerprint, "optimise");
+    typed.replay = records.replay();
   }
   // Ctrl-C: the finished solves are kept, and every solve's evaluations, to go on with --resume.
-  std::map<std::string, std::vector<optim::Evaluation>> logs;
-  std::mutex logs_lock;
-  typed.recorded = [&](const std::string& key, const optim::Evaluation& e) {
-    std::lock_guard hold(logs_lock);
-    logs[key].push_back(e);
-  };
+  typed.recorded = records.recorder();
   parallel::CancelToken token;
   typed.cancel = &token;
   typed.keep_finished = true;
@@ -183,15 +172,11 @@ int run_optimise(const CommonOptions& options, const OptimiseCliOptions& o) {
     files.add("optimise.json", json.dump(2) + "\n");
     if (!results.empty())
       for (const auto& f : convergence_figures(results)) files.add(f.name, f.content);
-    if (stop.interrupted()) {
-      files.add(report::kFingerprintFile, fingerprint);
-      for (const auto& [key, evaluations] : logs) files.add(report::resume_log_name(key), optim::evaluations_text(evaluations));
-    }
+    if (stop.interrupted()) records.add_to(files, fingerprint);
     say_written(files.commit(), options);
   }
   if (stop.interrupted()) {
-    std::size_t recorded = 0;
-    for (const auto& [key, evaluations] : logs) recorded += evaluations.size();
+    const std::size_t recorded = records.recorded();
     std::cerr << "syncopt: optimise interrupted: " << results.size() << " of " << all.size() << " solves finished"
               << (options.out_dir.empty()
                       ? "; nothing was written (with --out DIR the finished solves and the evaluations are kept, and --resume goes on)"

@@ -1,10 +1,13 @@
 // `syncopt optimise --transmission --cycle FILE`: commands::optimise_transmission in the command
-// line's words: the sides alone and joint as text or JSON, and with --out the JSON.
+// line's words: the sides alone and joint as text or JSON, and with --out the JSON. Ctrl-C keeps
+// the finished solves (marked partial) and, with --out, every solve's evaluations for --resume.
 
 #include <iostream>
 
 #include "syncopt/apps/commands.hpp"
 #include "syncopt/apps/progress.hpp"
+#include "syncopt/apps/solve_records.hpp"
+#include "syncopt/report/optimise_files.hpp"
 #include "syncopt/commands/transmission_optimum.hpp"
 #include "syncopt/report/interrupt.hpp"
 #include "syncopt/report/results_json.hpp"
@@ -22,8 +25,16 @@ int run_optimise_transmission(const CommonOptions& options, const OptimiseCliOpt
   o.objective = design::choice_from<design::Objective>("objective", cli.objective);
   o.max_evaluations = cli.max_evaluations;
   o.alignments = cli.alignments;
+  const std::string fingerprint = report::transmission_resume_fingerprint(set, o);
+  SolveRecords records;
+  if (cli.resume) {
+    records.resume_from(options, fingerprint, "optimise --transmission");
+    o.replay = records.replay();
+  }
+  o.recorded = records.recorder();
+  o.keep_finished = true;
   parallel::CancelToken token;
-  const report::StopOnInterrupt stop(token, "nothing (the joint solves are not kept; run again)");
+  const report::StopOnInterrupt stop(token, "the finished solves and the evaluations of the others");
   std::optional<Progress> bar;
   commands::RunControl run = counted_run(options, bar, "optimise --transmission", "solves (each side alone, then each back end's joint solve)");
   run.cancel = &token;
@@ -35,7 +46,17 @@ int run_optimise_transmission(const CommonOptions& options, const OptimiseCliOpt
   if (!options.out_dir.empty()) {
     OutputFiles files(options.out_dir);
     files.add("transmission_optimum.json", json.dump(2) + "\n");
+    if (stop.interrupted()) records.add_to(files, fingerprint);
     say_written(files.commit(), options);
+  }
+  if (stop.interrupted()) {
+    std::cerr << "syncopt: optimise --transmission interrupted: " << r.unfinished.size() << " solves unfinished"
+              << (options.out_dir.empty()
+                      ? "; nothing was written (with --out DIR the finished solves and the evaluations are kept, and --resume goes on)"
+                      : ", written to " + options.out_dir + " marked partial with " + std::to_string(records.recorded()) +
+                            " evaluations; the same command with --resume goes on from them")
+              << "\n";
+    return stop.exit_code();
   }
   return kSuccess;
 }

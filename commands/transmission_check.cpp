@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "syncopt/common/text.hpp"
+#include "syncopt/constraints/closed_form.hpp"
 #include "syncopt/model/drag_map.hpp"
 #include "syncopt/model/oil.hpp"
 #include "syncopt/parallel/work_pool.hpp"
@@ -62,6 +63,10 @@ SideShifts side_shifts(const model::Transmission& t, int gear, const DutyResult&
     if (!up && !has_down) up = true;
     (up ? s.up : s.down) += 1;
     if (e.engaged_gear != (up ? gear - 1 : gear + 1)) ++s.other_shift;
+    if (duty.loads.at(k).from_other_side) {
+      (up ? s.up_crossings : s.down_crossings) += 1;
+      s.crossing_from = e.released_gear;
+    }
     const double w = duty.loads.at(k).engine_speed_rad_s;
     const double from = std::floor(w / kSpeedBinRadS) * kSpeedBinRadS;
     auto it = std::find_if(bins.begin(), bins.end(), [&](const Bin& b) { return b.from == from; });
@@ -77,10 +82,19 @@ SideShifts side_shifts(const model::Transmission& t, int gear, const DutyResult&
   return s;
 }
 
-model::Case with_cycle_envelope(const model::Case& c, const SideShifts& s) {
+model::Case with_cycle_envelope(const model::Case& c, const SideShifts& s, const cases::CaseSet& set) {
   if (s.simulated() == 0) return c;
   model::Case out = c;
   model::OperatingEnvelope& e = out.envelope;
+  // (M47): a direction starts where most of its engagements start; the other gear's engaged
+  // position is its travel (M38) before neutral, beyond the detent.
+  e.upshift_start = e.downshift_start = model::ShiftStart{};
+  if (s.crossing_from != 0) {
+    const model::Case& other = set.gear(s.crossing_from);
+    const model::ShiftStart across{s.crossing_from, -std::max(constraints::sleeve_travel_m(other), c.detent.travel_m)};
+    if (2 * s.up_crossings > s.up) e.upshift_start = across;
+    if (2 * s.down_crossings > s.down) e.downshift_start = across;
+  }
   e.engine_speeds_rad_s = s.engine_speeds_rad_s;
   e.speed_weights = s.speed_weights;
   if (s.up > 0 && s.down > 0) {
@@ -90,6 +104,12 @@ model::Case with_cycle_envelope(const model::Case& c, const SideShifts& s) {
     e.shifts = s.up > 0 ? model::ShiftSelection::Up : model::ShiftSelection::Down;
   }
   return out;
+}
+
+TransmissionCheckResult::Counts TransmissionCheckResult::counts() const {
+  Counts n;
+  for (const TransmissionSide& s : sides) n.simulated += s.shifts.simulated(), n.crossing += s.shifts.crossings(), n.from_neutral += s.shifts.from_neutral;
+  return n;
 }
 
 TransmissionCheckResult check_transmission(const cases::CaseSet& set, const TransmissionCheckOptions& options, const RunControl& run) {
@@ -113,7 +133,7 @@ TransmissionCheckResult check_transmission(const cases::CaseSet& set, const Tran
     if (const cases::Synchroniser* s = set.synchroniser_of(side.gear)) side.synchroniser = s->name;
     side.shifts = side_shifts(c.transmission, side.gear, out.duty);
     side.cycle_envelope = side.shifts.simulated() > 0;
-    side.scoped = with_cycle_envelope(c, side.shifts);
+    side.scoped = with_cycle_envelope(c, side.shifts, set);
     if (side.scoped.envelope.empty())
       throw OptionsError("cycle", "gear " + std::to_string(side.gear) + " has no envelope to judge it over: the cycle never engages it "
                                   "and the case sets no envelope.engine_speeds_rpm");

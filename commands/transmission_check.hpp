@@ -32,18 +32,23 @@ struct SideShifts {
   int up = 0, down = 0;                    ///< simulated engagements by direction
   int from_neutral = 0;                    ///< engagements with no gear driving: counted, not simulated
   int other_shift = 0;                     ///< of up and down, engagements into the gear from another than gear -+ 1 (a skip shift), simulated as the adjacent one
+  int up_crossings = 0, down_crossings = 0; ///< of up and down, those that cross the sleeve from its other gear (M47)
+  int crossing_from = 0;                   ///< that other gear (0: none crosses)
   std::vector<double> engine_speeds_rad_s; ///< each speed bin's mean speed (to 10 rpm), ascending
   std::vector<double> speed_weights;       ///< each bin's count
   int simulated() const { return up + down; }
+  int crossings() const { return up_crossings + down_crossings; }
 };
 
 /// The side's shifts from the cycle's engagements and their placing (duty()'s result).
 SideShifts side_shifts(const model::Transmission& t, int gear, const DutyResult& duty);
 
 /// The gear's case judged over its cycle shifts: the envelope's speeds, weights and directions
-/// replaced by the cycle's, its temperatures, friction corners, alignments and time limits kept.
-/// A side the cycle never engages keeps the case's own envelope.
-model::Case with_cycle_envelope(const model::Case& c, const SideShifts& shifts);
+/// replaced by the cycle's, its temperatures, friction corners, alignments and time limits kept;
+/// a direction most of whose engagements cross the sleeve starts at its other gear's engaged
+/// position, that gear's travel in `set` (M47). A side the cycle never engages keeps the case's
+/// own envelope.
+model::Case with_cycle_envelope(const model::Case& c, const SideShifts& shifts, const cases::CaseSet& set);
 
 /// One side at one envelope temperature.
 struct SideCell {
@@ -90,6 +95,13 @@ struct TransmissionCheckResult {
   double worst_time_s = 0;
   bool feasible = true;                   ///< every side is
   std::string acceptance;                 ///< the hot and cold rule, in words
+
+  /// Over the sides: the engagements simulated, those of them crossing a sleeve from its other
+  /// gear (M47), and those from neutral at rest (counted, not simulated).
+  struct Counts {
+    int simulated = 0, crossing = 0, from_neutral = 0;
+  };
+  Counts counts() const;
 };
 
 /// Counts and places the cycle (duty()), then judges every side over its cycle envelope.

@@ -39,6 +39,11 @@ std::optional<double> TransmissionOptimum::agreement() const {
   return std::abs(a - b) / std::min(a, b);
 }
 
+std::string transmission_solve_key(int gear, optim::Backend backend) {
+  return gear > 0 ? "gear" + std::to_string(gear) + "_" + std::string(optim::name_of(backend)) + "_alone"
+                  : "joint_" + std::string(optim::name_of(backend));
+}
+
 TransmissionOptimum optimise_transmission(const cases::CaseSet& set, const TransmissionOptimiseOptions& options, const RunControl& run) {
   if (const std::optional<OptionsError> p = options.problem()) throw *p;
   const model::Case& front = set.gears.front();
@@ -58,7 +63,7 @@ TransmissionOptimum optimise_transmission(const cases::CaseSet& set, const Trans
   for (const model::Case& c : set.gears) {
     const SideShifts shifts = side_shifts(c.transmission, c.gear.number, cycle);
     design::TransmissionSideSpec s;
-    s.scoped = options.objective == design::Objective::Mean ? with_cycle_envelope(c, shifts) : c;
+    s.scoped = options.objective == design::Objective::Mean ? with_cycle_envelope(c, shifts, set) : c;
     s.cone_count = c.cone.count;
     s.weight = shifts.simulated();
     if (const cases::Synchroniser* sync = set.synchroniser_of(c.gear.number)) s.sleeve = sync->name;
@@ -76,20 +81,40 @@ TransmissionOptimum optimise_transmission(const cases::CaseSet& set, const Trans
   std::size_t done = 0;
   std::mutex lock;
   if (run.progress) run.progress(0, total, "");
-  auto solver_options = [&](optim::Backend b) {
+  auto solver_options = [&](optim::Backend b, int gear) {
     optim::SolverOptions so;
     so.backend = b;
     so.max_evaluations = options.max_evaluations;
     so.cancel = run.cancel;
     so.threads = 1;
+    const std::string key = transmission_solve_key(gear, b);
+    if (options.recorded) so.recorded = [&options, key](const optim::Evaluation& e) { options.recorded(key, e); };
+    if (options.replay)
+      if (const auto it = options.replay->find(key); it != options.replay->end()) so.replay = &it->second;
     return so;
+  };
+  // Ctrl-C: with keep_finished the solve is listed as unfinished and the rest go on to be cancelled too.
+  std::mutex unfinished_lock;
+  auto stopped = [&](const std::string& what) {
+    if (!options.keep_finished) throw;
+    std::lock_guard<std::mutex> hold(unfinished_lock);
+    out.unfinished.push_back(what);
   };
 
   // Each side alone, its shared parts free: the lower bound.
   parallel::run_parallel(specs.size(), run.threads, [&](std::size_t k) {
-    if (run.cancel) run.cancel->throw_if_cancelled();
-    out.sides[k].alone = design::optimise_gear(specs[k].scoped, options.backends.front(), solver_options(options.backends.front()),
-                                               {specs[k].cone_count}, options.objective, options.alignments);
+    const optim::Backend b = options.backends.front();
+    try {
+      if (run.cancel) run.cancel->throw_if_cancelled();
+      out.sides[k].alone = design::optimise_gear(specs[k].scoped, b, solver_options(b, out.sides[k].gear), {specs[k].cone_count},
+                                                 options.objective, options.alignments);
+    } catch (const parallel::Cancelled&) {
+      out.sides[k].alone.gear = out.sides[k].gear;
+      out.sides[k].alone.backend = b;
+      out.sides[k].alone.finished = false;
+      stopped("gear " + std::to_string(out.sides[k].gear) + " alone");
+      return;
+    }
     if (run.progress) {
       std::lock_guard<std::mutex> hold(lock);
       run.progress(++done, total, "gear " + std::to_string(out.sides[k].gear) + " alone");
@@ -98,27 +123,32 @@ TransmissionOptimum optimise_transmission(const cases::CaseSet& set, const Trans
   double bound = 0;
   bool bounded = true;
   for (const TransmissionOptimumSide& s : out.sides) {
-    bounded = bounded && s.alone.recheck_feasible;
+    bounded = bounded && s.alone.finished && s.alone.recheck_feasible;
     bound += s.weight * s.alone.result.values.objective;
   }
   if (bounded) out.lower_bound_s = bound;
 
   // All at once.
   for (optim::Backend b : options.backends) {
-    if (run.cancel) run.cancel->throw_if_cancelled();
     design::TransmissionProblem problem(specs, options.objective, options.alignments);
     const std::vector<optim::Variable> vars = problem.variables();
     out.variable_names.clear();
     for (const optim::Variable& v : vars) out.variable_names.push_back(v.name);
     // From the case's design, as optimise starts a gear (the sides' own optima pull a shared
     // spline apart: each sits at its package limit, and COBYLA's first steps then leave every package).
-    optim::SolverOptions so = solver_options(b);
+    optim::SolverOptions so = solver_options(b, 0);
     // The budget grows with the sides: each has the variables one gear's solve has.
     so.max_evaluations = options.max_evaluations * static_cast<int>(specs.size());
     so.threads = std::max(1, run.threads);
     TransmissionSolve solve;
     solve.backend = b;
-    solve.result = optim::solve(problem, so);
+    try {
+      if (run.cancel) run.cancel->throw_if_cancelled();
+      solve.result = optim::solve(problem, so);
+    } catch (const parallel::Cancelled&) {
+      stopped(std::string(optim::name_of(b)) + " joint");
+      continue;
+    }
     solve.objective_s = solve.result.values.objective;
     solve.feasible = true;
     for (std::size_t k = 0; k < problem.side_count(); ++k) {

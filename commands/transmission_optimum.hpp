@@ -5,6 +5,8 @@
 // optimised alone with its shared parts free, whose weighted sum is the lower bound that says
 // what sharing and the package cost.
 
+#include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,6 +14,7 @@
 #include "syncopt/commands/transmission_check.hpp"
 #include "syncopt/design/gear_optimum.hpp"
 #include "syncopt/design/transmission_problem.hpp"
+#include "syncopt/optim/evaluation_log.hpp"
 
 namespace syncopt::commands {
 
@@ -21,6 +24,14 @@ struct TransmissionOptimiseOptions {
   design::Objective objective = design::Objective::Mean; ///< mean: each side over its cycle shifts; design: its design shift
   int max_evaluations = 300;              ///< per solve, in design::kMinEvaluations..kMaxEvaluations
   int alignments = 8;                     ///< of the design objective, 1..design::kMaxAlignments
+  /// Ctrl-C (run.cancel): true keeps the finished solves and lists the others as unfinished
+  /// (TransmissionOptimum::unfinished); false throws parallel::Cancelled.
+  bool keep_finished = false;
+  /// Every recorded evaluation of every solve, by its key (transmission_solve_key()), so an
+  /// interrupted run can go on: `replay` answers the recorded points of each solve without
+  /// evaluating them (every back end here is deterministic).
+  std::function<void(const std::string& solve, const optim::Evaluation&)> recorded;
+  const std::map<std::string, optim::EvaluationReplay>* replay = nullptr;
 
   std::optional<OptionsError> problem() const;
   bool IsValid(std::string* why) const { return is_valid(problem(), why); }
@@ -39,11 +50,15 @@ struct TransmissionSolve {
   std::vector<std::string> failing;             ///< the joint conditions violated at the answer, with their margins
 };
 
+/// The key of one solve in TransmissionOptimiseOptions::recorded and ::replay: a side alone
+/// ("gear3_nlopt_alone", gear > 0) or a joint solve ("joint_ipopt", gear 0).
+std::string transmission_solve_key(int gear, optim::Backend backend);
+
 struct TransmissionOptimumSide {
   int gear = 0;
   std::string synchroniser;
   double weight = 0;
-  design::GearOptimum alone;                    ///< with its shared parts free (the first back end)
+  design::GearOptimum alone;                    ///< with its shared parts free (the first back end); alone.finished false: interrupted
 };
 
 struct TransmissionOptimum {
@@ -51,8 +66,9 @@ struct TransmissionOptimum {
   design::Objective objective = design::Objective::Mean;
   std::vector<TransmissionOptimumSide> sides;
   std::vector<std::string> variable_names;      ///< of the joint problem
-  std::vector<TransmissionSolve> solves;        ///< one per back end
-  std::optional<double> lower_bound_s;          ///< sum of weight x alone, where every side alone is feasible
+  std::vector<TransmissionSolve> solves;        ///< one per back end that finished
+  std::vector<std::string> unfinished;          ///< the solves Ctrl-C stopped (keep_finished): "gear 3 alone", "ipopt joint"
+  std::optional<double> lower_bound_s;          ///< sum of weight x alone, where every side alone finished feasible
   int best = -1;                                ///< the feasible solve with the smallest objective
   /// The joint optimum over the lower bound: what sharing and the package cost.
   std::optional<double> cost_s() const;

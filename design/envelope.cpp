@@ -17,6 +17,7 @@ std::string EnvelopePoint::label() const {
   std::ostringstream os;
   os << previous_gear << "-" << gear << (upshift ? " upshift" : " downshift") << ", " << engine_speed_rad_s * model::kRpmPerRadS
      << " rpm, " << oil_temperature_k - model::kCelsiusToKelvin << " degC, " << name_of(friction) << " friction";
+  if (start.from_gear != 0) os << ", across from gear " << start.from_gear;
   return os.str();
 }
 
@@ -40,6 +41,7 @@ std::vector<EnvelopePoint> envelope_points(const model::Case& c) {
           p.gear = c.gear.number;
           p.previous_gear = shift.previous_gear;
           p.upshift = shift.upshift;
+          p.start = shift.upshift ? e.upshift_start : e.downshift_start;
           p.engine_speed_rad_s = e.engine_speeds_rad_s[s];
           p.oil_temperature_k = e.oil_temperatures_k[t];
           p.friction = f;
@@ -64,6 +66,7 @@ model::Case shift_at(const model::Case& design, const EnvelopePoint& p) {
     c.operating.previous_gear = p.previous_gear;
     c.operating.initial_slip_rad_s.reset(); // from the new shift's idle equilibrium
   }
+  c.sleeve.start_travel_m = p.start.travel_m;
   return c;
 }
 

@@ -26,7 +26,8 @@ struct EnvelopePoint {
   double weight = 0;       ///< the points' weights sum to 1
   double time_limit_s = 0; ///< every alignment engages within this (t_max where the case sets none)
   bool cold = false;       ///< below envelope.cold_below_c: held to its time limit, not to the drag map's margins
-  std::string label() const; ///< "5-4 downshift, 2000 rpm, 80 degC, low friction"
+  model::ShiftStart start; ///< where the sleeve starts (M47): neutral, or across from its other gear
+  std::string label() const; ///< "5-4 downshift, 2000 rpm, 80 degC, low friction" (", across from gear 1" for a crossing)
 };
 
 /// The case's envelope for its gear; empty when the case has none. Shifts the DCT cannot make

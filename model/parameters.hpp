@@ -295,6 +295,15 @@ struct DesignRequirements {
 /// The operating points a robust design must serve (design/envelope): a grid of the shifts into
 /// the gear, engine speeds, oil temperatures and friction corners, each axis weighted (a duty
 /// cycle); a point's weight is the product of its axes' weights. Empty speeds: no envelope.
+/// Where one direction's shifts into a gear start its sleeve (docs/model.md (M47)): at neutral,
+/// or across from the sleeve's other gear, engaged x_0 before neutral. Not a case key: the
+/// transmission check sets it from the cycle.
+struct ShiftStart {
+  int from_gear = 0;     ///< the sleeve's other gear it leaves engaged; 0: neutral
+  double travel_m = 0;   ///< x_0: 0, or minus the other gear's travel
+  bool operator==(const ShiftStart&) const = default;
+};
+
 struct OperatingEnvelope {
   ShiftSelection shifts = ShiftSelection::Both; ///< where the DCT has that shift
   double upshift_weight = 0.5;             ///< share of the shifts into the gear that are upshifts
@@ -307,6 +316,7 @@ struct OperatingEnvelope {
   std::optional<double> time_limit_s;       ///< every alignment of every point engages within this
   std::optional<double> cold_below_k;       ///< points colder than this use cold_time_limit_s
   std::optional<double> cold_time_limit_s;
+  ShiftStart upshift_start, downshift_start; ///< neutral unless the transmission's cycle crosses the sleeve (M47)
   bool empty() const { return engine_speeds_rad_s.empty(); }
   bool operator==(const OperatingEnvelope&) const = default;
 };

@@ -113,6 +113,19 @@ std::string resume_fingerprint(const cases::CaseSet& set, const std::string& gea
   return os.str();
 }
 
+std::string transmission_resume_fingerprint(const cases::CaseSet& set, const commands::TransmissionOptimiseOptions& o) {
+  std::ifstream in(o.duty.cycle, std::ios::binary);
+  std::ostringstream cycle;
+  cycle << in.rdbuf();
+  std::ostringstream os;
+  os << "syncopt optimise --transmission resume 1\ncase_sha256 " << provenance_of(set).case_sha256 << "\ncycle_sha256 "
+     << sha256_hex(cycle.str()) << "\naccelerating_m_s2 " << common::readable_number(o.duty.rule.accelerating_m_s2)
+     << "\ndecelerating_m_s2 " << common::readable_number(o.duty.rule.decelerating_m_s2) << "\nsolver";
+  for (optim::Backend b : o.backends) os << " " << optim::name_of(b);
+  os << "\nobjective " << common::name_of(o.objective) << "\nalignments " << o.alignments << "\nmax_evaluations " << o.max_evaluations << "\n";
+  return os.str();
+}
+
 std::string resume_log_name(const std::string& solve_key) { return kLogPrefix + solve_key + kLogSuffix; }
 
 // The records of the interrupted run in DIR, by solve key; OutputError when DIR holds none or

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "syncopt/cases/case_loader.hpp"
+#include "syncopt/commands/transmission_optimum.hpp"
 #include "syncopt/design/gear_optimum.hpp"
 #include "syncopt/optim/evaluation_log.hpp"
 #include "syncopt/report/gnuplot.hpp"
@@ -37,6 +38,10 @@ inline constexpr const char* kFingerprintFile = "resume.fingerprint";
 /// points: the resolved case and every option that changes a solve's path, as the typed options
 /// have it (a default spelt out is the same run as the default left out). `gear`: the choice as given.
 std::string resume_fingerprint(const cases::CaseSet& set, const std::string& gear, const design::OptimiseOptions& o);
+
+/// The same for `optimise --transmission`: the resolved case, the cycle file's bytes and every
+/// option that changes a solve's path.
+std::string transmission_resume_fingerprint(const cases::CaseSet& set, const commands::TransmissionOptimiseOptions& o);
 
 /// The file name of a solve's records ("resume_gear4_nlopt_cones1.evaluations").
 std::string resume_log_name(const std::string& solve_key);

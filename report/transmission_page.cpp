@@ -105,12 +105,12 @@ Section transmission_section(const commands::TransmissionCheckResult& r, int fig
   Section s;
   s.id = "transmission";
   s.title = {plain(std::string("The transmission over the drive cycle") + (r.feasible ? "" : " \u2717 infeasible"))};
-  int simulated = 0, neutral = 0;
-  for (const commands::TransmissionSide& side : r.sides) simulated += side.shifts.simulated(), neutral += side.shifts.from_neutral;
+  const commands::TransmissionCheckResult::Counts n = r.counts();
   std::ostringstream intro;
   intro << "Cycle " << r.duty.cycle << ": " << r.duty.total() << " synchroniser engagements over " << std::fixed << std::setprecision(2)
-        << r.duty.distance_km() << " km, " << simulated << " simulated as the shifts the DCT makes into each gear, " << neutral
-        << " from neutral at rest counted, not simulated (docs/model.md sections 13 and 16).";
+        << r.duty.distance_km() << " km, " << n.simulated << " simulated as the shifts the DCT makes into each gear (" << n.crossing
+        << " of them crossing a sleeve from its other gear, each direction started where most of its engagements start), "
+        << n.from_neutral << " from neutral at rest counted, not simulated (docs/model.md sections 13, 15.1 and 16).";
   s.blocks.push_back(paragraph({plain(intro.str())}));
   s.blocks.push_back(paragraph({bold("Acceptance: "), plain(r.acceptance + ".")}));
   s.blocks.push_back(figure(figure_number, transmission_schematic_svg(r), svg_file,

@@ -1,5 +1,6 @@
 #include "syncopt/report/transmission_report.hpp"
 
+#include <algorithm>
 #include <iomanip>
 #include <sstream>
 
@@ -68,6 +69,10 @@ nlohmann::json transmission_json(const commands::TransmissionCheckResult& r) {
                      {"down", s.shifts.down},
                      {"from_neutral", s.shifts.from_neutral},
                      {"skip_shifts", s.shifts.other_shift},
+                     {"crossings", {{"up", s.shifts.up_crossings}, {"down", s.shifts.down_crossings},
+                                    {"from_gear", s.shifts.crossing_from == 0 ? nlohmann::json(nullptr) : nlohmann::json(s.shifts.crossing_from)},
+                                    {"upshifts_start_across", s.scoped.envelope.upshift_start.from_gear != 0},
+                                    {"downshifts_start_across", s.scoped.envelope.downshift_start.from_gear != 0}}},
                      {"engine_speeds", speeds},
                      {"mean_time_ms", s.mean_time_s() * 1e3},
                      {"cells", cells},
@@ -84,12 +89,13 @@ nlohmann::json transmission_json(const commands::TransmissionCheckResult& r) {
 
 std::string transmission_text(const commands::TransmissionCheckResult& r) {
   std::ostringstream os;
-  int simulated = 0, neutral = 0;
-  for (const commands::TransmissionSide& s : r.sides) simulated += s.shifts.simulated(), neutral += s.shifts.from_neutral;
+  const commands::TransmissionCheckResult::Counts n = r.counts();
   os << "check --transmission, case " << common::one_line(r.source) << ", cycle " << common::one_line(r.duty.cycle) << ": "
      << (r.feasible ? "every side feasible" : "INFEASIBLE") << "\n"
-     << r.duty.total() << " engagements over " << std::fixed << std::setprecision(2) << r.duty.distance_km() << " km; " << simulated
-     << " simulated as the shifts the DCT makes into each gear, " << neutral << " from neutral at rest counted, not simulated\n"
+     << r.duty.total() << " engagements over " << std::fixed << std::setprecision(2) << r.duty.distance_km() << " km; " << n.simulated
+     << " simulated as the shifts the DCT makes into each gear (" << n.crossing << " crossing a sleeve from its other gear), " << n.from_neutral
+     << " from neutral at rest counted, not simulated\n"
+     << "each direction into a gear starts where most of its engagements start: at neutral, or across from the sleeve's other gear (docs/model.md (M47))\n"
      << "acceptance: " << r.acceptance << "\n\n";
   os << "side            shaft  engaged  weight";
   for (double t : r.temperatures_k) {
@@ -194,10 +200,11 @@ nlohmann::json transmission_optimum_json(const commands::TransmissionOptimum& r)
     sides.push_back({{"gear", s.gear},
                      {"synchroniser", s.synchroniser.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.synchroniser)},
                      {"weight", s.weight},
-                     {"alone", {{"design", design_values(s.alone.design)},
-                                {"objective_ms", s.alone.result.values.objective * 1e3},
-                                {"feasible", s.alone.recheck_feasible},
-                                {"backend", std::string(optim::name_of(s.alone.backend))}}},
+                     {"alone", s.alone.finished ? nlohmann::json{{"design", design_values(s.alone.design)},
+                                                                 {"objective_ms", s.alone.result.values.objective * 1e3},
+                                                                 {"feasible", s.alone.recheck_feasible},
+                                                                 {"backend", std::string(optim::name_of(s.alone.backend))}}
+                                                : nlohmann::json(nullptr)},
                      {"joint", joint}});
   }
   j["sides"] = sides;
@@ -215,6 +222,8 @@ nlohmann::json transmission_optimum_json(const commands::TransmissionOptimum& r)
                       {"engagements", solve.engagements},
                       {"failing", solve.failing}});
   j["solves"] = solves;
+  j["partial"] = !r.unfinished.empty(); // interrupted: the solves in "unfinished" did not end
+  j["unfinished"] = r.unfinished;
   return j;
 }
 
@@ -232,17 +241,20 @@ std::string transmission_optimum_text(const commands::TransmissionOptimum& r) {
   for (std::size_t k = 0; k < r.sides.size(); ++k) {
     const commands::TransmissionOptimumSide& s = r.sides[k];
     os << std::left << std::setw(16) << ((s.synchroniser.empty() ? "" : common::one_line(s.synchroniser) + " ") + "gear " + std::to_string(s.gear))
-       << std::right << std::setw(6) << std::fixed << std::setprecision(1) << s.weight * 100 << " %" << std::setw(11)
-       << ms(s.alone.result.values.objective) << (s.alone.recheck_feasible ? " " : "!");
+       << std::right << std::setw(6) << std::fixed << std::setprecision(1) << s.weight * 100 << " %" << std::setw(11);
+    if (s.alone.finished) os << ms(s.alone.result.values.objective) << (s.alone.recheck_feasible ? " " : "!");
+    else os << "unfinished" << " ";
     for (const commands::TransmissionSolve& solve : r.solves)
       os << std::setw(12) << ms(solve.side_objective_s[k]) << (solve.assessments[k].feasible ? " " : "!");
-    os << std::setw(17) << std::setprecision(1) << pitch_mm(s.alone.design);
+    if (s.alone.finished) os << std::setw(17) << std::setprecision(1) << pitch_mm(s.alone.design);
+    else os << std::setw(17) << "-";
     for (const commands::TransmissionSolve& solve : r.solves) os << std::setw(11) << std::setprecision(1) << pitch_mm(solve.designs[k]);
     os << "\n";
   }
   os << "('!': infeasible on its re-check)\n\n";
+  const bool all_alone = std::all_of(r.sides.begin(), r.sides.end(), [](const commands::TransmissionOptimumSide& s) { return s.alone.finished; });
   if (r.lower_bound_s) os << "lower bound (each side alone, its shared parts free): " << ms(*r.lower_bound_s) << " ms\n";
-  else os << "lower bound: none (a side alone is infeasible)\n";
+  else os << "lower bound: none (" << (all_alone ? "a side alone is infeasible" : "a side alone did not finish") << ")\n";
   for (const commands::TransmissionSolve& solve : r.solves)
     os << "joint " << optim::name_of(solve.backend) << ": " << ms(solve.objective_s) << " ms, " << (solve.feasible ? "feasible" : "INFEASIBLE") << ", "
        << optim::name_of(solve.result.status) << " after " << solve.result.evaluations << " evaluations; " << solve.side_evaluations
@@ -259,6 +271,11 @@ std::string transmission_optimum_text(const commands::TransmissionOptimum& r) {
        << " %)" << std::noshowpos << " over the lower bound\n";
   if (const std::optional<double> a = r.agreement())
     os << "the back ends agree within " << std::setprecision(2) << *a * 100 << " %\n";
+  if (!r.unfinished.empty()) {
+    os << "\npartial (interrupted): unfinished";
+    for (const std::string& u : r.unfinished) os << " " << u << ";";
+    os << "\n";
+  }
   return os.str();
 }
 

@@ -82,6 +82,12 @@ bool wait_for(const fs::path& file, const std::string& marker) {
 }
 
 
+// A command line with more arguments after it.
+std::vector<std::string> joined(std::vector<std::string> args, const std::vector<std::string>& more) {
+  args.insert(args.end(), more.begin(), more.end());
+  return args;
+}
+
 std::size_t count_of(const std::string& text, const std::string& what) {
   std::size_t n = 0;
   for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
@@ -191,11 +197,7 @@ TEST(Interruption, OptimiseKeepsItsEvaluationsAndResumeEndsAsAnUninterruptedRun)
   // The mean over the envelope: some 10 s, time to interrupt it.
   const std::vector<std::string> options = {"--case", dct6, "optimise", "--gear", "4", "--objective", "mean", "--solver", "nlopt",
                                             "--threads", "1", "--json"};
-  auto with = [&](std::vector<std::string> more) {
-    std::vector<std::string> all = options;
-    all.insert(all.end(), more.begin(), more.end());
-    return all;
-  };
+  auto with = [&](const std::vector<std::string>& more) { return joined(options, more); };
   const pid_t whole = start(with({}), dir / "whole.json", dir / "whole_err.txt");
 
   const fs::path out = dir / "o";
@@ -252,6 +254,48 @@ TEST(Interruption, OptimiseKeepsItsEvaluationsAndResumeEndsAsAnUninterruptedRun)
   const CliResult again = run_cli("optimise --gear 4 --out '" + out.string() + "' --resume", dir);
   EXPECT_EQ(again.exit_code, 2) << again.err;
   EXPECT_NE(again.err.find("holds no interrupted optimise"), std::string::npos) << again.err;
+  fs::remove_all(dir);
+}
+
+// optimise --transmission as optimise: Ctrl-C keeps the finished solves (each side alone, the
+// joint ones) marked partial with every solve's evaluations, and --resume answers the recorded
+// points from them and ends where an uninterrupted run ends.
+TEST(Cancellation, TransmissionOptimiseKeepsFinishedSolvesAndResumes) {
+  const fs::path dir = scratch_dir("optimise_transmission_interrupt");
+  const std::string cases = SYNCOPT_CASES_DIR;
+  const std::vector<std::string> options = {"--case", cases + "/dct6.toml", "optimise", "--transmission", "--cycle",
+                                            cases + "/cycles/example_cycle.csv", "--objective", "design", "--alignments", "1",
+                                            "--max-evaluations", "40", "--threads", "1", "--json"};
+  auto with = [&](const std::vector<std::string>& more) { return joined(options, more); };
+  const pid_t whole = start(with({}), dir / "whole.json", dir / "whole_err.txt");
+  const fs::path out = dir / "o";
+  const pid_t child = start(with({"--out", out.string()}), dir / "partial.json", dir / "err.txt");
+  ASSERT_TRUE(wait_for(dir / "err.txt", "1 of 8 solves")) << read_text(dir / "err.txt"); // a side alone has finished
+  ::kill(child, SIGINT);
+  EXPECT_EQ(wait_exit(child), 130);
+  const std::string err = read_text(dir / "err.txt");
+  EXPECT_NE(err.find("optimise --transmission interrupted: "), std::string::npos) << err;
+  EXPECT_NE(err.find("the same command with --resume goes on from them"), std::string::npos) << err;
+  const auto partial = nlohmann::json::parse(read_text(out / "transmission_optimum.json"));
+  EXPECT_TRUE(partial.at("partial").get<bool>());
+  EXPECT_FALSE(partial.at("unfinished").empty());
+  EXPECT_TRUE(fs::exists(out / "resume.fingerprint"));
+  ASSERT_TRUE(fs::exists(out / "resume_gear1_nlopt_alone.evaluations")) << "the first side alone was under way or done";
+
+  const pid_t resumed = start(with({"--out", out.string(), "--resume"}), dir / "resumed.json", dir / "resumed_err.txt");
+  EXPECT_EQ(wait_exit(resumed), 0) << read_text(dir / "resumed_err.txt");
+  EXPECT_NE(read_text(dir / "resumed_err.txt").find("optimise --transmission: resuming from "), std::string::npos)
+      << read_text(dir / "resumed_err.txt");
+  ASSERT_EQ(wait_exit(whole), 0) << read_text(dir / "whole_err.txt");
+  const auto a = nlohmann::json::parse(read_text(dir / "whole.json"));
+  const auto b = nlohmann::json::parse(read_text(dir / "resumed.json"));
+  EXPECT_FALSE(b.at("partial").get<bool>());
+  EXPECT_EQ(a.at("sides"), b.at("sides"));
+  ASSERT_EQ(a.at("solves").size(), b.at("solves").size());
+  for (std::size_t i = 0; i < a.at("solves").size(); ++i)
+    for (const char* key : {"backend", "objective_ms", "feasible", "evaluations", "failing"})
+      EXPECT_EQ(a.at("solves")[i].at(key), b.at("solves")[i].at(key)) << key; // the engagement counters count this run's evaluations
+  EXPECT_FALSE(fs::exists(out / "resume.fingerprint")); // a finished set holds no records
   fs::remove_all(dir);
 }
 

@@ -12,6 +12,8 @@
 #include "syncopt/cases/case_loader.hpp"
 #include "syncopt/commands/check.hpp"
 #include "syncopt/commands/transmission_check.hpp"
+#include "syncopt/constraints/closed_form.hpp"
+#include "syncopt/design/envelope.hpp"
 #include "syncopt/model/oil.hpp"
 #include "syncopt/tests/support/run_cli.hpp"
 
@@ -47,19 +49,35 @@ TEST(TransmissionCheck, EachSidesEnvelopeIsTheCyclesShiftsIntoIt) {
   double weight = 0;
   for (double w : two.speed_weights) weight += w;
   EXPECT_EQ(weight, 2.0) << "each engagement in one speed bin";
-  const model::Case two_case = commands::with_cycle_envelope(set.gear(2), two);
+  const model::Case two_case = commands::with_cycle_envelope(set.gear(2), two, set);
   EXPECT_EQ(two_case.envelope.shifts, model::ShiftSelection::Both);
   EXPECT_DOUBLE_EQ(two_case.envelope.upshift_weight, 0.5);
   EXPECT_EQ(two_case.envelope.engine_speeds_rad_s, two.engine_speeds_rad_s);
   EXPECT_EQ(two_case.envelope.oil_temperatures_k, set.gear(2).envelope.oil_temperatures_k) << "the case's temperatures kept";
   EXPECT_EQ(two_case.envelope.friction, set.gear(2).envelope.friction) << "and its friction corners";
+  // Into 2 while 3 drives, decelerating: the even shaft holds 4 (preselected on the way up), so
+  // the sleeve crosses from 4 and the downshifts start at 4's engaged position (M47); the
+  // upshift into 2 starts at neutral.
+  EXPECT_EQ(two.up_crossings, 0);
+  EXPECT_EQ(two.down_crossings, 1);
+  EXPECT_EQ(two.crossing_from, 4);
+  EXPECT_EQ(two_case.envelope.upshift_start, model::ShiftStart{});
+  EXPECT_EQ(two_case.envelope.downshift_start.from_gear, 4);
+  EXPECT_DOUBLE_EQ(two_case.envelope.downshift_start.travel_m, -constraints::sleeve_travel_m(set.gear(4)));
+  for (const design::EnvelopePoint& p : design::envelope_points(two_case)) {
+    EXPECT_EQ(p.start, p.upshift ? model::ShiftStart{} : two_case.envelope.downshift_start) << p.label();
+    EXPECT_EQ(design::case_at(two_case, p).sleeve.start_travel_m, p.start.travel_m);
+    if (!p.upshift) {
+      EXPECT_NE(p.label().find("across from gear 4"), std::string::npos) << p.label();
+    }
+  }
   // Each speed is the mean of its engagements' (M42), to 10 rpm.
   for (double w : two.engine_speeds_rad_s) EXPECT_NEAR(std::fmod(w * model::kRpmPerRadS + 1e-6, 10.0), 0.0, 1e-5);
   const commands::SideShifts four = commands::side_shifts(t, 4, duty);
   EXPECT_EQ(four.up, 1);
   EXPECT_EQ(four.down, 0);
-  EXPECT_EQ(commands::with_cycle_envelope(set.gear(4), four).envelope.shifts, model::ShiftSelection::Up);
-  EXPECT_EQ(commands::with_cycle_envelope(set.gear(1), one).envelope, set.gear(1).envelope) << "a side the cycle never simulates keeps its envelope";
+  EXPECT_EQ(commands::with_cycle_envelope(set.gear(4), four, set).envelope.shifts, model::ShiftSelection::Up);
+  EXPECT_EQ(commands::with_cycle_envelope(set.gear(1), one, set).envelope, set.gear(1).envelope) << "a side the cycle never simulates keeps its envelope";
   std::filesystem::remove_all(dir);
 }
 
@@ -115,6 +133,19 @@ TEST(TransmissionCheck, TheVerdictIsTheSidesAndTheMeanIsWeightedByTheCycle) {
   ASSERT_GE(r.worst_side, 0);
   for (const commands::TransmissionSide& s : r.sides)
     for (const design::PointResult& p : s.evaluation.points) EXPECT_LE(p.slowest_s, r.worst_time_s);
+  // The cycle's crossings (duty's) are the sides', and a crossing direction is slower than the
+  // same shifts started at neutral (M47): the other side's travel comes first.
+  int crossings = 0;
+  for (const commands::EngagementLoad& l : r.duty.loads) crossings += l.from_other_side;
+  EXPECT_EQ(r.counts().crossing, crossings);
+  EXPECT_GT(crossings, 0);
+  const commands::TransmissionSide& three = r.sides[2];
+  ASSERT_EQ(three.gear, 3);
+  ASSERT_EQ(three.scoped.envelope.upshift_start.from_gear, 1) << "into 3 while 2 drives: the odd shaft holds 1";
+  model::Case from_neutral = three.scoped;
+  from_neutral.envelope.upshift_start = {};
+  const design::DesignEvaluation neutral = design::DesignEvaluator(from_neutral, design::Objective::Mean).evaluate(from_neutral);
+  EXPECT_GT(three.mean_time_s(), neutral.objective_s);
 }
 
 // A case without an envelope has no temperatures, limits or corners to judge a cycle by: refused.

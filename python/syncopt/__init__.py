@@ -1345,7 +1345,8 @@ def check_transmission(case: Case, cycle: PathLike, accelerating_m_s2: float = 0
     Result
         ``feasible``, ``acceptance`` (the rule in words), ``mean_time_ms`` (the cycle-weighted
         mean, (M45)), ``worst`` (``gear``, ``point``, ``time_ms``), ``oil_temps_c``, per side
-        (``sides``) its verdict, weight, cycle shifts and ``cells`` per temperature, and each
+        (``sides``) its verdict, weight, cycle shifts (``crossings``: those from the sleeve's
+        other gear, and which directions start there, (M47)) and ``cells`` per temperature, and each
         synchroniser's verdict (``synchronisers``); ``duty``: :func:`duty`'s result.
 
     Raises
