@@ -248,6 +248,9 @@ bool is_shared_key(std::string_view path) {
   return std::find(keys.begin(), keys.end(), path) != keys.end();
 }
 
+// The vehicle's keys: one per transmission, set at the top level only.
+bool is_vehicle_key(std::string_view path) { return path.rfind("vehicle.", 0) == 0; }
+
 std::string shared_keys_text() {
   std::string out;
   for (std::string_view k : synchroniser_shared_keys()) out += (out.empty() ? "" : ", ") + std::string(k);
@@ -624,6 +627,21 @@ void check_synchronisers(const std::vector<SynchroniserTable>& syncs, const std:
   }
 }
 
+// The vehicle's keys (its tyre, its life) are one per transmission: the drive cycle reads them
+// once, so a gear's own value (its table or --set gears.N.) would be ignored. Refused instead.
+void refuse_vehicle_per_gear(const std::map<int, Flat>& gear_tables, const OverrideStore& overrides, std::vector<Diagnostic>& diags) {
+  if (gear_tables.empty()) return; // a single-gear file: its gear's values are the top level's
+  auto refuse = [&](const Flat& flat) {
+    for (const auto& [path, leaf] : flat)
+      if (is_vehicle_key(path))
+        diags.push_back({leaf.location, leaf.display_path,
+                         "is the vehicle's, one for the whole transmission (a drive cycle reads it once): set it at the top level "
+                         "([vehicle]) or with --set " + path});
+  };
+  for (const auto& [n, flat] : gear_tables) refuse(flat);
+  for (const auto& [n, flat] : overrides.per_gear) refuse(flat);
+}
+
 // Both sides of a sleeve on one input shaft: otherwise one gear could not be preselected while
 // the other drives.
 void check_halves(const std::vector<SynchroniserTable>& syncs, const CaseSet& set, std::vector<Diagnostic>& diags) {
@@ -723,6 +741,7 @@ CaseSet resolve(const CaseSource::Document& doc, const std::vector<std::string>&
     diags.push_back({syncs.front().location, "synchronisers." + syncs.front().sides.name,
                      "a synchroniser's sides are gears: the file needs its [gears.N] tables"});
   check_synchronisers(syncs, gear_tables, overrides, diags);
+  refuse_vehicle_per_gear(gear_tables, overrides, diags);
   auto synchroniser_of = [&](int gear) -> const SynchroniserTable* {
     for (const SynchroniserTable& s : syncs)
       if (std::count(s.sides.gears.begin(), s.sides.gears.end(), gear)) return &s;
@@ -828,11 +847,13 @@ bool KeyAddress::shared(std::string_view key) const {
 
 std::string KeyAddress::prefix(std::string_view key) const {
   if (shared(key)) return "synchronisers." + synchroniser + ".";
+  if (is_vehicle_key(key)) return "";
   return several_gears ? "gears." + std::to_string(gear) + "." : "";
 }
 
 std::string KeyAddress::table(std::string_view key) const {
   if (shared(key)) return "[synchronisers." + synchroniser + "]";
+  if (is_vehicle_key(key)) return "";
   return several_gears ? "[gears." + std::to_string(gear) + "]" : "";
 }
 

@@ -272,5 +272,24 @@ TEST(Synchronisers, OneSupplyPressureFeedsEachHalf) {
   EXPECT_NO_THROW(cases::load_case_file(bundled_case("paper_4th_gear.toml"), {"gears.4.actuator.supply_pressure_bar=25"}));
 }
 
+TEST(Synchronisers, TheVehicleIsSetOncePerTransmission) {
+  // A gear's own tyre or life would be ignored (the cycle reads them once): refused where given.
+  const std::string by_set = refusal([] { cases::load_case_file(bundled_case("dct6.toml"), {"gears.3.vehicle.life_km=100000"}); });
+  EXPECT_NE(by_set.find("--set #1"), std::string::npos) << by_set;
+  EXPECT_NE(by_set.find("is the vehicle's, one for the whole transmission"), std::string::npos) << by_set;
+  EXPECT_NE(by_set.find("--set vehicle.life_km"), std::string::npos) << by_set;
+  const std::string in_table = refusal([] {
+    const std::string text = "[case]\nbase = \"dct6.toml\"\n[gears.2]\noperating.previous_gear = 3\n"
+                             "[gears.4]\noperating.previous_gear = 5\nvehicle.tyre_rolling_radius_mm = 300.0\n";
+    cases::load_case_text(text, (bundled_case("dct6.toml").parent_path() / "vehicle.toml").string());
+  });
+  EXPECT_NE(in_table.find("vehicle.toml:7:"), std::string::npos) << in_table;
+  EXPECT_NE(in_table.find("gears.4.vehicle.tyre_rolling_radius_mm"), std::string::npos) << in_table;
+  // The top level and --set vehicle. are the transmission's; a screen of the key sets it there.
+  EXPECT_DOUBLE_EQ(*cases::load_case_file(bundled_case("dct6.toml"), {"vehicle.life_km=100000"}).gear(5).vehicle.life_distance_m, 1e8);
+  EXPECT_EQ(cases::load_case_file(bundled_case("dct6.toml")).override_prefixes(4, "vehicle.life_km"), (std::vector<std::string>{""}));
+  EXPECT_NO_THROW(cases::load_case_file(bundled_case("paper_4th_gear.toml"), {"gears.4.vehicle.life_km=1000"})); // one gear: the top level
+}
+
 } // namespace
 } // namespace syncopt::test
