@@ -11,7 +11,8 @@
 namespace syncopt::optim {
 
 Recorder::Recorder(Problem& p, const SolverOptions& o)
-    : problem_(p), options_(o), vars_(p.variables()), names_(p.constraint_names()) {}
+    : problem_(p), options_(o), vars_(p.variables()), names_(p.constraint_names()),
+      cache_capacity_(std::max(kCacheSize, vars_.size() + 2)) {}
 
 std::vector<double> Recorder::unscale(const double* u) const {
   std::vector<double> x(vars_.size());
@@ -60,7 +61,7 @@ PointValues Recorder::remember(const double* u, PointValues v) {
   if (record_.back().feasible && !(v.objective >= best_feasible_)) best_feasible_ = v.objective;
   if (options_.recorded) options_.recorded(record_.back());
   if (options_.progress) options_.progress(static_cast<int>(record_.size()), best_feasible_);
-  if (cache_.size() == kCacheSize) cache_.erase(cache_.begin());
+  if (cache_.size() >= cache_capacity_) cache_.erase(cache_.begin());
   cache_.push_back({std::vector<double>(u, u + n()), std::move(v)});
   return cache_.back().values;
 }

@@ -64,6 +64,9 @@ class Recorder {
   };
   std::vector<Cached> cache_; ///< most recent last
   static constexpr std::size_t kCacheSize = 16;
+  // At least a finite-difference stencil and its centre: each constraint without a closed-form
+  // gradient differences the same n + 1 points, which must still be held for the next one.
+  std::size_t cache_capacity_ = kCacheSize;
   int start_ = 0;
   std::size_t start_first_ = 0;
   double objective_scale_ = 1;

@@ -10,6 +10,7 @@
 #include "syncopt/common/input_error.hpp"
 #include "syncopt/optim/evaluation_log.hpp"
 #include "syncopt/optim/backend.hpp"
+#include "syncopt/optim/recorder.hpp"
 #include "syncopt/optim/solve.hpp"
 
 namespace syncopt::optim {
@@ -195,6 +196,38 @@ TEST(Optim, ChoiceNamesRoundTrip) {
   }
   EXPECT_FALSE(parse_backend("NLopt").has_value());
   EXPECT_EQ(name_of(SolveStatus::IterationLimit), "iteration_limit");
+}
+
+// Linear constraints c_k = x_k without closed-form gradients, over many variables: the joint
+// transmission problem's shape (22 variables). Counts what it is asked to evaluate.
+class ManyVariables : public Problem {
+ public:
+  static constexpr int kVariables = 22, kConstraints = 40;
+  std::vector<Variable> variables() const override { return std::vector<Variable>(kVariables, Variable{"x", "", 0.0, 1.0, 0.5}); }
+  std::vector<std::string> constraint_names() const override { return std::vector<std::string>(kConstraints, "c"); }
+  PointValues evaluate(const std::vector<double>& x) override {
+    ++evaluations;
+    PointValues v;
+    for (int k = 0; k < kConstraints; ++k) v.constraints.push_back((k + 1) * x[static_cast<std::size_t>(k % kVariables)]);
+    return v;
+  }
+  int evaluations = 0;
+};
+
+// Every constraint without a gradient is differenced over the same n + 1 points: the point cache
+// holds them all, so a Jacobian costs n + 1 evaluations, not one stencil per constraint (with a
+// cache of 16, Ipopt's first Jacobian of 22 variables used up a transmission's budget).
+TEST(Optim, AJacobianOfManyVariablesEvaluatesEachPointOnce) {
+  ManyVariables p;
+  SolverOptions o;
+  Recorder r(p, o);
+  std::vector<double> u(ManyVariables::kVariables, 0.5), grad(ManyVariables::kVariables);
+  for (int k = 0; k < ManyVariables::kConstraints; ++k) {
+    r.constraint_gradient(k, u.data(), grad.data());
+    for (int i = 0; i < ManyVariables::kVariables; ++i)
+      EXPECT_NEAR(grad[static_cast<std::size_t>(i)], i == k % ManyVariables::kVariables ? k + 1.0 : 0.0, 1e-6) << k << " " << i;
+  }
+  EXPECT_EQ(p.evaluations, ManyVariables::kVariables + 1);
 }
 
 } // namespace
