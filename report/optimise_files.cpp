@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "syncopt/cases/case_writer.hpp"
+#include "syncopt/cases/input_guard.hpp"
 #include "syncopt/common/input_error.hpp"
 #include "syncopt/common/text.hpp"
 #include "syncopt/model/design_variables.hpp"
@@ -114,12 +115,12 @@ std::string resume_fingerprint(const cases::CaseSet& set, const std::string& gea
 }
 
 std::string transmission_resume_fingerprint(const cases::CaseSet& set, const commands::TransmissionOptimiseOptions& o) {
-  std::ifstream in(o.duty.cycle, std::ios::binary);
-  std::ostringstream cycle;
-  cycle << in.rdbuf();
+  // Read as duty reads the trace (a regular file, bounded): a FIFO or a device named as the
+  // cycle is refused by duty, never read here without end.
+  const cases::FileText cycle = cases::read_case_text(o.duty.cycle);
   std::ostringstream os;
   os << "syncopt optimise --transmission resume 1\ncase_sha256 " << provenance_of(set).case_sha256 << "\ncycle_sha256 "
-     << sha256_hex(cycle.str()) << "\naccelerating_m_s2 " << common::readable_number(o.duty.rule.accelerating_m_s2)
+     << sha256_hex(cycle.problem.empty() ? cycle.text : cycle.problem) << "\naccelerating_m_s2 " << common::readable_number(o.duty.rule.accelerating_m_s2)
      << "\ndecelerating_m_s2 " << common::readable_number(o.duty.rule.decelerating_m_s2) << "\nsolver";
   for (optim::Backend b : o.backends) os << " " << optim::name_of(b);
   os << "\nobjective " << common::name_of(o.objective) << "\nalignments " << o.alignments << "\nmax_evaluations " << o.max_evaluations << "\n";

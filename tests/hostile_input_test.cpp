@@ -365,6 +365,23 @@ TEST(HostileFiles, OneCausePerBrokenFile) {
   fs::remove_all(dir);
 }
 
+// optimise --transmission fingerprints its cycle for --resume before the run: a FIFO as the cycle
+// is refused as duty refuses it, not read without end; --resume without records is refused.
+TEST(HostileFiles, TransmissionOptimiseRefusesAFifoCycleAndAResumeWithoutRecords) {
+  const fs::path dir = scratch_dir("transmission_fifo");
+  ASSERT_EQ(::mkfifo((dir / "cycle.csv").c_str(), 0600), 0);
+  const CliResult fifo = run_cli(kDct6 + "optimise --transmission --objective design --cycle '" + (dir / "cycle.csv").string() + "'", dir);
+  EXPECT_EQ(fifo.exit_code, 2) << fifo.err;
+  EXPECT_NE(fifo.err.find("is not a regular file"), std::string::npos) << fifo.err;
+  fs::create_directories(dir / "empty");
+  const CliResult resume = run_cli(kDct6 + "optimise --transmission --objective design --cycle '" + std::string(SYNCOPT_CASES_DIR) +
+                                       "/cycles/example_cycle.csv' --out '" + (dir / "empty").string() + "' --resume",
+                                   dir);
+  EXPECT_EQ(resume.exit_code, 2) << resume.err;
+  EXPECT_NE(resume.err.find("holds no interrupted optimise"), std::string::npos) << resume.err;
+  fs::remove_all(dir);
+}
+
 // 2.5: output directories that cannot take a result, refused before any work; a result set is
 // replaced whole, never mixed with an earlier one.
 TEST(HostileOutput, UnwritableOutIsRefusedBeforeWork) {
