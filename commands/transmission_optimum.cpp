@@ -93,10 +93,9 @@ TransmissionOptimum optimise_transmission(const cases::CaseSet& set, const Trans
       if (const auto it = options.replay->find(key); it != options.replay->end()) so.replay = &it->second;
     return so;
   };
-  // Ctrl-C: with keep_finished the solve is listed as unfinished and the rest go on to be cancelled too.
+  // Ctrl-C with keep_finished: the solve is listed as unfinished, and the rest are cancelled too.
   std::mutex unfinished_lock;
-  auto stopped = [&](const std::string& what) {
-    if (!options.keep_finished) throw;
+  auto unfinished = [&](const std::string& what) {
     std::lock_guard<std::mutex> hold(unfinished_lock);
     out.unfinished.push_back(what);
   };
@@ -109,10 +108,11 @@ TransmissionOptimum optimise_transmission(const cases::CaseSet& set, const Trans
       out.sides[k].alone = design::optimise_gear(specs[k].scoped, b, solver_options(b, out.sides[k].gear), {specs[k].cone_count},
                                                  options.objective, options.alignments);
     } catch (const parallel::Cancelled&) {
+      if (!options.keep_finished) throw;
       out.sides[k].alone.gear = out.sides[k].gear;
       out.sides[k].alone.backend = b;
       out.sides[k].alone.finished = false;
-      stopped("gear " + std::to_string(out.sides[k].gear) + " alone");
+      unfinished("gear " + std::to_string(out.sides[k].gear) + " alone");
       return;
     }
     if (run.progress) {
@@ -146,7 +146,8 @@ TransmissionOptimum optimise_transmission(const cases::CaseSet& set, const Trans
       if (run.cancel) run.cancel->throw_if_cancelled();
       solve.result = optim::solve(problem, so);
     } catch (const parallel::Cancelled&) {
-      stopped(std::string(optim::name_of(b)) + " joint");
+      if (!options.keep_finished) throw;
+      unfinished(std::string(optim::name_of(b)) + " joint");
       continue;
     }
     solve.objective_s = solve.result.values.objective;

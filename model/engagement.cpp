@@ -26,9 +26,9 @@ namespace {
 
 // State layout.
 enum : int { P1, P2, X, V, DW, PSI, PHI, PHID, WFRIC, IMPULSE, WDRAG, kStates };
-// A sleeve slower than the Coulomb loss's smooth-sign scale (synchroniser_laws.cpp) no longer
-// feels the full loss: below it, with a force less than what holds it, it is at rest (M47).
-constexpr double kRestSpeedMs = 1e-4;
+// A sleeve slower than the Coulomb loss's smooth-sign scale no longer feels the full loss: below
+// it, with a force less than what holds it, it is at rest (M47).
+constexpr double kRestSpeedMs = laws::kLossSpeedScaleMs;
 constexpr double kUnused = 1.0;               // value of a witness that does not apply now
 constexpr double kSpeedScaleMs = 1e-4;        // smooth sign of the sleeve speed (chamfer friction)
 // Below this sleeve speed on a chamfer the smoothed friction no longer holds its full value, and

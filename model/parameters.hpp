@@ -292,9 +292,6 @@ struct DesignRequirements {
   bool operator==(const DesignRequirements&) const = default;
 };
 
-/// The operating points a robust design must serve (design/envelope): a grid of the shifts into
-/// the gear, engine speeds, oil temperatures and friction corners, each axis weighted (a duty
-/// cycle); a point's weight is the product of its axes' weights. Empty speeds: no envelope.
 /// Where one direction's shifts into a gear start its sleeve (docs/model.md (M47)): at neutral,
 /// or across from the sleeve's other gear, engaged x_0 before neutral. Not a case key: the
 /// transmission check sets it from the cycle.
@@ -304,6 +301,9 @@ struct ShiftStart {
   bool operator==(const ShiftStart&) const = default;
 };
 
+/// The operating points a robust design must serve (design/envelope): a grid of the shifts into
+/// the gear, engine speeds, oil temperatures and friction corners, each axis weighted (a duty
+/// cycle); a point's weight is the product of its axes' weights. Empty speeds: no envelope.
 struct OperatingEnvelope {
   ShiftSelection shifts = ShiftSelection::Both; ///< where the DCT has that shift
   double upshift_weight = 0.5;             ///< share of the shifts into the gear that are upshifts

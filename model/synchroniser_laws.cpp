@@ -7,7 +7,6 @@ namespace {
 constexpr double kPressureTransitionPa = 1e3;  // dP_t of the regularised square root
 constexpr double kCavitationPressurePa = -1e5; // P_cav, gauge
 constexpr double kCavitationScalePa = 1e4;     // softening width above the floor
-constexpr double kLossSpeedScaleMs = 1e-4;     // smooth sign of the Coulomb loss
 } // namespace
 
 // model.md (M6)

@@ -8,6 +8,9 @@
 
 namespace syncopt::model::laws {
 
+/// The sleeve speed over which the Coulomb loss's smooth sign rises to its full value (M11).
+inline constexpr double kLossSpeedScaleMs = 1e-4;
+
 /// Smooth sign x / sqrt(x^2 + eps^2): zero at rest, so every held state needs its own mode.
 inline double smooth_sign(double x, double eps) { return x / std::sqrt(x * x + eps * eps); }
 
