@@ -159,6 +159,14 @@ void bounds_in_order(const Case& c, Out& out) {
       out.push_back({std::string(v.max_key), "the upper bound is below the lower bound", {}, {std::string(v.min_key)}});
   if (b.radius_ratio_max < b.radius_ratio_min)
     out.push_back({"bounds.radius_ratio_max", "the upper bound is below the lower bound", {}, {"bounds.radius_ratio_min"}});
+  auto pair = [&](const std::optional<double>& low, const std::optional<double>& high, const char* low_key, const char* high_key) {
+    if (low.has_value() != high.has_value())
+      out.push_back({low ? high_key : low_key, std::string("missing: ") + low_key + " and " + high_key + " go together (both: optimise --transmission varies it)", {}, {low ? low_key : high_key}});
+    else if (low && !(*low < *high))
+      out.push_back({high_key, "the upper bound is not above the lower bound", {}, {low_key}});
+  };
+  pair(b.supply_pressure_min_pa, b.supply_pressure_max_pa, "bounds.supply_pressure_min_bar", "bounds.supply_pressure_max_bar");
+  pair(b.piston_diameter_min_m, b.piston_diameter_max_m, "bounds.piston_diameter_min_mm", "bounds.piston_diameter_max_mm");
 }
 
 void constant_drag_needs_slip(const Case& c, Out& out) {
@@ -194,7 +202,7 @@ const std::vector<Relation>& case_relations() {
       {"envelope.engine_speeds_rpm and envelope.oil_temps_c together", envelope_complete},
       {"the envelope's weights leave a point of positive weight (model/envelope_weights)", envelope_weighs_something},
       {"envelope.cold_below_c and envelope.cold_time_limit_ms together", cold_limit_pairs},
-      {"each design variable's bounds and bounds.radius_ratio in order (lower <= upper)", bounds_in_order},
+      {"each design variable's bounds, bounds.radius_ratio and the actuator's bounds in order (lower <= upper), the actuator's in pairs", bounds_in_order},
       {"drag.model = \"constant\" needs operating.initial_slip_rad_s", constant_drag_needs_slip},
       {"actuator.max_sleeve_force_n within 5 % of supply pressure x piston area", sleeve_force_matches_hydraulics},
   };

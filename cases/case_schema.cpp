@@ -285,6 +285,10 @@ std::vector<KeySpec> make_schema() {
   s.push_back(num("bounds.radius_ratio_min", "", 0.5, kClosed, 3, kClosed, 1, [](Case& c) -> double& { return c.bounds.radius_ratio_min; }, "lower bound of R_I / R_C (paper: 1.1)"));
   s.push_back(num("bounds.radius_ratio_max", "", 0.5, kClosed, 3, kClosed, 1, [](Case& c) -> double& { return c.bounds.radius_ratio_max; }, "upper bound of R_I / R_C (paper: 1.3)"));
   s.push_back(num("bounds.max_sleeve_travel_mm", "mm", 0, kOpen, 100, kClosed, kMm, [](Case& c) -> double& { return c.bounds.max_sleeve_travel_m; }, "sleeve travel the package allows"));
+  s.push_back(optional(num("bounds.supply_pressure_min_bar", "bar", 0, kOpen, 200, kClosed, 1e5, [](Case& c) -> std::optional<double>& { return c.bounds.supply_pressure_min_pa; }, "lower bound of a half's supply pressure in optimise --transmission; absent: fixed")));
+  s.push_back(optional(num("bounds.supply_pressure_max_bar", "bar", 0, kOpen, 200, kClosed, 1e5, [](Case& c) -> std::optional<double>& { return c.bounds.supply_pressure_max_pa; }, "upper bound of a half's supply pressure in optimise --transmission (the valve's)")));
+  s.push_back(optional(num("bounds.piston_diameter_min_mm", "mm", 0, kOpen, 200, kClosed, kMm, [](Case& c) -> std::optional<double>& { return c.bounds.piston_diameter_min_m; }, "lower bound of a synchroniser's piston diameter in optimise --transmission; absent: fixed")));
+  s.push_back(optional(num("bounds.piston_diameter_max_mm", "mm", 0, kOpen, 200, kClosed, kMm, [](Case& c) -> std::optional<double>& { return c.bounds.piston_diameter_max_m; }, "upper bound of a synchroniser's piston diameter in optimise --transmission (the package's)")));
 
   s.push_back(list("package.input_shaft_radius_mm", "mm", 0, kOpen, 200, kMm, [](Case& c) -> std::vector<double>& { return c.package.input_shaft_radius_m; }, "outer radius of each input shaft (IS1, IS2) across from its gears' synchronisers"));
   s.push_back(num("package.radial_clearance_mm", "mm", 0, kClosed, 20, kClosed, kMm, [](Case& c) -> double& { return c.package.radial_clearance_m; }, "radial clearance left between the sleeve and the input shaft"));

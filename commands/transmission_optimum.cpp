@@ -44,6 +44,34 @@ std::string transmission_solve_key(int gear, optim::Backend backend) {
                   : "joint_" + std::string(optim::name_of(backend));
 }
 
+namespace {
+
+// One side on its own: a transmission problem of that side alone, so its spline, and its supply
+// and piston where bounded, are its own (the shared parts free), re-checked as the joint answer is.
+design::GearOptimum solve_alone(const design::TransmissionSideSpec& spec, optim::Backend b, const optim::SolverOptions& so,
+                                const TransmissionOptimiseOptions& options) {
+  design::TransmissionSideSpec own = spec;
+  own.weight = 1;
+  own.sleeve.clear();
+  design::TransmissionProblem problem({own}, options.objective, options.alignments);
+  design::GearOptimum g;
+  g.gear = spec.scoped.gear.number;
+  g.backend = b;
+  g.objective = options.objective;
+  g.cone_count = spec.cone_count;
+  g.result = optim::solve(problem, so);
+  g.names = problem.constraint_names();
+  g.variables = problem.variables();
+  g.evaluations = g.result.evaluations;
+  g.wall_s = g.result.wall_s;
+  g.design = problem.side_design(0, g.result.x);
+  g.evaluation = problem.side(0).evaluator().evaluate(g.design);
+  g.recheck_feasible = problem.side(0).evaluator().recheck(g.evaluation).feasible;
+  return g;
+}
+
+} // namespace
+
 TransmissionOptimum optimise_transmission(const cases::CaseSet& set, const TransmissionOptimiseOptions& options, const RunControl& run) {
   if (const std::optional<OptionsError> p = options.problem()) throw *p;
   const model::Case& front = set.gears.front();
@@ -105,8 +133,7 @@ TransmissionOptimum optimise_transmission(const cases::CaseSet& set, const Trans
     const optim::Backend b = options.backends.front();
     try {
       if (run.cancel) run.cancel->throw_if_cancelled();
-      out.sides[k].alone = design::optimise_gear(specs[k].scoped, b, solver_options(b, out.sides[k].gear), {specs[k].cone_count},
-                                                 options.objective, options.alignments);
+      out.sides[k].alone = solve_alone(specs[k], b, solver_options(b, out.sides[k].gear), options);
     } catch (const parallel::Cancelled&) {
       if (!options.keep_finished) throw;
       out.sides[k].alone.gear = out.sides[k].gear;
@@ -134,6 +161,9 @@ TransmissionOptimum optimise_transmission(const cases::CaseSet& set, const Trans
     const std::vector<optim::Variable> vars = problem.variables();
     out.variable_names.clear();
     for (const optim::Variable& v : vars) out.variable_names.push_back(v.name);
+    out.actuator_variables = problem.actuator_variables();
+    out.actuator_start.clear();
+    for (int i : out.actuator_variables) out.actuator_start.push_back(vars[static_cast<std::size_t>(i)].start);
     // From the case's design, as optimise starts a gear (the sides' own optima pull a shared
     // spline apart: each sits at its package limit, and COBYLA's first steps then leave every package).
     optim::SolverOptions so = solver_options(b, 0);

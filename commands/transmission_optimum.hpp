@@ -58,7 +58,10 @@ struct TransmissionOptimumSide {
   int gear = 0;
   std::string synchroniser;
   double weight = 0;
-  design::GearOptimum alone;                    ///< with its shared parts free (the first back end); alone.finished false: interrupted
+  /// With its shared parts free (the first back end): the side's own transmission problem, so a
+  /// bounded supply and piston are its own too; alone.finished false: interrupted. Its rounded
+  /// and baseline fields are not filled (the lower bound needs the optimum alone).
+  design::GearOptimum alone;
 };
 
 struct TransmissionOptimum {
@@ -66,6 +69,10 @@ struct TransmissionOptimum {
   design::Objective objective = design::Objective::Mean;
   std::vector<TransmissionOptimumSide> sides;
   std::vector<std::string> variable_names;      ///< of the joint problem
+  /// The joint problem's actuator variables (M48), indices into variable_names and each solve's
+  /// result.x, and their start (the case's values); empty where the case bounds no actuator.
+  std::vector<int> actuator_variables;
+  std::vector<double> actuator_start;
   std::vector<TransmissionSolve> solves;        ///< one per back end that finished
   std::vector<std::string> unfinished;          ///< the solves Ctrl-C stopped (keep_finished): "gear 3 alone", "ipopt joint"
   std::optional<double> lower_bound_s;          ///< sum of weight x alone, where every side alone finished feasible

@@ -62,24 +62,41 @@ optim::PointValues SynchroniserProblem::values_of(const DesignEvaluation& e, con
 }
 
 bool SynchroniserProblem::constraint_gradient(int i, const std::vector<double>& x, std::vector<double>& grad) {
-  // The registry's conditions come first, in its order; only closed-form ones have gradients.
+  if (!closed_form_gradient(i, design(x), grad)) return false;
+  grad.resize(x.size(), 0.0); // the epigraph variable enters no closed-form condition
+  return true;
+}
+
+namespace {
+// The registry's spec of optimiser condition i, if it is one of the registry's.
+const constraints::ConstraintSpec* spec_of(int i) {
   int index = 0;
   for (const constraints::ConstraintSpec& s : constraints::registry()) {
     const int count = s.terms ? static_cast<int>(s.term_names.size()) : 1;
-    if (i < index + count) {
-      if (s.simulated()) return false;
-      const std::vector<constraints::ShiftEvidence> no_shifts;
-      const model::Case d = design(x);
-      const auto conditions = constraints::optimiser_conditions({d, evaluator_.drag_map(), no_shifts});
-      const auto& g = conditions.at(static_cast<std::size_t>(i)).gradient;
-      if (!g) return false;
-      grad.assign(x.size(), 0.0);
-      for (const model::DesignVariableInfo& v : model::design_variables()) grad[model::index_of(v.id)] = (*g)[v.id] * v.si_per_unit;
-      return true;
-    }
+    if (i < index + count) return &s;
     index += count;
   }
-  return false; // engagement and epigraph conditions need the simulations
+  return nullptr; // engagement and epigraph conditions need the simulations
+}
+} // namespace
+
+bool SynchroniserProblem::closed_form_gradient(int i, const model::Case& d, std::vector<double>& grad) const {
+  const constraints::ConstraintSpec* s = spec_of(i);
+  if (!s || s->simulated()) return false;
+  const std::vector<constraints::ShiftEvidence> no_shifts;
+  const auto conditions = constraints::optimiser_conditions({d, evaluator_.drag_map(), no_shifts});
+  const auto& g = conditions.at(static_cast<std::size_t>(i)).gradient;
+  if (!g) return false;
+  grad.assign(kGeometryVariables, 0.0);
+  for (const model::DesignVariableInfo& v : model::design_variables()) grad[model::index_of(v.id)] = (*g)[v.id] * v.si_per_unit;
+  return true;
+}
+
+std::optional<double> SynchroniserProblem::closed_form_margin(int i, const model::Case& d) const {
+  const constraints::ConstraintSpec* s = spec_of(i);
+  if (!s || s->simulated()) return std::nullopt;
+  const std::vector<constraints::ShiftEvidence> no_shifts;
+  return constraints::optimiser_conditions({d, evaluator_.drag_map(), no_shifts}).at(static_cast<std::size_t>(i)).margin;
 }
 
 } // namespace syncopt::design

@@ -7,6 +7,7 @@
 // operating point, for an envelope one thermal condition per point, and for the worst case
 // t >= each point's time.
 
+#include <optional>
 #include <vector>
 
 #include "syncopt/design/evaluation.hpp"
@@ -30,6 +31,12 @@ class SynchroniserProblem final : public optim::Problem {
   optim::PointValues values_of(const DesignEvaluation& e, const std::vector<double>& x) const;
   model::Case design(const std::vector<double>& x) const; ///< the geometry of x (the epigraph variable ignored)
   std::vector<double> start() const;                      ///< the case's design, inside the bounds
+  /// The gradient of closed-form condition i (the registry's first conditions) of the design
+  /// `d` over the geometry variables (kGeometryVariables, the table's units); false where the
+  /// condition has none (a simulated one, or an engagement condition).
+  bool closed_form_gradient(int i, const model::Case& d, std::vector<double>& grad) const;
+  /// Condition i's margin of `d` without simulating; nullopt where it needs the simulations.
+  std::optional<double> closed_form_margin(int i, const model::Case& d) const;
   const DesignEvaluator& evaluator() const { return evaluator_; }
   const DesignEvaluation& start_evaluation() const { return start_; }
 

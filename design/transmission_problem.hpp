@@ -2,7 +2,8 @@
 // The transmission's design problem (docs/model.md section 17): every synchroniser side at once,
 // as an optim::Problem over the sides' SynchroniserProblems. Each side keeps its own cone angle,
 // cone diameter and chamfer angle; a synchroniser's spline pitch diameter is one variable for all
-// its sides. Objective: the sides' objectives weighted by the cycle (M46); constraints: every
+// its sides, and where the case bounds them (M48) its piston diameter is one too and each half's
+// supply pressure one for the half's sides. Objective: the sides' objectives weighted by the cycle (M46); constraints: every
 // side's, named by its gear. A side's values depend only on its own variables, so evaluate()
 // evaluates only the sides whose variables changed (a finite difference in one side's variable
 // costs that side alone): the engagements per joint evaluation are a sum over the sides.
@@ -39,7 +40,10 @@ class TransmissionProblem final : public optim::Problem {
   std::size_t side_count() const { return sides_.size(); }
   /// Side k's four geometry values in x (its own, and its sleeve's pitch diameter).
   std::vector<double> side_x(std::size_t k, const std::vector<double>& x) const;
-  model::Case side_design(std::size_t k, const std::vector<double>& x) const { return sides_[k]->design(side_x(k, x)); }
+  /// Side k's design at x: its geometry, and its half's supply and its piston where they vary.
+  model::Case side_design(std::size_t k, const std::vector<double>& x) const;
+  /// The joint indices of the actuator's variables (supplies, pistons; empty where none varies).
+  std::vector<int> actuator_variables() const;
   const SynchroniserProblem& side(std::size_t k) const { return *sides_[k]; }
   double weight(std::size_t k) const { return weights_[k]; }
   /// The joint index of side k's variable v.
@@ -56,6 +60,9 @@ class TransmissionProblem final : public optim::Problem {
   std::vector<std::unique_ptr<SynchroniserProblem>> sides_;
   std::vector<double> weights_;
   std::vector<std::array<int, model::kDesignVariableCount>> index_;
+  /// Per side: the joint index of its half's supply pressure [bar] and its piston diameter [mm]; -1: fixed.
+  std::vector<std::array<int, 2>> actuator_index_;
+  std::vector<double> side_key(std::size_t k, const std::vector<double>& x) const; ///< its cache's key
   std::vector<optim::Variable> variables_;
   std::vector<std::string> names_;
   std::vector<std::pair<std::size_t, int>> constraint_of_; ///< joint constraint -> (side, its constraint)

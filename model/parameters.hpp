@@ -330,6 +330,12 @@ struct DesignBounds {
   double max(DesignVariable v) const { return max_si[index_of(v)]; }
   double radius_ratio_min = 0, radius_ratio_max = 0; ///< R_I / R_C
   double max_sleeve_travel_m = 0;                    ///< package
+  /// The actuator's range where optimise --transmission varies it (docs/model.md (M48)): one
+  /// supply pressure per half, one piston per synchroniser. Absent (each pair or neither): the
+  /// case's value, fixed. A gear's own optimise keeps them fixed (a half's or a sleeve's part).
+  std::optional<double> supply_pressure_min_pa, supply_pressure_max_pa;
+  std::optional<double> piston_diameter_min_m, piston_diameter_max_m;
+  bool operator==(const DesignBounds&) const = default;
 };
 
 /// The room a gear's synchroniser has in the gearbox (model.md section 14): radially between the

@@ -162,6 +162,8 @@ nlohmann::json design_values(const model::Case& c) {
   nlohmann::json j;
   for (const model::DesignVariableInfo& v : model::design_variables()) j[std::string(v.name)] = model::value_si(c, v.id) / v.si_per_unit;
   j["cone_count"] = c.cone.count;
+  j["supply_pressure_bar"] = c.actuator.supply_pressure_pa * 1e-5;
+  j["piston_diameter_mm"] = c.actuator.piston_diameter_m * 1e3;
   return j;
 }
 
@@ -184,6 +186,14 @@ nlohmann::json transmission_optimum_json(const commands::TransmissionOptimum& r)
   j["objective"] = std::string(design::name_of(r.objective));
   j["objective_meaning"] = "(M46): each side's objective weighted by its share of the cycle's simulated engagements";
   j["variables"] = r.variable_names;
+  nlohmann::json actuator = nlohmann::json::array(); // (M48): the supplies and pistons the joint problem varies
+  for (std::size_t a = 0; a < r.actuator_variables.size(); ++a) {
+    const std::size_t i = static_cast<std::size_t>(r.actuator_variables[a]);
+    nlohmann::json one = {{"name", r.variable_names.at(i)}, {"case", r.actuator_start.at(a)}};
+    for (const commands::TransmissionSolve& solve : r.solves) one[std::string(optim::name_of(solve.backend))] = solve.result.x.at(i);
+    actuator.push_back(one);
+  }
+  j["actuator_variables"] = actuator;
   j["lower_bound_ms"] = r.lower_bound_s ? nlohmann::json(*r.lower_bound_s * 1e3) : nlohmann::json(nullptr);
   j["cost_ms"] = r.cost_s() ? nlohmann::json(*r.cost_s() * 1e3) : nlohmann::json(nullptr);
   j["cost_fraction"] = r.cost_fraction() ? nlohmann::json(*r.cost_fraction()) : nlohmann::json(nullptr);
@@ -232,7 +242,8 @@ std::string transmission_optimum_text(const commands::TransmissionOptimum& r) {
   os << "optimise --transmission, case " << common::one_line(r.source) << ": objective " << design::name_of(r.objective)
      << (r.objective == design::Objective::Mean ? " (each side over its cycle shifts" : " (each side's design shift")
      << ", weighted by the cycle's engagements into it, docs/model.md (M46))\n"
-     << r.variable_names.size() << " variables: each side's cone angle, cone diameter and chamfer angle, each synchroniser's spline pitch diameter\n\n";
+     << r.variable_names.size() << " variables: each side's cone angle, cone diameter and chamfer angle, each synchroniser's spline pitch diameter"
+     << (r.actuator_variables.empty() ? "" : ", the bounded supplies and pistons (M48)") << "\n\n";
   os << "side            weight   alone [ms]";
   for (const commands::TransmissionSolve& s : r.solves) os << std::setw(13) << std::string(optim::name_of(s.backend)) + " [ms]";
   os << "   D_I alone [mm]";
@@ -252,6 +263,19 @@ std::string transmission_optimum_text(const commands::TransmissionOptimum& r) {
     os << "\n";
   }
   os << "('!': infeasible on its re-check)\n\n";
+  if (!r.actuator_variables.empty()) {
+    os << std::left << std::setw(34) << "actuator (M48)" << std::right << std::setw(8) << "case";
+    for (const commands::TransmissionSolve& solve : r.solves) os << std::setw(8) << std::string(optim::name_of(solve.backend));
+    os << "\n";
+    for (std::size_t a = 0; a < r.actuator_variables.size(); ++a) {
+      const std::size_t i = static_cast<std::size_t>(r.actuator_variables[a]);
+      os << std::left << std::setw(34) << common::one_line(r.variable_names.at(i)) << std::right << std::fixed << std::setprecision(2) << std::setw(8)
+         << r.actuator_start.at(a);
+      for (const commands::TransmissionSolve& solve : r.solves) os << std::setw(8) << solve.result.x.at(i);
+      os << "\n";
+    }
+    os << "\n";
+  }
   const bool all_alone = std::all_of(r.sides.begin(), r.sides.end(), [](const commands::TransmissionOptimumSide& s) { return s.alone.finished; });
   if (r.lower_bound_s) os << "lower bound (each side alone, its shared parts free): " << ms(*r.lower_bound_s) << " ms\n";
   else os << "lower bound: none (" << (all_alone ? "a side alone is infeasible" : "a side alone did not finish") << ")\n";

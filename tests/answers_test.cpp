@@ -71,6 +71,36 @@ TEST(CaseRelations, ABrokenRelationIsBlamedOnTheKeyTheUserSet) {
   }
 }
 
+// The actuator's bounds (M48) come in pairs and in order: the relation table names the missing
+// one; the loader refuses crossed bounds by the key set; dct6 gives both pairs.
+TEST(CaseRelations, TheActuatorsBoundsComeInPairsAndInOrder) {
+  const cases::CaseSet set = cases::load_case_file(test::bundled_case("dct6.toml"));
+  ASSERT_EQ(set.gear(3).bounds.supply_pressure_max_pa, 30e5);
+  ASSERT_EQ(set.gear(3).bounds.piston_diameter_min_m, 12e-3);
+  EXPECT_TRUE(cases::violations_of(set.gear(3)).empty());
+  auto names = [](const model::Case& c, const std::string& key, const std::string& message) {
+    const std::vector<cases::Violation> v = cases::violations_of(c);
+    const bool found = std::any_of(v.begin(), v.end(), [&](const cases::Violation& x) { return x.key == key && x.message.find(message) != std::string::npos; });
+    EXPECT_TRUE(found) << key << ": " << message;
+  };
+  model::Case c = set.gear(3);
+  c.bounds.supply_pressure_max_pa.reset();
+  names(c, "bounds.supply_pressure_max_bar", "missing: bounds.supply_pressure_min_bar and bounds.supply_pressure_max_bar go together");
+  c = set.gear(3);
+  c.bounds.piston_diameter_min_m.reset();
+  names(c, "bounds.piston_diameter_min_mm", "missing: bounds.piston_diameter_min_mm and bounds.piston_diameter_max_mm go together");
+  auto refused = [](const std::vector<std::string>& sets, const std::string& expected) {
+    try {
+      cases::load_case_file(test::bundled_case("dct6.toml"), sets);
+      ADD_FAILURE() << sets.front() << " was accepted";
+    } catch (const cases::CaseError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  };
+  refused({"bounds.supply_pressure_max_bar=15"}, "bounds.supply_pressure_max_bar: the upper bound is not above the lower bound");
+  refused({"bounds.piston_diameter_min_mm=NaN"}, "bounds.piston_diameter_min_mm");
+}
+
 // check --compare: each side's margins are check's own for that file; the difference and the keys
 // that differ follow.
 TEST(CheckCompare, TwoVariantsSideBySideAgreeWithCheckOfEach) {

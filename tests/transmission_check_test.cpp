@@ -204,8 +204,9 @@ TEST(TransmissionCli, PrintsTheMatrixAndJsonAndRefusesBadInput) {
   std::filesystem::remove_all(dir);
 }
 
-// optimise --transmission from the command line: its JSON names 22 variables for dct6 (three per
-// side, one spline per synchroniser), a lower bound and both back ends' re-checked answers, and
+// optimise --transmission from the command line: its JSON names 28 variables for dct6 (three per
+// side, one spline per synchroniser, a supply per half and a piston per synchroniser, (M48)), the
+// actuator's with their case values, a lower bound and both back ends' re-checked answers, and
 // the structure never costs more side evaluations than a joint evaluation of every side would;
 // options the joint problem has no use for are refused (exit 2).
 TEST(TransmissionCli, OptimiseReportsTheJointProblemAndRefusesWhatItDoesNotTake) {
@@ -215,7 +216,16 @@ TEST(TransmissionCli, OptimiseReportsTheJointProblemAndRefusesWhatItDoesNotTake)
   const test::CliResult json = test::run_cli("optimise --transmission --json --objective design --max-evaluations 10 --alignments 1 " + dct6 + cycle, dir);
   ASSERT_EQ(json.exit_code, 0) << json.err;
   const nlohmann::json j = nlohmann::json::parse(json.out);
-  EXPECT_EQ(j["variables"].size(), 22u);
+  EXPECT_EQ(j["variables"].size(), 28u);
+  ASSERT_EQ(j["actuator_variables"].size(), 6u);
+  EXPECT_EQ(j["actuator_variables"][0]["name"], "input_shaft1.supply_pressure_bar");
+  EXPECT_EQ(j["actuator_variables"][0]["case"], 20.0);
+  for (const nlohmann::json& a : j["actuator_variables"]) {
+    const double nlopt = a["nlopt"].get<double>();
+    const bool supply = a["name"].get<std::string>().find("supply") != std::string::npos;
+    EXPECT_GE(nlopt, supply ? 15.0 : 12.0) << a.dump();
+    EXPECT_LE(nlopt, supply ? 30.0 : 20.0) << a.dump();
+  }
   EXPECT_EQ(j["sides"].size(), 6u);
   ASSERT_EQ(j["solves"].size(), 2u);
   for (const nlohmann::json& s : j["solves"]) {

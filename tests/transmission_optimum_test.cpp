@@ -3,6 +3,7 @@
 // sides' own optima, and a shared pitch diameter under one side's package costs the other.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -16,9 +17,14 @@
 namespace syncopt {
 namespace {
 
+// The geometry alone (the actuator fixed, its bounds dropped) unless a test bounds it again.
 design::TransmissionSideSpec side(const cases::CaseSet& set, int gear, double weight, std::string sleeve) {
   design::TransmissionSideSpec s;
   s.scoped = set.gear(gear);
+  s.scoped.bounds.supply_pressure_min_pa.reset();
+  s.scoped.bounds.supply_pressure_max_pa.reset();
+  s.scoped.bounds.piston_diameter_min_m.reset();
+  s.scoped.bounds.piston_diameter_max_m.reset();
   s.cone_count = s.scoped.cone.count;
   s.weight = weight;
   s.sleeve = std::move(sleeve);
@@ -60,6 +66,78 @@ TEST(TransmissionProblem, ItsVariablesFollowTheSleevesAndOnlyChangedSidesAreEval
         }
       EXPECT_LT(grad[static_cast<std::size_t>(p.index_of(1, model::DesignVariable::ChamferRadius))], 0) << "a larger spline leaves less room";
     }
+}
+
+// The actuator where the case bounds it (M48): one supply pressure per half, one piston per
+// synchroniser, each within the bounds of every side sharing it; a side's design carries them; a
+// half's supply moves that half's sides only; the cone pressure's gradient in them is (M41)'s
+// own: p_C goes with P_IN and with D_S^2, so d margin / d P_IN = (m - 1) / P_IN and
+// d margin / d D_S = 2 (m - 1) / D_S (margin m = 1 - p_C / p_C,max), to 1e-6.
+TEST(TransmissionProblem, BoundedSuppliesAndPistonsAreOneVariablePerHalfAndPerSynchroniser) {
+  const cases::CaseSet set = cases::load_case_file(test::bundled_case("dct6.toml"));
+  std::vector<design::TransmissionSideSpec> specs = {side(set, 2, 0.3, "S24"), side(set, 4, 0.3, "S24"), side(set, 3, 0.2, "S13"),
+                                                     side(set, 5, 0.2, "")};
+  for (design::TransmissionSideSpec& s : specs) {
+    s.scoped.bounds.supply_pressure_min_pa = 10e5;
+    s.scoped.bounds.supply_pressure_max_pa = 30e5;
+    s.scoped.bounds.piston_diameter_min_m = 12e-3;
+    s.scoped.bounds.piston_diameter_max_m = 20e-3;
+  }
+  specs[1].scoped.bounds.supply_pressure_max_pa = 25e5; // gear 4's valve: the half's variable takes the tighter bound
+  design::TransmissionProblem p(specs, design::Objective::Design, 2);
+  const std::vector<optim::Variable> vars = p.variables();
+  ASSERT_EQ(vars.size(), 4u + 3u + 4u + 4u + 2u + 3u) << "geometry 15; supplies IS1, IS2; pistons S24, S13, gear 5";
+  const std::vector<int> actuator = p.actuator_variables();
+  ASSERT_EQ(actuator.size(), 5u);
+  auto index = [&](const std::string& name) {
+    for (std::size_t i = 0; i < vars.size(); ++i)
+      if (vars[i].name == name) return static_cast<int>(i);
+    ADD_FAILURE() << name << " is not a variable";
+    return -1;
+  };
+  const int is2 = index("input_shaft2.supply_pressure_bar"), is1 = index("input_shaft1.supply_pressure_bar");
+  const int s24 = index("S24.piston_diameter_mm"), s13 = index("S13.piston_diameter_mm"), g5 = index("gear5.piston_diameter_mm");
+  ASSERT_GE(std::min({is1, is2, s24, s13, g5}), 0);
+  EXPECT_EQ(vars[static_cast<std::size_t>(is2)].upper, 25.0) << "within both of its sides' bounds";
+  EXPECT_EQ(vars[static_cast<std::size_t>(is1)].upper, 30.0);
+  EXPECT_EQ(vars[static_cast<std::size_t>(s24)].start, set.gear(2).actuator.piston_diameter_m * 1e3) << "starts at the case's value";
+
+  std::vector<double> x = p.start();
+  x[static_cast<std::size_t>(is2)] = 24.0;
+  x[static_cast<std::size_t>(s24)] = 17.0;
+  x[static_cast<std::size_t>(is1)] = 14.0;
+  for (std::size_t k : {0u, 1u}) {
+    EXPECT_DOUBLE_EQ(p.side_design(k, x).actuator.supply_pressure_pa, 24e5);
+    EXPECT_DOUBLE_EQ(p.side_design(k, x).actuator.piston_diameter_m, 17e-3);
+  }
+  EXPECT_DOUBLE_EQ(p.side_design(3, x).actuator.supply_pressure_pa, 14e5) << "gear 5 is on IS1";
+  EXPECT_DOUBLE_EQ(p.side_design(3, x).actuator.piston_diameter_m, set.gear(5).actuator.piston_diameter_m) << "its own piston, not S24's";
+
+  // One computation: the joint objective is each side's evaluator on the case with these values.
+  const optim::PointValues v = p.evaluate(x);
+  double objective = 0;
+  for (std::size_t k = 0; k < specs.size(); ++k) {
+    model::Case c = p.side(k).design(p.side_x(k, x));
+    c.actuator.supply_pressure_pa = k < 2 ? 24e5 : 14e5;
+    if (k < 2) c.actuator.piston_diameter_m = 17e-3;
+    objective += p.weight(k) * p.side(k).evaluator().evaluate(c).objective_s;
+  }
+  EXPECT_NEAR(v.objective, objective, 1e-12);
+  const long before = p.side_evaluations();
+  x[static_cast<std::size_t>(is2)] = 26.0;
+  p.evaluate(x);
+  EXPECT_EQ(p.side_evaluations(), before + 2) << "IS2's supply moved: gears 2 and 4 only";
+
+  const std::vector<std::string> names = p.constraint_names();
+  const auto at = std::find(names.begin(), names.end(), "gear2.cone_pressure");
+  ASSERT_NE(at, names.end());
+  const int i = static_cast<int>(at - names.begin());
+  std::vector<double> grad;
+  ASSERT_TRUE(p.constraint_gradient(i, x, grad));
+  const double m = p.evaluate(x).constraints.at(static_cast<std::size_t>(i));
+  EXPECT_NEAR(grad[static_cast<std::size_t>(is2)], (m - 1) / 26.0, 1e-6 * std::abs((m - 1) / 26.0)) << "(M41) in P_IN";
+  EXPECT_NEAR(grad[static_cast<std::size_t>(s24)], 2 * (m - 1) / 17.0, 1e-6 * std::abs(2 * (m - 1) / 17.0)) << "(M41) in D_S^2";
+  EXPECT_EQ(grad[static_cast<std::size_t>(is1)], 0.0) << "another half's supply";
 }
 
 // Independent sides (no variable shared): the joint optimum is the weighted sum of the sides'

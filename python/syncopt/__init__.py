@@ -1403,7 +1403,8 @@ def optimise_transmission(case: Case, cycle: PathLike, solver: str = "both", obj
     Returns
     -------
     Result
-        ``variables``, ``lower_bound_ms``, ``cost_ms``, ``cost_fraction``,
+        ``variables``, ``actuator_variables`` (the bounded supplies and pistons, (M48): name,
+        case value and each back end's), ``lower_bound_ms``, ``cost_ms``, ``cost_fraction``,
         ``agreement_fraction``, ``best``, per side (``sides``) its weight and its design and time
         alone and in each joint answer, and per back end (``solves``) its status, objective,
         feasibility, the side evaluations the structure ran against those it saved, and the
@@ -1422,8 +1423,8 @@ def optimise_transmission(case: Case, cycle: PathLike, solver: str = "both", obj
     >>> cycle = os.path.join(os.path.dirname(syncopt.default_case_path()), "cycles", "example_cycle.csv")
     >>> dct6 = syncopt.load_case(os.path.join(os.path.dirname(cycle), "..", "dct6.toml"))
     >>> r = syncopt.optimise_transmission(dct6, cycle, solver="ipopt", objective="design", max_evaluations=10, alignments=1)
-    >>> len(r.variables), [s["backend"] for s in r.solves]
-    (22, ['ipopt'])
+    >>> len(r.variables), [s["backend"] for s in r.solves], r.actuator_variables[0]["name"]
+    (28, ['ipopt'], 'input_shaft1.supply_pressure_bar')
     """
     core, path = _core_case(case), _path_text(cycle, "cycle")
 
