@@ -13,7 +13,6 @@ namespace syncopt::commands {
 std::optional<OptionsError> TransmissionOptimiseOptions::problem() const {
   if (const std::optional<OptionsError> p = duty.problem()) return p;
   if (backends.empty()) return OptionsError("backends", "give at least one back end (nlopt, ipopt)");
-  if (objective == design::Objective::Worst) return OptionsError("objective", "the transmission's objective is mean or design (worst is not offered)");
   if (!(max_evaluations >= design::kMinEvaluations && max_evaluations <= design::kMaxEvaluations))
     return OptionsError("max_evaluations", std::to_string(max_evaluations) + " is outside the accepted range [" + std::to_string(design::kMinEvaluations) +
                                                ", " + std::to_string(design::kMaxEvaluations) + "]");
@@ -75,9 +74,9 @@ design::GearOptimum solve_alone(const design::TransmissionSideSpec& spec, optim:
 TransmissionOptimum optimise_transmission(const cases::CaseSet& set, const TransmissionOptimiseOptions& options, const RunControl& run) {
   if (const std::optional<OptionsError> p = options.problem()) throw *p;
   const model::Case& front = set.gears.front();
-  if (options.objective == design::Objective::Mean && front.envelope.oil_temperatures_k.empty())
-    throw OptionsError("cycle", "the case " + set.source + " has no [envelope] oil_temps_c: the mean objective judges each side at the "
-                                "envelope's temperatures (docs/model.md section 16); or use the design objective");
+  if (options.objective != design::Objective::Design && front.envelope.oil_temperatures_k.empty())
+    throw OptionsError("cycle", "the case " + set.source + " has no [envelope] oil_temps_c: the " + std::string(design::name_of(options.objective)) +
+                                    " objective judges each side at the envelope's temperatures (docs/model.md section 16); or use the design objective");
   TransmissionOptimum out;
   out.source = set.source;
   out.objective = options.objective;
@@ -91,7 +90,7 @@ TransmissionOptimum optimise_transmission(const cases::CaseSet& set, const Trans
   for (const model::Case& c : set.gears) {
     const SideShifts shifts = side_shifts(c.transmission, c.gear.number, cycle);
     design::TransmissionSideSpec s;
-    s.scoped = options.objective == design::Objective::Mean ? with_cycle_envelope(c, shifts, set) : c;
+    s.scoped = options.objective != design::Objective::Design ? with_cycle_envelope(c, shifts, set) : c;
     s.cone_count = c.cone.count;
     s.weight = shifts.simulated();
     if (const cases::Synchroniser* sync = set.synchroniser_of(c.gear.number)) s.sleeve = sync->name;
@@ -147,11 +146,13 @@ TransmissionOptimum optimise_transmission(const cases::CaseSet& set, const Trans
       run.progress(++done, total, "gear " + std::to_string(out.sides[k].gear) + " alone");
     }
   });
+  // (M46)'s weighted sum of the sides alone; for the worst shift (M49) the slowest side alone.
   double bound = 0;
   bool bounded = true;
   for (const TransmissionOptimumSide& s : out.sides) {
     bounded = bounded && s.alone.finished && s.alone.recheck_feasible;
-    bound += s.weight * s.alone.result.values.objective;
+    if (options.objective == design::Objective::Worst) bound = std::max(bound, s.alone.result.values.objective);
+    else bound += s.weight * s.alone.result.values.objective;
   }
   if (bounded) out.lower_bound_s = bound;
 
@@ -190,6 +191,9 @@ TransmissionOptimum optimise_transmission(const cases::CaseSet& set, const Trans
       solve.assessments.push_back(problem.side(k).evaluator().recheck(e));
       solve.feasible = solve.feasible && solve.assessments.back().feasible;
     }
+    // The worst shift as the re-check saw it: the slowest side's slowest point (t sits on it at an optimum).
+    if (options.objective == design::Objective::Worst)
+      solve.objective_s = *std::max_element(solve.side_objective_s.begin(), solve.side_objective_s.end());
     const std::vector<std::string> names = problem.constraint_names();
     for (std::size_t i = 0; i < names.size() && i < solve.result.values.constraints.size(); ++i)
       if (solve.result.values.constraints[i] < 0)

@@ -21,7 +21,9 @@ namespace syncopt::commands {
 struct TransmissionOptimiseOptions {
   DutyOptions duty;                       ///< the drive cycle and its preselection rule
   std::vector<optim::Backend> backends = {optim::Backend::NLopt, optim::Backend::Ipopt}; ///< each solves the joint problem
-  design::Objective objective = design::Objective::Mean; ///< mean: each side over its cycle shifts; design: its design shift
+  /// mean: each side over its cycle shifts, weighted (M46); design: its design shift, weighted;
+  /// worst: the slowest of every side's cycle shifts (M49)
+  design::Objective objective = design::Objective::Mean;
   int max_evaluations = 300;              ///< per solve, in design::kMinEvaluations..kMaxEvaluations
   int alignments = 8;                     ///< of the design objective, 1..design::kMaxAlignments
   /// Ctrl-C (run.cancel): true keeps the finished solves and lists the others as unfinished
@@ -41,7 +43,7 @@ struct TransmissionOptimiseOptions {
 struct TransmissionSolve {
   optim::Backend backend = optim::Backend::NLopt;
   optim::SolveResult result;
-  double objective_s = 0;                       ///< (M46) at the answer
+  double objective_s = 0;                       ///< (M46) at the answer; worst: the slowest side's re-checked worst point (M49)
   bool feasible = false;                        ///< every side's re-check
   std::vector<model::Case> designs;             ///< per side
   std::vector<constraints::GearAssessment> assessments; ///< per side, with its cycle points
@@ -75,7 +77,7 @@ struct TransmissionOptimum {
   std::vector<double> actuator_start;
   std::vector<TransmissionSolve> solves;        ///< one per back end that finished
   std::vector<std::string> unfinished;          ///< the solves Ctrl-C stopped (keep_finished): "gear 3 alone", "ipopt joint"
-  std::optional<double> lower_bound_s;          ///< sum of weight x alone, where every side alone finished feasible
+  std::optional<double> lower_bound_s;          ///< sum of weight x alone (worst: the largest alone), where every side alone finished feasible
   int best = -1;                                ///< the feasible solve with the smallest objective
   /// The joint optimum over the lower bound: what sharing and the package cost.
   std::optional<double> cost_s() const;

@@ -14,7 +14,6 @@ constexpr std::size_t kCachedPointsPerSide = 256;
 } // namespace
 
 TransmissionProblem::TransmissionProblem(const std::vector<TransmissionSideSpec>& sides, Objective objective, int design_alignments) {
-  if (objective == Objective::Worst) throw std::invalid_argument("the transmission's objective is the design shifts' or the envelopes' weighted mean");
   std::map<std::string, int> shared; // sleeve -> its pitch diameter's joint index; "supply" or "piston" names -> theirs
   // A half's supply [bar] or a synchroniser's piston [mm] where the side's case bounds it (M48):
   // one variable for every side that shares it, within all their bounds.
@@ -72,6 +71,16 @@ TransmissionProblem::TransmissionProblem(const std::vector<TransmissionSideSpec>
       names_.push_back(gear + "." + names[i]);
       constraint_of_.push_back({sides_.size() - 1, static_cast<int>(i)});
     }
+  }
+  if (objective == Objective::Worst) {
+    // One epigraph variable t over every side's points (M49): the slowest cycle shift of all.
+    double upper_ms = 0, start_ms = 0;
+    for (const auto& side : sides_) {
+      upper_ms = std::max(upper_ms, side->variables().back().upper);
+      start_ms = std::max(start_ms, side->start_evaluation().objective_s * 1e3);
+    }
+    worst_index_ = static_cast<int>(variables_.size());
+    variables_.push_back({"worst_time_ms", "ms", 0, upper_ms, start_ms});
   }
   for (optim::Variable& v : variables_) {
     if (!(v.lower < v.upper)) throw std::invalid_argument("the sides of " + v.name + " have no common range of bounds");
@@ -132,7 +141,9 @@ optim::PointValues TransmissionProblem::evaluate(const std::vector<double>& x) {
       const DesignEvaluation e = sides_[k]->evaluator().evaluate(side_design(k, x));
       long runs = static_cast<long>(e.shifts.size()) - (e.envelope ? 0 : 1); // the design objective's shift is points[0]'s
       for (const PointResult& p : e.points) runs += p.engaged_alignments + p.failed_alignments;
-      values = sides_[k]->values_of(e, sx);
+      std::vector<double> at_zero = sx; // a worst-case side's t: 0 here, added per call below
+      if (worst_index_ >= 0) at_zero.push_back(0.0);
+      values = sides_[k]->values_of(e, at_zero);
       ++side_evaluations_;
       engagements_ += runs;
       std::lock_guard<std::mutex> hold(lock_);
@@ -143,7 +154,16 @@ optim::PointValues TransmissionProblem::evaluate(const std::vector<double>& x) {
       out.ok = false;
       out.error = "gear " + std::to_string(sides_[k]->design(sx).gear.number) + ": " + values.error;
     }
-    out.objective += weights_[k] * values.objective;
+    if (worst_index_ >= 0) {
+      // The side's epigraph conditions (t - T_p) / T_p,limit, its last ones, cached at t = 0.
+      const double t_s = x.at(static_cast<std::size_t>(worst_index_)) * 1e-3;
+      const std::vector<EnvelopePoint>& points = sides_[k]->evaluator().points();
+      const std::size_t first = values.constraints.size() - points.size();
+      for (std::size_t p = 0; p < points.size(); ++p) values.constraints[first + p] += t_s / points[p].time_limit_s;
+      out.objective = t_s;
+    } else {
+      out.objective += weights_[k] * values.objective;
+    }
     out.constraints.insert(out.constraints.end(), values.constraints.begin(), values.constraints.end());
   }
   return out;

@@ -28,7 +28,8 @@ struct TransmissionSideSpec {
 
 class TransmissionProblem final : public optim::Problem {
  public:
-  /// Objective::Design: each side's design shift; Mean: each side's envelope mean (Worst refused).
+  /// Objective::Design: each side's design shift; Mean: each side's envelope mean, both weighted
+  /// (M46); Worst: one epigraph variable `worst_time_ms` (the last) above every side's points (M49).
   TransmissionProblem(const std::vector<TransmissionSideSpec>& sides, Objective objective, int design_alignments = 8);
 
   std::vector<optim::Variable> variables() const override { return variables_; }
@@ -62,6 +63,7 @@ class TransmissionProblem final : public optim::Problem {
   std::vector<std::array<int, model::kDesignVariableCount>> index_;
   /// Per side: the joint index of its half's supply pressure [bar] and its piston diameter [mm]; -1: fixed.
   std::vector<std::array<int, 2>> actuator_index_;
+  int worst_index_ = -1; ///< the epigraph variable's joint index (Objective::Worst)
   std::vector<double> side_key(std::size_t k, const std::vector<double>& x) const; ///< its cache's key
   std::vector<optim::Variable> variables_;
   std::vector<std::string> names_;

@@ -184,7 +184,9 @@ nlohmann::json transmission_optimum_json(const commands::TransmissionOptimum& r)
   nlohmann::json j;
   j["case"] = r.source;
   j["objective"] = std::string(design::name_of(r.objective));
-  j["objective_meaning"] = "(M46): each side's objective weighted by its share of the cycle's simulated engagements";
+  j["objective_meaning"] = r.objective == design::Objective::Worst
+                              ? "(M49): the slowest of every side's cycle shifts (one epigraph variable over all sides)"
+                              : "(M46): each side's objective weighted by its share of the cycle's simulated engagements";
   j["variables"] = r.variable_names;
   nlohmann::json actuator = nlohmann::json::array(); // (M48): the supplies and pistons the joint problem varies
   for (std::size_t a = 0; a < r.actuator_variables.size(); ++a) {
@@ -240,10 +242,12 @@ nlohmann::json transmission_optimum_json(const commands::TransmissionOptimum& r)
 std::string transmission_optimum_text(const commands::TransmissionOptimum& r) {
   std::ostringstream os;
   os << "optimise --transmission, case " << common::one_line(r.source) << ": objective " << design::name_of(r.objective)
-     << (r.objective == design::Objective::Mean ? " (each side over its cycle shifts" : " (each side's design shift")
-     << ", weighted by the cycle's engagements into it, docs/model.md (M46))\n"
+     << (r.objective == design::Objective::Worst ? " (the slowest of every side's cycle shifts, docs/model.md (M49))\n"
+         : r.objective == design::Objective::Mean ? " (each side over its cycle shifts, weighted by the cycle's engagements into it, docs/model.md (M46))\n"
+                                                  : " (each side's design shift, weighted by the cycle's engagements into it, docs/model.md (M46))\n")
      << r.variable_names.size() << " variables: each side's cone angle, cone diameter and chamfer angle, each synchroniser's spline pitch diameter"
-     << (r.actuator_variables.empty() ? "" : ", the bounded supplies and pistons (M48)") << "\n\n";
+     << (r.actuator_variables.empty() ? "" : ", the bounded supplies and pistons (M48)")
+     << (r.objective == design::Objective::Worst ? ", the worst shift's epigraph variable" : "") << "\n\n";
   os << "side            weight   alone [ms]";
   for (const commands::TransmissionSolve& s : r.solves) os << std::setw(13) << std::string(optim::name_of(s.backend)) + " [ms]";
   os << "   D_I alone [mm]";
@@ -277,7 +281,10 @@ std::string transmission_optimum_text(const commands::TransmissionOptimum& r) {
     os << "\n";
   }
   const bool all_alone = std::all_of(r.sides.begin(), r.sides.end(), [](const commands::TransmissionOptimumSide& s) { return s.alone.finished; });
-  if (r.lower_bound_s) os << "lower bound (each side alone, its shared parts free): " << ms(*r.lower_bound_s) << " ms\n";
+  if (r.lower_bound_s)
+    os << (r.objective == design::Objective::Worst ? "lower bound (the slowest side alone, its shared parts free): "
+                                                   : "lower bound (each side alone, its shared parts free): ")
+       << ms(*r.lower_bound_s) << " ms\n";
   else os << "lower bound: none (" << (all_alone ? "a side alone is infeasible" : "a side alone did not finish") << ")\n";
   for (const commands::TransmissionSolve& solve : r.solves)
     os << "joint " << optim::name_of(solve.backend) << ": " << ms(solve.objective_s) << " ms, " << (solve.feasible ? "feasible" : "INFEASIBLE") << ", "

@@ -234,7 +234,7 @@ TEST(TransmissionCli, OptimiseReportsTheJointProblemAndRefusesWhatItDoesNotTake)
   }
   EXPECT_EQ(j["sides"][0]["synchroniser"], "S13");
   for (const std::string& bad : {"optimise --transmission " + dct6, "optimise " + dct6 + cycle, "optimise --transmission --gear 2 " + dct6 + cycle,
-                                 "optimise --transmission --objective worst " + dct6 + cycle, "optimise --transmission --resume " + dct6 + cycle,
+                                 "optimise --transmission --resume " + dct6 + cycle,
                                  "optimise --transmission --cones 2 " + dct6 + cycle})
     EXPECT_EQ(test::run_cli(bad, dir).exit_code, 2) << bad;
   std::filesystem::remove_all(dir);

@@ -140,6 +140,42 @@ TEST(TransmissionProblem, BoundedSuppliesAndPistonsAreOneVariablePerHalfAndPerSy
   EXPECT_EQ(grad[static_cast<std::size_t>(is1)], 0.0) << "another half's supply";
 }
 
+// The worst shift over the transmission (M49): one epigraph variable t (ms, the last) above every
+// side's points; each side's epigraph conditions are (t - T_p) / T_p,limit of its own points; the
+// objective is t; moving t alone evaluates no side.
+TEST(TransmissionProblem, TheWorstShiftIsOneEpigraphVariableAboveEverySidesPoints) {
+  const cases::CaseSet set = cases::load_case_file(test::bundled_case("dct6.toml"));
+  design::TransmissionProblem p({side(set, 5, 0.6, ""), side(set, 6, 0.4, "")}, design::Objective::Worst, 2);
+  const std::vector<optim::Variable> vars = p.variables();
+  ASSERT_EQ(vars.size(), 4u + 4u + 1u);
+  EXPECT_EQ(vars.back().name, "worst_time_ms");
+  const double worst_start_ms = std::max(p.side(0).start_evaluation().objective_s, p.side(1).start_evaluation().objective_s) * 1e3;
+  EXPECT_DOUBLE_EQ(vars.back().start, worst_start_ms) << "t starts at the slower side's worst point";
+  std::vector<double> x = p.start();
+  x.back() = 250.0;
+  const optim::PointValues v = p.evaluate(x);
+  EXPECT_DOUBLE_EQ(v.objective, 0.250);
+  const std::vector<std::string> names = p.constraint_names();
+  ASSERT_EQ(names.size(), v.constraints.size());
+  for (std::size_t k = 0; k < 2; ++k) {
+    const design::DesignEvaluation e = p.side(k).evaluator().evaluate(p.side_design(k, x));
+    const std::string gear = "gear" + std::to_string(e.design.gear.number) + ".epigraph_";
+    std::size_t seen = 0;
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i].rfind(gear, 0) == 0) {
+        const int point = std::stoi(names[i].substr(gear.size())) - 1;
+        const design::PointResult& r = e.points.at(static_cast<std::size_t>(point));
+        EXPECT_NEAR(v.constraints[i], (0.250 - r.time_s) / r.point.time_limit_s, 1e-12) << names[i];
+        ++seen;
+      }
+    EXPECT_EQ(seen, e.points.size()) << "one epigraph condition per point of gear " << e.design.gear.number;
+  }
+  const long before = p.side_evaluations();
+  x.back() = 200.0;
+  EXPECT_DOUBLE_EQ(p.evaluate(x).objective, 0.200);
+  EXPECT_EQ(p.side_evaluations(), before) << "t moved alone: every side's cached evaluation answers";
+}
+
 // Independent sides (no variable shared): the joint optimum is the weighted sum of the sides'
 // own optima, to the solvers' tolerance (0.5 %), with NLopt and with Ipopt.
 TEST(TransmissionProblem, IndependentSidesGiveTheirOwnOptima) {
