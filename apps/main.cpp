@@ -359,7 +359,7 @@ int main(int argc, char** argv) {
          }},
         {optimise_cmd, [&] {
            if (!optimise_transmission) return syncopt::apps::run_optimise(common, optimise);
-           // The transmission's objective is the cycle's mean unless --objective says design.
+           // The transmission's objective is the cycle's mean unless --objective says design or worst.
            if (optimise_cmd->count("--objective") == 0) optimise.objective = "mean";
            return syncopt::apps::run_optimise_transmission(common, optimise, optimise_cycle);
          }},

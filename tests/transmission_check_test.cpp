@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -237,6 +238,36 @@ TEST(TransmissionCli, OptimiseReportsTheJointProblemAndRefusesWhatItDoesNotTake)
                                  "optimise --transmission --resume " + dct6 + cycle,
                                  "optimise --transmission --cones 2 " + dct6 + cycle})
     EXPECT_EQ(test::run_cli(bad, dir).exit_code, 2) << bad;
+  std::filesystem::remove_all(dir);
+}
+
+// --objective worst (M49): one more variable (the epigraph's), the answer is the slowest side's
+// re-checked worst point, and the lower bound the slowest side alone.
+TEST(TransmissionCli, TheWorstShiftObjectiveIsTheSlowestSideAndItsBoundTheSlowestAlone) {
+  const std::filesystem::path dir = test::scratch_dir("transmission_optimise_worst");
+  const std::string dct6 = "--case '" + test::bundled_case("dct6.toml").string() + "' ";
+  const std::string cycle = "--cycle '" + test::bundled_case("cycles/example_cycle.csv").string() + "' ";
+  const test::CliResult json = test::run_cli("optimise --transmission --json --objective worst --solver nlopt --max-evaluations 10 " + dct6 + cycle, dir);
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const nlohmann::json j = nlohmann::json::parse(json.out);
+  EXPECT_EQ(j["objective"], "worst");
+  ASSERT_EQ(j["variables"].size(), 29u);
+  EXPECT_EQ(j["variables"].back(), "worst_time_ms");
+  double slowest_joint = 0, slowest_alone = 0;
+  bool every_alone_feasible = true;
+  for (const nlohmann::json& s : j["sides"]) {
+    slowest_joint = std::max(slowest_joint, s["joint"]["nlopt"]["objective_ms"].get<double>());
+    slowest_alone = std::max(slowest_alone, s["alone"]["objective_ms"].get<double>());
+    every_alone_feasible = every_alone_feasible && s["alone"]["feasible"].get<bool>();
+  }
+  ASSERT_EQ(j["solves"].size(), 1u);
+  EXPECT_DOUBLE_EQ(j["solves"][0]["objective_ms"].get<double>(), slowest_joint);
+  if (every_alone_feasible) {
+    ASSERT_TRUE(j["lower_bound_ms"].is_number());
+    EXPECT_NEAR(j["lower_bound_ms"].get<double>(), slowest_alone, 1e-9 * slowest_alone) << "the slowest side alone";
+  } else {
+    EXPECT_TRUE(j["lower_bound_ms"].is_null());
+  }
   std::filesystem::remove_all(dir);
 }
 

@@ -1390,7 +1390,8 @@ def optimise_transmission(case: Case, cycle: PathLike, solver: str = "both", obj
     solver : str
         ``nlopt``, ``ipopt`` or ``both``.
     objective : str
-        ``mean`` (each side over its cycle shifts) or ``design`` (each side's design shift).
+        ``mean`` (each side over its cycle shifts), ``design`` (each side's design shift), both
+        weighted by the cycle, or ``worst`` (the slowest of every side's cycle shifts, (M49)).
     max_evaluations : int
         Per side and solve.
     alignments : int
@@ -1415,7 +1416,7 @@ def optimise_transmission(case: Case, cycle: PathLike, solver: str = "both", obj
     CaseError
         The gear trace: its file, line and column.
     ValueError
-        An option outside its range (``worst`` is not offered).
+        An option outside its range.
 
     Examples
     --------

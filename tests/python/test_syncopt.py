@@ -739,8 +739,8 @@ class PythonApi(unittest.TestCase):
         for key in ("variables", "lower_bound_ms", "sides", "best"):
             self.assertEqual(mine[key], cli[key], key)
         self.assertEqual([s["objective_ms"] for s in mine["solves"]], [s["objective_ms"] for s in cli["solves"]])
-        with self.assertRaisesRegex(ValueError, "worst"):
-            syncopt.optimise_transmission(syncopt.load_case(dct6), cycle, objective="worst")
+        with self.assertRaisesRegex(ValueError, "objective"):
+            syncopt.optimise_transmission(syncopt.load_case(dct6), cycle, objective="slowest")
 
     def test_whatif_equals_the_clis(self):
         dct6 = os.path.join(CASES, "dct6.toml")
