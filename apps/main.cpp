@@ -166,7 +166,7 @@ int main(int argc, char** argv) {
   bool optimise_transmission = false;
   add_transmission_options(optimise_cmd, optimise_transmission, optimise_cycle.cycle,
                            "every synchroniser side at once over a drive cycle (--cycle): shared spline pitch diameters, the cycle-weighted mean",
-                           {"--gear", "--cones", "--starts", "--algorithm", "--seed"});
+                           {"--gear", "--starts", "--algorithm", "--seed"});
 
   CLI::App* sensitivity_cmd =
       app.add_subcommand("sensitivity", "derivatives and elasticities of the objective and every margin, ranked")->fallthrough();

@@ -21,7 +21,9 @@ int run_optimise_transmission(const CommonOptions& options, const OptimiseCliOpt
   o.duty.cycle = cycle.cycle;
   o.duty.rule.accelerating_m_s2 = cycle.accelerating_m_s2;
   o.duty.rule.decelerating_m_s2 = cycle.decelerating_m_s2;
-  o.backends = design::options_from_words(cli.solver, "", "", cli.objective).backends;
+  const design::OptimiseOptions words = design::options_from_words(cli.solver, "", cli.cones, cli.objective);
+  o.backends = words.backends;
+  o.cone_counts = words.cone_counts;
   o.objective = design::choice_from<design::Objective>("objective", cli.objective);
   o.max_evaluations = cli.max_evaluations;
   o.alignments = cli.alignments;

@@ -16,6 +16,8 @@ std::optional<OptionsError> TransmissionOptimiseOptions::problem() const {
   if (!(max_evaluations >= design::kMinEvaluations && max_evaluations <= design::kMaxEvaluations))
     return OptionsError("max_evaluations", std::to_string(max_evaluations) + " is outside the accepted range [" + std::to_string(design::kMinEvaluations) +
                                                ", " + std::to_string(design::kMaxEvaluations) + "]");
+  for (int n : cone_counts)
+    if (n < 1 || n > 3) return OptionsError("cones", std::to_string(n) + " is outside the accepted range [1, 3]");
   if (!(alignments >= 1 && alignments <= design::kMaxAlignments))
     return OptionsError("alignments", std::to_string(alignments) + " is outside the accepted range [1, " + std::to_string(design::kMaxAlignments) + "]");
   return std::nullopt;
@@ -38,8 +40,9 @@ std::optional<double> TransmissionOptimum::agreement() const {
   return std::abs(a - b) / std::min(a, b);
 }
 
-std::string transmission_solve_key(int gear, optim::Backend backend) {
-  return gear > 0 ? "gear" + std::to_string(gear) + "_" + std::string(optim::name_of(backend)) + "_alone"
+std::string transmission_solve_key(int gear, optim::Backend backend, int cones) {
+  return gear > 0 ? "gear" + std::to_string(gear) + "_" + std::string(optim::name_of(backend)) + "_alone" +
+                        (cones > 0 ? "_cones" + std::to_string(cones) : "")
                   : "joint_" + std::string(optim::name_of(backend));
 }
 
@@ -108,13 +111,13 @@ TransmissionOptimum optimise_transmission(const cases::CaseSet& set, const Trans
   std::size_t done = 0;
   std::mutex lock;
   if (run.progress) run.progress(0, total, "");
-  auto solver_options = [&](optim::Backend b, int gear) {
+  auto solver_options = [&](optim::Backend b, int gear, int cones = 0) {
     optim::SolverOptions so;
     so.backend = b;
     so.max_evaluations = options.max_evaluations;
     so.cancel = run.cancel;
     so.threads = 1;
-    const std::string key = transmission_solve_key(gear, b);
+    const std::string key = transmission_solve_key(gear, b, cones);
     if (options.recorded) so.recorded = [&options, key](const optim::Evaluation& e) { options.recorded(key, e); };
     if (options.replay)
       if (const auto it = options.replay->find(key); it != options.replay->end()) so.replay = &it->second;
@@ -132,7 +135,21 @@ TransmissionOptimum optimise_transmission(const cases::CaseSet& set, const Trans
     const optim::Backend b = options.backends.front();
     try {
       if (run.cancel) run.cancel->throw_if_cancelled();
-      out.sides[k].alone = solve_alone(specs[k], b, solver_options(b, out.sides[k].gear), options);
+      if (options.cone_counts.empty()) {
+        out.sides[k].alone = solve_alone(specs[k], b, solver_options(b, out.sides[k].gear), options);
+      } else {
+        // Each count alone, the better kept (a feasible re-check first), as optimise --cones does.
+        bool have = false;
+        for (int n : options.cone_counts) {
+          design::TransmissionSideSpec spec = specs[k];
+          spec.cone_count = n;
+          design::GearOptimum g = solve_alone(spec, b, solver_options(b, out.sides[k].gear, n), options);
+          if (!have || optim::better_than(g.recheck_feasible, g.result.values.objective, out.sides[k].alone.recheck_feasible,
+                                          out.sides[k].alone.result.values.objective))
+            out.sides[k].alone = std::move(g), have = true;
+        }
+        specs[k].cone_count = out.sides[k].alone.cone_count;
+      }
     } catch (const parallel::Cancelled&) {
       if (!options.keep_finished) throw;
       out.sides[k].alone.gear = out.sides[k].gear;
@@ -155,6 +172,7 @@ TransmissionOptimum optimise_transmission(const cases::CaseSet& set, const Trans
     else bound += s.weight * s.alone.result.values.objective;
   }
   if (bounded) out.lower_bound_s = bound;
+  out.cone_counts_enumerated = !options.cone_counts.empty();
 
   // All at once.
   for (optim::Backend b : options.backends) {

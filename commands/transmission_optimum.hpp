@@ -26,6 +26,9 @@ struct TransmissionOptimiseOptions {
   design::Objective objective = design::Objective::Mean;
   int max_evaluations = 300;              ///< per solve, in design::kMinEvaluations..kMaxEvaluations
   int alignments = 8;                     ///< of the design objective, 1..design::kMaxAlignments
+  /// Each side's cone counts to try alone (each in 1..3): the side keeps the best alone, and the
+  /// joint problem takes it (a joint enumeration would be a product over the sides). Empty: the case's.
+  std::vector<int> cone_counts;
   /// Ctrl-C (run.cancel): true keeps the finished solves and lists the others as unfinished
   /// (TransmissionOptimum::unfinished); false throws parallel::Cancelled.
   bool keep_finished = false;
@@ -53,8 +56,9 @@ struct TransmissionSolve {
 };
 
 /// The key of one solve in TransmissionOptimiseOptions::recorded and ::replay: a side alone
-/// ("gear3_nlopt_alone", gear > 0) or a joint solve ("joint_ipopt", gear 0).
-std::string transmission_solve_key(int gear, optim::Backend backend);
+/// ("gear3_nlopt_alone", gear > 0; with a cone count tried, "gear3_nlopt_alone_cones2") or a
+/// joint solve ("joint_ipopt", gear 0).
+std::string transmission_solve_key(int gear, optim::Backend backend, int cones = 0);
 
 struct TransmissionOptimumSide {
   int gear = 0;
@@ -70,6 +74,7 @@ struct TransmissionOptimum {
   std::string source;
   design::Objective objective = design::Objective::Mean;
   std::vector<TransmissionOptimumSide> sides;
+  bool cone_counts_enumerated = false;          ///< each side's count is its best alone of TransmissionOptimiseOptions::cone_counts
   std::vector<std::string> variable_names;      ///< of the joint problem
   /// The joint problem's actuator variables (M48), indices into variable_names and each solve's
   /// result.x, and their start (the case's values); empty where the case bounds no actuator.

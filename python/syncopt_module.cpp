@@ -805,11 +805,13 @@ PYBIND11_MODULE(_syncopt, m) {
         }, py::arg("case"), py::arg("cycle"), py::arg("accelerating_m_s2"), py::arg("decelerating_m_s2"), py::arg("threads"), py::arg("progress"),
         "The object of `syncopt check --transmission --json`.");
   m.def("optimise_transmission", [](const cases::CaseSet& set, const std::string& cycle, const std::string& solver, const std::string& objective,
-                                    int max_evaluations, int alignments, int threads, const py::object& progress) {
+                                    int max_evaluations, int alignments, int threads, const py::object& progress, const std::string& cones) {
           commands::TransmissionOptimiseOptions o;
           o.duty.cycle = cycle;
           try {
-            o.backends = design::options_from_words(solver, "", "", objective).backends;
+            const design::OptimiseOptions words = design::options_from_words(solver, "", cones, objective);
+            o.backends = words.backends;
+            o.cone_counts = words.cone_counts;
             o.objective = design::choice_from<design::Objective>("objective", objective);
           } catch (const std::invalid_argument& e) {
             throw py::value_error(e.what());
@@ -821,7 +823,7 @@ PYBIND11_MODULE(_syncopt, m) {
           }, progress, set.gears.size() + o.backends.size());
           return to_python(report::with_provenance(report::transmission_optimum_json(r), set));
         }, py::arg("case"), py::arg("cycle"), py::arg("solver"), py::arg("objective"), py::arg("max_evaluations"), py::arg("alignments"),
-        py::arg("threads"), py::arg("progress"), "The object of `syncopt optimise --transmission --json`.");
+        py::arg("threads"), py::arg("progress"), py::arg("cones"), "The object of `syncopt optimise --transmission --json`.");
   m.def("feasibility_report", &feasibility_report, py::arg("case"), py::arg("gear"), py::arg("oil_temps_c"), py::arg("threads"),
         "The files of `syncopt check --out DIR` as (name, bytes) pairs.");
   m.def("study", &run_study, py::arg("case"), py::arg("vary"), py::arg("samples"), py::arg("seed"), py::arg("sampling"), py::arg("gear"),

@@ -124,6 +124,11 @@ std::string transmission_resume_fingerprint(const cases::CaseSet& set, const com
      << "\ndecelerating_m_s2 " << common::readable_number(o.duty.rule.decelerating_m_s2) << "\nsolver";
   for (optim::Backend b : o.backends) os << " " << optim::name_of(b);
   os << "\nobjective " << common::name_of(o.objective) << "\nalignments " << o.alignments << "\nmax_evaluations " << o.max_evaluations << "\n";
+  if (!o.cone_counts.empty()) { // said only when given, so an earlier run's records still resume
+    os << "cones";
+    for (int n : o.cone_counts) os << " " << n;
+    os << "\n";
+  }
   return os.str();
 }
 

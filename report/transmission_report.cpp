@@ -188,6 +188,7 @@ nlohmann::json transmission_optimum_json(const commands::TransmissionOptimum& r)
                               ? "(M49): the slowest of every side's cycle shifts (one epigraph variable over all sides)"
                               : "(M46): each side's objective weighted by its share of the cycle's simulated engagements";
   j["variables"] = r.variable_names;
+  j["cone_counts_enumerated"] = r.cone_counts_enumerated;
   nlohmann::json actuator = nlohmann::json::array(); // (M48): the supplies and pistons the joint problem varies
   for (std::size_t a = 0; a < r.actuator_variables.size(); ++a) {
     const std::size_t i = static_cast<std::size_t>(r.actuator_variables[a]);
@@ -267,6 +268,12 @@ std::string transmission_optimum_text(const commands::TransmissionOptimum& r) {
     os << "\n";
   }
   os << "('!': infeasible on its re-check)\n\n";
+  if (r.cone_counts_enumerated) {
+    os << "cone counts (each side's best alone, then held in the joint problem):";
+    for (const commands::TransmissionOptimumSide& s : r.sides)
+      if (s.alone.finished) os << " gear " << s.gear << " " << s.alone.cone_count << ";";
+    os << "\n\n";
+  }
   if (!r.actuator_variables.empty()) {
     os << std::left << std::setw(34) << "actuator (M48)" << std::right << std::setw(8) << "case";
     for (const commands::TransmissionSolve& solve : r.solves) os << std::setw(8) << std::string(optim::name_of(solve.backend));

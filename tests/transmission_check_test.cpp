@@ -14,6 +14,7 @@
 #include "syncopt/commands/check.hpp"
 #include "syncopt/commands/transmission_check.hpp"
 #include "syncopt/constraints/closed_form.hpp"
+#include "syncopt/optim/solve.hpp"
 #include "syncopt/design/envelope.hpp"
 #include "syncopt/model/oil.hpp"
 #include "syncopt/tests/support/run_cli.hpp"
@@ -236,8 +237,33 @@ TEST(TransmissionCli, OptimiseReportsTheJointProblemAndRefusesWhatItDoesNotTake)
   EXPECT_EQ(j["sides"][0]["synchroniser"], "S13");
   for (const std::string& bad : {"optimise --transmission " + dct6, "optimise " + dct6 + cycle, "optimise --transmission --gear 2 " + dct6 + cycle,
                                  "optimise --transmission --resume " + dct6 + cycle,
-                                 "optimise --transmission --cones 2 " + dct6 + cycle})
+                                 "optimise --transmission --cones 4 " + dct6 + cycle})
     EXPECT_EQ(test::run_cli(bad, dir).exit_code, 2) << bad;
+  std::filesystem::remove_all(dir);
+}
+
+// --cones with --transmission: each side's counts are tried alone and the best kept for the joint
+// problem. The case's own count is among those tried (deterministic solves), so no side alone is
+// worse than without --cones, and each joint answer holds each side's count alone.
+TEST(TransmissionCli, ConesAreTriedPerSideAloneAndTheBestHeldJointly) {
+  const std::filesystem::path dir = test::scratch_dir("transmission_optimise_cones");
+  const std::string dct6 = "--case '" + test::bundled_case("dct6.toml").string() + "' ";
+  const std::string cycle = "--cycle '" + test::bundled_case("cycles/example_cycle.csv").string() + "' ";
+  const std::string base = "optimise --transmission --json --objective design --solver nlopt --max-evaluations 10 --alignments 1 " + dct6 + cycle;
+  const test::CliResult plain = test::run_cli(base, dir), tried = test::run_cli(base + "--cones auto", dir);
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  ASSERT_EQ(tried.exit_code, 0) << tried.err;
+  const nlohmann::json p = nlohmann::json::parse(plain.out), t = nlohmann::json::parse(tried.out);
+  EXPECT_FALSE(p["cone_counts_enumerated"].get<bool>());
+  EXPECT_TRUE(t["cone_counts_enumerated"].get<bool>());
+  ASSERT_EQ(p["sides"].size(), t["sides"].size());
+  for (std::size_t k = 0; k < t["sides"].size(); ++k) {
+    const nlohmann::json &a = p["sides"][k]["alone"], &b = t["sides"][k]["alone"];
+    const bool better = optim::better_than(b["feasible"].get<bool>(), b["objective_ms"].get<double>(), a["feasible"].get<bool>(), a["objective_ms"].get<double>());
+    const bool same = b["feasible"] == a["feasible"] && b["objective_ms"] == a["objective_ms"];
+    EXPECT_TRUE(better || same) << "gear " << t["sides"][k]["gear"] << ": " << b.dump() << " against " << a.dump();
+    EXPECT_EQ(t["sides"][k]["joint"]["nlopt"]["design"]["cone_count"], b["design"]["cone_count"]) << "gear " << t["sides"][k]["gear"];
+  }
   std::filesystem::remove_all(dir);
 }
 

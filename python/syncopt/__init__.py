@@ -1373,7 +1373,7 @@ def check_transmission(case: Case, cycle: PathLike, accelerating_m_s2: float = 0
 
 
 def optimise_transmission(case: Case, cycle: PathLike, solver: str = "both", objective: str = "mean", max_evaluations: int = 300,
-                          alignments: int = 8, threads: int = 0, progress: Progress = None) -> Result:
+                          alignments: int = 8, threads: int = 0, progress: Progress = None, cones: str = "") -> Result:
     """Every synchroniser side at once over a drive cycle: ``syncopt optimise --transmission --json``.
 
     Each side's cone and chamfer geometry its own, each synchroniser's spline pitch diameter one
@@ -1400,6 +1400,9 @@ def optimise_transmission(case: Case, cycle: PathLike, solver: str = "both", obj
         Workers; 0: every core.
     progress : None, True or callable
         progress(done, total) over the solves.
+    cones : str
+        ``""`` (each side's case count), ``"1"``, ``"2"``, ``"3"`` or ``"auto"``: each side's
+        counts tried alone, its best kept for the joint problem (``--cones``).
 
     Returns
     -------
@@ -1431,6 +1434,6 @@ def optimise_transmission(case: Case, cycle: PathLike, solver: str = "both", obj
 
     def call(update: Any) -> Any:
         return _core.optimise_transmission(core, path, str(solver), str(objective), _whole("max_evaluations", max_evaluations, 0),
-                                           _whole("alignments", alignments, 0), _threads(threads), update)
+                                           _whole("alignments", alignments, 0), _threads(threads), update, str(cones))
 
     return Result(_with_progress(progress, "optimise_transmission", call))
