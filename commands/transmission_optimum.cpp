@@ -188,6 +188,9 @@ TransmissionOptimum optimise_transmission(const cases::CaseSet& set, const Trans
     optim::SolverOptions so = solver_options(b, 0);
     // The budget grows with the sides: each has the variables one gear's solve has.
     so.max_evaluations = options.max_evaluations * static_cast<int>(specs.size());
+    // So is Ipopt's CPU-time guard: a side's envelope evaluation costs as a gear's does, and at
+    // 60 s the joint solve over the cycle's shifts ended on that guard, not on its budget.
+    so.max_cpu_s = so.max_cpu_s * static_cast<double>(specs.size());
     so.threads = std::max(1, run.threads);
     TransmissionSolve solve;
     solve.backend = b;

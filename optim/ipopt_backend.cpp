@@ -1,4 +1,6 @@
 #include "syncopt/optim/ipopt_backend.hpp"
+
+#include "syncopt/common/text.hpp"
 #include "syncopt/optim/recorder.hpp"
 
 #include <mutex>
@@ -133,7 +135,7 @@ BackendOutcome ipopt_solve(Recorder& rec, const SolverOptions& options, const st
   // Every iteration evaluates at least once: the budget bounds the iterations (the callback
   // above ends the solve within it).
   ok = opts->SetIntegerValue("max_iter", std::max(1, options.max_evaluations)) && ok;
-  ok = opts->SetNumericValue("max_cpu_time", 60.0) && ok;
+  ok = opts->SetNumericValue("max_cpu_time", options.max_cpu_s) && ok;
   ok = opts->SetStringValue("mu_strategy", "adaptive") && ok;
   ok = opts->SetNumericValue("bound_relax_factor", 0.0) && ok; // stay inside the box the model accepts
   BackendOutcome out;
@@ -159,6 +161,8 @@ BackendOutcome ipopt_solve(Recorder& rec, const SolverOptions& options, const st
   }
   out.message = "Ipopt status " + std::to_string(static_cast<int>(status)) + ", " +
                 (Ipopt::IsValid(app->Statistics()) ? std::to_string(app->Statistics()->IterationCount()) : std::string("?")) + " iterations";
+  if (status == Ipopt::Maximum_CpuTime_Exceeded) // a limit of its own, not the evaluation budget: say which
+    out.message += "; its CPU-time limit of " + common::readable_number(options.max_cpu_s) + " s ended it";
   return out;
 }
 

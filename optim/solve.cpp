@@ -1,6 +1,7 @@
 #include "syncopt/optim/solve.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -29,6 +30,8 @@ SolveResult solve(Problem& problem, const SolverOptions& options) {
                                                         common::quoted_list(std::vector<std::string>(b.algorithms.begin(), b.algorithms.end())),
                              "'" + options.algorithm + "'");
   }
+  if (!(options.max_cpu_s > 0 && std::isfinite(options.max_cpu_s)))
+    throw std::invalid_argument("optim::SolverOptions::max_cpu_s must be positive and finite, not " + common::readable_number(options.max_cpu_s));
   const auto t0 = std::chrono::steady_clock::now();
   Recorder rec(problem, options);
   const std::vector<Variable> vars = problem.variables();

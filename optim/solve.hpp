@@ -41,6 +41,9 @@ struct SolverOptions {
   double feasibility_tolerance = 0;    ///< a margin above -this counts as satisfied (0: the answer passes the constraint modules exactly)
   double finite_difference_step = 1e-3; ///< on the scaled variables in [0, 1]
   int threads = 1; ///< points of one finite difference evaluated at once (Problem::concurrent_evaluation); any count gives the same result
+  /// Ipopt's limit on its process CPU time (every thread's; Ipopt 3.11 has no wall-time limit),
+  /// per start, beside the evaluation budget that bounds every back end. Positive and finite.
+  double max_cpu_s = 60;
   /// Checked before each evaluation: once set, the solve ends by throwing parallel::Cancelled.
   const parallel::CancelToken* cancel = nullptr;
   /// After each recorded evaluation, if given: evaluations so far (all starts) and the best

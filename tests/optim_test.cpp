@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <limits>
 
 #include "syncopt/common/input_error.hpp"
 #include "syncopt/optim/evaluation_log.hpp"
@@ -228,6 +229,40 @@ TEST(Optim, AJacobianOfManyVariablesEvaluatesEachPointOnce) {
       EXPECT_NEAR(grad[static_cast<std::size_t>(i)], i == k % ManyVariables::kVariables ? k + 1.0 : 0.0, 1e-6) << k << " " << i;
   }
   EXPECT_EQ(p.evaluations, ManyVariables::kVariables + 1);
+}
+
+// A chained Rosenbrock function whose every evaluation burns about a millisecond of CPU: many
+// iterations from the middle of the box, each costing a stencil.
+class SlowRosenbrock : public Problem {
+ public:
+  std::vector<Variable> variables() const override { return std::vector<Variable>(8, Variable{"x", "", -2.0, 2.0, 0.5}); }
+  std::vector<std::string> constraint_names() const override { return {}; }
+  PointValues evaluate(const std::vector<double>& x) override {
+    volatile double burn = 0;
+    for (int i = 0; i < 1000000; ++i) burn = burn + 1e-9 * i;
+    PointValues v;
+    for (std::size_t i = 0; i + 1 < x.size(); ++i) v.objective += 100 * std::pow(x[i + 1] - x[i] * x[i], 2) + std::pow(1 - x[i], 2);
+    return v;
+  }
+};
+
+// Ipopt's CPU-time guard is the option's (the transmission's joint solve scales it): a limit far
+// below one iteration's cost ends the solve on it, said in the message as its own cause, and a
+// limit that is not a positive finite number is refused before any evaluation.
+TEST(Optim, IpoptsCpuTimeLimitIsTheOptionsAndNamedWhenItEnds) {
+  SlowRosenbrock p;
+  SolverOptions o;
+  o.backend = Backend::Ipopt;
+  o.max_evaluations = 1000;
+  o.max_cpu_s = 1e-4;
+  const SolveResult r = solve(p, o);
+  EXPECT_EQ(r.status, SolveStatus::IterationLimit) << r.message;
+  EXPECT_NE(r.message.find("its CPU-time limit of 0.0001 s ended it"), std::string::npos) << r.message;
+  EXPECT_LT(r.evaluations, 1000);
+  for (double bad : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    o.max_cpu_s = bad;
+    EXPECT_THROW(solve(p, o), std::invalid_argument) << bad;
+  }
 }
 
 } // namespace
