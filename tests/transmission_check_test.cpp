@@ -239,6 +239,20 @@ TEST(TransmissionCli, OptimiseReportsTheJointProblemAndRefusesWhatItDoesNotTake)
                                  "optimise --transmission --resume " + dct6 + cycle,
                                  "optimise --transmission --cones 4 " + dct6 + cycle})
     EXPECT_EQ(test::run_cli(bad, dir).exit_code, 2) << bad;
+  // The actuator's bounds (M48) refuse what no number is, and what is outside their range
+  // ((0, 200] bar and mm), naming the key; --cones refuses what is not a count.
+  for (const std::string key : {"bounds.supply_pressure_min_bar", "bounds.supply_pressure_max_bar", "bounds.piston_diameter_min_mm",
+                                "bounds.piston_diameter_max_mm"})
+    for (const std::string value : {"nan", "inf", "-inf", "", "0", "-5", "201", "x"}) {
+      const test::CliResult r = test::run_cli("optimise --transmission --objective design " + dct6 + cycle + "--set '" + key + "=" + value + "'", dir);
+      EXPECT_EQ(r.exit_code, 2) << key << "=" << value << ": " << r.err;
+      EXPECT_NE(r.err.find(key), std::string::npos) << key << "=" << value << ": " << r.err;
+    }
+  for (const std::string cones : {"0", "nan", "", "1.5"}) {
+    const test::CliResult r = test::run_cli("optimise --transmission --objective design " + dct6 + cycle + "--cones '" + cones + "'", dir);
+    EXPECT_EQ(r.exit_code, 2) << "--cones " << cones << ": " << r.err;
+    EXPECT_NE(r.err.find("cones"), std::string::npos) << r.err;
+  }
   std::filesystem::remove_all(dir);
 }
 

@@ -741,6 +741,15 @@ class PythonApi(unittest.TestCase):
         self.assertEqual([s["objective_ms"] for s in mine["solves"]], [s["objective_ms"] for s in cli["solves"]])
         with self.assertRaisesRegex(ValueError, "objective"):
             syncopt.optimise_transmission(syncopt.load_case(dct6), cycle, objective="slowest")
+        # cones= is --cones: the same sides alone and the same joint answer.
+        mine = syncopt.optimise_transmission(syncopt.load_case(dct6), cycle, solver="nlopt", objective="design", max_evaluations=10,
+                                             alignments=1, threads=2, cones="auto")
+        cli = cli_json("--case", dct6, "optimise", "--transmission", "--cycle", cycle, "--solver", "nlopt", "--objective", "design",
+                       "--max-evaluations", "10", "--alignments", "1", "--cones", "auto")
+        for key in ("variables", "lower_bound_ms", "sides", "cone_counts_enumerated"):
+            self.assertEqual(mine[key], cli[key], key)
+        with self.assertRaisesRegex(ValueError, "cones"):
+            syncopt.optimise_transmission(syncopt.load_case(dct6), cycle, cones="4")
 
     def test_whatif_equals_the_clis(self):
         dct6 = os.path.join(CASES, "dct6.toml")
