@@ -335,7 +335,6 @@ struct DesignBounds {
   /// case's value, fixed. A gear's own optimise keeps them fixed (a half's or a sleeve's part).
   std::optional<double> supply_pressure_min_pa, supply_pressure_max_pa;
   std::optional<double> piston_diameter_min_m, piston_diameter_max_m;
-  bool operator==(const DesignBounds&) const = default;
 };
 
 /// The room a gear's synchroniser has in the gearbox (model.md section 14): radially between the
