@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -18,6 +19,7 @@
 #include <nlohmann/json.hpp>
 #include "syncopt/constraints/assessment.hpp"
 #include "syncopt/constraints/closed_form.hpp"
+#include "syncopt/constraints/registry.hpp"
 #include "syncopt/model/oil.hpp"
 
 namespace syncopt::apps {
@@ -26,8 +28,14 @@ using namespace report; // figures, reports, interruption
 
 std::string assessment_table(const std::vector<constraints::GearAssessment>& all) {
   std::ostringstream os;
+  // The registry's constraints that judge any gear (a lined gear has the lining's too), each as
+  // wide as its name needs; a gear not judged by one shows "-".
+  std::vector<std::string> columns;
+  for (const constraints::ConstraintSpec& s : constraints::registry())
+    if (std::any_of(all.begin(), all.end(), [&](const constraints::GearAssessment& a) { return s.applies(a.design); })) columns.emplace_back(s.name);
+  auto width = [](const std::string& name) { return static_cast<int>(std::max<std::size_t>(15, name.size() + 2)); };
   os << "gear  verdict     engaged [ms]";  // at the case's alignment; the mean over the pitch below
-  for (const auto& r : all.front().constraints) os << std::setw(15) << r.name;
+  for (const std::string& name : columns) os << std::setw(width(name)) << name;
   os << "\n";
   for (const auto& a : all) {
     os << std::setw(4) << a.design.gear.number << "  " << std::left << std::setw(10) << (a.feasible ? "feasible" : "INFEASIBLE")
@@ -36,10 +44,13 @@ std::string assessment_table(const std::vector<constraints::GearAssessment>& all
     // column ran into the verdict's).
     if (a.engagement_time_s) os << std::fixed << std::setprecision(1) << *a.engagement_time_s * 1e3;
     else os << "-";
-    for (const auto& r : a.constraints) {
+    for (const std::string& name : columns) {
+      auto r = std::find_if(a.constraints.begin(), a.constraints.end(), [&](const constraints::ConstraintResult& c) { return c.name == name; });
       std::ostringstream cell;
-      cell << std::fixed << std::setprecision(1) << r.margin * 100 << " %" << (r.satisfied() ? " " : "!");
-      os << (cell.str().size() >= 15 ? " " : "") << std::setw(15) << cell.str(); // a huge margin keeps its column apart
+      if (r == a.constraints.end()) cell << "- ";
+      else cell << std::fixed << std::setprecision(1) << r->margin * 100 << " %" << (r->satisfied() ? " " : "!");
+      const int w = width(name);
+      os << (static_cast<int>(cell.str().size()) >= w ? " " : "") << std::setw(w) << cell.str(); // a huge margin keeps its column apart
     }
     os << "\n";
   }

@@ -201,7 +201,7 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
   const study::StudySummary& s = result.summary;
 
   std::vector<std::string> feasible_constraints; // what "feasible" asks of a sample besides engaging
-  for (const constraints::ConstraintSpec* spec : study::sample_constraints()) feasible_constraints.emplace_back(spec->name);
+  for (const constraints::ConstraintSpec* spec : sampler.constraints()) feasible_constraints.emplace_back(spec->name);
   std::string feasible_words;
   for (const std::string& n : feasible_constraints) feasible_words += (feasible_words.empty() ? "" : ", ") + n;
   nlohmann::json fields = report::study_summary_json(sampler, s);

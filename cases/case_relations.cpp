@@ -154,7 +154,7 @@ void cold_limit_pairs(const Case& c, Out& out) {
 
 void lining_complete(const Case& c, Out& out) {
   const model::Lining& l = c.lining;
-  const bool any = l.wear_coefficient_m3_j || l.coating_thickness_m || l.reserve_new_m || l.reserve_min_m || l.surface_step_m || l.engagements_per_km;
+  const bool any = l.wear_coefficient_m3_j || l.coating_thickness_m || l.reserve_new_m || l.reserve_min_m || l.surface_step_m || l.engagements_per_km || l.static_friction_rise_per_m;
   const bool all = l.wear_coefficient_m3_j && l.coating_thickness_m && l.reserve_new_m && l.reserve_min_m;
   const std::vector<std::string> set = {"lining.wear_coefficient_mm3_j", "lining.coating_thickness_mm", "lining.reserve_new_mm", "lining.reserve_min_mm"};
   if (any && !all) {

@@ -305,6 +305,7 @@ std::vector<KeySpec> make_schema() {
   s.push_back(optional(num("lining.reserve_min_mm", "mm", 0, kClosed, 5, kClosed, kMm, [](Case& c) -> std::optional<double>& { return c.lining.reserve_min_m; }, "the least wear reserve end of life leaves")));
   s.push_back(optional(num("lining.surface_step_mm", "mm", 0, kClosed, 20, kClosed, kMm, [](Case& c) -> std::optional<double>& { return c.lining.surface_step_m; }, "radial step between the stack's friction surfaces, spaced evenly about the mean cone radius (absent: every surface at it)")));
   s.push_back(optional(num("lining.engagements_per_km", "1/km", 0, kOpen, 100, kClosed, 1, [](Case& c) -> std::optional<double>& { return c.lining.engagements_per_km; }, "the gear's engagements per km where `life` is given no drive cycle, each priced as the design shift")));
+  s.push_back(optional(num("lining.static_friction_rise_per_mm", "1/mm", 0, kClosed, 100, kClosed, 1e3, [](Case& c) -> std::optional<double>& { return c.lining.static_friction_rise_per_m; }, "the static cone friction's rise per mm of wear depth, standing in for the lost error angle (absent: 0, the worn cone releases as the new)")));
 
   s.push_back(optional(choice("envelope.shifts", +[](Case& c) -> model::ShiftSelection& { return c.envelope.shifts; }, "shifts into the gear the envelope covers (where the DCT has them)")));
   s.push_back(optional(num("envelope.upshift_weight", "", 0, kClosed, 1, kClosed, 1, [](Case& c) -> double& { return c.envelope.upshift_weight; }, "share of the shifts into the gear that are upshifts"), 0.5));

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "syncopt/common/text.hpp"
+#include "syncopt/constraints/lining.hpp"
 #include "syncopt/model/drag_torque.hpp"
 #include "syncopt/model/engagement.hpp"
 
@@ -72,6 +73,7 @@ LifeResult life(const cases::CaseSet& set, const LifeOptions& options, const Run
     if (c.lining.given()) {
       gl.surfaces = life::friction_surfaces(c);
       gl.lining = life::lining_life(c, gl.friction_work_j_per_km, out.distance_m);
+      gl.worn_lock = constraints::cone_lock_end_of_life(c);
     }
     out.gears.push_back(std::move(gl));
   }

@@ -11,6 +11,7 @@
 #include "syncopt/cases/number_text.hpp"
 #include "syncopt/commands/duty.hpp"
 #include "syncopt/commands/run_control.hpp"
+#include "syncopt/constraints/constraint.hpp"
 #include "syncopt/life/wear.hpp"
 
 namespace syncopt::commands {
@@ -36,6 +37,7 @@ struct GearLife {
   int unsynchronised = 0;               ///< engagements whose work is not counted (the cone cannot synchronise)
   std::vector<life::FrictionSurface> surfaces; ///< (M51); empty without [lining]
   std::optional<life::LiningLife> lining;      ///< (M53); none without [lining]
+  std::optional<constraints::ConstraintResult> worn_lock; ///< cone_lock_end_of_life (M58), as check judges it; none without [lining]
 };
 
 struct LifeResult {

@@ -6,9 +6,10 @@ add_library(syncopt_constraints
   package.cpp
   cone_pressure.cpp
   thermal.cpp
+  lining.cpp
   alignment_bands.cpp
   assessment.cpp
   registry.cpp
 )
 target_include_directories(syncopt_constraints PUBLIC $<BUILD_INTERFACE:${SYNCOPT_BUILD_INCLUDE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(syncopt_constraints PUBLIC syncopt_model PRIVATE $<BUILD_INTERFACE:syncopt_warnings>)
+target_link_libraries(syncopt_constraints PUBLIC syncopt_model PRIVATE syncopt_life $<BUILD_INTERFACE:syncopt_warnings>)

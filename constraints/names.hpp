@@ -15,5 +15,8 @@ inline constexpr std::string_view kGeometry = "geometry";
 inline constexpr std::string_view kThermal = "thermal";
 inline constexpr std::string_view kPackage = "package";
 inline constexpr std::string_view kConePressure = "cone_pressure";
+inline constexpr std::string_view kConeLockEndOfLife = "cone_lock_end_of_life";
+inline constexpr std::string_view kWearReserve = "wear_reserve";
+inline constexpr std::string_view kCoating = "coating";
 
 } // namespace syncopt::constraints::names

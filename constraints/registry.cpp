@@ -5,6 +5,7 @@
 #include <string>
 
 #include "syncopt/constraints/closed_form.hpp"
+#include "syncopt/constraints/lining.hpp"
 #include "syncopt/constraints/names.hpp"
 
 namespace syncopt::constraints {
@@ -33,56 +34,69 @@ const std::vector<ConstraintSpec>& registry() {
        [](const Evidence& e) { return cone_pressure(e.design); }, nullptr, {}},
       {names::kThermal, "specific friction work and power per cone surface within the ring's limits", "J/m^2 or W/m^2", Needs::Shifts,
        [](const Evidence& e) { return thermal(e.design, e.shifts); }, nullptr, {}},
+      {names::kConeLockEndOfLife, "the cone worn to its end of life must release: mu_C,S risen by the wear / sin(alpha) below 1 less the lock margin", "", Needs::Design,
+       [](const Evidence& e) { return cone_lock_end_of_life(e.design); }, nullptr, {}, [](const model::Case& c) { return c.lining.given(); }},
+      {names::kWearReserve, "the design life's wear leaves the least axial reserve", "m", Needs::Shifts,
+       [](const Evidence& e) { return wear_reserve(e.design, e.shifts); }, nullptr, {}, wear_over_life_applies},
+      {names::kCoating, "the design life's wear leaves the coating", "m", Needs::Shifts,
+       [](const Evidence& e) { return coating(e.design, e.shifts); }, nullptr, {}, wear_over_life_applies},
   };
   // clang-format on
   return specs;
 }
 
-std::vector<const ConstraintSpec*> design_only_constraints() {
+std::vector<const ConstraintSpec*> constraints_for(const model::Case& c) {
   std::vector<const ConstraintSpec*> out;
   for (const ConstraintSpec& s : registry())
-    if (s.needs == Needs::Design) out.push_back(&s);
+    if (s.applies(c)) out.push_back(&s);
+  return out;
+}
+
+std::vector<const ConstraintSpec*> design_only_constraints(const model::Case& c) {
+  std::vector<const ConstraintSpec*> out;
+  for (const ConstraintSpec* s : constraints_for(c))
+    if (s->needs == Needs::Design) out.push_back(s);
   return out;
 }
 
 std::vector<ConstraintResult> evaluate_all(const Evidence& e) {
   std::vector<ConstraintResult> out;
-  for (const ConstraintSpec& s : registry()) out.push_back(s.evaluate(e));
+  for (const ConstraintSpec* s : constraints_for(e.design)) out.push_back(s->evaluate(e));
   return out;
 }
 
 std::vector<ConstraintResult> all_conditions(const Evidence& e) {
   std::vector<ConstraintResult> out;
-  for (const ConstraintSpec& s : registry()) {
-    if (!s.terms) {
-      out.push_back(s.evaluate(e));
+  for (const ConstraintSpec* s : constraints_for(e.design)) {
+    if (!s->terms) {
+      out.push_back(s->evaluate(e));
       continue;
     }
-    for (ConstraintResult& r : s.terms(e)) out.push_back(std::move(r));
+    for (ConstraintResult& r : s->terms(e)) out.push_back(std::move(r));
   }
   return out;
 }
 
-std::vector<std::string> optimiser_condition_names() {
+std::vector<std::string> optimiser_condition_names(const model::Case& c) {
   std::vector<std::string> out;
-  for (const ConstraintSpec& s : registry()) {
-    if (!s.terms) out.emplace_back(s.name);
-    for (std::string_view t : s.term_names) out.emplace_back(t);
+  for (const ConstraintSpec* s : constraints_for(c)) {
+    if (!s->terms) out.emplace_back(s->name);
+    for (std::string_view t : s->term_names) out.emplace_back(t);
   }
   return out;
 }
 
 std::vector<ConstraintResult> optimiser_conditions(const Evidence& e) {
   std::vector<ConstraintResult> out;
-  for (const ConstraintSpec& s : registry()) {
-    if (!s.terms) {
-      out.push_back(s.evaluate(e));
+  for (const ConstraintSpec* s : constraints_for(e.design)) {
+    if (!s->terms) {
+      out.push_back(s->evaluate(e));
       continue;
     }
-    const std::vector<ConstraintResult> terms = s.terms(e);
-    for (std::string_view name : s.term_names) {
+    const std::vector<ConstraintResult> terms = s->terms(e);
+    for (std::string_view name : s->term_names) {
       auto it = std::find_if(terms.begin(), terms.end(), [&](const ConstraintResult& r) { return r.condition == name; });
-      if (it == terms.end()) throw std::logic_error("constraint " + std::string(s.name) + " has no condition " + std::string(name));
+      if (it == terms.end()) throw std::logic_error("constraint " + std::string(s->name) + " has no condition " + std::string(name));
       out.push_back(*it);
     }
   }

@@ -37,13 +37,20 @@ struct ConstraintSpec {
   /// bounds are left to its bounds). Null: the optimiser sees the constraint itself.
   std::vector<ConstraintResult> (*terms)(const Evidence&) = nullptr;
   std::vector<std::string_view> term_names;
+  /// Whether a case is judged by it (the lining's constraints only where the case has one); null:
+  /// every case.
+  bool (*applies_to)(const model::Case&) = nullptr;
+  bool applies(const model::Case& c) const { return !applies_to || applies_to(c); }
 };
 
 /// Every constraint, in report order.
 const std::vector<ConstraintSpec>& registry();
 
-/// Those that need the design alone, in registry order (a study's per-sample margins).
-std::vector<const ConstraintSpec*> design_only_constraints();
+/// Those that judge the case, in registry order: every list below is this one's.
+std::vector<const ConstraintSpec*> constraints_for(const model::Case& c);
+
+/// Those of constraints_for(c) that need the design alone (a study's per-sample margins).
+std::vector<const ConstraintSpec*> design_only_constraints(const model::Case& c);
 
 /// Every constraint evaluated, in registry order.
 std::vector<ConstraintResult> evaluate_all(const Evidence& e);
@@ -54,7 +61,7 @@ std::vector<ConstraintResult> evaluate_all(const Evidence& e);
 std::vector<ConstraintResult> all_conditions(const Evidence& e);
 
 /// The optimiser's conditions in registry order: names, then margins (the same order).
-std::vector<std::string> optimiser_condition_names();
+std::vector<std::string> optimiser_condition_names(const model::Case& c);
 std::vector<ConstraintResult> optimiser_conditions(const Evidence& e);
 
 } // namespace syncopt::constraints

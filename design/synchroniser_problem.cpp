@@ -29,7 +29,7 @@ std::vector<double> SynchroniserProblem::start() const {
 }
 
 std::vector<std::string> SynchroniserProblem::constraint_names() const {
-  std::vector<std::string> names = constraints::optimiser_condition_names();
+  std::vector<std::string> names = constraints::optimiser_condition_names(base_);
   const std::size_t n = evaluator_.points().size();
   for (std::size_t i = 0; i < n; ++i) names.push_back("engages_" + std::to_string(i + 1));
   if (evaluator_.objective() != Objective::Design)
@@ -69,11 +69,11 @@ bool SynchroniserProblem::constraint_gradient(int i, const std::vector<double>& 
 
 namespace {
 // The registry's spec of optimiser condition i, if it is one of the registry's.
-const constraints::ConstraintSpec* spec_of(int i) {
+const constraints::ConstraintSpec* spec_of(int i, const model::Case& c) {
   int index = 0;
-  for (const constraints::ConstraintSpec& s : constraints::registry()) {
-    const int count = s.terms ? static_cast<int>(s.term_names.size()) : 1;
-    if (i < index + count) return &s;
+  for (const constraints::ConstraintSpec* s : constraints::constraints_for(c)) {
+    const int count = s->terms ? static_cast<int>(s->term_names.size()) : 1;
+    if (i < index + count) return s;
     index += count;
   }
   return nullptr; // engagement and epigraph conditions need the simulations
@@ -81,7 +81,7 @@ const constraints::ConstraintSpec* spec_of(int i) {
 } // namespace
 
 bool SynchroniserProblem::closed_form_gradient(int i, const model::Case& d, std::vector<double>& grad) const {
-  const constraints::ConstraintSpec* s = spec_of(i);
+  const constraints::ConstraintSpec* s = spec_of(i, d);
   if (!s || s->simulated()) return false;
   const std::vector<constraints::ShiftEvidence> no_shifts;
   const auto conditions = constraints::optimiser_conditions({d, evaluator_.drag_map(), no_shifts});
@@ -93,7 +93,7 @@ bool SynchroniserProblem::closed_form_gradient(int i, const model::Case& d, std:
 }
 
 std::optional<double> SynchroniserProblem::closed_form_margin(int i, const model::Case& d) const {
-  const constraints::ConstraintSpec* s = spec_of(i);
+  const constraints::ConstraintSpec* s = spec_of(i, d);
   if (!s || s->simulated()) return std::nullopt;
   const std::vector<constraints::ShiftEvidence> no_shifts;
   return constraints::optimiser_conditions({d, evaluator_.drag_map(), no_shifts}).at(static_cast<std::size_t>(i)).margin;

@@ -21,17 +21,14 @@ struct Condition {
 };
 
 // The optimiser's conditions (a variable's own bounds are the plane's edges), then the engagement.
-const std::vector<Condition>& conditions() {
-  static const std::vector<Condition> all = [] {
-    std::vector<Condition> out;
-    for (const constraints::ConstraintSpec& s : constraints::registry()) {
-      if (!s.terms) out.push_back({std::string(s.name), s.simulated()});
-      for (std::string_view t : s.term_names) out.push_back({std::string(s.name) + " (" + std::string(t) + ")", s.simulated()});
-    }
-    out.push_back({"engagement", true});
-    return out;
-  }();
-  return all;
+std::vector<Condition> conditions_of(const model::Case& c) {
+  std::vector<Condition> out;
+  for (const constraints::ConstraintSpec* s : constraints::constraints_for(c)) {
+    if (!s->terms) out.push_back({std::string(s->name), s->simulated()});
+    for (std::string_view t : s->term_names) out.push_back({std::string(s->name) + " (" + std::string(t) + ")", s->simulated()});
+  }
+  out.push_back({"engagement", true});
+  return out;
 }
 
 // One plane: the case with two variables moved; margins of the closed-form or the simulated
@@ -39,9 +36,10 @@ const std::vector<Condition>& conditions() {
 class Plane {
  public:
   Plane(const model::Case& c, std::size_t x, std::size_t y, int alignments)
-      : base_(c), x_(x), y_(y), problem_(c, c.cone.count, Objective::Design, alignments), variables_(geometry_variables(c)) {
+      : base_(c), x_(x), y_(y), problem_(c, c.cone.count, Objective::Design, alignments), variables_(geometry_variables(c)), conditions_(conditions_of(c)) {
     for (const BoundedVariable& v : variables_) values_.push_back(v.value);
   }
+  const std::vector<Condition>& conditions() const { return conditions_; }
   model::Case design(PlanePoint p) const {
     std::vector<double> v = values_;
     v[x_] = p[0], v[y_] = p[1];
@@ -80,6 +78,7 @@ class Plane {
   std::size_t x_, y_;
   SynchroniserProblem problem_;
   std::vector<BoundedVariable> variables_;
+  std::vector<Condition> conditions_;
   std::vector<double> values_;
 };
 
@@ -199,8 +198,8 @@ std::vector<std::pair<std::string, double>> window_margins(const model::Case& c,
   const Plane plane(c, x, y, alignments);
   const std::vector<double> closed = plane.margins(at, false), simulated = plane.margins(at, true);
   std::vector<std::pair<std::string, double>> out;
-  for (std::size_t k = 0; k < conditions().size(); ++k)
-    out.emplace_back(conditions()[k].name, conditions()[k].simulated ? simulated[k] : closed[k]);
+  for (std::size_t k = 0; k < plane.conditions().size(); ++k)
+    out.emplace_back(plane.conditions()[k].name, plane.conditions()[k].simulated ? simulated[k] : closed[k]);
   return out;
 }
 
@@ -215,7 +214,7 @@ DesignWindow design_window(const model::Case& c, std::size_t x, std::size_t y, c
   w.y = plane.variables()[y];
   w.fine = o.fine;
   w.coarse = o.coarse;
-  const std::size_t m = conditions().size();
+  const std::size_t m = plane.conditions().size();
   auto grid_values = [&](const Grid& g, bool simulated) {
     std::vector<double> values(static_cast<std::size_t>(g.n * g.n) * m);
     parallel::run_parallel(static_cast<std::size_t>(g.n * g.n), simulated ? o.threads : 1, [&](std::size_t p) {
@@ -228,17 +227,17 @@ DesignWindow design_window(const model::Case& c, std::size_t x, std::size_t y, c
   const std::vector<double> fine_values = grid_values(fine, false), coarse_values = grid_values(coarse, true);
 
   for (std::size_t k = 0; k < m; ++k) {
-    const bool simulated = conditions()[k].simulated;
+    const bool simulated = plane.conditions()[k].simulated;
     const Grid& g = simulated ? coarse : fine;
     const std::vector<double>& all = simulated ? coarse_values : fine_values;
     std::vector<double> values;
     for (std::size_t p = 0; p < static_cast<std::size_t>(g.n * g.n); ++p) values.push_back(all[p * m + k]);
     if (std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v) && v < 0; })) {
-      w.violated_everywhere.push_back(conditions()[k].name);
+      w.violated_everywhere.push_back(plane.conditions()[k].name);
       continue;
     }
     auto margin = [&](PlanePoint p) { return plane.margins(p, simulated)[k]; };
-    WindowBoundary b{conditions()[k].name, simulated,
+    WindowBoundary b{plane.conditions()[k].name, simulated,
                      zero_lines(g, values, simulated ? o.coarse_bisections : o.fine_bisections, simulated ? o.threads : 1, margin)};
     if (!b.lines.empty()) w.boundaries.push_back(std::move(b));
   }
@@ -251,7 +250,7 @@ DesignWindow design_window(const model::Case& c, std::size_t x, std::size_t y, c
       const std::size_t p = static_cast<std::size_t>(j * o.fine + i);
       bool ok = true;
       for (std::size_t k = 0; k < m && ok; ++k) {
-        const double v = conditions()[k].simulated ? bilinear(coarse, coarse_values, k, m, fine.at(i, j)) : fine_values[p * m + k];
+        const double v = plane.conditions()[k].simulated ? bilinear(coarse, coarse_values, k, m, fine.at(i, j)) : fine_values[p * m + k];
         ok = !std::isfinite(v) || inside(v);
       }
       w.feasible[p] = ok;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace syncopt::life {
 
@@ -36,14 +37,42 @@ WearRates wear_rates(const model::Case& c) {
   return out;
 }
 
-LiningLife lining_life(const model::Case& c, double friction_work_j_per_km, double distance_m) {
+namespace {
+void require_whole(const model::Case& c, const char* who) {
   if (!c.lining.given() || !c.lining.coating_thickness_m || !c.lining.reserve_new_m || !c.lining.reserve_min_m)
-    throw std::invalid_argument("lining_life: the case has no whole [lining]");
+    throw std::invalid_argument(std::string(who) + ": the case has no whole [lining]");
+}
+
+double deepest_of(const WearRates& rates) {
+  double deepest = 0;
+  for (double d : rates.depth_m_per_j) deepest = std::max(deepest, d);
+  return deepest;
+}
+} // namespace
+
+WornOut worn_out(const model::Case& c) {
+  require_whole(c, "worn_out");
+  const WearRates rates = wear_rates(c);
+  const double deepest_per_j = deepest_of(rates);
+  const double to_reserve = (*c.lining.reserve_new_m - *c.lining.reserve_min_m) / rates.reserve_m_per_j;
+  const double to_coating = *c.lining.coating_thickness_m / deepest_per_j;
+  WornOut out;
+  out.ends_by = to_coating < to_reserve ? LifeEnd::Coating : LifeEnd::Reserve;
+  out.energy_j = std::min(to_reserve, to_coating);
+  out.deepest_wear_m = deepest_per_j * out.energy_j;
+  return out;
+}
+
+double worn_static_friction(const model::Case& c, double wear_depth_m) {
+  return c.cone.friction_static + c.lining.static_friction_rise_per_m.value_or(0) * wear_depth_m;
+}
+
+LiningLife lining_life(const model::Case& c, double friction_work_j_per_km, double distance_m) {
+  require_whole(c, "lining_life");
   if (!(friction_work_j_per_km >= 0) || !std::isfinite(friction_work_j_per_km) || !(distance_m >= 0) || !std::isfinite(distance_m))
     throw std::invalid_argument("lining_life: the work per km and the distance must be finite and not negative");
   const WearRates rates = wear_rates(c);
-  double deepest_per_j = 0;
-  for (double d : rates.depth_m_per_j) deepest_per_j = std::max(deepest_per_j, d);
+  const double deepest_per_j = deepest_of(rates);
   LiningLife out;
   out.work_j_per_km = friction_work_j_per_km;
   out.distance_m = distance_m;

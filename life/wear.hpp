@@ -53,4 +53,18 @@ struct LiningLife {
 /// negative or non-finite work or distance: a caller's bug.
 LiningLife lining_life(const model::Case& c, double friction_work_j_per_km, double distance_m);
 
+/// The lining at the end of its life by wear, whatever the duty (every figure goes with the
+/// work alone): the reserve at its least or the coating worn through, the sooner (M57).
+struct WornOut {
+  double energy_j = 0;       ///< the friction work that ends it
+  double deepest_wear_m = 0; ///< the deepest surface's wear depth then
+  LifeEnd ends_by = LifeEnd::Reserve;
+};
+/// Throws std::invalid_argument for a case without a whole [lining].
+WornOut worn_out(const model::Case& c);
+
+/// The static cone friction after a wear depth h (M58): mu_C,S + lining.static_friction_rise_per_mm h,
+/// the stand-in for the conformed error angle (docs/model.md section 18).
+double worn_static_friction(const model::Case& c, double wear_depth_m);
+
 } // namespace syncopt::life

@@ -367,6 +367,7 @@ struct Lining {
   std::optional<double> reserve_min_m;         ///< the least reserve end of life leaves
   std::optional<double> surface_step_m;        ///< radial step between the stack's friction surfaces about R_C (absent: 0)
   std::optional<double> engagements_per_km;    ///< the gear's engagements per km where no drive cycle is given (each as its design shift)
+  std::optional<double> static_friction_rise_per_m; ///< d mu_C,S / d h: the static friction's rise per metre of wear depth (absent: 0)
   bool given() const { return wear_coefficient_m3_j.has_value(); }
   bool operator==(const Lining&) const = default;
 };

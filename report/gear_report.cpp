@@ -15,6 +15,7 @@
 #include "syncopt/cases/assumptions.hpp"
 #include "syncopt/cases/case_writer.hpp"
 #include "syncopt/constraints/names.hpp"
+#include "syncopt/constraints/registry.hpp"
 #include "syncopt/model/drag_torque.hpp"
 #include "syncopt/model/oil.hpp"
 #include "syncopt/report/dimensionless_maps.hpp"
@@ -459,25 +460,36 @@ GearReport gear_report(const ReportInputs& in) {
   // ("block_out = indexing"); a column tight on every gear is not toned amber (a margin every
   // gear shares tells nothing about one of them) and is said once below the table.
   // With one gear, "every gear" says nothing: its columns stay as they are.
-  const std::size_t n_constraints = in.gears.front().constraints.size();
+  // The columns: the registry's constraints that judge any gear (a lined gear has the lining's
+  // too), a gear not judged by one showing "-" there.
+  std::vector<std::string> names;
+  for (const constraints::ConstraintSpec& spec : constraints::registry())
+    if (std::any_of(in.gears.begin(), in.gears.end(), [&](const constraints::GearAssessment& a) { return spec.applies(a.design); }))
+      names.emplace_back(spec.name);
+  auto result_of = [](const constraints::GearAssessment& a, const std::string& name) -> const constraints::ConstraintResult* {
+    auto it = std::find_if(a.constraints.begin(), a.constraints.end(), [&](const constraints::ConstraintResult& r) { return r.name == name; });
+    return it == a.constraints.end() ? nullptr : &*it;
+  };
+  const std::size_t n_constraints = names.size();
   const bool several_gears = in.gears.size() >= 2;
   std::vector<int> same_as(n_constraints, -1);
   std::vector<bool> tight_everywhere(n_constraints, several_gears);
   for (std::size_t j = 0; j < n_constraints && several_gears; ++j) {
     for (const auto& a : in.gears) {
-      const double m = a.constraints[j].margin;
-      if (!(m >= 0 && m < 0.10)) tight_everywhere[j] = false;
+      const constraints::ConstraintResult* r = result_of(a, names[j]);
+      if (!r || !(r->margin >= 0 && r->margin < 0.10)) tight_everywhere[j] = false;
     }
     for (std::size_t k = 0; k < j && same_as[j] < 0; ++k)
       if (same_as[k] < 0 && std::all_of(in.gears.begin(), in.gears.end(), [&](const constraints::GearAssessment& a) {
-            return std::abs(a.constraints[j].margin - a.constraints[k].margin) <= 1e-9 * (1 + std::abs(a.constraints[k].margin));
+            const constraints::ConstraintResult *rj = result_of(a, names[j]), *rk = result_of(a, names[k]);
+            return rj && rk && std::abs(rj->margin - rk->margin) <= 1e-9 * (1 + std::abs(rk->margin));
           }))
         same_as[j] = static_cast<int>(k);
   }
   std::vector<std::string> column_names(n_constraints);
-  for (std::size_t j = 0; j < n_constraints; ++j) column_names[j] = in.gears.front().constraints[j].name;
+  for (std::size_t j = 0; j < n_constraints; ++j) column_names[j] = names[j];
   for (std::size_t j = 0; j < n_constraints; ++j)
-    if (same_as[j] >= 0) column_names[static_cast<std::size_t>(same_as[j])] += " = " + in.gears.front().constraints[j].name;
+    if (same_as[j] >= 0) column_names[static_cast<std::size_t>(same_as[j])] += " = " + names[j];
   std::vector<Cell> header = {number_cell("gear"), number_cell("verdict"), number_cell("engagement [ms]")};
   for (std::size_t j = 0; j < n_constraints; ++j)
     if (same_as[j] < 0) header.push_back(number_cell(column_names[j]));
@@ -489,7 +501,12 @@ GearReport gear_report(const ReportInputs& in) {
                              number_cell(a.feasible ? "feasible" : "\u2717 infeasible", a.feasible ? Tone::Ok : Tone::Bad), number_cell(t)};
     for (std::size_t j = 0; j < n_constraints; ++j) {
       if (same_as[j] >= 0) continue;
-      const double m = a.constraints[j].margin;
+      const constraints::ConstraintResult* r = result_of(a, names[j]);
+      if (!r) {
+        row.push_back(number_cell("-"));
+        continue;
+      }
+      const double m = r->margin;
       row.push_back(tight_everywhere[j] ? number_cell(percent(m)) : number_cell(percent(m) + margin_mark(m), margin_class(m)));
     }
     rows.push_back(std::move(row));
@@ -497,14 +514,13 @@ GearReport gear_report(const ReportInputs& in) {
   summary.blocks.push_back(table(std::move(header), std::move(rows)));
   for (std::size_t j = 0; j < n_constraints; ++j) {
     if (same_as[j] >= 0) {
-      summary.blocks.push_back(paragraph({code(in.gears.front().constraints[j].name), plain(" has the margins of "),
-                                          code(in.gears.front().constraints[static_cast<std::size_t>(same_as[j])].name),
+      summary.blocks.push_back(paragraph({code(names[j]), plain(" has the margins of "), code(names[static_cast<std::size_t>(same_as[j])]),
                                           plain(" on every gear (the same limit and the same worst point): one column.")}));
     } else if (tight_everywhere[j]) {
       double low = 1, high = 0;
       for (const auto& a : in.gears) {
-        low = std::min(low, a.constraints[j].margin);
-        high = std::max(high, a.constraints[j].margin);
+        low = std::min(low, result_of(a, names[j])->margin); // tight everywhere: every gear has it
+        high = std::max(high, result_of(a, names[j])->margin);
       }
       summary.blocks.push_back(paragraph({code(column_names[j]), plain(" is within 10 % on every gear (" + percent(low) +
                                                                       (high > low + 5e-4 ? " to " + percent(high) : "") +

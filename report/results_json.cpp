@@ -281,7 +281,7 @@ nlohmann::json study_summary_json(const study::Sampler& sampler, const study::St
     influences.push_back({{"key", k.key}, {"failure_rank_correlation", finite_or_null(k.failure_rank_correlation)},
                           {"time_rank_correlation", finite_or_null(k.time_rank_correlation)}});
   std::vector<std::string> feasible_constraints; // what "feasible" asks of a sample besides engaging
-  for (const constraints::ConstraintSpec* spec : study::sample_constraints()) feasible_constraints.emplace_back(spec->name);
+  for (const constraints::ConstraintSpec* spec : sampler.constraints()) feasible_constraints.emplace_back(spec->name);
   return {{"gear", plan.gear},
           {"samples", s.samples},
           {"seed", plan.seed},

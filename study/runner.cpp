@@ -92,7 +92,7 @@ bool known_outcome(const std::string& name) {
 }
 
 std::size_t row_fields(const Sampler& sampler) {
-  return 2 + sampler.plan().keys.size() + 9 + (sampler.plan().margins ? sample_constraints().size() : 0);
+  return 2 + sampler.plan().keys.size() + 9 + (sampler.plan().margins ? sampler.constraints().size() : 0);
 }
 
 std::string read_whole(const std::filesystem::path& path) {
@@ -198,7 +198,7 @@ std::string csv_header(const Sampler& sampler) {
   for (const UncertainKey& k : sampler.plan().keys) h += "," + k.key;
   h += ",alignment_rad,outcome,final_phase,end_time_s,total_time_s,sync_time_s,friction_work_j,peak_sleeve_force_n";
   if (sampler.plan().margins)
-    for (const constraints::ConstraintSpec* spec : sample_constraints()) h.append(",").append(spec->name).append("_margin");
+    for (const constraints::ConstraintSpec* spec : sampler.constraints()) h.append(",").append(spec->name).append("_margin");
   h += ",feasible,cause\n";
   return h;
 }
@@ -210,7 +210,7 @@ std::string evaluate_row(const Sampler& sampler, std::uint64_t index) {
   std::string row = drawn_fields(s);
   if (!problem.empty()) {
     row.append(",").append(kRejectedOutcome).append(",,,,,,");
-    if (sampler.plan().margins) row.append(sample_constraints().size(), ',');
+    if (sampler.plan().margins) row.append(sampler.constraints().size(), ',');
     row.append(",,").append(csv_field(problem)).append("\n"); // feasible: empty, not a design
     return row;
   }
@@ -226,7 +226,7 @@ std::string evaluate_row(const Sampler& sampler, std::uint64_t index) {
   static const std::vector<model::DragMapPoint> no_map;
   static const std::vector<constraints::ShiftEvidence> no_shifts;
   bool feasible = r.outcome == model::Outcome::Engaged;
-  for (const constraints::ConstraintSpec* spec : sample_constraints()) {
+  for (const constraints::ConstraintSpec* spec : sampler.constraints()) {
     const double margin = spec->evaluate({c, no_map, no_shifts}).margin;
     feasible = feasible && margin >= 0;
     if (sampler.plan().margins) put_number(row, margin);
@@ -422,7 +422,7 @@ StudySummary summarise(const Sampler& sampler, const std::filesystem::path& csv)
   StudySummary s;
   while (std::getline(in, line)) {
     const std::vector<std::string> f = split_csv_line(line);
-    const std::size_t margins = sampler.plan().margins ? sample_constraints().size() : 0;
+    const std::size_t margins = sampler.plan().margins ? sampler.constraints().size() : 0;
     if (f.size() != outcome_at + 9 + margins) throw common::InputError("", csv.string() + ": row " + std::to_string(s.samples) + " is incomplete");
     ++counts[f[outcome_at]];
     ++s.samples;
@@ -458,10 +458,10 @@ StudySummary summarise(const Sampler& sampler, const std::filesystem::path& csv)
     s.outcomes.push_back({name, count, static_cast<double>(count) / static_cast<double>(s.samples), wilson_interval(count, s.samples)});
   std::stable_sort(s.outcomes.begin(), s.outcomes.end(), [](const OutcomeShare& a, const OutcomeShare& b) { return a.count > b.count; });
   if (sampler.plan().margins) {
-    violated.resize(sample_constraints().size(), 0);
-    smallest.resize(sample_constraints().size(), std::nan(""));
+    violated.resize(sampler.constraints().size(), 0);
+    smallest.resize(sampler.constraints().size(), std::nan(""));
     for (std::size_t m = 0; m < violated.size(); ++m)
-      s.violations.push_back({std::string(sample_constraints()[m]->name), violated[m],
+      s.violations.push_back({std::string(sampler.constraints()[m]->name), violated[m],
                               shifts ? static_cast<double>(violated[m]) / static_cast<double>(shifts) : 0.0,
                               wilson_interval(violated[m], shifts)});
     s.smallest_margins = smallest;

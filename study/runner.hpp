@@ -121,7 +121,7 @@ struct StudySummary {
   std::uint64_t samples = 0;
   std::vector<OutcomeShare> outcomes;     ///< most frequent first
   std::uint64_t engaged = 0;
-  /// The verdict: engaged and every design-only constraint (sample_constraints()) at its required
+  /// The verdict: engaged and every design-only constraint (Sampler::constraints()) at its required
   /// margin; of all samples, rejected ones counted as not feasible.
   std::uint64_t feasible = 0;
   Interval feasible_interval;
@@ -129,7 +129,7 @@ struct StudySummary {
   double mean_total_time_s = 0;           ///< of the engaged
   std::vector<double> total_time_quantiles_s; ///< at kQuantiles, of the engaged
   std::vector<KeyInfluence> influences;   ///< strongest failure correlation first
-  /// With plan.margins: per sample_constraints() entry, the samples (not rejected) whose margin is
+  /// With plan.margins: per Sampler::constraints() entry, the samples (not rejected) whose margin is
   /// below zero (`outcome` names the constraint), and the smallest margin seen.
   std::vector<OutcomeShare> violations;
   std::vector<double> smallest_margins;

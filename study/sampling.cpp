@@ -99,12 +99,8 @@ std::string sampling_words(Sampling s) {
   return "Monte Carlo";
 }
 
-const std::vector<const constraints::ConstraintSpec*>& sample_constraints() {
-  static const std::vector<const constraints::ConstraintSpec*> specs = constraints::design_only_constraints();
-  return specs;
-}
-
-Sampler::Sampler(StudyPlan plan, model::Case nominal) : plan_(std::move(plan)), nominal_(std::move(nominal)) {
+Sampler::Sampler(StudyPlan plan, model::Case nominal)
+    : plan_(std::move(plan)), nominal_(std::move(nominal)), constraints_(constraints::design_only_constraints(nominal_)) {
   if (plan_.keys.empty()) throw common::InputError("vary", "a study needs at least one KEY=DISTRIBUTION");
   for (std::size_t i = 0; i < plan_.keys.size(); ++i) {
     const UncertainKey& k = plan_.keys[i];

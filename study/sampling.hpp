@@ -52,12 +52,8 @@ struct StudyPlan {
   Sampling sampling = Sampling::MonteCarlo;
   std::vector<UncertainKey> keys;
   std::optional<double> alignment_rad; ///< fixed psi_0; absent: uniform over one tooth pitch
-  bool margins = false; ///< also each sample's design-only constraint margins (sample_constraints())
+  bool margins = false; ///< also each sample's design-only constraint margins (Sampler::constraints())
 };
-
-/// The constraints a sample's margins cover: the registry's that depend on the design alone
-/// (closed form, microseconds); the drag-map ones would need a drag map per sample.
-const std::vector<const constraints::ConstraintSpec*>& sample_constraints();
 
 /// Most samples of a Latin hypercube (its strata permutations are held in memory: 4 bytes per
 /// sample and key) and of any study (a CSV row is about 200 bytes: 200 GB at this cap).
@@ -86,6 +82,9 @@ class Sampler {
   std::uint64_t samples() const { return samples_; }
   const StudyPlan& plan() const { return plan_; }
   const model::Case& nominal() const { return nominal_; }
+  /// The constraints a sample's margins cover: those of the nominal case that depend on the
+  /// design alone (closed form, microseconds); the drag-map ones would need a drag map per sample.
+  const std::vector<const constraints::ConstraintSpec*>& constraints() const { return constraints_; }
   /// The nominal value of key i, in file units (a Normal's mean).
   double nominal_value(std::size_t i) const { return nominal_values_[i]; }
 
@@ -98,6 +97,7 @@ class Sampler {
   double draw(std::size_t key, std::uint64_t index) const;
   StudyPlan plan_;
   model::Case nominal_;
+  std::vector<const constraints::ConstraintSpec*> constraints_;
   std::vector<const cases::KeySpec*> specs_;
   std::vector<double> nominal_values_;
   std::uint64_t samples_ = 0;

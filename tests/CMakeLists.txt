@@ -37,6 +37,7 @@ add_executable(syncopt_tests
   lining_wear_test.cpp
   ring_temperature_test.cpp
   life_command_test.cpp
+  lining_constraints_test.cpp
   transmission_check_test.cpp
   transmission_optimum_test.cpp
 )
@@ -61,7 +62,7 @@ set(syncopt_test_labels
   "unit=DesignVariableTable.*:EvaluationLog.*:TypedOptions.*:CaseRelations.*:ReportDocument.*:BackendTable.*:CaseLoader.*:Synchronisers.*:CliNumbers.*:StudyRandom.*:StudySampler.*:StudyStatistics.*:*AnalyticProblems*:Envelope.*:EnvelopeInput.*:DesignEvaluator.*:Registry.*:Sensitivity.*:EnvelopeWeights.*:CaseEquivalence.*:Optim.*:CaseWriter.*:Sha256.*:FigureLayout.*:ParetoFront.*:ProgressLine.*"
   "property=Properties.*:Robustness.*"
   "mpi=StudyMpi.*:StudyMpiFingerprint.*"
-  "optimise=DefaultGear.*:TransmissionProblem.*:Optimise.*:Pareto.*:*RobustGear4*:Prices.*"
+  "optimise=LiningConstraints.*:DefaultGear.*:TransmissionProblem.*:Optimise.*:Pareto.*:*RobustGear4*:Prices.*"
   "calibration=Calibration.*:CalibrationInput.*"
   "design=AssumptionScreen.*:DesignWindow.*:SmallestFix.*:SmallestFixSearch.*"
   "study=StudyFile.*"

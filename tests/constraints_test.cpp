@@ -233,7 +233,7 @@ TEST(Thermal, SpecificWorkPerSurfaceOfTheDefaultShift) {
 TEST(Assessment, DefaultFourthGearIsFeasibleAndReportsItsEngagement) {
   const GearAssessment a = assess_gear(gear_case(4));
   EXPECT_TRUE(a.feasible);
-  EXPECT_EQ(a.constraints.size(), registry().size()); // every constraint of the one list, whatever its length
+  EXPECT_EQ(a.constraints.size(), constraints_for(a.design).size()); // every constraint of the one list that judges it, whatever its length
   EXPECT_NEAR(a.engagement_time_s.value(), 0.1188, 0.002);
 }
 

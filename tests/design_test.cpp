@@ -173,11 +173,10 @@ INSTANTIATE_TEST_SUITE_P(Objectives, RobustGear4, ::testing::Values(Objective::M
                          [](const auto& info) { return name_of(info.param); });
 
 TEST(Registry, OneListOfNamesForCheckOptimiseAndTheTests) {
+  for (const constraints::ConstraintSpec& s : constraints::registry()) EXPECT_FALSE(s.description.empty()) << s.name;
+  const model::Case c = dct6_gear(4);
   std::vector<std::string> names;
-  for (const constraints::ConstraintSpec& s : constraints::registry()) {
-    names.emplace_back(s.name);
-    EXPECT_FALSE(s.description.empty()) << s.name;
-  }
+  for (const constraints::ConstraintSpec* s : constraints::constraints_for(c)) names.emplace_back(s->name);
   // check's JSON lists the registry's constraints, in its order.
   const auto dir = test::scratch_dir("registry");
   const test::CliResult check = test::run_cli("check --case '" + test::bundled_case("dct6.toml").string() + "' --gear 4 --json", dir);
@@ -204,8 +203,7 @@ TEST(Registry, OneListOfNamesForCheckOptimiseAndTheTests) {
   EXPECT_EQ(from_report, names) << header;
   // A study's margin columns are the registry's design-only constraints, by their names.
   std::vector<std::string> design_only;
-  for (const constraints::ConstraintSpec& s : constraints::registry())
-    if (s.needs == constraints::Needs::Design) design_only.emplace_back(s.name);
+  for (const constraints::ConstraintSpec* s : constraints::design_only_constraints(c)) design_only.emplace_back(s->name);
   EXPECT_EQ(design_only, (std::vector<std::string>{"cone_lock", "blocking", "geometry", "package", "cone_pressure"})); // closed form: no map, no shifts
   const test::CliResult study = test::run_cli("study --vary cone.angle_deg=normal:0.1 --samples 2 --margins --out '" +
                                                   (dir / "s").string() + "'", dir);
@@ -216,14 +214,13 @@ TEST(Registry, OneListOfNamesForCheckOptimiseAndTheTests) {
   EXPECT_NE(columns.find(margin_columns + ",feasible,cause"), std::string::npos) << columns;
   // The design problem's conditions are the registry's optimiser conditions, then one
   // engagement condition per point.
-  const model::Case c = dct6_gear(4);
   const SynchroniserProblem problem(c, 1, Objective::Design);
-  std::vector<std::string> expected = constraints::optimiser_condition_names();
+  std::vector<std::string> expected = constraints::optimiser_condition_names(c);
   expected.push_back("engages_1");
   EXPECT_EQ(problem.constraint_names(), expected);
   const std::vector<constraints::ShiftEvidence> none;
   EXPECT_EQ(constraints::optimiser_conditions({c, problem.evaluator().drag_map(), none}).size(),
-            constraints::optimiser_condition_names().size());
+            constraints::optimiser_condition_names(c).size());
 }
 
 TEST(OptimiseCli, RobustObjectiveReportsItsEnvelope) {

@@ -106,7 +106,8 @@ TEST(SensitivityCli, JsonNamesCaseKeysAndEveryMargin) {
     std::vector<std::string> names;
     for (const auto& [name, value] : p["d_margins"].items()) names.push_back(name);
     std::vector<std::string> registry;
-    for (const auto& s : constraints::registry()) registry.emplace_back(s.name);
+    const model::Case dct6_4 = cases::load_case_file(test::bundled_case("dct6.toml")).gear(4);
+    for (const auto* s : constraints::constraints_for(dct6_4)) registry.emplace_back(s->name);
     std::sort(registry.begin(), registry.end());
     EXPECT_EQ(names, registry); // nlohmann's object keeps its keys sorted
   }

@@ -1351,7 +1351,9 @@ def life(case: Case, cycle: Optional[PathLike] = None, counts: Optional[PathLike
         ``distance_km``, ``every_lined_gear_outlives``, ``first_worn_gear``, and per gear
         (``gears``) its ``friction_work_j_per_km`` and, where lined, ``surfaces``, ``energy_mj``,
         ``reserve_used_mm``, ``reserve_left_mm``, ``coating_left_mm``, ``km_to_wear_out`` (None:
-        never), ``ends_by`` and ``outlives``; ``duty``: :func:`duty`'s result.
+        never), ``ends_by``, ``outlives`` and ``cone_lock_end_of_life`` (``margin``, ``value``,
+        ``limit``, ``satisfied``, ``detail``: the worn cone's lock as ``check`` judges it, (M58));
+        ``duty``: :func:`duty`'s result.
 
     Raises
     ------

@@ -743,6 +743,9 @@ class PythonApi(unittest.TestCase):
         cli = cli_json("--case", lined, "life", "--cycle", cycle)
         for key in ("gears", "distance_km", "first_worn_gear", "every_lined_gear_outlives", "cycle"):
             self.assertEqual(mine[key], cli[key], key)
+        worn = mine.gears[0]["cone_lock_end_of_life"]  # no rise given: the worn cone releases as the new
+        self.assertTrue(worn["satisfied"])
+        self.assertAlmostEqual(worn["limit"], 0.95)
         shorter = syncopt.life(syncopt.load_case(lined), cycle, km=100000)
         self.assertTrue(shorter.every_lined_gear_outlives)
         with self.assertRaisesRegex(ValueError, "distance_km"):

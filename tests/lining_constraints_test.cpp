@@ -1,0 +1,165 @@
+// The lining's constraints (docs/model.md (M57)-(M59)): judged only where a case has a lining;
+// the worn cone's lock by hand with its gradient; the checked wear is the life command's; a lock
+// that only the worn cone breaks fails the design by that name, and both optimisers repair it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "syncopt/cases/case_loader.hpp"
+#include "syncopt/commands/life.hpp"
+#include "syncopt/constraints/assessment.hpp"
+#include "syncopt/constraints/lining.hpp"
+#include "syncopt/constraints/registry.hpp"
+#include "syncopt/design/synchroniser_problem.hpp"
+#include "syncopt/life/wear.hpp"
+#include "syncopt/optim/solve.hpp"
+#include "syncopt/tests/support/run_cli.hpp"
+
+namespace syncopt {
+namespace {
+
+model::Case lined_gear(int gear, const std::vector<std::string>& overrides = {}) {
+  return cases::load_case_file(test::bundled_case("dct6_lined.toml"), overrides).gear(gear);
+}
+
+std::vector<std::string> names_for(const model::Case& c) {
+  std::vector<std::string> out;
+  for (const constraints::ConstraintSpec* s : constraints::constraints_for(c)) out.emplace_back(s->name);
+  return out;
+}
+
+const constraints::ConstraintResult& named(const std::vector<constraints::ConstraintResult>& all, const std::string& name) {
+  auto it = std::find_if(all.begin(), all.end(), [&](const constraints::ConstraintResult& r) { return r.name == name; });
+  if (it == all.end()) throw std::runtime_error("no constraint " + name);
+  return *it;
+}
+
+TEST(LiningConstraints, OnlyALinedCaseIsJudgedByThem) {
+  const std::vector<std::string> unlined = {"cone_lock", "blocking", "sync_capacity", "block_out", "indexing",
+                                            "geometry",  "package",  "cone_pressure", "thermal"};
+  EXPECT_EQ(names_for(cases::load_case_file(test::bundled_case("dct6.toml")).gear(4)), unlined);
+  std::vector<std::string> lined = unlined;
+  lined.push_back("cone_lock_end_of_life");
+  EXPECT_EQ(names_for(lined_gear(4)), lined) << "no count per gear: the wear over a life is not judged";
+  lined.push_back("wear_reserve");
+  lined.push_back("coating");
+  EXPECT_EQ(names_for(lined_gear(4, {"lining.engagements_per_km=1.5"})), lined);
+  EXPECT_EQ(names_for(lined_gear(4, {"lining.engagements_per_km=1.5", "vehicle.life_km=100000"})), lined);
+}
+
+// Gear 4 is a single cone: h_end = (x_new - x_min) sin(alpha) = 0.8 mm sin 7 deg, so
+// mu_worn / sin(alpha) = mu_S / sin(alpha) + rise (x_new - x_min) and its angle derivative is the
+// new cone's, -mu_S cos(alpha) / sin^2(alpha).
+TEST(LiningConstraints, TheWornLockIsTheHandFormulaAndItsGradient) {
+  const model::Case c = lined_gear(4, {"lining.static_friction_rise_per_mm=0.1"});
+  const double a = 7 * M_PI / 180, mu = 0.11, limit = 0.95;
+  const constraints::ConstraintResult r = constraints::cone_lock_end_of_life(c);
+  EXPECT_EQ(r.name, "cone_lock_end_of_life");
+  EXPECT_NEAR(r.value, mu / std::sin(a) + 0.1 * 0.8, 1e-12);
+  EXPECT_DOUBLE_EQ(r.limit, limit);
+  EXPECT_NEAR(r.margin, (limit - r.value) / limit, 1e-15);
+  EXPECT_NE(r.detail.find("the reserve at its least"), std::string::npos) << r.detail;
+  ASSERT_TRUE(r.gradient);
+  const double d_margin_d_alpha = mu * std::cos(a) / (std::sin(a) * std::sin(a)) / limit;
+  EXPECT_NEAR((*r.gradient)[model::DesignVariable::ConeAngle], d_margin_d_alpha, 1e-6 * d_margin_d_alpha);
+  EXPECT_NEAR((*r.gradient)[model::DesignVariable::ConeRadius], 0, 1e-6) << "one surface: its depth at the end ignores R_C";
+  EXPECT_EQ((*r.gradient)[model::DesignVariable::ChamferAngle], 0);
+  // Without a rise the worn cone releases as the new one.
+  EXPECT_NEAR(constraints::cone_lock_end_of_life(lined_gear(4)).value, constraints::cone_lock(c).value, 1e-15);
+  // A coating thinner than 0.8 mm sin 7 deg = 0.0975 mm wears through first and ends the life there.
+  const model::Case thin = lined_gear(4, {"lining.static_friction_rise_per_mm=0.1", "lining.coating_thickness_mm=0.05"});
+  const constraints::ConstraintResult t = constraints::cone_lock_end_of_life(thin);
+  EXPECT_NEAR(t.value, (mu + 0.1 * 0.05) / std::sin(a), 1e-12);
+  EXPECT_NE(t.detail.find("the coating worn through"), std::string::npos) << t.detail;
+  // A triple cone (gear 1), surfaces 4 mm apart: each one's share and area go with R_i, so all
+  // wear alike and the reserve's 0.8 mm of travel is three surfaces' depth over sin(alpha).
+  const model::Case triple = lined_gear(1, {"lining.static_friction_rise_per_mm=0.1"});
+  const life::WornOut w = life::worn_out(triple);
+  EXPECT_NEAR(w.deepest_wear_m, 0.8e-3 * std::sin(a) / 3, 1e-15) << "equal depths: the reserve's travel over three surfaces";
+  EXPECT_NEAR(constraints::cone_lock_end_of_life(triple).value, (mu + 0.1e3 * w.deepest_wear_m) / std::sin(a), 1e-12);
+}
+
+// One verdict: check's wear_reserve and coating for a gear are the figures `life` prints for it
+// without a cycle, and both equal k_E n W L / (A sin(alpha)) by hand.
+TEST(LiningConstraints, TheCheckedWearIsTheLifeCommands) {
+  const std::vector<std::string> sets = {"lining.engagements_per_km=1.5"};
+  const model::Case c = lined_gear(4, sets);
+  const constraints::GearAssessment a = constraints::assess_gear(c);
+  const constraints::ConstraintResult& reserve = named(a.constraints, "wear_reserve");
+  const constraints::ConstraintResult& coat = named(a.constraints, "coating");
+  const commands::LifeResult life = commands::life(cases::load_case_file(test::bundled_case("dct6_lined.toml"), sets), {});
+  const commands::GearLife& g4 = life.gears.at(3);
+  ASSERT_EQ(g4.gear, 4);
+  ASSERT_TRUE(g4.lining);
+  EXPECT_NEAR(reserve.value, g4.lining->reserve_used_m, 1e-12 * g4.lining->reserve_used_m);
+  EXPECT_NEAR(coat.value, g4.lining->deepest_wear_m, 1e-12 * g4.lining->deepest_wear_m);
+  const double work_j = a.shifts.front().result.friction_work_j;
+  const double area_mm2 = 2 * M_PI * 47.5 * 8;
+  const double used_mm = 2e-5 * 1.5 * work_j * 250000 / (area_mm2 * std::sin(7 * M_PI / 180));
+  EXPECT_NEAR(reserve.value * 1e3, used_mm, 1e-9 * used_mm);
+  EXPECT_DOUBLE_EQ(reserve.limit, 0.8e-3);
+  EXPECT_NEAR(coat.value * 1e3, used_mm * std::sin(7 * M_PI / 180), 1e-9 * used_mm);
+  EXPECT_DOUBLE_EQ(coat.limit, 0.5e-3);
+  ASSERT_TRUE(reserve.worst);
+  EXPECT_EQ(reserve.worst->previous_gear, 5);
+  // A count that wears the reserve out inside the life fails the design by it.
+  const double count_to_fail = 1.5 * 0.8 / used_mm * 1.1;
+  const constraints::GearAssessment worn = constraints::assess_gear(lined_gear(4, {"lining.engagements_per_km=" + std::to_string(count_to_fail)}));
+  EXPECT_FALSE(worn.feasible);
+  EXPECT_NEAR(named(worn.constraints, "wear_reserve").margin, -0.1, 1e-6);
+}
+
+optim::SolveResult solve(design::SynchroniserProblem& p, optim::Backend backend) {
+  optim::SolverOptions o;
+  o.backend = backend;
+  return optim::solve(p, o);
+}
+
+// The test: a static friction that rises 0.1 per mm of wear keeps the new cone's lock
+// margin at 5.0 % but breaks the worn one's; both optimisers end with the worn cone releasing.
+TEST(LiningConstraints, AWornLockFailsTheDesignAndBothOptimisersRepairIt) {
+  const model::Case c = lined_gear(4, {"lining.static_friction_rise_per_mm=0.1"});
+  const constraints::GearAssessment a = constraints::assess_gear(c);
+  EXPECT_GT(named(a.constraints, "cone_lock").margin, 0.04);
+  EXPECT_LT(named(a.constraints, "cone_lock_end_of_life").margin, -0.03);
+  EXPECT_FALSE(a.feasible);
+  std::vector<std::string> failing;
+  for (const constraints::ConstraintResult& r : a.constraints)
+    if (!r.satisfied()) failing.push_back(r.name);
+  EXPECT_EQ(failing, std::vector<std::string>{"cone_lock_end_of_life"});
+  design::SynchroniserProblem problem(c, c.cone.count, design::Objective::Design);
+  for (optim::Backend backend : {optim::Backend::NLopt, optim::Backend::Ipopt}) {
+    const optim::SolveResult r = solve(problem, backend);
+    ASSERT_TRUE(r.feasible) << r.message;
+    const constraints::GearAssessment at = problem.evaluator().recheck(problem.evaluator().evaluate(problem.design(r.x)));
+    EXPECT_TRUE(at.feasible) << static_cast<int>(backend);
+    EXPECT_GE(named(at.constraints, "cone_lock_end_of_life").margin, -1e-6) << static_cast<int>(backend);
+    EXPECT_GT(r.x[0], 7 * M_PI / 180) << "a larger cone angle releases the worn cone";
+  }
+}
+
+// The check's JSON and text name the failing end-of-life lock as they name any constraint.
+TEST(LiningConstraints, CheckNamesTheWornLock) {
+  const auto dir = test::scratch_dir("lining_check");
+  const test::CliResult r = test::run_cli("check --case '" + test::bundled_case("dct6_lined.toml").string() +
+                                              "' --gear 4 --set lining.static_friction_rise_per_mm=0.1 --json --strict", dir);
+  ASSERT_EQ(r.exit_code, 1) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["feasible"]);
+  bool found = false;
+  for (const auto& k : j["gears"][0]["constraints"])
+    if (k["name"] == "cone_lock_end_of_life") {
+      found = true;
+      EXPECT_LT(k["margin"].get<double>(), 0);
+    }
+  EXPECT_TRUE(found) << r.out;
+}
+
+} // namespace
+} // namespace syncopt
