@@ -1,11 +1,12 @@
 // `syncopt life`: commands::life in the command line's words: each gear's lining over a life as
-// text or JSON, and with --out the JSON and the cycle's engagements.
+// text or JSON, and with --out the JSON, the cycle's engagements, the burst and the figures.
 
 #include <iostream>
 
 #include "syncopt/apps/commands.hpp"
 #include "syncopt/commands/life.hpp"
 #include "syncopt/report/duty_report.hpp"
+#include "syncopt/report/life_figures.hpp"
 #include "syncopt/report/life_report.hpp"
 #include "syncopt/report/results_json.hpp"
 
@@ -28,6 +29,8 @@ int run_life(const CommonOptions& options, const DutyCliOptions& cli, std::optio
     files.add("life.json", json.dump(2) + "\n");
     files.add("life.txt", report::life_text(r));
     files.add("engagements.csv", report::duty_engagements_csv(r.duty));
+    files.add("burst.csv", report::burst_csv(r));
+    for (const report::Figure& f : report::life_figures(r)) files.add(f.name, f.content);
     say_written(files.commit(), options);
   }
   return kSuccess;

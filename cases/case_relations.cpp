@@ -1,6 +1,7 @@
 #include "syncopt/cases/case_relations.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <tuple>
 
@@ -154,7 +155,9 @@ void cold_limit_pairs(const Case& c, Out& out) {
 
 void lining_complete(const Case& c, Out& out) {
   const model::Lining& l = c.lining;
-  const bool any = l.wear_coefficient_m3_j || l.coating_thickness_m || l.reserve_new_m || l.reserve_min_m || l.surface_step_m || l.engagements_per_km || l.static_friction_rise_per_m;
+  const bool any = l.wear_coefficient_m3_j || l.coating_thickness_m || l.reserve_new_m || l.reserve_min_m || l.surface_step_m || l.engagements_per_km ||
+                   l.static_friction_rise_per_m || l.hot_body_heat_capacity_j_k || l.hot_body_conductance_w_k || l.hot_body_heat_share ||
+                   l.max_temperature_k || l.hot_body_effusivity || l.burst_shifts || l.burst_interval_s;
   const bool all = l.wear_coefficient_m3_j && l.coating_thickness_m && l.reserve_new_m && l.reserve_min_m;
   const std::vector<std::string> set = {"lining.wear_coefficient_mm3_j", "lining.coating_thickness_mm", "lining.reserve_new_mm", "lining.reserve_min_mm"};
   if (any && !all) {
@@ -166,6 +169,19 @@ void lining_complete(const Case& c, Out& out) {
   if (!(*l.reserve_min_m < *l.reserve_new_m))
     out.push_back({"lining.reserve_min_mm", "the least reserve (" + str(*l.reserve_min_m * 1e3) + " mm) must be below the new one (" +
                                                 str(*l.reserve_new_m * 1e3) + " mm)", {}, {"lining.reserve_new_mm"}});
+  const bool any_body = l.hot_body_heat_capacity_j_k || l.hot_body_conductance_w_k || l.hot_body_heat_share || l.max_temperature_k;
+  const bool body = l.hot_body_heat_capacity_j_k && l.hot_body_conductance_w_k && l.hot_body_heat_share && l.max_temperature_k;
+  if (any_body && !body)
+    out.push_back({"lining.hot_body_heat_capacity_j_k", "the hot body's heat capacity, conductance, heat share and the lining's temperature limit go together: "
+                                                        "its temperature needs each of them",
+                   {}, {"lining.hot_body_conductance_w_k", "lining.hot_body_heat_share", "lining.max_temperature_c"}});
+  if ((l.hot_body_effusivity || l.burst_shifts || l.burst_interval_s) && !body)
+    out.push_back({l.hot_body_effusivity ? "lining.hot_body_effusivity_j_m2_k_s05" : "lining.burst_shifts",
+                   "a flash or a burst needs the hot body (lining.hot_body_heat_capacity_j_k, _conductance_w_k, _heat_share, lining.max_temperature_c)", {}});
+  if (l.burst_shifts.has_value() != l.burst_interval_s.has_value())
+    out.push_back({"lining.burst_shifts", "lining.burst_shifts and lining.burst_interval_s go together", {}, {"lining.burst_interval_s"}});
+  if (l.burst_shifts && *l.burst_shifts != std::round(*l.burst_shifts))
+    out.push_back({"lining.burst_shifts", "must be a whole number of shifts (" + str(*l.burst_shifts) + ")", {}});
   const double step = l.surface_step_m.value_or(0);
   if (step * (c.cone.count - 1) / 2 >= c.cone.mean_radius_m)
     out.push_back({"lining.surface_step_mm", "puts the innermost of " + std::to_string(c.cone.count) + " friction surfaces at or below the axis: " +
@@ -225,7 +241,7 @@ const std::vector<Relation>& case_relations() {
       {"envelope.cold_below_c and envelope.cold_time_limit_ms together", cold_limit_pairs},
       {"each design variable's bounds, bounds.radius_ratio and the actuator's bounds in order (lower <= upper), the actuator's in pairs", bounds_in_order},
       {"drag.model = \"constant\" needs operating.initial_slip_rad_s", constant_drag_needs_slip},
-      {"lining: wear coefficient, coating thickness and both reserves together, the least reserve below the new, every surface above the axis", lining_complete},
+      {"lining: wear coefficient, coating thickness and both reserves together, the least reserve below the new, every surface above the axis, the hot body whole, a burst whole and in whole shifts", lining_complete},
       {"actuator.max_sleeve_force_n within 5 % of supply pressure x piston area", sleeve_force_matches_hydraulics},
   };
   return table;

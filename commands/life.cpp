@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "syncopt/common/text.hpp"
+#include "syncopt/constraints/assessment.hpp"
 #include "syncopt/constraints/lining.hpp"
 #include "syncopt/model/drag_torque.hpp"
 #include "syncopt/model/engagement.hpp"
@@ -74,6 +75,14 @@ LifeResult life(const cases::CaseSet& set, const LifeOptions& options, const Run
       gl.surfaces = life::friction_surfaces(c);
       gl.lining = life::lining_life(c, gl.friction_work_j_per_km, out.distance_m);
       gl.worn_lock = constraints::cone_lock_end_of_life(c);
+    }
+    if (life::burst_given(c)) {
+      if (run.cancel) run.cancel->throw_if_cancelled();
+      const auto drag = model::make_shift_drag(c);
+      const std::vector<constraints::ShiftEvidence> shift = {
+          constraints::evidence_of("design shift " + constraints::shift_name(c), c, model::EngagementSimulator(c, *drag).simulate())};
+      gl.ring_temperature = constraints::ring_temperature(c, shift);
+      if (model::given(shift.front().result.sync_time_s)) gl.burst = life::design_shift_burst(c, shift.front().result);
     }
     out.gears.push_back(std::move(gl));
   }

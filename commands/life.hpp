@@ -12,6 +12,7 @@
 #include "syncopt/commands/duty.hpp"
 #include "syncopt/commands/run_control.hpp"
 #include "syncopt/constraints/constraint.hpp"
+#include "syncopt/life/burst.hpp"
 #include "syncopt/life/wear.hpp"
 
 namespace syncopt::commands {
@@ -38,6 +39,8 @@ struct GearLife {
   std::vector<life::FrictionSurface> surfaces; ///< (M51); empty without [lining]
   std::optional<life::LiningLife> lining;      ///< (M53); none without [lining]
   std::optional<constraints::ConstraintResult> worn_lock; ///< cone_lock_end_of_life (M58), as check judges it; none without [lining]
+  std::optional<life::DesignShiftBurst> burst;                   ///< the case's burst of design shifts (M60); none without one
+  std::optional<constraints::ConstraintResult> ring_temperature; ///< as check judges the burst
 };
 
 struct LifeResult {

@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 #include "syncopt/constraints/names.hpp"
+#include "syncopt/life/burst.hpp"
 #include "syncopt/life/wear.hpp"
+#include "syncopt/model/oil.hpp"
 
 namespace syncopt::constraints {
 namespace {
@@ -115,6 +118,37 @@ ConstraintResult wear_reserve(const model::Case& c, const std::vector<ShiftEvide
 ConstraintResult coating(const model::Case& c, const std::vector<ShiftEvidence>& shifts) {
   return over_the_life(names::kCoating, c, shifts, [](const life::LiningLife& l) { return l.deepest_wear_m; }, *c.lining.coating_thickness_m,
                        "deepest surface's wear depth");
+}
+
+ConstraintResult ring_temperature(const model::Case& c, const std::vector<ShiftEvidence>& shifts) {
+  const ShiftEvidence* s = design_shift(shifts);
+  if (!s || !model::given(s->result.sync_time_s)) {
+    ConstraintResult r = not_synchronised(names::kRingTemperature);
+    r.unit = "K";
+    return r;
+  }
+  const life::DesignShiftBurst b = life::design_shift_burst(c, s->result);
+  const life::BurstShift& last = b.temperatures.shifts.back(); // the bulk only grows over equal shifts
+  ConstraintResult r;
+  r.name = names::kRingTemperature;
+  r.value = b.temperatures.peak_k - b.oil_k;
+  r.limit = b.limit_k - b.oil_k;
+  r.margin = margin_of(r.value, r.limit);
+  r.unit = "K";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(1) << "hot body's surface over " << b.shifts << " design shifts every " << b.interval_s << " s: peak "
+     << b.temperatures.peak_k - model::kCelsiusToKelvin << " degC (bulk " << last.bulk_before_k - model::kCelsiusToKelvin << " degC + flash " << b.flash_k
+     << " K), limit " << b.limit_k - model::kCelsiusToKelvin << " degC";
+  if (b.temperatures.first_over) os << "; passes it at shift " << *b.temperatures.first_over;
+  r.detail = os.str();
+  WorstPoint w;
+  w.previous_gear = s->previous_gear;
+  w.upshift = s->previous_gear < c.gear.number;
+  w.engine_speed_rpm = s->engine_speed_rpm;
+  w.oil_temp_c = s->oil_temp_c;
+  w.what = s->what + (b.temperatures.first_over ? ", burst shift " + std::to_string(*b.temperatures.first_over) : ", burst");
+  r.worst = w;
+  return r;
 }
 
 } // namespace syncopt::constraints

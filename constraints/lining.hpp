@@ -24,4 +24,9 @@ ConstraintResult wear_reserve(const model::Case& c, const std::vector<ShiftEvide
 /// The deepest surface's wear over the design life <= the coating's thickness (M59).
 ConstraintResult coating(const model::Case& c, const std::vector<ShiftEvidence>& shifts);
 
+/// The hot body's surface over the case's burst of design shifts (M60) <= lining.max_temperature_c,
+/// as rises over the oil; applies where the lining gives the hot body and a burst (life::burst_given).
+/// The detail names the shift at which the burst first passes the limit.
+ConstraintResult ring_temperature(const model::Case& c, const std::vector<ShiftEvidence>& shifts);
+
 } // namespace syncopt::constraints

@@ -7,6 +7,7 @@
 #include "syncopt/constraints/closed_form.hpp"
 #include "syncopt/constraints/lining.hpp"
 #include "syncopt/constraints/names.hpp"
+#include "syncopt/life/burst.hpp"
 
 namespace syncopt::constraints {
 const std::vector<ConstraintSpec>& registry() {
@@ -40,6 +41,8 @@ const std::vector<ConstraintSpec>& registry() {
        [](const Evidence& e) { return wear_reserve(e.design, e.shifts); }, nullptr, {}, wear_over_life_applies},
       {names::kCoating, "the design life's wear leaves the coating", "m", Needs::Shifts,
        [](const Evidence& e) { return coating(e.design, e.shifts); }, nullptr, {}, wear_over_life_applies},
+      {names::kRingTemperature, "the hot friction body's surface stays below the lining's limit over the case's burst of design shifts", "K", Needs::Shifts,
+       [](const Evidence& e) { return ring_temperature(e.design, e.shifts); }, nullptr, {}, life::burst_given},
   };
   // clang-format on
   return specs;

@@ -4,6 +4,7 @@
 add_library(syncopt_life
   wear.cpp
   ring_temperature.cpp
+  burst.cpp
 )
 target_include_directories(syncopt_life PUBLIC $<BUILD_INTERFACE:${SYNCOPT_BUILD_INCLUDE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(syncopt_life PUBLIC syncopt_model PRIVATE $<BUILD_INTERFACE:syncopt_warnings>)

@@ -47,4 +47,32 @@ std::vector<double> flash_rise_k(const std::vector<double>& times_s, const std::
 
 double penetration_depth_m(double diffusivity_m2_s, double duration_s) { return std::sqrt(diffusivity_m2_s * duration_s); }
 
+double falling_flux_flash_peak_k(double mean_flux_w_m2, double duration_s, double effusivity) {
+  if (!(effusivity > 0) || !(duration_s > 0)) throw std::invalid_argument("falling_flux_flash_peak_k: the effusivity and the duration must be positive");
+  const double t = duration_s / 2; // d/dt (2 sqrt(t) - 4/3 t^1.5 / t_s) = 0
+  return 2 * mean_flux_w_m2 / (effusivity * std::sqrt(M_PI)) * (2 * std::sqrt(t) - 4.0 / 3.0 * t * std::sqrt(t) / duration_s);
+}
+
+BurstTemperatures burst_temperatures(const LumpedBody& body, double oil_k, int shifts, double interval_s, double heat_j, double flash_k,
+                                     double limit_k) {
+  if (shifts < 1 || !(interval_s > 0)) throw std::invalid_argument("burst_temperatures: a burst needs a shift and a positive interval");
+  std::vector<double> times, heats;
+  for (int k = 0; k < shifts; ++k) {
+    times.push_back(k * interval_s);
+    heats.push_back(heat_j);
+  }
+  const std::vector<double> after = bulk_after_pulses(body, oil_k, times, heats);
+  BurstTemperatures out;
+  for (int k = 0; k < shifts; ++k) {
+    BurstShift s;
+    s.bulk_after_k = after[static_cast<std::size_t>(k)];
+    s.bulk_before_k = s.bulk_after_k - heat_j / body.heat_capacity_j_k;
+    s.peak_k = std::max(s.bulk_after_k, s.bulk_before_k + flash_k);
+    if (!out.first_over && s.peak_k > limit_k) out.first_over = k + 1;
+    out.peak_k = std::max(out.peak_k, s.peak_k);
+    out.shifts.push_back(s);
+  }
+  return out;
+}
+
 } // namespace syncopt::life

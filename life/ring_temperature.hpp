@@ -4,6 +4,7 @@
 // and the flash rise of a shift's own friction power over that bulk at the surface of a
 // semi-infinite body (valid while the heat has not crossed the wall: penetration_depth_m).
 
+#include <optional>
 #include <vector>
 
 namespace syncopt::life {
@@ -32,5 +33,30 @@ std::vector<double> flash_rise_k(const std::vector<double>& times_s, const std::
 /// sqrt(kappa t): how deep the heat of a pulse of length t has reached; the semi-infinite
 /// estimate holds while it is below the wall.
 double penetration_depth_m(double diffusivity_m2_s, double duration_s);
+
+/// The flash peak of a shift whose flux falls linearly from 2 q_mean to 0 over its slip time t_s
+/// (constant cone torque, slip falling to synchronism): (M56) in closed form,
+/// dT(t) = 2 q_mean / (e sqrt(pi)) (2 sqrt(t) - 4/3 t^1.5 / t_s), largest at t_s / 2 (M61).
+double falling_flux_flash_peak_k(double mean_flux_w_m2, double duration_s, double effusivity);
+
+/// One shift of a burst: the body's bulk just before it and just after its heat, and the surface's
+/// peak during it, the larger of the bulk after and the bulk before plus the flash (M60).
+struct BurstShift {
+  double bulk_before_k = 0;
+  double bulk_after_k = 0;
+  double peak_k = 0;
+};
+
+/// N equal shifts every dt from the oil temperature (M54), each heating the body by Q and
+/// flashing its face flash_k over the bulk it found.
+struct BurstTemperatures {
+  std::vector<BurstShift> shifts;
+  double peak_k = 0;            ///< the largest surface temperature of the burst (its last shift's)
+  std::optional<int> first_over; ///< the first shift (1-based) whose peak passes the limit
+};
+/// Throws std::invalid_argument for no shifts, a non-positive interval, a body without capacity
+/// or conductance.
+BurstTemperatures burst_temperatures(const LumpedBody& body, double oil_k, int shifts, double interval_s, double heat_j, double flash_k,
+                                     double limit_k);
 
 } // namespace syncopt::life

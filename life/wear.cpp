@@ -79,6 +79,7 @@ LiningLife lining_life(const model::Case& c, double friction_work_j_per_km, doub
   out.energy_j = friction_work_j_per_km * distance_m / 1e3;
   out.reserve_used_m = rates.reserve_m_per_j * out.energy_j;
   out.reserve_left_m = *c.lining.reserve_new_m - out.reserve_used_m;
+  out.reserve_usable_m = *c.lining.reserve_new_m - *c.lining.reserve_min_m;
   out.deepest_wear_m = deepest_per_j * out.energy_j;
   out.coating_left_m = *c.lining.coating_thickness_m - out.deepest_wear_m;
   constexpr double kForever = std::numeric_limits<double>::infinity();

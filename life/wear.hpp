@@ -41,6 +41,7 @@ struct LiningLife {
   double energy_j = 0;           ///< the friction work over it
   double reserve_used_m = 0;     ///< of the axial reserve, over it
   double reserve_left_m = 0;     ///< new less used (negative: worn past the reserve)
+  double reserve_usable_m = 0;   ///< new less least: what the life may use
   double deepest_wear_m = 0;     ///< the surface that wears deepest, over it
   double coating_left_m = 0;     ///< thickness less the deepest wear (negative: worn through)
   double km_to_reserve = 0;      ///< to the least reserve; infinite without work

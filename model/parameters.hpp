@@ -368,6 +368,15 @@ struct Lining {
   std::optional<double> surface_step_m;        ///< radial step between the stack's friction surfaces about R_C (absent: 0)
   std::optional<double> engagements_per_km;    ///< the gear's engagements per km where no drive cycle is given (each as its design shift)
   std::optional<double> static_friction_rise_per_m; ///< d mu_C,S / d h: the static friction's rise per metre of wear depth (absent: 0)
+  // The hot friction body over a burst of shifts (docs/model.md (M54)-(M56), (M60)); all four or none.
+  std::optional<double> hot_body_heat_capacity_j_k; ///< C = m c of the body the friction heats most
+  std::optional<double> hot_body_conductance_w_k;   ///< G = h A from it to the oil
+  std::optional<double> hot_body_heat_share;        ///< of the stack's friction work that heats it
+  std::optional<double> max_temperature_k;          ///< the lining's temperature limit at its surface
+  std::optional<double> hot_body_effusivity;        ///< sqrt(k rho c), W s^0.5 / (m^2 K), for the flash (absent: the bulk alone)
+  std::optional<double> burst_shifts;               ///< design shifts in a burst, a whole number (with burst_interval_s)
+  std::optional<double> burst_interval_s;           ///< start to start
+  bool hot_body_given() const { return hot_body_heat_capacity_j_k.has_value(); }
   bool given() const { return wear_coefficient_m3_j.has_value(); }
   bool operator==(const Lining&) const = default;
 };

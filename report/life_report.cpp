@@ -6,6 +6,7 @@
 
 #include "syncopt/common/enum_names.hpp"
 #include "syncopt/common/text.hpp"
+#include "syncopt/model/oil.hpp"
 #include "syncopt/report/duty_report.hpp"
 
 namespace syncopt::report {
@@ -61,6 +62,26 @@ nlohmann::json life_json(const commands::LifeResult& r) {
       one["km_to_wear_out"] = km_json(l.km_to_wear_out);
       one["ends_by"] = common::name_of(l.ends_by);
       one["outlives"] = l.outlives();
+      if (g.burst) {
+        const life::DesignShiftBurst& b = *g.burst;
+        nlohmann::json per_shift = nlohmann::json::array();
+        for (const life::BurstShift& k : b.temperatures.shifts)
+          per_shift.push_back({{"bulk_before_c", k.bulk_before_k - model::kCelsiusToKelvin}, {"bulk_after_c", k.bulk_after_k - model::kCelsiusToKelvin},
+                               {"peak_c", k.peak_k - model::kCelsiusToKelvin}});
+        one["burst"] = {{"shifts", b.shifts},
+                        {"interval_s", b.interval_s},
+                        {"heat_per_shift_j", b.heat_j},
+                        {"mean_flux_w_mm2", b.mean_flux_w_m2 * 1e-6},
+                        {"slip_time_s", b.slip_time_s},
+                        {"flash_k", b.flash_k},
+                        {"limit_c", b.limit_k - model::kCelsiusToKelvin},
+                        {"peak_c", b.temperatures.peak_k - model::kCelsiusToKelvin},
+                        {"first_over_shift", b.temperatures.first_over ? nlohmann::json(*b.temperatures.first_over) : nlohmann::json(nullptr)},
+                        {"per_shift", per_shift}};
+      }
+      if (g.ring_temperature)
+        one["ring_temperature"] = {{"margin", g.ring_temperature->margin}, {"value", g.ring_temperature->value}, {"limit", g.ring_temperature->limit},
+                                   {"satisfied", g.ring_temperature->satisfied()}, {"detail", g.ring_temperature->detail}};
       if (g.worn_lock)
         one["cone_lock_end_of_life"] = {{"margin", g.worn_lock->margin}, {"value", g.worn_lock->value}, {"limit", g.worn_lock->limit},
                                         {"satisfied", g.worn_lock->satisfied()}, {"detail", g.worn_lock->detail}};
@@ -110,6 +131,10 @@ std::string life_text(const commands::LifeResult& r) {
          << (r.per_gear_counts ? std::string("its design shift does not engage: no work counted here")
                                : std::to_string(g.unsynchronised) + " engagement(s) the cone cannot synchronise do no work counted here")
          << "\n";
+  for (const commands::GearLife& g : r.gears)
+    if (g.ring_temperature)
+      os << "gear " << g.gear << " burst (M60): " << g.ring_temperature->detail << "; ring_temperature margin " << std::setprecision(1)
+         << g.ring_temperature->margin * 100 << " %" << (g.ring_temperature->satisfied() ? "" : " OVERHEATS") << "\n";
   for (const std::string& n : r.duty.notes) os << "note: " << n << "\n";
   return os.str();
 }

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -15,6 +16,7 @@
 #include "syncopt/model/drag_torque.hpp"
 #include "syncopt/model/engagement.hpp"
 #include "syncopt/tests/support/run_cli.hpp"
+#include "syncopt/tests/support/svg_series.hpp"
 
 namespace syncopt {
 namespace {
@@ -142,7 +144,19 @@ TEST(LifeCli, PrintsTheTableAndJsonAndRefusesBadInput) {
   std::snprintf(km, sizeof km, "%.0f", j["gears"][0]["km_to_wear_out"].get<double>());
   EXPECT_NE(text.out.find(std::string("at ") + km + " km"), std::string::npos) << km << "\n" << text.out;
   EXPECT_EQ(j["gears"][0]["surfaces"].size(), 3u) << "gear 1's triple cone";
-  for (const char* file : {"life.json", "life.txt", "engagements.csv"}) EXPECT_TRUE(std::filesystem::exists(dir / "out" / file)) << file;
+  for (const char* file : {"life.json", "life.txt", "engagements.csv", "burst.csv", "reserve_used.svg", "reserve_used.png", "burst_temperature.svg",
+                           "burst_temperature.png"})
+    EXPECT_TRUE(std::filesystem::exists(dir / "out" / file)) << file;
+  // burst.csv: every gear's 20 shifts of dct6_lined's burst, the JSON's peaks.
+  const std::string burst = test::read_text(dir / "out" / "burst.csv");
+  EXPECT_EQ(burst.substr(0, burst.find('\n')), "gear,shift,bulk_before_c,bulk_after_c,peak_c,limit_c");
+  EXPECT_EQ(std::count(burst.begin(), burst.end(), '\n'), 1 + 6 * 20);
+  EXPECT_EQ(j["gears"][0]["burst"]["per_shift"].size(), 20u);
+  EXPECT_NEAR(j["gears"][0]["burst"]["peak_c"].get<double>(), j["gears"][0]["burst"]["per_shift"][19]["peak_c"].get<double>(), 1e-12);
+  EXPECT_TRUE(j["gears"][0]["ring_temperature"]["satisfied"].get<bool>());
+  const std::string figure = test::read_text(dir / "out" / "burst_temperature.svg");
+  EXPECT_NE(figure.find("limit (lining.max_temperature_c)"), std::string::npos);
+  EXPECT_EQ(test::svg_series(figure).size(), 6u) << "one line per gear";
   const test::CliResult counted = test::run_cli("life --json " + lined + "--counts '" + test::bundled_case("cycles/example_counts.csv").string() + "' --km 100000", dir);
   ASSERT_EQ(counted.exit_code, 0) << counted.err;
   EXPECT_TRUE(nlohmann::json::parse(counted.out)["every_lined_gear_outlives"].get<bool>());
@@ -153,7 +167,9 @@ TEST(LifeCli, PrintsTheTableAndJsonAndRefusesBadInput) {
   }
   // Every [lining] key refuses NaN, inf, an empty value and one out of its range, naming the key.
   for (const std::string key : {"lining.wear_coefficient_mm3_j", "lining.coating_thickness_mm", "lining.reserve_new_mm", "lining.reserve_min_mm",
-                                "lining.surface_step_mm", "lining.engagements_per_km"})
+                                "lining.surface_step_mm", "lining.engagements_per_km", "lining.static_friction_rise_per_mm",
+                                "lining.hot_body_heat_capacity_j_k", "lining.hot_body_conductance_w_k", "lining.hot_body_heat_share",
+                                "lining.max_temperature_c", "lining.hot_body_effusivity_j_m2_k_s05", "lining.burst_shifts", "lining.burst_interval_s"})
     for (const std::string value : {"nan", "inf", "''", "-1", "1e9"}) {
       const test::CliResult r = test::run_cli("life " + lined + cycle + "--set " + key + "=" + value + " --out '" + (dir / "bad").string() + "'", dir);
       EXPECT_EQ(r.exit_code, 2) << key << "=" << value;

@@ -17,7 +17,10 @@
 #include "syncopt/constraints/lining.hpp"
 #include "syncopt/constraints/registry.hpp"
 #include "syncopt/design/synchroniser_problem.hpp"
+#include "syncopt/life/burst.hpp"
 #include "syncopt/life/wear.hpp"
+#include "syncopt/model/drag_torque.hpp"
+#include "syncopt/model/engagement.hpp"
 #include "syncopt/optim/solve.hpp"
 #include "syncopt/tests/support/run_cli.hpp"
 
@@ -44,13 +47,20 @@ TEST(LiningConstraints, OnlyALinedCaseIsJudgedByThem) {
   const std::vector<std::string> unlined = {"cone_lock", "blocking", "sync_capacity", "block_out", "indexing",
                                             "geometry",  "package",  "cone_pressure", "thermal"};
   EXPECT_EQ(names_for(cases::load_case_file(test::bundled_case("dct6.toml")).gear(4)), unlined);
+  // dct6_lined gives a hot body and a burst, no count per gear: the wear over a life is not judged.
   std::vector<std::string> lined = unlined;
   lined.push_back("cone_lock_end_of_life");
-  EXPECT_EQ(names_for(lined_gear(4)), lined) << "no count per gear: the wear over a life is not judged";
-  lined.push_back("wear_reserve");
-  lined.push_back("coating");
-  EXPECT_EQ(names_for(lined_gear(4, {"lining.engagements_per_km=1.5"})), lined);
-  EXPECT_EQ(names_for(lined_gear(4, {"lining.engagements_per_km=1.5", "vehicle.life_km=100000"})), lined);
+  lined.push_back("ring_temperature");
+  EXPECT_EQ(names_for(lined_gear(4)), lined);
+  const std::vector<std::string> counted = {"lining.engagements_per_km=1.5"};
+  lined.insert(lined.end() - 1, {"wear_reserve", "coating"});
+  EXPECT_EQ(names_for(lined_gear(4, counted)), lined);
+  // A lining without its hot body's keys judges no temperature.
+  cases::CaseSet bare = cases::load_case_file(test::bundled_case("dct6_lined.toml"), counted);
+  model::Case no_body = bare.gear(4);
+  no_body.lining.hot_body_heat_capacity_j_k.reset();
+  lined.pop_back();
+  EXPECT_EQ(names_for(no_body), lined);
 }
 
 // Gear 4 is a single cone: h_end = (x_new - x_min) sin(alpha) = 0.8 mm sin 7 deg, so
@@ -113,6 +123,84 @@ TEST(LiningConstraints, TheCheckedWearIsTheLifeCommands) {
   const constraints::GearAssessment worn = constraints::assess_gear(lined_gear(4, {"lining.engagements_per_km=" + std::to_string(count_to_fail)}));
   EXPECT_FALSE(worn.feasible);
   EXPECT_NEAR(named(worn.constraints, "wear_reserve").margin, -0.1, 1e-6);
+}
+
+// A rig's abuse burst on gear 4 (33.4 J per design shift): a light steel ring side (m c = 20 J/K,
+// assumed), h A = 0.5 W/K to the oil (tau = 40 s), 90 % of the heat (a carbon lining's effusivity
+// split), steel's effusivity sqrt(50 x 7850 x 460) = 13,437, a 65 degC limit for the test: 60 design
+// shifts every 2 s pass it at the shift the hand sum says, and every 60 s they do not.
+std::vector<std::string> burst_every(double interval_s) {
+  return {"lining.hot_body_heat_capacity_j_k=20", "lining.hot_body_conductance_w_k=0.5", "lining.hot_body_heat_share=0.9",
+          "lining.max_temperature_c=65",          "lining.hot_body_effusivity_j_m2_k_s05=13437", "lining.burst_shifts=60",
+          "lining.burst_interval_s=" + std::to_string(interval_s)};
+}
+
+TEST(LiningConstraints, ABurstThatOverheatsFailsRingTemperatureAtTheShiftItCrosses) {
+  const model::Case c = lined_gear(4, burst_every(2));
+  const constraints::GearAssessment a = constraints::assess_gear(c);
+  const constraints::ConstraintResult& hot = named(a.constraints, "ring_temperature");
+  const model::EngagementResult& shift = a.shifts.front().result;
+  ASSERT_TRUE(shift.sync_time_s);
+  // By hand from the printed shift: heat 0.9 W, flash (M61) at 0.9 W_sync / (A t_sync), the bulk's sum.
+  const double oil = 313.15, heat = 0.9 * shift.friction_work_j, area = 2 * M_PI * 47.5e-3 * 8e-3;
+  const double q = 0.9 * shift.sync_friction_work_j / (area * *shift.sync_time_s);
+  const double flash = 8.0 / 3.0 * q * std::sqrt(*shift.sync_time_s / 2) / (13437 * std::sqrt(M_PI));
+  const double r = std::exp(-2.0 / 40);
+  int first = 0;
+  double peak = 0;
+  for (int k = 1; k <= 60; ++k) {
+    const double before = oil + heat / 20 * r * (1 - std::pow(r, k - 1)) / (1 - r);
+    peak = before + std::max(heat / 20, flash);
+    if (!first && peak > 338.15) first = k;
+  }
+  ASSERT_GT(first, 1) << "the burst must cross within it, not at its first shift";
+  EXPECT_NEAR(hot.value, peak - oil, 1e-9 * peak);
+  EXPECT_NEAR(hot.limit, 25, 1e-12);
+  EXPECT_LT(hot.margin, 0);
+  EXPECT_FALSE(a.feasible);
+  EXPECT_NE(hot.detail.find("passes it at shift " + std::to_string(first)), std::string::npos) << hot.detail;
+  ASSERT_TRUE(hot.worst);
+  EXPECT_NE(hot.worst->what.find("burst shift " + std::to_string(first)), std::string::npos) << hot.worst->what;
+  // The same burst spaced 60 s apart stays under the limit.
+  const constraints::ConstraintResult& spaced = named(constraints::assess_gear(lined_gear(4, burst_every(60))).constraints, "ring_temperature");
+  EXPECT_GT(spaced.margin, 0) << spaced.detail;
+  EXPECT_EQ(spaced.detail.find("passes"), std::string::npos) << spaced.detail;
+  // `life` reports the same burst and margin.
+  const commands::LifeResult life = commands::life(cases::load_case_file(test::bundled_case("dct6_lined.toml"), burst_every(2)),
+                                                   [] { commands::LifeOptions o; o.duty.cycle = test::bundled_case("cycles/example_cycle.csv"); return o; }());
+  const commands::GearLife& g4 = life.gears.at(3);
+  ASSERT_TRUE(g4.ring_temperature);
+  ASSERT_TRUE(g4.burst);
+  EXPECT_DOUBLE_EQ(g4.ring_temperature->margin, hot.margin);
+  EXPECT_EQ(g4.burst->temperatures.first_over, first);
+}
+
+// (M61) prices a shift's flash as a flux falling linearly to synchronism, from the result's slip
+// work and time alone (so check, the optimiser and life need no trace). Against the trace's own
+// flux cone_torque x slip / (n_c A) through phase 2, by (M56)'s sum, the estimate on each of
+// dct6's design shifts is within 2 % (measured 0.994-0.998, docs/model.md).
+TEST(LiningConstraints, TheFallingFluxStandsForTheTracesOwn) {
+  for (int gear = 1; gear <= 6; ++gear) {
+    const model::Case c = lined_gear(gear, burst_every(2));
+    const auto drag = model::make_shift_drag(c);
+    model::SimulationOptions traced;
+    traced.record_trace = true;
+    const model::EngagementResult e = model::EngagementSimulator(c, *drag, traced).simulate();
+    ASSERT_TRUE(e.sync_time_s) << gear;
+    const double face = c.cone.count * 2 * M_PI * c.cone.mean_radius_m * c.cone.face_width_m;
+    std::vector<double> times, flux;
+    for (std::size_t i = 0; i + 1 < e.trace.size(); ++i) {
+      if (e.trace[i].phase != model::Phase::Synchronisation) continue;
+      if (times.empty()) times.push_back(e.trace[i].t_s);
+      times.push_back(e.trace[i + 1].t_s);
+      flux.push_back(0.9 * std::abs(e.trace[i].cone_torque_nm * e.trace[i].slip_rad_s) / face);
+    }
+    ASSERT_GT(flux.size(), 10u) << gear;
+    const std::vector<double> rise = life::flash_rise_k(times, flux, 13437);
+    const double traced_peak = *std::max_element(rise.begin(), rise.end());
+    const double estimate = life::design_shift_burst(c, e).flash_k;
+    EXPECT_NEAR(estimate / traced_peak, 1, 0.02) << gear << ": " << estimate << " K against " << traced_peak << " K";
+  }
 }
 
 optim::SolveResult solve(design::SynchroniserProblem& p, optim::Backend backend) {

@@ -4,6 +4,7 @@
 // depth in brass over a shift.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -67,6 +68,53 @@ TEST(RingTemperature, TheHeatsDepthInBrassOverAShift) {
   const double kappa = 109.0 / (8530 * 380);
   EXPECT_NEAR(life::penetration_depth_m(kappa, 0.1) * 1e3, 1.834, 1e-3);
   EXPECT_NEAR(life::penetration_depth_m(kappa, 0.3) * 1e3, 3.176, 1e-3);
+}
+
+// A flux falling linearly from 2 q to 0 over t_s (M61), by hand: its flash peaks at t_s / 2 at
+// 2 q / (e sqrt(pi)) (2 sqrt(t_s / 2) - 4/3 (t_s / 2)^1.5 / t_s) = (8/3) q sqrt(t_s / 2) / (e sqrt(pi)),
+// 2 sqrt(2) / 3 = 0.9428 of a constant flux's rise with the same energy and time.
+TEST(RingTemperature, AFallingFluxsFlashPeakIsDuhamelsSumOfItsPieces) {
+  const double q = 1e6, t_s = 0.2, e = 18796.6;
+  const double by_hand = 8.0 / 3.0 * q * std::sqrt(t_s / 2) / (e * std::sqrt(M_PI));
+  EXPECT_NEAR(life::falling_flux_flash_peak_k(q, t_s, e), by_hand, 1e-12 * by_hand);
+  EXPECT_NEAR(by_hand / (2 * q * std::sqrt(t_s / M_PI) / e), 2 * std::sqrt(2.0) / 3, 1e-12);
+  // (M56)'s piecewise-constant sum over 4,000 steps of the same falling flux peaks there too.
+  const int n = 4000;
+  std::vector<double> times, flux;
+  for (int i = 0; i <= n; ++i) times.push_back(t_s * i / n);
+  for (int i = 0; i < n; ++i) flux.push_back(2 * q * (1 - (i + 0.5) / n));
+  const std::vector<double> rise = life::flash_rise_k(times, flux, e);
+  const auto peak = std::max_element(rise.begin(), rise.end());
+  EXPECT_NEAR(*peak, by_hand, 1e-4 * by_hand);
+  EXPECT_NEAR(times[static_cast<std::size_t>(peak - rise.begin()) + 1], t_s / 2, 2 * t_s / n);
+}
+
+// C = 150 J/K, G = 2 W/K (tau = 75 s), Q = 500 J per shift, a 10 K flash, the oil at 40 degC and a
+// 20 K rise allowed: shift k finds the bulk (Q/C) r (1 - r^(k-1)) / (1 - r) over the oil,
+// r = exp(-dt / tau), and peaks max(Q/C, 10 K) above that. Every 10 s (r = 0.875173) the sixth
+// shift is the first past the limit ((k - 1) > ln(0.57211) / ln(r) = 4.19); every 60 s the
+// bulk never exceeds (10/3) r / (1 - r) = 2.72 K and the burst passes.
+TEST(RingTemperature, ABurstPassesItsLimitAtTheHandShift) {
+  const life::LumpedBody ring{150, 2};
+  const double oil = 313.15, limit = oil + 20;
+  const life::BurstTemperatures hot = life::burst_temperatures(ring, oil, 30, 10, 500, 10, limit);
+  ASSERT_EQ(hot.shifts.size(), 30u);
+  ASSERT_TRUE(hot.first_over);
+  EXPECT_EQ(*hot.first_over, 6);
+  const double r = std::exp(-10.0 / 75);
+  for (int k = 1; k <= 30; ++k) {
+    const life::BurstShift& s = hot.shifts[static_cast<std::size_t>(k - 1)];
+    const double before = oil + 500.0 / 150 * r * (1 - std::pow(r, k - 1)) / (1 - r);
+    EXPECT_NEAR(s.bulk_before_k, before, 1e-9) << k;
+    EXPECT_NEAR(s.peak_k, before + 10, 1e-9) << k;
+    EXPECT_EQ(s.peak_k > limit, k >= 6) << k;
+  }
+  EXPECT_DOUBLE_EQ(hot.peak_k, hot.shifts.back().peak_k);
+  const life::BurstTemperatures spaced = life::burst_temperatures(ring, oil, 30, 60, 500, 10, limit);
+  EXPECT_FALSE(spaced.first_over);
+  EXPECT_LT(spaced.peak_k - oil, 10 + 500.0 / 150 * std::exp(-0.8) / (1 - std::exp(-0.8)) + 1e-9);
+  // Without a flash the shift's own heat is its peak over the bulk it found.
+  EXPECT_NEAR(life::burst_temperatures(ring, oil, 1, 10, 500, 0, limit).peak_k, oil + 500.0 / 150, 1e-12);
 }
 
 TEST(RingTemperature, BadInputIsACallersBug) {

@@ -1353,7 +1353,9 @@ def life(case: Case, cycle: Optional[PathLike] = None, counts: Optional[PathLike
         ``reserve_used_mm``, ``reserve_left_mm``, ``coating_left_mm``, ``km_to_wear_out`` (None:
         never), ``ends_by``, ``outlives`` and ``cone_lock_end_of_life`` (``margin``, ``value``,
         ``limit``, ``satisfied``, ``detail``: the worn cone's lock as ``check`` judges it, (M58));
-        ``duty``: :func:`duty`'s result.
+        with a hot body and a burst in the lining, ``burst`` (per shift ``bulk_before_c``,
+        ``peak_c``; ``peak_c``, ``first_over_shift``, ``flash_k``, ...) and ``ring_temperature``
+        (as ``cone_lock_end_of_life``, (M60)); ``duty``: :func:`duty`'s result.
 
     Raises
     ------
