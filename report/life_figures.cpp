@@ -11,6 +11,26 @@ namespace {
 
 constexpr double kC = model::kCelsiusToKelvin;
 
+// One life figure: gear lines over `data`, a dashed limit with its label, SVG and PNG.
+struct LimitFigure {
+  std::string stem, title, xlabel, ylabel;
+  double y_low = 0, y_high = 0;
+  double limit = 0;
+  std::string limit_label;
+};
+
+std::vector<Figure> draw(const LimitFigure& f, const std::string& plot, const std::string& data) {
+  std::ostringstream script;
+  const Canvas canvas{900, 600};
+  for (const std::string ext : {"svg", "png"})
+    script << begin_figure(f.stem, ext, canvas) << "set grid\n" << kKeyBelow << title_command(f.title, canvas) << "set xlabel "
+           << gnuplot_quote(f.xlabel) << "\nset ylabel " << gnuplot_quote(f.ylabel) << "\nset yrange [" << f.y_low << ":" << f.y_high << "]\n"
+           << "set arrow from graph 0, first " << f.limit << " to graph 1, first " << f.limit << " nohead dt 2 lw 2 lc rgb '" << kFailColour << "'\n"
+           << "set label " << gnuplot_quote(f.limit_label) << " at graph 0.02, first " << f.limit << " offset 0,0.7 font ',9'\n"
+           << "plot " << plot << "\n";
+  return run_gnuplot(script.str(), f.stem + ".dat", data, {f.stem + ".svg", f.stem + ".png"});
+}
+
 std::vector<Figure> reserve_figure(const commands::LifeResult& r) {
   std::ostringstream data, plot;
   int series = 0;
@@ -20,23 +40,16 @@ std::vector<Figure> reserve_figure(const commands::LifeResult& r) {
     if (!g.lining) continue;
     // Linear in km (M53): the line from new to the distance judged.
     data << 0 << " " << 0 << "\n" << km << " " << g.lining->reserve_used_m * 1e3 << "\n\n\n";
-    plot << (series ? ", " : "") << "'reserve.dat' index " << series << " with lines lw 2 " << gear_colour(g.gear) << " title "
+    plot << (series ? ", " : "") << "'reserve_used.dat' index " << series << " with lines lw 2 " << gear_colour(g.gear) << " title "
          << gnuplot_quote("gear " + std::to_string(g.gear) + (g.lining->outlives() ? "" : " (wears out)"));
     ++series;
     usable_mm = std::max(usable_mm, g.lining->reserve_usable_m * 1e3);
     top_mm = std::max(top_mm, g.lining->reserve_used_m * 1e3);
   }
   if (series == 0) return {};
-  std::ostringstream limit;
-  limit << "set arrow from graph 0, first " << usable_mm << " to graph 1, first " << usable_mm << " nohead dt 2 lw 2 lc rgb '" << kFailColour << "'\n"
-        << "set label " << gnuplot_quote("usable reserve (new less least)") << " at graph 0.02, first " << usable_mm << " offset 0,0.7 font ',9'\n";
-  std::string script;
-  const Canvas canvas{900, 600};
-  for (const std::string ext : {"svg", "png"})
-    script += begin_figure("reserve_used", ext, canvas) + "set grid\n" + std::string(kKeyBelow) +
-              title_command("Axial wear reserve used against distance, per gear (docs/model.md (M52)-(M53))", canvas) +
-              "set xlabel 'distance [km]'\nset ylabel 'reserve used [mm]'\nset yrange [0:" + std::to_string(1.1 * std::max(usable_mm, top_mm)) + "]\n" + limit.str() + "plot " + plot.str() + "\n";
-  return run_gnuplot(script, "reserve.dat", data.str(), {"reserve_used.svg", "reserve_used.png"});
+  return draw({"reserve_used", "Axial wear reserve used against distance, per gear (docs/model.md (M52)-(M53))", "distance [km]", "reserve used [mm]", 0,
+               1.1 * std::max(usable_mm, top_mm), usable_mm, "usable reserve (new less least)"},
+              plot.str(), data.str());
 }
 
 std::vector<Figure> burst_figure(const commands::LifeResult& r) {
@@ -50,24 +63,16 @@ std::vector<Figure> burst_figure(const commands::LifeResult& r) {
     const std::vector<life::BurstShift>& shifts = g.burst->temperatures.shifts;
     for (std::size_t k = 0; k < shifts.size(); ++k) data << k + 1 << " " << shifts[k].peak_k - kC << "\n";
     data << "\n\n";
-    plot << (series ? ", " : "") << "'burst.dat' index " << series << " with linespoints lw 2 pt 7 ps 0.6 " << gear_colour(g.gear) << " title "
+    plot << (series ? ", " : "") << "'burst_temperature.dat' index " << series << " with linespoints lw 2 pt 7 ps 0.6 " << gear_colour(g.gear) << " title "
          << gnuplot_quote("gear " + std::to_string(g.gear) +
                           (g.burst->temperatures.first_over ? " (passes at shift " + std::to_string(*g.burst->temperatures.first_over) + ")" : ""));
     ++series;
     limit_c = g.burst->limit_k - kC;
   }
   if (series == 0) return {};
-  std::ostringstream limit;
-  limit << "set arrow from graph 0, first " << limit_c << " to graph 1, first " << limit_c << " nohead dt 2 lw 2 lc rgb '" << kFailColour << "'\n"
-        << "set label " << gnuplot_quote("limit (lining.max_temperature_c)") << " at graph 0.02, first " << limit_c << " offset 0,0.7 font ',9'\n";
-  std::string script;
-  const Canvas canvas{900, 600};
-  for (const std::string ext : {"svg", "png"})
-    script += begin_figure("burst_temperature", ext, canvas) + "set grid\n" + std::string(kKeyBelow) +
-              title_command("Hot body's face at each shift of the burst, per gear (docs/model.md (M60))", canvas) +
-              "set xlabel 'shift of the burst'\nset ylabel 'peak face temperature [degC]'\nset yrange [" + std::to_string(low_c) + ":" +
-              std::to_string(high_c + 0.08 * (high_c - low_c)) + "]\n" + limit.str() + "plot " + plot.str() + "\n";
-  return run_gnuplot(script, "burst.dat", data.str(), {"burst_temperature.svg", "burst_temperature.png"});
+  return draw({"burst_temperature", "Hot body's face at each shift of the burst, per gear (docs/model.md (M60))", "shift of the burst",
+               "peak face temperature [degC]", low_c, high_c + 0.08 * (high_c - low_c), limit_c, "limit (lining.max_temperature_c)"},
+              plot.str(), data.str());
 }
 
 } // namespace
