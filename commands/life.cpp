@@ -75,6 +75,13 @@ LifeResult life(const cases::CaseSet& set, const LifeOptions& options, const Run
       gl.surfaces = life::friction_surfaces(c);
       gl.lining = life::lining_life(c, gl.friction_work_j_per_km, out.distance_m);
       gl.worn_lock = constraints::cone_lock_end_of_life(c);
+      const life::WornDesign worn = life::worn_design(c);
+      gl.worn_teeth_reached = worn.teeth_reached;
+      if (!worn.teeth_reached) {
+        if (run.cancel) run.cancel->throw_if_cancelled();
+        const auto drag = model::make_shift_drag(worn.design);
+        gl.worn_shift = model::EngagementSimulator(worn.design, *drag).simulate();
+      }
     }
     if (life::burst_given(c)) {
       if (run.cancel) run.cancel->throw_if_cancelled();

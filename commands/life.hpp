@@ -14,6 +14,7 @@
 #include "syncopt/constraints/constraint.hpp"
 #include "syncopt/life/burst.hpp"
 #include "syncopt/life/wear.hpp"
+#include "syncopt/model/engagement.hpp"
 
 namespace syncopt::commands {
 
@@ -39,6 +40,10 @@ struct GearLife {
   std::vector<life::FrictionSurface> surfaces; ///< (M51); empty without [lining]
   std::optional<life::LiningLife> lining;      ///< (M53); none without [lining]
   std::optional<constraints::ConstraintResult> worn_lock; ///< cone_lock_end_of_life (M58), as check judges it; none without [lining]
+  /// The design shift of the synchroniser worn to its end of life (M62): its engagement time,
+  /// or how it fails; none without [lining] or where the worn ring reaches the gear's teeth.
+  std::optional<model::EngagementResult> worn_shift;
+  bool worn_teeth_reached = false;
   std::optional<life::DesignShiftBurst> burst;                   ///< the case's burst of design shifts (M60); none without one
   std::optional<constraints::ConstraintResult> ring_temperature; ///< as check judges the burst
 };

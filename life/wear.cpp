@@ -60,6 +60,19 @@ WornOut worn_out(const model::Case& c) {
   out.ends_by = to_coating < to_reserve ? LifeEnd::Coating : LifeEnd::Reserve;
   out.energy_j = std::min(to_reserve, to_coating);
   out.deepest_wear_m = deepest_per_j * out.energy_j;
+  out.reserve_used_m = rates.reserve_m_per_j * out.energy_j;
+  return out;
+}
+
+WornDesign worn_design(const model::Case& c) {
+  WornDesign out;
+  out.worn = worn_out(c);
+  out.design = c;
+  out.design.sleeve.cone_contact_travel_m += out.worn.reserve_used_m;
+  out.design.sleeve.second_free_travel_m -= out.worn.reserve_used_m;
+  out.teeth_reached = out.design.sleeve.second_free_travel_m < 0;
+  if (out.teeth_reached) out.design.sleeve.second_free_travel_m = 0;
+  out.design.cone.friction_static = worn_static_friction(c, out.worn.deepest_wear_m);
   return out;
 }
 

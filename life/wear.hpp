@@ -59,6 +59,7 @@ LiningLife lining_life(const model::Case& c, double friction_work_j_per_km, doub
 struct WornOut {
   double energy_j = 0;       ///< the friction work that ends it
   double deepest_wear_m = 0; ///< the deepest surface's wear depth then
+  double reserve_used_m = 0; ///< the axial reserve used then (all of the usable reserve where it ends the life)
   LifeEnd ends_by = LifeEnd::Reserve;
 };
 /// Throws std::invalid_argument for a case without a whole [lining].
@@ -67,5 +68,16 @@ WornOut worn_out(const model::Case& c);
 /// The static cone friction after a wear depth h (M58): mu_C,S + lining.static_friction_rise_per_mm h,
 /// the stand-in for the conformed error angle (docs/model.md section 18).
 double worn_static_friction(const model::Case& c, double wear_depth_m);
+
+/// The synchroniser at its end of life by wear (M62): the ring seated deeper by the reserve used,
+/// so the sleeve meets it that much later (x_c + x_used) and has that much less second free travel
+/// to the gear's teeth, which stay; its static friction risen (M58). `teeth_reached`: the worn
+/// ring has travelled past its second free travel (the design is then not simulated worn).
+struct WornDesign {
+  model::Case design;
+  WornOut worn;
+  bool teeth_reached = false;
+};
+WornDesign worn_design(const model::Case& c);
 
 } // namespace syncopt::life

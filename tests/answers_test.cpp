@@ -135,6 +135,21 @@ TEST(CheckCompare, TwoVariantsSideBySideAgreeWithCheckOfEach) {
   EXPECT_EQ(g.at("changed")[0].at("key"), "cone.angle_deg");
   EXPECT_EQ(g.at("changed")[0].at("a").get<double>(), 7.0);
   EXPECT_EQ(g.at("changed")[0].at("b").get<double>(), 6.8);
+  // A lined B against the unlined A: the lining's constraints are B's alone (A's side null), the
+  // shared ones paired by name.
+  const std::string lined_path = test::bundled_case("dct6_lined.toml").string();
+  const test::CliResult lined = test::run_cli("--json check --gear 4 --compare '" + a_path + "' '" + lined_path + "'", dir);
+  ASSERT_EQ(lined.exit_code, 0) << lined.err;
+  const nlohmann::json lined_json = nlohmann::json::parse(lined.out);
+  const nlohmann::json& lg = lined_json.at("gears")[0];
+  ASSERT_EQ(lg.at("constraints").size(), ja.at("constraints").size() + 2) << "cone_lock_end_of_life and ring_temperature";
+  const nlohmann::json& worn = lg.at("constraints")[ja.at("constraints").size()];
+  EXPECT_EQ(worn.at("name"), "cone_lock_end_of_life");
+  EXPECT_TRUE(worn.at("margin_a").is_null());
+  EXPECT_TRUE(worn.at("difference").is_null());
+  EXPECT_NEAR(worn.at("margin_b").get<double>(), lg.at("constraints")[0].at("margin_b").get<double>(), 1e-12) << "no rise: the new lock's";
+  const test::CliResult lined_text = test::run_cli("check --gear 4 --compare '" + a_path + "' '" + lined_path + "'", dir);
+  EXPECT_NE(lined_text.out.find("(judged for one design only)"), std::string::npos) << lined_text.out;
   // The text says the same, and bad uses are exit 2.
   const test::CliResult text = test::run_cli("check --gear 4 --compare '" + a_path + "' '" + b_path + "'", dir);
   EXPECT_NE(text.out.find("cone.angle_deg: 7.0 -> 6.8"), std::string::npos) << text.out;

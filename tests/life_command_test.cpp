@@ -45,6 +45,15 @@ TEST(LifeCommand, EachGearsKmToWearOutIsItsPrintedWorkThroughTheWearLaw) {
   }
   ASSERT_TRUE(r.first_worn());
   EXPECT_EQ(r.gears[*r.first_worn()].gear, 1) << "the most work per km on the least reserve per joule";
+  // The worn design shift (M62) engages over the same total travel: wear moves the cone contact
+  // 0.8 mm later, not the gear's teeth or the end stop.
+  for (const commands::GearLife& g : r.gears) {
+    ASSERT_TRUE(g.worn_shift) << g.gear;
+    EXPECT_EQ(g.worn_shift->outcome, model::Outcome::Engaged) << g.gear;
+    const model::Case& c = set.gear(g.gear);
+    const model::EngagementResult fresh = model::EngagementSimulator(c, *model::make_shift_drag(c)).simulate();
+    EXPECT_NEAR(g.worn_shift->sleeve_travel_m, fresh.sleeve_travel_m, 1e-9) << g.gear;
+  }
   EXPECT_FALSE(r.every_lined_gear_outlives());
   // A shorter life: every gear outlives 100,000 km, and the figures scale with it.
   commands::LifeOptions shorter = example_cycle();

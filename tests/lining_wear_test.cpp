@@ -96,6 +96,29 @@ TEST(LiningWear, ATwoConeStackSplitsItsWorkByFrictionTimesRadius) {
 
 // The loader: [lining] whole or absent, the least reserve below the new, every surface above the
 // axis; each refusal names its key.
+// (M62) by hand for the paper's gear: the usable 0.8 mm of reserve ends its life (its coating lasts
+// 0.5 mm against 0.8 sin 7 deg = 0.0975 mm of depth), so the worn ring sits 0.8 mm deeper: the sleeve
+// meets it 0.8 mm later and has 0.8 mm less second free travel; with a rise of 0.1 per mm its static
+// friction is 0.11 + 0.1 x 0.0975. A reserve longer than the ring teeth reaches the gear's.
+TEST(LiningWear, TheWornDesignSeatsTheRingDeeperByTheReserveUsed) {
+  const model::Case c = lined_paper_case({"lining.static_friction_rise_per_mm=0.1"});
+  const life::WornDesign w = life::worn_design(c);
+  EXPECT_EQ(w.worn.ends_by, life::LifeEnd::Reserve);
+  EXPECT_NEAR(w.worn.reserve_used_m, 0.8e-3, 1e-15);
+  EXPECT_NEAR(w.worn.deepest_wear_m, 0.8e-3 * std::sin(7 * M_PI / 180), 1e-15);
+  EXPECT_NEAR(w.design.sleeve.cone_contact_travel_m, c.sleeve.cone_contact_travel_m + 0.8e-3, 1e-15);
+  EXPECT_NEAR(w.design.sleeve.second_free_travel_m, c.sleeve.second_free_travel_m - 0.8e-3, 1e-15);
+  EXPECT_NEAR(w.design.cone.friction_static, c.cone.friction_static + 0.1e3 * w.worn.deepest_wear_m, 1e-15);
+  EXPECT_FALSE(w.teeth_reached);
+  EXPECT_EQ(w.design.cone.angle_rad, c.cone.angle_rad) << "nothing else changes";
+  EXPECT_EQ(w.design.sleeve.final_travel_m, c.sleeve.final_travel_m);
+  // A coating thinner than the reserve's depth ends the life first, with less of the reserve used.
+  const life::WornDesign thin = life::worn_design(lined_paper_case({"lining.coating_thickness_mm=0.05"}));
+  EXPECT_EQ(thin.worn.ends_by, life::LifeEnd::Coating);
+  EXPECT_NEAR(thin.worn.reserve_used_m, 0.05e-3 / std::sin(7 * M_PI / 180), 1e-15);
+  EXPECT_TRUE(life::worn_design(lined_paper_case({"sleeve.second_free_travel_mm=0.5"})).teeth_reached);
+}
+
 TEST(LiningWear, TheLoaderTakesALiningWholeAndInOrder) {
   auto refusal = [](const std::vector<std::string>& sets) {
     try {
