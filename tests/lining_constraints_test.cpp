@@ -17,6 +17,7 @@
 #include "syncopt/constraints/lining.hpp"
 #include "syncopt/constraints/registry.hpp"
 #include "syncopt/design/synchroniser_problem.hpp"
+#include "syncopt/design/window.hpp"
 #include "syncopt/life/burst.hpp"
 #include "syncopt/life/wear.hpp"
 #include "syncopt/model/drag_torque.hpp"
@@ -230,6 +231,32 @@ TEST(LiningConstraints, AWornLockFailsTheDesignAndBothOptimisersRepairIt) {
     EXPECT_GE(named(at.constraints, "cone_lock_end_of_life").margin, -1e-6) << static_cast<int>(backend);
     EXPECT_GT(r.x[0], 7 * M_PI / 180) << "a larger cone angle releases the worn cone";
   }
+}
+
+// The design window shows where the cone trades torque against life: the worn lock is a vertical
+// line at sin(alpha) = mu_S / (1 - m_lock - rise (x_new - x_min)) = 0.11 / (0.95 - 0.08), 7.26374 deg,
+// to the right of the new cone's at asin(0.11 / 0.95) = 6.6492 deg (the optimisers' 7.264 deg).
+TEST(LiningConstraints, TheWindowDrawsTheWornLockWhereTheHandFormulaPutsIt) {
+  design::WindowOptions o;
+  o.fine = 41;
+  o.coarse = 5;
+  o.threads = 2;
+  o.markers = false;
+  const design::DesignWindow w = design::design_window(lined_gear(4, {"lining.static_friction_rise_per_mm=0.1"}), design::design_variable_index("cone.angle_deg"),
+                                                       design::design_variable_index("chamfer.angle_deg"), o);
+  const double worn_deg = std::asin(0.11 / (0.95 - 0.1 * 0.8)) * 180 / M_PI, new_deg = std::asin(0.11 / 0.95) * 180 / M_PI;
+  EXPECT_NEAR(worn_deg, 7.26374, 1e-5);
+  bool found_worn = false, found_new = false;
+  for (const design::WindowBoundary& b : w.boundaries) {
+    if (b.condition != "cone_lock_end_of_life" && b.condition != "cone_lock") continue;
+    ASSERT_EQ(b.lines.size(), 1u) << b.condition;
+    EXPECT_FALSE(b.simulated);
+    const double at = b.condition == "cone_lock" ? new_deg : worn_deg;
+    for (const design::PlanePoint& p : b.lines[0]) EXPECT_NEAR(p[0], at, 1e-6) << b.condition << " at chamfer " << p[1];
+    (b.condition == "cone_lock" ? found_new : found_worn) = true;
+  }
+  EXPECT_TRUE(found_worn);
+  EXPECT_TRUE(found_new);
 }
 
 // The check's JSON and text name the failing end-of-life lock as they name any constraint.
