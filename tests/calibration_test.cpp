@@ -12,6 +12,7 @@
 #include <unistd.h>
 #include <filesystem>
 #include <iostream>
+#include <regex>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -481,8 +482,10 @@ TEST(Calibration, CtrlCDuringAFitSaysTheBestPointSoFarAndWritesNothing) {
                       "actuator.apply_orifice_diameter_mm", "--threads", "1", "--out", out.string()}};
   run.stderr_file = err;
   const pid_t child = test::start_syncopt(run);
-  // Once the first iteration is reported (the progress line), not after a guessed time.
-  for (int i = 0; i < 3000 && test::read_text(err).find("iterations (at most)") == std::string::npos; ++i)
+  // Once the first iteration is reported (the progress line), not after a guessed time: "0 of 50
+  // iterations" comes before any iteration has ended, so a signal then finds no best point yet.
+  const std::regex iterated("(^|[^0-9])[1-9][0-9]* of [0-9]+ iterations");
+  for (int i = 0; i < 3000 && !std::regex_search(test::read_text(err), iterated); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   ::kill(child, SIGINT);
   int status = 0;
