@@ -6,13 +6,13 @@
 #include <algorithm>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <thread>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <filesystem>
 #include <iostream>
-#include <regex>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -484,9 +484,14 @@ TEST(Calibration, CtrlCDuringAFitSaysTheBestPointSoFarAndWritesNothing) {
   const pid_t child = test::start_syncopt(run);
   // Once the first iteration is reported (the progress line), not after a guessed time: "0 of 50
   // iterations" comes before any iteration has ended, so a signal then finds no best point yet.
-  const std::regex iterated("(^|[^0-9])[1-9][0-9]* of [0-9]+ iterations");
-  for (int i = 0; i < 3000 && !std::regex_search(test::read_text(err), iterated); ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  auto iterated = [](const std::string& said) {
+    std::istringstream lines(said);
+    int done = 0, total = 0;
+    for (std::string line; std::getline(lines, line);)
+      if (std::sscanf(line.c_str(), "calibrate: %d of %d iterations", &done, &total) == 2 && done > 0) return true;
+    return false;
+  };
+  for (int i = 0; i < 3000 && !iterated(test::read_text(err)); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   ::kill(child, SIGINT);
   int status = 0;
   ::waitpid(child, &status, 0);
