@@ -50,8 +50,14 @@ LifeResult life(const cases::CaseSet& set, const LifeOptions& options, const Run
     throw OptionsError("distance_km", "the case " + set.source + " sets no vehicle.life_km: give the distance to judge the life over");
   out.per_gear_counts = options.duty.cycle.empty() && options.duty.counts.empty();
   if (!out.per_gear_counts) out.duty = duty(set, options.duty, run);
+  // A simulated shift of a gear (its design shift, or the worn one), checking for cancellation first.
+  auto simulate = [&](const model::Case& shift) {
+    if (run.cancel) run.cancel->throw_if_cancelled();
+    return model::EngagementSimulator(shift, *model::make_shift_drag(shift)).simulate();
+  };
   for (const model::Case& c : set.gears) {
     GearLife gl;
+    std::optional<model::EngagementResult> design_shift; // simulated once, where a count or the burst needs it
     gl.gear = c.gear.number;
     if (const cases::Synchroniser* s = set.synchroniser_of(gl.gear)) gl.synchroniser = s->name;
     if (!out.per_gear_counts) {
@@ -63,12 +69,10 @@ LifeResult life(const cases::CaseSet& set, const LifeOptions& options, const Run
       if (!c.lining.engagements_per_km)
         throw OptionsError("cycle", "gear " + std::to_string(gl.gear) + " sets no lining.engagements_per_km: give a drive cycle (or counts), or "
                                     "each lined gear's engagements per km");
-      if (run.cancel) run.cancel->throw_if_cancelled();
       // Each engagement as the design shift: its simulated cone work (all phases).
-      const auto drag = model::make_shift_drag(c);
-      const model::EngagementResult e = model::EngagementSimulator(c, *drag).simulate();
+      design_shift = simulate(c);
       gl.engagements_per_km = *c.lining.engagements_per_km;
-      if (e.outcome == model::Outcome::Engaged) gl.friction_work_j_per_km = gl.engagements_per_km * e.friction_work_j;
+      if (design_shift->outcome == model::Outcome::Engaged) gl.friction_work_j_per_km = gl.engagements_per_km * design_shift->friction_work_j;
       else gl.unsynchronised = 1;
     }
     if (c.lining.given()) {
@@ -77,19 +81,13 @@ LifeResult life(const cases::CaseSet& set, const LifeOptions& options, const Run
       gl.worn_lock = constraints::cone_lock_end_of_life(c);
       const life::WornDesign worn = life::worn_design(c);
       gl.worn_teeth_reached = worn.teeth_reached;
-      if (!worn.teeth_reached) {
-        if (run.cancel) run.cancel->throw_if_cancelled();
-        const auto drag = model::make_shift_drag(worn.design);
-        gl.worn_shift = model::EngagementSimulator(worn.design, *drag).simulate();
-      }
+      if (!worn.teeth_reached) gl.worn_shift = simulate(worn.design);
     }
     if (life::burst_given(c)) {
-      if (run.cancel) run.cancel->throw_if_cancelled();
-      const auto drag = model::make_shift_drag(c);
-      const std::vector<constraints::ShiftEvidence> shift = {
-          constraints::evidence_of("design shift " + constraints::shift_name(c), c, model::EngagementSimulator(c, *drag).simulate())};
+      if (!design_shift) design_shift = simulate(c);
+      const std::vector<constraints::ShiftEvidence> shift = {constraints::evidence_of("design shift " + constraints::shift_name(c), c, *design_shift)};
       gl.ring_temperature = constraints::ring_temperature(c, shift);
-      if (model::given(shift.front().result.sync_time_s)) gl.burst = life::design_shift_burst(c, shift.front().result);
+      if (model::given(design_shift->sync_time_s)) gl.burst = life::design_shift_burst(c, *design_shift);
     }
     out.gears.push_back(std::move(gl));
   }

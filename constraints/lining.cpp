@@ -30,16 +30,22 @@ const ShiftEvidence* design_shift(const std::vector<ShiftEvidence>& shifts) {
   return it == shifts.end() ? nullptr : &*it;
 }
 
+WorstPoint where_of(const model::Case& c, const ShiftEvidence& s, std::string what) {
+  WorstPoint w;
+  w.previous_gear = s.previous_gear;
+  w.upshift = s.previous_gear < c.gear.number;
+  w.engine_speed_rpm = s.engine_speed_rpm;
+  w.oil_temp_c = s.oil_temp_c;
+  w.what = std::move(what);
+  return w;
+}
+
 // The lining over the design life at the design shift's work times the gear's count, or nothing
 // where that shift did not engage (its own conditions fail the design then).
 std::optional<life::LiningLife> life_of(const model::Case& c, const std::vector<ShiftEvidence>& shifts, WorstPoint& where) {
   const ShiftEvidence* s = design_shift(shifts);
   if (!s || s->result.outcome != model::Outcome::Engaged) return std::nullopt; // as `life` counts a design shift
-  where.previous_gear = s->previous_gear;
-  where.upshift = s->previous_gear < c.gear.number;
-  where.engine_speed_rpm = s->engine_speed_rpm;
-  where.oil_temp_c = s->oil_temp_c;
-  where.what = s->what;
+  where = where_of(c, *s, s->what);
   return life::lining_life(c, *c.lining.engagements_per_km * s->result.friction_work_j, *c.vehicle.life_distance_m);
 }
 
@@ -56,6 +62,23 @@ std::string over_life(const model::Case& c) {
   std::ostringstream os;
   os << *c.lining.engagements_per_km << " engagements/km as the design shift over " << *c.vehicle.life_distance_m / 1e3 << " km";
   return os.str();
+}
+
+// One condition of the design life's wear: value(life) <= limit, at the design shift.
+ConstraintResult over_the_life(std::string_view name, const model::Case& c, const std::vector<ShiftEvidence>& shifts,
+                               double (*value)(const life::LiningLife&), double limit, const std::string& what) {
+  WorstPoint where;
+  const std::optional<life::LiningLife> l = life_of(c, shifts, where);
+  if (!l) return not_synchronised(name);
+  ConstraintResult r;
+  r.name = name;
+  r.value = value(*l);
+  r.limit = limit;
+  r.margin = margin_of(r.value, r.limit);
+  r.unit = "m";
+  r.detail = what + ", " + over_life(c);
+  r.worst = where;
+  return r;
 }
 } // namespace
 
@@ -91,24 +114,6 @@ bool wear_over_life_applies(const model::Case& c) {
   return c.lining.given() && c.lining.engagements_per_km.has_value() && c.vehicle.life_distance_m.has_value();
 }
 
-namespace {
-// One condition of the design life's wear: value(life) <= limit, at the design shift.
-ConstraintResult over_the_life(std::string_view name, const model::Case& c, const std::vector<ShiftEvidence>& shifts,
-                               double (*value)(const life::LiningLife&), double limit, const std::string& what) {
-  WorstPoint where;
-  const std::optional<life::LiningLife> l = life_of(c, shifts, where);
-  if (!l) return not_synchronised(name);
-  ConstraintResult r;
-  r.name = name;
-  r.value = value(*l);
-  r.limit = limit;
-  r.margin = margin_of(r.value, r.limit);
-  r.unit = "m";
-  r.detail = what + ", " + over_life(c);
-  r.worst = where;
-  return r;
-}
-} // namespace
 
 ConstraintResult wear_reserve(const model::Case& c, const std::vector<ShiftEvidence>& shifts) {
   return over_the_life(names::kWearReserve, c, shifts, [](const life::LiningLife& l) { return l.reserve_used_m; },
@@ -141,13 +146,7 @@ ConstraintResult ring_temperature(const model::Case& c, const std::vector<ShiftE
      << " K), limit " << b.limit_k - model::kCelsiusToKelvin << " degC";
   if (b.temperatures.first_over) os << "; passes it at shift " << *b.temperatures.first_over;
   r.detail = os.str();
-  WorstPoint w;
-  w.previous_gear = s->previous_gear;
-  w.upshift = s->previous_gear < c.gear.number;
-  w.engine_speed_rpm = s->engine_speed_rpm;
-  w.oil_temp_c = s->oil_temp_c;
-  w.what = s->what + (b.temperatures.first_over ? ", burst shift " + std::to_string(*b.temperatures.first_over) : ", burst");
-  r.worst = w;
+  r.worst = where_of(c, *s, s->what + (b.temperatures.first_over ? ", burst shift " + std::to_string(*b.temperatures.first_over) : ", burst"));
   return r;
 }
 
