@@ -156,7 +156,7 @@ void cold_limit_pairs(const Case& c, Out& out) {
 void lining_complete(const Case& c, Out& out) {
   const model::Lining& l = c.lining;
   const bool any = l.wear_coefficient_m3_j || l.coating_thickness_m || l.reserve_new_m || l.reserve_min_m || l.surface_step_m || l.engagements_per_km ||
-                   l.static_friction_rise_per_m || l.hot_body_heat_capacity_j_k || l.hot_body_conductance_w_k || l.hot_body_heat_share ||
+                   l.static_friction_rise_per_m || l.dynamic_friction_change_per_m || l.groove_flank_angle_rad || l.hot_body_heat_capacity_j_k || l.hot_body_conductance_w_k || l.hot_body_heat_share ||
                    l.max_temperature_k || l.hot_body_effusivity || l.burst_shifts || l.burst_interval_s;
   const bool all = l.wear_coefficient_m3_j && l.coating_thickness_m && l.reserve_new_m && l.reserve_min_m;
   const std::vector<std::string> set = {"lining.wear_coefficient_mm3_j", "lining.coating_thickness_mm", "lining.reserve_new_mm", "lining.reserve_min_mm"};
@@ -182,6 +182,16 @@ void lining_complete(const Case& c, Out& out) {
     out.push_back({"lining.burst_shifts", "lining.burst_shifts and lining.burst_interval_s go together", {}, {"lining.burst_interval_s"}});
   if (l.burst_shifts && *l.burst_shifts != std::round(*l.burst_shifts))
     out.push_back({"lining.burst_shifts", "must be a whole number of shifts (" + str(*l.burst_shifts) + ")", {}});
+  // Both frictions are linear in the wear depth, which never passes the coating (M57): held at
+  // both ends, the worn dynamic friction stays above 0 and at or below the worn static one.
+  const double t = *l.coating_thickness_m;
+  const double worn_dynamic = c.cone.friction_dynamic + l.dynamic_friction_change_per_m.value_or(0) * t;
+  const double worn_static = c.cone.friction_static + l.static_friction_rise_per_m.value_or(0) * t;
+  if (!(worn_dynamic > 0) || worn_dynamic > worn_static)
+    out.push_back({"lining.dynamic_friction_change_per_mm", "takes the dynamic cone friction to " + str(worn_dynamic) + " at the coating's depth (" +
+                                                                str(t * 1e3) + " mm): worn, it must stay above 0 and at or below the static friction (" +
+                                                                str(worn_static) + ")",
+                   {}, {"cone.friction_dynamic", "lining.coating_thickness_mm", "lining.static_friction_rise_per_mm"}});
   const double step = l.surface_step_m.value_or(0);
   if (step * (c.cone.count - 1) / 2 >= c.cone.mean_radius_m)
     out.push_back({"lining.surface_step_mm", "puts the innermost of " + std::to_string(c.cone.count) + " friction surfaces at or below the axis: " +

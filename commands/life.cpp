@@ -81,6 +81,7 @@ LifeResult life(const cases::CaseSet& set, const LifeOptions& options, const Run
       gl.worn_lock = constraints::cone_lock_end_of_life(c);
       const life::WornDesign worn = life::worn_design(c);
       gl.worn_teeth_reached = worn.teeth_reached;
+      gl.worn_blocking = constraints::blocking_end_of_life(c);
       if (!worn.teeth_reached) gl.worn_shift = simulate(worn.design);
     }
     if (life::burst_given(c)) {

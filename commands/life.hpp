@@ -44,6 +44,9 @@ struct GearLife {
   /// or how it fails; none without [lining] or where the worn ring reaches the gear's teeth.
   std::optional<model::EngagementResult> worn_shift;
   bool worn_teeth_reached = false;
+  /// blocking (T_B / T_C at the low end of the scatter) of the worn synchroniser, its dynamic cone
+  /// friction changed by wear (M63); none without [lining].
+  std::optional<constraints::ConstraintResult> worn_blocking;
   std::optional<life::DesignShiftBurst> burst;                   ///< the case's burst of design shifts (M60); none without one
   std::optional<constraints::ConstraintResult> ring_temperature; ///< as check judges the burst
 };

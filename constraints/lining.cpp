@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "syncopt/constraints/closed_form.hpp"
 #include "syncopt/constraints/names.hpp"
 #include "syncopt/life/burst.hpp"
 #include "syncopt/life/wear.hpp"
@@ -15,6 +16,26 @@ namespace {
 
 double worn_lock_ratio(const model::Case& c) {
   return life::worn_static_friction(c, life::worn_out(c).deepest_wear_m) / std::sin(c.cone.angle_rad);
+}
+
+double worn_blocking_ratio(const model::Case& c) {
+  return blocking(life::worn_design(c).design).value;
+}
+
+// Central differences of a closed form in each design variable, as a margin's gradient: the wear
+// depth at the end goes with sin(alpha) and the surfaces' radii, so no variable's effect is a
+// one-liner; the forms are smooth and cheap.
+Gradient central_gradient(const model::Case& c, double (*ratio)(const model::Case&), double limit) {
+  Gradient g;
+  for (const model::DesignVariableInfo& v : model::design_variables()) {
+    model::Case lo = c, hi = c;
+    const double x = v.si(lo);
+    const double h = 1e-6 * std::max(std::abs(x), 1e-3);
+    v.si(lo) = x - h;
+    v.si(hi) = x + h;
+    g[v.id] = -(ratio(hi) - ratio(lo)) / (2 * h) / limit;
+  }
+  return g;
 }
 
 std::string mm(double m) {
@@ -95,18 +116,24 @@ ConstraintResult cone_lock_end_of_life(const model::Case& c) {
   os << "mu_C,S worn to " << mu << " by " << mm(worn.deepest_wear_m) << " of wear ("
      << (worn.ends_by == life::LifeEnd::Reserve ? "the reserve at its least" : "the coating worn through") << ") / sin(alpha)";
   r.detail = os.str();
-  // Central differences of the closed form: the wear depth at the end goes with sin(alpha) and
-  // the surfaces' radii, so no variable's effect is a one-liner; the form is smooth and cheap.
-  Gradient g;
-  for (const model::DesignVariableInfo& v : model::design_variables()) {
-    model::Case lo = c, hi = c;
-    const double x = v.si(lo);
-    const double h = 1e-6 * std::max(std::abs(x), 1e-3);
-    v.si(lo) = x - h;
-    v.si(hi) = x + h;
-    g[v.id] = -(worn_lock_ratio(hi) - worn_lock_ratio(lo)) / (2 * h) / r.limit;
-  }
-  r.gradient = g;
+  r.gradient = central_gradient(c, worn_lock_ratio, r.limit);
+  return r;
+}
+
+bool worn_friction_changes(const model::Case& c) {
+  return c.lining.given() && c.lining.dynamic_friction_change_per_m.has_value();
+}
+
+ConstraintResult blocking_end_of_life(const model::Case& c) {
+  const life::WornDesign worn = life::worn_design(c);
+  ConstraintResult r = blocking(worn.design);
+  r.name = names::kBlockingEndOfLife;
+  std::ostringstream os;
+  os.precision(4);
+  os << "T_B / T_C at the low end of the scatter, mu_C worn to " << worn.design.cone.friction_dynamic << " by " << mm(worn.worn.deepest_wear_m)
+     << " of wear";
+  r.detail = os.str();
+  r.gradient = central_gradient(c, worn_blocking_ratio, r.limit);
   return r;
 }
 

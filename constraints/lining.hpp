@@ -14,6 +14,16 @@ namespace syncopt::constraints {
 /// the end of life by wear (M58); closed form, with its gradient. Needs the case's [lining].
 ConstraintResult cone_lock_end_of_life(const model::Case& c);
 
+/// blocking (T_B / T_C <= 1 - margin at the low end of the scatter) of the synchroniser worn to its
+/// end of life by wear (M63): its dynamic cone friction changed by lining.dynamic_friction_change_per_mm
+/// times the deepest wear depth; closed form, gradient by central differences. Needs the case's
+/// [lining]; without the change it equals blocking.
+ConstraintResult blocking_end_of_life(const model::Case& c);
+
+/// Where blocking_end_of_life is judged: a lining that gives its dynamic friction's change (without
+/// one it would repeat blocking).
+bool worn_friction_changes(const model::Case& c);
+
 /// Where they apply: a lining, the gear's lining.engagements_per_km and vehicle.life_km (the
 /// work per km is the count times the design shift's simulated cone work, (M59)).
 bool wear_over_life_applies(const model::Case& c);

@@ -16,6 +16,7 @@ inline constexpr std::string_view kThermal = "thermal";
 inline constexpr std::string_view kPackage = "package";
 inline constexpr std::string_view kConePressure = "cone_pressure";
 inline constexpr std::string_view kConeLockEndOfLife = "cone_lock_end_of_life";
+inline constexpr std::string_view kBlockingEndOfLife = "blocking_end_of_life";
 inline constexpr std::string_view kWearReserve = "wear_reserve";
 inline constexpr std::string_view kCoating = "coating";
 inline constexpr std::string_view kRingTemperature = "ring_temperature";

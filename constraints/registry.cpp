@@ -37,6 +37,8 @@ const std::vector<ConstraintSpec>& registry() {
        [](const Evidence& e) { return thermal(e.design, e.shifts); }, nullptr, {}},
       {names::kConeLockEndOfLife, "the cone worn to its end of life must release: mu_C,S risen by the wear / sin(alpha) below 1 less the lock margin", "", Needs::Design,
        [](const Evidence& e) { return cone_lock_end_of_life(e.design); }, nullptr, {}, [](const model::Case& c) { return c.lining.given(); }},
+      {names::kBlockingEndOfLife, "the ring worn to its end of life still blocks: T_B / T_C at the worn dynamic friction below 1 less the blocking margin", "", Needs::Design,
+       [](const Evidence& e) { return blocking_end_of_life(e.design); }, nullptr, {}, worn_friction_changes},
       {names::kWearReserve, "the design life's wear leaves the least axial reserve", "m", Needs::Shifts,
        [](const Evidence& e) { return wear_reserve(e.design, e.shifts); }, nullptr, {}, wear_over_life_applies},
       {names::kCoating, "the design life's wear leaves the coating", "m", Needs::Shifts,

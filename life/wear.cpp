@@ -72,7 +72,11 @@ WornDesign worn_design(const model::Case& c) {
   out.design.sleeve.second_free_travel_m -= out.worn.reserve_used_m;
   out.teeth_reached = out.design.sleeve.second_free_travel_m < 0;
   if (out.teeth_reached) out.design.sleeve.second_free_travel_m = 0;
-  out.design.cone.friction_static = worn_static_friction(c, out.worn.deepest_wear_m);
+  const double h = out.worn.deepest_wear_m;
+  out.design.cone.friction_static = worn_static_friction(c, h);
+  out.design.cone.friction_dynamic += c.lining.dynamic_friction_change_per_m.value_or(0) * h;
+  // A land between sloped grooves widens as its face wears down to where the groove is wider.
+  out.design.cone.land_semi_width_m += h * std::tan(c.lining.groove_flank_angle_rad.value_or(0));
   return out;
 }
 

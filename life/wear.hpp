@@ -71,7 +71,8 @@ double worn_static_friction(const model::Case& c, double wear_depth_m);
 
 /// The synchroniser at its end of life by wear (M62): the ring seated deeper by the reserve used,
 /// so the sleeve meets it that much later (x_c + x_used) and has that much less second free travel
-/// to the gear's teeth, which stay; its static friction risen (M58). `teeth_reached`: the worn
+/// to the gear's teeth, which stay; its static friction risen (M58), its dynamic friction changed and
+/// its lands widened by the deepest wear depth (M63). `teeth_reached`: the worn
 /// ring has travelled past its second free travel (the design is then not simulated worn).
 struct WornDesign {
   model::Case design;

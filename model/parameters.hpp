@@ -368,6 +368,8 @@ struct Lining {
   std::optional<double> surface_step_m;        ///< radial step between the stack's friction surfaces about R_C (absent: 0)
   std::optional<double> engagements_per_km;    ///< the gear's engagements per km where no drive cycle is given (each as its design shift)
   std::optional<double> static_friction_rise_per_m; ///< d mu_C,S / d h: the static friction's rise per metre of wear depth (absent: 0)
+  std::optional<double> dynamic_friction_change_per_m; ///< d mu_C / d h: the dynamic friction's change per metre of wear depth, signed (absent: 0)
+  std::optional<double> groove_flank_angle_rad;     ///< the grooves' flank from the face's normal: a land widens by h tan of it each side (absent: 0)
   // The hot friction body over a burst of shifts (docs/model.md (M54)-(M56), (M60)); all four or none.
   std::optional<double> hot_body_heat_capacity_j_k; ///< C = m c of the body the friction heats most
   std::optional<double> hot_body_conductance_w_k;   ///< G = h A from it to the oil

@@ -88,6 +88,9 @@ nlohmann::json life_json(const commands::LifeResult& r) {
         worn["engagement_time_s"] = g.worn_shift->total_time_s ? nlohmann::json(*g.worn_shift->total_time_s) : nlohmann::json(nullptr);
       }
       one["worn_design_shift"] = worn;
+      if (g.worn_blocking)
+        one["blocking_end_of_life"] = {{"margin", g.worn_blocking->margin}, {"value", g.worn_blocking->value}, {"limit", g.worn_blocking->limit},
+                                       {"satisfied", g.worn_blocking->satisfied()}, {"detail", g.worn_blocking->detail}};
       if (g.worn_lock)
         one["cone_lock_end_of_life"] = {{"margin", g.worn_lock->margin}, {"value", g.worn_lock->value}, {"limit", g.worn_lock->limit},
                                         {"satisfied", g.worn_lock->satisfied()}, {"detail", g.worn_lock->detail}};
@@ -127,9 +130,13 @@ std::string life_text(const commands::LifeResult& r) {
     if (g.worn_lock && !g.worn_lock->satisfied())
       os << "gear " << g.gear << "'s cone, worn to its end of life, locks: cone_lock_end_of_life margin " << std::setprecision(1) << g.worn_lock->margin * 100
          << " % (" << g.worn_lock->detail << ")\n";
+  for (const commands::GearLife& g : r.gears)
+    if (g.worn_blocking && !g.worn_blocking->satisfied())
+      os << "gear " << g.gear << "'s ring, worn to its end of life, unblocks early: blocking_end_of_life margin " << std::setprecision(1)
+         << g.worn_blocking->margin * 100 << " % (" << g.worn_blocking->detail << ")\n";
   os << "(docs/model.md section 18: each surface's work (M51), its wear and the axial reserve it uses (M52), km to wear-out (M53), "
-        "the worn cone's lock margin (M58), the worn design shift (M62))\n\n";
-  os << "  gear  sleeve  work J/km  energy MJ  reserve used mm  left mm  coating left mm  km to wear-out  ends by       worn lock  worn ms  verdict\n";
+        "the worn cone's lock margin (M58), the worn design shift (M62) and blocking (M63))\n\n";
+  os << "  gear  sleeve  work J/km  energy MJ  reserve used mm  left mm  coating left mm  km to wear-out  ends by       worn lock  worn block  worn ms  verdict\n";
   for (const commands::GearLife& g : r.gears) {
     os << std::setw(6) << g.gear << std::setw(8) << (g.synchroniser.empty() ? "-" : common::one_line(g.synchroniser)) << std::setw(11)
        << std::setprecision(1) << g.friction_work_j_per_km;
@@ -141,8 +148,8 @@ std::string life_text(const commands::LifeResult& r) {
     os << std::setw(11) << std::setprecision(2) << l.energy_j / 1e6 << std::setw(17) << std::setprecision(3) << l.reserve_used_m * 1e3
        << std::setw(9) << l.reserve_left_m * 1e3 << std::setw(17) << l.coating_left_m * 1e3 << std::setw(16) << km_text(l.km_to_wear_out) << "  "
        << std::left << std::setw(14) << ends_by_words(l.ends_by) << std::right << std::setw(7) << std::setprecision(1)
-       << g.worn_lock->margin * 100 << " %" << std::setw(9) << worn_time_text(g) << "  "
-       << (!g.worn_lock->satisfied() ? "LOCKS WORN" : l.outlives() ? "outlives" : "WEARS OUT") << "\n";
+       << g.worn_lock->margin * 100 << " %" << std::setw(10) << g.worn_blocking->margin * 100 << " %" << std::setw(9) << worn_time_text(g) << "  "
+       << (!g.worn_lock->satisfied() ? "LOCKS WORN" : !g.worn_blocking->satisfied() ? "UNBLOCKS WORN" : l.outlives() ? "outlives" : "WEARS OUT") << "\n";
   }
   for (const commands::GearLife& g : r.gears)
     if (g.lining && g.unsynchronised > 0)

@@ -13,6 +13,8 @@
 #include "syncopt/cases/case_loader.hpp"
 #include "syncopt/cases/case_writer.hpp"
 #include "syncopt/commands/life.hpp"
+#include "syncopt/constraints/closed_form.hpp"
+#include "syncopt/life/wear.hpp"
 #include "syncopt/model/drag_torque.hpp"
 #include "syncopt/model/engagement.hpp"
 #include "syncopt/tests/support/run_cli.hpp"
@@ -62,6 +64,26 @@ TEST(LifeCommand, EachGearsKmToWearOutIsItsPrintedWorkThroughTheWearLaw) {
   EXPECT_FALSE(s.distance_from_case);
   EXPECT_TRUE(s.every_lined_gear_outlives());
   EXPECT_NEAR(s.gears[0].lining->reserve_used_m, r.gears[0].lining->reserve_used_m * 0.4, 1e-15);
+}
+
+// (M63): a dynamic friction falling with wear lowers the worn ring's blocking margin by
+// mu_C / mu_C,worn in T_B / T_C (both at the low end of the scatter); dct6's gears 3-5, at 16.6 %
+// new, unblock early worn where the friction falls 0.19 per mm of the deepest wear.
+TEST(LifeCommand, AFrictionFallingWithWearUnblocksTheWornRingByHand) {
+  const cases::CaseSet set = cases::load_case_file(test::bundled_case("dct6_lined.toml"), {"lining.dynamic_friction_change_per_mm=-0.19"});
+  const commands::LifeResult r = commands::life(set, example_cycle());
+  for (const commands::GearLife& g : r.gears) {
+    const model::Case& c = set.gear(g.gear);
+    ASSERT_TRUE(g.worn_blocking) << g.gear;
+    const double h = life::worn_out(c).deepest_wear_m;
+    const double mu = c.cone.friction_dynamic;
+    EXPECT_NEAR(g.worn_blocking->value, constraints::blocking(c).value * mu / (mu - 0.19e3 * h), 1e-12) << g.gear;
+    EXPECT_EQ(g.worn_blocking->satisfied(), g.gear != 3 && g.gear != 4 && g.gear != 5) << g.gear << ": " << g.worn_blocking->margin;
+  }
+  // Without the key the worn ring blocks as the new one: check's own blocking margin.
+  const cases::CaseSet plain = cases::load_case_file(test::bundled_case("dct6_lined.toml"));
+  for (const commands::GearLife& g : commands::life(plain, example_cycle()).gears)
+    EXPECT_DOUBLE_EQ(g.worn_blocking->margin, constraints::blocking(plain.gear(g.gear)).margin) << g.gear;
 }
 
 // Without a cycle each lined gear's lining.engagements_per_km prices every engagement as its
@@ -163,6 +185,14 @@ TEST(LifeCli, PrintsTheTableAndJsonAndRefusesBadInput) {
   EXPECT_EQ(j["gears"][0]["burst"]["per_shift"].size(), 20u);
   EXPECT_NEAR(j["gears"][0]["burst"]["peak_c"].get<double>(), j["gears"][0]["burst"]["per_shift"][19]["peak_c"].get<double>(), 1e-12);
   EXPECT_TRUE(j["gears"][0]["ring_temperature"]["satisfied"].get<bool>());
+  EXPECT_TRUE(j["gears"][0]["blocking_end_of_life"]["satisfied"].get<bool>());
+  // A friction that falls with wear: the worn ring's blocking fails in the text and the JSON alike.
+  const test::CliResult slips = test::run_cli("life --json " + lined + cycle + "--set lining.dynamic_friction_change_per_mm=-0.19", dir);
+  ASSERT_EQ(slips.exit_code, 0) << slips.err;
+  EXPECT_FALSE(nlohmann::json::parse(slips.out)["gears"][2]["blocking_end_of_life"]["satisfied"].get<bool>());
+  const test::CliResult slips_text = test::run_cli("life " + lined + cycle + "--set lining.dynamic_friction_change_per_mm=-0.19", dir);
+  EXPECT_NE(slips_text.out.find("gear 3's ring, worn to its end of life, unblocks early"), std::string::npos) << slips_text.out;
+  EXPECT_NE(slips_text.out.find("UNBLOCKS WORN"), std::string::npos) << slips_text.out;
   const std::string figure = test::read_text(dir / "out" / "burst_temperature.svg");
   EXPECT_NE(figure.find("limit (lining.max_temperature_c)"), std::string::npos);
   EXPECT_EQ(test::svg_series(figure).size(), 6u) << "one line per gear";
@@ -177,6 +207,7 @@ TEST(LifeCli, PrintsTheTableAndJsonAndRefusesBadInput) {
   // Every [lining] key refuses NaN, inf, an empty value and one out of its range, naming the key.
   for (const std::string key : {"lining.wear_coefficient_mm3_j", "lining.coating_thickness_mm", "lining.reserve_new_mm", "lining.reserve_min_mm",
                                 "lining.surface_step_mm", "lining.engagements_per_km", "lining.static_friction_rise_per_mm",
+                                "lining.dynamic_friction_change_per_mm", "lining.groove_flank_angle_deg",
                                 "lining.hot_body_heat_capacity_j_k", "lining.hot_body_conductance_w_k", "lining.hot_body_heat_share",
                                 "lining.max_temperature_c", "lining.hot_body_effusivity_j_m2_k_s05", "lining.burst_shifts", "lining.burst_interval_s"})
     for (const std::string value : {"nan", "inf", "''", "-1", "1e9"}) {

@@ -53,6 +53,9 @@ TEST(LiningConstraints, OnlyALinedCaseIsJudgedByThem) {
   lined.push_back("cone_lock_end_of_life");
   lined.push_back("ring_temperature");
   EXPECT_EQ(names_for(lined_gear(4)), lined);
+  std::vector<std::string> changing = lined;
+  changing.insert(changing.end() - 1, "blocking_end_of_life");
+  EXPECT_EQ(names_for(lined_gear(4, {"lining.dynamic_friction_change_per_mm=-0.1"})), changing) << "judged where the worn friction changes";
   const std::vector<std::string> counted = {"lining.engagements_per_km=1.5"};
   lined.insert(lined.end() - 1, {"wear_reserve", "coating"});
   EXPECT_EQ(names_for(lined_gear(4, counted)), lined);
@@ -230,6 +233,42 @@ TEST(LiningConstraints, AWornLockFailsTheDesignAndBothOptimisersRepairIt) {
     EXPECT_TRUE(at.feasible) << static_cast<int>(backend);
     EXPECT_GE(named(at.constraints, "cone_lock_end_of_life").margin, -1e-6) << static_cast<int>(backend);
     EXPECT_GT(r.x[0], 7 * M_PI / 180) << "a larger cone angle releases the worn cone";
+  }
+}
+
+// (M63): a dynamic friction falling 0.19 per mm of wear keeps the new ring's blocking margin at
+// 16.6 % and takes the worn one's below 0; judged only where the lining gives the change, and
+// from there both optimisers end with the worn ring blocking.
+TEST(LiningConstraints, AWornRingThatUnblocksFailsTheDesignAndBothOptimisersRepairIt) {
+  EXPECT_THROW((void)named(constraints::assess_gear(lined_gear(4)).constraints, "blocking_end_of_life"), std::runtime_error)
+      << "without the change it would repeat blocking";
+  const model::Case c = lined_gear(4, {"lining.dynamic_friction_change_per_mm=-0.19"});
+  const constraints::GearAssessment a = constraints::assess_gear(c);
+  EXPECT_GT(named(a.constraints, "blocking").margin, 0.15);
+  const constraints::ConstraintResult& worn = named(a.constraints, "blocking_end_of_life");
+  const double h = life::worn_out(c).deepest_wear_m, mu = c.cone.friction_dynamic;
+  EXPECT_NEAR(worn.value, named(a.constraints, "blocking").value * mu / (mu - 0.19e3 * h), 1e-12) << "T_B / T_C goes with 1 / mu_C";
+  EXPECT_LT(worn.margin, -0.02);
+  std::vector<std::string> failing;
+  for (const constraints::ConstraintResult& r : a.constraints)
+    if (!r.satisfied()) failing.push_back(r.name);
+  EXPECT_EQ(failing, std::vector<std::string>{"blocking_end_of_life"});
+  // Its gradient (central differences) against a one-sided difference of the margin itself.
+  for (const model::DesignVariableInfo& v : model::design_variables()) {
+    model::Case step = c;
+    const double dx = 1e-5 * std::abs(v.si(step));
+    v.si(step) += dx;
+    const double d = (*worn.gradient)[v.id];
+    EXPECT_NEAR(d, (constraints::blocking_end_of_life(step).margin - worn.margin) / dx, 1e-3 * std::abs(d) + 1e-6)
+        << v.case_key;
+  }
+  design::SynchroniserProblem problem(c, c.cone.count, design::Objective::Design);
+  for (optim::Backend backend : {optim::Backend::NLopt, optim::Backend::Ipopt}) {
+    const optim::SolveResult r = solve(problem, backend);
+    ASSERT_TRUE(r.feasible) << r.message;
+    const constraints::GearAssessment at = problem.evaluator().recheck(problem.evaluator().evaluate(problem.design(r.x)));
+    EXPECT_TRUE(at.feasible) << static_cast<int>(backend);
+    EXPECT_GE(named(at.constraints, "blocking_end_of_life").margin, -1e-6) << static_cast<int>(backend);
   }
 }
 

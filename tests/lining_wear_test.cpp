@@ -10,6 +10,9 @@
 #include <vector>
 
 #include "syncopt/cases/case_loader.hpp"
+#include "syncopt/constraints/closed_form.hpp"
+#include "syncopt/model/drag_torque.hpp"
+#include "syncopt/model/engagement.hpp"
 #include "syncopt/life/wear.hpp"
 #include "syncopt/tests/support/run_cli.hpp"
 
@@ -119,6 +122,33 @@ TEST(LiningWear, TheWornDesignSeatsTheRingDeeperByTheReserveUsed) {
   EXPECT_TRUE(life::worn_design(lined_paper_case({"sleeve.second_free_travel_mm=0.5"})).teeth_reached);
 }
 
+// (M63) by hand: worn to its least reserve the paper's cone is h = 0.8 sin 7 deg = 0.0974952 mm
+// deep; a dynamic friction falling 0.15 per mm gives mu_C - 0.15 h, and 45 deg grooves widen each
+// land's semi-width by h tan 45 deg = h. Blocking's T_B / T_C goes with 1 / mu_C, and the wider land
+// squeezes its film harder (b^3, (M12)), so the worn sleeve reaches the ring later.
+TEST(LiningWear, TheWornConesFrictionAndLandsChangeWithTheDeepestWear) {
+  const model::Case c = lined_paper_case({"lining.dynamic_friction_change_per_mm=-0.15", "lining.groove_flank_angle_deg=45"});
+  const life::WornDesign w = life::worn_design(c);
+  const double h = 0.8e-3 * std::sin(7 * M_PI / 180);
+  ASSERT_NEAR(w.worn.deepest_wear_m, h, 1e-15);
+  EXPECT_NEAR(w.design.cone.friction_dynamic, c.cone.friction_dynamic - 0.15e3 * h, 1e-15);
+  EXPECT_NEAR(w.design.cone.land_semi_width_m, c.cone.land_semi_width_m + h, 1e-15);
+  EXPECT_EQ(w.design.cone.friction_static, c.cone.friction_static) << "no static rise given";
+  const constraints::ConstraintResult new_blocking = constraints::blocking(c), worn_blocking = constraints::blocking(w.design);
+  EXPECT_NEAR(worn_blocking.value / new_blocking.value, c.cone.friction_dynamic / (c.cone.friction_dynamic - 0.15e3 * h), 1e-12);
+  EXPECT_LT(worn_blocking.margin, new_blocking.margin);
+  // Square grooves (absent) keep the land; the worn sleeve then meets the ring sooner than with the wider land.
+  const life::WornDesign square = life::worn_design(lined_paper_case({"lining.dynamic_friction_change_per_mm=-0.15"}));
+  EXPECT_EQ(square.design.cone.land_semi_width_m, c.cone.land_semi_width_m);
+  auto contact_s = [](const model::Case& shift) {
+    const model::EngagementResult r = model::EngagementSimulator(shift, *model::make_shift_drag(shift)).simulate();
+    for (const model::PhaseRecord& p : r.phases)
+      if (p.phase == model::Phase::Synchronisation) return p.start_s;
+    return std::numeric_limits<double>::quiet_NaN();
+  };
+  EXPECT_GT(contact_s(w.design), contact_s(square.design));
+}
+
 TEST(LiningWear, TheLoaderTakesALiningWholeAndInOrder) {
   auto refusal = [](const std::vector<std::string>& sets) {
     try {
@@ -143,6 +173,15 @@ TEST(LiningWear, TheLoaderTakesALiningWholeAndInOrder) {
   std::vector<std::string> ok = whole;
   ok.push_back("lining.reserve_min_mm=0.2");
   EXPECT_EQ(refusal(ok), "accepted");
+  // The worn dynamic friction, at the coating's depth (0.5 mm) the deepest wear can reach, stays in (0, mu_S].
+  std::vector<std::string> slippery = ok;
+  slippery.push_back("lining.dynamic_friction_change_per_mm=-0.3");
+  EXPECT_NE(refusal(slippery).find("lining.dynamic_friction_change_per_mm: takes the dynamic cone friction to"), std::string::npos) << refusal(slippery);
+  std::vector<std::string> grippy = ok;
+  grippy.push_back("lining.dynamic_friction_change_per_mm=0.1");
+  EXPECT_NE(refusal(grippy).find("at or below the static friction"), std::string::npos) << refusal(grippy);
+  grippy.push_back("lining.static_friction_rise_per_mm=0.1");
+  EXPECT_EQ(refusal(grippy), "accepted");
 }
 
 } // namespace

@@ -1352,7 +1352,8 @@ def life(case: Case, cycle: Optional[PathLike] = None, counts: Optional[PathLike
         (``gears``) its ``friction_work_j_per_km`` and, where lined, ``surfaces``, ``energy_mj``,
         ``reserve_used_mm``, ``reserve_left_mm``, ``coating_left_mm``, ``km_to_wear_out`` (None:
         never), ``ends_by``, ``outlives`` and ``cone_lock_end_of_life`` (``margin``, ``value``,
-        ``limit``, ``satisfied``, ``detail``: the worn cone's lock as ``check`` judges it, (M58));
+        ``limit``, ``satisfied``, ``detail``: the worn cone's lock as ``check`` judges it, (M58)),
+        ``blocking_end_of_life`` (the same keys: the worn ring's blocking at its worn dynamic friction, (M63));
         ``worn_design_shift`` (``teeth_reached``, ``outcome``, ``engagement_time_s``: the design
         shift worn to its end of life, (M62)); with a hot body and a burst in the lining, ``burst`` (per shift ``bulk_before_c``,
         ``peak_c``; ``peak_c``, ``first_over_shift``, ``flash_k``, ...) and ``ring_temperature``
