@@ -213,6 +213,30 @@ optim::SolveResult solve(design::SynchroniserProblem& p, optim::Backend backend)
   return optim::solve(p, o);
 }
 
+std::vector<std::string> failing_of(const constraints::GearAssessment& a) {
+  std::vector<std::string> out;
+  for (const constraints::ConstraintResult& r : a.constraints)
+    if (!r.satisfied()) out.push_back(r.name);
+  return out;
+}
+
+// Both optimisers from the case's design: each optimum re-checked feasible with `condition` met;
+// their design variables (SI), NLopt's then Ipopt's.
+std::vector<std::vector<double>> optima_repairing(const model::Case& c, const std::string& condition) {
+  std::vector<std::vector<double>> out;
+  design::SynchroniserProblem problem(c, c.cone.count, design::Objective::Design);
+  for (optim::Backend backend : {optim::Backend::NLopt, optim::Backend::Ipopt}) {
+    const optim::SolveResult r = solve(problem, backend);
+    EXPECT_TRUE(r.feasible) << r.message;
+    if (!r.feasible) continue;
+    const constraints::GearAssessment at = problem.evaluator().recheck(problem.evaluator().evaluate(problem.design(r.x)));
+    EXPECT_TRUE(at.feasible) << static_cast<int>(backend);
+    EXPECT_GE(named(at.constraints, condition).margin, -1e-6) << static_cast<int>(backend);
+    out.emplace_back(r.x.begin(), r.x.end());
+  }
+  return out;
+}
+
 // The test: a static friction that rises 0.1 per mm of wear keeps the new cone's lock
 // margin at 5.0 % but breaks the worn one's; both optimisers end with the worn cone releasing.
 TEST(LiningConstraints, AWornLockFailsTheDesignAndBothOptimisersRepairIt) {
@@ -221,19 +245,8 @@ TEST(LiningConstraints, AWornLockFailsTheDesignAndBothOptimisersRepairIt) {
   EXPECT_GT(named(a.constraints, "cone_lock").margin, 0.04);
   EXPECT_LT(named(a.constraints, "cone_lock_end_of_life").margin, -0.03);
   EXPECT_FALSE(a.feasible);
-  std::vector<std::string> failing;
-  for (const constraints::ConstraintResult& r : a.constraints)
-    if (!r.satisfied()) failing.push_back(r.name);
-  EXPECT_EQ(failing, std::vector<std::string>{"cone_lock_end_of_life"});
-  design::SynchroniserProblem problem(c, c.cone.count, design::Objective::Design);
-  for (optim::Backend backend : {optim::Backend::NLopt, optim::Backend::Ipopt}) {
-    const optim::SolveResult r = solve(problem, backend);
-    ASSERT_TRUE(r.feasible) << r.message;
-    const constraints::GearAssessment at = problem.evaluator().recheck(problem.evaluator().evaluate(problem.design(r.x)));
-    EXPECT_TRUE(at.feasible) << static_cast<int>(backend);
-    EXPECT_GE(named(at.constraints, "cone_lock_end_of_life").margin, -1e-6) << static_cast<int>(backend);
-    EXPECT_GT(r.x[0], 7 * M_PI / 180) << "a larger cone angle releases the worn cone";
-  }
+  EXPECT_EQ(failing_of(a), std::vector<std::string>{"cone_lock_end_of_life"});
+  for (const std::vector<double>& x : optima_repairing(c, "cone_lock_end_of_life")) EXPECT_GT(x[0], 7 * M_PI / 180) << "a larger cone angle releases the worn cone";
 }
 
 // (M63): a dynamic friction falling 0.19 per mm of wear keeps the new ring's blocking margin at
@@ -249,10 +262,7 @@ TEST(LiningConstraints, AWornRingThatUnblocksFailsTheDesignAndBothOptimisersRepa
   const double h = life::worn_out(c).deepest_wear_m, mu = c.cone.friction_dynamic;
   EXPECT_NEAR(worn.value, named(a.constraints, "blocking").value * mu / (mu - 0.19e3 * h), 1e-12) << "T_B / T_C goes with 1 / mu_C";
   EXPECT_LT(worn.margin, -0.02);
-  std::vector<std::string> failing;
-  for (const constraints::ConstraintResult& r : a.constraints)
-    if (!r.satisfied()) failing.push_back(r.name);
-  EXPECT_EQ(failing, std::vector<std::string>{"blocking_end_of_life"});
+  EXPECT_EQ(failing_of(a), std::vector<std::string>{"blocking_end_of_life"});
   // Its gradient (central differences) against a one-sided difference of the margin itself.
   for (const model::DesignVariableInfo& v : model::design_variables()) {
     model::Case step = c;
@@ -262,14 +272,7 @@ TEST(LiningConstraints, AWornRingThatUnblocksFailsTheDesignAndBothOptimisersRepa
     EXPECT_NEAR(d, (constraints::blocking_end_of_life(step).margin - worn.margin) / dx, 1e-3 * std::abs(d) + 1e-6)
         << v.case_key;
   }
-  design::SynchroniserProblem problem(c, c.cone.count, design::Objective::Design);
-  for (optim::Backend backend : {optim::Backend::NLopt, optim::Backend::Ipopt}) {
-    const optim::SolveResult r = solve(problem, backend);
-    ASSERT_TRUE(r.feasible) << r.message;
-    const constraints::GearAssessment at = problem.evaluator().recheck(problem.evaluator().evaluate(problem.design(r.x)));
-    EXPECT_TRUE(at.feasible) << static_cast<int>(backend);
-    EXPECT_GE(named(at.constraints, "blocking_end_of_life").margin, -1e-6) << static_cast<int>(backend);
-  }
+  EXPECT_EQ(optima_repairing(c, "blocking_end_of_life").size(), 2u);
 }
 
 // The design window shows where the cone trades torque against life: the worn lock is a vertical
