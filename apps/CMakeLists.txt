@@ -3,6 +3,7 @@ add_library(syncopt_app STATIC
   cli_common.cpp
   progress.cpp
   case_check.cpp
+  case_apply.cpp
   simulate.cpp
   dragmap.cpp
   check.cpp

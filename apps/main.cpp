@@ -104,6 +104,14 @@ int main(int argc, char** argv) {
   CLI::App* check_cmd = case_cmd->add_subcommand("check", "validate a case file and print it resolved, with units")->fallthrough();
   std::string check_file;
   check_cmd->add_option("FILE", check_file, "case file (default: --case, else the bundled default)");
+  CLI::App* apply_cmd = case_cmd->add_subcommand("apply", "write --set changes into a case file, keeping its comments and layout; "
+                                                          "--out NEW.toml writes a new file, --in-place changes FILE, neither previews the diff")
+                            ->fallthrough();
+  std::string apply_file, apply_date;
+  bool apply_in_place = false;
+  apply_cmd->add_option("FILE", apply_file, "case file to change (default: --case)")->check(non_empty_path());
+  apply_cmd->add_flag("--in-place", apply_in_place, "change FILE itself (written whole or not at all)");
+  apply_cmd->add_option("--date", apply_date, "the date in the notes of added lines, YYYY-MM-DD (default: today, UTC)");
 
   CLI::App* simulate_cmd = app.add_subcommand("simulate", "simulate one engagement of one gear")->fallthrough();
   int gear = 0;
@@ -350,7 +358,7 @@ int main(int argc, char** argv) {
 
   try {
     // before any work; a study's directory takes its rows as they come (and resumes), so its own rules
-    if (!common.out_dir.empty() && !*study_cmd) syncopt::apps::check_output_dir(common.out_dir); // --resume: its records are ours
+    if (!common.out_dir.empty() && !*study_cmd && !*apply_cmd) syncopt::apps::check_output_dir(common.out_dir); // apply: --out is a file // --resume: its records are ours
     // One row per subcommand: the words it was given, into its run_ function.
     using Run = std::function<int()>;
     const std::vector<std::pair<const CLI::App*, Run>> subcommands = {
@@ -363,6 +371,7 @@ int main(int argc, char** argv) {
            if (!check_file.empty()) common.case_path = check_file;
            return syncopt::apps::run_case_check(common);
          }},
+        {apply_cmd, [&] { return syncopt::apps::run_case_apply(common, apply_file, apply_in_place, apply_date); }},
         {simulate_cmd,
          [&] { return syncopt::apps::run_simulate(common, gear, simulate_cmd->count("--alignment") ? std::optional(alignment_rad) : std::nullopt); }},
         {check_gears_cmd, [&] {

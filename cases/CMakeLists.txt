@@ -3,6 +3,7 @@ add_library(syncopt_cases
   case_loader.cpp
   case_relations.cpp
   case_writer.cpp
+  case_edit.cpp
   input_guard.cpp
   csv_table.cpp
   number_text.cpp

@@ -37,6 +37,7 @@ add_executable(syncopt_tests
   lining_wear_test.cpp
   ring_temperature_test.cpp
   life_command_test.cpp
+  case_apply_test.cpp
   lining_constraints_test.cpp
   transmission_check_test.cpp
   transmission_optimum_test.cpp
@@ -59,7 +60,7 @@ add_dependencies(syncopt_tests syncopt)
 # Labels.EverySuiteIsListed fails while it holds one. `./scripts/test --fast` runs `unit` and `physics`.
 set(syncopt_test_labels
   "physics=LiningWear.*:RingTemperature.*:Oil.*:IntegrationMethods.*:Laws.*:Engagement.*:EngagementCrossing.*:Indexing*:Unblocking*:Engagement/Outcomes.*:Bearings.*:Churning.*:Clutch.*:Couette.*:Dct.*:Drag.*:DragMap.*:ShiftDrag.*:Windage.*:ConeLock.*:Blocking.*:Geometry.*:Package.*:ConePressure.*:Thermal.*:Constraints.*:Assessment.*:AlignmentBands.*"
-  "unit=DesignVariableTable.*:EvaluationLog.*:TypedOptions.*:CaseRelations.*:ReportDocument.*:BackendTable.*:CaseLoader.*:Synchronisers.*:CliNumbers.*:StudyRandom.*:StudySampler.*:StudyStatistics.*:*AnalyticProblems*:Envelope.*:EnvelopeInput.*:DesignEvaluator.*:Registry.*:Sensitivity.*:EnvelopeWeights.*:CaseEquivalence.*:Optim.*:CaseWriter.*:Sha256.*:FigureLayout.*:ParetoFront.*:ProgressLine.*"
+  "unit=CaseEdit.*:DesignVariableTable.*:EvaluationLog.*:TypedOptions.*:CaseRelations.*:ReportDocument.*:BackendTable.*:CaseLoader.*:Synchronisers.*:CliNumbers.*:StudyRandom.*:StudySampler.*:StudyStatistics.*:*AnalyticProblems*:Envelope.*:EnvelopeInput.*:DesignEvaluator.*:Registry.*:Sensitivity.*:EnvelopeWeights.*:CaseEquivalence.*:Optim.*:CaseWriter.*:Sha256.*:FigureLayout.*:ParetoFront.*:ProgressLine.*"
   "property=Properties.*:Robustness.*"
   "mpi=StudyMpi.*:StudyMpiFingerprint.*"
   "optimise=LiningConstraints.*:DefaultGear.*:TransmissionProblem.*:Optimise.*:Pareto.*:*RobustGear4*:Prices.*"
@@ -67,8 +68,8 @@ set(syncopt_test_labels
   "design=AssumptionScreen.*:DesignWindow.*:SmallestFix.*:SmallestFixSearch.*"
   "study=StudyFile.*"
   "duty=DutyCycle.*:DutyLoad.*:DutyCounts.*"
-  "commands=WhatifCommand.*:SweepCommand.*:CheckCommand.*:SensitivityCommand.*:WindowCommand.*:ParetoCommand.*:DragMapCommand.*:SimulateCommand.*:CompareCommand.*:PricesCommand.*:AssumptionsCommand.*:BatchCommand.*:MapsCommand.*:CalibrateCommand.*:StudyAsALibraryCall.*:FrontEnds.*:Cancellation.*:DutyCommand.*:TransmissionCheck.*:LifeCommand.*"
-  "cli=AssumptionsCli.*:DutyCli.*:LifeCli.*:TransmissionCli.*:Batch.*:*/Hostile.*:CaseCheck/BadInputTest.*:CheckCompare.*:CheckScope.*:Cli.*:CliHelp.*:DataContract.*:ExitCodes.*:Figures.*:HostileEnvironment.*:HostileFiles.*:HostileInjection.*:HostileInterrupt.*:HostileLengths.*:HostileOutput.*:Interruption.*:OptimiseCli.*:OptimiseHeadline.*:Outputs.*:ParetoCli.*:ParetoTradeOff.*:Progress.*:Provenance.*:Readme.*:ResultDirectory.*:SensitivityCli.*:SmallestFixCli.*:StudyCommand.*:StudyResume.*:StudyRows.*:ThreadRefusal.*:UnitPlausibility.*:WindowCli.*"
+  "commands=WhatifCommand.*:SweepCommand.*:CheckCommand.*:SensitivityCommand.*:WindowCommand.*:ParetoCommand.*:DragMapCommand.*:SimulateCommand.*:CompareCommand.*:PricesCommand.*:AssumptionsCommand.*:BatchCommand.*:MapsCommand.*:CalibrateCommand.*:StudyAsALibraryCall.*:FrontEnds.*:Cancellation.*:DutyCommand.*:TransmissionCheck.*:LifeCommand.*:CaseApply.*"
+  "cli=CaseApplyCli.*:AssumptionsCli.*:DutyCli.*:LifeCli.*:TransmissionCli.*:Batch.*:*/Hostile.*:CaseCheck/BadInputTest.*:CheckCompare.*:CheckScope.*:Cli.*:CliHelp.*:DataContract.*:ExitCodes.*:Figures.*:HostileEnvironment.*:HostileFiles.*:HostileInjection.*:HostileInterrupt.*:HostileLengths.*:HostileOutput.*:Interruption.*:OptimiseCli.*:OptimiseHeadline.*:Outputs.*:ParetoCli.*:ParetoTradeOff.*:Progress.*:Provenance.*:Readme.*:ResultDirectory.*:SensitivityCli.*:SmallestFixCli.*:StudyCommand.*:StudyResume.*:StudyRows.*:ThreadRefusal.*:UnitPlausibility.*:WindowCli.*"
   "other=*")
 set(syncopt_earlier_filters "")
 foreach(entry IN LISTS syncopt_test_labels)
