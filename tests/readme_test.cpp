@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -73,6 +74,22 @@ fs::path repository_like(const std::string& name) {
   return dir;
 }
 
+// `case apply` notes the day it wrote a line ("case apply 2026-12-25: was ..."): the README shows
+// the day its example was run, so the output's day (today, UTC) is read as that one.
+std::string as_of_readme(std::string out, const std::string& expected) {
+  const std::string tag = "case apply ";
+  const std::size_t at = expected.find(tag);
+  if (at == std::string::npos || at + tag.size() + 10 > expected.size()) return out;
+  const std::string day = expected.substr(at + tag.size(), 10);
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char today[16];
+  std::strftime(today, sizeof today, "%Y-%m-%d", &tm);
+  for (std::size_t p = out.find(today); p != std::string::npos; p = out.find(today, p + 10)) out.replace(p, 10, day);
+  return out;
+}
+
 // Runs each step in `dir`, in order; returns how many had a `text` block, each compared exactly.
 int run_steps(const std::vector<Step>& steps, const fs::path& dir) {
   int compared = 0;
@@ -83,7 +100,8 @@ int run_steps(const std::vector<Step>& steps, const fs::path& dir) {
     const int status = std::system(command.c_str());
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) <= 1) << step.commands << test::read_text(dir / "err.txt");
     if (step.expected.empty()) continue;
-    EXPECT_EQ(without_trailing_spaces(test::read_text(dir / "out.txt")), without_trailing_spaces(step.expected)) << step.commands;
+    EXPECT_EQ(without_trailing_spaces(as_of_readme(test::read_text(dir / "out.txt"), step.expected)), without_trailing_spaces(step.expected))
+        << step.commands;
     ++compared;
   }
   return compared;
