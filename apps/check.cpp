@@ -104,7 +104,7 @@ int run_check(const CommonOptions& options, const std::string& gear_choice, cons
     std::cout << "check, case " << set.source << ": " << (r.feasible ? "every gear feasible" : "INFEASIBLE") << "\n\n"
               << assessment_table(all);
     for (const commands::CheckedGear& g : r.gears)
-      if (!g.assessment.feasible) std::cout << fixes_text(g.fixes, g.assessment, g.address);
+      if (!g.assessment.feasible) std::cout << fixes_text(g.fixes, g.assessment, g.address, set.source);
   }
   if (!options.out_dir.empty()) {
     OutputFiles files(options.out_dir);

@@ -23,6 +23,7 @@
 #include "syncopt/report/interrupt.hpp"
 #include "syncopt/report/provenance.hpp"
 #include "syncopt/report/engagement_report.hpp"
+#include "syncopt/report/fixes.hpp"
 #include "syncopt/parallel/work_pool.hpp"
 #include "syncopt/design/gear_optimum.hpp"
 #include "syncopt/model/oil.hpp"
@@ -161,6 +162,18 @@ int run_optimise(const CommonOptions& options, const OptimiseCliOptions& o) {
     }
     if (stop.interrupted())
       std::cout << "\npartial: " << results.size() << " of " << all.size() << " solves finished (interrupted)\n";
+    // Each gear's best re-checked optimum, as its optimised_*.toml holds it (rounded where that passes).
+    std::map<int, const GearOptimum*> best;
+    for (const auto& g : results)
+      if (g.recheck_feasible && (!best.count(g.gear) || g.evaluation.objective_s < best[g.gear]->evaluation.objective_s)) best[g.gear] = &g;
+    for (const auto& [gear, g] : best) {
+      const model::Case& design = g->rounded.feasible ? g->rounded_design : g->design;
+      const std::string words = report::design_set_words(set.gear(gear), design, set.address_of(gear));
+      if (words.empty()) continue;
+      std::cout << "\nto write gear " << gear << "'s optimum into the case (" << optim::name_of(g->backend) << ", "
+                << (g->rounded.feasible ? "rounded" : "exact") << ", as optimised_gear" << gear << "_" << optim::name_of(g->backend) << ".toml holds it):\n  "
+                << report::case_apply_line(set.source, words) << "\n";
+    }
   }
   if (!options.out_dir.empty()) {
     OutputFiles files(options.out_dir);

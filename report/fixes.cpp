@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <iomanip>
 #include <sstream>
 
@@ -66,13 +68,38 @@ std::string fix_sentence(const design::DesignFix& f, const cases::KeyAddress& at
   return os.str();
 }
 
-std::string fixes_text(const std::vector<design::DesignFix>& fixes, const constraints::GearAssessment& a, const cases::KeyAddress& at) {
+std::string design_set_words(const model::Case& from, const model::Case& to, const cases::KeyAddress& at) {
+  std::string out;
+  auto add = [&](std::string_view key, double value) { out += (out.empty() ? "" : " ") + std::string("--set ") + at.prefix(key) + std::string(key) + "=" + common::shortest_number(value); };
+  if (to.cone.count != from.cone.count) add("cone.count", to.cone.count);
+  for (const model::DesignVariableInfo& v : model::design_variables()) {
+    model::Case a = from, b = to;
+    if (v.si(b) == v.si(a)) continue;
+    // 12 significant digits: the conversion from SI leaves noise in the last bits (125.09999999999998 for 125.1).
+    char text[32];
+    std::snprintf(text, sizeof text, "%.12g", v.si(b) / v.si_per_unit);
+    add(v.case_key, std::strtod(text, nullptr));
+  }
+  return out;
+}
+
+std::string case_apply_line(const std::string& source, const std::string& set_words) {
+  const bool plain = !source.empty() && source.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_./-") == std::string::npos;
+  std::string quoted = "'";
+  for (char ch : source) quoted += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return "syncopt case apply " + (plain ? source : quoted + "'") + " " + set_words + " --in-place";
+}
+
+std::string fixes_text(const std::vector<design::DesignFix>& fixes, const constraints::GearAssessment& a, const cases::KeyAddress& at,
+                       const std::string& source) {
   const int gear = a.design.gear.number;
   std::ostringstream os;
   os << "\ngear " << gear << ": the nearest feasible designs (smallest change in the design variables scaled by their bounds):\n";
+  const design::DesignFix* nearest = nullptr;
   bool any = false;
   for (const auto& f : fixes) {
     if (!f.feasible) continue;
+    if (!nearest) nearest = &f;
     any = true;
     const std::string sentence = fix_sentence(f, at);
     const std::size_t colon = sentence.find("): ");
@@ -83,6 +110,7 @@ std::string fixes_text(const std::vector<design::DesignFix>& fixes, const constr
     os << "  " << no_fix_text(a) << "; `syncopt prices --gear " << gear
        << "` gives the design of least total violation and what stays violated there\n";
   for (const std::string& line : relief_lines(design::drag_relief(a))) os << "  " << line << "\n";
+  if (nearest) os << "  to write the nearest into the case (or any of them, by its --set words):\n    " << case_apply_line(source, set_line(*nearest, at)) << "\n";
   return os.str();
 }
 

@@ -23,7 +23,16 @@ std::string toml_patch(const design::DesignFix& f, const cases::KeyAddress& at);
 nlohmann::json fixes_json(const std::vector<design::DesignFix>& fixes, const cases::KeyAddress& at);
 /// "gear N: the nearest feasible designs ...", one entry per feasible fix with its --set line,
 /// and where none is feasible what the drag must give.
-std::string fixes_text(const std::vector<design::DesignFix>& fixes, const constraints::GearAssessment& a, const cases::KeyAddress& at);
+/// The --set words that take `from`'s design variables (and cone count) to `to`'s, each key where
+/// `at` writes it; only the ones that differ, in file units at full precision.
+std::string design_set_words(const model::Case& from, const model::Case& to, const cases::KeyAddress& at);
+
+/// The command that writes `set_words` into the case file `source` (quoted for a POSIX shell where it needs it).
+std::string case_apply_line(const std::string& source, const std::string& set_words);
+
+/// The fixes as `check` prints them; it ends with the `case apply` line of the nearest one.
+std::string fixes_text(const std::vector<design::DesignFix>& fixes, const constraints::GearAssessment& a, const cases::KeyAddress& at,
+                       const std::string& source);
 /// Where no fix is feasible, what is known: "no design within the bounds restores it:
 /// sync_capacity is violated over the whole box ..." where the closed forms prove it
 /// (design::violated_over_bounds), else "the search found none ..." (a search, not a proof).
