@@ -5,6 +5,7 @@
 
 #include "syncopt/apps/commands.hpp"
 #include "syncopt/commands/case_apply.hpp"
+#include "syncopt/report/case_apply_json.hpp"
 
 namespace syncopt::apps {
 
@@ -17,14 +18,7 @@ int run_case_apply(const CommonOptions& options, const std::string& file, bool i
   o.date = date;
   const commands::CaseApplyResult r = commands::case_apply(o);
   if (options.json) {
-    nlohmann::json changes = nlohmann::json::array();
-    for (const commands::AppliedChange& c : r.changes)
-      changes.push_back({{"set", c.set}, {"table", c.table}, {"key", c.key}, {"value", c.value}, {"was", c.was},
-                         {"origin", c.origin.empty() ? nlohmann::json(nullptr) : nlohmann::json(c.origin)}});
-    std::cout << nlohmann::json{{"source", r.source}, {"written", r.written ? nlohmann::json(*r.written) : nlohmann::json(nullptr)},
-                                {"changes", changes}, {"diff", r.diff}}
-                     .dump(2)
-              << "\n";
+    std::cout << report::case_apply_json(r).dump(2) << "\n";
   } else {
     std::cout << r.diff;
   }

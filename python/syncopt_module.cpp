@@ -50,6 +50,7 @@
 #include "syncopt/commands/drag_map.hpp"
 #include "syncopt/commands/maps.hpp"
 #include "syncopt/commands/duty.hpp"
+#include "syncopt/commands/case_apply.hpp"
 #include "syncopt/commands/life.hpp"
 #include "syncopt/commands/transmission_check.hpp"
 #include "syncopt/commands/transmission_optimum.hpp"
@@ -74,6 +75,7 @@
 #include "syncopt/report/fixes.hpp"
 #include "syncopt/report/gear_report.hpp"
 #include "syncopt/report/duty_report.hpp"
+#include "syncopt/report/case_apply_json.hpp"
 #include "syncopt/report/life_report.hpp"
 #include "syncopt/report/transmission_report.hpp"
 #include "syncopt/report/results_json.hpp"
@@ -808,6 +810,22 @@ PYBIND11_MODULE(_syncopt, m) {
           return to_python(report::with_provenance(report::life_json(commands::life(set, o)), set));
         }, py::arg("case"), py::arg("cycle"), py::arg("counts"), py::arg("km"), py::arg("accelerating_m_s2"), py::arg("decelerating_m_s2"),
         "The object of `syncopt life --json`.");
+  m.def("case_apply", [](const py::object& path, const py::dict& changes, const py::object& out, bool in_place, const std::string& date) {
+          commands::CaseApplyOptions o;
+          o.file = checked_path(path, "path");
+          o.sets = overrides_of(changes);
+          if (!out.is_none()) o.out = checked_path(out, "out");
+          o.in_place = in_place;
+          o.date = date;
+          if (const std::optional<commands::OptionsError> p = o.problem()) throw py::value_error(p->what()); // in the keywords' names
+          std::optional<commands::CaseApplyResult> r;
+          {
+            py::gil_scoped_release free;
+            r = commands::case_apply(o);
+          }
+          return to_python(report::case_apply_json(*r));
+        }, py::arg("path"), py::arg("changes"), py::arg("out"), py::arg("in_place"), py::arg("date"),
+        "The object of `syncopt case apply --json`.");
   m.def("check_transmission", [](const cases::CaseSet& set, const std::string& cycle, double accelerating_m_s2, double decelerating_m_s2,
                                  int threads, const py::object& progress, const std::string& counts) {
           commands::TransmissionCheckOptions o;

@@ -32,6 +32,7 @@ add_library(syncopt_report STATIC
   provenance.cpp
   duty_report.cpp
   life_report.cpp
+  case_apply_json.cpp
   life_figures.cpp
   transmission_report.cpp
   transmission_page.cpp

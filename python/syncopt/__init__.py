@@ -52,7 +52,7 @@ Examples
 """
 
 __all__ = [
-    "Case", "CaseError", "Engagement", "Result", "Study", "Sweep", "__version__", "assumptions", "calibrate", "check", "check_transmission", "compare", "optimise_transmission", "default_case_path",
+    "Case", "CaseError", "Engagement", "Result", "Study", "Sweep", "__version__", "assumptions", "calibrate", "case_apply", "check", "check_transmission", "compare", "optimise_transmission", "default_case_path",
     "drag_map", "duty", "life", "load_case", "maps", "optimise", "pareto", "prices", "report", "sensitivity", "simulate", "simulate_batch", "study", "sweep", "validate", "whatif", "window",
 ]
 
@@ -494,6 +494,56 @@ def load_case(path: Optional[PathLike] = None, overrides: Optional[Mapping[str, 
     text = _path_text(path, "case")
     core = _core.load_case(text, given)
     return Case(core, text or _core.default_case_path(), given)
+
+
+def case_apply(path: PathLike, changes: Mapping[str, Any], out: Optional[PathLike] = None, in_place: bool = False,
+               date: Optional[str] = None) -> Result:
+    """Write changes into a case file, keeping its comments and layout: ``syncopt case apply --json``.
+
+    A key the file sets has its value replaced on its line; a key it inherits gets a line at
+    the end of the table that should hold it, with a note of the old value, where it came from
+    and the day. The written file must load to exactly the case ``load_case(path, changes)``
+    gives, or nothing is written.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The case file to change.
+    changes : mapping of str to value
+        Keys as :func:`load_case`'s overrides take them (``"gears.4.chamfer.angle_deg"``) to values in file units.
+    out : str or os.PathLike, optional
+        Write the changed case to this new file (an existing one is refused).
+    in_place : bool
+        Change ``path`` itself. Neither ``out`` nor ``in_place``: a preview, nothing written.
+    date : str, optional
+        The day in the notes of added lines, YYYY-MM-DD; None: today (UTC).
+
+    Returns
+    -------
+    Result
+        ``source``, ``written`` (None: a preview), ``changes`` (``set``, ``table``, ``key``,
+        ``value``, ``was``, ``origin``: None where the file set the key) and ``diff`` (unified).
+
+    Raises
+    ------
+    CaseError
+        A change the loader refuses (nothing written).
+    ValueError
+        ``out`` with ``in_place``, an existing ``out``, no changes, a date not YYYY-MM-DD.
+
+    Examples
+    --------
+    >>> preview = syncopt.case_apply("cases/dct6.toml", {"gears.4.chamfer.angle_deg": 55.81}, date="2026-12-25")
+    >>> print(preview.diff.splitlines()[-1])
+    +chamfer.angle_deg = 55.81   # case apply 2026-12-25: was 60 deg, from [chamfer]
+    >>> preview.written is None
+    True
+    """
+    if not isinstance(in_place, bool):
+        raise TypeError(f"in_place must be a bool, not {type(in_place).__name__}")
+    if date is not None and not isinstance(date, str):
+        raise TypeError(f"date must be a str YYYY-MM-DD, not {type(date).__name__}")
+    return Result(_core.case_apply(_path_text(path, "case"), dict(changes), None if out is None else _path_text(out, "out"), in_place, date or ""))
 
 
 def simulate(case: Case, gear: Optional[int] = None, alignment_rad: Optional[float] = None, trace: bool = False) -> Engagement:

@@ -753,6 +753,29 @@ class PythonApi(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "no \\[lining\\]"):
             syncopt.life(syncopt.load_case(os.path.join(CASES, "dct6.toml")), cycle)
 
+    def test_case_apply_equals_the_clis_and_writes_only_what_loads(self):
+        import shutil
+        with tempfile.TemporaryDirectory() as tmp:
+            copy = os.path.join(tmp, "my_dct.toml")
+            shutil.copy(os.path.join(CASES, "dct6.toml"), copy)
+            with open(copy) as f:
+                original = f.read()
+            mine = syncopt.case_apply(copy, {"gears.4.chamfer.angle_deg": 55.81}, date="2026-12-25")
+            cli = cli_json("case", "apply", copy, "--set", "gears.4.chamfer.angle_deg=55.81", "--date", "2026-12-25")
+            self.assertEqual(mine.to_dict(), cli)
+            self.assertIsNone(mine.written)
+            self.assertEqual(mine.changes[0]["origin"], "[chamfer]")
+            self.assertIn("+chamfer.angle_deg = 55.81   # case apply 2026-12-25: was 60 deg, from [chamfer]", mine.diff)
+            with self.assertRaises(syncopt.CaseError):
+                syncopt.case_apply(copy, {"gears.4.chamfer.angle_deg": float("nan")}, in_place=True)
+            with self.assertRaisesRegex(ValueError, "out"):
+                syncopt.case_apply(copy, {"gears.4.chamfer.angle_deg": 56}, out=os.path.join(tmp, "x.toml"), in_place=True)
+            with open(copy) as f:
+                self.assertEqual(f.read(), original)
+            written = syncopt.case_apply(copy, {"gears.4.chamfer.angle_deg": 55.81}, in_place=True)
+            self.assertEqual(written.written, copy)
+            self.assertEqual(syncopt.load_case(copy).to_dict()["gears"], syncopt.load_case(os.path.join(CASES, "dct6.toml"), {"gears.4.chamfer.angle_deg": 55.81}).to_dict()["gears"])
+
     def test_check_transmission_equals_the_clis(self):
         dct6 = os.path.join(CASES, "dct6.toml")
         cycle = os.path.join(CASES, "cycles", "example_cycle.csv")
