@@ -9,8 +9,11 @@
 
 namespace syncopt::apps {
 
-int run_case_apply(const CommonOptions& options, const std::string& file, bool in_place, const std::string& date) {
+int run_case_apply(const CommonOptions& options, const std::string& file, bool in_place, const std::string& date, const std::string& from,
+                   const std::string& pick) {
   commands::CaseApplyOptions o;
+  if (!from.empty()) o.from = from;
+  o.pick.which = pick;
   o.file = file.empty() ? options.case_path : file;
   o.sets = options.sets;
   if (!options.out_dir.empty()) o.out = options.out_dir;

@@ -17,7 +17,8 @@ namespace syncopt::apps {
 int run_case_check(const CommonOptions& options);
 /// `syncopt case apply`: the changes (--set) written into the case file, its layout kept; --out
 /// names the new file, --in-place changes FILE itself, neither previews the diff.
-int run_case_apply(const CommonOptions& options, const std::string& file, bool in_place, const std::string& date);
+int run_case_apply(const CommonOptions& options, const std::string& file, bool in_place, const std::string& date, const std::string& from,
+                   const std::string& pick);
 
 /// `syncopt simulate`: one engagement of one gear. gear <= 0: the case's default gear;
 /// alignment not given: the case's, else the ideal gap.

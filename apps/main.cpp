@@ -107,10 +107,13 @@ int main(int argc, char** argv) {
   CLI::App* apply_cmd = case_cmd->add_subcommand("apply", "write --set changes into a case file, keeping its comments and layout; "
                                                           "--out NEW.toml writes a new file, --in-place changes FILE, neither previews the diff")
                             ->fallthrough();
-  std::string apply_file, apply_date;
+  std::string apply_file, apply_date, apply_from, apply_pick;
   bool apply_in_place = false;
   apply_cmd->add_option("FILE", apply_file, "case file to change (default: --case)")->check(non_empty_path());
   apply_cmd->add_flag("--in-place", apply_in_place, "change FILE itself (written whole or not at all)");
+  apply_cmd->add_option("--from", apply_from, "a result's JSON whose answer to write: check's fix, optimise's optimum, calibrate's fit (their --json or --out files)")
+      ->check(non_empty_path());
+  apply_cmd->add_option("--pick", apply_pick, "which answer of --from: check: nearest (default), all or one variable's name; optimise: best (default) or exact");
   apply_cmd->add_option("--date", apply_date, "the date in the notes of added lines, YYYY-MM-DD (default: today, UTC)");
 
   CLI::App* simulate_cmd = app.add_subcommand("simulate", "simulate one engagement of one gear")->fallthrough();
@@ -371,7 +374,7 @@ int main(int argc, char** argv) {
            if (!check_file.empty()) common.case_path = check_file;
            return syncopt::apps::run_case_check(common);
          }},
-        {apply_cmd, [&] { return syncopt::apps::run_case_apply(common, apply_file, apply_in_place, apply_date); }},
+        {apply_cmd, [&] { return syncopt::apps::run_case_apply(common, apply_file, apply_in_place, apply_date, apply_from, apply_pick); }},
         {simulate_cmd,
          [&] { return syncopt::apps::run_simulate(common, gear, simulate_cmd->count("--alignment") ? std::optional(alignment_rad) : std::nullopt); }},
         {check_gears_cmd, [&] {

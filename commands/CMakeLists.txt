@@ -25,6 +25,7 @@ add_library(syncopt_commands
   transmission_optimum.cpp
   life.cpp
   case_apply.cpp
+  answer_sets.cpp
 )
 target_include_directories(syncopt_commands PUBLIC $<BUILD_INTERFACE:${SYNCOPT_BUILD_INCLUDE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(syncopt_commands PUBLIC syncopt_duty syncopt_life syncopt_calibration syncopt_study syncopt_design syncopt_constraints syncopt_cases syncopt_model Threads::Threads

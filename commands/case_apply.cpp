@@ -72,7 +72,9 @@ bool has_value(const toml::table& root, const std::string& path) {
 
 std::optional<OptionsError> CaseApplyOptions::problem() const {
   if (file.empty()) return OptionsError("file", "give the case file to change");
-  if (sets.empty()) return OptionsError("set", "give at least one change, key.path=value");
+  if (sets.empty() && !from) return OptionsError("set", "give at least one change, key.path=value, or a result to take them --from");
+  if (from && from->empty()) return OptionsError("from", "an empty path");
+  if (!pick.which.empty() && !from) return OptionsError("pick", "picks one of a result's answers: give the result --from");
   if (out && in_place) return OptionsError("out", "write a new file or change the case in place, not both");
   if (out && out->empty()) return OptionsError("out", "an empty path");
   if (!date.empty() && (date.size() != 10 || date[4] != '-' || date[7] != '-'))
@@ -94,7 +96,20 @@ CaseApplyResult case_apply(const CaseApplyOptions& options) {
   }
   const std::string source = options.file.string();
   const cases::CaseSet before = cases::load_case_text(*text, source);
-  const cases::CaseSet meant = cases::load_case_text(*text, source, options.sets); // the loader's answer; CaseError: nothing written
+  std::vector<std::string> sets;
+  if (options.from) {
+    const std::optional<std::string> answer = read_text(*options.from);
+    if (!answer) throw OptionsError("from", "cannot read " + options.from->string());
+    nlohmann::json result;
+    try {
+      result = nlohmann::json::parse(*answer);
+    } catch (const nlohmann::json::exception&) {
+      throw OptionsError("from", options.from->string() + " is not JSON");
+    }
+    sets = answer_sets(result, before, options.pick);
+  }
+  sets.insert(sets.end(), options.sets.begin(), options.sets.end());
+  const cases::CaseSet meant = cases::load_case_text(*text, source, sets); // the loader's answer; CaseError: nothing written
 
   const toml::table root = toml::parse(*text, std::string_view(source));
   toml::table base;
@@ -108,7 +123,7 @@ CaseApplyResult case_apply(const CaseApplyOptions& options) {
   CaseApplyResult out;
   out.source = source;
   std::vector<cases::KeyChange> changes;
-  for (const std::string& set : options.sets) {
+  for (const std::string& set : sets) {
     AppliedChange a;
     a.set = set;
     const std::size_t eq = set.find('=');

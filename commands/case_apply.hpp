@@ -9,13 +9,16 @@
 #include <vector>
 
 #include "syncopt/cases/case_edit.hpp"
+#include "syncopt/commands/answer_sets.hpp"
 #include "syncopt/commands/run_control.hpp"
 
 namespace syncopt::commands {
 
 struct CaseApplyOptions {
   std::filesystem::path file;                ///< the case file to change
-  std::vector<std::string> sets;             ///< `key.path=value`, as `--set` takes them
+  std::vector<std::string> sets;             ///< `key.path=value`, as `--set` takes them (after --from's)
+  std::optional<std::filesystem::path> from; ///< a result's JSON whose answer to write (commands/answer_sets)
+  AnswerPick pick;                           ///< which of its answers
   std::optional<std::filesystem::path> out;  ///< write the changed file here (a new file)
   bool in_place = false;                     ///< write it over `file`
   std::string date;                          ///< of the notes on added lines, YYYY-MM-DD (empty: today, UTC)
@@ -43,7 +46,7 @@ struct CaseApplyResult {
 };
 
 /// Throws cases::CaseError for a file or change the loader refuses, OptionsError for the options
-/// (a missing file, an existing --out, --out with --in-place), common::InputError where the file's
+/// (a missing file, an existing --out, --out with --in-place, a --from that is no result or holds no answer), common::InputError where the file's
 /// layout has no table to add a key to; nothing is written then.
 CaseApplyResult case_apply(const CaseApplyOptions& options);
 

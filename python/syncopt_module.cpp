@@ -810,8 +810,11 @@ PYBIND11_MODULE(_syncopt, m) {
           return to_python(report::with_provenance(report::life_json(commands::life(set, o)), set));
         }, py::arg("case"), py::arg("cycle"), py::arg("counts"), py::arg("km"), py::arg("accelerating_m_s2"), py::arg("decelerating_m_s2"),
         "The object of `syncopt life --json`.");
-  m.def("case_apply", [](const py::object& path, const py::dict& changes, const py::object& out, bool in_place, const std::string& date) {
+  m.def("case_apply", [](const py::object& path, const py::dict& changes, const py::object& out, bool in_place, const std::string& date,
+                         const py::object& from_result, const std::string& pick) {
           commands::CaseApplyOptions o;
+          if (!from_result.is_none()) o.from = checked_path(from_result, "from_result");
+          o.pick.which = pick;
           o.file = checked_path(path, "path");
           o.sets = overrides_of(changes);
           if (!out.is_none()) o.out = checked_path(out, "out");
@@ -824,7 +827,7 @@ PYBIND11_MODULE(_syncopt, m) {
             r = commands::case_apply(o);
           }
           return to_python(report::case_apply_json(*r));
-        }, py::arg("path"), py::arg("changes"), py::arg("out"), py::arg("in_place"), py::arg("date"),
+        }, py::arg("path"), py::arg("changes"), py::arg("out"), py::arg("in_place"), py::arg("date"), py::arg("from_result"), py::arg("pick"),
         "The object of `syncopt case apply --json`.");
   m.def("check_transmission", [](const cases::CaseSet& set, const std::string& cycle, double accelerating_m_s2, double decelerating_m_s2,
                                  int threads, const py::object& progress, const std::string& counts) {

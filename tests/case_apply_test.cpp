@@ -17,6 +17,7 @@
 #include "syncopt/cases/case_writer.hpp"
 #include "syncopt/commands/case_apply.hpp"
 #include "syncopt/common/input_error.hpp"
+#include "syncopt/common/text.hpp"
 #include "syncopt/tests/support/run_cli.hpp"
 
 namespace syncopt {
@@ -193,6 +194,54 @@ TEST(CaseApply, NothingIsWrittenForAChangeTheLoaderRefusesOrAnExistingOut) {
   EXPECT_NE(word.diff.find("\n+envelope.shifts = \"down\"   # case apply 2026-12-25: was \"both\", from [envelope]\n"), std::string::npos) << word.diff;
 }
 
+// --from: check's fix by its pick, optimise's optimum (rounded, as its optimised_*.toml), a
+// converged fit; each as the same --set words would write it, or refused naming why.
+TEST(CaseApply, FromAResultsJsonWritesItsAnswer) {
+  const std::filesystem::path dir = test::scratch_dir("case_apply_from");
+  const std::filesystem::path copy = dir / "my_dct.toml";
+  std::filesystem::copy_file(test::bundled_case("dct6.toml"), copy);
+  auto write = [&](const std::string& name, const std::string& text) {
+    test::write_text(dir / name, text);
+    return dir / name;
+  };
+  auto diff_from = [&](const std::filesystem::path& result, const std::string& pick) {
+    commands::CaseApplyOptions o = applying(copy, {});
+    o.from = result;
+    o.pick.which = pick;
+    return commands::case_apply(o).edited.text;
+  };
+  auto diff_of = [&](const std::vector<std::string>& sets) { return commands::case_apply(applying(copy, sets)).edited.text; };
+  const test::CliResult check = test::run_cli("--case '" + copy.string() + "' --set gears.4.chamfer.angle_deg=55 check --gear 4 --json", dir);
+  ASSERT_EQ(check.exit_code, 0) << check.err;
+  const std::filesystem::path check_json = write("check.json", check.out);
+  const nlohmann::json fixes = nlohmann::json::parse(check.out)["gears"][0]["fixes"];
+  const std::string alone = "gears.4.chamfer.angle_deg=" + common::shortest_number(fixes[1]["changes"][0]["to"].get<double>());
+  EXPECT_EQ(diff_from(check_json, "chamfer_angle_deg"), diff_of({alone}));
+  EXPECT_EQ(diff_from(check_json, ""), diff_from(check_json, "nearest"));
+  EXPECT_THROW((void)diff_from(check_json, "bogus"), commands::OptionsError);
+  const test::CliResult feasible = test::run_cli("--case '" + copy.string() + "' check --gear 4 --json", dir);
+  EXPECT_THROW((void)diff_from(write("feasible.json", feasible.out), ""), commands::OptionsError) << "no fix to apply";
+
+  const test::CliResult optimum = test::run_cli("--case '" + copy.string() + "' optimise --gear 4 --json --out '" + (dir / "opt").string() + "'", dir);
+  ASSERT_EQ(optimum.exit_code, 0) << optimum.err;
+  commands::CaseApplyOptions o = applying(copy, {});
+  o.from = write("optimise.json", optimum.out);
+  o.out = dir / "optimised.toml";
+  ASSERT_TRUE(commands::case_apply(o).written);
+  const cases::CaseSet optimised = cases::load_case_file(dir / "optimised.toml");
+  const nlohmann::json written_gear = cases::case_to_json(optimised.gear(4));
+  const nlohmann::json single = cases::case_to_json(cases::load_case_file(dir / "opt" / "optimised_gear4_nlopt.toml").gears.front());
+  for (const char* section : {"cone", "chamfer"}) EXPECT_EQ(written_gear[section], single[section]) << section << ": the file optimise wrote";
+  EXPECT_THROW((void)diff_from(o.from.value(), "nearest"), commands::OptionsError) << "an optimum is best or exact";
+
+  const std::filesystem::path fit = write("fit.json", R"({"estimates": true, "status": "converged", "values": [{"key": "cone.friction_dynamic", "value": 0.1037}]})");
+  EXPECT_EQ(diff_from(fit, ""), diff_of({"cone.friction_dynamic=0.1037"}));
+  EXPECT_THROW((void)diff_from(write("at_bound.json", R"({"estimates": false, "status": "converged", "values": [{"key": "cone.friction_dynamic", "value": 0.2}]})"), ""),
+               commands::OptionsError);
+  EXPECT_THROW((void)diff_from(write("other.json", R"({"gears": []})"), ""), commands::OptionsError);
+  EXPECT_THROW((void)diff_from(write("text.json", "not json"), ""), commands::OptionsError);
+}
+
 TEST(CaseApplyCli, PrintsTheDiffWritesWithOutOrInPlaceAndRefusesBadInput) {
   const std::filesystem::path dir = test::scratch_dir("case_apply_cli");
   const std::filesystem::path copy = dir / "dct.toml";
@@ -210,7 +259,8 @@ TEST(CaseApplyCli, PrintsTheDiffWritesWithOutOrInPlaceAndRefusesBadInput) {
   EXPECT_TRUE(std::filesystem::exists(dir / "new.toml"));
   for (const std::string& bad : std::vector<std::string>{"--set gears.4.cone.angle_deg=inf --in-place", "--set gears.4.cone.angle_deg=6.9 --in-place --out '" + (dir / "x.toml").string() + "'",
                                 "--set gears.4.cone.angle_deg=6.9 --out '" + (dir / "new.toml").string() + "'", "--in-place",
-                                "--set 'gears.4.cone.angle_deg=6.9; rm -rf /' --in-place"}) {
+                                "--set 'gears.4.cone.angle_deg=6.9; rm -rf /' --in-place", "--from '" + (dir / "none.json").string() + "' --in-place",
+                                "--pick all --set cone.angle_deg=7 --in-place"}) {
     const test::CliResult r = test::run_cli("case apply '" + copy.string() + "' " + bad, dir);
     EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.err;
     EXPECT_NE(r.err.find("syncopt: error"), std::string::npos) << bad << ": " << r.err;

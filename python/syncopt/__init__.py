@@ -496,8 +496,8 @@ def load_case(path: Optional[PathLike] = None, overrides: Optional[Mapping[str, 
     return Case(core, text or _core.default_case_path(), given)
 
 
-def case_apply(path: PathLike, changes: Mapping[str, Any], out: Optional[PathLike] = None, in_place: bool = False,
-               date: Optional[str] = None) -> Result:
+def case_apply(path: PathLike, changes: Optional[Mapping[str, Any]] = None, out: Optional[PathLike] = None, in_place: bool = False,
+               date: Optional[str] = None, from_result: Optional[PathLike] = None, pick: Optional[str] = None) -> Result:
     """Write changes into a case file, keeping its comments and layout: ``syncopt case apply --json``.
 
     A key the file sets has its value replaced on its line; a key it inherits gets a line at
@@ -517,6 +517,12 @@ def case_apply(path: PathLike, changes: Mapping[str, Any], out: Optional[PathLik
         Change ``path`` itself. Neither ``out`` nor ``in_place``: a preview, nothing written.
     date : str, optional
         The day in the notes of added lines, YYYY-MM-DD; None: today (UTC).
+    from_result : str or os.PathLike, optional
+        A result's JSON whose answer to write before ``changes``: check's fix, optimise's
+        optimum, calibrate's fit (as ``case apply --from``).
+    pick : str, optional
+        Which answer of ``from_result``: check ``"nearest"`` (default), ``"all"`` or one
+        variable's name; optimise ``"best"`` (default) or ``"exact"``.
 
     Returns
     -------
@@ -543,7 +549,10 @@ def case_apply(path: PathLike, changes: Mapping[str, Any], out: Optional[PathLik
         raise TypeError(f"in_place must be a bool, not {type(in_place).__name__}")
     if date is not None and not isinstance(date, str):
         raise TypeError(f"date must be a str YYYY-MM-DD, not {type(date).__name__}")
-    return Result(_core.case_apply(_path_text(path, "case"), dict(changes), None if out is None else _path_text(out, "out"), in_place, date or ""))
+    if pick is not None and not isinstance(pick, str):
+        raise TypeError(f"pick must be a str, not {type(pick).__name__}")
+    return Result(_core.case_apply(_path_text(path, "case"), dict(changes or {}), None if out is None else _path_text(out, "out"), in_place, date or "",
+                                   None if from_result is None else _path_text(from_result, "from_result"), pick or ""))
 
 
 def simulate(case: Case, gear: Optional[int] = None, alignment_rad: Optional[float] = None, trace: bool = False) -> Engagement:

@@ -772,6 +772,13 @@ class PythonApi(unittest.TestCase):
                 syncopt.case_apply(copy, {"gears.4.chamfer.angle_deg": 56}, out=os.path.join(tmp, "x.toml"), in_place=True)
             with open(copy) as f:
                 self.assertEqual(f.read(), original)
+            fit = os.path.join(tmp, "fit.json")
+            with open(fit, "w") as f:
+                json.dump({"estimates": True, "status": "converged", "values": [{"key": "cone.friction_dynamic", "value": 0.1037}]}, f)
+            self.assertEqual(syncopt.case_apply(copy, from_result=fit, date="2026-12-25").diff,
+                             syncopt.case_apply(copy, {"cone.friction_dynamic": 0.1037}, date="2026-12-25").diff)
+            with self.assertRaisesRegex(ValueError, "pick"):
+                syncopt.case_apply(copy, from_result=fit, pick="exact")
             written = syncopt.case_apply(copy, {"gears.4.chamfer.angle_deg": 55.81}, in_place=True)
             self.assertEqual(written.written, copy)
             self.assertEqual(syncopt.load_case(copy).to_dict()["gears"], syncopt.load_case(os.path.join(CASES, "dct6.toml"), {"gears.4.chamfer.angle_deg": 55.81}).to_dict()["gears"])
