@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
   apply_cmd->add_flag("--in-place", apply_in_place, "change FILE itself (written whole or not at all)");
   apply_cmd->add_option("--from", apply_from, "a result's JSON whose answer to write: check's fix, optimise's optimum, calibrate's fit (their --json or --out files)")
       ->check(non_empty_path());
-  apply_cmd->add_option("--pick", apply_pick, "which answer of --from: check: nearest (default), all or one variable's name; optimise: best (default) or exact");
+  apply_cmd->add_option("--pick", apply_pick, "which answer of --from: check: nearest (default), all or one variable's case key (chamfer.angle_deg); optimise: best (default) or exact");
   apply_cmd->add_option("--date", apply_date, "the date in the notes of added lines, YYYY-MM-DD (default: today, UTC)");
 
   CLI::App* simulate_cmd = app.add_subcommand("simulate", "simulate one engagement of one gear")->fallthrough();

@@ -83,10 +83,14 @@ std::vector<std::string> calibrate_sets(const nlohmann::json& result) {
 std::vector<std::string> answer_sets(const nlohmann::json& result, const cases::CaseSet& set, const AnswerPick& pick) {
   try {
     if (is_array_of_objects_with(result, "gears", "fixes")) {
-      const std::string which = pick.which.empty() ? "nearest" : pick.which;
+      std::string which = pick.which.empty() ? "nearest" : pick.which;
       bool known = which == "nearest" || which == "all";
-      for (const model::DesignVariableInfo& v : model::design_variables()) known = known || which == v.name;
-      if (!known) throw OptionsError("pick", "'" + which + "': a check's fix is 'nearest', 'all' or one variable's name (cone_angle_deg, ...)");
+      for (const model::DesignVariableInfo& v : model::design_variables())
+        if (which == v.name || which == v.case_key) {
+          which = std::string(v.name); // the result lists a fix's variables by name
+          known = true;
+        }
+      if (!known) throw OptionsError("pick", "'" + which + "': a check's fix is 'nearest', 'all' or one variable's case key (chamfer.angle_deg, ...)");
       return check_sets(result, which);
     }
     if (is_array_of_objects_with(result, "gears", "design") && is_array_of_objects_with(result, "gears", "solver")) {

@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "syncopt/common/text.hpp"
+#include "syncopt/constraints/names.hpp"
+#include "syncopt/model/design_variables.hpp"
 #include "syncopt/optim/backend.hpp"
 #include "syncopt/report/results_json.hpp"
 
@@ -57,14 +59,43 @@ nlohmann::json fixes_json(const std::vector<design::DesignFix>& fixes, const cas
   return list;
 }
 
+namespace {
+// The case key a design variable is written as ("chamfer_angle_deg" -> "chamfer.angle_deg").
+std::string case_key_of(const std::string& name) {
+  for (const model::DesignVariableInfo& v : model::design_variables())
+    if (v.name == name) return std::string(v.case_key);
+  return name;
+}
+
+// The margin the case requires of a constraint on top of its limit (0: none of its own).
+double required_margin(std::string_view name, const model::DesignRequirements& q) {
+  if (name == constraints::names::kConeLock || name == constraints::names::kConeLockEndOfLife) return q.lock_margin;
+  if (name == constraints::names::kBlocking || name == constraints::names::kBlockingEndOfLife) return q.blocking_margin;
+  if (name == constraints::names::kSyncCapacity) return q.sync_margin;
+  if (name == constraints::names::kBlockOut) return q.block_out_margin;
+  if (name == constraints::names::kIndexing) return q.indexing_margin;
+  return 0;
+}
+} // namespace
+
 std::string fix_sentence(const design::DesignFix& f, const cases::KeyAddress& at) {
   std::ostringstream os;
-  os << (f.free.size() == 1 ? f.free.front() + " alone" : "all variables") << " (distance " << std::fixed << std::setprecision(3)
+  os << (f.free.size() == 1 ? case_key_of(f.free.front()) + " alone" : "all variables") << " (distance " << std::fixed << std::setprecision(3)
      << f.distance;
   if (f.recheck.engagement_time_s) os << ", engages in " << std::setprecision(1) << *f.recheck.engagement_time_s * 1e3 << " ms";
-  double smallest = INFINITY;
-  for (const auto& r : f.recheck.constraints) smallest = std::min(smallest, r.margin);
-  os << ", smallest margin " << std::setprecision(1) << smallest * 100 << " %): " << set_line(f, at);
+  const constraints::ConstraintResult* smallest = nullptr;
+  for (const auto& r : f.recheck.constraints)
+    if (!smallest || r.margin < smallest->margin) smallest = &r;
+  // A fix sits on the nearest limit: below 0.05 % "0.0 %" would read as no margin at all.
+  if (smallest && smallest->margin >= 0 && smallest->margin < 5e-4) {
+    const double required = required_margin(smallest->name, f.recheck.design.requirements);
+    os << ", " << smallest->name;
+    if (required > 0) os << " meets its required " << std::setprecision(1) << required * 100 << " % exactly";
+    else os << " exactly at its limit";
+  } else if (smallest) {
+    os << ", smallest margin " << std::setprecision(1) << smallest->margin * 100 << " %";
+  }
+  os << "): " << set_line(f, at);
   return os.str();
 }
 

@@ -217,6 +217,7 @@ TEST(CaseApply, FromAResultsJsonWritesItsAnswer) {
   const nlohmann::json fixes = nlohmann::json::parse(check.out)["gears"][0]["fixes"];
   const std::string alone = "gears.4.chamfer.angle_deg=" + common::shortest_number(fixes[1]["changes"][0]["to"].get<double>());
   EXPECT_EQ(diff_from(check_json, "chamfer_angle_deg"), diff_of({alone}));
+  EXPECT_EQ(diff_from(check_json, "chamfer.angle_deg"), diff_of({alone})) << "the case key picks it as its name does";
   EXPECT_EQ(diff_from(check_json, ""), diff_from(check_json, "nearest"));
   EXPECT_THROW((void)diff_from(check_json, "bogus"), commands::OptionsError);
   const test::CliResult feasible = test::run_cli("--case '" + copy.string() + "' check --gear 4 --json", dir);

@@ -522,7 +522,7 @@ def case_apply(path: PathLike, changes: Optional[Mapping[str, Any]] = None, out:
         optimum, calibrate's fit (as ``case apply --from``).
     pick : str, optional
         Which answer of ``from_result``: check ``"nearest"`` (default), ``"all"`` or one
-        variable's name; optimise ``"best"`` (default) or ``"exact"``.
+        variable's case key (``"chamfer.angle_deg"``); optimise ``"best"`` (default) or ``"exact"``.
 
     Returns
     -------
