@@ -78,23 +78,40 @@ double required_margin(std::string_view name, const model::DesignRequirements& q
 }
 } // namespace
 
-std::string fix_sentence(const design::DesignFix& f, const cases::KeyAddress& at) {
-  std::ostringstream os;
-  os << (f.free.size() == 1 ? case_key_of(f.free.front()) + " alone" : "all variables") << " (distance " << std::fixed << std::setprecision(3)
-     << f.distance;
-  if (f.recheck.engagement_time_s) os << ", engages in " << std::setprecision(1) << *f.recheck.engagement_time_s * 1e3 << " ms";
+std::string fix_freedom(const design::DesignFix& f) { return f.free.size() == 1 ? case_key_of(f.free.front()) + " alone" : "all variables"; }
+
+std::string fix_margin_text(const design::DesignFix& f) {
   const constraints::ConstraintResult* smallest = nullptr;
   for (const auto& r : f.recheck.constraints)
     if (!smallest || r.margin < smallest->margin) smallest = &r;
+  if (!smallest) return "";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(1);
   // A fix sits on the nearest limit: below 0.05 % "0.0 %" would read as no margin at all.
-  if (smallest && smallest->margin >= 0 && smallest->margin < 5e-4) {
+  if (smallest->margin >= 0 && smallest->margin < 5e-4) {
     const double required = required_margin(smallest->name, f.recheck.design.requirements);
-    os << ", " << smallest->name;
-    if (required > 0) os << " meets its required " << std::setprecision(1) << required * 100 << " % exactly";
+    os << smallest->name;
+    if (required > 0) os << " meets its required " << required * 100 << " % exactly";
     else os << " exactly at its limit";
-  } else if (smallest) {
-    os << ", smallest margin " << std::setprecision(1) << smallest->margin * 100 << " %";
+  } else {
+    os << "smallest margin " << smallest->margin * 100 << " %";
   }
+  return os.str();
+}
+
+std::string fix_changes_text(const design::DesignFix& f) {
+  std::string out;
+  for (const auto& c : f.changes)
+    out += (out.empty() ? "" : "; ") + c.key + " " + common::readable_number(c.from) + " to " + common::shortest_number(c.to) + " " + c.unit;
+  return out;
+}
+
+std::string fix_sentence(const design::DesignFix& f, const cases::KeyAddress& at) {
+  std::ostringstream os;
+  os << fix_freedom(f) << " (distance " << std::fixed << std::setprecision(3) << f.distance;
+  if (f.recheck.engagement_time_s) os << ", engages in " << std::setprecision(1) << *f.recheck.engagement_time_s * 1e3 << " ms";
+  const std::string margin = fix_margin_text(f);
+  if (!margin.empty()) os << ", " << margin;
   os << "): " << set_line(f, at);
   return os.str();
 }

@@ -27,6 +27,14 @@ nlohmann::json fixes_json(const std::vector<design::DesignFix>& fixes, const cas
 /// `at` writes it; only the ones that differ, in file units at full precision.
 std::string design_set_words(const model::Case& from, const model::Case& to, const cases::KeyAddress& at);
 
+/// "all variables", or "chamfer.angle_deg alone" (the variable by its case key).
+std::string fix_freedom(const design::DesignFix& f);
+/// The re-check's nearest limit: "smallest margin 0.2 %", or on it "blocking meets its required
+/// 5.0 % exactly" / "geometry exactly at its limit".
+std::string fix_margin_text(const design::DesignFix& f);
+/// "chamfer.angle_deg 55 to 55.81 deg; ...".
+std::string fix_changes_text(const design::DesignFix& f);
+
 /// The command that writes `set_words` into the case file `source` (quoted for a POSIX shell where it needs it).
 std::string case_apply_line(const std::string& source, const std::string& set_words);
 

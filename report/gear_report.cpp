@@ -224,10 +224,16 @@ std::vector<ReportFigure> gear_figures(const constraints::GearAssessment& a, int
 }
 
 // The verdict: which gears fail, which constraint at which worst point, and what restores them.
+struct FixRow {
+  int gear = 0;
+  std::string freedom, changes, distance, time_ms, margin, apply, note;
+};
+
 struct Verdict {
   bool feasible = true;
   std::vector<std::string> lines;    ///< one per failing gear
-  std::vector<std::string> fixes;    ///< one per failing gear
+  std::vector<FixRow> fixes;         ///< each failing gear's feasible fixes, nearest first
+  std::vector<std::string> no_fix;   ///< a failing gear without one, and what the drag must give
 };
 
 Verdict verdict_of(const ReportInputs& in) {
@@ -259,19 +265,27 @@ Verdict verdict_of(const ReportInputs& in) {
       line << (first ? "" : "; ") << "its design shift fails at too many tooth alignments (" << bands_text(a.alignments) << ")";
     }
     v.lines.push_back(line.str());
-    std::ostringstream fix;
     const auto& fixes = i < in.fixes.size() ? in.fixes[i] : std::vector<design::DesignFix>{};
+    const int gear = a.design.gear.number;
     bool any = false;
     for (const auto& f : fixes) {
       if (!f.feasible) continue;
-      const cases::KeyAddress at = in.set ? in.set->address_of(a.design.gear.number) : cases::KeyAddress{a.design.gear.number, false, "", 0};
-      const std::string note = shared_note(f, at);
-      fix << (any ? "; or " : "") << fix_sentence(f, at) << (note.empty() ? "" : " (" + note + ")");
+      const cases::KeyAddress at = in.set ? in.set->address_of(gear) : cases::KeyAddress{gear, false, "", 0};
+      FixRow row;
+      row.gear = gear;
+      row.freedom = fix_freedom(f);
+      row.changes = fix_changes_text(f);
+      row.distance = fixed(f.distance, 3);
+      row.time_ms = f.recheck.engagement_time_s ? fixed(*f.recheck.engagement_time_s * 1e3, 1) : "-";
+      row.margin = fix_margin_text(f);
+      row.apply = case_apply_line(in.set ? in.set->source : "CASE", set_line(f, at));
+      row.note = shared_note(f, at);
+      v.fixes.push_back(row);
       any = true;
     }
-    if (!any) fix << no_fix_text(a);
-    for (const std::string& line : relief_lines(design::drag_relief(a))) fix << "; " << line;
-    v.fixes.push_back("Gear " + std::to_string(a.design.gear.number) + (any ? ", the nearest feasible designs: " : ": ") + fix.str());
+    std::string rest = any ? "" : no_fix_text(a);
+    for (const std::string& line : relief_lines(design::drag_relief(a))) rest += (rest.empty() ? "" : "; ") + line;
+    if (!rest.empty()) v.no_fix.push_back("Gear " + std::to_string(gear) + ": " + rest);
   }
   return v;
 }
@@ -389,12 +403,23 @@ GearReport gear_report(const ReportInputs& in) {
   banner.blocks.push_back(paragraph({plain("Case "), code(set.source), plain(set.name.empty() ? "" : ": " + set.name)}));
   banner.blocks.push_back(paragraph({bold(std::string("Verdict: ") + (verdict.feasible ? "every gear is feasible" : "INFEASIBLE"))}, "verdict"));
   if (!verdict.feasible) {
-    std::vector<Spans> failures, fixes;
+    std::vector<Spans> failures, rest;
     for (const auto& l : verdict.lines) failures.push_back({plain(l)});
-    for (const auto& f : verdict.fixes) fixes.push_back({plain(f)});
     banner.blocks.push_back(bullets(std::move(failures), "failures"));
-    banner.blocks.push_back(paragraph({bold("Fix:")}));
-    banner.blocks.push_back(bullets(std::move(fixes), "fixes"));
+    if (!verdict.fixes.empty()) {
+      // The nearest feasible designs, one a row: what changes, how far, what it gives, and the
+      // command that writes it into the case.
+      banner.blocks.push_back(paragraph({bold("Fix:"), plain(" the nearest feasible designs (distance in the design variables scaled by their bounds)")}));
+      std::vector<std::vector<Cell>> rows;
+      for (const FixRow& f : verdict.fixes)
+        rows.push_back({number_cell(std::to_string(f.gear)), text_cell(f.freedom), text_cell(f.changes + (f.note.empty() ? "" : " (" + f.note + ")")),
+                        number_cell(f.distance), number_cell(f.time_ms), text_cell(f.margin), text_cell(Spans{code(f.apply)})});
+      banner.blocks.push_back(table({number_cell("gear"), text_cell("free"), text_cell("change"), number_cell("distance"), number_cell("engages [ms]"),
+                                     text_cell("nearest limit"), text_cell("write it into the case")},
+                                    std::move(rows)));
+    }
+    for (const auto& l : verdict.no_fix) rest.push_back({plain(l)});
+    if (!rest.empty()) banner.blocks.push_back(bullets(std::move(rest), "fixes"));
   }
   {
     // What each gear's verdict covers (the same words as check's text and check.json's "scope").

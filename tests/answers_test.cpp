@@ -234,8 +234,8 @@ TEST(SmallestFixCli, CheckPrintsAFixThatRestoresTheGearWhenApplied) {
   EXPECT_FALSE(after.contains("fixes")) << "a feasible gear needs none";
 }
 
-// The report's verdict banner offers the fix that check prints (one fix everywhere), with its
-// --set line, and no longer the enumeration of kinds.
+// The report's verdict banner offers the fixes that check prints (one fix everywhere) as a table, each
+// row with its case apply line, and no longer the enumeration of kinds.
 TEST(SmallestFixCli, TheReportBannerNamesTheFixCheckPrints) {
   const auto dir = test::scratch_dir("fix_banner");
   const test::CliResult r = test::run_cli(dct6() + "--json check --gear 1 --out '" + (dir / "r").string() + "'", dir);
@@ -244,7 +244,9 @@ TEST(SmallestFixCli, TheReportBannerNamesTheFixCheckPrints) {
   ASSERT_FALSE(g.at("fixes").empty());
   const std::string set = g.at("fixes")[0].at("set").get<std::string>();
   const std::string md = test::read_text(dir / "r" / "report.md");
-  EXPECT_NE(md.find("Gear 1, the nearest feasible designs: all variables (distance "), std::string::npos) << md.substr(0, 3000);
+  EXPECT_NE(md.find("| gear | free | change | distance | engages [ms] | nearest limit | write it into the case |"), std::string::npos) << md.substr(0, 3000);
+  EXPECT_NE(md.find("| 1 | all variables | cone.angle_deg "), std::string::npos) << md.substr(0, 3000);
+  EXPECT_NE(md.find("`syncopt case apply "), std::string::npos) << "each row's command";
   EXPECT_NE(md.find(set), std::string::npos) << set;
   EXPECT_EQ(md.find("the smallest evaluated change of each kind"), std::string::npos);
   // Beside it, what the drag must give at the worst point of each violated drag constraint.
