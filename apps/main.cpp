@@ -75,6 +75,19 @@ void add_transmission_options(CLI::App* command, bool& flag, syncopt::apps::Duty
   for (const std::string& other : excluded) transmission->excludes(other);
 }
 
+// CLI11's answer in syncopt's words: help and version as CLI11 prints them; an error as every
+// other error, "syncopt: error: ..." naming the option, and where to read the command's options.
+int cli_error(CLI::App& app, const CLI::ParseError& e) {
+  if (e.get_exit_code() == 0) return app.exit(e) == 0 ? syncopt::apps::kSuccess : syncopt::apps::kBadInput;
+  std::string command = "syncopt";
+  for (const CLI::App* at = &app; !at->get_subcommands().empty();) {
+    at = at->get_subcommands().front();
+    command += " " + at->get_name();
+  }
+  std::cerr << "syncopt: error: " << e.what() << "\n" << command << " --help lists its options\n";
+  return syncopt::apps::kBadInput;
+}
+
 // A problem every gear of a transmission file shares (a shared key set once) is said once,
 // with how many gears it applies to.
 } // namespace
@@ -230,6 +243,17 @@ int main(int argc, char** argv) {
   prices_cmd->add_option("--max-evaluations", prices.max_evaluations, "per solve")
       ->check(CLI::Range(syncopt::design::kMinEvaluations, syncopt::design::kMaxEvaluations))->capture_default_str();
 
+  // --oil-temp on the design-space commands, as on check: the drag map's temperatures, which is
+  // the case's constraints.oil_temps_c for this run (the loader checks it as every --set).
+  std::string window_temps_c_text, prices_temps_c_text, assumptions_temps_c_text;
+  for (auto [command, text] : {std::pair{window_cmd, &window_temps_c_text}, std::pair{prices_cmd, &prices_temps_c_text},
+                               std::pair{assumptions_cmd, &assumptions_temps_c_text}})
+    command->add_option("--oil-temp", *text, "drag-map oil temperatures [degC], comma-separated (default: the case's constraints.oil_temps_c)")
+        ->check(finite_list_in(kOilTemps));
+  auto with_temps = [&common](const std::string& text) {
+    if (!text.empty()) common.sets.push_back("constraints.oil_temps_c=[" + text + "]");
+  };
+
   CLI::App* pareto_cmd = app.add_subcommand("pareto", "trade-off front: engagement time against friction work, peak force or cone diameter")->fallthrough();
   syncopt::apps::ParetoOptions pareto;
   pareto_cmd->add_option("--gear", pareto.gear, "gear (default: the case's default gear)")->check(CLI::Range(1, 10));
@@ -349,14 +373,13 @@ int main(int argc, char** argv) {
     // A misspelt command: name the likely one rather than "argument was not expected".
     const std::vector<std::string> rest = app.remaining();
     const auto word = std::find_if(rest.begin(), rest.end(), [](const std::string& w) { return !w.empty() && w[0] != '-'; });
-    if (!app.get_subcommands().empty() || word == rest.end()) return app.exit(e) == 0 ? syncopt::apps::kSuccess : syncopt::apps::kBadInput;
+    if (!app.get_subcommands().empty() || word == rest.end()) return cli_error(app, e);
     const std::string meant = syncopt::common::likely_meant(*word, command_names);
     std::cerr << "syncopt: error: '" << *word << "' is not a command" << (meant.empty() ? "" : "; did you mean '" + meant + "'?")
               << "\nthe commands: " << syncopt::common::quoted_list(command_names) << "\n";
     return syncopt::apps::kBadInput;
   } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e); // prints help, version or the error
-    return rc == 0 ? syncopt::apps::kSuccess : syncopt::apps::kBadInput;
+    return cli_error(app, e);
   }
 
   try {
@@ -398,12 +421,19 @@ int main(int argc, char** argv) {
            return syncopt::apps::run_optimise_transmission(common, optimise, optimise_cycle);
          }},
         {sensitivity_cmd, [&] { return syncopt::apps::run_sensitivity(common, sensitivity); }},
-        {prices_cmd, [&] { return syncopt::apps::run_prices(common, prices); }},
+        {prices_cmd, [&] {
+           with_temps(prices_temps_c_text);
+           return syncopt::apps::run_prices(common, prices);
+         }},
         {window_cmd, [&] {
+           with_temps(window_temps_c_text);
            window.markers = !no_markers;
            return syncopt::apps::run_window(common, window);
          }},
-        {assumptions_cmd, [&] { return syncopt::apps::run_assumptions(common, assumptions); }},
+        {assumptions_cmd, [&] {
+           with_temps(assumptions_temps_c_text);
+           return syncopt::apps::run_assumptions(common, assumptions);
+         }},
         {pareto_cmd, [&] { return syncopt::apps::run_pareto(common, pareto); }},
         {whatif_cmd, [&] { return syncopt::apps::run_whatif(common, whatif_gear, as_list(whatif_temps_c_text, kOilTemps)); }},
         {calibrate_cmd, [&] { return syncopt::apps::run_calibrate(common, calibrate); }},

@@ -426,5 +426,40 @@ TEST(CliHelp, AMisspeltCommandAndAKeyWithoutItsUnitGetASuggestion) {
   EXPECT_EQ(extra.exit_code, 2) << "an extra word after a command is still refused";
 }
 
+// Issue 40: CLI11's own refusals read as syncopt's ("syncopt: error: ..." naming the option) and
+// say which command's --help lists the options; help and version are CLI11's.
+TEST(Cli, TheParsersOwnErrorsReadAsSyncoptsAndNameTheCommand) {
+  const auto dir = test::scratch_dir("cli11_words");
+  for (const auto& [args, command] : std::vector<std::pair<std::string, std::string>>{
+           {"optimise --bogus", "syncopt optimise"}, {"life --km abc", "syncopt life"}, {"case apply x --from ''", "syncopt case apply"},
+           {"--threads 0 check", "syncopt check"}}) {
+    const test::CliResult r = test::run_cli(args, dir);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_EQ(r.err.rfind("syncopt: error: ", 0), 0u) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(command + " --help lists its options"), std::string::npos) << args << ": " << r.err;
+  }
+  // --oil-temp on window, prices and assumptions, as on check: the run's constraints.oil_temps_c.
+  const std::string dct6 = "--case '" + test::bundled_case("dct6.toml").string() + "' ";
+  const test::CliResult cold = test::run_cli(dct6 + "--json window --gear 4 --no-search --fine 11 --coarse 3 --oil-temp 40,-20", dir);
+  const test::CliResult set = test::run_cli(dct6 + "--set 'constraints.oil_temps_c=[40,-20]' --json window --gear 4 --no-search --fine 11 --coarse 3", dir);
+  const test::CliResult warm = test::run_cli(dct6 + "--json window --gear 4 --no-search --fine 11 --coarse 3", dir);
+  ASSERT_EQ(cold.exit_code, 0) << cold.err;
+  auto without_provenance = [](const std::string& text) {
+    nlohmann::json j = nlohmann::json::parse(text);
+    j.erase("provenance");
+    return j;
+  };
+  EXPECT_EQ(without_provenance(cold.out), without_provenance(set.out));
+  EXPECT_NE(without_provenance(cold.out), without_provenance(warm.out)) << "the cold drag closes the window";
+  for (const char* command : {"window", "prices", "assumptions"}) {
+    const test::CliResult r = test::run_cli(dct6 + command + " --gear 4 --oil-temp 40,nan", dir);
+    EXPECT_EQ(r.exit_code, 2) << command;
+    EXPECT_NE(r.err.find("--oil-temp"), std::string::npos) << command << ": " << r.err;
+  }
+  const test::CliResult help = test::run_cli("case apply --help", dir);
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("--from"), std::string::npos) << help.out;
+}
+
 } // namespace
 } // namespace syncopt
