@@ -57,6 +57,8 @@ __all__ = [
 ]
 
 PathLike = Union[str, "os.PathLike[str]"]
+#: Where a command takes a case: a Case, or a case file's path (loaded as --case loads it).
+CaseOrPath = Union["Case", PathLike]
 #: A progress= argument: None (nothing), True (a tqdm bar when tqdm is importable, else a line
 #: on stderr) or a callable progress(done, total).
 Progress = Union[None, bool, Callable[[int, int], Any]]
@@ -395,10 +397,18 @@ def _threads(threads: Any) -> int:
     return _whole("threads", threads, -2**31)  # the core says the range, as --threads does
 
 
-def _core_case(case: Case, what: str = "case") -> Any:
-    if not isinstance(case, Case):
-        raise TypeError(f"{what} must be a syncopt.Case (syncopt.load_case(path)), not {type(case).__name__}")
-    return case._core
+def _as_case(case: Union[Case, PathLike], what: str = "case") -> Case:
+    """A Case as given, or the case file a path names loaded without overrides (as the command
+    line's --case)."""
+    if isinstance(case, Case):
+        return case
+    if isinstance(case, (str, os.PathLike)):
+        return load_case(case)
+    raise TypeError(f"{what} must be a syncopt.Case (syncopt.load_case(path)) or a case file's path, not {type(case).__name__}")
+
+
+def _core_case(case: Union[Case, PathLike], what: str = "case") -> Any:
+    return _as_case(case, what)._core
 
 
 def _case_or_path(case: Union[Case, PathLike, None]) -> Any:
@@ -555,12 +565,12 @@ def case_apply(path: PathLike, changes: Optional[Mapping[str, Any]] = None, out:
                                    None if from_result is None else _path_text(from_result, "from_result"), pick or ""))
 
 
-def simulate(case: Case, gear: Optional[int] = None, alignment_rad: Optional[float] = None, trace: bool = False) -> Engagement:
+def simulate(case: CaseOrPath, gear: Optional[int] = None, alignment_rad: Optional[float] = None, trace: bool = False) -> Engagement:
     """Simulate one engagement: the result of ``syncopt simulate --json``.
 
     Parameters
     ----------
-    case : Case
+    case : Case or str or os.PathLike
     gear : int, optional
         The gear to engage; None: the case's default gear.
     alignment_rad : float, optional
@@ -685,12 +695,12 @@ def sweep(case: Union[Case, PathLike, None], param: str, values: Sequence[Any], 
     return Sweep(_with_progress(progress, "sweep", call))
 
 
-def check(case: Case, gear: Optional[int] = None, oil_temps_c: Sequence[float] = (), threads: int = 0) -> list:
+def check(case: CaseOrPath, gear: Optional[int] = None, oil_temps_c: Sequence[float] = (), threads: int = 0) -> list:
     """Every constraint of each gear (or one): the gears of ``syncopt check --json``.
 
     Parameters
     ----------
-    case : Case
+    case : Case or str or os.PathLike
     gear : int, optional
         None: every gear.
     oil_temps_c : sequence of float, optional
@@ -716,12 +726,12 @@ def check(case: Case, gear: Optional[int] = None, oil_temps_c: Sequence[float] =
     return [Result(g) for g in _core.check(_core_case(case), _gear(gear), list(oil_temps_c), _threads(threads))]
 
 
-def compare(a: Case, b: Case, gear: Optional[int] = None, oil_temps_c: Sequence[float] = (), threads: int = 0) -> Result:
+def compare(a: "CaseOrPath", b: "CaseOrPath", gear: Optional[int] = None, oil_temps_c: Sequence[float] = (), threads: int = 0) -> Result:
     """Two variants of a design side by side per gear: ``syncopt check --compare A B --json``.
 
     Parameters
     ----------
-    a, b : Case
+    a, b : Case or str or os.PathLike
         The variants; B must hold every compared gear of A.
     gear : int, optional
         None: every gear of A.
@@ -752,12 +762,12 @@ def compare(a: Case, b: Case, gear: Optional[int] = None, oil_temps_c: Sequence[
     return Result(_core.compare(_core_case(a, "a"), _core_case(b, "b"), _gear(gear), list(oil_temps_c), _threads(threads)))
 
 
-def drag_map(case: Case, gear: Optional[int] = None, oil_temps_c: Sequence[float] = (), speeds: int = 50) -> list:
+def drag_map(case: CaseOrPath, gear: Optional[int] = None, oil_temps_c: Sequence[float] = (), speeds: int = 50) -> list:
     """A gear's drag map: the points of ``syncopt dragmap --json``.
 
     Parameters
     ----------
-    case : Case
+    case : Case or str or os.PathLike
     gear : int, optional
         None: the default gear.
     oil_temps_c : sequence of float, optional
@@ -778,14 +788,14 @@ def drag_map(case: Case, gear: Optional[int] = None, oil_temps_c: Sequence[float
     return [Result(p) for p in _core.drag_map(_core_case(case), _gear(gear), list(oil_temps_c), _whole("speeds", speeds, 0))]
 
 
-def optimise(case: Case, gear: Optional[int] = None, solver: str = "nlopt", objective: str = "design", algorithm: str = "",
+def optimise(case: CaseOrPath, gear: Optional[int] = None, solver: str = "nlopt", objective: str = "design", algorithm: str = "",
              cones: str = "", starts: int = 1, seed: int = 1, alignments: int = 8, max_evaluations: int = 300,
              threads: int = 0, progress: Progress = None) -> list:
     """The fastest feasible geometry of each gear (or one): the gears of ``syncopt optimise --json``.
 
     Parameters
     ----------
-    case : Case
+    case : Case or str or os.PathLike
     gear : int, optional
         None: every gear.
     solver : {"nlopt", "ipopt", "both"}
@@ -914,13 +924,13 @@ def validate(traces: PathLike, case: Union[Case, PathLike, None] = None) -> Resu
     return Result(_core.validate(_path_text(traces, "manifest"), path, overrides))
 
 
-def assumptions(case: Case, gear: Optional[int] = None, range_pct: float = 20.0,
+def assumptions(case: CaseOrPath, gear: Optional[int] = None, range_pct: float = 20.0,
                 ranges: Optional[Mapping[str, Sequence[float]]] = None, alignments: int = 8, threads: int = 0) -> Result:
     """Which of the case's assumed values can change a gear's verdict: ``syncopt assumptions --json``.
 
     Parameters
     ----------
-    case : Case
+    case : Case or str or os.PathLike
         Its file's markings say which values are assumed.
     gear : int, optional
         None: every gear.
@@ -950,18 +960,18 @@ def assumptions(case: Case, gear: Optional[int] = None, range_pct: float = 20.0,
     >>> a.relative_range, len(a.assumptions) > 20
     (0.1, True)
     """
-    _core_case(case)  # a Case, else TypeError: its file and overrides are what is screened
+    case = _as_case(case)  # its file and overrides are what is screened
     return Result(_core.assumptions(case, _gear(gear), float(range_pct), dict(ranges or {}), _whole("alignments", alignments, 0),
                                     _threads(threads)))
 
 
-def prices(case: Case, gear: Optional[int] = None, objective: str = "design", alignments: int = 8, max_evaluations: int = 300,
+def prices(case: CaseOrPath, gear: Optional[int] = None, objective: str = "design", alignments: int = 8, max_evaluations: int = 300,
            threads: int = 0) -> Result:
     """What each limit costs at each gear's optimum: ``syncopt prices --json``.
 
     Parameters
     ----------
-    case : Case
+    case : Case or str or os.PathLike
     gear : int, optional
         None: every gear.
     objective : {"design", "mean"}
@@ -993,13 +1003,13 @@ def prices(case: Case, gear: Optional[int] = None, objective: str = "design", al
                                _whole("max_evaluations", max_evaluations, 0), _threads(threads)))
 
 
-def sensitivity(case: Case, gear: Optional[int] = None, objective: str = "design", alignments: int = 8,
+def sensitivity(case: CaseOrPath, gear: Optional[int] = None, objective: str = "design", alignments: int = 8,
                 relative_step: float = 1e-3, threads: int = 0) -> list:
     """Derivatives and elasticities of the objective and every margin: the gears of ``syncopt sensitivity --json``.
 
     Parameters
     ----------
-    case : Case
+    case : Case or str or os.PathLike
     gear : int, optional
         None: every gear.
     objective : {"design", "mean", "worst"}
@@ -1025,13 +1035,13 @@ def sensitivity(case: Case, gear: Optional[int] = None, objective: str = "design
     return [Result(g) for g in _core.sensitivity(_core_case(case), _gear(gear), objective, _whole("alignments", alignments, 0), relative_step, _threads(threads))]
 
 
-def window(case: Case, gear: Optional[int] = None, vars: Sequence[str] = ("cone.angle_deg", "chamfer.angle_deg"), fine: int = 81,
+def window(case: CaseOrPath, gear: Optional[int] = None, vars: Sequence[str] = ("cone.angle_deg", "chamfer.angle_deg"), fine: int = 81,
            coarse: int = 11, search: bool = True, threads: int = 0) -> list:
     """Each gear's design window in the plane of two design variables: ``syncopt window --json``.
 
     Parameters
     ----------
-    case : Case
+    case : Case or str or os.PathLike
     gear : int, optional
         None: every gear.
     vars : pair of str
@@ -1060,13 +1070,13 @@ def window(case: Case, gear: Optional[int] = None, vars: Sequence[str] = ("cone.
     return [Result(w) for w in _core.window(_core_case(case), _gear(gear), list(vars), _whole("fine", fine, 0), _whole("coarse", coarse, 0), search, _threads(threads))]
 
 
-def pareto(case: Case, versus: str, gear: Optional[int] = None, points: int = 10, solver: str = "nlopt", objective: str = "design",
+def pareto(case: CaseOrPath, versus: str, gear: Optional[int] = None, points: int = 10, solver: str = "nlopt", objective: str = "design",
            alignments: int = 8, max_evaluations: int = 300, threads: int = 0) -> Result:
     """The front of the engagement time against a second measure: ``syncopt pareto --json``.
 
     Parameters
     ----------
-    case : Case
+    case : Case or str or os.PathLike
     versus : {"friction_work", "peak_force", "cone_diameter"}
         The second measure: the severe shift's specific friction work, the design shift's peak
         sleeve force, or the mean cone diameter.
@@ -1103,12 +1113,12 @@ def pareto(case: Case, versus: str, gear: Optional[int] = None, points: int = 10
                                _whole("max_evaluations", max_evaluations, 0), _threads(threads)))
 
 
-def whatif(case: Case, oil_temps_c: Sequence[float], gear: Optional[int] = None, threads: int = 0) -> Result:
+def whatif(case: CaseOrPath, oil_temps_c: Sequence[float], gear: Optional[int] = None, threads: int = 0) -> Result:
     """Each gear at other oil temperatures beside the nominal one: ``syncopt whatif --json``.
 
     Parameters
     ----------
-    case : Case
+    case : Case or str or os.PathLike
     oil_temps_c : sequence of float
         Oil temperatures [degC] (-40 to 150) beside the case's nominal one.
     gear : int, optional
@@ -1179,14 +1189,14 @@ def _csv_columns(path: str) -> dict:
     return columns
 
 
-def study(case: Case, vary: Sequence[str], samples: int = 1000, seed: int = 1, sampling: str = "mc", gear: Optional[int] = None,
+def study(case: CaseOrPath, vary: Sequence[str], samples: int = 1000, seed: int = 1, sampling: str = "mc", gear: Optional[int] = None,
           alignment_rad: Optional[float] = None, margins: bool = False, out_dir: Optional[PathLike] = None, threads: int = 0,
           progress: Progress = None) -> Study:
     """Monte Carlo or a design of experiments over uncertain case values: ``syncopt study``.
 
     Parameters
     ----------
-    case : Case
+    case : Case or str or os.PathLike
     vary : sequence of str
         The uncertain keys, in their file units: ``"KEY=normal:SD"`` (mean: the case's value),
         ``"KEY=uniform:LOW:HIGH"``, ``"KEY=values:A,B,..."``.
@@ -1257,12 +1267,12 @@ def study(case: Case, vary: Sequence[str], samples: int = 1000, seed: int = 1, s
     return result
 
 
-def report(case: Case, out_dir: PathLike, gear: Optional[int] = None, oil_temps_c: Sequence[float] = (), threads: int = 0) -> list:
+def report(case: CaseOrPath, out_dir: PathLike, gear: Optional[int] = None, oil_temps_c: Sequence[float] = (), threads: int = 0) -> list:
     """Write the feasibility report of ``syncopt check --out DIR``: report.html, report.md, check.json, figures.
 
     Parameters
     ----------
-    case : Case
+    case : Case or str or os.PathLike
     out_dir : str or os.PathLike
         A new or empty directory (made if missing): the report's files go there.
     gear : int, optional
@@ -1304,12 +1314,12 @@ def report(case: Case, out_dir: PathLike, gear: Optional[int] = None, oil_temps_
     return written
 
 
-def maps(case: Case, gear: Optional[int] = None) -> Result:
+def maps(case: CaseOrPath, gear: Optional[int] = None) -> Result:
     """The design's dimensionless torques Pi_C (cone) and Pi_I (indexing): ``syncopt maps --json``.
 
     Parameters
     ----------
-    case : Case
+    case : Case or str or os.PathLike
     gear : int, optional
         None: the default gear.
 
@@ -1328,7 +1338,7 @@ def maps(case: Case, gear: Optional[int] = None) -> Result:
     return Result(_core.maps(_core_case(case), _gear(gear)))
 
 
-def duty(case: Case, cycle: Optional[PathLike] = None, accelerating_m_s2: float = 0.1, decelerating_m_s2: float = 0.1,
+def duty(case: CaseOrPath, cycle: Optional[PathLike] = None, accelerating_m_s2: float = 0.1, decelerating_m_s2: float = 0.1,
          counts: Optional[PathLike] = None) -> Result:
     """A drive cycle's synchroniser engagements per gear and direction: ``syncopt duty --json``.
 
@@ -1339,7 +1349,7 @@ def duty(case: Case, cycle: Optional[PathLike] = None, accelerating_m_s2: float 
 
     Parameters
     ----------
-    case : Case
+    case : Case or str or os.PathLike
         Its transmission gives the gears and which input shaft carries each.
     cycle : str or os.PathLike
         The gear trace: CSV with ``time_s``, ``gear`` (0: neutral), ``vehicle_speed_kmh``, and
@@ -1384,7 +1394,7 @@ def duty(case: Case, cycle: Optional[PathLike] = None, accelerating_m_s2: float 
                              _path_text(counts, "counts")))
 
 
-def life(case: Case, cycle: Optional[PathLike] = None, counts: Optional[PathLike] = None, km: Optional[float] = None,
+def life(case: CaseOrPath, cycle: Optional[PathLike] = None, counts: Optional[PathLike] = None, km: Optional[float] = None,
          accelerating_m_s2: float = 0.1, decelerating_m_s2: float = 0.1) -> Result:
     """Each gear's lining over a life of a drive cycle: ``syncopt life --json``.
 
@@ -1395,7 +1405,7 @@ def life(case: Case, cycle: Optional[PathLike] = None, counts: Optional[PathLike
 
     Parameters
     ----------
-    case : Case
+    case : Case or str or os.PathLike
         A transmission with a ``[lining]`` on at least one gear and ``vehicle.tyre_rolling_radius_mm``.
     cycle, counts : str or os.PathLike
         The gear trace or the engagement counts, as :func:`duty` reads them (exactly one).
@@ -1438,7 +1448,7 @@ def life(case: Case, cycle: Optional[PathLike] = None, counts: Optional[PathLike
                              float(accelerating_m_s2), float(decelerating_m_s2)))
 
 
-def check_transmission(case: Case, cycle: Optional[PathLike] = None, accelerating_m_s2: float = 0.1, decelerating_m_s2: float = 0.1,
+def check_transmission(case: CaseOrPath, cycle: Optional[PathLike] = None, accelerating_m_s2: float = 0.1, decelerating_m_s2: float = 0.1,
                        threads: int = 0, progress: Progress = None, counts: Optional[PathLike] = None) -> Result:
     """The whole transmission over a drive cycle: ``syncopt check --transmission --json``.
 
@@ -1448,7 +1458,7 @@ def check_transmission(case: Case, cycle: Optional[PathLike] = None, acceleratin
 
     Parameters
     ----------
-    case : Case
+    case : Case or str or os.PathLike
         A transmission with an ``[envelope]`` (its temperatures, corners and time limits) and
         ``vehicle.tyre_rolling_radius_mm``.
     cycle : str or os.PathLike
@@ -1494,7 +1504,7 @@ def check_transmission(case: Case, cycle: Optional[PathLike] = None, acceleratin
     return Result(_with_progress(progress, "check_transmission", call))
 
 
-def optimise_transmission(case: Case, cycle: Optional[PathLike] = None, solver: str = "both", objective: str = "mean", max_evaluations: int = 300,
+def optimise_transmission(case: CaseOrPath, cycle: Optional[PathLike] = None, solver: str = "both", objective: str = "mean", max_evaluations: int = 300,
                           alignments: int = 8, threads: int = 0, progress: Progress = None, cones: str = "",
                           counts: Optional[PathLike] = None) -> Result:
     """Every synchroniser side at once over a drive cycle: ``syncopt optimise --transmission --json``.
@@ -1505,7 +1515,7 @@ def optimise_transmission(case: Case, cycle: Optional[PathLike] = None, solver: 
 
     Parameters
     ----------
-    case : Case
+    case : Case or str or os.PathLike
         A transmission with ``[synchronisers]`` (its shared splines) and
         ``vehicle.tyre_rolling_radius_mm``; for ``mean``, an ``[envelope]``.
     cycle : str or os.PathLike

@@ -442,7 +442,7 @@ class PythonApi(unittest.TestCase):
         with self.assertRaises(TypeError):
             syncopt.simulate_batch(variants=[7.0])
         with self.assertRaises(TypeError):
-            syncopt.simulate("cases/dct6.toml")  # a path where a Case goes: said as a TypeError
+            syncopt.simulate(42)  # neither a Case nor a path: said as a TypeError
         with self.assertRaises(TypeError):
             syncopt.calibrate(Calibration.MANIFEST, "cone.friction_dynamic")
 
@@ -752,6 +752,16 @@ class PythonApi(unittest.TestCase):
             syncopt.life(syncopt.load_case(lined), cycle, km=float("nan"))
         with self.assertRaisesRegex(ValueError, "no \\[lining\\]"):
             syncopt.life(syncopt.load_case(os.path.join(CASES, "dct6.toml")), cycle)
+
+    def test_every_command_takes_a_path_or_a_case(self):
+        dct6 = os.path.join(CASES, "dct6.toml")
+        case = syncopt.load_case(dct6)
+        self.assertEqual(syncopt.simulate(dct6, gear=4).total_time_s, syncopt.simulate(case, gear=4).total_time_s)
+        self.assertEqual(syncopt.maps(dct6, gear=4).to_dict(), syncopt.maps(case, gear=4).to_dict())
+        self.assertEqual([p.to_dict() for p in syncopt.drag_map(dct6, gear=4, speeds=5)], [p.to_dict() for p in syncopt.drag_map(case, gear=4, speeds=5)])
+        self.assertEqual(syncopt.compare(dct6, case, gear=4).to_dict()["gears"], syncopt.compare(case, case, gear=4).to_dict()["gears"])
+        with self.assertRaises(syncopt.CaseError):
+            syncopt.simulate(os.path.join(CASES, "no_such_case.toml"))
 
     def test_case_apply_equals_the_clis_and_writes_only_what_loads(self):
         import shutil
