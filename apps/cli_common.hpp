@@ -13,10 +13,16 @@
 #include "syncopt/cases/case_loader.hpp"
 #include "syncopt/commands/run_control.hpp"
 #include "syncopt/optim/solve.hpp"
+#include "syncopt/report/result_set.hpp"
 #include "syncopt/report/provenance.hpp"
 #include "syncopt/report/results_json.hpp"
 
 namespace syncopt::apps {
+
+// A command's result set (report/result_set): --out DIR, written whole or not at all.
+using report::OutputError;
+using report::OutputFiles;
+using report::check_output_dir;
 
 // The JSON writers every subcommand uses (report/provenance.hpp, report/results_json.hpp).
 using report::design_json;
@@ -65,43 +71,13 @@ int failure_exit(std::exception_ptr error, std::ostream& err);
 /// line's words for a commands::OptionsError; a field no flag sets is named as it is.
 std::string flag_of(const std::string& field);
 
-/// A result directory that cannot be written: exit 2, with nothing written.
-class OutputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-/// Checks before any computation that `--out DIR` can take a result set: DIR is new, empty or
-/// a result set syncopt wrote (it holds the marker file), and its parent lets us create a
-/// directory beside it. Throws OutputError naming the problem.
-void check_output_dir(const std::filesystem::path& dir);
-
-/// Files of one run: staged in memory, written by commit() into a sibling temporary directory
-/// that then replaces DIR whole (an atomic exchange), so DIR holds either the previous result
-/// set or this one, never a mix and never half a file, also when the run is interrupted.
 /// A text table's design columns: the headings ("  alpha [deg]  D_C [mm] ...") and one row's
 /// cells, each right-aligned under its heading with the table's decimals.
 std::string design_headings();
 std::string design_cells(const std::vector<double>& x);
 
-class OutputFiles;
-
 /// After a commit: one line on stderr, "wrote N files to DIR", and with --verbose each path.
 void say_written(const std::vector<std::filesystem::path>& written, const CommonOptions& options);
 
-class OutputFiles {
- public:
-  explicit OutputFiles(std::filesystem::path dir) : dir_(std::move(dir)) {}
-  void add(const std::string& name, std::string content);
-  /// Writes and swaps in the set; returns the paths written. OutputError if it cannot.
-  std::vector<std::filesystem::path> commit() const;
-  const std::filesystem::path& dir() const { return dir_; }
-
-  static constexpr const char* kMarker = ".syncopt-result"; ///< marks a directory as a result set
-
- private:
-  std::filesystem::path dir_;
-  std::vector<std::pair<std::string, std::string>> files_;
-};
 
 } // namespace syncopt::apps

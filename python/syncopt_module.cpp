@@ -76,6 +76,7 @@
 #include "syncopt/report/gear_report.hpp"
 #include "syncopt/report/duty_report.hpp"
 #include "syncopt/report/case_apply_json.hpp"
+#include "syncopt/report/result_set.hpp"
 #include "syncopt/report/life_report.hpp"
 #include "syncopt/report/transmission_report.hpp"
 #include "syncopt/report/results_json.hpp"
@@ -864,6 +865,28 @@ PYBIND11_MODULE(_syncopt, m) {
           return to_python(report::with_provenance(report::transmission_optimum_json(r), set));
         }, py::arg("case"), py::arg("cycle"), py::arg("solver"), py::arg("objective"), py::arg("max_evaluations"), py::arg("alignments"),
         py::arg("threads"), py::arg("progress"), py::arg("cones"), py::arg("counts"), "The object of `syncopt optimise --transmission --json`.");
+  m.def("check_result_dir", [](const std::string& dir) {
+          try {
+            report::check_output_dir(dir, "out_dir");
+          } catch (const report::OutputError& e) {
+            throw py::value_error(e.what());
+          }
+        }, py::arg("dir"), "Whether `dir` can take a result set (new, empty or one syncopt wrote); ValueError naming why not.");
+  m.def("write_result_set", [](const std::string& dir, const py::list& files) {
+          report::OutputFiles out(dir, "out_dir");
+          for (const py::handle& f : files) {
+            const py::tuple pair = f.cast<py::tuple>();
+            out.add(pair[0].cast<std::string>(), pair[1].cast<std::string>());
+          }
+          try {
+            std::vector<std::string> written;
+            for (const std::filesystem::path& p : out.commit()) written.push_back(p.string());
+            return written;
+          } catch (const report::OutputError& e) {
+            throw py::value_error(e.what());
+          }
+        }, py::arg("dir"), py::arg("files"),
+        "Writes (name, bytes) pairs into `dir` whole, replacing an earlier result set there, as the CLI's --out does.");
   m.def("feasibility_report", &feasibility_report, py::arg("case"), py::arg("gear"), py::arg("oil_temps_c"), py::arg("threads"),
         "The files of `syncopt check --out DIR` as (name, bytes) pairs.");
   m.def("study", &run_study, py::arg("case"), py::arg("vary"), py::arg("samples"), py::arg("seed"), py::arg("sampling"), py::arg("gear"),

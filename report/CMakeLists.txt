@@ -33,6 +33,7 @@ add_library(syncopt_report STATIC
   duty_report.cpp
   life_report.cpp
   case_apply_json.cpp
+  result_set.cpp
   life_figures.cpp
   transmission_report.cpp
   transmission_page.cpp

@@ -1274,7 +1274,9 @@ def report(case: CaseOrPath, out_dir: PathLike, gear: Optional[int] = None, oil_
     ----------
     case : Case or str or os.PathLike
     out_dir : str or os.PathLike
-        A new or empty directory (made if missing): the report's files go there.
+        A new or empty directory (made if missing), or an earlier result set syncopt wrote (it is
+        replaced whole, as the CLI's ``--out``: a notebook cell can run twice); the report's files
+        go there, written whole or not at all.
     gear : int, optional
         None: every gear.
     oil_temps_c : sequence of float, optional
@@ -1301,17 +1303,9 @@ def report(case: CaseOrPath, out_dir: PathLike, gear: Optional[int] = None, oil_
     ['report.md', 'report.html', 'check.json']
     """
     directory = _path_text(out_dir, "out_dir")
-    if os.path.exists(directory) and (not os.path.isdir(directory) or os.listdir(directory)):
-        raise ValueError(f"out_dir {directory} exists and is not an empty directory; give a new or empty one")
+    _core.check_result_dir(directory)  # before the work: new, empty, or an earlier result set (replaced whole)
     files = _core.feasibility_report(_core_case(case), _gear(gear), list(oil_temps_c), _threads(threads))
-    os.makedirs(directory, exist_ok=True)
-    written = []
-    for name, content in files:
-        path = os.path.join(directory, name)
-        with open(path, "wb") as f:
-            f.write(content)
-        written.append(path)
-    return written
+    return _core.write_result_set(directory, files)
 
 
 def maps(case: CaseOrPath, gear: Optional[int] = None) -> Result:

@@ -696,8 +696,16 @@ class PythonApi(unittest.TestCase):
                               if x != y and not (x.startswith(run_rows) and y.startswith(run_rows))]
                     self.assertEqual(differ, [])
                     self.assertEqual(len(theirs.splitlines()), len(mine.splitlines()))
-            with self.assertRaises(ValueError):
-                syncopt.report(syncopt.load_case(dct6), py_dir)  # not empty: nothing overwritten
+            again = syncopt.report(dct6, py_dir, gear=2)  # a notebook cell run twice: its own set replaced whole
+            self.assertEqual(sorted(again), sorted(written))
+            self.assertTrue(os.path.exists(os.path.join(py_dir, ".syncopt-result")))
+            foreign = os.path.join(tmp, "foreign")
+            os.makedirs(foreign)
+            with open(os.path.join(foreign, "notes.txt"), "w") as f:
+                f.write("mine")
+            with self.assertRaisesRegex(ValueError, "out_dir .*did not write"):
+                syncopt.report(dct6, foreign, gear=2)  # files syncopt did not write: refused before the work, nothing touched
+            self.assertEqual(os.listdir(foreign), ["notes.txt"])
 
     def test_maps_equals_the_clis(self):
         dct6 = os.path.join(CASES, "dct6.toml")
