@@ -285,6 +285,54 @@ class Result(Mapping):
         """The fields as a plain dict (the trace's arrays stay arrays)."""
         return dict(self._fields)
 
+    @property
+    def margins(self) -> dict:
+        """Each constraint's margin by name (a check's gear: ``check(...)[0].margins["blocking"]``;
+        an optimum's as its JSON gives them)."""
+        if "margins" in self._fields:
+            return self._fields["margins"]
+        if "constraints" in self._fields:
+            return {c["name"]: c["margin"] for c in self._fields["constraints"]}
+        raise AttributeError(f"a {type(self).__name__} without constraints has no margins")
+
+    def rows(self) -> list:
+        """The result's table, one dict a row: a check's constraints (``name``, ``margin``,
+        ``value``, ``limit``, ``unit``, ``satisfied`` and the worst point's fields as ``worst_*``),
+        or the ``points`` of a sweep or a map."""
+        if "constraints" in self._fields:
+            out = []
+            for c in self._fields["constraints"]:
+                row = {k: c[k] for k in ("name", "margin", "value", "limit", "unit", "satisfied") if k in c}
+                for k, v in (c.get("worst_point") or {}).items():
+                    row["worst_" + k] = v
+                out.append(row)
+            return out
+        if "points" in self._fields and isinstance(self._fields["points"], list):
+            return [dict(p) for p in self._fields["points"]]
+        raise TypeError(f"this {type(self).__name__} has no table (its fields: {sorted(self._fields)})")
+
+    def to_dataframe(self) -> Any:
+        """rows() as a pandas DataFrame (pandas is needed for this alone)."""
+        try:
+            import pandas
+        except ImportError as error:
+            raise ImportError("to_dataframe() needs pandas (apt install python3-pandas); rows() gives the same table as dicts") from error
+        return pandas.DataFrame(self.rows())
+
+    def _repr_html_(self) -> Optional[str]:
+        """A check's gear in a notebook: its verdict and the constraint table, as the report shows them."""
+        if "constraints" not in self._fields:
+            return None
+        import html
+        feasible = self._fields.get("feasible")
+        head = f"gear {self._fields.get('gear', '?')}: " + ("feasible" if feasible else "INFEASIBLE")
+        cells = "".join(
+            f"<tr><td>{html.escape(str(r['name']))}</td><td style=\"text-align:right;color:{'#1a7f37' if r.get('satisfied') else '#b42318'}\">"
+            f"{100 * r['margin']:.1f} %</td><td style=\"text-align:right\">{r['value']:.6g}</td><td style=\"text-align:right\">{r['limit']:.6g}</td>"
+            f"<td>{html.escape(str(r.get('unit', '')))}</td></tr>" for r in self.rows())
+        return (f"<p><b>{html.escape(head)}</b></p><table><thead><tr><th>constraint</th><th>margin</th><th>value</th><th>limit</th>"
+                f"<th>unit</th></tr></thead><tbody>{cells}</tbody></table>")
+
     def __repr__(self) -> str:
         shown = ", ".join(f"{k}={self._fields[k]!r}" for k in list(self._fields)[:4] if k not in ("trace", "provenance"))
         return f"<syncopt.{type(self).__name__} {shown}, ...>"

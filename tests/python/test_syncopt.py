@@ -761,6 +761,31 @@ class PythonApi(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "no \\[lining\\]"):
             syncopt.life(syncopt.load_case(os.path.join(CASES, "dct6.toml")), cycle)
 
+    def test_a_checks_margins_rows_and_html_are_its_json(self):
+        dct6 = os.path.join(CASES, "dct6.toml")
+        gear = syncopt.check(dct6, gear=4, oil_temps_c=[40])[0]
+        cli = cli_json("--case", dct6, "check", "--gear", "4", "--oil-temp", "40")["gears"][0]
+        self.assertEqual(gear.margins, {c["name"]: c["margin"] for c in cli["constraints"]})
+        self.assertAlmostEqual(gear.margins["blocking"], 0.166, places=3)
+        rows = gear.rows()
+        self.assertEqual([r["name"] for r in rows], [c["name"] for c in cli["constraints"]])
+        thermal = next(r for r in rows if r["name"] == "thermal")
+        self.assertEqual(thermal["worst_engine_speed_rpm"], 4000.0)
+        html = gear._repr_html_()
+        self.assertIn("gear 4: feasible", html)
+        self.assertIn("<td>blocking</td>", html)
+        self.assertEqual(html.count("<tr>"), len(rows) + 1)
+        self.assertIsNone(syncopt.simulate(dct6)._repr_html_())
+        with self.assertRaises(TypeError):
+            syncopt.simulate(dct6).rows()
+        try:
+            import pandas  # noqa: F401
+        except ImportError:
+            with self.assertRaisesRegex(ImportError, "rows\\(\\) gives the same table"):
+                gear.to_dataframe()
+        else:
+            self.assertEqual(list(gear.to_dataframe()["name"]), [r["name"] for r in rows])
+
     def test_every_command_takes_a_path_or_a_case(self):
         dct6 = os.path.join(CASES, "dct6.toml")
         case = syncopt.load_case(dct6)
