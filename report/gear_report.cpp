@@ -353,11 +353,19 @@ std::vector<std::string> qualified_lines(const std::string& text) {
 }
 
 // The theory manual's file, read to be copied beside the report ("" when it cannot be read).
+// A manual's text as the report's copy of it: its links to the other copied manuals name the
+// copies (theory_drag.md), so they resolve inside the report's folder.
 std::string manual_text(const std::string& name) {
   std::ifstream in(std::filesystem::path(docs_dir()) / name, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return in ? text.str() : std::string();
+  std::ostringstream read;
+  read << in.rdbuf();
+  if (!in) return std::string();
+  std::string text = read.str();
+  for (const char* other : {"model.md", "drag.md", "decisions.md"}) {
+    const std::string from = std::string("](") + other, to = std::string("](theory_") + other;
+    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) text.replace(at, from.size(), to);
+  }
+  return text;
 }
 
 
@@ -667,10 +675,11 @@ GearReport gear_report(const ReportInputs& in) {
     for (const Span& span : s.title) title += span.text;
     entries.push_back({link(title, "#" + s.id)});
   }
-  entries.push_back({link("Theory manual: model", "theory_model.md"), plain(", "), link("drag", "theory_drag.md")});
+  entries.push_back({link("Theory manual: model", "theory_model.md"), plain(", "), link("drag", "theory_drag.md"), plain(", "),
+                     link("decisions", "theory_decisions.md")});
   contents.blocks.push_back(bullets(std::move(entries), "toc"));
   doc.sections.insert(doc.sections.begin() + 1, std::move(contents));
-  for (const char* name : {"model.md", "drag.md"})
+  for (const char* name : {"model.md", "drag.md", "decisions.md"})
     if (const std::string text = manual_text(name); !text.empty()) out.figures.push_back({std::string("theory_") + name, text});
 
   out.markdown = to_markdown(doc);

@@ -265,10 +265,18 @@ TEST(Figures, ReportIsFitForADesignReview) {
   }
   EXPECT_EQ(html.find("file://"), std::string::npos);
   EXPECT_EQ(md.find("file://"), std::string::npos);
-  for (const char* manual : {"theory_model.md", "theory_drag.md"}) {
+  for (const char* manual : {"theory_model.md", "theory_drag.md", "theory_decisions.md"}) {
     EXPECT_NE(html.find(std::string("href=\"") + manual + "\""), std::string::npos) << manual;
     EXPECT_GT(fs::file_size(out / manual), 10000u) << manual;
+    // Inside the copies, every link to a manual names a copy beside it (issue 40: they were dead).
+    const std::string copy = test::read_text(out / manual);
+    for (std::size_t at = copy.find("]("); at != std::string::npos; at = copy.find("](", at + 2)) {
+      const std::string target = copy.substr(at + 2, copy.find(')', at) - at - 2);
+      if (target.find("://") != std::string::npos || target.rfind('#', 0) == 0) continue;
+      EXPECT_TRUE(fs::exists(out / target.substr(0, target.find('#')))) << manual << " links " << target;
+    }
   }
+  EXPECT_NE(test::read_text(out / "theory_model.md").find("[drag.md](theory_drag.md)"), std::string::npos);
   // The other gears' differences name full keys; columns equal on every gear are one; a margin
   // tight on every gear is said once, not toned.
   const std::string differences = md.substr(md.find(", where it differs"));
