@@ -2,6 +2,9 @@
 // the outcomes, total and per-phase times, and the sleeve displacements overlaid (the paper's
 // Figures 10-13).
 
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <iomanip>
 #include <optional>
 #include <iostream>
@@ -37,6 +40,29 @@ std::vector<std::string> sweep_values(const SweepOptions& o) {
   }
   return out;
 }
+
+namespace {
+// The words that run the values an interrupted sweep did not: evenly spaced (a --from/--to/--steps
+// sweep's tail on one thread) as a range, else the list.
+std::string rest_words(const std::vector<std::string>& not_run) {
+  std::vector<double> v;
+  for (const std::string& text : not_run) {
+    char* end = nullptr;
+    const double x = std::strtod(text.c_str(), &end);
+    if (end == text.c_str() || *end != '\0' || !std::isfinite(x)) return "--values " + common::join(not_run, ",");
+    v.push_back(x);
+  }
+  if (v.size() >= 3) {
+    const double step = (v.back() - v.front()) / static_cast<double>(v.size() - 1);
+    const double scale = std::max({std::abs(v.front()), std::abs(v.back()), std::abs(step)});
+    bool even = step != 0;
+    for (std::size_t i = 0; even && i < v.size(); ++i) even = std::abs(v[i] - (v.front() + static_cast<double>(i) * step)) <= 1e-9 * scale;
+    if (even)
+      return "--from " + common::shortest_number(v.front()) + " --to " + common::shortest_number(v.back()) + " --steps " + std::to_string(v.size());
+  }
+  return "--values " + common::join(not_run, ",");
+}
+} // namespace
 
 int run_sweep(const CommonOptions& options, const SweepOptions& o) {
   commands::SweepOptions typed;
@@ -125,7 +151,7 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
   if (stop.interrupted()) {
     std::cerr << "syncopt: sweep interrupted: " << points.size() << " of " << values.size() << " values simulated"
               << (options.out_dir.empty() ? "" : ", written to " + options.out_dir + " marked partial")
-              << "; to run the rest: --values " << common::join(not_run, ",") << "\n";
+              << "; to run the rest: " << rest_words(not_run) << "\n";
     return stop.exit_code();
   }
   return kSuccess;

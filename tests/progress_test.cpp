@@ -173,8 +173,10 @@ TEST(Cancellation, SweepKeepsTheSimulatedValuesMarkedPartial) {
   EXPECT_EQ(wait_exit(child), 130);
   const std::string err = read_text(dir / "err.txt");
   EXPECT_NE(err.find("interrupted (SIGINT); stopping after the items running now"), std::string::npos) << err;
-  EXPECT_NE(err.find("values simulated, written to " + (dir / "s").string() + " marked partial; to run the rest: --values "), std::string::npos)
+  // One thread: the values not run are the range's tail, said as a range (not up to 999 values on a line).
+  EXPECT_NE(err.find("values simulated, written to " + (dir / "s").string() + " marked partial; to run the rest: --from "), std::string::npos)
       << err;
+  EXPECT_NE(err.find(" --to 10 --steps "), std::string::npos) << err;
   for (const fs::path& file : {dir / "out.json", dir / "s" / "sweep.json"}) {
     const auto j = nlohmann::json::parse(read_text(file));
     EXPECT_TRUE(j.at("partial").get<bool>());
