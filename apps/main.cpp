@@ -127,7 +127,8 @@ int main(int argc, char** argv) {
   apply_cmd->add_option("--from", apply_from, "a result's JSON whose answer to write: check's fix, optimise's optimum, calibrate's fit (their --json or --out files)")
       ->check(non_empty_path());
   apply_cmd->add_option("--pick", apply_pick, "which answer of --from: check: nearest (default), all or one variable's case key (chamfer.angle_deg); optimise: best (default) or exact");
-  apply_cmd->add_option("--date", apply_date, "the date in the notes of added lines, YYYY-MM-DD (default: today, UTC)");
+  apply_cmd->add_option("--date", apply_date, "the date in the notes of added lines, YYYY-MM-DD (default: today, UTC)")
+      ->check(CLI::Validator([](std::string& s) { return s.empty() ? std::string("an empty date; give YYYY-MM-DD") : std::string(); }, "DATE"));
 
   CLI::App* simulate_cmd = app.add_subcommand("simulate", "simulate one engagement of one gear")->fallthrough();
   int gear = 0;

@@ -1,5 +1,6 @@
 #include "syncopt/commands/case_apply.hpp"
 
+#include <cctype>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
@@ -77,8 +78,12 @@ std::optional<OptionsError> CaseApplyOptions::problem() const {
   if (!pick.which.empty() && !from) return OptionsError("pick", "picks one of a result's answers: give the result --from");
   if (out && in_place) return OptionsError("out", "write a new file or change the case in place, not both");
   if (out && out->empty()) return OptionsError("out", "an empty path");
-  if (!date.empty() && (date.size() != 10 || date[4] != '-' || date[7] != '-'))
-    return OptionsError("date", "'" + date + "' is not YYYY-MM-DD");
+  if (!date.empty()) {
+    bool digits = date.size() == 10 && date[4] == '-' && date[7] == '-';
+    for (std::size_t i : {0, 1, 2, 3, 5, 6, 8, 9}) digits = digits && std::isdigit(static_cast<unsigned char>(date[i]));
+    const int month = digits ? std::stoi(date.substr(5, 2)) : 0, day = digits ? std::stoi(date.substr(8, 2)) : 0;
+    if (!digits || month < 1 || month > 12 || day < 1 || day > 31) return OptionsError("date", "'" + date + "' is not a date YYYY-MM-DD");
+  }
   return std::nullopt;
 }
 

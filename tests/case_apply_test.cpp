@@ -261,7 +261,9 @@ TEST(CaseApplyCli, PrintsTheDiffWritesWithOutOrInPlaceAndRefusesBadInput) {
   for (const std::string& bad : std::vector<std::string>{"--set gears.4.cone.angle_deg=inf --in-place", "--set gears.4.cone.angle_deg=6.9 --in-place --out '" + (dir / "x.toml").string() + "'",
                                 "--set gears.4.cone.angle_deg=6.9 --out '" + (dir / "new.toml").string() + "'", "--in-place",
                                 "--set 'gears.4.cone.angle_deg=6.9; rm -rf /' --in-place", "--from '" + (dir / "none.json").string() + "' --in-place",
-                                "--pick all --set cone.angle_deg=7 --in-place"}) {
+                                "--pick all --set cone.angle_deg=7 --in-place", "--set cone.angle_deg=7 --date nan --in-place",
+                                "--set cone.angle_deg=7 --date '' --in-place", "--set cone.angle_deg=7 --date 2026-13 --in-place", "--set cone.angle_deg=7 --date 2026-13-01 --in-place",
+                                "--from '" + (dir / "dct.toml").string() + "' --in-place"}) {
     const test::CliResult r = test::run_cli("case apply '" + copy.string() + "' " + bad, dir);
     EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.err;
     EXPECT_NE(r.err.find("syncopt: error"), std::string::npos) << bad << ": " << r.err;
