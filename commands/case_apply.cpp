@@ -103,6 +103,12 @@ CaseApplyResult case_apply(const CaseApplyOptions& options) {
   const cases::CaseSet before = cases::load_case_text(*text, source);
   std::vector<std::string> sets;
   if (options.from) {
+    // A result syncopt writes is kilobytes (a study's rows are not an answer): bounded before it is read.
+    constexpr std::uintmax_t kMaxResultBytes = 16u << 20;
+    std::error_code size_error;
+    const std::uintmax_t bytes = std::filesystem::file_size(*options.from, size_error);
+    if (!size_error && bytes > kMaxResultBytes)
+      throw OptionsError("from", options.from->string() + " is " + std::to_string(bytes >> 20) + " MiB; a result's JSON is at most 16 MiB");
     const std::optional<std::string> answer = read_text(*options.from);
     if (!answer) throw OptionsError("from", "cannot read " + options.from->string());
     nlohmann::json result;

@@ -241,6 +241,8 @@ TEST(CaseApply, FromAResultsJsonWritesItsAnswer) {
                commands::OptionsError);
   EXPECT_THROW((void)diff_from(write("other.json", R"({"gears": []})"), ""), commands::OptionsError);
   EXPECT_THROW((void)diff_from(write("text.json", "not json"), ""), commands::OptionsError);
+  std::filesystem::resize_file(write("huge.json", "{}"), (16u << 20) + 1);
+  EXPECT_THROW((void)diff_from(dir / "huge.json", ""), commands::OptionsError) << "bounded before it is read";
 }
 
 TEST(CaseApplyCli, PrintsTheDiffWritesWithOutOrInPlaceAndRefusesBadInput) {
