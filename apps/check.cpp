@@ -11,6 +11,7 @@
 #include "syncopt/apps/progress.hpp"
 #include "syncopt/report/gear_report.hpp"
 #include "syncopt/cases/assumptions.hpp"
+#include "syncopt/cases/number_text.hpp"
 #include "syncopt/common/text.hpp"
 #include "syncopt/design/nearest_fix.hpp"
 #include "syncopt/report/fixes.hpp"
@@ -86,11 +87,30 @@ std::string assessment_table(const std::vector<constraints::GearAssessment>& all
   return os.str();
 }
 
-int run_check(const CommonOptions& options, const std::string& gear_choice, const std::vector<double>& oil_temps_c, bool strict) {
+std::vector<commands::FixTolerance> fix_tolerances(const std::vector<std::string>& texts) {
+  std::vector<commands::FixTolerance> out;
+  for (const std::string& text : texts) {
+    const std::size_t eq = text.find('=');
+    std::string value = eq == std::string::npos ? "" : text.substr(eq + 1);
+    for (const std::string sign : {"+-", "\u00b1"}) // "+-0.25" or the plus-minus sign
+      if (value.rfind(sign, 0) == 0) value = value.substr(sign.size());
+    double d = 0;
+    const std::string why = eq == std::string::npos ? "give KEY=+-D" : cases::check_number("", value, {0, 1e6, ""}, &d);
+    if (eq == std::string::npos || eq == 0 || !why.empty())
+      throw common::InputError("--tolerance", "'" + text + "': give KEY=+-D, a design variable's case key and a finite tolerance in its unit (chamfer.angle_deg=+-0.25)");
+    out.push_back({text.substr(0, eq), d});
+  }
+  return out;
+}
+
+int run_check(const CommonOptions& options, const std::string& gear_choice, const std::vector<double>& oil_temps_c, bool strict,
+              const FixAsk& ask) {
   const cases::CaseSet set = load_cases(options);
   commands::CheckOptions o;
   if (gear_choice != "all") o.gear = std::stoi(gear_choice);
   o.oil_temps_c = oil_temps_c;
+  o.fix_margin_pct = ask.margin_pct;
+  o.tolerances = ask.tolerances;
   std::optional<Progress> bar;
   commands::RunControl run = counted_run(options, bar, "check", "gears assessed (drag map, design shifts)");
   run.say = [&](const std::string& line) {

@@ -106,7 +106,7 @@ std::string flag_of(const std::string& field) {
       {"starts", "--starts"},       {"cones", "--cones"},            {"solver", "--solver"},         {"algorithm", "--algorithm"},
       {"cycle", "--cycle"},         {"counts", "--counts"},         {"distance_km", "--km"},         {"case", "--case"},         {"accelerating_m_s2", "--accelerating"}, {"decelerating_m_s2", "--decelerating"},
       {"set", "--set"},             {"out", "--out"},                {"date", "--date"},             {"file", "FILE"},
-      {"from", "--from"},           {"pick", "--pick"},
+      {"from", "--from"},           {"pick", "--pick"},              {"fix_margin_pct", "--fix-margin"}, {"tolerances", "--tolerance"},
   };
   const auto it = kFlags.find(field);
   return it == kFlags.end() ? field : it->second;

@@ -8,6 +8,7 @@
 
 #include "syncopt/parallel/cancellation.hpp"
 #include "syncopt/apps/cli_common.hpp"
+#include "syncopt/commands/check.hpp"
 #include "syncopt/constraints/assessment.hpp"
 #include "syncopt/design/gear_optimum.hpp"
 
@@ -31,7 +32,15 @@ int run_dragmap(const CommonOptions& options, const std::string& gear_choice, co
 
 /// `syncopt check`: every constraint of every selected gear, a verdict per gear and overall.
 /// strict: exit 1 when anything is infeasible.
-int run_check(const CommonOptions& options, const std::string& gear_choice, const std::vector<double>& oil_temps_c, bool strict);
+/// What check's fixes must hold, as the CLI reads it.
+struct FixAsk {
+  double margin_pct = 0;
+  std::vector<commands::FixTolerance> tolerances;
+};
+/// `--tolerance KEY=+-D` (also `KEY=D`), each as given; a malformed one throws InputError naming --tolerance.
+std::vector<commands::FixTolerance> fix_tolerances(const std::vector<std::string>& texts);
+int run_check(const CommonOptions& options, const std::string& gear_choice, const std::vector<double>& oil_temps_c, bool strict,
+              const FixAsk& ask = {});
 
 /// `syncopt check --compare A B`: the two case files (each with the --set overrides) side by side
 /// per selected gear: verdicts, engagement times, margins and their change, the keys that differ.

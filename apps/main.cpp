@@ -154,6 +154,17 @@ int main(int argc, char** argv) {
   check_gears_cmd->add_option("--oil-temp", check_temps_c_text, "drag-map oil temperatures [degC], comma-separated (default: the case's constraints.oil_temps_c)")
       ->check(finite_list_in(kOilTemps));
   CLI::Option* strict_flag = check_gears_cmd->add_flag("--strict", strict, "exit 1 when anything is infeasible");
+  double check_fix_margin_pct = 0;
+  std::vector<std::string> check_tolerances;
+  constexpr NumberRule kFixMarginPct{0, syncopt::commands::kMaxFixMarginPct, "%"};
+  CLI::Option* fix_margin_option =
+      check_gears_cmd->add_option("--fix-margin", check_fix_margin_pct, "a failing gear's fixes keep every condition PCT points above its required margin [%]")
+          ->check(finite_in(kFixMarginPct));
+  CLI::Option* tolerance_option =
+      check_gears_cmd->add_option("--tolerance", check_tolerances, "KEY=+-D: a drawing tolerance the fixes hold at both ends, in the key's unit "
+                                                                   "(chamfer.angle_deg=+-0.25; repeatable, one per design variable)")
+          ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+          ->expected(1);
   std::vector<std::string> compare_paths;
   check_gears_cmd->add_option("--compare", compare_paths, "two case files A B: margins, times and keys side by side (instead of --case)")
       ->expected(2)
@@ -164,6 +175,8 @@ int main(int argc, char** argv) {
   add_transmission_options(check_gears_cmd, transmission, transmission_cycle,
                            "the whole transmission over a drive cycle (--cycle or --counts): each synchroniser side x oil temperature, the cycle-weighted mean",
                            {"--compare", "--oil-temp", "--gear"});
+  // The fixes' requirements are check's alone: the comparison and the transmission search none.
+  for (CLI::Option* o : {fix_margin_option, tolerance_option}) o->excludes("--compare")->excludes("--transmission");
 
   CLI::App* whatif_cmd = app.add_subcommand("whatif", "every gear at other oil temperatures: what flips, what restores it")->fallthrough();
   std::string whatif_gear = "all";
@@ -403,7 +416,9 @@ int main(int argc, char** argv) {
          [&] { return syncopt::apps::run_simulate(common, gear, simulate_cmd->count("--alignment") ? std::optional(alignment_rad) : std::nullopt); }},
         {check_gears_cmd, [&] {
            if (transmission) return syncopt::apps::run_check_transmission(common, transmission_cycle, strict);
-           if (compare_paths.empty()) return syncopt::apps::run_check(common, check_gear, as_list(check_temps_c_text, kOilTemps), strict);
+           if (compare_paths.empty())
+             return syncopt::apps::run_check(common, check_gear, as_list(check_temps_c_text, kOilTemps), strict,
+                                             {check_fix_margin_pct, syncopt::apps::fix_tolerances(check_tolerances)});
            if (!common.case_path.empty()) throw syncopt::common::InputError("", "check --compare takes the two case files itself; leave out --case");
            return syncopt::apps::run_check_compare(common, check_gear, as_list(check_temps_c_text, kOilTemps), compare_paths[0], compare_paths[1]);
          }},

@@ -1,6 +1,11 @@
 #include "syncopt/commands/check.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <mutex>
+
+#include "syncopt/common/text.hpp"
+#include "syncopt/model/design_variables.hpp"
 
 #include "syncopt/commands/gears.hpp"
 #include "syncopt/commands/option_rules.hpp"
@@ -9,7 +14,42 @@
 
 namespace syncopt::commands {
 
-std::optional<OptionsError> CheckOptions::problem() const { return oil_temperatures_problem("oil_temps_c", oil_temps_c); }
+std::optional<OptionsError> CheckOptions::problem() const {
+  if (auto p = oil_temperatures_problem("oil_temps_c", oil_temps_c)) return p;
+  if (!(std::isfinite(fix_margin_pct) && fix_margin_pct >= 0 && fix_margin_pct <= kMaxFixMarginPct))
+    return OptionsError("fix_margin_pct", common::readable_number(fix_margin_pct) + " is outside [0, " + common::readable_number(kMaxFixMarginPct) + "] %");
+  for (std::size_t i = 0; i < tolerances.size(); ++i) {
+    const FixTolerance& t = tolerances[i];
+    const auto& all = model::design_variables();
+    const auto v = std::find_if(all.begin(), all.end(), [&](const model::DesignVariableInfo& d) { return d.case_key == t.key; });
+    if (v == all.end()) {
+      std::vector<std::string> keys;
+      for (const model::DesignVariableInfo& d : all) keys.emplace_back(d.case_key);
+      return OptionsError("tolerances", "'" + t.key + "' is not a design variable; give one of " + common::quoted_list(keys));
+    }
+    if (!(std::isfinite(t.plus_minus) && t.plus_minus > 0))
+      return OptionsError("tolerances", t.key + ": give a finite tolerance above 0 " + std::string(v->unit) + ", not " + common::readable_number(t.plus_minus));
+    for (std::size_t j = 0; j < i; ++j)
+      if (tolerances[j].key == t.key) return OptionsError("tolerances", t.key + " is given twice");
+  }
+  return std::nullopt;
+}
+
+design::FixRequirements CheckOptions::fix_requirements(const model::Case& gear) const {
+  design::FixRequirements out;
+  out.margin = fix_margin_pct / 100;
+  for (const FixTolerance& t : tolerances) {
+    const auto& all = model::design_variables();
+    const auto v = std::find_if(all.begin(), all.end(), [&](const model::DesignVariableInfo& d) { return d.case_key == t.key; });
+    const double span = (gear.bounds.max(v->id) - gear.bounds.min(v->id)) / v->si_per_unit;
+    if (!(2 * t.plus_minus < span))
+      throw OptionsError("tolerances", t.key + " +-" + common::shortest_number(t.plus_minus) + " " + std::string(v->unit) + " leaves gear " +
+                                           std::to_string(gear.gear.number) + " no design: its bounds span " + common::readable_number(span) + " " +
+                                           std::string(v->unit) + "; give less than half of that");
+    out.tolerances.push_back({model::index_of(v->id), t.plus_minus});
+  }
+  return out;
+}
 
 bool CheckOptions::IsValid(std::string* why) const { return is_valid(problem(), why); }
 
@@ -42,6 +82,8 @@ CheckResult check(const cases::CaseSet& set, const CheckOptions& options, const 
   // windows and sensitivities all judge these cases (issue 36 item 1).
   for (const model::Case* c : gears_of(set, options.gear)) out.gears.push_back({constraints::over_drag_map_temperatures(*c, temps_k), {}, {}, set.address_of(c->gear.number)});
   const std::size_t n = out.gears.size();
+  std::vector<design::FixRequirements> asked; // before any work: a tolerance too wide for a gear's bounds is a usage error
+  for (const CheckedGear& g : out.gears) asked.push_back(options.fix_requirements(g.scoped));
   std::mutex lock;
   std::size_t done = 0;
   if (run.progress) run.progress(0, n, "");
@@ -63,7 +105,7 @@ CheckResult check(const cases::CaseSet& set, const CheckOptions& options, const 
       std::lock_guard<std::mutex> hold(lock);
       run.say("gear " + std::to_string(g.scoped.gear.number) + " fails; searching its smallest fix...");
     }
-    g.fixes = design::check_fixes(g.scoped, {});
+    g.fixes = design::check_fixes(g.scoped, {}, asked[i]);
   });
   for (const CheckedGear& g : out.gears) out.feasible = out.feasible && g.assessment.feasible;
   return out;

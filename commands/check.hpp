@@ -14,12 +14,25 @@
 
 namespace syncopt::commands {
 
+/// A drawing tolerance a fix must hold at both ends (issue 40 item 2).
+struct FixTolerance {
+  std::string key;         ///< a design variable's case key: "chamfer.angle_deg"
+  double plus_minus = 0;   ///< in the key's unit; finite, > 0, below half the span of the gear's bounds
+};
+
+/// The largest --fix-margin [%]: a buffer beyond it asks more than any synchroniser gives.
+inline constexpr double kMaxFixMarginPct = 50;
+
 struct CheckOptions {
   std::optional<int> gear;         ///< nothing: every gear
   std::vector<double> oil_temps_c; ///< the drag map's temperatures; empty: the case's constraints.oil_temps_c. At most
                                    ///< cases::kMaxListElements, each in cases::kOilTemperatures, each once
+  double fix_margin_pct = 0;       ///< a failing gear's fixes keep every condition this far above its required margin, [0, kMaxFixMarginPct]
+  std::vector<FixTolerance> tolerances; ///< and hold at every corner of these; one per design variable at most
 
   std::optional<OptionsError> problem() const;
+  /// What the fixes of `gear` must hold (its bounds decide whether a tolerance fits); throws OptionsError.
+  design::FixRequirements fix_requirements(const model::Case& gear) const;
   bool IsValid(std::string* why) const;
 };
 

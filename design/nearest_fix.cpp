@@ -6,26 +6,34 @@
 #include <optional>
 #include <sstream>
 
+#include "syncopt/common/text.hpp"
 #include "syncopt/constraints/closed_form.hpp"
+#include "syncopt/constraints/registry.hpp"
+#include "syncopt/model/design_variables.hpp"
 #include "syncopt/model/drag_map.hpp"
 
 namespace syncopt::design {
 namespace {
 
 // The design problem over the variables in `free` (the others held at the case's values), with
-// the squared scaled distance from the case's design as its objective or the base's own.
+// the squared scaled distance from the case's design as its objective or the base's own. Asked
+// for tolerances, each condition is its least over the design and the tolerances' corners (a
+// corner's least margin is smooth where one corner stays the worst), and a toleranced variable's
+// bounds close in by its tolerance so that every corner lies inside them.
 class RestrictedProblem final : public optim::Problem {
  public:
-  RestrictedProblem(SynchroniserProblem& base, std::vector<std::size_t> free, bool nearest, std::vector<double> from = {})
-      : base_(base), free_(std::move(free)), x0_(base.start()), from_(std::move(from)), nearest_(nearest) {
+  RestrictedProblem(SynchroniserProblem& base, std::vector<std::size_t> free, bool nearest, std::vector<double> from,
+                    const FixRequirements& asked)
+      : base_(base), free_(std::move(free)), x0_(base.start()), from_(std::move(from)), nearest_(nearest), asked_(asked) {
     for (const optim::Variable& v : base_.variables()) span_.push_back(v.upper - v.lower);
   }
   std::vector<optim::Variable> variables() const override {
-    const std::vector<optim::Variable> all = base_.variables();
+    const std::vector<optim::Variable> all = toleranced_variables(base_, asked_);
     std::vector<optim::Variable> out;
     for (std::size_t i : free_) {
       out.push_back(all[i]);
       if (!from_.empty()) out.back().start = from_[i]; // another start than the case's design
+      out.back().start = std::clamp(out.back().start, out.back().lower, out.back().upper);
     }
     return out;
   }
@@ -38,6 +46,11 @@ class RestrictedProblem final : public optim::Problem {
   optim::PointValues evaluate(const std::vector<double>& x) override {
     const std::vector<double> at = full(x);
     optim::PointValues v = base_.evaluate(at);
+    for (const std::vector<double>& corner : asked_.corners(at)) {
+      const optim::PointValues c = base_.evaluate(corner);
+      for (std::size_t i = 0; i < v.constraints.size() && i < c.constraints.size(); ++i) v.constraints[i] = std::min(v.constraints[i], c.constraints[i]);
+      v.ok = v.ok && c.ok;
+    }
     if (!nearest_) return v;
     v.objective = 0;
     for (std::size_t k = 0; k < free_.size(); ++k) v.objective += std::pow((at[free_[k]] - x0_[free_[k]]) / span_[free_[k]], 2);
@@ -45,18 +58,65 @@ class RestrictedProblem final : public optim::Problem {
   }
   bool concurrent_evaluation() const override { return base_.concurrent_evaluation(); }
 
+  // The base's variables with each toleranced one's bounds closed in by its tolerance.
+  static std::vector<optim::Variable> toleranced_variables(const SynchroniserProblem& base, const FixRequirements& asked) {
+    std::vector<optim::Variable> all = base.variables();
+    for (const DrawingTolerance& t : asked.tolerances) {
+      all.at(t.variable).lower += t.plus_minus;
+      all.at(t.variable).upper -= t.plus_minus;
+    }
+    return all;
+  }
+
  private:
   SynchroniserProblem& base_;
   std::vector<std::size_t> free_;
   std::vector<double> x0_, from_, span_;
   bool nearest_;
+  const FixRequirements& asked_;
 };
 
 } // namespace
 
+std::vector<std::vector<double>> FixRequirements::corners(const std::vector<double>& x) const {
+  std::vector<std::vector<double>> out;
+  if (tolerances.empty()) return out;
+  const std::size_t n = std::size_t{1} << tolerances.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    std::vector<double> corner = x;
+    for (std::size_t t = 0; t < tolerances.size(); ++t)
+      corner.at(tolerances[t].variable) += ((k >> t) & 1U ? 1.0 : -1.0) * tolerances[t].plus_minus;
+    out.push_back(std::move(corner));
+  }
+  return out;
+}
+
+std::string FixRequirements::corner_name(std::size_t k) const {
+  std::string out;
+  for (std::size_t t = 0; t < tolerances.size(); ++t) {
+    const model::DesignVariableInfo& v = model::design_variables().at(tolerances[t].variable);
+    out += (out.empty() ? "" : ", ") + std::string(v.case_key) + ((k >> t) & 1U ? " +" : " -") +
+           common::shortest_number(tolerances[t].plus_minus) + " " + std::string(v.unit);
+  }
+  return out;
+}
+
+constraints::ConstraintResult smallest_condition(const constraints::GearAssessment& a) {
+  constraints::ConstraintResult smallest;
+  bool any = false;
+  for (const constraints::ConstraintResult& r : constraints::optimiser_conditions({a.design, a.map, a.shifts}))
+    if (!any || r.margin < smallest.margin) {
+      smallest = r;
+      any = true;
+    }
+  return smallest;
+}
+
 std::vector<double> solve_over(SynchroniserProblem& base, const std::vector<std::size_t>& free, bool nearest,
-                               const optim::SolverOptions& options, optim::SolveResult* result, const std::vector<double>& from) {
-  RestrictedProblem problem(base, free, nearest, from);
+                               const optim::SolverOptions& options, optim::SolveResult* result, const std::vector<double>& from,
+                               const FixRequirements& asked) {
+  base.require_margin(asked.margin);
+  RestrictedProblem problem(base, free, nearest, from, asked);
   optim::SolveResult r = optim::solve(problem, options);
   std::vector<double> x = problem.full(r.x);
   if (result) *result = std::move(r);
@@ -80,8 +140,8 @@ enum class Rounding { AwayFromCase, Nearest, TowardCase };
 // larger one rounds away from the case's value (deeper into the feasible side of the boundary a
 // nearest search stopped on), to the nearest grid point, or toward the case's value, inside the
 // bounds.
-std::vector<double> on_grid(const SynchroniserProblem& base, std::vector<double> x, Rounding mode) {
-  const std::vector<optim::Variable> variables = base.variables();
+std::vector<double> on_grid(const SynchroniserProblem& base, std::vector<double> x, Rounding mode, const FixRequirements& asked) {
+  const std::vector<optim::Variable> variables = RestrictedProblem::toleranced_variables(base, asked);
   const std::vector<double> x_case = base.start();
   for (std::size_t i = 0; i < static_cast<std::size_t>(kGeometryVariables); ++i) {
     const double step = model::design_variables()[i].manufacturing_step, dx = x[i] - x_case[i];
@@ -97,9 +157,31 @@ std::vector<double> on_grid(const SynchroniserProblem& base, std::vector<double>
   return x;
 }
 
+// A fix held to `asked`: its design and every corner of the tolerances re-checked; feasible where
+// each is and every condition keeps asked.margin; the smallest condition and where it lies kept.
+void judge(DesignFix& f, const FixRequirements& asked, const SynchroniserProblem& base) {
+  f.asked = asked;
+  f.ends.clear();
+  f.smallest = smallest_condition(f.recheck);
+  f.smallest_at = "the design";
+  const std::vector<std::vector<double>> corners = asked.corners(f.x);
+  for (std::size_t k = 0; k < corners.size(); ++k) {
+    ToleranceEnd end{corners[k], base.evaluator().recheck(base.evaluator().evaluate(base.design(corners[k])))};
+    const constraints::ConstraintResult least = smallest_condition(end.recheck);
+    if (least.margin < f.smallest->margin) {
+      f.smallest = least;
+      f.smallest_at = asked.corner_name(k);
+    }
+    f.feasible = f.feasible && end.recheck.feasible;
+    f.ends.push_back(std::move(end));
+  }
+  f.feasible = f.feasible && f.smallest->margin >= asked.margin;
+}
+
 } // namespace
 
-std::vector<DesignFix> smallest_fixes(const model::Case& c, int alignments, const optim::SolverOptions& options) {
+std::vector<DesignFix> smallest_fixes(const model::Case& c, int alignments, const optim::SolverOptions& options,
+                                      const FixRequirements& asked) {
   SynchroniserProblem base(c, c.cone.count, Objective::Design, alignments);
   const std::vector<optim::Variable> variables = base.variables();
   const std::vector<double> x_case = base.start();
@@ -118,7 +200,7 @@ std::vector<DesignFix> smallest_fixes(const model::Case& c, int alignments, cons
     for (Rounding mode : {Rounding::AwayFromCase, Rounding::Nearest, Rounding::TowardCase}) {
       DesignFix f;
       for (std::size_t i : free) f.free.push_back(variables[i].name);
-      f.x = on_grid(base, x, mode);
+      f.x = on_grid(base, x, mode, asked);
       f.status = r.status;
       f.evaluations = r.evaluations;
       f.distance = scaled_distance(base, f.x);
@@ -128,6 +210,7 @@ std::vector<DesignFix> smallest_fixes(const model::Case& c, int alignments, cons
       if (f.changes.empty()) continue; // never a no-op
       f.recheck = base.evaluator().recheck(base.evaluator().evaluate(base.design(f.x)));
       f.feasible = f.recheck.feasible;
+      if (asked.any()) judge(f, asked, base);
       const bool done = f.feasible || !r.feasible;
       if (!first || f.feasible) first = std::move(f);
       if (done) break;
@@ -144,7 +227,7 @@ std::vector<DesignFix> smallest_fixes(const model::Case& c, int alignments, cons
 
   // 1. All variables together, from the case's design.
   optim::SolveResult r;
-  add(all, solve_over(base, all, true, options, &r), r);
+  add(all, solve_over(base, all, true, options, &r, {}, asked), r);
   // 2. Where that finds nothing feasible (a design that fails only by its alignment band, or
   // whose design shift does not engage, gives the nearest search nothing to follow: its margins
   // do not see the band), another start: the fastest feasible design a time-minimising search
@@ -154,17 +237,17 @@ std::vector<DesignFix> smallest_fixes(const model::Case& c, int alignments, cons
     optim::SolverOptions fastest = options;
     fastest.backend = optim::Backend::Ipopt;
     optim::SolveResult found;
-    std::vector<double> x_fast = solve_over(base, all, false, fastest, &found);
+    std::vector<double> x_fast = solve_over(base, all, false, fastest, &found, {}, asked);
     if (!found.feasible) {
       fastest.backend = optim::Backend::NLopt;
       fastest.starts = std::max(options.starts, 3);
-      x_fast = solve_over(base, all, false, fastest, &found);
+      x_fast = solve_over(base, all, false, fastest, &found, {}, asked);
     }
     if (found.feasible) {
       const DesignFix* at_fast = add(all, x_fast, found); // valid until the next add (out may grow)
       const bool fast_feasible = at_fast && at_fast->feasible;
       const std::vector<double> feasible_end = fast_feasible ? at_fast->x : std::vector<double>{}; // on the grid, re-checked
-      add(all, solve_over(base, all, true, options, &r, x_fast), r);
+      add(all, solve_over(base, all, true, options, &r, x_fast, asked), r);
       if (fast_feasible) {
         double lo = 0, hi = 1;
         std::optional<DesignFix> best;
@@ -188,7 +271,7 @@ std::vector<DesignFix> smallest_fixes(const model::Case& c, int alignments, cons
   // 3. Each variable alone, where all together found a feasible design (one alone cannot reach
   // what all together do not).
   if (any_feasible())
-    for (std::size_t i : all) add({i}, solve_over(base, {i}, true, options, &r), r);
+    for (std::size_t i : all) add({i}, solve_over(base, {i}, true, options, &r, {}, asked), r);
   std::stable_sort(out.begin(), out.end(), [](const DesignFix& a, const DesignFix& b) {
     return a.feasible != b.feasible ? a.feasible : a.distance < b.distance;
   });
@@ -231,12 +314,12 @@ std::vector<std::string> violated_over_bounds(const model::Case& c, const std::v
   return out;
 }
 
-std::vector<DesignFix> check_fixes(const model::Case& c, const std::vector<double>& oil_temps_k) {
+std::vector<DesignFix> check_fixes(const model::Case& c, const std::vector<double>& oil_temps_k, const FixRequirements& asked) {
   optim::SolverOptions search; // one thread: the callers run gears in parallel
   search.max_evaluations = 200;
   model::Case searched = c;
   if (!oil_temps_k.empty()) searched.requirements.oil_temperatures_k = oil_temps_k;
-  return smallest_fixes(searched, searched.requirements.check_alignments, search);
+  return smallest_fixes(searched, searched.requirements.check_alignments, search, asked);
 }
 
 TemperatureCheck check_at_temperature(const model::Case& c, double oil_temp_k) {

@@ -5,6 +5,7 @@
 // map and the design shift's engagement at its tooth alignments), re-checked as `check` would.
 // First over every design variable, then each variable alone; feasible fixes ranked by distance.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,36 @@ struct FixChange {
   double from = 0, to = 0;
 };
 
+/// A drawing tolerance on one design variable: the part is made anywhere in value +- plus_minus.
+struct DrawingTolerance {
+  std::size_t variable = 0; ///< index into model::design_variables()
+  double plus_minus = 0;    ///< in the variable's unit (deg, mm), > 0
+};
+
+/// What a fix must hold beyond the case's own requirements (issue 40 item 2; decisions "Design"
+/// 27): every condition the optimiser sees (the registry's, with the case's required margins
+/// already in them) at least `margin` above zero, at the design and at every corner of the
+/// tolerances (2^k designs for k tolerances), each corner inside the variables' bounds.
+struct FixRequirements {
+  double margin = 0; ///< a fraction: 0.02 is 2 points on top of the case's required margins
+  std::vector<DrawingTolerance> tolerances;
+  bool any() const { return margin > 0 || !tolerances.empty(); }
+  /// The corners of the tolerances about x (every design variable in its unit); none without tolerances.
+  std::vector<std::vector<double>> corners(const std::vector<double>& x) const;
+  /// "chamfer.angle_deg -0.25 deg, cone.angle_deg +0.1 deg": which corner `k` of corners() is.
+  std::string corner_name(std::size_t k) const;
+};
+
+/// A fix's design at one corner of its tolerances, re-checked as `check` would.
+struct ToleranceEnd {
+  std::vector<double> x;
+  constraints::GearAssessment recheck;
+};
+
+/// The smallest optimiser condition over an assessment's own evidence (the registry's conditions
+/// the optimiser sees: a variable's own bounds are the search's box, not a margin).
+constraints::ConstraintResult smallest_condition(const constraints::GearAssessment& a);
+
 struct DesignFix {
   std::vector<std::string> free; ///< the variables the search could move
   std::vector<double> x;         ///< the fix, every design variable in its unit
@@ -28,6 +59,12 @@ struct DesignFix {
   double distance = 0;           ///< sqrt(sum ((x - x0) / span)^2) over the variables
   bool feasible = false;         ///< the re-check's verdict
   constraints::GearAssessment recheck;
+  FixRequirements asked;          ///< what the search was asked to hold (none: the case's margins alone)
+  std::vector<ToleranceEnd> ends; ///< the corners of asked.tolerances, each re-checked
+  /// Where something was asked: the smallest condition over the design and its ends, and where
+  /// it is ("the design" or a corner's name).
+  std::optional<constraints::ConstraintResult> smallest;
+  std::string smallest_at;
   optim::SolveStatus status = optim::SolveStatus::Failed;
   int evaluations = 0;
 };
@@ -36,7 +73,10 @@ struct DesignFix {
 /// over all variables, then, where that finds a feasible design, each alone (a variable alone
 /// cannot reach what all together do not); the feasible ones first, nearest first; a "fix" that
 /// changes nothing is dropped.
-std::vector<DesignFix> smallest_fixes(const model::Case& c, int alignments, const optim::SolverOptions& options);
+/// With `asked`, every fix holds it: feasible only where the design and each corner are, with
+/// every condition at least asked.margin.
+std::vector<DesignFix> smallest_fixes(const model::Case& c, int alignments, const optim::SolverOptions& options,
+                                      const FixRequirements& asked = {});
 
 /// The drag-map conditions that no design within the bounds can pass, proven in closed form:
 /// sync_capacity's T_C,max = n_c mu_C P_IN A_S R_C / sin(alpha) is largest at the smallest cone
@@ -49,7 +89,7 @@ std::vector<std::string> violated_over_bounds(const model::Case& c, const std::v
 
 /// The fixes `check` reports for a failing gear: smallest_fixes with a 200-evaluation search,
 /// over the drag map that failed (the temperatures `oil_temps_k` where given, else the case's).
-std::vector<DesignFix> check_fixes(const model::Case& c, const std::vector<double>& oil_temps_k);
+std::vector<DesignFix> check_fixes(const model::Case& c, const std::vector<double>& oil_temps_k, const FixRequirements& asked = {});
 
 /// A gear's design at one oil temperature (`whatif`): assessed over that temperature's drag map
 /// and, when it fails, the nearest feasible designs at that temperature.
@@ -78,7 +118,8 @@ std::vector<std::string> failing_checks(const constraints::GearAssessment& a);
 /// (M30)) or the fastest (the base's objective). Returns every variable of the answer.
 std::vector<double> solve_over(SynchroniserProblem& base, const std::vector<std::size_t>& free, bool nearest,
                                const optim::SolverOptions& options, optim::SolveResult* result = nullptr,
-                               const std::vector<double>& from = {}); ///< from: the start (every variable), else the case's design
+                               const std::vector<double>& from = {}, ///< from: the start (every variable), else the case's design
+                               const FixRequirements& asked = {});
 
 /// The scaled distance of design x from the case's design (the fix's objective, squared root).
 double scaled_distance(const SynchroniserProblem& problem, const std::vector<double>& x);

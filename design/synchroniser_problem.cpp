@@ -45,7 +45,7 @@ optim::PointValues SynchroniserProblem::evaluate(const std::vector<double>& x) {
 
 optim::PointValues SynchroniserProblem::values_of(const DesignEvaluation& e, const std::vector<double>& x) const {
   optim::PointValues v;
-  for (const auto& r : constraints::optimiser_conditions({e.design, evaluator_.drag_map(), e.shifts})) v.constraints.push_back(r.margin);
+  for (const auto& r : constraints::optimiser_conditions({e.design, evaluator_.drag_map(), e.shifts})) v.constraints.push_back(r.margin - extra_margin_);
   for (const PointResult& p : e.points) v.constraints.push_back(p.margin());
   // One thermal condition per envelope point: the registry's thermal above weighs the design
   // and severe shifts, and a maximum over every point would be a kink for Ipopt.
@@ -96,7 +96,7 @@ std::optional<double> SynchroniserProblem::closed_form_margin(int i, const model
   const constraints::ConstraintSpec* s = spec_of(i, d);
   if (!s || s->simulated()) return std::nullopt;
   const std::vector<constraints::ShiftEvidence> no_shifts;
-  return constraints::optimiser_conditions({d, evaluator_.drag_map(), no_shifts}).at(static_cast<std::size_t>(i)).margin;
+  return constraints::optimiser_conditions({d, evaluator_.drag_map(), no_shifts}).at(static_cast<std::size_t>(i)).margin - extra_margin_;
 }
 
 } // namespace syncopt::design

@@ -37,6 +37,9 @@ class SynchroniserProblem final : public optim::Problem {
   bool closed_form_gradient(int i, const model::Case& d, std::vector<double>& grad) const;
   /// Condition i's margin of `d` without simulating; nullopt where it needs the simulations.
   std::optional<double> closed_form_margin(int i, const model::Case& d) const;
+  /// Every registry condition asked to hold `margin` (a fraction) above zero, on top of the case's
+  /// own required margins (a fix's --fix-margin); 0 by default.
+  void require_margin(double margin) { extra_margin_ = margin; }
   const DesignEvaluator& evaluator() const { return evaluator_; }
   const DesignEvaluation& start_evaluation() const { return start_; }
 
@@ -44,6 +47,7 @@ class SynchroniserProblem final : public optim::Problem {
   model::Case base_;
   DesignEvaluator evaluator_;
   DesignEvaluation start_;
+  double extra_margin_ = 0;
 };
 
 } // namespace syncopt::design

@@ -16,6 +16,7 @@
 #include <exception>
 #include <functional>
 #include <mutex>
+#include <map>
 #include <optional>
 #include <thread>
 #include <filesystem>
@@ -444,15 +445,19 @@ py::object sweep(const py::object& case_or_path, const std::string& param, const
 
 // commands::check, its options from the keyword arguments; interruptible between gears and
 // inside a fix search.
-commands::CheckResult checked(const cases::CaseSet& set, std::optional<int> gear_choice, const std::vector<double>& oil_temps_c, int threads) {
+commands::CheckResult checked(const cases::CaseSet& set, std::optional<int> gear_choice, const std::vector<double>& oil_temps_c, int threads,
+                              double fix_margin_pct, const std::map<std::string, double>& tolerances) {
   commands::CheckOptions o;
   if (gear_choice) o.gear = gear_number(gear_choice);
   o.oil_temps_c = oil_temps_c;
+  o.fix_margin_pct = fix_margin_pct;
+  for (const auto& [key, plus_minus] : tolerances) o.tolerances.push_back({key, plus_minus});
   return run_command(o, threads, [&](const commands::RunControl& run) { return commands::check(set, o, run); });
 }
 
-py::list check(const cases::CaseSet& set, std::optional<int> gear_choice, const std::vector<double>& oil_temps_c, int threads) {
-  const commands::CheckResult r = checked(set, gear_choice, oil_temps_c, threads);
+py::list check(const cases::CaseSet& set, std::optional<int> gear_choice, const std::vector<double>& oil_temps_c, int threads,
+               double fix_margin_pct, const std::map<std::string, double>& tolerances) {
+  const commands::CheckResult r = checked(set, gear_choice, oil_temps_c, threads, fix_margin_pct, tolerances);
   py::list out;
   for (const commands::CheckedGear& g : r.gears) out.append(to_python(report::checked_gear_json(g.assessment, g.fixes, g.address)));
   return out;
@@ -578,8 +583,9 @@ py::object window(const cases::CaseSet& set, std::optional<int> gear, const std:
 
 // `check --out`'s result set: check.json, report.md, report.html and their figures, as
 // (name, bytes) pairs for the package to write (PNG figures are binary).
-py::list feasibility_report(const cases::CaseSet& set, std::optional<int> gear_choice, const std::vector<double>& oil_temps_c, int threads) {
-  const commands::CheckResult r = checked(set, gear_choice, oil_temps_c, threads);
+py::list feasibility_report(const cases::CaseSet& set, std::optional<int> gear_choice, const std::vector<double>& oil_temps_c, int threads,
+                            double fix_margin_pct, const std::map<std::string, double>& tolerances) {
+  const commands::CheckResult r = checked(set, gear_choice, oil_temps_c, threads, fix_margin_pct, tolerances);
   report::GearReport report;
   run_interruptibly(1, 1, [&](std::size_t) {
     commands::RunControl run;
@@ -772,6 +778,7 @@ PYBIND11_MODULE(_syncopt, m) {
         py::arg("gear") = py::none(), py::arg("threads") = 0, py::arg("progress") = py::none(),
         "One case value varied over `values`, each simulated: the object of `syncopt sweep --json`.");
   m.def("check", &check, py::arg("case"), py::arg("gear") = py::none(), py::arg("oil_temps_c") = std::vector<double>{}, py::arg("threads") = 0,
+        py::arg("fix_margin_pct") = 0.0, py::arg("tolerances") = std::map<std::string, double>{},
         "Every constraint of each gear (or one): the gear objects of `syncopt check --json`.");
   m.def("optimise", &optimise, py::arg("case"), py::arg("gear") = py::none(), py::arg("solver") = "nlopt",
         py::arg("objective") = "design", py::arg("algorithm") = "", py::arg("cones") = "", py::arg("starts") = 1,
@@ -888,6 +895,7 @@ PYBIND11_MODULE(_syncopt, m) {
         }, py::arg("dir"), py::arg("files"),
         "Writes (name, bytes) pairs into `dir` whole, replacing an earlier result set there, as the CLI's --out does.");
   m.def("feasibility_report", &feasibility_report, py::arg("case"), py::arg("gear"), py::arg("oil_temps_c"), py::arg("threads"),
+        py::arg("fix_margin_pct"), py::arg("tolerances"),
         "The files of `syncopt check --out DIR` as (name, bytes) pairs.");
   m.def("study", &run_study, py::arg("case"), py::arg("vary"), py::arg("samples"), py::arg("seed"), py::arg("sampling"), py::arg("gear"),
         py::arg("alignment_rad"), py::arg("margins"), py::arg("csv"), py::arg("threads"), py::arg("progress"),

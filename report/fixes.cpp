@@ -55,6 +55,24 @@ nlohmann::json fixes_json(const std::vector<design::DesignFix>& fixes, const cas
                     {"engagement_time_s", number_or_null(f.recheck.engagement_time_s)}, {"margins", margins},
                     {"set", set_line(f, at)}, {"toml", toml_patch(f, at)}, {"shared_note", shared_note(f, at)},
                     {"solver_status", optim::name_of(f.status)}, {"evaluations", f.evaluations}});
+    if (f.asked.any()) {
+      nlohmann::json tolerances = nlohmann::json::array(), ends = nlohmann::json::array();
+      for (const design::DrawingTolerance& t : f.asked.tolerances) {
+        const model::DesignVariableInfo& v = model::design_variables().at(t.variable);
+        tolerances.push_back({{"key", v.case_key}, {"plus_minus", t.plus_minus}, {"unit", v.unit}});
+      }
+      for (std::size_t k = 0; k < f.ends.size(); ++k) {
+        nlohmann::json end_margins = nlohmann::json::object();
+        for (const auto& r : f.ends[k].recheck.constraints) end_margins[r.name] = r.margin;
+        ends.push_back({{"corner", f.asked.corner_name(k)}, {"feasible", f.ends[k].recheck.feasible}, {"margins", end_margins},
+                        {"engagement_time_s", number_or_null(f.ends[k].recheck.engagement_time_s)}});
+      }
+      list.back()["asked"] = {{"margin_pct", f.asked.margin * 100}, {"tolerances", tolerances}};
+      list.back()["tolerance_ends"] = ends;
+      if (f.smallest)
+        list.back()["smallest_condition"] = {{"name", f.smallest->name}, {"condition", f.smallest->condition}, {"margin", f.smallest->margin},
+                                             {"at", f.smallest_at}};
+    }
   }
   return list;
 }
@@ -80,7 +98,38 @@ double required_margin(std::string_view name, const model::DesignRequirements& q
 
 std::string fix_freedom(const design::DesignFix& f) { return f.free.size() == 1 ? case_key_of(f.free.front()) + " alone" : "all variables"; }
 
+std::string asked_text(const design::FixRequirements& asked) {
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(1);
+  if (asked.margin > 0) os << asked.margin * 100 << " % above every required margin";
+  if (!asked.tolerances.empty()) {
+    os << (asked.margin > 0 ? ", " : "") << "at both ends of ";
+    for (std::size_t t = 0; t < asked.tolerances.size(); ++t) {
+      const model::DesignVariableInfo& v = model::design_variables().at(asked.tolerances[t].variable);
+      os << (t ? " and " : "") << v.case_key << " +-" << common::shortest_number(asked.tolerances[t].plus_minus) << " " << v.unit;
+    }
+  }
+  return os.str();
+}
+
 std::string fix_margin_text(const design::DesignFix& f) {
+  if (f.asked.any() && f.smallest) { // the smallest over the design and its tolerances' ends, against what was asked
+    const constraints::ConstraintResult& r = *f.smallest;
+    const std::string name = r.name + (r.condition.empty() ? "" : " " + r.condition);
+    const std::string at = f.smallest_at == "the design" ? "" : " at " + f.smallest_at;
+    std::ostringstream os;
+    os << std::fixed << std::setprecision(1);
+    if (r.margin >= 0 && r.margin < 5e-4) { // as without a buffer: on its limit, not "0.0 %"
+      const double required = required_margin(r.name, f.recheck.design.requirements);
+      os << name << (required > 0 ? " meets its required " : " exactly at its limit");
+      if (required > 0) os << required * 100 << " % exactly";
+      os << at;
+    } else {
+      os << "smallest margin " << r.margin * 100 << " %, " << name << at;
+    }
+    os << "; asked " << asked_text(f.asked);
+    return os.str();
+  }
   const constraints::ConstraintResult* smallest = nullptr;
   for (const auto& r : f.recheck.constraints)
     if (!smallest || r.margin < smallest->margin) smallest = &r;

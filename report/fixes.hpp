@@ -30,8 +30,12 @@ std::string design_set_words(const model::Case& from, const model::Case& to, con
 /// "all variables", or "chamfer.angle_deg alone" (the variable by its case key).
 std::string fix_freedom(const design::DesignFix& f);
 /// The re-check's nearest limit: "smallest margin 0.2 %", or on it "blocking meets its required
-/// 5.0 % exactly" / "geometry exactly at its limit".
+/// 5.0 % exactly" / "geometry exactly at its limit"; for a fix asked a margin or tolerances, its
+/// smallest condition over the design and the tolerances' ends, and what was asked.
 std::string fix_margin_text(const design::DesignFix& f);
+/// What a search was asked beyond the case: "2.0 % above every required margin, at both ends of
+/// chamfer.angle_deg +-0.25 deg"; empty for nothing.
+std::string asked_text(const design::FixRequirements& asked);
 /// "chamfer.angle_deg 55 to 55.81 deg; ...".
 std::string fix_changes_text(const design::DesignFix& f);
 

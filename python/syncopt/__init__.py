@@ -743,7 +743,8 @@ def sweep(case: Union[Case, PathLike, None], param: str, values: Sequence[Any], 
     return Sweep(_with_progress(progress, "sweep", call))
 
 
-def check(case: CaseOrPath, gear: Optional[int] = None, oil_temps_c: Sequence[float] = (), threads: int = 0) -> list:
+def check(case: CaseOrPath, gear: Optional[int] = None, oil_temps_c: Sequence[float] = (), threads: int = 0,
+          fix_margin_pct: float = 0.0, tolerances: Optional[Mapping[str, float]] = None) -> list:
     """Every constraint of each gear (or one): the gears of ``syncopt check --json``.
 
     Parameters
@@ -755,6 +756,13 @@ def check(case: CaseOrPath, gear: Optional[int] = None, oil_temps_c: Sequence[fl
         Drag-map oil temperatures [degC]; empty: the case's ``constraints.oil_temps_c``.
     threads : int
         Workers (0: all cores).
+    fix_margin_pct : float
+        A failing gear's fixes keep every condition this many points above its required margin
+        [%], 0 to 50 (``--fix-margin``).
+    tolerances : mapping of str to float, optional
+        Drawing tolerances the fixes hold at both ends, each design variable's case key to its
+        +- in the key's unit, e.g. ``{"chamfer.angle_deg": 0.25}`` (``--tolerance``); each finite,
+        above 0 and below half the span of the gear's bounds.
 
     Returns
     -------
@@ -764,14 +772,16 @@ def check(case: CaseOrPath, gear: Optional[int] = None, oil_temps_c: Sequence[fl
     Raises
     ------
     ValueError
-        A temperature outside [-40, 150] degC or not finite.
+        A temperature outside [-50, 150] degC or not finite; a fix margin outside [0, 50] %; a
+        tolerance on a key that is no design variable, not above 0 or too wide for the bounds.
 
     Examples
     --------
     >>> [g.feasible for g in syncopt.check(syncopt.load_case())]
     [True]
     """
-    return [Result(g) for g in _core.check(_core_case(case), _gear(gear), list(oil_temps_c), _threads(threads))]
+    return [Result(g) for g in _core.check(_core_case(case), _gear(gear), list(oil_temps_c), _threads(threads),
+                                           float(fix_margin_pct), dict(tolerances or {}))]
 
 
 def compare(a: "CaseOrPath", b: "CaseOrPath", gear: Optional[int] = None, oil_temps_c: Sequence[float] = (), threads: int = 0) -> Result:
@@ -797,7 +807,7 @@ def compare(a: "CaseOrPath", b: "CaseOrPath", gear: Optional[int] = None, oil_te
     Raises
     ------
     ValueError
-        A gear B lacks when ``gear`` names it, or a temperature outside [-40, 150] degC.
+        A gear B lacks when ``gear`` names it, or a temperature outside [-50, 150] degC.
     CaseError
         A gear of A that B lacks when every gear is compared.
 
@@ -1168,7 +1178,7 @@ def whatif(case: CaseOrPath, oil_temps_c: Sequence[float], gear: Optional[int] =
     ----------
     case : Case or str or os.PathLike
     oil_temps_c : sequence of float
-        Oil temperatures [degC] (-40 to 150) beside the case's nominal one.
+        Oil temperatures [degC] (-50 to 150) beside the case's nominal one.
     gear : int, optional
         None: every gear.
     threads : int
@@ -1315,7 +1325,8 @@ def study(case: CaseOrPath, vary: Sequence[str], samples: int = 1000, seed: int 
     return result
 
 
-def report(case: CaseOrPath, out_dir: PathLike, gear: Optional[int] = None, oil_temps_c: Sequence[float] = (), threads: int = 0) -> list:
+def report(case: CaseOrPath, out_dir: PathLike, gear: Optional[int] = None, oil_temps_c: Sequence[float] = (), threads: int = 0,
+           fix_margin_pct: float = 0.0, tolerances: Optional[Mapping[str, float]] = None) -> list:
     """Write the feasibility report of ``syncopt check --out DIR``: report.html, report.md, check.json, figures.
 
     Parameters
@@ -1331,6 +1342,8 @@ def report(case: CaseOrPath, out_dir: PathLike, gear: Optional[int] = None, oil_
         Drag-map oil temperatures [degC]; empty: the case's ``constraints.oil_temps_c``.
     threads : int
         Workers (0: all cores).
+    fix_margin_pct, tolerances
+        What a failing gear's fixes must hold, as for :func:`check`.
 
     Returns
     -------
@@ -1352,7 +1365,8 @@ def report(case: CaseOrPath, out_dir: PathLike, gear: Optional[int] = None, oil_
     """
     directory = _path_text(out_dir, "out_dir")
     _core.check_result_dir(directory)  # before the work: new, empty, or an earlier result set (replaced whole)
-    files = _core.feasibility_report(_core_case(case), _gear(gear), list(oil_temps_c), _threads(threads))
+    files = _core.feasibility_report(_core_case(case), _gear(gear), list(oil_temps_c), _threads(threads),
+                                     float(fix_margin_pct), dict(tolerances or {}))
     return _core.write_result_set(directory, files)
 
 

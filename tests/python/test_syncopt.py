@@ -786,6 +786,21 @@ class PythonApi(unittest.TestCase):
         else:
             self.assertEqual(list(gear.to_dataframe()["name"]), [r["name"] for r in rows])
 
+    def test_check_asks_its_fixes_for_a_margin_and_tolerances_as_the_cli_does(self):
+        dct6 = os.path.join(CASES, "dct6.toml")
+        case = syncopt.load_case(dct6, {"gears.4.chamfer.angle_deg": 55})
+        gear = syncopt.check(case, gear=4, fix_margin_pct=2, tolerances={"chamfer.angle_deg": 0.25})[0]
+        cli = cli_json("--case", dct6, "--set", "gears.4.chamfer.angle_deg=55", "check", "--gear", "4", "--fix-margin", "2",
+                       "--tolerance", "chamfer.angle_deg=+-0.25")["gears"][0]
+        self.assertEqual(gear.to_dict()["fixes"], cli["fixes"])
+        nearest = cli["fixes"][0]
+        self.assertEqual(nearest["asked"]["margin_pct"], 2)
+        self.assertGreaterEqual(nearest["smallest_condition"]["margin"], 0.02)
+        with self.assertRaisesRegex(ValueError, "^tolerances: 'chamfer.angle' is not a design variable"):
+            syncopt.check(case, gear=4, tolerances={"chamfer.angle": 0.25})
+        with self.assertRaisesRegex(ValueError, "^fix_margin_pct: 60 is outside \\[0, 50\\] %"):
+            syncopt.check(case, gear=4, fix_margin_pct=60)
+
     def test_every_command_takes_a_path_or_a_case(self):
         dct6 = os.path.join(CASES, "dct6.toml")
         case = syncopt.load_case(dct6)
