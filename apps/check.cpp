@@ -15,6 +15,7 @@
 #include "syncopt/common/text.hpp"
 #include "syncopt/design/nearest_fix.hpp"
 #include "syncopt/report/fixes.hpp"
+#include "syncopt/report/knob_table.hpp"
 #include "syncopt/parallel/work_pool.hpp"
 
 #include <nlohmann/json.hpp>
@@ -124,7 +125,7 @@ int run_check(const CommonOptions& options, const std::string& gear_choice, cons
     std::cout << "check, case " << set.source << ": " << (r.feasible ? "every gear feasible" : "INFEASIBLE") << "\n\n"
               << assessment_table(all);
     for (const commands::CheckedGear& g : r.gears)
-      if (!g.assessment.feasible) std::cout << fixes_text(g.fixes, g.assessment, g.address, set.source);
+      if (!g.assessment.feasible) std::cout << fixes_text(g.fixes, g.assessment, g.address, set.source) << knob_table_text(g.knobs, set.source);
   }
   if (!options.out_dir.empty()) {
     OutputFiles files(options.out_dir);

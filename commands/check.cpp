@@ -80,7 +80,7 @@ CheckResult check(const cases::CaseSet& set, const CheckOptions& options, const 
   out.several_gears = set.gears.size() > 1;
   // Every gear over the run's temperatures, once: the verdict, its fixes and the report's
   // windows and sensitivities all judge these cases (issue 36 item 1).
-  for (const model::Case* c : gears_of(set, options.gear)) out.gears.push_back({constraints::over_drag_map_temperatures(*c, temps_k), {}, {}, set.address_of(c->gear.number)});
+  for (const model::Case* c : gears_of(set, options.gear)) out.gears.push_back({constraints::over_drag_map_temperatures(*c, temps_k), {}, {}, {}, set.address_of(c->gear.number)});
   const std::size_t n = out.gears.size();
   std::vector<design::FixRequirements> asked; // before any work: a tolerance too wide for a gear's bounds is a usage error
   for (const CheckedGear& g : out.gears) asked.push_back(options.fix_requirements(g.scoped));
@@ -106,6 +106,8 @@ CheckResult check(const cases::CaseSet& set, const CheckOptions& options, const 
       run.say("gear " + std::to_string(g.scoped.gear.number) + " fails; searching its smallest fix...");
     }
     g.fixes = design::check_fixes(g.scoped, {}, asked[i]);
+    // No geometry carries the drag (the closed forms prove it): what the drag model's own knobs give.
+    if (!design::violated_over_bounds(g.scoped, g.assessment.map).empty()) g.knobs = design::drag_knob_table(g.scoped, g.assessment);
   });
   for (const CheckedGear& g : out.gears) out.feasible = out.feasible && g.assessment.feasible;
   return out;

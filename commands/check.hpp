@@ -10,6 +10,7 @@
 #include "syncopt/cases/case_loader.hpp"
 #include "syncopt/commands/run_control.hpp"
 #include "syncopt/constraints/assessment.hpp"
+#include "syncopt/design/drag_knobs.hpp"
 #include "syncopt/design/nearest_fix.hpp"
 
 namespace syncopt::commands {
@@ -40,6 +41,7 @@ struct CheckedGear {
   model::Case scoped;                      ///< the gear with the run's temperatures written in (what every output judges)
   constraints::GearAssessment assessment;
   std::vector<design::DesignFix> fixes;    ///< a failing gear's nearest feasible designs; empty for a feasible one
+  design::KnobTable knobs;                 ///< where no design in the bounds carries the drag (proven), the drag model's knobs
   cases::KeyAddress address;               ///< how its fixes name its keys
 };
 

@@ -9,6 +9,7 @@ add_library(syncopt_design
   rounding.cpp
   gear_optimum.cpp
   nearest_fix.cpp
+  drag_knobs.cpp
   assumption_screen.cpp
   window.cpp
   prices.cpp

@@ -459,7 +459,7 @@ py::list check(const cases::CaseSet& set, std::optional<int> gear_choice, const 
                double fix_margin_pct, const std::map<std::string, double>& tolerances) {
   const commands::CheckResult r = checked(set, gear_choice, oil_temps_c, threads, fix_margin_pct, tolerances);
   py::list out;
-  for (const commands::CheckedGear& g : r.gears) out.append(to_python(report::checked_gear_json(g.assessment, g.fixes, g.address)));
+  for (const commands::CheckedGear& g : r.gears) out.append(to_python(report::checked_gear_json(g.assessment, g.fixes, g.address, g.knobs)));
   return out;
 }
 

@@ -38,6 +38,7 @@ add_library(syncopt_report STATIC
   transmission_report.cpp
   transmission_page.cpp
   fixes.cpp
+  knob_table.cpp
   interrupt.cpp
   gnuplot.cpp
   key_words.cpp

@@ -11,6 +11,7 @@
 #include "syncopt/constraints/names.hpp"
 #include "syncopt/model/design_variables.hpp"
 #include "syncopt/optim/backend.hpp"
+#include "syncopt/report/knob_table.hpp"
 #include "syncopt/report/results_json.hpp"
 
 namespace syncopt::report {
@@ -247,12 +248,14 @@ std::string no_fix_text(const constraints::GearAssessment& a) {
          " violated over the whole box of the bounds (closed form at its most favourable corner)";
 }
 
-nlohmann::json checked_gear_json(const constraints::GearAssessment& a, const std::vector<design::DesignFix>& fixes, const cases::KeyAddress& at) {
+nlohmann::json checked_gear_json(const constraints::GearAssessment& a, const std::vector<design::DesignFix>& fixes, const cases::KeyAddress& at,
+                                 const design::KnobTable& knobs) {
   nlohmann::json g = assessment_to_json(a);
   if (!a.feasible) {
     g["violated_over_bounds"] = design::violated_over_bounds(a.design, a.map);
     g["fixes"] = fixes_json(fixes, at);
     g["drag_relief"] = relief_json(design::drag_relief(a));
+    g["drag_knobs"] = knob_table_json(knobs);
   }
   return g;
 }

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "syncopt/cases/case_loader.hpp"
+#include "syncopt/design/drag_knobs.hpp"
 #include "syncopt/design/nearest_fix.hpp"
 
 namespace syncopt::report {
@@ -63,6 +64,7 @@ nlohmann::json relief_json(const std::vector<design::DragRelief>& relief);
 nlohmann::json whatif_gear_json(const model::Case& c, const std::vector<double>& temps_c, const std::vector<design::TemperatureCheck>& checks,
                                 const cases::KeyAddress& at);
 /// One gear of `check --json`: its assessment and, when it fails, its fixes and drag relief.
-nlohmann::json checked_gear_json(const constraints::GearAssessment& a, const std::vector<design::DesignFix>& fixes, const cases::KeyAddress& at);
+nlohmann::json checked_gear_json(const constraints::GearAssessment& a, const std::vector<design::DesignFix>& fixes, const cases::KeyAddress& at,
+                                 const design::KnobTable& knobs = {});
 
 } // namespace syncopt::report

@@ -1,6 +1,7 @@
 #include "syncopt/report/gear_report.hpp"
 #include "syncopt/report/transmission_page.hpp"
 #include "syncopt/report/fixes.hpp"
+#include "syncopt/report/knob_table.hpp"
 
 #include <algorithm>
 #include <array>
@@ -428,6 +429,21 @@ GearReport gear_report(const ReportInputs& in) {
     }
     for (const auto& l : verdict.no_fix) rest.push_back({plain(l)});
     if (!rest.empty()) banner.blocks.push_back(bullets(std::move(rest), "fixes"));
+    // Where no geometry carries the drag: the drag model's own knobs (check's table, the same rows).
+    for (std::size_t i = 0; i < in.knobs.size() && i < in.gears.size(); ++i) {
+      const design::KnobTable& t = in.knobs[i];
+      if (t.rows.empty()) continue;
+      banner.blocks.push_back(paragraph({bold("Gear " + std::to_string(in.gears[i].design.gear.number) + ", the drag model's knobs"),
+                                         plain(" at " + t.at.at.what + ", " + fixed(t.at.at.engine_speed_rpm, 0) + " rpm, " + fixed(t.at.at.oil_temp_c, 0) +
+                                               " degC (" + t.at.constraint + " needs " + fixed(t.at.reduction_nm(), 1) + " N m less drag)")}));
+      std::vector<std::vector<Cell>> rows;
+      for (const design::KnobEffect& e : t.rows)
+        rows.push_back({text_cell(e.what), text_cell(e.changes.size() <= 3 ? knob_changes_text(e) : "each step above"), number_cell(fixed(std::abs(e.removed_nm()) < 0.05 ? 0.0 : e.removed_nm(), 1)),
+                        text_cell(knob_verdict_text(e)),
+                        text_cell(e.passes ? Spans{code(case_apply_line(set.source, knob_set_words(e)))} : Spans{plain("")})});
+      banner.blocks.push_back(table({text_cell("knob"), text_cell("change"), number_cell("drag removed [N m]"), text_cell("then"), text_cell("write it into the case")},
+                                    std::move(rows)));
+    }
   }
   {
     // What each gear's verdict covers (the same words as check's text and check.json's "scope").
@@ -694,6 +710,7 @@ GearReport feasibility_report(const cases::CaseSet& set, const commands::CheckRe
   inputs.set = &set;
   inputs.gears = checked.assessments();
   inputs.fixes = checked.all_fixes();
+  for (const commands::CheckedGear& g : checked.gears) inputs.knobs.push_back(g.knobs);
   inputs.sensitivities = evidence.sensitivities;
   inputs.windows = evidence.windows;
   inputs.assumed = evidence.assumed;

@@ -34,6 +34,7 @@ struct ReportInputs {
   std::vector<design::GearSensitivity> sensitivities;          ///< one per gear, or none
   std::vector<std::vector<design::DesignFix>> fixes;          ///< one per gear (design::smallest_fixes); empty for a feasible gear
   std::vector<design::DesignWindow> windows;                  ///< one per gear (design::design_window), or none
+  std::vector<design::KnobTable> knobs;                       ///< one per gear where no geometry carries its drag (check's), or none
   Provenance provenance;
   std::vector<cases::AssumedValue> assumed;
   /// check --transmission: its page goes in front of the gear pages (nothing: none).

@@ -39,6 +39,7 @@ add_executable(syncopt_tests
   life_command_test.cpp
   case_apply_test.cpp
   fix_requirements_test.cpp
+  drag_knobs_test.cpp
   lining_constraints_test.cpp
   transmission_check_test.cpp
   transmission_optimum_test.cpp
@@ -66,11 +67,11 @@ set(syncopt_test_labels
   "mpi=StudyMpi.*:StudyMpiFingerprint.*"
   "optimise=LiningConstraints.*:DefaultGear.*:TransmissionProblem.*:Optimise.*:Pareto.*:*RobustGear4*:Prices.*"
   "calibration=Calibration.*:CalibrationInput.*"
-  "design=AssumptionScreen.*:DesignWindow.*:SmallestFix.*:SmallestFixSearch.*:FixRequirements.*"
+  "design=AssumptionScreen.*:DesignWindow.*:SmallestFix.*:SmallestFixSearch.*:FixRequirements.*:DragKnobs.*"
   "study=StudyFile.*"
   "duty=DutyCycle.*:DutyLoad.*:DutyCounts.*"
   "commands=WhatifCommand.*:SweepCommand.*:CheckCommand.*:SensitivityCommand.*:WindowCommand.*:ParetoCommand.*:DragMapCommand.*:SimulateCommand.*:CompareCommand.*:PricesCommand.*:AssumptionsCommand.*:BatchCommand.*:MapsCommand.*:CalibrateCommand.*:StudyAsALibraryCall.*:FrontEnds.*:Cancellation.*:DutyCommand.*:TransmissionCheck.*:LifeCommand.*:CaseApply.*"
-  "cli=FixRequirementsCli.*:CaseApplyCli.*:AssumptionsCli.*:DutyCli.*:LifeCli.*:TransmissionCli.*:Batch.*:*/Hostile.*:CaseCheck/BadInputTest.*:CheckCompare.*:CheckScope.*:Cli.*:CliHelp.*:DataContract.*:ExitCodes.*:Figures.*:HostileEnvironment.*:HostileFiles.*:HostileInjection.*:HostileInterrupt.*:HostileLengths.*:HostileOutput.*:Interruption.*:OptimiseCli.*:OptimiseHeadline.*:Outputs.*:ParetoCli.*:ParetoTradeOff.*:Progress.*:Provenance.*:Readme.*:ResultDirectory.*:SensitivityCli.*:SmallestFixCli.*:StudyCommand.*:StudyResume.*:StudyRows.*:ThreadRefusal.*:UnitPlausibility.*:WindowCli.*"
+  "cli=DragKnobsCli.*:FixRequirementsCli.*:CaseApplyCli.*:AssumptionsCli.*:DutyCli.*:LifeCli.*:TransmissionCli.*:Batch.*:*/Hostile.*:CaseCheck/BadInputTest.*:CheckCompare.*:CheckScope.*:Cli.*:CliHelp.*:DataContract.*:ExitCodes.*:Figures.*:HostileEnvironment.*:HostileFiles.*:HostileInjection.*:HostileInterrupt.*:HostileLengths.*:HostileOutput.*:Interruption.*:OptimiseCli.*:OptimiseHeadline.*:Outputs.*:ParetoCli.*:ParetoTradeOff.*:Progress.*:Provenance.*:Readme.*:ResultDirectory.*:SensitivityCli.*:SmallestFixCli.*:StudyCommand.*:StudyResume.*:StudyRows.*:ThreadRefusal.*:UnitPlausibility.*:WindowCli.*"
   "other=*")
 set(syncopt_earlier_filters "")
 foreach(entry IN LISTS syncopt_test_labels)
