@@ -44,8 +44,10 @@ int run_check(const CommonOptions& options, const std::string& gear_choice, cons
 
 /// `syncopt check --compare A B`: the two case files (each with the --set overrides) side by side
 /// per selected gear: verdicts, engagement times, margins and their change, the keys that differ.
+/// A and B from two files, or (b_sets given) B as the case A (--case, else the bundled default)
+/// with `b_sets` on top of the run's --set.
 int run_check_compare(const CommonOptions& options, const std::string& gear_choice, const std::vector<double>& oil_temps_c,
-                      const std::string& a_path, const std::string& b_path);
+                      const std::string& a_path, const std::string& b_path, const std::vector<std::string>& b_sets = {});
 
 /// `syncopt whatif --oil-temp C...`: every gear at other oil temperatures beside the nominal one.
 int run_whatif(const CommonOptions& options, const std::string& gear_choice, const std::vector<double>& oil_temps_c);

@@ -165,18 +165,24 @@ int main(int argc, char** argv) {
                                                                    "(chamfer.angle_deg=+-0.25; repeatable, one per design variable)")
           ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
           ->expected(1);
-  std::vector<std::string> compare_paths;
-  check_gears_cmd->add_option("--compare", compare_paths, "two case files A B: margins, times and keys side by side (instead of --case)")
-      ->expected(2)
-      ->check(non_empty_path())
+  std::vector<std::string> compare_paths, compare_sets;
+  CLI::Option* compare_option =
+      check_gears_cmd->add_option("--compare", compare_paths, "two case files A B: margins, times and keys side by side (instead of --case)")
+          ->expected(2)
+          ->check(non_empty_path())
+          ->excludes(strict_flag);
+  check_gears_cmd->add_option("--compare-set", compare_sets, "KEY=VALUE: compare the case (A) with itself under these changes (B), repeatable")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->expected(1)
+      ->excludes(compare_option)
       ->excludes(strict_flag);
   syncopt::apps::DutyCliOptions transmission_cycle;
   bool transmission = false;
   add_transmission_options(check_gears_cmd, transmission, transmission_cycle,
                            "the whole transmission over a drive cycle (--cycle or --counts): each synchroniser side x oil temperature, the cycle-weighted mean",
-                           {"--compare", "--oil-temp", "--gear"});
+                           {"--compare", "--compare-set", "--oil-temp", "--gear"});
   // The fixes' requirements are check's alone: the comparison and the transmission search none.
-  for (CLI::Option* o : {fix_margin_option, tolerance_option}) o->excludes("--compare")->excludes("--transmission");
+  for (CLI::Option* o : {fix_margin_option, tolerance_option}) o->excludes("--compare")->excludes("--compare-set")->excludes("--transmission");
 
   CLI::App* whatif_cmd = app.add_subcommand("whatif", "every gear at other oil temperatures: what flips, what restores it")->fallthrough();
   std::string whatif_gear = "all";
@@ -416,6 +422,8 @@ int main(int argc, char** argv) {
          [&] { return syncopt::apps::run_simulate(common, gear, simulate_cmd->count("--alignment") ? std::optional(alignment_rad) : std::nullopt); }},
         {check_gears_cmd, [&] {
            if (transmission) return syncopt::apps::run_check_transmission(common, transmission_cycle, strict);
+           if (!compare_sets.empty())
+             return syncopt::apps::run_check_compare(common, check_gear, as_list(check_temps_c_text, kOilTemps), "", "", compare_sets);
            if (compare_paths.empty())
              return syncopt::apps::run_check(common, check_gear, as_list(check_temps_c_text, kOilTemps), strict,
                                              {check_fix_margin_pct, syncopt::apps::fix_tolerances(check_tolerances)});

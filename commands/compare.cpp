@@ -5,7 +5,9 @@
 #include <mutex>
 
 #include "syncopt/cases/case_writer.hpp"
+#include "syncopt/commands/feasibility.hpp"
 #include "syncopt/commands/gears.hpp"
+#include "syncopt/model/design_variables.hpp"
 #include "syncopt/commands/option_rules.hpp"
 #include "syncopt/model/oil.hpp"
 #include "syncopt/parallel/work_pool.hpp"
@@ -79,6 +81,28 @@ CompareResult compare(const cases::CaseSet& a, const cases::CaseSet& b, const Co
     out.gears[g].gear = a_gears[g]->gear.number;
     out.gears[g].changed = changed_keys(out.gears[g].a.design, out.gears[g].b.design);
   }
+  return out;
+}
+
+std::vector<design::DesignWindow> compare_windows(const CompareResult& r, const RunControl& run) {
+  std::vector<design::DesignWindow> out(r.gears.size());
+  design::WindowOptions window;
+  window.coarse = kReportWindowCoarse;
+  window.markers = false; // the page marks A and B, not the plane's own optimum
+  const std::size_t x = design::design_variable_index("cone.angle_deg"), y = design::design_variable_index("chamfer.angle_deg");
+  parallel::run_parallel(r.gears.size(), run.threads, [&](std::size_t i) {
+    if (run.cancel) run.cancel->throw_if_cancelled();
+    const ComparedGear& g = r.gears[i];
+    out[i] = design::design_window(g.a.design, x, y, window);
+    design::WindowMarker b;
+    const model::DesignVariableInfo &vx = model::design_variables()[x], &vy = model::design_variables()[y];
+    b.at = {model::value_si(g.b.design, vx.id) / vx.si_per_unit, model::value_si(g.b.design, vy.id) / vy.si_per_unit};
+    b.feasible = g.b.feasible;
+    b.time_s = g.b.engagement_time_s;
+    out[i].compared = b;
+    out[i].compared_label = "B";
+    out[i].design_label = "A";
+  });
   return out;
 }
 

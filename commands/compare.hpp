@@ -11,6 +11,7 @@
 #include "syncopt/cases/case_loader.hpp"
 #include "syncopt/commands/run_control.hpp"
 #include "syncopt/constraints/assessment.hpp"
+#include "syncopt/design/window.hpp"
 
 namespace syncopt::commands {
 
@@ -43,5 +44,10 @@ struct CompareResult {
 /// Throws OptionsError, cases::CaseError when B lacks a gear A has (named as B's), or
 /// parallel::Cancelled once run.cancel is set. run.progress counts the 2 x gears assessed.
 CompareResult compare(const cases::CaseSet& a, const cases::CaseSet& b, const CompareOptions& options, const RunControl& run = {});
+
+/// The comparison page's design windows: each gear's window of A in the report's plane and grid
+/// (cone angle x chamfer angle, commands::kReportWindowCoarse), B's design marked with its own
+/// verdict and time ("B"). On run.threads workers; throws parallel::Cancelled once run.cancel is set.
+std::vector<design::DesignWindow> compare_windows(const CompareResult& r, const RunControl& run = {});
 
 } // namespace syncopt::commands

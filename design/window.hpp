@@ -43,6 +43,9 @@ struct DesignWindow {
   WindowMarker design;
   std::optional<WindowMarker> optimum; ///< the fastest feasible design the plane's search found
   std::optional<WindowMarker> fix;     ///< the nearest feasible design of the plane (failing design only)
+  std::optional<WindowMarker> compared; ///< another design compared with this one (check --compare's B), its own verdict
+  std::string compared_label;          ///< its legend, "B"
+  std::string design_label = "case design"; ///< the design marker's legend ("A" on a comparison)
   double x_at(int i) const { return x.lower + (x.upper - x.lower) * i / (fine - 1); }
   double y_at(int j) const { return y.lower + (y.upper - y.lower) * j / (fine - 1); }
 };

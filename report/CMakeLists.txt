@@ -55,6 +55,7 @@ add_library(syncopt_report STATIC
   whatif_report.cpp
   check_report.cpp
   compare_report.cpp
+  compare_page.cpp
   prices_report.cpp
   assumptions_report.cpp
   optimise_files.cpp

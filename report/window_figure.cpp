@@ -27,6 +27,7 @@ std::string window_caption(const design::DesignWindow& w) {
   marker("The case's design", w.design);
   marker("The fastest design in the plane", w.optimum);
   marker("The nearest feasible design in the plane", w.fix);
+  if (w.compared) marker(("The compared design " + w.compared_label).c_str(), w.compared);
   if (!w.violated_everywhere.empty()) {
     os << " Violated over the whole plane:";
     for (std::size_t i = 0; i < w.violated_everywhere.size(); ++i) os << (i ? ", " : " ") << w.violated_everywhere[i];
@@ -79,9 +80,10 @@ std::vector<Figure> window_figures(const design::DesignWindow& w) {
     title << (m->feasible ? "" : ", infeasible");
     plot << ", 'window.dat' index " << index++ << " using 1:2 with points " << style << " title " << gnuplot_quote(title.str());
   };
-  marker(w.design, "case design", "pt 7 ps 1.8 lc rgb '#000000'");
+  marker(w.design, w.design_label, "pt 7 ps 1.8 lc rgb '#000000'");
   marker(w.optimum, "fastest in this plane", "pt 9 ps 2.0 lc rgb '#0072B2'");
   marker(w.fix, "nearest feasible", "pt 5 ps 1.6 lc rgb '#D55E00'");
+  marker(w.compared, w.compared_label + " (compared)", "pt 11 ps 2.0 lc rgb '#CC79A7'");
 
   const std::string stem = "window_gear" + std::to_string(w.gear);
   std::ostringstream title;

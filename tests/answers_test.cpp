@@ -101,6 +101,39 @@ TEST(CaseRelations, TheActuatorsBoundsComeInPairsAndInOrder) {
   refused({"bounds.piston_diameter_min_mm=NaN"}, "bounds.piston_diameter_min_mm");
 }
 
+// check --compare-set: the case against itself under changes, B as check sees the case with those
+// --set lines; --out writes the comparison page beside compare.json, its tables the JSON's numbers.
+TEST(CheckCompare, ACaseAgainstItselfUnderChangesWritesThePage) {
+  const auto dir = test::scratch_dir("compare_set");
+  const std::string a_path = test::bundled_case("dct6.toml").string();
+  const test::CliResult r =
+      test::run_cli("--json --case '" + a_path + "' check --gear 4 --compare-set gears.4.chamfer.angle_deg=55.81 --out '" + (dir / "page").string() + "'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("b").get<std::string>(), a_path + " with --set gears.4.chamfer.angle_deg=55.81");
+  const test::CliResult cb = test::run_cli("--json --case '" + a_path + "' --set gears.4.chamfer.angle_deg=55.81 check --gear 4", dir);
+  const nlohmann::json jb = nlohmann::json::parse(cb.out).at("gears")[0];
+  const nlohmann::json& g = j.at("gears")[0];
+  for (std::size_t k = 0; k < jb.at("constraints").size(); ++k)
+    EXPECT_EQ(g.at("constraints")[k].at("margin_b").get<double>(), jb.at("constraints")[k].at("margin").get<double>());
+  ASSERT_EQ(g.at("changed").size(), 1u);
+  EXPECT_EQ(g.at("changed")[0].at("key"), "chamfer.angle_deg");
+  // The page: every margin as the JSON gives it, to a tenth of a point.
+  const std::string md = test::read_text(dir / "page" / "compare.md");
+  EXPECT_NE(md.find("# Design comparison"), std::string::npos);
+  for (const nlohmann::json& c : g.at("constraints")) {
+    char row[160];
+    std::snprintf(row, sizeof row, "| %s | %.1f | %.1f | %.1f |", c.at("name").get<std::string>().c_str(), c.at("margin_a").get<double>() * 100,
+                  c.at("margin_b").get<double>() * 100, c.at("difference").get<double>() * 100);
+    EXPECT_NE(md.find(row), std::string::npos) << row;
+  }
+  EXPECT_NE(md.find("| `chamfer.angle_deg` | 60.0 | 55.81 |"), std::string::npos) << md.substr(0, 2000);
+  for (const char* file : {"compare.json", "compare.txt", "compare.html"}) EXPECT_TRUE(std::filesystem::exists(dir / "page" / file)) << file;
+  const test::CliResult both = test::run_cli("check --compare '" + a_path + "' '" + a_path + "' --compare-set cone.angle_deg=7", dir);
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_NE(both.err.find("--compare excludes --compare-set"), std::string::npos) << both.err;
+}
+
 // check --compare: each side's margins are check's own for that file; the difference and the keys
 // that differ follow.
 TEST(CheckCompare, TwoVariantsSideBySideAgreeWithCheckOfEach) {

@@ -7,6 +7,9 @@ error or uncaught exception, no request other than the report file itself, the v
 present, every figure rendered with a non-zero size, a screenshot that is not blank, and a
 print-to-PDF whose pages are A4. Screenshots and the PDF stay under --out for a person to see.
 
+With --compare-set it opens `check --compare-set`'s compare.html instead and checks its figures and
+that every number of its tables is compare.json's.
+
 Chromium is driven over --remote-debugging-pipe (file descriptors 3 and 4, NUL-terminated JSON
 messages), so nothing beyond Python's standard library is needed. Exit status: 0 passed, 1 a
 check failed, 77 skipped (no chromium on PATH).
@@ -170,12 +173,50 @@ def pdf_page_sizes(pdf):
             for m in re.finditer(rb"/MediaBox\s*\[\s*([-\d.]+)\s+([-\d.]+)\s+([-\d.]+)\s+([-\d.]+)\s*\]", pdf)]
 
 
+def compare_checks(layout, figures, shot, pdf, json_path, check, failures, out):
+    """The comparison page: three figures a gear, each drawn, and every number of its tables the JSON's."""
+    data = json.load(open(json_path, encoding="utf-8"))
+    check(layout["banner"] is not None and "Design comparison" in layout["banner"], "the comparison's banner is there")
+    gears = data["gears"]
+    check(len(figures) == 3 * len(gears), "3 figures a gear (scope, drag map, window), found %d" % len(figures))
+    small = [f["id"] for f in figures if f["width"] < 300 or f["height"] < 200]
+    check(not small, "every figure rendered with a real size" + ("" if not small else ": too small " + ", ".join(small)))
+    check(all(f["caption"].startswith("Figure %d." % (i + 1)) for i, f in enumerate(figures)), "figures numbered in order")
+    check(any("A (solid" in f["caption"] for f in figures), "the scope overlays A and B")
+    tables = layout["tables"]
+    verdicts = tables[0]
+    for g, row in zip(gears, verdicts[1:]):
+        ms = lambda side: "%.1f" % (g[side]["engagement_time_s"] * 1e3) if g[side]["engagement_time_s"] is not None else "-"
+        check(row[0] == str(g["gear"]) and row[3] == ms("a") and row[4] == ms("b"),
+              "gear %d: the verdict table's times are the JSON's (%s)" % (g["gear"], row))
+    pct = lambda m: "-" if m is None else "%.1f" % (m * 100)
+    rest = iter(tables[1:])  # per gear: its margins, then (where any differ) its inputs
+    for g in gears:
+        margins = next(rest, [])
+        shown = {row[0]: row[1:] for row in margins[1:]}
+        wrong = [c["name"] for c in g["constraints"]
+                 if shown.get(c["name"]) != [pct(c["margin_a"]), pct(c["margin_b"]), pct(c["difference"])]]
+        check(not wrong and len(shown) == len(g["constraints"]),
+              "gear %d: every margin on the page is the JSON's%s" % (g["gear"], "" if not wrong else ": " + ", ".join(wrong)))
+        keys = [row[0] for row in next(rest, [])[1:]] if g["changed"] else []
+        check(keys == [c["key"] for c in g["changed"]], "gear %d: the inputs that differ are the JSON's (%s)" % (g["gear"], keys))
+    inked, colours = not_blank(shot)
+    check(inked > 0.03 and colours > 20, "the screenshot is not blank (%.1f %% inked, %d colours)" % (inked * 100, colours))
+    pages = pdf_page_sizes(pdf)
+    a4 = [p for p in pages if abs(p[0] - A4_POINTS[0]) < 2 and abs(p[1] - A4_POINTS[1]) < 2]
+    check(len(pages) >= 2 and len(a4) == len(pages), "print-to-PDF: %d pages, all A4 (%d)" % (len(pages), len(a4)))
+    print("screenshots and PDF in " + out)
+    return 1 if failures else 0
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--syncopt", required=True, help="the syncopt executable")
     parser.add_argument("--case", required=True, help="the case file to report on")
     parser.add_argument("--out", required=True, help="directory for the report, screenshots and PDF (replaced)")
     parser.add_argument("--cycle", help="a drive cycle: the report of check --transmission, its transmission page in front")
+    parser.add_argument("--compare-set", action="append", default=[],
+                        help="KEY=VALUE (repeatable): the page of check --gear 4 --compare-set, the case against itself so changed")
     args = parser.parse_args()
 
     chromium = shutil.which("chromium") or shutil.which("chromium-browser") or shutil.which("google-chrome")
@@ -189,9 +230,11 @@ def main():
     command = [args.syncopt, "--case", args.case, "check", "--out", report_dir]
     if args.cycle:
         command += ["--transmission", "--cycle", args.cycle]
+    if args.compare_set:
+        command += ["--gear", "4"] + [word for s in args.compare_set for word in ("--compare-set", s)]
     subprocess.run(command, check=True,
                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=600)
-    report = os.path.join(report_dir, "report.html")
+    report = os.path.join(report_dir, "compare.html" if args.compare_set else "report.html")
     url = "file://" + report
 
     failures = []
@@ -229,7 +272,10 @@ def main():
                 const page = document.querySelector('#transmission');
                 const sections = [...document.querySelectorAll('section')].map(s => s.id);
                 const toned = page ? [...page.querySelectorAll('td')].filter(td => ['ok', 'tight', 'bad'].includes(td.className)).length : 0;
-                return {figures, banner: banner ? banner.innerText : null, height: document.documentElement.scrollHeight,
+                // A comparison's tables as text: the verdicts, then per gear its margins and inputs.
+                const tables = [...document.querySelectorAll('table')].map(t => [...t.querySelectorAll('tr')].map(
+                  tr => [...tr.querySelectorAll('th, td')].map(c => c.textContent.trim())));
+                return {figures, tables, banner: banner ? banner.innerText : null, height: document.documentElement.scrollHeight,
                         title: document.title, links, gears: document.querySelectorAll('section.gear').length,
                         transmission: page ? {toned, text: page.innerText, before_gears: sections.indexOf('transmission') < sections.indexOf('gear-1')} : null};
             })()"""})["result"]["value"]
@@ -262,6 +308,8 @@ def main():
     requests = [e["params"]["request"]["url"] for e in events if e.get("method") == "Network.requestWillBeSent"]
     check(not errors, "no console error or exception" + ("" if not errors else ": " + json.dumps(errors[0])[:300]))
     check(requests == [url] or requests == [], "no request but the report itself" + ("" if requests in ([url], []) else ": " + ", ".join(requests[:5])))
+    if args.compare_set:
+        return compare_checks(layout, layout["figures"], shot, pdf, os.path.join(report_dir, "compare.json"), check, failures, out)
     check(layout["banner"] is not None and "Verdict:" in layout["banner"], "the verdict banner is there")
     figures = layout["figures"]
     expected = 30 + (1 if args.cycle else 0)
