@@ -26,7 +26,7 @@ add_library(syncopt_app STATIC
   prices.cpp
 )
 target_include_directories(syncopt_app PUBLIC $<BUILD_INTERFACE:${SYNCOPT_BUILD_INCLUDE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(syncopt_app PUBLIC syncopt_commands syncopt_study syncopt_report syncopt_cases syncopt_design syncopt_calibration syncopt_constraints syncopt_optim syncopt_model Threads::Threads
+target_link_libraries(syncopt_app PUBLIC syncopt_spreadsheet syncopt_commands syncopt_study syncopt_report syncopt_cases syncopt_design syncopt_calibration syncopt_constraints syncopt_optim syncopt_model Threads::Threads
                                   PRIVATE $<BUILD_INTERFACE:syncopt_warnings>)
 
 add_executable(syncopt main.cpp)

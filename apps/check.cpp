@@ -16,6 +16,8 @@
 #include "syncopt/design/nearest_fix.hpp"
 #include "syncopt/report/fixes.hpp"
 #include "syncopt/report/knob_table.hpp"
+#include "syncopt/report/sheets.hpp"
+#include "syncopt/spreadsheet/xlsx_workbook.hpp"
 #include "syncopt/parallel/work_pool.hpp"
 
 #include <nlohmann/json.hpp>
@@ -106,6 +108,7 @@ std::vector<commands::FixTolerance> fix_tolerances(const std::vector<std::string
 
 int run_check(const CommonOptions& options, const std::string& gear_choice, const std::vector<double>& oil_temps_c, bool strict,
               const FixAsk& ask) {
+  if (!ask.xlsx.empty()) spreadsheet::check_workbook_path(ask.xlsx, "--xlsx"); // before any work
   const cases::CaseSet set = load_cases(options);
   commands::CheckOptions o;
   if (gear_choice != "all") o.gear = std::stoi(gear_choice);
@@ -127,6 +130,11 @@ int run_check(const CommonOptions& options, const std::string& gear_choice, cons
     for (const commands::CheckedGear& g : r.gears)
       if (!g.assessment.feasible) std::cout << fixes_text(g.fixes, g.assessment, g.address, set.source) << knob_table_text(g.knobs, set.source);
   }
+  const std::vector<report::Sheet> sheets = report::check_sheets(r, json.at("provenance"));
+  if (!ask.xlsx.empty()) {
+    spreadsheet::write_workbook(sheets, ask.xlsx, "--xlsx");
+    if (!options.quiet) std::cerr << "wrote " << ask.xlsx << " (" << sheets.size() << " sheets)\n";
+  }
   if (!options.out_dir.empty()) {
     OutputFiles files(options.out_dir);
     if (!options.quiet) std::cerr << "writing the report (sensitivities, design windows, gnuplot figures)...\n";
@@ -134,6 +142,7 @@ int run_check(const CommonOptions& options, const std::string& gear_choice, cons
     files.add("report.md", report.markdown);
     files.add("report.html", report.html);
     files.add("check.json", json.dump(2) + "\n");
+    for (const auto& [name, csv] : report::check_csv_files(r, json.at("provenance"))) files.add(name, csv); // the report's tables, for a spreadsheet
     for (const auto& f : report.figures) files.add(f.name, f.content);
     say_written(files.commit(), options);
   }

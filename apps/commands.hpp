@@ -36,6 +36,7 @@ int run_dragmap(const CommonOptions& options, const std::string& gear_choice, co
 struct FixAsk {
   double margin_pct = 0;
   std::vector<commands::FixTolerance> tolerances;
+  std::string xlsx; ///< --xlsx FILE: the check's tables as a workbook (empty: none)
 };
 /// `--tolerance KEY=+-D` (also `KEY=D`), each as given; a malformed one throws InputError naming --tolerance.
 std::vector<commands::FixTolerance> fix_tolerances(const std::vector<std::string>& texts);

@@ -160,6 +160,9 @@ int main(int argc, char** argv) {
   CLI::Option* fix_margin_option =
       check_gears_cmd->add_option("--fix-margin", check_fix_margin_pct, "a failing gear's fixes keep every condition PCT points above its required margin [%]")
           ->check(finite_in(kFixMarginPct));
+  std::string check_xlsx;
+  check_gears_cmd->add_option("--xlsx", check_xlsx, "also write the check's tables as an Excel workbook FILE (summary, margins, fixes, inputs, provenance)")
+      ->check(non_empty_path());
   CLI::Option* tolerance_option =
       check_gears_cmd->add_option("--tolerance", check_tolerances, "KEY=+-D: a drawing tolerance the fixes hold at both ends, in the key's unit "
                                                                    "(chamfer.angle_deg=+-0.25; repeatable, one per design variable)")
@@ -426,7 +429,7 @@ int main(int argc, char** argv) {
              return syncopt::apps::run_check_compare(common, check_gear, as_list(check_temps_c_text, kOilTemps), "", "", compare_sets);
            if (compare_paths.empty())
              return syncopt::apps::run_check(common, check_gear, as_list(check_temps_c_text, kOilTemps), strict,
-                                             {check_fix_margin_pct, syncopt::apps::fix_tolerances(check_tolerances)});
+                                             {check_fix_margin_pct, syncopt::apps::fix_tolerances(check_tolerances), check_xlsx});
            if (!common.case_path.empty()) throw syncopt::common::InputError("", "check --compare takes the two case files itself; leave out --case");
            return syncopt::apps::run_check_compare(common, check_gear, as_list(check_temps_c_text, kOilTemps), compare_paths[0], compare_paths[1]);
          }},

@@ -63,6 +63,7 @@
 #include "syncopt/commands/study.hpp"
 #include "syncopt/commands/sweep.hpp"
 #include "syncopt/report/check_report.hpp"
+#include "syncopt/report/sheets.hpp"
 #include "syncopt/report/compare_report.hpp"
 #include "syncopt/report/assumptions_report.hpp"
 #include "syncopt/report/prices_report.hpp"
@@ -597,6 +598,7 @@ py::list feasibility_report(const cases::CaseSet& set, std::optional<int> gear_c
   files.append(py::make_tuple("report.md", py::bytes(report.markdown)));
   files.append(py::make_tuple("report.html", py::bytes(report.html)));
   files.append(py::make_tuple("check.json", py::bytes(json.dump(2) + "\n")));
+  for (const auto& [name, csv] : report::check_csv_files(r, json.at("provenance"))) files.append(py::make_tuple(name, py::bytes(csv)));
   for (const auto& f : report.figures) files.append(py::make_tuple(f.name, py::bytes(f.content)));
   return files;
 }

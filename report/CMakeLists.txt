@@ -56,6 +56,7 @@ add_library(syncopt_report STATIC
   check_report.cpp
   compare_report.cpp
   compare_page.cpp
+  check_sheets.cpp
   prices_report.cpp
   assumptions_report.cpp
   optimise_files.cpp

@@ -436,7 +436,8 @@ TEST(FigureLayout, AssumedValuesAreReadFromKeysAndTableComments) {
 // or is one of the documented dimensionless or text columns.
 TEST(DataContract, EveryCsvColumnIsUniqueAndNamesItsUnit) {
   const auto dir = test::scratch_dir("data_contract");
-  const std::vector<std::string> units = {"_s", "_m", "_m_s", "_pa", "_rad_s", "_nm", "_n", "_rpm", "_c", "_deg", "_mm", "_j_mm2", "_w_mm2", "_rad", "_j"};
+  const std::vector<std::string> units = {"_s", "_m", "_m_s", "_pa", "_rad_s", "_nm", "_n", "_rpm", "_c", "_deg", "_mm", "_j_mm2", "_w_mm2", "_rad", "_j",
+                                          "_ms", "_pct"};
   const auto names_unit = [&units](const std::string& column) {
     for (const std::string& u : units)
       if (column.size() > u.size() && column.compare(column.size() - u.size(), u.size(), u) == 0) return true;
@@ -444,12 +445,16 @@ TEST(DataContract, EveryCsvColumnIsUniqueAndNamesItsUnit) {
   };
   const std::set<std::string> unitless = {"gear", "previous_gear", "shift", "outcome", "cause", "phase", "solver", "status",
                                           "index", "knee", "start", "ok", "feasible", "pi_c", "pi_i", "pi_d",
-                                          "cone_friction", "chamfer_friction", "sample", "final_phase"};
+                                          "cone_friction", "chamfer_friction", "sample", "final_phase",
+                                          // check's long tables: text, and numbers whose unit is the row's `unit` column
+                                          "verdict", "fails", "scope", "constraint", "detail", "worst_shift", "fix", "free", "key",
+                                          "nearest_limit", "apply", "item", "unit", "value", "limit", "from", "to", "scaled_distance"};
   int files = 0;
   for (const std::string args : {"simulate", "maps", "dragmap --gear 4 --speeds 3", "sweep --param cone.angle_deg --values 7,8",
                                  "pareto --gear 4 --versus cone_diameter --points 2 --max-evaluations 20",
                                  "optimise --gear 6 --solver nlopt --max-evaluations 20",
-                                 "study --gear 4 --samples 20 --vary cone.angle_deg=normal:0.1 --vary oil.temperature_c=uniform:20:80"}) {
+                                 "study --gear 4 --samples 20 --vary cone.angle_deg=normal:0.1 --vary oil.temperature_c=uniform:20:80",
+                                 "check --gear 4 --set gears.4.chamfer.angle_deg=55"}) {
     const fs::path out = dir / std::to_string(files);
     const test::CliResult r = test::run_cli(dct6() + args + " --out '" + out.string() + "'", dir);
     ASSERT_LE(r.exit_code, 1) << args << r.err;
@@ -467,7 +472,7 @@ TEST(DataContract, EveryCsvColumnIsUniqueAndNamesItsUnit) {
       }
     }
   }
-  EXPECT_GE(files, 8);
+  EXPECT_GE(files, 13) << "check --out's five tables too";
   fs::remove_all(dir);
 }
 

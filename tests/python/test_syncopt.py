@@ -21,6 +21,41 @@ def cli_json(*args):
     return json.loads(out)
 
 
+def read_xlsx(path):
+    """An .xlsx workbook's sheets by name, each a list of rows of (value, fill): numbers as float,
+    text as str, the fill an RGB hex or None; read from its XML, so no openpyxl is needed."""
+    import re
+    import xml.etree.ElementTree as ET
+    import zipfile
+    ns = {"m": "http://schemas.openxmlformats.org/spreadsheetml/2006/main"}
+    rel = "{http://schemas.openxmlformats.org/officeDocument/2006/relationships}id"
+    with zipfile.ZipFile(path) as z:
+        strings = [si.findtext("m:t", default="", namespaces=ns) for si in ET.fromstring(z.read("xl/sharedStrings.xml")).findall("m:si", ns)]
+        styles = ET.fromstring(z.read("xl/styles.xml"))
+        fills = []
+        for fill in styles.find("m:fills", ns).findall("m:fill", ns):
+            colour = fill.find("m:patternFill/m:fgColor", ns)
+            fills.append(colour.get("rgb")[-6:] if colour is not None and colour.get("rgb") else None)
+        xf_fill = [int(xf.get("fillId", 0)) for xf in styles.find("m:cellXfs", ns).findall("m:xf", ns)]
+        targets = {r.get("Id"): r.get("Target") for r in ET.fromstring(z.read("xl/_rels/workbook.xml.rels"))}
+        out = {}
+        for sheet in ET.fromstring(z.read("xl/workbook.xml")).find("m:sheets", ns):
+            rows = []
+            for row in ET.fromstring(z.read("xl/" + targets[sheet.get(rel)])).find("m:sheetData", ns):
+                cells = []
+                for c in row:
+                    column = 0
+                    for ch in re.match(r"[A-Z]+", c.get("r")).group(0):
+                        column = column * 26 + ord(ch) - 64
+                    cells += [(None, None)] * (column - 1 - len(cells))
+                    v = c.findtext("m:v", namespaces=ns)
+                    value = strings[int(v)] if c.get("t") == "s" else float(v)
+                    cells.append((value, fills[xf_fill[int(c.get("s", 0))]]))
+                rows.append(cells)
+            out[sheet.get("name")] = rows
+        return out
+
+
 class Engagement(unittest.TestCase):
     def test_default_total_equals_the_clis_bit_for_bit(self):
         result = syncopt.simulate(syncopt.load_case())
@@ -800,6 +835,40 @@ class PythonApi(unittest.TestCase):
             syncopt.check(case, gear=4, tolerances={"chamfer.angle": 0.25})
         with self.assertRaisesRegex(ValueError, "^fix_margin_pct: 60 is outside \\[0, 50\\] %"):
             syncopt.check(case, gear=4, fix_margin_pct=60)
+
+    def test_checks_workbook_and_csv_tables_hold_the_jsons_numbers(self):
+        dct6 = os.path.join(CASES, "dct6.toml")
+        with tempfile.TemporaryDirectory() as tmp:
+            book, out = os.path.join(tmp, "check.xlsx"), os.path.join(tmp, "report")
+            subprocess.run([CLI, "--case", dct6, "--set", "gears.4.chamfer.angle_deg=55", "check", "--gear", "4", "--xlsx", book,
+                            "--out", out, "--quiet"], check=True, stdout=subprocess.DEVNULL)
+            with open(os.path.join(out, "check.json")) as f:
+                data = json.load(f)
+            sheets = read_xlsx(book)
+            self.assertEqual(list(sheets), ["summary", "margins", "fixes", "inputs", "provenance"])
+            gear = data["gears"][0]
+            summary = sheets["summary"]
+            self.assertEqual([c[0] for c in summary[0][:3]], ["gear", "verdict", "engagement time [ms]"])
+            self.assertEqual(summary[1][1], ("INFEASIBLE", "F4B6B6"), "the verdict coloured as the report's")
+            self.assertAlmostEqual(summary[1][2][0], gear["engagement_time_s"] * 1e3, places=9)
+            margins = {row[1][0]: row for row in sheets["margins"][1:]}
+            for c in gear["constraints"]:
+                self.assertAlmostEqual(margins[c["name"]][2][0], c["margin"] * 100, places=9, msg=c["name"])
+                self.assertEqual(margins[c["name"]][2][1], "F4B6B6" if c["margin"] < 0 else ("F8E1A0" if c["margin"] < 0.1 else "BFE5BF"))
+            nearest = gear["fixes"][0]
+            fix_rows = [row for row in sheets["fixes"][1:] if row[1][0] == 1.0]
+            self.assertEqual([(r[3][0], r[5][0]) for r in fix_rows], [(ch["key"], ch["to"]) for ch in nearest["changes"]])
+            inputs = {row[1][0]: row[2][0] for row in sheets["inputs"][1:]}
+            self.assertEqual(inputs["chamfer.angle_deg"], 55.0)
+            self.assertEqual(inputs["cone.angle_deg"], 7.0)
+            # The same tables as CSV beside the report, numbers at full precision.
+            import csv
+            with open(os.path.join(out, "check_margins.csv"), newline="") as f:
+                rows = list(csv.DictReader(f))
+            self.assertEqual([float(r["margin_pct"]) for r in rows], [c["margin"] * 100 for c in gear["constraints"]])
+            bad = subprocess.run([CLI, "--case", dct6, "check", "--gear", "4", "--xlsx", tmp], capture_output=True, text=True)
+            self.assertEqual(bad.returncode, 2)
+            self.assertIn("--xlsx: " + tmp + " is a directory", bad.stderr)
 
     def test_every_command_takes_a_path_or_a_case(self):
         dct6 = os.path.join(CASES, "dct6.toml")
