@@ -53,7 +53,8 @@ Examples
 
 __all__ = [
     "Case", "CaseError", "Engagement", "Result", "Study", "Sweep", "__version__", "assumptions", "calibrate", "case_apply", "check", "check_transmission", "compare", "optimise_transmission", "default_case_path",
-    "drag_map", "duty", "life", "load_case", "maps", "optimise", "pareto", "prices", "report", "sensitivity", "simulate", "simulate_batch", "study", "sweep", "validate", "whatif", "window",
+    "drag_map", "duty", "life", "load_case", "maps", "optimise", "pareto", "prices", "report", "rows", "sensitivity", "simulate", "simulate_batch", "study", "sweep",
+    "to_dataframe", "validate", "whatif", "window",
 ]
 
 PathLike = Union[str, "os.PathLike[str]"]
@@ -336,6 +337,95 @@ class Result(Mapping):
     def __repr__(self) -> str:
         shown = ", ".join(f"{k}={self._fields[k]!r}" for k in list(self._fields)[:4] if k not in ("trace", "provenance"))
         return f"<syncopt.{type(self).__name__} {shown}, ...>"
+
+
+def _scalar_fields(fields: Mapping, prefix: str = "") -> dict:
+    """A result's numbers, words and flags as one flat row; a nested mapping's as ``outer_inner``."""
+    row = {}
+    for key, value in fields.items():
+        if key == "provenance":
+            continue
+        name = prefix + key
+        if isinstance(value, Mapping):
+            row.update(_scalar_fields(value, name + "_"))
+        elif isinstance(value, (int, float, str, bool)) or value is None:
+            row[name] = value
+    return row
+
+
+def rows(results: Union["Result", Sequence["Result"]]) -> list:
+    """One table over a result or a list of them, one dict a row: each result's own table
+    (:meth:`Result.rows`: a check gear's constraints, a sweep's points) with its ``gear`` in front,
+    or where a result has none (a drag map's point, an optimised gear) its numbers, words and flags
+    as one row (a nested mapping's as ``outer_inner``: ``design_cone_angle_deg``).
+
+    Parameters
+    ----------
+    results : Result or sequence of Result
+        What a command gave: ``check``'s gears, ``drag_map``'s points, ``optimise``'s gears, a sweep.
+
+    Returns
+    -------
+    list of dict
+        One dict a row, the keys of the JSON's fields.
+
+    Raises
+    ------
+    TypeError
+        An item that is no syncopt result.
+
+    Examples
+    --------
+    >>> table = syncopt.rows(syncopt.check(syncopt.load_case()))
+    >>> sorted(table[0])[:3]
+    ['gear', 'limit', 'margin']
+    """
+    items = [results] if isinstance(results, Result) else list(results)
+    out = []
+    for r in items:
+        if not isinstance(r, Result):
+            raise TypeError(f"rows() takes syncopt results, not {type(r).__name__}")
+        try:
+            table = r.rows()
+        except TypeError:
+            out.append(_scalar_fields(r._fields))
+            continue
+        gear = r._fields.get("gear")
+        out += [({"gear": gear, **row} if gear is not None and "gear" not in row else row) for row in table]
+    return out
+
+
+def to_dataframe(results: Union["Result", Sequence["Result"]]) -> Any:
+    """:func:`rows` as a pandas DataFrame (pandas is needed for this alone).
+
+    Parameters
+    ----------
+    results : Result or sequence of Result
+        As for :func:`rows`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        A row a dict of :func:`rows`.
+
+    Raises
+    ------
+    ImportError
+        Without pandas (``syncopt.rows()`` gives the same table as dicts).
+
+    Examples
+    --------
+    >>> try:
+    ...     frame = syncopt.to_dataframe(syncopt.check(syncopt.load_case()))
+    ... except ImportError:
+    ...     pass
+    """
+    table = rows(results)
+    try:
+        import pandas
+    except ImportError as error:
+        raise ImportError("to_dataframe() needs pandas (apt install python3-pandas); syncopt.rows() gives the same table as dicts") from error
+    return pandas.DataFrame(table)
 
 
 class Engagement(Result):

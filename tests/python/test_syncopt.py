@@ -870,6 +870,26 @@ class PythonApi(unittest.TestCase):
             self.assertEqual(bad.returncode, 2)
             self.assertIn("--xlsx: " + tmp + " is a directory", bad.stderr)
 
+    def test_rows_tabulates_a_list_of_results(self):
+        dct6 = os.path.join(CASES, "dct6.toml")
+        gears = syncopt.check(dct6, oil_temps_c=[40])
+        table = syncopt.rows(gears)
+        self.assertEqual(len(table), sum(len(g["constraints"]) for g in gears))
+        self.assertEqual({r["gear"] for r in table}, {1, 2, 3, 4, 5, 6})
+        blocking4 = next(r for r in table if r["gear"] == 4 and r["name"] == "blocking")
+        self.assertEqual(blocking4["margin"], gears[3].margins["blocking"])
+        points = syncopt.drag_map(dct6, gear=4, speeds=5)
+        mapped = syncopt.rows(points)
+        self.assertEqual(len(mapped), len(points))
+        self.assertEqual([r["t_d_nm"] for r in mapped], [p["t_d_nm"] for p in points])
+        self.assertEqual(mapped[0]["breakdown_clutch"], points[0]["breakdown"]["clutch"], "a nested mapping flattened")
+        optimised = syncopt.rows(syncopt.optimise(dct6, gear=6, max_evaluations=20))
+        self.assertEqual(len(optimised), 1)
+        self.assertIn("design_cone_angle_deg", optimised[0])
+        self.assertNotIn("provenance", optimised[0])
+        with self.assertRaisesRegex(TypeError, "rows\\(\\) takes syncopt results, not dict"):
+            syncopt.rows([{"a": 1}])
+
     def test_every_command_takes_a_path_or_a_case(self):
         dct6 = os.path.join(CASES, "dct6.toml")
         case = syncopt.load_case(dct6)
