@@ -17,6 +17,7 @@
 #include "syncopt/cases/case_writer.hpp"
 #include "syncopt/constraints/names.hpp"
 #include "syncopt/constraints/registry.hpp"
+#include "syncopt/model/design_variables.hpp"
 #include "syncopt/model/drag_torque.hpp"
 #include "syncopt/model/oil.hpp"
 #include "syncopt/report/dimensionless_maps.hpp"
@@ -47,6 +48,31 @@ std::pair<double, std::string> for_people(double value, const std::string& unit)
   if (unit == "J/m^2") return {value * 1e-6, "J/mm^2"};
   if (unit == "W/m^2") return {value * 1e-6, "W/mm^2"};
   return {value, unit};
+}
+
+// A constraint row as people read it: a design variable's own bound (geometry's cone_angle_min,
+// ...) in the case file's unit (degrees, mm of diameter) and, where the design sits on it, "at its
+// lower bound"; the rest as for_people gives it.
+struct ShownRow {
+  double value, limit;
+  std::string unit, detail;
+};
+ShownRow shown_row(const constraints::ConstraintResult& r) {
+  const auto [value, unit] = for_people(r.value, r.unit);
+  ShownRow out{value, for_people(r.limit, r.unit).first, unit, r.detail};
+  for (const model::DesignVariableInfo& v : model::design_variables())
+    for (const bool lower : {true, false})
+      if (r.condition == std::string(v.condition) + (lower ? "_min" : "_max")) {
+        out.value = r.value / v.si_per_unit;
+        out.limit = r.limit / v.si_per_unit;
+        out.unit = std::string(v.unit);
+        if (std::abs(r.margin) < 5e-4) {
+          const std::size_t figures = r.detail.find(" (");
+          out.detail = std::string(v.quantity) + " at its " + (lower ? "lower" : "upper") + " bound" +
+                       (figures == std::string::npos ? "" : r.detail.substr(figures));
+        }
+      }
+  return out;
 }
 
 std::string rounded(double v, int significant = 4) {
@@ -576,7 +602,10 @@ GearReport gear_report(const ReportInputs& in) {
                                                                       "), so it is not marked amber here; each gear's table marks it.")}));
     }
   }
-  doc.sections.push_back(std::move(summary));
+  // A one-gear report has its summary on the verdict's page, before the contents.
+  const bool summary_first = in.gears.size() == 1 && !in.transmission;
+  if (summary_first) doc.sections.insert(doc.sections.begin() + 1, std::move(summary));
+  else doc.sections.push_back(std::move(summary));
 
   for (std::size_t gi = 0; gi < in.gears.size(); ++gi) {
     const auto& a = in.gears[gi];
@@ -595,11 +624,10 @@ GearReport gear_report(const ReportInputs& in) {
     gear.blocks.push_back(paragraph({plain(design.str())}));
     std::vector<std::vector<Cell>> constraint_rows;
     for (const auto& r : a.constraints) {
-      const auto [value, unit] = for_people(r.value, r.unit);
-      const double limit = for_people(r.limit, r.unit).first;
+      const ShownRow shown = shown_row(r);
       constraint_rows.push_back({text_cell(r.name), number_cell(percent(r.margin) + margin_mark(r.margin), margin_class(r.margin)),
-                                 number_cell(rounded(value)), number_cell(rounded(limit)), text_cell(unit), text_cell(worst_text(r)),
-                                 text_cell(r.detail)});
+                                 number_cell(rounded(shown.value)), number_cell(rounded(shown.limit)), text_cell(shown.unit), text_cell(worst_text(r)),
+                                 text_cell(shown.detail)});
     }
     gear.blocks.push_back(table({text_cell("constraint"), number_cell("margin"), number_cell("value"), number_cell("limit"), text_cell("unit"),
                                  text_cell("worst point"), text_cell("detail")},
@@ -650,17 +678,29 @@ GearReport gear_report(const ReportInputs& in) {
   }
 
   // Appendix: the inputs with units, and what the case assumes.
-  const model::Case& reference = set.gear(set.default_gear);
+  // The checked gears' inputs only: the default gear's in full where it was checked (else the
+  // first checked gear's), the others where they differ; a gear not checked is left out.
+  std::vector<int> checked_gears;
+  for (const auto& a : in.gears) checked_gears.push_back(a.design.gear.number);
+  const bool default_checked = std::find(checked_gears.begin(), checked_gears.end(), set.default_gear) != checked_gears.end();
+  const model::Case& reference = set.gear(default_checked || checked_gears.empty() ? set.default_gear : checked_gears.front());
   const std::vector<std::string> reference_lines = lines_of(cases::case_to_text(reference));
+  std::string left_out;
+  for (const model::Case& c : set.gears)
+    if (!checked_gears.empty() && std::find(checked_gears.begin(), checked_gears.end(), c.gear.number) == checked_gears.end())
+      left_out += (left_out.empty() ? "" : ", ") + std::to_string(c.gear.number);
   Section inputs;
   inputs.id = "inputs";
   inputs.title = {plain("Inputs")};
   inputs.blocks.push_back(paragraph({plain("The resolved case of gear " + std::to_string(reference.gear.number) +
-                                           " (the default gear), every value with its unit; the other gears list only what differs, each key under its section.")}));
+                                           (default_checked ? " (the default gear)" : " (the first gear checked)") + ", every value with its unit" +
+                                           (checked_gears.size() > 1 ? "; the other checked gears list only what differs, each key under its section" : "") +
+                                           (left_out.empty() ? "." : ". Gears " + left_out + " were not checked: their inputs are left out (`syncopt case check` prints them)."))}));
   inputs.blocks.push_back(code_block(reference_lines));
   const std::vector<std::string> reference_keys = qualified_lines(cases::case_to_text(reference));
   for (const model::Case& c : set.gears) {
     if (c.gear.number == reference.gear.number) continue;
+    if (!checked_gears.empty() && std::find(checked_gears.begin(), checked_gears.end(), c.gear.number) == checked_gears.end()) continue;
     std::vector<std::string> differs;
     for (const auto& l : qualified_lines(cases::case_to_text(c)))
       if (std::find(reference_keys.begin(), reference_keys.end(), l) == reference_keys.end()) differs.push_back(l);
@@ -694,7 +734,7 @@ GearReport gear_report(const ReportInputs& in) {
   entries.push_back({link("Theory manual: model", "theory_model.md"), plain(", "), link("drag", "theory_drag.md"), plain(", "),
                      link("decisions", "theory_decisions.md")});
   contents.blocks.push_back(bullets(std::move(entries), "toc"));
-  doc.sections.insert(doc.sections.begin() + 1, std::move(contents));
+  doc.sections.insert(doc.sections.begin() + (summary_first ? 2 : 1), std::move(contents));
   for (const char* name : {"model.md", "drag.md", "decisions.md"})
     if (const std::string text = manual_text(name); !text.empty()) out.figures.push_back({std::string("theory_") + name, text});
 

@@ -103,6 +103,10 @@ add_test(NAME Browser.TransmissionReportInHeadlessChromium
                  --syncopt $<TARGET_FILE:syncopt> --case ${SYNCOPT_CASES_DIR}/dct6.toml --cycle ${SYNCOPT_CASES_DIR}/cycles/example_cycle.csv
                  --out ${CMAKE_BINARY_DIR}/browser_test_transmission)
 set_tests_properties(Browser.TransmissionReportInHeadlessChromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS browser)
+add_test(NAME Browser.OneGearReportInHeadlessChromium
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_in_browser.py
+                 --syncopt $<TARGET_FILE:syncopt> --case ${SYNCOPT_CASES_DIR}/dct6.toml --gear 4 --out ${CMAKE_BINARY_DIR}/browser_test_one_gear)
+set_tests_properties(Browser.OneGearReportInHeadlessChromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS browser)
 add_test(NAME Browser.ComparePageInHeadlessChromium
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_in_browser.py
                  --syncopt $<TARGET_FILE:syncopt> --case ${SYNCOPT_CASES_DIR}/dct6.toml --compare-set gears.4.chamfer.angle_deg=55.81

@@ -35,6 +35,22 @@ TEST(Outputs, WhatifOutWritesItsResults) {
   EXPECT_EQ(j["gears"][0]["gear"], 4);
 }
 
+// Issue 40 section 6: a one-gear report lists that gear's inputs alone, has its summary on the
+// verdict's page, and shows a design variable sitting on its bound in the file's unit, said so.
+TEST(Outputs, AOneGearReportShowsItsGearsInputsAndABoundInTheFilesUnit) {
+  const auto dir = test::scratch_dir("one_gear_report");
+  const std::string out = (dir / "r").string();
+  const test::CliResult r = test::run_cli("--case '" + test::bundled_case("dct6.toml").string() +
+                                              "' check --gear 4 --set gears.4.cone.angle_deg=6 --out '" + out + "'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = test::read_text(std::filesystem::path(out) / "report.md");
+  EXPECT_NE(md.find("Gears 1, 2, 3, 5, 6 were not checked: their inputs are left out"), std::string::npos);
+  EXPECT_EQ(md.find("where it differs"), std::string::npos);
+  EXPECT_LT(md.find("## Summary"), md.find("## Contents")) << "the summary on the verdict's page";
+  EXPECT_NE(md.find("| geometry | 0.0 % (tight) | 6 | 6 | deg |  | cone angle at its lower bound (R_I / R_C"), std::string::npos)
+      << md.substr(md.find("| geometry |"), 200);
+}
+
 // The key shape the README's table writes, `{a, b: [{c, d?}]}` (`?`: not always present), as
 // nested key sets; parsed from the table's row for a file.
 struct Shape {

@@ -215,6 +215,7 @@ def main():
     parser.add_argument("--case", required=True, help="the case file to report on")
     parser.add_argument("--out", required=True, help="directory for the report, screenshots and PDF (replaced)")
     parser.add_argument("--cycle", help="a drive cycle: the report of check --transmission, its transmission page in front")
+    parser.add_argument("--gear", help="a one-gear report (check --gear N): its inputs are that gear's alone")
     parser.add_argument("--compare-set", action="append", default=[],
                         help="KEY=VALUE (repeatable): the page of check --gear 4 --compare-set, the case against itself so changed")
     args = parser.parse_args()
@@ -232,6 +233,8 @@ def main():
         command += ["--transmission", "--cycle", args.cycle]
     if args.compare_set:
         command += ["--gear", "4"] + [word for s in args.compare_set for word in ("--compare-set", s)]
+    if args.gear:
+        command += ["--gear", args.gear]
     subprocess.run(command, check=True,
                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=600)
     report = os.path.join(report_dir, "compare.html" if args.compare_set else "report.html")
@@ -272,10 +275,13 @@ def main():
                 const page = document.querySelector('#transmission');
                 const sections = [...document.querySelectorAll('section')].map(s => s.id);
                 const toned = page ? [...page.querySelectorAll('td')].filter(td => ['ok', 'tight', 'bad'].includes(td.className)).length : 0;
+                const inputs = document.querySelector('#inputs');
+                const order = [...document.querySelectorAll('section')].map(s => s.id);
                 // A comparison's tables as text: the verdicts, then per gear its margins and inputs.
                 const tables = [...document.querySelectorAll('table')].map(t => [...t.querySelectorAll('tr')].map(
                   tr => [...tr.querySelectorAll('th, td')].map(c => c.textContent.trim())));
-                return {figures, tables, banner: banner ? banner.innerText : null, height: document.documentElement.scrollHeight,
+                return {figures, tables, order, inputs: inputs ? inputs.innerText : null,
+                        banner: banner ? banner.innerText : null, height: document.documentElement.scrollHeight,
                         title: document.title, links, gears: document.querySelectorAll('section.gear').length,
                         transmission: page ? {toned, text: page.innerText, before_gears: sections.indexOf('transmission') < sections.indexOf('gear-1')} : null};
             })()"""})["result"]["value"]
@@ -312,8 +318,15 @@ def main():
         return compare_checks(layout, layout["figures"], shot, pdf, os.path.join(report_dir, "compare.json"), check, failures, out)
     check(layout["banner"] is not None and "Verdict:" in layout["banner"], "the verdict banner is there")
     figures = layout["figures"]
-    expected = 30 + (1 if args.cycle else 0)
-    check(len(figures) == expected, "%d figures (5 for each of 6 gears%s), found %d" % (expected, ", the transmission's" if args.cycle else "", len(figures)))
+    expected = (5 if args.gear else 30) + (1 if args.cycle else 0)
+    check(len(figures) == expected, "%d figures (5 a gear%s), found %d" % (expected, ", the transmission's" if args.cycle else "", len(figures)))
+    if args.gear:
+        inputs = layout["inputs"] or ""
+        check("where it differs" not in inputs and "were not checked: their inputs are left out" in inputs,
+              "a one-gear report lists that gear's inputs alone")
+        order = layout["order"]
+        check("summary" in order and "contents" in order and order.index("summary") < order.index("contents"),
+              "a one-gear report's summary is on the verdict's page, before the contents (%s)" % order[:4])
     if args.cycle:
         page = layout["transmission"]
         check(page is not None and page["before_gears"], "the transmission page is there, in front of the gear pages")
@@ -335,11 +348,24 @@ def main():
              [l["href"] for l in files if not os.path.isfile(os.path.join(report_dir, l["href"]))]
     check(not broken, "every link of the contents and the summary resolves" + ("" if not broken else ": " + ", ".join(broken)))
     check(len(files) >= 2, "the contents link the theory manual copied beside the report")
+    # Inside the copies, every link to another file resolves beside the report (they link each other and the decisions).
+    dead, followed = [], 0
+    for name in sorted(os.listdir(report_dir)):
+        if name.startswith("theory_") and name.endswith(".md"):
+            text = open(os.path.join(report_dir, name), encoding="utf-8").read()
+            for target in re.findall(r"\]\(([^)#\s]+)(?:#[^)]*)?\)", text):
+                if "://" in target:
+                    continue
+                followed += 1
+                if not os.path.isfile(os.path.join(report_dir, target)):
+                    dead.append(name + " -> " + target)
+    check(followed > 0 and not dead, "the theory copies' %d links to files resolve%s" % (followed, "" if not dead else ": " + ", ".join(dead[:5])))
     html_text = open(report, encoding="utf-8").read()
     check("file://" not in html_text, "no file:// link (a path of the machine that wrote it)")
     check(printed["h2"] == "avoid" and printed["h3"] == "avoid", "in print, headings stay with what follows them (%s)" % printed)
     pages = pdf_page_sizes(pdf)
     gears = layout["gears"]
+    check(not args.gear or gears == 1, "one gear section (%d)" % gears)
     # Two figures a page, the scope a page of its own: about four pages a gear (issue 23 measured 37 for six).
     check(gears + 3 <= len(pages) <= 5 * gears + 6, "printed length: %d pages for %d gears (at most %d)" % (len(pages), gears, 5 * gears + 6))
     a4 = [p for p in pages if abs(p[0] - A4_POINTS[0]) < 2 and abs(p[1] - A4_POINTS[1]) < 2]
