@@ -100,7 +100,10 @@ std::vector<Figure> drag_figure(const commands::ComparedGear& g, const std::stri
       data << "EOD\n";
       plot << (block ? ", " : "") << "$D" << block << " using 1:2 with linespoints pt " << (s.upshift ? 5 : 7) << " ps 0.5 lw 2"
            << (name == "B" ? " dt 2" : "") << " lc rgb '" << (name == "A" ? "#1f77b4" : "#000000") << "' title "
-           << gnuplot_quote(name + ": " + (s.upshift ? "upshift" : "downshift") + ", " + digits(s.oil_temp_c, 0) + " degC, peak");
+           << gnuplot_quote(name + ": " + (s.upshift ? "upshift" : "downshift") + ", " + digits(s.oil_temp_c, 0) + " degC, peak")
+           << ", " << hypertext_points("$D" + std::to_string(block) + " using 1:2:(sprintf('" + name + ", " + (s.upshift ? "upshift" : "downshift") + ", " +
+                                           digits(s.oil_temp_c, 0) + " degC, %.0f rpm: peak %.3g N m', $1, $2))",
+                                       s.upshift ? 5 : 7, 0.5, name == "A" ? "#1f77b4" : "#000000");
       ++block;
     }
     plot << (block ? ", " : "") << chart.sync_limit_nm << " with lines lw 3" << (name == "B" ? " dt 2" : "") << " lc rgb '#c00000' title "

@@ -184,7 +184,12 @@ std::vector<Figure> drag_map_figure(const constraints::GearAssessment& a) {
     plot << (block ? ", " : "") << "$S" << block << " using 1:2 with linespoints pt " << (s.upshift ? 5 : 7) << " ps 0.5 lw 2"
          << (s.upshift ? " dt 2" : "") << colour << " title " << gnuplot_quote(what + ": peak")
          << ", $S" << block << " using 1:3 with linespoints pt " << (s.upshift ? 4 : 6) << " ps 0.5 lw 1"
-         << (s.upshift ? " dt 2" : "") << colour << " title " << gnuplot_quote(what + ": at synchronism");
+         << (s.upshift ? " dt 2" : "") << colour << " title " << gnuplot_quote(what + ": at synchronism")
+         // every point's values under the cursor (an SVG <title>)
+         << ", " << hypertext_points("$S" + std::to_string(block) + " using 1:2:(sprintf('" + what + ", %.0f rpm: peak %.3g N m', $1, $2))",
+                                     s.upshift ? 5 : 7, 0.5, temperature_colour(s.oil_temp_c))
+         << ", " << hypertext_points("$S" + std::to_string(block) + " using 1:3:(sprintf('" + what + ", %.0f rpm: %.3g N m at synchronism', $1, $3))",
+                                     s.upshift ? 4 : 6, 0.5, temperature_colour(s.oil_temp_c));
     ++block;
   }
   plot << std::setprecision(9) << ", " << chart.sync_limit_nm

@@ -201,9 +201,25 @@ std::vector<Figure> run_gnuplot(const std::string& script, const std::string& da
     std::ifstream in(dir.path() / name, std::ios::binary);
     std::ostringstream content;
     content << in.rdbuf();
-    if (!content.str().empty()) figures.push_back({name, content.str()});
+    if (content.str().empty()) continue;
+    const bool svg = name.size() > 4 && name.compare(name.size() - 4, 4, ".svg") == 0;
+    figures.push_back({name, svg ? hypertext_as_titles(content.str()) : content.str()});
   }
   return figures;
+}
+
+std::string hypertext_as_titles(const std::string& svg) {
+  // gnuplot 5.4 writes `<g onmousemove="gnuplot_svg.showHypertext(evt,'TEXT')" onmouseout="..."><title> </title>`.
+  static const std::string open = "<g onmousemove=\"gnuplot_svg.showHypertext(evt,'", middle = "')\" onmouseout=\"gnuplot_svg.hideHypertext()\"><title> </title>";
+  std::string out;
+  std::size_t at = 0;
+  for (std::size_t found; (found = svg.find(open, at)) != std::string::npos;) {
+    const std::size_t end = svg.find(middle, found + open.size());
+    if (end == std::string::npos) break;
+    out += svg.substr(at, found - at) + "<g><title>" + svg.substr(found + open.size(), end - found - open.size()) + "</title>";
+    at = end + middle.size();
+  }
+  return out + svg.substr(at);
 }
 
 } // namespace syncopt::report

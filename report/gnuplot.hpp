@@ -41,7 +41,19 @@ std::string title_command(std::string_view title, Canvas canvas, double plot_lef
 /// covers data nor narrows the plot.
 inline constexpr std::string_view kKeyBelow = "set key outside below center horizontal Left reverse samplen 2 height 1 font ',9'\n";
 
+/// A gnuplot SVG's hypertext labels (`with labels hypertext`, which want gnuplot's mouse script)
+/// as plain SVG `<title>`s: a browser shows each as the tooltip of its point with no script.
+std::string hypertext_as_titles(const std::string& svg);
+
+/// A gnuplot plot element that carries each point's values as its tooltip (column 3 of `using`
+/// the text): `with labels hypertext point pt PT ps PS lc rgb COLOUR notitle`.
+inline std::string hypertext_points(const std::string& source_and_using, int point_type, double point_size, const std::string& colour) {
+  return source_and_using + " with labels hypertext point pt " + std::to_string(point_type) + " ps " + std::to_string(point_size) +
+         " lc rgb '" + colour + "' notitle";
+}
+
 /// Runs `script` with `data` saved as `data_name` beside it and returns the named outputs.
+/// Every SVG output has its hypertext turned into `<title>`s (hypertext_as_titles).
 /// Without gnuplot on PATH: no figures and a warning on stderr; a gnuplot that fails: no
 /// figures and a warning naming its exit status and the end of its log.
 std::vector<Figure> run_gnuplot(const std::string& script, const std::string& data_name, const std::string& data,

@@ -78,7 +78,12 @@ std::vector<Figure> window_figures(const design::DesignWindow& w) {
     title << what;
     if (m->time_s) title << ", " << std::fixed << std::setprecision(1) << *m->time_s * 1e3 << " ms";
     title << (m->feasible ? "" : ", infeasible");
-    plot << ", 'window.dat' index " << index++ << " using 1:2 with points " << style << " title " << gnuplot_quote(title.str());
+    plot << ", 'window.dat' index " << index << " using 1:2 with points " << style << " title " << gnuplot_quote(title.str());
+    // the marker's values under the cursor (an SVG <title>)
+    std::ostringstream tip;
+    tip << std::fixed << std::setprecision(2) << title.str() << ": " << w.x.info->quantity << " " << m->at[0] << " " << w.x.unit() << ", "
+        << w.y.info->quantity << " " << m->at[1] << " " << w.y.unit();
+    plot << ", 'window.dat' index " << index++ << " using 1:2:(" << gnuplot_quote(tip.str()) << ") with labels hypertext point pt 7 ps 0.1 notitle";
   };
   marker(w.design, w.design_label, "pt 7 ps 1.8 lc rgb '#000000'");
   marker(w.optimum, "fastest in this plane", "pt 9 ps 2.0 lc rgb '#0072B2'");

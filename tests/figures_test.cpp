@@ -79,6 +79,34 @@ TEST(Figures, EveryFigureOfEveryCommandDrawsEachSeriesItsLegendNames) {
   fs::remove_all(dir);
 }
 
+// Issue 40 item 4: every plotted point readable without a ruler. gnuplot's hypertext (which
+// wants its mouse script) becomes plain SVG <title>s; the report's drag map carries one for each
+// point, peak and at synchronism, and the window one for each marker; no script is referenced.
+TEST(Figures, EveryPlottedPointCarriesItsValuesAsATitle) {
+  EXPECT_EQ(report::hypertext_as_titles("<g onmousemove=\"gnuplot_svg.showHypertext(evt,'1000 rpm: peak 0.4 N m')\" "
+                                        "onmouseout=\"gnuplot_svg.hideHypertext()\"><title> </title><use/></g>"),
+            "<g><title>1000 rpm: peak 0.4 N m</title><use/></g>");
+  const auto dir = test::scratch_dir("figure_titles");
+  const fs::path out = dir / "r";
+  const test::CliResult r = test::run_cli(dct6() + "check --gear 4 --out '" + out.string() + "'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string map = test::read_text(out / "fig01_gear4_drag_map.svg");
+  const nlohmann::json check = nlohmann::json::parse(test::read_text(out / "check.json"));
+  std::size_t peaks = 0, at_sync = 0;
+  for (std::size_t at = 0; (at = map.find("rpm: peak ", at)) != std::string::npos; ++at) ++peaks;
+  for (std::size_t at = 0; (at = map.find(" N m at synchronism</title>", at)) != std::string::npos; ++at) ++at_sync;
+  EXPECT_GT(peaks, 0u);
+  EXPECT_EQ(peaks, at_sync) << "a title for each point's peak and its drag at synchronism";
+  EXPECT_NE(map.find("<title>downshift, 40 degC, 1000 rpm: peak "), std::string::npos);
+  const std::string window = test::read_text(out / "fig05_gear4_window.svg");
+  EXPECT_NE(window.find("<title>case design, 118.8 ms: cone angle 7.00 deg, chamfer angle 60.00 deg</title>"), std::string::npos);
+  for (const auto& entry : fs::directory_iterator(out))
+    if (entry.path().extension() == ".svg") {
+      EXPECT_EQ(test::read_text(entry.path()).find("gnuplot_svg"), std::string::npos) << entry.path();
+    }
+  EXPECT_EQ(test::read_text(out / "report.html").find("gnuplot_svg"), std::string::npos);
+}
+
 TEST(Figures, EngagementFigureIsAScopeWithPhasesTitleBlockAndItsFailureMarked) {
   const auto dir = test::scratch_dir("figures_engagement");
   const test::CliResult ok = test::run_cli(dct6() + "simulate --out '" + (dir / "ok").string() + "'", dir);
