@@ -11,7 +11,7 @@ endif()
 # syncopt._syncopt; in the build tree as in the install, so PYTHONPATH=<build>/python imports it.
 pybind11_add_module(syncopt_python MODULE syncopt_module.cpp)
 set_target_properties(syncopt_python PROPERTIES OUTPUT_NAME _syncopt LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/syncopt)
-set(SYNCOPT_PYTHON_SOURCES syncopt/__init__.py syncopt/py.typed)
+set(SYNCOPT_PYTHON_SOURCES syncopt/__init__.py syncopt/plot.py syncopt/py.typed)
 foreach(file IN LISTS SYNCOPT_PYTHON_SOURCES)
   configure_file(${file} ${PROJECT_BINARY_DIR}/python/${file} COPYONLY)
 endforeach()

@@ -890,6 +890,40 @@ class PythonApi(unittest.TestCase):
         with self.assertRaisesRegex(TypeError, "rows\\(\\) takes syncopt results, not dict"):
             syncopt.rows([{"a": 1}])
 
+    def test_plot_helpers_draw_the_results_own_numbers(self):
+        dct6 = os.path.join(CASES, "dct6.toml")
+        try:
+            import matplotlib
+        except ImportError:
+            import syncopt.plot
+            with self.assertRaisesRegex(ImportError, "syncopt.plot needs matplotlib"):
+                syncopt.plot.sweep(syncopt.sweep(dct6, "cone.angle_deg", [6, 7]))
+            return
+        matplotlib.use("Agg")
+        import io
+        import syncopt.plot
+        e = syncopt.simulate(dct6, gear=4, trace=True)
+        panels = syncopt.plot.engagement(e)
+        self.assertEqual(len(panels), 4)
+        numpy.testing.assert_array_equal(panels[0].lines[0].get_ydata(), e.trace["sleeve_position_m"] * 1e3)
+        numpy.testing.assert_array_equal(panels[3].lines[0].get_ydata(), e.trace["cone_torque_nm"])
+        self.assertIn("118.85 ms", panels[0].get_title())
+        with self.assertRaisesRegex(ValueError, "trace=True"):
+            syncopt.plot.engagement(syncopt.simulate(dct6, gear=4))
+        s = syncopt.sweep(dct6, "cone.angle_deg", [6, 7, 8])
+        ax = syncopt.plot.sweep(s)
+        numpy.testing.assert_array_equal(ax.lines[0].get_ydata(), s.columns["total_time_s"] * 1e3)
+        self.assertEqual(ax.get_xlabel(), "cone.angle_deg")
+        w = syncopt.window(dct6, gear=4, coarse=3, fine=11)[0]
+        ax = syncopt.plot.window(w)
+        lines = sum(len(b["polylines"]) for b in w["boundaries"])
+        markers = sum(1 for m in ("design", "optimum", "fix") if w.get(m))
+        self.assertEqual(len(ax.lines), lines + markers)
+        self.assertEqual(list(ax.lines[-markers].get_xdata()), [w["design"]["cone.angle_deg"]])
+        png = io.BytesIO()
+        ax.figure.savefig(png, format="png")
+        self.assertGreater(len(png.getvalue()), 10000)
+
     def test_every_command_takes_a_path_or_a_case(self):
         dct6 = os.path.join(CASES, "dct6.toml")
         case = syncopt.load_case(dct6)
