@@ -154,6 +154,7 @@ struct SweepOptions {
   double from = 0, to = 0;
   int steps = 0;
   int gear = 0;                    ///< 0: the case's default gear
+  std::string xlsx;                ///< --xlsx FILE: the sweep's table as a workbook (empty: none)
 };
 
 /// `syncopt sweep`: one case value varied, each value simulated.

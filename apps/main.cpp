@@ -306,6 +306,7 @@ int main(int argc, char** argv) {
   to_opt->needs(from_opt);
   steps_opt->needs(from_opt);
   sweep_cmd->add_option("--gear", sweep.gear, "gear to simulate (default: the case's default gear)")->check(CLI::Range(1, 10));
+  sweep_cmd->add_option("--xlsx", sweep.xlsx, "also write the sweep's table as an Excel workbook FILE")->check(non_empty_path());
 
   CLI::App* study_cmd =
       app.add_subcommand("study", "Monte Carlo or design of experiments over uncertain case values: which fraction of shifts fails, how, and what drives it")

@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "syncopt/report/sheets.hpp"
+#include "syncopt/spreadsheet/xlsx_workbook.hpp"
 #include "syncopt/common/text.hpp"
 #include "syncopt/apps/commands.hpp"
 #include "syncopt/commands/sweep.hpp"
@@ -65,6 +67,7 @@ std::string rest_words(const std::vector<std::string>& not_run) {
 } // namespace
 
 int run_sweep(const CommonOptions& options, const SweepOptions& o) {
+  if (!o.xlsx.empty()) spreadsheet::check_workbook_path(o.xlsx, "--xlsx"); // before any work
   commands::SweepOptions typed;
   typed.param = o.param;
   typed.values = sweep_values(o);
@@ -139,6 +142,11 @@ int run_sweep(const CommonOptions& options, const SweepOptions& o) {
   const nlohmann::json json = with_provenance(fields, swept.cases);
   if (options.json) std::cout << json.dump(2) << "\n";
   else std::cout << text.str();
+  if (!o.xlsx.empty()) { // interrupted: the values simulated so far, as the other outputs
+    const std::vector<report::Sheet> sheets = report::sweep_sheets(swept, json.at("provenance"));
+    spreadsheet::write_workbook(sheets, o.xlsx, "--xlsx");
+    if (!options.quiet) std::cerr << "wrote " << o.xlsx << " (" << sheets.size() << " sheets)\n";
+  }
 
   if (!options.out_dir.empty()) {
     OutputFiles files(options.out_dir);

@@ -1,5 +1,6 @@
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "syncopt/cases/case_schema.hpp"
 #include "syncopt/cases/case_writer.hpp"
@@ -113,12 +114,37 @@ void flatten(const std::string& prefix, const nlohmann::json& j, Sheet& s) {
   s.rows.push_back({text_value(prefix), j.is_number() ? number_value(j.get<double>()) : text_value(j.is_string() ? j.get<std::string>() : j.dump())});
 }
 
-} // namespace
-
-std::vector<Sheet> check_sheets(const commands::CheckResult& r, const nlohmann::json& provenance) {
+Sheet provenance_sheet(const nlohmann::json& provenance) {
   Sheet p{"provenance", {{"item", "item"}, {"value", "value"}}, {}};
   flatten("", provenance, p);
-  return {summary_sheet(r), margins_sheet(r), fixes_sheet(r), inputs_sheet(r), p};
+  return p;
+}
+
+} // namespace
+
+std::vector<Sheet> sweep_sheets(const commands::SweepResult& r, const nlohmann::json& provenance) {
+  Sheet s{"sweep", {{"value", r.param}, {"outcome", "outcome"}, {"cause", "cause"}, {"total_time_ms", "total time [ms]"}, {"sync_time_ms", "synchronisation time [ms]"}}, {}};
+  for (int p = 0; p < model::kPhaseCount; ++p) {
+    const std::string phase(model::name_of(static_cast<model::Phase>(p)));
+    s.columns.push_back({phase + "_end_ms", phase + " ends [ms]"});
+  }
+  for (const commands::SweepPoint& pt : r.points) {
+    char* end = nullptr;
+    const double number = std::strtod(pt.value.c_str(), &end);
+    const bool numeric = end && *end == '\0' && !pt.value.empty() && std::isfinite(number);
+    const bool engaged = pt.result.outcome == model::Outcome::Engaged;
+    std::vector<SheetCell> row = {numeric ? number_value(number) : text_value(pt.value),
+                                  text_value(model::name_of(pt.result.outcome), engaged ? Tone::Ok : Tone::Bad), text_value(pt.result.cause),
+                                  optional_ms(pt.result.total_time_s), optional_ms(pt.result.sync_time_s)};
+    for (int p = 0; p < model::kPhaseCount; ++p)
+      row.push_back(p < static_cast<int>(pt.result.phases.size()) ? number_value(pt.result.phases[static_cast<std::size_t>(p)].end_s * 1e3) : text_value(""));
+    s.rows.push_back(std::move(row));
+  }
+  return {s, provenance_sheet(provenance)};
+}
+
+std::vector<Sheet> check_sheets(const commands::CheckResult& r, const nlohmann::json& provenance) {
+  return {summary_sheet(r), margins_sheet(r), fixes_sheet(r), inputs_sheet(r), provenance_sheet(provenance)};
 }
 
 std::vector<std::pair<std::string, std::string>> check_csv_files(const commands::CheckResult& r, const nlohmann::json& provenance) {

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "syncopt/commands/check.hpp"
+#include "syncopt/commands/sweep.hpp"
 #include "syncopt/report/document.hpp"
 
 namespace syncopt::report {
@@ -37,6 +38,10 @@ struct Sheet {
 /// constraint a row, its worst point), fixes (a change a row), inputs (every case key of the
 /// checked gears, file units) and provenance (the JSON's provenance, flattened).
 std::vector<Sheet> check_sheets(const commands::CheckResult& r, const nlohmann::json& provenance);
+
+/// `sweep`'s table: a value a row (the value as a number where it is one), its outcome and cause,
+/// total and synchronisation times and each phase's end in ms; then the provenance.
+std::vector<Sheet> sweep_sheets(const commands::SweepResult& r, const nlohmann::json& provenance);
 
 /// A sheet as CSV: its columns' csv names, numbers at full precision (17 significant digits).
 std::string sheet_csv(const Sheet& s);

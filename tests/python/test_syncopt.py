@@ -866,6 +866,16 @@ class PythonApi(unittest.TestCase):
             with open(os.path.join(out, "check_margins.csv"), newline="") as f:
                 rows = list(csv.DictReader(f))
             self.assertEqual([float(r["margin_pct"]) for r in rows], [c["margin"] * 100 for c in gear["constraints"]])
+            swept = os.path.join(tmp, "sweep.xlsx")
+            sweep_json = json.loads(subprocess.run([CLI, "--case", dct6, "sweep", "--gear", "4", "--param", "cone.angle_deg", "--values", "5,7,9",
+                                                    "--xlsx", swept, "--json", "--quiet"], check=True, capture_output=True, text=True).stdout)
+            rows = read_xlsx(swept)["sweep"]
+            self.assertEqual(rows[0][0][0], "cone.angle_deg")
+            self.assertEqual([r[0][0] for r in rows[1:]], [5.0, 7.0, 9.0])
+            for row, point in zip(rows[1:], sweep_json["points"]):
+                self.assertEqual(row[1][0], point["outcome"])
+                if point["total_time_s"] is not None:
+                    self.assertAlmostEqual(row[3][0], point["total_time_s"] * 1e3, places=9)
             bad = subprocess.run([CLI, "--case", dct6, "check", "--gear", "4", "--xlsx", tmp], capture_output=True, text=True)
             self.assertEqual(bad.returncode, 2)
             self.assertIn("--xlsx: " + tmp + " is a directory", bad.stderr)
