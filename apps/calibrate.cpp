@@ -3,6 +3,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "syncopt/report/fixes.hpp"
 #include "syncopt/apps/commands.hpp"
 #include "syncopt/apps/progress.hpp"
 #include "syncopt/calibration/calibration.hpp"
@@ -68,8 +69,16 @@ int run_calibrate(const CommonOptions& options, const CalibrateOptions& cli) {
   json["case"] = base.source;
   json = with_provenance(std::move(json), base);
   if (options.json) std::cout << json.dump(2) << "\n";
-  else std::cout << "calibration of " << base.source << " to the " << r.traces.size() << " trace(s) of " << cli.manifest << "\n"
-                 << report::calibration_text(r);
+  else {
+    std::cout << "calibration of " << base.source << " to the " << r.traces.size() << " trace(s) of " << cli.manifest << "\n"
+              << report::calibration_text(r);
+    if (r.estimates() && !r.overrides.empty()) { // the fit as the one command that writes it into the case
+      std::string words;
+      for (const std::string& s : r.overrides) words += (words.empty() ? "" : " ") + std::string("--set ") + s;
+      std::cout << "\nto write the fitted values into the case (validate on other traces first):\n  "
+                << report::case_apply_line(base.source, words) << "\n";
+    }
+  }
 
   if (!options.out_dir.empty() && !r.overrides.empty()) {
     std::vector<std::string> sets = options.sets;

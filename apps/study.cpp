@@ -219,6 +219,9 @@ int run_study(const CommonOptions& options, const StudyCliOptions& o) {
        << sampling_words(plan.sampling) << ", seed " << plan.seed << "), " << ranks << (ranks == 1 ? " rank, " : " ranks, ")
        << options.threads << (options.threads == 1 ? " thread" : " threads") << (ranks > 1 ? " each" : "") << ", syncopt "
        << identity.version << "\n";
+  // A resumed study says what it resumed from and what this run added.
+  if (o.resume)
+    text << "  resumed from " << csv.string() << ": " << (s.samples - ran) << " samples were there, " << ran << " run now\n";
   for (const auto& k : plan.keys) text << "  " << k.key << ": " << study::distribution_text(k) << "\n";
   text << "  tooth alignment: " << (plan.alignment_rad ? std::to_string(*plan.alignment_rad) + " rad" : "uniform over one pitch") << "\n\n";
   const double feasible_fraction = s.samples ? static_cast<double>(s.feasible) / static_cast<double>(s.samples) : 0.0;

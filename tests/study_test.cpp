@@ -213,6 +213,18 @@ TEST(StudyCommand, ResumedStudyEqualsAnUninterruptedOne) {
   EXPECT_EQ(test::read_text(dir / "cut" / "study.csv"), full);
   auto j = nlohmann::json::parse(resumed.out), w = nlohmann::json::parse(whole.out);
   EXPECT_LT(j.at("samples_run_now").get<int>(), 120);
+  {  // In words: what it resumed from and what this run added (issue 40 section 6).
+    std::filesystem::create_directories(dir / "cut_text");
+    test::write_text(dir / "cut_text" / "study.csv", full.substr(0, full.size() * 3 / 5));
+    std::filesystem::copy_file(dir / "whole" / "study.fingerprint", dir / "cut_text" / "study.fingerprint");
+    const test::CliResult said = test::run_cli("--threads 2 --out '" + (dir / "cut_text").string() + "' " + kStudy + " --resume", dir);
+    ASSERT_EQ(said.exit_code, 0) << said.err;
+    const int now = j.at("samples_run_now").get<int>();
+    EXPECT_NE(said.out.find("  resumed from " + (dir / "cut_text" / "study.csv").string() + ": " + std::to_string(120 - now) +
+                            " samples were there, " + std::to_string(now) + " run now\n"),
+              std::string::npos)
+        << said.out.substr(0, 600);
+  }
   for (auto* x : {&j, &w}) x->erase("provenance"), x->erase("csv"), x->erase("samples_run_now"), x->erase("timing");
   EXPECT_EQ(j.dump(), w.dump());
   // Another study's file is refused, and a finished directory is not overwritten.
