@@ -5,6 +5,9 @@
 #include <mutex>
 #include <sstream>
 
+#include "syncopt/parallel/cancellation.hpp"
+#include "syncopt/report/interrupt.hpp"
+#include "syncopt/commands/feasibility.hpp"
 #include "syncopt/apps/commands.hpp"
 #include "syncopt/commands/check.hpp"
 #include "syncopt/report/check_report.hpp"
@@ -123,13 +126,12 @@ int run_check(const CommonOptions& options, const std::string& gear_choice, cons
   const commands::CheckResult r = commands::check(set, o, run);
   const std::vector<constraints::GearAssessment> all = r.assessments();
   const nlohmann::json json = with_provenance(report::check_json(r), set);
+  std::ostringstream text;
+  text << "check, case " << set.source << ": " << (r.feasible ? "every gear feasible" : "INFEASIBLE") << "\n\n" << assessment_table(all);
+  for (const commands::CheckedGear& g : r.gears)
+    if (!g.assessment.feasible) text << fixes_text(g.fixes, g.assessment, g.address, set.source) << knob_table_text(g.knobs, set.source);
   if (options.json) std::cout << json.dump(2) << "\n";
-  else {
-    std::cout << "check, case " << set.source << ": " << (r.feasible ? "every gear feasible" : "INFEASIBLE") << "\n\n"
-              << assessment_table(all);
-    for (const commands::CheckedGear& g : r.gears)
-      if (!g.assessment.feasible) std::cout << fixes_text(g.fixes, g.assessment, g.address, set.source) << knob_table_text(g.knobs, set.source);
-  }
+  else std::cout << text.str();
   const std::vector<report::Sheet> sheets = report::check_sheets(r, json.at("provenance"));
   if (!ask.xlsx.empty()) {
     spreadsheet::write_workbook(sheets, ask.xlsx, "--xlsx");
@@ -137,8 +139,32 @@ int run_check(const CommonOptions& options, const std::string& gear_choice, cons
   }
   if (!options.out_dir.empty()) {
     OutputFiles files(options.out_dir);
-    if (!options.quiet) std::cerr << "writing the report (sensitivities, design windows, gnuplot figures)...\n";
-    const GearReport report = feasibility_report(set, r, commands::feasibility_evidence(set, r, run));
+    // The report phase shows its own progress; Ctrl-C there keeps the finished check as a partial set.
+    parallel::CancelToken token;
+    std::optional<commands::FeasibilityEvidence> evidence;
+    {
+      const report::StopOnInterrupt stop(token, "the finished check (check.json, check.txt and its tables)");
+      if (!options.quiet) std::cerr << "writing the report (sensitivities, design windows, gnuplot figures)...\n";
+      std::optional<Progress> report_bar;
+      commands::RunControl report_run = counted_run(options, report_bar, "check --out", "report items (sensitivities, design windows)");
+      report_run.cancel = &token;
+      try {
+        evidence = commands::feasibility_evidence(set, r, report_run);
+      } catch (const parallel::Cancelled&) {
+        if (report_bar) report_bar->finish();
+        nlohmann::json partial = json;
+        partial["partial"] = "the report was interrupted: the check is finished, its report, figures, sensitivities and windows are not";
+        files.add("check.json", partial.dump(2) + "\n");
+        files.add("check.txt", text.str());
+        for (const auto& [name, csv] : report::check_csv_files(r, json.at("provenance"))) files.add(name, csv);
+        say_written(files.commit(), options);
+        std::cerr << "syncopt: check interrupted in its report: the finished check is in " << options.out_dir
+                  << " (check.json marked partial, check.txt); run it again for the report\n";
+        return stop.exit_code();
+      }
+      if (report_bar) report_bar->finish();
+    }
+    const GearReport report = feasibility_report(set, r, *evidence);
     files.add("report.md", report.markdown);
     files.add("report.html", report.html);
     files.add("check.json", json.dump(2) + "\n");

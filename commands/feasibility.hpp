@@ -26,7 +26,8 @@ struct FeasibilityEvidence {
 };
 
 /// Each of `checked`'s gears' sensitivities (the design objective at its check alignments) and
-/// design window, on run.threads workers. Throws parallel::Cancelled once run.cancel is set.
+/// design window, on run.threads workers; run.progress counts the 2 x gears items. Throws
+/// parallel::Cancelled once run.cancel is set.
 FeasibilityEvidence feasibility_evidence(const cases::CaseSet& set, const CheckResult& checked, const RunControl& run = {});
 
 } // namespace syncopt::commands

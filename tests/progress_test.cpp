@@ -114,6 +114,30 @@ TEST(ProgressLine, OnATerminalOneLineIsRedrawnInPlace) {
   fs::remove_all(dir);
 }
 
+// Issue 40 section 6: check --out's report phase counts its items, and Ctrl-C there keeps the
+// finished check (check.json marked partial, check.txt, its tables) instead of nothing.
+TEST(Progress, CheckOutsReportPhaseCountsItsItemsAndCtrlCKeepsTheFinishedCheck) {
+  const fs::path dir = scratch_dir("progress_check_report");
+  const std::string dct6 = (fs::path(SYNCOPT_CASES_DIR) / "dct6.toml").string();
+  const CliResult whole = run_cli("--case '" + dct6 + "' check --gear 4 --out '" + (dir / "whole").string() + "'", dir);
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  EXPECT_NE(whole.err.find("check --out: 2 report items (sensitivities, design windows) in "), std::string::npos) << whole.err;
+  const fs::path err = dir / "err.txt", out = dir / "cut";
+  const pid_t child = start({"--case", dct6, "check", "--gear", "4", "--threads", "1", "--out", out.string()}, dir / "out.txt", err);
+  ASSERT_TRUE(wait_for(err, "writing the report")) << read_text(err);
+  ::kill(child, SIGINT);
+  EXPECT_EQ(wait_exit(child), 130) << read_text(err);
+  EXPECT_NE(read_text(err).find("check interrupted in its report: the finished check is in"), std::string::npos) << read_text(err);
+  const nlohmann::json partial = nlohmann::json::parse(read_text(out / "check.json"));
+  EXPECT_TRUE(partial.contains("partial"));
+  const nlohmann::json full = nlohmann::json::parse(read_text(dir / "whole" / "check.json"));
+  EXPECT_EQ(partial.at("gears"), full.at("gears")) << "the finished check, whole";
+  EXPECT_EQ(read_text(out / "check.txt"), read_text(dir / "out.txt"));
+  EXPECT_TRUE(fs::exists(out / "check_margins.csv"));
+  EXPECT_FALSE(fs::exists(out / "report.html"));
+  fs::remove_all(dir);
+}
+
 TEST(Progress, IntoAPipePlainLinesWithoutControlCharacters) {
   const fs::path dir = scratch_dir("progress_pipe");
   const CliResult r = run_cli("sweep --param cone.angle_deg --from 6 --to 10 --steps 41 --threads 1 --out '" + (dir / "s").string() + "'", dir);
