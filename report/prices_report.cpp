@@ -1,4 +1,5 @@
 #include <algorithm>
+#include "syncopt/model/design_variables.hpp"
 #include "syncopt/report/prices_report.hpp"
 
 #include <iomanip>
@@ -73,13 +74,22 @@ std::string ms(const std::optional<double>& s) {
 
 } // namespace
 
+namespace {
+// A design variable in the text as the case file names it ("cone.angle_deg"), as check's fixes do.
+std::string as_case_key(const std::string& name) {
+  for (const model::DesignVariableInfo& v : model::design_variables())
+    if (v.name == name) return std::string(v.case_key);
+  return name;
+}
+} // namespace
+
 std::string prices_text(const design::GearPrices& g) {
   std::ostringstream os;
   os << std::fixed << std::setprecision(2) << "gear " << g.gear << ": ";
   if (!g.feasible) {
     os << "no feasible design in the bounds (Ipopt from the case's design); the least total violation is at";
     if (g.least) {
-      for (std::size_t i = 0; i < g.variables.size() && i < g.least->x.size(); ++i) os << (i ? ", " : " ") << g.variables[i] << " " << g.least->x[i];
+      for (std::size_t i = 0; i < g.variables.size() && i < g.least->x.size(); ++i) os << (i ? ", " : " ") << as_case_key(g.variables[i]) << " " << g.least->x[i];
       os << "\n  still violated there:";
       for (const auto& [name, m] : g.least->violated) os << " " << name << " " << std::setprecision(1) << m * 100 << " %;";
     }
@@ -96,7 +106,7 @@ std::string prices_text(const design::GearPrices& g) {
     return os.str();
   }
   os << "optimum " << g.optimum_s * 1e3 << " ms (case design " << g.case_s * 1e3 << " ms, objective " << design::name_of(g.objective) << ") at";
-  for (std::size_t i = 0; i < g.variables.size(); ++i) os << (i ? ", " : " ") << g.variables[i] << " " << g.x[i];
+  for (std::size_t i = 0; i < g.variables.size(); ++i) os << (i ? ", " : " ") << as_case_key(g.variables[i]) << " " << g.x[i];
   auto label = [](const design::Price& p) { return p.what + (p.kind == design::Price::Kind::Condition ? " (required margin)" : ""); };
   std::size_t width = 38; // the longest label and two spaces
   for (const design::Price& p : g.prices) width = std::max(width, label(p).size() + 2);
