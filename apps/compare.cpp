@@ -1,6 +1,7 @@
 // `syncopt check --compare A B`: commands::compare in the command line's words, its result printed
 // as text or JSON and written with --out.
 
+#include <cstdlib>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
@@ -23,7 +24,22 @@ int run_check_compare(const CommonOptions& options, const std::string& gear_choi
   b_options.sets.insert(b_options.sets.end(), b_sets.begin(), b_sets.end());
   // Before any work: --out must be new, empty or an earlier result set.
   if (!options.out_dir.empty()) check_output_dir(options.out_dir, "--out");
-  const cases::CaseSet a_set = load_cases(a_options), b_set = load_cases(b_options);
+  const cases::CaseSet a_set = load_cases(a_options);
+  const cases::CaseSet b_set = [&] {
+    try {
+      return load_cases(b_options);
+    } catch (const cases::CaseError& e) {
+      // The loader numbers B's --compare-set values after the run's --set ones: name them as given.
+      std::vector<cases::Diagnostic> said = e.diagnostics();
+      for (cases::Diagnostic& d : said)
+        if (d.location.rfind("--set #", 0) == 0) {
+          const long k = std::strtol(d.location.c_str() + 7, nullptr, 10);
+          if (k > static_cast<long>(options.sets.size()))
+            d.location = "--compare-set #" + std::to_string(k - static_cast<long>(options.sets.size())) + d.location.substr(d.location.find(' ', 7));
+        }
+      throw cases::CaseError(said);
+    }
+  }();
   commands::CompareOptions o;
   if (!gear_choice.empty() && gear_choice != "all") o.gear = std::stoi(gear_choice);
   o.oil_temps_c = oil_temps_c;

@@ -135,6 +135,20 @@ TEST(FixRequirementsCli, BadRequirementsAreRefusedNamingTheOption) {
       {"--tolerance chamfer.angle_deg=+-0", "--tolerance: chamfer.angle_deg: give a finite tolerance above 0 deg"},
       {"--tolerance chamfer.angle_deg=1 --tolerance chamfer.angle_deg=2", "--tolerance: chamfer.angle_deg is given twice"},
       {"--tolerance chamfer.angle_deg=+-30", "--tolerance: chamfer.angle_deg +-30 deg leaves gear 4 no design: its bounds span 20 deg"},
+      {"--fix-margin inf", "--fix-margin: 'inf' is not a finite number"},
+      {"--fix-margin ''", "--fix-margin: empty value"},
+      {"--fix-margin -1", "--fix-margin: -1 is outside the accepted range [0, 50] %"},
+      {"--tolerance chamfer.angle_deg=inf", "--tolerance: 'chamfer.angle_deg=inf': give KEY=+-D"},
+      {"--tolerance ''", "--tolerance: '': give KEY=+-D"},
+      {"--tolerance chamfer.angle_deg=", "--tolerance: 'chamfer.angle_deg=': give KEY=+-D"},
+      {"--xlsx ''", "--xlsx: an empty path"},
+      {"--xlsx /nonexistent_dir_of_syncopt/x.xlsx", "--xlsx: /nonexistent_dir_of_syncopt is not a directory"},
+      {"--xlsx .", "--xlsx: . is a directory"},
+      {"--compare-set ''", "--compare-set #1 '': expected key.path=value"},
+      {"--compare-set cone.angle_deg", "--compare-set #1 'cone.angle_deg': expected key.path=value"},
+      {"--compare-set cone.angle_deg=nan", "--compare-set #1 'cone.angle_deg=nan': cone.angle_deg: value nan is not a finite number"},
+      {"--compare-set cone.angle_deg=inf", "--compare-set #1 'cone.angle_deg=inf': cone.angle_deg: value inf is not a finite number"},
+      {"--compare-set cone.angle_deg=90", "--compare-set #1 'cone.angle_deg=90': cone.angle_deg"},
   };
   for (const auto& [args, said] : cases) {
     const test::CliResult r = test::run_cli(dct6() + "check --gear 4 " + args, dir);
@@ -142,6 +156,12 @@ TEST(FixRequirementsCli, BadRequirementsAreRefusedNamingTheOption) {
     EXPECT_NE(r.err.find("syncopt: error: " + said), std::string::npos) << args << "\n" << r.err;
     EXPECT_TRUE(r.out.empty()) << args;
   }
+  const test::CliResult sweep = test::run_cli(dct6() + "sweep --param cone.angle_deg --values 7 --xlsx ''", dir);
+  EXPECT_EQ(sweep.exit_code, 2);
+  EXPECT_NE(sweep.err.find("syncopt: error: --xlsx: an empty path"), std::string::npos) << sweep.err;
+  const test::CliResult sweep_dir = test::run_cli(dct6() + "sweep --param cone.angle_deg --values 7 --xlsx .", dir);
+  EXPECT_EQ(sweep_dir.exit_code, 2);
+  EXPECT_NE(sweep_dir.err.find("syncopt: error: --xlsx: . is a directory"), std::string::npos) << sweep_dir.err;
 }
 
 } // namespace
