@@ -12,8 +12,6 @@
 namespace syncopt::report {
 namespace {
 
-Tone margin_tone(double margin) { return margin < 0 ? Tone::Bad : margin < 0.10 ? Tone::Tight : Tone::Ok; }
-
 SheetCell optional_ms(const std::optional<double>& t_s) { return t_s ? number_value(*t_s * 1e3) : text_value(""); }
 
 Sheet summary_sheet(const commands::CheckResult& r) {

@@ -22,7 +22,6 @@ std::string digits(double v, int decimals) {
 
 // Margins as the report prints them: points of percent, one decimal.
 std::string points(double margin) { return digits(margin * 100, 1); }
-Tone tone(double margin) { return margin < 0 ? Tone::Bad : margin < 0.10 ? Tone::Tight : Tone::Ok; }
 
 std::string shown(const nlohmann::json& v) { return v.is_null() ? "-" : v.is_string() ? v.get<std::string>() : v.dump(); }
 
@@ -176,8 +175,8 @@ ComparePage compare_page(const commands::CompareResult& r, const std::vector<des
       if (!find(g.a, c.name)) names.push_back(c.name);
     for (const std::string& name : names) {
       const constraints::ConstraintResult *ra = find(g.a, name), *rb = find(g.b, name);
-      margins.push_back({text_cell(name), ra ? number_cell(points(ra->margin), tone(ra->margin)) : number_cell("-"),
-                         rb ? number_cell(points(rb->margin), tone(rb->margin)) : number_cell("-"),
+      margins.push_back({text_cell(name), ra ? number_cell(points(ra->margin), margin_tone(ra->margin)) : number_cell("-"),
+                         rb ? number_cell(points(rb->margin), margin_tone(rb->margin)) : number_cell("-"),
                          ra && rb ? number_cell(points(rb->margin - ra->margin)) : number_cell("-")});
     }
     s.blocks.push_back(paragraph({bold("Margins"), plain(" (limit - value) / limit in %; the difference in points:")}));

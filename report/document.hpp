@@ -25,6 +25,10 @@ inline Span link(std::string t, std::string href) { return {Span::Style::Link, s
 /// How a cell is coloured: a margin met with room, tight, or failed (the HTML's classes ok, tight, bad).
 enum class Tone { None, Ok, Tight, Bad };
 
+/// A margin's tone, one rule for every output that colours margins (the report, the comparison
+/// page, the workbook): violated below 0, tight within 10 % of its limit, else ok.
+inline Tone margin_tone(double margin) { return margin < 0 ? Tone::Bad : margin < 0.10 ? Tone::Tight : Tone::Ok; }
+
 /// A table cell: numbers right-aligned, text `left`; `tone` colours it.
 struct Cell {
   Spans text;

@@ -91,7 +91,6 @@ std::string percent(double margin) { return fixed(margin * 100, 1) + " %"; }
 
 // Green when comfortable, amber when within 10 %, red when violated; the text says it too, so a
 // grey print or a colour-blind reader loses nothing.
-Tone margin_class(double margin) { return margin < 0 ? Tone::Bad : margin < 0.10 ? Tone::Tight : Tone::Ok; }
 std::string margin_mark(double margin) { return margin < 0 ? " \u2717 violated" : margin < 0.10 ? " (tight)" : ""; }
 
 std::string worst_text(const constraints::ConstraintResult& r) {
@@ -587,7 +586,7 @@ GearReport gear_report(const ReportInputs& in) {
         continue;
       }
       const double m = r->margin;
-      row.push_back(tight_everywhere[j] ? number_cell(percent(m)) : number_cell(percent(m) + margin_mark(m), margin_class(m)));
+      row.push_back(tight_everywhere[j] ? number_cell(percent(m)) : number_cell(percent(m) + margin_mark(m), margin_tone(m)));
     }
     rows.push_back(std::move(row));
   }
@@ -630,7 +629,7 @@ GearReport gear_report(const ReportInputs& in) {
     std::vector<std::vector<Cell>> constraint_rows;
     for (const auto& r : a.constraints) {
       const ShownRow shown = shown_row(r);
-      constraint_rows.push_back({text_cell(r.name), number_cell(percent(r.margin) + margin_mark(r.margin), margin_class(r.margin)),
+      constraint_rows.push_back({text_cell(r.name), number_cell(percent(r.margin) + margin_mark(r.margin), margin_tone(r.margin)),
                                  number_cell(rounded(shown.value)), number_cell(rounded(shown.limit)), text_cell(shown.unit), text_cell(worst_text(r)),
                                  text_cell(shown.detail)});
     }

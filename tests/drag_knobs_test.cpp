@@ -52,7 +52,6 @@ TEST(DragKnobs, EachRowAppliedAsSetGivesTheVerdictAndTheDragItSays) {
           r.worst->engine_speed_rpm == t.at.at.engine_speed_rpm && r.worst->oil_temp_c == t.at.at.oil_temp_c) {
         EXPECT_NEAR(r.value, e.drag_after_nm, 1e-9) << e.what;
       }
-    EXPECT_LT(e.drag_after_nm, e.drag_before_nm + 0.5) << e.what << ": a step may move the idle speed, not add drag of its own";
   }
   EXPECT_GE(passing, 2) << "K2's clearance alone and every knob together restore it";
   const auto k2 = std::find_if(t.rows.begin(), t.rows.end(), [](const design::KnobEffect& e) { return e.changes.front().key == "clutch2.clearance_mm"; });

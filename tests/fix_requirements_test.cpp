@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "syncopt/cases/case_loader.hpp"
@@ -67,7 +69,11 @@ TEST(FixRequirements, AFixAskedTwoPointsKeepsEveryMarginTwoPointsAboveItsRequire
   // Without the buffer the nearest fix sits on blocking's required 5 %: the buffer moved it.
   const std::vector<design::DesignFix> plain = design::check_fixes(c, {});
   ASSERT_TRUE(plain.front().feasible);
-  EXPECT_LT(constraints::assess_gear(with_design(c, plain.front().x)).constraints.at(1).margin, 0.02);
+  const constraints::GearAssessment nearest = constraints::assess_gear(with_design(c, plain.front().x));
+  const auto blocking = std::find_if(nearest.constraints.begin(), nearest.constraints.end(),
+                                     [](const constraints::ConstraintResult& r) { return r.name == constraints::names::kBlocking; });
+  ASSERT_NE(blocking, nearest.constraints.end());
+  EXPECT_LT(blocking->margin, 0.02);
   EXPECT_GT(fixes.front().distance, plain.front().distance);
 }
 
