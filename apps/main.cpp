@@ -161,8 +161,9 @@ int main(int argc, char** argv) {
       check_gears_cmd->add_option("--fix-margin", check_fix_margin_pct, "a failing gear's fixes keep every condition PCT points above its required margin [%]")
           ->check(finite_in(kFixMarginPct));
   std::string check_xlsx;
-  check_gears_cmd->add_option("--xlsx", check_xlsx, "also write the check's tables as an Excel workbook FILE (summary, margins, fixes, inputs, provenance)")
-      ->check(non_empty_path());
+  CLI::Option* xlsx_option =
+      check_gears_cmd->add_option("--xlsx", check_xlsx, "also write the check's tables as an Excel workbook FILE (summary, margins, fixes, inputs, provenance)")
+          ->check(non_empty_path());
   CLI::Option* tolerance_option =
       check_gears_cmd->add_option("--tolerance", check_tolerances, "KEY=+-D: a drawing tolerance the fixes hold at both ends, in the key's unit "
                                                                    "(chamfer.angle_deg=+-0.25; repeatable, one per design variable)")
@@ -185,7 +186,7 @@ int main(int argc, char** argv) {
                            "the whole transmission over a drive cycle (--cycle or --counts): each synchroniser side x oil temperature, the cycle-weighted mean",
                            {"--compare", "--compare-set", "--oil-temp", "--gear"});
   // The fixes' requirements are check's alone: the comparison and the transmission search none.
-  for (CLI::Option* o : {fix_margin_option, tolerance_option}) o->excludes("--compare")->excludes("--compare-set")->excludes("--transmission");
+  for (CLI::Option* o : {fix_margin_option, tolerance_option, xlsx_option}) o->excludes("--compare")->excludes("--compare-set")->excludes("--transmission");
 
   CLI::App* whatif_cmd = app.add_subcommand("whatif", "every gear at other oil temperatures: what flips, what restores it")->fallthrough();
   std::string whatif_gear = "all";

@@ -155,6 +155,7 @@ TEST(FixRequirementsCli, BadRequirementsAreRefusedNamingTheOption) {
       {"--compare-set cone.angle_deg=nan", "--compare-set #1 'cone.angle_deg=nan': cone.angle_deg: value nan is not a finite number"},
       {"--compare-set cone.angle_deg=inf", "--compare-set #1 'cone.angle_deg=inf': cone.angle_deg: value inf is not a finite number"},
       {"--compare-set cone.angle_deg=90", "--compare-set #1 'cone.angle_deg=90': cone.angle_deg"},
+      {"--compare-set cone.angle_deg=7 --xlsx x.xlsx", "--xlsx excludes --compare-set"},
   };
   for (const auto& [args, said] : cases) {
     const test::CliResult r = test::run_cli(dct6() + "check --gear 4 " + args, dir);
